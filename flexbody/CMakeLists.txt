@@ -1,0 +1,12 @@
+# libflexbody: FE, NASTRAN reader, modes, Craig-Bampton, modal integration, FRF, 1-D beam.
+# No ODE, no src/ headers.
+add_library(flexbody
+  fb_base.c
+)
+target_include_directories(flexbody PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(flexbody PUBLIC m PRIVATE PkgConfig::LAPACKE ${OPENBLAS_LIB} flexride_sundials)
+install(TARGETS flexbody flexride_sundials EXPORT flexrideTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/flexbody DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

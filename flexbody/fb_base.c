@@ -1,0 +1,65 @@
+/* flexbody base: status strings, error records, log handler, checked allocation. */
+#include "flexbody/fb_base.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static const char *const fb_status_msgs[] = {
+#define FB_X_MSG(name, msg) msg,
+    FB_STATUS_LIST(FB_X_MSG)
+#undef FB_X_MSG
+};
+
+const char *fb_status_str(fbStatus s) {
+  if ((int)s < 0 || s >= FB_STATUS_COUNT) return "unknown status";
+  return fb_status_msgs[s];
+}
+
+fbStatus fb_error_set(fbError *err, fbStatus status, const char *fmt, ...) {
+  if (err) {
+    va_list ap;
+    va_start(ap, fmt);
+    err->status = status;
+    vsnprintf(err->msg, sizeof err->msg, fmt, ap);
+    va_end(ap);
+  }
+  return status;
+}
+
+void fb_error_clear(fbError *err) {
+  if (err) {
+    err->status = FB_OK;
+    err->msg[0] = '\0';
+  }
+}
+
+/* The log handler is process configuration set once by the host, not run state. */
+static fbLogHandler fb_log_handler = NULL;
+static void *fb_log_user = NULL;
+
+void fb_log_set_handler(fbLogHandler handler, void *user) {
+  fb_log_handler = handler;
+  fb_log_user = user;
+}
+
+void fb_log(fbLogLevel level, const char *fmt, ...) {
+  if (!fb_log_handler) return;
+  char buf[1024];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  fb_log_handler(level, buf, fb_log_user);
+}
+
+void *fb_calloc(size_t n, size_t size, fbError *err) {
+  void *p = calloc(n ? n : 1, size ? size : 1);
+  if (!p) fb_error_set(err, FB_ERR_NOMEM, "out of memory allocating %zu x %zu bytes", n, size);
+  return p;
+}
+
+void fb_assert_fail(const char *expr, const char *file, int line) {
+  fprintf(stderr, "%s:%d: internal invariant failed: %s\n", file, line, expr);
+  abort();
+}

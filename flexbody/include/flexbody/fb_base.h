@@ -1,0 +1,68 @@
+/* flexbody base: status codes, the error record and the log hook shared by every flexbody
+ * module. flexbody never prints or exits; callers read fbError or install a log handler. */
+#ifndef FLEXBODY_FB_BASE_H
+#define FLEXBODY_FB_BASE_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Status codes, one list (X-macro): name, message. */
+#define FB_STATUS_LIST(X)                                                        \
+  X(FB_OK, "ok")                                                                 \
+  X(FB_ERR_INPUT, "bad input")                                                   \
+  X(FB_ERR_IO, "file could not be read or written")                              \
+  X(FB_ERR_NOMEM, "out of memory")                                               \
+  X(FB_ERR_NUMERIC, "numerical failure")                                         \
+  X(FB_ERR_SOLVER, "solver failure")                                             \
+  X(FB_ERR_INTERNAL, "internal error")
+
+typedef enum fbStatus {
+#define FB_X_ENUM(name, msg) name,
+  FB_STATUS_LIST(FB_X_ENUM)
+#undef FB_X_ENUM
+  FB_STATUS_COUNT
+} fbStatus;
+
+/* The static message of a status code. */
+const char *fb_status_str(fbStatus s);
+
+/* An error: the status and a message naming where (file:line:col, element, time) and what. */
+typedef struct fbError {
+  fbStatus status; /* FB_OK when no error */
+  char msg[1024];  /* human-readable message, '\0'-terminated */
+} fbError;
+
+/* Set err (if not NULL) to status with a printf-style message; returns status. */
+fbStatus fb_error_set(fbError *err, fbStatus status, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* Clear err to FB_OK. */
+void fb_error_clear(fbError *err);
+
+/* Log levels and a replaceable log handler (default: discard). */
+typedef enum fbLogLevel { FB_LOG_DEBUG, FB_LOG_INFO, FB_LOG_WARNING, FB_LOG_ERROR } fbLogLevel;
+typedef void (*fbLogHandler)(fbLogLevel level, const char *msg, void *user);
+void fb_log_set_handler(fbLogHandler handler, void *user);
+void fb_log(fbLogLevel level, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* Checked allocation helpers: NULL on failure, sets err to FB_ERR_NOMEM. */
+void *fb_calloc(size_t n, size_t size, fbError *err);
+
+/* Assertion for broken internal invariants: on in release builds too. */
+void fb_assert_fail(const char *expr, const char *file, int line);
+#define FB_ASSERT(e) ((e) ? (void)0 : fb_assert_fail(#e, __FILE__, __LINE__))
+
+#ifdef __cplusplus
+}
+#endif
+#endif

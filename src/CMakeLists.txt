@@ -1,0 +1,15 @@
+# libflexride: model and data, loading, the vehicle on ODE, tires, roads, driver, step loop,
+# outputs, metrics, K&C.
+add_library(flexride
+  base.c
+)
+target_include_directories(flexride
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(flexride PRIVATE FLEXRIDE_ODE_VERSION="${ODE_VERSION}")
+target_link_libraries(flexride
+  PUBLIC flexbody PkgConfig::ODE m
+  PRIVATE PkgConfig::CCD PkgConfig::FYAML PkgConfig::JANSSON flexride_sundials)
+install(TARGETS flexride EXPORT flexrideTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/flexride DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

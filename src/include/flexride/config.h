@@ -1,0 +1,118 @@
+/* Typed reading of YAML input files (libfyaml) with precise error marks.
+ *
+ * The accessors are the schema: each fr_cfg_* call names a key of a mapping, checks its type
+ * and range, and records the key as known for that mapping. After a file has been read,
+ * fr_doc_check_unknown() reports any key that no accessor asked for, with a "did you mean"
+ * suggestion among the keys that were asked for. Every error reads
+ *     file:line:col: dotted.key: expected …, found …
+ * Values given with --set are applied to the document before reading and carry the mark
+ * "--set:1:col". Every value read (defaults included) is recorded in a resolved tree that
+ * summary.json reports. */
+#ifndef FLEXRIDE_CONFIG_H
+#define FLEXRIDE_CONFIG_H
+
+#include <stddef.h>
+
+#include "flexride/flexride.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct frDoc frDoc; /* one loaded input file */
+
+/* A cursor on a node of a document: a mapping, a sequence or a scalar. Cheap to copy. */
+typedef struct frCfg {
+  frDoc *doc;   /* owning document */
+  void *node;   /* struct fy_node * */
+  int index;    /* internal: index into the document's node table, -1 if none */
+} frCfg;
+
+typedef enum frNeed { FR_OPTIONAL = 0, FR_REQUIRED = 1 } frNeed;
+
+/* A closed/open interval for range checks; use the FR_BOUND_* helpers. */
+typedef struct frBound {
+  double lo, hi;      /* limits */
+  int lo_open, hi_open; /* 1: strict inequality at that end */
+} frBound;
+#define FR_BOUND_ANY ((frBound){-1e308, 1e308, 0, 0})
+#define FR_BOUND_POS ((frBound){0.0, 1e308, 1, 0})     /* > 0 */
+#define FR_BOUND_NONNEG ((frBound){0.0, 1e308, 0, 0})  /* >= 0 */
+#define FR_BOUND_RANGE(a, b) ((frBound){(a), (b), 0, 0})
+
+/* Load and parse a YAML file. Parser errors carry file:line:col. */
+frStatus fr_doc_load(const char *path, frDoc **out, frError *err);
+/* Parse YAML text held in memory; name is used in messages in place of a file name, and
+ * relative paths resolve against dir (NULL: the current folder). */
+frStatus fr_doc_load_string(const char *name, const char *dir, const char *text, size_t len,
+                            frDoc **out, frError *err);
+void fr_doc_free(frDoc *doc);
+
+/* Apply one override "dotted.key=VALUE" (VALUE is a YAML scalar or flow collection, such as
+ * 0.00025, true, [1, 2, 3]). Sequence items are addressed by index: "roads.bars.0.height". A
+ * key that does not exist is added, so the unknown-key check reports it if nothing reads it. */
+frStatus fr_doc_set(frDoc *doc, const char *assignment, frError *err);
+
+frCfg fr_doc_root(frDoc *doc);
+const char *fr_doc_path(const frDoc *doc); /* the file name as given */
+const char *fr_doc_dir(const frDoc *doc);  /* the folder relative paths resolve against */
+
+/* 1 if the mapping m has key (and records the key as known). */
+int fr_cfg_has(frCfg m, const char *key);
+
+/* Sub-mapping / sequence of a mapping. A missing optional key gives a cursor with node NULL
+ * (fr_cfg_is_null), or n = 0 for a sequence. */
+frStatus fr_cfg_map(frCfg m, const char *key, frNeed need, frCfg *out, frError *err);
+frStatus fr_cfg_seq(frCfg m, const char *key, frNeed need, frCfg *out, size_t *n, frError *err);
+frCfg fr_cfg_item(frCfg seq, size_t i); /* item i of a sequence */
+int fr_cfg_is_null(frCfg c);
+
+/* Scalars of a mapping. With FR_OPTIONAL and the key absent, *out is left as it was (set the
+ * default before the call) and recorded as resolved. */
+frStatus fr_cfg_real(frCfg m, const char *key, frNeed need, frBound b, double *out, frError *err);
+frStatus fr_cfg_int(frCfg m, const char *key, frNeed need, long lo, long hi, long *out,
+                    frError *err);
+frStatus fr_cfg_bool(frCfg m, const char *key, frNeed need, int *out, frError *err);
+/* A string; copied into buf (size bytes). */
+frStatus fr_cfg_string(frCfg m, const char *key, frNeed need, char *buf, size_t size,
+                       frError *err);
+/* One of a NULL-terminated list of names; *out is its index. */
+frStatus fr_cfg_choice(frCfg m, const char *key, frNeed need, const char *const *names,
+                       int *out, frError *err);
+/* A file path, resolved against the document's folder when relative; copied into buf. */
+frStatus fr_cfg_path(frCfg m, const char *key, frNeed need, char *buf, size_t size,
+                     frError *err);
+/* A fixed-length sequence of reals, such as a point [x, y, z]: exactly n items. */
+frStatus fr_cfg_reals(frCfg m, const char *key, frNeed need, size_t n, frBound b, double *out,
+                      frError *err);
+/* A sequence of reals of any length ≤ max: *n gets the count. */
+frStatus fr_cfg_real_list(frCfg m, const char *key, frNeed need, size_t max, frBound b,
+                          double *out, size_t *n, frError *err);
+/* A table of rows of ncol reals each, e.g. a force–velocity curve [[v, F], …]: at most
+ * max_rows rows into out (row-major); *nrows gets the count. */
+frStatus fr_cfg_table(frCfg m, const char *key, frNeed need, size_t ncol, size_t max_rows,
+                      double *out, size_t *nrows, frError *err);
+
+/* Scalars of a sequence item (the item itself is the value). */
+frStatus fr_cfg_item_real(frCfg seq, size_t i, frBound b, double *out, frError *err);
+
+/* Report an error at the mark of key in mapping m (or of the mapping itself if key is NULL):
+ * "file:line:col: dotted.key: <message>". Returns FR_ERR_INPUT. */
+frStatus fr_cfg_error(frCfg m, const char *key, frError *err, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+/* After reading: any key of a visited mapping that no accessor asked for is an error
+ * "file:line:col: dotted.key: unknown key (did you mean 'x'?)". Keys of mappings that were
+ * never visited are reported as unknown keys of their parent. */
+frStatus fr_doc_check_unknown(frDoc *doc, frError *err);
+
+/* The resolved values read so far, as a JSON object (jansson json_t *, new reference). */
+void *fr_doc_resolved_json(const frDoc *doc);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,82 @@
+/* Output files: atomic writes (temporary name, then rename), channels.csv, summary.json,
+ * CSV time-history reading for post-processing, and PNG plots through gnuplot. */
+#ifndef FLEXRIDE_OUTPUT_H
+#define FLEXRIDE_OUTPUT_H
+
+#include <stdio.h>
+
+#include "flexride/flexride.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* A file written under a temporary name in the same folder and renamed on commit, so an
+ * interrupted run never leaves a half file that looks whole. */
+typedef struct frOutFile {
+  FILE *fp;            /* open stream to write to */
+  char path[4096];     /* final path */
+  char tmp_path[4096]; /* temporary path */
+} frOutFile;
+
+frStatus fr_outfile_open(frOutFile *f, const char *path, frError *err);
+/* Flush, close, check for write errors, rename to the final path. */
+frStatus fr_outfile_commit(frOutFile *f, frError *err);
+/* Close and remove the temporary file. Safe on a file that was never opened. */
+void fr_outfile_abort(frOutFile *f);
+/* mkdir -p. */
+frStatus fr_mkdir_p(const char *dir, frError *err);
+/* dir + "/" + name into buf; FR_ERR_IO if it does not fit. */
+frStatus fr_path_join(char *buf, size_t size, const char *dir, const char *name, frError *err);
+
+/* A table of named columns (row-major data), as written to or read from CSV. Column names
+ * carry their unit: "time[s]", "driver_az[m/s^2]". */
+typedef struct frTable {
+  size_t nrow, ncol; /* rows, columns */
+  char **names;      /* column names (ncol) */
+  double *data;      /* values, row-major (nrow x ncol) */
+} frTable;
+
+/* Write a CSV (header row, then rows; %.17g so values round-trip bit for bit). */
+frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol,
+                      const double *data, size_t nrow, frError *err);
+/* Read a CSV with a header row; every other cell must be a finite number. Errors name the
+ * file, line and column. */
+frStatus fr_csv_read(const char *path, frTable *t, frError *err);
+void fr_table_free(frTable *t);
+/* Index of a column by name (exact, or the name before its "[unit]"); -1 if absent. */
+int fr_table_column(const frTable *t, const char *name);
+
+/* Write a jansson json_t * (as void *) with sorted keys and 2-space indent, atomically. */
+frStatus fr_json_write(const char *path, void *json, frError *err);
+
+/* One curve of a plot: columns xcol, ycol (0-based) of a CSV file. */
+typedef struct frPlotSeries {
+  const char *csv;   /* CSV file with a header row */
+  int xcol, ycol;    /* 0-based columns */
+  const char *label; /* legend text */
+} frPlotSeries;
+
+#define FR_PLOT_MAX_SERIES 16
+/* A PNG plot; with npanels > 1 the series are spread over stacked panels by .panel. */
+typedef struct frPlot {
+  const char *png;                 /* output PNG path */
+  const char *title;               /* plot title */
+  const char *xlabel, *ylabel;     /* axis labels with units */
+  int logx, logy;                  /* logarithmic axes */
+  int width_px, height_px;         /* 0: 1200 x 800 */
+  size_t nseries;                  /* number of curves */
+  frPlotSeries series[FR_PLOT_MAX_SERIES];
+  int panel[FR_PLOT_MAX_SERIES];   /* panel index per series (0-based) */
+  int npanels;                     /* 0 or 1: one panel */
+  const char *panel_ylabel[FR_PLOT_MAX_SERIES]; /* y label per panel (NULL: ylabel) */
+} frPlot;
+
+/* Render with gnuplot (written to a temporary PNG, then renamed). FR_ERR_IO if gnuplot is
+ * missing or fails: callers treat that as a warning, not a failed run. */
+frStatus fr_plot_png(const frPlot *p, frError *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

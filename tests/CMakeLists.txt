@@ -1,0 +1,13 @@
+# Unit tests (cmocka, one file per source file), CLI end-to-end tests, fuzz corpus replay.
+# fr_add_test(NAME SOURCES...): a cmocka test executable registered with ctest.
+function(fr_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE flexride flexbody PkgConfig::CMOCKA m)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/flexbody)
+  target_compile_definitions(${name} PRIVATE
+    FR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FR_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=STDOUT")
+endfunction()
+
+fr_add_test(test_base test_base.c)

@@ -1,0 +1,75 @@
+/* Shared command-line services: error and usage printing, help, log handler, progress bar. */
+#include "cli.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+int fr_cli_fail(const frError *err) {
+  fprintf(stderr, "flexride: %s\n", err->msg[0] ? err->msg : fr_status_str(err->status));
+  return fr_status_exit_code(err->status);
+}
+
+int fr_cli_usage(const char *cmd, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  fprintf(stderr, "flexride %s: ", cmd);
+  vfprintf(stderr, fmt, ap);
+  fprintf(stderr, "\nTry 'flexride %s --help'.\n", cmd);
+  va_end(ap);
+  return 2;
+}
+
+int fr_cli_wants_help(int argc, char **argv, const frCommand *cmd) {
+  for (int i = 1; i < argc; i++) {
+    if (!strcmp(argv[i], "--")) break;
+    if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+      printf("usage: flexride %s %s", cmd->name, cmd->help);
+      return 1;
+    }
+  }
+  return 0;
+}
+
+static void fr_cli_log(frLogLevel level, const char *msg, void *user) {
+  const frCli *cli = user;
+  if (cli->quiet && level < FR_LOG_ERROR) return;
+  if (level < FR_LOG_WARNING) return;
+  fprintf(stderr, "flexride: %s%s\n", level == FR_LOG_WARNING ? "warning: " : "", msg);
+}
+
+void fr_cli_install_log(const frCli *cli) { fr_log_set_handler(fr_cli_log, (void *)cli); }
+
+static double fr_wall_now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+void fr_progress_start(frProgress *p, const frCli *cli, const char *label) {
+  p->enabled = !cli->quiet && isatty(STDERR_FILENO);
+  p->t0_wall = fr_wall_now();
+  p->last_permil = -1;
+  p->label = label;
+}
+
+void fr_progress_update(frProgress *p, double fraction) {
+  if (!p->enabled) return;
+  int permil = (int)(fraction * 1000.0);
+  if (permil == p->last_permil) return;
+  double elapsed = fr_wall_now() - p->t0_wall;
+  if (elapsed < 1.0) return; /* only for work that runs over a second */
+  p->last_permil = permil;
+  int width = 40, fill = (int)(fraction * width);
+  char bar[64];
+  for (int i = 0; i < width; i++) bar[i] = i < fill ? '#' : '.';
+  bar[width] = '\0';
+  fprintf(stderr, "\r%s [%s] %5.1f%%  %.0f s", p->label, bar, 100.0 * fraction, elapsed);
+  fflush(stderr);
+}
+
+void fr_progress_end(frProgress *p) {
+  if (p->enabled && p->last_permil >= 0) fprintf(stderr, "\r\033[K");
+}

@@ -1,0 +1,52 @@
+/* The flexride command line: the command table, shared option handling, the terminal
+ * (log output, progress bar). Commands are thin: arguments -> library calls. */
+#ifndef FLEXRIDE_TOOLS_CLI_H
+#define FLEXRIDE_TOOLS_CLI_H
+
+#include <stddef.h>
+
+#include "flexride/flexride.h"
+
+/* Options common to every command. */
+typedef struct frCli {
+  int quiet;        /* --quiet: only errors on stderr */
+  const char *prog; /* argv[0] */
+} frCli;
+
+/* A command: name, one-line summary, its help text, its entry point returning an exit code
+ * (0 ok, 1 run failed, 2 bad input or usage). argv[0] is the command name. */
+typedef struct frCommand {
+  const char *name;
+  const char *summary;
+  const char *help;
+  int (*main)(int argc, char **argv, const frCli *cli);
+} frCommand;
+
+/* Print an error to stderr as "flexride: <msg>" and return its exit code. */
+int fr_cli_fail(const frError *err);
+/* A usage error: prints the message and a hint to --help; returns 2. */
+int fr_cli_usage(const char *cmd, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+/* 1 if argument is --help or -h for this command (prints the help). */
+int fr_cli_wants_help(int argc, char **argv, const frCommand *cmd);
+
+/* A progress bar on stderr, shown only when stderr is a terminal and not --quiet. */
+typedef struct frProgress {
+  int enabled;      /* 1 if drawing */
+  double t0_wall;   /* wall time at start [s] */
+  int last_permil;  /* last drawn fraction [1/1000] */
+  const char *label;
+} frProgress;
+void fr_progress_start(frProgress *p, const frCli *cli, const char *label);
+void fr_progress_update(frProgress *p, double fraction);
+void fr_progress_end(frProgress *p);
+
+/* Install the CLI's log handler (warnings to stderr unless quiet). */
+void fr_cli_install_log(const frCli *cli);
+
+/* The commands (each in its own cmd_*.c). */
+
+#endif

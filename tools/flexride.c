@@ -1,0 +1,55 @@
+/* flexride: the command line. Dispatches to the commands of the table below. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+/* The command table, in the order --help lists them; NULL-terminated. */
+static const frCommand *const fr_commands[] = {
+    NULL,
+};
+
+static void fr_print_help(void) {
+  printf("usage: flexride [--version] [--help] [--quiet] <command> [options]\n\n"
+         "Vehicle ride comfort with a flexible body, on ODE.\n\ncommands:\n");
+  for (size_t i = 0; fr_commands[i]; i++)
+    printf("  %-10s %s\n", fr_commands[i]->name, fr_commands[i]->summary);
+  printf("\n'flexride <command> --help' describes a command.\n"
+         "exit codes: 0 ok, 1 run failed, 2 bad input or usage.\n");
+}
+
+int main(int argc, char **argv) {
+  frCli cli = {0, argv[0]};
+  int i = 1;
+  for (; i < argc && argv[i][0] == '-'; i++) {
+    if (!strcmp(argv[i], "--version")) {
+      char libs[512];
+      fr_library_versions(libs, sizeof libs);
+      printf("flexride %s\n%s\n", fr_version(), libs);
+      return 0;
+    } else if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+      fr_print_help();
+      return 0;
+    } else if (!strcmp(argv[i], "--quiet") || !strcmp(argv[i], "-q")) {
+      cli.quiet = 1;
+    } else {
+      fprintf(stderr, "flexride: unknown option '%s'\nTry 'flexride --help'.\n", argv[i]);
+      return 2;
+    }
+  }
+  if (i >= argc) {
+    fr_print_help();
+    return 2;
+  }
+  /* --quiet may also follow the command name. */
+  for (int j = i + 1; j < argc; j++)
+    if (!strcmp(argv[j], "--quiet") || !strcmp(argv[j], "-q")) cli.quiet = 1;
+  fr_cli_install_log(&cli);
+  for (size_t c = 0; fr_commands[c]; c++) {
+    if (strcmp(argv[i], fr_commands[c]->name)) continue;
+    if (fr_cli_wants_help(argc - i, argv + i, fr_commands[c])) return 0;
+    return fr_commands[c]->main(argc - i, argv + i, &cli);
+  }
+  fprintf(stderr, "flexride: unknown command '%s'\nTry 'flexride --help'.\n", argv[i]);
+  return 2;
+}
