@@ -1,0 +1,85 @@
+/* Ride-comfort metrics: ISO 2631-1 / ISO 8041 frequency weightings (and Wb of BS 6841),
+ * weighted RMS, running RMS, MTVV, VDV, crest factor, the paper's RMSI, total value with
+ * k-factors, Annex C comfort bands, and spectra (real FFT of any length, Welch PSD). */
+#ifndef FLEXRIDE_METRICS_H
+#define FLEXRIDE_METRICS_H
+
+#include <stddef.h>
+
+#include "flexride/flexride.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Frequency weightings: none, ISO 2631-1 Wk Wd Wc We Wj Wf, BS 6841 Wb. */
+typedef enum frWeighting { FR_W_NONE, FR_W_K, FR_W_D, FR_W_C, FR_W_E, FR_W_J, FR_W_F, FR_W_B } frWeighting;
+#define FR_W_COUNT 8
+
+/* Metrics of one channel. */
+typedef struct frChannelMetrics {
+  double a_w;          /* weighted RMS [m/s^2] */
+  double vdv;          /* vibration dose value [m/s^1.75] */
+  double mtvv;         /* max transient vibration value, linear running RMS tau=1 s [m/s^2] */
+  double mtvv_exp;     /* same with exponential running RMS [m/s^2] */
+  double crest_factor; /* max|a_w(t)| / a_w [-] */
+  double rmsi_peak;    /* peak of RMSI (paper Eq. 10, centred window) [m/s^2] */
+  double rmsi_mean;    /* mean of RMSI over the record [m/s^2] */
+  double peak;         /* max |a| of the unweighted signal [m/s^2] */
+  const char *comfort; /* ISO 2631-1 Annex C comfort band of a_w (static string) */
+} frChannelMetrics;
+
+/* Parse a weighting name ("Wk", "wk", "k", "none"); FR_ERR_INPUT if unknown. */
+frStatus fr_weighting_parse(const char *name, frWeighting *w);
+/* "Wk", ..., "none". */
+const char *fr_weighting_name(frWeighting w);
+/* Magnitude |W(j 2 pi f)| of the analog definition (ISO 2631-1 Annex A) at f [Hz] [-]. */
+double fr_weighting_analog(frWeighting w, double f);
+/* Magnitude of the digital realisation used by fr_weighting_apply at f [Hz] for a signal
+ * sampled at fs [Hz], from its z-domain transfer function [-]. */
+double fr_weighting_digital(frWeighting w, double f, double fs);
+
+/* Apply weighting w to a[n] sampled at fs [Hz] into out[n] (out may equal a). */
+frStatus fr_weighting_apply(frWeighting w, const double *a, size_t n, double fs, double *out,
+                            frError *err);
+
+/* Full metric set of one uniformly sampled channel a[n] at fs [Hz]: weights it with w (RMSI is
+ * computed on the UNWEIGHTED signal, as the paper does); rmsi_window_s <= 0 means 0.04 s. */
+frStatus fr_metrics_channel(const double *a, size_t n, double fs, frWeighting w,
+                            double rmsi_window_s, frChannelMetrics *out, frError *err);
+/* Same on an already weighted signal aw[n] (rmsi from the unweighted a[n], may be aw). */
+frStatus fr_metrics_weighted(const double *a, const double *aw, size_t n, double fs,
+                             double rmsi_window_s, frChannelMetrics *out, frError *err);
+
+/* RMSI time history (paper Eq. 10, centred window, window in seconds) into rmsi[n]. */
+frStatus fr_rmsi(const double *a, size_t n, double fs, double window_s, double *rmsi, frError *err);
+/* Running RMS with integration time tau [s] (ISO 2631-1 6.3.3) into out[n]:
+ * linear = trailing window of length tau, exponential = first-order smoothing of a^2. */
+frStatus fr_running_rms_linear(const double *a, size_t n, double fs, double tau, double *out,
+                               frError *err);
+frStatus fr_running_rms_exp(const double *a, size_t n, double fs, double tau, double *out,
+                            frError *err);
+/* RMS [m/s^2] and VDV [m/s^1.75] of a[n] at fs [Hz]. */
+double fr_rms(const double *a, size_t n);
+double fr_vdv(const double *a, size_t n, double fs);
+
+/* Total value a_v = sqrt(kx^2 ax^2 + ky^2 ay^2 + kz^2 az^2) (ISO 2631-1 Eq. 9) [m/s^2]. */
+double fr_total_value(const double aw[3], const double k[3]);
+/* ISO 2631-1 Annex C comfort band of an a_w or a_v [m/s^2] (static string; the bands
+ * overlap, the text names both where they do). */
+const char *fr_comfort_band(double a_w);
+
+/* Real FFT of x[n], any n >= 1 (radix 2, Bluestein otherwise): re[k], im[k] for
+ * k = 0 .. n/2 (n/2+1 values), X[k] = sum x[j] exp(-2 pi i j k / n). */
+frStatus fr_fft_real(const double *x, size_t n, double *re, double *im, frError *err);
+/* Complex DFT in place of (re, im)[n], sign -1 forward, +1 inverse (unscaled). */
+frStatus fr_fft_complex(double *re, double *im, size_t n, int sign, frError *err);
+/* Welch PSD of x[n] at fs [Hz]: Hann window of nseg samples (nseg <= n), 50 % overlap,
+ * one-sided, [(unit)^2/Hz] into psd[nseg/2+1] at f[k] = k fs / nseg [Hz]. */
+frStatus fr_psd_welch(const double *x, size_t n, double fs, size_t nseg, double *f, double *psd,
+                      frError *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
