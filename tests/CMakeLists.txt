@@ -11,3 +11,8 @@ function(fr_add_test name)
 endfunction()
 
 fr_add_test(test_base test_base.c)
+
+# The installed package (CMake config and pkg-config) serves an outside ODE program.
+add_test(NAME install_consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/check_install.sh
+          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
