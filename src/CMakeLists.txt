@@ -2,6 +2,11 @@
 # outputs, metrics, K&C.
 add_library(flexride
   base.c
+  output.c
+  plot.c
+  metrics_weighting.c
+  metrics.c
+  spectrum.c
 )
 target_include_directories(flexride
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

@@ -1,0 +1,203 @@
+/* Ride-comfort metrics of a sampled channel: weighted RMS, running RMS (linear and
+ * exponential, ISO 2631-1 6.3), MTVV, VDV, crest factor, the paper's RMSI (Eq. 10), the total
+ * value with k-factors (ISO 2631-1 Eq. 9) and the Annex C comfort bands. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "flexride/metrics.h"
+
+#define FR_RMSI_DEFAULT_S 0.04
+#define FR_RUNNING_TAU_S 1.0
+
+double fr_rms(const double *a, size_t n) {
+  if (n == 0) return 0.0;
+  double s = 0;
+  for (size_t i = 0; i < n; i++) s += a[i] * a[i];
+  return sqrt(s / (double)n);
+}
+
+/* VDV = [integral a^4 dt]^(1/4) (ISO 2631-1 Eq. 5), rectangle rule, record length n/fs. */
+double fr_vdv(const double *a, size_t n, double fs) {
+  double s = 0;
+  for (size_t i = 0; i < n; i++) {
+    double a2 = a[i] * a[i];
+    s += a2 * a2;
+  }
+  return pow(s / fs, 0.25);
+}
+
+static frStatus fr_check_signal(const double *a, size_t n, double fs, frError *err) {
+  if (!(fs > 0) || !isfinite(fs))
+    return fr_error_set(err, FR_ERR_INPUT, "metrics: expected a sampling rate > 0 Hz, found %g", fs);
+  if (n < 2)
+    return fr_error_set(err, FR_ERR_INPUT, "metrics: expected at least 2 samples, found %zu", n);
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(a[i]))
+      return fr_error_set(err, FR_ERR_INPUT, "metrics: sample %zu (t = %g s) is not finite", i,
+                          (double)i / fs);
+  return FR_OK;
+}
+
+/* Compensated prefix sums p[0..n] of a^2 (p[0] = 0). */
+static void fr_prefix_sq(const double *a, size_t n, double *p) {
+  double s = 0, c = 0;
+  p[0] = 0;
+  for (size_t i = 0; i < n; i++) {
+    double y = a[i] * a[i] - c, t = s + y;
+    c = (t - s) - y;
+    s = t;
+    p[i + 1] = s;
+  }
+}
+
+/* Linear running RMS (ISO 2631-1 Eq. 2 with a trailing rectangular window of length tau):
+ * the signal is taken as zero before the record, so the sum is always divided by the full
+ * window of round(tau fs) samples. */
+frStatus fr_running_rms_linear(const double *a, size_t n, double fs, double tau, double *out,
+                               frError *err) {
+  if (!(fs > 0) || !(tau > 0))
+    return fr_error_set(err, FR_ERR_INPUT, "running RMS: expected fs > 0 and tau > 0, found %g, %g",
+                        fs, tau);
+  if (n == 0) return FR_OK;
+  double *p = malloc((n + 1) * sizeof *p);
+  if (!p) return fr_error_set(err, FR_ERR_NOMEM, "running RMS: out of memory");
+  fr_prefix_sq(a, n, p);
+  size_t win = (size_t)llround(tau * fs);
+  if (win < 1) win = 1;
+  for (size_t i = 0; i < n; i++) {
+    size_t lo = i + 1 > win ? i + 1 - win : 0;
+    double s = p[i + 1] - p[lo];
+    out[i] = sqrt(s > 0 ? s / (double)win : 0.0);
+  }
+  free(p);
+  return FR_OK;
+}
+
+/* Exponential running RMS (ISO 2631-1 Eq. 3): s_i = (1 - alpha) s_(i-1) + alpha a_i^2,
+ * alpha = 1 - exp(-1 / (tau fs)), starting from rest. */
+frStatus fr_running_rms_exp(const double *a, size_t n, double fs, double tau, double *out,
+                            frError *err) {
+  if (!(fs > 0) || !(tau > 0))
+    return fr_error_set(err, FR_ERR_INPUT, "running RMS: expected fs > 0 and tau > 0, found %g, %g",
+                        fs, tau);
+  double alpha = -expm1(-1.0 / (tau * fs)), s = 0;
+  for (size_t i = 0; i < n; i++) {
+    s += alpha * (a[i] * a[i] - s);
+    out[i] = sqrt(s);
+  }
+  return FR_OK;
+}
+
+/* Integral of the piecewise-linear interpolant of a^2 from 0 to t (in samples, 0 <= t <= n-1),
+ * from the trapezoid prefix sums q[] (q[k] = integral to sample k, in sample units). */
+static double fr_sq_integral(const double *a, const double *q, size_t n, double t) {
+  size_t k = (size_t)floor(t);
+  if (k >= n - 1) return q[n - 1];
+  double u = t - (double)k, y0 = a[k] * a[k], y1 = a[k + 1] * a[k + 1];
+  return q[k] + u * y0 + 0.5 * u * u * (y1 - y0);
+}
+
+/* RMSI (paper Eq. 10): RMSI(t) = [(1/dT) integral_{t-dT/2}^{t+dT/2} a^2]^(1/2), with a^2
+ * interpolated linearly between samples. Near the record ends the window is cut to the part
+ * inside the record [0, (n-1)/fs] and the integral divided by that part's length, so the ends
+ * are not biased low by samples that do not exist. */
+frStatus fr_rmsi(const double *a, size_t n, double fs, double window_s, double *rmsi, frError *err) {
+  if (!(fs > 0) || !(window_s > 0) || !isfinite(window_s))
+    return fr_error_set(err, FR_ERR_INPUT, "RMSI: expected fs > 0 and a window > 0 s, found %g, %g",
+                        fs, window_s);
+  if (n < 2) return fr_error_set(err, FR_ERR_INPUT, "RMSI: expected at least 2 samples, found %zu", n);
+  double *q = malloc(n * sizeof *q);
+  if (!q) return fr_error_set(err, FR_ERR_NOMEM, "RMSI: out of memory");
+  q[0] = 0;
+  double c = 0;
+  for (size_t k = 0; k + 1 < n; k++) { /* compensated trapezoid prefix */
+    double y = 0.5 * (a[k] * a[k] + a[k + 1] * a[k + 1]) - c, t = q[k] + y;
+    c = (t - q[k]) - y;
+    q[k + 1] = t;
+  }
+  double half = 0.5 * window_s * fs, tend = (double)(n - 1);
+  for (size_t i = 0; i < n; i++) {
+    double lo = fmax(0.0, (double)i - half), hi = fmin(tend, (double)i + half);
+    double s = fr_sq_integral(a, q, n, hi) - fr_sq_integral(a, q, n, lo);
+    rmsi[i] = hi > lo && s > 0 ? sqrt(s / (hi - lo)) : 0.0;
+  }
+  free(q);
+  return FR_OK;
+}
+
+frStatus fr_metrics_weighted(const double *a, const double *aw, size_t n, double fs,
+                             double rmsi_window_s, frChannelMetrics *out, frError *err) {
+  frStatus st = fr_check_signal(a, n, fs, err);
+  if (st == FR_OK && aw != a) st = fr_check_signal(aw, n, fs, err);
+  if (st != FR_OK) return st;
+  if (!(rmsi_window_s > 0)) rmsi_window_s = FR_RMSI_DEFAULT_S;
+  double *buf = malloc(n * sizeof *buf);
+  if (!buf) return fr_error_set(err, FR_ERR_NOMEM, "metrics: out of memory for %zu samples", n);
+  frChannelMetrics m = {0};
+  m.a_w = fr_rms(aw, n);
+  m.vdv = fr_vdv(aw, n, fs);
+  double pk = 0, pkw = 0;
+  for (size_t i = 0; i < n; i++) {
+    pk = fmax(pk, fabs(a[i]));
+    pkw = fmax(pkw, fabs(aw[i]));
+  }
+  m.peak = pk;
+  m.crest_factor = m.a_w > 0 ? pkw / m.a_w : 0.0;
+  st = fr_running_rms_linear(aw, n, fs, FR_RUNNING_TAU_S, buf, err);
+  for (size_t i = 0; st == FR_OK && i < n; i++) m.mtvv = fmax(m.mtvv, buf[i]);
+  if (st == FR_OK) st = fr_running_rms_exp(aw, n, fs, FR_RUNNING_TAU_S, buf, err);
+  for (size_t i = 0; st == FR_OK && i < n; i++) m.mtvv_exp = fmax(m.mtvv_exp, buf[i]);
+  if (st == FR_OK) st = fr_rmsi(a, n, fs, rmsi_window_s, buf, err);
+  if (st == FR_OK) {
+    double s = 0;
+    for (size_t i = 0; i < n; i++) {
+      m.rmsi_peak = fmax(m.rmsi_peak, buf[i]);
+      s += buf[i];
+    }
+    m.rmsi_mean = s / (double)n;
+  }
+  m.comfort = fr_comfort_band(m.a_w);
+  free(buf);
+  if (st == FR_OK) *out = m;
+  return st;
+}
+
+frStatus fr_metrics_channel(const double *a, size_t n, double fs, frWeighting w,
+                            double rmsi_window_s, frChannelMetrics *out, frError *err) {
+  frStatus st = fr_check_signal(a, n, fs, err);
+  if (st != FR_OK) return st;
+  double *aw = malloc(n * sizeof *aw);
+  if (!aw) return fr_error_set(err, FR_ERR_NOMEM, "metrics: out of memory for %zu samples", n);
+  st = fr_weighting_apply(w, a, n, fs, aw, err);
+  if (st == FR_OK) st = fr_metrics_weighted(a, aw, n, fs, rmsi_window_s, out, err);
+  free(aw);
+  return st;
+}
+
+double fr_total_value(const double aw[3], const double k[3]) {
+  double s = 0;
+  for (int i = 0; i < 3; i++) s += k[i] * k[i] * aw[i] * aw[i];
+  return sqrt(s);
+}
+
+/* ISO 2631-1 Annex C: the bands overlap; where two apply, both are named. */
+const char *fr_comfort_band(double a) {
+  static const struct {
+    double lo;
+    const char *text;
+  } bands[] = {
+      {2.5, "extremely uncomfortable"},
+      {2.0, "very uncomfortable / extremely uncomfortable"},
+      {1.6, "very uncomfortable"},
+      {1.25, "uncomfortable / very uncomfortable"},
+      {1.0, "uncomfortable"},
+      {0.8, "fairly uncomfortable / uncomfortable"},
+      {0.63, "fairly uncomfortable"},
+      {0.5, "a little uncomfortable / fairly uncomfortable"},
+      {0.315, "a little uncomfortable"},
+  };
+  if (!isfinite(a)) return "undefined";
+  for (size_t i = 0; i < sizeof bands / sizeof bands[0]; i++)
+    if (a >= bands[i].lo) return bands[i].text;
+  return "not uncomfortable";
+}

@@ -1,0 +1,330 @@
+/* Output files: atomic writes (temporary name in the same folder, then rename), folders and
+ * paths, CSV tables written with round-trip precision and read back with file:line:col
+ * errors, and JSON documents with sorted keys. */
+#include <errno.h>
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "flexride/output.h"
+
+frStatus fr_outfile_open(frOutFile *f, const char *path, frError *err) {
+  memset(f, 0, sizeof *f);
+  size_t len = strlen(path);
+  if (len == 0 || len + 1 > sizeof f->path)
+    return fr_error_set(err, FR_ERR_IO, "%s: output path empty or too long", path);
+  memcpy(f->path, path, len + 1);
+  /* dir/.name.tmp.XXXXXX next to the final file, so rename stays on one file system */
+  const char *slash = strrchr(path, '/');
+  int dirlen = slash ? (int)(slash - path + 1) : 0;
+  int n = snprintf(f->tmp_path, sizeof f->tmp_path, "%.*s.%s.tmp.XXXXXX", dirlen, path,
+                   path + dirlen);
+  if (n < 0 || (size_t)n >= sizeof f->tmp_path)
+    return fr_error_set(err, FR_ERR_IO, "%s: output path too long", path);
+  int fd = mkstemp(f->tmp_path);
+  if (fd < 0) {
+    f->tmp_path[0] = '\0';
+    return fr_error_set(err, FR_ERR_IO, "%s: cannot create: %s", path, strerror(errno));
+  }
+  (void)fchmod(fd, 0644);
+  f->fp = fdopen(fd, "w");
+  if (!f->fp) {
+    int e = errno;
+    close(fd);
+    unlink(f->tmp_path);
+    f->tmp_path[0] = '\0';
+    return fr_error_set(err, FR_ERR_IO, "%s: cannot open: %s", path, strerror(e));
+  }
+  return FR_OK;
+}
+
+frStatus fr_outfile_commit(frOutFile *f, frError *err) {
+  if (!f->fp) return fr_error_set(err, FR_ERR_IO, "%s: file not open", f->path);
+  int bad = fflush(f->fp) != 0 || ferror(f->fp);
+  int e = errno;
+  if (fclose(f->fp) != 0 && !bad) {
+    bad = 1;
+    e = errno;
+  }
+  f->fp = NULL;
+  if (bad) {
+    unlink(f->tmp_path);
+    f->tmp_path[0] = '\0';
+    return fr_error_set(err, FR_ERR_IO, "%s: write failed: %s", f->path, strerror(e));
+  }
+  if (rename(f->tmp_path, f->path) != 0) {
+    e = errno;
+    unlink(f->tmp_path);
+    f->tmp_path[0] = '\0';
+    return fr_error_set(err, FR_ERR_IO, "%s: cannot rename into place: %s", f->path, strerror(e));
+  }
+  f->tmp_path[0] = '\0';
+  return FR_OK;
+}
+
+void fr_outfile_abort(frOutFile *f) {
+  if (f->fp) fclose(f->fp);
+  f->fp = NULL;
+  if (f->tmp_path[0]) unlink(f->tmp_path);
+  f->tmp_path[0] = '\0';
+}
+
+frStatus fr_mkdir_p(const char *dir, frError *err) {
+  char buf[4096];
+  size_t len = strlen(dir);
+  if (len == 0) return FR_OK;
+  if (len + 1 > sizeof buf) return fr_error_set(err, FR_ERR_IO, "%s: folder path too long", dir);
+  memcpy(buf, dir, len + 1);
+  for (size_t i = 1; i <= len; i++) {
+    if (buf[i] != '/' && buf[i] != '\0') continue;
+    char c = buf[i];
+    buf[i] = '\0';
+    struct stat sb;
+    if (mkdir(buf, 0755) != 0 && !(errno == EEXIST && stat(buf, &sb) == 0 && S_ISDIR(sb.st_mode)))
+      return fr_error_set(err, FR_ERR_IO, "%s: cannot create folder: %s", buf,
+                          errno == EEXIST ? "a file is in the way" : strerror(errno));
+    buf[i] = c;
+  }
+  return FR_OK;
+}
+
+frStatus fr_path_join(char *buf, size_t size, const char *dir, const char *name, frError *err) {
+  size_t dl = strlen(dir);
+  int sep = dl > 0 && dir[dl - 1] != '/';
+  int n = snprintf(buf, size, "%s%s%s", dir, sep ? "/" : "", name);
+  if (n < 0 || (size_t)n >= size)
+    return fr_error_set(err, FR_ERR_IO, "%s/%s: path too long", dir, name);
+  return FR_OK;
+}
+
+frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol,
+                      const double *data, size_t nrow, frError *err) {
+  frOutFile f;
+  frStatus st = fr_outfile_open(&f, path, err);
+  if (st != FR_OK) return st;
+  for (size_t c = 0; c < ncol; c++) fprintf(f.fp, "%s%s", c ? "," : "", names[c]);
+  fputc('\n', f.fp);
+  for (size_t r = 0; r < nrow; r++) {
+    for (size_t c = 0; c < ncol; c++) fprintf(f.fp, "%s%.17g", c ? "," : "", data[r * ncol + c]);
+    fputc('\n', f.fp);
+  }
+  return fr_outfile_commit(&f, err);
+}
+
+void fr_table_free(frTable *t) {
+  if (!t) return;
+  if (t->names)
+    for (size_t c = 0; c < t->ncol; c++) free(t->names[c]);
+  free(t->names);
+  free(t->data);
+  memset(t, 0, sizeof *t);
+}
+
+/* Whole file into a '\0'-terminated buffer. */
+static frStatus fr_read_all(const char *path, char **text, size_t *len, frError *err) {
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return fr_error_set(err, FR_ERR_INPUT, "%s: cannot open: %s", path, strerror(errno));
+  size_t cap = 1 << 16, n = 0;
+  char *buf = malloc(cap);
+  while (buf) {
+    n += fread(buf + n, 1, cap - n - 1, fp);
+    if (n < cap - 1) break;
+    char *nb = realloc(buf, cap * 2);
+    if (!nb) {
+      free(buf);
+      buf = NULL;
+      break;
+    }
+    buf = nb;
+    cap *= 2;
+  }
+  int bad = ferror(fp);
+  fclose(fp);
+  if (!buf) return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
+  if (bad) {
+    free(buf);
+    return fr_error_set(err, FR_ERR_IO, "%s: read error", path);
+  }
+  buf[n] = '\0';
+  *text = buf;
+  *len = n;
+  return FR_OK;
+}
+
+/* Split a line (no newline) into cells in place (commas become '\0'); the first maxc cell
+ * starts go to cells[]; returns the number of cells. */
+static size_t fr_csv_split(char *line, char **cells, size_t maxc) {
+  size_t n = 0;
+  char *p = line;
+  for (;;) {
+    if (n < maxc) cells[n] = p;
+    n++;
+    char *q = strchr(p, ',');
+    if (!q) break;
+    *q = '\0';
+    p = q + 1;
+  }
+  return n;
+}
+
+static char *fr_trim(char *s) {
+  while (*s == ' ' || *s == '\t') s++;
+  size_t l = strlen(s);
+  while (l && (s[l - 1] == ' ' || s[l - 1] == '\t')) s[--l] = '\0';
+  if (l >= 2 && s[0] == '"' && s[l - 1] == '"') {
+    s[l - 1] = '\0';
+    s++;
+  }
+  return s;
+}
+
+/* Parse the header line into t->names. */
+static frStatus fr_csv_header(const char *path, size_t ln, char *line, frTable *t, frError *err) {
+  size_t nc = fr_csv_split(line, NULL, 0);
+  char **cells = malloc(nc * sizeof *cells);
+  t->names = calloc(nc, sizeof *t->names);
+  if (!cells || !t->names) {
+    free(cells);
+    return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
+  }
+  /* fr_csv_split above cut the line; walk the '\0'-separated cells again */
+  char *p = line;
+  for (size_t c = 0; c < nc; c++) {
+    cells[c] = p;
+    p += strlen(p) + 1;
+  }
+  t->ncol = nc;
+  frStatus st = FR_OK;
+  for (size_t c = 0; c < nc && st == FR_OK; c++) {
+    char *name = fr_trim(cells[c]), *end;
+    double v = strtod(name, &end);
+    (void)v;
+    if (!*name)
+      st = fr_error_set(err, FR_ERR_INPUT, "%s:%zu:%zu: header: expected a column name, found an empty cell",
+                        path, ln, (size_t)(cells[c] - line) + 1);
+    else if (end != name && *end == '\0')
+      st = fr_error_set(err, FR_ERR_INPUT, "%s:%zu:%zu: header: expected a header row of column names, found the number '%s'",
+                        path, ln, (size_t)(cells[c] - line) + 1, name);
+    else if (!(t->names[c] = strdup(name)))
+      st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
+  }
+  free(cells);
+  return st;
+}
+
+/* Parse one data line (line number ln) into row[ncol]. */
+static frStatus fr_csv_row(const char *path, size_t ln, char *line, const frTable *t, double *row,
+                           char **cells, frError *err) {
+  size_t nc = fr_csv_split(line, cells, t->ncol);
+  if (nc != t->ncol)
+    return fr_error_set(err, FR_ERR_INPUT, "%s:%zu:1: row: expected %zu cells as in the header, found %zu",
+                        path, ln, t->ncol, nc);
+  for (size_t c = 0; c < nc; c++) {
+    char *cell = fr_trim(cells[c]), *end;
+    size_t col = (size_t)(cells[c] - line) + 1;
+    errno = 0;
+    double v = strtod(cell, &end);
+    if (end == cell || *end != '\0')
+      return fr_error_set(err, FR_ERR_INPUT, "%s:%zu:%zu: %s: expected a number, found '%s'", path,
+                          ln, col, t->names[c], cell);
+    if (!isfinite(v))
+      return fr_error_set(err, FR_ERR_INPUT, "%s:%zu:%zu: %s: expected a finite number, found '%s'",
+                          path, ln, col, t->names[c], cell);
+    row[c] = v;
+  }
+  return FR_OK;
+}
+
+/* Next line of text at *p: cut at '\n' (and a trailing '\r'); NULL at the end. */
+static char *fr_next_line(char **p) {
+  if (!**p) return NULL;
+  char *line = *p, *nl = strchr(line, '\n');
+  if (nl) {
+    *nl = '\0';
+    *p = nl + 1;
+  } else {
+    *p = line + strlen(line);
+  }
+  size_t l = strlen(line);
+  if (l && line[l - 1] == '\r') line[l - 1] = '\0';
+  return line;
+}
+
+static int fr_blank(const char *s) {
+  while (*s == ' ' || *s == '\t') s++;
+  return *s == '\0' || *s == '#';
+}
+
+frStatus fr_csv_read(const char *path, frTable *t, frError *err) {
+  memset(t, 0, sizeof *t);
+  char *text = NULL;
+  size_t len;
+  frStatus st = fr_read_all(path, &text, &len, err);
+  if (st != FR_OK) return st;
+  char *p = text, *line;
+  size_t ln = 0;
+  /* header: the first line that is not blank or a '#' comment */
+  while ((line = fr_next_line(&p)) && (++ln, fr_blank(line))) {}
+  if (!line) {
+    free(text);
+    return fr_error_set(err, FR_ERR_INPUT, "%s:1:1: header: expected a header row of column names, found an empty file",
+                        path);
+  }
+  st = fr_csv_header(path, ln, line, t, err);
+  size_t cap = 1024;
+  char **cells = malloc(t->ncol * sizeof *cells);
+  t->data = malloc(cap * t->ncol * sizeof *t->data);
+  if (st == FR_OK && (!cells || !t->data)) st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
+  while (st == FR_OK && (line = fr_next_line(&p))) {
+    ln++;
+    if (fr_blank(line)) continue;
+    if (t->nrow == cap) {
+      double *nd = realloc(t->data, 2 * cap * t->ncol * sizeof *nd);
+      if (!nd) {
+        st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
+        break;
+      }
+      t->data = nd;
+      cap *= 2;
+    }
+    st = fr_csv_row(path, ln, line, t, t->data + t->nrow * t->ncol, cells, err);
+    if (st == FR_OK) t->nrow++;
+  }
+  free(cells);
+  free(text);
+  if (st != FR_OK) fr_table_free(t);
+  return st;
+}
+
+int fr_table_column(const frTable *t, const char *name) {
+  size_t nl = strlen(name);
+  for (size_t c = 0; c < t->ncol; c++)
+    if (!strcmp(t->names[c], name)) return (int)c;
+  for (size_t c = 0; c < t->ncol; c++) {
+    const char *s = t->names[c], *br = strchr(s, '[');
+    if (!br) continue;
+    size_t l = (size_t)(br - s);
+    while (l && s[l - 1] == ' ') l--;
+    if (l == nl && !strncmp(s, name, nl)) return (int)c;
+  }
+  return -1;
+}
+
+frStatus fr_json_write(const char *path, void *json, frError *err) {
+  char *text = json_dumps((const json_t *)json,
+                          JSON_SORT_KEYS | JSON_INDENT(2) | JSON_REAL_PRECISION(17));
+  if (!text) return fr_error_set(err, FR_ERR_INTERNAL, "%s: JSON could not be serialised", path);
+  frOutFile f;
+  frStatus st = fr_outfile_open(&f, path, err);
+  if (st == FR_OK) {
+    fputs(text, f.fp);
+    fputc('\n', f.fp);
+    st = fr_outfile_commit(&f, err);
+  }
+  free(text);
+  return st;
+}

@@ -1,0 +1,159 @@
+/* PNG plots through gnuplot: a script written to a temporary file, gnuplot run on it with its
+ * output to a temporary PNG that is checked and renamed into place. One panel, or stacked
+ * panels (multiplot). No font is named, so the plot renders wherever gnuplot does. */
+#include <errno.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "flexride/output.h"
+
+extern char **environ;
+
+/* s as a gnuplot single-quoted string (a quote is doubled). */
+static void fr_gp_str(FILE *fp, const char *s) {
+  fputc('\'', fp);
+  for (; s && *s; s++) {
+    if (*s == '\'') fputc('\'', fp);
+    if (*s != '\n') fputc(*s, fp);
+  }
+  fputc('\'', fp);
+}
+
+/* The plot commands of one panel (series with panel index `panel`, or all if panel < 0). */
+static void fr_gp_panel(FILE *fp, const frPlot *p, int panel) {
+  int first = 1;
+  for (size_t i = 0; i < p->nseries; i++) {
+    if (panel >= 0 && p->panel[i] != panel) continue;
+    const frPlotSeries *s = &p->series[i];
+    fputs(first ? "plot " : ", \\\n     ", fp);
+    fr_gp_str(fp, s->csv);
+    fprintf(fp, " using %d:%d skip 1 with lines lw 1.5 title ", s->xcol + 1, s->ycol + 1);
+    fr_gp_str(fp, s->label ? s->label : "");
+    first = 0;
+  }
+  if (first) fputs("plot NaN notitle", fp);
+  fputc('\n', fp);
+}
+
+/* The whole gnuplot script writing to png_tmp. */
+static void fr_gp_script(FILE *fp, const frPlot *p, const char *png_tmp) {
+  int w = p->width_px > 0 ? p->width_px : 1200, h = p->height_px > 0 ? p->height_px : 800;
+  fprintf(fp, "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+              "  set terminal pngcairo size %d,%d noenhanced\n"
+              "} else {\n"
+              "  set terminal png size %d,%d noenhanced\n"
+              "}\n", w, h, w, h);
+  fputs("set output ", fp);
+  fr_gp_str(fp, png_tmp);
+  fputs("\nset datafile separator ','\nset grid\nset key top right noenhanced\n", fp);
+  if (p->logx) fputs("set logscale x\n", fp);
+  if (p->logy) fputs("set logscale y\n", fp);
+  fputs("set xlabel ", fp);
+  fr_gp_str(fp, p->xlabel);
+  fputc('\n', fp);
+  int np = p->npanels > 1 ? p->npanels : 1;
+  if (np == 1) {
+    fputs("set title ", fp);
+    fr_gp_str(fp, p->title);
+    fputs("\nset ylabel ", fp);
+    fr_gp_str(fp, p->ylabel);
+    fputc('\n', fp);
+    fr_gp_panel(fp, p, -1);
+  } else {
+    fprintf(fp, "set multiplot layout %d,1 title ", np);
+    fr_gp_str(fp, p->title);
+    fputc('\n', fp);
+    for (int k = 0; k < np; k++) {
+      fputs("set ylabel ", fp);
+      fr_gp_str(fp, p->panel_ylabel[k] ? p->panel_ylabel[k] : p->ylabel);
+      fputc('\n', fp);
+      fr_gp_panel(fp, p, k);
+    }
+    fputs("unset multiplot\n", fp);
+  }
+  fputs("set output\n", fp);
+}
+
+/* Run gnuplot on script with stdout and stderr into errfile; FR_OK if it exited 0. */
+static frStatus fr_gp_run(const char *script, const char *errfile, const char *png, frError *err) {
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, errfile, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  char *argv[] = {"gnuplot", (char *)script, NULL};
+  pid_t pid;
+  int rc = posix_spawnp(&pid, "gnuplot", &fa, NULL, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0)
+    return fr_error_set(err, FR_ERR_IO, "%s: plot skipped: gnuplot could not be run (%s); install gnuplot for PNG plots",
+                        png, rc == ENOENT ? "not found on PATH" : strerror(rc));
+  int ws;
+  while (waitpid(pid, &ws, 0) < 0)
+    if (errno != EINTR) return fr_error_set(err, FR_ERR_IO, "%s: gnuplot: %s", png, strerror(errno));
+  if (WIFEXITED(ws) && WEXITSTATUS(ws) == 0) return FR_OK;
+  char msg[300] = "";
+  FILE *ef = fopen(errfile, "r");
+  if (ef) {
+    size_t n = fread(msg, 1, sizeof msg - 1, ef);
+    msg[n] = '\0';
+    fclose(ef);
+    for (char *c = msg; *c; c++)
+      if (*c == '\n') *c = ' ';
+  }
+  if (WIFEXITED(ws) && WEXITSTATUS(ws) == 127)
+    return fr_error_set(err, FR_ERR_IO, "%s: plot skipped: gnuplot not found on PATH", png);
+  return fr_error_set(err, FR_ERR_IO, "%s: gnuplot failed: %s", png, msg[0] ? msg : "no message");
+}
+
+/* 1 if path starts with the 8-byte PNG signature. */
+static int fr_is_png(const char *path) {
+  static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  unsigned char b[8];
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return 0;
+  size_t n = fread(b, 1, 8, fp);
+  fclose(fp);
+  return n == 8 && !memcmp(b, sig, 8);
+}
+
+frStatus fr_plot_png(const frPlot *p, frError *err) {
+  if (!p || !p->png) return fr_error_set(err, FR_ERR_INTERNAL, "plot: no output path");
+  if (p->nseries > FR_PLOT_MAX_SERIES)
+    return fr_error_set(err, FR_ERR_INTERNAL, "%s: more than %d series", p->png, FR_PLOT_MAX_SERIES);
+  frOutFile png, gp, ge;
+  frStatus st = fr_outfile_open(&png, p->png, err);
+  if (st != FR_OK) return st;
+  char gpname[4200], gename[4200];
+  snprintf(gpname, sizeof gpname, "%s.gp", p->png);
+  snprintf(gename, sizeof gename, "%s.err", p->png);
+  st = fr_outfile_open(&gp, gpname, err);
+  if (st != FR_OK) {
+    fr_outfile_abort(&png);
+    return st;
+  }
+  st = fr_outfile_open(&ge, gename, err);
+  if (st != FR_OK) {
+    fr_outfile_abort(&gp);
+    fr_outfile_abort(&png);
+    return st;
+  }
+  fclose(png.fp); /* gnuplot writes the temporary PNG itself */
+  png.fp = NULL;
+  fr_gp_script(gp.fp, p, png.tmp_path);
+  if (fflush(gp.fp) != 0) st = fr_error_set(err, FR_ERR_IO, "%s: cannot write plot script", p->png);
+  if (st == FR_OK) st = fr_gp_run(gp.tmp_path, ge.tmp_path, p->png, err);
+  if (st == FR_OK && !fr_is_png(png.tmp_path))
+    st = fr_error_set(err, FR_ERR_IO, "%s: gnuplot wrote no valid PNG", p->png);
+  if (st == FR_OK && rename(png.tmp_path, p->png) != 0)
+    st = fr_error_set(err, FR_ERR_IO, "%s: cannot rename into place: %s", p->png, strerror(errno));
+  if (st == FR_OK) png.tmp_path[0] = '\0';
+  fr_outfile_abort(&png);
+  fr_outfile_abort(&gp);
+  fr_outfile_abort(&ge);
+  return st;
+}
