@@ -2,6 +2,7 @@
 # outputs, metrics, K&C.
 add_library(flexride
   base.c
+  config_doc.c config_set.c config_read.c config_check.c
   output.c
   plot.c
   metrics_weighting.c

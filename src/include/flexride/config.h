@@ -85,7 +85,7 @@ frStatus fr_cfg_path(frCfg m, const char *key, frNeed need, char *buf, size_t si
 /* A fixed-length sequence of reals, such as a point [x, y, z]: exactly n items. */
 frStatus fr_cfg_reals(frCfg m, const char *key, frNeed need, size_t n, frBound b, double *out,
                       frError *err);
-/* A sequence of reals of any length ≤ max: *n gets the count. */
+/* A sequence of reals of any length ≤ max: *n gets the count (0 when the key is absent). */
 frStatus fr_cfg_real_list(frCfg m, const char *key, frNeed need, size_t max, frBound b,
                           double *out, size_t *n, frError *err);
 /* A table of rows of ncol reals each, e.g. a force–velocity curve [[v, F], …]: at most
@@ -95,6 +95,18 @@ frStatus fr_cfg_table(frCfg m, const char *key, frNeed need, size_t ncol, size_t
 
 /* Scalars of a sequence item (the item itself is the value). */
 frStatus fr_cfg_item_real(frCfg seq, size_t i, frBound b, double *out, frError *err);
+
+/* Like fr_cfg_path, and the file must exist and be a regular file. */
+frStatus fr_cfg_file(frCfg m, const char *key, frNeed need, char *buf, size_t size,
+                     frError *err);
+
+/* Generic walking (for tools that read arbitrary keys): what a cursor holds, how many pairs
+ * or items it has, and the key of pair i of a mapping (copied into buf; NULL if none or if it
+ * does not fit). Walking does not mark keys as known; the accessors do. */
+typedef enum frCfgKind { FR_CFG_NONE, FR_CFG_SCALAR, FR_CFG_SEQUENCE, FR_CFG_MAPPING } frCfgKind;
+frCfgKind fr_cfg_kind(frCfg c);
+size_t fr_cfg_size(frCfg c);
+const char *fr_cfg_key_at(frCfg m, size_t i, char *buf, size_t size);
 
 /* Report an error at the mark of key in mapping m (or of the mapping itself if key is NULL):
  * "file:line:col: dotted.key: <message>". Returns FR_ERR_INPUT. */

@@ -1,0 +1,3 @@
+chassis:
+    mass: 1450
+  inertia: [450, 1900, 2100]

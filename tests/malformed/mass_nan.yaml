@@ -1,0 +1,4 @@
+chassis:
+  mass: .nan
+  inertia: [450, 1900, 2100]
+  cg: [1.2, 0, 0.55]

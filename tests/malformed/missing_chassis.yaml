@@ -1,0 +1,3 @@
+name: sedan
+solver:
+  dt: 0.001

@@ -1,0 +1,2 @@
+- chassis
+- solver

@@ -1,0 +1,2 @@
+chassis:
+  mass: 1450: 3

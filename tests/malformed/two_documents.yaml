@@ -1,0 +1,5 @@
+chassis:
+  mass: 1450
+---
+chassis:
+  mass: 1500

@@ -1,0 +1,7 @@
+# solver step misspelt
+chassis:
+  mass: 1450
+  inertia: [450, 1900, 2100]
+  cg: [1.2, 0, 0.55]
+solver:
+  dtt: 0.001

@@ -1,0 +1,3 @@
+name: "sedan
+chassis:
+  mass: 1450
