@@ -2,6 +2,14 @@
 # No ODE, no src/ headers.
 add_library(flexbody
   fb_base.c
+  bdf_lex.c
+  bdf_cards.c
+  bdf_props.c
+  fe_beam.c
+  fe_dofs.c
+  fe_assemble.c
+  modes_solve.c
+  modal_core.c
 )
 target_include_directories(flexbody PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

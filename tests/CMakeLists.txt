@@ -11,6 +11,8 @@ function(fr_add_test name)
 endfunction()
 
 fr_add_test(test_base test_base.c)
+fr_add_test(test_bdf_lex test_bdf_lex.c)
+fr_add_test(test_modes_solve test_modes_solve.c)
 fr_add_test(test_config test_config.c)
 target_link_libraries(test_config PRIVATE PkgConfig::JANSSON PkgConfig::FYAML)
 

@@ -1,0 +1,528 @@
+/* NASTRAN bulk-data card interpreter: field accessors with NASTRAN defaults and located errors,
+ * and one handler per supported card (GRID, CBAR, CBEAM, CONM2, CELAS1/2, PELAS, RBE2, SPC,
+ * SPC1, MAT1, PARAM, EIGRL, and the accepted output-only cards). Sections are in bdf_props.c. */
+#include <ctype.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "bdf_internal.h"
+#include "bdf_props.h"
+
+/* ---- fields ---- */
+
+int fb_bdf_blank(const fbBdfCard *c, size_t i) { return i >= c->nf || c->f[i][0] == '\0'; }
+
+static int fb_parse_int(const char *s, int *v) {
+  if (!*s) return 0;
+  char *end;
+  errno = 0;
+  long x = strtol(s, &end, 10);
+  if (*end || errno || x > 2147483647L || x < -2147483647L) return 0;
+  *v = (int)x;
+  return 1;
+}
+
+int fb_bdf_parse_real(const char *s, double *v) {
+  char buf[40];
+  size_t n = 0;
+  int has_digit = 0;
+  for (size_t i = 0; s[i]; i++) {
+    char ch = (char)toupper((unsigned char)s[i]);
+    if (ch == 'D') ch = 'E';
+    /* implicit exponent: a sign after a mantissa digit or point */
+    if ((ch == '+' || ch == '-') && i > 0 && buf[n - 1] != 'E' && n + 1 < sizeof buf)
+      buf[n++] = 'E';
+    if (isdigit((unsigned char)ch)) has_digit = 1;
+    if (n + 1 >= sizeof buf) return 0;
+    buf[n++] = ch;
+  }
+  buf[n] = '\0';
+  if (!has_digit) return 0;
+  char *end;
+  errno = 0;
+  double x = strtod(buf, &end);
+  if (*end || errno == ERANGE || x != x) return 0;
+  *v = x;
+  return 1;
+}
+
+int fb_bdf_is_int(const fbBdfCard *c, size_t i) {
+  int v;
+  return !fb_bdf_blank(c, i) && fb_parse_int(c->f[i], &v);
+}
+
+int fb_bdf_is_real(const fbBdfCard *c, size_t i) {
+  double v;
+  return !fb_bdf_blank(c, i) && !fb_bdf_is_int(c, i) && fb_bdf_parse_real(c->f[i], &v);
+}
+
+fbStatus fb_bdf_field_error(const fbBdfCard *c, size_t i, const char *what, const char *expected,
+                            fbError *err) {
+  int line = i < c->nf ? c->line[i] : c->line[c->nf - 1];
+  int col = i < c->nf ? c->col[i] : 1;
+  const char *found = fb_bdf_blank(c, i) ? "blank" : c->f[i];
+  return fb_error_set(err, FB_ERR_INPUT,
+                      "%s:%d:%d: %s field %zu (%s): expected %s, found '%s'", c->file, line, col,
+                      c->name, i == 0 ? (size_t)1 : (i - 1) % 8 + 2, what, expected, found);
+}
+
+fbStatus fb_bdf_int(const fbBdfCard *c, size_t i, const char *what, int has_def, int def,
+                    int *out, fbError *err) {
+  if (fb_bdf_blank(c, i)) {
+    if (!has_def) return fb_bdf_field_error(c, i, what, "an integer", err);
+    *out = def;
+    return FB_OK;
+  }
+  if (!fb_parse_int(c->f[i], out)) return fb_bdf_field_error(c, i, what, "an integer", err);
+  return FB_OK;
+}
+
+fbStatus fb_bdf_real(const fbBdfCard *c, size_t i, const char *what, int has_def, double def,
+                     double *out, fbError *err) {
+  if (fb_bdf_blank(c, i)) {
+    if (!has_def) return fb_bdf_field_error(c, i, what, "a real number", err);
+    *out = def;
+    return FB_OK;
+  }
+  if (!fb_bdf_parse_real(c->f[i], out))
+    return fb_bdf_field_error(c, i, what, "a real number", err);
+  return FB_OK;
+}
+
+/* A DOF component list such as 123456: digits 1..6, each at most once; 0 allowed if zero_ok. */
+static fbStatus fb_bdf_dofs(const fbBdfCard *c, size_t i, const char *what, int zero_ok,
+                            int *out, fbError *err) {
+  int v = 0;
+  fbStatus st = fb_bdf_int(c, i, what, zero_ok, 0, &v, err);
+  if (st != FB_OK) return st;
+  if (v == 0 && zero_ok) {
+    *out = 0;
+    return FB_OK;
+  }
+  int seen = 0;
+  for (int x = v; x > 0; x /= 10) {
+    int d = x % 10;
+    if (d < 1 || d > 6 || (seen & (1 << d)))
+      return fb_bdf_field_error(c, i, what, "DOF digits 1-6, each once", err);
+    seen |= 1 << d;
+  }
+  if (v <= 0) return fb_bdf_field_error(c, i, what, "DOF digits 1-6, each once", err);
+  *out = v;
+  return FB_OK;
+}
+
+#define FB_TRY(x)                                                                              \
+  do {                                                                                         \
+    fbStatus st_ = (x);                                                                        \
+    if (st_ != FB_OK) return st_;                                                              \
+  } while (0)
+
+#define FB_PUSH(p, arr, n, capname)                                                            \
+  (fb_bdf_grow((void **)&(p)->deck->arr, &(p)->capname, (p)->deck->n, sizeof *(p)->deck->arr, \
+               err))
+
+static fbBdfLoc fb_loc(const fbBdfCard *c) {
+  fbBdfLoc l = {c->file, c->line0};
+  return l;
+}
+
+/* Fields beyond max are an error (catches misaligned fixed-field input). */
+static fbStatus fb_bdf_no_more(const fbBdfCard *c, size_t max, fbError *err) {
+  for (size_t i = max; i < c->nf; i++)
+    if (!fb_bdf_blank(c, i)) return fb_bdf_field_error(c, i, "unused", "blank", err);
+  return FB_OK;
+}
+
+/* ---- cards ---- */
+
+static fbStatus fb_card_grid(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
+  if (!FB_PUSH(p, grids, ngrid, cap_grid)) return err->status;
+  fbBdfGrid *g = &p->deck->grids[p->deck->ngrid];
+  int cp, cd, seid;
+  FB_TRY(fb_bdf_int(c, 1, "ID", 0, 0, &g->id, err));
+  FB_TRY(fb_bdf_int(c, 2, "CP", 1, 0, &cp, err));
+  if (cp != 0) return fb_bdf_field_error(c, 2, "CP", "0 (basic frame; others unsupported)", err);
+  for (int k = 0; k < 3; k++) FB_TRY(fb_bdf_real(c, 3 + (size_t)k, "X", 1, 0.0, &g->x[k], err));
+  FB_TRY(fb_bdf_int(c, 6, "CD", 1, 0, &cd, err));
+  if (cd != 0) return fb_bdf_field_error(c, 6, "CD", "0 (basic frame; others unsupported)", err);
+  FB_TRY(fb_bdf_dofs(c, 7, "PS", 1, &g->ps, err));
+  FB_TRY(fb_bdf_int(c, 8, "SEID", 1, 0, &seid, err));
+  if (g->id <= 0) return fb_bdf_field_error(c, 1, "ID", "a positive integer", err);
+  FB_TRY(fb_bdf_no_more(c, 9, err));
+  g->loc = fb_loc(c);
+  p->deck->ngrid++;
+  return FB_OK;
+}
+
+/* CBAR / CBEAM: orientation by X1,X2,X3 or G0, offsets W1A..W3B (OFFT GGG only). */
+static fbStatus fb_card_bar(fbBdfParse *p, const fbBdfCard *c, int is_beam, fbError *err) {
+  if (!FB_PUSH(p, beams, nbeam, cap_beam)) return err->status;
+  fbBdfBeam *b = &p->deck->beams[p->deck->nbeam];
+  memset(b, 0, sizeof *b);
+  b->is_beam = is_beam;
+  FB_TRY(fb_bdf_int(c, 1, "EID", 0, 0, &b->id, err));
+  FB_TRY(fb_bdf_int(c, 2, "PID", 1, b->id, &b->pid, err));
+  FB_TRY(fb_bdf_int(c, 3, "GA", 0, 0, &b->ga, err));
+  FB_TRY(fb_bdf_int(c, 4, "GB", 0, 0, &b->gb, err));
+  if (fb_bdf_is_int(c, 5) && fb_bdf_blank(c, 6) && fb_bdf_blank(c, 7)) {
+    FB_TRY(fb_bdf_int(c, 5, "G0", 0, 0, &b->g0, err));
+  } else {
+    for (int k = 0; k < 3; k++)
+      FB_TRY(fb_bdf_real(c, 5 + (size_t)k, "X", 0, 0.0, &b->v[k], err));
+  }
+  if (!fb_bdf_blank(c, 8)) {
+    if (strcasecmp(c->f[8], "GGG") && strcasecmp(c->f[8], "BGG"))
+      return fb_bdf_field_error(c, 8, "OFFT", "GGG or blank (others unsupported)", err);
+  }
+  int pa, pb;
+  FB_TRY(fb_bdf_int(c, 9, "PA", 1, 0, &pa, err));
+  FB_TRY(fb_bdf_int(c, 10, "PB", 1, 0, &pb, err));
+  if (pa) return fb_bdf_field_error(c, 9, "PA", "blank (pin flags unsupported)", err);
+  if (pb) return fb_bdf_field_error(c, 10, "PB", "blank (pin flags unsupported)", err);
+  for (int k = 0; k < 3; k++) {
+    FB_TRY(fb_bdf_real(c, 11 + (size_t)k, "WA", 1, 0.0, &b->wa[k], err));
+    FB_TRY(fb_bdf_real(c, 14 + (size_t)k, "WB", 1, 0.0, &b->wb[k], err));
+  }
+  if (is_beam) {
+    int sa, sb;
+    FB_TRY(fb_bdf_int(c, 17, "SA", 1, 0, &sa, err));
+    FB_TRY(fb_bdf_int(c, 18, "SB", 1, 0, &sb, err));
+    if (sa || sb) return fb_bdf_field_error(c, sa ? 17 : 18, "SA/SB", "blank (warping DOF "
+                                            "unsupported)", err);
+  }
+  FB_TRY(fb_bdf_no_more(c, is_beam ? 19 : 17, err));
+  if (b->ga == b->gb) return fb_bdf_field_error(c, 4, "GB", "a grid other than GA", err);
+  b->group = c->group;
+  b->loc = fb_loc(c);
+  p->deck->nbeam++;
+  return FB_OK;
+}
+
+static fbStatus fb_card_conm2(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
+  if (!FB_PUSH(p, conm2s, nconm2, cap_conm2)) return err->status;
+  fbBdfConm2 *m = &p->deck->conm2s[p->deck->nconm2];
+  int cid;
+  FB_TRY(fb_bdf_int(c, 1, "EID", 0, 0, &m->id, err));
+  FB_TRY(fb_bdf_int(c, 2, "G", 0, 0, &m->grid, err));
+  FB_TRY(fb_bdf_int(c, 3, "CID", 1, 0, &cid, err));
+  if (cid != 0 && cid != -1)
+    return fb_bdf_field_error(c, 3, "CID", "0, -1 or blank (others unsupported)", err);
+  FB_TRY(fb_bdf_real(c, 4, "M", 1, 0.0, &m->m, err));
+  for (int k = 0; k < 3; k++) FB_TRY(fb_bdf_real(c, 5 + (size_t)k, "X", 1, 0.0, &m->off[k], err));
+  for (int k = 0; k < 6; k++) FB_TRY(fb_bdf_real(c, 9 + (size_t)k, "I", 1, 0.0, &m->inertia[k], err));
+  FB_TRY(fb_bdf_no_more(c, 15, err));
+  if (m->m < 0) return fb_bdf_field_error(c, 4, "M", "a mass >= 0", err);
+  if (m->inertia[0] < 0 || m->inertia[2] < 0 || m->inertia[5] < 0)
+    return fb_bdf_field_error(c, 9, "I11/I22/I33", "moments of inertia >= 0", err);
+  m->group = cid == -1 ? -2 : c->group; /* -2 marks absolute CG position until resolved */
+  m->loc = fb_loc(c);
+  p->deck->nconm2++;
+  return FB_OK;
+}
+
+static fbStatus fb_card_celas(fbBdfParse *p, const fbBdfCard *c, int type, fbError *err) {
+  if (!FB_PUSH(p, springs, nspring, cap_spring)) return err->status;
+  fbBdfSpring *s = &p->deck->springs[p->deck->nspring];
+  memset(s, 0, sizeof *s);
+  FB_TRY(fb_bdf_int(c, 1, "EID", 0, 0, &s->id, err));
+  if (type == 1) FB_TRY(fb_bdf_int(c, 2, "PID", 1, s->id, &s->pid, err));
+  else FB_TRY(fb_bdf_real(c, 2, "K", 0, 0.0, &s->k, err));
+  FB_TRY(fb_bdf_int(c, 3, "G1", 0, 0, &s->g1, err));
+  FB_TRY(fb_bdf_int(c, 4, "C1", 1, 0, &s->c1, err));
+  FB_TRY(fb_bdf_int(c, 5, "G2", 1, 0, &s->g2, err));
+  FB_TRY(fb_bdf_int(c, 6, "C2", 1, 0, &s->c2, err));
+  if (s->c1 < 1 || s->c1 > 6) return fb_bdf_field_error(c, 4, "C1", "a component 1-6", err);
+  if (s->g2 && (s->c2 < 1 || s->c2 > 6))
+    return fb_bdf_field_error(c, 6, "C2", "a component 1-6", err);
+  if (type == 2) {
+    double ge, sc;
+    FB_TRY(fb_bdf_real(c, 7, "GE", 1, 0.0, &ge, err));
+    FB_TRY(fb_bdf_real(c, 8, "S", 1, 0.0, &sc, err));
+  }
+  FB_TRY(fb_bdf_no_more(c, type == 2 ? 9 : 7, err));
+  s->group = c->group;
+  s->loc = fb_loc(c);
+  p->deck->nspring++;
+  return FB_OK;
+}
+
+static fbStatus fb_card_pelas(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
+  for (size_t k = 0; k < 2; k++) {
+    if (k == 1 && fb_bdf_blank(c, 5)) break;
+    if (!FB_PUSH(p, pelas, npelas, cap_pelas)) return err->status;
+    fbBdfPelas *e = &p->deck->pelas[p->deck->npelas];
+    double ge, sc;
+    FB_TRY(fb_bdf_int(c, 1 + 4 * k, "PID", 0, 0, &e->id, err));
+    FB_TRY(fb_bdf_real(c, 2 + 4 * k, "K", 0, 0.0, &e->k, err));
+    FB_TRY(fb_bdf_real(c, 3 + 4 * k, "GE", 1, 0.0, &ge, err));
+    FB_TRY(fb_bdf_real(c, 4 + 4 * k, "S", 1, 0.0, &sc, err));
+    e->loc = fb_loc(c);
+    p->deck->npelas++;
+  }
+  return fb_bdf_no_more(c, 9, err);
+}
+
+static fbStatus fb_card_rbe2(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
+  if (!FB_PUSH(p, rbe2s, nrbe2, cap_rbe2)) return err->status;
+  fbBdfRbe2 *r = &p->deck->rbe2s[p->deck->nrbe2];
+  memset(r, 0, sizeof *r);
+  FB_TRY(fb_bdf_int(c, 1, "EID", 0, 0, &r->id, err));
+  FB_TRY(fb_bdf_int(c, 2, "GN", 0, 0, &r->gn, err));
+  FB_TRY(fb_bdf_dofs(c, 3, "CM", 0, &r->cm, err));
+  r->dep = calloc(c->nf, sizeof *r->dep);
+  if (!r->dep) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  p->deck->nrbe2++; /* owned by the deck from here, so it is freed on error */
+  size_t i = 4;
+  for (; i < c->nf; i++) {
+    if (fb_bdf_blank(c, i)) continue;
+    if (!fb_bdf_is_int(c, i)) break; /* ALPHA (real) ends the list */
+    FB_TRY(fb_bdf_int(c, i, "GM", 0, 0, &r->dep[r->ndep], err));
+    r->ndep++;
+  }
+  if (i < c->nf) {
+    double alpha;
+    FB_TRY(fb_bdf_real(c, i, "ALPHA", 1, 0.0, &alpha, err));
+    FB_TRY(fb_bdf_no_more(c, i + 1, err));
+  }
+  if (r->ndep == 0) return fb_bdf_field_error(c, 4, "GM1", "a dependent grid", err);
+  r->loc = fb_loc(c);
+  return FB_OK;
+}
+
+static fbStatus fb_add_spc(fbBdfParse *p, const fbBdfCard *c, int sid, int grid, int dofs,
+                           double value, fbError *err) {
+  if (!FB_PUSH(p, spcs, nspc, cap_spc)) return err->status;
+  fbBdfSpc *s = &p->deck->spcs[p->deck->nspc++];
+  s->sid = sid;
+  s->grid = grid;
+  s->dofs = dofs;
+  s->value = value;
+  s->loc = fb_loc(c);
+  return FB_OK;
+}
+
+static fbStatus fb_card_spc(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
+  int sid, g, dofs;
+  double v;
+  FB_TRY(fb_bdf_int(c, 1, "SID", 0, 0, &sid, err));
+  for (size_t k = 0; k < 2; k++) {
+    if (k == 1 && fb_bdf_blank(c, 5)) break;
+    FB_TRY(fb_bdf_int(c, 2 + 3 * k, "G", 0, 0, &g, err));
+    FB_TRY(fb_bdf_dofs(c, 3 + 3 * k, "C", 1, &dofs, err));
+    FB_TRY(fb_bdf_real(c, 4 + 3 * k, "D", 1, 0.0, &v, err));
+    if (v != 0.0) return fb_bdf_field_error(c, 4 + 3 * k, "D", "0.0 (modes: no enforced "
+                                            "motion)", err);
+    FB_TRY(fb_add_spc(p, c, sid, g, dofs, v, err));
+  }
+  return fb_bdf_no_more(c, 8, err);
+}
+
+static fbStatus fb_card_spc1(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
+  int sid, dofs;
+  FB_TRY(fb_bdf_int(c, 1, "SID", 0, 0, &sid, err));
+  FB_TRY(fb_bdf_dofs(c, 2, "C", 0, &dofs, err));
+  if (c->nf > 4 && !strcasecmp(c->f[4], "THRU")) {
+    int g1, g2;
+    FB_TRY(fb_bdf_int(c, 3, "G1", 0, 0, &g1, err));
+    FB_TRY(fb_bdf_int(c, 5, "G2", 0, 0, &g2, err));
+    if (g2 < g1) return fb_bdf_field_error(c, 5, "G2", "an id >= G1", err);
+    for (int g = g1; g <= g2; g++) FB_TRY(fb_add_spc(p, c, sid, -g, dofs, 0.0, err));
+    return fb_bdf_no_more(c, 6, err);
+  }
+  for (size_t i = 3; i < c->nf; i++) {
+    if (fb_bdf_blank(c, i)) continue;
+    int g;
+    FB_TRY(fb_bdf_int(c, i, "G", 0, 0, &g, err));
+    FB_TRY(fb_add_spc(p, c, sid, g, dofs, 0.0, err));
+  }
+  return FB_OK;
+}
+
+static fbStatus fb_card_mat1(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
+  if (!FB_PUSH(p, mats, nmat, cap_mat)) return err->status;
+  fbBdfMat *m = &p->deck->mats[p->deck->nmat];
+  double E, G, nu;
+  FB_TRY(fb_bdf_int(c, 1, "MID", 0, 0, &m->id, err));
+  FB_TRY(fb_bdf_real(c, 2, "E", 1, -1.0, &E, err));
+  FB_TRY(fb_bdf_real(c, 3, "G", 1, -1.0, &G, err));
+  FB_TRY(fb_bdf_real(c, 4, "NU", 1, -9.0, &nu, err));
+  FB_TRY(fb_bdf_real(c, 5, "RHO", 1, 0.0, &m->rho, err));
+  /* NASTRAN MAT1 rules: two of E, G, NU give the third; E and G blank is an error. */
+  if (E < 0 && G < 0) return fb_bdf_field_error(c, 2, "E", "E or G", err);
+  if (E >= 0 && G < 0) G = nu > -9.0 ? E / (2.0 * (1.0 + nu)) : 0.0;
+  if (E < 0) E = nu > -9.0 ? 2.0 * (1.0 + nu) * G : 0.0;
+  if (nu <= -9.0) nu = (E > 0 && G > 0) ? E / (2.0 * G) - 1.0 : 0.0;
+  if (m->rho < 0) return fb_bdf_field_error(c, 5, "RHO", "a density >= 0", err);
+  m->E = E;
+  m->G = G;
+  m->nu = nu;
+  m->loc = fb_loc(c);
+  p->deck->nmat++;
+  return FB_OK;
+}
+
+static fbStatus fb_card_param(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
+  if (fb_bdf_blank(c, 1)) return fb_bdf_field_error(c, 1, "N", "a parameter name", err);
+  const char *n = c->f[1];
+  fbBdfDeck *d = p->deck;
+  if (!strcasecmp(n, "COUPMASS")) return fb_bdf_int(c, 2, "V1", 0, 0, &d->coupmass, err);
+  if (!strcasecmp(n, "WTMASS")) {
+    FB_TRY(fb_bdf_real(c, 2, "V1", 0, 1.0, &d->wtmass, err));
+    if (d->wtmass <= 0) return fb_bdf_field_error(c, 2, "V1", "a factor > 0", err);
+    return FB_OK;
+  }
+  if (!strcasecmp(n, "AUTOSPC")) {
+    if (!strcasecmp(c->f[2], "YES")) d->autospc = 1;
+    else if (!strcasecmp(c->f[2], "NO")) d->autospc = 0;
+    else return fb_bdf_field_error(c, 2, "V1", "YES or NO", err);
+    return FB_OK;
+  }
+  /* Parameters that only steer output or elements this reader does not have. */
+  static const char *const ignored[] = {"GRDPNT", "K6ROT", "POST", "POSTEXT", "OUGCORD",
+                                        "PRGPST", "MAXRATIO", "SNORM", "NOCOMPS", "PATVER",
+                                        "BAILOUT", "EST", "AUTOMSET", "RESVEC", NULL};
+  for (size_t i = 0; ignored[i]; i++)
+    if (!strcasecmp(n, ignored[i])) return FB_OK;
+  return fb_bdf_field_error(c, 1, "N", "a supported PARAM (COUPMASS, WTMASS, AUTOSPC, or an "
+                            "output-only one such as GRDPNT, POST)", err);
+}
+
+static fbStatus fb_card_eigrl(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
+  if (!FB_PUSH(p, eigrls, neigrl, cap_eigrl)) return err->status;
+  fbBdfEigrl *e = &p->deck->eigrls[p->deck->neigrl];
+  FB_TRY(fb_bdf_int(c, 1, "SID", 0, 0, &e->sid, err));
+  FB_TRY(fb_bdf_real(c, 2, "V1", 1, 0.0, &e->v1, err));
+  FB_TRY(fb_bdf_real(c, 3, "V2", 1, 0.0, &e->v2, err));
+  FB_TRY(fb_bdf_int(c, 4, "ND", 1, 0, &e->nd, err));
+  p->deck->neigrl++;
+  return FB_OK;
+}
+
+/* The card table: name, handler. */
+typedef fbStatus (*fbCardFn)(fbBdfParse *, const fbBdfCard *, fbError *);
+static fbStatus fb_c_cbar(fbBdfParse *p, const fbBdfCard *c, fbError *e) {
+  return fb_card_bar(p, c, 0, e);
+}
+static fbStatus fb_c_cbeam(fbBdfParse *p, const fbBdfCard *c, fbError *e) {
+  return fb_card_bar(p, c, 1, e);
+}
+static fbStatus fb_c_celas1(fbBdfParse *p, const fbBdfCard *c, fbError *e) {
+  return fb_card_celas(p, c, 1, e);
+}
+static fbStatus fb_c_celas2(fbBdfParse *p, const fbBdfCard *c, fbError *e) {
+  return fb_card_celas(p, c, 2, e);
+}
+/* Cards that define output sets or unused properties: accepted, no effect on K or M. */
+static fbStatus fb_c_ignore(fbBdfParse *p, const fbBdfCard *c, fbError *e) {
+  (void)p, (void)c, (void)e;
+  return FB_OK;
+}
+
+static const struct {
+  const char *name;
+  fbCardFn fn;
+} fb_cards[] = {
+    {"GRID", fb_card_grid},   {"CBAR", fb_c_cbar},          {"CBEAM", fb_c_cbeam},
+    {"PBAR", fb_card_pbar},   {"PBEAM", fb_card_pbeam},     {"PBARL", fb_card_pbarl},
+    {"PBEAML", fb_card_pbarl}, {"MAT1", fb_card_mat1},      {"CONM2", fb_card_conm2},
+    {"CELAS1", fb_c_celas1},  {"CELAS2", fb_c_celas2},      {"PELAS", fb_card_pelas},
+    {"RBE2", fb_card_rbe2},   {"SPC", fb_card_spc},         {"SPC1", fb_card_spc1},
+    {"PARAM", fb_card_param}, {"EIGRL", fb_card_eigrl},     {"PROD", fb_c_ignore},
+    {"USET", fb_c_ignore},    {"USET1", fb_c_ignore},
+};
+
+fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
+  for (size_t i = 0; i < sizeof fb_cards / sizeof fb_cards[0]; i++)
+    if (!strcmp(c->name, fb_cards[i].name)) return fb_cards[i].fn(p, c, err);
+  return fb_error_set(err, FB_ERR_INPUT,
+                      "%s:%d:%d: unsupported bulk data card '%s' (supported: GRID, CBAR, CBEAM, "
+                      "PBAR, PBEAM, PBARL, PBEAML, MAT1, CONM2, CELAS1, CELAS2, PELAS, RBE2, SPC, "
+                      "SPC1, PARAM, EIGRL, PROD, USET, USET1)",
+                      c->file, c->line0, c->col[0], c->name);
+}
+
+void fb_bdf_case_line(fbBdfParse *p, const char *line) {
+  char key[32] = "";
+  size_t k = 0;
+  const char *s = line;
+  while (*s == ' ') s++;
+  while (*s && (isalnum((unsigned char)*s) || *s == '_') && k + 1 < sizeof key)
+    key[k++] = (char)toupper((unsigned char)*s++);
+  key[k] = '\0';
+  if (*s == '(') s = strchr(s, ')') ? strchr(s, ')') + 1 : s;
+  while (*s == ' ') s++;
+  if (*s != '=') return;
+  int v = 0;
+  if (sscanf(s + 1, "%d", &v) != 1) return;
+  if (!strcmp(key, "SPC")) p->deck->case_spc = v;
+  if (!strcmp(key, "METHOD")) p->deck->case_method = v;
+}
+
+static int fb_grid_cmp(const void *a, const void *b) {
+  int x = ((const fbBdfGrid *)a)->id, y = ((const fbBdfGrid *)b)->id;
+  return (x > y) - (x < y);
+}
+
+long fb_bdf_grid_index(const fbBdfDeck *d, int id) {
+  size_t lo = 0, hi = d->ngrid;
+  while (lo < hi) {
+    size_t mid = (lo + hi) / 2;
+    if (d->grids[mid].id < id) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo < d->ngrid && d->grids[lo].id == id ? (long)lo : -1;
+}
+
+#define FB_NEED_GRID(loc, id, what)                                                            \
+  do {                                                                                         \
+    if (fb_bdf_grid_index(d, (id)) < 0)                                                        \
+      return fb_error_set(err, FB_ERR_INPUT, "%s:%d: %s: grid %d is not defined", (loc).file, \
+                          (loc).line, (what), (id));                                           \
+  } while (0)
+
+/* Sort grids, check ids and references, resolve CELAS1 through PELAS and CONM2 CID=-1. */
+fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
+  fbBdfDeck *d = p->deck;
+  if (d->ngrid) qsort(d->grids, d->ngrid, sizeof *d->grids, fb_grid_cmp);
+  for (size_t i = 1; i < d->ngrid; i++)
+    if (d->grids[i].id == d->grids[i - 1].id)
+      return fb_error_set(err, FB_ERR_INPUT, "%s:%d: GRID %d defined twice (also %s:%d)",
+                          d->grids[i].loc.file, d->grids[i].loc.line, d->grids[i].id,
+                          d->grids[i - 1].loc.file, d->grids[i - 1].loc.line);
+  for (size_t i = 0; i < d->nbeam; i++) {
+    fbBdfBeam *b = &d->beams[i];
+    FB_NEED_GRID(b->loc, b->ga, b->is_beam ? "CBEAM GA" : "CBAR GA");
+    FB_NEED_GRID(b->loc, b->gb, b->is_beam ? "CBEAM GB" : "CBAR GB");
+    if (b->g0) FB_NEED_GRID(b->loc, b->g0, "CBAR G0");
+  }
+  for (size_t i = 0; i < d->nconm2; i++) {
+    fbBdfConm2 *m = &d->conm2s[i];
+    FB_NEED_GRID(m->loc, m->grid, "CONM2 G");
+    if (m->group == -2) { /* CID = -1: X is the centre of mass in the basic frame */
+      const double *x = d->grids[fb_bdf_grid_index(d, m->grid)].x;
+      for (int k = 0; k < 3; k++) m->off[k] -= x[k];
+      m->group = -1;
+    }
+  }
+  for (size_t i = 0; i < d->nspring; i++) {
+    fbBdfSpring *s = &d->springs[i];
+    FB_NEED_GRID(s->loc, s->g1, "CELAS G1");
+    if (s->g2) FB_NEED_GRID(s->loc, s->g2, "CELAS G2");
+    if (!s->pid) continue;
+    size_t j = 0;
+    while (j < d->npelas && d->pelas[j].id != s->pid) j++;
+    if (j == d->npelas)
+      return fb_error_set(err, FB_ERR_INPUT, "%s:%d: CELAS1 %d: PELAS %d is not defined",
+                          s->loc.file, s->loc.line, s->id, s->pid);
+    s->k = d->pelas[j].k;
+  }
+  for (size_t i = 0; i < d->nrbe2; i++) {
+    FB_NEED_GRID(d->rbe2s[i].loc, d->rbe2s[i].gn, "RBE2 GN");
+    for (int k = 0; k < d->rbe2s[i].ndep; k++)
+      FB_NEED_GRID(d->rbe2s[i].loc, d->rbe2s[i].dep[k], "RBE2 GM");
+  }
+  return fb_bdf_props_finish(d, err);
+}

@@ -1,0 +1,56 @@
+/* Internal interface between the bulk-data lexer (bdf_lex.c), which turns lines into cards of
+ * fields, and the card interpreter (bdf_cards.c), which fills the deck. Not installed. */
+#ifndef FLEXBODY_BDF_INTERNAL_H
+#define FLEXBODY_BDF_INTERNAL_H
+
+#include "flexbody/bdf.h"
+
+/* One card: its fields in NASTRAN order (f[0] the name, f[1..8] fields 2-9 of the first line,
+ * f[9..16] fields 2-9 of the first continuation, ...), each with its line and column. */
+typedef struct fbBdfCard {
+  char name[17];   /* card name, upper case, without a large-field '*' */
+  size_t nf, cap;  /* fields used and allocated */
+  char (*f)[17];   /* field text, trimmed (nf) */
+  int *line, *col; /* 1-based line and column of each field (nf) */
+  const char *file;/* file the card is in */
+  int line0;       /* line of the card name */
+  int group;       /* named group open at the card's first line, -1 none */
+} fbBdfCard;
+
+/* Parsing state shared by the lexer and the interpreter. */
+typedef struct fbBdfParse {
+  fbBdfDeck *deck;
+  size_t cap_grid, cap_beam, cap_prop, cap_mat, cap_conm2, cap_spring, cap_rbe2, cap_spc,
+      cap_eigrl, cap_pelas, cap_group; /* allocated sizes of the deck arrays */
+  int group;       /* open group, -1 none */
+  int depth;       /* INCLUDE depth */
+  int done;        /* ENDDATA seen */
+} fbBdfParse;
+
+/* Interpret one card into the deck (bdf_cards.c). */
+fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err);
+/* Case control line "KEY = value" (bdf_cards.c): reads SPC and METHOD. */
+void fb_bdf_case_line(fbBdfParse *p, const char *line);
+/* Resolve derived data after all cards: PELAS into CELAS1, checks of references. */
+fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err);
+
+/* Grow *arr (element size sz) so that n+1 elements fit; 0 on failure (err set). */
+int fb_bdf_grow(void **arr, size_t *cap, size_t n, size_t sz, fbError *err);
+
+/* Field accessors: blank fields take the default when has_def, else are an error. */
+fbStatus fb_bdf_int(const fbBdfCard *c, size_t i, const char *what, int has_def, int def, int *out,
+                    fbError *err);
+fbStatus fb_bdf_real(const fbBdfCard *c, size_t i, const char *what, int has_def, double def,
+                     double *out, fbError *err);
+/* 1 if field i is blank or absent. */
+int fb_bdf_blank(const fbBdfCard *c, size_t i);
+/* 1 if field i holds an integer / a real number. */
+int fb_bdf_is_int(const fbBdfCard *c, size_t i);
+int fb_bdf_is_real(const fbBdfCard *c, size_t i);
+/* Parse NASTRAN real text ("1.0", "2.59-3", "1.D+3", ".5"); 0 on failure. */
+int fb_bdf_parse_real(const char *s, double *v);
+/* Set an input error located at field i of c. */
+fbStatus fb_bdf_field_error(const fbBdfCard *c, size_t i, const char *what, const char *expected,
+                            fbError *err);
+
+#endif

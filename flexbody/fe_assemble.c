@@ -1,0 +1,306 @@
+/* FE assembly: element matrices (beams, scalar springs, CONM2) scattered through the DOF terms
+ * into dense K and M over the independent DOFs; singular DOFs removed as AUTOSPC does; mass
+ * properties from the rigid-body motions of the unconstrained model. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "fe_internal.h"
+
+fbFeOptions fb_fe_options_default(void) {
+  fbFeOptions o;
+  memset(&o, 0, sizeof o);
+  o.spc_set = -1;
+  o.coupmass = -1;
+  return o;
+}
+
+/* Rigid-body matrix row of a grid DOF: u = t + theta x x (6 entries). */
+static void fb_rigid_row(const double *x, int c, double *D) {
+  memset(D, 0, 6 * sizeof *D);
+  D[c] = 1.0;
+  if (c == 0) D[4] = x[2], D[5] = -x[1];
+  if (c == 1) D[5] = x[0], D[3] = -x[2];
+  if (c == 2) D[3] = x[1], D[4] = -x[0];
+}
+
+typedef struct fbAsm {
+  fbFeModel *m;
+  double Mrr[6][6]; /* rigid-body mass about the origin, accumulated */
+} fbAsm;
+
+/* Scatter an element matrix over full grid DOFs fd[nd] into A (n x n); mass matrices also
+ * feed the rigid-body mass. */
+static void fb_scatter(fbAsm *a, const size_t *fd, int nd, const double *ke, int is_mass) {
+  fbFeModel *m = a->m;
+  double *A = is_mass ? m->M : m->K;
+  size_t n = m->n;
+  for (int i = 0; i < nd; i++) {
+    const fbFeTerm *ti = &m->terms[fd[i] * FB_FE_MAXTERM];
+    for (int j = 0; j < nd; j++) {
+      double v = ke[i * nd + j];
+      if (v == 0.0) continue;
+      const fbFeTerm *tj = &m->terms[fd[j] * FB_FE_MAXTERM];
+      for (int p = 0; p < FB_FE_MAXTERM; p++) {
+        if (ti[p].idx < 0) continue;
+        for (int q = 0; q < FB_FE_MAXTERM; q++)
+          if (tj[q].idx >= 0) A[(size_t)ti[p].idx * n + (size_t)tj[q].idx] += ti[p].c * tj[q].c * v;
+      }
+    }
+  }
+  if (!is_mass) return;
+  double D[12][6];
+  for (int i = 0; i < nd; i++) fb_rigid_row(&m->xyz[3 * (fd[i] / 6)], (int)(fd[i] % 6), D[i]);
+  for (int i = 0; i < nd; i++)
+    for (int j = 0; j < nd; j++) {
+      double v = ke[i * nd + j];
+      if (v == 0.0) continue;
+      for (int p = 0; p < 6; p++)
+        for (int q = 0; q < 6; q++) a->Mrr[p][q] += D[i][p] * v * D[j][q];
+    }
+}
+
+static void fb_grid_dofs(size_t ga, size_t gb, size_t *fd) {
+  for (int c = 0; c < 6; c++) fd[c] = 6 * ga + (size_t)c, fd[6 + c] = 6 * gb + (size_t)c;
+}
+
+static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o,
+                             fbError *err) {
+  int consistent = o->coupmass < 0 ? d->coupmass > 0 : o->coupmass > 0;
+  long *gscale = calloc(d->ngroup + 1, sizeof *gscale);
+  if (!gscale) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  for (size_t s = 0; s < o->nscale; s++) {
+    long gi = fb_bdf_group_index(d, o->scale_group[s]);
+    if (gi < 0 || !(o->scale_E[s] > 0)) {
+      free(gscale);
+      return fb_error_set(err, FB_ERR_INPUT, "stiffness scaling: %s '%s'",
+                          gi < 0 ? "no $GROUP named" : "factor must be > 0 for group",
+                          o->scale_group[s]);
+    }
+    gscale[gi] = (long)s + 1;
+  }
+  fbStatus st = FB_OK;
+  for (size_t i = 0; i < d->nbeam && st == FB_OK; i++) {
+    const fbBdfBeam *b = &d->beams[i];
+    const fbBdfBeamProp *p = d->props;
+    while (p->id != b->pid) p++;
+    const fbBdfMat *mt = d->mats;
+    while (mt->id != p->mid) mt++;
+    double f = b->group >= 0 && gscale[b->group] ? o->scale_E[gscale[b->group] - 1] : 1.0;
+    fbBeamSection s = {mt->E * f, mt->G * f, mt->rho * d->wtmass, p->A, p->I1, p->I2, p->I12,
+                       p->J, p->K1, p->K2, p->nsm * d->wtmass, p->nsi * d->wtmass,
+                       b->is_beam};
+    size_t ga = (size_t)fb_bdf_grid_index(d, b->ga), gb = (size_t)fb_bdf_grid_index(d, b->gb);
+    double v[3];
+    if (b->g0) {
+      const double *x0 = d->grids[fb_bdf_grid_index(d, b->g0)].x;
+      for (int k = 0; k < 3; k++) v[k] = x0[k] - d->grids[ga].x[k];
+    } else {
+      memcpy(v, b->v, sizeof v);
+    }
+    double ke[144], me[144];
+    fbError sub;
+    if (fb_fe_beam_matrices(&s, d->grids[ga].x, d->grids[gb].x, v, b->wa, b->wb, consistent, ke,
+                            me, &sub) != FB_OK) {
+      st = fb_error_set(err, FB_ERR_INPUT, "%s:%d: %s %d: %s", b->loc.file, b->loc.line,
+                        b->is_beam ? "CBEAM" : "CBAR", b->id, sub.msg);
+      break;
+    }
+    size_t fd[12];
+    fb_grid_dofs(ga, gb, fd);
+    fb_scatter(a, fd, 12, ke, 0);
+    fb_scatter(a, fd, 12, me, 1);
+  }
+  free(gscale);
+  return st;
+}
+
+static void fb_asm_springs(fbAsm *a, const fbBdfDeck *d) {
+  for (size_t i = 0; i < d->nspring; i++) {
+    const fbBdfSpring *s = &d->springs[i];
+    size_t fd[2] = {6 * (size_t)fb_bdf_grid_index(d, s->g1) + (size_t)s->c1 - 1, 0};
+    if (!s->g2) {
+      fb_scatter(a, fd, 1, &s->k, 0);
+      continue;
+    }
+    fd[1] = 6 * (size_t)fb_bdf_grid_index(d, s->g2) + (size_t)s->c2 - 1;
+    double ke[4] = {s->k, -s->k, -s->k, s->k};
+    fb_scatter(a, fd, 2, ke, 0);
+  }
+}
+
+/* CONM2: M = T^T m T + diag(0, I_cg), T = [I, -S(r)], r the offset of the centre of mass;
+ * I_cg = [I11 -I21 -I31; -I21 I22 -I32; -I31 -I32 I33] (NASTRAN's convention). */
+static void fb_asm_conm2(fbAsm *a, const fbBdfDeck *d) {
+  for (size_t i = 0; i < d->nconm2; i++) {
+    const fbBdfConm2 *c = &d->conm2s[i];
+    double w = d->wtmass, mm = c->m * w, T[3][6] = {{0}}, me[36];
+    const double *r = c->off;
+    double S[3][3] = {{0, -r[2], r[1]}, {r[2], 0, -r[0]}, {-r[1], r[0], 0}};
+    for (int p = 0; p < 3; p++) {
+      T[p][p] = 1.0;
+      for (int q = 0; q < 3; q++) T[p][3 + q] = -S[p][q];
+    }
+    double Ic[3][3] = {{c->inertia[0], -c->inertia[1], -c->inertia[3]},
+                       {-c->inertia[1], c->inertia[2], -c->inertia[4]},
+                       {-c->inertia[3], -c->inertia[4], c->inertia[5]}};
+    for (int p = 0; p < 6; p++)
+      for (int q = 0; q < 6; q++) {
+        double s = 0;
+        for (int k = 0; k < 3; k++) s += T[k][p] * mm * T[k][q];
+        if (p >= 3 && q >= 3) s += Ic[p - 3][q - 3] * w;
+        me[p * 6 + q] = s;
+      }
+    size_t g = (size_t)fb_bdf_grid_index(d, c->grid), fd[6];
+    for (int k = 0; k < 6; k++) fd[k] = 6 * g + (size_t)k;
+    fb_scatter(a, fd, 6, me, 1);
+  }
+}
+
+/* Remove independent DOFs with no stiffness and no mass (AUTOSPC), or report them. */
+static fbStatus fb_compact(fbFeModel *m, int autospc, fbError *err) {
+  size_t n = m->n, k = 0;
+  int *map = malloc((n + 1) * sizeof *map);
+  if (!map) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  for (size_t i = 0; i < n; i++) {
+    int dead = m->K[i * n + i] == 0.0 && m->M[i * n + i] == 0.0;
+    if (dead && !autospc) {
+      free(map);
+      return fb_error_set(err, FB_ERR_INPUT, "grid %d component %d has no stiffness and no "
+                          "mass (set PARAM,AUTOSPC,YES or constrain it)",
+                          m->grid_id[m->dof_grid[i]], m->dof_comp[i]);
+    }
+    map[i] = dead ? -1 : (int)k++;
+  }
+  if (k == n) {
+    free(map);
+    return FB_OK;
+  }
+  for (size_t i = 0; i < n; i++) {
+    if (map[i] < 0) continue;
+    for (size_t j = 0; j < n; j++) {
+      if (map[j] < 0) continue;
+      m->K[(size_t)map[i] * k + (size_t)map[j]] = m->K[i * n + j];
+      m->M[(size_t)map[i] * k + (size_t)map[j]] = m->M[i * n + j];
+    }
+    m->dof_grid[map[i]] = m->dof_grid[i];
+    m->dof_comp[map[i]] = m->dof_comp[i];
+  }
+  for (size_t t = 0; t < 6 * m->ngrid * FB_FE_MAXTERM; t++)
+    if (m->terms[t].idx >= 0) m->terms[t].idx = map[m->terms[t].idx];
+  m->nautospc += n - k;
+  m->n = k;
+  free(map);
+  return FB_OK;
+}
+
+void fb_mass_props_from_rigid(const double Mrr[6][6], fbMassProps *mp) {
+  memset(mp, 0, sizeof *mp);
+  double m = Mrr[0][0];
+  mp->mass = m;
+  if (!(m > 0)) return;
+  mp->cg[0] = Mrr[1][5] / m;
+  mp->cg[1] = Mrr[2][3] / m;
+  mp->cg[2] = Mrr[0][4] / m;
+  const double *c = mp->cg;
+  double c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+  for (int p = 0; p < 3; p++)
+    for (int q = 0; q < 3; q++)
+      mp->I_cg[p][q] = Mrr[3 + p][3 + q] - m * ((p == q ? c2 : 0.0) - c[p] * c[q]);
+}
+
+static fbStatus fb_lines(fbFeModel *m, const fbBdfDeck *d, fbError *err) {
+  size_t n = d->nbeam + d->nspring;
+  for (size_t i = 0; i < d->nrbe2; i++) n += (size_t)d->rbe2s[i].ndep;
+  m->lines = calloc(n + 1, sizeof *m->lines);
+  if (!m->lines) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+#define LINE(a, b)                                                                             \
+  (m->lines[m->nline][0] = (int)fb_bdf_grid_index(d, (a)),                                     \
+   m->lines[m->nline][1] = (int)fb_bdf_grid_index(d, (b)), m->nline++)
+  for (size_t i = 0; i < d->nbeam; i++) LINE(d->beams[i].ga, d->beams[i].gb);
+  for (size_t i = 0; i < d->nspring; i++)
+    if (d->springs[i].g2 && d->springs[i].g2 != d->springs[i].g1)
+      LINE(d->springs[i].g1, d->springs[i].g2);
+  for (size_t i = 0; i < d->nrbe2; i++)
+    for (int k = 0; k < d->rbe2s[i].ndep; k++) LINE(d->rbe2s[i].gn, d->rbe2s[i].dep[k]);
+#undef LINE
+  return FB_OK;
+}
+
+fbStatus fb_fe_build(const fbBdfDeck *d, const fbFeOptions *opt, fbFeModel **out,
+                     fbError *err) {
+  FB_ASSERT(d && out);
+  *out = NULL;
+  fbFeOptions o = opt ? *opt : fb_fe_options_default();
+  if (d->ngrid == 0) return fb_error_set(err, FB_ERR_INPUT, "deck has no GRID");
+  fbFeModel *m = calloc(1, sizeof *m);
+  if (!m) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  m->ngrid = d->ngrid;
+  m->checksum = d->checksum;
+  m->grid_id = calloc(d->ngrid, sizeof *m->grid_id);
+  m->xyz = calloc(3 * d->ngrid, sizeof *m->xyz);
+  fbStatus st = (m->grid_id && m->xyz) ? FB_OK : fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  for (size_t g = 0; st == FB_OK && g < d->ngrid; g++) {
+    m->grid_id[g] = d->grids[g].id;
+    memcpy(&m->xyz[3 * g], d->grids[g].x, sizeof d->grids[g].x);
+  }
+  if (st == FB_OK) st = fb_fe_dofs(d, &o, m, err);
+  if (st == FB_OK && m->n == 0) st = fb_error_set(err, FB_ERR_INPUT, "model has no free DOF");
+  if (st == FB_OK) {
+    m->K = calloc(m->n * m->n, sizeof *m->K);
+    m->M = calloc(m->n * m->n, sizeof *m->M);
+    if (!m->K || !m->M)
+      st = fb_error_set(err, FB_ERR_NOMEM, "out of memory for %zu x %zu matrices", m->n, m->n);
+  }
+  fbAsm a;
+  memset(&a, 0, sizeof a);
+  a.m = m;
+  if (st == FB_OK) st = fb_asm_beams(&a, d, &o, err);
+  if (st == FB_OK) {
+    fb_asm_springs(&a, d);
+    fb_asm_conm2(&a, d);
+    st = fb_compact(m, d->autospc, err);
+  }
+  if (st == FB_OK) st = fb_lines(m, d, err);
+  if (st != FB_OK) {
+    fb_fe_free(m);
+    return st;
+  }
+  fb_mass_props_from_rigid((const double(*)[6])a.Mrr, &m->mass);
+  *out = m;
+  return FB_OK;
+}
+
+void fb_fe_free(fbFeModel *m) {
+  if (!m) return;
+  free(m->grid_id);
+  free(m->xyz);
+  free(m->terms);
+  free(m->dof_grid);
+  free(m->dof_comp);
+  free(m->K);
+  free(m->M);
+  free(m->lines);
+  free(m);
+}
+
+long fb_fe_grid_index(const fbFeModel *m, int id) {
+  size_t lo = 0, hi = m->ngrid;
+  while (lo < hi) {
+    size_t mid = (lo + hi) / 2;
+    if (m->grid_id[mid] < id) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo < m->ngrid && m->grid_id[lo] == id ? (long)lo : -1;
+}
+
+void fb_fe_expand(const fbFeModel *m, const double *x, double *u) {
+  for (size_t f = 0; f < 6 * m->ngrid; f++) {
+    double s = 0;
+    const fbFeTerm *t = &m->terms[f * FB_FE_MAXTERM];
+    for (int p = 0; p < FB_FE_MAXTERM; p++)
+      if (t[p].idx >= 0) s += t[p].c * x[t[p].idx];
+    u[f] = s;
+  }
+}

@@ -1,0 +1,10 @@
+/* Internal pieces of the FE assembly (fe_dofs.c, fe_assemble.c). Not installed. */
+#ifndef FLEXBODY_FE_INTERNAL_H
+#define FLEXBODY_FE_INTERNAL_H
+
+#include "flexbody/fe.h"
+
+/* Build the grid DOF -> independent DOF terms, dof_grid, dof_comp and n. */
+fbStatus fb_fe_dofs(const fbBdfDeck *d, const fbFeOptions *o, fbFeModel *m, fbError *err);
+
+#endif

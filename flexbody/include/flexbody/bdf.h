@@ -1,0 +1,153 @@
+/* NASTRAN bulk-data subset reader: the cards a beam-frame body model uses, read into a plain
+ * deck (grids, elements, properties, materials, constraints, parameters, named groups), with
+ * file:line:col errors. Free, small and large fixed field, continuations, INCLUDE. */
+#ifndef FLEXBODY_BDF_H
+#define FLEXBODY_BDF_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "flexbody/fb_base.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Where a card came from, for error messages. */
+typedef struct fbBdfLoc {
+  const char *file; /* file name as given or resolved (owned by the deck) */
+  int line;         /* 1-based line of the card's first line */
+} fbBdfLoc;
+
+typedef struct fbBdfGrid {
+  int id;          /* grid id */
+  double x[3];     /* position in the basic frame [length] */
+  int ps;          /* permanent single-point constraints, DOF digits (e.g. 123456), 0 none */
+  fbBdfLoc loc;
+} fbBdfGrid;
+
+/* A beam section, as PBAR / PBEAM give it or as derived from PBARL / PBEAML dimensions. */
+typedef struct fbBdfBeamProp {
+  int id, mid;    /* property id, material id */
+  int is_beam;    /* 1: PBEAM/PBEAML (CBEAM defaults), 0: PBAR/PBARL */
+  double A;       /* area [length^2] */
+  double I1, I2;  /* area moments about element z (plane 1) and y (plane 2) [length^4] */
+  double I12;     /* product of area [length^4] (beams are turned to principal axes) */
+  double J;       /* torsion constant [length^4] */
+  double nsm;     /* non-structural mass per length [mass/length] */
+  double nsi;     /* non-structural mass moment of inertia per length (PBEAM) [mass length] */
+  double K1, K2;  /* shear area factors in planes 1 and 2; 0: no shear flexibility */
+  char section[9];/* PBARL/PBEAML type ("ROD", ...) or "" */
+  fbBdfLoc loc;
+} fbBdfBeamProp;
+
+typedef struct fbBdfMat {
+  int id;
+  double E, G, nu; /* Young's and shear moduli [force/length^2], Poisson's ratio [-] */
+  double rho;      /* density [mass/length^3] */
+  fbBdfLoc loc;
+} fbBdfMat;
+
+typedef struct fbBdfBeam {
+  int id, pid;      /* element and property id */
+  int ga, gb;       /* end grids */
+  int is_beam;      /* 1: CBEAM, 0: CBAR */
+  int g0;           /* orientation grid (0: use v) */
+  double v[3];      /* orientation vector in the basic frame (when g0 == 0) */
+  double wa[3], wb[3]; /* end offsets in the basic frame (OFFT GGG) [length] */
+  int group;        /* index into fbBdfDeck.groups, -1 none */
+  fbBdfLoc loc;
+} fbBdfBeam;
+
+typedef struct fbBdfConm2 {
+  int id, grid;
+  double m;         /* mass [mass] */
+  double off[3];    /* offset of the centre of mass from the grid, basic frame [length] */
+  double inertia[6]; /* I11 I21 I22 I31 I32 I33 about the centre of mass [mass length^2] */
+  int group;
+  fbBdfLoc loc;
+} fbBdfConm2;
+
+/* A scalar spring (CELAS1 resolved through PELAS, or CELAS2). g2 == 0: grounded. */
+typedef struct fbBdfSpring {
+  int id;
+  int g1, c1, g2, c2; /* grids and DOF components 1..6 */
+  double k;           /* stiffness [force/length or moment/rad] */
+  int pid;            /* PELAS id for CELAS1 (0 for CELAS2) */
+  int group;
+  fbBdfLoc loc;
+} fbBdfSpring;
+
+typedef struct fbBdfRbe2 {
+  int id, gn;  /* element id, independent grid */
+  int cm;      /* dependent DOF digits (e.g. 123456) */
+  int ndep;    /* number of dependent grids */
+  int *dep;    /* dependent grids (ndep) */
+  fbBdfLoc loc;
+} fbBdfRbe2;
+
+typedef struct fbBdfSpc {
+  int sid, grid, dofs; /* set id, grid (< 0: from a THRU range, skipped if absent), DOFs */
+  double value;        /* enforced value (must be 0 for modes) */
+  fbBdfLoc loc;
+} fbBdfSpc;
+
+typedef struct fbBdfEigrl {
+  int sid;
+  double v1, v2; /* frequency range [Hz], 0 blank */
+  int nd;        /* number of roots wanted, 0 blank */
+} fbBdfEigrl;
+
+typedef struct fbBdfPelas {
+  int id;
+  double k;
+  fbBdfLoc loc;
+} fbBdfPelas;
+
+/* A named element group, from "$GROUP NAME" ... "$END GROUP" comment lines. */
+typedef struct fbBdfGroup {
+  char name[64];
+} fbBdfGroup;
+
+typedef struct fbBdfDeck {
+  size_t ngrid, nbeam, nprop, nmat, nconm2, nspring, nrbe2, nspc, neigrl, npelas, ngroup;
+  fbBdfGrid *grids;
+  fbBdfBeam *beams;
+  fbBdfBeamProp *props;
+  fbBdfMat *mats;
+  fbBdfConm2 *conm2s;
+  fbBdfSpring *springs;
+  fbBdfRbe2 *rbe2s;
+  fbBdfSpc *spcs;
+  fbBdfEigrl *eigrls;
+  fbBdfPelas *pelas;
+  fbBdfGroup *groups;
+  int case_spc;      /* SPC set selected in case control, 0 none */
+  int case_method;   /* METHOD set selected in case control, 0 none */
+  int coupmass;      /* PARAM,COUPMASS > 0: consistent beam mass */
+  double wtmass;     /* PARAM,WTMASS (default 1) */
+  int autospc;       /* PARAM,AUTOSPC (default 1: YES) */
+  uint64_t checksum; /* FNV-1a 64 of the bytes of every file read, in reading order */
+  size_t nfiles;     /* file names kept for locations */
+  char **files;
+} fbBdfDeck;
+
+/* Read a deck from a file (INCLUDE paths relative to the including file). */
+fbStatus fb_bdf_read(const char *path, fbBdfDeck **deck, fbError *err);
+/* Read a deck from memory; name is used in messages, INCLUDE relative to base_dir (or cwd). */
+fbStatus fb_bdf_read_string(const char *text, const char *name, const char *base_dir,
+                            fbBdfDeck **deck, fbError *err);
+void fb_bdf_free(fbBdfDeck *deck);
+
+/* Lookups (index or -1). */
+long fb_bdf_grid_index(const fbBdfDeck *deck, int id);
+long fb_bdf_group_index(const fbBdfDeck *deck, const char *name);
+
+/* FNV-1a 64-bit hash, continued from h (start with FB_FNV1A_INIT). */
+#define FB_FNV1A_INIT 0xcbf29ce484222325ULL
+uint64_t fb_fnv1a(uint64_t h, const void *data, size_t n);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,43 @@
+/* Normal modes of an FE model with LAPACKE: free-free (six rigid modes found and kept apart,
+ * error if not six) or constrained, mass-normalised, orthogonality checked; and Craig-Bampton
+ * reduction with interface nodes, orthonormalised by the secondary eigenproblem. */
+#ifndef FLEXBODY_MODES_H
+#define FLEXBODY_MODES_H
+
+#include "flexbody/fe.h"
+#include "flexbody/modal.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct fbModesOptions {
+  size_t nmodes;       /* elastic modes wanted (free); fixed-interface modes (cb) [-] */
+  int free_free;       /* 1: expect exactly six rigid-body modes; 0: a constrained model */
+  double rigid_tol_hz; /* modes below this are rigid-body modes [Hz] (default 0.5) */
+  double shift_hz;     /* spectral shift of the solver [Hz] (default 10) */
+  const int *node_ids; /* nodes to keep shapes at (NULL: every grid) */
+  size_t nnode;        /* number of node_ids */
+  const int *interface_ids; /* Craig-Bampton interface nodes (all 6 DOFs) */
+  size_t ninterface;
+} fbModesOptions;
+
+fbModesOptions fb_modes_options_default(void);
+
+/* Lowest modes of (K, M): opt->nmodes elastic plus the rigid ones (free-free). */
+fbStatus fb_modes_solve(const fbFeModel *fe, const fbModesOptions *opt, fbModal **out,
+                        fbError *err);
+/* Craig-Bampton: opt->nmodes fixed-interface modes and the interface constraint modes; the
+ * reduced model's modes (secondary eigenproblem) with the six rigid ones first. */
+fbStatus fb_modes_craig_bampton(const fbFeModel *fe, const fbModesOptions *opt, fbModal **out,
+                                double *cutoff_hz, fbError *err);
+
+/* Lower-level: the lowest nwant eigenpairs of K x = lambda M x (dense, symmetric, M >= 0),
+ * lambda ascending (nwant), X mass-normalised columns (n x nwant, row-major). */
+fbStatus fb_eig_lowest(const double *K, const double *M, size_t n, size_t nwant,
+                       double shift, double *lambda, double *X, fbError *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,17 @@
+/* Internal pieces shared by the free-free and Craig-Bampton mode solvers. Not installed. */
+#ifndef FLEXBODY_MODES_INTERNAL_H
+#define FLEXBODY_MODES_INTERNAL_H
+
+#include <stdio.h>
+
+#include "flexbody/modes.h"
+
+/* Build the modal model from m eigenpairs (lambda, X n x m row-major, nrigid first). */
+fbStatus fb_modes_pack(const fbFeModel *fe, const fbModesOptions *o, const double *lambda,
+                       const double *X, size_t m, size_t nrigid, const char *method,
+                       fbModal **out, fbError *err);
+/* Count rigid modes below o->rigid_tol_hz; an error unless 6 (free-free) or 0. */
+fbStatus fb_modes_rigid_count(const double *lambda, size_t m, const fbModesOptions *o,
+                              size_t *nrigid, fbError *err);
+
+#endif

@@ -1,0 +1,204 @@
+/* Normal modes by dense LAPACKE: the lowest eigenpairs of K x = lambda M x from the shifted,
+ * inverted problem M x = mu (K + s M) x (B = K + s M is positive definite for a free body and
+ * tolerates massless DOFs; lambda = 1/mu - s), rigid modes counted, mass normalisation and
+ * orthogonality checks, shapes expanded to the nodes. */
+#include <cblas.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "modes_internal.h"
+
+static const double fb_two_pi = 6.28318530717958647692;
+
+fbModesOptions fb_modes_options_default(void) {
+  fbModesOptions o;
+  memset(&o, 0, sizeof o);
+  o.nmodes = 20;
+  o.free_free = 1;
+  o.rigid_tol_hz = 0.5;
+  o.shift_hz = 10.0;
+  return o;
+}
+
+double fb_modal_default_zeta(double f) { return f < 100.0 ? 0.01 : (f < 1000.0 ? 0.10 : 1.0); }
+
+fbStatus fb_eig_lowest(const double *K, const double *M, size_t n, size_t nwant, double shift,
+                       double *lambda, double *X, fbError *err) {
+  if (nwant == 0 || nwant > n)
+    return fb_error_set(err, FB_ERR_INPUT, "asked for %zu modes of a %zu-DOF model", nwant, n);
+  double *A = malloc(n * n * sizeof *A), *B = malloc(n * n * sizeof *B);
+  double *w = malloc(n * sizeof *w), *Z = malloc(n * nwant * sizeof *Z);
+  lapack_int *ifail = malloc(n * sizeof *ifail);
+  fbStatus st = FB_OK;
+  if (!A || !B || !w || !Z || !ifail) {
+    st = fb_error_set(err, FB_ERR_NOMEM, "out of memory for a %zu-DOF eigenproblem", n);
+    goto done;
+  }
+  for (size_t i = 0; i < n * n; i++) A[i] = M[i], B[i] = K[i] + shift * M[i];
+  lapack_int nfound = 0, N = (lapack_int)n;
+  lapack_int info = LAPACKE_dsygvx(LAPACK_COL_MAJOR, 1, 'V', 'I', 'L', N, A, N, B, N, 0.0, 0.0,
+                                   N - (lapack_int)nwant + 1, N, 0.0, &nfound, w, Z, N, ifail);
+  if (info > N) {
+    st = fb_error_set(err, FB_ERR_NUMERIC, "eigen solution: K + s M is not positive definite "
+                      "(a mechanism or negative stiffness; LAPACK info %d)", (int)info);
+    goto done;
+  }
+  if (info != 0 || nfound != (lapack_int)nwant) {
+    st = fb_error_set(err, FB_ERR_SOLVER, "eigen solution failed (LAPACKE_dsygvx info %d, %d "
+                      "of %zu found)", (int)info, (int)nfound, nwant);
+    goto done;
+  }
+  /* mu ascending -> lambda ascending from the last column; z^T B z = 1, z^T M z = mu. */
+  for (size_t j = 0; j < nwant; j++) {
+    size_t c = nwant - 1 - j;
+    double mu = w[c];
+    if (!(mu > 1e-300)) {
+      st = fb_error_set(err, FB_ERR_NUMERIC, "only %zu modes with mass (asked for %zu)", j,
+                        nwant);
+      goto done;
+    }
+    lambda[j] = 1.0 / mu - shift;
+    double s = 1.0 / sqrt(mu);
+    for (size_t i = 0; i < n; i++) X[i * nwant + j] = Z[c * n + i] * s;
+  }
+done:
+  free(A);
+  free(B);
+  free(w);
+  free(Z);
+  free(ifail);
+  return st;
+}
+
+/* Orthogonality residuals of X (n x m, row-major) against M and K. */
+static void fb_ortho(const fbFeModel *fe, const double *X, size_t m, const double *lambda,
+                     fbModal *out, fbError *err) {
+  size_t n = fe->n;
+  double *T = malloc(n * m * sizeof *T), *G = malloc(m * m * sizeof *G);
+  if (!T || !G) {
+    fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+    free(T), free(G);
+    out->ortho_mass = out->ortho_stiff = NAN;
+    return;
+  }
+  double lmax = 0;
+  for (size_t j = 0; j < m; j++) lmax = fmax(lmax, fabs(lambda[j]));
+  for (int pass = 0; pass < 2; pass++) {
+    const double *A = pass ? fe->K : fe->M;
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)m, (int)n, 1.0, A,
+                (int)n, X, (int)m, 0.0, T, (int)m);
+    cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)m, (int)m, (int)n, 1.0, X,
+                (int)m, T, (int)m, 0.0, G, (int)m);
+    double r = 0;
+    for (size_t i = 0; i < m; i++)
+      for (size_t j = 0; j < m; j++) {
+        double ref = i == j ? (pass ? lambda[i] : 1.0) : 0.0;
+        r = fmax(r, fabs(G[i * m + j] - ref) / (pass ? (lmax > 0 ? lmax : 1.0) : 1.0));
+      }
+    if (pass) out->ortho_stiff = r;
+    else out->ortho_mass = r;
+    if (pass) break;
+    /* rigid coupling D^T M phi of the elastic modes (T holds M X) */
+    double rc = 0;
+    for (size_t j = out->nrigid; j < m; j++)
+      for (int p = 0; p < 6; p++) {
+        double s = 0;
+        for (size_t i = 0; i < n; i++) {
+          const double *x = &fe->xyz[3 * (size_t)fe->dof_grid[i]];
+          int c = fe->dof_comp[i] - 1;
+          double D = c == p ? 1.0 : 0.0; /* row of the rigid motion p at this DOF */
+          if (c < 3 && p >= 3) {
+            int a = p - 3; /* u_c = (theta_a e_a x x)_c */
+            if (c == 0) D = a == 1 ? x[2] : (a == 2 ? -x[1] : 0.0);
+            if (c == 1) D = a == 2 ? x[0] : (a == 0 ? -x[2] : 0.0);
+            if (c == 2) D = a == 0 ? x[1] : (a == 1 ? -x[0] : 0.0);
+          }
+          s += D * T[i * m + j];
+        }
+        rc = fmax(rc, fabs(s));
+      }
+    out->rigid_coupling = rc;
+  }
+  free(T);
+  free(G);
+}
+
+fbStatus fb_modes_pack(const fbFeModel *fe, const fbModesOptions *o, const double *lambda,
+                       const double *X, size_t m, size_t nrigid, const char *method,
+                       fbModal **out, fbError *err) {
+  size_t nnode = o->node_ids ? o->nnode : fe->ngrid;
+  fbModal *md = fb_modal_alloc(nrigid, m - nrigid, nnode, err);
+  if (!md) return err->status;
+  snprintf(md->method, sizeof md->method, "%s", method);
+  md->mass = fe->mass;
+  md->checksum = fe->checksum;
+  long *gi = malloc((nnode + 1) * sizeof *gi);
+  double *x = malloc((fe->n + 1) * sizeof *x), *u = malloc(6 * fe->ngrid * sizeof *u);
+  if (!gi || !x || !u) {
+    free(gi), free(x), free(u), fb_modal_free(md);
+    return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  }
+  for (size_t k = 0; k < nnode; k++) {
+    gi[k] = o->node_ids ? fb_fe_grid_index(fe, o->node_ids[k]) : (long)k;
+    if (gi[k] < 0) {
+      int id = o->node_ids[k];
+      free(gi), free(x), free(u), fb_modal_free(md);
+      return fb_error_set(err, FB_ERR_INPUT, "node %d is not a grid of the model", id);
+    }
+    md->node_id[k] = fe->grid_id[gi[k]];
+    memcpy(&md->xyz[3 * k], &fe->xyz[3 * (size_t)gi[k]], 3 * sizeof(double));
+  }
+  for (size_t j = 0; j < m; j++) {
+    double f = j < nrigid ? 0.0 : sqrt(fmax(lambda[j], 0.0)) / fb_two_pi;
+    md->freq_hz[j] = f;
+    md->zeta[j] = j < nrigid ? 0.0 : fb_modal_default_zeta(f);
+    for (size_t i = 0; i < fe->n; i++) x[i] = X[i * m + j];
+    fb_fe_expand(fe, x, u);
+    for (size_t k = 0; k < nnode; k++)
+      memcpy(&md->phi[(j * nnode + k) * 6], &u[6 * (size_t)gi[k]], 6 * sizeof(double));
+  }
+  fb_ortho(fe, X, m, lambda, md, err);
+  free(gi), free(x), free(u);
+  *out = md;
+  return FB_OK;
+}
+
+/* Count the rigid modes (lambda below the tolerance) and check against the expectation. */
+fbStatus fb_modes_rigid_count(const double *lambda, size_t m, const fbModesOptions *o,
+                              size_t *nrigid, fbError *err) {
+  double tol = fb_two_pi * o->rigid_tol_hz;
+  size_t k = 0;
+  while (k < m && lambda[k] < tol * tol) k++;
+  size_t want = o->free_free ? 6 : 0;
+  if (k != want)
+    return fb_error_set(err, FB_ERR_NUMERIC, "%zu modes below %g Hz where %zu rigid-body "
+                        "modes were expected (%s)", k, o->rigid_tol_hz, want,
+                        k > want ? "a mechanism or an unconnected part" :
+                                   "the model is constrained; use a free-free model");
+  *nrigid = k;
+  return FB_OK;
+}
+
+fbStatus fb_modes_solve(const fbFeModel *fe, const fbModesOptions *opt, fbModal **out,
+                        fbError *err) {
+  FB_ASSERT(fe && out);
+  *out = NULL;
+  fbModesOptions o = opt ? *opt : fb_modes_options_default();
+  size_t want = o.nmodes + (o.free_free ? 6 : 0);
+  if (want > fe->n) want = fe->n;
+  double *lambda = malloc(want * sizeof *lambda), *X = malloc(fe->n * want * sizeof *X);
+  if (!lambda || !X) {
+    free(lambda), free(X);
+    return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  }
+  double s = fb_two_pi * o.shift_hz;
+  fbStatus st = fb_eig_lowest(fe->K, fe->M, fe->n, want, s * s, lambda, X, err);
+  size_t nr = 0;
+  if (st == FB_OK) st = fb_modes_rigid_count(lambda, want, &o, &nr, err);
+  if (st == FB_OK) st = fb_modes_pack(fe, &o, lambda, X, want, nr, "free", out, err);
+  free(lambda);
+  free(X);
+  return st;
+}

@@ -1,0 +1,175 @@
+/* Tests of flexbody/bdf_lex.c: free, small and large field, continuations, implicit-exponent
+ * reals, INCLUDE, executive/case control, $GROUP comments, located errors. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "flexbody/bdf.h"
+
+static fbBdfDeck *parse_ok(const char *text) {
+  fbBdfDeck *d = NULL;
+  fbError err;
+  fb_error_clear(&err);
+  fbStatus st = fb_bdf_read_string(text, "t.bdf", NULL, &d, &err);
+  if (st != FB_OK) print_message("unexpected error: %s\n", err.msg);
+  assert_int_equal(st, FB_OK);
+  return d;
+}
+
+static void parse_fails(const char *text, const char *needle) {
+  fbBdfDeck *d = NULL;
+  fbError err;
+  fb_error_clear(&err);
+  assert_int_equal(fb_bdf_read_string(text, "t.bdf", NULL, &d, &err), FB_ERR_INPUT);
+  assert_null(d);
+  if (!strstr(err.msg, needle)) print_message("message '%s' lacks '%s'\n", err.msg, needle);
+  assert_non_null(strstr(err.msg, needle));
+}
+
+/* The same two grids and bar in free, small and large field give the same deck. */
+static void test_field_formats(void **state) {
+  (void)state;
+  const char *small = "GRID           1       0     0.0     0.0     0.0\n"
+                      "GRID           2           1.5-1     2.0 -3.25+1\n"
+                      "CBAR          10       1       1       2     0.0     1.0     0.0\n"
+                      "PBAR           1       1     2.0     3.0     4.0     5.0\n"
+                      "MAT1           1  2.1+11             0.3  7850.0\n";
+  const char *free_ = "GRID,1,0,0.0,0.0,0.0\nGRID,2,,.15,2.,-32.5\nCBAR,10,1,1,2,0.,1.,0.\n"
+                      "PBAR,1,1,2.,3.,4.,5.\nMAT1,1,2.1e11,,0.3,7850.\n";
+  const char *large = "GRID*                  1               0             0.0             0.0\n"
+                      "*                    0.0\n"
+                      "GRID*                  2                          1.5D-1             2.0\n"
+                      "*                -3.25+1\n"
+                      "CBAR          10       1       1       2     0.0     1.0     0.0\n"
+                      "PBAR           1       1     2.0     3.0     4.0     5.0\n"
+                      "MAT1           1  2.1+11             0.3  7850.0\n";
+  const char *texts[3] = {small, free_, large};
+  for (int k = 0; k < 3; k++) {
+    fbBdfDeck *d = parse_ok(texts[k]);
+    assert_int_equal(d->ngrid, 2);
+    assert_int_equal(d->grids[1].id, 2);
+    assert_true(d->grids[1].x[0] == 0.15 && d->grids[1].x[1] == 2.0 && d->grids[1].x[2] == -32.5);
+    assert_int_equal(d->nbeam, 1);
+    assert_int_equal(d->beams[0].gb, 2);
+    assert_true(d->beams[0].v[1] == 1.0);
+    assert_true(d->mats[0].E == 2.1e11);
+    assert_true(fabs(d->mats[0].G - 2.1e11 / 2.6) < 1.0);
+    fb_bdf_free(d);
+  }
+}
+
+static void test_continuations(void **state) {
+  (void)state;
+  /* '+' markers, a blank-first-field continuation, and a free-field continuation */
+  const char *t = "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,3,,2.,0.,0.\n"
+                  "CONM2          1       1       0     2.0     0.1                     +C1\n"
+                  "+C1         1.0             2.0                     3.0\n"
+                  "RBE2           5       1  123456       2\n"
+                  "                3\n"
+                  "CONM2,2,2,,1.0\n,4.0,,5.0,,,6.0\n";
+  fbBdfDeck *d = parse_ok(t);
+  assert_int_equal(d->nconm2, 2);
+  assert_true(d->conm2s[0].m == 2.0 && d->conm2s[0].off[0] == 0.1);
+  assert_true(d->conm2s[0].inertia[0] == 1.0 && d->conm2s[0].inertia[2] == 2.0);
+  assert_true(d->conm2s[0].inertia[5] == 3.0);
+  assert_true(d->conm2s[1].inertia[0] == 4.0 && d->conm2s[1].inertia[5] == 6.0);
+  assert_int_equal(d->rbe2s[0].ndep, 2);
+  assert_int_equal(d->rbe2s[0].dep[1], 3);
+  fb_bdf_free(d);
+}
+
+static void test_reals(void **state) {
+  (void)state;
+  const char *t = "GRID,1,,2.59-3,1.+7,-1.5D2\nGRID,2,,.5,5.,-2.E-2\n";
+  fbBdfDeck *d = parse_ok(t);
+  assert_true(d->grids[0].x[0] == 2.59e-3 && d->grids[0].x[1] == 1e7);
+  assert_true(d->grids[0].x[2] == -150.0);
+  assert_true(d->grids[1].x[0] == 0.5 && d->grids[1].x[1] == 5.0 && d->grids[1].x[2] == -0.02);
+  fb_bdf_free(d);
+  parse_fails("GRID,1,,1.2.3\n", "t.bdf:1:9: GRID field 4 (X): expected a real number, found '1.2.3'");
+}
+
+static void test_control_and_groups(void **state) {
+  (void)state;
+  const char *t = "SOL 103\nCEND\nTITLE = x\nSPCFORCES = ALL\nSPC = 7\nMETHOD(STRUCTURE) = 3\n"
+                  "BEGIN BULK\nGRID,1,,0.,0.,0.\n$GROUP STRUT_FL\nGRID,2,,1.,0.,0.\n"
+                  "CELAS2,1,10.,1,1,2,1\n$ END GROUP\nCELAS2,2,10.,1,2,2,2\nENDDATA\nGARBAGE\n";
+  fbBdfDeck *d = parse_ok(t);
+  assert_int_equal(d->case_spc, 7);
+  assert_int_equal(d->case_method, 3);
+  assert_int_equal(d->ngroup, 1);
+  assert_string_equal(d->groups[0].name, "STRUT_FL");
+  assert_int_equal(d->springs[0].group, 0);
+  assert_int_equal(d->springs[1].group, -1);
+  assert_int_equal(fb_bdf_group_index(d, "strut_fl"), 0);
+  fb_bdf_free(d);
+  parse_fails("$GROUP A\nGRID,1\n", "$GROUP A is not closed");
+  parse_fails("$END GROUP\n", "t.bdf:1:1: $END GROUP without an open $GROUP");
+}
+
+static void write_file(const char *path, const char *text) {
+  FILE *fp = fopen(path, "w");
+  assert_non_null(fp);
+  fputs(text, fp);
+  fclose(fp);
+}
+
+static void test_include(void **state) {
+  (void)state;
+  char dir[512], sub[600], top[700], inc[700], inc2[700];
+  snprintf(dir, sizeof dir, "%s/test_bdf_lex", FR_BINARY_DIR);
+  snprintf(sub, sizeof sub, "%s/sub", dir);
+  mkdir(dir, 0777);
+  mkdir(sub, 0777);
+  snprintf(top, sizeof top, "%s/top.bdf", dir);
+  snprintf(inc, sizeof inc, "%s/a.blk", sub);
+  snprintf(inc2, sizeof inc2, "%s/b.blk", sub);
+  write_file(top, "CEND\nBEGIN BULK\nGRID,1,,0.,0.,0.\nINCLUDE 'sub/a.blk'\nENDDATA\n");
+  write_file(inc, "GRID,2,,1.,0.,0.\nINCLUDE 'b.blk'\n");
+  write_file(inc2, "$ comment\nGRID,3,,2.,0.,0.\n");
+  fbBdfDeck *d = NULL;
+  fbError err;
+  assert_int_equal(fb_bdf_read(top, &d, &err), FB_OK);
+  assert_int_equal(d->ngrid, 3);
+  uint64_t c1 = d->checksum;
+  fb_bdf_free(d);
+  write_file(inc2, "$ comment\nGRID,3,,2.,0.,0.\nGRID,4,,2.,0.,x\n");
+  assert_int_equal(fb_bdf_read(top, &d, &err), FB_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "sub/b.blk:3:"));
+  write_file(inc2, "GRID,3,,2.,0.,1.\n");
+  assert_int_equal(fb_bdf_read(top, &d, &err), FB_OK);
+  assert_true(d->checksum != c1); /* the checksum covers included files */
+  fb_bdf_free(d);
+  write_file(inc, "GRID,2,,1.,0.,0.\nINCLUDE 'missing.blk'\n");
+  assert_int_equal(fb_bdf_read(top, &d, &err), FB_ERR_IO);
+  assert_non_null(strstr(err.msg, "a.blk:2:1: INCLUDE:"));
+}
+
+static void test_errors(void **state) {
+  (void)state;
+  parse_fails("GRID,1,,0.,0.,0.\nCQUAD4,1,1,1,2,3,4\n",
+              "t.bdf:2:1: unsupported bulk data card 'CQUAD4'");
+  parse_fails("+CONT   1.0\n", "t.bdf:1:1: continuation line without a card");
+  parse_fails("GRID,1,,0.,0.,0.\nGRID,1,,1.,0.,0.\n", "GRID 1 defined twice");
+  parse_fails("CBAR,1,1,1,2,0.,1.,0.\n", "CBAR GA: grid 1 is not defined");
+  parse_fails("GRID,1,,0.,0.,0.,,7\n", "GRID field 8 (PS): expected DOF digits");
+  parse_fails("GRID    1.5\n", "t.bdf:1:9: GRID field 2 (ID): expected an integer, found '1.5'");
+  /* a truncated CBAR (orientation missing) */
+  parse_fails("GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nCBAR,1,1,1,2\n",
+              "t.bdf:3:1: CBAR field 6 (X): expected a real number, found 'blank'");
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_field_formats), cmocka_unit_test(test_continuations),
+      cmocka_unit_test(test_reals),         cmocka_unit_test(test_control_and_groups),
+      cmocka_unit_test(test_include),       cmocka_unit_test(test_errors),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
