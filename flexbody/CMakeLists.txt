@@ -10,6 +10,12 @@ add_library(flexbody
   fe_assemble.c
   modes_solve.c
   modal_core.c
+  beam_model.c
+  beam_exact.c
+  beam_fe.c
+  beam_forced.c
+  beam_newmark.c
+  beam_study.c
 )
 target_include_directories(flexbody PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -11,12 +11,33 @@ function(fr_add_test name)
 endfunction()
 
 fr_add_test(test_base test_base.c)
-fr_add_test(test_bdf_lex test_bdf_lex.c)
-fr_add_test(test_modes_solve test_modes_solve.c)
+fr_add_test(test_beam_exact test_beam_exact.c)
+fr_add_test(test_beam_fe test_beam_fe.c)
+fr_add_test(test_beam_model test_beam_model.c)
+fr_add_test(test_beam_forced test_beam_forced.c)
+fr_add_test(test_beam_newmark test_beam_newmark.c)
+fr_add_test(test_beam_study test_beam_study.c)
+fr_add_test(test_output test_output.c)
+target_link_libraries(test_output PRIVATE PkgConfig::JANSSON)
+fr_add_test(test_metrics_weighting test_metrics_weighting.c)
+fr_add_test(test_metrics test_metrics.c)
+fr_add_test(test_spectrum test_spectrum.c)
+fr_add_test(test_cli_metrics test_cli_metrics.c)
+target_link_libraries(test_cli_metrics PRIVATE PkgConfig::JANSSON)
+add_dependencies(test_cli_metrics flexride_cli)
 fr_add_test(test_config test_config.c)
 target_link_libraries(test_config PRIVATE PkgConfig::JANSSON PkgConfig::FYAML)
+fr_add_test(test_bdf_lex test_bdf_lex.c)
+fr_add_test(test_modes_solve test_modes_solve.c)
 
 # The installed package (CMake config and pkg-config) serves an outside ODE program.
 add_test(NAME install_consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/check_install.sh
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+
+# The rigid vehicle: roads, tires, force elements, corners, assembly, run.
+foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 road_csv
+           tire_cam tire_point tire_model
+           force_spring force_damper force_stop force_bushing force_arb)
+  fr_add_test(test_${_t} test_${_t}.c)
+endforeach()
