@@ -8,6 +8,13 @@ add_library(flexride
   metrics_weighting.c
   metrics.c
   spectrum.c
+  road_track.c road_flat.c road_bar.c road_impulse.c road_ramp.c road_pothole.c
+  road_iso8608.c road_csv.c
+  tire_model.c tire_cam.c tire_point.c
+  force_spring.c force_damper.c force_stop.c force_bushing.c force_arb.c
+  corner_macpherson.c corner_strut_rear.c vehicle_corner.c vehicle_load.c
+  vehicle_build.c vehicle_step.c sim_contact.c sim_tire.c sim_suspension.c sim_world.c
+  sim_settle.c
 )
 target_include_directories(flexride
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

@@ -1,0 +1,13 @@
+/* 6-axis linear bushing: stiffness and damping per axis (x y z translation, rx ry rz small
+ * rotation) in the bushing frame. The top mounts are bushings between strut rod and chassis. */
+#include "vehicle_internal.h"
+
+void fr_bushing_load(const frBushingModel *b, const double d[6], const double w[6], double f[6]) {
+  for (int k = 0; k < 6; k++) f[k] = -(b->k[k] * d[k] + b->c[k] * w[k]);
+}
+
+frStatus fr_bushing_read(frCfg m, frBushingModel *b, frError *err) {
+  frStatus st;
+  if ((st = fr_cfg_reals(m, "stiffness", FR_REQUIRED, 6, FR_BOUND_NONNEG, b->k, err))) return st;
+  return fr_cfg_reals(m, "damping", FR_REQUIRED, 6, FR_BOUND_NONNEG, b->c, err);
+}

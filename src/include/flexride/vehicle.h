@@ -1,0 +1,118 @@
+/* The rigid vehicle on ODE, as a plugin: load a vehicle model (chassis, four strut corners,
+ * force elements, tires) and a road from YAML, build the vehicle into a caller's dWorldID,
+ * compute and apply its forces, step; and the scripted run (settle, drive, record, report).
+ * Frames: ISO 8855 (x forward, y left, z up), origin on the ground below the front axle. */
+#ifndef FLEXRIDE_VEHICLE_H
+#define FLEXRIDE_VEHICLE_H
+
+#include <ode/ode.h>
+#include <stddef.h>
+
+#include "flexride/flexride.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- road ---- */
+typedef struct frRoad frRoad; /* per-track road profiles (immutable after building) */
+typedef struct frRoadFeatureSpec frRoadFeatureSpec;
+
+#define FR_TRACK_LEFT 0
+#define FR_TRACK_RIGHT 1
+
+/* Height of track (FR_TRACK_LEFT/RIGHT) at x [m] [m]. */
+double fr_road_height(const frRoad *road, int track, double x);
+/* Lateral position of a track [m]. */
+double fr_road_track_y(const frRoad *road, int track);
+void fr_road_free(frRoad *road);
+
+/* ---- vehicle model (immutable, loaded once) ---- */
+typedef struct frVehicleModel frVehicleModel;
+
+/* Load a vehicle file (and the corner files it names). overrides: "key=value" strings applied
+ * to the vehicle file, NULL-terminated list or NULL. Errors: file:line:col: key: ... */
+frStatus fr_vehicle_model_load(const char *path, const char *const *overrides,
+                               frVehicleModel **out, frError *err);
+void fr_vehicle_model_free(frVehicleModel *m);
+/* Total mass of all bodies [kg]. */
+double fr_vehicle_model_mass(const frVehicleModel *m);
+/* Corner names "FL" "FR" "RL" "RR". */
+const char *fr_corner_name(int corner);
+
+/* ---- the vehicle on ODE (mutable) ---- */
+typedef struct frVehicle frVehicle;
+
+/* Body points: the top mounts (ids 0..3, corners FL FR RL RR) and the measurement points
+ * (ids 4..). The rigid default gives pose o r0; a flexible body replaces it with
+ * pose o (r0 + Phi q). r0 is in the chassis body frame (origin at the chassis CG). */
+typedef void (*frBodyPointFn)(const frVehicle *v, int id, const double r0[3], double pos[3],
+                              double vel[3], void *user);
+#define FR_MOUNT_COUNT 4
+
+/* Build the vehicle into world (bodies and joints; gravity is the caller's). The chassis is
+ * placed with the vehicle frame on the world frame, displaced by offset[3] (may be NULL). */
+frStatus fr_vehicle_build(const frVehicleModel *m, dWorldID world, const double offset[3],
+                          frVehicle **out, frError *err);
+void fr_vehicle_destroy(frVehicle *v);
+dBodyID fr_vehicle_chassis(const frVehicle *v);
+void fr_vehicle_set_body_point_fn(frVehicle *v, frBodyPointFn fn, void *user);
+/* Number of measurement points and their names (driver_seat, rear_seat, steering_wheel, floor). */
+size_t fr_vehicle_point_count(const frVehicle *v);
+const char *fr_vehicle_point_name(const frVehicle *v, size_t i);
+/* World position and velocity of body point id (mount 0..3 or 4 + measurement index). */
+void fr_vehicle_body_point(const frVehicle *v, int id, double pos[3], double vel[3]);
+
+/* Give every body the forward speed v [m/s] along the chassis x axis (wheels spinning). */
+void fr_vehicle_set_speed(frVehicle *v, double speed);
+/* Drive torque per corner [N m] about the wheel spin axis (reaction on the chassis). */
+void fr_vehicle_set_drive_torque(frVehicle *v, int corner, double torque);
+/* Scale of all damper forces (1 normal, 0 off), for free-decay checks. */
+void fr_vehicle_set_damper_scale(frVehicle *v, double scale);
+
+/* Per-corner results of the last fr_vehicle_forces call. */
+typedef struct frCornerOut {
+  double tire_force[3];   /* tire force on the wheel, world frame [N] */
+  double tire_fz;         /* tire normal load [N] */
+  double road_height;     /* effective road height under the wheel [m] */
+  double road_slope;      /* effective road slope dz/dx [-] */
+  double spring_force;    /* spring force, compression positive [N] */
+  double damper_force;    /* damper force, extension positive [N] */
+  double stop_force;      /* bump (+) and rebound (-) stop force [N] */
+  double strut_force;     /* top mount force along the strut axis, compression + [N] */
+  double strut_length;    /* spring seat distance [m] */
+  double travel;          /* suspension travel, compression + from design [m] */
+  double mount_force[3];  /* top mount force on the chassis (body side), world frame [N] */
+  double mount_torque[3]; /* top mount torque on the chassis, world frame [N m] */
+} frCornerOut;
+
+/* Compute all force elements and tire forces at time t [s] for a step h [s] (tire
+ * relaxation states advance by h) and add them to the ODE bodies. Does not step the world. */
+frStatus fr_vehicle_forces(frVehicle *v, const frRoad *road, double t, double h, frError *err);
+/* fr_vehicle_forces, dWorldStep(world, h), and a check that the state stayed finite and
+ * bounded (FR_ERR_DIVERGED naming the body and the time). */
+frStatus fr_vehicle_step(frVehicle *v, const frRoad *road, double t, double h, frError *err);
+const frCornerOut *fr_vehicle_corner_out(const frVehicle *v, int corner);
+
+/* Settle to static equilibrium at rest: steps with velocity damping on every body until all
+ * body speeds stay below tol [m/s] for 0.1 s (at most t_max [s]); t_used gets the time. The
+ * corner results then hold the static loads. */
+frStatus fr_vehicle_settle(frVehicle *v, const frRoad *road, double h, double t_max, double tol,
+                           double *t_used, frError *err);
+
+/* Hold a corner quasi-statically: the chassis fixed to the world and the wheel centre of
+ * corner driven to dz [m] above its design height (on = 0 releases both). */
+frStatus fr_vehicle_corner_hold(frVehicle *v, int corner, int on, double dz, frError *err);
+
+/* ---- the run ---- */
+/* Run a scenario file: load, settle to static equilibrium at speed, step, write channels.csv,
+ * summary.json and PNG plots into out_dir. overrides apply to the scenario file ("k=v",
+ * NULL-terminated). progress (may be NULL) gets the fraction done. */
+typedef void (*frRunProgress)(double fraction, void *user);
+frStatus fr_run_scenario(const char *scenario_path, const char *const *overrides,
+                         const char *out_dir, frRunProgress progress, void *user, frError *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

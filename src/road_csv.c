@@ -1,0 +1,68 @@
+/* Road feature "measured": a measured profile from a CSV file with columns x[m], left[m]
+ * and right[m] (x ascending), added to the road between its first and last x. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "flexride/output.h"
+#include "vehicle_internal.h"
+
+static size_t fr_csv_breaks(const frRoadFeatureSpec *f, double y, double x0, double x1,
+                            double *out, size_t cap) {
+  (void)y, (void)x0, (void)x1;
+  if (!out) return f->mn;
+  if (cap < f->mn) return 0;
+  memcpy(out, f->mx, f->mn * sizeof *out);
+  return f->mn;
+}
+
+static double fr_csv_height(const frRoadFeatureSpec *f, double x, double y, int track) {
+  (void)y;
+  const double *z = f->mz + (size_t)track * f->mn;
+  if (x <= f->mx[0] || x >= f->mx[f->mn - 1]) return 0.0;
+  size_t lo = 0, hi = f->mn - 1;
+  while (hi - lo > 1) {
+    size_t mid = (lo + hi) / 2;
+    if (f->mx[mid] <= x) lo = mid; else hi = mid;
+  }
+  return z[lo] + (z[hi] - z[lo]) * (x - f->mx[lo]) / (f->mx[hi] - f->mx[lo]);
+}
+
+static frStatus fr_csv_take(frCfg c, frRoadFeatureSpec *f, const frTable *t, frError *err) {
+  int cx = fr_table_column(t, "x"), cl = fr_table_column(t, "left"),
+      cr = fr_table_column(t, "right");
+  if (cx < 0 || cl < 0 || cr < 0)
+    return fr_cfg_error(c, "file", err, "expected columns x[m], left[m], right[m] in %s",
+                        f->path);
+  if (t->nrow < 2)
+    return fr_cfg_error(c, "file", err, "expected at least 2 rows in %s, found %zu", f->path,
+                        t->nrow);
+  f->mn = t->nrow;
+  f->mx = malloc(t->nrow * sizeof *f->mx);
+  f->mz = malloc(2 * t->nrow * sizeof *f->mz);
+  if (!f->mx || !f->mz) return fr_error_set(err, FR_ERR_NOMEM, "measured road: out of memory");
+  for (size_t i = 0; i < t->nrow; i++) {
+    f->mx[i] = t->data[i * t->ncol + (size_t)cx];
+    f->mz[i] = t->data[i * t->ncol + (size_t)cl];
+    f->mz[t->nrow + i] = t->data[i * t->ncol + (size_t)cr];
+    if (i > 0 && !(f->mx[i] > f->mx[i - 1]))
+      return fr_cfg_error(c, "file", err, "expected x ascending in %s, found %g after %g at row %zu",
+                          f->path, f->mx[i], f->mx[i - 1], i + 2);
+  }
+  return FR_OK;
+}
+
+static frStatus fr_csv_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
+  frStatus st = fr_cfg_path(c, "file", FR_REQUIRED, f->path, sizeof f->path, err);
+  if (st != FR_OK) return st;
+  frTable t;
+  memset(&t, 0, sizeof t);
+  frError e2;
+  fr_error_clear(&e2);
+  if (fr_csv_read(f->path, &t, &e2) != FR_OK)
+    return fr_cfg_error(c, "file", err, "%s", e2.msg);
+  st = fr_csv_take(c, f, &t, err);
+  fr_table_free(&t);
+  return st;
+}
+
+const frRoadFeatureOps fr_road_csv_ops = {"measured", fr_csv_breaks, fr_csv_height, fr_csv_load};

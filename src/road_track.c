@@ -1,0 +1,127 @@
+/* Road tracks: the road features of a scenario summed into one piecewise-linear profile per
+ * wheel track (left, right), evaluated by position; and the scenario's "road:" list read
+ * through the feature table. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "vehicle_internal.h"
+
+static const frRoadFeatureOps *const fr_road_types[] = {
+    &fr_road_flat_ops, &fr_road_bar_ops,     &fr_road_impulse_ops, &fr_road_ramp_ops,
+    &fr_road_pothole_ops, &fr_road_iso8608_ops, &fr_road_csv_ops, NULL};
+
+static int fr_cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+size_t fr_road_segment(const frRoadTrack *t, double x) {
+  size_t lo = 0, hi = t->n - 1; /* invariant: x[lo] <= x < x[hi] when inside */
+  if (x <= t->x[0]) return 0;
+  if (x >= t->x[hi]) return t->n - 2;
+  while (hi - lo > 1) {
+    size_t mid = (lo + hi) / 2;
+    if (t->x[mid] <= x) lo = mid; else hi = mid;
+  }
+  return lo;
+}
+
+double fr_track_height(const frRoadTrack *t, double x) {
+  size_t i = fr_road_segment(t, x);
+  double x0 = t->x[i], x1 = t->x[i + 1];
+  if (x <= x0) return t->z[i];
+  if (x >= x1) return t->z[i + 1];
+  return t->z[i] + (t->z[i + 1] - t->z[i]) * (x - x0) / (x1 - x0);
+}
+
+double fr_road_height(const frRoad *road, int track, double x) {
+  return fr_track_height(&road->track[track], x);
+}
+
+double fr_road_track_y(const frRoad *road, int track) { return road->track[track].y; }
+
+void fr_road_free(frRoad *road) {
+  if (!road) return;
+  for (int k = 0; k < 2; k++) {
+    free(road->track[k].x);
+    free(road->track[k].z);
+  }
+  free(road);
+}
+
+/* One track: union of all break points, sorted, deduplicated; heights summed. */
+static frStatus fr_track_build(const frRoadFeatureSpec *feat, size_t n, int track, double y,
+                               double x0, double x1, frRoadTrack *t, frError *err) {
+  size_t cap = 2, used = 0;
+  for (size_t i = 0; i < n; i++) cap += feat[i].ops->breaks(&feat[i], y, x0, x1, NULL, 0);
+  double *x = malloc(cap * sizeof *x);
+  if (!x) return fr_error_set(err, FR_ERR_NOMEM, "road: out of memory (%zu points)", cap);
+  x[used++] = x0;
+  x[used++] = x1;
+  for (size_t i = 0; i < n; i++)
+    used += feat[i].ops->breaks(&feat[i], y, x0, x1, x + used, cap - used);
+  qsort(x, used, sizeof *x, fr_cmp_double);
+  size_t m = 0;
+  for (size_t i = 0; i < used; i++) {
+    if (x[i] < x0 || x[i] > x1) continue;
+    if (m > 0 && x[i] - x[m - 1] < 1e-9) continue;
+    x[m++] = x[i];
+  }
+  double *z = calloc(m, sizeof *z);
+  if (!z) {
+    free(x);
+    return fr_error_set(err, FR_ERR_NOMEM, "road: out of memory (%zu points)", m);
+  }
+  for (size_t j = 0; j < m; j++)
+    for (size_t i = 0; i < n; i++) z[j] += feat[i].ops->height(&feat[i], x[j], y, track);
+  t->n = m;
+  t->x = x;
+  t->z = z;
+  t->y = y;
+  return FR_OK;
+}
+
+frStatus fr_road_build(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
+                       double x1, frRoad **out, frError *err) {
+  *out = NULL;
+  if (!(x1 > x0))
+    return fr_error_set(err, FR_ERR_INPUT, "road: empty range [%g, %g] m", x0, x1);
+  frRoad *road = calloc(1, sizeof *road);
+  if (!road) return fr_error_set(err, FR_ERR_NOMEM, "road: out of memory");
+  frStatus st = fr_track_build(feat, n, FR_TRACK_LEFT, half_track, x0, x1, &road->track[0], err);
+  if (st == FR_OK)
+    st = fr_track_build(feat, n, FR_TRACK_RIGHT, -half_track, x0, x1, &road->track[1], err);
+  if (st != FR_OK) {
+    fr_road_free(road);
+    return st;
+  }
+  *out = road;
+  return FR_OK;
+}
+
+frStatus fr_road_load(frCfg seq, size_t n, frRoadFeatureSpec *feat, frError *err) {
+  const char *names[16];
+  size_t nt = 0;
+  for (; fr_road_types[nt]; nt++) names[nt] = fr_road_types[nt]->name;
+  names[nt] = NULL;
+  for (size_t i = 0; i < n; i++) {
+    frCfg item = fr_cfg_item(seq, i);
+    int type = 0;
+    frStatus st = fr_cfg_choice(item, "type", FR_REQUIRED, names, &type, err);
+    if (st != FR_OK) return st;
+    memset(&feat[i], 0, sizeof feat[i]);
+    feat[i].ops = fr_road_types[type];
+    st = feat[i].ops->load(item, &feat[i], err);
+    if (st != FR_OK) return st;
+  }
+  return FR_OK;
+}
+
+void fr_road_specs_free(frRoadFeatureSpec *feat, size_t n) {
+  for (size_t i = 0; i < n; i++) {
+    free(feat[i].mx);
+    free(feat[i].mz);
+    feat[i].mx = feat[i].mz = NULL;
+  }
+}

@@ -1,0 +1,125 @@
+/* Step stage "suspension forces": per corner the strut (spring, damper, bump and rebound
+ * stops between rod and knuckle along the strut), the top mount bushing between the rod and
+ * the chassis body point (its body-side load kept per mount), and the anti-roll bars. */
+#include <math.h>
+
+#include "vehicle_internal.h"
+
+/* Relative rotation vector of body b w.r.t. the chassis, chassis frame (small angles). */
+static void fr_rel_rotation(dBodyID chassis, dBodyID b, double th[3]) {
+  const dReal *Rc = dBodyGetRotation(chassis), *Rb = dBodyGetRotation(b);
+  double R[3][3]; /* Rc^T Rb; ODE matrices are 3x4 row-major */
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      R[i][j] = Rc[0 * 4 + i] * Rb[0 * 4 + j] + Rc[1 * 4 + i] * Rb[1 * 4 + j] +
+                Rc[2 * 4 + i] * Rb[2 * 4 + j];
+  th[0] = 0.5 * (R[2][1] - R[1][2]);
+  th[1] = 0.5 * (R[0][2] - R[2][0]);
+  th[2] = 0.5 * (R[1][0] - R[0][1]);
+}
+
+static void fr_to_chassis(dBodyID c, const double w[3], double out[3]) {
+  dVector3 r;
+  dBodyVectorFromWorld(c, w[0], w[1], w[2], r);
+  for (int k = 0; k < 3; k++) out[k] = r[k];
+}
+
+static void fr_top_mount(frVehicle *v, int i) {
+  const frCornerModel *c = &v->model->corner[i];
+  frCornerData *d = &v->c[i];
+  double pb[3], vb[3], pr[3], vr[3], dw[3], vw[3], dl[6], wl[6], f[6];
+  fr_vehicle_body_point(v, i, pb, vb);
+  fr_body_point_world(d->rod, d->r_top_rod, pr, vr);
+  const dReal *wr = dBodyGetAngularVel(d->rod), *wc = dBodyGetAngularVel(v->chassis);
+  double dwr[3];
+  for (int k = 0; k < 3; k++) {
+    dw[k] = pr[k] - pb[k];
+    vw[k] = vr[k] - vb[k];
+    dwr[k] = wr[k] - wc[k];
+  }
+  fr_to_chassis(v->chassis, dw, dl);
+  fr_to_chassis(v->chassis, vw, wl);
+  fr_rel_rotation(v->chassis, d->rod, dl + 3);
+  fr_to_chassis(v->chassis, dwr, wl + 3);
+  /* bushing frame: rows of v->R_mount[i] (z along the design strut axis) */
+  double db[6], wb[6], fc[6];
+  for (int r = 0; r < 6; r++) {
+    const double *row = v->R_mount[i][r % 3];
+    int o = r < 3 ? 0 : 3;
+    db[r] = row[0] * dl[o] + row[1] * dl[o + 1] + row[2] * dl[o + 2];
+    wb[r] = row[0] * wl[o] + row[1] * wl[o + 1] + row[2] * wl[o + 2];
+  }
+  fr_bushing_load(&c->top_mount, db, wb, f);
+  for (int r = 0; r < 6; r++) {
+    int o = r < 3 ? 0 : 3, a = r % 3;
+    fc[r] = v->R_mount[i][0][a] * f[o] + v->R_mount[i][1][a] * f[o + 1] + v->R_mount[i][2][a] * f[o + 2];
+  }
+  dVector3 F, T;
+  dBodyVectorToWorld(v->chassis, fc[0], fc[1], fc[2], F);
+  dBodyVectorToWorld(v->chassis, fc[3], fc[4], fc[5], T);
+  dBodyAddForceAtPos(d->rod, F[0], F[1], F[2], pr[0], pr[1], pr[2]);
+  dBodyAddTorque(d->rod, T[0], T[1], T[2]);
+  dBodyAddForceAtPos(v->chassis, -F[0], -F[1], -F[2], pb[0], pb[1], pb[2]);
+  dBodyAddTorque(v->chassis, -T[0], -T[1], -T[2]);
+  for (int k = 0; k < 3; k++) {
+    d->out.mount_force[k] = -F[k];
+    d->out.mount_torque[k] = -T[k];
+  }
+}
+
+void fr_vehicle_corner_forces(frVehicle *v, int i) {
+  const frCornerModel *c = &v->model->corner[i];
+  frCornerData *d = &v->c[i];
+  double pt[3], vt[3], pl[3], vl[3], e[3];
+  fr_body_point_world(d->rod, d->r_top_rod, pt, vt);
+  fr_body_point_world(d->knuckle, d->r_low_knuckle, pl, vl);
+  double L = sqrt((pt[0] - pl[0]) * (pt[0] - pl[0]) + (pt[1] - pl[1]) * (pt[1] - pl[1]) +
+                  (pt[2] - pl[2]) * (pt[2] - pl[2]));
+  for (int k = 0; k < 3; k++) e[k] = (pt[k] - pl[k]) / L;
+  double Ld = e[0] * (vt[0] - vl[0]) + e[1] * (vt[1] - vl[1]) + e[2] * (vt[2] - vl[2]);
+  double fs = fr_spring_force(&c->spring, L);
+  double fd = v->damper_scale * fr_damper_force(&c->damper, Ld);
+  double comp = c->strut_design - L;
+  double fb = fr_stop_force(&c->bump, comp, -Ld), fr = fr_stop_force(&c->rebound, -comp, Ld);
+  double fax = fs - fd + fb - fr; /* pushes rod and knuckle apart */
+  dBodyAddForceAtPos(d->rod, fax * e[0], fax * e[1], fax * e[2], pt[0], pt[1], pt[2]);
+  dBodyAddForceAtPos(d->knuckle, -fax * e[0], -fax * e[1], -fax * e[2], pl[0], pl[1], pl[2]);
+  d->out.spring_force = fs;
+  d->out.damper_force = fd;
+  d->out.stop_force = fb - fr;
+  d->out.strut_length = L;
+  d->out.travel = comp;
+  fr_top_mount(v, i);
+  d->out.strut_force = -(d->out.mount_force[0] * e[0] + d->out.mount_force[1] * e[1] +
+                         d->out.mount_force[2] * e[2]);
+}
+
+void fr_vehicle_arb_forces(frVehicle *v) {
+  for (int a = 0; a < 2; a++) {
+    if (!v->model->arb_on[a]) continue;
+    double dz[2], vz[2], p[2][3], up[3];
+    for (int s = 0; s < 2; s++) {
+      frCornerData *d = &v->c[2 * a + s];
+      double pv[3], pc[3], vc[3], rel[3], rl[3];
+      fr_body_point_world(d->lca, d->r_arb_lca, p[s], pv);
+      fr_body_point_world(v->chassis, v->r_arb_chassis[2 * a + s], pc, vc);
+      for (int k = 0; k < 3; k++) rel[k] = p[s][k] - pc[k], rl[k] = pv[k] - vc[k];
+      fr_to_chassis(v->chassis, rel, rel);
+      fr_to_chassis(v->chassis, rl, rl);
+      dz[s] = rel[2], vz[s] = rl[2];
+    }
+    double f = fr_arb_force(&v->model->arb[a], dz[0], dz[1], vz[0], vz[1]);
+    const dReal *R = dBodyGetRotation(v->chassis);
+    up[0] = R[2], up[1] = R[6], up[2] = R[10];
+    for (int s = 0; s < 2; s++) {
+      double fs = s == 0 ? f : -f;
+      dBodyAddForceAtPos(v->c[2 * a + s].lca, fs * up[0], fs * up[1], fs * up[2], p[s][0], p[s][1], p[s][2]);
+      dBodyAddForceAtPos(v->chassis, -fs * up[0], -fs * up[1], -fs * up[2], p[s][0], p[s][1], p[s][2]);
+    }
+  }
+}
+
+void fr_stage_suspension(frVehicle *v) {
+  for (int i = 0; i < FR_CORNER_COUNT; i++) fr_vehicle_corner_forces(v, i);
+  fr_vehicle_arb_forces(v);
+}

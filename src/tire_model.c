@@ -1,0 +1,125 @@
+/* Tire force element between a wheel body and the road: vertical force from the deflection
+ * over the effective road of the contact model (tire_cam.c, tire_point.c), normal to the
+ * effective road plane so an obstacle's slope gives a horizontal force; longitudinal and
+ * lateral forces from contact deflections with first-order relaxation (sigma du/dt + |Vx| u
+ * = -sigma V_s), friction-limited; rolling resistance. */
+#include <math.h>
+#include <string.h>
+
+#include "vehicle_internal.h"
+
+static const frTireOps *const fr_tire_types[] = {&fr_tire_cam_ops, &fr_tire_point_ops, NULL};
+
+const frTireOps *fr_tire_ops_find(const char *name) {
+  for (size_t i = 0; fr_tire_types[i]; i++)
+    if (!strcmp(fr_tire_types[i]->name, name)) return fr_tire_types[i];
+  return NULL;
+}
+
+double fr_tire_half_length(const frTireParams *p, double rho) {
+  if (rho <= 0.0) return 0.0;
+  double s = rho / p->r0;
+  return p->r0 * (p->q_ra2 * s + p->q_ra1 * sqrt(s));
+}
+
+void fr_tire_derive(frTireParams *p) {
+  double a_nom = fr_tire_half_length(p, p->fz_nom / p->cz);
+  p->a_e = p->ellips_length * p->r0;
+  p->b_e = p->ellips_height * p->r0;
+  p->c_e = p->ellips_order;
+  p->l_s = p->ellips_shift * a_nom;
+}
+
+static double fr_dot(const double a[3], const double b[3]) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+static void fr_cross(const double a[3], const double b[3], double c[3]) {
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* Longitudinal and lateral force from the relaxation states, friction-limited. */
+static void fr_tire_slip(const frTireParams *p, double fz, double vx, double vsx, double vsy,
+                         double h, frTireState *s, double *fx, double *fy) {
+  if (fz <= 0.0) {
+    s->ux = s->uy = 0.0;
+    *fx = *fy = 0.0;
+    return;
+  }
+  s->ux = (s->ux - h * vsx) / (1.0 + h * fabs(vx) / p->sigma_x);
+  s->uy = (s->uy - h * vsy) / (1.0 + h * fabs(vx) / p->sigma_y);
+  double lx = p->c_kappa * s->ux / p->sigma_x, ly = p->c_alpha * s->uy / p->sigma_y;
+  double mag = hypot(lx, ly), lim = p->mu * fz;
+  double scale = mag > 1e-12 ? lim * tanh(mag / lim) / mag : 1.0;
+  *fx = lx * scale;
+  *fy = ly * scale;
+}
+
+void fr_tire_force(const frTireParams *p, const frTireIn *in, double h, frTireState *s,
+                   frTireOut *out) {
+  double nn = sqrt(1.0 + in->slope * in->slope);
+  double n[3] = {-in->slope / nn, 0.0, 1.0 / nn};
+  double d = (in->wc[2] - in->height) * n[2];
+  double rho = p->r0 - d;
+  double rho_dot = -(in->vwc[2] - in->slope * in->vwc[0]) * n[2];
+  double fz = rho > 0.0 ? p->cz * rho + p->kz * rho_dot : 0.0;
+  if (fz < 0.0) fz = 0.0;
+  /* contact frame: lateral = spin axis in the road plane, longitudinal = lateral x normal */
+  double lat[3], lon[3], sn = fr_dot(in->spin, n);
+  for (int k = 0; k < 3; k++) lat[k] = in->spin[k] - sn * n[k];
+  double ln = sqrt(fr_dot(lat, lat));
+  for (int k = 0; k < 3; k++) lat[k] /= ln;
+  fr_cross(lat, n, lon);
+  double rl = p->r0 - (rho > 0.0 ? rho : 0.0), arm[3], w_x_r[3], vc[3];
+  for (int k = 0; k < 3; k++) {
+    out->point[k] = in->wc[k] - rl * n[k];
+    arm[k] = out->point[k] - in->wc[k];
+  }
+  fr_cross(in->omega, arm, w_x_r);
+  for (int k = 0; k < 3; k++) vc[k] = in->vwc[k] + w_x_r[k];
+  double vx = fr_dot(in->vwc, lon), fx, fy;
+  fr_tire_slip(p, fz, vx, fr_dot(vc, lon), fr_dot(vc, lat), h, s, &fx, &fy);
+  double frr = -p->f_rr * fz * tanh(vx / 0.5);
+  for (int k = 0; k < 3; k++) out->f[k] = fz * n[k] + (fx + frr) * lon[k] + fy * lat[k];
+  out->fz = fz;
+  out->fx = fx + frr;
+  out->fy = fy;
+  out->rho = rho;
+}
+
+/* Tire parameters from a "tire:" mapping; defaults follow the MF-Swift 205/60R15 set. */
+frStatus fr_tire_read(frCfg m, frTireParams *p, frError *err) {
+  static const char *const models[] = {"cam", "point", NULL};
+  int model = 0;
+  frStatus st = FR_OK;
+  p->kz = 150.0, p->width = 0.205, p->fz_nom = 4000.0, p->q_ra1 = 0.6715, p->q_ra2 = 0.7308;
+  p->ellips_shift = 0.8328, p->ellips_length = 1.4634, p->ellips_height = 0.9551;
+  p->ellips_order = 1.5257, p->c_kappa = 1.0e5, p->c_alpha = 8.0e4, p->sigma_x = 0.15;
+  p->sigma_y = 0.4, p->mu = 1.0, p->f_rr = 0.01;
+  struct { const char *key; double *v; frBound b; frNeed need; } keys[] = {
+      {"r0", &p->r0, FR_BOUND_POS, FR_REQUIRED},
+      {"vertical_stiffness", &p->cz, FR_BOUND_POS, FR_REQUIRED},
+      {"vertical_damping", &p->kz, FR_BOUND_NONNEG, FR_OPTIONAL},
+      {"width", &p->width, FR_BOUND_POS, FR_OPTIONAL},
+      {"fz_nominal", &p->fz_nom, FR_BOUND_POS, FR_OPTIONAL},
+      {"q_ra1", &p->q_ra1, FR_BOUND_POS, FR_OPTIONAL},
+      {"q_ra2", &p->q_ra2, FR_BOUND_NONNEG, FR_OPTIONAL},
+      {"ellips_shift", &p->ellips_shift, FR_BOUND_POS, FR_OPTIONAL},
+      {"ellips_length", &p->ellips_length, FR_BOUND_POS, FR_OPTIONAL},
+      {"ellips_height", &p->ellips_height, FR_BOUND_POS, FR_OPTIONAL},
+      {"ellips_order", &p->ellips_order, (frBound){1.0, 100.0, 1, 0}, FR_OPTIONAL},
+      {"slip_stiffness", &p->c_kappa, FR_BOUND_POS, FR_OPTIONAL},
+      {"cornering_stiffness", &p->c_alpha, FR_BOUND_POS, FR_OPTIONAL},
+      {"relaxation_long", &p->sigma_x, FR_BOUND_POS, FR_OPTIONAL},
+      {"relaxation_lat", &p->sigma_y, FR_BOUND_POS, FR_OPTIONAL},
+      {"friction", &p->mu, FR_BOUND_POS, FR_OPTIONAL},
+      {"rolling_resistance", &p->f_rr, FR_BOUND_NONNEG, FR_OPTIONAL},
+  };
+  if ((st = fr_cfg_choice(m, "model", FR_OPTIONAL, models, &model, err))) return st;
+  p->ops = model == 0 ? &fr_tire_cam_ops : &fr_tire_point_ops;
+  for (size_t i = 0; i < sizeof keys / sizeof keys[0] && st == FR_OK; i++)
+    st = fr_cfg_real(m, keys[i].key, keys[i].need, keys[i].b, keys[i].v, err);
+  if (st == FR_OK) fr_tire_derive(p);
+  return st;
+}

@@ -1,0 +1,158 @@
+/* Assembly of the vehicle on ODE from its model: the chassis and, per corner, lower arm,
+ * knuckle, strut rod and wheel bodies with their joints (arm revolute, ball joint, strut
+ * slider, tie rod or toe link as a fixed distance, wheel revolute), the body points of the
+ * chassis (top mounts, measurement points), and the rigid body-point function. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "vehicle_internal.h"
+
+static dBodyID fr_make_body(dWorldID w, const frBodyModel *b, const double off[3]) {
+  dBodyID id = dBodyCreate(w);
+  dMass m;
+  dMassSetZero(&m);
+  dMassSetParameters(&m, b->mass, 0, 0, 0, b->inertia[0], b->inertia[1], b->inertia[2], 0, 0, 0);
+  dBodySetMass(id, &m);
+  dBodySetPosition(id, b->cg[0] + off[0], b->cg[1] + off[1], b->cg[2] + off[2]);
+  return id;
+}
+
+static void fr_world_pt(const double p[3], const double off[3], double out[3]) {
+  for (int k = 0; k < 3; k++) out[k] = p[k] + off[k];
+}
+
+/* Local coordinates of world point p in body b. */
+static void fr_local(dBodyID b, const double p[3], double r[3]) {
+  dVector3 v;
+  dBodyGetPosRelPoint(b, p[0], p[1], p[2], v);
+  for (int k = 0; k < 3; k++) r[k] = v[k];
+}
+
+static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
+  const frCornerModel *c = &v->model->corner[i];
+  frCornerData *d = &v->c[i];
+  dWorldID w = v->world;
+  double hp[FR_HP_COUNT][3];
+  for (int k = 0; k < FR_HP_COUNT; k++) fr_world_pt(c->hp[k], off, hp[k]);
+  d->lca = fr_make_body(w, &c->lca, off);
+  d->knuckle = fr_make_body(w, &c->knuckle, off);
+  d->rod = fr_make_body(w, &c->rod, off);
+  d->wheel = fr_make_body(w, &c->wheel, off);
+  /* lower arm revolute about the two pivots */
+  d->j_lca = dJointCreateHinge(w, 0);
+  dJointAttach(d->j_lca, v->chassis, d->lca);
+  const double *pf = hp[FR_HP_LCA_FRONT], *pr = hp[FR_HP_LCA_REAR];
+  dJointSetHingeAnchor(d->j_lca, 0.5 * (pf[0] + pr[0]), 0.5 * (pf[1] + pr[1]), 0.5 * (pf[2] + pr[2]));
+  dJointSetHingeAxis(d->j_lca, pf[0] - pr[0], pf[1] - pr[1], pf[2] - pr[2]);
+  d->j_ball = dJointCreateBall(w, 0);
+  dJointAttach(d->j_ball, d->lca, d->knuckle);
+  const double *pb = hp[FR_HP_LCA_BALL];
+  dJointSetBallAnchor(d->j_ball, pb[0], pb[1], pb[2]);
+  /* strut: slider between the knuckle (tube) and the rod along the design strut axis */
+  const double *pt = hp[FR_HP_STRUT_TOP], *pl = hp[FR_HP_STRUT_LOWER];
+  d->j_slider = dJointCreateSlider(w, 0);
+  dJointAttach(d->j_slider, d->knuckle, d->rod);
+  dJointSetSliderAxis(d->j_slider, pt[0] - pl[0], pt[1] - pl[1], pt[2] - pl[2]);
+  /* tie rod or toe link: fixed distance between the body and the knuckle */
+  const double *pi = hp[FR_HP_LINK_INNER], *po = hp[FR_HP_LINK_OUTER];
+  d->j_link = dJointCreateDBall(w, 0);
+  dJointAttach(d->j_link, v->chassis, d->knuckle);
+  dJointSetDBallAnchor1(d->j_link, pi[0], pi[1], pi[2]);
+  dJointSetDBallAnchor2(d->j_link, po[0], po[1], po[2]);
+  /* wheel revolute about the spin axis */
+  const double *pw = hp[FR_HP_WHEEL_CENTRE];
+  d->j_wheel = dJointCreateHinge(w, 0);
+  dJointAttach(d->j_wheel, d->knuckle, d->wheel);
+  dJointSetHingeAnchor(d->j_wheel, pw[0], pw[1], pw[2]);
+  dJointSetHingeAxis(d->j_wheel, c->spin[0], c->spin[1], c->spin[2]);
+  fr_local(d->rod, pt, d->r_top_rod);
+  fr_local(d->knuckle, pl, d->r_low_knuckle);
+  fr_local(d->lca, hp[FR_HP_ARB_LINK], d->r_arb_lca);
+  fr_local(d->knuckle, pw, d->r_wc_knuckle);
+  fr_local(v->chassis, pt, v->r_mount[i]);
+  fr_local(v->chassis, hp[FR_HP_ARB_LINK], v->r_arb_chassis[i]);
+  /* top mount bushing frame: z along the strut, x towards the vehicle's front */
+  double z[3], x[3], L = 0;
+  for (int k = 0; k < 3; k++) z[k] = pt[k] - pl[k], L += z[k] * z[k];
+  L = sqrt(L);
+  for (int k = 0; k < 3; k++) z[k] /= L;
+  double zx = z[0];
+  for (int k = 0; k < 3; k++) x[k] = (k == 0 ? 1.0 : 0.0) - zx * z[k];
+  double nx = sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+  for (int k = 0; k < 3; k++) x[k] /= nx;
+  double y[3] = {z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]};
+  for (int k = 0; k < 3; k++) {
+    v->R_mount[i][0][k] = x[k];
+    v->R_mount[i][1][k] = y[k];
+    v->R_mount[i][2][k] = z[k];
+  }
+}
+
+void fr_body_point_world(dBodyID b, const double r[3], double p[3], double vel[3]) {
+  dVector3 q;
+  dBodyGetRelPointPos(b, r[0], r[1], r[2], q);
+  for (int k = 0; k < 3; k++) p[k] = q[k];
+  if (vel) {
+    dBodyGetRelPointVel(b, r[0], r[1], r[2], q);
+    for (int k = 0; k < 3; k++) vel[k] = q[k];
+  }
+}
+
+void fr_vehicle_rigid_point(const frVehicle *v, int id, const double r0[3], double pos[3],
+                            double vel[3], void *user) {
+  (void)id, (void)user;
+  fr_body_point_world(v->chassis, r0, pos, vel);
+}
+
+frStatus fr_vehicle_build(const frVehicleModel *m, dWorldID world, const double offset[3],
+                          frVehicle **out, frError *err) {
+  *out = NULL;
+  if (fr_check_ode(err) != FR_OK) return err->status;
+  frVehicle *v = calloc(1, sizeof *v);
+  if (!v) return fr_error_set(err, FR_ERR_NOMEM, "vehicle: out of memory");
+  v->model = m;
+  v->world = world;
+  if (offset) memcpy(v->offset, offset, sizeof v->offset);
+  v->point_fn = fr_vehicle_rigid_point;
+  v->damper_scale = 1.0;
+  v->chassis = fr_make_body(world, &m->chassis, v->offset);
+  for (int i = 0; i < FR_CORNER_COUNT; i++) fr_corner_build(v, i, v->offset);
+  for (size_t p = 0; p < m->npoint; p++) {
+    double q[3];
+    fr_world_pt(m->point[p].r, v->offset, q);
+    fr_local(v->chassis, q, v->r_point[p]);
+  }
+  *out = v;
+  return FR_OK;
+}
+
+void fr_vehicle_destroy(frVehicle *v) {
+  if (!v) return;
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    frCornerData *d = &v->c[i];
+    dJointID j[6] = {d->j_lca, d->j_ball, d->j_slider, d->j_link, d->j_wheel, d->j_hold};
+    for (int k = 0; k < 6; k++) if (j[k]) dJointDestroy(j[k]);
+    dBodyID b[4] = {d->lca, d->knuckle, d->rod, d->wheel};
+    for (int k = 0; k < 4; k++) if (b[k]) dBodyDestroy(b[k]);
+  }
+  if (v->j_fix) dJointDestroy(v->j_fix);
+  if (v->chassis) dBodyDestroy(v->chassis);
+  free(v);
+}
+
+dBodyID fr_vehicle_chassis(const frVehicle *v) { return v->chassis; }
+void fr_vehicle_set_body_point_fn(frVehicle *v, frBodyPointFn fn, void *user) {
+  v->point_fn = fn ? fn : fr_vehicle_rigid_point;
+  v->point_user = fn ? user : NULL;
+}
+size_t fr_vehicle_point_count(const frVehicle *v) { return v->model->npoint; }
+const char *fr_vehicle_point_name(const frVehicle *v, size_t i) {
+  return i < v->model->npoint ? v->model->point[i].name : NULL;
+}
+
+void fr_vehicle_body_point(const frVehicle *v, int id, double pos[3], double vel[3]) {
+  const double *r0 = id < FR_MOUNT_COUNT ? v->r_mount[id] : v->r_point[id - FR_MOUNT_COUNT];
+  double tmp[3];
+  v->point_fn(v, id, r0, pos, vel ? vel : tmp, v->point_user);
+}

@@ -1,0 +1,226 @@
+/* Reading a corner file (template, left-side hard points, bodies, force elements, tire) into
+ * the left and right corners of an axle: hard points mirrored y -> -y unless a right side is
+ * given, and the geometry checked so an impossible corner names itself and the joint. */
+#include <math.h>
+#include <string.h>
+
+#include "vehicle_internal.h"
+
+#define FR_DEG (3.14159265358979323846 / 180.0)
+
+static const frCornerOps *const fr_corner_types[] = {&fr_corner_macpherson_ops,
+                                                     &fr_corner_strut_rear_ops, NULL};
+
+const frCornerOps *fr_corner_ops_find(const char *name) {
+  for (size_t i = 0; fr_corner_types[i]; i++)
+    if (!strcmp(fr_corner_types[i]->name, name)) return fr_corner_types[i];
+  return NULL;
+}
+
+static double fr_dist(const double a[3], const double b[3]) {
+  return sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+              (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+static frStatus fr_body_read(frCfg m, const char *key, frBodyModel *b, frError *err) {
+  frCfg c;
+  frStatus st = fr_cfg_map(m, key, FR_REQUIRED, &c, err);
+  if (st == FR_OK) st = fr_cfg_real(c, "mass", FR_REQUIRED, FR_BOUND_POS, &b->mass, err);
+  if (st == FR_OK) st = fr_cfg_reals(c, "inertia", FR_REQUIRED, 3, FR_BOUND_POS, b->inertia, err);
+  if (st == FR_OK && fr_cfg_has(c, "cg"))
+    st = fr_cfg_reals(c, "cg", FR_REQUIRED, 3, FR_BOUND_ANY, b->cg, err);
+  else b->cg[0] = NAN;
+  return st;
+}
+
+static frStatus fr_hp_read(frCfg m, const frCornerOps *ops, double hp[FR_HP_COUNT][3],
+                           frError *err) {
+  for (int k = 0; k < FR_HP_COUNT; k++) {
+    if (!ops->hp_names[k]) continue;
+    frStatus st = fr_cfg_reals(m, ops->hp_names[k], FR_REQUIRED, 3, FR_BOUND_ANY, hp[k], err);
+    if (st != FR_OK) return st;
+  }
+  return FR_OK;
+}
+
+/* Default centres of mass from the hard points where the file gives none. */
+static void fr_corner_default_cgs(frCornerModel *c, const int given[4]) {
+  double(*hp)[3] = c->hp;
+  double L = fr_dist(hp[FR_HP_STRUT_TOP], hp[FR_HP_STRUT_LOWER]);
+  for (int j = 0; j < 3; j++) {
+    if (!given[0])
+      c->lca.cg[j] = (hp[FR_HP_LCA_FRONT][j] + hp[FR_HP_LCA_REAR][j] + hp[FR_HP_LCA_BALL][j]) / 3;
+    if (!given[1])
+      c->knuckle.cg[j] =
+          (2 * hp[FR_HP_WHEEL_CENTRE][j] + hp[FR_HP_LCA_BALL][j] + hp[FR_HP_STRUT_LOWER][j]) / 4;
+    if (!given[2])
+      c->rod.cg[j] = hp[FR_HP_STRUT_TOP][j] +
+                     0.1 / L * (hp[FR_HP_STRUT_LOWER][j] - hp[FR_HP_STRUT_TOP][j]);
+    if (!given[3]) c->wheel.cg[j] = hp[FR_HP_WHEEL_CENTRE][j];
+  }
+}
+
+/* The right corner from the left: mirrored y -> -y (hard points unless given, centres of
+ * mass, spin axis). */
+static void fr_corner_mirror(const frCornerModel *l, frCornerModel *r, int have_right) {
+  double keep[FR_HP_COUNT][3];
+  memcpy(keep, r->hp, sizeof keep);
+  *r = *l;
+  r->side = -1;
+  if (have_right) memcpy(r->hp, keep, sizeof keep);
+  else for (int k = 0; k < FR_HP_COUNT; k++) r->hp[k][1] = -l->hp[k][1];
+  frBodyModel *b[4] = {&r->lca, &r->knuckle, &r->rod, &r->wheel};
+  for (int i = 0; i < 4; i++) b[i]->cg[1] = -b[i]->cg[1];
+  r->spin[1] = -l->spin[1];
+}
+
+/* Spin axis (outboard) of the left wheel from camber and toe (kc-definitions: camber =
+ * atan2(-s_z, s_y), toe = atan2(s_x, s_y)). */
+static void fr_spin_axis(double camber_deg, double toe_deg, double s[3]) {
+  double v[3] = {tan(toe_deg * FR_DEG), 1.0, -tan(camber_deg * FR_DEG)};
+  double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  for (int k = 0; k < 3; k++) s[k] = v[k] / n;
+}
+
+/* Geometry checks: each failure names the corner and the joint at the hard point's mark. */
+static frStatus fr_corner_geometry(frCfg hpm, const frCornerModel *c, const char *name,
+                                   double lca_radius, double link_length, frError *err) {
+  const frCornerOps *o = c->ops;
+  const double(*hp)[3] = c->hp;
+  double L = fr_dist(hp[FR_HP_STRUT_TOP], hp[FR_HP_STRUT_LOWER]);
+  if (L < c->strut_min || L > c->strut_max)
+    return fr_cfg_error(hpm, o->hp_names[FR_HP_STRUT_TOP], err,
+                        "corner %s, joint strut: expected a strut length within [%g, %g] m, "
+                        "found %g m", name, c->strut_min, c->strut_max, L);
+  if (hp[FR_HP_STRUT_TOP][2] <= hp[FR_HP_STRUT_LOWER][2])
+    return fr_cfg_error(hpm, o->hp_names[FR_HP_STRUT_TOP], err,
+                        "corner %s, joint top mount: expected above %s, found z = %g m", name,
+                        o->hp_names[FR_HP_STRUT_LOWER], hp[FR_HP_STRUT_TOP][2]);
+  double ax[3], w[3], n = fr_dist(hp[FR_HP_LCA_FRONT], hp[FR_HP_LCA_REAR]);
+  if (n < 1e-3)
+    return fr_cfg_error(hpm, o->hp_names[FR_HP_LCA_REAR], err,
+                        "corner %s, joint lower arm pivots: expected two distinct pivots, found "
+                        "%g m apart", name, n);
+  for (int k = 0; k < 3; k++) {
+    ax[k] = (hp[FR_HP_LCA_FRONT][k] - hp[FR_HP_LCA_REAR][k]) / n;
+    w[k] = hp[FR_HP_LCA_BALL][k] - hp[FR_HP_LCA_REAR][k];
+  }
+  double along = ax[0] * w[0] + ax[1] * w[1] + ax[2] * w[2];
+  double r = sqrt(fabs(w[0] * w[0] + w[1] * w[1] + w[2] * w[2] - along * along));
+  if (r < 0.05)
+    return fr_cfg_error(hpm, o->hp_names[FR_HP_LCA_BALL], err,
+                        "corner %s, joint ball joint: expected at least 0.05 m off the lower "
+                        "arm axis, found %g m", name, r);
+  if (lca_radius > 0.0 && fabs(r - lca_radius) > 1e-3)
+    return fr_cfg_error(hpm, o->hp_names[FR_HP_LCA_BALL], err,
+                        "corner %s, joint ball joint: expected on the lower arm radius %g m, "
+                        "found %g m from its axis", name, lca_radius, r);
+  double ll = fr_dist(hp[FR_HP_LINK_INNER], hp[FR_HP_LINK_OUTER]);
+  if (ll < 0.02 || (link_length > 0.0 && fabs(ll - link_length) > 1e-3))
+    return fr_cfg_error(hpm, o->hp_names[FR_HP_LINK_OUTER], err,
+                        "corner %s, joint %s: expected a link length %g m, found %g m", name,
+                        o->link_name, link_length > 0.0 ? link_length : 0.02, ll);
+  if (fabs(hp[FR_HP_WHEEL_CENTRE][1]) <= fabs(hp[FR_HP_LCA_BALL][1]))
+    return fr_cfg_error(hpm, o->hp_names[FR_HP_WHEEL_CENTRE], err,
+                        "corner %s, joint wheel bearing: expected outboard of the ball joint, "
+                        "found |y| = %g m", name, fabs(hp[FR_HP_WHEEL_CENTRE][1]));
+  return FR_OK;
+}
+
+/* Everything but the hard points: bodies, force elements, strut range, tire. */
+static frStatus fr_corner_parts(frCfg root, frCornerModel *c, double *lca_radius,
+                                double *link_length, int given[4], frError *err) {
+  frCfg m;
+  frStatus st;
+  if ((st = fr_cfg_real(root, "camber", FR_OPTIONAL, FR_BOUND_RANGE(-10, 10), &c->camber_deg, err)) ||
+      (st = fr_cfg_real(root, "toe", FR_OPTIONAL, FR_BOUND_RANGE(-10, 10), &c->toe_deg, err)))
+    return st;
+  fr_spin_axis(c->camber_deg, c->toe_deg, c->spin);
+  if ((st = fr_cfg_map(root, "bodies", FR_REQUIRED, &m, err))) return st;
+  frBodyModel *b[4] = {&c->lca, &c->knuckle, &c->rod, &c->wheel};
+  const char *bn[4] = {"lca", "knuckle", "rod", "wheel"};
+  for (int i = 0; i < 4; i++) {
+    if ((st = fr_body_read(m, bn[i], b[i], err))) return st;
+    given[i] = !isnan(b[i]->cg[0]);
+  }
+  frCfg lca;
+  fr_cfg_map(m, "lca", FR_REQUIRED, &lca, err);
+  if ((st = fr_cfg_real(lca, "radius", FR_OPTIONAL, FR_BOUND_NONNEG, lca_radius, err))) return st;
+  if ((st = fr_cfg_real(root, "link_length", FR_OPTIONAL, FR_BOUND_NONNEG, link_length, err)))
+    return st;
+  struct { const char *key; int kind; void *dst; } parts[] = {
+      {"spring", 0, &c->spring}, {"damper", 1, &c->damper}, {"bump_stop", 2, &c->bump},
+      {"rebound_stop", 2, &c->rebound}, {"top_mount", 3, &c->top_mount}, {"tire", 4, &c->tire}};
+  for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++) {
+    if ((st = fr_cfg_map(root, parts[i].key, FR_REQUIRED, &m, err))) return st;
+    switch (parts[i].kind) {
+      case 0: st = fr_spring_load(m, parts[i].dst, err); break;
+      case 1: st = fr_damper_load(m, parts[i].dst, err); break;
+      case 2: st = fr_stop_load(m, parts[i].dst, err); break;
+      case 3: st = fr_bushing_read(m, parts[i].dst, err); break;
+      default: st = fr_tire_read(m, parts[i].dst, err); break;
+    }
+    if (st != FR_OK) return st;
+  }
+  if ((st = fr_cfg_map(root, "strut", FR_REQUIRED, &m, err)) ||
+      (st = fr_cfg_real(m, "min_length", FR_REQUIRED, FR_BOUND_POS, &c->strut_min, err)) ||
+      (st = fr_cfg_real(m, "max_length", FR_REQUIRED, FR_BOUND_POS, &c->strut_max, err)))
+    return st;
+  if (c->strut_max <= c->strut_min)
+    return fr_cfg_error(m, "max_length", err, "expected > min_length = %g m, found %g",
+                        c->strut_min, c->strut_max);
+  return FR_OK;
+}
+
+static frStatus fr_corner_doc(frDoc *doc, const double offset[3], const char *names[2],
+                              frCornerModel *l, frCornerModel *r, frError *err) {
+  frCfg root = fr_doc_root(doc), hpm, hpr;
+  static const char *const tnames[] = {"macpherson", "strut_rear", NULL};
+  int t = 0, given[4];
+  double lca_radius = 0.0, link_length = 0.0;
+  frStatus st = fr_cfg_choice(root, "template", FR_REQUIRED, tnames, &t, err);
+  if (st) return st;
+  memset(l, 0, sizeof *l);
+  l->ops = fr_corner_ops_find(tnames[t]);
+  l->side = 1;
+  if ((st = fr_cfg_map(root, "hardpoints", FR_REQUIRED, &hpm, err)) ||
+      (st = fr_hp_read(hpm, l->ops, l->hp, err)))
+    return st;
+  if ((st = fr_corner_parts(root, l, &lca_radius, &link_length, given, err))) return st;
+  int have_right = fr_cfg_has(root, "hardpoints_right");
+  if (have_right) {
+    if ((st = fr_cfg_map(root, "hardpoints_right", FR_REQUIRED, &hpr, err)) ||
+        (st = fr_hp_read(hpr, l->ops, r->hp, err)))
+      return st;
+  }
+  for (int k = 0; k < FR_HP_COUNT; k++)
+    for (int j = 0; j < 3; j++) {
+      l->hp[k][j] += offset[j];
+      if (have_right) r->hp[k][j] += offset[j];
+    }
+  int cg_given[4] = {0, 0, 0, 0};
+  for (int i = 0; i < 4; i++) cg_given[i] = given[i];
+  frBodyModel *lb[4] = {&l->lca, &l->knuckle, &l->rod, &l->wheel};
+  for (int i = 0; i < 4; i++)
+    if (given[i]) for (int j = 0; j < 3; j++) lb[i]->cg[j] += offset[j];
+  fr_corner_default_cgs(l, cg_given);
+  fr_corner_mirror(l, r, have_right);
+  if (have_right) fr_corner_default_cgs(r, (int[4]){0, 0, 0, 0});
+  l->strut_design = fr_dist(l->hp[FR_HP_STRUT_TOP], l->hp[FR_HP_STRUT_LOWER]);
+  r->strut_design = fr_dist(r->hp[FR_HP_STRUT_TOP], r->hp[FR_HP_STRUT_LOWER]);
+  if ((st = fr_corner_geometry(hpm, l, names[0], lca_radius, link_length, err))) return st;
+  return fr_corner_geometry(have_right ? hpr : hpm, r, names[1], lca_radius, link_length, err);
+}
+
+frStatus fr_corner_file_load(const char *path, const double offset[3], const char *names[2],
+                             frCornerModel *left, frCornerModel *right, void **resolved,
+                             frError *err) {
+  frDoc *doc = NULL;
+  frStatus st = fr_doc_load(path, &doc, err);
+  if (st != FR_OK) return st;
+  st = fr_corner_doc(doc, offset, names, left, right, err);
+  if (st == FR_OK) st = fr_doc_check_unknown(doc, err);
+  if (st == FR_OK && resolved) *resolved = fr_doc_resolved_json(doc);
+  fr_doc_free(doc);
+  return st;
+}

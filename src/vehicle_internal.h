@@ -1,0 +1,286 @@
+/* Internal model and data of the rigid vehicle: corner templates, force elements, tires and
+ * road features behind their tables of operations, and the ODE-side state of a built vehicle.
+ * Not part of the public plugin API. */
+#ifndef FLEXRIDE_VEHICLE_INTERNAL_H
+#define FLEXRIDE_VEHICLE_INTERNAL_H
+
+#include "flexride/config.h"
+#include "flexride/vehicle.h"
+
+#define FR_CURVE_MAX 32
+#define FR_HP_MAX 12
+#define FR_POINT_MAX 8
+#define FR_CORNER_COUNT 4
+
+/* ---- force elements ---- */
+typedef struct frSpringModel {
+  double rate;        /* linear rate [N/m] (used when ncurve == 0) */
+  double free_length; /* length at zero force, preload excluded [m] */
+  double preload;     /* force added at every length, compression + [N] */
+  size_t ncurve;      /* points of the force-deflection curve (0: linear) */
+  double curve[FR_CURVE_MAX * 2]; /* [deflection from free length m, force N] rows */
+} frSpringModel;
+/* Spring force, compression positive [N], at length L [m]. */
+double fr_spring_force(const frSpringModel *s, double length);
+
+typedef struct frDamperModel {
+  size_t n;                   /* curve points */
+  double curve[FR_CURVE_MAX * 2]; /* [velocity m/s (extension +), force N] rows, v ascending */
+} frDamperModel;
+/* Damper force, extension positive [N], at extension velocity v [m/s]; linear beyond ends. */
+double fr_damper_force(const frDamperModel *d, double v);
+
+typedef struct frStopModel {
+  double clearance; /* travel from design before contact [m] */
+  double k1;        /* linear rate [N/m] */
+  double k3;        /* cubic rate [N/m^3] */
+  double c;         /* damping when engaged [N s/m] */
+} frStopModel;
+/* Stop force [N] (>= 0) at penetration beyond the clearance, given travel [m] into the stop
+ * and its rate [m/s]. */
+double fr_stop_force(const frStopModel *s, double travel, double rate);
+
+typedef struct frBushingModel {
+  double k[6]; /* stiffness x y z [N/m], rx ry rz [N m/rad], in the bushing frame */
+  double c[6]; /* damping x y z [N s/m], rx ry rz [N m s/rad] */
+} frBushingModel;
+/* Bushing load in its frame: d[6] relative displacement (translation, small rotation), w[6]
+ * relative velocity; f[6] = -(K d + C w) is the load on the second body [N, N m]. */
+void fr_bushing_load(const frBushingModel *b, const double d[6], const double w[6], double f[6]);
+
+typedef struct frArbModel {
+  double k;   /* torsional stiffness of the bar [N m/rad] */
+  double c;   /* torsional damping [N m s/rad] */
+  double arm; /* lever arm length [m] */
+} frArbModel;
+/* Vertical force on the left link [N] (the right gets the opposite) for link heights dz_l,
+ * dz_r relative to the chassis from design [m] and their rates [m/s]. */
+double fr_arb_force(const frArbModel *a, double dz_l, double dz_r, double vz_l, double vz_r);
+
+/* Loaders of the force elements from a vehicle or corner file. */
+frStatus fr_spring_load(frCfg m, frSpringModel *s, frError *err);
+frStatus fr_damper_load(frCfg m, frDamperModel *d, frError *err);
+frStatus fr_stop_load(frCfg m, frStopModel *s, frError *err);
+frStatus fr_bushing_read(frCfg m, frBushingModel *b, frError *err);
+frStatus fr_arb_read(frCfg m, frArbModel *a, frError *err);
+/* Piecewise-linear curve of rows [x, y], linear beyond the ends. */
+double fr_curve_eval(const double *curve, size_t n, double x);
+/* Input check: the first column of a curve read from key ascends strictly. */
+frStatus fr_curve_check(frCfg m, const char *key, const double *curve, size_t n, frError *err);
+
+/* ---- road ---- */
+typedef struct frRoadFeatureOps frRoadFeatureOps;
+struct frRoadFeatureSpec {
+  const frRoadFeatureOps *ops; /* feature type */
+  double p[12];                /* parameters, meaning per type (see road_*.c) */
+  int shape;                   /* bar shape: 0 rectangular, 1 trapezoidal, 2 half-round */
+  unsigned long seed;          /* random road seed */
+  char path[1024];             /* measured profile file */
+  double *mx, *mz;             /* measured profile: x [m] (n), heights [m] (2 n: left, right) */
+  size_t mn;                   /* measured profile points */
+};
+
+/* A road feature type. breaks() gives the x positions where the feature's profile along the
+ * line y bends (a piecewise-linear profile between them), height() its height there. */
+struct frRoadFeatureOps {
+  const char *name;
+  size_t (*breaks)(const frRoadFeatureSpec *f, double y, double x0, double x1, double *out,
+                   size_t cap);
+  double (*height)(const frRoadFeatureSpec *f, double x, double y, int track);
+  frStatus (*load)(frCfg c, frRoadFeatureSpec *f, frError *err);
+};
+extern const frRoadFeatureOps fr_road_flat_ops, fr_road_bar_ops, fr_road_impulse_ops,
+    fr_road_ramp_ops, fr_road_pothole_ops, fr_road_iso8608_ops, fr_road_csv_ops;
+
+/* Polyline of one track: sorted x and heights. */
+typedef struct frRoadTrack {
+  size_t n;  /* points */
+  double *x; /* positions [m] (n) */
+  double *z; /* heights [m] (n) */
+  double y;  /* lateral position [m] */
+} frRoadTrack;
+struct frRoad {
+  frRoadTrack track[2]; /* left, right */
+};
+/* Build the two tracks at y = +-half_track over [x0, x1] from features (summed). */
+frStatus fr_road_build(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
+                       double x1, frRoad **out, frError *err);
+/* Read a "road:" sequence of features from a scenario. */
+frStatus fr_road_load(frCfg seq, size_t n, frRoadFeatureSpec *feat, frError *err);
+void fr_road_specs_free(frRoadFeatureSpec *feat, size_t n);
+/* ISO 8608 helpers: G_d(n0) of class 0..7 (A..H) [m^3]; a random road spec (road_iso8608.c). */
+double fr_iso8608_class_gd(int cls);
+frStatus fr_iso8608_init(frRoadFeatureSpec *f, double gd0, double n_min, double n_max,
+                         size_t bands, unsigned long seed, frError *err);
+/* First segment index i with x[i+1] > x (clamped to [0, n-2]). */
+size_t fr_road_segment(const frRoadTrack *t, double x);
+/* Height of a track polyline at x [m] (clamped to its ends). */
+double fr_track_height(const frRoadTrack *t, double x);
+
+/* ---- tires ---- */
+typedef struct frTireParams frTireParams;
+/* Effective road under a tire: height [m] and slope dz/dx [-] at wheel centre x. */
+typedef struct frTireOps {
+  const char *name;
+  void (*effective_road)(const frTireParams *p, const frRoadTrack *t, double x, double *height,
+                         double *slope);
+} frTireOps;
+extern const frTireOps fr_tire_cam_ops, fr_tire_point_ops;
+const frTireOps *fr_tire_ops_find(const char *name);
+/* Height of the lowest point of one elliptical cam centred at xc on the track [m]. */
+double fr_cam_height(const frTireParams *p, const frRoadTrack *t, double xc);
+
+struct frTireParams {
+  const frTireOps *ops; /* vertical contact model */
+  double r0;            /* unloaded radius [m] */
+  double cz;            /* vertical stiffness [N/m] */
+  double kz;            /* vertical damping [N s/m] */
+  double width;         /* section width [m] */
+  double fz_nom;        /* nominal load [N] (contact length) */
+  double q_ra1, q_ra2;  /* contact half-length a = r0 (q_ra2 rho/r0 + q_ra1 sqrt(rho/r0)) [-] */
+  double ellips_shift, ellips_length, ellips_height, ellips_order; /* tandem cam [-] */
+  double a_e, b_e, c_e, l_s; /* derived: ellipse half-length, height [m], order [-], cam
+                                spacing [m] */
+  double c_kappa;  /* longitudinal slip stiffness [N] */
+  double c_alpha;  /* cornering stiffness [N/rad] */
+  double sigma_x;  /* longitudinal relaxation length [m] */
+  double sigma_y;  /* lateral relaxation length [m] */
+  double mu;       /* friction coefficient [-] */
+  double f_rr;     /* rolling resistance coefficient [-] */
+};
+/* Read a "tire:" mapping (defaults: MF-Swift 205/60R15 cam factors). */
+frStatus fr_tire_read(frCfg m, frTireParams *p, frError *err);
+/* Derive the cam geometry from the ELLIPS_* factors (see tire_cam.c). */
+void fr_tire_derive(frTireParams *p);
+/* Half contact length [m] at deflection rho [m]. */
+double fr_tire_half_length(const frTireParams *p, double rho);
+
+/* Tire state and one evaluation. */
+typedef struct frTireState {
+  double ux, uy; /* contact deflections (relaxation states) [m] */
+} frTireState;
+typedef struct frTireIn {
+  double wc[3];    /* wheel centre, world [m] */
+  double vwc[3];   /* wheel centre velocity [m/s] */
+  double spin[3];  /* unit spin axis, world, pointing to the vehicle's left [-] */
+  double omega[3]; /* wheel angular velocity [rad/s] */
+  double height;   /* effective road height [m] */
+  double slope;    /* effective road slope [-] */
+} frTireIn;
+typedef struct frTireOut {
+  double f[3];     /* force on the wheel, world [N] */
+  double point[3]; /* application point, world [m] */
+  double fz, fx, fy; /* normal, longitudinal, lateral [N] */
+  double rho;      /* vertical deflection [m] */
+} frTireOut;
+/* Tire forces; advances the relaxation state by h [s]. */
+void fr_tire_force(const frTireParams *p, const frTireIn *in, double h, frTireState *s,
+                   frTireOut *out);
+
+/* ---- corners ---- */
+/* Hard points, common index list; a template uses a subset (names in its ops). */
+enum {
+  FR_HP_WHEEL_CENTRE, FR_HP_LCA_FRONT, FR_HP_LCA_REAR, FR_HP_LCA_BALL, FR_HP_STRUT_TOP,
+  FR_HP_STRUT_LOWER, FR_HP_LINK_INNER, FR_HP_LINK_OUTER, FR_HP_ARB_LINK, FR_HP_COUNT
+};
+typedef struct frCornerModel frCornerModel;
+typedef struct frCornerOps {
+  const char *name;                    /* template name in vehicle files */
+  const char *hp_names[FR_HP_COUNT];   /* YAML key per hard point (NULL: unused) */
+  const char *link_name;               /* "tie rod" or "toe link" */
+  int steerable;                       /* 1 if the link's inner end is the steering rack */
+} frCornerOps;
+extern const frCornerOps fr_corner_macpherson_ops, fr_corner_strut_rear_ops;
+const frCornerOps *fr_corner_ops_find(const char *name);
+
+typedef struct frBodyModel {
+  double mass;    /* [kg] */
+  double inertia[3]; /* principal moments about the CG along vehicle axes [kg m^2] */
+  double cg[3];   /* centre of mass, vehicle frame [m] */
+} frBodyModel;
+
+struct frCornerModel {
+  const frCornerOps *ops; /* template */
+  int side;               /* +1 left, -1 right */
+  double hp[FR_HP_COUNT][3]; /* hard points, vehicle frame [m] */
+  double spin[3];         /* unit spin axis, outboard [-] */
+  double camber_deg, toe_deg; /* static camber and toe [deg] */
+  frBodyModel lca, knuckle, rod, wheel; /* bodies */
+  frSpringModel spring;
+  frDamperModel damper;
+  frStopModel bump, rebound;
+  frBushingModel top_mount; /* bushing frame: z along the strut axis */
+  double strut_min, strut_max; /* strut seat distance range [m] */
+  double strut_design;    /* design seat distance [m] */
+  frTireParams tire;
+  int driven;             /* 1 if drive torque acts on this wheel */
+};
+
+typedef struct frMeasPoint {
+  char name[32];  /* driver_seat, rear_seat, steering_wheel, floor */
+  double r[3];    /* vehicle frame [m] */
+} frMeasPoint;
+
+struct frVehicleModel {
+  char path[1024];
+  frBodyModel chassis;
+  frCornerModel corner[FR_CORNER_COUNT]; /* FL FR RL RR */
+  frArbModel arb[2];                     /* front, rear */
+  int arb_on[2];
+  size_t npoint;
+  frMeasPoint point[FR_POINT_MAX];
+  double wheelbase;  /* [m] */
+  void *resolved;    /* json_t * resolved values of the vehicle file */
+};
+
+/* Read a corner file into the left and right corners of an axle (hard points shifted by
+ * offset[3]); names[2] are the corner names for messages. resolved gets a json_t *. */
+frStatus fr_corner_file_load(const char *path, const double offset[3], const char *names[2],
+                             frCornerModel *left, frCornerModel *right, void **resolved,
+                             frError *err);
+
+/* ---- the built vehicle ---- */
+typedef struct frCornerData {
+  dBodyID lca, knuckle, rod, wheel;
+  dJointID j_lca, j_ball, j_slider, j_link, j_wheel;
+  dJointID j_hold;          /* wheel-centre hold for quasi-static use, or 0 */
+  double r_top_rod[3];      /* strut top in the rod frame [m] */
+  double r_low_knuckle[3];  /* strut lower point in the knuckle frame [m] */
+  double r_arb_lca[3];      /* anti-roll bar link point in the LCA frame [m] */
+  double r_wc_knuckle[3];   /* wheel centre in the knuckle frame [m] */
+  double r_spin_knuckle[3]; /* spin axis in the knuckle frame [-] */
+  double drive_torque;      /* [N m] */
+  frTireState tire;         /* relaxation state */
+  frCornerOut out;          /* last forces */
+} frCornerData;
+
+struct frVehicle {
+  const frVehicleModel *model;
+  dWorldID world;
+  dBodyID chassis;
+  dJointID j_fix;           /* chassis-to-world hold, or 0 */
+  double offset[3];         /* placement of the vehicle frame in the world [m] */
+  double r_mount[FR_MOUNT_COUNT][3];   /* top mounts, chassis frame [m] */
+  double r_point[FR_POINT_MAX][3];     /* measurement points, chassis frame [m] */
+  double r_arb_chassis[FR_CORNER_COUNT][3]; /* ARB link points, chassis frame [m] */
+  double R_mount[FR_MOUNT_COUNT][3][3]; /* top mount bushing frames: rows x y z in the
+                                           chassis frame, z along the strut [-] */
+  frCornerData c[FR_CORNER_COUNT];
+  frBodyPointFn point_fn;   /* body point function (rigid default) */
+  void *point_user;
+  double damper_scale;      /* [-] */
+};
+
+/* Step stages, one file each (sim_contact.c, sim_tire.c, sim_suspension.c, sim_world.c). */
+void fr_stage_contact(frVehicle *v, const frRoad *road);
+void fr_stage_tire(frVehicle *v, double h);
+void fr_stage_suspension(frVehicle *v);
+frStatus fr_stage_world(frVehicle *v, double t, double h, frError *err);
+void fr_vehicle_corner_forces(frVehicle *v, int i);
+void fr_vehicle_arb_forces(frVehicle *v);
+/* Helpers on ODE bodies. */
+void fr_body_point_world(dBodyID b, const double r[3], double p[3], double v[3]);
+void fr_vehicle_rigid_point(const frVehicle *v, int id, const double r0[3], double pos[3],
+                            double vel[3], void *user);
+
+#endif

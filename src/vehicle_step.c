@@ -1,0 +1,80 @@
+/* The plugin's per-step calls: forces of the whole vehicle (road contact, tires, suspension,
+ * in this order), the step, per-corner results, speed and drive settings, and the
+ * quasi-static corner hold. */
+#include <math.h>
+
+#include "vehicle_internal.h"
+
+frStatus fr_vehicle_forces(frVehicle *v, const frRoad *road, double t, double h, frError *err) {
+  (void)t, (void)err;
+  fr_stage_contact(v, road);
+  fr_stage_tire(v, h);
+  fr_stage_suspension(v);
+  return FR_OK;
+}
+
+frStatus fr_vehicle_step(frVehicle *v, const frRoad *road, double t, double h, frError *err) {
+  frStatus st = fr_vehicle_forces(v, road, t, h, err);
+  if (st != FR_OK) return st;
+  return fr_stage_world(v, t, h, err);
+}
+
+const frCornerOut *fr_vehicle_corner_out(const frVehicle *v, int corner) {
+  return &v->c[corner].out;
+}
+
+void fr_vehicle_set_speed(frVehicle *v, double speed) {
+  const dReal *R = dBodyGetRotation(v->chassis);
+  double fx[3] = {R[0] * speed, R[4] * speed, R[8] * speed};
+  dBodySetLinearVel(v->chassis, fx[0], fx[1], fx[2]);
+  dBodySetAngularVel(v->chassis, 0, 0, 0);
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    frCornerData *d = &v->c[i];
+    dBodyID b[4] = {d->lca, d->knuckle, d->rod, d->wheel};
+    for (int k = 0; k < 4; k++) {
+      dBodySetLinearVel(b[k], fx[0], fx[1], fx[2]);
+      dBodySetAngularVel(b[k], 0, 0, 0);
+    }
+    const dReal *p = dBodyGetPosition(d->wheel);
+    double r = p[2] - v->c[i].out.road_height;
+    if (!(r > 0.05)) r = v->model->corner[i].tire.r0;
+    dVector3 ax;
+    dJointGetHingeAxis(d->j_wheel, ax);
+    double s = v->model->corner[i].side > 0 ? 1.0 : -1.0, w = s * speed / r;
+    dBodySetAngularVel(d->wheel, w * ax[0], w * ax[1], w * ax[2]);
+  }
+}
+
+void fr_vehicle_set_drive_torque(frVehicle *v, int corner, double torque) {
+  if (corner >= 0 && corner < FR_CORNER_COUNT) v->c[corner].drive_torque = torque;
+}
+
+void fr_vehicle_set_damper_scale(frVehicle *v, double scale) { v->damper_scale = scale; }
+
+frStatus fr_vehicle_corner_hold(frVehicle *v, int corner, int on, double dz, frError *err) {
+  if (corner < 0 || corner >= FR_CORNER_COUNT)
+    return fr_error_set(err, FR_ERR_USAGE, "corner_hold: no corner %d", corner);
+  frCornerData *d = &v->c[corner];
+  if (!on) {
+    if (d->j_hold) dJointDestroy(d->j_hold);
+    if (v->j_fix) dJointDestroy(v->j_fix);
+    d->j_hold = v->j_fix = 0;
+    return FR_OK;
+  }
+  if (!v->j_fix) {
+    v->j_fix = dJointCreateFixed(v->world, 0);
+    dJointAttach(v->j_fix, v->chassis, 0);
+    dJointSetFixed(v->j_fix);
+  }
+  const double *wc = v->model->corner[corner].hp[FR_HP_WHEEL_CENTRE];
+  if (!d->j_hold) {
+    d->j_hold = dJointCreateBall(v->world, 0);
+    dJointAttach(d->j_hold, d->wheel, 0);
+  }
+  /* anchor on the wheel at its centre, world side at the design centre raised by dz */
+  const dReal *p = dBodyGetPosition(d->wheel);
+  dJointSetBallAnchor(d->j_hold, p[0], p[1], p[2]);
+  dJointSetBallAnchor2(d->j_hold, wc[0] + v->offset[0], wc[1] + v->offset[1],
+                       wc[2] + v->offset[2] + dz);
+  return FR_OK;
+}

@@ -1,0 +1,55 @@
+/* Tests of src/road_csv.c: a measured profile read from CSV through a scenario mapping and
+ * interpolated per track; a descending x is an input error. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "vehicle_internal.h"
+
+static frStatus fr_load_csv_feature(const char *csv, frRoadFeatureSpec *f, frError *err) {
+  const char *dir = FR_BINARY_DIR "/tests";
+  char path[1024];
+  snprintf(path, sizeof path, "%s/road_profile.csv", dir);
+  FILE *fp = fopen(path, "w");
+  fputs(csv, fp);
+  fclose(fp);
+  const char *y = "m: {type: measured, file: road_profile.csv}\n";
+  frDoc *doc = NULL;
+  frStatus st = fr_doc_load_string("r.yaml", dir, y, strlen(y), &doc, err);
+  assert_int_equal(st, FR_OK);
+  frCfg m;
+  fr_cfg_map(fr_doc_root(doc), "m", FR_REQUIRED, &m, err);
+  memset(f, 0, sizeof *f);
+  f->ops = &fr_road_csv_ops;
+  st = f->ops->load(m, f, err);
+  fr_doc_free(doc);
+  return st;
+}
+
+static void test_profile(void **state) {
+  (void)state;
+  frRoadFeatureSpec f;
+  frError err;
+  assert_int_equal(fr_load_csv_feature("x[m],left[m],right[m]\n0,0,0\n1,0.01,0.02\n2,0,0\n", &f, &err),
+                   FR_OK);
+  frRoad *r = NULL;
+  assert_int_equal(fr_road_build(&f, 1, 0.75, -1.0, 3.0, &r, &err), FR_OK);
+  assert_float_equal(fr_road_height(r, FR_TRACK_LEFT, 0.5), 0.005, 1e-15);
+  assert_float_equal(fr_road_height(r, FR_TRACK_RIGHT, 1.5), 0.01, 1e-15);
+  assert_float_equal(fr_road_height(r, FR_TRACK_RIGHT, 2.5), 0.0, 0);
+  fr_road_free(r);
+  fr_road_specs_free(&f, 1);
+  assert_int_equal(fr_load_csv_feature("x[m],left[m],right[m]\n0,0,0\n-1,0,0\n", &f, &err),
+                   FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "ascending"));
+  fr_road_specs_free(&f, 1);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_profile)};
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

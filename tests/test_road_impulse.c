@@ -1,0 +1,34 @@
+/* Tests of src/road_impulse.c: the (1 - cos) impulse has area
+ * h w / 2 and its peak h at mid-width. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <string.h>
+
+#include "vehicle_internal.h"
+
+static void test_impulse(void **state) {
+  (void)state;
+  frRoadFeatureSpec f;
+  memset(&f, 0, sizeof f);
+  f.ops = &fr_road_impulse_ops;
+  f.p[0] = 1.0, f.p[1] = 0.01, f.p[2] = 0.01;
+  frRoad *r = NULL;
+  frError err;
+  assert_int_equal(fr_road_build(&f, 1, 0.75, 0.0, 3.0, &r, &err), FR_OK);
+  const frRoadTrack *t = &r->track[0];
+  double a = 0.0;
+  for (size_t i = 0; i + 1 < t->n; i++) a += 0.5 * (t->z[i] + t->z[i + 1]) * (t->x[i + 1] - t->x[i]);
+  assert_float_equal(a / (0.5 * 0.01 * 0.01), 1.0, 1e-12); /* trapezoid rule exact on cosine */
+  assert_float_equal(fr_road_height(r, 1, 1.005), 0.01, 1e-15);
+  assert_float_equal(fr_road_height(r, 1, 0.999), 0.0, 1e-15);
+  fr_road_free(r);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_impulse)};
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,33 @@
+/* Tests of src/road_pothole.c: depth, edge ramps, volume per width, lateral extent. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <string.h>
+
+#include "vehicle_internal.h"
+
+static void test_pothole(void **state) {
+  (void)state;
+  frRoadFeatureSpec f;
+  memset(&f, 0, sizeof f);
+  f.ops = &fr_road_pothole_ops;
+  f.p[0] = 2.0, f.p[1] = 0.5, f.p[2] = 0.05, f.p[3] = 0.05, f.p[4] = -1.0, f.p[5] = 0.0;
+  frRoad *r = NULL;
+  frError err;
+  assert_int_equal(fr_road_build(&f, 1, 0.75, 0.0, 4.0, &r, &err), FR_OK);
+  assert_float_equal(fr_road_height(r, FR_TRACK_RIGHT, 2.25), -0.05, 1e-15);
+  assert_float_equal(fr_road_height(r, FR_TRACK_RIGHT, 2.025), -0.025, 1e-15);
+  assert_float_equal(fr_road_height(r, FR_TRACK_LEFT, 2.25), 0.0, 0); /* outside its extent */
+  const frRoadTrack *t = &r->track[FR_TRACK_RIGHT];
+  double a = 0.0;
+  for (size_t i = 0; i + 1 < t->n; i++) a += 0.5 * (t->z[i] + t->z[i + 1]) * (t->x[i + 1] - t->x[i]);
+  assert_float_equal(a, -0.05 * (0.5 - 0.05), 1e-15); /* trapezoid: depth (length - edge) */
+  fr_road_free(r);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_pothole)};
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,70 @@
+/* Tests of src/road_track.c and src/road_flat.c: tracks are the sum of their features, the
+ * segment search and interpolation, the feature table read from YAML. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <string.h>
+
+#include "vehicle_internal.h"
+
+static void test_flat_and_sum(void **state) {
+  (void)state;
+  frRoadFeatureSpec f[2];
+  memset(f, 0, sizeof f);
+  f[0].ops = &fr_road_flat_ops;
+  f[0].p[0] = 0.02;
+  f[1].ops = &fr_road_ramp_ops;
+  f[1].p[0] = 1.0, f[1].p[1] = 2.0, f[1].p[2] = 0.1;
+  frRoad *r = NULL;
+  frError err;
+  assert_int_equal(fr_road_build(f, 2, 0.75, -5.0, 10.0, &r, &err), FR_OK);
+  assert_float_equal(fr_road_track_y(r, FR_TRACK_LEFT), 0.75, 0);
+  assert_float_equal(fr_road_track_y(r, FR_TRACK_RIGHT), -0.75, 0);
+  for (int k = 0; k < 2; k++) {
+    assert_float_equal(fr_road_height(r, k, -3.0), 0.02, 1e-15);
+    assert_float_equal(fr_road_height(r, k, 2.0), 0.02 + 0.05, 1e-15);
+    assert_float_equal(fr_road_height(r, k, 5.0), 0.12, 1e-15);
+    assert_float_equal(fr_road_height(r, k, 50.0), 0.12, 1e-15); /* clamped beyond the end */
+  }
+  const frRoadTrack *t = &r->track[0];
+  for (size_t i = 0; i + 1 < t->n; i++) assert_true(t->x[i + 1] > t->x[i]);
+  assert_int_equal(fr_road_segment(t, 1.5), 1);
+  fr_road_free(r);
+}
+
+static void test_load_yaml(void **state) {
+  (void)state;
+  const char *y = "road:\n  - {type: flat}\n  - {type: bar, x: 5.0, height: 0.01, width: 0.01}\n";
+  frDoc *doc = NULL;
+  frError err;
+  fr_error_clear(&err);
+  assert_int_equal(fr_doc_load_string("s.yaml", NULL, y, strlen(y), &doc, &err), FR_OK);
+  frCfg seq;
+  size_t n = 0;
+  assert_int_equal(fr_cfg_seq(fr_doc_root(doc), "road", FR_REQUIRED, &seq, &n, &err), FR_OK);
+  assert_int_equal(n, 2);
+  frRoadFeatureSpec f[2];
+  assert_int_equal(fr_road_load(seq, n, f, &err), FR_OK);
+  assert_ptr_equal(f[1].ops, &fr_road_bar_ops);
+  assert_int_equal(fr_doc_check_unknown(doc, &err), FR_OK);
+  fr_doc_free(doc);
+  /* an unknown feature type names the file, line and key */
+  const char *bad = "road:\n  - {type: speedbump, x: 1}\n";
+  assert_int_equal(fr_doc_load_string("s.yaml", NULL, bad, strlen(bad), &doc, &err), FR_OK);
+  fr_cfg_seq(fr_doc_root(doc), "road", FR_REQUIRED, &seq, &n, &err);
+  assert_int_equal(fr_road_load(seq, n, f, &err), FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "s.yaml:2:"));
+  assert_non_null(strstr(err.msg, "type"));
+  fr_doc_free(doc);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_flat_and_sum),
+      cmocka_unit_test(test_load_yaml),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,106 @@
+/* Tests of src/tire_cam.c: the tandem cam on a flat road, on a rectangular bar against the
+ * closed form (cam lift minimised over the bar's top), continuity of the effective road over
+ * a 10 mm bar, and the pulse length against the contact length. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "vehicle_internal.h"
+
+static frTireParams fr_params(void) {
+  frTireParams p;
+  memset(&p, 0, sizeof p);
+  p.ops = &fr_tire_cam_ops;
+  p.r0 = 0.3186, p.cz = 310500, p.fz_nom = 4000, p.q_ra1 = 0.6715, p.q_ra2 = 0.7308;
+  p.ellips_shift = 0.8328, p.ellips_length = 1.4634, p.ellips_height = 0.9551;
+  p.ellips_order = 1.5257;
+  fr_tire_derive(&p);
+  return p;
+}
+
+/* Independent closed form: super-ellipse lift, minimised over [u0, u1]. */
+static double fr_lift(const frTireParams *p, double u) {
+  double v = fabs(u) / p->a_e;
+  return p->b_e * (1.0 - pow(1.0 - pow(v, p->c_e), 1.0 / p->c_e));
+}
+static double fr_cam_on_box(const frTireParams *p, double xc, double xa, double xb, double h) {
+  double u0 = xa - xc, u1 = xb - xc, zmin;
+  if (u0 <= 0.0 && u1 >= 0.0) zmin = 0.0;
+  else zmin = fr_lift(p, u0 > 0.0 ? u0 : u1);
+  return fmax(0.0, h - zmin);
+}
+
+static frRoad *fr_bar(double x, double h, double w) {
+  frRoadFeatureSpec f;
+  memset(&f, 0, sizeof f);
+  f.ops = &fr_road_bar_ops;
+  f.p[0] = x, f.p[1] = h, f.p[2] = w, f.p[4] = -1e9, f.p[5] = 1e9;
+  frRoad *r = NULL;
+  frError err;
+  assert_int_equal(fr_road_build(&f, 1, 0.75, -5.0, 10.0, &r, &err), FR_OK);
+  return r;
+}
+
+static void test_flat(void **state) {
+  (void)state;
+  frTireParams p = fr_params();
+  frRoadFeatureSpec f;
+  memset(&f, 0, sizeof f);
+  f.ops = &fr_road_flat_ops;
+  frRoad *r = NULL;
+  frError err;
+  fr_road_build(&f, 1, 0.75, -5.0, 10.0, &r, &err);
+  double h, s;
+  p.ops->effective_road(&p, &r->track[0], 1.234, &h, &s);
+  assert_float_equal(h, 0.0, 1e-15);
+  assert_float_equal(s, 0.0, 1e-15);
+  fr_road_free(r);
+}
+
+static void test_bar_closed_form(void **state) {
+  (void)state;
+  frTireParams p = fr_params();
+  frRoad *r = fr_bar(2.0, 0.01, 0.01);
+  double xa = 2.0 - 0.005 + 1e-4, xb = 2.0 + 0.005 - 1e-4; /* the bar's top */
+  for (double xc = 1.7; xc < 2.3; xc += 0.00137) {
+    double got = fr_cam_height(&p, &r->track[0], xc);
+    assert_float_equal(got, fr_cam_on_box(&p, xc, xa, xb, 0.01), 1e-12);
+  }
+  fr_road_free(r);
+}
+
+static void test_pulse_smooth_and_long(void **state) {
+  (void)state;
+  frTireParams p = fr_params();
+  frRoad *r = fr_bar(2.0, 0.01, 0.01);
+  double prev = 0.0, jump = 0.0, first = 1e9, last = -1e9, dx = 1e-5;
+  for (double x = 1.5; x < 2.5; x += dx) {
+    double h, s;
+    p.ops->effective_road(&p, &r->track[0], x, &h, &s);
+    jump = fmax(jump, fabs(h - prev));
+    prev = h;
+    if (h > 1e-3) first = fmin(first, x), last = fmax(last, x);
+  }
+  /* no step: successive samples 10 um apart differ by far less than the bar height */
+  assert_true(jump < 2e-5);
+  /* the enveloped pulse (above 10 % of the bar height) is longer than the bar by about the
+     contact length 2a: 1.49 (2a) with the MF-Swift 205/60R15 cam factors */
+  double two_a = 2.0 * fr_tire_half_length(&p, p.fz_nom / p.cz), len = last - first;
+  printf("pulse length (h > 1 mm) %.4f m, bar 0.010 m, contact length %.4f m\n", len, two_a);
+  assert_true(len > 0.01 + 1.0 * two_a && len < 0.01 + 1.6 * two_a);
+  fr_road_free(r);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_flat),
+      cmocka_unit_test(test_bar_closed_form),
+      cmocka_unit_test(test_pulse_smooth_and_long),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

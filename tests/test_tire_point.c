@@ -1,0 +1,39 @@
+/* Tests of src/tire_point.c: the point follower returns the road height and slope below the
+ * wheel centre. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <string.h>
+
+#include "vehicle_internal.h"
+
+static void test_point(void **state) {
+  (void)state;
+  frRoadFeatureSpec f;
+  memset(&f, 0, sizeof f);
+  f.ops = &fr_road_ramp_ops;
+  f.p[0] = 1.0, f.p[1] = 2.0, f.p[2] = 0.1;
+  frRoad *r = NULL;
+  frError err;
+  assert_int_equal(fr_road_build(&f, 1, 0.75, 0.0, 5.0, &r, &err), FR_OK);
+  frTireParams p;
+  memset(&p, 0, sizeof p);
+  double h, s;
+  fr_tire_point_ops.effective_road(&p, &r->track[1], 1.5, &h, &s);
+  assert_float_equal(h, 0.025, 1e-15);
+  assert_float_equal(s, 0.05, 1e-15);
+  fr_tire_point_ops.effective_road(&p, &r->track[1], 4.0, &h, &s);
+  assert_float_equal(h, 0.1, 1e-15);
+  assert_float_equal(s, 0.0, 1e-15);
+  assert_ptr_equal(fr_tire_ops_find("point"), &fr_tire_point_ops);
+  assert_ptr_equal(fr_tire_ops_find("cam"), &fr_tire_cam_ops);
+  assert_null(fr_tire_ops_find("ftire"));
+  fr_road_free(r);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_point)};
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

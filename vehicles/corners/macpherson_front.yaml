@@ -1,0 +1,60 @@
+# Front MacPherson corner of the bundled sedan (left side; the right side is mirrored y -> -y).
+# Hard points: BMW E90 front suspension as modelled in Project Chrono (SAE 2007-01-0818),
+# metres, x forward, y left, z up, origin at the front suspension reference (wheel-centre
+# height); the vehicle file places them with its front offset. Static camber -2 deg, toe 0.
+# Spring rate 29770 N/m (Chrono); free length chosen so that the design position carries the
+# static corner load. Damper: degressive F = c v / (1 + 1.3 |v|) sampled, c = 3000 N s/m in
+# rebound, 1500 N s/m in compression (damping ratio about 0.36 over the body bounce).
+# Masses: spindle 9.96 + upright 13.51 + strut tube 2.5 kg (knuckle), lower arm 2.72 kg
+# (Chrono); strut rod with spring seat and top-mount inner sleeve 3 kg; wheel and tire 18 kg.
+# Tire: r0 0.3186 m and vertical stiffness 310.5 kN/m of the sedan data; the enveloping cam
+# factors are those of the MF-Swift 205/60R15 property file.
+template: macpherson
+hardpoints:                      # m
+  wheel_centre: [0.0, 0.750062, 0.0]
+  lca_front: [0.27051, 0.34544, -0.05969]
+  lca_rear: [-0.04318, 0.37338, -0.12573]
+  lca_ball: [0.02794, 0.66294, -0.10414]
+  strut_top: [-0.08382, 0.54102, 0.46863]
+  strut_lower: [-0.00508, 0.61976, -0.00127]
+  tierod_inner: [-0.2, 0.2, -0.05]
+  tierod_outer: [-0.2, 0.574803759, -0.00127]
+  arb_link: [0.0, 0.60, -0.10]   # anti-roll bar drop link on the lower arm
+camber: -2.0                     # deg
+toe: 0.0                         # deg, toe-in positive
+bodies:                          # mass kg; principal inertia about the CG, vehicle axes, kg m^2
+  lca: {mass: 2.72, inertia: [0.012, 0.012, 0.020]}
+  knuckle: {mass: 25.97, inertia: [0.35, 0.30, 0.20]}
+  rod: {mass: 3.0, inertia: [0.03, 0.03, 0.004]}
+  wheel: {mass: 18.0, inertia: [0.60, 1.00, 0.60]}
+spring:
+  rate: 29770                    # N/m
+  free_length: 0.6037            # m (design seat distance 0.4830 m)
+  preload: 0.0                   # N
+damper:                          # [velocity m/s (extension +), force N]
+  curve: [[-2.0, -833], [-1.0, -652], [-0.5, -455], [-0.25, -283], [-0.1, -133], [-0.05, -70],
+          [0.0, 0.0], [0.05, 141], [0.1, 265], [0.25, 566], [0.5, 909], [1.0, 1304], [2.0, 1667]]
+bump_stop: {clearance: 0.06, k1: 20000, k3: 5.0e7}     # m, N/m, N/m^3
+rebound_stop: {clearance: 0.08, k1: 100000}            # m, N/m
+strut: {min_length: 0.36, max_length: 0.60}             # seat distance range, m
+top_mount:                       # bushing frame z along the strut; x y z N/m, rx ry rz N m/rad
+  stiffness: [3.0e6, 3.0e6, 1.0e6, 500, 500, 50]
+  damping: [500, 500, 300, 1.0, 1.0, 1.0]              # N s/m, N m s/rad
+tire:
+  model: cam                     # cam (tandem elliptical cam) or point
+  r0: 0.3186                     # unloaded radius, m
+  vertical_stiffness: 310500     # N/m
+  vertical_damping: 150          # N s/m
+  fz_nominal: 4000               # N
+  q_ra1: 0.6715
+  q_ra2: 0.7308
+  ellips_shift: 0.8328
+  ellips_length: 1.4634
+  ellips_height: 0.9551
+  ellips_order: 1.5257
+  slip_stiffness: 100000         # N per unit slip
+  cornering_stiffness: 80000     # N/rad
+  relaxation_long: 0.15          # m
+  relaxation_lat: 0.40           # m
+  friction: 1.0
+  rolling_resistance: 0.010
