@@ -12,7 +12,8 @@
 double fr_rms(const double *a, size_t n) {
   if (n == 0) return 0.0;
   double s = 0;
-  for (size_t i = 0; i < n; i++) s += a[i] * a[i];
+  for (size_t i = 0; i < n; i++)
+    s += a[i] * a[i];
   return sqrt(s / (double)n);
 }
 
@@ -28,7 +29,8 @@ double fr_vdv(const double *a, size_t n, double fs) {
 
 static frStatus fr_check_signal(const double *a, size_t n, double fs, frError *err) {
   if (!(fs > 0) || !isfinite(fs))
-    return fr_error_set(err, FR_ERR_INPUT, "metrics: expected a sampling rate > 0 Hz, found %g", fs);
+    return fr_error_set(err, FR_ERR_INPUT, "metrics: expected a sampling rate > 0 Hz, found %g",
+                        fs);
   if (n < 2)
     return fr_error_set(err, FR_ERR_INPUT, "metrics: expected at least 2 samples, found %zu", n);
   for (size_t i = 0; i < n; i++)
@@ -88,30 +90,54 @@ frStatus fr_running_rms_exp(const double *a, size_t n, double fs, double tau, do
   return FR_OK;
 }
 
-/* Integral of the piecewise-linear interpolant of a^2 from 0 to t (in samples, 0 <= t <= n-1),
- * from the trapezoid prefix sums q[] (q[k] = integral to sample k, in sample units). */
+/* Squared sample k (clamped to the record) and its central-difference slope (one-sided at
+ * the ends), in sample units. */
+static double fr_sq(const double *a, size_t n, long k) {
+  if (k < 0) k = 0;
+  if (k > (long)n - 1) k = (long)n - 1;
+  return a[k] * a[k];
+}
+static double fr_sq_slope(const double *a, size_t n, long k) {
+  long lo = k > 0 ? k - 1 : 0, hi = k < (long)n - 1 ? k + 1 : (long)n - 1;
+  return (fr_sq(a, n, hi) - fr_sq(a, n, lo)) / (double)(hi - lo);
+}
+
+/* Integral over [k, k+u] (0 <= u <= 1, sample units) of the cubic Hermite (Catmull-Rom)
+ * interpolant of a^2 on [k, k+1]: fourth-order accurate, so the window integral does not
+ * depend on where the window edges fall between samples. */
+static double fr_sq_piece(const double *a, size_t n, size_t k, double u) {
+  double y0 = fr_sq(a, n, (long)k), y1 = fr_sq(a, n, (long)k + 1);
+  double m0 = fr_sq_slope(a, n, (long)k), m1 = fr_sq_slope(a, n, (long)k + 1);
+  double u2 = u * u, u3 = u2 * u, u4 = u3 * u;
+  return y0 * (0.5 * u4 - u3 + u) + m0 * (0.25 * u4 - u3 / 1.5 + 0.5 * u2) + y1 * (-0.5 * u4 + u3) +
+         m1 * (0.25 * u4 - u3 / 3.0);
+}
+
+/* Integral of the interpolant of a^2 from 0 to t (sample units, 0 <= t <= n-1), from the
+ * prefix sums q[k] = integral to sample k. */
 static double fr_sq_integral(const double *a, const double *q, size_t n, double t) {
   size_t k = (size_t)floor(t);
   if (k >= n - 1) return q[n - 1];
-  double u = t - (double)k, y0 = a[k] * a[k], y1 = a[k + 1] * a[k + 1];
-  return q[k] + u * y0 + 0.5 * u * u * (y1 - y0);
+  return q[k] + fr_sq_piece(a, n, k, t - (double)k);
 }
 
 /* RMSI (paper Eq. 10): RMSI(t) = [(1/dT) integral_{t-dT/2}^{t+dT/2} a^2]^(1/2), with a^2
- * interpolated linearly between samples. Near the record ends the window is cut to the part
- * inside the record [0, (n-1)/fs] and the integral divided by that part's length, so the ends
- * are not biased low by samples that do not exist. */
-frStatus fr_rmsi(const double *a, size_t n, double fs, double window_s, double *rmsi, frError *err) {
+ * interpolated between samples. Near the record ends the window is cut to the part inside
+ * the record [0, (n-1)/fs] and the integral divided by that part's length, so the ends are
+ * not biased low by samples that do not exist. */
+frStatus fr_rmsi(const double *a, size_t n, double fs, double window_s, double *rmsi,
+                 frError *err) {
   if (!(fs > 0) || !(window_s > 0) || !isfinite(window_s))
     return fr_error_set(err, FR_ERR_INPUT, "RMSI: expected fs > 0 and a window > 0 s, found %g, %g",
                         fs, window_s);
-  if (n < 2) return fr_error_set(err, FR_ERR_INPUT, "RMSI: expected at least 2 samples, found %zu", n);
+  if (n < 2)
+    return fr_error_set(err, FR_ERR_INPUT, "RMSI: expected at least 2 samples, found %zu", n);
   double *q = malloc(n * sizeof *q);
   if (!q) return fr_error_set(err, FR_ERR_NOMEM, "RMSI: out of memory");
   q[0] = 0;
   double c = 0;
-  for (size_t k = 0; k + 1 < n; k++) { /* compensated trapezoid prefix */
-    double y = 0.5 * (a[k] * a[k] + a[k + 1] * a[k + 1]) - c, t = q[k] + y;
+  for (size_t k = 0; k + 1 < n; k++) { /* compensated prefix sums */
+    double y = fr_sq_piece(a, n, k, 1.0) - c, t = q[k] + y;
     c = (t - q[k]) - y;
     q[k + 1] = t;
   }
@@ -144,9 +170,11 @@ frStatus fr_metrics_weighted(const double *a, const double *aw, size_t n, double
   m.peak = pk;
   m.crest_factor = m.a_w > 0 ? pkw / m.a_w : 0.0;
   st = fr_running_rms_linear(aw, n, fs, FR_RUNNING_TAU_S, buf, err);
-  for (size_t i = 0; st == FR_OK && i < n; i++) m.mtvv = fmax(m.mtvv, buf[i]);
+  for (size_t i = 0; st == FR_OK && i < n; i++)
+    m.mtvv = fmax(m.mtvv, buf[i]);
   if (st == FR_OK) st = fr_running_rms_exp(aw, n, fs, FR_RUNNING_TAU_S, buf, err);
-  for (size_t i = 0; st == FR_OK && i < n; i++) m.mtvv_exp = fmax(m.mtvv_exp, buf[i]);
+  for (size_t i = 0; st == FR_OK && i < n; i++)
+    m.mtvv_exp = fmax(m.mtvv_exp, buf[i]);
   if (st == FR_OK) st = fr_rmsi(a, n, fs, rmsi_window_s, buf, err);
   if (st == FR_OK) {
     double s = 0;
@@ -176,7 +204,8 @@ frStatus fr_metrics_channel(const double *a, size_t n, double fs, frWeighting w,
 
 double fr_total_value(const double aw[3], const double k[3]) {
   double s = 0;
-  for (int i = 0; i < 3; i++) s += k[i] * k[i] * aw[i] * aw[i];
+  for (int i = 0; i < 3; i++)
+    s += k[i] * k[i] * aw[i] * aw[i];
   return sqrt(s);
 }
 

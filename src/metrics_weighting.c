@@ -105,7 +105,8 @@ double fr_weighting_analog(frWeighting w, double f) {
   frSection sec[FR_W_MAX_SECTIONS];
   int n = fr_w_sections(w, sec);
   double mag = 1.0;
-  for (int i = 0; i < n; i++) mag *= fr_section_mag(&sec[i], 0.0, 2 * FR_PI * f);
+  for (int i = 0; i < n; i++)
+    mag *= fr_section_mag(&sec[i], 0.0, 2 * FR_PI * f);
   return mag;
 }
 
@@ -164,7 +165,8 @@ static void fr_w_fir(int l, double *h) {
 static int fr_w_design(frWeighting w, double fs, int l, frSection *dig) {
   frSection sec[FR_W_MAX_SECTIONS];
   int n = fr_w_sections(w, sec);
-  for (int i = 0; i < n; i++) dig[i] = fr_section_bilinear(&sec[i], fs * l);
+  for (int i = 0; i < n; i++)
+    dig[i] = fr_section_bilinear(&sec[i], fs * l);
   return n;
 }
 
@@ -177,14 +179,16 @@ double fr_weighting_digital(frWeighting w, double f, double fs) {
   double th = 2 * FR_PI * f / (fs * l);
   /* sections are polynomials in z^-1 = exp(-j th) */
   double mag = 1.0;
-  for (int i = 0; i < n; i++) mag *= fr_section_mag(&dig[i], cos(th), -sin(th));
+  for (int i = 0; i < n; i++)
+    mag *= fr_section_mag(&dig[i], cos(th), -sin(th));
   if (l > 1) { /* interpolator response, linear phase: real amplitude after delay removal */
     int half = FR_W_FIR_K * l;
     double *h = malloc((size_t)(2 * half + 1) * sizeof *h);
     if (!h) return NAN;
     fr_w_fir(l, h);
     double amp = h[half];
-    for (int j = 1; j <= half; j++) amp += 2 * h[half + j] * cos(th * j);
+    for (int j = 1; j <= half; j++)
+      amp += 2 * h[half + j] * cos(th * j);
     free(h);
     mag *= fabs(amp) / l;
   }
@@ -204,23 +208,24 @@ static double fr_cascade_step(const frSection *dig, int n, double (*z)[2], doubl
 
 /* Oversampled filtering: x (zero outside 0..n-1) upsampled by l, interpolated with h, run
  * through the cascade; output sample m is taken at high-rate index m l + K l (the
- * interpolator delay), so the result is aligned with the input. */
+ * interpolator delay), so the result is aligned with the input. The interpolator runs in
+ * polyphase form: high-rate sample q l + p is sum_i h[p + i l] x[q - i]. */
 static void fr_w_filter_oversampled(const frSection *dig, int nsec, int l, const double *h,
                                     const double *x, size_t n, double *out) {
   double z[FR_W_MAX_SECTIONS][2] = {{0}};
-  long half = (long)FR_W_FIR_K * l;
-  long kend = (long)(n - 1) * l + half;
-  for (long k = 0; k <= kend; k++) {
-    /* u[k] = sum_j h[j] xup[k - j], xup nonzero at multiples of l */
-    double u = 0;
-    long j0 = k % l;
-    for (long j = j0; j <= 2 * half; j += l) {
-      long m = (k - j) / l;
-      if (m < 0) break;
-      if (m < (long)n) u += h[j] * x[m];
+  const long ntap = 2 * FR_W_FIR_K + 1, half = FR_W_FIR_K;
+  long qend = (long)n - 1 + half;
+  for (long q = 0; q <= qend; q++) {
+    for (long p = 0; p < l; p++) {
+      double u = 0;
+      for (long i = 0; i < ntap; i++) {
+        long j = p + i * l, m = q - i;
+        if (j > 2 * half * l || m < 0) break;
+        if (m < (long)n) u += h[j] * x[m];
+      }
+      double y = fr_cascade_step(dig, nsec, z, u);
+      if (p == 0 && q >= half) out[q - half] = y;
     }
-    double y = fr_cascade_step(dig, nsec, z, u);
-    if (k >= half && (k - half) % l == 0) out[(k - half) / l] = y;
   }
 }
 
@@ -229,7 +234,8 @@ frStatus fr_weighting_apply(frWeighting w, const double *a, size_t n, double fs,
   if ((int)w < 0 || w >= FR_W_COUNT)
     return fr_error_set(err, FR_ERR_INPUT, "weighting: unknown weighting %d", (int)w);
   if (!(fs > 0) || !isfinite(fs))
-    return fr_error_set(err, FR_ERR_INPUT, "weighting: expected a sampling rate > 0 Hz, found %g", fs);
+    return fr_error_set(err, FR_ERR_INPUT, "weighting: expected a sampling rate > 0 Hz, found %g",
+                        fs);
   if (n == 0) return FR_OK;
   if (w == FR_W_NONE) {
     if (out != a) memmove(out, a, n * sizeof *out);
@@ -240,7 +246,8 @@ frStatus fr_weighting_apply(frWeighting w, const double *a, size_t n, double fs,
   int nsec = fr_w_design(w, fs, l, dig);
   if (l == 1) {
     double z[FR_W_MAX_SECTIONS][2] = {{0}};
-    for (size_t i = 0; i < n; i++) out[i] = fr_cascade_step(dig, nsec, z, a[i]);
+    for (size_t i = 0; i < n; i++)
+      out[i] = fr_cascade_step(dig, nsec, z, a[i]);
     return FR_OK;
   }
   double *x = malloc(n * sizeof *x);
@@ -274,8 +281,7 @@ frStatus fr_weighting_parse(const char *name, frWeighting *w) {
       if (!p) break;
     }
     /* "k" for "Wk" */
-    if (!match && i != FR_W_NONE && name[0] && !name[1] &&
-        (name[0] | 0x20) == (nm[1] | 0x20))
+    if (!match && i != FR_W_NONE && name[0] && !name[1] && (name[0] | 0x20) == (nm[1] | 0x20))
       match = 1;
     if (match) {
       *w = (frWeighting)i;

@@ -21,8 +21,8 @@ frStatus fr_outfile_open(frOutFile *f, const char *path, frError *err) {
   /* dir/.name.tmp.XXXXXX next to the final file, so rename stays on one file system */
   const char *slash = strrchr(path, '/');
   int dirlen = slash ? (int)(slash - path + 1) : 0;
-  int n = snprintf(f->tmp_path, sizeof f->tmp_path, "%.*s.%s.tmp.XXXXXX", dirlen, path,
-                   path + dirlen);
+  int n =
+      snprintf(f->tmp_path, sizeof f->tmp_path, "%.*s.%s.tmp.XXXXXX", dirlen, path, path + dirlen);
   if (n < 0 || (size_t)n >= sizeof f->tmp_path)
     return fr_error_set(err, FR_ERR_IO, "%s: output path too long", path);
   int fd = mkstemp(f->tmp_path);
@@ -101,15 +101,17 @@ frStatus fr_path_join(char *buf, size_t size, const char *dir, const char *name,
   return FR_OK;
 }
 
-frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol,
-                      const double *data, size_t nrow, frError *err) {
+frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol, const double *data,
+                      size_t nrow, frError *err) {
   frOutFile f;
   frStatus st = fr_outfile_open(&f, path, err);
   if (st != FR_OK) return st;
-  for (size_t c = 0; c < ncol; c++) fprintf(f.fp, "%s%s", c ? "," : "", names[c]);
+  for (size_t c = 0; c < ncol; c++)
+    fprintf(f.fp, "%s%s", c ? "," : "", names[c]);
   fputc('\n', f.fp);
   for (size_t r = 0; r < nrow; r++) {
-    for (size_t c = 0; c < ncol; c++) fprintf(f.fp, "%s%.17g", c ? "," : "", data[r * ncol + c]);
+    for (size_t c = 0; c < ncol; c++)
+      fprintf(f.fp, "%s%.17g", c ? "," : "", data[r * ncol + c]);
     fputc('\n', f.fp);
   }
   return fr_outfile_commit(&f, err);
@@ -118,9 +120,11 @@ frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol,
 void fr_table_free(frTable *t) {
   if (!t) return;
   if (t->names)
-    for (size_t c = 0; c < t->ncol; c++) free(t->names[c]);
+    for (size_t c = 0; c < t->ncol; c++)
+      free(t->names[c]);
   free(t->names);
   free(t->data);
+  free(t->line);
   memset(t, 0, sizeof *t);
 }
 
@@ -172,9 +176,11 @@ static size_t fr_csv_split(char *line, char **cells, size_t maxc) {
 }
 
 static char *fr_trim(char *s) {
-  while (*s == ' ' || *s == '\t') s++;
+  while (*s == ' ' || *s == '\t')
+    s++;
   size_t l = strlen(s);
-  while (l && (s[l - 1] == ' ' || s[l - 1] == '\t')) s[--l] = '\0';
+  while (l && (s[l - 1] == ' ' || s[l - 1] == '\t'))
+    s[--l] = '\0';
   if (l >= 2 && s[0] == '"' && s[l - 1] == '"') {
     s[l - 1] = '\0';
     s++;
@@ -204,11 +210,14 @@ static frStatus fr_csv_header(const char *path, size_t ln, char *line, frTable *
     double v = strtod(name, &end);
     (void)v;
     if (!*name)
-      st = fr_error_set(err, FR_ERR_INPUT, "%s:%zu:%zu: header: expected a column name, found an empty cell",
-                        path, ln, (size_t)(cells[c] - line) + 1);
+      st = fr_error_set(err, FR_ERR_INPUT,
+                        "%s:%zu:%zu: header: expected a column name, found an empty cell", path, ln,
+                        (size_t)(cells[c] - line) + 1);
     else if (end != name && *end == '\0')
-      st = fr_error_set(err, FR_ERR_INPUT, "%s:%zu:%zu: header: expected a header row of column names, found the number '%s'",
-                        path, ln, (size_t)(cells[c] - line) + 1, name);
+      st = fr_error_set(
+          err, FR_ERR_INPUT,
+          "%s:%zu:%zu: header: expected a header row of column names, found the number '%s'", path,
+          ln, (size_t)(cells[c] - line) + 1, name);
     else if (!(t->names[c] = strdup(name)))
       st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
   }
@@ -221,8 +230,9 @@ static frStatus fr_csv_row(const char *path, size_t ln, char *line, const frTabl
                            char **cells, frError *err) {
   size_t nc = fr_csv_split(line, cells, t->ncol);
   if (nc != t->ncol)
-    return fr_error_set(err, FR_ERR_INPUT, "%s:%zu:1: row: expected %zu cells as in the header, found %zu",
-                        path, ln, t->ncol, nc);
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "%s:%zu:1: row: expected %zu cells as in the header, found %zu", path, ln,
+                        t->ncol, nc);
   for (size_t c = 0; c < nc; c++) {
     char *cell = fr_trim(cells[c]), *end;
     size_t col = (size_t)(cells[c] - line) + 1;
@@ -255,7 +265,8 @@ static char *fr_next_line(char **p) {
 }
 
 static int fr_blank(const char *s) {
-  while (*s == ' ' || *s == '\t') s++;
+  while (*s == ' ' || *s == '\t')
+    s++;
   return *s == '\0' || *s == '#';
 }
 
@@ -268,31 +279,37 @@ frStatus fr_csv_read(const char *path, frTable *t, frError *err) {
   char *p = text, *line;
   size_t ln = 0;
   /* header: the first line that is not blank or a '#' comment */
-  while ((line = fr_next_line(&p)) && (++ln, fr_blank(line))) {}
+  while ((line = fr_next_line(&p)) && (++ln, fr_blank(line))) {
+  }
   if (!line) {
     free(text);
-    return fr_error_set(err, FR_ERR_INPUT, "%s:1:1: header: expected a header row of column names, found an empty file",
-                        path);
+    return fr_error_set(
+        err, FR_ERR_INPUT,
+        "%s:1:1: header: expected a header row of column names, found an empty file", path);
   }
   st = fr_csv_header(path, ln, line, t, err);
   size_t cap = 1024;
   char **cells = malloc(t->ncol * sizeof *cells);
   t->data = malloc(cap * t->ncol * sizeof *t->data);
-  if (st == FR_OK && (!cells || !t->data)) st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
+  t->line = malloc(cap * sizeof *t->line);
+  if (st == FR_OK && (!cells || !t->data || !t->line))
+    st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
   while (st == FR_OK && (line = fr_next_line(&p))) {
     ln++;
     if (fr_blank(line)) continue;
     if (t->nrow == cap) {
       double *nd = realloc(t->data, 2 * cap * t->ncol * sizeof *nd);
-      if (!nd) {
+      if (nd) t->data = nd;
+      size_t *nl = nd ? realloc(t->line, 2 * cap * sizeof *nl) : NULL;
+      if (nl) t->line = nl;
+      if (!nd || !nl) {
         st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
         break;
       }
-      t->data = nd;
       cap *= 2;
     }
     st = fr_csv_row(path, ln, line, t, t->data + t->nrow * t->ncol, cells, err);
-    if (st == FR_OK) t->nrow++;
+    if (st == FR_OK) t->line[t->nrow++] = ln;
   }
   free(cells);
   free(text);
@@ -308,15 +325,16 @@ int fr_table_column(const frTable *t, const char *name) {
     const char *s = t->names[c], *br = strchr(s, '[');
     if (!br) continue;
     size_t l = (size_t)(br - s);
-    while (l && s[l - 1] == ' ') l--;
+    while (l && s[l - 1] == ' ')
+      l--;
     if (l == nl && !strncmp(s, name, nl)) return (int)c;
   }
   return -1;
 }
 
 frStatus fr_json_write(const char *path, void *json, frError *err) {
-  char *text = json_dumps((const json_t *)json,
-                          JSON_SORT_KEYS | JSON_INDENT(2) | JSON_REAL_PRECISION(17));
+  char *text =
+      json_dumps((const json_t *)json, JSON_SORT_KEYS | JSON_INDENT(2) | JSON_REAL_PRECISION(17));
   if (!text) return fr_error_set(err, FR_ERR_INTERNAL, "%s: JSON could not be serialised", path);
   frOutFile f;
   frStatus st = fr_outfile_open(&f, path, err);

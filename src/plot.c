@@ -43,14 +43,16 @@ static void fr_gp_panel(FILE *fp, const frPlot *p, int panel) {
 /* The whole gnuplot script writing to png_tmp. */
 static void fr_gp_script(FILE *fp, const frPlot *p, const char *png_tmp) {
   int w = p->width_px > 0 ? p->width_px : 1200, h = p->height_px > 0 ? p->height_px : 800;
-  fprintf(fp, "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-              "  set terminal pngcairo size %d,%d noenhanced\n"
-              "} else {\n"
-              "  set terminal png size %d,%d noenhanced\n"
-              "}\n", w, h, w, h);
+  fprintf(fp,
+          "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+          "  set terminal pngcairo size %d,%d noenhanced\n"
+          "} else {\n"
+          "  set terminal png size %d,%d noenhanced\n"
+          "}\n",
+          w, h, w, h);
   fputs("set output ", fp);
   fr_gp_str(fp, png_tmp);
-  fputs("\nset datafile separator ','\nset grid\nset key top right noenhanced\n", fp);
+  fputs("\nset datafile separator ','\nset grid\nset key top right noenhanced opaque box\n", fp);
   if (p->logx) fputs("set logscale x\n", fp);
   if (p->logy) fputs("set logscale y\n", fp);
   fputs("set xlabel ", fp);
@@ -90,11 +92,14 @@ static frStatus fr_gp_run(const char *script, const char *errfile, const char *p
   int rc = posix_spawnp(&pid, "gnuplot", &fa, NULL, argv, environ);
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0)
-    return fr_error_set(err, FR_ERR_IO, "%s: plot skipped: gnuplot could not be run (%s); install gnuplot for PNG plots",
-                        png, rc == ENOENT ? "not found on PATH" : strerror(rc));
+    return fr_error_set(
+        err, FR_ERR_IO,
+        "%s: plot skipped: gnuplot could not be run (%s); install gnuplot for PNG plots", png,
+        rc == ENOENT ? "not found on PATH" : strerror(rc));
   int ws;
   while (waitpid(pid, &ws, 0) < 0)
-    if (errno != EINTR) return fr_error_set(err, FR_ERR_IO, "%s: gnuplot: %s", png, strerror(errno));
+    if (errno != EINTR)
+      return fr_error_set(err, FR_ERR_IO, "%s: gnuplot: %s", png, strerror(errno));
   if (WIFEXITED(ws) && WEXITSTATUS(ws) == 0) return FR_OK;
   char msg[300] = "";
   FILE *ef = fopen(errfile, "r");
@@ -124,7 +129,8 @@ static int fr_is_png(const char *path) {
 frStatus fr_plot_png(const frPlot *p, frError *err) {
   if (!p || !p->png) return fr_error_set(err, FR_ERR_INTERNAL, "plot: no output path");
   if (p->nseries > FR_PLOT_MAX_SERIES)
-    return fr_error_set(err, FR_ERR_INTERNAL, "%s: more than %d series", p->png, FR_PLOT_MAX_SERIES);
+    return fr_error_set(err, FR_ERR_INTERNAL, "%s: more than %d series", p->png,
+                        FR_PLOT_MAX_SERIES);
   frOutFile png, gp, ge;
   frStatus st = fr_outfile_open(&png, p->png, err);
   if (st != FR_OK) return st;

@@ -12,12 +12,26 @@
 
 static int fr_is_pow2(size_t n) { return n && !(n & (n - 1)); }
 
-/* In-place radix-2 FFT of length n (power of two), sign -1 forward, +1 inverse. The twiddles
- * are computed directly per index (no recurrence), so the error does not grow with n. */
-static void fr_fft_pow2(double *re, double *im, size_t n, int sign) {
+/* Twiddles cos, sin(2 pi j / n), j < n/2, computed directly per index (no recurrence), so
+ * the error does not grow with n. NULL if out of memory. */
+static double *fr_twiddles(size_t n) {
+  size_t h = n / 2 ? n / 2 : 1;
+  double *w = malloc(2 * h * sizeof *w);
+  if (!w) return NULL;
+  for (size_t j = 0; j < h; j++) {
+    w[2 * j] = cos(2.0 * FR_PI * (double)j / (double)n);
+    w[2 * j + 1] = sin(2.0 * FR_PI * (double)j / (double)n);
+  }
+  return w;
+}
+
+/* In-place radix-2 FFT of length n (power of two), sign -1 forward, +1 inverse, with the
+ * twiddle table tw of fr_twiddles(n). */
+static void fr_fft_pow2(double *re, double *im, size_t n, int sign, const double *tw) {
   for (size_t i = 1, j = 0; i < n; i++) { /* bit reversal */
     size_t bit = n >> 1;
-    for (; j & bit; bit >>= 1) j ^= bit;
+    for (; j & bit; bit >>= 1)
+      j ^= bit;
     j ^= bit;
     if (i < j) {
       double t = re[i];
@@ -29,11 +43,10 @@ static void fr_fft_pow2(double *re, double *im, size_t n, int sign) {
     }
   }
   for (size_t len = 2; len <= n; len <<= 1) {
-    size_t h = len >> 1;
-    for (size_t k = 0; k < h; k++) {
-      double ang = sign * 2.0 * FR_PI * (double)k / (double)len;
-      double wr = cos(ang), wi = sin(ang);
-      for (size_t s = 0; s < n; s += len) {
+    size_t h = len >> 1, stride = n / len;
+    for (size_t s = 0; s < n; s += len)
+      for (size_t k = 0; k < h; k++) {
+        double wr = tw[2 * k * stride], wi = sign * tw[2 * k * stride + 1];
         size_t a = s + k, b = a + h;
         double xr = re[b] * wr - im[b] * wi, xi = re[b] * wi + im[b] * wr;
         re[b] = re[a] - xr;
@@ -41,7 +54,6 @@ static void fr_fft_pow2(double *re, double *im, size_t n, int sign) {
         re[a] += xr;
         im[a] += xi;
       }
-    }
   }
 }
 
@@ -50,9 +62,14 @@ static void fr_fft_pow2(double *re, double *im, size_t n, int sign) {
  * mod 2n in integers so the chirp angle stays exact for long records. */
 static frStatus fr_fft_bluestein(double *re, double *im, size_t n, int sign, frError *err) {
   size_t m = 1;
-  while (m < 2 * n - 1) m <<= 1;
-  double *buf = calloc(6 * m, sizeof *buf);
-  if (!buf) return fr_error_set(err, FR_ERR_NOMEM, "FFT: out of memory for length %zu", n);
+  while (m < 2 * n - 1)
+    m <<= 1;
+  double *buf = calloc(6 * m, sizeof *buf), *tw = fr_twiddles(m);
+  if (!buf || !tw) {
+    free(buf);
+    free(tw);
+    return fr_error_set(err, FR_ERR_NOMEM, "FFT: out of memory for length %zu", n);
+  }
   double *cr = buf, *ci = buf + m, *ar = buf + 2 * m, *ai = buf + 3 * m, *br = buf + 4 * m,
          *bi = buf + 5 * m;
   for (size_t j = 0; j < n; j++) {
@@ -71,20 +88,21 @@ static frStatus fr_fft_bluestein(double *re, double *im, size_t n, int sign, frE
       bi[m - j] = ci[j];
     }
   }
-  fr_fft_pow2(ar, ai, m, -1);
-  fr_fft_pow2(br, bi, m, -1);
+  fr_fft_pow2(ar, ai, m, -1, tw);
+  fr_fft_pow2(br, bi, m, -1, tw);
   for (size_t k = 0; k < m; k++) {
     double r = ar[k] * br[k] - ai[k] * bi[k], i = ar[k] * bi[k] + ai[k] * br[k];
     ar[k] = r;
     ai[k] = i;
   }
-  fr_fft_pow2(ar, ai, m, +1);
+  fr_fft_pow2(ar, ai, m, +1, tw);
   for (size_t k = 0; k < n; k++) {
     double r = ar[k] / (double)m, i = ai[k] / (double)m;
     re[k] = r * cr[k] + i * ci[k];
     im[k] = i * cr[k] - r * ci[k];
   }
   free(buf);
+  free(tw);
   return FR_OK;
 }
 
@@ -93,7 +111,10 @@ frStatus fr_fft_complex(double *re, double *im, size_t n, int sign, frError *err
   if (sign != -1 && sign != 1)
     return fr_error_set(err, FR_ERR_INTERNAL, "FFT: sign must be -1 or +1, found %d", sign);
   if (fr_is_pow2(n)) {
-    fr_fft_pow2(re, im, n, sign);
+    double *tw = fr_twiddles(n);
+    if (!tw) return fr_error_set(err, FR_ERR_NOMEM, "FFT: out of memory for length %zu", n);
+    fr_fft_pow2(re, im, n, sign, tw);
+    free(tw);
     return FR_OK;
   }
   return fr_fft_bluestein(re, im, n, sign, err);
@@ -136,12 +157,15 @@ frStatus fr_psd_welch(const double *x, size_t n, double fs, size_t nseg, double 
     w[j] = 0.5 * (1 - cos(2 * FR_PI * (double)j / (double)nseg));
     u += w[j] * w[j];
   }
-  for (size_t k = 0; k < nb; k++) psd[k] = 0;
+  for (size_t k = 0; k < nb; k++)
+    psd[k] = 0;
   frStatus st = FR_OK;
   for (size_t s = 0; s < nsegs && st == FR_OK; s++) {
-    for (size_t j = 0; j < nseg; j++) seg[j] = x[s * step + j] * w[j];
+    for (size_t j = 0; j < nseg; j++)
+      seg[j] = x[s * step + j] * w[j];
     st = fr_fft_real(seg, nseg, re, im, err);
-    for (size_t k = 0; st == FR_OK && k < nb; k++) psd[k] += re[k] * re[k] + im[k] * im[k];
+    for (size_t k = 0; st == FR_OK && k < nb; k++)
+      psd[k] += re[k] * re[k] + im[k] * im[k];
   }
   for (size_t k = 0; k < nb; k++) {
     int single = k == 0 || (nseg % 2 == 0 && k == nseg / 2);

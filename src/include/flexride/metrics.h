@@ -13,7 +13,16 @@ extern "C" {
 #endif
 
 /* Frequency weightings: none, ISO 2631-1 Wk Wd Wc We Wj Wf, BS 6841 Wb. */
-typedef enum frWeighting { FR_W_NONE, FR_W_K, FR_W_D, FR_W_C, FR_W_E, FR_W_J, FR_W_F, FR_W_B } frWeighting;
+typedef enum frWeighting {
+  FR_W_NONE,
+  FR_W_K,
+  FR_W_D,
+  FR_W_C,
+  FR_W_E,
+  FR_W_J,
+  FR_W_F,
+  FR_W_B
+} frWeighting;
 #define FR_W_COUNT 8
 
 /* Metrics of one channel. */

@@ -35,6 +35,7 @@ typedef struct frTable {
   size_t nrow, ncol; /* rows, columns */
   char **names;      /* column names (ncol) */
   double *data;      /* values, row-major (nrow x ncol) */
+  size_t *line;      /* 1-based file line of each row, for messages (nrow; NULL if not read) */
 } frTable;
 
 /* Write a CSV (header row, then rows; %.17g so values round-trip bit for bit). */

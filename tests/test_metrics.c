@@ -1,0 +1,193 @@
+/* Tests of src/metrics.c: the ISO 2631 test vectors (a) and (b) and the paper's RMSI vector
+ * (c) against their closed forms, running RMS, total value, comfort bands, and the full
+ * channel metrics of a weighted sine against |W(f)|. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "flexride/metrics.h"
+
+#define PI 3.14159265358979323846
+
+static void assert_rel(double got, double want, double tol, const char *what) {
+  if (!(fabs(got - want) <= tol * fabs(want)))
+    fail_msg("%s: got %.9g, expected %.9g (rel. tol %g)", what, got, want, tol);
+}
+
+/* (a) a = sin(2 pi 4 t), T = 10 s, fs = 1024 Hz, taken as already weighted. */
+static void test_vector_a(void **state) {
+  (void)state;
+  size_t n = 10240;
+  double fs = 1024, *a = malloc(n * sizeof *a);
+  assert_non_null(a);
+  for (size_t i = 0; i < n; i++)
+    a[i] = sin(2 * PI * 4 * (double)i / fs);
+  frChannelMetrics m;
+  frError err;
+  assert_int_equal(fr_metrics_weighted(a, a, n, fs, 0.04, &m, &err), FR_OK);
+  assert_rel(m.a_w, sqrt(0.5), 1e-4, "a_w");
+  assert_rel(m.vdv, pow(3 * 10.0 / 8, 0.25), 1e-4, "VDV");
+  assert_rel(m.vdv, 1.391579, 1e-4, "VDV table");
+  assert_rel(m.crest_factor, sqrt(2.0), 1e-4, "crest factor");
+  assert_rel(m.mtvv, 0.707107, 1e-4, "MTVV");
+  /* exponential running RMS in steady state: a^2 = (1 - cos 2wt)/2 through the first-order
+   * smoother s_i = (1-alpha) s_(i-1) + alpha a_i^2 gives a ripple of amplitude
+   * 0.5 alpha / |1 - (1-alpha) exp(-j 2 w / fs)| on 0.5 */
+  double alpha = 1 - exp(-1 / fs), th = 2 * 2 * PI * 4 / fs;
+  double ripple = 0.5 * alpha / cabs(1 - (1 - alpha) * cexp(-I * th));
+  assert_rel(m.mtvv_exp, sqrt(0.5 + ripple), 1e-4, "MTVV exponential");
+  assert_rel(m.peak, 1.0, 1e-12, "peak");
+  free(a);
+}
+
+/* (b) one 4 Hz cycle (0-0.25 s) then zeros, T = 10 s. */
+static void test_vector_b(void **state) {
+  (void)state;
+  size_t n = 10240;
+  double fs = 1024, *a = calloc(n, sizeof *a);
+  assert_non_null(a);
+  for (size_t i = 0; i < 256; i++)
+    a[i] = sin(2 * PI * 4 * (double)i / fs);
+  frChannelMetrics m;
+  frError err;
+  assert_int_equal(fr_metrics_weighted(a, a, n, fs, 0.04, &m, &err), FR_OK);
+  assert_rel(m.a_w, 0.111803, 1e-4, "a_w");
+  assert_rel(m.a_w, sqrt(0.125 / 10), 1e-4, "a_w closed form");
+  assert_rel(m.vdv, 0.553341, 1e-4, "VDV");
+  assert_rel(m.vdv, pow(3.0 / 8 * 0.25, 0.25), 1e-4, "VDV closed form");
+  assert_rel(m.crest_factor, 8.944, 1e-4, "crest factor");
+  assert_rel(m.mtvv, 0.353553, 1e-4, "MTVV");
+  free(a);
+}
+
+/* (c) RMSI with the centred 0.04 s window on A sin(2 pi 4 t):
+ * RMSI^2 = A^2 [1/2 - cos(2wt) sin(w dT) / (2 w dT)], between 0.28296 A and 0.95913 A. */
+static void test_vector_c_rmsi(void **state) {
+  (void)state;
+  double fs = 2000, amp = 2.5, dt = 0.04, w = 2 * PI * 4;
+  size_t n = 4000;
+  double *a = malloc(n * sizeof *a), *r = malloc(n * sizeof *r);
+  assert_non_null(a);
+  assert_non_null(r);
+  for (size_t i = 0; i < n; i++)
+    a[i] = amp * sin(w * (double)i / fs);
+  frError err;
+  assert_int_equal(fr_rmsi(a, n, fs, dt, r, &err), FR_OK);
+  double lo = 1e9, hi = 0;
+  for (size_t i = 40; i + 40 < n; i++) { /* away from the ends the window is whole */
+    double t = (double)i / fs;
+    double want = amp * sqrt(0.5 - cos(2 * w * t) * sin(w * dt) / (2 * w * dt));
+    assert_rel(r[i], want, 1e-4, "RMSI");
+    lo = fmin(lo, r[i]);
+    hi = fmax(hi, r[i]);
+  }
+  assert_rel(lo, 0.28296 * amp, 1e-4, "RMSI minimum");
+  assert_rel(hi, 0.95913 * amp, 1e-4, "RMSI maximum");
+  frChannelMetrics m;
+  assert_int_equal(fr_metrics_channel(a, n, fs, FR_W_NONE, dt, &m, &err), FR_OK);
+  assert_rel(m.rmsi_peak, 0.95913 * amp, 1e-4, "RMSI peak");
+  /* the mean of RMSI(t) over whole periods: (1/T) int A sqrt(1/2 - c cos 2wt) dt, by a
+   * fine midpoint sum of the closed form */
+  double c = sin(w * dt) / (2 * w * dt), s = 0;
+  int k = 200000;
+  for (int j = 0; j < k; j++)
+    s += sqrt(0.5 - c * cos(2 * PI * (j + 0.5) / k));
+  assert_rel(m.rmsi_mean, amp * s / k, 2e-3, "RMSI mean");
+  free(a);
+  free(r);
+}
+
+/* At the record ends the window is the part inside the record: a constant stays constant. */
+static void test_rmsi_ends(void **state) {
+  (void)state;
+  double a[100], r[100];
+  for (int i = 0; i < 100; i++)
+    a[i] = -3.0;
+  frError err;
+  assert_int_equal(fr_rmsi(a, 100, 1000, 0.04, r, &err), FR_OK);
+  for (int i = 0; i < 100; i++)
+    assert_rel(r[i], 3.0, 1e-14, "RMSI of a constant");
+  /* a linear ramp a = t: at t = 0 the window is [0, dT/2], mean square (dT/2)^2 / 3 */
+  for (int i = 0; i < 100; i++)
+    a[i] = (double)i / 1000;
+  assert_int_equal(fr_rmsi(a, 100, 1000, 0.04, r, &err), FR_OK);
+  assert_rel(r[0], 0.02 / sqrt(3.0), 1e-3, "RMSI at the start of a ramp");
+  assert_int_equal(fr_rmsi(a, 1, 1000, 0.04, r, &err), FR_ERR_INPUT);
+}
+
+/* Linear running RMS of a step: sqrt(t / tau) while the window fills, then 1. */
+static void test_running_rms(void **state) {
+  (void)state;
+  size_t n = 3000;
+  double fs = 1000, *a = malloc(n * sizeof *a), *r = malloc(n * sizeof *r);
+  assert_non_null(a);
+  assert_non_null(r);
+  for (size_t i = 0; i < n; i++)
+    a[i] = 2.0;
+  frError err;
+  assert_int_equal(fr_running_rms_linear(a, n, fs, 1.0, r, &err), FR_OK);
+  assert_rel(r[499], 2.0 * sqrt(0.5), 1e-12, "half-filled window");
+  assert_rel(r[2500], 2.0, 1e-12, "full window");
+  assert_int_equal(fr_running_rms_exp(a, n, fs, 1.0, r, &err), FR_OK);
+  /* exponential: s = 4 (1 - exp(-(i+1)/(tau fs))) */
+  assert_rel(r[999], 2.0 * sqrt(1 - exp(-1.0)), 1e-12, "exponential at tau");
+  free(a);
+  free(r);
+}
+
+static void test_total_value_and_bands(void **state) {
+  (void)state;
+  double aw[3] = {1, 2, 2}, k1[3] = {1, 1, 1}, kh[3] = {1.4, 1.4, 1};
+  assert_rel(fr_total_value(aw, k1), 3.0, 1e-15, "a_v, comfort k");
+  assert_rel(fr_total_value(aw, kh), sqrt(1.96 + 4 * 1.96 + 4), 1e-15, "a_v, health k");
+  assert_string_equal(fr_comfort_band(0.2), "not uncomfortable");
+  assert_string_equal(fr_comfort_band(0.4), "a little uncomfortable");
+  assert_string_equal(fr_comfort_band(0.55), "a little uncomfortable / fairly uncomfortable");
+  assert_string_equal(fr_comfort_band(0.7), "fairly uncomfortable");
+  assert_string_equal(fr_comfort_band(0.9), "fairly uncomfortable / uncomfortable");
+  assert_string_equal(fr_comfort_band(1.1), "uncomfortable");
+  assert_string_equal(fr_comfort_band(1.4), "uncomfortable / very uncomfortable");
+  assert_string_equal(fr_comfort_band(1.8), "very uncomfortable");
+  assert_string_equal(fr_comfort_band(2.2), "very uncomfortable / extremely uncomfortable");
+  assert_string_equal(fr_comfort_band(3.0), "extremely uncomfortable");
+  assert_string_equal(fr_comfort_band(0.315), "a little uncomfortable");
+}
+
+/* A 1 m/s^2 sine through Wk: a_w = |Wk(f)| / sqrt 2 once the filter has settled. */
+static void test_weighted_sine(void **state) {
+  (void)state;
+  double fs = 1000;
+  size_t n = 100000; /* 100 s: the start transient of the filter weighs < 0.05 % */
+  double *a = malloc(n * sizeof *a);
+  assert_non_null(a);
+  for (size_t i = 0; i < n; i++)
+    a[i] = sin(2 * PI * 4 * (double)i / fs);
+  frChannelMetrics m;
+  frError err;
+  assert_int_equal(fr_metrics_channel(a, n, fs, FR_W_K, 0.04, &m, &err), FR_OK);
+  assert_rel(m.a_w, fr_weighting_analog(FR_W_K, 4) / sqrt(2.0), 1e-3, "a_w of Wk 4 Hz sine");
+  assert_rel(m.a_w, 0.967 / sqrt(2.0), 2e-3, "a_w vs ISO table");
+  assert_rel(m.rmsi_peak, 0.95913 * 1.0 * sqrt(1.0), 1e-3, "RMSI on the unweighted signal");
+  a[7] = NAN;
+  assert_int_equal(fr_metrics_channel(a, n, fs, FR_W_K, 0.04, &m, &err), FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "sample 7"));
+  free(a);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_vector_a),      cmocka_unit_test(test_vector_b),
+      cmocka_unit_test(test_vector_c_rmsi), cmocka_unit_test(test_rmsi_ends),
+      cmocka_unit_test(test_running_rms),   cmocka_unit_test(test_total_value_and_bands),
+      cmocka_unit_test(test_weighted_sine),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,256 @@
+/* Tests of src/output.c and src/plot.c: CSV round trip bit for bit, CSV read errors with
+ * file:line:col, JSON round trip, atomic files (abort leaves nothing, commit leaves no
+ * temporary), folders and paths, and PNG plots (skipped when gnuplot is not installed). */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+
+#include <dirent.h>
+#include <float.h>
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "flexride/output.h"
+
+#define TMPDIR FR_BINARY_DIR "/test_output_tmp"
+
+static void write_text(const char *path, const char *text) {
+  FILE *fp = fopen(path, "w");
+  assert_non_null(fp);
+  fputs(text, fp);
+  fclose(fp);
+}
+
+/* Number of entries in dir other than . and .. */
+static int count_entries(const char *dir) {
+  DIR *d = opendir(dir);
+  assert_non_null(d);
+  int n = 0;
+  struct dirent *e;
+  while ((e = readdir(d)))
+    if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) n++;
+  closedir(d);
+  return n;
+}
+
+/* Number of entries in dir whose name marks a temporary file. */
+static int count_tmp(const char *dir) {
+  DIR *d = opendir(dir);
+  assert_non_null(d);
+  int n = 0;
+  struct dirent *e;
+  while ((e = readdir(d)))
+    if (strstr(e->d_name, ".tmp.")) n++;
+  closedir(d);
+  return n;
+}
+
+static int setup(void **state) {
+  (void)state;
+  frError err;
+  if (system("rm -rf '" TMPDIR "'") != 0) return -1;
+  return fr_mkdir_p(TMPDIR "/a/b", &err) == FR_OK ? 0 : -1;
+}
+
+static void test_csv_round_trip(void **state) {
+  (void)state;
+  const char *names[3] = {"time[s]", "x[m]", "v[m/s]"};
+  double data[5 * 3] = {0.0,
+                        1.0 / 3,
+                        -0.0,
+                        1e-300,
+                        DBL_MAX,
+                        DBL_MIN / 8,
+                        2.718281828459045,
+                        -2.5e-17,
+                        0.1 + 0.2,
+                        123456789.123456789,
+                        -1e308,
+                        5e-324,
+                        1.0 / 7,
+                        2.0 / 3 * 1e9,
+                        nextafter(1.0, 2.0)};
+  frError err;
+  const char *path = TMPDIR "/rt.csv";
+  assert_int_equal(fr_csv_write(path, names, 3, data, 5, &err), FR_OK);
+  frTable t;
+  assert_int_equal(fr_csv_read(path, &t, &err), FR_OK);
+  assert_int_equal(t.ncol, 3);
+  assert_int_equal(t.nrow, 5);
+  for (size_t i = 0; i < 15; i++)
+    assert_memory_equal(&t.data[i], &data[i], sizeof(double));
+  assert_string_equal(t.names[1], "x[m]");
+  assert_int_equal(fr_table_column(&t, "x"), 1);
+  assert_int_equal(fr_table_column(&t, "v[m/s]"), 2);
+  assert_int_equal(fr_table_column(&t, "time"), 0);
+  assert_int_equal(fr_table_column(&t, "y"), -1);
+  fr_table_free(&t);
+}
+
+/* A bad CSV gives FR_ERR_INPUT and a message with the expected fragment. */
+static void expect_csv_error(const char *text, const char *fragment) {
+  const char *path = TMPDIR "/bad.csv";
+  write_text(path, text);
+  frTable t;
+  frError err;
+  fr_error_clear(&err);
+  assert_int_equal(fr_csv_read(path, &t, &err), FR_ERR_INPUT);
+  if (!strstr(err.msg, fragment)) fail_msg("message '%s' lacks '%s'", err.msg, fragment);
+  assert_null(t.data);
+}
+
+static void test_csv_read_errors(void **state) {
+  (void)state;
+  expect_csv_error("t,a\n0,1\n0.1,abc\n", "bad.csv:3:5: a: expected a number, found 'abc'");
+  expect_csv_error("t,a\n0,1\n0.1,nan\n", "bad.csv:3:5: a: expected a finite number, found 'nan'");
+  expect_csv_error("t,a\n0,inf\n", "bad.csv:2:3: a: expected a finite number, found 'inf'");
+  expect_csv_error("t,a\n0,1\n0.1,2,3\n",
+                   "bad.csv:3:1: row: expected 2 cells as in the header, found 3");
+  expect_csv_error("t,a\n0\n", "bad.csv:2:1: row: expected 2 cells as in the header, found 1");
+  expect_csv_error(
+      "", "bad.csv:1:1: header: expected a header row of column names, found an empty file");
+  expect_csv_error(
+      "0,1\n1,2\n",
+      "bad.csv:1:1: header: expected a header row of column names, found the number '0'");
+  expect_csv_error("t,,a\n", "bad.csv:1:3: header: expected a column name, found an empty cell");
+  frTable t;
+  frError err;
+  assert_int_equal(fr_csv_read(TMPDIR "/missing.csv", &t, &err), FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "missing.csv: cannot open"));
+  /* CRLF line ends, comments, blank lines and spaces are accepted */
+  write_text(TMPDIR "/ok.csv", "# measured\r\ntime[s], az[m/s^2]\r\n0, 1.5\r\n\r\n0.001,-2\r\n");
+  assert_int_equal(fr_csv_read(TMPDIR "/ok.csv", &t, &err), FR_OK);
+  assert_int_equal(t.nrow, 2);
+  assert_string_equal(t.names[1], "az[m/s^2]");
+  assert_true(t.data[3] == -2.0);
+  assert_int_equal(t.line[0], 3);
+  assert_int_equal(t.line[1], 5);
+  fr_table_free(&t);
+}
+
+static void test_json_round_trip(void **state) {
+  (void)state;
+  json_t *root = json_object();
+  json_object_set_new(root, "zeta", json_real(0.1 + 0.2));
+  json_object_set_new(root, "alpha", json_string("Wk"));
+  json_object_set_new(root, "n", json_integer(42));
+  frError err;
+  const char *path = TMPDIR "/s.json";
+  assert_int_equal(fr_json_write(path, root, &err), FR_OK);
+  json_error_t je;
+  json_t *back = json_load_file(path, 0, &je);
+  assert_non_null(back);
+  assert_true(json_equal(root, back));
+  double z = json_real_value(json_object_get(back, "zeta"));
+  assert_memory_equal(&z, &(double){0.1 + 0.2}, sizeof z);
+  /* sorted keys, 2-space indent */
+  FILE *fp = fopen(path, "r");
+  char buf[256] = "";
+  size_t n = fread(buf, 1, sizeof buf - 1, fp);
+  buf[n] = '\0';
+  fclose(fp);
+  assert_true(strstr(buf, "\"alpha\"") < strstr(buf, "\"n\""));
+  assert_non_null(strstr(buf, "\n  \"alpha\""));
+  json_decref(root);
+  json_decref(back);
+}
+
+static void test_atomic_files(void **state) {
+  (void)state;
+  const char *dir = TMPDIR "/a/b";
+  char path[4096];
+  frError err;
+  assert_int_equal(fr_path_join(path, sizeof path, dir, "f.txt", &err), FR_OK);
+  assert_string_equal(path, TMPDIR "/a/b/f.txt");
+  frOutFile f;
+  assert_int_equal(fr_outfile_open(&f, path, &err), FR_OK);
+  fputs("half a file", f.fp);
+  assert_int_equal(count_entries(dir), 1); /* only the temporary */
+  assert_true(access(path, F_OK) != 0);
+  fr_outfile_abort(&f);
+  assert_int_equal(count_entries(dir), 0);
+  fr_outfile_abort(&f); /* twice is harmless */
+  assert_int_equal(fr_outfile_open(&f, path, &err), FR_OK);
+  fputs("whole", f.fp);
+  assert_int_equal(fr_outfile_commit(&f, &err), FR_OK);
+  assert_int_equal(count_entries(dir), 1);
+  assert_int_equal(access(path, R_OK), 0);
+  /* mkdir -p over an existing path is fine; over a file it is an error */
+  assert_int_equal(fr_mkdir_p(dir, &err), FR_OK);
+  assert_int_equal(fr_mkdir_p(TMPDIR "/a/b/f.txt/c", &err), FR_ERR_IO);
+  assert_int_equal(fr_outfile_open(&f, TMPDIR "/nope/x.txt", &err), FR_ERR_IO);
+  char small[8];
+  assert_int_equal(fr_path_join(small, sizeof small, "long/dir", "name", &err), FR_ERR_IO);
+}
+
+static int have_gnuplot(void) { return system("gnuplot --version >/dev/null 2>&1") == 0; }
+
+static void test_plot_png(void **state) {
+  (void)state;
+  if (!have_gnuplot()) {
+    skip();
+  }
+  const char *names[3] = {"t[s]", "a[m/s^2]", "b[m/s^2]"};
+  double data[200 * 3];
+  for (int i = 0; i < 200; i++) {
+    data[3 * i] = i * 0.01;
+    data[3 * i + 1] = sin(i * 0.1);
+    data[3 * i + 2] = 0.5 * cos(i * 0.07);
+  }
+  frError err;
+  const char *csv = TMPDIR "/plot.csv";
+  assert_int_equal(fr_csv_write(csv, names, 3, data, 200, &err), FR_OK);
+  frPlot p = {0};
+  p.png = TMPDIR "/plot.png";
+  p.title = "Test 'plot'";
+  p.xlabel = "time [s]";
+  p.ylabel = "acceleration [m/s^2]";
+  p.nseries = 2;
+  p.series[0] = (frPlotSeries){csv, 0, 1, "a"};
+  p.series[1] = (frPlotSeries){csv, 0, 2, "b"};
+  p.npanels = 2;
+  p.panel[1] = 1;
+  if (fr_plot_png(&p, &err) != FR_OK) fail_msg("%s", err.msg);
+  FILE *fp = fopen(p.png, "rb");
+  assert_non_null(fp);
+  unsigned char sig[8];
+  assert_int_equal(fread(sig, 1, 8, fp), 8);
+  fclose(fp);
+  assert_memory_equal(sig, "\x89PNG\r\n\x1a\n", 8);
+  assert_int_equal(count_tmp(TMPDIR), 0); /* no temporary script, log or PNG left */
+}
+
+/* Without gnuplot on PATH: FR_ERR_IO that says so, and no file left behind. */
+static void test_plot_without_gnuplot(void **state) {
+  (void)state;
+  const char *old = getenv("PATH");
+  char *saved = old ? strdup(old) : NULL;
+  setenv("PATH", TMPDIR "/no-such-bin", 1);
+  frPlot p = {0};
+  p.png = TMPDIR "/a/none.png";
+  p.nseries = 0;
+  frError err;
+  frStatus st = fr_plot_png(&p, &err);
+  if (saved) setenv("PATH", saved, 1);
+  free(saved);
+  assert_int_equal(st, FR_ERR_IO);
+  assert_non_null(strstr(err.msg, "gnuplot"));
+  assert_int_equal(count_entries(TMPDIR "/a"), 1); /* b/ only */
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_csv_round_trip),  cmocka_unit_test(test_csv_read_errors),
+      cmocka_unit_test(test_json_round_trip), cmocka_unit_test(test_atomic_files),
+      cmocka_unit_test(test_plot_png),        cmocka_unit_test(test_plot_without_gnuplot),
+  };
+  return cmocka_run_group_tests(tests, setup, NULL);
+}

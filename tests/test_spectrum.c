@@ -1,0 +1,158 @@
+/* Tests of src/spectrum.c: the FFT (radix 2 and Bluestein) against a direct DFT summed in
+ * long double, inverse round trip, Parseval for the DFT and for the Welch PSD, and the PSD of
+ * a sine and of white noise against their known levels. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "flexride/metrics.h"
+
+#define PI 3.14159265358979323846
+
+/* Deterministic uniform numbers in [-1, 1). */
+static double lcg(uint64_t *s) {
+  *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
+  return (double)(*s >> 11) / 4503599627370496.0 - 1.0;
+}
+
+static void test_fft_vs_direct_dft(void **state) {
+  (void)state;
+  static const size_t lens[] = {1, 2, 3, 5, 7, 8, 12, 16, 17, 31, 64, 97, 100, 128, 255, 1000};
+  uint64_t seed = 1;
+  frError err;
+  for (size_t li = 0; li < sizeof lens / sizeof lens[0]; li++) {
+    size_t n = lens[li];
+    double *x = malloc(n * sizeof *x), *re = malloc((n / 2 + 1) * sizeof *re),
+           *im = malloc((n / 2 + 1) * sizeof *im);
+    assert_non_null(x);
+    assert_non_null(re);
+    assert_non_null(im);
+    for (size_t j = 0; j < n; j++)
+      x[j] = lcg(&seed);
+    assert_int_equal(fr_fft_real(x, n, re, im, &err), FR_OK);
+    for (size_t k = 0; k <= n / 2; k++) {
+      long double sr = 0, si = 0;
+      for (size_t j = 0; j < n; j++) {
+        long double ang = -2.0L * 3.14159265358979323846264338L * (long double)((j * k) % n) / n;
+        sr += x[j] * cosl(ang);
+        si += x[j] * sinl(ang);
+      }
+      double tol = 1e-12 * sqrt((double)n) + 1e-14;
+      if (fabs(re[k] - (double)sr) > tol || fabs(im[k] - (double)si) > tol)
+        fail_msg("n = %zu, k = %zu: (%g, %g) vs (%g, %g)", n, k, re[k], im[k], (double)sr,
+                 (double)si);
+    }
+    free(x);
+    free(re);
+    free(im);
+  }
+}
+
+/* Forward then inverse (unscaled) returns n x; sum |x|^2 = sum |X|^2 / n. */
+static void test_round_trip_and_parseval(void **state) {
+  (void)state;
+  static const size_t lens[] = {1024, 1000, 4099};
+  uint64_t seed = 7;
+  frError err;
+  for (size_t li = 0; li < 3; li++) {
+    size_t n = lens[li];
+    double *re = malloc(n * sizeof *re), *im = malloc(n * sizeof *im), *x0 = malloc(n * sizeof *x0);
+    assert_non_null(re);
+    assert_non_null(im);
+    assert_non_null(x0);
+    double e_t = 0, e_f = 0;
+    for (size_t j = 0; j < n; j++) {
+      re[j] = x0[j] = lcg(&seed);
+      im[j] = 0;
+      e_t += x0[j] * x0[j];
+    }
+    assert_int_equal(fr_fft_complex(re, im, n, -1, &err), FR_OK);
+    for (size_t k = 0; k < n; k++)
+      e_f += re[k] * re[k] + im[k] * im[k];
+    assert_true(fabs(e_f / (double)n / e_t - 1) < 1e-12);
+    assert_int_equal(fr_fft_complex(re, im, n, +1, &err), FR_OK);
+    for (size_t j = 0; j < n; j++) {
+      assert_true(fabs(re[j] / (double)n - x0[j]) < 1e-12);
+      assert_true(fabs(im[j] / (double)n) < 1e-12);
+    }
+    free(re);
+    free(im);
+    free(x0);
+  }
+  double z = 0;
+  assert_int_equal(fr_fft_complex(&z, &z, 0, -1, &err), FR_ERR_INPUT);
+}
+
+/* A sine of amplitude A on a bin of the segment: the PSD integrates to A^2/2 exactly (Hann
+ * spreads it over three bins), and peaks at its frequency. */
+static void test_welch_sine(void **state) {
+  (void)state;
+  double fs = 1000, amp = 3.0, f0 = 62.5; /* bin 64 of a 1024-sample segment */
+  size_t n = 10000, nseg = 1024, nb = nseg / 2 + 1;
+  double *x = malloc(n * sizeof *x), *f = malloc(nb * sizeof *f), *p = malloc(nb * sizeof *p);
+  assert_non_null(x);
+  assert_non_null(f);
+  assert_non_null(p);
+  for (size_t i = 0; i < n; i++)
+    x[i] = amp * sin(2 * PI * f0 * (double)i / fs);
+  frError err;
+  assert_int_equal(fr_psd_welch(x, n, fs, nseg, f, p, &err), FR_OK);
+  double s = 0;
+  size_t kmax = 0;
+  for (size_t k = 0; k < nb; k++) {
+    s += p[k] * fs / (double)nseg;
+    if (p[k] > p[kmax]) kmax = k;
+  }
+  assert_true(fabs(s / (amp * amp / 2) - 1) < 1e-10);
+  assert_true(fabs(f[kmax] - f0) < 1e-12);
+  assert_int_equal(fr_psd_welch(x, 10, fs, 20, f, p, &err), FR_ERR_INPUT);
+  free(x);
+  free(f);
+  free(p);
+}
+
+/* Uniform white noise on [-1, 1): variance 1/3, flat one-sided PSD (1/3) / (fs/2). */
+static void test_welch_white_noise(void **state) {
+  (void)state;
+  double fs = 2000;
+  size_t n = 400000, nseg = 500, nb = nseg / 2 + 1;
+  double *x = malloc(n * sizeof *x), *f = malloc(nb * sizeof *f), *p = malloc(nb * sizeof *p);
+  assert_non_null(x);
+  assert_non_null(f);
+  assert_non_null(p);
+  uint64_t seed = 99;
+  double ms = 0;
+  for (size_t i = 0; i < n; i++) {
+    x[i] = lcg(&seed);
+    ms += x[i] * x[i];
+  }
+  ms /= (double)n;
+  frError err;
+  assert_int_equal(fr_psd_welch(x, n, fs, nseg, f, p, &err), FR_OK);
+  double s = 0, level = (1.0 / 3.0) / (fs / 2), mean_mid = 0;
+  for (size_t k = 0; k < nb; k++)
+    s += p[k] * fs / (double)nseg;
+  for (size_t k = 10; k < 240; k++)
+    mean_mid += p[k] / 230.0;
+  assert_true(fabs(s / ms - 1) < 0.01);           /* Parseval, to the estimator's scatter */
+  assert_true(fabs(mean_mid / level - 1) < 0.01); /* flat level */
+  free(x);
+  free(f);
+  free(p);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_fft_vs_direct_dft),
+      cmocka_unit_test(test_round_trip_and_parseval),
+      cmocka_unit_test(test_welch_sine),
+      cmocka_unit_test(test_welch_white_noise),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,744 @@
+/* flexride metrics: ride-comfort metrics of any time history in a CSV file (ISO 2631-1
+ * weighted RMS, running RMS, MTVV, VDV, crest factor, the paper's RMSI, total value and
+ * comfort band), its spectra, and summary.json. Arguments -> library calls. */
+#include <jansson.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "flexride/metrics.h"
+#include "flexride/output.h"
+
+#define FR_MX_MAX_CHANNELS 64
+#define FR_MX_DT_RTOL 1e-3 /* relative tolerance on uniform time steps */
+#define FR_MX_TAU_S 1.0    /* running RMS integration time [s] */
+
+/* Command-line settings. */
+typedef struct frMxArgs {
+  const char *csv;                      /* input CSV path */
+  const char *chan[FR_MX_MAX_CHANNELS]; /* --channel names (nchan) */
+  int nchan;                            /* number of --channel options */
+  const char *weighting;                /* --weighting name, NULL: by axis */
+  double rmsi_s;                        /* RMSI window [s] */
+  double psd_seg_s;                     /* Welch segment length [s], 0: automatic */
+  double start_s, end_s;                /* evaluated interval [s] (NAN: record start/end) */
+  const char *out;                      /* output folder, NULL: out/<basename> */
+  int plots;                            /* 1: write PNG plots */
+} frMxArgs;
+
+/* One analysed channel. */
+typedef struct frMxChannel {
+  int col;             /* CSV column */
+  char name[128];      /* column name without unit */
+  char unit[48];       /* unit from "[...]" ("m/s^2" if none) */
+  char point[128];     /* measurement point for the total value ("" if no axis) */
+  int axis;            /* 0, 1, 2 for x, y, z; -1 unknown */
+  frWeighting w;       /* weighting applied */
+  frChannelMetrics m;  /* metrics */
+  double *a, *aw;      /* unweighted and weighted signal [unit] (n) */
+  double *rlin, *rexp; /* linear and exponential running RMS, tau = 1 s [unit] (n) */
+  double *rmsi;        /* RMSI of the unweighted signal [unit] (n) */
+} frMxChannel;
+
+/* Everything of one run of the command. */
+typedef struct frMxRun {
+  frMxArgs args;
+  frTable t;     /* the CSV */
+  int tcol;      /* time column */
+  size_t n;      /* samples */
+  double fs, t0; /* sampling rate [Hz], first time [s] */
+  size_t i0, i1; /* evaluated samples i0 .. i1-1 */
+  int nch;       /* channels */
+  frMxChannel ch[FR_MX_MAX_CHANNELS];
+  char outdir[4096]; /* output folder */
+  json_t *warnings;  /* array of warning strings */
+} frMxRun;
+
+static const char fr_mx_help[] =
+    "FILE.csv [--channel NAME]... [--weighting Wk|Wd|Wc|We|Wj|Wf|Wb|none]\n"
+    "       [--rmsi-window SECONDS] [--psd-segment SECONDS] [--start T] [--end T]\n"
+    "       [--out DIR] [--no-plots]\n\n"
+    "Ride-comfort metrics of the time histories in FILE.csv (a time column 'time' or 't' in s,\n"
+    "else the first column; uniform steps). Per channel: ISO 2631-1 weighted RMS a_w, running\n"
+    "RMS (tau = 1 s, linear and exponential), MTVV, VDV, crest factor, RMSI peak and mean\n"
+    "(paper Eq. 10, centred window, default 0.04 s, on the unweighted signal), comfort band;\n"
+    "the total value a_v when channels P_ax, P_ay, P_az (or P.x, P.y, P.z) of one point P are\n"
+    "analysed. Default weighting: Wd for x and y channels, Wk otherwise. --start/--end [s]\n"
+    "evaluate the metrics over part of the record (the filters still run from its start).\n"
+    "Writes weighted.csv, spectrum.csv, psd.csv, summary.json and PNG plots to DIR\n"
+    "(default out/<FILE basename>/).\n";
+
+/* Value of option argv[*i] (advancing *i), or NULL with a usage message. */
+static const char *fr_mx_value(int argc, char **argv, int *i) {
+  if (*i + 1 >= argc) {
+    fr_cli_usage("metrics", "%s: expected a value", argv[*i]);
+    return NULL;
+  }
+  return argv[++*i];
+}
+
+/* A positive number from option text, or -1 with a usage message. */
+static double fr_mx_seconds(const char *opt, const char *s) {
+  char *end;
+  double v = strtod(s, &end);
+  if (end == s || *end || !(v > 0) || !isfinite(v)) {
+    fr_cli_usage("metrics", "%s: expected a time > 0 in seconds, found '%s'", opt, s);
+    return -1;
+  }
+  return v;
+}
+
+/* Parse the command line; returns -1 to go on, else the exit code. */
+static int fr_mx_parse(int argc, char **argv, frMxArgs *a) {
+  memset(a, 0, sizeof *a);
+  a->rmsi_s = 0.04;
+  a->start_s = a->end_s = NAN;
+  a->plots = 1;
+  for (int i = 1; i < argc; i++) {
+    const char *o = argv[i], *v;
+    if (!strcmp(o, "--quiet") || !strcmp(o, "-q")) continue;
+    if (!strcmp(o, "--no-plots")) {
+      a->plots = 0;
+    } else if (!strcmp(o, "--channel") || !strcmp(o, "--weighting") || !strcmp(o, "--out") ||
+               !strcmp(o, "--rmsi-window") || !strcmp(o, "--psd-segment") ||
+               !strcmp(o, "--start") || !strcmp(o, "--end")) {
+      if (!(v = fr_mx_value(argc, argv, &i))) return 2;
+      if (!strcmp(o, "--channel")) {
+        if (a->nchan == FR_MX_MAX_CHANNELS)
+          return fr_cli_usage("metrics", "--channel: at most %d channels", FR_MX_MAX_CHANNELS);
+        a->chan[a->nchan++] = v;
+      } else if (!strcmp(o, "--weighting")) {
+        frWeighting w;
+        if (fr_weighting_parse(v, &w) != FR_OK)
+          return fr_cli_usage(
+              "metrics",
+              "--weighting: expected one of Wk, Wd, Wc, We, Wj, Wf, Wb, none, found '%s'", v);
+        a->weighting = v;
+      } else if (!strcmp(o, "--out")) {
+        a->out = v;
+      } else if (!strcmp(o, "--start") || !strcmp(o, "--end")) {
+        char *end;
+        double x = strtod(v, &end);
+        if (end == v || *end || !isfinite(x))
+          return fr_cli_usage("metrics", "%s: expected a time in seconds, found '%s'", o, v);
+        *(!strcmp(o, "--start") ? &a->start_s : &a->end_s) = x;
+      } else {
+        double s = fr_mx_seconds(o, v);
+        if (s < 0) return 2;
+        *(!strcmp(o, "--rmsi-window") ? &a->rmsi_s : &a->psd_seg_s) = s;
+      }
+    } else if (o[0] == '-' && o[1]) {
+      return fr_cli_usage("metrics", "unknown option '%s'", o);
+    } else if (a->csv) {
+      return fr_cli_usage("metrics", "expected one CSV file, found a second one '%s'", o);
+    } else {
+      a->csv = o;
+    }
+  }
+  if (!a->csv) return fr_cli_usage("metrics", "expected a CSV file");
+  return -1;
+}
+
+/* Split "name[unit]" into name and unit. */
+static void fr_mx_split_name(const char *col, char *name, size_t nsz, char *unit, size_t usz) {
+  const char *br = strchr(col, '[');
+  size_t l = br ? (size_t)(br - col) : strlen(col);
+  while (l && col[l - 1] == ' ')
+    l--;
+  snprintf(name, nsz, "%.*s", (int)l, col);
+  const char *end = br ? strchr(br, ']') : NULL;
+  if (br && end)
+    snprintf(unit, usz, "%.*s", (int)(end - br - 1), br + 1);
+  else
+    snprintf(unit, usz, "%s", "m/s^2");
+}
+
+/* Naming rule for the total value: P_ax, P_ay, P_az or P.x, P.y, P.z. */
+static void fr_mx_axis(frMxChannel *c) {
+  size_t l = strlen(c->name);
+  c->axis = -1;
+  c->point[0] = '\0';
+  if (l < 2) return;
+  char ax = c->name[l - 1];
+  if (ax != 'x' && ax != 'y' && ax != 'z') return;
+  size_t pl = 0;
+  if (l >= 4 && c->name[l - 2] == 'a' && c->name[l - 3] == '_')
+    pl = l - 3;
+  else if (l >= 3 && c->name[l - 2] == '.')
+    pl = l - 2;
+  if (!pl) return;
+  c->axis = ax - 'x';
+  snprintf(c->point, sizeof c->point, "%.*s", (int)pl, c->name);
+}
+
+static int fr_mx_cmp(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return x < y ? -1 : x > y;
+}
+
+/* Median time step of column tc (NaN if out of memory): the reference the steps are checked
+ * against, so one odd step is the one reported. */
+static double fr_mx_median_step(const frTable *t, size_t tc) {
+  size_t m = t->nrow - 1;
+  double *d = malloc(m * sizeof *d);
+  if (!d) return NAN;
+  for (size_t i = 0; i < m; i++)
+    d[i] = t->data[(i + 1) * t->ncol + tc] - t->data[i * t->ncol + tc];
+  qsort(d, m, sizeof *d, fr_mx_cmp);
+  double med = d[m / 2];
+  free(d);
+  return med;
+}
+
+/* Evaluated samples from --start/--end (times on the CSV's time axis, t1 its last time). */
+static frStatus fr_mx_window(frMxRun *r, double t1, frError *err) {
+  double a = isnan(r->args.start_s) ? r->t0 : r->args.start_s;
+  double b = isnan(r->args.end_s) ? t1 : r->args.end_s;
+  double tol = 1e-6 / r->fs;
+  if (a < r->t0 - tol || b > t1 + tol || !(a < b))
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "%s: --start/--end: expected %.9g <= start < end <= %.9g s (the record), "
+                        "found %.9g .. %.9g s",
+                        r->args.csv, r->t0, t1, a, b);
+  double fa = ceil((a - r->t0) * r->fs - 1e-6), fb = floor((b - r->t0) * r->fs + 1e-6);
+  r->i0 = fa > 0 ? (size_t)fa : 0;
+  r->i1 = (size_t)fb + 1 < r->n ? (size_t)fb + 1 : r->n;
+  return FR_OK;
+}
+
+/* Time column, sampling rate, uniform steps, record length. */
+static frStatus fr_mx_time(frMxRun *r, frError *err) {
+  const frTable *t = &r->t;
+  const char *path = r->args.csv;
+  r->tcol = fr_table_column(t, "time");
+  if (r->tcol < 0) r->tcol = fr_table_column(t, "t");
+  if (r->tcol < 0) r->tcol = 0;
+  char name[128], unit[48];
+  fr_mx_split_name(t->names[r->tcol], name, sizeof name, unit, sizeof unit);
+  if (strchr(t->names[r->tcol], '[') && strcmp(unit, "s"))
+    return fr_error_set(err, FR_ERR_INPUT, "%s:1: %s: expected the time in [s], found [%s]", path,
+                        t->names[r->tcol], unit);
+  r->n = t->nrow;
+  if (r->n < 2)
+    return fr_error_set(err, FR_ERR_INPUT, "%s: expected at least 2 samples, found %zu", path,
+                        r->n);
+  size_t nc = t->ncol, tc = (size_t)r->tcol;
+  double t0 = t->data[tc], t1 = t->data[(r->n - 1) * nc + tc];
+  double dt = fr_mx_median_step(t, tc), dt_mean = (t1 - t0) / (double)(r->n - 1);
+  if (!isfinite(dt)) return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
+  for (size_t i = 0; i + 1 < r->n; i++) {
+    double d = t->data[(i + 1) * nc + tc] - t->data[i * nc + tc];
+    if (!(dt > 0) || fabs(d - dt) > FR_MX_DT_RTOL * dt)
+      return fr_error_set(err, FR_ERR_INPUT,
+                          "%s:%zu:1: %s: expected uniform increasing time steps of %.9g s "
+                          "(relative tolerance %g), found a step of %.9g s from line %zu",
+                          path, t->line[i + 1], t->names[r->tcol], dt, FR_MX_DT_RTOL, d,
+                          t->line[i]);
+  }
+  dt = dt_mean;
+  r->fs = 1.0 / dt;
+  r->t0 = t0;
+  frStatus st = fr_mx_window(r, t1, err);
+  if (st != FR_OK) return st;
+  double dur = (double)(r->i1 - r->i0) * dt;
+  if (dur < FR_MX_TAU_S * (1 - 1e-9))
+    return fr_error_set(
+        err, FR_ERR_INPUT,
+        "%s: %s of %.6g s (%zu samples) is shorter than the %g s running RMS window", path,
+        r->i1 - r->i0 == r->n ? "record" : "evaluated interval", dur, r->i1 - r->i0, FR_MX_TAU_S);
+  return FR_OK;
+}
+
+/* The header's columns as a comma-separated list (for messages). */
+static void fr_mx_columns(const frTable *t, char *buf, size_t size) {
+  size_t k = 0;
+  buf[0] = '\0';
+  for (size_t c = 0; c < t->ncol && k + 1 < size; c++) {
+    int m = snprintf(buf + k, size - k, "%s%s", c ? ", " : "", t->names[c]);
+    if (m < 0) break;
+    k += (size_t)m;
+  }
+}
+
+/* Choose the channels (--channel, or every column but time) and their weightings. */
+static frStatus fr_mx_select(frMxRun *r, frError *err) {
+  const frTable *t = &r->t;
+  int cols[FR_MX_MAX_CHANNELS], n = 0;
+  if (r->args.nchan) {
+    for (int i = 0; i < r->args.nchan; i++) {
+      int c = fr_table_column(t, r->args.chan[i]);
+      if (c < 0 || c == r->tcol) {
+        char list[1024];
+        fr_mx_columns(t, list, sizeof list);
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "%s:1: --channel: expected a column of the header (%s), found '%s'",
+                            r->args.csv, list, r->args.chan[i]);
+      }
+      cols[n++] = c;
+    }
+  } else {
+    for (size_t c = 0; c < t->ncol && n < FR_MX_MAX_CHANNELS; c++)
+      if ((int)c != r->tcol) cols[n++] = (int)c;
+  }
+  if (n == 0)
+    return fr_error_set(err, FR_ERR_INPUT, "%s:1: expected at least one channel besides time",
+                        r->args.csv);
+  for (int i = 0; i < n; i++) {
+    frMxChannel *c = &r->ch[i];
+    c->col = cols[i];
+    fr_mx_split_name(t->names[cols[i]], c->name, sizeof c->name, c->unit, sizeof c->unit);
+    fr_mx_axis(c);
+    if (r->args.weighting)
+      fr_weighting_parse(r->args.weighting, &c->w);
+    else
+      c->w = c->axis == 0 || c->axis == 1 ? FR_W_D : FR_W_K;
+  }
+  r->nch = n;
+  return FR_OK;
+}
+
+/* Signals and metrics of one channel. */
+static frStatus fr_mx_channel(frMxRun *r, frMxChannel *c, frError *err) {
+  size_t n = r->n;
+  double *buf = malloc(5 * n * sizeof *buf);
+  if (!buf) return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory for %zu samples", c->name, n);
+  c->a = buf;
+  c->aw = buf + n;
+  c->rlin = buf + 2 * n;
+  c->rexp = buf + 3 * n;
+  c->rmsi = buf + 4 * n;
+  for (size_t i = 0; i < n; i++)
+    c->a[i] = r->t.data[i * r->t.ncol + (size_t)c->col];
+  size_t i0 = r->i0, ne = r->i1 - r->i0;
+  frStatus st = fr_weighting_apply(c->w, c->a, n, r->fs, c->aw, err);
+  if (st == FR_OK)
+    st = fr_metrics_weighted(c->a + i0, c->aw + i0, ne, r->fs, r->args.rmsi_s, &c->m, err);
+  if (st == FR_OK) st = fr_running_rms_linear(c->aw, n, r->fs, FR_MX_TAU_S, c->rlin, err);
+  if (st == FR_OK) st = fr_running_rms_exp(c->aw, n, r->fs, FR_MX_TAU_S, c->rexp, err);
+  if (st == FR_OK) st = fr_rmsi(c->a, n, r->fs, r->args.rmsi_s, c->rmsi, err);
+  if (st != FR_OK || ne == n) return st;
+  /* over part of the record, the running values carry the history before it */
+  c->m.mtvv = c->m.mtvv_exp = c->m.rmsi_peak = c->m.rmsi_mean = 0;
+  for (size_t i = i0; i < r->i1; i++) {
+    c->m.mtvv = fmax(c->m.mtvv, c->rlin[i]);
+    c->m.mtvv_exp = fmax(c->m.mtvv_exp, c->rexp[i]);
+    c->m.rmsi_peak = fmax(c->m.rmsi_peak, c->rmsi[i]);
+    c->m.rmsi_mean += c->rmsi[i] / (double)ne;
+  }
+  return st;
+}
+
+/* Add a warning (log it and keep it for summary.json). */
+static void fr_mx_warn(frMxRun *r, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+static void fr_mx_warn(frMxRun *r, const char *fmt, ...) {
+  char msg[512];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  fr_log(FR_LOG_WARNING, "%s", msg);
+  json_array_append_new(r->warnings, json_string(msg));
+}
+
+/* ISO 2631-1 6.3: when the basic method may underestimate, say which values to report too. */
+static void fr_mx_iso_checks(frMxRun *r, const frMxChannel *c) {
+  const frChannelMetrics *m = &c->m;
+  double T = (double)(r->i1 - r->i0) / r->fs;
+  if (m->a_w <= 0) return;
+  if (m->mtvv / m->a_w > 1.5)
+    fr_mx_warn(r, "%s: MTVV/a_w = %.3g > 1.5: report MTVV as well as a_w (ISO 2631-1 6.3.3)",
+               c->name, m->mtvv / m->a_w);
+  double vr = m->vdv / (m->a_w * pow(T, 0.25));
+  if (vr > 1.75)
+    fr_mx_warn(r, "%s: VDV/(a_w T^1/4) = %.3g > 1.75: report VDV as well as a_w (ISO 2631-1 6.3.3)",
+               c->name, vr);
+  if (m->crest_factor > 9)
+    fr_mx_warn(r,
+               "%s: crest factor %.3g > 9: the basic evaluation method may underestimate (ISO "
+               "2631-1 6.2.1)",
+               c->name, m->crest_factor);
+}
+
+/* A column name "<name><suffix>[<unit>]" into a fresh string. */
+static char *fr_mx_colname(const char *name, const char *suffix, const char *unit) {
+  size_t l = strlen(name) + strlen(suffix) + strlen(unit) + 3;
+  char *s = malloc(l);
+  if (s) snprintf(s, l, "%s%s[%s]", name, suffix, unit);
+  return s;
+}
+
+/* Write a CSV whose column 0 is x[] and then k columns per channel from get(). */
+typedef double (*frMxGet)(const frMxChannel *c, int k, size_t i, const void *aux);
+static frStatus fr_mx_write_table(frMxRun *r, const char *file, const char *xname, const double *x,
+                                  size_t nrow, int k, const char *const *suffix,
+                                  const char *const *units, frMxGet get, const void *aux,
+                                  frError *err) {
+  size_t ncol = 1 + (size_t)k * (size_t)r->nch;
+  char **names = calloc(ncol, sizeof *names), path[4200];
+  double *d = malloc(ncol * nrow * sizeof *d);
+  frStatus st = names && d ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", file);
+  if (st == FR_OK) names[0] = strdup(xname);
+  for (int c = 0; st == FR_OK && c < r->nch; c++)
+    for (int j = 0; j < k; j++) {
+      char unit[64];
+      snprintf(unit, sizeof unit, units[j], r->ch[c].unit);
+      if (!(names[1 + c * k + j] = fr_mx_colname(r->ch[c].name, suffix[j], unit)))
+        st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", file);
+    }
+  for (size_t i = 0; st == FR_OK && i < nrow; i++) {
+    d[i * ncol] = x[i];
+    for (int c = 0; c < r->nch; c++)
+      for (int j = 0; j < k; j++)
+        d[i * ncol + 1 + (size_t)(c * k + j)] = get(&r->ch[c], j, i, aux);
+  }
+  if (st == FR_OK) st = fr_path_join(path, sizeof path, r->outdir, file, err);
+  if (st == FR_OK) st = fr_csv_write(path, (const char *const *)names, ncol, d, nrow, err);
+  for (size_t c = 0; names && c < ncol; c++)
+    free(names[c]);
+  free(names);
+  free(d);
+  return st;
+}
+
+static double fr_mx_get_weighted(const frMxChannel *c, int k, size_t i, const void *aux) {
+  (void)aux;
+  const double *v[4] = {c->aw, c->rlin, c->rexp, c->rmsi};
+  return v[k][i];
+}
+
+/* weighted.csv: per channel the weighted signal, both running RMS and RMSI. */
+static frStatus fr_mx_write_weighted(frMxRun *r, frError *err) {
+  double *t = malloc(r->n * sizeof *t);
+  if (!t) return fr_error_set(err, FR_ERR_NOMEM, "weighted.csv: out of memory");
+  for (size_t i = 0; i < r->n; i++)
+    t[i] = r->t.data[i * r->t.ncol + (size_t)r->tcol];
+  static const char *const suf[4] = {"_w", "_rms_lin", "_rms_exp", "_rmsi"};
+  static const char *const un[4] = {"%s", "%s", "%s", "%s"};
+  frStatus st = fr_mx_write_table(r, "weighted.csv", "time[s]", t, r->n, 4, suf, un,
+                                  fr_mx_get_weighted, NULL, err);
+  free(t);
+  return st;
+}
+
+/* Spectra of every channel: amp (ncol = n/2+1 per channel) or PSD, stored in aux. */
+typedef struct frMxSpec {
+  size_t nb;               /* bins */
+  double *v;               /* values, (channel, kind) major: v[(c * kinds + k) * nb + i] */
+  int kinds;               /* values per channel */
+  const frMxChannel *base; /* r->ch, to index channels */
+} frMxSpec;
+
+static double fr_mx_get_spec(const frMxChannel *c, int k, size_t i, const void *aux) {
+  const frMxSpec *s = aux;
+  size_t ci = (size_t)(c - s->base);
+  return s->v[(ci * (size_t)s->kinds + (size_t)k) * s->nb + i];
+}
+
+/* spectrum.csv: one-sided amplitude spectrum |X_k| 2/n (DC and Nyquist 1/n) of the
+ * unweighted and the weighted signal, from the FFT of the whole record. */
+static frStatus fr_mx_write_spectrum(frMxRun *r, frError *err) {
+  size_t n = r->n, nb = n / 2 + 1;
+  frMxSpec s = {nb, malloc(2 * (size_t)r->nch * nb * sizeof(double)), 2, r->ch};
+  double *re = malloc(nb * sizeof *re), *im = malloc(nb * sizeof *im), *f = malloc(nb * sizeof *f);
+  frStatus st =
+      s.v && re && im && f ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "spectrum.csv: out of memory");
+  for (size_t i = 0; st == FR_OK && i < nb; i++)
+    f[i] = (double)i * r->fs / (double)n;
+  for (int c = 0; st == FR_OK && c < r->nch; c++)
+    for (int k = 0; st == FR_OK && k < 2; k++) {
+      st = fr_fft_real(k ? r->ch[c].aw : r->ch[c].a, n, re, im, err);
+      double *v = s.v + ((size_t)c * 2 + (size_t)k) * nb;
+      for (size_t i = 0; st == FR_OK && i < nb; i++) {
+        int single = i == 0 || (n % 2 == 0 && i == n / 2);
+        v[i] = hypot(re[i], im[i]) * (single ? 1.0 : 2.0) / (double)n;
+      }
+    }
+  static const char *const suf[2] = {"_amp", "_w_amp"};
+  static const char *const un[2] = {"%s", "%s"};
+  if (st == FR_OK)
+    st = fr_mx_write_table(r, "spectrum.csv", "frequency[Hz]", f, nb, 2, suf, un, fr_mx_get_spec,
+                           &s, err);
+  free(s.v);
+  free(re);
+  free(im);
+  free(f);
+  return st;
+}
+
+/* Welch segment: --psd-segment, else the smallest power of two >= 4 s, halved until the
+ * record holds at least 3 segments (50 % overlap); at least 8 samples. */
+static size_t fr_mx_psd_segment(const frMxRun *r) {
+  size_t seg;
+  if (r->args.psd_seg_s > 0) {
+    seg = (size_t)llround(r->args.psd_seg_s * r->fs);
+  } else {
+    seg = 8;
+    while ((double)seg < 4.0 * r->fs)
+      seg *= 2;
+    while (seg > 8 && 2 * r->n < 4 * seg)
+      seg /= 2;
+  }
+  if (seg > r->n) seg = r->n;
+  return seg < 2 ? 2 : seg;
+}
+
+/* psd.csv: Welch PSD (Hann, 50 % overlap, one-sided) of the unweighted and weighted signal. */
+static frStatus fr_mx_write_psd(frMxRun *r, frError *err) {
+  size_t seg = fr_mx_psd_segment(r), nb = seg / 2 + 1;
+  frMxSpec s = {nb, malloc(2 * (size_t)r->nch * nb * sizeof(double)), 2, r->ch};
+  double *f = malloc(nb * sizeof *f);
+  frStatus st = s.v && f ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "psd.csv: out of memory");
+  for (int c = 0; st == FR_OK && c < r->nch; c++)
+    for (int k = 0; st == FR_OK && k < 2; k++)
+      st = fr_psd_welch(k ? r->ch[c].aw : r->ch[c].a, r->n, r->fs, seg, f,
+                        s.v + ((size_t)c * 2 + (size_t)k) * nb, err);
+  static const char *const suf[2] = {"_psd", "_w_psd"};
+  static const char *const un[2] = {"(%s)^2/Hz", "(%s)^2/Hz"};
+  if (st == FR_OK)
+    st = fr_mx_write_table(r, "psd.csv", "frequency[Hz]", f, nb, 2, suf, un, fr_mx_get_spec, &s,
+                           err);
+  free(s.v);
+  free(f);
+  return st;
+}
+
+/* PNG plots: weighted signal and running RMS per channel; weighted PSD of all channels. A
+ * missing gnuplot is a warning, not a failure. */
+static void fr_mx_plots(frMxRun *r) {
+  char wcsv[4200], pcsv[4200], wpng[4200], ppng[4200];
+  frError err;
+  if (fr_path_join(wcsv, sizeof wcsv, r->outdir, "weighted.csv", &err) != FR_OK ||
+      fr_path_join(pcsv, sizeof pcsv, r->outdir, "psd.csv", &err) != FR_OK ||
+      fr_path_join(wpng, sizeof wpng, r->outdir, "weighted.png", &err) != FR_OK ||
+      fr_path_join(ppng, sizeof ppng, r->outdir, "psd.png", &err) != FR_OK) {
+    fr_mx_warn(r, "plots skipped: %s", err.msg);
+    return;
+  }
+  int np = r->nch < FR_PLOT_MAX_SERIES / 2 ? r->nch : FR_PLOT_MAX_SERIES / 2;
+  char ylab[FR_PLOT_MAX_SERIES][200], lab[FR_PLOT_MAX_SERIES][160];
+  frPlot p = {0};
+  p.png = wpng;
+  p.title = "Weighted acceleration and running RMS (tau = 1 s)";
+  p.xlabel = "time [s]";
+  p.ylabel = "";
+  p.npanels = np;
+  p.height_px = np > 2 ? 300 * np : 800;
+  for (int c = 0; c < np; c++) {
+    const frMxChannel *ch = &r->ch[c];
+    snprintf(ylab[c], sizeof ylab[c], "%s %s [%s]", ch->name, fr_weighting_name(ch->w), ch->unit);
+    snprintf(lab[2 * c], sizeof lab[0], "%s weighted (%s)", ch->name, fr_weighting_name(ch->w));
+    snprintf(lab[2 * c + 1], sizeof lab[0], "%s running RMS", ch->name);
+    p.panel_ylabel[c] = ylab[c];
+    p.series[p.nseries] = (frPlotSeries){wcsv, 0, 1 + 4 * c, lab[2 * c]};
+    p.panel[p.nseries++] = c;
+    p.series[p.nseries] = (frPlotSeries){wcsv, 0, 2 + 4 * c, lab[2 * c + 1]};
+    p.panel[p.nseries++] = c;
+  }
+  if (fr_plot_png(&p, &err) != FR_OK) fr_mx_warn(r, "%s", err.msg);
+  frPlot q = {0};
+  q.png = ppng;
+  q.title = "Welch PSD of the weighted signals (Hann, 50 % overlap)";
+  q.xlabel = "frequency [Hz]";
+  q.ylabel = "PSD [(unit)^2/Hz]";
+  q.logx = q.logy = 1;
+  for (int c = 0; c < r->nch && c < FR_PLOT_MAX_SERIES; c++) {
+    snprintf(lab[c], sizeof lab[c], "%s (%s) [(%s)^2/Hz]", r->ch[c].name,
+             fr_weighting_name(r->ch[c].w), r->ch[c].unit);
+    q.series[q.nseries++] = (frPlotSeries){pcsv, 0, 2 + 2 * c, lab[c]};
+  }
+  if (fr_plot_png(&q, &err) != FR_OK) fr_mx_warn(r, "%s", err.msg);
+}
+
+/* The channels of point P on axes x, y, z (indices into r->ch), if all three are there. */
+static int fr_mx_point_axes(const frMxRun *r, int first, int idx[3]) {
+  idx[0] = idx[1] = idx[2] = -1;
+  for (int c = 0; c < r->nch; c++)
+    if (r->ch[c].axis >= 0 && !strcmp(r->ch[c].point, r->ch[first].point)) idx[r->ch[c].axis] = c;
+  return idx[0] >= 0 && idx[1] >= 0 && idx[2] >= 0;
+}
+
+/* 1 if channel c is the first of its point to be listed (so each point is reported once). */
+static int fr_mx_first_of_point(const frMxRun *r, int c) {
+  if (r->ch[c].axis < 0) return 0;
+  for (int j = 0; j < c; j++)
+    if (r->ch[j].axis >= 0 && !strcmp(r->ch[j].point, r->ch[c].point)) return 0;
+  return 1;
+}
+
+/* Total value a_v (ISO 2631-1 Eq. 9, comfort k = 1, 1, 1 at the seat surface). */
+static double fr_mx_total(const frMxRun *r, const int idx[3]) {
+  static const double k[3] = {1, 1, 1};
+  double aw[3] = {r->ch[idx[0]].m.a_w, r->ch[idx[1]].m.a_w, r->ch[idx[2]].m.a_w};
+  return fr_total_value(aw, k);
+}
+
+static json_t *fr_mx_channel_json(const frMxChannel *c) {
+  const frChannelMetrics *m = &c->m;
+  json_t *o = json_object();
+  json_object_set_new(o, "a_w", json_real(m->a_w));
+  json_object_set_new(o, "vdv", json_real(m->vdv));
+  json_object_set_new(o, "mtvv", json_real(m->mtvv));
+  json_object_set_new(o, "mtvv_exp", json_real(m->mtvv_exp));
+  json_object_set_new(o, "crest_factor", json_real(m->crest_factor));
+  json_object_set_new(o, "rmsi_peak", json_real(m->rmsi_peak));
+  json_object_set_new(o, "rmsi_mean", json_real(m->rmsi_mean));
+  json_object_set_new(o, "peak", json_real(m->peak));
+  json_object_set_new(o, "comfort", json_string(m->comfort));
+  json_object_set_new(o, "weighting", json_string(fr_weighting_name(c->w)));
+  json_object_set_new(o, "unit", json_string(c->unit));
+  return o;
+}
+
+/* summary.json: settings, per-channel metrics, total values, versions, warnings. */
+static frStatus fr_mx_write_summary(frMxRun *r, frError *err) {
+  json_t *root = json_object(), *chans = json_object(), *tot = json_object();
+  char libs[512], path[4200];
+  fr_library_versions(libs, sizeof libs);
+  json_object_set_new(root, "program", json_string("flexride metrics"));
+  json_object_set_new(root, "version", json_string(fr_version()));
+  json_object_set_new(root, "libraries", json_string(libs));
+  json_object_set_new(root, "input", json_string(r->args.csv));
+  json_object_set_new(root, "fs_hz", json_real(r->fs));
+  json_object_set_new(root, "samples", json_integer((json_int_t)r->n));
+  json_object_set_new(root, "duration_s", json_real((double)r->n / r->fs));
+  json_object_set_new(root, "start_s", json_real(r->t0 + (double)r->i0 / r->fs));
+  json_object_set_new(root, "end_s", json_real(r->t0 + (double)(r->i1 - 1) / r->fs));
+  json_object_set_new(root, "evaluated_samples", json_integer((json_int_t)(r->i1 - r->i0)));
+  json_object_set_new(root, "rmsi_window_s", json_real(r->args.rmsi_s));
+  json_object_set_new(root, "running_rms_tau_s", json_real(FR_MX_TAU_S));
+  for (int c = 0; c < r->nch; c++)
+    json_object_set_new(chans, r->ch[c].name, fr_mx_channel_json(&r->ch[c]));
+  for (int c = 0; c < r->nch; c++) {
+    int idx[3];
+    if (!fr_mx_first_of_point(r, c) || !fr_mx_point_axes(r, c, idx)) continue;
+    json_t *o = json_object();
+    double av = fr_mx_total(r, idx);
+    json_object_set_new(o, "a_v", json_real(av));
+    json_object_set_new(o, "k", json_pack("[f,f,f]", 1.0, 1.0, 1.0));
+    json_object_set_new(o, "comfort", json_string(fr_comfort_band(av)));
+    json_object_set_new(
+        o, "channels",
+        json_pack("[s,s,s]", r->ch[idx[0]].name, r->ch[idx[1]].name, r->ch[idx[2]].name));
+    json_object_set_new(tot, r->ch[c].point, o);
+  }
+  json_object_set_new(root, "channels", chans);
+  json_object_set_new(root, "total", tot);
+  json_object_set_new(root, "warnings", json_incref(r->warnings));
+  frStatus st = fr_path_join(path, sizeof path, r->outdir, "summary.json", err);
+  if (st == FR_OK) st = fr_json_write(path, root, err);
+  json_decref(root);
+  return st;
+}
+
+/* The result table on stdout. */
+static void fr_mx_print(const frMxRun *r) {
+  printf("%s: %zu samples at %.6g Hz (%.6g s)", r->args.csv, r->n, r->fs, (double)r->n / r->fs);
+  if (r->i1 - r->i0 != r->n)
+    printf(", evaluated %.6g .. %.6g s", r->t0 + (double)r->i0 / r->fs,
+           r->t0 + (double)(r->i1 - 1) / r->fs);
+  putchar('\n');
+  printf("%-20s %-5s %10s %10s %10s %10s %8s %10s %10s  %s\n", "channel", "W", "a_w", "VDV", "MTVV",
+         "MTVV_exp", "crest", "RMSI_peak", "RMSI_mean", "comfort (a_w)");
+  for (int c = 0; c < r->nch; c++) {
+    const frChannelMetrics *m = &r->ch[c].m;
+    printf("%-20s %-5s %10.5g %10.5g %10.5g %10.5g %8.4g %10.5g %10.5g  %s\n", r->ch[c].name,
+           fr_weighting_name(r->ch[c].w), m->a_w, m->vdv, m->mtvv, m->mtvv_exp, m->crest_factor,
+           m->rmsi_peak, m->rmsi_mean, m->comfort);
+  }
+  for (int c = 0; c < r->nch; c++) {
+    int idx[3];
+    if (!fr_mx_first_of_point(r, c) || !fr_mx_point_axes(r, c, idx)) continue;
+    double av = fr_mx_total(r, idx);
+    printf("total value %s (k = 1, 1, 1): a_v = %.5g %s  %s\n", r->ch[c].point, av,
+           r->ch[idx[2]].unit, fr_comfort_band(av));
+  }
+  printf("units: a_w, MTVV, RMSI in the channel unit (m/s^2); VDV in m/s^1.75\n");
+}
+
+/* Default output folder out/<basename of the CSV without its extension>. */
+static frStatus fr_mx_outdir(frMxRun *r, frError *err) {
+  if (r->args.out) {
+    int m = snprintf(r->outdir, sizeof r->outdir, "%s", r->args.out);
+    return m > 0 && (size_t)m < sizeof r->outdir
+               ? FR_OK
+               : fr_error_set(err, FR_ERR_USAGE, "--out: path too long");
+  }
+  const char *b = strrchr(r->args.csv, '/');
+  b = b ? b + 1 : r->args.csv;
+  const char *dot = strrchr(b, '.');
+  int l = dot && dot != b ? (int)(dot - b) : (int)strlen(b);
+  snprintf(r->outdir, sizeof r->outdir, "out/%.*s", l, b);
+  return FR_OK;
+}
+
+/* Load, check and compute everything; nothing is written here. */
+static frStatus fr_mx_compute(frMxRun *r, const frCli *cli, frError *err) {
+  frStatus st = fr_csv_read(r->args.csv, &r->t, err);
+  if (st == FR_OK) st = fr_mx_time(r, err);
+  if (st == FR_OK) st = fr_mx_select(r, err);
+  if (st == FR_OK) st = fr_mx_outdir(r, err);
+  if (st != FR_OK) return st;
+  if (r->fs < 500)
+    fr_mx_warn(r,
+               "sampling rate %.6g Hz < 500 Hz: the weightings are accurate to 0.01 dB only up to "
+               "0.16 fs = %.3g Hz",
+               r->fs, 0.16 * r->fs);
+  frProgress pr;
+  fr_progress_start(&pr, cli, "metrics");
+  for (int c = 0; st == FR_OK && c < r->nch; c++) {
+    st = fr_mx_channel(r, &r->ch[c], err);
+    if (st == FR_OK) fr_mx_iso_checks(r, &r->ch[c]);
+    fr_progress_update(&pr, (c + 1.0) / r->nch);
+  }
+  fr_progress_end(&pr);
+  return st;
+}
+
+static frStatus fr_mx_write(frMxRun *r, frError *err) {
+  frStatus st = fr_mkdir_p(r->outdir, err);
+  if (st == FR_OK) st = fr_mx_write_weighted(r, err);
+  if (st == FR_OK) st = fr_mx_write_spectrum(r, err);
+  if (st == FR_OK) st = fr_mx_write_psd(r, err);
+  if (st == FR_OK && r->args.plots) fr_mx_plots(r);
+  if (st == FR_OK) st = fr_mx_write_summary(r, err);
+  return st;
+}
+
+static int fr_mx_main(int argc, char **argv, const frCli *cli) {
+  frMxRun *r = calloc(1, sizeof *r);
+  if (!r) {
+    fprintf(stderr, "flexride: out of memory\n");
+    return 1;
+  }
+  int rc = fr_mx_parse(argc, argv, &r->args);
+  if (rc < 0) {
+    frError err;
+    fr_error_clear(&err);
+    r->warnings = json_array();
+    frStatus st = fr_mx_compute(r, cli, &err);
+    if (st == FR_OK) st = fr_mx_write(r, &err);
+    if (st == FR_OK && !cli->quiet) fr_mx_print(r);
+    rc = st == FR_OK ? 0 : fr_cli_fail(&err);
+    if (st == FR_OK && !cli->quiet) printf("wrote %s/\n", r->outdir);
+    json_decref(r->warnings);
+  }
+  for (int c = 0; c < r->nch; c++)
+    free(r->ch[c].a);
+  fr_table_free(&r->t);
+  free(r);
+  return rc;
+}
+
+const frCommand fr_cmd_metrics = {
+    "metrics",
+    "ride-comfort metrics (ISO 2631-1, RMSI) and spectra of a CSV time history",
+    fr_mx_help,
+    fr_mx_main,
+};
