@@ -3,15 +3,18 @@
  *
  * Realisation (chosen by measurement): each analog stage (high-pass, low-pass, a-v
  * transition, upward step) becomes one biquad by the bilinear transform pre-warped at the
- * stage's own corner frequency. At fs = 500 Hz that alone is 0.47 dB off at 80 Hz (the
- * 100 Hz low-pass is compressed towards Nyquist), so the cascade runs at an internal rate
- * fs_i = L fs >= FR_W_FS_INTERNAL: the input is upsampled by L (zero stuffing and a
- * linear-phase Kaiser-windowed sinc interpolator, passband ripple < 0.001 dB up to 0.3 fs,
- * stopband > 80 dB from 0.7 fs), filtered, and every L-th sample taken (the interpolated
- * signal is band-limited, so no further anti-alias filter is needed; the interpolator delay is
- * a whole number of input samples and is removed). Measured worst-case magnitude error
- * against the analog definition over 0.5-80 Hz, all weightings, fs = 500 Hz to 48 kHz:
- * see FR_W_WORST_DB_NOTE below and the README. */
+ * stage's own corner frequency. Run at fs itself that is 0.51 dB off at 80 Hz for Wk at
+ * fs = 500 Hz (0.12 dB at 1 kHz; Wf 3.1 dB at 500 Hz): the warping of everything away from
+ * the pre-warp frequency, which no single pre-warp point fixes. So the cascade runs at an
+ * internal rate L fs >= FR_W_FS_INTERNAL (16 kHz; L = 1 above it): the input is upsampled
+ * by L (zero stuffing, then a linear-phase Kaiser-windowed sinc interpolator of 16 L + 1
+ * taps: ripple < 0.0007 dB up to 0.3 fs, stopband below -81 dB from 0.7 fs), filtered, and
+ * every L-th sample taken. The interpolated signal is band-limited, so no second anti-alias
+ * filter is needed; the interpolator delay (8 input samples) is removed.
+ * Measured worst-case magnitude error against the analog definition over 0.5-80 Hz, from the
+ * z-domain transfer function of interpolator and cascade, fs = 500 Hz to 50 kHz: 0.0030 dB
+ * (Wf, whose three low-pass stages sit far below 80 Hz), 0.0006 dB for the other weightings;
+ * from filtered sines 0.0005 dB. (At an internal 8 kHz Wf was 0.011 dB off: hence 16 kHz.) */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

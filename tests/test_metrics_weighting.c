@@ -88,7 +88,8 @@ static void test_analog_vs_literal_formula(void **state) {
 /* z-domain magnitude of the realisation vs the analog definition, 0.5-80 Hz. */
 static void test_digital_transfer_function(void **state) {
   (void)state;
-  static const double fss[] = {500, 1000, 2048, 5000, 8000, 16000, 48000};
+  static const double fss[] = {500,  600,  804.2, 1000,  1200,  2048, 3000,
+                               5000, 8000, 12000, 16000, 20000, 48000};
   double worst = 0;
   for (size_t k = 0; k < sizeof fss / sizeof fss[0]; k++)
     for (size_t i = 0; i < sizeof defs / sizeof defs[0]; i++)
@@ -99,7 +100,7 @@ static void test_digital_transfer_function(void **state) {
         if (fabs(e) > 0.01)
           fail_msg("%s fs = %g Hz, f = %g Hz: %.5f dB", fr_weighting_name(w), fss[k], f, e);
       }
-  printf("digital (z-domain) vs analog, 0.5-80 Hz, fs 500-48000 Hz: worst %.5f dB\n", worst);
+  printf("digital (z-domain) vs analog, 0.5-80 Hz, 13 rates 500-48000 Hz: worst %.5f dB\n", worst);
 }
 
 /* Steady-state amplitude of y at frequency f over its last `cycles` periods (least squares
@@ -122,7 +123,7 @@ static double amplitude(const double *y, size_t n, double fs, double f, double c
 /* Filter long unit sines and compare the output amplitude with |W(f)|. */
 static void test_digital_sines(void **state) {
   (void)state;
-  static const double fss[] = {500, 2048, 5000};
+  static const double fss[] = {500, 2048, 5000, 20000};
   static const double fr[] = {0.5, 1, 2, 4, 8, 16, 31.5, 63, 80};
   double worst = 0;
   for (size_t k = 0; k < sizeof fss / sizeof fss[0]; k++)
