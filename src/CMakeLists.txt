@@ -15,6 +15,7 @@ add_library(flexride
   corner_macpherson.c corner_strut_rear.c vehicle_corner.c vehicle_load.c
   vehicle_build.c vehicle_step.c sim_contact.c sim_tire.c sim_suspension.c sim_world.c
   sim_settle.c
+  beam_load.c
 )
 target_include_directories(flexride
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

@@ -3,8 +3,14 @@ add_executable(flexride_cli
   flexride.c
   cli.c
   cmd_metrics.c
+  cmd_beam.c
+  cmd_beam_out.c
 )
 set_target_properties(flexride_cli PROPERTIES OUTPUT_NAME flexride)
 target_link_libraries(flexride_cli PRIVATE flexride)
 target_link_libraries(flexride_cli PRIVATE PkgConfig::JANSSON)
 install(TARGETS flexride_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Benchmark of the 1-D beam model (medians of several runs).
+add_executable(bench_beam bench_beam.c)
+target_link_libraries(bench_beam PRIVATE flexbody)

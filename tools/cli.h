@@ -49,5 +49,6 @@ void fr_cli_install_log(const frCli *cli);
 
 /* The commands (each in its own cmd_*.c). */
 extern const frCommand fr_cmd_metrics;
+extern const frCommand fr_cmd_beam;
 
 #endif
