@@ -183,6 +183,31 @@ static void test_total_value(void **state) {
   }
 }
 
+/* A 1 g offset on a 4 Hz sine: the mean is reported and warned about; --remove-mean gives the
+ * a_w of the sine alone (the same record without the offset). */
+static void test_remove_mean(void **state) {
+  (void)state;
+  FILE *fp = fopen(TMP "/grav.csv", "w");
+  assert_non_null(fp);
+  fprintf(fp, "time[s],az[m/s^2]\n");
+  for (int i = 0; i < 60000; i++)
+    fprintf(fp, "%.17g,%.17g\n", i / 1000.0, 9.81 + sin(2 * PI * 4 * i / 1000.0));
+  fclose(fp);
+  assert_int_equal(run_cli("metrics grav.csv --out g0 --no-plots"), 0);
+  char err[4096];
+  read_text(TMP "/stderr.txt", err, sizeof err);
+  assert_non_null(strstr(err, "az: mean 9.81 exceeds the standard deviation"));
+  assert_int_equal(run_cli("metrics grav.csv --remove-mean --out g1 --no-plots"), 0);
+  json_t *s0 = load_summary("g0"), *s1 = load_summary("g1");
+  double m = channel_value(s1, "az", "mean"), aw = channel_value(s1, "az", "a_w");
+  assert_true(fabs(m - 9.81) < 1e-9);
+  assert_true(fabs(aw / (fr_weighting_analog(FR_W_K, 4) / sqrt(2.0)) - 1) < 1e-3);
+  assert_true(channel_value(s0, "az", "a_w") > aw); /* the offset's transient adds to a_w */
+  assert_true(json_is_true(json_object_get(s1, "mean_removed")));
+  json_decref(s0);
+  json_decref(s1);
+}
+
 /* A bad input: exit 2, the message fragment on stderr, no output folder. */
 static void expect_bad(const char *csv_text, const char *args, const char *fragment) {
   if (csv_text) {
@@ -242,6 +267,8 @@ static void test_bad_input(void **state) {
       c, "bad.csv --channel bz",
       "bad.csv:1: --channel: expected a column of the header (time[s], az[m/s^2]), found 'bz'");
   free(c);
+  expect_bad(NULL, "bad.csv --channel az --channel az[m/s^2]",
+             "bad.csv:1: --channel: expected each column once, found 'az[m/s^2]' twice");
   expect_bad(NULL, "bad.csv --weighting Wq",
              "--weighting: expected one of Wk, Wd, Wc, We, Wj, Wf, Wb, none, found 'Wq'");
   expect_bad(NULL, "bad.csv --rmsi-window -1",
@@ -259,9 +286,8 @@ static void test_bad_input(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_wk_4hz),
-      cmocka_unit_test(test_all_weightings),
-      cmocka_unit_test(test_total_value),
+      cmocka_unit_test(test_wk_4hz),      cmocka_unit_test(test_all_weightings),
+      cmocka_unit_test(test_total_value), cmocka_unit_test(test_remove_mean),
       cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests(tests, setup, NULL);

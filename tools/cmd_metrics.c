@@ -27,6 +27,7 @@ typedef struct frMxArgs {
   double start_s, end_s;                /* evaluated interval [s] (NAN: record start/end) */
   const char *out;                      /* output folder, NULL: out/<basename> */
   int plots;                            /* 1: write PNG plots */
+  int remove_mean;                      /* 1: subtract each channel's mean first */
 } frMxArgs;
 
 /* One analysed channel. */
@@ -37,6 +38,7 @@ typedef struct frMxChannel {
   char point[128];     /* measurement point for the total value ("" if no axis) */
   int axis;            /* 0, 1, 2 for x, y, z; -1 unknown */
   frWeighting w;       /* weighting applied */
+  double mean;         /* mean of the channel as read [unit] */
   frChannelMetrics m;  /* metrics */
   double *a, *aw;      /* unweighted and weighted signal [unit] (n) */
   double *rlin, *rexp; /* linear and exponential running RMS, tau = 1 s [unit] (n) */
@@ -60,14 +62,15 @@ typedef struct frMxRun {
 static const char fr_mx_help[] =
     "FILE.csv [--channel NAME]... [--weighting Wk|Wd|Wc|We|Wj|Wf|Wb|none]\n"
     "       [--rmsi-window SECONDS] [--psd-segment SECONDS] [--start T] [--end T]\n"
-    "       [--out DIR] [--no-plots]\n\n"
+    "       [--remove-mean] [--out DIR] [--no-plots]\n\n"
     "Ride-comfort metrics of the time histories in FILE.csv (a time column 'time' or 't' in s,\n"
     "else the first column; uniform steps). Per channel: ISO 2631-1 weighted RMS a_w, running\n"
     "RMS (tau = 1 s, linear and exponential), MTVV, VDV, crest factor, RMSI peak and mean\n"
     "(paper Eq. 10, centred window, default 0.04 s, on the unweighted signal), comfort band;\n"
     "the total value a_v when channels P_ax, P_ay, P_az (or P.x, P.y, P.z) of one point P are\n"
     "analysed. Default weighting: Wd for x and y channels, Wk otherwise. --start/--end [s]\n"
-    "evaluate the metrics over part of the record (the filters still run from its start).\n"
+    "evaluate the metrics over part of the record (the filters still run from its start);\n"
+    "--remove-mean subtracts each channel's mean (e.g. gravity) before anything else.\n"
     "Writes weighted.csv, spectrum.csv, psd.csv, summary.json and PNG plots to DIR\n"
     "(default out/<FILE basename>/).\n";
 
@@ -102,6 +105,8 @@ static int fr_mx_parse(int argc, char **argv, frMxArgs *a) {
     if (!strcmp(o, "--quiet") || !strcmp(o, "-q")) continue;
     if (!strcmp(o, "--no-plots")) {
       a->plots = 0;
+    } else if (!strcmp(o, "--remove-mean")) {
+      a->remove_mean = 1;
     } else if (!strcmp(o, "--channel") || !strcmp(o, "--weighting") || !strcmp(o, "--out") ||
                !strcmp(o, "--rmsi-window") || !strcmp(o, "--psd-segment") ||
                !strcmp(o, "--start") || !strcmp(o, "--end")) {
@@ -277,6 +282,11 @@ static frStatus fr_mx_select(frMxRun *r, frError *err) {
                             "%s:1: --channel: expected a column of the header (%s), found '%s'",
                             r->args.csv, list, r->args.chan[i]);
       }
+      for (int j = 0; j < n; j++)
+        if (cols[j] == c)
+          return fr_error_set(err, FR_ERR_INPUT,
+                              "%s:1: --channel: expected each column once, found '%s' twice",
+                              r->args.csv, r->args.chan[i]);
       cols[n++] = c;
     }
   } else {
@@ -310,8 +320,14 @@ static frStatus fr_mx_channel(frMxRun *r, frMxChannel *c, frError *err) {
   c->rlin = buf + 2 * n;
   c->rexp = buf + 3 * n;
   c->rmsi = buf + 4 * n;
-  for (size_t i = 0; i < n; i++)
+  c->mean = 0;
+  for (size_t i = 0; i < n; i++) {
     c->a[i] = r->t.data[i * r->t.ncol + (size_t)c->col];
+    c->mean += c->a[i] / (double)n;
+  }
+  if (r->args.remove_mean)
+    for (size_t i = 0; i < n; i++)
+      c->a[i] -= c->mean;
   size_t i0 = r->i0, ne = r->i1 - r->i0;
   frStatus st = fr_weighting_apply(c->w, c->a, n, r->fs, c->aw, err);
   if (st == FR_OK)
@@ -351,6 +367,17 @@ static void fr_mx_warn(frMxRun *r, const char *fmt, ...) {
 static void fr_mx_iso_checks(frMxRun *r, const frMxChannel *c) {
   const frChannelMetrics *m = &c->m;
   double T = (double)(r->i1 - r->i0) / r->fs;
+  if (strcmp(c->unit, "m/s^2") && strcmp(c->unit, "m/s2"))
+    fr_mx_warn(r, "%s: unit [%s]: the comfort bands and total value are defined for m/s^2", c->name,
+               c->unit);
+  double var = 0;
+  for (size_t i = 0; !r->args.remove_mean && i < r->n; i++)
+    var += (c->a[i] - c->mean) * (c->a[i] - c->mean) / (double)r->n;
+  if (!r->args.remove_mean && fabs(c->mean) > sqrt(var))
+    fr_mx_warn(r,
+               "%s: mean %.4g exceeds the standard deviation %.4g (gravity or an offset?): "
+               "the filters' response to it inflates the metrics; see --remove-mean, --start",
+               c->name, c->mean, sqrt(var));
   if (m->a_w <= 0) return;
   if (m->mtvv / m->a_w > 1.5)
     fr_mx_warn(r, "%s: MTVV/a_w = %.3g > 1.5: report MTVV as well as a_w (ISO 2631-1 6.3.3)",
@@ -593,6 +620,7 @@ static json_t *fr_mx_channel_json(const frMxChannel *c) {
   json_object_set_new(o, "comfort", json_string(m->comfort));
   json_object_set_new(o, "weighting", json_string(fr_weighting_name(c->w)));
   json_object_set_new(o, "unit", json_string(c->unit));
+  json_object_set_new(o, "mean", json_real(c->mean));
   return o;
 }
 
@@ -613,6 +641,7 @@ static frStatus fr_mx_write_summary(frMxRun *r, frError *err) {
   json_object_set_new(root, "evaluated_samples", json_integer((json_int_t)(r->i1 - r->i0)));
   json_object_set_new(root, "rmsi_window_s", json_real(r->args.rmsi_s));
   json_object_set_new(root, "running_rms_tau_s", json_real(FR_MX_TAU_S));
+  json_object_set_new(root, "mean_removed", json_boolean(r->args.remove_mean));
   for (int c = 0; c < r->nch; c++)
     json_object_set_new(chans, r->ch[c].name, fr_mx_channel_json(&r->ch[c]));
   for (int c = 0; c < r->nch; c++) {
