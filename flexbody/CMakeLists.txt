@@ -2,6 +2,9 @@
 # No ODE, no src/ headers.
 add_library(flexbody
   fb_base.c
+  modes_describe.c
+  modes_cb.c
+  modal_file.c
   bdf_lex.c
   bdf_cards.c
   bdf_props.c

@@ -2,6 +2,8 @@
 add_executable(flexride_cli
   flexride.c
   cli.c
+  body_cli.c
+  cmd_modes.c
   cmd_metrics.c
   cmd_beam.c
   cmd_beam_out.c

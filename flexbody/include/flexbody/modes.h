@@ -32,6 +32,10 @@ fbStatus fb_modes_solve(const fbFeModel *fe, const fbModesOptions *opt, fbModal 
 fbStatus fb_modes_craig_bampton(const fbFeModel *fe, const fbModesOptions *opt, fbModal **out,
                                 double *cutoff_hz, fbError *err);
 
+/* A short description of mode `mode` from its shape ("torsion", "vertical bending", "lateral
+ * bending", "local (node N)", "rigid body", ...), written to buf. Needs shapes at many nodes. */
+void fb_modal_describe(const fbModal *m, size_t mode, char *buf, size_t size);
+
 /* Lower-level: the lowest nwant eigenpairs of K x = lambda M x (dense, symmetric, M >= 0),
  * lambda ascending (nwant), X mass-normalised columns (n x nwant, row-major). */
 fbStatus fb_eig_lowest(const double *K, const double *M, size_t n, size_t nwant,

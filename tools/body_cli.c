@@ -1,0 +1,75 @@
+/* Shared command-line handling of a flexible body: the --scale and --constrained options,
+ * node id lists, and loading deck -> free-free FE model. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "body_cli.h"
+#include "cli.h"
+
+int fr_body_cli_option(const char *cmd, int argc, char **argv, int *i, frBodyCli *b) {
+  const char *o = argv[*i];
+  if (!strcmp(o, "--constrained")) {
+    b->constrained = 1;
+    return 1;
+  }
+  if (strcmp(o, "--scale")) return 0;
+  if (*i + 1 >= argc) return fr_cli_usage(cmd, "--scale: expected GROUP=FACTOR"), -1;
+  const char *v = argv[++*i], *eq = strchr(v, '=');
+  char *end = NULL;
+  double f = eq ? strtod(eq + 1, &end) : 0.0;
+  if (!eq || eq == v || (size_t)(eq - v) >= sizeof b->scale_buf[0] || !end || *end || !(f > 0))
+    return fr_cli_usage(cmd, "--scale: expected GROUP=FACTOR with FACTOR > 0, found '%s'", v),
+           -1;
+  if (b->nscale == FR_BODY_MAX_SCALE)
+    return fr_cli_usage(cmd, "--scale: at most %d", FR_BODY_MAX_SCALE), -1;
+  snprintf(b->scale_buf[b->nscale], sizeof b->scale_buf[0], "%.*s", (int)(eq - v), v);
+  b->scale_group[b->nscale] = b->scale_buf[b->nscale];
+  b->scale_E[b->nscale++] = f;
+  return 1;
+}
+
+int fr_body_cli_ids(const char *cmd, const char *opt, const char *s, int *ids, size_t *n) {
+  *n = 0;
+  const char *p = s;
+  while (*p) {
+    char *end;
+    long v = strtol(p, &end, 10);
+    if (end == p || v <= 0 || v > 2147483647L || (*end && *end != ',') || *n == FR_BODY_MAX_IDS) {
+      fr_cli_usage(cmd, "%s: expected node ids ID,ID,... (at most %d), found '%s'", opt,
+                   FR_BODY_MAX_IDS, s);
+      return 0;
+    }
+    ids[(*n)++] = (int)v;
+    p = *end ? end + 1 : end;
+  }
+  if (*n == 0) {
+    fr_cli_usage(cmd, "%s: expected node ids", opt);
+    return 0;
+  }
+  return 1;
+}
+
+frStatus fr_body_cli_load(const frBodyCli *b, fbBdfDeck **deck, fbFeModel **fe, frError *err) {
+  fbError fe_err;
+  *deck = NULL;
+  *fe = NULL;
+  if (fb_bdf_read(b->path, deck, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
+  fbFeOptions o = fb_fe_options_default();
+  if (!b->constrained) {
+    o.spc_set = 0;
+    o.ignore_ps = 1;
+  }
+  o.nscale = b->nscale;
+  o.scale_group = b->scale_group;
+  o.scale_E = b->scale_E;
+  if (fb_fe_build(*deck, &o, fe, &fe_err) != FB_OK) {
+    fb_bdf_free(*deck);
+    *deck = NULL;
+    fr_error_from_fb(err, &fe_err);
+    if (err->status == FR_ERR_INPUT && !strchr(err->msg, ':'))
+      fr_error_set(err, FR_ERR_INPUT, "%.200s: %.800s", b->path, fe_err.msg);
+    return err->status;
+  }
+  return FR_OK;
+}

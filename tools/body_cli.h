@@ -1,0 +1,31 @@
+/* Shared command-line handling of a flexible body (flexride modes, flexride frf): read the
+ * NASTRAN deck, apply group stiffness scalings, assemble the free-free FE model. */
+#ifndef FLEXRIDE_TOOLS_BODY_CLI_H
+#define FLEXRIDE_TOOLS_BODY_CLI_H
+
+#include "flexbody/bdf.h"
+#include "flexbody/fe.h"
+#include "flexride/flexride.h"
+
+#define FR_BODY_MAX_SCALE 16
+#define FR_BODY_MAX_IDS 256
+
+/* Options common to the body commands. */
+typedef struct frBodyCli {
+  const char *path;                          /* BODY deck */
+  int constrained;                           /* 1: apply the deck's SPCs (no rigid modes) */
+  size_t nscale;                             /* --scale GROUP=F count */
+  const char *scale_group[FR_BODY_MAX_SCALE]; /* group names */
+  double scale_E[FR_BODY_MAX_SCALE];          /* factors on E [-] */
+  char scale_buf[FR_BODY_MAX_SCALE][64];      /* storage for the names */
+} frBodyCli;
+
+/* Consume a body option at argv[*i] (--scale, --constrained); 1 if consumed, 0 if not, -1 on
+ * a usage error (message printed). */
+int fr_body_cli_option(const char *cmd, int argc, char **argv, int *i, frBodyCli *b);
+/* Parse "ID,ID,..." into ids (at most FR_BODY_MAX_IDS); 0 on a usage error (printed). */
+int fr_body_cli_ids(const char *cmd, const char *opt, const char *s, int *ids, size_t *n);
+/* Read the deck and assemble the model. */
+frStatus fr_body_cli_load(const frBodyCli *b, fbBdfDeck **deck, fbFeModel **fe, frError *err);
+
+#endif

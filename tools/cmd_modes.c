@@ -1,0 +1,232 @@
+/* flexride modes: normal modes of a flexible body from its NASTRAN deck, free-free or
+ * Craig-Bampton; writes modes.csv (with a shape-based description), the modal file body.fbm
+ * and the mode shapes at every node as a legacy VTK file for ParaView. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "body_cli.h"
+#include "cli.h"
+#include "flexbody/modes.h"
+#include "flexride/output.h"
+
+static const char fr_modes_help[] =
+    "BODY.bdf --out DIR [--modes N] [--method free|cb] [--interface ID,ID,...]\n"
+    "         [--nodes ID,ID,... | --all-nodes] [--scale GROUP=FACTOR]... [--constrained]\n\n"
+    "Normal modes of a flexible body from a NASTRAN bulk-data deck. Free-free by default: the\n"
+    "six rigid-body modes are found (an error if not six) and listed first. --modes N: elastic\n"
+    "modes (free, default 20) or fixed-interface modes (cb, default 40). --method cb:\n"
+    "Craig-Bampton with the interface nodes (default 9001-9004, the strut mounts), all\n"
+    "reduced-model modes kept. --scale multiplies E and G of the beams of a $GROUP (e.g.\n"
+    "STRUT_FL=1.5). --constrained applies the deck's SPC set (no rigid modes expected).\n"
+    "Writes DIR/modes.csv (mode,freq_hz,zeta,description), DIR/body.fbm (shapes at the\n"
+    "interface nodes and nodes 9000-9999, or --nodes, or --all-nodes) and DIR/modes.vtk\n"
+    "(every node and element, one vector field per mode).\n";
+
+typedef struct frModesCli {
+  frBodyCli body;
+  const char *out;
+  size_t nmodes;
+  int cb, all_nodes;
+  int ifc[FR_BODY_MAX_IDS], nodes[FR_BODY_MAX_IDS];
+  size_t nifc, nnodes;
+} frModesCli;
+
+static int fr_modes_args(int argc, char **argv, frModesCli *r) {
+  for (int i = 1; i < argc; i++) {
+    const char *o = argv[i];
+    int used = fr_body_cli_option("modes", argc, argv, &i, &r->body);
+    if (used < 0) return 2;
+    if (used || !strcmp(o, "--quiet") || !strcmp(o, "-q")) continue;
+    if (!strcmp(o, "--all-nodes")) {
+      r->all_nodes = 1;
+      continue;
+    }
+    if (o[0] == '-' && strcmp(o, "--out") && strcmp(o, "--modes") && strcmp(o, "--method") &&
+        strcmp(o, "--interface") && strcmp(o, "--nodes"))
+      return fr_cli_usage("modes", "unknown option '%s'", o);
+    if (o[0] != '-') {
+      if (r->body.path) return fr_cli_usage("modes", "unexpected argument '%s'", o);
+      r->body.path = o;
+      continue;
+    }
+    if (i + 1 >= argc) return fr_cli_usage("modes", "%s: expected a value", o);
+    const char *v = argv[++i];
+    if (!strcmp(o, "--out")) {
+      r->out = v;
+    } else if (!strcmp(o, "--modes")) {
+      char *end;
+      long n = strtol(v, &end, 10);
+      if (*end || n < 1 || n > 2000)
+        return fr_cli_usage("modes", "--modes: expected 1..2000, found '%s'", v);
+      r->nmodes = (size_t)n;
+    } else if (!strcmp(o, "--method")) {
+      if (strcmp(v, "free") && strcmp(v, "cb"))
+        return fr_cli_usage("modes", "--method: expected free or cb, found '%s'", v);
+      r->cb = !strcmp(v, "cb");
+    } else if (!fr_body_cli_ids("modes", o, v, !strcmp(o, "--nodes") ? r->nodes : r->ifc,
+                                !strcmp(o, "--nodes") ? &r->nnodes : &r->nifc)) {
+      return 2;
+    }
+  }
+  if (!r->body.path) return fr_cli_usage("modes", "expected a BODY deck");
+  if (!r->out || !r->out[0]) return fr_cli_usage("modes", "expected --out DIR");
+  if (r->cb && r->body.constrained)
+    return fr_cli_usage("modes", "--constrained and --method cb exclude each other");
+  return -1;
+}
+
+static frStatus fr_modes_csv(const char *dir, const fbModal *m, frError *err) {
+  char path[4096];
+  frOutFile f;
+  frStatus st = fr_path_join(path, sizeof path, dir, "modes.csv", err);
+  if (st == FR_OK) st = fr_outfile_open(&f, path, err);
+  if (st != FR_OK) return st;
+  fprintf(f.fp, "mode,freq_hz,zeta,description\n");
+  for (size_t j = 0; j < m->nrigid + m->nmode; j++) {
+    char d[64];
+    fb_modal_describe(m, j, d, sizeof d);
+    fprintf(f.fp, "%zu,%.17g,%.17g,%s\n", j + 1, m->freq_hz[j], m->zeta[j], d);
+  }
+  return fr_outfile_commit(&f, err);
+}
+
+/* Legacy VTK polydata: grids as points, elements as lines, one vector field per mode. */
+static frStatus fr_modes_vtk(const char *dir, const fbFeModel *fe, const fbModal *m,
+                             frError *err) {
+  char path[4096];
+  frOutFile f;
+  frStatus st = fr_path_join(path, sizeof path, dir, "modes.vtk", err);
+  if (st == FR_OK) st = fr_outfile_open(&f, path, err);
+  if (st != FR_OK) return st;
+  FILE *fp = f.fp;
+  fprintf(fp, "# vtk DataFile Version 3.0\nflexride mode shapes (mass-normalised)\nASCII\n"
+              "DATASET POLYDATA\nPOINTS %zu double\n", fe->ngrid);
+  for (size_t g = 0; g < fe->ngrid; g++)
+    fprintf(fp, "%.9g %.9g %.9g\n", fe->xyz[3 * g], fe->xyz[3 * g + 1], fe->xyz[3 * g + 2]);
+  fprintf(fp, "LINES %zu %zu\n", fe->nline, 3 * fe->nline);
+  for (size_t e = 0; e < fe->nline; e++) fprintf(fp, "2 %d %d\n", fe->lines[e][0], fe->lines[e][1]);
+  fprintf(fp, "POINT_DATA %zu\nSCALARS grid_id int 1\nLOOKUP_TABLE default\n", fe->ngrid);
+  for (size_t g = 0; g < fe->ngrid; g++) fprintf(fp, "%d\n", fe->grid_id[g]);
+  for (size_t j = m->nrigid; j < m->nrigid + m->nmode; j++) {
+    fprintf(fp, "VECTORS mode_%03zu_%.2fHz double\n", j + 1, m->freq_hz[j]);
+    for (size_t k = 0; k < m->nnode; k++)
+      fprintf(fp, "%.9g %.9g %.9g\n", fb_modal_phi(m, j, k, 0), fb_modal_phi(m, j, k, 1),
+              fb_modal_phi(m, j, k, 2));
+  }
+  return fr_outfile_commit(&f, err);
+}
+
+/* The modal file with the chosen nodes. */
+static frStatus fr_modes_fbm(const char *dir, const frModesCli *r, const fbModal *m,
+                             frError *err) {
+  int *ids = malloc((m->nnode + FR_BODY_MAX_IDS + 1) * sizeof *ids);
+  if (!ids) return fr_error_set(err, FR_ERR_NOMEM, "modes: out of memory");
+  size_t n = 0;
+  if (r->nnodes) {
+    memcpy(ids, r->nodes, r->nnodes * sizeof *ids);
+    n = r->nnodes;
+  } else if (!r->all_nodes) {
+    for (size_t k = 0; k < m->nnode; k++) {
+      int id = m->node_id[k], keep = id >= 9000 && id <= 9999;
+      for (size_t q = 0; q < r->nifc; q++) keep |= id == r->ifc[q];
+      if (keep) ids[n++] = id;
+    }
+  }
+  if (n == 0) /* --all-nodes, or a body without such nodes */
+    for (size_t k = 0; k < m->nnode; k++) ids[n++] = m->node_id[k];
+  fbModal *s = NULL;
+  fbError fe_err;
+  char path[4096];
+  frStatus st = fr_path_join(path, sizeof path, dir, "body.fbm", err);
+  if (st == FR_OK && (fb_modal_subset(m, ids, n, &s, &fe_err) != FB_OK ||
+                      fb_modal_file_write(path, s, &fe_err) != FB_OK))
+    st = fr_error_from_fb(err, &fe_err);
+  fb_modal_free(s);
+  free(ids);
+  return st;
+}
+
+static void fr_modes_print(const frModesCli *r, const fbFeModel *fe, const fbModal *m,
+                           double cutoff) {
+  const fbMassProps *p = &fe->mass;
+  printf("body %s: %zu grids, %zu DOF (%zu removed by AUTOSPC)\n", r->body.path, fe->ngrid,
+         fe->n, fe->nautospc);
+  printf("mass %.6g kg, centre of mass (%.4f, %.4f, %.4f) m\n", p->mass, p->cg[0], p->cg[1],
+         p->cg[2]);
+  printf("inertia about the centre of mass: Ixx %.6g  Iyy %.6g  Izz %.6g  Ixy %.4g  Ixz %.4g  "
+         "Iyz %.4g kg m^2\n", p->I_cg[0][0], p->I_cg[1][1], p->I_cg[2][2], -p->I_cg[0][1],
+         -p->I_cg[0][2], -p->I_cg[1][2]);
+  if (r->cb)
+    printf("Craig-Bampton: %zu interface nodes, %zu fixed-interface modes up to %.2f Hz\n",
+           r->nifc, r->nmodes, cutoff);
+  printf("%5s %12s %8s  %s\n", "mode", "freq_hz", "zeta", "description");
+  for (size_t j = 0; j < m->nrigid + m->nmode; j++) {
+    char d[64];
+    fb_modal_describe(m, j, d, sizeof d);
+    printf("%5zu %12.4f %8.4f  %s\n", j + 1, m->freq_hz[j], m->zeta[j], d);
+  }
+  printf("orthogonality: max |Phi'M Phi - I| = %.2e, max |Phi'K Phi - W^2|/max W^2 = %.2e, "
+         "rigid coupling max |D'M phi| = %.2e\n", m->ortho_mass, m->ortho_stiff,
+         m->rigid_coupling);
+}
+
+/* Solve the modes of the loaded model as the options ask. */
+static frStatus fr_modes_solve(frModesCli *r, const fbFeModel *fe, fbModal **m, double *cutoff,
+                               frError *err) {
+  fbModesOptions o = fb_modes_options_default();
+  o.nmodes = r->nmodes;
+  o.free_free = !r->body.constrained;
+  fbError fe_err;
+  if (r->cb) {
+    if (!r->nifc) { /* the strut mounts */
+      static const int mounts[4] = {9001, 9002, 9003, 9004};
+      for (int k = 0; k < 4; k++)
+        if (fb_fe_grid_index(fe, mounts[k]) >= 0) r->ifc[r->nifc++] = mounts[k];
+      if (r->nifc == 0)
+        return fr_error_set(err, FR_ERR_USAGE, "modes: --method cb needs --interface (the body "
+                            "has no nodes 9001-9004)");
+    }
+    o.interface_ids = r->ifc;
+    o.ninterface = r->nifc;
+    if (fb_modes_craig_bampton(fe, &o, m, cutoff, &fe_err) != FB_OK)
+      return fr_error_from_fb(err, &fe_err);
+    return FR_OK;
+  }
+  if (fb_modes_solve(fe, &o, m, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
+  return FR_OK;
+}
+
+static int fr_modes_main(int argc, char **argv, const frCli *cli) {
+  frModesCli r;
+  memset(&r, 0, sizeof r);
+  int rc = fr_modes_args(argc, argv, &r);
+  if (rc >= 0) return rc;
+  if (!r.nmodes) r.nmodes = r.cb ? 40 : 20;
+  frError err;
+  fr_error_clear(&err);
+  fbBdfDeck *deck = NULL;
+  fbFeModel *fe = NULL;
+  fbModal *m = NULL;
+  double cutoff = 0;
+  frProgress pg;
+  fr_progress_start(&pg, cli, "modes");
+  frStatus st = fr_body_cli_load(&r.body, &deck, &fe, &err);
+  fr_progress_update(&pg, 0.2);
+  if (st == FR_OK) st = fr_modes_solve(&r, fe, &m, &cutoff, &err);
+  fr_progress_update(&pg, 0.8);
+  if (st == FR_OK) st = fr_mkdir_p(r.out, &err);
+  if (st == FR_OK) st = fr_modes_csv(r.out, m, &err);
+  if (st == FR_OK) st = fr_modes_fbm(r.out, &r, m, &err);
+  if (st == FR_OK) st = fr_modes_vtk(r.out, fe, m, &err);
+  fr_progress_end(&pg);
+  if (st == FR_OK && !cli->quiet) fr_modes_print(&r, fe, m, cutoff);
+  fb_modal_free(m);
+  fb_fe_free(fe);
+  fb_bdf_free(deck);
+  return st == FR_OK ? 0 : fr_cli_fail(&err);
+}
+
+const frCommand fr_cmd_modes = {"modes", "normal modes of a flexible body (free-free or "
+                                "Craig-Bampton), modal file, VTK shapes",
+                                fr_modes_help, fr_modes_main};
