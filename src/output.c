@@ -273,9 +273,18 @@ static int fr_blank(const char *s) {
 frStatus fr_csv_read(const char *path, frTable *t, frError *err) {
   memset(t, 0, sizeof *t);
   char *text = NULL;
-  size_t len;
+  size_t len = 0;
   frStatus st = fr_read_all(path, &text, &len, err);
   if (st != FR_OK) return st;
+  const char *nul = memchr(text, '\0', len);
+  if (nul) { /* a binary file: name where it stops being text */
+    size_t ln = 1, col = 1;
+    for (const char *c = text; c < nul; c++, col++)
+      if (*c == '\n') ln++, col = 0;
+    free(text);
+    return fr_error_set(err, FR_ERR_INPUT, "%s:%zu:%zu: expected text, found a NUL byte", path, ln,
+                        col);
+  }
   char *p = text, *line;
   size_t ln = 0;
   /* header: the first line that is not blank or a '#' comment */

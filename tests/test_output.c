@@ -123,6 +123,12 @@ static void test_csv_read_errors(void **state) {
   expect_csv_error("t,,a\n", "bad.csv:1:3: header: expected a column name, found an empty cell");
   frTable t;
   frError err;
+  FILE *fp = fopen(TMPDIR "/bad.csv", "wb");
+  assert_non_null(fp);
+  fwrite("t,a\n0,1\n1,\0002\n", 1, 13, fp);
+  fclose(fp);
+  assert_int_equal(fr_csv_read(TMPDIR "/bad.csv", &t, &err), FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "bad.csv:3:3: expected text, found a NUL byte"));
   assert_int_equal(fr_csv_read(TMPDIR "/missing.csv", &t, &err), FR_ERR_INPUT);
   assert_non_null(strstr(err.msg, "missing.csv: cannot open"));
   /* CRLF line ends, comments, blank lines and spaces are accepted */
