@@ -1,29 +1,34 @@
 /* Settling to static equilibrium: the vehicle at rest on the road under gravity, with ODE's
- * velocity damping on every body, stepped until the chassis and wheel velocities are below a
+ * velocity damping on every body, stepped until all relative velocities are below a
  * tolerance; then the damping is removed. The caller sets the speed afterwards. */
 #include <math.h>
 
 #include "vehicle_internal.h"
 
+/* Largest body speed relative to the chassis, and the chassis's own vertical and angular
+ * rates (a free-rolling vehicle may creep along x without leaving equilibrium). */
 static double fr_max_speed(const frVehicle *v) {
-  double m = 0.0;
+  const dReal *vc = dBodyGetLinearVel(v->chassis), *wc = dBodyGetAngularVel(v->chassis);
+  double m = fabs(vc[2]);
+  for (int j = 0; j < 3; j++) m = fmax(m, fabs(wc[j]));
   dBodyID b[1 + 4 * FR_CORNER_COUNT];
   b[0] = v->chassis;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     b[1 + 4 * i] = v->c[i].lca, b[2 + 4 * i] = v->c[i].knuckle;
     b[3 + 4 * i] = v->c[i].rod, b[4 + 4 * i] = v->c[i].wheel;
   }
-  for (size_t k = 0; k < sizeof b / sizeof b[0]; k++) {
+  for (size_t k = 1; k < sizeof b / sizeof b[0]; k++) {
     const dReal *vel = dBodyGetLinearVel(b[k]);
-    for (int j = 0; j < 3; j++) m = fmax(m, fabs(vel[j]));
+    for (int j = 0; j < 3; j++) m = fmax(m, fabs(vel[j] - vc[j]));
   }
   return m;
 }
 
 frStatus fr_vehicle_settle(frVehicle *v, const frRoad *road, double h, double t_max, double tol,
                            double *t_used, frError *err) {
-  dWorldSetLinearDamping(v->world, 0.02);
-  dWorldSetAngularDamping(v->world, 0.02);
+  /* about critical damping of the body bounce: a velocity decay rate of 12 1/s */
+  dWorldSetLinearDamping(v->world, 12.0 * h);
+  dWorldSetAngularDamping(v->world, 12.0 * h);
   double t = 0.0;
   frStatus st = FR_OK;
   int quiet_steps = 0;

@@ -1,8 +1,8 @@
 /* Tire force element between a wheel body and the road: vertical force from the deflection
  * over the effective road of the contact model (tire_cam.c, tire_point.c), normal to the
  * effective road plane so an obstacle's slope gives a horizontal force; longitudinal and
- * lateral forces from contact deflections with first-order relaxation (sigma du/dt + |Vx| u
- * = -sigma V_s), friction-limited; rolling resistance. */
+ * lateral forces from contact deflections with first-order relaxation (du/dt + |Vx| u / sigma
+ * = -V_s, integrated exactly over a step), friction-limited; rolling resistance. */
 #include <math.h>
 #include <string.h>
 
@@ -47,8 +47,12 @@ static void fr_tire_slip(const frTireParams *p, double fz, double vx, double vsx
     *fx = *fy = 0.0;
     return;
   }
-  s->ux = (s->ux - h * vsx) / (1.0 + h * fabs(vx) / p->sigma_x);
-  s->uy = (s->uy - h * vsy) / (1.0 + h * fabs(vx) / p->sigma_y);
+  /* exact over the step for constant slip velocity: u' = -V_s - (|Vx| / sigma) u */
+  double ax = fabs(vx) / p->sigma_x, ay = fabs(vx) / p->sigma_y;
+  double ex = exp(-ax * h), ey = exp(-ay * h);
+  double gx = ax * h > 1e-9 ? (1.0 - ex) / ax : h, gy = ay * h > 1e-9 ? (1.0 - ey) / ay : h;
+  s->ux = s->ux * ex - vsx * gx;
+  s->uy = s->uy * ey - vsy * gy;
   double lx = p->c_kappa * s->ux / p->sigma_x, ly = p->c_alpha * s->uy / p->sigma_y;
   double mag = hypot(lx, ly), lim = p->mu * fz;
   double scale = mag > 1e-12 ? lim * tanh(mag / lim) / mag : 1.0;

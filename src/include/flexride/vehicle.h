@@ -112,6 +112,23 @@ typedef void (*frRunProgress)(double fraction, void *user);
 frStatus fr_run_scenario(const char *scenario_path, const char *const *overrides,
                          const char *out_dir, frRunProgress progress, void *user, frError *err);
 
+/* Wall-clock costs of a run (monotonic clock), for benchmarks. */
+typedef struct frRunTimings {
+  long steps;         /* recorded steps (after the run-in) */
+  double dt;          /* step [s] */
+  double duration;    /* recorded simulated time [s] */
+  double wall_loop;   /* wall time of the recorded steps [s] */
+  double wall_total;  /* wall time of the whole run, files included [s] */
+  double us_tire;     /* per recorded step: road contact and tires [us] */
+  double us_forces;   /* suspension force elements (struts, top mounts, anti-roll bars) [us] */
+  double us_ode;      /* dWorldStep and the divergence check [us] */
+  double us_output;   /* output channel sampling and the driver [us] */
+} frRunTimings;
+/* fr_run_scenario, filling timings (may be NULL). */
+frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *overrides,
+                               const char *out_dir, frRunProgress progress, void *user,
+                               frRunTimings *timings, frError *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,0 +1,62 @@
+/* Internal interfaces of the scripted run: scenario, driver, channel recording, summary. */
+#ifndef FLEXRIDE_SIM_INTERNAL_H
+#define FLEXRIDE_SIM_INTERNAL_H
+
+#include "vehicle_internal.h"
+
+typedef struct frDriver {
+  double v_ref;    /* target speed [m/s] */
+  double kp;       /* proportional gain [N m s/m] */
+  double ki;       /* integral gain [N m/m] */
+  double integral; /* integral of the speed error [m] */
+  double torque;   /* last total drive torque [N m] */
+} frDriver;
+void fr_driver_init(frDriver *d, double v_ref, double kp, double ki, double t_ff);
+/* New total drive torque [N m] for measured speed v [m/s] over step h [s]. */
+double fr_driver_update(frDriver *d, double v, double h);
+
+#define FR_SCN_FEATURES 32
+typedef struct frScenario {
+  char path[1024];          /* scenario file */
+  char vehicle_path[1024];  /* vehicle file */
+  double speed;             /* [m/s] */
+  double duration;          /* recorded time [s] */
+  double dt;                /* step [s] */
+  double settle_max;        /* longest settle at rest [s] */
+  double settle_tol;        /* settle speed tolerance [m/s] */
+  double run_in;            /* time at speed before recording [s] */
+  double rate;              /* output sample rate [Hz] */
+  double rmsi_window;       /* [s] */
+  double kp, ki;            /* driver gains */
+  double damper_scale;      /* [-] */
+  double x_start;           /* front axle x at the start of the run-in [m] */
+  int plots;                /* 1: write PNG plots */
+  size_t nfeat;
+  frRoadFeatureSpec feat[FR_SCN_FEATURES];
+  void *resolved;           /* json_t * of the scenario */
+} frScenario;
+frStatus fr_scenario_load(const char *path, const char *const *overrides, frScenario *s,
+                          frError *err);
+void fr_scenario_free(frScenario *s);
+
+/* Channel recording. */
+typedef struct frRecorder {
+  size_t ncol, nrow, cap; /* columns, rows, row capacity */
+  char **names;           /* "name[unit]" (ncol) */
+  double *data;           /* row-major (cap x ncol) */
+  double *v_prev;         /* velocities at the previous sample, for accelerations */
+  size_t nvel;            /* velocity slots */
+  double t_prev;          /* time of the previous sample [s] */
+} frRecorder;
+frStatus fr_recorder_init(frRecorder *r, const frVehicle *v, size_t rows, frError *err);
+/* Record one row at time t (accelerations from the velocity change since the last row). */
+void fr_recorder_sample(frRecorder *r, const frVehicle *v, double t, double x, double speed,
+                        double torque);
+void fr_recorder_free(frRecorder *r);
+
+/* Post-processing and files: channels.csv, summary.json, plots. static_info is a json_t *
+ * of the settled state (stolen). */
+frStatus fr_run_write(const frScenario *s, const frVehicleModel *m, const frRecorder *r,
+                      void *static_info, const char *out_dir, const frError *run_err,
+                      frError *err);
+#endif

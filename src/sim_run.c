@@ -1,0 +1,186 @@
+/* The scripted run: load the scenario and vehicle, build the road, make the ODE data, settle
+ * to static equilibrium at rest, bring the vehicle to speed and run it in under the driver,
+ * then the fixed-step loop (driver, road contact, tires, suspension, world step, outputs) and
+ * the output files. Input errors are found before anything is written. */
+#include <jansson.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "sim_internal.h"
+#include "vehicle_internal.h"
+
+#define FR_G 9.81 /* [m/s^2] */
+
+/* Static equilibrium report: wheel loads, their sum against the weight, the front share
+ * against the one the centre of mass gives, ride heights. */
+static json_t *fr_static_info(const frVehicle *v, double t_settle) {
+  const frVehicleModel *m = v->model;
+  double W = fr_vehicle_model_mass(m) * FR_G, sum = 0.0, front = 0.0, mx = 0.0, xf = 0.0, xr = 0.0;
+  json_t *loads = json_object(), *rh = json_object(), *travel = json_object();
+  dBodyID bodies[17];
+  bodies[0] = v->chassis;
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    const frCornerOut *o = fr_vehicle_corner_out(v, i);
+    sum += o->tire_fz;
+    if (i < 2) front += o->tire_fz;
+    const dReal *pw = dBodyGetPosition(v->c[i].wheel);
+    if (i < 2) xf += 0.5 * pw[0]; else xr += 0.5 * pw[0];
+    json_object_set_new(loads, fr_corner_name(i), json_real(o->tire_fz));
+    json_object_set_new(travel, fr_corner_name(i), json_real(o->travel));
+    /* ride height: the body point at the design wheel centre, above the ground, minus the
+       wheel centre's height (design: 0) */
+    const dReal *Rc = dBodyGetRotation(v->chassis), *pc = dBodyGetPosition(v->chassis);
+    const double *d = m->corner[i].hp[FR_HP_WHEEL_CENTRE];
+    double zb = pc[2] + Rc[8] * (d[0] - m->chassis.cg[0]) + Rc[9] * (d[1] - m->chassis.cg[1]) +
+                Rc[10] * (d[2] - m->chassis.cg[2]);
+    json_object_set_new(rh, fr_corner_name(i), json_pack("{s:f,s:f}", "body_above_wheel_centre_m",
+                                                         zb - pw[2], "wheel_centre_height_m", pw[2]));
+    bodies[1 + 4 * i] = v->c[i].lca, bodies[2 + 4 * i] = v->c[i].knuckle;
+    bodies[3 + 4 * i] = v->c[i].rod, bodies[4 + 4 * i] = v->c[i].wheel;
+  }
+  double msum = 0.0;
+  for (int k = 0; k < 17; k++) {
+    dMass dm;
+    dBodyGetMass(bodies[k], &dm);
+    mx += dm.mass * dBodyGetPosition(bodies[k])[0];
+    msum += dm.mass;
+  }
+  double xcg = mx / msum, share_cg = (xcg - xr) / (xf - xr);
+  return json_pack("{s:f,s:f,s:f,s:f,s:f,s:f,s:o,s:o,s:o}", "settle_time_s", t_settle,
+                   "weight_N", W, "wheel_load_sum_N", sum, "wheel_load_sum_error", sum / W - 1.0,
+                   "front_share", front / sum, "front_share_from_cg", share_cg, "wheel_loads_N",
+                   loads, "ride_heights", rh, "strut_compression_m", travel);
+}
+
+typedef struct frRunCtx {
+  frScenario s;
+  frVehicleModel *model;
+  frRoad *road;
+  dWorldID world;
+  frVehicle *veh;
+  frRecorder rec;
+  frDriver drv;
+  frRunTimings *tm;  /* or NULL */
+} frRunCtx;
+
+static double fr_now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static frStatus fr_run_prepare(frRunCtx *c, const char *path, const char *const *ov, frError *err) {
+  frStatus st = fr_scenario_load(path, ov, &c->s, err);
+  if (st == FR_OK) st = fr_vehicle_model_load(c->s.vehicle_path, NULL, &c->model, err);
+  if (st != FR_OK) return st;
+  double half_track = 0.5 * (fabs(c->model->corner[0].hp[FR_HP_WHEEL_CENTRE][1]) +
+                             fabs(c->model->corner[1].hp[FR_HP_WHEEL_CENTRE][1]));
+  double x0 = c->s.x_start - c->model->wheelbase - 5.0;
+  double x1 = c->s.x_start + c->s.speed * (c->s.run_in + c->s.duration) + 10.0;
+  return fr_road_build(c->s.feat, c->s.nfeat, half_track, x0, x1, &c->road, err);
+}
+
+/* One step of the loop: driver, road contact and tires, suspension, world step; stage
+ * times added to acc[4] (tire, forces, ode, output) when timing. */
+static frStatus fr_run_step(frRunCtx *c, double t, double *acc, frError *err) {
+  double t0 = acc ? fr_now() : 0.0, t1 = 0.0, t2 = 0.0;
+  const dReal *vel = dBodyGetLinearVel(c->veh->chassis);
+  double T = fr_driver_update(&c->drv, vel[0], c->s.dt);
+  int nd = 0;
+  for (int i = 0; i < FR_CORNER_COUNT; i++) nd += c->model->corner[i].driven;
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    fr_vehicle_set_drive_torque(c->veh, i, c->model->corner[i].driven && nd ? T / nd : 0.0);
+  if (acc) t1 = fr_now(), acc[3] += t1 - t0;
+  fr_stage_contact(c->veh, c->road);
+  fr_stage_tire(c->veh, c->s.dt);
+  if (acc) t2 = fr_now(), acc[0] += t2 - t1;
+  fr_stage_suspension(c->veh);
+  if (acc) t1 = fr_now(), acc[1] += t1 - t2;
+  frStatus st = fr_stage_world(c->veh, t, c->s.dt, err);
+  if (acc) acc[2] += fr_now() - t1;
+  return st;
+}
+
+static frStatus fr_run_loop(frRunCtx *c, frRunProgress progress, void *user, frError *err) {
+  long n_in = lround(c->s.run_in / c->s.dt), n_run = lround(c->s.duration / c->s.dt);
+  long every = lround(1.0 / (c->s.rate * c->s.dt));
+  double acc[4] = {0, 0, 0, 0}, w0 = 0.0;
+  frStatus st = FR_OK;
+  for (long i = -n_in; i < n_run && st == FR_OK; i++) {
+    double t = (double)i * c->s.dt, *a = c->tm && i >= 0 ? acc : NULL;
+    if (i == 0) w0 = fr_now();
+    st = fr_run_step(c, t, a, err);
+    long k = i + 1; /* the state is now at time k dt */
+    double ts = a ? fr_now() : 0.0;
+    if (st == FR_OK && k % every == 0 && k >= -every) {
+      const dReal *p = dBodyGetPosition(c->veh->chassis), *v = dBodyGetLinearVel(c->veh->chassis);
+      fr_recorder_sample(&c->rec, c->veh, (double)k * c->s.dt, p[0] - c->model->chassis.cg[0],
+                         v[0], c->drv.torque);
+    }
+    if (a) acc[3] += fr_now() - ts;
+    if (progress && k > 0 && k % 2000 == 0) progress((double)k / (double)n_run, user);
+  }
+  if (c->tm && n_run > 0) {
+    c->tm->steps = n_run, c->tm->dt = c->s.dt, c->tm->duration = (double)n_run * c->s.dt;
+    c->tm->wall_loop = fr_now() - w0;
+    c->tm->us_tire = 1e6 * acc[0] / (double)n_run, c->tm->us_forces = 1e6 * acc[1] / (double)n_run;
+    c->tm->us_ode = 1e6 * acc[2] / (double)n_run, c->tm->us_output = 1e6 * acc[3] / (double)n_run;
+  }
+  return st;
+}
+
+frStatus fr_run_scenario(const char *scenario_path, const char *const *overrides,
+                         const char *out_dir, frRunProgress progress, void *user, frError *err) {
+  return fr_run_scenario_timed(scenario_path, overrides, out_dir, progress, user, NULL, err);
+}
+
+frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *overrides,
+                               const char *out_dir, frRunProgress progress, void *user,
+                               frRunTimings *timings, frError *err) {
+  frRunCtx c;
+  memset(&c, 0, sizeof c);
+  c.tm = timings;
+  double wall0 = fr_now();
+  if (timings) memset(timings, 0, sizeof *timings);
+  dInitODE2(0);
+  frStatus st = fr_run_prepare(&c, scenario_path, overrides, err);
+  json_t *info = NULL;
+  if (st == FR_OK) {
+    c.world = dWorldCreate();
+    dWorldSetGravity(c.world, 0, 0, -FR_G);
+    double off[3] = {c.s.x_start, 0.0, 0.0}, t_settle = 0.0;
+    st = fr_vehicle_build(c.model, c.world, off, &c.veh, err);
+    if (st == FR_OK) st = fr_vehicle_settle(c.veh, c.road, c.s.dt, c.s.settle_max, c.s.settle_tol, &t_settle, err);
+    if (st == FR_OK) info = fr_static_info(c.veh, t_settle);
+    size_t rows = (size_t)lround(c.s.duration * c.s.rate) + 2;
+    if (st == FR_OK) st = fr_recorder_init(&c.rec, c.veh, rows, err);
+  }
+  if (st == FR_OK) {
+    fr_vehicle_set_damper_scale(c.veh, c.s.damper_scale);
+    fr_vehicle_set_speed(c.veh, c.s.speed);
+    double ff = c.model->corner[0].tire.f_rr * fr_vehicle_model_mass(c.model) * FR_G *
+                c.model->corner[0].tire.r0;
+    fr_driver_init(&c.drv, c.s.speed, c.s.kp, c.s.ki, ff);
+    frError run_err;
+    fr_error_clear(&run_err);
+    frStatus rs = fr_run_loop(&c, progress, user, &run_err);
+    st = fr_run_write(&c.s, c.model, &c.rec, info, out_dir, &run_err, err);
+    info = NULL;
+    if (rs != FR_OK) {
+      *err = run_err;
+      st = rs;
+    }
+  }
+  if (info) json_decref(info);
+  if (timings) timings->wall_total = fr_now() - wall0;
+  fr_recorder_free(&c.rec);
+  fr_vehicle_destroy(c.veh);
+  if (c.world) dWorldDestroy(c.world);
+  fr_road_free(c.road);
+  fr_vehicle_model_free(c.model);
+  fr_scenario_free(&c.s);
+  dCloseODE();
+  return st;
+}

@@ -1,0 +1,93 @@
+/* Reading a scenario file: the vehicle it names, speed, recorded duration, the road features,
+ * solver (step, settling, run-in), driver gains and output settings. */
+#include <jansson.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "flexride/config.h"
+#include "sim_internal.h"
+#include "vehicle_internal.h"
+
+static frStatus fr_scenario_solver(frCfg root, frScenario *s, frError *err) {
+  frCfg m;
+  frStatus st;
+  if ((st = fr_cfg_map(root, "solver", FR_OPTIONAL, &m, err))) return st;
+  if (fr_cfg_is_null(m)) return FR_OK;
+  if ((st = fr_cfg_real(m, "dt", FR_OPTIONAL, FR_BOUND_RANGE(1e-6, 0.01), &s->dt, err)) ||
+      (st = fr_cfg_real(m, "settle_max", FR_OPTIONAL, FR_BOUND_POS, &s->settle_max, err)) ||
+      (st = fr_cfg_real(m, "settle_tol", FR_OPTIONAL, FR_BOUND_POS, &s->settle_tol, err)) ||
+      (st = fr_cfg_real(m, "run_in", FR_OPTIONAL, FR_BOUND_NONNEG, &s->run_in, err)))
+    return st;
+  return FR_OK;
+}
+
+static frStatus fr_scenario_output(frCfg root, frScenario *s, frError *err) {
+  frCfg m;
+  frStatus st;
+  if ((st = fr_cfg_map(root, "output", FR_OPTIONAL, &m, err))) return st;
+  if (!fr_cfg_is_null(m)) {
+    if ((st = fr_cfg_real(m, "rate", FR_OPTIONAL, FR_BOUND_RANGE(10, 1e6), &s->rate, err)) ||
+        (st = fr_cfg_real(m, "rmsi_window", FR_OPTIONAL, FR_BOUND_POS, &s->rmsi_window, err)) ||
+        (st = fr_cfg_bool(m, "plots", FR_OPTIONAL, &s->plots, err)))
+      return st;
+  }
+  double k = 1.0 / (s->rate * s->dt);
+  if (fabs(k - round(k)) > 1e-6 || round(k) < 1.0)
+    return fr_cfg_error(fr_cfg_is_null(m) ? root : m, fr_cfg_is_null(m) ? NULL : "rate", err,
+                        "expected a sample rate that divides the step rate 1/dt = %g Hz, found %g Hz",
+                        1.0 / s->dt, s->rate);
+  return FR_OK;
+}
+
+static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
+  frCfg root = fr_doc_root(doc), m, seq;
+  frStatus st;
+  double kph = 40.0;
+  size_t n = 0;
+  if ((st = fr_cfg_path(root, "vehicle", FR_REQUIRED, s->vehicle_path, sizeof s->vehicle_path, err)) ||
+      (st = fr_cfg_real(root, "speed", FR_REQUIRED, FR_BOUND_RANGE(0.1, 300), &kph, err)) ||
+      (st = fr_cfg_real(root, "duration", FR_REQUIRED, FR_BOUND_RANGE(0.01, 3600), &s->duration, err)) ||
+      (st = fr_cfg_real(root, "x_start", FR_OPTIONAL, FR_BOUND_ANY, &s->x_start, err)) ||
+      (st = fr_cfg_real(root, "damper_scale", FR_OPTIONAL, FR_BOUND_NONNEG, &s->damper_scale, err)))
+    return st;
+  s->speed = kph / 3.6;
+  if ((st = fr_cfg_seq(root, "road", FR_REQUIRED, &seq, &n, err))) return st;
+  if (n > FR_SCN_FEATURES)
+    return fr_cfg_error(root, "road", err, "expected at most %d features, found %zu",
+                        FR_SCN_FEATURES, n);
+  s->nfeat = n;
+  if ((st = fr_road_load(seq, n, s->feat, err))) return st;
+  if ((st = fr_scenario_solver(root, s, err))) return st;
+  if ((st = fr_cfg_map(root, "driver", FR_OPTIONAL, &m, err))) return st;
+  if (!fr_cfg_is_null(m) &&
+      ((st = fr_cfg_real(m, "kp", FR_OPTIONAL, FR_BOUND_NONNEG, &s->kp, err)) ||
+       (st = fr_cfg_real(m, "ki", FR_OPTIONAL, FR_BOUND_NONNEG, &s->ki, err))))
+    return st;
+  return fr_scenario_output(root, s, err);
+}
+
+frStatus fr_scenario_load(const char *path, const char *const *overrides, frScenario *s,
+                          frError *err) {
+  memset(s, 0, sizeof *s);
+  snprintf(s->path, sizeof s->path, "%s", path);
+  s->dt = 2.5e-4, s->settle_max = 20.0, s->settle_tol = 3e-4, s->run_in = 1.0, s->rate = 2000.0;
+  s->rmsi_window = 0.04, s->kp = 400.0, s->ki = 2000.0, s->damper_scale = 1.0, s->plots = 1;
+  frDoc *doc = NULL;
+  frStatus st = fr_doc_load(path, &doc, err);
+  for (size_t i = 0; st == FR_OK && overrides && overrides[i]; i++)
+    st = fr_doc_set(doc, overrides[i], err);
+  if (st == FR_OK) st = fr_scenario_doc(doc, s, err);
+  if (st == FR_OK) st = fr_doc_check_unknown(doc, err);
+  if (st == FR_OK) s->resolved = fr_doc_resolved_json(doc);
+  fr_doc_free(doc);
+  if (st != FR_OK) fr_scenario_free(s);
+  return st;
+}
+
+void fr_scenario_free(frScenario *s) {
+  fr_road_specs_free(s->feat, s->nfeat);
+  if (s->resolved) json_decref(s->resolved);
+  s->resolved = NULL;
+  s->nfeat = 0;
+}
