@@ -177,6 +177,14 @@ static void test_total_value(void **state) {
   read_text(TMP "/stdout.txt", out, sizeof out);
   assert_non_null(strstr(out, "total value seat"));
   json_decref(s);
+  /* health k-factors 1.4, 1.4, 1 */
+  assert_int_equal(run_cli("metrics seat.csv --start 5 --k-factors 1.4,1.4,1 --out kh --no-plots"),
+                   0);
+  s = load_summary("kh");
+  tot = json_object_get(json_object_get(s, "total"), "seat");
+  av = json_real_value(json_object_get(tot, "a_v"));
+  assert_true(fabs(av - sqrt(1.96 * ax * ax + 1.96 * ay * ay + az * az)) < 1e-12 * av);
+  json_decref(s);
   if (system("gnuplot --version >/dev/null 2>&1") == 0) {
     assert_true(exists(TMP "/out/seat/weighted.png"));
     assert_true(exists(TMP "/out/seat/psd.png"));
@@ -206,6 +214,19 @@ static void test_remove_mean(void **state) {
   assert_true(json_is_true(json_object_get(s1, "mean_removed")));
   json_decref(s0);
   json_decref(s1);
+}
+
+/* Same input, same output, bit for bit. */
+static void test_deterministic(void **state) {
+  (void)state;
+  assert_int_equal(run_cli("metrics seat.csv --out d1 --quiet"), 0);
+  assert_int_equal(run_cli("metrics seat.csv --out d2 --quiet"), 0);
+  static const char *files[] = {"summary.json", "weighted.csv", "spectrum.csv", "psd.csv"};
+  for (size_t i = 0; i < 4; i++) {
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "cmp -s '%s/d1/%s' '%s/d2/%s'", TMP, files[i], TMP, files[i]);
+    if (system(cmd) != 0) fail_msg("%s differs between two runs", files[i]);
+  }
 }
 
 /* A bad input: exit 2, the message fragment on stderr, no output folder. */
@@ -269,6 +290,8 @@ static void test_bad_input(void **state) {
   free(c);
   expect_bad(NULL, "bad.csv --channel az --channel az[m/s^2]",
              "bad.csv:1: --channel: expected each column once, found 'az[m/s^2]' twice");
+  expect_bad(NULL, "bad.csv --k-factors 1,2",
+             "--k-factors: expected KX,KY,KZ (numbers >= 0), found '1,2'");
   expect_bad(NULL, "bad.csv --weighting Wq",
              "--weighting: expected one of Wk, Wd, Wc, We, Wj, Wf, Wb, none, found 'Wq'");
   expect_bad(NULL, "bad.csv --rmsi-window -1",
@@ -286,9 +309,9 @@ static void test_bad_input(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_wk_4hz),      cmocka_unit_test(test_all_weightings),
-      cmocka_unit_test(test_total_value), cmocka_unit_test(test_remove_mean),
-      cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_wk_4hz),        cmocka_unit_test(test_all_weightings),
+      cmocka_unit_test(test_total_value),   cmocka_unit_test(test_remove_mean),
+      cmocka_unit_test(test_deterministic), cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }

@@ -24,6 +24,7 @@ typedef struct frMxArgs {
   const char *weighting;                /* --weighting name, NULL: by axis */
   double rmsi_s;                        /* RMSI window [s] */
   double psd_seg_s;                     /* Welch segment length [s], 0: automatic */
+  double k[3];                          /* total-value k-factors x, y, z [-] */
   double start_s, end_s;                /* evaluated interval [s] (NAN: record start/end) */
   const char *out;                      /* output folder, NULL: out/<basename> */
   int plots;                            /* 1: write PNG plots */
@@ -62,14 +63,15 @@ typedef struct frMxRun {
 static const char fr_mx_help[] =
     "FILE.csv [--channel NAME]... [--weighting Wk|Wd|Wc|We|Wj|Wf|Wb|none]\n"
     "       [--rmsi-window SECONDS] [--psd-segment SECONDS] [--start T] [--end T]\n"
-    "       [--remove-mean] [--out DIR] [--no-plots]\n\n"
+    "       [--remove-mean] [--k-factors KX,KY,KZ] [--out DIR] [--no-plots]\n\n"
     "Ride-comfort metrics of the time histories in FILE.csv (a time column 'time' or 't' in s,\n"
     "else the first column; uniform steps). Per channel: ISO 2631-1 weighted RMS a_w, running\n"
     "RMS (tau = 1 s, linear and exponential), MTVV, VDV, crest factor, RMSI peak and mean\n"
     "(paper Eq. 10, centred window, default 0.04 s, on the unweighted signal), comfort band;\n"
     "the total value a_v when channels P_ax, P_ay, P_az (or P.x, P.y, P.z) of one point P are\n"
-    "analysed. Default weighting: Wd for x and y channels, Wk otherwise. --start/--end [s]\n"
-    "evaluate the metrics over part of the record (the filters still run from its start);\n"
+    "analysed (--k-factors: default 1,1,1 for comfort; 1.4,1.4,1 for health). Default\n"
+    "weighting: Wd for x and y channels, Wk otherwise. --start/--end [s] evaluate the\n"
+    "metrics over part of the record (the filters still run from its start);\n"
     "--remove-mean subtracts each channel's mean (e.g. gravity) before anything else.\n"
     "Writes weighted.csv, spectrum.csv, psd.csv, summary.json and PNG plots to DIR\n"
     "(default out/<FILE basename>/).\n";
@@ -94,11 +96,27 @@ static double fr_mx_seconds(const char *opt, const char *s) {
   return v;
 }
 
+/* "KX,KY,KZ" into k[3]; 0 if valid, else -1 with a usage message. */
+static int fr_mx_kfactors(const char *v, double k[3]) {
+  const char *p = v;
+  for (int i = 0; i < 3; i++) {
+    char *end;
+    k[i] = strtod(p, &end);
+    if (end == p || !(k[i] >= 0) || !isfinite(k[i]) || *end != (i < 2 ? ',' : '\0')) {
+      fr_cli_usage("metrics", "--k-factors: expected KX,KY,KZ (numbers >= 0), found '%s'", v);
+      return -1;
+    }
+    p = end + 1;
+  }
+  return 0;
+}
+
 /* Parse the command line; returns -1 to go on, else the exit code. */
 static int fr_mx_parse(int argc, char **argv, frMxArgs *a) {
   memset(a, 0, sizeof *a);
   a->rmsi_s = 0.04;
   a->start_s = a->end_s = NAN;
+  a->k[0] = a->k[1] = a->k[2] = 1.0;
   a->plots = 1;
   for (int i = 1; i < argc; i++) {
     const char *o = argv[i], *v;
@@ -109,7 +127,7 @@ static int fr_mx_parse(int argc, char **argv, frMxArgs *a) {
       a->remove_mean = 1;
     } else if (!strcmp(o, "--channel") || !strcmp(o, "--weighting") || !strcmp(o, "--out") ||
                !strcmp(o, "--rmsi-window") || !strcmp(o, "--psd-segment") ||
-               !strcmp(o, "--start") || !strcmp(o, "--end")) {
+               !strcmp(o, "--start") || !strcmp(o, "--end") || !strcmp(o, "--k-factors")) {
       if (!(v = fr_mx_value(argc, argv, &i))) return 2;
       if (!strcmp(o, "--channel")) {
         if (a->nchan == FR_MX_MAX_CHANNELS)
@@ -124,6 +142,8 @@ static int fr_mx_parse(int argc, char **argv, frMxArgs *a) {
         a->weighting = v;
       } else if (!strcmp(o, "--out")) {
         a->out = v;
+      } else if (!strcmp(o, "--k-factors")) {
+        if (fr_mx_kfactors(v, a->k) != 0) return 2;
       } else if (!strcmp(o, "--start") || !strcmp(o, "--end")) {
         char *end;
         double x = strtod(v, &end);
@@ -599,11 +619,10 @@ static int fr_mx_first_of_point(const frMxRun *r, int c) {
   return 1;
 }
 
-/* Total value a_v (ISO 2631-1 Eq. 9, comfort k = 1, 1, 1 at the seat surface). */
+/* Total value a_v (ISO 2631-1 Eq. 9; default comfort k = 1, 1, 1 at the seat surface). */
 static double fr_mx_total(const frMxRun *r, const int idx[3]) {
-  static const double k[3] = {1, 1, 1};
   double aw[3] = {r->ch[idx[0]].m.a_w, r->ch[idx[1]].m.a_w, r->ch[idx[2]].m.a_w};
-  return fr_total_value(aw, k);
+  return fr_total_value(aw, r->args.k);
 }
 
 static json_t *fr_mx_channel_json(const frMxChannel *c) {
@@ -650,7 +669,7 @@ static frStatus fr_mx_write_summary(frMxRun *r, frError *err) {
     json_t *o = json_object();
     double av = fr_mx_total(r, idx);
     json_object_set_new(o, "a_v", json_real(av));
-    json_object_set_new(o, "k", json_pack("[f,f,f]", 1.0, 1.0, 1.0));
+    json_object_set_new(o, "k", json_pack("[f,f,f]", r->args.k[0], r->args.k[1], r->args.k[2]));
     json_object_set_new(o, "comfort", json_string(fr_comfort_band(av)));
     json_object_set_new(
         o, "channels",
@@ -685,8 +704,8 @@ static void fr_mx_print(const frMxRun *r) {
     int idx[3];
     if (!fr_mx_first_of_point(r, c) || !fr_mx_point_axes(r, c, idx)) continue;
     double av = fr_mx_total(r, idx);
-    printf("total value %s (k = 1, 1, 1): a_v = %.5g %s  %s\n", r->ch[c].point, av,
-           r->ch[idx[2]].unit, fr_comfort_band(av));
+    printf("total value %s (k = %g, %g, %g): a_v = %.5g %s  %s\n", r->ch[c].point, r->args.k[0],
+           r->args.k[1], r->args.k[2], av, r->ch[idx[2]].unit, fr_comfort_band(av));
   }
   printf("units: a_w, MTVV, RMSI in the channel unit (m/s^2); VDV in m/s^1.75\n");
 }
