@@ -67,8 +67,7 @@ static void fr_velocities(const frVehicle *v, double *vel) {
   for (int c = 0; c < FR_CORNER_COUNT; c++, j += 6) {
     double pos[3];
     fr_body_point_world(v->c[c].knuckle, v->c[c].r_low_knuckle, pos, vel + j);
-    const dReal *w = dBodyGetLinearVel(v->c[c].wheel);
-    vel[j + 3] = w[0], vel[j + 4] = w[1], vel[j + 5] = w[2];
+    fr_wheel_centre(v, c, pos, vel + j + 3);
   }
 }
 

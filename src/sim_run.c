@@ -19,13 +19,14 @@ static json_t *fr_static_info(const frVehicle *v, double t_settle) {
   const frVehicleModel *m = v->model;
   double W = fr_vehicle_model_mass(m) * FR_G, sum = 0.0, front = 0.0, mx = 0.0, xf = 0.0, xr = 0.0;
   json_t *loads = json_object(), *rh = json_object(), *travel = json_object();
-  dBodyID bodies[17];
+  dBodyID bodies[1 + 3 * FR_CORNER_COUNT];
   bodies[0] = v->chassis;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     const frCornerOut *o = fr_vehicle_corner_out(v, i);
     sum += o->tire_fz;
     if (i < 2) front += o->tire_fz;
-    const dReal *pw = dBodyGetPosition(v->c[i].wheel);
+    double pw[3];
+    fr_wheel_centre(v, i, pw, NULL);
     if (i < 2) xf += 0.5 * pw[0]; else xr += 0.5 * pw[0];
     json_object_set_new(loads, fr_corner_name(i), json_real(o->tire_fz));
     json_object_set_new(travel, fr_corner_name(i), json_real(o->travel));
@@ -37,11 +38,11 @@ static json_t *fr_static_info(const frVehicle *v, double t_settle) {
                 Rc[10] * (d[2] - m->chassis.cg[2]);
     json_object_set_new(rh, fr_corner_name(i), json_pack("{s:f,s:f}", "body_above_wheel_centre_m",
                                                          zb - pw[2], "wheel_centre_height_m", pw[2]));
-    bodies[1 + 4 * i] = v->c[i].lca, bodies[2 + 4 * i] = v->c[i].knuckle;
-    bodies[3 + 4 * i] = v->c[i].rod, bodies[4 + 4 * i] = v->c[i].wheel;
+    bodies[1 + 3 * i] = v->c[i].lca, bodies[2 + 3 * i] = v->c[i].knuckle;
+    bodies[3 + 3 * i] = v->c[i].rod;
   }
   double msum = 0.0;
-  for (int k = 0; k < 17; k++) {
+  for (int k = 0; k < 1 + 3 * FR_CORNER_COUNT; k++) {
     dMass dm;
     dBodyGetMass(bodies[k], &dm);
     mx += dm.mass * dBodyGetPosition(bodies[k])[0];

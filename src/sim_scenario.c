@@ -71,7 +71,7 @@ frStatus fr_scenario_load(const char *path, const char *const *overrides, frScen
                           frError *err) {
   memset(s, 0, sizeof *s);
   snprintf(s->path, sizeof s->path, "%s", path);
-  s->dt = 2.5e-4, s->settle_max = 20.0, s->settle_tol = 3e-4, s->run_in = 1.0, s->rate = 2000.0;
+  s->dt = 2.5e-4, s->settle_max = 20.0, s->settle_tol = 1e-4, s->run_in = 1.0, s->rate = 2000.0;
   s->rmsi_window = 0.04, s->kp = 400.0, s->ki = 2000.0, s->damper_scale = 1.0, s->plots = 1;
   frDoc *doc = NULL;
   frStatus st = fr_doc_load(path, &doc, err);

@@ -11,11 +11,10 @@ static double fr_max_speed(const frVehicle *v) {
   const dReal *vc = dBodyGetLinearVel(v->chassis), *wc = dBodyGetAngularVel(v->chassis);
   double m = fabs(vc[2]);
   for (int j = 0; j < 3; j++) m = fmax(m, fabs(wc[j]));
-  dBodyID b[1 + 4 * FR_CORNER_COUNT];
+  dBodyID b[1 + 3 * FR_CORNER_COUNT];
   b[0] = v->chassis;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
-    b[1 + 4 * i] = v->c[i].lca, b[2 + 4 * i] = v->c[i].knuckle;
-    b[3 + 4 * i] = v->c[i].rod, b[4 + 4 * i] = v->c[i].wheel;
+    b[1 + 3 * i] = v->c[i].lca, b[2 + 3 * i] = v->c[i].knuckle, b[3 + 3 * i] = v->c[i].rod;
   }
   for (size_t k = 1; k < sizeof b / sizeof b[0]; k++) {
     const dReal *vel = dBodyGetLinearVel(b[k]);
@@ -35,6 +34,7 @@ frStatus fr_vehicle_settle(frVehicle *v, const frRoad *road, double h, double t_
   while (t < t_max && st == FR_OK) {
     st = fr_vehicle_step(v, road, t, h, err);
     t += h;
+    for (int i = 0; i < FR_CORNER_COUNT; i++) v->c[i].spin_rate *= 1.0 - 12.0 * h;
     quiet_steps = fr_max_speed(v) < tol ? quiet_steps + 1 : 0;
     if (t > 0.5 && quiet_steps > (int)(0.1 / h)) break;
   }

@@ -113,7 +113,7 @@ static void fr_plots(const char *dir, const frRecorder *r, json_t *warnings) {
   p.png = png, p.title = "Seat accelerations", p.xlabel = "time [s]", p.ylabel = "acceleration [m/s^2]";
   const char *cols[4] = {"driver_seat_az", "rear_seat_az", "driver_seat_ax", "rear_seat_ax"};
   for (int i = 0; i < 4; i++) {
-    p.series[i] = (frPlotSeries){csv, 0, fr_col_index(r, cols[i]), cols[i]};
+    p.series[i] = (frPlotSeries){.csv = csv, .xcol = 0, .ycol = fr_col_index(r, cols[i]), .label = cols[i]};
     p.panel[i] = i / 2;
   }
   p.nseries = 4, p.npanels = 2;
@@ -124,7 +124,8 @@ static void fr_plots(const char *dir, const frRecorder *r, json_t *warnings) {
   p.png = png, p.title = "Knuckle vertical acceleration spectra", p.xlabel = "frequency [Hz]";
   p.ylabel = "amplitude [m/s^2]";
   const char *lab[4] = {"FL knuckle", "FR knuckle", "RL knuckle", "RR knuckle"};
-  for (int i = 0; i < 4; i++) p.series[i] = (frPlotSeries){spec, 0, 1 + i, lab[i]};
+  for (int i = 0; i < 4; i++)
+    p.series[i] = (frPlotSeries){.csv = spec, .xcol = 0, .ycol = 1 + i, .label = lab[i]};
   p.nseries = 4;
   if (fr_plot_png(&p, &e) != FR_OK) json_array_append_new(warnings, json_string(e.msg));
 }

@@ -122,4 +122,7 @@ void fr_vehicle_arb_forces(frVehicle *v) {
 void fr_stage_suspension(frVehicle *v) {
   for (int i = 0; i < FR_CORNER_COUNT; i++) fr_vehicle_corner_forces(v, i);
   fr_vehicle_arb_forces(v);
+  const double *f = v->load_force, *t = v->load_torque;
+  if (f[0] != 0.0 || f[1] != 0.0 || f[2] != 0.0) dBodyAddForce(v->chassis, f[0], f[1], f[2]);
+  if (t[0] != 0.0 || t[1] != 0.0 || t[2] != 0.0) dBodyAddTorque(v->chassis, t[0], t[1], t[2]);
 }

@@ -21,10 +21,13 @@ frStatus fr_stage_world(frVehicle *v, double t, double h, frError *err) {
     return fr_error_set(err, FR_ERR_SOLVER, "ODE world step failed at t = %.6f s", t);
   if (fr_body_bad(v->chassis))
     return fr_error_set(err, FR_ERR_DIVERGED, "chassis diverged at t = %.6f s", t);
-  static const char *const part[4] = {"lower arm", "knuckle", "strut rod", "wheel"};
+  static const char *const part[3] = {"lower arm", "knuckle", "strut rod"};
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
-    dBodyID b[4] = {v->c[i].lca, v->c[i].knuckle, v->c[i].rod, v->c[i].wheel};
-    for (int k = 0; k < 4; k++)
+    if (!isfinite(v->c[i].spin_rate) || fabs(v->c[i].spin_rate) > FR_MAX_SPIN)
+      return fr_error_set(err, FR_ERR_DIVERGED, "%s wheel spin diverged at t = %.6f s",
+                          fr_corner_name(i), t);
+    dBodyID b[3] = {v->c[i].lca, v->c[i].knuckle, v->c[i].rod};
+    for (int k = 0; k < 3; k++)
       if (fr_body_bad(b[k]))
         return fr_error_set(err, FR_ERR_DIVERGED, "%s %s diverged at t = %.6f s",
                             fr_corner_name(i), part[k], t);

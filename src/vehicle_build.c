@@ -1,7 +1,9 @@
 /* Assembly of the vehicle on ODE from its model: the chassis and, per corner, lower arm,
- * knuckle, strut rod and wheel bodies with their joints (arm revolute, ball joint, strut
- * slider, tie rod or toe link as a fixed distance, wheel revolute), the body points of the
- * chassis (top mounts, measurement points), and the rigid body-point function. */
+ * knuckle and strut rod bodies with their joints (arm revolute, ball joint, strut slider, tie
+ * rod or toe link as a fixed distance). The wheel's mass and transverse inertia ride on the
+ * knuckle; its spin about the bearing is a state of its own (sim_tire.c), which keeps the
+ * wheel revolutes out of ODE's constraint solve. Also the body points of the chassis (top
+ * mounts, measurement points), and the rigid body-point function. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +17,28 @@ static dBodyID fr_make_body(dWorldID w, const frBodyModel *b, const double off[3
   dMassSetParameters(&m, b->mass, 0, 0, 0, b->inertia[0], b->inertia[1], b->inertia[2], 0, 0, 0);
   dBodySetMass(id, &m);
   dBodySetPosition(id, b->cg[0] + off[0], b->cg[1] + off[1], b->cg[2] + off[2]);
+  return id;
+}
+
+/* Knuckle carrying the wheel: masses added, the wheel's transverse inertia (vehicle x and z)
+ * moved to the common centre of mass; its spin inertia stays with the spin state. */
+static dBodyID fr_make_knuckle(dWorldID w, const frCornerModel *c, const double off[3]) {
+  const frBodyModel *k = &c->knuckle, *wh = &c->wheel;
+  dMass a, b;
+  dMassSetZero(&a);
+  dMassSetZero(&b);
+  dMassSetParameters(&a, k->mass, 0, 0, 0, k->inertia[0], k->inertia[1], k->inertia[2], 0, 0, 0);
+  dMassSetParameters(&b, wh->mass, 0, 0, 0, wh->inertia[0], 1e-6 * wh->inertia[1], wh->inertia[2],
+                     0, 0, 0);
+  double cg[3];
+  for (int j = 0; j < 3; j++) cg[j] = (k->mass * k->cg[j] + wh->mass * wh->cg[j]) / (k->mass + wh->mass);
+  dMassTranslate(&a, k->cg[0] - cg[0], k->cg[1] - cg[1], k->cg[2] - cg[2]);
+  dMassTranslate(&b, wh->cg[0] - cg[0], wh->cg[1] - cg[1], wh->cg[2] - cg[2]);
+  dMassAdd(&a, &b);
+  dMassTranslate(&a, -a.c[0], -a.c[1], -a.c[2]);
+  dBodyID id = dBodyCreate(w);
+  dBodySetMass(id, &a);
+  dBodySetPosition(id, cg[0] + off[0], cg[1] + off[1], cg[2] + off[2]);
   return id;
 }
 
@@ -36,9 +60,9 @@ static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
   double hp[FR_HP_COUNT][3];
   for (int k = 0; k < FR_HP_COUNT; k++) fr_world_pt(c->hp[k], off, hp[k]);
   d->lca = fr_make_body(w, &c->lca, off);
-  d->knuckle = fr_make_body(w, &c->knuckle, off);
+  d->knuckle = fr_make_knuckle(w, c, off);
   d->rod = fr_make_body(w, &c->rod, off);
-  d->wheel = fr_make_body(w, &c->wheel, off);
+  d->spin_inertia = c->wheel.inertia[1];
   /* lower arm revolute about the two pivots */
   d->j_lca = dJointCreateHinge(w, 0);
   dJointAttach(d->j_lca, v->chassis, d->lca);
@@ -60,12 +84,10 @@ static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
   dJointAttach(d->j_link, v->chassis, d->knuckle);
   dJointSetDBallAnchor1(d->j_link, pi[0], pi[1], pi[2]);
   dJointSetDBallAnchor2(d->j_link, po[0], po[1], po[2]);
-  /* wheel revolute about the spin axis */
   const double *pw = hp[FR_HP_WHEEL_CENTRE];
-  d->j_wheel = dJointCreateHinge(w, 0);
-  dJointAttach(d->j_wheel, d->knuckle, d->wheel);
-  dJointSetHingeAnchor(d->j_wheel, pw[0], pw[1], pw[2]);
-  dJointSetHingeAxis(d->j_wheel, c->spin[0], c->spin[1], c->spin[2]);
+  dVector3 sk;
+  dBodyVectorFromWorld(d->knuckle, c->spin[0], c->spin[1], c->spin[2], sk);
+  for (int k = 0; k < 3; k++) d->r_spin_knuckle[k] = sk[k];
   fr_local(d->rod, pt, d->r_top_rod);
   fr_local(d->knuckle, pl, d->r_low_knuckle);
   fr_local(d->lca, hp[FR_HP_ARB_LINK], d->r_arb_lca);
@@ -97,6 +119,18 @@ void fr_body_point_world(dBodyID b, const double r[3], double p[3], double vel[3
     dBodyGetRelPointVel(b, r[0], r[1], r[2], q);
     for (int k = 0; k < 3; k++) vel[k] = q[k];
   }
+}
+
+void fr_wheel_centre(const frVehicle *v, int i, double p[3], double vel[3]) {
+  fr_body_point_world(v->c[i].knuckle, v->c[i].r_wc_knuckle, p, vel);
+}
+
+void fr_wheel_axis_left(const frVehicle *v, int i, double s[3]) {
+  const double *r = v->c[i].r_spin_knuckle;
+  dVector3 q;
+  dBodyVectorToWorld(v->c[i].knuckle, r[0], r[1], r[2], q);
+  double sg = v->model->corner[i].side > 0 ? 1.0 : -1.0;
+  for (int k = 0; k < 3; k++) s[k] = sg * q[k];
 }
 
 void fr_vehicle_rigid_point(const frVehicle *v, int id, const double r0[3], double pos[3],
@@ -131,10 +165,10 @@ void fr_vehicle_destroy(frVehicle *v) {
   if (!v) return;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     frCornerData *d = &v->c[i];
-    dJointID j[6] = {d->j_lca, d->j_ball, d->j_slider, d->j_link, d->j_wheel, d->j_hold};
-    for (int k = 0; k < 6; k++) if (j[k]) dJointDestroy(j[k]);
-    dBodyID b[4] = {d->lca, d->knuckle, d->rod, d->wheel};
-    for (int k = 0; k < 4; k++) if (b[k]) dBodyDestroy(b[k]);
+    dJointID j[5] = {d->j_lca, d->j_ball, d->j_slider, d->j_link, d->j_hold};
+    for (int k = 0; k < 5; k++) if (j[k]) dJointDestroy(j[k]);
+    dBodyID b[3] = {d->lca, d->knuckle, d->rod};
+    for (int k = 0; k < 3; k++) if (b[k]) dBodyDestroy(b[k]);
   }
   if (v->j_fix) dJointDestroy(v->j_fix);
   if (v->chassis) dBodyDestroy(v->chassis);

@@ -241,14 +241,16 @@ frStatus fr_corner_file_load(const char *path, const double offset[3], const cha
 
 /* ---- the built vehicle ---- */
 typedef struct frCornerData {
-  dBodyID lca, knuckle, rod, wheel;
-  dJointID j_lca, j_ball, j_slider, j_link, j_wheel;
+  dBodyID lca, knuckle, rod; /* the wheel's translation and camber ride on the knuckle */
+  dJointID j_lca, j_ball, j_slider, j_link;
   dJointID j_hold;          /* wheel-centre hold for quasi-static use, or 0 */
   double r_top_rod[3];      /* strut top in the rod frame [m] */
   double r_low_knuckle[3];  /* strut lower point in the knuckle frame [m] */
   double r_arb_lca[3];      /* anti-roll bar link point in the LCA frame [m] */
   double r_wc_knuckle[3];   /* wheel centre in the knuckle frame [m] */
-  double r_spin_knuckle[3]; /* spin axis in the knuckle frame [-] */
+  double r_spin_knuckle[3]; /* spin axis (outboard) in the knuckle frame [-] */
+  double spin_rate;         /* wheel spin about the left-pointing axis, forward + [rad/s] */
+  double spin_inertia;      /* wheel inertia about its spin axis [kg m^2] */
   double drive_torque;      /* [N m] */
   frTireState tire;         /* relaxation state */
   frCornerOut out;          /* last forces */
@@ -269,6 +271,8 @@ struct frVehicle {
   frBodyPointFn point_fn;   /* body point function (rigid default) */
   void *point_user;
   double damper_scale;      /* [-] */
+  double load_force[3];     /* constant chassis load, world [N] */
+  double load_torque[3];    /* constant chassis torque, world [N m] */
 };
 
 /* Step stages, one file each (sim_contact.c, sim_tire.c, sim_suspension.c, sim_world.c). */
@@ -280,6 +284,10 @@ void fr_vehicle_corner_forces(frVehicle *v, int i);
 void fr_vehicle_arb_forces(frVehicle *v);
 /* Helpers on ODE bodies. */
 void fr_body_point_world(dBodyID b, const double r[3], double p[3], double v[3]);
+/* Wheel centre position and velocity, world [m, m/s]; spin axis pointing to the vehicle's
+ * left, world [-]. */
+void fr_wheel_centre(const frVehicle *v, int i, double p[3], double vel[3]);
+void fr_wheel_axis_left(const frVehicle *v, int i, double s[3]);
 void fr_vehicle_rigid_point(const frVehicle *v, int id, const double r0[3], double pos[3],
                             double vel[3], void *user);
 

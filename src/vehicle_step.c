@@ -30,23 +30,28 @@ void fr_vehicle_set_speed(frVehicle *v, double speed) {
   dBodySetAngularVel(v->chassis, 0, 0, 0);
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     frCornerData *d = &v->c[i];
-    dBodyID b[4] = {d->lca, d->knuckle, d->rod, d->wheel};
-    for (int k = 0; k < 4; k++) {
+    dBodyID b[3] = {d->lca, d->knuckle, d->rod};
+    for (int k = 0; k < 3; k++) {
       dBodySetLinearVel(b[k], fx[0], fx[1], fx[2]);
       dBodySetAngularVel(b[k], 0, 0, 0);
     }
-    const dReal *p = dBodyGetPosition(d->wheel);
+    double p[3];
+    fr_wheel_centre(v, i, p, NULL);
     double r = p[2] - v->c[i].out.road_height;
     if (!(r > 0.05)) r = v->model->corner[i].tire.r0;
-    dVector3 ax;
-    dJointGetHingeAxis(d->j_wheel, ax);
-    double s = v->model->corner[i].side > 0 ? 1.0 : -1.0, w = s * speed / r;
-    dBodySetAngularVel(d->wheel, w * ax[0], w * ax[1], w * ax[2]);
+    d->spin_rate = speed / r;
   }
 }
 
 void fr_vehicle_set_drive_torque(frVehicle *v, int corner, double torque) {
   if (corner >= 0 && corner < FR_CORNER_COUNT) v->c[corner].drive_torque = torque;
+}
+
+void fr_vehicle_set_chassis_load(frVehicle *v, const double force[3], const double torque[3]) {
+  for (int k = 0; k < 3; k++) {
+    v->load_force[k] = force ? force[k] : 0.0;
+    v->load_torque[k] = torque ? torque[k] : 0.0;
+  }
 }
 
 void fr_vehicle_set_damper_scale(frVehicle *v, double scale) { v->damper_scale = scale; }
@@ -69,10 +74,11 @@ frStatus fr_vehicle_corner_hold(frVehicle *v, int corner, int on, double dz, frE
   const double *wc = v->model->corner[corner].hp[FR_HP_WHEEL_CENTRE];
   if (!d->j_hold) {
     d->j_hold = dJointCreateBall(v->world, 0);
-    dJointAttach(d->j_hold, d->wheel, 0);
+    dJointAttach(d->j_hold, d->knuckle, 0);
   }
-  /* anchor on the wheel at its centre, world side at the design centre raised by dz */
-  const dReal *p = dBodyGetPosition(d->wheel);
+  /* anchor on the knuckle at the wheel centre, world side at the design centre raised by dz */
+  double p[3];
+  fr_wheel_centre(v, corner, p, NULL);
   dJointSetBallAnchor(d->j_hold, p[0], p[1], p[2]);
   dJointSetBallAnchor2(d->j_hold, wc[0] + v->offset[0], wc[1] + v->offset[1],
                        wc[2] + v->offset[2] + dz);

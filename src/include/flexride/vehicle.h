@@ -67,6 +67,9 @@ void fr_vehicle_body_point(const frVehicle *v, int id, double pos[3], double vel
 void fr_vehicle_set_speed(frVehicle *v, double speed);
 /* Drive torque per corner [N m] about the wheel spin axis (reaction on the chassis). */
 void fr_vehicle_set_drive_torque(frVehicle *v, int corner, double torque);
+/* A constant load on the chassis at its centre of mass, world frame [N, N m] (for
+ * compliance checks); zero by default. */
+void fr_vehicle_set_chassis_load(frVehicle *v, const double force[3], const double torque[3]);
 /* Scale of all damper forces (1 normal, 0 off), for free-decay checks. */
 void fr_vehicle_set_damper_scale(frVehicle *v, double scale);
 
