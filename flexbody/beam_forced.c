@@ -1,16 +1,17 @@
 /* Forced response of the 1-D model by modal superposition: N mass-normalised free-free
  * modes of the beam (paper Eq. 6-8) coupled with the unsprung masses on their tires
- * (Eq. 9), modal damping on the elastic modes, integrated by CVODE BDF with a dense direct
- * solver and the exact constant Jacobian. The road impulse is resolved by stop times at
- * its start and end under each tire and a step limit while a tire is on it. */
+ * (Eq. 9), modal damping on the elastic modes, integrated by CVODE BDF with a direct solver
+ * of the Newton systems that uses their second-order structure (Schur complement). The
+ * road impulse is resolved by stop times at its start and end under each tire and a step
+ * limit while a tire is on it. */
 #include <cvode/cvode.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
+#include <lapacke.h>
+#include <sundials/sundials_linearsolver.h>
 
 #include "beam_internal.h"
 
@@ -79,20 +80,104 @@ static int fb_modal_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user) {
   return 0;
 }
 
-static int fb_modal_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
-                        N_Vector t1, N_Vector t2, N_Vector t3) {
-  (void)t, (void)y, (void)fy, (void)t1, (void)t2, (void)t3;
-  const fbModalSys *ms = user;
+/* The Newton systems (I - gamma J) x = b of CVODE, solved by the Schur complement of the
+ * second-order structure: J = [0 I; -A_K -A_C] with A_K = M^-1 K, A_C = M^-1 C, so
+ * (I + gamma A_C + gamma^2 A_K) x2 = b2 - gamma A_K b1 and x1 = b1 + gamma x2: a dense LU of
+ * P = N + S unknowns instead of 2P, refactored whenever CVODE's gamma changes. */
+typedef struct fbSchur {
+  const fbModalSys *ms; /* the system */
+  void *cvode;          /* CVODE memory, for the current gamma */
+  double gamma;         /* gamma of the factorisation (0: none) */
+  double *S;            /* LU factors (P x P) */
+  lapack_int *piv;      /* pivots (P) */
+  double *w;            /* work (P) */
+} fbSchur;
+
+static SUNLinearSolver_Type fb_schur_type(SUNLinearSolver LS) {
+  (void)LS;
+  return SUNLINEARSOLVER_MATRIX_EMBEDDED;
+}
+
+static int fb_schur_factor(fbSchur *sc) {
+  const fbModalSys *ms = sc->ms;
   size_t P = ms->P;
-  SUNMatZero(J);
+  double g = 0.0;
+  if (CVodeGetCurrentGamma(sc->cvode, &g)) return SUNLS_PACKAGE_FAIL_REC;
+  if (g == sc->gamma) return SUNLS_SUCCESS;
+  for (size_t i = 0; i < P; i++)
+    for (size_t j = 0; j < P; j++)
+      sc->S[i * P + j] = (i == j ? 1.0 : 0.0) +
+                         ms->minv[i] * (g * ms->C[i * P + j] + g * g * ms->K[i * P + j]);
+  lapack_int info = LAPACKE_dgetrf(LAPACK_ROW_MAJOR, (lapack_int)P, (lapack_int)P, sc->S,
+                                   (lapack_int)P, sc->piv);
+  sc->gamma = info == 0 ? g : 0.0;
+  return info == 0 ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
+}
+
+static int fb_schur_setup(SUNLinearSolver LS, SUNMatrix A) {
+  (void)A;
+  return fb_schur_factor(LS->content);
+}
+
+static int fb_schur_solve(SUNLinearSolver LS, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol) {
+  (void)A, (void)tol;
+  fbSchur *sc = LS->content;
+  int f = fb_schur_factor(sc);
+  if (f) return f;
+  const fbModalSys *ms = sc->ms;
+  size_t P = ms->P;
+  const double *bb = N_VGetArrayPointer(b);
+  double *xx = N_VGetArrayPointer(x), g = sc->gamma;
   for (size_t i = 0; i < P; i++) {
-    SM_ELEMENT_D(J, i, P + i) = 1.0;
-    for (size_t j = 0; j < P; j++) {
-      SM_ELEMENT_D(J, P + i, j) = -ms->minv[i] * ms->K[i * P + j];
-      SM_ELEMENT_D(J, P + i, P + j) = -ms->minv[i] * ms->C[i * P + j];
-    }
+    double s = 0.0;
+    for (size_t j = 0; j < P; j++) s += ms->K[i * P + j] * bb[j];
+    sc->w[i] = bb[P + i] - g * ms->minv[i] * s;
   }
-  return 0;
+  LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)P, 1, sc->S, (lapack_int)P, sc->piv, sc->w, 1);
+  for (size_t i = 0; i < P; i++) {
+    xx[P + i] = sc->w[i];
+    xx[i] = bb[i] + g * sc->w[i];
+  }
+  return SUNLS_SUCCESS;
+}
+
+static int fb_schur_free(SUNLinearSolver LS) {
+  if (!LS) return SUNLS_SUCCESS;
+  fbSchur *sc = LS->content;
+  if (sc) {
+    free(sc->S);
+    free(sc->piv);
+    free(sc->w);
+    free(sc);
+  }
+  LS->content = NULL;
+  SUNLinSolFreeEmpty(LS);
+  return SUNLS_SUCCESS;
+}
+
+static SUNLinearSolver fb_schur_new(const fbModalSys *ms, void *cvode, SUNContext ctx) {
+  SUNLinearSolver LS = SUNLinSolNewEmpty(ctx);
+  fbSchur *sc = calloc(1, sizeof *sc);
+  if (!LS || !sc) {
+    free(sc);
+    if (LS) SUNLinSolFreeEmpty(LS);
+    return NULL;
+  }
+  LS->content = sc;
+  LS->ops->gettype = fb_schur_type;
+  LS->ops->setup = fb_schur_setup;
+  LS->ops->solve = fb_schur_solve;
+  LS->ops->free = fb_schur_free;
+  sc->ms = ms;
+  sc->cvode = cvode;
+  sc->S = calloc(ms->P * ms->P, sizeof *sc->S);
+  sc->piv = calloc(ms->P, sizeof *sc->piv);
+  sc->w = calloc(ms->P, sizeof *sc->w);
+  if (!sc->S || !sc->piv || !sc->w) {
+    fb_schur_free(LS);
+    return NULL;
+  }
+  return LS;
 }
 
 static void fb_modal_errh(int code, const char *module, const char *fn, char *msg, void *user) {
@@ -186,7 +271,6 @@ static void fb_modal_sample(const fbModalSys *ms, const fbBeamBasis *b, double t
 typedef struct fbCvode {
   SUNContext ctx;
   N_Vector y, atol;
-  SUNMatrix A;
   SUNLinearSolver LS;
   void *mem;
 } fbCvode;
@@ -194,7 +278,6 @@ typedef struct fbCvode {
 static void fb_cvode_free(fbCvode *c) {
   if (c->mem) CVodeFree(&c->mem);
   if (c->LS) SUNLinSolFree(c->LS);
-  if (c->A) SUNMatDestroy(c->A);
   if (c->y) N_VDestroy(c->y);
   if (c->atol) N_VDestroy(c->atol);
   if (c->ctx) SUNContext_Free(&c->ctx);
@@ -209,9 +292,8 @@ static fbStatus fb_cvode_setup(fbCvode *c, fbModalSys *ms, const fbBeamRun *run,
   if (SUNContext_Create(NULL, &c->ctx)) return fb_error_set(err, FB_ERR_SOLVER, "SUNContext");
   c->y = N_VNew_Serial((sunindextype)n, c->ctx);
   c->atol = N_VNew_Serial((sunindextype)n, c->ctx);
-  c->A = SUNDenseMatrix((sunindextype)n, (sunindextype)n, c->ctx);
   c->mem = CVodeCreate(CV_BDF, c->ctx);
-  if (!c->y || !c->atol || !c->A || !c->mem)
+  if (!c->y || !c->atol || !c->mem)
     return fb_error_set(err, FB_ERR_NOMEM, "beam forced: CVODE allocation failed");
   N_VConst(0.0, c->y);
   double *at = N_VGetArrayPointer(c->atol);
@@ -220,13 +302,12 @@ static fbStatus fb_cvode_setup(fbCvode *c, fbModalSys *ms, const fbBeamRun *run,
     at[i] = i < ms->N ? atol * sqrt(M) : atol;
     at[ms->P + i] = 100.0 * at[i];
   }
-  c->LS = SUNLinSol_Dense(c->y, c->A, c->ctx);
+  c->LS = fb_schur_new(ms, c->mem, c->ctx);
   int f = CVodeSetErrHandlerFn(c->mem, fb_modal_errh, ms);
   f = f || CVodeInit(c->mem, fb_modal_rhs, 0.0, c->y);
   f = f || CVodeSVtolerances(c->mem, rtol, c->atol);
   f = f || CVodeSetUserData(c->mem, ms);
-  f = f || !c->LS || CVodeSetLinearSolver(c->mem, c->LS, c->A);
-  f = f || CVodeSetJacFn(c->mem, fb_modal_jac);
+  f = f || !c->LS || CVodeSetLinearSolver(c->mem, c->LS, NULL);
   f = f || CVodeSetMaxNumSteps(c->mem, 10000000L);
   /* BDF orders 3-5 lose stability on the lightly damped oscillatory modes: detect it and
    * lower the order rather than the step (about 20 % fewer steps at the same accuracy). */
