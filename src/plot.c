@@ -32,7 +32,9 @@ static void fr_gp_panel(FILE *fp, const frPlot *p, int panel) {
     const frPlotSeries *s = &p->series[i];
     fputs(first ? "plot " : ", \\\n     ", fp);
     fr_gp_str(fp, s->csv);
-    fprintf(fp, " using %d:%d skip 1 with lines lw 1.5 title ", s->xcol + 1, s->ycol + 1);
+    fprintf(fp, " using %d:%d skip 1", s->xcol + 1, s->ycol + 1);
+    if (p->every > 1) fprintf(fp, " every %d", p->every);
+    fputs(" with lines lw 1.5 title ", fp);
     fr_gp_str(fp, s->label ? s->label : "");
     first = 0;
   }

@@ -224,6 +224,7 @@ static void test_plot_png(void **state) {
   p.series[1] = (frPlotSeries){csv, 0, 2, "b"};
   p.npanels = 2;
   p.panel[1] = 1;
+  p.every = 2; /* thinned */
   if (fr_plot_png(&p, &err) != FR_OK) fail_msg("%s", err.msg);
   FILE *fp = fopen(p.png, "rb");
   assert_non_null(fp);

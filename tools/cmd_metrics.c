@@ -569,6 +569,7 @@ static void fr_mx_plots(frMxRun *r) {
     return;
   }
   int np = r->nch < FR_PLOT_MAX_SERIES / 2 ? r->nch : FR_PLOT_MAX_SERIES / 2;
+
   char ylab[FR_PLOT_MAX_SERIES][200], lab[FR_PLOT_MAX_SERIES][160];
   frPlot p = {0};
   p.png = wpng;
@@ -576,6 +577,7 @@ static void fr_mx_plots(frMxRun *r) {
   p.xlabel = "time [s]";
   p.ylabel = "";
   p.npanels = np;
+  p.every = (int)(r->n / 100000) + 1; /* at most about 100 000 points per curve */
   p.height_px = np > 2 ? 300 * np : 800;
   for (int c = 0; c < np; c++) {
     const frMxChannel *ch = &r->ch[c];

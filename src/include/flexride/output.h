@@ -71,6 +71,7 @@ typedef struct frPlot {
   int panel[FR_PLOT_MAX_SERIES];   /* panel index per series (0-based) */
   int npanels;                     /* 0 or 1: one panel */
   const char *panel_ylabel[FR_PLOT_MAX_SERIES]; /* y label per panel (NULL: ylabel) */
+  int every;                       /* plot every n-th data row (0 or 1: all), for long records */
 } frPlot;
 
 /* Render with gnuplot (written to a temporary PNG, then renamed). FR_ERR_IO if gnuplot is
