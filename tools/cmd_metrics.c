@@ -288,6 +288,13 @@ static void fr_mx_columns(const frTable *t, char *buf, size_t size) {
   }
 }
 
+/* Add a warning (log it and keep it for summary.json). */
+static void fr_mx_warn(frMxRun *r, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
 /* Choose the channels (--channel, or every column but time) and their weightings. */
 static frStatus fr_mx_select(frMxRun *r, frError *err) {
   const frTable *t = &r->t;
@@ -312,6 +319,9 @@ static frStatus fr_mx_select(frMxRun *r, frError *err) {
   } else {
     for (size_t c = 0; c < t->ncol && n < FR_MX_MAX_CHANNELS; c++)
       if ((int)c != r->tcol) cols[n++] = (int)c;
+    if (t->ncol - 1 > (size_t)n)
+      fr_mx_warn(r, "%s: %zu channels, only the first %d analysed (name others with --channel)",
+                 r->args.csv, t->ncol - 1, n);
   }
   if (n == 0)
     return fr_error_set(err, FR_ERR_INPUT, "%s:1: expected at least one channel besides time",
@@ -368,11 +378,6 @@ static frStatus fr_mx_channel(frMxRun *r, frMxChannel *c, frError *err) {
 }
 
 /* Add a warning (log it and keep it for summary.json). */
-static void fr_mx_warn(frMxRun *r, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
 static void fr_mx_warn(frMxRun *r, const char *fmt, ...) {
   char msg[512];
   va_list ap;
