@@ -85,7 +85,10 @@ static frStatus fr_beam_supports(frCfg root, frBeamScenario *sc, frError *err) {
   for (size_t i = 0; i < n; i++) {
     frCfg it = fr_cfg_item(seq, i);
     fbBeamSupport *p = &m->support[i];
-    snprintf(sc->support_name[i], sizeof sc->support_name[i], i == 0 ? "front" : "rear%zu", i);
+    if (i == 0 || i + 1 == n)
+      snprintf(sc->support_name[i], sizeof sc->support_name[i], "%s", i == 0 ? "front" : "rear");
+    else
+      snprintf(sc->support_name[i], sizeof sc->support_name[i], "middle%zu", i);
     if ((st = fr_cfg_string(it, "name", FR_OPTIONAL, sc->support_name[i],
                             sizeof sc->support_name[i], err)) ||
         (st = fr_cfg_real(it, "x", FR_REQUIRED, FR_BOUND_RANGE(0.0, m->L), &p->x, err)) ||
@@ -214,7 +217,6 @@ static frStatus fr_beam_study_read(frCfg root, frBeamScenario *sc, frError *err)
 static void fr_beam_defaults(frBeamScenario *sc) {
   memset(sc, 0, sizeof *sc);
   sc->nmode_table = 8;
-  sc->forced = 1;
   sc->road = (fbBeamRoad){40.0 / 3.6, 0.01, 0.01, 0.1};
   sc->run = (fbBeamRun){2.0, 2000.0, 1e-8, 1e-12, 0.0};
   sc->nmode_forced = 12;

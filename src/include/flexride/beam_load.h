@@ -22,7 +22,6 @@ typedef struct frBeamScenario {
   size_t nmode_table;                            /* modes in the frequency table */
   size_t nref;                                   /* reference frequencies given */
   double ref_hz[FB_BEAM_MAX_MODES];              /* reference (paper Table 1) [Hz] */
-  int forced;                                    /* 1: run the forced response */
   fbBeamRoad road;                               /* impulse road */
   fbBeamRun run;                                 /* record length, sampling, tolerances */
   size_t nmode_forced;                           /* modes in the modal superposition */
