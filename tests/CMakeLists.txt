@@ -42,6 +42,22 @@ add_test(NAME install_consumer
 # The rigid vehicle: roads, tires, force elements, corners, assembly, run.
 foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 road_csv
            tire_cam tire_point tire_model
-           force_spring force_damper force_stop force_bushing force_arb)
+           force_spring force_damper force_stop force_bushing force_arb
+           vehicle_load vehicle_build)
   fr_add_test(test_${_t} test_${_t}.c)
 endforeach()
+
+# Fuzz target of the CSV time-history reader. Its corpus replays under ctest with any
+# compiler; with FLEXRIDE_BUILD_FUZZERS (clang) it is also built for libFuzzer.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay_main.c)
+  add_executable(fuzz_csv_replay fuzz/fuzz_csv.c fuzz/replay_main.c)
+  target_link_libraries(fuzz_csv_replay PRIVATE flexride)
+  file(GLOB FR_CSV_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_csv/*.csv)
+  add_test(NAME fuzz_csv_replay COMMAND fuzz_csv_replay ${FR_CSV_CORPUS})
+endif()
+if(FLEXRIDE_BUILD_FUZZERS)
+  add_executable(fuzz_csv fuzz/fuzz_csv.c)
+  target_compile_options(fuzz_csv PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_csv PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_csv PRIVATE flexride)
+endif()
