@@ -1,0 +1,148 @@
+/* Tests of src/vehicle_load.c and src/vehicle_corner.c: the bundled sedan loads with the
+ * right masses and mirrored hard points; bad input (negative mass, missing hard point, an
+ * unassemblable corner, an unknown key) is an input error naming file:line:col, the key,
+ * and for geometry the corner and the joint. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "vehicle_internal.h"
+
+#define SEDAN FR_SOURCE_DIR "/vehicles/sedan.yaml"
+
+static char *fr_slurp(const char *path) {
+  FILE *f = fopen(path, "rb");
+  assert_non_null(f);
+  fseek(f, 0, SEEK_END);
+  long n = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  char *s = calloc((size_t)n + 1, 1);
+  assert_int_equal(fread(s, 1, (size_t)n, f), (size_t)n);
+  fclose(f);
+  return s;
+}
+
+/* A copy of the sedan whose front corner file has `from` replaced by `to`. */
+static void fr_bad_sedan(const char *from, const char *to, char *vehicle_path, size_t size) {
+  const char *dir = FR_BINARY_DIR "/tests/bad_sedan";
+  mkdir(dir, 0777);
+  char p[1024];
+  snprintf(p, sizeof p, "%s/corners", dir);
+  mkdir(p, 0777);
+  char *veh = fr_slurp(SEDAN), *front = fr_slurp(FR_SOURCE_DIR "/vehicles/corners/macpherson_front.yaml");
+  char *rear = fr_slurp(FR_SOURCE_DIR "/vehicles/corners/strut_rear.yaml");
+  char *at = strstr(front, from);
+  assert_non_null(at);
+  snprintf(p, sizeof p, "%s/corners/macpherson_front.yaml", dir);
+  FILE *f = fopen(p, "w");
+  fwrite(front, 1, (size_t)(at - front), f);
+  fputs(to, f);
+  fputs(at + strlen(from), f);
+  fclose(f);
+  snprintf(p, sizeof p, "%s/corners/strut_rear.yaml", dir);
+  f = fopen(p, "w");
+  fputs(rear, f);
+  fclose(f);
+  snprintf(vehicle_path, size, "%s/sedan.yaml", dir);
+  f = fopen(vehicle_path, "w");
+  fputs(veh, f);
+  fclose(f);
+  free(veh), free(front), free(rear);
+}
+
+static void test_sedan(void **state) {
+  (void)state;
+  frVehicleModel *m = NULL;
+  frError err;
+  fr_error_clear(&err);
+  assert_int_equal(fr_vehicle_model_load(SEDAN, NULL, &m, &err), FR_OK);
+  assert_float_equal(m->chassis.mass, 1442.1, 1e-12);
+  double unsprung = 2 * (2.72 + 25.97 + 3.0 + 18.0) + 2 * (3.5 + 20.0 + 3.0 + 15.4);
+  assert_float_equal(fr_vehicle_model_mass(m), 1442.1 + unsprung, 1e-9);
+  /* right corners mirror the left: y -> -y, the front set offset to the wheel-centre height */
+  for (int k = 0; k < FR_HP_COUNT; k++) {
+    assert_float_equal(m->corner[1].hp[k][1], -m->corner[0].hp[k][1], 0);
+    assert_float_equal(m->corner[1].hp[k][2], m->corner[0].hp[k][2], 0);
+  }
+  assert_float_equal(m->corner[0].hp[FR_HP_STRUT_TOP][2], 0.46863 + 0.3057, 1e-12);
+  assert_float_equal(m->corner[2].hp[FR_HP_WHEEL_CENTRE][0], -2.757, 1e-12);
+  assert_ptr_equal(m->corner[0].ops, &fr_corner_macpherson_ops);
+  assert_ptr_equal(m->corner[3].ops, &fr_corner_strut_rear_ops);
+  assert_int_equal(m->corner[2].driven, 1);
+  assert_int_equal(m->corner[0].driven, 0);
+  /* camber -2 deg: the spin axis rises outboard, atan2(-s_z, s_y) = -2 deg on both sides */
+  assert_float_equal(atan2(-m->corner[0].spin[2], m->corner[0].spin[1]) * 180 / 3.14159265358979,
+                     -2.0, 1e-9);
+  assert_float_equal(atan2(-m->corner[1].spin[2], -m->corner[1].spin[1]) * 180 / 3.14159265358979,
+                     -2.0, 1e-9);
+  assert_int_equal(m->npoint, 4);
+  assert_string_equal(m->point[0].name, "driver_seat");
+  fr_vehicle_model_free(m);
+}
+
+static void fr_expect_error(const char *path, const char *const *ov, const char *a, const char *b,
+                            const char *c) {
+  frVehicleModel *m = NULL;
+  frError err;
+  fr_error_clear(&err);
+  assert_int_equal(fr_vehicle_model_load(path, ov, &m, &err), FR_ERR_INPUT);
+  assert_null(m);
+  printf("  %s\n", err.msg);
+  assert_non_null(strstr(err.msg, a));
+  if (b) assert_non_null(strstr(err.msg, b));
+  if (c) assert_non_null(strstr(err.msg, c));
+}
+
+static void test_negative_mass(void **state) {
+  (void)state;
+  const char *ov[] = {"chassis.mass=-5", NULL};
+  fr_expect_error(SEDAN, ov, "chassis.mass", "-5", NULL);
+  char p[1024];
+  fr_bad_sedan("knuckle: {mass: 25.97", "knuckle: {mass: -25.97", p, sizeof p);
+  fr_expect_error(p, NULL, "macpherson_front.yaml:27:19", "bodies.knuckle.mass", NULL);
+}
+
+static void test_missing_hard_point(void **state) {
+  (void)state;
+  char p[1024];
+  fr_bad_sedan("  lca_ball: [0.02794, 0.66294, -0.10414]\n", "", p, sizeof p);
+  fr_expect_error(p, NULL, "macpherson_front.yaml:", "hardpoints.lca_ball", NULL);
+}
+
+static void test_unassemblable(void **state) {
+  (void)state;
+  char p[1024];
+  /* a strut longer than its travel allows */
+  fr_bad_sedan("strut_top: [-0.08382, 0.54102, 0.46863]", "strut_top: [-0.08382, 0.54102, 0.66863]", p, sizeof p);
+  fr_expect_error(p, NULL, "hardpoints.strut_top", "corner FL", "joint strut");
+  /* a ball joint off the stated arm radius */
+  fr_bad_sedan("  lca: {mass: 2.72,", "  lca: {radius: 0.25, mass: 2.72,", p, sizeof p);
+  fr_expect_error(p, NULL, "hardpoints.lca_ball", "corner FL", "joint ball joint");
+  /* a tie rod whose stated length the hard points do not give */
+  fr_bad_sedan("template: macpherson\n", "template: macpherson\nlink_length: 0.30\n", p, sizeof p);
+  fr_expect_error(p, NULL, "hardpoints.tierod_outer", "corner FL", "tie rod");
+}
+
+static void test_unknown_key(void **state) {
+  (void)state;
+  const char *ov[] = {"chassis.mas=5", NULL};
+  fr_expect_error(SEDAN, ov, "chassis.mas", "mass", NULL);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_sedan),
+      cmocka_unit_test(test_negative_mass),
+      cmocka_unit_test(test_missing_hard_point),
+      cmocka_unit_test(test_unassemblable),
+      cmocka_unit_test(test_unknown_key),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
