@@ -169,8 +169,9 @@ typedef struct fbBeamResponse {
 } fbBeamResponse;
 
 /* Modal superposition (paper Eq. 8) of basis b coupled with the unsprung masses (Eq. 9),
- * modal damping fb_beam_zeta on the elastic modes, integrated by CVODE BDF with a dense direct
- * solver and the exact (constant) Jacobian. Numerical failure names the time. */
+ * modal damping fb_beam_zeta on the elastic modes, integrated by CVODE BDF; the Newton
+ * systems are solved directly through the Schur complement of their second-order structure
+ * (dense LU of N + S unknowns). Numerical failure names the time. */
 fbStatus fb_beam_forced(const fbBeamModel *m, const fbBeamBasis *b, const fbBeamRoad *road,
                         const fbBeamRun *run, fbBeamResponse *out, fbError *err);
 /* Direct integration of the full FE model (coupled, fe_elements mesh) by Newmark average
