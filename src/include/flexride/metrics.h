@@ -53,7 +53,10 @@ frStatus fr_weighting_apply(frWeighting w, const double *a, size_t n, double fs,
                             frError *err);
 
 /* Full metric set of one uniformly sampled channel a[n] at fs [Hz]: weights it with w (RMSI is
- * computed on the UNWEIGHTED signal, as the paper does); rmsi_window_s <= 0 means 0.04 s. */
+ * computed on the UNWEIGHTED signal, as the paper does); rmsi_window_s <= 0 means 0.04 s.
+ * The filters start at rest and the signal is taken as zero before a[0], so for a record
+ * shorter than the 1 s running-RMS window MTVV stays below a_w. FR_ERR_INPUT for n < 2, a bad
+ * fs or a non-finite sample (the message names its index and time). */
 frStatus fr_metrics_channel(const double *a, size_t n, double fs, frWeighting w,
                             double rmsi_window_s, frChannelMetrics *out, frError *err);
 /* Same on an already weighted signal aw[n] (rmsi from the unweighted a[n], may be aw). */
