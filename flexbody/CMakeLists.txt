@@ -2,6 +2,7 @@
 # No ODE, no src/ headers.
 add_library(flexbody
   fb_base.c
+  frf.c
   modes_describe.c
   modes_cb.c
   modal_file.c

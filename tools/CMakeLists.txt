@@ -2,6 +2,8 @@
 add_executable(flexride_cli
   flexride.c
   cli.c
+  cmd_frf.c
+  cmd_frf_out.c
   body_cli.c
   cmd_modes.c
   cmd_metrics.c

@@ -1,0 +1,49 @@
+/* Frequency response (inertance, (m/s^2)/N) of a flexible body: from the modal model,
+ * H_ab = sum_r phi_ar phi_br (-w^2) / (w_r^2 - w^2 + 2 i zeta_r w_r w), rigid modes giving the
+ * mass line; and, as a check, from the direct FE solve (K - w^2 M + i w C) x = F with the
+ * modal-equivalent damping C = M Phi diag(2 zeta_r w_r) Phi^T M over all modes. */
+#ifndef FLEXBODY_FRF_H
+#define FLEXBODY_FRF_H
+
+#include <stddef.h>
+
+#include "flexbody/fe.h"
+#include "flexbody/modal.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* A response or excitation point: a node and a DOF 0..5 (T1 T2 T3 R1 R2 R3). */
+typedef struct fbFrfPoint {
+  int node;
+  int dof;
+} fbFrfPoint;
+
+/* Parse "NODE:DIR" with DIR one of x y z rx ry rz (or 1..6); 0 on failure. */
+int fb_frf_point_parse(const char *s, fbFrfPoint *p);
+
+/* Modal inertance from input to each output at nf frequencies: re, im (nf x nout, row-major).
+ * include_rigid: add the rigid modes' mass line (a free body). nmax: use at most this many
+ * elastic modes (0: all). */
+fbStatus fb_frf_modal(const fbModal *m, fbFrfPoint in, const fbFrfPoint *out, size_t nout,
+                      const double *f_hz, size_t nf, int include_rigid, size_t nmax, double *re,
+                      double *im, fbError *err);
+
+/* The modal-equivalent damping matrix of an FE model (n x n): all modes with mass, each with
+ * the default damping for its frequency. */
+typedef struct fbFrfDirect {
+  const fbFeModel *fe; /* the model (not owned) */
+  double *C;           /* damping matrix (n x n) [N s/m] */
+  size_t nmodes;       /* modes with mass used to build C */
+} fbFrfDirect;
+fbStatus fb_frf_direct_init(const fbFeModel *fe, fbFrfDirect *d, fbError *err);
+void fb_frf_direct_free(fbFrfDirect *d);
+/* Direct inertance at nf frequencies (complex symmetric solve per frequency, LAPACKE zsysv). */
+fbStatus fb_frf_direct(const fbFrfDirect *d, fbFrfPoint in, const fbFrfPoint *out, size_t nout,
+                       const double *f_hz, size_t nf, double *re, double *im, fbError *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

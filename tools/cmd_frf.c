@@ -1,0 +1,193 @@
+/* flexride frf: inertance FRFs of a flexible body from its modes (free-free or Craig-Bampton),
+ * optionally checked against the direct FE solve, with the paper's presets (IPI at the strut
+ * mounts, TPI from each mount to the seat tracks, floor and steering wheel); frf.csv and a
+ * log-magnitude PNG; a convergence table of free modes against Craig-Bampton. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "body_cli.h"
+#include "cli.h"
+#include "cmd_frf.h"
+#include "flexbody/modes.h"
+#include "flexride/output.h"
+
+static const char fr_frf_help[] =
+    "BODY.bdf --out DIR (--input NODE:DIR --output NODE:DIR[,NODE:DIR...] | --preset ipi|tpi)\n"
+    "         [--range F0:F1] [--step DF] [--modes N] [--method free|cb] [--direct]\n"
+    "         [--convergence] [--scale GROUP=FACTOR]...\n\n"
+    "Inertance (m/s^2)/N of the free-free body from its modal model (rigid-body mass line\n"
+    "included), DIR one of x y z rx ry rz. --preset ipi: input point inertance at the strut\n"
+    "mounts 9001-9004 (z); tpi: transfer from each mount (z) to the seat tracks 9101, 9102,\n"
+    "the floor 9103 and the steering wheel 9104 (z). --range in Hz (default 1:200), --step\n"
+    "(default 1 Hz). --modes N elastic modes (free, default 40) or fixed-interface modes (cb,\n"
+    "default 40). --direct adds the direct FE solve (K - w^2 M + i w C), C = M Phi diag(2 zeta\n"
+    "w) Phi' M over all modes, and its error. --convergence prints the input-point error of\n"
+    "free modes and of Craig-Bampton against the direct solve for several N. Writes\n"
+    "DIR/frf.csv (freq_hz and per pair mag, phase_deg, re, im), DIR/frf.png, and with\n"
+    "--convergence DIR/convergence.csv.\n";
+
+static int fr_frf_pair_add(frFrfCli *r, fbFrfPoint in, fbFrfPoint out) {
+  if (r->npair == FR_FRF_MAX_PAIRS) return 0;
+  r->in[r->npair] = in;
+  r->out[r->npair++] = out;
+  return 1;
+}
+
+static int fr_frf_preset(frFrfCli *r, const char *v) {
+  static const int mounts[4] = {9001, 9002, 9003, 9004}, dest[4] = {9101, 9102, 9103, 9104};
+  if (!strcmp(v, "ipi")) {
+    for (int m = 0; m < 4; m++)
+      fr_frf_pair_add(r, (fbFrfPoint){mounts[m], 2}, (fbFrfPoint){mounts[m], 2});
+    return 1;
+  }
+  if (!strcmp(v, "tpi")) {
+    for (int m = 0; m < 4; m++)
+      for (int q = 0; q < 4; q++)
+        fr_frf_pair_add(r, (fbFrfPoint){mounts[m], 2}, (fbFrfPoint){dest[q], 2});
+    return 1;
+  }
+  return 0;
+}
+
+/* --output NODE:DIR[,NODE:DIR...] against the input given. */
+static int fr_frf_outputs(frFrfCli *r, const char *v) {
+  char buf[4096];
+  snprintf(buf, sizeof buf, "%s", v);
+  for (char *t = strtok(buf, ","); t; t = strtok(NULL, ",")) {
+    fbFrfPoint p;
+    if (!fb_frf_point_parse(t, &p) || !fr_frf_pair_add(r, r->input, p)) return 0;
+  }
+  return 1;
+}
+
+static int fr_frf_value(frFrfCli *r, const char *o, const char *v) {
+  char *end;
+  if (!strcmp(o, "--out")) {
+    r->outdir = v;
+  } else if (!strcmp(o, "--input")) {
+    if (!fb_frf_point_parse(v, &r->input))
+      return fr_cli_usage("frf", "--input: expected NODE:DIR (DIR x y z rx ry rz), found '%s'", v);
+    r->has_input = 1;
+  } else if (!strcmp(o, "--output")) {
+    if (!r->has_input) return fr_cli_usage("frf", "--output: give --input first");
+    if (!fr_frf_outputs(r, v))
+      return fr_cli_usage("frf", "--output: expected NODE:DIR[,NODE:DIR...] (at most %d), "
+                          "found '%s'", FR_FRF_MAX_PAIRS, v);
+  } else if (!strcmp(o, "--preset")) {
+    if (!fr_frf_preset(r, v)) return fr_cli_usage("frf", "--preset: expected ipi or tpi, found '%s'", v);
+  } else if (!strcmp(o, "--range")) {
+    if (sscanf(v, "%lf:%lf", &r->f0, &r->f1) != 2 || !(r->f0 > 0) || !(r->f1 > r->f0))
+      return fr_cli_usage("frf", "--range: expected F0:F1 with 0 < F0 < F1 [Hz], found '%s'", v);
+  } else if (!strcmp(o, "--step")) {
+    r->df = strtod(v, &end);
+    if (*end || !(r->df > 0)) return fr_cli_usage("frf", "--step: expected DF > 0 [Hz], found '%s'", v);
+  } else if (!strcmp(o, "--modes")) {
+    long n = strtol(v, &end, 10);
+    if (*end || n < 1 || n > 2000)
+      return fr_cli_usage("frf", "--modes: expected 1..2000, found '%s'", v);
+    r->nmodes = (size_t)n;
+  } else if (!strcmp(o, "--method")) {
+    if (strcmp(v, "free") && strcmp(v, "cb"))
+      return fr_cli_usage("frf", "--method: expected free or cb, found '%s'", v);
+    r->cb = !strcmp(v, "cb");
+  } else {
+    return fr_cli_usage("frf", "unknown option '%s'", o);
+  }
+  return -1;
+}
+
+static int fr_frf_args(int argc, char **argv, frFrfCli *r) {
+  for (int i = 1; i < argc; i++) {
+    const char *o = argv[i];
+    int used = fr_body_cli_option("frf", argc, argv, &i, &r->body);
+    if (used < 0) return 2;
+    if (used || !strcmp(o, "--quiet") || !strcmp(o, "-q")) continue;
+    if (!strcmp(o, "--direct") || !strcmp(o, "--convergence")) {
+      if (!strcmp(o, "--direct")) r->direct = 1;
+      else r->convergence = 1;
+      continue;
+    }
+    if (o[0] != '-') {
+      if (r->body.path) return fr_cli_usage("frf", "unexpected argument '%s'", o);
+      r->body.path = o;
+      continue;
+    }
+    if (i + 1 >= argc) return fr_cli_usage("frf", "%s: expected a value", o);
+    int rc = fr_frf_value(r, o, argv[++i]);
+    if (rc >= 0) return rc;
+  }
+  if (!r->body.path) return fr_cli_usage("frf", "expected a BODY deck");
+  if (!r->outdir || !r->outdir[0]) return fr_cli_usage("frf", "expected --out DIR");
+  if (r->npair == 0) return fr_cli_usage("frf", "expected --input and --output, or --preset");
+  if (r->body.constrained) return fr_cli_usage("frf", "--constrained: the FRF is of the free body");
+  return -1;
+}
+
+/* Modal model of the kind asked for, with n modes (free: elastic; cb: fixed-interface). */
+frStatus fr_frf_modal_model(const fbFeModel *fe, int cb, size_t n, fbModal **m, frError *err) {
+  fbModesOptions o = fb_modes_options_default();
+  o.nmodes = n;
+  static const int mounts[4] = {9001, 9002, 9003, 9004};
+  fbError fe_err;
+  fbStatus st;
+  if (cb) {
+    o.interface_ids = mounts;
+    o.ninterface = 4;
+    st = fb_modes_craig_bampton(fe, &o, m, NULL, &fe_err);
+  } else {
+    st = fb_modes_solve(fe, &o, m, &fe_err);
+  }
+  return st == FB_OK ? FR_OK : fr_error_from_fb(err, &fe_err);
+}
+
+/* FRFs of every pair from modal model m (or the direct solve when d) into re, im (nf x npair). */
+frStatus fr_frf_eval(const frFrfCli *r, const fbModal *m, const fbFrfDirect *d, double *re,
+                     double *im, frError *err) {
+  double *tr = malloc(r->nf * sizeof *tr), *ti = malloc(r->nf * sizeof *ti);
+  if (!tr || !ti) {
+    free(tr), free(ti);
+    return fr_error_set(err, FR_ERR_NOMEM, "frf: out of memory");
+  }
+  frStatus st = FR_OK;
+  fbError fe_err;
+  for (size_t p = 0; p < r->npair && st == FR_OK; p++) {
+    fbStatus s = m ? fb_frf_modal(m, r->in[p], &r->out[p], 1, r->f, r->nf, 1, 0, tr, ti, &fe_err)
+                   : fb_frf_direct(d, r->in[p], &r->out[p], 1, r->f, r->nf, tr, ti, &fe_err);
+    if (s != FB_OK) st = fr_error_from_fb(err, &fe_err);
+    for (size_t k = 0; st == FR_OK && k < r->nf; k++) {
+      re[k * r->npair + p] = tr[k];
+      im[k * r->npair + p] = ti[k];
+    }
+  }
+  free(tr), free(ti);
+  return st;
+}
+
+static int fr_frf_main(int argc, char **argv, const frCli *cli) {
+  frFrfCli r;
+  memset(&r, 0, sizeof r);
+  r.f0 = 1.0, r.f1 = 200.0, r.df = 1.0;
+  int rc = fr_frf_args(argc, argv, &r);
+  if (rc >= 0) return rc;
+  if (!r.nmodes) r.nmodes = 40;
+  r.nf = (size_t)floor((r.f1 - r.f0) / r.df + 1e-9) + 1;
+  if (r.nf > 100000) return fr_cli_usage("frf", "more than 100000 frequencies");
+  frError err;
+  fr_error_clear(&err);
+  fbBdfDeck *deck = NULL;
+  fbFeModel *fe = NULL;
+  frStatus st = fr_body_cli_load(&r.body, &deck, &fe, &err);
+  r.f = malloc(r.nf * sizeof *r.f);
+  if (st == FR_OK && !r.f) st = fr_error_set(&err, FR_ERR_NOMEM, "frf: out of memory");
+  for (size_t k = 0; st == FR_OK && k < r.nf; k++) r.f[k] = r.f0 + r.df * (double)k;
+  if (st == FR_OK) st = fr_frf_run(&r, cli, fe, &err);
+  free(r.f);
+  fb_fe_free(fe);
+  fb_bdf_free(deck);
+  return st == FR_OK ? 0 : fr_cli_fail(&err);
+}
+
+const frCommand fr_cmd_frf = {"frf", "inertance FRFs of a flexible body (IPI, TPI), modal and "
+                              "direct", fr_frf_help, fr_frf_main};

@@ -1,0 +1,33 @@
+/* flexride frf: the command's options and its output stage (cmd_frf.c, cmd_frf_out.c). */
+#ifndef FLEXRIDE_TOOLS_CMD_FRF_H
+#define FLEXRIDE_TOOLS_CMD_FRF_H
+
+#include "body_cli.h"
+#include "cli.h"
+#include "flexbody/frf.h"
+
+#define FR_FRF_MAX_PAIRS 16
+
+typedef struct frFrfCli {
+  frBodyCli body;
+  const char *outdir;                  /* --out */
+  fbFrfPoint input;                    /* --input */
+  int has_input;
+  size_t npair;                        /* (input, output) pairs */
+  fbFrfPoint in[FR_FRF_MAX_PAIRS], out[FR_FRF_MAX_PAIRS];
+  double f0, f1, df;                   /* frequency range and step [Hz] */
+  size_t nmodes;                       /* --modes */
+  int cb, direct, convergence;         /* --method cb, --direct, --convergence */
+  size_t nf;                           /* number of frequencies */
+  double *f;                           /* frequencies [Hz] (nf) */
+} frFrfCli;
+
+/* Modal model: free (n elastic modes) or Craig-Bampton at 9001-9004 (n fixed-interface). */
+frStatus fr_frf_modal_model(const fbFeModel *fe, int cb, size_t n, fbModal **m, frError *err);
+/* FRFs of every pair, from m or (m NULL) from the direct solve d: re, im (nf x npair). */
+frStatus fr_frf_eval(const frFrfCli *r, const fbModal *m, const fbFrfDirect *d, double *re,
+                     double *im, frError *err);
+/* Compute, write frf.csv / frf.png (and convergence.csv), print the tables. */
+frStatus fr_frf_run(const frFrfCli *r, const frCli *cli, const fbFeModel *fe, frError *err);
+
+#endif
