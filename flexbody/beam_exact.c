@@ -67,6 +67,8 @@ static void fb_member_dyn(const fbBeamMember *e, double omega, double D[4][4], l
     D[2][j] = -b3 * w3l;
     D[3][j] = b2 * w2l;
   }
+  /* J0 = i - (1 - (-1)^i sgn(1 - cos nu cosh nu)) / 2, i = floor(nu / pi); zero for the
+   * pieces of fb_ex_layout (nu <= 2 < 4.730, the first clamped-clamped root). */
   long i = (long)floor(nu / FB_PI);
   int s = det > 0 ? 1 : -1;
   *j0 = i - (1 - ((i % 2) ? -1 : 1) * s) / 2;
