@@ -120,8 +120,35 @@ frStatus fr_fft_complex(double *re, double *im, size_t n, int sign, frError *err
   return fr_fft_bluestein(re, im, n, sign, err);
 }
 
+/* Real FFT of even length n from one complex FFT of length m = n/2: z_j = x_2j + i x_2j+1,
+ * E_k = (Z_k + conj Z_(m-k)) / 2, O_k = (Z_k - conj Z_(m-k)) / 2i, X_k = E_k + w^k O_k with
+ * w = exp(-2 pi i / n), k = 0 .. m. */
+static frStatus fr_fft_real_even(const double *x, size_t n, double *re, double *im, frError *err) {
+  size_t m = n / 2;
+  double *buf = malloc(2 * m * sizeof *buf);
+  if (!buf) return fr_error_set(err, FR_ERR_NOMEM, "FFT: out of memory for length %zu", n);
+  double *zr = buf, *zi = buf + m;
+  for (size_t j = 0; j < m; j++) {
+    zr[j] = x[2 * j];
+    zi[j] = x[2 * j + 1];
+  }
+  frStatus st = fr_fft_complex(zr, zi, m, -1, err);
+  for (size_t k = 0; st == FR_OK && k <= m; k++) {
+    size_t a = k % m, b = (m - k) % m;
+    double er = 0.5 * (zr[a] + zr[b]), ei = 0.5 * (zi[a] - zi[b]);
+    double or_ = 0.5 * (zi[a] + zi[b]), oi = -0.5 * (zr[a] - zr[b]);
+    double ang = -2.0 * FR_PI * (double)k / (double)n, c = cos(ang), sn = sin(ang);
+    re[k] = er + c * or_ - sn * oi;
+    im[k] = ei + c * oi + sn * or_;
+  }
+  free(buf);
+  if (st == FR_OK) im[0] = im[m] = 0; /* exactly real for a real input */
+  return st;
+}
+
 frStatus fr_fft_real(const double *x, size_t n, double *re, double *im, frError *err) {
   if (n == 0) return fr_error_set(err, FR_ERR_INPUT, "FFT: expected a length >= 1, found 0");
+  if (n % 2 == 0) return fr_fft_real_even(x, n, re, im, err);
   double *buf = malloc(2 * n * sizeof *buf);
   if (!buf) return fr_error_set(err, FR_ERR_NOMEM, "FFT: out of memory for length %zu", n);
   double *br = buf, *bi = buf + n;
@@ -132,7 +159,6 @@ frStatus fr_fft_real(const double *x, size_t n, double *re, double *im, frError 
     memcpy(re, br, (n / 2 + 1) * sizeof *re);
     memcpy(im, bi, (n / 2 + 1) * sizeof *im);
     im[0] = 0; /* exactly real for a real input */
-    if (n % 2 == 0) im[n / 2] = 0;
   }
   free(buf);
   return st;
