@@ -1,0 +1,225 @@
+/* Tests of src/sim_run.c (the scripted run, end to end through the library): a symmetric bar
+ * gives equal left and right responses; halving the default step changes every rmsi_peak by
+ * less than 1 %; at 1 km/h the vertical tire force over the bar is a smooth pulse longer
+ * than the bar by about the contact length (plotted to tire_pulse_1kph.png); the same input
+ * gives the same output bit for bit. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "flexride/output.h"
+#include "vehicle_internal.h"
+
+#define SCN(name) FR_SOURCE_DIR "/scenarios/" name
+#define OUT(name) FR_BINARY_DIR "/tests/sim_run_" name
+
+static void fr_run(const char *scn, const char *const *ov, const char *out) {
+  frError err;
+  fr_error_clear(&err);
+  frStatus st = fr_run_scenario(scn, ov, out, NULL, NULL, &err);
+  if (st != FR_OK) printf("  %s\n", err.msg);
+  assert_int_equal(st, FR_OK);
+}
+
+static void fr_load(const char *out, frTable *t) {
+  char p[1024];
+  snprintf(p, sizeof p, "%s/channels.csv", out);
+  frError err;
+  assert_int_equal(fr_csv_read(p, t, &err), FR_OK);
+}
+
+static double fr_col_max_diff(const frTable *t, const char *a, const char *b, double *scale) {
+  int ca = fr_table_column(t, a), cb = fr_table_column(t, b);
+  assert_true(ca >= 0 && cb >= 0);
+  double d = 0, s = 0;
+  for (size_t i = 0; i < t->nrow; i++) {
+    double x = t->data[i * t->ncol + (size_t)ca], y = t->data[i * t->ncol + (size_t)cb];
+    d = fmax(d, fabs(x - y)), s = fmax(s, fabs(x));
+  }
+  *scale = s;
+  return d;
+}
+
+static void test_symmetric_bar(void **state) {
+  (void)state;
+  const char *ov[] = {"duration=1.0", "output.plots=false", NULL};
+  fr_run(SCN("bump_bar_40kph.yaml"), ov, OUT("sym"));
+  frTable t;
+  fr_load(OUT("sym"), &t);
+  const char *ch[] = {"tire_fz", "travel", "spring_force", "damper_force", "knuckle_az",
+                      "knuckle_ax", "wheel_az", "strut_force"};
+  double worst = 0, worst_acc = 0;
+  for (int pair = 0; pair < 2; pair++)
+    for (size_t k = 0; k < sizeof ch / sizeof ch[0]; k++) {
+      char a[64], b[64];
+      snprintf(a, sizeof a, "%s_%s", pair ? "RL" : "FL", ch[k]);
+      snprintf(b, sizeof b, "%s_%s", pair ? "RR" : "FR", ch[k]);
+      double s, d = fr_col_max_diff(&t, a, b, &s);
+      /* accelerations are velocity differences at 11 m/s: round-off shows first there */
+      if (strstr(ch[k], "_a")) worst_acc = fmax(worst_acc, d / s);
+      else worst = fmax(worst, d / s);
+    }
+  /* a lateral response would show at the body centreline: floor y stays zero */
+  double s, d = fr_col_max_diff(&t, "floor_ay", "floor_ay", &s);
+  (void)d;
+  assert_true(s < 1e-9);
+  printf("  largest left/right difference relative to the signal: forces and travel %.2e, "
+         "accelerations %.2e\n", worst, worst_acc);
+  assert_true(worst <= 1e-9);
+  assert_true(worst_acc <= 1e-8);
+  fr_table_free(&t);
+}
+
+static json_t *fr_points(const char *out) {
+  char p[1024];
+  snprintf(p, sizeof p, "%s/summary.json", out);
+  json_t *j = json_load_file(p, 0, NULL);
+  assert_non_null(j);
+  return j;
+}
+
+static void test_step_convergence(void **state) {
+  (void)state;
+  const char *ov1[] = {"output.plots=false", NULL};
+  const char *ov2[] = {"output.plots=false", "solver.dt=0.000125", NULL};
+  fr_run(SCN("bump_bar_40kph.yaml"), ov1, OUT("dt1"));
+  fr_run(SCN("bump_bar_40kph.yaml"), ov2, OUT("dt2"));
+  json_t *a = fr_points(OUT("dt1")), *b = fr_points(OUT("dt2"));
+  json_t *pa = json_object_get(a, "points"), *pb = json_object_get(b, "points"), *v;
+  const char *name;
+  double worst = 0;
+  int n = 0;
+  json_object_foreach(pa, name, v) {
+    const char *ax[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; k++) {
+      double ra = json_real_value(json_object_get(json_object_get(v, ax[k]), "rmsi_peak"));
+      double rb = json_real_value(json_object_get(json_object_get(json_object_get(pb, name), ax[k]), "rmsi_peak"));
+      if (rb < 1e-6) continue; /* lateral: zero on the symmetric bar */
+      worst = fmax(worst, fabs(ra / rb - 1));
+      n++;
+    }
+  }
+  printf("  %d rmsi_peak values, largest change on halving dt = 0.25 ms: %.3f %%\n", n, 100 * worst);
+  assert_true(n >= 8);
+  assert_true(worst < 0.01);
+  json_decref(a), json_decref(b);
+}
+
+/* Span of x where y - y[0] exceeds 10 % of its peak, and the largest isolated jump: a
+ * sample-to-sample change beyond both neighbouring changes (a kink is not a jump). */
+static void fr_pulse(const double *x, const double *y, size_t n, size_t stride, double *len,
+                     double *peak, double *jump) {
+  double f0 = y[0], first = 1e9, last = -1e9;
+  *peak = 0, *jump = 0;
+  for (size_t i = 0; i < n; i++) *peak = fmax(*peak, y[i * stride] - f0);
+  for (size_t i = 0; i < n; i++) {
+    if (i > 1 && i + 1 < n) {
+      double d0 = fabs(y[(i - 1) * stride] - y[(i - 2) * stride]);
+      double d1 = fabs(y[i * stride] - y[(i - 1) * stride]);
+      double d2 = fabs(y[(i + 1) * stride] - y[i * stride]);
+      *jump = fmax(*jump, d1 - fmax(d0, d2));
+    }
+    if (y[i * stride] - f0 > 0.1 * *peak) first = fmin(first, x[i * stride]), last = fmax(last, x[i * stride]);
+  }
+  *len = last - first;
+}
+
+static void test_slow_bar_pulse(void **state) {
+  (void)state;
+  const char *ov[] = {"output.plots=false", NULL};
+  fr_run(SCN("bar_1kph.yaml"), ov, OUT("slow"));
+  frTable t;
+  fr_load(OUT("slow"), &t);
+  int cx = fr_table_column(&t, "x"), cf = fr_table_column(&t, "FL_tire_fz");
+  double f0 = t.data[(size_t)cf], len, peak, jump;
+  fr_pulse(t.data + cx, t.data + cf, t.nrow, t.ncol, &len, &peak, &jump);
+  frVehicleModel *m = NULL;
+  frError err;
+  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err), FR_OK);
+  const frTireParams *tp = &m->corner[0].tire;
+  double two_a = 2 * fr_tire_half_length(tp, f0 / tp->cz);
+  printf("  vehicle at 1 km/h: static %.0f N, pulse +%.0f N over %.4f m (> 10 %% of peak), "
+         "largest isolated jump %.2f N\n", f0, peak, len, jump);
+  /* in the vehicle the wheel rises with the body: the pulse carries the suspension too */
+  assert_true(len > 0.01 + two_a);
+  assert_true(jump < 0.01 * peak);
+  /* the same tire on a test rig: wheel centre at the static loaded height, rolled at 1 km/h */
+  frRoadFeatureSpec f[2];
+  memset(f, 0, sizeof f);
+  f[0].ops = &fr_road_flat_ops;
+  f[1].ops = &fr_road_bar_ops;
+  f[1].p[0] = 0.6, f[1].p[1] = 0.01, f[1].p[2] = 0.01, f[1].p[4] = -1e9, f[1].p[5] = 1e9;
+  frRoad *road = NULL;
+  assert_int_equal(fr_road_build(f, 2, 0.75, -1, 2, &road, &err), FR_OK);
+  size_t n = 8000;
+  double *rig = malloc(2 * n * sizeof *rig), v = 1.0 / 3.6, h = 2.5e-4;
+  frTireState ts = {0, 0};
+  for (size_t i = 0; i < n; i++) {
+    frTireIn in;
+    memset(&in, 0, sizeof in);
+    in.wc[0] = 0.3 + v * h * (double)i, in.wc[2] = tp->r0 - f0 / tp->cz;
+    in.vwc[0] = v, in.spin[1] = 1, in.omega[1] = v / in.wc[2];
+    tp->ops->effective_road(tp, &road->track[0], in.wc[0], &in.height, &in.slope);
+    frTireOut o;
+    fr_tire_force(tp, &in, h, &ts, &o);
+    rig[2 * i] = in.wc[0], rig[2 * i + 1] = o.fz;
+  }
+  double rlen, rpeak, rjump;
+  fr_pulse(rig, rig + 1, n, 2, &rlen, &rpeak, &rjump);
+  printf("  rig at 1 km/h: pulse +%.0f N over %.4f m, bar 0.010 m, contact length %.4f m "
+         "(pulse - bar = %.2f contact lengths), largest isolated jump %.2f N\n", rpeak, rlen, two_a,
+         (rlen - 0.01) / two_a, rjump);
+  assert_true(rlen > 0.01 + 1.0 * two_a && rlen < 0.01 + 1.6 * two_a);
+  assert_true(rjump < 0.01 * rpeak);
+  const char *names[2] = {"x[m]", "rig_fz[N]"};
+  assert_int_equal(fr_csv_write(OUT("slow") "/rig.csv", names, 2, rig, n, &err), FR_OK);
+  /* plots: the vehicle's front-left tire force and the rig's against position */
+  frPlot p;
+  memset(&p, 0, sizeof p);
+  p.png = OUT("slow") "/tire_pulse_1kph.png";
+  p.title = "Vertical tire force over a 10 mm x 10 mm bar at x = 0.6 m, 1 km/h";
+  p.xlabel = "wheel centre x [m]";
+  p.ylabel = "vertical tire force [N]";
+  p.nseries = 2, p.npanels = 2;
+  p.series[0] = (frPlotSeries){.csv = OUT("slow") "/channels.csv", .xcol = cx, .ycol = cf,
+                               .label = "sedan, front left"};
+  p.series[1] = (frPlotSeries){.csv = OUT("slow") "/rig.csv", .xcol = 0, .ycol = 1,
+                               .label = "same tire, axle height fixed"};
+  p.panel[0] = 0, p.panel[1] = 1;
+  p.panel_ylabel[0] = "sedan Fz [N]", p.panel_ylabel[1] = "rig Fz [N]";
+  if (fr_plot_png(&p, &err) != FR_OK) printf("  plot skipped: %s\n", err.msg);
+  free(rig);
+  fr_road_free(road);
+  fr_vehicle_model_free(m);
+  fr_table_free(&t);
+}
+
+static void test_bit_for_bit(void **state) {
+  (void)state;
+  const char *ov[] = {"duration=0.3", "output.plots=false", NULL};
+  fr_run(SCN("impulse_40kph.yaml"), ov, OUT("b1"));
+  fr_run(SCN("impulse_40kph.yaml"), ov, OUT("b2"));
+  frTable a, b;
+  fr_load(OUT("b1"), &a);
+  fr_load(OUT("b2"), &b);
+  assert_int_equal(a.nrow, b.nrow);
+  assert_memory_equal(a.data, b.data, a.nrow * a.ncol * sizeof *a.data);
+  fr_table_free(&a), fr_table_free(&b);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_symmetric_bar),
+      cmocka_unit_test(test_step_convergence),
+      cmocka_unit_test(test_slow_bar_pulse),
+      cmocka_unit_test(test_bit_for_bit),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
