@@ -281,9 +281,11 @@ static void fr_beam_print_study(const frBeamCli *r) {
     }
     double fr = fr_study_range(r, 1, p), rr = fr_study_range(r, 2, p);
     printf("this model: %s: mean RMSI lowest at %.2g L, highest at %.2g L; scaling changes it "
-           "by %.3g %% (front) and %.3g %% (rear): %s more sensitive\n",
+           "by %.3g %% (front) and %.3g %% (rear): %s\n",
            sc->point_name[p], sc->study.npos ? r->cases[lo].value : NAN,
-           sc->study.npos ? r->cases[hi].value : NAN, fr, rr, rr > fr ? "rear" : "front");
+           sc->study.npos ? r->cases[hi].value : NAN, fr, rr,
+           fr == rr ? "no difference (no front or rear region to scale?)"
+           : rr > fr ? "rear more sensitive" : "front more sensitive");
   }
 }
 
