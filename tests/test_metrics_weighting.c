@@ -56,7 +56,7 @@ static const Def defs[] = {
     {FR_W_B, 0.4, 100, 16, 16, 0.55, 2.5, 0.90, 4.0, 0.95, 1.024},
 };
 
-static double literal(const Def *d, double f) {
+static double complex literal_c(const Def *d, double f) {
   double complex s = I * 2 * PI * f;
   double w1 = 2 * PI * d->f1, w2 = 2 * PI * d->f2, q = 1 / sqrt(2.0);
   double complex h = 1 / (1 + w1 / (q * s) + (w1 / s) * (w1 / s));
@@ -71,8 +71,10 @@ static double literal(const Def *d, double f) {
     h *= (1 + s / (d->q5 * w5) + (s / w5) * (s / w5)) /
          (1 + s / (d->q6 * w6) + (s / w6) * (s / w6)) * (w5 / w6) * (w5 / w6);
   }
-  return cabs(h);
+  return h;
 }
+
+static double literal(const Def *d, double f) { return cabs(literal_c(d, f)); }
 
 static void test_analog_vs_literal_formula(void **state) {
   (void)state;
@@ -104,8 +106,9 @@ static void test_digital_transfer_function(void **state) {
 }
 
 /* Steady-state amplitude of y at frequency f over its last `cycles` periods (least squares
- * on sin and cos). */
-static double amplitude(const double *y, size_t n, double fs, double f, double cycles) {
+ * on sin and cos), and its phase [rad] against sin(2 pi f t). */
+static double amplitude(const double *y, size_t n, double fs, double f, double cycles,
+                        double *phase) {
   size_t m = (size_t)(cycles * fs / f);
   double ss = 0, cc = 0, sc = 0, ys = 0, yc = 0;
   for (size_t i = n - m; i < n; i++) {
@@ -117,15 +120,17 @@ static double amplitude(const double *y, size_t n, double fs, double f, double c
     yc += y[i] * c;
   }
   double det = ss * cc - sc * sc, a = (ys * cc - yc * sc) / det, b = (yc * ss - ys * sc) / det;
+  *phase = atan2(b, a);
   return hypot(a, b);
 }
 
-/* Filter long unit sines and compare the output amplitude with |W(f)|. */
+/* Filter long unit sines and compare the output amplitude with |W(f)| and its phase with
+ * arg W(f) (which also checks that the interpolator delay is removed exactly). */
 static void test_digital_sines(void **state) {
   (void)state;
-  static const double fss[] = {500, 2048, 5000, 20000};
+  static const double fss[] = {500, 600, 2048, 5000, 20000};
   static const double fr[] = {0.5, 1, 2, 4, 8, 16, 31.5, 63, 80};
-  double worst = 0;
+  double worst = 0, worst_deg = 0;
   for (size_t k = 0; k < sizeof fss / sizeof fss[0]; k++)
     for (size_t i = 0; i < sizeof defs / sizeof defs[0]; i++) {
       frWeighting w = defs[i].w;
@@ -142,15 +147,18 @@ static void test_digital_sines(void **state) {
         frError err;
         assert_int_equal(fr_weighting_apply(w, x, n, fss[k], y, &err), FR_OK);
         double cyc = fr[j] < 2 ? 2 : floor(fr[j] * 2);
-        double e = db(amplitude(y, n, fss[k], fr[j], cyc) / fr_weighting_analog(w, fr[j]));
+        double ph, e = db(amplitude(y, n, fss[k], fr[j], cyc, &ph) / fr_weighting_analog(w, fr[j]));
+        double dph = remainder(ph - carg(literal_c(&defs[i], fr[j])), 2 * PI) * 180 / PI;
         worst = fmax(worst, fabs(e));
-        if (fabs(e) > 0.01)
-          fail_msg("%s fs = %g Hz, sine %g Hz: %.5f dB", fr_weighting_name(w), fss[k], fr[j], e);
+        worst_deg = fmax(worst_deg, fabs(dph));
+        if (fabs(e) > 0.01 || fabs(dph) > 0.1)
+          fail_msg("%s fs = %g Hz, sine %g Hz: %.5f dB, %.4f deg", fr_weighting_name(w), fss[k],
+                   fr[j], e, dph);
       }
       free(x);
       free(y);
     }
-  printf("digital (filtered sines) vs analog: worst %.5f dB\n", worst);
+  printf("digital (filtered sines) vs analog: worst %.5f dB, %.4f deg\n", worst, worst_deg);
 }
 
 /* In-place filtering gives the same result; "none" copies; bad arguments are refused. */
