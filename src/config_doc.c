@@ -533,7 +533,51 @@ struct fy_parse_cfg fr_doc_parse_cfg(const frDoc *doc) {
   return cfg;
 }
 
+/* Length of the UTF-8 sequence at p (n bytes left), 0 if it is not valid UTF-8. */
+static size_t utf8_len(const unsigned char *p, size_t n) {
+  size_t len = p[0] < 0x80             ? 1
+               : (p[0] & 0xe0) == 0xc0 ? 2
+               : (p[0] & 0xf0) == 0xe0 ? 3
+               : (p[0] & 0xf8) == 0xf0 ? 4
+                                       : 0;
+  if (!len || len > n || (len == 2 && p[0] < 0xc2)) return 0;
+  for (size_t i = 1; i < len; i++)
+    if ((p[i] & 0xc0) != 0x80) return 0;
+  if (len == 3 && ((p[0] == 0xe0 && p[1] < 0xa0) || (p[0] == 0xed && p[1] >= 0xa0))) return 0;
+  if (len == 4 && ((p[0] == 0xf0 && p[1] < 0x90) || p[0] > 0xf4 || (p[0] == 0xf4 && p[1] >= 0x90)))
+    return 0;
+  return len;
+}
+
+/* The input must be UTF-8 text without NUL bytes or directives (libfyaml 0.7 can loop on
+ * such input); names the first offending character. */
+static frStatus check_text(const frDoc *doc, size_t len, frError *err) {
+  const unsigned char *t = (const unsigned char *)doc->text;
+  int line = 1, col = 1;
+  for (size_t i = 0; i < len;) {
+    size_t n = utf8_len(t + i, len - i);
+    const char *what = !n ? "a byte that is not UTF-8" : !t[i] ? "a NUL byte" : NULL;
+    if (what)
+      return fr_error_set(err, FR_ERR_INPUT,
+                          "%s:%d:%d: invalid YAML: expected UTF-8 text, found %s", doc->path, line,
+                          col, what);
+    if (t[i] == '%' && col == 1)
+      return fr_error_set(err, FR_ERR_INPUT,
+                          "%s:%d:%d: invalid YAML: expected a key, found a '%%' directive "
+                          "(directives are not supported)",
+                          doc->path, line, col);
+    if (t[i] == '\n')
+      line++, col = 1;
+    else
+      col++;
+    i += n;
+  }
+  return FR_OK;
+}
+
 static frStatus doc_parse(frDoc *doc, size_t len, frError *err) {
+  frStatus s = check_text(doc, len, err);
+  if (s != FR_OK) return s;
   struct fy_diag_cfg dc;
   fy_diag_cfg_default(&dc);
   dc.fp = NULL;

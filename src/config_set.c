@@ -72,6 +72,12 @@ static frStatus split_assignment(const char *a, frSetPath *sp, frError *err) {
                        "expected a key name before '%s', found nothing", dot ? "." : "=");
     if (sp->nseg == FR_SET_MAX_SEGS)
       return set_error(err, 1, sp->dotted, "expected at most %d key segments", FR_SET_MAX_SEGS);
+    size_t bad = strcspn(s, " \t\r\n:#{}[],&*!|>'\"%@`\\");
+    for (size_t j = 0; j < bad; j++)
+      if ((unsigned char)s[j] < 0x20 || s[j] == 0x7f) bad = j;
+    if (s[bad])
+      return set_error(err, (int)(s - sp->key + bad) + 1, sp->dotted,
+                       "expected a key name, found the character '%c' in '%s'", s[bad], s);
     sp->seg[sp->nseg] = s;
     sp->col[sp->nseg++] = (int)(s - sp->key) + 1;
     if (!dot) break;
@@ -93,7 +99,12 @@ static frStatus parse_value(frDoc *doc, const frSetPath *sp, struct fy_node **ou
     doc->own_fyd = 1;
   }
   int before = fr_doc_error_count(doc);
-  struct fy_node *v = fy_node_build_from_string(doc->fyd, sp->value, strlen(sp->value));
+  /* the parsed nodes refer to their text: hand the document a copy it frees itself */
+  size_t vlen = strlen(sp->value);
+  char *copy = malloc(vlen + 1);
+  if (!copy) return fr_error_set(err, FR_ERR_NOMEM, "--set: out of memory");
+  memcpy(copy, sp->value, vlen + 1);
+  struct fy_node *v = fy_node_build_from_malloc_string(doc->fyd, copy, vlen);
   struct fy_diag_error *e = fr_doc_diag_error(doc, before);
   if (!v || e) {
     if (v) fy_node_free(v);

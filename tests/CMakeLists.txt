@@ -62,3 +62,25 @@ if(FLEXRIDE_BUILD_FUZZERS)
   target_link_options(fuzz_csv PRIVATE -fsanitize=fuzzer)
   target_link_libraries(fuzz_csv PRIVATE flexride)
 endif()
+
+# Fuzz target of the YAML input loader. The replay runs the bundled vehicles/, scenarios/,
+# the malformed inputs and the fuzz corpus through it under ctest (missing or empty folders
+# pass); with FLEXRIDE_BUILD_FUZZERS (clang) the loader is also built for libFuzzer:
+#   LSAN_OPTIONS=suppressions=tests/fuzz/lsan.supp build/tests/fuzz_config tests/fuzz/corpus_config
+add_executable(fuzz_config_replay fuzz/fuzz_config.c fuzz/replay_main.c)
+target_link_libraries(fuzz_config_replay PRIVATE flexride PkgConfig::JANSSON)
+add_test(NAME fuzz_config_replay COMMAND fuzz_config_replay
+  ${PROJECT_SOURCE_DIR}/vehicles ${PROJECT_SOURCE_DIR}/scenarios
+  ${CMAKE_CURRENT_SOURCE_DIR}/malformed ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_config)
+set_tests_properties(fuzz_config_replay PROPERTIES
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lsan.supp")
+if(FLEXRIDE_BUILD_FUZZERS)
+  # the loader's sources are compiled into the target so that libFuzzer sees their coverage
+  add_executable(fuzz_config fuzz/fuzz_config.c ${PROJECT_SOURCE_DIR}/src/config_doc.c
+    ${PROJECT_SOURCE_DIR}/src/config_set.c ${PROJECT_SOURCE_DIR}/src/config_read.c
+    ${PROJECT_SOURCE_DIR}/src/config_check.c)
+  target_include_directories(fuzz_config PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(fuzz_config PRIVATE -fsanitize=fuzzer,address)
+  target_link_options(fuzz_config PRIVATE -fsanitize=fuzzer,address)
+  target_link_libraries(fuzz_config PRIVATE flexride PkgConfig::FYAML PkgConfig::JANSSON)
+endif()

@@ -1,0 +1,4 @@
+%YAML 1.2
+---
+chassis:
+  mass: 1450

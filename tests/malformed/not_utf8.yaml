@@ -1,0 +1,3 @@
+name: café
+chassis:
+  mass: 1450
