@@ -14,7 +14,8 @@
  * Measured worst-case magnitude error against the analog definition over 0.5-80 Hz, from the
  * z-domain transfer function of interpolator and cascade, fs = 500 Hz to 50 kHz: 0.0030 dB
  * (Wf, whose three low-pass stages sit far below 80 Hz), 0.0006 dB for the other weightings;
- * from filtered sines 0.0005 dB. (At an internal 8 kHz Wf was 0.011 dB off: hence 16 kHz.) */
+ * from filtered sines 0.0005 dB, their phase within 0.005 deg of the analog filter's. (At an
+ * internal 8 kHz Wf was 0.011 dB off: hence 16 kHz.) */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
