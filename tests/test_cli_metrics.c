@@ -269,7 +269,7 @@ static void test_bad_input(void **state) {
   char *c = make_csv(3, 50, NULL, 1.5);
   expect_bad(c, "bad.csv", "bad.csv:52:1: time[s]: expected uniform increasing time steps");
   free(c);
-  expect_bad(NULL, "bad.csv", "relative tolerance 0.001");
+  expect_bad(NULL, "bad.csv", "relative tolerance 0.01");
   c = make_csv(0.5, -1, NULL, 0);
   expect_bad(c, "bad.csv",
              "bad.csv: record of 0.5 s (50 samples) is shorter than the 1 s running RMS window");

@@ -13,7 +13,7 @@
 #include "flexride/output.h"
 
 #define FR_MX_MAX_CHANNELS 64
-#define FR_MX_DT_RTOL 1e-3 /* relative tolerance on uniform time steps */
+#define FR_MX_DT_RTOL 0.01 /* relative tolerance on uniform time steps (timestamp rounding) */
 #define FR_MX_TAU_S 1.0    /* running RMS integration time [s] */
 
 /* Command-line settings. */
