@@ -100,7 +100,7 @@ frStatus fr_road_build(const frRoadFeatureSpec *feat, size_t n, double half_trac
   return FR_OK;
 }
 
-frStatus fr_road_load(frCfg seq, size_t n, frRoadFeatureSpec *feat, frError *err) {
+frStatus fr_road_features_load(frCfg seq, size_t n, frRoadFeatureSpec *feat, frError *err) {
   const char *names[16];
   size_t nt = 0;
   for (; fr_road_types[nt]; nt++) names[nt] = fr_road_types[nt]->name;
@@ -124,4 +124,24 @@ void fr_road_specs_free(frRoadFeatureSpec *feat, size_t n) {
     free(feat[i].mz);
     feat[i].mx = feat[i].mz = NULL;
   }
+}
+
+frStatus fr_road_load_file(const char *path, double half_track, double x0, double x1,
+                           frRoad **out, frError *err) {
+  *out = NULL;
+  frDoc *doc = NULL;
+  frCfg seq;
+  size_t n = 0;
+  frRoadFeatureSpec feat[64];
+  memset(feat, 0, sizeof feat);
+  frStatus st = fr_doc_load(path, &doc, err);
+  if (st == FR_OK) st = fr_cfg_seq(fr_doc_root(doc), "road", FR_REQUIRED, &seq, &n, err);
+  if (st == FR_OK && n > 64)
+    st = fr_cfg_error(fr_doc_root(doc), "road", err, "expected at most 64 features, found %zu", n);
+  if (st == FR_OK) st = fr_road_features_load(seq, n, feat, err);
+  if (st == FR_OK) st = fr_doc_check_unknown(doc, err);
+  if (st == FR_OK) st = fr_road_build(feat, n, half_track, x0, x1, out, err);
+  fr_road_specs_free(feat, n <= 64 ? n : 64);
+  fr_doc_free(doc);
+  return st;
 }

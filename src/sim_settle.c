@@ -2,6 +2,8 @@
  * velocity damping on every body, stepped until all relative velocities are below a
  * tolerance; then the damping is removed. The caller sets the speed afterwards. */
 #include <math.h>
+#include <stdio.h>
+#include <string.h>
 
 #include "vehicle_internal.h"
 
@@ -41,6 +43,11 @@ frStatus fr_vehicle_settle(frVehicle *v, const frRoad *road, double h, double t_
   dWorldSetLinearDamping(v->world, 0.0);
   dWorldSetAngularDamping(v->world, 0.0);
   if (t_used) *t_used = t;
+  if (st != FR_OK) {
+    char msg[sizeof err->msg];
+    snprintf(msg, sizeof msg, "settling at rest: %.1000s", err->msg);
+    memcpy(err->msg, msg, sizeof msg);
+  }
   if (st == FR_OK) fr_vehicle_forces(v, road, t, 0.0, err);
   return st;
 }

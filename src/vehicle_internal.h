@@ -106,7 +106,7 @@ struct frRoad {
 frStatus fr_road_build(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
                        double x1, frRoad **out, frError *err);
 /* Read a "road:" sequence of features from a scenario. */
-frStatus fr_road_load(frCfg seq, size_t n, frRoadFeatureSpec *feat, frError *err);
+frStatus fr_road_features_load(frCfg seq, size_t n, frRoadFeatureSpec *feat, frError *err);
 void fr_road_specs_free(frRoadFeatureSpec *feat, size_t n);
 /* ISO 8608 helpers: G_d(n0) of class 0..7 (A..H) [m^3]; a random road spec (road_iso8608.c). */
 double fr_iso8608_class_gd(int cls);

@@ -2,10 +2,10 @@
 add_executable(flexride_cli
   flexride.c
   cli.c
-  cmd_frf.c
-  cmd_frf_out.c
   body_cli.c
   cmd_modes.c
+  cmd_frf.c
+  cmd_frf_out.c
   cmd_metrics.c
   cmd_beam.c
   cmd_beam_out.c
@@ -16,6 +16,8 @@ target_link_libraries(flexride_cli PRIVATE flexride)
 target_link_libraries(flexride_cli PRIVATE PkgConfig::JANSSON)
 add_executable(bench_vehicle bench_vehicle.c)
 target_link_libraries(bench_vehicle PRIVATE flexride)
+add_executable(example_plugin example_plugin.c)
+target_link_libraries(example_plugin PRIVATE flexride)
 install(TARGETS flexride_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Benchmark of the 1-D beam model (medians of several runs).

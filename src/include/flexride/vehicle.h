@@ -21,6 +21,10 @@ typedef struct frRoadFeatureSpec frRoadFeatureSpec;
 #define FR_TRACK_LEFT 0
 #define FR_TRACK_RIGHT 1
 
+/* Load a road from a YAML file holding a "road:" list of features (as in a scenario file)
+ * and build its two tracks at y = +-half_track [m] over [x0, x1] [m]. */
+frStatus fr_road_load_file(const char *path, double half_track, double x0, double x1,
+                           frRoad **out, frError *err);
 /* Height of track (FR_TRACK_LEFT/RIGHT) at x [m] [m]. */
 double fr_road_height(const frRoad *road, int track, double x);
 /* Lateral position of a track [m]. */
