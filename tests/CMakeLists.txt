@@ -10,6 +10,48 @@ function(fr_add_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=STDOUT")
 endfunction()
 
+# fr_add_cli_test(NAME name EXPECT_EXIT code [EXPECT_STDERR regex] [EXPECT_STDOUT regex]
+#                 [OUT dir] [EXPECT_FILES file...] [WORKING_DIRECTORY dir] COMMAND exe args...)
+# A CLI end-to-end test: runs the command (e.g. $<TARGET_FILE:flexride_cli> run
+# ${PROJECT_SOURCE_DIR}/scenarios/x.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/out_x), checks its
+# exit code and the regexes on stderr/stdout; OUT is removed before the run and must not exist
+# after a failing one (no partial output), and each EXPECT_FILES name must exist in OUT after a
+# run. Arguments may not contain ';'. Example:
+#   fr_add_cli_test(NAME cli_run_bad_mass EXPECT_EXIT 2 EXPECT_STDERR "x.yaml:3:9: .*mass"
+#     OUT ${CMAKE_CURRENT_BINARY_DIR}/out_bad COMMAND $<TARGET_FILE:flexride_cli> run x.yaml
+#     --out ${CMAKE_CURRENT_BINARY_DIR}/out_bad)
+function(fr_add_cli_test)
+  cmake_parse_arguments(A "" "NAME;EXPECT_EXIT;EXPECT_STDERR;EXPECT_STDOUT;OUT;WORKING_DIRECTORY"
+    "COMMAND;EXPECT_FILES" ${ARGN})
+  if(NOT A_NAME OR "${A_EXPECT_EXIT}" STREQUAL "" OR NOT A_COMMAND)
+    message(FATAL_ERROR "fr_add_cli_test: NAME, EXPECT_EXIT and COMMAND are required")
+  endif()
+  if(NOT A_WORKING_DIRECTORY)
+    set(A_WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endif()
+  set(defs -DFR_EXPECT_EXIT=${A_EXPECT_EXIT} -DFR_WORKDIR=${A_WORKING_DIRECTORY})
+  if(DEFINED A_EXPECT_STDERR)
+    list(APPEND defs "-DFR_EXPECT_STDERR=${A_EXPECT_STDERR}")
+  endif()
+  if(DEFINED A_EXPECT_STDOUT)
+    list(APPEND defs "-DFR_EXPECT_STDOUT=${A_EXPECT_STDOUT}")
+  endif()
+  if(A_OUT)
+    list(APPEND defs "-DFR_OUT=${A_OUT}")
+  endif()
+  if(A_EXPECT_FILES)
+    string(REPLACE ";" "|" files "${A_EXPECT_FILES}")
+    list(APPEND defs "-DFR_EXPECT_FILES=${files}")
+  endif()
+  set(i 0)
+  foreach(arg IN LISTS A_COMMAND)
+    list(APPEND defs "-DFR_ARG${i}=${arg}")
+    math(EXPR i "${i} + 1")
+  endforeach()
+  add_test(NAME ${A_NAME} COMMAND ${CMAKE_COMMAND} ${defs} -DFR_NARGS=${i}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
+endfunction()
+
 fr_add_test(test_base test_base.c)
 fr_add_test(test_beam_exact test_beam_exact.c)
 fr_add_test(test_beam_fe test_beam_fe.c)
@@ -74,6 +116,17 @@ add_test(NAME fuzz_config_replay COMMAND fuzz_config_replay
   ${CMAKE_CURRENT_SOURCE_DIR}/malformed ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_config)
 set_tests_properties(fuzz_config_replay PROPERTIES
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lsan.supp")
+# End to end: a malformed scenario stops the run with exit code 2, its mark, and no output.
+fr_add_cli_test(NAME cli_config_bad_input EXPECT_EXIT 2
+  EXPECT_STDERR "tests/malformed/mass_word.yaml:1:1: vehicle: expected key 'vehicle' at the top level"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_config_bad_input
+  COMMAND $<TARGET_FILE:flexride_cli> run tests/malformed/mass_word.yaml
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_config_bad_input)
+fr_add_cli_test(NAME cli_config_bad_set EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:11: solver.dt: expected a number in .*, found -1"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_config_bad_set
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set solver.dt=-1
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_config_bad_set)
 if(FLEXRIDE_BUILD_FUZZERS)
   # the loader's sources are compiled into the target so that libFuzzer sees their coverage
   add_executable(fuzz_config fuzz/fuzz_config.c ${PROJECT_SOURCE_DIR}/src/config_doc.c
