@@ -239,8 +239,9 @@ static frStatus fr_csv_row(const char *path, size_t ln, char *line, const frTabl
     errno = 0;
     double v = strtod(cell, &end);
     if (end == cell || *end != '\0')
-      return fr_error_set(err, FR_ERR_INPUT, "%s:%zu:%zu: %s: expected a number, found '%s'", path,
-                          ln, col, t->names[c], cell);
+      return fr_error_set(err, FR_ERR_INPUT, "%s:%zu:%zu: %s: expected a number, found '%s'%s",
+                          path, ln, col, t->names[c], cell,
+                          strpbrk(cell, ";\t") ? " (cells are separated by ',')" : "");
     if (!isfinite(v))
       return fr_error_set(err, FR_ERR_INPUT, "%s:%zu:%zu: %s: expected a finite number, found '%s'",
                           path, ln, col, t->names[c], cell);
@@ -286,6 +287,7 @@ frStatus fr_csv_read(const char *path, frTable *t, frError *err) {
                         col);
   }
   char *p = text, *line;
+  if (len >= 3 && !memcmp(p, "\xEF\xBB\xBF", 3)) p += 3; /* UTF-8 byte order mark */
   size_t ln = 0;
   /* header: the first line that is not blank or a '#' comment */
   while ((line = fr_next_line(&p)) && (++ln, fr_blank(line))) {

@@ -305,6 +305,11 @@ static void test_bad_input(void **state) {
              "bad.csv: --start/--end: expected 0 <= start < end <= 2.99 s (the record), found 5 .. "
              "2.99 s");
   expect_bad("", "bad.csv", "bad.csv:1:1: header: expected a header row");
+  expect_bad("time,az\n0\n", "bad.csv",
+             "bad.csv:2:1: row: expected 2 cells as in the header, found 1");
+  expect_bad("time\n0\n1\n", "bad.csv", "bad.csv:1: expected at least one channel besides time");
+  expect_bad("time;az\n0;1\n", "bad.csv",
+             "bad.csv:2:1: time;az: expected a number, found '0;1' (cells are separated by ',')");
 }
 
 int main(void) {

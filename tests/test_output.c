@@ -140,6 +140,10 @@ static void test_csv_read_errors(void **state) {
   assert_int_equal(t.line[0], 3);
   assert_int_equal(t.line[1], 5);
   fr_table_free(&t);
+  write_text(TMPDIR "/bom.csv", "\xEF\xBB\xBFtime[s],a\n0,1\n");
+  assert_int_equal(fr_csv_read(TMPDIR "/bom.csv", &t, &err), FR_OK);
+  assert_string_equal(t.names[0], "time[s]");
+  fr_table_free(&t);
 }
 
 static void test_json_round_trip(void **state) {
