@@ -133,6 +133,9 @@ static void test_all_weightings(void **state) {
     json_t *s = load_summary(dir);
     frWeighting w;
     assert_int_equal(fr_weighting_parse(ws[i], &w), FR_OK);
+    if (w == FR_W_F) /* MSDV = a_w T^(1/2) over the 40 s evaluated */
+      assert_true(fabs(channel_value(s, "s0", "msdv") -
+                       channel_value(s, "s0", "a_w") * sqrt(40.0)) < 1e-12);
     for (size_t k = 0; k < NF; k++) {
       double exact = fr_weighting_analog(w, freqs[k]) / sqrt(2.0);
       if (w == FR_W_F && exact * sqrt(2.0) < 1e-3) continue;

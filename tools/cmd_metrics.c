@@ -632,7 +632,7 @@ static double fr_mx_total(const frMxRun *r, const int idx[3]) {
   return fr_total_value(aw, r->args.k);
 }
 
-static json_t *fr_mx_channel_json(const frMxChannel *c) {
+static json_t *fr_mx_channel_json(const frMxRun *r, const frMxChannel *c) {
   const frChannelMetrics *m = &c->m;
   json_t *o = json_object();
   json_object_set_new(o, "a_w", json_real(m->a_w));
@@ -647,6 +647,8 @@ static json_t *fr_mx_channel_json(const frMxChannel *c) {
   json_object_set_new(o, "weighting", json_string(fr_weighting_name(c->w)));
   json_object_set_new(o, "unit", json_string(c->unit));
   json_object_set_new(o, "mean", json_real(c->mean));
+  if (c->w == FR_W_F) /* motion sickness dose value, ISO 2631-1 Annex D: a_w sqrt(T) */
+    json_object_set_new(o, "msdv", json_real(m->a_w * sqrt((double)(r->i1 - r->i0) / r->fs)));
   return o;
 }
 
@@ -669,7 +671,7 @@ static frStatus fr_mx_write_summary(frMxRun *r, frError *err) {
   json_object_set_new(root, "running_rms_tau_s", json_real(FR_MX_TAU_S));
   json_object_set_new(root, "mean_removed", json_boolean(r->args.remove_mean));
   for (int c = 0; c < r->nch; c++)
-    json_object_set_new(chans, r->ch[c].name, fr_mx_channel_json(&r->ch[c]));
+    json_object_set_new(chans, r->ch[c].name, fr_mx_channel_json(r, &r->ch[c]));
   for (int c = 0; c < r->nch; c++) {
     int idx[3];
     if (!fr_mx_first_of_point(r, c) || !fr_mx_point_axes(r, c, idx)) continue;
