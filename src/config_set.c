@@ -200,11 +200,12 @@ static frStatus step_sequence(frDoc *doc, const frSetPath *sp, size_t i, struct 
   long idx = seg_index(sp->seg[i]);
   long n = fy_node_sequence_item_count(*cur);
   if (idx < 0 || idx > n || (idx == n && !last)) {
-    char range[64];
-    snprintf(range, sizeof range, "%s%ld%s", "[0, ", last ? n : n - 1, "]");
-    if (n == 0 && !last) snprintf(range, sizeof range, "none (the sequence is empty)");
-    return set_error(err, sp->col[i], sp->dotted, "expected a sequence index in %s, found '%s'",
-                     range, sp->seg[i]);
+    if (n == 0 && !last)
+      return set_error(err, sp->col[i], sp->dotted,
+                       "expected a sequence index, found '%s' (the sequence is empty)", sp->seg[i]);
+    return set_error(err, sp->col[i], sp->dotted,
+                     "expected a sequence index in [0, %ld], found '%s'", last ? n : n - 1,
+                     sp->seg[i]);
   }
   if (idx == n) {
     if (fy_node_sequence_append(*cur, v) != 0)

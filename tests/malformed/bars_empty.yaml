@@ -1,0 +1,6 @@
+chassis:
+  mass: 1450
+  inertia: [450, 1900, 2100]
+  cg: [1.2, 0, 0.55]
+road:
+  bars: []
