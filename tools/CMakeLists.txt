@@ -7,6 +7,7 @@ add_executable(flexride_cli
   cmd_frf.c
   cmd_frf_out.c
   cmd_metrics.c
+  cmd_metrics_out.c
   cmd_beam.c
   cmd_beam_out.c
   cmd_run.c

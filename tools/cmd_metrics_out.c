@@ -1,0 +1,319 @@
+/* flexride metrics, outputs: weighted signals, spectra and PSD as CSV, PNG plots,
+ * summary.json, and the result table on stdout. */
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmd_metrics.h"
+
+/* A column name "<name><suffix>[<unit>]" into a fresh string. */
+static char *fr_mx_colname(const char *name, const char *suffix, const char *unit) {
+  size_t l = strlen(name) + strlen(suffix) + strlen(unit) + 3;
+  char *s = malloc(l);
+  if (s) snprintf(s, l, "%s%s[%s]", name, suffix, unit);
+  return s;
+}
+
+/* Write a CSV whose column 0 is x[] and then k columns per channel from get(). */
+typedef double (*frMxGet)(const frMxChannel *c, int k, size_t i, const void *aux);
+static frStatus fr_mx_write_table(frMxRun *r, const char *file, const char *xname, const double *x,
+                                  size_t nrow, int k, const char *const *suffix,
+                                  const char *const *units, frMxGet get, const void *aux,
+                                  frError *err) {
+  size_t ncol = 1 + (size_t)k * (size_t)r->nch;
+  char **names = calloc(ncol, sizeof *names), path[4200];
+  double *d = malloc(ncol * nrow * sizeof *d);
+  frStatus st = names && d ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", file);
+  if (st == FR_OK) names[0] = strdup(xname);
+  for (int c = 0; st == FR_OK && c < r->nch; c++)
+    for (int j = 0; j < k; j++) {
+      char unit[64];
+      snprintf(unit, sizeof unit, units[j], r->ch[c].unit);
+      if (!(names[1 + c * k + j] = fr_mx_colname(r->ch[c].name, suffix[j], unit)))
+        st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", file);
+    }
+  for (size_t i = 0; st == FR_OK && i < nrow; i++) {
+    d[i * ncol] = x[i];
+    for (int c = 0; c < r->nch; c++)
+      for (int j = 0; j < k; j++)
+        d[i * ncol + 1 + (size_t)(c * k + j)] = get(&r->ch[c], j, i, aux);
+  }
+  if (st == FR_OK) st = fr_path_join(path, sizeof path, r->outdir, file, err);
+  if (st == FR_OK) st = fr_csv_write(path, (const char *const *)names, ncol, d, nrow, err);
+  for (size_t c = 0; names && c < ncol; c++)
+    free(names[c]);
+  free(names);
+  free(d);
+  return st;
+}
+
+static double fr_mx_get_weighted(const frMxChannel *c, int k, size_t i, const void *aux) {
+  (void)aux;
+  const double *v[4] = {c->aw, c->rlin, c->rexp, c->rmsi};
+  return v[k][i];
+}
+
+/* weighted.csv: per channel the weighted signal, both running RMS and RMSI. */
+static frStatus fr_mx_write_weighted(frMxRun *r, frError *err) {
+  double *t = malloc(r->n * sizeof *t);
+  if (!t) return fr_error_set(err, FR_ERR_NOMEM, "weighted.csv: out of memory");
+  for (size_t i = 0; i < r->n; i++)
+    t[i] = r->t.data[i * r->t.ncol + (size_t)r->tcol];
+  static const char *const suf[4] = {"_w", "_rms_lin", "_rms_exp", "_rmsi"};
+  static const char *const un[4] = {"%s", "%s", "%s", "%s"};
+  frStatus st = fr_mx_write_table(r, "weighted.csv", "time[s]", t, r->n, 4, suf, un,
+                                  fr_mx_get_weighted, NULL, err);
+  free(t);
+  return st;
+}
+
+/* Spectra of every channel: amp (ncol = n/2+1 per channel) or PSD, stored in aux. */
+typedef struct frMxSpec {
+  size_t nb;               /* bins */
+  double *v;               /* values, (channel, kind) major: v[(c * kinds + k) * nb + i] */
+  int kinds;               /* values per channel */
+  const frMxChannel *base; /* r->ch, to index channels */
+} frMxSpec;
+
+static double fr_mx_get_spec(const frMxChannel *c, int k, size_t i, const void *aux) {
+  const frMxSpec *s = aux;
+  size_t ci = (size_t)(c - s->base);
+  return s->v[(ci * (size_t)s->kinds + (size_t)k) * s->nb + i];
+}
+
+/* spectrum.csv: one-sided amplitude spectrum |X_k| 2/n (DC and Nyquist 1/n) of the
+ * unweighted and the weighted signal, from the FFT of the whole record. */
+static frStatus fr_mx_write_spectrum(frMxRun *r, frError *err) {
+  size_t n = r->n, nb = n / 2 + 1;
+  frMxSpec s = {nb, malloc(2 * (size_t)r->nch * nb * sizeof(double)), 2, r->ch};
+  double *re = malloc(nb * sizeof *re), *im = malloc(nb * sizeof *im), *f = malloc(nb * sizeof *f);
+  frStatus st =
+      s.v && re && im && f ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "spectrum.csv: out of memory");
+  for (size_t i = 0; st == FR_OK && i < nb; i++)
+    f[i] = (double)i * r->fs / (double)n;
+  for (int c = 0; st == FR_OK && c < r->nch; c++)
+    for (int k = 0; st == FR_OK && k < 2; k++) {
+      st = fr_fft_real(k ? r->ch[c].aw : r->ch[c].a, n, re, im, err);
+      double *v = s.v + ((size_t)c * 2 + (size_t)k) * nb;
+      for (size_t i = 0; st == FR_OK && i < nb; i++) {
+        int single = i == 0 || (n % 2 == 0 && i == n / 2);
+        v[i] = hypot(re[i], im[i]) * (single ? 1.0 : 2.0) / (double)n;
+      }
+    }
+  static const char *const suf[2] = {"_amp", "_w_amp"};
+  static const char *const un[2] = {"%s", "%s"};
+  if (st == FR_OK)
+    st = fr_mx_write_table(r, "spectrum.csv", "frequency[Hz]", f, nb, 2, suf, un, fr_mx_get_spec,
+                           &s, err);
+  free(s.v);
+  free(re);
+  free(im);
+  free(f);
+  return st;
+}
+
+/* Welch segment: --psd-segment, else the smallest power of two >= 4 s, halved until the
+ * record holds at least 3 segments (50 % overlap); at least 8 samples. */
+static size_t fr_mx_psd_segment(const frMxRun *r) {
+  size_t seg;
+  if (r->args.psd_seg_s > 0) {
+    seg = (size_t)llround(r->args.psd_seg_s * r->fs);
+  } else {
+    seg = 8;
+    while ((double)seg < 4.0 * r->fs)
+      seg *= 2;
+    while (seg > 8 && 2 * r->n < 4 * seg)
+      seg /= 2;
+  }
+  if (seg > r->n) seg = r->n;
+  return seg < 2 ? 2 : seg;
+}
+
+/* psd.csv: Welch PSD (Hann, 50 % overlap, one-sided) of the unweighted and weighted signal. */
+static frStatus fr_mx_write_psd(frMxRun *r, frError *err) {
+  size_t seg = fr_mx_psd_segment(r), nb = seg / 2 + 1;
+  frMxSpec s = {nb, malloc(2 * (size_t)r->nch * nb * sizeof(double)), 2, r->ch};
+  double *f = malloc(nb * sizeof *f);
+  frStatus st = s.v && f ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "psd.csv: out of memory");
+  for (int c = 0; st == FR_OK && c < r->nch; c++)
+    for (int k = 0; st == FR_OK && k < 2; k++)
+      st = fr_psd_welch(k ? r->ch[c].aw : r->ch[c].a, r->n, r->fs, seg, f,
+                        s.v + ((size_t)c * 2 + (size_t)k) * nb, err);
+  static const char *const suf[2] = {"_psd", "_w_psd"};
+  static const char *const un[2] = {"(%s)^2/Hz", "(%s)^2/Hz"};
+  if (st == FR_OK)
+    st = fr_mx_write_table(r, "psd.csv", "frequency[Hz]", f, nb, 2, suf, un, fr_mx_get_spec, &s,
+                           err);
+  free(s.v);
+  free(f);
+  return st;
+}
+
+/* PNG plots: weighted signal and running RMS per channel; weighted PSD of all channels. A
+ * missing gnuplot is a warning, not a failure. */
+static void fr_mx_plots(frMxRun *r) {
+  char wcsv[4200], pcsv[4200], wpng[4200], ppng[4200];
+  frError err;
+  if (fr_path_join(wcsv, sizeof wcsv, r->outdir, "weighted.csv", &err) != FR_OK ||
+      fr_path_join(pcsv, sizeof pcsv, r->outdir, "psd.csv", &err) != FR_OK ||
+      fr_path_join(wpng, sizeof wpng, r->outdir, "weighted.png", &err) != FR_OK ||
+      fr_path_join(ppng, sizeof ppng, r->outdir, "psd.png", &err) != FR_OK) {
+    fr_mx_warn(r, "plots skipped: %s", err.msg);
+    return;
+  }
+  int np = r->nch < FR_PLOT_MAX_SERIES / 2 ? r->nch : FR_PLOT_MAX_SERIES / 2;
+
+  char ylab[FR_PLOT_MAX_SERIES][200], lab[FR_PLOT_MAX_SERIES][160];
+  frPlot p = {0};
+  p.png = wpng;
+  p.title = "Weighted acceleration and running RMS (tau = 1 s)";
+  p.xlabel = "time [s]";
+  p.ylabel = "";
+  p.npanels = np;
+  p.every = (int)(r->n / 100000) + 1; /* at most about 100 000 points per curve */
+  p.height_px = np > 2 ? 300 * np : 800;
+  for (int c = 0; c < np; c++) {
+    const frMxChannel *ch = &r->ch[c];
+    snprintf(ylab[c], sizeof ylab[c], "%s %s [%s]", ch->name, fr_weighting_name(ch->w), ch->unit);
+    snprintf(lab[2 * c], sizeof lab[0], "%s weighted (%s)", ch->name, fr_weighting_name(ch->w));
+    snprintf(lab[2 * c + 1], sizeof lab[0], "%s running RMS", ch->name);
+    p.panel_ylabel[c] = ylab[c];
+    p.series[p.nseries] = (frPlotSeries){wcsv, 0, 1 + 4 * c, lab[2 * c]};
+    p.panel[p.nseries++] = c;
+    p.series[p.nseries] = (frPlotSeries){wcsv, 0, 2 + 4 * c, lab[2 * c + 1]};
+    p.panel[p.nseries++] = c;
+  }
+  if (fr_plot_png(&p, &err) != FR_OK) fr_mx_warn(r, "%s", err.msg);
+  frPlot q = {0};
+  q.png = ppng;
+  q.title = "Welch PSD of the weighted signals (Hann, 50 % overlap)";
+  q.xlabel = "frequency [Hz]";
+  q.ylabel = "PSD [(unit)^2/Hz]";
+  q.logx = q.logy = 1;
+  for (int c = 0; c < r->nch && c < FR_PLOT_MAX_SERIES; c++) {
+    snprintf(lab[c], sizeof lab[c], "%s (%s) [(%s)^2/Hz]", r->ch[c].name,
+             fr_weighting_name(r->ch[c].w), r->ch[c].unit);
+    q.series[q.nseries++] = (frPlotSeries){pcsv, 0, 2 + 2 * c, lab[c]};
+  }
+  if (fr_plot_png(&q, &err) != FR_OK) fr_mx_warn(r, "%s", err.msg);
+}
+
+/* The channels of point P on axes x, y, z (indices into r->ch), if all three are there. */
+static int fr_mx_point_axes(const frMxRun *r, int first, int idx[3]) {
+  idx[0] = idx[1] = idx[2] = -1;
+  for (int c = 0; c < r->nch; c++)
+    if (r->ch[c].axis >= 0 && !strcmp(r->ch[c].point, r->ch[first].point)) idx[r->ch[c].axis] = c;
+  return idx[0] >= 0 && idx[1] >= 0 && idx[2] >= 0;
+}
+
+/* 1 if channel c is the first of its point to be listed (so each point is reported once). */
+static int fr_mx_first_of_point(const frMxRun *r, int c) {
+  if (r->ch[c].axis < 0) return 0;
+  for (int j = 0; j < c; j++)
+    if (r->ch[j].axis >= 0 && !strcmp(r->ch[j].point, r->ch[c].point)) return 0;
+  return 1;
+}
+
+/* Total value a_v (ISO 2631-1 Eq. 9; default comfort k = 1, 1, 1 at the seat surface). */
+static double fr_mx_total(const frMxRun *r, const int idx[3]) {
+  double aw[3] = {r->ch[idx[0]].m.a_w, r->ch[idx[1]].m.a_w, r->ch[idx[2]].m.a_w};
+  return fr_total_value(aw, r->args.k);
+}
+
+static json_t *fr_mx_channel_json(const frMxRun *r, const frMxChannel *c) {
+  const frChannelMetrics *m = &c->m;
+  json_t *o = json_object();
+  json_object_set_new(o, "a_w", json_real(m->a_w));
+  json_object_set_new(o, "vdv", json_real(m->vdv));
+  json_object_set_new(o, "mtvv", json_real(m->mtvv));
+  json_object_set_new(o, "mtvv_exp", json_real(m->mtvv_exp));
+  json_object_set_new(o, "crest_factor", json_real(m->crest_factor));
+  json_object_set_new(o, "rmsi_peak", json_real(m->rmsi_peak));
+  json_object_set_new(o, "rmsi_mean", json_real(m->rmsi_mean));
+  json_object_set_new(o, "peak", json_real(m->peak));
+  json_object_set_new(o, "comfort", json_string(m->comfort));
+  json_object_set_new(o, "weighting", json_string(fr_weighting_name(c->w)));
+  json_object_set_new(o, "unit", json_string(c->unit));
+  json_object_set_new(o, "mean", json_real(c->mean));
+  if (c->w == FR_W_F) /* motion sickness dose value, ISO 2631-1 Annex D: a_w sqrt(T) */
+    json_object_set_new(o, "msdv", json_real(m->a_w * sqrt((double)(r->i1 - r->i0) / r->fs)));
+  return o;
+}
+
+/* summary.json: settings, per-channel metrics, total values, versions, warnings. */
+static frStatus fr_mx_write_summary(frMxRun *r, frError *err) {
+  json_t *root = json_object(), *chans = json_object(), *tot = json_object();
+  char libs[512], path[4200];
+  fr_library_versions(libs, sizeof libs);
+  json_object_set_new(root, "program", json_string("flexride metrics"));
+  json_object_set_new(root, "version", json_string(fr_version()));
+  json_object_set_new(root, "libraries", json_string(libs));
+  json_object_set_new(root, "input", json_string(r->args.csv));
+  json_object_set_new(root, "fs_hz", json_real(r->fs));
+  json_object_set_new(root, "samples", json_integer((json_int_t)r->n));
+  json_object_set_new(root, "duration_s", json_real((double)r->n / r->fs));
+  json_object_set_new(root, "start_s", json_real(r->t0 + (double)r->i0 / r->fs));
+  json_object_set_new(root, "end_s", json_real(r->t0 + (double)(r->i1 - 1) / r->fs));
+  json_object_set_new(root, "evaluated_samples", json_integer((json_int_t)(r->i1 - r->i0)));
+  json_object_set_new(root, "rmsi_window_s", json_real(r->args.rmsi_s));
+  json_object_set_new(root, "running_rms_tau_s", json_real(FR_MX_TAU_S));
+  json_object_set_new(root, "mean_removed", json_boolean(r->args.remove_mean));
+  for (int c = 0; c < r->nch; c++)
+    json_object_set_new(chans, r->ch[c].name, fr_mx_channel_json(r, &r->ch[c]));
+  for (int c = 0; c < r->nch; c++) {
+    int idx[3];
+    if (!fr_mx_first_of_point(r, c) || !fr_mx_point_axes(r, c, idx)) continue;
+    json_t *o = json_object();
+    double av = fr_mx_total(r, idx);
+    json_object_set_new(o, "a_v", json_real(av));
+    json_object_set_new(o, "k", json_pack("[f,f,f]", r->args.k[0], r->args.k[1], r->args.k[2]));
+    json_object_set_new(o, "comfort", json_string(fr_comfort_band(av)));
+    json_object_set_new(
+        o, "channels",
+        json_pack("[s,s,s]", r->ch[idx[0]].name, r->ch[idx[1]].name, r->ch[idx[2]].name));
+    json_object_set_new(tot, r->ch[c].point, o);
+  }
+  json_object_set_new(root, "channels", chans);
+  json_object_set_new(root, "total", tot);
+  json_object_set_new(root, "warnings", json_incref(r->warnings));
+  frStatus st = fr_path_join(path, sizeof path, r->outdir, "summary.json", err);
+  if (st == FR_OK) st = fr_json_write(path, root, err);
+  json_decref(root);
+  return st;
+}
+
+void fr_mx_print(const frMxRun *r) {
+  printf("%s: %zu samples at %.6g Hz (%.6g s)", r->args.csv, r->n, r->fs, (double)r->n / r->fs);
+  if (r->i1 - r->i0 != r->n)
+    printf(", evaluated %.6g .. %.6g s", r->t0 + (double)r->i0 / r->fs,
+           r->t0 + (double)(r->i1 - 1) / r->fs);
+  putchar('\n');
+  printf("%-20s %-5s %10s %10s %10s %10s %8s %10s %10s  %s\n", "channel", "W", "a_w", "VDV", "MTVV",
+         "MTVV_exp", "crest", "RMSI_peak", "RMSI_mean", "comfort (a_w)");
+  for (int c = 0; c < r->nch; c++) {
+    const frChannelMetrics *m = &r->ch[c].m;
+    printf("%-20s %-5s %10.5g %10.5g %10.5g %10.5g %8.4g %10.5g %10.5g  %s\n", r->ch[c].name,
+           fr_weighting_name(r->ch[c].w), m->a_w, m->vdv, m->mtvv, m->mtvv_exp, m->crest_factor,
+           m->rmsi_peak, m->rmsi_mean, m->comfort);
+  }
+  for (int c = 0; c < r->nch; c++) {
+    int idx[3];
+    if (!fr_mx_first_of_point(r, c) || !fr_mx_point_axes(r, c, idx)) continue;
+    double av = fr_mx_total(r, idx);
+    printf("total value %s (k = %g, %g, %g): a_v = %.5g %s  %s\n", r->ch[c].point, r->args.k[0],
+           r->args.k[1], r->args.k[2], av, r->ch[idx[2]].unit, fr_comfort_band(av));
+  }
+  printf("units: a_w, MTVV, RMSI in the channel unit (m/s^2); VDV in m/s^1.75\n");
+}
+
+frStatus fr_mx_write(frMxRun *r, frError *err) {
+  frStatus st = fr_mkdir_p(r->outdir, err);
+  if (st == FR_OK) st = fr_mx_write_weighted(r, err);
+  if (st == FR_OK) st = fr_mx_write_spectrum(r, err);
+  if (st == FR_OK) st = fr_mx_write_psd(r, err);
+  if (st == FR_OK && r->args.plots) fr_mx_plots(r);
+  if (st == FR_OK) st = fr_mx_write_summary(r, err);
+  return st;
+}
