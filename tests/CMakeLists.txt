@@ -89,6 +89,11 @@ foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 
   fr_add_test(test_${_t} test_${_t}.c)
 endforeach()
 target_link_libraries(test_sim_run PRIVATE PkgConfig::JANSSON)
+fr_add_test(test_cmd_run test_cmd_run.c)
+add_dependencies(test_cmd_run flexride_cli)
+# The plugin example embeds the vehicle in its own ODE loop.
+add_test(NAME example_plugin COMMAND example_plugin ${PROJECT_SOURCE_DIR}/vehicles/sedan.yaml
+         ${PROJECT_SOURCE_DIR}/scenarios/road_bar_10mm.yaml)
 
 # Fuzz target of the CSV time-history reader. Its corpus replays under ctest with any
 # compiler; with FLEXRIDE_BUILD_FUZZERS (clang) it is also built for libFuzzer.
