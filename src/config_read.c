@@ -352,14 +352,17 @@ int fr_cfg_has(frCfg m, const char *key) {
   return lookup(m, key, FR_OPTIONAL, &v, NULL, &ignore) == FR_OK && v != NULL;
 }
 
-/* A sub-collection of a mapping: a mapping (want_seq 0) or a sequence (1). */
+/* A sub-collection of a mapping: a mapping (want_seq 0) or a sequence (1). An empty value
+ * reads as an absent one. */
 static frStatus sub(frCfg m, const char *key, frNeed need, int want_seq, frCfg *out, frError *err) {
   struct fy_node *v, *k;
   *out = (frCfg){m.doc, NULL, -1};
   frStatus s = lookup(m, key, need, &v, &k, err);
   if (s != FR_OK) return s;
   struct fy_node *n = v ? value_node(v, k) : NULL;
-  if (v && (!n || (want_seq ? !fy_node_is_sequence(n) : !fy_node_is_mapping(n)))) {
+  if (v && fr_node_is_null(n))
+    n = NULL; /* "key:" with nothing (e.g. all commented out): empty */
+  else if (v && (want_seq ? !fy_node_is_sequence(n) : !fy_node_is_mapping(n))) {
     char dotted[600], what[160];
     fr_doc_key_path(m.doc, m.index, key, dotted, sizeof dotted);
     fr_node_describe(n, what, sizeof what);

@@ -183,6 +183,24 @@ static void test_defaults_and_resolved(void **state) {
   fr_doc_free(doc);
 }
 
+/* A section whose keys are all commented out reads as absent: defaults apply. */
+static void test_empty_section(void **state) {
+  (void)state;
+  tVehicle v;
+  frError err;
+  const char *text = "chassis: {mass: 1000, inertia: [1, 2, 3], cg: [0, 0, 0.5]}\n"
+                     "body:\n"
+                     "  # kind: flexible\n"
+                     "road:\n"
+                     "  bars:\n";
+  assert_int_equal(load_read("e", NULL, text, NULL, &v, NULL, &err), FR_OK);
+  assert_int_equal(v.kind, 0);
+  assert_int_equal(v.modes, 12);
+  assert_int_equal(v.nbars, 0);
+  assert_int_equal(load_read("e", NULL, "chassis:\n", NULL, &v, NULL, &err), FR_ERR_INPUT);
+  assert_string_equal(err.msg, "e:1:1: chassis.mass: expected key 'mass' in 'chassis'");
+}
+
 static void test_resolved_sequences(void **state) {
   (void)state;
   tVehicle v;
@@ -408,15 +426,11 @@ static void test_malformed(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_good_values),
-      cmocka_unit_test(test_defaults_and_resolved),
-      cmocka_unit_test(test_resolved_sequences),
-      cmocka_unit_test(test_relative_paths),
-      cmocka_unit_test(test_set_overrides),
-      cmocka_unit_test(test_set_after_read),
-      cmocka_unit_test(test_numbers),
-      cmocka_unit_test(test_edit_distance),
-      cmocka_unit_test(test_walk),
+      cmocka_unit_test(test_good_values),        cmocka_unit_test(test_defaults_and_resolved),
+      cmocka_unit_test(test_resolved_sequences), cmocka_unit_test(test_empty_section),
+      cmocka_unit_test(test_relative_paths),     cmocka_unit_test(test_set_overrides),
+      cmocka_unit_test(test_set_after_read),     cmocka_unit_test(test_numbers),
+      cmocka_unit_test(test_edit_distance),      cmocka_unit_test(test_walk),
       cmocka_unit_test(test_malformed),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

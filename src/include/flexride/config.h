@@ -61,7 +61,8 @@ const char *fr_doc_dir(const frDoc *doc);  /* the folder relative paths resolve 
 int fr_cfg_has(frCfg m, const char *key);
 
 /* Sub-mapping / sequence of a mapping. A missing optional key gives a cursor with node NULL
- * (fr_cfg_is_null), or n = 0 for a sequence. */
+ * (fr_cfg_is_null), or n = 0 for a sequence; so does a key with an empty value ("key:" with
+ * everything under it commented out), so that its keys take their defaults. */
 frStatus fr_cfg_map(frCfg m, const char *key, frNeed need, frCfg *out, frError *err);
 frStatus fr_cfg_seq(frCfg m, const char *key, frNeed need, frCfg *out, size_t *n, frError *err);
 frCfg fr_cfg_item(frCfg seq, size_t i); /* item i of a sequence */
