@@ -2,6 +2,8 @@
 # No ODE, no src/ headers.
 add_library(flexbody
   fb_base.c
+  punch.c
+  frf_residual.c
   frf.c
   modes_describe.c
   modes_cb.c

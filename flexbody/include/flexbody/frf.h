@@ -30,6 +30,12 @@ fbStatus fb_frf_modal(const fbModal *m, fbFrfPoint in, const fbFrfPoint *out, si
                       const double *f_hz, size_t nf, int include_rigid, size_t nmax, double *re,
                       double *im, fbError *err);
 
+/* Residual flexibility (static correction) of the truncated free-free modal model m of fe
+ * from input to each output: res[o] = G_ab - sum over m's elastic modes phi_a phi_b / w_r^2,
+ * G the elastic (inertia-relief) flexibility [m/N]. Add -w^2 res to the modal inertance. */
+fbStatus fb_frf_residual(const fbFeModel *fe, const fbModal *m, fbFrfPoint in,
+                         const fbFrfPoint *out, size_t nout, double *res, fbError *err);
+
 /* The modal-equivalent damping matrix of an FE model (n x n): all modes with mass, each with
  * the default damping for its frequency. */
 typedef struct fbFrfDirect {

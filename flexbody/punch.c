@@ -1,0 +1,205 @@
+/* NASTRAN SOL 103 punch output: eigenvalues ($EIGENVALUE = ... MODE = ...) and
+ * DISPLACEMENT(PUNCH) eigenvectors (grid line T1 T2 T3, "-CONT-" line R1 R2 R3), read into a
+ * modal model with line-numbered errors, and written from one (for the round trip). */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "flexbody/modal.h"
+
+static const double fb_pch_2pi = 6.28318530717958647692;
+
+/* One 80-column punch line with its sequence number in columns 73-80. */
+static void fb_pch_line(FILE *fp, long *seq, const char *text) {
+  fprintf(fp, "%-72.72s%8ld\n", text, ++*seq);
+}
+
+fbStatus fb_punch_write(const char *path, const fbModal *m, fbError *err) {
+  FILE *fp = fopen(path, "w");
+  if (!fp) return fb_error_set(err, FB_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
+  long seq = 0;
+  char b[128];
+  for (size_t j = 0; j < m->nrigid + m->nmode; j++) {
+    double lam = pow(fb_pch_2pi * m->freq_hz[j], 2);
+    fb_pch_line(fp, &seq, "$TITLE   = flexride modal model");
+    fb_pch_line(fp, &seq, "$SUBTITLE= normal modes");
+    fb_pch_line(fp, &seq, "$LABEL   =");
+    fb_pch_line(fp, &seq, "$EIGENVECTOR");
+    fb_pch_line(fp, &seq, "$REAL OUTPUT");
+    fb_pch_line(fp, &seq, "$SUBCASE ID =           1");
+    snprintf(b, sizeof b, "$EIGENVALUE = %17.10E  MODE = %5zu", lam, j + 1);
+    fb_pch_line(fp, &seq, b);
+    for (size_t k = 0; k < m->nnode; k++) {
+      const double *p = &m->phi[(j * m->nnode + k) * 6];
+      snprintf(b, sizeof b, "%10d       G%18.10E%18.10E%18.10E", m->node_id[k], p[0], p[1], p[2]);
+      fb_pch_line(fp, &seq, b);
+      snprintf(b, sizeof b, "-CONT-            %18.10E%18.10E%18.10E", p[3], p[4], p[5]);
+      fb_pch_line(fp, &seq, b);
+    }
+  }
+  int bad = ferror(fp);
+  if (fclose(fp) != 0 || bad) return fb_error_set(err, FB_ERR_IO, "%s: write failed", path);
+  return FB_OK;
+}
+
+/* Parsed content before the modal model is built. */
+typedef struct fbPch {
+  size_t nmode, cap_mode, nnode, cap_node;
+  double *lambda;  /* eigenvalues (nmode) */
+  int *ids;        /* grid ids of the first mode (nnode) */
+  double *phi;     /* shapes (nmode x nnode x 6), grown per mode */
+  size_t cap_phi;
+} fbPch;
+
+static int fb_pch_grow(void **p, size_t *cap, size_t need, size_t sz) {
+  if (need <= *cap) return 1;
+  size_t nc = *cap ? *cap : 64;
+  while (nc < need) nc *= 2;
+  void *q = realloc(*p, nc * sz);
+  if (!q) return 0;
+  *p = q;
+  *cap = nc;
+  return 1;
+}
+
+static fbStatus fb_pch_bad(const char *path, int line, const char *what, const char *s,
+                           fbError *err) {
+  size_t n = strcspn(s, "\r\n");
+  return fb_error_set(err, FB_ERR_INPUT, "%s:%d: expected %s, found '%.*s'", path, line, what,
+                      (int)(n > 72 ? 72 : n), s);
+}
+
+/* A grid line "ID G T1 T2 T3" (want_cont 0) or "-CONT- R1 R2 R3" (want_cont 1). */
+static int fb_pch_values(const char *s, int cont, int *id, double v[3]) {
+  char t[16];
+  int n = 0;
+  if (cont) return sscanf(s, "-CONT- %lf %lf %lf %n", &v[0], &v[1], &v[2], &n) == 3;
+  return sscanf(s, "%d %15s %lf %lf %lf %n", id, t, &v[0], &v[1], &v[2], &n) == 5 &&
+         !strcmp(t, "G");
+}
+
+static fbStatus fb_pch_parse(FILE *fp, const char *path, fbPch *p, fbError *err) {
+  char s[512];
+  int line = 0, expect_cont = 0, id = 0;
+  size_t k = 0; /* grid index within the current mode */
+  while (fgets(s, sizeof s, fp)) {
+    line++;
+    double v[3], lam;
+    int mode;
+    if (s[0] == '$') {
+      if (expect_cont) return fb_pch_bad(path, line, "a -CONT- line", s, err);
+      if (strncmp(s, "$EIGENVALUE", 11)) continue;
+      if (sscanf(s, "$EIGENVALUE = %lf MODE = %d", &lam, &mode) != 2 || mode != (int)p->nmode + 1)
+        return fb_pch_bad(path, line, "'$EIGENVALUE = value MODE = next mode number'", s, err);
+      if (p->nmode > 0 && k != p->nnode)
+        return fb_error_set(err, FB_ERR_INPUT, "%s:%d: mode %zu has %zu grids where mode 1 has "
+                            "%zu", path, line, p->nmode, k, p->nnode);
+      if (!fb_pch_grow((void **)&p->lambda, &p->cap_mode, p->nmode + 1, sizeof *p->lambda))
+        return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+      p->lambda[p->nmode++] = lam;
+      k = 0;
+      continue;
+    }
+    if (p->nmode == 0) return fb_pch_bad(path, line, "$EIGENVALUE before shapes", s, err);
+    if (!fb_pch_values(s, expect_cont, &id, v))
+      return fb_pch_bad(path, line, expect_cont ? "'-CONT- R1 R2 R3'" : "'GRID G T1 T2 T3'", s,
+                        err);
+    if (!expect_cont) {
+      if (p->nmode == 1) {
+        if (!fb_pch_grow((void **)&p->ids, &p->cap_node, p->nnode + 1, sizeof *p->ids))
+          return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+        p->ids[p->nnode++] = id;
+      } else if (k >= p->nnode || p->ids[k] != id) {
+        return fb_pch_bad(path, line, "the grids of mode 1 in the same order", s, err);
+      }
+    }
+    size_t at = ((p->nmode - 1) * p->nnode + k) * 6 + (expect_cont ? 3 : 0);
+    if (p->nmode == 1) at = k * 6 + (expect_cont ? 3 : 0); /* nnode still growing */
+    if (!fb_pch_grow((void **)&p->phi, &p->cap_phi, at + 3, sizeof *p->phi))
+      return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+    memcpy(&p->phi[at], v, sizeof v);
+    if (expect_cont) k++;
+    expect_cont = !expect_cont;
+  }
+  if (expect_cont) return fb_error_set(err, FB_ERR_INPUT, "%s:%d: file ends before the -CONT- "
+                                       "line", path, line + 1);
+  if (p->nmode == 0) return fb_error_set(err, FB_ERR_INPUT, "%s: no $EIGENVALUE found", path);
+  if (k != p->nnode)
+    return fb_error_set(err, FB_ERR_INPUT, "%s:%d: file ends in mode %zu after %zu of %zu "
+                        "grids", path, line + 1, p->nmode, k, p->nnode);
+  return FB_OK;
+}
+
+fbStatus fb_punch_read(const char *path, double rigid_tol_hz, fbModal **out, fbError *err) {
+  *out = NULL;
+  FILE *fp = fopen(path, "r");
+  if (!fp) return fb_error_set(err, FB_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+  fbPch p;
+  memset(&p, 0, sizeof p);
+  fbStatus st = fb_pch_parse(fp, path, &p, err);
+  fclose(fp);
+  size_t nr = 0;
+  double tol = pow(fb_pch_2pi * rigid_tol_hz, 2);
+  while (st == FB_OK && nr < p.nmode && p.lambda[nr] < tol) nr++;
+  fbModal *m = st == FB_OK ? fb_modal_alloc(nr, p.nmode - nr, p.nnode, err) : NULL;
+  if (st == FB_OK && !m) st = err->status;
+  if (st == FB_OK) {
+    snprintf(m->method, sizeof m->method, "punch");
+    for (size_t j = 0; j < p.nmode; j++) {
+      double f = j < nr ? 0.0 : sqrt(fmax(p.lambda[j], 0.0)) / fb_pch_2pi;
+      m->freq_hz[j] = f;
+      m->zeta[j] = j < nr ? 0.0 : fb_modal_default_zeta(f);
+    }
+    memcpy(m->node_id, p.ids, p.nnode * sizeof *p.ids);
+    memcpy(m->phi, p.phi, p.nmode * p.nnode * 6 * sizeof *p.phi);
+    m->ortho_mass = m->ortho_stiff = m->rigid_coupling = NAN; /* unknown without the model */
+  }
+  free(p.lambda), free(p.ids), free(p.phi);
+  if (st != FB_OK) return st;
+  *out = m;
+  return FB_OK;
+}
+
+fbStatus fb_modal_attach_model(fbModal *m, const fbFeModel *fe, int normalise, fbError *err) {
+  long *gi = malloc((m->nnode + 1) * sizeof *gi);
+  long *at = malloc((fe->ngrid + 1) * sizeof *at);
+  double *x = malloc((fe->n + 1) * sizeof *x), *Mx = malloc((fe->n + 1) * sizeof *Mx);
+  fbStatus st = (gi && at && x && Mx) ? FB_OK : fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  for (size_t g = 0; st == FB_OK && g < fe->ngrid; g++) at[g] = -1;
+  for (size_t k = 0; st == FB_OK && k < m->nnode; k++) {
+    gi[k] = fb_fe_grid_index(fe, m->node_id[k]);
+    if (gi[k] < 0)
+      st = fb_error_set(err, FB_ERR_INPUT, "modal node %d is not a grid of the model",
+                        m->node_id[k]);
+    else {
+      memcpy(&m->xyz[3 * k], &fe->xyz[3 * (size_t)gi[k]], 3 * sizeof(double));
+      at[gi[k]] = (long)k;
+    }
+  }
+  if (st == FB_OK) m->mass = fe->mass, m->checksum = fe->checksum;
+  for (size_t i = 0; st == FB_OK && normalise && i < fe->n; i++)
+    if (at[fe->dof_grid[i]] < 0)
+      st = fb_error_set(err, FB_ERR_INPUT, "mass normalisation needs the shape at grid %d",
+                        fe->grid_id[fe->dof_grid[i]]);
+  /* generalized mass phi^T M phi over the independent DOFs, shapes scaled to 1 */
+  for (size_t j = 0; st == FB_OK && normalise && j < m->nrigid + m->nmode; j++) {
+    for (size_t i = 0; i < fe->n; i++)
+      x[i] = fb_modal_phi(m, j, (size_t)at[fe->dof_grid[i]], fe->dof_comp[i] - 1);
+    double gm = 0;
+    for (size_t i = 0; i < fe->n; i++) {
+      Mx[i] = 0;
+      for (size_t q = 0; q < fe->n; q++) Mx[i] += fe->M[i * fe->n + q] * x[q];
+      gm += x[i] * Mx[i];
+    }
+    if (!(gm > 0)) {
+      st = fb_error_set(err, FB_ERR_NUMERIC, "mode %zu has no generalized mass", j + 1);
+      break;
+    }
+    double s = 1.0 / sqrt(gm);
+    for (size_t q = 0; q < 6 * m->nnode; q++) m->phi[j * m->nnode * 6 + q] *= s;
+  }
+  free(gi), free(at), free(x), free(Mx);
+  return st;
+}
