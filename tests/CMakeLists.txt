@@ -99,17 +99,16 @@ add_test(NAME example_plugin COMMAND example_plugin ${PROJECT_SOURCE_DIR}/vehicl
          ${PROJECT_SOURCE_DIR}/scenarios/road_bar_10mm.yaml)
 
 # Fuzz target of the CSV time-history reader. Its corpus replays under ctest with any
-# compiler; with FLEXRIDE_BUILD_FUZZERS (clang) it is also built for libFuzzer.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay_main.c)
-  add_executable(fuzz_csv_replay fuzz/fuzz_csv.c fuzz/replay_main.c)
-  target_link_libraries(fuzz_csv_replay PRIVATE flexride)
-  file(GLOB FR_CSV_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_csv/*.csv)
-  add_test(NAME fuzz_csv_replay COMMAND fuzz_csv_replay ${FR_CSV_CORPUS})
-endif()
+# compiler; with FLEXRIDE_BUILD_FUZZERS (clang) it is also built for libFuzzer:
+#   build/tests/fuzz_csv tests/fuzz/corpus_csv
+add_executable(fuzz_csv_replay fuzz/fuzz_csv.c fuzz/replay_main.c)
+target_link_libraries(fuzz_csv_replay PRIVATE flexride)
+file(GLOB FR_CSV_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_csv/*.csv)
+add_test(NAME fuzz_csv_replay COMMAND fuzz_csv_replay ${FR_CSV_CORPUS})
 if(FLEXRIDE_BUILD_FUZZERS)
   add_executable(fuzz_csv fuzz/fuzz_csv.c)
-  target_compile_options(fuzz_csv PRIVATE -fsanitize=fuzzer)
-  target_link_options(fuzz_csv PRIVATE -fsanitize=fuzzer)
+  target_compile_options(fuzz_csv PRIVATE -fsanitize=fuzzer,address)
+  target_link_options(fuzz_csv PRIVATE -fsanitize=fuzzer,address)
   target_link_libraries(fuzz_csv PRIVATE flexride)
 endif()
 
