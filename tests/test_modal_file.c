@@ -1,0 +1,128 @@
+/* Tests of flexbody/modal_file.c and modal_core.c: a .fbm file written from the modes of a
+ * frame reads back bit for bit; node subsets; bad and truncated files fail with the line. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "flexbody/bdf.h"
+#include "flexbody/fe.h"
+#include "flexbody/modes.h"
+
+static const char frame[] =
+    "PARAM,COUPMASS,1\nMAT1,1,2.1E11,,0.3,7850.\nPBAR,1,1,2.0E-3,8.0E-7,2.0E-6,1.5E-6\n"
+    "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,3,,1.,1.,0.\nGRID,4,,0.,1.,0.5\n"
+    "CBAR,1,1,1,2,0.,0.,1.\nCBAR,2,1,2,3,0.,0.,1.\nCBAR,3,1,3,4,0.,0.,1.\nCBAR,4,1,4,1,0.,0.,1.\n"
+    "CONM2,5,3,,4.0,,,,\n,0.1,,0.1,,,0.1\n";
+
+static fbModal *frame_modes(void) {
+  fbBdfDeck *d;
+  fbError err;
+  assert_int_equal(fb_bdf_read_string(frame, "frame.bdf", NULL, &d, &err), FB_OK);
+  fbFeModel *fe;
+  assert_int_equal(fb_fe_build(d, NULL, &fe, &err), FB_OK);
+  fbModesOptions o = fb_modes_options_default();
+  o.nmodes = 8;
+  fbModal *m;
+  assert_int_equal(fb_modes_solve(fe, &o, &m, &err), FB_OK);
+  assert_true(m->checksum == d->checksum && m->checksum != 0);
+  fb_fe_free(fe);
+  fb_bdf_free(d);
+  return m;
+}
+
+static void path_of(char *buf, size_t n, const char *name) {
+  snprintf(buf, n, "%s/test_modal_file_%s", FR_BINARY_DIR, name);
+}
+
+static void test_round_trip(void **state) {
+  (void)state;
+  fbModal *m = frame_modes(), *r = NULL;
+  char path[1024];
+  path_of(path, sizeof path, "a.fbm");
+  fbError err;
+  assert_int_equal(fb_modal_file_write(path, m, &err), FB_OK);
+  assert_int_equal(fb_modal_file_read(path, &r, &err), FB_OK);
+  size_t nt = m->nrigid + m->nmode;
+  assert_int_equal(r->nrigid, 6);
+  assert_int_equal(r->nmode, 8);
+  assert_int_equal(r->nnode, 4);
+  assert_string_equal(r->method, "free");
+  assert_true(r->checksum == m->checksum);
+  assert_memory_equal(r->freq_hz, m->freq_hz, nt * sizeof(double));
+  assert_memory_equal(r->zeta, m->zeta, nt * sizeof(double));
+  assert_memory_equal(r->phi, m->phi, nt * 4 * 6 * sizeof(double));
+  assert_memory_equal(r->xyz, m->xyz, 12 * sizeof(double));
+  assert_memory_equal(&r->mass, &m->mass, sizeof m->mass);
+  assert_true(r->ortho_mass == m->ortho_mass);
+  /* a subset keeps the chosen nodes */
+  int ids[2] = {3, 1};
+  fbModal *s;
+  assert_int_equal(fb_modal_subset(m, ids, 2, &s, &err), FB_OK);
+  assert_int_equal(s->node_id[0], 3);
+  assert_true(fb_modal_phi(s, 7, 1, 2) == fb_modal_phi(m, 7, 0, 2));
+  int bad = 77;
+  fbModal *t = NULL;
+  assert_int_equal(fb_modal_subset(m, &bad, 1, &t, &err), FB_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "node 77"));
+  fb_modal_free(s);
+  fb_modal_free(m);
+  fb_modal_free(r);
+}
+
+/* Copy the first nlines lines of src to dst, replacing line `edit` (1-based) by `repl`. */
+static void cut_file(const char *src, const char *dst, int nlines, int edit, const char *repl) {
+  FILE *in = fopen(src, "r"), *out = fopen(dst, "w");
+  assert_non_null(in);
+  assert_non_null(out);
+  char line[1024];
+  for (int k = 1; k <= nlines && fgets(line, sizeof line, in); k++) fputs(k == edit ? repl : line, out);
+  fclose(in);
+  fclose(out);
+}
+
+static void expect_error(const char *path, const char *needle) {
+  fbModal *m = NULL;
+  fbError err;
+  assert_int_equal(fb_modal_file_read(path, &m, &err), FB_ERR_INPUT);
+  assert_null(m);
+  if (!strstr(err.msg, needle)) print_message("'%s' lacks '%s'\n", err.msg, needle);
+  assert_non_null(strstr(err.msg, needle));
+}
+
+static void test_bad_files(void **state) {
+  (void)state;
+  fbModal *m = frame_modes();
+  char good[1024], bad[1024], want[1200];
+  path_of(good, sizeof good, "b.fbm");
+  path_of(bad, sizeof bad, "bad.fbm");
+  fbError err;
+  assert_int_equal(fb_modal_file_write(good, m, &err), FB_OK);
+  /* truncated in the shapes */
+  cut_file(good, bad, 40, 0, "");
+  snprintf(want, sizeof want, "%s:41: expected 'mode node T1 T2 T3 R1 R2 R3'", bad);
+  expect_error(bad, want);
+  /* a bad frequency on line 16 (the second mode line) */
+  cut_file(good, bad, 100000, 16, "1 x 0\n");
+  snprintf(want, sizeof want, "%s:16: expected 'mode freq_hz zeta'", bad);
+  expect_error(bad, want);
+  cut_file(good, bad, 100000, 1, "FBM 7\n");
+  expect_error(bad, ":1: expected version 1");
+  cut_file(good, bad, 100000, 8, "mass heavy\n");
+  expect_error(bad, ":8: expected 'mass' and 1 number, found 'mass heavy'");
+  fbModal *r = NULL;
+  assert_int_equal(fb_modal_file_read("/nonexistent/x.fbm", &r, &err), FB_ERR_IO);
+  fb_modal_free(m);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_round_trip),
+      cmocka_unit_test(test_bad_files),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

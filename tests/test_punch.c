@@ -1,0 +1,119 @@
+/* Tests of flexbody/punch.c: a punch file written from our own modes imports back to the same
+ * frequencies and shapes; shapes scaled arbitrarily are mass-normalised again with the FE
+ * model; bad and truncated punch files fail with the line. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "flexbody/bdf.h"
+#include "flexbody/fe.h"
+#include "flexbody/modes.h"
+
+static const char frame[] =
+    "PARAM,COUPMASS,1\nMAT1,1,2.1E11,,0.3,7850.\nPBAR,1,1,2.0E-3,8.0E-7,2.0E-6,1.5E-6\n"
+    "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,3,,1.,1.,0.\nGRID,4,,0.,1.,0.5\n"
+    "CBAR,1,1,1,2,0.,0.,1.\nCBAR,2,1,2,3,0.,0.,1.\nCBAR,3,1,3,4,0.,0.,1.\nCBAR,4,1,4,1,0.,0.,1.\n";
+
+static void setup(fbFeModel **fe, fbModal **m) {
+  fbBdfDeck *d;
+  fbError err;
+  assert_int_equal(fb_bdf_read_string(frame, "frame.bdf", NULL, &d, &err), FB_OK);
+  assert_int_equal(fb_fe_build(d, NULL, fe, &err), FB_OK);
+  fbModesOptions o = fb_modes_options_default();
+  o.nmodes = 10;
+  assert_int_equal(fb_modes_solve(*fe, &o, m, &err), FB_OK);
+  fb_bdf_free(d);
+}
+
+static void test_round_trip(void **state) {
+  (void)state;
+  fbFeModel *fe;
+  fbModal *m, *r = NULL;
+  setup(&fe, &m);
+  char path[1024];
+  snprintf(path, sizeof path, "%s/test_punch_a.pch", FR_BINARY_DIR);
+  fbError err;
+  assert_int_equal(fb_punch_write(path, m, &err), FB_OK);
+  assert_int_equal(fb_punch_read(path, 0.5, &r, &err), FB_OK);
+  assert_int_equal(r->nrigid, 6);
+  assert_int_equal(r->nmode, 10);
+  assert_int_equal(r->nnode, 4);
+  assert_string_equal(r->method, "punch");
+  double emax = 0;
+  for (size_t j = 6; j < 16; j++) {
+    assert_true(fabs(r->freq_hz[j] / m->freq_hz[j] - 1) < 1e-9);
+    assert_true(r->zeta[j] == m->zeta[j]);
+  }
+  for (size_t j = 6; j < 16; j++)
+    for (size_t k = 0; k < 4; k++)
+      for (int c = 0; c < 6; c++)
+        emax = fmax(emax, fabs(fb_modal_phi(r, j, k, c) - fb_modal_phi(m, j, k, c)));
+  assert_true(emax < 1e-10);
+  /* scale the punched shapes by 3 (as a MAX-normalised punch would be off): attaching the model
+   * restores unit modal mass, coordinates and mass properties */
+  for (size_t q = 0; q < 16 * 4 * 6; q++) r->phi[q] *= 3.0;
+  assert_int_equal(fb_modal_attach_model(r, fe, 1, &err), FB_OK);
+  for (size_t j = 6; j < 16; j++)
+    for (size_t k = 0; k < 4; k++)
+      for (int c = 0; c < 6; c++)
+        assert_true(fabs(fb_modal_phi(r, j, k, c) - fb_modal_phi(m, j, k, c)) < 1e-9);
+  assert_true(r->xyz[3 * 3 + 2] == 0.5);
+  assert_true(r->mass.mass == fe->mass.mass);
+  fb_modal_free(m);
+  fb_modal_free(r);
+  fb_fe_free(fe);
+}
+
+static void write_text(const char *path, const char *text) {
+  FILE *fp = fopen(path, "w");
+  assert_non_null(fp);
+  fputs(text, fp);
+  fclose(fp);
+}
+
+static void expect_error(const char *path, const char *text, const char *needle) {
+  write_text(path, text);
+  fbModal *m = NULL;
+  fbError err;
+  assert_int_equal(fb_punch_read(path, 0.5, &m, &err), FB_ERR_INPUT);
+  assert_null(m);
+  if (!strstr(err.msg, needle)) print_message("'%s' lacks '%s'\n", err.msg, needle);
+  assert_non_null(strstr(err.msg, needle));
+}
+
+static void test_bad_punch(void **state) {
+  (void)state;
+  char path[1024];
+  snprintf(path, sizeof path, "%s/test_punch_bad.pch", FR_BINARY_DIR);
+  const char *head = "$TITLE   = x\n$EIGENVALUE =  1.0000000E+04  MODE =     1\n";
+  char t[2048];
+  snprintf(t, sizeof t, "%s         1       G      1.0E+00      0.0E+00      0.0E+00\n", head);
+  expect_error(path, t, ":4: file ends before the -CONT- line");
+  snprintf(t, sizeof t, "%s         1       G      1.0E+00      zz      0.0E+00\n", head);
+  expect_error(path, t, ":3: expected 'GRID G T1 T2 T3'");
+  snprintf(t, sizeof t,
+           "%s         1       G      1.0E+00      0.0E+00      0.0E+00\n"
+           "-CONT-                 0.0E+00      0.0E+00      0.0E+00\n"
+           "         2       G      1.0E+00      0.0E+00      0.0E+00\n"
+           "-CONT-                 0.0E+00      0.0E+00      0.0E+00\n"
+           "$EIGENVALUE =  2.0000000E+04  MODE =     2\n"
+           "         1       G      1.0E+00      0.0E+00      0.0E+00\n"
+           "-CONT-                 0.0E+00      0.0E+00      0.0E+00\n", head);
+  expect_error(path, t, ":10: file ends in mode 2 after 1 of 2 grids");
+  expect_error(path, "$TITLE = nothing\n", "no $EIGENVALUE found");
+  snprintf(t, sizeof t, "$EIGENVALUE =  1.0E+04  MODE =     3\n");
+  expect_error(path, t, ":1: expected '$EIGENVALUE = value MODE = next mode number'");
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_round_trip),
+      cmocka_unit_test(test_bad_punch),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,84 @@
+/* Tests of vehicles/sedan_body.bdf, the sedan's trimmed body: mass, centre of mass and inertia
+ * of the sedan chassis within 1 %, first elastic modes (torsion, bending) between 25 and 45 Hz
+ * and at least seven below 80 Hz, the named strut tower groups and the documented nodes. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "flexbody/bdf.h"
+#include "flexbody/fe.h"
+#include "flexbody/modes.h"
+
+#define SEDAN FR_SOURCE_DIR "/vehicles/sedan_body.bdf"
+
+static void within(double got, double want, double rel, const char *what) {
+  double r = fabs(got - want) / fabs(want);
+  print_message("%-8s %10.4f (target %10.4f, %+.2f %%)\n", what, got, want, 100 * (got / want - 1));
+  assert_true(r <= rel);
+}
+
+static void test_sedan(void **state) {
+  (void)state;
+  fbBdfDeck *d;
+  fbError err;
+  assert_int_equal(fb_bdf_read(SEDAN, &d, &err), FB_OK);
+  fbFeModel *fe;
+  assert_int_equal(fb_fe_build(d, NULL, &fe, &err), FB_OK);
+  const fbMassProps *p = &fe->mass;
+  within(p->mass, 1442.1, 0.01, "mass");
+  within(p->cg[0], -1.371, 0.01, "cg x");
+  within(p->cg[2], 0.51, 0.01, "cg z");
+  assert_true(fabs(p->cg[1]) < 0.01);
+  within(p->I_cg[0][0], 572.0, 0.01, "Ixx");
+  within(p->I_cg[1][1], 2487.0, 0.01, "Iyy");
+  within(p->I_cg[2][2], 2768.0, 0.01, "Izz");
+  /* the documented nodes, where the vehicle expects them */
+  static const int ids[8] = {9001, 9002, 9003, 9004, 9101, 9102, 9103, 9104};
+  for (int k = 0; k < 8; k++) assert_true(fb_fe_grid_index(fe, ids[k]) >= 0);
+  const double *fl = &fe->xyz[3 * fb_fe_grid_index(fe, 9001)];
+  const double *rr = &fe->xyz[3 * fb_fe_grid_index(fe, 9004)];
+  assert_true(fl[0] >= 0.0 && fl[0] <= 0.05 && fabs(fl[1] - 0.56) < 0.02);
+  assert_true(fl[2] >= 0.80 && fl[2] <= 0.95);
+  assert_true(fabs(rr[0] + 2.757) < 0.01 && fabs(rr[1] + 0.55) < 0.02 && fabs(rr[2] - 0.85) < 0.05);
+  static const char *const groups[4] = {"STRUT_FL", "STRUT_FR", "STRUT_RL", "STRUT_RR"};
+  for (int g = 0; g < 4; g++) {
+    long gi = fb_bdf_group_index(d, groups[g]);
+    assert_true(gi >= 0);
+    int nb = 0;
+    for (size_t e = 0; e < d->nbeam; e++) nb += d->beams[e].group == gi;
+    assert_true(nb >= 3);
+  }
+  assert_true(d->nspring >= 3 && d->nrbe2 >= 1); /* engine on CELAS2 mounts through an RBE2 */
+  /* modes */
+  fbModesOptions o = fb_modes_options_default();
+  o.nmodes = 20;
+  fbModal *m;
+  assert_int_equal(fb_modes_solve(fe, &o, &m, &err), FB_OK);
+  assert_int_equal(m->nrigid, 6);
+  double f1 = m->freq_hz[6];
+  int below80 = 0, torsion = 0, bending = 0;
+  for (size_t j = 6; j < 6 + m->nmode; j++) {
+    char desc[64];
+    fb_modal_describe(m, j, desc, sizeof desc);
+    if (m->freq_hz[j] < 80) below80++;
+    if (m->freq_hz[j] <= 45 && strstr(desc, "torsion")) torsion++;
+    if (m->freq_hz[j] <= 45 && strstr(desc, "bending")) bending++;
+    if (j < 12) print_message("mode %2zu %7.2f Hz %s\n", j + 1, m->freq_hz[j], desc);
+  }
+  assert_true(f1 >= 25.0 && f1 <= 45.0);
+  assert_true(below80 >= 7);
+  assert_true(torsion >= 1 && bending >= 1);
+  fb_modal_free(m);
+  fb_fe_free(fe);
+  fb_bdf_free(d);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_sedan)};
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
