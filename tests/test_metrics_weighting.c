@@ -161,6 +161,62 @@ static void test_digital_sines(void **state) {
   printf("digital (filtered sines) vs analog: worst %.5f dB, %.4f deg\n", worst, worst_deg);
 }
 
+/* A broadband transient (random-phase sines 0.3-90 Hz under a smooth envelope, then zeros
+ * until the filters have rung out) through the realisation, against the exact analog
+ * weighting applied in the frequency domain (FFT, times W(j 2 pi f), inverse FFT): an
+ * independent second method that checks magnitude and phase together on a non-periodic
+ * signal. */
+static void test_digital_vs_fft_weighting(void **state) {
+  (void)state;
+  double fs = 500, worst = 0;
+  for (size_t i = 0; i < sizeof defs / sizeof defs[0]; i++) {
+    double tail = defs[i].w == FR_W_F ? 400 : 40, t_sig = 30;
+    size_t n = (size_t)((t_sig + tail) * fs);
+    double *x = calloc(n, sizeof *x), *y = malloc(n * sizeof *y), *re = malloc(n * sizeof *re),
+           *im = calloc(n, sizeof *im);
+    assert_true(x && y && re && im);
+    uint64_t seed = 3;
+    for (int k = 0; k < 60; k++) {
+      seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+      double f = 0.3 * pow(300.0, k / 59.0),
+             ph = 2 * PI * (double)(seed >> 11) / 9007199254740992.0;
+      for (size_t m = 0; m < (size_t)(t_sig * fs); m++) {
+        double t = (double)m / fs, env = sin(PI * t / t_sig);
+        x[m] += env * env * sin(2 * PI * f * t + ph);
+      }
+    }
+    frError err;
+    assert_int_equal(fr_weighting_apply(defs[i].w, x, n, fs, y, &err), FR_OK);
+    for (size_t m = 0; m < n; m++)
+      re[m] = x[m];
+    assert_int_equal(fr_fft_complex(re, im, n, -1, &err), FR_OK);
+    for (size_t k = 0; k < n; k++) { /* W at +f, and its conjugate at the negative frequencies */
+      double f = (double)(k <= n / 2 ? k : n - k) * fs / (double)n;
+      double complex w = f > 0 ? literal_c(&defs[i], f) : 0;
+      if (k > n / 2) w = conj(w);
+      double complex v = (re[k] + I * im[k]) * w;
+      re[k] = creal(v);
+      im[k] = cimag(v);
+    }
+    assert_int_equal(fr_fft_complex(re, im, n, +1, &err), FR_OK);
+    double e2 = 0, y2 = 0;
+    for (size_t m = 0; m < n; m++) {
+      double ref = re[m] / (double)n;
+      e2 += (y[m] - ref) * (y[m] - ref);
+      y2 += ref * ref;
+    }
+    double rel = sqrt(e2 / y2);
+    worst = fmax(worst, rel);
+    if (rel > 1e-3)
+      fail_msg("%s: RMS difference %.3g of the RMS", fr_weighting_name(defs[i].w), rel);
+    free(x);
+    free(y);
+    free(re);
+    free(im);
+  }
+  printf("digital vs frequency-domain analog weighting, broadband transient: worst %.2g\n", worst);
+}
+
 /* In-place filtering gives the same result; "none" copies; bad arguments are refused. */
 static void test_apply_in_place_and_errors(void **state) {
   (void)state;
@@ -205,6 +261,7 @@ int main(void) {
       cmocka_unit_test(test_analog_vs_literal_formula),
       cmocka_unit_test(test_digital_transfer_function),
       cmocka_unit_test(test_digital_sines),
+      cmocka_unit_test(test_digital_vs_fft_weighting),
       cmocka_unit_test(test_apply_in_place_and_errors),
       cmocka_unit_test(test_parse_names),
   };
