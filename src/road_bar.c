@@ -56,7 +56,7 @@ static double fr_bar_height(const frRoadFeatureSpec *f, double x, double y, int 
     double r = (hb * hb + h * h) / (2.0 * h);
     return sqrt(r * r - d * d) - (r - h);
   }
-  if (d <= ht) return h;
+  if (d <= ht + 1e-12) return h; /* top points, robust to rounding of x */
   return h * (hb - d) / (hb - ht);
 }
 

@@ -243,7 +243,8 @@ frStatus fr_corner_file_load(const char *path, const double offset[3], const cha
 typedef struct frCornerData {
   dBodyID lca, knuckle, rod; /* the wheel's translation and camber ride on the knuckle */
   dJointID j_lca, j_ball, j_slider, j_link;
-  dJointID j_hold;          /* wheel-centre hold for quasi-static use, or 0 */
+  dJointID j_hold;          /* wheel-centre height servo (linear motor) for quasi-static use */
+  double hold_z;            /* target wheel-centre height, world [m] */
   double r_top_rod[3];      /* strut top in the rod frame [m] */
   double r_low_knuckle[3];  /* strut lower point in the knuckle frame [m] */
   double r_arb_lca[3];      /* anti-roll bar link point in the LCA frame [m] */

@@ -5,8 +5,11 @@
 
 #include "vehicle_internal.h"
 
+static void fr_hold_update(frVehicle *v, double h);
+
 frStatus fr_vehicle_forces(frVehicle *v, const frRoad *road, double t, double h, frError *err) {
   (void)t, (void)err;
+  fr_hold_update(v, h);
   fr_stage_contact(v, road);
   fr_stage_tire(v, h);
   fr_stage_suspension(v);
@@ -62,8 +65,10 @@ frStatus fr_vehicle_corner_hold(frVehicle *v, int corner, int on, double dz, frE
   frCornerData *d = &v->c[corner];
   if (!on) {
     if (d->j_hold) dJointDestroy(d->j_hold);
-    if (v->j_fix) dJointDestroy(v->j_fix);
-    d->j_hold = v->j_fix = 0;
+    d->j_hold = 0;
+    int any = 0;
+    for (int i = 0; i < FR_CORNER_COUNT; i++) any |= v->c[i].j_hold != 0;
+    if (!any && v->j_fix) dJointDestroy(v->j_fix), v->j_fix = 0;
     return FR_OK;
   }
   if (!v->j_fix) {
@@ -71,16 +76,24 @@ frStatus fr_vehicle_corner_hold(frVehicle *v, int corner, int on, double dz, frE
     dJointAttach(v->j_fix, v->chassis, 0);
     dJointSetFixed(v->j_fix);
   }
-  const double *wc = v->model->corner[corner].hp[FR_HP_WHEEL_CENTRE];
   if (!d->j_hold) {
-    d->j_hold = dJointCreateBall(v->world, 0);
+    /* one constraint row: the knuckle's vertical velocity, servoed to the target height */
+    d->j_hold = dJointCreateLMotor(v->world, 0);
     dJointAttach(d->j_hold, d->knuckle, 0);
+    dJointSetLMotorNumAxes(d->j_hold, 1);
+    dJointSetLMotorAxis(d->j_hold, 0, 0, 0, 0, 1);
+    dJointSetLMotorParam(d->j_hold, dParamFMax, 1e7);
   }
-  /* anchor on the knuckle at the wheel centre, world side at the design centre raised by dz */
-  double p[3];
-  fr_wheel_centre(v, corner, p, NULL);
-  dJointSetBallAnchor(d->j_hold, p[0], p[1], p[2]);
-  dJointSetBallAnchor2(d->j_hold, wc[0] + v->offset[0], wc[1] + v->offset[1],
-                       wc[2] + v->offset[2] + dz);
+  d->hold_z = v->model->corner[corner].hp[FR_HP_WHEEL_CENTRE][2] + v->offset[2] + dz;
   return FR_OK;
+}
+
+/* Before a step: the held corners' servo velocities reach their target height in one step. */
+static void fr_hold_update(frVehicle *v, double h) {
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    if (!v->c[i].j_hold || h <= 0.0) continue;
+    double p[3];
+    fr_wheel_centre(v, i, p, NULL);
+    dJointSetLMotorParam(v->c[i].j_hold, dParamVel, (v->c[i].hold_z - p[2]) / h);
+  }
 }

@@ -6,18 +6,19 @@
 #include <cmocka.h>
 
 #include "vehicle_internal.h"
+#include "vehicle_test.h"
 
 static void test_bushing(void **state) {
   (void)state;
   frBushingModel b = {{1e6, 2e6, 3e6, 10, 20, 30}, {100, 200, 300, 1, 2, 3}};
   double d[6] = {1e-3, -1e-3, 2e-3, 0.1, 0.0, -0.2}, w[6] = {0.1, 0, 0, 0, 1, 0}, f[6];
   fr_bushing_load(&b, d, w, f);
-  assert_float_equal(f[0], -(1000 + 10), 1e-9);
-  assert_float_equal(f[1], 2000, 1e-9);
-  assert_float_equal(f[2], -6000, 1e-9);
-  assert_float_equal(f[3], -1, 1e-12);
-  assert_float_equal(f[4], -2, 1e-12);
-  assert_float_equal(f[5], 6, 1e-12);
+  fr_assert_near(f[0], -(1000 + 10), 1e-9);
+  fr_assert_near(f[1], 2000, 1e-9);
+  fr_assert_near(f[2], -6000, 1e-9);
+  fr_assert_near(f[3], -1, 1e-12);
+  fr_assert_near(f[4], -2, 1e-12);
+  fr_assert_near(f[5], 6, 1e-12);
 }
 
 int main(void) {

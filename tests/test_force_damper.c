@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "vehicle_internal.h"
+#include "vehicle_test.h"
 
 static void test_curve(void **state) {
   (void)state;
@@ -16,11 +17,11 @@ static void test_curve(void **state) {
   double c[] = {-1.0, -1000.0, 0.0, 0.0, 0.2, 600.0, 1.0, 2200.0};
   memcpy(d.curve, c, sizeof c);
   d.n = 4;
-  assert_float_equal(fr_damper_force(&d, -0.5), -500.0, 1e-9);
-  assert_float_equal(fr_damper_force(&d, 0.1), 300.0, 1e-9);
-  assert_float_equal(fr_damper_force(&d, 0.6), 1400.0, 1e-9);
-  assert_float_equal(fr_damper_force(&d, 2.0), 4200.0, 1e-9);
-  assert_float_equal(fr_damper_force(&d, -2.0), -2000.0, 1e-9);
+  fr_assert_near(fr_damper_force(&d, -0.5), -500.0, 1e-9);
+  fr_assert_near(fr_damper_force(&d, 0.1), 300.0, 1e-9);
+  fr_assert_near(fr_damper_force(&d, 0.6), 1400.0, 1e-9);
+  fr_assert_near(fr_damper_force(&d, 2.0), 4200.0, 1e-9);
+  fr_assert_near(fr_damper_force(&d, -2.0), -2000.0, 1e-9);
 }
 
 static void test_bad_curve(void **state) {

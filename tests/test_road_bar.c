@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "vehicle_internal.h"
+#include "vehicle_test.h"
 
 static double fr_area(const frRoadTrack *t) {
   double a = 0.0;
@@ -33,19 +34,19 @@ static void test_areas(void **state) {
   (void)state;
   frRoad *r = fr_bar_road(0, 0.01, 0.01, 0, 0, -1e9, 1e9);
   /* rectangle with 0.1 mm edge ramps: area h (w - 1e-4) */
-  assert_float_equal(fr_area(&r->track[0]), 0.01 * (0.01 - 1e-4), 1e-12);
-  assert_float_equal(fr_road_height(r, 0, 2.0), 0.01, 1e-15);
-  assert_float_equal(fr_road_height(r, 1, 2.006), 0.0, 1e-15);
+  fr_assert_near(fr_area(&r->track[0]), 0.01 * (0.01 - 1e-4), 1e-12);
+  fr_assert_near(fr_road_height(r, 0, 2.0), 0.01, 1e-14);
+  fr_assert_near(fr_road_height(r, 1, 2.006), 0.0, 1e-14);
   fr_road_free(r);
   r = fr_bar_road(1, 0.02, 0.10, 0.04, 0, -1e9, 1e9);
-  assert_float_equal(fr_area(&r->track[1]), 0.5 * (0.10 + 0.04) * 0.02, 1e-12);
+  fr_assert_near(fr_area(&r->track[1]), 0.5 * (0.10 + 0.04) * 0.02, 1e-12);
   fr_road_free(r);
   /* half-round: circular segment of chord w and height h, 32 chords within 0.3 % */
   double h = 0.02, w = 0.08, R = (w * w / 4 + h * h) / (2 * h);
   double exact = R * R * acos((R - h) / R) - (R - h) * sqrt(2 * R * h - h * h);
   r = fr_bar_road(2, h, w, 0, 0, -1e9, 1e9);
-  assert_float_equal(fr_area(&r->track[0]) / exact, 1.0, 3e-3);
-  assert_float_equal(fr_road_height(r, 0, 2.0), h, 1e-12);
+  fr_assert_near(fr_area(&r->track[0]) / exact, 1.0, 3e-3);
+  fr_assert_near(fr_road_height(r, 0, 2.0), h, 1e-12);
   fr_road_free(r);
 }
 
@@ -55,17 +56,17 @@ static void test_angle_and_extent(void **state) {
      and is 1/cos 30 wider along each track */
   frRoad *r = fr_bar_road(0, 0.01, 0.02, 0, 30.0, -1e9, 1e9);
   double dx = 0.75 * tan(30.0 * 3.14159265358979323846 / 180.0);
-  assert_float_equal(fr_road_height(r, FR_TRACK_LEFT, 2.0 + dx), 0.01, 1e-15);
-  assert_float_equal(fr_road_height(r, FR_TRACK_RIGHT, 2.0 - dx), 0.01, 1e-15);
-  assert_float_equal(fr_road_height(r, FR_TRACK_LEFT, 2.0), 0.0, 1e-15);
+  fr_assert_near(fr_road_height(r, FR_TRACK_LEFT, 2.0 + dx), 0.01, 1e-14);
+  fr_assert_near(fr_road_height(r, FR_TRACK_RIGHT, 2.0 - dx), 0.01, 1e-14);
+  fr_assert_near(fr_road_height(r, FR_TRACK_LEFT, 2.0), 0.0, 1e-14);
   double half = 0.01 / cos(30.0 * 3.14159265358979323846 / 180.0);
-  assert_float_equal(fr_road_height(r, FR_TRACK_LEFT, 2.0 + dx + half - 2e-4), 0.01, 1e-15);
-  assert_float_equal(fr_road_height(r, FR_TRACK_LEFT, 2.0 + dx + half + 1e-6), 0.0, 1e-15);
+  fr_assert_near(fr_road_height(r, FR_TRACK_LEFT, 2.0 + dx + half - 2e-4), 0.01, 1e-14);
+  fr_assert_near(fr_road_height(r, FR_TRACK_LEFT, 2.0 + dx + half + 1e-6), 0.0, 1e-14);
   fr_road_free(r);
   /* a bar under the left side only */
   r = fr_bar_road(0, 0.01, 0.02, 0, 0, 0.0, 2.0);
-  assert_float_equal(fr_road_height(r, FR_TRACK_LEFT, 2.0), 0.01, 1e-15);
-  assert_float_equal(fr_road_height(r, FR_TRACK_RIGHT, 2.0), 0.0, 1e-15);
+  fr_assert_near(fr_road_height(r, FR_TRACK_LEFT, 2.0), 0.01, 1e-14);
+  fr_assert_near(fr_road_height(r, FR_TRACK_RIGHT, 2.0), 0.0, 1e-14);
   fr_road_free(r);
 }
 

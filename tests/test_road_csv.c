@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "vehicle_internal.h"
+#include "vehicle_test.h"
 
 static frStatus fr_load_csv_feature(const char *csv, frRoadFeatureSpec *f, frError *err) {
   const char *dir = FR_BINARY_DIR "/tests";
@@ -38,9 +39,9 @@ static void test_profile(void **state) {
                    FR_OK);
   frRoad *r = NULL;
   assert_int_equal(fr_road_build(&f, 1, 0.75, -1.0, 3.0, &r, &err), FR_OK);
-  assert_float_equal(fr_road_height(r, FR_TRACK_LEFT, 0.5), 0.005, 1e-15);
-  assert_float_equal(fr_road_height(r, FR_TRACK_RIGHT, 1.5), 0.01, 1e-15);
-  assert_float_equal(fr_road_height(r, FR_TRACK_RIGHT, 2.5), 0.0, 0);
+  fr_assert_near(fr_road_height(r, FR_TRACK_LEFT, 0.5), 0.005, 1e-15);
+  fr_assert_near(fr_road_height(r, FR_TRACK_RIGHT, 1.5), 0.01, 1e-15);
+  fr_assert_near(fr_road_height(r, FR_TRACK_RIGHT, 2.5), 0.0, 0);
   fr_road_free(r);
   fr_road_specs_free(&f, 1);
   assert_int_equal(fr_load_csv_feature("x[m],left[m],right[m]\n0,0,0\n-1,0,0\n", &f, &err),

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "vehicle_internal.h"
+#include "vehicle_test.h"
 
 static void test_impulse(void **state) {
   (void)state;
@@ -22,9 +23,9 @@ static void test_impulse(void **state) {
   const frRoadTrack *t = &r->track[0];
   double a = 0.0;
   for (size_t i = 0; i + 1 < t->n; i++) a += 0.5 * (t->z[i] + t->z[i + 1]) * (t->x[i + 1] - t->x[i]);
-  assert_float_equal(a / (0.5 * 0.01 * 0.01), 1.0, 1e-12); /* trapezoid rule exact on cosine */
-  assert_float_equal(fr_road_height(r, 1, 1.005), 0.01, 1e-15);
-  assert_float_equal(fr_road_height(r, 1, 0.999), 0.0, 1e-15);
+  fr_assert_near(a / (0.5 * 0.01 * 0.01), 1.0, 1e-12); /* trapezoid rule exact on cosine */
+  fr_assert_near(fr_road_height(r, 1, 1.005), 0.01, 1e-15);
+  fr_assert_near(fr_road_height(r, 1, 0.999), 0.0, 1e-15);
   fr_road_free(r);
 }
 

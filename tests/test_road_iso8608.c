@@ -10,11 +10,12 @@
 #include <string.h>
 
 #include "vehicle_internal.h"
+#include "vehicle_test.h"
 
 static void test_class_table(void **state) {
   (void)state;
   const double expect[8] = {16, 64, 256, 1024, 4096, 16384, 65536, 262144};
-  for (int c = 0; c < 8; c++) assert_float_equal(fr_iso8608_class_gd(c) / (expect[c] * 1e-6), 1.0, 1e-14);
+  for (int c = 0; c < 8; c++) fr_assert_near(fr_iso8608_class_gd(c) / (expect[c] * 1e-6), 1.0, 1e-14);
 }
 
 static void test_variance(void **state) {
@@ -28,7 +29,7 @@ static void test_variance(void **state) {
   /* sum of component variances A^2/2 against the integral of G_d(n0) (n/n0)^-2 */
   double s = 0.0, exact = gd0 * 0.01 * (1.0 / nmin - 1.0 / nmax);
   for (size_t i = 0; i < 200; i++) s += 0.5 * f.mx[2 * i + 1] * f.mx[2 * i + 1];
-  assert_float_equal(s / exact, 1.0, 5e-4);
+  fr_assert_near(s / exact, 1.0, 5e-4);
   /* sample variance of a 5 km profile */
   frRoad *r = NULL;
   assert_int_equal(fr_road_build(&f, 1, 0.75, 0.0, 5000.0, &r, &err), FR_OK);
@@ -38,7 +39,7 @@ static void test_variance(void **state) {
   m /= (double)t->n;
   for (size_t i = 0; i < t->n; i++) v += (t->z[i] - m) * (t->z[i] - m);
   v /= (double)t->n;
-  assert_float_equal(v / exact, 1.0, 0.1);
+  fr_assert_near(v / exact, 1.0, 0.1);
   /* left and right tracks are independent */
   double c = 0.0, vr = 0.0;
   for (size_t i = 0; i < t->n; i++) c += (t->z[i] - m) * r->track[1].z[i], vr += r->track[1].z[i] * r->track[1].z[i];

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "vehicle_internal.h"
+#include "vehicle_test.h"
 
 static void test_pothole(void **state) {
   (void)state;
@@ -17,13 +18,13 @@ static void test_pothole(void **state) {
   frRoad *r = NULL;
   frError err;
   assert_int_equal(fr_road_build(&f, 1, 0.75, 0.0, 4.0, &r, &err), FR_OK);
-  assert_float_equal(fr_road_height(r, FR_TRACK_RIGHT, 2.25), -0.05, 1e-15);
-  assert_float_equal(fr_road_height(r, FR_TRACK_RIGHT, 2.025), -0.025, 1e-15);
-  assert_float_equal(fr_road_height(r, FR_TRACK_LEFT, 2.25), 0.0, 0); /* outside its extent */
+  fr_assert_near(fr_road_height(r, FR_TRACK_RIGHT, 2.25), -0.05, 1e-15);
+  fr_assert_near(fr_road_height(r, FR_TRACK_RIGHT, 2.025), -0.025, 1e-15);
+  fr_assert_near(fr_road_height(r, FR_TRACK_LEFT, 2.25), 0.0, 0); /* outside its extent */
   const frRoadTrack *t = &r->track[FR_TRACK_RIGHT];
   double a = 0.0;
   for (size_t i = 0; i + 1 < t->n; i++) a += 0.5 * (t->z[i] + t->z[i + 1]) * (t->x[i + 1] - t->x[i]);
-  assert_float_equal(a, -0.05 * (0.5 - 0.05), 1e-15); /* trapezoid: depth (length - edge) */
+  fr_assert_near(a, -0.05 * (0.5 - 0.05), 1e-15); /* trapezoid: depth (length - edge) */
   fr_road_free(r);
 }
 

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "vehicle_internal.h"
+#include "vehicle_test.h"
 
 static void test_flat_and_sum(void **state) {
   (void)state;
@@ -21,13 +22,13 @@ static void test_flat_and_sum(void **state) {
   frRoad *r = NULL;
   frError err;
   assert_int_equal(fr_road_build(f, 2, 0.75, -5.0, 10.0, &r, &err), FR_OK);
-  assert_float_equal(fr_road_track_y(r, FR_TRACK_LEFT), 0.75, 0);
-  assert_float_equal(fr_road_track_y(r, FR_TRACK_RIGHT), -0.75, 0);
+  fr_assert_near(fr_road_track_y(r, FR_TRACK_LEFT), 0.75, 0);
+  fr_assert_near(fr_road_track_y(r, FR_TRACK_RIGHT), -0.75, 0);
   for (int k = 0; k < 2; k++) {
-    assert_float_equal(fr_road_height(r, k, -3.0), 0.02, 1e-15);
-    assert_float_equal(fr_road_height(r, k, 2.0), 0.02 + 0.05, 1e-15);
-    assert_float_equal(fr_road_height(r, k, 5.0), 0.12, 1e-15);
-    assert_float_equal(fr_road_height(r, k, 50.0), 0.12, 1e-15); /* clamped beyond the end */
+    fr_assert_near(fr_road_height(r, k, -3.0), 0.02, 1e-15);
+    fr_assert_near(fr_road_height(r, k, 2.0), 0.02 + 0.05, 1e-15);
+    fr_assert_near(fr_road_height(r, k, 5.0), 0.12, 1e-15);
+    fr_assert_near(fr_road_height(r, k, 50.0), 0.12, 1e-15); /* clamped beyond the end */
   }
   const frRoadTrack *t = &r->track[0];
   for (size_t i = 0; i + 1 < t->n; i++) assert_true(t->x[i + 1] > t->x[i]);

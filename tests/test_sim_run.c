@@ -16,6 +16,7 @@
 
 #include "flexride/output.h"
 #include "vehicle_internal.h"
+#include "vehicle_test.h"
 
 #define SCN(name) FR_SOURCE_DIR "/scenarios/" name
 #define OUT(name) FR_BINARY_DIR "/tests/sim_run_" name

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "vehicle_internal.h"
+#include "vehicle_test.h"
 
 static frTireParams fr_params(void) {
   frTireParams p;
@@ -57,8 +58,8 @@ static void test_flat(void **state) {
   fr_road_build(&f, 1, 0.75, -5.0, 10.0, &r, &err);
   double h, s;
   p.ops->effective_road(&p, &r->track[0], 1.234, &h, &s);
-  assert_float_equal(h, 0.0, 1e-15);
-  assert_float_equal(s, 0.0, 1e-15);
+  fr_assert_near(h, 0.0, 1e-15);
+  fr_assert_near(s, 0.0, 1e-15);
   fr_road_free(r);
 }
 
@@ -69,7 +70,7 @@ static void test_bar_closed_form(void **state) {
   double xa = 2.0 - 0.005 + 1e-4, xb = 2.0 + 0.005 - 1e-4; /* the bar's top */
   for (double xc = 1.7; xc < 2.3; xc += 0.00137) {
     double got = fr_cam_height(&p, &r->track[0], xc);
-    assert_float_equal(got, fr_cam_on_box(&p, xc, xa, xb, 0.01), 1e-12);
+    fr_assert_near(got, fr_cam_on_box(&p, xc, xa, xb, 0.01), 1e-12);
   }
   fr_road_free(r);
 }

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "vehicle_internal.h"
+#include "vehicle_test.h"
 
 static frTireParams fr_params(void) {
   frTireParams p;
@@ -37,15 +38,15 @@ static void test_static_and_slope(void **state) {
   frTireOut o;
   frTireIn in = fr_in(0.29, 0, 0, 0);
   fr_tire_force(&p, &in, 1e-3, &s, &o);
-  assert_float_equal(o.fz, 2000.0, 1e-9);
-  assert_float_equal(o.f[2], 2000.0, 1e-9);
-  assert_float_equal(o.point[2], 0.0, 1e-12);
+  fr_assert_near(o.fz, 2000.0, 1e-9);
+  fr_assert_near(o.f[2], 2000.0, 1e-9);
+  fr_assert_near(o.point[2], 0.0, 1e-12);
   in.slope = 0.2; /* force normal to the effective road: Fx / Fz = -slope */
   fr_tire_force(&p, &in, 1e-3, &s, &o);
-  assert_float_equal(o.f[0] / o.f[2], -0.2, 1e-12);
+  fr_assert_near(o.f[0] / o.f[2], -0.2, 1e-12);
   in.wc[2] = 0.31; /* airborne */
   fr_tire_force(&p, &in, 1e-3, &s, &o);
-  assert_float_equal(o.fz, 0.0, 0);
+  fr_assert_near(o.fz, 0.0, 0);
 }
 
 static void test_lateral_relaxation(void **state) {
@@ -63,10 +64,10 @@ static void test_lateral_relaxation(void **state) {
   /* first-order lag: 1 - e^-1 of the steady linear force after one time constant, through
      the friction limit mu Fz tanh(F / (mu Fz)) */
   double lin = steady * (1.0 - exp(-1.0)), mfz = p.mu * o.fz;
-  assert_float_equal(o.fy / (mfz * tanh(lin / mfz)), 1.0, 1e-3);
+  fr_assert_near(o.fy / (mfz * tanh(lin / mfz)), 1.0, 1e-3);
   for (int i = 0; i < 20 * n; i++) fr_tire_force(&p, &in, h, &s, &o);
   double lim = p.mu * o.fz;
-  assert_float_equal(o.fy, lim * tanh(steady / lim), 1e-6 * fabs(steady));
+  fr_assert_near(o.fy, lim * tanh(steady / lim), 1e-6 * fabs(steady));
 }
 
 static void test_rolling_and_friction(void **state) {
@@ -77,7 +78,7 @@ static void test_rolling_and_friction(void **state) {
   frTireOut o;
   frTireIn in = fr_in(r, V, 0, V / r); /* free rolling at the loaded radius */
   for (int i = 0; i < 20000; i++) fr_tire_force(&p, &in, h, &s, &o);
-  assert_float_equal(o.fx, -p.f_rr * o.fz * tanh(V / 0.5), 1e-9);
+  fr_assert_near(o.fx, -p.f_rr * o.fz * tanh(V / 0.5), 1e-9);
   in.omega[1] = 0.0; /* locked wheel: friction-limited */
   for (int i = 0; i < 20000; i++) fr_tire_force(&p, &in, h, &s, &o);
   assert_true(fabs(o.fx + p.f_rr * o.fz) <= p.mu * o.fz * (1.0 + 1e-12));
@@ -88,8 +89,8 @@ static void test_contact_length(void **state) {
   (void)state;
   frTireParams p = fr_params();
   double rho = 0.02, q = rho / p.r0;
-  assert_float_equal(fr_tire_half_length(&p, rho), p.r0 * (p.q_ra2 * q + p.q_ra1 * sqrt(q)), 1e-15);
-  assert_float_equal(fr_tire_half_length(&p, -0.01), 0.0, 0);
+  fr_assert_near(fr_tire_half_length(&p, rho), p.r0 * (p.q_ra2 * q + p.q_ra1 * sqrt(q)), 1e-15);
+  fr_assert_near(fr_tire_half_length(&p, -0.01), 0.0, 0);
 }
 
 int main(void) {

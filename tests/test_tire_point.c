@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "vehicle_internal.h"
+#include "vehicle_test.h"
 
 static void test_point(void **state) {
   (void)state;
@@ -22,11 +23,11 @@ static void test_point(void **state) {
   memset(&p, 0, sizeof p);
   double h, s;
   fr_tire_point_ops.effective_road(&p, &r->track[1], 1.5, &h, &s);
-  assert_float_equal(h, 0.025, 1e-15);
-  assert_float_equal(s, 0.05, 1e-15);
+  fr_assert_near(h, 0.025, 1e-15);
+  fr_assert_near(s, 0.05, 1e-15);
   fr_tire_point_ops.effective_road(&p, &r->track[1], 4.0, &h, &s);
-  assert_float_equal(h, 0.1, 1e-15);
-  assert_float_equal(s, 0.0, 1e-15);
+  fr_assert_near(h, 0.1, 1e-15);
+  fr_assert_near(s, 0.0, 1e-15);
   assert_ptr_equal(fr_tire_ops_find("point"), &fr_tire_point_ops);
   assert_ptr_equal(fr_tire_ops_find("cam"), &fr_tire_cam_ops);
   assert_null(fr_tire_ops_find("ftire"));

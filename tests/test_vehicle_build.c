@@ -15,6 +15,7 @@
 
 #include "flexride/metrics.h"
 #include "vehicle_internal.h"
+#include "vehicle_test.h"
 
 #define SEDAN FR_SOURCE_DIR "/vehicles/sedan.yaml"
 #define DT 2.5e-4
@@ -75,11 +76,11 @@ static void test_static_equilibrium(void **state) {
   double share_cg = (mx / ms - xr) / (xf - xr);
   printf("  wheel loads sum %.3f N, weight %.3f N (%.2e); front share %.5f, from CG %.5f\n", sum, W,
          sum / W - 1, front / sum, share_cg);
-  assert_float_equal(ms, fr_vehicle_model_mass(f.m), 1e-9);
+  fr_assert_near(ms, fr_vehicle_model_mass(f.m), 1e-9);
   assert_true(fabs(sum / W - 1.0) < 1e-3);
   assert_true(fabs(front / sum - share_cg) < 1e-3);
   /* symmetric: left equals right */
-  assert_float_equal(fr_vehicle_corner_out(f.v, 0)->tire_fz / fr_vehicle_corner_out(f.v, 1)->tire_fz, 1.0, 1e-9);
+  fr_assert_near(fr_vehicle_corner_out(f.v, 0)->tire_fz / fr_vehicle_corner_out(f.v, 1)->tire_fz, 1.0, 1e-9);
   /* the top mounts carry the strut loads into the body: vertical sum of the mount forces and
      the lower-arm reactions balance the chassis weight (mounts carry most of it) */
   double mz = 0;

@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 
 #include "vehicle_internal.h"
+#include "vehicle_test.h"
 
 #define SEDAN FR_SOURCE_DIR "/vehicles/sedan.yaml"
 
@@ -63,24 +64,24 @@ static void test_sedan(void **state) {
   frError err;
   fr_error_clear(&err);
   assert_int_equal(fr_vehicle_model_load(SEDAN, NULL, &m, &err), FR_OK);
-  assert_float_equal(m->chassis.mass, 1442.1, 1e-12);
+  fr_assert_near(m->chassis.mass, 1442.1, 1e-12);
   double unsprung = 2 * (2.72 + 25.97 + 3.0 + 18.0) + 2 * (3.5 + 20.0 + 3.0 + 15.4);
-  assert_float_equal(fr_vehicle_model_mass(m), 1442.1 + unsprung, 1e-9);
+  fr_assert_near(fr_vehicle_model_mass(m), 1442.1 + unsprung, 1e-9);
   /* right corners mirror the left: y -> -y, the front set offset to the wheel-centre height */
   for (int k = 0; k < FR_HP_COUNT; k++) {
-    assert_float_equal(m->corner[1].hp[k][1], -m->corner[0].hp[k][1], 0);
-    assert_float_equal(m->corner[1].hp[k][2], m->corner[0].hp[k][2], 0);
+    fr_assert_near(m->corner[1].hp[k][1], -m->corner[0].hp[k][1], 0);
+    fr_assert_near(m->corner[1].hp[k][2], m->corner[0].hp[k][2], 0);
   }
-  assert_float_equal(m->corner[0].hp[FR_HP_STRUT_TOP][2], 0.46863 + 0.3057, 1e-12);
-  assert_float_equal(m->corner[2].hp[FR_HP_WHEEL_CENTRE][0], -2.757, 1e-12);
+  fr_assert_near(m->corner[0].hp[FR_HP_STRUT_TOP][2], 0.46863 + 0.3057, 1e-12);
+  fr_assert_near(m->corner[2].hp[FR_HP_WHEEL_CENTRE][0], -2.757, 1e-12);
   assert_ptr_equal(m->corner[0].ops, &fr_corner_macpherson_ops);
   assert_ptr_equal(m->corner[3].ops, &fr_corner_strut_rear_ops);
   assert_int_equal(m->corner[2].driven, 1);
   assert_int_equal(m->corner[0].driven, 0);
   /* camber -2 deg: the spin axis rises outboard, atan2(-s_z, s_y) = -2 deg on both sides */
-  assert_float_equal(atan2(-m->corner[0].spin[2], m->corner[0].spin[1]) * 180 / 3.14159265358979,
+  fr_assert_near(atan2(-m->corner[0].spin[2], m->corner[0].spin[1]) * 180 / 3.14159265358979,
                      -2.0, 1e-9);
-  assert_float_equal(atan2(-m->corner[1].spin[2], -m->corner[1].spin[1]) * 180 / 3.14159265358979,
+  fr_assert_near(atan2(-m->corner[1].spin[2], -m->corner[1].spin[1]) * 180 / 3.14159265358979,
                      -2.0, 1e-9);
   assert_int_equal(m->npoint, 4);
   assert_string_equal(m->point[0].name, "driver_seat");

@@ -108,7 +108,9 @@ frStatus fr_vehicle_settle(frVehicle *v, const frRoad *road, double h, double t_
                            double *t_used, frError *err);
 
 /* Hold a corner quasi-statically: the chassis fixed to the world and the wheel centre of
- * corner driven to dz [m] above its design height (on = 0 releases both). */
+ * corner driven to dz [m] above its design height by a one-row vertical servo on the knuckle
+ * (it moves freely in x and y); on = 0 releases it (and the chassis once no corner is held).
+ * Step (with fr_vehicle_step or fr_vehicle_settle) to reach the new equilibrium. */
 frStatus fr_vehicle_corner_hold(frVehicle *v, int corner, int on, double dz, frError *err);
 
 /* ---- the run ---- */
