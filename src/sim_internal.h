@@ -34,6 +34,7 @@ typedef struct frScenario {
   size_t nfeat;
   frRoadFeatureSpec feat[FR_SCN_FEATURES];
   void *resolved;           /* json_t * of the scenario */
+  void *warnings;           /* json_t * array of warning strings */
 } frScenario;
 frStatus fr_scenario_load(const char *path, const char *const *overrides, frScenario *s,
                           frError *err);

@@ -2,6 +2,7 @@
  * solver (step, settling, run-in), driver gains and output settings. */
 #include <jansson.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -67,6 +68,24 @@ static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
   return fr_scenario_output(root, s, err);
 }
 
+/* Obstacles the front axle passes before recording starts. */
+static void fr_scenario_warn(frScenario *s) {
+  s->warnings = json_array();
+  double x0 = s->x_start + s->speed * s->run_in;
+  for (size_t i = 0; i < s->nfeat; i++) {
+    const frRoadFeatureOps *o = s->feat[i].ops;
+    int located = o == &fr_road_bar_ops || o == &fr_road_impulse_ops || o == &fr_road_ramp_ops ||
+                  o == &fr_road_pothole_ops;
+    if (!located || s->feat[i].p[0] >= x0) continue;
+    char msg[256];
+    snprintf(msg, sizeof msg,
+             "road.%zu (%s) at x = %g m is passed during the run-in: the front axle is at "
+             "x = %g m when recording starts", i, o->name, s->feat[i].p[0], x0);
+    fr_log(FR_LOG_WARNING, "%s", msg);
+    json_array_append_new(s->warnings, json_string(msg));
+  }
+}
+
 frStatus fr_scenario_load(const char *path, const char *const *overrides, frScenario *s,
                           frError *err) {
   memset(s, 0, sizeof *s);
@@ -80,6 +99,7 @@ frStatus fr_scenario_load(const char *path, const char *const *overrides, frScen
   if (st == FR_OK) st = fr_scenario_doc(doc, s, err);
   if (st == FR_OK) st = fr_doc_check_unknown(doc, err);
   if (st == FR_OK) s->resolved = fr_doc_resolved_json(doc);
+  if (st == FR_OK) fr_scenario_warn(s);
   fr_doc_free(doc);
   if (st != FR_OK) fr_scenario_free(s);
   return st;
@@ -88,6 +108,7 @@ frStatus fr_scenario_load(const char *path, const char *const *overrides, frScen
 void fr_scenario_free(frScenario *s) {
   fr_road_specs_free(s->feat, s->nfeat);
   if (s->resolved) json_decref(s->resolved);
-  s->resolved = NULL;
+  if (s->warnings) json_decref(s->warnings);
+  s->resolved = s->warnings = NULL;
   s->nfeat = 0;
 }

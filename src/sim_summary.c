@@ -149,6 +149,7 @@ frStatus fr_run_write(const frScenario *s, const frVehicleModel *m, const frReco
   char path[4096];
   frStatus st = fr_mkdir_p(out_dir, err);
   json_t *sum = fr_summary_head(s, m, run_err), *warn = json_array();
+  if (s->warnings) json_array_extend(warn, s->warnings);
   json_object_set_new(sum, "static", static_info ? (json_t *)static_info : json_object());
   double *buf = malloc((r->nrow ? r->nrow : 1) * sizeof *buf);
   if (!buf && st == FR_OK) st = fr_error_set(err, FR_ERR_NOMEM, "outputs: out of memory");

@@ -2,7 +2,7 @@
  * gives equal left and right responses; halving the default step changes every rmsi_peak by
  * less than 1 %; at 1 km/h the vertical tire force over the bar is a smooth pulse longer
  * than the bar by about the contact length (plotted to tire_pulse_1kph.png); the same input
- * gives the same output bit for bit. */
+ * gives the same output bit for bit; the bump-bar metrics match their golden values. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -132,6 +132,42 @@ static void fr_pulse(const double *x, const double *y, size_t n, size_t stride, 
   *len = last - first;
 }
 
+/* Regression: the bump-bar metrics against tests/golden/bump_bar_40kph.json (stated relative
+ * tolerance); uses the default-step run of test_step_convergence. */
+static void fr_golden_cmp(json_t *gold, json_t *got, const char *path, double tol, int *n) {
+  if (json_is_object(gold)) {
+    const char *k;
+    json_t *v;
+    json_object_foreach(gold, k, v) {
+      char sub[256];
+      snprintf(sub, sizeof sub, "%s.%s", path, k);
+      json_t *g2 = json_object_get(got, k);
+      if (!g2) printf("  golden: %s missing\n", sub);
+      assert_non_null(g2);
+      fr_golden_cmp(v, g2, sub, tol, n);
+    }
+  } else if (json_is_number(gold)) {
+    double a = json_number_value(gold), b = json_number_value(got);
+    if (fabs(b - a) > tol * fabs(a)) printf("  golden: %s = %.6g, expected %.6g\n", path, b, a);
+    assert_true(fabs(b - a) <= tol * fabs(a));
+    (*n)++;
+  }
+}
+
+static void test_golden(void **state) {
+  (void)state;
+  json_t *gold = json_load_file(FR_SOURCE_DIR "/tests/golden/bump_bar_40kph.json", 0, NULL);
+  assert_non_null(gold);
+  json_t *got = fr_points(OUT("dt1"));
+  double tol = json_real_value(json_object_get(gold, "tolerance_relative"));
+  int n = 0;
+  fr_golden_cmp(json_object_get(gold, "points"), json_object_get(got, "points"), "points", tol, &n);
+  fr_golden_cmp(json_object_get(gold, "knuckles"), json_object_get(got, "knuckles"), "knuckles", tol, &n);
+  fr_golden_cmp(json_object_get(gold, "static"), json_object_get(got, "static"), "static", tol, &n);
+  printf("  %d golden values within %.1f %%\n", n, 100 * tol);
+  json_decref(gold), json_decref(got);
+}
+
 static void test_slow_bar_pulse(void **state) {
   (void)state;
   const char *ov[] = {"output.plots=false", NULL};
@@ -219,6 +255,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_symmetric_bar),
       cmocka_unit_test(test_step_convergence),
+      cmocka_unit_test(test_golden),
       cmocka_unit_test(test_slow_bar_pulse),
       cmocka_unit_test(test_bit_for_bit),
   };
