@@ -14,4 +14,13 @@ fbStatus fb_modes_pack(const fbFeModel *fe, const fbModesOptions *o, const doubl
 fbStatus fb_modes_rigid_count(const double *lambda, size_t m, const fbModesOptions *o,
                               size_t *nrigid, fbError *err);
 
+/* The dense solver (LAPACKE_dsygvx), used for small models and as the Krylov fallback. */
+fbStatus fb_eig_lowest_dense(const double *K, const double *M, size_t n, size_t nwant,
+                             double shift, double *lambda, double *X, fbError *err);
+/* Krylov (shift-invert block) solver for a few of the lowest modes of a large model; sets
+ * *converged to 0 (and returns FB_OK) when it cannot meet its residual check. */
+fbStatus fb_eig_lowest_krylov(const double *K, const double *M, size_t n, size_t nwant,
+                              double shift, double *lambda, double *X, int *converged,
+                              fbError *err);
+
 #endif

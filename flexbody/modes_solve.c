@@ -24,10 +24,9 @@ fbModesOptions fb_modes_options_default(void) {
 
 double fb_modal_default_zeta(double f) { return f < 100.0 ? 0.01 : (f < 1000.0 ? 0.10 : 1.0); }
 
-fbStatus fb_eig_lowest(const double *K, const double *M, size_t n, size_t nwant, double shift,
-                       double *lambda, double *X, fbError *err) {
-  if (nwant == 0 || nwant > n)
-    return fb_error_set(err, FB_ERR_INPUT, "asked for %zu modes of a %zu-DOF model", nwant, n);
+/* Dense: LAPACKE_dsygvx on the shifted, inverted problem, eigenvalue indices n-nwant+1..n. */
+fbStatus fb_eig_lowest_dense(const double *K, const double *M, size_t n, size_t nwant,
+                                    double shift, double *lambda, double *X, fbError *err) {
   double *A = malloc(n * n * sizeof *A), *B = malloc(n * n * sizeof *B);
   double *w = malloc(n * sizeof *w), *Z = malloc(n * nwant * sizeof *Z);
   lapack_int *ifail = malloc(n * sizeof *ifail);
@@ -70,6 +69,19 @@ done:
   free(Z);
   free(ifail);
   return st;
+}
+
+fbStatus fb_eig_lowest(const double *K, const double *M, size_t n, size_t nwant, double shift,
+                       double *lambda, double *X, fbError *err) {
+  if (nwant == 0 || nwant > n)
+    return fb_error_set(err, FB_ERR_INPUT, "asked for %zu modes of a %zu-DOF model", nwant, n);
+  if (n >= 1000 && 20 * nwant <= n) { /* a few modes of a large model: Krylov first */
+    int ok = 0;
+    fbStatus st = fb_eig_lowest_krylov(K, M, n, nwant, shift, lambda, X, &ok, err);
+    if (st != FB_OK || ok) return st;
+    fb_log(FB_LOG_DEBUG, "Krylov eigen solver did not converge; dense solution");
+  }
+  return fb_eig_lowest_dense(K, M, n, nwant, shift, lambda, X, err);
 }
 
 /* Orthogonality residuals of X (n x m, row-major) against M and K. */

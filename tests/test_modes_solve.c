@@ -8,11 +8,13 @@
 #include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "flexbody/bdf.h"
 #include "flexbody/fe.h"
 #include "flexbody/modes.h"
+#include "modes_internal.h"
 
 #define FB_PI 3.14159265358979323846
 #define REF_DECK FR_SOURCE_DIR "/../shared/reference/nastran-beam-modes/beam_modes.dat"
@@ -127,10 +129,46 @@ static void test_free_free_beam(void **state) {
   fb_bdf_free(d);
 }
 
+/* The block Krylov solver (large models) against the dense one on the sedan body. */
+static void test_krylov_vs_dense(void **state) {
+  (void)state;
+  fbBdfDeck *d;
+  fbError err;
+  assert_int_equal(fb_bdf_read(FR_SOURCE_DIR "/vehicles/sedan_body.bdf", &d, &err), FB_OK);
+  fbFeModel *fe;
+  assert_int_equal(fb_fe_build(d, NULL, &fe, &err), FB_OK);
+  size_t n = fe->n, nw = 36;
+  double s = pow(2 * FB_PI * 10.0, 2), lk[36], ld[36];
+  double *Xk = malloc(n * nw * sizeof *Xk), *Xd = malloc(n * nw * sizeof *Xd);
+  int ok = 0;
+  assert_int_equal(fb_eig_lowest_krylov(fe->K, fe->M, n, nw, s, lk, Xk, &ok, &err), FB_OK);
+  assert_true(ok);
+  assert_int_equal(fb_eig_lowest_dense(fe->K, fe->M, n, nw, s, ld, Xd, &err), FB_OK);
+  double lam7 = ld[6], worst = 0;
+  for (size_t j = 0; j < nw; j++) {
+    assert_true(fabs(lk[j] - ld[j]) <= 1e-9 * lam7 + 1e-9 * fabs(ld[j]));
+    if (j >= 6) worst = fmax(worst, fabs(lk[j] / ld[j] - 1));
+  }
+  /* elastic shapes agree up to sign (the sedan's modes are distinct) */
+  for (size_t j = 6; j < nw; j++) {
+    double dot = 0;
+    for (size_t i = 0; i < n; i++)
+      for (size_t q = 0; q < n; q++) dot += Xk[i * nw + j] * fe->M[i * n + q] * Xd[q * nw + j];
+    assert_true(fabs(fabs(dot) - 1) < 1e-6);
+  }
+  print_message("Krylov vs dense, %zu DOF, %zu modes: worst elastic eigenvalue difference %.1e\n",
+                n, nw, worst);
+  free(Xk);
+  free(Xd);
+  fb_fe_free(fe);
+  fb_bdf_free(d);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_reference_deck),
       cmocka_unit_test(test_free_free_beam),
+      cmocka_unit_test(test_krylov_vs_dense),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

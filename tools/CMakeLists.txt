@@ -20,6 +20,9 @@ target_link_libraries(bench_vehicle PRIVATE flexride)
 add_executable(example_plugin example_plugin.c)
 target_link_libraries(example_plugin PRIVATE flexride)
 install(TARGETS flexride_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Benchmark of the flexible-body FE pipeline: 3000 DOF, 30 modes (medians of several runs).
+add_executable(bench_fe bench_fe.c)
+target_link_libraries(bench_fe PRIVATE flexbody)
 
 # Benchmark of the 1-D beam model (medians of several runs).
 add_executable(bench_beam bench_beam.c)
