@@ -1,6 +1,7 @@
 /* Step stage "suspension forces": per corner the strut (spring, damper, bump and rebound
  * stops between rod and knuckle along the strut), the top mount bushing between the rod and
- * the chassis body point (its body-side load kept per mount), and the anti-roll bars. */
+ * the chassis body point (its body-side load kept per mount), the lower-arm bushings where a
+ * corner has them, and the anti-roll bars. */
 #include <math.h>
 
 #include "vehicle_internal.h"
@@ -24,46 +25,59 @@ static void fr_to_chassis(dBodyID c, const double w[3], double out[3]) {
   for (int k = 0; k < 3; k++) out[k] = r[k];
 }
 
-static void fr_top_mount(frVehicle *v, int i) {
-  const frCornerModel *c = &v->model->corner[i];
-  frCornerData *d = &v->c[i];
-  double pb[3], vb[3], pr[3], vr[3], dw[3], vw[3], dl[6], wl[6], f[6];
-  fr_vehicle_body_point(v, i, pb, vb);
-  fr_body_point_world(d->rod, d->r_top_rod, pr, vr);
-  const dReal *wr = dBodyGetAngularVel(d->rod), *wc = dBodyGetAngularVel(v->chassis);
-  double dwr[3];
-  for (int k = 0; k < 3; k++) {
-    dw[k] = pr[k] - pb[k];
-    vw[k] = vr[k] - vb[k];
-    dwr[k] = wr[k] - wc[k];
-  }
+/* A bushing between the chassis point (pb, vb, world) and point r of body b: relative
+ * displacement and rotation in the bushing frame R (rows, chassis frame), load applied to
+ * both bodies; F, T get the load on the chassis (world). */
+static void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], dBodyID b,
+                             const double r[3], const double R[3][3], const frBushingModel *bm,
+                             double F_out[3], double T_out[3]) {
+  double pr[3], vr[3], dw[3], vw[3], dwr[3], dl[6], wl[6], db[6], wb[6], f[6], fc[6];
+  fr_body_point_world(b, r, pr, vr);
+  const dReal *wr = dBodyGetAngularVel(b), *wc = dBodyGetAngularVel(v->chassis);
+  for (int k = 0; k < 3; k++) dw[k] = pr[k] - pb[k], vw[k] = vr[k] - vb[k], dwr[k] = wr[k] - wc[k];
   fr_to_chassis(v->chassis, dw, dl);
   fr_to_chassis(v->chassis, vw, wl);
-  fr_rel_rotation(v->chassis, d->rod, dl + 3);
+  fr_rel_rotation(v->chassis, b, dl + 3);
   fr_to_chassis(v->chassis, dwr, wl + 3);
-  /* bushing frame: rows of v->R_mount[i] (z along the design strut axis) */
-  double db[6], wb[6], fc[6];
-  for (int r = 0; r < 6; r++) {
-    const double *row = v->R_mount[i][r % 3];
-    int o = r < 3 ? 0 : 3;
-    db[r] = row[0] * dl[o] + row[1] * dl[o + 1] + row[2] * dl[o + 2];
-    wb[r] = row[0] * wl[o] + row[1] * wl[o + 1] + row[2] * wl[o + 2];
+  for (int q = 0; q < 6; q++) {
+    const double *row = R[q % 3];
+    int o = q < 3 ? 0 : 3;
+    db[q] = row[0] * dl[o] + row[1] * dl[o + 1] + row[2] * dl[o + 2];
+    wb[q] = row[0] * wl[o] + row[1] * wl[o + 1] + row[2] * wl[o + 2];
   }
-  fr_bushing_load(&c->top_mount, db, wb, f);
-  for (int r = 0; r < 6; r++) {
-    int o = r < 3 ? 0 : 3, a = r % 3;
-    fc[r] = v->R_mount[i][0][a] * f[o] + v->R_mount[i][1][a] * f[o + 1] + v->R_mount[i][2][a] * f[o + 2];
+  fr_bushing_load(bm, db, wb, f);
+  for (int q = 0; q < 6; q++) {
+    int o = q < 3 ? 0 : 3, a = q % 3;
+    fc[q] = R[0][a] * f[o] + R[1][a] * f[o + 1] + R[2][a] * f[o + 2];
   }
   dVector3 F, T;
   dBodyVectorToWorld(v->chassis, fc[0], fc[1], fc[2], F);
   dBodyVectorToWorld(v->chassis, fc[3], fc[4], fc[5], T);
-  dBodyAddForceAtPos(d->rod, F[0], F[1], F[2], pr[0], pr[1], pr[2]);
-  dBodyAddTorque(d->rod, T[0], T[1], T[2]);
+  dBodyAddForceAtPos(b, F[0], F[1], F[2], pr[0], pr[1], pr[2]);
+  dBodyAddTorque(b, T[0], T[1], T[2]);
   dBodyAddForceAtPos(v->chassis, -F[0], -F[1], -F[2], pb[0], pb[1], pb[2]);
   dBodyAddTorque(v->chassis, -T[0], -T[1], -T[2]);
-  for (int k = 0; k < 3; k++) {
-    d->out.mount_force[k] = -F[k];
-    d->out.mount_torque[k] = -T[k];
+  for (int k = 0; k < 3; k++) F_out[k] = -F[k], T_out[k] = -T[k];
+}
+
+/* The top mount: rod to the chassis's body point (rigid or flexible). */
+static void fr_top_mount(frVehicle *v, int i) {
+  frCornerData *d = &v->c[i];
+  double pb[3], vb[3];
+  fr_vehicle_body_point(v, i, pb, vb);
+  fr_bushing_apply(v, pb, vb, d->rod, d->r_top_rod, (const double(*)[3])v->R_mount[i],
+                   &v->model->corner[i].top_mount, d->out.mount_force, d->out.mount_torque);
+}
+
+/* Lower-arm bushings at both pivots, where the corner has them instead of a revolute. */
+static void fr_lca_bushings(frVehicle *v, int i) {
+  if (!v->model->corner[i].lca_bushed) return;
+  frCornerData *d = &v->c[i];
+  for (int k = 0; k < 2; k++) {
+    double pb[3], vb[3], F[3], T[3];
+    fr_body_point_world(v->chassis, v->r_piv_chassis[i][k], pb, vb);
+    fr_bushing_apply(v, pb, vb, d->lca, d->r_piv_lca[k], (const double(*)[3])v->R_lca[i],
+                     &v->model->corner[i].lca_bushing, F, T);
   }
 }
 
@@ -90,6 +104,7 @@ void fr_vehicle_corner_forces(frVehicle *v, int i) {
   d->out.strut_length = L;
   d->out.travel = comp;
   fr_top_mount(v, i);
+  fr_lca_bushings(v, i);
   d->out.strut_force = -(d->out.mount_force[0] * e[0] + d->out.mount_force[1] * e[1] +
                          d->out.mount_force[2] * e[2]);
 }

@@ -53,6 +53,21 @@ static void fr_local(dBodyID b, const double p[3], double r[3]) {
   for (int k = 0; k < 3; k++) r[k] = v[k];
 }
 
+/* An orthonormal frame (rows): first axis along a - b, second the part of `hint` normal to
+ * it, third their cross product. */
+static void fr_frame(const double a[3], const double b[3], const double hint[3], double R[3][3]) {
+  double e[3], L = 0, d = 0, n = 0;
+  for (int k = 0; k < 3; k++) e[k] = a[k] - b[k], L += e[k] * e[k];
+  L = sqrt(L);
+  for (int k = 0; k < 3; k++) e[k] /= L, d += hint[k] * e[k];
+  for (int k = 0; k < 3; k++) R[1][k] = hint[k] - d * e[k], n += R[1][k] * R[1][k];
+  n = sqrt(n);
+  for (int k = 0; k < 3; k++) R[0][k] = e[k], R[1][k] /= n;
+  R[2][0] = R[0][1] * R[1][2] - R[0][2] * R[1][1];
+  R[2][1] = R[0][2] * R[1][0] - R[0][0] * R[1][2];
+  R[2][2] = R[0][0] * R[1][1] - R[0][1] * R[1][0];
+}
+
 static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
   const frCornerModel *c = &v->model->corner[i];
   frCornerData *d = &v->c[i];
@@ -63,12 +78,26 @@ static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
   d->knuckle = fr_make_knuckle(w, c, off);
   d->rod = fr_make_body(w, &c->rod, off);
   d->spin_inertia = c->wheel.inertia[1];
-  /* lower arm revolute about the two pivots */
-  d->j_lca = dJointCreateHinge(w, 0);
-  dJointAttach(d->j_lca, v->chassis, d->lca);
+  /* lower arm revolute about the two pivots, or two bushings there */
   const double *pf = hp[FR_HP_LCA_FRONT], *pr = hp[FR_HP_LCA_REAR];
-  dJointSetHingeAnchor(d->j_lca, 0.5 * (pf[0] + pr[0]), 0.5 * (pf[1] + pr[1]), 0.5 * (pf[2] + pr[2]));
-  dJointSetHingeAxis(d->j_lca, pf[0] - pr[0], pf[1] - pr[1], pf[2] - pr[2]);
+  if (!c->lca_bushed) {
+    d->j_lca = dJointCreateHinge(w, 0);
+    dJointAttach(d->j_lca, v->chassis, d->lca);
+    dJointSetHingeAnchor(d->j_lca, 0.5 * (pf[0] + pr[0]), 0.5 * (pf[1] + pr[1]), 0.5 * (pf[2] + pr[2]));
+    dJointSetHingeAxis(d->j_lca, pf[0] - pr[0], pf[1] - pr[1], pf[2] - pr[2]);
+  }
+  fr_local(d->lca, pf, d->r_piv_lca[0]);
+  fr_local(d->lca, pr, d->r_piv_lca[1]);
+  fr_local(v->chassis, pf, v->r_piv_chassis[i][0]);
+  fr_local(v->chassis, pr, v->r_piv_chassis[i][1]);
+  /* lower-arm bushing frame: x along the pivot axis, z up, y = z x x */
+  double Rl[3][3];
+  fr_frame(pf, pr, (const double[3]){0, 0, 1}, Rl);
+  for (int k = 0; k < 3; k++) {
+    v->R_lca[i][0][k] = Rl[0][k];
+    v->R_lca[i][1][k] = -Rl[2][k];
+    v->R_lca[i][2][k] = Rl[1][k];
+  }
   d->j_ball = dJointCreateBall(w, 0);
   dJointAttach(d->j_ball, d->lca, d->knuckle);
   const double *pb = hp[FR_HP_LCA_BALL];
@@ -95,19 +124,12 @@ static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
   fr_local(v->chassis, pt, v->r_mount[i]);
   fr_local(v->chassis, hp[FR_HP_ARB_LINK], v->r_arb_chassis[i]);
   /* top mount bushing frame: z along the strut, x towards the vehicle's front */
-  double z[3], x[3], L = 0;
-  for (int k = 0; k < 3; k++) z[k] = pt[k] - pl[k], L += z[k] * z[k];
-  L = sqrt(L);
-  for (int k = 0; k < 3; k++) z[k] /= L;
-  double zx = z[0];
-  for (int k = 0; k < 3; k++) x[k] = (k == 0 ? 1.0 : 0.0) - zx * z[k];
-  double nx = sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
-  for (int k = 0; k < 3; k++) x[k] /= nx;
-  double y[3] = {z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]};
+  double Rz[3][3];
+  fr_frame(pt, pl, (const double[3]){1, 0, 0}, Rz);
   for (int k = 0; k < 3; k++) {
-    v->R_mount[i][0][k] = x[k];
-    v->R_mount[i][1][k] = y[k];
-    v->R_mount[i][2][k] = z[k];
+    v->R_mount[i][0][k] = Rz[1][k];
+    v->R_mount[i][1][k] = Rz[2][k];
+    v->R_mount[i][2][k] = Rz[0][k];
   }
 }
 

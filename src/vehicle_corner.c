@@ -162,6 +162,10 @@ static frStatus fr_corner_parts(frCfg root, frCornerModel *c, double *lca_radius
     }
     if (st != FR_OK) return st;
   }
+  c->lca_bushed = fr_cfg_has(root, "lca_bushings");
+  if (c->lca_bushed && ((st = fr_cfg_map(root, "lca_bushings", FR_REQUIRED, &m, err)) ||
+                        (st = fr_bushing_read(m, &c->lca_bushing, err))))
+    return st;
   if ((st = fr_cfg_map(root, "strut", FR_REQUIRED, &m, err)) ||
       (st = fr_cfg_real(m, "min_length", FR_REQUIRED, FR_BOUND_POS, &c->strut_min, err)) ||
       (st = fr_cfg_real(m, "max_length", FR_REQUIRED, FR_BOUND_POS, &c->strut_max, err)))

@@ -210,6 +210,8 @@ struct frCornerModel {
   frDamperModel damper;
   frStopModel bump, rebound;
   frBushingModel top_mount; /* bushing frame: z along the strut axis */
+  int lca_bushed;           /* 1: lower arm on two bushings instead of a revolute */
+  frBushingModel lca_bushing; /* each pivot; frame x along the pivot axis, z up */
   double strut_min, strut_max; /* strut seat distance range [m] */
   double strut_design;    /* design seat distance [m] */
   frTireParams tire;
@@ -248,6 +250,7 @@ typedef struct frCornerData {
   double r_top_rod[3];      /* strut top in the rod frame [m] */
   double r_low_knuckle[3];  /* strut lower point in the knuckle frame [m] */
   double r_arb_lca[3];      /* anti-roll bar link point in the LCA frame [m] */
+  double r_piv_lca[2][3];   /* lower-arm pivots (front, rear) in the LCA frame [m] */
   double r_wc_knuckle[3];   /* wheel centre in the knuckle frame [m] */
   double r_spin_knuckle[3]; /* spin axis (outboard) in the knuckle frame [-] */
   double spin_rate;         /* wheel spin about the left-pointing axis, forward + [rad/s] */
@@ -268,6 +271,8 @@ struct frVehicle {
   double r_arb_chassis[FR_CORNER_COUNT][3]; /* ARB link points, chassis frame [m] */
   double R_mount[FR_MOUNT_COUNT][3][3]; /* top mount bushing frames: rows x y z in the
                                            chassis frame, z along the strut [-] */
+  double R_lca[FR_CORNER_COUNT][3][3];  /* lower-arm bushing frames, x along the pivots [-] */
+  double r_piv_chassis[FR_CORNER_COUNT][2][3]; /* lower-arm pivots, chassis frame [m] */
   frCornerData c[FR_CORNER_COUNT];
   frBodyPointFn point_fn;   /* body point function (rigid default) */
   void *point_user;

@@ -1,8 +1,8 @@
 /* Tests of src/vehicle_step.c: the quasi-static corner hold (body fixed, wheel centre driven)
  * reproduces the rigid-joint kinematics of the BMW E90 front hard points of
  * kc-definitions.md (an independent constraint solve): camber, toe, wheel-centre dx, dy and
- * motion ratio over +-40 mm; the body-point function is the one hook for the top mounts; a
- * chassis load moves the equilibrium. */
+ * motion ratio over +-40 mm, with the lower arm on a revolute and on two bushings; the
+ * body-point function is the one hook for the top mounts. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -10,7 +10,9 @@
 #include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "vehicle_internal.h"
 #include "vehicle_test.h"
@@ -42,12 +44,14 @@ static void fr_hold_at(frVehicle *v, const frRoad *road, double dz, frHeld *o) {
               (pt[2] - pl[2]) * (pt[2] - pl[2]));
 }
 
-static void test_corner_hold_kinematics(void **state) {
-  (void)state;
+/* Body fixed, FL wheel centre held at -40, 0, +40 mm: compare with the reference table;
+ * tol_abs, tol_change [deg] for angles, tol_mm for dx, dy, tol_mr for the motion ratio. */
+static void fr_kinematics(const char *vehicle, double tol_abs, double tol_change, double tol_mm,
+                          double tol_mr) {
   frError err;
   dInitODE2(0);
   frVehicleModel *m = NULL;
-  assert_int_equal(fr_vehicle_model_load(SEDAN, NULL, &m, &err), FR_OK);
+  assert_int_equal(fr_vehicle_model_load(vehicle, NULL, &m, &err), FR_OK);
   dWorldID w = dWorldCreate();
   dWorldSetGravity(w, 0, 0, -9.81);
   frVehicle *v = NULL;
@@ -74,15 +78,13 @@ static void test_corner_hold_kinematics(void **state) {
     printf("  travel %+3.0f mm: camber %.4f (%.4f) toe %.4f (%.4f) dx %.2f (%.2f) dy %.2f (%.2f) "
            "MR %.4f (%.4f)\n", ref[r][0], a.camber, ref[r][1], a.toe, ref[r][2], a.dx, ref[r][3],
            a.dy, ref[r][4], mr, ref[r][5]);
-    /* the top mount bushing's compliance under the static loads is the only difference from
-       rigid joints: 0.04 deg at most in absolute angles, 0.015 deg in their change with travel */
-    fr_assert_near(a.camber, ref[r][1], 0.05);
-    fr_assert_near(a.toe, ref[r][2], 0.05);
-    fr_assert_near(a.camber - design.camber, ref[r][1] - ref[1][1], 0.015);
-    fr_assert_near(a.toe - design.toe, ref[r][2] - ref[1][2], 0.015);
-    fr_assert_near(a.dx, ref[r][3], 0.1);
-    fr_assert_near(a.dy, ref[r][4], 0.1);
-    fr_assert_near(mr, ref[r][5], 0.002);
+    fr_assert_near(a.camber, ref[r][1], tol_abs);
+    fr_assert_near(a.toe, ref[r][2], tol_abs);
+    fr_assert_near(a.camber - design.camber, ref[r][1] - ref[1][1], tol_change);
+    fr_assert_near(a.toe - design.toe, ref[r][2] - ref[1][2], tol_change);
+    fr_assert_near(a.dx, ref[r][3], tol_mm);
+    fr_assert_near(a.dy, ref[r][4], tol_mm);
+    fr_assert_near(mr, ref[r][5], tol_mr);
   }
   assert_int_equal(fr_vehicle_corner_hold(v, 0, 0, 0, &err), FR_OK);
   assert_null(v->j_fix);
@@ -91,6 +93,60 @@ static void test_corner_hold_kinematics(void **state) {
   dWorldDestroy(w);
   fr_vehicle_model_free(m);
   dCloseODE();
+}
+
+static void test_corner_hold_kinematics(void **state) {
+  (void)state;
+  /* the top mount bushing's compliance under the static loads is the only difference from
+     rigid joints: 0.04 deg at most in absolute angles, 0.015 deg in their change with travel */
+  fr_kinematics(SEDAN, 0.05, 0.015, 0.1, 0.002);
+}
+
+static char *fr_slurp(const char *path) {
+  FILE *fp = fopen(path, "rb");
+  assert_non_null(fp);
+  fseek(fp, 0, SEEK_END);
+  long n = ftell(fp);
+  fseek(fp, 0, SEEK_SET);
+  char *s = calloc((size_t)n + 1, 1);
+  assert_int_equal(fread(s, 1, (size_t)n, fp), (size_t)n);
+  fclose(fp);
+  return s;
+}
+
+static void fr_write(const char *path, const char *a, const char *b) {
+  FILE *fp = fopen(path, "w");
+  assert_non_null(fp);
+  fputs(a, fp);
+  if (b) fputs(b, fp);
+  fclose(fp);
+}
+
+static void test_lca_bushings(void **state) {
+  (void)state;
+  /* the sedan with its front lower arms on two rubber bushings instead of a revolute */
+  const char *dir = FR_BINARY_DIR "/tests/bushed_sedan";
+  mkdir(dir, 0777);
+  mkdir(FR_BINARY_DIR "/tests/bushed_sedan/corners", 0777);
+  char *veh = fr_slurp(SEDAN), *front = fr_slurp(FR_SOURCE_DIR "/vehicles/corners/macpherson_front.yaml");
+  char *rear = fr_slurp(FR_SOURCE_DIR "/vehicles/corners/strut_rear.yaml");
+  fr_write(FR_BINARY_DIR "/tests/bushed_sedan/sedan.yaml", veh, NULL);
+  fr_write(FR_BINARY_DIR "/tests/bushed_sedan/corners/strut_rear.yaml", rear, NULL);
+  fr_write(FR_BINARY_DIR "/tests/bushed_sedan/corners/macpherson_front.yaml", front,
+           "lca_bushings:\n  stiffness: [2.0e6, 8.0e6, 8.0e6, 20, 500, 500]\n"
+           "  damping: [200, 500, 500, 0.5, 1, 1]\n");
+  free(veh), free(front), free(rear);
+  /* the bushings' compliance adds to the top mount's */
+  fr_kinematics(FR_BINARY_DIR "/tests/bushed_sedan/sedan.yaml", 0.1, 0.03, 0.3, 0.005);
+  /* and it runs over the bar at the default step (explicit bushings on a 2.7 kg arm) */
+  const char *ov[] = {"vehicle=" FR_BINARY_DIR "/tests/bushed_sedan/sedan.yaml", "duration=1.0",
+                      "output.plots=false", NULL};
+  frError err;
+  fr_error_clear(&err);
+  frStatus st = fr_run_scenario(FR_SOURCE_DIR "/scenarios/bump_bar_40kph.yaml", ov,
+                                FR_BINARY_DIR "/tests/bushed_sedan/out", NULL, NULL, &err);
+  if (st != FR_OK) printf("  %s\n", err.msg);
+  assert_int_equal(st, FR_OK);
 }
 
 /* A body-point function that lifts the front-left top mount by 1 mm (a flexible body would
@@ -145,6 +201,7 @@ static void test_body_point_hook(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_corner_hold_kinematics),
+      cmocka_unit_test(test_lca_bushings),
       cmocka_unit_test(test_body_point_hook),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
