@@ -53,13 +53,6 @@ function(fr_add_cli_test)
 endfunction()
 
 fr_add_test(test_base test_base.c)
-fr_add_test(test_modal_file test_modal_file.c)
-fr_add_test(test_punch test_punch.c)
-fr_add_test(test_bdf_props test_bdf_props.c)
-fr_add_test(test_sedan_body test_sedan_body.c)
-fr_add_test(test_fe_assemble test_fe_assemble.c)
-fr_add_test(test_modes_cb test_modes_cb.c)
-fr_add_test(test_frf test_frf.c)
 fr_add_test(test_beam_exact test_beam_exact.c)
 fr_add_test(test_beam_fe test_beam_fe.c)
 fr_add_test(test_beam_model test_beam_model.c)
@@ -82,17 +75,28 @@ fr_add_test(test_config test_config.c)
 target_link_libraries(test_config PRIVATE PkgConfig::JANSSON PkgConfig::FYAML)
 fr_add_test(test_bdf_lex test_bdf_lex.c)
 fr_add_test(test_modes_solve test_modes_solve.c)
+fr_add_test(test_fe_assemble test_fe_assemble.c)
+fr_add_test(test_modes_cb test_modes_cb.c)
+fr_add_test(test_frf test_frf.c)
+fr_add_test(test_modal_file test_modal_file.c)
+fr_add_test(test_punch test_punch.c)
+fr_add_test(test_bdf_props test_bdf_props.c)
+fr_add_test(test_sedan_body test_sedan_body.c)
 
 # The installed package (CMake config and pkg-config) serves an outside ODE program.
+set(FR_CONSUMER_FLAGS "")
+if(FLEXRIDE_SANITIZE)
+  set(FR_CONSUMER_FLAGS "-fsanitize=address,undefined")
+endif()
 add_test(NAME install_consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/check_install.sh
-          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} "${FR_CONSUMER_FLAGS}")
 
 # The rigid vehicle: roads, tires, force elements, corners, assembly, run.
 foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 road_csv
            tire_cam tire_point tire_model
            force_spring force_damper force_stop force_bushing force_arb
-           vehicle_load vehicle_build vehicle_step sim_run driver)
+           vehicle_load vehicle_build vehicle_step sim_run driver sim_output sim_world)
   fr_add_test(test_${_t} test_${_t}.c)
 endforeach()
 target_link_libraries(test_sim_run PRIVATE PkgConfig::JANSSON)
