@@ -1,0 +1,40 @@
+#!/bin/bash
+# CLI checks of flexride modes and flexride frf on the sedan body: outputs and their headers,
+# exit code 2 and no output for bad input and usage, --quiet silence.
+# usage: cli_body.sh SOURCE_DIR BINARY_DIR
+set -u
+src=$1 bin=$2
+fr=$bin/tools/flexride
+tmp=$bin/cli_body_tmp
+rm -rf "$tmp" && mkdir -p "$tmp"
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$fr" modes "$src/vehicles/sedan_body.bdf" --modes 12 --out "$tmp/m" > "$tmp/m.txt" || fail "modes run"
+head -1 "$tmp/m/modes.csv" | grep -qx 'mode,freq_hz,zeta,description' || fail "modes.csv header"
+[ "$(wc -l < "$tmp/m/modes.csv")" -eq 19 ] || fail "modes.csv rows"
+grep -q '^FBM 1$' "$tmp/m/body.fbm" || fail "body.fbm"
+grep -q '^nnode 8$' "$tmp/m/body.fbm" || fail "body.fbm default nodes (9001-9004, 9101-9104)"
+grep -q 'DATASET POLYDATA' "$tmp/m/modes.vtk" || fail "modes.vtk"
+grep -q 'torsion' "$tmp/m/modes.csv" || fail "a torsion mode"
+[ -z "$("$fr" modes "$src/vehicles/sedan_body.bdf" --modes 8 --quiet --out "$tmp/q")" ] || fail "--quiet prints"
+
+"$fr" modes "$src/vehicles/sedan_body.bdf" --method cb --modes 20 --out "$tmp/cb" > /dev/null || fail "cb run"
+grep -q '^method cb$' "$tmp/cb/body.fbm" || fail "cb modal file"
+
+# bad deck: exit 2, the location in the message, nothing written
+printf 'GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,oops\n' > "$tmp/bad.bdf"
+"$fr" modes "$tmp/bad.bdf" --out "$tmp/bad" 2> "$tmp/err.txt"; rc=$?
+[ $rc -eq 2 ] || fail "bad deck exit $rc"
+grep -q 'bad.bdf:2:15: GRID field 6 (X): expected a real number' "$tmp/err.txt" || fail "bad deck message: $(cat "$tmp/err.txt")"
+[ ! -e "$tmp/bad" ] || fail "output written for a bad deck"
+"$fr" modes "$src/vehicles/sedan_body.bdf" --method wrong --out "$tmp/u" 2> /dev/null; [ $? -eq 2 ] || fail "usage exit"
+"$fr" modes "$src/vehicles/sedan_body.bdf" --scale NOPE=2 --out "$tmp/u2" 2> "$tmp/err2.txt"; rc=$?
+[ $rc -eq 2 ] && grep -q "no \$GROUP named 'NOPE'" "$tmp/err2.txt" || fail "unknown group: $rc $(cat "$tmp/err2.txt")"
+
+"$fr" frf "$src/vehicles/sedan_body.bdf" --preset ipi --range 1:60 --step 2 --out "$tmp/f" > /dev/null || fail "frf run"
+head -1 "$tmp/f/frf.csv" | grep -q '^freq_hz\[Hz\],in9001z_out9001z_mag\[(m/s^2)/N\],in9001z_out9001z_phase\[deg\]' || fail "frf.csv header"
+[ "$(wc -l < "$tmp/f/frf.csv")" -eq 31 ] || fail "frf.csv rows"
+"$fr" frf "$src/vehicles/sedan_body.bdf" --input 9001:w --output 9101:z --out "$tmp/f2" 2> /dev/null; [ $? -eq 2 ] || fail "bad point exit"
+"$fr" frf "$src/vehicles/sedan_body.bdf" --input 7777:z --output 9101:z --out "$tmp/f3" 2> "$tmp/err3.txt"; rc=$?
+[ $rc -eq 2 ] && grep -q "node 7777" "$tmp/err3.txt" && [ ! -e "$tmp/f3" ] || fail "unknown node: $rc"
+echo "cli_body: all checks passed"
