@@ -85,6 +85,20 @@ fr_add_test(test_sedan_body test_sedan_body.c)
 # flexride modes / frf on the sedan body: outputs, exit codes, no output on bad input.
 add_test(NAME cli_body COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# Fuzz target of the NASTRAN bulk-data reader; the replay runs its corpus and the sedan body
+# deck under ctest; with FLEXRIDE_BUILD_FUZZERS (clang) also built for libFuzzer:
+#   build/tests/fuzz_bdf tests/fuzz/corpus_bdf
+add_executable(fuzz_bdf_replay fuzz/fuzz_bdf.c fuzz/replay_main.c)
+target_link_libraries(fuzz_bdf_replay PRIVATE flexbody)
+file(GLOB FR_BDF_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_bdf/*.bdf)
+add_test(NAME fuzz_bdf_replay COMMAND fuzz_bdf_replay ${FR_BDF_CORPUS}
+         ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.bdf)
+if(FLEXRIDE_BUILD_FUZZERS)
+  add_executable(fuzz_bdf fuzz/fuzz_bdf.c)
+  target_compile_options(fuzz_bdf PRIVATE -fsanitize=fuzzer,address)
+  target_link_options(fuzz_bdf PRIVATE -fsanitize=fuzzer,address)
+  target_link_libraries(fuzz_bdf PRIVATE flexbody)
+endif()
 
 # The installed package (CMake config and pkg-config) serves an outside ODE program.
 set(FR_CONSUMER_FLAGS "")
