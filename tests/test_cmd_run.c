@@ -73,7 +73,7 @@ static void test_divergence(void **state) {
   static char out[65536];
   assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT "div --set solver.dt=0.01 --set output.rate=100", out, sizeof out), 1);
   assert_non_null(strstr(out, "diverged at t ="));
-  assert_non_null(strstr(out, "FL"));
+  assert_non_null(strstr(out, "strut rod")); /* the lightest body on the stiffest element */
   assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT "wide --set solver.dt=0.002 --set output.rate=500 --set duration=1.0 --set output.plots=false", out, sizeof out), 0);
 }
 

@@ -1,0 +1,86 @@
+/* Tests of src/sim_output.c: channel names carry units; in free fall of the pitched
+ * skeleton every accelerometer reads gravity rotated into the chassis frame. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <stdio.h>
+#include <string.h>
+#include <math.h>
+
+#include "sim_internal.h"
+#include "vehicle_test.h"
+
+static void test_free_fall(void **state) {
+  (void)state;
+  frError err;
+  dInitODE2(0);
+  frVehicleModel *m = NULL;
+  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err), FR_OK);
+  dWorldID w = dWorldCreate();
+  dWorldSetGravity(w, 0, 0, -9.81);
+  frVehicle *v = NULL;
+  assert_int_equal(fr_vehicle_build(m, w, NULL, &v, &err), FR_OK);
+  frRoadFeatureSpec f;
+  memset(&f, 0, sizeof f);
+  f.ops = &fr_road_flat_ops;
+  f.p[0] = -10.0;
+  frRoad *road = NULL;
+  assert_int_equal(fr_road_build(&f, 1, 0.75, -10, 10, &road, &err), FR_OK);
+  frRecorder r;
+  assert_int_equal(fr_recorder_init(&r, v, 10, &err), FR_OK);
+  assert_string_equal(r.names[0], "time[s]");
+  assert_int_equal(r.ncol, 4 + 3 * 4 + 4 * 14);
+  int found = 0;
+  for (size_t c = 0; c < r.ncol; c++) {
+    assert_non_null(strchr(r.names[c], '['));
+    found += !strcmp(r.names[c], "driver_seat_az[m/s^2]") + !strcmp(r.names[c], "RR_tire_fz[N]");
+  }
+  assert_int_equal(found, 2);
+  /* the skeleton pitched by 0.1 rad falls with no force element acting: every point
+     accelerates with gravity, (0, 0, -g) rotated into the chassis frame */
+  double g_c[3] = {9.81 * sin(0.1), 0.0, -9.81 * cos(0.1)}; /* nose down: g has a forward part */
+  dMatrix3 R;
+  dRFromAxisAndAngle(R, 0, 1, 0, 0.1);
+  dBodyID bodies[13] = {v->chassis};
+  for (int c = 0; c < 4; c++)
+    bodies[1 + 3 * c] = v->c[c].lca, bodies[2 + 3 * c] = v->c[c].knuckle, bodies[3 + 3 * c] = v->c[c].rod;
+  for (int k = 0; k < 13; k++) { /* rotate the whole skeleton about the world origin */
+    const dReal *p = dBodyGetPosition(bodies[k]);
+    double q[3] = {R[0] * p[0] + R[1] * p[1] + R[2] * p[2], R[4] * p[0] + R[5] * p[1] + R[6] * p[2],
+                   R[8] * p[0] + R[9] * p[1] + R[10] * p[2]};
+    dBodySetPosition(bodies[k], q[0], q[1], q[2]);
+    dBodySetRotation(bodies[k], R);
+  }
+  for (int i = 0; i <= 20; i++) {
+    if (i % 2 == 0) fr_recorder_sample(&r, v, i * 2.5e-4, 0, 0, 0);
+    dWorldStep(w, 2.5e-4);
+  }
+  assert_true(r.nrow >= 5);
+  int checked = 0;
+  for (size_t i = 0; i < r.nrow; i++)
+    for (size_t c = 0; c < r.ncol; c++) {
+      const char *n = r.names[c];
+      for (int k = 0; k < 3; k++) {
+        char tag[8];
+        snprintf(tag, sizeof tag, "_a%c[", "xyz"[k]);
+        if (!strstr(n, tag)) continue;
+        fr_assert_near(r.data[i * r.ncol + c], g_c[k], 1e-9);
+        checked++;
+      }
+      if (strstr(n, "tire_fz")) fr_assert_near(r.data[i * r.ncol + c], 0.0, 0.0);
+    }
+  assert_int_equal(checked, (int)r.nrow * 3 * (4 + 8));
+  fr_recorder_free(&r);
+  fr_road_free(road);
+  fr_vehicle_destroy(v);
+  dWorldDestroy(w);
+  fr_vehicle_model_free(m);
+  dCloseODE();
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_free_fall)};
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
