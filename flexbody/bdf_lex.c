@@ -227,7 +227,7 @@ static fbStatus fb_comment(fbBdfParse *p, const char *s, const char *file, int l
   if (gi < 0) {
     if (!fb_bdf_grow((void **)&d->groups, &p->cap_group, d->ngroup, sizeof *d->groups, err))
       return err->status;
-    snprintf(d->groups[d->ngroup].name, sizeof d->groups[0].name, "%s", w2);
+    snprintf(d->groups[d->ngroup].name, sizeof d->groups[0].name, "%.63s", w2);
     gi = (long)d->ngroup++;
   }
   p->group = (int)gi;

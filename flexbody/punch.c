@@ -126,6 +126,8 @@ static fbStatus fb_pch_parse(FILE *fp, const char *path, fbPch *p, fbError *err)
   if (expect_cont) return fb_error_set(err, FB_ERR_INPUT, "%s:%d: file ends before the -CONT- "
                                        "line", path, line + 1);
   if (p->nmode == 0) return fb_error_set(err, FB_ERR_INPUT, "%s: no $EIGENVALUE found", path);
+  if (p->nnode == 0)
+    return fb_error_set(err, FB_ERR_INPUT, "%s:%d: no eigenvector grid lines", path, line + 1);
   if (k != p->nnode)
     return fb_error_set(err, FB_ERR_INPUT, "%s:%d: file ends in mode %zu after %zu of %zu "
                         "grids", path, line + 1, p->nmode, k, p->nnode);

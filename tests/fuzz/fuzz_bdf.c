@@ -13,8 +13,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 static void check(fbStatus s, const fbError *err) {
   if (s == FB_OK || s == FB_ERR_NOMEM) return;
-  if (s == FB_ERR_INPUT && (!strncmp(err->msg, "fuzz.bdf", 8) || strstr(err->msg, "INCLUDE")))
-    return;
+  int input = s == FB_ERR_INPUT || s == FB_ERR_IO; /* a missing INCLUDE is an IO error */
+  if (input && (!strncmp(err->msg, "fuzz.bdf", 8) || strstr(err->msg, "INCLUDE"))) return;
   if (s == FB_ERR_INPUT && (strstr(err->msg, "stiffness scaling") || strstr(err->msg, "no GRID") ||
                             strstr(err->msg, "no free DOF") || strstr(err->msg, "component")))
     return;
