@@ -14,7 +14,8 @@ static dBodyID fr_make_body(dWorldID w, const frBodyModel *b, const double off[3
   dBodyID id = dBodyCreate(w);
   dMass m;
   dMassSetZero(&m);
-  dMassSetParameters(&m, b->mass, 0, 0, 0, b->inertia[0], b->inertia[1], b->inertia[2], 0, 0, 0);
+  dMassSetParameters(&m, b->mass, 0, 0, 0, b->inertia[0], b->inertia[1], b->inertia[2],
+                     b->products[0], b->products[1], b->products[2]);
   dBodySetMass(id, &m);
   dBodySetPosition(id, b->cg[0] + off[0], b->cg[1] + off[1], b->cg[2] + off[2]);
   return id;

@@ -195,7 +195,8 @@ const frCornerOps *fr_corner_ops_find(const char *name);
 
 typedef struct frBodyModel {
   double mass;    /* [kg] */
-  double inertia[3]; /* principal moments about the CG along vehicle axes [kg m^2] */
+  double inertia[3]; /* moments about the CG along vehicle axes [kg m^2] */
+  double products[3]; /* off-diagonal inertia entries Ixy Ixz Iyz [kg m^2] (chassis) */
   double cg[3];   /* centre of mass, vehicle frame [m] */
 } frBodyModel;
 

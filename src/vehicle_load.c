@@ -115,3 +115,24 @@ double fr_vehicle_model_mass(const frVehicleModel *m) {
   }
   return s;
 }
+
+frStatus fr_vehicle_model_set_chassis(frVehicleModel *m, double mass, const double cg[3],
+                                      const double inertia[6], frError *err) {
+  const double *I = inertia;
+  /* positive definite: leading principal minors of [[Ixx Ixy Ixz] [Ixy Iyy Iyz] [Ixz Iyz Izz]] */
+  double m1 = I[0], m2 = I[0] * I[1] - I[3] * I[3];
+  double m3 = I[0] * (I[1] * I[2] - I[5] * I[5]) - I[3] * (I[3] * I[2] - I[5] * I[4]) +
+              I[4] * (I[3] * I[5] - I[1] * I[4]);
+  if (!(mass > 0.0) || !(m1 > 0.0) || !(m2 > 0.0) || !(m3 > 0.0))
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "chassis mass properties: expected mass > 0 and a positive definite "
+                        "inertia, found mass %g kg, inertia [%g %g %g %g %g %g] kg m^2",
+                        mass, I[0], I[1], I[2], I[3], I[4], I[5]);
+  m->chassis.mass = mass;
+  for (int k = 0; k < 3; k++) {
+    m->chassis.cg[k] = cg[k];
+    m->chassis.inertia[k] = I[k];
+    m->chassis.products[k] = I[3 + k];
+  }
+  return FR_OK;
+}

@@ -131,6 +131,35 @@ static void test_unassemblable(void **state) {
   fr_expect_error(p, NULL, "hardpoints.tierod_outer", "corner FL", "tie rod");
 }
 
+static void test_set_chassis(void **state) {
+  (void)state;
+  frVehicleModel *m = NULL;
+  frError err;
+  assert_int_equal(fr_vehicle_model_load(SEDAN, NULL, &m, &err), FR_OK);
+  double cg[3] = {-1.4, 0.0, 0.5}, I[6] = {600, 2500, 2800, 0, 30, 0};
+  double before = fr_vehicle_model_mass(m);
+  assert_int_equal(fr_vehicle_model_set_chassis(m, 1500.0, cg, I, &err), FR_OK);
+  fr_assert_near(fr_vehicle_model_mass(m) - before, 1500.0 - 1442.1, 1e-9);
+  fr_assert_near(m->chassis.products[1], 30.0, 0);
+  double bad[6] = {600, 2500, 2800, 0, 3000, 0}; /* Ixz too large: not positive definite */
+  assert_int_equal(fr_vehicle_model_set_chassis(m, 1500.0, cg, bad, &err), FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "positive definite"));
+  /* ODE takes the products of inertia */
+  dInitODE2(0);
+  dWorldID w = dWorldCreate();
+  frVehicle *v = NULL;
+  assert_int_equal(fr_vehicle_build(m, w, NULL, &v, &err), FR_OK);
+  dMass dm;
+  dBodyGetMass(fr_vehicle_chassis(v), &dm);
+  fr_assert_near(dm.mass, 1500.0, 0);
+  fr_assert_near(dm.I[2], 30.0, 1e-12); /* row 0, column 2: Ixz */
+  fr_assert_near(dBodyGetPosition(fr_vehicle_chassis(v))[0], -1.4, 1e-15);
+  fr_vehicle_destroy(v);
+  dWorldDestroy(w);
+  dCloseODE();
+  fr_vehicle_model_free(m);
+}
+
 static void test_unknown_key(void **state) {
   (void)state;
   const char *ov[] = {"chassis.mas=5", NULL};
@@ -144,6 +173,7 @@ int main(void) {
       cmocka_unit_test(test_missing_hard_point),
       cmocka_unit_test(test_unassemblable),
       cmocka_unit_test(test_unknown_key),
+      cmocka_unit_test(test_set_chassis),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -39,6 +39,12 @@ typedef struct frVehicleModel frVehicleModel;
 frStatus fr_vehicle_model_load(const char *path, const char *const *overrides,
                                frVehicleModel **out, frError *err);
 void fr_vehicle_model_free(frVehicleModel *m);
+/* Replace the chassis mass properties before building (e.g. those of a body FE model, so
+ * rigid and flexible runs share them): mass [kg], centre of mass in the vehicle frame [m],
+ * inertia matrix about it, diagonal Ixx Iyy Izz then off-diagonal entries Ixy Ixz Iyz
+ * [kg m^2]. FR_ERR_INPUT if not positive definite. */
+frStatus fr_vehicle_model_set_chassis(frVehicleModel *m, double mass, const double cg[3],
+                                      const double inertia[6], frError *err);
 /* Total mass of all bodies [kg]. */
 double fr_vehicle_model_mass(const frVehicleModel *m);
 /* Corner names "FL" "FR" "RL" "RR". */
