@@ -58,72 +58,75 @@ static double fb_rect_J(double h, double b) {
   return a * c * c * c * (1.0 / 3.0 - 0.21 * r * (1.0 - r * r * r * r / 12.0));
 }
 
-static int fb_thin_walled(const char *type, const double *d, fbSection *s, const char **why) {
-  fbRect r[4];
-  int n;
-  if (!strcasecmp(type, "BOX")) { /* DIM1 width (z), DIM2 height (y), DIM3 t top/bottom, DIM4 t sides */
-    double b = d[0], h = d[1], t1 = d[2], t2 = d[3];
-    if (2 * t1 >= h || 2 * t2 >= b) return *why = "BOX walls thicker than the box", 0;
-    r[0] = (fbRect){h / 2 - t1 / 2, 0, t1, b};
-    r[1] = (fbRect){-(h / 2 - t1 / 2), 0, t1, b};
-    r[2] = (fbRect){0, b / 2 - t2 / 2, h - 2 * t1, t2};
-    r[3] = (fbRect){0, -(b / 2 - t2 / 2), h - 2 * t1, t2};
-    fb_rects(r, 4, s);
-    double Am = (b - t2) * (h - t1), ds = 2 * (b - t2) / t1 + 2 * (h - t1) / t2;
-    s->J = 4 * Am * Am / ds; /* Bredt */
-    s->K1 = 2 * t2 * (h - 2 * t1) / s->A;
-    s->K2 = 2 * t1 * b / s->A;
-    return 1;
-  }
-  if (!strcasecmp(type, "I")) { /* DIM1 height, DIM2/3 bottom/top width, DIM4 web, DIM5/6 flanges */
-    double h = d[0], bb = d[1], bt = d[2], tw = d[3], tb = d[4], tt = d[5], hw = h - tb - tt;
-    if (hw <= 0) return *why = "I flanges thicker than the height", 0;
-    r[0] = (fbRect){-h / 2 + tb / 2, 0, tb, bb};
-    r[1] = (fbRect){h / 2 - tt / 2, 0, tt, bt};
-    r[2] = (fbRect){(tb - tt) / 2, 0, hw, tw};
-    fb_rects(r, 3, s);
-    s->J = (bb * tb * tb * tb + bt * tt * tt * tt + hw * tw * tw * tw) / 3.0;
-    s->K1 = hw * tw / s->A;
-    s->K2 = (bb * tb + bt * tt) / s->A;
-    return 1;
-  }
+/* BOX: DIM1 width (z), DIM2 height (y), DIM3 top/bottom wall, DIM4 side wall thickness. */
+static int fb_box(const double *d, fbSection *s, const char **why) {
   double b = d[0], h = d[1], t1 = d[2], t2 = d[3];
-  if (!strcasecmp(type, "CHAN")) { /* DIM1 width, DIM2 height, DIM3 web t, DIM4 flange t */
-    double tw = t1, tf = t2;
-    if (tw >= b || 2 * tf >= h) return *why = "CHAN walls thicker than the section", 0;
-    r[0] = (fbRect){0, -b / 2 + tw / 2, h, tw};
-    r[1] = (fbRect){h / 2 - tf / 2, tw / 2, tf, b - tw};
-    r[2] = (fbRect){-(h / 2 - tf / 2), tw / 2, tf, b - tw};
-    n = 3;
-    fb_rects(r, n, s);
-    s->J = (h * tw * tw * tw + 2 * (b - tw) * tf * tf * tf) / 3.0;
-    s->K1 = h * tw / s->A;
-    s->K2 = 2 * (b - tw) * tf / s->A;
-    return 1;
-  }
-  if (!strcasecmp(type, "T")) { /* DIM1 flange width, DIM2 height, DIM3 flange t, DIM4 web t */
-    double tf = t1, tw = t2;
-    if (tf >= h || tw >= b) return *why = "T walls thicker than the section", 0;
-    r[0] = (fbRect){h / 2 - tf / 2, 0, tf, b};
-    r[1] = (fbRect){-tf / 2, 0, h - tf, tw};
+  if (2 * t1 >= h || 2 * t2 >= b) return *why = "BOX walls thicker than the box", 0;
+  fbRect r[4] = {{h / 2 - t1 / 2, 0, t1, b},
+                 {-(h / 2 - t1 / 2), 0, t1, b},
+                 {0, b / 2 - t2 / 2, h - 2 * t1, t2},
+                 {0, -(b / 2 - t2 / 2), h - 2 * t1, t2}};
+  fb_rects(r, 4, s);
+  double Am = (b - t2) * (h - t1), ds = 2 * (b - t2) / t1 + 2 * (h - t1) / t2;
+  s->J = 4 * Am * Am / ds; /* Bredt */
+  s->K1 = 2 * t2 * (h - 2 * t1) / s->A;
+  s->K2 = 2 * t1 * b / s->A;
+  return 1;
+}
+
+/* I: DIM1 height, DIM2/DIM3 bottom/top flange width, DIM4 web, DIM5/DIM6 flange thickness. */
+static int fb_ibeam(const double *d, fbSection *s, const char **why) {
+  double h = d[0], bb = d[1], bt = d[2], tw = d[3], tb = d[4], tt = d[5], hw = h - tb - tt;
+  if (hw <= 0) return *why = "I flanges thicker than the height", 0;
+  fbRect r[3] = {{-h / 2 + tb / 2, 0, tb, bb}, {h / 2 - tt / 2, 0, tt, bt}, {(tb - tt) / 2, 0, hw, tw}};
+  fb_rects(r, 3, s);
+  s->J = (bb * tb * tb * tb + bt * tt * tt * tt + hw * tw * tw * tw) / 3.0;
+  s->K1 = hw * tw / s->A;
+  s->K2 = (bb * tb + bt * tt) / s->A;
+  return 1;
+}
+
+/* Open sections of two legs or a web and flanges: CHAN (DIM1 width, DIM2 height, DIM3 web,
+ * DIM4 flange thickness), T (DIM1 flange width, DIM2 height, DIM3 flange, DIM4 web
+ * thickness), L (DIM1 width, DIM2 height, DIM3 horizontal, DIM4 vertical leg thickness). */
+static int fb_open_section(const char *type, const double *d, fbSection *s, const char **why) {
+  double b = d[0], h = d[1], t1 = d[2], t2 = d[3];
+  fbRect r[3];
+  double web, flange; /* wall areas parallel to y and to z */
+  if (!strcasecmp(type, "CHAN")) {
+    if (t1 >= b || 2 * t2 >= h) return *why = "CHAN walls thicker than the section", 0;
+    r[0] = (fbRect){0, -b / 2 + t1 / 2, h, t1};
+    r[1] = (fbRect){h / 2 - t2 / 2, t1 / 2, t2, b - t1};
+    r[2] = (fbRect){-(h / 2 - t2 / 2), t1 / 2, t2, b - t1};
+    fb_rects(r, 3, s);
+    s->J = (h * t1 * t1 * t1 + 2 * (b - t1) * t2 * t2 * t2) / 3.0;
+    web = h * t1, flange = 2 * (b - t1) * t2;
+  } else if (!strcasecmp(type, "T")) {
+    if (t1 >= h || t2 >= b) return *why = "T walls thicker than the section", 0;
+    r[0] = (fbRect){h / 2 - t1 / 2, 0, t1, b};
+    r[1] = (fbRect){-t1 / 2, 0, h - t1, t2};
     fb_rects(r, 2, s);
-    s->J = (b * tf * tf * tf + (h - tf) * tw * tw * tw) / 3.0;
-    s->K1 = (h - tf) * tw / s->A;
-    s->K2 = b * tf / s->A;
-    return 1;
-  }
-  if (!strcasecmp(type, "L")) { /* DIM1 width, DIM2 height, DIM3 horizontal t, DIM4 vertical t */
+    s->J = (b * t1 * t1 * t1 + (h - t1) * t2 * t2 * t2) / 3.0;
+    web = (h - t1) * t2, flange = b * t1;
+  } else if (!strcasecmp(type, "L")) {
     if (t1 >= h || t2 >= b) return *why = "L legs thicker than the section", 0;
     r[0] = (fbRect){-h / 2 + t1 / 2, 0, t1, b};
     r[1] = (fbRect){t1 / 2, -b / 2 + t2 / 2, h - t1, t2};
     fb_rects(r, 2, s);
     s->J = (b * t1 * t1 * t1 + (h - t1) * t2 * t2 * t2) / 3.0;
-    s->K1 = (h - t1) * t2 / s->A;
-    s->K2 = b * t1 / s->A;
-    return 1;
+    web = (h - t1) * t2, flange = b * t1;
+  } else {
+    return *why = "unknown section type", 0;
   }
-  *why = "unknown section type";
-  return 0;
+  s->K1 = web / s->A;
+  s->K2 = flange / s->A;
+  return 1;
+}
+
+static int fb_thin_walled(const char *type, const double *d, fbSection *s, const char **why) {
+  if (!strcasecmp(type, "BOX")) return fb_box(d, s, why);
+  if (!strcasecmp(type, "I")) return fb_ibeam(d, s, why);
+  return fb_open_section(type, d, s, why);
 }
 
 int fb_section_props(const char *type, const double *d, int ndim, fbSection *s,

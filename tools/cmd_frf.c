@@ -16,7 +16,7 @@
 static const char fr_frf_help[] =
     "BODY.bdf --out DIR (--input NODE:DIR --output NODE:DIR[,NODE:DIR...] | --preset ipi|tpi)\n"
     "         [--range F0:F1] [--step DF] [--modes N] [--method free|cb] [--direct]\n"
-    "         [--convergence] [--scale GROUP=FACTOR]...\n\n"
+    "         [--convergence] [--residual] [--scale GROUP=FACTOR]...\n\n"
     "Inertance (m/s^2)/N of the free-free body from its modal model (rigid-body mass line\n"
     "included), DIR one of x y z rx ry rz. --preset ipi: input point inertance at the strut\n"
     "mounts 9001-9004 (z); tpi: transfer from each mount (z) to the seat tracks 9101, 9102,\n"
@@ -24,7 +24,8 @@ static const char fr_frf_help[] =
     "(default 1 Hz). --modes N elastic modes (free, default 40) or fixed-interface modes (cb,\n"
     "default 40). --direct adds the direct FE solve (K - w^2 M + i w C), C = M Phi diag(2 zeta\n"
     "w) Phi' M over all modes, and its error. --convergence prints the input-point error of\n"
-    "free modes and of Craig-Bampton against the direct solve for several N. Writes\n"
+    "free modes and of Craig-Bampton against the direct solve for several N. --residual adds\n"
+    "the residual flexibility of the dropped free modes (static correction). Writes\n"
     "DIR/frf.csv (freq_hz and per pair mag, phase_deg, re, im), DIR/frf.png, and with\n"
     "--convergence DIR/convergence.csv.\n";
 
@@ -104,8 +105,9 @@ static int fr_frf_args(int argc, char **argv, frFrfCli *r) {
     int used = fr_body_cli_option("frf", argc, argv, &i, &r->body);
     if (used < 0) return 2;
     if (used || !strcmp(o, "--quiet") || !strcmp(o, "-q")) continue;
-    if (!strcmp(o, "--direct") || !strcmp(o, "--convergence")) {
+    if (!strcmp(o, "--direct") || !strcmp(o, "--convergence") || !strcmp(o, "--residual")) {
       if (!strcmp(o, "--direct")) r->direct = 1;
+      else if (!strcmp(o, "--residual")) r->residual = 1;
       else r->convergence = 1;
       continue;
     }
@@ -122,6 +124,8 @@ static int fr_frf_args(int argc, char **argv, frFrfCli *r) {
   if (!r->outdir || !r->outdir[0]) return fr_cli_usage("frf", "expected --out DIR");
   if (r->npair == 0) return fr_cli_usage("frf", "expected --input and --output, or --preset");
   if (r->body.constrained) return fr_cli_usage("frf", "--constrained: the FRF is of the free body");
+  if (r->residual && r->cb)
+    return fr_cli_usage("frf", "--residual corrects free modes; Craig-Bampton has its own");
   return -1;
 }
 
@@ -155,6 +159,11 @@ frStatus fr_frf_eval(const frFrfCli *r, const fbModal *m, const fbFrfDirect *d, 
   for (size_t p = 0; p < r->npair && st == FR_OK; p++) {
     fbStatus s = m ? fb_frf_modal(m, r->in[p], &r->out[p], 1, r->f, r->nf, 1, 0, tr, ti, &fe_err)
                    : fb_frf_direct(d, r->in[p], &r->out[p], 1, r->f, r->nf, tr, ti, &fe_err);
+    double res = 0; /* residual flexibility of the dropped modes: -w^2 res */
+    if (s == FB_OK && m && r->residual && !strcmp(m->method, "free"))
+      s = fb_frf_residual(r->fe, m, r->in[p], &r->out[p], 1, &res, &fe_err);
+    for (size_t k = 0; s == FB_OK && k < r->nf; k++)
+      tr[k] -= pow(6.28318530717958647692 * r->f[k], 2) * res;
     if (s != FB_OK) st = fr_error_from_fb(err, &fe_err);
     for (size_t k = 0; st == FR_OK && k < r->nf; k++) {
       re[k * r->npair + p] = tr[k];
@@ -182,6 +191,7 @@ static int fr_frf_main(int argc, char **argv, const frCli *cli) {
   r.f = malloc(r.nf * sizeof *r.f);
   if (st == FR_OK && !r.f) st = fr_error_set(&err, FR_ERR_NOMEM, "frf: out of memory");
   for (size_t k = 0; st == FR_OK && k < r.nf; k++) r.f[k] = r.f0 + r.df * (double)k;
+  r.fe = fe;
   if (st == FR_OK) st = fr_frf_run(&r, cli, fe, &err);
   free(r.f);
   fb_fe_free(fe);
