@@ -2,7 +2,8 @@
  * over the effective road of the contact model (tire_cam.c, tire_point.c), normal to the
  * effective road plane so an obstacle's slope gives a horizontal force; longitudinal and
  * lateral forces from contact deflections with first-order relaxation (du/dt + |Vx| u / sigma
- * = -V_s, integrated exactly over a step), friction-limited; rolling resistance. */
+ * = -V_s, integrated exactly over a step) through the carcass spring C/sigma and an optional
+ * carcass damper, friction-limited; rolling resistance. */
 #include <math.h>
 #include <string.h>
 
@@ -53,7 +54,9 @@ static void fr_tire_slip(const frTireParams *p, double fz, double vx, double vsx
   double gx = ax * h > 1e-9 ? (1.0 - ex) / ax : h, gy = ay * h > 1e-9 ? (1.0 - ey) / ay : h;
   s->ux = s->ux * ex - vsx * gx;
   s->uy = s->uy * ey - vsy * gy;
-  double lx = p->c_kappa * s->ux / p->sigma_x, ly = p->c_alpha * s->uy / p->sigma_y;
+  /* carcass spring C/sigma and damper c in parallel, on the deflection and its rate */
+  double lx = p->c_kappa * s->ux / p->sigma_x + p->c_x * (-vsx - ax * s->ux);
+  double ly = p->c_alpha * s->uy / p->sigma_y + p->c_y * (-vsy - ay * s->uy);
   double mag = hypot(lx, ly), lim = p->mu * fz;
   double scale = mag > 1e-12 ? lim * tanh(mag / lim) / mag : 1.0;
   *fx = lx * scale;
@@ -100,7 +103,7 @@ frStatus fr_tire_read(frCfg m, frTireParams *p, frError *err) {
   p->kz = 150.0, p->width = 0.205, p->fz_nom = 4000.0, p->q_ra1 = 0.6715, p->q_ra2 = 0.7308;
   p->ellips_shift = 0.8328, p->ellips_length = 1.4634, p->ellips_height = 0.9551;
   p->ellips_order = 1.5257, p->c_kappa = 1.0e5, p->c_alpha = 8.0e4, p->sigma_x = 0.15;
-  p->sigma_y = 0.4, p->mu = 1.0, p->f_rr = 0.01;
+  p->sigma_y = 0.4, p->mu = 1.0, p->f_rr = 0.01, p->c_x = 0.0, p->c_y = 0.0;
   struct { const char *key; double *v; frBound b; frNeed need; } keys[] = {
       {"r0", &p->r0, FR_BOUND_POS, FR_REQUIRED},
       {"vertical_stiffness", &p->cz, FR_BOUND_POS, FR_REQUIRED},
@@ -117,6 +120,8 @@ frStatus fr_tire_read(frCfg m, frTireParams *p, frError *err) {
       {"cornering_stiffness", &p->c_alpha, FR_BOUND_POS, FR_OPTIONAL},
       {"relaxation_long", &p->sigma_x, FR_BOUND_POS, FR_OPTIONAL},
       {"relaxation_lat", &p->sigma_y, FR_BOUND_POS, FR_OPTIONAL},
+      {"carcass_damping_long", &p->c_x, FR_BOUND_NONNEG, FR_OPTIONAL},
+      {"carcass_damping_lat", &p->c_y, FR_BOUND_NONNEG, FR_OPTIONAL},
       {"friction", &p->mu, FR_BOUND_POS, FR_OPTIONAL},
       {"rolling_resistance", &p->f_rr, FR_BOUND_NONNEG, FR_OPTIONAL},
   };

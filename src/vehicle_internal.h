@@ -145,6 +145,7 @@ struct frTireParams {
   double c_alpha;  /* cornering stiffness [N/rad] */
   double sigma_x;  /* longitudinal relaxation length [m] */
   double sigma_y;  /* lateral relaxation length [m] */
+  double c_x, c_y; /* carcass damping, longitudinal and lateral [N s/m] */
   double mu;       /* friction coefficient [-] */
   double f_rr;     /* rolling resistance coefficient [-] */
 };

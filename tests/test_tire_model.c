@@ -85,6 +85,23 @@ static void test_rolling_and_friction(void **state) {
   assert_true(o.fx < -0.99 * p.mu * o.fz);
 }
 
+static void test_carcass_damping(void **state) {
+  (void)state;
+  frTireParams p = fr_params();
+  p.c_x = 800.0, p.f_rr = 0.0;
+  /* at standstill the contact is a spring C/sigma and the damper in parallel: a constant
+     slip velocity V_s gives F = -(C/sigma) V_s t - c V_s */
+  double vs = 1e-3, h = 1e-4;
+  frTireState s = {0, 0};
+  frTireOut o;
+  memset(&o, 0, sizeof o);
+  frTireIn in = fr_in(0.29, 0, 0, -vs / 0.29); /* wheel turning backwards: the patch slides forward */
+  int n = 1000;
+  for (int i = 0; i < n; i++) fr_tire_force(&p, &in, h, &s, &o);
+  double t = n * h, k = p.c_kappa / p.sigma_x, lin = -k * vs * t - p.c_x * vs, mfz = p.mu * o.fz;
+  fr_assert_near(o.fx, mfz * tanh(lin / mfz), 1e-9 * mfz);
+}
+
 static void test_contact_length(void **state) {
   (void)state;
   frTireParams p = fr_params();
@@ -98,6 +115,7 @@ int main(void) {
       cmocka_unit_test(test_static_and_slope),
       cmocka_unit_test(test_lateral_relaxation),
       cmocka_unit_test(test_rolling_and_friction),
+      cmocka_unit_test(test_carcass_damping),
       cmocka_unit_test(test_contact_length),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -56,5 +56,7 @@ tire:
   cornering_stiffness: 80000     # N/rad
   relaxation_long: 0.15          # m
   relaxation_lat: 0.40           # m
+  carcass_damping_long: 1000     # N s/m, about 20 % of critical for the wheel spin on the carcass
+  carcass_damping_lat: 600       # N s/m, about 10 % of critical laterally
   friction: 1.0
   rolling_resistance: 0.010

@@ -41,3 +41,5 @@ tire:
   r0: 0.3186
   vertical_stiffness: 357900
   vertical_damping: 150
+  carcass_damping_long: 1000     # N s/m
+  carcass_damping_lat: 600       # N s/m
