@@ -71,6 +71,20 @@ void fb_modal_describe(const fbModal *m, size_t mode, char *buf, size_t size) {
     sym_v += pow(v - vr, 2) / 2, anti_v += pow(v + vr, 2) / 2;
     sym_w += pow(w + wr, 2) / 2, anti_w += pow(w - wr, 2) / 2;
   }
+  /* a mode of rotations only (e.g. a straight beam's torsion): compare with the rotations
+   * times the body's size squared */
+  double rx = 0, ryz = 0, lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (size_t k = 0; k < n; k++) {
+    rx += pow(fb_modal_phi(m, mode, k, 3), 2);
+    ryz += pow(fb_modal_phi(m, mode, k, 4), 2) + pow(fb_modal_phi(m, mode, k, 5), 2);
+    for (int d = 0; d < 3; d++)
+      lo[d] = fmin(lo[d], m->xyz[3 * k + d]), hi[d] = fmax(hi[d], m->xyz[3 * k + d]);
+  }
+  double L2 = pow(hi[0] - lo[0], 2) + pow(hi[1] - lo[1], 2) + pow(hi[2] - lo[2], 2);
+  if (tot < 1e-3 * (rx + ryz) * L2) {
+    snprintf(buf, size, rx >= ryz ? "torsion" : "rotation");
+    return;
+  }
   double sym = sym_u + sym_v + sym_w, anti = anti_u + anti_v + anti_w;
   if (anti > sym) {
     snprintf(buf, size, anti_w >= anti_v ? "torsion" : "lateral bending");

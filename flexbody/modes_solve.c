@@ -131,7 +131,7 @@ static void fb_ortho(const fbFeModel *fe, const double *X, size_t m, const doubl
         }
         rc = fmax(rc, fabs(s));
       }
-    out->rigid_coupling = rc;
+    out->rigid_coupling = out->nrigid ? rc : NAN; /* meaningless for a constrained model */
   }
   free(T);
   free(G);

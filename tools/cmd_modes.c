@@ -15,7 +15,8 @@ static const char fr_modes_help[] =
     "         [--nodes ID,ID,... | --all-nodes] [--scale GROUP=FACTOR]... [--constrained]\n\n"
     "Normal modes of a flexible body from a NASTRAN bulk-data deck. Free-free by default: the\n"
     "six rigid-body modes are found (an error if not six) and listed first. --modes N: elastic\n"
-    "modes (free, default 20) or fixed-interface modes (cb, default 40). --method cb:\n"
+    "modes (free; default the EIGRL ND that METHOD selects, else 20) or fixed-interface\n"
+    "modes (cb, default 40). --method cb:\n"
     "Craig-Bampton with the interface nodes (default 9001-9004, the strut mounts), all\n"
     "reduced-model modes kept. --scale multiplies E and G of the beams of a $GROUP (e.g.\n"
     "STRUT_FL=1.5). --constrained applies the deck's SPC set (no rigid modes expected).\n"
@@ -202,7 +203,6 @@ static int fr_modes_main(int argc, char **argv, const frCli *cli) {
   memset(&r, 0, sizeof r);
   int rc = fr_modes_args(argc, argv, &r);
   if (rc >= 0) return rc;
-  if (!r.nmodes) r.nmodes = r.cb ? 40 : 20;
   frError err;
   fr_error_clear(&err);
   fbBdfDeck *deck = NULL;
@@ -212,6 +212,10 @@ static int fr_modes_main(int argc, char **argv, const frCli *cli) {
   frProgress pg;
   fr_progress_start(&pg, cli, "modes");
   frStatus st = fr_body_cli_load(&r.body, &deck, &fe, &err);
+  for (size_t k = 0; st == FR_OK && !r.nmodes && !r.cb && k < deck->neigrl; k++)
+    if (deck->eigrls[k].sid == deck->case_method && deck->eigrls[k].nd > 0)
+      r.nmodes = (size_t)deck->eigrls[k].nd; /* the case control's METHOD = EIGRL ND */
+  if (!r.nmodes) r.nmodes = r.cb ? 40 : 20;
   fr_progress_update(&pg, 0.2);
   if (st == FR_OK) st = fr_modes_solve(&r, fe, &m, &cutoff, &err);
   fr_progress_update(&pg, 0.8);
