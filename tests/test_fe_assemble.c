@@ -186,6 +186,57 @@ static void test_autospc_and_scaling(void **state) {
   fb_fe_free(b);
 }
 
+/* Largest relative difference of two models' K and M (same DOF count). */
+static double km_diff(const fbFeModel *a, const fbFeModel *b) {
+  assert_int_equal(a->n, b->n);
+  double kmax = 0, mmax = 0, d = 0;
+  for (size_t i = 0; i < a->n * a->n; i++) kmax = fmax(kmax, fabs(a->K[i])), mmax = fmax(mmax, fabs(a->M[i]));
+  for (size_t i = 0; i < a->n * a->n; i++)
+    d = fmax(d, fmax(fabs(a->K[i] - b->K[i]) / kmax, fabs(a->M[i] - b->M[i]) / mmax));
+  return d;
+}
+
+/* Offsets against RBE2 legs, G0 against the same vector, CELAS1 + PELAS against CELAS2, WTMASS,
+ * and I12 against the principal section turned by the orientation vector. */
+static void test_equivalent_decks(void **state) {
+  (void)state;
+  const char *head = "PARAM,COUPMASS,1\nMAT1,1,2.0E11,,0.3,7800.\nPBAR,1,1,1.0E-3,2.0E-7,5.0E-7,3.0E-7\n"
+                     "GRID,1,,0.,0.,0.\nGRID,2,,2.,0.5,0.\nCELAS2,9,1.0E4,1,3\n";
+  char a[2048], b[4096];
+  snprintf(a, sizeof a, "%sCBAR,1,1,1,2,0.,0.,1.,\n,,,0.1,0.,0.2,0.,0.1,0.3\n", head);
+  snprintf(b, sizeof b, "%sGRID,11,,0.1,0.,0.2\nGRID,12,,2.,0.6,0.3\nCBAR,1,1,11,12,0.,0.,1.\n"
+           "RBE2,2,1,123456,11\nRBE2,3,2,123456,12\n", head);
+  fbFeModel *fa = build(a, NULL), *fb = build(b, NULL);
+  assert_true(km_diff(fa, fb) < 1e-12);
+  fb_fe_free(fa), fb_fe_free(fb);
+  snprintf(a, sizeof a, "%sGRID,3,,1.,2.,5.\nCBAR,1,1,1,2,3\nCONM2,4,3,,1.0\nCELAS2,5,1.0,3,1\n"
+           "CELAS2,6,1.0,3,2\nCELAS2,7,1.0,3,3\n", head);
+  snprintf(b, sizeof b, "%sGRID,3,,1.,2.,5.\nCBAR,1,1,1,2,1.,2.,5.\nCONM2,4,3,,1.0\n"
+           "CELAS1,5,55,3,1\nPELAS,55,1.0\nCELAS1,6,55,3,2\nCELAS1,7,55,3,3\n", head);
+  fa = build(a, NULL), fb = build(b, NULL);
+  assert_true(km_diff(fa, fb) < 1e-12);
+  fb_fe_free(fb);
+  snprintf(b, sizeof b, "PARAM,WTMASS,0.5\n%s", a);
+  fb = build(b, NULL);
+  for (size_t i = 0; i < fa->n * fa->n; i++) {
+    assert_true(fb->M[i] == 0.5 * fa->M[i]);
+    assert_true(fb->K[i] == fa->K[i]);
+  }
+  assert_true(fabs(fb->mass.mass - 0.5 * fa->mass.mass) < 1e-12 * fa->mass.mass);
+  fb_fe_free(fa), fb_fe_free(fb);
+  /* I1 = 4e-7, I2 = 2e-7, I12 = 1e-7: principal 4.414e-7, 1.586e-7 at 22.5 degrees */
+  const double c = cos(0.5 * atan2(2e-7, 2e-7)), sn = sin(0.5 * atan2(2e-7, 2e-7));
+  const double r = sqrt(0.25 * 4e-14 + 1e-14), Ia = 3e-7 + r, Ib = 3e-7 - r;
+  snprintf(a, sizeof a, "MAT1,1,2.0E11,,0.3,7800.\nPBAR,1,1,1.0E-3,4.0E-7,2.0E-7,3.0E-7\n"
+           ",,,,,,,,\n,,,1.0E-7\nGRID,1,,0.,0.,0.\nGRID,2,,1.5,0.,0.\nCBAR,1,1,1,2,0.,1.,0.\n");
+  /* element y = global y turned by theta about x: v = (0, cos, sin) */
+  snprintf(b, sizeof b, "MAT1,1,2.0E11,,0.3,7800.\nPBAR,1,1,1.0E-3,%.10e,%.10e,3.0E-7\n"
+           "GRID,1,,0.,0.,0.\nGRID,2,,1.5,0.,0.\nCBAR,1,1,1,2,0.,%.13f,%.13f\n", Ia, Ib, c, sn);
+  fa = build(a, NULL), fb = build(b, NULL);
+  assert_true(km_diff(fa, fb) < 1e-9);
+  fb_fe_free(fa), fb_fe_free(fb);
+}
+
 static void test_errors(void **state) {
   (void)state;
   build_fails("MAT1,1,2.0E11,,0.3,7800.\nPBAR,1,1,1.0E-3,2.0E-7,5.0E-7,3.0E-7\n"
@@ -202,7 +253,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_cantilever),       cmocka_unit_test(test_rbe2_celas2_frame),
       cmocka_unit_test(test_mass_properties),  cmocka_unit_test(test_autospc_and_scaling),
-      cmocka_unit_test(test_errors),
+      cmocka_unit_test(test_equivalent_decks), cmocka_unit_test(test_errors),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
