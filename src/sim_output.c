@@ -1,6 +1,7 @@
 /* Step stage "outputs": one row of named channels per output sample: accelerations (chassis
  * frame, mean over the sample interval from the velocity change) at the measurement points,
- * knuckles and wheel centres; strut, spring, damper, stop and tire forces; travel; road. */
+ * knuckles and wheel centres; strut, spring, damper, stop and tire forces; strut and wheel
+ * travel; effective road. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,10 +10,10 @@
 #include "sim_internal.h"
 #include "vehicle_internal.h"
 
-static const char *const fr_corner_ch[] = {"strut_force[N]", "spring_force[N]", "damper_force[N]",
-                                           "stop_force[N]",  "tire_fz[N]",      "tire_fx[N]",
-                                           "travel[m]",      "road_height[m]"};
-#define FR_CORNER_CH 8
+static const char *const fr_corner_ch[] = {
+    "strut_force[N]", "spring_force[N]", "damper_force[N]", "stop_force[N]", "tire_fz[N]",
+    "tire_fx[N]",     "travel[m]",       "wheel_travel[m]", "road_height[m]"};
+#define FR_CORNER_CH 9
 
 static frStatus fr_add_name(frRecorder *r, const char *fmt, const char *a, const char *b) {
   char buf[128];
@@ -95,7 +96,12 @@ void fr_recorder_sample(frRecorder *r, const frVehicle *v, double t, double x, d
     for (int k = 0; k < 6; k++) row[j++] = acc[3 * np + 6 * (size_t)c + (size_t)k];
     row[j++] = o->strut_force, row[j++] = o->spring_force, row[j++] = o->damper_force;
     row[j++] = o->stop_force, row[j++] = o->tire_fz, row[j++] = o->tire_force[0];
-    row[j++] = o->travel, row[j++] = o->road_height;
+    /* wheel travel: wheel centre above its design position, in the chassis frame (bump +) */
+    double wc[3];
+    dVector3 q;
+    fr_wheel_centre(v, c, wc, NULL);
+    dBodyGetPosRelPoint(v->chassis, wc[0], wc[1], wc[2], q);
+    row[j++] = o->travel, row[j++] = q[2] - v->r_wc_chassis[c][2], row[j++] = o->road_height;
   }
   r->nrow++;
 }

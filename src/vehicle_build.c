@@ -124,6 +124,7 @@ static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
   fr_local(d->knuckle, pw, d->r_wc_knuckle);
   fr_local(v->chassis, pt, v->r_mount[i]);
   fr_local(v->chassis, hp[FR_HP_ARB_LINK], v->r_arb_chassis[i]);
+  fr_local(v->chassis, pw, v->r_wc_chassis[i]);
   /* top mount bushing frame: z along the strut, x towards the vehicle's front */
   double Rz[3][3];
   fr_frame(pt, pl, (const double[3]){1, 0, 0}, Rz);

@@ -271,6 +271,7 @@ struct frVehicle {
   double r_mount[FR_MOUNT_COUNT][3];   /* top mounts, chassis frame [m] */
   double r_point[FR_POINT_MAX][3];     /* measurement points, chassis frame [m] */
   double r_arb_chassis[FR_CORNER_COUNT][3]; /* ARB link points, chassis frame [m] */
+  double r_wc_chassis[FR_CORNER_COUNT][3];  /* design wheel centres, chassis frame [m] */
   double R_mount[FR_MOUNT_COUNT][3][3]; /* top mount bushing frames: rows x y z in the
                                            chassis frame, z along the strut [-] */
   double R_lca[FR_CORNER_COUNT][3][3];  /* lower-arm bushing frames, x along the pivots [-] */
