@@ -88,7 +88,9 @@ static frStatus fr_run_prepare(frRunCtx *c, const char *path, const char *const 
 static frStatus fr_run_step(frRunCtx *c, double t, double *acc, frError *err) {
   double t0 = acc ? fr_now() : 0.0, t1 = 0.0, t2 = 0.0;
   const dReal *vel = dBodyGetLinearVel(c->veh->chassis);
-  double T = fr_driver_update(&c->drv, vel[0], c->s.dt);
+  /* the world frame moves with the vehicle at the target speed; the road passes under it */
+  fr_vehicle_set_ground(c->veh, c->s.speed, c->s.speed * (t + c->s.run_in));
+  double T = fr_driver_update(&c->drv, vel[0] + c->s.speed, c->s.dt);
   int nd = 0;
   for (int i = 0; i < FR_CORNER_COUNT; i++) nd += c->model->corner[i].driven;
   for (int i = 0; i < FR_CORNER_COUNT; i++)
@@ -117,8 +119,9 @@ static frStatus fr_run_loop(frRunCtx *c, frRunProgress progress, void *user, frE
     double ts = a ? fr_now() : 0.0;
     if (st == FR_OK && k % every == 0 && k >= -every) {
       const dReal *p = dBodyGetPosition(c->veh->chassis), *v = dBodyGetLinearVel(c->veh->chassis);
-      fr_recorder_sample(&c->rec, c->veh, (double)k * c->s.dt, p[0] - c->model->chassis.cg[0],
-                         v[0], c->drv.torque);
+      double shift = c->s.speed * ((double)k * c->s.dt + c->s.run_in);
+      fr_recorder_sample(&c->rec, c->veh, (double)k * c->s.dt,
+                         p[0] - c->model->chassis.cg[0] + shift, v[0] + c->s.speed, c->drv.torque);
     }
     if (a) acc[3] += fr_now() - ts;
     if (progress && k > 0 && k % 2000 == 0) progress((double)k / (double)n_run, user);
@@ -160,6 +163,7 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
   }
   if (st == FR_OK) {
     fr_vehicle_set_damper_scale(c.veh, c.s.damper_scale);
+    fr_vehicle_set_ground(c.veh, c.s.speed, 0.0);
     fr_vehicle_set_speed(c.veh, c.s.speed);
     double ff = c.model->corner[0].tire.f_rr * fr_vehicle_model_mass(c.model) * FR_G *
                 c.model->corner[0].tire.r0;

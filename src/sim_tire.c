@@ -8,6 +8,7 @@ static void fr_tire_corner(frVehicle *v, int i, double h) {
   frCornerData *d = &v->c[i];
   frTireIn in;
   fr_wheel_centre(v, i, in.wc, in.vwc);
+  in.vwc[0] += v->ground_speed; /* velocity over the ground */
   fr_wheel_axis_left(v, i, in.spin);
   const dReal *wk = dBodyGetAngularVel(d->knuckle);
   for (int k = 0; k < 3; k++) in.omega[k] = wk[k] + d->spin_rate * in.spin[k];

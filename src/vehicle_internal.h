@@ -280,6 +280,8 @@ struct frVehicle {
   frBodyPointFn point_fn;   /* body point function (rigid default) */
   void *point_user;
   double damper_scale;      /* [-] */
+  double ground_speed;      /* world frame speed over the ground, along world x [m/s] */
+  double road_shift;        /* distance the world frame has travelled [m] */
   double load_force[3];     /* constant chassis load, world [N] */
   double load_torque[3];    /* constant chassis torque, world [N m] */
 };

@@ -26,9 +26,14 @@ const frCornerOut *fr_vehicle_corner_out(const frVehicle *v, int corner) {
   return &v->c[corner].out;
 }
 
+void fr_vehicle_set_ground(frVehicle *v, double ground_speed, double road_shift) {
+  v->ground_speed = ground_speed;
+  v->road_shift = road_shift;
+}
+
 void fr_vehicle_set_speed(frVehicle *v, double speed) {
   const dReal *R = dBodyGetRotation(v->chassis);
-  double fx[3] = {R[0] * speed, R[4] * speed, R[8] * speed};
+  double fx[3] = {R[0] * speed - v->ground_speed, R[4] * speed, R[8] * speed};
   dBodySetLinearVel(v->chassis, fx[0], fx[1], fx[2]);
   dBodySetAngularVel(v->chassis, 0, 0, 0);
   for (int i = 0; i < FR_CORNER_COUNT; i++) {

@@ -63,7 +63,7 @@ static void test_symmetric_bar(void **state) {
       snprintf(a, sizeof a, "%s_%s", pair ? "RL" : "FL", ch[k]);
       snprintf(b, sizeof b, "%s_%s", pair ? "RR" : "FR", ch[k]);
       double s, d = fr_col_max_diff(&t, a, b, &s);
-      /* accelerations are velocity differences at 11 m/s: round-off shows first there */
+      /* accelerations are velocity differences: round-off shows first there */
       if (strstr(ch[k], "_a")) worst_acc = fmax(worst_acc, d / s);
       else worst = fmax(worst, d / s);
     }
@@ -74,7 +74,7 @@ static void test_symmetric_bar(void **state) {
   printf("  largest left/right difference relative to the signal: forces and travel %.2e, "
          "accelerations %.2e\n", worst, worst_acc);
   assert_true(worst <= 1e-9);
-  assert_true(worst_acc <= 1e-8);
+  assert_true(worst_acc <= 1e-9);
   fr_table_free(&t);
 }
 

@@ -73,8 +73,14 @@ const char *fr_vehicle_point_name(const frVehicle *v, size_t i);
 /* World position and velocity of body point id (mount 0..3 or 4 + measurement index). */
 void fr_vehicle_body_point(const frVehicle *v, int id, double pos[3], double vel[3]);
 
-/* Give every body the forward speed v [m/s] along the chassis x axis (wheels spinning). */
+/* Give the vehicle the forward speed v [m/s] over the ground along the chassis x axis: the
+ * bodies move at v minus the ground speed, the wheels spin at v over their radius. */
 void fr_vehicle_set_speed(frVehicle *v, double speed);
+/* A moving world frame: the frame travels forward at ground_speed [m/s] with the vehicle and
+ * the road passes under it; road_shift [m] is the distance the frame has travelled (the road
+ * is read at world x + road_shift). The run uses it so body velocities stay small, which
+ * keeps round-off low; both 0 by default (a world fixed to the ground). */
+void fr_vehicle_set_ground(frVehicle *v, double ground_speed, double road_shift);
 /* Drive torque per corner [N m] about the wheel spin axis (reaction on the chassis). */
 void fr_vehicle_set_drive_torque(frVehicle *v, int corner, double torque);
 /* A constant load on the chassis at its centre of mass, world frame [N, N m] (for
