@@ -64,13 +64,13 @@ fbStatus fb_bdf_field_error(const fbBdfCard *c, size_t i, const char *what, cons
   int line = i < c->nf ? c->line[i] : c->line[c->nf - 1];
   int col = i < c->nf ? c->col[i] : 1;
   const char *found = fb_bdf_blank(c, i) ? "blank" : c->f[i];
-  return fb_error_set(err, FB_ERR_INPUT,
-                      "%s:%d:%d: %s field %zu (%s): expected %s, found '%s'", c->file, line, col,
-                      c->name, i == 0 ? (size_t)1 : (i - 1) % 8 + 2, what, expected, found);
+  return fb_error_set(err, FB_ERR_INPUT, "%s:%d:%d: %s field %zu (%s): expected %s, found '%s'",
+                      c->file, line, col, c->name, i == 0 ? (size_t)1 : (i - 1) % 8 + 2, what,
+                      expected, found);
 }
 
-fbStatus fb_bdf_int(const fbBdfCard *c, size_t i, const char *what, int has_def, int def,
-                    int *out, fbError *err) {
+fbStatus fb_bdf_int(const fbBdfCard *c, size_t i, const char *what, int has_def, int def, int *out,
+                    fbError *err) {
   if (fb_bdf_blank(c, i)) {
     if (!has_def) return fb_bdf_field_error(c, i, what, "an integer", err);
     *out = def;
@@ -87,14 +87,13 @@ fbStatus fb_bdf_real(const fbBdfCard *c, size_t i, const char *what, int has_def
     *out = def;
     return FB_OK;
   }
-  if (!fb_bdf_parse_real(c->f[i], out))
-    return fb_bdf_field_error(c, i, what, "a real number", err);
+  if (!fb_bdf_parse_real(c->f[i], out)) return fb_bdf_field_error(c, i, what, "a real number", err);
   return FB_OK;
 }
 
 /* A DOF component list such as 123456: digits 1..6, each at most once; 0 allowed if zero_ok. */
-static fbStatus fb_bdf_dofs(const fbBdfCard *c, size_t i, const char *what, int zero_ok,
-                            int *out, fbError *err) {
+static fbStatus fb_bdf_dofs(const fbBdfCard *c, size_t i, const char *what, int zero_ok, int *out,
+                            fbError *err) {
   int v = 0;
   fbStatus st = fb_bdf_int(c, i, what, zero_ok, 0, &v, err);
   if (st != FB_OK) return st;
@@ -114,15 +113,14 @@ static fbStatus fb_bdf_dofs(const fbBdfCard *c, size_t i, const char *what, int 
   return FB_OK;
 }
 
-#define FB_TRY(x)                                                                              \
-  do {                                                                                         \
-    fbStatus st_ = (x);                                                                        \
-    if (st_ != FB_OK) return st_;                                                              \
+#define FB_TRY(x)                                                                                  \
+  do {                                                                                             \
+    fbStatus st_ = (x);                                                                            \
+    if (st_ != FB_OK) return st_;                                                                  \
   } while (0)
 
-#define FB_PUSH(p, arr, n, capname)                                                            \
-  (fb_bdf_grow((void **)&(p)->deck->arr, &(p)->capname, (p)->deck->n, sizeof *(p)->deck->arr, \
-               err))
+#define FB_PUSH(p, arr, n, capname)                                                                \
+  (fb_bdf_grow((void **)&(p)->deck->arr, &(p)->capname, (p)->deck->n, sizeof *(p)->deck->arr, err))
 
 static fbBdfLoc fb_loc(const fbBdfCard *c) {
   fbBdfLoc l = {c->file, c->line0};
@@ -145,7 +143,8 @@ static fbStatus fb_card_grid(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   FB_TRY(fb_bdf_int(c, 1, "ID", 0, 0, &g->id, err));
   FB_TRY(fb_bdf_int(c, 2, "CP", 1, 0, &cp, err));
   if (cp != 0) return fb_bdf_field_error(c, 2, "CP", "0 (basic frame; others unsupported)", err);
-  for (int k = 0; k < 3; k++) FB_TRY(fb_bdf_real(c, 3 + (size_t)k, "X", 1, 0.0, &g->x[k], err));
+  for (int k = 0; k < 3; k++)
+    FB_TRY(fb_bdf_real(c, 3 + (size_t)k, "X", 1, 0.0, &g->x[k], err));
   FB_TRY(fb_bdf_int(c, 6, "CD", 1, 0, &cd, err));
   if (cd != 0) return fb_bdf_field_error(c, 6, "CD", "0 (basic frame; others unsupported)", err);
   FB_TRY(fb_bdf_dofs(c, 7, "PS", 1, &g->ps, err));
@@ -190,8 +189,11 @@ static fbStatus fb_card_bar(fbBdfParse *p, const fbBdfCard *c, int is_beam, fbEr
     int sa, sb;
     FB_TRY(fb_bdf_int(c, 17, "SA", 1, 0, &sa, err));
     FB_TRY(fb_bdf_int(c, 18, "SB", 1, 0, &sb, err));
-    if (sa || sb) return fb_bdf_field_error(c, sa ? 17 : 18, "SA/SB", "blank (warping DOF "
-                                            "unsupported)", err);
+    if (sa || sb)
+      return fb_bdf_field_error(c, sa ? 17 : 18, "SA/SB",
+                                "blank (warping DOF "
+                                "unsupported)",
+                                err);
   }
   FB_TRY(fb_bdf_no_more(c, is_beam ? 19 : 17, err));
   if (b->ga == b->gb) return fb_bdf_field_error(c, 4, "GB", "a grid other than GA", err);
@@ -211,8 +213,10 @@ static fbStatus fb_card_conm2(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   if (cid != 0 && cid != -1)
     return fb_bdf_field_error(c, 3, "CID", "0, -1 or blank (others unsupported)", err);
   FB_TRY(fb_bdf_real(c, 4, "M", 1, 0.0, &m->m, err));
-  for (int k = 0; k < 3; k++) FB_TRY(fb_bdf_real(c, 5 + (size_t)k, "X", 1, 0.0, &m->off[k], err));
-  for (int k = 0; k < 6; k++) FB_TRY(fb_bdf_real(c, 9 + (size_t)k, "I", 1, 0.0, &m->inertia[k], err));
+  for (int k = 0; k < 3; k++)
+    FB_TRY(fb_bdf_real(c, 5 + (size_t)k, "X", 1, 0.0, &m->off[k], err));
+  for (int k = 0; k < 6; k++)
+    FB_TRY(fb_bdf_real(c, 9 + (size_t)k, "I", 1, 0.0, &m->inertia[k], err));
   FB_TRY(fb_bdf_no_more(c, 15, err));
   if (m->m < 0) return fb_bdf_field_error(c, 4, "M", "a mass >= 0", err);
   if (m->inertia[0] < 0 || m->inertia[2] < 0 || m->inertia[5] < 0)
@@ -228,8 +232,10 @@ static fbStatus fb_card_celas(fbBdfParse *p, const fbBdfCard *c, int type, fbErr
   fbBdfSpring *s = &p->deck->springs[p->deck->nspring];
   memset(s, 0, sizeof *s);
   FB_TRY(fb_bdf_int(c, 1, "EID", 0, 0, &s->id, err));
-  if (type == 1) FB_TRY(fb_bdf_int(c, 2, "PID", 1, s->id, &s->pid, err));
-  else FB_TRY(fb_bdf_real(c, 2, "K", 0, 0.0, &s->k, err));
+  if (type == 1)
+    FB_TRY(fb_bdf_int(c, 2, "PID", 1, s->id, &s->pid, err));
+  else
+    FB_TRY(fb_bdf_real(c, 2, "K", 0, 0.0, &s->k, err));
   FB_TRY(fb_bdf_int(c, 3, "G1", 0, 0, &s->g1, err));
   FB_TRY(fb_bdf_int(c, 4, "C1", 1, 0, &s->c1, err));
   FB_TRY(fb_bdf_int(c, 5, "G2", 1, 0, &s->g2, err));
@@ -313,8 +319,11 @@ static fbStatus fb_card_spc(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
     FB_TRY(fb_bdf_int(c, 2 + 3 * k, "G", 0, 0, &g, err));
     FB_TRY(fb_bdf_dofs(c, 3 + 3 * k, "C", 1, &dofs, err));
     FB_TRY(fb_bdf_real(c, 4 + 3 * k, "D", 1, 0.0, &v, err));
-    if (v != 0.0) return fb_bdf_field_error(c, 4 + 3 * k, "D", "0.0 (modes: no enforced "
-                                            "motion)", err);
+    if (v != 0.0)
+      return fb_bdf_field_error(c, 4 + 3 * k, "D",
+                                "0.0 (modes: no enforced "
+                                "motion)",
+                                err);
     FB_TRY(fb_add_spc(p, c, sid, g, dofs, v, err));
   }
   return fb_bdf_no_more(c, 8, err);
@@ -329,7 +338,8 @@ static fbStatus fb_card_spc1(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
     FB_TRY(fb_bdf_int(c, 3, "G1", 0, 0, &g1, err));
     FB_TRY(fb_bdf_int(c, 5, "G2", 0, 0, &g2, err));
     if (g2 < g1) return fb_bdf_field_error(c, 5, "G2", "an id >= G1", err);
-    for (int g = g1; g <= g2; g++) FB_TRY(fb_add_spc(p, c, sid, -g, dofs, 0.0, err));
+    for (int g = g1; g <= g2; g++)
+      FB_TRY(fb_add_spc(p, c, sid, -g, dofs, 0.0, err));
     return fb_bdf_no_more(c, 6, err);
   }
   for (size_t i = 3; i < c->nf; i++) {
@@ -375,19 +385,24 @@ static fbStatus fb_card_param(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
     return FB_OK;
   }
   if (!strcasecmp(n, "AUTOSPC")) {
-    if (!strcasecmp(c->f[2], "YES")) d->autospc = 1;
-    else if (!strcasecmp(c->f[2], "NO")) d->autospc = 0;
-    else return fb_bdf_field_error(c, 2, "V1", "YES or NO", err);
+    if (!strcasecmp(c->f[2], "YES"))
+      d->autospc = 1;
+    else if (!strcasecmp(c->f[2], "NO"))
+      d->autospc = 0;
+    else
+      return fb_bdf_field_error(c, 2, "V1", "YES or NO", err);
     return FB_OK;
   }
   /* Parameters that only steer output or elements this reader does not have. */
-  static const char *const ignored[] = {"GRDPNT", "K6ROT", "POST", "POSTEXT", "OUGCORD",
-                                        "PRGPST", "MAXRATIO", "SNORM", "NOCOMPS", "PATVER",
-                                        "BAILOUT", "EST", "AUTOMSET", "RESVEC", NULL};
+  static const char *const ignored[] = {"GRDPNT",  "K6ROT",    "POST",     "POSTEXT", "OUGCORD",
+                                        "PRGPST",  "MAXRATIO", "SNORM",    "NOCOMPS", "PATVER",
+                                        "BAILOUT", "EST",      "AUTOMSET", "RESVEC",  NULL};
   for (size_t i = 0; ignored[i]; i++)
     if (!strcasecmp(n, ignored[i])) return FB_OK;
-  return fb_bdf_field_error(c, 1, "N", "a supported PARAM (COUPMASS, WTMASS, AUTOSPC, or an "
-                            "output-only one such as GRDPNT, POST)", err);
+  return fb_bdf_field_error(c, 1, "N",
+                            "a supported PARAM (COUPMASS, WTMASS, AUTOSPC, or an "
+                            "output-only one such as GRDPNT, POST)",
+                            err);
 }
 
 static fbStatus fb_card_eigrl(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
@@ -425,13 +440,13 @@ static const struct {
   const char *name;
   fbCardFn fn;
 } fb_cards[] = {
-    {"GRID", fb_card_grid},   {"CBAR", fb_c_cbar},          {"CBEAM", fb_c_cbeam},
-    {"PBAR", fb_card_pbar},   {"PBEAM", fb_card_pbeam},     {"PBARL", fb_card_pbarl},
-    {"PBEAML", fb_card_pbarl}, {"MAT1", fb_card_mat1},      {"CONM2", fb_card_conm2},
-    {"CELAS1", fb_c_celas1},  {"CELAS2", fb_c_celas2},      {"PELAS", fb_card_pelas},
-    {"RBE2", fb_card_rbe2},   {"SPC", fb_card_spc},         {"SPC1", fb_card_spc1},
-    {"PARAM", fb_card_param}, {"EIGRL", fb_card_eigrl},     {"PROD", fb_c_ignore},
-    {"USET", fb_c_ignore},    {"USET1", fb_c_ignore},
+    {"GRID", fb_card_grid},    {"CBAR", fb_c_cbar},      {"CBEAM", fb_c_cbeam},
+    {"PBAR", fb_card_pbar},    {"PBEAM", fb_card_pbeam}, {"PBARL", fb_card_pbarl},
+    {"PBEAML", fb_card_pbarl}, {"MAT1", fb_card_mat1},   {"CONM2", fb_card_conm2},
+    {"CELAS1", fb_c_celas1},   {"CELAS2", fb_c_celas2},  {"PELAS", fb_card_pelas},
+    {"RBE2", fb_card_rbe2},    {"SPC", fb_card_spc},     {"SPC1", fb_card_spc1},
+    {"PARAM", fb_card_param},  {"EIGRL", fb_card_eigrl}, {"PROD", fb_c_ignore},
+    {"USET", fb_c_ignore},     {"USET1", fb_c_ignore},
 };
 
 fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
@@ -448,12 +463,14 @@ void fb_bdf_case_line(fbBdfParse *p, const char *line) {
   char key[32] = "";
   size_t k = 0;
   const char *s = line;
-  while (*s == ' ') s++;
+  while (*s == ' ')
+    s++;
   while (*s && (isalnum((unsigned char)*s) || *s == '_') && k + 1 < sizeof key)
     key[k++] = (char)toupper((unsigned char)*s++);
   key[k] = '\0';
   if (*s == '(') s = strchr(s, ')') ? strchr(s, ')') + 1 : s;
-  while (*s == ' ') s++;
+  while (*s == ' ')
+    s++;
   if (*s != '=') return;
   int v = 0;
   if (sscanf(s + 1, "%d", &v) != 1) return;
@@ -470,17 +487,19 @@ long fb_bdf_grid_index(const fbBdfDeck *d, int id) {
   size_t lo = 0, hi = d->ngrid;
   while (lo < hi) {
     size_t mid = (lo + hi) / 2;
-    if (d->grids[mid].id < id) lo = mid + 1;
-    else hi = mid;
+    if (d->grids[mid].id < id)
+      lo = mid + 1;
+    else
+      hi = mid;
   }
   return lo < d->ngrid && d->grids[lo].id == id ? (long)lo : -1;
 }
 
-#define FB_NEED_GRID(loc, id, what)                                                            \
-  do {                                                                                         \
-    if (fb_bdf_grid_index(d, (id)) < 0)                                                        \
-      return fb_error_set(err, FB_ERR_INPUT, "%s:%d: %s: grid %d is not defined", (loc).file, \
-                          (loc).line, (what), (id));                                           \
+#define FB_NEED_GRID(loc, id, what)                                                                \
+  do {                                                                                             \
+    if (fb_bdf_grid_index(d, (id)) < 0)                                                            \
+      return fb_error_set(err, FB_ERR_INPUT, "%s:%d: %s: grid %d is not defined", (loc).file,      \
+                          (loc).line, (what), (id));                                               \
   } while (0)
 
 /* Sort grids, check ids and references, resolve CELAS1 through PELAS and CONM2 CID=-1. */
@@ -503,7 +522,8 @@ fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
     FB_NEED_GRID(m->loc, m->grid, "CONM2 G");
     if (m->group == -2) { /* CID = -1: X is the centre of mass in the basic frame */
       const double *x = d->grids[fb_bdf_grid_index(d, m->grid)].x;
-      for (int k = 0; k < 3; k++) m->off[k] -= x[k];
+      for (int k = 0; k < 3; k++)
+        m->off[k] -= x[k];
       m->group = -1;
     }
   }
@@ -513,7 +533,8 @@ fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
     if (s->g2) FB_NEED_GRID(s->loc, s->g2, "CELAS G2");
     if (!s->pid) continue;
     size_t j = 0;
-    while (j < d->npelas && d->pelas[j].id != s->pid) j++;
+    while (j < d->npelas && d->pelas[j].id != s->pid)
+      j++;
     if (j == d->npelas)
       return fb_error_set(err, FB_ERR_INPUT, "%s:%d: CELAS1 %d: PELAS %d is not defined",
                           s->loc.file, s->loc.line, s->id, s->pid);

@@ -8,23 +8,23 @@
 /* One card: its fields in NASTRAN order (f[0] the name, f[1..8] fields 2-9 of the first line,
  * f[9..16] fields 2-9 of the first continuation, ...), each with its line and column. */
 typedef struct fbBdfCard {
-  char name[17];   /* card name, upper case, without a large-field '*' */
-  size_t nf, cap;  /* fields used and allocated */
-  char (*f)[17];   /* field text, trimmed (nf) */
-  int *line, *col; /* 1-based line and column of each field (nf) */
-  const char *file;/* file the card is in */
-  int line0;       /* line of the card name */
-  int group;       /* named group open at the card's first line, -1 none */
+  char name[17];    /* card name, upper case, without a large-field '*' */
+  size_t nf, cap;   /* fields used and allocated */
+  char (*f)[17];    /* field text, trimmed (nf) */
+  int *line, *col;  /* 1-based line and column of each field (nf) */
+  const char *file; /* file the card is in */
+  int line0;        /* line of the card name */
+  int group;        /* named group open at the card's first line, -1 none */
 } fbBdfCard;
 
 /* Parsing state shared by the lexer and the interpreter. */
 typedef struct fbBdfParse {
   fbBdfDeck *deck;
-  size_t cap_grid, cap_beam, cap_prop, cap_mat, cap_conm2, cap_spring, cap_rbe2, cap_spc,
-      cap_eigrl, cap_pelas, cap_group; /* allocated sizes of the deck arrays */
-  int group;       /* open group, -1 none */
-  int depth;       /* INCLUDE depth */
-  int done;        /* ENDDATA seen */
+  size_t cap_grid, cap_beam, cap_prop, cap_mat, cap_conm2, cap_spring, cap_rbe2, cap_spc, cap_eigrl,
+      cap_pelas, cap_group; /* allocated sizes of the deck arrays */
+  int group;                /* open group, -1 none */
+  int depth;                /* INCLUDE depth */
+  int done;                 /* ENDDATA seen */
 } fbBdfParse;
 
 /* Interpret one card into the deck (bdf_cards.c). */

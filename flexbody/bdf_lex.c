@@ -109,8 +109,10 @@ static int fb_card_push(fbBdfCard *c, const char *text, size_t len, int line, in
     c->cap = nc;
   }
   /* Trim blanks. */
-  while (len && isspace((unsigned char)*text)) text++, len--, col++;
-  while (len && isspace((unsigned char)text[len - 1])) len--;
+  while (len && isspace((unsigned char)*text))
+    text++, len--, col++;
+  while (len && isspace((unsigned char)text[len - 1]))
+    len--;
   if (len > 16) {
     fb_error_set(err, FB_ERR_INPUT, "%s:%d:%d: %s: field longer than 16 characters: '%.*s'",
                  c->file, line, col, c->name[0] ? c->name : "card", (int)len, text);
@@ -156,7 +158,8 @@ static int fb_line_fields(fbBdfCard *c, const char *s, int line, int is_first, f
   int large = 0;
   if (is_first) {
     size_t n1 = len < 8 ? len : 8;
-    while (n1 && isspace((unsigned char)s[n1 - 1])) n1--;
+    while (n1 && isspace((unsigned char)s[n1 - 1]))
+      n1--;
     large = n1 > 0 && s[n1 - 1] == '*';
   } else {
     large = s[0] == '*';
@@ -188,9 +191,11 @@ static int fb_card_start(fbBdfCard *c, const char *s, const char *file, int line
   c->group = group;
   size_t n = strcspn(s, ",");
   if (n > 8 && !strchr(s, ',')) n = 8;
-  while (n && isspace((unsigned char)s[n - 1])) n--;
+  while (n && isspace((unsigned char)s[n - 1]))
+    n--;
   size_t b = 0;
-  while (b < n && isspace((unsigned char)s[b])) b++;
+  while (b < n && isspace((unsigned char)s[b]))
+    b++;
   size_t k = 0;
   for (size_t i = b; i < n && k < 16; i++)
     if (s[i] != '*') c->name[k++] = (char)toupper((unsigned char)s[i]);
@@ -200,28 +205,29 @@ static int fb_card_start(fbBdfCard *c, const char *s, const char *file, int line
 }
 
 /* Handle a comment line: "$GROUP NAME" opens a named group, "$END GROUP" closes it. */
-static fbStatus fb_comment(fbBdfParse *p, const char *s, const char *file, int line,
-                           fbError *err) {
+static fbStatus fb_comment(fbBdfParse *p, const char *s, const char *file, int line, fbError *err) {
   const char *q = s + 1;
-  while (*q == ' ' || *q == '\t') q++;
+  while (*q == ' ' || *q == '\t')
+    q++;
   char w1[16] = "", w2[80] = "";
   if (sscanf(q, "%15s %79s", w1, w2) < 1) return FB_OK;
-  for (char *t = w1; *t; t++) *t = (char)toupper((unsigned char)*t);
+  for (char *t = w1; *t; t++)
+    *t = (char)toupper((unsigned char)*t);
   int is_end = !strcmp(w1, "ENDGROUP") || (!strcmp(w1, "END") && !strncasecmp(w2, "GROUP", 6));
   if (is_end) {
     if (p->group < 0)
-      return fb_error_set(err, FB_ERR_INPUT, "%s:%d:1: $END GROUP without an open $GROUP",
-                          file, line);
+      return fb_error_set(err, FB_ERR_INPUT, "%s:%d:1: $END GROUP without an open $GROUP", file,
+                          line);
     p->group = -1;
     return FB_OK;
   }
   if (strcmp(w1, "GROUP")) return FB_OK;
   if (!w2[0] || strlen(w2) >= 64)
-    return fb_error_set(err, FB_ERR_INPUT, "%s:%d:1: $GROUP: expected a name (< 64 chars)",
-                        file, line);
+    return fb_error_set(err, FB_ERR_INPUT, "%s:%d:1: $GROUP: expected a name (< 64 chars)", file,
+                        line);
   if (p->group >= 0)
-    return fb_error_set(err, FB_ERR_INPUT, "%s:%d:1: $GROUP %s: group %s is still open", file,
-                        line, w2, p->deck->groups[p->group].name);
+    return fb_error_set(err, FB_ERR_INPUT, "%s:%d:1: $GROUP %s: group %s is still open", file, line,
+                        w2, p->deck->groups[p->group].name);
   fbBdfDeck *d = p->deck;
   long gi = fb_bdf_group_index(d, w2);
   if (gi < 0) {
@@ -234,8 +240,8 @@ static fbStatus fb_comment(fbBdfParse *p, const char *s, const char *file, int l
   return FB_OK;
 }
 
-static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file,
-                            const char *base_dir, int bulk_only, fbError *err);
+static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file, const char *base_dir,
+                            int bulk_only, fbError *err);
 
 /* INCLUDE 'name': read the named file relative to base_dir. */
 static fbStatus fb_include(fbBdfParse *p, const char *s, const char *file, int line,
@@ -255,15 +261,16 @@ static fbStatus fb_include(fbBdfParse *p, const char *s, const char *file, int l
   size_t len = 0;
   fbError sub;
   char *buf = fb_read_all(path, &len, &sub);
-  if (!buf)
-    return fb_error_set(err, sub.status, "%s:%d:1: INCLUDE: %s", file, line, sub.msg);
+  if (!buf) return fb_error_set(err, sub.status, "%s:%d:1: INCLUDE: %s", file, line, sub.msg);
   p->deck->checksum = fb_fnv1a(p->deck->checksum, buf, len);
   const char *fname = fb_deck_file(p->deck, path, err);
   char dir[sizeof path];
   snprintf(dir, sizeof dir, "%s", path);
   char *slash = strrchr(dir, '/');
-  if (slash) *slash = '\0';
-  else dir[0] = '\0';
+  if (slash)
+    *slash = '\0';
+  else
+    dir[0] = '\0';
   p->depth++;
   fbStatus st = fname ? fb_lex_text(p, buf, fname, dir, 1, err) : err->status;
   p->depth--;
@@ -273,15 +280,18 @@ static fbStatus fb_include(fbBdfParse *p, const char *s, const char *file, int l
 
 /* 1 if line s (upper-cased compare) starts with word w, after blanks. */
 static int fb_starts(const char *s, const char *w) {
-  while (*s == ' ' || *s == '\t') s++;
+  while (*s == ' ' || *s == '\t')
+    s++;
   return !strncasecmp(s, w, strlen(w));
 }
 
 static int fb_is_begin_bulk(const char *s) {
-  while (*s == ' ') s++;
+  while (*s == ' ')
+    s++;
   if (strncasecmp(s, "BEGIN", 5)) return 0;
   s += 5;
-  while (*s == ' ') s++;
+  while (*s == ' ')
+    s++;
   return !strncasecmp(s, "BULK", 4);
 }
 
@@ -296,7 +306,8 @@ static const char *fb_next_line(const char *s, char *out, size_t size, int *raw_
     if (*s == '$' && !*raw_comment) in_comment = 1;
     if (in_comment) continue;
     if (*s == '\t' && !*raw_comment) {
-      do out[n++] = ' ';
+      do
+        out[n++] = ' ';
       while (n % 8 && n + 1 < size);
     } else if (n + 1 < size) {
       out[n++] = *s;
@@ -316,7 +327,8 @@ static int fb_is_blank(const char *s) {
 static int fb_is_continuation(const char *s) {
   if (s[0] == '+' || s[0] == '*') return 1;
   size_t b = 0;
-  while (s[b] == ' ') b++;
+  while (s[b] == ' ')
+    b++;
   if (s[b] == ',') return 1;
   return b >= 8;
 }
@@ -328,8 +340,8 @@ static fbStatus fb_flush(fbBdfParse *p, fbBdfCard *c, int *open, fbError *err) {
   return fb_bdf_card(p, c, err);
 }
 
-static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file,
-                            const char *base_dir, int bulk_only, fbError *err) {
+static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file, const char *base_dir,
+                            int bulk_only, fbError *err) {
   int in_bulk = bulk_only, in_case = 0;
   if (!bulk_only) { /* executive and case control only when a BEGIN BULK line is present */
     int has_begin = 0;
@@ -351,9 +363,12 @@ static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file,
     line++;
     if (!in_bulk) {
       if (is_comment || fb_is_blank(buf)) continue;
-      if (fb_is_begin_bulk(buf)) in_bulk = 1;
-      else if (fb_starts(buf, "CEND")) in_case = 1;
-      else if (in_case) fb_bdf_case_line(p, buf);
+      if (fb_is_begin_bulk(buf))
+        in_bulk = 1;
+      else if (fb_starts(buf, "CEND"))
+        in_case = 1;
+      else if (in_case)
+        fb_bdf_case_line(p, buf);
       continue;
     }
     if (is_comment) {
@@ -363,8 +378,8 @@ static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file,
     if (fb_is_blank(buf)) continue;
     if (fb_is_continuation(buf)) {
       if (!open) {
-        st = fb_error_set(err, FB_ERR_INPUT, "%s:%d:1: continuation line without a card",
-                          file, line);
+        st = fb_error_set(err, FB_ERR_INPUT, "%s:%d:1: continuation line without a card", file,
+                          line);
       } else if (!fb_line_fields(&c, buf, line, 0, err)) {
         st = err->status;
       }
@@ -377,8 +392,8 @@ static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file,
     } else if (fb_starts(buf, "ENDDATA")) {
       p->done = 1;
     } else if (fb_starts(buf, "BEGIN")) {
-      st = fb_error_set(err, FB_ERR_INPUT, "%s:%d:1: unexpected '%s' in bulk data", file, line,
-                        buf);
+      st =
+          fb_error_set(err, FB_ERR_INPUT, "%s:%d:1: unexpected '%s' in bulk data", file, line, buf);
     } else if (!fb_card_start(&c, buf, file, line, p->group, err)) {
       st = err->status;
     } else {
@@ -439,8 +454,10 @@ fbStatus fb_bdf_read(const char *path, fbBdfDeck **deck, fbError *err) {
   char dir[FB_BDF_MAX_LINE];
   snprintf(dir, sizeof dir, "%s", path);
   char *slash = strrchr(dir, '/');
-  if (slash) *slash = '\0';
-  else dir[0] = '\0';
+  if (slash)
+    *slash = '\0';
+  else
+    dir[0] = '\0';
   fbStatus st = fb_bdf_parse(buf, len, path, dir, deck, err);
   free(buf);
   return st;
@@ -448,7 +465,8 @@ fbStatus fb_bdf_read(const char *path, fbBdfDeck **deck, fbError *err) {
 
 void fb_bdf_free(fbBdfDeck *d) {
   if (!d) return;
-  for (size_t i = 0; i < d->nrbe2; i++) free(d->rbe2s[i].dep);
+  for (size_t i = 0; i < d->nrbe2; i++)
+    free(d->rbe2s[i].dep);
   free(d->grids);
   free(d->beams);
   free(d->props);
@@ -460,7 +478,8 @@ void fb_bdf_free(fbBdfDeck *d) {
   free(d->eigrls);
   free(d->pelas);
   free(d->groups);
-  for (size_t i = 0; i < d->nfiles; i++) free(d->files[i]);
+  for (size_t i = 0; i < d->nfiles; i++)
+    free(d->files[i]);
   free(d->files);
   free(d);
 }

@@ -8,10 +8,10 @@
 
 #include "bdf_props.h"
 
-#define FB_TRY(x)                                                                              \
-  do {                                                                                         \
-    fbStatus st_ = (x);                                                                        \
-    if (st_ != FB_OK) return st_;                                                              \
+#define FB_TRY(x)                                                                                  \
+  do {                                                                                             \
+    fbStatus st_ = (x);                                                                            \
+    if (st_ != FB_OK) return st_;                                                                  \
   } while (0)
 
 static const double fb_pi = 3.14159265358979323846;
@@ -78,7 +78,8 @@ static int fb_box(const double *d, fbSection *s, const char **why) {
 static int fb_ibeam(const double *d, fbSection *s, const char **why) {
   double h = d[0], bb = d[1], bt = d[2], tw = d[3], tb = d[4], tt = d[5], hw = h - tb - tt;
   if (hw <= 0) return *why = "I flanges thicker than the height", 0;
-  fbRect r[3] = {{-h / 2 + tb / 2, 0, tb, bb}, {h / 2 - tt / 2, 0, tt, bt}, {(tb - tt) / 2, 0, hw, tw}};
+  fbRect r[3] = {
+      {-h / 2 + tb / 2, 0, tb, bb}, {h / 2 - tt / 2, 0, tt, bt}, {(tb - tt) / 2, 0, hw, tw}};
   fb_rects(r, 3, s);
   s->J = (bb * tb * tb * tb + bt * tt * tt * tt + hw * tw * tw * tw) / 3.0;
   s->K1 = hw * tw / s->A;
@@ -129,8 +130,7 @@ static int fb_thin_walled(const char *type, const double *d, fbSection *s, const
   return fb_open_section(type, d, s, why);
 }
 
-int fb_section_props(const char *type, const double *d, int ndim, fbSection *s,
-                     const char **why) {
+int fb_section_props(const char *type, const double *d, int ndim, fbSection *s, const char **why) {
   memset(s, 0, sizeof *s);
   if (fb_section_ndim(type) == 0) return *why = "unknown section type", 0;
   if (ndim != fb_section_ndim(type)) return *why = "wrong number of dimensions", 0;
@@ -156,10 +156,9 @@ int fb_section_props(const char *type, const double *d, int ndim, fbSection *s,
   return fb_thin_walled(type, d, s, why);
 }
 
-static fbStatus fb_new_prop(fbBdfParse *p, const fbBdfCard *c, fbBdfBeamProp **out,
-                            fbError *err) {
-  if (!fb_bdf_grow((void **)&p->deck->props, &p->cap_prop, p->deck->nprop,
-                   sizeof *p->deck->props, err))
+static fbStatus fb_new_prop(fbBdfParse *p, const fbBdfCard *c, fbBdfBeamProp **out, fbError *err) {
+  if (!fb_bdf_grow((void **)&p->deck->props, &p->cap_prop, p->deck->nprop, sizeof *p->deck->props,
+                   err))
     return err->status;
   fbBdfBeamProp *b = &p->deck->props[p->deck->nprop];
   memset(b, 0, sizeof *b);
@@ -230,8 +229,10 @@ fbStatus fb_card_pbeam(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
     for (size_t k = 0; k < 6; k++) {
       FB_TRY(fb_bdf_real(c, i + 2 + k, "A..NSM", 1, ref[k], &v[k], err));
       if (fb_differs(v[k], ref[k]))
-        return fb_bdf_field_error(c, i + 2 + k, "station", "the end A value (tapered "
-                                  "PBEAM unsupported)", err);
+        return fb_bdf_field_error(c, i + 2 + k, "station",
+                                  "the end A value (tapered "
+                                  "PBEAM unsupported)",
+                                  err);
     }
     i += strcasecmp(c->f[i], "YES") ? 8 : 16;
   }
@@ -245,8 +246,7 @@ fbStatus fb_card_pbeam(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   for (size_t k = i + 8; k < i + 16 && k < c->nf; k++) {
     double v;
     FB_TRY(fb_bdf_real(c, k, "M/N offsets", 1, 0.0, &v, err));
-    if (v != 0.0)
-      return fb_bdf_field_error(c, k, "M/N offsets", "0.0 (unsupported)", err);
+    if (v != 0.0) return fb_bdf_field_error(c, k, "M/N offsets", "0.0 (unsupported)", err);
   }
   for (size_t k = i + 16; k < c->nf; k++)
     if (!fb_bdf_blank(c, k)) return fb_bdf_field_error(c, k, "unused", "blank", err);
@@ -261,11 +261,11 @@ fbStatus fb_card_pbarl(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   FB_TRY(fb_new_prop(p, c, &b, err));
   b->is_beam = !strcmp(c->name, "PBEAML");
   int nd = fb_bdf_blank(c, 4) ? 0 : fb_section_ndim(c->f[4]);
-  if (!nd)
-    return fb_bdf_field_error(c, 4, "TYPE", "ROD, TUBE, BAR, BOX, I, CHAN, T or L", err);
+  if (!nd) return fb_bdf_field_error(c, 4, "TYPE", "ROD, TUBE, BAR, BOX, I, CHAN, T or L", err);
   snprintf(b->section, sizeof b->section, "%s", c->f[4]);
   double dim[8];
-  for (int k = 0; k < nd; k++) FB_TRY(fb_bdf_real(c, 9 + (size_t)k, "DIM", 0, 0.0, &dim[k], err));
+  for (int k = 0; k < nd; k++)
+    FB_TRY(fb_bdf_real(c, 9 + (size_t)k, "DIM", 0, 0.0, &dim[k], err));
   FB_TRY(fb_bdf_real(c, 9 + (size_t)nd, "NSM", 1, 0.0, &b->nsm, err));
   size_t i = 10 + (size_t)nd;
   while (b->is_beam && i < c->nf && !fb_bdf_blank(c, i)) { /* later stations of a PBEAML */
@@ -274,8 +274,10 @@ fbStatus fb_card_pbarl(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
       double v, ref = k < nd ? dim[k] : b->nsm;
       FB_TRY(fb_bdf_real(c, i + 2 + (size_t)k, "DIM", 1, ref, &v, err));
       if (fb_differs(v, ref))
-        return fb_bdf_field_error(c, i + 2 + (size_t)k, "DIM", "the end A value (tapered "
-                                  "PBEAML unsupported)", err);
+        return fb_bdf_field_error(c, i + 2 + (size_t)k, "DIM",
+                                  "the end A value (tapered "
+                                  "PBEAML unsupported)",
+                                  err);
     }
     i += 3 + (size_t)nd;
   }
@@ -303,7 +305,8 @@ fbStatus fb_bdf_props_finish(fbBdfDeck *d, fbError *err) {
         return fb_error_set(err, FB_ERR_INPUT, "%s:%d: property %d defined twice",
                             d->props[i].loc.file, d->props[i].loc.line, d->props[i].id);
     size_t m = 0;
-    while (m < d->nmat && d->mats[m].id != d->props[i].mid) m++;
+    while (m < d->nmat && d->mats[m].id != d->props[i].mid)
+      m++;
     if (m == d->nmat)
       return fb_error_set(err, FB_ERR_INPUT, "%s:%d: property %d: MAT1 %d is not defined",
                           d->props[i].loc.file, d->props[i].loc.line, d->props[i].id,
@@ -311,12 +314,12 @@ fbStatus fb_bdf_props_finish(fbBdfDeck *d, fbError *err) {
   }
   for (size_t i = 0; i < d->nbeam; i++) {
     size_t j = 0;
-    while (j < d->nprop && d->props[j].id != d->beams[i].pid) j++;
+    while (j < d->nprop && d->props[j].id != d->beams[i].pid)
+      j++;
     if (j == d->nprop)
       return fb_error_set(err, FB_ERR_INPUT, "%s:%d: %s %d: beam property %d is not defined",
                           d->beams[i].loc.file, d->beams[i].loc.line,
-                          d->beams[i].is_beam ? "CBEAM" : "CBAR", d->beams[i].id,
-                          d->beams[i].pid);
+                          d->beams[i].is_beam ? "CBEAM" : "CBAR", d->beams[i].id, d->beams[i].pid);
   }
   return FB_OK;
 }

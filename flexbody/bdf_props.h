@@ -11,8 +11,7 @@ typedef struct fbSection {
   double A, I1, I2, I12, J; /* area, moments (plane 1 about z, plane 2 about y), product, torsion */
   double K1, K2;            /* shear area factors [-] */
 } fbSection;
-int fb_section_props(const char *type, const double *dim, int ndim, fbSection *s,
-                     const char **why);
+int fb_section_props(const char *type, const double *dim, int ndim, fbSection *s, const char **why);
 /* Number of DIMs of a section type, 0 if unknown. */
 int fb_section_ndim(const char *type);
 

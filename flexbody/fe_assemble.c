@@ -51,22 +51,24 @@ static void fb_scatter(fbAsm *a, const size_t *fd, int nd, const double *ke, int
   }
   if (!is_mass) return;
   double D[12][6];
-  for (int i = 0; i < nd; i++) fb_rigid_row(&m->xyz[3 * (fd[i] / 6)], (int)(fd[i] % 6), D[i]);
+  for (int i = 0; i < nd; i++)
+    fb_rigid_row(&m->xyz[3 * (fd[i] / 6)], (int)(fd[i] % 6), D[i]);
   for (int i = 0; i < nd; i++)
     for (int j = 0; j < nd; j++) {
       double v = ke[i * nd + j];
       if (v == 0.0) continue;
       for (int p = 0; p < 6; p++)
-        for (int q = 0; q < 6; q++) a->Mrr[p][q] += D[i][p] * v * D[j][q];
+        for (int q = 0; q < 6; q++)
+          a->Mrr[p][q] += D[i][p] * v * D[j][q];
     }
 }
 
 static void fb_grid_dofs(size_t ga, size_t gb, size_t *fd) {
-  for (int c = 0; c < 6; c++) fd[c] = 6 * ga + (size_t)c, fd[6 + c] = 6 * gb + (size_t)c;
+  for (int c = 0; c < 6; c++)
+    fd[c] = 6 * ga + (size_t)c, fd[6 + c] = 6 * gb + (size_t)c;
 }
 
-static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o,
-                             fbError *err) {
+static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o, fbError *err) {
   int consistent = o->coupmass < 0 ? d->coupmass > 0 : o->coupmass > 0;
   long *gscale = calloc(d->ngroup + 1, sizeof *gscale);
   if (!gscale) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
@@ -84,25 +86,38 @@ static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o,
   for (size_t i = 0; i < d->nbeam && st == FB_OK; i++) {
     const fbBdfBeam *b = &d->beams[i];
     const fbBdfBeamProp *p = d->props;
-    while (p->id != b->pid) p++;
+    while (p->id != b->pid)
+      p++;
     const fbBdfMat *mt = d->mats;
-    while (mt->id != p->mid) mt++;
+    while (mt->id != p->mid)
+      mt++;
     double f = b->group >= 0 && gscale[b->group] ? o->scale_E[gscale[b->group] - 1] : 1.0;
-    fbBeamSection s = {mt->E * f, mt->G * f, mt->rho * d->wtmass, p->A, p->I1, p->I2, p->I12,
-                       p->J, p->K1, p->K2, p->nsm * d->wtmass, p->nsi * d->wtmass,
+    fbBeamSection s = {mt->E * f,
+                       mt->G * f,
+                       mt->rho * d->wtmass,
+                       p->A,
+                       p->I1,
+                       p->I2,
+                       p->I12,
+                       p->J,
+                       p->K1,
+                       p->K2,
+                       p->nsm * d->wtmass,
+                       p->nsi * d->wtmass,
                        b->is_beam};
     size_t ga = (size_t)fb_bdf_grid_index(d, b->ga), gb = (size_t)fb_bdf_grid_index(d, b->gb);
     double v[3];
     if (b->g0) {
       const double *x0 = d->grids[fb_bdf_grid_index(d, b->g0)].x;
-      for (int k = 0; k < 3; k++) v[k] = x0[k] - d->grids[ga].x[k];
+      for (int k = 0; k < 3; k++)
+        v[k] = x0[k] - d->grids[ga].x[k];
     } else {
       memcpy(v, b->v, sizeof v);
     }
     double ke[144], me[144];
     fbError sub;
-    if (fb_fe_beam_matrices(&s, d->grids[ga].x, d->grids[gb].x, v, b->wa, b->wb, consistent, ke,
-                            me, &sub) != FB_OK) {
+    if (fb_fe_beam_matrices(&s, d->grids[ga].x, d->grids[gb].x, v, b->wa, b->wb, consistent, ke, me,
+                            &sub) != FB_OK) {
       st = fb_error_set(err, FB_ERR_INPUT, "%s:%d: %s %d: %s", b->loc.file, b->loc.line,
                         b->is_beam ? "CBEAM" : "CBAR", b->id, sub.msg);
       break;
@@ -140,7 +155,8 @@ static void fb_asm_conm2(fbAsm *a, const fbBdfDeck *d) {
     double S[3][3] = {{0, -r[2], r[1]}, {r[2], 0, -r[0]}, {-r[1], r[0], 0}};
     for (int p = 0; p < 3; p++) {
       T[p][p] = 1.0;
-      for (int q = 0; q < 3; q++) T[p][3 + q] = -S[p][q];
+      for (int q = 0; q < 3; q++)
+        T[p][3 + q] = -S[p][q];
     }
     double Ic[3][3] = {{c->inertia[0], -c->inertia[1], -c->inertia[3]},
                        {-c->inertia[1], c->inertia[2], -c->inertia[4]},
@@ -148,12 +164,14 @@ static void fb_asm_conm2(fbAsm *a, const fbBdfDeck *d) {
     for (int p = 0; p < 6; p++)
       for (int q = 0; q < 6; q++) {
         double s = 0;
-        for (int k = 0; k < 3; k++) s += T[k][p] * mm * T[k][q];
+        for (int k = 0; k < 3; k++)
+          s += T[k][p] * mm * T[k][q];
         if (p >= 3 && q >= 3) s += Ic[p - 3][q - 3] * w;
         me[p * 6 + q] = s;
       }
     size_t g = (size_t)fb_bdf_grid_index(d, c->grid), fd[6];
-    for (int k = 0; k < 6; k++) fd[k] = 6 * g + (size_t)k;
+    for (int k = 0; k < 6; k++)
+      fd[k] = 6 * g + (size_t)k;
     fb_scatter(a, fd, 6, me, 1);
   }
 }
@@ -167,7 +185,8 @@ static fbStatus fb_compact(fbFeModel *m, int autospc, fbError *err) {
     int dead = m->K[i * n + i] == 0.0 && m->M[i * n + i] == 0.0;
     if (dead && !autospc) {
       free(map);
-      return fb_error_set(err, FB_ERR_INPUT, "grid %d component %d has no stiffness and no "
+      return fb_error_set(err, FB_ERR_INPUT,
+                          "grid %d component %d has no stiffness and no "
                           "mass (set PARAM,AUTOSPC,YES or constrain it)",
                           m->grid_id[m->dof_grid[i]], m->dof_comp[i]);
     }
@@ -212,24 +231,26 @@ void fb_mass_props_from_rigid(const double Mrr[6][6], fbMassProps *mp) {
 
 static fbStatus fb_lines(fbFeModel *m, const fbBdfDeck *d, fbError *err) {
   size_t n = d->nbeam + d->nspring;
-  for (size_t i = 0; i < d->nrbe2; i++) n += (size_t)d->rbe2s[i].ndep;
+  for (size_t i = 0; i < d->nrbe2; i++)
+    n += (size_t)d->rbe2s[i].ndep;
   m->lines = calloc(n + 1, sizeof *m->lines);
   if (!m->lines) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
-#define LINE(a, b)                                                                             \
-  (m->lines[m->nline][0] = (int)fb_bdf_grid_index(d, (a)),                                     \
+#define LINE(a, b)                                                                                 \
+  (m->lines[m->nline][0] = (int)fb_bdf_grid_index(d, (a)),                                         \
    m->lines[m->nline][1] = (int)fb_bdf_grid_index(d, (b)), m->nline++)
-  for (size_t i = 0; i < d->nbeam; i++) LINE(d->beams[i].ga, d->beams[i].gb);
+  for (size_t i = 0; i < d->nbeam; i++)
+    LINE(d->beams[i].ga, d->beams[i].gb);
   for (size_t i = 0; i < d->nspring; i++)
     if (d->springs[i].g2 && d->springs[i].g2 != d->springs[i].g1)
       LINE(d->springs[i].g1, d->springs[i].g2);
   for (size_t i = 0; i < d->nrbe2; i++)
-    for (int k = 0; k < d->rbe2s[i].ndep; k++) LINE(d->rbe2s[i].gn, d->rbe2s[i].dep[k]);
+    for (int k = 0; k < d->rbe2s[i].ndep; k++)
+      LINE(d->rbe2s[i].gn, d->rbe2s[i].dep[k]);
 #undef LINE
   return FB_OK;
 }
 
-fbStatus fb_fe_build(const fbBdfDeck *d, const fbFeOptions *opt, fbFeModel **out,
-                     fbError *err) {
+fbStatus fb_fe_build(const fbBdfDeck *d, const fbFeOptions *opt, fbFeModel **out, fbError *err) {
   FB_ASSERT(d && out);
   *out = NULL;
   fbFeOptions o = opt ? *opt : fb_fe_options_default();
@@ -289,8 +310,10 @@ long fb_fe_grid_index(const fbFeModel *m, int id) {
   size_t lo = 0, hi = m->ngrid;
   while (lo < hi) {
     size_t mid = (lo + hi) / 2;
-    if (m->grid_id[mid] < id) lo = mid + 1;
-    else hi = mid;
+    if (m->grid_id[mid] < id)
+      lo = mid + 1;
+    else
+      hi = mid;
   }
   return lo < m->ngrid && m->grid_id[lo] == id ? (long)lo : -1;
 }

@@ -47,11 +47,12 @@ static void fb_beam_k_local(const fbBeamSection *s, double L, double I1, double 
 /* Local mass: lumped (NASTRAN default) or consistent (COUPMASS). */
 static void fb_beam_m_local(const fbBeamSection *s, double L, int consistent, double *m) {
   memset(m, 0, 144 * sizeof *m);
-  double ml = (s->rho * s->A + s->nsm) * L;          /* line mass */
+  double ml = (s->rho * s->A + s->nsm) * L;            /* line mass */
   double jl = (s->rho * (s->I1 + s->I2) + s->nsi) * L; /* polar rotary inertia */
   if (!consistent) {
     for (int e = 0; e < 2; e++)
-      for (int d = 0; d < 3; d++) m[(6 * e + d) * 13] = ml / 2;
+      for (int d = 0; d < 3; d++)
+        m[(6 * e + d) * 13] = ml / 2;
     if (s->is_beam) m[3 * 13] = m[9 * 13] = jl / 2;
     return;
   }
@@ -74,33 +75,38 @@ static void fb_congruence(const double *B, const double *a, double *out) {
   for (int i = 0; i < 12; i++)
     for (int j = 0; j < 12; j++) {
       double s = 0;
-      for (int k = 0; k < 12; k++) s += a[i * 12 + k] * B[k * 12 + j];
+      for (int k = 0; k < 12; k++)
+        s += a[i * 12 + k] * B[k * 12 + j];
       t[i * 12 + j] = s;
     }
   for (int i = 0; i < 12; i++)
     for (int j = 0; j < 12; j++) {
       double s = 0;
-      for (int k = 0; k < 12; k++) s += B[k * 12 + i] * t[k * 12 + j];
+      for (int k = 0; k < 12; k++)
+        s += B[k * 12 + i] * t[k * 12 + j];
       out[i * 12 + j] = s;
     }
 }
 
 fbStatus fb_fe_beam_matrices(const fbBeamSection *s, const double xa[3], const double xb[3],
-                             const double v[3], const double *wa, const double *wb,
-                             int consistent, double *k, double *m, fbError *err) {
+                             const double v[3], const double *wa, const double *wb, int consistent,
+                             double *k, double *m, fbError *err) {
   static const double zero[3] = {0, 0, 0};
   if (!wa) wa = zero;
   if (!wb) wb = zero;
   double ex[3], ey[3], ez[3];
-  for (int i = 0; i < 3; i++) ex[i] = xb[i] + wb[i] - xa[i] - wa[i];
+  for (int i = 0; i < 3; i++)
+    ex[i] = xb[i] + wb[i] - xa[i] - wa[i];
   double L = fb_norm(ex);
   if (!(L > 0)) return fb_error_set(err, FB_ERR_INPUT, "zero length");
-  for (int i = 0; i < 3; i++) ex[i] /= L;
+  for (int i = 0; i < 3; i++)
+    ex[i] /= L;
   fb_cross(ex, v, ez);
   double nz = fb_norm(ez);
   if (!(nz > 1e-9 * fb_norm(v)) || !(fb_norm(v) > 0))
     return fb_error_set(err, FB_ERR_INPUT, "orientation vector parallel to the axis");
-  for (int i = 0; i < 3; i++) ez[i] /= nz;
+  for (int i = 0; i < 3; i++)
+    ez[i] /= nz;
   fb_cross(ez, ex, ey);
   /* Principal axes: turn y, z about x by theta, tan(2 theta) = 2 I12 / (I1 - I2). */
   double I1 = s->I1, I2 = s->I2;
@@ -132,7 +138,8 @@ fbStatus fb_fe_beam_matrices(const fbBeamSection *s, const double xa[3], const d
         B[(6 * e + r) * 12 + 6 * e + c] = R[r][c];
         B[(6 * e + 3 + r) * 12 + 6 * e + 3 + c] = R[r][c];
         double off = 0; /* row r of R times (-S(w)) column c */
-        for (int q = 0; q < 3; q++) off -= R[r][q] * S[q][c];
+        for (int q = 0; q < 3; q++)
+          off -= R[r][q] * S[q][c];
         B[(6 * e + r) * 12 + 6 * e + 3 + c] = off;
       }
   }

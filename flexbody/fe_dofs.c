@@ -19,14 +19,16 @@ static fbStatus fb_mark_spc(const fbBdfDeck *d, const fbFeOptions *o, unsigned c
     long g = fb_bdf_grid_index(d, s->grid < 0 ? -s->grid : s->grid);
     if (g < 0) {
       if (s->grid < 0) continue;
-      return fb_error_set(err, FB_ERR_INPUT, "%s:%d: SPC %d: grid %d is not defined",
-                          s->loc.file, s->loc.line, s->sid, s->grid);
+      return fb_error_set(err, FB_ERR_INPUT, "%s:%d: SPC %d: grid %d is not defined", s->loc.file,
+                          s->loc.line, s->sid, s->grid);
     }
-    for (int x = s->dofs; x > 0; x /= 10) st[6 * g + x % 10 - 1] = FB_FIXED;
+    for (int x = s->dofs; x > 0; x /= 10)
+      st[6 * g + x % 10 - 1] = FB_FIXED;
   }
   if (o->ignore_ps) return FB_OK;
   for (size_t g = 0; g < d->ngrid; g++)
-    for (int x = d->grids[g].ps; x > 0; x /= 10) st[6 * g + x % 10 - 1] = FB_FIXED;
+    for (int x = d->grids[g].ps; x > 0; x /= 10)
+      st[6 * g + x % 10 - 1] = FB_FIXED;
   return FB_OK;
 }
 
@@ -38,15 +40,18 @@ static size_t fb_mark_unconnected(const fbBdfDeck *d, unsigned char *st, fbError
     return (size_t)-1;
   }
 #define USE(id) (used[fb_bdf_grid_index(d, (id))] = 1)
-  for (size_t i = 0; i < d->nbeam; i++) USE(d->beams[i].ga), USE(d->beams[i].gb);
+  for (size_t i = 0; i < d->nbeam; i++)
+    USE(d->beams[i].ga), USE(d->beams[i].gb);
   for (size_t i = 0; i < d->nspring; i++) {
     USE(d->springs[i].g1);
     if (d->springs[i].g2) USE(d->springs[i].g2);
   }
-  for (size_t i = 0; i < d->nconm2; i++) USE(d->conm2s[i].grid);
+  for (size_t i = 0; i < d->nconm2; i++)
+    USE(d->conm2s[i].grid);
   for (size_t i = 0; i < d->nrbe2; i++) {
     USE(d->rbe2s[i].gn);
-    for (int k = 0; k < d->rbe2s[i].ndep; k++) USE(d->rbe2s[i].dep[k]);
+    for (int k = 0; k < d->rbe2s[i].ndep; k++)
+      USE(d->rbe2s[i].dep[k]);
   }
 #undef USE
   size_t n = 0;
@@ -60,10 +65,12 @@ static size_t fb_mark_unconnected(const fbBdfDeck *d, unsigned char *st, fbError
 
 /* Terms of grid g's DOF c in independent DOFs, given the terms of every independent grid. */
 static void fb_dep_terms(const fbFeModel *m, size_t gn, size_t gd, int c, fbFeTerm *out) {
-  for (int t = 0; t < FB_FE_MAXTERM; t++) out[t].idx = -1, out[t].c = 0;
+  for (int t = 0; t < FB_FE_MAXTERM; t++)
+    out[t].idx = -1, out[t].c = 0;
   const fbFeTerm *tn = m->terms;
   double r[3];
-  for (int k = 0; k < 3; k++) r[k] = m->xyz[3 * gd + k] - m->xyz[3 * gn + k];
+  for (int k = 0; k < 3; k++)
+    r[k] = m->xyz[3 * gd + k] - m->xyz[3 * gn + k];
   /* u_d = u_n + theta_n x r: x: ry*rz_ - rz*ry_ ; contributions (component, factor) */
   int comp[3] = {c, -1, -1};
   double fac[3] = {1, 0, 0};
@@ -77,7 +84,8 @@ static void fb_dep_terms(const fbFeModel *m, size_t gn, size_t gd, int c, fbFeTe
     for (int t = 0; t < FB_FE_MAXTERM; t++) {
       if (src[t].idx < 0) continue;
       int j = 0;
-      while (j < n && out[j].idx != src[t].idx) j++;
+      while (j < n && out[j].idx != src[t].idx)
+        j++;
       if (j == n) {
         FB_ASSERT(n < FB_FE_MAXTERM);
         out[n].idx = src[t].idx, out[n].c = 0, n++;
@@ -88,25 +96,28 @@ static void fb_dep_terms(const fbFeModel *m, size_t gn, size_t gd, int c, fbFeTe
 }
 
 /* Mark RBE2 dependent DOFs; an RBE2 whose independent grid is dependent is an error. */
-static fbStatus fb_mark_rbe2(const fbBdfDeck *d, unsigned char *st, int *master,
-                             fbError *err) {
+static fbStatus fb_mark_rbe2(const fbBdfDeck *d, unsigned char *st, int *master, fbError *err) {
   for (size_t i = 0; i < d->nrbe2; i++) {
     const fbBdfRbe2 *r = &d->rbe2s[i];
     for (int k = 0; k < r->ndep; k++) {
       long g = fb_bdf_grid_index(d, r->dep[k]);
       if (r->dep[k] == r->gn)
-        return fb_error_set(err, FB_ERR_INPUT, "%s:%d: RBE2 %d: grid %d is both independent "
-                            "and dependent", r->loc.file, r->loc.line, r->id, r->gn);
+        return fb_error_set(err, FB_ERR_INPUT,
+                            "%s:%d: RBE2 %d: grid %d is both independent "
+                            "and dependent",
+                            r->loc.file, r->loc.line, r->id, r->gn);
       for (int x = r->cm; x > 0; x /= 10) {
         size_t f = 6 * (size_t)g + (size_t)(x % 10 - 1);
         if (st[f] == FB_DEP)
-          return fb_error_set(err, FB_ERR_INPUT, "%s:%d: RBE2 %d: grid %d component %d is "
-                              "already dependent", r->loc.file, r->loc.line, r->id, r->dep[k],
-                              x % 10);
+          return fb_error_set(err, FB_ERR_INPUT,
+                              "%s:%d: RBE2 %d: grid %d component %d is "
+                              "already dependent",
+                              r->loc.file, r->loc.line, r->id, r->dep[k], x % 10);
         if (st[f] == FB_FIXED)
-          return fb_error_set(err, FB_ERR_INPUT, "%s:%d: RBE2 %d: grid %d component %d is "
-                              "constrained by an SPC and dependent", r->loc.file, r->loc.line,
-                              r->id, r->dep[k], x % 10);
+          return fb_error_set(err, FB_ERR_INPUT,
+                              "%s:%d: RBE2 %d: grid %d component %d is "
+                              "constrained by an SPC and dependent",
+                              r->loc.file, r->loc.line, r->id, r->dep[k], x % 10);
         st[f] = FB_DEP;
         master[f] = (int)fb_bdf_grid_index(d, r->gn);
       }
@@ -116,7 +127,8 @@ static fbStatus fb_mark_rbe2(const fbBdfDeck *d, unsigned char *st, int *master,
     long gn = fb_bdf_grid_index(d, d->rbe2s[i].gn);
     for (int c = 0; c < 6; c++)
       if (st[6 * gn + c] == FB_DEP)
-        return fb_error_set(err, FB_ERR_INPUT, "%s:%d: RBE2 %d: independent grid %d is "
+        return fb_error_set(err, FB_ERR_INPUT,
+                            "%s:%d: RBE2 %d: independent grid %d is "
                             "dependent in another RBE2 (chains unsupported)",
                             d->rbe2s[i].loc.file, d->rbe2s[i].loc.line, d->rbe2s[i].id,
                             d->rbe2s[i].gn);
@@ -137,12 +149,15 @@ fbStatus fb_fe_dofs(const fbBdfDeck *d, const fbFeOptions *o, fbFeModel *m, fbEr
   if (s == FB_OK) s = fb_mark_spc(d, o, st, err);
   if (s == FB_OK && d->autospc) {
     size_t n = fb_mark_unconnected(d, st, err);
-    if (n == (size_t)-1) s = err->status;
-    else m->nautospc = n;
+    if (n == (size_t)-1)
+      s = err->status;
+    else
+      m->nautospc = n;
   }
   if (s == FB_OK) s = fb_mark_rbe2(d, st, master, err);
   if (s == FB_OK) {
-    for (size_t f = 0; f < nf * FB_FE_MAXTERM; f++) m->terms[f].idx = -1;
+    for (size_t f = 0; f < nf * FB_FE_MAXTERM; f++)
+      m->terms[f].idx = -1;
     m->n = 0;
     for (size_t f = 0; f < nf; f++) {
       if (st[f] != FB_FREE) continue;

@@ -34,8 +34,8 @@ fbStatus fb_frf_modal(const fbModal *m, fbFrfPoint in, const fbFrfPoint *out, si
                       const double *f_hz, size_t nf, int include_rigid, size_t nmax, double *re,
                       double *im, fbError *err) {
   long ia = fb_modal_node_index(m, in.node);
-  if (ia < 0) return fb_error_set(err, FB_ERR_INPUT, "FRF input node %d has no mode shape",
-                                  in.node);
+  if (ia < 0)
+    return fb_error_set(err, FB_ERR_INPUT, "FRF input node %d has no mode shape", in.node);
   long *ib = malloc((nout + 1) * sizeof *ib);
   if (!ib) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   for (size_t o = 0; o < nout; o++) {
@@ -52,8 +52,8 @@ fbStatus fb_frf_modal(const fbModal *m, fbFrfPoint in, const fbFrfPoint *out, si
     for (size_t o = 0; o < nout; o++) {
       double sr = 0, si = 0;
       for (size_t r = include_rigid ? 0 : m->nrigid; r < m->nrigid + ne; r++) {
-        double pp = fb_modal_phi(m, r, (size_t)ia, in.dof) *
-                    fb_modal_phi(m, r, (size_t)ib[o], out[o].dof);
+        double pp =
+            fb_modal_phi(m, r, (size_t)ia, in.dof) * fb_modal_phi(m, r, (size_t)ib[o], out[o].dof);
         if (r < m->nrigid) { /* -w^2 / (0 - w^2) */
           sr += pp;
           continue;
@@ -77,19 +77,23 @@ fbStatus fb_frf_direct_init(const fbFeModel *fe, fbFrfDirect *d, fbError *err) {
   size_t n = fe->n;
   double shift = pow(fb_2pi * 10.0, 2);
   double *A = malloc(n * n * sizeof *A), *B = malloc(n * n * sizeof *B);
-  double *w = malloc(n * sizeof *w), *Y = malloc(n * n * sizeof *Y), *Yc = malloc(n * n * sizeof *Yc);
+  double *w = malloc(n * sizeof *w), *Y = malloc(n * n * sizeof *Y),
+         *Yc = malloc(n * n * sizeof *Yc);
   d->C = calloc(n * n, sizeof *d->C);
   fbStatus st = FB_OK;
   if (!A || !B || !w || !Y || !Yc || !d->C) {
     st = fb_error_set(err, FB_ERR_NOMEM, "out of memory for the direct FRF of %zu DOFs", n);
     goto done;
   }
-  for (size_t i = 0; i < n * n; i++) A[i] = fe->M[i], B[i] = fe->K[i] + shift * fe->M[i];
-  lapack_int info = LAPACKE_dsygvd(LAPACK_COL_MAJOR, 1, 'V', 'L', (lapack_int)n, A,
-                                   (lapack_int)n, B, (lapack_int)n, w);
+  for (size_t i = 0; i < n * n; i++)
+    A[i] = fe->M[i], B[i] = fe->K[i] + shift * fe->M[i];
+  lapack_int info = LAPACKE_dsygvd(LAPACK_COL_MAJOR, 1, 'V', 'L', (lapack_int)n, A, (lapack_int)n,
+                                   B, (lapack_int)n, w);
   if (info != 0) {
-    st = fb_error_set(err, FB_ERR_SOLVER, "direct FRF: full eigen solution failed (LAPACKE_dsygvd "
-                      "info %d)", (int)info);
+    st = fb_error_set(err, FB_ERR_SOLVER,
+                      "direct FRF: full eigen solution failed (LAPACKE_dsygvd "
+                      "info %d)",
+                      (int)info);
     goto done;
   }
   /* Y = M Phi for the modes with mass (mu > 0), Yc = Y diag(2 zeta w) */
@@ -100,15 +104,17 @@ fbStatus fb_frf_direct_init(const fbFeModel *fe, fbFrfDirect *d, fbError *err) {
     if (!(mu > 1e-12 * mumax)) continue;
     double lam = 1.0 / mu - shift, wr = sqrt(fmax(lam, 0.0)), f = wr / fb_2pi;
     double c = f < 0.5 ? 0.0 : 2.0 * fb_modal_default_zeta(f) * wr, s = 1.0 / sqrt(mu);
-    for (size_t i = 0; i < n; i++) Yc[i * n + k] = A[j * n + i] * s; /* phi into Yc for now */
-    B[k] = c; /* B is free after the solve: holds the damping factors */
+    for (size_t i = 0; i < n; i++)
+      Yc[i * n + k] = A[j * n + i] * s; /* phi into Yc for now */
+    B[k] = c;                           /* B is free after the solve: holds the damping factors */
     k++;
   }
   d->nmodes = k;
-  cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)k, (int)n, 1.0, fe->M,
-              (int)n, Yc, (int)n, 0.0, Y, (int)n);
+  cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)k, (int)n, 1.0, fe->M, (int)n,
+              Yc, (int)n, 0.0, Y, (int)n);
   for (size_t i = 0; i < n; i++)
-    for (size_t j = 0; j < k; j++) Yc[i * n + j] = Y[i * n + j] * B[j];
+    for (size_t j = 0; j < k; j++)
+      Yc[i * n + j] = Y[i * n + j] * B[j];
   cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)n, (int)n, (int)k, 1.0, Yc, (int)n, Y,
               (int)n, 0.0, d->C, (int)n);
 done:
@@ -123,8 +129,7 @@ void fb_frf_direct_free(fbFrfDirect *d) {
 }
 
 /* Terms of a grid DOF, or an error if the node is not in the model. */
-static fbStatus fb_frf_terms(const fbFeModel *fe, fbFrfPoint p, const fbFeTerm **t,
-                             fbError *err) {
+static fbStatus fb_frf_terms(const fbFeModel *fe, fbFrfPoint p, const fbFeTerm **t, fbError *err) {
   long g = fb_fe_grid_index(fe, p.node);
   if (g < 0) return fb_error_set(err, FB_ERR_INPUT, "FRF node %d is not a grid", p.node);
   *t = &fe->terms[((size_t)g * 6 + (size_t)p.dof) * FB_FE_MAXTERM];
@@ -137,7 +142,8 @@ fbStatus fb_frf_direct(const fbFrfDirect *d, fbFrfPoint in, const fbFrfPoint *ou
   size_t n = fe->n;
   const fbFeTerm *ti = NULL, *to = NULL;
   fbStatus st = fb_frf_terms(fe, in, &ti, err);
-  for (size_t o = 0; st == FB_OK && o < nout; o++) st = fb_frf_terms(fe, out[o], &to, err);
+  for (size_t o = 0; st == FB_OK && o < nout; o++)
+    st = fb_frf_terms(fe, out[o], &to, err);
   if (st != FB_OK) return st;
   lapack_complex_double *Z = malloc(n * n * sizeof *Z), *b = malloc(n * sizeof *b);
   lapack_int *ipiv = malloc(n * sizeof *ipiv);
@@ -152,11 +158,13 @@ fbStatus fb_frf_direct(const fbFrfDirect *d, fbFrfPoint in, const fbFrfPoint *ou
     memset(b, 0, n * sizeof *b);
     for (int t = 0; t < FB_FE_MAXTERM; t++)
       if (ti[t].idx >= 0) b[ti[t].idx] = lapack_make_complex_double(ti[t].c, 0.0);
-    lapack_int info = LAPACKE_zsysv(LAPACK_ROW_MAJOR, 'L', (lapack_int)n, 1, Z, (lapack_int)n,
-                                    ipiv, b, 1);
+    lapack_int info =
+        LAPACKE_zsysv(LAPACK_ROW_MAJOR, 'L', (lapack_int)n, 1, Z, (lapack_int)n, ipiv, b, 1);
     if (info != 0) {
-      st = fb_error_set(err, FB_ERR_NUMERIC, "direct FRF: singular dynamic stiffness at %g Hz "
-                        "(LAPACKE_zsysv info %d)", f_hz[k], (int)info);
+      st = fb_error_set(err, FB_ERR_NUMERIC,
+                        "direct FRF: singular dynamic stiffness at %g Hz "
+                        "(LAPACKE_zsysv info %d)",
+                        f_hz[k], (int)info);
       break;
     }
     for (size_t o = 0; o < nout; o++) {

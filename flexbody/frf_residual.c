@@ -28,17 +28,20 @@ static fbStatus fb_rigid_modes(const fbFeModel *fe, double *R, fbError *err) {
       double mij = fe->M[i * n + j];
       if (mij == 0.0) continue;
       for (int p = 0; p < 6; p++)
-        for (int q = 0; q < 6; q++) G[p * 6 + q] += R[6 * i + p] * mij * R[6 * j + q];
+        for (int q = 0; q < 6; q++)
+          G[p * 6 + q] += R[6 * i + p] * mij * R[6 * j + q];
     }
   if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', 6, G, 6) != 0)
-    return fb_error_set(err, FB_ERR_NUMERIC, "residual flexibility: the rigid-body mass matrix "
+    return fb_error_set(err, FB_ERR_NUMERIC,
+                        "residual flexibility: the rigid-body mass matrix "
                         "is singular (a constrained or massless body)");
   /* R <- D L^-T */
   for (size_t i = 0; i < n; i++) {
     double *r = &R[6 * i];
     for (int p = 0; p < 6; p++) {
       double s = r[p];
-      for (int q = 0; q < p; q++) s -= G[p * 6 + q] * r[q];
+      for (int q = 0; q < p; q++)
+        s -= G[p * 6 + q] * r[q];
       r[p] = s / G[p * 6 + p];
     }
   }
@@ -63,7 +66,8 @@ fbStatus fb_frf_residual(const fbFeModel *fe, const fbModal *m, fbFrfPoint in,
   size_t n = fe->n;
   double *Kt = malloc(n * n * sizeof *Kt), *R = malloc(6 * n * sizeof *R);
   double *x = malloc(n * sizeof *x), *v = malloc(n * sizeof *v), *MR = malloc(6 * n * sizeof *MR);
-  fbStatus st = (Kt && R && x && v && MR) ? FB_OK : fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  fbStatus st =
+      (Kt && R && x && v && MR) ? FB_OK : fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   long ia = fb_modal_node_index(m, in.node);
   if (st == FB_OK && ia < 0)
     st = fb_error_set(err, FB_ERR_INPUT, "FRF input node %d has no mode shape", in.node);
@@ -72,24 +76,28 @@ fbStatus fb_frf_residual(const fbFeModel *fe, const fbModal *m, fbFrfPoint in,
     for (size_t i = 0; i < n; i++)
       for (int p = 0; p < 6; p++) {
         double s = 0;
-        for (size_t j = 0; j < n; j++) s += fe->M[i * n + j] * R[6 * j + (size_t)p];
+        for (size_t j = 0; j < n; j++)
+          s += fe->M[i * n + j] * R[6 * j + (size_t)p];
         MR[6 * i + (size_t)p] = s;
       }
     for (size_t i = 0; i < n; i++)
       for (size_t j = 0; j < n; j++) {
         double s = fe->K[i * n + j];
-        for (int p = 0; p < 6; p++) s += MR[6 * i + (size_t)p] * MR[6 * j + (size_t)p];
+        for (int p = 0; p < 6; p++)
+          s += MR[6 * i + (size_t)p] * MR[6 * j + (size_t)p];
         Kt[i * n + j] = s;
       }
     if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)n, Kt, (lapack_int)n) != 0)
-      st = fb_error_set(err, FB_ERR_NUMERIC, "residual flexibility: K + M R R^T M is not "
+      st = fb_error_set(err, FB_ERR_NUMERIC,
+                        "residual flexibility: K + M R R^T M is not "
                         "positive definite (a mechanism)");
   }
   if (st == FB_OK && !fb_term_vec(fe, in, x, err)) st = err->status;
   double ra[6] = {0};
   if (st == FB_OK) {
     for (int p = 0; p < 6; p++)
-      for (size_t i = 0; i < n; i++) ra[p] += R[6 * i + (size_t)p] * x[i];
+      for (size_t i = 0; i < n; i++)
+        ra[p] += R[6 * i + (size_t)p] * x[i];
     if (LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'L', (lapack_int)n, 1, Kt, (lapack_int)n, x, 1) != 0)
       st = fb_error_set(err, FB_ERR_NUMERIC, "residual flexibility: solve failed");
   }
@@ -97,14 +105,17 @@ fbStatus fb_frf_residual(const fbFeModel *fe, const fbModal *m, fbFrfPoint in,
     long ib = fb_modal_node_index(m, out[o].node);
     if (ib < 0 || !fb_term_vec(fe, out[o], v, err)) {
       st = ib < 0 ? fb_error_set(err, FB_ERR_INPUT, "FRF output node %d has no mode shape",
-                                 out[o].node) : err->status;
+                                 out[o].node)
+                  : err->status;
       break;
     }
     double g = 0;
-    for (size_t i = 0; i < n; i++) g += v[i] * x[i];
+    for (size_t i = 0; i < n; i++)
+      g += v[i] * x[i];
     for (int p = 0; p < 6; p++) { /* minus the rigid part */
       double rb = 0;
-      for (size_t i = 0; i < n; i++) rb += R[6 * i + (size_t)p] * v[i];
+      for (size_t i = 0; i < n; i++)
+        rb += R[6 * i + (size_t)p] * v[i];
       g -= ra[p] * rb;
     }
     for (size_t r = m->nrigid; r < m->nrigid + m->nmode; r++) {

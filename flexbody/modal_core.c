@@ -19,8 +19,8 @@ fbModal *fb_modal_alloc(size_t nrigid, size_t nmode, size_t nnode, fbError *err)
   }
   if (!m || !m->freq_hz || !m->zeta || !m->node_id || !m->xyz || !m->phi) {
     fb_modal_free(m);
-    fb_error_set(err, FB_ERR_NOMEM, "out of memory for a modal model of %zu modes x %zu nodes",
-                 nt, nnode);
+    fb_error_set(err, FB_ERR_NOMEM, "out of memory for a modal model of %zu modes x %zu nodes", nt,
+                 nnode);
     return NULL;
   }
   return m;
@@ -42,8 +42,7 @@ long fb_modal_node_index(const fbModal *m, int id) {
   return -1;
 }
 
-fbStatus fb_modal_subset(const fbModal *m, const int *ids, size_t n, fbModal **out,
-                         fbError *err) {
+fbStatus fb_modal_subset(const fbModal *m, const int *ids, size_t n, fbModal **out, fbError *err) {
   *out = NULL;
   fbModal *s = fb_modal_alloc(m->nrigid, m->nmode, n, err);
   if (!s) return err->status;
@@ -66,8 +65,7 @@ fbStatus fb_modal_subset(const fbModal *m, const int *ids, size_t n, fbModal **o
     s->node_id[k] = ids[k];
     memcpy(&s->xyz[3 * k], &m->xyz[3 * (size_t)i], 3 * sizeof(double));
     for (size_t j = 0; j < nt; j++)
-      memcpy(&s->phi[(j * n + k) * 6], &m->phi[(j * m->nnode + (size_t)i) * 6],
-             6 * sizeof(double));
+      memcpy(&s->phi[(j * n + k) * 6], &m->phi[(j * m->nnode + (size_t)i) * 6], 6 * sizeof(double));
   }
   *out = s;
   return FB_OK;

@@ -23,7 +23,8 @@ static void fb_fbm_body(FILE *fp, const fbModal *m) {
   fprintf(fp, "cg %.17g %.17g %.17g\n", m->mass.cg[0], m->mass.cg[1], m->mass.cg[2]);
   fprintf(fp, "inertia");
   for (int p = 0; p < 3; p++)
-    for (int q = 0; q < 3; q++) fprintf(fp, " %.17g", m->mass.I_cg[p][q]);
+    for (int q = 0; q < 3; q++)
+      fprintf(fp, " %.17g", m->mass.I_cg[p][q]);
   fprintf(fp, "\northo_mass %.17g\northo_stiff %.17g\nrigid_coupling %.17g\n", m->ortho_mass,
           m->ortho_stiff, m->rigid_coupling);
   fprintf(fp, "modes\n");
@@ -37,8 +38,8 @@ static void fb_fbm_body(FILE *fp, const fbModal *m) {
   for (size_t j = 0; j < nt; j++)
     for (size_t k = 0; k < m->nnode; k++) {
       const double *p = &m->phi[(j * m->nnode + k) * 6];
-      fprintf(fp, "%zu %d %.17g %.17g %.17g %.17g %.17g %.17g\n", j + 1, m->node_id[k], p[0],
-              p[1], p[2], p[3], p[4], p[5]);
+      fprintf(fp, "%zu %d %.17g %.17g %.17g %.17g %.17g %.17g\n", j + 1, m->node_id[k], p[0], p[1],
+              p[2], p[3], p[4], p[5]);
     }
   fprintf(fp, "end\n");
 }
@@ -104,7 +105,8 @@ static fbStatus fb_fbm_key(fbFbmReader *r, const char *key, int n, double *v, fb
     if (e == p || errno == ERANGE) return fb_fbm_fail(r, what, err);
     p = e;
   }
-  while (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n') p++;
+  while (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')
+    p++;
   if (*p) return fb_fbm_fail(r, what, err);
   return FB_OK;
 }
@@ -112,8 +114,7 @@ static fbStatus fb_fbm_key(fbFbmReader *r, const char *key, int n, double *v, fb
 static fbStatus fb_fbm_word(fbFbmReader *r, const char *w, fbError *err) {
   char what[64];
   snprintf(what, sizeof what, "'%s'", w);
-  if (!fb_fbm_next(r) || strncmp(r->buf, w, strlen(w)) ||
-      r->buf[strlen(w)] != '\n')
+  if (!fb_fbm_next(r) || strncmp(r->buf, w, strlen(w)) || r->buf[strlen(w)] != '\n')
     return fb_fbm_fail(r, what, err);
   return FB_OK;
 }
@@ -148,7 +149,8 @@ static fbStatus fb_fbm_data(fbFbmReader *r, fbModal *m, fbError *err) {
   fbStatus st = fb_fbm_key(r, "mass", 1, &m->mass.mass, err);
   if (!st) st = fb_fbm_key(r, "cg", 3, m->mass.cg, err);
   if (!st) st = fb_fbm_key(r, "inertia", 9, v, err);
-  for (int p = 0; !st && p < 9; p++) m->mass.I_cg[p / 3][p % 3] = v[p];
+  for (int p = 0; !st && p < 9; p++)
+    m->mass.I_cg[p / 3][p % 3] = v[p];
   if (!st) st = fb_fbm_key(r, "ortho_mass", 1, &m->ortho_mass, err);
   if (!st) st = fb_fbm_key(r, "ortho_stiff", 1, &m->ortho_stiff, err);
   if (!st) st = fb_fbm_key(r, "rigid_coupling", 1, &m->rigid_coupling, err);
@@ -178,8 +180,8 @@ static fbStatus fb_fbm_data(fbFbmReader *r, fbModal *m, fbError *err) {
       int id, n = 0;
       double *p = &m->phi[(j * m->nnode + k) * 6];
       if (!fb_fbm_next(r) ||
-          sscanf(r->buf, "%zu %d %lf %lf %lf %lf %lf %lf %n", &mj, &id, &p[0], &p[1], &p[2],
-                 &p[3], &p[4], &p[5], &n) != 8 ||
+          sscanf(r->buf, "%zu %d %lf %lf %lf %lf %lf %lf %n", &mj, &id, &p[0], &p[1], &p[2], &p[3],
+                 &p[4], &p[5], &n) != 8 ||
           mj != j + 1 || id != m->node_id[k] || r->buf[n])
         st = fb_fbm_fail(r, "'mode node T1 T2 T3 R1 R2 R3' in mode and node order", err);
     }

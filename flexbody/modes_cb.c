@@ -28,7 +28,8 @@ static fbStatus fb_cb_sets(const fbFeModel *fe, const fbModesOptions *o, int *is
       }
   }
   *nb = 0;
-  for (size_t i = 0; i < fe->n; i++) *nb += (size_t)is_b[i];
+  for (size_t i = 0; i < fe->n; i++)
+    *nb += (size_t)is_b[i];
   if (*nb == 0) return fb_error_set(err, FB_ERR_INPUT, "Craig-Bampton: no interface DOF");
   return FB_OK;
 }
@@ -48,15 +49,18 @@ static fbStatus fb_cb_basis(const fbFeModel *fe, const int *is_b, size_t nb, siz
   }
   size_t kb = 0, ki = 0;
   for (size_t i = 0; i < n; i++) {
-    if (is_b[i]) bi[kb++] = i;
-    else ii[ki++] = i;
+    if (is_b[i])
+      bi[kb++] = i;
+    else
+      ii[ki++] = i;
   }
   for (size_t p = 0; p < ni; p++) {
     for (size_t q = 0; q < ni; q++) {
       Kii[p * ni + q] = fe->K[ii[p] * n + ii[q]];
       Mii[p * ni + q] = fe->M[ii[p] * n + ii[q]];
     }
-    for (size_t q = 0; q < nb; q++) Psi[p * nb + q] = -fe->K[ii[p] * n + bi[q]];
+    for (size_t q = 0; q < nb; q++)
+      Psi[p * nb + q] = -fe->K[ii[p] * n + bi[q]];
   }
   st = fb_eig_lowest(Kii, Mii, ni, nk, shift, lam, Phi, err);
   if (st != FB_OK) goto done;
@@ -67,12 +71,15 @@ static fbStatus fb_cb_basis(const fbFeModel *fe, const int *is_b, size_t nb, siz
     info = LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'L', (lapack_int)ni, (lapack_int)nb, Kii,
                           (lapack_int)ni, Psi, (lapack_int)nb);
   if (info != 0) {
-    st = fb_error_set(err, FB_ERR_NUMERIC, "Craig-Bampton: the interface nodes do not hold the "
-                      "body (K_ii not positive definite, LAPACK info %d)", (int)info);
+    st = fb_error_set(err, FB_ERR_NUMERIC,
+                      "Craig-Bampton: the interface nodes do not hold the "
+                      "body (K_ii not positive definite, LAPACK info %d)",
+                      (int)info);
     goto done;
   }
   memset(T, 0, n * r * sizeof *T);
-  for (size_t q = 0; q < nb; q++) T[bi[q] * r + q] = 1.0;
+  for (size_t q = 0; q < nb; q++)
+    T[bi[q] * r + q] = 1.0;
   for (size_t p = 0; p < ni; p++) {
     memcpy(&T[ii[p] * r], &Psi[p * nb], nb * sizeof *T);
     memcpy(&T[ii[p] * r + nb], &Phi[p * nk], nk * sizeof *T);
@@ -85,12 +92,13 @@ done:
 /* A_r = T^T A T (r x r). */
 static void fb_cb_project(const double *A, const double *T, size_t n, size_t r, double *tmp,
                           double *Ar) {
-  cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)r, (int)n, 1.0, A, (int)n,
-              T, (int)r, 0.0, tmp, (int)r);
-  cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)r, (int)r, (int)n, 1.0, T, (int)r,
-              tmp, (int)r, 0.0, Ar, (int)r);
+  cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)r, (int)n, 1.0, A, (int)n, T,
+              (int)r, 0.0, tmp, (int)r);
+  cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)r, (int)r, (int)n, 1.0, T, (int)r, tmp,
+              (int)r, 0.0, Ar, (int)r);
   for (size_t p = 0; p < r; p++) /* symmetrise round-off */
-    for (size_t q = p + 1; q < r; q++) Ar[p * r + q] = Ar[q * r + p] = 0.5 * (Ar[p * r + q] + Ar[q * r + p]);
+    for (size_t q = p + 1; q < r; q++)
+      Ar[p * r + q] = Ar[q * r + p] = 0.5 * (Ar[p * r + q] + Ar[q * r + p]);
 }
 
 fbStatus fb_modes_craig_bampton(const fbFeModel *fe, const fbModesOptions *opt, fbModal **out,
@@ -105,8 +113,10 @@ fbStatus fb_modes_craig_bampton(const fbFeModel *fe, const fbModesOptions *opt, 
   fbStatus st = fb_cb_sets(fe, &o, is_b, &nb, err);
   size_t nk = o.nmodes;
   if (st == FB_OK && (nk == 0 || nb + nk > n))
-    st = fb_error_set(err, FB_ERR_INPUT, "Craig-Bampton: %zu interface DOFs and %zu fixed-"
-                      "interface modes do not fit a %zu-DOF model", nb, nk, n);
+    st = fb_error_set(err, FB_ERR_INPUT,
+                      "Craig-Bampton: %zu interface DOFs and %zu fixed-"
+                      "interface modes do not fit a %zu-DOF model",
+                      nb, nk, n);
   size_t r = nb + nk;
   double *T = NULL, *tmp = NULL, *Kr = NULL, *Mr = NULL, *lam = NULL, *Q = NULL, *X = NULL;
   double cut = 0, s = fb_two_pi_cb * o.shift_hz;
@@ -126,8 +136,8 @@ fbStatus fb_modes_craig_bampton(const fbFeModel *fe, const fbModesOptions *opt, 
   size_t nr = 0;
   if (st == FB_OK) st = fb_modes_rigid_count(lam, r, &o, &nr, err);
   if (st == FB_OK) {
-    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)r, (int)r, 1.0, T,
-                (int)r, Q, (int)r, 0.0, X, (int)r);
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)r, (int)r, 1.0, T, (int)r,
+                Q, (int)r, 0.0, X, (int)r);
     st = fb_modes_pack(fe, &o, lam, X, r, nr, "cb", out, err);
   }
   if (cutoff_hz) *cutoff_hz = cut;

@@ -38,7 +38,8 @@ void fb_modal_describe(const fbModal *m, size_t mode, char *buf, size_t size) {
   }
   for (size_t k = 0; k < n; k++) {
     double s = 0;
-    for (int d = 0; d < 3; d++) s += pow(fb_modal_phi(m, mode, k, d), 2);
+    for (int d = 0; d < 3; d++)
+      s += pow(fb_modal_phi(m, mode, k, d), 2);
     e[k] = s;
     tot += s;
     if (s > emax) emax = s, kmax = k;
@@ -47,7 +48,8 @@ void fb_modal_describe(const fbModal *m, size_t mode, char *buf, size_t size) {
   double top = 0;
   size_t ntop = n / 20 > 0 ? n / 20 : 1;
   qsort(e, n, sizeof *e, fb_dcmp);
-  for (size_t k = 0; k < ntop; k++) top += e[k];
+  for (size_t k = 0; k < ntop; k++)
+    top += e[k];
   free(e);
   if (tot > 0 && top > 0.5 * tot && n >= 40) {
     snprintf(buf, size, "local (node %d)", m->node_id[kmax]);
@@ -89,8 +91,11 @@ void fb_modal_describe(const fbModal *m, size_t mode, char *buf, size_t size) {
   if (anti > sym) {
     snprintf(buf, size, anti_w >= anti_v ? "torsion" : "lateral bending");
   } else {
-    if (sym_w >= sym_u && sym_w >= sym_v) snprintf(buf, size, "vertical bending");
-    else if (sym_v >= sym_u) snprintf(buf, size, "breathing (lateral)");
-    else snprintf(buf, size, "longitudinal");
+    if (sym_w >= sym_u && sym_w >= sym_v)
+      snprintf(buf, size, "vertical bending");
+    else if (sym_v >= sym_u)
+      snprintf(buf, size, "breathing (lateral)");
+    else
+      snprintf(buf, size, "longitudinal");
   }
 }

@@ -8,15 +8,15 @@
 
 /* Build the modal model from m eigenpairs (lambda, X n x m row-major, nrigid first). */
 fbStatus fb_modes_pack(const fbFeModel *fe, const fbModesOptions *o, const double *lambda,
-                       const double *X, size_t m, size_t nrigid, const char *method,
-                       fbModal **out, fbError *err);
+                       const double *X, size_t m, size_t nrigid, const char *method, fbModal **out,
+                       fbError *err);
 /* Count rigid modes below o->rigid_tol_hz; an error unless 6 (free-free) or 0. */
 fbStatus fb_modes_rigid_count(const double *lambda, size_t m, const fbModesOptions *o,
                               size_t *nrigid, fbError *err);
 
 /* The dense solver (LAPACKE_dsygvx), used for small models and as the Krylov fallback. */
-fbStatus fb_eig_lowest_dense(const double *K, const double *M, size_t n, size_t nwant,
-                             double shift, double *lambda, double *X, fbError *err);
+fbStatus fb_eig_lowest_dense(const double *K, const double *M, size_t n, size_t nwant, double shift,
+                             double *lambda, double *X, fbError *err);
 /* Krylov (shift-invert block) solver for a few of the lowest modes of a large model; sets
  * *converged to 0 (and returns FB_OK) when it cannot meet its residual check. */
 fbStatus fb_eig_lowest_krylov(const double *K, const double *M, size_t n, size_t nwant,

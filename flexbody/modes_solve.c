@@ -25,8 +25,8 @@ fbModesOptions fb_modes_options_default(void) {
 double fb_modal_default_zeta(double f) { return f < 100.0 ? 0.01 : (f < 1000.0 ? 0.10 : 1.0); }
 
 /* Dense: LAPACKE_dsygvx on the shifted, inverted problem, eigenvalue indices n-nwant+1..n. */
-fbStatus fb_eig_lowest_dense(const double *K, const double *M, size_t n, size_t nwant,
-                                    double shift, double *lambda, double *X, fbError *err) {
+fbStatus fb_eig_lowest_dense(const double *K, const double *M, size_t n, size_t nwant, double shift,
+                             double *lambda, double *X, fbError *err) {
   double *A = malloc(n * n * sizeof *A), *B = malloc(n * n * sizeof *B);
   double *w = malloc(n * sizeof *w), *Z = malloc(n * nwant * sizeof *Z);
   lapack_int *ifail = malloc(n * sizeof *ifail);
@@ -35,18 +35,23 @@ fbStatus fb_eig_lowest_dense(const double *K, const double *M, size_t n, size_t 
     st = fb_error_set(err, FB_ERR_NOMEM, "out of memory for a %zu-DOF eigenproblem", n);
     goto done;
   }
-  for (size_t i = 0; i < n * n; i++) A[i] = M[i], B[i] = K[i] + shift * M[i];
+  for (size_t i = 0; i < n * n; i++)
+    A[i] = M[i], B[i] = K[i] + shift * M[i];
   lapack_int nfound = 0, N = (lapack_int)n;
   lapack_int info = LAPACKE_dsygvx(LAPACK_COL_MAJOR, 1, 'V', 'I', 'L', N, A, N, B, N, 0.0, 0.0,
                                    N - (lapack_int)nwant + 1, N, 0.0, &nfound, w, Z, N, ifail);
   if (info > N) {
-    st = fb_error_set(err, FB_ERR_NUMERIC, "eigen solution: K + s M is not positive definite "
-                      "(a mechanism or negative stiffness; LAPACK info %d)", (int)info);
+    st = fb_error_set(err, FB_ERR_NUMERIC,
+                      "eigen solution: K + s M is not positive definite "
+                      "(a mechanism or negative stiffness; LAPACK info %d)",
+                      (int)info);
     goto done;
   }
   if (info != 0 || nfound != (lapack_int)nwant) {
-    st = fb_error_set(err, FB_ERR_SOLVER, "eigen solution failed (LAPACKE_dsygvx info %d, %d "
-                      "of %zu found)", (int)info, (int)nfound, nwant);
+    st = fb_error_set(err, FB_ERR_SOLVER,
+                      "eigen solution failed (LAPACKE_dsygvx info %d, %d "
+                      "of %zu found)",
+                      (int)info, (int)nfound, nwant);
     goto done;
   }
   /* mu ascending -> lambda ascending from the last column; z^T B z = 1, z^T M z = mu. */
@@ -54,13 +59,13 @@ fbStatus fb_eig_lowest_dense(const double *K, const double *M, size_t n, size_t 
     size_t c = nwant - 1 - j;
     double mu = w[c];
     if (!(mu > 1e-300)) {
-      st = fb_error_set(err, FB_ERR_NUMERIC, "only %zu modes with mass (asked for %zu)", j,
-                        nwant);
+      st = fb_error_set(err, FB_ERR_NUMERIC, "only %zu modes with mass (asked for %zu)", j, nwant);
       goto done;
     }
     lambda[j] = 1.0 / mu - shift;
     double s = 1.0 / sqrt(mu);
-    for (size_t i = 0; i < n; i++) X[i * nwant + j] = Z[c * n + i] * s;
+    for (size_t i = 0; i < n; i++)
+      X[i * nwant + j] = Z[c * n + i] * s;
   }
 done:
   free(A);
@@ -96,21 +101,24 @@ static void fb_ortho(const fbFeModel *fe, const double *X, size_t m, const doubl
     return;
   }
   double lmax = 0;
-  for (size_t j = 0; j < m; j++) lmax = fmax(lmax, fabs(lambda[j]));
+  for (size_t j = 0; j < m; j++)
+    lmax = fmax(lmax, fabs(lambda[j]));
   for (int pass = 0; pass < 2; pass++) {
     const double *A = pass ? fe->K : fe->M;
-    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)m, (int)n, 1.0, A,
-                (int)n, X, (int)m, 0.0, T, (int)m);
-    cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)m, (int)m, (int)n, 1.0, X,
-                (int)m, T, (int)m, 0.0, G, (int)m);
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)m, (int)n, 1.0, A, (int)n,
+                X, (int)m, 0.0, T, (int)m);
+    cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)m, (int)m, (int)n, 1.0, X, (int)m, T,
+                (int)m, 0.0, G, (int)m);
     double r = 0;
     for (size_t i = 0; i < m; i++)
       for (size_t j = 0; j < m; j++) {
         double ref = i == j ? (pass ? lambda[i] : 1.0) : 0.0;
         r = fmax(r, fabs(G[i * m + j] - ref) / (pass ? (lmax > 0 ? lmax : 1.0) : 1.0));
       }
-    if (pass) out->ortho_stiff = r;
-    else out->ortho_mass = r;
+    if (pass)
+      out->ortho_stiff = r;
+    else
+      out->ortho_mass = r;
     if (pass) break;
     /* rigid coupling D^T M phi of the elastic modes (T holds M X) */
     double rc = 0;
@@ -138,8 +146,8 @@ static void fb_ortho(const fbFeModel *fe, const double *X, size_t m, const doubl
 }
 
 fbStatus fb_modes_pack(const fbFeModel *fe, const fbModesOptions *o, const double *lambda,
-                       const double *X, size_t m, size_t nrigid, const char *method,
-                       fbModal **out, fbError *err) {
+                       const double *X, size_t m, size_t nrigid, const char *method, fbModal **out,
+                       fbError *err) {
   size_t nnode = o->node_ids ? o->nnode : fe->ngrid;
   fbModal *md = fb_modal_alloc(nrigid, m - nrigid, nnode, err);
   if (!md) return err->status;
@@ -166,7 +174,8 @@ fbStatus fb_modes_pack(const fbFeModel *fe, const fbModesOptions *o, const doubl
     double f = j < nrigid ? 0.0 : sqrt(fmax(lambda[j], 0.0)) / fb_two_pi;
     md->freq_hz[j] = f;
     md->zeta[j] = j < nrigid ? 0.0 : fb_modal_default_zeta(f);
-    for (size_t i = 0; i < fe->n; i++) x[i] = X[i * m + j];
+    for (size_t i = 0; i < fe->n; i++)
+      x[i] = X[i * m + j];
     fb_fe_expand(fe, x, u);
     for (size_t k = 0; k < nnode; k++)
       memcpy(&md->phi[(j * nnode + k) * 6], &u[6 * (size_t)gi[k]], 6 * sizeof(double));
@@ -182,13 +191,16 @@ fbStatus fb_modes_rigid_count(const double *lambda, size_t m, const fbModesOptio
                               size_t *nrigid, fbError *err) {
   double tol = fb_two_pi * o->rigid_tol_hz;
   size_t k = 0;
-  while (k < m && lambda[k] < tol * tol) k++;
+  while (k < m && lambda[k] < tol * tol)
+    k++;
   size_t want = o->free_free ? 6 : 0;
   if (k != want)
-    return fb_error_set(err, FB_ERR_NUMERIC, "%zu modes below %g Hz where %zu rigid-body "
-                        "modes were expected (%s)", k, o->rigid_tol_hz, want,
-                        k > want ? "a mechanism or an unconnected part" :
-                                   "the model is constrained; use a free-free model");
+    return fb_error_set(err, FB_ERR_NUMERIC,
+                        "%zu modes below %g Hz where %zu rigid-body "
+                        "modes were expected (%s)",
+                        k, o->rigid_tol_hz, want,
+                        k > want ? "a mechanism or an unconnected part"
+                                 : "the model is constrained; use a free-free model");
   *nrigid = k;
   return FB_OK;
 }

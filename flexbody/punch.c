@@ -47,16 +47,17 @@ fbStatus fb_punch_write(const char *path, const fbModal *m, fbError *err) {
 /* Parsed content before the modal model is built. */
 typedef struct fbPch {
   size_t nmode, cap_mode, nnode, cap_node;
-  double *lambda;  /* eigenvalues (nmode) */
-  int *ids;        /* grid ids of the first mode (nnode) */
-  double *phi;     /* shapes (nmode x nnode x 6), grown per mode */
+  double *lambda; /* eigenvalues (nmode) */
+  int *ids;       /* grid ids of the first mode (nnode) */
+  double *phi;    /* shapes (nmode x nnode x 6), grown per mode */
   size_t cap_phi;
 } fbPch;
 
 static int fb_pch_grow(void **p, size_t *cap, size_t need, size_t sz) {
   if (need <= *cap) return 1;
   size_t nc = *cap ? *cap : 64;
-  while (nc < need) nc *= 2;
+  while (nc < need)
+    nc *= 2;
   void *q = realloc(*p, nc * sz);
   if (!q) return 0;
   *p = q;
@@ -94,8 +95,10 @@ static fbStatus fb_pch_parse(FILE *fp, const char *path, fbPch *p, fbError *err)
       if (sscanf(s, "$EIGENVALUE = %lf MODE = %d", &lam, &mode) != 2 || mode != (int)p->nmode + 1)
         return fb_pch_bad(path, line, "'$EIGENVALUE = value MODE = next mode number'", s, err);
       if (p->nmode > 0 && k != p->nnode)
-        return fb_error_set(err, FB_ERR_INPUT, "%s:%d: mode %zu has %zu grids where mode 1 has "
-                            "%zu", path, line, p->nmode, k, p->nnode);
+        return fb_error_set(err, FB_ERR_INPUT,
+                            "%s:%d: mode %zu has %zu grids where mode 1 has "
+                            "%zu",
+                            path, line, p->nmode, k, p->nnode);
       if (!fb_pch_grow((void **)&p->lambda, &p->cap_mode, p->nmode + 1, sizeof *p->lambda))
         return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
       p->lambda[p->nmode++] = lam;
@@ -123,14 +126,19 @@ static fbStatus fb_pch_parse(FILE *fp, const char *path, fbPch *p, fbError *err)
     if (expect_cont) k++;
     expect_cont = !expect_cont;
   }
-  if (expect_cont) return fb_error_set(err, FB_ERR_INPUT, "%s:%d: file ends before the -CONT- "
-                                       "line", path, line + 1);
+  if (expect_cont)
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d: file ends before the -CONT- "
+                        "line",
+                        path, line + 1);
   if (p->nmode == 0) return fb_error_set(err, FB_ERR_INPUT, "%s: no $EIGENVALUE found", path);
   if (p->nnode == 0)
     return fb_error_set(err, FB_ERR_INPUT, "%s:%d: no eigenvector grid lines", path, line + 1);
   if (k != p->nnode)
-    return fb_error_set(err, FB_ERR_INPUT, "%s:%d: file ends in mode %zu after %zu of %zu "
-                        "grids", path, line + 1, p->nmode, k, p->nnode);
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d: file ends in mode %zu after %zu of %zu "
+                        "grids",
+                        path, line + 1, p->nmode, k, p->nnode);
   return FB_OK;
 }
 
@@ -144,7 +152,8 @@ fbStatus fb_punch_read(const char *path, double rigid_tol_hz, fbModal **out, fbE
   fclose(fp);
   size_t nr = 0;
   double tol = pow(fb_pch_2pi * rigid_tol_hz, 2);
-  while (st == FB_OK && nr < p.nmode && p.lambda[nr] < tol) nr++;
+  while (st == FB_OK && nr < p.nmode && p.lambda[nr] < tol)
+    nr++;
   fbModal *m = st == FB_OK ? fb_modal_alloc(nr, p.nmode - nr, p.nnode, err) : NULL;
   if (st == FB_OK && !m) st = err->status;
   if (st == FB_OK) {
@@ -169,7 +178,8 @@ fbStatus fb_modal_attach_model(fbModal *m, const fbFeModel *fe, int normalise, f
   long *at = malloc((fe->ngrid + 1) * sizeof *at);
   double *x = malloc((fe->n + 1) * sizeof *x), *Mx = malloc((fe->n + 1) * sizeof *Mx);
   fbStatus st = (gi && at && x && Mx) ? FB_OK : fb_error_set(err, FB_ERR_NOMEM, "out of memory");
-  for (size_t g = 0; st == FB_OK && g < fe->ngrid; g++) at[g] = -1;
+  for (size_t g = 0; st == FB_OK && g < fe->ngrid; g++)
+    at[g] = -1;
   for (size_t k = 0; st == FB_OK && k < m->nnode; k++) {
     gi[k] = fb_fe_grid_index(fe, m->node_id[k]);
     if (gi[k] < 0)
@@ -192,7 +202,8 @@ fbStatus fb_modal_attach_model(fbModal *m, const fbFeModel *fe, int normalise, f
     double gm = 0;
     for (size_t i = 0; i < fe->n; i++) {
       Mx[i] = 0;
-      for (size_t q = 0; q < fe->n; q++) Mx[i] += fe->M[i * fe->n + q] * x[q];
+      for (size_t q = 0; q < fe->n; q++)
+        Mx[i] += fe->M[i * fe->n + q] * x[q];
       gm += x[i] * Mx[i];
     }
     if (!(gm > 0)) {
@@ -200,7 +211,8 @@ fbStatus fb_modal_attach_model(fbModal *m, const fbFeModel *fe, int normalise, f
       break;
     }
     double s = 1.0 / sqrt(gm);
-    for (size_t q = 0; q < 6 * m->nnode; q++) m->phi[j * m->nnode * 6 + q] *= s;
+    for (size_t q = 0; q < 6 * m->nnode; q++)
+      m->phi[j * m->nnode * 6 + q] *= s;
   }
   free(gi), free(at), free(x), free(Mx);
   return st;

@@ -4,6 +4,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
@@ -92,7 +93,8 @@ static void test_reals(void **state) {
   assert_true(d->grids[0].x[2] == -150.0);
   assert_true(d->grids[1].x[0] == 0.5 && d->grids[1].x[1] == 5.0 && d->grids[1].x[2] == -0.02);
   fb_bdf_free(d);
-  parse_fails("GRID,1,,1.2.3\n", "t.bdf:1:9: GRID field 4 (X): expected a real number, found '1.2.3'");
+  parse_fails("GRID,1,,1.2.3\n",
+              "t.bdf:1:9: GRID field 4 (X): expected a real number, found '1.2.3'");
 }
 
 static void test_control_and_groups(void **state) {

@@ -4,6 +4,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
 #include <math.h>
 #include <string.h>
@@ -34,7 +35,7 @@ static void test_sections(void **state) {
   double sq[2] = {0.04, 0.04};
   assert_true(fb_section_props("BAR", sq, 2, &s, &why));
   close_to(s.J, 0.1406 * pow(0.04, 4), 3e-3); /* square: Timoshenko-Goodier 0.1406 a^4 */
-  double bar[2] = {0.02, 0.05};             /* width along z, height along y */
+  double bar[2] = {0.02, 0.05};               /* width along z, height along y */
   assert_true(fb_section_props("BAR", bar, 2, &s, &why));
   close_to(s.I1, 0.02 * pow(0.05, 3) / 12, 1e-12);
   close_to(s.I2, 0.05 * pow(0.02, 3) / 12, 1e-12);
@@ -87,7 +88,8 @@ static void test_cards(void **state) {
   close_to(d->props[2].A, 0.0038, 1e-12);
   fb_bdf_free(d);
   parse_fails("MAT1,1,2.0E11,,0.3,7800.\nPBEAML,3,1,,BOX\n,0.1,0.2,0.01,0.005,1.5,NO,1.0,0.2\n"
-              ",0.2,0.01,0.005\n", "p.bdf:3:32: PBEAML field 9 (DIM): expected the end A value");
+              ",0.2,0.01,0.005\n",
+              "p.bdf:3:32: PBEAML field 9 (DIM): expected the end A value");
   parse_fails("PBARL,1,1,,HAT\n,1.0\n", "PBARL field 5 (TYPE): expected ROD, TUBE, BAR, BOX");
   parse_fails("PBAR,1,1,-1.0,2.0,3.0,4.0\n", "PBAR field 4 (A): expected an area > 0");
   parse_fails("PBAR,1,7,1.0,2.0,3.0,4.0\n", "property 1: MAT1 7 is not defined");

@@ -5,6 +5,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
@@ -86,8 +87,10 @@ static void test_cantilever(void **state) {
   /* each analytic frequency is one of the computed ones, within 0.1 % */
   for (int r = 0; r < 8; r++) {
     double best = 1e300;
-    for (size_t j = 0; j < m->nmode; j++) best = fmin(best, fabs(m->freq_hz[j] / want[r] - 1));
-    if (best > 1e-3) print_message("analytic %.6g Hz: nearest computed off by %.2e\n", want[r], best);
+    for (size_t j = 0; j < m->nmode; j++)
+      best = fmin(best, fabs(m->freq_hz[j] / want[r] - 1));
+    if (best > 1e-3)
+      print_message("analytic %.6g Hz: nearest computed off by %.2e\n", want[r], best);
     assert_true(best <= 1e-3);
   }
   fb_modal_free(m);
@@ -117,13 +120,16 @@ static void test_rbe2_celas2_frame(void **state) {
   /* spring on u3z = u2z + (theta2 x r)_z = w2 + theta_x * ry: row (0 0 1 ry 0 0) */
   double t[6] = {0, 0, 1, ry, 0, 0};
   for (int p = 0; p < 6; p++)
-    for (int q = 0; q < 6; q++) K[p][q] += ks * t[p] * t[q];
+    for (int q = 0; q < 6; q++)
+      K[p][q] += ks * t[p] * t[q];
   /* lumped bar mass at grid 2, and the CONM2 carried rigidly: u3 = u2 + theta x r */
   double T[3][6] = {{1, 0, 0, 0, 0, -ry}, {0, 1, 0, 0, 0, 0}, {0, 0, 1, ry, 0, 0}};
-  for (int p = 0; p < 3; p++) M[p][p] += mb;
+  for (int p = 0; p < 3; p++)
+    M[p][p] += mb;
   for (int p = 0; p < 6; p++)
     for (int q = 0; q < 6; q++)
-      for (int a = 0; a < 3; a++) M[p][q] += m3 * T[a][p] * T[a][q];
+      for (int a = 0; a < 3; a++)
+        M[p][q] += m3 * T[a][p] * T[a][q];
   for (int p = 0; p < 6; p++)
     for (int q = 0; q < 6; q++) {
       double sk = fabs(K[p][p]) + fabs(K[q][q]), sm = fabs(M[p][p]) + fabs(M[q][q]) + 1e-30;
@@ -146,7 +152,8 @@ static void test_mass_properties(void **state) {
   fbFeModel *fe = build(deck, &o);
   const double m = 15.0, c[3] = {(10 * 1.1 + 5 * -1.0) / m, (10 * 2.2) / m, (10 * 3.3 + 5) / m};
   rel_close(fe->mass.mass, m, 1e-14, "mass");
-  for (int k = 0; k < 3; k++) rel_close(fe->mass.cg[k], c[k], 1e-12, "cg");
+  for (int k = 0; k < 3; k++)
+    rel_close(fe->mass.cg[k], c[k], 1e-12, "cg");
   /* about the common centre of mass: the CONM2's own tensor plus both parallel-axis terms */
   double p1[3] = {1.1 - c[0], 2.2 - c[1], 3.3 - c[2]}, p2[3] = {-1 - c[0], 0 - c[1], 1 - c[2]};
   double Ic[3][3] = {{1.0, -0.1, -0.2}, {-0.1, 2.0, -0.3}, {-0.2, -0.3, 3.0}};
@@ -168,7 +175,7 @@ static void test_autospc_and_scaling(void **state) {
                      "$GROUP ARM\nCBAR,1,1,1,2,0.,1.,0.\n$END GROUP\nCELAS2,2,1.0E3,2,1,3,1\n"
                      "CONM2,3,3,,1.0\n";
   fbFeModel *fe = build(base, NULL);
-  assert_int_equal(fe->n, 15); /* 12 of the bar + grid 3 x, y, z (y, z carry mass only) */
+  assert_int_equal(fe->n, 15);       /* 12 of the bar + grid 3 x, y, z (y, z carry mass only) */
   assert_int_equal(fe->nautospc, 9); /* grid 9, and grid 3's rotations */
   fb_fe_free(fe);
   char deck[2048];
@@ -190,7 +197,8 @@ static void test_autospc_and_scaling(void **state) {
 static double km_diff(const fbFeModel *a, const fbFeModel *b) {
   assert_int_equal(a->n, b->n);
   double kmax = 0, mmax = 0, d = 0;
-  for (size_t i = 0; i < a->n * a->n; i++) kmax = fmax(kmax, fabs(a->K[i])), mmax = fmax(mmax, fabs(a->M[i]));
+  for (size_t i = 0; i < a->n * a->n; i++)
+    kmax = fmax(kmax, fabs(a->K[i])), mmax = fmax(mmax, fabs(a->M[i]));
   for (size_t i = 0; i < a->n * a->n; i++)
     d = fmax(d, fmax(fabs(a->K[i] - b->K[i]) / kmax, fabs(a->M[i] - b->M[i]) / mmax));
   return d;
@@ -200,19 +208,26 @@ static double km_diff(const fbFeModel *a, const fbFeModel *b) {
  * and I12 against the principal section turned by the orientation vector. */
 static void test_equivalent_decks(void **state) {
   (void)state;
-  const char *head = "PARAM,COUPMASS,1\nMAT1,1,2.0E11,,0.3,7800.\nPBAR,1,1,1.0E-3,2.0E-7,5.0E-7,3.0E-7\n"
-                     "GRID,1,,0.,0.,0.\nGRID,2,,2.,0.5,0.\nCELAS2,9,1.0E4,1,3\n";
+  const char *head =
+      "PARAM,COUPMASS,1\nMAT1,1,2.0E11,,0.3,7800.\nPBAR,1,1,1.0E-3,2.0E-7,5.0E-7,3.0E-7\n"
+      "GRID,1,,0.,0.,0.\nGRID,2,,2.,0.5,0.\nCELAS2,9,1.0E4,1,3\n";
   char a[2048], b[4096];
   snprintf(a, sizeof a, "%sCBAR,1,1,1,2,0.,0.,1.,\n,,,0.1,0.,0.2,0.,0.1,0.3\n", head);
-  snprintf(b, sizeof b, "%sGRID,11,,0.1,0.,0.2\nGRID,12,,2.,0.6,0.3\nCBAR,1,1,11,12,0.,0.,1.\n"
-           "RBE2,2,1,123456,11\nRBE2,3,2,123456,12\n", head);
+  snprintf(b, sizeof b,
+           "%sGRID,11,,0.1,0.,0.2\nGRID,12,,2.,0.6,0.3\nCBAR,1,1,11,12,0.,0.,1.\n"
+           "RBE2,2,1,123456,11\nRBE2,3,2,123456,12\n",
+           head);
   fbFeModel *fa = build(a, NULL), *fb = build(b, NULL);
   assert_true(km_diff(fa, fb) < 1e-12);
   fb_fe_free(fa), fb_fe_free(fb);
-  snprintf(a, sizeof a, "%sGRID,3,,1.,2.,5.\nCBAR,1,1,1,2,3\nCONM2,4,3,,1.0\nCELAS2,5,1.0,3,1\n"
-           "CELAS2,6,1.0,3,2\nCELAS2,7,1.0,3,3\n", head);
-  snprintf(b, sizeof b, "%sGRID,3,,1.,2.,5.\nCBAR,1,1,1,2,1.,2.,5.\nCONM2,4,3,,1.0\n"
-           "CELAS1,5,55,3,1\nPELAS,55,1.0\nCELAS1,6,55,3,2\nCELAS1,7,55,3,3\n", head);
+  snprintf(a, sizeof a,
+           "%sGRID,3,,1.,2.,5.\nCBAR,1,1,1,2,3\nCONM2,4,3,,1.0\nCELAS2,5,1.0,3,1\n"
+           "CELAS2,6,1.0,3,2\nCELAS2,7,1.0,3,3\n",
+           head);
+  snprintf(b, sizeof b,
+           "%sGRID,3,,1.,2.,5.\nCBAR,1,1,1,2,1.,2.,5.\nCONM2,4,3,,1.0\n"
+           "CELAS1,5,55,3,1\nPELAS,55,1.0\nCELAS1,6,55,3,2\nCELAS1,7,55,3,3\n",
+           head);
   fa = build(a, NULL), fb = build(b, NULL);
   assert_true(km_diff(fa, fb) < 1e-12);
   fb_fe_free(fb);
@@ -227,11 +242,14 @@ static void test_equivalent_decks(void **state) {
   /* I1 = 4e-7, I2 = 2e-7, I12 = 1e-7: principal 4.414e-7, 1.586e-7 at 22.5 degrees */
   const double c = cos(0.5 * atan2(2e-7, 2e-7)), sn = sin(0.5 * atan2(2e-7, 2e-7));
   const double r = sqrt(0.25 * 4e-14 + 1e-14), Ia = 3e-7 + r, Ib = 3e-7 - r;
-  snprintf(a, sizeof a, "MAT1,1,2.0E11,,0.3,7800.\nPBAR,1,1,1.0E-3,4.0E-7,2.0E-7,3.0E-7\n"
+  snprintf(a, sizeof a,
+           "MAT1,1,2.0E11,,0.3,7800.\nPBAR,1,1,1.0E-3,4.0E-7,2.0E-7,3.0E-7\n"
            ",,,,,,,,\n,,,1.0E-7\nGRID,1,,0.,0.,0.\nGRID,2,,1.5,0.,0.\nCBAR,1,1,1,2,0.,1.,0.\n");
   /* element y = global y turned by theta about x: v = (0, cos, sin) */
-  snprintf(b, sizeof b, "MAT1,1,2.0E11,,0.3,7800.\nPBAR,1,1,1.0E-3,%.10e,%.10e,3.0E-7\n"
-           "GRID,1,,0.,0.,0.\nGRID,2,,1.5,0.,0.\nCBAR,1,1,1,2,0.,%.13f,%.13f\n", Ia, Ib, c, sn);
+  snprintf(b, sizeof b,
+           "MAT1,1,2.0E11,,0.3,7800.\nPBAR,1,1,1.0E-3,%.10e,%.10e,3.0E-7\n"
+           "GRID,1,,0.,0.,0.\nGRID,2,,1.5,0.,0.\nCBAR,1,1,1,2,0.,%.13f,%.13f\n",
+           Ia, Ib, c, sn);
   fa = build(a, NULL), fb = build(b, NULL);
   assert_true(km_diff(fa, fb) < 1e-9);
   fb_fe_free(fa), fb_fe_free(fb);
@@ -246,7 +264,8 @@ static void test_errors(void **state) {
               "CELAS2,1,1.0,1,1,2,1\nRBE2,5,1,123456,2\nSPC1,1,3,2\n",
               "RBE2 5: grid 2 component 3 is constrained by an SPC and dependent");
   build_fails("GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,3,,2.,0.,0.\nCELAS2,1,1.0,1,1,3,1\n"
-              "RBE2,5,1,123456,2\nRBE2,6,2,123456,3\n", "chains unsupported");
+              "RBE2,5,1,123456,2\nRBE2,6,2,123456,3\n",
+              "chains unsupported");
 }
 
 int main(void) {

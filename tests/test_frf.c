@@ -1,11 +1,13 @@
-/* Tests of flexbody/frf.c on a free-free beam: the rigid-body mass line against the analytic
- * 4/m at the end of a uniform beam, the modal FRF over all modes against the direct FE solve
- * (same damping), a truncated modal FRF within 2 % of the direct one below 0.7 x the highest
- * retained frequency, the NODE:DIR parser and errors. */
+/* Tests of flexbody/frf.c and frf_residual.c on a free-free beam: the rigid-body mass line
+ * against the analytic 4/m at the end of a uniform beam, the modal FRF over all modes against
+ * the direct FE solve (same damping), 60 modes within 2 % of it below 0.7 x the highest
+ * retained frequency, the truncation error of 12 modes and what the residual flexibility
+ * (static correction) recovers, the NODE:DIR parser and errors. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
@@ -22,7 +24,8 @@
 static fbFeModel *beam(void) {
   char deck[8192];
   size_t n = 0;
-  n += (size_t)snprintf(deck + n, sizeof deck - n, "PARAM,COUPMASS,1\nMAT1,1,2.1E11,,0.3,7850.\n"
+  n += (size_t)snprintf(deck + n, sizeof deck - n,
+                        "PARAM,COUPMASS,1\nMAT1,1,2.1E11,,0.3,7850.\n"
                         "PBAR,1,1,2.0E-3,8.0E-7,2.0E-6,1.5E-6\n");
   for (int i = 0; i <= NE; i++)
     n += (size_t)snprintf(deck + n, sizeof deck - n, "GRID,%d,,%.10g,0.,0.\n", i + 1, 3.0 * i / NE);
@@ -78,9 +81,10 @@ static void test_mass_line(void **state) {
 }
 
 /* Relative complex error of a modal FRF against the direct one, per frequency. */
-static void errors(const double *re, const double *im, const double *dr, const double *di,
-                   size_t n, double *e) {
-  for (size_t k = 0; k < n; k++) e[k] = hypot(re[k] - dr[k], im[k] - di[k]) / hypot(dr[k], di[k]);
+static void errors(const double *re, const double *im, const double *dr, const double *di, size_t n,
+                   double *e) {
+  for (size_t k = 0; k < n; k++)
+    e[k] = hypot(re[k] - dr[k], im[k] - di[k]) / hypot(dr[k], di[k]);
 }
 
 /* RMS of |H - H_direct| over the first n frequencies, relative to the RMS of |H_direct|. */
@@ -102,7 +106,8 @@ static void test_modal_vs_direct(void **state) {
   assert_int_equal(fb_frf_direct_init(fe, &d, &err), FB_OK);
   assert_int_equal(d.nmodes, fe->n);
   double f[NF], dr[2 * NF], di[2 * NF], re[2 * NF], im[2 * NF], e[2 * NF];
-  for (int k = 0; k < NF; k++) f[k] = 2.0 + 10.0 * k;
+  for (int k = 0; k < NF; k++)
+    f[k] = 2.0 + 10.0 * k;
   fbFrfPoint in = {1, 2}, out[2] = {{1, 2}, {8, 2}}; /* IPI at the end, TPI to x = 1.05 m */
   assert_int_equal(fb_frf_direct(&d, in, out, 2, f, NF, dr, di, &err), FB_OK);
   /* all modes: the modal sum is the direct solution */
@@ -110,7 +115,8 @@ static void test_modal_vs_direct(void **state) {
   assert_int_equal(fb_frf_modal(all, in, out, 2, f, NF, 1, 0, re, im, &err), FB_OK);
   errors(re, im, dr, di, 2 * NF, e);
   double emax = 0;
-  for (int k = 0; k < 2 * NF; k++) emax = fmax(emax, e[k]);
+  for (int k = 0; k < 2 * NF; k++)
+    emax = fmax(emax, e[k]);
   print_message("all %zu modes: max error against the direct solve %.2e\n", all->nmode, emax);
   assert_true(emax < 1e-6);
   /* 60 elastic modes: within 2 % of the direct solve at every frequency of the grid, all of
@@ -122,9 +128,11 @@ static void test_modal_vs_direct(void **state) {
   errors(re, im, dr, di, 2 * NF, e);
   double m60max[2] = {0, 0};
   for (int k = 0; k < NF; k++)
-    for (int o = 0; o < 2; o++) m60max[o] = fmax(m60max[o], e[2 * k + o]);
+    for (int o = 0; o < 2; o++)
+      m60max[o] = fmax(m60max[o], e[2 * k + o]);
   print_message("60 modes (top %.0f Hz), %d frequencies up to %.0f Hz: max error IPI %.2f %%, "
-                "TPI %.2f %%\n", ftop60, NF, f[NF - 1], 100 * m60max[0], 100 * m60max[1]);
+                "TPI %.2f %%\n",
+                ftop60, NF, f[NF - 1], 100 * m60max[0], 100 * m60max[1]);
   assert_true(m60max[0] < 0.02 && m60max[1] < 0.02);
   fb_modal_free(m60);
   /* 12 elastic modes: the truncation error below 0.7 x the highest participating mode, and
@@ -138,25 +146,30 @@ static void test_modal_vs_direct(void **state) {
   double tmax[2] = {0, 0}, cmax[2] = {0, 0}, trms[2], crms[2];
   int nchk = 0;
   for (int k = 0; k < NF && f[k] < 0.7 * ftop; k++, nchk++)
-    for (int o = 0; o < 2; o++) tmax[o] = fmax(tmax[o], e[2 * k + o]);
-  for (int o = 0; o < 2; o++) trms[o] = band_rms(re, im, dr, di, nchk, o);
+    for (int o = 0; o < 2; o++)
+      tmax[o] = fmax(tmax[o], e[2 * k + o]);
+  for (int o = 0; o < 2; o++)
+    trms[o] = band_rms(re, im, dr, di, nchk, o);
   double res[2];
   assert_int_equal(fb_frf_residual(fe, m, in, out, 2, res, &err), FB_OK);
   for (int k = 0; k < NF; k++)
-    for (int o = 0; o < 2; o++) re[2 * k + o] -= pow(2 * 3.14159265358979323846 * f[k], 2) * res[o];
+    for (int o = 0; o < 2; o++)
+      re[2 * k + o] -= pow(2 * 3.14159265358979323846 * f[k], 2) * res[o];
   errors(re, im, dr, di, 2 * NF, e);
   for (int k = 0; k < nchk; k++)
-    for (int o = 0; o < 2; o++) cmax[o] = fmax(cmax[o], e[2 * k + o]);
-  for (int o = 0; o < 2; o++) crms[o] = band_rms(re, im, dr, di, nchk, o);
+    for (int o = 0; o < 2; o++)
+      cmax[o] = fmax(cmax[o], e[2 * k + o]);
+  for (int o = 0; o < 2; o++)
+    crms[o] = band_rms(re, im, dr, di, nchk, o);
   print_message("12 modes (top participating %.0f Hz), %d frequencies below %.0f Hz: max error "
                 "IPI %.2f %%, TPI %.2f %%; with the residual flexibility %.2f %%, %.2f %%\n",
-                ftop, nchk, 0.7 * ftop, 100 * tmax[0], 100 * tmax[1], 100 * cmax[0],
-                100 * cmax[1]);
+                ftop, nchk, 0.7 * ftop, 100 * tmax[0], 100 * tmax[1], 100 * cmax[0], 100 * cmax[1]);
   print_message("  band RMS error IPI %.2f %% -> %.2f %%, TPI %.2f %% -> %.2f %%\n", 100 * trms[0],
                 100 * crms[0], 100 * trms[1], 100 * crms[1]);
   /* at 2 Hz the static correction makes the truncated model exact to 1e-5 */
   assert_true(e[0] < 1e-5 && e[1] < 1e-5);
-  for (int o = 0; o < 2; o++) assert_true(crms[o] < trms[o]);
+  for (int o = 0; o < 2; o++)
+    assert_true(crms[o] < trms[o]);
   assert_true(cmax[0] < tmax[0]);
   fb_modal_free(all);
   fb_modal_free(m);

@@ -4,6 +4,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
@@ -80,7 +81,8 @@ static void cut_file(const char *src, const char *dst, int nlines, int edit, con
   assert_non_null(in);
   assert_non_null(out);
   char line[1024];
-  for (int k = 1; k <= nlines && fgets(line, sizeof line, in); k++) fputs(k == edit ? repl : line, out);
+  for (int k = 1; k <= nlines && fgets(line, sizeof line, in); k++)
+    fputs(k == edit ? repl : line, out);
   fclose(in);
   fclose(out);
 }

@@ -6,6 +6,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
@@ -72,7 +73,8 @@ static void test_cb_frequencies(void **state) {
     checked++;
   }
   print_message("Craig-Bampton (4 mounts, 40 fixed-interface modes, cut-off %.1f Hz): %zu modes "
-                "below %.1f Hz, worst error %.3f %%\n", cut, checked, 0.5 * cut, 100 * worst);
+                "below %.1f Hz, worst error %.3f %%\n",
+                cut, checked, 0.5 * cut, 100 * worst);
   assert_true(checked >= 15);
   fb_modal_free(full);
   fb_modal_free(cb);
@@ -86,7 +88,8 @@ static double ipi_error(const fbModal *m, const double *f, size_t nf, const doub
   double re[64], im[64], e[64];
   fbError err;
   assert_int_equal(fb_frf_modal(m, p, &p, 1, f, nf, 1, 0, re, im, &err), FB_OK);
-  for (size_t k = 0; k < nf; k++) e[k] = hypot(re[k] - dr[k], im[k] - di[k]) / hypot(dr[k], di[k]);
+  for (size_t k = 0; k < nf; k++)
+    e[k] = hypot(re[k] - dr[k], im[k] - di[k]) / hypot(dr[k], di[k]);
   for (size_t a = 1; a < nf; a++)
     for (size_t b = a; b > 0 && e[b] < e[b - 1]; b--) {
       double t = e[b];
@@ -102,7 +105,8 @@ static void test_static_correction(void **state) {
   fbError err;
   assert_int_equal(fb_frf_direct_init(fe, &d, &err), FB_OK);
   double f[20], dr[20], di[20];
-  for (int k = 0; k < 20; k++) f[k] = 1.0 + 1.0 * k; /* 1-20 Hz, below the first mode */
+  for (int k = 0; k < 20; k++)
+    f[k] = 1.0 + 1.0 * k; /* 1-20 Hz, below the first mode */
   fbFrfPoint p = {9001, 2};
   assert_int_equal(fb_frf_direct(&d, p, &p, 1, f, 20, dr, di, &err), FB_OK);
   static const size_t nfree[3] = {20, 40, 80}, ncb[3] = {10, 20, 40};
@@ -120,7 +124,8 @@ static void test_static_correction(void **state) {
   }
   /* free modes converge slowly; Craig-Bampton with fewer elastic modes is already closer */
   assert_true(ef[2] < ef[0]);
-  for (int k = 0; k < 3; k++) assert_true(ec[k] < ef[k]);
+  for (int k = 0; k < 3; k++)
+    assert_true(ec[k] < ef[k]);
   assert_true(ec[0] < ef[2]); /* 28 CB modes beat 80 free modes */
   fb_frf_direct_free(&d);
   fb_fe_free(fe);

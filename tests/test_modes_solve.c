@@ -5,6 +5,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
@@ -35,8 +36,10 @@ static void test_reference_deck(void **state) {
   fbError err;
   const char *path = REF_DECK;
   FILE *probe = fopen(path, "r");
-  if (!probe) path = "/work/shared/reference/nastran-beam-modes/beam_modes.dat";
-  else fclose(probe);
+  if (!probe)
+    path = "/work/shared/reference/nastran-beam-modes/beam_modes.dat";
+  else
+    fclose(probe);
   assert_int_equal(fb_bdf_read(path, &d, &err), FB_OK);
   fbFeModel *fe;
   assert_int_equal(fb_fe_build(d, NULL, &fe, &err), FB_OK);
@@ -94,7 +97,8 @@ static void test_free_free_beam(void **state) {
   size_t n = 0;
   const int ne = 40;
   const double L = 2.0;
-  n += (size_t)snprintf(deck + n, sizeof deck - n, "PARAM,COUPMASS,1\nMAT1,1,2.0E11,,0.3,7800.\n"
+  n += (size_t)snprintf(deck + n, sizeof deck - n,
+                        "PARAM,COUPMASS,1\nMAT1,1,2.0E11,,0.3,7800.\n"
                         "PBAR,1,1,1.0E-3,2.0E-7,8.0E-7,1.0E-6\n");
   for (int i = 0; i <= ne; i++)
     n += (size_t)snprintf(deck + n, sizeof deck - n, "GRID,%d,,%.10g,0.,0.\n", i + 1, L * i / ne);
@@ -153,7 +157,8 @@ static void test_krylov_vs_dense(void **state) {
   for (size_t j = 6; j < nw; j++) {
     double dot = 0;
     for (size_t i = 0; i < n; i++)
-      for (size_t q = 0; q < n; q++) dot += Xk[i * nw + j] * fe->M[i * n + q] * Xd[q * nw + j];
+      for (size_t q = 0; q < n; q++)
+        dot += Xk[i * nw + j] * fe->M[i * n + q] * Xd[q * nw + j];
     assert_true(fabs(fabs(dot) - 1) < 1e-6);
   }
   print_message("Krylov vs dense, %zu DOF, %zu modes: worst elastic eigenvalue difference %.1e\n",

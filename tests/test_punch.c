@@ -5,6 +5,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
@@ -56,7 +57,8 @@ static void test_round_trip(void **state) {
   assert_true(emax < 1e-10);
   /* scale the punched shapes by 3 (as a MAX-normalised punch would be off): attaching the model
    * restores unit modal mass, coordinates and mass properties */
-  for (size_t q = 0; q < 16 * 4 * 6; q++) r->phi[q] *= 3.0;
+  for (size_t q = 0; q < 16 * 4 * 6; q++)
+    r->phi[q] *= 3.0;
   assert_int_equal(fb_modal_attach_model(r, fe, 1, &err), FB_OK);
   for (size_t j = 6; j < 16; j++)
     for (size_t k = 0; k < 4; k++)
@@ -103,7 +105,8 @@ static void test_bad_punch(void **state) {
            "-CONT-                 0.0E+00      0.0E+00      0.0E+00\n"
            "$EIGENVALUE =  2.0000000E+04  MODE =     2\n"
            "         1       G      1.0E+00      0.0E+00      0.0E+00\n"
-           "-CONT-                 0.0E+00      0.0E+00      0.0E+00\n", head);
+           "-CONT-                 0.0E+00      0.0E+00      0.0E+00\n",
+           head);
   expect_error(path, t, ":10: file ends in mode 2 after 1 of 2 grids");
   expect_error(path, "$TITLE = nothing\n", "no $EIGENVALUE found");
   snprintf(t, sizeof t, "$EIGENVALUE =  1.0E+04  MODE =     3\n");

@@ -5,6 +5,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
@@ -39,7 +40,8 @@ static void test_sedan(void **state) {
   within(p->I_cg[2][2], 2768.0, 0.01, "Izz");
   /* the documented nodes, where the vehicle expects them */
   static const int ids[8] = {9001, 9002, 9003, 9004, 9101, 9102, 9103, 9104};
-  for (int k = 0; k < 8; k++) assert_true(fb_fe_grid_index(fe, ids[k]) >= 0);
+  for (int k = 0; k < 8; k++)
+    assert_true(fb_fe_grid_index(fe, ids[k]) >= 0);
   const double *fl = &fe->xyz[3 * fb_fe_grid_index(fe, 9001)];
   const double *rr = &fe->xyz[3 * fb_fe_grid_index(fe, 9004)];
   assert_true(fl[0] >= 0.0 && fl[0] <= 0.05 && fabs(fl[1] - 0.56) < 0.02);
@@ -50,7 +52,8 @@ static void test_sedan(void **state) {
     long gi = fb_bdf_group_index(d, groups[g]);
     assert_true(gi >= 0);
     int nb = 0;
-    for (size_t e = 0; e < d->nbeam; e++) nb += d->beams[e].group == gi;
+    for (size_t e = 0; e < d->nbeam; e++)
+      nb += d->beams[e].group == gi;
     assert_true(nb >= 3);
   }
   assert_true(d->nspring >= 3 && d->nrbe2 >= 1); /* engine on CELAS2 mounts through an RBE2 */

@@ -21,7 +21,8 @@ static char *fb_bench_deck(void) {
   size_t cap = 1 << 20, n = 0;
   char *s = malloc(cap);
   if (!s) return NULL;
-  n += (size_t)snprintf(s + n, cap - n, "MAT1,1,2.1E11,,0.3,7850.\nPBARL,1,1,,BOX\n"
+  n += (size_t)snprintf(s + n, cap - n,
+                        "MAT1,1,2.1E11,,0.3,7850.\nPBARL,1,1,,BOX\n"
                         ",0.04,0.04,0.002,0.002\nPBARL,2,1,,TUBE\n,0.01,0.008\n");
   const int nb = 125;
   const double yz[4][2] = {{-0.2, -0.15}, {0.2, -0.15}, {0.2, 0.15}, {-0.2, 0.15}};
@@ -86,7 +87,7 @@ int main(int argc, char **argv) {
     return 1;
   }
   static const char *const names[4] = {"deck parse", "FE assembly", "30 free-free modes",
-                                        "Craig-Bampton (4 nodes, 30 fixed)"};
+                                       "Craig-Bampton (4 nodes, 30 fixed)"};
   printf("bench_fe: %zu-DOF free-free frame, %zu elastic modes (first %.2f Hz), %d runs\n", ndof,
          nmode, f7, runs);
   for (int k = 0; k < 4; k++) {

@@ -19,8 +19,7 @@ int fr_body_cli_option(const char *cmd, int argc, char **argv, int *i, frBodyCli
   char *end = NULL;
   double f = eq ? strtod(eq + 1, &end) : 0.0;
   if (!eq || eq == v || (size_t)(eq - v) >= sizeof b->scale_buf[0] || !end || *end || !(f > 0))
-    return fr_cli_usage(cmd, "--scale: expected GROUP=FACTOR with FACTOR > 0, found '%s'", v),
-           -1;
+    return fr_cli_usage(cmd, "--scale: expected GROUP=FACTOR with FACTOR > 0, found '%s'", v), -1;
   if (b->nscale == FR_BODY_MAX_SCALE)
     return fr_cli_usage(cmd, "--scale: at most %d", FR_BODY_MAX_SCALE), -1;
   snprintf(b->scale_buf[b->nscale], sizeof b->scale_buf[0], "%.*s", (int)(eq - v), v);

@@ -12,9 +12,9 @@
 
 /* Options common to the body commands. */
 typedef struct frBodyCli {
-  const char *path;                          /* BODY deck */
-  int constrained;                           /* 1: apply the deck's SPCs (no rigid modes) */
-  size_t nscale;                             /* --scale GROUP=F count */
+  const char *path;                           /* BODY deck */
+  int constrained;                            /* 1: apply the deck's SPCs (no rigid modes) */
+  size_t nscale;                              /* --scale GROUP=F count */
   const char *scale_group[FR_BODY_MAX_SCALE]; /* group names */
   double scale_E[FR_BODY_MAX_SCALE];          /* factors on E [-] */
   char scale_buf[FR_BODY_MAX_SCALE][64];      /* storage for the names */

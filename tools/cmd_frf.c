@@ -74,16 +74,20 @@ static int fr_frf_value(frFrfCli *r, const char *o, const char *v) {
   } else if (!strcmp(o, "--output")) {
     if (!r->has_input) return fr_cli_usage("frf", "--output: give --input first");
     if (!fr_frf_outputs(r, v))
-      return fr_cli_usage("frf", "--output: expected NODE:DIR[,NODE:DIR...] (at most %d), "
-                          "found '%s'", FR_FRF_MAX_PAIRS, v);
+      return fr_cli_usage("frf",
+                          "--output: expected NODE:DIR[,NODE:DIR...] (at most %d), "
+                          "found '%s'",
+                          FR_FRF_MAX_PAIRS, v);
   } else if (!strcmp(o, "--preset")) {
-    if (!fr_frf_preset(r, v)) return fr_cli_usage("frf", "--preset: expected ipi or tpi, found '%s'", v);
+    if (!fr_frf_preset(r, v))
+      return fr_cli_usage("frf", "--preset: expected ipi or tpi, found '%s'", v);
   } else if (!strcmp(o, "--range")) {
     if (sscanf(v, "%lf:%lf", &r->f0, &r->f1) != 2 || !(r->f0 > 0) || !(r->f1 > r->f0))
       return fr_cli_usage("frf", "--range: expected F0:F1 with 0 < F0 < F1 [Hz], found '%s'", v);
   } else if (!strcmp(o, "--step")) {
     r->df = strtod(v, &end);
-    if (*end || !(r->df > 0)) return fr_cli_usage("frf", "--step: expected DF > 0 [Hz], found '%s'", v);
+    if (*end || !(r->df > 0))
+      return fr_cli_usage("frf", "--step: expected DF > 0 [Hz], found '%s'", v);
   } else if (!strcmp(o, "--modes")) {
     long n = strtol(v, &end, 10);
     if (*end || n < 1 || n > 2000)
@@ -106,9 +110,12 @@ static int fr_frf_args(int argc, char **argv, frFrfCli *r) {
     if (used < 0) return 2;
     if (used || !strcmp(o, "--quiet") || !strcmp(o, "-q")) continue;
     if (!strcmp(o, "--direct") || !strcmp(o, "--convergence") || !strcmp(o, "--residual")) {
-      if (!strcmp(o, "--direct")) r->direct = 1;
-      else if (!strcmp(o, "--residual")) r->residual = 1;
-      else r->convergence = 1;
+      if (!strcmp(o, "--direct"))
+        r->direct = 1;
+      else if (!strcmp(o, "--residual"))
+        r->residual = 1;
+      else
+        r->convergence = 1;
       continue;
     }
     if (o[0] != '-') {
@@ -190,7 +197,8 @@ static int fr_frf_main(int argc, char **argv, const frCli *cli) {
   frStatus st = fr_body_cli_load(&r.body, &deck, &fe, &err);
   r.f = malloc(r.nf * sizeof *r.f);
   if (st == FR_OK && !r.f) st = fr_error_set(&err, FR_ERR_NOMEM, "frf: out of memory");
-  for (size_t k = 0; st == FR_OK && k < r.nf; k++) r.f[k] = r.f0 + r.df * (double)k;
+  for (size_t k = 0; st == FR_OK && k < r.nf; k++)
+    r.f[k] = r.f0 + r.df * (double)k;
   r.fe = fe;
   if (st == FR_OK) st = fr_frf_run(&r, cli, fe, &err);
   free(r.f);
@@ -199,5 +207,7 @@ static int fr_frf_main(int argc, char **argv, const frCli *cli) {
   return st == FR_OK ? 0 : fr_cli_fail(&err);
 }
 
-const frCommand fr_cmd_frf = {"frf", "inertance FRFs of a flexible body (IPI, TPI), modal and "
-                              "direct", fr_frf_help, fr_frf_main};
+const frCommand fr_cmd_frf = {"frf",
+                              "inertance FRFs of a flexible body (IPI, TPI), modal and "
+                              "direct",
+                              fr_frf_help, fr_frf_main};

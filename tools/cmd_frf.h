@@ -10,18 +10,18 @@
 
 typedef struct frFrfCli {
   frBodyCli body;
-  const char *outdir;                  /* --out */
-  fbFrfPoint input;                    /* --input */
+  const char *outdir; /* --out */
+  fbFrfPoint input;   /* --input */
   int has_input;
-  size_t npair;                        /* (input, output) pairs */
+  size_t npair; /* (input, output) pairs */
   fbFrfPoint in[FR_FRF_MAX_PAIRS], out[FR_FRF_MAX_PAIRS];
-  double f0, f1, df;                   /* frequency range and step [Hz] */
-  size_t nmodes;                       /* --modes */
-  int cb, direct, convergence;         /* --method cb, --direct, --convergence */
-  int residual;                        /* --residual: static correction of free modes */
-  const fbFeModel *fe;                 /* the body's FE model (for --residual) */
-  size_t nf;                           /* number of frequencies */
-  double *f;                           /* frequencies [Hz] (nf) */
+  double f0, f1, df;           /* frequency range and step [Hz] */
+  size_t nmodes;               /* --modes */
+  int cb, direct, convergence; /* --method cb, --direct, --convergence */
+  int residual;                /* --residual: static correction of free modes */
+  const fbFeModel *fe;         /* the body's FE model (for --residual) */
+  size_t nf;                   /* number of frequencies */
+  double *f;                   /* frequencies [Hz] (nf) */
 } frFrfCli;
 
 /* Modal model: free (n elastic modes) or Craig-Bampton at 9001-9004 (n fixed-interface). */

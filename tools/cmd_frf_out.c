@@ -21,19 +21,21 @@ static double fr_rel(const double *re, const double *im, const double *dr, const
 }
 
 /* frf.csv: freq_hz, per pair mag, phase, re, im (and direct mag, relative error). */
-static frStatus fr_frf_csv(const frFrfCli *r, const double *re, const double *im,
-                           const double *dr, const double *di, frError *err) {
+static frStatus fr_frf_csv(const frFrfCli *r, const double *re, const double *im, const double *dr,
+                           const double *di, frError *err) {
   size_t per = dr ? 6 : 4, nc = 1 + per * r->npair;
   char(*names)[96] = calloc(nc, sizeof *names);
   const char **np = calloc(nc, sizeof *np);
   double *data = malloc(r->nf * nc * sizeof *data);
   frStatus st = FR_OK;
   if (!names || !np || !data) st = fr_error_set(err, FR_ERR_NOMEM, "frf: out of memory");
-  for (size_t c = 0; st == FR_OK && c < nc; c++) np[c] = names[c];
+  for (size_t c = 0; st == FR_OK && c < nc; c++)
+    np[c] = names[c];
   if (st == FR_OK) {
     snprintf(names[0], sizeof names[0], "freq_hz[Hz]");
-    static const char *const what[6] = {"mag[(m/s^2)/N]", "phase[deg]", "re[(m/s^2)/N]",
-                                        "im[(m/s^2)/N]", "direct_mag[(m/s^2)/N]", "direct_err[-]"};
+    static const char *const what[6] = {"mag[(m/s^2)/N]",        "phase[deg]",
+                                        "re[(m/s^2)/N]",         "im[(m/s^2)/N]",
+                                        "direct_mag[(m/s^2)/N]", "direct_err[-]"};
     for (size_t p = 0; p < r->npair; p++)
       for (size_t q = 0; q < per; q++)
         snprintf(names[1 + per * p + q], sizeof names[0], "in%d%s_out%d%s_%s", r->in[p].node,
@@ -133,20 +135,20 @@ static frStatus fr_frf_convergence(const frFrfCli *r, const frCli *cli, const fb
   free(re), free(im);
   if (st != FR_OK) return st;
   char path[4096];
-  static const char *const names[6] = {"basis_cb[-]", "n_param[-]", "n_elastic[-]",
-                                       "f_top[Hz]", "median_err[-]", "max_err[-]"};
+  static const char *const names[6] = {"basis_cb[-]", "n_param[-]",    "n_elastic[-]",
+                                       "f_top[Hz]",   "median_err[-]", "max_err[-]"};
   st = fr_path_join(path, sizeof path, r->outdir, "convergence.csv", err);
   if (st == FR_OK) st = fr_csv_write(path, names, 6, &rows[0][0], 7, err);
   if (st != FR_OK || cli->quiet) return st;
-  printf("\ninput point %d%s, %g-%g Hz: modal FRF against the direct FE solve\n",
-         r->in[0].node, fr_dirs[r->in[0].dof], r->f0, r->f1);
+  printf("\ninput point %d%s, %g-%g Hz: modal FRF against the direct FE solve\n", r->in[0].node,
+         fr_dirs[r->in[0].dof], r->f0, r->f1);
   printf("%-28s %8s %10s %12s %12s\n", "basis", "elastic", "f_top_Hz", "median_err", "max_err");
   for (int b = 0; b < 7; b++) {
     char name[64];
     snprintf(name, sizeof name, rows[b][0] > 0 ? "Craig-Bampton, %.0f fixed" : "free modes, %.0f",
              rows[b][1]);
-    printf("%-28s %8.0f %10.1f %11.2f%% %11.2f%%\n", name, rows[b][2], rows[b][3],
-           100 * rows[b][4], 100 * rows[b][5]);
+    printf("%-28s %8.0f %10.1f %11.2f%% %11.2f%%\n", name, rows[b][2], rows[b][3], 100 * rows[b][4],
+           100 * rows[b][5]);
   }
   printf("(Craig-Bampton keeps the static constraint modes of the mounts: the residual "
          "flexibility that truncated free modes lose.)\n");
@@ -207,8 +209,10 @@ frStatus fr_frf_run(const frFrfCli *r, const frCli *cli, const fbFeModel *fe, fr
   if (st == FR_OK && (r->direct || r->convergence)) {
     fbError fe_err;
     dr = malloc(nv * sizeof *dr), di = malloc(nv * sizeof *di);
-    if (!dr || !di) st = fr_error_set(err, FR_ERR_NOMEM, "frf: out of memory");
-    else if (fb_frf_direct_init(fe, &d, &fe_err) != FB_OK) st = fr_error_from_fb(err, &fe_err);
+    if (!dr || !di)
+      st = fr_error_set(err, FR_ERR_NOMEM, "frf: out of memory");
+    else if (fb_frf_direct_init(fe, &d, &fe_err) != FB_OK)
+      st = fr_error_from_fb(err, &fe_err);
     if (st == FR_OK) st = fr_frf_eval(r, NULL, &d, dr, di, err);
   }
   fr_progress_update(&pg, 0.7);

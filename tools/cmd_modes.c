@@ -93,22 +93,25 @@ static frStatus fr_modes_csv(const char *dir, const fbModal *m, frError *err) {
 }
 
 /* Legacy VTK polydata: grids as points, elements as lines, one vector field per mode. */
-static frStatus fr_modes_vtk(const char *dir, const fbFeModel *fe, const fbModal *m,
-                             frError *err) {
+static frStatus fr_modes_vtk(const char *dir, const fbFeModel *fe, const fbModal *m, frError *err) {
   char path[4096];
   frOutFile f;
   frStatus st = fr_path_join(path, sizeof path, dir, "modes.vtk", err);
   if (st == FR_OK) st = fr_outfile_open(&f, path, err);
   if (st != FR_OK) return st;
   FILE *fp = f.fp;
-  fprintf(fp, "# vtk DataFile Version 3.0\nflexride mode shapes (mass-normalised)\nASCII\n"
-              "DATASET POLYDATA\nPOINTS %zu double\n", fe->ngrid);
+  fprintf(fp,
+          "# vtk DataFile Version 3.0\nflexride mode shapes (mass-normalised)\nASCII\n"
+          "DATASET POLYDATA\nPOINTS %zu double\n",
+          fe->ngrid);
   for (size_t g = 0; g < fe->ngrid; g++)
     fprintf(fp, "%.9g %.9g %.9g\n", fe->xyz[3 * g], fe->xyz[3 * g + 1], fe->xyz[3 * g + 2]);
   fprintf(fp, "LINES %zu %zu\n", fe->nline, 3 * fe->nline);
-  for (size_t e = 0; e < fe->nline; e++) fprintf(fp, "2 %d %d\n", fe->lines[e][0], fe->lines[e][1]);
+  for (size_t e = 0; e < fe->nline; e++)
+    fprintf(fp, "2 %d %d\n", fe->lines[e][0], fe->lines[e][1]);
   fprintf(fp, "POINT_DATA %zu\nSCALARS grid_id int 1\nLOOKUP_TABLE default\n", fe->ngrid);
-  for (size_t g = 0; g < fe->ngrid; g++) fprintf(fp, "%d\n", fe->grid_id[g]);
+  for (size_t g = 0; g < fe->ngrid; g++)
+    fprintf(fp, "%d\n", fe->grid_id[g]);
   for (size_t j = m->nrigid; j < m->nrigid + m->nmode; j++) {
     fprintf(fp, "VECTORS mode_%03zu_%.2fHz double\n", j + 1, m->freq_hz[j]);
     for (size_t k = 0; k < m->nnode; k++)
@@ -119,8 +122,7 @@ static frStatus fr_modes_vtk(const char *dir, const fbFeModel *fe, const fbModal
 }
 
 /* The modal file with the chosen nodes. */
-static frStatus fr_modes_fbm(const char *dir, const frModesCli *r, const fbModal *m,
-                             frError *err) {
+static frStatus fr_modes_fbm(const char *dir, const frModesCli *r, const fbModal *m, frError *err) {
   int *ids = malloc((m->nnode + FR_BODY_MAX_IDS + 1) * sizeof *ids);
   if (!ids) return fr_error_set(err, FR_ERR_NOMEM, "modes: out of memory");
   size_t n = 0;
@@ -130,12 +132,14 @@ static frStatus fr_modes_fbm(const char *dir, const frModesCli *r, const fbModal
   } else if (!r->all_nodes) {
     for (size_t k = 0; k < m->nnode; k++) {
       int id = m->node_id[k], keep = id >= 9000 && id <= 9999;
-      for (size_t q = 0; q < r->nifc; q++) keep |= id == r->ifc[q];
+      for (size_t q = 0; q < r->nifc; q++)
+        keep |= id == r->ifc[q];
       if (keep) ids[n++] = id;
     }
   }
   if (n == 0) /* --all-nodes, or a body without such nodes */
-    for (size_t k = 0; k < m->nnode; k++) ids[n++] = m->node_id[k];
+    for (size_t k = 0; k < m->nnode; k++)
+      ids[n++] = m->node_id[k];
   fbModal *s = NULL;
   fbError fe_err;
   char path[4096];
@@ -151,16 +155,17 @@ static frStatus fr_modes_fbm(const char *dir, const frModesCli *r, const fbModal
 static void fr_modes_print(const frModesCli *r, const fbFeModel *fe, const fbModal *m,
                            double cutoff) {
   const fbMassProps *p = &fe->mass;
-  printf("body %s: %zu grids, %zu DOF (%zu removed by AUTOSPC)\n", r->body.path, fe->ngrid,
-         fe->n, fe->nautospc);
+  printf("body %s: %zu grids, %zu DOF (%zu removed by AUTOSPC)\n", r->body.path, fe->ngrid, fe->n,
+         fe->nautospc);
   printf("mass %.6g kg, centre of mass (%.4f, %.4f, %.4f) m\n", p->mass, p->cg[0], p->cg[1],
          p->cg[2]);
   printf("inertia about the centre of mass: Ixx %.6g  Iyy %.6g  Izz %.6g  Ixy %.4g  Ixz %.4g  "
-         "Iyz %.4g kg m^2\n", p->I_cg[0][0], p->I_cg[1][1], p->I_cg[2][2], -p->I_cg[0][1],
-         -p->I_cg[0][2], -p->I_cg[1][2]);
+         "Iyz %.4g kg m^2\n",
+         p->I_cg[0][0], p->I_cg[1][1], p->I_cg[2][2], -p->I_cg[0][1], -p->I_cg[0][2],
+         -p->I_cg[1][2]);
   if (r->cb)
-    printf("Craig-Bampton: %zu interface nodes, %zu fixed-interface modes up to %.2f Hz\n",
-           r->nifc, r->nmodes, cutoff);
+    printf("Craig-Bampton: %zu interface nodes, %zu fixed-interface modes up to %.2f Hz\n", r->nifc,
+           r->nmodes, cutoff);
   printf("%5s %12s %8s  %s\n", "mode", "freq_hz", "zeta", "description");
   for (size_t j = 0; j < m->nrigid + m->nmode; j++) {
     char d[64];
@@ -168,8 +173,8 @@ static void fr_modes_print(const frModesCli *r, const fbFeModel *fe, const fbMod
     printf("%5zu %12.4f %8.4f  %s\n", j + 1, m->freq_hz[j], m->zeta[j], d);
   }
   printf("orthogonality: max |Phi'M Phi - I| = %.2e, max |Phi'K Phi - W^2|/max W^2 = %.2e, "
-         "rigid coupling max |D'M phi| = %.2e\n", m->ortho_mass, m->ortho_stiff,
-         m->rigid_coupling);
+         "rigid coupling max |D'M phi| = %.2e\n",
+         m->ortho_mass, m->ortho_stiff, m->rigid_coupling);
 }
 
 /* Solve the modes of the loaded model as the options ask. */
@@ -185,7 +190,8 @@ static frStatus fr_modes_solve(frModesCli *r, const fbFeModel *fe, fbModal **m, 
       for (int k = 0; k < 4; k++)
         if (fb_fe_grid_index(fe, mounts[k]) >= 0) r->ifc[r->nifc++] = mounts[k];
       if (r->nifc == 0)
-        return fr_error_set(err, FR_ERR_USAGE, "modes: --method cb needs --interface (the body "
+        return fr_error_set(err, FR_ERR_USAGE,
+                            "modes: --method cb needs --interface (the body "
                             "has no nodes 9001-9004)");
     }
     o.interface_ids = r->ifc;
@@ -231,6 +237,7 @@ static int fr_modes_main(int argc, char **argv, const frCli *cli) {
   return st == FR_OK ? 0 : fr_cli_fail(&err);
 }
 
-const frCommand fr_cmd_modes = {"modes", "normal modes of a flexible body (free-free or "
+const frCommand fr_cmd_modes = {"modes",
+                                "normal modes of a flexible body (free-free or "
                                 "Craig-Bampton), modal file, VTK shapes",
                                 fr_modes_help, fr_modes_main};

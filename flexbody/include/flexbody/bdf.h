@@ -20,24 +20,24 @@ typedef struct fbBdfLoc {
 } fbBdfLoc;
 
 typedef struct fbBdfGrid {
-  int id;          /* grid id */
-  double x[3];     /* position in the basic frame [length] */
-  int ps;          /* permanent single-point constraints, DOF digits (e.g. 123456), 0 none */
+  int id;      /* grid id */
+  double x[3]; /* position in the basic frame [length] */
+  int ps;      /* permanent single-point constraints, DOF digits (e.g. 123456), 0 none */
   fbBdfLoc loc;
 } fbBdfGrid;
 
 /* A beam section, as PBAR / PBEAM give it or as derived from PBARL / PBEAML dimensions. */
 typedef struct fbBdfBeamProp {
-  int id, mid;    /* property id, material id */
-  int is_beam;    /* 1: PBEAM/PBEAML (CBEAM defaults), 0: PBAR/PBARL */
-  double A;       /* area [length^2] */
-  double I1, I2;  /* area moments about element z (plane 1) and y (plane 2) [length^4] */
-  double I12;     /* product of area [length^4] (beams are turned to principal axes) */
-  double J;       /* torsion constant [length^4] */
-  double nsm;     /* non-structural mass per length [mass/length] */
-  double nsi;     /* non-structural mass moment of inertia per length (PBEAM) [mass length] */
-  double K1, K2;  /* shear area factors in planes 1 and 2; 0: no shear flexibility */
-  char section[9];/* PBARL/PBEAML type ("ROD", ...) or "" */
+  int id, mid;     /* property id, material id */
+  int is_beam;     /* 1: PBEAM/PBEAML (CBEAM defaults), 0: PBAR/PBARL */
+  double A;        /* area [length^2] */
+  double I1, I2;   /* area moments about element z (plane 1) and y (plane 2) [length^4] */
+  double I12;      /* product of area [length^4] (beams are turned to principal axes) */
+  double J;        /* torsion constant [length^4] */
+  double nsm;      /* non-structural mass per length [mass/length] */
+  double nsi;      /* non-structural mass moment of inertia per length (PBEAM) [mass length] */
+  double K1, K2;   /* shear area factors in planes 1 and 2; 0: no shear flexibility */
+  char section[9]; /* PBARL/PBEAML type ("ROD", ...) or "" */
   fbBdfLoc loc;
 } fbBdfBeamProp;
 
@@ -49,20 +49,20 @@ typedef struct fbBdfMat {
 } fbBdfMat;
 
 typedef struct fbBdfBeam {
-  int id, pid;      /* element and property id */
-  int ga, gb;       /* end grids */
-  int is_beam;      /* 1: CBEAM, 0: CBAR */
-  int g0;           /* orientation grid (0: use v) */
-  double v[3];      /* orientation vector in the basic frame (when g0 == 0) */
+  int id, pid;         /* element and property id */
+  int ga, gb;          /* end grids */
+  int is_beam;         /* 1: CBEAM, 0: CBAR */
+  int g0;              /* orientation grid (0: use v) */
+  double v[3];         /* orientation vector in the basic frame (when g0 == 0) */
   double wa[3], wb[3]; /* end offsets in the basic frame (OFFT GGG) [length] */
-  int group;        /* index into fbBdfDeck.groups, -1 none */
+  int group;           /* index into fbBdfDeck.groups, -1 none */
   fbBdfLoc loc;
 } fbBdfBeam;
 
 typedef struct fbBdfConm2 {
   int id, grid;
-  double m;         /* mass [mass] */
-  double off[3];    /* offset of the centre of mass from the grid, basic frame [length] */
+  double m;          /* mass [mass] */
+  double off[3];     /* offset of the centre of mass from the grid, basic frame [length] */
   double inertia[6]; /* I11 I21 I22 I31 I32 I33 about the centre of mass [mass length^2] */
   int group;
   fbBdfLoc loc;
@@ -79,10 +79,10 @@ typedef struct fbBdfSpring {
 } fbBdfSpring;
 
 typedef struct fbBdfRbe2 {
-  int id, gn;  /* element id, independent grid */
-  int cm;      /* dependent DOF digits (e.g. 123456) */
-  int ndep;    /* number of dependent grids */
-  int *dep;    /* dependent grids (ndep) */
+  int id, gn; /* element id, independent grid */
+  int cm;     /* dependent DOF digits (e.g. 123456) */
+  int ndep;   /* number of dependent grids */
+  int *dep;   /* dependent grids (ndep) */
   fbBdfLoc loc;
 } fbBdfRbe2;
 

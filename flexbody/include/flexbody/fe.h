@@ -25,12 +25,12 @@ typedef struct fbMassProps {
 
 /* Options of the assembly. */
 typedef struct fbFeOptions {
-  int spc_set;      /* SPC set applied: -1 the case control's SPC (default), 0 none, > 0 that set */
-  int ignore_ps;    /* 1: ignore GRID PS permanent constraints (free-free body) */
-  int coupmass;     /* -1 the deck's PARAM,COUPMASS (default), 0 lumped, 1 consistent */
-  size_t nscale;               /* number of group stiffness scalings */
+  int spc_set;   /* SPC set applied: -1 the case control's SPC (default), 0 none, > 0 that set */
+  int ignore_ps; /* 1: ignore GRID PS permanent constraints (free-free body) */
+  int coupmass;  /* -1 the deck's PARAM,COUPMASS (default), 0 lumped, 1 consistent */
+  size_t nscale; /* number of group stiffness scalings */
   const char *const *scale_group; /* named groups ($GROUP) whose beams get E scaled (nscale) */
-  const double *scale_E;       /* factors on E (and G) of those beams [-] (nscale) */
+  const double *scale_E;          /* factors on E (and G) of those beams [-] (nscale) */
 } fbFeOptions;
 
 /* The default options (case-control SPC, deck PARAMs). */
@@ -45,20 +45,20 @@ typedef struct fbFeTerm {
 #define FB_FE_MAXTERM 3
 
 typedef struct fbFeModel {
-  size_t ngrid;     /* grids in the deck */
-  int *grid_id;     /* grid ids (ngrid), ascending */
-  double *xyz;      /* grid positions [m] (ngrid x 3) */
-  fbFeTerm *terms;  /* each grid DOF as independent DOFs (ngrid x 6 x FB_FE_MAXTERM);
-                       no term: constrained (SPC/AUTOSPC) */
-  size_t n;         /* independent (analysis) DOFs */
-  int *dof_grid;    /* grid index of each independent DOF (n) */
-  int *dof_comp;    /* component 1..6 of each independent DOF (n) */
-  double *K, *M;    /* stiffness and mass, dense symmetric row-major (n x n) [SI] */
-  size_t nline;     /* element lines (beams, springs between grids, RBE2 legs) for plots */
-  int (*lines)[2];  /* grid index pairs (nline) */
-  fbMassProps mass; /* mass properties of the unconstrained model */
-  uint64_t checksum;/* checksum of the source deck */
-  size_t nautospc;  /* DOFs removed by AUTOSPC */
+  size_t ngrid;      /* grids in the deck */
+  int *grid_id;      /* grid ids (ngrid), ascending */
+  double *xyz;       /* grid positions [m] (ngrid x 3) */
+  fbFeTerm *terms;   /* each grid DOF as independent DOFs (ngrid x 6 x FB_FE_MAXTERM);
+                        no term: constrained (SPC/AUTOSPC) */
+  size_t n;          /* independent (analysis) DOFs */
+  int *dof_grid;     /* grid index of each independent DOF (n) */
+  int *dof_comp;     /* component 1..6 of each independent DOF (n) */
+  double *K, *M;     /* stiffness and mass, dense symmetric row-major (n x n) [SI] */
+  size_t nline;      /* element lines (beams, springs between grids, RBE2 legs) for plots */
+  int (*lines)[2];   /* grid index pairs (nline) */
+  fbMassProps mass;  /* mass properties of the unconstrained model */
+  uint64_t checksum; /* checksum of the source deck */
+  size_t nautospc;   /* DOFs removed by AUTOSPC */
 } fbFeModel;
 
 /* Assemble the model of a deck. Errors name the element and card location. */
@@ -78,15 +78,15 @@ void fb_mass_props_from_rigid(const double Mrr[6][6], fbMassProps *mp);
 /* Element matrices in the basic frame at the grids (12 x 12, row-major; DOFs of GA then GB),
  * for tests and the assembly. Offsets wa, wb may be NULL. */
 typedef struct fbBeamSection {
-  double E, G, rho;   /* material [Pa, Pa, kg/m^3] */
+  double E, G, rho;         /* material [Pa, Pa, kg/m^3] */
   double A, I1, I2, I12, J; /* section [m^2, m^4] */
-  double K1, K2;      /* shear factors (0: no shear flexibility) [-] */
-  double nsm, nsi;    /* non-structural mass [kg/m] and its rotary inertia [kg m] */
-  int is_beam;        /* CBEAM: lumped mass carries torsional inertia */
+  double K1, K2;            /* shear factors (0: no shear flexibility) [-] */
+  double nsm, nsi;          /* non-structural mass [kg/m] and its rotary inertia [kg m] */
+  int is_beam;              /* CBEAM: lumped mass carries torsional inertia */
 } fbBeamSection;
 fbStatus fb_fe_beam_matrices(const fbBeamSection *s, const double xa[3], const double xb[3],
-                             const double v[3], const double *wa, const double *wb,
-                             int consistent, double *k, double *m, fbError *err);
+                             const double v[3], const double *wa, const double *wb, int consistent,
+                             double *k, double *m, fbError *err);
 
 #ifdef __cplusplus
 }

@@ -16,21 +16,22 @@ extern "C" {
 #endif
 
 typedef struct fbModal {
-  size_t nrigid;      /* rigid-body modes, stored first (0 or 6) */
-  size_t nmode;       /* elastic modes, after the rigid ones */
-  double *freq_hz;    /* natural frequencies [Hz] (nrigid + nmode) */
-  double *zeta;       /* modal damping ratios [-] (nrigid + nmode) */
-  size_t nnode;       /* nodes with shapes */
-  int *node_id;       /* node (grid) ids (nnode) */
-  double *xyz;        /* node positions [m] (nnode x 3) */
-  double *phi;        /* shapes, mass-normalised [1/sqrt(kg), rad/sqrt(kg m^2)]:
-                         phi[((mode * nnode) + node) * 6 + dof], dof 0..5 = T1 T2 T3 R1 R2 R3 */
-  fbMassProps mass;   /* mass properties of the body */
-  double ortho_mass;  /* max |Phi^T M Phi - I| over the modes [-] */
-  double ortho_stiff; /* max |Phi^T K Phi - Omega^2| / max(Omega^2) [-] */
-  double rigid_coupling; /* max |D^T M phi| over elastic modes (D rigid motions) [sqrt(kg), sqrt(kg) m] */
-  uint64_t checksum;  /* FNV-1a 64 of the source deck (0 unknown) */
-  char method[16];    /* "free", "cb" or "punch" */
+  size_t nrigid;         /* rigid-body modes, stored first (0 or 6) */
+  size_t nmode;          /* elastic modes, after the rigid ones */
+  double *freq_hz;       /* natural frequencies [Hz] (nrigid + nmode) */
+  double *zeta;          /* modal damping ratios [-] (nrigid + nmode) */
+  size_t nnode;          /* nodes with shapes */
+  int *node_id;          /* node (grid) ids (nnode) */
+  double *xyz;           /* node positions [m] (nnode x 3) */
+  double *phi;           /* shapes, mass-normalised [1/sqrt(kg), rad/sqrt(kg m^2)]:
+                            phi[((mode * nnode) + node) * 6 + dof], dof 0..5 = T1 T2 T3 R1 R2 R3 */
+  fbMassProps mass;      /* mass properties of the body */
+  double ortho_mass;     /* max |Phi^T M Phi - I| over the modes [-] */
+  double ortho_stiff;    /* max |Phi^T K Phi - Omega^2| / max(Omega^2) [-] */
+  double rigid_coupling; /* max |D^T M phi| over elastic modes (D rigid motions) [sqrt(kg), sqrt(kg)
+                            m] */
+  uint64_t checksum;     /* FNV-1a 64 of the source deck (0 unknown) */
+  char method[16];       /* "free", "cb" or "punch" */
 } fbModal;
 
 /* Allocate an empty modal model for nmode_total modes and nnode nodes. */
@@ -43,8 +44,7 @@ static inline double fb_modal_phi(const fbModal *m, size_t mode, size_t node, in
 /* Node index of an id, -1 if absent. */
 long fb_modal_node_index(const fbModal *m, int id);
 /* A copy holding only the nodes ids[n] (all must exist). */
-fbStatus fb_modal_subset(const fbModal *m, const int *ids, size_t n, fbModal **out,
-                         fbError *err);
+fbStatus fb_modal_subset(const fbModal *m, const int *ids, size_t n, fbModal **out, fbError *err);
 
 /* The default modal damping: 1 % below 100 Hz, 10 % below 1 kHz, 100 % above. */
 double fb_modal_default_zeta(double freq_hz);

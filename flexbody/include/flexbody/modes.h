@@ -12,12 +12,12 @@ extern "C" {
 #endif
 
 typedef struct fbModesOptions {
-  size_t nmodes;       /* elastic modes wanted (free); fixed-interface modes (cb) [-] */
-  int free_free;       /* 1: expect exactly six rigid-body modes; 0: a constrained model */
-  double rigid_tol_hz; /* modes below this are rigid-body modes [Hz] (default 0.5) */
-  double shift_hz;     /* spectral shift of the solver [Hz] (default 10) */
-  const int *node_ids; /* nodes to keep shapes at (NULL: every grid) */
-  size_t nnode;        /* number of node_ids */
+  size_t nmodes;            /* elastic modes wanted (free); fixed-interface modes (cb) [-] */
+  int free_free;            /* 1: expect exactly six rigid-body modes; 0: a constrained model */
+  double rigid_tol_hz;      /* modes below this are rigid-body modes [Hz] (default 0.5) */
+  double shift_hz;          /* spectral shift of the solver [Hz] (default 10) */
+  const int *node_ids;      /* nodes to keep shapes at (NULL: every grid) */
+  size_t nnode;             /* number of node_ids */
   const int *interface_ids; /* Craig-Bampton interface nodes (all 6 DOFs) */
   size_t ninterface;
 } fbModesOptions;
@@ -38,8 +38,8 @@ void fb_modal_describe(const fbModal *m, size_t mode, char *buf, size_t size);
 
 /* Lower-level: the lowest nwant eigenpairs of K x = lambda M x (dense, symmetric, M >= 0),
  * lambda ascending (nwant), X mass-normalised columns (n x nwant, row-major). */
-fbStatus fb_eig_lowest(const double *K, const double *M, size_t n, size_t nwant,
-                       double shift, double *lambda, double *X, fbError *err);
+fbStatus fb_eig_lowest(const double *K, const double *M, size_t n, size_t nwant, double shift,
+                       double *lambda, double *X, fbError *err);
 
 #ifdef __cplusplus
 }
