@@ -2,6 +2,7 @@
 # No ODE, no src/ headers.
 add_library(flexbody
   fb_base.c
+  fb_signal.c
   modes_krylov.c
   punch.c
   frf_residual.c

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 
 #include "beam_internal.h"
+#include "flexbody/fb_signal.h"
 
 static fbStatus fb_beam_validate_regions(const fbBeamModel *m, fbError *err) {
   for (size_t i = 0; i < m->nregion; i++) {
@@ -141,27 +142,17 @@ void fb_beam_road(const fbBeamModel *m, const fbBeamRoad *r, size_t i, double t,
 
 void fb_beam_rmsi(const double *a, size_t n, size_t stride, double fs, double window_s,
                   double *out, double *peak, double *mean) {
-  /* Prefix sums of a^2 make each centred window O(1). */
-  double *cum = malloc((n + 1) * sizeof *cum);
-  double pk = 0.0, sum = 0.0;
-  if (!cum) {
-    if (peak) *peak = NAN;
-    if (mean) *mean = NAN;
-    return;
+  double *buf = out ? out : malloc((n ? n : 1) * sizeof *buf);
+  double pk = NAN, sum = NAN;
+  if (buf && fb_rmsi(a, n, stride, fs, window_s, buf, NULL) == FB_OK) {
+    pk = 0.0, sum = 0.0;
+    for (size_t k = 0; k < n; k++) {
+      if (buf[k] > pk) pk = buf[k];
+      sum += buf[k];
+    }
+    sum /= (double)n;
   }
-  cum[0] = 0.0;
-  for (size_t k = 0; k < n; k++) cum[k + 1] = cum[k] + a[k * stride] * a[k * stride];
-  long half = (long)floor(0.5 * window_s * fs + 1e-9);
-  for (long k = 0; k < (long)n; k++) {
-    long lo = k - half < 0 ? 0 : k - half;
-    long hi = k + half >= (long)n ? (long)n - 1 : k + half;
-    double ms = (cum[hi + 1] - cum[lo]) / (double)(hi - lo + 1);
-    double v = sqrt(ms > 0.0 ? ms : 0.0);
-    if (out) out[k] = v;
-    if (v > pk) pk = v;
-    sum += v;
-  }
-  free(cum);
+  if (buf != out) free(buf);
   if (peak) *peak = pk;
-  if (mean) *mean = n ? sum / (double)n : 0.0;
+  if (mean) *mean = sum;
 }

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "flexbody/fb_signal.h"
 #include "flexride/metrics.h"
 
 #define FR_RMSI_DEFAULT_S 0.04
@@ -90,64 +91,11 @@ frStatus fr_running_rms_exp(const double *a, size_t n, double fs, double tau, do
   return FR_OK;
 }
 
-/* Squared sample k (clamped to the record) and its central-difference slope (one-sided at
- * the ends), in sample units. */
-static double fr_sq(const double *a, size_t n, long k) {
-  if (k < 0) k = 0;
-  if (k > (long)n - 1) k = (long)n - 1;
-  return a[k] * a[k];
-}
-static double fr_sq_slope(const double *a, size_t n, long k) {
-  long lo = k > 0 ? k - 1 : 0, hi = k < (long)n - 1 ? k + 1 : (long)n - 1;
-  return (fr_sq(a, n, hi) - fr_sq(a, n, lo)) / (double)(hi - lo);
-}
-
-/* Integral over [k, k+u] (0 <= u <= 1, sample units) of the cubic Hermite (Catmull-Rom)
- * interpolant of a^2 on [k, k+1]: fourth-order accurate, so the window integral does not
- * depend on where the window edges fall between samples. */
-static double fr_sq_piece(const double *a, size_t n, size_t k, double u) {
-  double y0 = fr_sq(a, n, (long)k), y1 = fr_sq(a, n, (long)k + 1);
-  double m0 = fr_sq_slope(a, n, (long)k), m1 = fr_sq_slope(a, n, (long)k + 1);
-  double u2 = u * u, u3 = u2 * u, u4 = u3 * u;
-  return y0 * (0.5 * u4 - u3 + u) + m0 * (0.25 * u4 - u3 / 1.5 + 0.5 * u2) + y1 * (-0.5 * u4 + u3) +
-         m1 * (0.25 * u4 - u3 / 3.0);
-}
-
-/* Integral of the interpolant of a^2 from 0 to t (sample units, 0 <= t <= n-1), from the
- * prefix sums q[k] = integral to sample k. */
-static double fr_sq_integral(const double *a, const double *q, size_t n, double t) {
-  size_t k = (size_t)floor(t);
-  if (k >= n - 1) return q[n - 1];
-  return q[k] + fr_sq_piece(a, n, k, t - (double)k);
-}
-
-/* RMSI (paper Eq. 10): RMSI(t) = [(1/dT) integral_{t-dT/2}^{t+dT/2} a^2]^(1/2), with a^2
- * interpolated between samples. Near the record ends the window is cut to the part inside
- * the record [0, (n-1)/fs] and the integral divided by that part's length, so the ends are
- * not biased low by samples that do not exist. */
+/* RMSI (paper Eq. 10): the flexbody implementation, shared with the 1-D beam study. */
 frStatus fr_rmsi(const double *a, size_t n, double fs, double window_s, double *rmsi,
                  frError *err) {
-  if (!(fs > 0) || !(window_s > 0) || !isfinite(window_s))
-    return fr_error_set(err, FR_ERR_INPUT, "RMSI: expected fs > 0 and a window > 0 s, found %g, %g",
-                        fs, window_s);
-  if (n < 2)
-    return fr_error_set(err, FR_ERR_INPUT, "RMSI: expected at least 2 samples, found %zu", n);
-  double *q = malloc(n * sizeof *q);
-  if (!q) return fr_error_set(err, FR_ERR_NOMEM, "RMSI: out of memory");
-  q[0] = 0;
-  double c = 0;
-  for (size_t k = 0; k + 1 < n; k++) { /* compensated prefix sums */
-    double y = fr_sq_piece(a, n, k, 1.0) - c, t = q[k] + y;
-    c = (t - q[k]) - y;
-    q[k + 1] = t;
-  }
-  double half = 0.5 * window_s * fs, tend = (double)(n - 1);
-  for (size_t i = 0; i < n; i++) {
-    double lo = fmax(0.0, (double)i - half), hi = fmin(tend, (double)i + half);
-    double s = fr_sq_integral(a, q, n, hi) - fr_sq_integral(a, q, n, lo);
-    rmsi[i] = hi > lo && s > 0 ? sqrt(s / (hi - lo)) : 0.0;
-  }
-  free(q);
+  fbError fe = {FB_OK, ""};
+  if (fb_rmsi(a, n, 1, fs, window_s, rmsi, &fe) != FB_OK) return fr_error_from_fb(err, &fe);
   return FR_OK;
 }
 

@@ -96,16 +96,16 @@ static void test_road(void **state) {
 }
 
 /* RMSI of a sine with whole periods in the window is A / sqrt 2; a constant is itself. The
- * window of 0.04 s at 1 kHz holds 41 samples: 4 periods of 41/4 samples. */
+ * window of 0.04 s at 1 kHz spans 40 sample steps: 4 periods of 10 samples. */
 static void test_rmsi(void **state) {
   (void)state;
   enum { N = 4001 };
   static double a[N], out[N];
   double fs = 1000.0;
-  for (int k = 0; k < N; k++) a[k] = 3.0 * sin(2 * 3.14159265358979 * 4.0 * k / 41.0 + 0.3);
+  for (int k = 0; k < N; k++) a[k] = 3.0 * sin(2 * 3.14159265358979 * k / 10.0 + 0.3);
   double pk, mn;
   fb_beam_rmsi(a, N, 1, fs, 0.04, out, &pk, &mn);
-  for (int k = 20; k < N - 20; k++) assert_true(fabs(out[k] - 3.0 * sqrt(0.5)) < 1e-9);
+  for (int k = 22; k < N - 22; k++) assert_true(fabs(out[k] - 3.0 * sqrt(0.5)) < 1e-9);
   assert_true(fabs(pk - 3.0 * sqrt(0.5)) < 0.3);
   for (int k = 0; k < N; k++) a[k] = -2.0;
   fb_beam_rmsi(a, N, 1, fs, 0.04, out, &pk, &mn);

@@ -181,8 +181,8 @@ fbStatus fb_beam_newmark(const fbBeamModel *m, const fbBeamRoad *road, const fbB
                          fbBeamResponse *out, fbError *err);
 void fb_beam_response_free(fbBeamResponse *r);
 
-/* RMSI (paper Eq. 10): running RMS over a centred window of window_s seconds, clipped at the
- * record ends (mean over the samples inside), into out[n]. Also peak and mean of it. */
+/* RMSI (paper Eq. 10) of a[k * stride] (k < n) by fb_rmsi (flexbody/fb_signal.h) into
+ * out[n] (NULL: not kept), and its peak and mean over the record; NaN on bad arguments. */
 void fb_beam_rmsi(const double *a, size_t n, size_t stride, double fs, double window_s,
                   double *out, double *peak, double *mean);
 

@@ -1,0 +1,25 @@
+/* flexbody signal helpers shared by the library and the flexride metrics: the paper's RMSI
+ * (running RMS over a centred window, its Eq. 10). One implementation for the whole program. */
+#ifndef FLEXBODY_FB_SIGNAL_H
+#define FLEXBODY_FB_SIGNAL_H
+
+#include <stddef.h>
+
+#include "flexbody/fb_base.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* RMSI (paper Eq. 10): RMSI(t) = [(1/dT) integral_{t-dT/2}^{t+dT/2} a^2]^(1/2) of the
+ * samples a[k * stride] (k < n) at fs [Hz], window dT = window_s [s], into rmsi[n]
+ * (contiguous). a^2 is interpolated between samples by cubic Hermite pieces; near the record
+ * ends the window is cut to the part inside [0, (n-1)/fs]. FB_ERR_INPUT for fs or window not
+ * > 0 or n < 2, FB_ERR_NOMEM. */
+fbStatus fb_rmsi(const double *a, size_t n, size_t stride, double fs, double window_s,
+                 double *rmsi, fbError *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
