@@ -263,6 +263,7 @@ static double fb_member_eval(const fbBeamMember *e, double omega, const double d
 /* Null vector d of the band matrix (at a natural frequency) by inverse iteration on a
  * dense copy. */
 static fbStatus fb_exact_null(const fbExLayout *L, const double *B, double *d, fbError *err) {
+  fb_lapack_deterministic();
   size_t n = L->ndof;
   double *A = fb_calloc(n * n, sizeof *A, err);
   lapack_int *piv = fb_calloc(n, sizeof *piv, err);

@@ -95,6 +95,7 @@ static void fb_fe_add_supports(const fbBeamModel *m, fbBeamFE *fe) {
 }
 
 static fbStatus fb_fe_eigen(fbBeamFE *fe, fbError *err) {
+  fb_lapack_deterministic();
   size_t n = fe->ndof;
   double *B = fb_calloc(n * n, sizeof *B, err);
   if (!B) return FB_ERR_NOMEM;

@@ -99,6 +99,7 @@ static SUNLinearSolver_Type fb_schur_type(SUNLinearSolver LS) {
 }
 
 static int fb_schur_factor(fbSchur *sc) {
+  fb_lapack_deterministic();
   const fbModalSys *ms = sc->ms;
   size_t P = ms->P;
   double g = 0.0;

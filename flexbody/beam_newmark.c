@@ -113,6 +113,7 @@ static void fb_newmark_step(const fbBeamModel *m, const fbBeamRoad *road, const 
 static fbStatus fb_newmark_run(const fbBeamModel *m, const fbBeamRoad *road,
                                const fbBeamRun *run, const fbBeamFE *fe, double *C,
                                fbBeamResponse *out, fbError *err) {
+  fb_lapack_deterministic();
   size_t n = fe->ndof, sub = fb_newmark_substeps(road, run);
   double dt = 1.0 / (run->fs * (double)sub);
   double *L = fb_calloc(n * n, sizeof *L, err), *st = fb_calloc(6 * n, sizeof *st, err);

@@ -1,4 +1,5 @@
-/* flexbody base: status strings, error records, log handler, checked allocation. */
+/* flexbody base: status strings, error records, log handler, checked allocation, the
+ * single-thread BLAS setting that keeps LAPACK results machine-independent. */
 #include "flexbody/fb_base.h"
 
 #include <stdarg.h>
@@ -63,3 +64,8 @@ void fb_assert_fail(const char *expr, const char *file, int line) {
   fprintf(stderr, "%s:%d: internal invariant failed: %s\n", file, line, expr);
   abort();
 }
+
+/* OpenBLAS's own entry point (cblas.h of OpenBLAS; a no-op in its serial build). */
+extern void openblas_set_num_threads(int num_threads);
+
+void fb_lapack_deterministic(void) { openblas_set_num_threads(1); }

@@ -58,6 +58,11 @@ void fb_log(fbLogLevel level, const char *fmt, ...)
 /* Checked allocation helpers: NULL on failure, sets err to FB_ERR_NOMEM. */
 void *fb_calloc(size_t n, size_t size, fbError *err);
 
+/* Same input, same output on any machine: OpenBLAS's threaded kernels may split sums
+ * differently with the thread count, so flexbody runs BLAS/LAPACK on one thread. Call before
+ * an eigen solve or factorisation; cheap and idempotent (sets OpenBLAS to 1 thread). */
+void fb_lapack_deterministic(void);
+
 /* Assertion for broken internal invariants: on in release builds too. */
 void fb_assert_fail(const char *expr, const char *file, int line);
 #define FB_ASSERT(e) ((e) ? (void)0 : fb_assert_fail(#e, __FILE__, __LINE__))
