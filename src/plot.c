@@ -42,6 +42,39 @@ static void fr_gp_panel(FILE *fp, const frPlot *p, int panel) {
   fputc('\n', fp);
 }
 
+/* Y tick step of one panel from the range of its series (gnuplot stats): the smallest 1, 2
+ * or 5 times a power of ten giving at most ndiv intervals, so short stacked panels do not
+ * crowd their labels. */
+static void fr_gp_yticks(FILE *fp, const frPlot *p, int panel, int ndiv) {
+  fprintf(fp, "fr_lo = 1e300; fr_hi = -1e300; fr_ndiv = %d.0\n", ndiv);
+  for (size_t i = 0; i < p->nseries; i++) {
+    if (p->panel[i] != panel) continue;
+    fputs("stats ", fp);
+    fr_gp_str(fp, p->series[i].csv);
+    fprintf(fp, " using %d skip 1", p->series[i].ycol + 1);
+    if (p->every > 1) fprintf(fp, " every %d", p->every);
+    fputs(" nooutput\n"
+          "fr_lo = STATS_min < fr_lo ? STATS_min : fr_lo; fr_hi = STATS_max > fr_hi ? STATS_max : fr_hi\n",
+          fp);
+  }
+  fputs("fr_r = fr_hi - fr_lo\n"
+        "if (fr_r <= 0) { fr_r = abs(fr_hi) > 0 ? abs(fr_hi) : 1 }\n"
+        "fr_e = 10**floor(log10(fr_r / fr_ndiv)); fr_m = fr_r / fr_ndiv / fr_e\n"
+        "fr_step = fr_m <= 1 ? fr_e : fr_m <= 2 ? 2 * fr_e : fr_m <= 5 ? 5 * fr_e : 10 * fr_e\n"
+        "set ytics fr_step\n",
+        fp);
+}
+
+/* Right margin (screen fraction) of stacked panels that leaves room for the longest legend
+ * text outside the plot, at about 8 px a character plus the line sample and a gap. */
+static double fr_gp_rmargin(const frPlot *p, int w) {
+  size_t len = 0;
+  for (size_t i = 0; i < p->nseries; i++)
+    if (p->series[i].label && strlen(p->series[i].label) > len) len = strlen(p->series[i].label);
+  double f = 1.0 - (8.0 * (double)len + 130.0) / (double)w;
+  return f < 0.5 ? 0.5 : f > 0.9 ? 0.9 : f;
+}
+
 /* The whole gnuplot script writing to png_tmp. */
 static void fr_gp_script(FILE *fp, const frPlot *p, const char *png_tmp) {
   int w = p->width_px > 0 ? p->width_px : 1200, h = p->height_px > 0 ? p->height_px : 800;
@@ -69,13 +102,20 @@ static void fr_gp_script(FILE *fp, const frPlot *p, const char *png_tmp) {
     fputc('\n', fp);
     fr_gp_panel(fp, p, -1);
   } else {
+    fprintf(fp, "set key outside right top noopaque nobox\nset lmargin 12\nset rmargin at screen %.3f\n",
+            fr_gp_rmargin(p, w));
+    int ndiv = (h / np - 70) / 35; /* about 35 px a tick interval */
+    ndiv = ndiv < 2 ? 2 : ndiv > 6 ? 6 : ndiv;
     fprintf(fp, "set multiplot layout %d,1 title ", np);
     fr_gp_str(fp, p->title);
     fputc('\n', fp);
     for (int k = 0; k < np; k++) {
       fputs("set ylabel ", fp);
       fr_gp_str(fp, p->panel_ylabel[k] ? p->panel_ylabel[k] : p->ylabel);
+      fputs("\nset xlabel ", fp);
+      fr_gp_str(fp, p->panel_xlabel[k] ? p->panel_xlabel[k] : p->xlabel);
       fputc('\n', fp);
+      if (!p->logy) fr_gp_yticks(fp, p, k, ndiv);
       fr_gp_panel(fp, p, k);
     }
     fputs("unset multiplot\n", fp);

@@ -229,6 +229,7 @@ static void test_plot_png(void **state) {
   p.npanels = 2;
   p.panel[1] = 1;
   p.every = 2; /* thinned */
+  p.panel_xlabel[1] = "other x [-]";
   if (fr_plot_png(&p, &err) != FR_OK) fail_msg("%s", err.msg);
   FILE *fp = fopen(p.png, "rb");
   assert_non_null(fp);
@@ -237,6 +238,22 @@ static void test_plot_png(void **state) {
   fclose(fp);
   assert_memory_equal(sig, "\x89PNG\r\n\x1a\n", 8);
   assert_int_equal(count_tmp(TMPDIR), 0); /* no temporary script, log or PNG left */
+  /* eight short stacked panels (per-panel tick steps from gnuplot stats, legends outside),
+   * one of them constant: the script must still run */
+  p.npanels = 8;
+  p.nseries = 8;
+  p.every = 0;
+  p.png = TMPDIR "/plot8.png";
+  p.height_px = 1460;
+  for (int k = 0; k < 8; k++) {
+    p.series[k] = (frPlotSeries){csv, 0, k == 7 ? 0 : 1 + k % 2, "a rather long legend text"};
+    p.panel[k] = k;
+  }
+  for (int i = 0; i < 200; i++) data[3 * i + 2] = 0.25; /* a constant column */
+  assert_int_equal(fr_csv_write(csv, names, 3, data, 200, &err), FR_OK);
+  if (fr_plot_png(&p, &err) != FR_OK) fail_msg("%s", err.msg);
+  assert_true(access(p.png, F_OK) == 0);
+  assert_int_equal(count_tmp(TMPDIR), 0);
 }
 
 /* Without gnuplot on PATH: FR_ERR_IO that says so, and no file left behind. */

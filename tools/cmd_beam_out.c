@@ -167,7 +167,7 @@ static void fr_bo_plot_modes(const frBeamCli *r, json_t *warn) {
     double f = r->w_ex[k] / (2 * FR_BO_PI);
     snprintf(lab[2 * k], sizeof lab[0], "mode %zu exact, %.2f Hz", k + 1, f);
     snprintf(lab[2 * k + 1], sizeof lab[0], "mode %zu FE", k + 1);
-    snprintf(ylab[k], sizeof ylab[k], "mode %zu", k + 1);
+    snprintf(ylab[k], sizeof ylab[k], "mode %zu [kg^-1/2]", k + 1);
     p.panel_ylabel[k] = ylab[k];
     p.series[p.nseries] = (frPlotSeries){csv, 0, (int)(1 + 2 * k), lab[2 * k]};
     p.panel[p.nseries++] = (int)k;
@@ -217,8 +217,9 @@ static void fr_bo_plot_study(const frBeamCli *r, json_t *warn) {
     return;
   size_t np = sc->model.npoint < 4 ? sc->model.npoint : 4;
   frPlot p = {.png = png, .title = "Mean RMSI: stiffened region position, front/rear scaling",
-              .xlabel = "region centre x/L [-] (top) ; increment scale factor [-] (bottom)",
-              .ylabel = "mean RMSI [m/s^2]", .height_px = 900, .npanels = 2};
+              .xlabel = "region centre x/L [-]", .ylabel = "mean RMSI [m/s^2]",
+              .height_px = 900, .npanels = 2};
+  p.panel_xlabel[1] = "factor on the front or rear region increments d_EI, d_m [-]";
   for (size_t q = 0; q < np; q++) {
     snprintf(lab[3 * q], sizeof lab[0], "%s, region moved", sc->point_name[q]);
     snprintf(lab[3 * q + 1], sizeof lab[0], "%s, front region scaled", sc->point_name[q]);

@@ -59,7 +59,8 @@ typedef struct frPlotSeries {
 } frPlotSeries;
 
 #define FR_PLOT_MAX_SERIES 16
-/* A PNG plot; with npanels > 1 the series are spread over stacked panels by .panel. */
+/* A PNG plot; with npanels > 1 the series are spread over stacked panels by .panel, each
+ * with its legend right of the plot (x axes aligned) and about four y tick labels. */
 typedef struct frPlot {
   const char *png;                 /* output PNG path */
   const char *title;               /* plot title */
@@ -72,6 +73,7 @@ typedef struct frPlot {
   int npanels;                     /* 0 or 1: one panel */
   const char *panel_ylabel[FR_PLOT_MAX_SERIES]; /* y label per panel (NULL: ylabel) */
   int every;                       /* plot every n-th data row (0 or 1: all), for long records */
+  const char *panel_xlabel[FR_PLOT_MAX_SERIES]; /* x label per panel (NULL: xlabel) */
 } frPlot;
 
 /* Render with gnuplot (written to a temporary PNG, then renamed). FR_ERR_IO if gnuplot is
