@@ -111,6 +111,10 @@ static void test_wk_4hz(void **state) {
                       "Wk");
   assert_non_null(json_object_get(s, "libraries"));
   assert_true(json_is_array(json_object_get(s, "warnings")));
+  /* every option as used, defaults included: the Welch segment, the k-factors, the plots */
+  assert_true(json_real_value(json_object_get(s, "psd_segment_s")) > 0);
+  assert_int_equal(json_array_size(json_object_get(s, "k_factors")), 3);
+  assert_true(json_is_false(json_object_get(s, "plots")));
   json_decref(s);
   assert_true(exists(TMP "/wk4/weighted.csv"));
   assert_true(exists(TMP "/wk4/spectrum.csv"));

@@ -260,6 +260,10 @@ static frStatus fr_mx_write_summary(frMxRun *r, frError *err) {
   json_object_set_new(root, "rmsi_window_s", json_real(r->args.rmsi_s));
   json_object_set_new(root, "running_rms_tau_s", json_real(FR_MX_TAU_S));
   json_object_set_new(root, "mean_removed", json_boolean(r->args.remove_mean));
+  json_object_set_new(root, "psd_segment_s", json_real((double)fr_mx_psd_segment(r) / r->fs));
+  json_object_set_new(root, "k_factors",
+                      json_pack("[f,f,f]", r->args.k[0], r->args.k[1], r->args.k[2]));
+  json_object_set_new(root, "plots", json_boolean(r->args.plots));
   for (int c = 0; c < r->nch; c++)
     json_object_set_new(chans, r->ch[c].name, fr_mx_channel_json(r, &r->ch[c]));
   for (int c = 0; c < r->nch; c++) {
