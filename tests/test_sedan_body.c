@@ -81,7 +81,37 @@ static void test_sedan(void **state) {
   fb_bdf_free(d);
 }
 
+/* The bundled modal file was made from the bundled deck (its checksum) and holds its modes. */
+static void test_bundled_modal_file(void **state) {
+  (void)state;
+  fbBdfDeck *d;
+  fbError err;
+  assert_int_equal(fb_bdf_read(SEDAN, &d, &err), FB_OK);
+  fbModal *f;
+  assert_int_equal(fb_modal_file_read(FR_SOURCE_DIR "/vehicles/sedan_body.fbm", &f, &err), FB_OK);
+  if (f->checksum != d->checksum)
+    print_message("vehicles/sedan_body.fbm is stale: regenerate it with flexride modes "
+                  "vehicles/sedan_body.bdf --modes 20 --out DIR (DIR/body.fbm)\n");
+  assert_true(f->checksum == d->checksum);
+  fbFeModel *fe;
+  assert_int_equal(fb_fe_build(d, NULL, &fe, &err), FB_OK);
+  fbModesOptions o = fb_modes_options_default();
+  o.nmodes = f->nmode;
+  fbModal *m;
+  assert_int_equal(fb_modes_solve(fe, &o, &m, &err), FB_OK);
+  assert_int_equal(f->nrigid, 6);
+  for (size_t j = 6; j < 6 + f->nmode; j++)
+    assert_true(fabs(f->freq_hz[j] / m->freq_hz[j] - 1) < 1e-9);
+  static const int ids[8] = {9001, 9002, 9003, 9004, 9101, 9102, 9103, 9104};
+  for (int k = 0; k < 8; k++) assert_true(fb_modal_node_index(f, ids[k]) >= 0);
+  fb_modal_free(m);
+  fb_modal_free(f);
+  fb_fe_free(fe);
+  fb_bdf_free(d);
+}
+
 int main(void) {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_sedan)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_sedan),
+                                     cmocka_unit_test(test_bundled_modal_file)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
