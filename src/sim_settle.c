@@ -27,7 +27,9 @@ static double fr_max_speed(const frVehicle *v) {
 
 frStatus fr_vehicle_settle(frVehicle *v, const frRoad *road, double h, double t_max, double tol,
                            double *t_used, frError *err) {
-  /* about critical damping of the body bounce: a velocity decay rate of 12 1/s */
+  /* about critical damping of the body bounce: a velocity decay rate of 12 1/s; the host's
+     own damping settings are restored afterwards */
+  double lin0 = dWorldGetLinearDamping(v->world), ang0 = dWorldGetAngularDamping(v->world);
   dWorldSetLinearDamping(v->world, 12.0 * h);
   dWorldSetAngularDamping(v->world, 12.0 * h);
   double t = 0.0;
@@ -40,8 +42,8 @@ frStatus fr_vehicle_settle(frVehicle *v, const frRoad *road, double h, double t_
     quiet_steps = fr_max_speed(v) < tol ? quiet_steps + 1 : 0;
     if (t > 0.5 && quiet_steps > (int)(0.1 / h)) break;
   }
-  dWorldSetLinearDamping(v->world, 0.0);
-  dWorldSetAngularDamping(v->world, 0.0);
+  dWorldSetLinearDamping(v->world, lin0);
+  dWorldSetAngularDamping(v->world, ang0);
   if (t_used) *t_used = t;
   if (st != FR_OK) {
     char msg[sizeof err->msg];
