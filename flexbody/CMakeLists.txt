@@ -3,13 +3,6 @@
 add_library(flexbody
   fb_base.c
   fb_signal.c
-  modes_krylov.c
-  punch.c
-  frf_residual.c
-  frf.c
-  modes_describe.c
-  modes_cb.c
-  modal_file.c
   bdf_lex.c
   bdf_cards.c
   bdf_props.c
@@ -17,7 +10,14 @@ add_library(flexbody
   fe_dofs.c
   fe_assemble.c
   modes_solve.c
+  modes_describe.c
+  modes_cb.c
+  modes_krylov.c
   modal_core.c
+  modal_file.c
+  frf.c
+  frf_residual.c
+  punch.c
   beam_model.c
   beam_exact.c
   beam_fe.c

@@ -183,7 +183,7 @@ static fbStatus fb_prop_check(const fbBdfCard *c, const fbBdfBeamProp *b, fbErro
 
 /* PBAR PID MID A I1 I2 J NSM / C1..F2 / K1 K2 I12 (K blank: no shear flexibility). */
 fbStatus fb_card_pbar(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
-  fbBdfBeamProp *b;
+  fbBdfBeamProp *b = NULL;
   FB_TRY(fb_new_prop(p, c, &b, err));
   FB_TRY(fb_bdf_real(c, 3, "A", 1, 0.0, &b->A, err));
   FB_TRY(fb_bdf_real(c, 4, "I1", 1, 0.0, &b->I1, err));
@@ -213,7 +213,7 @@ static int fb_differs(double a, double b) { return fabs(a - b) > 1e-9 * (fabs(a)
 
 /* PBEAM with a constant section: end A values; later stations must repeat them. */
 fbStatus fb_card_pbeam(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
-  fbBdfBeamProp *b;
+  fbBdfBeamProp *b = NULL;
   FB_TRY(fb_new_prop(p, c, &b, err));
   b->is_beam = 1;
   FB_TRY(fb_bdf_real(c, 3, "A", 0, 0.0, &b->A, err));
@@ -257,7 +257,7 @@ fbStatus fb_card_pbeam(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
 
 /* PBARL / PBEAML PID MID GROUP TYPE / DIM1..DIMn NSM [SO X/XB DIM1..DIMn NSM ...]. */
 fbStatus fb_card_pbarl(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
-  fbBdfBeamProp *b;
+  fbBdfBeamProp *b = NULL;
   FB_TRY(fb_new_prop(p, c, &b, err));
   b->is_beam = !strcmp(c->name, "PBEAML");
   int nd = fb_bdf_blank(c, 4) ? 0 : fb_section_ndim(c->f[4]);

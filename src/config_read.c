@@ -407,7 +407,8 @@ static frStatus read_reals(frDoc *doc, int idx, struct fy_node *q, const char *p
   struct fy_node *item;
   for (size_t i = 0; i < n && (item = fy_node_sequence_iterate(q, &it)); i++) {
     char dotted[640];
-    snprintf(dotted, sizeof dotted, "%s.%zu", path, i);
+    if (snprintf(dotted, sizeof dotted, "%s.%zu", path, i) >= (int)sizeof dotted)
+      dotted[sizeof dotted - 1] = '\0'; /* a path this long is cut in the message only */
     frStatus s = node_real(doc, item, idx, dotted, b, &out[i], err);
     if (s != FR_OK) return s;
     json_array_append_new(rec, json_real(out[i]));

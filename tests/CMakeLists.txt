@@ -85,6 +85,7 @@ fr_add_test(test_modal_file test_modal_file.c)
 fr_add_test(test_punch test_punch.c)
 fr_add_test(test_bdf_props test_bdf_props.c)
 fr_add_test(test_sedan_body test_sedan_body.c)
+
 # flexride modes / frf on the sedan body: outputs, exit codes, no output on bad input.
 add_test(NAME cli_body COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

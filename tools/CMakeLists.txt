@@ -20,9 +20,6 @@ target_link_libraries(bench_vehicle PRIVATE flexride)
 add_executable(example_plugin example_plugin.c)
 target_link_libraries(example_plugin PRIVATE flexride)
 install(TARGETS flexride_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# Benchmark of the flexible-body FE pipeline: 3000 DOF, 30 modes (medians of several runs).
-add_executable(bench_fe bench_fe.c)
-target_link_libraries(bench_fe PRIVATE flexbody)
 
 # Benchmark of the 1-D beam model (medians of several runs).
 add_executable(bench_beam bench_beam.c)
@@ -31,3 +28,7 @@ target_link_libraries(bench_beam PRIVATE flexbody)
 # Benchmark of the ride-comfort metrics (medians of several runs).
 add_executable(bench_metrics bench_metrics.c)
 target_link_libraries(bench_metrics PRIVATE flexride)
+
+# Benchmark of the flexible-body FE pipeline: 3000 DOF, 30 modes (medians of several runs).
+add_executable(bench_fe bench_fe.c)
+target_link_libraries(bench_fe PRIVATE flexbody)

@@ -48,9 +48,9 @@ void fr_progress_end(frProgress *p);
 void fr_cli_install_log(const frCli *cli);
 
 /* The commands (each in its own cmd_*.c). */
-extern const frCommand fr_cmd_frf;
 extern const frCommand fr_cmd_metrics;
 extern const frCommand fr_cmd_modes;
+extern const frCommand fr_cmd_frf;
 extern const frCommand fr_cmd_beam;
 extern const frCommand fr_cmd_run;
 

@@ -11,8 +11,9 @@
 #include "flexride/output.h"
 
 static const char fr_modes_help[] =
-    "BODY.bdf --out DIR [--modes N] [--method free|cb] [--interface ID,ID,...]\n"
-    "         [--nodes ID,ID,... | --all-nodes] [--scale GROUP=FACTOR]... [--constrained]\n\n"
+    "BODY.bdf --out DIR [--modes N] [--method free|cb] [--interface ID,ID,...] [--punch PCH]\n"
+    "         [--nodes ID,ID,... | --all-nodes] [--scale GROUP=FACTOR]... [--constrained]\n"
+    "         [--write-punch]\n\n"
     "Normal modes of a flexible body from a NASTRAN bulk-data deck. Free-free by default: the\n"
     "six rigid-body modes are found (an error if not six) and listed first. --modes N: elastic\n"
     "modes (free; default the EIGRL ND that METHOD selects, else 20) or fixed-interface\n"
@@ -22,13 +23,17 @@ static const char fr_modes_help[] =
     "STRUT_FL=1.5). --constrained applies the deck's SPC set (no rigid modes expected).\n"
     "Writes DIR/modes.csv (mode,freq_hz,zeta,description), DIR/body.fbm (shapes at the\n"
     "interface nodes and nodes 9000-9999, or --nodes, or --all-nodes) and DIR/modes.vtk\n"
-    "(every node and element, one vector field per mode).\n";
+    "(every node and element, one vector field per mode); with --write-punch also\n"
+    "DIR/modes.pch (NASTRAN punch, every node). --punch FILE.pch takes the modes\n"
+    "from NASTRAN SOL 103 punch output instead (coordinates and mass properties from BODY,\n"
+    "shapes re-normalised to unit modal mass when every grid is punched).\n";
 
 typedef struct frModesCli {
   frBodyCli body;
   const char *out;
   size_t nmodes;
-  int cb, all_nodes;
+  const char *punch; /* --punch: NASTRAN SOL 103 punch modes instead of solving */
+  int cb, all_nodes, write_punch;
   int ifc[FR_BODY_MAX_IDS], nodes[FR_BODY_MAX_IDS];
   size_t nifc, nnodes;
 } frModesCli;
@@ -39,12 +44,13 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
     int used = fr_body_cli_option("modes", argc, argv, &i, &r->body);
     if (used < 0) return 2;
     if (used || !strcmp(o, "--quiet") || !strcmp(o, "-q")) continue;
-    if (!strcmp(o, "--all-nodes")) {
-      r->all_nodes = 1;
+    if (!strcmp(o, "--all-nodes") || !strcmp(o, "--write-punch")) {
+      if (!strcmp(o, "--all-nodes")) r->all_nodes = 1;
+      else r->write_punch = 1;
       continue;
     }
     if (o[0] == '-' && strcmp(o, "--out") && strcmp(o, "--modes") && strcmp(o, "--method") &&
-        strcmp(o, "--interface") && strcmp(o, "--nodes"))
+        strcmp(o, "--interface") && strcmp(o, "--nodes") && strcmp(o, "--punch"))
       return fr_cli_usage("modes", "unknown option '%s'", o);
     if (o[0] != '-') {
       if (r->body.path) return fr_cli_usage("modes", "unexpected argument '%s'", o);
@@ -55,6 +61,8 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
     const char *v = argv[++i];
     if (!strcmp(o, "--out")) {
       r->out = v;
+    } else if (!strcmp(o, "--punch")) {
+      r->punch = v;
     } else if (!strcmp(o, "--modes")) {
       char *end;
       long n = strtol(v, &end, 10);
@@ -72,6 +80,8 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
   }
   if (!r->body.path) return fr_cli_usage("modes", "expected a BODY deck");
   if (!r->out || !r->out[0]) return fr_cli_usage("modes", "expected --out DIR");
+  if (r->punch && (r->cb || r->nmodes))
+    return fr_cli_usage("modes", "--punch imports the punched modes: no --method cb or --modes");
   if (r->cb && r->body.constrained)
     return fr_cli_usage("modes", "--constrained and --method cb exclude each other");
   return -1;
@@ -114,9 +124,14 @@ static frStatus fr_modes_vtk(const char *dir, const fbFeModel *fe, const fbModal
     fprintf(fp, "%d\n", fe->grid_id[g]);
   for (size_t j = m->nrigid; j < m->nrigid + m->nmode; j++) {
     fprintf(fp, "VECTORS mode_%03zu_%.2fHz double\n", j + 1, m->freq_hz[j]);
-    for (size_t k = 0; k < m->nnode; k++)
-      fprintf(fp, "%.9g %.9g %.9g\n", fb_modal_phi(m, j, k, 0), fb_modal_phi(m, j, k, 1),
-              fb_modal_phi(m, j, k, 2));
+    for (size_t g = 0; g < fe->ngrid; g++) { /* grids without a shape (a partial punch): 0 */
+      long k = g < m->nnode && m->node_id[g] == fe->grid_id[g]
+                   ? (long)g
+                   : fb_modal_node_index(m, fe->grid_id[g]);
+      double u[3] = {0, 0, 0};
+      for (int d = 0; k >= 0 && d < 3; d++) u[d] = fb_modal_phi(m, j, (size_t)k, d);
+      fprintf(fp, "%.9g %.9g %.9g\n", u[0], u[1], u[2]);
+    }
   }
   return fr_outfile_commit(&f, err);
 }
@@ -204,6 +219,18 @@ static frStatus fr_modes_solve(frModesCli *r, const fbFeModel *fe, fbModal **m, 
   return FR_OK;
 }
 
+/* Modes from a NASTRAN punch file, with the deck's coordinates and mass properties; shapes
+ * re-normalised to unit modal mass when the punch has every grid. */
+static frStatus fr_modes_import(const frModesCli *r, const fbFeModel *fe, fbModal **m,
+                                frError *err) {
+  fbError fe_err;
+  if (fb_punch_read(r->punch, 0.5, m, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
+  if (fb_modal_attach_model(*m, fe, 1, &fe_err) == FB_OK) return FR_OK;
+  fr_log(FR_LOG_WARNING, "modes: %s; shapes kept as punched", fe_err.msg);
+  if (fb_modal_attach_model(*m, fe, 0, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
+  return FR_OK;
+}
+
 static int fr_modes_main(int argc, char **argv, const frCli *cli) {
   frModesCli r;
   memset(&r, 0, sizeof r);
@@ -223,12 +250,20 @@ static int fr_modes_main(int argc, char **argv, const frCli *cli) {
       r.nmodes = (size_t)deck->eigrls[k].nd; /* the case control's METHOD = EIGRL ND */
   if (!r.nmodes) r.nmodes = r.cb ? 40 : 20;
   fr_progress_update(&pg, 0.2);
-  if (st == FR_OK) st = fr_modes_solve(&r, fe, &m, &cutoff, &err);
+  if (st == FR_OK)
+    st = r.punch ? fr_modes_import(&r, fe, &m, &err) : fr_modes_solve(&r, fe, &m, &cutoff, &err);
   fr_progress_update(&pg, 0.8);
   if (st == FR_OK) st = fr_mkdir_p(r.out, &err);
   if (st == FR_OK) st = fr_modes_csv(r.out, m, &err);
   if (st == FR_OK) st = fr_modes_fbm(r.out, &r, m, &err);
   if (st == FR_OK) st = fr_modes_vtk(r.out, fe, m, &err);
+  if (st == FR_OK && r.write_punch) {
+    char path[4096];
+    fbError fe_err;
+    st = fr_path_join(path, sizeof path, r.out, "modes.pch", &err);
+    if (st == FR_OK && fb_punch_write(path, m, &fe_err) != FB_OK)
+      st = fr_error_from_fb(&err, &fe_err);
+  }
   fr_progress_end(&pg);
   if (st == FR_OK && !cli->quiet) fr_modes_print(&r, fe, m, cutoff);
   fb_modal_free(m);

@@ -6,9 +6,9 @@
 
 /* The command table, in the order --help lists them; NULL-terminated. */
 static const frCommand *const fr_commands[] = {
-    &fr_cmd_frf,
     &fr_cmd_metrics,
     &fr_cmd_modes,
+    &fr_cmd_frf,
     &fr_cmd_beam,
     &fr_cmd_run,
     NULL,
