@@ -178,8 +178,11 @@ static void test_bad_input(void **state) {
             "bad.yaml:9:", "forced.speed_kmh: expected a number > 0, found 0");
   /* usage errors */
   assert_int_equal(run_cli("--out x"), 2);
-  assert_int_equal(run_cli("'" SCN "/paper_table1.yaml'"), 2);
   assert_false(exists(TMP "/x"));
+  /* without --out the outputs go to out/<scenario name>/ under the working folder */
+  assert_int_equal(run_cli("'" SCN "/paper_table1.yaml' --quiet"), 0);
+  assert_true(exists(TMP "/out/paper_table1/modes.csv"));
+  assert_true(exists(TMP "/out/paper_table1/summary.json"));
 }
 
 int main(void) {

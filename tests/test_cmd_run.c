@@ -63,8 +63,10 @@ static void test_bad_input(void **state) {
   assert_non_null(strstr(out, "did you mean 'width'"));
   assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT "bad --set vehicle=../vehicles/none.yaml", out, sizeof out), 2);
   assert_false(fr_exists(OUT "bad"));
-  assert_int_equal(fr_sh(BIN " run " SCN, out, sizeof out), 2); /* no --out */
-  assert_non_null(strstr(out, "--out"));
+  /* without --out the outputs go to out/<scenario name>/ under the working folder */
+  assert_int_equal(fr_sh("rm -rf " OUT "dflt && mkdir -p " OUT "dflt && cd " OUT "dflt && " BIN
+                         " run " SCN " --quiet --set duration=0.1", out, sizeof out), 0);
+  assert_true(fr_exists(OUT "dflt/out/impulse_40kph/summary.json"));
   assert_int_equal(fr_sh(BIN " run --bogus " SCN " --out x", out, sizeof out), 2);
 }
 

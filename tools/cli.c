@@ -73,3 +73,12 @@ void fr_progress_update(frProgress *p, double fraction) {
 void fr_progress_end(frProgress *p) {
   if (p->enabled && p->last_permil >= 0) fprintf(stderr, "\r\033[K");
 }
+
+const char *fr_cli_default_out(const char *input, char *buf, size_t n) {
+  const char *b = strrchr(input, '/');
+  b = b ? b + 1 : input;
+  const char *dot = strrchr(b, '.');
+  int l = dot && dot != b ? (int)(dot - b) : (int)strlen(b);
+  snprintf(buf, n, "out/%.*s", l, b);
+  return buf;
+}

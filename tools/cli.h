@@ -45,6 +45,10 @@ void fr_progress_update(frProgress *p, double fraction);
 void fr_progress_end(frProgress *p);
 
 /* Install the CLI's log handler (warnings to stderr unless quiet). */
+/* The default output folder of a run on INPUT: out/<INPUT's basename without its extension>,
+ * written into buf (n bytes; cut to fit); returns buf. */
+const char *fr_cli_default_out(const char *input, char *buf, size_t n);
+
 void fr_cli_install_log(const frCli *cli);
 
 /* The commands (each in its own cmd_*.c). */

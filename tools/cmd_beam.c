@@ -16,7 +16,7 @@
 #define FR_BM_MAX_SET 64
 
 static const char fr_beam_help[] =
-    "FILE.yaml --out DIR [--set KEY=VALUE]... [--study]\n\n"
+    "FILE.yaml [--out DIR] [--set KEY=VALUE]... [--study]\n\n"
     "The paper's 1-D model: a free-free Euler-Bernoulli beam with stepped EI(x), m(x) on\n"
     "suspensions, unsprung masses and tires. Prints the natural frequencies by the exact\n"
     "(dynamic stiffness, Wittrick-Williams) and the FE method beside the scenario's reference\n"
@@ -51,7 +51,8 @@ static int fr_beam_args(int argc, char **argv, frBeamCli *r, const char **sets, 
     }
   }
   if (!r->file) return fr_cli_usage("beam", "expected a scenario file");
-  if (!r->out || !r->out[0]) return fr_cli_usage("beam", "expected --out DIR");
+  if (!r->out) r->out = fr_cli_default_out(r->file, r->outbuf, sizeof r->outbuf);
+  if (!r->out[0]) return fr_cli_usage("beam", "--out: expected a folder");
   return -1;
 }
 

@@ -13,6 +13,7 @@
 typedef struct frBeamCli {
   const char *file;                          /* scenario path */
   const char *out;                           /* output folder */
+  char outbuf[1024];                         /* the default output folder */
   int study;                                 /* --study given */
   frBeamScenario sc;                         /* the scenario */
   void *resolved;                            /* resolved inputs (json_t *) */

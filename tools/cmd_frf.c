@@ -14,7 +14,7 @@
 #include "flexride/output.h"
 
 static const char fr_frf_help[] =
-    "BODY.bdf --out DIR (--input NODE:DIR --output NODE:DIR[,NODE:DIR...] | --preset ipi|tpi)\n"
+    "BODY.bdf [--out DIR] (--input NODE:DIR --output NODE:DIR[,NODE:DIR...] | --preset ipi|tpi)\n"
     "         [--range F0:F1] [--step DF] [--modes N] [--method free|cb] [--direct]\n"
     "         [--convergence] [--residual] [--scale GROUP=FACTOR]...\n\n"
     "Inertance (m/s^2)/N of the free-free body from its modal model (rigid-body mass line\n"
@@ -128,7 +128,8 @@ static int fr_frf_args(int argc, char **argv, frFrfCli *r) {
     if (rc >= 0) return rc;
   }
   if (!r->body.path) return fr_cli_usage("frf", "expected a BODY deck");
-  if (!r->outdir || !r->outdir[0]) return fr_cli_usage("frf", "expected --out DIR");
+  if (!r->outdir) r->outdir = fr_cli_default_out(r->body.path, r->outbuf, sizeof r->outbuf);
+  if (!r->outdir[0]) return fr_cli_usage("frf", "--out: expected a folder");
   if (r->npair == 0) return fr_cli_usage("frf", "expected --input and --output, or --preset");
   if (r->body.constrained) return fr_cli_usage("frf", "--constrained: the FRF is of the free body");
   if (r->residual && r->cb)

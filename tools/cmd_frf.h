@@ -11,6 +11,7 @@
 typedef struct frFrfCli {
   frBodyCli body;
   const char *outdir; /* --out */
+  char outbuf[1024];  /* the default output folder */
   fbFrfPoint input;   /* --input */
   int has_input;
   size_t npair; /* (input, output) pairs */

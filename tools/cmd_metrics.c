@@ -371,11 +371,7 @@ static frStatus fr_mx_outdir(frMxRun *r, frError *err) {
                ? FR_OK
                : fr_error_set(err, FR_ERR_USAGE, "--out: path too long");
   }
-  const char *b = strrchr(r->args.csv, '/');
-  b = b ? b + 1 : r->args.csv;
-  const char *dot = strrchr(b, '.');
-  int l = dot && dot != b ? (int)(dot - b) : (int)strlen(b);
-  snprintf(r->outdir, sizeof r->outdir, "out/%.*s", l, b);
+  fr_cli_default_out(r->args.csv, r->outdir, sizeof r->outdir);
   return FR_OK;
 }
 

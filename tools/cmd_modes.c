@@ -11,7 +11,7 @@
 #include "flexride/output.h"
 
 static const char fr_modes_help[] =
-    "BODY.bdf --out DIR [--modes N] [--method free|cb] [--interface ID,ID,...] [--punch PCH]\n"
+    "BODY.bdf [--out DIR] [--modes N] [--method free|cb] [--interface ID,ID,...] [--punch PCH]\n"
     "         [--nodes ID,ID,... | --all-nodes] [--scale GROUP=FACTOR]... [--constrained]\n"
     "         [--write-punch]\n\n"
     "Normal modes of a flexible body from a NASTRAN bulk-data deck. Free-free by default: the\n"
@@ -31,6 +31,7 @@ static const char fr_modes_help[] =
 typedef struct frModesCli {
   frBodyCli body;
   const char *out;
+  char outbuf[1024]; /* the default output folder */
   size_t nmodes;
   const char *punch; /* --punch: NASTRAN SOL 103 punch modes instead of solving */
   int cb, all_nodes, write_punch;
@@ -79,7 +80,8 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
     }
   }
   if (!r->body.path) return fr_cli_usage("modes", "expected a BODY deck");
-  if (!r->out || !r->out[0]) return fr_cli_usage("modes", "expected --out DIR");
+  if (!r->out) r->out = fr_cli_default_out(r->body.path, r->outbuf, sizeof r->outbuf);
+  if (!r->out[0]) return fr_cli_usage("modes", "--out: expected a folder");
   if (r->punch && (r->cb || r->nmodes))
     return fr_cli_usage("modes", "--punch imports the punched modes: no --method cb or --modes");
   if (r->cb && r->body.constrained)

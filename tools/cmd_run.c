@@ -12,7 +12,7 @@
 #define FR_RUN_MAX_SET 64
 
 static const char fr_run_help[] =
-    "SCENARIO.yaml --out DIR [--set KEY=VALUE]...\n\n"
+    "SCENARIO.yaml [--out DIR] [--set KEY=VALUE]...\n\n"
     "Runs the scenario: loads its vehicle and road, settles the vehicle to static equilibrium,\n"
     "brings it to speed and runs it in under the speed controller, then records solver.dt steps\n"
     "for 'duration' seconds. --set overrides a scenario key (e.g. solver.dt=0.00025,\n"
@@ -70,7 +70,8 @@ static int fr_run_main(int argc, char **argv, const frCli *cli) {
     }
   }
   if (!scenario) return fr_cli_usage("run", "expected a scenario file");
-  if (!out) return fr_cli_usage("run", "expected --out DIR");
+  char outbuf[1024];
+  if (!out) out = fr_cli_default_out(scenario, outbuf, sizeof outbuf);
   sets[nset] = NULL;
   frProgress prog;
   fr_progress_start(&prog, cli, "run");

@@ -20,6 +20,7 @@ static void fr_print_help(void) {
   for (size_t i = 0; fr_commands[i]; i++)
     printf("  %-10s %s\n", fr_commands[i]->name, fr_commands[i]->summary);
   printf("\n'flexride <command> --help' describes a command.\n"
+         "--out DIR defaults to out/<the input file's name without its extension>.\n"
          "exit codes: 0 ok, 1 run failed, 2 bad input or usage.\n");
 }
 

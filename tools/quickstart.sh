@@ -30,7 +30,7 @@ build() { # build DIR [cmake args...]
 case "$what" in
   main)
     build build
-    ./build/tools/flexride beam scenarios/paper_table1.yaml --out out/paper_table1
+    ./build/tools/flexride run scenarios/bump_bar_40kph.yaml --out out/bump_bar_40kph
     ;;
   test)
     build build
