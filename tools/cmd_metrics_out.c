@@ -190,7 +190,11 @@ static void fr_mx_plots(frMxRun *r) {
   q.png = ppng;
   q.title = "Welch PSD of the weighted signals (Hann, 50 % overlap)";
   q.xlabel = "frequency [Hz]";
-  q.ylabel = "PSD [(unit)^2/Hz]";
+  char qy[96] = "PSD [(unit)^2/Hz]"; /* the channels' unit when they share one */
+  int same = r->nch > 0;
+  for (int c = 1; c < r->nch; c++) same = same && !strcmp(r->ch[c].unit, r->ch[0].unit);
+  if (same) snprintf(qy, sizeof qy, "PSD [(%s)^2/Hz]", r->ch[0].unit);
+  q.ylabel = qy;
   q.logx = q.logy = 1;
   for (int c = 0; c < r->nch && c < FR_PLOT_MAX_SERIES; c++) {
     snprintf(lab[c], sizeof lab[c], "%s (%s) [(%s)^2/Hz]", r->ch[c].name,
