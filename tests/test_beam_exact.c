@@ -7,6 +7,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "flexbody/beam.h"
@@ -40,6 +41,8 @@ static void test_free_free_roots(void **state) {
   double scale = sqrt(m.EI / (m.m * pow(m.L, 4)));
   for (int k = 0; k < 4; k++) {
     double bl = sqrt(w[k + 2] / scale);
+    printf("beta_%d L = %.9f (reference %.6f, relative %.2e)\n", k + 1, bl, ref[k],
+           bl / ref[k] - 1.0);
     assert_true(fabs(bl / ref[k] - 1.0) < 1e-6);
   }
 }
