@@ -10,24 +10,12 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "beam_test.h"
 #include "flexbody/beam.h"
 
 #define PI 3.14159265358979323846
 
-static fbBeamModel paper_model(void) {
-  fbBeamModel m;
-  memset(&m, 0, sizeof m);
-  m.L = 4.0;
-  m.EI = 3.5764e6;
-  m.m = 306.60;
-  m.nsupport = 2;
-  m.support[0] = (fbBeamSupport){0.0, 31686.5, 2200.0, 76.279, 237901.2, 0.0};
-  m.support[1] = (fbBeamSupport){4.0, 40160.0, 2500.0, 80.405, 293639.1, 0.0};
-  m.npoint = 2;
-  m.point_x[0] = 2.2;
-  m.point_x[1] = 2.85;
-  return m;
-}
+static fbBeamModel paper_model(void) { return fr_test_paper_model(0); }
 
 /* Free-free uniform beam: beta_n L = 4.730041, 7.853205, 10.995608, 14.137165 (1e-6). */
 static void test_free_free_roots(void **state) {

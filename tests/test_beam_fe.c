@@ -9,22 +9,10 @@
 #include <math.h>
 #include <string.h>
 
+#include "beam_test.h"
 #include "flexbody/beam.h"
 
-static fbBeamModel paper_model(void) {
-  fbBeamModel m;
-  memset(&m, 0, sizeof m);
-  m.L = 4.0;
-  m.EI = 3.5764e6;
-  m.m = 306.60;
-  m.nsupport = 2;
-  m.support[0] = (fbBeamSupport){0.0, 31686.5, 2200.0, 76.279, 237901.2, 0.0};
-  m.support[1] = (fbBeamSupport){4.0, 40160.0, 2500.0, 80.405, 293639.1, 0.0};
-  m.npoint = 2;
-  m.point_x[0] = 2.2;
-  m.point_x[1] = 2.85;
-  return m;
-}
+static fbBeamModel paper_model(void) { return fr_test_paper_model(0); }
 
 /* Free-free uniform beam, 4th bending mode: errors on 8, 16, 32 elements fall ~16x. */
 static void test_fe_rate(void **state) {

@@ -9,25 +9,11 @@
 #include <math.h>
 #include <string.h>
 
+#include "beam_test.h"
 #include "flexbody/beam.h"
 
-static fbBeamModel paper_model(void) {
-  fbBeamModel m;
-  memset(&m, 0, sizeof m);
-  m.L = 4.0;
-  m.EI = 3.5764e6;
-  m.m = 306.60;
-  m.nsupport = 2;
-  m.support[0] = (fbBeamSupport){0.0, 31686.5, 2200.0, 76.279, 237901.2, 0.0};
-  m.support[1] = (fbBeamSupport){4.0, 40160.0, 2500.0, 80.405, 293639.1, 0.0};
-  m.npoint = 2;
-  m.point_x[0] = 2.2;
-  m.point_x[1] = 2.85;
-  m.zeta[0] = 0.01, m.zeta[1] = 0.1, m.zeta[2] = 1.0;
-  return m;
-}
+static fbBeamModel paper_model(void) { return fr_test_paper_model(1); }
 
-static const fbBeamRoad road = {40.0 / 3.6, 0.01, 0.01, 0.1};
 
 /* Damping off: after both tires have left the impulse the energy stays constant. */
 static void test_energy_conserved(void **state) {
@@ -40,7 +26,7 @@ static void test_energy_conserved(void **state) {
   fbBeamResponse r;
   fbError err;
   assert_int_equal(fb_beam_basis_exact(&m, 10, &b, &err), FB_OK);
-  assert_int_equal(fb_beam_forced(&m, &b, &road, &run, &r, &err), FB_OK);
+  assert_int_equal(fb_beam_forced(&m, &b, &fr_test_road, &run, &r, &err), FB_OK);
   size_t k0 = (size_t)(0.6 * r.fs); /* rear impulse ends at 0.1 + 0.36 + 0.0009 s */
   double e0 = r.energy[k0], worst = 0.0;
   assert_true(e0 > 0.0);
@@ -62,7 +48,7 @@ static void test_converges_in_n(void **state) {
     fbBeamResponse r;
     fbError err;
     assert_int_equal(fb_beam_basis_exact(&m, nn[i], &b, &err), FB_OK);
-    assert_int_equal(fb_beam_forced(&m, &b, &road, &run, &r, &err), FB_OK);
+    assert_int_equal(fb_beam_forced(&m, &b, &fr_test_road, &run, &r, &err), FB_OK);
     for (int p = 0; p < 2; p++)
       fb_beam_rmsi(r.acc + p, r.n, 2, r.fs, 0.04, NULL, &v[i][2 * p], &v[i][2 * p + 1]);
     fb_beam_response_free(&r);

@@ -9,28 +9,17 @@
 #include <math.h>
 #include <string.h>
 
+#include "beam_test.h"
 #include "flexbody/beam.h"
 
 static fbBeamModel paper_model(void) {
-  fbBeamModel m;
-  memset(&m, 0, sizeof m);
-  m.L = 4.0;
-  m.EI = 3.5764e6;
-  m.m = 306.60;
-  m.nsupport = 2;
-  m.support[0] = (fbBeamSupport){0.0, 31686.5, 2200.0, 76.279, 237901.2, 0.0};
-  m.support[1] = (fbBeamSupport){4.0, 40160.0, 2500.0, 80.405, 293639.1, 0.0};
-  m.npoint = 2;
-  m.point_x[0] = 2.2;
-  m.point_x[1] = 2.85;
-  m.zeta[0] = 0.01, m.zeta[1] = 0.1, m.zeta[2] = 1.0;
+  fbBeamModel m = fr_test_paper_model(1);
   m.nregion = 2;
   m.region[0] = (fbBeamRegion){0.0, 0.4, 2.0e6, 40.0};
   m.region[1] = (fbBeamRegion){3.6, 4.0, 2.0e6, 40.0};
   return m;
 }
 
-static const fbBeamRoad road = {40.0 / 3.6, 0.01, 0.01, 0.1};
 
 static void test_null_region(void **state) {
   (void)state;
@@ -40,14 +29,14 @@ static void test_null_region(void **state) {
   fbBeamRun run = {1.0, 2000.0, 0.0, 0.0, 0.0};
   fbBeamStudyCase c[5];
   fbError err;
-  assert_int_equal(fb_beam_study(&m, &s, &road, &run, c, &err), FB_OK);
+  assert_int_equal(fb_beam_study(&m, &s, &fr_test_road, &run, c, &err), FB_OK);
   /* plain beam, direct */
   fbBeamModel p = m;
   p.nregion = 0;
   fbBeamBasis b;
   fbBeamResponse r;
   assert_int_equal(fb_beam_basis_exact(&p, 10, &b, &err), FB_OK);
-  assert_int_equal(fb_beam_forced(&p, &b, &road, &run, &r, &err), FB_OK);
+  assert_int_equal(fb_beam_forced(&p, &b, &fr_test_road, &run, &r, &err), FB_OK);
   double pk, mn;
   fb_beam_rmsi(r.acc, r.n, 2, r.fs, 0.04, NULL, &pk, &mn);
   fb_beam_response_free(&r);
@@ -64,7 +53,7 @@ static void test_null_region(void **state) {
   f.nregion = 1;
   f.region[0] = m.region[1]; /* front removed */
   assert_int_equal(fb_beam_basis_exact(&f, 10, &b, &err), FB_OK);
-  assert_int_equal(fb_beam_forced(&f, &b, &road, &run, &r, &err), FB_OK);
+  assert_int_equal(fb_beam_forced(&f, &b, &fr_test_road, &run, &r, &err), FB_OK);
   fb_beam_rmsi(r.acc, r.n, 2, r.fs, 0.04, NULL, &pk, &mn);
   fb_beam_response_free(&r);
   assert_true(fabs(c[3].rmsi_mean[0] / mn - 1.0) < 5e-5);
@@ -78,10 +67,10 @@ static void test_stiff_region_matters(void **state) {
   fbBeamRun run = {1.0, 2000.0, 0.0, 0.0, 0.0};
   fbBeamStudyCase c[2];
   fbError err;
-  assert_int_equal(fb_beam_study(&m, &s, &road, &run, c, &err), FB_OK);
+  assert_int_equal(fb_beam_study(&m, &s, &fr_test_road, &run, c, &err), FB_OK);
   assert_true(fabs(c[0].rmsi_mean[1] / c[1].rmsi_mean[1] - 1.0) > 1e-3);
   s.length = -1.0;
-  assert_int_equal(fb_beam_study(&m, &s, &road, &run, c, &err), FB_ERR_INPUT);
+  assert_int_equal(fb_beam_study(&m, &s, &fr_test_road, &run, c, &err), FB_ERR_INPUT);
 }
 
 int main(void) {
