@@ -5,12 +5,13 @@
  * linear estimate formed from the vehicle data alone: wheel rates from spring, top mount and
  * the motion ratio of a rigid-joint kinematics solve of the hard points (checked against the
  * kc-definitions.md table), tire rates, masses and inertias. */
-#include <cmocka.h>
-#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
+#include <cmocka.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
