@@ -10,6 +10,10 @@
 fbStatus fb_modes_pack(const fbFeModel *fe, const fbModesOptions *o, const double *lambda,
                        const double *X, size_t m, size_t nrigid, const char *method, fbModal **out,
                        fbError *err);
+/* Orthogonality residuals of X (n x m row-major, the first out->nrigid rigid) against the
+ * model's M and K: out->ortho_mass, ortho_stiff and rigid_coupling (NaN when constrained). */
+void fb_modes_ortho(const fbFeModel *fe, const double *X, size_t m, const double *lambda,
+                    fbModal *out, fbError *err);
 /* Count rigid modes below o->rigid_tol_hz; an error unless 6 (free-free) or 0. */
 fbStatus fb_modes_rigid_count(const double *lambda, size_t m, const fbModesOptions *o,
                               size_t *nrigid, fbError *err);

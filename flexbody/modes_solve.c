@@ -90,8 +90,8 @@ fbStatus fb_eig_lowest(const double *K, const double *M, size_t n, size_t nwant,
 }
 
 /* Orthogonality residuals of X (n x m, row-major) against M and K. */
-static void fb_ortho(const fbFeModel *fe, const double *X, size_t m, const double *lambda,
-                     fbModal *out, fbError *err) {
+void fb_modes_ortho(const fbFeModel *fe, const double *X, size_t m, const double *lambda,
+                    fbModal *out, fbError *err) {
   size_t n = fe->n;
   double *T = malloc(n * m * sizeof *T), *G = malloc(m * m * sizeof *G);
   if (!T || !G) {
@@ -180,7 +180,7 @@ fbStatus fb_modes_pack(const fbFeModel *fe, const fbModesOptions *o, const doubl
     for (size_t k = 0; k < nnode; k++)
       memcpy(&md->phi[(j * nnode + k) * 6], &u[6 * (size_t)gi[k]], 6 * sizeof(double));
   }
-  fb_ortho(fe, X, m, lambda, md, err);
+  fb_modes_ortho(fe, X, m, lambda, md, err);
   free(gi), free(x), free(u);
   *out = md;
   return FB_OK;

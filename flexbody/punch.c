@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "flexbody/modal.h"
+#include "modes_internal.h"
 
 static const double fb_pch_2pi = 6.28318530717958647692;
 
@@ -214,6 +215,20 @@ fbStatus fb_modal_attach_model(fbModal *m, const fbFeModel *fe, int normalise, f
     for (size_t q = 0; q < 6 * m->nnode; q++)
       m->phi[j * m->nnode * 6 + q] *= s;
   }
+  /* with every grid's shape the orthogonality residuals follow as for solved modes */
+  size_t nt = m->nrigid + m->nmode;
+  double *X = st == FB_OK && normalise ? malloc((fe->n * nt + 1) * sizeof *X) : NULL;
+  double *lam = X ? malloc((nt + 1) * sizeof *lam) : NULL;
+  if (st == FB_OK && normalise && !lam) st = fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  if (st == FB_OK && normalise) {
+    for (size_t j = 0; j < nt; j++) {
+      lam[j] = pow(fb_pch_2pi * m->freq_hz[j], 2);
+      for (size_t i = 0; i < fe->n; i++)
+        X[i * nt + j] = fb_modal_phi(m, j, (size_t)at[fe->dof_grid[i]], fe->dof_comp[i] - 1);
+    }
+    fb_modes_ortho(fe, X, nt, lam, m, err);
+  }
+  free(X), free(lam);
   free(gi), free(at), free(x), free(Mx);
   return st;
 }

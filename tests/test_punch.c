@@ -45,16 +45,20 @@ static void test_round_trip(void **state) {
   assert_int_equal(r->nmode, 10);
   assert_int_equal(r->nnode, 4);
   assert_string_equal(r->method, "punch");
-  double emax = 0;
+  double emax = 0, fmaxd = 0;
   for (size_t j = 6; j < 16; j++) {
-    assert_true(fabs(r->freq_hz[j] / m->freq_hz[j] - 1) < 1e-9);
+    fmaxd = fmax(fmaxd, fabs(r->freq_hz[j] / m->freq_hz[j] - 1));
     assert_true(r->zeta[j] == m->zeta[j]);
   }
+  assert_true(fmaxd < 1e-9);
   for (size_t j = 6; j < 16; j++)
     for (size_t k = 0; k < 4; k++)
       for (int c = 0; c < 6; c++)
         emax = fmax(emax, fabs(fb_modal_phi(r, j, k, c) - fb_modal_phi(m, j, k, c)));
   assert_true(emax < 1e-10);
+  print_message("punch round trip, 10 elastic modes: worst frequency difference %.1e, worst shape "
+                "difference %.1e\n",
+                fmaxd, emax);
   /* scale the punched shapes by 3 (as a MAX-normalised punch would be off): attaching the model
    * restores unit modal mass, coordinates and mass properties */
   for (size_t q = 0; q < 16 * 4 * 6; q++)
@@ -66,6 +70,8 @@ static void test_round_trip(void **state) {
         assert_true(fabs(fb_modal_phi(r, j, k, c) - fb_modal_phi(m, j, k, c)) < 1e-9);
   assert_true(r->xyz[3 * 3 + 2] == 0.5);
   assert_true(r->mass.mass == fe->mass.mass);
+  /* with every grid punched the orthogonality residuals are those of solved modes */
+  assert_true(r->ortho_mass < 1e-9 && r->ortho_stiff < 1e-9 && r->rigid_coupling < 1e-9);
   fb_modal_free(m);
   fb_modal_free(r);
   fb_fe_free(fe);
