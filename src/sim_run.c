@@ -129,6 +129,13 @@ static frStatus fr_run_loop(frRunCtx *c, frRunProgress progress, void *user, frE
   if (c->tm && n_run > 0) {
     c->tm->steps = n_run, c->tm->dt = c->s.dt, c->tm->duration = (double)n_run * c->s.dt;
     c->tm->wall_loop = fr_now() - w0;
+    /* the floor: as many bare steps of the same world, no forces added (the recorded state is
+       kept; the bodies only fall) */
+    if (st == FR_OK) {
+      double f0 = fr_now();
+      for (long i = 0; i < n_run; i++) dWorldStep(c->world, c->s.dt);
+      c->tm->us_floor = 1e6 * (fr_now() - f0) / (double)n_run;
+    }
     c->tm->us_tire = 1e6 * acc[0] / (double)n_run, c->tm->us_forces = 1e6 * acc[1] / (double)n_run;
     c->tm->us_ode = 1e6 * acc[2] / (double)n_run, c->tm->us_output = 1e6 * acc[3] / (double)n_run;
   }
@@ -179,7 +186,8 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
     }
   }
   if (info) json_decref(info);
-  if (timings) timings->wall_total = fr_now() - wall0;
+  /* the whole run's wall time without the floor measurement */
+  if (timings) timings->wall_total = fr_now() - wall0 - 1e-6 * timings->us_floor * (double)timings->steps;
   fr_recorder_free(&c.rec);
   fr_vehicle_destroy(c.veh);
   if (c.world) dWorldDestroy(c.world);

@@ -50,6 +50,18 @@ frStatus fr_vehicle_settle(frVehicle *v, const frRoad *road, double h, double t_
     snprintf(msg, sizeof msg, "settling at rest: %.1000s", err->msg);
     memcpy(err->msg, msg, sizeof msg);
   }
-  if (st == FR_OK) fr_vehicle_forces(v, road, t, 0.0, err);
+  /* the corner results at the settled state; the forces this adds to the bodies are taken
+     off again, so the caller's next step does not apply them twice */
+  if (st == FR_OK) {
+    fr_vehicle_forces(v, road, t, 0.0, err);
+    dBodyID b[1 + 3 * FR_CORNER_COUNT];
+    b[0] = v->chassis;
+    for (int i = 0; i < FR_CORNER_COUNT; i++)
+      b[1 + 3 * i] = v->c[i].lca, b[2 + 3 * i] = v->c[i].knuckle, b[3 + 3 * i] = v->c[i].rod;
+    for (size_t k = 0; k < sizeof b / sizeof b[0]; k++) {
+      dBodySetForce(b[k], 0, 0, 0);
+      dBodySetTorque(b[k], 0, 0, 0);
+    }
+  }
   return st;
 }

@@ -83,6 +83,11 @@ static void test_static_equilibrium(void **state) {
   printf("  wheel loads sum %.3f N, weight %.3f N (%.2e); front share %.5f, from CG %.5f\n", sum, W,
          sum / W - 1, front / sum, share_cg);
   fr_assert_near(ms, fr_vehicle_model_mass(f.m), 1e-9);
+  /* settling leaves no forces pending on the bodies for the caller's next step */
+  for (int k = 0; k < 13; k++) {
+    const dReal *F = dBodyGetForce(b[k]), *T = dBodyGetTorque(b[k]);
+    for (int j = 0; j < 3; j++) assert_true(F[j] == 0.0 && T[j] == 0.0);
+  }
   assert_true(fabs(sum / W - 1.0) < 1e-3);
   assert_true(fabs(front / sum - share_cg) < 1e-3);
   /* symmetric: left equals right */

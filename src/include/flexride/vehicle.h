@@ -144,6 +144,8 @@ typedef struct frRunTimings {
   double us_forces;   /* suspension force elements (struts, top mounts, anti-roll bars) [us] */
   double us_ode;      /* dWorldStep and the divergence check [us] */
   double us_output;   /* output channel sampling and the driver [us] */
+  double us_floor;    /* the floor: a bare dWorldStep of the same bodies and joints with no
+                         forces, timed in the same world right after the recorded steps [us] */
 } frRunTimings;
 /* fr_run_scenario, filling timings (may be NULL). */
 frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *overrides,
