@@ -2,7 +2,8 @@
  * gives equal left and right responses; halving the default step changes every rmsi_peak by
  * less than 1 %; at 1 km/h the vertical tire force over the bar is a smooth pulse longer
  * than the bar by about the contact length (plotted to tire_pulse_1kph.png); the same input
- * gives the same output bit for bit; the bump-bar metrics match their golden values. */
+ * gives the same output bit for bit; the bump-bar values match their golden values, each of
+ * which is also checked by an independent calculation. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -132,8 +133,8 @@ static void fr_pulse(const double *x, const double *y, size_t n, size_t stride, 
   *len = last - first;
 }
 
-/* Regression: the bump-bar metrics against tests/golden/bump_bar_40kph.json (stated relative
- * tolerance); uses the default-step run of test_step_convergence. */
+/* Regression: the bump-bar values of tests/golden/bump_bar_40kph.json (stated relative
+ * tolerance), each also checked by an independent calculation (fr_golden_check). */
 static void fr_golden_cmp(json_t *gold, json_t *got, const char *path, double tol, int *n) {
   if (json_is_object(gold)) {
     const char *k;
@@ -154,17 +155,99 @@ static void fr_golden_cmp(json_t *gold, json_t *got, const char *path, double to
   }
 }
 
+/* Running RMS over a centred window of w seconds (trapezoidal rule on the samples, the
+ * window cut at the ends), its peak: paper Eq. 10 written out directly. */
+static double fr_direct_rmsi_peak(const frTable *t, int col, double fs, double w) {
+  long n = (long)t->nrow, half = lround(0.5 * w * fs);
+  double peak = 0;
+  for (long i = 0; i < n; i++) {
+    long lo = i - half < 0 ? 0 : i - half, hi = i + half > n - 1 ? n - 1 : i + half;
+    double s = 0;
+    for (long k = lo; k < hi; k++) {
+      double a = t->data[(size_t)k * t->ncol + (size_t)col], b = t->data[(size_t)(k + 1) * t->ncol + (size_t)col];
+      s += 0.5 * (a * a + b * b);
+    }
+    double r = hi > lo ? sqrt(s / (double)(hi - lo)) : 0;
+    peak = fmax(peak, r);
+  }
+  return peak;
+}
+
+/* The independent checks of the golden values: every rmsi_peak against the direct running
+ * RMS of its channel in channels.csv (1 %), every knuckle peak against the channel's largest
+ * magnitude (exact), the wheel-load sum against the weight and the front share against the
+ * lever rule on the vehicle data's centre of mass (0.1 %). */
+static void fr_golden_check(json_t *gold, const frTable *t, int *n) {
+  const char *pn, *ax;
+  json_t *pv, *av;
+  double worst = 0;
+  json_object_foreach(json_object_get(gold, "points"), pn, pv) {
+    json_object_foreach(pv, ax, av) {
+      char ch[64];
+      snprintf(ch, sizeof ch, "%s_a%s", pn, ax);
+      int c = fr_table_column(t, ch);
+      assert_true(c >= 0);
+      double g = json_number_value(json_object_get(av, "rmsi_peak"));
+      double d = fr_direct_rmsi_peak(t, c, 2000.0, 0.04);
+      if (fabs(d / g - 1) > 0.01) printf("  %s: direct RMSI peak %.6g, golden %.6g\n", ch, d, g);
+      assert_true(fabs(d / g - 1) <= 0.01);
+      worst = fmax(worst, fabs(d / g - 1));
+      (*n)++;
+    }
+  }
+  printf("  golden rmsi_peak against the direct running RMS: largest difference %.3f %%\n",
+         100 * worst);
+  json_object_foreach(json_object_get(gold, "knuckles"), pn, pv) {
+    json_object_foreach(pv, ax, av) {
+      char ch[64];
+      snprintf(ch, sizeof ch, "%s_knuckle_a%s", pn, ax + strlen("peak_a"));
+      int c = fr_table_column(t, ch);
+      assert_true(c >= 0);
+      double pk = 0;
+      for (size_t i = 0; i < t->nrow; i++) pk = fmax(pk, fabs(t->data[i * t->ncol + (size_t)c]));
+      fr_assert_near(pk, json_number_value(av), 0.005 * pk);
+      (*n)++;
+    }
+  }
+  frVehicleModel *m = NULL;
+  frError err;
+  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err), FR_OK);
+  double M = m->chassis.mass, Mx = M * m->chassis.cg[0];
+  for (int i = 0; i < 4; i++) {
+    const frCornerModel *c = &m->corner[i];
+    const frBodyModel *b[4] = {&c->lca, &c->knuckle, &c->rod, &c->wheel};
+    for (int k = 0; k < 4; k++) M += b[k]->mass, Mx += b[k]->mass * b[k]->cg[0];
+  }
+  double xf = m->corner[0].hp[FR_HP_WHEEL_CENTRE][0], xr = m->corner[2].hp[FR_HP_WHEEL_CENTRE][0];
+  json_t *st = json_object_get(gold, "static");
+  double sum = json_number_value(json_object_get(st, "wheel_load_sum_N"));
+  double share = json_number_value(json_object_get(st, "front_share"));
+  printf("  golden static: wheel loads %.2f N, weight %.2f N; front share %.5f, lever rule %.5f\n",
+         sum, M * 9.81, share, (Mx / M - xr) / (xf - xr));
+  fr_assert_near(sum / (M * 9.81), 1.0, 1e-3);
+  fr_assert_near(share, (Mx / M - xr) / (xf - xr), 1e-3);
+  *n += 2;
+  fr_vehicle_model_free(m);
+}
+
 static void test_golden(void **state) {
   (void)state;
+  const char *ov[] = {"output.plots=false", NULL};
+  fr_run(SCN("bump_bar_40kph.yaml"), ov, OUT("golden"));
   json_t *gold = json_load_file(FR_SOURCE_DIR "/tests/golden/bump_bar_40kph.json", 0, NULL);
   assert_non_null(gold);
-  json_t *got = fr_points(OUT("dt1"));
+  json_t *got = fr_points(OUT("golden"));
   double tol = json_real_value(json_object_get(gold, "tolerance_relative"));
-  int n = 0;
+  int n = 0, ni = 0;
   fr_golden_cmp(json_object_get(gold, "points"), json_object_get(got, "points"), "points", tol, &n);
   fr_golden_cmp(json_object_get(gold, "knuckles"), json_object_get(got, "knuckles"), "knuckles", tol, &n);
   fr_golden_cmp(json_object_get(gold, "static"), json_object_get(got, "static"), "static", tol, &n);
-  printf("  %d golden values within %.1f %%\n", n, 100 * tol);
+  frTable t;
+  fr_load(OUT("golden"), &t);
+  fr_golden_check(gold, &t, &ni);
+  printf("  %d golden values within %.1f %%; %d of them checked independently\n", n, 100 * tol, ni);
+  assert_int_equal(n, ni);
+  fr_table_free(&t);
   json_decref(gold), json_decref(got);
 }
 
