@@ -66,57 +66,110 @@ static int fb_pch_grow(void **p, size_t *cap, size_t need, size_t sz) {
   return 1;
 }
 
-static fbStatus fb_pch_bad(const char *path, int line, const char *what, const char *s,
-                           fbError *err) {
-  size_t n = strcspn(s, "\r\n");
-  return fb_error_set(err, FB_ERR_INPUT, "%s:%d: expected %s, found '%.*s'", path, line, what,
-                      (int)(n > 72 ? 72 : n), s);
+/* "file:line:col: key: expected WHAT, found 'TEXT'" (the rest of the line from col). */
+static fbStatus fb_pch_bad(const char *path, int line, size_t col, const char *key,
+                           const char *what, const char *s, fbError *err) {
+  const char *t = s + col - 1;
+  size_t n = strcspn(t, " \t\r\n");
+  if (col == 1 || n == 0) n = strcspn(t, "\r\n");
+  if (n == 0)
+    return fb_error_set(err, FB_ERR_INPUT, "%s:%d:%zu: %s: expected %s, found the end of the line",
+                        path, line, col, key, what);
+  return fb_error_set(err, FB_ERR_INPUT, "%s:%d:%zu: %s: expected %s, found '%.*s'", path, line,
+                      col, key, what, (int)(n > 72 ? 72 : n), t);
 }
 
-/* A grid line "ID G T1 T2 T3" (want_cont 0) or "-CONT- R1 R2 R3" (want_cont 1). */
-static int fb_pch_values(const char *s, int cont, int *id, double v[3]) {
-  char t[16];
-  int n = 0;
-  if (cont) return sscanf(s, "-CONT- %lf %lf %lf %n", &v[0], &v[1], &v[2], &n) == 3;
-  return sscanf(s, "%d %15s %lf %lf %lf %n", id, t, &v[0], &v[1], &v[2], &n) == 5 &&
-         !strcmp(t, "G");
+/* The next blank-separated token of s at or after *pos: its start, *pos moved past it; the
+ * length (0 at the end of the line). */
+static size_t fb_pch_token(const char *s, size_t *pos, size_t *start) {
+  while (s[*pos] == ' ' || s[*pos] == '\t')
+    ++*pos;
+  *start = *pos;
+  while (s[*pos] && !strchr(" \t\r\n", s[*pos]))
+    ++*pos;
+  return *pos - *start;
+}
+
+/* A grid line "ID G T1 T2 T3" (cont 0) or "-CONT- R1 R2 R3" (cont 1), each optionally
+ * followed by the sequence number of columns 73-80; a located error otherwise. */
+static fbStatus fb_pch_values(const char *s, const char *path, int line, int cont, int *id,
+                              double v[3], fbError *err) {
+  static const char *names[2][3] = {{"T1", "T2", "T3"}, {"R1", "R2", "R3"}};
+  char key[48], what[48];
+  size_t pos = 0, at, n = fb_pch_token(s, &pos, &at);
+  if (cont) {
+    snprintf(key, sizeof key, "grid %d", *id);
+    if (n != 6 || strncmp(s + at, "-CONT-", 6))
+      return fb_pch_bad(path, line, at + 1, key, "'-CONT- R1 R2 R3'", s, err);
+  } else {
+    char *e;
+    errno = 0;
+    long g = strtol(s + at, &e, 10);
+    if (n == 0 || e != s + at + n || errno || g < 1 || g > 999999999)
+      return fb_pch_bad(path, line, at + 1, "grid line", "a grid id ('ID G T1 T2 T3')", s, err);
+    *id = (int)g;
+    snprintf(key, sizeof key, "grid %d", *id);
+    n = fb_pch_token(s, &pos, &at);
+    if (n != 1 || s[at] != 'G')
+      return fb_pch_bad(path, line, at + 1, key, "'G' (a grid point)", s, err);
+  }
+  for (int c = 0; c < 3; c++) {
+    n = fb_pch_token(s, &pos, &at);
+    char *e;
+    errno = 0;
+    v[c] = n ? strtod(s + at, &e) : 0.0;
+    if (n == 0 || e != s + at + n || errno == ERANGE || !isfinite(v[c])) {
+      snprintf(what, sizeof what, "a real number (%s)", names[cont][c]);
+      return fb_pch_bad(path, line, at + 1, key, what, s, err);
+    }
+  }
+  n = fb_pch_token(s, &pos, &at);
+  size_t digits = strspn(s + at, "0123456789");
+  if (n && (digits != n || fb_pch_token(s, &pos, &at) != 0))
+    return fb_pch_bad(path, line, at + 1, key, "the end of the line or a sequence number", s, err);
+  return FB_OK;
 }
 
 static fbStatus fb_pch_parse(FILE *fp, const char *path, fbPch *p, fbError *err) {
   char s[512];
   int line = 0, expect_cont = 0, id = 0;
   size_t k = 0; /* grid index within the current mode */
+  char key[48];
   while (fgets(s, sizeof s, fp)) {
     line++;
     double v[3], lam;
     int mode;
     if (s[0] == '$') {
-      if (expect_cont) return fb_pch_bad(path, line, "a -CONT- line", s, err);
+      snprintf(key, sizeof key, "grid %d", id);
+      if (expect_cont) return fb_pch_bad(path, line, 1, key, "a -CONT- line", s, err);
       if (strncmp(s, "$EIGENVALUE", 11)) continue;
-      if (sscanf(s, "$EIGENVALUE = %lf MODE = %d", &lam, &mode) != 2 || mode != (int)p->nmode + 1)
-        return fb_pch_bad(path, line, "'$EIGENVALUE = value MODE = next mode number'", s, err);
+      snprintf(key, sizeof key, "mode %zu", p->nmode + 1);
+      if (sscanf(s, "$EIGENVALUE = %lf MODE = %d", &lam, &mode) != 2 || mode != (int)p->nmode + 1 ||
+          !isfinite(lam))
+        return fb_pch_bad(path, line, 1, key, "'$EIGENVALUE = value MODE = next mode number'", s,
+                          err);
       if (p->nmode > 0 && k != p->nnode)
         return fb_error_set(err, FB_ERR_INPUT,
-                            "%s:%d: mode %zu has %zu grids where mode 1 has "
-                            "%zu",
-                            path, line, p->nmode, k, p->nnode);
+                            "%s:%d:1: mode %zu: expected %zu grids as in mode 1, found %zu", path,
+                            line, p->nmode, p->nnode, k);
       if (!fb_pch_grow((void **)&p->lambda, &p->cap_mode, p->nmode + 1, sizeof *p->lambda))
         return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
       p->lambda[p->nmode++] = lam;
       k = 0;
       continue;
     }
-    if (p->nmode == 0) return fb_pch_bad(path, line, "$EIGENVALUE before shapes", s, err);
-    if (!fb_pch_values(s, expect_cont, &id, v))
-      return fb_pch_bad(path, line, expect_cont ? "'-CONT- R1 R2 R3'" : "'GRID G T1 T2 T3'", s,
-                        err);
+    if (p->nmode == 0)
+      return fb_pch_bad(path, line, 1, "punch", "a $EIGENVALUE line before the shapes", s, err);
+    fbStatus st = fb_pch_values(s, path, line, expect_cont, &id, v, err);
+    if (st != FB_OK) return st;
     if (!expect_cont) {
       if (p->nmode == 1) {
         if (!fb_pch_grow((void **)&p->ids, &p->cap_node, p->nnode + 1, sizeof *p->ids))
           return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
         p->ids[p->nnode++] = id;
       } else if (k >= p->nnode || p->ids[k] != id) {
-        return fb_pch_bad(path, line, "the grids of mode 1 in the same order", s, err);
+        snprintf(key, sizeof key, "mode %zu", p->nmode);
+        return fb_pch_bad(path, line, 1, key, "the grids of mode 1 in the same order", s, err);
       }
     }
     size_t at = ((p->nmode - 1) * p->nnode + k) * 6 + (expect_cont ? 3 : 0);
@@ -129,17 +182,21 @@ static fbStatus fb_pch_parse(FILE *fp, const char *path, fbPch *p, fbError *err)
   }
   if (expect_cont)
     return fb_error_set(err, FB_ERR_INPUT,
-                        "%s:%d: file ends before the -CONT- "
-                        "line",
+                        "%s:%d:1: grid %d: expected a -CONT- line, found the end of the file", path,
+                        line + 1, id);
+  if (p->nmode == 0)
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d:1: punch: expected a $EIGENVALUE line, found the end of the file",
                         path, line + 1);
-  if (p->nmode == 0) return fb_error_set(err, FB_ERR_INPUT, "%s: no $EIGENVALUE found", path);
   if (p->nnode == 0)
-    return fb_error_set(err, FB_ERR_INPUT, "%s:%d: no eigenvector grid lines", path, line + 1);
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d:1: mode 1: expected eigenvector grid lines, found the end of the file",
+                        path, line + 1);
   if (k != p->nnode)
     return fb_error_set(err, FB_ERR_INPUT,
-                        "%s:%d: file ends in mode %zu after %zu of %zu "
-                        "grids",
-                        path, line + 1, p->nmode, k, p->nnode);
+                        "%s:%d:1: mode %zu: expected %zu grids as in mode 1, found the end of the "
+                        "file after %zu",
+                        path, line + 1, p->nmode, p->nnode, k);
   return FB_OK;
 }
 

@@ -31,6 +31,29 @@ grep -q 'bad.bdf:2:15: GRID field 6 (X): expected a real number' "$tmp/err.txt" 
 "$fr" modes "$src/vehicles/sedan_body.bdf" --scale NOPE=2 --out "$tmp/u2" 2> "$tmp/err2.txt"; rc=$?
 [ $rc -eq 2 ] && grep -q "no \$GROUP named 'NOPE'" "$tmp/err2.txt" || fail "unknown group: $rc $(cat "$tmp/err2.txt")"
 
+# punch round trip: --write-punch, then --punch of that file gives the same modes
+"$fr" modes "$src/vehicles/sedan_body.bdf" --modes 12 --write-punch --quiet --out "$tmp/p" || fail "write-punch run"
+[ "$(grep -c '^\$EIGENVALUE' "$tmp/p/modes.pch")" -eq 18 ] || fail "modes.pch: 18 modes"
+"$fr" modes "$src/vehicles/sedan_body.bdf" --punch "$tmp/p/modes.pch" --quiet --out "$tmp/pi" || fail "punch import run"
+grep -q '^method punch$' "$tmp/pi/body.fbm" || fail "punch modal file"
+grep -q '^ortho_mass [0-9]' "$tmp/pi/body.fbm" || fail "punch orthogonality residual"
+worst=$(paste -d, "$tmp/p/modes.csv" "$tmp/pi/modes.csv" | awk -F, 'NR > 1 {
+  if ($4 != $8) { print "description " NR; exit }
+  d = $2 - $6; d = d < 0 ? -d : d; r = $2 > 0 ? d / $2 : d; if (r > w) w = r }
+  END { printf "%.1e", w }')
+awk -v w="$worst" 'BEGIN { exit !(w + 0 < 1e-9) }' || fail "punch round trip frequencies: $worst"
+echo "punch round trip: worst relative frequency difference $worst"
+# a bad punch file: exit 2, the location in the message, nothing written
+sed '24s/E/x/3' "$tmp/p/modes.pch" > "$tmp/bad.pch"
+cmp -s "$tmp/bad.pch" "$tmp/p/modes.pch" && fail "bad.pch not edited"
+"$fr" modes "$src/vehicles/sedan_body.bdf" --punch "$tmp/bad.pch" --out "$tmp/pb" 2> "$tmp/err4.txt"; rc=$?
+[ $rc -eq 2 ] || fail "bad punch exit $rc"
+grep -q 'bad.pch:24:56: grid 9: expected a real number (T3), found' "$tmp/err4.txt" || fail "bad punch message: $(cat "$tmp/err4.txt")"
+[ ! -e "$tmp/pb" ] || fail "output written for a bad punch file"
+head -c 3000 "$tmp/p/modes.pch" > "$tmp/cut.pch"
+"$fr" modes "$src/vehicles/sedan_body.bdf" --punch "$tmp/cut.pch" --out "$tmp/pc" 2> "$tmp/err5.txt"; rc=$?
+[ $rc -eq 2 ] && grep -q 'cut.pch:[0-9]*:' "$tmp/err5.txt" && [ ! -e "$tmp/pc" ] || fail "truncated punch: $rc $(cat "$tmp/err5.txt")"
+
 "$fr" frf "$src/vehicles/sedan_body.bdf" --preset ipi --range 1:60 --step 2 --out "$tmp/f" > /dev/null || fail "frf run"
 head -1 "$tmp/f/frf.csv" | grep -q '^freq_hz\[Hz\],in9001z_out9001z_mag\[(m/s^2)/N\],in9001z_out9001z_phase\[deg\]' || fail "frf.csv header"
 [ "$(wc -l < "$tmp/f/frf.csv")" -eq 31 ] || fail "frf.csv rows"

@@ -101,9 +101,9 @@ static void test_bad_punch(void **state) {
   const char *head = "$TITLE   = x\n$EIGENVALUE =  1.0000000E+04  MODE =     1\n";
   char t[2048];
   snprintf(t, sizeof t, "%s         1       G      1.0E+00      0.0E+00      0.0E+00\n", head);
-  expect_error(path, t, ":4: file ends before the -CONT- line");
+  expect_error(path, t, ":4:1: grid 1: expected a -CONT- line, found the end of the file");
   snprintf(t, sizeof t, "%s         1       G      1.0E+00      zz      0.0E+00\n", head);
-  expect_error(path, t, ":3: expected 'GRID G T1 T2 T3'");
+  expect_error(path, t, ":3:38: grid 1: expected a real number (T2), found 'zz'");
   snprintf(t, sizeof t,
            "%s         1       G      1.0E+00      0.0E+00      0.0E+00\n"
            "-CONT-                 0.0E+00      0.0E+00      0.0E+00\n"
@@ -113,10 +113,21 @@ static void test_bad_punch(void **state) {
            "         1       G      1.0E+00      0.0E+00      0.0E+00\n"
            "-CONT-                 0.0E+00      0.0E+00      0.0E+00\n",
            head);
-  expect_error(path, t, ":10: file ends in mode 2 after 1 of 2 grids");
-  expect_error(path, "$TITLE = nothing\n", "no $EIGENVALUE found");
+  expect_error(path, t, ":10:1: mode 2: expected 2 grids as in mode 1, found the end of the file after 1");
+  snprintf(t, sizeof t, "%s         1       G      1.0E+00      0.0E+00      1.0x+00\n", head);
+  expect_error(path, t, ":3:51: grid 1: expected a real number (T3), found '1.0x+00'");
+  snprintf(t, sizeof t, "%s         1       G      1.0E+00      0.0E+00\n", head);
+  expect_error(path, t, ":3:45: grid 1: expected a real number (T3), found the end of the line");
+  snprintf(t, sizeof t, "%s         1       S      1.0E+00      0.0E+00      0.0E+00\n", head);
+  expect_error(path, t, ":3:18: grid 1: expected 'G' (a grid point), found 'S'");
+  snprintf(t, sizeof t,
+           "%s         1       G      1.0E+00      0.0E+00      0.0E+00\n"
+           "-CONT-                 0.0E+00      0.0E+00      0.0E+00       4 x\n",
+           head);
+  expect_error(path, t, ":4:66: grid 1: expected the end of the line or a sequence number");
+  expect_error(path, "$TITLE = nothing\n", ":2:1: punch: expected a $EIGENVALUE line, found the end of the file");
   snprintf(t, sizeof t, "$EIGENVALUE =  1.0E+04  MODE =     3\n");
-  expect_error(path, t, ":1: expected '$EIGENVALUE = value MODE = next mode number'");
+  expect_error(path, t, ":1:1: mode 1: expected '$EIGENVALUE = value MODE = next mode number'");
 }
 
 int main(void) {
