@@ -189,9 +189,10 @@ static fbStatus fb_pch_parse(FILE *fp, const char *path, fbPch *p, fbError *err)
                         "%s:%d:1: punch: expected a $EIGENVALUE line, found the end of the file",
                         path, line + 1);
   if (p->nnode == 0)
-    return fb_error_set(err, FB_ERR_INPUT,
-                        "%s:%d:1: mode 1: expected eigenvector grid lines, found the end of the file",
-                        path, line + 1);
+    return fb_error_set(
+        err, FB_ERR_INPUT,
+        "%s:%d:1: mode 1: expected eigenvector grid lines, found the end of the file", path,
+        line + 1);
   if (k != p->nnode)
     return fb_error_set(err, FB_ERR_INPUT,
                         "%s:%d:1: mode %zu: expected %zu grids as in mode 1, found the end of the "
