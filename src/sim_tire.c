@@ -1,6 +1,6 @@
 /* Step stage "tire": tire forces on the knuckles (which carry the wheels) from the effective
- * road, the wheel spin advanced by the tire's moment about the spin axis and the drive torque
- * (reaction on the chassis through the driveline). */
+ * road, the wheel spin advanced by the tire's moment about the spin axis, its rolling
+ * resistance moment and the drive torque (reaction on the chassis through the driveline). */
 #include "vehicle_internal.h"
 
 static void fr_tire_corner(frVehicle *v, int i, double h) {
@@ -28,7 +28,7 @@ static void fr_tire_corner(frVehicle *v, int i, double h) {
   dBodyAddTorque(d->knuckle, m[0] - ms * in.spin[0], m[1] - ms * in.spin[1], m[2] - ms * in.spin[2]);
   double t = d->drive_torque;
   if (t != 0.0) dBodyAddTorque(v->chassis, -t * in.spin[0], -t * in.spin[1], -t * in.spin[2]);
-  d->spin_rate += h * (ms + t) / d->spin_inertia;
+  d->spin_rate += h * (ms + o.m_rr + t) / d->spin_inertia;
   for (int k = 0; k < 3; k++) d->out.tire_force[k] = o.f[k];
   d->out.tire_fz = o.fz;
 }

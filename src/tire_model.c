@@ -3,7 +3,7 @@
  * effective road plane so an obstacle's slope gives a horizontal force; longitudinal and
  * lateral forces from contact deflections with first-order relaxation (du/dt + |Vx| u / sigma
  * = -V_s, integrated exactly over a step) through the carcass spring C/sigma and an optional
- * carcass damper, friction-limited; rolling resistance. */
+ * carcass damper, friction-limited; rolling resistance as a moment on the wheel spin. */
 #include <math.h>
 #include <string.h>
 
@@ -87,10 +87,12 @@ void fr_tire_force(const frTireParams *p, const frTireIn *in, double h, frTireSt
   for (int k = 0; k < 3; k++) vc[k] = in->vwc[k] + w_x_r[k];
   double vx = fr_dot(in->vwc, lon), fx, fy;
   fr_tire_slip(p, fz, vx, fr_dot(vc, lon), fr_dot(vc, lat), h, s, &fx, &fy);
-  double frr = -p->f_rr * fz * tanh(vx / 0.5);
-  for (int k = 0; k < 3; k++) out->f[k] = fz * n[k] + (fx + frr) * lon[k] + fy * lat[k];
+  /* rolling resistance: a moment against the wheel's rolling (the normal pressure's offset
+     ahead of the contact centre), so a free-rolling wheel needs f_rr Fz of longitudinal force */
+  out->m_rr = -p->f_rr * fz * rl * tanh(vx / 0.5);
+  for (int k = 0; k < 3; k++) out->f[k] = fz * n[k] + fx * lon[k] + fy * lat[k];
   out->fz = fz;
-  out->fx = fx + frr;
+  out->fx = fx;
   out->fy = fy;
   out->rho = rho;
 }

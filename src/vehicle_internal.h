@@ -172,6 +172,7 @@ typedef struct frTireOut {
   double f[3];     /* force on the wheel, world [N] */
   double point[3]; /* application point, world [m] */
   double fz, fx, fy; /* normal, longitudinal, lateral [N] */
+  double m_rr;     /* rolling resistance moment about the spin axis (left +) [N m] */
   double rho;      /* vertical deflection [m] */
 } frTireOut;
 /* Tire forces; advances the relaxation state by h [s]. */

@@ -74,6 +74,22 @@ static void test_symmetric_bar(void **state) {
   assert_true(s < 1e-9);
   printf("  largest left/right difference relative to the signal: forces and travel %.2e, "
          "accelerations %.2e\n", worst, worst_acc);
+  /* at constant speed before the bar the drive torque carries the rolling resistance:
+     f_rr (sum of Fz) r_l at the loaded radius r_l = r0 - Fz / Cz */
+  frVehicleModel *m = NULL;
+  frError err;
+  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err), FR_OK);
+  double T = t.data[(size_t)fr_table_column(&t, "drive_torque")], Trr = 0;
+  for (int c = 0; c < 4; c++) {
+    char nm[32];
+    snprintf(nm, sizeof nm, "%s_tire_fz", fr_corner_name(c));
+    double fz = t.data[(size_t)fr_table_column(&t, nm)];
+    const frTireParams *tp = &m->corner[c].tire;
+    Trr += tp->f_rr * fz * (tp->r0 - fz / tp->cz);
+  }
+  printf("  drive torque at 40 km/h before the bar %.2f N m, rolling resistance %.2f N m\n", T, Trr);
+  fr_assert_near(T, Trr, 0.02 * Trr);
+  fr_vehicle_model_free(m);
   assert_true(worst <= 1e-9);
   assert_true(worst_acc <= 1e-9);
   fr_table_free(&t);

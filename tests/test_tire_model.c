@@ -1,6 +1,7 @@
 /* Tests of src/tire_model.c: static load Cz rho, the force normal to an inclined effective
  * road, first-order lateral relaxation against exp(-V t / sigma), the steady cornering force
- * C_alpha tan(alpha), rolling resistance, the friction limit, the contact length formula. */
+ * C_alpha tan(alpha), rolling resistance (a moment: a free wheel is retarded by f_rr Fz), the
+ * friction limit, the contact length formula. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -73,15 +74,23 @@ static void test_lateral_relaxation(void **state) {
 static void test_rolling_and_friction(void **state) {
   (void)state;
   frTireParams p = fr_params();
-  double V = 20.0, r = 0.29, h = 1e-4;
+  double V = 20.0, r = 0.29, h = 1e-4, I = 1.0;
   frTireState s = {0, 0};
   frTireOut o;
-  frTireIn in = fr_in(r, V, 0, V / r); /* free rolling at the loaded radius */
-  for (int i = 0; i < 20000; i++) fr_tire_force(&p, &in, h, &s, &o);
-  fr_assert_near(o.fx, -p.f_rr * o.fz * tanh(V / 0.5), 1e-9);
+  frTireIn in = fr_in(r, V, 0, V / r);
+  /* rolling resistance is a moment -f_rr Fz r_l against the rolling */
+  fr_tire_force(&p, &in, h, &s, &o);
+  fr_assert_near(o.m_rr, -p.f_rr * o.fz * r * tanh(V / 0.5), 1e-9);
+  /* a free wheel (spin inertia I, no drive torque) settles where the longitudinal force
+     balances that moment: the road then retards it by f_rr Fz */
+  for (int i = 0; i < 200000; i++) {
+    fr_tire_force(&p, &in, h, &s, &o);
+    in.omega[1] += h * (-r * o.fx + o.m_rr) / I;
+  }
+  fr_assert_near(o.fx, -p.f_rr * o.fz * tanh(V / 0.5), 1e-6 * o.fz);
   in.omega[1] = 0.0; /* locked wheel: friction-limited */
   for (int i = 0; i < 20000; i++) fr_tire_force(&p, &in, h, &s, &o);
-  assert_true(fabs(o.fx + p.f_rr * o.fz) <= p.mu * o.fz * (1.0 + 1e-12));
+  assert_true(fabs(o.fx) <= p.mu * o.fz * (1.0 + 1e-12));
   assert_true(o.fx < -0.99 * p.mu * o.fz);
 }
 
