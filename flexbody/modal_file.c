@@ -3,6 +3,7 @@
  * back with line-numbered errors for bad or truncated files. */
 #include <errno.h>
 #include <inttypes.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -83,62 +84,126 @@ static int fb_fbm_next(fbFbmReader *r) {
   return 0;
 }
 
-static fbStatus fb_fbm_fail(fbFbmReader *r, const char *expected, fbError *err) {
-  size_t n = strcspn(r->buf, "\r\n");
-  return fb_error_set(err, FB_ERR_INPUT, "%s:%d: expected %s, found %s%.*s%s", r->path, r->line,
-                      expected, r->buf[0] ? "'" : "", (int)(n > 60 ? 60 : n), r->buf,
-                      r->buf[0] ? "'" : "the end of the file");
+/* "file:line:col: key: expected WHAT, found ..." at column col of the current line (the
+ * token there; col 0: the whole line, as column 1; or the end of the line or file). */
+static fbStatus fb_fbm_fail(const fbFbmReader *r, size_t col, const char *key, const char *what,
+                            fbError *err) {
+  const char *t = r->buf + (col ? col - 1 : 0);
+  size_t n = col == 0 ? strcspn(t, "\r\n") : strcspn(t, " \t\r\n");
+  if (col == 0) col = 1;
+  if (n == 0)
+    return fb_error_set(err, FB_ERR_INPUT, "%s:%d:%zu: %s: expected %s, found the end of the %s",
+                        r->path, r->line, col, key, what, r->buf[0] ? "line" : "file");
+  return fb_error_set(err, FB_ERR_INPUT, "%s:%d:%zu: %s: expected %s, found '%.*s'", r->path,
+                      r->line, col, key, what, (int)(n > 60 ? 60 : n), t);
 }
 
-/* "key v1 v2 ... vn" with n doubles. */
-static fbStatus fb_fbm_key(fbFbmReader *r, const char *key, int n, double *v, fbError *err) {
+/* The next blank-separated token at or after *pos: its length (0 at the end of the line). */
+static size_t fb_fbm_token(const char *s, size_t *pos, size_t *start) {
+  while (s[*pos] == ' ' || s[*pos] == '\t')
+    ++*pos;
+  *start = *pos;
+  while (s[*pos] && !strchr(" \t\r\n", s[*pos]))
+    ++*pos;
+  return *pos - *start;
+}
+
+/* n numbers from *pos, then the end of the line: 0, or the column of the first bad field (its
+ * index in *bad). NaN is allowed only where nan_ok. */
+static size_t fb_fbm_numbers(const char *s, size_t pos, int n, double *v, int nan_ok, int *bad) {
+  size_t at;
+  for (int i = 0; i < n; i++) {
+    size_t len = fb_fbm_token(s, &pos, &at);
+    char *e;
+    errno = 0;
+    v[i] = len ? strtod(s + at, &e) : 0.0;
+    if (!len || e != s + at + len || errno == ERANGE || !(nan_ok || isfinite(v[i]))) {
+      *bad = i;
+      return at + 1;
+    }
+  }
+  *bad = n;
+  return fb_fbm_token(s, &pos, &at) ? at + 1 : 0;
+}
+
+/* "key v1 v2 ... vn" with n numbers. */
+static fbStatus fb_fbm_key(fbFbmReader *r, const char *key, int n, int nan_ok, double *v,
+                           fbError *err) {
   char what[96];
   snprintf(what, sizeof what, "'%s' and %d number%s", key, n, n > 1 ? "s" : "");
-  if (!fb_fbm_next(r)) return fb_fbm_fail(r, what, err);
   size_t kl = strlen(key);
-  if (strncmp(r->buf, key, kl) || (r->buf[kl] != ' ' && r->buf[kl] != '\t'))
-    return fb_fbm_fail(r, what, err);
-  char *p = r->buf + kl, *e;
-  for (int i = 0; i < n; i++) {
-    errno = 0;
-    v[i] = strtod(p, &e);
-    if (e == p || errno == ERANGE) return fb_fbm_fail(r, what, err);
-    p = e;
-  }
-  while (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')
-    p++;
-  if (*p) return fb_fbm_fail(r, what, err);
+  if (!fb_fbm_next(r) || strncmp(r->buf, key, kl) || (r->buf[kl] != ' ' && r->buf[kl] != '\t'))
+    return fb_fbm_fail(r, 0, key, what, err);
+  int bad;
+  size_t col = fb_fbm_numbers(r->buf, kl, n, v, nan_ok, &bad);
+  if (col) return fb_fbm_fail(r, col, key, bad < n ? "a number" : "the end of the line", err);
   return FB_OK;
 }
 
 static fbStatus fb_fbm_word(fbFbmReader *r, const char *w, fbError *err) {
   char what[64];
   snprintf(what, sizeof what, "'%s'", w);
-  if (!fb_fbm_next(r) || strncmp(r->buf, w, strlen(w)) || r->buf[strlen(w)] != '\n')
-    return fb_fbm_fail(r, what, err);
+  if (!fb_fbm_next(r) || strncmp(r->buf, w, strlen(w)) ||
+      strspn(r->buf + strlen(w), " \t\r\n") != strlen(r->buf + strlen(w)))
+    return fb_fbm_fail(r, 0, w, what, err);
+  return FB_OK;
+}
+
+/* A count 0..1e7 after its key. */
+static fbStatus fb_fbm_count(fbFbmReader *r, const char *key, size_t *n, fbError *err) {
+  double v;
+  fbStatus st = fb_fbm_key(r, key, 1, 0, &v, err);
+  if (st) return st;
+  if (!(v >= 0 && v <= 1e7) || v != (double)(size_t)v)
+    return fb_fbm_fail(r, strlen(key) + 2, key, "a count 0..1e7", err);
+  *n = (size_t)v;
   return FB_OK;
 }
 
 static fbStatus fb_fbm_header(fbFbmReader *r, fbModal *h, fbError *err) {
-  int ver = 0;
-  if (!fb_fbm_next(r) || sscanf(r->buf, "FBM %d", &ver) != 1)
-    return fb_fbm_fail(r, "'FBM 1' (a flexride modal file)", err);
-  if (ver != FB_FBM_VERSION) return fb_fbm_fail(r, "version 1", err);
+  double ver;
+  if (!fb_fbm_next(r) || strncmp(r->buf, "FBM ", 4))
+    return fb_fbm_fail(r, 0, "FBM", "'FBM 1' (a flexride modal file)", err);
+  int bad;
+  size_t col = fb_fbm_numbers(r->buf, 3, 1, &ver, 0, &bad);
+  if (col || ver != FB_FBM_VERSION) return fb_fbm_fail(r, col ? col : 5, "FBM", "version 1", err);
   char meth[16];
-  if (!fb_fbm_next(r) || sscanf(r->buf, "method %15s", meth) != 1)
-    return fb_fbm_fail(r, "'method NAME'", err);
+  size_t pos = 0, at, len;
+  if (!fb_fbm_next(r) || strncmp(r->buf, "method ", 7) ||
+      (pos = 6, len = fb_fbm_token(r->buf, &pos, &at)) == 0 || len >= sizeof meth)
+    return fb_fbm_fail(r, 0, "method", "'method NAME'", err);
+  snprintf(meth, sizeof meth, "%.*s", (int)len, r->buf + at);
+  if (fb_fbm_token(r->buf, &pos, &at))
+    return fb_fbm_fail(r, at + 1, "method", "the end of the line", err);
   snprintf(h->method, sizeof h->method, "%s", meth);
-  if (!fb_fbm_next(r) || sscanf(r->buf, "source_checksum %" SCNx64, &h->checksum) != 1)
-    return fb_fbm_fail(r, "'source_checksum HEX'", err);
-  double v[9];
-  const char *keys[3] = {"nrigid", "nmode", "nnode"};
-  size_t *dst[3] = {&h->nrigid, &h->nmode, &h->nnode};
-  for (int k = 0; k < 3; k++) {
-    fbStatus st = fb_fbm_key(r, keys[k], 1, v, err);
-    if (st) return st;
-    if (!(v[0] >= 0 && v[0] <= 1e7) || v[0] != (double)(size_t)v[0])
-      return fb_fbm_fail(r, "a count 0..1e7", err);
-    *dst[k] = (size_t)v[0];
+  if (!fb_fbm_next(r) || strncmp(r->buf, "source_checksum ", 16))
+    return fb_fbm_fail(r, 0, "source_checksum", "'source_checksum HEX'", err);
+  pos = 15;
+  len = fb_fbm_token(r->buf, &pos, &at);
+  char *e;
+  errno = 0;
+  h->checksum = len ? (uint64_t)strtoull(r->buf + at, &e, 16) : 0;
+  if (!len || len > 16 || e != r->buf + at + len || errno || r->buf[at] == '-' || r->buf[at] == '+')
+    return fb_fbm_fail(r, at + 1, "source_checksum", "16 hex digits", err);
+  fbStatus st = fb_fbm_count(r, "nrigid", &h->nrigid, err);
+  if (!st) st = fb_fbm_count(r, "nmode", &h->nmode, err);
+  if (!st) st = fb_fbm_count(r, "nnode", &h->nnode, err);
+  return st;
+}
+
+/* Fields of a data line: n numbers, the first (and, for shapes, the second) an index that
+ * must equal want[0] (want[1]); the rest as check_nonneg asks. */
+static fbStatus fb_fbm_record(fbFbmReader *r, const char *key, const char *what, int n,
+                              const double *want, int nwant, int nonneg, double *v, fbError *err) {
+  if (!fb_fbm_next(r)) return fb_fbm_fail(r, 0, key, what, err);
+  int bad;
+  size_t col = fb_fbm_numbers(r->buf, 0, n, v, 0, &bad);
+  if (col) return fb_fbm_fail(r, col, key, bad < n ? what : "the end of the line", err);
+  size_t pos = 0, at = 0;
+  for (int i = 0; i < n; i++) {
+    fb_fbm_token(r->buf, &pos, &at);
+    if ((i < nwant && v[i] != want[i]) || (i >= nwant && nonneg && !(v[i] >= 0)))
+      return fb_fbm_fail(r, at + 1, key, what, err);
   }
   return FB_OK;
 }
@@ -146,44 +211,45 @@ static fbStatus fb_fbm_header(fbFbmReader *r, fbModal *h, fbError *err) {
 /* Mass properties, quality figures, frequencies, nodes and shapes into m. */
 static fbStatus fb_fbm_data(fbFbmReader *r, fbModal *m, fbError *err) {
   double v[9];
-  fbStatus st = fb_fbm_key(r, "mass", 1, &m->mass.mass, err);
-  if (!st) st = fb_fbm_key(r, "cg", 3, m->mass.cg, err);
-  if (!st) st = fb_fbm_key(r, "inertia", 9, v, err);
+  char key[64], what[96];
+  fbStatus st = fb_fbm_key(r, "mass", 1, 0, &m->mass.mass, err);
+  if (!st) st = fb_fbm_key(r, "cg", 3, 0, m->mass.cg, err);
+  if (!st) st = fb_fbm_key(r, "inertia", 9, 0, v, err);
   for (int p = 0; !st && p < 9; p++)
     m->mass.I_cg[p / 3][p % 3] = v[p];
-  if (!st) st = fb_fbm_key(r, "ortho_mass", 1, &m->ortho_mass, err);
-  if (!st) st = fb_fbm_key(r, "ortho_stiff", 1, &m->ortho_stiff, err);
-  if (!st) st = fb_fbm_key(r, "rigid_coupling", 1, &m->rigid_coupling, err);
+  /* NaN where not known (a partial punch; rigid coupling of a constrained model) */
+  if (!st) st = fb_fbm_key(r, "ortho_mass", 1, 1, &m->ortho_mass, err);
+  if (!st) st = fb_fbm_key(r, "ortho_stiff", 1, 1, &m->ortho_stiff, err);
+  if (!st) st = fb_fbm_key(r, "rigid_coupling", 1, 1, &m->rigid_coupling, err);
   if (!st) st = fb_fbm_word(r, "modes", err);
   size_t nt = m->nrigid + m->nmode;
   for (size_t j = 0; !st && j < nt; j++) {
-    size_t idx;
-    int n = 0;
-    if (!fb_fbm_next(r) ||
-        sscanf(r->buf, "%zu %lf %lf %n", &idx, &m->freq_hz[j], &m->zeta[j], &n) != 3 ||
-        idx != j + 1 || r->buf[n] || !(m->freq_hz[j] >= 0) || !(m->zeta[j] >= 0))
-      st = fb_fbm_fail(r, "'mode freq_hz zeta' for the next mode", err);
+    double want = (double)(j + 1);
+    snprintf(key, sizeof key, "mode %zu", j + 1);
+    snprintf(what, sizeof what, "'%zu freq_hz zeta' (freq_hz, zeta >= 0)", j + 1);
+    st = fb_fbm_record(r, key, what, 3, &want, 1, 1, v, err);
+    if (!st) m->freq_hz[j] = v[1], m->zeta[j] = v[2];
   }
   if (!st) st = fb_fbm_word(r, "nodes", err);
   for (size_t k = 0; !st && k < m->nnode; k++) {
-    int n = 0;
-    double *x = &m->xyz[3 * k];
-    if (!fb_fbm_next(r) ||
-        sscanf(r->buf, "%d %lf %lf %lf %n", &m->node_id[k], &x[0], &x[1], &x[2], &n) != 4 ||
-        r->buf[n])
-      st = fb_fbm_fail(r, "'node_id x y z'", err);
+    snprintf(key, sizeof key, "node %zu of %zu", k + 1, m->nnode);
+    st = fb_fbm_record(r, key, "'node_id x y z' (a grid id)", 4, NULL, 0, 0, v, err);
+    if (!st && !(v[0] >= 1 && v[0] <= 999999999 && v[0] == (double)(int)v[0]))
+      st = fb_fbm_fail(r, 1, key, "'node_id x y z' (a grid id)", err);
+    if (!st) {
+      m->node_id[k] = (int)v[0];
+      memcpy(&m->xyz[3 * k], &v[1], 3 * sizeof(double));
+    }
   }
   if (!st) st = fb_fbm_word(r, "shapes", err);
   for (size_t j = 0; !st && j < nt; j++)
     for (size_t k = 0; !st && k < m->nnode; k++) {
-      size_t mj;
-      int id, n = 0;
-      double *p = &m->phi[(j * m->nnode + k) * 6];
-      if (!fb_fbm_next(r) ||
-          sscanf(r->buf, "%zu %d %lf %lf %lf %lf %lf %lf %n", &mj, &id, &p[0], &p[1], &p[2], &p[3],
-                 &p[4], &p[5], &n) != 8 ||
-          mj != j + 1 || id != m->node_id[k] || r->buf[n])
-        st = fb_fbm_fail(r, "'mode node T1 T2 T3 R1 R2 R3' in mode and node order", err);
+      double want[2] = {(double)(j + 1), (double)m->node_id[k]};
+      snprintf(key, sizeof key, "shape of mode %zu at node %d", j + 1, m->node_id[k]);
+      snprintf(what, sizeof what, "'%zu %d T1 T2 T3 R1 R2 R3' (mode and node order)", j + 1,
+               m->node_id[k]);
+      st = fb_fbm_record(r, key, what, 8, want, 2, 0, v, err);
+      if (!st) memcpy(&m->phi[(j * m->nnode + k) * 6], &v[2], 6 * sizeof(double));
     }
   if (!st) st = fb_fbm_word(r, "end", err);
   return st;

@@ -106,16 +106,32 @@ static void test_bad_files(void **state) {
   assert_int_equal(fb_modal_file_write(good, m, &err), FB_OK);
   /* truncated in the shapes */
   cut_file(good, bad, 40, 0, "");
-  snprintf(want, sizeof want, "%s:41: expected 'mode node T1 T2 T3 R1 R2 R3'", bad);
+  snprintf(want, sizeof want,
+           "%s:41:1: shape of mode 2 at node 3: expected '2 3 T1 T2 T3 R1 R2 R3' (mode and node "
+           "order), found the end of the file",
+           bad);
   expect_error(bad, want);
   /* a bad frequency on line 16 (the second mode line) */
-  cut_file(good, bad, 100000, 16, "1 x 0\n");
-  snprintf(want, sizeof want, "%s:16: expected 'mode freq_hz zeta'", bad);
+  cut_file(good, bad, 100000, 16, "2 x 0\n");
+  snprintf(want, sizeof want,
+           "%s:16:3: mode 2: expected '2 freq_hz zeta' (freq_hz, zeta >= 0), found 'x'", bad);
   expect_error(bad, want);
+  cut_file(good, bad, 100000, 16, "3 1.5 0.01\n");
+  expect_error(bad, ":16:1: mode 2: expected '2 freq_hz zeta' (freq_hz, zeta >= 0), found '3'");
+  cut_file(good, bad, 100000, 16, "2 1.5 -0.01\n");
+  expect_error(bad, ":16:7: mode 2: expected '2 freq_hz zeta' (freq_hz, zeta >= 0), found '-0.01'");
+  cut_file(good, bad, 100000, 16, "2 1.5 0.01 7\n");
+  expect_error(bad, ":16:12: mode 2: expected the end of the line, found '7'");
   cut_file(good, bad, 100000, 1, "FBM 7\n");
-  expect_error(bad, ":1: expected version 1");
+  expect_error(bad, ":1:5: FBM: expected version 1, found '7'");
   cut_file(good, bad, 100000, 8, "mass heavy\n");
-  expect_error(bad, ":8: expected 'mass' and 1 number, found 'mass heavy'");
+  expect_error(bad, ":8:6: mass: expected a number, found 'heavy'");
+  cut_file(good, bad, 100000, 9, "cg 1 2\n");
+  expect_error(bad, ":9:7: cg: expected a number, found the end of the line");
+  cut_file(good, bad, 100000, 4, "source_checksum 12g4\n");
+  expect_error(bad, ":4:17: source_checksum: expected 16 hex digits, found '12g4'");
+  cut_file(good, bad, 100000, 5, "nrigid 2.5\n");
+  expect_error(bad, ":5:8: nrigid: expected a count 0..1e7, found '2.5'");
   fbModal *r = NULL;
   assert_int_equal(fb_modal_file_read("/nonexistent/x.fbm", &r, &err), FB_ERR_IO);
   fb_modal_free(m);
