@@ -85,6 +85,7 @@ static void test_cantilever(void **state) {
   want[k++] = 1.0 / (4 * L) * sqrt(G * 2.0e-8 / (rho * (I1 + I2)));
   want[k++] = 1.0 / (4 * L) * sqrt(E / rho); /* axial */
   /* each analytic frequency is one of the computed ones, within 0.1 % */
+  double worst = 0;
   for (int r = 0; r < 8; r++) {
     double best = 1e300;
     for (size_t j = 0; j < m->nmode; j++)
@@ -92,7 +93,11 @@ static void test_cantilever(void **state) {
     if (best > 1e-3)
       print_message("analytic %.6g Hz: nearest computed off by %.2e\n", want[r], best);
     assert_true(best <= 1e-3);
+    worst = fmax(worst, best);
   }
+  print_message("cantilever, 40 CBARs: 8 analytic frequencies (bending, torsion, axial), worst "
+                "difference %.4f %%\n",
+                100 * worst);
   fb_modal_free(m);
   fb_fe_free(fe);
 }
@@ -130,9 +135,12 @@ static void test_rbe2_celas2_frame(void **state) {
     for (int q = 0; q < 6; q++)
       for (int a = 0; a < 3; a++)
         M[p][q] += m3 * T[a][p] * T[a][q];
+  double dk = 0, dm = 0;
   for (int p = 0; p < 6; p++)
     for (int q = 0; q < 6; q++) {
       double sk = fabs(K[p][p]) + fabs(K[q][q]), sm = fabs(M[p][p]) + fabs(M[q][q]) + 1e-30;
+      dk = fmax(dk, fabs(fe->K[p * 6 + q] - K[p][q]) / sk);
+      dm = fmax(dm, fabs(fe->M[p * 6 + q] - M[p][q]) / sm);
       if (fabs(fe->K[p * 6 + q] - K[p][q]) > 1e-12 * sk ||
           fabs(fe->M[p * 6 + q] - M[p][q]) > 1e-12 * sm)
         print_message("K/M [%d][%d]: %g vs %g, %g vs %g\n", p, q, fe->K[p * 6 + q], K[p][q],
@@ -140,6 +148,9 @@ static void test_rbe2_celas2_frame(void **state) {
       assert_true(fabs(fe->K[p * 6 + q] - K[p][q]) <= 1e-12 * sk);
       assert_true(fabs(fe->M[p * 6 + q] - M[p][q]) <= 1e-12 * sm);
     }
+  print_message("RBE2 + CELAS2 + CONM2 frame against K and M by hand: max difference K %.1e, "
+                "M %.1e (relative to the diagonal)\n",
+                dk, dm);
   fb_fe_free(fe);
 }
 

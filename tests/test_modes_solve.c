@@ -58,13 +58,18 @@ static void test_reference_deck(void **state) {
   assert_int_equal(fb_modes_solve(fe, &o, &m, &err), FB_OK);
   assert_int_equal(m->nrigid, 0);
   assert_int_equal(m->nmode, 10);
+  double worst = 0;
+  print_message("%4s %16s %16s %10s\n", "mode", "eigenvalue", "MSC Nastran", "diff");
   for (int j = 0; j < 10; j++) {
     double w = 2 * FB_PI * m->freq_hz[j];
     char what[32];
     snprintf(what, sizeof what, "eigenvalue %d", j + 1);
+    print_message("%4d %16.7e %16.6e %+9.1e\n", j + 1, w * w, ev[j], w * w / ev[j] - 1);
+    worst = fmax(worst, fabs(w * w / ev[j] - 1));
     rel_close(w * w, ev[j], 1e-3, what);
     rel_close(w * w, ev[j], 1e-5, what); /* in fact far closer than 0.1 % */
   }
+  print_message("reference deck: worst eigenvalue difference %.1e\n", worst);
   assert_true(m->ortho_mass < 1e-9);
   assert_true(m->ortho_stiff < 1e-9);
   /* free-free without the SPC: six rigid modes */
@@ -126,6 +131,11 @@ static void test_free_free_beam(void **state) {
   rel_close(m->freq_hz[6], f1, 1e-3, "free-free plane 1 first");
   rel_close(m->freq_hz[7], f2, 1e-3, "free-free plane 2 first");
   rel_close(m->freq_hz[8], f3, 1e-3, "free-free plane 1 second");
+  double worst = fmax(fabs(m->freq_hz[6] / f1 - 1),
+                      fmax(fabs(m->freq_hz[7] / f2 - 1), fabs(m->freq_hz[8] / f3 - 1)));
+  print_message("free-free beam, 40 CBARs: 3 analytic bending frequencies, worst difference "
+                "%.4f %%\n",
+                100 * worst);
   /* mass normalisation: sum over nodes of m_i phi_i^2 is 1 within the consistent mass */
   assert_true(m->ortho_mass < 1e-9);
   fb_modal_free(m);
