@@ -291,16 +291,17 @@ static void test_slow_bar_pulse(void **state) {
   memset(f, 0, sizeof f);
   f[0].ops = &fr_road_flat_ops;
   f[1].ops = &fr_road_bar_ops;
-  f[1].p[0] = 0.6, f[1].p[1] = 0.01, f[1].p[2] = 0.01, f[1].p[4] = -1e9, f[1].p[5] = 1e9;
+  f[1].p[0] = 1.3, f[1].p[1] = 0.01, f[1].p[2] = 0.01, f[1].p[4] = -1e9, f[1].p[5] = 1e9;
   frRoad *road = NULL;
   assert_int_equal(fr_road_build(f, 2, 0.75, -1, 2, &road, &err), FR_OK);
-  size_t n = 8000;
+  /* the rig rolls over the same stretch of road as the recorded vehicle */
+  size_t n = 12000;
   double *rig = malloc(2 * n * sizeof *rig), v = 1.0 / 3.6, h = 2.5e-4;
   frTireState ts = {0, 0};
   for (size_t i = 0; i < n; i++) {
     frTireIn in;
     memset(&in, 0, sizeof in);
-    in.wc[0] = 0.3 + v * h * (double)i, in.wc[2] = tp->r0 - f0 / tp->cz;
+    in.wc[0] = t.data[(size_t)cx] + v * h * (double)i, in.wc[2] = tp->r0 - f0 / tp->cz;
     in.vwc[0] = v, in.spin[1] = 1, in.omega[1] = v / in.wc[2];
     tp->ops->effective_road(tp, &road->track[0], in.wc[0], &in.height, &in.slope);
     frTireOut o;
@@ -320,7 +321,7 @@ static void test_slow_bar_pulse(void **state) {
   frPlot p;
   memset(&p, 0, sizeof p);
   p.png = OUT("slow") "/tire_pulse_1kph.png";
-  p.title = "Vertical tire force over a 10 mm x 10 mm bar at x = 0.6 m, 1 km/h";
+  p.title = "Vertical tire force over a 10 mm x 10 mm bar at x = 1.3 m, 1 km/h";
   p.xlabel = "wheel centre x [m]";
   p.ylabel = "vertical tire force [N]";
   p.nseries = 2, p.npanels = 2;
