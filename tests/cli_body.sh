@@ -31,6 +31,15 @@ grep -q 'bad.bdf:2:15: GRID field 6 (X): expected a real number' "$tmp/err.txt" 
 "$fr" modes "$src/vehicles/sedan_body.bdf" --scale NOPE=2 --out "$tmp/u2" 2> "$tmp/err2.txt"; rc=$?
 [ $rc -eq 2 ] && grep -q "no \$GROUP named 'NOPE'" "$tmp/err2.txt" || fail "unknown group: $rc $(cat "$tmp/err2.txt")"
 
+# MSC Nastran's reference deck through the command: its ten frequencies (Hz, 7 digits)
+ref=$src/../shared/reference/nastran-beam-modes/beam_modes.dat
+"$fr" modes "$ref" --constrained --quiet --out "$tmp/nb" || fail "reference deck run"
+worst=$(awk -F, 'BEGIN { split("456.6603 456.6603 2674.587 2674.587 3554.923 4507.487 6626.104 6626.104 11111.58 11111.58", f, " ") }
+  NR > 1 { d = $2 / f[NR - 1] - 1; d = d < 0 ? -d : d; if (d > w) w = d; n++ }
+  END { printf "%d %.1e", n, w }' "$tmp/nb/modes.csv")
+[ "${worst%% *}" = 10 ] && awk -v w="${worst#* }" 'BEGIN { exit !(w + 0 < 1e-5) }' || fail "reference deck frequencies: $worst"
+echo "reference deck: 10 frequencies, worst difference to MSC Nastran ${worst#* }"
+
 # punch round trip: --write-punch, then --punch of that file gives the same modes
 "$fr" modes "$src/vehicles/sedan_body.bdf" --modes 12 --write-punch --quiet --out "$tmp/p" || fail "write-punch run"
 [ "$(grep -c '^\$EIGENVALUE' "$tmp/p/modes.pch")" -eq 18 ] || fail "modes.pch: 18 modes"

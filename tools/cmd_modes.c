@@ -1,6 +1,7 @@
 /* flexride modes: normal modes of a flexible body from its NASTRAN deck, free-free or
  * Craig-Bampton; writes modes.csv (with a shape-based description), the modal file body.fbm
  * and the mode shapes at every node as a legacy VTK file for ParaView. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -46,8 +47,10 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
     if (used < 0) return 2;
     if (used || !strcmp(o, "--quiet") || !strcmp(o, "-q")) continue;
     if (!strcmp(o, "--all-nodes") || !strcmp(o, "--write-punch")) {
-      if (!strcmp(o, "--all-nodes")) r->all_nodes = 1;
-      else r->write_punch = 1;
+      if (!strcmp(o, "--all-nodes"))
+        r->all_nodes = 1;
+      else
+        r->write_punch = 1;
       continue;
     }
     if (o[0] == '-' && strcmp(o, "--out") && strcmp(o, "--modes") && strcmp(o, "--method") &&
@@ -131,7 +134,8 @@ static frStatus fr_modes_vtk(const char *dir, const fbFeModel *fe, const fbModal
                    ? (long)g
                    : fb_modal_node_index(m, fe->grid_id[g]);
       double u[3] = {0, 0, 0};
-      for (int d = 0; k >= 0 && d < 3; d++) u[d] = fb_modal_phi(m, j, (size_t)k, d);
+      for (int d = 0; k >= 0 && d < 3; d++)
+        u[d] = fb_modal_phi(m, j, (size_t)k, d);
       fprintf(fp, "%.9g %.9g %.9g\n", u[0], u[1], u[2]);
     }
   }
@@ -178,8 +182,8 @@ static void fr_modes_print(const frModesCli *r, const fbFeModel *fe, const fbMod
          p->cg[2]);
   printf("inertia about the centre of mass: Ixx %.6g  Iyy %.6g  Izz %.6g  Ixy %.4g  Ixz %.4g  "
          "Iyz %.4g kg m^2\n",
-         p->I_cg[0][0], p->I_cg[1][1], p->I_cg[2][2], -p->I_cg[0][1], -p->I_cg[0][2],
-         -p->I_cg[1][2]);
+         p->I_cg[0][0], p->I_cg[1][1], p->I_cg[2][2], 0.0 - p->I_cg[0][1], 0.0 - p->I_cg[0][2],
+         0.0 - p->I_cg[1][2]);
   if (r->cb)
     printf("Craig-Bampton: %zu interface nodes, %zu fixed-interface modes up to %.2f Hz\n", r->nifc,
            r->nmodes, cutoff);
@@ -189,9 +193,14 @@ static void fr_modes_print(const frModesCli *r, const fbFeModel *fe, const fbMod
     fb_modal_describe(m, j, d, sizeof d);
     printf("%5zu %12.4f %8.4f  %s\n", j + 1, m->freq_hz[j], m->zeta[j], d);
   }
-  printf("orthogonality: max |Phi'M Phi - I| = %.2e, max |Phi'K Phi - W^2|/max W^2 = %.2e, "
-         "rigid coupling max |D'M phi| = %.2e\n",
-         m->ortho_mass, m->ortho_stiff, m->rigid_coupling);
+  /* NaN: not known (a punch without every grid; rigid coupling of a constrained model) */
+  char q[3][32];
+  const double qv[3] = {m->ortho_mass, m->ortho_stiff, m->rigid_coupling};
+  for (int k = 0; k < 3; k++)
+    snprintf(q[k], sizeof q[k], isnan(qv[k]) ? "n/a" : "%.2e", qv[k]);
+  printf("orthogonality: max |Phi'M Phi - I| = %s, max |Phi'K Phi - W^2|/max W^2 = %s, "
+         "rigid coupling max |D'M phi| = %s\n",
+         q[0], q[1], q[2]);
 }
 
 /* Solve the modes of the loaded model as the options ask. */
