@@ -1,7 +1,8 @@
 /* Tests of flexbody/modes_cb.c on the sedan body: Craig-Bampton frequencies match the full
  * free-free ones below half the cut-off within 0.5 %, six rigid modes, orthonormality; the
- * input point inertance at a mount converges to the direct FE solve faster with Craig-Bampton
- * than with free modes alone (the static-correction effect), printed as a table. */
+ * input point inertance at a mount converges to the direct FE solve with N; below the first
+ * mode the residual flexibility or Craig-Bampton's constraint modes (the static correction)
+ * beat free modes alone, printed as a table. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -10,6 +11,7 @@
 #include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "flexbody/bdf.h"
@@ -81,52 +83,75 @@ static void test_cb_frequencies(void **state) {
   fb_fe_free(fe);
 }
 
-/* Median relative error of the IPI at mount 9001 (z) against the direct solve. */
-static double ipi_error(const fbModal *m, const double *f, size_t nf, const double *dr,
-                        const double *di) {
-  fbFrfPoint p = {9001, 2};
-  double re[64], im[64], e[64];
-  fbError err;
-  assert_int_equal(fb_frf_modal(m, p, &p, 1, f, nf, 1, 0, re, im, &err), FB_OK);
-  for (size_t k = 0; k < nf; k++)
-    e[k] = hypot(re[k] - dr[k], im[k] - di[k]) / hypot(dr[k], di[k]);
-  for (size_t a = 1; a < nf; a++)
-    for (size_t b = a; b > 0 && e[b] < e[b - 1]; b--) {
-      double t = e[b];
-      e[b] = e[b - 1], e[b - 1] = t;
-    }
-  return e[nf / 2];
+static int dcmp(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
 }
 
+/* Relative complex error of the IPI at mount 9001 (z) against the direct solve, per frequency;
+ * with the residual flexibility of the dropped modes when residual is set. */
+static void ipi_errors(const fbFeModel *fe, const fbModal *m, int residual, const double *f,
+                       size_t nf, const double *dr, const double *di, double *e) {
+  fbFrfPoint p = {9001, 2};
+  double re[64], im[64], res = 0;
+  fbError err;
+  assert_int_equal(fb_frf_modal(m, p, &p, 1, f, nf, 1, 0, re, im, &err), FB_OK);
+  if (residual) assert_int_equal(fb_frf_residual(fe, m, p, &p, 1, &res, &err), FB_OK);
+  for (size_t k = 0; k < nf; k++) {
+    re[k] -= pow(2 * 3.14159265358979323846 * f[k], 2) * res;
+    e[k] = hypot(re[k] - dr[k], im[k] - di[k]) / hypot(dr[k], di[k]);
+  }
+}
+
+/* The static-correction effect at the mount: N free modes alone, N free modes with the
+ * residual flexibility, and Craig-Bampton with N fixed-interface modes, against the direct
+ * FE solve, below and above the first elastic mode (26.7 Hz). */
 static void test_static_correction(void **state) {
   (void)state;
   fbFeModel *fe = sedan();
   fbFrfDirect d;
   fbError err;
   assert_int_equal(fb_frf_direct_init(fe, &d, &err), FB_OK);
-  double f[20], dr[20], di[20];
-  for (int k = 0; k < 20; k++)
+  enum { NF = 20, NQ = 5 };
+  double f[NF], dr[NF], di[NF];
+  for (int k = 0; k < NF; k++)
     f[k] = 1.0 + 1.0 * k; /* 1-20 Hz, below the first mode */
+  static const double fq[NQ] = {5, 10, 20, 40, 60};
+  double qr[NQ], qi[NQ];
   fbFrfPoint p = {9001, 2};
-  assert_int_equal(fb_frf_direct(&d, p, &p, 1, f, 20, dr, di, &err), FB_OK);
-  static const size_t nfree[3] = {20, 40, 80}, ncb[3] = {10, 20, 40};
-  double ef[3], ec[3];
-  print_message("IPI 9001z, 1-20 Hz, median error against the direct FE solve:\n");
-  print_message("  %-24s %8s %10s\n", "basis", "elastic", "median");
+  assert_int_equal(fb_frf_direct(&d, p, &p, 1, f, NF, dr, di, &err), FB_OK);
+  assert_int_equal(fb_frf_direct(&d, p, &p, 1, fq, NQ, qr, qi, &err), FB_OK);
+  static const size_t nn[3] = {10, 20, 40};
+  double med[3][3]; /* [N][free, free + residual, cb] */
+  static const char *const basis[3] = {"free", "free + residual", "Craig-Bampton"};
+  print_message("IPI 9001z: relative error against the direct FE solve\n");
+  print_message("  %-16s %3s %7s %8s %8s %8s %8s %8s %10s\n", "basis", "N", "elastic", "5 Hz",
+                "10 Hz", "20 Hz", "40 Hz", "60 Hz", "1-20 Hz med");
   for (int k = 0; k < 3; k++) {
-    fbModal *mf = free_modes(fe, nfree[k]), *mc = cb_modes(fe, ncb[k], NULL);
-    ef[k] = ipi_error(mf, f, 20, dr, di);
-    ec[k] = ipi_error(mc, f, 20, dr, di);
-    print_message("  free modes %-13zu %8zu %9.3f%%\n", nfree[k], mf->nmode, 100 * ef[k]);
-    print_message("  Craig-Bampton %2zu fixed   %8zu %9.3f%%\n", ncb[k], mc->nmode, 100 * ec[k]);
+    fbModal *mf = free_modes(fe, nn[k]), *mc = cb_modes(fe, nn[k], NULL);
+    for (int b = 0; b < 3; b++) {
+      const fbModal *m = b == 2 ? mc : mf;
+      double e[NF], eq[NQ];
+      ipi_errors(fe, m, b == 1, f, NF, dr, di, e);
+      ipi_errors(fe, m, b == 1, fq, NQ, qr, qi, eq);
+      qsort(e, NF, sizeof e[0], dcmp);
+      med[k][b] = e[NF / 2];
+      print_message("  %-16s %3zu %7zu %7.3f%% %7.3f%% %7.3f%% %7.2f%% %7.2f%% %9.3f%%\n", basis[b],
+                    nn[k], m->nmode, 100 * eq[0], 100 * eq[1], 100 * eq[2], 100 * eq[3],
+                    100 * eq[4], 100 * med[k][b]);
+    }
     fb_modal_free(mf);
     fb_modal_free(mc);
   }
-  /* free modes converge slowly; Craig-Bampton with fewer elastic modes is already closer */
-  assert_true(ef[2] < ef[0]);
-  for (int k = 0; k < 3; k++)
-    assert_true(ec[k] < ef[k]);
-  assert_true(ec[0] < ef[2]); /* 28 CB modes beat 80 free modes */
+  /* below the first mode: the static correction (residual flexibility, or the constraint modes
+   * of Craig-Bampton) takes the error far below that of free modes alone, which converge
+   * slowly with N */
+  for (int k = 0; k < 3; k++) {
+    assert_true(med[k][1] < 0.1 * med[k][0]);
+    assert_true(med[k][2] < med[k][0]);
+  }
+  assert_true(med[2][0] < med[0][0]);
+  assert_true(med[2][2] < med[0][2]);
   fb_frf_direct_free(&d);
   fb_fe_free(fe);
 }

@@ -1,6 +1,7 @@
 /* bench_fe: timing of the flexible-body pipeline on a 3,000-DOF free-free space frame (500
- * grids): deck parse, FE assembly, 30 elastic modes (dense LAPACKE), Craig-Bampton with four
- * interface nodes. Prints the median of several runs per stage. usage: bench_fe [runs] */
+ * grids): deck parse, FE assembly, 30 elastic modes (block Krylov shift-invert, the dense
+ * LAPACKE_dsygvx solver as its fallback), Craig-Bampton with four interface nodes. Prints the
+ * median of several runs per stage. usage: bench_fe [runs] */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
