@@ -120,6 +120,21 @@ static frStatus fr_corner_geometry(frCfg hpm, const frCornerModel *c, const char
     return fr_cfg_error(hpm, o->hp_names[FR_HP_LINK_OUTER], err,
                         "corner %s, joint %s: expected a link length %g m, found %g m", name,
                         o->link_name, link_length > 0.0 ? link_length : 0.02, ll);
+  /* the link holds the knuckle's turning about the kingpin axis (ball joint to strut top)
+     only with a lever about it: the moment arm of a force along the link */
+  double kp[3], ul[3], rb[3], kn = fr_dist(hp[FR_HP_STRUT_TOP], hp[FR_HP_LCA_BALL]);
+  for (int k = 0; k < 3; k++) {
+    kp[k] = (hp[FR_HP_STRUT_TOP][k] - hp[FR_HP_LCA_BALL][k]) / kn;
+    ul[k] = (hp[FR_HP_LINK_OUTER][k] - hp[FR_HP_LINK_INNER][k]) / ll;
+    rb[k] = hp[FR_HP_LINK_OUTER][k] - hp[FR_HP_LCA_BALL][k];
+  }
+  double arm = fabs(kp[0] * (rb[1] * ul[2] - rb[2] * ul[1]) + kp[1] * (rb[2] * ul[0] - rb[0] * ul[2]) +
+                    kp[2] * (rb[0] * ul[1] - rb[1] * ul[0]));
+  if (arm < 0.02)
+    return fr_cfg_error(hpm, o->hp_names[FR_HP_LINK_OUTER], err,
+                        "corner %s, joint %s: expected a lever of at least 0.02 m about the "
+                        "kingpin axis (%s to %s), found %g m", name, o->link_name,
+                        o->hp_names[FR_HP_LCA_BALL], o->hp_names[FR_HP_STRUT_TOP], arm);
   if (fabs(hp[FR_HP_WHEEL_CENTRE][1]) <= fabs(hp[FR_HP_LCA_BALL][1]))
     return fr_cfg_error(hpm, o->hp_names[FR_HP_WHEEL_CENTRE], err,
                         "corner %s, joint wheel bearing: expected outboard of the ball joint, "

@@ -1,6 +1,7 @@
 /* End-to-end tests of tools/cmd_run.c through the flexride binary: a run writes its files
- * and prints the metrics table (nothing with --quiet); bad input exits 2 and writes
- * nothing; usage errors exit 2; a step far beyond stability exits 1 naming the element and
+ * and prints the metrics table (nothing with --quiet); bad input (scenario keys, a negative
+ * mass, a missing hard point, a corner that does not assemble) exits 2 with its
+ * file:line:col message and writes nothing; usage errors exit 2; a step far beyond stability exits 1 naming the element and
  * the time; eight times the default step still runs (stability margin of the explicit force
  * elements). */
 #include <setjmp.h>
@@ -20,7 +21,7 @@
 
 /* Run a command line; stdout and stderr into buf; returns the exit code. */
 static int fr_sh(const char *cmd, char *buf, size_t size) {
-  char line[4096];
+  char line[8192];
   snprintf(line, sizeof line, "%s 2>&1", cmd);
   FILE *p = popen(line, "r");
   assert_non_null(p);
@@ -70,6 +71,41 @@ static void test_bad_input(void **state) {
   assert_int_equal(fr_sh(BIN " run --bogus " SCN " --out x", out, sizeof out), 2);
 }
 
+/* A scenario on a copy of the sedan whose vehicle or front corner file is edited by the sed
+ * expressions: the run exits 2 with the file:line:col message and writes nothing. */
+static void fr_bad_vehicle(const char *sed_vehicle, const char *sed_front, const char *a,
+                           const char *b) {
+  static char out[65536];
+  char cmd[4096];
+  const char *d = OUT "badveh";
+  snprintf(cmd, sizeof cmd,
+           "rm -rf %s && mkdir -p %s/vehicles/corners %s/scenarios && "
+           "sed '%s' " FR_SOURCE_DIR "/vehicles/sedan.yaml > %s/vehicles/sedan.yaml && "
+           "sed '%s' " FR_SOURCE_DIR "/vehicles/corners/macpherson_front.yaml > "
+           "%s/vehicles/corners/macpherson_front.yaml && "
+           "cp " FR_SOURCE_DIR "/vehicles/corners/strut_rear.yaml %s/vehicles/corners/ && "
+           "cp " FR_SOURCE_DIR "/scenarios/bump_bar_40kph.yaml %s/scenarios/",
+           d, d, d, sed_vehicle, d, sed_front, d, d, d);
+  assert_int_equal(fr_sh(cmd, out, sizeof out), 0);
+  snprintf(cmd, sizeof cmd, BIN " run %s/scenarios/bump_bar_40kph.yaml --out %s/out", d, d);
+  assert_int_equal(fr_sh(cmd, out, sizeof out), 2);
+  printf("  %s", out);
+  assert_non_null(strstr(out, a));
+  assert_non_null(strstr(out, b));
+  snprintf(cmd, sizeof cmd, "%s/out", d);
+  assert_false(fr_exists(cmd));
+}
+
+static void test_bad_vehicle(void **state) {
+  (void)state;
+  fr_bad_vehicle("s/mass: 1442.1 /mass: -1442.1/", "", "sedan.yaml:7:9: chassis.mass",
+                 "expected a number > 0, found -1442.1");
+  fr_bad_vehicle("", "/^  lca_ball:/d", "macpherson_front.yaml:13:1: hardpoints.lca_ball",
+                 "expected key 'lca_ball'");
+  fr_bad_vehicle("", "s/0.54102, 0.46863/0.54102, 0.66863/",
+                 "macpherson_front.yaml:18:15: hardpoints.strut_top", "corner FL, joint strut");
+}
+
 static void test_divergence(void **state) {
   (void)state;
   static char out[65536];
@@ -83,6 +119,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_run_ok),
       cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_bad_vehicle),
       cmocka_unit_test(test_divergence),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

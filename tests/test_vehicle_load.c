@@ -129,6 +129,10 @@ static void test_unassemblable(void **state) {
   /* a tie rod whose stated length the hard points do not give */
   fr_bad_sedan("template: macpherson\n", "template: macpherson\nlink_length: 0.30\n", p, sizeof p);
   fr_expect_error(p, NULL, "hardpoints.tierod_outer", "corner FL", "tie rod");
+  /* a tie rod pointing through the kingpin axis cannot hold the steering */
+  fr_bad_sedan("tierod_outer: [-0.2, 0.574803759, -0.00127]",
+               "tierod_outer: [0.005588, 0.638556, 0.010414]", p, sizeof p);
+  fr_expect_error(p, NULL, "hardpoints.tierod_outer", "corner FL", "kingpin axis");
 }
 
 static void test_set_chassis(void **state) {
