@@ -154,9 +154,45 @@ frStatus fr_frf_modal_model(const fbFeModel *fe, int cb, size_t n, fbModal **m, 
   return st == FB_OK ? FR_OK : fr_error_from_fb(err, &fe_err);
 }
 
+/* The direct solve of every pair into re, im (nf x npair): one solve per frequency and input,
+ * shared by all the pairs with that input. */
+static frStatus fr_frf_eval_direct(const frFrfCli *r, const fbFrfDirect *d, double *re, double *im,
+                                   frError *err) {
+  size_t np = r->npair;
+  double *tr = malloc((r->nf * np + 1) * sizeof *tr), *ti = malloc((r->nf * np + 1) * sizeof *ti);
+  size_t *idx = malloc((np + 1) * sizeof *idx);
+  fbFrfPoint *outs = malloc((np + 1) * sizeof *outs);
+  char *done = calloc(np + 1, 1);
+  frStatus st = tr && ti && idx && outs && done
+                    ? FR_OK
+                    : fr_error_set(err, FR_ERR_NOMEM, "frf: out of memory");
+  fbError fe_err;
+  for (size_t p = 0; p < np && st == FR_OK; p++) {
+    if (done[p]) continue;
+    size_t nq = 0;
+    for (size_t q = p; q < np; q++)
+      if (r->in[q].node == r->in[p].node && r->in[q].dof == r->in[p].dof) {
+        idx[nq] = q, outs[nq++] = r->out[q];
+        done[q] = 1;
+      }
+    if (fb_frf_direct(d, r->in[p], outs, nq, r->f, r->nf, tr, ti, &fe_err) != FB_OK) {
+      st = fr_error_from_fb(err, &fe_err);
+      break;
+    }
+    for (size_t k = 0; k < r->nf; k++)
+      for (size_t o = 0; o < nq; o++) {
+        re[k * np + idx[o]] = tr[k * nq + o];
+        im[k * np + idx[o]] = ti[k * nq + o];
+      }
+  }
+  free(tr), free(ti), free(idx), free(outs), free(done);
+  return st;
+}
+
 /* FRFs of every pair from modal model m (or the direct solve when d) into re, im (nf x npair). */
 frStatus fr_frf_eval(const frFrfCli *r, const fbModal *m, const fbFrfDirect *d, double *re,
                      double *im, frError *err) {
+  if (!m) return fr_frf_eval_direct(r, d, re, im, err);
   double *tr = malloc(r->nf * sizeof *tr), *ti = malloc(r->nf * sizeof *ti);
   if (!tr || !ti) {
     free(tr), free(ti);
@@ -165,8 +201,7 @@ frStatus fr_frf_eval(const frFrfCli *r, const fbModal *m, const fbFrfDirect *d, 
   frStatus st = FR_OK;
   fbError fe_err;
   for (size_t p = 0; p < r->npair && st == FR_OK; p++) {
-    fbStatus s = m ? fb_frf_modal(m, r->in[p], &r->out[p], 1, r->f, r->nf, 1, 0, tr, ti, &fe_err)
-                   : fb_frf_direct(d, r->in[p], &r->out[p], 1, r->f, r->nf, tr, ti, &fe_err);
+    fbStatus s = fb_frf_modal(m, r->in[p], &r->out[p], 1, r->f, r->nf, 1, 0, tr, ti, &fe_err);
     double res = 0; /* residual flexibility of the dropped modes: -w^2 res */
     if (s == FB_OK && m && r->residual && !strcmp(m->method, "free"))
       s = fb_frf_residual(r->fe, m, r->in[p], &r->out[p], 1, &res, &fe_err);
