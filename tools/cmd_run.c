@@ -12,13 +12,33 @@
 #define FR_RUN_MAX_SET 64
 
 static const char fr_run_help[] =
-    "SCENARIO.yaml [--out DIR] [--set KEY=VALUE]...\n\n"
-    "Runs the scenario: loads its vehicle and road, settles the vehicle to static equilibrium,\n"
-    "brings it to speed and runs it in under the speed controller, then records solver.dt steps\n"
-    "for 'duration' seconds. --set overrides a scenario key (e.g. solver.dt=0.00025,\n"
-    "road.1.height=0.02). Writes DIR/channels.csv, spectra.csv, summary.json,\n"
-    "seat_accelerations.png and knuckle_spectra.png, and prints RMSI peak, a_w and VDV per\n"
-    "measurement point and direction.\n";
+    "SCENARIO.yaml [--out DIR] [--set KEY=VALUE]... [--quiet]\n\n"
+    "Runs the scenario: loads its vehicle (and corner files) and road, builds the vehicle on\n"
+    "ODE, settles it to static equilibrium at rest, brings it to speed and runs it in for\n"
+    "solver.run_in seconds under the PI speed controller, then records 'duration' seconds at\n"
+    "the fixed step solver.dt. Prints the static check (wheel-load sum against the weight,\n"
+    "front share against the centre of mass) and RMSI peak and mean, a_w and VDV per\n"
+    "measurement point and direction.\n\n"
+    "Options:\n"
+    "  --out DIR        output folder (default out/<scenario name>/ in the working folder)\n"
+    "  --set KEY=VALUE  override a scenario key, repeatable (e.g. solver.dt=0.000125,\n"
+    "                   road.1.height=0.02, driver.kp=800)\n"
+    "  --quiet, -q      no progress bar and no metrics table\n\n"
+    "Scenario keys (SI unless stated): vehicle (path), speed (km/h), duration (s), x_start (m),\n"
+    "damper_scale (-), road (list of features: flat, bar, impulse, ramp, pothole, iso8608,\n"
+    "measured), solver.dt (s, 0.00025), solver.settle_max (s, 20), solver.settle_tol (m/s,\n"
+    "1e-4), solver.run_in (s, 1), driver.kp (N m s/m, 400), driver.ki (N m/m, 2000),\n"
+    "output.rate (Hz, 2000), output.rmsi_window (s, 0.04), output.plots (true). The README's\n"
+    "run section lists every key, the road feature keys, and the vehicle and corner files.\n\n"
+    "Writes DIR/channels.csv (time, position, speed, drive torque; accelerations x y z of the\n"
+    "measurement points, knuckles and wheel centres; strut, spring, damper, stop and tire\n"
+    "forces; strut and wheel travel; effective road), spectra.csv (knuckle vertical\n"
+    "acceleration spectra), summary.json (static equilibrium, ride heights, metrics per point\n"
+    "and direction, peak knuckle accelerations, resolved inputs, versions, warnings),\n"
+    "seat_accelerations.png and knuckle_spectra.png.\n\n"
+    "Exit codes: 0 ok; 1 the run failed (diverged: the message names the element and the\n"
+    "time; the channels so far and a summary with the error are written); 2 bad input or\n"
+    "usage (file:line:col: key: expected ..., found ...; nothing written).\n";
 
 static void fr_run_progress(double f, void *user) { fr_progress_update(user, f); }
 
