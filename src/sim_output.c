@@ -12,8 +12,8 @@
 
 static const char *const fr_corner_ch[] = {
     "strut_force[N]", "spring_force[N]", "damper_force[N]", "stop_force[N]", "tire_fz[N]",
-    "tire_fx[N]",     "travel[m]",       "wheel_travel[m]", "road_height[m]"};
-#define FR_CORNER_CH 9
+    "tire_fx[N]",     "tire_fy[N]",      "travel[m]",       "wheel_travel[m]", "road_height[m]"};
+#define FR_CORNER_CH 10
 
 static frStatus fr_add_name(frRecorder *r, const char *fmt, const char *a, const char *b) {
   char buf[128];
@@ -96,6 +96,7 @@ void fr_recorder_sample(frRecorder *r, const frVehicle *v, double t, double x, d
     for (int k = 0; k < 6; k++) row[j++] = acc[3 * np + 6 * (size_t)c + (size_t)k];
     row[j++] = o->strut_force, row[j++] = o->spring_force, row[j++] = o->damper_force;
     row[j++] = o->stop_force, row[j++] = o->tire_fz, row[j++] = o->tire_force[0];
+    row[j++] = o->tire_force[1];
     /* wheel travel: wheel centre above its design position, in the chassis frame (bump +) */
     double wc[3];
     dVector3 q;

@@ -30,14 +30,16 @@ static json_t *fr_static_info(const frVehicle *v, double t_settle) {
     if (i < 2) xf += 0.5 * pw[0]; else xr += 0.5 * pw[0];
     json_object_set_new(loads, fr_corner_name(i), json_real(o->tire_fz));
     json_object_set_new(travel, fr_corner_name(i), json_real(o->travel));
-    /* ride height: the body point at the design wheel centre, above the ground, minus the
-       wheel centre's height (design: 0) */
+    /* ride height: the body point at the design wheel centre, its height above the ground
+       (design: the design wheel-centre height) and its height above the wheel centre (design:
+       0; negative when the wheel stands in bump) */
     const dReal *Rc = dBodyGetRotation(v->chassis), *pc = dBodyGetPosition(v->chassis);
     const double *d = m->corner[i].hp[FR_HP_WHEEL_CENTRE];
     double zb = pc[2] + Rc[8] * (d[0] - m->chassis.cg[0]) + Rc[9] * (d[1] - m->chassis.cg[1]) +
                 Rc[10] * (d[2] - m->chassis.cg[2]);
-    json_object_set_new(rh, fr_corner_name(i), json_pack("{s:f,s:f}", "body_above_wheel_centre_m",
-                                                         zb - pw[2], "wheel_centre_height_m", pw[2]));
+    json_object_set_new(rh, fr_corner_name(i), json_pack("{s:f,s:f,s:f}", "body_point_height_m", zb,
+                                                         "body_above_wheel_centre_m", zb - pw[2],
+                                                         "wheel_centre_height_m", pw[2]));
     bodies[1 + 3 * i] = v->c[i].lca, bodies[2 + 3 * i] = v->c[i].knuckle;
     bodies[3 + 3 * i] = v->c[i].rod;
   }

@@ -31,7 +31,7 @@ static void test_free_fall(void **state) {
   frRecorder r;
   assert_int_equal(fr_recorder_init(&r, v, 10, &err), FR_OK);
   assert_string_equal(r.names[0], "time[s]");
-  assert_int_equal(r.ncol, 4 + 3 * 4 + 4 * 15);
+  assert_int_equal(r.ncol, 4 + 3 * 4 + 4 * 16);
   int found = 0;
   for (size_t c = 0; c < r.ncol; c++) {
     assert_non_null(strchr(r.names[c], '['));
@@ -69,7 +69,7 @@ static void test_free_fall(void **state) {
         fr_assert_near(r.data[i * r.ncol + c], g_c[k], 1e-9);
         checked++;
       }
-      if (strstr(n, "tire_fz")) fr_assert_near(r.data[i * r.ncol + c], 0.0, 0.0);
+      if (strstr(n, "tire_f")) fr_assert_near(r.data[i * r.ncol + c], 0.0, 0.0); /* fz fx fy */
       /* the skeleton falls rigidly: the wheels stay at their design place on the body */
       if (strstr(n, "wheel_travel")) fr_assert_near(r.data[i * r.ncol + c], 0.0, 1e-12);
     }
