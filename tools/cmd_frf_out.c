@@ -72,17 +72,36 @@ static void fr_frf_png(const frFrfCli *r, int direct) {
            r->cb ? "Craig-Bampton" : "free-free", direct ? " and the direct FE solve" : "");
   p.png = png, p.title = title, p.xlabel = "frequency [Hz]", p.ylabel = "inertance [(m/s^2)/N]";
   p.logy = 1;
-  char labels[FR_PLOT_MAX_SERIES][64];
+  char labels[FR_PLOT_MAX_SERIES][64], ylab[FR_PLOT_MAX_SERIES][64];
   size_t per = direct ? 6 : 4;
+  /* one panel per input when an input drives several outputs (the TPI views) */
+  int pin[FR_PLOT_MAX_SERIES], npin = 0, panel_of[FR_PLOT_MAX_SERIES];
+  for (size_t q = 0; q < r->npair && q < FR_PLOT_MAX_SERIES; q++) {
+    int k = 0;
+    while (k < npin && !(r->in[pin[k]].node == r->in[q].node && r->in[pin[k]].dof == r->in[q].dof))
+      k++;
+    if (k == npin) pin[npin++] = (int)q;
+    panel_of[q] = k;
+  }
+  int panels = npin > 1 && (size_t)npin < r->npair;
+  int with_direct = direct && r->npair <= FR_PLOT_MAX_SERIES / 2;
+  if (panels) {
+    p.npanels = npin;
+    p.height_px = 260 * npin + 80;
+    for (int k = 0; k < npin; k++) {
+      snprintf(ylab[k], sizeof ylab[0], "from %d%s [(m/s^2)/N]", r->in[pin[k]].node,
+               fr_dirs[r->in[pin[k]].dof]);
+      p.panel_ylabel[k] = ylab[k];
+    }
+  }
   for (size_t q = 0; q < r->npair && p.nseries < FR_PLOT_MAX_SERIES; q++) {
-    snprintf(labels[p.nseries], sizeof labels[0], "%d%s -> %d%s modal", r->in[q].node,
-             fr_dirs[r->in[q].dof], r->out[q].node, fr_dirs[r->out[q].dof]);
-    p.series[p.nseries] = (frPlotSeries){csv, 0, (int)(1 + per * q), labels[p.nseries]};
-    p.nseries++;
-    if (direct && r->npair <= 8) {
-      snprintf(labels[p.nseries], sizeof labels[0], "%d%s -> %d%s direct", r->in[q].node,
-               fr_dirs[r->in[q].dof], r->out[q].node, fr_dirs[r->out[q].dof]);
-      p.series[p.nseries] = (frPlotSeries){csv, 0, (int)(1 + per * q + 4), labels[p.nseries]};
+    for (int d = 0; d < 1 + with_direct && p.nseries < FR_PLOT_MAX_SERIES; d++) {
+      snprintf(labels[p.nseries], sizeof labels[0], "%d%s -> %d%s %s", r->in[q].node,
+               fr_dirs[r->in[q].dof], r->out[q].node, fr_dirs[r->out[q].dof],
+               d ? "direct" : "modal");
+      p.series[p.nseries] =
+          (frPlotSeries){csv, 0, (int)(1 + per * q + (d ? 4 : 0)), labels[p.nseries]};
+      p.panel[p.nseries] = panels ? panel_of[q] : 0;
       p.nseries++;
     }
   }
