@@ -4,7 +4,8 @@
  * (dampers off) gives body bounce and pitch and front and rear wheel hop within 3 % of the
  * linear estimate formed from the vehicle data alone: wheel rates from spring, top mount and
  * the motion ratio of a rigid-joint kinematics solve of the hard points (checked against the
- * kc-definitions.md table), tire rates, masses and inertias. */
+ * kc-definitions.md table), tire rates and lateral scrub, masses and inertias (with the
+ * wheels' fore-aft motion along their paths). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -86,7 +87,8 @@ static void test_static_equilibrium(void **state) {
   /* settling leaves no forces pending on the bodies for the caller's next step */
   for (int k = 0; k < 13; k++) {
     const dReal *F = dBodyGetForce(b[k]), *T = dBodyGetTorque(b[k]);
-    for (int j = 0; j < 3; j++) assert_true(F[j] == 0.0 && T[j] == 0.0);
+    for (int j = 0; j < 3; j++)
+      assert_true(F[j] == 0.0 && T[j] == 0.0);
   }
   assert_true(fabs(sum / W - 1.0) < 1e-3);
   assert_true(fabs(front / sum - share_cg) < 1e-3);
@@ -479,6 +481,24 @@ static void test_free_decay(void **state) {
   }
   K[1][0] = K[0][1];
   double Mm[2][2] = {{ms, S}, {S, Iy}};
+  /* the free-rolling wheels follow the body fore and aft: with the wheel held by its tire, a
+     wheel centre moves along x by c_z per metre of heave (its path slope) and c_q per radian
+     of pitch (its height below the centre of mass, and the path slope over its lever);
+     knuckle, wheel and the wheel's spin inertia over the loaded radius move with it, and the
+     body's own fore-aft motion (free) takes back the common part */
+  double cm[2] = {0, 0}, mx = ms;
+  for (int i = 0; i < 4; i++) {
+    const frCornerModel *c = &m->corner[i];
+    const frRate *r = &rate[i / 2];
+    double mu = c->knuckle.mass + c->wheel.mass + c->wheel.inertia[1] / (r->r_load * r->r_load);
+    double xa = c->hp[FR_HP_WHEEL_CENTRE][0] - m->chassis.cg[0];
+    double za = c->hp[FR_HP_WHEEL_CENTRE][2] - m->chassis.cg[2];
+    double cz = r->slope[0], cq = za + r->slope[0] * xa;
+    Mm[0][0] += mu * cz * cz, Mm[0][1] += mu * cz * cq, Mm[1][1] += mu * cq * cq;
+    cm[0] += mu * cz, cm[1] += mu * cq, mx += mu;
+  }
+  Mm[0][0] -= cm[0] * cm[0] / mx, Mm[0][1] -= cm[0] * cm[1] / mx, Mm[1][1] -= cm[1] * cm[1] / mx;
+  Mm[1][0] = Mm[0][1];
   double qa = Mm[0][0] * Mm[1][1] - Mm[0][1] * Mm[0][1];
   double qb = -(K[0][0] * Mm[1][1] + K[1][1] * Mm[0][0] - 2 * K[0][1] * Mm[0][1]);
   double qc = K[0][0] * K[1][1] - K[0][1] * K[0][1], qd = sqrt(qb * qb - 4 * qa * qc);
