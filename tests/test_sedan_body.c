@@ -14,6 +14,8 @@
 #include "flexbody/bdf.h"
 #include "flexbody/fe.h"
 #include "flexbody/modes.h"
+#include "flexride/vehicle.h"
+#include "vehicle_internal.h"
 
 #define SEDAN FR_SOURCE_DIR "/vehicles/sedan_body.bdf"
 
@@ -30,14 +32,24 @@ static void test_sedan(void **state) {
   assert_int_equal(fb_bdf_read(SEDAN, &d, &err), FB_OK);
   fbFeModel *fe;
   assert_int_equal(fb_fe_build(d, NULL, &fe, &err), FB_OK);
+  /* the targets: the chassis of vehicles/sedan.yaml as the vehicle loader reads it */
+  frVehicleModel *vm = NULL;
+  frError verr;
+  frStatus vst = fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &vm, &verr);
+  if (vst != FR_OK) print_message("%s\n", verr.msg);
+  assert_int_equal(vst, FR_OK);
+  const frBodyModel *c = &vm->chassis;
   const fbMassProps *p = &fe->mass;
-  within(p->mass, 1442.1, 0.01, "mass");
-  within(p->cg[0], -1.371, 0.01, "cg x");
-  within(p->cg[2], 0.51, 0.01, "cg z");
-  assert_true(fabs(p->cg[1]) < 0.01);
-  within(p->I_cg[0][0], 572.0, 0.01, "Ixx");
-  within(p->I_cg[1][1], 2487.0, 0.01, "Iyy");
-  within(p->I_cg[2][2], 2768.0, 0.01, "Izz");
+  within(p->mass, c->mass, 0.01, "mass");
+  within(p->cg[0], c->cg[0], 0.01, "cg x");
+  within(p->cg[2], c->cg[2], 0.01, "cg z");
+  print_message("%-8s %10.4f (target %10.4f, %+.4f m)\n", "cg y", p->cg[1], c->cg[1],
+                p->cg[1] - c->cg[1]);
+  assert_true(fabs(p->cg[1] - c->cg[1]) < 0.01); /* 1 % of the track */
+  within(p->I_cg[0][0], c->inertia[0], 0.01, "Ixx");
+  within(p->I_cg[1][1], c->inertia[1], 0.01, "Iyy");
+  within(p->I_cg[2][2], c->inertia[2], 0.01, "Izz");
+  fr_vehicle_model_free(vm);
   /* the documented nodes, where the vehicle expects them */
   static const int ids[8] = {9001, 9002, 9003, 9004, 9101, 9102, 9103, 9104};
   for (int k = 0; k < 8; k++)
@@ -59,10 +71,11 @@ static void test_sedan(void **state) {
   assert_true(d->nspring >= 3 && d->nrbe2 >= 1); /* engine on CELAS2 mounts through an RBE2 */
   /* modes */
   fbModesOptions o = fb_modes_options_default();
-  o.nmodes = 20;
+  o.nmodes = 30;
   fbModal *m;
   assert_int_equal(fb_modes_solve(fe, &o, &m, &err), FB_OK);
   assert_int_equal(m->nrigid, 6);
+  assert_true(m->freq_hz[6 + m->nmode - 1] > 80); /* every mode below 80 Hz is counted */
   double f1 = m->freq_hz[6];
   int below80 = 0, torsion = 0, bending = 0;
   for (size_t j = 6; j < 6 + m->nmode; j++) {
@@ -71,11 +84,12 @@ static void test_sedan(void **state) {
     if (m->freq_hz[j] < 80) below80++;
     if (m->freq_hz[j] <= 45 && strstr(desc, "torsion")) torsion++;
     if (m->freq_hz[j] <= 45 && strstr(desc, "bending")) bending++;
-    if (j < 12) print_message("mode %2zu %7.2f Hz %s\n", j + 1, m->freq_hz[j], desc);
+    if (m->freq_hz[j] < 80) print_message("mode %2zu %7.2f Hz %s\n", j + 1, m->freq_hz[j], desc);
   }
   assert_true(f1 >= 25.0 && f1 <= 45.0);
   assert_true(below80 >= 7);
   assert_true(torsion >= 1 && bending >= 1);
+  print_message("first elastic mode %.2f Hz; %d elastic modes below 80 Hz\n", f1, below80);
   fb_modal_free(m);
   fb_fe_free(fe);
   fb_bdf_free(d);
@@ -103,7 +117,8 @@ static void test_bundled_modal_file(void **state) {
   for (size_t j = 6; j < 6 + f->nmode; j++)
     assert_true(fabs(f->freq_hz[j] / m->freq_hz[j] - 1) < 1e-9);
   static const int ids[8] = {9001, 9002, 9003, 9004, 9101, 9102, 9103, 9104};
-  for (int k = 0; k < 8; k++) assert_true(fb_modal_node_index(f, ids[k]) >= 0);
+  for (int k = 0; k < 8; k++)
+    assert_true(fb_modal_node_index(f, ids[k]) >= 0);
   fb_modal_free(m);
   fb_modal_free(f);
   fb_fe_free(fe);
