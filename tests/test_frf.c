@@ -1,7 +1,8 @@
 /* Tests of flexbody/frf.c and frf_residual.c on a free-free beam: the rigid-body mass line
  * against the analytic 4/m at the end of a uniform beam, the modal FRF over all modes against
- * the direct FE solve (same damping), 60 modes within 2 % of it below 0.7 x the highest
- * retained frequency, the truncation error of 12 modes and what the residual flexibility
+ * the direct FE solve (same damping), 60 modes within 2 % of it up to 1.2 kHz and the error
+ * over the whole band below 0.7 x the highest retained frequency (it grows above 1 kHz, where
+ * the default damping is 100 %), the truncation error of 12 modes and what the residual flexibility
  * (static correction) recovers, the NODE:DIR parser and errors. */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -134,6 +135,31 @@ static void test_modal_vs_direct(void **state) {
                 "TPI %.2f %%\n",
                 ftop60, NF, f[NF - 1], 100 * m60max[0], 100 * m60max[1]);
   assert_true(m60max[0] < 0.02 && m60max[1] < 0.02);
+  /* the whole band below 0.7 x the highest retained frequency, 400 frequencies: within 2 %
+   * up to 1 kHz (retained and dropped modes lightly damped, zeta <= 10 %); above, the error
+   * grows with frequency, as the dropped modes with the default 100 % damping above 1 kHz
+   * respond far below their resonance (|H_r| ~ w^2 / (w_r^2 + w^2), not ~ w^2 / w_r^2) */
+  {
+    enum { NB = 400 };
+    static double fb[NB], br[2 * NB], bi[2 * NB], bdr[2 * NB], bdi[2 * NB], be[2 * NB];
+    for (int k = 0; k < NB; k++)
+      fb[k] = 2.0 + (0.7 * ftop60 - 2.0) * k / (NB - 1);
+    assert_int_equal(fb_frf_direct(&d, in, out, 2, fb, NB, bdr, bdi, &err), FB_OK);
+    assert_int_equal(fb_frf_modal(m60, in, out, 2, fb, NB, 1, 0, br, bi, &err), FB_OK);
+    errors(br, bi, bdr, bdi, 2 * NB, be);
+    double lmax[2] = {0, 0}, bmax[2] = {0, 0};
+    for (int k = 0; k < NB; k++)
+      for (int o = 0; o < 2; o++) {
+        bmax[o] = fmax(bmax[o], be[2 * k + o]);
+        if (fb[k] <= 1000.0) lmax[o] = fmax(lmax[o], be[2 * k + o]);
+        if (k > 0 && fb[k] > 1000.0) assert_true(be[2 * k + o] >= be[2 * (k - 1) + o]);
+      }
+    print_message("60 modes, %d frequencies 2-%.0f Hz (0.7 x %.0f Hz): max error up to 1 kHz "
+                  "IPI %.2f %%, TPI %.2f %%; up to %.0f Hz IPI %.2f %%, TPI %.2f %%\n",
+                  NB, 0.7 * ftop60, ftop60, 100 * lmax[0], 100 * lmax[1], 0.7 * ftop60,
+                  100 * bmax[0], 100 * bmax[1]);
+    assert_true(lmax[0] < 0.02 && lmax[1] < 0.02);
+  }
   fb_modal_free(m60);
   /* 12 elastic modes: the truncation error below 0.7 x the highest participating mode, and
    * what the residual flexibility of the dropped modes (static correction) recovers */
