@@ -11,7 +11,10 @@ static void fr_tire_corner(frVehicle *v, int i, double h) {
   in.vwc[0] += v->ground_speed; /* velocity over the ground */
   fr_wheel_axis_left(v, i, in.spin);
   const dReal *wk = dBodyGetAngularVel(d->knuckle);
-  for (int k = 0; k < 3; k++) in.omega[k] = wk[k] + d->spin_rate * in.spin[k];
+  /* the wheel turns with the knuckle except about its bearing, where its own (absolute)
+     spin rate holds: the knuckle's rotation about the spin axis does not drag the wheel */
+  double wks = wk[0] * in.spin[0] + wk[1] * in.spin[1] + wk[2] * in.spin[2];
+  for (int k = 0; k < 3; k++) in.omega[k] = wk[k] + (d->spin_rate - wks) * in.spin[k];
   in.height = d->out.road_height;
   in.slope = d->out.road_slope;
   frTireOut o;

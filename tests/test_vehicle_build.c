@@ -104,6 +104,38 @@ static void test_static_equilibrium(void **state) {
   fr_fix_free(&f);
 }
 
+/* The wheel spins freely on its bearing: turning the knuckle about the spin axis (wheel
+ * centre at rest, wheel spin zero) slips no tire contact, so the tire gives no longitudinal
+ * force (with the knuckle's rate dragging the wheel it would be about c_x r w = 300 N). */
+static void test_free_bearing(void **state) {
+  (void)state;
+  frFix f;
+  fr_fix_make(&f);
+  frVehicle *v = f.v;
+  double s[3], pw[3];
+  fr_wheel_axis_left(v, 0, s);
+  fr_wheel_centre(v, 0, pw, NULL);
+  const double w = 1.0; /* rad/s about the spin axis */
+  const dReal *pc = dBodyGetPosition(v->c[0].knuckle);
+  double r[3] = {pw[0] - pc[0], pw[1] - pc[1], pw[2] - pc[2]};
+  /* linear velocity of the knuckle's centre of mass that holds the wheel centre still */
+  dBodySetAngularVel(v->c[0].knuckle, w * s[0], w * s[1], w * s[2]);
+  dBodySetLinearVel(v->c[0].knuckle, -w * (s[1] * r[2] - s[2] * r[1]),
+                    -w * (s[2] * r[0] - s[0] * r[2]), -w * (s[0] * r[1] - s[1] * r[0]));
+  v->c[0].spin_rate = 0.0;
+  v->c[0].tire.ux = v->c[0].tire.uy = 0.0;
+  double vwc[3];
+  fr_wheel_centre(v, 0, pw, vwc);
+  fr_assert_near(vwc[0], 0.0, 1e-12);
+  fr_stage_contact(v, f.road);
+  fr_stage_tire(v, 1e-6);
+  const frCornerOut *o = fr_vehicle_corner_out(v, 0);
+  printf("  knuckle turning at %.1f rad/s about the spin axis: tire fx %.3g N (Fz %.0f N)\n", w,
+         o->tire_force[0], o->tire_fz);
+  assert_true(fabs(o->tire_force[0]) < 1.0);
+  fr_fix_free(&f);
+}
+
 /* Peak frequency of x[n] (fs) in [f0, f1] Hz: zero-padded FFT, parabolic interpolation. */
 static double fr_peak(const double *x, size_t n, double fs, double f0, double f1) {
   size_t N = 1;
@@ -554,6 +586,7 @@ static void test_free_decay(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_static_equilibrium),
+      cmocka_unit_test(test_free_bearing),
       cmocka_unit_test(test_kinematics_reference),
       cmocka_unit_test(test_free_decay),
   };
