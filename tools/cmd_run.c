@@ -49,12 +49,23 @@ static void fr_run_print(const char *dir) {
   json_t *j = json_load_file(path, 0, NULL);
   if (!j) return;
   json_t *st = json_object_get(j, "static"), *pts = json_object_get(j, "points");
-  printf("static: wheel loads sum %.1f N (weight %.1f N, error %.2e), front share %.4f (CG %.4f)\n",
+  printf("static: wheel loads sum %.1f N (weight %.1f N, error %.2e), front share %.5f (CG %.5f)\n",
          json_real_value(json_object_get(st, "wheel_load_sum_N")),
          json_real_value(json_object_get(st, "weight_N")),
          json_real_value(json_object_get(st, "wheel_load_sum_error")),
          json_real_value(json_object_get(st, "front_share")),
          json_real_value(json_object_get(st, "front_share_from_cg")));
+  json_t *rh = json_object_get(st, "ride_heights");
+  static const char *const corners[4] = {"FL", "FR", "RL", "RR"};
+  printf("ride heights (body at the design wheel centre above the ground, and above the wheel "
+         "centre):");
+  for (int c = 0; c < 4; c++) {
+    json_t *r = json_object_get(rh, corners[c]);
+    printf(" %s %.4f m (%+.4f m)", corners[c],
+           json_real_value(json_object_get(r, "body_point_height_m")),
+           json_real_value(json_object_get(r, "body_above_wheel_centre_m")));
+  }
+  printf("\n");
   printf("%-16s %-3s %12s %12s %12s %12s\n", "point", "dir", "rmsi_peak", "rmsi_mean", "a_w", "vdv");
   const char *name;
   json_t *p;
