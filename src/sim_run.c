@@ -66,6 +66,7 @@ typedef struct frRunCtx {
   frRecorder rec;
   frDriver drv;
   frRunTimings *tm;  /* or NULL */
+  double t_run_in0;  /* wall clock when the run-in starts [s] */
 } frRunCtx;
 
 static double fr_now(void) {
@@ -113,9 +114,13 @@ static frStatus fr_run_loop(frRunCtx *c, frRunProgress progress, void *user, frE
   long every = lround(1.0 / (c->s.rate * c->s.dt));
   double acc[4] = {0, 0, 0, 0}, w0 = 0.0;
   frStatus st = FR_OK;
+  c->t_run_in0 = fr_now();
   for (long i = -n_in; i < n_run && st == FR_OK; i++) {
     double t = (double)i * c->s.dt, *a = c->tm && i >= 0 ? acc : NULL;
-    if (i == 0) w0 = fr_now();
+    if (i == 0) {
+      w0 = fr_now();
+      if (c->tm) c->tm->wall_run_in = w0 - c->t_run_in0;
+    }
     st = fr_run_step(c, t, a, err);
     long k = i + 1; /* the state is now at time k dt */
     double ts = a ? fr_now() : 0.0;
@@ -165,7 +170,10 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
     dWorldSetGravity(c.world, 0, 0, -FR_G);
     double off[3] = {c.s.x_start, 0.0, 0.0}, t_settle = 0.0;
     st = fr_vehicle_build(c.model, c.world, off, &c.veh, err);
+    double ws = fr_now();
+    if (timings) timings->wall_load = ws - wall0;
     if (st == FR_OK) st = fr_vehicle_settle(c.veh, c.road, c.s.dt, c.s.settle_max, c.s.settle_tol, &t_settle, err);
+    if (timings) timings->wall_settle = fr_now() - ws;
     if (st == FR_OK) info = fr_static_info(c.veh, t_settle);
     size_t rows = (size_t)lround(c.s.duration * c.s.rate) + 2;
     if (st == FR_OK) st = fr_recorder_init(&c.rec, c.veh, rows, err);
@@ -180,7 +188,9 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
     frError run_err;
     fr_error_clear(&run_err);
     frStatus rs = fr_run_loop(&c, progress, user, &run_err);
+    double ww = fr_now();
     st = fr_run_write(&c.s, c.model, &c.rec, info, out_dir, &run_err, err);
+    if (timings) timings->wall_write = fr_now() - ww;
     info = NULL;
     if (rs != FR_OK) {
       *err = run_err;

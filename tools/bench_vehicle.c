@@ -25,7 +25,7 @@ int main(int argc, char **argv) {
   const char *out = argc > 3 ? argv[3] : "out/bench_vehicle";
   if (runs < 1 || runs > 99) runs = 7;
   double rt[99], tire[99], forces[99], ode[99], outp[99], whole[99], floor_us[99], total[99];
-  double ratio[99];
+  double ratio[99], ph[4][99];
   frRunTimings tm;
   frError err;
   fr_error_clear(&err);
@@ -42,12 +42,18 @@ int main(int argc, char **argv) {
     tire[r] = tm.us_tire, forces[r] = tm.us_forces, ode[r] = tm.us_ode, outp[r] = tm.us_output;
     whole[r] = 1e6 * tm.wall_loop / (double)tm.steps;
     ratio[r] = whole[r] / floor_us[r];
+    ph[0][r] = tm.wall_load, ph[1][r] = tm.wall_settle, ph[2][r] = tm.wall_run_in;
+    ph[3][r] = tm.wall_write;
     printf("%3d  %15.2f  %10.2f  %5.2f\n", r + 1, whole[r], floor_us[r], ratio[r]);
   }
   printf("scenario %s: %.3f s simulated at dt = %g s (%ld steps), medians of %d runs\n", scn,
          tm.duration, tm.dt, tm.steps, runs);
   printf("real-time factor, stepping loop       %8.1f x\n", fr_median(rt, runs));
   printf("real-time factor, whole run (settle, run-in, files) %8.1f x\n", fr_median(total, runs));
+  printf("whole run [ms]: load + build %.1f, settle %.1f, run-in %.1f, recorded steps %.1f, "
+         "files %.1f\n", 1e3 * fr_median(ph[0], runs), 1e3 * fr_median(ph[1], runs),
+         1e3 * fr_median(ph[2], runs), 1e3 * tm.duration / fr_median(rt, runs),
+         1e3 * fr_median(ph[3], runs));
   printf("us per step: road contact + tires     %8.2f\n", fr_median(tire, runs));
   printf("us per step: force elements           %8.2f\n", fr_median(forces, runs));
   printf("us per step: ODE step                 %8.2f\n", fr_median(ode, runs));

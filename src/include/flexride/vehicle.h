@@ -140,6 +140,10 @@ typedef struct frRunTimings {
   double duration;    /* recorded simulated time [s] */
   double wall_loop;   /* wall time of the recorded steps [s] */
   double wall_total;  /* wall time of the whole run, files included [s] */
+  double wall_load;   /* of which: loading the inputs and building the vehicle [s] */
+  double wall_settle; /* settling to static equilibrium [s] */
+  double wall_run_in; /* the run-in at speed [s] */
+  double wall_write;  /* metrics and output files [s] */
   double us_tire;     /* per recorded step: road contact and tires [us] */
   double us_forces;   /* suspension force elements (struts, top mounts, anti-roll bars) [us] */
   double us_ode;      /* dWorldStep and the divergence check [us] */
