@@ -1,5 +1,5 @@
 /* Tests of flexbody/bdf_props.c: PBARL/PBEAML sections against hand formulas (ROD as NASTRAN
- * echoes it, TUBE, BAR, BOX, I, L), PBAR/PBEAM fields and defaults, located errors. */
+ * echoes it, TUBE, BAR, BOX, I, CHAN, T, L), PBAR/PBEAM fields and defaults, located errors. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -51,6 +51,36 @@ static void test_sections(void **state) {
   close_to(s.A, 0.0086, 1e-12);
   close_to(s.I1, (0.15 * 0.027 - 0.14 * pow(0.26, 3)) / 12, 1e-12);
   close_to(s.I2, 2 * 0.02 * pow(0.15, 3) / 12 + 0.26 * pow(0.01, 3) / 12, 1e-12);
+  /* channel: web of full height h (along y), flanges of width b along z; centroid off the web */
+  {
+    const double b = 0.08, h = 0.2, tw = 0.006, tf = 0.01;
+    double ch[4] = {b, h, tw, tf};
+    assert_true(fb_section_props("CHAN", ch, 4, &s, &why));
+    double A = 2 * b * tf + (h - 2 * tf) * tw;
+    double zc = (2 * b * tf * b / 2 + (h - 2 * tf) * tw * tw / 2) / A; /* from the web's back */
+    close_to(s.A, A, 1e-12);
+    close_to(s.I1, b * pow(h, 3) / 12 - (b - tw) * pow(h - 2 * tf, 3) / 12, 1e-12);
+    close_to(s.I2,
+             2 * (tf * pow(b, 3) / 12 + b * tf * pow(b / 2 - zc, 2)) +
+                 (h - 2 * tf) * pow(tw, 3) / 12 + (h - 2 * tf) * tw * pow(tw / 2 - zc, 2),
+             1e-12);
+    assert_true(fabs(s.I12) < 1e-18);
+  }
+  /* tee: flange b x tf on top, web tw below it; total height h; centroid off the flange */
+  {
+    const double b = 0.12, h = 0.15, tf = 0.012, tw = 0.008;
+    double te[4] = {b, h, tf, tw};
+    assert_true(fb_section_props("T", te, 4, &s, &why));
+    double A = b * tf + (h - tf) * tw;
+    double yc = (b * tf * tf / 2 + (h - tf) * tw * (tf + (h - tf) / 2)) / A; /* from the top */
+    close_to(s.A, A, 1e-12);
+    close_to(s.I1,
+             b * pow(tf, 3) / 12 + b * tf * pow(tf / 2 - yc, 2) + tw * pow(h - tf, 3) / 12 +
+                 (h - tf) * tw * pow(tf + (h - tf) / 2 - yc, 2),
+             1e-12);
+    close_to(s.I2, tf * pow(b, 3) / 12 + (h - tf) * pow(tw, 3) / 12, 1e-12);
+    assert_true(fabs(s.I12) < 1e-18);
+  }
   /* equal-leg angle: equal moments, a product of inertia, principal values I1 +- |I12| */
   double el[4] = {0.1, 0.1, 0.01, 0.01};
   assert_true(fb_section_props("L", el, 4, &s, &why));
