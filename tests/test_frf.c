@@ -1,9 +1,9 @@
 /* Tests of flexbody/frf.c and frf_residual.c on a free-free beam: the rigid-body mass line
  * against the analytic 4/m at the end of a uniform beam, the modal FRF over all modes against
  * the direct FE solve (same damping), 60 modes within 2 % of it up to 1.2 kHz and the error
- * over the whole band below 0.7 x the highest retained frequency (it grows above 1 kHz, where
- * the default damping is 100 %), the truncation error of 12 modes and what the residual flexibility
- * (static correction) recovers, the NODE:DIR parser and errors. */
+ * over the whole band below 0.7 x the highest retained frequency (it grows above 1 kHz,
+ * where the default damping is 100 %), the truncation error of 12 modes and what the residual
+ * flexibility (static correction) recovers, the NODE:DIR parser and errors. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
