@@ -76,6 +76,13 @@ typedef struct fbFbmReader {
 static int fb_fbm_next(fbFbmReader *r) {
   while (fgets(r->buf, sizeof r->buf, r->fp)) {
     r->line++;
+    if (!strchr(r->buf, '\n') && !feof(r->fp)) { /* too long: the rest of it is skipped */
+      int c, comment = r->buf[0] == '#';
+      while ((c = fgetc(r->fp)) != EOF && c != '\n') {
+      }
+      if (comment) continue;
+      snprintf(r->buf, sizeof r->buf, "a line longer than %zu characters\n", sizeof r->buf - 2);
+    }
     if (r->buf[0] == '#' || r->buf[0] == '\n') continue;
     return 1;
   }

@@ -137,6 +137,11 @@ static fbStatus fb_pch_parse(FILE *fp, const char *path, fbPch *p, fbError *err)
   char key[48];
   while (fgets(s, sizeof s, fp)) {
     line++;
+    if (!strchr(s, '\n') && !feof(fp))
+      return fb_error_set(err, FB_ERR_INPUT,
+                          "%s:%d:1: punch: expected a line of at most %zu characters, found a "
+                          "longer one",
+                          path, line, sizeof s - 2);
     double v[3], lam;
     int mode;
     if (s[0] == '$') {

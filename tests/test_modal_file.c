@@ -130,6 +130,17 @@ static void test_bad_files(void **state) {
   expect_error(bad, ":9:7: cg: expected a number, found the end of the line");
   cut_file(good, bad, 100000, 4, "source_checksum 12g4\n");
   expect_error(bad, ":4:17: source_checksum: expected 16 hex digits, found '12g4'");
+  char longl[1500];
+  memset(longl, '7', sizeof longl);
+  memcpy(longl, "mass ", 5);
+  memcpy(longl + sizeof longl - 2, "\n", 2);
+  cut_file(good, bad, 100000, 8, longl);
+  expect_error(bad, ":8:1: mass: expected 'mass' and 1 number, found 'a line longer than 1022");
+  longl[0] = '#';
+  cut_file(good, bad, 100000, 2, longl); /* a long comment is skipped */
+  fbModal *lc = NULL;
+  assert_int_equal(fb_modal_file_read(bad, &lc, &err), FB_OK);
+  fb_modal_free(lc);
   cut_file(good, bad, 100000, 5, "nrigid 2.5\n");
   expect_error(bad, ":5:8: nrigid: expected a count 0..1e7, found '2.5'");
   fbModal *r = NULL;

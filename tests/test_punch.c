@@ -113,7 +113,8 @@ static void test_bad_punch(void **state) {
            "         1       G      1.0E+00      0.0E+00      0.0E+00\n"
            "-CONT-                 0.0E+00      0.0E+00      0.0E+00\n",
            head);
-  expect_error(path, t, ":10:1: mode 2: expected 2 grids as in mode 1, found the end of the file after 1");
+  expect_error(path, t,
+               ":10:1: mode 2: expected 2 grids as in mode 1, found the end of the file after 1");
   snprintf(t, sizeof t, "%s         1       G      1.0E+00      0.0E+00      1.0x+00\n", head);
   expect_error(path, t, ":3:51: grid 1: expected a real number (T3), found '1.0x+00'");
   snprintf(t, sizeof t, "%s         1       G      1.0E+00      0.0E+00\n", head);
@@ -125,7 +126,13 @@ static void test_bad_punch(void **state) {
            "-CONT-                 0.0E+00      0.0E+00      0.0E+00       4 x\n",
            head);
   expect_error(path, t, ":4:66: grid 1: expected the end of the line or a sequence number");
-  expect_error(path, "$TITLE = nothing\n", ":2:1: punch: expected a $EIGENVALUE line, found the end of the file");
+  char longl[700];
+  memset(longl, ' ', sizeof longl);
+  memcpy(longl + 600, "0.0\n", 5);
+  snprintf(t, sizeof t, "%s%s", head, longl);
+  expect_error(path, t, ":3:1: punch: expected a line of at most 510 characters");
+  expect_error(path, "$TITLE = nothing\n",
+               ":2:1: punch: expected a $EIGENVALUE line, found the end of the file");
   snprintf(t, sizeof t, "$EIGENVALUE =  1.0E+04  MODE =     3\n");
   expect_error(path, t, ":1:1: mode 1: expected '$EIGENVALUE = value MODE = next mode number'");
 }
