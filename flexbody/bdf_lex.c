@@ -342,9 +342,8 @@ static fbStatus fb_flush(fbBdfParse *p, fbBdfCard *c, int *open, fbError *err) {
 
 static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file, const char *base_dir,
                             int bulk_only, fbError *err) {
-  int in_bulk = bulk_only, in_case = 0;
+  int in_bulk = bulk_only, in_case = 0, has_begin = 0;
   if (!bulk_only) { /* executive and case control only when a BEGIN BULK line is present */
-    int has_begin = 0;
     for (const char *q = text; *q;) {
       if (fb_is_begin_bulk(q)) has_begin = 1;
       const char *nl = strchr(q, '\n');
@@ -401,6 +400,12 @@ static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file, c
     }
   }
   if (st == FB_OK) st = fb_flush(p, &c, &open, err);
+  /* a complete input file (BEGIN BULK) ends with ENDDATA: without it, it was cut short */
+  if (st == FB_OK && has_begin && !p->done)
+    st = fb_error_set(err, FB_ERR_INPUT,
+                      "%s:%d:1: BEGIN BULK: expected ENDDATA, found the end of the file "
+                      "(truncated?)",
+                      file, line + 1);
   free(buf);
   free(c.f);
   free(c.line);

@@ -27,6 +27,10 @@ printf 'GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,oops\n' > "$tmp/bad.bdf"
 [ $rc -eq 2 ] || fail "bad deck exit $rc"
 grep -q 'bad.bdf:2:15: GRID field 6 (X): expected a real number' "$tmp/err.txt" || fail "bad deck message: $(cat "$tmp/err.txt")"
 [ ! -e "$tmp/bad" ] || fail "output written for a bad deck"
+# the deck cut short at a card boundary: truncated (no ENDDATA), nothing written
+head -600 "$src/vehicles/sedan_body.bdf" > "$tmp/cut.bdf"
+"$fr" modes "$tmp/cut.bdf" --out "$tmp/cutb" 2> "$tmp/err6.txt"; rc=$?
+[ $rc -eq 2 ] && grep -q 'cut.bdf:601:1: BEGIN BULK: expected ENDDATA, found the end of the file' "$tmp/err6.txt" && [ ! -e "$tmp/cutb" ] || fail "truncated deck: $rc $(cat "$tmp/err6.txt")"
 "$fr" modes "$src/vehicles/sedan_body.bdf" --method wrong --out "$tmp/u" 2> /dev/null; [ $? -eq 2 ] || fail "usage exit"
 "$fr" modes "$src/vehicles/sedan_body.bdf" --scale NOPE=2 --out "$tmp/u2" 2> "$tmp/err2.txt"; rc=$?
 [ $rc -eq 2 ] && grep -q "no \$GROUP named 'NOPE'" "$tmp/err2.txt" || fail "unknown group: $rc $(cat "$tmp/err2.txt")"

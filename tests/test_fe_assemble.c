@@ -64,6 +64,7 @@ static void test_cantilever(void **state) {
   for (int i = 0; i < ne; i++)
     n += (size_t)snprintf(deck + n, sizeof deck - n, "CBAR,%d,1,%d,%d,0.,1.,0.\n", i + 1, i + 1,
                           i + 2);
+  snprintf(deck + n, sizeof deck - n, "ENDDATA\n");
   fbFeModel *fe = build(deck, NULL);
   assert_int_equal(fe->n, 6 * ne);
   fbModesOptions o = fb_modes_options_default();
@@ -109,7 +110,7 @@ static void test_rbe2_celas2_frame(void **state) {
   const char *deck = "CEND\nSPC = 1\nBEGIN BULK\nMAT1,1,2.0E11,8.0E10,,7800.\n"
                      "PBAR,1,1,1.0E-3,2.0E-7,5.0E-7,3.0E-7\nGRID,1,,0.,0.,0.\nGRID,2,,2.,0.,0.\n"
                      "GRID,3,,2.,0.5,0.\nCBAR,1,1,1,2,0.,1.,0.\nRBE2,2,2,123456,3\n"
-                     "CELAS2,3,4.0E5,3,3\nCONM2,4,3,,12.0\nSPC1,1,123456,1\n";
+                     "CELAS2,3,4.0E5,3,3\nCONM2,4,3,,12.0\nSPC1,1,123456,1\nENDDATA\n";
   fbFeModel *fe = build(deck, NULL);
   assert_int_equal(fe->n, 6);
   const double E = 2e11, G = 8e10, A = 1e-3, I1 = 2e-7, I2 = 5e-7, J = 3e-7, L = 2.0;
@@ -272,7 +273,7 @@ static void test_errors(void **state) {
               "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nCBAR,7,1,1,2,2.,0.,0.\n",
               "t.bdf:5: CBAR 7: orientation vector parallel to the axis");
   build_fails("CEND\nSPC = 1\nBEGIN BULK\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\n"
-              "CELAS2,1,1.0,1,1,2,1\nRBE2,5,1,123456,2\nSPC1,1,3,2\n",
+              "CELAS2,1,1.0,1,1,2,1\nRBE2,5,1,123456,2\nSPC1,1,3,2\nENDDATA\n",
               "RBE2 5: grid 2 component 3 is constrained by an SPC and dependent");
   build_fails("GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,3,,2.,0.,0.\nCELAS2,1,1.0,1,1,3,1\n"
               "RBE2,5,1,123456,2\nRBE2,6,2,123456,3\n",

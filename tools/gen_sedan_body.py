@@ -374,6 +374,8 @@ def main():
     out("$ (strut tower beams), ENGINE_MOUNTS (mount brackets).\n")
     out("$ Rod diagonals (PBARL ROD, pids 9 and 11) stand for the shear stiffness of the floor,\n")
     out("$ roof, dash and rear panels and of the bonded glass.\n")
+    # a complete input file: cut short of its ENDDATA, the reader reports it truncated
+    out("SOL 103\nCEND\nBEGIN BULK\n")
     out("PARAM,AUTOSPC,YES\n")
     out("MAT1,1,%.4E,%.4E,%.2f,%.1f\n" % STEEL)
     for pid, (t, d, comment) in sorted(PROPS.items()):
