@@ -67,7 +67,14 @@ typedef struct frRunCtx {
   frDriver drv;
   frRunTimings *tm;  /* or NULL */
   double t_run_in0;  /* wall clock when the run-in starts [s] */
+  double dv_prev, dv_high; /* body minus driven-wheel speed: last value, high-passed [m/s] */
+  int hp_started;
 } frRunCtx;
+
+/* Corner of the high-pass that moves the speed controller's proportional part from the
+ * body onto the driven wheels [Hz]: well above the speed loop, well below the wheels'
+ * fore-aft mode on the lower-arm bushings (20-30 Hz). */
+#define FR_DRIVE_SPLIT_HZ 2.0
 
 static double fr_now(void) {
   struct timespec ts;
@@ -88,14 +95,42 @@ static frStatus fr_run_prepare(frRunCtx *c, const char *path, const char *const 
 
 /* One step of the loop: driver, road contact and tires, suspension, world step; stage
  * times added to acc[4] (tire, forces, ode, output) when timing. */
+/* The driven wheels' mean rolling speed: spin rate times the loaded radius (the wheel
+ * centre's height over the effective road), what a speedometer on the transmission output
+ * reads. */
+static double fr_run_wheel_speed(const frRunCtx *c, int nd) {
+  double s = 0.0;
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    if (!c->model->corner[i].driven) continue;
+    double p[3];
+    fr_wheel_centre(c->veh, i, p, NULL);
+    s += c->veh->c[i].spin_rate * (p[2] - c->veh->c[i].out.road_height);
+  }
+  return s / nd;
+}
+
 static frStatus fr_run_step(frRunCtx *c, double t, double *acc, frError *err) {
   double t0 = acc ? fr_now() : 0.0, t1 = 0.0, t2 = 0.0;
-  const dReal *vel = dBodyGetLinearVel(c->veh->chassis);
-  /* the world frame moves with the vehicle at the target speed; the road passes under it */
-  fr_vehicle_set_ground(c->veh, c->s.speed, c->s.speed * (t + c->s.run_in));
-  double T = fr_driver_update(&c->drv, vel[0] + c->s.speed, c->s.dt);
   int nd = 0;
   for (int i = 0; i < FR_CORNER_COUNT; i++) nd += c->model->corner[i].driven;
+  /* the world frame moves with the vehicle at the target speed; the road passes under it */
+  fr_vehicle_set_ground(c->veh, c->s.speed, c->s.speed * (t + c->s.run_in));
+  /* PI speed control on the body's speed, its proportional part moved onto the driven
+     wheels' rolling speed above FR_DRIVE_SPLIT_HZ: there the drive torque acts where it is
+     measured and only damps the wheel spin. On the body's speed alone, a stiff proportional
+     part reaches the body only through the tires and the lower-arm bushings and drives the
+     wheels' fore-aft mode on those bushings unstable (at any step). Below it the body's
+     speed holds, so the drive slip leaves the equilibrium at speed as it is. */
+  double v_body = dBodyGetLinearVel(c->veh->chassis)[0] + c->s.speed;
+  double T = fr_driver_update(&c->drv, v_body, c->s.dt);
+  if (nd > 0) {
+    double dv = v_body - fr_run_wheel_speed(c, nd);
+    if (!c->hp_started) c->dv_prev = dv, c->dv_high = 0.0, c->hp_started = 1;
+    double a = 1.0 / (1.0 + 6.283185307179586 * FR_DRIVE_SPLIT_HZ * c->s.dt);
+    c->dv_high = a * (c->dv_high + dv - c->dv_prev);
+    c->dv_prev = dv;
+    c->drv.torque = T += c->drv.kp * c->dv_high;
+  }
   for (int i = 0; i < FR_CORNER_COUNT; i++)
     fr_vehicle_set_drive_torque(c->veh, i, c->model->corner[i].driven && nd ? T / nd : 0.0);
   if (acc) t1 = fr_now(), acc[3] += t1 - t0;

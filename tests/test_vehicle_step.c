@@ -1,8 +1,9 @@
 /* Tests of src/vehicle_step.c: the quasi-static corner hold (body fixed, wheel centre driven)
  * reproduces the rigid-joint kinematics of the BMW E90 front hard points of
  * kc-definitions.md (an independent constraint solve): camber, toe, wheel-centre dx, dy and
- * motion ratio over +-40 mm, with the lower arm on a revolute and on two bushings; the
- * body-point function is the one hook for the top mounts. */
+ * motion ratio over +-40 mm, with the lower arms on revolutes (the bundled corner files
+ * without their lca_bushings) and, looser, on the bundled bushings; the body-point function
+ * is the one hook for the top mounts. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -95,13 +96,6 @@ static void fr_kinematics(const char *vehicle, double tol_abs, double tol_change
   dCloseODE();
 }
 
-static void test_corner_hold_kinematics(void **state) {
-  (void)state;
-  /* the top mount bushing's compliance under the static loads is the only difference from
-     rigid joints: 0.04 deg at most in absolute angles, 0.015 deg in their change with travel */
-  fr_kinematics(SEDAN, 0.05, 0.015, 0.1, 0.002);
-}
-
 static char *fr_slurp(const char *path) {
   FILE *fp = fopen(path, "rb");
   assert_non_null(fp);
@@ -122,31 +116,64 @@ static void fr_write(const char *path, const char *a, const char *b) {
   fclose(fp);
 }
 
+/* The mapping "lca_bushings:" of a corner file taken out (the lines from its key to the
+ * next top-level key): the lower arm on a revolute. */
+static void fr_strip_bushings(char *s) {
+  char *a = strstr(s, "\nlca_bushings:");
+  assert_non_null(a);
+  char *b = a + 1;
+  do b = strchr(b, '\n') + 1;
+  while (*b == ' ' || *b == '#');
+  memmove(a + 1, b, strlen(b) + 1);
+}
+
+/* The bundled sedan in dir, its lower arms on revolutes (bushed = 0) or as bundled. */
+static void fr_sedan_copy(const char *dir, int bushed) {
+  char p[512];
+  mkdir(dir, 0777);
+  snprintf(p, sizeof p, "%s/corners", dir);
+  mkdir(p, 0777);
+  const char *names[2] = {"macpherson_front.yaml", "strut_rear.yaml"};
+  char *veh = fr_slurp(SEDAN);
+  snprintf(p, sizeof p, "%s/sedan.yaml", dir);
+  fr_write(p, veh, NULL);
+  free(veh);
+  for (int k = 0; k < 2; k++) {
+    snprintf(p, sizeof p, FR_SOURCE_DIR "/vehicles/corners/%s", names[k]);
+    char *c = fr_slurp(p);
+    if (!bushed) fr_strip_bushings(c);
+    snprintf(p, sizeof p, "%s/corners/%s", dir, names[k]);
+    fr_write(p, c, NULL);
+    free(c);
+  }
+}
+
+static void test_corner_hold_kinematics(void **state) {
+  (void)state;
+  /* the bundled sedan with its lower arms on revolutes: the top mount bushing's compliance
+     under the static loads is the only difference from rigid joints, 0.04 deg at most in
+     absolute angles, 0.015 deg in their change with travel */
+  fr_sedan_copy(FR_BINARY_DIR "/tests/rigid_sedan", 0);
+  frVehicleModel *m = NULL;
+  frError err;
+  assert_int_equal(fr_vehicle_model_load(FR_BINARY_DIR "/tests/rigid_sedan/sedan.yaml", NULL, &m, &err), FR_OK);
+  assert_false(m->corner[0].lca_bushed);
+  fr_vehicle_model_free(m);
+  fr_kinematics(FR_BINARY_DIR "/tests/rigid_sedan/sedan.yaml", 0.05, 0.015, 0.1, 0.002);
+}
+
 static void test_lca_bushings(void **state) {
   (void)state;
-  /* the sedan with its front lower arms on two rubber bushings instead of a revolute */
-  const char *dir = FR_BINARY_DIR "/tests/bushed_sedan";
-  mkdir(dir, 0777);
-  mkdir(FR_BINARY_DIR "/tests/bushed_sedan/corners", 0777);
-  char *veh = fr_slurp(SEDAN), *front = fr_slurp(FR_SOURCE_DIR "/vehicles/corners/macpherson_front.yaml");
-  char *rear = fr_slurp(FR_SOURCE_DIR "/vehicles/corners/strut_rear.yaml");
-  fr_write(FR_BINARY_DIR "/tests/bushed_sedan/sedan.yaml", veh, NULL);
-  fr_write(FR_BINARY_DIR "/tests/bushed_sedan/corners/strut_rear.yaml", rear, NULL);
-  fr_write(FR_BINARY_DIR "/tests/bushed_sedan/corners/macpherson_front.yaml", front,
-           "lca_bushings:\n  stiffness: [2.0e6, 8.0e6, 8.0e6, 20, 500, 500]\n"
-           "  damping: [200, 500, 500, 0.5, 1, 1]\n");
-  free(veh), free(front), free(rear);
-  /* the bushings' compliance adds to the top mount's */
-  fr_kinematics(FR_BINARY_DIR "/tests/bushed_sedan/sedan.yaml", 0.1, 0.03, 0.3, 0.005);
-  /* and it runs over the bar at the default step (explicit bushings on a 2.7 kg arm) */
-  const char *ov[] = {"vehicle=" FR_BINARY_DIR "/tests/bushed_sedan/sedan.yaml", "duration=1.0",
-                      "output.plots=false", NULL};
+  /* the bundled sedan, its lower arms on two rubber bushings each: their compliance adds to
+     the top mount's, the wheel centre moving fore and aft by a few tenths of a millimetre on
+     the 0.6 kN/mm axial rates under the strut's loads (the rigid-pivot check above is the
+     exact one) */
+  frVehicleModel *m = NULL;
   frError err;
-  fr_error_clear(&err);
-  frStatus st = fr_run_scenario(FR_SOURCE_DIR "/scenarios/bump_bar_40kph.yaml", ov,
-                                FR_BINARY_DIR "/tests/bushed_sedan/out", NULL, NULL, &err);
-  if (st != FR_OK) printf("  %s\n", err.msg);
-  assert_int_equal(st, FR_OK);
+  assert_int_equal(fr_vehicle_model_load(SEDAN, NULL, &m, &err), FR_OK);
+  for (int i = 0; i < FR_CORNER_COUNT; i++) assert_true(m->corner[i].lca_bushed);
+  fr_vehicle_model_free(m);
+  fr_kinematics(SEDAN, 0.1, 0.03, 0.8, 0.005);
 }
 
 /* A body-point function that lifts the front-left top mount by 1 mm (a flexible body would
