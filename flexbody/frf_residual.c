@@ -1,7 +1,9 @@
 /* Residual flexibility (static correction) of a truncated free-free modal model:
  * R_ab = G_ab - sum_retained phi_ar phi_br / w_r^2, with the elastic (inertia-relief)
- * flexibility G = (K + M Phi_R Phi_R^T M)^-1 - Phi_R Phi_R^T (Phi_R the mass-normalised rigid
- * modes: the shifted matrix has the elastic eigenvalues w^2 and 1 for the rigid modes). */
+ * flexibility G = (K + a M Phi_R Phi_R^T M)^-1 - Phi_R Phi_R^T / a (Phi_R the mass-normalised
+ * rigid modes: the shifted matrix has the elastic eigenvalues w^2 and a for the rigid modes;
+ * a = the first elastic w^2 keeps the rigid part of the solution the size of the elastic one,
+ * where a = 1 buried G under R R^T / a in the solve's rounding: 37 % of a beam's residual). */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -72,7 +74,15 @@ fbStatus fb_frf_residual(const fbFeModel *fe, const fbModal *m, fbFrfPoint in,
   if (st == FB_OK && ia < 0)
     st = fb_error_set(err, FB_ERR_INPUT, "FRF input node %d has no mode shape", in.node);
   if (st == FB_OK) st = fb_rigid_modes(fe, R, err);
-  if (st == FB_OK) { /* K~ = K + (M R)(M R)^T, factorised */
+  double a = 0; /* the rigid modes' shift: the first elastic w^2, else tr K / tr M */
+  if (m->nmode > 0) a = pow(6.28318530717958647692 * m->freq_hz[m->nrigid], 2);
+  if (!(a > 0)) {
+    double tk = 0, tm = 0;
+    for (size_t i = 0; i < n; i++)
+      tk += fe->K[i * n + i], tm += fe->M[i * n + i];
+    a = tm > 0 ? tk / tm : 1.0;
+  }
+  if (st == FB_OK) { /* K~ = K + a (M R)(M R)^T, factorised */
     for (size_t i = 0; i < n; i++)
       for (int p = 0; p < 6; p++) {
         double s = 0;
@@ -84,7 +94,7 @@ fbStatus fb_frf_residual(const fbFeModel *fe, const fbModal *m, fbFrfPoint in,
       for (size_t j = 0; j < n; j++) {
         double s = fe->K[i * n + j];
         for (int p = 0; p < 6; p++)
-          s += MR[6 * i + (size_t)p] * MR[6 * j + (size_t)p];
+          s += a * MR[6 * i + (size_t)p] * MR[6 * j + (size_t)p];
         Kt[i * n + j] = s;
       }
     if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)n, Kt, (lapack_int)n) != 0)
@@ -116,7 +126,7 @@ fbStatus fb_frf_residual(const fbFeModel *fe, const fbModal *m, fbFrfPoint in,
       double rb = 0;
       for (size_t i = 0; i < n; i++)
         rb += R[6 * i + (size_t)p] * v[i];
-      g -= ra[p] * rb;
+      g -= ra[p] * rb / a;
     }
     for (size_t r = m->nrigid; r < m->nrigid + m->nmode; r++) {
       double w = 6.28318530717958647692 * m->freq_hz[r];

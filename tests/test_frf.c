@@ -178,6 +178,19 @@ static void test_modal_vs_direct(void **state) {
     trms[o] = band_rms(re, im, dr, di, nchk, o);
   double res[2];
   assert_int_equal(fb_frf_residual(fe, m, in, out, 2, res, &err), FB_OK);
+  /* against the dropped modes of the full eigensolution: sum phi_a phi_b / w^2 */
+  double wtop = m->freq_hz[m->nrigid + m->nmode - 1] * (1 + 1e-9);
+  for (int o = 0; o < 2; o++) {
+    long ia = fb_modal_node_index(all, in.node), ib = fb_modal_node_index(all, out[o].node);
+    double sd = 0;
+    for (size_t j = all->nrigid; j < all->nrigid + all->nmode; j++)
+      if (all->freq_hz[j] > wtop)
+        sd += fb_modal_phi(all, j, (size_t)ia, in.dof) * fb_modal_phi(all, j, (size_t)ib, out[o].dof) /
+              pow(2 * 3.14159265358979323846 * all->freq_hz[j], 2);
+    print_message("residual flexibility %s: %.6e m/N, dropped modes of the full set %.6e (%.1e)\n",
+                  o ? "TPI" : "IPI", res[o], sd, res[o] / sd - 1);
+    assert_true(fabs(res[o] / sd - 1) < 1e-6);
+  }
   for (int k = 0; k < NF; k++)
     for (int o = 0; o < 2; o++)
       re[2 * k + o] -= pow(2 * 3.14159265358979323846 * f[k], 2) * res[o];
