@@ -68,13 +68,13 @@ typedef struct frRunCtx {
   frRunTimings *tm;  /* or NULL */
   double t_run_in0;  /* wall clock when the run-in starts [s] */
   double dv_prev, dv_high; /* body minus driven-wheel speed: last value, high-passed [m/s] */
-  int hp_started;
 } frRunCtx;
 
 /* Corner of the high-pass that moves the speed controller's proportional part from the
- * body onto the driven wheels [Hz]: well above the speed loop, well below the wheels'
- * fore-aft mode on the lower-arm bushings (20-30 Hz). */
-#define FR_DRIVE_SPLIT_HZ 2.0
+ * body onto the driven wheels [Hz]: far below the wheels' fore-aft mode on the lower-arm
+ * bushings (20-30 Hz); with the stiff walking-pace gains (kp 20000) the body's speed rings
+ * at 4 Hz after the bar with a 2 Hz corner and diverges with 5 Hz, and settles at 1 Hz. */
+#define FR_DRIVE_SPLIT_HZ 1.0
 
 static double fr_now(void) {
   struct timespec ts;
@@ -109,6 +109,25 @@ static double fr_run_wheel_speed(const frRunCtx *c, int nd) {
   return s / nd;
 }
 
+/* The high-pass starts as if the body-to-wheel speed difference had long been the steady one
+ * of the feed-forward torque (each driven wheel's share less its own rolling resistance,
+ * F_x = T / r_l - f_rr F_z, rolls it at V (1 + F_x / C_kappa)), so the drive slip building up
+ * at the start of the run-in passes as a short pulse only. */
+static void fr_run_split_init(frRunCtx *c, double t_ff) {
+  int nd = 0;
+  double k = 0.0;
+  for (int i = 0; i < FR_CORNER_COUNT; i++) nd += c->model->corner[i].driven;
+  for (int i = 0; i < FR_CORNER_COUNT && nd > 0; i++) {
+    if (!c->model->corner[i].driven) continue;
+    const frTireParams *tp = &c->model->corner[i].tire;
+    double p[3], fz = c->veh->c[i].out.tire_fz;
+    fr_wheel_centre(c->veh, i, p, NULL);
+    double rl = p[2] - c->veh->c[i].out.road_height;
+    k += (t_ff / nd / rl - tp->f_rr * fz) / tp->c_kappa / nd;
+  }
+  c->dv_prev = -c->s.speed * k, c->dv_high = 0.0;
+}
+
 static frStatus fr_run_step(frRunCtx *c, double t, double *acc, frError *err) {
   double t0 = acc ? fr_now() : 0.0, t1 = 0.0, t2 = 0.0;
   int nd = 0;
@@ -125,7 +144,6 @@ static frStatus fr_run_step(frRunCtx *c, double t, double *acc, frError *err) {
   double T = fr_driver_update(&c->drv, v_body, c->s.dt);
   if (nd > 0) {
     double dv = v_body - fr_run_wheel_speed(c, nd);
-    if (!c->hp_started) c->dv_prev = dv, c->dv_high = 0.0, c->hp_started = 1;
     double a = 1.0 / (1.0 + 6.283185307179586 * FR_DRIVE_SPLIT_HZ * c->s.dt);
     c->dv_high = a * (c->dv_high + dv - c->dv_prev);
     c->dv_prev = dv;
@@ -220,6 +238,7 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
     double ff = c.model->corner[0].tire.f_rr * fr_vehicle_model_mass(c.model) * FR_G *
                 c.model->corner[0].tire.r0;
     fr_driver_init(&c.drv, c.s.speed, c.s.kp, c.s.ki, ff);
+    fr_run_split_init(&c, ff);
     frError run_err;
     fr_error_clear(&run_err);
     frStatus rs = fr_run_loop(&c, progress, user, &run_err);
