@@ -40,12 +40,12 @@ strut: {min_length: 0.36, max_length: 0.60}             # seat distance range, m
 top_mount:                       # bushing frame z along the strut; x y z N/m, rx ry rz N m/rad
   stiffness: [3.0e6, 3.0e6, 1.0e6, 500, 500, 50]
   damping: [500, 500, 300, 1.0, 1.0, 1.0]              # N s/m, N m s/rad
-# Lower-arm bushings (assumed, typical of a mid-size sedan's rubber arm bushings): radial
-# 4 kN/mm, axial 0.6 kN/mm (with the top mount about 1 mm/kN of fore-aft wheel-centre
-# compliance), torsion 0.7 N m/deg (a few per cent on the wheel rate), conical 7 N m/deg;
-# damping for a loss factor of about 0.1 axially and 0.04 radially at the 20-30 Hz fore-aft
-# wheel mode (the radial value bounded by the explicit bushing on the 2.7 kg arm at the
-# default step).
+# Lower-arm bushings: no measured set is public for this car; assumed within the usual range
+# of solid rubber arm bushings of mid-size sedans (radial 2-8 kN/mm, axial a fifth to a
+# tenth of that): radial 4 kN/mm, axial 0.6 kN/mm (the fore-aft wheel mode on them near
+# 22 Hz), torsion 0.7 N m/deg (under 2 % on the wheel rate), conical 7 N m/deg; damping for a
+# loss factor of about 0.1 axially and 0.04 radially at that mode (the radial value bounded
+# by the explicit bushing on the 2.7 kg arm at the default step).
 lca_bushings:                    # both arm pivots; bushing frame x along the pivot axis
   stiffness: [0.6e6, 4.0e6, 4.0e6, 40, 400, 400]   # N/m axial, radial, radial; N m/rad torsion, conical, conical
   damping: [400, 1000, 1000, 0.5, 1.0, 1.0]        # N s/m; N m s/rad

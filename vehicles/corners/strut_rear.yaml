@@ -36,9 +36,10 @@ strut: {min_length: 0.36, max_length: 0.60}
 top_mount:
   stiffness: [3.0e6, 3.0e6, 1.0e6, 500, 500, 50]
   damping: [500, 500, 300, 1.0, 1.0, 1.0]
-# Lower-arm bushings (assumed, typical rubber arm bushings of a mid-size sedan): radial
-# 3 kN/mm, axial 0.6 kN/mm (fore-aft compliance), torsion 0.7 N m/deg, conical 7 N m/deg;
-# damping for a loss factor of about 0.1 axially and 0.04 radially at the fore-aft wheel mode.
+# Lower-arm bushings: assumed as the front's (no measured set; the usual range of solid
+# rubber arm bushings of mid-size sedans), radial 3 kN/mm, axial 0.6 kN/mm (the fore-aft
+# wheel mode on them near 22 Hz), torsion 0.7 N m/deg, conical 7 N m/deg; damping for a loss
+# factor of about 0.1 axially and 0.04 radially at that mode.
 lca_bushings:                    # both arm pivots; bushing frame x along the pivot axis
   stiffness: [0.6e6, 3.0e6, 3.0e6, 40, 400, 400]   # N/m axial, radial, radial; N m/rad torsion, conical, conical
   damping: [400, 800, 800, 0.5, 1.0, 1.0]        # N s/m; N m s/rad
