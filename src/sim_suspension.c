@@ -6,39 +6,39 @@
 
 #include "vehicle_internal.h"
 
-/* Relative rotation vector of body b w.r.t. the chassis, chassis frame (small angles). */
-static void fr_rel_rotation(dBodyID chassis, dBodyID b, double th[3]) {
-  const dReal *Rc = dBodyGetRotation(chassis), *Rb = dBodyGetRotation(b);
-  double R[3][3]; /* Rc^T Rb; ODE matrices are 3x4 row-major */
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++)
-      R[i][j] = Rc[0 * 4 + i] * Rb[0 * 4 + j] + Rc[1 * 4 + i] * Rb[1 * 4 + j] +
-                Rc[2 * 4 + i] * Rb[2 * 4 + j];
-  th[0] = 0.5 * (R[2][1] - R[1][2]);
-  th[1] = 0.5 * (R[0][2] - R[2][0]);
-  th[2] = 0.5 * (R[1][0] - R[0][1]);
+/* ODE 3x4 row-major rotation R times r, and its transpose times r. */
+static inline void fr_rot(const dReal *R, const double r[3], double o[3]) {
+  for (int k = 0; k < 3; k++) o[k] = R[4 * k] * r[0] + R[4 * k + 1] * r[1] + R[4 * k + 2] * r[2];
 }
-
-static void fr_to_chassis(dBodyID c, const double w[3], double out[3]) {
-  dVector3 r;
-  dBodyVectorFromWorld(c, w[0], w[1], w[2], r);
-  for (int k = 0; k < 3; k++) out[k] = r[k];
+static inline void fr_rot_t(const dReal *R, const double r[3], double o[3]) {
+  for (int k = 0; k < 3; k++) o[k] = R[k] * r[0] + R[4 + k] * r[1] + R[8 + k] * r[2];
 }
 
 /* A bushing between the chassis point (pb, vb, world) and point r of body b: relative
- * displacement and rotation in the bushing frame R (rows, chassis frame), load applied to
- * both bodies; F, T get the load on the chassis (world). */
+ * displacement and small rotation (the skew part of Rc^T Rb) in the bushing frame R (rows,
+ * chassis frame), load applied to both bodies; F, T get the load on the chassis (world). */
 static void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], dBodyID b,
                              const double r[3], const double R[3][3], const frBushingModel *bm,
                              double F_out[3], double T_out[3]) {
-  double pr[3], vr[3], dw[3], vw[3], dwr[3], dl[6], wl[6], db[6], wb[6], f[6], fc[6];
-  fr_body_point_world(b, r, pr, vr);
+  const dReal *Rb = dBodyGetRotation(b), *Rc = dBodyGetRotation(v->chassis);
+  const dReal *xb = dBodyGetPosition(b), *lb = dBodyGetLinearVel(b);
   const dReal *wr = dBodyGetAngularVel(b), *wc = dBodyGetAngularVel(v->chassis);
+  double rw[3], pr[3], vr[3], dw[3], vw[3], dwr[3], dl[6], wl[6], db[6], wb[6], f[6], fc[6];
+  fr_rot(Rb, r, rw); /* the point on b: x + R r, velocity v + w x (R r) */
+  pr[0] = xb[0] + rw[0], pr[1] = xb[1] + rw[1], pr[2] = xb[2] + rw[2];
+  vr[0] = lb[0] + wr[1] * rw[2] - wr[2] * rw[1];
+  vr[1] = lb[1] + wr[2] * rw[0] - wr[0] * rw[2];
+  vr[2] = lb[2] + wr[0] * rw[1] - wr[1] * rw[0];
   for (int k = 0; k < 3; k++) dw[k] = pr[k] - pb[k], vw[k] = vr[k] - vb[k], dwr[k] = wr[k] - wc[k];
-  fr_to_chassis(v->chassis, dw, dl);
-  fr_to_chassis(v->chassis, vw, wl);
-  fr_rel_rotation(v->chassis, b, dl + 3);
-  fr_to_chassis(v->chassis, dwr, wl + 3);
+  fr_rot_t(Rc, dw, dl);
+  fr_rot_t(Rc, vw, wl);
+  fr_rot_t(Rc, dwr, wl + 3);
+  /* (Rc^T Rb)_ij = sum_k Rc_ki Rb_kj: the three skew pairs only */
+#define FR_RCRB(i, j) (Rc[i] * Rb[j] + Rc[4 + (i)] * Rb[4 + (j)] + Rc[8 + (i)] * Rb[8 + (j)])
+  dl[3] = 0.5 * (FR_RCRB(2, 1) - FR_RCRB(1, 2));
+  dl[4] = 0.5 * (FR_RCRB(0, 2) - FR_RCRB(2, 0));
+  dl[5] = 0.5 * (FR_RCRB(1, 0) - FR_RCRB(0, 1));
+#undef FR_RCRB
   for (int q = 0; q < 6; q++) {
     const double *row = R[q % 3];
     int o = q < 3 ? 0 : 3;
@@ -50,9 +50,9 @@ static void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3
     int o = q < 3 ? 0 : 3, a = q % 3;
     fc[q] = R[0][a] * f[o] + R[1][a] * f[o + 1] + R[2][a] * f[o + 2];
   }
-  dVector3 F, T;
-  dBodyVectorToWorld(v->chassis, fc[0], fc[1], fc[2], F);
-  dBodyVectorToWorld(v->chassis, fc[3], fc[4], fc[5], T);
+  double F[3], T[3];
+  fr_rot(Rc, fc, F);
+  fr_rot(Rc, fc + 3, T);
   dBodyAddForceAtPos(b, F[0], F[1], F[2], pr[0], pr[1], pr[2]);
   dBodyAddTorque(b, T[0], T[1], T[2]);
   dBodyAddForceAtPos(v->chassis, -F[0], -F[1], -F[2], pb[0], pb[1], pb[2]);
@@ -115,13 +115,14 @@ void fr_vehicle_arb_forces(frVehicle *v) {
     double dz[2], vz[2], p[2][3], up[3];
     for (int s = 0; s < 2; s++) {
       frCornerData *d = &v->c[2 * a + s];
-      double pv[3], pc[3], vc[3], rel[3], rl[3];
+      double pv[3], pc[3], vc[3], rel[3], rl[3], cl[3];
       fr_body_point_world(d->lca, d->r_arb_lca, p[s], pv);
       fr_body_point_world(v->chassis, v->r_arb_chassis[2 * a + s], pc, vc);
       for (int k = 0; k < 3; k++) rel[k] = p[s][k] - pc[k], rl[k] = pv[k] - vc[k];
-      fr_to_chassis(v->chassis, rel, rel);
-      fr_to_chassis(v->chassis, rl, rl);
-      dz[s] = rel[2], vz[s] = rl[2];
+      fr_rot_t(dBodyGetRotation(v->chassis), rel, cl);
+      dz[s] = cl[2];
+      fr_rot_t(dBodyGetRotation(v->chassis), rl, cl);
+      vz[s] = cl[2];
     }
     double f = fr_arb_force(&v->model->arb[a], dz[0], dz[1], vz[0], vz[1]);
     const dReal *R = dBodyGetRotation(v->chassis);

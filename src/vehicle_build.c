@@ -136,12 +136,15 @@ static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
 }
 
 void fr_body_point_world(dBodyID b, const double r[3], double p[3], double vel[3]) {
-  dVector3 q;
-  dBodyGetRelPointPos(b, r[0], r[1], r[2], q);
-  for (int k = 0; k < 3; k++) p[k] = q[k];
+  const dReal *R = dBodyGetRotation(b), *x = dBodyGetPosition(b); /* R: 3x4 row-major */
+  double q[3]; /* R r, then x + R r and v + w x (R r) */
+  for (int k = 0; k < 3; k++) q[k] = R[4 * k] * r[0] + R[4 * k + 1] * r[1] + R[4 * k + 2] * r[2];
+  for (int k = 0; k < 3; k++) p[k] = x[k] + q[k];
   if (vel) {
-    dBodyGetRelPointVel(b, r[0], r[1], r[2], q);
-    for (int k = 0; k < 3; k++) vel[k] = q[k];
+    const dReal *v = dBodyGetLinearVel(b), *w = dBodyGetAngularVel(b);
+    vel[0] = v[0] + w[1] * q[2] - w[2] * q[1];
+    vel[1] = v[1] + w[2] * q[0] - w[0] * q[2];
+    vel[2] = v[2] + w[0] * q[1] - w[1] * q[0];
   }
 }
 

@@ -112,9 +112,9 @@ static void test_divergence(void **state) {
   assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT "div --set solver.dt=0.01 --set output.rate=100", out, sizeof out), 1);
   assert_non_null(strstr(out, "diverged at t ="));
   assert_non_null(strstr(out, "strut rod")); /* the lightest body on the stiffest element */
-  /* a step above the default still runs: the explicit lower-arm bushings on arms of about
-     3 kg bound it near 0.4 ms (the arm's translation on two 3-4 kN/mm radial rates) */
-  assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT "wide --set solver.dt=0.0004 --set output.rate=500 --set duration=1.0 --set output.plots=false", out, sizeof out), 0);
+  /* a step a third above the default still runs (3 s); the explicit elements bound it below
+     0.4 ms, where a rear wheel's spin diverges within the run */
+  assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT "wide --set solver.dt=0.000333333333333333 --set output.rate=500 --set output.plots=false", out, sizeof out), 0);
 }
 
 int main(void) {
