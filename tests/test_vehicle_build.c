@@ -417,10 +417,9 @@ static void fr_rate(const frCornerModel *c, double N, frRate *r) {
   assert_true(comp < c->bump.clearance && -comp < c->rebound.clearance);
 }
 
-/* Unsprung mass of a corner moving with its wheel centre: knuckle and wheel along the path
- * (x, y slopes), the arm by its centre's share of the ball joint's radius, the free-rolling
- * wheel's spin inertia with the recession. */
-static double fr_unsprung(const frCornerModel *c, const frRate *r) {
+/* (r_cg / r_ball)^2: the squared distances of the arm's centre of mass and of its ball joint
+ * from the arm's pivot axis. */
+static double fr_lca_radius_ratio2(const frCornerModel *c) {
   const double(*hp)[3] = (const double(*)[3])c->hp;
   double ax[3], w[3], L = fr_len(hp[FR_HP_LCA_FRONT], hp[FR_HP_LCA_REAR]), al = 0, r2 = 0, alb = 0,
                       rb2 = 0;
@@ -430,24 +429,21 @@ static double fr_unsprung(const frCornerModel *c, const frRate *r) {
     w[k] = c->lca.cg[k] - hp[FR_HP_LCA_REAR][k], al += ax[k] * w[k], r2 += w[k] * w[k];
   for (int k = 0; k < 3; k++)
     w[k] = hp[FR_HP_LCA_BALL][k] - hp[FR_HP_LCA_REAR][k], alb += ax[k] * w[k], rb2 += w[k] * w[k];
+  return (r2 - al * al) / (rb2 - alb * alb);
+}
+
+/* Unsprung mass of a corner moving with its wheel centre: knuckle and wheel along the path
+ * (x, y slopes), the arm by its centre's share of the ball joint's radius, the free-rolling
+ * wheel's spin inertia with the recession. */
+static double fr_unsprung(const frCornerModel *c, const frRate *r) {
   double s2 = r->slope[0] * r->slope[0] + r->slope[1] * r->slope[1];
-  return (c->knuckle.mass + c->wheel.mass) * (1 + s2) +
-         c->lca.mass * (r2 - al * al) / (rb2 - alb * alb) +
+  return (c->knuckle.mass + c->wheel.mass) * (1 + s2) + c->lca.mass * fr_lca_radius_ratio2(c) +
          c->wheel.inertia[1] / (r->r_load * r->r_load) * r->slope[0] * r->slope[0];
 }
 
 /* The arm's share of the sprung mass: (1 - r_cg/r_ball)^2 of its mass. */
 static double fr_lca_sprung(const frCornerModel *c) {
-  const double(*hp)[3] = (const double(*)[3])c->hp;
-  double ax[3], w[3], L = fr_len(hp[FR_HP_LCA_FRONT], hp[FR_HP_LCA_REAR]), al = 0, r2 = 0, alb = 0,
-                      rb2 = 0;
-  for (int k = 0; k < 3; k++)
-    ax[k] = (hp[FR_HP_LCA_FRONT][k] - hp[FR_HP_LCA_REAR][k]) / L;
-  for (int k = 0; k < 3; k++)
-    w[k] = c->lca.cg[k] - hp[FR_HP_LCA_REAR][k], al += ax[k] * w[k], r2 += w[k] * w[k];
-  for (int k = 0; k < 3; k++)
-    w[k] = hp[FR_HP_LCA_BALL][k] - hp[FR_HP_LCA_REAR][k], alb += ax[k] * w[k], rb2 += w[k] * w[k];
-  double q = 1 - sqrt((r2 - al * al) / (rb2 - alb * alb));
+  double q = 1 - sqrt(fr_lca_radius_ratio2(c));
   return c->lca.mass * q * q;
 }
 
