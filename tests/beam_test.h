@@ -1,4 +1,4 @@
-/* The paper's 1-D model (../shared/reference/paper-beam.md) as a fixture for the beam tests:
+/* The 1-D model of Kim et al. (its Table 1 parameters) as a fixture for the beam tests:
  * L = 4 m, EI = 3.5764e6 N m^2, m = 306.6 kg/m, front suspension at x = 0 and rear at
  * x = L (k_s, c_s, m_u, k_T, c_T), output points at 2.2 m and 2.85 m; no stepped region. */
 #ifndef FR_TESTS_BEAM_TEST_H

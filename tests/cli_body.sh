@@ -36,7 +36,7 @@ head -600 "$src/vehicles/sedan_body.bdf" > "$tmp/cut.bdf"
 [ $rc -eq 2 ] && grep -q "no \$GROUP named 'NOPE'" "$tmp/err2.txt" || fail "unknown group: $rc $(cat "$tmp/err2.txt")"
 
 # MSC Nastran's reference deck through the command: its ten frequencies (Hz, 7 digits)
-ref=$src/../shared/reference/nastran-beam-modes/beam_modes.dat
+ref=$src/tests/nastran_beam_modes/beam_modes.dat
 "$fr" modes "$ref" --constrained --quiet --out "$tmp/nb" || fail "reference deck run"
 worst=$(awk -F, 'BEGIN { split("456.6603 456.6603 2674.587 2674.587 3554.923 4507.487 6626.104 6626.104 11111.58 11111.58", f, " ") }
   NR > 1 { d = $2 / f[NR - 1] - 1; d = d < 0 ? -d : d; if (d > w) w = d; n++ }

@@ -1,4 +1,4 @@
-/* Tests of flexbody/modes_solve.c: the real NASTRAN deck in the shared reference gives MSC
+/* Tests of flexbody/modes_solve.c: the real NASTRAN deck in tests/nastran_beam_modes gives MSC
  * Nastran's ten eigenvalues and grid point weight generator numbers; a free-free beam gives
  * exactly six rigid modes and the analytic elastic ones; orthogonality; errors. */
 #include <setjmp.h>
@@ -18,7 +18,7 @@
 #include "modes_internal.h"
 
 #define FB_PI 3.14159265358979323846
-#define REF_DECK FR_SOURCE_DIR "/../shared/reference/nastran-beam-modes/beam_modes.dat"
+#define REF_DECK FR_SOURCE_DIR "/tests/nastran_beam_modes/beam_modes.dat"
 
 static void rel_close(double got, double want, double tol, const char *what) {
   double r = fabs(got - want) / fabs(want);
@@ -35,11 +35,6 @@ static void test_reference_deck(void **state) {
   fbBdfDeck *d;
   fbError err;
   const char *path = REF_DECK;
-  FILE *probe = fopen(path, "r");
-  if (!probe)
-    path = "/work/shared/reference/nastran-beam-modes/beam_modes.dat";
-  else
-    fclose(probe);
   assert_int_equal(fb_bdf_read(path, &d, &err), FB_OK);
   fbFeModel *fe;
   assert_int_equal(fb_fe_build(d, NULL, &fe, &err), FB_OK);
