@@ -3,7 +3,11 @@
  * flexibility G = (K + a M Phi_R Phi_R^T M)^-1 - Phi_R Phi_R^T / a (Phi_R the mass-normalised
  * rigid modes: the shifted matrix has the elastic eigenvalues w^2 and a for the rigid modes;
  * a = the first elastic w^2 keeps the rigid part of the solution the size of the elastic one,
- * where a = 1 buried G under R R^T / a in the solve's rounding: 37 % of a beam's residual). */
+ * where a = 1 buried G under R R^T / a in the solve's rounding: 37 % of a beam's residual).
+ * The residual vector psi = G f - sum_kept phi_r phi_r^T f / w_r^2 of the input f is
+ * M-orthogonal to every kept mode; its stiffness is f^T psi = R_aa and its mass, by the
+ * modes' M-orthonormality, psi^T M psi = (G f)^T M (G f) - sum_kept (phi_r^T f)^2 / w_r^4. As
+ * one more mode it adds R_ab w_psi^2 / (w_psi^2 - w^2 + 2 i zeta w w_psi) to the receptance. */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -64,7 +68,8 @@ static size_t fb_term_vec(const fbFeModel *fe, fbFrfPoint p, double *v, fbError 
 }
 
 fbStatus fb_frf_residual(const fbFeModel *fe, const fbModal *m, fbFrfPoint in,
-                         const fbFrfPoint *out, size_t nout, double *res, fbError *err) {
+                         const fbFrfPoint *out, size_t nout, double *res, double *w_res,
+                         fbError *err) {
   size_t n = fe->n;
   double *Kt = malloc(n * n * sizeof *Kt), *R = malloc(6 * n * sizeof *R);
   double *x = malloc(n * sizeof *x), *v = malloc(n * sizeof *v), *MR = malloc(6 * n * sizeof *MR);
@@ -111,6 +116,36 @@ fbStatus fb_frf_residual(const fbFeModel *fe, const fbModal *m, fbFrfPoint in,
     if (LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'L', (lapack_int)n, 1, Kt, (lapack_int)n, x, 1) != 0)
       st = fb_error_set(err, FB_ERR_NUMERIC, "residual flexibility: solve failed");
   }
+  if (st == FB_OK && w_res) { /* the residual vector's stiffness f^T psi and mass psi^T M psi */
+    double *gf = malloc(n * sizeof *gf), fgf = 0, gmg = 0, wtop = 0;
+    if (!gf) st = fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+    else if (!fb_term_vec(fe, in, v, err)) st = err->status;
+    for (size_t i = 0; st == FB_OK && i < n; i++) { /* G f = x - R R^T f / a */
+      double g = x[i];
+      for (int p = 0; p < 6; p++)
+        g -= R[6 * i + (size_t)p] * ra[p] / a;
+      gf[i] = g;
+      fgf += v[i] * g;
+    }
+    for (size_t i = 0; st == FB_OK && i < n; i++) {
+      double s = 0;
+      for (size_t j = 0; j < n; j++)
+        s += fe->M[i * n + j] * gf[j];
+      gmg += gf[i] * s;
+    }
+    free(gf);
+    for (size_t r = m->nrigid; st == FB_OK && r < m->nrigid + m->nmode; r++) {
+      double w2 = pow(6.28318530717958647692 * m->freq_hz[r], 2);
+      double pa = fb_modal_phi(m, r, (size_t)ia, in.dof);
+      fgf -= pa * pa / w2;
+      gmg -= pa * pa / (w2 * w2);
+      wtop = fmax(wtop, sqrt(w2));
+    }
+    /* a weighted mean of the dropped modes' w^2, so above the retained ones; where rounding
+       says otherwise (nothing the input excites was dropped): the static correction */
+    double w = fgf > 0 && gmg > 0 ? sqrt(fgf / gmg) : 0.0;
+    *w_res = w > wtop ? w : INFINITY;
+  }
   for (size_t o = 0; st == FB_OK && o < nout; o++) {
     long ib = fb_modal_node_index(m, out[o].node);
     if (ib < 0 || !fb_term_vec(fe, out[o], v, err)) {
@@ -137,4 +172,15 @@ fbStatus fb_frf_residual(const fbFeModel *fe, const fbModal *m, fbFrfPoint in,
   }
   free(Kt), free(R), free(x), free(v), free(MR);
   return st;
+}
+
+void fb_frf_residual_term(double res, double w_res, double zeta, double w, double *re,
+                          double *im) {
+  if (isinf(w_res)) {
+    *re = -w * w * res, *im = 0.0;
+    return;
+  }
+  double p = w_res * w_res - w * w, q = 2.0 * zeta * w * w_res, d = p * p + q * q;
+  double k = -w * w * res * w_res * w_res;
+  *re = k * p / d, *im = -k * q / d;
 }

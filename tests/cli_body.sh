@@ -76,8 +76,11 @@ head -1 "$tmp/f/frf.csv" | grep -q '^freq_hz\[Hz\],in9001z_out9001z_mag\[(m/s^2)
 # modal against direct FE FRF on the sedan body: with 150 free modes (highest 502 Hz) and the
 # static correction of the dropped ones, within 2 % below 0.7 x the highest retained frequency
 # (the IPI at a strut mount converges slowly without the correction: the mount is a stiff point)
-"$fr" frf "$src/vehicles/sedan_body.bdf" --input 9001:z --output 9001:z,9101:z --modes 150 \
-  --residual --direct --range 1:200 --step 10 --out "$tmp/fd" > "$tmp/fd.txt" || fail "frf --direct run"
-awk '/^9001z -> 9/ { e = $6; sub("%", "", e); print $1 $2 $3, e; if (e + 0 >= 2.0 || e == "") bad = 1; n++ }
-     END { exit (n == 2 && !bad) ? 0 : 1 }' "$tmp/fd.txt" || fail "modal vs direct FRF error: $(cat "$tmp/fd.txt")"
+# (or the dropped modes as a residual vector)
+for corr in --residual --residual-vector; do
+  "$fr" frf "$src/vehicles/sedan_body.bdf" --input 9001:z --output 9001:z,9101:z --modes 150 \
+    $corr --direct --range 1:200 --step 10 --out "$tmp/fd" > "$tmp/fd.txt" || fail "frf $corr --direct run"
+  awk -v c="$corr" '/^9001z -> 9/ { e = $6; sub("%", "", e); print c, $1 $2 $3, e; if (e + 0 >= 2.0 || e == "") bad = 1; n++ }
+       END { exit (n == 2 && !bad) ? 0 : 1 }' "$tmp/fd.txt" || fail "modal vs direct FRF error: $(cat "$tmp/fd.txt")"
+done
 echo "cli_body: all checks passed"

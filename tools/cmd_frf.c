@@ -16,7 +16,7 @@
 static const char fr_frf_help[] =
     "BODY.bdf [--out DIR] (--input NODE:DIR --output NODE:DIR[,NODE:DIR...] | --preset ipi|tpi)\n"
     "         [--range F0:F1] [--step DF] [--modes N] [--method free|cb] [--direct]\n"
-    "         [--convergence] [--residual] [--scale GROUP=FACTOR]...\n\n"
+    "         [--convergence] [--residual | --residual-vector] [--scale GROUP=FACTOR]...\n\n"
     "Inertance (m/s^2)/N of the free-free body from its modal model (rigid-body mass line\n"
     "included), DIR one of x y z rx ry rz. --preset ipi: input point inertance at the strut\n"
     "mounts 9001-9004 (z); tpi: transfer from each mount (z) to the seat tracks 9101, 9102,\n"
@@ -25,7 +25,9 @@ static const char fr_frf_help[] =
     "default 40). --direct adds the direct FE solve (K - w^2 M + i w C), C = M Phi diag(2 zeta\n"
     "w) Phi' M over all modes, and its error. --convergence prints the input-point error of\n"
     "free modes and of Craig-Bampton against the direct solve for several N. --residual adds\n"
-    "the residual flexibility of the dropped free modes (static correction). Writes\n"
+    "the residual flexibility of the dropped free modes (static correction);\n"
+    "--residual-vector adds them as one more mode instead: their static response to the input\n"
+    "at its Rayleigh frequency, with the default damping there (NASTRAN's RESVEC). Writes\n"
     "DIR/frf.csv (freq_hz and per pair mag, phase_deg, re, im), DIR/frf.png, and with\n"
     "--convergence DIR/convergence.csv.\n";
 
@@ -109,11 +111,14 @@ static int fr_frf_args(int argc, char **argv, frFrfCli *r) {
     int used = fr_body_cli_option("frf", argc, argv, &i, &r->body);
     if (used < 0) return 2;
     if (used || !strcmp(o, "--quiet") || !strcmp(o, "-q")) continue;
-    if (!strcmp(o, "--direct") || !strcmp(o, "--convergence") || !strcmp(o, "--residual")) {
+    if (!strcmp(o, "--direct") || !strcmp(o, "--convergence") || !strcmp(o, "--residual") ||
+        !strcmp(o, "--residual-vector")) {
       if (!strcmp(o, "--direct"))
         r->direct = 1;
       else if (!strcmp(o, "--residual"))
         r->residual = 1;
+      else if (!strcmp(o, "--residual-vector"))
+        r->residual = 2;
       else
         r->convergence = 1;
       continue;
@@ -202,11 +207,17 @@ frStatus fr_frf_eval(const frFrfCli *r, const fbModal *m, const fbFrfDirect *d, 
   fbError fe_err;
   for (size_t p = 0; p < r->npair && st == FR_OK; p++) {
     fbStatus s = fb_frf_modal(m, r->in[p], &r->out[p], 1, r->f, r->nf, 1, 0, tr, ti, &fe_err);
-    double res = 0; /* residual flexibility of the dropped modes: -w^2 res */
+    /* the dropped modes: their residual vector, or their static correction -w^2 res */
+    double res = 0, w_res = INFINITY;
     if (s == FB_OK && m && r->residual && !strcmp(m->method, "free"))
-      s = fb_frf_residual(r->fe, m, r->in[p], &r->out[p], 1, &res, &fe_err);
-    for (size_t k = 0; s == FB_OK && k < r->nf; k++)
-      tr[k] -= pow(6.28318530717958647692 * r->f[k], 2) * res;
+      s = fb_frf_residual(r->fe, m, r->in[p], &r->out[p], 1, &res,
+                          r->residual == 2 ? &w_res : NULL, &fe_err);
+    double zeta = isinf(w_res) ? 0.0 : fb_modal_default_zeta(w_res / 6.28318530717958647692);
+    for (size_t k = 0; s == FB_OK && res != 0.0 && k < r->nf; k++) {
+      double a, b;
+      fb_frf_residual_term(res, w_res, zeta, 6.28318530717958647692 * r->f[k], &a, &b);
+      tr[k] += a, ti[k] += b;
+    }
     if (s != FB_OK) st = fr_error_from_fb(err, &fe_err);
     for (size_t k = 0; st == FR_OK && k < r->nf; k++) {
       re[k * r->npair + p] = tr[k];

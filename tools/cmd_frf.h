@@ -19,7 +19,7 @@ typedef struct frFrfCli {
   double f0, f1, df;           /* frequency range and step [Hz] */
   size_t nmodes;               /* --modes */
   int cb, direct, convergence; /* --method cb, --direct, --convergence */
-  int residual;                /* --residual: static correction of free modes */
+  int residual;                /* 1 --residual: static correction; 2 --residual-vector */
   const fbFeModel *fe;         /* the body's FE model (for --residual) */
   size_t nf;                   /* number of frequencies */
   double *f;                   /* frequencies [Hz] (nf) */

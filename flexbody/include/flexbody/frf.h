@@ -32,9 +32,18 @@ fbStatus fb_frf_modal(const fbModal *m, fbFrfPoint in, const fbFrfPoint *out, si
 
 /* Residual flexibility (static correction) of the truncated free-free modal model m of fe
  * from input to each output: res[o] = G_ab - sum over m's elastic modes phi_a phi_b / w_r^2,
- * G the elastic (inertia-relief) flexibility [m/N]. Add -w^2 res to the modal inertance. */
+ * G the elastic (inertia-relief) flexibility [m/N]. Add -w^2 res to the modal inertance
+ * (static correction). With w_res (may be NULL): the Rayleigh frequency [rad/s] of the
+ * residual vector psi (the dropped modes' static response to the input), w_res^2 =
+ * f^T psi / psi^T M psi, INFINITY where nothing the input excites was dropped. */
 fbStatus fb_frf_residual(const fbFeModel *fe, const fbModal *m, fbFrfPoint in,
-                         const fbFrfPoint *out, size_t nout, double *res, fbError *err);
+                         const fbFrfPoint *out, size_t nout, double *res, double *w_res,
+                         fbError *err);
+/* Inertance of the residual vector (res and w_res of fb_frf_residual, damping zeta) at w
+ * [rad/s]: -w^2 res w_res^2 / (w_res^2 - w^2 + 2 i zeta w w_res); -w^2 res where w_res is
+ * INFINITY (the static correction). */
+void fb_frf_residual_term(double res, double w_res, double zeta, double w, double *re,
+                          double *im);
 
 /* The modal-equivalent damping matrix of an FE model (n x n): all modes with mass, each with
  * the default damping for its frequency. */
