@@ -89,7 +89,7 @@ static void fr_gp_script(FILE *fp, const frPlot *p, const char *png_tmp) {
   fr_gp_str(fp, png_tmp);
   fputs("\nset datafile separator ','\nset grid\nset key top right noenhanced opaque box width 2\n", fp);
   if (p->logx) fputs("set logscale x\n", fp);
-  if (p->logy) fputs("set logscale y\n", fp);
+  if (p->logy) fputs("set logscale y\nset format y '%g'\n", fp);
   fputs("set xlabel ", fp);
   fr_gp_str(fp, p->xlabel);
   fputc('\n', fp);
