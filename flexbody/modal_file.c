@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "flexbody/modal.h"
+#include "modes_internal.h"
 
 #define FB_FBM_VERSION 1
 
@@ -105,22 +106,12 @@ static fbStatus fb_fbm_fail(const fbFbmReader *r, size_t col, const char *key, c
                       r->line, col, key, what, (int)(n > 60 ? 60 : n), t);
 }
 
-/* The next blank-separated token at or after *pos: its length (0 at the end of the line). */
-static size_t fb_fbm_token(const char *s, size_t *pos, size_t *start) {
-  while (s[*pos] == ' ' || s[*pos] == '\t')
-    ++*pos;
-  *start = *pos;
-  while (s[*pos] && !strchr(" \t\r\n", s[*pos]))
-    ++*pos;
-  return *pos - *start;
-}
-
 /* n numbers from *pos, then the end of the line: 0, or the column of the first bad field (its
  * index in *bad). NaN is allowed only where nan_ok. */
 static size_t fb_fbm_numbers(const char *s, size_t pos, int n, double *v, int nan_ok, int *bad) {
   size_t at;
   for (int i = 0; i < n; i++) {
-    size_t len = fb_fbm_token(s, &pos, &at);
+    size_t len = fb_text_token(s, &pos, &at);
     char *e;
     errno = 0;
     v[i] = len ? strtod(s + at, &e) : 0.0;
@@ -130,7 +121,7 @@ static size_t fb_fbm_numbers(const char *s, size_t pos, int n, double *v, int na
     }
   }
   *bad = n;
-  return fb_fbm_token(s, &pos, &at) ? at + 1 : 0;
+  return fb_text_token(s, &pos, &at) ? at + 1 : 0;
 }
 
 /* "key v1 v2 ... vn" with n numbers. */
@@ -177,16 +168,16 @@ static fbStatus fb_fbm_header(fbFbmReader *r, fbModal *h, fbError *err) {
   char meth[16];
   size_t pos = 0, at, len;
   if (!fb_fbm_next(r) || strncmp(r->buf, "method ", 7) ||
-      (pos = 6, len = fb_fbm_token(r->buf, &pos, &at)) == 0 || len >= sizeof meth)
+      (pos = 6, len = fb_text_token(r->buf, &pos, &at)) == 0 || len >= sizeof meth)
     return fb_fbm_fail(r, 0, "method", "'method NAME'", err);
   snprintf(meth, sizeof meth, "%.*s", (int)len, r->buf + at);
-  if (fb_fbm_token(r->buf, &pos, &at))
+  if (fb_text_token(r->buf, &pos, &at))
     return fb_fbm_fail(r, at + 1, "method", "the end of the line", err);
   snprintf(h->method, sizeof h->method, "%s", meth);
   if (!fb_fbm_next(r) || strncmp(r->buf, "source_checksum ", 16))
     return fb_fbm_fail(r, 0, "source_checksum", "'source_checksum HEX'", err);
   pos = 15;
-  len = fb_fbm_token(r->buf, &pos, &at);
+  len = fb_text_token(r->buf, &pos, &at);
   char *e;
   errno = 0;
   h->checksum = len ? (uint64_t)strtoull(r->buf + at, &e, 16) : 0;
@@ -208,7 +199,7 @@ static fbStatus fb_fbm_record(fbFbmReader *r, const char *key, const char *what,
   if (col) return fb_fbm_fail(r, col, key, bad < n ? what : "the end of the line", err);
   size_t pos = 0, at = 0;
   for (int i = 0; i < n; i++) {
-    fb_fbm_token(r->buf, &pos, &at);
+    fb_text_token(r->buf, &pos, &at);
     if ((i < nwant && v[i] != want[i]) || (i >= nwant && nonneg && !(v[i] >= 0)))
       return fb_fbm_fail(r, at + 1, key, what, err);
   }

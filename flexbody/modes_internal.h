@@ -3,6 +3,7 @@
 #define FLEXBODY_MODES_INTERNAL_H
 
 #include <stdio.h>
+#include <string.h>
 
 #include "flexbody/modes.h"
 
@@ -26,5 +27,17 @@ fbStatus fb_eig_lowest_dense(const double *K, const double *M, size_t n, size_t 
 fbStatus fb_eig_lowest_krylov(const double *K, const double *M, size_t n, size_t nwant,
                               double shift, double *lambda, double *X, int *converged,
                               fbError *err);
+
+/* Text files of modes (modal file, punch): the next blank-separated token of line s at or
+ * after *pos: *start its first character, *pos moved past it; returns its length (0 at the
+ * end of the line). */
+static inline size_t fb_text_token(const char *s, size_t *pos, size_t *start) {
+  while (s[*pos] == ' ' || s[*pos] == '\t')
+    ++*pos;
+  *start = *pos;
+  while (s[*pos] && !strchr(" \t\r\n", s[*pos]))
+    ++*pos;
+  return *pos - *start;
+}
 
 #endif

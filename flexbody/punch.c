@@ -79,24 +79,13 @@ static fbStatus fb_pch_bad(const char *path, int line, size_t col, const char *k
                       col, key, what, (int)(n > 72 ? 72 : n), t);
 }
 
-/* The next blank-separated token of s at or after *pos: its start, *pos moved past it; the
- * length (0 at the end of the line). */
-static size_t fb_pch_token(const char *s, size_t *pos, size_t *start) {
-  while (s[*pos] == ' ' || s[*pos] == '\t')
-    ++*pos;
-  *start = *pos;
-  while (s[*pos] && !strchr(" \t\r\n", s[*pos]))
-    ++*pos;
-  return *pos - *start;
-}
-
 /* A grid line "ID G T1 T2 T3" (cont 0) or "-CONT- R1 R2 R3" (cont 1), each optionally
  * followed by the sequence number of columns 73-80; a located error otherwise. */
 static fbStatus fb_pch_values(const char *s, const char *path, int line, int cont, int *id,
                               double v[3], fbError *err) {
   static const char *names[2][3] = {{"T1", "T2", "T3"}, {"R1", "R2", "R3"}};
   char key[48], what[48];
-  size_t pos = 0, at, n = fb_pch_token(s, &pos, &at);
+  size_t pos = 0, at, n = fb_text_token(s, &pos, &at);
   if (cont) {
     snprintf(key, sizeof key, "grid %d", *id);
     if (n != 6 || strncmp(s + at, "-CONT-", 6))
@@ -109,12 +98,12 @@ static fbStatus fb_pch_values(const char *s, const char *path, int line, int con
       return fb_pch_bad(path, line, at + 1, "grid line", "a grid id ('ID G T1 T2 T3')", s, err);
     *id = (int)g;
     snprintf(key, sizeof key, "grid %d", *id);
-    n = fb_pch_token(s, &pos, &at);
+    n = fb_text_token(s, &pos, &at);
     if (n != 1 || s[at] != 'G')
       return fb_pch_bad(path, line, at + 1, key, "'G' (a grid point)", s, err);
   }
   for (int c = 0; c < 3; c++) {
-    n = fb_pch_token(s, &pos, &at);
+    n = fb_text_token(s, &pos, &at);
     char *e;
     errno = 0;
     v[c] = n ? strtod(s + at, &e) : 0.0;
@@ -123,9 +112,9 @@ static fbStatus fb_pch_values(const char *s, const char *path, int line, int con
       return fb_pch_bad(path, line, at + 1, key, what, s, err);
     }
   }
-  n = fb_pch_token(s, &pos, &at);
+  n = fb_text_token(s, &pos, &at);
   size_t digits = strspn(s + at, "0123456789");
-  if (n && (digits != n || fb_pch_token(s, &pos, &at) != 0))
+  if (n && (digits != n || fb_text_token(s, &pos, &at) != 0))
     return fb_pch_bad(path, line, at + 1, key, "the end of the line or a sequence number", s, err);
   return FB_OK;
 }

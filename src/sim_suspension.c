@@ -6,14 +6,6 @@
 
 #include "vehicle_internal.h"
 
-/* ODE 3x4 row-major rotation R times r, and its transpose times r. */
-static inline void fr_rot(const dReal *R, const double r[3], double o[3]) {
-  for (int k = 0; k < 3; k++) o[k] = R[4 * k] * r[0] + R[4 * k + 1] * r[1] + R[4 * k + 2] * r[2];
-}
-static inline void fr_rot_t(const dReal *R, const double r[3], double o[3]) {
-  for (int k = 0; k < 3; k++) o[k] = R[k] * r[0] + R[4 + k] * r[1] + R[8 + k] * r[2];
-}
-
 /* A bushing between the chassis point (pb, vb, world) and point r of body b: relative
  * displacement and small rotation (the skew part of Rc^T Rb) in the bushing frame R (rows,
  * chassis frame), load applied to both bodies; F, T get the load on the chassis (world). */
@@ -24,15 +16,15 @@ static void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3
   const dReal *xb = dBodyGetPosition(b), *lb = dBodyGetLinearVel(b);
   const dReal *wr = dBodyGetAngularVel(b), *wc = dBodyGetAngularVel(v->chassis);
   double rw[3], pr[3], vr[3], dw[3], vw[3], dwr[3], dl[6], wl[6], db[6], wb[6], f[6], fc[6];
-  fr_rot(Rb, r, rw); /* the point on b: x + R r, velocity v + w x (R r) */
+  fr_ode_rot(Rb, r, rw); /* the point on b: x + R r, velocity v + w x (R r) */
   pr[0] = xb[0] + rw[0], pr[1] = xb[1] + rw[1], pr[2] = xb[2] + rw[2];
   vr[0] = lb[0] + wr[1] * rw[2] - wr[2] * rw[1];
   vr[1] = lb[1] + wr[2] * rw[0] - wr[0] * rw[2];
   vr[2] = lb[2] + wr[0] * rw[1] - wr[1] * rw[0];
   for (int k = 0; k < 3; k++) dw[k] = pr[k] - pb[k], vw[k] = vr[k] - vb[k], dwr[k] = wr[k] - wc[k];
-  fr_rot_t(Rc, dw, dl);
-  fr_rot_t(Rc, vw, wl);
-  fr_rot_t(Rc, dwr, wl + 3);
+  fr_ode_rot_t(Rc, dw, dl);
+  fr_ode_rot_t(Rc, vw, wl);
+  fr_ode_rot_t(Rc, dwr, wl + 3);
   /* (Rc^T Rb)_ij = sum_k Rc_ki Rb_kj: the three skew pairs only */
 #define FR_RCRB(i, j) (Rc[i] * Rb[j] + Rc[4 + (i)] * Rb[4 + (j)] + Rc[8 + (i)] * Rb[8 + (j)])
   dl[3] = 0.5 * (FR_RCRB(2, 1) - FR_RCRB(1, 2));
@@ -51,8 +43,8 @@ static void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3
     fc[q] = R[0][a] * f[o] + R[1][a] * f[o + 1] + R[2][a] * f[o + 2];
   }
   double F[3], T[3];
-  fr_rot(Rc, fc, F);
-  fr_rot(Rc, fc + 3, T);
+  fr_ode_rot(Rc, fc, F);
+  fr_ode_rot(Rc, fc + 3, T);
   dBodyAddForceAtPos(b, F[0], F[1], F[2], pr[0], pr[1], pr[2]);
   dBodyAddTorque(b, T[0], T[1], T[2]);
   dBodyAddForceAtPos(v->chassis, -F[0], -F[1], -F[2], pb[0], pb[1], pb[2]);
@@ -119,9 +111,9 @@ void fr_vehicle_arb_forces(frVehicle *v) {
       fr_body_point_world(d->lca, d->r_arb_lca, p[s], pv);
       fr_body_point_world(v->chassis, v->r_arb_chassis[2 * a + s], pc, vc);
       for (int k = 0; k < 3; k++) rel[k] = p[s][k] - pc[k], rl[k] = pv[k] - vc[k];
-      fr_rot_t(dBodyGetRotation(v->chassis), rel, cl);
+      fr_ode_rot_t(dBodyGetRotation(v->chassis), rel, cl);
       dz[s] = cl[2];
-      fr_rot_t(dBodyGetRotation(v->chassis), rl, cl);
+      fr_ode_rot_t(dBodyGetRotation(v->chassis), rl, cl);
       vz[s] = cl[2];
     }
     double f = fr_arb_force(&v->model->arb[a], dz[0], dz[1], vz[0], vz[1]);

@@ -138,7 +138,7 @@ static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
 void fr_body_point_world(dBodyID b, const double r[3], double p[3], double vel[3]) {
   const dReal *R = dBodyGetRotation(b), *x = dBodyGetPosition(b); /* R: 3x4 row-major */
   double q[3]; /* R r, then x + R r and v + w x (R r) */
-  for (int k = 0; k < 3; k++) q[k] = R[4 * k] * r[0] + R[4 * k + 1] * r[1] + R[4 * k + 2] * r[2];
+  fr_ode_rot(R, r, q);
   for (int k = 0; k < 3; k++) p[k] = x[k] + q[k];
   if (vel) {
     const dReal *v = dBodyGetLinearVel(b), *w = dBodyGetAngularVel(b);

@@ -296,6 +296,13 @@ void fr_vehicle_corner_forces(frVehicle *v, int i);
 void fr_vehicle_arb_forces(frVehicle *v);
 /* Helpers on ODE bodies. */
 void fr_body_point_world(dBodyID b, const double r[3], double p[3], double v[3]);
+/* ODE's 3x4 row-major rotation R times r, and its transpose times r. */
+static inline void fr_ode_rot(const dReal *R, const double r[3], double o[3]) {
+  for (int k = 0; k < 3; k++) o[k] = R[4 * k] * r[0] + R[4 * k + 1] * r[1] + R[4 * k + 2] * r[2];
+}
+static inline void fr_ode_rot_t(const dReal *R, const double r[3], double o[3]) {
+  for (int k = 0; k < 3; k++) o[k] = R[k] * r[0] + R[4 + k] * r[1] + R[8 + k] * r[2];
+}
 /* Wheel centre position and velocity, world [m, m/s]; spin axis pointing to the vehicle's
  * left, world [-]. */
 void fr_wheel_centre(const frVehicle *v, int i, double p[3], double vel[3]);
