@@ -17,6 +17,7 @@ add_library(flexbody
   modal_file.c
   frf.c
   frf_residual.c
+  modal_resvec.c
   punch.c
   beam_model.c
   beam_exact.c

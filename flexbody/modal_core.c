@@ -49,6 +49,7 @@ fbStatus fb_modal_subset(const fbModal *m, const int *ids, size_t n, fbModal **o
   size_t nt = m->nrigid + m->nmode;
   memcpy(s->freq_hz, m->freq_hz, nt * sizeof *s->freq_hz);
   memcpy(s->zeta, m->zeta, nt * sizeof *s->zeta);
+  s->nresidual = m->nresidual;
   s->mass = m->mass;
   s->ortho_mass = m->ortho_mass;
   s->ortho_stiff = m->ortho_stiff;

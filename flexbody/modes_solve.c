@@ -24,6 +24,12 @@ fbModesOptions fb_modes_options_default(void) {
 
 double fb_modal_default_zeta(double f) { return f < 100.0 ? 0.01 : (f < 1000.0 ? 0.10 : 1.0); }
 
+size_t fb_modal_default_zeta_breaks(const double **f_hz) {
+  static const double brk[2] = {100.0, 1000.0};
+  *f_hz = brk;
+  return 2;
+}
+
 /* Dense: LAPACKE_dsygvx on the shifted, inverted problem, eigenvalue indices n-nwant+1..n. */
 fbStatus fb_eig_lowest_dense(const double *K, const double *M, size_t n, size_t nwant, double shift,
                              double *lambda, double *X, fbError *err) {

@@ -177,7 +177,7 @@ static void test_modal_vs_direct(void **state) {
   for (int o = 0; o < 2; o++)
     trms[o] = band_rms(re, im, dr, di, nchk, o);
   double res[2];
-  assert_int_equal(fb_frf_residual(fe, m, in, out, 2, res, NULL, &err), FB_OK);
+  assert_int_equal(fb_frf_residual(fe, m, in, out, 2, res, &err), FB_OK);
   /* against the dropped modes of the full eigensolution: sum phi_a phi_b / w^2 */
   double wtop = m->freq_hz[m->nrigid + m->nmode - 1] * (1 + 1e-9);
   for (int o = 0; o < 2; o++) {
@@ -205,29 +205,6 @@ static void test_modal_vs_direct(void **state) {
                 ftop, nchk, 0.7 * ftop, 100 * tmax[0], 100 * tmax[1], 100 * cmax[0], 100 * cmax[1]);
   print_message("  band RMS error IPI %.2f %% -> %.2f %%, TPI %.2f %% -> %.2f %%\n", 100 * trms[0],
                 100 * crms[0], 100 * trms[1], 100 * crms[1]);
-  /* the residual vector: its Rayleigh frequency against the dropped modes of the full set,
-   * w^2 = sum (phi_a^2 / w^2) / sum (phi_a^2 / w^4), and its inertance */
-  {
-    double rv[2], w_res = 0, sn = 0, sq = 0;
-    assert_int_equal(fb_frf_residual(fe, m, in, out, 2, rv, &w_res, &err), FB_OK);
-    long ia = fb_modal_node_index(all, in.node);
-    for (size_t j = all->nrigid; j < all->nrigid + all->nmode; j++) {
-      double w2 = pow(2 * 3.14159265358979323846 * all->freq_hz[j], 2);
-      double pa = fb_modal_phi(all, j, (size_t)ia, in.dof);
-      if (all->freq_hz[j] > wtop) sn += pa * pa / w2, sq += pa * pa / (w2 * w2);
-    }
-    print_message("residual vector: %.3f Hz, from the dropped modes of the full set %.3f Hz (%.1e)\n",
-                  w_res / (2 * 3.14159265358979323846), sqrt(sn / sq) / (2 * 3.14159265358979323846),
-                  w_res / sqrt(sn / sq) - 1);
-    assert_true(fabs(w_res / sqrt(sn / sq) - 1) < 1e-6);
-    assert_true(rv[0] == res[0] && rv[1] == res[1]);
-    double a, b, w = 2 * 3.14159265358979323846 * 2.0; /* far below it: the static correction */
-    fb_frf_residual_term(rv[0], w_res, 0.1, w, &a, &b);
-    double pq = 2 * 0.1 * w * w_res / (w_res * w_res - w * w); /* phase: b / a = -q / p */
-    assert_true(fabs(a / (-w * w * rv[0]) - 1) < 1e-5 && fabs(b / a + pq) < 1e-12);
-    fb_frf_residual_term(rv[0], w_res, 0.0, w_res / 2, &a, &b); /* undamped: 4/3 of static */
-    assert_true(fabs(a / (-w_res * w_res / 4 * rv[0]) - 4.0 / 3.0) < 1e-12 && b == 0.0);
-  }
   /* at 2 Hz the static correction makes the truncated model exact to 1e-5 */
   assert_true(e[0] < 1e-5 && e[1] < 1e-5);
   for (int o = 0; o < 2; o++)

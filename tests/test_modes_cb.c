@@ -96,7 +96,7 @@ static void ipi_errors(const fbFeModel *fe, const fbModal *m, int residual, cons
   double re[64], im[64], res = 0;
   fbError err;
   assert_int_equal(fb_frf_modal(m, p, &p, 1, f, nf, 1, 0, re, im, &err), FB_OK);
-  if (residual) assert_int_equal(fb_frf_residual(fe, m, p, &p, 1, &res, NULL, &err), FB_OK);
+  if (residual) assert_int_equal(fb_frf_residual(fe, m, p, &p, 1, &res, &err), FB_OK);
   for (size_t k = 0; k < nf; k++) {
     re[k] -= pow(2 * 3.14159265358979323846 * f[k], 2) * res;
     e[k] = hypot(re[k] - dr[k], im[k] - di[k]) / hypot(dr[k], di[k]);

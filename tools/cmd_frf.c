@@ -16,7 +16,8 @@
 static const char fr_frf_help[] =
     "BODY.bdf [--out DIR] (--input NODE:DIR --output NODE:DIR[,NODE:DIR...] | --preset ipi|tpi)\n"
     "         [--range F0:F1] [--step DF] [--modes N] [--method free|cb] [--direct]\n"
-    "         [--convergence] [--residual | --residual-vector] [--scale GROUP=FACTOR]...\n\n"
+    "         [--convergence] [--residual | --residual-vector [--blocks B]]\n"
+    "         [--scale GROUP=FACTOR]...\n\n"
     "Inertance (m/s^2)/N of the free-free body from its modal model (rigid-body mass line\n"
     "included), DIR one of x y z rx ry rz. --preset ipi: input point inertance at the strut\n"
     "mounts 9001-9004 (z); tpi: transfer from each mount (z) to the seat tracks 9101, 9102,\n"
@@ -26,8 +27,9 @@ static const char fr_frf_help[] =
     "w) Phi' M over all modes, and its error. --convergence prints the input-point error of\n"
     "free modes and of Craig-Bampton against the direct solve for several N. --residual adds\n"
     "the residual flexibility of the dropped free modes (static correction);\n"
-    "--residual-vector adds them as one more mode instead: their static response to the input\n"
-    "at its Rayleigh frequency, with the default damping there (NASTRAN's RESVEC). Writes\n"
+    "--residual-vector adds residual modes instead (NASTRAN's RESVEC): B blocks (default 2)\n"
+    "of Krylov vectors of the dropped modes' flexibility at every input and output point,\n"
+    "reduced by Rayleigh-Ritz in each band of uniform default damping (100 Hz, 1 kHz). Writes\n"
     "DIR/frf.csv (freq_hz and per pair mag, phase_deg, re, im), DIR/frf.png, and with\n"
     "--convergence DIR/convergence.csv.\n";
 
@@ -95,6 +97,11 @@ static int fr_frf_value(frFrfCli *r, const char *o, const char *v) {
     if (*end || n < 1 || n > 2000)
       return fr_cli_usage("frf", "--modes: expected 1..2000, found '%s'", v);
     r->nmodes = (size_t)n;
+  } else if (!strcmp(o, "--blocks")) {
+    long n = strtol(v, &end, 10);
+    if (*end || n < 1 || n > 20)
+      return fr_cli_usage("frf", "--blocks: expected 1..20, found '%s'", v);
+    r->blocks = (size_t)n;
   } else if (!strcmp(o, "--method")) {
     if (strcmp(v, "free") && strcmp(v, "cb"))
       return fr_cli_usage("frf", "--method: expected free or cb, found '%s'", v);
@@ -137,13 +144,17 @@ static int fr_frf_args(int argc, char **argv, frFrfCli *r) {
   if (!r->outdir[0]) return fr_cli_usage("frf", "--out: expected a folder");
   if (r->npair == 0) return fr_cli_usage("frf", "expected --input and --output, or --preset");
   if (r->body.constrained) return fr_cli_usage("frf", "--constrained: the FRF is of the free body");
+  if (r->blocks && r->residual != 2)
+    return fr_cli_usage("frf", "--blocks: only with --residual-vector");
   if (r->residual && r->cb)
     return fr_cli_usage("frf", "--residual corrects free modes; Craig-Bampton has its own");
   return -1;
 }
 
-/* Modal model of the kind asked for, with n modes (free: elastic; cb: fixed-interface). */
-frStatus fr_frf_modal_model(const fbFeModel *fe, int cb, size_t n, fbModal **m, frError *err) {
+/* Modal model of the kind asked for, with n modes (free: elastic; cb: fixed-interface), and
+ * with --residual-vector the residual modes of every point of the pairs. */
+frStatus fr_frf_modal_model(const frFrfCli *r, const fbFeModel *fe, int cb, size_t n, fbModal **m,
+                            frError *err) {
   fbModesOptions o = fb_modes_options_default();
   o.nmodes = n;
   static const int mounts[4] = {9001, 9002, 9003, 9004};
@@ -155,6 +166,21 @@ frStatus fr_frf_modal_model(const fbFeModel *fe, int cb, size_t n, fbModal **m, 
     st = fb_modes_craig_bampton(fe, &o, m, NULL, &fe_err);
   } else {
     st = fb_modes_solve(fe, &o, m, &fe_err);
+  }
+  if (st == FB_OK && !cb && r->residual == 2) {
+    fbFrfPoint pts[2 * FR_FRF_MAX_PAIRS];
+    size_t np = 0;
+    for (size_t p = 0; p < 2 * r->npair; p++) {
+      fbFrfPoint q = p < r->npair ? r->in[p] : r->out[p - r->npair];
+      size_t k = 0;
+      while (k < np && !(pts[k].node == q.node && pts[k].dof == q.dof))
+        k++;
+      if (k == np) pts[np++] = q;
+    }
+    fbModal *a = NULL;
+    st = fb_modal_residual_modes(fe, *m, pts, np, r->blocks, &a, NULL, &fe_err);
+    fb_modal_free(*m);
+    *m = a;
   }
   return st == FB_OK ? FR_OK : fr_error_from_fb(err, &fe_err);
 }
@@ -207,17 +233,12 @@ frStatus fr_frf_eval(const frFrfCli *r, const fbModal *m, const fbFrfDirect *d, 
   fbError fe_err;
   for (size_t p = 0; p < r->npair && st == FR_OK; p++) {
     fbStatus s = fb_frf_modal(m, r->in[p], &r->out[p], 1, r->f, r->nf, 1, 0, tr, ti, &fe_err);
-    /* the dropped modes: their residual vector, or their static correction -w^2 res */
-    double res = 0, w_res = INFINITY;
-    if (s == FB_OK && m && r->residual && !strcmp(m->method, "free"))
-      s = fb_frf_residual(r->fe, m, r->in[p], &r->out[p], 1, &res,
-                          r->residual == 2 ? &w_res : NULL, &fe_err);
-    double zeta = isinf(w_res) ? 0.0 : fb_modal_default_zeta(w_res / 6.28318530717958647692);
-    for (size_t k = 0; s == FB_OK && res != 0.0 && k < r->nf; k++) {
-      double a, b;
-      fb_frf_residual_term(res, w_res, zeta, 6.28318530717958647692 * r->f[k], &a, &b);
-      tr[k] += a, ti[k] += b;
-    }
+    /* the dropped modes' static correction -w^2 res (their residual modes are in m) */
+    double res = 0;
+    if (s == FB_OK && m && r->residual == 1 && !strcmp(m->method, "free"))
+      s = fb_frf_residual(r->fe, m, r->in[p], &r->out[p], 1, &res, &fe_err);
+    for (size_t k = 0; s == FB_OK && res != 0.0 && k < r->nf; k++)
+      tr[k] -= pow(6.28318530717958647692 * r->f[k], 2) * res;
     if (s != FB_OK) st = fr_error_from_fb(err, &fe_err);
     for (size_t k = 0; st == FR_OK && k < r->nf; k++) {
       re[k * r->npair + p] = tr[k];
@@ -235,6 +256,7 @@ static int fr_frf_main(int argc, char **argv, const frCli *cli) {
   int rc = fr_frf_args(argc, argv, &r);
   if (rc >= 0) return rc;
   if (!r.nmodes) r.nmodes = 40;
+  if (!r.blocks) r.blocks = 2;
   r.nf = (size_t)floor((r.f1 - r.f0) / r.df + 1e-9) + 1;
   if (r.nf > 100000) return fr_cli_usage("frf", "more than 100000 frequencies");
   frError err;

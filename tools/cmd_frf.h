@@ -20,13 +20,16 @@ typedef struct frFrfCli {
   size_t nmodes;               /* --modes */
   int cb, direct, convergence; /* --method cb, --direct, --convergence */
   int residual;                /* 1 --residual: static correction; 2 --residual-vector */
+  size_t blocks;               /* --residual-vector blocks per point */
   const fbFeModel *fe;         /* the body's FE model (for --residual) */
   size_t nf;                   /* number of frequencies */
   double *f;                   /* frequencies [Hz] (nf) */
 } frFrfCli;
 
-/* Modal model: free (n elastic modes) or Craig-Bampton at 9001-9004 (n fixed-interface). */
-frStatus fr_frf_modal_model(const fbFeModel *fe, int cb, size_t n, fbModal **m, frError *err);
+/* Modal model: free (n elastic modes) or Craig-Bampton at 9001-9004 (n fixed-interface); free
+ * with r->residual 2: plus the residual modes of every input and output point. */
+frStatus fr_frf_modal_model(const frFrfCli *r, const fbFeModel *fe, int cb, size_t n, fbModal **m,
+                            frError *err);
 /* FRFs of every pair, from m or (m NULL) from the direct solve d: re, im (nf x npair). */
 frStatus fr_frf_eval(const frFrfCli *r, const fbModal *m, const fbFrfDirect *d, double *re,
                      double *im, frError *err);

@@ -142,10 +142,10 @@ static frStatus fr_frf_convergence(const frFrfCli *r, const frCli *cli, const fb
     int cb = b >= 4;
     size_t n = cb ? ncb[b - 4] : nfree[b];
     fbModal *m = NULL;
-    st = fr_frf_modal_model(fe, cb, n, &m, err);
+    st = fr_frf_modal_model(r, fe, cb, n, &m, err);
     if (st == FR_OK) st = fr_frf_eval(r, m, NULL, re, im, err);
     if (st == FR_OK) {
-      double ftop = m->freq_hz[m->nrigid + m->nmode - 1];
+      double ftop = m->freq_hz[m->nrigid + m->nmode - m->nresidual - 1];
       rows[b][0] = cb, rows[b][1] = (double)n, rows[b][2] = (double)m->nmode, rows[b][3] = ftop;
       fr_frf_err_stats(r, re, im, dr, di, r->f1, &rows[b][4], &rows[b][5]);
     }
@@ -176,9 +176,13 @@ static frStatus fr_frf_convergence(const frFrfCli *r, const frCli *cli, const fb
 
 static void fr_frf_print(const frFrfCli *r, const fbModal *m, const double *re, const double *im,
                          const double *dr, const double *di) {
-  double ftop = m->freq_hz[m->nrigid + m->nmode - 1];
-  printf("%s modes: %zu elastic, highest %.1f Hz; %zu frequencies %g-%g Hz\n",
-         r->cb ? "Craig-Bampton" : "free-free", m->nmode, ftop, r->nf, r->f0, r->f1);
+  double ftop = m->freq_hz[m->nrigid + m->nmode - m->nresidual - 1];
+  printf("%s modes: %zu elastic, highest %.1f Hz", r->cb ? "Craig-Bampton" : "free-free",
+         m->nmode - m->nresidual, ftop);
+  if (m->nresidual)
+    printf(", and %zu residual modes %.0f-%.0f Hz", m->nresidual,
+           m->freq_hz[m->nrigid + m->nmode - m->nresidual], m->freq_hz[m->nrigid + m->nmode - 1]);
+  printf("; %zu frequencies %g-%g Hz\n", r->nf, r->f0, r->f1);
   printf("%-22s %14s %10s", "pair", "peak_(m/s2)/N", "at_Hz");
   if (dr) printf(" %16s %14s", "max_err<0.7ftop", "median_err");
   printf("\n");
@@ -222,7 +226,7 @@ frStatus fr_frf_run(const frFrfCli *r, const frCli *cli, const fbFeModel *fe, fr
   frProgress pg;
   fr_progress_start(&pg, cli, "frf");
   frStatus st = (re && im) ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "frf: out of memory");
-  if (st == FR_OK) st = fr_frf_modal_model(fe, r->cb, r->nmodes, &m, err);
+  if (st == FR_OK) st = fr_frf_modal_model(r, fe, r->cb, r->nmodes, &m, err);
   if (st == FR_OK) st = fr_frf_eval(r, m, NULL, re, im, err);
   fr_progress_update(&pg, 0.2);
   if (st == FR_OK && (r->direct || r->convergence)) {

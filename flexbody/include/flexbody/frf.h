@@ -32,19 +32,25 @@ fbStatus fb_frf_modal(const fbModal *m, fbFrfPoint in, const fbFrfPoint *out, si
 
 /* Residual flexibility (static correction) of the truncated free-free modal model m of fe
  * from input to each output: res[o] = G_ab - sum over m's elastic modes phi_a phi_b / w_r^2,
- * G the elastic (inertia-relief) flexibility [m/N]. Add -w^2 res to the modal inertance
- * (static correction). With w_res (may be NULL): the Rayleigh frequency [rad/s] of the
- * residual vector psi (the dropped modes' static response to the input), w_res^2 =
- * f^T psi / psi^T M psi, INFINITY where nothing the input excites was dropped. */
+ * G the elastic (inertia-relief) flexibility [m/N]. Add -w^2 res to the modal inertance. */
 fbStatus fb_frf_residual(const fbFeModel *fe, const fbModal *m, fbFrfPoint in,
-                         const fbFrfPoint *out, size_t nout, double *res, double *w_res,
-                         fbError *err);
-/* Inertance of the residual vector (res and w_res of fb_frf_residual, damping zeta) at w
- * [rad/s]: -w^2 res w_res^2 / (w_res^2 - w^2 + 2 i zeta w w_res); -w^2 res where w_res is
- * INFINITY (the static correction). */
-void fb_frf_residual_term(double res, double w_res, double zeta, double w, double *re,
-                          double *im);
-
+                         const fbFrfPoint *out, size_t nout, double *res, fbError *err);
+/* Residual modes (NASTRAN's RESVEC, carried to higher order and split by the damping law):
+ * the truncated free-free modal model m of fe (six rigid modes, normal modes only) with nblock
+ * blocks of residual vectors per load point pts appended as modes (out->nresidual of them).
+ * Block 0 is the dropped modes' static response to a unit load at each point, block j+1 their
+ * flexibility times M times block j; Rayleigh-Ritz on the span gives the residual modes'
+ * frequencies (above the kept ones) and shapes, M-orthonormal and K-orthogonal to the kept
+ * modes and to each other. One block reproduces the dropped modes' static flexibility between
+ * the points exactly; each further block matches two more terms of their response in w^2.
+ * The dropped spectrum is reduced separately in each band where the default damping law is
+ * uniform (the dropped modes below its highest jump are solved for), so every residual mode
+ * takes the damping of the modes it stands for. Needs m's shapes at every grid with
+ * independent DOFs, and m to be fe's own modes; nadded (may be NULL): residual modes appended
+ * (vectors that add nothing new are left out). */
+fbStatus fb_modal_residual_modes(const fbFeModel *fe, const fbModal *m, const fbFrfPoint *pts,
+                                 size_t npt, size_t nblock, fbModal **out, size_t *nadded,
+                                 fbError *err);
 /* The modal-equivalent damping matrix of an FE model (n x n): all modes with mass, each with
  * the default damping for its frequency. */
 typedef struct fbFrfDirect {

@@ -18,6 +18,8 @@ extern "C" {
 typedef struct fbModal {
   size_t nrigid;         /* rigid-body modes, stored first (0 or 6) */
   size_t nmode;          /* elastic modes, after the rigid ones */
+  size_t nresidual;      /* of those, residual modes (the last nresidual, see
+                            fb_modal_residual_modes) [-] */
   double *freq_hz;       /* natural frequencies [Hz] (nrigid + nmode) */
   double *zeta;          /* modal damping ratios [-] (nrigid + nmode) */
   size_t nnode;          /* nodes with shapes */
@@ -48,6 +50,8 @@ fbStatus fb_modal_subset(const fbModal *m, const int *ids, size_t n, fbModal **o
 
 /* The default modal damping: 1 % below 100 Hz, 10 % below 1 kHz, 100 % above. */
 double fb_modal_default_zeta(double freq_hz);
+/* The frequencies where that law jumps, ascending [Hz]; returns their number. */
+size_t fb_modal_default_zeta_breaks(const double **f_hz);
 
 /* The .fbm text format (see the README's "Modal file" section). Written atomically. */
 fbStatus fb_modal_file_write(const char *path, const fbModal *m, fbError *err);
