@@ -20,7 +20,9 @@ static void fb_fbm_body(FILE *fp, const fbModal *m) {
               "R1 R2 R3 [rad/sqrt(kg m^2)]\n");
   fprintf(fp, "method %s\n", m->method[0] ? m->method : "unknown");
   fprintf(fp, "source_checksum %016" PRIx64 "\n", m->checksum);
-  fprintf(fp, "nrigid %zu\nnmode %zu\nnnode %zu\n", m->nrigid, m->nmode, m->nnode);
+  fprintf(fp, "nrigid %zu\nnmode %zu\n", m->nrigid, m->nmode);
+  if (m->nresidual) fprintf(fp, "nresidual %zu\n", m->nresidual);
+  fprintf(fp, "nnode %zu\n", m->nnode);
   fprintf(fp, "mass %.17g\n", m->mass.mass);
   fprintf(fp, "cg %.17g %.17g %.17g\n", m->mass.cg[0], m->mass.cg[1], m->mass.cg[2]);
   fprintf(fp, "inertia");
@@ -124,18 +126,28 @@ static size_t fb_fbm_numbers(const char *s, size_t pos, int n, double *v, int na
   return fb_text_token(s, &pos, &at) ? at + 1 : 0;
 }
 
-/* "key v1 v2 ... vn" with n numbers. */
-static fbStatus fb_fbm_key(fbFbmReader *r, const char *key, int n, int nan_ok, double *v,
-                           fbError *err) {
+/* Whether the current line starts with key and a blank. */
+static int fb_fbm_is(const fbFbmReader *r, const char *key) {
+  size_t kl = strlen(key);
+  return !strncmp(r->buf, key, kl) && (r->buf[kl] == ' ' || r->buf[kl] == '\t');
+}
+
+/* "key v1 v2 ... vn" with n numbers on the current line (next: on the next line). */
+static fbStatus fb_fbm_key_at(fbFbmReader *r, int next, const char *key, int n, int nan_ok,
+                              double *v, fbError *err) {
   char what[96];
   snprintf(what, sizeof what, "'%s' and %d number%s", key, n, n > 1 ? "s" : "");
   size_t kl = strlen(key);
-  if (!fb_fbm_next(r) || strncmp(r->buf, key, kl) || (r->buf[kl] != ' ' && r->buf[kl] != '\t'))
-    return fb_fbm_fail(r, 0, key, what, err);
+  if ((next && !fb_fbm_next(r)) || !fb_fbm_is(r, key)) return fb_fbm_fail(r, 0, key, what, err);
   int bad;
   size_t col = fb_fbm_numbers(r->buf, kl, n, v, nan_ok, &bad);
   if (col) return fb_fbm_fail(r, col, key, bad < n ? "a number" : "the end of the line", err);
   return FB_OK;
+}
+
+static fbStatus fb_fbm_key(fbFbmReader *r, const char *key, int n, int nan_ok, double *v,
+                           fbError *err) {
+  return fb_fbm_key_at(r, 1, key, n, nan_ok, v, err);
 }
 
 static fbStatus fb_fbm_word(fbFbmReader *r, const char *w, fbError *err) {
@@ -147,15 +159,20 @@ static fbStatus fb_fbm_word(fbFbmReader *r, const char *w, fbError *err) {
   return FB_OK;
 }
 
-/* A count 0..1e7 after its key. */
-static fbStatus fb_fbm_count(fbFbmReader *r, const char *key, size_t *n, fbError *err) {
+/* A count 0..1e7 after its key (next: on the next line, else on the current one). */
+static fbStatus fb_fbm_count_at(fbFbmReader *r, int next, const char *key, size_t *n,
+                                fbError *err) {
   double v;
-  fbStatus st = fb_fbm_key(r, key, 1, 0, &v, err);
+  fbStatus st = fb_fbm_key_at(r, next, key, 1, 0, &v, err);
   if (st) return st;
   if (!(v >= 0 && v <= 1e7) || v != (double)(size_t)v)
     return fb_fbm_fail(r, strlen(key) + 2, key, "a count 0..1e7", err);
   *n = (size_t)v;
   return FB_OK;
+}
+
+static fbStatus fb_fbm_count(fbFbmReader *r, const char *key, size_t *n, fbError *err) {
+  return fb_fbm_count_at(r, 1, key, n, err);
 }
 
 static fbStatus fb_fbm_header(fbFbmReader *r, fbModal *h, fbError *err) {
@@ -185,7 +202,16 @@ static fbStatus fb_fbm_header(fbFbmReader *r, fbModal *h, fbError *err) {
     return fb_fbm_fail(r, at + 1, "source_checksum", "16 hex digits", err);
   fbStatus st = fb_fbm_count(r, "nrigid", &h->nrigid, err);
   if (!st) st = fb_fbm_count(r, "nmode", &h->nmode, err);
-  if (!st) st = fb_fbm_count(r, "nnode", &h->nnode, err);
+  /* optional: the last nresidual of the elastic modes are residual modes */
+  if (!st && !fb_fbm_next(r)) st = fb_fbm_fail(r, 0, "nnode", "'nnode' and 1 number", err);
+  if (!st && fb_fbm_is(r, "nresidual")) {
+    st = fb_fbm_count_at(r, 0, "nresidual", &h->nresidual, err);
+    if (!st && h->nresidual > h->nmode)
+      st = fb_fbm_fail(r, 11, "nresidual", "a count no larger than nmode", err);
+    if (!st) st = fb_fbm_count(r, "nnode", &h->nnode, err);
+  } else if (!st) {
+    st = fb_fbm_count_at(r, 0, "nnode", &h->nnode, err);
+  }
   return st;
 }
 
@@ -266,6 +292,7 @@ fbStatus fb_modal_file_read(const char *path, fbModal **out, fbError *err) {
   if (!st && !(m = fb_modal_alloc(h.nrigid, h.nmode, h.nnode, err))) st = err->status;
   if (!st) {
     m->checksum = h.checksum;
+    m->nresidual = h.nresidual;
     memcpy(m->method, h.method, sizeof m->method);
     st = fb_fbm_data(&r, m, err);
   }

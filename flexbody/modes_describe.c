@@ -29,6 +29,10 @@ void fb_modal_describe(const fbModal *m, size_t mode, char *buf, size_t size) {
     snprintf(buf, size, "rigid body");
     return;
   }
+  if (mode >= m->nrigid + m->nmode - m->nresidual) {
+    snprintf(buf, size, "residual");
+    return;
+  }
   size_t n = m->nnode;
   double *e = malloc((n + 1) * sizeof *e), tot = 0, emax = 0;
   size_t kmax = 0;

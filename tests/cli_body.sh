@@ -21,6 +21,18 @@ grep -q 'torsion' "$tmp/m/modes.csv" || fail "a torsion mode"
 "$fr" modes "$src/vehicles/sedan_body.bdf" --method cb --modes 20 --out "$tmp/cb" > /dev/null || fail "cb run"
 grep -q '^method cb$' "$tmp/cb/body.fbm" || fail "cb modal file"
 
+# residual modes of the strut mounts (x, y, z at 9001-9004) in the modal file: 40 modes reach
+# 156 Hz, so 12 points x 2 blocks in each of the bands 156 Hz-1 kHz and above
+"$fr" modes "$src/vehicles/sedan_body.bdf" --modes 40 --residual-vector --out "$tmp/rv" > /dev/null || fail "modes --residual-vector run"
+grep -q '^nresidual 48$' "$tmp/rv/body.fbm" || fail "body.fbm nresidual: $(grep -m1 nresidual "$tmp/rv/body.fbm")"
+[ "$(grep -c ',residual$' "$tmp/rv/modes.csv")" -eq 48 ] || fail "modes.csv residual rows"
+awk -F, 'NR > 1 && $4 == "residual" && !($2 > 156 && ($2 < 1000 ? $3 == 0.1 : $3 == 1)) { exit 1 }' \
+  "$tmp/rv/modes.csv" || fail "residual mode frequencies and damping"
+for bad in "--blocks 2" "--residual-vector --method cb" "--residual-vector --blocks 0"; do
+  "$fr" modes "$src/vehicles/sedan_body.bdf" $bad --out "$tmp/rvb" 2> /dev/null; rc=$?
+  [ $rc -eq 2 ] && [ ! -e "$tmp/rvb" ] || fail "modes $bad: exit $rc"
+done
+
 # bad deck: exit 2, the location in the message, nothing written
 printf 'GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,oops\n' > "$tmp/bad.bdf"
 "$fr" modes "$tmp/bad.bdf" --out "$tmp/bad" 2> "$tmp/err.txt"; rc=$?
@@ -73,14 +85,18 @@ head -1 "$tmp/f/frf.csv" | grep -q '^freq_hz\[Hz\],in9001z_out9001z_mag\[(m/s^2)
 "$fr" frf "$src/vehicles/sedan_body.bdf" --input 9001:w --output 9101:z --out "$tmp/f2" 2> /dev/null; [ $? -eq 2 ] || fail "bad point exit"
 "$fr" frf "$src/vehicles/sedan_body.bdf" --input 7777:z --output 9101:z --out "$tmp/f3" 2> "$tmp/err3.txt"; rc=$?
 [ $rc -eq 2 ] && grep -q "node 7777" "$tmp/err3.txt" && [ ! -e "$tmp/f3" ] || fail "unknown node: $rc"
-# modal against direct FE FRF on the sedan body: with 150 free modes (highest 502 Hz) and the
-# static correction of the dropped ones, within 2 % below 0.7 x the highest retained frequency
-# (the IPI at a strut mount converges slowly without the correction: the mount is a stiff point)
-# (or the dropped modes as a residual vector)
-for corr in --residual --residual-vector; do
-  "$fr" frf "$src/vehicles/sedan_body.bdf" --input 9001:z --output 9001:z,9101:z --modes 150 \
-    $corr --direct --range 1:200 --step 10 --out "$tmp/fd" > "$tmp/fd.txt" || fail "frf $corr --direct run"
-  awk -v c="$corr" '/^9001z -> 9/ { e = $6; sub("%", "", e); print c, $1 $2 $3, e; if (e + 0 >= 2.0 || e == "") bad = 1; n++ }
-       END { exit (n == 2 && !bad) ? 0 : 1 }' "$tmp/fd.txt" || fail "modal vs direct FRF error: $(cat "$tmp/fd.txt")"
-done
+# modal against direct FE FRF on the sedan body, 150 free modes (highest 502 Hz): with the
+# static correction of the dropped ones within 2 % over 1-200 Hz (the IPI at a strut mount
+# converges slowly without it: the mount is a stiff point); with residual modes within 2 % up
+# to 0.7 x the highest retained frequency (351 Hz), input point and transfer to the seat
+# track, the floor and the steering wheel
+check_frf() { # corr range outputs npairs
+  "$fr" frf "$src/vehicles/sedan_body.bdf" --input 9001:z --output "$3" --modes 150 \
+    $1 --direct --range "$2" --step 10 --out "$tmp/fd" > "$tmp/fd.txt" || fail "frf $1 --direct run"
+  awk -v c="$1" -v np="$4" '/^9001z -> 9/ { e = $6; sub("%", "", e); print c, $1 $2 $3, e "%"; if (e + 0 >= 2.0 || e == "") bad = 1; n++ }
+       END { exit (n == np && !bad) ? 0 : 1 }' "$tmp/fd.txt" || fail "modal vs direct FRF error: $(cat "$tmp/fd.txt")"
+}
+check_frf --residual 1:200 9001:z,9101:z 2
+check_frf --residual-vector 1:351 9001:z,9101:z,9103:z,9104:z 4
+grep -q 'and 16 residual modes' "$tmp/fd.txt" || fail "residual modes count: $(cat "$tmp/fd.txt")"
 echo "cli_body: all checks passed"

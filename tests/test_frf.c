@@ -12,6 +12,7 @@
 #include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "flexbody/bdf.h"
@@ -216,11 +217,166 @@ static void test_modal_vs_direct(void **state) {
   fb_fe_free(fe);
 }
 
+/* Max relative error of m's FRF against the direct one at nb frequencies f0..f1 (both pairs). */
+static void band_max(const fbModal *m, const fbFrfDirect *d, fbFrfPoint in, const fbFrfPoint *out,
+                     double f0, double f1, double emax[2]) {
+  enum { NB = 400 };
+  static double fb[NB], br[2 * NB], bi[2 * NB], bdr[2 * NB], bdi[2 * NB], be[2 * NB];
+  fbError err;
+  for (int k = 0; k < NB; k++)
+    fb[k] = f0 + (f1 - f0) * k / (NB - 1);
+  assert_int_equal(fb_frf_direct(d, in, out, 2, fb, NB, bdr, bdi, &err), FB_OK);
+  assert_int_equal(fb_frf_modal(m, in, out, 2, fb, NB, 1, 0, br, bi, &err), FB_OK);
+  errors(br, bi, bdr, bdi, 2 * NB, be);
+  emax[0] = emax[1] = 0;
+  for (int k = 0; k < 2 * NB; k++)
+    emax[k % 2] = fmax(emax[k % 2], be[k]);
+}
+
+/* Sum over the modes of `all` above f_lo of phi_a phi_b / w^k (k = 2: flexibility). */
+static double dropped_sum(const fbModal *all, double f_lo, fbFrfPoint a, fbFrfPoint b, int k) {
+  long ia = fb_modal_node_index(all, a.node), ib = fb_modal_node_index(all, b.node);
+  double s = 0;
+  for (size_t j = all->nrigid; j < all->nrigid + all->nmode; j++)
+    if (all->freq_hz[j] > f_lo)
+      s += fb_modal_phi(all, j, (size_t)ia, a.dof) * fb_modal_phi(all, j, (size_t)ib, b.dof) /
+           pow(2 * 3.14159265358979323846 * all->freq_hz[j], k);
+  return s;
+}
+
+/* Residual modes (fb_modal_residual_modes): one vector is the dropped modes' static response
+ * at its Rayleigh frequency; the static flexibility between the points is exact; the modes are
+ * M-orthonormal and K-orthogonal to the kept ones; the FRF meets the direct solve up to 0.7 x
+ * the highest retained frequency where the dropped modes carry 100 % damping (60 modes) and
+ * where they straddle the 1 kHz jump of the damping law (12 modes); bad uses are errors. */
+static void test_residual_modes(void **state) {
+  (void)state;
+  fbFeModel *fe = beam();
+  fbModal *all = modes(fe, fe->n - 6), *m60 = modes(fe, 60), *r = NULL;
+  fbFrfDirect d;
+  fbError err;
+  assert_int_equal(fb_frf_direct_init(fe, &d, &err), FB_OK);
+  fbFrfPoint in = {1, 2}, out[2] = {{1, 2}, {8, 2}};
+  size_t nadd = 0;
+  double ftop60 = m60->freq_hz[m60->nrigid + m60->nmode - 1], e0[2], e1[2];
+  /* one point, one block, all dropped modes above 1 kHz: one mode at the Rayleigh frequency
+     w^2 = sum (phi_a^2 / w^2) / sum (phi_a^2 / w^4) of the dropped modes, damped 100 % */
+  assert_int_equal(fb_modal_residual_modes(fe, m60, out, 1, 1, &r, &nadd, &err), FB_OK);
+  assert_int_equal(nadd, 1);
+  assert_int_equal(r->nresidual, 1);
+  assert_int_equal(r->nmode, 61);
+  double fr = r->freq_hz[r->nrigid + 60], w = 2 * 3.14159265358979323846 * fr;
+  double fray = sqrt(dropped_sum(all, ftop60 * (1 + 1e-9), in, in, 2) /
+                     dropped_sum(all, ftop60 * (1 + 1e-9), in, in, 4)) /
+                (2 * 3.14159265358979323846);
+  print_message("residual mode of the end point: %.3f Hz, Rayleigh frequency of the dropped "
+                "modes of the full set %.3f Hz (%.1e)\n",
+                fr, fray, fr / fray - 1);
+  assert_true(fabs(fr / fray - 1) < 1e-6);
+  assert_true(r->zeta[r->nrigid + 60] == 1.0);
+  long ia = fb_modal_node_index(r, 1);
+  double s1 = pow(fb_modal_phi(r, r->nrigid + 60, (size_t)ia, 2), 2) / (w * w);
+  assert_true(fabs(s1 / dropped_sum(all, ftop60 * (1 + 1e-9), in, in, 2) - 1) < 1e-6);
+  fb_modal_free(r);
+  /* two points, two blocks: the static flexibility between them exact, the modes orthogonal */
+  assert_int_equal(fb_modal_residual_modes(fe, m60, out, 2, 2, &r, &nadd, &err), FB_OK);
+  assert_int_equal(nadd, 4);
+  for (int o = 0; o < 2; o++) {
+    long a = fb_modal_node_index(r, in.node), b = fb_modal_node_index(r, out[o].node);
+    double s = 0, sd = dropped_sum(all, ftop60 * (1 + 1e-9), in, out[o], 2);
+    for (size_t j = r->nrigid + 60; j < r->nrigid + r->nmode; j++)
+      s += fb_modal_phi(r, j, (size_t)a, 2) * fb_modal_phi(r, j, (size_t)b, 2) /
+           pow(2 * 3.14159265358979323846 * r->freq_hz[j], 2);
+    print_message("static flexibility of the residual modes %s: %.9e m/N, dropped modes %.9e\n",
+                  o ? "TPI" : "IPI", s, sd);
+    /* to 1e-8 of the input point's own (the transfer term is 15 x smaller) */
+    assert_true(fabs(s - sd) < 1e-8 * dropped_sum(all, ftop60 * (1 + 1e-9), in, in, 2));
+  }
+  {
+    size_t n = fe->n, nt = r->nrigid + r->nmode;
+    double *X = malloc(n * nt * sizeof *X), ortm = 0, ortk = 0, kmax = 0;
+    for (size_t i = 0; i < n; i++) {
+      long at = fb_modal_node_index(r, fe->grid_id[fe->dof_grid[i]]);
+      for (size_t j = 0; j < nt; j++)
+        X[i * nt + j] = fb_modal_phi(r, j, (size_t)at, fe->dof_comp[i] - 1);
+    }
+    for (size_t a = r->nrigid; a < nt; a++)
+      for (size_t b = r->nrigid; b < nt; b++) {
+        if (a < r->nrigid + 60 && b < r->nrigid + 60) continue; /* kept with kept: not ours */
+        double sm = 0, sk = 0;
+        for (size_t i = 0; i < n; i++)
+          for (size_t k = 0; k < n; k++) {
+            sm += X[i * nt + a] * fe->M[i * n + k] * X[k * nt + b];
+            sk += X[i * nt + a] * fe->K[i * n + k] * X[k * nt + b];
+          }
+        ortm = fmax(ortm, fabs(sm - (a == b)));
+        if (a != b) ortk = fmax(ortk, fabs(sk));
+        kmax = fmax(kmax, fabs(sk));
+      }
+    print_message("residual modes: max |X'MX - I| %.1e, max |X'KX| off the diagonal / max %.1e\n",
+                  ortm, ortk / kmax);
+    assert_true(ortm < 1e-9 && ortk < 1e-9 * kmax);
+    free(X);
+  }
+  band_max(m60, &d, in, out, 2.0, 0.7 * ftop60, e0);
+  band_max(r, &d, in, out, 2.0, 0.7 * ftop60, e1);
+  print_message("60 modes, 2-%.0f Hz: max error IPI %.2f %%, TPI %.2f %%; with 4 residual modes "
+                "%.3f %%, %.3f %%\n",
+                0.7 * ftop60, 100 * e0[0], 100 * e0[1], 100 * e1[0], 100 * e1[1]);
+  assert_true(e1[0] < 0.02 && e1[1] < 0.02);
+  /* a model of residual modes is not extended again; a model without every grid's shape has
+     no full vectors to project off */
+  assert_int_equal(fb_modal_residual_modes(fe, r, out, 2, 1, &r, &nadd, &err), FB_ERR_INPUT);
+  assert_null(r);
+  int ids[2] = {1, 8};
+  fbModal *sub;
+  assert_int_equal(fb_modal_subset(m60, ids, 2, &sub, &err), FB_OK);
+  assert_int_equal(fb_modal_residual_modes(fe, sub, out, 2, 1, &r, &nadd, &err), FB_ERR_INPUT);
+  print_message("subset: %s\n", err.msg);
+  assert_non_null(strstr(err.msg, "grid 2 has no mode shape"));
+  assert_int_equal(fb_modal_residual_modes(fe, m60, out, 0, 1, &r, &nadd, &err), FB_ERR_INPUT);
+  fbFrfPoint bad = {99, 2};
+  assert_int_equal(fb_modal_residual_modes(fe, m60, &bad, 1, 1, &r, &nadd, &err), FB_ERR_INPUT);
+  fb_modal_free(sub);
+  /* 12 modes (top 578 Hz): the dropped modes up to 1 kHz (10 %) and above (100 %) reduced
+     apart, each residual mode in its band; the error falls as blocks are added */
+  fbModal *m12 = modes(fe, 12);
+  double ftop = m12->freq_hz[m12->nrigid + 11], eb[3][2];
+  for (size_t nb = 1; nb <= 3; nb++) {
+    assert_int_equal(fb_modal_residual_modes(fe, m12, out, 2, nb, &r, &nadd, &err), FB_OK);
+    size_t nlow = 0, nhigh = 0;
+    for (size_t j = r->nrigid + 12; j < r->nrigid + r->nmode; j++) {
+      double f = r->freq_hz[j];
+      assert_true(f > ftop);
+      assert_true(r->zeta[j] == (f < 1000.0 ? 0.1 : 1.0));
+      if (f < 1000.0) nlow++;
+      else nhigh++;
+    }
+    band_max(r, &d, in, out, 2.0, 0.7 * ftop, eb[nb - 1]);
+    print_message("12 modes (top %.0f Hz), %zu block(s): %zu residual modes below 1 kHz, %zu "
+                  "above; max error 2-%.0f Hz IPI %.3f %%, TPI %.3f %%\n",
+                  ftop, nb, nlow, nhigh, 0.7 * ftop, 100 * eb[nb - 1][0], 100 * eb[nb - 1][1]);
+    assert_true(nlow > 0 && nhigh > 0);
+    fb_modal_free(r);
+  }
+  band_max(m12, &d, in, out, 2.0, 0.7 * ftop, e0);
+  print_message("12 modes without residual modes: IPI %.2f %%, TPI %.2f %%\n", 100 * e0[0],
+                100 * e0[1]);
+  for (int o = 0; o < 2; o++)
+    assert_true(eb[1][o] < 0.02 && eb[2][o] < eb[0][o] && eb[0][o] < e0[o]);
+  fb_modal_free(m12);
+  fb_modal_free(m60);
+  fb_modal_free(all);
+  fb_frf_direct_free(&d);
+  fb_fe_free(fe);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_point_parse),
       cmocka_unit_test(test_mass_line),
       cmocka_unit_test(test_modal_vs_direct),
+      cmocka_unit_test(test_residual_modes),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -71,6 +71,15 @@ static void test_round_trip(void **state) {
   assert_int_equal(fb_modal_subset(m, &bad, 1, &t, &err), FB_ERR_INPUT);
   assert_non_null(strstr(err.msg, "node 77"));
   fb_modal_free(s);
+  /* residual modes: the optional nresidual line, read back; none written without them */
+  assert_int_equal(r->nresidual, 0);
+  m->nresidual = 3;
+  assert_int_equal(fb_modal_file_write(path, m, &err), FB_OK);
+  fb_modal_free(r);
+  assert_int_equal(fb_modal_file_read(path, &r, &err), FB_OK);
+  assert_int_equal(r->nresidual, 3);
+  assert_int_equal(r->nmode, 8);
+  assert_memory_equal(r->phi, m->phi, nt * 4 * 6 * sizeof(double));
   fb_modal_free(m);
   fb_modal_free(r);
 }
@@ -143,6 +152,16 @@ static void test_bad_files(void **state) {
   fb_modal_free(lc);
   cut_file(good, bad, 100000, 5, "nrigid 2.5\n");
   expect_error(bad, ":5:8: nrigid: expected a count 0..1e7, found '2.5'");
+  /* an nresidual line: a count no larger than nmode, then nnode */
+  cut_file(good, bad, 100000, 7, "nresidual 9\nnnode 4\n");
+  expect_error(bad, ":7:11: nresidual: expected a count no larger than nmode, found '9'");
+  cut_file(good, bad, 100000, 7, "nresidual 2\nnode 4\n");
+  expect_error(bad, ":8:1: nnode: expected 'nnode' and 1 number, found 'node 4'");
+  cut_file(good, bad, 100000, 7, "nresidual 2\nnnode 4\n");
+  fbModal *nr = NULL;
+  assert_int_equal(fb_modal_file_read(bad, &nr, &err), FB_OK);
+  assert_int_equal(nr->nresidual, 2);
+  fb_modal_free(nr);
   fbModal *r = NULL;
   assert_int_equal(fb_modal_file_read("/nonexistent/x.fbm", &r, &err), FB_ERR_IO);
   fb_modal_free(m);

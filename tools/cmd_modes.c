@@ -8,13 +8,14 @@
 
 #include "body_cli.h"
 #include "cli.h"
+#include "flexbody/frf.h"
 #include "flexbody/modes.h"
 #include "flexride/output.h"
 
 static const char fr_modes_help[] =
     "BODY.bdf [--out DIR] [--modes N] [--method free|cb] [--interface ID,ID,...] [--punch PCH]\n"
     "         [--nodes ID,ID,... | --all-nodes] [--scale GROUP=FACTOR]... [--constrained]\n"
-    "         [--write-punch]\n\n"
+    "         [--write-punch] [--residual-vector [--blocks B]]\n\n"
     "Normal modes of a flexible body from a NASTRAN bulk-data deck. Free-free by default: the\n"
     "six rigid-body modes are found (an error if not six) and listed first. --modes N: elastic\n"
     "modes (free; default the EIGRL ND that METHOD selects, else 20) or fixed-interface\n"
@@ -27,7 +28,10 @@ static const char fr_modes_help[] =
     "(every node and element, one vector field per mode); with --write-punch also\n"
     "DIR/modes.pch (NASTRAN punch, every node). --punch FILE.pch takes the modes\n"
     "from NASTRAN SOL 103 punch output instead (coordinates and mass properties from BODY,\n"
-    "shapes re-normalised to unit modal mass when every grid is punched).\n";
+    "shapes re-normalised to unit modal mass when every grid is punched).\n"
+    "--residual-vector (free modes) appends residual modes for unit loads x, y, z at the\n"
+    "interface nodes (default 9001-9004): B blocks (default 2) of Krylov vectors of the dropped\n"
+    "modes' flexibility, reduced in each band of uniform default damping (see flexride frf).\n";
 
 typedef struct frModesCli {
   frBodyCli body;
@@ -35,7 +39,8 @@ typedef struct frModesCli {
   char outbuf[1024]; /* the default output folder */
   size_t nmodes;
   const char *punch; /* --punch: NASTRAN SOL 103 punch modes instead of solving */
-  int cb, all_nodes, write_punch;
+  int cb, all_nodes, write_punch, residual;
+  size_t blocks; /* --blocks (residual modes) */
   int ifc[FR_BODY_MAX_IDS], nodes[FR_BODY_MAX_IDS];
   size_t nifc, nnodes;
 } frModesCli;
@@ -46,15 +51,19 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
     int used = fr_body_cli_option("modes", argc, argv, &i, &r->body);
     if (used < 0) return 2;
     if (used || !strcmp(o, "--quiet") || !strcmp(o, "-q")) continue;
-    if (!strcmp(o, "--all-nodes") || !strcmp(o, "--write-punch")) {
+    if (!strcmp(o, "--all-nodes") || !strcmp(o, "--write-punch") ||
+        !strcmp(o, "--residual-vector")) {
       if (!strcmp(o, "--all-nodes"))
         r->all_nodes = 1;
+      else if (!strcmp(o, "--residual-vector"))
+        r->residual = 1;
       else
         r->write_punch = 1;
       continue;
     }
     if (o[0] == '-' && strcmp(o, "--out") && strcmp(o, "--modes") && strcmp(o, "--method") &&
-        strcmp(o, "--interface") && strcmp(o, "--nodes") && strcmp(o, "--punch"))
+        strcmp(o, "--interface") && strcmp(o, "--nodes") && strcmp(o, "--punch") &&
+        strcmp(o, "--blocks"))
       return fr_cli_usage("modes", "unknown option '%s'", o);
     if (o[0] != '-') {
       if (r->body.path) return fr_cli_usage("modes", "unexpected argument '%s'", o);
@@ -73,6 +82,12 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
       if (*end || n < 1 || n > 2000)
         return fr_cli_usage("modes", "--modes: expected 1..2000, found '%s'", v);
       r->nmodes = (size_t)n;
+    } else if (!strcmp(o, "--blocks")) {
+      char *end;
+      long n = strtol(v, &end, 10);
+      if (*end || n < 1 || n > 20)
+        return fr_cli_usage("modes", "--blocks: expected 1..20, found '%s'", v);
+      r->blocks = (size_t)n;
     } else if (!strcmp(o, "--method")) {
       if (strcmp(v, "free") && strcmp(v, "cb"))
         return fr_cli_usage("modes", "--method: expected free or cb, found '%s'", v);
@@ -89,6 +104,11 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
     return fr_cli_usage("modes", "--punch imports the punched modes: no --method cb or --modes");
   if (r->cb && r->body.constrained)
     return fr_cli_usage("modes", "--constrained and --method cb exclude each other");
+  if (r->blocks && !r->residual)
+    return fr_cli_usage("modes", "--blocks: only with --residual-vector");
+  if (r->residual && (r->cb || r->punch || r->body.constrained))
+    return fr_cli_usage("modes", "--residual-vector: free-free modes of the deck only (not with "
+                                 "--method cb, --punch or --constrained)");
   return -1;
 }
 
@@ -203,6 +223,13 @@ static void fr_modes_print(const frModesCli *r, const fbFeModel *fe, const fbMod
          q[0], q[1], q[2]);
 }
 
+/* The interface nodes by default: those of the strut mounts 9001-9004 the body has. */
+static void fr_modes_mounts(frModesCli *r, const fbFeModel *fe) {
+  static const int mounts[4] = {9001, 9002, 9003, 9004};
+  for (int k = 0; k < 4; k++)
+    if (fb_fe_grid_index(fe, mounts[k]) >= 0) r->ifc[r->nifc++] = mounts[k];
+}
+
 /* Solve the modes of the loaded model as the options ask. */
 static frStatus fr_modes_solve(frModesCli *r, const fbFeModel *fe, fbModal **m, double *cutoff,
                                frError *err) {
@@ -212,9 +239,7 @@ static frStatus fr_modes_solve(frModesCli *r, const fbFeModel *fe, fbModal **m, 
   fbError fe_err;
   if (r->cb) {
     if (!r->nifc) { /* the strut mounts */
-      static const int mounts[4] = {9001, 9002, 9003, 9004};
-      for (int k = 0; k < 4; k++)
-        if (fb_fe_grid_index(fe, mounts[k]) >= 0) r->ifc[r->nifc++] = mounts[k];
+      fr_modes_mounts(r, fe);
       if (r->nifc == 0)
         return fr_error_set(err, FR_ERR_USAGE,
                             "modes: --method cb needs --interface (the body "
@@ -227,7 +252,22 @@ static frStatus fr_modes_solve(frModesCli *r, const fbFeModel *fe, fbModal **m, 
     return FR_OK;
   }
   if (fb_modes_solve(fe, &o, m, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
-  return FR_OK;
+  if (!r->residual) return FR_OK;
+  if (!r->nifc) fr_modes_mounts(r, fe);
+  if (!r->nifc)
+    return fr_error_set(err, FR_ERR_USAGE,
+                        "modes: --residual-vector needs --interface (the body has no nodes "
+                        "9001-9004)");
+  fbFrfPoint pts[3 * FR_BODY_MAX_IDS];
+  for (size_t k = 0; k < r->nifc; k++)
+    for (int d = 0; d < 3; d++)
+      pts[3 * k + (size_t)d] = (fbFrfPoint){r->ifc[k], d};
+  fbModal *a = NULL;
+  fbStatus s = fb_modal_residual_modes(fe, *m, pts, 3 * r->nifc, r->blocks ? r->blocks : 2, &a,
+                                       NULL, &fe_err);
+  fb_modal_free(*m);
+  *m = a;
+  return s == FB_OK ? FR_OK : fr_error_from_fb(err, &fe_err);
 }
 
 /* Modes from a NASTRAN punch file, with the deck's coordinates and mass properties; shapes
