@@ -1,6 +1,8 @@
 /* Inertance FRFs of a flexible body: modal superposition over the modal model, and the direct
  * FE solve (K - w^2 M + i w C) x = F with C = M Phi diag(2 zeta_r w_r) Phi^T M built from all
- * modes with mass (the damping the modal model assumes), by LAPACKE zsysv per frequency. */
+ * modes with mass (the damping the modal model assumes), by LAPACKE zgesv per frequency (LU:
+ * faster here than the symmetric zsysv, whose threaded OpenBLAS zgemv read out of bounds for
+ * the sedan's 1542 DOF under AddressSanitizer; the two agree to 1.5e-10). */
 #include <cblas.h>
 #include <lapacke.h>
 #include <math.h>
@@ -159,11 +161,11 @@ fbStatus fb_frf_direct(const fbFrfDirect *d, fbFrfPoint in, const fbFrfPoint *ou
     for (int t = 0; t < FB_FE_MAXTERM; t++)
       if (ti[t].idx >= 0) b[ti[t].idx] = lapack_make_complex_double(ti[t].c, 0.0);
     lapack_int info =
-        LAPACKE_zsysv(LAPACK_ROW_MAJOR, 'L', (lapack_int)n, 1, Z, (lapack_int)n, ipiv, b, 1);
+        LAPACKE_zgesv(LAPACK_ROW_MAJOR, (lapack_int)n, 1, Z, (lapack_int)n, ipiv, b, 1);
     if (info != 0) {
       st = fb_error_set(err, FB_ERR_NUMERIC,
                         "direct FRF: singular dynamic stiffness at %g Hz "
-                        "(LAPACKE_zsysv info %d)",
+                        "(LAPACKE_zgesv info %d)",
                         f_hz[k], (int)info);
       break;
     }

@@ -95,6 +95,9 @@ static void fr_gp_script(FILE *fp, const frPlot *p, const char *png_tmp) {
   fputc('\n', fp);
   int np = p->npanels > 1 ? p->npanels : 1;
   if (np == 1) {
+    if (p->nseries > 4) /* a long key beside the plot, not over the curves */
+      fprintf(fp, "set key outside right top noopaque nobox\nset rmargin at screen %.3f\n",
+              fr_gp_rmargin(p, w));
     fputs("set title ", fp);
     fr_gp_str(fp, p->title);
     fputs("\nset ylabel ", fp);

@@ -326,8 +326,10 @@ static void test_residual_modes(void **state) {
   assert_true(e1[0] < 0.02 && e1[1] < 0.02);
   /* a model of residual modes is not extended again; a model without every grid's shape has
      no full vectors to project off */
-  assert_int_equal(fb_modal_residual_modes(fe, r, out, 2, 1, &r, &nadd, &err), FB_ERR_INPUT);
+  fbModal *rr = r;
+  assert_int_equal(fb_modal_residual_modes(fe, rr, out, 2, 1, &r, &nadd, &err), FB_ERR_INPUT);
   assert_null(r);
+  fb_modal_free(rr);
   int ids[2] = {1, 8};
   fbModal *sub;
   assert_int_equal(fb_modal_subset(m60, ids, 2, &sub, &err), FB_OK);

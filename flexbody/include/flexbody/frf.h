@@ -60,7 +60,7 @@ typedef struct fbFrfDirect {
 } fbFrfDirect;
 fbStatus fb_frf_direct_init(const fbFeModel *fe, fbFrfDirect *d, fbError *err);
 void fb_frf_direct_free(fbFrfDirect *d);
-/* Direct inertance at nf frequencies (complex symmetric solve per frequency, LAPACKE zsysv). */
+/* Direct inertance at nf frequencies (one complex LU solve per frequency, LAPACKE zgesv). */
 fbStatus fb_frf_direct(const fbFrfDirect *d, fbFrfPoint in, const fbFrfPoint *out, size_t nout,
                        const double *f_hz, size_t nf, double *re, double *im, fbError *err);
 
