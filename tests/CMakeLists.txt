@@ -104,6 +104,21 @@ if(FLEXRIDE_BUILD_FUZZERS)
   target_link_libraries(fuzz_bdf PRIVATE flexbody)
 endif()
 
+# Fuzz target of the modal-file and punch readers (the same bytes through both; a modal file
+# that reads writes and reads back bit for bit); the replay runs its corpus under ctest:
+#   build/tests/fuzz_modal tests/fuzz/corpus_modal
+add_executable(fuzz_modal_replay fuzz/fuzz_modal.c fuzz/replay_main.c)
+target_link_libraries(fuzz_modal_replay PRIVATE flexbody)
+file(GLOB FR_MODAL_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_modal/*)
+add_test(NAME fuzz_modal_replay COMMAND fuzz_modal_replay ${FR_MODAL_CORPUS}
+         ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.fbm)
+if(FLEXRIDE_BUILD_FUZZERS)
+  add_executable(fuzz_modal fuzz/fuzz_modal.c)
+  target_compile_options(fuzz_modal PRIVATE -fsanitize=fuzzer,address)
+  target_link_options(fuzz_modal PRIVATE -fsanitize=fuzzer,address)
+  target_link_libraries(fuzz_modal PRIVATE flexbody)
+endif()
+
 # The installed package (CMake config and pkg-config) serves an outside ODE program.
 set(FR_CONSUMER_FLAGS "")
 if(FLEXRIDE_SANITIZE)
