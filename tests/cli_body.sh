@@ -82,6 +82,13 @@ head -c 3000 "$tmp/p/modes.pch" > "$tmp/cut.pch"
 "$fr" frf "$src/vehicles/sedan_body.bdf" --preset ipi --range 1:60 --step 2 --out "$tmp/f" > /dev/null || fail "frf run"
 head -1 "$tmp/f/frf.csv" | grep -q '^freq_hz\[Hz\],in9001z_out9001z_mag\[(m/s^2)/N\],in9001z_out9001z_phase\[deg\]' || fail "frf.csv header"
 [ "$(wc -l < "$tmp/f/frf.csv")" -eq 31 ] || fail "frf.csv rows"
+# free modes carry residual modes by default; --no-residual drops them; misused options exit 2
+"$fr" frf "$src/vehicles/sedan_body.bdf" --input 9001:z --output 9001:z --range 1:20 --out "$tmp/fr1" | grep -q 'and [0-9]* residual modes' || fail "frf default residual modes"
+"$fr" frf "$src/vehicles/sedan_body.bdf" --input 9001:z --output 9001:z --range 1:20 --no-residual --out "$tmp/fr2" | grep -q 'residual modes' && fail "frf --no-residual"
+for bad in "--no-residual --blocks 2" "--residual --blocks 2" "--method cb --residual-vector" "--method cb --residual" "--blocks 21"; do
+  "$fr" frf "$src/vehicles/sedan_body.bdf" --input 9001:z --output 9001:z $bad --out "$tmp/frb" 2> /dev/null; rc=$?
+  [ $rc -eq 2 ] && [ ! -e "$tmp/frb" ] || fail "frf $bad: exit $rc"
+done
 "$fr" frf "$src/vehicles/sedan_body.bdf" --input 9001:w --output 9101:z --out "$tmp/f2" 2> /dev/null; [ $? -eq 2 ] || fail "bad point exit"
 "$fr" frf "$src/vehicles/sedan_body.bdf" --input 7777:z --output 9101:z --out "$tmp/f3" 2> "$tmp/err3.txt"; rc=$?
 [ $rc -eq 2 ] && grep -q "node 7777" "$tmp/err3.txt" && [ ! -e "$tmp/f3" ] || fail "unknown node: $rc"

@@ -122,8 +122,8 @@ static void test_static_correction(void **state) {
   assert_int_equal(fb_frf_direct(&d, p, &p, 1, f, NF, dr, di, &err), FB_OK);
   assert_int_equal(fb_frf_direct(&d, p, &p, 1, fq, NQ, qr, qi, &err), FB_OK);
   static const size_t nn[3] = {10, 20, 40};
-  double med[3][3]; /* [N][free, free + residual, cb] */
-  static const char *const basis[3] = {"free", "free + residual", "Craig-Bampton"};
+  double med[3][3]; /* [N][free, free + static correction, cb] */
+  static const char *const basis[3] = {"free", "free + static correction", "Craig-Bampton"};
   print_message("IPI 9001z: relative error against the direct FE solve\n");
   print_message("  %-16s %3s %7s %8s %8s %8s %8s %8s %10s\n", "basis", "N", "elastic", "5 Hz",
                 "10 Hz", "20 Hz", "40 Hz", "60 Hz", "1-20 Hz med");

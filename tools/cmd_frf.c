@@ -16,20 +16,21 @@
 static const char fr_frf_help[] =
     "BODY.bdf [--out DIR] (--input NODE:DIR --output NODE:DIR[,NODE:DIR...] | --preset ipi|tpi)\n"
     "         [--range F0:F1] [--step DF] [--modes N] [--method free|cb] [--direct]\n"
-    "         [--convergence] [--residual | --residual-vector [--blocks B]]\n"
+    "         [--convergence] [--residual-vector [--blocks B] | --residual | --no-residual]\n"
     "         [--scale GROUP=FACTOR]...\n\n"
     "Inertance (m/s^2)/N of the free-free body from its modal model (rigid-body mass line\n"
     "included), DIR one of x y z rx ry rz. --preset ipi: input point inertance at the strut\n"
     "mounts 9001-9004 (z); tpi: transfer from each mount (z) to the seat tracks 9101, 9102,\n"
     "the floor 9103 and the steering wheel 9104 (z). --range in Hz (default 1:200), --step\n"
     "(default 1 Hz). --modes N elastic modes (free, default 40) or fixed-interface modes (cb,\n"
-    "default 40). --direct adds the direct FE solve (K - w^2 M + i w C), C = M Phi diag(2 zeta\n"
-    "w) Phi' M over all modes, and its error. --convergence prints the input-point error of\n"
-    "free modes and of Craig-Bampton against the direct solve for several N. --residual adds\n"
-    "the residual flexibility of the dropped free modes (static correction);\n"
-    "--residual-vector adds residual modes instead (NASTRAN's RESVEC): B blocks (default 2)\n"
-    "of Krylov vectors of the dropped modes' flexibility at every input and output point,\n"
-    "reduced by Rayleigh-Ritz in each band of uniform default damping (100 Hz, 1 kHz). Writes\n"
+    "default 40). Free modes carry residual modes for the dropped ones by default\n"
+    "(--residual-vector, NASTRAN's RESVEC): B blocks (default 2) of Krylov vectors of the\n"
+    "dropped modes' flexibility at every input and output point, reduced by Rayleigh-Ritz in\n"
+    "each band of uniform default damping (100 Hz, 1 kHz); --residual adds their static\n"
+    "correction instead, --no-residual neither. --direct adds the direct FE solve\n"
+    "(K - w^2 M + i w C), C = M Phi diag(2 zeta w) Phi' M over all modes, and its error.\n"
+    "--convergence prints the input-point error of free modes alone, of free modes with\n"
+    "residual modes and of Craig-Bampton against the direct solve for several N. Writes\n"
     "DIR/frf.csv (freq_hz and per pair mag, phase_deg, re, im), DIR/frf.png, and with\n"
     "--convergence DIR/convergence.csv.\n";
 
@@ -119,13 +120,15 @@ static int fr_frf_args(int argc, char **argv, frFrfCli *r) {
     if (used < 0) return 2;
     if (used || !strcmp(o, "--quiet") || !strcmp(o, "-q")) continue;
     if (!strcmp(o, "--direct") || !strcmp(o, "--convergence") || !strcmp(o, "--residual") ||
-        !strcmp(o, "--residual-vector")) {
+        !strcmp(o, "--residual-vector") || !strcmp(o, "--no-residual")) {
       if (!strcmp(o, "--direct"))
         r->direct = 1;
       else if (!strcmp(o, "--residual"))
         r->residual = 1;
       else if (!strcmp(o, "--residual-vector"))
         r->residual = 2;
+      else if (!strcmp(o, "--no-residual"))
+        r->residual = 0;
       else
         r->convergence = 1;
       continue;
@@ -144,10 +147,12 @@ static int fr_frf_args(int argc, char **argv, frFrfCli *r) {
   if (!r->outdir[0]) return fr_cli_usage("frf", "--out: expected a folder");
   if (r->npair == 0) return fr_cli_usage("frf", "expected --input and --output, or --preset");
   if (r->body.constrained) return fr_cli_usage("frf", "--constrained: the FRF is of the free body");
+  if (r->residual > 0 && r->cb)
+    return fr_cli_usage("frf", "--residual and --residual-vector correct free modes; "
+                               "Craig-Bampton has its own static modes");
+  if (r->residual < 0) r->residual = r->cb ? 0 : 2; /* the default: residual modes */
   if (r->blocks && r->residual != 2)
-    return fr_cli_usage("frf", "--blocks: only with --residual-vector");
-  if (r->residual && r->cb)
-    return fr_cli_usage("frf", "--residual corrects free modes; Craig-Bampton has its own");
+    return fr_cli_usage("frf", "--blocks: only with residual modes (--residual-vector)");
   return -1;
 }
 
@@ -253,6 +258,7 @@ static int fr_frf_main(int argc, char **argv, const frCli *cli) {
   frFrfCli r;
   memset(&r, 0, sizeof r);
   r.f0 = 1.0, r.f1 = 200.0, r.df = 1.0;
+  r.residual = -1; /* not given */
   int rc = fr_frf_args(argc, argv, &r);
   if (rc >= 0) return rc;
   if (!r.nmodes) r.nmodes = 40;

@@ -19,7 +19,8 @@ typedef struct frFrfCli {
   double f0, f1, df;           /* frequency range and step [Hz] */
   size_t nmodes;               /* --modes */
   int cb, direct, convergence; /* --method cb, --direct, --convergence */
-  int residual;                /* 1 --residual: static correction; 2 --residual-vector */
+  int residual;                /* 0 --no-residual; 1 --residual: static correction;
+                                  2 --residual-vector: residual modes (the default, free) */
   size_t blocks;               /* --residual-vector blocks per point */
   const fbFeModel *fe;         /* the body's FE model (for --residual) */
   size_t nf;                   /* number of frequencies */

@@ -127,50 +127,61 @@ static void fr_frf_err_stats(const frFrfCli *r, const double *re, const double *
   free(e);
 }
 
-/* Free modes against Craig-Bampton for several N, input point of pair 0. */
+/* Free modes alone, free modes with residual modes and Craig-Bampton for several N, input
+ * point of pair 0. */
 static frStatus fr_frf_convergence(const frFrfCli *r, const frCli *cli, const fbFeModel *fe,
                                    const double *dr, const double *di, frError *err) {
-  static const size_t nfree[4] = {10, 20, 40, 80}, ncb[3] = {10, 20, 40};
-  double rows[7][6];
+  enum { NROW = 11 };
+  static const int basis[NROW] = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2};
+  static const size_t nparam[NROW] = {10, 20, 40, 80, 10, 20, 40, 80, 10, 20, 40};
+  double rows[NROW][7];
   double *re = malloc(r->nf * r->npair * sizeof *re), *im = malloc(r->nf * r->npair * sizeof *im);
-  if (!re || !im) {
-    free(re), free(im);
+  frFrfCli *q = malloc(sizeof *q);
+  if (!re || !im || !q) {
+    free(re), free(im), free(q);
     return fr_error_set(err, FR_ERR_NOMEM, "frf: out of memory");
   }
   frStatus st = FR_OK;
-  for (int b = 0; b < 7 && st == FR_OK; b++) {
-    int cb = b >= 4;
-    size_t n = cb ? ncb[b - 4] : nfree[b];
+  for (int b = 0; b < NROW && st == FR_OK; b++) {
+    int cb = basis[b] == 2;
+    *q = *r;
+    q->residual = basis[b] == 1 ? 2 : 0, q->cb = cb;
     fbModal *m = NULL;
-    st = fr_frf_modal_model(r, fe, cb, n, &m, err);
-    if (st == FR_OK) st = fr_frf_eval(r, m, NULL, re, im, err);
+    st = fr_frf_modal_model(q, fe, cb, nparam[b], &m, err);
+    if (st == FR_OK) st = fr_frf_eval(q, m, NULL, re, im, err);
     if (st == FR_OK) {
       double ftop = m->freq_hz[m->nrigid + m->nmode - m->nresidual - 1];
-      rows[b][0] = cb, rows[b][1] = (double)n, rows[b][2] = (double)m->nmode, rows[b][3] = ftop;
+      rows[b][0] = basis[b], rows[b][1] = (double)nparam[b];
+      rows[b][2] = (double)(m->nmode - m->nresidual), rows[b][3] = ftop;
       fr_frf_err_stats(r, re, im, dr, di, r->f1, &rows[b][4], &rows[b][5]);
+      double med07;
+      fr_frf_err_stats(r, re, im, dr, di, 0.7 * ftop, &med07, &rows[b][6]);
     }
     fb_modal_free(m);
   }
-  free(re), free(im);
+  free(re), free(im), free(q);
   if (st != FR_OK) return st;
   char path[4096];
-  static const char *const names[6] = {"basis_cb[-]", "n_param[-]",    "n_elastic[-]",
-                                       "f_top[Hz]",   "median_err[-]", "max_err[-]"};
+  static const char *const names[7] = {"basis[-]",      "n_param[-]", "n_elastic[-]",
+                                       "f_top[Hz]",     "median_err[-]", "max_err[-]",
+                                       "max_err_07ftop[-]"};
   st = fr_path_join(path, sizeof path, r->outdir, "convergence.csv", err);
-  if (st == FR_OK) st = fr_csv_write(path, names, 6, &rows[0][0], 7, err);
+  if (st == FR_OK) st = fr_csv_write(path, names, 7, &rows[0][0], NROW, err);
   if (st != FR_OK || cli->quiet) return st;
   printf("\ninput point %d%s, %g-%g Hz: modal FRF against the direct FE solve\n", r->in[0].node,
          fr_dirs[r->in[0].dof], r->f0, r->f1);
-  printf("%-28s %8s %10s %12s %12s\n", "basis", "elastic", "f_top_Hz", "median_err", "max_err");
-  for (int b = 0; b < 7; b++) {
+  printf("%-34s %8s %10s %12s %12s %16s\n", "basis", "elastic", "f_top_Hz", "median_err",
+         "max_err", "max_err<0.7ftop");
+  static const char *const fmt[3] = {"free modes, %.0f", "free + residual modes, %.0f",
+                                     "Craig-Bampton, %.0f fixed"};
+  for (int b = 0; b < NROW; b++) {
     char name[64];
-    snprintf(name, sizeof name, rows[b][0] > 0 ? "Craig-Bampton, %.0f fixed" : "free modes, %.0f",
-             rows[b][1]);
-    printf("%-28s %8.0f %10.1f %11.2f%% %11.2f%%\n", name, rows[b][2], rows[b][3], 100 * rows[b][4],
-           100 * rows[b][5]);
+    snprintf(name, sizeof name, fmt[basis[b]], rows[b][1]);
+    printf("%-34s %8.0f %10.1f %11.2f%% %11.2f%% %15.2f%%\n", name, rows[b][2], rows[b][3],
+           100 * rows[b][4], 100 * rows[b][5], 100 * rows[b][6]);
   }
-  printf("(Craig-Bampton keeps the static constraint modes of the mounts: the residual "
-         "flexibility that truncated free modes lose.)\n");
+  printf("(residual modes and Craig-Bampton's constraint modes carry the static flexibility "
+         "that truncated free modes lose.)\n");
   return FR_OK;
 }
 
