@@ -125,7 +125,7 @@ static void test_static_correction(void **state) {
   double med[3][3]; /* [N][free, free + static correction, cb] */
   static const char *const basis[3] = {"free", "free + static correction", "Craig-Bampton"};
   print_message("IPI 9001z: relative error against the direct FE solve\n");
-  print_message("  %-16s %3s %7s %8s %8s %8s %8s %8s %10s\n", "basis", "N", "elastic", "5 Hz",
+  print_message("  %-25s %3s %7s %8s %8s %8s %8s %8s %10s\n", "basis", "N", "elastic", "5 Hz",
                 "10 Hz", "20 Hz", "40 Hz", "60 Hz", "1-20 Hz med");
   for (int k = 0; k < 3; k++) {
     fbModal *mf = free_modes(fe, nn[k]), *mc = cb_modes(fe, nn[k], NULL);
@@ -136,7 +136,7 @@ static void test_static_correction(void **state) {
       ipi_errors(fe, m, b == 1, fq, NQ, qr, qi, eq);
       qsort(e, NF, sizeof e[0], dcmp);
       med[k][b] = e[NF / 2];
-      print_message("  %-16s %3zu %7zu %7.3f%% %7.3f%% %7.3f%% %7.2f%% %7.2f%% %9.3f%%\n", basis[b],
+      print_message("  %-25s %3zu %7zu %7.3f%% %7.3f%% %7.3f%% %7.2f%% %7.2f%% %9.3f%%\n", basis[b],
                     nn[k], m->nmode, 100 * eq[0], 100 * eq[1], 100 * eq[2], 100 * eq[3],
                     100 * eq[4], 100 * med[k][b]);
     }
