@@ -305,6 +305,14 @@ fbStatus fb_modal_residual_modes(const fbFeModel *fe, const fbModal *m, const fb
                           "residual modes: mode %zu is %.6g Hz in the modal model, %.6g Hz in "
                           "the FE model (not its modes)",
                           r + 1, m->freq_hz[r], mb->freq_hz[r]);
+    /* a repeated eigenvalue split by the cut: m's last mode may be any vector of the pair,
+       not the one mb keeps, and the band modes would not be orthogonal to it */
+    size_t c = m->nrigid + m->nmode;
+    if (st == FB_OK && fabs(mb->freq_hz[c] - mb->freq_hz[c - 1]) <= 1e-6 * mb->freq_hz[c])
+      st = fb_error_set(err, FB_ERR_INPUT,
+                        "residual modes: modes %zu and %zu are a repeated pair (%.6g Hz) split "
+                        "by the cut between kept and dropped modes: keep one more or one fewer",
+                        c, c + 1, mb->freq_hz[c]);
   }
   fbResAcc acc = {0};
   acc.nnode = m->nnode;

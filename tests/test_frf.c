@@ -340,6 +340,32 @@ static void test_residual_modes(void **state) {
   fbFrfPoint bad = {99, 2};
   assert_int_equal(fb_modal_residual_modes(fe, m60, &bad, 1, 1, &r, &nadd, &err), FB_ERR_INPUT);
   fb_modal_free(sub);
+  /* a square section: bending in y and z repeated; a cut through such a pair is refused */
+  {
+    char deck[4096];
+    size_t k = (size_t)snprintf(deck, sizeof deck, "PARAM,COUPMASS,1\nMAT1,1,2.1E11,,0.3,7850.\n"
+                                                   "PBAR,1,1,2.0E-3,1.0E-6,1.0E-6,1.5E-6\n");
+    for (int i = 0; i <= 10; i++)
+      k += (size_t)snprintf(deck + k, sizeof deck - k, "GRID,%d,,%.10g,0.,0.\n", i + 1, 0.3 * i);
+    for (int i = 0; i < 10; i++)
+      k += (size_t)snprintf(deck + k, sizeof deck - k, "CBAR,%d,1,%d,%d,0.,1.,0.\n", i + 1, i + 1,
+                            i + 2);
+    fbBdfDeck *dk;
+    fbFeModel *sq;
+    assert_int_equal(fb_bdf_read_string(deck, "square.bdf", NULL, &dk, &err), FB_OK);
+    assert_int_equal(fb_fe_build(dk, NULL, &sq, &err), FB_OK);
+    fbModal *m1 = modes(sq, 1), *m2 = modes(sq, 2);
+    assert_true(fabs(m2->freq_hz[7] / m2->freq_hz[6] - 1) < 1e-9); /* the repeated pair */
+    assert_int_equal(fb_modal_residual_modes(sq, m1, out, 1, 1, &r, &nadd, &err), FB_ERR_INPUT);
+    print_message("split pair: %s\n", err.msg);
+    assert_non_null(strstr(err.msg, "modes 7 and 8 are a repeated pair"));
+    assert_int_equal(fb_modal_residual_modes(sq, m2, out, 1, 1, &r, &nadd, &err), FB_OK);
+    fb_modal_free(r);
+    fb_modal_free(m1);
+    fb_modal_free(m2);
+    fb_fe_free(sq);
+    fb_bdf_free(dk);
+  }
   /* 12 modes (top 578 Hz): the dropped modes up to 1 kHz (10 %) and above (100 %) reduced
      apart, each residual mode in its band; the error falls as blocks are added */
   fbModal *m12 = modes(fe, 12);
