@@ -165,7 +165,7 @@ static void fr_mx_plots(frMxRun *r) {
   }
   int np = r->nch < FR_PLOT_MAX_SERIES / 2 ? r->nch : FR_PLOT_MAX_SERIES / 2;
 
-  char ylab[FR_PLOT_MAX_SERIES][200], lab[FR_PLOT_MAX_SERIES][160];
+  char ylab[FR_PLOT_MAX_SERIES][200], lab[FR_PLOT_MAX_SERIES][256];
   frPlot p = {0};
   p.png = wpng;
   p.title = "Weighted acceleration and running RMS (tau = 1 s)";
