@@ -42,6 +42,15 @@ long fb_modal_node_index(const fbModal *m, int id) {
   return -1;
 }
 
+void fb_modal_copy_props(fbModal *dst, const fbModal *src) {
+  dst->mass = src->mass;
+  dst->ortho_mass = src->ortho_mass;
+  dst->ortho_stiff = src->ortho_stiff;
+  dst->rigid_coupling = src->rigid_coupling;
+  dst->checksum = src->checksum;
+  memcpy(dst->method, src->method, sizeof dst->method);
+}
+
 fbStatus fb_modal_subset(const fbModal *m, const int *ids, size_t n, fbModal **out, fbError *err) {
   *out = NULL;
   fbModal *s = fb_modal_alloc(m->nrigid, m->nmode, n, err);
@@ -50,12 +59,7 @@ fbStatus fb_modal_subset(const fbModal *m, const int *ids, size_t n, fbModal **o
   memcpy(s->freq_hz, m->freq_hz, nt * sizeof *s->freq_hz);
   memcpy(s->zeta, m->zeta, nt * sizeof *s->zeta);
   s->nresidual = m->nresidual;
-  s->mass = m->mass;
-  s->ortho_mass = m->ortho_mass;
-  s->ortho_stiff = m->ortho_stiff;
-  s->rigid_coupling = m->rigid_coupling;
-  s->checksum = m->checksum;
-  memcpy(s->method, m->method, sizeof s->method);
+  fb_modal_copy_props(s, m);
   for (size_t k = 0; k < n; k++) {
     long i = fb_modal_node_index(m, ids[k]);
     if (i < 0) {

@@ -257,12 +257,7 @@ static fbStatus fb_append_modes(const fbModal *m, const fbResAcc *acc, fbModal *
     a->zeta[nt0 + r] = fb_modal_default_zeta(acc->f[r]);
   }
   a->nresidual = acc->n;
-  a->mass = m->mass;
-  a->ortho_mass = m->ortho_mass;
-  a->ortho_stiff = m->ortho_stiff;
-  a->rigid_coupling = m->rigid_coupling;
-  a->checksum = m->checksum;
-  memcpy(a->method, m->method, sizeof a->method);
+  fb_modal_copy_props(a, m);
   *out = a;
   return FB_OK;
 }

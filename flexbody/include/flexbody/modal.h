@@ -45,6 +45,8 @@ static inline double fb_modal_phi(const fbModal *m, size_t mode, size_t node, in
 }
 /* Node index of an id, -1 if absent. */
 long fb_modal_node_index(const fbModal *m, int id);
+/* Copy mass properties, quality figures, checksum and method from src to dst. */
+void fb_modal_copy_props(fbModal *dst, const fbModal *src);
 /* A copy holding only the nodes ids[n] (all must exist). */
 fbStatus fb_modal_subset(const fbModal *m, const int *ids, size_t n, fbModal **out, fbError *err);
 
