@@ -63,9 +63,10 @@ static fbStatus fb_ritz(double *Kr, size_t nv, double *mu, fbError *err) {
   return FB_OK;
 }
 
-/* Modified Gram-Schmidt, twice, of v (len) against the nv columns of Q (len x cap, row-major,
- * inner product x^T W y with W = diag(wt) or, wt NULL, the FE mass M of fe); returns the norm
- * left and whether v is new (norm above 1e-8 of its norm before) and then normalises it. */
+/* Gram-Schmidt, twice, of v (len) against the nv columns of Q (len x cap, row-major) in the
+ * inner product x^T M y of fe's mass (fe NULL: Euclidean, modified Gram-Schmidt); if what is
+ * left is new (its norm above 1e-8 of v's) it becomes column nv of Q, normalised, and 1 is
+ * returned, else 0. Wv: scratch (len). */
 static int fb_orth_add(const fbFeModel *fe, size_t len, double *Q, size_t cap, size_t nv,
                        double *v, double *Wv) {
   double before = 0, after = 0;
