@@ -89,35 +89,37 @@ fr_add_test(test_sedan_body test_sedan_body.c)
 # flexride modes / frf on the sedan body: outputs, exit codes, no output on bad input.
 add_test(NAME cli_body COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# fr_add_fuzz(NAME LIB INPUT...): fuzz/fuzz_NAME.c linked with LIB, as fuzz_NAME_replay run
+# under ctest over the inputs (glob patterns or files) and, with FLEXRIDE_BUILD_FUZZERS
+# (clang), as the libFuzzer target fuzz_NAME.
+function(fr_add_fuzz name lib)
+  set(inputs "")
+  foreach(pattern ${ARGN})
+    file(GLOB found ${pattern})
+    list(APPEND inputs ${found})
+  endforeach()
+  add_executable(fuzz_${name}_replay fuzz/fuzz_${name}.c fuzz/replay_main.c)
+  target_link_libraries(fuzz_${name}_replay PRIVATE ${lib})
+  add_test(NAME fuzz_${name}_replay COMMAND fuzz_${name}_replay ${inputs})
+  if(FLEXRIDE_BUILD_FUZZERS)
+    add_executable(fuzz_${name} fuzz/fuzz_${name}.c)
+    target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address)
+    target_link_libraries(fuzz_${name} PRIVATE ${lib})
+  endif()
+endfunction()
+
 # Fuzz target of the NASTRAN bulk-data reader; the replay runs its corpus and the sedan body
 # deck under ctest; with FLEXRIDE_BUILD_FUZZERS (clang) also built for libFuzzer:
 #   build/tests/fuzz_bdf tests/fuzz/corpus_bdf
-add_executable(fuzz_bdf_replay fuzz/fuzz_bdf.c fuzz/replay_main.c)
-target_link_libraries(fuzz_bdf_replay PRIVATE flexbody)
-file(GLOB FR_BDF_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_bdf/*.bdf)
-add_test(NAME fuzz_bdf_replay COMMAND fuzz_bdf_replay ${FR_BDF_CORPUS}
-         ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.bdf)
-if(FLEXRIDE_BUILD_FUZZERS)
-  add_executable(fuzz_bdf fuzz/fuzz_bdf.c)
-  target_compile_options(fuzz_bdf PRIVATE -fsanitize=fuzzer,address)
-  target_link_options(fuzz_bdf PRIVATE -fsanitize=fuzzer,address)
-  target_link_libraries(fuzz_bdf PRIVATE flexbody)
-endif()
+fr_add_fuzz(bdf flexbody ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_bdf/*.bdf
+            ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.bdf)
 
 # Fuzz target of the modal-file and punch readers (the same bytes through both; a modal file
 # that reads writes and reads back bit for bit); the replay runs its corpus under ctest:
 #   build/tests/fuzz_modal tests/fuzz/corpus_modal
-add_executable(fuzz_modal_replay fuzz/fuzz_modal.c fuzz/replay_main.c)
-target_link_libraries(fuzz_modal_replay PRIVATE flexbody)
-file(GLOB FR_MODAL_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_modal/*)
-add_test(NAME fuzz_modal_replay COMMAND fuzz_modal_replay ${FR_MODAL_CORPUS}
-         ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.fbm)
-if(FLEXRIDE_BUILD_FUZZERS)
-  add_executable(fuzz_modal fuzz/fuzz_modal.c)
-  target_compile_options(fuzz_modal PRIVATE -fsanitize=fuzzer,address)
-  target_link_options(fuzz_modal PRIVATE -fsanitize=fuzzer,address)
-  target_link_libraries(fuzz_modal PRIVATE flexbody)
-endif()
+fr_add_fuzz(modal flexbody ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_modal/*
+            ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.fbm)
 
 # The installed package (CMake config and pkg-config) serves an outside ODE program.
 set(FR_CONSUMER_FLAGS "")
@@ -145,16 +147,7 @@ add_test(NAME example_plugin COMMAND example_plugin ${PROJECT_SOURCE_DIR}/vehicl
 # Fuzz target of the CSV time-history reader. Its corpus replays under ctest with any
 # compiler; with FLEXRIDE_BUILD_FUZZERS (clang) it is also built for libFuzzer:
 #   build/tests/fuzz_csv tests/fuzz/corpus_csv
-add_executable(fuzz_csv_replay fuzz/fuzz_csv.c fuzz/replay_main.c)
-target_link_libraries(fuzz_csv_replay PRIVATE flexride)
-file(GLOB FR_CSV_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_csv/*.csv)
-add_test(NAME fuzz_csv_replay COMMAND fuzz_csv_replay ${FR_CSV_CORPUS})
-if(FLEXRIDE_BUILD_FUZZERS)
-  add_executable(fuzz_csv fuzz/fuzz_csv.c)
-  target_compile_options(fuzz_csv PRIVATE -fsanitize=fuzzer,address)
-  target_link_options(fuzz_csv PRIVATE -fsanitize=fuzzer,address)
-  target_link_libraries(fuzz_csv PRIVATE flexride)
-endif()
+fr_add_fuzz(csv flexride ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_csv/*.csv)
 
 # Fuzz target of the YAML input loader. The replay runs the bundled vehicles/, scenarios/,
 # the malformed inputs and the fuzz corpus through it under ctest (missing or empty folders

@@ -3,6 +3,7 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
@@ -20,6 +21,15 @@ int fr_cli_usage(const char *cmd, const char *fmt, ...) {
   fprintf(stderr, "\nTry 'flexride %s --help'.\n", cmd);
   va_end(ap);
   return 2;
+}
+
+int fr_cli_count(const char *cmd, const char *opt, const char *v, long lo, long hi, size_t *out) {
+  char *end;
+  long n = strtol(v, &end, 10);
+  if (*end || n < lo || n > hi)
+    return fr_cli_usage(cmd, "%s: expected %ld..%ld, found '%s'", opt, lo, hi, v);
+  *out = (size_t)n;
+  return 0;
 }
 
 int fr_cli_wants_help(int argc, char **argv, const frCommand *cmd) {

@@ -31,6 +31,9 @@ int fr_cli_usage(const char *cmd, const char *fmt, ...)
 #endif
     ;
 /* 1 if argument is --help or -h for this command (prints the help). */
+/* Option opt's value v as a whole number in [lo, hi] (lo >= 0) into *out: 0, or the usage
+ * error (exit code 2) naming opt and v. */
+int fr_cli_count(const char *cmd, const char *opt, const char *v, long lo, long hi, size_t *out);
 int fr_cli_wants_help(int argc, char **argv, const frCommand *cmd);
 
 /* A progress bar on stderr, shown only when stderr is a terminal and not --quiet. */

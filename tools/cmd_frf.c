@@ -93,16 +93,9 @@ static int fr_frf_value(frFrfCli *r, const char *o, const char *v) {
     r->df = strtod(v, &end);
     if (*end || !(r->df > 0))
       return fr_cli_usage("frf", "--step: expected DF > 0 [Hz], found '%s'", v);
-  } else if (!strcmp(o, "--modes")) {
-    long n = strtol(v, &end, 10);
-    if (*end || n < 1 || n > 2000)
-      return fr_cli_usage("frf", "--modes: expected 1..2000, found '%s'", v);
-    r->nmodes = (size_t)n;
-  } else if (!strcmp(o, "--blocks")) {
-    long n = strtol(v, &end, 10);
-    if (*end || n < 1 || n > 20)
-      return fr_cli_usage("frf", "--blocks: expected 1..20, found '%s'", v);
-    r->blocks = (size_t)n;
+  } else if (!strcmp(o, "--modes") || !strcmp(o, "--blocks")) {
+    int modes = !strcmp(o, "--modes");
+    if (fr_cli_count("frf", o, v, 1, modes ? 2000 : 20, modes ? &r->nmodes : &r->blocks)) return 2;
   } else if (!strcmp(o, "--method")) {
     if (strcmp(v, "free") && strcmp(v, "cb"))
       return fr_cli_usage("frf", "--method: expected free or cb, found '%s'", v);

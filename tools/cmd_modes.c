@@ -76,18 +76,10 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
       r->out = v;
     } else if (!strcmp(o, "--punch")) {
       r->punch = v;
-    } else if (!strcmp(o, "--modes")) {
-      char *end;
-      long n = strtol(v, &end, 10);
-      if (*end || n < 1 || n > 2000)
-        return fr_cli_usage("modes", "--modes: expected 1..2000, found '%s'", v);
-      r->nmodes = (size_t)n;
-    } else if (!strcmp(o, "--blocks")) {
-      char *end;
-      long n = strtol(v, &end, 10);
-      if (*end || n < 1 || n > 20)
-        return fr_cli_usage("modes", "--blocks: expected 1..20, found '%s'", v);
-      r->blocks = (size_t)n;
+    } else if (!strcmp(o, "--modes") || !strcmp(o, "--blocks")) {
+      int modes = !strcmp(o, "--modes");
+      if (fr_cli_count("modes", o, v, 1, modes ? 2000 : 20, modes ? &r->nmodes : &r->blocks))
+        return 2;
     } else if (!strcmp(o, "--method")) {
       if (strcmp(v, "free") && strcmp(v, "cb"))
         return fr_cli_usage("modes", "--method: expected free or cb, found '%s'", v);
