@@ -60,4 +60,42 @@ void fr_recorder_free(frRecorder *r);
 frStatus fr_run_write(const frScenario *s, const frVehicleModel *m, const frRecorder *r,
                       void *static_info, const char *out_dir, const frError *run_err,
                       frError *err);
+/* Run monitors (sim_monitor.c). Bounds: an error stops the run; bands: a warning. */
+#define FR_MON_ACC_FAIL_G 50.0       /* chassis acceleration bound [g] */
+#define FR_MON_REL_SPEED_FAIL 20.0   /* body speed relative to the chassis bound [m/s] */
+#define FR_MON_SPEED_BAND_REL 0.02   /* speed band after the run-in: the larger of 2 % */
+#define FR_MON_SPEED_BAND_ABS 0.3    /*   and 0.3 m/s [m/s] */
+#define FR_MON_SPEED_FAIL_REL 0.25   /* speed error bound: the larger of 25 % */
+#define FR_MON_SPEED_FAIL_ABS 1.0    /*   and 1 m/s [m/s] */
+#define FR_MON_STATIC_STOP_GAP 0.005 /* static strut this close to a stop: warning [m] */
+#define FR_STATIC_LOAD_TOL 1e-3      /* settled wheel-load sum against the weight [-] */
+enum {
+  FR_MON_LIFTOFF,
+  FR_MON_BUMP,
+  FR_MON_REBOUND,
+  FR_MON_BOTTOM,
+  FR_MON_TOP,
+  FR_MON_SPEED,
+  FR_MON_COUNT
+};
+typedef struct frMonCount {
+  long n;                 /* steps with the event */
+  double t_first, t_last; /* [s] */
+  double worst;           /* largest excess [m or m/s] */
+} frMonCount;
+typedef struct frMonitor {
+  double v_target;        /* [m/s] */
+  double band, band_fail; /* speed warning band and error bound [m/s] */
+  double h;               /* step [s] */
+  double vc_prev[3];      /* chassis velocity after the previous step [m/s] */
+  int primed;
+  frMonCount c[FR_MON_COUNT][FR_CORNER_COUNT]; /* per kind and corner (speed: corner 0) */
+} frMonitor;
+void fr_monitor_init(frMonitor *m, double v_target, double h);
+/* After a step ending at t [s]: bounds always, events and the speed band when recording. */
+frStatus fr_monitor_step(frMonitor *m, const frVehicle *v, double t, double speed, int recording,
+                         frError *err);
+/* Warnings (json_t * array, and the log): one per corner and kind; the static stop gaps. */
+void fr_monitor_report(const frMonitor *m, void *warnings);
+void fr_monitor_static(const frVehicle *v, void *warnings);
 #endif

@@ -13,6 +13,9 @@
 
 #define FR_G 9.81 /* [m/s^2] */
 
+/* A JSON number, or null where it is not finite. */
+static json_t *fr_jreal(double x) { return isfinite(x) ? json_real(x) : json_null(); }
+
 /* Static equilibrium report: wheel loads, their sum against the weight, the front share
  * against the one the centre of mass gives, ride heights. */
 static json_t *fr_static_info(const frVehicle *v, double t_settle) {
@@ -27,9 +30,12 @@ static json_t *fr_static_info(const frVehicle *v, double t_settle) {
     if (i < 2) front += o->tire_fz;
     double pw[3];
     fr_wheel_centre(v, i, pw, NULL);
-    if (i < 2) xf += 0.5 * pw[0]; else xr += 0.5 * pw[0];
-    json_object_set_new(loads, fr_corner_name(i), json_real(o->tire_fz));
-    json_object_set_new(travel, fr_corner_name(i), json_real(o->travel));
+    if (i < 2)
+      xf += 0.5 * pw[0];
+    else
+      xr += 0.5 * pw[0];
+    json_object_set_new(loads, fr_corner_name(i), fr_jreal(o->tire_fz));
+    json_object_set_new(travel, fr_corner_name(i), fr_jreal(o->travel));
     /* ride height: the body point at the design wheel centre, its height above the ground
        (design: the design wheel-centre height) and its height above the wheel centre (design:
        0; negative when the wheel stands in bump) */
@@ -37,9 +43,10 @@ static json_t *fr_static_info(const frVehicle *v, double t_settle) {
     const double *d = m->corner[i].hp[FR_HP_WHEEL_CENTRE];
     double zb = pc[2] + Rc[8] * (d[0] - m->chassis.cg[0]) + Rc[9] * (d[1] - m->chassis.cg[1]) +
                 Rc[10] * (d[2] - m->chassis.cg[2]);
-    json_object_set_new(rh, fr_corner_name(i), json_pack("{s:f,s:f,s:f}", "body_point_height_m", zb,
-                                                         "body_above_wheel_centre_m", zb - pw[2],
-                                                         "wheel_centre_height_m", pw[2]));
+    json_object_set_new(rh, fr_corner_name(i),
+                        json_pack("{s:o,s:o,s:o}", "body_point_height_m", fr_jreal(zb),
+                                  "body_above_wheel_centre_m", fr_jreal(zb - pw[2]),
+                                  "wheel_centre_height_m", fr_jreal(pw[2])));
     bodies[1 + 3 * i] = v->c[i].lca, bodies[2 + 3 * i] = v->c[i].knuckle;
     bodies[3 + 3 * i] = v->c[i].rod;
   }
@@ -51,10 +58,24 @@ static json_t *fr_static_info(const frVehicle *v, double t_settle) {
     msum += dm.mass;
   }
   double xcg = mx / msum, share_cg = (xcg - xr) / (xf - xr);
-  return json_pack("{s:f,s:f,s:f,s:f,s:f,s:f,s:o,s:o,s:o}", "settle_time_s", t_settle,
-                   "weight_N", W, "wheel_load_sum_N", sum, "wheel_load_sum_error", sum / W - 1.0,
-                   "front_share", front / sum, "front_share_from_cg", share_cg, "wheel_loads_N",
-                   loads, "ride_heights", rh, "strut_compression_m", travel);
+  return json_pack("{s:o,s:o,s:o,s:o,s:o,s:o,s:o,s:o,s:o}", "settle_time_s", fr_jreal(t_settle),
+                   "weight_N", fr_jreal(W), "wheel_load_sum_N", fr_jreal(sum),
+                   "wheel_load_sum_error", fr_jreal(sum / W - 1.0), "front_share",
+                   fr_jreal(front / sum), "front_share_from_cg", fr_jreal(share_cg),
+                   "wheel_loads_N", loads, "ride_heights", rh, "strut_compression_m", travel);
+}
+
+/* The force balance of the settled state: the wheel loads sum to the weight within
+ * FR_STATIC_LOAD_TOL, else the settle has not found the equilibrium. */
+static frStatus fr_static_check(const frVehicle *v, double t_settle, frError *err) {
+  double W = fr_vehicle_model_mass(v->model) * FR_G, sum = 0.0;
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    sum += fr_vehicle_corner_out(v, i)->tire_fz;
+  if (fabs(sum / W - 1.0) <= FR_STATIC_LOAD_TOL) return FR_OK;
+  return fr_error_set(err, FR_ERR_NUMERIC,
+                      "settling at rest: no static equilibrium after %.4g s: the wheel loads "
+                      "sum to %.6g N against the weight %.6g N (%+.3g %%, tolerance %g %%)",
+                      t_settle, sum, W, 100.0 * (sum / W - 1.0), 100.0 * FR_STATIC_LOAD_TOL);
 }
 
 typedef struct frRunCtx {
@@ -65,8 +86,9 @@ typedef struct frRunCtx {
   frVehicle *veh;
   frRecorder rec;
   frDriver drv;
-  frRunTimings *tm;  /* or NULL */
-  double t_run_in0;  /* wall clock when the run-in starts [s] */
+  frMonitor mon;
+  frRunTimings *tm;        /* or NULL */
+  double t_run_in0;        /* wall clock when the run-in starts [s] */
   double dv_prev, dv_high; /* body minus driven-wheel speed: last value, high-passed [m/s] */
 } frRunCtx;
 
@@ -176,6 +198,10 @@ static frStatus fr_run_loop(frRunCtx *c, frRunProgress progress, void *user, frE
     }
     st = fr_run_step(c, t, a, err);
     long k = i + 1; /* the state is now at time k dt */
+    if (st == FR_OK) {
+      double vb = dBodyGetLinearVel(c->veh->chassis)[0] + c->s.speed;
+      st = fr_monitor_step(&c->mon, c->veh, (double)k * c->s.dt, vb, k > 0, err);
+    }
     double ts = a ? fr_now() : 0.0;
     if (st == FR_OK && k % every == 0 && k >= -every) {
       const dReal *p = dBodyGetPosition(c->veh->chassis), *v = dBodyGetLinearVel(c->veh->chassis);
@@ -207,6 +233,36 @@ frStatus fr_run_scenario(const char *scenario_path, const char *const *overrides
   return fr_run_scenario_timed(scenario_path, overrides, out_dir, progress, user, NULL, err);
 }
 
+/* Settle at rest and check the force balance; the static report into *info and the static
+ * stop warnings. A failure is a run error (the files are still written). */
+static frStatus fr_run_settle(frRunCtx *c, json_t **info, frError *err) {
+  double t_settle = 0.0, ws = fr_now();
+  frStatus st =
+      fr_vehicle_settle(c->veh, c->road, c->s.dt, c->s.settle_max, c->s.settle_tol, &t_settle, err);
+  if (c->tm) c->tm->wall_settle = fr_now() - ws;
+  *info = fr_static_info(c->veh, t_settle);
+  if (st == FR_OK) st = fr_static_check(c->veh, t_settle, err);
+  if (st == FR_OK) fr_monitor_static(c->veh, c->s.warnings);
+  return st;
+}
+
+/* At speed: driver, run-in and the recorded loop under the monitors. */
+static frStatus fr_run_drive(frRunCtx *c, frRunProgress progress, void *user, frError *err) {
+  fr_vehicle_set_damper_scale(c->veh, c->s.damper_scale);
+  fr_vehicle_set_ground(c->veh, c->s.speed, 0.0);
+  fr_vehicle_set_speed(c->veh, c->s.speed);
+  double ff = c->model->corner[0].tire.f_rr * fr_vehicle_model_mass(c->model) * FR_G *
+              c->model->corner[0].tire.r0;
+  fr_driver_init(&c->drv, c->s.speed, c->s.kp, c->s.ki, ff);
+  fr_run_split_init(c, ff);
+  fr_monitor_init(&c->mon, c->s.speed, c->s.dt);
+  frStatus st = fr_run_loop(c, progress, user, err);
+  fr_monitor_report(&c->mon, c->s.warnings);
+  return st;
+}
+
+/* Input errors (load, road, assembly, recorder) return before anything is written; from the
+ * settle on, a failure still writes the channels so far and a summary with the error. */
 frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *overrides,
                                const char *out_dir, frRunProgress progress, void *user,
                                frRunTimings *timings, frError *err) {
@@ -221,27 +277,17 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
   if (st == FR_OK) {
     c.world = dWorldCreate();
     dWorldSetGravity(c.world, 0, 0, -FR_G);
-    double off[3] = {c.s.x_start, 0.0, 0.0}, t_settle = 0.0;
+    double off[3] = {c.s.x_start, 0.0, 0.0};
     st = fr_vehicle_build(c.model, c.world, off, &c.veh, err);
-    double ws = fr_now();
-    if (timings) timings->wall_load = ws - wall0;
-    if (st == FR_OK) st = fr_vehicle_settle(c.veh, c.road, c.s.dt, c.s.settle_max, c.s.settle_tol, &t_settle, err);
-    if (timings) timings->wall_settle = fr_now() - ws;
-    if (st == FR_OK) info = fr_static_info(c.veh, t_settle);
+    if (timings) timings->wall_load = fr_now() - wall0;
     size_t rows = (size_t)lround(c.s.duration * c.s.rate) + 2;
     if (st == FR_OK) st = fr_recorder_init(&c.rec, c.veh, rows, err);
   }
   if (st == FR_OK) {
-    fr_vehicle_set_damper_scale(c.veh, c.s.damper_scale);
-    fr_vehicle_set_ground(c.veh, c.s.speed, 0.0);
-    fr_vehicle_set_speed(c.veh, c.s.speed);
-    double ff = c.model->corner[0].tire.f_rr * fr_vehicle_model_mass(c.model) * FR_G *
-                c.model->corner[0].tire.r0;
-    fr_driver_init(&c.drv, c.s.speed, c.s.kp, c.s.ki, ff);
-    fr_run_split_init(&c, ff);
     frError run_err;
     fr_error_clear(&run_err);
-    frStatus rs = fr_run_loop(&c, progress, user, &run_err);
+    frStatus rs = fr_run_settle(&c, &info, &run_err);
+    if (rs == FR_OK) rs = fr_run_drive(&c, progress, user, &run_err);
     double ww = fr_now();
     st = fr_run_write(&c.s, c.model, &c.rec, info, out_dir, &run_err, err);
     if (timings) timings->wall_write = fr_now() - ww;

@@ -68,19 +68,28 @@ static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
   return fr_scenario_output(root, s, err);
 }
 
-/* Obstacles the front axle passes before recording starts. */
+/* Obstacles the front axle reaches during the run-in or not before the record ends (the
+ * obstacle's start: a bar's centre line, the others' x). */
 static void fr_scenario_warn(frScenario *s) {
   s->warnings = json_array();
-  double x0 = s->x_start + s->speed * s->run_in;
+  double x0 = s->x_start + s->speed * s->run_in, x1 = x0 + s->speed * s->duration;
   for (size_t i = 0; i < s->nfeat; i++) {
     const frRoadFeatureOps *o = s->feat[i].ops;
     int located = o == &fr_road_bar_ops || o == &fr_road_impulse_ops || o == &fr_road_ramp_ops ||
                   o == &fr_road_pothole_ops;
-    if (!located || s->feat[i].p[0] >= x0) continue;
+    double x = s->feat[i].p[0];
+    if (!located || (x >= x0 && x <= x1)) continue;
     char msg[256];
-    snprintf(msg, sizeof msg,
-             "road.%zu (%s) at x = %g m is passed during the run-in: the front axle is at "
-             "x = %g m when recording starts", i, o->name, s->feat[i].p[0], x0);
+    if (x < x0)
+      snprintf(msg, sizeof msg,
+               "road.%zu (%s) at x = %g m is passed during the run-in: the front axle is at "
+               "x = %g m when recording starts",
+               i, o->name, x, x0);
+    else
+      snprintf(msg, sizeof msg,
+               "road.%zu (%s) at x = %g m is not reached within the record: the front axle is "
+               "at x = %g m when recording ends",
+               i, o->name, x, x1);
     fr_log(FR_LOG_WARNING, "%s", msg);
     json_array_append_new(s->warnings, json_string(msg));
   }

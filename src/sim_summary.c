@@ -133,10 +133,14 @@ static void fr_plots(const char *dir, const frRecorder *r, json_t *warnings) {
 static json_t *fr_summary_head(const frScenario *s, const frVehicleModel *m, const frError *run_err) {
   char libs[512];
   fr_library_versions(libs, sizeof libs);
-  json_t *j = json_pack("{s:s,s:s,s:s,s:s,s:s}", "flexride", fr_version(), "libraries", libs,
-                        "scenario", s->path, "vehicle", m->path, "status",
-                        run_err && run_err->status != FR_OK ? fr_status_str(run_err->status) : "ok");
-  if (run_err && run_err->status != FR_OK) json_object_set_new(j, "error", json_string(run_err->msg));
+  int failed = run_err && run_err->status != FR_OK;
+  json_t *j =
+      json_pack("{s:s,s:s,s:s,s:s,s:s}", "flexride", fr_version(), "libraries", libs, "scenario",
+                s->path, "vehicle", m->path, "status", failed ? "failed" : "ok");
+  if (failed) {
+    json_object_set_new(j, "error", json_string(run_err->msg));
+    json_object_set_new(j, "error_kind", json_string(fr_status_str(run_err->status)));
+  }
   json_t *in = json_object();
   if (s->resolved) json_object_set(in, "scenario", s->resolved);
   if (m->resolved) json_object_set(in, "vehicle", m->resolved);

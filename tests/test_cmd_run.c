@@ -1,9 +1,12 @@
 /* End-to-end tests of tools/cmd_run.c through the flexride binary: a run writes its files
  * and prints the metrics table (nothing with --quiet); bad input (scenario keys, a negative
  * mass, a missing hard point, a corner that does not assemble) exits 2 with its
- * file:line:col message and writes nothing; usage errors exit 2; a step far beyond stability exits 1 naming the element and
- * the time; eight times the default step still runs (stability margin of the explicit force
- * elements). */
+ * file:line:col message and writes nothing; usage errors exit 2; a step far beyond stability
+ * exits 1 naming the element and the time; 1/3400 s still runs, 1/3000 s, 0.4 ms and 0.5 ms
+ * fail in the settle naming the body; a settle cut short or too loose fails on its velocity
+ * or force residual; a failed run writes the channels and a summary with status "failed";
+ * wheel lift-off, static stop gaps, stop contact and obstacles outside the record warn once
+ * each in stderr and summary.json. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -106,23 +109,163 @@ static void test_bad_vehicle(void **state) {
                  "macpherson_front.yaml:18:15: hardpoints.strut_top", "corner FL, joint strut");
 }
 
+/* The file under the output folder contains every needle. */
+static void fr_file_has(const char *dir, const char *name, const char *const *needles) {
+  char p[1024];
+  static char buf[1 << 20];
+  snprintf(p, sizeof p, "%s/%s", dir, name);
+  FILE *f = fopen(p, "rb");
+  assert_non_null(f);
+  size_t n = fread(buf, 1, sizeof buf - 1, f);
+  buf[n] = 0;
+  fclose(f);
+  for (size_t i = 0; needles[i]; i++) {
+    if (!strstr(buf, needles[i])) printf("  %s: no '%s'\n", name, needles[i]);
+    assert_non_null(strstr(buf, needles[i]));
+  }
+}
+
+/* Occurrences of needle in s. */
+static int fr_count(const char *s, const char *needle) {
+  int n = 0;
+  for (const char *p = strstr(s, needle); p; p = strstr(p + 1, needle))
+    n++;
+  return n;
+}
+
+/* A failed run exits 1 with the message, and writes channels.csv (the rows so far) and a
+ * summary.json with status "failed" and the error. */
+static void fr_run_fails(const char *name, const char *args, const char *a, const char *b) {
+  static char out[65536];
+  char cmd[4096], dir[1024];
+  snprintf(dir, sizeof dir, OUT "%s", name);
+  snprintf(cmd, sizeof cmd,
+           "rm -rf %s && " BIN " run " FR_SOURCE_DIR
+           "/scenarios/bump_bar_40kph.yaml -q --set output.plots=false --out %s %s",
+           dir, dir, args);
+  assert_int_equal(fr_sh(cmd, out, sizeof out), 1);
+  printf("  %s", out);
+  assert_non_null(strstr(out, a));
+  assert_non_null(strstr(out, b));
+  const char *sum[] = {"\"status\": \"failed\"", "\"error\": \"", a, b, "\"static\"", NULL};
+  fr_file_has(dir, "summary.json", sum);
+  const char *ch[] = {"time[s],", NULL};
+  fr_file_has(dir, "channels.csv", ch);
+}
+
 static void test_divergence(void **state) {
   (void)state;
   static char out[65536];
   assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT "div --set solver.dt=0.01 --set output.rate=100", out, sizeof out), 1);
   assert_non_null(strstr(out, "diverged at t ="));
   assert_non_null(strstr(out, "strut rod")); /* the lightest body on the stiffest element */
-  /* a step a third above the default still runs (3 s); the explicit elements bound it below
-     0.4 ms, where a rear wheel's spin diverges within the run */
-  assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT "wide --set solver.dt=0.000333333333333333 --set output.rate=500 --set output.plots=false", out, sizeof out), 0);
+  /* 1/3400 s still settles and runs; from 1/3300 s the lower arms' rocking on their pivot
+     bushings (explicit) rings at the step's Nyquist rate and the settle fails, naming the arm */
+  assert_int_equal(fr_sh(BIN " run " SCN " -q --out " OUT
+                             "wide --set solver.dt=0.000294117647058824 --set output.rate=680 "
+                             "--set duration=0.5 --set output.plots=false",
+                         out, sizeof out),
+                   0);
+  fr_run_fails(
+      "dt3000",
+      "--set solver.dt=0.00033333333333333 --set output.rate=1000 --set solver.settle_max=3",
+      "settling at rest: not settled within 3 s: ", "lower arm moves at");
+  fr_run_fails(
+      "dt04",
+      "--set solver.dt=0.0004 --set output.rate=2500 --set duration=2 --set solver.settle_max=3",
+      "settling at rest: not settled within 3 s: ", " relative to the chassis at t = 3.0004");
+  fr_run_fails("dt05", "--set solver.dt=0.0005",
+               "settling at rest: ", "lower arm diverged at t = ");
+}
+
+/* The settle's velocity criterion and its force balance. */
+static void test_settle_residual(void **state) {
+  (void)state;
+  fr_run_fails("short", "--set solver.settle_max=0.2",
+               "not settled within 0.2 s: ", "(solver.settle_tol 0.0001 for 0.1 s)");
+  fr_run_fails("loose", "--set solver.settle_tol=1",
+               "no static equilibrium after 0.5002 s: the wheel loads sum to 15871.1 N against the "
+               "weight 15944 N",
+               "(-0.457 %, tolerance 0.1 %)");
+}
+
+/* Wheel lift-off over a 20 mm bar: one warning per corner (not per step) in stderr and
+ * summary.json. */
+static void test_monitor_liftoff(void **state) {
+  (void)state;
+  static char out[65536];
+  assert_int_equal(fr_sh("rm -rf " OUT "lift && " BIN " run " FR_SOURCE_DIR
+                         "/scenarios/bump_bar_40kph.yaml --out " OUT
+                         "lift --set road.1.height=0.02 --set duration=1 --set output.rate=500 "
+                         "--set output.plots=false",
+                         out, sizeof out),
+                   0);
+  assert_int_equal(fr_count(out, "warning: FL wheel lift-off (tire Fz = 0) from t = 0.36"), 1);
+  assert_int_equal(fr_count(out, "warning: RR wheel lift-off (tire Fz = 0) from t = 0.60"), 1);
+  assert_int_equal(fr_count(out, "wheel lift-off"), 4);
+  const char *sum[] = {"\"status\": \"ok\"", "FL wheel lift-off (tire Fz = 0) from t = 0.36",
+                       "RL wheel lift-off", NULL};
+  fr_file_has(OUT "lift", "summary.json", sum);
+}
+
+/* Scenario sanity: the bar not reached at 10 km/h, passed during the run-in from x 14 m. */
+static void test_scenario_events(void **state) {
+  (void)state;
+  static char out[65536];
+  assert_int_equal(
+      fr_sh(BIN
+            " run " FR_SOURCE_DIR "/scenarios/bump_bar_40kph.yaml --out " OUT
+            "slow --set speed=10 --set duration=0.5 --set output.rate=500 --set output.plots=false",
+            out, sizeof out),
+      0);
+  assert_non_null(strstr(out, "warning: road.1 (bar) at x = 15 m is not reached within the record: "
+                              "the front axle is at x = 4.16667 m when recording ends"));
+  const char *sum[] = {"road.1 (bar) at x = 15 m is not reached within the record", NULL};
+  fr_file_has(OUT "slow", "summary.json", sum);
+  assert_int_equal(
+      fr_sh(
+          BIN
+          " run " FR_SOURCE_DIR "/scenarios/bump_bar_40kph.yaml --out " OUT
+          "late --set x_start=14 --set duration=0.2 --set output.rate=500 --set output.plots=false",
+          out, sizeof out),
+      0);
+  assert_non_null(strstr(out, "warning: road.1 (bar) at x = 15 m is passed during the run-in"));
+}
+
+/* A softer rear spring: the rear struts rest 1.2 mm from their bump stops (a static
+ * warning) and ride on them over the bar (one warning per corner). */
+static void test_monitor_stops(void **state) {
+  (void)state;
+  static char out[65536];
+  const char *d = OUT "soft";
+  char cmd[4096];
+  snprintf(cmd, sizeof cmd,
+           "rm -rf %s && mkdir -p %s/vehicles/corners %s/scenarios && "
+           "cp " FR_SOURCE_DIR "/vehicles/sedan.yaml %s/vehicles/ && "
+           "cp " FR_SOURCE_DIR "/vehicles/corners/macpherson_front.yaml %s/vehicles/corners/ && "
+           "sed 's/^  rate: 28000 /  rate: 19000 /' " FR_SOURCE_DIR
+           "/vehicles/corners/strut_rear.yaml > "
+           "%s/vehicles/corners/strut_rear.yaml && "
+           "cp " FR_SOURCE_DIR "/scenarios/bump_bar_40kph.yaml %s/scenarios/ && " BIN
+           " run %s/scenarios/bump_bar_40kph.yaml --out %s/out --set duration=1 "
+           "--set output.rate=500 --set output.plots=false",
+           d, d, d, d, d, d, d, d, d);
+  assert_int_equal(fr_sh(cmd, out, sizeof out), 0);
+  assert_non_null(strstr(out, "warning: RL strut at static 1.2 mm from its bump stop"));
+  assert_non_null(strstr(out, "warning: RR strut at static 1.2 mm from its bump stop"));
+  assert_int_equal(fr_count(out, "RL on its bump stop"), 1);
+  char dir[1024];
+  snprintf(dir, sizeof dir, "%s/out", d);
+  const char *sum[] = {"RL strut at static 1.2 mm from its bump stop", "RR on its bump stop", NULL};
+  fr_file_has(dir, "summary.json", sum);
 }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_run_ok),
-      cmocka_unit_test(test_bad_input),
-      cmocka_unit_test(test_bad_vehicle),
-      cmocka_unit_test(test_divergence),
+      cmocka_unit_test(test_run_ok),          cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_bad_vehicle),     cmocka_unit_test(test_divergence),
+      cmocka_unit_test(test_settle_residual), cmocka_unit_test(test_monitor_liftoff),
+      cmocka_unit_test(test_scenario_events), cmocka_unit_test(test_monitor_stops),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

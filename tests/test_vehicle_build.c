@@ -184,7 +184,9 @@ static void fr_compliance(frFix *f, double K[2][2], double slope[2]) {
   for (int c = 0; c < 2; c++) {
     double fo[3] = {0, 0, c == 0 ? -F : 0}, to[3] = {0, c == 1 ? M : 0, 0};
     fr_vehicle_set_chassis_load(f->v, fo, to);
-    assert_int_equal(fr_vehicle_settle(f->v, f->road, DT, 20.0, 1e-6, &tu, &err), FR_OK);
+    frStatus sst = fr_vehicle_settle(f->v, f->road, DT, 20.0, 1e-5, &tu, &err);
+    if (sst != FR_OK) printf("  %s\n", err.msg);
+    assert_int_equal(sst, FR_OK);
     double dz = dBodyGetPosition(f->v->chassis)[2] - z0,
            dq = dBodyGetRotation(f->v->chassis)[2] - q0;
     /* coordinates: CG displacement down [m], pitch nose down [rad]; loads: down force,

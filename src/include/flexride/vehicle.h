@@ -115,7 +115,8 @@ const frCornerOut *fr_vehicle_corner_out(const frVehicle *v, int corner);
 
 /* Settle to static equilibrium at rest: steps with velocity damping on every body until all
  * body speeds stay below tol [m/s] for 0.1 s (at most t_max [s]); t_used gets the time. The
- * corner results then hold the static loads. */
+ * corner results then hold the static loads. Not settled by t_max: FR_ERR_NUMERIC naming
+ * the body that moves fastest, its speed and the time. */
 frStatus fr_vehicle_settle(frVehicle *v, const frRoad *road, double h, double t_max, double tol,
                            double *t_used, frError *err);
 
