@@ -258,3 +258,22 @@ frStatus fr_beam_load(frDoc *doc, frBeamScenario *sc, frError *err) {
   if (fb_beam_validate(&sc->model, &fe) != FB_OK) return fr_error_from_fb(err, &fe);
   return FR_OK;
 }
+
+size_t fr_beam_event_warnings(const frBeamScenario *sc, char (*msg)[256], size_t cap) {
+  const fbBeamModel *m = &sc->model;
+  if (!m->nsupport) return 0;
+  double x_front = m->support[0].x;
+  for (size_t k = 1; k < m->nsupport; k++)
+    x_front = fmin(x_front, m->support[k].x);
+  size_t n = 0;
+  for (size_t s = 0; s < m->nsupport && n < cap; s++) {
+    /* as fb_beam_road: a support at x meets the impulse at t0 + (x - x_front) / v */
+    double ts = sc->road.t0 + (m->support[s].x - x_front) / sc->road.speed;
+    if (ts < sc->run.t_end) continue;
+    snprintf(msg[n++], 256,
+             "forced.impulse.start: the %s suspension meets the impulse at t = %g s, not before "
+             "the record ends (forced.duration %g s)",
+             sc->support_name[s], ts, sc->run.t_end);
+  }
+  return n;
+}

@@ -1,6 +1,7 @@
 /* End-to-end tests of `flexride beam`: the paper's Table 1 scenario run as a process (all 8
  * modes within 0.5 % of the paper, exact and FE within 0.05 %, modal and Newmark RMSI
- * within 1 %), identical outputs on a rerun, the study outputs, and bad input (region
+ * within 1 %), identical outputs on a rerun, an impulse met after the record ends warns,
+ * the study outputs, and bad input (region
  * outside [0, L], overlapping regions, non-positive EI or m, zero speed) exiting 2 with a
  * file:line:col message and no output folder. */
 #include <setjmp.h>
@@ -117,6 +118,26 @@ static void test_deterministic(void **state) {
   }
 }
 
+/* An impulse the rear suspension meets only after the record ends: a warning in stderr and
+ * summary.json; the front one meets it within the record and is not named. */
+static void test_impulse_late(void **state) {
+  (void)state;
+  assert_int_equal(run_cli("'" SCN "/paper_table1.yaml' --set forced.newmark=false "
+                           "--set forced.duration=0.3 --set 'forced.convergence=[4]' --out late"),
+                   0);
+  char *e = read_text(TMP "/stderr.txt"), *j = read_text(TMP "/late/summary.json");
+  assert_non_null(e);
+  assert_non_null(j);
+  printf("  %s", e);
+  const char *w = "forced.impulse.start: the rear suspension meets the impulse at t = ";
+  assert_non_null(strstr(e, w));
+  assert_non_null(strstr(e, "not before the record ends (forced.duration 0.3 s)"));
+  assert_null(strstr(e, "the front suspension"));
+  assert_non_null(strstr(j, w));
+  free(e);
+  free(j);
+}
+
 static void test_study(void **state) {
   (void)state;
   assert_int_equal(run_cli("'" SCN "/beam_study.yaml' --set 'study.positions=[0.1, 0.8]' "
@@ -189,6 +210,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_paper_table1),
       cmocka_unit_test(test_deterministic),
+      cmocka_unit_test(test_impulse_late),
       cmocka_unit_test(test_study),
       cmocka_unit_test(test_bad_input),
   };

@@ -322,6 +322,12 @@ static frStatus fr_bo_summary(const frBeamCli *r, json_t *warn, frError *err) {
 
 frStatus fr_beam_cli_write(frBeamCli *r, frError *err) {
   json_t *warn = json_array();
+  char ev[FB_BEAM_MAX_SUPPORTS][256];
+  size_t nev = fr_beam_event_warnings(&r->sc, ev, FB_BEAM_MAX_SUPPORTS);
+  for (size_t i = 0; i < nev; i++) {
+    fr_log(FR_LOG_WARNING, "%s", ev[i]);
+    json_array_append_new(warn, json_string(ev[i]));
+  }
   frStatus st = fr_mkdir_p(r->out, err);
   if (!st) st = fr_bo_modes(r, err);
   if (!st) st = fr_bo_shapes(r, err);

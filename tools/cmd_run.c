@@ -36,9 +36,16 @@ static const char fr_run_help[] =
     "acceleration spectra), summary.json (static equilibrium, ride heights, metrics per point\n"
     "and direction, peak knuckle accelerations, resolved inputs, versions, warnings),\n"
     "seat_accelerations.png and knuckle_spectra.png.\n\n"
-    "Exit codes: 0 ok; 1 the run failed (diverged: the message names the element and the\n"
-    "time; the channels so far and a summary with the error are written); 2 bad input or\n"
-    "usage (file:line:col: key: expected ..., found ...; nothing written).\n";
+    "Warnings (stderr and summary.json 'warnings', one line per corner and kind): wheel\n"
+    "lift-off, bump/rebound stop contact, strut bottomed or topped out, the speed outside the\n"
+    "larger of 2 % and 0.3 m/s, a strut at static within 5 mm of a stop, an obstacle reached\n"
+    "during the run-in or not within the record.\n\n"
+    "Exit codes: 0 ok; 1 the run failed (not settled within solver.settle_max, wheel loads\n"
+    "more than 0.1 % off the weight, diverged, chassis above 50 g, a body above 20 m/s\n"
+    "relative to the chassis, the speed more than the larger of 25 % and 1 m/s off: the\n"
+    "message names the element and the time; channels.csv with the rows so far and\n"
+    "summary.json with status \"failed\" and the error are written); 2 bad input or usage\n"
+    "(file:line:col: key: expected ..., found ...; nothing written).\n";
 
 static void fr_run_progress(double f, void *user) { fr_progress_update(user, f); }
 

@@ -38,6 +38,10 @@ typedef struct frBeamScenario {
  * keys too. Errors: "file:line:col: key: expected ..., found ..." and FR_ERR_INPUT. */
 frStatus fr_beam_load(frDoc *doc, frBeamScenario *sc, frError *err);
 
+/* Scenario sanity: a message (at most cap, 256 characters each) per suspension that meets
+ * the impulse at or after the end of the record; returns the count. */
+size_t fr_beam_event_warnings(const frBeamScenario *sc, char (*msg)[256], size_t cap);
+
 #ifdef __cplusplus
 }
 #endif
