@@ -1,5 +1,5 @@
 /* Tests of src/sim_monitor.c on the built sedan with set states: the speed band warns and the
- * speed far off fails; lift-off and stop contact are counted per corner and reported once
+ * speed far off fails; lift-off, stop contact and strut bottoming are counted per corner and reported once
  * each with first and last time; the chassis acceleration and relative body speed bounds
  * fail naming the body; a strut resting near its bump stop at static warns. */
 #include <setjmp.h>
@@ -67,6 +67,7 @@ static void test_events(void **state) {
   /* RL lifts off over three steps, FL enters its bump stop by 3 mm */
   f.v->c[2].out.tire_fz = 0.0;
   f.v->c[0].out.travel = f.m->corner[0].bump.clearance + 0.003;
+  f.v->c[3].out.strut_length = f.m->corner[3].strut_min - 0.002;
   for (int s = 0; s < 3; s++)
     assert_int_equal(fr_monitor_step(&m, f.v, 0.3 + 0.1 * s, 10.0, 1, &err), FR_OK);
   assert_int_equal(m.c[FR_MON_LIFTOFF][2].n, 3);
@@ -76,10 +77,11 @@ static void test_events(void **state) {
   fr_monitor_report(&m, w);
   for (size_t i = 0; i < json_array_size(w); i++)
     printf("  %s\n", json_string_value(json_array_get(w, i)));
-  assert_int_equal(json_array_size(w), 3); /* one line per corner and kind */
+  assert_int_equal(json_array_size(w), 4); /* one line per corner and kind */
+  assert_int_equal(fr_count_with(w, "RR strut bottomed (spring-seat distance below strut.min_length, by up to 2.0 mm) from t = 0.3000 s, 3 steps"), 1);
   assert_int_equal(fr_count_with(w, "RL wheel lift-off (tire Fz = 0) from t = 0.3000 s, 3 steps"),
                    1);
-  assert_int_equal(fr_count_with(w, "last at t = 0.5000 s"), 2);
+  assert_int_equal(fr_count_with(w, "last at t = 0.5000 s"), 3);
   assert_int_equal(fr_count_with(w, "FL on its bump stop"), 1);
   assert_int_equal(fr_count_with(w, "up to 3.0 mm into it"), 1);
   assert_int_equal(fr_count_with(w, "speed outside the band of 0.3 m/s"), 1);
