@@ -52,7 +52,7 @@ static void test_run_ok(void **state) {
     snprintf(p, sizeof p, "%sok/%s", OUT, files[i]);
     assert_true(fr_exists(p));
   }
-  assert_int_equal(fr_sh(BIN " run " SCN " --quiet --out " OUT "quiet --set duration=0.2 --set output.plots=false", out, sizeof out), 0);
+  assert_int_equal(fr_sh(BIN " run " SCN " --quiet --out " OUT "quiet --set duration=0.5 --set output.plots=false", out, sizeof out), 0);
   assert_string_equal(out, "");
 }
 
@@ -189,13 +189,13 @@ static void test_settle_residual(void **state) {
                "(-0.457 %, tolerance 0.1 %)");
 }
 
-/* Wheel lift-off over a 20 mm bar: one warning per corner (not per step) in stderr and
- * summary.json. */
+/* Wheel lift-off over a 20 mm bar: one warning per corner (not per step) in stderr, with
+ * --quiet too, and summary.json. */
 static void test_monitor_liftoff(void **state) {
   (void)state;
   static char out[65536];
   assert_int_equal(fr_sh("rm -rf " OUT "lift && " BIN " run " FR_SOURCE_DIR
-                         "/scenarios/bump_bar_40kph.yaml --out " OUT
+                         "/scenarios/bump_bar_40kph.yaml --quiet --out " OUT
                          "lift --set road.1.height=0.02 --set duration=1 --set output.rate=500 "
                          "--set output.plots=false",
                          out, sizeof out),

@@ -44,8 +44,7 @@ int fr_cli_wants_help(int argc, char **argv, const frCommand *cmd) {
 }
 
 static void fr_cli_log(frLogLevel level, const char *msg, void *user) {
-  const frCli *cli = user;
-  if (cli->quiet && level < FR_LOG_ERROR) return;
+  (void)user; /* --quiet silences the table and the progress bar, never a warning */
   if (level < FR_LOG_WARNING) return;
   fprintf(stderr, "flexride: %s%s\n", level == FR_LOG_WARNING ? "warning: " : "", msg);
 }
