@@ -203,6 +203,20 @@ static fbStatus fb_card_bar(fbBdfParse *p, const fbBdfCard *c, int is_beam, fbEr
   return FB_OK;
 }
 
+/* The CONM2 inertia [I11 -I21 -I31; -I21 I22 -I32; -I31 -I32 I33] is that of a real body. */
+static fbStatus fb_conm2_inertia(const fbBdfCard *c, const double *in, fbError *err) {
+  const double I[3][3] = {
+      {in[0], -in[1], -in[3]}, {-in[1], in[2], -in[4]}, {-in[3], -in[4], in[5]}};
+  const char *why = fb_inertia_check(I, FB_BDF_INERTIA_TOL);
+  if (!why) return FB_OK;
+  int line = c->nf > 9 ? c->line[9] : c->line0, col = c->nf > 9 ? c->col[9] : 1;
+  return fb_error_set(err, FB_ERR_INPUT,
+                      "%s:%d:%d: CONM2 fields I11..I33: expected %s (to %g of the trace), found "
+                      "I11 %g, I21 %g, I22 %g, I31 %g, I32 %g, I33 %g",
+                      c->file, line, col, why, FB_BDF_INERTIA_TOL, in[0], in[1], in[2], in[3],
+                      in[4], in[5]);
+}
+
 static fbStatus fb_card_conm2(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   if (!FB_PUSH(p, conm2s, nconm2, cap_conm2)) return err->status;
   fbBdfConm2 *m = &p->deck->conm2s[p->deck->nconm2];
@@ -219,8 +233,7 @@ static fbStatus fb_card_conm2(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
     FB_TRY(fb_bdf_real(c, 9 + (size_t)k, "I", 1, 0.0, &m->inertia[k], err));
   FB_TRY(fb_bdf_no_more(c, 15, err));
   if (m->m < 0) return fb_bdf_field_error(c, 4, "M", "a mass >= 0", err);
-  if (m->inertia[0] < 0 || m->inertia[2] < 0 || m->inertia[5] < 0)
-    return fb_bdf_field_error(c, 9, "I11/I22/I33", "moments of inertia >= 0", err);
+  FB_TRY(fb_conm2_inertia(c, m->inertia, err));
   m->group = cid == -1 ? -2 : c->group; /* -2 marks absolute CG position until resolved */
   m->loc = fb_loc(c);
   p->deck->nconm2++;
@@ -236,6 +249,7 @@ static fbStatus fb_card_celas(fbBdfParse *p, const fbBdfCard *c, int type, fbErr
     FB_TRY(fb_bdf_int(c, 2, "PID", 1, s->id, &s->pid, err));
   else
     FB_TRY(fb_bdf_real(c, 2, "K", 0, 0.0, &s->k, err));
+  if (type == 2 && s->k < 0) return fb_bdf_field_error(c, 2, "K", "a stiffness >= 0", err);
   FB_TRY(fb_bdf_int(c, 3, "G1", 0, 0, &s->g1, err));
   FB_TRY(fb_bdf_int(c, 4, "C1", 1, 0, &s->c1, err));
   FB_TRY(fb_bdf_int(c, 5, "G2", 1, 0, &s->g2, err));
@@ -263,6 +277,7 @@ static fbStatus fb_card_pelas(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
     double ge, sc;
     FB_TRY(fb_bdf_int(c, 1 + 4 * k, "PID", 0, 0, &e->id, err));
     FB_TRY(fb_bdf_real(c, 2 + 4 * k, "K", 0, 0.0, &e->k, err));
+    if (e->k < 0) return fb_bdf_field_error(c, 2 + 4 * k, "K", "a stiffness >= 0", err);
     FB_TRY(fb_bdf_real(c, 3 + 4 * k, "GE", 1, 0.0, &ge, err));
     FB_TRY(fb_bdf_real(c, 4 + 4 * k, "S", 1, 0.0, &sc, err));
     e->loc = fb_loc(c);
@@ -351,24 +366,51 @@ static fbStatus fb_card_spc1(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   return FB_OK;
 }
 
-static fbStatus fb_card_mat1(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
-  if (!FB_PUSH(p, mats, nmat, cap_mat)) return err->status;
-  fbBdfMat *m = &p->deck->mats[p->deck->nmat];
-  double E, G, nu;
-  FB_TRY(fb_bdf_int(c, 1, "MID", 0, 0, &m->id, err));
-  FB_TRY(fb_bdf_real(c, 2, "E", 1, -1.0, &E, err));
-  FB_TRY(fb_bdf_real(c, 3, "G", 1, -1.0, &G, err));
-  FB_TRY(fb_bdf_real(c, 4, "NU", 1, -9.0, &nu, err));
-  FB_TRY(fb_bdf_real(c, 5, "RHO", 1, 0.0, &m->rho, err));
-  /* NASTRAN MAT1 rules: two of E, G, NU give the third; E and G blank is an error. */
-  if (E < 0 && G < 0) return fb_bdf_field_error(c, 2, "E", "E or G", err);
-  if (E >= 0 && G < 0) G = nu > -9.0 ? E / (2.0 * (1.0 + nu)) : 0.0;
-  if (E < 0) E = nu > -9.0 ? 2.0 * (1.0 + nu) * G : 0.0;
-  if (nu <= -9.0) nu = (E > 0 && G > 0) ? E / (2.0 * G) - 1.0 : 0.0;
-  if (m->rho < 0) return fb_bdf_field_error(c, 5, "RHO", "a density >= 0", err);
+/* MAT1 MID E G NU RHO A TREF GE / ST SC SS MCSID: NASTRAN's rules, two of E, G, NU give the
+ * third; a beam needs E > 0 and G > 0, so E or G and one more of the three must be given. */
+static fbStatus fb_mat1_moduli(const fbBdfCard *c, fbBdfMat *m, fbError *err) {
+  int hasE = !fb_bdf_blank(c, 2), hasG = !fb_bdf_blank(c, 3), hasNU = !fb_bdf_blank(c, 4);
+  double E = 0, G = 0, nu = 0;
+  FB_TRY(fb_bdf_real(c, 2, "E", 1, 0.0, &E, err));
+  FB_TRY(fb_bdf_real(c, 3, "G", 1, 0.0, &G, err));
+  FB_TRY(fb_bdf_real(c, 4, "NU", 1, 0.0, &nu, err));
+  if (hasE && !(E > 0)) return fb_bdf_field_error(c, 2, "E", "a Young's modulus > 0", err);
+  if (hasG && !(G > 0)) return fb_bdf_field_error(c, 3, "G", "a shear modulus > 0", err);
+  if (hasNU && !(nu > -1.0 && nu <= 0.5))
+    return fb_bdf_field_error(c, 4, "NU", "a Poisson's ratio in (-1, 0.5]", err);
+  if (!hasE && !hasG) return fb_bdf_field_error(c, 2, "E", "E or G", err);
+  if (!hasNU && (!hasE || !hasG))
+    return fb_bdf_field_error(c, hasE ? 3 : 2, hasE ? "G" : "E",
+                              "a value or NU (a beam needs both E and G)", err);
+  if (!hasG) G = E / (2.0 * (1.0 + nu));
+  if (!hasE) E = 2.0 * (1.0 + nu) * G;
+  if (!hasNU) {
+    nu = E / (2.0 * G) - 1.0;
+    if (!(nu > -1.0 && nu <= 0.5))
+      return fb_bdf_field_error(c, 3, "G", "a shear modulus with NU = E/(2G) - 1 in (-1, 0.5]",
+                                err);
+  }
   m->E = E;
   m->G = G;
   m->nu = nu;
+  return FB_OK;
+}
+
+static fbStatus fb_card_mat1(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
+  if (!FB_PUSH(p, mats, nmat, cap_mat)) return err->status;
+  fbBdfMat *m = &p->deck->mats[p->deck->nmat];
+  FB_TRY(fb_bdf_int(c, 1, "MID", 0, 0, &m->id, err));
+  FB_TRY(fb_mat1_moduli(c, m, err));
+  FB_TRY(fb_bdf_real(c, 5, "RHO", 1, 0.0, &m->rho, err));
+  if (!(m->rho >= 0)) return fb_bdf_field_error(c, 5, "RHO", "a density >= 0", err);
+  static const char *const more[] = {"A", "TREF", "GE", "ST", "SC", "SS"};
+  for (size_t i = 0; i < 6; i++) { /* no effect on modes, but numbers */
+    double v;
+    FB_TRY(fb_bdf_real(c, 6 + i, more[i], 1, 0.0, &v, err));
+  }
+  int mcsid;
+  FB_TRY(fb_bdf_int(c, 12, "MCSID", 1, 0, &mcsid, err));
+  FB_TRY(fb_bdf_no_more(c, 13, err));
   m->loc = fb_loc(c);
   p->deck->nmat++;
   return FB_OK;
@@ -412,6 +454,9 @@ static fbStatus fb_card_eigrl(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   FB_TRY(fb_bdf_real(c, 2, "V1", 1, 0.0, &e->v1, err));
   FB_TRY(fb_bdf_real(c, 3, "V2", 1, 0.0, &e->v2, err));
   FB_TRY(fb_bdf_int(c, 4, "ND", 1, 0, &e->nd, err));
+  if (e->nd < 0) return fb_bdf_field_error(c, 4, "ND", "a number of modes >= 0", err);
+  if (!fb_bdf_blank(c, 2) && !fb_bdf_blank(c, 3) && !(e->v2 > e->v1))
+    return fb_bdf_field_error(c, 3, "V2", "a frequency > V1", err);
   p->deck->neigrl++;
   return FB_OK;
 }

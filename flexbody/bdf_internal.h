@@ -5,6 +5,10 @@
 
 #include "flexbody/bdf.h"
 
+/* Tolerance of the CONM2 inertia check, relative to the trace: the rounding of 8-column fields
+ * (about 5 significant digits) on a body at the triangle-inequality limit (a lamina). */
+#define FB_BDF_INERTIA_TOL 1e-4
+
 /* One card: its fields in NASTRAN order (f[0] the name, f[1..8] fields 2-9 of the first line,
  * f[9..16] fields 2-9 of the first continuation, ...), each with its line and column. */
 typedef struct fbBdfCard {

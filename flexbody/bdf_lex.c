@@ -41,7 +41,7 @@ int fb_bdf_grow(void **arr, size_t *cap, size_t n, size_t sz, fbError *err) {
 static char *fb_read_all(const char *path, size_t *len, fbError *err) {
   FILE *fp = fopen(path, "rb");
   if (!fp) {
-    fb_error_set(err, FB_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+    fb_error_set(err, FB_ERR_INPUT, "%s: cannot open: %s", path, strerror(errno));
     return NULL;
   }
   size_t cap = 65536, n = 0;
@@ -61,11 +61,12 @@ static char *fb_read_all(const char *path, size_t *len, fbError *err) {
       cap *= 2;
     }
   }
-  int bad = ferror(fp);
+  int bad = ferror(fp), why = errno;
   fclose(fp);
-  if (!buf || bad) {
+  if (!buf || bad) { /* a file that cannot be read (a folder) is bad input */
     free(buf);
-    fb_error_set(err, bad ? FB_ERR_IO : FB_ERR_NOMEM, "%s: cannot read", path);
+    fb_error_set(err, bad ? FB_ERR_INPUT : FB_ERR_NOMEM, "%s: cannot read%s%s", path,
+                 bad ? ": " : "", bad ? strerror(why) : "");
     return NULL;
   }
   buf[n] = '\0';

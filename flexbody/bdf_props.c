@@ -78,6 +78,7 @@ static int fb_box(const double *d, fbSection *s, const char **why) {
 static int fb_ibeam(const double *d, fbSection *s, const char **why) {
   double h = d[0], bb = d[1], bt = d[2], tw = d[3], tb = d[4], tt = d[5], hw = h - tb - tt;
   if (hw <= 0) return *why = "I flanges thicker than the height", 0;
+  if (tw > bb || tw > bt) return *why = "I web thicker than a flange is wide", 0;
   fbRect r[3] = {
       {-h / 2 + tb / 2, 0, tb, bb}, {h / 2 - tt / 2, 0, tt, bt}, {(tb - tt) / 2, 0, hw, tw}};
   fb_rects(r, 3, s);
@@ -170,14 +171,19 @@ static fbStatus fb_new_prop(fbBdfParse *p, const fbBdfCard *c, fbBdfBeamProp **o
   return FB_OK;
 }
 
-static fbStatus fb_prop_check(const fbBdfCard *c, const fbBdfBeamProp *b, fbError *err) {
+/* Section values of PBAR / PBEAM (fields: NSM at insm, K1 at ik; PBEAM has I12 before J). */
+static fbStatus fb_prop_check(const fbBdfCard *c, const fbBdfBeamProp *b, size_t insm, size_t ik,
+                              fbError *err) {
+  size_t ij = b->is_beam ? 7 : 6, i12 = b->is_beam ? 6 : 19;
   if (!(b->A > 0)) return fb_bdf_field_error(c, 3, "A", "an area > 0", err);
   if (!(b->I1 > 0)) return fb_bdf_field_error(c, 4, "I1", "a moment > 0", err);
   if (!(b->I2 > 0)) return fb_bdf_field_error(c, 5, "I2", "a moment > 0", err);
   if (b->I1 * b->I2 <= b->I12 * b->I12)
-    return fb_bdf_field_error(c, 6, "I12", "I1*I2 > I12^2", err);
-  if (!(b->J > 0)) return fb_bdf_field_error(c, 7, "J", "a torsion constant > 0", err);
-  if (b->K1 < 0 || b->K2 < 0) return fb_bdf_field_error(c, 17, "K1/K2", "factors >= 0", err);
+    return fb_bdf_field_error(c, i12, "I12", "I1*I2 > I12^2", err);
+  if (!(b->J > 0)) return fb_bdf_field_error(c, ij, "J", "a torsion constant > 0", err);
+  if (!(b->nsm >= 0)) return fb_bdf_field_error(c, insm, "NSM", "a mass per length >= 0", err);
+  if (!(b->K1 >= 0)) return fb_bdf_field_error(c, ik, "K1", "a shear factor >= 0", err);
+  if (!(b->K2 >= 0)) return fb_bdf_field_error(c, ik + 1, "K2", "a shear factor >= 0", err);
   return FB_OK;
 }
 
@@ -199,7 +205,7 @@ fbStatus fb_card_pbar(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   FB_TRY(fb_bdf_real(c, 19, "I12", 1, 0.0, &b->I12, err));
   for (size_t i = 20; i < c->nf; i++)
     if (!fb_bdf_blank(c, i)) return fb_bdf_field_error(c, i, "unused", "blank", err);
-  FB_TRY(fb_prop_check(c, b, err));
+  FB_TRY(fb_prop_check(c, b, 7, 17, err));
   p->deck->nprop++;
   return FB_OK;
 }
@@ -250,7 +256,9 @@ fbStatus fb_card_pbeam(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   }
   for (size_t k = i + 16; k < c->nf; k++)
     if (!fb_bdf_blank(c, k)) return fb_bdf_field_error(c, k, "unused", "blank", err);
-  FB_TRY(fb_prop_check(c, b, err));
+  FB_TRY(fb_prop_check(c, b, 8, i, err));
+  if (!(b->nsi >= 0))
+    return fb_bdf_field_error(c, i + 4, "NSI(A)", "a mass moment of inertia per length >= 0", err);
   p->deck->nprop++;
   return FB_OK;
 }
@@ -266,7 +274,12 @@ fbStatus fb_card_pbarl(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   double dim[8];
   for (int k = 0; k < nd; k++)
     FB_TRY(fb_bdf_real(c, 9 + (size_t)k, "DIM", 0, 0.0, &dim[k], err));
+  for (int k = 0; k < nd; k++) /* TUBE: a solid one has r_in = 0 */
+    if (!(dim[k] > 0) && !(k == 1 && !strcasecmp(c->f[4], "TUBE") && dim[k] == 0))
+      return fb_bdf_field_error(c, 9 + (size_t)k, "DIM", "a dimension > 0", err);
   FB_TRY(fb_bdf_real(c, 9 + (size_t)nd, "NSM", 1, 0.0, &b->nsm, err));
+  if (!(b->nsm >= 0))
+    return fb_bdf_field_error(c, 9 + (size_t)nd, "NSM", "a mass per length >= 0", err);
   size_t i = 10 + (size_t)nd;
   while (b->is_beam && i < c->nf && !fb_bdf_blank(c, i)) { /* later stations of a PBEAML */
     if (!fb_is_so(c, i)) return fb_bdf_field_error(c, i, "SO", "YES, YESA or NO", err);
@@ -285,8 +298,11 @@ fbStatus fb_card_pbarl(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
     if (!fb_bdf_blank(c, i)) return fb_bdf_field_error(c, i, "unused", "blank", err);
   fbSection s;
   const char *why = "";
-  if (!fb_section_props(b->section, dim, nd, &s, &why))
-    return fb_bdf_field_error(c, 9, "DIM", why, err);
+  if (!fb_section_props(b->section, dim, nd, &s, &why)) {
+    char what[128];
+    snprintf(what, sizeof what, "consistent dimensions (here %s)", why);
+    return fb_bdf_field_error(c, 9, "DIM", what, err);
+  }
   b->A = s.A;
   b->I1 = s.I1;
   b->I2 = s.I2;

@@ -2,6 +2,7 @@
  * single-thread BLAS setting that keeps LAPACK results machine-independent. */
 #include "flexbody/fb_base.h"
 
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -58,6 +59,48 @@ void *fb_calloc(size_t n, size_t size, fbError *err) {
   void *p = calloc(n ? n : 1, size ? size : 1);
   if (!p) fb_error_set(err, FB_ERR_NOMEM, "out of memory allocating %zu x %zu bytes", n, size);
   return p;
+}
+
+/* Eigenvalues of a symmetric 3x3 matrix, ascending (the trigonometric closed form). */
+static void fb_sym3_eig(const double A[3][3], double e[3]) {
+  double p1 = A[0][1] * A[0][1] + A[0][2] * A[0][2] + A[1][2] * A[1][2];
+  double q = (A[0][0] + A[1][1] + A[2][2]) / 3.0;
+  double p2 = pow(A[0][0] - q, 2) + pow(A[1][1] - q, 2) + pow(A[2][2] - q, 2) + 2.0 * p1;
+  double p = sqrt(p2 / 6.0);
+  if (!(p > 0)) {
+    e[0] = e[1] = e[2] = q;
+    return;
+  }
+  double B[3][3];
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      B[i][j] = (A[i][j] - (i == j ? q : 0.0)) / p;
+  double r = (B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) -
+              B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
+              B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0])) /
+             2.0;
+  double phi = acos(r <= -1.0 ? -1.0 : r >= 1.0 ? 1.0 : r) / 3.0;
+  e[2] = q + 2.0 * p * cos(phi);
+  e[0] = q + 2.0 * p * cos(phi + 2.0943951023931954923);
+  e[1] = 3.0 * q - e[0] - e[2];
+}
+
+const char *fb_inertia_check(const double I[3][3], double rel_tol) {
+  double tr = I[0][0] + I[1][1] + I[2][2];
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      if (!isfinite(I[i][j])) return "a finite inertia tensor";
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < i; j++)
+      if (fabs(I[i][j] - I[j][i]) > 1e-9 * fabs(tr)) return "a symmetric inertia tensor";
+  double e[3];
+  fb_sym3_eig(I, e);
+  double tol = rel_tol * fabs(tr);
+  if (e[0] < -tol) return "principal moments of inertia >= 0";
+  if (e[2] > e[0] + e[1] + tol)
+    return "principal moments of inertia that satisfy the triangle inequality "
+           "(each <= the sum of the other two)";
+  return NULL;
 }
 
 void fb_assert_fail(const char *expr, const char *file, int line) {

@@ -283,8 +283,8 @@ fbStatus fb_modal_file_read(const char *path, fbModal **out, fbError *err) {
   FB_ASSERT(path && out);
   *out = NULL;
   fbFbmReader r = {NULL, path, 0, ""};
-  r.fp = fopen(path, "r");
-  if (!r.fp) return fb_error_set(err, FB_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+  r.fp = fb_text_open(path, err);
+  if (!r.fp) return err->status;
   fbModal h;
   memset(&h, 0, sizeof h);
   fbStatus st = fb_fbm_header(&r, &h, err);

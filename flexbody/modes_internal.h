@@ -2,6 +2,7 @@
 #ifndef FLEXBODY_MODES_INTERNAL_H
 #define FLEXBODY_MODES_INTERNAL_H
 
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -38,6 +39,20 @@ static inline size_t fb_text_token(const char *s, size_t *pos, size_t *start) {
   while (s[*pos] && !strchr(" \t\r\n", s[*pos]))
     ++*pos;
   return *pos - *start;
+}
+
+/* Open a text file of modes for reading: NULL and FB_ERR_INPUT (bad input: the file named
+ * cannot be used) when it cannot be opened or read, e.g. a folder. */
+static inline FILE *fb_text_open(const char *path, fbError *err) {
+  FILE *fp = fopen(path, "r");
+  int c = fp ? getc(fp) : EOF;
+  if (fp && (c != EOF || !ferror(fp))) {
+    if (c != EOF) ungetc(c, fp);
+    return fp;
+  }
+  fb_error_set(err, FB_ERR_INPUT, "%s: cannot %s: %s", path, fp ? "read" : "open", strerror(errno));
+  if (fp) fclose(fp);
+  return NULL;
 }
 
 #endif

@@ -197,8 +197,8 @@ static fbStatus fb_pch_parse(FILE *fp, const char *path, fbPch *p, fbError *err)
 
 fbStatus fb_punch_read(const char *path, double rigid_tol_hz, fbModal **out, fbError *err) {
   *out = NULL;
-  FILE *fp = fopen(path, "r");
-  if (!fp) return fb_error_set(err, FB_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+  FILE *fp = fb_text_open(path, err);
+  if (!fp) return err->status;
   fbPch p;
   memset(&p, 0, sizeof p);
   fbStatus st = fb_pch_parse(fp, path, &p, err);

@@ -84,6 +84,7 @@ fr_add_test(test_frf test_frf.c)
 fr_add_test(test_modal_file test_modal_file.c)
 fr_add_test(test_punch test_punch.c)
 fr_add_test(test_bdf_props test_bdf_props.c)
+fr_add_test(test_bdf_cards test_bdf_cards.c)
 fr_add_test(test_sedan_body test_sedan_body.c)
 
 # flexride modes / frf on the sedan body: outputs, exit codes, no output on bad input.

@@ -153,8 +153,15 @@ static void test_include(void **state) {
   assert_true(d->checksum != c1); /* the checksum covers included files */
   fb_bdf_free(d);
   write_file(inc, "GRID,2,,1.,0.,0.\nINCLUDE 'missing.blk'\n");
-  assert_int_equal(fb_bdf_read(top, &d, &err), FB_ERR_IO);
+  /* a file that cannot be read is bad input: a missing INCLUDE, deck or a folder as deck */
+  assert_int_equal(fb_bdf_read(top, &d, &err), FB_ERR_INPUT);
   assert_non_null(strstr(err.msg, "a.blk:2:1: INCLUDE:"));
+  assert_non_null(strstr(err.msg, "missing.blk: cannot open: No such file"));
+  assert_int_equal(fb_bdf_read("/nonexistent/x.bdf", &d, &err), FB_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "/nonexistent/x.bdf: cannot open"));
+  assert_int_equal(fb_bdf_read(sub, &d, &err), FB_ERR_INPUT);
+  assert_null(d);
+  assert_non_null(strstr(err.msg, "sub: cannot read: Is a directory"));
 }
 
 static void test_errors(void **state) {

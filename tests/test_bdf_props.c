@@ -123,6 +123,27 @@ static void test_cards(void **state) {
   parse_fails("PBARL,1,1,,HAT\n,1.0\n", "PBARL field 5 (TYPE): expected ROD, TUBE, BAR, BOX");
   parse_fails("PBAR,1,1,-1.0,2.0,3.0,4.0\n", "PBAR field 4 (A): expected an area > 0");
   parse_fails("PBAR,1,7,1.0,2.0,3.0,4.0\n", "property 1: MAT1 7 is not defined");
+  /* every field with a physical range, named at its own field */
+  parse_fails("PBAR,1,1,1.0,2.0,3.0,4.0,-0.5\n",
+              "p.bdf:1:26: PBAR field 8 (NSM): expected a mass per length >= 0, found '-0.5'");
+  parse_fails("PBAR,1,1,1.0,2.0,3.0,4.0\n,,,,,,,,\n,0.8,-0.7\n",
+              "p.bdf:3:6: PBAR field 3 (K2): expected a shear factor >= 0, found '-0.7'");
+  parse_fails("PBAR,1,1,1.0,2.0,3.0,-4.0\n", "PBAR field 7 (J): expected a torsion constant > 0");
+  parse_fails("PBEAM,2,1,1.0,2.0,3.0,,0.0\n", "PBEAM field 8 (J): expected a torsion constant > 0");
+  parse_fails("PBEAM,2,1,1.0,2.0,3.0,,4.0\n,,,,,,,,\n,-1.0\n",
+              "p.bdf:3:2: PBEAM field 2 (K1): expected a shear factor >= 0");
+  parse_fails("PBEAM,2,1,1.0,2.0,3.0,,4.0\n,,,,,,,,\n,,,,,-2.0\n",
+              "PBEAM field 6 (NSI(A)): expected a mass moment of inertia per length >= 0");
+  parse_fails("PBARL,1,1,,BOX\n,0.1,-0.2,0.01,0.005\n",
+              "p.bdf:2:6: PBARL field 3 (DIM): expected a dimension > 0, found '-0.2'");
+  parse_fails("PBARL,1,1,,BOX\n,0.1,0.2,0.01,0.005,-1.\n",
+              "PBARL field 6 (NSM): expected a mass per length >= 0");
+  parse_fails(
+      "PBARL,1,1,,BOX\n,0.1,0.2,0.11,0.005\n",
+      "PBARL field 2 (DIM): expected consistent dimensions (here BOX walls thicker than the box");
+  parse_fails("PBARL,1,1,,I\n,0.2,0.1,0.1,0.15,0.01,0.01\n",
+              "PBARL field 2 (DIM): expected consistent dimensions (here I web thicker than a "
+              "flange is wide");
 }
 
 int main(void) {

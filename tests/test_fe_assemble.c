@@ -159,7 +159,7 @@ static void test_rbe2_celas2_frame(void **state) {
 static void test_mass_properties(void **state) {
   (void)state;
   const char *deck = "GRID,1,,1.,2.,3.\nGRID,2,,-1.,0.,1.\nCELAS2,1,1.0E3,1,1,2,1\n"
-                     "CONM2,2,1,,10.0,0.1,0.2,0.3\n,1.0,0.1,2.0,0.2,0.3,3.0\nCONM2,3,2,,5.0\n";
+                     "CONM2,2,1,,10.0,0.1,0.2,0.3\n,1.0,0.1,2.0,0.2,0.3,2.5\nCONM2,3,2,,5.0\n";
   fbFeOptions o = fb_fe_options_default();
   fbFeModel *fe = build(deck, &o);
   const double m = 15.0, c[3] = {(10 * 1.1 + 5 * -1.0) / m, (10 * 2.2) / m, (10 * 3.3 + 5) / m};
@@ -168,7 +168,7 @@ static void test_mass_properties(void **state) {
     rel_close(fe->mass.cg[k], c[k], 1e-12, "cg");
   /* about the common centre of mass: the CONM2's own tensor plus both parallel-axis terms */
   double p1[3] = {1.1 - c[0], 2.2 - c[1], 3.3 - c[2]}, p2[3] = {-1 - c[0], 0 - c[1], 1 - c[2]};
-  double Ic[3][3] = {{1.0, -0.1, -0.2}, {-0.1, 2.0, -0.3}, {-0.2, -0.3, 3.0}};
+  double Ic[3][3] = {{1.0, -0.1, -0.2}, {-0.1, 2.0, -0.3}, {-0.2, -0.3, 2.5}};
   for (int a = 0; a < 3; a++)
     for (int b = 0; b < 3; b++) {
       double d1 = (a == b ? p1[0] * p1[0] + p1[1] * p1[1] + p1[2] * p1[2] : 0) - p1[a] * p1[b];

@@ -163,7 +163,9 @@ static void test_bad_files(void **state) {
   assert_int_equal(nr->nresidual, 2);
   fb_modal_free(nr);
   fbModal *r = NULL;
-  assert_int_equal(fb_modal_file_read("/nonexistent/x.fbm", &r, &err), FB_ERR_IO);
+  assert_int_equal(fb_modal_file_read("/nonexistent/x.fbm", &r, &err), FB_ERR_INPUT);
+  assert_int_equal(fb_modal_file_read("/", &r, &err), FB_ERR_INPUT); /* a folder */
+  assert_non_null(strstr(err.msg, "/: cannot read: Is a directory"));
   fb_modal_free(m);
 }
 

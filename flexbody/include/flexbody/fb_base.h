@@ -55,6 +55,12 @@ void fb_log(fbLogLevel level, const char *fmt, ...)
 #endif
     ;
 
+/* Whether an inertia tensor [kg m^2] (3x3, about the centre of mass) is that of a real body:
+ * finite and symmetric (to 1e-9 of its trace), principal moments >= 0 and each no larger than
+ * the sum of the other two (the triangle inequality), both to rel_tol of the trace. Returns
+ * NULL if so, else a static phrase saying what is broken. */
+const char *fb_inertia_check(const double inertia[3][3], double rel_tol);
+
 /* Checked allocation helpers: NULL on failure, sets err to FB_ERR_NOMEM. */
 void *fb_calloc(size_t n, size_t size, fbError *err);
 
