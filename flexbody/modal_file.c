@@ -201,6 +201,8 @@ static fbStatus fb_fbm_header(fbFbmReader *r, fbModal *h, fbError *err) {
   if (!len || len > 16 || e != r->buf + at + len || errno || r->buf[at] == '-' || r->buf[at] == '+')
     return fb_fbm_fail(r, at + 1, "source_checksum", "16 hex digits", err);
   fbStatus st = fb_fbm_count(r, "nrigid", &h->nrigid, err);
+  if (!st && h->nrigid > 6)
+    st = fb_fbm_fail(r, 8, "nrigid", "a count 0..6 (rigid-body modes)", err);
   if (!st) st = fb_fbm_count(r, "nmode", &h->nmode, err);
   /* optional: the last nresidual of the elastic modes are residual modes */
   if (!st && !fb_fbm_next(r)) st = fb_fbm_fail(r, 0, "nnode", "'nnode' and 1 number", err);
@@ -237,14 +239,21 @@ static fbStatus fb_fbm_data(fbFbmReader *r, fbModal *m, fbError *err) {
   double v[9];
   char key[64], what[96];
   fbStatus st = fb_fbm_key(r, "mass", 1, 0, &m->mass.mass, err);
+  if (!st && !(m->mass.mass > 0)) st = fb_fbm_fail(r, 6, "mass", "a mass > 0 [kg]", err);
   if (!st) st = fb_fbm_key(r, "cg", 3, 0, m->mass.cg, err);
   if (!st) st = fb_fbm_key(r, "inertia", 9, 0, v, err);
   for (int p = 0; !st && p < 9; p++)
     m->mass.I_cg[p / 3][p % 3] = v[p];
+  const char *why = st ? NULL : fb_inertia_check((const double(*)[3])m->mass.I_cg, 1e-9);
+  if (why) st = fb_fbm_fail(r, 9, "inertia", why, err);
   /* NaN where not known (a partial punch; rigid coupling of a constrained model) */
-  if (!st) st = fb_fbm_key(r, "ortho_mass", 1, 1, &m->ortho_mass, err);
-  if (!st) st = fb_fbm_key(r, "ortho_stiff", 1, 1, &m->ortho_stiff, err);
-  if (!st) st = fb_fbm_key(r, "rigid_coupling", 1, 1, &m->rigid_coupling, err);
+  static const char *const q[3] = {"ortho_mass", "ortho_stiff", "rigid_coupling"};
+  double *qv[3] = {&m->ortho_mass, &m->ortho_stiff, &m->rigid_coupling};
+  for (int k = 0; !st && k < 3; k++) {
+    st = fb_fbm_key(r, q[k], 1, 1, qv[k], err);
+    if (!st && !isnan(*qv[k]) && !(*qv[k] >= 0 && isfinite(*qv[k])))
+      st = fb_fbm_fail(r, strlen(q[k]) + 2, q[k], "a residual >= 0 or nan", err);
+  }
   if (!st) st = fb_fbm_word(r, "modes", err);
   size_t nt = m->nrigid + m->nmode;
   for (size_t j = 0; !st && j < nt; j++) {

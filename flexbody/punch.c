@@ -52,7 +52,11 @@ typedef struct fbPch {
   int *ids;       /* grid ids of the first mode (nnode) */
   double *phi;    /* shapes (nmode x nnode x 6), grown per mode */
   size_t cap_phi;
+  double lam_tol; /* eigenvalue of the rigid-mode limit [rad^2/s^2]: -lam_tol is round-off */
 } fbPch;
+
+/* Largest magnitude of a shape value: beyond it the value is a typo, not a shape. */
+#define FB_PCH_MAX_SHAPE 1e12
 
 static int fb_pch_grow(void **p, size_t *cap, size_t need, size_t sz) {
   if (need <= *cap) return 1;
@@ -107,8 +111,10 @@ static fbStatus fb_pch_values(const char *s, const char *path, int line, int con
     char *e;
     errno = 0;
     v[c] = n ? strtod(s + at, &e) : 0.0;
-    if (n == 0 || e != s + at + n || errno == ERANGE || !isfinite(v[c])) {
-      snprintf(what, sizeof what, "a real number (%s)", names[cont][c]);
+    int bad = n == 0 || e != s + at + n || errno == ERANGE || !isfinite(v[c]);
+    if (bad || !(fabs(v[c]) <= FB_PCH_MAX_SHAPE)) {
+      snprintf(what, sizeof what, bad ? "a real number (%s)" : "a shape value (%s) within +-%.0e",
+               names[cont][c], FB_PCH_MAX_SHAPE);
       return fb_pch_bad(path, line, at + 1, key, what, s, err);
     }
   }
@@ -116,6 +122,26 @@ static fbStatus fb_pch_values(const char *s, const char *path, int line, int con
   size_t digits = strspn(s + at, "0123456789");
   if (n && (digits != n || fb_text_token(s, &pos, &at) != 0))
     return fb_pch_bad(path, line, at + 1, key, "the end of the line or a sequence number", s, err);
+  return FB_OK;
+}
+
+/* An eigenvalue: above -lam_tol (a rigid mode's round-off), in ascending order. */
+static fbStatus fb_pch_eigenvalue(const fbPch *p, const char *s, const char *path, int line,
+                                  const char *key, double lam, fbError *err) {
+  size_t col = (size_t)(strchr(s, '=') - s) + 2;
+  col += strspn(s + col - 1, " \t");
+  char what[128];
+  if (lam < -p->lam_tol) {
+    snprintf(what, sizeof what,
+             "an eigenvalue >= %.4g (a rigid-body mode's round-off: |f| below %.3g Hz)",
+             -p->lam_tol, sqrt(p->lam_tol) / fb_pch_2pi);
+    return fb_pch_bad(path, line, col, key, what, s, err);
+  }
+  double prev = p->nmode ? p->lambda[p->nmode - 1] : -INFINITY;
+  if (prev >= p->lam_tol && lam < prev * (1.0 - 1e-9)) {
+    snprintf(what, sizeof what, "eigenvalues in ascending order (mode %zu: %.10E)", p->nmode, prev);
+    return fb_pch_bad(path, line, col, key, what, s, err);
+  }
   return FB_OK;
 }
 
@@ -133,6 +159,7 @@ static fbStatus fb_pch_parse(FILE *fp, const char *path, fbPch *p, fbError *err)
                           path, line, sizeof s - 2);
     double v[3], lam;
     int mode;
+    fbStatus st_lam;
     if (s[0] == '$') {
       snprintf(key, sizeof key, "grid %d", id);
       if (expect_cont) return fb_pch_bad(path, line, 1, key, "a -CONT- line", s, err);
@@ -142,6 +169,8 @@ static fbStatus fb_pch_parse(FILE *fp, const char *path, fbPch *p, fbError *err)
           !isfinite(lam))
         return fb_pch_bad(path, line, 1, key, "'$EIGENVALUE = value MODE = next mode number'", s,
                           err);
+      st_lam = fb_pch_eigenvalue(p, s, path, line, key, lam, err);
+      if (st_lam != FB_OK) return st_lam;
       if (p->nmode > 0 && k != p->nnode)
         return fb_error_set(err, FB_ERR_INPUT,
                             "%s:%d:1: mode %zu: expected %zu grids as in mode 1, found %zu", path,
@@ -201,6 +230,7 @@ fbStatus fb_punch_read(const char *path, double rigid_tol_hz, fbModal **out, fbE
   if (!fp) return err->status;
   fbPch p;
   memset(&p, 0, sizeof p);
+  p.lam_tol = pow(fb_pch_2pi * rigid_tol_hz, 2);
   fbStatus st = fb_pch_parse(fp, path, &p, err);
   fclose(fp);
   size_t nr = 0;

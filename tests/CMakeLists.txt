@@ -90,6 +90,10 @@ fr_add_test(test_sedan_body test_sedan_body.c)
 # flexride modes / frf on the sedan body: outputs, exit codes, no output on bad input.
 add_test(NAME cli_body COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# bad input to modes / frf (deck fields, options against the deck, files, output folder,
+# punched modes) refused before any work, on a 24-DOF frame: exit 2, message, nothing written.
+add_test(NAME cli_body_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_input.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # fr_add_fuzz(NAME LIB INPUT...): fuzz/fuzz_NAME.c linked with LIB, as fuzz_NAME_replay run
 # under ctest over the inputs (glob patterns or files) and, with FLEXRIDE_BUILD_FUZZERS
 # (clang), as the libFuzzer target fuzz_NAME.

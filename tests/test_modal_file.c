@@ -150,6 +150,26 @@ static void test_bad_files(void **state) {
   fbModal *lc = NULL;
   assert_int_equal(fb_modal_file_read(bad, &lc, &err), FB_OK);
   fb_modal_free(lc);
+  /* physical ranges: mass > 0, the inertia of a real body, residuals >= 0 or nan, <= 6 rigid */
+  cut_file(good, bad, 100000, 8, "mass -70.5\n");
+  expect_error(bad, ":8:6: mass: expected a mass > 0 [kg], found '-70.5'");
+  cut_file(good, bad, 100000, 8, "mass 0\n");
+  expect_error(bad, ":8:6: mass: expected a mass > 0 [kg], found '0'");
+  cut_file(good, bad, 100000, 10, "inertia 1 0 0 0 1 0 0 0 3\n");
+  expect_error(bad, ":10:9: inertia: expected principal moments of inertia that satisfy the "
+                    "triangle inequality");
+  cut_file(good, bad, 100000, 10, "inertia -1 0 0 0 1 0 0 0 1\n");
+  expect_error(bad, ":10:9: inertia: expected principal moments of inertia >= 0, found '-1'");
+  cut_file(good, bad, 100000, 10, "inertia 1 0.5 0 0 1 0 0 0 1\n");
+  expect_error(bad, ":10:9: inertia: expected a symmetric inertia tensor");
+  cut_file(good, bad, 100000, 10, "inertia 1 0 0 0 1 0 0 0 inf\n");
+  expect_error(bad, ":10:25: inertia: expected a number, found 'inf'");
+  cut_file(good, bad, 100000, 11, "ortho_mass -1e-3\n");
+  expect_error(bad, ":11:12: ortho_mass: expected a residual >= 0 or nan, found '-1e-3'");
+  cut_file(good, bad, 100000, 11, "ortho_mass inf\n");
+  expect_error(bad, ":11:12: ortho_mass: expected a residual >= 0 or nan, found 'inf'");
+  cut_file(good, bad, 100000, 5, "nrigid 7\n");
+  expect_error(bad, ":5:8: nrigid: expected a count 0..6 (rigid-body modes), found '7'");
   cut_file(good, bad, 100000, 5, "nrigid 2.5\n");
   expect_error(bad, ":5:8: nrigid: expected a count 0..1e7, found '2.5'");
   /* an nresidual line: a count no larger than nmode, then nnode */

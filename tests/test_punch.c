@@ -135,6 +135,32 @@ static void test_bad_punch(void **state) {
                ":2:1: punch: expected a $EIGENVALUE line, found the end of the file");
   snprintf(t, sizeof t, "$EIGENVALUE =  1.0E+04  MODE =     3\n");
   expect_error(path, t, ":1:1: mode 1: expected '$EIGENVALUE = value MODE = next mode number'");
+  /* a negative eigenvalue beyond a rigid mode's round-off (0.5 Hz: 9.87 rad^2/s^2), an
+   * elastic mode out of order, a shape value no mode has */
+  const char *g1 = "         1       G      1.0E+00      0.0E+00      0.0E+00\n"
+                   "-CONT-                 0.0E+00      0.0E+00      0.0E+00\n";
+  snprintf(t, sizeof t, "$EIGENVALUE = -3.5000000E+04  MODE =     1\n%s", g1);
+  expect_error(path, t,
+               ":1:15: mode 1: expected an eigenvalue >= -9.87 (a rigid-body mode's round-off: "
+               "|f| below 0.5 Hz), found '-3.5000000E+04'");
+  snprintf(t, sizeof t, "$EIGENVALUE = -9.0E+00  MODE =     1\n%s", g1);
+  write_text(path, t);
+  fbModal *m = NULL;
+  fbError err;
+  assert_int_equal(fb_punch_read(path, 0.5, &m, &err), FB_OK); /* round-off: a rigid mode */
+  assert_int_equal(m->nrigid, 1);
+  fb_modal_free(m);
+  snprintf(t, sizeof t, "$EIGENVALUE = 2.0E+04 MODE = 1\n%s$EIGENVALUE = 1.0E+00 MODE = 2\n%s", g1,
+           g1);
+  expect_error(path, t,
+               ":4:15: mode 2: expected eigenvalues in ascending order (mode 1: "
+               "2.0000000000E+04), found '1.0E+00'");
+  snprintf(t, sizeof t,
+           "%s         1       G      1.0E+00      9.99E+99      0.0E+00\n"
+           "-CONT-                 0.0E+00      0.0E+00      0.0E+00\n",
+           head);
+  expect_error(path, t,
+               ":3:38: grid 1: expected a shape value (T2) within +-1e+12, found '9.99E+99'");
 }
 
 int main(void) {

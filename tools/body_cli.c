@@ -3,6 +3,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "body_cli.h"
 #include "cli.h"
@@ -66,9 +68,67 @@ frStatus fr_body_cli_load(const frBodyCli *b, fbBdfDeck **deck, fbFeModel **fe, 
     fb_bdf_free(*deck);
     *deck = NULL;
     fr_error_from_fb(err, &fe_err);
-    if (err->status == FR_ERR_INPUT && !strchr(err->msg, ':'))
+    if (err->status == FR_ERR_INPUT && !strncmp(err->msg, "stiffness scaling", 17))
+      fr_error_set(err, FR_ERR_USAGE, "--scale: %.900s in %.100s", fe_err.msg, b->path);
+    else if (err->status == FR_ERR_INPUT && !strchr(err->msg, ':'))
       fr_error_set(err, FR_ERR_INPUT, "%.200s: %.800s", b->path, fe_err.msg);
     return err->status;
   }
   return FR_OK;
+}
+
+frStatus fr_body_cli_check_ids(const char *cmd, const char *opt, const frBodyCli *b,
+                               const fbFeModel *fe, const int *ids, size_t n, frError *err) {
+  for (size_t k = 0; k < n; k++)
+    if (fb_fe_grid_index(fe, ids[k]) < 0)
+      return fr_error_set(err, FR_ERR_USAGE,
+                          "%s: %s: expected grids of %s, found node %d (not a grid)", cmd, opt,
+                          b->path, ids[k]);
+  return FR_OK;
+}
+
+frStatus fr_body_cli_check_modes(const char *cmd, const char *what, const frBodyCli *b,
+                                 const fbFeModel *fe, size_t nmodes, size_t nextra, frError *err) {
+  if (nextra <= fe->n && nmodes <= fe->n - nextra) return FR_OK;
+  return fr_error_set(err, FR_ERR_USAGE,
+                      "%s: %s: expected at most %zu modes (%s has %zu DOF, %zu of them rigid-body "
+                      "or interface), found %zu",
+                      cmd, what, fe->n > nextra ? fe->n - nextra : 0, b->path, fe->n, nextra,
+                      nmodes);
+}
+
+frStatus fr_body_cli_check_out(const char *cmd, const char *dir, frError *err) {
+  char buf[4096];
+  size_t len = strlen(dir);
+  if (len + 1 > sizeof buf)
+    return fr_error_set(err, FR_ERR_USAGE, "%s: --out: folder path too long", cmd);
+  memcpy(buf, dir, len + 1);
+  /* the longest part of the path that exists must be a folder we may write in */
+  struct stat sb;
+  memset(&sb, 0, sizeof sb);
+  while (stat(buf, &sb) != 0) {
+    char *slash = strrchr(buf, '/');
+    while (slash && slash > buf && slash[1] == '\0') { /* trailing slashes */
+      *slash = '\0';
+      slash = strrchr(buf, '/');
+    }
+    if (!slash) {
+      snprintf(buf, sizeof buf, ".");
+    } else if (slash == buf) {
+      buf[1] = '\0';
+    } else {
+      *slash = '\0';
+    }
+    if (!strcmp(buf, ".") && stat(buf, &sb) != 0) break;
+  }
+  const char *why = !S_ISDIR(sb.st_mode)            ? "not a folder"
+                    : access(buf, W_OK | X_OK) != 0 ? "a folder without write permission"
+                                                    : NULL;
+  if (!why) return FR_OK;
+  if (!strcmp(buf, dir))
+    return fr_error_set(err, FR_ERR_USAGE,
+                        "%s: --out: expected a folder to write in, found '%s' (%s)", cmd, dir, why);
+  return fr_error_set(err, FR_ERR_USAGE,
+                      "%s: --out: expected a folder that can be created, found '%s' ('%s' is %s)",
+                      cmd, dir, buf, why);
 }

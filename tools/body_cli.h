@@ -28,4 +28,16 @@ int fr_body_cli_ids(const char *cmd, const char *opt, const char *s, int *ids, s
 /* Read the deck and assemble the model. */
 frStatus fr_body_cli_load(const frBodyCli *b, fbBdfDeck **deck, fbFeModel **fe, frError *err);
 
+/* Option values checked against the loaded model before any work (FR_ERR_USAGE, exit 2, the
+ * option named): every id a grid of the body. */
+frStatus fr_body_cli_check_ids(const char *cmd, const char *opt, const frBodyCli *b,
+                               const fbFeModel *fe, const int *ids, size_t n, frError *err);
+/* nmodes (what: the option or deck entry that gave it) modes plus nextra (rigid or interface
+ * DOFs) fit the model's DOFs. */
+frStatus fr_body_cli_check_modes(const char *cmd, const char *what, const frBodyCli *b,
+                                 const fbFeModel *fe, size_t nmodes, size_t nextra, frError *err);
+/* The output folder can be created (or is a writable folder) before the computation; nothing
+ * is created. */
+frStatus fr_body_cli_check_out(const char *cmd, const char *dir, frError *err);
+
 #endif

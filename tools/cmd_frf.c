@@ -86,6 +86,7 @@ static int fr_frf_value(frFrfCli *r, const char *o, const char *v) {
   } else if (!strcmp(o, "--preset")) {
     if (!fr_frf_preset(r, v))
       return fr_cli_usage("frf", "--preset: expected ipi or tpi, found '%s'", v);
+    r->preset = v;
   } else if (!strcmp(o, "--range")) {
     if (sscanf(v, "%lf:%lf", &r->f0, &r->f1) != 2 || !(r->f0 > 0) || !(r->f1 > r->f0))
       return fr_cli_usage("frf", "--range: expected F0:F1 with 0 < F0 < F1 [Hz], found '%s'", v);
@@ -247,6 +248,41 @@ frStatus fr_frf_eval(const frFrfCli *r, const fbModal *m, const fbFrfDirect *d, 
   return st;
 }
 
+/* The options against the loaded body, before any work: the points of the pairs (and of
+ * Craig-Bampton's interface) are grids, the mode counts fit the DOFs, the output folder can
+ * be made. */
+static frStatus fr_frf_check(const frFrfCli *r, const fbFeModel *fe, frError *err) {
+  static const int mounts[4] = {9001, 9002, 9003, 9004};
+  char opt[64];
+  frStatus st = FR_OK;
+  for (size_t p = 0; st == FR_OK && p < 2 * r->npair; p++) {
+    int in = p < r->npair, node = in ? r->in[p].node : r->out[p - r->npair].node;
+    if (r->preset)
+      snprintf(opt, sizeof opt, "--preset %s", r->preset);
+    else
+      snprintf(opt, sizeof opt, "%s", in ? "--input" : "--output");
+    st = fr_body_cli_check_ids("frf", opt, &r->body, fe, &node, 1, err);
+  }
+  if (st == FR_OK && (r->cb || r->convergence))
+    st = fr_body_cli_check_ids("frf",
+                               r->cb ? "--method cb (interface 9001-9004)"
+                                     : "--convergence (Craig-Bampton at 9001-9004)",
+                               &r->body, fe, mounts, 4, err);
+  /* --convergence takes up to 80 free and 40 fixed-interface modes */
+  size_t nfree = r->convergence && r->nmodes < 80 ? 80 : r->nmodes;
+  if (st == FR_OK && !r->cb)
+    st = fr_body_cli_check_modes("frf",
+                                 r->convergence   ? "--modes, --convergence (80)"
+                                 : r->modes_given ? "--modes"
+                                                  : "--modes (default 40)",
+                                 &r->body, fe, nfree, 6, err);
+  if (st == FR_OK && (r->cb || r->convergence))
+    st = fr_body_cli_check_modes("frf", "--modes (Craig-Bampton)", &r->body, fe,
+                                 r->cb ? r->nmodes : 40, 24, err);
+  if (st == FR_OK) st = fr_body_cli_check_out("frf", r->outdir, err);
+  return st;
+}
+
 static int fr_frf_main(int argc, char **argv, const frCli *cli) {
   frFrfCli r;
   memset(&r, 0, sizeof r);
@@ -254,15 +290,19 @@ static int fr_frf_main(int argc, char **argv, const frCli *cli) {
   r.residual = -1; /* not given */
   int rc = fr_frf_args(argc, argv, &r);
   if (rc >= 0) return rc;
+  r.modes_given = r.nmodes > 0;
   if (!r.nmodes) r.nmodes = 40;
   if (!r.blocks) r.blocks = 2;
   r.nf = (size_t)floor((r.f1 - r.f0) / r.df + 1e-9) + 1;
-  if (r.nf > 100000) return fr_cli_usage("frf", "more than 100000 frequencies");
+  if (r.nf > 100000)
+    return fr_cli_usage("frf", "--range, --step: expected at most 100000 frequencies, found %zu",
+                        r.nf);
   frError err;
   fr_error_clear(&err);
   fbBdfDeck *deck = NULL;
   fbFeModel *fe = NULL;
   frStatus st = fr_body_cli_load(&r.body, &deck, &fe, &err);
+  if (st == FR_OK) st = fr_frf_check(&r, fe, &err);
   r.f = malloc(r.nf * sizeof *r.f);
   if (st == FR_OK && !r.f) st = fr_error_set(&err, FR_ERR_NOMEM, "frf: out of memory");
   for (size_t k = 0; st == FR_OK && k < r.nf; k++)

@@ -14,10 +14,12 @@ typedef struct frFrfCli {
   char outbuf[1024];  /* the default output folder */
   fbFrfPoint input;   /* --input */
   int has_input;
-  size_t npair; /* (input, output) pairs */
+  const char *preset; /* --preset name, NULL if none */
+  size_t npair;       /* (input, output) pairs */
   fbFrfPoint in[FR_FRF_MAX_PAIRS], out[FR_FRF_MAX_PAIRS];
   double f0, f1, df;           /* frequency range and step [Hz] */
   size_t nmodes;               /* --modes */
+  int modes_given;             /* --modes given (else the default 40) */
   int cb, direct, convergence; /* --method cb, --direct, --convergence */
   int residual;                /* 0 --no-residual; 1 --residual: static correction;
                                   2 --residual-vector: residual modes (the default, free) */

@@ -33,6 +33,9 @@ static const char fr_modes_help[] =
     "interface nodes (default 9001-9004): B blocks (default 2) of Krylov vectors of the dropped\n"
     "modes' flexibility, reduced in each band of uniform default damping (see flexride frf).\n";
 
+/* Orthogonality residuals above which punched modes are not those of the deck. */
+#define FR_MODES_PUNCH_ORTHO 1e-3
+
 typedef struct frModesCli {
   frBodyCli body;
   const char *out;
@@ -274,6 +277,55 @@ static frStatus fr_modes_import(const frModesCli *r, const fbFeModel *fe, fbModa
   return FR_OK;
 }
 
+/* The options against the loaded body, before any work: node ids are grids, the mode count
+ * fits the DOFs, the output folder can be made. */
+static frStatus fr_modes_check(frModesCli *r, const fbFeModel *fe, int given, int nd_from_deck,
+                               frError *err) {
+  frStatus st = fr_body_cli_check_ids("modes", "--nodes", &r->body, fe, r->nodes, r->nnodes, err);
+  if (st == FR_OK)
+    st = fr_body_cli_check_ids("modes", "--interface", &r->body, fe, r->ifc, r->nifc, err);
+  if (st != FR_OK) return st;
+  if ((r->cb || r->residual) && !r->nifc) fr_modes_mounts(r, fe); /* the strut mounts */
+  if ((r->cb || r->residual) && !r->nifc)
+    return fr_error_set(err, FR_ERR_USAGE,
+                        "modes: %s needs --interface (%s has no nodes 9001-9004)",
+                        r->cb ? "--method cb" : "--residual-vector", r->body.path);
+  const char *what = given          ? "--modes"
+                     : nd_from_deck ? "EIGRL ND of the case control's METHOD"
+                     : r->cb        ? "--modes (default 40)"
+                                    : "--modes (default 20)";
+  if (!r->punch)
+    st = fr_body_cli_check_modes("modes", what, &r->body, fe, r->nmodes,
+                                 r->cb                 ? 6 * r->nifc
+                                 : r->body.constrained ? 0
+                                                       : 6,
+                                 err);
+  if (st == FR_OK) st = fr_body_cli_check_out("modes", r->out, err);
+  return st;
+}
+
+/* Punched modes: the rigid-body count of the body (6 free-free, 0 constrained), every
+ * --nodes id punched, and (with every grid punched) orthogonal in the deck's M and K. */
+static frStatus fr_modes_import_check(const frModesCli *r, const fbModal *m, frError *err) {
+  size_t want = r->body.constrained ? 0 : 6;
+  if (m->nrigid != want)
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "%s: expected %zu rigid-body modes (below 0.5 Hz) for the %s body, found "
+                        "%zu",
+                        r->punch, want, want ? "free-free" : "constrained", m->nrigid);
+  for (size_t k = 0; k < r->nnodes; k++)
+    if (fb_modal_node_index(m, r->nodes[k]) < 0)
+      return fr_error_set(err, FR_ERR_USAGE, "modes: --nodes: node %d is not in %s", r->nodes[k],
+                          r->punch);
+  if (m->ortho_mass > FR_MODES_PUNCH_ORTHO || m->ortho_stiff > FR_MODES_PUNCH_ORTHO)
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "%s: expected the modes of %s (orthogonality residuals at most %.0e), "
+                        "found max |Phi'M Phi - I| = %.2e, max |Phi'K Phi - W^2|/max W^2 = %.2e",
+                        r->punch, r->body.path, FR_MODES_PUNCH_ORTHO, m->ortho_mass,
+                        m->ortho_stiff);
+  return FR_OK;
+}
+
 static int fr_modes_main(int argc, char **argv, const frCli *cli) {
   frModesCli r;
   memset(&r, 0, sizeof r);
@@ -288,13 +340,18 @@ static int fr_modes_main(int argc, char **argv, const frCli *cli) {
   frProgress pg;
   fr_progress_start(&pg, cli, "modes");
   frStatus st = fr_body_cli_load(&r.body, &deck, &fe, &err);
+  int nd_from_deck = 0, given = r.nmodes > 0;
   for (size_t k = 0; st == FR_OK && !r.nmodes && !r.cb && k < deck->neigrl; k++)
-    if (deck->eigrls[k].sid == deck->case_method && deck->eigrls[k].nd > 0)
+    if (deck->eigrls[k].sid == deck->case_method && deck->eigrls[k].nd > 0) {
       r.nmodes = (size_t)deck->eigrls[k].nd; /* the case control's METHOD = EIGRL ND */
+      nd_from_deck = 1;
+    }
   if (!r.nmodes) r.nmodes = r.cb ? 40 : 20;
+  if (st == FR_OK) st = fr_modes_check(&r, fe, given, nd_from_deck, &err);
   fr_progress_update(&pg, 0.2);
   if (st == FR_OK)
     st = r.punch ? fr_modes_import(&r, fe, &m, &err) : fr_modes_solve(&r, fe, &m, &cutoff, &err);
+  if (st == FR_OK && r.punch) st = fr_modes_import_check(&r, m, &err);
   fr_progress_update(&pg, 0.8);
   if (st == FR_OK) st = fr_mkdir_p(r.out, &err);
   if (st == FR_OK) st = fr_modes_csv(r.out, m, &err);

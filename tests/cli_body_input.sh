@@ -1,0 +1,83 @@
+#!/bin/bash
+# Bad input to flexride modes and flexride frf refused before any work: exit 2, the message
+# naming the file and field or the option, nothing written. A tiny free frame (24 DOF) keeps it
+# fast. usage: cli_body_input.sh SOURCE_DIR BINARY_DIR
+set -u
+bin=$2
+fr=$bin/tools/flexride
+tmp=$bin/cli_body_input_tmp
+rm -rf "$tmp" && mkdir -p "$tmp" && cd "$tmp" || exit 1
+fail() { echo "FAIL: $*"; exit 1; }
+cat > frame.bdf <<'DECK'
+GRID,1,,0.,0.,0.
+GRID,2,,1.,0.,0.
+GRID,3,,1.,1.,0.
+GRID,4,,0.,1.,0.5
+CBAR,1,1,1,2,0.,0.,1.
+CBAR,2,1,2,3,0.,0.,1.
+CBAR,3,1,3,4,0.,0.,1.
+PBAR,1,1,1.e-3,1.e-6,2.e-6,1.e-6
+MAT1,1,2.1e11,,0.3,7850.
+CONM2,11,1,,1.,,,,,+
++,0.1,,0.1,,,0.1
+DECK
+# expect RC REGEX CMD...: exit code RC, stderr matching REGEX, no folder out/
+expect() {
+  local rc=$1 re=$2; shift 2
+  rm -rf out
+  "$fr" "$@" --out out -q > /dev/null 2> err.txt; local got=$?
+  [ $got -eq "$rc" ] || fail "$* : exit $got, not $rc: $(cat err.txt)"
+  grep -qE -- "$re" err.txt || fail "$* : message '$(cat err.txt)' lacks '$re'"
+  [ ! -e out ] || fail "$* : out/ written"
+}
+"$fr" modes frame.bdf --modes 4 --write-punch -q --out p || fail "frame modes run"
+
+# a card field out of its physical range, at its file:line:col
+sed 's/^MAT1,1,2.1e11,,/MAT1,1,-2.1e11,8.e10,/' frame.bdf > negE.bdf
+expect 2 "negE.bdf:9:8: MAT1 field 3 \(E\): expected a Young's modulus > 0, found '-2.1e11'" modes negE.bdf --modes 4
+sed 's/^+,0.1,,0.1,,,0.1/+,0.1,,0.1,,,0.3/' frame.bdf > conm2.bdf
+expect 2 "conm2.bdf:11:3: CONM2 fields I11..I33: expected principal moments of inertia that satisfy the triangle inequality" modes conm2.bdf --modes 4
+
+# options checked against the deck before the solve, the option named
+expect 2 "modes: --nodes: expected grids of frame.bdf, found node 777777 \(not a grid\)" modes frame.bdf --modes 4 --nodes 1,2,777777
+expect 2 "modes: --interface: expected grids of frame.bdf, found node 77" modes frame.bdf --method cb --modes 4 --interface 1,77
+expect 2 "modes: --modes \(default 20\): expected at most 18 modes \(frame.bdf has 24 DOF" modes frame.bdf
+expect 2 "modes: --modes: expected at most 12 modes" modes frame.bdf --method cb --interface 1,2 --modes 13
+expect 2 "modes: --residual-vector needs --interface \(frame.bdf has no nodes 9001-9004\)" modes frame.bdf --modes 4 --residual-vector
+expect 2 "--scale: stiffness scaling: no \\\$GROUP named 'NOPE' in frame.bdf" modes frame.bdf --modes 4 --scale NOPE=2
+expect 2 "frf: --preset ipi: expected grids of frame.bdf, found node 9001" frf frame.bdf --modes 4 --preset ipi
+expect 2 "frf: --output: expected grids of frame.bdf, found node 777" frf frame.bdf --modes 4 --input 1:z --output 3:z,777:x
+expect 2 "frf: --input: expected grids of frame.bdf, found node 5" frf frame.bdf --modes 4 --input 5:z --output 3:z
+expect 2 "frf: --modes \(default 40\): expected at most 18 modes" frf frame.bdf --input 1:z --output 3:z
+expect 2 "frf: --method cb \(interface 9001-9004\): expected grids of frame.bdf, found node 9001" frf frame.bdf --modes 4 --input 1:z --output 3:z --method cb
+expect 2 "frf: --range, --step: expected at most 100000 frequencies" frf frame.bdf --modes 4 --input 1:z --output 3:z --range 1:1000 --step 0.001
+
+# files that cannot be read are bad input (exit 2), named
+expect 2 "nope.bdf: cannot open: No such file or directory" modes nope.bdf
+expect 2 "p: cannot read: Is a directory" modes p
+echo "INCLUDE 'gone.blk'" > inc.bdf
+expect 2 "inc.bdf:1:1: INCLUDE: gone.blk: cannot open: No such file" frf inc.bdf --input 1:z --output 3:z
+expect 2 "nope.pch: cannot open" modes frame.bdf --punch nope.pch
+# an output folder that cannot be made: refused before the solve
+touch afile
+rm -rf out; "$fr" modes frame.bdf --modes 4 -q --out afile/sub 2> err.txt; rc=$?
+[ $rc -eq 2 ] && grep -q "modes: --out: expected a folder that can be created, found 'afile/sub' ('afile' is not a folder)" err.txt || fail "modes --out afile/sub: $rc $(cat err.txt)"
+"$fr" frf frame.bdf --modes 4 --input 1:z --output 3:z -q --out afile 2> err.txt; rc=$?
+[ $rc -eq 2 ] && grep -q "frf: --out: expected a folder to write in, found 'afile' (not a folder)" err.txt || fail "frf --out afile: $rc $(cat err.txt)"
+
+# punched modes: a negative eigenvalue, a seventh rigid mode, an absurd shape value, shapes that
+# are not the deck's modes
+l7=$(grep -n 'MODE =     7' p/modes.pch | cut -d: -f1)
+lam=$(sed -n "${l7}p" p/modes.pch | awk '{print $3}')
+sed "${l7}s/ $lam/-$lam/" p/modes.pch > neg.pch
+expect 2 "neg.pch:$l7:15: mode 7: expected an eigenvalue >= -9.87 \(a rigid-body mode's round-off" modes frame.bdf --punch neg.pch
+sed "${l7}s/ $lam/ 1.0000000000E+00/" p/modes.pch > seven.pch
+expect 2 "seven.pch: expected 6 rigid-body modes \(below 0.5 Hz\) for the free-free body, found 7" modes frame.bdf --punch seven.pch
+g=$((l7 + 1)); t1=$(sed -n "${g}p" p/modes.pch | awk '{print $3}')
+sed "${g}s/$t1/ 9.99E+99        /" p/modes.pch > big.pch
+expect 2 "big.pch:$g:21: grid 1: expected a shape value \(T1\) within \+-1e\+12, found '9.99E\+99'" modes frame.bdf --punch big.pch
+sed "${g}s/$t1/-5.0000000000E-01/" p/modes.pch > orth.pch
+expect 2 "orth.pch: expected the modes of frame.bdf \(orthogonality residuals at most 1e-03\), found max \|Phi'M Phi - I\| = [0-9.e+-]+, max \|Phi'K Phi - W\^2\|/max W\^2 = " modes frame.bdf --punch orth.pch
+expect 2 "modes: --nodes: expected grids of frame.bdf, found node 9" modes frame.bdf --punch p/modes.pch --nodes 1,9
+"$fr" modes frame.bdf --punch p/modes.pch -q --out pi || fail "the punch as written reads back"
+echo "cli_body_input: all checks passed"
