@@ -40,6 +40,7 @@ expect 2 "conm2.bdf:11:3: CONM2 fields I11..I33: expected principal moments of i
 
 # options checked against the deck before the solve, the option named
 expect 2 "modes: --nodes: expected grids of frame.bdf, found node 777777 \(not a grid\)" modes frame.bdf --modes 4 --nodes 1,2,777777
+expect 2 "modes: --nodes: expected distinct node ids, found 2 twice" modes frame.bdf --modes 4 --nodes 2,1,2
 expect 2 "modes: --interface: expected grids of frame.bdf, found node 77" modes frame.bdf --method cb --modes 4 --interface 1,77
 expect 2 "modes: --modes \(default 20\): expected at most 18 modes \(frame.bdf has 24 DOF" modes frame.bdf
 expect 2 "modes: --modes: expected at most 12 modes" modes frame.bdf --method cb --interface 1,2 --modes 13

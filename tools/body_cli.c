@@ -80,6 +80,11 @@ frStatus fr_body_cli_load(const frBodyCli *b, fbBdfDeck **deck, fbFeModel **fe, 
 frStatus fr_body_cli_check_ids(const char *cmd, const char *opt, const frBodyCli *b,
                                const fbFeModel *fe, const int *ids, size_t n, frError *err) {
   for (size_t k = 0; k < n; k++)
+    for (size_t q = 0; q < k; q++)
+      if (ids[q] == ids[k])
+        return fr_error_set(err, FR_ERR_USAGE, "%s: %s: expected distinct node ids, found %d twice",
+                            cmd, opt, ids[k]);
+  for (size_t k = 0; k < n; k++)
     if (fb_fe_grid_index(fe, ids[k]) < 0)
       return fr_error_set(err, FR_ERR_USAGE,
                           "%s: %s: expected grids of %s, found node %d (not a grid)", cmd, opt,
