@@ -353,6 +353,9 @@ static fbStatus fb_card_spc1(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
     FB_TRY(fb_bdf_int(c, 3, "G1", 0, 0, &g1, err));
     FB_TRY(fb_bdf_int(c, 5, "G2", 0, 0, &g2, err));
     if (g2 < g1) return fb_bdf_field_error(c, 5, "G2", "an id >= G1", err);
+    if ((long)g2 - g1 >= FB_BDF_MAX_THRU) /* each id of the range is stored */
+      return fb_bdf_field_error(c, 5, "G2",
+                                "an id < G1 + 1000000 (a THRU range of at most 10^6 ids)", err);
     for (int g = g1; g <= g2; g++)
       FB_TRY(fb_add_spc(p, c, sid, -g, dofs, 0.0, err));
     return fb_bdf_no_more(c, 6, err);

@@ -8,6 +8,8 @@
 /* Tolerance of the CONM2 inertia check, relative to the trace: the rounding of 8-column fields
  * (about 5 significant digits) on a body at the triangle-inequality limit (a lamina). */
 #define FB_BDF_INERTIA_TOL 1e-4
+/* Most ids in an SPC1 THRU range (each one is stored). */
+#define FB_BDF_MAX_THRU 1000000L
 
 /* One card: its fields in NASTRAN order (f[0] the name, f[1..8] fields 2-9 of the first line,
  * f[9..16] fields 2-9 of the first continuation, ...), each with its line and column. */

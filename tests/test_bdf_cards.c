@@ -1,6 +1,6 @@
 /* Tests of flexbody/bdf_cards.c: the physical range of every card field (MAT1 moduli and
- * density, CONM2 mass and inertia, CELAS2 and PELAS stiffness, EIGRL), refused with the card,
- * field and value, and MAT1's rule that two of E, G, NU give the third. */
+ * density, CONM2 mass and inertia, CELAS2 and PELAS stiffness, EIGRL, SPC1 THRU), refused with the
+ * card, field and value, and MAT1's rule that two of E, G, NU give the third. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -100,6 +100,10 @@ static void test_springs_and_eigrl(void **state) {
   parse_fails(t, "c.bdf:3:18: PELAS field 7 (K): expected a stiffness >= 0, found '-4.'");
   parse_fails("EIGRL,1,,,-3\n", "EIGRL field 5 (ND): expected a number of modes >= 0");
   parse_fails("EIGRL,1,100.,10.\n", "EIGRL field 4 (V2): expected a frequency > V1");
+  /* a THRU range of 2e8 ids ran out of memory (exit 1) */
+  parse_fails("SPC1,1,123,1,THRU,200000000\n",
+              "c.bdf:1:19: SPC1 field 6 (G2): expected an id < G1 + 1000000 (a THRU range of at "
+              "most 10^6 ids), found '200000000'");
   fbBdfDeck *d = parse("EIGRL,1,-0.1,200.,20\n"); /* V1 < 0 keeps the rigid modes */
   assert_int_equal(d->eigrls[0].nd, 20);
   fb_bdf_free(d);
