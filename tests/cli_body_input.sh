@@ -42,14 +42,16 @@ expect 2 "conm2.bdf:11:3: CONM2 fields I11..I33: expected principal moments of i
 expect 2 "modes: --nodes: expected grids of frame.bdf, found node 777777 \(not a grid\)" modes frame.bdf --modes 4 --nodes 1,2,777777
 expect 2 "modes: --nodes: expected distinct node ids, found 2 twice" modes frame.bdf --modes 4 --nodes 2,1,2
 expect 2 "modes: --interface: expected grids of frame.bdf, found node 77" modes frame.bdf --method cb --modes 4 --interface 1,77
-expect 2 "modes: --modes \(default 20\): expected at most 18 modes \(frame.bdf has 24 DOF" modes frame.bdf
-expect 2 "modes: --modes: expected at most 12 modes" modes frame.bdf --method cb --interface 1,2 --modes 13
+expect 2 "modes: --modes \(default 20\): expected at most 9 modes \(frame.bdf has 24 DOF, 15 with mass, 6 rigid-body modes\), found 20" modes frame.bdf
+expect 2 "modes: --modes: expected at most 6 modes \(frame.bdf has 24 DOF, 6 with mass off the interface, 0 rigid-body modes\), found 7" modes frame.bdf --method cb --interface 1,2 --modes 7
+# 15 DOF with mass: --modes 12 gave three modes at 0.5-0.7 GHz with max |Phi'M Phi - I| = 1, exit 0
+expect 2 "modes: --modes: expected at most 9 modes" modes frame.bdf --modes 10
 expect 2 "modes: --residual-vector needs --interface \(frame.bdf has no nodes 9001-9004\)" modes frame.bdf --modes 4 --residual-vector
 expect 2 "--scale: stiffness scaling: no \\\$GROUP named 'NOPE' in frame.bdf" modes frame.bdf --modes 4 --scale NOPE=2
 expect 2 "frf: --preset ipi: expected grids of frame.bdf, found node 9001" frf frame.bdf --modes 4 --preset ipi
 expect 2 "frf: --output: expected grids of frame.bdf, found node 777" frf frame.bdf --modes 4 --input 1:z --output 3:z,777:x
 expect 2 "frf: --input: expected grids of frame.bdf, found node 5" frf frame.bdf --modes 4 --input 5:z --output 3:z
-expect 2 "frf: --modes \(default 40\): expected at most 18 modes" frf frame.bdf --input 1:z --output 3:z
+expect 2 "frf: --modes \(default 40\): expected at most 9 modes" frf frame.bdf --input 1:z --output 3:z
 expect 2 "frf: --method cb \(interface 9001-9004\): expected grids of frame.bdf, found node 9001" frf frame.bdf --modes 4 --input 1:z --output 3:z --method cb
 expect 2 "frf: --range, --step: expected at most 100000 frequencies" frf frame.bdf --modes 4 --input 1:z --output 3:z --range 1:1000 --step 0.001
 

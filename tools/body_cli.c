@@ -93,13 +93,21 @@ frStatus fr_body_cli_check_ids(const char *cmd, const char *opt, const frBodyCli
 }
 
 frStatus fr_body_cli_check_modes(const char *cmd, const char *what, const frBodyCli *b,
-                                 const fbFeModel *fe, size_t nmodes, size_t nextra, frError *err) {
-  if (nextra <= fe->n && nmodes <= fe->n - nextra) return FR_OK;
+                                 const fbFeModel *fe, size_t nmodes, size_t nrigid, const int *ifc,
+                                 size_t nifc, frError *err) {
+  size_t nmass = 0; /* a mode needs mass: at most as many modes as DOFs with mass */
+  for (size_t i = 0; i < fe->n; i++) {
+    int at_ifc = 0;
+    for (size_t k = 0; k < nifc; k++)
+      at_ifc |= fe->grid_id[fe->dof_grid[i]] == ifc[k];
+    nmass += !at_ifc && fe->M[i * fe->n + i] > 0;
+  }
+  if (nrigid <= nmass && nmodes <= nmass - nrigid) return FR_OK;
   return fr_error_set(err, FR_ERR_USAGE,
-                      "%s: %s: expected at most %zu modes (%s has %zu DOF, %zu of them rigid-body "
-                      "or interface), found %zu",
-                      cmd, what, fe->n > nextra ? fe->n - nextra : 0, b->path, fe->n, nextra,
-                      nmodes);
+                      "%s: %s: expected at most %zu modes (%s has %zu DOF, %zu with mass%s, %zu "
+                      "rigid-body modes), found %zu",
+                      cmd, what, nmass > nrigid ? nmass - nrigid : 0, b->path, fe->n, nmass,
+                      nifc ? " off the interface" : "", nrigid, nmodes);
 }
 
 frStatus fr_body_cli_check_out(const char *cmd, const char *dir, frError *err) {

@@ -32,10 +32,11 @@ frStatus fr_body_cli_load(const frBodyCli *b, fbBdfDeck **deck, fbFeModel **fe, 
  * option named): every id a grid of the body. */
 frStatus fr_body_cli_check_ids(const char *cmd, const char *opt, const frBodyCli *b,
                                const fbFeModel *fe, const int *ids, size_t n, frError *err);
-/* nmodes (what: the option or deck entry that gave it) modes plus nextra (rigid or interface
- * DOFs) fit the model's DOFs. */
+/* nmodes (what: the option or deck entry that gave it) modes plus nrigid rigid-body modes fit
+ * the model's DOFs with mass (off the nifc interface grids ifc, Craig-Bampton). */
 frStatus fr_body_cli_check_modes(const char *cmd, const char *what, const frBodyCli *b,
-                                 const fbFeModel *fe, size_t nmodes, size_t nextra, frError *err);
+                                 const fbFeModel *fe, size_t nmodes, size_t nrigid, const int *ifc,
+                                 size_t nifc, frError *err);
 /* The output folder can be created (or is a writable folder) before the computation; nothing
  * is created. */
 frStatus fr_body_cli_check_out(const char *cmd, const char *dir, frError *err);

@@ -275,10 +275,10 @@ static frStatus fr_frf_check(const frFrfCli *r, const fbFeModel *fe, frError *er
                                  r->convergence   ? "--modes, --convergence (80)"
                                  : r->modes_given ? "--modes"
                                                   : "--modes (default 40)",
-                                 &r->body, fe, nfree, 6, err);
+                                 &r->body, fe, nfree, 6, NULL, 0, err);
   if (st == FR_OK && (r->cb || r->convergence))
     st = fr_body_cli_check_modes("frf", "--modes (Craig-Bampton)", &r->body, fe,
-                                 r->cb ? r->nmodes : 40, 24, err);
+                                 r->cb ? r->nmodes : 40, 0, mounts, 4, err);
   if (st == FR_OK) st = fr_body_cli_check_out("frf", r->outdir, err);
   return st;
 }

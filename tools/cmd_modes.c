@@ -296,9 +296,7 @@ static frStatus fr_modes_check(frModesCli *r, const fbFeModel *fe, int given, in
                                     : "--modes (default 20)";
   if (!r->punch)
     st = fr_body_cli_check_modes("modes", what, &r->body, fe, r->nmodes,
-                                 r->cb                 ? 6 * r->nifc
-                                 : r->body.constrained ? 0
-                                                       : 6,
+                                 r->cb || r->body.constrained ? 0 : 6, r->ifc, r->cb ? r->nifc : 0,
                                  err);
   if (st == FR_OK) st = fr_body_cli_check_out("modes", r->out, err);
   return st;
