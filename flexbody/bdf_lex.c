@@ -37,40 +37,9 @@ int fb_bdf_grow(void **arr, size_t *cap, size_t n, size_t sz, fbError *err) {
   return 1;
 }
 
-/* Read a whole file into a NUL-terminated buffer. */
+/* Read a whole deck file into a NUL-terminated buffer, at most FB_READ_MAX_DECK bytes. */
 static char *fb_read_all(const char *path, size_t *len, fbError *err) {
-  FILE *fp = fopen(path, "rb");
-  if (!fp) {
-    fb_error_set(err, FB_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
-    return NULL;
-  }
-  size_t cap = 65536, n = 0;
-  char *buf = malloc(cap);
-  while (buf) {
-    size_t got = fread(buf + n, 1, cap - n - 1, fp);
-    n += got;
-    if (got == 0) break;
-    if (n + 1 >= cap) {
-      char *nb = realloc(buf, cap * 2);
-      if (!nb) {
-        free(buf);
-        buf = NULL;
-        break;
-      }
-      buf = nb;
-      cap *= 2;
-    }
-  }
-  int bad = ferror(fp);
-  fclose(fp);
-  if (!buf || bad) {
-    free(buf);
-    fb_error_set(err, bad ? FB_ERR_IO : FB_ERR_NOMEM, "%s: cannot read", path);
-    return NULL;
-  }
-  buf[n] = '\0';
-  *len = n;
-  return buf;
+  return fb_file_read(path, FB_READ_MAX_DECK, "a NASTRAN deck", len, err);
 }
 
 /* Keep a copy of a file name in the deck, for locations that outlive the parse. */
@@ -295,10 +264,14 @@ static int fb_is_begin_bulk(const char *s) {
   return !strncasecmp(s, "BULK", 4);
 }
 
-/* Copy one line (tabs expanded to 8-column stops, comment after '$' cut) into out. */
-static const char *fb_next_line(const char *s, char *out, size_t size, int *raw_comment) {
+/* Copy one line (tabs expanded to 8-column stops, comment after '$' cut) into out (size
+ * bytes with the NUL). Blanks past the end of out are dropped; *too_long is set when any
+ * other character of a data line does not fit. */
+static const char *fb_next_line(const char *s, char *out, size_t size, int *raw_comment,
+                                int *too_long) {
   size_t n = 0;
   *raw_comment = 0;
+  *too_long = 0;
   int in_comment = 0;
   for (; *s && *s != '\n'; s++) {
     if (*s == '\r') continue;
@@ -307,10 +280,12 @@ static const char *fb_next_line(const char *s, char *out, size_t size, int *raw_
     if (in_comment) continue;
     if (*s == '\t' && !*raw_comment) {
       do
-        out[n++] = ' ';
+        if (n + 1 < size) out[n++] = ' ';
       while (n % 8 && n + 1 < size);
     } else if (n + 1 < size) {
       out[n++] = *s;
+    } else if (*s != ' ' && *s != '\t' && !*raw_comment) {
+      *too_long = 1;
     }
   }
   out[n] = '\0';
@@ -353,13 +328,20 @@ static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file, c
     in_bulk = !has_begin;
   }
   fbBdfCard c = {0};
-  int open = 0, line = 0, is_comment;
+  int open = 0, line = 0, is_comment, too_long;
   fbStatus st = FB_OK;
   char *buf = malloc(FB_BDF_MAX_LINE);
   if (!buf) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   for (const char *q = text; *q && st == FB_OK && !p->done;) {
-    q = fb_next_line(q, buf, FB_BDF_MAX_LINE, &is_comment);
+    q = fb_next_line(q, buf, FB_BDF_MAX_LINE, &is_comment, &too_long);
     line++;
+    if (too_long) {
+      st = fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d:%d: expected a line of at most %d columns (tabs expanded to "
+                        "8-column stops), found a longer one",
+                        file, line, FB_BDF_MAX_LINE, FB_BDF_MAX_LINE - 1);
+      break;
+    }
     if (!in_bulk) {
       if (is_comment || fb_is_blank(buf)) continue;
       if (fb_is_begin_bulk(buf))

@@ -1,10 +1,14 @@
-/* flexbody base: status strings, error records, log handler, checked allocation, the
- * single-thread BLAS setting that keeps LAPACK results machine-independent. */
+/* flexbody base: status strings, error records, log handler, checked allocation, bounded
+ * whole-file reading, the single-thread BLAS setting that keeps LAPACK results
+ * machine-independent. */
 #include "flexbody/fb_base.h"
 
+#include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
 
 static const char *const fb_status_msgs[] = {
 #define FB_X_MSG(name, msg) msg,
@@ -58,6 +62,56 @@ void *fb_calloc(size_t n, size_t size, fbError *err) {
   void *p = calloc(n ? n : 1, size ? size : 1);
   if (!p) fb_error_set(err, FB_ERR_NOMEM, "out of memory allocating %zu x %zu bytes", n, size);
   return p;
+}
+
+static fbStatus fb_file_too_large(const char *path, size_t max, const char *what, double size,
+                                  fbError *err) {
+  double mib = (double)max / (1 << 20);
+  if (size > 0)
+    return fb_error_set(err, FB_ERR_INPUT, "%s: expected %s of at most %g MiB, found %.1f MiB",
+                        path, what, mib, size / (1 << 20));
+  return fb_error_set(err, FB_ERR_INPUT,
+                      "%s: expected %s of at most %g MiB, found more (reading stopped there)", path,
+                      what, mib);
+}
+
+char *fb_file_read(const char *path, size_t max, const char *what, size_t *len, fbError *err) {
+  FILE *fp = fopen(path, "rb");
+  if (!fp) {
+    fb_error_set(err, FB_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+    return NULL;
+  }
+  struct stat st;
+  if (fstat(fileno(fp), &st) == 0 && S_ISREG(st.st_mode) && (double)st.st_size > (double)max) {
+    fclose(fp);
+    fb_file_too_large(path, max, what, (double)st.st_size, err);
+    return NULL;
+  }
+  size_t cap = 65536, n = 0;
+  char *buf = malloc(cap);
+  while (buf) { /* keep one byte for the NUL; stop once past max */
+    n += fread(buf + n, 1, cap - n - 1, fp);
+    if (n < cap - 1 || n > max) break;
+    char *nb = realloc(buf, cap * 2);
+    if (!nb) free(buf);
+    buf = nb;
+    cap *= 2;
+  }
+  int bad = ferror(fp), code = errno, over = buf && n > max;
+  fclose(fp);
+  if (!buf || bad || over) {
+    free(buf);
+    if (over)
+      fb_file_too_large(path, max, what, 0, err);
+    else if (bad)
+      fb_error_set(err, FB_ERR_IO, "%s: cannot read: %s", path, strerror(code));
+    else
+      fb_error_set(err, FB_ERR_NOMEM, "%s: out of memory reading the file", path);
+    return NULL;
+  }
+  buf[n] = '\0';
+  *len = n;
+  return buf;
 }
 
 void fb_assert_fail(const char *expr, const char *file, int line) {

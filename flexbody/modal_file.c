@@ -279,15 +279,37 @@ static fbStatus fb_fbm_data(fbFbmReader *r, fbModal *m, fbError *err) {
   return st;
 }
 
+/* The counts of the header against the bytes left after it (left): each mode line takes at
+ * least 6 bytes ("1 0 0"), each node line 8 ("1 0 0 0"), each shape line 16 ("1 1" and six
+ * values), so no declared size allocates more than the file can fill. */
+static fbStatus fb_fbm_fits(const fbFbmReader *r, const fbModal *h, size_t left, fbError *err) {
+  size_t nt = h->nrigid + h->nmode; /* each count <= 1e7: no overflow below */
+  size_t need = 6 * nt + 8 * h->nnode + 16 * nt * h->nnode;
+  if (need <= left) return FB_OK;
+  return fb_error_set(err, FB_ERR_INPUT,
+                      "%s:%d:1: nnode: expected no more modes and nodes than the file holds "
+                      "(%zu modes x %zu nodes take at least %zu bytes), found %zu bytes after "
+                      "the header",
+                      r->path, r->line, nt, h->nnode, need, left);
+}
+
 fbStatus fb_modal_file_read(const char *path, fbModal **out, fbError *err) {
   FB_ASSERT(path && out);
   *out = NULL;
+  size_t len = 0;
+  char *text = fb_file_read(path, FB_READ_MAX_MODAL, "a modal file", &len, err);
+  if (!text) return err->status;
   fbFbmReader r = {NULL, path, 0, ""};
-  r.fp = fopen(path, "r");
-  if (!r.fp) return fb_error_set(err, FB_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+  r.fp = fmemopen(text, len, "r");
+  if (!r.fp) {
+    free(text);
+    return fb_error_set(err, FB_ERR_NOMEM, "%s: out of memory", path);
+  }
   fbModal h;
   memset(&h, 0, sizeof h);
   fbStatus st = fb_fbm_header(&r, &h, err);
+  long at = ftell(r.fp);
+  if (!st) st = fb_fbm_fits(&r, &h, at < 0 ? 0 : len - (size_t)at, err);
   fbModal *m = NULL;
   if (!st && !(m = fb_modal_alloc(h.nrigid, h.nmode, h.nnode, err))) st = err->status;
   if (!st) {
@@ -297,6 +319,7 @@ fbStatus fb_modal_file_read(const char *path, fbModal **out, fbError *err) {
     st = fb_fbm_data(&r, m, err);
   }
   fclose(r.fp);
+  free(text);
   if (st) {
     fb_modal_free(m);
     return st;

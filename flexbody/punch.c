@@ -197,12 +197,19 @@ static fbStatus fb_pch_parse(FILE *fp, const char *path, fbPch *p, fbError *err)
 
 fbStatus fb_punch_read(const char *path, double rigid_tol_hz, fbModal **out, fbError *err) {
   *out = NULL;
-  FILE *fp = fopen(path, "r");
-  if (!fp) return fb_error_set(err, FB_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+  size_t len = 0;
+  char *text = fb_file_read(path, FB_READ_MAX_MODAL, "a punch file", &len, err);
+  if (!text) return err->status;
+  FILE *fp = fmemopen(text, len, "r");
+  if (!fp) {
+    free(text);
+    return fb_error_set(err, FB_ERR_NOMEM, "%s: out of memory", path);
+  }
   fbPch p;
   memset(&p, 0, sizeof p);
   fbStatus st = fb_pch_parse(fp, path, &p, err);
   fclose(fp);
+  free(text);
   size_t nr = 0;
   double tol = pow(fb_pch_2pi * rigid_tol_hz, 2);
   while (st == FB_OK && nr < p.nmode && p.lambda[nr] < tol)

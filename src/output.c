@@ -128,15 +128,24 @@ void fr_table_free(frTable *t) {
   memset(t, 0, sizeof *t);
 }
 
-/* Whole file into a '\0'-terminated buffer. */
+/* Whole file into a '\0'-terminated buffer, at most FR_CSV_MAX_BYTES: a larger file (or a
+ * pipe or device that passes it) is refused before it fills the memory. */
 static frStatus fr_read_all(const char *path, char **text, size_t *len, frError *err) {
   FILE *fp = fopen(path, "rb");
   if (!fp) return fr_error_set(err, FR_ERR_INPUT, "%s: cannot open: %s", path, strerror(errno));
+  struct stat sb;
+  double mib = (double)FR_CSV_MAX_BYTES / (1 << 20);
+  if (fstat(fileno(fp), &sb) == 0 && S_ISREG(sb.st_mode) && sb.st_size > (off_t)FR_CSV_MAX_BYTES) {
+    fclose(fp);
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "%s: expected a CSV file of at most %g MiB, found %.1f MiB", path, mib,
+                        (double)sb.st_size / (1 << 20));
+  }
   size_t cap = 1 << 16, n = 0;
   char *buf = malloc(cap);
   while (buf) {
     n += fread(buf + n, 1, cap - n - 1, fp);
-    if (n < cap - 1) break;
+    if (n < cap - 1 || n > FR_CSV_MAX_BYTES) break;
     char *nb = realloc(buf, cap * 2);
     if (!nb) {
       free(buf);
@@ -149,9 +158,13 @@ static frStatus fr_read_all(const char *path, char **text, size_t *len, frError 
   int bad = ferror(fp);
   fclose(fp);
   if (!buf) return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
-  if (bad) {
+  if (bad || n > FR_CSV_MAX_BYTES) {
     free(buf);
-    return fr_error_set(err, FR_ERR_IO, "%s: read error", path);
+    if (bad) return fr_error_set(err, FR_ERR_IO, "%s: read error", path);
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "%s: expected a CSV file of at most %g MiB, found more (reading stopped "
+                        "there)",
+                        path, mib);
   }
   buf[n] = '\0';
   *text = buf;
@@ -298,8 +311,19 @@ frStatus fr_csv_read(const char *path, frTable *t, frError *err) {
         err, FR_ERR_INPUT,
         "%s:1:1: header: expected a header row of column names, found an empty file", path);
   }
+  size_t ncol = 1;
+  for (const char *c = line; *c; c++)
+    ncol += *c == ',';
+  if (ncol > FR_CSV_MAX_COLS) {
+    free(text);
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "%s:%zu:1: header: expected at most %d columns, found %zu", path, ln,
+                        FR_CSV_MAX_COLS, ncol);
+  }
   st = fr_csv_header(path, ln, line, t, err);
-  size_t cap = 1024;
+  /* rows first allocated: no more than the rest of the text can hold (2 bytes a cell) */
+  size_t cap = (len - (size_t)(p - text)) / (2 * ncol) + 1;
+  if (cap > 1024) cap = 1024;
   char **cells = malloc(t->ncol * sizeof *cells);
   t->data = malloc(cap * t->ncol * sizeof *t->data);
   t->line = malloc(cap * sizeof *t->line);

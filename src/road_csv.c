@@ -1,10 +1,13 @@
 /* Road feature "measured": a measured profile from a CSV file with columns x[m], left[m]
  * and right[m] (x ascending), added to the road between its first and last x. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "flexride/output.h"
 #include "vehicle_internal.h"
+
+#define FR_ROAD_CSV_MAX_HEIGHT 1000.0 /* largest measured road height [m] */
 
 static size_t fr_csv_breaks(const frRoadFeatureSpec *f, double y, double x0, double x1,
                             double *out, size_t cap) {
@@ -44,6 +47,14 @@ static frStatus fr_csv_take(frCfg c, frRoadFeatureSpec *f, const frTable *t, frE
     f->mx[i] = t->data[i * t->ncol + (size_t)cx];
     f->mz[i] = t->data[i * t->ncol + (size_t)cl];
     f->mz[t->nrow + i] = t->data[i * t->ncol + (size_t)cr];
+    for (int k = 0; k < 2; k++) {
+      double z = f->mz[(size_t)k * t->nrow + i];
+      if (!(fabs(z) <= FR_ROAD_CSV_MAX_HEIGHT)) /* larger heights overflow the interpolation */
+        return fr_cfg_error(c, "file", err,
+                            "expected %s heights within +-%g m in %s, found %g at line %zu",
+                            k ? "right" : "left", FR_ROAD_CSV_MAX_HEIGHT, f->path, z,
+                            t->line ? t->line[i] : i + 2);
+    }
     if (i > 0 && !(f->mx[i] > f->mx[i - 1]))
       return fr_cfg_error(c, "file", err, "expected x ascending in %s, found %g after %g at row %zu",
                           f->path, f->mx[i], f->mx[i - 1], i + 2);

@@ -8,8 +8,10 @@
 #include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "flexbody/bdf.h"
 
@@ -171,11 +173,49 @@ static void test_errors(void **state) {
               "t.bdf:3:1: CBAR field 6 (X): expected a real number, found 'blank'");
 }
 
+/* Lines past the line buffer: trailing tabs (each expanded to an 8-column stop) are blanks
+ * and dropped, so the card reads (this wrote past the buffer before); data past it is refused
+ * with the line and column; a deck larger than the limit is refused unread. */
+static void test_long_lines(void **state) {
+  (void)state;
+  size_t n = 9000;
+  char *deck = malloc(64 + n);
+  assert_non_null(deck);
+  strcpy(deck, "GRID,1,,0.,0.,0.");
+  memset(deck + strlen(deck), '\t', n);
+  strcpy(deck + 16 + n, "\nGRID,2,,1.,0.,0.\n");
+  fbBdfDeck *d = NULL;
+  fbError err;
+  assert_int_equal(fb_bdf_read_string(deck, "t.bdf", NULL, &d, &err), FB_OK);
+  assert_int_equal(d->ngrid, 2);
+  fb_bdf_free(d);
+  memset(deck + 16, ' ', n);
+  deck[16 + n - 1] = '7';
+  parse_fails(deck, "t.bdf:1:4096: expected a line of at most 4095 columns (tabs expanded to "
+                    "8-column stops), found a longer one");
+  memset(deck, '$', 16 + n); /* a long comment line is no error */
+  assert_int_equal(fb_bdf_read_string(deck, "t.bdf", NULL, &d, &err), FB_OK);
+  fb_bdf_free(d);
+  free(deck);
+  char big[1024];
+  snprintf(big, sizeof big, "%s/test_bdf_lex_big.bdf", FR_BINARY_DIR);
+  FILE *f = fopen(big, "w");
+  assert_non_null(f);
+  fclose(f);
+  assert_int_equal(truncate(big, (off_t)FB_READ_MAX_DECK + (1 << 20)),
+                   0); /* sparse: no disk used */
+  assert_int_equal(fb_bdf_read(big, &d, &err), FB_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "test_bdf_lex_big.bdf: expected a NASTRAN deck of at most 256 "
+                                  "MiB, found 257.0 MiB"));
+  remove(big);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_field_formats), cmocka_unit_test(test_continuations),
       cmocka_unit_test(test_reals),         cmocka_unit_test(test_control_and_groups),
       cmocka_unit_test(test_include),       cmocka_unit_test(test_errors),
+      cmocka_unit_test(test_long_lines),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -9,6 +9,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "flexbody/bdf.h"
 #include "flexbody/fe.h"
@@ -167,10 +168,34 @@ static void test_bad_files(void **state) {
   fb_modal_free(m);
 }
 
+/* Sizes declared in the header are bounded by the file: 4703935 nodes in a 300-byte file
+ * are refused before anything is allocated (this took 3.6 GB); so is a file over the limit. */
+static void test_declared_sizes(void **state) {
+  (void)state;
+  char bad[1024];
+  path_of(bad, sizeof bad, "huge.fbm");
+  FILE *f = fopen(bad, "w");
+  assert_non_null(f);
+  fputs("FBM 1\nmethod free\nsource_checksum 0000000000000000\nnrigid 6\nnmode 10\n"
+        "nnode 4703935\nmass 1\ncg 0 0 0\ninertia 1 0 0 0 1 0 0 0 1\n",
+        f);
+  fclose(f);
+  expect_error(bad, ":6:1: nnode: expected no more modes and nodes than the file holds (16 modes "
+                    "x 4703935 nodes take at least 1241838936 bytes), found 42 bytes after the "
+                    "header");
+  f = fopen(bad, "w");
+  assert_non_null(f);
+  fclose(f);
+  assert_int_equal(truncate(bad, (off_t)FB_READ_MAX_MODAL + (1 << 20)), 0); /* sparse */
+  expect_error(bad, "huge.fbm: expected a modal file of at most 512 MiB, found 513.0 MiB");
+  remove(bad);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_round_trip),
       cmocka_unit_test(test_bad_files),
+      cmocka_unit_test(test_declared_sizes),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

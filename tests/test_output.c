@@ -274,11 +274,52 @@ static void test_plot_without_gnuplot(void **state) {
   assert_int_equal(count_entries(TMPDIR "/a"), 1); /* b/ only */
 }
 
+/* Reads are bounded: a file over FR_CSV_MAX_BYTES is refused unread (a sparse file, no
+ * disk used), a header over FR_CSV_MAX_COLS columns before its names are stored, and a wide
+ * table allocates rows as its text holds them (one row of 60000 columns took 491 MB). */
+static void test_csv_read_limits(void **state) {
+  (void)state;
+  frTable t;
+  frError err;
+  write_text(TMPDIR "/big.csv", "");
+  assert_int_equal(truncate(TMPDIR "/big.csv", (off_t)FR_CSV_MAX_BYTES + (1 << 20)), 0);
+  assert_int_equal(fr_csv_read(TMPDIR "/big.csv", &t, &err), FR_ERR_INPUT);
+  assert_non_null(
+      strstr(err.msg, "big.csv: expected a CSV file of at most 256 MiB, found 257.0 MiB"));
+  remove(TMPDIR "/big.csv");
+  size_t n = 70000;
+  char *text = malloc(4 * n + 8);
+  assert_non_null(text);
+  size_t k = 0;
+  for (size_t c = 0; c < n; c++)
+    k += (size_t)sprintf(text + k, "%sa", c ? "," : "");
+  text[k] = '\0';
+  write_text(TMPDIR "/wide.csv", text);
+  assert_int_equal(fr_csv_read(TMPDIR "/wide.csv", &t, &err), FR_ERR_INPUT);
+  assert_non_null(
+      strstr(err.msg, "wide.csv:1:1: header: expected at most 65536 columns, found 70000"));
+  n = 60000, k = 0;
+  for (size_t c = 0; c < n; c++)
+    k += (size_t)sprintf(text + k, "%sa", c ? "," : "");
+  k += (size_t)sprintf(text + k, "\n");
+  for (size_t c = 0; c < n; c++)
+    k += (size_t)sprintf(text + k, "%s1", c ? "," : "");
+  text[k] = '\0';
+  write_text(TMPDIR "/wide.csv", text);
+  assert_int_equal(fr_csv_read(TMPDIR "/wide.csv", &t, &err), FR_OK);
+  assert_int_equal(t.ncol, n);
+  assert_int_equal(t.nrow, 1);
+  fr_table_free(&t);
+  remove(TMPDIR "/wide.csv");
+  free(text);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_csv_round_trip),  cmocka_unit_test(test_csv_read_errors),
       cmocka_unit_test(test_json_round_trip), cmocka_unit_test(test_atomic_files),
       cmocka_unit_test(test_plot_png),        cmocka_unit_test(test_plot_without_gnuplot),
+      cmocka_unit_test(test_csv_read_limits),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }

@@ -10,6 +10,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "flexbody/bdf.h"
 #include "flexbody/fe.h"
@@ -135,6 +136,15 @@ static void test_bad_punch(void **state) {
                ":2:1: punch: expected a $EIGENVALUE line, found the end of the file");
   snprintf(t, sizeof t, "$EIGENVALUE =  1.0E+04  MODE =     3\n");
   expect_error(path, t, ":1:1: mode 1: expected '$EIGENVALUE = value MODE = next mode number'");
+  /* a file over the read limit is refused before it is read (a sparse file: no disk used) */
+  write_text(path, "");
+  assert_int_equal(truncate(path, (off_t)FB_READ_MAX_MODAL + (1 << 20)), 0);
+  fbModal *m = NULL;
+  fbError err;
+  assert_int_equal(fb_punch_read(path, 0.5, &m, &err), FB_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "test_punch_bad.pch: expected a punch file of at most 512 MiB, "
+                                  "found 513.0 MiB"));
+  remove(path);
 }
 
 int main(void) {

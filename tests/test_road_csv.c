@@ -48,6 +48,14 @@ static void test_profile(void **state) {
                    FR_ERR_INPUT);
   assert_non_null(strstr(err.msg, "ascending"));
   fr_road_specs_free(&f, 1);
+  /* heights of +-1e308 made NaN road heights (-inf times 0 at a measured point) */
+  assert_int_equal(
+      fr_load_csv_feature("x[m],left[m],right[m]\n0,1e308,0\n1,-1e308,0\n2,0,0\n", &f, &err),
+      FR_ERR_INPUT);
+  assert_non_null(
+      strstr(err.msg, "r.yaml:1:27: m.file: expected left heights within +-1000 m in "));
+  assert_non_null(strstr(err.msg, "road_profile.csv, found 1e+308 at line 2"));
+  fr_road_specs_free(&f, 1);
 }
 
 int main(void) {

@@ -58,6 +58,17 @@ void fb_log(fbLogLevel level, const char *fmt, ...)
 /* Checked allocation helpers: NULL on failure, sets err to FB_ERR_NOMEM. */
 void *fb_calloc(size_t n, size_t size, fbError *err);
 
+/* Largest input files read [bytes]: a NASTRAN deck (and each INCLUDE), a modal file (.fbm),
+ * a punch file. */
+#define FB_READ_MAX_DECK ((size_t)256 << 20)
+#define FB_READ_MAX_MODAL ((size_t)512 << 20)
+/* Read the whole file at path into a new NUL-terminated buffer (*len bytes before the NUL,
+ * NUL bytes of the file kept; the caller frees it). A file of more than max bytes is refused
+ * before it is read (or when reading passes max, for a pipe or device) with FB_ERR_INPUT
+ * "PATH: expected WHAT of at most N MiB, found ..."; one that cannot be opened or read is
+ * FB_ERR_IO. */
+char *fb_file_read(const char *path, size_t max, const char *what, size_t *len, fbError *err);
+
 /* Same input, same output on any machine: OpenBLAS's threaded kernels may split sums
  * differently with the thread count, so flexbody runs BLAS/LAPACK on one thread. Call before
  * an eigen solve or factorisation; cheap and idempotent (sets OpenBLAS to 1 thread). */

@@ -41,8 +41,11 @@ typedef struct frTable {
 /* Write a CSV (header row, then rows; %.17g so values round-trip bit for bit). */
 frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol,
                       const double *data, size_t nrow, frError *err);
+/* Largest CSV file read [bytes] (channel histories for metrics, measured road profiles). */
+#define FR_CSV_MAX_BYTES ((size_t)256 << 20)
+#define FR_CSV_MAX_COLS 65536 /* columns of a CSV file */
 /* Read a CSV with a header row; every other cell must be a finite number. Errors name the
- * file, line and column. */
+ * file, line and column; a file over FR_CSV_MAX_BYTES is refused (FR_ERR_INPUT). */
 frStatus fr_csv_read(const char *path, frTable *t, frError *err);
 void fr_table_free(frTable *t);
 /* Index of a column by name (exact, or the name before its "[unit]"); -1 if absent. */
