@@ -21,6 +21,18 @@ if(FLEXRIDE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The fuzz build (its own build folder, clang) instruments all it compiles, the libraries
+# included, for coverage and with address + undefined sanitizers, as OSS-Fuzz builds them;
+# the libFuzzer targets add -fsanitize=fuzzer at link (tests/CMakeLists.txt).
+if(FLEXRIDE_BUILD_FUZZERS)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FLEXRIDE_BUILD_FUZZERS needs clang: CC=clang cmake -S . -B build-fuzz "
+                        "-DFLEXRIDE_BUILD_FUZZERS=ON")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # ---- dependencies (Debian 12 packages) ----
 find_package(PkgConfig REQUIRED)

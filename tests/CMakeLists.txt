@@ -89,37 +89,77 @@ fr_add_test(test_sedan_body test_sedan_body.c)
 # flexride modes / frf on the sedan body: outputs, exit codes, no output on bad input.
 add_test(NAME cli_body COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-# fr_add_fuzz(NAME LIB INPUT...): fuzz/fuzz_NAME.c linked with LIB, as fuzz_NAME_replay run
-# under ctest over the inputs (glob patterns or files) and, with FLEXRIDE_BUILD_FUZZERS
-# (clang), as the libFuzzer target fuzz_NAME.
-function(fr_add_fuzz name lib)
-  set(inputs "")
-  foreach(pattern ${ARGN})
+# fr_add_fuzz(NAME LIBS lib... [INPUTS pattern...]): the harness fuzz/fuzz_NAME.c as
+# fuzz_NAME_replay, run under ctest over its committed corpus fuzz/corpus_NAME (every file,
+# crash regressions included) and the INPUTS (glob patterns or files); with
+# FLEXRIDE_BUILD_FUZZERS (clang, every library instrumented, see the top CMakeLists.txt) also
+# as the libFuzzer target fuzz_NAME. tools/fuzz.sh runs the campaigns with fuzz/NAME.dict.
+function(fr_add_fuzz name)
+  cmake_parse_arguments(A "" "" "LIBS;INPUTS" ${ARGN})
+  set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_${name})
+  foreach(pattern ${A_INPUTS})
     file(GLOB found ${pattern})
     list(APPEND inputs ${found})
   endforeach()
+  set(targets fuzz_${name}_replay)
   add_executable(fuzz_${name}_replay fuzz/fuzz_${name}.c fuzz/replay_main.c)
-  target_link_libraries(fuzz_${name}_replay PRIVATE ${lib})
-  add_test(NAME fuzz_${name}_replay COMMAND fuzz_${name}_replay ${inputs})
   if(FLEXRIDE_BUILD_FUZZERS)
     add_executable(fuzz_${name} fuzz/fuzz_${name}.c)
-    target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address)
-    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address)
-    target_link_libraries(fuzz_${name} PRIVATE ${lib})
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    list(APPEND targets fuzz_${name})
   endif()
+  foreach(t ${targets})
+    target_link_libraries(${t} PRIVATE ${A_LIBS})
+    target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/flexbody)
+    target_compile_definitions(${t} PRIVATE FR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+  add_test(NAME fuzz_${name}_replay COMMAND fuzz_${name}_replay ${inputs})
+  set_tests_properties(fuzz_${name}_replay PROPERTIES
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lsan.supp")
 endfunction()
 
-# Fuzz target of the NASTRAN bulk-data reader; the replay runs its corpus and the sedan body
-# deck under ctest; with FLEXRIDE_BUILD_FUZZERS (clang) also built for libFuzzer:
-#   build/tests/fuzz_bdf tests/fuzz/corpus_bdf
-fr_add_fuzz(bdf flexbody ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_bdf/*.bdf
-            ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.bdf)
+# The readers' fuzz targets (README "Tests and fuzzing" lists each oracle), e.g.
+#   tools/fuzz.sh bdf 60     or     build-fuzz/tests/fuzz_bdf -dict=tests/fuzz/bdf.dict DIR
+# NASTRAN bulk data, then the FE assembly of small decks.
+fr_add_fuzz(bdf LIBS flexbody INPUTS ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.bdf
+            ${CMAKE_CURRENT_SOURCE_DIR}/nastran_beam_modes/*.dat)
+# The modal file (.fbm); one that reads writes and reads back bit for bit.
+fr_add_fuzz(fbm LIBS flexbody INPUTS ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.fbm)
+# NASTRAN punch modes; one that reads writes and reads back.
+fr_add_fuzz(punch LIBS flexbody)
+# The CSV time-history reader of flexride metrics.
+fr_add_fuzz(csv LIBS flexride)
+# The measured road profile (road type "measured"): the CSV through the road loader.
+fr_add_fuzz(road_csv LIBS flexride)
+# YAML input files with a --set override: the document walker, and the vehicle, corner and
+# scenario loaders.
+fr_add_fuzz(config LIBS flexride PkgConfig::JANSSON
+  INPUTS ${PROJECT_SOURCE_DIR}/vehicles/*.yaml ${PROJECT_SOURCE_DIR}/vehicles/corners/*.yaml
+         ${PROJECT_SOURCE_DIR}/scenarios/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/malformed/*.yaml)
 
-# Fuzz target of the modal-file and punch readers (the same bytes through both; a modal file
-# that reads writes and reads back bit for bit); the replay runs its corpus under ctest:
-#   build/tests/fuzz_modal tests/fuzz/corpus_modal
-fr_add_fuzz(modal flexbody ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_modal/*
-            ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.fbm)
+# Bounded reads from the command line: a device that never ends is refused at each reader's
+# limit (exit 2, the file and the limit named, nothing written) instead of filling the memory;
+# the deck whose GRID line ends in 9000 tabs (it wrote past the line buffer) now solves.
+fr_add_cli_test(NAME cli_read_limit_metrics EXPECT_EXIT 2
+  EXPECT_STDERR "/dev/zero: expected a CSV file of at most 256 MiB, found more"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_read_limit_metrics
+  COMMAND timeout 20 $<TARGET_FILE:flexride_cli> metrics /dev/zero
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_read_limit_metrics)
+fr_add_cli_test(NAME cli_read_limit_modes EXPECT_EXIT 2
+  EXPECT_STDERR "/dev/urandom: expected a NASTRAN deck of at most 256 MiB, found more"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_read_limit_modes
+  COMMAND timeout 20 $<TARGET_FILE:flexride_cli> modes /dev/urandom
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_read_limit_modes)
+fr_add_cli_test(NAME cli_read_limit_road EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:13: road.0.file: /dev/zero: expected a CSV file of at most 256 MiB"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_read_limit_road
+  COMMAND timeout 20 $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml
+          --set road.0.type=measured --set road.0.file=/dev/zero
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_read_limit_road)
+fr_add_cli_test(NAME cli_deck_tab_line EXPECT_EXIT 0 EXPECT_STDOUT "4 grids, 24 DOF"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_deck_tab_line EXPECT_FILES modes.csv body.fbm
+  COMMAND $<TARGET_FILE:flexride_cli> modes tests/fuzz/corpus_bdf/crash_tab_overflow_frame.bdf
+          --modes 4 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_deck_tab_line)
 
 # The installed package (CMake config and pkg-config) serves an outside ODE program.
 set(FR_CONSUMER_FLAGS "")
@@ -144,22 +184,6 @@ add_dependencies(test_cmd_run flexride_cli)
 add_test(NAME example_plugin COMMAND example_plugin ${PROJECT_SOURCE_DIR}/vehicles/sedan.yaml
          ${PROJECT_SOURCE_DIR}/scenarios/road_bar_10mm.yaml)
 
-# Fuzz target of the CSV time-history reader. Its corpus replays under ctest with any
-# compiler; with FLEXRIDE_BUILD_FUZZERS (clang) it is also built for libFuzzer:
-#   build/tests/fuzz_csv tests/fuzz/corpus_csv
-fr_add_fuzz(csv flexride ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_csv/*.csv)
-
-# Fuzz target of the YAML input loader. The replay runs the bundled vehicles/, scenarios/,
-# the malformed inputs and the fuzz corpus through it under ctest (missing or empty folders
-# pass); with FLEXRIDE_BUILD_FUZZERS (clang) the loader is also built for libFuzzer:
-#   LSAN_OPTIONS=suppressions=tests/fuzz/lsan.supp build/tests/fuzz_config tests/fuzz/corpus_config
-add_executable(fuzz_config_replay fuzz/fuzz_config.c fuzz/replay_main.c)
-target_link_libraries(fuzz_config_replay PRIVATE flexride PkgConfig::JANSSON)
-add_test(NAME fuzz_config_replay COMMAND fuzz_config_replay
-  ${PROJECT_SOURCE_DIR}/vehicles ${PROJECT_SOURCE_DIR}/scenarios
-  ${CMAKE_CURRENT_SOURCE_DIR}/malformed ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_config)
-set_tests_properties(fuzz_config_replay PROPERTIES
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lsan.supp")
 # End to end: a malformed scenario stops the run with exit code 2, its mark, and no output.
 fr_add_cli_test(NAME cli_config_bad_input EXPECT_EXIT 2
   EXPECT_STDERR "tests/malformed/mass_word.yaml:1:1: vehicle: expected key 'vehicle' at the top level"
@@ -171,13 +195,3 @@ fr_add_cli_test(NAME cli_config_bad_set EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_config_bad_set
   COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set solver.dt=-1
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_config_bad_set)
-if(FLEXRIDE_BUILD_FUZZERS)
-  # the loader's sources are compiled into the target so that libFuzzer sees their coverage
-  add_executable(fuzz_config fuzz/fuzz_config.c ${PROJECT_SOURCE_DIR}/src/config_doc.c
-    ${PROJECT_SOURCE_DIR}/src/config_set.c ${PROJECT_SOURCE_DIR}/src/config_read.c
-    ${PROJECT_SOURCE_DIR}/src/config_check.c)
-  target_include_directories(fuzz_config PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_compile_options(fuzz_config PRIVATE -fsanitize=fuzzer,address)
-  target_link_options(fuzz_config PRIVATE -fsanitize=fuzzer,address)
-  target_link_libraries(fuzz_config PRIVATE flexride PkgConfig::FYAML PkgConfig::JANSSON)
-endif()

@@ -1,14 +1,21 @@
 /* Fuzz target of the input-file loader: loads the bytes as a YAML document (a first line
  * "#--set KEY=VALUE" is applied as an override), walks it reading every key with the typed
- * accessors, then runs the unknown-key check and the resolved-values JSON. Every failure must
- * be a well-formed input error; a fully walked document must pass the unknown-key check. */
+ * accessors, then runs the unknown-key check and the resolved-values JSON; then reads the
+ * same bytes, with the override, as a vehicle file (its corner files from vehicles/corners),
+ * a corner file, a scenario file and a beam scenario. Every failure must be a well-formed input
+ * error that names a file or the override with its mark; a fully walked document must pass the
+ * unknown-key check. */
 #include <jansson.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
+#include "flexride/beam_load.h"
 #include "flexride/config.h"
+#include "flexride/vehicle.h"
+#include "sim_internal.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -85,6 +92,80 @@ static void walk(frCfg c, int *complete) {
   }
 }
 
+static char fz_dir[64], fz_file[128], fz_corners[128];
+
+static void fz_cleanup(void) {
+  unlink(fz_corners);
+  rmdir(fz_dir);
+}
+
+/* A temporary folder holding fuzz.yaml and a link to the bundled corner files, made once. */
+static void fz_setup(void) {
+  if (fz_dir[0]) return;
+  snprintf(fz_dir, sizeof fz_dir, "/tmp/flexride_fuzz_config_XXXXXX");
+  if (!mkdtemp(fz_dir)) abort();
+  snprintf(fz_file, sizeof fz_file, "%s/fuzz.yaml", fz_dir);
+  snprintf(fz_corners, sizeof fz_corners, "%s/corners", fz_dir);
+  if (symlink(FR_SOURCE_DIR "/vehicles/corners", fz_corners) != 0) abort();
+  atexit(fz_cleanup);
+}
+
+/* A loader's error: input error "<file>:<line>:<col>: " or "--set:1:<col>: " (a file named by
+ * the document may be any file), a file named by the document or the override that does not
+ * open ("<file>: cannot open: ..."), or out of memory. */
+static void check_file_error(frStatus s, const frError *err) {
+  if (s == FR_OK || s == FR_ERR_NOMEM) return;
+  if (s == FR_ERR_INPUT && strstr(err->msg, ": cannot open: ")) return;
+  /* the mark is what comes before the first ": ": FILE:LINE:COL with LINE, COL > 0 */
+  const char *end = strstr(err->msg, ": ");
+  char mark[sizeof err->msg];
+  size_t n = end ? (size_t)(end - err->msg) : 0;
+  memcpy(mark, err->msg, n);
+  mark[n] = '\0';
+  char *c2 = strrchr(mark, ':');
+  if (c2) *c2 = '\0';
+  char *c1 = c2 ? strrchr(mark, ':') : NULL;
+  if (s == FR_ERR_INPUT && c1 && c1 > mark && atoi(c1 + 1) > 0 && atoi(c2 + 1) > 0 &&
+      strspn(c1 + 1, "0123456789") == strlen(c1 + 1) &&
+      strspn(c2 + 1, "0123456789") == strlen(c2 + 1))
+    return;
+  fprintf(stderr, "bad loader error (%s): %s\n", fr_status_str(s), err->msg);
+  abort();
+}
+
+/* The bytes read as a vehicle, a corner, a scenario and a beam scenario file, with the
+ * override. */
+static void load_files(const uint8_t *data, size_t size, const char *set) {
+  fz_setup();
+  FILE *f = fopen(fz_file, "wb");
+  if (!f) abort();
+  fwrite(data, 1, size, f);
+  fclose(f);
+  const char *ov[2] = {set, NULL};
+  frError err;
+  frVehicleModel *vm = NULL;
+  check_file_error(fr_vehicle_model_load(fz_file, ov, &vm, &err), &err);
+  fr_vehicle_model_free(vm);
+  frCornerModel l, r;
+  void *res = NULL;
+  const double offset[3] = {0, 0, 0.3};
+  const char *names[2] = {"FL", "FR"};
+  check_file_error(fr_corner_file_load(fz_file, offset, names, &l, &r, &res, &err), &err);
+  if (res) json_decref(res);
+  frScenario sc;
+  frStatus s = fr_scenario_load(fz_file, ov, &sc, &err);
+  check_file_error(s, &err);
+  if (s == FR_OK) fr_scenario_free(&sc);
+  frDoc *doc = NULL;
+  s = fr_doc_load(fz_file, &doc, &err);
+  if (s == FR_OK && set) s = fr_doc_set(doc, set, &err);
+  static frBeamScenario beam; /* large: kept off the stack */
+  if (s == FR_OK) s = fr_beam_load(doc, &beam, &err);
+  check_file_error(s, &err);
+  fr_doc_free(doc);
+  unlink(fz_file);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   frDoc *doc = NULL;
   frError err;
@@ -92,14 +173,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   frStatus s = fr_doc_load_string("fuzz", NULL, text, size, &doc, &err);
   check_error(s, &err);
   if (s != FR_OK) return 0;
+  char set[256] = "";
   if (size > 7 && !memcmp(text, "#--set ", 7)) {
-    char set[256];
     const char *nl = memchr(text + 7, '\n', size - 7);
     size_t n = nl ? (size_t)(nl - (text + 7)) : size - 7;
     if (n >= sizeof set) n = sizeof set - 1;
     memcpy(set, text + 7, n);
     set[n] = '\0';
-    if (!memchr(set, '\0', n)) check_error(fr_doc_set(doc, set, &err), &err);
+    if (!memchr(set, '\0', n))
+      check_error(fr_doc_set(doc, set, &err), &err);
+    else
+      set[0] = '\0';
   }
   int complete = 1;
   walk(fr_doc_root(doc), &complete);
@@ -114,5 +198,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   free(dump);
   json_decref(j);
   fr_doc_free(doc);
+  load_files(data, size, set[0] ? set : NULL);
   return 0;
 }

@@ -1,7 +1,7 @@
 /* Replays files through LLVMFuzzerTestOneInput without libFuzzer, so the fuzz corpus (and the
  * bundled vehicles/ and scenarios/) runs under ctest with any compiler. Arguments are files or
- * folders; a folder contributes its *.yaml and *.yml files, in name order. A missing folder is
- * skipped with a note, so an empty corpus passes. */
+ * folders; a folder contributes its regular files (not those starting with '.'), in name
+ * order. A missing folder is skipped with a note, so an empty corpus passes. */
 #include <dirent.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -34,16 +34,18 @@ static int replay_file(const char *path) {
   return 0;
 }
 
-static int is_yaml(const char *name) {
-  size_t n = strlen(name);
-  return (n > 5 && !strcmp(name + n - 5, ".yaml")) || (n > 4 && !strcmp(name + n - 4, ".yml"));
+static int is_regular(const char *dir, const char *name) {
+  char path[4096];
+  struct stat st;
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  return name[0] != '.' && stat(path, &st) == 0 && S_ISREG(st.st_mode);
 }
 
 static int cmp_str(const void *a, const void *b) {
   return strcmp(*(char *const *)a, *(char *const *)b);
 }
 
-/* Replay the YAML files of a folder in name order; returns the number of failures. */
+/* Replay the regular files of a folder in name order; returns the number of failures. */
 static int replay_dir(const char *dir, int *count) {
   DIR *d = opendir(dir);
   if (!d) return 1;
@@ -51,7 +53,7 @@ static int replay_dir(const char *dir, int *count) {
   size_t nn = 0, cap = 0;
   struct dirent *e;
   while ((e = readdir(d))) {
-    if (!is_yaml(e->d_name)) continue;
+    if (!is_regular(dir, e->d_name)) continue;
     if (nn == cap) {
       cap = cap ? 2 * cap : 64;
       char **p = realloc(names, cap * sizeof *p);
