@@ -304,6 +304,7 @@ static fbStatus fb_add_spc(fbBdfParse *p, const fbBdfCard *c, int sid, int grid,
   fbBdfSpc *s = &p->deck->spcs[p->deck->nspc++];
   s->sid = sid;
   s->grid = grid;
+  s->grid_thru = 0;
   s->dofs = dofs;
   s->value = value;
   s->loc = fb_loc(c);
@@ -338,8 +339,9 @@ static fbStatus fb_card_spc1(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
     FB_TRY(fb_bdf_int(c, 3, "G1", 0, 0, &g1, err));
     FB_TRY(fb_bdf_int(c, 5, "G2", 0, 0, &g2, err));
     if (g2 < g1) return fb_bdf_field_error(c, 5, "G2", "an id >= G1", err);
-    for (int g = g1; g <= g2; g++)
-      FB_TRY(fb_add_spc(p, c, sid, -g, dofs, 0.0, err));
+    /* one entry for the range (1 THRU 99999999 took 2.4 GB as one entry per id) */
+    FB_TRY(fb_add_spc(p, c, sid, g1, dofs, 0.0, err));
+    p->deck->spcs[p->deck->nspc - 1].grid_thru = g2;
     return fb_bdf_no_more(c, 6, err);
   }
   for (size_t i = 3; i < c->nf; i++) {

@@ -16,14 +16,19 @@ static fbStatus fb_mark_spc(const fbBdfDeck *d, const fbFeOptions *o, unsigned c
   for (size_t i = 0; set > 0 && i < d->nspc; i++) {
     const fbBdfSpc *s = &d->spcs[i];
     if (s->sid != set) continue;
-    long g = fb_bdf_grid_index(d, s->grid < 0 ? -s->grid : s->grid);
-    if (g < 0) {
-      if (s->grid < 0) continue;
+    if (s->grid_thru) { /* a THRU range: the defined grids in it */
+      for (size_t g = 0; g < d->ngrid; g++)
+        if (d->grids[g].id >= s->grid && d->grids[g].id <= s->grid_thru)
+          for (int x = s->dofs; x > 0; x /= 10)
+            st[6 * g + x % 10 - 1] = FB_FIXED;
+      continue;
+    }
+    long g = fb_bdf_grid_index(d, s->grid);
+    if (g < 0)
       return fb_error_set(err, FB_ERR_INPUT, "%s:%d: SPC %d: grid %d is not defined", s->loc.file,
                           s->loc.line, s->sid, s->grid);
-    }
     for (int x = s->dofs; x > 0; x /= 10)
-      st[6 * g + x % 10 - 1] = FB_FIXED;
+      st[6 * (size_t)g + x % 10 - 1] = FB_FIXED;
   }
   if (o->ignore_ps) return FB_OK;
   for (size_t g = 0; g < d->ngrid; g++)

@@ -280,11 +280,37 @@ static void test_errors(void **state) {
               "chains unsupported");
 }
 
+/* SPC1 G1 THRU G2 fixes the defined grids in the range, stored as one entry: a range to the
+ * largest id was one entry per id (1 THRU 99999999: 2.4 GB, 6 s) and overflowed int at
+ * 2147483647. */
+static void test_spc1_thru(void **state) {
+  (void)state;
+  const char *springs = "CEND\nSPC = 1\nBEGIN BULK\nGRID,1,,0.,0.,0.\nGRID,5,,1.,0.,0.\n"
+                        "GRID,9,,2.,0.,0.\nCELAS2,1,1.0,1,1,5,1\nCELAS2,2,1.0,5,1,9,1\n";
+  char deck[512];
+  snprintf(deck, sizeof deck, "%sSPC1,1,123456,2,THRU,2147483647\nENDDATA\n", springs);
+  fbBdfDeck *d = NULL;
+  fbError err;
+  assert_int_equal(fb_bdf_read_string(deck, "t.bdf", NULL, &d, &err), FB_OK);
+  assert_int_equal(d->nspc, 1);
+  fb_bdf_free(d);
+  fbFeModel *fe = build(deck, NULL);
+  assert_int_equal(fe->n, 1); /* grid 1 x (y, z, rotations by AUTOSPC); 5 and 9 fixed */
+  assert_int_equal(fe->grid_id[fe->dof_grid[0]], 1);
+  fb_fe_free(fe);
+  snprintf(deck, sizeof deck, "%sSPC1,1,123456,1,THRU,1\nSPC1,1,1,9\nENDDATA\n", springs);
+  fe = build(deck, NULL);
+  assert_int_equal(fe->n, 1); /* x of grid 5 */
+  assert_int_equal(fe->grid_id[fe->dof_grid[0]], 5);
+  fb_fe_free(fe);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_cantilever),       cmocka_unit_test(test_rbe2_celas2_frame),
       cmocka_unit_test(test_mass_properties),  cmocka_unit_test(test_autospc_and_scaling),
       cmocka_unit_test(test_equivalent_decks), cmocka_unit_test(test_errors),
+      cmocka_unit_test(test_spc1_thru),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -87,7 +87,8 @@ typedef struct fbBdfRbe2 {
 } fbBdfRbe2;
 
 typedef struct fbBdfSpc {
-  int sid, grid, dofs; /* set id, grid (< 0: from a THRU range, skipped if absent), DOFs */
+  int sid, grid, dofs; /* set id, grid (the first of a THRU range), DOFs */
+  int grid_thru;       /* last grid of a THRU range (its absent ids skipped), 0 none */
   double value;        /* enforced value (must be 0 for modes) */
   fbBdfLoc loc;
 } fbBdfSpc;
