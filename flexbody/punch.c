@@ -17,6 +17,19 @@ static void fb_pch_line(FILE *fp, long *seq, const char *text) {
   fprintf(fp, "%-72.72s%8ld\n", text, ++*seq);
 }
 
+/* Three 18-column E fields, each with a leading blank: a negative value with a 3-digit
+ * exponent (-1.0408555558E-115) fills all 18 columns at 10 decimals and would join the field
+ * before it, so it is written with 9. */
+static void fb_pch_values3(char *out, size_t size, const double *v) {
+  size_t n = 0;
+  for (int i = 0; i < 3 && n < size; i++) {
+    char f[40];
+    snprintf(f, sizeof f, "%18.10E", v[i]);
+    if (f[0] != ' ') snprintf(f, sizeof f, "%18.9E", v[i]);
+    n += (size_t)snprintf(out + n, size - n, "%s", f);
+  }
+}
+
 fbStatus fb_punch_write(const char *path, const fbModal *m, fbError *err) {
   FILE *fp = fopen(path, "w");
   if (!fp) return fb_error_set(err, FB_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
@@ -34,9 +47,12 @@ fbStatus fb_punch_write(const char *path, const fbModal *m, fbError *err) {
     fb_pch_line(fp, &seq, b);
     for (size_t k = 0; k < m->nnode; k++) {
       const double *p = &m->phi[(j * m->nnode + k) * 6];
-      snprintf(b, sizeof b, "%10d       G%18.10E%18.10E%18.10E", m->node_id[k], p[0], p[1], p[2]);
+      char v[64];
+      fb_pch_values3(v, sizeof v, p);
+      snprintf(b, sizeof b, "%10d       G%s", m->node_id[k], v);
       fb_pch_line(fp, &seq, b);
-      snprintf(b, sizeof b, "-CONT-            %18.10E%18.10E%18.10E", p[3], p[4], p[5]);
+      fb_pch_values3(v, sizeof v, p + 3);
+      snprintf(b, sizeof b, "-CONT-            %s", v);
       fb_pch_line(fp, &seq, b);
     }
   }

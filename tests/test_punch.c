@@ -147,10 +147,37 @@ static void test_bad_punch(void **state) {
   remove(path);
 }
 
+/* Shape values with 3-digit exponents: a negative one fills its 18 columns at 10 decimals
+ * and was written joined to the field before it ("G-1.0408555558E-115"), so the punch did not
+ * read back; both signs and both ends of the range now round-trip to 1e-9. */
+static void test_wide_exponents(void **state) {
+  (void)state;
+  fbFeModel *fe;
+  fbModal *m, *r = NULL;
+  setup(&fe, &m);
+  const double v[6] = {-1.0408555558e-115, 2.5e-200, -2.5e+200, 1e+300, -3e-308, 0.0};
+  for (int c = 0; c < 6; c++)
+    m->phi[(6 * m->nnode + 1) * 6 + (size_t)c] = v[c];
+  char path[1024];
+  snprintf(path, sizeof path, "%s/test_punch_wide.pch", FR_BINARY_DIR);
+  fbError err;
+  assert_int_equal(fb_punch_write(path, m, &err), FB_OK);
+  if (fb_punch_read(path, 0.5, &r, &err) != FB_OK) fail_msg("%s", err.msg);
+  for (int c = 0; c < 6; c++) {
+    double got = fb_modal_phi(r, 6, 1, c);
+    assert_true(fabs(got - v[c]) <= 1e-9 * fabs(v[c]));
+  }
+  remove(path);
+  fb_modal_free(r);
+  fb_modal_free(m);
+  fb_fe_free(fe);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_round_trip),
       cmocka_unit_test(test_bad_punch),
+      cmocka_unit_test(test_wide_exponents),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
