@@ -10,6 +10,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "flexbody/bdf.h"
 #include "flexbody/fe.h"
@@ -161,12 +162,46 @@ static void test_bad_punch(void **state) {
            head);
   expect_error(path, t,
                ":3:38: grid 1: expected a shape value (T2) within +-1e+12, found '9.99E+99'");
+  /* a file over the read limit is refused before it is read (a sparse file: no disk used) */
+  write_text(path, "");
+  assert_int_equal(truncate(path, (off_t)FB_READ_MAX_MODAL + (1 << 20)), 0);
+  assert_int_equal(fb_punch_read(path, 0.5, &m, &err), FB_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "test_punch_bad.pch: expected a punch file of at most 512 MiB, "
+                                  "found 513.0 MiB"));
+  remove(path);
+}
+
+/* Shape values with 3-digit exponents: a negative one fills its 18 columns at 10 decimals
+ * and was written joined to the field before it ("G-1.0408555558E-115"), so the punch did not
+ * read back; both signs, tiny values and values up to the reader's 1e12 bound round-trip to 1e-9. */
+static void test_wide_exponents(void **state) {
+  (void)state;
+  fbFeModel *fe;
+  fbModal *m, *r = NULL;
+  setup(&fe, &m);
+  const double v[6] = {-1.0408555558e-115, 2.5e-200, -2.5e+11, 9.99e+11, -3e-308, 0.0};
+  for (int c = 0; c < 6; c++)
+    m->phi[(6 * m->nnode + 1) * 6 + (size_t)c] = v[c];
+  char path[1024];
+  snprintf(path, sizeof path, "%s/test_punch_wide.pch", FR_BINARY_DIR);
+  fbError err;
+  assert_int_equal(fb_punch_write(path, m, &err), FB_OK);
+  if (fb_punch_read(path, 0.5, &r, &err) != FB_OK) fail_msg("%s", err.msg);
+  for (int c = 0; c < 6; c++) {
+    double got = fb_modal_phi(r, 6, 1, c);
+    assert_true(fabs(got - v[c]) <= 1e-9 * fabs(v[c]));
+  }
+  remove(path);
+  fb_modal_free(r);
+  fb_modal_free(m);
+  fb_fe_free(fe);
 }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_round_trip),
       cmocka_unit_test(test_bad_punch),
+      cmocka_unit_test(test_wide_exponents),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
