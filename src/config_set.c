@@ -195,22 +195,20 @@ static frStatus step_mapping(frDoc *doc, const frSetPath *sp, size_t i, struct f
 /* Put v at index seg of sequence cur (replacing it, or appending at the end), or step in. */
 static frStatus step_sequence(frDoc *doc, const frSetPath *sp, size_t i, struct fy_node **cur,
                               struct fy_node *v, frError *err) {
-  (void)doc;
   int last = i + 1 == sp->nseg;
   long idx = seg_index(sp->seg[i]);
   long n = fy_node_sequence_item_count(*cur);
-  if (idx < 0 || idx > n || (idx == n && !last)) {
-    if (n == 0 && !last)
-      return set_error(err, sp->col[i], sp->dotted,
-                       "expected a sequence index, found '%s' (the sequence is empty)", sp->seg[i]);
+  if (idx < 0 || idx > n)
     return set_error(err, sp->col[i], sp->dotted,
-                     "expected a sequence index in [0, %ld], found '%s'", last ? n : n - 1,
-                     sp->seg[i]);
-  }
+                     "expected a sequence index in [0, %ld], found '%s'", n, sp->seg[i]);
   if (idx == n) {
-    if (fy_node_sequence_append(*cur, v) != 0)
+    /* one past the end appends: the value itself, or a new mapping the rest of the key fills */
+    struct fy_node *nv = last ? v : new_mapping(doc, sp->col[i]);
+    if (!nv || fy_node_sequence_append(*cur, nv) != 0) {
+      if (nv && nv != v) fy_node_free(nv);
       return fr_error_set(err, FR_ERR_NOMEM, "--set: out of memory");
-    *cur = v;
+    }
+    *cur = nv;
     return FR_OK;
   }
   struct fy_node *old = fy_node_sequence_get_by_index(*cur, (int)idx);

@@ -279,8 +279,10 @@ static void test_set_overrides(void **state) {
                               "chassis.cg.2=0.6",                       /* sequence item */
                               "road.bars.1.height=0.03",                /* key in a sequence item */
                               "road.bars.2={height: 0.04, width: 0.4}", /* append an item */
-                              "chassis.inertia=[4, 5, 6]",              /* flow sequence */
-                              "body.kind=rigid",                        /* inline mapping key */
+                              "road.bars.3.height=0.05", /* append by a key of the new item */
+                              "road.bars.3.width=0.5",
+                              "chassis.inertia=[4, 5, 6]", /* flow sequence */
+                              "body.kind=rigid",           /* inline mapping key */
                               "damper.curve=[[0, 0], [2, 10]]",
                               "name='a b'",
                               "solver.duration=5", /* key added to a mapping */
@@ -289,8 +291,9 @@ static void test_set_overrides(void **state) {
   assert_true(v.dt == 0.00025);
   assert_true(v.cg[2] == 0.6 && v.cg[0] == 1.2);
   assert_true(v.bar_h[1] == 0.03 && v.bar_w[1] == 0.2);
-  assert_int_equal(v.nbars, 3);
+  assert_int_equal(v.nbars, 4);
   assert_true(v.bar_h[2] == 0.04 && v.bar_w[2] == 0.4);
+  assert_true(v.bar_h[3] == 0.05 && v.bar_w[3] == 0.5);
   assert_true(v.inertia[0] == 4 && v.inertia[2] == 6);
   assert_int_equal(v.kind, 0);
   assert_int_equal(v.ncurve, 2);
