@@ -528,6 +528,29 @@ frStatus fr_cfg_table(frCfg m, const char *key, frNeed need, size_t ncol, size_t
   return s;
 }
 
+/* The value node of key in mapping m (its key node if the value is empty), or NULL. */
+static struct fy_node *key_node(frCfg m, const char *key) {
+  if (!key || !m.node || !fy_node_is_mapping(m.node)) return NULL;
+  void *it = NULL;
+  struct fy_node_pair *p;
+  size_t kl = strlen(key), len;
+  while ((p = fy_node_mapping_iterate(m.node, &it))) {
+    const char *t = fy_node_get_scalar(fy_node_pair_key(p), &len);
+    if (t && len == kl && !memcmp(t, key, kl))
+      return fy_node_pair_value(p) ? fy_node_pair_value(p) : fy_node_pair_key(p);
+  }
+  return NULL;
+}
+
+void fr_cfg_mark(frCfg m, const char *key, char *buf, size_t size) {
+  if (!size) return;
+  if (!cur_ok(m)) {
+    snprintf(buf, size, "%s", m.doc ? m.doc->path : "<input>");
+    return;
+  }
+  fr_doc_mark(m.doc, key_node(m, key), m.index, buf, size);
+}
+
 frStatus fr_cfg_error(frCfg m, const char *key, frError *err, const char *fmt, ...) {
   char msg[700], dotted[600];
   va_list ap;
@@ -536,19 +559,7 @@ frStatus fr_cfg_error(frCfg m, const char *key, frError *err, const char *fmt, .
   va_end(ap);
   if (!cur_ok(m))
     return fr_error_set(err, FR_ERR_INPUT, "%s: %s", m.doc ? m.doc->path : "<input>", msg);
-  struct fy_node *at = NULL;
-  if (key && m.node && fy_node_is_mapping(m.node)) {
-    void *it = NULL;
-    struct fy_node_pair *p;
-    size_t kl = strlen(key), len;
-    while ((p = fy_node_mapping_iterate(m.node, &it))) {
-      const char *t = fy_node_get_scalar(fy_node_pair_key(p), &len);
-      if (t && len == kl && !memcmp(t, key, kl)) {
-        at = fy_node_pair_value(p) ? fy_node_pair_value(p) : fy_node_pair_key(p);
-        break;
-      }
-    }
-  }
+  struct fy_node *at = key_node(m, key);
   fr_doc_key_path(m.doc, m.index, key, dotted, sizeof dotted);
   return fr_doc_errorf(m.doc, at, m.index, dotted, err, "%s", msg);
 }

@@ -39,7 +39,14 @@ frStatus fr_spring_load(frCfg m, frSpringModel *s, frError *err) {
       return st;
     if (s->ncurve < 2)
       return fr_cfg_error(m, "curve", err, "expected at least 2 rows, found %zu", s->ncurve);
-    return fr_curve_check(m, "curve", s->curve, s->ncurve, err);
+    if ((st = fr_curve_check(m, "curve", s->curve, s->ncurve, err))) return st;
+    for (size_t i = 1; i < s->ncurve; i++)
+      if (!(s->curve[2 * i + 1] > s->curve[2 * i - 1]))
+        return fr_cfg_error(m, "curve", err,
+                            "expected the force rising with deflection (row %zu), found %g N "
+                            "after %g N",
+                            i + 1, s->curve[2 * i + 1], s->curve[2 * i - 1]);
+    return FR_OK;
   }
   return fr_cfg_real(m, "rate", FR_REQUIRED, FR_BOUND_POS, &s->rate, err);
 }

@@ -37,8 +37,13 @@ static frStatus fr_pothole_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
   if (2.0 * f->p[3] > f->p[1])
     return fr_cfg_error(c, "edge", err, "expected at most length/2 = %g m, found %g",
                         0.5 * f->p[1], f->p[3]);
-  if ((st = fr_cfg_real(c, "y_min", FR_OPTIONAL, FR_BOUND_ANY, &f->p[4], err))) return st;
-  return fr_cfg_real(c, "y_max", FR_OPTIONAL, FR_BOUND_ANY, &f->p[5], err);
+  if ((st = fr_cfg_real(c, "y_min", FR_OPTIONAL, FR_BOUND_ANY, &f->p[4], err)) ||
+      (st = fr_cfg_real(c, "y_max", FR_OPTIONAL, FR_BOUND_ANY, &f->p[5], err)))
+    return st;
+  if (!(f->p[5] > f->p[4]))
+    return fr_cfg_error(c, "y_max", err, "expected a value > y_min = %g, found %g", f->p[4],
+                        f->p[5]);
+  return FR_OK;
 }
 
 const frRoadFeatureOps fr_road_pothole_ops = {"pothole", fr_pothole_breaks, fr_pothole_height,

@@ -27,6 +27,7 @@ static frStatus fr_body_read(frCfg m, const char *key, frBodyModel *b, frError *
   frStatus st = fr_cfg_map(m, key, FR_REQUIRED, &c, err);
   if (st == FR_OK) st = fr_cfg_real(c, "mass", FR_REQUIRED, FR_BOUND_POS, &b->mass, err);
   if (st == FR_OK) st = fr_cfg_reals(c, "inertia", FR_REQUIRED, 3, FR_BOUND_POS, b->inertia, err);
+  if (st == FR_OK) st = fr_inertia_check(c, "inertia", b->inertia, err);
   if (st == FR_OK && fr_cfg_has(c, "cg"))
     st = fr_cfg_reals(c, "cg", FR_REQUIRED, 3, FR_BOUND_ANY, b->cg, err);
   else b->cg[0] = NAN;
@@ -142,6 +143,18 @@ static frStatus fr_corner_geometry(frCfg hpm, const frCornerModel *c, const char
   return FR_OK;
 }
 
+/* A coil spring pushes: at the design seat distance it must be compressed (free length and
+ * preload against the installed length), else the corner would hang on its stops. */
+static frStatus fr_spring_installed_check(frCfg sp, const frCornerModel *c, const char *name,
+                                          frError *err) {
+  double f = fr_spring_force(&c->spring, c->strut_design);
+  if (f > 0.0) return FR_OK;
+  return fr_cfg_error(sp, "free_length", err,
+                      "corner %s: expected a spring compressed at the design seat distance "
+                      "%g m (free length %g m, preload %g N), found a force of %g N",
+                      name, c->strut_design, c->spring.free_length, c->spring.preload, f);
+}
+
 /* Everything but the hard points: bodies, force elements, strut range, tire. */
 static frStatus fr_corner_parts(frCfg root, frCornerModel *c, double *lca_radius,
                                 double *link_length, int given[4], frError *err) {
@@ -227,8 +240,13 @@ static frStatus fr_corner_doc(frDoc *doc, const double offset[3], const char *na
   if (have_right) fr_corner_default_cgs(r, (int[4]){0, 0, 0, 0});
   l->strut_design = fr_dist(l->hp[FR_HP_STRUT_TOP], l->hp[FR_HP_STRUT_LOWER]);
   r->strut_design = fr_dist(r->hp[FR_HP_STRUT_TOP], r->hp[FR_HP_STRUT_LOWER]);
-  if ((st = fr_corner_geometry(hpm, l, names[0], lca_radius, link_length, err))) return st;
-  return fr_corner_geometry(have_right ? hpr : hpm, r, names[1], lca_radius, link_length, err);
+  if ((st = fr_corner_geometry(hpm, l, names[0], lca_radius, link_length, err)) ||
+      (st = fr_corner_geometry(have_right ? hpr : hpm, r, names[1], lca_radius, link_length, err)))
+    return st;
+  frCfg sp;
+  fr_cfg_map(root, "spring", FR_REQUIRED, &sp, err);
+  if ((st = fr_spring_installed_check(sp, l, names[0], err))) return st;
+  return fr_spring_installed_check(sp, r, names[1], err);
 }
 
 frStatus fr_corner_file_load(const char *path, const double offset[3], const char *names[2],

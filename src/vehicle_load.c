@@ -1,6 +1,7 @@
 /* Reading a vehicle file: chassis mass properties, the front and rear axles (a corner file
  * each, its offset, anti-roll bar, drive), measurement points; the whole model checked. */
 #include <jansson.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,6 +41,102 @@ static frStatus fr_axle_read(frCfg root, const char *key, int axle, frVehicleMod
   return FR_OK;
 }
 
+/* Determinant of the symmetric 3x3 {a00 a11 a22 a01 a02 a12}. */
+static double fr_sym_det(const double a[6]) {
+  return a[0] * (a[1] * a[2] - a[5] * a[5]) - a[3] * (a[3] * a[2] - a[5] * a[4]) +
+         a[4] * (a[3] * a[5] - a[1] * a[4]);
+}
+
+int fr_inertia_valid(const double I[6]) {
+  for (int k = 0; k < 6; k++)
+    if (!isfinite(I[k])) return 0;
+  /* positive definite: leading principal minors */
+  if (!(I[0] > 0.0) || !(I[0] * I[1] - I[3] * I[3] > 0.0) || !(fr_sym_det(I) > 0.0)) return 0;
+  /* the second moment of the mass J = tr(I)/2 1 - I positive semidefinite (all principal
+     minors >= 0): the principal moments obey the triangle inequality */
+  double h = 0.5 * (I[0] + I[1] + I[2]), tol = 1e-9 * h;
+  double J[6] = {h - I[0], h - I[1], h - I[2], -I[3], -I[4], -I[5]};
+  if (J[0] < -tol || J[1] < -tol || J[2] < -tol) return 0;
+  tol *= h;
+  if (J[0] * J[1] - J[3] * J[3] < -tol || J[0] * J[2] - J[4] * J[4] < -tol ||
+      J[1] * J[2] - J[5] * J[5] < -tol)
+    return 0;
+  return fr_sym_det(J) >= -tol * h;
+}
+
+frStatus fr_inertia_check(frCfg m, const char *key, const double I[3], frError *err) {
+  const double t[6] = {I[0], I[1], I[2], 0.0, 0.0, 0.0};
+  if (fr_inertia_valid(t)) return FR_OK;
+  return fr_cfg_error(m, key, err,
+                      "expected principal moments of a real body (each at most the sum of the "
+                      "other two), found [%g, %g, %g] kg m^2",
+                      I[0], I[1], I[2]);
+}
+
+/* The sane box around the vehicle that body points must lie in: from the rear wheel centres
+ * less FR_BOX_MARGIN to the front ones plus it, |y| up to the wheel centres' plus it, z from
+ * the ground to FR_BOX_HEIGHT. */
+#define FR_BOX_MARGIN 1.5 /* [m] */
+#define FR_BOX_HEIGHT 3.0 /* [m] */
+static void fr_vehicle_box(const frVehicleModel *m, double lo[3], double hi[3]) {
+  double ymax = 0.0;
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    ymax = fmax(ymax, fabs(m->corner[i].hp[FR_HP_WHEEL_CENTRE][1]));
+  lo[0] = fmin(m->corner[2].hp[FR_HP_WHEEL_CENTRE][0], m->corner[3].hp[FR_HP_WHEEL_CENTRE][0]) -
+          FR_BOX_MARGIN;
+  hi[0] = fmax(m->corner[0].hp[FR_HP_WHEEL_CENTRE][0], m->corner[1].hp[FR_HP_WHEEL_CENTRE][0]) +
+          FR_BOX_MARGIN;
+  lo[1] = -ymax - FR_BOX_MARGIN, hi[1] = ymax + FR_BOX_MARGIN;
+  lo[2] = 0.0, hi[2] = FR_BOX_HEIGHT;
+}
+
+static frStatus fr_box_check(frCfg m, const char *key, const double lo[3], const double hi[3],
+                             const double r[3], frError *err) {
+  for (int k = 0; k < 3; k++)
+    if (!(r[k] >= lo[k] && r[k] <= hi[k]))
+      return fr_cfg_error(m, key, err,
+                          "expected a point on the vehicle, within x [%g, %g], y [%g, %g], "
+                          "z [%g, %g] m (%g m beyond the wheel centres, ground to roof), found "
+                          "[%g, %g, %g] m",
+                          lo[0], hi[0], lo[1], hi[1], lo[2], hi[2], FR_BOX_MARGIN, r[0], r[1],
+                          r[2]);
+  return FR_OK;
+}
+
+/* wheelbase against the wheel centres the axle offsets and corner files give. */
+static frStatus fr_wheelbase_check(frCfg root, const frVehicleModel *m, frError *err) {
+  const double(*fl)[3] = m->corner[0].hp, (*rl)[3] = m->corner[2].hp;
+  double wb = fl[FR_HP_WHEEL_CENTRE][0] - rl[FR_HP_WHEEL_CENTRE][0];
+  if (fabs(wb - m->wheelbase) <= FR_WHEELBASE_TOL) return FR_OK;
+  frCfg f, r;
+  char fm[512], rm[512];
+  fr_cfg_map(root, "front", FR_REQUIRED, &f, err);
+  fr_cfg_map(root, "rear", FR_REQUIRED, &r, err);
+  fr_cfg_mark(f, "offset", fm, sizeof fm);
+  fr_cfg_mark(r, "offset", rm, sizeof rm);
+  return fr_cfg_error(root, "wheelbase", err,
+                      "expected the distance of the front and rear wheel centres, %g m from "
+                      "front.offset (%s) and rear.offset (%s) with the corner files' "
+                      "hardpoints.wheel_centre (tolerance %g m), found %g m",
+                      wb, fm, rm, FR_WHEELBASE_TOL, m->wheelbase);
+}
+
+/* Whole-vehicle checks: wheelbase, chassis inertia and centre of mass, measurement points. */
+static frStatus fr_vehicle_checks(frCfg root, frCfg ch, const frVehicleModel *m, frError *err) {
+  frStatus st;
+  if ((st = fr_wheelbase_check(root, m, err)) ||
+      (st = fr_inertia_check(ch, "inertia", m->chassis.inertia, err)))
+    return st;
+  double lo[3], hi[3];
+  fr_vehicle_box(m, lo, hi);
+  if ((st = fr_box_check(ch, "cg", lo, hi, m->chassis.cg, err))) return st;
+  frCfg p;
+  fr_cfg_map(root, "points", FR_REQUIRED, &p, err);
+  for (size_t i = 0; i < m->npoint; i++)
+    if ((st = fr_box_check(p, m->point[i].name, lo, hi, m->point[i].r, err))) return st;
+  return FR_OK;
+}
+
 static frStatus fr_points_read(frCfg root, frVehicleModel *m, frError *err) {
   static const char *const names[] = {"driver_seat", "rear_seat", "steering_wheel", "floor"};
   frCfg p;
@@ -67,9 +164,9 @@ static frStatus fr_vehicle_doc(frDoc *doc, frVehicleModel *m, json_t *res, frErr
   char name[128];
   if ((st = fr_cfg_string(root, "name", FR_OPTIONAL, name, sizeof name, err))) return st;
   if ((st = fr_axle_read(root, "front", 0, m, res, err)) ||
-      (st = fr_axle_read(root, "rear", 1, m, res, err)))
+      (st = fr_axle_read(root, "rear", 1, m, res, err)) || (st = fr_points_read(root, m, err)))
     return st;
-  return fr_points_read(root, m, err);
+  return fr_vehicle_checks(root, ch, m, err);
 }
 
 frStatus fr_vehicle_model_load(const char *path, const char *const *overrides,
@@ -119,14 +216,11 @@ double fr_vehicle_model_mass(const frVehicleModel *m) {
 frStatus fr_vehicle_model_set_chassis(frVehicleModel *m, double mass, const double cg[3],
                                       const double inertia[6], frError *err) {
   const double *I = inertia;
-  /* positive definite: leading principal minors of [[Ixx Ixy Ixz] [Ixy Iyy Iyz] [Ixz Iyz Izz]] */
-  double m1 = I[0], m2 = I[0] * I[1] - I[3] * I[3];
-  double m3 = I[0] * (I[1] * I[2] - I[5] * I[5]) - I[3] * (I[3] * I[2] - I[5] * I[4]) +
-              I[4] * (I[3] * I[5] - I[1] * I[4]);
-  if (!(mass > 0.0) || !(m1 > 0.0) || !(m2 > 0.0) || !(m3 > 0.0))
+  if (!(mass > 0.0) || !fr_inertia_valid(I))
     return fr_error_set(err, FR_ERR_INPUT,
                         "chassis mass properties: expected mass > 0 and a positive definite "
-                        "inertia, found mass %g kg, inertia [%g %g %g %g %g %g] kg m^2",
+                        "inertia whose principal moments obey the triangle inequality, found "
+                        "mass %g kg, inertia [%g %g %g %g %g %g] kg m^2",
                         mass, I[0], I[1], I[2], I[3], I[4], I[5]);
   m->chassis.mass = mass;
   for (int k = 0; k < 3; k++) {

@@ -135,6 +135,40 @@ static void test_unassemblable(void **state) {
   fr_expect_error(p, NULL, "hardpoints.tierod_outer", "corner FL", "kingpin axis");
 }
 
+/* Whole-vehicle and physical-range checks, each at the key's file:line:col. */
+static void test_physical_checks(void **state) {
+  (void)state;
+  /* a wheelbase the axle offsets do not give names both offsets */
+  const char *wb[] = {"wheelbase=3.5", NULL};
+  fr_expect_error(SEDAN, wb,
+                  "--set:1:11: wheelbase: expected the distance of the front and rear "
+                  "wheel centres, 2.757 m",
+                  "front.offset (" SEDAN ":13:12)", "rear.offset (" SEDAN ":18:12)");
+  const char *seat[] = {"points.driver_seat=[-1.35, 98, 0.45]", NULL};
+  fr_expect_error(SEDAN, seat, "--set:1:20: points.driver_seat: expected a point on the vehicle",
+                  "found [-1.35, 98, 0.45] m", NULL);
+  const char *cg[] = {"chassis.cg=[-1.371, 0, -0.5]", NULL};
+  fr_expect_error(SEDAN, cg, "chassis.cg: expected a point on the vehicle", NULL, NULL);
+  const char *tri[] = {"chassis.inertia=[572, 2487, 4000]", NULL};
+  fr_expect_error(SEDAN, tri,
+                  "--set:1:17: chassis.inertia: expected principal moments of a real "
+                  "body",
+                  "[572, 2487, 4000]", NULL);
+  char p[1024];
+  fr_bad_sedan("inertia: [0.35, 0.30", "inertia: [0.95, 0.30", p, sizeof p);
+  fr_expect_error(p, NULL, "macpherson_front.yaml:27:", "bodies.knuckle.inertia",
+                  "expected principal moments");
+  /* a spring shorter than its seat distance at design */
+  fr_bad_sedan("free_length: 0.6037", "free_length: 0.45", p, sizeof p);
+  fr_expect_error(p, NULL,
+                  "macpherson_front.yaml:32:16: spring.free_length: corner FL: "
+                  "expected a spring compressed at the design seat distance",
+                  NULL, NULL);
+  fr_bad_sedan("rate: 29770", "curve: [[0, 0], [0.1, 3000], [0.2, 2000]]", p, sizeof p);
+  fr_expect_error(p, NULL, "macpherson_front.yaml:31:", "spring.curve",
+                  "expected the force rising with deflection (row 3)");
+}
+
 static void test_set_chassis(void **state) {
   (void)state;
   frVehicleModel *m = NULL;
@@ -148,6 +182,10 @@ static void test_set_chassis(void **state) {
   double bad[6] = {600, 2500, 2800, 0, 3000, 0}; /* Ixz too large: not positive definite */
   assert_int_equal(fr_vehicle_model_set_chassis(m, 1500.0, cg, bad, &err), FR_ERR_INPUT);
   assert_non_null(strstr(err.msg, "positive definite"));
+  /* positive definite, but Ixx + Iyy < Izz: no body has it */
+  double flat[6] = {600, 2500, 3200, 0, 0, 0};
+  assert_int_equal(fr_vehicle_model_set_chassis(m, 1500.0, cg, flat, &err), FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "triangle inequality"));
   /* ODE takes the products of inertia */
   dInitODE2(0);
   dWorldID w = dWorldCreate();
@@ -178,6 +216,7 @@ int main(void) {
       cmocka_unit_test(test_unassemblable),
       cmocka_unit_test(test_unknown_key),
       cmocka_unit_test(test_set_chassis),
+      cmocka_unit_test(test_physical_checks),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

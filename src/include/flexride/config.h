@@ -117,6 +117,10 @@ frStatus fr_cfg_error(frCfg m, const char *key, frError *err, const char *fmt, .
 #endif
     ;
 
+/* "file:line:col" of key in mapping m (of the mapping itself if key is NULL or absent) into
+ * buf, for messages that name a second place. */
+void fr_cfg_mark(frCfg m, const char *key, char *buf, size_t size);
+
 /* After reading: any key of a visited mapping that no accessor asked for is an error
  * "file:line:col: dotted.key: unknown key (did you mean 'x'?)". Keys of mappings that were
  * never visited are reported as unknown keys of their parent. */
