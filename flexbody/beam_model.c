@@ -144,14 +144,8 @@ void fb_beam_rmsi(const double *a, size_t n, size_t stride, double fs, double wi
                   double *out, double *peak, double *mean) {
   double *buf = out ? out : malloc((n ? n : 1) * sizeof *buf);
   double pk = NAN, sum = NAN;
-  if (buf && fb_rmsi(a, n, stride, fs, window_s, buf, NULL) == FB_OK) {
-    pk = 0.0, sum = 0.0;
-    for (size_t k = 0; k < n; k++) {
-      if (buf[k] > pk) pk = buf[k];
-      sum += buf[k];
-    }
-    sum /= (double)n;
-  }
+  if (buf && fb_rmsi(a, n, stride, fs, window_s, buf, NULL) == FB_OK)
+    fb_rmsi_stats(buf, n, fs, window_s, 0, &pk, &sum);
   if (buf != out) free(buf);
   if (peak) *peak = pk;
   if (mean) *mean = sum;

@@ -69,3 +69,21 @@ fbStatus fb_rmsi(const double *a, size_t n, size_t stride, double fs, double win
   free(q);
   return FB_OK;
 }
+
+size_t fb_rmsi_stats(const double *rmsi, size_t n, double fs, double window_s, int cut_ends,
+                     double *peak, double *mean) {
+  size_t lo = 0, hi = n; /* samples [lo, hi) */
+  double half = 0.5 * window_s * fs;
+  if (!cut_ends && n > 0 && 2.0 * half <= (double)(n - 1) + 1e-9) {
+    lo = (size_t)ceil(half - 1e-9);
+    hi = n - lo;
+  }
+  double pk = 0.0, sum = 0.0;
+  for (size_t i = lo; i < hi; i++) {
+    if (rmsi[i] > pk) pk = rmsi[i];
+    sum += rmsi[i];
+  }
+  if (peak) *peak = hi > lo ? pk : NAN;
+  if (mean) *mean = hi > lo ? sum / (double)(hi - lo) : NAN;
+  return hi - lo;
+}

@@ -124,14 +124,7 @@ frStatus fr_metrics_weighted(const double *a, const double *aw, size_t n, double
   for (size_t i = 0; st == FR_OK && i < n; i++)
     m.mtvv_exp = fmax(m.mtvv_exp, buf[i]);
   if (st == FR_OK) st = fr_rmsi(a, n, fs, rmsi_window_s, buf, err);
-  if (st == FR_OK) {
-    double s = 0;
-    for (size_t i = 0; i < n; i++) {
-      m.rmsi_peak = fmax(m.rmsi_peak, buf[i]);
-      s += buf[i];
-    }
-    m.rmsi_mean = s / (double)n;
-  }
+  if (st == FR_OK) fb_rmsi_stats(buf, n, fs, rmsi_window_s, 0, &m.rmsi_peak, &m.rmsi_mean);
   m.comfort = fr_comfort_band(m.a_w);
   free(buf);
   if (st == FR_OK) *out = m;

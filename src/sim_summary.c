@@ -73,7 +73,9 @@ static json_t *fr_knuckle_peaks(const frRecorder *r, double *buf) {
   return o;
 }
 
-/* Single-sided amplitude spectra of the knuckle vertical accelerations into spectra.csv. */
+/* Fourier amplitude of the knuckle vertical accelerations into spectra.csv: |A(f)| = |X_k| dt
+ * [m/s^2/Hz], the magnitude of the Fourier transform of the recorded transient (a bar, an
+ * impulse), which does not depend on the record length as 2 |X_k| / n would. */
 static frStatus fr_spectra(const frScenario *s, const frRecorder *r, const char *path, double *buf,
                            frError *err) {
   size_t n = r->nrow, nf = n / 2 + 1, nkeep = 0;
@@ -92,10 +94,10 @@ static frStatus fr_spectra(const frScenario *s, const frRecorder *r, const char 
     fr_column(r, (size_t)fr_col_index(r, name), buf);
     st = fr_fft_real(buf, n, re, im, err);
     for (size_t k = 0; k < nkeep && st == FR_OK; k++)
-      tab[5 * k + 1 + (size_t)c] = (k == 0 ? 1.0 : 2.0) * hypot(re[k], im[k]) / (double)n;
+      tab[5 * k + 1 + (size_t)c] = hypot(re[k], im[k]) / s->rate;
   }
-  const char *names[5] = {"frequency[Hz]", "FL_knuckle_az[m/s^2]", "FR_knuckle_az[m/s^2]",
-                          "RL_knuckle_az[m/s^2]", "RR_knuckle_az[m/s^2]"};
+  const char *names[5] = {"frequency[Hz]", "FL_knuckle_az[m/s^2/Hz]", "FR_knuckle_az[m/s^2/Hz]",
+                          "RL_knuckle_az[m/s^2/Hz]", "RR_knuckle_az[m/s^2/Hz]"};
   if (st == FR_OK) st = fr_csv_write(path, names, 5, tab, nkeep, err);
   free(re), free(im), free(tab);
   return st;
@@ -122,7 +124,7 @@ static void fr_plots(const char *dir, const frRecorder *r, json_t *warnings) {
   fr_path_join(png, sizeof png, dir, "knuckle_spectra.png", &e);
   memset(&p, 0, sizeof p);
   p.png = png, p.title = "Knuckle vertical acceleration spectra", p.xlabel = "frequency [Hz]";
-  p.ylabel = "amplitude [m/s^2]";
+  p.ylabel = "Fourier amplitude |X| dt [m/s^2/Hz]";
   const char *lab[4] = {"FL knuckle", "FR knuckle", "RL knuckle", "RR knuckle"};
   for (int i = 0; i < 4; i++)
     p.series[i] = (frPlotSeries){.csv = spec, .xcol = 0, .ycol = 1 + i, .label = lab[i]};

@@ -94,15 +94,41 @@ static void test_vector_c_rmsi(void **state) {
   frChannelMetrics m;
   assert_int_equal(fr_metrics_channel(a, n, fs, FR_W_NONE, dt, &m, &err), FR_OK);
   assert_rel(m.rmsi_peak, 0.95913 * amp, 1e-4, "RMSI peak");
-  /* the mean of RMSI(t) over whole periods: (1/T) int A sqrt(1/2 - c cos 2wt) dt, by a
-   * fine midpoint sum of the closed form */
+  /* the mean of RMSI(t) over the full windows (t from dT/2 to T - dT/2): the closed form
+   * A sqrt(1/2 - c cos 2wt) averaged over those samples */
   double c = sin(w * dt) / (2 * w * dt), s = 0;
-  int k = 200000;
-  for (int j = 0; j < k; j++)
-    s += sqrt(0.5 - c * cos(2 * PI * (j + 0.5) / k));
-  assert_rel(m.rmsi_mean, amp * s / k, 2e-3, "RMSI mean");
+  for (size_t i = 40; i + 40 < n; i++)
+    s += sqrt(0.5 - c * cos(2 * w * (double)i / fs));
+  assert_rel(m.rmsi_mean, amp * s / (double)(n - 80), 1e-4, "RMSI mean");
   free(a);
   free(r);
+}
+
+/* RMSI peak and mean over the full windows only: a steady unit sine starting at t = 0, whose
+ * cut windows at the record ends read up to 0.7632 for 40 Hz (4.9 % over the steady peak),
+ * gives the closed form A [1/2 + |sin w dT| / (2 w dT)]^(1/2) (0.72748 for 40 Hz, 1.6 periods
+ * in dT = 0.04 s) and its RMS 1/sqrt(2) for 50 Hz (2 periods). */
+static void test_rmsi_full_windows(void **state) {
+  (void)state;
+  double fs = 2000, dt = 0.04, f[2] = {40, 50};
+  size_t n = 20001;
+  double *a = malloc(n * sizeof *a);
+  assert_non_null(a);
+  frError err;
+  for (int j = 0; j < 2; j++) {
+    double w = 2 * PI * f[j];
+    for (size_t i = 0; i < n; i++)
+      a[i] = sin(w * (double)i / fs);
+    frChannelMetrics m;
+    assert_int_equal(fr_metrics_weighted(a, a, n, fs, dt, &m, &err), FR_OK);
+    double want = sqrt(0.5 + fabs(sin(w * dt)) / (2 * w * dt));
+    assert_rel(m.rmsi_peak, want, 1e-3, "RMSI peak of a steady sine");
+    if (j == 1) {
+      assert_rel(m.rmsi_peak, sqrt(0.5), 1e-3, "RMSI peak = RMS");
+      assert_rel(m.rmsi_mean, sqrt(0.5), 1e-3, "RMSI mean = RMS");
+    }
+  }
+  free(a);
 }
 
 /* At the record ends the window is the part inside the record: a constant stays constant. */
@@ -187,7 +213,7 @@ int main(void) {
       cmocka_unit_test(test_vector_a),      cmocka_unit_test(test_vector_b),
       cmocka_unit_test(test_vector_c_rmsi), cmocka_unit_test(test_rmsi_ends),
       cmocka_unit_test(test_running_rms),   cmocka_unit_test(test_total_value_and_bands),
-      cmocka_unit_test(test_weighted_sine),
+      cmocka_unit_test(test_weighted_sine), cmocka_unit_test(test_rmsi_full_windows),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

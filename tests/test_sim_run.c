@@ -267,6 +267,39 @@ static void test_golden(void **state) {
   json_decref(gold), json_decref(got);
 }
 
+/* Peak of a spectra.csv column and its frequency. */
+static double fr_spectrum_peak(const char *out, const char *col, double *f) {
+  char p[1024];
+  snprintf(p, sizeof p, "%s/spectra.csv", out);
+  frTable t;
+  frError err;
+  assert_int_equal(fr_csv_read(p, &t, &err), FR_OK);
+  int c = fr_table_column(&t, col);
+  assert_true(c >= 0);
+  double pk = 0;
+  for (size_t i = 1; i < t.nrow; i++)
+    if (t.data[i * t.ncol + (size_t)c] > pk)
+      pk = t.data[i * t.ncol + (size_t)c], *f = t.data[i * t.ncol];
+  fr_table_free(&t);
+  return pk;
+}
+
+/* The knuckle spectrum of the bar (a transient) is its Fourier amplitude |X| dt: the same for
+ * a 3 s and a 6 s record (the amplitude 2 |X| / n halved from 1.034 to 0.517 m/s^2). */
+static void test_spectrum_record_length(void **state) {
+  (void)state;
+  const char *ov3[] = {"output.plots=false", NULL},
+             *ov6[] = {"duration=6", "output.plots=false", NULL};
+  fr_run(SCN("bump_bar_40kph.yaml"), ov3, OUT("spec3"));
+  fr_run(SCN("bump_bar_40kph.yaml"), ov6, OUT("spec6"));
+  double f3 = 0, f6 = 0;
+  double p3 = fr_spectrum_peak(OUT("spec3"), "FL_knuckle_az", &f3);
+  double p6 = fr_spectrum_peak(OUT("spec6"), "FL_knuckle_az", &f6);
+  printf("  FL knuckle spectrum peak %.6g at %.4g Hz (3 s), %.6g at %.4g Hz (6 s) [m/s^2/Hz]\n", p3,
+         f3, p6, f6);
+  assert_true(fabs(p6 / p3 - 1) < 0.01);
+}
+
 static void test_slow_bar_pulse(void **state) {
   (void)state;
   const char *ov[] = {"output.plots=false", NULL};
@@ -353,11 +386,9 @@ static void test_bit_for_bit(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_symmetric_bar),
-      cmocka_unit_test(test_step_convergence),
-      cmocka_unit_test(test_golden),
-      cmocka_unit_test(test_slow_bar_pulse),
-      cmocka_unit_test(test_bit_for_bit),
+      cmocka_unit_test(test_symmetric_bar),  cmocka_unit_test(test_step_convergence),
+      cmocka_unit_test(test_golden),         cmocka_unit_test(test_spectrum_record_length),
+      cmocka_unit_test(test_slow_bar_pulse), cmocka_unit_test(test_bit_for_bit),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -19,6 +19,13 @@ extern "C" {
 fbStatus fb_rmsi(const double *a, size_t n, size_t stride, double fs, double window_s,
                  double *rmsi, fbError *err);
 
+/* Peak and mean of an RMSI series rmsi[n] (from fb_rmsi at fs, window_s) over the samples whose
+ * whole window lies inside the record (t from dT/2 to T - dT/2), so that the cut windows at the
+ * record ends do not bias them (a steady sine gives its RMS); over all samples when cut_ends is
+ * 1 or the record is shorter than one window. Returns the number of samples used. */
+size_t fb_rmsi_stats(const double *rmsi, size_t n, double fs, double window_s, int cut_ends,
+                     double *peak, double *mean);
+
 #ifdef __cplusplus
 }
 #endif

@@ -32,8 +32,8 @@ typedef struct frChannelMetrics {
   double mtvv;         /* max transient vibration value, linear running RMS tau=1 s [m/s^2] */
   double mtvv_exp;     /* same with exponential running RMS [m/s^2] */
   double crest_factor; /* max|a_w(t)| / a_w [-] */
-  double rmsi_peak;    /* peak of RMSI (paper Eq. 10, centred window) [m/s^2] */
-  double rmsi_mean;    /* mean of RMSI over the record [m/s^2] */
+  double rmsi_peak;    /* peak of RMSI (paper Eq. 10), full windows only [m/s^2] */
+  double rmsi_mean;    /* mean of RMSI, full windows only (fb_rmsi_stats) [m/s^2] */
   double peak;         /* max |a| of the unweighted signal [m/s^2] */
   const char *comfort; /* ISO 2631-1 Annex C comfort band of a_w (static string) */
 } frChannelMetrics;
