@@ -1,6 +1,7 @@
 /* Output files: atomic writes (temporary name in the same folder, then rename), folders and
  * paths, CSV tables written with round-trip precision and read back with file:line:col
  * errors, and JSON documents with sorted keys. */
+#include <dirent.h>
 #include <errno.h>
 #include <jansson.h>
 #include <math.h>
@@ -92,6 +93,126 @@ frStatus fr_mkdir_p(const char *dir, frError *err) {
   return FR_OK;
 }
 
+/* The topmost missing folder of dir (its first missing prefix) into made, "" if dir exists. */
+static void fr_first_missing(const char *dir, char *made, size_t size) {
+  made[0] = '\0';
+  size_t len = strlen(dir);
+  if (len + 1 > size) return;
+  memcpy(made, dir, len + 1);
+  for (size_t i = 1; i <= len; i++) {
+    if (made[i] != '/' && made[i] != '\0') continue;
+    char c = made[i];
+    made[i] = '\0';
+    struct stat sb;
+    if (stat(made, &sb) != 0) return;
+    made[i] = c;
+  }
+  made[0] = '\0';
+}
+
+/* Remove the plain files of folder d, then d. */
+static void fr_rm_flat(const char *d) {
+  DIR *dp = opendir(d);
+  if (dp) {
+    struct dirent *e;
+    char p[8400];
+    while ((e = readdir(dp)))
+      if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..") &&
+          fr_path_join(p, sizeof p, d, e->d_name, NULL) == FR_OK)
+        unlink(p);
+    closedir(dp);
+  }
+  rmdir(d);
+}
+
+frStatus fr_out_stage_begin(frOutStage *s, const char *dir, frError *err) {
+  memset(s, 0, sizeof *s);
+  size_t len = strlen(dir);
+  if (len == 0 || len + 1 > sizeof s->dir)
+    return fr_error_set(err, FR_ERR_INPUT, "%s: output folder: path empty or too long", dir);
+  memcpy(s->dir, dir, len + 1);
+  fr_first_missing(dir, s->made, sizeof s->made);
+  frError e;
+  fr_error_clear(&e);
+  if (fr_mkdir_p(dir, &e) != FR_OK) {
+    fr_out_stage_abort(s);
+    return fr_error_set(err, FR_ERR_INPUT, "%s: output folder: %s", dir, e.msg);
+  }
+  if (fr_path_join(s->stage, sizeof s->stage, dir, ".flexride.tmp.XXXXXX", &e) != FR_OK ||
+      !mkdtemp(s->stage)) {
+    int en = errno;
+    s->stage[0] = '\0';
+    fr_out_stage_abort(s);
+    return fr_error_set(err, FR_ERR_INPUT, "%s: output folder not writable: %s", dir, strerror(en));
+  }
+  return FR_OK;
+}
+
+void fr_out_stage_abort(frOutStage *s) {
+  if (s->stage[0]) fr_rm_flat(s->stage);
+  s->stage[0] = '\0';
+  /* the folders begin made, innermost first, as long as they are empty */
+  size_t ml = strlen(s->made);
+  if (!ml) return;
+  char d[4096];
+  memcpy(d, s->dir, strlen(s->dir) + 1);
+  for (size_t l = strlen(d); l > 1 && d[l - 1] == '/'; l--)
+    d[l - 1] = '\0';
+  while (strlen(d) >= ml && rmdir(d) == 0) {
+    char *slash = strrchr(d, '/');
+    if (!slash || slash == d) break;
+    *slash = '\0';
+  }
+  s->made[0] = '\0';
+}
+
+frStatus fr_out_stage_publish(frOutStage *s, const char *const *owned, frError *err) {
+  char from[8400], to[8400];
+  DIR *dp = opendir(s->stage);
+  if (!dp) {
+    fr_out_stage_abort(s);
+    return fr_error_set(err, FR_ERR_IO, "%s: cannot list the staged outputs", s->dir);
+  }
+  size_t nstaged = 0;
+  for (struct dirent *e; (e = readdir(dp));)
+    nstaged += e->d_name[0] != '.';
+  rewinddir(dp);
+  if (!nstaged) { /* nothing written (a run that failed early): the folder stays as it was */
+    closedir(dp);
+    fr_out_stage_abort(s);
+    return FR_OK;
+  }
+  /* stale outputs: the command's own names that this run did not write */
+  for (size_t i = 0; owned && owned[i]; i++) {
+    struct stat sb;
+    if (fr_path_join(from, sizeof from, s->stage, owned[i], NULL) == FR_OK &&
+        stat(from, &sb) != 0 && fr_path_join(to, sizeof to, s->dir, owned[i], NULL) == FR_OK)
+      unlink(to);
+  }
+  char done[64][256];
+  size_t ndone = 0;
+  frStatus st = FR_OK;
+  struct dirent *e;
+  while (st == FR_OK && (e = readdir(dp))) {
+    if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..") || e->d_name[0] == '.') continue;
+    if (fr_path_join(from, sizeof from, s->stage, e->d_name, err) != FR_OK ||
+        fr_path_join(to, sizeof to, s->dir, e->d_name, err) != FR_OK || ndone == 64 ||
+        strlen(e->d_name) >= sizeof done[0] || rename(from, to) != 0) {
+      st = fr_error_set(err, FR_ERR_IO, "%s: cannot rename into place: %s", to,
+                        ndone == 64 ? "too many files" : strerror(errno));
+      break;
+    }
+    snprintf(done[ndone++], sizeof done[0], "%s", e->d_name);
+  }
+  closedir(dp);
+  if (st != FR_OK) /* all or nothing: take back what was renamed */
+    for (size_t i = 0; i < ndone; i++)
+      if (fr_path_join(to, sizeof to, s->dir, done[i], NULL) == FR_OK) unlink(to);
+  fr_rm_flat(s->stage);
+  s->stage[0] = '\0';
+  return st;
+}
+
 frStatus fr_path_join(char *buf, size_t size, const char *dir, const char *name, frError *err) {
   size_t dl = strlen(dir);
   int sep = dl > 0 && dir[dl - 1] != '/';
@@ -132,6 +253,11 @@ void fr_table_free(frTable *t) {
 static frStatus fr_read_all(const char *path, char **text, size_t *len, frError *err) {
   FILE *fp = fopen(path, "rb");
   if (!fp) return fr_error_set(err, FR_ERR_INPUT, "%s: cannot open: %s", path, strerror(errno));
+  struct stat sb;
+  if (fstat(fileno(fp), &sb) == 0 && S_ISDIR(sb.st_mode)) { /* an input problem: exit 2 */
+    fclose(fp);
+    return fr_error_set(err, FR_ERR_INPUT, "%s: cannot read: a folder, not a file", path);
+  }
   size_t cap = 1 << 16, n = 0;
   char *buf = malloc(cap);
   while (buf) {
@@ -151,7 +277,7 @@ static frStatus fr_read_all(const char *path, char **text, size_t *len, frError 
   if (!buf) return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
   if (bad) {
     free(buf);
-    return fr_error_set(err, FR_ERR_IO, "%s: read error", path);
+    return fr_error_set(err, FR_ERR_INPUT, "%s: cannot read: read error", path);
   }
   buf[n] = '\0';
   *text = buf;

@@ -181,3 +181,21 @@ if(FLEXRIDE_BUILD_FUZZERS)
   target_link_options(fuzz_config PRIVATE -fsanitize=fuzzer,address)
   target_link_libraries(fuzz_config PRIVATE flexride PkgConfig::FYAML PkgConfig::JANSSON)
 endif()
+# Output folders are checked before any work (exit 2, the folder named) and input folders are
+# bad input; the shared staging and its stale-file rule are tested in test_cli_metrics.
+fr_add_cli_test(NAME cli_run_out_blocked EXPECT_EXIT 2
+  EXPECT_STDERR "README.md/x: output folder: README.md: cannot create folder: a file is in the way"
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --out README.md/x)
+fr_add_cli_test(NAME cli_beam_out_blocked EXPECT_EXIT 2
+  EXPECT_STDERR "README.md/x: output folder: README.md: cannot create folder"
+  COMMAND $<TARGET_FILE:flexride_cli> beam scenarios/paper_table1.yaml --out README.md/x)
+fr_add_cli_test(NAME cli_metrics_folder_input EXPECT_EXIT 2
+  EXPECT_STDERR "scenarios: cannot read: a folder, not a file"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_metrics_folder_input
+  COMMAND $<TARGET_FILE:flexride_cli> metrics scenarios
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_metrics_folder_input)
+fr_add_cli_test(NAME cli_run_bad_input_no_folder EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:11: solver.dt: expected a number"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_new/a/b
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set solver.dt=-1
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_new/a/b)

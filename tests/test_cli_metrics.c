@@ -319,11 +319,40 @@ static void test_bad_input(void **state) {
              "bad.csv:2:1: time;az: expected a number, found '0;1' (cells are separated by ',')");
 }
 
+/* File and folder problems are bad input (exit 2), found before the work; the outputs appear
+ * all or nothing; a rerun removes the command's own outputs that it does not write again. */
+static void test_outputs(void **state) {
+  (void)state;
+  char *c = make_csv(3, -1, NULL, 0);
+  expect_bad(c, ".", ".: cannot read: a folder, not a file");
+  free(c);
+  char err[2048];
+  assert_int_equal(run_cli("metrics bad.csv --out bad.csv/x"), 2);
+  read_text(TMP "/stderr.txt", err, sizeof err);
+  assert_non_null(strstr(err, "bad.csv/x: output folder: bad.csv: cannot create folder"));
+  /* plots off on a rerun: the PNGs of the first run are removed, other files stay */
+  assert_int_equal(system("rm -rf '" TMP "/o' && mkdir '" TMP "/o' && touch '" TMP "/o/mine.txt'"
+                          " '" TMP "/o/weighted.png' '" TMP "/o/psd.png'"),
+                   0);
+  assert_int_equal(run_cli("metrics bad.csv --out o --no-plots -q"), 0);
+  assert_true(exists(TMP "/o/summary.json") && exists(TMP "/o/mine.txt"));
+  assert_false(exists(TMP "/o/weighted.png") || exists(TMP "/o/psd.png"));
+  /* a file that cannot be renamed into place: none of the new files stay */
+  assert_int_equal(system("rm -rf '" TMP "/o' && mkdir -p '" TMP "/o/summary.json'"), 0);
+  assert_int_equal(run_cli("metrics bad.csv --out o --no-plots -q"), 1);
+  read_text(TMP "/stderr.txt", err, sizeof err);
+  assert_non_null(strstr(err, "o/summary.json: cannot rename into place"));
+  assert_false(exists(TMP "/o/weighted.csv") || exists(TMP "/o/spectrum.csv") ||
+               exists(TMP "/o/psd.csv"));
+  assert_int_equal(system("test $(ls -A '" TMP "/o' | wc -l) -eq 1"), 0); /* no staging left */
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_wk_4hz),        cmocka_unit_test(test_all_weightings),
       cmocka_unit_test(test_total_value),   cmocka_unit_test(test_remove_mean),
       cmocka_unit_test(test_deterministic), cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_outputs),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }

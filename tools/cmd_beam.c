@@ -310,6 +310,13 @@ static frStatus fr_beam_cli_compute(frBeamCli *r, const frCli *cli, frError *err
   return st;
 }
 
+/* The files flexride beam writes: a rerun removes those it does not write again. */
+static const char *const fr_beam_outputs[] = {"modes.csv",          "mode_shapes.csv",
+                                              "modes.png",          "channels.csv",
+                                              "summary.json",       "seat_acceleration.png",
+                                              "study_position.csv", "study_scale.csv",
+                                              "study.png",          NULL};
+
 static int fr_beam_main(int argc, char **argv, const frCli *cli) {
   frBeamCli *r = calloc(1, sizeof *r);
   const char *sets[FR_BM_MAX_SET];
@@ -321,8 +328,15 @@ static int fr_beam_main(int argc, char **argv, const frCli *cli) {
   frStatus st = FR_OK;
   if (rc < 0) {
     st = fr_beam_cli_load(r, sets, nset, &err);
+    /* the output folder is made and tested before the work; the files go to its staging folder */
+    if (!st) st = fr_out_stage_begin(&r->stage, r->out, &err);
+    if (!st) r->out = r->stage.stage;
     if (!st) st = fr_beam_cli_compute(r, cli, &err);
     if (!st) st = fr_beam_cli_write(r, &err);
+    if (!st)
+      st = fr_out_stage_publish(&r->stage, fr_beam_outputs, &err);
+    else
+      fr_out_stage_abort(&r->stage);
     if (!st && !cli->quiet) {
       fr_beam_print_modes(r);
       fr_beam_print_forced(r);

@@ -6,13 +6,15 @@
 #include "flexbody/beam.h"
 #include "flexride/beam_load.h"
 #include "flexride/metrics.h"
+#include "flexride/output.h"
 
 #define FR_BM_SHAPE_NX 161 /* mode-shape samples along the beam */
 
 /* Everything one `flexride beam` run computes. */
 typedef struct frBeamCli {
   const char *file;                          /* scenario path */
-  const char *out;                           /* output folder */
+  const char *out;                           /* folder the files go to (stage.stage) */
+  frOutStage stage;                          /* the output folder and its staging folder */
   char outbuf[1024];                         /* the default output folder */
   int study;                                 /* --study given */
   frBeamScenario sc;                         /* the scenario */

@@ -322,8 +322,7 @@ static frStatus fr_bo_summary(const frBeamCli *r, json_t *warn, frError *err) {
 
 frStatus fr_beam_cli_write(frBeamCli *r, frError *err) {
   json_t *warn = json_array();
-  frStatus st = fr_mkdir_p(r->out, err);
-  if (!st) st = fr_bo_modes(r, err);
+  frStatus st = fr_bo_modes(r, err);
   if (!st) st = fr_bo_shapes(r, err);
   if (!st) st = fr_bo_channels(r, err);
   if (!st && r->ncase) st = fr_bo_study(r, err);

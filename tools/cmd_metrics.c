@@ -381,7 +381,10 @@ static frStatus fr_mx_compute(frMxRun *r, const frCli *cli, frError *err) {
   if (st == FR_OK) st = fr_mx_time(r, err);
   if (st == FR_OK) st = fr_mx_select(r, err);
   if (st == FR_OK) st = fr_mx_outdir(r, err);
+  /* the output folder is made and tested before the work; the files go to its staging folder */
+  if (st == FR_OK) st = fr_out_stage_begin(&r->stage, r->outdir, err);
   if (st != FR_OK) return st;
+  snprintf(r->outdir, sizeof r->outdir, "%s", r->stage.stage);
   if (r->fs < 500)
     fr_mx_warn(r,
                "sampling rate %.6g Hz < 500 Hz: the weightings are accurate to 0.01 dB only up to "
@@ -398,6 +401,10 @@ static frStatus fr_mx_compute(frMxRun *r, const frCli *cli, frError *err) {
   return st;
 }
 
+/* The files flexride metrics writes: a rerun removes those it does not write again. */
+static const char *const fr_mx_outputs[] = {
+    "summary.json", "weighted.csv", "spectrum.csv", "psd.csv", "weighted.png", "psd.png", NULL};
+
 static int fr_mx_main(int argc, char **argv, const frCli *cli) {
   frMxRun *r = calloc(1, sizeof *r);
   if (!r) {
@@ -411,9 +418,13 @@ static int fr_mx_main(int argc, char **argv, const frCli *cli) {
     r->warnings = json_array();
     frStatus st = fr_mx_compute(r, cli, &err);
     if (st == FR_OK) st = fr_mx_write(r, &err);
+    if (st == FR_OK)
+      st = fr_out_stage_publish(&r->stage, fr_mx_outputs, &err);
+    else
+      fr_out_stage_abort(&r->stage);
     if (st == FR_OK && !cli->quiet) fr_mx_print(r);
     rc = st == FR_OK ? 0 : fr_cli_fail(&err);
-    if (st == FR_OK && !cli->quiet) printf("wrote %s/\n", r->outdir);
+    if (st == FR_OK && !cli->quiet) printf("wrote %s/\n", r->stage.dir);
     json_decref(r->warnings);
   }
   for (int c = 0; c < r->nch; c++)

@@ -54,7 +54,8 @@ typedef struct frMxRun {
   size_t i0, i1; /* evaluated samples i0 .. i1-1 */
   int nch;       /* channels */
   frMxChannel ch[FR_MX_MAX_CHANNELS];
-  char outdir[4096]; /* output folder */
+  char outdir[4300]; /* folder the files are written to: the staging folder of stage */
+  frOutStage stage;  /* the output folder (stage.dir) and its staging folder */
   json_t *warnings;  /* array of warning strings */
 } frMxRun;
 

@@ -317,8 +317,7 @@ void fr_mx_print(const frMxRun *r) {
 }
 
 frStatus fr_mx_write(frMxRun *r, frError *err) {
-  frStatus st = fr_mkdir_p(r->outdir, err);
-  if (st == FR_OK) st = fr_mx_write_weighted(r, err);
+  frStatus st = fr_mx_write_weighted(r, err);
   if (st == FR_OK) st = fr_mx_write_spectrum(r, err);
   if (st == FR_OK) st = fr_mx_write_psd(r, err);
   if (st == FR_OK && r->args.plots) fr_mx_plots(r);

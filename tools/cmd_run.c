@@ -83,6 +83,11 @@ static void fr_run_print(const char *dir) {
   json_decref(j);
 }
 
+/* The files flexride run writes: a rerun removes those it does not write again. */
+static const char *const fr_run_outputs[] = {"channels.csv",        "spectra.csv",
+                                             "summary.json",        "seat_accelerations.png",
+                                             "knuckle_spectra.png", NULL};
+
 static int fr_run_main(int argc, char **argv, const frCli *cli) {
   const char *scenario = NULL, *out = NULL, *sets[FR_RUN_MAX_SET + 1];
   int nset = 0;
@@ -105,12 +110,24 @@ static int fr_run_main(int argc, char **argv, const frCli *cli) {
   char outbuf[1024];
   if (!out) out = fr_cli_default_out(scenario, outbuf, sizeof outbuf);
   sets[nset] = NULL;
-  frProgress prog;
-  fr_progress_start(&prog, cli, "run");
   frError err;
   fr_error_clear(&err);
-  frStatus st = fr_run_scenario(scenario, sets, out, fr_run_progress, &prog, &err);
+  /* the output folder is made and tested before the work; the files go to its staging folder
+     and appear together (a failed run's partial channels and summary included) */
+  frOutStage stage;
+  if (fr_out_stage_begin(&stage, out, &err) != FR_OK) return fr_cli_fail(&err);
+  frProgress prog;
+  fr_progress_start(&prog, cli, "run");
+  frStatus st = fr_run_scenario(scenario, sets, stage.stage, fr_run_progress, &prog, &err);
   fr_progress_end(&prog);
+  if (fr_status_exit_code(st) == 2) {
+    fr_out_stage_abort(&stage);
+  } else {
+    frError perr;
+    fr_error_clear(&perr);
+    frStatus ps = fr_out_stage_publish(&stage, fr_run_outputs, &perr);
+    if (st == FR_OK && ps != FR_OK) st = ps, err = perr;
+  }
   if (st != FR_OK) return fr_cli_fail(&err);
   if (!cli->quiet) fr_run_print(out);
   return 0;

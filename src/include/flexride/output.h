@@ -29,6 +29,24 @@ frStatus fr_mkdir_p(const char *dir, frError *err);
 /* dir + "/" + name into buf; FR_ERR_IO if it does not fit. */
 frStatus fr_path_join(char *buf, size_t size, const char *dir, const char *name, frError *err);
 
+/* The set of output files of one command, all or nothing: fr_out_stage_begin creates the
+ * output folder (with its parents) and a staging folder inside it before any work, so a
+ * folder that cannot be created or written is found first (FR_ERR_INPUT, exit 2); the command
+ * writes into .stage; fr_out_stage_publish then removes the command's own files (owned, a
+ * NULL-terminated list of names) that this run did not write, so no stale output stays, and
+ * renames the staged files into the folder; if a rename fails, the files already renamed and
+ * the staged ones are removed. fr_out_stage_abort removes the staging folder and the folders
+ * begin created, so bad input leaves nothing. Other files in the folder are never touched. */
+typedef struct frOutStage {
+  char dir[4096];   /* final output folder */
+  char stage[4200]; /* staging folder inside it, where the command writes */
+  char made[4096];  /* topmost folder that begin created ("" if it existed) */
+} frOutStage;
+
+frStatus fr_out_stage_begin(frOutStage *s, const char *dir, frError *err);
+frStatus fr_out_stage_publish(frOutStage *s, const char *const *owned, frError *err);
+void fr_out_stage_abort(frOutStage *s);
+
 /* A table of named columns (row-major data), as written to or read from CSV. Column names
  * carry their unit: "time[s]", "driver_az[m/s^2]". */
 typedef struct frTable {
