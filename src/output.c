@@ -246,6 +246,7 @@ void fr_table_free(frTable *t) {
   free(t->names);
   free(t->data);
   free(t->line);
+  free(t->name_col);
   memset(t, 0, sizeof *t);
 }
 
@@ -314,6 +315,33 @@ static char *fr_trim(char *s) {
   return s;
 }
 
+/* Length of a column name before its "[unit]" (trailing blanks dropped). */
+static size_t fr_name_len(const char *s) {
+  const char *br = strchr(s, '[');
+  size_t l = br ? (size_t)(br - s) : strlen(s);
+  while (l && s[l - 1] == ' ')
+    l--;
+  return l;
+}
+
+/* 1 if two column names are the same name, whatever their units. */
+static int fr_name_same(const char *a, const char *b) {
+  size_t la = fr_name_len(a);
+  return la == fr_name_len(b) && !strncmp(a, b, la);
+}
+
+void fr_table_unit(const frTable *t, size_t c, char *buf, size_t size) {
+  if (!size) return;
+  buf[0] = '\0';
+  const char *s = c < t->ncol ? t->names[c] : NULL, *br = s ? strchr(s, '[') : NULL;
+  const char *end = br ? strchr(br, ']') : NULL;
+  if (!end) return;
+  size_t l = (size_t)(end - br - 1);
+  if (l >= size) l = size - 1;
+  memcpy(buf, br + 1, l);
+  buf[l] = '\0';
+}
+
 /* Parse the header line into t->names. */
 static frStatus fr_csv_header(const char *path, size_t ln, char *line, frTable *t, frError *err) {
   size_t nc = fr_csv_split(line, NULL, 0);
@@ -330,8 +358,11 @@ static frStatus fr_csv_header(const char *path, size_t ln, char *line, frTable *
     p += strlen(p) + 1;
   }
   t->ncol = nc;
-  frStatus st = FR_OK;
+  t->header_line = ln;
+  t->name_col = calloc(nc, sizeof *t->name_col);
+  frStatus st = t->name_col ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
   for (size_t c = 0; c < nc && st == FR_OK; c++) {
+    t->name_col[c] = (size_t)(cells[c] - line) + 1;
     char *name = fr_trim(cells[c]), *end;
     double v = strtod(name, &end);
     (void)v;
@@ -348,6 +379,13 @@ static frStatus fr_csv_header(const char *path, size_t ln, char *line, frTable *
       st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
   }
   free(cells);
+  for (size_t c = 1; c < nc && st == FR_OK; c++) /* each column once, by its name */
+    for (size_t d = 0; d < c && st == FR_OK; d++)
+      if (fr_name_same(t->names[c], t->names[d]))
+        st = fr_error_set(err, FR_ERR_INPUT,
+                          "%s:%zu:%zu: %s: expected each column name once, found it again "
+                          "(first at column %zu, '%s')",
+                          path, ln, t->name_col[c], t->names[c], t->name_col[d], t->names[d]);
   return st;
 }
 

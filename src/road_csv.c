@@ -1,5 +1,6 @@
-/* Road feature "measured": a measured profile from a CSV file with columns x[m], left[m]
- * and right[m] (x ascending), added to the road between its first and last x. */
+/* Road feature "measured": a measured profile from a CSV file with columns x, left and right
+ * (x ascending; each in m, cm or mm as its "[unit]" says, m without one), added to the road
+ * between its first and last x. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -27,12 +28,32 @@ static double fr_csv_height(const frRoadFeatureSpec *f, double x, double y, int 
   return z[lo] + (z[hi] - z[lo]) * (x - f->mx[lo]) / (f->mx[hi] - f->mx[lo]);
 }
 
+/* Metres per unit of column col from its "[unit]": m (or none), cm, mm; 0 with an error at
+ * the column's file:line:col for any other. */
+static double fr_csv_scale(frCfg c, const frRoadFeatureSpec *f, const frTable *t, int col,
+                           frError *err) {
+  static const struct {
+    const char *unit;
+    double m;
+  } units[] = {{"", 1.0}, {"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}};
+  char u[64];
+  fr_table_unit(t, (size_t)col, u, sizeof u);
+  for (size_t i = 0; i < sizeof units / sizeof units[0]; i++)
+    if (!strcmp(u, units[i].unit)) return units[i].m;
+  fr_cfg_error(c, "file", err, "%s:%zu:%zu: %s: expected the unit m, cm or mm, found '%s'", f->path,
+               t->header_line, t->name_col ? t->name_col[col] : 1, t->names[col], u);
+  return 0.0;
+}
+
 static frStatus fr_csv_take(frCfg c, frRoadFeatureSpec *f, const frTable *t, frError *err) {
   int cx = fr_table_column(t, "x"), cl = fr_table_column(t, "left"),
       cr = fr_table_column(t, "right");
   if (cx < 0 || cl < 0 || cr < 0)
     return fr_cfg_error(c, "file", err, "expected columns x[m], left[m], right[m] in %s",
                         f->path);
+  double sx = fr_csv_scale(c, f, t, cx, err), sl = sx > 0 ? fr_csv_scale(c, f, t, cl, err) : 0,
+         sr = sl > 0 ? fr_csv_scale(c, f, t, cr, err) : 0;
+  if (!(sr > 0)) return FR_ERR_INPUT;
   if (t->nrow < 2)
     return fr_cfg_error(c, "file", err, "expected at least 2 rows in %s, found %zu", f->path,
                         t->nrow);
@@ -41,9 +62,9 @@ static frStatus fr_csv_take(frCfg c, frRoadFeatureSpec *f, const frTable *t, frE
   f->mz = malloc(2 * t->nrow * sizeof *f->mz);
   if (!f->mx || !f->mz) return fr_error_set(err, FR_ERR_NOMEM, "measured road: out of memory");
   for (size_t i = 0; i < t->nrow; i++) {
-    f->mx[i] = t->data[i * t->ncol + (size_t)cx];
-    f->mz[i] = t->data[i * t->ncol + (size_t)cl];
-    f->mz[t->nrow + i] = t->data[i * t->ncol + (size_t)cr];
+    f->mx[i] = sx * t->data[i * t->ncol + (size_t)cx];
+    f->mz[i] = sl * t->data[i * t->ncol + (size_t)cl];
+    f->mz[t->nrow + i] = sr * t->data[i * t->ncol + (size_t)cr];
     if (i > 0 && !(f->mx[i] > f->mx[i - 1]))
       return fr_cfg_error(c, "file", err, "expected x ascending in %s, found %g after %g at row %zu",
                           f->path, f->mx[i], f->mx[i - 1], i + 2);

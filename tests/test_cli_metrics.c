@@ -304,6 +304,8 @@ static void test_bad_input(void **state) {
   expect_bad(NULL, "bad.csv --rmsi-window -1",
              "--rmsi-window: expected a time > 0 in seconds, found '-1'");
   expect_bad(NULL, "missing.csv", "missing.csv: cannot open");
+  expect_bad(NULL, "bad.csv --psd-segment 100",
+             "--psd-segment: expected at most the record length 3 s (300 samples), found 100 s");
   expect_bad(NULL, "bad.csv --bogus", "unknown option '--bogus'");
   expect_bad(NULL, "", "expected a CSV file");
   expect_bad(NULL, "bad.csv --start 2.5",
@@ -315,6 +317,9 @@ static void test_bad_input(void **state) {
   expect_bad("time,az\n0\n", "bad.csv",
              "bad.csv:2:1: row: expected 2 cells as in the header, found 1");
   expect_bad("time\n0\n1\n", "bad.csv", "bad.csv:1: expected at least one channel besides time");
+  expect_bad("time[s],az[m/s^2],az\n0,1,2\n", "bad.csv",
+             "bad.csv:1:19: az: expected each column name once, found it again (first at column "
+             "9, 'az[m/s^2]')");
   expect_bad("time;az\n0;1\n", "bad.csv",
              "bad.csv:2:1: time;az: expected a number, found '0;1' (cells are separated by ',')");
 }
@@ -347,12 +352,37 @@ static void test_outputs(void **state) {
   assert_int_equal(system("test $(ls -A '" TMP "/o' | wc -l) -eq 1"), 0); /* no staging left */
 }
 
+/* RMSI peak of a steady unit 50 Hz sine from t = 0 is its RMS (full windows only), over the
+ * whole record and over a part of it. */
+static void test_rmsi_steady(void **state) {
+  (void)state;
+  FILE *fp = fopen(TMP "/sine50.csv", "w");
+  assert_non_null(fp);
+  fprintf(fp, "time[s],s[m/s^2]\n");
+  for (int i = 0; i < 6000; i++)
+    fprintf(fp, "%.17g,%.17g\n", i / 2000.0, sin(2 * PI * 50 * i / 2000.0));
+  fclose(fp);
+  const char *args[2] = {"", "--start 0 --end 2"};
+  for (int k = 0; k < 2; k++) {
+    char cmd[256];
+    snprintf(cmd, sizeof cmd, "metrics sine50.csv --weighting none --no-plots -q --out s50 %s",
+             args[k]);
+    assert_int_equal(run_cli(cmd), 0);
+    json_t *j = json_load_file(TMP "/s50/summary.json", 0, NULL);
+    assert_non_null(j);
+    json_t *c = json_object_get(json_object_get(j, "channels"), "s");
+    double pk = json_real_value(json_object_get(c, "rmsi_peak"));
+    if (fabs(pk / sqrt(0.5) - 1) > 1e-3) fail_msg("rmsi_peak %.6g, expected 0.70711", pk);
+    json_decref(j);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_wk_4hz),        cmocka_unit_test(test_all_weightings),
       cmocka_unit_test(test_total_value),   cmocka_unit_test(test_remove_mean),
       cmocka_unit_test(test_deterministic), cmocka_unit_test(test_bad_input),
-      cmocka_unit_test(test_outputs),
+      cmocka_unit_test(test_outputs),       cmocka_unit_test(test_rmsi_steady),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }

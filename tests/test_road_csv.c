@@ -50,7 +50,38 @@ static void test_profile(void **state) {
   fr_road_specs_free(&f, 1);
 }
 
+/* Units in the header are honoured (mm, cm, m; the x column too); any other is refused at its
+ * file:line:col; a column name given twice is refused. */
+static void test_units(void **state) {
+  (void)state;
+  frRoadFeatureSpec f;
+  frError err;
+  assert_int_equal(
+      fr_load_csv_feature("x[mm],left[mm],right[cm]\n0,0,0\n1000,10,2\n2000,0,0\n", &f, &err),
+      FR_OK);
+  frRoad *r = NULL;
+  assert_int_equal(fr_road_build(&f, 1, 0.75, -1.0, 3.0, &r, &err), FR_OK);
+  fr_assert_near(fr_road_height(r, FR_TRACK_LEFT, 0.5), 0.005, 1e-15);
+  fr_assert_near(fr_road_height(r, FR_TRACK_RIGHT, 1.5), 0.01, 1e-15);
+  fr_road_free(r);
+  fr_road_specs_free(&f, 1);
+  assert_int_equal(
+      fr_load_csv_feature("# profile\nx[m],left[in],right[m]\n0,0,0\n1,0,0\n", &f, &err),
+      FR_ERR_INPUT);
+  printf("  %s\n", err.msg);
+  assert_non_null(strstr(err.msg, "r.yaml:1:27: m.file: "));
+  assert_non_null(
+      strstr(err.msg, "road_profile.csv:2:6: left[in]: expected the unit m, cm or mm, found 'in'"));
+  fr_road_specs_free(&f, 1);
+  assert_int_equal(
+      fr_load_csv_feature("x[m],left[m],right[m],left[mm]\n0,0,0,0\n1,0,0,0\n", &f, &err),
+      FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "road_profile.csv:1:23: left[mm]: expected each column name "
+                                  "once, found it again (first at column 6, 'left[m]')"));
+  fr_road_specs_free(&f, 1);
+}
+
 int main(void) {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_profile)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_profile), cmocka_unit_test(test_units)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -10,6 +10,7 @@
 
 #include "cli.h"
 #include "cmd_metrics.h"
+#include "flexbody/fb_signal.h"
 #include "flexride/metrics.h"
 #include "flexride/output.h"
 
@@ -313,13 +314,16 @@ static frStatus fr_mx_channel(frMxRun *r, frMxChannel *c, frError *err) {
   if (st == FR_OK) st = fr_rmsi(c->a, n, r->fs, r->args.rmsi_s, c->rmsi, err);
   if (st != FR_OK || ne == n) return st;
   /* over part of the record, the running values carry the history before it */
-  c->m.mtvv = c->m.mtvv_exp = c->m.rmsi_peak = c->m.rmsi_mean = 0;
+  c->m.mtvv = c->m.mtvv_exp = 0;
   for (size_t i = i0; i < r->i1; i++) {
     c->m.mtvv = fmax(c->m.mtvv, c->rlin[i]);
     c->m.mtvv_exp = fmax(c->m.mtvv_exp, c->rexp[i]);
-    c->m.rmsi_peak = fmax(c->m.rmsi_peak, c->rmsi[i]);
-    c->m.rmsi_mean += c->rmsi[i] / (double)ne;
   }
+  /* RMSI over the samples of [i0, i1) whose window lies whole inside the record */
+  size_t h = (size_t)ceil(0.5 * r->args.rmsi_s * r->fs - 1e-9);
+  size_t lo = i0 > h ? i0 : h, hi = r->i1 + h <= n ? r->i1 : (n > h ? n - h : 0);
+  if (hi <= lo) lo = i0, hi = r->i1;
+  fb_rmsi_stats(c->rmsi + lo, hi - lo, r->fs, r->args.rmsi_s, 1, &c->m.rmsi_peak, &c->m.rmsi_mean);
   return st;
 }
 
@@ -363,6 +367,22 @@ static void fr_mx_iso_checks(frMxRun *r, const frMxChannel *c) {
                c->name, m->crest_factor);
 }
 
+/* A --psd-segment the record holds, of at least 8 samples: never clipped silently. */
+static frStatus fr_mx_psd_check(const frMxRun *r, frError *err) {
+  double seg = r->args.psd_seg_s, T = (double)r->n / r->fs;
+  if (!(seg > 0)) return FR_OK;
+  if ((double)llround(seg * r->fs) > (double)r->n)
+    return fr_error_set(err, FR_ERR_USAGE,
+                        "--psd-segment: expected at most the record length %.6g s (%zu samples), "
+                        "found %g s",
+                        T, r->n, seg);
+  if (llround(seg * r->fs) < 8)
+    return fr_error_set(err, FR_ERR_USAGE,
+                        "--psd-segment: expected at least 8 samples (%.6g s), found %g s",
+                        8.0 / r->fs, seg);
+  return FR_OK;
+}
+
 /* Default output folder out/<basename of the CSV without its extension>. */
 static frStatus fr_mx_outdir(frMxRun *r, frError *err) {
   if (r->args.out) {
@@ -380,6 +400,7 @@ static frStatus fr_mx_compute(frMxRun *r, const frCli *cli, frError *err) {
   frStatus st = fr_csv_read(r->args.csv, &r->t, err);
   if (st == FR_OK) st = fr_mx_time(r, err);
   if (st == FR_OK) st = fr_mx_select(r, err);
+  if (st == FR_OK) st = fr_mx_psd_check(r, err);
   if (st == FR_OK) st = fr_mx_outdir(r, err);
   /* the output folder is made and tested before the work; the files go to its staging folder */
   if (st == FR_OK) st = fr_out_stage_begin(&r->stage, r->outdir, err);

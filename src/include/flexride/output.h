@@ -54,17 +54,22 @@ typedef struct frTable {
   char **names;      /* column names (ncol) */
   double *data;      /* values, row-major (nrow x ncol) */
   size_t *line;      /* 1-based file line of each row, for messages (nrow; NULL if not read) */
+  size_t header_line; /* 1-based file line of the header (0 if not read) */
+  size_t *name_col;   /* 1-based column of each name in the header line (ncol; NULL if not read) */
 } frTable;
 
 /* Write a CSV (header row, then rows; %.17g so values round-trip bit for bit). */
 frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol,
                       const double *data, size_t nrow, frError *err);
 /* Read a CSV with a header row; every other cell must be a finite number. Errors name the
- * file, line and column. */
+ * file, line and column; a column name given twice (the same name before its "[unit]") is an
+ * error. */
 frStatus fr_csv_read(const char *path, frTable *t, frError *err);
 void fr_table_free(frTable *t);
 /* Index of a column by name (exact, or the name before its "[unit]"); -1 if absent. */
 int fr_table_column(const frTable *t, const char *name);
+/* The unit of column c: the text inside "[...]" of its name, "" if it has none. */
+void fr_table_unit(const frTable *t, size_t c, char *buf, size_t size);
 
 /* Write a jansson json_t * (as void *) with sorted keys and 2-space indent, atomically. */
 frStatus fr_json_write(const char *path, void *json, frError *err);
