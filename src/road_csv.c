@@ -73,7 +73,7 @@ static frStatus fr_csv_take(frCfg c, frRoadFeatureSpec *f, const frTable *t, frE
 }
 
 static frStatus fr_csv_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
-  frStatus st = fr_cfg_path(c, "file", FR_REQUIRED, f->path, sizeof f->path, err);
+  frStatus st = fr_cfg_file(c, "file", FR_REQUIRED, f->path, sizeof f->path, err);
   if (st != FR_OK) return st;
   frTable t;
   memset(&t, 0, sizeof t);

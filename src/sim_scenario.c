@@ -46,7 +46,7 @@ static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
   frStatus st;
   double kph = 40.0;
   size_t n = 0;
-  if ((st = fr_cfg_path(root, "vehicle", FR_REQUIRED, s->vehicle_path, sizeof s->vehicle_path, err)) ||
+  if ((st = fr_cfg_file(root, "vehicle", FR_REQUIRED, s->vehicle_path, sizeof s->vehicle_path, err)) ||
       (st = fr_cfg_real(root, "speed", FR_REQUIRED, FR_BOUND_RANGE(0.1, 300), &kph, err)) ||
       (st = fr_cfg_real(root, "duration", FR_REQUIRED, FR_BOUND_RANGE(0.01, 3600), &s->duration, err)) ||
       (st = fr_cfg_real(root, "x_start", FR_OPTIONAL, FR_BOUND_ANY, &s->x_start, err)) ||

@@ -21,7 +21,7 @@ static frStatus fr_axle_read(frCfg root, const char *key, int axle, frVehicleMod
   int driven = 0;
   frStatus st;
   if ((st = fr_cfg_map(root, key, FR_REQUIRED, &a, err)) ||
-      (st = fr_cfg_path(a, "corner", FR_REQUIRED, path, sizeof path, err)) ||
+      (st = fr_cfg_file(a, "corner", FR_REQUIRED, path, sizeof path, err)) ||
       (st = fr_cfg_reals(a, "offset", FR_REQUIRED, 3, FR_BOUND_ANY, offset, err)) ||
       (st = fr_cfg_bool(a, "driven", FR_OPTIONAL, &driven, err)))
     return st;

@@ -199,3 +199,8 @@ fr_add_cli_test(NAME cli_run_bad_input_no_folder EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_new/a/b
   COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set solver.dt=-1
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_new/a/b)
+fr_add_cli_test(NAME cli_run_missing_vehicle EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:9: vehicle: expected an existing file, found 'vehicles/nope.yaml' \\(No such file"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing_vehicle
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle=vehicles/nope.yaml
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing_vehicle)
