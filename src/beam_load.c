@@ -164,19 +164,27 @@ static frStatus fr_beam_forced_read(frCfg root, frBeamScenario *sc, frError *err
        (st = fr_cfg_real(imp, "height", FR_OPTIONAL, FR_BOUND_ANY, &sc->road.height, err)) ||
        (st = fr_cfg_real(imp, "start", FR_OPTIONAL, FR_BOUND_NONNEG, &sc->road.t0, err))))
     return st;
-  if ((st = fr_cfg_real(f, "duration", FR_OPTIONAL, FR_BOUND_POS, &sc->run.t_end, err)) ||
+  if ((st = fr_cfg_real(f, "duration", FR_OPTIONAL, (frBound){0.0, 3600.0, 1, 0}, &sc->run.t_end,
+                        err)) ||
       (st = fr_cfg_real(f, "sample_rate", FR_OPTIONAL, FR_BOUND_RANGE(10.0, 1e6), &sc->run.fs,
                         err)) ||
       (st = fr_cfg_int(f, "modes", FR_OPTIONAL, 2, FB_BEAM_MAX_MODES, &nm, err)) ||
       (st = fr_cfg_real(f, "rmsi_window", FR_OPTIONAL, FR_BOUND_POS, &sc->rmsi_window_s, err)) ||
       (st = fr_cfg_string(f, "weighting", FR_OPTIONAL, wname, sizeof wname, err)) ||
-      (st = fr_cfg_real(f, "rtol", FR_OPTIONAL, FR_BOUND_RANGE(1e-14, 1e-2), &sc->run.rtol,
-                        err)) ||
-      (st = fr_cfg_real(f, "atol", FR_OPTIONAL, FR_BOUND_RANGE(1e-20, 1e-3), &sc->run.atol,
-                        err)) ||
+      (st = fr_cfg_real(f, "rtol", FR_OPTIONAL, FR_BOUND_RANGE(1e-14, 1e-2), &sc->run.rtol, err)) ||
+      (st = fr_cfg_real(f, "atol", FR_OPTIONAL, FR_BOUND_RANGE(1e-20, 1e-3), &sc->run.atol, err)) ||
       (st = fr_cfg_bool(f, "newmark", FR_OPTIONAL, &sc->newmark, err)) ||
       (st = fr_beam_conv(f, sc, err)))
     return st;
+  if (sc->run.t_end * sc->run.fs > 1e8)
+    return fr_cfg_error(f, fr_cfg_has(f, "duration") ? "duration" : "sample_rate", err,
+                        "expected at most 1e8 samples (duration x sample_rate), found %g",
+                        sc->run.t_end * sc->run.fs);
+  if (!(sc->rmsi_window_s < sc->run.t_end))
+    return fr_cfg_error(f, "rmsi_window", err,
+                        "expected a window shorter than the record %g s, "
+                        "found %g",
+                        sc->run.t_end, sc->rmsi_window_s);
   if (fr_weighting_parse(wname, &w) != FR_OK)
     return fr_cfg_error(f, "weighting", err, "expected Wk, Wd, Wc, We, Wj, Wf, Wb or none, found '%s'",
                         wname);

@@ -85,6 +85,14 @@ static void test_errors(void **state) {
   assert_non_null(strstr(err.msg, "t.yaml:11:"));
   assert_int_equal(load(BASE "study:\n  lenght: 0.4\n", &sc, &err), FR_ERR_INPUT);
   assert_non_null(strstr(err.msg, "did you mean 'length'"));
+  assert_int_equal(load(BASE "forced:\n  duration: 1e6\n", &sc, &err), FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "t.yaml:11:13: forced.duration: expected a number in (0, 3600]"));
+  assert_int_equal(load(BASE "forced:\n  duration: 3000\n  sample_rate: 1e5\n", &sc, &err),
+                   FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "forced.duration: expected at most 1e8 samples"));
+  assert_int_equal(load(BASE "forced:\n  duration: 0.5\n  rmsi_window: 1\n", &sc, &err),
+                   FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "forced.rmsi_window: expected a window shorter than the record"));
 }
 
 int main(void) {
