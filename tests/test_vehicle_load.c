@@ -164,6 +164,9 @@ static void test_physical_checks(void **state) {
                   "macpherson_front.yaml:32:16: spring.free_length: corner FL: "
                   "expected a spring compressed at the design seat distance",
                   NULL, NULL);
+  fr_bad_sedan("stiffness: [3.0e6, 3.0e6, 1.0e6,", "stiffness: [3.0e6, 3.0e6, 0,", p, sizeof p);
+  fr_expect_error(p, NULL, "macpherson_front.yaml:41:", "top_mount.stiffness",
+                  "expected translational stiffnesses x y z > 0 N/m");
   fr_bad_sedan("rate: 29770", "curve: [[0, 0], [0.1, 3000], [0.2, 2000]]", p, sizeof p);
   fr_expect_error(p, NULL, "macpherson_front.yaml:31:", "spring.curve",
                   "expected the force rising with deflection (row 3)");
