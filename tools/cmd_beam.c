@@ -10,6 +10,7 @@
 
 #include "cli.h"
 #include "cmd_beam.h"
+#include "flexbody/fb_signal.h"
 #include "flexride/config.h"
 
 #define FR_BM_PI 3.14159265358979323846
@@ -105,13 +106,8 @@ static frStatus fr_beam_cli_rmsi(const frBeamCli *r, const fbBeamResponse *x, si
   }
   for (size_t k = 0; k < n; k++) a[k] = x->acc[k * np + p];
   frStatus st = fr_rmsi(a, n, x->fs, r->sc.rmsi_window_s, out, err);
-  double pk = 0.0, s = 0.0;
-  for (size_t k = 0; st == FR_OK && k < n; k++) {
-    pk = fmax(pk, out[k]);
-    s += out[k];
-  }
-  *peak = pk;
-  *mean = s / (double)n;
+  /* over the full windows only, as every RMSI peak and mean of the program */
+  if (st == FR_OK) fb_rmsi_stats(out, n, x->fs, r->sc.rmsi_window_s, 0, peak, mean);
   free(a);
   free(q);
   return st;
