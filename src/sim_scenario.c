@@ -33,6 +33,11 @@ static frStatus fr_scenario_output(frCfg root, frScenario *s, frError *err) {
         (st = fr_cfg_bool(m, "plots", FR_OPTIONAL, &s->plots, err)))
       return st;
   }
+  if (!(s->rmsi_window < s->duration))
+    return fr_cfg_error(fr_cfg_is_null(m) ? root : m,
+                        fr_cfg_is_null(m) ? "duration" : "rmsi_window", err,
+                        "expected a window shorter than the record duration %g s, found %g",
+                        s->duration, s->rmsi_window);
   double k = 1.0 / (s->rate * s->dt);
   if (fabs(k - round(k)) > 1e-6 || round(k) < 1.0)
     return fr_cfg_error(fr_cfg_is_null(m) ? root : m, fr_cfg_is_null(m) ? NULL : "rate", err,

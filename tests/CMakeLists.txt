@@ -204,3 +204,8 @@ fr_add_cli_test(NAME cli_run_missing_vehicle EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing_vehicle
   COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle=vehicles/nope.yaml
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing_vehicle)
+fr_add_cli_test(NAME cli_run_rmsi_window EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:20: output.rmsi_window: expected a window shorter than the record duration 3 s, found 5"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_rmsi_window
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set output.rmsi_window=5
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_rmsi_window)
