@@ -1,6 +1,7 @@
 /* Output files: atomic writes (temporary name in the same folder, then rename), folders and
  * paths, CSV tables written with round-trip precision and read back with file:line:col
  * errors, and JSON documents with sorted keys. */
+#include <dirent.h>
 #include <errno.h>
 #include <jansson.h>
 #include <math.h>
@@ -92,6 +93,126 @@ frStatus fr_mkdir_p(const char *dir, frError *err) {
   return FR_OK;
 }
 
+/* The topmost missing folder of dir (its first missing prefix) into made, "" if dir exists. */
+static void fr_first_missing(const char *dir, char *made, size_t size) {
+  made[0] = '\0';
+  size_t len = strlen(dir);
+  if (len + 1 > size) return;
+  memcpy(made, dir, len + 1);
+  for (size_t i = 1; i <= len; i++) {
+    if (made[i] != '/' && made[i] != '\0') continue;
+    char c = made[i];
+    made[i] = '\0';
+    struct stat sb;
+    if (stat(made, &sb) != 0) return;
+    made[i] = c;
+  }
+  made[0] = '\0';
+}
+
+/* Remove the plain files of folder d, then d. */
+static void fr_rm_flat(const char *d) {
+  DIR *dp = opendir(d);
+  if (dp) {
+    struct dirent *e;
+    char p[8400];
+    while ((e = readdir(dp)))
+      if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..") &&
+          fr_path_join(p, sizeof p, d, e->d_name, NULL) == FR_OK)
+        unlink(p);
+    closedir(dp);
+  }
+  rmdir(d);
+}
+
+frStatus fr_out_stage_begin(frOutStage *s, const char *dir, frError *err) {
+  memset(s, 0, sizeof *s);
+  size_t len = strlen(dir);
+  if (len == 0 || len + 1 > sizeof s->dir)
+    return fr_error_set(err, FR_ERR_INPUT, "%s: output folder: path empty or too long", dir);
+  memcpy(s->dir, dir, len + 1);
+  fr_first_missing(dir, s->made, sizeof s->made);
+  frError e;
+  fr_error_clear(&e);
+  if (fr_mkdir_p(dir, &e) != FR_OK) {
+    fr_out_stage_abort(s);
+    return fr_error_set(err, FR_ERR_INPUT, "%s: output folder: %s", dir, e.msg);
+  }
+  if (fr_path_join(s->stage, sizeof s->stage, dir, ".flexride.tmp.XXXXXX", &e) != FR_OK ||
+      !mkdtemp(s->stage)) {
+    int en = errno;
+    s->stage[0] = '\0';
+    fr_out_stage_abort(s);
+    return fr_error_set(err, FR_ERR_INPUT, "%s: output folder not writable: %s", dir, strerror(en));
+  }
+  return FR_OK;
+}
+
+void fr_out_stage_abort(frOutStage *s) {
+  if (s->stage[0]) fr_rm_flat(s->stage);
+  s->stage[0] = '\0';
+  /* the folders begin made, innermost first, as long as they are empty */
+  size_t ml = strlen(s->made);
+  if (!ml) return;
+  char d[4096];
+  memcpy(d, s->dir, strlen(s->dir) + 1);
+  for (size_t l = strlen(d); l > 1 && d[l - 1] == '/'; l--)
+    d[l - 1] = '\0';
+  while (strlen(d) >= ml && rmdir(d) == 0) {
+    char *slash = strrchr(d, '/');
+    if (!slash || slash == d) break;
+    *slash = '\0';
+  }
+  s->made[0] = '\0';
+}
+
+frStatus fr_out_stage_publish(frOutStage *s, const char *const *owned, frError *err) {
+  char from[8400], to[8400];
+  DIR *dp = opendir(s->stage);
+  if (!dp) {
+    fr_out_stage_abort(s);
+    return fr_error_set(err, FR_ERR_IO, "%s: cannot list the staged outputs", s->dir);
+  }
+  size_t nstaged = 0;
+  for (struct dirent *e; (e = readdir(dp));)
+    nstaged += e->d_name[0] != '.';
+  rewinddir(dp);
+  if (!nstaged) { /* nothing written (a run that failed early): the folder stays as it was */
+    closedir(dp);
+    fr_out_stage_abort(s);
+    return FR_OK;
+  }
+  /* stale outputs: the command's own names that this run did not write */
+  for (size_t i = 0; owned && owned[i]; i++) {
+    struct stat sb;
+    if (fr_path_join(from, sizeof from, s->stage, owned[i], NULL) == FR_OK &&
+        stat(from, &sb) != 0 && fr_path_join(to, sizeof to, s->dir, owned[i], NULL) == FR_OK)
+      unlink(to);
+  }
+  char done[64][256];
+  size_t ndone = 0;
+  frStatus st = FR_OK;
+  struct dirent *e;
+  while (st == FR_OK && (e = readdir(dp))) {
+    if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..") || e->d_name[0] == '.') continue;
+    if (fr_path_join(from, sizeof from, s->stage, e->d_name, err) != FR_OK ||
+        fr_path_join(to, sizeof to, s->dir, e->d_name, err) != FR_OK || ndone == 64 ||
+        strlen(e->d_name) >= sizeof done[0] || rename(from, to) != 0) {
+      st = fr_error_set(err, FR_ERR_IO, "%s: cannot rename into place: %s", to,
+                        ndone == 64 ? "too many files" : strerror(errno));
+      break;
+    }
+    snprintf(done[ndone++], sizeof done[0], "%s", e->d_name);
+  }
+  closedir(dp);
+  if (st != FR_OK) /* all or nothing: take back what was renamed */
+    for (size_t i = 0; i < ndone; i++)
+      if (fr_path_join(to, sizeof to, s->dir, done[i], NULL) == FR_OK) unlink(to);
+  fr_rm_flat(s->stage);
+  s->stage[0] = '\0';
+  return st;
+}
+
 frStatus fr_path_join(char *buf, size_t size, const char *dir, const char *name, frError *err) {
   size_t dl = strlen(dir);
   int sep = dl > 0 && dir[dl - 1] != '/';
@@ -125,6 +246,7 @@ void fr_table_free(frTable *t) {
   free(t->names);
   free(t->data);
   free(t->line);
+  free(t->name_col);
   memset(t, 0, sizeof *t);
 }
 
@@ -134,6 +256,10 @@ static frStatus fr_read_all(const char *path, char **text, size_t *len, frError 
   FILE *fp = fopen(path, "rb");
   if (!fp) return fr_error_set(err, FR_ERR_INPUT, "%s: cannot open: %s", path, strerror(errno));
   struct stat sb;
+  if (fstat(fileno(fp), &sb) == 0 && S_ISDIR(sb.st_mode)) { /* an input problem: exit 2 */
+    fclose(fp);
+    return fr_error_set(err, FR_ERR_INPUT, "%s: cannot read: a folder, not a file", path);
+  }
   double mib = (double)FR_CSV_MAX_BYTES / (1 << 20);
   if (fstat(fileno(fp), &sb) == 0 && S_ISREG(sb.st_mode) && sb.st_size > (off_t)FR_CSV_MAX_BYTES) {
     fclose(fp);
@@ -160,7 +286,7 @@ static frStatus fr_read_all(const char *path, char **text, size_t *len, frError 
   if (!buf) return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
   if (bad || n > FR_CSV_MAX_BYTES) {
     free(buf);
-    if (bad) return fr_error_set(err, FR_ERR_IO, "%s: read error", path);
+    if (bad) return fr_error_set(err, FR_ERR_INPUT, "%s: cannot read: read error", path);
     return fr_error_set(err, FR_ERR_INPUT,
                         "%s: expected a CSV file of at most %g MiB, found more (reading stopped "
                         "there)",
@@ -201,6 +327,33 @@ static char *fr_trim(char *s) {
   return s;
 }
 
+/* Length of a column name before its "[unit]" (trailing blanks dropped). */
+static size_t fr_name_len(const char *s) {
+  const char *br = strchr(s, '[');
+  size_t l = br ? (size_t)(br - s) : strlen(s);
+  while (l && s[l - 1] == ' ')
+    l--;
+  return l;
+}
+
+/* 1 if two column names are the same name, whatever their units. */
+static int fr_name_same(const char *a, const char *b) {
+  size_t la = fr_name_len(a);
+  return la == fr_name_len(b) && !strncmp(a, b, la);
+}
+
+void fr_table_unit(const frTable *t, size_t c, char *buf, size_t size) {
+  if (!size) return;
+  buf[0] = '\0';
+  const char *s = c < t->ncol ? t->names[c] : NULL, *br = s ? strchr(s, '[') : NULL;
+  const char *end = br ? strchr(br, ']') : NULL;
+  if (!end) return;
+  size_t l = (size_t)(end - br - 1);
+  if (l >= size) l = size - 1;
+  memcpy(buf, br + 1, l);
+  buf[l] = '\0';
+}
+
 /* Parse the header line into t->names. */
 static frStatus fr_csv_header(const char *path, size_t ln, char *line, frTable *t, frError *err) {
   size_t nc = fr_csv_split(line, NULL, 0);
@@ -217,8 +370,11 @@ static frStatus fr_csv_header(const char *path, size_t ln, char *line, frTable *
     p += strlen(p) + 1;
   }
   t->ncol = nc;
-  frStatus st = FR_OK;
+  t->header_line = ln;
+  t->name_col = calloc(nc, sizeof *t->name_col);
+  frStatus st = t->name_col ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
   for (size_t c = 0; c < nc && st == FR_OK; c++) {
+    t->name_col[c] = (size_t)(cells[c] - line) + 1;
     char *name = fr_trim(cells[c]), *end;
     double v = strtod(name, &end);
     (void)v;
@@ -235,6 +391,13 @@ static frStatus fr_csv_header(const char *path, size_t ln, char *line, frTable *
       st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
   }
   free(cells);
+  for (size_t c = 1; c < nc && st == FR_OK; c++) /* each column once, by its name */
+    for (size_t d = 0; d < c && st == FR_OK; d++)
+      if (fr_name_same(t->names[c], t->names[d]))
+        st = fr_error_set(err, FR_ERR_INPUT,
+                          "%s:%zu:%zu: %s: expected each column name once, found it again "
+                          "(first at column %zu, '%s')",
+                          path, ln, t->name_col[c], t->names[c], t->name_col[d], t->names[d]);
   return st;
 }
 

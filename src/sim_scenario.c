@@ -33,6 +33,11 @@ static frStatus fr_scenario_output(frCfg root, frScenario *s, frError *err) {
         (st = fr_cfg_bool(m, "plots", FR_OPTIONAL, &s->plots, err)))
       return st;
   }
+  if (!(s->rmsi_window < s->duration))
+    return fr_cfg_error(fr_cfg_is_null(m) ? root : m,
+                        fr_cfg_is_null(m) ? "duration" : "rmsi_window", err,
+                        "expected a window shorter than the record duration %g s, found %g",
+                        s->duration, s->rmsi_window);
   double k = 1.0 / (s->rate * s->dt);
   if (fabs(k - round(k)) > 1e-6 || round(k) < 1.0)
     return fr_cfg_error(fr_cfg_is_null(m) ? root : m, fr_cfg_is_null(m) ? NULL : "rate", err,
@@ -46,7 +51,7 @@ static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
   frStatus st;
   double kph = 40.0;
   size_t n = 0;
-  if ((st = fr_cfg_path(root, "vehicle", FR_REQUIRED, s->vehicle_path, sizeof s->vehicle_path, err)) ||
+  if ((st = fr_cfg_file(root, "vehicle", FR_REQUIRED, s->vehicle_path, sizeof s->vehicle_path, err)) ||
       (st = fr_cfg_real(root, "speed", FR_REQUIRED, FR_BOUND_RANGE(0.1, 300), &kph, err)) ||
       (st = fr_cfg_real(root, "duration", FR_REQUIRED, FR_BOUND_RANGE(0.01, 3600), &s->duration, err)) ||
       (st = fr_cfg_real(root, "x_start", FR_OPTIONAL, FR_BOUND_ANY, &s->x_start, err)) ||

@@ -143,7 +143,8 @@ fr_add_fuzz(config LIBS flexride PkgConfig::JANSSON
          ${PROJECT_SOURCE_DIR}/scenarios/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/malformed/*.yaml)
 
 # Bounded reads from the command line: a device that never ends is refused at each reader's
-# limit (exit 2, the file and the limit named, nothing written) instead of filling the memory;
+# limit (exit 2, the file and the limit named, nothing written) instead of filling the memory
+# (a measured road must be a regular file: a device is refused at its key before any read);
 # the deck whose GRID line ends in 9000 tabs (it wrote past the line buffer) now solves.
 fr_add_cli_test(NAME cli_read_limit_metrics EXPECT_EXIT 2
   EXPECT_STDERR "/dev/zero: expected a CSV file of at most 256 MiB, found more"
@@ -156,7 +157,7 @@ fr_add_cli_test(NAME cli_read_limit_modes EXPECT_EXIT 2
   COMMAND timeout 20 $<TARGET_FILE:flexride_cli> modes /dev/urandom
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_read_limit_modes)
 fr_add_cli_test(NAME cli_read_limit_road EXPECT_EXIT 2
-  EXPECT_STDERR "--set:1:13: road.0.file: /dev/zero: expected a CSV file of at most 256 MiB"
+  EXPECT_STDERR "--set:1:13: road.0.file: expected an existing file, found '/dev/zero' \\(not a regular file\\)"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_read_limit_road
   COMMAND timeout 20 $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml
           --set road.0.type=measured --set road.0.file=/dev/zero
@@ -201,3 +202,31 @@ fr_add_cli_test(NAME cli_config_bad_set EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_config_bad_set
   COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set solver.dt=-1
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_config_bad_set)
+# Output folders are checked before any work (exit 2, the folder named) and input folders are
+# bad input; the shared staging and its stale-file rule are tested in test_cli_metrics.
+fr_add_cli_test(NAME cli_run_out_blocked EXPECT_EXIT 2
+  EXPECT_STDERR "README.md/x: output folder: README.md: cannot create folder: a file is in the way"
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --out README.md/x)
+fr_add_cli_test(NAME cli_beam_out_blocked EXPECT_EXIT 2
+  EXPECT_STDERR "README.md/x: output folder: README.md: cannot create folder"
+  COMMAND $<TARGET_FILE:flexride_cli> beam scenarios/paper_table1.yaml --out README.md/x)
+fr_add_cli_test(NAME cli_metrics_folder_input EXPECT_EXIT 2
+  EXPECT_STDERR "scenarios: cannot read: a folder, not a file"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_metrics_folder_input
+  COMMAND $<TARGET_FILE:flexride_cli> metrics scenarios
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_metrics_folder_input)
+fr_add_cli_test(NAME cli_run_bad_input_no_folder EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:11: solver.dt: expected a number"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_new/a/b
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set solver.dt=-1
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_new/a/b)
+fr_add_cli_test(NAME cli_run_missing_vehicle EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:9: vehicle: expected an existing file, found 'vehicles/nope.yaml' \\(No such file"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing_vehicle
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle=vehicles/nope.yaml
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing_vehicle)
+fr_add_cli_test(NAME cli_run_rmsi_window EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:20: output.rmsi_window: expected a window shorter than the record duration 3 s, found 5"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_rmsi_window
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set output.rmsi_window=5
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_rmsi_window)

@@ -288,7 +288,7 @@ static void test_csv_read_limits(void **state) {
       strstr(err.msg, "big.csv: expected a CSV file of at most 256 MiB, found 257.0 MiB"));
   remove(TMPDIR "/big.csv");
   size_t n = 70000;
-  char *text = malloc(4 * n + 8);
+  char *text = malloc(8 * n + 8);
   assert_non_null(text);
   size_t k = 0;
   for (size_t c = 0; c < n; c++)
@@ -298,9 +298,9 @@ static void test_csv_read_limits(void **state) {
   assert_int_equal(fr_csv_read(TMPDIR "/wide.csv", &t, &err), FR_ERR_INPUT);
   assert_non_null(
       strstr(err.msg, "wide.csv:1:1: header: expected at most 65536 columns, found 70000"));
-  n = 60000, k = 0;
+  n = 60000, k = 0; /* distinct names: a name given twice is an error */
   for (size_t c = 0; c < n; c++)
-    k += (size_t)sprintf(text + k, "%sa", c ? "," : "");
+    k += (size_t)sprintf(text + k, "%sa%zu", c ? "," : "", c);
   k += (size_t)sprintf(text + k, "\n");
   for (size_t c = 0; c < n; c++)
     k += (size_t)sprintf(text + k, "%s1", c ? "," : "");

@@ -10,6 +10,7 @@
 
 #include "cli.h"
 #include "cmd_beam.h"
+#include "flexbody/fb_signal.h"
 #include "flexride/config.h"
 
 #define FR_BM_PI 3.14159265358979323846
@@ -105,13 +106,8 @@ static frStatus fr_beam_cli_rmsi(const frBeamCli *r, const fbBeamResponse *x, si
   }
   for (size_t k = 0; k < n; k++) a[k] = x->acc[k * np + p];
   frStatus st = fr_rmsi(a, n, x->fs, r->sc.rmsi_window_s, out, err);
-  double pk = 0.0, s = 0.0;
-  for (size_t k = 0; st == FR_OK && k < n; k++) {
-    pk = fmax(pk, out[k]);
-    s += out[k];
-  }
-  *peak = pk;
-  *mean = s / (double)n;
+  /* over the full windows only, as every RMSI peak and mean of the program */
+  if (st == FR_OK) fb_rmsi_stats(out, n, x->fs, r->sc.rmsi_window_s, 0, peak, mean);
   free(a);
   free(q);
   return st;
@@ -310,6 +306,13 @@ static frStatus fr_beam_cli_compute(frBeamCli *r, const frCli *cli, frError *err
   return st;
 }
 
+/* The files flexride beam writes: a rerun removes those it does not write again. */
+static const char *const fr_beam_outputs[] = {"modes.csv",          "mode_shapes.csv",
+                                              "modes.png",          "channels.csv",
+                                              "summary.json",       "seat_acceleration.png",
+                                              "study_position.csv", "study_scale.csv",
+                                              "study.png",          NULL};
+
 static int fr_beam_main(int argc, char **argv, const frCli *cli) {
   frBeamCli *r = calloc(1, sizeof *r);
   const char *sets[FR_BM_MAX_SET];
@@ -321,8 +324,15 @@ static int fr_beam_main(int argc, char **argv, const frCli *cli) {
   frStatus st = FR_OK;
   if (rc < 0) {
     st = fr_beam_cli_load(r, sets, nset, &err);
+    /* the output folder is made and tested before the work; the files go to its staging folder */
+    if (!st) st = fr_out_stage_begin(&r->stage, r->out, &err);
+    if (!st) r->out = r->stage.stage;
     if (!st) st = fr_beam_cli_compute(r, cli, &err);
     if (!st) st = fr_beam_cli_write(r, &err);
+    if (!st)
+      st = fr_out_stage_publish(&r->stage, fr_beam_outputs, &err);
+    else
+      fr_out_stage_abort(&r->stage);
     if (!st && !cli->quiet) {
       fr_beam_print_modes(r);
       fr_beam_print_forced(r);

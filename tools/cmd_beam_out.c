@@ -328,8 +328,7 @@ frStatus fr_beam_cli_write(frBeamCli *r, frError *err) {
     fr_log(FR_LOG_WARNING, "%s", ev[i]);
     json_array_append_new(warn, json_string(ev[i]));
   }
-  frStatus st = fr_mkdir_p(r->out, err);
-  if (!st) st = fr_bo_modes(r, err);
+  frStatus st = fr_bo_modes(r, err);
   if (!st) st = fr_bo_shapes(r, err);
   if (!st) st = fr_bo_channels(r, err);
   if (!st && r->ncase) st = fr_bo_study(r, err);

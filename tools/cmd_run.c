@@ -32,9 +32,10 @@ static const char fr_run_help[] =
     "run section lists every key, the road feature keys, and the vehicle and corner files.\n\n"
     "Writes DIR/channels.csv (time, position, speed, drive torque; accelerations x y z of the\n"
     "measurement points, knuckles and wheel centres; strut, spring, damper, stop and tire\n"
-    "forces; strut and wheel travel; effective road), spectra.csv (knuckle vertical\n"
-    "acceleration spectra), summary.json (static equilibrium, ride heights, metrics per point\n"
-    "and direction, peak knuckle accelerations, resolved inputs, versions, warnings),\n"
+    "forces; strut and wheel travel; effective road), spectra.csv (Fourier amplitude |X| dt\n"
+    "of the knuckle vertical accelerations [m/s^2/Hz]), summary.json (static equilibrium, ride\n"
+    "heights, metrics per point and direction, peak knuckle accelerations, resolved inputs,\n"
+    "versions, warnings),\n"
     "seat_accelerations.png and knuckle_spectra.png.\n\n"
     "Warnings (stderr and summary.json 'warnings', one line per corner and kind): wheel\n"
     "lift-off, bump/rebound stop contact, strut bottomed or topped out, the speed outside the\n"
@@ -89,6 +90,11 @@ static void fr_run_print(const char *dir) {
   json_decref(j);
 }
 
+/* The files flexride run writes: a rerun removes those it does not write again. */
+static const char *const fr_run_outputs[] = {"channels.csv",        "spectra.csv",
+                                             "summary.json",        "seat_accelerations.png",
+                                             "knuckle_spectra.png", NULL};
+
 static int fr_run_main(int argc, char **argv, const frCli *cli) {
   const char *scenario = NULL, *out = NULL, *sets[FR_RUN_MAX_SET + 1];
   int nset = 0;
@@ -111,12 +117,24 @@ static int fr_run_main(int argc, char **argv, const frCli *cli) {
   char outbuf[1024];
   if (!out) out = fr_cli_default_out(scenario, outbuf, sizeof outbuf);
   sets[nset] = NULL;
-  frProgress prog;
-  fr_progress_start(&prog, cli, "run");
   frError err;
   fr_error_clear(&err);
-  frStatus st = fr_run_scenario(scenario, sets, out, fr_run_progress, &prog, &err);
+  /* the output folder is made and tested before the work; the files go to its staging folder
+     and appear together (a failed run's partial channels and summary included) */
+  frOutStage stage;
+  if (fr_out_stage_begin(&stage, out, &err) != FR_OK) return fr_cli_fail(&err);
+  frProgress prog;
+  fr_progress_start(&prog, cli, "run");
+  frStatus st = fr_run_scenario(scenario, sets, stage.stage, fr_run_progress, &prog, &err);
   fr_progress_end(&prog);
+  if (fr_status_exit_code(st) == 2) {
+    fr_out_stage_abort(&stage);
+  } else {
+    frError perr;
+    fr_error_clear(&perr);
+    frStatus ps = fr_out_stage_publish(&stage, fr_run_outputs, &perr);
+    if (st == FR_OK && ps != FR_OK) st = ps, err = perr;
+  }
   if (st != FR_OK) return fr_cli_fail(&err);
   if (!cli->quiet) fr_run_print(out);
   return 0;

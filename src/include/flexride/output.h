@@ -29,6 +29,24 @@ frStatus fr_mkdir_p(const char *dir, frError *err);
 /* dir + "/" + name into buf; FR_ERR_IO if it does not fit. */
 frStatus fr_path_join(char *buf, size_t size, const char *dir, const char *name, frError *err);
 
+/* The set of output files of one command, all or nothing: fr_out_stage_begin creates the
+ * output folder (with its parents) and a staging folder inside it before any work, so a
+ * folder that cannot be created or written is found first (FR_ERR_INPUT, exit 2); the command
+ * writes into .stage; fr_out_stage_publish then removes the command's own files (owned, a
+ * NULL-terminated list of names) that this run did not write, so no stale output stays, and
+ * renames the staged files into the folder; if a rename fails, the files already renamed and
+ * the staged ones are removed. fr_out_stage_abort removes the staging folder and the folders
+ * begin created, so bad input leaves nothing. Other files in the folder are never touched. */
+typedef struct frOutStage {
+  char dir[4096];   /* final output folder */
+  char stage[4200]; /* staging folder inside it, where the command writes */
+  char made[4096];  /* topmost folder that begin created ("" if it existed) */
+} frOutStage;
+
+frStatus fr_out_stage_begin(frOutStage *s, const char *dir, frError *err);
+frStatus fr_out_stage_publish(frOutStage *s, const char *const *owned, frError *err);
+void fr_out_stage_abort(frOutStage *s);
+
 /* A table of named columns (row-major data), as written to or read from CSV. Column names
  * carry their unit: "time[s]", "driver_az[m/s^2]". */
 typedef struct frTable {
@@ -36,6 +54,8 @@ typedef struct frTable {
   char **names;      /* column names (ncol) */
   double *data;      /* values, row-major (nrow x ncol) */
   size_t *line;      /* 1-based file line of each row, for messages (nrow; NULL if not read) */
+  size_t header_line; /* 1-based file line of the header (0 if not read) */
+  size_t *name_col;   /* 1-based column of each name in the header line (ncol; NULL if not read) */
 } frTable;
 
 /* Write a CSV (header row, then rows; %.17g so values round-trip bit for bit). */
@@ -45,11 +65,14 @@ frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol,
 #define FR_CSV_MAX_BYTES ((size_t)256 << 20)
 #define FR_CSV_MAX_COLS 65536 /* columns of a CSV file */
 /* Read a CSV with a header row; every other cell must be a finite number. Errors name the
- * file, line and column; a file over FR_CSV_MAX_BYTES is refused (FR_ERR_INPUT). */
+ * file, line and column; a column name given twice (the same name before its "[unit]") is an
+ * error; a file over FR_CSV_MAX_BYTES is refused (FR_ERR_INPUT). */
 frStatus fr_csv_read(const char *path, frTable *t, frError *err);
 void fr_table_free(frTable *t);
 /* Index of a column by name (exact, or the name before its "[unit]"); -1 if absent. */
 int fr_table_column(const frTable *t, const char *name);
+/* The unit of column c: the text inside "[...]" of its name, "" if it has none. */
+void fr_table_unit(const frTable *t, size_t c, char *buf, size_t size);
 
 /* Write a jansson json_t * (as void *) with sorted keys and 2-space indent, atomically. */
 frStatus fr_json_write(const char *path, void *json, frError *err);
