@@ -11,7 +11,9 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -43,7 +45,8 @@ static void test_run_ok(void **state) {
   (void)state;
   static char out[65536];
   system("rm -rf " OUT "ok " OUT "quiet");
-  assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT "ok --set duration=0.5", out, sizeof out), 0);
+  assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT "ok --set duration=0.5", out, sizeof out),
+                   0);
   assert_non_null(strstr(out, "driver_seat"));
   assert_non_null(strstr(out, "rmsi_peak"));
   const char *files[] = {"channels.csv", "spectra.csv", "summary.json"};
@@ -52,7 +55,10 @@ static void test_run_ok(void **state) {
     snprintf(p, sizeof p, "%sok/%s", OUT, files[i]);
     assert_true(fr_exists(p));
   }
-  assert_int_equal(fr_sh(BIN " run " SCN " --quiet --out " OUT "quiet --set duration=0.5 --set output.plots=false", out, sizeof out), 0);
+  assert_int_equal(fr_sh(BIN " run " SCN " --quiet --out " OUT
+                             "quiet --set duration=0.5 --set output.plots=false",
+                         out, sizeof out),
+                   0);
   assert_string_equal(out, "");
 }
 
@@ -63,21 +69,25 @@ static void test_bad_input(void **state) {
   assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT "bad --set speed=-5", out, sizeof out), 2);
   assert_non_null(strstr(out, "--set:1:"));
   assert_non_null(strstr(out, "speed: expected"));
-  assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT "bad --set road.1.widht=0.01", out, sizeof out), 2);
+  assert_int_equal(
+      fr_sh(BIN " run " SCN " --out " OUT "bad --set road.1.widht=0.01", out, sizeof out), 2);
   assert_non_null(strstr(out, "did you mean 'width'"));
-  assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT "bad --set vehicle=../vehicles/none.yaml", out, sizeof out), 2);
+  assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT "bad --set vehicle=../vehicles/none.yaml",
+                         out, sizeof out),
+                   2);
   assert_false(fr_exists(OUT "bad"));
   /* without --out the outputs go to out/<scenario name>/ under the working folder */
   assert_int_equal(fr_sh("rm -rf " OUT "dflt && mkdir -p " OUT "dflt && cd " OUT "dflt && " BIN
-                         " run " SCN " --quiet --set duration=0.1", out, sizeof out), 0);
+                         " run " SCN " --quiet --set duration=0.1",
+                         out, sizeof out),
+                   0);
   assert_true(fr_exists(OUT "dflt/out/impulse_40kph/summary.json"));
   assert_int_equal(fr_sh(BIN " run --bogus " SCN " --out x", out, sizeof out), 2);
 }
 
-/* A scenario on a copy of the sedan whose vehicle or front corner file is edited by the sed
- * expressions: the run exits 2 with the file:line:col message and writes nothing. */
-static void fr_bad_vehicle(const char *sed_vehicle, const char *sed_front, const char *a,
-                           const char *b) {
+/* A copy of the sedan and the bump-bar scenario under OUT "badveh", its vehicle and front
+ * corner files edited by the sed expressions. */
+static void fr_vehicle_copy(const char *sed_vehicle, const char *sed_front) {
   static char out[65536];
   char cmd[4096];
   const char *d = OUT "badveh";
@@ -90,6 +100,16 @@ static void fr_bad_vehicle(const char *sed_vehicle, const char *sed_front, const
            "cp " FR_SOURCE_DIR "/scenarios/bump_bar_40kph.yaml %s/scenarios/",
            d, d, d, sed_vehicle, d, sed_front, d, d, d);
   assert_int_equal(fr_sh(cmd, out, sizeof out), 0);
+}
+
+/* A scenario on an edited copy of the sedan: the run exits 2 with the file:line:col message
+ * and writes nothing. */
+static void fr_bad_vehicle(const char *sed_vehicle, const char *sed_front, const char *a,
+                           const char *b) {
+  static char out[65536];
+  char cmd[4096];
+  const char *d = OUT "badveh";
+  fr_vehicle_copy(sed_vehicle, sed_front);
   snprintf(cmd, sizeof cmd, BIN " run %s/scenarios/bump_bar_40kph.yaml --out %s/out", d, d);
   assert_int_equal(fr_sh(cmd, out, sizeof out), 2);
   printf("  %s", out);
@@ -156,7 +176,10 @@ static void fr_run_fails(const char *name, const char *args, const char *a, cons
 static void test_divergence(void **state) {
   (void)state;
   static char out[65536];
-  assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT "div --set solver.dt=0.01 --set output.rate=100", out, sizeof out), 1);
+  assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT
+                             "div --set solver.dt=0.01 --set output.rate=100",
+                         out, sizeof out),
+                   1);
   assert_non_null(strstr(out, "diverged at t ="));
   assert_non_null(strstr(out, "strut rod")); /* the lightest body on the stiffest element */
   /* 1/3400 s still settles and runs; from 1/3300 s the lower arms' rocking on their pivot
@@ -187,6 +210,28 @@ static void test_settle_residual(void **state) {
                "no static equilibrium after 0.5002 s: the wheel loads sum to 15871.1 N against the "
                "weight 15944 N",
                "(-0.457 %, tolerance 0.1 %)");
+}
+
+/* A chassis of 1e30 kg (a valid number, no valid car): the settle fails, exit 1, and the
+ * failed run still writes channels.csv and summary.json with the error. */
+static void test_heavy_chassis(void **state) {
+  (void)state;
+  static char out[65536];
+  const char *d = OUT "badveh";
+  fr_vehicle_copy("s/mass: 1442.1 /mass: 1e30 /", "");
+  char cmd[4096];
+  snprintf(cmd, sizeof cmd,
+           BIN " run %s/scenarios/bump_bar_40kph.yaml -q --set output.plots=false --out %s/out", d,
+           d);
+  assert_int_equal(fr_sh(cmd, out, sizeof out), 1);
+  printf("  %s", out);
+  assert_non_null(strstr(out, "settling at rest: "));
+  assert_non_null(strstr(out, " diverged at t = "));
+  const char *sum[] = {"\"status\": \"failed\"", "\"error\": \"settling at rest: ", NULL};
+  snprintf(cmd, sizeof cmd, "%s/out", d);
+  fr_file_has(cmd, "summary.json", sum);
+  const char *ch[] = {"time[s],", NULL};
+  fr_file_has(cmd, "channels.csv", ch);
 }
 
 /* Wheel lift-off over a 20 mm bar: one warning per corner (not per step) in stderr, with
@@ -264,8 +309,9 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_run_ok),          cmocka_unit_test(test_bad_input),
       cmocka_unit_test(test_bad_vehicle),     cmocka_unit_test(test_divergence),
-      cmocka_unit_test(test_settle_residual), cmocka_unit_test(test_monitor_liftoff),
-      cmocka_unit_test(test_scenario_events), cmocka_unit_test(test_monitor_stops),
+      cmocka_unit_test(test_settle_residual), cmocka_unit_test(test_heavy_chassis),
+      cmocka_unit_test(test_monitor_liftoff), cmocka_unit_test(test_scenario_events),
+      cmocka_unit_test(test_monitor_stops),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
