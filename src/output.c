@@ -13,11 +13,32 @@
 
 #include "flexride/output.h"
 
+/* The staging folder's name inside the output folder (mkdtemp fills the XXXXXX). */
+#define FR_STAGE_NAME ".flexride.tmp.XXXXXX"
+
+const char *fr_out_final_path(const char *path, char *buf, size_t size) {
+  static const char pre[] = ".flexride.tmp.";
+  const size_t plen = sizeof pre - 1, clen = sizeof FR_STAGE_NAME - 1;
+  for (const char *c = strstr(path, pre); c; c = strstr(c + 1, pre)) {
+    if ((c != path && c[-1] != '/') || strlen(c) <= clen || c[clen] != '/' ||
+        memchr(c + plen, '/', clen - plen))
+      continue; /* not a staging folder component (a temporary file's name, say) */
+    size_t head = (size_t)(c - path) - (c != path); /* the part before "/<stage>" */
+    const char *tail = c + clen + (c == path);      /* "/name" (or "name" at the start) */
+    int n = snprintf(buf, size, "%.*s%s", (int)head, path, tail);
+    return n >= 0 && (size_t)n < size ? buf : path;
+  }
+  return path;
+}
+
+/* A file's path in messages: as published (a compound literal buffer, for one message). */
+#define FR_SHOWN(path) fr_out_final_path((path), (char[4096]){0}, 4096)
+
 frStatus fr_outfile_open(frOutFile *f, const char *path, frError *err) {
   memset(f, 0, sizeof *f);
   size_t len = strlen(path);
   if (len == 0 || len + 1 > sizeof f->path)
-    return fr_error_set(err, FR_ERR_IO, "%s: output path empty or too long", path);
+    return fr_error_set(err, FR_ERR_IO, "%s: output path empty or too long", FR_SHOWN(path));
   memcpy(f->path, path, len + 1);
   /* dir/.name.tmp.XXXXXX next to the final file, so rename stays on one file system */
   const char *slash = strrchr(path, '/');
@@ -25,11 +46,12 @@ frStatus fr_outfile_open(frOutFile *f, const char *path, frError *err) {
   int n =
       snprintf(f->tmp_path, sizeof f->tmp_path, "%.*s.%s.tmp.XXXXXX", dirlen, path, path + dirlen);
   if (n < 0 || (size_t)n >= sizeof f->tmp_path)
-    return fr_error_set(err, FR_ERR_IO, "%s: output path too long", path);
+    return fr_error_set(err, FR_ERR_IO, "%s: output path too long", FR_SHOWN(path));
   int fd = mkstemp(f->tmp_path);
   if (fd < 0) {
+    int e = errno;
     f->tmp_path[0] = '\0';
-    return fr_error_set(err, FR_ERR_IO, "%s: cannot create: %s", path, strerror(errno));
+    return fr_error_set(err, FR_ERR_IO, "%s: cannot create: %s", FR_SHOWN(path), strerror(e));
   }
   (void)fchmod(fd, 0644);
   f->fp = fdopen(fd, "w");
@@ -38,13 +60,13 @@ frStatus fr_outfile_open(frOutFile *f, const char *path, frError *err) {
     close(fd);
     unlink(f->tmp_path);
     f->tmp_path[0] = '\0';
-    return fr_error_set(err, FR_ERR_IO, "%s: cannot open: %s", path, strerror(e));
+    return fr_error_set(err, FR_ERR_IO, "%s: cannot open: %s", FR_SHOWN(path), strerror(e));
   }
   return FR_OK;
 }
 
 frStatus fr_outfile_commit(frOutFile *f, frError *err) {
-  if (!f->fp) return fr_error_set(err, FR_ERR_IO, "%s: file not open", f->path);
+  if (!f->fp) return fr_error_set(err, FR_ERR_IO, "%s: file not open", FR_SHOWN(f->path));
   int bad = fflush(f->fp) != 0 || ferror(f->fp);
   int e = errno;
   if (fclose(f->fp) != 0 && !bad) {
@@ -55,13 +77,14 @@ frStatus fr_outfile_commit(frOutFile *f, frError *err) {
   if (bad) {
     unlink(f->tmp_path);
     f->tmp_path[0] = '\0';
-    return fr_error_set(err, FR_ERR_IO, "%s: write failed: %s", f->path, strerror(e));
+    return fr_error_set(err, FR_ERR_IO, "%s: write failed: %s", FR_SHOWN(f->path), strerror(e));
   }
   if (rename(f->tmp_path, f->path) != 0) {
     e = errno;
     unlink(f->tmp_path);
     f->tmp_path[0] = '\0';
-    return fr_error_set(err, FR_ERR_IO, "%s: cannot rename into place: %s", f->path, strerror(e));
+    return fr_error_set(err, FR_ERR_IO, "%s: cannot rename into place: %s", FR_SHOWN(f->path),
+                        strerror(e));
   }
   f->tmp_path[0] = '\0';
   return FR_OK;
@@ -138,7 +161,7 @@ frStatus fr_out_stage_begin(frOutStage *s, const char *dir, frError *err) {
     fr_out_stage_abort(s);
     return fr_error_set(err, FR_ERR_INPUT, "%s: output folder: %s", dir, e.msg);
   }
-  if (fr_path_join(s->stage, sizeof s->stage, dir, ".flexride.tmp.XXXXXX", &e) != FR_OK ||
+  if (fr_path_join(s->stage, sizeof s->stage, dir, FR_STAGE_NAME, &e) != FR_OK ||
       !mkdtemp(s->stage)) {
     int en = errno;
     s->stage[0] = '\0';

@@ -173,9 +173,10 @@ static int fr_is_png(const char *path) {
 
 frStatus fr_plot_png(const frPlot *p, frError *err) {
   if (!p || !p->png) return fr_error_set(err, FR_ERR_INTERNAL, "plot: no output path");
+  char shown_buf[4096]; /* messages name the PNG as published, not in its staging folder */
+  const char *shown = fr_out_final_path(p->png, shown_buf, sizeof shown_buf);
   if (p->nseries > FR_PLOT_MAX_SERIES)
-    return fr_error_set(err, FR_ERR_INTERNAL, "%s: more than %d series", p->png,
-                        FR_PLOT_MAX_SERIES);
+    return fr_error_set(err, FR_ERR_INTERNAL, "%s: more than %d series", shown, FR_PLOT_MAX_SERIES);
   frOutFile png, gp, ge;
   frStatus st = fr_outfile_open(&png, p->png, err);
   if (st != FR_OK) return st;
@@ -196,12 +197,12 @@ frStatus fr_plot_png(const frPlot *p, frError *err) {
   fclose(png.fp); /* gnuplot writes the temporary PNG itself */
   png.fp = NULL;
   fr_gp_script(gp.fp, p, png.tmp_path);
-  if (fflush(gp.fp) != 0) st = fr_error_set(err, FR_ERR_IO, "%s: cannot write plot script", p->png);
-  if (st == FR_OK) st = fr_gp_run(gp.tmp_path, ge.tmp_path, p->png, err);
+  if (fflush(gp.fp) != 0) st = fr_error_set(err, FR_ERR_IO, "%s: cannot write plot script", shown);
+  if (st == FR_OK) st = fr_gp_run(gp.tmp_path, ge.tmp_path, shown, err);
   if (st == FR_OK && !fr_is_png(png.tmp_path))
-    st = fr_error_set(err, FR_ERR_IO, "%s: gnuplot wrote no valid PNG", p->png);
+    st = fr_error_set(err, FR_ERR_IO, "%s: gnuplot wrote no valid PNG", shown);
   if (st == FR_OK && rename(png.tmp_path, p->png) != 0)
-    st = fr_error_set(err, FR_ERR_IO, "%s: cannot rename into place: %s", p->png, strerror(errno));
+    st = fr_error_set(err, FR_ERR_IO, "%s: cannot rename into place: %s", shown, strerror(errno));
   if (st == FR_OK) png.tmp_path[0] = '\0';
   fr_outfile_abort(&png);
   fr_outfile_abort(&gp);

@@ -64,9 +64,32 @@ expect 2 "nope.pch: cannot open" modes frame.bdf --punch nope.pch
 # an output folder that cannot be made: refused before the solve
 touch afile
 rm -rf out; "$fr" modes frame.bdf --modes 4 -q --out afile/sub 2> err.txt; rc=$?
-[ $rc -eq 2 ] && grep -q "modes: --out: expected a folder that can be created, found 'afile/sub' ('afile' is not a folder)" err.txt || fail "modes --out afile/sub: $rc $(cat err.txt)"
+[ $rc -eq 2 ] && grep -q "afile/sub: output folder: afile: cannot create folder: a file is in the way" err.txt || fail "modes --out afile/sub: $rc $(cat err.txt)"
 "$fr" frf frame.bdf --modes 4 --input 1:z --output 3:z -q --out afile 2> err.txt; rc=$?
-[ $rc -eq 2 ] && grep -q "frf: --out: expected a folder to write in, found 'afile' (not a folder)" err.txt || fail "frf --out afile: $rc $(cat err.txt)"
+[ $rc -eq 2 ] && grep -q "afile: output folder: afile: cannot create folder: a file is in the way" err.txt || fail "frf --out afile: $rc $(cat err.txt)"
+
+# outputs all or nothing: a rerun removes the command's own files it does not write again
+# (modes.pch without --write-punch; frf.png when the plot cannot be made) and no other file
+rm -rf st; mkdir st; touch st/mine.txt
+"$fr" modes frame.bdf --modes 4 --write-punch -q --out st && [ -f st/modes.pch ] || fail "modes --write-punch"
+"$fr" modes frame.bdf --modes 4 -q --out st || fail "modes rerun"
+[ ! -e st/modes.pch ] && [ -f st/modes.csv ] && [ -f st/body.fbm ] && [ -f st/modes.vtk ] && [ -f st/mine.txt ] || fail "modes rerun: $(ls -A st)"
+"$fr" frf frame.bdf --modes 4 --input 1:z --output 3:z -q --out st && touch st/frf.png || fail "frf"
+PATH=/nonexistent "$fr" frf frame.bdf --modes 4 --input 1:z --output 3:z -q --out st 2> err.txt || fail "frf without gnuplot: $(cat err.txt)"
+[ ! -e st/frf.png ] && [ -f st/frf.csv ] || fail "frf rerun without a plot: $(ls -A st)"
+# the warning names the plot where it would have been, not the staging folder
+grep -q "warning: frf: no plot: st/frf.png: plot skipped: gnuplot could not be run" err.txt && ! grep -q "flexride.tmp" err.txt || fail "frf plot warning: $(cat err.txt)"
+[ "$(LC_ALL=C ls -A st | tr '\n' ' ')" = "body.fbm frf.csv mine.txt modes.csv modes.vtk " ] || fail "st/: $(ls -A st)"
+# a file that cannot be renamed into place (a folder of its name in the way): exit 1, none of
+# the new files stay, no staging folder left
+rm -rf pub; mkdir -p pub/modes.vtk
+"$fr" modes frame.bdf --modes 4 -q --out pub 2> err.txt; rc=$?
+[ $rc -eq 1 ] && grep -q "pub/modes.vtk: cannot rename into place" err.txt || fail "modes publish blocked: $rc $(cat err.txt)"
+[ "$(ls -A pub)" = "modes.vtk" ] || fail "modes publish blocked: pub/ holds $(ls -A pub)"
+rm -rf pub; mkdir -p pub/frf.csv
+"$fr" frf frame.bdf --modes 4 --input 1:z --output 3:z -q --out pub 2> err.txt; rc=$?
+[ $rc -eq 1 ] && grep -q "pub/frf.csv: cannot rename into place" err.txt || fail "frf publish blocked: $rc $(cat err.txt)"
+[ "$(ls -A pub)" = "frf.csv" ] || fail "frf publish blocked: pub/ holds $(ls -A pub)"
 
 # punched modes: a negative eigenvalue, a seventh rigid mode, an absurd shape value, shapes that
 # are not the deck's modes
@@ -83,4 +106,8 @@ sed "${g}s/$t1/-5.0000000000E-01/" p/modes.pch > orth.pch
 expect 2 "orth.pch: expected the modes of frame.bdf \(orthogonality residuals at most 1e-03\), found max \|Phi'M Phi - I\| = [0-9.e+-]+, max \|Phi'K Phi - W\^2\|/max W\^2 = " modes frame.bdf --punch orth.pch
 expect 2 "modes: --nodes: expected grids of frame.bdf, found node 9" modes frame.bdf --punch p/modes.pch --nodes 1,9
 "$fr" modes frame.bdf --punch p/modes.pch -q --out pi || fail "the punch as written reads back"
+# bad input found after the folder was made (punched modes with a seventh rigid mode): the
+# folders made are removed again
+"$fr" modes frame.bdf --punch seven.pch -q --out new/a/b 2> /dev/null; rc=$?
+[ $rc -eq 2 ] && [ ! -e new ] || fail "modes bad punch into new/a/b: exit $rc, new/ left"
 echo "cli_body_input: all checks passed"

@@ -350,6 +350,17 @@ static void test_outputs(void **state) {
   assert_false(exists(TMP "/o/weighted.csv") || exists(TMP "/o/spectrum.csv") ||
                exists(TMP "/o/psd.csv"));
   assert_int_equal(system("test $(ls -A '" TMP "/o' | wc -l) -eq 1"), 0); /* no staging left */
+  /* without gnuplot the warning names the PNG where it would be, not in the staging folder */
+  assert_int_equal(system("rm -rf '" TMP "/o' && cd '" TMP "' && PATH=/nonexistent '" CLI
+                          "' metrics bad.csv --out o -q 2>stderr.txt"),
+                   0);
+  read_text(TMP "/stderr.txt", err, sizeof err);
+  assert_non_null(strstr(err, "warning: o/weighted.png: plot skipped: gnuplot could not be run"));
+  assert_null(strstr(err, ".flexride.tmp"));
+  char sum[65536];
+  read_text(TMP "/o/summary.json", sum, sizeof sum);
+  assert_non_null(strstr(sum, "\"o/psd.png: plot skipped: gnuplot could not be run"));
+  assert_null(strstr(sum, ".flexride.tmp"));
 }
 
 /* RMSI peak of a steady unit 50 Hz sine from t = 0 is its RMS (full windows only), over the

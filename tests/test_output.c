@@ -249,7 +249,8 @@ static void test_plot_png(void **state) {
     p.series[k] = (frPlotSeries){csv, 0, k == 7 ? 0 : 1 + k % 2, "a rather long legend text"};
     p.panel[k] = k;
   }
-  for (int i = 0; i < 200; i++) data[3 * i + 2] = 0.25; /* a constant column */
+  for (int i = 0; i < 200; i++)
+    data[3 * i + 2] = 0.25; /* a constant column */
   assert_int_equal(fr_csv_write(csv, names, 3, data, 200, &err), FR_OK);
   if (fr_plot_png(&p, &err) != FR_OK) fail_msg("%s", err.msg);
   assert_true(access(p.png, F_OK) == 0);
@@ -272,6 +273,46 @@ static void test_plot_without_gnuplot(void **state) {
   assert_int_equal(st, FR_ERR_IO);
   assert_non_null(strstr(err.msg, "gnuplot"));
   assert_int_equal(count_entries(TMPDIR "/a"), 1); /* b/ only */
+}
+
+/* Files written into a staging folder are named in messages by their published path: a plot
+ * without gnuplot warned about "out/.flexride.tmp.XXXXXX/x.png", a path that never exists. */
+static void test_staged_names(void **state) {
+  (void)state;
+  char buf[256];
+  assert_string_equal(fr_out_final_path("o/.flexride.tmp.a1B2c3/x.png", buf, sizeof buf),
+                      "o/x.png");
+  assert_string_equal(fr_out_final_path("/d/e/.flexride.tmp.a1B2c3/f/g", buf, sizeof buf),
+                      "/d/e/f/g");
+  assert_string_equal(fr_out_final_path(".flexride.tmp.a1B2c3/x.png", buf, sizeof buf), "x.png");
+  /* not a staging folder: a leaf, another name, a temporary file of a file named flexride */
+  const char *same[] = {"o/.flexride.tmp.a1B2c3", "o/.flexride.tmp.a1B2/x",
+                        "o/x.flexride.tmp.a1B2c3/y", "o/.x.png.tmp.a1B2c3",
+                        "o/.flexride.tmp.a1/3c/x"};
+  for (size_t i = 0; i < sizeof same / sizeof same[0]; i++)
+    assert_ptr_equal(fr_out_final_path(same[i], buf, sizeof buf), same[i]);
+  char tiny[4];
+  const char *st = "o/.flexride.tmp.a1B2c3/x.png";
+  assert_ptr_equal(fr_out_final_path(st, tiny, sizeof tiny), st); /* does not fit: as is */
+
+  frOutStage s;
+  frError err;
+  assert_int_equal(fr_out_stage_begin(&s, TMPDIR "/staged", &err), FR_OK);
+  char png[4400];
+  snprintf(png, sizeof png, "%s/x.png", s.stage);
+  const char *old = getenv("PATH");
+  char *saved = old ? strdup(old) : NULL;
+  setenv("PATH", TMPDIR "/no-such-bin", 1);
+  frPlot p = {0};
+  p.png = png;
+  frStatus rc = fr_plot_png(&p, &err);
+  if (saved) setenv("PATH", saved, 1);
+  free(saved);
+  fr_out_stage_abort(&s);
+  assert_int_equal(rc, FR_ERR_IO);
+  assert_non_null(strstr(err.msg, TMPDIR "/staged/x.png: plot skipped: gnuplot"));
+  assert_null(strstr(err.msg, ".flexride.tmp"));
+  assert_int_equal(access(TMPDIR "/staged", F_OK), -1); /* abort removed the folder it made */
 }
 
 /* Reads are bounded: a file over FR_CSV_MAX_BYTES is refused unread (a sparse file, no
@@ -319,7 +360,7 @@ int main(void) {
       cmocka_unit_test(test_csv_round_trip),  cmocka_unit_test(test_csv_read_errors),
       cmocka_unit_test(test_json_round_trip), cmocka_unit_test(test_atomic_files),
       cmocka_unit_test(test_plot_png),        cmocka_unit_test(test_plot_without_gnuplot),
-      cmocka_unit_test(test_csv_read_limits),
+      cmocka_unit_test(test_csv_read_limits), cmocka_unit_test(test_staged_names),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }

@@ -3,8 +3,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "body_cli.h"
 #include "cli.h"
@@ -108,40 +106,4 @@ frStatus fr_body_cli_check_modes(const char *cmd, const char *what, const frBody
                       "rigid-body modes), found %zu",
                       cmd, what, nmass > nrigid ? nmass - nrigid : 0, b->path, fe->n, nmass,
                       nifc ? " off the interface" : "", nrigid, nmodes);
-}
-
-frStatus fr_body_cli_check_out(const char *cmd, const char *dir, frError *err) {
-  char buf[4096];
-  size_t len = strlen(dir);
-  if (len + 1 > sizeof buf)
-    return fr_error_set(err, FR_ERR_USAGE, "%s: --out: folder path too long", cmd);
-  memcpy(buf, dir, len + 1);
-  /* the longest part of the path that exists must be a folder we may write in */
-  struct stat sb;
-  memset(&sb, 0, sizeof sb);
-  while (stat(buf, &sb) != 0) {
-    char *slash = strrchr(buf, '/');
-    while (slash && slash > buf && slash[1] == '\0') { /* trailing slashes */
-      *slash = '\0';
-      slash = strrchr(buf, '/');
-    }
-    if (!slash) {
-      snprintf(buf, sizeof buf, ".");
-    } else if (slash == buf) {
-      buf[1] = '\0';
-    } else {
-      *slash = '\0';
-    }
-    if (!strcmp(buf, ".") && stat(buf, &sb) != 0) break;
-  }
-  const char *why = !S_ISDIR(sb.st_mode)            ? "not a folder"
-                    : access(buf, W_OK | X_OK) != 0 ? "a folder without write permission"
-                                                    : NULL;
-  if (!why) return FR_OK;
-  if (!strcmp(buf, dir))
-    return fr_error_set(err, FR_ERR_USAGE,
-                        "%s: --out: expected a folder to write in, found '%s' (%s)", cmd, dir, why);
-  return fr_error_set(err, FR_ERR_USAGE,
-                      "%s: --out: expected a folder that can be created, found '%s' ('%s' is %s)",
-                      cmd, dir, buf, why);
 }

@@ -37,8 +37,5 @@ frStatus fr_body_cli_check_ids(const char *cmd, const char *opt, const frBodyCli
 frStatus fr_body_cli_check_modes(const char *cmd, const char *what, const frBodyCli *b,
                                  const fbFeModel *fe, size_t nmodes, size_t nrigid, const int *ifc,
                                  size_t nifc, frError *err);
-/* The output folder can be created (or is a writable folder) before the computation; nothing
- * is created. */
-frStatus fr_body_cli_check_out(const char *cmd, const char *dir, frError *err);
 
 #endif

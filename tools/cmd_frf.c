@@ -249,8 +249,7 @@ frStatus fr_frf_eval(const frFrfCli *r, const fbModal *m, const fbFrfDirect *d, 
 }
 
 /* The options against the loaded body, before any work: the points of the pairs (and of
- * Craig-Bampton's interface) are grids, the mode counts fit the DOFs, the output folder can
- * be made. */
+ * Craig-Bampton's interface) are grids, the mode counts fit the DOFs. */
 static frStatus fr_frf_check(const frFrfCli *r, const fbFeModel *fe, frError *err) {
   static const int mounts[4] = {9001, 9002, 9003, 9004};
   char opt[64];
@@ -279,9 +278,11 @@ static frStatus fr_frf_check(const frFrfCli *r, const fbFeModel *fe, frError *er
   if (st == FR_OK && (r->cb || r->convergence))
     st = fr_body_cli_check_modes("frf", "--modes (Craig-Bampton)", &r->body, fe,
                                  r->cb ? r->nmodes : 40, 0, mounts, 4, err);
-  if (st == FR_OK) st = fr_body_cli_check_out("frf", r->outdir, err);
   return st;
 }
+
+/* The command's own output files (a rerun removes those it does not write again). */
+static const char *const fr_frf_files[] = {"frf.csv", "frf.png", "convergence.csv", NULL};
 
 static int fr_frf_main(int argc, char **argv, const frCli *cli) {
   frFrfCli r;
@@ -303,12 +304,21 @@ static int fr_frf_main(int argc, char **argv, const frCli *cli) {
   fbFeModel *fe = NULL;
   frStatus st = fr_body_cli_load(&r.body, &deck, &fe, &err);
   if (st == FR_OK) st = fr_frf_check(&r, fe, &err);
+  /* the output folder made and tested before the work; the files go to its staging folder
+     and appear together, or not at all */
+  frOutStage stage;
+  int staged = st == FR_OK && (st = fr_out_stage_begin(&stage, r.outdir, &err)) == FR_OK;
+  if (staged) r.outdir = stage.stage;
   r.f = malloc(r.nf * sizeof *r.f);
   if (st == FR_OK && !r.f) st = fr_error_set(&err, FR_ERR_NOMEM, "frf: out of memory");
   for (size_t k = 0; st == FR_OK && k < r.nf; k++)
     r.f[k] = r.f0 + r.df * (double)k;
   r.fe = fe;
   if (st == FR_OK) st = fr_frf_run(&r, cli, fe, &err);
+  if (st == FR_OK)
+    st = fr_out_stage_publish(&stage, fr_frf_files, &err);
+  else if (staged)
+    fr_out_stage_abort(&stage);
   free(r.f);
   fb_fe_free(fe);
   fb_bdf_free(deck);

@@ -10,7 +10,7 @@
 
 typedef struct frFrfCli {
   frBodyCli body;
-  const char *outdir; /* --out */
+  const char *outdir; /* --out; then its staging folder, where the outputs are written */
   char outbuf[1024];  /* the default output folder */
   fbFrfPoint input;   /* --input */
   int has_input;

@@ -250,7 +250,6 @@ frStatus fr_frf_run(const frFrfCli *r, const frCli *cli, const fbFeModel *fe, fr
     if (st == FR_OK) st = fr_frf_eval(r, NULL, &d, dr, di, err);
   }
   fr_progress_update(&pg, 0.7);
-  if (st == FR_OK) st = fr_mkdir_p(r->outdir, err);
   if (st == FR_OK) st = fr_frf_csv(r, re, im, r->direct ? dr : NULL, di, err);
   fr_progress_end(&pg);
   if (st == FR_OK) fr_frf_png(r, r->direct);

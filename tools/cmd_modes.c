@@ -278,7 +278,7 @@ static frStatus fr_modes_import(const frModesCli *r, const fbFeModel *fe, fbModa
 }
 
 /* The options against the loaded body, before any work: node ids are grids, the mode count
- * fits the DOFs, the output folder can be made. */
+ * fits the DOFs. */
 static frStatus fr_modes_check(frModesCli *r, const fbFeModel *fe, int given, int nd_from_deck,
                                frError *err) {
   frStatus st = fr_body_cli_check_ids("modes", "--nodes", &r->body, fe, r->nodes, r->nnodes, err);
@@ -298,7 +298,6 @@ static frStatus fr_modes_check(frModesCli *r, const fbFeModel *fe, int given, in
     st = fr_body_cli_check_modes("modes", what, &r->body, fe, r->nmodes,
                                  r->cb || r->body.constrained ? 0 : 6, r->ifc, r->cb ? r->nifc : 0,
                                  err);
-  if (st == FR_OK) st = fr_body_cli_check_out("modes", r->out, err);
   return st;
 }
 
@@ -324,6 +323,26 @@ static frStatus fr_modes_import_check(const frModesCli *r, const fbModal *m, frE
   return FR_OK;
 }
 
+/* The command's own output files (a rerun removes those it does not write again). */
+static const char *const fr_modes_outputs[] = {"modes.csv", "body.fbm", "modes.vtk", "modes.pch",
+                                               NULL};
+
+/* Write every output into dir (the staging folder). */
+static frStatus fr_modes_write(const char *dir, const frModesCli *r, const fbFeModel *fe,
+                               const fbModal *m, frError *err) {
+  frStatus st = fr_modes_csv(dir, m, err);
+  if (st == FR_OK) st = fr_modes_fbm(dir, r, m, err);
+  if (st == FR_OK) st = fr_modes_vtk(dir, fe, m, err);
+  if (st == FR_OK && r->write_punch) {
+    char path[4096];
+    fbError fe_err;
+    st = fr_path_join(path, sizeof path, dir, "modes.pch", err);
+    if (st == FR_OK && fb_punch_write(path, m, &fe_err) != FB_OK)
+      st = fr_error_from_fb(err, &fe_err);
+  }
+  return st;
+}
+
 static int fr_modes_main(int argc, char **argv, const frCli *cli) {
   frModesCli r;
   memset(&r, 0, sizeof r);
@@ -346,22 +365,20 @@ static int fr_modes_main(int argc, char **argv, const frCli *cli) {
     }
   if (!r.nmodes) r.nmodes = r.cb ? 40 : 20;
   if (st == FR_OK) st = fr_modes_check(&r, fe, given, nd_from_deck, &err);
+  /* the output folder made and tested before the solve; the files go to its staging folder
+     and appear together, or not at all */
+  frOutStage stage;
+  int staged = st == FR_OK && (st = fr_out_stage_begin(&stage, r.out, &err)) == FR_OK;
   fr_progress_update(&pg, 0.2);
   if (st == FR_OK)
     st = r.punch ? fr_modes_import(&r, fe, &m, &err) : fr_modes_solve(&r, fe, &m, &cutoff, &err);
   if (st == FR_OK && r.punch) st = fr_modes_import_check(&r, m, &err);
   fr_progress_update(&pg, 0.8);
-  if (st == FR_OK) st = fr_mkdir_p(r.out, &err);
-  if (st == FR_OK) st = fr_modes_csv(r.out, m, &err);
-  if (st == FR_OK) st = fr_modes_fbm(r.out, &r, m, &err);
-  if (st == FR_OK) st = fr_modes_vtk(r.out, fe, m, &err);
-  if (st == FR_OK && r.write_punch) {
-    char path[4096];
-    fbError fe_err;
-    st = fr_path_join(path, sizeof path, r.out, "modes.pch", &err);
-    if (st == FR_OK && fb_punch_write(path, m, &fe_err) != FB_OK)
-      st = fr_error_from_fb(&err, &fe_err);
-  }
+  if (st == FR_OK) st = fr_modes_write(stage.stage, &r, fe, m, &err);
+  if (st == FR_OK)
+    st = fr_out_stage_publish(&stage, fr_modes_outputs, &err);
+  else if (staged)
+    fr_out_stage_abort(&stage);
   fr_progress_end(&pg);
   if (st == FR_OK && !cli->quiet) fr_modes_print(&r, fe, m, cutoff);
   fb_modal_free(m);

@@ -44,6 +44,10 @@ typedef struct frOutStage {
 } frOutStage;
 
 frStatus fr_out_stage_begin(frOutStage *s, const char *dir, frError *err);
+/* A path as it is named once published, for messages: with its staging folder component
+ * ("DIR/.flexride.tmp.XXXXXX/name" -> "DIR/name") dropped into buf, which is returned; path
+ * itself when it has none (or buf is too small). */
+const char *fr_out_final_path(const char *path, char *buf, size_t size);
 frStatus fr_out_stage_publish(frOutStage *s, const char *const *owned, frError *err);
 void fr_out_stage_abort(frOutStage *s);
 
