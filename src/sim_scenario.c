@@ -10,15 +10,21 @@
 #include "sim_internal.h"
 #include "vehicle_internal.h"
 
+/* Settling at rest: at most 10 min (a model that needs longer does not come to rest, and each
+ * simulated second costs 1/dt steps before anything is recorded); run-in at speed: at most
+ * 1 min (the default 1 s lets the speed controller settle; more only delays the record). */
+#define FR_SCN_SETTLE_MAX ((frBound){0.0, 600.0, 1, 0}) /* (0, 600] s */
+#define FR_SCN_RUN_IN FR_BOUND_RANGE(0.0, 60.0)         /* [0, 60] s */
+
 static frStatus fr_scenario_solver(frCfg root, frScenario *s, frError *err) {
   frCfg m;
   frStatus st;
   if ((st = fr_cfg_map(root, "solver", FR_OPTIONAL, &m, err))) return st;
   if (fr_cfg_is_null(m)) return FR_OK;
   if ((st = fr_cfg_real(m, "dt", FR_OPTIONAL, FR_BOUND_RANGE(1e-6, 0.01), &s->dt, err)) ||
-      (st = fr_cfg_real(m, "settle_max", FR_OPTIONAL, FR_BOUND_POS, &s->settle_max, err)) ||
+      (st = fr_cfg_real(m, "settle_max", FR_OPTIONAL, FR_SCN_SETTLE_MAX, &s->settle_max, err)) ||
       (st = fr_cfg_real(m, "settle_tol", FR_OPTIONAL, FR_BOUND_POS, &s->settle_tol, err)) ||
-      (st = fr_cfg_real(m, "run_in", FR_OPTIONAL, FR_BOUND_NONNEG, &s->run_in, err)))
+      (st = fr_cfg_real(m, "run_in", FR_OPTIONAL, FR_SCN_RUN_IN, &s->run_in, err)))
     return st;
   return FR_OK;
 }

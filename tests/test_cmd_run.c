@@ -74,6 +74,37 @@ static void test_bad_input(void **state) {
   assert_int_equal(fr_sh(BIN " run --bogus " SCN " --out x", out, sizeof out), 2);
 }
 
+/* solver.run_in and solver.settle_max have stated upper bounds (60 s, 600 s), refused at the
+ * value's file:line:col before any work, nothing written (a run_in of 1e6 s, 4e9 steps, was
+ * accepted). */
+static void test_solver_bounds(void **state) {
+  (void)state;
+  static char out[65536];
+  const char *yaml = OUT "bounds.yaml";
+  char cmd[4096];
+  snprintf(cmd, sizeof cmd,
+           "sed -e 's|\\.\\./vehicles|%s/vehicles|' -e 's|^  dt: 0.00025 .*|  dt: 0.00025\\n"
+           "  run_in: 60.5\\n  settle_max: 601|' %s > %s",
+           FR_SOURCE_DIR, SCN, yaml);
+  assert_int_equal(system(cmd), 0);
+  system("rm -rf " OUT "bounds");
+  assert_int_equal(fr_sh(BIN " run " OUT "bounds.yaml --out " OUT "bounds", out, sizeof out), 2);
+  assert_non_null(strstr(out, "bounds.yaml:12:15: solver.settle_max: expected a number in (0, "
+                              "600], found 601"));
+  assert_false(fr_exists(OUT "bounds"));
+  assert_int_equal(fr_sh(BIN " run " OUT "bounds.yaml --out " OUT
+                             "bounds --set solver.settle_max=600",
+                         out, sizeof out),
+                   2);
+  assert_non_null(strstr(out, "bounds.yaml:11:11: solver.run_in: expected a number in [0, 60], "
+                              "found 60.5"));
+  assert_false(fr_exists(OUT "bounds"));
+  assert_int_equal(
+      fr_sh(BIN " run " SCN " --out " OUT "bounds --set solver.run_in=1e6", out, sizeof out), 2);
+  assert_non_null(strstr(out, "--set:1:15: solver.run_in: expected a number in [0, 60], found"));
+  assert_false(fr_exists(OUT "bounds"));
+}
+
 /* A scenario on a copy of the sedan whose vehicle or front corner file is edited by the sed
  * expressions: the run exits 2 with the file:line:col message and writes nothing. */
 static void fr_bad_vehicle(const char *sed_vehicle, const char *sed_front, const char *a,
@@ -263,6 +294,7 @@ static void test_monitor_stops(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_run_ok),          cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_solver_bounds),
       cmocka_unit_test(test_bad_vehicle),     cmocka_unit_test(test_divergence),
       cmocka_unit_test(test_settle_residual), cmocka_unit_test(test_monitor_liftoff),
       cmocka_unit_test(test_scenario_events), cmocka_unit_test(test_monitor_stops),
