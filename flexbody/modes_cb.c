@@ -5,6 +5,7 @@
 #include <cblas.h>
 #include <lapacke.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -132,6 +133,14 @@ fbStatus fb_modes_craig_bampton(const fbFeModel *fe, const fbModesOptions *opt, 
     fb_cb_project(fe->K, T, n, r, tmp, Kr);
     fb_cb_project(fe->M, T, n, r, tmp, Mr);
     st = fb_eig_lowest(Kr, Mr, r, r, s * s, lam, Q, err);
+    if (st == FB_ERR_INPUT && err) { /* the reduced model has less mass than DOFs */
+      char m[sizeof err->msg];
+      snprintf(m, sizeof m, "%s", err->msg);
+      fb_error_set(err, st,
+                   "Craig-Bampton, the reduced model of %zu interface DOFs and %zu "
+                   "fixed-interface modes: %.900s",
+                   nb, nk, m);
+    }
   }
   size_t nr = 0;
   if (st == FB_OK) st = fb_modes_rigid_count(lam, r, &o, &nr, err);

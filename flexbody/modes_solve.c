@@ -30,13 +30,38 @@ size_t fb_modal_default_zeta_breaks(const double **f_hz) {
   return 2;
 }
 
+/* A mode has mass when its mu = z'M z (z'B z = 1) is above this fraction of the largest mu,
+ * the lowest mode's. A massless direction of M gives mu at round-off, about 1e-16 of the
+ * largest (the frame of tests/cli_body_input.sh asked for one mode too many: 0.5-0.7 GHz);
+ * a real mode at 1e-12 is 10^6 times the shift frequency (10 MHz for the default 10 Hz). */
+#define FB_EIG_MASS_REL 1e-12
+
+/* The DOFs with mass (M_ii > 0): a positive semi-definite M has at most that rank, so at most
+ * that many modes; beyond them a solver returns round-off. */
+static size_t fb_eig_mass_dofs(const double *M, size_t n) {
+  size_t k = 0;
+  for (size_t i = 0; i < n; i++)
+    k += M[i * n + i] > 0;
+  return k;
+}
+
+static fbStatus fb_eig_check_mass(const double *M, size_t n, size_t nwant, fbError *err) {
+  size_t nmass = fb_eig_mass_dofs(M, n);
+  if (nwant <= nmass) return FB_OK;
+  return fb_error_set(err, FB_ERR_INPUT,
+                      "expected at most %zu modes: the model has %zu DOFs with mass (of %zu), "
+                      "found %zu asked for",
+                      nmass, nmass, n, nwant);
+}
+
 /* Dense: LAPACKE_dsygvx on the shifted, inverted problem, eigenvalue indices n-nwant+1..n. */
 fbStatus fb_eig_lowest_dense(const double *K, const double *M, size_t n, size_t nwant, double shift,
                              double *lambda, double *X, fbError *err) {
+  fbStatus st = fb_eig_check_mass(M, n, nwant, err);
+  if (st != FB_OK) return st;
   double *A = malloc(n * n * sizeof *A), *B = malloc(n * n * sizeof *B);
   double *w = malloc(n * sizeof *w), *Z = malloc(n * nwant * sizeof *Z);
   lapack_int *ifail = malloc(n * sizeof *ifail);
-  fbStatus st = FB_OK;
   if (!A || !B || !w || !Z || !ifail) {
     st = fb_error_set(err, FB_ERR_NOMEM, "out of memory for a %zu-DOF eigenproblem", n);
     goto done;
@@ -61,11 +86,16 @@ fbStatus fb_eig_lowest_dense(const double *K, const double *M, size_t n, size_t 
     goto done;
   }
   /* mu ascending -> lambda ascending from the last column; z^T B z = 1, z^T M z = mu. */
+  double mu_max = w[nwant - 1];
   for (size_t j = 0; j < nwant; j++) {
     size_t c = nwant - 1 - j;
     double mu = w[c];
-    if (!(mu > 1e-300)) {
-      st = fb_error_set(err, FB_ERR_NUMERIC, "only %zu modes with mass (asked for %zu)", j, nwant);
+    if (!(mu > 0 && mu > FB_EIG_MASS_REL * mu_max)) { /* M of lower rank than its mass DOFs */
+      st = fb_error_set(err, FB_ERR_INPUT,
+                        "expected at most %zu modes: the model has %zu DOFs with mass but %zu "
+                        "modes with mass (z'M z / z'(K + s M) z above %.0e of the lowest "
+                        "mode's), found %zu asked for",
+                        j, fb_eig_mass_dofs(M, n), j, FB_EIG_MASS_REL, nwant);
       goto done;
     }
     lambda[j] = 1.0 / mu - shift;
@@ -86,6 +116,8 @@ fbStatus fb_eig_lowest(const double *K, const double *M, size_t n, size_t nwant,
                        double *lambda, double *X, fbError *err) {
   if (nwant == 0 || nwant > n)
     return fb_error_set(err, FB_ERR_INPUT, "asked for %zu modes of a %zu-DOF model", nwant, n);
+  fbStatus mst = fb_eig_check_mass(M, n, nwant, err);
+  if (mst != FB_OK) return mst;
   if (n >= 1000 && 20 * nwant <= n) { /* a few modes of a large model: Krylov first */
     int ok = 0;
     fbStatus st = fb_eig_lowest_krylov(K, M, n, nwant, shift, lambda, X, &ok, err);

@@ -43,7 +43,11 @@ expect 2 "modes: --nodes: expected grids of frame.bdf, found node 777777 \(not a
 expect 2 "modes: --nodes: expected distinct node ids, found 2 twice" modes frame.bdf --modes 4 --nodes 2,1,2
 expect 2 "modes: --interface: expected grids of frame.bdf, found node 77" modes frame.bdf --method cb --modes 4 --interface 1,77
 expect 2 "modes: --modes \(default 20\): expected at most 9 modes \(frame.bdf has 24 DOF, 15 with mass, 6 rigid-body modes\), found 20" modes frame.bdf
-expect 2 "modes: --modes: expected at most 6 modes \(frame.bdf has 24 DOF, 6 with mass off the interface, 0 rigid-body modes\), found 7" modes frame.bdf --method cb --interface 1,2 --modes 7
+# Craig-Bampton: 6 DOFs with mass off the interface, but the reduced model of the 12 interface
+# DOFs and N fixed-interface modes has at most the 15 DOFs with mass (N = 6 passed this check and
+# failed in the solve: "only 17 modes with mass (asked for 18)", exit 1)
+expect 2 "modes: --modes: expected at most 3 modes \(frame.bdf has 24 DOF, 15 with mass, 6 off the interface; the reduced model holds the 12 interface DOFs, 0 rigid-body modes\), found 4" modes frame.bdf --method cb --interface 1,2 --modes 4
+"$fr" modes frame.bdf --method cb --interface 1,2 --modes 3 -q --out cb3 || fail "cb with 3 fixed-interface modes"
 # 15 DOF with mass: --modes 12 gave three modes at 0.5-0.7 GHz with max |Phi'M Phi - I| = 1, exit 0
 expect 2 "modes: --modes: expected at most 9 modes" modes frame.bdf --modes 10
 expect 2 "modes: --residual-vector needs --interface \(frame.bdf has no nodes 9001-9004\)" modes frame.bdf --modes 4 --residual-vector

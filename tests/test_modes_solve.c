@@ -174,11 +174,47 @@ static void test_krylov_vs_dense(void **state) {
   fb_bdf_free(d);
 }
 
+/* A caller asking for more modes than the model has mass for: FB_ERR_INPUT, no round-off
+ * modes. A grounded 4-spring chain with mass at DOFs 1-2 only has 2 modes (those of its
+ * statically condensed model, k (3 -+ sqrt 5) / 2); a 3-DOF model whose mass matrix has every
+ * diagonal term but rank 2 (to round-off) has 2. */
+static void test_massless_dofs(void **state) {
+  (void)state;
+  const double k = 1000.0, s = pow(2 * FB_PI * 10.0, 2);
+  double K[16] = {2 * k, -k, 0, 0, -k, 2 * k, -k, 0, 0, -k, 2 * k, -k, 0, 0, -k, k};
+  double M[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  double lam[4], X[16];
+  fbError err;
+  assert_int_equal(fb_eig_lowest_dense(K, M, 4, 2, s, lam, X, &err), FB_OK);
+  rel_close(lam[0], k * (3 - sqrt(5.0)) / 2, 1e-9, "condensed mode 1");
+  rel_close(lam[1], k * (3 + sqrt(5.0)) / 2, 1e-9, "condensed mode 2");
+  for (int pass = 0; pass < 2; pass++) {
+    fbStatus st = pass ? fb_eig_lowest(K, M, 4, 3, s, lam, X, &err)
+                       : fb_eig_lowest_dense(K, M, 4, 3, s, lam, X, &err);
+    assert_int_equal(st, FB_ERR_INPUT);
+    assert_string_equal(err.msg, "expected at most 2 modes: the model has 2 DOFs with mass (of "
+                                 "4), found 3 asked for");
+  }
+  double K3[9] = {2 * k, -k, 0, -k, 2 * k, -k, 0, -k, k};
+  /* DOFs 1-2 rigidly coupled, to round-off: rank 2 and a third eigenvalue of 5e-14 (the
+     1e-300 check took it as a mode at 40 MHz) */
+  double M3[9] = {1, 1, 0, 1, 1 + 1e-13, 0, 0, 0, 1};
+  double l3[3], X3[9];
+  assert_int_equal(fb_eig_lowest_dense(K3, M3, 3, 3, s, l3, X3, &err), FB_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "expected at most 2 modes: the model has 3 DOFs with mass but "
+                                  "2 modes with mass"));
+  assert_non_null(strstr(err.msg, "found 3 asked for"));
+  assert_int_equal(fb_eig_lowest_dense(K3, M3, 3, 2, s, l3, X3, &err), FB_OK);
+  for (int j = 0; j < 2; j++) /* the two real modes, well below the round-off ones */
+    assert_true(l3[j] > 0 && l3[j] < 10 * k);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_reference_deck),
       cmocka_unit_test(test_free_free_beam),
       cmocka_unit_test(test_krylov_vs_dense),
+      cmocka_unit_test(test_massless_dofs),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

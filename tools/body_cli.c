@@ -93,17 +93,27 @@ frStatus fr_body_cli_check_ids(const char *cmd, const char *opt, const frBodyCli
 frStatus fr_body_cli_check_modes(const char *cmd, const char *what, const frBodyCli *b,
                                  const fbFeModel *fe, size_t nmodes, size_t nrigid, const int *ifc,
                                  size_t nifc, frError *err) {
-  size_t nmass = 0; /* a mode needs mass: at most as many modes as DOFs with mass */
+  /* a mode needs mass: at most as many modes as DOFs with mass; Craig-Bampton's reduced model
+     (the interface DOFs and the fixed-interface modes) has at most the model's DOFs with mass */
+  size_t nmass = 0, noff = 0, nb = 0;
   for (size_t i = 0; i < fe->n; i++) {
     int at_ifc = 0;
     for (size_t k = 0; k < nifc; k++)
       at_ifc |= fe->grid_id[fe->dof_grid[i]] == ifc[k];
-    nmass += !at_ifc && fe->M[i * fe->n + i] > 0;
+    nb += at_ifc;
+    nmass += fe->M[i * fe->n + i] > 0;
+    noff += !at_ifc && fe->M[i * fe->n + i] > 0;
   }
-  if (nrigid <= nmass && nmodes <= nmass - nrigid) return FR_OK;
+  size_t most = nmass, room = nmass > nb ? nmass - nb : 0; /* room: beside the interface */
+  if (nifc) most = noff < room ? noff : room;
+  most = most > nrigid ? most - nrigid : 0;
+  if (nmodes <= most) return FR_OK;
+  char ifc_note[160] = "";
+  if (nifc)
+    snprintf(ifc_note, sizeof ifc_note,
+             ", %zu off the interface; the reduced model holds the %zu interface DOFs", noff, nb);
   return fr_error_set(err, FR_ERR_USAGE,
                       "%s: %s: expected at most %zu modes (%s has %zu DOF, %zu with mass%s, %zu "
                       "rigid-body modes), found %zu",
-                      cmd, what, nmass > nrigid ? nmass - nrigid : 0, b->path, fe->n, nmass,
-                      nifc ? " off the interface" : "", nrigid, nmodes);
+                      cmd, what, most, b->path, fe->n, nmass, ifc_note, nrigid, nmodes);
 }

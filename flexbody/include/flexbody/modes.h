@@ -37,7 +37,10 @@ fbStatus fb_modes_craig_bampton(const fbFeModel *fe, const fbModesOptions *opt, 
 void fb_modal_describe(const fbModal *m, size_t mode, char *buf, size_t size);
 
 /* Lower-level: the lowest nwant eigenpairs of K x = lambda M x (dense, symmetric, M >= 0),
- * lambda ascending (nwant), X mass-normalised columns (n x nwant, row-major). */
+ * lambda ascending (nwant), X mass-normalised columns (n x nwant, row-major). A mode needs
+ * mass: nwant above the DOFs with mass (M_ii > 0), or above the modes whose z'M z / z'(K +
+ * shift M) z is over 1e-12 of the lowest mode's (M of lower rank), is FB_ERR_INPUT ("expected
+ * at most N modes: the model has M DOFs with mass ..."), not round-off modes at GHz. */
 fbStatus fb_eig_lowest(const double *K, const double *M, size_t n, size_t nwant, double shift,
                        double *lambda, double *X, fbError *err);
 
