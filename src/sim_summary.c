@@ -103,6 +103,12 @@ static frStatus fr_spectra(const frScenario *s, const frRecorder *r, const char 
   return st;
 }
 
+/* A plot that could not be made: a warning on the log and in summary.json. */
+static void fr_plot_warn(json_t *warnings, const frError *e) {
+  fr_log(FR_LOG_WARNING, "%s", e->msg);
+  json_array_append_new(warnings, json_string(e->msg));
+}
+
 /* PNG plots; a missing gnuplot is a warning. */
 static void fr_plots(const char *dir, const frRecorder *r, json_t *warnings) {
   char csv[4096], spec[4096], png[4096];
@@ -120,7 +126,7 @@ static void fr_plots(const char *dir, const frRecorder *r, json_t *warnings) {
   }
   p.nseries = 4, p.npanels = 2;
   p.panel_ylabel[0] = "vertical [m/s^2]", p.panel_ylabel[1] = "longitudinal [m/s^2]";
-  if (fr_plot_png(&p, &e) != FR_OK) json_array_append_new(warnings, json_string(e.msg));
+  if (fr_plot_png(&p, &e) != FR_OK) fr_plot_warn(warnings, &e);
   fr_path_join(png, sizeof png, dir, "knuckle_spectra.png", &e);
   memset(&p, 0, sizeof p);
   p.png = png, p.title = "Knuckle vertical acceleration spectra", p.xlabel = "frequency [Hz]";
@@ -129,7 +135,7 @@ static void fr_plots(const char *dir, const frRecorder *r, json_t *warnings) {
   for (int i = 0; i < 4; i++)
     p.series[i] = (frPlotSeries){.csv = spec, .xcol = 0, .ycol = 1 + i, .label = lab[i]};
   p.nseries = 4;
-  if (fr_plot_png(&p, &e) != FR_OK) json_array_append_new(warnings, json_string(e.msg));
+  if (fr_plot_png(&p, &e) != FR_OK) fr_plot_warn(warnings, &e);
 }
 
 static json_t *fr_summary_head(const frScenario *s, const frVehicleModel *m, const frError *run_err) {

@@ -36,6 +36,8 @@ static int fr_sh(const char *cmd, char *buf, size_t size) {
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
+static void fr_file_has(const char *dir, const char *name, const char *const *needles);
+
 static int fr_exists(const char *path) {
   struct stat s;
   return stat(path, &s) == 0;
@@ -83,6 +85,21 @@ static void test_bad_input(void **state) {
                    0);
   assert_true(fr_exists(OUT "dflt/out/impulse_40kph/summary.json"));
   assert_int_equal(fr_sh(BIN " run --bogus " SCN " --out x", out, sizeof out), 2);
+}
+
+/* Without gnuplot the run still succeeds; each skipped plot is a warning in stderr (with
+ * --quiet too) and in summary.json, naming the final path (not the staging folder). */
+static void test_plot_warning(void **state) {
+  (void)state;
+  static char out[65536];
+  assert_int_equal(fr_sh("rm -rf " OUT "noplot && PATH=/nonexistent " BIN " run " SCN
+                         " -q --out " OUT "noplot --set duration=0.5",
+                         out, sizeof out),
+                   0);
+  assert_non_null(strstr(out, "warning: " OUT "noplot/seat_accelerations.png: plot skipped"));
+  assert_non_null(strstr(out, "warning: " OUT "noplot/knuckle_spectra.png: plot skipped"));
+  const char *sum[] = {OUT "noplot/knuckle_spectra.png: plot skipped", NULL};
+  fr_file_has(OUT "noplot", "summary.json", sum);
 }
 
 /* solver.run_in and solver.settle_max have stated upper bounds (60 s, 600 s), refused at the
@@ -339,7 +356,7 @@ static void test_monitor_stops(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_run_ok),          cmocka_unit_test(test_bad_input),
-      cmocka_unit_test(test_solver_bounds),
+      cmocka_unit_test(test_solver_bounds),   cmocka_unit_test(test_plot_warning),
       cmocka_unit_test(test_bad_vehicle),     cmocka_unit_test(test_divergence),
       cmocka_unit_test(test_settle_residual), cmocka_unit_test(test_heavy_chassis),
       cmocka_unit_test(test_monitor_liftoff), cmocka_unit_test(test_scenario_events),
