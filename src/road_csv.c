@@ -8,6 +8,7 @@
 #include "vehicle_internal.h"
 
 #define FR_ROAD_CSV_MAX_HEIGHT 1000.0 /* largest measured road height [m] */
+#define FR_ROAD_CSV_MAX_X 1e7         /* largest measured road position [m] */
 
 static size_t fr_csv_breaks(const frRoadFeatureSpec *f, double y, double x0, double x1,
                             double *out, size_t cap) {
@@ -27,7 +28,8 @@ static double fr_csv_height(const frRoadFeatureSpec *f, double x, double y, int 
     size_t mid = (lo + hi) / 2;
     if (f->mx[mid] <= x) lo = mid; else hi = mid;
   }
-  return z[lo] + (z[hi] - z[lo]) * (x - f->mx[lo]) / (f->mx[hi] - f->mx[lo]);
+  double t = (x - f->mx[lo]) / (f->mx[hi] - f->mx[lo]); /* in [0, 1]: no overflow */
+  return z[lo] + (z[hi] - z[lo]) * t;
 }
 
 static frStatus fr_csv_take(frCfg c, frRoadFeatureSpec *f, const frTable *t, frError *err) {
@@ -47,6 +49,9 @@ static frStatus fr_csv_take(frCfg c, frRoadFeatureSpec *f, const frTable *t, frE
     f->mx[i] = t->data[i * t->ncol + (size_t)cx];
     f->mz[i] = t->data[i * t->ncol + (size_t)cl];
     f->mz[t->nrow + i] = t->data[i * t->ncol + (size_t)cr];
+    if (!(fabs(f->mx[i]) <= FR_ROAD_CSV_MAX_X))
+      return fr_cfg_error(c, "file", err, "expected x within +-%g m in %s, found %g at line %zu",
+                          FR_ROAD_CSV_MAX_X, f->path, f->mx[i], t->line ? t->line[i] : i + 2);
     for (int k = 0; k < 2; k++) {
       double z = f->mz[(size_t)k * t->nrow + i];
       if (!(fabs(z) <= FR_ROAD_CSV_MAX_HEIGHT)) /* larger heights overflow the interpolation */

@@ -56,6 +56,21 @@ static void test_profile(void **state) {
       strstr(err.msg, "r.yaml:1:27: m.file: expected left heights within +-1000 m in "));
   assert_non_null(strstr(err.msg, "road_profile.csv, found 1e+308 at line 2"));
   fr_road_specs_free(&f, 1);
+  /* x from -1e308: the interpolation overflowed to -inf before the profile (fuzz_road_csv) */
+  assert_int_equal(fr_load_csv_feature("x[m],left[m],right[m]\n-1e308,5,5\n280,0,0\n", &f, &err),
+                   FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "m.file: expected x within +-1e+07 m in "));
+  assert_non_null(strstr(err.msg, "road_profile.csv, found -1e+308 at line 2"));
+  fr_road_specs_free(&f, 1);
+  /* a profile over 10000 km stays finite at every point */
+  assert_int_equal(fr_load_csv_feature("x[m],left[m],right[m]\n-1e7,5,5\n1e7,-5,0\n", &f, &err),
+                   FR_OK);
+  frRoad *w = NULL;
+  assert_int_equal(fr_road_build(&f, 1, 0.75, -5.0, 200.0, &w, &err), FR_OK);
+  for (double x = -5.0; x <= 200.0; x += 5.0)
+    fr_assert_near(fr_road_height(w, FR_TRACK_LEFT, x), -5e-7 * x, 1e-12);
+  fr_road_free(w);
+  fr_road_specs_free(&f, 1);
 }
 
 int main(void) {
