@@ -2,7 +2,7 @@
  * fuzz.csv and read by the road loader through a scenario road list naming it. A failure
  * must be an input error at the road file's 'file' key naming the CSV (or out of memory); a
  * road that loads must be finite everywhere, zero before the profile, and pass through each
- * measured point of each track exactly. */
+ * measured point of each track exactly (each column in the unit its header names: m, cm, mm). */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -52,6 +52,13 @@ static void fail(const char *what, double x, double got, double want) {
   abort();
 }
 
+/* Metres per unit of column c, as its "[unit]" says (the loader refused any other unit). */
+static double fz_scale(const frTable *t, int c) {
+  char u[64];
+  fr_table_unit(t, (size_t)c, u, sizeof u);
+  return !strcmp(u, "cm") ? 0.01 : !strcmp(u, "mm") ? 0.001 : 1.0;
+}
+
 /* The loaded road against the profile read back from the CSV (columns x, left, right). */
 static void check_road(const frRoad *road) {
   frTable t;
@@ -62,15 +69,17 @@ static void check_road(const frRoad *road) {
   if (cx < 0 || cs[0] < 0 || cs[1] < 0 || t.nrow < 2) abort();
   const double *d = t.data;
   size_t nc = t.ncol, n = t.nrow;
+  double sx = fz_scale(&t, cx);
   for (int k = 0; k < 2; k++) {
+    double sz = fz_scale(&t, cs[k]);
     for (int i = 0; i <= 100; i++) {
       double x = fz_x0 + (fz_x1 - fz_x0) * i / 100.0, z = fr_road_height(road, k, x);
       if (!isfinite(z)) fail("height not finite", x, z, 0);
-      if (x < d[cx] && z != 0.0) fail("height before the profile", x, z, 0);
+      if (x < sx * d[cx] && z != 0.0) fail("height before the profile", x, z, 0);
     }
     for (size_t i = 1; i + 1 < n; i++) {
-      double x = d[i * nc + cx], want = d[i * nc + cs[k]];
-      int apart = x - d[(i - 1) * nc + cx] >= 1e-6 && d[(i + 1) * nc + cx] - x >= 1e-6;
+      double x = sx * d[i * nc + cx], want = sz * d[i * nc + cs[k]];
+      int apart = x - sx * d[(i - 1) * nc + cx] >= 1e-6 && sx * d[(i + 1) * nc + cx] - x >= 1e-6;
       if (apart && x > fz_x0 + 1e-6 && x < fz_x1 - 1e-6 && fr_road_height(road, k, x) != want)
         fail(k ? "right track" : "left track", x, fr_road_height(road, k, x), want);
     }
