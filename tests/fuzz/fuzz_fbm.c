@@ -13,27 +13,7 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-static char fz_dir[64];
-
-static void fz_cleanup(void) { rmdir(fz_dir); }
-
-static const char *fz_path(char *buf, size_t n, const char *name) {
-  if (!fz_dir[0]) {
-    snprintf(fz_dir, sizeof fz_dir, "/tmp/flexride_fuzz_fbm_XXXXXX");
-    if (!mkdtemp(fz_dir)) abort();
-    atexit(fz_cleanup);
-  }
-  snprintf(buf, n, "%s/%s", fz_dir, name);
-  return buf;
-}
-
-static void check(fbStatus s, const fbError *err, const char *path) {
-  if (s == FB_OK || s == FB_ERR_NOMEM) return;
-  size_t n = strlen(path);
-  if (s == FB_ERR_INPUT && !strncmp(err->msg, path, n) && err->msg[n] == ':') return;
-  fprintf(stderr, "bad error (%s): %s\n", fb_status_str(s), err->msg);
-  abort();
-}
+#include "fuzz_flexbody.h"
 
 static void same(const void *a, const void *b, size_t n) {
   if (n && memcmp(a, b, n)) {
@@ -79,8 +59,8 @@ static void round_trip(const fbModal *m, const char *again) {
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (size > (1u << 20)) return 0;
   char fbm[128], again[128];
-  fz_path(fbm, sizeof fbm, "fuzz.fbm");
-  fz_path(again, sizeof again, "again.fbm");
+  fz_path(fbm, sizeof fbm, "fbm", "fuzz.fbm");
+  fz_path(again, sizeof again, "fbm", "again.fbm");
   FILE *f = fopen(fbm, "wb");
   if (!f) abort();
   fwrite(data, 1, size, f);

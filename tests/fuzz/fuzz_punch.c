@@ -14,27 +14,7 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-static char fz_dir[64];
-
-static void fz_cleanup(void) { rmdir(fz_dir); }
-
-static const char *fz_path(char *buf, size_t n, const char *name) {
-  if (!fz_dir[0]) {
-    snprintf(fz_dir, sizeof fz_dir, "/tmp/flexride_fuzz_punch_XXXXXX");
-    if (!mkdtemp(fz_dir)) abort();
-    atexit(fz_cleanup);
-  }
-  snprintf(buf, n, "%s/%s", fz_dir, name);
-  return buf;
-}
-
-static void check(fbStatus s, const fbError *err, const char *path) {
-  if (s == FB_OK || s == FB_ERR_NOMEM) return;
-  size_t n = strlen(path);
-  if (s == FB_ERR_INPUT && !strncmp(err->msg, path, n) && err->msg[n] == ':') return;
-  fprintf(stderr, "bad error (%s): %s\n", fb_status_str(s), err->msg);
-  abort();
-}
+#include "fuzz_flexbody.h"
 
 static int close_to(double a, double b, double tol) {
   return fabs(a - b) <= tol * fmax(fabs(a), fabs(b)) + 1e-290;
@@ -81,8 +61,8 @@ static void round_trip(const fbModal *m, const char *again) {
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (size > (1u << 20)) return 0;
   char pch[128], again[128];
-  fz_path(pch, sizeof pch, "fuzz.pch");
-  fz_path(again, sizeof again, "again.pch");
+  fz_path(pch, sizeof pch, "punch", "fuzz.pch");
+  fz_path(again, sizeof again, "punch", "again.pch");
   FILE *f = fopen(pch, "wb");
   if (!f) abort();
   fwrite(data, 1, size, f);
