@@ -10,7 +10,8 @@
 # executions; on a crash, leak, timeout or out-of-memory it keeps the input under
 # build-fuzz/fuzz/ and exits 1. A fixed crash input goes into tests/fuzz/corpus_TARGET, which
 # ctest replays. Environment: FUZZ_BUILD (build folder), FUZZ_NICE (nice level, default 19),
-# FUZZ_JOBS (build jobs, default 2), FUZZ_NO_BUILD=1 (run the targets already in FUZZ_BUILD).
+# FUZZ_JOBS (build jobs, default 2), FUZZ_NO_BUILD=1 (run the targets already in FUZZ_BUILD),
+# FUZZ_RUNS (stop after that many executions, within SECONDS).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 targets=(bdf fbm punch csv road_csv config)
@@ -64,6 +65,7 @@ campaign() {
   mkdir -p "$scratch"
   local args=(-max_total_time="$secs" -timeout=30 -rss_limit_mb=2560 -malloc_limit_mb=2048
               -print_final_stats=1 -artifact_prefix="$out/$t-" -dict="$(dict "$t")")
+  [ -n "${FUZZ_RUNS:-}" ] && args+=(-runs="$FUZZ_RUNS")
   # the seed folders: the committed corpus and the bundled files
   local dirs=("$scratch" "tests/fuzz/corpus_$t")
   for d in $(seeds "$t"); do dirs+=("$d"); done

@@ -1,10 +1,13 @@
 /* Fuzz target of the input-file loader: loads the bytes as a YAML document (a first line
  * "#--set KEY=VALUE" is applied as an override), walks it reading every key with the typed
  * accessors, then runs the unknown-key check and the resolved-values JSON; then reads the
- * same bytes, with the override, as a vehicle file (its corner files from vehicles/corners),
- * a corner file, a scenario file and a beam scenario. Every failure must be a well-formed input
- * error that names a file or the override with its mark; a fully walked document must pass the
- * unknown-key check. */
+ * same bytes, with the override, with the one file loader its top-level keys point to: a
+ * vehicle file ("chassis"; its corner files from vehicles/corners), a corner file
+ * ("template", "hardpoints"), a scenario ("vehicle", "road") or a beam scenario ("beam");
+ * a document with none goes to the loader its size picks (size mod 4), so every loader sees
+ * every kind of document; one loader per input keeps the executions fast. Every failure must
+ * be a well-formed input error that names a file or the override with its mark; a fully
+ * walked document must pass the unknown-key check. */
 #include <jansson.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -133,9 +136,22 @@ static void check_file_error(frStatus s, const frError *err) {
   abort();
 }
 
-/* The bytes read as a vehicle, a corner, a scenario and a beam scenario file, with the
- * override. */
-static void load_files(const uint8_t *data, size_t size, const char *set) {
+/* Which file loader reads the document: 0 vehicle, 1 corner, 2 scenario, 3 beam scenario. */
+static int pick_loader(frCfg root, size_t size) {
+  static const char *const keys[][2] = {{"chassis", "wheelbase"},
+                                        {"template", "hardpoints"},
+                                        {"vehicle", "road"},
+                                        {"beam", "suspensions"}};
+  if (fr_cfg_kind(root) == FR_CFG_MAPPING)
+    for (int k = 0; k < 4; k++)
+      for (int j = 0; j < 2; j++)
+        if (fr_cfg_has(root, keys[k][j])) return k;
+  return (int)(size % 4);
+}
+
+/* The bytes read as a vehicle, a corner, a scenario or a beam scenario file (loader), with
+ * the override. */
+static void load_file(const uint8_t *data, size_t size, const char *set, int loader) {
   fz_setup();
   FILE *f = fopen(fz_file, "wb");
   if (!f) abort();
@@ -143,26 +159,32 @@ static void load_files(const uint8_t *data, size_t size, const char *set) {
   fclose(f);
   const char *ov[2] = {set, NULL};
   frError err;
-  frVehicleModel *vm = NULL;
-  check_file_error(fr_vehicle_model_load(fz_file, ov, &vm, &err), &err);
-  fr_vehicle_model_free(vm);
-  frCornerModel l, r;
-  void *res = NULL;
-  const double offset[3] = {0, 0, 0.3};
-  const char *names[2] = {"FL", "FR"};
-  check_file_error(fr_corner_file_load(fz_file, offset, names, &l, &r, &res, &err), &err);
-  if (res) json_decref(res);
-  frScenario sc;
-  frStatus s = fr_scenario_load(fz_file, ov, &sc, &err);
-  check_file_error(s, &err);
-  if (s == FR_OK) fr_scenario_free(&sc);
-  frDoc *doc = NULL;
-  s = fr_doc_load(fz_file, &doc, &err);
-  if (s == FR_OK && set) s = fr_doc_set(doc, set, &err);
-  static frBeamScenario beam; /* large: kept off the stack */
-  if (s == FR_OK) s = fr_beam_load(doc, &beam, &err);
-  check_file_error(s, &err);
-  fr_doc_free(doc);
+  frStatus s = FR_OK;
+  if (loader == 0) {
+    frVehicleModel *vm = NULL;
+    check_file_error(fr_vehicle_model_load(fz_file, ov, &vm, &err), &err);
+    fr_vehicle_model_free(vm);
+  } else if (loader == 1) {
+    frCornerModel l, r;
+    void *res = NULL;
+    const double offset[3] = {0, 0, 0.3};
+    const char *names[2] = {"FL", "FR"};
+    check_file_error(fr_corner_file_load(fz_file, offset, names, &l, &r, &res, &err), &err);
+    if (res) json_decref(res);
+  } else if (loader == 2) {
+    frScenario sc;
+    s = fr_scenario_load(fz_file, ov, &sc, &err);
+    check_file_error(s, &err);
+    if (s == FR_OK) fr_scenario_free(&sc);
+  } else {
+    frDoc *doc = NULL;
+    s = fr_doc_load(fz_file, &doc, &err);
+    if (s == FR_OK && set) s = fr_doc_set(doc, set, &err);
+    static frBeamScenario beam; /* large: kept off the stack */
+    if (s == FR_OK) s = fr_beam_load(doc, &beam, &err);
+    check_file_error(s, &err);
+    fr_doc_free(doc);
+  }
   unlink(fz_file);
 }
 
@@ -197,7 +219,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   char *dump = json_dumps(j, JSON_SORT_KEYS);
   free(dump);
   json_decref(j);
+  int loader = pick_loader(fr_doc_root(doc), size);
   fr_doc_free(doc);
-  load_files(data, size, set[0] ? set : NULL);
+  load_file(data, size, set[0] ? set : NULL, loader);
   return 0;
 }
