@@ -90,6 +90,10 @@ fr_add_test(test_sedan_body test_sedan_body.c)
 # flexride modes / frf on the sedan body: outputs, exit codes, no output on bad input.
 add_test(NAME cli_body COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# every bundled scenario bit for bit against tests/golden/checksums.txt (rewrite with
+# tests/golden_checksums.sh FLEXRIDE SOURCE_DIR WORK_DIR --update when a change is meant)
+add_test(NAME golden_checksums COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_checksums.sh
+         $<TARGET_FILE:flexride_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/golden_checksums_tmp)
 # bad input to modes / frf (deck fields, options against the deck, files, output folder,
 # punched modes) refused before any work, on a 24-DOF frame: exit 2, message, nothing written.
 add_test(NAME cli_body_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_input.sh
