@@ -5,7 +5,7 @@
 
 #include "flexbody/beam.h"
 
-#define FB_PI 3.14159265358979323846
+#include "flexbody/fb_math.h"
 
 /* A uniform member between two break points. */
 typedef struct fbBeamMember {
