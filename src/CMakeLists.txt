@@ -23,7 +23,7 @@ target_include_directories(flexride
 target_compile_definitions(flexride PRIVATE FLEXRIDE_ODE_VERSION="${ODE_VERSION}")
 target_link_libraries(flexride
   PUBLIC flexbody PkgConfig::ODE m
-  PRIVATE PkgConfig::CCD PkgConfig::FYAML PkgConfig::JANSSON flexride_sundials)
+  PRIVATE PkgConfig::FYAML PkgConfig::JANSSON flexride_sundials)
 install(TARGETS flexride EXPORT flexrideTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/flexride DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
