@@ -8,7 +8,7 @@ add_library(flexride
   metrics_weighting.c
   metrics.c
   spectrum.c
-  road_track.c road_flat.c road_bar.c road_impulse.c road_ramp.c road_pothole.c
+  road_feature.c road_track.c road_flat.c road_bar.c road_impulse.c road_ramp.c road_pothole.c
   road_iso8608.c road_csv.c
   tire_model.c tire_cam.c tire_point.c
   force_spring.c force_damper.c force_stop.c force_bushing.c force_arb.c

@@ -1,15 +1,10 @@
 /* Road tracks: the road features of a scenario summed into one piecewise-linear profile per
- * wheel track (left, right), evaluated by position; and the scenario's "road:" list read
- * through the feature table. */
+ * wheel track (left, right), evaluated by position; a road read from its own YAML file. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "vehicle_internal.h"
-
-static const frRoadFeatureOps *const fr_road_types[] = {
-    &fr_road_flat_ops, &fr_road_bar_ops,     &fr_road_impulse_ops, &fr_road_ramp_ops,
-    &fr_road_pothole_ops, &fr_road_iso8608_ops, &fr_road_csv_ops, NULL};
+#include "road_internal.h"
 
 static int fr_cmp_double(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
@@ -22,7 +17,10 @@ size_t fr_road_segment(const frRoadTrack *t, double x) {
   if (x >= t->x[hi]) return t->n - 2;
   while (hi - lo > 1) {
     size_t mid = (lo + hi) / 2;
-    if (t->x[mid] <= x) lo = mid; else hi = mid;
+    if (t->x[mid] <= x)
+      lo = mid;
+    else
+      hi = mid;
   }
   return lo;
 }
@@ -54,13 +52,14 @@ void fr_road_free(frRoad *road) {
 static frStatus fr_track_build(const frRoadFeatureSpec *feat, size_t n, int track, double y,
                                double x0, double x1, frRoadTrack *t, frError *err) {
   size_t cap = 2, used = 0;
-  for (size_t i = 0; i < n; i++) cap += feat[i].ops->breaks(&feat[i], y, x0, x1, NULL, 0);
+  for (size_t i = 0; i < n; i++)
+    cap += fr_road_feature_breaks(&feat[i], y, x0, x1, NULL, 0);
   double *x = malloc(cap * sizeof *x);
   if (!x) return fr_error_set(err, FR_ERR_NOMEM, "road: out of memory (%zu points)", cap);
   x[used++] = x0;
   x[used++] = x1;
   for (size_t i = 0; i < n; i++)
-    used += feat[i].ops->breaks(&feat[i], y, x0, x1, x + used, cap - used);
+    used += fr_road_feature_breaks(&feat[i], y, x0, x1, x + used, cap - used);
   qsort(x, used, sizeof *x, fr_cmp_double);
   size_t m = 0;
   for (size_t i = 0; i < used; i++) {
@@ -74,7 +73,8 @@ static frStatus fr_track_build(const frRoadFeatureSpec *feat, size_t n, int trac
     return fr_error_set(err, FR_ERR_NOMEM, "road: out of memory (%zu points)", m);
   }
   for (size_t j = 0; j < m; j++)
-    for (size_t i = 0; i < n; i++) z[j] += feat[i].ops->height(&feat[i], x[j], y, track);
+    for (size_t i = 0; i < n; i++)
+      z[j] += feat[i].ops->height(&feat[i], x[j], y, track);
   t->n = m;
   t->x = x;
   t->z = z;
@@ -85,8 +85,7 @@ static frStatus fr_track_build(const frRoadFeatureSpec *feat, size_t n, int trac
 frStatus fr_road_build(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
                        double x1, frRoad **out, frError *err) {
   *out = NULL;
-  if (!(x1 > x0))
-    return fr_error_set(err, FR_ERR_INPUT, "road: empty range [%g, %g] m", x0, x1);
+  if (!(x1 > x0)) return fr_error_set(err, FR_ERR_INPUT, "road: empty range [%g, %g] m", x0, x1);
   frRoad *road = calloc(1, sizeof *road);
   if (!road) return fr_error_set(err, FR_ERR_NOMEM, "road: out of memory");
   frStatus st = fr_track_build(feat, n, FR_TRACK_LEFT, half_track, x0, x1, &road->track[0], err);
@@ -100,34 +99,8 @@ frStatus fr_road_build(const frRoadFeatureSpec *feat, size_t n, double half_trac
   return FR_OK;
 }
 
-frStatus fr_road_features_load(frCfg seq, size_t n, frRoadFeatureSpec *feat, frError *err) {
-  const char *names[16];
-  size_t nt = 0;
-  for (; fr_road_types[nt]; nt++) names[nt] = fr_road_types[nt]->name;
-  names[nt] = NULL;
-  for (size_t i = 0; i < n; i++) {
-    frCfg item = fr_cfg_item(seq, i);
-    int type = 0;
-    frStatus st = fr_cfg_choice(item, "type", FR_REQUIRED, names, &type, err);
-    if (st != FR_OK) return st;
-    memset(&feat[i], 0, sizeof feat[i]);
-    feat[i].ops = fr_road_types[type];
-    st = feat[i].ops->load(item, &feat[i], err);
-    if (st != FR_OK) return st;
-  }
-  return FR_OK;
-}
-
-void fr_road_specs_free(frRoadFeatureSpec *feat, size_t n) {
-  for (size_t i = 0; i < n; i++) {
-    free(feat[i].mx);
-    free(feat[i].mz);
-    feat[i].mx = feat[i].mz = NULL;
-  }
-}
-
-frStatus fr_road_load_file(const char *path, double half_track, double x0, double x1,
-                           frRoad **out, frError *err) {
+frStatus fr_road_load_file(const char *path, double half_track, double x0, double x1, frRoad **out,
+                           frError *err) {
   *out = NULL;
   frDoc *doc = NULL;
   frCfg seq;

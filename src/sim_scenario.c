@@ -79,17 +79,15 @@ static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
   return fr_scenario_output(root, s, err);
 }
 
-/* Obstacles the front axle reaches during the run-in or not before the record ends (the
- * obstacle's start: a bar's centre line, the others' x). */
+/* Obstacles the front axle reaches during the run-in or not before the record ends (each
+ * located feature at its position: a bar's centre line, the others' x). */
 static void fr_scenario_warn(frScenario *s) {
   s->warnings = json_array();
   double x0 = s->x_start + s->speed * s->run_in, x1 = x0 + s->speed * s->duration;
   for (size_t i = 0; i < s->nfeat; i++) {
     const frRoadFeatureOps *o = s->feat[i].ops;
-    int located = o == &fr_road_bar_ops || o == &fr_road_impulse_ops || o == &fr_road_ramp_ops ||
-                  o == &fr_road_pothole_ops;
-    double x = s->feat[i].p[0];
-    if (!located || (x >= x0 && x <= x1)) continue;
+    double x;
+    if (!fr_road_feature_position(&s->feat[i], &x) || (x >= x0 && x <= x1)) continue;
     char msg[256];
     if (x < x0)
       snprintf(msg, sizeof msg,

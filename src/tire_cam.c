@@ -7,27 +7,28 @@
  * cam lift is maximised in closed form. */
 #include <math.h>
 
-#include "vehicle_internal.h"
+#include "tire_internal.h"
 
 /* Lift of the cam's lower contour above its lowest point at offset u [m]. */
-static double fr_cam_lift(const frTireParams *p, double u) {
-  double v = fabs(u) / p->a_e;
-  if (v >= 1.0) return p->b_e;
-  return p->b_e * (1.0 - pow(1.0 - pow(v, p->c_e), 1.0 / p->c_e));
+static double fr_cam_lift(const frTireCam *c, double u) {
+  double v = fabs(u) / c->a_e;
+  if (v >= 1.0) return c->b_e;
+  return c->b_e * (1.0 - pow(1.0 - pow(v, c->c_e), 1.0 / c->c_e));
 }
 
 /* Offset where the contour slope equals g: z'(u) = (b/a) (q/(1-q))^((c-1)/c), q = |u/a|^c. */
-static double fr_cam_slope_point(const frTireParams *p, double g) {
+static double fr_cam_slope_point(const frTireCam *c, double g) {
   if (g == 0.0) return 0.0;
-  double r = pow(fabs(g) * p->a_e / p->b_e, p->c_e / (p->c_e - 1.0));
+  double r = pow(fabs(g) * c->a_e / c->b_e, c->c_e / (c->c_e - 1.0));
   double q = r / (1.0 + r);
-  double u = p->a_e * pow(q, 1.0 / p->c_e);
+  double u = c->a_e * pow(q, 1.0 / c->c_e);
   return g > 0.0 ? u : -u;
 }
 
 /* Height of the lowest point of a cam centred at xc resting on the track. */
 double fr_cam_height(const frTireParams *p, const frRoadTrack *t, double xc) {
-  double lo = xc - p->a_e, hi = xc + p->a_e, best = -1e300;
+  const frTireCam *c = &p->contact.cam;
+  double lo = xc - c->a_e, hi = xc + c->a_e, best = -1e300;
   size_t i = fr_road_segment(t, lo);
   for (; i + 1 < t->n; i++) {
     double x0 = t->x[i], x1 = t->x[i + 1];
@@ -35,21 +36,42 @@ double fr_cam_height(const frTireParams *p, const frRoadTrack *t, double xc) {
     double s0 = x0 > lo ? x0 : lo, s1 = x1 < hi ? x1 : hi;
     if (s1 < s0) continue;
     double g = (t->z[i + 1] - t->z[i]) / (x1 - x0);
-    double u = fr_cam_slope_point(p, g);
+    double u = fr_cam_slope_point(c, g);
     if (u < s0 - xc) u = s0 - xc;
     if (u > s1 - xc) u = s1 - xc;
-    double w = t->z[i] + g * (xc + u - x0) - fr_cam_lift(p, u);
+    double w = t->z[i] + g * (xc + u - x0) - fr_cam_lift(c, u);
     if (w > best) best = w;
   }
   if (best == -1e300) best = fr_track_height(t, xc);
   return best;
 }
 
-static void fr_cam_effective(const frTireParams *p, const frRoadTrack *t, double x,
-                             double *height, double *slope) {
-  double wf = fr_cam_height(p, t, x + 0.5 * p->l_s), wr = fr_cam_height(p, t, x - 0.5 * p->l_s);
+static void fr_cam_effective(const frTireParams *p, const frRoadTrack *t, double x, double *height,
+                             double *slope) {
+  const frTireCam *c = &p->contact.cam;
+  double wf = fr_cam_height(p, t, x + 0.5 * c->l_s), wr = fr_cam_height(p, t, x - 0.5 * c->l_s);
   *height = 0.5 * (wf + wr);
-  *slope = (wf - wr) / p->l_s;
+  *slope = (wf - wr) / c->l_s;
 }
 
-const frTireOps fr_tire_cam_ops = {"cam", fr_cam_effective};
+/* The cam geometry from the ELLIPS_* factors and the contact length at the nominal load. */
+static frStatus fr_cam_load(frCfg m, frTireParams *p, frError *err) {
+  frTireCam *c = &p->contact.cam;
+  c->shift = 0.8328, c->length = 1.4634, c->height = 0.9551, c->order = 1.5257;
+  frStatus st;
+  if ((st = fr_cfg_real(m, "ellips_shift", FR_OPTIONAL, FR_BOUND_POS, &c->shift, err)) ||
+      (st = fr_cfg_real(m, "ellips_length", FR_OPTIONAL, FR_BOUND_POS, &c->length, err)) ||
+      (st = fr_cfg_real(m, "ellips_height", FR_OPTIONAL, FR_BOUND_POS, &c->height, err)) ||
+      (st = fr_cfg_real(m, "ellips_order", FR_OPTIONAL, (frBound){1.0, 100.0, 1, 0}, &c->order,
+                        err)))
+    return st;
+  double a_nom = fr_tire_half_length(p, p->fz_nom / p->cz);
+  c->a_e = c->length * p->r0;
+  c->b_e = c->height * p->r0;
+  c->c_e = c->order;
+  c->l_s = c->shift * a_nom;
+  return FR_OK;
+}
+
+const frTireOps fr_tire_cam_ops = {
+    .name = "cam", .load = fr_cam_load, .effective_road = fr_cam_effective};

@@ -7,13 +7,16 @@
 #include <math.h>
 #include <string.h>
 
-#include "vehicle_internal.h"
+#include "flexbody/fb_math.h"
+#include "tire_internal.h"
 
-static const frTireOps *const fr_tire_types[] = {&fr_tire_cam_ops, &fr_tire_point_ops, NULL};
+#define FR_TIRE_MODELS_MAX 16
+
+const frTireOps *const fr_tire_models[] = {&fr_tire_cam_ops, &fr_tire_point_ops, NULL};
 
 const frTireOps *fr_tire_ops_find(const char *name) {
-  for (size_t i = 0; fr_tire_types[i]; i++)
-    if (!strcmp(fr_tire_types[i]->name, name)) return fr_tire_types[i];
+  for (size_t i = 0; fr_tire_models[i]; i++)
+    if (!strcmp(fr_tire_models[i]->name, name)) return fr_tire_models[i];
   return NULL;
 }
 
@@ -21,23 +24,6 @@ double fr_tire_half_length(const frTireParams *p, double rho) {
   if (rho <= 0.0) return 0.0;
   double s = rho / p->r0;
   return p->r0 * (p->q_ra2 * s + p->q_ra1 * sqrt(s));
-}
-
-void fr_tire_derive(frTireParams *p) {
-  double a_nom = fr_tire_half_length(p, p->fz_nom / p->cz);
-  p->a_e = p->ellips_length * p->r0;
-  p->b_e = p->ellips_height * p->r0;
-  p->c_e = p->ellips_order;
-  p->l_s = p->ellips_shift * a_nom;
-}
-
-static double fr_dot(const double a[3], const double b[3]) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-static void fr_cross(const double a[3], const double b[3], double c[3]) {
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
 }
 
 /* Longitudinal and lateral force from the relaxation states, friction-limited. */
@@ -73,40 +59,66 @@ void fr_tire_force(const frTireParams *p, const frTireIn *in, double h, frTireSt
   double fz = rho > 0.0 ? p->cz * rho + p->kz * rho_dot : 0.0;
   if (fz < 0.0) fz = 0.0;
   /* contact frame: lateral = spin axis in the road plane, longitudinal = lateral x normal */
-  double lat[3], lon[3], sn = fr_dot(in->spin, n);
-  for (int k = 0; k < 3; k++) lat[k] = in->spin[k] - sn * n[k];
-  double ln = sqrt(fr_dot(lat, lat));
-  for (int k = 0; k < 3; k++) lat[k] /= ln;
-  fr_cross(lat, n, lon);
+  double lat[3], lon[3], sn = fb_dot3(in->spin, n);
+  for (int k = 0; k < 3; k++)
+    lat[k] = in->spin[k] - sn * n[k];
+  double ln = sqrt(fb_dot3(lat, lat));
+  for (int k = 0; k < 3; k++)
+    lat[k] /= ln;
+  fb_cross3(lat, n, lon);
   double rl = p->r0 - (rho > 0.0 ? rho : 0.0), arm[3], w_x_r[3], vc[3];
   for (int k = 0; k < 3; k++) {
     out->point[k] = in->wc[k] - rl * n[k];
     arm[k] = out->point[k] - in->wc[k];
   }
-  fr_cross(in->omega, arm, w_x_r);
-  for (int k = 0; k < 3; k++) vc[k] = in->vwc[k] + w_x_r[k];
-  double vx = fr_dot(in->vwc, lon), fx, fy;
-  fr_tire_slip(p, fz, vx, fr_dot(vc, lon), fr_dot(vc, lat), h, s, &fx, &fy);
+  fb_cross3(in->omega, arm, w_x_r);
+  for (int k = 0; k < 3; k++)
+    vc[k] = in->vwc[k] + w_x_r[k];
+  double vx = fb_dot3(in->vwc, lon), fx, fy;
+  fr_tire_slip(p, fz, vx, fb_dot3(vc, lon), fb_dot3(vc, lat), h, s, &fx, &fy);
   /* rolling resistance: a moment against the wheel's rolling (the normal pressure's offset
      ahead of the contact centre), so a free-rolling wheel needs f_rr Fz of longitudinal force */
   out->m_rr = -p->f_rr * fz * rl * tanh(vx / 0.5);
-  for (int k = 0; k < 3; k++) out->f[k] = fz * n[k] + fx * lon[k] + fy * lat[k];
+  for (int k = 0; k < 3; k++)
+    out->f[k] = fz * n[k] + fx * lon[k] + fy * lat[k];
   out->fz = fz;
   out->fx = fx;
   out->fy = fy;
   out->rho = rho;
 }
 
+/* The contact model's own keys: every model's are read and checked, the chosen model's kept
+ * (so a file switches model by its "model:" key alone). */
+static frStatus fr_tire_contact_read(frCfg m, frTireParams *p, frError *err) {
+  for (size_t i = 0; fr_tire_models[i]; i++) {
+    const frTireOps *o = fr_tire_models[i];
+    frTireParams other = *p;
+    other.ops = o;
+    frStatus st = o->load ? o->load(m, o == p->ops ? p : &other, err) : FR_OK;
+    if (st != FR_OK) return st;
+  }
+  return FR_OK;
+}
+
 /* Tire parameters from a "tire:" mapping; defaults follow the MF-Swift 205/60R15 set. */
 frStatus fr_tire_read(frCfg m, frTireParams *p, frError *err) {
-  static const char *const models[] = {"cam", "point", NULL};
+  const char *models[FR_TIRE_MODELS_MAX + 1];
+  size_t nm = 0;
+  for (; fr_tire_models[nm] && nm < FR_TIRE_MODELS_MAX; nm++)
+    models[nm] = fr_tire_models[nm]->name;
+  models[nm] = NULL;
   int model = 0;
   frStatus st = FR_OK;
+  memset(&p->contact, 0, sizeof p->contact);
   p->kz = 150.0, p->width = 0.205, p->fz_nom = 4000.0, p->q_ra1 = 0.6715, p->q_ra2 = 0.7308;
-  p->ellips_shift = 0.8328, p->ellips_length = 1.4634, p->ellips_height = 0.9551;
-  p->ellips_order = 1.5257, p->c_kappa = 1.0e5, p->c_alpha = 8.0e4, p->sigma_x = 0.15;
+  p->c_kappa = 1.0e5, p->c_alpha = 8.0e4, p->sigma_x = 0.15;
   p->sigma_y = 0.4, p->mu = 1.0, p->f_rr = 0.01, p->c_x = 0.0, p->c_y = 0.0;
-  struct { const char *key; double *v; frBound b; frNeed need; } keys[] = {
+  struct {
+    const char *key;
+    double *v;
+    frBound b;
+    frNeed need;
+  } keys[] = {
       {"r0", &p->r0, FR_BOUND_POS, FR_REQUIRED},
       {"vertical_stiffness", &p->cz, FR_BOUND_POS, FR_REQUIRED},
       {"vertical_damping", &p->kz, FR_BOUND_NONNEG, FR_OPTIONAL},
@@ -114,10 +126,6 @@ frStatus fr_tire_read(frCfg m, frTireParams *p, frError *err) {
       {"fz_nominal", &p->fz_nom, FR_BOUND_POS, FR_OPTIONAL},
       {"q_ra1", &p->q_ra1, FR_BOUND_POS, FR_OPTIONAL},
       {"q_ra2", &p->q_ra2, FR_BOUND_NONNEG, FR_OPTIONAL},
-      {"ellips_shift", &p->ellips_shift, FR_BOUND_POS, FR_OPTIONAL},
-      {"ellips_length", &p->ellips_length, FR_BOUND_POS, FR_OPTIONAL},
-      {"ellips_height", &p->ellips_height, FR_BOUND_POS, FR_OPTIONAL},
-      {"ellips_order", &p->ellips_order, (frBound){1.0, 100.0, 1, 0}, FR_OPTIONAL},
       {"slip_stiffness", &p->c_kappa, FR_BOUND_POS, FR_OPTIONAL},
       {"cornering_stiffness", &p->c_alpha, FR_BOUND_POS, FR_OPTIONAL},
       {"relaxation_long", &p->sigma_x, FR_BOUND_POS, FR_OPTIONAL},
@@ -128,9 +136,9 @@ frStatus fr_tire_read(frCfg m, frTireParams *p, frError *err) {
       {"rolling_resistance", &p->f_rr, FR_BOUND_NONNEG, FR_OPTIONAL},
   };
   if ((st = fr_cfg_choice(m, "model", FR_OPTIONAL, models, &model, err))) return st;
-  p->ops = model == 0 ? &fr_tire_cam_ops : &fr_tire_point_ops;
+  p->ops = fr_tire_models[model];
   for (size_t i = 0; i < sizeof keys / sizeof keys[0] && st == FR_OK; i++)
     st = fr_cfg_real(m, keys[i].key, keys[i].need, keys[i].b, keys[i].v, err);
-  if (st == FR_OK) fr_tire_derive(p);
+  if (st == FR_OK) st = fr_tire_contact_read(m, p, err);
   return st;
 }

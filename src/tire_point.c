@@ -1,6 +1,6 @@
 /* Tire contact model "point": the road height and slope directly below the wheel centre (a
  * point follower, no enveloping). A reference for the enveloping models. */
-#include "vehicle_internal.h"
+#include "tire_internal.h"
 
 static void fr_point_effective(const frTireParams *p, const frRoadTrack *t, double x,
                                double *height, double *slope) {
@@ -13,4 +13,5 @@ static void fr_point_effective(const frTireParams *p, const frRoadTrack *t, doub
   *slope = (x >= x0 && x <= x1) ? g : 0.0;
 }
 
-const frTireOps fr_tire_point_ops = {"point", fr_point_effective};
+/* no keys of its own: the table's load is absent */
+const frTireOps fr_tire_point_ops = {.name = "point", .effective_road = fr_point_effective};

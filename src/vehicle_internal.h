@@ -1,11 +1,13 @@
-/* Internal model and data of the rigid vehicle: corner templates, force elements, tires and
- * road features behind their tables of operations, and the ODE-side state of a built vehicle.
- * Not part of the public plugin API. */
+/* Internal model and data of the rigid vehicle: corner templates, force elements, and the
+ * ODE-side state of a built vehicle (tires and road features: tire_internal.h,
+ * road_internal.h). Not part of the public plugin API. */
 #ifndef FLEXRIDE_VEHICLE_INTERNAL_H
 #define FLEXRIDE_VEHICLE_INTERNAL_H
 
 #include "flexride/config.h"
 #include "flexride/vehicle.h"
+#include "road_internal.h"
+#include "tire_internal.h"
 
 #define FR_CURVE_MAX 32
 #define FR_HP_MAX 12
@@ -73,117 +75,6 @@ frStatus fr_arb_read(frCfg m, frArbModel *a, frError *err);
 double fr_curve_eval(const double *curve, size_t n, double x);
 /* Input check: the first column of a curve read from key ascends strictly. */
 frStatus fr_curve_check(frCfg m, const char *key, const double *curve, size_t n, frError *err);
-
-/* ---- road ---- */
-typedef struct frRoadFeatureOps frRoadFeatureOps;
-struct frRoadFeatureSpec {
-  const frRoadFeatureOps *ops; /* feature type */
-  double p[12];                /* parameters, meaning per type (see road_*.c) */
-  int shape;                   /* bar shape: 0 rectangular, 1 trapezoidal, 2 half-round */
-  unsigned long seed;          /* random road seed */
-  char path[1024];             /* measured profile file */
-  double *mx, *mz;             /* measured profile: x [m] (n), heights [m] (2 n: left, right) */
-  size_t mn;                   /* measured profile points */
-};
-
-/* A road feature type. breaks() gives the x positions where the feature's profile along the
- * line y bends (a piecewise-linear profile between them), height() its height there. */
-struct frRoadFeatureOps {
-  const char *name;
-  size_t (*breaks)(const frRoadFeatureSpec *f, double y, double x0, double x1, double *out,
-                   size_t cap);
-  double (*height)(const frRoadFeatureSpec *f, double x, double y, int track);
-  frStatus (*load)(frCfg c, frRoadFeatureSpec *f, frError *err);
-};
-extern const frRoadFeatureOps fr_road_flat_ops, fr_road_bar_ops, fr_road_impulse_ops,
-    fr_road_ramp_ops, fr_road_pothole_ops, fr_road_iso8608_ops, fr_road_csv_ops;
-
-/* Polyline of one track: sorted x and heights. */
-typedef struct frRoadTrack {
-  size_t n;  /* points */
-  double *x; /* positions [m] (n) */
-  double *z; /* heights [m] (n) */
-  double y;  /* lateral position [m] */
-} frRoadTrack;
-struct frRoad {
-  frRoadTrack track[2]; /* left, right */
-};
-/* Build the two tracks at y = +-half_track over [x0, x1] from features (summed). */
-frStatus fr_road_build(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
-                       double x1, frRoad **out, frError *err);
-/* Read a "road:" sequence of features from a scenario. */
-frStatus fr_road_features_load(frCfg seq, size_t n, frRoadFeatureSpec *feat, frError *err);
-void fr_road_specs_free(frRoadFeatureSpec *feat, size_t n);
-/* ISO 8608 helpers: G_d(n0) of class 0..7 (A..H) [m^3]; a random road spec (road_iso8608.c). */
-double fr_iso8608_class_gd(int cls);
-frStatus fr_iso8608_init(frRoadFeatureSpec *f, double gd0, double n_min, double n_max,
-                         size_t bands, unsigned long seed, frError *err);
-/* First segment index i with x[i+1] > x (clamped to [0, n-2]). */
-size_t fr_road_segment(const frRoadTrack *t, double x);
-/* Height of a track polyline at x [m] (clamped to its ends). */
-double fr_track_height(const frRoadTrack *t, double x);
-
-/* ---- tires ---- */
-typedef struct frTireParams frTireParams;
-/* Effective road under a tire: height [m] and slope dz/dx [-] at wheel centre x. */
-typedef struct frTireOps {
-  const char *name;
-  void (*effective_road)(const frTireParams *p, const frRoadTrack *t, double x, double *height,
-                         double *slope);
-} frTireOps;
-extern const frTireOps fr_tire_cam_ops, fr_tire_point_ops;
-const frTireOps *fr_tire_ops_find(const char *name);
-/* Height of the lowest point of one elliptical cam centred at xc on the track [m]. */
-double fr_cam_height(const frTireParams *p, const frRoadTrack *t, double xc);
-
-struct frTireParams {
-  const frTireOps *ops; /* vertical contact model */
-  double r0;            /* unloaded radius [m] */
-  double cz;            /* vertical stiffness [N/m] */
-  double kz;            /* vertical damping [N s/m] */
-  double width;         /* section width [m] */
-  double fz_nom;        /* nominal load [N] (contact length) */
-  double q_ra1, q_ra2;  /* contact half-length a = r0 (q_ra2 rho/r0 + q_ra1 sqrt(rho/r0)) [-] */
-  double ellips_shift, ellips_length, ellips_height, ellips_order; /* tandem cam [-] */
-  double a_e, b_e, c_e, l_s; /* derived: ellipse half-length, height [m], order [-], cam
-                                spacing [m] */
-  double c_kappa;  /* longitudinal slip stiffness [N] */
-  double c_alpha;  /* cornering stiffness [N/rad] */
-  double sigma_x;  /* longitudinal relaxation length [m] */
-  double sigma_y;  /* lateral relaxation length [m] */
-  double c_x, c_y; /* carcass damping, longitudinal and lateral [N s/m] */
-  double mu;       /* friction coefficient [-] */
-  double f_rr;     /* rolling resistance coefficient [-] */
-};
-/* Read a "tire:" mapping (defaults: MF-Swift 205/60R15 cam factors). */
-frStatus fr_tire_read(frCfg m, frTireParams *p, frError *err);
-/* Derive the cam geometry from the ELLIPS_* factors (see tire_cam.c). */
-void fr_tire_derive(frTireParams *p);
-/* Half contact length [m] at deflection rho [m]. */
-double fr_tire_half_length(const frTireParams *p, double rho);
-
-/* Tire state and one evaluation. */
-typedef struct frTireState {
-  double ux, uy; /* contact deflections (relaxation states) [m] */
-} frTireState;
-typedef struct frTireIn {
-  double wc[3];    /* wheel centre, world [m] */
-  double vwc[3];   /* wheel centre velocity [m/s] */
-  double spin[3];  /* unit spin axis, world, pointing to the vehicle's left [-] */
-  double omega[3]; /* wheel angular velocity [rad/s] */
-  double height;   /* effective road height [m] */
-  double slope;    /* effective road slope [-] */
-} frTireIn;
-typedef struct frTireOut {
-  double f[3];     /* force on the wheel, world [N] */
-  double point[3]; /* application point, world [m] */
-  double fz, fx, fy; /* normal, longitudinal, lateral [N] */
-  double m_rr;     /* rolling resistance moment about the spin axis (left +) [N m] */
-  double rho;      /* vertical deflection [m] */
-} frTireOut;
-/* Tire forces; advances the relaxation state by h [s]. */
-void fr_tire_force(const frTireParams *p, const frTireIn *in, double h, frTireState *s,
-                   frTireOut *out);
 
 /* ---- corners ---- */
 /* Hard points, common index list; a template uses a subset (names in its ops). */

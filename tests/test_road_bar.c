@@ -4,29 +4,39 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
+
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
-#include "vehicle_internal.h"
+#include "flexbody/fb_math.h"
+#include "road_internal.h"
 #include "vehicle_test.h"
 
 static double fr_area(const frRoadTrack *t) {
   double a = 0.0;
-  for (size_t i = 0; i + 1 < t->n; i++) a += 0.5 * (t->z[i] + t->z[i + 1]) * (t->x[i + 1] - t->x[i]);
+  for (size_t i = 0; i + 1 < t->n; i++)
+    a += 0.5 * (t->z[i] + t->z[i + 1]) * (t->x[i + 1] - t->x[i]);
   return a;
 }
 
 static frRoad *fr_bar_road(int shape, double h, double w, double top, double angle, double ymin,
                            double ymax) {
+  static const char *const shapes[] = {"rectangular", "trapezoidal", "half_round"};
+  char y[256], tw[64] = "";
+  if (shape == 1) snprintf(tw, sizeof tw, ", top_width: %.17g", top);
+  snprintf(y, sizeof y,
+           "{type: bar, x: 2, height: %.17g, width: %.17g, shape: %s, angle: %.17g, y_min: %.17g, "
+           "y_max: %.17g%s}",
+           h, w, shapes[shape], angle, ymin, ymax, tw);
   frRoadFeatureSpec f;
-  memset(&f, 0, sizeof f);
-  f.ops = &fr_road_bar_ops;
-  f.shape = shape;
-  f.p[0] = 2.0, f.p[1] = h, f.p[2] = w, f.p[3] = angle, f.p[4] = ymin, f.p[5] = ymax, f.p[6] = top;
-  frRoad *r = NULL;
   frError err;
+  assert_int_equal(fr_road_feature_parse(y, NULL, &f, &err), FR_OK);
+  frRoad *r = NULL;
   assert_int_equal(fr_road_build(&f, 1, 0.75, 0.0, 5.0, &r, &err), FR_OK);
+  fr_road_specs_free(&f, 1);
   return r;
 }
 
@@ -55,11 +65,11 @@ static void test_angle_and_extent(void **state) {
   /* 30 deg: the bar crosses the left track 0.75 tan 30 ahead, the right one as far behind,
      and is 1/cos 30 wider along each track */
   frRoad *r = fr_bar_road(0, 0.01, 0.02, 0, 30.0, -1e9, 1e9);
-  double dx = 0.75 * tan(30.0 * 3.14159265358979323846 / 180.0);
+  double dx = 0.75 * tan(30.0 * FB_DEG);
   fr_assert_near(fr_road_height(r, FR_TRACK_LEFT, 2.0 + dx), 0.01, 1e-14);
   fr_assert_near(fr_road_height(r, FR_TRACK_RIGHT, 2.0 - dx), 0.01, 1e-14);
   fr_assert_near(fr_road_height(r, FR_TRACK_LEFT, 2.0), 0.0, 1e-14);
-  double half = 0.01 / cos(30.0 * 3.14159265358979323846 / 180.0);
+  double half = 0.01 / cos(30.0 * FB_DEG);
   fr_assert_near(fr_road_height(r, FR_TRACK_LEFT, 2.0 + dx + half - 2e-4), 0.01, 1e-14);
   fr_assert_near(fr_road_height(r, FR_TRACK_LEFT, 2.0 + dx + half + 1e-6), 0.0, 1e-14);
   fr_road_free(r);
@@ -83,6 +93,7 @@ static void test_bad_input(void **state) {
   assert_int_equal(fr_road_bar_ops.load(m, &f, &err), FR_ERR_INPUT);
   assert_non_null(strstr(err.msg, "b.yaml:1:"));
   assert_non_null(strstr(err.msg, "top_width"));
+  fr_road_specs_free(&f, 1);
   fr_doc_free(doc);
 }
 

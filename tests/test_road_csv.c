@@ -4,11 +4,13 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
+
 #include <stdio.h>
 #include <string.h>
 
-#include "vehicle_internal.h"
+#include "road_internal.h"
 #include "vehicle_test.h"
 
 static frStatus fr_load_csv_feature(const char *csv, frRoadFeatureSpec *f, frError *err) {
@@ -35,8 +37,8 @@ static void test_profile(void **state) {
   (void)state;
   frRoadFeatureSpec f;
   frError err;
-  assert_int_equal(fr_load_csv_feature("x[m],left[m],right[m]\n0,0,0\n1,0.01,0.02\n2,0,0\n", &f, &err),
-                   FR_OK);
+  assert_int_equal(
+      fr_load_csv_feature("x[m],left[m],right[m]\n0,0,0\n1,0.01,0.02\n2,0,0\n", &f, &err), FR_OK);
   frRoad *r = NULL;
   assert_int_equal(fr_road_build(&f, 1, 0.75, -1.0, 3.0, &r, &err), FR_OK);
   fr_assert_near(fr_road_height(r, FR_TRACK_LEFT, 0.5), 0.005, 1e-15);

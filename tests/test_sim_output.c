@@ -23,11 +23,10 @@ static void test_free_fall(void **state) {
   frVehicle *v = NULL;
   assert_int_equal(fr_vehicle_build(m, w, NULL, &v, &err), FR_OK);
   frRoadFeatureSpec f;
-  memset(&f, 0, sizeof f);
-  f.ops = &fr_road_flat_ops;
-  f.p[0] = -10.0;
+  assert_int_equal(fr_road_feature_parse("{type: flat, height: -10}", NULL, &f, &err), FR_OK);
   frRoad *road = NULL;
   assert_int_equal(fr_road_build(&f, 1, 0.75, -10, 10, &road, &err), FR_OK);
+  fr_road_specs_free(&f, 1);
   frRecorder r;
   assert_int_equal(fr_recorder_init(&r, v, 10, &err), FR_OK);
   assert_string_equal(r.names[0], "time[s]");

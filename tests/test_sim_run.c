@@ -321,12 +321,13 @@ static void test_slow_bar_pulse(void **state) {
   assert_true(jump < 0.01 * peak);
   /* the same tire on a test rig: wheel centre at the static loaded height, rolled at 1 km/h */
   frRoadFeatureSpec f[2];
-  memset(f, 0, sizeof f);
-  f[0].ops = &fr_road_flat_ops;
-  f[1].ops = &fr_road_bar_ops;
-  f[1].p[0] = 1.3, f[1].p[1] = 0.01, f[1].p[2] = 0.01, f[1].p[4] = -1e9, f[1].p[5] = 1e9;
+  assert_int_equal(fr_road_feature_parse("{type: flat}", NULL, &f[0], &err), FR_OK);
+  assert_int_equal(
+      fr_road_feature_parse("{type: bar, x: 1.3, height: 0.01, width: 0.01}", NULL, &f[1], &err),
+      FR_OK);
   frRoad *road = NULL;
   assert_int_equal(fr_road_build(f, 2, 0.75, -1, 2, &road, &err), FR_OK);
+  fr_road_specs_free(f, 2);
   /* the rig rolls over the same stretch of road as the recorded vehicle */
   size_t n = 12000;
   double *rig = malloc(2 * n * sizeof *rig), v = 1.0 / 3.6, h = 2.5e-4;

@@ -5,45 +5,56 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
+
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "vehicle_internal.h"
+#include "tire_internal.h"
 #include "vehicle_test.h"
 
+#define R0 0.3186
+/* The MF-Swift 205/60R15 tire (the loader's defaults for the cam factors and contact length). */
 static frTireParams fr_params(void) {
+  const char *y = "{model: cam, r0: 0.3186, vertical_stiffness: 310500, ellips_shift: 0.8328, "
+                  "ellips_length: 1.4634, ellips_height: 0.9551, ellips_order: 1.5257}";
+  frDoc *doc = NULL;
+  frError err;
   frTireParams p;
   memset(&p, 0, sizeof p);
-  p.ops = &fr_tire_cam_ops;
-  p.r0 = 0.3186, p.cz = 310500, p.fz_nom = 4000, p.q_ra1 = 0.6715, p.q_ra2 = 0.7308;
-  p.ellips_shift = 0.8328, p.ellips_length = 1.4634, p.ellips_height = 0.9551;
-  p.ellips_order = 1.5257;
-  fr_tire_derive(&p);
+  assert_int_equal(fr_doc_load_string("t.yaml", NULL, y, strlen(y), &doc, &err), FR_OK);
+  assert_int_equal(fr_tire_read(fr_doc_root(doc), &p, &err), FR_OK);
+  fr_doc_free(doc);
+  assert_ptr_equal(p.ops, &fr_tire_cam_ops);
   return p;
 }
 
-/* Independent closed form: super-ellipse lift, minimised over [u0, u1]. */
-static double fr_lift(const frTireParams *p, double u) {
-  double v = fabs(u) / p->a_e;
-  return p->b_e * (1.0 - pow(1.0 - pow(v, p->c_e), 1.0 / p->c_e));
+/* Independent closed form: super-ellipse lift (a_e = ELLIPS_LENGTH r0, b_e = ELLIPS_HEIGHT r0,
+   c_e = ELLIPS_ORDER), minimised over [u0, u1]. */
+static double fr_lift(double u) {
+  double a_e = 1.4634 * R0, b_e = 0.9551 * R0, c_e = 1.5257, v = fabs(u) / a_e;
+  return b_e * (1.0 - pow(1.0 - pow(v, c_e), 1.0 / c_e));
 }
-static double fr_cam_on_box(const frTireParams *p, double xc, double xa, double xb, double h) {
+static double fr_cam_on_box(double xc, double xa, double xb, double h) {
   double u0 = xa - xc, u1 = xb - xc, zmin;
-  if (u0 <= 0.0 && u1 >= 0.0) zmin = 0.0;
-  else zmin = fr_lift(p, u0 > 0.0 ? u0 : u1);
+  if (u0 <= 0.0 && u1 >= 0.0)
+    zmin = 0.0;
+  else
+    zmin = fr_lift(u0 > 0.0 ? u0 : u1);
   return fmax(0.0, h - zmin);
 }
 
 static frRoad *fr_bar(double x, double h, double w) {
+  char y[128];
+  snprintf(y, sizeof y, "{type: bar, x: %.17g, height: %.17g, width: %.17g}", x, h, w);
   frRoadFeatureSpec f;
-  memset(&f, 0, sizeof f);
-  f.ops = &fr_road_bar_ops;
-  f.p[0] = x, f.p[1] = h, f.p[2] = w, f.p[4] = -1e9, f.p[5] = 1e9;
-  frRoad *r = NULL;
   frError err;
+  assert_int_equal(fr_road_feature_parse(y, NULL, &f, &err), FR_OK);
+  frRoad *r = NULL;
   assert_int_equal(fr_road_build(&f, 1, 0.75, -5.0, 10.0, &r, &err), FR_OK);
+  fr_road_specs_free(&f, 1);
   return r;
 }
 
@@ -51,11 +62,11 @@ static void test_flat(void **state) {
   (void)state;
   frTireParams p = fr_params();
   frRoadFeatureSpec f;
-  memset(&f, 0, sizeof f);
-  f.ops = &fr_road_flat_ops;
-  frRoad *r = NULL;
   frError err;
-  fr_road_build(&f, 1, 0.75, -5.0, 10.0, &r, &err);
+  assert_int_equal(fr_road_feature_parse("{type: flat}", NULL, &f, &err), FR_OK);
+  frRoad *r = NULL;
+  assert_int_equal(fr_road_build(&f, 1, 0.75, -5.0, 10.0, &r, &err), FR_OK);
+  fr_road_specs_free(&f, 1);
   double h, s;
   p.ops->effective_road(&p, &r->track[0], 1.234, &h, &s);
   fr_assert_near(h, 0.0, 1e-15);
@@ -70,7 +81,7 @@ static void test_bar_closed_form(void **state) {
   double xa = 2.0 - 0.005 + 1e-4, xb = 2.0 + 0.005 - 1e-4; /* the bar's top */
   for (double xc = 1.7; xc < 2.3; xc += 0.00137) {
     double got = fr_cam_height(&p, &r->track[0], xc);
-    fr_assert_near(got, fr_cam_on_box(&p, xc, xa, xb, 0.01), 1e-12);
+    fr_assert_near(got, fr_cam_on_box(xc, xa, xb, 0.01), 1e-12);
   }
   fr_road_free(r);
 }

@@ -4,21 +4,23 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
+
 #include <string.h>
 
-#include "vehicle_internal.h"
+#include "tire_internal.h"
 #include "vehicle_test.h"
 
 static void test_point(void **state) {
   (void)state;
   frRoadFeatureSpec f;
-  memset(&f, 0, sizeof f);
-  f.ops = &fr_road_ramp_ops;
-  f.p[0] = 1.0, f.p[1] = 2.0, f.p[2] = 0.1;
-  frRoad *r = NULL;
   frError err;
+  assert_int_equal(
+      fr_road_feature_parse("{type: ramp, x: 1, length: 2, height: 0.1}", NULL, &f, &err), FR_OK);
+  frRoad *r = NULL;
   assert_int_equal(fr_road_build(&f, 1, 0.75, 0.0, 5.0, &r, &err), FR_OK);
+  fr_road_specs_free(&f, 1);
   frTireParams p;
   memset(&p, 0, sizeof p);
   double h, s;

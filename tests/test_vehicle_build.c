@@ -41,9 +41,9 @@ static void fr_fix_make(frFix *f) {
   dWorldSetGravity(f->w, 0, 0, -G);
   assert_int_equal(fr_vehicle_build(f->m, f->w, NULL, &f->v, &err), FR_OK);
   frRoadFeatureSpec flat;
-  memset(&flat, 0, sizeof flat);
-  flat.ops = &fr_road_flat_ops;
+  assert_int_equal(fr_road_feature_parse("{type: flat}", NULL, &flat, &err), FR_OK);
   assert_int_equal(fr_road_build(&flat, 1, 0.75, -20, 20, &f->road, &err), FR_OK);
+  fr_road_specs_free(&flat, 1);
   double tu;
   assert_int_equal(fr_vehicle_settle(f->v, f->road, DT, 20.0, 1e-5, &tu, &err), FR_OK);
 }

@@ -57,12 +57,11 @@ static void fr_kinematics(const char *vehicle, double tol_abs, double tol_change
   dWorldSetGravity(w, 0, 0, -9.81);
   frVehicle *v = NULL;
   assert_int_equal(fr_vehicle_build(m, w, NULL, &v, &err), FR_OK);
-  frRoadFeatureSpec f;
-  memset(&f, 0, sizeof f);
-  f.ops = &fr_road_flat_ops;
-  f.p[0] = -1.0; /* the road out of reach: no tire load */
+  frRoadFeatureSpec f; /* the road out of reach: no tire load */
+  assert_int_equal(fr_road_feature_parse("{type: flat, height: -1}", NULL, &f, &err), FR_OK);
   frRoad *road = NULL;
   assert_int_equal(fr_road_build(&f, 1, 0.75, -10, 10, &road, &err), FR_OK);
+  fr_road_specs_free(&f, 1);
   /* kc-definitions.md, parallel travel, rigid joints: travel, camber, toe, dx, dy, MR */
   const double ref[3][6] = {{-40, -1.4165, 0.9330, 9.55, -0.33, 0.9524},
                             {0, -2.0000, 0.0000, 0, 0, 0.9915},
@@ -195,10 +194,10 @@ static void test_body_point_hook(void **state) {
   frVehicle *v = NULL;
   assert_int_equal(fr_vehicle_build(m, w, NULL, &v, &err), FR_OK);
   frRoadFeatureSpec f;
-  memset(&f, 0, sizeof f);
-  f.ops = &fr_road_flat_ops;
+  assert_int_equal(fr_road_feature_parse("{type: flat}", NULL, &f, &err), FR_OK);
   frRoad *road = NULL;
   assert_int_equal(fr_road_build(&f, 1, 0.75, -10, 10, &road, &err), FR_OK);
+  fr_road_specs_free(&f, 1);
   double tu, lift = 1e-3;
   assert_int_equal(fr_vehicle_settle(v, road, DT, 10.0, 1e-6, &tu, &err), FR_OK);
   double p0[3], p1[3];

@@ -1,0 +1,88 @@
+/* Tires: the vertical contact models behind their table of operations (each model's own
+ * parameters touched only by its file, tire_<model>.c), the registry of all models, and the
+ * tire force element with its relaxation state (tire_model.c). Not part of the public API. */
+#ifndef FLEXRIDE_TIRE_INTERNAL_H
+#define FLEXRIDE_TIRE_INTERNAL_H
+
+#include "flexride/config.h"
+#include "road_internal.h"
+
+typedef struct frTireParams frTireParams;
+
+/* Parameters of the tandem elliptical cam (tire_cam.c only). */
+typedef struct frTireCam {
+  double shift, length, height, order; /* MF-Swift ELLIPS_SHIFT, _LENGTH, _HEIGHT, _ORDER [-] */
+  double a_e, b_e, c_e, l_s;           /* derived: ellipse half-length, height [m], order [-], cam
+                                          spacing [m] */
+} frTireCam;
+
+/* A contact model's own parameters: the member of the model in ops, which only its ops touch
+ * (the tire parameters stay a flat value, copied left to right and saved with the model). */
+typedef union frTireContact {
+  frTireCam cam; /* "cam" */
+} frTireContact;
+
+/* A vertical contact model. */
+typedef struct frTireOps {
+  const char *name; /* "model:" in a tire mapping */
+  /* optional: read the model's own keys of tire mapping m into p->contact, after the common
+     parameters; file:line:col errors. NULL: the model has no keys of its own. */
+  frStatus (*load)(frCfg m, frTireParams *p, frError *err);
+  /* Effective road under the tire: height [m] and slope dz/dx [-] at wheel centre x [m]. */
+  void (*effective_road)(const frTireParams *p, const frRoadTrack *t, double x, double *height,
+                         double *slope);
+} frTireOps;
+extern const frTireOps fr_tire_cam_ops, fr_tire_point_ops;
+/* Every contact model, NULL-terminated: the tire loader and the conformance test use it. */
+extern const frTireOps *const fr_tire_models[];
+const frTireOps *fr_tire_ops_find(const char *name);
+/* Height of the lowest point of one elliptical cam centred at xc on the track [m]. */
+double fr_cam_height(const frTireParams *p, const frRoadTrack *t, double xc);
+
+struct frTireParams {
+  const frTireOps *ops;  /* vertical contact model */
+  double r0;             /* unloaded radius [m] */
+  double cz;             /* vertical stiffness [N/m] */
+  double kz;             /* vertical damping [N s/m] */
+  double width;          /* section width [m] */
+  double fz_nom;         /* nominal load [N] (contact length) */
+  double q_ra1, q_ra2;   /* contact half-length a = r0 (q_ra2 rho/r0 + q_ra1 sqrt(rho/r0)) [-] */
+  frTireContact contact; /* the contact model's own parameters */
+  double c_kappa;        /* longitudinal slip stiffness [N] */
+  double c_alpha;        /* cornering stiffness [N/rad] */
+  double sigma_x;        /* longitudinal relaxation length [m] */
+  double sigma_y;        /* lateral relaxation length [m] */
+  double c_x, c_y;       /* carcass damping, longitudinal and lateral [N s/m] */
+  double mu;             /* friction coefficient [-] */
+  double f_rr;           /* rolling resistance coefficient [-] */
+};
+/* Read a "tire:" mapping (defaults: MF-Swift 205/60R15), the contact model by "model:" from
+ * the registry (default cam). */
+frStatus fr_tire_read(frCfg m, frTireParams *p, frError *err);
+/* Half contact length [m] at deflection rho [m]. */
+double fr_tire_half_length(const frTireParams *p, double rho);
+
+/* Tire state and one evaluation. */
+typedef struct frTireState {
+  double ux, uy; /* contact deflections (relaxation states) [m] */
+} frTireState;
+typedef struct frTireIn {
+  double wc[3];    /* wheel centre, world [m] */
+  double vwc[3];   /* wheel centre velocity [m/s] */
+  double spin[3];  /* unit spin axis, world, pointing to the vehicle's left [-] */
+  double omega[3]; /* wheel angular velocity [rad/s] */
+  double height;   /* effective road height [m] */
+  double slope;    /* effective road slope [-] */
+} frTireIn;
+typedef struct frTireOut {
+  double f[3];       /* force on the wheel, world [N] */
+  double point[3];   /* application point, world [m] */
+  double fz, fx, fy; /* normal, longitudinal, lateral [N] */
+  double m_rr;       /* rolling resistance moment about the spin axis (left +) [N m] */
+  double rho;        /* vertical deflection [m] */
+} frTireOut;
+/* Tire forces; advances the relaxation state by h [s]. */
+void fr_tire_force(const frTireParams *p, const frTireIn *in, double h, frTireState *s,
+                   frTireOut *out);
+
+#endif
