@@ -101,7 +101,7 @@ static frStatus fr_iso_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
   frStatus st;
   if ((st = fr_cfg_choice(c, "class", FR_OPTIONAL, classes, &cls, err))) return st;
   gd0 = fr_iso8608_class_gd(cls);
-  if ((st = fr_cfg_real(c, "gd_n0", FR_OPTIONAL, FR_BOUND_POS, &gd0, err))) return st;
+  if ((st = fr_cfg_real(c, "gd_n0", FR_OPTIONAL, FR_BOUND_NONNEG, &gd0, err))) return st;
   if ((st = fr_cfg_real(c, "n_min", FR_OPTIONAL, FR_BOUND_RANGE(1e-4, 100.0), &nmin, err)))
     return st;
   if ((st = fr_cfg_real(c, "n_max", FR_OPTIONAL, FR_BOUND_RANGE(1e-4, 100.0), &nmax, err)))
