@@ -8,7 +8,7 @@ add_library(flexride
   metrics_weighting.c
   metrics.c
   spectrum.c
-  road_track.c road_flat.c road_bar.c road_impulse.c road_ramp.c road_pothole.c
+  road_feature.c road_track.c road_flat.c road_bar.c road_impulse.c road_ramp.c road_pothole.c
   road_iso8608.c road_csv.c
   tire_model.c tire_cam.c tire_point.c
   force_spring.c force_damper.c force_stop.c force_bushing.c force_arb.c
@@ -23,7 +23,7 @@ target_include_directories(flexride
 target_compile_definitions(flexride PRIVATE FLEXRIDE_ODE_VERSION="${ODE_VERSION}")
 target_link_libraries(flexride
   PUBLIC flexbody PkgConfig::ODE m
-  PRIVATE PkgConfig::CCD PkgConfig::FYAML PkgConfig::JANSSON flexride_sundials)
+  PRIVATE PkgConfig::FYAML PkgConfig::JANSSON flexride_sundials)
 install(TARGETS flexride EXPORT flexrideTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/flexride DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
