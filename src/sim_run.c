@@ -271,7 +271,6 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
   c.tm = timings;
   double wall0 = fr_now();
   if (timings) memset(timings, 0, sizeof *timings);
-  dInitODE2(0);
   frStatus st = fr_run_prepare(&c, scenario_path, overrides, err);
   json_t *info = NULL;
   if (st == FR_OK) {
@@ -306,6 +305,5 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
   fr_road_free(c.road);
   fr_vehicle_model_free(c.model);
   fr_scenario_free(&c.s);
-  dCloseODE();
   return st;
 }

@@ -191,6 +191,12 @@ target_link_libraries(test_sim_run PRIVATE PkgConfig::JANSSON)
 target_link_libraries(test_sim_monitor PRIVATE PkgConfig::JANSSON)
 fr_add_test(test_cmd_run test_cmd_run.c)
 add_dependencies(test_cmd_run flexride_cli)
+# ODE is initialised by the host program (the CLI, the bench, the plugin example, the tests),
+# never by the library: no dInitODE*/dCloseODE call in the library's sources (vehicle.h
+# documents the host's calls).
+add_test(NAME library_leaves_ode_init_to_host
+  COMMAND sh -c "! grep -rn --include=*.c 'dInitODE\\|dCloseODE' src/"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # The plugin example embeds the vehicle in its own ODE loop.
 add_test(NAME example_plugin COMMAND example_plugin ${PROJECT_SOURCE_DIR}/vehicles/sedan.yaml
          ${PROJECT_SOURCE_DIR}/scenarios/road_bar_10mm.yaml)

@@ -384,11 +384,23 @@ static void test_bit_for_bit(void **state) {
   fr_table_free(&a), fr_table_free(&b);
 }
 
+/* The host (this test program) initialises ODE once; the library leaves it alone. */
+static int fr_ode_up(void **state) {
+  (void)state;
+  return dInitODE2(0) && dAllocateODEDataForThread(dAllocateFlagBasicData) ? 0 : -1;
+}
+
+static int fr_ode_down(void **state) {
+  (void)state;
+  dCloseODE();
+  return 0;
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_symmetric_bar),  cmocka_unit_test(test_step_convergence),
       cmocka_unit_test(test_golden),         cmocka_unit_test(test_spectrum_record_length),
       cmocka_unit_test(test_slow_bar_pulse), cmocka_unit_test(test_bit_for_bit),
   };
-  return cmocka_run_group_tests(tests, NULL, NULL);
+  return cmocka_run_group_tests(tests, fr_ode_up, fr_ode_down);
 }

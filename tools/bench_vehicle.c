@@ -3,6 +3,7 @@
  * and tires, force elements, ODE step and outputs; beside the floor, a bare dWorldStep of the
  * same bodies and joints with no forces, timed in the same world right after each run's
  * recorded steps. Usage: bench_vehicle [SCENARIO] [RUNS] [OUT_DIR]. */
+#include <ode/ode.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -30,10 +31,16 @@ int main(int argc, char **argv) {
   frError err;
   fr_error_clear(&err);
   const char *sets[] = {"output.plots=false", NULL};
+  /* the host initialises ODE, once for all the runs */
+  if (!dInitODE2(0) || !dAllocateODEDataForThread(dAllocateFlagBasicData)) {
+    fprintf(stderr, "bench_vehicle: the ODE library could not be initialised\n");
+    return 1;
+  }
   printf("run  whole step [us]  floor [us]  ratio\n");
   for (int r = 0; r < runs; r++) {
     if (fr_run_scenario_timed(scn, sets, out, NULL, NULL, &tm, &err) != FR_OK) {
       fprintf(stderr, "bench_vehicle: %s\n", err.msg);
+      dCloseODE();
       return fr_status_exit_code(err.status);
     }
     floor_us[r] = tm.us_floor;
@@ -61,5 +68,6 @@ int main(int argc, char **argv) {
   printf("us per step: whole step               %8.2f\n", fr_median(whole, runs));
   printf("us per step: floor (bare dWorldStep)  %8.2f\n", fr_median(floor_us, runs));
   printf("whole step / floor (median per run)   %8.2f\n", fr_median(ratio, runs));
+  dCloseODE();
   return 0;
 }

@@ -15,7 +15,11 @@ int main(int argc, char **argv) {
   }
   frError err;
   fr_error_clear(&err);
-  dInitODE2(0);
+  /* the host initialises ODE once, and its data in each thread that steps a world */
+  if (!dInitODE2(0) || !dAllocateODEDataForThread(dAllocateFlagBasicData)) {
+    fprintf(stderr, "example_plugin: the ODE library could not be initialised\n");
+    return 1;
+  }
   dWorldID world = dWorldCreate();
   dWorldSetGravity(world, 0, 0, -9.81);
   frVehicleModel *model = NULL;

@@ -1,4 +1,6 @@
-/* flexride: the command line. Dispatches to the commands of the table below. */
+/* flexride: the command line. Dispatches to the commands of the table below; as the host
+ * program it initialises ODE once for the commands (the library leaves that to its host). */
+#include <ode/ode.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -54,7 +56,14 @@ int main(int argc, char **argv) {
   for (size_t c = 0; fr_commands[c]; c++) {
     if (strcmp(argv[i], fr_commands[c]->name)) continue;
     if (fr_cli_wants_help(argc - i, argv + i, fr_commands[c])) return 0;
-    return fr_commands[c]->main(argc - i, argv + i, &cli);
+    /* ODE once per process, and its data for this (the only) thread that steps a world */
+    if (!dInitODE2(0) || !dAllocateODEDataForThread(dAllocateFlagBasicData)) {
+      fprintf(stderr, "flexride: the ODE library could not be initialised\n");
+      return 1;
+    }
+    int rc = fr_commands[c]->main(argc - i, argv + i, &cli);
+    dCloseODE();
+    return rc;
   }
   fprintf(stderr, "flexride: unknown command '%s'\nTry 'flexride --help'.\n", argv[i]);
   return 2;

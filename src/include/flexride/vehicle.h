@@ -1,7 +1,11 @@
 /* The rigid vehicle on ODE, as a plugin: load a vehicle model (chassis, four strut corners,
  * force elements, tires) and a road from YAML, build the vehicle into a caller's dWorldID,
  * compute and apply its forces, step; and the scripted run (settle, drive, record, report).
- * Frames: ISO 8855 (x forward, y left, z up), origin on the ground below the front axle. */
+ * Frames: ISO 8855 (x forward, y left, z up), origin on the ground below the front axle.
+ * ODE belongs to the host program: it calls dInitODE2(0) once before any call here (and
+ * dCloseODE at the end), and dAllocateODEDataForThread(dAllocateFlagBasicData) in each thread
+ * that builds or steps a world; the library never initialises or closes ODE. Runs in
+ * different threads are independent when each has its own world (fr_run_scenario makes one). */
 #ifndef FLEXRIDE_VEHICLE_H
 #define FLEXRIDE_VEHICLE_H
 
