@@ -256,7 +256,10 @@ frStatus fr_doc_errorf(const frDoc *doc, struct fy_node *at, int idx, const char
   vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
   fr_doc_mark(doc, at, idx, mark, sizeof mark);
-  if (dotted && *dotted) return fr_error_set(err, FR_ERR_INPUT, "%s: %s: %s", mark, dotted, msg);
+  /* a node from --set is named by the whole key as typed */
+  const char *pre = doc->set_prefix && !strncmp(mark, "--set:", 6) ? doc->set_prefix : "";
+  if (dotted && *dotted)
+    return fr_error_set(err, FR_ERR_INPUT, "%s: %s%s: %s", mark, pre, dotted, msg);
   return fr_error_set(err, FR_ERR_INPUT, "%s: %s", mark, msg);
 }
 
@@ -697,6 +700,7 @@ void fr_doc_free(frDoc *doc) {
   }
   free(doc->ent);
   free(doc->origin);
+  free(doc->set_prefix);
   json_decref(doc->resolved);
   if (doc->fyd && !doc->own_fyd)
     fy_parse_document_destroy(doc->parser, doc->fyd);

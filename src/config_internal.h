@@ -43,6 +43,7 @@ struct frDoc {
   frSetOrigin *origin;       /* --set origins (norigin, caporigin) */
   size_t norigin, caporigin; /* count and capacity of origin */
   json_t *resolved;          /* resolved values, an object keyed by dotted path */
+  char *set_prefix;          /* key prefix of the --set assignments (fr_doc_set_at), or NULL */
 };
 
 /* Node table. fr_doc_entry returns the index of the entry for node (created if new; node NULL

@@ -52,7 +52,9 @@ static frStatus set_error(frError *err, int col, const char *dotted, const char 
   return fr_error_set(err, FR_ERR_INPUT, "--set:1:%d: %s", col, msg);
 }
 
-static frStatus split_assignment(const char *a, frSetPath *sp, frError *err) {
+/* Split assignment a; its first skip characters are a key prefix (fr_doc_set_at): the segments
+ * start after it, the columns and the dotted key are those of the whole text. */
+static frStatus split_assignment(const char *a, size_t skip, frSetPath *sp, frError *err) {
   const char *eq = strchr(a, '=');
   if (!eq) return set_error(err, 1, NULL, "expected KEY=VALUE, found '%.200s'", a);
   size_t klen = (size_t)(eq - a);
@@ -63,7 +65,10 @@ static frStatus split_assignment(const char *a, frSetPath *sp, frError *err) {
   memcpy(sp->dotted, a, klen + 1);
   sp->dotted[klen] = '\0';
   sp->nseg = 0;
-  char *s = sp->key;
+  if (skip > klen || (skip > 0 && sp->key[skip - 1] != '.'))
+    return fr_error_set(err, FR_ERR_USAGE, "--set %s: the prefix of %zu characters is not a key",
+                        sp->dotted, skip);
+  char *s = sp->key + skip;
   for (;;) {
     char *dot = strchr(s, '.');
     if (dot) *dot = '\0';
@@ -224,9 +229,19 @@ static frStatus step_sequence(frDoc *doc, const frSetPath *sp, size_t i, struct 
 }
 
 frStatus fr_doc_set(frDoc *doc, const char *assignment, frError *err) {
+  return fr_doc_set_at(doc, assignment, 0, err);
+}
+
+frStatus fr_doc_set_at(frDoc *doc, const char *assignment, size_t skip, frError *err) {
   frSetPath sp;
-  frStatus s = split_assignment(assignment, &sp, err);
+  frStatus s = split_assignment(assignment, skip, &sp, err);
   if (s != FR_OK) return s;
+  if (skip > 0 && !doc->set_prefix) {
+    doc->set_prefix = malloc(skip + 1);
+    if (!doc->set_prefix) return fr_error_set(err, FR_ERR_NOMEM, "--set: out of memory");
+    memcpy(doc->set_prefix, assignment, skip);
+    doc->set_prefix[skip] = '\0';
+  }
   if (doc->nent > 0)
     return fr_error_set(err, FR_ERR_USAGE,
                         "--set %s: overrides must be applied before the document is read",

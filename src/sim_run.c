@@ -12,6 +12,7 @@
 #include "vehicle_internal.h"
 
 #define FR_G 9.81 /* [m/s^2] */
+#define FR_RUN_VEHICLE_SET "vehicle." /* key prefix of the overrides of the vehicle file */
 
 /* A JSON number, or null where it is not finite. */
 static json_t *fr_jreal(double x) { return isfinite(x) ? json_real(x) : json_null(); }
@@ -104,9 +105,32 @@ static double fr_now(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* The overrides split by their keys: "vehicle.K=V" goes to the vehicle file (and its corner
+ * files) as K=V, the others to the scenario; two new NULL-terminated lists. */
+static frStatus fr_run_split_set(const char *const *ov, const char ***scn, const char ***veh,
+                                 frError *err) {
+  size_t n = 0, ns = 0, nv = 0;
+  while (ov && ov[n])
+    n++;
+  *scn = malloc((n + 1) * sizeof **scn), *veh = malloc((n + 1) * sizeof **veh);
+  if (!*scn || !*veh) return fr_error_set(err, FR_ERR_NOMEM, "--set: out of memory");
+  for (size_t i = 0; i < n; i++)
+    if (!strncmp(ov[i], FR_RUN_VEHICLE_SET, strlen(FR_RUN_VEHICLE_SET)))
+      (*veh)[nv++] = ov[i];
+    else
+      (*scn)[ns++] = ov[i];
+  (*scn)[ns] = (*veh)[nv] = NULL;
+  return FR_OK;
+}
+
 static frStatus fr_run_prepare(frRunCtx *c, const char *path, const char *const *ov, frError *err) {
-  frStatus st = fr_scenario_load(path, ov, &c->s, err);
-  if (st == FR_OK) st = fr_vehicle_model_load(c->s.vehicle_path, NULL, &c->model, err);
+  const char **scn = NULL, **veh = NULL;
+  frStatus st = fr_run_split_set(ov, &scn, &veh, err);
+  if (st == FR_OK) st = fr_scenario_load(path, scn, &c->s, err);
+  if (st == FR_OK)
+    st = fr_vehicle_model_load_at(c->s.vehicle_path, veh, strlen(FR_RUN_VEHICLE_SET), &c->model,
+                                  err);
+  free(scn), free(veh);
   if (st != FR_OK) return st;
   double half_track = 0.5 * (fabs(c->model->corner[0].hp[FR_HP_WHEEL_CENTRE][1]) +
                              fabs(c->model->corner[1].hp[FR_HP_WHEEL_CENTRE][1]));

@@ -249,13 +249,14 @@ static frStatus fr_corner_doc(frDoc *doc, const double offset[3], const char *na
   return fr_spring_installed_check(sp, r, names[1], err);
 }
 
-frStatus fr_corner_file_load(const char *path, const double offset[3], const char *names[2],
-                             frCornerModel *left, frCornerModel *right, void **resolved,
-                             frError *err) {
+frStatus fr_corner_file_load(const char *path, const char *const *overrides, size_t skip,
+                             const double offset[3], const char *names[2], frCornerModel *left,
+                             frCornerModel *right, void **resolved, frError *err) {
   frDoc *doc = NULL;
   frStatus st = fr_doc_load(path, &doc, err);
-  if (st != FR_OK) return st;
-  st = fr_corner_doc(doc, offset, names, left, right, err);
+  for (size_t i = 0; st == FR_OK && overrides && overrides[i]; i++)
+    st = fr_doc_set_at(doc, overrides[i], skip, err);
+  if (st == FR_OK) st = fr_corner_doc(doc, offset, names, left, right, err);
   if (st == FR_OK) st = fr_doc_check_unknown(doc, err);
   if (st == FR_OK && resolved) *resolved = fr_doc_resolved_json(doc);
   fr_doc_free(doc);

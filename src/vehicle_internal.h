@@ -245,10 +245,16 @@ struct frVehicleModel {
 };
 
 /* Read a corner file into the left and right corners of an axle (hard points shifted by
- * offset[3]); names[2] are the corner names for messages. resolved gets a json_t *. */
-frStatus fr_corner_file_load(const char *path, const double offset[3], const char *names[2],
-                             frCornerModel *left, frCornerModel *right, void **resolved,
-                             frError *err);
+ * offset[3]); overrides (NULL-terminated or NULL) are applied to it after a key prefix of skip
+ * characters (fr_doc_set_at); names[2] are the corner names for messages. resolved gets a
+ * json_t *. */
+frStatus fr_corner_file_load(const char *path, const char *const *overrides, size_t skip,
+                             const double offset[3], const char *names[2], frCornerModel *left,
+                             frCornerModel *right, void **resolved, frError *err);
+/* fr_vehicle_model_load with overrides whose first skip characters are a key prefix naming
+ * the vehicle in an enclosing document ("vehicle." in a scenario's --set), named in messages. */
+frStatus fr_vehicle_model_load_at(const char *path, const char *const *overrides, size_t skip,
+                                  frVehicleModel **out, frError *err);
 
 /* ---- the built vehicle ---- */
 typedef struct frCornerData {

@@ -13,8 +13,48 @@ const char *fr_corner_name(int corner) {
   return corner >= 0 && corner < FR_CORNER_COUNT ? fr_corner_names[corner] : "?";
 }
 
-static frStatus fr_axle_read(frCfg root, const char *key, int axle, frVehicleModel *m,
-                             json_t *res, frError *err) {
+/* The overrides of a vehicle file (each after a key prefix of skip characters): a key
+ * front.K or rear.K where K is not one of fr_axle_keys is a key K of that axle's corner file
+ * (front.spring.rate=32000). */
+typedef struct frVehicleSet {
+  const char *const *ov; /* "key=value" strings, NULL-terminated, or NULL */
+  size_t skip;           /* characters of key prefix before the vehicle file's keys */
+} frVehicleSet;
+
+static const char *const fr_axle_prefix[2] = {"front.", "rear."};
+static const char *const fr_axle_keys[] = {"corner", "offset", "anti_roll_bar", "driven"};
+
+/* The axle whose corner file override a is for, or -1 for the vehicle file itself. */
+static int fr_set_axle(const char *a, size_t skip) {
+  const char *k = a + skip;
+  for (int x = 0; x < 2; x++) {
+    size_t n = strlen(fr_axle_prefix[x]), len = strcspn(k + n, ".=");
+    if (strncmp(k, fr_axle_prefix[x], n) || len == 0) continue;
+    for (size_t i = 0; i < sizeof fr_axle_keys / sizeof fr_axle_keys[0]; i++)
+      if (strlen(fr_axle_keys[i]) == len && !strncmp(k + n, fr_axle_keys[i], len)) return -1;
+    return x;
+  }
+  return -1;
+}
+
+/* The overrides of axle's corner file (NULL-terminated, into a new array), or NULL if none. */
+static frStatus fr_axle_set(const frVehicleSet *vs, int axle, const char ***out, frError *err) {
+  size_t n = 0, k = 0;
+  for (size_t i = 0; vs->ov && vs->ov[i]; i++)
+    n += fr_set_axle(vs->ov[i], vs->skip) == axle;
+  *out = NULL;
+  if (n == 0) return FR_OK;
+  const char **l = malloc((n + 1) * sizeof *l);
+  if (!l) return fr_error_set(err, FR_ERR_NOMEM, "vehicle: out of memory");
+  for (size_t i = 0; vs->ov[i]; i++)
+    if (fr_set_axle(vs->ov[i], vs->skip) == axle) l[k++] = vs->ov[i];
+  l[k] = NULL;
+  *out = l;
+  return FR_OK;
+}
+
+static frStatus fr_axle_read(frCfg root, const char *key, int axle, const frVehicleSet *vs,
+                             frVehicleModel *m, json_t *res, frError *err) {
   frCfg a, bar;
   char path[1024];
   double offset[3] = {0, 0, 0};
@@ -33,8 +73,11 @@ static frStatus fr_axle_read(frCfg root, const char *key, int axle, frVehicleMod
   }
   const char *names[2] = {fr_corner_names[2 * axle], fr_corner_names[2 * axle + 1]};
   void *cres = NULL;
-  st = fr_corner_file_load(path, offset, names, &m->corner[2 * axle], &m->corner[2 * axle + 1],
-                           &cres, err);
+  const char **cov = NULL;
+  if ((st = fr_axle_set(vs, axle, &cov, err))) return st;
+  st = fr_corner_file_load(path, cov, vs->skip + strlen(fr_axle_prefix[axle]), offset, names,
+                           &m->corner[2 * axle], &m->corner[2 * axle + 1], &cres, err);
+  free(cov);
   if (st != FR_OK) return st;
   m->corner[2 * axle].driven = m->corner[2 * axle + 1].driven = driven;
   if (cres) json_object_set_new(res, axle == 0 ? "front_corner" : "rear_corner", cres);
@@ -152,7 +195,8 @@ static frStatus fr_points_read(frCfg root, frVehicleModel *m, frError *err) {
   return FR_OK;
 }
 
-static frStatus fr_vehicle_doc(frDoc *doc, frVehicleModel *m, json_t *res, frError *err) {
+static frStatus fr_vehicle_doc(frDoc *doc, const frVehicleSet *vs, frVehicleModel *m, json_t *res,
+                               frError *err) {
   frCfg root = fr_doc_root(doc), ch;
   frStatus st;
   if ((st = fr_cfg_map(root, "chassis", FR_REQUIRED, &ch, err)) ||
@@ -163,24 +207,30 @@ static frStatus fr_vehicle_doc(frDoc *doc, frVehicleModel *m, json_t *res, frErr
     return st;
   char name[128];
   if ((st = fr_cfg_string(root, "name", FR_OPTIONAL, name, sizeof name, err))) return st;
-  if ((st = fr_axle_read(root, "front", 0, m, res, err)) ||
-      (st = fr_axle_read(root, "rear", 1, m, res, err)) || (st = fr_points_read(root, m, err)))
+  if ((st = fr_axle_read(root, "front", 0, vs, m, res, err)) ||
+      (st = fr_axle_read(root, "rear", 1, vs, m, res, err)) || (st = fr_points_read(root, m, err)))
     return st;
   return fr_vehicle_checks(root, ch, m, err);
 }
 
 frStatus fr_vehicle_model_load(const char *path, const char *const *overrides,
                                frVehicleModel **out, frError *err) {
+  return fr_vehicle_model_load_at(path, overrides, 0, out, err);
+}
+
+frStatus fr_vehicle_model_load_at(const char *path, const char *const *overrides, size_t skip,
+                                  frVehicleModel **out, frError *err) {
   *out = NULL;
   frVehicleModel *m = calloc(1, sizeof *m);
   if (!m) return fr_error_set(err, FR_ERR_NOMEM, "vehicle: out of memory");
   snprintf(m->path, sizeof m->path, "%s", path);
   frDoc *doc = NULL;
   frStatus st = fr_doc_load(path, &doc, err);
+  frVehicleSet vs = {overrides, skip};
   for (size_t i = 0; st == FR_OK && overrides && overrides[i]; i++)
-    st = fr_doc_set(doc, overrides[i], err);
+    if (fr_set_axle(overrides[i], skip) < 0) st = fr_doc_set_at(doc, overrides[i], skip, err);
   json_t *corners = json_object();
-  if (st == FR_OK) st = fr_vehicle_doc(doc, m, corners, err);
+  if (st == FR_OK) st = fr_vehicle_doc(doc, &vs, m, corners, err);
   if (st == FR_OK) st = fr_doc_check_unknown(doc, err);
   if (st == FR_OK) {
     json_t *res = fr_doc_resolved_json(doc);

@@ -235,6 +235,23 @@ fr_add_cli_test(NAME cli_run_missing_vehicle EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing_vehicle
   COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle=vehicles/nope.yaml
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing_vehicle)
+# Vehicle keys by --set vehicle.KEY (corner file keys through their axle): an unknown key or a
+# bad value is exit 2, the whole key named at its column, nothing written.
+fr_add_cli_test(NAME cli_run_set_vehicle_unknown EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:17: vehicle.chassis.mas: unknown key \\(did you mean 'mass'\\?\\)"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_vehicle_unknown
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle.chassis.mas=1000
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_vehicle_unknown)
+fr_add_cli_test(NAME cli_run_set_corner_unknown EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:15: vehicle.front.sprng: unknown key \\(did you mean 'spring'\\?\\)"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_corner_unknown
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle.front.sprng.rate=1
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_corner_unknown)
+fr_add_cli_test(NAME cli_run_set_corner_bad EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:27: vehicle.front.spring.rate: expected a number > 0, found -5"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_corner_bad
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle.front.spring.rate=-5
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_corner_bad)
 fr_add_cli_test(NAME cli_run_rmsi_window EXPECT_EXIT 2
   EXPECT_STDERR "--set:1:20: output.rmsi_window: expected a window shorter than the record duration 3 s, found 5"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_rmsi_window

@@ -384,6 +384,87 @@ static void test_bit_for_bit(void **state) {
   fr_table_free(&a), fr_table_free(&b);
 }
 
+/* A whole file into a new buffer (*n bytes). */
+static char *fr_slurp(const char *path, size_t *n) {
+  FILE *f = fopen(path, "rb");
+  assert_non_null(f);
+  fseek(f, 0, SEEK_END);
+  long len = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  char *b = malloc((size_t)len + 1);
+  assert_non_null(b);
+  assert_int_equal(fread(b, 1, (size_t)len, f), (size_t)len);
+  fclose(f);
+  b[len] = '\0';
+  *n = (size_t)len;
+  return b;
+}
+
+/* Copy file src to dst with the one occurrence of text `from` replaced by `to` (NULL: as is). */
+static void fr_copy_edit(const char *src, const char *dst, const char *from, const char *to) {
+  size_t n;
+  char *b = fr_slurp(src, &n), *at = from ? strstr(b, from) : NULL;
+  assert_true(!from || (at && !strstr(at + 1, from)));
+  FILE *f = fopen(dst, "wb");
+  assert_non_null(f);
+  if (at) {
+    fwrite(b, 1, (size_t)(at - b), f);
+    fputs(to, f);
+    fputs(at + strlen(from), f);
+  } else {
+    fwrite(b, 1, n, f);
+  }
+  fclose(f);
+  free(b);
+}
+
+/* 1 if the two output folders hold the same bytes in file name. */
+static int fr_same_file(const char *dir_a, const char *dir_b, const char *name) {
+  char pa[1024], pb[1024];
+  snprintf(pa, sizeof pa, "%s/%s", dir_a, name);
+  snprintf(pb, sizeof pb, "%s/%s", dir_b, name);
+  size_t na, nb;
+  char *a = fr_slurp(pa, &na), *b = fr_slurp(pb, &nb);
+  int same = na == nb && !memcmp(a, b, na);
+  free(a), free(b);
+  return same;
+}
+
+/* --set vehicle.K=V overrides the vehicle file's key K, and a key of a corner file through its
+ * axle (vehicle.front.spring.rate): the run differs from the default one and equals, bit for
+ * bit, the run of a vehicle whose files were edited the same way. */
+static void test_vehicle_set(void **state) {
+  (void)state;
+  frError err;
+  assert_int_equal(fr_mkdir_p(OUT("edited") "/corners", &err), FR_OK);
+  fr_copy_edit(FR_SOURCE_DIR "/vehicles/sedan.yaml", OUT("edited") "/sedan.yaml", "mass: 1442.1",
+               "mass: 1500");
+  fr_copy_edit(FR_SOURCE_DIR "/vehicles/corners/macpherson_front.yaml",
+               OUT("edited") "/corners/macpherson_front.yaml", "rate: 29770", "rate: 32000");
+  fr_copy_edit(FR_SOURCE_DIR "/vehicles/corners/strut_rear.yaml",
+               OUT("edited") "/corners/strut_rear.yaml", NULL, NULL);
+  const char *ov0[] = {"duration=0.2", "output.plots=false", NULL};
+  const char *ov1[] = {"duration=0.2", "output.plots=false", "vehicle.front.spring.rate=32000",
+                       "vehicle.chassis.mass=1500", NULL};
+  const char *ov2[] = {"duration=0.2", "output.plots=false",
+                       "vehicle=" FR_BINARY_DIR "/tests/sim_run_edited/sedan.yaml", NULL};
+  fr_run(SCN("impulse_40kph.yaml"), ov0, OUT("set0"));
+  fr_run(SCN("impulse_40kph.yaml"), ov1, OUT("set1"));
+  fr_run(SCN("impulse_40kph.yaml"), ov2, OUT("set2"));
+  assert_false(fr_same_file(OUT("set0"), OUT("set1"), "channels.csv"));
+  assert_true(fr_same_file(OUT("set1"), OUT("set2"), "channels.csv"));
+  /* the overridden values are recorded among the resolved inputs */
+  json_t *j = fr_points(OUT("set1"));
+  json_t *veh = json_object_get(json_object_get(j, "inputs"), "vehicle");
+  json_t *mass = json_object_get(json_object_get(veh, "chassis"), "mass");
+  json_t *rate =
+      json_object_get(json_object_get(json_object_get(veh, "front_corner"), "spring"), "rate");
+  assert_true(json_is_number(mass) && json_is_number(rate));
+  fr_assert_near(json_number_value(mass), 1500.0, 0.0);
+  fr_assert_near(json_number_value(rate), 32000.0, 0.0);
+  json_decref(j);
+}
+
 /* The host (this test program) initialises ODE once; the library leaves it alone. */
 static int fr_ode_up(void **state) {
   (void)state;
@@ -401,6 +482,7 @@ int main(void) {
       cmocka_unit_test(test_symmetric_bar),  cmocka_unit_test(test_step_convergence),
       cmocka_unit_test(test_golden),         cmocka_unit_test(test_spectrum_record_length),
       cmocka_unit_test(test_slow_bar_pulse), cmocka_unit_test(test_bit_for_bit),
+      cmocka_unit_test(test_vehicle_set),
   };
   return cmocka_run_group_tests(tests, fr_ode_up, fr_ode_down);
 }

@@ -169,7 +169,8 @@ static void load_file(const uint8_t *data, size_t size, const char *set, int loa
     void *res = NULL;
     const double offset[3] = {0, 0, 0.3};
     const char *names[2] = {"FL", "FR"};
-    check_file_error(fr_corner_file_load(fz_file, offset, names, &l, &r, &res, &err), &err);
+    check_file_error(fr_corner_file_load(fz_file, NULL, 0, offset, names, &l, &r, &res, &err),
+                     &err);
     if (res) json_decref(res);
   } else if (loader == 2) {
     frScenario sc;

@@ -52,6 +52,12 @@ void fr_doc_free(frDoc *doc);
  * 0.00025, true, [1, 2, 3]). Sequence items are addressed by index: "roads.bars.0.height". A
  * key that does not exist is added, so the unknown-key check reports it if nothing reads it. */
 frStatus fr_doc_set(frDoc *doc, const char *assignment, frError *err);
+/* fr_doc_set for a document read as a part of another: the assignment as typed, whose first
+ * skip characters are the key prefix naming this document there, ending in '.' ("vehicle."
+ * for the vehicle file of a scenario, "vehicle.front." for its front corner file). The path
+ * starts after the prefix; marks count columns in the whole text and messages name the whole
+ * key ("--set:1:27: vehicle.front.spring.rate: ..."). One prefix per document. */
+frStatus fr_doc_set_at(frDoc *doc, const char *assignment, size_t skip, frError *err);
 
 frCfg fr_doc_root(frDoc *doc);
 const char *fr_doc_path(const frDoc *doc); /* the file name as given */

@@ -39,7 +39,9 @@ void fr_road_free(frRoad *road);
 typedef struct frVehicleModel frVehicleModel;
 
 /* Load a vehicle file (and the corner files it names). overrides: "key=value" strings applied
- * to the vehicle file, NULL-terminated list or NULL. Errors: file:line:col: key: ... */
+ * to the vehicle file, NULL-terminated list or NULL; a key front.K or rear.K whose K is not a
+ * key of the axle (corner, offset, anti_roll_bar, driven) is the key K of that axle's corner
+ * file ("front.spring.rate=32000" sets both front corners). Errors: file:line:col: key: ... */
 frStatus fr_vehicle_model_load(const char *path, const char *const *overrides,
                                frVehicleModel **out, frError *err);
 void fr_vehicle_model_free(frVehicleModel *m);
