@@ -84,6 +84,7 @@ typedef struct frRunCtx {
   frVehicleModel *model;
   frRoad *road;
   dWorldID world;
+  dThreadingImplementationID threading; /* the world's own (ODE's default is shared) */
   frVehicle *veh;
   frRecorder rec;
   frDriver drv;
@@ -285,6 +286,19 @@ static frStatus fr_run_drive(frRunCtx *c, frRunProgress progress, void *user, fr
   return st;
 }
 
+/* The run's world with a threading implementation of its own: ODE's built-in default is one
+ * for all worlds, and two worlds stepped at once in two threads through it crash. */
+static frStatus fr_run_world(frRunCtx *c, frError *err) {
+  c->world = dWorldCreate();
+  c->threading = dThreadingAllocateSelfThreadedImplementation();
+  if (!c->world || !c->threading)
+    return fr_error_set(err, FR_ERR_ODE, "cannot create the ODE world and its threading");
+  dWorldSetStepThreadingImplementation(c->world, dThreadingImplementationGetFunctions(c->threading),
+                                       c->threading);
+  dWorldSetGravity(c->world, 0, 0, -FR_G);
+  return FR_OK;
+}
+
 /* Input errors (load, road, assembly, recorder) return before anything is written; from the
  * settle on, a failure still writes the channels so far and a summary with the error. */
 frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *overrides,
@@ -297,9 +311,8 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
   if (timings) memset(timings, 0, sizeof *timings);
   frStatus st = fr_run_prepare(&c, scenario_path, overrides, err);
   json_t *info = NULL;
+  if (st == FR_OK) st = fr_run_world(&c, err);
   if (st == FR_OK) {
-    c.world = dWorldCreate();
-    dWorldSetGravity(c.world, 0, 0, -FR_G);
     double off[3] = {c.s.x_start, 0.0, 0.0};
     st = fr_vehicle_build(c.model, c.world, off, &c.veh, err);
     if (timings) timings->wall_load = fr_now() - wall0;
@@ -326,6 +339,7 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
   fr_recorder_free(&c.rec);
   fr_vehicle_destroy(c.veh);
   if (c.world) dWorldDestroy(c.world);
+  if (c.threading) dThreadingFreeImplementation(c.threading);
   fr_road_free(c.road);
   fr_vehicle_model_free(c.model);
   fr_scenario_free(&c.s);

@@ -187,7 +187,11 @@ foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 
            vehicle_load vehicle_build vehicle_step sim_run driver sim_output sim_world sim_monitor)
   fr_add_test(test_${_t} test_${_t}.c)
 endforeach()
-target_link_libraries(test_sim_run PRIVATE PkgConfig::JANSSON)
+find_package(Threads REQUIRED)
+target_link_libraries(test_sim_run PRIVATE PkgConfig::JANSSON Threads::Threads)
+# test_sim_run compares runs in threads with runs of the command line
+target_compile_definitions(test_sim_run PRIVATE FR_CLI="$<TARGET_FILE:flexride_cli>")
+add_dependencies(test_sim_run flexride_cli)
 target_link_libraries(test_sim_monitor PRIVATE PkgConfig::JANSSON)
 fr_add_test(test_cmd_run test_cmd_run.c)
 add_dependencies(test_cmd_run flexride_cli)

@@ -8,9 +8,11 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
 #include <jansson.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -465,6 +467,67 @@ static void test_vehicle_set(void **state) {
   json_decref(j);
 }
 
+/* Runs of the thread test: a short record over the obstacle, no plots. */
+static const char *const fr_par_ov[] = {"duration=0.6", "output.plots=false", NULL};
+
+typedef struct frRunJob {
+  const char *scn, *out; /* scenario, output folder */
+  frStatus st;           /* the run's status */
+  frError err;           /* and message */
+} frRunJob;
+
+/* One run in its own thread (and world): ODE data for the thread, then the run. */
+static void *fr_run_thread(void *arg) {
+  frRunJob *j = arg;
+  fr_error_clear(&j->err);
+  if (!dAllocateODEDataForThread(dAllocateFlagBasicData)) {
+    j->st = FR_ERR_ODE;
+    return NULL;
+  }
+  j->st = fr_run_scenario(j->scn, fr_par_ov, j->out, NULL, NULL, &j->err);
+  return NULL;
+}
+
+/* The same run by the command line, a process of its own. */
+static void fr_cli_run(const char *scn, const char *out) {
+  char cmd[4096];
+  snprintf(cmd, sizeof cmd,
+           "'%s' --quiet run '%s' --set duration=0.6 --set output.plots=false --out '%s'", FR_CLI,
+           scn, out);
+  assert_int_equal(system(cmd), 0);
+}
+
+/* Two runs in sequence in this process, and two at once in two threads (each its own world),
+ * give the same channels.csv and summary.json as the command line in two processes, bit for
+ * bit: no run state outside the run. */
+static void test_threads_and_sequence(void **state) {
+  (void)state;
+  const char *scn[2] = {SCN("impulse_40kph.yaml"), SCN("bump_bar_40kph.yaml")};
+  const char *proc[2] = {OUT("proc_a"), OUT("proc_b")}, *seq[2] = {OUT("seq_a"), OUT("seq_b")};
+  frRunJob job[2] = {{.scn = scn[0], .out = OUT("thr_a")}, {.scn = scn[1], .out = OUT("thr_b")}};
+  for (int k = 0; k < 2; k++)
+    fr_cli_run(scn[k], proc[k]);
+  for (int k = 0; k < 2; k++)
+    fr_run(scn[k], fr_par_ov, seq[k]);
+  pthread_t th[2];
+  for (int k = 0; k < 2; k++)
+    assert_int_equal(pthread_create(&th[k], NULL, fr_run_thread, &job[k]), 0);
+  for (int k = 0; k < 2; k++)
+    assert_int_equal(pthread_join(th[k], NULL), 0);
+  const char *files[2] = {"channels.csv", "summary.json"};
+  for (int k = 0; k < 2; k++) {
+    if (job[k].st != FR_OK) printf("  thread %d: %s\n", k, job[k].err.msg);
+    assert_int_equal(job[k].st, FR_OK);
+    for (int f = 0; f < 2; f++) {
+      int s1 = fr_same_file(proc[k], seq[k], files[f]),
+          s2 = fr_same_file(proc[k], job[k].out, files[f]);
+      printf("  %s %s: in sequence %s, in a thread %s the process's\n", scn[k] + strlen(SCN("")),
+             files[f], s1 ? "equals" : "DIFFERS FROM", s2 ? "equals" : "DIFFERS FROM");
+      assert_true(s1 && s2);
+    }
+  }
+}
+
 /* The host (this test program) initialises ODE once; the library leaves it alone. */
 static int fr_ode_up(void **state) {
   (void)state;
@@ -482,7 +545,7 @@ int main(void) {
       cmocka_unit_test(test_symmetric_bar),  cmocka_unit_test(test_step_convergence),
       cmocka_unit_test(test_golden),         cmocka_unit_test(test_spectrum_record_length),
       cmocka_unit_test(test_slow_bar_pulse), cmocka_unit_test(test_bit_for_bit),
-      cmocka_unit_test(test_vehicle_set),
+      cmocka_unit_test(test_vehicle_set),    cmocka_unit_test(test_threads_and_sequence),
   };
   return cmocka_run_group_tests(tests, fr_ode_up, fr_ode_down);
 }

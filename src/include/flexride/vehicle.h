@@ -5,7 +5,10 @@
  * ODE belongs to the host program: it calls dInitODE2(0) once before any call here (and
  * dCloseODE at the end), and dAllocateODEDataForThread(dAllocateFlagBasicData) in each thread
  * that builds or steps a world; the library never initialises or closes ODE. Runs in
- * different threads are independent when each has its own world (fr_run_scenario makes one). */
+ * different threads are independent when each has its own world with its own threading
+ * implementation (dThreadingAllocateSelfThreadedImplementation and
+ * dWorldSetStepThreadingImplementation: ODE's built-in default serves every world and crashes
+ * when two step at once); fr_run_scenario makes both. */
 #ifndef FLEXRIDE_VEHICLE_H
 #define FLEXRIDE_VEHICLE_H
 
