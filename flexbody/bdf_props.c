@@ -7,14 +7,13 @@
 #include <strings.h>
 
 #include "bdf_props.h"
+#include "flexbody/fb_math.h"
 
 #define FB_TRY(x)                                                                                  \
   do {                                                                                             \
     fbStatus st_ = (x);                                                                            \
     if (st_ != FB_OK) return st_;                                                                  \
   } while (0)
-
-static const double fb_pi = 3.14159265358979323846;
 
 static const struct {
   const char *type;
@@ -141,8 +140,8 @@ int fb_section_props(const char *type, const double *d, int ndim, fbSection *s, 
   if (!strcasecmp(type, "ROD") || !strcasecmp(type, "TUBE")) {
     double ro = d[0], ri = ndim > 1 ? d[1] : 0.0;
     if (ri >= ro) return *why = "TUBE inner radius >= outer radius", 0;
-    s->A = fb_pi * (ro * ro - ri * ri);
-    s->I1 = s->I2 = fb_pi * (ro * ro * ro * ro - ri * ri * ri * ri) / 4.0;
+    s->A = FB_PI * (ro * ro - ri * ri);
+    s->I1 = s->I2 = FB_PI * (ro * ro * ro * ro - ri * ri * ri * ri) / 4.0;
     s->J = 2.0 * s->I1;
     s->K1 = s->K2 = ri > 0 ? 0.5 : 0.9; /* NASTRAN's PBARL ROD echo: K1 = K2 = 0.9 */
     return 1;

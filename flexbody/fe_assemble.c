@@ -7,6 +7,7 @@
 #include <strings.h>
 
 #include "fe_internal.h"
+#include "flexbody/fb_math.h"
 
 fbFeOptions fb_fe_options_default(void) {
   fbFeOptions o;
@@ -223,7 +224,7 @@ void fb_mass_props_from_rigid(const double Mrr[6][6], fbMassProps *mp) {
   mp->cg[1] = Mrr[2][3] / m;
   mp->cg[2] = Mrr[0][4] / m;
   const double *c = mp->cg;
-  double c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+  double c2 = fb_dot3(c, c);
   for (int p = 0; p < 3; p++)
     for (int q = 0; q < 3; q++)
       mp->I_cg[p][q] = Mrr[3 + p][3 + q] - m * ((p == q ? c2 : 0.0) - c[p] * c[q]);

@@ -5,15 +5,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "flexbody/fb_math.h"
 #include "flexbody/fe.h"
-
-static void fb_cross(const double a[3], const double b[3], double c[3]) {
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-static double fb_norm(const double a[3]) { return sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 
 /* Set a symmetric pair of entries of a 12x12 matrix. */
 static void fb_sym(double *a, int i, int j, double v) {
@@ -97,17 +90,17 @@ fbStatus fb_fe_beam_matrices(const fbBeamSection *s, const double xa[3], const d
   double ex[3], ey[3], ez[3];
   for (int i = 0; i < 3; i++)
     ex[i] = xb[i] + wb[i] - xa[i] - wa[i];
-  double L = fb_norm(ex);
+  double L = fb_norm3(ex);
   if (!(L > 0)) return fb_error_set(err, FB_ERR_INPUT, "zero length");
   for (int i = 0; i < 3; i++)
     ex[i] /= L;
-  fb_cross(ex, v, ez);
-  double nz = fb_norm(ez);
-  if (!(nz > 1e-9 * fb_norm(v)) || !(fb_norm(v) > 0))
+  fb_cross3(ex, v, ez);
+  double nz = fb_norm3(ez);
+  if (!(nz > 1e-9 * fb_norm3(v)) || !(fb_norm3(v) > 0))
     return fb_error_set(err, FB_ERR_INPUT, "orientation vector parallel to the axis");
   for (int i = 0; i < 3; i++)
     ez[i] /= nz;
-  fb_cross(ez, ex, ey);
+  fb_cross3(ez, ex, ey);
   /* Principal axes: turn y, z about x by theta, tan(2 theta) = 2 I12 / (I1 - I2). */
   double I1 = s->I1, I2 = s->I2;
   if (s->I12 != 0.0) {

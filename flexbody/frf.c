@@ -10,9 +10,8 @@
 #include <string.h>
 #include <strings.h>
 
+#include "flexbody/fb_math.h"
 #include "flexbody/frf.h"
-
-static const double fb_2pi = 6.28318530717958647692;
 
 int fb_frf_point_parse(const char *s, fbFrfPoint *p) {
   static const char *const names[6] = {"x", "y", "z", "rx", "ry", "rz"};
@@ -50,7 +49,7 @@ fbStatus fb_frf_modal(const fbModal *m, fbFrfPoint in, const fbFrfPoint *out, si
   }
   size_t ne = nmax && nmax < m->nmode ? nmax : m->nmode;
   for (size_t k = 0; k < nf; k++) {
-    double w = fb_2pi * f_hz[k], w2 = w * w;
+    double w = FB_TWO_PI * f_hz[k], w2 = w * w;
     for (size_t o = 0; o < nout; o++) {
       double sr = 0, si = 0;
       for (size_t r = include_rigid ? 0 : m->nrigid; r < m->nrigid + ne; r++) {
@@ -60,7 +59,7 @@ fbStatus fb_frf_modal(const fbModal *m, fbFrfPoint in, const fbFrfPoint *out, si
           sr += pp;
           continue;
         }
-        double wr = fb_2pi * m->freq_hz[r];
+        double wr = FB_TWO_PI * m->freq_hz[r];
         double dr = wr * wr - w2, di = 2.0 * m->zeta[r] * wr * w, d2 = dr * dr + di * di;
         sr += -w2 * pp * dr / d2;
         si += w2 * pp * di / d2;
@@ -77,7 +76,7 @@ fbStatus fb_frf_direct_init(const fbFeModel *fe, fbFrfDirect *d, fbError *err) {
   memset(d, 0, sizeof *d);
   d->fe = fe;
   size_t n = fe->n;
-  double shift = pow(fb_2pi * 10.0, 2);
+  double shift = pow(FB_TWO_PI * 10.0, 2);
   double *A = malloc(n * n * sizeof *A), *B = malloc(n * n * sizeof *B);
   double *w = malloc(n * sizeof *w), *Y = malloc(n * n * sizeof *Y),
          *Yc = malloc(n * n * sizeof *Yc);
@@ -104,7 +103,7 @@ fbStatus fb_frf_direct_init(const fbFeModel *fe, fbFrfDirect *d, fbError *err) {
   for (size_t j = 0; j < n; j++) {
     double mu = w[j];
     if (!(mu > 1e-12 * mumax)) continue;
-    double lam = 1.0 / mu - shift, wr = sqrt(fmax(lam, 0.0)), f = wr / fb_2pi;
+    double lam = 1.0 / mu - shift, wr = sqrt(fmax(lam, 0.0)), f = wr / FB_TWO_PI;
     double c = f < 0.5 ? 0.0 : 2.0 * fb_modal_default_zeta(f) * wr, s = 1.0 / sqrt(mu);
     for (size_t i = 0; i < n; i++)
       Yc[i * n + k] = A[j * n + i] * s; /* phi into Yc for now */
@@ -154,7 +153,7 @@ fbStatus fb_frf_direct(const fbFrfDirect *d, fbFrfPoint in, const fbFrfPoint *ou
     return fb_error_set(err, FB_ERR_NOMEM, "out of memory for the direct FRF");
   }
   for (size_t k = 0; k < nf && st == FB_OK; k++) {
-    double w = fb_2pi * f_hz[k];
+    double w = FB_TWO_PI * f_hz[k];
     for (size_t i = 0; i < n * n; i++)
       Z[i] = lapack_make_complex_double(fe->K[i] - w * w * fe->M[i], w * d->C[i]);
     memset(b, 0, n * sizeof *b);

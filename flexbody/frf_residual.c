@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flexbody/fb_math.h"
 #include "flexbody/frf.h"
 #include "frf_internal.h"
 
@@ -79,7 +80,7 @@ fbStatus fb_eflex_init(const fbFeModel *fe, const fbModal *m, fbElasticFlex *g, 
   fbStatus st = (g->Kt && g->R && MR) ? FB_OK : fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   if (st == FB_OK) st = fb_rigid_modes(fe, g->R, err);
   g->a = 0;
-  if (m->nmode > 0) g->a = pow(6.28318530717958647692 * m->freq_hz[m->nrigid], 2);
+  if (m->nmode > 0) g->a = pow(FB_TWO_PI * m->freq_hz[m->nrigid], 2);
   if (!(g->a > 0)) {
     double tk = 0, tm = 0;
     for (size_t i = 0; i < n; i++)
@@ -138,7 +139,7 @@ fbStatus fb_frf_residual(const fbFeModel *fe, const fbModal *m, fbFrfPoint in,
     }
     double s = cblas_ddot((int)n, v, 1, x, 1);
     for (size_t r = m->nrigid; r < m->nrigid + m->nmode; r++) {
-      double w = 6.28318530717958647692 * m->freq_hz[r];
+      double w = FB_TWO_PI * m->freq_hz[r];
       s -= fb_modal_phi(m, r, (size_t)ia, in.dof) * fb_modal_phi(m, r, (size_t)ib, out[o].dof) /
            (w * w);
     }

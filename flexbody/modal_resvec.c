@@ -17,11 +17,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flexbody/fb_math.h"
 #include "flexbody/frf.h"
 #include "flexbody/modes.h"
 #include "frf_internal.h"
-
-static const double fb_2pi = 6.28318530717958647692;
 
 /* Residual modes found so far: frequencies and shapes at the model's nnode nodes. */
 typedef struct fbResAcc {
@@ -111,7 +110,7 @@ static fbStatus fb_band_modes(const fbModal *mb, size_t j0, size_t j1, const lon
                     ? FB_OK
                     : fb_error_set(err, FB_ERR_NOMEM, "out of memory for residual modes");
   for (size_t j = 0; st == FB_OK && j < J; j++)
-    lam[j] = pow(fb_2pi * mb->freq_hz[j0 + j], 2);
+    lam[j] = pow(FB_TWO_PI * mb->freq_hz[j0 + j], 2);
   size_t b0 = 0;
   for (size_t b = 0; st == FB_OK && b < nblock && nv < cap; b++) {
     size_t b1 = nv;
@@ -149,7 +148,7 @@ static fbStatus fb_band_modes(const fbModal *mb, size_t j0, size_t j1, const lon
           s += v[j] * fb_modal_phi(mb, j0 + j, (size_t)nidx[k], d);
         phi[k * 6 + (size_t)d] = s;
       }
-    acc->f[acc->n++] = sqrt(fmax(mu[r], 0.0)) / fb_2pi;
+    acc->f[acc->n++] = sqrt(fmax(mu[r], 0.0)) / FB_TWO_PI;
   }
   free(Q), free(v), free(Wv), free(lam), free(Kr), free(mu);
   return st;
@@ -235,7 +234,7 @@ static fbStatus fb_high_modes(const fbFeModel *fe, const fbModal *mp, const fbFr
         phi[k * 6 + (size_t)d] = s;
       }
     }
-    acc->f[acc->n++] = sqrt(fmax(mu[r], 0.0)) / fb_2pi;
+    acc->f[acc->n++] = sqrt(fmax(mu[r], 0.0)) / FB_TWO_PI;
   }
   fb_eflex_free(&g);
   free(P), free(V), free(v), free(Mv), free(y), free(KV), free(Kr), free(mu);
@@ -283,7 +282,7 @@ fbStatus fb_modal_residual_modes(const fbFeModel *fe, const fbModal *m, const fb
   fbStatus st = FB_OK;
   if (nb < nbrk) {
     size_t below = 0;
-    st = fb_sturm_count(fe, pow(fb_2pi * brk[nbrk - 1], 2), &below, err);
+    st = fb_sturm_count(fe, pow(FB_TWO_PI * brk[nbrk - 1], 2), &below, err);
     if (st == FB_OK && below < m->nrigid + m->nmode)
       st = fb_error_set(err, FB_ERR_NUMERIC,
                         "residual modes: %zu eigenvalues below %g Hz, the model has %zu modes "

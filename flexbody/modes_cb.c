@@ -9,9 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flexbody/fb_math.h"
 #include "modes_internal.h"
-
-static const double fb_two_pi_cb = 6.28318530717958647692;
 
 /* Interface DOFs: the independent DOFs the interface nodes' DOFs are made of. */
 static fbStatus fb_cb_sets(const fbFeModel *fe, const fbModesOptions *o, int *is_b, size_t *nb,
@@ -65,7 +64,7 @@ static fbStatus fb_cb_basis(const fbFeModel *fe, const int *is_b, size_t nb, siz
   }
   st = fb_eig_lowest(Kii, Mii, ni, nk, shift, lam, Phi, err);
   if (st != FB_OK) goto done;
-  *cutoff_hz = sqrt(fmax(lam[nk - 1], 0.0)) / fb_two_pi_cb;
+  *cutoff_hz = sqrt(fmax(lam[nk - 1], 0.0)) / FB_TWO_PI;
   /* constraint modes: K_ii Psi = -K_ib (Cholesky; fails if the interface does not hold) */
   lapack_int info = LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)ni, Kii, (lapack_int)ni);
   if (info == 0)
@@ -120,7 +119,7 @@ fbStatus fb_modes_craig_bampton(const fbFeModel *fe, const fbModesOptions *opt, 
                       nb, nk, n);
   size_t r = nb + nk;
   double *T = NULL, *tmp = NULL, *Kr = NULL, *Mr = NULL, *lam = NULL, *Q = NULL, *X = NULL;
-  double cut = 0, s = fb_two_pi_cb * o.shift_hz;
+  double cut = 0, s = FB_TWO_PI * o.shift_hz;
   if (st == FB_OK) {
     T = malloc(n * r * sizeof *T), tmp = malloc(n * r * sizeof *tmp);
     Kr = malloc(r * r * sizeof *Kr), Mr = malloc(r * r * sizeof *Mr);

@@ -8,9 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flexbody/fb_math.h"
 #include "modes_internal.h"
-
-static const double fb_two_pi = 6.28318530717958647692;
 
 fbModesOptions fb_modes_options_default(void) {
   fbModesOptions o;
@@ -209,7 +208,7 @@ fbStatus fb_modes_pack(const fbFeModel *fe, const fbModesOptions *o, const doubl
     memcpy(&md->xyz[3 * k], &fe->xyz[3 * (size_t)gi[k]], 3 * sizeof(double));
   }
   for (size_t j = 0; j < m; j++) {
-    double f = j < nrigid ? 0.0 : sqrt(fmax(lambda[j], 0.0)) / fb_two_pi;
+    double f = j < nrigid ? 0.0 : sqrt(fmax(lambda[j], 0.0)) / FB_TWO_PI;
     md->freq_hz[j] = f;
     md->zeta[j] = j < nrigid ? 0.0 : fb_modal_default_zeta(f);
     for (size_t i = 0; i < fe->n; i++)
@@ -227,7 +226,7 @@ fbStatus fb_modes_pack(const fbFeModel *fe, const fbModesOptions *o, const doubl
 /* Count the rigid modes (lambda below the tolerance) and check against the expectation. */
 fbStatus fb_modes_rigid_count(const double *lambda, size_t m, const fbModesOptions *o,
                               size_t *nrigid, fbError *err) {
-  double tol = fb_two_pi * o->rigid_tol_hz;
+  double tol = FB_TWO_PI * o->rigid_tol_hz;
   size_t k = 0;
   while (k < m && lambda[k] < tol * tol)
     k++;
@@ -255,7 +254,7 @@ fbStatus fb_modes_solve(const fbFeModel *fe, const fbModesOptions *opt, fbModal 
     free(lambda), free(X);
     return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   }
-  double s = fb_two_pi * o.shift_hz;
+  double s = FB_TWO_PI * o.shift_hz;
   fbStatus st = fb_eig_lowest(fe->K, fe->M, fe->n, want, s * s, lambda, X, err);
   size_t nr = 0;
   if (st == FB_OK) st = fb_modes_rigid_count(lambda, want, &o, &nr, err);

@@ -7,10 +7,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flexbody/fb_math.h"
 #include "flexbody/modal.h"
 #include "modes_internal.h"
-
-static const double fb_pch_2pi = 6.28318530717958647692;
 
 /* One 80-column punch line with its sequence number in columns 73-80. */
 static void fb_pch_line(FILE *fp, long *seq, const char *text) {
@@ -36,7 +35,7 @@ fbStatus fb_punch_write(const char *path, const fbModal *m, fbError *err) {
   long seq = 0;
   char b[128];
   for (size_t j = 0; j < m->nrigid + m->nmode; j++) {
-    double lam = pow(fb_pch_2pi * m->freq_hz[j], 2);
+    double lam = pow(FB_TWO_PI * m->freq_hz[j], 2);
     fb_pch_line(fp, &seq, "$TITLE   = flexride modal model");
     fb_pch_line(fp, &seq, "$SUBTITLE= normal modes");
     fb_pch_line(fp, &seq, "$LABEL   =");
@@ -150,7 +149,7 @@ static fbStatus fb_pch_eigenvalue(const fbPch *p, const char *s, const char *pat
   if (lam < -p->lam_tol) {
     snprintf(what, sizeof what,
              "an eigenvalue >= %.4g (a rigid-body mode's round-off: |f| below %.3g Hz)",
-             -p->lam_tol, sqrt(p->lam_tol) / fb_pch_2pi);
+             -p->lam_tol, sqrt(p->lam_tol) / FB_TWO_PI);
     return fb_pch_bad(path, line, col, key, what, s, err);
   }
   double prev = p->nmode ? p->lambda[p->nmode - 1] : -INFINITY;
@@ -252,12 +251,12 @@ fbStatus fb_punch_read(const char *path, double rigid_tol_hz, fbModal **out, fbE
   }
   fbPch p;
   memset(&p, 0, sizeof p);
-  p.lam_tol = pow(fb_pch_2pi * rigid_tol_hz, 2);
+  p.lam_tol = pow(FB_TWO_PI * rigid_tol_hz, 2);
   fbStatus st = fb_pch_parse(fp, path, &p, err);
   fclose(fp);
   free(text);
   size_t nr = 0;
-  double tol = pow(fb_pch_2pi * rigid_tol_hz, 2);
+  double tol = pow(FB_TWO_PI * rigid_tol_hz, 2);
   while (st == FB_OK && nr < p.nmode && p.lambda[nr] < tol)
     nr++;
   fbModal *m = st == FB_OK ? fb_modal_alloc(nr, p.nmode - nr, p.nnode, err) : NULL;
@@ -265,7 +264,7 @@ fbStatus fb_punch_read(const char *path, double rigid_tol_hz, fbModal **out, fbE
   if (st == FB_OK) {
     snprintf(m->method, sizeof m->method, "punch");
     for (size_t j = 0; j < p.nmode; j++) {
-      double f = j < nr ? 0.0 : sqrt(fmax(p.lambda[j], 0.0)) / fb_pch_2pi;
+      double f = j < nr ? 0.0 : sqrt(fmax(p.lambda[j], 0.0)) / FB_TWO_PI;
       m->freq_hz[j] = f;
       m->zeta[j] = j < nr ? 0.0 : fb_modal_default_zeta(f);
     }
@@ -327,7 +326,7 @@ fbStatus fb_modal_attach_model(fbModal *m, const fbFeModel *fe, int normalise, f
   if (st == FB_OK && normalise && !lam) st = fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   if (st == FB_OK && normalise) {
     for (size_t j = 0; j < nt; j++) {
-      lam[j] = pow(fb_pch_2pi * m->freq_hz[j], 2);
+      lam[j] = pow(FB_TWO_PI * m->freq_hz[j], 2);
       for (size_t i = 0; i < fe->n; i++)
         X[i * nt + j] = fb_modal_phi(m, j, (size_t)at[fe->dof_grid[i]], fe->dof_comp[i] - 1);
     }

@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flexbody/fb_math.h"
 #include "flexride/metrics.h"
 
 /* Internal rate below which the signal is oversampled [Hz]. */
@@ -62,26 +63,25 @@ typedef struct frSection {
 } frSection;
 
 static const double fr_sqrt1_2 = 0.70710678118654752440;
-#define FR_PI 3.14159265358979323846
 
 /* The analog stages of w as second-order sections in s; returns their number. */
 static int fr_w_sections(frWeighting w, frSection *sec) {
   const frWeightingDef *d = &fr_w_defs[w];
   int n = 0;
   if (w == FR_W_NONE) return 0;
-  double w1 = 2 * FR_PI * d->f1, w2 = 2 * FR_PI * d->f2;
+  double w1 = 2 * FB_PI * d->f1, w2 = 2 * FB_PI * d->f2;
   /* high-pass Hh = s^2 / (s^2 + w1/Q1 s + w1^2) */
   sec[n++] = (frSection){{0, 0, 1}, {w1 * w1, w1 / fr_sqrt1_2, 1}, d->f1};
   /* low-pass Hl = w2^2 / (s^2 + w2/Q2 s + w2^2) */
   sec[n++] = (frSection){{w2 * w2, 0, 0}, {w2 * w2, w2 / fr_sqrt1_2, 1}, d->f2};
   if (d->f4 > 0) { /* a-v transition Ht = K (1 + s/w3) / (1 + s/(Q4 w4) + s^2/w4^2) */
-    double w4 = 2 * FR_PI * d->f4;
+    double w4 = 2 * FB_PI * d->f4;
     frSection s = {{d->k, 0, 0}, {1, 1 / (d->q4 * w4), 1 / (w4 * w4)}, d->f4};
-    if (d->f3 > 0) s.b[1] = d->k / (2 * FR_PI * d->f3);
+    if (d->f3 > 0) s.b[1] = d->k / (2 * FB_PI * d->f3);
     sec[n++] = s;
   }
   if (d->f6 > 0) { /* upward step Hs = (s^2 + w5/Q5 s + w5^2) / (s^2 + w6/Q6 s + w6^2) */
-    double w5 = 2 * FR_PI * d->f5, w6 = 2 * FR_PI * d->f6;
+    double w5 = 2 * FB_PI * d->f5, w6 = 2 * FB_PI * d->f6;
     sec[n++] = (frSection){{w5 * w5, w5 / d->q5, 1}, {w6 * w6, w6 / d->q6, 1}, d->f6};
   }
   /* a gain K without a transition stage (none of the table's weightings) goes on Hl */
@@ -110,7 +110,7 @@ double fr_weighting_analog(frWeighting w, double f) {
   int n = fr_w_sections(w, sec);
   double mag = 1.0;
   for (int i = 0; i < n; i++)
-    mag *= fr_section_mag(&sec[i], 0.0, 2 * FR_PI * f);
+    mag *= fr_section_mag(&sec[i], 0.0, 2 * FB_PI * f);
   return mag;
 }
 
@@ -118,7 +118,7 @@ double fr_weighting_analog(frWeighting w, double f) {
  * 0.45 fs): s = c (1 - z^-1) / (1 + z^-1), c = wp / tan(wp / (2 fs)). Normalised a[0] = 1. */
 static frSection fr_section_bilinear(const frSection *s, double fs) {
   double fw = s->f_warp < 0.45 * fs ? s->f_warp : 0.45 * fs;
-  double wp = 2 * FR_PI * fw;
+  double wp = 2 * FB_PI * fw;
   double c = wp / tan(wp / (2 * fs)), c2 = c * c;
   frSection d = {{0, 0, 0}, {0, 0, 0}, s->f_warp};
   const double *an[2] = {s->b, s->a};
@@ -159,7 +159,7 @@ static void fr_w_fir(int l, double *h) {
   double i0b = fr_bessel_i0(FR_W_FIR_BETA);
   for (int j = 0; j < ntap; j++) {
     double t = (double)(j - half) / l; /* in input samples */
-    double sinc = t == 0 ? 1.0 : sin(FR_PI * t) / (FR_PI * t);
+    double sinc = t == 0 ? 1.0 : sin(FB_PI * t) / (FB_PI * t);
     double r = (double)(j - half) / half;
     h[j] = sinc * fr_bessel_i0(FR_W_FIR_BETA * sqrt(fmax(0.0, 1 - r * r))) / i0b;
   }
@@ -180,7 +180,7 @@ double fr_weighting_digital(frWeighting w, double f, double fs) {
   int l = fr_w_factor(fs);
   frSection dig[FR_W_MAX_SECTIONS];
   int n = fr_w_design(w, fs, l, dig);
-  double th = 2 * FR_PI * f / (fs * l);
+  double th = 2 * FB_PI * f / (fs * l);
   /* sections are polynomials in z^-1 = exp(-j th) */
   double mag = 1.0;
   for (int i = 0; i < n; i++)

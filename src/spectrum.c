@@ -6,9 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flexbody/fb_math.h"
 #include "flexride/metrics.h"
-
-#define FR_PI 3.14159265358979323846
 
 static int fr_is_pow2(size_t n) { return n && !(n & (n - 1)); }
 
@@ -19,8 +18,8 @@ static double *fr_twiddles(size_t n) {
   double *w = malloc(2 * h * sizeof *w);
   if (!w) return NULL;
   for (size_t j = 0; j < h; j++) {
-    w[2 * j] = cos(2.0 * FR_PI * (double)j / (double)n);
-    w[2 * j + 1] = sin(2.0 * FR_PI * (double)j / (double)n);
+    w[2 * j] = cos(2.0 * FB_PI * (double)j / (double)n);
+    w[2 * j + 1] = sin(2.0 * FB_PI * (double)j / (double)n);
   }
   return w;
 }
@@ -74,7 +73,7 @@ static frStatus fr_fft_bluestein(double *re, double *im, size_t n, int sign, frE
          *bi = buf + 5 * m;
   for (size_t j = 0; j < n; j++) {
     uint64_t j2 = ((uint64_t)j * (uint64_t)j) % (2 * (uint64_t)n);
-    double ang = -sign * FR_PI * (double)j2 / (double)n;
+    double ang = -sign * FB_PI * (double)j2 / (double)n;
     cr[j] = cos(ang);
     ci[j] = sin(ang);
   }
@@ -137,7 +136,7 @@ static frStatus fr_fft_real_even(const double *x, size_t n, double *re, double *
     size_t a = k % m, b = (m - k) % m;
     double er = 0.5 * (zr[a] + zr[b]), ei = 0.5 * (zi[a] - zi[b]);
     double or_ = 0.5 * (zi[a] + zi[b]), oi = -0.5 * (zr[a] - zr[b]);
-    double ang = -2.0 * FR_PI * (double)k / (double)n, c = cos(ang), sn = sin(ang);
+    double ang = -2.0 * FB_PI * (double)k / (double)n, c = cos(ang), sn = sin(ang);
     re[k] = er + c * or_ - sn * oi;
     im[k] = ei + c * oi + sn * or_;
   }
@@ -180,7 +179,7 @@ frStatus fr_psd_welch(const double *x, size_t n, double fs, size_t nseg, double 
   double *w = buf, *seg = buf + nseg, *re = buf + 2 * nseg, *im = re + nb;
   double u = 0;
   for (size_t j = 0; j < nseg; j++) {
-    w[j] = 0.5 * (1 - cos(2 * FR_PI * (double)j / (double)nseg));
+    w[j] = 0.5 * (1 - cos(2 * FB_PI * (double)j / (double)nseg));
     u += w[j] * w[j];
   }
   for (size_t k = 0; k < nb; k++)

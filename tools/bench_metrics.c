@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "flexbody/fb_math.h"
 #include "flexride/metrics.h"
 
 #define FR_BENCH_RUNS 5
@@ -30,8 +31,8 @@ static void fr_signal(double *a, size_t n, double fs) {
     double t = (double)i / fs;
     s = s * 6364136223846793005ULL + 1442695040888963407ULL;
     double u = (double)(s >> 11) / 9007199254740992.0 - 0.5;
-    a[i] = sin(2 * 3.14159265358979 * 1.3 * t) + 0.5 * sin(2 * 3.14159265358979 * 5.1 * t) +
-           0.2 * sin(2 * 3.14159265358979 * 31 * t) + 0.3 * u;
+    a[i] = sin(2 * FB_PI * 1.3 * t) + 0.5 * sin(2 * FB_PI * 5.1 * t) +
+           0.2 * sin(2 * FB_PI * 31 * t) + 0.3 * u;
   }
 }
 

@@ -10,10 +10,10 @@
 
 #include "cli.h"
 #include "cmd_beam.h"
+#include "flexbody/fb_math.h"
 #include "flexbody/fb_signal.h"
 #include "flexride/config.h"
 
-#define FR_BM_PI 3.14159265358979323846
 #define FR_BM_MAX_SET 64
 
 static const char fr_beam_help[] =
@@ -192,7 +192,7 @@ static void fr_beam_print_modes(const frBeamCli *r) {
   printf("%4s %12s %12s %10s %10s %15s\n", "mode", "theory_hz", "fe_hz", "diff_pct", "paper_hz",
          "paper_diff_pct");
   for (size_t k = 0; k < r->nmode; k++) {
-    double ft = r->w_ex[k] / (2 * FR_BM_PI), ff = r->w_fe[k] / (2 * FR_BM_PI);
+    double ft = r->w_ex[k] / (2 * FB_PI), ff = r->w_fe[k] / (2 * FB_PI);
     printf("%4zu %12.6f %12.6f %10.5f", k + 1, ft, ff, ft > 0 ? fr_pct(ff, ft) : 0.0);
     if (k < r->sc.nref)
       printf(" %10.2f %15.3f\n", r->sc.ref_hz[k], fr_pct(ft, r->sc.ref_hz[k]));

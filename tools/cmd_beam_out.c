@@ -9,9 +9,9 @@
 
 #include "cli.h"
 #include "cmd_beam.h"
+#include "flexbody/fb_math.h"
 #include "flexride/output.h"
 
-#define FR_BO_PI 3.14159265358979323846
 #define FR_BO_MAXCOL 64
 
 /* Column names with storage. */
@@ -41,7 +41,7 @@ static frStatus fr_bo_modes(const frBeamCli *r, frError *err) {
   static const char *const names[4] = {"mode", "theory_hz", "fe_hz", "diff_pct"};
   double d[FB_BEAM_MAX_MODES * 4];
   for (size_t k = 0; k < r->nmode; k++) {
-    double ft = r->w_ex[k] / (2 * FR_BO_PI), ff = r->w_fe[k] / (2 * FR_BO_PI);
+    double ft = r->w_ex[k] / (2 * FB_PI), ff = r->w_fe[k] / (2 * FB_PI);
     d[4 * k] = (double)(k + 1);
     d[4 * k + 1] = ft;
     d[4 * k + 2] = ff;
@@ -164,7 +164,7 @@ static void fr_bo_plot_modes(const frBeamCli *r, json_t *warn) {
               .xlabel = "x [m]", .ylabel = "Y [1/sqrt(kg)]", .height_px = (int)(170 * nm + 100)};
   p.npanels = (int)nm;
   for (size_t k = 0; k < nm; k++) {
-    double f = r->w_ex[k] / (2 * FR_BO_PI);
+    double f = r->w_ex[k] / (2 * FB_PI);
     snprintf(lab[2 * k], sizeof lab[0], "mode %zu exact, %.2f Hz", k + 1, f);
     snprintf(lab[2 * k + 1], sizeof lab[0], "mode %zu FE", k + 1);
     snprintf(ylab[k], sizeof ylab[k], "mode %zu [kg^-1/2]", k + 1);
@@ -244,7 +244,7 @@ static json_t *fr_bo_metrics_json(const frChannelMetrics *m) {
 static json_t *fr_bo_modes_json(const frBeamCli *r) {
   json_t *a = json_array();
   for (size_t k = 0; k < r->nmode; k++) {
-    double ft = r->w_ex[k] / (2 * FR_BO_PI), ff = r->w_fe[k] / (2 * FR_BO_PI);
+    double ft = r->w_ex[k] / (2 * FB_PI), ff = r->w_fe[k] / (2 * FB_PI);
     json_t *o = json_pack("{s:I,s:f,s:f,s:f}", "mode", (json_int_t)(k + 1), "theory_hz", ft,
                           "fe_hz", ff, "diff_pct", ft > 0 ? 100.0 * (ff / ft - 1.0) : 0.0);
     if (k < r->sc.nref) {

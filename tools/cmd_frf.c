@@ -10,6 +10,7 @@
 #include "body_cli.h"
 #include "cli.h"
 #include "cmd_frf.h"
+#include "flexbody/fb_math.h"
 #include "flexbody/modes.h"
 #include "flexride/output.h"
 
@@ -237,7 +238,7 @@ frStatus fr_frf_eval(const frFrfCli *r, const fbModal *m, const fbFrfDirect *d, 
     if (s == FB_OK && m && r->residual == 1 && !strcmp(m->method, "free"))
       s = fb_frf_residual(r->fe, m, r->in[p], &r->out[p], 1, &res, &fe_err);
     for (size_t k = 0; s == FB_OK && res != 0.0 && k < r->nf; k++)
-      tr[k] -= pow(6.28318530717958647692 * r->f[k], 2) * res;
+      tr[k] -= pow(FB_TWO_PI * r->f[k], 2) * res;
     if (s != FB_OK) st = fr_error_from_fb(err, &fe_err);
     for (size_t k = 0; st == FR_OK && k < r->nf; k++) {
       re[k * r->npair + p] = tr[k];

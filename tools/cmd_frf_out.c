@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cmd_frf.h"
+#include "flexbody/fb_math.h"
 #include "flexbody/modes.h"
 #include "flexride/output.h"
 
@@ -47,7 +48,7 @@ static frStatus fr_frf_csv(const frFrfCli *r, const double *re, const double *im
         size_t i = k * r->npair + p;
         double *c = &row[1 + per * p];
         c[0] = fr_mag(re[i], im[i]);
-        c[1] = atan2(im[i], re[i]) * 180.0 / 3.14159265358979323846;
+        c[1] = atan2(im[i], re[i]) * 180.0 / FB_PI;
         c[2] = re[i], c[3] = im[i];
         if (dr) c[4] = fr_mag(dr[i], di[i]), c[5] = fr_rel(re, im, dr, di, i);
       }
