@@ -282,7 +282,12 @@ static fbStatus fb_exact_null(const fbExLayout *L, const double *B, double *d, f
     d[i] = 1.0 + 0.1 * (double)i / (double)n;
   }
   for (int it = 0; !s && it < 3; it++) {
-    LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)n, 1, A, (lapack_int)n, piv, d, 1);
+    lapack_int info =
+        LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)n, 1, A, (lapack_int)n, piv, d, 1);
+    if (info != 0) {
+      s = fb_error_set(err, FB_ERR_SOLVER, "exact shape: dgetrs failed (info %d)", (int)info);
+      break;
+    }
     double nrm = 0.0;
     for (size_t i = 0; i < n; i++) nrm = fmax(nrm, fabs(d[i]));
     if (!(nrm > 0.0) || !isfinite(nrm))

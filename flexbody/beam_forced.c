@@ -134,7 +134,10 @@ static int fb_schur_solve(SUNLinearSolver LS, SUNMatrix A, N_Vector x, N_Vector 
     for (size_t j = 0; j < P; j++) s += ms->K[i * P + j] * bb[j];
     sc->w[i] = bb[P + i] - g * ms->minv[i] * s;
   }
-  LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)P, 1, sc->S, (lapack_int)P, sc->piv, sc->w, 1);
+  /* a failed solve is unrecoverable: CVODE stops and its handler names the call */
+  if (LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)P, 1, sc->S, (lapack_int)P, sc->piv, sc->w,
+                     1) != 0)
+    return SUNLS_PACKAGE_FAIL_UNREC;
   for (size_t i = 0; i < P; i++) {
     xx[P + i] = sc->w[i];
     xx[i] = bb[i] + g * sc->w[i];
@@ -336,8 +339,9 @@ static fbStatus fb_modal_march(fbCvode *c, fbModalSys *ms, const fbBeamBasis *b,
      * and the history does not straddle the kink of the road input. */
     if (seg > 0 && CVodeReInit(c->mem, t, c->y))
       return fb_error_set(err, FB_ERR_SOLVER, "beam forced: CVodeReInit failed at t = %.6g s", t);
-    CVodeSetMaxStep(c->mem, on > 0.0 ? hmax_on : 0.0);
-    CVodeSetStopTime(c->mem, tb[seg]);
+    if (CVodeSetMaxStep(c->mem, on > 0.0 ? hmax_on : 0.0) || CVodeSetStopTime(c->mem, tb[seg]))
+      return fb_error_set(err, FB_ERR_SOLVER,
+                          "beam forced: CVODE step limits failed at t = %.6g s: %s", t, ms->msg);
     for (;;) {
       double tk = (double)k / out->fs;
       if (k < out->n && fabs(t - tk) <= 1e-12 * (1.0 + tk)) {
@@ -356,7 +360,8 @@ static fbStatus fb_modal_march(fbCvode *c, fbModalSys *ms, const fbBeamBasis *b,
                               "beam forced: non-finite state %zu at t = %.6g s", i, t);
     }
   }
-  CVodeGetNumSteps(c->mem, &out->nsteps);
+  if (CVodeGetNumSteps(c->mem, &out->nsteps))
+    return fb_error_set(err, FB_ERR_SOLVER, "beam forced: CVodeGetNumSteps failed: %s", ms->msg);
   return FB_OK;
 }
 

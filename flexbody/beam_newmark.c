@@ -79,10 +79,11 @@ static void fb_newmark_sample(const fbBeamModel *m, const fbBeamRoad *road, cons
   out->energy[k] = e;
 }
 
-/* One step from (u, v, a) at t to t + dt with the factored effective stiffness L. */
-static void fb_newmark_step(const fbBeamModel *m, const fbBeamRoad *road, const fbBeamFE *fe,
-                            const double *C, const double *L, double t1, double dt, double *u,
-                            double *v, double *a, double *w) {
+/* One step from (u, v, a) at t to t + dt with the factored effective stiffness L; the info
+ * of the triangular solves (0: done). */
+static lapack_int fb_newmark_step(const fbBeamModel *m, const fbBeamRoad *road, const fbBeamFE *fe,
+                                  const double *C, const double *L, double t1, double dt, double *u,
+                                  double *v, double *a, double *w) {
   size_t n = fe->ndof;
   double c0 = 4.0 / (dt * dt), c1 = 4.0 / dt, c2 = 2.0 / dt;
   double *w1 = w, *w2 = w + n, *r = w + 2 * n;
@@ -100,7 +101,8 @@ static void fb_newmark_step(const fbBeamModel *m, const fbBeamRoad *road, const 
     fb_beam_road(m, road, s, t1, &z, &zd);
     r[fe->support_dof[s]] += m->support[s].k_t * z + m->support[s].c_t * zd;
   }
-  LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'U', (lapack_int)n, 1, L, (lapack_int)n, r, 1);
+  lapack_int info = LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'U', (lapack_int)n, 1, L, (lapack_int)n, r, 1);
+  if (info != 0) return info;
   for (size_t i = 0; i < n; i++) {
     double du = r[i] - u[i];
     double an = c0 * du - c1 * v[i] - a[i];
@@ -108,6 +110,7 @@ static void fb_newmark_step(const fbBeamModel *m, const fbBeamRoad *road, const 
     a[i] = an;
     u[i] = r[i];
   }
+  return 0;
 }
 
 static fbStatus fb_newmark_run(const fbBeamModel *m, const fbBeamRoad *road,
@@ -132,10 +135,14 @@ static fbStatus fb_newmark_run(const fbBeamModel *m, const fbBeamRoad *road,
   if (!w) s = FB_ERR_NOMEM;
   if (!s) fb_newmark_sample(m, road, fe, 0.0, u, v, a, out, 0);
   for (size_t k = 1; !s && k < out->n; k++) {
-    for (size_t j = 1; j <= sub; j++) {
+    for (size_t j = 1; !s && j <= sub; j++) {
       double t1 = ((double)(k - 1) + (double)j / (double)sub) / run->fs;
-      fb_newmark_step(m, road, fe, C, L, t1, dt, u, v, a, w);
+      lapack_int info = fb_newmark_step(m, road, fe, C, L, t1, dt, u, v, a, w);
+      if (info != 0)
+        s = fb_error_set(err, FB_ERR_SOLVER, "newmark: dpotrs failed (info %d) at t = %.6g s",
+                         (int)info, t1);
     }
+    if (s) break;
     for (size_t i = 0; i < n; i++)
       if (!isfinite(u[i])) {
         s = fb_error_set(err, FB_ERR_NUMERIC, "newmark: non-finite DOF %zu at t = %.6g s", i,

@@ -36,7 +36,8 @@ typedef struct fbModal {
   char method[16];       /* "free", "cb" or "punch" */
 } fbModal;
 
-/* Allocate an empty modal model for nmode_total modes and nnode nodes. */
+/* Allocate an empty (zeroed) modal model of nrigid rigid-body and nmode elastic modes (arrays
+ * for nrigid + nmode) at nnode nodes; NULL and FB_ERR_NOMEM in err when out of memory. */
 fbModal *fb_modal_alloc(size_t nrigid, size_t nmode, size_t nnode, fbError *err);
 void fb_modal_free(fbModal *m);
 /* Shape value of a mode at a node index and DOF (0..5). */
