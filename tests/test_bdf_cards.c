@@ -1,6 +1,8 @@
-/* Tests of flexbody/bdf_cards.c: the physical range of every card field (MAT1 moduli and
- * density, CONM2 mass and inertia, CELAS2 and PELAS stiffness, EIGRL, SPC1 THRU), refused with the
- * card, field and value, and MAT1's rule that two of E, G, NU give the third. */
+/* Tests of flexbody/bdf_cards.c: GRID, CBAR and CBEAM read in free and fixed fields, with their
+ * defaults for blank fields and their continuations; MAT1 with blanks and a continuation; the
+ * physical range of every card field (MAT1 moduli and density, CONM2 mass and inertia, CELAS2
+ * and PELAS stiffness, EIGRL, SPC1 THRU), refused with the card, field and value, and MAT1's
+ * rule that two of E, G, NU give the third. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -30,6 +32,108 @@ static fbBdfDeck *parse(const char *text) {
   if (st != FB_OK) print_message("unexpected error: %s\n", err.msg);
   assert_int_equal(st, FB_OK);
   return d;
+}
+
+/* GRID: id, position (blank coordinates 0) and PS in free and fixed fields; an unsupported
+ * frame, a bad id, coordinate or DOF list, or an extra field on a continuation is refused with
+ * the file, line, column, card, field number and name. */
+static void test_grid(void **state) {
+  (void)state;
+  fbBdfDeck *d = parse("GRID,1,,1.,2.,3.,,123\n"
+                       "GRID,2\n"
+                       /* fixed fields of 8: GRID, ID 7, CP blank, X1 1.5, X2 -2.5, X3 3.+2 */
+                       "GRID           7             1.5    -2.5    3.+2\n");
+  assert_int_equal(d->ngrid, 3);
+  assert_int_equal(d->grids[0].id, 1);
+  assert_true(d->grids[0].x[0] == 1.0 && d->grids[0].x[1] == 2.0 && d->grids[0].x[2] == 3.0);
+  assert_int_equal(d->grids[0].ps, 123);
+  assert_int_equal(d->grids[0].loc.line, 1);
+  assert_true(d->grids[1].x[0] == 0.0 && d->grids[1].x[1] == 0.0 && d->grids[1].x[2] == 0.0);
+  assert_int_equal(d->grids[1].ps, 0);
+  assert_int_equal(d->grids[2].id, 7);
+  assert_true(d->grids[2].x[0] == 1.5 && d->grids[2].x[1] == -2.5 && d->grids[2].x[2] == 300.0);
+  assert_int_equal(d->grids[2].loc.line, 3);
+  fb_bdf_free(d);
+  parse_fails("GRID,0,,0.,0.,0.\n",
+              "c.bdf:1:6: GRID field 2 (ID): expected a positive integer, found '0'");
+  parse_fails(
+      "GRID,1,5,0.,0.,0.\n",
+      "c.bdf:1:8: GRID field 3 (CP): expected 0 (basic frame; others unsupported), found '5'");
+  parse_fails("GRID,1,,0.,x,0.\n",
+              "c.bdf:1:12: GRID field 5 (X): expected a real number, found 'x'");
+  parse_fails("GRID,1,,0.,0.,0.,2\n", "GRID field 7 (CD): expected 0 (basic frame");
+  parse_fails("GRID,1,,0.,0.,0.,,117\n",
+              "GRID field 8 (PS): expected DOF digits 1-6, each once, found '117'");
+  parse_fails("GRID,1.5,,0.,0.,0.\n", "GRID field 2 (ID): expected an integer, found '1.5'");
+  parse_fails("GRID,1,,0.,0.,0.\n,5\n",
+              "c.bdf:2:2: GRID field 2 (unused): expected blank, found '5'");
+}
+
+/* CBAR / CBEAM: ids (PID blank: the element id), end grids, orientation by a vector or a grid
+ * G0, end offsets on the continuation (OFFT GGG); what the reader does not model (pin flags,
+ * warping, other offset frames) and inconsistent input are refused by card and field. */
+static void test_bar_beam(void **state) {
+  (void)state;
+  const char *g = "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,3,,0.,1.,0.\n"
+                  "MAT1,1,2.1e11,,0.3,7850.\nPBAR,20,1,1.e-4,1.e-8,1.e-8,2.e-8\n"
+                  "PBAR,11,1,1.e-4,1.e-8,1.e-8,2.e-8\nPBEAM,30,1,1.e-4,1.e-8,1.e-8,0.,2.e-8\n";
+  char t[1024];
+  snprintf(t, sizeof t,
+           "%sCBAR,10,20,1,2,0.,0.,1.\nCBAR,11,,1,2,3\n"
+           "CBAR,12,20,1,2,0.,1.,0.,GGG\n,,,0.1,0.2,0.3,-0.4,-0.5,-0.6\n"
+           "CBEAM,13,30,2,1,0.,0.,1.\n"
+           /* fixed fields, the continuation marked +C1 at the end of the first line */
+           "CBAR          14      20       1       2      0.      0.      1.        +C1\n"
+           "+C1                          .01\n",
+           g);
+  fbBdfDeck *d = parse(t);
+  assert_int_equal(d->nbeam, 5);
+  const fbBdfBeam *b = d->beams;
+  assert_true(b[0].id == 10 && b[0].pid == 20 && b[0].ga == 1 && b[0].gb == 2 && !b[0].is_beam);
+  assert_true(b[0].g0 == 0 && b[0].v[0] == 0.0 && b[0].v[1] == 0.0 && b[0].v[2] == 1.0);
+  assert_true(b[1].pid == 11 && b[1].g0 == 3);
+  assert_true(b[2].wa[0] == 0.1 && b[2].wa[1] == 0.2 && b[2].wa[2] == 0.3);
+  assert_true(b[2].wb[0] == -0.4 && b[2].wb[1] == -0.5 && b[2].wb[2] == -0.6);
+  assert_true(b[3].is_beam && b[3].pid == 30 && b[3].ga == 2 && b[3].gb == 1);
+  assert_true(b[4].id == 14 && b[4].v[2] == 1.0 && b[4].wa[0] == 0.01 && b[4].wa[1] == 0.0);
+  assert_int_equal(b[4].loc.line, 13);
+  fb_bdf_free(d);
+  parse_fails("CBAR,,20,1,2,0.,0.,1.\n",
+              "c.bdf:1:6: CBAR field 2 (EID): expected an integer, found 'blank'");
+  parse_fails("CBAR,15,20,1,1,0.,0.,1.\n",
+              "CBAR field 5 (GB): expected a grid other than GA, found '1'");
+  parse_fails("CBAR,16,20,1,2,0.,,1.\n", "CBAR field 7 (X): expected a real number, found 'blank'");
+  parse_fails("CBAR,17,20,1,2,0.,0.,1.,GOO\n",
+              "CBAR field 9 (OFFT): expected GGG or blank (others unsupported), found 'GOO'");
+  parse_fails("CBAR,18,20,1,2,0.,0.,1.\n,1\n",
+              "c.bdf:2:2: CBAR field 2 (PA): expected blank (pin flags unsupported), found '1'");
+  parse_fails("CBAR,19,20,1,2,0.,0.,1.\n,,,0.1,x\n",
+              "c.bdf:2:8: CBAR field 5 (WA): expected a real number, found 'x'");
+  /* CBAR ends with the offsets; CBEAM's second continuation holds SA and SB */
+  parse_fails("CBAR,20,20,1,2,0.,0.,1.\n,,,,,,,,\n,4\n",
+              "CBAR field 2 (unused): expected blank, found '4'");
+  parse_fails("CBEAM,21,20,1,2,0.,0.,1.\n,,,,,,,,\n,4\n",
+              "CBEAM field 2 (SA/SB): expected blank (warping DOF unsupported), found '4'");
+}
+
+/* MAT1 with blank fields and a continuation (ST, SC, SS), in free and fixed fields: the
+ * blanks take their defaults (G from E and NU, RHO 0) and the continuation is read. */
+static void test_mat1_blanks_continuation(void **state) {
+  (void)state;
+  fbBdfDeck *d = parse("MAT1,1,2.6e11,,0.3\n"
+                       "MAT1,2,2.1e11,,0.3,7850.,1.2-5,20.,0.02\n,1.e8,1.e8,1.e8\n"
+                       /* fixed: MAT1, MID 3, E 7.+10, G blank, NU .33, RHO 2700. */
+                       "MAT1           3   7.+10             .33   2700.\n");
+  assert_int_equal(d->nmat, 3);
+  assert_true(d->mats[0].id == 1 && d->mats[0].E == 2.6e11 && d->mats[0].rho == 0.0);
+  assert_true(fabs(d->mats[0].G / 1e11 - 1.0) < 1e-15); /* E / (2 (1 + NU)) */
+  assert_true(d->mats[1].rho == 7850.0);
+  assert_true(d->mats[2].id == 3 && d->mats[2].E == 7e10 && d->mats[2].nu == 0.33);
+  assert_true(d->mats[2].rho == 2700.0);
+  assert_true(fabs(d->mats[2].G - 7e10 / 2.66) < 1e-3);
+  fb_bdf_free(d);
+  parse_fails("MAT1,2,2.1e11,,0.3,7850.,1.2-5,20.,0.02\n,1.e8,y\n",
+              "c.bdf:2:7: MAT1 field 3 (SC): expected a real number, found 'y'");
 }
 
 static void test_mat1(void **state) {
@@ -112,6 +216,9 @@ static void test_springs_and_eigrl(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_grid),
+      cmocka_unit_test(test_bar_beam),
+      cmocka_unit_test(test_mat1_blanks_continuation),
       cmocka_unit_test(test_mat1),
       cmocka_unit_test(test_conm2),
       cmocka_unit_test(test_springs_and_eigrl),
