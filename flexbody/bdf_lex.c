@@ -39,7 +39,7 @@ int fb_bdf_grow(void **arr, size_t *cap, size_t n, size_t sz, fbError *err) {
 
 /* Read a whole deck file into a NUL-terminated buffer, at most FB_READ_MAX_DECK bytes. */
 static char *fb_read_all(const char *path, size_t *len, fbError *err) {
-  return fb_file_read(path, FB_READ_MAX_DECK, "a NASTRAN deck", len, err);
+  return fb_file_load(path, FB_READ_MAX_DECK, "a NASTRAN deck", len, err);
 }
 
 /* Keep a copy of a file name in the deck, for locations that outlive the parse. */
@@ -428,7 +428,7 @@ fbStatus fb_bdf_read_string(const char *text, const char *name, const char *base
   return fb_bdf_parse(text, strlen(text), name, base_dir, deck, err);
 }
 
-fbStatus fb_bdf_read(const char *path, fbBdfDeck **deck, fbError *err) {
+fbStatus fb_bdf_load(const char *path, fbBdfDeck **deck, fbError *err) {
   FB_ASSERT(path && deck);
   *deck = NULL;
   size_t len = 0;

@@ -118,7 +118,7 @@ static fbStatus fb_file_too_large(const char *path, size_t max, const char *what
                       what, mib);
 }
 
-char *fb_file_read(const char *path, size_t max, const char *what, size_t *len, fbError *err) {
+char *fb_file_load(const char *path, size_t max, const char *what, size_t *len, fbError *err) {
   FILE *fp = fopen(path, "rb");
   if (!fp) {
     fb_error_set(err, FB_ERR_INPUT, "%s: cannot open: %s", path, strerror(errno));

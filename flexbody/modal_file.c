@@ -302,11 +302,11 @@ static fbStatus fb_fbm_fits(const fbFbmReader *r, const fbModal *h, size_t left,
                       r->path, r->line, nt, h->nnode, need, left);
 }
 
-fbStatus fb_modal_file_read(const char *path, fbModal **out, fbError *err) {
+fbStatus fb_modal_file_load(const char *path, fbModal **out, fbError *err) {
   FB_ASSERT(path && out);
   *out = NULL;
   size_t len = 0;
-  char *text = fb_file_read(path, FB_READ_MAX_MODAL, "a modal file", &len, err);
+  char *text = fb_file_load(path, FB_READ_MAX_MODAL, "a modal file", &len, err);
   if (!text) return err->status;
   fbFbmReader r = {NULL, path, 0, ""};
   r.fp = fmemopen(text, len, "r");

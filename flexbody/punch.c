@@ -239,10 +239,10 @@ static fbStatus fb_pch_parse(FILE *fp, const char *path, fbPch *p, fbError *err)
   return FB_OK;
 }
 
-fbStatus fb_punch_read(const char *path, double rigid_tol_hz, fbModal **out, fbError *err) {
+fbStatus fb_punch_load(const char *path, double rigid_tol_hz, fbModal **out, fbError *err) {
   *out = NULL;
   size_t len = 0;
-  char *text = fb_file_read(path, FB_READ_MAX_MODAL, "a punch file", &len, err);
+  char *text = fb_file_load(path, FB_READ_MAX_MODAL, "a punch file", &len, err);
   if (!text) return err->status;
   FILE *fp = fmemopen(text, len, "r");
   if (!fp) {

@@ -243,7 +243,7 @@ static void fr_beam_defaults(frBeamScenario *sc) {
   s->window_s = 0.04;
 }
 
-frStatus fr_beam_load(frDoc *doc, frBeamScenario *sc, frError *err) {
+frStatus fr_beam_read(frDoc *doc, frBeamScenario *sc, frError *err) {
   fr_beam_defaults(sc);
   frCfg root = fr_doc_root(doc);
   long nt = 8;

@@ -143,25 +143,25 @@ static void test_include(void **state) {
   write_file(inc2, "$ comment\nGRID,3,,2.,0.,0.\n");
   fbBdfDeck *d = NULL;
   fbError err;
-  assert_int_equal(fb_bdf_read(top, &d, &err), FB_OK);
+  assert_int_equal(fb_bdf_load(top, &d, &err), FB_OK);
   assert_int_equal(d->ngrid, 3);
   uint64_t c1 = d->checksum;
   fb_bdf_free(d);
   write_file(inc2, "$ comment\nGRID,3,,2.,0.,0.\nGRID,4,,2.,0.,x\n");
-  assert_int_equal(fb_bdf_read(top, &d, &err), FB_ERR_INPUT);
+  assert_int_equal(fb_bdf_load(top, &d, &err), FB_ERR_INPUT);
   assert_non_null(strstr(err.msg, "sub/b.blk:3:"));
   write_file(inc2, "GRID,3,,2.,0.,1.\n");
-  assert_int_equal(fb_bdf_read(top, &d, &err), FB_OK);
+  assert_int_equal(fb_bdf_load(top, &d, &err), FB_OK);
   assert_true(d->checksum != c1); /* the checksum covers included files */
   fb_bdf_free(d);
   write_file(inc, "GRID,2,,1.,0.,0.\nINCLUDE 'missing.blk'\n");
   /* a file that cannot be read is bad input: a missing INCLUDE, deck or a folder as deck */
-  assert_int_equal(fb_bdf_read(top, &d, &err), FB_ERR_INPUT);
+  assert_int_equal(fb_bdf_load(top, &d, &err), FB_ERR_INPUT);
   assert_non_null(strstr(err.msg, "a.blk:2:1: INCLUDE:"));
   assert_non_null(strstr(err.msg, "missing.blk: cannot open: No such file"));
-  assert_int_equal(fb_bdf_read("/nonexistent/x.bdf", &d, &err), FB_ERR_INPUT);
+  assert_int_equal(fb_bdf_load("/nonexistent/x.bdf", &d, &err), FB_ERR_INPUT);
   assert_non_null(strstr(err.msg, "/nonexistent/x.bdf: cannot open"));
-  assert_int_equal(fb_bdf_read(sub, &d, &err), FB_ERR_INPUT);
+  assert_int_equal(fb_bdf_load(sub, &d, &err), FB_ERR_INPUT);
   assert_null(d);
   assert_non_null(strstr(err.msg, "sub: cannot read: Is a directory"));
 }
@@ -211,7 +211,7 @@ static void test_long_lines(void **state) {
   fclose(f);
   assert_int_equal(truncate(big, (off_t)FB_READ_MAX_DECK + (1 << 20)),
                    0); /* sparse: no disk used */
-  assert_int_equal(fb_bdf_read(big, &d, &err), FB_ERR_INPUT);
+  assert_int_equal(fb_bdf_load(big, &d, &err), FB_ERR_INPUT);
   assert_non_null(strstr(err.msg, "test_bdf_lex_big.bdf: expected a NASTRAN deck of at most 256 "
                                   "MiB, found 257.0 MiB"));
   remove(big);

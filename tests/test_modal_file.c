@@ -48,7 +48,7 @@ static void test_round_trip(void **state) {
   path_of(path, sizeof path, "a.fbm");
   fbError err;
   assert_int_equal(fb_modal_file_write(path, m, &err), FB_OK);
-  assert_int_equal(fb_modal_file_read(path, &r, &err), FB_OK);
+  assert_int_equal(fb_modal_file_load(path, &r, &err), FB_OK);
   size_t nt = m->nrigid + m->nmode;
   assert_int_equal(r->nrigid, 6);
   assert_int_equal(r->nmode, 8);
@@ -77,7 +77,7 @@ static void test_round_trip(void **state) {
   m->nresidual = 3;
   assert_int_equal(fb_modal_file_write(path, m, &err), FB_OK);
   fb_modal_free(r);
-  assert_int_equal(fb_modal_file_read(path, &r, &err), FB_OK);
+  assert_int_equal(fb_modal_file_load(path, &r, &err), FB_OK);
   assert_int_equal(r->nresidual, 3);
   assert_int_equal(r->nmode, 8);
   assert_memory_equal(r->phi, m->phi, nt * 4 * 6 * sizeof(double));
@@ -100,7 +100,7 @@ static void cut_file(const char *src, const char *dst, int nlines, int edit, con
 static void expect_error(const char *path, const char *needle) {
   fbModal *m = NULL;
   fbError err;
-  assert_int_equal(fb_modal_file_read(path, &m, &err), FB_ERR_INPUT);
+  assert_int_equal(fb_modal_file_load(path, &m, &err), FB_ERR_INPUT);
   assert_null(m);
   if (!strstr(err.msg, needle)) print_message("'%s' lacks '%s'\n", err.msg, needle);
   assert_non_null(strstr(err.msg, needle));
@@ -149,7 +149,7 @@ static void test_bad_files(void **state) {
   longl[0] = '#';
   cut_file(good, bad, 100000, 2, longl); /* a long comment is skipped */
   fbModal *lc = NULL;
-  assert_int_equal(fb_modal_file_read(bad, &lc, &err), FB_OK);
+  assert_int_equal(fb_modal_file_load(bad, &lc, &err), FB_OK);
   fb_modal_free(lc);
   /* physical ranges: mass > 0, the inertia of a real body, residuals >= 0 or nan, <= 6 rigid */
   cut_file(good, bad, 100000, 8, "mass -70.5\n");
@@ -180,12 +180,12 @@ static void test_bad_files(void **state) {
   expect_error(bad, ":8:1: nnode: expected 'nnode' and 1 number, found 'node 4'");
   cut_file(good, bad, 100000, 7, "nresidual 2\nnnode 4\n");
   fbModal *nr = NULL;
-  assert_int_equal(fb_modal_file_read(bad, &nr, &err), FB_OK);
+  assert_int_equal(fb_modal_file_load(bad, &nr, &err), FB_OK);
   assert_int_equal(nr->nresidual, 2);
   fb_modal_free(nr);
   fbModal *r = NULL;
-  assert_int_equal(fb_modal_file_read("/nonexistent/x.fbm", &r, &err), FB_ERR_INPUT);
-  assert_int_equal(fb_modal_file_read("/", &r, &err), FB_ERR_INPUT); /* a folder */
+  assert_int_equal(fb_modal_file_load("/nonexistent/x.fbm", &r, &err), FB_ERR_INPUT);
+  assert_int_equal(fb_modal_file_load("/", &r, &err), FB_ERR_INPUT); /* a folder */
   assert_non_null(strstr(err.msg, "/: cannot read: Is a directory"));
   fb_modal_free(m);
 }

@@ -26,7 +26,7 @@ static const int mounts[4] = {9001, 9002, 9003, 9004};
 static fbFeModel *sedan(void) {
   fbBdfDeck *d;
   fbError err;
-  assert_int_equal(fb_bdf_read(SEDAN, &d, &err), FB_OK);
+  assert_int_equal(fb_bdf_load(SEDAN, &d, &err), FB_OK);
   fbFeModel *fe;
   assert_int_equal(fb_fe_build(d, NULL, &fe, &err), FB_OK);
   fb_bdf_free(d);

@@ -35,7 +35,7 @@ static void test_reference_deck(void **state) {
   fbBdfDeck *d;
   fbError err;
   const char *path = REF_DECK;
-  assert_int_equal(fb_bdf_read(path, &d, &err), FB_OK);
+  assert_int_equal(fb_bdf_load(path, &d, &err), FB_OK);
   fbFeModel *fe;
   assert_int_equal(fb_fe_build(d, NULL, &fe, &err), FB_OK);
   assert_int_equal(fe->nautospc, 6); /* grid 12 */
@@ -143,7 +143,7 @@ static void test_krylov_vs_dense(void **state) {
   (void)state;
   fbBdfDeck *d;
   fbError err;
-  assert_int_equal(fb_bdf_read(FR_SOURCE_DIR "/vehicles/sedan_body.bdf", &d, &err), FB_OK);
+  assert_int_equal(fb_bdf_load(FR_SOURCE_DIR "/vehicles/sedan_body.bdf", &d, &err), FB_OK);
   fbFeModel *fe;
   assert_int_equal(fb_fe_build(d, NULL, &fe, &err), FB_OK);
   size_t n = fe->n, nw = 36;

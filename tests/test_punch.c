@@ -41,7 +41,7 @@ static void test_round_trip(void **state) {
   snprintf(path, sizeof path, "%s/test_punch_a.pch", FR_BINARY_DIR);
   fbError err;
   assert_int_equal(fb_punch_write(path, m, &err), FB_OK);
-  assert_int_equal(fb_punch_read(path, 0.5, &r, &err), FB_OK);
+  assert_int_equal(fb_punch_load(path, 0.5, &r, &err), FB_OK);
   assert_int_equal(r->nrigid, 6);
   assert_int_equal(r->nmode, 10);
   assert_int_equal(r->nnode, 4);
@@ -89,7 +89,7 @@ static void expect_error(const char *path, const char *text, const char *needle)
   write_text(path, text);
   fbModal *m = NULL;
   fbError err;
-  assert_int_equal(fb_punch_read(path, 0.5, &m, &err), FB_ERR_INPUT);
+  assert_int_equal(fb_punch_load(path, 0.5, &m, &err), FB_ERR_INPUT);
   assert_null(m);
   if (!strstr(err.msg, needle)) print_message("'%s' lacks '%s'\n", err.msg, needle);
   assert_non_null(strstr(err.msg, needle));
@@ -148,7 +148,7 @@ static void test_bad_punch(void **state) {
   write_text(path, t);
   fbModal *m = NULL;
   fbError err;
-  assert_int_equal(fb_punch_read(path, 0.5, &m, &err), FB_OK); /* round-off: a rigid mode */
+  assert_int_equal(fb_punch_load(path, 0.5, &m, &err), FB_OK); /* round-off: a rigid mode */
   assert_int_equal(m->nrigid, 1);
   fb_modal_free(m);
   snprintf(t, sizeof t, "$EIGENVALUE = 2.0E+04 MODE = 1\n%s$EIGENVALUE = 1.0E+00 MODE = 2\n%s", g1,
@@ -165,7 +165,7 @@ static void test_bad_punch(void **state) {
   /* a file over the read limit is refused before it is read (a sparse file: no disk used) */
   write_text(path, "");
   assert_int_equal(truncate(path, (off_t)FB_READ_MAX_MODAL + (1 << 20)), 0);
-  assert_int_equal(fb_punch_read(path, 0.5, &m, &err), FB_ERR_INPUT);
+  assert_int_equal(fb_punch_load(path, 0.5, &m, &err), FB_ERR_INPUT);
   assert_non_null(strstr(err.msg, "test_punch_bad.pch: expected a punch file of at most 512 MiB, "
                                   "found 513.0 MiB"));
   remove(path);
@@ -186,7 +186,7 @@ static void test_wide_exponents(void **state) {
   snprintf(path, sizeof path, "%s/test_punch_wide.pch", FR_BINARY_DIR);
   fbError err;
   assert_int_equal(fb_punch_write(path, m, &err), FB_OK);
-  if (fb_punch_read(path, 0.5, &r, &err) != FB_OK) fail_msg("%s", err.msg);
+  if (fb_punch_load(path, 0.5, &r, &err) != FB_OK) fail_msg("%s", err.msg);
   for (int c = 0; c < 6; c++) {
     double got = fb_modal_phi(r, 6, 1, c);
     assert_true(fabs(got - v[c]) <= 1e-9 * fabs(v[c]));

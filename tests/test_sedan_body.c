@@ -29,7 +29,7 @@ static void test_sedan(void **state) {
   (void)state;
   fbBdfDeck *d;
   fbError err;
-  assert_int_equal(fb_bdf_read(SEDAN, &d, &err), FB_OK);
+  assert_int_equal(fb_bdf_load(SEDAN, &d, &err), FB_OK);
   fbFeModel *fe;
   assert_int_equal(fb_fe_build(d, NULL, &fe, &err), FB_OK);
   /* the targets: the chassis of vehicles/sedan.yaml as the vehicle loader reads it */
@@ -100,9 +100,9 @@ static void test_bundled_modal_file(void **state) {
   (void)state;
   fbBdfDeck *d;
   fbError err;
-  assert_int_equal(fb_bdf_read(SEDAN, &d, &err), FB_OK);
+  assert_int_equal(fb_bdf_load(SEDAN, &d, &err), FB_OK);
   fbModal *f;
-  assert_int_equal(fb_modal_file_read(FR_SOURCE_DIR "/vehicles/sedan_body.fbm", &f, &err), FB_OK);
+  assert_int_equal(fb_modal_file_load(FR_SOURCE_DIR "/vehicles/sedan_body.fbm", &f, &err), FB_OK);
   if (f->checksum != d->checksum)
     print_message("vehicles/sedan_body.fbm is stale: regenerate it with flexride modes "
                   "vehicles/sedan_body.bdf --modes 20 --out DIR (DIR/body.fbm)\n");

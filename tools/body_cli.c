@@ -53,7 +53,7 @@ frStatus fr_body_cli_load(const frBodyCli *b, fbBdfDeck **deck, fbFeModel **fe, 
   fbError fe_err;
   *deck = NULL;
   *fe = NULL;
-  if (fb_bdf_read(b->path, deck, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
+  if (fb_bdf_load(b->path, deck, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
   fbFeOptions o = fb_fe_options_default();
   if (!b->constrained) {
     o.spc_set = 0;

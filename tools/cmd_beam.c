@@ -62,7 +62,7 @@ static frStatus fr_beam_cli_load(frBeamCli *r, const char **sets, size_t nset, f
   frDoc *doc = NULL;
   frStatus st = fr_doc_load(r->file, &doc, err);
   for (size_t i = 0; st == FR_OK && i < nset; i++) st = fr_doc_set(doc, sets[i], err);
-  if (st == FR_OK) st = fr_beam_load(doc, &r->sc, err);
+  if (st == FR_OK) st = fr_beam_read(doc, &r->sc, err);
   if (st == FR_OK) r->resolved = fr_doc_resolved_json(doc);
   fr_doc_free(doc);
   return st;

@@ -270,7 +270,7 @@ static frStatus fr_modes_solve(frModesCli *r, const fbFeModel *fe, fbModal **m, 
 static frStatus fr_modes_import(const frModesCli *r, const fbFeModel *fe, fbModal **m,
                                 frError *err) {
   fbError fe_err;
-  if (fb_punch_read(r->punch, 0.5, m, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
+  if (fb_punch_load(r->punch, 0.5, m, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
   if (fb_modal_attach_model(*m, fe, 1, &fe_err) == FB_OK) return FR_OK;
   fr_log(FR_LOG_WARNING, "modes: %s; shapes kept as punched", fe_err.msg);
   if (fb_modal_attach_model(*m, fe, 0, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);

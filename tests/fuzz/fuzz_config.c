@@ -182,7 +182,7 @@ static void load_file(const uint8_t *data, size_t size, const char *set, int loa
     s = fr_doc_load(fz_file, &doc, &err);
     if (s == FR_OK && set) s = fr_doc_set(doc, set, &err);
     static frBeamScenario beam; /* large: kept off the stack */
-    if (s == FR_OK) s = fr_beam_load(doc, &beam, &err);
+    if (s == FR_OK) s = fr_beam_read(doc, &beam, &err);
     check_file_error(s, &err);
     fr_doc_free(doc);
   }

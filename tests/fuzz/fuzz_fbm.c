@@ -39,7 +39,7 @@ static void round_trip(const fbModal *m, const char *again) {
   for (size_t j = 0; j < m->nrigid + m->nmode; j++)
     fb_modal_describe(m, j, d, sizeof d);
   if (fb_modal_file_write(again, m, &err) != FB_OK) abort();
-  if (fb_modal_file_read(again, &r, &err) != FB_OK) {
+  if (fb_modal_file_load(again, &r, &err) != FB_OK) {
     fprintf(stderr, "written modal file does not read: %s\n", err.msg);
     abort();
   }
@@ -67,7 +67,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   fclose(f);
   fbError err;
   fbModal *m = NULL;
-  fbStatus s = fb_modal_file_read(fbm, &m, &err);
+  fbStatus s = fb_modal_file_load(fbm, &m, &err);
   check(s, &err, fbm);
   if (s == FB_OK) {
     check_size(m, size);

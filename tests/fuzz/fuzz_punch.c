@@ -35,7 +35,7 @@ static void round_trip(const fbModal *m, const char *again) {
   fbError err;
   fbModal *r = NULL;
   if (fb_punch_write(again, m, &err) != FB_OK) abort();
-  if (fb_punch_read(again, 0.5, &r, &err) != FB_OK) {
+  if (fb_punch_load(again, 0.5, &r, &err) != FB_OK) {
     fprintf(stderr, "written punch does not read: %s\n", err.msg);
     abort();
   }
@@ -69,7 +69,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   fclose(f);
   fbError err;
   fbModal *m = NULL;
-  fbStatus s = fb_punch_read(pch, 0.5, &m, &err);
+  fbStatus s = fb_punch_load(pch, 0.5, &m, &err);
   check(s, &err, pch);
   if (s == FB_OK && m->nnode * (m->nrigid + m->nmode) <= 100000 && writable(m))
     round_trip(m, again);

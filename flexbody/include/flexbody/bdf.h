@@ -134,7 +134,7 @@ typedef struct fbBdfDeck {
 } fbBdfDeck;
 
 /* Read a deck from a file (INCLUDE paths relative to the including file). */
-fbStatus fb_bdf_read(const char *path, fbBdfDeck **deck, fbError *err);
+fbStatus fb_bdf_load(const char *path, fbBdfDeck **deck, fbError *err);
 /* Read a deck from memory; name is used in messages, INCLUDE relative to base_dir (or cwd). */
 fbStatus fb_bdf_read_string(const char *text, const char *name, const char *base_dir,
                             fbBdfDeck **deck, fbError *err);

@@ -73,7 +73,7 @@ void *fb_calloc(size_t n, size_t size, fbError *err);
  * before it is read (or when reading passes max, for a pipe or device) with FB_ERR_INPUT
  * "PATH: expected WHAT of at most N MiB, found ..."; one that cannot be opened or read is
  * FB_ERR_IO. */
-char *fb_file_read(const char *path, size_t max, const char *what, size_t *len, fbError *err);
+char *fb_file_load(const char *path, size_t max, const char *what, size_t *len, fbError *err);
 
 /* Same input, same output on any machine: OpenBLAS's threaded kernels may split sums
  * differently with the thread count, so flexbody runs BLAS/LAPACK on one thread. Call before

@@ -58,14 +58,14 @@ size_t fb_modal_default_zeta_breaks(const double **f_hz);
 
 /* The .fbm text format (see the README's "Modal file" section). Written atomically. */
 fbStatus fb_modal_file_write(const char *path, const fbModal *m, fbError *err);
-fbStatus fb_modal_file_read(const char *path, fbModal **m, fbError *err);
+fbStatus fb_modal_file_load(const char *path, fbModal **m, fbError *err);
 
 /* NASTRAN punch (SOL 103 DISPLACEMENT(PUNCH) eigenvectors with $EIGENVALUE lines). The
  * import keeps the shapes as punched (NASTRAN's default EIGRL normalisation is MASS), counts
  * the modes below rigid_tol_hz as rigid-body modes (they must come first) and applies the
  * default damping; coordinates are unknown until fb_modal_attach_model. */
 fbStatus fb_punch_write(const char *path, const fbModal *m, fbError *err);
-fbStatus fb_punch_read(const char *path, double rigid_tol_hz, fbModal **m, fbError *err);
+fbStatus fb_punch_load(const char *path, double rigid_tol_hz, fbModal **m, fbError *err);
 /* Give an imported modal model the coordinates and mass properties of the FE model it came
  * from and, with normalise, scale each shape to unit generalized mass phi^T M phi (needs the
  * shapes at every grid with independent DOFs, as DISPLACEMENT(PUNCH) = ALL gives). */

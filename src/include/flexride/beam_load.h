@@ -36,7 +36,7 @@ typedef struct frBeamScenario {
 
 /* Read the scenario from a loaded document (overrides already applied). Checks the unknown
  * keys too. Errors: "file:line:col: key: expected ..., found ..." and FR_ERR_INPUT. */
-frStatus fr_beam_load(frDoc *doc, frBeamScenario *sc, frError *err);
+frStatus fr_beam_read(frDoc *doc, frBeamScenario *sc, frError *err);
 
 /* Scenario sanity: a message (at most cap, 256 characters each) per suspension that meets
  * the impulse at or after the end of the record; returns the count. */

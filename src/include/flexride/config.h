@@ -7,7 +7,14 @@
  *     file:line:col: dotted.key: expected …, found …
  * Values given with --set are applied to the document before reading and carry the mark
  * "--set:1:col". Every value read (defaults included) is recorded in a resolved tree that
- * summary.json reports. */
+ * summary.json reports.
+ *
+ * Loader names, in flexride and flexbody alike: `_load` opens a file by its path
+ * (fr_doc_load, fr_scenario_load, fr_vehicle_model_load, fb_bdf_load, fb_modal_file_load);
+ * `_read` reads what is already in memory, a document, a mapping or a text (fr_beam_read,
+ * fb_bdf_read_string, fr_tire_read, fr_arb_read, fr_bushing_read). Still to follow it:
+ * fr_spring_load, fr_damper_load, fr_stop_load, fr_road_features_load (mappings) and
+ * fr_csv_read (a file). */
 #ifndef FLEXRIDE_CONFIG_H
 #define FLEXRIDE_CONFIG_H
 
