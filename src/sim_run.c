@@ -12,6 +12,7 @@
 #include "vehicle_internal.h"
 
 #define FR_G 9.81 /* [m/s^2] */
+#define FR_RUN_VEHICLE_SET "vehicle." /* key prefix of the overrides of the vehicle file */
 
 /* A JSON number, or null where it is not finite. */
 static json_t *fr_jreal(double x) { return isfinite(x) ? json_real(x) : json_null(); }
@@ -83,6 +84,7 @@ typedef struct frRunCtx {
   frVehicleModel *model;
   frRoad *road;
   dWorldID world;
+  dThreadingImplementationID threading; /* the world's own (ODE's default is shared) */
   frVehicle *veh;
   frRecorder rec;
   frDriver drv;
@@ -104,9 +106,32 @@ static double fr_now(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* The overrides split by their keys: "vehicle.K=V" goes to the vehicle file (and its corner
+ * files) as K=V, the others to the scenario; two new NULL-terminated lists. */
+static frStatus fr_run_split_set(const char *const *ov, const char ***scn, const char ***veh,
+                                 frError *err) {
+  size_t n = 0, ns = 0, nv = 0;
+  while (ov && ov[n])
+    n++;
+  *scn = malloc((n + 1) * sizeof **scn), *veh = malloc((n + 1) * sizeof **veh);
+  if (!*scn || !*veh) return fr_error_set(err, FR_ERR_NOMEM, "--set: out of memory");
+  for (size_t i = 0; i < n; i++)
+    if (!strncmp(ov[i], FR_RUN_VEHICLE_SET, strlen(FR_RUN_VEHICLE_SET)))
+      (*veh)[nv++] = ov[i];
+    else
+      (*scn)[ns++] = ov[i];
+  (*scn)[ns] = (*veh)[nv] = NULL;
+  return FR_OK;
+}
+
 static frStatus fr_run_prepare(frRunCtx *c, const char *path, const char *const *ov, frError *err) {
-  frStatus st = fr_scenario_load(path, ov, &c->s, err);
-  if (st == FR_OK) st = fr_vehicle_model_load(c->s.vehicle_path, NULL, &c->model, err);
+  const char **scn = NULL, **veh = NULL;
+  frStatus st = fr_run_split_set(ov, &scn, &veh, err);
+  if (st == FR_OK) st = fr_scenario_load(path, scn, &c->s, err);
+  if (st == FR_OK)
+    st = fr_vehicle_model_load_at(c->s.vehicle_path, veh, strlen(FR_RUN_VEHICLE_SET), &c->model,
+                                  err);
+  free(scn), free(veh);
   if (st != FR_OK) return st;
   double half_track = 0.5 * (fabs(c->model->corner[0].hp[FR_HP_WHEEL_CENTRE][1]) +
                              fabs(c->model->corner[1].hp[FR_HP_WHEEL_CENTRE][1]));
@@ -261,6 +286,19 @@ static frStatus fr_run_drive(frRunCtx *c, frRunProgress progress, void *user, fr
   return st;
 }
 
+/* The run's world with a threading implementation of its own: ODE's built-in default is one
+ * for all worlds, and two worlds stepped at once in two threads through it crash. */
+static frStatus fr_run_world(frRunCtx *c, frError *err) {
+  c->world = dWorldCreate();
+  c->threading = dThreadingAllocateSelfThreadedImplementation();
+  if (!c->world || !c->threading)
+    return fr_error_set(err, FR_ERR_ODE, "cannot create the ODE world and its threading");
+  dWorldSetStepThreadingImplementation(c->world, dThreadingImplementationGetFunctions(c->threading),
+                                       c->threading);
+  dWorldSetGravity(c->world, 0, 0, -FR_G);
+  return FR_OK;
+}
+
 /* Input errors (load, road, assembly, recorder) return before anything is written; from the
  * settle on, a failure still writes the channels so far and a summary with the error. */
 frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *overrides,
@@ -271,12 +309,10 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
   c.tm = timings;
   double wall0 = fr_now();
   if (timings) memset(timings, 0, sizeof *timings);
-  dInitODE2(0);
   frStatus st = fr_run_prepare(&c, scenario_path, overrides, err);
   json_t *info = NULL;
+  if (st == FR_OK) st = fr_run_world(&c, err);
   if (st == FR_OK) {
-    c.world = dWorldCreate();
-    dWorldSetGravity(c.world, 0, 0, -FR_G);
     double off[3] = {c.s.x_start, 0.0, 0.0};
     st = fr_vehicle_build(c.model, c.world, off, &c.veh, err);
     if (timings) timings->wall_load = fr_now() - wall0;
@@ -303,9 +339,9 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
   fr_recorder_free(&c.rec);
   fr_vehicle_destroy(c.veh);
   if (c.world) dWorldDestroy(c.world);
+  if (c.threading) dThreadingFreeImplementation(c.threading);
   fr_road_free(c.road);
   fr_vehicle_model_free(c.model);
   fr_scenario_free(&c.s);
-  dCloseODE();
   return st;
 }

@@ -78,6 +78,8 @@ fr_add_test(test_config test_config.c)
 target_link_libraries(test_config PRIVATE PkgConfig::JANSSON PkgConfig::FYAML)
 fr_add_test(test_bdf_lex test_bdf_lex.c)
 fr_add_test(test_modes_solve test_modes_solve.c)
+fr_add_test(test_modes_krylov test_modes_krylov.c)
+target_link_libraries(test_modes_krylov PRIVATE PkgConfig::LAPACKE ${OPENBLAS_LIB})
 fr_add_test(test_fe_assemble test_fe_assemble.c)
 fr_add_test(test_modes_cb test_modes_cb.c)
 fr_add_test(test_frf test_frf.c)
@@ -187,10 +189,20 @@ foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 
            vehicle_load vehicle_build vehicle_step sim_run driver sim_output sim_world sim_monitor)
   fr_add_test(test_${_t} test_${_t}.c)
 endforeach()
-target_link_libraries(test_sim_run PRIVATE PkgConfig::JANSSON)
+find_package(Threads REQUIRED)
+target_link_libraries(test_sim_run PRIVATE PkgConfig::JANSSON Threads::Threads)
+# test_sim_run compares runs in threads with runs of the command line
+target_compile_definitions(test_sim_run PRIVATE FR_CLI="$<TARGET_FILE:flexride_cli>")
+add_dependencies(test_sim_run flexride_cli)
 target_link_libraries(test_sim_monitor PRIVATE PkgConfig::JANSSON)
 fr_add_test(test_cmd_run test_cmd_run.c)
 add_dependencies(test_cmd_run flexride_cli)
+# ODE is initialised by the host program (the CLI, the bench, the plugin example, the tests),
+# never by the library: no dInitODE*/dCloseODE call in the library's sources (vehicle.h
+# documents the host's calls).
+add_test(NAME library_leaves_ode_init_to_host
+  COMMAND sh -c "! grep -rn --include=*.c 'dInitODE\\|dCloseODE' src/"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # The plugin example embeds the vehicle in its own ODE loop.
 add_test(NAME example_plugin COMMAND example_plugin ${PROJECT_SOURCE_DIR}/vehicles/sedan.yaml
          ${PROJECT_SOURCE_DIR}/scenarios/road_bar_10mm.yaml)
@@ -229,6 +241,23 @@ fr_add_cli_test(NAME cli_run_missing_vehicle EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing_vehicle
   COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle=vehicles/nope.yaml
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing_vehicle)
+# Vehicle keys by --set vehicle.KEY (corner file keys through their axle): an unknown key or a
+# bad value is exit 2, the whole key named at its column, nothing written.
+fr_add_cli_test(NAME cli_run_set_vehicle_unknown EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:17: vehicle.chassis.mas: unknown key \\(did you mean 'mass'\\?\\)"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_vehicle_unknown
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle.chassis.mas=1000
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_vehicle_unknown)
+fr_add_cli_test(NAME cli_run_set_corner_unknown EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:15: vehicle.front.sprng: unknown key \\(did you mean 'spring'\\?\\)"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_corner_unknown
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle.front.sprng.rate=1
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_corner_unknown)
+fr_add_cli_test(NAME cli_run_set_corner_bad EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:27: vehicle.front.spring.rate: expected a number > 0, found -5"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_corner_bad
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle.front.spring.rate=-5
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_corner_bad)
 fr_add_cli_test(NAME cli_run_rmsi_window EXPECT_EXIT 2
   EXPECT_STDERR "--set:1:20: output.rmsi_window: expected a window shorter than the record duration 3 s, found 5"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_rmsi_window

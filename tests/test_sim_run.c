@@ -8,9 +8,11 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
 #include <jansson.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -385,11 +387,166 @@ static void test_bit_for_bit(void **state) {
   fr_table_free(&a), fr_table_free(&b);
 }
 
+/* A whole file into a new buffer (*n bytes). */
+static char *fr_slurp(const char *path, size_t *n) {
+  FILE *f = fopen(path, "rb");
+  assert_non_null(f);
+  fseek(f, 0, SEEK_END);
+  long len = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  char *b = malloc((size_t)len + 1);
+  assert_non_null(b);
+  assert_int_equal(fread(b, 1, (size_t)len, f), (size_t)len);
+  fclose(f);
+  b[len] = '\0';
+  *n = (size_t)len;
+  return b;
+}
+
+/* Copy file src to dst with the one occurrence of text `from` replaced by `to` (NULL: as is). */
+static void fr_copy_edit(const char *src, const char *dst, const char *from, const char *to) {
+  size_t n;
+  char *b = fr_slurp(src, &n), *at = from ? strstr(b, from) : NULL;
+  assert_true(!from || (at && !strstr(at + 1, from)));
+  FILE *f = fopen(dst, "wb");
+  assert_non_null(f);
+  if (at) {
+    fwrite(b, 1, (size_t)(at - b), f);
+    fputs(to, f);
+    fputs(at + strlen(from), f);
+  } else {
+    fwrite(b, 1, n, f);
+  }
+  fclose(f);
+  free(b);
+}
+
+/* 1 if the two output folders hold the same bytes in file name. */
+static int fr_same_file(const char *dir_a, const char *dir_b, const char *name) {
+  char pa[1024], pb[1024];
+  snprintf(pa, sizeof pa, "%s/%s", dir_a, name);
+  snprintf(pb, sizeof pb, "%s/%s", dir_b, name);
+  size_t na, nb;
+  char *a = fr_slurp(pa, &na), *b = fr_slurp(pb, &nb);
+  int same = na == nb && !memcmp(a, b, na);
+  free(a), free(b);
+  return same;
+}
+
+/* --set vehicle.K=V overrides the vehicle file's key K, and a key of a corner file through its
+ * axle (vehicle.front.spring.rate): the run differs from the default one and equals, bit for
+ * bit, the run of a vehicle whose files were edited the same way. */
+static void test_vehicle_set(void **state) {
+  (void)state;
+  frError err;
+  assert_int_equal(fr_mkdir_p(OUT("edited") "/corners", &err), FR_OK);
+  fr_copy_edit(FR_SOURCE_DIR "/vehicles/sedan.yaml", OUT("edited") "/sedan.yaml", "mass: 1442.1",
+               "mass: 1500");
+  fr_copy_edit(FR_SOURCE_DIR "/vehicles/corners/macpherson_front.yaml",
+               OUT("edited") "/corners/macpherson_front.yaml", "rate: 29770", "rate: 32000");
+  fr_copy_edit(FR_SOURCE_DIR "/vehicles/corners/strut_rear.yaml",
+               OUT("edited") "/corners/strut_rear.yaml", NULL, NULL);
+  const char *ov0[] = {"duration=0.2", "output.plots=false", NULL};
+  const char *ov1[] = {"duration=0.2", "output.plots=false", "vehicle.front.spring.rate=32000",
+                       "vehicle.chassis.mass=1500", NULL};
+  const char *ov2[] = {"duration=0.2", "output.plots=false",
+                       "vehicle=" FR_BINARY_DIR "/tests/sim_run_edited/sedan.yaml", NULL};
+  fr_run(SCN("impulse_40kph.yaml"), ov0, OUT("set0"));
+  fr_run(SCN("impulse_40kph.yaml"), ov1, OUT("set1"));
+  fr_run(SCN("impulse_40kph.yaml"), ov2, OUT("set2"));
+  assert_false(fr_same_file(OUT("set0"), OUT("set1"), "channels.csv"));
+  assert_true(fr_same_file(OUT("set1"), OUT("set2"), "channels.csv"));
+  /* the overridden values are recorded among the resolved inputs */
+  json_t *j = fr_points(OUT("set1"));
+  json_t *veh = json_object_get(json_object_get(j, "inputs"), "vehicle");
+  json_t *mass = json_object_get(json_object_get(veh, "chassis"), "mass");
+  json_t *rate =
+      json_object_get(json_object_get(json_object_get(veh, "front_corner"), "spring"), "rate");
+  assert_true(json_is_number(mass) && json_is_number(rate));
+  fr_assert_near(json_number_value(mass), 1500.0, 0.0);
+  fr_assert_near(json_number_value(rate), 32000.0, 0.0);
+  json_decref(j);
+}
+
+/* Runs of the thread test: a short record over the obstacle, no plots. */
+static const char *const fr_par_ov[] = {"duration=0.6", "output.plots=false", NULL};
+
+typedef struct frRunJob {
+  const char *scn, *out; /* scenario, output folder */
+  frStatus st;           /* the run's status */
+  frError err;           /* and message */
+} frRunJob;
+
+/* One run in its own thread (and world): ODE data for the thread, then the run. */
+static void *fr_run_thread(void *arg) {
+  frRunJob *j = arg;
+  fr_error_clear(&j->err);
+  if (!dAllocateODEDataForThread(dAllocateFlagBasicData)) {
+    j->st = FR_ERR_ODE;
+    return NULL;
+  }
+  j->st = fr_run_scenario(j->scn, fr_par_ov, j->out, NULL, NULL, &j->err);
+  return NULL;
+}
+
+/* The same run by the command line, a process of its own. */
+static void fr_cli_run(const char *scn, const char *out) {
+  char cmd[4096];
+  snprintf(cmd, sizeof cmd,
+           "'%s' --quiet run '%s' --set duration=0.6 --set output.plots=false --out '%s'", FR_CLI,
+           scn, out);
+  assert_int_equal(system(cmd), 0);
+}
+
+/* Two runs in sequence in this process, and two at once in two threads (each its own world),
+ * give the same channels.csv and summary.json as the command line in two processes, bit for
+ * bit: no run state outside the run. */
+static void test_threads_and_sequence(void **state) {
+  (void)state;
+  const char *scn[2] = {SCN("impulse_40kph.yaml"), SCN("bump_bar_40kph.yaml")};
+  const char *proc[2] = {OUT("proc_a"), OUT("proc_b")}, *seq[2] = {OUT("seq_a"), OUT("seq_b")};
+  frRunJob job[2] = {{.scn = scn[0], .out = OUT("thr_a")}, {.scn = scn[1], .out = OUT("thr_b")}};
+  for (int k = 0; k < 2; k++)
+    fr_cli_run(scn[k], proc[k]);
+  for (int k = 0; k < 2; k++)
+    fr_run(scn[k], fr_par_ov, seq[k]);
+  pthread_t th[2];
+  for (int k = 0; k < 2; k++)
+    assert_int_equal(pthread_create(&th[k], NULL, fr_run_thread, &job[k]), 0);
+  for (int k = 0; k < 2; k++)
+    assert_int_equal(pthread_join(th[k], NULL), 0);
+  const char *files[2] = {"channels.csv", "summary.json"};
+  for (int k = 0; k < 2; k++) {
+    if (job[k].st != FR_OK) printf("  thread %d: %s\n", k, job[k].err.msg);
+    assert_int_equal(job[k].st, FR_OK);
+    for (int f = 0; f < 2; f++) {
+      int s1 = fr_same_file(proc[k], seq[k], files[f]),
+          s2 = fr_same_file(proc[k], job[k].out, files[f]);
+      printf("  %s %s: in sequence %s, in a thread %s the process's\n", scn[k] + strlen(SCN("")),
+             files[f], s1 ? "equals" : "DIFFERS FROM", s2 ? "equals" : "DIFFERS FROM");
+      assert_true(s1 && s2);
+    }
+  }
+}
+
+/* The host (this test program) initialises ODE once; the library leaves it alone. */
+static int fr_ode_up(void **state) {
+  (void)state;
+  return dInitODE2(0) && dAllocateODEDataForThread(dAllocateFlagBasicData) ? 0 : -1;
+}
+
+static int fr_ode_down(void **state) {
+  (void)state;
+  dCloseODE();
+  return 0;
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_symmetric_bar),  cmocka_unit_test(test_step_convergence),
       cmocka_unit_test(test_golden),         cmocka_unit_test(test_spectrum_record_length),
       cmocka_unit_test(test_slow_bar_pulse), cmocka_unit_test(test_bit_for_bit),
+      cmocka_unit_test(test_vehicle_set),    cmocka_unit_test(test_threads_and_sequence),
   };
-  return cmocka_run_group_tests(tests, NULL, NULL);
+  return cmocka_run_group_tests(tests, fr_ode_up, fr_ode_down);
 }

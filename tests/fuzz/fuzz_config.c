@@ -169,7 +169,8 @@ static void load_file(const uint8_t *data, size_t size, const char *set, int loa
     void *res = NULL;
     const double offset[3] = {0, 0, 0.3};
     const char *names[2] = {"FL", "FR"};
-    check_file_error(fr_corner_file_load(fz_file, offset, names, &l, &r, &res, &err), &err);
+    check_file_error(fr_corner_file_load(fz_file, NULL, 0, offset, names, &l, &r, &res, &err),
+                     &err);
     if (res) json_decref(res);
   } else if (loader == 2) {
     frScenario sc;
@@ -181,7 +182,7 @@ static void load_file(const uint8_t *data, size_t size, const char *set, int loa
     s = fr_doc_load(fz_file, &doc, &err);
     if (s == FR_OK && set) s = fr_doc_set(doc, set, &err);
     static frBeamScenario beam; /* large: kept off the stack */
-    if (s == FR_OK) s = fr_beam_load(doc, &beam, &err);
+    if (s == FR_OK) s = fr_beam_read(doc, &beam, &err);
     check_file_error(s, &err);
     fr_doc_free(doc);
   }

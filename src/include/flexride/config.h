@@ -7,7 +7,14 @@
  *     file:line:col: dotted.key: expected …, found …
  * Values given with --set are applied to the document before reading and carry the mark
  * "--set:1:col". Every value read (defaults included) is recorded in a resolved tree that
- * summary.json reports. */
+ * summary.json reports.
+ *
+ * Loader names, in flexride and flexbody alike: `_load` opens a file by its path
+ * (fr_doc_load, fr_scenario_load, fr_vehicle_model_load, fb_bdf_load, fb_modal_file_load);
+ * `_read` reads what is already in memory, a document, a mapping or a text (fr_beam_read,
+ * fb_bdf_read_string, fr_tire_read, fr_arb_read, fr_bushing_read). Still to follow it:
+ * fr_spring_load, fr_damper_load, fr_stop_load, fr_road_features_load (mappings) and
+ * fr_csv_read (a file). */
 #ifndef FLEXRIDE_CONFIG_H
 #define FLEXRIDE_CONFIG_H
 
@@ -52,6 +59,12 @@ void fr_doc_free(frDoc *doc);
  * 0.00025, true, [1, 2, 3]). Sequence items are addressed by index: "roads.bars.0.height". A
  * key that does not exist is added, so the unknown-key check reports it if nothing reads it. */
 frStatus fr_doc_set(frDoc *doc, const char *assignment, frError *err);
+/* fr_doc_set for a document read as a part of another: the assignment as typed, whose first
+ * skip characters are the key prefix naming this document there, ending in '.' ("vehicle."
+ * for the vehicle file of a scenario, "vehicle.front." for its front corner file). The path
+ * starts after the prefix; marks count columns in the whole text and messages name the whole
+ * key ("--set:1:27: vehicle.front.spring.rate: ..."). One prefix per document. */
+frStatus fr_doc_set_at(frDoc *doc, const char *assignment, size_t skip, frError *err);
 
 frCfg fr_doc_root(frDoc *doc);
 const char *fr_doc_path(const frDoc *doc); /* the file name as given */

@@ -1,7 +1,14 @@
 /* The rigid vehicle on ODE, as a plugin: load a vehicle model (chassis, four strut corners,
  * force elements, tires) and a road from YAML, build the vehicle into a caller's dWorldID,
  * compute and apply its forces, step; and the scripted run (settle, drive, record, report).
- * Frames: ISO 8855 (x forward, y left, z up), origin on the ground below the front axle. */
+ * Frames: ISO 8855 (x forward, y left, z up), origin on the ground below the front axle.
+ * ODE belongs to the host program: it calls dInitODE2(0) once before any call here (and
+ * dCloseODE at the end), and dAllocateODEDataForThread(dAllocateFlagBasicData) in each thread
+ * that builds or steps a world; the library never initialises or closes ODE. Runs in
+ * different threads are independent when each has its own world with its own threading
+ * implementation (dThreadingAllocateSelfThreadedImplementation and
+ * dWorldSetStepThreadingImplementation: ODE's built-in default serves every world and crashes
+ * when two step at once); fr_run_scenario makes both. */
 #ifndef FLEXRIDE_VEHICLE_H
 #define FLEXRIDE_VEHICLE_H
 
@@ -35,7 +42,9 @@ void fr_road_free(frRoad *road);
 typedef struct frVehicleModel frVehicleModel;
 
 /* Load a vehicle file (and the corner files it names). overrides: "key=value" strings applied
- * to the vehicle file, NULL-terminated list or NULL. Errors: file:line:col: key: ... */
+ * to the vehicle file, NULL-terminated list or NULL; a key front.K or rear.K whose K is not a
+ * key of the axle (corner, offset, anti_roll_bar, driven) is the key K of that axle's corner
+ * file ("front.spring.rate=32000" sets both front corners). Errors: file:line:col: key: ... */
 frStatus fr_vehicle_model_load(const char *path, const char *const *overrides,
                                frVehicleModel **out, frError *err);
 void fr_vehicle_model_free(frVehicleModel *m);
