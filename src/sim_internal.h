@@ -1,40 +1,30 @@
-/* Internal interfaces of the scripted run: scenario, driver, channel recording, summary. */
+/* Internal interfaces of the scripted run: scenario, channel recording, summary, monitors
+ * (the driver is in vehicle_internal.h). */
 #ifndef FLEXRIDE_SIM_INTERNAL_H
 #define FLEXRIDE_SIM_INTERNAL_H
 
 #include "vehicle_internal.h"
 
-typedef struct frDriver {
-  double v_ref;    /* target speed [m/s] */
-  double kp;       /* proportional gain [N m s/m] */
-  double ki;       /* integral gain [N m/m] */
-  double integral; /* integral of the speed error [m] */
-  double torque;   /* last total drive torque [N m] */
-} frDriver;
-void fr_driver_init(frDriver *d, double v_ref, double kp, double ki, double t_ff);
-/* New total drive torque [N m] for measured speed v [m/s] over step h [s]. */
-double fr_driver_update(frDriver *d, double v, double h);
-
 #define FR_SCN_FEATURES 32
 typedef struct frScenario {
-  char path[1024];          /* scenario file */
-  char vehicle_path[1024];  /* vehicle file */
-  double speed;             /* [m/s] */
-  double duration;          /* recorded time [s] */
-  double dt;                /* step [s] */
-  double settle_max;        /* longest settle at rest [s] */
-  double settle_tol;        /* settle speed tolerance [m/s] */
-  double run_in;            /* time at speed before recording [s] */
-  double rate;              /* output sample rate [Hz] */
-  double rmsi_window;       /* [s] */
-  double kp, ki;            /* driver gains */
-  double damper_scale;      /* [-] */
-  double x_start;           /* front axle x at the start of the run-in [m] */
-  int plots;                /* 1: write PNG plots */
+  char path[1024];         /* scenario file */
+  char vehicle_path[1024]; /* vehicle file */
+  double speed;            /* [m/s] */
+  double duration;         /* recorded time [s] */
+  double dt;               /* step [s] */
+  double settle_max;       /* longest settle at rest [s] */
+  double settle_tol;       /* settle speed tolerance [m/s] */
+  double run_in;           /* time at speed before recording [s] */
+  double rate;             /* output sample rate [Hz] */
+  double rmsi_window;      /* [s] */
+  double kp, ki;           /* driver gains */
+  double damper_scale;     /* [-] */
+  double x_start;          /* front axle x at the start of the run-in [m] */
+  int plots;               /* 1: write PNG plots */
   size_t nfeat;
   frRoadFeatureSpec feat[FR_SCN_FEATURES];
-  void *resolved;           /* json_t * of the scenario */
-  void *warnings;           /* json_t * array of warning strings */
+  void *resolved; /* json_t * of the scenario */
+  void *warnings; /* json_t * array of warning strings */
 } frScenario;
 frStatus fr_scenario_load(const char *path, const char *const *overrides, frScenario *s,
                           frError *err);
@@ -58,8 +48,7 @@ void fr_recorder_free(frRecorder *r);
 /* Post-processing and files: channels.csv, summary.json, plots. static_info is a json_t *
  * of the settled state (stolen). */
 frStatus fr_run_write(const frScenario *s, const frVehicleModel *m, const frRecorder *r,
-                      void *static_info, const char *out_dir, const frError *run_err,
-                      frError *err);
+                      void *static_info, const char *out_dir, const frError *run_err, frError *err);
 /* Run monitors (sim_monitor.c). Bounds: an error stops the run; bands: a warning. */
 #define FR_MON_ACC_FAIL_G 50.0       /* chassis acceleration bound [g] */
 #define FR_MON_REL_SPEED_FAIL 20.0   /* body speed relative to the chassis bound [m/s] */

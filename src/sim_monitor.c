@@ -29,7 +29,7 @@ static void fr_monitor_count(frMonitor *m, int kind, int corner, double t, doubl
 /* Stop and strut-length events of one corner. */
 static void fr_monitor_corner(frMonitor *m, const frVehicle *v, int i, double t) {
   const frCornerModel *cm = &v->model->corner[i];
-  const frCornerOut *o = &v->c[i].out;
+  const frCornerOut *o = &v->d.c[i].out;
   if (o->tire_fz <= 0.0) fr_monitor_count(m, FR_MON_LIFTOFF, i, t, 0.0);
   if (o->travel > cm->bump.clearance)
     fr_monitor_count(m, FR_MON_BUMP, i, t, o->travel - cm->bump.clearance);
@@ -43,12 +43,10 @@ static void fr_monitor_corner(frMonitor *m, const frVehicle *v, int i, double t)
 
 /* Bounds on the chassis acceleration and on every body's speed relative to the chassis. */
 static frStatus fr_monitor_bounds(frMonitor *m, const frVehicle *v, double t, frError *err) {
-  static const char *const part[3] = {"lower arm", "knuckle", "strut rod"};
-  const dReal *vc = dBodyGetLinearVel(v->chassis);
+  const dReal *vc = dBodyGetLinearVel(v->body[FR_BODY_CHASSIS]);
   if (m->primed) {
-    double a = sqrt(pow(vc[0] - m->vc_prev[0], 2) + pow(vc[1] - m->vc_prev[1], 2) +
-                    pow(vc[2] - m->vc_prev[2], 2)) /
-               m->h;
+    double dv[3] = {vc[0] - m->vc_prev[0], vc[1] - m->vc_prev[1], vc[2] - m->vc_prev[2]};
+    double a = fb_norm3(dv) / m->h;
     if (!(a <= FR_MON_ACC_FAIL_G * FR_G))
       return fr_error_set(err, FR_ERR_DIVERGED,
                           "chassis acceleration %.3g m/s^2 (%.3g g) at t = %.6f s, beyond the "
@@ -57,16 +55,16 @@ static frStatus fr_monitor_bounds(frMonitor *m, const frVehicle *v, double t, fr
   }
   memcpy(m->vc_prev, vc, sizeof m->vc_prev);
   m->primed = 1;
-  for (int i = 0; i < FR_CORNER_COUNT; i++) {
-    dBodyID b[3] = {v->c[i].lca, v->c[i].knuckle, v->c[i].rod};
-    for (int k = 0; k < 3; k++) {
-      const dReal *vb = dBodyGetLinearVel(b[k]);
-      double s = sqrt(pow(vb[0] - vc[0], 2) + pow(vb[1] - vc[1], 2) + pow(vb[2] - vc[2], 2));
-      if (!(s <= FR_MON_REL_SPEED_FAIL))
-        return fr_error_set(err, FR_ERR_DIVERGED,
-                            "%s %s moves at %.3g m/s relative to the chassis at t = %.6f s, "
-                            "beyond the %g m/s bound",
-                            fr_corner_name(i), part[k], s, t, FR_MON_REL_SPEED_FAIL);
+  for (int k = 1; k < FR_BODY_COUNT; k++) {
+    const dReal *vb = dBodyGetLinearVel(v->body[k]);
+    double dv[3] = {vb[0] - vc[0], vb[1] - vc[1], vb[2] - vc[2]}, s = fb_norm3(dv);
+    if (!(s <= FR_MON_REL_SPEED_FAIL)) {
+      char name[64];
+      fr_body_name(k, name, sizeof name);
+      return fr_error_set(err, FR_ERR_DIVERGED,
+                          "%s moves at %.3g m/s relative to the chassis at t = %.6f s, beyond "
+                          "the %g m/s bound",
+                          name, s, t, FR_MON_REL_SPEED_FAIL);
     }
   }
   return FR_OK;
@@ -123,7 +121,8 @@ void fr_monitor_report(const frMonitor *m, void *warnings) {
 void fr_monitor_static(const frVehicle *v, void *warnings) {
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     const frCornerModel *cm = &v->model->corner[i];
-    double tr = v->c[i].out.travel, gap[2] = {cm->bump.clearance - tr, cm->rebound.clearance + tr};
+    double tr = v->d.c[i].out.travel,
+           gap[2] = {cm->bump.clearance - tr, cm->rebound.clearance + tr};
     static const char *const stop[2] = {"bump", "rebound"};
     for (int k = 0; k < 2; k++) {
       if (gap[k] >= FR_MON_STATIC_STOP_GAP) continue;

@@ -67,7 +67,7 @@ static void fr_velocities(const frVehicle *v, double *vel) {
   }
   for (int c = 0; c < FR_CORNER_COUNT; c++, j += 6) {
     double pos[3];
-    fr_body_point_world(v->c[c].knuckle, v->c[c].r_low_knuckle, pos, vel + j);
+    fr_strut_lower_point(v, c, pos, vel + j);
     fr_wheel_centre(v, c, pos, vel + j + 3);
   }
 }
@@ -81,7 +81,7 @@ void fr_recorder_sample(frRecorder *r, const frVehicle *v, double t, double x, d
     double a[3];
     for (int j = 0; j < 3; j++) a[j] = prime ? 0.0 : (vel[k + j] - r->v_prev[k + j]) / (t - r->t_prev);
     dVector3 ac;
-    dBodyVectorFromWorld(v->chassis, a[0], a[1], a[2], ac);
+    dBodyVectorFromWorld(fr_vehicle_chassis(v), a[0], a[1], a[2], ac);
     acc[k] = ac[0], acc[k + 1] = ac[1], acc[k + 2] = ac[2];
   }
   memcpy(r->v_prev, vel, r->nvel * sizeof *vel);
@@ -101,8 +101,8 @@ void fr_recorder_sample(frRecorder *r, const frVehicle *v, double t, double x, d
     double wc[3];
     dVector3 q;
     fr_wheel_centre(v, c, wc, NULL);
-    dBodyGetPosRelPoint(v->chassis, wc[0], wc[1], wc[2], q);
-    row[j++] = o->travel, row[j++] = q[2] - v->r_wc_chassis[c][2], row[j++] = o->road_height;
+    dBodyGetPosRelPoint(fr_vehicle_chassis(v), wc[0], wc[1], wc[2], q);
+    row[j++] = o->travel, row[j++] = q[2] - v->geo.c[c].r_wc_chassis[2], row[j++] = o->road_height;
   }
   r->nrow++;
 }

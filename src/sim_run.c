@@ -1,7 +1,7 @@
 /* The scripted run: load the scenario and vehicle, build the road, make the ODE data, settle
  * to static equilibrium at rest, bring the vehicle to speed and run it in under the driver,
- * then the fixed-step loop (driver, road contact, tires, suspension, world step, outputs) and
- * the output files. Input errors are found before anything is written. */
+ * then the fixed-step loop (the vehicle's stage list with the driver as its control hook,
+ * monitors, outputs) and the output files. Input errors are found before anything is written. */
 #include <jansson.h>
 #include <math.h>
 #include <stdlib.h>
@@ -22,8 +22,6 @@ static json_t *fr_static_info(const frVehicle *v, double t_settle) {
   const frVehicleModel *m = v->model;
   double W = fr_vehicle_model_mass(m) * FR_G, sum = 0.0, front = 0.0, mx = 0.0, xf = 0.0, xr = 0.0;
   json_t *loads = json_object(), *rh = json_object(), *travel = json_object();
-  dBodyID bodies[1 + 3 * FR_CORNER_COUNT];
-  bodies[0] = v->chassis;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     const frCornerOut *o = fr_vehicle_corner_out(v, i);
     sum += o->tire_fz;
@@ -39,7 +37,8 @@ static json_t *fr_static_info(const frVehicle *v, double t_settle) {
     /* ride height: the body point at the design wheel centre, its height above the ground
        (design: the design wheel-centre height) and its height above the wheel centre (design:
        0; negative when the wheel stands in bump) */
-    const dReal *Rc = dBodyGetRotation(v->chassis), *pc = dBodyGetPosition(v->chassis);
+    dBodyID ch = fr_vehicle_chassis(v);
+    const dReal *Rc = dBodyGetRotation(ch), *pc = dBodyGetPosition(ch);
     const double *d = m->corner[i].hp[FR_HP_WHEEL_CENTRE];
     double zb = pc[2] + Rc[8] * (d[0] - m->chassis.cg[0]) + Rc[9] * (d[1] - m->chassis.cg[1]) +
                 Rc[10] * (d[2] - m->chassis.cg[2]);
@@ -47,14 +46,12 @@ static json_t *fr_static_info(const frVehicle *v, double t_settle) {
                         json_pack("{s:o,s:o,s:o}", "body_point_height_m", fr_jreal(zb),
                                   "body_above_wheel_centre_m", fr_jreal(zb - pw[2]),
                                   "wheel_centre_height_m", fr_jreal(pw[2])));
-    bodies[1 + 3 * i] = v->c[i].lca, bodies[2 + 3 * i] = v->c[i].knuckle;
-    bodies[3 + 3 * i] = v->c[i].rod;
   }
   double msum = 0.0;
-  for (int k = 0; k < 1 + 3 * FR_CORNER_COUNT; k++) {
+  for (int k = 0; k < FR_BODY_COUNT; k++) {
     dMass dm;
-    dBodyGetMass(bodies[k], &dm);
-    mx += dm.mass * dBodyGetPosition(bodies[k])[0];
+    dBodyGetMass(v->body[k], &dm);
+    mx += dm.mass * dBodyGetPosition(v->body[k])[0];
     msum += dm.mass;
   }
   double xcg = mx / msum, share_cg = (xcg - xr) / (xf - xr);
@@ -85,18 +82,10 @@ typedef struct frRunCtx {
   dWorldID world;
   frVehicle *veh;
   frRecorder rec;
-  frDriver drv;
   frMonitor mon;
-  frRunTimings *tm;        /* or NULL */
-  double t_run_in0;        /* wall clock when the run-in starts [s] */
-  double dv_prev, dv_high; /* body minus driven-wheel speed: last value, high-passed [m/s] */
+  frRunTimings *tm; /* or NULL */
+  double t_run_in0; /* wall clock when the run-in starts [s] */
 } frRunCtx;
-
-/* Corner of the high-pass that moves the speed controller's proportional part from the
- * body onto the driven wheels [Hz]: far below the wheels' fore-aft mode on the lower-arm
- * bushings (20-30 Hz); with the stiff walking-pace gains (kp 20000) the body's speed rings
- * at 4 Hz after the bar with a 2 Hz corner and diverges with 5 Hz, and settles at 1 Hz. */
-#define FR_DRIVE_SPLIT_HZ 1.0
 
 static double fr_now(void) {
   struct timespec ts;
@@ -115,103 +104,57 @@ static frStatus fr_run_prepare(frRunCtx *c, const char *path, const char *const 
   return fr_road_build(c->s.feat, c->s.nfeat, half_track, x0, x1, &c->road, err);
 }
 
-/* One step of the loop: driver, road contact and tires, suspension, world step; stage
- * times added to acc[4] (tire, forces, ode, output) when timing. */
-/* The driven wheels' mean rolling speed: spin rate times the loaded radius (the wheel
- * centre's height over the effective road), what a speedometer on the transmission output
- * reads. */
-static double fr_run_wheel_speed(const frRunCtx *c, int nd) {
-  double s = 0.0;
-  for (int i = 0; i < FR_CORNER_COUNT; i++) {
-    if (!c->model->corner[i].driven) continue;
-    double p[3];
-    fr_wheel_centre(c->veh, i, p, NULL);
-    s += c->veh->c[i].spin_rate * (p[2] - c->veh->c[i].out.road_height);
-  }
-  return s / nd;
+/* The vehicle's time after k steps of the loop [s] (t = 0 at the end of the run-in). */
+static double fr_run_time(const frRunCtx *c, long k) { return (double)k * c->s.dt; }
+
+/* After step k: the monitors, then (timed as the output) the sample every `every` steps. */
+static frStatus fr_run_after_step(frRunCtx *c, long k, long every, frError *err) {
+  frVehicle *v = c->veh;
+  dBodyID ch = fr_vehicle_chassis(v);
+  double vb = dBodyGetLinearVel(ch)[0] + c->s.speed;
+  frStatus st = fr_monitor_step(&c->mon, v, fr_run_time(c, k), vb, k > 0, err);
+  if (st != FR_OK || k % every != 0 || k < -every) return st;
+  const dReal *p = dBodyGetPosition(ch), *vel = dBodyGetLinearVel(ch);
+  double shift = c->s.speed * (fr_run_time(c, k) + c->s.run_in);
+  fr_recorder_sample(&c->rec, v, fr_run_time(c, k), p[0] - c->model->chassis.cg[0] + shift,
+                     vel[0] + c->s.speed, v->d.drive.torque);
+  return FR_OK;
 }
 
-/* The high-pass starts as if the body-to-wheel speed difference had long been the steady one
- * of the feed-forward torque (each driven wheel's share less its own rolling resistance,
- * F_x = T / r_l - f_rr F_z, rolls it at V (1 + F_x / C_kappa)), so the drive slip building up
- * at the start of the run-in passes as a short pulse only. */
-static void fr_run_split_init(frRunCtx *c, double t_ff) {
-  int nd = 0;
-  double k = 0.0;
-  for (int i = 0; i < FR_CORNER_COUNT; i++) nd += c->model->corner[i].driven;
-  for (int i = 0; i < FR_CORNER_COUNT && nd > 0; i++) {
-    if (!c->model->corner[i].driven) continue;
-    const frTireParams *tp = &c->model->corner[i].tire;
-    double p[3], fz = c->veh->c[i].out.tire_fz;
-    fr_wheel_centre(c->veh, i, p, NULL);
-    double rl = p[2] - c->veh->c[i].out.road_height;
-    k += (t_ff / nd / rl - tp->f_rr * fz) / tp->c_kappa / nd;
-  }
-  c->dv_prev = -c->s.speed * k, c->dv_high = 0.0;
+/* The stage timers of the recorded steps into the run's timings, per step [us]. */
+static void fr_run_timings(frRunCtx *c, long n_run) {
+  const double *tm = c->veh->d.timer, n = (double)n_run;
+  c->tm->us_tire = 1e6 * (tm[FR_STAGE_CONTACT] + tm[FR_STAGE_TIRE]) / n;
+  c->tm->us_forces =
+      1e6 *
+      (tm[FR_STAGE_CLEAR] + tm[FR_STAGE_HOLD] + tm[FR_STAGE_SUSPENSION] + tm[FR_STAGE_APPLY]) / n;
+  c->tm->us_ode = 1e6 * tm[FR_STAGE_WORLD] / n;
+  c->tm->us_output = 1e6 * (tm[FR_STAGE_CONTROL] + tm[FR_TIMER_OUTPUT]) / n;
 }
 
-static frStatus fr_run_step(frRunCtx *c, double t, double *acc, frError *err) {
-  double t0 = acc ? fr_now() : 0.0, t1 = 0.0, t2 = 0.0;
-  int nd = 0;
-  for (int i = 0; i < FR_CORNER_COUNT; i++) nd += c->model->corner[i].driven;
-  /* the world frame moves with the vehicle at the target speed; the road passes under it */
-  fr_vehicle_set_ground(c->veh, c->s.speed, c->s.speed * (t + c->s.run_in));
-  /* PI speed control on the body's speed, its proportional part moved onto the driven
-     wheels' rolling speed above FR_DRIVE_SPLIT_HZ: there the drive torque acts where it is
-     measured and only damps the wheel spin. On the body's speed alone, a stiff proportional
-     part reaches the body only through the tires and the lower-arm bushings and drives the
-     wheels' fore-aft mode on those bushings unstable (at any step). Below it the body's
-     speed holds, so the drive slip leaves the equilibrium at speed as it is. */
-  double v_body = dBodyGetLinearVel(c->veh->chassis)[0] + c->s.speed;
-  double T = fr_driver_update(&c->drv, v_body, c->s.dt);
-  if (nd > 0) {
-    double dv = v_body - fr_run_wheel_speed(c, nd);
-    double a = 1.0 / (1.0 + 6.283185307179586 * FR_DRIVE_SPLIT_HZ * c->s.dt);
-    c->dv_high = a * (c->dv_high + dv - c->dv_prev);
-    c->dv_prev = dv;
-    c->drv.torque = T += c->drv.kp * c->dv_high;
-  }
-  for (int i = 0; i < FR_CORNER_COUNT; i++)
-    fr_vehicle_set_drive_torque(c->veh, i, c->model->corner[i].driven && nd ? T / nd : 0.0);
-  if (acc) t1 = fr_now(), acc[3] += t1 - t0;
-  fr_stage_contact(c->veh, c->road);
-  fr_stage_tire(c->veh, c->s.dt);
-  if (acc) t2 = fr_now(), acc[0] += t2 - t1;
-  fr_stage_suspension(c->veh);
-  if (acc) t1 = fr_now(), acc[1] += t1 - t2;
-  frStatus st = fr_stage_world(c->veh, t, c->s.dt, err);
-  if (acc) acc[2] += fr_now() - t1;
-  return st;
-}
-
+/* The run-in and the recorded steps: each the vehicle's stage list (the driver its control
+ * hook), the monitors and the outputs; the stage timers run over the recorded steps. */
 static frStatus fr_run_loop(frRunCtx *c, frRunProgress progress, void *user, frError *err) {
   long n_in = lround(c->s.run_in / c->s.dt), n_run = lround(c->s.duration / c->s.dt);
   long every = lround(1.0 / (c->s.rate * c->s.dt));
-  double acc[4] = {0, 0, 0, 0}, w0 = 0.0;
+  double w0 = 0.0;
+  frVehicleData *d = &c->veh->d;
   frStatus st = FR_OK;
   c->t_run_in0 = fr_now();
   for (long i = -n_in; i < n_run && st == FR_OK; i++) {
-    double t = (double)i * c->s.dt, *a = c->tm && i >= 0 ? acc : NULL;
     if (i == 0) {
       w0 = fr_now();
       if (c->tm) c->tm->wall_run_in = w0 - c->t_run_in0;
+      d->timing = c->tm != NULL;
     }
-    st = fr_run_step(c, t, a, err);
+    st = fr_vehicle_step(c->veh, c->road, fr_run_time(c, i), c->s.dt, err);
     long k = i + 1; /* the state is now at time k dt */
-    if (st == FR_OK) {
-      double vb = dBodyGetLinearVel(c->veh->chassis)[0] + c->s.speed;
-      st = fr_monitor_step(&c->mon, c->veh, (double)k * c->s.dt, vb, k > 0, err);
-    }
-    double ts = a ? fr_now() : 0.0;
-    if (st == FR_OK && k % every == 0 && k >= -every) {
-      const dReal *p = dBodyGetPosition(c->veh->chassis), *v = dBodyGetLinearVel(c->veh->chassis);
-      double shift = c->s.speed * ((double)k * c->s.dt + c->s.run_in);
-      fr_recorder_sample(&c->rec, c->veh, (double)k * c->s.dt,
-                         p[0] - c->model->chassis.cg[0] + shift, v[0] + c->s.speed, c->drv.torque);
-    }
-    if (a) acc[3] += fr_now() - ts;
+    double ts = d->timing ? fr_now() : 0.0;
+    if (st == FR_OK) st = fr_run_after_step(c, k, every, err);
+    if (d->timing) d->timer[FR_TIMER_OUTPUT] += fr_now() - ts;
     if (progress && k > 0 && k % 2000 == 0) progress((double)k / (double)n_run, user);
   }
+  d->timing = 0;
   if (c->tm && n_run > 0) {
     c->tm->steps = n_run, c->tm->dt = c->s.dt, c->tm->duration = (double)n_run * c->s.dt;
     c->tm->wall_loop = fr_now() - w0;
@@ -219,11 +162,11 @@ static frStatus fr_run_loop(frRunCtx *c, frRunProgress progress, void *user, frE
        kept; the bodies only fall) */
     if (st == FR_OK) {
       double f0 = fr_now();
-      for (long i = 0; i < n_run; i++) dWorldStep(c->world, c->s.dt);
+      for (long i = 0; i < n_run; i++)
+        dWorldStep(c->world, c->s.dt);
       c->tm->us_floor = 1e6 * (fr_now() - f0) / (double)n_run;
     }
-    c->tm->us_tire = 1e6 * acc[0] / (double)n_run, c->tm->us_forces = 1e6 * acc[1] / (double)n_run;
-    c->tm->us_ode = 1e6 * acc[2] / (double)n_run, c->tm->us_output = 1e6 * acc[3] / (double)n_run;
+    fr_run_timings(c, n_run);
   }
   return st;
 }
@@ -251,10 +194,7 @@ static frStatus fr_run_drive(frRunCtx *c, frRunProgress progress, void *user, fr
   fr_vehicle_set_damper_scale(c->veh, c->s.damper_scale);
   fr_vehicle_set_ground(c->veh, c->s.speed, 0.0);
   fr_vehicle_set_speed(c->veh, c->s.speed);
-  double ff = c->model->corner[0].tire.f_rr * fr_vehicle_model_mass(c->model) * FR_G *
-              c->model->corner[0].tire.r0;
-  fr_driver_init(&c->drv, c->s.speed, c->s.kp, c->s.ki, ff);
-  fr_run_split_init(c, ff);
+  fr_driver_start(c->veh, c->s.speed, c->s.run_in, c->s.kp, c->s.ki);
   fr_monitor_init(&c->mon, c->s.speed, c->s.dt);
   frStatus st = fr_run_loop(c, progress, user, err);
   fr_monitor_report(&c->mon, c->s.warnings);
@@ -299,7 +239,8 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
   }
   if (info) json_decref(info);
   /* the whole run's wall time without the floor measurement */
-  if (timings) timings->wall_total = fr_now() - wall0 - 1e-6 * timings->us_floor * (double)timings->steps;
+  if (timings)
+    timings->wall_total = fr_now() - wall0 - 1e-6 * timings->us_floor * (double)timings->steps;
   fr_recorder_free(&c.rec);
   fr_vehicle_destroy(c.veh);
   if (c.world) dWorldDestroy(c.world);

@@ -1,27 +1,30 @@
 /* Step stage "suspension forces": per corner the strut (spring, damper, bump and rebound
  * stops between rod and knuckle along the strut), the top mount bushing between the rod and
- * the chassis body point (its body-side load kept per mount), the lower-arm bushings where a
- * corner has them, and the anti-roll bars. */
+ * the chassis body point, the lower-arm bushings where a corner has them, the anti-roll bars
+ * and the constant chassis load; all into the force buffer, each bushing's body-side wrench
+ * kept per attachment. */
 #include <math.h>
 
 #include "vehicle_internal.h"
 
-/* A bushing between the chassis point (pb, vb, world) and point r of body b: relative
+/* A bushing between the chassis point (pb, vb, world) and point r of body k: relative
  * displacement and small rotation (the skew part of Rc^T Rb) in the bushing frame R (rows,
- * chassis frame), load applied to both bodies; F, T get the load on the chassis (world). */
-static void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], dBodyID b,
+ * chassis frame), load added to both bodies; w gets the load on the chassis at pb (world). */
+static void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int k_body,
                              const double r[3], const double R[3][3], const frBushingModel *bm,
-                             double F_out[3], double T_out[3]) {
-  const dReal *Rb = dBodyGetRotation(b), *Rc = dBodyGetRotation(v->chassis);
+                             frAttachWrench *w) {
+  dBodyID b = v->body[k_body], ch = v->body[FR_BODY_CHASSIS];
+  const dReal *Rb = dBodyGetRotation(b), *Rc = dBodyGetRotation(ch);
   const dReal *xb = dBodyGetPosition(b), *lb = dBodyGetLinearVel(b);
-  const dReal *wr = dBodyGetAngularVel(b), *wc = dBodyGetAngularVel(v->chassis);
+  const dReal *wr = dBodyGetAngularVel(b), *wc = dBodyGetAngularVel(ch);
   double rw[3], pr[3], vr[3], dw[3], vw[3], dwr[3], dl[6], wl[6], db[6], wb[6], f[6], fc[6];
   fr_ode_rot(Rb, r, rw); /* the point on b: x + R r, velocity v + w x (R r) */
   pr[0] = xb[0] + rw[0], pr[1] = xb[1] + rw[1], pr[2] = xb[2] + rw[2];
   vr[0] = lb[0] + wr[1] * rw[2] - wr[2] * rw[1];
   vr[1] = lb[1] + wr[2] * rw[0] - wr[0] * rw[2];
   vr[2] = lb[2] + wr[0] * rw[1] - wr[1] * rw[0];
-  for (int k = 0; k < 3; k++) dw[k] = pr[k] - pb[k], vw[k] = vr[k] - vb[k], dwr[k] = wr[k] - wc[k];
+  for (int k = 0; k < 3; k++)
+    dw[k] = pr[k] - pb[k], vw[k] = vr[k] - vb[k], dwr[k] = wr[k] - wc[k];
   fr_ode_rot_t(Rc, dw, dl);
   fr_ode_rot_t(Rc, vw, wl);
   fr_ode_rot_t(Rc, dwr, wl + 3);
@@ -45,51 +48,60 @@ static void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3
   double F[3], T[3];
   fr_ode_rot(Rc, fc, F);
   fr_ode_rot(Rc, fc + 3, T);
-  dBodyAddForceAtPos(b, F[0], F[1], F[2], pr[0], pr[1], pr[2]);
-  dBodyAddTorque(b, T[0], T[1], T[2]);
-  dBodyAddForceAtPos(v->chassis, -F[0], -F[1], -F[2], pb[0], pb[1], pb[2]);
-  dBodyAddTorque(v->chassis, -T[0], -T[1], -T[2]);
-  for (int k = 0; k < 3; k++) F_out[k] = -F[k], T_out[k] = -T[k];
+  fr_force_at(v, k_body, F, pr);
+  fr_torque_add(v, k_body, T);
+  for (int k = 0; k < 3; k++)
+    w->f[k] = -F[k], w->t[k] = -T[k], w->p[k] = pb[k];
+  fr_force_at(v, FR_BODY_CHASSIS, w->f, pb);
+  fr_torque_add(v, FR_BODY_CHASSIS, w->t);
 }
 
 /* The top mount: rod to the chassis's body point (rigid or flexible). */
 static void fr_top_mount(frVehicle *v, int i) {
-  frCornerData *d = &v->c[i];
+  frCornerData *d = &v->d.c[i];
   double pb[3], vb[3];
   fr_vehicle_body_point(v, i, pb, vb);
-  fr_bushing_apply(v, pb, vb, d->rod, d->r_top_rod, (const double(*)[3])v->R_mount[i],
-                   &v->model->corner[i].top_mount, d->out.mount_force, d->out.mount_torque);
+  fr_bushing_apply(v, pb, vb, fr_body_index(i, FR_ROLE_ROD), v->geo.c[i].r_top_rod,
+                   (const double(*)[3])v->geo.c[i].R_mount, &v->model->corner[i].top_mount,
+                   &d->w_mount);
+  for (int k = 0; k < 3; k++)
+    d->out.mount_force[k] = d->w_mount.f[k], d->out.mount_torque[k] = d->w_mount.t[k];
 }
 
 /* Lower-arm bushings at both pivots, where the corner has them instead of a revolute. */
 static void fr_lca_bushings(frVehicle *v, int i) {
   if (!v->model->corner[i].lca_bushed) return;
-  frCornerData *d = &v->c[i];
+  const frCornerGeom *g = &v->geo.c[i];
   for (int k = 0; k < 2; k++) {
-    double pb[3], vb[3], F[3], T[3];
-    fr_body_point_world(v->chassis, v->r_piv_chassis[i][k], pb, vb);
-    fr_bushing_apply(v, pb, vb, d->lca, d->r_piv_lca[k], (const double(*)[3])v->R_lca[i],
-                     &v->model->corner[i].lca_bushing, F, T);
+    double pb[3], vb[3];
+    fr_body_point_world(v->body[FR_BODY_CHASSIS], g->r_piv_chassis[k], pb, vb);
+    fr_bushing_apply(v, pb, vb, fr_body_index(i, FR_ROLE_LCA), g->r_piv_lca[k],
+                     (const double(*)[3])g->R_lca, &v->model->corner[i].lca_bushing,
+                     &v->d.c[i].w_lca[k]);
   }
 }
 
 void fr_vehicle_corner_forces(frVehicle *v, int i) {
   const frCornerModel *c = &v->model->corner[i];
-  frCornerData *d = &v->c[i];
-  double pt[3], vt[3], pl[3], vl[3], e[3];
-  fr_body_point_world(d->rod, d->r_top_rod, pt, vt);
-  fr_body_point_world(d->knuckle, d->r_low_knuckle, pl, vl);
-  double L = sqrt((pt[0] - pl[0]) * (pt[0] - pl[0]) + (pt[1] - pl[1]) * (pt[1] - pl[1]) +
-                  (pt[2] - pl[2]) * (pt[2] - pl[2]));
-  for (int k = 0; k < 3; k++) e[k] = (pt[k] - pl[k]) / L;
-  double Ld = e[0] * (vt[0] - vl[0]) + e[1] * (vt[1] - vl[1]) + e[2] * (vt[2] - vl[2]);
+  frCornerData *d = &v->d.c[i];
+  double pt[3], vt[3], pl[3], vl[3], e[3], dp[3], dv[3];
+  fr_body_point_world(fr_corner_body(v, i, FR_ROLE_ROD), v->geo.c[i].r_top_rod, pt, vt);
+  fr_strut_lower_point(v, i, pl, vl);
+  fb_sub3(pt, pl, dp);
+  fb_sub3(vt, vl, dv);
+  double L = fb_norm3(dp);
+  for (int k = 0; k < 3; k++)
+    e[k] = dp[k] / L;
+  double Ld = fb_dot3(e, dv);
   double fs = fr_spring_force(&c->spring, L);
-  double fd = v->damper_scale * fr_damper_force(&c->damper, Ld);
+  double fd = v->d.damper_scale * fr_damper_force(&c->damper, Ld);
   double comp = c->strut_design - L;
   double fb = fr_stop_force(&c->bump, comp, -Ld), fr = fr_stop_force(&c->rebound, -comp, Ld);
   double fax = fs - fd + fb - fr; /* pushes rod and knuckle apart */
-  dBodyAddForceAtPos(d->rod, fax * e[0], fax * e[1], fax * e[2], pt[0], pt[1], pt[2]);
-  dBodyAddForceAtPos(d->knuckle, -fax * e[0], -fax * e[1], -fax * e[2], pl[0], pl[1], pl[2]);
+  double f_rod[3] = {fax * e[0], fax * e[1], fax * e[2]},
+         f_kn[3] = {-fax * e[0], -fax * e[1], -fax * e[2]};
+  fr_force_at(v, fr_body_index(i, FR_ROLE_ROD), f_rod, pt);
+  fr_force_at(v, fr_body_index(i, FR_ROLE_KNUCKLE), f_kn, pl);
   d->out.spring_force = fs;
   d->out.damper_force = fd;
   d->out.stop_force = fb - fr;
@@ -97,40 +109,46 @@ void fr_vehicle_corner_forces(frVehicle *v, int i) {
   d->out.travel = comp;
   fr_top_mount(v, i);
   fr_lca_bushings(v, i);
-  d->out.strut_force = -(d->out.mount_force[0] * e[0] + d->out.mount_force[1] * e[1] +
-                         d->out.mount_force[2] * e[2]);
+  d->out.strut_force = -fb_dot3(d->out.mount_force, e);
 }
 
 void fr_vehicle_arb_forces(frVehicle *v) {
+  dBodyID ch = v->body[FR_BODY_CHASSIS];
   for (int a = 0; a < 2; a++) {
     if (!v->model->arb_on[a]) continue;
     double dz[2], vz[2], p[2][3], up[3];
     for (int s = 0; s < 2; s++) {
-      frCornerData *d = &v->c[2 * a + s];
+      int i = 2 * a + s;
       double pv[3], pc[3], vc[3], rel[3], rl[3], cl[3];
-      fr_body_point_world(d->lca, d->r_arb_lca, p[s], pv);
-      fr_body_point_world(v->chassis, v->r_arb_chassis[2 * a + s], pc, vc);
-      for (int k = 0; k < 3; k++) rel[k] = p[s][k] - pc[k], rl[k] = pv[k] - vc[k];
-      fr_ode_rot_t(dBodyGetRotation(v->chassis), rel, cl);
+      fr_body_point_world(fr_corner_body(v, i, FR_ROLE_LCA), v->geo.c[i].r_arb_lca, p[s], pv);
+      fr_body_point_world(ch, v->geo.c[i].r_arb_chassis, pc, vc);
+      fb_sub3(p[s], pc, rel);
+      fb_sub3(pv, vc, rl);
+      fr_ode_rot_t(dBodyGetRotation(ch), rel, cl);
       dz[s] = cl[2];
-      fr_ode_rot_t(dBodyGetRotation(v->chassis), rl, cl);
+      fr_ode_rot_t(dBodyGetRotation(ch), rl, cl);
       vz[s] = cl[2];
     }
     double f = fr_arb_force(&v->model->arb[a], dz[0], dz[1], vz[0], vz[1]);
-    const dReal *R = dBodyGetRotation(v->chassis);
+    const dReal *R = dBodyGetRotation(ch);
     up[0] = R[2], up[1] = R[6], up[2] = R[10];
     for (int s = 0; s < 2; s++) {
       double fs = s == 0 ? f : -f;
-      dBodyAddForceAtPos(v->c[2 * a + s].lca, fs * up[0], fs * up[1], fs * up[2], p[s][0], p[s][1], p[s][2]);
-      dBodyAddForceAtPos(v->chassis, -fs * up[0], -fs * up[1], -fs * up[2], p[s][0], p[s][1], p[s][2]);
+      double fl[3] = {fs * up[0], fs * up[1], fs * up[2]},
+             fc[3] = {-fs * up[0], -fs * up[1], -fs * up[2]};
+      fr_force_at(v, fr_body_index(2 * a + s, FR_ROLE_LCA), fl, p[s]);
+      fr_force_at(v, FR_BODY_CHASSIS, fc, p[s]);
     }
   }
 }
 
-void fr_stage_suspension(frVehicle *v) {
-  for (int i = 0; i < FR_CORNER_COUNT; i++) fr_vehicle_corner_forces(v, i);
+frStatus fr_stage_suspension(frVehicle *v, const frStepArgs *a, frError *err) {
+  (void)a, (void)err;
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    fr_vehicle_corner_forces(v, i);
   fr_vehicle_arb_forces(v);
-  const double *f = v->load_force, *t = v->load_torque;
-  if (f[0] != 0.0 || f[1] != 0.0 || f[2] != 0.0) dBodyAddForce(v->chassis, f[0], f[1], f[2]);
-  if (t[0] != 0.0 || t[1] != 0.0 || t[2] != 0.0) dBodyAddTorque(v->chassis, t[0], t[1], t[2]);
+  const double *f = v->d.load_force, *t = v->d.load_torque;
+  if (f[0] != 0.0 || f[1] != 0.0 || f[2] != 0.0) fr_force_add(v, FR_BODY_CHASSIS, f);
+  if (t[0] != 0.0 || t[1] != 0.0 || t[2] != 0.0) fr_torque_add(v, FR_BODY_CHASSIS, t);
+  return FR_OK;
 }

@@ -5,6 +5,7 @@
  * wheel revolutes out of ODE's constraint solve. Also the body points of the chassis (top
  * mounts, measurement points), and the rigid body-point function. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -32,7 +33,8 @@ static dBodyID fr_make_knuckle(dWorldID w, const frCornerModel *c, const double 
   dMassSetParameters(&b, wh->mass, 0, 0, 0, wh->inertia[0], 1e-6 * wh->inertia[1], wh->inertia[2],
                      0, 0, 0);
   double cg[3];
-  for (int j = 0; j < 3; j++) cg[j] = (k->mass * k->cg[j] + wh->mass * wh->cg[j]) / (k->mass + wh->mass);
+  for (int j = 0; j < 3; j++)
+    cg[j] = (k->mass * k->cg[j] + wh->mass * wh->cg[j]) / (k->mass + wh->mass);
   dMassTranslate(&a, k->cg[0] - cg[0], k->cg[1] - cg[1], k->cg[2] - cg[2]);
   dMassTranslate(&b, wh->cg[0] - cg[0], wh->cg[1] - cg[1], wh->cg[2] - cg[2]);
   dMassAdd(&a, &b);
@@ -44,26 +46,32 @@ static dBodyID fr_make_knuckle(dWorldID w, const frCornerModel *c, const double 
 }
 
 static void fr_world_pt(const double p[3], const double off[3], double out[3]) {
-  for (int k = 0; k < 3; k++) out[k] = p[k] + off[k];
+  for (int k = 0; k < 3; k++)
+    out[k] = p[k] + off[k];
 }
 
 /* Local coordinates of world point p in body b. */
 static void fr_local(dBodyID b, const double p[3], double r[3]) {
   dVector3 v;
   dBodyGetPosRelPoint(b, p[0], p[1], p[2], v);
-  for (int k = 0; k < 3; k++) r[k] = v[k];
+  for (int k = 0; k < 3; k++)
+    r[k] = v[k];
 }
 
 /* An orthonormal frame (rows): first axis along a - b, second the part of `hint` normal to
  * it, third their cross product. */
 static void fr_frame(const double a[3], const double b[3], const double hint[3], double R[3][3]) {
   double e[3], L = 0, d = 0, n = 0;
-  for (int k = 0; k < 3; k++) e[k] = a[k] - b[k], L += e[k] * e[k];
+  for (int k = 0; k < 3; k++)
+    e[k] = a[k] - b[k], L += e[k] * e[k];
   L = sqrt(L);
-  for (int k = 0; k < 3; k++) e[k] /= L, d += hint[k] * e[k];
-  for (int k = 0; k < 3; k++) R[1][k] = hint[k] - d * e[k], n += R[1][k] * R[1][k];
+  for (int k = 0; k < 3; k++)
+    e[k] /= L, d += hint[k] * e[k];
+  for (int k = 0; k < 3; k++)
+    R[1][k] = hint[k] - d * e[k], n += R[1][k] * R[1][k];
   n = sqrt(n);
-  for (int k = 0; k < 3; k++) R[0][k] = e[k], R[1][k] /= n;
+  for (int k = 0; k < 3; k++)
+    R[0][k] = e[k], R[1][k] /= n;
   R[2][0] = R[0][1] * R[1][2] - R[0][2] * R[1][1];
   R[2][1] = R[0][2] * R[1][0] - R[0][0] * R[1][2];
   R[2][2] = R[0][0] * R[1][1] - R[0][1] * R[1][0];
@@ -71,75 +79,91 @@ static void fr_frame(const double a[3], const double b[3], const double hint[3],
 
 static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
   const frCornerModel *c = &v->model->corner[i];
-  frCornerData *d = &v->c[i];
+  frCornerGeom *g = &v->geo.c[i];
   dWorldID w = v->world;
+  dBodyID ch = v->body[FR_BODY_CHASSIS];
   double hp[FR_HP_COUNT][3];
-  for (int k = 0; k < FR_HP_COUNT; k++) fr_world_pt(c->hp[k], off, hp[k]);
-  d->lca = fr_make_body(w, &c->lca, off);
-  d->knuckle = fr_make_knuckle(w, c, off);
-  d->rod = fr_make_body(w, &c->rod, off);
-  d->spin_inertia = c->wheel.inertia[1];
+  for (int k = 0; k < FR_HP_COUNT; k++)
+    fr_world_pt(c->hp[k], off, hp[k]);
+  dBodyID lca = fr_make_body(w, &c->lca, off), kn = fr_make_knuckle(w, c, off);
+  dBodyID rod = fr_make_body(w, &c->rod, off);
+  v->body[fr_body_index(i, FR_ROLE_LCA)] = lca;
+  v->body[fr_body_index(i, FR_ROLE_KNUCKLE)] = kn;
+  v->body[fr_body_index(i, FR_ROLE_ROD)] = rod;
+  g->spin_inertia = c->wheel.inertia[1];
   /* lower arm revolute about the two pivots, or two bushings there */
   const double *pf = hp[FR_HP_LCA_FRONT], *pr = hp[FR_HP_LCA_REAR];
   if (!c->lca_bushed) {
-    d->j_lca = dJointCreateHinge(w, 0);
-    dJointAttach(d->j_lca, v->chassis, d->lca);
-    dJointSetHingeAnchor(d->j_lca, 0.5 * (pf[0] + pr[0]), 0.5 * (pf[1] + pr[1]), 0.5 * (pf[2] + pr[2]));
-    dJointSetHingeAxis(d->j_lca, pf[0] - pr[0], pf[1] - pr[1], pf[2] - pr[2]);
+    v->j[i].lca = dJointCreateHinge(w, 0);
+    dJointAttach(v->j[i].lca, ch, lca);
+    dJointSetHingeAnchor(v->j[i].lca, 0.5 * (pf[0] + pr[0]), 0.5 * (pf[1] + pr[1]),
+                         0.5 * (pf[2] + pr[2]));
+    dJointSetHingeAxis(v->j[i].lca, pf[0] - pr[0], pf[1] - pr[1], pf[2] - pr[2]);
   }
-  fr_local(d->lca, pf, d->r_piv_lca[0]);
-  fr_local(d->lca, pr, d->r_piv_lca[1]);
-  fr_local(v->chassis, pf, v->r_piv_chassis[i][0]);
-  fr_local(v->chassis, pr, v->r_piv_chassis[i][1]);
+  fr_local(lca, pf, g->r_piv_lca[0]);
+  fr_local(lca, pr, g->r_piv_lca[1]);
+  fr_local(ch, pf, g->r_piv_chassis[0]);
+  fr_local(ch, pr, g->r_piv_chassis[1]);
   /* lower-arm bushing frame: x along the pivot axis, z up, y = z x x */
   double Rl[3][3];
   fr_frame(pf, pr, (const double[3]){0, 0, 1}, Rl);
   for (int k = 0; k < 3; k++) {
-    v->R_lca[i][0][k] = Rl[0][k];
-    v->R_lca[i][1][k] = -Rl[2][k];
-    v->R_lca[i][2][k] = Rl[1][k];
+    g->R_lca[0][k] = Rl[0][k];
+    g->R_lca[1][k] = -Rl[2][k];
+    g->R_lca[2][k] = Rl[1][k];
   }
-  d->j_ball = dJointCreateBall(w, 0);
-  dJointAttach(d->j_ball, d->lca, d->knuckle);
+  v->j[i].ball = dJointCreateBall(w, 0);
+  dJointAttach(v->j[i].ball, lca, kn);
   const double *pb = hp[FR_HP_LCA_BALL];
-  dJointSetBallAnchor(d->j_ball, pb[0], pb[1], pb[2]);
+  dJointSetBallAnchor(v->j[i].ball, pb[0], pb[1], pb[2]);
   /* strut: slider between the knuckle (tube) and the rod along the design strut axis */
   const double *pt = hp[FR_HP_STRUT_TOP], *pl = hp[FR_HP_STRUT_LOWER];
-  d->j_slider = dJointCreateSlider(w, 0);
-  dJointAttach(d->j_slider, d->knuckle, d->rod);
-  dJointSetSliderAxis(d->j_slider, pt[0] - pl[0], pt[1] - pl[1], pt[2] - pl[2]);
+  v->j[i].slider = dJointCreateSlider(w, 0);
+  dJointAttach(v->j[i].slider, kn, rod);
+  dJointSetSliderAxis(v->j[i].slider, pt[0] - pl[0], pt[1] - pl[1], pt[2] - pl[2]);
   /* tie rod or toe link: fixed distance between the body and the knuckle */
   const double *pi = hp[FR_HP_LINK_INNER], *po = hp[FR_HP_LINK_OUTER];
-  d->j_link = dJointCreateDBall(w, 0);
-  dJointAttach(d->j_link, v->chassis, d->knuckle);
-  dJointSetDBallAnchor1(d->j_link, pi[0], pi[1], pi[2]);
-  dJointSetDBallAnchor2(d->j_link, po[0], po[1], po[2]);
+  v->j[i].link = dJointCreateDBall(w, 0);
+  dJointAttach(v->j[i].link, ch, kn);
+  dJointSetDBallAnchor1(v->j[i].link, pi[0], pi[1], pi[2]);
+  dJointSetDBallAnchor2(v->j[i].link, po[0], po[1], po[2]);
   const double *pw = hp[FR_HP_WHEEL_CENTRE];
   dVector3 sk;
-  dBodyVectorFromWorld(d->knuckle, c->spin[0], c->spin[1], c->spin[2], sk);
-  for (int k = 0; k < 3; k++) d->r_spin_knuckle[k] = sk[k];
-  fr_local(d->rod, pt, d->r_top_rod);
-  fr_local(d->knuckle, pl, d->r_low_knuckle);
-  fr_local(d->lca, hp[FR_HP_ARB_LINK], d->r_arb_lca);
-  fr_local(d->knuckle, pw, d->r_wc_knuckle);
-  fr_local(v->chassis, pt, v->r_mount[i]);
-  fr_local(v->chassis, hp[FR_HP_ARB_LINK], v->r_arb_chassis[i]);
-  fr_local(v->chassis, pw, v->r_wc_chassis[i]);
+  dBodyVectorFromWorld(kn, c->spin[0], c->spin[1], c->spin[2], sk);
+  for (int k = 0; k < 3; k++)
+    g->r_spin_knuckle[k] = sk[k];
+  fr_local(rod, pt, g->r_top_rod);
+  fr_local(kn, pl, g->r_low_knuckle);
+  fr_local(lca, hp[FR_HP_ARB_LINK], g->r_arb_lca);
+  fr_local(kn, pw, g->r_wc_knuckle);
+  fr_local(ch, pt, g->r_mount);
+  fr_local(ch, hp[FR_HP_ARB_LINK], g->r_arb_chassis);
+  fr_local(ch, pw, g->r_wc_chassis);
   /* top mount bushing frame: z along the strut, x towards the vehicle's front */
   double Rz[3][3];
   fr_frame(pt, pl, (const double[3]){1, 0, 0}, Rz);
   for (int k = 0; k < 3; k++) {
-    v->R_mount[i][0][k] = Rz[1][k];
-    v->R_mount[i][1][k] = Rz[2][k];
-    v->R_mount[i][2][k] = Rz[0][k];
+    g->R_mount[0][k] = Rz[1][k];
+    g->R_mount[1][k] = Rz[2][k];
+    g->R_mount[2][k] = Rz[0][k];
   }
+}
+
+void fr_body_name(int k, char *buf, size_t size) {
+  static const char *const part[FR_ROLE_COUNT] = {"lower arm", "knuckle", "strut rod"};
+  if (k == FR_BODY_CHASSIS)
+    snprintf(buf, size, "chassis");
+  else
+    snprintf(buf, size, "%s %s", fr_corner_name((k - 1) / FR_ROLE_COUNT),
+             part[(k - 1) % FR_ROLE_COUNT]);
 }
 
 void fr_body_point_world(dBodyID b, const double r[3], double p[3], double vel[3]) {
   const dReal *R = dBodyGetRotation(b), *x = dBodyGetPosition(b); /* R: 3x4 row-major */
   double q[3]; /* R r, then x + R r and v + w x (R r) */
   fr_ode_rot(R, r, q);
-  for (int k = 0; k < 3; k++) p[k] = x[k] + q[k];
+  for (int k = 0; k < 3; k++)
+    p[k] = x[k] + q[k];
   if (vel) {
     const dReal *v = dBodyGetLinearVel(b), *w = dBodyGetAngularVel(b);
     vel[0] = v[0] + w[1] * q[2] - w[2] * q[1];
@@ -149,21 +173,26 @@ void fr_body_point_world(dBodyID b, const double r[3], double p[3], double vel[3
 }
 
 void fr_wheel_centre(const frVehicle *v, int i, double p[3], double vel[3]) {
-  fr_body_point_world(v->c[i].knuckle, v->c[i].r_wc_knuckle, p, vel);
+  fr_body_point_world(fr_corner_body(v, i, FR_ROLE_KNUCKLE), v->geo.c[i].r_wc_knuckle, p, vel);
+}
+
+void fr_strut_lower_point(const frVehicle *v, int i, double p[3], double vel[3]) {
+  fr_body_point_world(fr_corner_body(v, i, FR_ROLE_KNUCKLE), v->geo.c[i].r_low_knuckle, p, vel);
 }
 
 void fr_wheel_axis_left(const frVehicle *v, int i, double s[3]) {
-  const double *r = v->c[i].r_spin_knuckle;
+  const double *r = v->geo.c[i].r_spin_knuckle;
   dVector3 q;
-  dBodyVectorToWorld(v->c[i].knuckle, r[0], r[1], r[2], q);
+  dBodyVectorToWorld(fr_corner_body(v, i, FR_ROLE_KNUCKLE), r[0], r[1], r[2], q);
   double sg = v->model->corner[i].side > 0 ? 1.0 : -1.0;
-  for (int k = 0; k < 3; k++) s[k] = sg * q[k];
+  for (int k = 0; k < 3; k++)
+    s[k] = sg * q[k];
 }
 
 void fr_vehicle_rigid_point(const frVehicle *v, int id, const double r0[3], double pos[3],
                             double vel[3], void *user) {
   (void)id, (void)user;
-  fr_body_point_world(v->chassis, r0, pos, vel);
+  fr_body_point_world(v->body[FR_BODY_CHASSIS], r0, pos, vel);
 }
 
 frStatus fr_vehicle_build(const frVehicleModel *m, dWorldID world, const double offset[3],
@@ -174,16 +203,18 @@ frStatus fr_vehicle_build(const frVehicleModel *m, dWorldID world, const double 
   if (!v) return fr_error_set(err, FR_ERR_NOMEM, "vehicle: out of memory");
   v->model = m;
   v->world = world;
-  if (offset) memcpy(v->offset, offset, sizeof v->offset);
+  if (offset) memcpy(v->geo.offset, offset, sizeof v->geo.offset);
   v->point_fn = fr_vehicle_rigid_point;
-  v->damper_scale = 1.0;
-  v->chassis = fr_make_body(world, &m->chassis, v->offset);
-  for (int i = 0; i < FR_CORNER_COUNT; i++) fr_corner_build(v, i, v->offset);
+  v->d.damper_scale = 1.0;
+  v->body[FR_BODY_CHASSIS] = fr_make_body(world, &m->chassis, v->geo.offset);
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    fr_corner_build(v, i, v->geo.offset);
   for (size_t p = 0; p < m->npoint; p++) {
     double q[3];
-    fr_world_pt(m->point[p].r, v->offset, q);
-    fr_local(v->chassis, q, v->r_point[p]);
+    fr_world_pt(m->point[p].r, v->geo.offset, q);
+    fr_local(v->body[FR_BODY_CHASSIS], q, v->geo.r_point[p]);
   }
+  fr_vehicle_mirror(v);
   *out = v;
   return FR_OK;
 }
@@ -191,18 +222,17 @@ frStatus fr_vehicle_build(const frVehicleModel *m, dWorldID world, const double 
 void fr_vehicle_destroy(frVehicle *v) {
   if (!v) return;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
-    frCornerData *d = &v->c[i];
-    dJointID j[5] = {d->j_lca, d->j_ball, d->j_slider, d->j_link, d->j_hold};
-    for (int k = 0; k < 5; k++) if (j[k]) dJointDestroy(j[k]);
-    dBodyID b[3] = {d->lca, d->knuckle, d->rod};
-    for (int k = 0; k < 3; k++) if (b[k]) dBodyDestroy(b[k]);
+    dJointID j[5] = {v->j[i].lca, v->j[i].ball, v->j[i].slider, v->j[i].link, v->j[i].hold};
+    for (int k = 0; k < 5; k++)
+      if (j[k]) dJointDestroy(j[k]);
   }
   if (v->j_fix) dJointDestroy(v->j_fix);
-  if (v->chassis) dBodyDestroy(v->chassis);
+  for (int k = FR_BODY_COUNT - 1; k >= 0; k--)
+    if (v->body[k]) dBodyDestroy(v->body[k]);
   free(v);
 }
 
-dBodyID fr_vehicle_chassis(const frVehicle *v) { return v->chassis; }
+dBodyID fr_vehicle_chassis(const frVehicle *v) { return v->body[FR_BODY_CHASSIS]; }
 void fr_vehicle_set_body_point_fn(frVehicle *v, frBodyPointFn fn, void *user) {
   v->point_fn = fn ? fn : fr_vehicle_rigid_point;
   v->point_user = fn ? user : NULL;
@@ -213,7 +243,8 @@ const char *fr_vehicle_point_name(const frVehicle *v, size_t i) {
 }
 
 void fr_vehicle_body_point(const frVehicle *v, int id, double pos[3], double vel[3]) {
-  const double *r0 = id < FR_MOUNT_COUNT ? v->r_mount[id] : v->r_point[id - FR_MOUNT_COUNT];
+  const double *r0 =
+      id < FR_MOUNT_COUNT ? v->geo.c[id].r_mount : v->geo.r_point[id - FR_MOUNT_COUNT];
   double tmp[3];
   v->point_fn(v, id, r0, pos, vel ? vel : tmp, v->point_user);
 }

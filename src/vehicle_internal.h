@@ -4,6 +4,7 @@
 #ifndef FLEXRIDE_VEHICLE_INTERNAL_H
 #define FLEXRIDE_VEHICLE_INTERNAL_H
 
+#include "flexbody/fb_math.h"
 #include "flexride/config.h"
 #include "flexride/vehicle.h"
 
@@ -14,17 +15,17 @@
 
 /* ---- force elements ---- */
 typedef struct frSpringModel {
-  double rate;        /* linear rate [N/m] (used when ncurve == 0) */
-  double free_length; /* length at zero force, preload excluded [m] */
-  double preload;     /* force added at every length, compression + [N] */
-  size_t ncurve;      /* points of the force-deflection curve (0: linear) */
+  double rate;                    /* linear rate [N/m] (used when ncurve == 0) */
+  double free_length;             /* length at zero force, preload excluded [m] */
+  double preload;                 /* force added at every length, compression + [N] */
+  size_t ncurve;                  /* points of the force-deflection curve (0: linear) */
   double curve[FR_CURVE_MAX * 2]; /* [deflection from free length m, force N] rows */
 } frSpringModel;
 /* Spring force, compression positive [N], at length L [m]. */
 double fr_spring_force(const frSpringModel *s, double length);
 
 typedef struct frDamperModel {
-  size_t n;                   /* curve points */
+  size_t n;                       /* curve points */
   double curve[FR_CURVE_MAX * 2]; /* [velocity m/s (extension +), force N] rows, v ascending */
 } frDamperModel;
 /* Damper force, extension positive [N], at extension velocity v [m/s]; linear beyond ends. */
@@ -116,8 +117,8 @@ frStatus fr_road_features_load(frCfg seq, size_t n, frRoadFeatureSpec *feat, frE
 void fr_road_specs_free(frRoadFeatureSpec *feat, size_t n);
 /* ISO 8608 helpers: G_d(n0) of class 0..7 (A..H) [m^3]; a random road spec (road_iso8608.c). */
 double fr_iso8608_class_gd(int cls);
-frStatus fr_iso8608_init(frRoadFeatureSpec *f, double gd0, double n_min, double n_max,
-                         size_t bands, unsigned long seed, frError *err);
+frStatus fr_iso8608_init(frRoadFeatureSpec *f, double gd0, double n_min, double n_max, size_t bands,
+                         unsigned long seed, frError *err);
 /* First segment index i with x[i+1] > x (clamped to [0, n-2]). */
 size_t fr_road_segment(const frRoadTrack *t, double x);
 /* Height of a track polyline at x [m] (clamped to its ends). */
@@ -147,13 +148,13 @@ struct frTireParams {
   double ellips_shift, ellips_length, ellips_height, ellips_order; /* tandem cam [-] */
   double a_e, b_e, c_e, l_s; /* derived: ellipse half-length, height [m], order [-], cam
                                 spacing [m] */
-  double c_kappa;  /* longitudinal slip stiffness [N] */
-  double c_alpha;  /* cornering stiffness [N/rad] */
-  double sigma_x;  /* longitudinal relaxation length [m] */
-  double sigma_y;  /* lateral relaxation length [m] */
-  double c_x, c_y; /* carcass damping, longitudinal and lateral [N s/m] */
-  double mu;       /* friction coefficient [-] */
-  double f_rr;     /* rolling resistance coefficient [-] */
+  double c_kappa;            /* longitudinal slip stiffness [N] */
+  double c_alpha;            /* cornering stiffness [N/rad] */
+  double sigma_x;            /* longitudinal relaxation length [m] */
+  double sigma_y;            /* lateral relaxation length [m] */
+  double c_x, c_y;           /* carcass damping, longitudinal and lateral [N s/m] */
+  double mu;                 /* friction coefficient [-] */
+  double f_rr;               /* rolling resistance coefficient [-] */
 };
 /* Read a "tire:" mapping (defaults: MF-Swift 205/60R15 cam factors). */
 frStatus fr_tire_read(frCfg m, frTireParams *p, frError *err);
@@ -175,11 +176,11 @@ typedef struct frTireIn {
   double slope;    /* effective road slope [-] */
 } frTireIn;
 typedef struct frTireOut {
-  double f[3];     /* force on the wheel, world [N] */
-  double point[3]; /* application point, world [m] */
+  double f[3];       /* force on the wheel, world [N] */
+  double point[3];   /* application point, world [m] */
   double fz, fx, fy; /* normal, longitudinal, lateral [N] */
-  double m_rr;     /* rolling resistance moment about the spin axis (left +) [N m] */
-  double rho;      /* vertical deflection [m] */
+  double m_rr;       /* rolling resistance moment about the spin axis (left +) [N m] */
+  double rho;        /* vertical deflection [m] */
 } frTireOut;
 /* Tire forces; advances the relaxation state by h [s]. */
 void fr_tire_force(const frTireParams *p, const frTireIn *in, double h, frTireState *s,
@@ -188,48 +189,56 @@ void fr_tire_force(const frTireParams *p, const frTireIn *in, double h, frTireSt
 /* ---- corners ---- */
 /* Hard points, common index list; a template uses a subset (names in its ops). */
 enum {
-  FR_HP_WHEEL_CENTRE, FR_HP_LCA_FRONT, FR_HP_LCA_REAR, FR_HP_LCA_BALL, FR_HP_STRUT_TOP,
-  FR_HP_STRUT_LOWER, FR_HP_LINK_INNER, FR_HP_LINK_OUTER, FR_HP_ARB_LINK, FR_HP_COUNT
+  FR_HP_WHEEL_CENTRE,
+  FR_HP_LCA_FRONT,
+  FR_HP_LCA_REAR,
+  FR_HP_LCA_BALL,
+  FR_HP_STRUT_TOP,
+  FR_HP_STRUT_LOWER,
+  FR_HP_LINK_INNER,
+  FR_HP_LINK_OUTER,
+  FR_HP_ARB_LINK,
+  FR_HP_COUNT
 };
 typedef struct frCornerModel frCornerModel;
 typedef struct frCornerOps {
-  const char *name;                    /* template name in vehicle files */
-  const char *hp_names[FR_HP_COUNT];   /* YAML key per hard point (NULL: unused) */
-  const char *link_name;               /* "tie rod" or "toe link" */
-  int steerable;                       /* 1 if the link's inner end is the steering rack */
+  const char *name;                  /* template name in vehicle files */
+  const char *hp_names[FR_HP_COUNT]; /* YAML key per hard point (NULL: unused) */
+  const char *link_name;             /* "tie rod" or "toe link" */
+  int steerable;                     /* 1 if the link's inner end is the steering rack */
 } frCornerOps;
 extern const frCornerOps fr_corner_macpherson_ops, fr_corner_strut_rear_ops;
 const frCornerOps *fr_corner_ops_find(const char *name);
 
 typedef struct frBodyModel {
-  double mass;    /* [kg] */
-  double inertia[3]; /* moments about the CG along vehicle axes [kg m^2] */
+  double mass;        /* [kg] */
+  double inertia[3];  /* moments about the CG along vehicle axes [kg m^2] */
   double products[3]; /* off-diagonal inertia entries Ixy Ixz Iyz [kg m^2] (chassis) */
-  double cg[3];   /* centre of mass, vehicle frame [m] */
+  double cg[3];       /* centre of mass, vehicle frame [m] */
 } frBodyModel;
 
 struct frCornerModel {
-  const frCornerOps *ops; /* template */
-  int side;               /* +1 left, -1 right */
-  double hp[FR_HP_COUNT][3]; /* hard points, vehicle frame [m] */
-  double spin[3];         /* unit spin axis, outboard [-] */
-  double camber_deg, toe_deg; /* static camber and toe [deg] */
+  const frCornerOps *ops;               /* template */
+  int side;                             /* +1 left, -1 right */
+  double hp[FR_HP_COUNT][3];            /* hard points, vehicle frame [m] */
+  double spin[3];                       /* unit spin axis, outboard [-] */
+  double camber_deg, toe_deg;           /* static camber and toe [deg] */
   frBodyModel lca, knuckle, rod, wheel; /* bodies */
   frSpringModel spring;
   frDamperModel damper;
   frStopModel bump, rebound;
-  frBushingModel top_mount; /* bushing frame: z along the strut axis */
-  int lca_bushed;           /* 1: lower arm on two bushings instead of a revolute */
-  frBushingModel lca_bushing; /* each pivot; frame x along the pivot axis, z up */
+  frBushingModel top_mount;    /* bushing frame: z along the strut axis */
+  int lca_bushed;              /* 1: lower arm on two bushings instead of a revolute */
+  frBushingModel lca_bushing;  /* each pivot; frame x along the pivot axis, z up */
   double strut_min, strut_max; /* strut seat distance range [m] */
-  double strut_design;    /* design seat distance [m] */
+  double strut_design;         /* design seat distance [m] */
   frTireParams tire;
-  int driven;             /* 1 if drive torque acts on this wheel */
+  int driven; /* 1 if drive torque acts on this wheel */
 };
 
 typedef struct frMeasPoint {
-  char name[32];  /* driver_seat, rear_seat, steering_wheel, floor */
-  double r[3];    /* vehicle frame [m] */
+  char name[32]; /* driver_seat, rear_seat, steering_wheel, floor */
+  double r[3];   /* vehicle frame [m] */
 } frMeasPoint;
 
 struct frVehicleModel {
@@ -240,8 +249,8 @@ struct frVehicleModel {
   int arb_on[2];
   size_t npoint;
   frMeasPoint point[FR_POINT_MAX];
-  double wheelbase;  /* [m] */
-  void *resolved;    /* json_t * resolved values of the vehicle file */
+  double wheelbase; /* [m] */
+  void *resolved;   /* json_t * resolved values of the vehicle file */
 };
 
 /* Read a corner file into the left and right corners of an axle (hard points shifted by
@@ -251,69 +260,210 @@ frStatus fr_corner_file_load(const char *path, const double offset[3], const cha
                              frError *err);
 
 /* ---- the built vehicle ---- */
+/* Bodies, one array: the chassis, then per corner the lower arm, the knuckle (carrying the
+ * wheel) and the strut rod. */
+enum { FR_ROLE_LCA, FR_ROLE_KNUCKLE, FR_ROLE_ROD, FR_ROLE_COUNT };
+#define FR_BODY_CHASSIS 0
+#define FR_BODY_COUNT (1 + FR_ROLE_COUNT * FR_CORNER_COUNT)
+static inline int fr_body_index(int corner, int role) { return 1 + FR_ROLE_COUNT * corner + role; }
+/* "chassis", or the corner and part of body k: "FL lower arm", "RR strut rod". */
+void fr_body_name(int k, char *buf, size_t size);
+
+/* Compiled geometry: everything derived once from the model and the placement at build,
+ * read-only afterwards. Points in a body's frame are relative to its centre of mass. */
+typedef struct frCornerGeom {
+  double r_top_rod[3];        /* strut top in the rod frame [m] */
+  double r_low_knuckle[3];    /* strut lower point in the knuckle frame [m] */
+  double r_arb_lca[3];        /* anti-roll bar link point in the LCA frame [m] */
+  double r_piv_lca[2][3];     /* lower-arm pivots (front, rear) in the LCA frame [m] */
+  double r_wc_knuckle[3];     /* wheel centre in the knuckle frame [m] */
+  double r_spin_knuckle[3];   /* spin axis (outboard) in the knuckle frame [-] */
+  double spin_inertia;        /* wheel inertia about its spin axis [kg m^2] */
+  double r_mount[3];          /* top mount, chassis frame [m] */
+  double R_mount[3][3];       /* top mount bushing frame: rows x y z in the chassis frame, z
+                                 along the strut [-] */
+  double R_lca[3][3];         /* lower-arm bushing frame, x along the pivots [-] */
+  double r_piv_chassis[2][3]; /* lower-arm pivots, chassis frame [m] */
+  double r_arb_chassis[3];    /* ARB link point, chassis frame [m] */
+  double r_wc_chassis[3];     /* design wheel centre, chassis frame [m] */
+} frCornerGeom;
+typedef struct frVehicleGeom {
+  double offset[3]; /* placement of the vehicle frame in the world [m] */
+  frCornerGeom c[FR_CORNER_COUNT];
+  double r_point[FR_POINT_MAX][3]; /* measurement points, chassis frame [m] */
+} frVehicleGeom;
+
+/* Stages of a step, in order (vehicle_step.c holds the list). The force stages write the
+ * force buffer; "apply" hands it to ODE; "world" steps. */
+enum {
+  FR_STAGE_CLEAR,      /* force buffer zeroed */
+  FR_STAGE_CONTROL,    /* the host's control hook (drive torques, ground), if installed */
+  FR_STAGE_HOLD,       /* quasi-static corner holds */
+  FR_STAGE_CONTACT,    /* effective road under each tire (sim_contact.c) */
+  FR_STAGE_TIRE,       /* tire forces, wheel spin (sim_tire.c) */
+  FR_STAGE_SUSPENSION, /* struts, bushings, anti-roll bars, chassis load (sim_suspension.c) */
+  FR_STAGE_APPLY,      /* the force buffer onto the ODE bodies (sim_world.c) */
+  FR_STAGE_WORLD,      /* dWorldStep, state mirrored and checked (sim_world.c) */
+  FR_STAGE_COUNT
+};
+/* Timers (wall seconds, accumulated while timing is on): one per stage, then the host's own
+ * work after a step (outputs). */
+#define FR_TIMER_OUTPUT FR_STAGE_COUNT
+#define FR_TIMER_COUNT (FR_STAGE_COUNT + 1)
+typedef struct frStepArgs {
+  const frRoad *road;
+  double t; /* time at the start of the step [s] */
+  double h; /* step [s] (0: evaluate without advancing the relaxation and spin states) */
+} frStepArgs;
+typedef frStatus (*frStageFn)(frVehicle *v, const frStepArgs *a, frError *err);
+typedef struct frStage {
+  const char *name;
+  frStageFn fn;
+} frStage;
+extern const frStage fr_stages[FR_STAGE_COUNT];
+/* Run stages first..last (inclusive) of the list, timing each while v's timing is on. */
+frStatus fr_stages_run(frVehicle *v, int first, int last, const frStepArgs *a, frError *err);
+
+/* Wrench on a body: force and torque about its centre of mass, world [N, N m], accumulated as
+ * ODE's add-force-at-position and add-torque calls do (same operations, same order). */
+typedef struct frWrench {
+  double f[3];
+  double t[3];
+} frWrench;
+/* The load an attachment puts on one of its bodies: force and torque at point p, world. */
+typedef struct frAttachWrench {
+  double f[3]; /* [N] */
+  double t[3]; /* [N m] about p */
+  double p[3]; /* [m] */
+} frAttachWrench;
+
+/* Pose and velocity of a body, mirrored from ODE after each step. */
+typedef struct frBodyState {
+  double pos[3];  /* centre of mass, world [m] */
+  double quat[4]; /* orientation, ODE's (w, x, y, z) [-] */
+  double lvel[3]; /* [m/s] */
+  double avel[3]; /* [rad/s] */
+} frBodyState;
+
+/* The driver's speed control (driver.c): PI on the body's speed, its proportional part moved
+ * onto the driven wheels above a corner frequency (the drive split); also the moving world
+ * frame. Settings and states, in the vehicle's data. */
+typedef struct frDriver {
+  int on;          /* 1 while the driver is the control hook's work */
+  double v_ref;    /* target speed, also the world frame's speed [m/s] */
+  double kp;       /* proportional gain [N m s/m] */
+  double ki;       /* integral gain [N m/m] */
+  double t_shift;  /* time the frame has travelled at t = 0 (the run-in) [s] */
+  double integral; /* integral of the speed error [m] */
+  double torque;   /* last total drive torque [N m] */
+  double dv_prev;  /* body minus driven-wheel speed at the last step [m/s] */
+  double dv_high;  /* the same, high-passed [m/s] */
+} frDriver;
+void fr_driver_init(frDriver *d, double v_ref, double kp, double ki, double t_ff);
+/* New total drive torque [N m] for measured speed v [m/s] over step h [s] (the PI part). */
+double fr_driver_update(frDriver *d, double v, double h);
+
 typedef struct frCornerData {
-  dBodyID lca, knuckle, rod; /* the wheel's translation and camber ride on the knuckle */
-  dJointID j_lca, j_ball, j_slider, j_link;
-  dJointID j_hold;          /* wheel-centre height servo (linear motor) for quasi-static use */
-  double hold_z;            /* target wheel-centre height, world [m] */
-  double r_top_rod[3];      /* strut top in the rod frame [m] */
-  double r_low_knuckle[3];  /* strut lower point in the knuckle frame [m] */
-  double r_arb_lca[3];      /* anti-roll bar link point in the LCA frame [m] */
-  double r_piv_lca[2][3];   /* lower-arm pivots (front, rear) in the LCA frame [m] */
-  double r_wc_knuckle[3];   /* wheel centre in the knuckle frame [m] */
-  double r_spin_knuckle[3]; /* spin axis (outboard) in the knuckle frame [-] */
-  double spin_rate;         /* wheel spin about the left-pointing axis, forward + [rad/s] */
-  double spin_inertia;      /* wheel inertia about its spin axis [kg m^2] */
-  double drive_torque;      /* [N m] */
-  frTireState tire;         /* relaxation state */
-  frCornerOut out;          /* last forces */
+  double hold_z;           /* target wheel-centre height, world [m] */
+  double spin_rate;        /* wheel spin about the left-pointing axis, forward + [rad/s] */
+  double drive_torque;     /* [N m] */
+  frTireState tire;        /* relaxation state */
+  frCornerOut out;         /* last forces */
+  frAttachWrench w_mount;  /* top mount's load on the chassis (body side) */
+  frAttachWrench w_lca[2]; /* lower-arm bushings' loads on the chassis (front, rear pivot) */
+  frAttachWrench w_tire;   /* tire's load on the knuckle at the wheel centre */
 } frCornerData;
+
+/* Data: settings, states and the force buffer of a built vehicle. */
+typedef struct frVehicleData {
+  frBodyState body[FR_BODY_COUNT]; /* mirrored from ODE after each step */
+  frCornerData c[FR_CORNER_COUNT];
+  double damper_scale;   /* [-] */
+  double ground_speed;   /* world frame speed over the ground, along world x [m/s] */
+  double road_shift;     /* distance the world frame has travelled [m] */
+  double load_force[3];  /* constant chassis load, world [N] */
+  double load_torque[3]; /* constant chassis torque, world [N m] */
+  frDriver drive;
+  frWrench force[FR_BODY_COUNT]; /* force buffer of the step (per body) */
+  int timing;                    /* 1: the stage timers run */
+  double timer[FR_TIMER_COUNT];  /* [s] */
+} frVehicleData;
 
 struct frVehicle {
   const frVehicleModel *model;
+  frVehicleGeom geo; /* compiled at build, read-only afterwards */
   dWorldID world;
-  dBodyID chassis;
-  dJointID j_fix;           /* chassis-to-world hold, or 0 */
-  double offset[3];         /* placement of the vehicle frame in the world [m] */
-  double r_mount[FR_MOUNT_COUNT][3];   /* top mounts, chassis frame [m] */
-  double r_point[FR_POINT_MAX][3];     /* measurement points, chassis frame [m] */
-  double r_arb_chassis[FR_CORNER_COUNT][3]; /* ARB link points, chassis frame [m] */
-  double r_wc_chassis[FR_CORNER_COUNT][3];  /* design wheel centres, chassis frame [m] */
-  double R_mount[FR_MOUNT_COUNT][3][3]; /* top mount bushing frames: rows x y z in the
-                                           chassis frame, z along the strut [-] */
-  double R_lca[FR_CORNER_COUNT][3][3];  /* lower-arm bushing frames, x along the pivots [-] */
-  double r_piv_chassis[FR_CORNER_COUNT][2][3]; /* lower-arm pivots, chassis frame [m] */
-  frCornerData c[FR_CORNER_COUNT];
-  frBodyPointFn point_fn;   /* body point function (rigid default) */
+  dBodyID body[FR_BODY_COUNT];
+  dJointID j_fix; /* chassis-to-world hold, or 0 */
+  struct {
+    dJointID lca, ball, slider, link, hold;
+  } j[FR_CORNER_COUNT];   /* per corner: arm revolute (or 0), ball joint, strut slider, tie
+                             rod or toe link, height servo (or 0) */
+  frBodyPointFn point_fn; /* body point function (rigid default) */
   void *point_user;
-  double damper_scale;      /* [-] */
-  double ground_speed;      /* world frame speed over the ground, along world x [m/s] */
-  double road_shift;        /* distance the world frame has travelled [m] */
-  double load_force[3];     /* constant chassis load, world [N] */
-  double load_torque[3];    /* constant chassis torque, world [N m] */
+  frControlFn control; /* control hook, or NULL */
+  void *control_user;
+  frVehicleData d;
 };
 
+static inline dBodyID fr_corner_body(const frVehicle *v, int corner, int role) {
+  return v->body[fr_body_index(corner, role)];
+}
+
 /* Step stages, one file each (sim_contact.c, sim_tire.c, sim_suspension.c, sim_world.c). */
-void fr_stage_contact(frVehicle *v, const frRoad *road);
-void fr_stage_tire(frVehicle *v, double h);
-void fr_stage_suspension(frVehicle *v);
-frStatus fr_stage_world(frVehicle *v, double t, double h, frError *err);
+frStatus fr_stage_contact(frVehicle *v, const frStepArgs *a, frError *err);
+frStatus fr_stage_tire(frVehicle *v, const frStepArgs *a, frError *err);
+frStatus fr_stage_suspension(frVehicle *v, const frStepArgs *a, frError *err);
+frStatus fr_stage_apply(frVehicle *v, const frStepArgs *a, frError *err);
+frStatus fr_stage_world(frVehicle *v, const frStepArgs *a, frError *err);
 void fr_vehicle_corner_forces(frVehicle *v, int i);
 void fr_vehicle_arb_forces(frVehicle *v);
+/* The pose and velocity of every body copied from ODE into the data. */
+void fr_vehicle_mirror(frVehicle *v);
+
+/* The force buffer: force f at world point p on body k, a force at its centre of mass, a
+ * torque (ODE's add-force-at-position, add-force and add-torque, on the buffer). */
+static inline void fr_force_at(frVehicle *v, int k, const double f[3], const double p[3]) {
+  const dReal *x = dBodyGetPosition(v->body[k]);
+  frWrench *w = &v->d.force[k];
+  double q[3] = {p[0] - x[0], p[1] - x[1], p[2] - x[2]}, c[3];
+  w->f[0] += f[0], w->f[1] += f[1], w->f[2] += f[2];
+  fb_cross3(q, f, c);
+  w->t[0] += c[0], w->t[1] += c[1], w->t[2] += c[2];
+}
+static inline void fr_force_add(frVehicle *v, int k, const double f[3]) {
+  frWrench *w = &v->d.force[k];
+  w->f[0] += f[0], w->f[1] += f[1], w->f[2] += f[2];
+}
+static inline void fr_torque_add(frVehicle *v, int k, const double t[3]) {
+  frWrench *w = &v->d.force[k];
+  w->t[0] += t[0], w->t[1] += t[1], w->t[2] += t[2];
+}
+
 /* Helpers on ODE bodies. */
 void fr_body_point_world(dBodyID b, const double r[3], double p[3], double v[3]);
 /* ODE's 3x4 row-major rotation R times r, and its transpose times r. */
 static inline void fr_ode_rot(const dReal *R, const double r[3], double o[3]) {
-  for (int k = 0; k < 3; k++) o[k] = R[4 * k] * r[0] + R[4 * k + 1] * r[1] + R[4 * k + 2] * r[2];
+  for (int k = 0; k < 3; k++)
+    o[k] = R[4 * k] * r[0] + R[4 * k + 1] * r[1] + R[4 * k + 2] * r[2];
 }
 static inline void fr_ode_rot_t(const dReal *R, const double r[3], double o[3]) {
-  for (int k = 0; k < 3; k++) o[k] = R[k] * r[0] + R[4 + k] * r[1] + R[8 + k] * r[2];
+  for (int k = 0; k < 3; k++)
+    o[k] = R[k] * r[0] + R[4 + k] * r[1] + R[8 + k] * r[2];
 }
 /* Wheel centre position and velocity, world [m, m/s]; spin axis pointing to the vehicle's
- * left, world [-]. */
+ * left, world [-]; the strut's lower point on the knuckle. */
 void fr_wheel_centre(const frVehicle *v, int i, double p[3], double vel[3]);
 void fr_wheel_axis_left(const frVehicle *v, int i, double s[3]);
+void fr_strut_lower_point(const frVehicle *v, int i, double p[3], double vel[3]);
 void fr_vehicle_rigid_point(const frVehicle *v, int id, const double r0[3], double pos[3],
                             double vel[3], void *user);
+
+/* The driver at speed (driver.c): gains kp, ki, the world frame moving at speed [m/s] having
+ * travelled for t_shift [s] at t = 0, the rolling-resistance feed-forward as the integral's
+ * start, the drive split's filter started at its steady state; installed as v's control
+ * hook. fr_driver_control is that hook. */
+void fr_driver_start(frVehicle *v, double speed, double t_shift, double kp, double ki);
+frStatus fr_driver_control(frVehicle *v, double t, double h, void *user, frError *err);
 
 #endif

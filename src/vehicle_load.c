@@ -13,8 +13,8 @@ const char *fr_corner_name(int corner) {
   return corner >= 0 && corner < FR_CORNER_COUNT ? fr_corner_names[corner] : "?";
 }
 
-static frStatus fr_axle_read(frCfg root, const char *key, int axle, frVehicleModel *m,
-                             json_t *res, frError *err) {
+static frStatus fr_axle_read(frCfg root, const char *key, int axle, frVehicleModel *m, json_t *res,
+                             frError *err) {
   frCfg a, bar;
   char path[1024];
   double offset[3] = {0, 0, 0};
@@ -169,8 +169,8 @@ static frStatus fr_vehicle_doc(frDoc *doc, frVehicleModel *m, json_t *res, frErr
   return fr_vehicle_checks(root, ch, m, err);
 }
 
-frStatus fr_vehicle_model_load(const char *path, const char *const *overrides,
-                               frVehicleModel **out, frError *err) {
+frStatus fr_vehicle_model_load(const char *path, const char *const *overrides, frVehicleModel **out,
+                               frError *err) {
   *out = NULL;
   frVehicleModel *m = calloc(1, sizeof *m);
   if (!m) return fr_error_set(err, FR_ERR_NOMEM, "vehicle: out of memory");
@@ -213,20 +213,27 @@ double fr_vehicle_model_mass(const frVehicleModel *m) {
   return s;
 }
 
-frStatus fr_vehicle_model_set_chassis(frVehicleModel *m, double mass, const double cg[3],
-                                      const double inertia[6], frError *err) {
+frStatus fr_vehicle_model_copy_with_chassis(const frVehicleModel *m, double mass,
+                                            const double cg[3], const double inertia[6],
+                                            frVehicleModel **out, frError *err) {
   const double *I = inertia;
+  *out = NULL;
   if (!(mass > 0.0) || !fr_inertia_valid(I))
     return fr_error_set(err, FR_ERR_INPUT,
                         "chassis mass properties: expected mass > 0 and a positive definite "
                         "inertia whose principal moments obey the triangle inequality, found "
                         "mass %g kg, inertia [%g %g %g %g %g %g] kg m^2",
                         mass, I[0], I[1], I[2], I[3], I[4], I[5]);
-  m->chassis.mass = mass;
+  frVehicleModel *c = malloc(sizeof *c);
+  if (!c) return fr_error_set(err, FR_ERR_NOMEM, "vehicle model: out of memory");
+  memcpy(c, m, sizeof *c);
+  if (c->resolved) json_incref(c->resolved); /* shared, read only */
+  c->chassis.mass = mass;
   for (int k = 0; k < 3; k++) {
-    m->chassis.cg[k] = cg[k];
-    m->chassis.inertia[k] = I[k];
-    m->chassis.products[k] = I[3 + k];
+    c->chassis.cg[k] = cg[k];
+    c->chassis.inertia[k] = I[k];
+    c->chassis.products[k] = I[3 + k];
   }
+  *out = c;
   return FR_OK;
 }

@@ -1,13 +1,14 @@
 /* Tests of src/sim_output.c: channel names carry units; in free fall of the pitched
  * skeleton every accelerometer reads gravity rotated into the chassis frame. */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
 #include <stdio.h>
 #include <string.h>
-#include <math.h>
 
 #include "sim_internal.h"
 #include "vehicle_test.h"
@@ -17,7 +18,8 @@ static void test_free_fall(void **state) {
   frError err;
   dInitODE2(0);
   frVehicleModel *m = NULL;
-  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err), FR_OK);
+  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err),
+                   FR_OK);
   dWorldID w = dWorldCreate();
   dWorldSetGravity(w, 0, 0, -9.81);
   frVehicle *v = NULL;
@@ -43,9 +45,7 @@ static void test_free_fall(void **state) {
   double g_c[3] = {9.81 * sin(0.1), 0.0, -9.81 * cos(0.1)}; /* nose down: g has a forward part */
   dMatrix3 R;
   dRFromAxisAndAngle(R, 0, 1, 0, 0.1);
-  dBodyID bodies[13] = {v->chassis};
-  for (int c = 0; c < 4; c++)
-    bodies[1 + 3 * c] = v->c[c].lca, bodies[2 + 3 * c] = v->c[c].knuckle, bodies[3 + 3 * c] = v->c[c].rod;
+  const dBodyID *bodies = v->body;
   for (int k = 0; k < 13; k++) { /* rotate the whole skeleton about the world origin */
     const dReal *p = dBodyGetPosition(bodies[k]);
     double q[3] = {R[0] * p[0] + R[1] * p[1] + R[2] * p[2], R[4] * p[0] + R[5] * p[1] + R[6] * p[2],

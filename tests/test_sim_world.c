@@ -1,12 +1,13 @@
 /* Tests of src/sim_world.c and src/sim_scenario.c: a non-finite or runaway state stops the
  * step with FR_ERR_DIVERGED naming the corner, the body and the time; scenario input errors
  * (a sample rate that does not divide the step rate, a missing road) name file:line:col. */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
-#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -18,21 +19,22 @@ static void test_divergence_named(void **state) {
   frError err;
   dInitODE2(0);
   frVehicleModel *m = NULL;
-  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err), FR_OK);
+  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err),
+                   FR_OK);
   dWorldID w = dWorldCreate();
   frVehicle *v = NULL;
   assert_int_equal(fr_vehicle_build(m, w, NULL, &v, &err), FR_OK);
-  frStatus st0 = fr_stage_world(v, 1.25, 2.5e-4, &err);
+  frStatus st0 = fr_stage_world(v, &(frStepArgs){NULL, 1.25, 2.5e-4}, &err);
   if (st0 != FR_OK) printf("  %s\n", err.msg);
   assert_int_equal(st0, FR_OK);
-  dBodySetLinearVel(v->c[3].rod, 0, 0, 1e8); /* a kick on the lightest body */
-  assert_int_equal(fr_stage_world(v, 1.5, 2.5e-4, &err), FR_ERR_DIVERGED);
+  dBodySetLinearVel(fr_corner_body(v, 3, FR_ROLE_ROD), 0, 0, 1e8); /* a kick on the lightest body */
+  assert_int_equal(fr_stage_world(v, &(frStepArgs){NULL, 1.5, 2.5e-4}, &err), FR_ERR_DIVERGED);
   printf("  %s\n", err.msg);
   assert_non_null(strstr(err.msg, "RR strut rod diverged at t = 1.500000 s"));
   fr_vehicle_destroy(v);
   assert_int_equal(fr_vehicle_build(m, w, NULL, &v, &err), FR_OK);
-  v->c[1].spin_rate = NAN;
-  assert_int_equal(fr_stage_world(v, 2.0, 2.5e-4, &err), FR_ERR_DIVERGED);
+  v->d.c[1].spin_rate = NAN;
+  assert_int_equal(fr_stage_world(v, &(frStepArgs){NULL, 2.0, 2.5e-4}, &err), FR_ERR_DIVERGED);
   assert_non_null(strstr(err.msg, "FR wheel spin"));
   fr_vehicle_destroy(v);
   dWorldDestroy(w);
@@ -62,11 +64,14 @@ static void test_scenario_errors(void **state) {
   fr_scn_error("vehicle: " FR_SOURCE_DIR "/vehicles/sedan.yaml\nspeed: 40\nduration: 1\n",
                "scn_err.yaml:", "road");
   fr_scn_error("vehicle: " FR_SOURCE_DIR "/vehicles/sedan.yaml\nspeed: 40\nduration: 1\n"
-               "road: [{type: bar, x: 1, height: 0.01}]\n", "scn_err.yaml:4:", "width");
+               "road: [{type: bar, x: 1, height: 0.01}]\n",
+               "scn_err.yaml:4:", "width");
   /* defaults */
   const char *path = FR_BINARY_DIR "/tests/scn_ok.yaml";
   FILE *fp = fopen(path, "w");
-  fputs("vehicle: " FR_SOURCE_DIR "/vehicles/sedan.yaml\nspeed: 36\nduration: 1\nroad: [{type: flat}]\n", fp);
+  fputs("vehicle: " FR_SOURCE_DIR
+        "/vehicles/sedan.yaml\nspeed: 36\nduration: 1\nroad: [{type: flat}]\n",
+        fp);
   fclose(fp);
   frScenario s;
   frError err;

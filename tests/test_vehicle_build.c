@@ -72,9 +72,7 @@ static void test_static_equilibrium(void **state) {
       xr += 0.5 * p[0];
   }
   /* centre of mass of all bodies, from ODE's own mass records */
-  dBodyID b[13] = {f.v->chassis};
-  for (int i = 0; i < 4; i++)
-    b[1 + 3 * i] = f.v->c[i].lca, b[2 + 3 * i] = f.v->c[i].knuckle, b[3 + 3 * i] = f.v->c[i].rod;
+  const dBodyID *b = f.v->body;
   for (int k = 0; k < 13; k++) {
     dMass dm;
     dBodyGetMass(b[k], &dm);
@@ -116,19 +114,20 @@ static void test_free_bearing(void **state) {
   fr_wheel_axis_left(v, 0, s);
   fr_wheel_centre(v, 0, pw, NULL);
   const double w = 1.0; /* rad/s about the spin axis */
-  const dReal *pc = dBodyGetPosition(v->c[0].knuckle);
+  const dReal *pc = dBodyGetPosition(fr_corner_body(v, 0, FR_ROLE_KNUCKLE));
   double r[3] = {pw[0] - pc[0], pw[1] - pc[1], pw[2] - pc[2]};
   /* linear velocity of the knuckle's centre of mass that holds the wheel centre still */
-  dBodySetAngularVel(v->c[0].knuckle, w * s[0], w * s[1], w * s[2]);
-  dBodySetLinearVel(v->c[0].knuckle, -w * (s[1] * r[2] - s[2] * r[1]),
+  dBodySetAngularVel(fr_corner_body(v, 0, FR_ROLE_KNUCKLE), w * s[0], w * s[1], w * s[2]);
+  dBodySetLinearVel(fr_corner_body(v, 0, FR_ROLE_KNUCKLE), -w * (s[1] * r[2] - s[2] * r[1]),
                     -w * (s[2] * r[0] - s[0] * r[2]), -w * (s[0] * r[1] - s[1] * r[0]));
-  v->c[0].spin_rate = 0.0;
-  v->c[0].tire.ux = v->c[0].tire.uy = 0.0;
+  v->d.c[0].spin_rate = 0.0;
+  v->d.c[0].tire.ux = v->d.c[0].tire.uy = 0.0;
   double vwc[3];
   fr_wheel_centre(v, 0, pw, vwc);
   fr_assert_near(vwc[0], 0.0, 1e-12);
-  fr_stage_contact(v, f.road);
-  fr_stage_tire(v, 1e-6);
+  frStepArgs a = {f.road, 0.0, 1e-6};
+  fr_stage_contact(v, &a, NULL);
+  fr_stage_tire(v, &a, NULL);
   const frCornerOut *o = fr_vehicle_corner_out(v, 0);
   printf("  knuckle turning at %.1f rad/s about the spin axis: tire fx %.3g N (Fz %.0f N)\n", w,
          o->tire_force[0], o->tire_fz);
@@ -168,7 +167,7 @@ static void fr_wc_rel(frFix *f, double r[3]) {
   double p[3];
   fr_wheel_centre(f->v, 0, p, NULL);
   dVector3 q;
-  dBodyGetPosRelPoint(f->v->chassis, p[0], p[1], p[2], q);
+  dBodyGetPosRelPoint(fr_vehicle_chassis(f->v), p[0], p[1], p[2], q);
   r[0] = q[0], r[1] = q[1], r[2] = q[2];
 }
 
@@ -178,7 +177,8 @@ static void fr_compliance(frFix *f, double K[2][2], double slope[2]) {
   double r0[3], r1[3];
   fr_wc_rel(f, r0);
   const double F = 500.0, M = 500.0;
-  double z0 = dBodyGetPosition(f->v->chassis)[2], q0 = dBodyGetRotation(f->v->chassis)[2], C[2][2];
+  double z0 = dBodyGetPosition(fr_vehicle_chassis(f->v))[2],
+         q0 = dBodyGetRotation(fr_vehicle_chassis(f->v))[2], C[2][2];
   frError err;
   double tu;
   for (int c = 0; c < 2; c++) {
@@ -187,8 +187,8 @@ static void fr_compliance(frFix *f, double K[2][2], double slope[2]) {
     frStatus sst = fr_vehicle_settle(f->v, f->road, DT, 20.0, 1e-5, &tu, &err);
     if (sst != FR_OK) printf("  %s\n", err.msg);
     assert_int_equal(sst, FR_OK);
-    double dz = dBodyGetPosition(f->v->chassis)[2] - z0,
-           dq = dBodyGetRotation(f->v->chassis)[2] - q0;
+    double dz = dBodyGetPosition(fr_vehicle_chassis(f->v))[2] - z0,
+           dq = dBodyGetRotation(fr_vehicle_chassis(f->v))[2] - q0;
     /* coordinates: CG displacement down [m], pitch nose down [rad]; loads: down force,
        nose-down moment */
     C[0][c] = -dz / (c == 0 ? F : M);
@@ -214,22 +214,22 @@ static void fr_compliance(frFix *f, double K[2][2], double slope[2]) {
  * afterwards. */
 static void fr_free_decay(frFix *f, double vdown, double wq, double vk, size_t n, double **sig,
                           double **zk, double **zr, double e0, double e1) {
-  const dReal *vc = dBodyGetLinearVel(f->v->chassis);
-  dBodySetLinearVel(f->v->chassis, vc[0], vc[1], vc[2] - vdown);
-  dBodySetAngularVel(f->v->chassis, 0, wq, 0);
+  const dReal *vc = dBodyGetLinearVel(fr_vehicle_chassis(f->v));
+  dBodySetLinearVel(fr_vehicle_chassis(f->v), vc[0], vc[1], vc[2] - vdown);
+  dBodySetAngularVel(fr_vehicle_chassis(f->v), 0, wq, 0);
   for (int i = 0; i < 4; i++) {
-    const dReal *vk0 = dBodyGetLinearVel(f->v->c[i].knuckle);
-    dBodySetLinearVel(f->v->c[i].knuckle, vk0[0], vk0[1], vk0[2] + vk);
+    const dReal *vk0 = dBodyGetLinearVel(fr_corner_body(f->v, i, FR_ROLE_KNUCKLE));
+    dBodySetLinearVel(fr_corner_body(f->v, i, FR_ROLE_KNUCKLE), vk0[0], vk0[1], vk0[2] + vk);
   }
   *sig = malloc(n * sizeof **sig), *zk = malloc(n * sizeof **zk), *zr = malloc(n * sizeof **zr);
   frError err;
-  double z0 = dBodyGetPosition(f->v->chassis)[2];
+  double z0 = dBodyGetPosition(fr_vehicle_chassis(f->v))[2];
   for (size_t i = 0; i < 4 * n; i++) {
     assert_int_equal(fr_vehicle_step(f->v, f->road, (double)i * DT, DT, &err), FR_OK);
     if (i % 4) continue;
-    double p[3], zc = dBodyGetPosition(f->v->chassis)[2];
+    double p[3], zc = dBodyGetPosition(fr_vehicle_chassis(f->v))[2];
     fr_wheel_centre(f->v, 0, p, NULL);
-    (*sig)[i / 4] = e0 * (z0 - zc) + e1 * dBodyGetRotation(f->v->chassis)[2];
+    (*sig)[i / 4] = e0 * (z0 - zc) + e1 * dBodyGetRotation(fr_vehicle_chassis(f->v))[2];
     (*zk)[i / 4] = p[2] - zc;
     fr_wheel_centre(f->v, 2, p, NULL);
     (*zr)[i / 4] = p[2] - zc;

@@ -2,12 +2,13 @@
  * right masses and mirrored hard points; bad input (negative mass, missing hard point, an
  * unassemblable corner, an unknown key) is an input error naming file:line:col, the key,
  * and for geometry the corner and the joint. */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -37,7 +38,8 @@ static void fr_bad_sedan(const char *from, const char *to, char *vehicle_path, s
   char p[1024];
   snprintf(p, sizeof p, "%s/corners", dir);
   mkdir(p, 0777);
-  char *veh = fr_slurp(SEDAN), *front = fr_slurp(FR_SOURCE_DIR "/vehicles/corners/macpherson_front.yaml");
+  char *veh = fr_slurp(SEDAN),
+       *front = fr_slurp(FR_SOURCE_DIR "/vehicles/corners/macpherson_front.yaml");
   char *rear = fr_slurp(FR_SOURCE_DIR "/vehicles/corners/strut_rear.yaml");
   char *at = strstr(front, from);
   assert_non_null(at);
@@ -79,10 +81,10 @@ static void test_sedan(void **state) {
   assert_int_equal(m->corner[2].driven, 1);
   assert_int_equal(m->corner[0].driven, 0);
   /* camber -2 deg: the spin axis rises outboard, atan2(-s_z, s_y) = -2 deg on both sides */
-  fr_assert_near(atan2(-m->corner[0].spin[2], m->corner[0].spin[1]) * 180 / 3.14159265358979,
-                     -2.0, 1e-9);
-  fr_assert_near(atan2(-m->corner[1].spin[2], -m->corner[1].spin[1]) * 180 / 3.14159265358979,
-                     -2.0, 1e-9);
+  fr_assert_near(atan2(-m->corner[0].spin[2], m->corner[0].spin[1]) * 180 / 3.14159265358979, -2.0,
+                 1e-9);
+  fr_assert_near(atan2(-m->corner[1].spin[2], -m->corner[1].spin[1]) * 180 / 3.14159265358979, -2.0,
+                 1e-9);
   assert_int_equal(m->npoint, 4);
   assert_string_equal(m->point[0].name, "driver_seat");
   fr_vehicle_model_free(m);
@@ -121,7 +123,8 @@ static void test_unassemblable(void **state) {
   (void)state;
   char p[1024];
   /* a strut longer than its travel allows */
-  fr_bad_sedan("strut_top: [-0.08382, 0.54102, 0.46863]", "strut_top: [-0.08382, 0.54102, 0.66863]", p, sizeof p);
+  fr_bad_sedan("strut_top: [-0.08382, 0.54102, 0.46863]", "strut_top: [-0.08382, 0.54102, 0.66863]",
+               p, sizeof p);
   fr_expect_error(p, NULL, "hardpoints.strut_top", "corner FL", "joint strut");
   /* a ball joint off the stated arm radius */
   fr_bad_sedan("  lca: {mass: 2.72,", "  lca: {radius: 0.25, mass: 2.72,", p, sizeof p);
@@ -172,28 +175,35 @@ static void test_physical_checks(void **state) {
                   "expected the force rising with deflection (row 3)");
 }
 
-static void test_set_chassis(void **state) {
+static void test_copy_with_chassis(void **state) {
   (void)state;
-  frVehicleModel *m = NULL;
+  frVehicleModel *m = NULL, *c = NULL;
   frError err;
   assert_int_equal(fr_vehicle_model_load(SEDAN, NULL, &m, &err), FR_OK);
   double cg[3] = {-1.4, 0.0, 0.5}, I[6] = {600, 2500, 2800, 0, 30, 0};
-  double before = fr_vehicle_model_mass(m);
-  assert_int_equal(fr_vehicle_model_set_chassis(m, 1500.0, cg, I, &err), FR_OK);
-  fr_assert_near(fr_vehicle_model_mass(m) - before, 1500.0 - 1442.1, 1e-9);
-  fr_assert_near(m->chassis.products[1], 30.0, 0);
+  double before = fr_vehicle_model_mass(m), mass0 = m->chassis.mass;
+  assert_int_equal(fr_vehicle_model_copy_with_chassis(m, 1500.0, cg, I, &c, &err), FR_OK);
+  fr_assert_near(fr_vehicle_model_mass(c) - before, 1500.0 - 1442.1, 1e-9);
+  fr_assert_near(c->chassis.products[1], 30.0, 0);
+  /* the loaded model is left as it was */
+  fr_assert_near(m->chassis.mass, mass0, 0);
+  fr_assert_near(fr_vehicle_model_mass(m), before, 0);
+  frVehicleModel *bad_out = m;
   double bad[6] = {600, 2500, 2800, 0, 3000, 0}; /* Ixz too large: not positive definite */
-  assert_int_equal(fr_vehicle_model_set_chassis(m, 1500.0, cg, bad, &err), FR_ERR_INPUT);
+  assert_int_equal(fr_vehicle_model_copy_with_chassis(m, 1500.0, cg, bad, &bad_out, &err),
+                   FR_ERR_INPUT);
+  assert_null(bad_out);
   assert_non_null(strstr(err.msg, "positive definite"));
   /* positive definite, but Ixx + Iyy < Izz: no body has it */
   double flat[6] = {600, 2500, 3200, 0, 0, 0};
-  assert_int_equal(fr_vehicle_model_set_chassis(m, 1500.0, cg, flat, &err), FR_ERR_INPUT);
+  assert_int_equal(fr_vehicle_model_copy_with_chassis(m, 1500.0, cg, flat, &bad_out, &err),
+                   FR_ERR_INPUT);
   assert_non_null(strstr(err.msg, "triangle inequality"));
   /* ODE takes the products of inertia */
   dInitODE2(0);
   dWorldID w = dWorldCreate();
   frVehicle *v = NULL;
-  assert_int_equal(fr_vehicle_build(m, w, NULL, &v, &err), FR_OK);
+  assert_int_equal(fr_vehicle_build(c, w, NULL, &v, &err), FR_OK);
   dMass dm;
   dBodyGetMass(fr_vehicle_chassis(v), &dm);
   fr_assert_near(dm.mass, 1500.0, 0);
@@ -202,6 +212,7 @@ static void test_set_chassis(void **state) {
   fr_vehicle_destroy(v);
   dWorldDestroy(w);
   dCloseODE();
+  fr_vehicle_model_free(c);
   fr_vehicle_model_free(m);
 }
 
@@ -218,7 +229,7 @@ int main(void) {
       cmocka_unit_test(test_missing_hard_point),
       cmocka_unit_test(test_unassemblable),
       cmocka_unit_test(test_unknown_key),
-      cmocka_unit_test(test_set_chassis),
+      cmocka_unit_test(test_copy_with_chassis),
       cmocka_unit_test(test_physical_checks),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

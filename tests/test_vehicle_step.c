@@ -4,12 +4,13 @@
  * motion ratio over +-40 mm, with the lower arms on revolutes (the bundled corner files
  * without their lca_bushings) and, looser, on the bundled bushings; the body-point function
  * is the one hook for the top mounts. */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,7 +41,7 @@ static void fr_hold_at(frVehicle *v, const frRoad *road, double dz, frHeld *o) {
   o->dx = 1e3 * (p[0] - wc[0]), o->dy = 1e3 * (p[1] - wc[1]);
   /* strut length between the body's top mount point and the knuckle's lower point */
   fr_vehicle_body_point(v, 0, pt, NULL);
-  fr_body_point_world(v->c[0].knuckle, v->c[0].r_low_knuckle, pl, NULL);
+  fr_body_point_world(fr_corner_body(v, 0, FR_ROLE_KNUCKLE), v->geo.c[0].r_low_knuckle, pl, NULL);
   o->L = sqrt((pt[0] - pl[0]) * (pt[0] - pl[0]) + (pt[1] - pl[1]) * (pt[1] - pl[1]) +
               (pt[2] - pl[2]) * (pt[2] - pl[2]));
 }
@@ -77,8 +78,9 @@ static void fr_kinematics(const char *vehicle, double tol_abs, double tol_change
     fr_hold_at(v, road, dz + 0.5e-3, &hi);
     double mr = -(hi.L - lo.L) / 1e-3;
     printf("  travel %+3.0f mm: camber %.4f (%.4f) toe %.4f (%.4f) dx %.2f (%.2f) dy %.2f (%.2f) "
-           "MR %.4f (%.4f)\n", ref[r][0], a.camber, ref[r][1], a.toe, ref[r][2], a.dx, ref[r][3],
-           a.dy, ref[r][4], mr, ref[r][5]);
+           "MR %.4f (%.4f)\n",
+           ref[r][0], a.camber, ref[r][1], a.toe, ref[r][2], a.dx, ref[r][3], a.dy, ref[r][4], mr,
+           ref[r][5]);
     fr_assert_near(a.camber, ref[r][1], tol_abs);
     fr_assert_near(a.toe, ref[r][2], tol_abs);
     fr_assert_near(a.camber - design.camber, ref[r][1] - ref[1][1], tol_change);
@@ -122,7 +124,8 @@ static void fr_strip_bushings(char *s) {
   char *a = strstr(s, "\nlca_bushings:");
   assert_non_null(a);
   char *b = a + 1;
-  do b = strchr(b, '\n') + 1;
+  do
+    b = strchr(b, '\n') + 1;
   while (*b == ' ' || *b == '#');
   memmove(a + 1, b, strlen(b) + 1);
 }
@@ -156,7 +159,8 @@ static void test_corner_hold_kinematics(void **state) {
   fr_sedan_copy(FR_BINARY_DIR "/tests/rigid_sedan", 0);
   frVehicleModel *m = NULL;
   frError err;
-  assert_int_equal(fr_vehicle_model_load(FR_BINARY_DIR "/tests/rigid_sedan/sedan.yaml", NULL, &m, &err), FR_OK);
+  assert_int_equal(
+      fr_vehicle_model_load(FR_BINARY_DIR "/tests/rigid_sedan/sedan.yaml", NULL, &m, &err), FR_OK);
   assert_false(m->corner[0].lca_bushed);
   fr_vehicle_model_free(m);
   fr_kinematics(FR_BINARY_DIR "/tests/rigid_sedan/sedan.yaml", 0.05, 0.015, 0.1, 0.002);
@@ -171,7 +175,8 @@ static void test_lca_bushings(void **state) {
   frVehicleModel *m = NULL;
   frError err;
   assert_int_equal(fr_vehicle_model_load(SEDAN, NULL, &m, &err), FR_OK);
-  for (int i = 0; i < FR_CORNER_COUNT; i++) assert_true(m->corner[i].lca_bushed);
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    assert_true(m->corner[i].lca_bushed);
   fr_vehicle_model_free(m);
   fr_kinematics(SEDAN, 0.1, 0.03, 0.8, 0.005);
 }
@@ -216,7 +221,8 @@ static void test_body_point_hook(void **state) {
   assert_int_equal(fr_vehicle_step(v, road, 0, DT, &err), FR_OK);
   double dfz = fr_vehicle_corner_out(v, 0)->mount_force[2] - fz0;
   const frBushingModel *b = &m->corner[0].top_mount;
-  printf("  top mount lifted 1 mm: body-side vertical load change %.1f N (k_z %.0f N/m)\n", dfz, b->k[2]);
+  printf("  top mount lifted 1 mm: body-side vertical load change %.1f N (k_z %.0f N/m)\n", dfz,
+         b->k[2]);
   assert_true(dfz < -0.8 * b->k[2] * lift && dfz > -1.2 * b->k[0] * lift);
   fr_road_free(road);
   fr_vehicle_destroy(v);

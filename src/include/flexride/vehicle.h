@@ -23,8 +23,8 @@ typedef struct frRoadFeatureSpec frRoadFeatureSpec;
 
 /* Load a road from a YAML file holding a "road:" list of features (as in a scenario file)
  * and build its two tracks at y = +-half_track [m] over [x0, x1] [m]. */
-frStatus fr_road_load_file(const char *path, double half_track, double x0, double x1,
-                           frRoad **out, frError *err);
+frStatus fr_road_load_file(const char *path, double half_track, double x0, double x1, frRoad **out,
+                           frError *err);
 /* Height of track (FR_TRACK_LEFT/RIGHT) at x [m] [m]. */
 double fr_road_height(const frRoad *road, int track, double x);
 /* Lateral position of a track [m]. */
@@ -36,15 +36,16 @@ typedef struct frVehicleModel frVehicleModel;
 
 /* Load a vehicle file (and the corner files it names). overrides: "key=value" strings applied
  * to the vehicle file, NULL-terminated list or NULL. Errors: file:line:col: key: ... */
-frStatus fr_vehicle_model_load(const char *path, const char *const *overrides,
-                               frVehicleModel **out, frError *err);
+frStatus fr_vehicle_model_load(const char *path, const char *const *overrides, frVehicleModel **out,
+                               frError *err);
 void fr_vehicle_model_free(frVehicleModel *m);
-/* Replace the chassis mass properties before building (e.g. those of a body FE model, so
- * rigid and flexible runs share them): mass [kg], centre of mass in the vehicle frame [m],
- * inertia matrix about it, diagonal Ixx Iyy Izz then off-diagonal entries Ixy Ixz Iyz
- * [kg m^2]. FR_ERR_INPUT if not positive definite. */
-frStatus fr_vehicle_model_set_chassis(frVehicleModel *m, double mass, const double cg[3],
-                                      const double inertia[6], frError *err);
+/* A variant of model m with other chassis mass properties (e.g. those of a body FE model, so
+ * rigid and flexible runs share them), as a new model in *out (m is left as it is): mass
+ * [kg], centre of mass in the vehicle frame [m], inertia matrix about it, diagonal Ixx Iyy Izz
+ * then off-diagonal entries Ixy Ixz Iyz [kg m^2]. FR_ERR_INPUT if not positive definite. */
+frStatus fr_vehicle_model_copy_with_chassis(const frVehicleModel *m, double mass,
+                                            const double cg[3], const double inertia[6],
+                                            frVehicleModel **out, frError *err);
 /* Total mass of all bodies [kg]. */
 double fr_vehicle_model_mass(const frVehicleModel *m);
 /* Corner names "FL" "FR" "RL" "RR". */
@@ -59,6 +60,9 @@ typedef struct frVehicle frVehicle;
 typedef void (*frBodyPointFn)(const frVehicle *v, int id, const double r0[3], double pos[3],
                               double vel[3], void *user);
 #define FR_MOUNT_COUNT 4
+/* Control hook: called at the start of every fr_vehicle_forces/fr_vehicle_step (time t [s],
+ * step h [s]) before any force is computed, to set drive torques, the ground or loads. */
+typedef frStatus (*frControlFn)(frVehicle *v, double t, double h, void *user, frError *err);
 
 /* Build the vehicle into world (bodies and joints; gravity is the caller's). The chassis is
  * placed with the vehicle frame on the world frame, displaced by offset[3] (may be NULL). */
@@ -73,6 +77,18 @@ const char *fr_vehicle_point_name(const frVehicle *v, size_t i);
 /* World position and velocity of body point id (mount 0..3 or 4 + measurement index). */
 void fr_vehicle_body_point(const frVehicle *v, int id, double pos[3], double vel[3]);
 
+/* Install the control hook (NULL: none, the default). */
+void fr_vehicle_set_control(frVehicle *v, frControlFn fn, void *user);
+
+/* The vehicle's data (every body's pose and velocity, wheel spins, tire relaxation, drive
+ * torques, holds' targets, the driver, the settings) as a flat array of
+ * fr_vehicle_state_size(v) doubles. Restored into a vehicle built from the same model with
+ * the same offset (in a world with the same settings), stepping continues bit for bit. The
+ * joints (corner holds) and the hooks are not part of it. */
+size_t fr_vehicle_state_size(const frVehicle *v);
+void fr_vehicle_state_save(const frVehicle *v, double *state);
+void fr_vehicle_state_restore(frVehicle *v, const double *state);
+
 /* Give the vehicle the forward speed v [m/s] over the ground along the chassis x axis: the
  * bodies move at v minus the ground speed, the wheels spin at v over their radius. */
 void fr_vehicle_set_speed(frVehicle *v, double speed);
@@ -81,8 +97,9 @@ void fr_vehicle_set_speed(frVehicle *v, double speed);
  * is read at world x + road_shift). The run uses it so body velocities stay small, which
  * keeps round-off low; both 0 by default (a world fixed to the ground). */
 void fr_vehicle_set_ground(frVehicle *v, double ground_speed, double road_shift);
-/* Drive torque per corner [N m] about the wheel spin axis (reaction on the chassis). */
-void fr_vehicle_set_drive_torque(frVehicle *v, int corner, double torque);
+/* Drive torque per corner [N m] about the wheel spin axis (reaction on the chassis);
+ * FR_ERR_USAGE (and nothing set) for a corner outside 0..3. */
+frStatus fr_vehicle_set_drive_torque(frVehicle *v, int corner, double torque);
 /* A constant load on the chassis at its centre of mass, world frame [N, N m] (for
  * compliance checks); zero by default. */
 void fr_vehicle_set_chassis_load(frVehicle *v, const double force[3], const double torque[3]);
@@ -111,6 +128,7 @@ frStatus fr_vehicle_forces(frVehicle *v, const frRoad *road, double t, double h,
 /* fr_vehicle_forces, dWorldStep(world, h), and a check that the state stayed finite and
  * bounded (FR_ERR_DIVERGED naming the body and the time). */
 frStatus fr_vehicle_step(frVehicle *v, const frRoad *road, double t, double h, frError *err);
+/* NULL for a corner outside 0..3. */
 const frCornerOut *fr_vehicle_corner_out(const frVehicle *v, int corner);
 
 /* Settle to static equilibrium at rest: steps with velocity damping on every body until all

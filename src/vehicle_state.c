@@ -1,0 +1,104 @@
+/* The vehicle's data as a flat array: the bodies' pose and velocity (mirrored from ODE after
+ * each step), per corner the spin, drive torque, hold target, tire relaxation and last
+ * results, the settings and the driver; saved and restored so that a run continues bit for
+ * bit in a freshly built vehicle. */
+#include <string.h>
+
+#include "vehicle_internal.h"
+
+void fr_vehicle_mirror(frVehicle *v) {
+  for (int k = 0; k < FR_BODY_COUNT; k++) {
+    frBodyState *s = &v->d.body[k];
+    dBodyID b = v->body[k];
+    memcpy(s->pos, dBodyGetPosition(b), sizeof s->pos);
+    memcpy(s->quat, dBodyGetQuaternion(b), sizeof s->quat);
+    memcpy(s->lvel, dBodyGetLinearVel(b), sizeof s->lvel);
+    memcpy(s->avel, dBodyGetAngularVel(b), sizeof s->avel);
+  }
+}
+
+/* A walk over the saved fields, one order for counting, saving and restoring. */
+enum { FR_XFER_COUNT, FR_XFER_SAVE, FR_XFER_LOAD };
+typedef struct frXfer {
+  double *s; /* the array (NULL when counting) */
+  size_t n;  /* doubles so far */
+  int mode;
+} frXfer;
+
+static void fr_xfer(frXfer *x, void *field, size_t bytes) {
+  size_t n = bytes / sizeof(double);
+  if (x->mode == FR_XFER_SAVE) memcpy(x->s + x->n, field, bytes);
+  if (x->mode == FR_XFER_LOAD) memcpy(field, x->s + x->n, bytes);
+  x->n += n;
+}
+#define FR_XFER(x, f) fr_xfer(x, &(f), sizeof(f))
+
+static void fr_data_xfer(frVehicleData *d, frXfer *x) {
+  for (int k = 0; k < FR_BODY_COUNT; k++)
+    FR_XFER(x, d->body[k]);
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    frCornerData *c = &d->c[i];
+    FR_XFER(x, c->hold_z);
+    FR_XFER(x, c->spin_rate);
+    FR_XFER(x, c->drive_torque);
+    FR_XFER(x, c->tire);
+    FR_XFER(x, c->out);
+  }
+  FR_XFER(x, d->damper_scale);
+  FR_XFER(x, d->ground_speed);
+  FR_XFER(x, d->road_shift);
+  FR_XFER(x, d->load_force);
+  FR_XFER(x, d->load_torque);
+  frDriver *r = &d->drive;
+  double on = r->on;
+  FR_XFER(x, on);
+  if (x->mode == FR_XFER_LOAD) r->on = on != 0.0;
+  FR_XFER(x, r->v_ref);
+  FR_XFER(x, r->kp);
+  FR_XFER(x, r->ki);
+  FR_XFER(x, r->t_shift);
+  FR_XFER(x, r->integral);
+  FR_XFER(x, r->torque);
+  FR_XFER(x, r->dv_prev);
+  FR_XFER(x, r->dv_high);
+}
+
+size_t fr_vehicle_state_size(const frVehicle *v) {
+  frXfer x = {NULL, 0, FR_XFER_COUNT};
+  fr_data_xfer((frVehicleData *)&v->d, &x);
+  return x.n;
+}
+
+void fr_vehicle_state_save(const frVehicle *v, double *state) {
+  frXfer x = {state, 0, FR_XFER_SAVE};
+  fr_data_xfer((frVehicleData *)&v->d, &x); /* read only when saving */
+}
+
+/* ODE normalises a quaternion it is given, which may change its last bits: the quaternion
+ * handed over is nudged until the body holds exactly q (and so the rotation matrix that
+ * ODE's step derives from it). */
+static void fr_body_set_quat_exact(dBodyID b, const double q[4]) {
+  dQuaternion t = {q[0], q[1], q[2], q[3]};
+  for (int it = 0; it < 16; it++) {
+    dBodySetQuaternion(b, t);
+    const dReal *g = dBodyGetQuaternion(b);
+    if (memcmp(g, q, 4 * sizeof *q) == 0) return;
+    for (int k = 0; k < 4; k++)
+      t[k] += q[k] - g[k];
+  }
+}
+
+void fr_vehicle_state_restore(frVehicle *v, const double *state) {
+  frXfer x = {(double *)state, 0, FR_XFER_LOAD}; /* read only when loading */
+  fr_data_xfer(&v->d, &x);
+  for (int k = 0; k < FR_BODY_COUNT; k++) {
+    const frBodyState *s = &v->d.body[k];
+    dBodyID b = v->body[k];
+    dBodySetPosition(b, s->pos[0], s->pos[1], s->pos[2]);
+    fr_body_set_quat_exact(b, s->quat);
+    dBodySetLinearVel(b, s->lvel[0], s->lvel[1], s->lvel[2]);
+    dBodySetAngularVel(b, s->avel[0], s->avel[1], s->avel[2]);
+    dBodySetForce(b, 0, 0, 0);
+    dBodySetTorque(b, 0, 0, 0);
+  }
+}
