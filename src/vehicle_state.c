@@ -74,18 +74,19 @@ void fr_vehicle_state_save(const frVehicle *v, double *state) {
   fr_data_xfer((frVehicleData *)&v->d, &x); /* read only when saving */
 }
 
-/* ODE normalises a quaternion it is given, which may change its last bits: the quaternion
- * handed over is nudged until the body holds exactly q (and so the rotation matrix that
- * ODE's step derives from it). */
+/* ODE normalises a quaternion it is given, which may change its last bits (measured: 1 to 3
+ * of the 13 bodies at t = 1.0 s of the bump-bar run, test_vehicle_state), and some saved
+ * quaternions have no pre-image within 6 units in the last place of each component (one with
+ * q.q = 1 - 2^-52 is scaled by 1 + 2^-52 whatever is handed over). Where the setter does not
+ * keep q, the body's own quaternion and rotation matrix (the storage ODE's getters return,
+ * valid until the body is destroyed) are written: q exactly, and R from it as ODE's step
+ * derives it (dRfromQ). */
 static void fr_body_set_quat_exact(dBodyID b, const double q[4]) {
-  dQuaternion t = {q[0], q[1], q[2], q[3]};
-  for (int it = 0; it < 16; it++) {
-    dBodySetQuaternion(b, t);
-    const dReal *g = dBodyGetQuaternion(b);
-    if (memcmp(g, q, 4 * sizeof *q) == 0) return;
-    for (int k = 0; k < 4; k++)
-      t[k] += q[k] - g[k];
-  }
+  dBodySetQuaternion(b, q);
+  dReal *qb = (dReal *)dBodyGetQuaternion(b);
+  if (memcmp(qb, q, 4 * sizeof *q) == 0) return;
+  memcpy(qb, q, 4 * sizeof *q);
+  dRfromQ((dReal *)dBodyGetRotation(b), qb);
 }
 
 void fr_vehicle_state_restore(frVehicle *v, const double *state) {
