@@ -10,9 +10,9 @@
 /* A bushing between the chassis point (pb, vb, world) and point r of body k: relative
  * displacement and small rotation (the skew part of Rc^T Rb) in the bushing frame R (rows,
  * chassis frame), load added to both bodies; w gets the load on the chassis at pb (world). */
-static void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int k_body,
-                             const double r[3], const double R[3][3], const frBushingModel *bm,
-                             frAttachWrench *w) {
+void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int k_body,
+                      const double r[3], const double R[3][3], const frBushingModel *bm,
+                      frAttachWrench *w) {
   dBodyID b = v->body[k_body], ch = v->body[FR_BODY_CHASSIS];
   const dReal *Rb = dBodyGetRotation(b), *Rc = dBodyGetRotation(ch);
   const dReal *xb = dBodyGetPosition(b), *lb = dBodyGetLinearVel(b);

@@ -30,7 +30,8 @@ static frStatus fr_body_read(frCfg m, const char *key, frBodyModel *b, frError *
   if (st == FR_OK) st = fr_inertia_check(c, "inertia", b->inertia, err);
   if (st == FR_OK && fr_cfg_has(c, "cg"))
     st = fr_cfg_reals(c, "cg", FR_REQUIRED, 3, FR_BOUND_ANY, b->cg, err);
-  else b->cg[0] = NAN;
+  else
+    b->cg[0] = NAN;
   return st;
 }
 
@@ -55,8 +56,8 @@ static void fr_corner_default_cgs(frCornerModel *c, const int given[4]) {
       c->knuckle.cg[j] =
           (2 * hp[FR_HP_WHEEL_CENTRE][j] + hp[FR_HP_LCA_BALL][j] + hp[FR_HP_STRUT_LOWER][j]) / 4;
     if (!given[2])
-      c->rod.cg[j] = hp[FR_HP_STRUT_TOP][j] +
-                     0.1 / L * (hp[FR_HP_STRUT_LOWER][j] - hp[FR_HP_STRUT_TOP][j]);
+      c->rod.cg[j] =
+          hp[FR_HP_STRUT_TOP][j] + 0.1 / L * (hp[FR_HP_STRUT_LOWER][j] - hp[FR_HP_STRUT_TOP][j]);
     if (!given[3]) c->wheel.cg[j] = hp[FR_HP_WHEEL_CENTRE][j];
   }
 }
@@ -68,10 +69,14 @@ static void fr_corner_mirror(const frCornerModel *l, frCornerModel *r, int have_
   memcpy(keep, r->hp, sizeof keep);
   *r = *l;
   r->side = -1;
-  if (have_right) memcpy(r->hp, keep, sizeof keep);
-  else for (int k = 0; k < FR_HP_COUNT; k++) r->hp[k][1] = -l->hp[k][1];
+  if (have_right)
+    memcpy(r->hp, keep, sizeof keep);
+  else
+    for (int k = 0; k < FR_HP_COUNT; k++)
+      r->hp[k][1] = -l->hp[k][1];
   frBodyModel *b[4] = {&r->lca, &r->knuckle, &r->rod, &r->wheel};
-  for (int i = 0; i < 4; i++) b[i]->cg[1] = -b[i]->cg[1];
+  for (int i = 0; i < 4; i++)
+    b[i]->cg[1] = -b[i]->cg[1];
   r->spin[1] = -l->spin[1];
 }
 
@@ -80,7 +85,8 @@ static void fr_corner_mirror(const frCornerModel *l, frCornerModel *r, int have_
 static void fr_spin_axis(double camber_deg, double toe_deg, double s[3]) {
   double v[3] = {tan(toe_deg * FR_DEG), 1.0, -tan(camber_deg * FR_DEG)};
   double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  for (int k = 0; k < 3; k++) s[k] = v[k] / n;
+  for (int k = 0; k < 3; k++)
+    s[k] = v[k] / n;
 }
 
 /* Geometry checks: each failure names the corner and the joint at the hard point's mark. */
@@ -92,7 +98,8 @@ static frStatus fr_corner_geometry(frCfg hpm, const frCornerModel *c, const char
   if (L < c->strut_min || L > c->strut_max)
     return fr_cfg_error(hpm, o->hp_names[FR_HP_STRUT_TOP], err,
                         "corner %s, joint strut: expected a strut length within [%g, %g] m, "
-                        "found %g m", name, c->strut_min, c->strut_max, L);
+                        "found %g m",
+                        name, c->strut_min, c->strut_max, L);
   if (hp[FR_HP_STRUT_TOP][2] <= hp[FR_HP_STRUT_LOWER][2])
     return fr_cfg_error(hpm, o->hp_names[FR_HP_STRUT_TOP], err,
                         "corner %s, joint top mount: expected above %s, found z = %g m", name,
@@ -101,7 +108,8 @@ static frStatus fr_corner_geometry(frCfg hpm, const frCornerModel *c, const char
   if (n < 1e-3)
     return fr_cfg_error(hpm, o->hp_names[FR_HP_LCA_REAR], err,
                         "corner %s, joint lower arm pivots: expected two distinct pivots, found "
-                        "%g m apart", name, n);
+                        "%g m apart",
+                        name, n);
   for (int k = 0; k < 3; k++) {
     ax[k] = (hp[FR_HP_LCA_FRONT][k] - hp[FR_HP_LCA_REAR][k]) / n;
     w[k] = hp[FR_HP_LCA_BALL][k] - hp[FR_HP_LCA_REAR][k];
@@ -111,11 +119,13 @@ static frStatus fr_corner_geometry(frCfg hpm, const frCornerModel *c, const char
   if (r < 0.05)
     return fr_cfg_error(hpm, o->hp_names[FR_HP_LCA_BALL], err,
                         "corner %s, joint ball joint: expected at least 0.05 m off the lower "
-                        "arm axis, found %g m", name, r);
+                        "arm axis, found %g m",
+                        name, r);
   if (lca_radius > 0.0 && fabs(r - lca_radius) > 1e-3)
     return fr_cfg_error(hpm, o->hp_names[FR_HP_LCA_BALL], err,
                         "corner %s, joint ball joint: expected on the lower arm radius %g m, "
-                        "found %g m from its axis", name, lca_radius, r);
+                        "found %g m from its axis",
+                        name, lca_radius, r);
   double ll = fr_dist(hp[FR_HP_LINK_INNER], hp[FR_HP_LINK_OUTER]);
   if (ll < 0.02 || (link_length > 0.0 && fabs(ll - link_length) > 1e-3))
     return fr_cfg_error(hpm, o->hp_names[FR_HP_LINK_OUTER], err,
@@ -129,17 +139,20 @@ static frStatus fr_corner_geometry(frCfg hpm, const frCornerModel *c, const char
     ul[k] = (hp[FR_HP_LINK_OUTER][k] - hp[FR_HP_LINK_INNER][k]) / ll;
     rb[k] = hp[FR_HP_LINK_OUTER][k] - hp[FR_HP_LCA_BALL][k];
   }
-  double arm = fabs(kp[0] * (rb[1] * ul[2] - rb[2] * ul[1]) + kp[1] * (rb[2] * ul[0] - rb[0] * ul[2]) +
-                    kp[2] * (rb[0] * ul[1] - rb[1] * ul[0]));
+  double arm =
+      fabs(kp[0] * (rb[1] * ul[2] - rb[2] * ul[1]) + kp[1] * (rb[2] * ul[0] - rb[0] * ul[2]) +
+           kp[2] * (rb[0] * ul[1] - rb[1] * ul[0]));
   if (arm < 0.02)
     return fr_cfg_error(hpm, o->hp_names[FR_HP_LINK_OUTER], err,
                         "corner %s, joint %s: expected a lever of at least 0.02 m about the "
-                        "kingpin axis (%s to %s), found %g m", name, o->link_name,
-                        o->hp_names[FR_HP_LCA_BALL], o->hp_names[FR_HP_STRUT_TOP], arm);
+                        "kingpin axis (%s to %s), found %g m",
+                        name, o->link_name, o->hp_names[FR_HP_LCA_BALL],
+                        o->hp_names[FR_HP_STRUT_TOP], arm);
   if (fabs(hp[FR_HP_WHEEL_CENTRE][1]) <= fabs(hp[FR_HP_LCA_BALL][1]))
     return fr_cfg_error(hpm, o->hp_names[FR_HP_WHEEL_CENTRE], err,
                         "corner %s, joint wheel bearing: expected outboard of the ball joint, "
-                        "found |y| = %g m", name, fabs(hp[FR_HP_WHEEL_CENTRE][1]));
+                        "found |y| = %g m",
+                        name, fabs(hp[FR_HP_WHEEL_CENTRE][1]));
   return FR_OK;
 }
 
@@ -160,7 +173,8 @@ static frStatus fr_corner_parts(frCfg root, frCornerModel *c, double *lca_radius
                                 double *link_length, int given[4], frError *err) {
   frCfg m;
   frStatus st;
-  if ((st = fr_cfg_real(root, "camber", FR_OPTIONAL, FR_BOUND_RANGE(-10, 10), &c->camber_deg, err)) ||
+  if ((st = fr_cfg_real(root, "camber", FR_OPTIONAL, FR_BOUND_RANGE(-10, 10), &c->camber_deg,
+                        err)) ||
       (st = fr_cfg_real(root, "toe", FR_OPTIONAL, FR_BOUND_RANGE(-10, 10), &c->toe_deg, err)))
     return st;
   fr_spin_axis(c->camber_deg, c->toe_deg, c->spin);
@@ -172,21 +186,35 @@ static frStatus fr_corner_parts(frCfg root, frCornerModel *c, double *lca_radius
     given[i] = !isnan(b[i]->cg[0]);
   }
   frCfg lca;
-  fr_cfg_map(m, "lca", FR_REQUIRED, &lca, err);
+  if ((st = fr_cfg_map(m, "lca", FR_REQUIRED, &lca, err))) return st;
   if ((st = fr_cfg_real(lca, "radius", FR_OPTIONAL, FR_BOUND_NONNEG, lca_radius, err))) return st;
   if ((st = fr_cfg_real(root, "link_length", FR_OPTIONAL, FR_BOUND_NONNEG, link_length, err)))
     return st;
-  struct { const char *key; int kind; void *dst; } parts[] = {
-      {"spring", 0, &c->spring}, {"damper", 1, &c->damper}, {"bump_stop", 2, &c->bump},
-      {"rebound_stop", 2, &c->rebound}, {"top_mount", 3, &c->top_mount}, {"tire", 4, &c->tire}};
+  struct {
+    const char *key;
+    int kind;
+    void *dst;
+  } parts[] = {{"spring", 0, &c->spring},       {"damper", 1, &c->damper},
+               {"bump_stop", 2, &c->bump},      {"rebound_stop", 2, &c->rebound},
+               {"top_mount", 3, &c->top_mount}, {"tire", 4, &c->tire}};
   for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++) {
     if ((st = fr_cfg_map(root, parts[i].key, FR_REQUIRED, &m, err))) return st;
     switch (parts[i].kind) {
-      case 0: st = fr_spring_load(m, parts[i].dst, err); break;
-      case 1: st = fr_damper_load(m, parts[i].dst, err); break;
-      case 2: st = fr_stop_load(m, parts[i].dst, err); break;
-      case 3: st = fr_bushing_read(m, parts[i].dst, err); break;
-      default: st = fr_tire_read(m, parts[i].dst, err); break;
+    case 0:
+      st = fr_spring_load(m, parts[i].dst, err);
+      break;
+    case 1:
+      st = fr_damper_load(m, parts[i].dst, err);
+      break;
+    case 2:
+      st = fr_stop_load(m, parts[i].dst, err);
+      break;
+    case 3:
+      st = fr_bushing_read(m, parts[i].dst, err);
+      break;
+    default:
+      st = fr_tire_read(m, parts[i].dst, err);
+      break;
     }
     if (st != FR_OK) return st;
   }
@@ -231,10 +259,13 @@ static frStatus fr_corner_doc(frDoc *doc, const double offset[3], const char *na
       if (have_right) r->hp[k][j] += offset[j];
     }
   int cg_given[4] = {0, 0, 0, 0};
-  for (int i = 0; i < 4; i++) cg_given[i] = given[i];
+  for (int i = 0; i < 4; i++)
+    cg_given[i] = given[i];
   frBodyModel *lb[4] = {&l->lca, &l->knuckle, &l->rod, &l->wheel};
   for (int i = 0; i < 4; i++)
-    if (given[i]) for (int j = 0; j < 3; j++) lb[i]->cg[j] += offset[j];
+    if (given[i])
+      for (int j = 0; j < 3; j++)
+        lb[i]->cg[j] += offset[j];
   fr_corner_default_cgs(l, cg_given);
   fr_corner_mirror(l, r, have_right);
   if (have_right) fr_corner_default_cgs(r, (int[4]){0, 0, 0, 0});
@@ -244,7 +275,7 @@ static frStatus fr_corner_doc(frDoc *doc, const double offset[3], const char *na
       (st = fr_corner_geometry(have_right ? hpr : hpm, r, names[1], lca_radius, link_length, err)))
     return st;
   frCfg sp;
-  fr_cfg_map(root, "spring", FR_REQUIRED, &sp, err);
+  if ((st = fr_cfg_map(root, "spring", FR_REQUIRED, &sp, err))) return st;
   if ((st = fr_spring_installed_check(sp, l, names[0], err))) return st;
   return fr_spring_installed_check(sp, r, names[1], err);
 }

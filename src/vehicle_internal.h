@@ -417,6 +417,13 @@ frStatus fr_stage_suspension(frVehicle *v, const frStepArgs *a, frError *err);
 frStatus fr_stage_apply(frVehicle *v, const frStepArgs *a, frError *err);
 frStatus fr_stage_world(frVehicle *v, const frStepArgs *a, frError *err);
 void fr_vehicle_corner_forces(frVehicle *v, int i);
+/* A bushing between the chassis point pb (velocity vb, world) and point r of body k (in its
+ * frame): the relative displacement and small rotation (skew part of Rc^T Rb) in the bushing
+ * frame R (rows, chassis frame), its load -(K d + C w) added to body k and the opposite to the
+ * chassis in the force buffer; w gets the load on the chassis at pb, world. */
+void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int k,
+                      const double r[3], const double R[3][3], const frBushingModel *bm,
+                      frAttachWrench *w);
 void fr_vehicle_arb_forces(frVehicle *v);
 /* The pose and velocity of every body copied from ODE into the data. */
 void fr_vehicle_mirror(frVehicle *v);
