@@ -61,20 +61,18 @@ static void fr_local(dBodyID b, const double p[3], double r[3]) {
 /* An orthonormal frame (rows): first axis along a - b, second the part of `hint` normal to
  * it, third their cross product. */
 static void fr_frame(const double a[3], const double b[3], const double hint[3], double R[3][3]) {
-  double e[3], L = 0, d = 0, n = 0;
+  double e[3], r1[3];
+  fb_sub3(a, b, e);
+  double L = fb_norm3(e);
   for (int k = 0; k < 3; k++)
-    e[k] = a[k] - b[k], L += e[k] * e[k];
-  L = sqrt(L);
+    e[k] /= L;
+  double d = fb_dot3(hint, e);
   for (int k = 0; k < 3; k++)
-    e[k] /= L, d += hint[k] * e[k];
+    r1[k] = hint[k] - d * e[k];
+  double n = fb_norm3(r1);
   for (int k = 0; k < 3; k++)
-    R[1][k] = hint[k] - d * e[k], n += R[1][k] * R[1][k];
-  n = sqrt(n);
-  for (int k = 0; k < 3; k++)
-    R[0][k] = e[k], R[1][k] /= n;
-  R[2][0] = R[0][1] * R[1][2] - R[0][2] * R[1][1];
-  R[2][1] = R[0][2] * R[1][0] - R[0][0] * R[1][2];
-  R[2][2] = R[0][0] * R[1][1] - R[0][1] * R[1][0];
+    R[0][k] = e[k], R[1][k] = r1[k] / n;
+  fb_cross3(R[0], R[1], R[2]);
 }
 
 static void fr_corner_build(frVehicle *v, int i, const double off[3]) {

@@ -6,8 +6,6 @@
 
 #include "vehicle_internal.h"
 
-#define FR_DEG (3.14159265358979323846 / 180.0)
-
 static const frCornerOps *const fr_corner_types[] = {&fr_corner_macpherson_ops,
                                                      &fr_corner_strut_rear_ops, NULL};
 
@@ -18,8 +16,9 @@ const frCornerOps *fr_corner_ops_find(const char *name) {
 }
 
 static double fr_dist(const double a[3], const double b[3]) {
-  return sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-              (a[2] - b[2]) * (a[2] - b[2]));
+  double d[3];
+  fb_sub3(a, b, d);
+  return fb_norm3(d);
 }
 
 static frStatus fr_body_read(frCfg m, const char *key, frBodyModel *b, frError *err) {
@@ -83,8 +82,8 @@ static void fr_corner_mirror(const frCornerModel *l, frCornerModel *r, int have_
 /* Spin axis (outboard) of the left wheel from camber and toe (kc-definitions: camber =
  * atan2(-s_z, s_y), toe = atan2(s_x, s_y)). */
 static void fr_spin_axis(double camber_deg, double toe_deg, double s[3]) {
-  double v[3] = {tan(toe_deg * FR_DEG), 1.0, -tan(camber_deg * FR_DEG)};
-  double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  double v[3] = {tan(toe_deg * FB_DEG), 1.0, -tan(camber_deg * FB_DEG)};
+  double n = fb_norm3(v);
   for (int k = 0; k < 3; k++)
     s[k] = v[k] / n;
 }
@@ -114,8 +113,8 @@ static frStatus fr_corner_geometry(frCfg hpm, const frCornerModel *c, const char
     ax[k] = (hp[FR_HP_LCA_FRONT][k] - hp[FR_HP_LCA_REAR][k]) / n;
     w[k] = hp[FR_HP_LCA_BALL][k] - hp[FR_HP_LCA_REAR][k];
   }
-  double along = ax[0] * w[0] + ax[1] * w[1] + ax[2] * w[2];
-  double r = sqrt(fabs(w[0] * w[0] + w[1] * w[1] + w[2] * w[2] - along * along));
+  double along = fb_dot3(ax, w);
+  double r = sqrt(fabs(fb_dot3(w, w) - along * along));
   if (r < 0.05)
     return fr_cfg_error(hpm, o->hp_names[FR_HP_LCA_BALL], err,
                         "corner %s, joint ball joint: expected at least 0.05 m off the lower "
