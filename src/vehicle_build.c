@@ -212,6 +212,11 @@ frStatus fr_vehicle_build(const frVehicleModel *m, dWorldID world, const double 
     fr_world_pt(m->point[p].r, v->geo.offset, q);
     fr_local(v->body[FR_BODY_CHASSIS], q, v->geo.r_point[p]);
   }
+  for (int k = 0; k < FR_BODY_COUNT; k++) {
+    dBodyID b = v->body[k];
+    v->ode[k].pos = dBodyGetPosition(b), v->ode[k].quat = dBodyGetQuaternion(b);
+    v->ode[k].lvel = dBodyGetLinearVel(b), v->ode[k].avel = dBodyGetAngularVel(b);
+  }
   fr_vehicle_mirror(v);
   *out = v;
   return FR_OK;

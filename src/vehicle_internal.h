@@ -394,7 +394,11 @@ struct frVehicle {
   frVehicleGeom geo; /* compiled at build, read-only afterwards */
   dWorldID world;
   dBodyID body[FR_BODY_COUNT];
-  dJointID j_fix; /* chassis-to-world hold, or 0 */
+  struct {
+    const dReal *pos, *quat, *lvel, *avel;
+  } ode[FR_BODY_COUNT]; /* each body's state in ODE: the getters return the body's own
+                           storage, fixed for its lifetime (taken once at build) */
+  dJointID j_fix;       /* chassis-to-world hold, or 0 */
   struct {
     dJointID lca, ball, slider, link, hold;
   } j[FR_CORNER_COUNT];   /* per corner: arm revolute (or 0), ball joint, strut slider, tie
@@ -431,7 +435,7 @@ void fr_vehicle_mirror(frVehicle *v);
 /* The force buffer: force f at world point p on body k, a force at its centre of mass, a
  * torque (ODE's add-force-at-position, add-force and add-torque, on the buffer). */
 static inline void fr_force_at(frVehicle *v, int k, const double f[3], const double p[3]) {
-  const dReal *x = dBodyGetPosition(v->body[k]);
+  const dReal *x = v->ode[k].pos;
   frWrench *w = &v->d.force[k];
   double q[3] = {p[0] - x[0], p[1] - x[1], p[2] - x[2]}, c[3];
   w->f[0] += f[0], w->f[1] += f[1], w->f[2] += f[2];

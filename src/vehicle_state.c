@@ -9,11 +9,10 @@
 void fr_vehicle_mirror(frVehicle *v) {
   for (int k = 0; k < FR_BODY_COUNT; k++) {
     frBodyState *s = &v->d.body[k];
-    dBodyID b = v->body[k];
-    memcpy(s->pos, dBodyGetPosition(b), sizeof s->pos);
-    memcpy(s->quat, dBodyGetQuaternion(b), sizeof s->quat);
-    memcpy(s->lvel, dBodyGetLinearVel(b), sizeof s->lvel);
-    memcpy(s->avel, dBodyGetAngularVel(b), sizeof s->avel);
+    memcpy(s->pos, v->ode[k].pos, sizeof s->pos);
+    memcpy(s->quat, v->ode[k].quat, sizeof s->quat);
+    memcpy(s->lvel, v->ode[k].lvel, sizeof s->lvel);
+    memcpy(s->avel, v->ode[k].avel, sizeof s->avel);
   }
 }
 

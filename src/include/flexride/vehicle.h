@@ -123,7 +123,9 @@ typedef struct frCornerOut {
 } frCornerOut;
 
 /* Compute all force elements and tire forces at time t [s] for a step h [s] (tire
- * relaxation states advance by h) and add them to the ODE bodies. Does not step the world. */
+ * relaxation states advance by h) and add them to the ODE bodies: the stage list (control
+ * hook, corner holds, road contact, tires, suspension into the vehicle's force buffer, then
+ * the buffer onto the bodies). Does not step the world. */
 frStatus fr_vehicle_forces(frVehicle *v, const frRoad *road, double t, double h, frError *err);
 /* fr_vehicle_forces, dWorldStep(world, h), and a check that the state stayed finite and
  * bounded (FR_ERR_DIVERGED naming the body and the time). */
@@ -164,9 +166,10 @@ typedef struct frRunTimings {
   double wall_run_in; /* the run-in at speed [s] */
   double wall_write;  /* metrics and output files [s] */
   double us_tire;     /* per recorded step: road contact and tires [us] */
-  double us_forces;   /* suspension force elements (struts, top mounts, anti-roll bars) [us] */
-  double us_ode;      /* dWorldStep and the divergence check [us] */
-  double us_output;   /* output channel sampling and the driver [us] */
+  double us_forces;   /* suspension force elements (struts, top mounts, anti-roll bars), the
+                         force buffer cleared and applied, corner holds [us] */
+  double us_ode;      /* dWorldStep, the state mirrored, the divergence check [us] */
+  double us_output;   /* the driver (control hook), monitors, output channel sampling [us] */
   double us_floor;    /* the floor: a bare dWorldStep of the same bodies and joints with no
                          forces, timed in the same world right after the recorded steps [us] */
 } frRunTimings;
