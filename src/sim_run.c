@@ -107,7 +107,8 @@ static frStatus fr_run_prepare(frRunCtx *c, const char *path, const char *const 
 /* The vehicle's time after k steps of the loop [s] (t = 0 at the end of the run-in). */
 static double fr_run_time(const frRunCtx *c, long k) { return (double)k * c->s.dt; }
 
-/* After step k: the monitors, then (timed as the output) the sample every `every` steps. */
+/* After step k: the monitors, and the sample every `every` steps (the caller times both as the
+ * output). */
 static frStatus fr_run_after_step(frRunCtx *c, long k, long every, frError *err) {
   frVehicle *v = c->veh;
   dBodyID ch = fr_vehicle_chassis(v);
