@@ -263,20 +263,27 @@ double fr_vehicle_model_mass(const frVehicleModel *m) {
   return s;
 }
 
-frStatus fr_vehicle_model_set_chassis(frVehicleModel *m, double mass, const double cg[3],
-                                      const double inertia[6], frError *err) {
+frStatus fr_vehicle_model_copy_with_chassis(const frVehicleModel *m, double mass,
+                                            const double cg[3], const double inertia[6],
+                                            frVehicleModel **out, frError *err) {
   const double *I = inertia;
+  *out = NULL;
   if (!(mass > 0.0) || !fr_inertia_valid(I))
     return fr_error_set(err, FR_ERR_INPUT,
                         "chassis mass properties: expected mass > 0 and a positive definite "
                         "inertia whose principal moments obey the triangle inequality, found "
                         "mass %g kg, inertia [%g %g %g %g %g %g] kg m^2",
                         mass, I[0], I[1], I[2], I[3], I[4], I[5]);
-  m->chassis.mass = mass;
+  frVehicleModel *c = malloc(sizeof *c);
+  if (!c) return fr_error_set(err, FR_ERR_NOMEM, "vehicle model: out of memory");
+  memcpy(c, m, sizeof *c);
+  if (c->resolved) json_incref(c->resolved); /* shared, read only */
+  c->chassis.mass = mass;
   for (int k = 0; k < 3; k++) {
-    m->chassis.cg[k] = cg[k];
-    m->chassis.inertia[k] = I[k];
-    m->chassis.products[k] = I[3 + k];
+    c->chassis.cg[k] = cg[k];
+    c->chassis.inertia[k] = I[k];
+    c->chassis.products[k] = I[3 + k];
   }
+  *out = c;
   return FR_OK;
 }
