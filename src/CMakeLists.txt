@@ -3,7 +3,7 @@
 add_library(flexride
   base.c
   config_doc.c config_set.c config_read.c config_check.c
-  output.c
+  output.c output_number.c
   plot.c
   metrics_weighting.c
   metrics.c

@@ -253,11 +253,22 @@ frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol, c
   for (size_t c = 0; c < ncol; c++)
     fprintf(f.fp, "%s%s", c ? "," : "", names[c]);
   fputc('\n', f.fp);
+  /* rows formatted into a buffer written in large blocks */
+  enum { FR_CSV_BUF = 1 << 16 };
+  char buf[FR_CSV_BUF];
+  size_t k = 0;
   for (size_t r = 0; r < nrow; r++) {
-    for (size_t c = 0; c < ncol; c++)
-      fprintf(f.fp, "%s%.17g", c ? "," : "", data[r * ncol + c]);
-    fputc('\n', f.fp);
+    for (size_t c = 0; c < ncol; c++) {
+      if (k + FR_FMT_G17_MAX + 2 > sizeof buf) {
+        fwrite(buf, 1, k, f.fp);
+        k = 0;
+      }
+      if (c) buf[k++] = ',';
+      k += fr_fmt_g17(data[r * ncol + c], buf + k);
+    }
+    buf[k++] = '\n';
   }
+  fwrite(buf, 1, k, f.fp);
   return fr_outfile_commit(&f, err);
 }
 

@@ -62,6 +62,11 @@ typedef struct frTable {
   size_t *name_col;   /* 1-based column of each name in the header line (ncol; NULL if not read) */
 } frTable;
 
+/* v as printf("%.17g") writes it (the same bytes, several times faster) into out (at least
+ * FR_FMT_G17_MAX bytes, '\0'-terminated); returns the length. */
+#define FR_FMT_G17_MAX 32
+size_t fr_fmt_g17(double v, char *out);
+
 /* Write a CSV (header row, then rows; %.17g so values round-trip bit for bit). */
 frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol,
                       const double *data, size_t nrow, frError *err);
