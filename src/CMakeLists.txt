@@ -14,7 +14,8 @@ add_library(flexride
   force_spring.c force_damper.c force_stop.c force_bushing.c force_arb.c
   corner_macpherson.c corner_strut_rear.c vehicle_corner.c vehicle_load.c
   vehicle_build.c vehicle_step.c sim_contact.c sim_tire.c sim_suspension.c sim_world.c
-  sim_settle.c sim_monitor.c sim_scenario.c sim_output.c sim_summary.c sim_run.c driver.c
+  sim_settle.c sim_monitor.c sim_scenario.c sim_channels.c sim_output.c sim_summary.c sim_run.c
+  driver.c
   beam_load.c
 )
 target_include_directories(flexride

@@ -251,6 +251,37 @@ frStatus fr_cfg_string(frCfg m, const char *key, frNeed need, char *buf, size_t 
   return FR_OK;
 }
 
+frStatus fr_cfg_item_string(frCfg seq, size_t i, char *buf, size_t size, frError *err) {
+  if (!cur_ok(seq)) return bad_cursor(seq, err);
+  char dotted[600], num[32], what[160];
+  snprintf(num, sizeof num, "%zu", i);
+  fr_doc_key_path(seq.doc, seq.index, num, dotted, sizeof dotted);
+  struct fy_node *n = seq.node && fy_node_is_sequence(seq.node)
+                          ? fy_node_sequence_get_by_index(seq.node, (int)i)
+                          : NULL;
+  if (!n)
+    return fr_doc_errorf(seq.doc, seq.node, seq.index, dotted, err,
+                         "expected an item %zu, found none", i);
+  size_t len = 0;
+  const char *t = NULL;
+  if (fy_node_is_scalar(n) && !(fr_node_is_plain(n) && fr_node_is_null(n))) {
+    t = fy_node_get_scalar(n, &len);
+    if (!t) t = "", len = 0;
+  }
+  if (!t || memchr(t, '\0', len)) {
+    fr_node_describe(n, what, sizeof what);
+    return fr_doc_errorf(seq.doc, n, seq.index, dotted, err, "expected a string, found %s", what);
+  }
+  if (len + 1 > size)
+    return fr_doc_errorf(seq.doc, n, seq.index, dotted, err,
+                         "expected a string of at most %zu characters, found %zu characters",
+                         size ? size - 1 : 0, len);
+  memcpy(buf, t, len);
+  buf[len] = '\0';
+  fr_doc_record_item(seq.doc, seq.index, i, json_text(buf));
+  return FR_OK;
+}
+
 frStatus fr_cfg_choice(frCfg m, const char *key, frNeed need, const char *const *names, int *out,
                        frError *err) {
   const char *t;

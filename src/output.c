@@ -245,31 +245,42 @@ frStatus fr_path_join(char *buf, size_t size, const char *dir, const char *name,
   return FR_OK;
 }
 
-frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol, const double *data,
-                      size_t nrow, frError *err) {
+frStatus fr_csv_write_cols(const char *path, const char *const *names, size_t ncol,
+                           const double *data, size_t nrow, const unsigned char *keep,
+                           frError *err) {
   frOutFile f;
   frStatus st = fr_outfile_open(&f, path, err);
   if (st != FR_OK) return st;
+  int first = 1;
   for (size_t c = 0; c < ncol; c++)
-    fprintf(f.fp, "%s%s", c ? "," : "", names[c]);
+    if (!keep || keep[c]) fprintf(f.fp, "%s%s", first ? "" : ",", names[c]), first = 0;
   fputc('\n', f.fp);
   /* rows formatted into a buffer written in large blocks */
   enum { FR_CSV_BUF = 1 << 16 };
   char buf[FR_CSV_BUF];
   size_t k = 0;
   for (size_t r = 0; r < nrow; r++) {
+    const double *row = data + r * ncol;
+    first = 1;
     for (size_t c = 0; c < ncol; c++) {
+      if (keep && !keep[c]) continue;
       if (k + FR_FMT_G17_MAX + 2 > sizeof buf) {
         fwrite(buf, 1, k, f.fp);
         k = 0;
       }
-      if (c) buf[k++] = ',';
-      k += fr_fmt_g17(data[r * ncol + c], buf + k);
+      if (!first) buf[k++] = ',';
+      first = 0;
+      k += fr_fmt_g17(row[c], buf + k);
     }
     buf[k++] = '\n';
   }
   fwrite(buf, 1, k, f.fp);
   return fr_outfile_commit(&f, err);
+}
+
+frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol, const double *data,
+                      size_t nrow, frError *err) {
+  return fr_csv_write_cols(path, names, ncol, data, nrow, NULL, err);
 }
 
 void fr_table_free(frTable *t) {

@@ -54,7 +54,8 @@ static void fr_gp_yticks(FILE *fp, const frPlot *p, int panel, int ndiv) {
     fprintf(fp, " using %d skip 1", p->series[i].ycol + 1);
     if (p->every > 1) fprintf(fp, " every %d", p->every);
     fputs(" nooutput\n"
-          "fr_lo = STATS_min < fr_lo ? STATS_min : fr_lo; fr_hi = STATS_max > fr_hi ? STATS_max : fr_hi\n",
+          "fr_lo = STATS_min < fr_lo ? STATS_min : fr_lo; fr_hi = STATS_max > fr_hi ? STATS_max : "
+          "fr_hi\n",
           fp);
   }
   fputs("fr_r = fr_hi - fr_lo\n"
@@ -87,7 +88,8 @@ static void fr_gp_script(FILE *fp, const frPlot *p, const char *png_tmp) {
           w, h, w, h);
   fputs("set output ", fp);
   fr_gp_str(fp, png_tmp);
-  fputs("\nset datafile separator ','\nset grid\nset key top right noenhanced opaque box width 2\n", fp);
+  fputs("\nset datafile separator ','\nset grid\nset key top right noenhanced opaque box width 2\n",
+        fp);
   if (p->logx) fputs("set logscale x\n", fp);
   if (p->logy) fputs("set logscale y\nset format y '%g'\n", fp);
   fputs("set xlabel ", fp);
@@ -105,8 +107,10 @@ static void fr_gp_script(FILE *fp, const frPlot *p, const char *png_tmp) {
     fputc('\n', fp);
     fr_gp_panel(fp, p, -1);
   } else {
-    fprintf(fp, "set key outside right top noopaque nobox\nset lmargin 12\nset rmargin at screen %.3f\n",
-            fr_gp_rmargin(p, w));
+    fprintf(
+        fp,
+        "set key outside right top noopaque nobox\nset lmargin 12\nset rmargin at screen %.3f\n",
+        fr_gp_rmargin(p, w));
     int ndiv = (h / np - 70) / 35; /* about 35 px a tick interval */
     ndiv = ndiv < 2 ? 2 : ndiv > 6 ? 6 : ndiv;
     fprintf(fp, "set multiplot layout %d,1 title ", np);
@@ -158,6 +162,41 @@ static frStatus fr_gp_run(const char *script, const char *errfile, const char *p
   if (WIFEXITED(ws) && WEXITSTATUS(ws) == 127)
     return fr_error_set(err, FR_ERR_IO, "%s: plot skipped: gnuplot not found on PATH", png);
   return fr_error_set(err, FR_ERR_IO, "%s: gnuplot failed: %s", png, msg[0] ? msg : "no message");
+}
+
+/* One value as CSV text (the plot data need no more than 9 digits). */
+static void fr_env_cell(FILE *fp, int first, double v) { fprintf(fp, first ? "%.9g" : ",%.9g", v); }
+
+frStatus fr_plot_envelope_write(const char *path, const double *x, size_t xstride,
+                                const double *const *y, size_t ystride, size_t ny, size_t n,
+                                size_t nbin, frError *err) {
+  FILE *fp = fopen(path, "w");
+  if (!fp) return fr_error_set(err, FR_ERR_IO, "%s: cannot create: %s", path, strerror(errno));
+  fputs("x", fp);
+  for (size_t j = 0; j < ny; j++)
+    fprintf(fp, ",y%zu", j + 1);
+  fputc('\n', fp);
+  int all = n <= 2 * nbin;
+  size_t nb = all ? n : nbin;
+  for (size_t b = 0; b < nb; b++) {
+    size_t i0 = all ? b : b * n / nbin, i1 = all ? b + 1 : (b + 1) * n / nbin;
+    for (int half = 0; half < (all ? 1 : 2); half++) {
+      fr_env_cell(fp, 1, x[(half ? i1 - 1 : i0) * xstride]);
+      for (size_t j = 0; j < ny; j++) {
+        size_t lo = i0, hi = i0;
+        for (size_t i = i0; i < i1; i++) {
+          if (y[j][i * ystride] < y[j][lo * ystride]) lo = i;
+          if (y[j][i * ystride] > y[j][hi * ystride]) hi = i;
+        }
+        size_t pick = (lo < hi) == !half ? lo : hi; /* the earlier extreme first */
+        fr_env_cell(fp, 0, y[j][pick * ystride]);
+      }
+      fputc('\n', fp);
+    }
+  }
+  int bad = ferror(fp);
+  if (fclose(fp) != 0 || bad) return fr_error_set(err, FR_ERR_IO, "%s: write failed", path);
+  return FR_OK;
 }
 
 /* 1 if path starts with the 8-byte PNG signature. */

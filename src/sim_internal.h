@@ -31,6 +31,9 @@ typedef struct frScenario {
   double damper_scale;      /* [-] */
   double x_start;           /* front axle x at the start of the run-in [m] */
   int plots;                /* 1: write PNG plots */
+  size_t nchan;             /* output.channels entries (0: all) */
+  char (*channels)[80];     /* output.channels: names or groups (nchan) */
+  char channels_at[1100];   /* "file:line:col: output.channels" of the key, for messages */
   size_t nfeat;
   frRoadFeatureSpec feat[FR_SCN_FEATURES];
   void *resolved;           /* json_t * of the scenario */
@@ -40,20 +43,76 @@ frStatus fr_scenario_load(const char *path, const char *const *overrides, frScen
                           frError *err);
 void fr_scenario_free(frScenario *s);
 
-/* Channel recording. */
+/* The channel registry (sim_channels.c): every output channel of a vehicle, found by name
+ * once when the run is built and then used by handle (its index in the list). */
+typedef enum frChanGroup {
+  FR_CHG_TIME,     /* time (always written) */
+  FR_CHG_MOTION,   /* x, speed, drive torque */
+  FR_CHG_POINTS,   /* measurement point accelerations ("seats" too) */
+  FR_CHG_KNUCKLES, /* knuckle accelerations */
+  FR_CHG_WHEELS,   /* wheel centre accelerations and wheel travel */
+  FR_CHG_STRUTS,   /* strut, spring, damper and stop forces, strut travel */
+  FR_CHG_TIRES,    /* tire forces */
+  FR_CHG_ROAD,     /* effective road height */
+  FR_CHG_COUNT
+} frChanGroup;
+/* What a getter reads at one sample: the vehicle and the run state. */
+typedef struct frSample {
+  const frVehicle *v;
+  double t, x, speed, torque; /* time [s], travelled [m], speed [m/s], drive torque [N m] */
+  const double *acc;          /* chassis-frame accelerations, 3 per accelerometer [m/s^2] */
+} frSample;
+typedef double (*frChanGet)(const frSample *s, int index, int k);
+typedef struct frChannel {
+  char name[80];     /* "FL_knuckle_az" */
+  const char *unit;  /* "m/s^2" */
+  frChanGet get;     /* the value at a sample */
+  int index, k;      /* getter arguments: accelerometer or corner, axis or component */
+  frChanGroup group; /* for output.channels */
+} frChannel;
+/* Every channel of v in the order channels.csv lists them (*out from malloc). */
+frStatus fr_channels_list(const frVehicle *v, frChannel **out, size_t *n, frError *err);
+const char *fr_chan_group_name(frChanGroup g);
+int fr_chan_group_find(const char *name); /* -1 if no group has that name */
+/* Accelerometers: the measurement points, then per corner the knuckle and the wheel centre. */
+size_t fr_chan_sensor_count(const frVehicle *v);
+void fr_chan_knuckle_point(const frVehicle *v, int c, double pos[3], double vel[3]);
+double fr_chan_wheel_travel(const frVehicle *v, int c); /* [m] */
+
+/* The handles the summary and the plots use, found when the run is built. */
+typedef struct frSummaryChannels {
+  size_t point_acc[FR_POINT_MAX][3];      /* measurement point accelerations x, y, z */
+  size_t knuckle_acc[FR_CORNER_COUNT][3]; /* knuckle accelerations x, y, z */
+  size_t plot_acc[4];                     /* seat plot: two points' az, then their ax */
+  const char *plot_label[4];              /* their names */
+  size_t nplot;                           /* series of the seat plot */
+} frSummaryChannels;
+
+/* Channel recording: every channel of the registry at each sample; channels.csv gets those
+ * output.channels selects. */
 typedef struct frRecorder {
-  size_t ncol, nrow, cap; /* columns, rows, row capacity */
+  size_t ncol, nrow, cap; /* channels (columns), rows, row capacity */
+  frChannel *chan;        /* the registry (ncol) */
   char **names;           /* "name[unit]" (ncol) */
+  unsigned char *write;   /* 1: the column goes to channels.csv (ncol) */
   double *data;           /* row-major (cap x ncol) */
-  double *v_prev;         /* velocities at the previous sample, for accelerations */
+  double *v_prev, *acc;   /* velocities at the previous sample, accelerations (nvel) */
   size_t nvel;            /* velocity slots */
   double t_prev;          /* time of the previous sample [s] */
+  frSummaryChannels sum;  /* handles of the summary and the plots */
 } frRecorder;
-frStatus fr_recorder_init(frRecorder *r, const frVehicle *v, size_t rows, frError *err);
+/* The recorder of v for rows samples; s->channels selects what channels.csv holds (names or
+ * groups; an unknown one is an input error). */
+frStatus fr_recorder_init(frRecorder *r, const frVehicle *v, const frScenario *s, size_t rows,
+                          frError *err);
+/* The handle of channel name; an error names the channel if there is none. */
+frStatus fr_recorder_find(const frRecorder *r, const char *name, size_t *h, frError *err);
 /* Record one row at time t (accelerations from the velocity change since the last row). */
 void fr_recorder_sample(frRecorder *r, const frVehicle *v, double t, double x, double speed,
                         double torque);
 void fr_recorder_free(frRecorder *r);
+/* The summary's and plots' channels (sim_summary.c), found by name in r. */
+frStatus fr_summary_channels(frRecorder *r, const frVehicle *v, frError *err);
 
 /* Post-processing and files: channels.csv, summary.json, plots. static_info is a json_t *
  * of the settled state (stolen). */

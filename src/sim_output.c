@@ -1,7 +1,8 @@
-/* Step stage "outputs": one row of named channels per output sample: accelerations (chassis
- * frame, mean over the sample interval from the velocity change) at the measurement points,
- * knuckles and wheel centres; strut, spring, damper, stop and tire forces; strut and wheel
- * travel; effective road. */
+/* Step stage "outputs": one row of every registered channel per output sample (see
+ * sim_channels.c): accelerations (chassis frame, mean over the sample interval from the
+ * velocity change) at the measurement points, knuckles and wheel centres; strut, spring,
+ * damper, stop and tire forces; strut and wheel travel; effective road. output.channels
+ * chooses the columns of channels.csv. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,52 +11,76 @@
 #include "sim_internal.h"
 #include "vehicle_internal.h"
 
-static const char *const fr_corner_ch[] = {
-    "strut_force[N]", "spring_force[N]", "damper_force[N]", "stop_force[N]", "tire_fz[N]",
-    "tire_fx[N]",     "tire_fy[N]",      "travel[m]",       "wheel_travel[m]", "road_height[m]"};
-#define FR_CORNER_CH 10
+frStatus fr_recorder_find(const frRecorder *r, const char *name, size_t *h, frError *err) {
+  for (size_t c = 0; c < r->ncol; c++)
+    if (!strcmp(r->chan[c].name, name)) {
+      *h = c;
+      return FR_OK;
+    }
+  return fr_error_set(err, FR_ERR_INPUT, "outputs: no channel '%s'", name);
+}
 
-static frStatus fr_add_name(frRecorder *r, const char *fmt, const char *a, const char *b) {
-  char buf[128];
-  snprintf(buf, sizeof buf, fmt, a, b);
-  r->names[r->ncol] = malloc(strlen(buf) + 1);
-  if (!r->names[r->ncol]) return FR_ERR_NOMEM;
-  strcpy(r->names[r->ncol++], buf);
+/* The groups' names as a list for messages. */
+static void fr_group_list(char *buf, size_t size) {
+  size_t k = 0;
+  buf[0] = '\0';
+  for (int g = 0; g < FR_CHG_COUNT && k < size; g++)
+    k += (size_t)snprintf(buf + k, size - k, "%s, ", fr_chan_group_name((frChanGroup)g));
+  if (k < size) snprintf(buf + k, size - k, "seats, all");
+}
+
+/* Mark the columns of channels.csv: time always, then each output.channels entry (a group,
+ * "all", or a channel name). */
+static frStatus fr_recorder_select(frRecorder *r, const frScenario *s, frError *err) {
+  for (size_t c = 0; c < r->ncol; c++)
+    r->write[c] = s->nchan == 0 || r->chan[c].group == FR_CHG_TIME;
+  for (size_t i = 0; i < s->nchan; i++) {
+    const char *w = s->channels[i];
+    int g = fr_chan_group_find(w);
+    size_t h;
+    if (!strcmp(w, "all")) {
+      memset(r->write, 1, r->ncol);
+    } else if (g >= 0) {
+      for (size_t c = 0; c < r->ncol; c++)
+        if (r->chan[c].group == (frChanGroup)g) r->write[c] = 1;
+    } else if (fr_recorder_find(r, w, &h, NULL) == FR_OK) {
+      r->write[h] = 1;
+    } else {
+      char groups[256];
+      fr_group_list(groups, sizeof groups);
+      return fr_error_set(err, FR_ERR_INPUT,
+                          "%s.%zu: expected a channel of the vehicle (as named in the "
+                          "channels.csv header, e.g. %s) or a group (%s), found '%s'",
+                          s->channels_at, i, r->chan[r->ncol - 1].name, groups, w);
+    }
+  }
   return FR_OK;
 }
 
-frStatus fr_recorder_init(frRecorder *r, const frVehicle *v, size_t rows, frError *err) {
+frStatus fr_recorder_init(frRecorder *r, const frVehicle *v, const frScenario *s, size_t rows,
+                          frError *err) {
   memset(r, 0, sizeof *r);
-  size_t np = fr_vehicle_point_count(v), cap_cols = 4 + 3 * np + FR_CORNER_COUNT * (6 + FR_CORNER_CH);
-  r->names = calloc(cap_cols, sizeof *r->names);
-  r->nvel = 3 * (np + 2 * FR_CORNER_COUNT);
-  r->v_prev = calloc(r->nvel, sizeof *r->v_prev);
-  r->cap = rows;
-  r->data = malloc(rows * cap_cols * sizeof *r->data);
-  if (!r->names || !r->v_prev || !r->data) return fr_error_set(err, FR_ERR_NOMEM, "outputs: out of memory");
-  static const char ax[3] = {'x', 'y', 'z'};
-  static const char *const head[4] = {"time[s]", "x[m]", "speed[m/s]", "drive_torque[N m]"};
-  int bad = 0;
-  for (int k = 0; k < 4; k++) bad |= fr_add_name(r, "%s%s", head[k], "");
-  for (size_t p = 0; p < np; p++)
-    for (int k = 0; k < 3; k++) {
-      char s[2] = {ax[k], 0};
-      bad |= fr_add_name(r, "%s_a%s[m/s^2]", fr_vehicle_point_name(v, p), s);
-    }
-  for (int c = 0; c < FR_CORNER_COUNT; c++) {
-    for (int k = 0; k < 3; k++) {
-      char s[2] = {ax[k], 0};
-      bad |= fr_add_name(r, "%s_knuckle_a%s[m/s^2]", fr_corner_name(c), s);
-    }
-    for (int k = 0; k < 3; k++) {
-      char s[2] = {ax[k], 0};
-      bad |= fr_add_name(r, "%s_wheel_a%s[m/s^2]", fr_corner_name(c), s);
-    }
-    for (int k = 0; k < FR_CORNER_CH; k++) bad |= fr_add_name(r, "%s_%s", fr_corner_name(c), fr_corner_ch[k]);
-  }
-  if (bad) return fr_error_set(err, FR_ERR_NOMEM, "outputs: out of memory");
   r->t_prev = NAN;
-  return FR_OK;
+  frStatus st = fr_channels_list(v, &r->chan, &r->ncol, err);
+  if (st != FR_OK) return st;
+  r->names = calloc(r->ncol, sizeof *r->names);
+  r->write = calloc(r->ncol, 1);
+  r->nvel = 3 * fr_chan_sensor_count(v);
+  r->v_prev = calloc(r->nvel, sizeof *r->v_prev);
+  r->acc = calloc(r->nvel, sizeof *r->acc);
+  r->cap = rows;
+  r->data = malloc(rows * r->ncol * sizeof *r->data);
+  if (!r->names || !r->write || !r->v_prev || !r->acc || !r->data)
+    return fr_error_set(err, FR_ERR_NOMEM, "outputs: out of memory");
+  for (size_t c = 0; c < r->ncol; c++) {
+    size_t l = strlen(r->chan[c].name) + strlen(r->chan[c].unit) + 3;
+    if (!(r->names[c] = malloc(l)))
+      return fr_error_set(err, FR_ERR_NOMEM, "outputs: out of memory");
+    snprintf(r->names[c], l, "%s[%s]", r->chan[c].name, r->chan[c].unit);
+  }
+  st = fr_recorder_select(r, s, err);
+  if (st == FR_OK) st = fr_summary_channels(r, v, err);
+  return st;
 }
 
 /* World velocities of every accelerometer: points, knuckles (strut lower point), wheels. */
@@ -67,51 +92,44 @@ static void fr_velocities(const frVehicle *v, double *vel) {
   }
   for (int c = 0; c < FR_CORNER_COUNT; c++, j += 6) {
     double pos[3];
-    fr_body_point_world(v->c[c].knuckle, v->c[c].r_low_knuckle, pos, vel + j);
+    fr_chan_knuckle_point(v, c, pos, vel + j);
     fr_wheel_centre(v, c, pos, vel + j + 3);
   }
 }
 
 void fr_recorder_sample(frRecorder *r, const frVehicle *v, double t, double x, double speed,
                         double torque) {
-  double vel[3 * (FR_POINT_MAX + 2 * FR_CORNER_COUNT)], acc[3 * (FR_POINT_MAX + 2 * FR_CORNER_COUNT)];
+  double vel[3 * (FR_POINT_MAX + 2 * FR_CORNER_COUNT)];
   fr_velocities(v, vel);
   int prime = isnan(r->t_prev);
+  dBodyID chassis = fr_vehicle_chassis(v);
   for (size_t k = 0; k < r->nvel; k += 3) {
     double a[3];
-    for (int j = 0; j < 3; j++) a[j] = prime ? 0.0 : (vel[k + j] - r->v_prev[k + j]) / (t - r->t_prev);
+    for (int j = 0; j < 3; j++)
+      a[j] = prime ? 0.0 : (vel[k + j] - r->v_prev[k + j]) / (t - r->t_prev);
     dVector3 ac;
-    dBodyVectorFromWorld(v->chassis, a[0], a[1], a[2], ac);
-    acc[k] = ac[0], acc[k + 1] = ac[1], acc[k + 2] = ac[2];
+    dBodyVectorFromWorld(chassis, a[0], a[1], a[2], ac);
+    r->acc[k] = ac[0], r->acc[k + 1] = ac[1], r->acc[k + 2] = ac[2];
   }
   memcpy(r->v_prev, vel, r->nvel * sizeof *vel);
   r->t_prev = t;
   if (prime || r->nrow >= r->cap) return;
+  const frSample s = {v, t, x, speed, torque, r->acc};
   double *row = r->data + r->nrow * r->ncol;
-  size_t j = 0, np = fr_vehicle_point_count(v);
-  row[j++] = t, row[j++] = x, row[j++] = speed, row[j++] = torque;
-  for (size_t k = 0; k < 3 * np; k++) row[j++] = acc[k];
-  for (int c = 0; c < FR_CORNER_COUNT; c++) {
-    const frCornerOut *o = fr_vehicle_corner_out(v, c);
-    for (int k = 0; k < 6; k++) row[j++] = acc[3 * np + 6 * (size_t)c + (size_t)k];
-    row[j++] = o->strut_force, row[j++] = o->spring_force, row[j++] = o->damper_force;
-    row[j++] = o->stop_force, row[j++] = o->tire_fz, row[j++] = o->tire_force[0];
-    row[j++] = o->tire_force[1];
-    /* wheel travel: wheel centre above its design position, in the chassis frame (bump +) */
-    double wc[3];
-    dVector3 q;
-    fr_wheel_centre(v, c, wc, NULL);
-    dBodyGetPosRelPoint(v->chassis, wc[0], wc[1], wc[2], q);
-    row[j++] = o->travel, row[j++] = q[2] - v->r_wc_chassis[c][2], row[j++] = o->road_height;
-  }
+  for (size_t c = 0; c < r->ncol; c++)
+    row[c] = r->chan[c].get(&s, r->chan[c].index, r->chan[c].k);
   r->nrow++;
 }
 
 void fr_recorder_free(frRecorder *r) {
   if (r->names)
-    for (size_t i = 0; i < r->ncol; i++) free(r->names[i]);
+    for (size_t i = 0; i < r->ncol; i++)
+      free(r->names[i]);
   free(r->names);
+  free(r->chan);
+  free(r->write);
   free(r->data);
   free(r->v_prev);
+  free(r->acc);
   memset(r, 0, sizeof *r);
 }

@@ -281,7 +281,7 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
     st = fr_vehicle_build(c.model, c.world, off, &c.veh, err);
     if (timings) timings->wall_load = fr_now() - wall0;
     size_t rows = (size_t)lround(c.s.duration * c.s.rate) + 2;
-    if (st == FR_OK) st = fr_recorder_init(&c.rec, c.veh, rows, err);
+    if (st == FR_OK) st = fr_recorder_init(&c.rec, c.veh, &c.s, rows, err);
   }
   if (st == FR_OK) {
     frError run_err;

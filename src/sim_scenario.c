@@ -29,6 +29,29 @@ static frStatus fr_scenario_solver(frCfg root, frScenario *s, frError *err) {
   return FR_OK;
 }
 
+/* output.channels: a list of channel names and groups (checked against the vehicle's
+ * channels when the run is built); absent: every channel, and nothing is recorded. */
+static frStatus fr_scenario_channels(frCfg m, frScenario *s, frError *err) {
+  if (fr_cfg_is_null(m) || !fr_cfg_has(m, "channels")) return FR_OK;
+  frCfg seq;
+  size_t n = 0;
+  frStatus st = fr_cfg_seq(m, "channels", FR_OPTIONAL, &seq, &n, err);
+  if (st != FR_OK) return st;
+  char at[1024];
+  fr_cfg_mark(m, "channels", at, sizeof at);
+  snprintf(s->channels_at, sizeof s->channels_at, "%s: output.channels", at);
+  if (n == 0)
+    return fr_cfg_error(m, "channels", err,
+                        "expected a list of channel names or groups (all, time, motion, points, "
+                        "seats, knuckles, wheels, struts, tires, road), found an empty list");
+  s->channels = calloc(n, sizeof *s->channels);
+  if (!s->channels) return fr_error_set(err, FR_ERR_NOMEM, "output.channels: out of memory");
+  s->nchan = n;
+  for (size_t i = 0; i < n && st == FR_OK; i++)
+    st = fr_cfg_item_string(seq, i, s->channels[i], sizeof s->channels[i], err);
+  return st;
+}
+
 static frStatus fr_scenario_output(frCfg root, frScenario *s, frError *err) {
   frCfg m;
   frStatus st;
@@ -36,7 +59,8 @@ static frStatus fr_scenario_output(frCfg root, frScenario *s, frError *err) {
   if (!fr_cfg_is_null(m)) {
     if ((st = fr_cfg_real(m, "rate", FR_OPTIONAL, FR_BOUND_RANGE(10, 1e6), &s->rate, err)) ||
         (st = fr_cfg_real(m, "rmsi_window", FR_OPTIONAL, FR_BOUND_POS, &s->rmsi_window, err)) ||
-        (st = fr_cfg_bool(m, "plots", FR_OPTIONAL, &s->plots, err)))
+        (st = fr_cfg_bool(m, "plots", FR_OPTIONAL, &s->plots, err)) ||
+        (st = fr_scenario_channels(m, s, err)))
       return st;
   }
   if (!(s->rmsi_window < s->duration))
@@ -131,4 +155,7 @@ void fr_scenario_free(frScenario *s) {
   if (s->warnings) json_decref(s->warnings);
   s->resolved = s->warnings = NULL;
   s->nfeat = 0;
+  free(s->channels);
+  s->channels = NULL;
+  s->nchan = 0;
 }

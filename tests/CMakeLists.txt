@@ -230,6 +230,19 @@ fr_add_cli_test(NAME cli_run_missing_vehicle EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing_vehicle
   COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle=vehicles/nope.yaml
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing_vehicle)
+# output.channels: an unknown name is refused before the run, naming the list item.
+fr_add_cli_test(NAME cli_run_channels_unknown EXPECT_EXIT 2
+  EXPECT_STDERR "output.channels.1: expected a channel of the vehicle .*found 'FL_tyre_fz'"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_channels_unknown
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml
+          --set output.channels=[seats,FL_tyre_fz]
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_channels_unknown)
+fr_add_cli_test(NAME cli_run_channels_empty EXPECT_EXIT 2
+  EXPECT_STDERR "output.channels: expected a list of channel names or groups"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_channels_empty
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml
+          --set output.channels=[]
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_channels_empty)
 fr_add_cli_test(NAME cli_run_rmsi_window EXPECT_EXIT 2
   EXPECT_STDERR "--set:1:20: output.rmsi_window: expected a window shorter than the record duration 3 s, found 5"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_rmsi_window

@@ -388,12 +388,47 @@ static void test_rmsi_steady(void **state) {
   }
 }
 
+/* The default channels are the accelerations, all of them (70 here, past the former silent
+ * cap of 64); --all-channels adds the others; --channel names any number. */
+static void test_channel_choice(void **state) {
+  (void)state;
+  FILE *fp = fopen(TMP "/wide.csv", "w");
+  assert_non_null(fp);
+  fprintf(fp, "time[s],pos[m]");
+  for (int c = 0; c < 70; c++)
+    fprintf(fp, ",a%d[m/s^2]", c);
+  fputc('\n', fp);
+  for (int i = 0; i < 300; i++) {
+    fprintf(fp, "%g,%g", i / 100.0, 0.01 * i);
+    for (int c = 0; c < 70; c++)
+      fprintf(fp, ",%.9g", sin(0.1 * (c + 1) * i));
+    fputc('\n', fp);
+  }
+  fclose(fp);
+  const char *args[3] = {"", "--all-channels", "--channel pos --channel a69"};
+  const size_t expect[3] = {70, 71, 2};
+  for (int k = 0; k < 3; k++) {
+    char cmd[256];
+    snprintf(cmd, sizeof cmd, "metrics wide.csv --no-plots -q --out wide %s", args[k]);
+    assert_int_equal(run_cli(cmd), 0);
+    json_t *j = load_summary("wide");
+    json_t *ch = json_object_get(j, "channels");
+    assert_int_equal(json_object_size(ch), expect[k]);
+    assert_true((json_object_get(ch, "pos") != NULL) == (k > 0));
+    assert_non_null(json_object_get(ch, k == 2 ? "a69" : "a0"));
+    json_decref(j);
+  }
+  expect_bad(NULL, "wide.csv --all-channels --channel a1",
+             "--all-channels: expected no --channel with it");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_wk_4hz),        cmocka_unit_test(test_all_weightings),
-      cmocka_unit_test(test_total_value),   cmocka_unit_test(test_remove_mean),
-      cmocka_unit_test(test_deterministic), cmocka_unit_test(test_bad_input),
-      cmocka_unit_test(test_outputs),       cmocka_unit_test(test_rmsi_steady),
+      cmocka_unit_test(test_wk_4hz),         cmocka_unit_test(test_all_weightings),
+      cmocka_unit_test(test_total_value),    cmocka_unit_test(test_remove_mean),
+      cmocka_unit_test(test_deterministic),  cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_outputs),        cmocka_unit_test(test_rmsi_steady),
+      cmocka_unit_test(test_channel_choice),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }

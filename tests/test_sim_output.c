@@ -1,13 +1,17 @@
-/* Tests of src/sim_output.c: channel names carry units; in free fall of the pitched
- * skeleton every accelerometer reads gravity rotated into the chassis frame. */
+/* Tests of src/sim_output.c and src/sim_channels.c: channel names carry units; in free fall
+ * of the pitched skeleton every accelerometer reads gravity rotated into the chassis frame;
+ * output.channels selects by group and name, an unknown entry or channel is an error when
+ * the recorder is built. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+
 #include <cmocka.h>
+
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <math.h>
 
 #include "sim_internal.h"
 #include "vehicle_test.h"
@@ -17,7 +21,8 @@ static void test_free_fall(void **state) {
   frError err;
   dInitODE2(0);
   frVehicleModel *m = NULL;
-  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err), FR_OK);
+  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err),
+                   FR_OK);
   dWorldID w = dWorldCreate();
   dWorldSetGravity(w, 0, 0, -9.81);
   frVehicle *v = NULL;
@@ -29,7 +34,11 @@ static void test_free_fall(void **state) {
   frRoad *road = NULL;
   assert_int_equal(fr_road_build(&f, 1, 0.75, -10, 10, &road, &err), FR_OK);
   frRecorder r;
-  assert_int_equal(fr_recorder_init(&r, v, 10, &err), FR_OK);
+  frScenario sc;
+  memset(&sc, 0, sizeof sc);
+  assert_int_equal(fr_recorder_init(&r, v, &sc, 10, &err), FR_OK);
+  for (size_t c = 0; c < r.ncol; c++)
+    assert_true(r.write[c]); /* no output.channels: every channel */
   assert_string_equal(r.names[0], "time[s]");
   assert_int_equal(r.ncol, 4 + 3 * 4 + 4 * 16);
   int found = 0;
@@ -45,7 +54,8 @@ static void test_free_fall(void **state) {
   dRFromAxisAndAngle(R, 0, 1, 0, 0.1);
   dBodyID bodies[13] = {v->chassis};
   for (int c = 0; c < 4; c++)
-    bodies[1 + 3 * c] = v->c[c].lca, bodies[2 + 3 * c] = v->c[c].knuckle, bodies[3 + 3 * c] = v->c[c].rod;
+    bodies[1 + 3 * c] = v->c[c].lca, bodies[2 + 3 * c] = v->c[c].knuckle,
+                   bodies[3 + 3 * c] = v->c[c].rod;
   for (int k = 0; k < 13; k++) { /* rotate the whole skeleton about the world origin */
     const dReal *p = dBodyGetPosition(bodies[k]);
     double q[3] = {R[0] * p[0] + R[1] * p[1] + R[2] * p[2], R[4] * p[0] + R[5] * p[1] + R[6] * p[2],
@@ -82,7 +92,69 @@ static void test_free_fall(void **state) {
   dCloseODE();
 }
 
+/* Columns chosen by output.channels with the given entries, as a count; -1 on an error. */
+static int selected(const frVehicle *v, char (*names)[80], size_t n, frError *err,
+                    frRecorder *keep) {
+  frScenario sc;
+  memset(&sc, 0, sizeof sc);
+  sc.channels = names, sc.nchan = n;
+  snprintf(sc.channels_at, sizeof sc.channels_at, "s.yaml:9:3: output.channels");
+  frRecorder r;
+  int k = -1;
+  if (fr_recorder_init(&r, v, &sc, 4, err) == FR_OK) {
+    k = 0;
+    for (size_t c = 0; c < r.ncol; c++)
+      k += r.write[c];
+  }
+  if (keep && k >= 0)
+    *keep = r;
+  else
+    fr_recorder_free(&r);
+  return k;
+}
+
+static void test_select(void **state) {
+  (void)state;
+  frError err;
+  dInitODE2(0);
+  frVehicleModel *m = NULL;
+  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err),
+                   FR_OK);
+  dWorldID w = dWorldCreate();
+  frVehicle *v = NULL;
+  assert_int_equal(fr_vehicle_build(m, w, NULL, &v, &err), FR_OK);
+  char one[1][80] = {"seats"}, two[2][80] = {"knuckles", "FL_tire_fz"}, all[1][80] = {"all"};
+  char bad[2][80] = {"tires", "FL_tyre_fz"}, grp[3][80] = {"struts", "tires", "road"};
+  assert_int_equal(selected(v, one, 1, &err, NULL), 1 + 3 * 4); /* time + the points */
+  assert_int_equal(selected(v, two, 2, &err, NULL), 1 + 3 * 4 + 1);
+  assert_int_equal(selected(v, all, 1, &err, NULL), 4 + 3 * 4 + 4 * 16);
+  assert_int_equal(selected(v, grp, 3, &err, NULL), 1 + 4 * 9);
+  assert_int_equal(selected(v, bad, 2, &err, NULL), -1);
+  assert_int_equal(err.status, FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "s.yaml:9:3: output.channels.1: expected a channel of the "
+                                  "vehicle"));
+  assert_non_null(strstr(err.msg, "found 'FL_tyre_fz'"));
+  /* handles: the summary's channels are found once; a missing name is an error naming it */
+  frRecorder r;
+  assert_int_equal(selected(v, one, 1, &err, &r), 13);
+  size_t h;
+  assert_int_equal(fr_recorder_find(&r, "RR_knuckle_az", &h, &err), FR_OK);
+  assert_int_equal(h, r.sum.knuckle_acc[3][2]);
+  assert_string_equal(r.names[h], "RR_knuckle_az[m/s^2]");
+  assert_string_equal(r.names[r.sum.point_acc[1][0]], "rear_seat_ax[m/s^2]");
+  assert_string_equal(r.sum.plot_label[0], "driver_seat_az");
+  assert_string_equal(r.sum.plot_label[3], "rear_seat_ax");
+  assert_int_equal(fr_recorder_find(&r, "driver_seat_aw", &h, &err), FR_ERR_INPUT);
+  assert_string_equal(err.msg, "outputs: no channel 'driver_seat_aw'");
+  fr_recorder_free(&r);
+  fr_vehicle_destroy(v);
+  dWorldDestroy(w);
+  fr_vehicle_model_free(m);
+  dCloseODE();
+}
+
 int main(void) {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_free_fall)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_free_fall),
+                                     cmocka_unit_test(test_select)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -15,13 +15,16 @@
 #include "flexride/output.h"
 
 static const char fr_mx_help[] =
-    "FILE.csv [--channel NAME]... [--weighting Wk|Wd|Wc|We|Wj|Wf|Wb|none]\n"
+    "FILE.csv [--channel NAME]... [--all-channels] [--weighting Wk|Wd|Wc|We|Wj|Wf|Wb|none]\n"
     "       [--rmsi-window SECONDS] [--psd-segment SECONDS] [--start T] [--end T]\n"
     "       [--remove-mean] [--k-factors KX,KY,KZ] [--out DIR] [--no-plots]\n\n"
     "Ride-comfort metrics of the time histories in FILE.csv (a time column 'time' or 't' in s,\n"
-    "else the first column; uniform steps). Per channel: ISO 2631-1 weighted RMS a_w, running\n"
-    "RMS (tau = 1 s, linear and exponential), MTVV, VDV, crest factor, RMSI peak and mean\n"
-    "(paper Eq. 10, centred window, default 0.04 s, on the unweighted signal), comfort band;\n"
+    "else the first column; uniform steps). The channels: those named with --channel, else\n"
+    "the acceleration columns (unit [m/s^2] in the header, or no unit), or every column but\n"
+    "time with --all-channels (or when none is an acceleration); no limit on their number.\n"
+    "Per channel: ISO 2631-1 weighted RMS a_w, running RMS (tau = 1 s, linear and\n"
+    "exponential), MTVV, VDV, crest factor, RMSI peak and mean (paper Eq. 10, centred window,\n"
+    "default 0.04 s, on the unweighted signal), comfort band;\n"
     "the total value a_v when channels P_ax, P_ay, P_az (or P.x, P.y, P.z) of one point P are\n"
     "analysed (--k-factors: default 1,1,1 for comfort; 1.4,1.4,1 for health). Default\n"
     "weighting: Wd for x and y channels, Wk otherwise. --start/--end [s] evaluate the\n"
@@ -72,11 +75,18 @@ static int fr_mx_parse(int argc, char **argv, frMxArgs *a) {
   a->start_s = a->end_s = NAN;
   a->k[0] = a->k[1] = a->k[2] = 1.0;
   a->plots = 1;
+  a->chan = calloc((size_t)argc, sizeof *a->chan);
+  if (!a->chan) {
+    fprintf(stderr, "flexride: out of memory\n");
+    return 1;
+  }
   for (int i = 1; i < argc; i++) {
     const char *o = argv[i], *v;
     if (!strcmp(o, "--quiet") || !strcmp(o, "-q")) continue;
     if (!strcmp(o, "--no-plots")) {
       a->plots = 0;
+    } else if (!strcmp(o, "--all-channels")) {
+      a->all = 1;
     } else if (!strcmp(o, "--remove-mean")) {
       a->remove_mean = 1;
     } else if (!strcmp(o, "--channel") || !strcmp(o, "--weighting") || !strcmp(o, "--out") ||
@@ -84,8 +94,6 @@ static int fr_mx_parse(int argc, char **argv, frMxArgs *a) {
                !strcmp(o, "--start") || !strcmp(o, "--end") || !strcmp(o, "--k-factors")) {
       if (!(v = fr_mx_value(argc, argv, &i))) return 2;
       if (!strcmp(o, "--channel")) {
-        if (a->nchan == FR_MX_MAX_CHANNELS)
-          return fr_cli_usage("metrics", "--channel: at most %d channels", FR_MX_MAX_CHANNELS);
         a->chan[a->nchan++] = v;
       } else if (!strcmp(o, "--weighting")) {
         frWeighting w;
@@ -118,6 +126,8 @@ static int fr_mx_parse(int argc, char **argv, frMxArgs *a) {
     }
   }
   if (!a->csv) return fr_cli_usage("metrics", "expected a CSV file");
+  if (a->all && a->nchan)
+    return fr_cli_usage("metrics", "--all-channels: expected no --channel with it");
   return -1;
 }
 
@@ -242,37 +252,64 @@ static void fr_mx_columns(const frTable *t, char *buf, size_t size) {
   }
 }
 
-/* Choose the channels (--channel, or every column but time) and their weightings. */
+/* 1 if column c of t is an acceleration: unit m/s^2 (or m/s2), or no unit. */
+static int fr_mx_is_acc(const frTable *t, size_t c) {
+  char unit[48];
+  fr_table_unit(t, c, unit, sizeof unit);
+  return !strchr(t->names[c], '[') || !strcmp(unit, "m/s^2") || !strcmp(unit, "m/s2");
+}
+
+/* The columns named with --channel into cols (n of them); each once, none the time. */
+static frStatus fr_mx_named(frMxRun *r, int *cols, int *n, frError *err) {
+  const frTable *t = &r->t;
+  for (int i = 0; i < r->args.nchan; i++) {
+    int c = fr_table_column(t, r->args.chan[i]);
+    if (c < 0 || c == r->tcol) {
+      char list[1024];
+      fr_mx_columns(t, list, sizeof list);
+      return fr_error_set(err, FR_ERR_INPUT,
+                          "%s:1: --channel: expected a column of the header (%s), found '%s'",
+                          r->args.csv, list, r->args.chan[i]);
+    }
+    for (int j = 0; j < *n; j++)
+      if (cols[j] == c)
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "%s:1: --channel: expected each column once, found '%s' twice",
+                            r->args.csv, r->args.chan[i]);
+    cols[(*n)++] = c;
+  }
+  return FR_OK;
+}
+
+/* Choose the channels (--channel; else the accelerations, or every column but time) and
+ * their weightings. */
 static frStatus fr_mx_select(frMxRun *r, frError *err) {
   const frTable *t = &r->t;
-  int cols[FR_MX_MAX_CHANNELS], n = 0;
-  if (r->args.nchan) {
-    for (int i = 0; i < r->args.nchan; i++) {
-      int c = fr_table_column(t, r->args.chan[i]);
-      if (c < 0 || c == r->tcol) {
-        char list[1024];
-        fr_mx_columns(t, list, sizeof list);
-        return fr_error_set(err, FR_ERR_INPUT,
-                            "%s:1: --channel: expected a column of the header (%s), found '%s'",
-                            r->args.csv, list, r->args.chan[i]);
-      }
-      for (int j = 0; j < n; j++)
-        if (cols[j] == c)
-          return fr_error_set(err, FR_ERR_INPUT,
-                              "%s:1: --channel: expected each column once, found '%s' twice",
-                              r->args.csv, r->args.chan[i]);
-      cols[n++] = c;
-    }
-  } else {
-    for (size_t c = 0; c < t->ncol && n < FR_MX_MAX_CHANNELS; c++)
-      if ((int)c != r->tcol) cols[n++] = (int)c;
-    if (t->ncol - 1 > (size_t)n)
-      fr_mx_warn(r, "%s: %zu channels, only the first %d analysed (name others with --channel)",
-                 r->args.csv, t->ncol - 1, n);
+  int *cols = malloc((t->ncol + 1) * sizeof *cols), n = 0;
+  r->ch = calloc(t->ncol + 1, sizeof *r->ch);
+  if (!cols || !r->ch) {
+    free(cols);
+    return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", r->args.csv);
   }
-  if (n == 0)
+  frStatus st = FR_OK;
+  if (r->args.nchan) {
+    st = fr_mx_named(r, cols, &n, err);
+  } else {
+    for (size_t c = 0; c < t->ncol && !r->args.all; c++)
+      if ((int)c != r->tcol && fr_mx_is_acc(t, c)) cols[n++] = (int)c;
+    if (n == 0)
+      for (size_t c = 0; c < t->ncol; c++)
+        if ((int)c != r->tcol) cols[n++] = (int)c;
+  }
+  if (st != FR_OK) {
+    free(cols);
+    return st;
+  }
+  if (n == 0) {
+    free(cols);
     return fr_error_set(err, FR_ERR_INPUT, "%s:1: expected at least one channel besides time",
                         r->args.csv);
+  }
   for (int i = 0; i < n; i++) {
     frMxChannel *c = &r->ch[i];
     c->col = cols[i];
@@ -284,6 +321,7 @@ static frStatus fr_mx_select(frMxRun *r, frError *err) {
       c->w = c->axis == 0 || c->axis == 1 ? FR_W_D : FR_W_K;
   }
   r->nch = n;
+  free(cols);
   return FR_OK;
 }
 
@@ -448,8 +486,10 @@ static int fr_mx_main(int argc, char **argv, const frCli *cli) {
     if (st == FR_OK && !cli->quiet) printf("wrote %s/\n", r->stage.dir);
     json_decref(r->warnings);
   }
-  for (int c = 0; c < r->nch; c++)
+  for (int c = 0; r->ch && c < r->nch; c++)
     free(r->ch[c].a);
+  free(r->ch);
+  free(r->args.chan);
   fr_table_free(&r->t);
   free(r);
   return rc;

@@ -10,23 +10,23 @@
 #include "flexride/metrics.h"
 #include "flexride/output.h"
 
-#define FR_MX_MAX_CHANNELS 64
 #define FR_MX_DT_RTOL 0.01 /* relative tolerance on uniform time steps (timestamp rounding) */
 #define FR_MX_TAU_S 1.0    /* running RMS integration time [s] */
 
 /* Command-line settings. */
 typedef struct frMxArgs {
-  const char *csv;                      /* input CSV path */
-  const char *chan[FR_MX_MAX_CHANNELS]; /* --channel names (nchan) */
-  int nchan;                            /* number of --channel options */
-  const char *weighting;                /* --weighting name, NULL: by axis */
-  double rmsi_s;                        /* RMSI window [s] */
-  double psd_seg_s;                     /* Welch segment length [s], 0: automatic */
-  double k[3];                          /* total-value k-factors x, y, z [-] */
-  double start_s, end_s;                /* evaluated interval [s] (NAN: record start/end) */
-  const char *out;                      /* output folder, NULL: out/<basename> */
-  int plots;                            /* 1: write PNG plots */
-  int remove_mean;                      /* 1: subtract each channel's mean first */
+  const char *csv;       /* input CSV path */
+  const char **chan;     /* --channel names (nchan; argv strings) */
+  int nchan;             /* number of --channel options */
+  int all;               /* --all-channels: every column but time */
+  const char *weighting; /* --weighting name, NULL: by axis */
+  double rmsi_s;         /* RMSI window [s] */
+  double psd_seg_s;      /* Welch segment length [s], 0: automatic */
+  double k[3];           /* total-value k-factors x, y, z [-] */
+  double start_s, end_s; /* evaluated interval [s] (NAN: record start/end) */
+  const char *out;       /* output folder, NULL: out/<basename> */
+  int plots;             /* 1: write PNG plots */
+  int remove_mean;       /* 1: subtract each channel's mean first */
 } frMxArgs;
 
 /* One analysed channel. */
@@ -47,13 +47,13 @@ typedef struct frMxChannel {
 /* Everything of one run of the command. */
 typedef struct frMxRun {
   frMxArgs args;
-  frTable t;     /* the CSV */
-  int tcol;      /* time column */
-  size_t n;      /* samples */
-  double fs, t0; /* sampling rate [Hz], first time [s] */
-  size_t i0, i1; /* evaluated samples i0 .. i1-1 */
-  int nch;       /* channels */
-  frMxChannel ch[FR_MX_MAX_CHANNELS];
+  frTable t;         /* the CSV */
+  int tcol;          /* time column */
+  size_t n;          /* samples */
+  double fs, t0;     /* sampling rate [Hz], first time [s] */
+  size_t i0, i1;     /* evaluated samples i0 .. i1-1 */
+  int nch;           /* channels */
+  frMxChannel *ch;   /* the analysed channels (nch) */
   char outdir[4300]; /* folder the files are written to: the staging folder of stage */
   frOutStage stage;  /* the output folder (stage.dir) and its staging folder */
   json_t *warnings;  /* array of warning strings */

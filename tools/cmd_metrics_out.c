@@ -154,16 +154,26 @@ static frStatus fr_mx_write_psd(frMxRun *r, frError *err) {
 /* PNG plots: weighted signal and running RMS per channel; weighted PSD of all channels. A
  * missing gnuplot is a warning, not a failure. */
 static void fr_mx_plots(frMxRun *r) {
-  char wcsv[4200], pcsv[4200], wpng[4200], ppng[4200];
+  char pcsv[4200], wpng[4200], ppng[4200];
   frError err;
-  if (fr_path_join(wcsv, sizeof wcsv, r->outdir, "weighted.csv", &err) != FR_OK ||
-      fr_path_join(pcsv, sizeof pcsv, r->outdir, "psd.csv", &err) != FR_OK ||
+  if (fr_path_join(pcsv, sizeof pcsv, r->outdir, "psd.csv", &err) != FR_OK ||
       fr_path_join(wpng, sizeof wpng, r->outdir, "weighted.png", &err) != FR_OK ||
       fr_path_join(ppng, sizeof ppng, r->outdir, "psd.png", &err) != FR_OK) {
     fr_mx_warn(r, "plots skipped: %s", err.msg);
     return;
   }
   int np = r->nch < FR_PLOT_MAX_SERIES / 2 ? r->nch : FR_PLOT_MAX_SERIES / 2;
+  /* the curves from a min/max envelope of the signals (a hidden file), not weighted.csv */
+  char env[4200];
+  const double *y[FR_PLOT_MAX_SERIES];
+  for (int c = 0; c < np; c++)
+    y[2 * c] = r->ch[c].aw, y[2 * c + 1] = r->ch[c].rlin;
+  if (fr_path_join(env, sizeof env, r->outdir, ".weighted_plot.csv", &err) != FR_OK ||
+      fr_plot_envelope_write(env, r->t.data + r->tcol, r->t.ncol, y, 1, (size_t)(2 * np), r->n,
+                             FR_PLOT_ENVELOPE_BINS, &err) != FR_OK) {
+    fr_mx_warn(r, "plots skipped: %s", err.msg);
+    return;
+  }
 
   char ylab[FR_PLOT_MAX_SERIES][200], lab[FR_PLOT_MAX_SERIES][256];
   frPlot p = {0};
@@ -172,7 +182,6 @@ static void fr_mx_plots(frMxRun *r) {
   p.xlabel = "time [s]";
   p.ylabel = "";
   p.npanels = np;
-  p.every = (int)(r->n / 100000) + 1; /* at most about 100 000 points per curve */
   p.height_px = np > 2 ? 300 * np : 800;
   for (int c = 0; c < np; c++) {
     const frMxChannel *ch = &r->ch[c];
@@ -180,19 +189,21 @@ static void fr_mx_plots(frMxRun *r) {
     snprintf(lab[2 * c], sizeof lab[0], "%s weighted (%s)", ch->name, fr_weighting_name(ch->w));
     snprintf(lab[2 * c + 1], sizeof lab[0], "%s running RMS", ch->name);
     p.panel_ylabel[c] = ylab[c];
-    p.series[p.nseries] = (frPlotSeries){wcsv, 0, 1 + 4 * c, lab[2 * c]};
+    p.series[p.nseries] = (frPlotSeries){env, 0, 1 + 2 * c, lab[2 * c]};
     p.panel[p.nseries++] = c;
-    p.series[p.nseries] = (frPlotSeries){wcsv, 0, 2 + 4 * c, lab[2 * c + 1]};
+    p.series[p.nseries] = (frPlotSeries){env, 0, 2 + 2 * c, lab[2 * c + 1]};
     p.panel[p.nseries++] = c;
   }
   if (fr_plot_png(&p, &err) != FR_OK) fr_mx_warn(r, "%s", err.msg);
+  remove(env);
   frPlot q = {0};
   q.png = ppng;
   q.title = "Welch PSD of the weighted signals (Hann, 50 % overlap)";
   q.xlabel = "frequency [Hz]";
   char qy[96] = "PSD [(unit)^2/Hz]"; /* the channels' unit when they share one */
   int same = r->nch > 0;
-  for (int c = 1; c < r->nch; c++) same = same && !strcmp(r->ch[c].unit, r->ch[0].unit);
+  for (int c = 1; c < r->nch; c++)
+    same = same && !strcmp(r->ch[c].unit, r->ch[0].unit);
   if (same) snprintf(qy, sizeof qy, "PSD [(%s)^2/Hz]", r->ch[0].unit);
   q.ylabel = qy;
   q.logx = q.logy = 1;

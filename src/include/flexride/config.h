@@ -96,6 +96,8 @@ frStatus fr_cfg_table(frCfg m, const char *key, frNeed need, size_t ncol, size_t
 
 /* Scalars of a sequence item (the item itself is the value). */
 frStatus fr_cfg_item_real(frCfg seq, size_t i, frBound b, double *out, frError *err);
+/* A string item of a sequence; copied into buf (size bytes). */
+frStatus fr_cfg_item_string(frCfg seq, size_t i, char *buf, size_t size, frError *err);
 
 /* Like fr_cfg_path, and the file must exist and be a regular file. */
 frStatus fr_cfg_file(frCfg m, const char *key, frNeed need, char *buf, size_t size,

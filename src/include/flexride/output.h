@@ -70,6 +70,10 @@ size_t fr_fmt_g17(double v, char *out);
 /* Write a CSV (header row, then rows; %.17g so values round-trip bit for bit). */
 frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol,
                       const double *data, size_t nrow, frError *err);
+/* The same with only the columns c where keep[c] is nonzero (keep NULL: all). */
+frStatus fr_csv_write_cols(const char *path, const char *const *names, size_t ncol,
+                           const double *data, size_t nrow, const unsigned char *keep,
+                           frError *err);
 /* Largest CSV file read [bytes] (channel histories for metrics, measured road profiles). */
 #define FR_CSV_MAX_BYTES ((size_t)256 << 20)
 #define FR_CSV_MAX_COLS 65536 /* columns of a CSV file */
@@ -110,6 +114,15 @@ typedef struct frPlot {
   int every;                       /* plot every n-th data row (0 or 1: all), for long records */
   const char *panel_xlabel[FR_PLOT_MAX_SERIES]; /* x label per panel (NULL: xlabel) */
 } frPlot;
+
+/* A CSV to plot n samples of ny series from: column 0 is x[i * xstride], column 1 + j is
+ * y[j][i * ystride]. With n > 2 nbin, each of nbin runs of samples gives two rows, the least
+ * and the greatest value of each series in their time order (at the run's first and last x),
+ * so a curve drawn from it at up to nbin pixel columns looks as drawn from every sample. */
+#define FR_PLOT_ENVELOPE_BINS 4000 /* runs of samples: more than a plot's pixel columns */
+frStatus fr_plot_envelope_write(const char *path, const double *x, size_t xstride,
+                                const double *const *y, size_t ystride, size_t ny, size_t n,
+                                size_t nbin, frError *err);
 
 /* Render with gnuplot (written to a temporary PNG, then renamed). FR_ERR_IO if gnuplot is
  * missing or fails: callers treat that as a warning, not a failed run. */
