@@ -108,12 +108,15 @@ static frStatus fr_spectra(const frScenario *s, const frRecorder *r, const char 
     tab[5 * k] = f;
     nkeep = k + 1;
   }
+  frFftPlan *plan = NULL;
+  if (st == FR_OK) st = fr_fft_plan_make(n, &plan, err);
   for (int c = 0; c < FR_CORNER_COUNT && st == FR_OK; c++) {
     fr_column(r, r->sum.knuckle_acc[c][2], buf);
-    st = fr_fft_real(buf, n, re, im, err);
-    for (size_t k = 0; k < nkeep && st == FR_OK; k++)
+    fr_fft_real_run(plan, buf, re, im);
+    for (size_t k = 0; k < nkeep; k++)
       tab[5 * k + 1 + (size_t)c] = hypot(re[k], im[k]) / s->rate;
   }
+  fr_fft_plan_free(plan);
   const char *names[5] = {"frequency[Hz]", "FL_knuckle_az[m/s^2/Hz]", "FR_knuckle_az[m/s^2/Hz]",
                           "RL_knuckle_az[m/s^2/Hz]", "RR_knuckle_az[m/s^2/Hz]"};
   if (st == FR_OK) st = fr_csv_write(path, names, 5, tab, nkeep, err);

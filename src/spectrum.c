@@ -1,6 +1,6 @@
 /* Spectra: complex FFT of any length (iterative radix 2; Bluestein's chirp-z for other
- * lengths), real FFT, and the Welch power spectral density (Hann window, 50 % overlap,
- * one-sided). */
+ * lengths), real FFT (with a plan made once for many transforms of one length), and the
+ * Welch power spectral density (Hann window, 50 % overlap, one-sided). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -57,110 +57,187 @@ static void fr_fft_pow2(double *re, double *im, size_t n, int sign, const double
   }
 }
 
+/* A complex transform of length n and sign, ready to run: the twiddles, and for a length
+ * that is not a power of two Bluestein's chirp and the transform of the symmetric chirp,
+ * with scratch space. Made once for many transforms of one length (the metrics of many
+ * channels); the arithmetic of a transform is the same as without the plan. */
+typedef struct frCplxPlan {
+  size_t n, m;     /* length; convolution length (power of two, m >= 2n - 1; n if pow2) */
+  int sign;        /* -1 forward, +1 inverse */
+  double *tw;      /* twiddles of m */
+  double *cr, *ci; /* chirp c_j (n; NULL if n is a power of two) */
+  double *br, *bi; /* transform of the symmetric chirp (m) */
+  double *ar, *ai; /* scratch (m) */
+  double *buf;     /* the block holding cr .. ai */
+} frCplxPlan;
+
+static void fr_cplx_plan_free(frCplxPlan *p) {
+  free(p->tw);
+  free(p->buf);
+  memset(p, 0, sizeof *p);
+}
+
 /* Bluestein: X[k] = conj(c_k) sum_j (x_j conj(c_j)) c_(k-j), c_j = exp(i pi j^2 / n) (for the
  * forward sign), as a circular convolution of power-of-two length m >= 2n - 1. j^2 is reduced
  * mod 2n in integers so the chirp angle stays exact for long records. */
-static frStatus fr_fft_bluestein(double *re, double *im, size_t n, int sign, frError *err) {
-  size_t m = 1;
-  while (m < 2 * n - 1)
-    m <<= 1;
-  double *buf = calloc(6 * m, sizeof *buf), *tw = fr_twiddles(m);
-  if (!buf || !tw) {
-    free(buf);
-    free(tw);
+static frStatus fr_cplx_plan_make(frCplxPlan *p, size_t n, int sign, frError *err) {
+  memset(p, 0, sizeof *p);
+  p->n = n, p->sign = sign, p->m = n;
+  if (!fr_is_pow2(n)) {
+    p->m = 1;
+    while (p->m < 2 * n - 1)
+      p->m <<= 1;
+  }
+  size_t m = p->m;
+  p->tw = fr_twiddles(m);
+  if (!fr_is_pow2(n)) p->buf = calloc(6 * m, sizeof *p->buf);
+  if (!p->tw || (!fr_is_pow2(n) && !p->buf)) {
+    fr_cplx_plan_free(p);
     return fr_error_set(err, FR_ERR_NOMEM, "FFT: out of memory for length %zu", n);
   }
-  double *cr = buf, *ci = buf + m, *ar = buf + 2 * m, *ai = buf + 3 * m, *br = buf + 4 * m,
-         *bi = buf + 5 * m;
+  if (fr_is_pow2(n)) return FR_OK;
+  p->cr = p->buf, p->ci = p->buf + m, p->ar = p->buf + 2 * m, p->ai = p->buf + 3 * m;
+  p->br = p->buf + 4 * m, p->bi = p->buf + 5 * m;
   for (size_t j = 0; j < n; j++) {
     uint64_t j2 = ((uint64_t)j * (uint64_t)j) % (2 * (uint64_t)n);
     double ang = -sign * FR_PI * (double)j2 / (double)n;
-    cr[j] = cos(ang);
-    ci[j] = sin(ang);
+    p->cr[j] = cos(ang);
+    p->ci[j] = sin(ang);
   }
-  for (size_t j = 0; j < n; j++) { /* a = x conj(c), b = c circularly symmetric */
-    ar[j] = re[j] * cr[j] + im[j] * ci[j];
-    ai[j] = im[j] * cr[j] - re[j] * ci[j];
-    br[j] = cr[j];
-    bi[j] = ci[j];
+  for (size_t j = 0; j < n; j++) { /* b = c circularly symmetric */
+    p->br[j] = p->cr[j];
+    p->bi[j] = p->ci[j];
     if (j) {
-      br[m - j] = cr[j];
-      bi[m - j] = ci[j];
+      p->br[m - j] = p->cr[j];
+      p->bi[m - j] = p->ci[j];
     }
   }
-  fr_fft_pow2(ar, ai, m, -1, tw);
-  fr_fft_pow2(br, bi, m, -1, tw);
+  fr_fft_pow2(p->br, p->bi, m, -1, p->tw);
+  return FR_OK;
+}
+
+/* The transform of re, im (n) in place. */
+static void fr_cplx_plan_run(frCplxPlan *p, double *re, double *im) {
+  size_t n = p->n, m = p->m;
+  if (!p->cr) {
+    fr_fft_pow2(re, im, n, p->sign, p->tw);
+    return;
+  }
+  double *ar = p->ar, *ai = p->ai, *br = p->br, *bi = p->bi, *cr = p->cr, *ci = p->ci;
+  memset(ar + n, 0, (m - n) * sizeof *ar);
+  memset(ai + n, 0, (m - n) * sizeof *ai);
+  for (size_t j = 0; j < n; j++) { /* a = x conj(c) */
+    ar[j] = re[j] * cr[j] + im[j] * ci[j];
+    ai[j] = im[j] * cr[j] - re[j] * ci[j];
+  }
+  fr_fft_pow2(ar, ai, m, -1, p->tw);
   for (size_t k = 0; k < m; k++) {
     double r = ar[k] * br[k] - ai[k] * bi[k], i = ar[k] * bi[k] + ai[k] * br[k];
     ar[k] = r;
     ai[k] = i;
   }
-  fr_fft_pow2(ar, ai, m, +1, tw);
+  fr_fft_pow2(ar, ai, m, +1, p->tw);
   for (size_t k = 0; k < n; k++) {
     double r = ar[k] / (double)m, i = ai[k] / (double)m;
     re[k] = r * cr[k] + i * ci[k];
     im[k] = i * cr[k] - r * ci[k];
   }
-  free(buf);
-  free(tw);
-  return FR_OK;
 }
 
 frStatus fr_fft_complex(double *re, double *im, size_t n, int sign, frError *err) {
   if (n == 0) return fr_error_set(err, FR_ERR_INPUT, "FFT: expected a length >= 1, found 0");
   if (sign != -1 && sign != 1)
     return fr_error_set(err, FR_ERR_INTERNAL, "FFT: sign must be -1 or +1, found %d", sign);
-  if (fr_is_pow2(n)) {
-    double *tw = fr_twiddles(n);
-    if (!tw) return fr_error_set(err, FR_ERR_NOMEM, "FFT: out of memory for length %zu", n);
-    fr_fft_pow2(re, im, n, sign, tw);
-    free(tw);
-    return FR_OK;
+  frCplxPlan p;
+  frStatus st = fr_cplx_plan_make(&p, n, sign, err);
+  if (st == FR_OK) fr_cplx_plan_run(&p, re, im);
+  fr_cplx_plan_free(&p);
+  return st;
+}
+
+/* A real transform of length n: for even n one complex transform of length n/2 and the
+ * rotation w^k (cos, sin of -2 pi k / n, k = 0 .. n/2), else one of length n. */
+struct frFftPlan {
+  size_t n;        /* length */
+  frCplxPlan c;    /* the complex transform */
+  double *rot;     /* cos, sin of -2 pi k / n, k = 0 .. n/2 (even n) */
+  double *zr, *zi; /* complex input (n/2 or n) */
+};
+
+frStatus fr_fft_plan_make(size_t n, frFftPlan **out, frError *err) {
+  *out = NULL;
+  if (n == 0) return fr_error_set(err, FR_ERR_INPUT, "FFT: expected a length >= 1, found 0");
+  frFftPlan *p = calloc(1, sizeof *p);
+  size_t m = n % 2 == 0 ? n / 2 : n;
+  if (p) p->zr = malloc(2 * m * sizeof *p->zr);
+  if (p && n % 2 == 0) p->rot = malloc(2 * (m + 1) * sizeof *p->rot);
+  if (!p || !p->zr || (n % 2 == 0 && !p->rot)) {
+    fr_fft_plan_free(p);
+    return fr_error_set(err, FR_ERR_NOMEM, "FFT: out of memory for length %zu", n);
   }
-  return fr_fft_bluestein(re, im, n, sign, err);
+  p->n = n, p->zi = p->zr + m;
+  for (size_t k = 0; p->rot && k <= m; k++) {
+    double ang = -2.0 * FR_PI * (double)k / (double)n;
+    p->rot[2 * k] = cos(ang), p->rot[2 * k + 1] = sin(ang);
+  }
+  frStatus st = fr_cplx_plan_make(&p->c, m, -1, err);
+  if (st != FR_OK) {
+    fr_fft_plan_free(p);
+    return st;
+  }
+  *out = p;
+  return FR_OK;
+}
+
+void fr_fft_plan_free(frFftPlan *p) {
+  if (!p) return;
+  fr_cplx_plan_free(&p->c);
+  free(p->rot);
+  free(p->zr);
+  free(p);
 }
 
 /* Real FFT of even length n from one complex FFT of length m = n/2: z_j = x_2j + i x_2j+1,
  * E_k = (Z_k + conj Z_(m-k)) / 2, O_k = (Z_k - conj Z_(m-k)) / 2i, X_k = E_k + w^k O_k with
  * w = exp(-2 pi i / n), k = 0 .. m. */
-static frStatus fr_fft_real_even(const double *x, size_t n, double *re, double *im, frError *err) {
-  size_t m = n / 2;
-  double *buf = malloc(2 * m * sizeof *buf);
-  if (!buf) return fr_error_set(err, FR_ERR_NOMEM, "FFT: out of memory for length %zu", n);
-  double *zr = buf, *zi = buf + m;
+static void fr_fft_real_even(frFftPlan *p, const double *x, double *re, double *im) {
+  size_t m = p->n / 2;
+  double *zr = p->zr, *zi = p->zi;
   for (size_t j = 0; j < m; j++) {
     zr[j] = x[2 * j];
     zi[j] = x[2 * j + 1];
   }
-  frStatus st = fr_fft_complex(zr, zi, m, -1, err);
-  for (size_t k = 0; st == FR_OK && k <= m; k++) {
+  fr_cplx_plan_run(&p->c, zr, zi);
+  for (size_t k = 0; k <= m; k++) {
     size_t a = k % m, b = (m - k) % m;
     double er = 0.5 * (zr[a] + zr[b]), ei = 0.5 * (zi[a] - zi[b]);
     double or_ = 0.5 * (zi[a] + zi[b]), oi = -0.5 * (zr[a] - zr[b]);
-    double ang = -2.0 * FR_PI * (double)k / (double)n, c = cos(ang), sn = sin(ang);
+    double c = p->rot[2 * k], sn = p->rot[2 * k + 1];
     re[k] = er + c * or_ - sn * oi;
     im[k] = ei + c * oi + sn * or_;
   }
-  free(buf);
-  if (st == FR_OK) im[0] = im[m] = 0; /* exactly real for a real input */
-  return st;
+  im[0] = im[m] = 0; /* exactly real for a real input */
+}
+
+void fr_fft_real_run(frFftPlan *p, const double *x, double *re, double *im) {
+  size_t n = p->n;
+  if (n % 2 == 0) {
+    fr_fft_real_even(p, x, re, im);
+    return;
+  }
+  memcpy(p->zr, x, n * sizeof *x);
+  memset(p->zi, 0, n * sizeof *p->zi);
+  fr_cplx_plan_run(&p->c, p->zr, p->zi);
+  memcpy(re, p->zr, (n / 2 + 1) * sizeof *re);
+  memcpy(im, p->zi, (n / 2 + 1) * sizeof *im);
+  im[0] = 0; /* exactly real for a real input */
 }
 
 frStatus fr_fft_real(const double *x, size_t n, double *re, double *im, frError *err) {
-  if (n == 0) return fr_error_set(err, FR_ERR_INPUT, "FFT: expected a length >= 1, found 0");
-  if (n % 2 == 0) return fr_fft_real_even(x, n, re, im, err);
-  double *buf = malloc(2 * n * sizeof *buf);
-  if (!buf) return fr_error_set(err, FR_ERR_NOMEM, "FFT: out of memory for length %zu", n);
-  double *br = buf, *bi = buf + n;
-  memcpy(br, x, n * sizeof *br);
-  memset(bi, 0, n * sizeof *bi);
-  frStatus st = fr_fft_complex(br, bi, n, -1, err);
-  if (st == FR_OK) {
-    memcpy(re, br, (n / 2 + 1) * sizeof *re);
-    memcpy(im, bi, (n / 2 + 1) * sizeof *im);
-    im[0] = 0; /* exactly real for a real input */
-  }
-  free(buf);
+  frFftPlan *p;
+  frStatus st = fr_fft_plan_make(n, &p, err);
+  if (st == FR_OK) fr_fft_real_run(p, x, re, im);
+  fr_fft_plan_free(p);
   return st;
 }
 
@@ -185,14 +262,16 @@ frStatus fr_psd_welch(const double *x, size_t n, double fs, size_t nseg, double 
   }
   for (size_t k = 0; k < nb; k++)
     psd[k] = 0;
-  frStatus st = FR_OK;
+  frFftPlan *plan;
+  frStatus st = fr_fft_plan_make(nseg, &plan, err);
   for (size_t s = 0; s < nsegs && st == FR_OK; s++) {
     for (size_t j = 0; j < nseg; j++)
       seg[j] = x[s * step + j] * w[j];
-    st = fr_fft_real(seg, nseg, re, im, err);
-    for (size_t k = 0; st == FR_OK && k < nb; k++)
+    fr_fft_real_run(plan, seg, re, im);
+    for (size_t k = 0; k < nb; k++)
       psd[k] += re[k] * re[k] + im[k] * im[k];
   }
+  fr_fft_plan_free(plan);
   for (size_t k = 0; k < nb; k++) {
     int single = k == 0 || (nseg % 2 == 0 && k == nseg / 2);
     psd[k] *= (single ? 1.0 : 2.0) / (fs * u * (double)nsegs);

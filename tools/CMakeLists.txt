@@ -8,6 +8,7 @@ add_executable(flexride_cli
   cmd_frf_out.c
   cmd_metrics.c
   cmd_metrics_out.c
+  cmd_metrics_par.c
   cmd_beam.c
   cmd_beam_out.c
   cmd_run.c
@@ -15,6 +16,8 @@ add_executable(flexride_cli
 set_target_properties(flexride_cli PROPERTIES OUTPUT_NAME flexride)
 target_link_libraries(flexride_cli PRIVATE flexride)
 target_link_libraries(flexride_cli PRIVATE PkgConfig::JANSSON)
+find_package(Threads REQUIRED)
+target_link_libraries(flexride_cli PRIVATE Threads::Threads)
 add_executable(bench_vehicle bench_vehicle.c)
 target_link_libraries(bench_vehicle PRIVATE flexride)
 add_executable(example_plugin example_plugin.c)
@@ -28,6 +31,13 @@ target_link_libraries(bench_beam PRIVATE flexbody)
 # Benchmark of the ride-comfort metrics (medians of several runs).
 add_executable(bench_metrics bench_metrics.c)
 target_link_libraries(bench_metrics PRIVATE flexride)
+
+# Benchmark of the outputs: the 60 s ISO road run with and without plots and flexride
+# metrics on its channels (medians of several runs of the commands).
+add_executable(bench_outputs bench_outputs.c)
+target_link_libraries(bench_outputs PRIVATE flexride)
+target_compile_definitions(bench_outputs PRIVATE FR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(bench_outputs flexride_cli)
 
 # Benchmark of the flexible-body FE pipeline: 3000 DOF, 30 modes (medians of several runs).
 add_executable(bench_fe bench_fe.c)

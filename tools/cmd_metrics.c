@@ -365,6 +365,11 @@ static frStatus fr_mx_channel(frMxRun *r, frMxChannel *c, frError *err) {
   return st;
 }
 
+static frStatus fr_mx_channel_task(frMxRun *r, int c, void *arg, frMxScratch *s, frError *err) {
+  (void)arg, (void)s;
+  return fr_mx_channel(r, &r->ch[c], err);
+}
+
 void fr_mx_warn(frMxRun *r, const char *fmt, ...) {
   char msg[512];
   va_list ap;
@@ -451,11 +456,10 @@ static frStatus fr_mx_compute(frMxRun *r, const frCli *cli, frError *err) {
                r->fs, 0.16 * r->fs);
   frProgress pr;
   fr_progress_start(&pr, cli, "metrics");
-  for (int c = 0; st == FR_OK && c < r->nch; c++) {
-    st = fr_mx_channel(r, &r->ch[c], err);
-    if (st == FR_OK) fr_mx_iso_checks(r, &r->ch[c]);
-    fr_progress_update(&pr, (c + 1.0) / r->nch);
-  }
+  st = fr_mx_parallel(r, fr_mx_channel_task, NULL, 0, err);
+  for (int c = 0; st == FR_OK && c < r->nch; c++) /* the warnings in channel order */
+    fr_mx_iso_checks(r, &r->ch[c]);
+  fr_progress_update(&pr, 1.0);
   fr_progress_end(&pr);
   return st;
 }

@@ -59,6 +59,16 @@ typedef struct frMxRun {
   json_t *warnings;  /* array of warning strings */
 } frMxRun;
 
+/* The channels in parallel (cmd_metrics_par.c): task(r, c, arg, scratch, err) for every
+ * channel c on a few threads; scratch holds a thread's FFT plan of length fft_n (0: none)
+ * and its re, im (fft_n/2 + 1). Returns the first failing channel's error. */
+typedef struct frMxScratch {
+  frFftPlan *plan;
+  double *re, *im;
+} frMxScratch;
+typedef frStatus (*frMxTask)(frMxRun *r, int c, void *arg, frMxScratch *s, frError *err);
+frStatus fr_mx_parallel(frMxRun *r, frMxTask task, void *arg, size_t fft_n, frError *err);
+
 /* Add a warning (log it and keep it for summary.json). */
 void fr_mx_warn(frMxRun *r, const char *fmt, ...)
 #if defined(__GNUC__)

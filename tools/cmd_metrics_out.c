@@ -83,33 +83,38 @@ static double fr_mx_get_spec(const frMxChannel *c, int k, size_t i, const void *
   return s->v[(ci * (size_t)s->kinds + (size_t)k) * s->nb + i];
 }
 
+/* The amplitude spectra of channel c, unweighted and weighted, into s->v. */
+static frStatus fr_mx_spectrum_task(frMxRun *r, int c, void *arg, frMxScratch *t, frError *err) {
+  (void)err;
+  frMxSpec *s = arg;
+  size_t n = r->n, nb = s->nb;
+  for (int k = 0; k < 2; k++) {
+    fr_fft_real_run(t->plan, k ? r->ch[c].aw : r->ch[c].a, t->re, t->im);
+    double *v = s->v + ((size_t)c * 2 + (size_t)k) * nb;
+    for (size_t i = 0; i < nb; i++) {
+      int single = i == 0 || (n % 2 == 0 && i == n / 2);
+      v[i] = hypot(t->re[i], t->im[i]) * (single ? 1.0 : 2.0) / (double)n;
+    }
+  }
+  return FR_OK;
+}
+
 /* spectrum.csv: one-sided amplitude spectrum |X_k| 2/n (DC and Nyquist 1/n) of the
  * unweighted and the weighted signal, from the FFT of the whole record. */
 static frStatus fr_mx_write_spectrum(frMxRun *r, frError *err) {
   size_t n = r->n, nb = n / 2 + 1;
   frMxSpec s = {nb, malloc(2 * (size_t)r->nch * nb * sizeof(double)), 2, r->ch};
-  double *re = malloc(nb * sizeof *re), *im = malloc(nb * sizeof *im), *f = malloc(nb * sizeof *f);
-  frStatus st =
-      s.v && re && im && f ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "spectrum.csv: out of memory");
+  double *f = malloc(nb * sizeof *f);
+  frStatus st = s.v && f ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "spectrum.csv: out of memory");
   for (size_t i = 0; st == FR_OK && i < nb; i++)
     f[i] = (double)i * r->fs / (double)n;
-  for (int c = 0; st == FR_OK && c < r->nch; c++)
-    for (int k = 0; st == FR_OK && k < 2; k++) {
-      st = fr_fft_real(k ? r->ch[c].aw : r->ch[c].a, n, re, im, err);
-      double *v = s.v + ((size_t)c * 2 + (size_t)k) * nb;
-      for (size_t i = 0; st == FR_OK && i < nb; i++) {
-        int single = i == 0 || (n % 2 == 0 && i == n / 2);
-        v[i] = hypot(re[i], im[i]) * (single ? 1.0 : 2.0) / (double)n;
-      }
-    }
+  if (st == FR_OK) st = fr_mx_parallel(r, fr_mx_spectrum_task, &s, n, err);
   static const char *const suf[2] = {"_amp", "_w_amp"};
   static const char *const un[2] = {"%s", "%s"};
   if (st == FR_OK)
     st = fr_mx_write_table(r, "spectrum.csv", "frequency[Hz]", f, nb, 2, suf, un, fr_mx_get_spec,
                            &s, err);
   free(s.v);
-  free(re);
-  free(im);
   free(f);
   return st;
 }
@@ -131,16 +136,34 @@ static size_t fr_mx_psd_segment(const frMxRun *r) {
   return seg < 2 ? 2 : seg;
 }
 
+/* The Welch PSD of channel c, unweighted and weighted, into q->s->v (frequencies into q->f). */
+typedef struct frMxPsd {
+  frMxSpec *s;
+  size_t seg;
+  double *f;
+} frMxPsd;
+static frStatus fr_mx_psd_task(frMxRun *r, int c, void *arg, frMxScratch *t, frError *err) {
+  (void)t;
+  frMxPsd *q = arg;
+  size_t nb = q->s->nb;
+  double *f = c == 0 ? q->f : malloc(nb * sizeof *f); /* the same frequencies for all */
+  if (!f) return fr_error_set(err, FR_ERR_NOMEM, "psd.csv: out of memory");
+  frStatus st = FR_OK;
+  for (int k = 0; st == FR_OK && k < 2; k++)
+    st = fr_psd_welch(k ? r->ch[c].aw : r->ch[c].a, r->n, r->fs, q->seg, f,
+                      q->s->v + ((size_t)c * 2 + (size_t)k) * nb, err);
+  if (c != 0) free(f);
+  return st;
+}
+
 /* psd.csv: Welch PSD (Hann, 50 % overlap, one-sided) of the unweighted and weighted signal. */
 static frStatus fr_mx_write_psd(frMxRun *r, frError *err) {
   size_t seg = fr_mx_psd_segment(r), nb = seg / 2 + 1;
   frMxSpec s = {nb, malloc(2 * (size_t)r->nch * nb * sizeof(double)), 2, r->ch};
   double *f = malloc(nb * sizeof *f);
   frStatus st = s.v && f ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "psd.csv: out of memory");
-  for (int c = 0; st == FR_OK && c < r->nch; c++)
-    for (int k = 0; st == FR_OK && k < 2; k++)
-      st = fr_psd_welch(k ? r->ch[c].aw : r->ch[c].a, r->n, r->fs, seg, f,
-                        s.v + ((size_t)c * 2 + (size_t)k) * nb, err);
+  frMxPsd q = {&s, seg, f};
+  if (st == FR_OK) st = fr_mx_parallel(r, fr_mx_psd_task, &q, 0, err);
   static const char *const suf[2] = {"_psd", "_w_psd"};
   static const char *const un[2] = {"(%s)^2/Hz", "(%s)^2/Hz"};
   if (st == FR_OK)

@@ -84,6 +84,12 @@ const char *fr_comfort_band(double a_w);
 /* Real FFT of x[n], any n >= 1 (radix 2, Bluestein otherwise): re[k], im[k] for
  * k = 0 .. n/2 (n/2+1 values), X[k] = sum x[j] exp(-2 pi i j k / n). */
 frStatus fr_fft_real(const double *x, size_t n, double *re, double *im, frError *err);
+/* The same for many signals of one length n: a plan (twiddles, chirp, scratch) made once;
+ * fr_fft_real_run gives the same bits as fr_fft_real. A plan is used by one thread at a time. */
+typedef struct frFftPlan frFftPlan;
+frStatus fr_fft_plan_make(size_t n, frFftPlan **out, frError *err);
+void fr_fft_real_run(frFftPlan *p, const double *x, double *re, double *im);
+void fr_fft_plan_free(frFftPlan *p);
 /* Complex DFT in place of (re, im)[n], sign -1 forward, +1 inverse (unscaled). */
 frStatus fr_fft_complex(double *re, double *im, size_t n, int sign, frError *err);
 /* Welch PSD of x[n] at fs [Hz]: Hann window of nseg samples (nseg <= n), 50 % overlap,
