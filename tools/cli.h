@@ -30,10 +30,10 @@ int fr_cli_usage(const char *cmd, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
-/* 1 if argument is --help or -h for this command (prints the help). */
 /* Option opt's value v as a whole number in [lo, hi] (lo >= 0) into *out: 0, or the usage
  * error (exit code 2) naming opt and v. */
 int fr_cli_count(const char *cmd, const char *opt, const char *v, long lo, long hi, size_t *out);
+/* 1 if argument is --help or -h for this command (prints the help). */
 int fr_cli_wants_help(int argc, char **argv, const frCommand *cmd);
 
 /* A progress bar on stderr, shown only when stderr is a terminal and not --quiet. */
@@ -47,11 +47,11 @@ void fr_progress_start(frProgress *p, const frCli *cli, const char *label);
 void fr_progress_update(frProgress *p, double fraction);
 void fr_progress_end(frProgress *p);
 
-/* Install the CLI's log handler (warnings to stderr unless quiet). */
 /* The default output folder of a run on INPUT: out/<INPUT's basename without its extension>,
  * written into buf (n bytes; cut to fit); returns buf. */
 const char *fr_cli_default_out(const char *input, char *buf, size_t n);
 
+/* Install the CLI's log handler (warnings to stderr unless quiet). */
 void fr_cli_install_log(const frCli *cli);
 
 /* The commands (each in its own cmd_*.c). */
