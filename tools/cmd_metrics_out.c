@@ -169,17 +169,28 @@ static frStatus fr_mx_write_psd(frMxRun *r, frError *err) {
   if (st == FR_OK)
     st = fr_mx_write_table(r, "psd.csv", "frequency[Hz]", f, nb, 2, suf, un, fr_mx_get_spec, &s,
                            err);
+  /* the plotted curves alone for psd.png (a hidden file), not the whole psd.csv */
+  char path[4200];
+  const double *y[FR_PLOT_MAX_SERIES];
+  int ny = r->nch < FR_PLOT_MAX_SERIES ? r->nch : FR_PLOT_MAX_SERIES;
+  for (int c = 0; c < ny; c++)
+    y[c] = s.v + ((size_t)c * 2 + 1) * nb;
+  if (st == FR_OK && r->args.plots &&
+      (fr_path_join(path, sizeof path, r->outdir, ".psd_plot.csv", err) != FR_OK ||
+       fr_plot_envelope_write(path, f, 1, y, 1, (size_t)ny, nb, nb, err) != FR_OK))
+    fr_mx_warn(r, "psd.png skipped: %s", err->msg);
   free(s.v);
   free(f);
   return st;
 }
 
-/* PNG plots: weighted signal and running RMS per channel; weighted PSD of all channels. A
- * missing gnuplot is a warning, not a failure. */
+/* PNG plots: weighted signal and running RMS per channel; weighted PSD of all channels (from
+ * the hidden .psd_plot.csv of fr_mx_write_psd). A missing gnuplot is a warning, not a
+ * failure. */
 static void fr_mx_plots(frMxRun *r) {
   char pcsv[4200], wpng[4200], ppng[4200];
   frError err;
-  if (fr_path_join(pcsv, sizeof pcsv, r->outdir, "psd.csv", &err) != FR_OK ||
+  if (fr_path_join(pcsv, sizeof pcsv, r->outdir, ".psd_plot.csv", &err) != FR_OK ||
       fr_path_join(wpng, sizeof wpng, r->outdir, "weighted.png", &err) != FR_OK ||
       fr_path_join(ppng, sizeof ppng, r->outdir, "psd.png", &err) != FR_OK) {
     fr_mx_warn(r, "plots skipped: %s", err.msg);
@@ -233,9 +244,10 @@ static void fr_mx_plots(frMxRun *r) {
   for (int c = 0; c < r->nch && c < FR_PLOT_MAX_SERIES; c++) {
     snprintf(lab[c], sizeof lab[c], "%s (%s) [(%s)^2/Hz]", r->ch[c].name,
              fr_weighting_name(r->ch[c].w), r->ch[c].unit);
-    q.series[q.nseries++] = (frPlotSeries){pcsv, 0, 2 + 2 * c, lab[c]};
+    q.series[q.nseries++] = (frPlotSeries){pcsv, 0, 1 + c, lab[c]};
   }
   if (fr_plot_png(&q, &err) != FR_OK) fr_mx_warn(r, "%s", err.msg);
+  remove(pcsv);
 }
 
 /* The channels of point P on axes x, y, z (indices into r->ch), if all three are there. */
