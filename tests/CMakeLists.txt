@@ -67,6 +67,9 @@ fr_add_test(test_cli_beam test_cli_beam.c)
 target_link_libraries(test_cli_beam PRIVATE PkgConfig::JANSSON)
 add_dependencies(test_cli_beam flexride_cli)
 fr_add_test(test_output test_output.c)
+fr_add_test(test_output_number test_output_number.c)
+fr_add_test(test_sim_summary test_sim_summary.c)
+target_link_libraries(test_sim_summary PRIVATE PkgConfig::JANSSON)
 target_link_libraries(test_output PRIVATE PkgConfig::JANSSON)
 fr_add_test(test_metrics_weighting test_metrics_weighting.c)
 fr_add_test(test_metrics test_metrics.c)
@@ -259,6 +262,19 @@ fr_add_cli_test(NAME cli_run_set_corner_bad EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_corner_bad
   COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle.front.spring.rate=-5
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_corner_bad)
+# output.channels: an unknown name is refused before the run, naming the list item.
+fr_add_cli_test(NAME cli_run_channels_unknown EXPECT_EXIT 2
+  EXPECT_STDERR "output.channels.1: expected a channel of the vehicle .*found 'FL_tyre_fz'"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_channels_unknown
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml
+          --set output.channels=[seats,FL_tyre_fz]
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_channels_unknown)
+fr_add_cli_test(NAME cli_run_channels_empty EXPECT_EXIT 2
+  EXPECT_STDERR "output.channels: expected a list of channel names or groups"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_channels_empty
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml
+          --set output.channels=[]
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_channels_empty)
 fr_add_cli_test(NAME cli_run_rmsi_window EXPECT_EXIT 2
   EXPECT_STDERR "--set:1:20: output.rmsi_window: expected a window shorter than the record duration 3 s, found 5"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_rmsi_window

@@ -95,7 +95,7 @@ static void fr_state_run(const frCase *c, int mode, frStateRun *out) {
   dWorldID w;
   frVehicle *v = fr_fresh(c, &w);
   frRecorder rec;
-  assert_int_equal(fr_recorder_init(&rec, v, (size_t)lround(s->duration * s->rate) + 2, &err),
+  assert_int_equal(fr_recorder_init(&rec, v, s, (size_t)lround(s->duration * s->rate) + 2, &err),
                    FR_OK);
   assert_int_equal(fr_vehicle_settle(v, c->road, s->dt, s->settle_max, s->settle_tol, NULL, &err),
                    FR_OK);

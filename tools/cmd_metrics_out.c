@@ -83,33 +83,38 @@ static double fr_mx_get_spec(const frMxChannel *c, int k, size_t i, const void *
   return s->v[(ci * (size_t)s->kinds + (size_t)k) * s->nb + i];
 }
 
+/* The amplitude spectra of channel c, unweighted and weighted, into s->v. */
+static frStatus fr_mx_spectrum_task(frMxRun *r, int c, void *arg, frMxScratch *t, frError *err) {
+  (void)err;
+  frMxSpec *s = arg;
+  size_t n = r->n, nb = s->nb;
+  for (int k = 0; k < 2; k++) {
+    fr_fft_real_run(t->plan, k ? r->ch[c].aw : r->ch[c].a, t->re, t->im);
+    double *v = s->v + ((size_t)c * 2 + (size_t)k) * nb;
+    for (size_t i = 0; i < nb; i++) {
+      int single = i == 0 || (n % 2 == 0 && i == n / 2);
+      v[i] = hypot(t->re[i], t->im[i]) * (single ? 1.0 : 2.0) / (double)n;
+    }
+  }
+  return FR_OK;
+}
+
 /* spectrum.csv: one-sided amplitude spectrum |X_k| 2/n (DC and Nyquist 1/n) of the
  * unweighted and the weighted signal, from the FFT of the whole record. */
 static frStatus fr_mx_write_spectrum(frMxRun *r, frError *err) {
   size_t n = r->n, nb = n / 2 + 1;
   frMxSpec s = {nb, malloc(2 * (size_t)r->nch * nb * sizeof(double)), 2, r->ch};
-  double *re = malloc(nb * sizeof *re), *im = malloc(nb * sizeof *im), *f = malloc(nb * sizeof *f);
-  frStatus st =
-      s.v && re && im && f ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "spectrum.csv: out of memory");
+  double *f = malloc(nb * sizeof *f);
+  frStatus st = s.v && f ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "spectrum.csv: out of memory");
   for (size_t i = 0; st == FR_OK && i < nb; i++)
     f[i] = (double)i * r->fs / (double)n;
-  for (int c = 0; st == FR_OK && c < r->nch; c++)
-    for (int k = 0; st == FR_OK && k < 2; k++) {
-      st = fr_fft_real(k ? r->ch[c].aw : r->ch[c].a, n, re, im, err);
-      double *v = s.v + ((size_t)c * 2 + (size_t)k) * nb;
-      for (size_t i = 0; st == FR_OK && i < nb; i++) {
-        int single = i == 0 || (n % 2 == 0 && i == n / 2);
-        v[i] = hypot(re[i], im[i]) * (single ? 1.0 : 2.0) / (double)n;
-      }
-    }
+  if (st == FR_OK) st = fr_mx_parallel(r, fr_mx_spectrum_task, &s, n, err);
   static const char *const suf[2] = {"_amp", "_w_amp"};
   static const char *const un[2] = {"%s", "%s"};
   if (st == FR_OK)
     st = fr_mx_write_table(r, "spectrum.csv", "frequency[Hz]", f, nb, 2, suf, un, fr_mx_get_spec,
                            &s, err);
   free(s.v);
-  free(re);
-  free(im);
   free(f);
   return st;
 }
@@ -131,39 +136,78 @@ static size_t fr_mx_psd_segment(const frMxRun *r) {
   return seg < 2 ? 2 : seg;
 }
 
+/* The Welch PSD of channel c, unweighted and weighted, into q->s->v (frequencies into q->f). */
+typedef struct frMxPsd {
+  frMxSpec *s;
+  size_t seg;
+  double *f;
+} frMxPsd;
+static frStatus fr_mx_psd_task(frMxRun *r, int c, void *arg, frMxScratch *t, frError *err) {
+  (void)t;
+  frMxPsd *q = arg;
+  size_t nb = q->s->nb;
+  double *f = c == 0 ? q->f : malloc(nb * sizeof *f); /* the same frequencies for all */
+  if (!f) return fr_error_set(err, FR_ERR_NOMEM, "psd.csv: out of memory");
+  frStatus st = FR_OK;
+  for (int k = 0; st == FR_OK && k < 2; k++)
+    st = fr_psd_welch(k ? r->ch[c].aw : r->ch[c].a, r->n, r->fs, q->seg, f,
+                      q->s->v + ((size_t)c * 2 + (size_t)k) * nb, err);
+  if (c != 0) free(f);
+  return st;
+}
+
 /* psd.csv: Welch PSD (Hann, 50 % overlap, one-sided) of the unweighted and weighted signal. */
 static frStatus fr_mx_write_psd(frMxRun *r, frError *err) {
   size_t seg = fr_mx_psd_segment(r), nb = seg / 2 + 1;
   frMxSpec s = {nb, malloc(2 * (size_t)r->nch * nb * sizeof(double)), 2, r->ch};
   double *f = malloc(nb * sizeof *f);
   frStatus st = s.v && f ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "psd.csv: out of memory");
-  for (int c = 0; st == FR_OK && c < r->nch; c++)
-    for (int k = 0; st == FR_OK && k < 2; k++)
-      st = fr_psd_welch(k ? r->ch[c].aw : r->ch[c].a, r->n, r->fs, seg, f,
-                        s.v + ((size_t)c * 2 + (size_t)k) * nb, err);
+  frMxPsd q = {&s, seg, f};
+  if (st == FR_OK) st = fr_mx_parallel(r, fr_mx_psd_task, &q, 0, err);
   static const char *const suf[2] = {"_psd", "_w_psd"};
   static const char *const un[2] = {"(%s)^2/Hz", "(%s)^2/Hz"};
   if (st == FR_OK)
     st = fr_mx_write_table(r, "psd.csv", "frequency[Hz]", f, nb, 2, suf, un, fr_mx_get_spec, &s,
                            err);
+  /* the plotted curves alone for psd.png (a hidden file), not the whole psd.csv */
+  char path[4200];
+  const double *y[FR_PLOT_MAX_SERIES];
+  int ny = r->nch < FR_PLOT_MAX_SERIES ? r->nch : FR_PLOT_MAX_SERIES;
+  for (int c = 0; c < ny; c++)
+    y[c] = s.v + ((size_t)c * 2 + 1) * nb;
+  if (st == FR_OK && r->args.plots &&
+      (fr_path_join(path, sizeof path, r->outdir, ".psd_plot.csv", err) != FR_OK ||
+       fr_plot_envelope_write(path, f, 1, y, 1, (size_t)ny, nb, nb, err) != FR_OK))
+    fr_mx_warn(r, "psd.png skipped: %s", err->msg);
   free(s.v);
   free(f);
   return st;
 }
 
-/* PNG plots: weighted signal and running RMS per channel; weighted PSD of all channels. A
- * missing gnuplot is a warning, not a failure. */
+/* PNG plots: weighted signal and running RMS per channel; weighted PSD of all channels (from
+ * the hidden .psd_plot.csv of fr_mx_write_psd). A missing gnuplot is a warning, not a
+ * failure. */
 static void fr_mx_plots(frMxRun *r) {
-  char wcsv[4200], pcsv[4200], wpng[4200], ppng[4200];
+  char pcsv[4200], wpng[4200], ppng[4200];
   frError err;
-  if (fr_path_join(wcsv, sizeof wcsv, r->outdir, "weighted.csv", &err) != FR_OK ||
-      fr_path_join(pcsv, sizeof pcsv, r->outdir, "psd.csv", &err) != FR_OK ||
+  if (fr_path_join(pcsv, sizeof pcsv, r->outdir, ".psd_plot.csv", &err) != FR_OK ||
       fr_path_join(wpng, sizeof wpng, r->outdir, "weighted.png", &err) != FR_OK ||
       fr_path_join(ppng, sizeof ppng, r->outdir, "psd.png", &err) != FR_OK) {
     fr_mx_warn(r, "plots skipped: %s", err.msg);
     return;
   }
   int np = r->nch < FR_PLOT_MAX_SERIES / 2 ? r->nch : FR_PLOT_MAX_SERIES / 2;
+  /* the curves from a min/max envelope of the signals (a hidden file), not weighted.csv */
+  char env[4200];
+  const double *y[FR_PLOT_MAX_SERIES];
+  for (int c = 0; c < np; c++)
+    y[2 * c] = r->ch[c].aw, y[2 * c + 1] = r->ch[c].rlin;
+  if (fr_path_join(env, sizeof env, r->outdir, ".weighted_plot.csv", &err) != FR_OK ||
+      fr_plot_envelope_write(env, r->t.data + r->tcol, r->t.ncol, y, 1, (size_t)(2 * np), r->n,
+                             FR_PLOT_ENVELOPE_BINS, &err) != FR_OK) {
+    fr_mx_warn(r, "plots skipped: %s", err.msg);
+    return;
+  }
 
   char ylab[FR_PLOT_MAX_SERIES][200], lab[FR_PLOT_MAX_SERIES][256];
   frPlot p = {0};
@@ -172,7 +216,6 @@ static void fr_mx_plots(frMxRun *r) {
   p.xlabel = "time [s]";
   p.ylabel = "";
   p.npanels = np;
-  p.every = (int)(r->n / 100000) + 1; /* at most about 100 000 points per curve */
   p.height_px = np > 2 ? 300 * np : 800;
   for (int c = 0; c < np; c++) {
     const frMxChannel *ch = &r->ch[c];
@@ -180,28 +223,31 @@ static void fr_mx_plots(frMxRun *r) {
     snprintf(lab[2 * c], sizeof lab[0], "%s weighted (%s)", ch->name, fr_weighting_name(ch->w));
     snprintf(lab[2 * c + 1], sizeof lab[0], "%s running RMS", ch->name);
     p.panel_ylabel[c] = ylab[c];
-    p.series[p.nseries] = (frPlotSeries){wcsv, 0, 1 + 4 * c, lab[2 * c]};
+    p.series[p.nseries] = (frPlotSeries){env, 0, 1 + 2 * c, lab[2 * c]};
     p.panel[p.nseries++] = c;
-    p.series[p.nseries] = (frPlotSeries){wcsv, 0, 2 + 4 * c, lab[2 * c + 1]};
+    p.series[p.nseries] = (frPlotSeries){env, 0, 2 + 2 * c, lab[2 * c + 1]};
     p.panel[p.nseries++] = c;
   }
   if (fr_plot_png(&p, &err) != FR_OK) fr_mx_warn(r, "%s", err.msg);
+  remove(env);
   frPlot q = {0};
   q.png = ppng;
   q.title = "Welch PSD of the weighted signals (Hann, 50 % overlap)";
   q.xlabel = "frequency [Hz]";
   char qy[96] = "PSD [(unit)^2/Hz]"; /* the channels' unit when they share one */
   int same = r->nch > 0;
-  for (int c = 1; c < r->nch; c++) same = same && !strcmp(r->ch[c].unit, r->ch[0].unit);
+  for (int c = 1; c < r->nch; c++)
+    same = same && !strcmp(r->ch[c].unit, r->ch[0].unit);
   if (same) snprintf(qy, sizeof qy, "PSD [(%s)^2/Hz]", r->ch[0].unit);
   q.ylabel = qy;
   q.logx = q.logy = 1;
   for (int c = 0; c < r->nch && c < FR_PLOT_MAX_SERIES; c++) {
     snprintf(lab[c], sizeof lab[c], "%s (%s) [(%s)^2/Hz]", r->ch[c].name,
              fr_weighting_name(r->ch[c].w), r->ch[c].unit);
-    q.series[q.nseries++] = (frPlotSeries){pcsv, 0, 2 + 2 * c, lab[c]};
+    q.series[q.nseries++] = (frPlotSeries){pcsv, 0, 1 + c, lab[c]};
   }
   if (fr_plot_png(&q, &err) != FR_OK) fr_mx_warn(r, "%s", err.msg);
+  remove(pcsv);
 }
 
 /* The channels of point P on axes x, y, z (indices into r->ch), if all three are there. */
