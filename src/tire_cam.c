@@ -25,21 +25,51 @@ static double fr_cam_slope_point(const frTireCam *c, double g) {
   return g > 0.0 ? u : -u;
 }
 
-/* Height of the lowest point of a cam centred at xc resting on the track. */
+/* Margin of the segment bound below [m]: the computed height on a segment can exceed its
+ * larger end height by round-off only (the lift is >= 0), far less than this. */
+#define FR_CAM_BOUND_MARGIN 1e-9
+
+/* Height the cam centred at xc reaches on segment i of the track where its contour spans
+ * [lo, hi] (-1e300 if the segment is outside). */
+static double fr_cam_segment(const frTireCam *c, const frRoadTrack *t, size_t i, double xc,
+                             double lo, double hi) {
+  double x0 = t->x[i], x1 = t->x[i + 1];
+  double s0 = x0 > lo ? x0 : lo, s1 = x1 < hi ? x1 : hi;
+  if (s1 < s0) return -1e300;
+  double g = (t->z[i + 1] - t->z[i]) / (x1 - x0);
+  double u = fr_cam_slope_point(c, g);
+  if (u < s0 - xc) u = s0 - xc;
+  if (u > s1 - xc) u = s1 - xc;
+  return t->z[i] + g * (xc + u - x0) - fr_cam_lift(c, u);
+}
+
+/* An upper bound of fr_cam_segment without pow: the higher end of the segment less a lower
+ * bound of the lift at the contour point nearest the centre, b v^2 / c for 1 <= c <= 2
+ * (v^c >= v^2 for v <= 1, c <= 2, and 1 - (1 - x)^(1/c) >= x / c for c >= 1), plus the
+ * round-off margin. */
+static double fr_cam_segment_bound(const frTireCam *c, const frRoadTrack *t, size_t i, double xc,
+                                   double lo, double hi) {
+  double zmax = fmax(t->z[i], t->z[i + 1]) + FR_CAM_BOUND_MARGIN;
+  if (!(c->c_e >= 1.0 && c->c_e <= 2.0)) return zmax;
+  double s0 = t->x[i] > lo ? t->x[i] : lo, s1 = t->x[i + 1] < hi ? t->x[i + 1] : hi;
+  double un = s0 - xc > 0.0 ? s0 - xc : (s1 - xc < 0.0 ? xc - s1 : 0.0); /* nearest |u| */
+  double v = un / c->a_e;
+  return zmax - 0.999 * c->b_e * v * v / c->c_e;
+}
+
+/* Height of the lowest point of a cam centred at xc resting on the track: the largest
+ * segment height. The segment under the centre goes first; a segment whose higher end lies
+ * below the best so far cannot win (the lift is >= 0) and is skipped, which leaves the
+ * maximum exactly as the full scan gives it. */
 double fr_cam_height(const frTireParams *p, const frRoadTrack *t, double xc) {
   const frTireCam *c = &p->contact.cam;
-  double lo = xc - c->a_e, hi = xc + c->a_e, best = -1e300;
-  size_t i = fr_road_segment(t, lo);
+  double lo = xc - c->a_e, hi = xc + c->a_e;
+  size_t i = fr_road_segment(t, lo), ic = fr_road_segment(t, xc);
+  double best = t->n > 1 && t->x[ic] < hi ? fr_cam_segment(c, t, ic, xc, lo, hi) : -1e300;
   for (; i + 1 < t->n; i++) {
-    double x0 = t->x[i], x1 = t->x[i + 1];
-    if (x0 >= hi) break;
-    double s0 = x0 > lo ? x0 : lo, s1 = x1 < hi ? x1 : hi;
-    if (s1 < s0) continue;
-    double g = (t->z[i + 1] - t->z[i]) / (x1 - x0);
-    double u = fr_cam_slope_point(c, g);
-    if (u < s0 - xc) u = s0 - xc;
-    if (u > s1 - xc) u = s1 - xc;
-    double w = t->z[i] + g * (xc + u - x0) - fr_cam_lift(c, u);
+    if (t->x[i] >= hi) break;
+    if (fr_cam_segment_bound(c, t, i, xc, lo, hi) <= best) continue;
+    double w = fr_cam_segment(c, t, i, xc, lo, hi);
     if (w > best) best = w;
   }
   if (best == -1e300) best = fr_track_height(t, xc);
