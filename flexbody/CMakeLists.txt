@@ -3,29 +3,15 @@
 add_library(flexbody
   fb_base.c
   fb_signal.c
-  bdf_lex.c
-  bdf_cards.c
-  bdf_props.c
-  fe_beam.c
-  fe_dofs.c
-  fe_assemble.c
-  modes_solve.c
-  modes_describe.c
-  modes_cb.c
-  modes_krylov.c
-  modal_core.c
-  modal_file.c
-  frf.c
-  frf_residual.c
-  modal_resvec.c
-  punch.c
-  beam_model.c
-  beam_exact.c
-  beam_fe.c
-  beam_forced.c
-  beam_newmark.c
-  beam_study.c
 )
+add_subdirectory(bdf)
+add_subdirectory(fe)
+add_subdirectory(modes)
+add_subdirectory(modal)
+add_subdirectory(frf)
+add_subdirectory(beam)
+# the internal headers of every subsystem folder, for the unit tests and fuzz targets
+set(FB_INTERNAL_DIRS ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/bdf ${CMAKE_CURRENT_SOURCE_DIR}/fe ${CMAKE_CURRENT_SOURCE_DIR}/modes ${CMAKE_CURRENT_SOURCE_DIR}/modal ${CMAKE_CURRENT_SOURCE_DIR}/frf ${CMAKE_CURRENT_SOURCE_DIR}/beam PARENT_SCOPE)
 target_include_directories(flexbody PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

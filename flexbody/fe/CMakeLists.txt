@@ -1,0 +1,6 @@
+# flexbody/fe: part of libflexbody.
+target_sources(flexbody PRIVATE
+  fe_beam.c
+  fe_dofs.c
+  fe_assemble.c)
+target_include_directories(flexbody PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,7 @@
+# flexbody/modes: part of libflexbody.
+target_sources(flexbody PRIVATE
+  modes_solve.c
+  modes_describe.c
+  modes_cb.c
+  modes_krylov.c)
+target_include_directories(flexbody PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,8 @@
+# src/config: part of libflexride.
+target_sources(flexride PRIVATE
+  config_doc.c
+  config_set.c
+  config_read.c
+  config_check.c
+  beam_load.c)
+target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,12 @@
+# src/road: part of libflexride.
+target_sources(flexride PRIVATE
+  road_feature.c
+  road_track.c
+  road_flat.c
+  road_bar.c
+  road_impulse.c
+  road_ramp.c
+  road_pothole.c
+  road_iso8608.c
+  road_csv.c)
+target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,15 @@
+# src/sim: part of libflexride.
+target_sources(flexride PRIVATE
+  sim_contact.c
+  sim_tire.c
+  sim_suspension.c
+  sim_world.c
+  sim_settle.c
+  sim_monitor.c
+  sim_scenario.c
+  sim_channels.c
+  sim_output.c
+  sim_summary.c
+  sim_run.c
+  driver.c)
+target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

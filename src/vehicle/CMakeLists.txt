@@ -1,0 +1,15 @@
+# src/vehicle: part of libflexride.
+target_sources(flexride PRIVATE
+  force_spring.c
+  force_damper.c
+  force_stop.c
+  force_bushing.c
+  force_arb.c
+  corner_macpherson.c
+  corner_strut_rear.c
+  vehicle_corner.c
+  vehicle_load.c
+  vehicle_build.c
+  vehicle_step.c
+  vehicle_state.c)
+target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
