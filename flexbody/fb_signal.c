@@ -44,8 +44,8 @@ static double fb_sq_integral(const fbSig *s, const double *q, double t) {
   return q[k] + fb_sq_piece(s, k, t - (double)k);
 }
 
-fbStatus fb_rmsi(const double *a, size_t n, size_t stride, double fs, double window_s,
-                 double *rmsi, fbError *err) {
+fbStatus fb_rmsi(const double *a, size_t n, size_t stride, double fs, double window_s, double *rmsi,
+                 fbError *err) {
   if (!(fs > 0) || !isfinite(fs) || !(window_s > 0) || !isfinite(window_s))
     return fb_error_set(err, FB_ERR_INPUT, "RMSI: expected fs > 0 and a window > 0 s, found %g, %g",
                         fs, window_s);

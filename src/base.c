@@ -1,8 +1,8 @@
 /* flexride base: status strings and exit codes, errors, the log handler, version checks. */
 #include "flexride/flexride.h"
 
-#include <libfyaml.h>
 #include <jansson.h>
+#include <libfyaml.h>
 #include <ode/ode.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -57,7 +57,8 @@ frStatus fr_error_from_fb(frError *err, const fbError *fb) {
       [FB_ERR_SOLVER] = FR_ERR_SOLVER,
       [FB_ERR_INTERNAL] = FR_ERR_INTERNAL,
   };
-  frStatus s = (fb->status >= 0 && fb->status < FB_STATUS_COUNT) ? map[fb->status] : FR_ERR_INTERNAL;
+  frStatus s =
+      (fb->status >= 0 && fb->status < FB_STATUS_COUNT) ? map[fb->status] : FR_ERR_INTERNAL;
   if (err) {
     err->status = s;
     snprintf(err->msg, sizeof err->msg, "%s", fb->msg);
@@ -102,5 +103,6 @@ void fr_library_versions(char *buf, size_t size) {
   char sund[64] = "";
   SUNDIALSGetVersion(sund, (int)sizeof sund);
   snprintf(buf, size, "flexride=%s ode=%s sundials=%s libfyaml=%s jansson=%s",
-           FLEXRIDE_VERSION_STRING, FLEXRIDE_ODE_VERSION, sund, fy_library_version(), JANSSON_VERSION);
+           FLEXRIDE_VERSION_STRING, FLEXRIDE_ODE_VERSION, sund, fy_library_version(),
+           JANSSON_VERSION);
 }

@@ -1,14 +1,14 @@
 /* Tests of flexbody/beam_exact.c: the exact dynamic-stiffness method against the analytic
  * free-free beam (roots and mode shapes), its Wittrick-Williams count against the FE
  * eigenvalue count, and the mass normalisation of its shapes. */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <cmocka.h>
-#include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <cmocka.h>
 
 #include "beam_test.h"
 #include "flexbody/beam.h"
@@ -59,7 +59,8 @@ static void test_free_free_shape(void **state) {
     }
     assert_int_equal(fb_beam_exact_shape(&m, FB_BEAM_FREE, w[k], x, 9, y, NULL, &err), FB_OK);
     double sgn = y[0] * ya[0] < 0 ? -1.0 : 1.0;
-    for (int i = 0; i < 9; i++) assert_true(fabs(sgn * y[i] - ya[i]) < 1e-7 * fabs(ya[0]));
+    for (int i = 0; i < 9; i++)
+      assert_true(fabs(sgn * y[i] - ya[i]) < 1e-7 * fabs(ya[0]));
   }
 }
 
@@ -78,7 +79,8 @@ static void test_count_matches_fe(void **state) {
     double om = 2 * PI * f;
     assert_int_equal(fb_beam_exact_count(&m, FB_BEAM_COUPLED, om, &J, &err), FB_OK);
     long nfe = 0;
-    while ((size_t)nfe < fe.ndof && fe.omega[nfe] < om) nfe++;
+    while ((size_t)nfe < fe.ndof && fe.omega[nfe] < om)
+      nfe++;
     assert_int_equal(J, nfe);
   }
   fb_beam_fe_free(&fe);
@@ -112,7 +114,8 @@ static void test_shapes_orthonormal(void **state) {
   enum { NX = 8001 };
   static double x[NX], y[6][NX];
   double u[6][2];
-  for (int i = 0; i < NX; i++) x[i] = m.L * i / (NX - 1.0);
+  for (int i = 0; i < NX; i++)
+    x[i] = m.L * i / (NX - 1.0);
   for (int k = 0; k < 6; k++)
     assert_int_equal(fb_beam_exact_shape(&m, FB_BEAM_COUPLED, w[k], x, NX, y[k], u[k], &err), 0);
   for (int r = 0; r < 6; r++)
@@ -123,15 +126,16 @@ static void test_shapes_orthonormal(void **state) {
         fb_beam_section(&m, xm, NULL, &mu);
         sum += mu * 0.5 * (y[r][i] * y[s][i] + y[r][i + 1] * y[s][i + 1]) * (x[i + 1] - x[i]);
       }
-      for (int j = 0; j < 2; j++) sum += m.support[j].m_u * u[r][j] * u[s][j];
+      for (int j = 0; j < 2; j++)
+        sum += m.support[j].m_u * u[r][j] * u[s][j];
       assert_true(fabs(sum - (r == s ? 1.0 : 0.0)) < 2e-5);
     }
 }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_free_free_roots),   cmocka_unit_test(test_free_free_shape),
-      cmocka_unit_test(test_count_matches_fe),  cmocka_unit_test(test_no_mode_missed),
+      cmocka_unit_test(test_free_free_roots),    cmocka_unit_test(test_free_free_shape),
+      cmocka_unit_test(test_count_matches_fe),   cmocka_unit_test(test_no_mode_missed),
       cmocka_unit_test(test_shapes_orthonormal),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

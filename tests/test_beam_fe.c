@@ -1,13 +1,13 @@
 /* Tests of flexbody/beam_fe.c: the Hermite FE model converges at h^4 in frequency (error
  * ratio ~16 on mesh halving) and agrees with the exact method within 0.05 % on the first 8
  * modes at the default mesh for several models, shapes included (MAC). */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <cmocka.h>
-#include <math.h>
 #include <string.h>
+#include <cmocka.h>
 
 #include "beam_test.h"
 #include "flexbody/beam.h"

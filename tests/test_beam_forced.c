@@ -1,19 +1,18 @@
 /* Tests of flexbody/beam_forced.c: energy conservation of the modal integration with all
  * damping off, convergence of RMSI in the number of modes, and the static deflection the
  * rear wheel's slow lift gives against the hand (rigid) solution. */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <cmocka.h>
-#include <math.h>
 #include <string.h>
+#include <cmocka.h>
 
 #include "beam_test.h"
 #include "flexbody/beam.h"
 
 static fbBeamModel paper_model(void) { return fr_test_paper_model(1); }
-
 
 /* Damping off: after both tires have left the impulse the energy stays constant. */
 static void test_energy_conserved(void **state) {
@@ -30,7 +29,8 @@ static void test_energy_conserved(void **state) {
   size_t k0 = (size_t)(0.6 * r.fs); /* rear impulse ends at 0.1 + 0.36 + 0.0009 s */
   double e0 = r.energy[k0], worst = 0.0;
   assert_true(e0 > 0.0);
-  for (size_t k = k0; k < r.n; k++) worst = fmax(worst, fabs(r.energy[k] / e0 - 1.0));
+  for (size_t k = k0; k < r.n; k++)
+    worst = fmax(worst, fabs(r.energy[k] / e0 - 1.0));
   print_message("modal energy drift %.2e\n", worst);
   assert_true(worst < 1e-5);
   fb_beam_response_free(&r);
@@ -53,7 +53,8 @@ static void test_converges_in_n(void **state) {
       fb_beam_rmsi(r.acc + p, r.n, 2, r.fs, 0.04, NULL, &v[i][2 * p], &v[i][2 * p + 1]);
     fb_beam_response_free(&r);
   }
-  for (int j = 0; j < 4; j++) assert_true(fabs(v[0][j] / v[1][j] - 1.0) < 2e-3);
+  for (int j = 0; j < 4; j++)
+    assert_true(fabs(v[0][j] / v[1][j] - 1.0) < 2e-3);
 }
 
 /* A long, low impulse (10 m at 1 m/s) lifts the tires quasi-statically: at its crest the

@@ -1,13 +1,13 @@
 /* Tests of src/beam_load.c: a beam scenario read into the flexbody model with its units
  * (km/h to m/s), the defaults of the forced case and the study, and errors at the mark of
  * the offending key. */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <cmocka.h>
-#include <math.h>
 #include <string.h>
+#include <cmocka.h>
 
 #include "flexride/beam_load.h"
 
@@ -19,11 +19,11 @@ static frStatus load(const char *text, frBeamScenario *sc, frError *err) {
   return st;
 }
 
-#define BASE                                                                    \
-  "beam:\n  length: 4.0\n  EI: 3.5764e6\n  mass_per_length: 306.6\n"            \
-  "  regions:\n    - {x_a: 0.0, x_b: 0.4, d_EI: 1.0e6, d_m: 10}\n"              \
-  "suspensions:\n"                                                              \
-  "  - {x: 0.0, k_s: 31686.5, c_s: 2200, m_u: 76.279, k_t: 237901.2}\n"       \
+#define BASE                                                                                       \
+  "beam:\n  length: 4.0\n  EI: 3.5764e6\n  mass_per_length: 306.6\n"                               \
+  "  regions:\n    - {x_a: 0.0, x_b: 0.4, d_EI: 1.0e6, d_m: 10}\n"                                 \
+  "suspensions:\n"                                                                                 \
+  "  - {x: 0.0, k_s: 31686.5, c_s: 2200, m_u: 76.279, k_t: 237901.2}\n"                            \
   "  - {name: back, x: 4.0, k_s: 40160.0, m_u: 80.405, k_t: 293639.1, c_t: 5}\n"
 
 static void test_read_defaults(void **state) {

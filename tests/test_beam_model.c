@@ -1,13 +1,13 @@
 /* Tests of flexbody/beam_model.c: validation of physical consistency, section and rigid
  * properties of a stepped beam against hand values, the haversine road, and RMSI of
  * signals with known running RMS. */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <cmocka.h>
-#include <math.h>
 #include <string.h>
+#include <cmocka.h>
 
 #include "beam_test.h"
 #include "flexbody/beam.h"
@@ -76,7 +76,8 @@ static void test_road(void **state) {
       area[i] += z * r.speed * dt;
       tz[i] += z * t * dt;
     }
-  for (size_t i = 0; i < 2; i++) assert_true(fabs(area[i] - 0.5 * 0.02 * 0.01) < 1e-8);
+  for (size_t i = 0; i < 2; i++)
+    assert_true(fabs(area[i] - 0.5 * 0.02 * 0.01) < 1e-8);
   /* centroid in time of each pulse: t0 + w/(2v) (+ L/v for the rear) */
   double c0 = tz[0] * r.speed / area[0], c1 = tz[1] * r.speed / area[1];
   assert_true(fabs(c0 - (0.1 + 0.0005)) < 1e-6);
@@ -90,12 +91,15 @@ static void test_rmsi(void **state) {
   enum { N = 4001 };
   static double a[N], out[N];
   double fs = 1000.0;
-  for (int k = 0; k < N; k++) a[k] = 3.0 * sin(2 * 3.14159265358979 * k / 10.0 + 0.3);
+  for (int k = 0; k < N; k++)
+    a[k] = 3.0 * sin(2 * 3.14159265358979 * k / 10.0 + 0.3);
   double pk, mn;
   fb_beam_rmsi(a, N, 1, fs, 0.04, out, &pk, &mn);
-  for (int k = 22; k < N - 22; k++) assert_true(fabs(out[k] - 3.0 * sqrt(0.5)) < 1e-9);
+  for (int k = 22; k < N - 22; k++)
+    assert_true(fabs(out[k] - 3.0 * sqrt(0.5)) < 1e-9);
   assert_true(fabs(pk - 3.0 * sqrt(0.5)) < 0.3);
-  for (int k = 0; k < N; k++) a[k] = -2.0;
+  for (int k = 0; k < N; k++)
+    a[k] = -2.0;
   fb_beam_rmsi(a, N, 1, fs, 0.04, out, &pk, &mn);
   assert_true(fabs(pk - 2.0) < 1e-12 && fabs(mn - 2.0) < 1e-12);
 }

@@ -2,19 +2,18 @@
  * the energy of the free motion after the impulse; and the direct FE integration agrees
  * with the modal superposition (fb_beam_forced, exact modes) within 1 % in RMSI peak and
  * mean at both seats and in the RMS of the acceleration difference. */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <cmocka.h>
-#include <math.h>
 #include <string.h>
+#include <cmocka.h>
 
 #include "beam_test.h"
 #include "flexbody/beam.h"
 
 static fbBeamModel paper_model(void) { return fr_test_paper_model(1); }
-
 
 static void test_energy_conserved(void **state) {
   (void)state;
@@ -29,7 +28,8 @@ static void test_energy_conserved(void **state) {
   size_t k0 = (size_t)(0.6 * r.fs);
   double e0 = r.energy[k0], worst = 0.0;
   assert_true(e0 > 0.0);
-  for (size_t k = k0; k < r.n; k++) worst = fmax(worst, fabs(r.energy[k] / e0 - 1.0));
+  for (size_t k = k0; k < r.n; k++)
+    worst = fmax(worst, fabs(r.energy[k] / e0 - 1.0));
   print_message("Newmark energy drift %.2e\n", worst);
   assert_true(worst < 1e-9);
   fb_beam_response_free(&r);

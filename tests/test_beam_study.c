@@ -1,13 +1,13 @@
 /* Tests of flexbody/beam_study.c: a region with no increments gives the same RMSI at every
  * position and equals a direct run of the plain beam; a stiffer region changes it; the
  * front/rear scaling cases apply to the right region. */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <cmocka.h>
-#include <math.h>
 #include <string.h>
+#include <cmocka.h>
 
 #include "beam_test.h"
 #include "flexbody/beam.h"
@@ -20,12 +20,18 @@ static fbBeamModel paper_model(void) {
   return m;
 }
 
-
 static void test_null_region(void **state) {
   (void)state;
   fbBeamModel m = paper_model();
-  fbBeamStudy s = {.npos = 3, .pos = {0.1, 0.5, 0.8}, .length = 0.4, .d_EI = 0.0, .d_m = 0.0,
-                   .nscale = 1, .scale = {0.0}, .nmode = 10, .window_s = 0.04};
+  fbBeamStudy s = {.npos = 3,
+                   .pos = {0.1, 0.5, 0.8},
+                   .length = 0.4,
+                   .d_EI = 0.0,
+                   .d_m = 0.0,
+                   .nscale = 1,
+                   .scale = {0.0},
+                   .nmode = 10,
+                   .window_s = 0.04};
   fbBeamRun run = {1.0, 2000.0, 0.0, 0.0, 0.0};
   fbBeamStudyCase c[5];
   fbError err;
@@ -62,8 +68,14 @@ static void test_null_region(void **state) {
 static void test_stiff_region_matters(void **state) {
   (void)state;
   fbBeamModel m = paper_model();
-  fbBeamStudy s = {.npos = 2, .pos = {0.1, 0.55}, .length = 0.4, .d_EI = 2.0e7, .d_m = 0.0,
-                   .nscale = 0, .nmode = 10, .window_s = 0.04};
+  fbBeamStudy s = {.npos = 2,
+                   .pos = {0.1, 0.55},
+                   .length = 0.4,
+                   .d_EI = 2.0e7,
+                   .d_m = 0.0,
+                   .nscale = 0,
+                   .nmode = 10,
+                   .window_s = 0.04};
   fbBeamRun run = {1.0, 2000.0, 0.0, 0.0, 0.0};
   fbBeamStudyCase c[2];
   fbError err;

@@ -60,8 +60,8 @@ static void test_paper_table1(void **state) {
   assert_non_null(strstr(out, "theory_hz"));
   assert_non_null(strstr(out, "paper_diff_pct"));
   free(out);
-  const char *files[] = {"modes.csv", "mode_shapes.csv", "modes.png", "channels.csv",
-                         "seat_acceleration.png", "summary.json"};
+  const char *files[] = {"modes.csv",    "mode_shapes.csv",       "modes.png",
+                         "channels.csv", "seat_acceleration.png", "summary.json"};
   for (size_t i = 0; i < 6; i++) {
     char p[512];
     snprintf(p, sizeof p, TMP "/paper/%s", files[i]);
@@ -171,9 +171,9 @@ static void check_bad(const char *yaml, const char *mark, const char *key) {
 }
 
 #define HEAD "beam:\n  length: 4.0\n"
-#define SUSP                                                                              \
-  "suspensions:\n"                                                                        \
-  "  - {x: 0.0, k_s: 31686.5, c_s: 2200, m_u: 76.279, k_t: 237901.2}\n"                 \
+#define SUSP                                                                                       \
+  "suspensions:\n"                                                                                 \
+  "  - {x: 0.0, k_s: 31686.5, c_s: 2200, m_u: 76.279, k_t: 237901.2}\n"                            \
   "  - {x: 4.0, k_s: 40160.0, c_s: 2500, m_u: 80.405, k_t: 293639.1}\n"
 
 static void test_bad_input(void **state) {
@@ -188,10 +188,10 @@ static void test_bad_input(void **state) {
                  "    - {x_a: 0.0, x_b: 0.5, d_EI: 1e6}\n"
                  "    - {x_a: 0.4, x_b: 0.9, d_EI: 1e6}\n" SUSP,
             "bad.yaml:7:", "beam.regions.1.x_a: expected no overlap");
-  check_bad(HEAD "  EI: 0\n  mass_per_length: 306.6\n" SUSP, "bad.yaml:3:",
-            "beam.EI: expected a number > 0, found 0");
-  check_bad(HEAD "  EI: 3.5764e6\n  mass_per_length: -306.6\n" SUSP, "bad.yaml:4:",
-            "beam.mass_per_length: expected a number > 0");
+  check_bad(HEAD "  EI: 0\n  mass_per_length: 306.6\n" SUSP,
+            "bad.yaml:3:", "beam.EI: expected a number > 0, found 0");
+  check_bad(HEAD "  EI: 3.5764e6\n  mass_per_length: -306.6\n" SUSP,
+            "bad.yaml:4:", "beam.mass_per_length: expected a number > 0");
   check_bad(HEAD "  EI: 3.5764e6\n  mass_per_length: 306.6\n  regions:\n"
                  "    - {x_a: 1.0, x_b: 2.0, d_EI: -4e6}\n" SUSP,
             "bad.yaml:6:", "beam.regions.0.d_EI: expected > -EI");
@@ -208,10 +208,8 @@ static void test_bad_input(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_paper_table1),
-      cmocka_unit_test(test_deterministic),
-      cmocka_unit_test(test_impulse_late),
-      cmocka_unit_test(test_study),
+      cmocka_unit_test(test_paper_table1), cmocka_unit_test(test_deterministic),
+      cmocka_unit_test(test_impulse_late), cmocka_unit_test(test_study),
       cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests(tests, setup, NULL);

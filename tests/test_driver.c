@@ -2,12 +2,12 @@
  * against the closed-loop solution: it holds the speed exactly when the feed-forward
  * matches the resistance; a step in resistance follows the analytic second-order error and
  * leaves no steady error. */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <cmocka.h>
-#include <math.h>
 
 #include "sim_internal.h"
 #include "vehicle_test.h"
@@ -18,7 +18,8 @@ static void test_feed_forward(void **state) {
   const double m = 1600, r = 0.3, F = 200, h = 1e-3;
   fr_driver_init(&d, 10.0, 400.0, 2000.0, F * r);
   double v = 10.0;
-  for (int i = 0; i < 5000; i++) v += h * (fr_driver_update(&d, v, h) / r - F) / m;
+  for (int i = 0; i < 5000; i++)
+    v += h * (fr_driver_update(&d, v, h) / r - F) / m;
   fr_assert_near(v, 10.0, 1e-12);
   fr_assert_near(d.torque, F * r, 1e-9);
 }
@@ -39,7 +40,8 @@ static void test_disturbance(void **state) {
       fr_assert_near(10.0 - v, e, 1e-4 * F * r / ki * wn + 1e-9);
     }
   }
-  for (int i = 0; i < 3000000; i++) v += h * (fr_driver_update(&d, v, h) / r - F) / m;
+  for (int i = 0; i < 3000000; i++)
+    v += h * (fr_driver_update(&d, v, h) / r - F) / m;
   /* 32 s: the envelope has decayed to 1.6e-6 of its start */
   fr_assert_near(v, 10.0, 2e-7);
   fr_assert_near(d.torque, F * r, 1e-3);

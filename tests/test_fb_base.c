@@ -4,8 +4,8 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <cmocka.h>
 #include <stdlib.h>
+#include <cmocka.h>
 
 #include "flexbody/fb_base.h"
 
@@ -27,7 +27,8 @@ static void test_checked_alloc(void **state) {
   fb_error_clear(&err);
   double *p = fb_calloc(8, sizeof *p, &err);
   assert_non_null(p);
-  for (int i = 0; i < 8; i++) assert_true(p[i] == 0.0);
+  for (int i = 0; i < 8; i++)
+    assert_true(p[i] == 0.0);
   free(p);
   assert_int_equal(err.status, FB_OK);
 }

@@ -1,14 +1,14 @@
 /* Tests of flexbody/fb_signal.c: the RMSI (paper Eq. 10) against its closed form on a sine,
  * strided input, window edges between samples, the record ends, bad arguments; and that
  * fr_rmsi (src/metrics.c) is the same computation bit for bit. */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <cmocka.h>
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <cmocka.h>
 
 #include "flexbody/fb_signal.h"
 #include "flexride/metrics.h"
@@ -47,12 +47,16 @@ static void test_whole_periods_and_ends(void **state) {
   (void)state;
   enum { N = 4001 };
   static double a[N], r[N];
-  for (int k = 0; k < N; k++) a[k] = 3.0 * sin(2 * PI * k / 10.0 + 0.3); /* 100 Hz at 1 kHz */
+  for (int k = 0; k < N; k++)
+    a[k] = 3.0 * sin(2 * PI * k / 10.0 + 0.3); /* 100 Hz at 1 kHz */
   assert_int_equal(fb_rmsi(a, N, 1, 1000.0, 0.04, r, NULL), FB_OK);
-  for (int k = 22; k < N - 22; k++) assert_true(fabs(r[k] - 3.0 * sqrt(0.5)) < 1e-12);
-  for (int k = 0; k < N; k++) a[k] = -2.0;
+  for (int k = 22; k < N - 22; k++)
+    assert_true(fabs(r[k] - 3.0 * sqrt(0.5)) < 1e-12);
+  for (int k = 0; k < N; k++)
+    a[k] = -2.0;
   assert_int_equal(fb_rmsi(a, N, 1, 1000.0, 0.04, r, NULL), FB_OK);
-  for (int k = 0; k < N; k++) assert_true(fabs(r[k] - 2.0) < 1e-13);
+  for (int k = 0; k < N; k++)
+    assert_true(fabs(r[k] - 2.0) < 1e-13);
 }
 
 static void test_bad_arguments(void **state) {
@@ -71,7 +75,8 @@ static void test_same_as_fr_rmsi(void **state) {
   (void)state;
   enum { N = 3000 };
   static double a[N], r1[N], r2[N];
-  for (int k = 0; k < N; k++) a[k] = sin(0.013 * k * k / N) + 0.2 * cos(0.7 * k);
+  for (int k = 0; k < N; k++)
+    a[k] = sin(0.013 * k * k / N) + 0.2 * cos(0.7 * k);
   frError err;
   assert_int_equal(fr_rmsi(a, N, 1000.0, 0.04, r1, &err), FR_OK);
   assert_int_equal(fb_rmsi(a, N, 1, 1000.0, 0.04, r2, NULL), FB_OK);

@@ -4,8 +4,8 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <cmocka.h>
 #include <string.h>
+#include <cmocka.h>
 
 #include "vehicle_internal.h"
 #include "vehicle_test.h"
@@ -40,6 +40,7 @@ static void test_bad_curve(void **state) {
 }
 
 int main(void) {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_curve), cmocka_unit_test(test_bad_curve)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_curve),
+                                     cmocka_unit_test(test_bad_curve)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

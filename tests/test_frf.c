@@ -9,11 +9,11 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <cmocka.h>
 
 #include "flexbody/bdf.h"
 #include "flexbody/fe.h"
@@ -186,7 +186,8 @@ static void test_modal_vs_direct(void **state) {
     double sd = 0;
     for (size_t j = all->nrigid; j < all->nrigid + all->nmode; j++)
       if (all->freq_hz[j] > wtop)
-        sd += fb_modal_phi(all, j, (size_t)ia, in.dof) * fb_modal_phi(all, j, (size_t)ib, out[o].dof) /
+        sd += fb_modal_phi(all, j, (size_t)ia, in.dof) *
+              fb_modal_phi(all, j, (size_t)ib, out[o].dof) /
               pow(2 * 3.14159265358979323846 * all->freq_hz[j], 2);
     print_message("residual flexibility %s: %.6e m/N, dropped modes of the full set %.6e (%.1e)\n",
                   o ? "TPI" : "IPI", res[o], sd, res[o] / sd - 1);
@@ -343,8 +344,9 @@ static void test_residual_modes(void **state) {
   /* a square section: bending in y and z repeated; a cut through such a pair is refused */
   {
     char deck[4096];
-    size_t k = (size_t)snprintf(deck, sizeof deck, "PARAM,COUPMASS,1\nMAT1,1,2.1E11,,0.3,7850.\n"
-                                                   "PBAR,1,1,2.0E-3,1.0E-6,1.0E-6,1.5E-6\n");
+    size_t k = (size_t)snprintf(deck, sizeof deck,
+                                "PARAM,COUPMASS,1\nMAT1,1,2.1E11,,0.3,7850.\n"
+                                "PBAR,1,1,2.0E-3,1.0E-6,1.0E-6,1.5E-6\n");
     for (int i = 0; i <= 10; i++)
       k += (size_t)snprintf(deck + k, sizeof deck - k, "GRID,%d,,%.10g,0.,0.\n", i + 1, 0.3 * i);
     for (int i = 0; i < 10; i++)
@@ -377,8 +379,10 @@ static void test_residual_modes(void **state) {
       double f = r->freq_hz[j];
       assert_true(f > ftop);
       assert_true(r->zeta[j] == (f < 1000.0 ? 0.1 : 1.0));
-      if (f < 1000.0) nlow++;
-      else nhigh++;
+      if (f < 1000.0)
+        nlow++;
+      else
+        nhigh++;
     }
     band_max(r, &d, in, out, 2.0, 0.7 * ftop, eb[nb - 1]);
     print_message("12 modes (top %.0f Hz), %zu block(s): %zu residual modes below 1 kHz, %zu "

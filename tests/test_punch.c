@@ -6,11 +6,11 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include <cmocka.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
+#include <cmocka.h>
 
 #include "flexbody/bdf.h"
 #include "flexbody/fe.h"
@@ -173,7 +173,8 @@ static void test_bad_punch(void **state) {
 
 /* Shape values with 3-digit exponents: a negative one fills its 18 columns at 10 decimals
  * and was written joined to the field before it ("G-1.0408555558E-115"), so the punch did not
- * read back; both signs, tiny values and values up to the reader's 1e12 bound round-trip to 1e-9. */
+ * read back; both signs, tiny values and values up to the reader's 1e12 bound round-trip to 1e-9.
+ */
 static void test_wide_exponents(void **state) {
   (void)state;
   fbFeModel *fe;

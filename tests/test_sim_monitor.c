@@ -7,9 +7,9 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include <cmocka.h>
 #include <jansson.h>
 #include <string.h>
+#include <cmocka.h>
 
 #include "sim_internal.h"
 #include "vehicle_internal.h"

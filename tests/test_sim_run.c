@@ -9,13 +9,13 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include <cmocka.h>
 #include <jansson.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <cmocka.h>
 
 #include "flexride/output.h"
 #include "vehicle_internal.h"
@@ -57,8 +57,8 @@ static void test_symmetric_bar(void **state) {
   fr_run(SCN("bump_bar_40kph.yaml"), ov, OUT("sym"));
   frTable t;
   fr_load(OUT("sym"), &t);
-  const char *ch[] = {"tire_fz", "travel", "spring_force", "damper_force", "knuckle_az",
-                      "knuckle_ax", "wheel_az", "strut_force"};
+  const char *ch[] = {"tire_fz",    "travel",     "spring_force", "damper_force",
+                      "knuckle_az", "knuckle_ax", "wheel_az",     "strut_force"};
   double worst = 0, worst_acc = 0;
   for (int pair = 0; pair < 2; pair++)
     for (size_t k = 0; k < sizeof ch / sizeof ch[0]; k++) {
@@ -67,20 +67,24 @@ static void test_symmetric_bar(void **state) {
       snprintf(b, sizeof b, "%s_%s", pair ? "RR" : "FR", ch[k]);
       double s, d = fr_col_max_diff(&t, a, b, &s);
       /* accelerations are velocity differences: round-off shows first there */
-      if (strstr(ch[k], "_a")) worst_acc = fmax(worst_acc, d / s);
-      else worst = fmax(worst, d / s);
+      if (strstr(ch[k], "_a"))
+        worst_acc = fmax(worst_acc, d / s);
+      else
+        worst = fmax(worst, d / s);
     }
   /* a lateral response would show at the body centreline: floor y stays zero */
   double s, d = fr_col_max_diff(&t, "floor_ay", "floor_ay", &s);
   (void)d;
   assert_true(s < 1e-9);
   printf("  largest left/right difference relative to the signal: forces and travel %.2e, "
-         "accelerations %.2e\n", worst, worst_acc);
+         "accelerations %.2e\n",
+         worst, worst_acc);
   /* at constant speed before the bar the drive torque carries the rolling resistance:
      f_rr (sum of Fz) r_l at the loaded radius r_l = r0 - Fz / Cz */
   frVehicleModel *m = NULL;
   frError err;
-  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err), FR_OK);
+  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err),
+                   FR_OK);
   double T = t.data[(size_t)fr_table_column(&t, "drive_torque")], Trr = 0;
   for (int c = 0; c < 4; c++) {
     char nm[32];
@@ -89,7 +93,8 @@ static void test_symmetric_bar(void **state) {
     const frTireParams *tp = &m->corner[c].tire;
     Trr += tp->f_rr * fz * (tp->r0 - fz / tp->cz);
   }
-  printf("  drive torque at 40 km/h before the bar %.2f N m, rolling resistance %.2f N m\n", T, Trr);
+  printf("  drive torque at 40 km/h before the bar %.2f N m, rolling resistance %.2f N m\n", T,
+         Trr);
   fr_assert_near(T, Trr, 0.02 * Trr);
   fr_vehicle_model_free(m);
   assert_true(worst <= 1e-9);
@@ -120,13 +125,15 @@ static void test_step_convergence(void **state) {
     const char *ax[3] = {"x", "y", "z"};
     for (int k = 0; k < 3; k++) {
       double ra = json_real_value(json_object_get(json_object_get(v, ax[k]), "rmsi_peak"));
-      double rb = json_real_value(json_object_get(json_object_get(json_object_get(pb, name), ax[k]), "rmsi_peak"));
+      double rb = json_real_value(
+          json_object_get(json_object_get(json_object_get(pb, name), ax[k]), "rmsi_peak"));
       if (rb < 1e-6) continue; /* lateral: zero on the symmetric bar */
       worst = fmax(worst, fabs(ra / rb - 1));
       n++;
     }
   }
-  printf("  %d rmsi_peak values, largest change on halving dt = 0.25 ms: %.3f %%\n", n, 100 * worst);
+  printf("  %d rmsi_peak values, largest change on halving dt = 0.25 ms: %.3f %%\n", n,
+         100 * worst);
   assert_true(n >= 8);
   assert_true(worst < 0.01);
   json_decref(a), json_decref(b);
@@ -138,7 +145,8 @@ static void fr_pulse(const double *x, const double *y, size_t n, size_t stride, 
                      double *peak, double *jump) {
   double f0 = y[0], first = 1e9, last = -1e9;
   *peak = 0, *jump = 0;
-  for (size_t i = 0; i < n; i++) *peak = fmax(*peak, y[i * stride] - f0);
+  for (size_t i = 0; i < n; i++)
+    *peak = fmax(*peak, y[i * stride] - f0);
   for (size_t i = 0; i < n; i++) {
     if (i > 1 && i + 1 < n) {
       double d0 = fabs(y[(i - 1) * stride] - y[(i - 2) * stride]);
@@ -146,7 +154,8 @@ static void fr_pulse(const double *x, const double *y, size_t n, size_t stride, 
       double d2 = fabs(y[(i + 1) * stride] - y[i * stride]);
       *jump = fmax(*jump, d1 - fmax(d0, d2));
     }
-    if (y[i * stride] - f0 > 0.1 * *peak) first = fmin(first, x[i * stride]), last = fmax(last, x[i * stride]);
+    if (y[i * stride] - f0 > 0.1 * *peak)
+      first = fmin(first, x[i * stride]), last = fmax(last, x[i * stride]);
   }
   *len = last - first;
 }
@@ -182,7 +191,8 @@ static double fr_direct_rmsi_peak(const frTable *t, int col, double fs, double w
     long lo = i - half < 0 ? 0 : i - half, hi = i + half > n - 1 ? n - 1 : i + half;
     double s = 0;
     for (long k = lo; k < hi; k++) {
-      double a = t->data[(size_t)k * t->ncol + (size_t)col], b = t->data[(size_t)(k + 1) * t->ncol + (size_t)col];
+      double a = t->data[(size_t)k * t->ncol + (size_t)col],
+             b = t->data[(size_t)(k + 1) * t->ncol + (size_t)col];
       s += 0.5 * (a * a + b * b);
     }
     double r = hi > lo ? sqrt(s / (double)(hi - lo)) : 0;
@@ -222,19 +232,22 @@ static void fr_golden_check(json_t *gold, const frTable *t, int *n) {
       int c = fr_table_column(t, ch);
       assert_true(c >= 0);
       double pk = 0;
-      for (size_t i = 0; i < t->nrow; i++) pk = fmax(pk, fabs(t->data[i * t->ncol + (size_t)c]));
+      for (size_t i = 0; i < t->nrow; i++)
+        pk = fmax(pk, fabs(t->data[i * t->ncol + (size_t)c]));
       fr_assert_near(pk, json_number_value(av), 0.005 * pk);
       (*n)++;
     }
   }
   frVehicleModel *m = NULL;
   frError err;
-  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err), FR_OK);
+  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err),
+                   FR_OK);
   double M = m->chassis.mass, Mx = M * m->chassis.cg[0];
   for (int i = 0; i < 4; i++) {
     const frCornerModel *c = &m->corner[i];
     const frBodyModel *b[4] = {&c->lca, &c->knuckle, &c->rod, &c->wheel};
-    for (int k = 0; k < 4; k++) M += b[k]->mass, Mx += b[k]->mass * b[k]->cg[0];
+    for (int k = 0; k < 4; k++)
+      M += b[k]->mass, Mx += b[k]->mass * b[k]->cg[0];
   }
   double xf = m->corner[0].hp[FR_HP_WHEEL_CENTRE][0], xr = m->corner[2].hp[FR_HP_WHEEL_CENTRE][0];
   json_t *st = json_object_get(gold, "static");
@@ -258,7 +271,8 @@ static void test_golden(void **state) {
   double tol = json_real_value(json_object_get(gold, "tolerance_relative"));
   int n = 0, ni = 0;
   fr_golden_cmp(json_object_get(gold, "points"), json_object_get(got, "points"), "points", tol, &n);
-  fr_golden_cmp(json_object_get(gold, "knuckles"), json_object_get(got, "knuckles"), "knuckles", tol, &n);
+  fr_golden_cmp(json_object_get(gold, "knuckles"), json_object_get(got, "knuckles"), "knuckles",
+                tol, &n);
   fr_golden_cmp(json_object_get(gold, "static"), json_object_get(got, "static"), "static", tol, &n);
   frTable t;
   fr_load(OUT("golden"), &t);
@@ -313,11 +327,13 @@ static void test_slow_bar_pulse(void **state) {
   fr_pulse(t.data + cx, t.data + cf, t.nrow, t.ncol, &len, &peak, &jump);
   frVehicleModel *m = NULL;
   frError err;
-  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err), FR_OK);
+  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err),
+                   FR_OK);
   const frTireParams *tp = &m->corner[0].tire;
   double two_a = 2 * fr_tire_half_length(tp, f0 / tp->cz);
   printf("  vehicle at 1 km/h: static %.0f N, pulse +%.0f N over %.4f m (> 10 %% of peak), "
-         "largest isolated jump %.2f N\n", f0, peak, len, jump);
+         "largest isolated jump %.2f N\n",
+         f0, peak, len, jump);
   /* in the vehicle the wheel rises with the body: the pulse carries the suspension too */
   assert_true(len > 0.01 + two_a);
   assert_true(jump < 0.01 * peak);
@@ -347,8 +363,8 @@ static void test_slow_bar_pulse(void **state) {
   double rlen, rpeak, rjump;
   fr_pulse(rig, rig + 1, n, 2, &rlen, &rpeak, &rjump);
   printf("  rig at 1 km/h: pulse +%.0f N over %.4f m, bar 0.010 m, contact length %.4f m "
-         "(pulse - bar = %.2f contact lengths), largest isolated jump %.2f N\n", rpeak, rlen, two_a,
-         (rlen - 0.01) / two_a, rjump);
+         "(pulse - bar = %.2f contact lengths), largest isolated jump %.2f N\n",
+         rpeak, rlen, two_a, (rlen - 0.01) / two_a, rjump);
   assert_true(rlen > 0.01 + 1.0 * two_a && rlen < 0.01 + 1.6 * two_a);
   assert_true(rjump < 0.01 * rpeak);
   const char *names[2] = {"x[m]", "rig_fz[N]"};
@@ -361,10 +377,10 @@ static void test_slow_bar_pulse(void **state) {
   p.xlabel = "wheel centre x [m]";
   p.ylabel = "vertical tire force [N]";
   p.nseries = 2, p.npanels = 2;
-  p.series[0] = (frPlotSeries){.csv = OUT("slow") "/channels.csv", .xcol = cx, .ycol = cf,
-                               .label = "sedan, front left"};
-  p.series[1] = (frPlotSeries){.csv = OUT("slow") "/rig.csv", .xcol = 0, .ycol = 1,
-                               .label = "same tire, axle height fixed"};
+  p.series[0] = (frPlotSeries){
+      .csv = OUT("slow") "/channels.csv", .xcol = cx, .ycol = cf, .label = "sedan, front left"};
+  p.series[1] = (frPlotSeries){
+      .csv = OUT("slow") "/rig.csv", .xcol = 0, .ycol = 1, .label = "same tire, axle height fixed"};
   p.panel[0] = 0, p.panel[1] = 1;
   p.panel_ylabel[0] = "sedan Fz [N]", p.panel_ylabel[1] = "rig Fz [N]";
   if (fr_plot_png(&p, &err) != FR_OK) printf("  plot skipped: %s\n", err.msg);

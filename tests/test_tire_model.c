@@ -2,13 +2,13 @@
  * road, first-order lateral relaxation against exp(-V t / sigma), the steady cornering force
  * C_alpha tan(alpha), rolling resistance (a moment: a free wheel is retarded by f_rr Fz), the
  * friction limit, the contact length formula. */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <cmocka.h>
-#include <math.h>
 #include <string.h>
+#include <cmocka.h>
 
 #include "vehicle_internal.h"
 #include "vehicle_test.h"
@@ -61,12 +61,14 @@ static void test_lateral_relaxation(void **state) {
   frTireIn in = fr_in(r, V, V * tan(alpha), V / r);
   double tau = p.sigma_y / V, steady = -p.c_alpha * tan(alpha);
   int n = (int)llround(tau / h);
-  for (int i = 0; i < n; i++) fr_tire_force(&p, &in, h, &s, &o);
+  for (int i = 0; i < n; i++)
+    fr_tire_force(&p, &in, h, &s, &o);
   /* first-order lag: 1 - e^-1 of the steady linear force after one time constant, through
      the friction limit mu Fz tanh(F / (mu Fz)) */
   double lin = steady * (1.0 - exp(-1.0)), mfz = p.mu * o.fz;
   fr_assert_near(o.fy / (mfz * tanh(lin / mfz)), 1.0, 1e-3);
-  for (int i = 0; i < 20 * n; i++) fr_tire_force(&p, &in, h, &s, &o);
+  for (int i = 0; i < 20 * n; i++)
+    fr_tire_force(&p, &in, h, &s, &o);
   double lim = p.mu * o.fz;
   fr_assert_near(o.fy, lim * tanh(steady / lim), 1e-6 * fabs(steady));
 }
@@ -89,7 +91,8 @@ static void test_rolling_and_friction(void **state) {
   }
   fr_assert_near(o.fx, -p.f_rr * o.fz * tanh(V / 0.5), 1e-6 * o.fz);
   in.omega[1] = 0.0; /* locked wheel: friction-limited */
-  for (int i = 0; i < 20000; i++) fr_tire_force(&p, &in, h, &s, &o);
+  for (int i = 0; i < 20000; i++)
+    fr_tire_force(&p, &in, h, &s, &o);
   assert_true(fabs(o.fx) <= p.mu * o.fz * (1.0 + 1e-12));
   assert_true(o.fx < -0.99 * p.mu * o.fz);
 }
@@ -104,9 +107,11 @@ static void test_carcass_damping(void **state) {
   frTireState s = {0, 0};
   frTireOut o;
   memset(&o, 0, sizeof o);
-  frTireIn in = fr_in(0.29, 0, 0, -vs / 0.29); /* wheel turning backwards: the patch slides forward */
+  frTireIn in =
+      fr_in(0.29, 0, 0, -vs / 0.29); /* wheel turning backwards: the patch slides forward */
   int n = 1000;
-  for (int i = 0; i < n; i++) fr_tire_force(&p, &in, h, &s, &o);
+  for (int i = 0; i < n; i++)
+    fr_tire_force(&p, &in, h, &s, &o);
   double t = n * h, k = p.c_kappa / p.sigma_x, lin = -k * vs * t - p.c_x * vs, mfz = p.mu * o.fz;
   fr_assert_near(o.fx, mfz * tanh(lin / mfz), 1e-9 * mfz);
 }
@@ -121,10 +126,8 @@ static void test_contact_length(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_static_and_slope),
-      cmocka_unit_test(test_lateral_relaxation),
-      cmocka_unit_test(test_rolling_and_friction),
-      cmocka_unit_test(test_carcass_damping),
+      cmocka_unit_test(test_static_and_slope),     cmocka_unit_test(test_lateral_relaxation),
+      cmocka_unit_test(test_rolling_and_friction), cmocka_unit_test(test_carcass_damping),
       cmocka_unit_test(test_contact_length),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

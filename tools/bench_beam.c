@@ -49,7 +49,8 @@ int main(int argc, char **argv) {
   double t[1000], w[8];
   for (int i = 0; i < runs; i++) {
     double t0 = now_s();
-    if (fb_beam_exact_modes(&m, FB_BEAM_COUPLED, 8, w, &err)) return fprintf(stderr, "%s\n", err.msg), 1;
+    if (fb_beam_exact_modes(&m, FB_BEAM_COUPLED, 8, w, &err))
+      return fprintf(stderr, "%s\n", err.msg), 1;
     t[i] = now_s() - t0;
   }
   printf("exact, 8 modes (Wittrick-Williams + bisection 1e-13): median %8.3f ms (target < 10 ms)\n",
@@ -57,11 +58,13 @@ int main(int argc, char **argv) {
   for (int i = 0; i < runs; i++) {
     fbBeamFE fe;
     double t0 = now_s();
-    if (fb_beam_fe_solve(&m, FB_BEAM_COUPLED, 0, &fe, &err)) return fprintf(stderr, "%s\n", err.msg), 1;
+    if (fb_beam_fe_solve(&m, FB_BEAM_COUPLED, 0, &fe, &err))
+      return fprintf(stderr, "%s\n", err.msg), 1;
     t[i] = now_s() - t0;
     fb_beam_fe_free(&fe);
   }
-  printf("FE, all modes, 40 elements (dsygvd):                median %8.3f ms\n", 1e3 * median(t, runs));
+  printf("FE, all modes, 40 elements (dsygvd):                median %8.3f ms\n",
+         1e3 * median(t, runs));
   const size_t ns[] = {8, 12, 16, 24};
   for (size_t k = 0; k < sizeof ns / sizeof ns[0]; k++) {
     for (int i = 0; i < runs; i++) {
@@ -73,8 +76,9 @@ int main(int argc, char **argv) {
       t[i] = now_s() - t0;
       fb_beam_response_free(&r);
     }
-    printf("forced 2 s, N = %2zu (basis + CVODE BDF rtol 1e-8):  median %8.3f ms (target < 100 ms)\n",
-           ns[k], 1e3 * median(t, runs));
+    printf(
+        "forced 2 s, N = %2zu (basis + CVODE BDF rtol 1e-8):  median %8.3f ms (target < 100 ms)\n",
+        ns[k], 1e3 * median(t, runs));
   }
   int nr = runs < 3 ? runs : 3;
   for (int i = 0; i < nr; i++) {

@@ -65,7 +65,8 @@ int main(void) {
   static const double rates[] = {500, 1000, 5000};
   static const char *const what[] = {"weighting Wk", "all metrics (Wk)", "real FFT", "Welch PSD"};
   printf("median of %d runs on a %.0f s record\n", FR_BENCH_RUNS, FR_BENCH_RECORD_S);
-  printf("%-18s %8s %10s %10s %12s\n", "operation", "fs [Hz]", "samples", "time [ms]", "x real time");
+  printf("%-18s %8s %10s %10s %12s\n", "operation", "fs [Hz]", "samples", "time [ms]",
+         "x real time");
   for (size_t ri = 0; ri < sizeof rates / sizeof rates[0]; ri++) {
     double fs = rates[ri];
     size_t n = (size_t)(FR_BENCH_RECORD_S * fs);
@@ -74,7 +75,8 @@ int main(void) {
     fr_signal(a, n, fs);
     for (int k = FR_B_WEIGHT; k <= FR_B_PSD; k++) {
       double sec = fr_bench((frBenchKind)k, a, n, fs, b1, b2);
-      printf("%-18s %8.0f %10zu %10.1f %12.0f\n", what[k], fs, n, 1e3 * sec, FR_BENCH_RECORD_S / sec);
+      printf("%-18s %8.0f %10zu %10.1f %12.0f\n", what[k], fs, n, 1e3 * sec,
+             FR_BENCH_RECORD_S / sec);
     }
     free(a);
     free(b1);

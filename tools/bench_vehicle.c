@@ -58,9 +58,9 @@ int main(int argc, char **argv) {
   printf("real-time factor, stepping loop       %8.1f x\n", fr_median(rt, runs));
   printf("real-time factor, whole run (settle, run-in, files) %8.1f x\n", fr_median(total, runs));
   printf("whole run [ms]: load + build %.1f, settle %.1f, run-in %.1f, recorded steps %.1f, "
-         "files %.1f\n", 1e3 * fr_median(ph[0], runs), 1e3 * fr_median(ph[1], runs),
-         1e3 * fr_median(ph[2], runs), 1e3 * tm.duration / fr_median(rt, runs),
-         1e3 * fr_median(ph[3], runs));
+         "files %.1f\n",
+         1e3 * fr_median(ph[0], runs), 1e3 * fr_median(ph[1], runs), 1e3 * fr_median(ph[2], runs),
+         1e3 * tm.duration / fr_median(rt, runs), 1e3 * fr_median(ph[3], runs));
   printf("us per step: road contact + tires     %8.2f\n", fr_median(tire, runs));
   printf("us per step: force elements           %8.2f\n", fr_median(forces, runs));
   printf("us per step: ODE step                 %8.2f\n", fr_median(ode, runs));

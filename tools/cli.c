@@ -73,7 +73,8 @@ void fr_progress_update(frProgress *p, double fraction) {
   p->last_permil = permil;
   int width = 40, fill = (int)(fraction * width);
   char bar[64];
-  for (int i = 0; i < width; i++) bar[i] = i < fill ? '#' : '.';
+  for (int i = 0; i < width; i++)
+    bar[i] = i < fill ? '#' : '.';
   bar[width] = '\0';
   fprintf(stderr, "\r%s [%s] %5.1f%%  %.0f s", p->label, bar, 100.0 * fraction, elapsed);
   fflush(stderr);

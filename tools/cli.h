@@ -38,9 +38,9 @@ int fr_cli_wants_help(int argc, char **argv, const frCommand *cmd);
 
 /* A progress bar on stderr, shown only when stderr is a terminal and not --quiet. */
 typedef struct frProgress {
-  int enabled;      /* 1 if drawing */
-  double t0_wall;   /* wall time at start [s] */
-  int last_permil;  /* last drawn fraction [1/1000] */
+  int enabled;     /* 1 if drawing */
+  double t0_wall;  /* wall time at start [s] */
+  int last_permil; /* last drawn fraction [1/1000] */
   const char *label;
 } frProgress;
 void fr_progress_start(frProgress *p, const frCli *cli, const char *label);

@@ -61,7 +61,8 @@ static int fr_beam_args(int argc, char **argv, frBeamCli *r, const char **sets, 
 static frStatus fr_beam_cli_load(frBeamCli *r, const char **sets, size_t nset, frError *err) {
   frDoc *doc = NULL;
   frStatus st = fr_doc_load(r->file, &doc, err);
-  for (size_t i = 0; st == FR_OK && i < nset; i++) st = fr_doc_set(doc, sets[i], err);
+  for (size_t i = 0; st == FR_OK && i < nset; i++)
+    st = fr_doc_set(doc, sets[i], err);
   if (st == FR_OK) st = fr_beam_read(doc, &r->sc, err);
   if (st == FR_OK) r->resolved = fr_doc_resolved_json(doc);
   fr_doc_free(doc);
@@ -78,7 +79,8 @@ static frStatus fr_beam_cli_modes(frBeamCli *r, frError *err) {
       fb_beam_fe_solve(m, FB_BEAM_COUPLED, 0, &fe, &fe_err))
     return fr_error_from_fb(err, &fe_err);
   r->fe_ndof = fe.ndof;
-  for (size_t k = 0; k < r->nmode; k++) r->w_fe[k] = k < fe.ndof ? fe.omega[k] : NAN;
+  for (size_t k = 0; k < r->nmode; k++)
+    r->w_fe[k] = k < fe.ndof ? fe.omega[k] : NAN;
   for (size_t i = 0; i < FR_BM_SHAPE_NX; i++)
     r->shape_x[i] = m->L * (double)i / (double)(FR_BM_SHAPE_NX - 1);
   frStatus st = FR_OK;
@@ -104,7 +106,8 @@ static frStatus fr_beam_cli_rmsi(const frBeamCli *r, const fbBeamResponse *x, si
     free(q);
     return fr_error_set(err, FR_ERR_NOMEM, "beam: out of memory");
   }
-  for (size_t k = 0; k < n; k++) a[k] = x->acc[k * np + p];
+  for (size_t k = 0; k < n; k++)
+    a[k] = x->acc[k * np + p];
   frStatus st = fr_rmsi(a, n, x->fs, r->sc.rmsi_window_s, out, err);
   /* over the full windows only, as every RMSI peak and mean of the program */
   if (st == FR_OK) fb_rmsi_stats(out, n, x->fs, r->sc.rmsi_window_s, 0, peak, mean);
@@ -129,7 +132,8 @@ static frStatus fr_beam_cli_metrics(const frBeamCli *r, const fbBeamResponse *x,
                                     frChannelMetrics *met, frError *err) {
   double *a = malloc(x->n * sizeof *a);
   if (!a) return fr_error_set(err, FR_ERR_NOMEM, "beam: out of memory");
-  for (size_t k = 0; k < x->n; k++) a[k] = x->acc[k * x->npoint + p];
+  for (size_t k = 0; k < x->n; k++)
+    a[k] = x->acc[k * x->npoint + p];
   frStatus st = fr_metrics_channel(a, x->n, x->fs, (frWeighting)r->sc.weighting,
                                    r->sc.rmsi_window_s, met, err);
   free(a);
@@ -147,7 +151,8 @@ static frStatus fr_beam_cli_forced(frBeamCli *r, frProgress *pg, frError *err) {
     double *tmp = malloc(r->resp.n * sizeof *tmp), pk, mn;
     if (!tmp) return fr_error_set(err, FR_ERR_NOMEM, "beam: out of memory");
     st = fr_beam_cli_rmsi(r, &r->resp, p, tmp, &pk, &mn, err);
-    for (size_t k = 0; k < r->resp.n; k++) r->rmsi[k * m->npoint + p] = tmp[k];
+    for (size_t k = 0; k < r->resp.n; k++)
+      r->rmsi[k * m->npoint + p] = tmp[k];
     free(tmp);
     if (!st) st = fr_beam_cli_metrics(r, &r->resp, p, &r->met[p], err);
   }
@@ -210,11 +215,13 @@ static void fr_beam_print_forced(const frBeamCli *r) {
          sc->run.rtol, r->resp.nsteps);
   printf("RMSI [m/s^2] (window %.4g s) against the number of modes N:\n%8s", sc->rmsi_window_s,
          "N");
-  for (size_t p = 0; p < np; p++) printf(" %20.20s_peak %20.20s_mean", sc->point_name[p], sc->point_name[p]);
+  for (size_t p = 0; p < np; p++)
+    printf(" %20.20s_peak %20.20s_mean", sc->point_name[p], sc->point_name[p]);
   printf("\n");
   for (size_t i = 0; i < sc->nconv; i++) {
     printf("%8zu", sc->conv[i]);
-    for (size_t p = 0; p < np; p++) printf(" %25.6e %25.6e", r->conv_peak[i][p], r->conv_mean[i][p]);
+    for (size_t p = 0; p < np; p++)
+      printf(" %25.6e %25.6e", r->conv_peak[i][p], r->conv_mean[i][p]);
     printf("\n");
   }
   if (sc->newmark) {
@@ -228,7 +235,8 @@ static void fr_beam_print_forced(const frBeamCli *r) {
     printf("\n(N = %zu against direct FE integration by Newmark; RMS of the acceleration "
            "difference:",
            sc->nmode_forced);
-    for (size_t p = 0; p < np; p++) printf(" %s %.4f %%", sc->point_name[p], 100 * r->nm_rms_diff[p]);
+    for (size_t p = 0; p < np; p++)
+      printf(" %s %.4f %%", sc->point_name[p], 100 * r->nm_rms_diff[p]);
     printf(")\n");
   }
   printf("\nseat metrics (N = %zu, weighting %s):\n%-16s %8s %8s %10s %8s %8s %10s %10s  %s\n",
@@ -260,7 +268,8 @@ static void fr_beam_print_study(const frBeamCli *r) {
   printf("\nstudy: a region %.4g m long, d_EI %.4g N m^2, d_m %.4g kg/m, centred at x / L; "
          "then the model's front / rear region increments scaled\n%-12s %6s",
          sc->study.length, sc->study.d_EI, sc->study.d_m, "case", "value");
-  for (size_t p = 0; p < np; p++) printf(" %16.16s_peak %16.16s_mean", sc->point_name[p], sc->point_name[p]);
+  for (size_t p = 0; p < np; p++)
+    printf(" %16.16s_peak %16.16s_mean", sc->point_name[p], sc->point_name[p]);
   printf("\n");
   for (size_t i = 0; i < r->ncase; i++) {
     printf("%-12s %6.3g", kinds[r->cases[i].kind], r->cases[i].value);
@@ -281,8 +290,9 @@ static void fr_beam_print_study(const frBeamCli *r) {
            "by %.3g %% (front) and %.3g %% (rear): %s\n",
            sc->point_name[p], sc->study.npos ? r->cases[lo].value : NAN,
            sc->study.npos ? r->cases[hi].value : NAN, fr, rr,
-           fr == rr ? "no difference (no front or rear region to scale?)"
-           : rr > fr ? "rear more sensitive" : "front more sensitive");
+           fr == rr  ? "no difference (no front or rear region to scale?)"
+           : rr > fr ? "rear more sensitive"
+                     : "front more sensitive");
   }
 }
 

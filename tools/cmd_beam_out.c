@@ -139,7 +139,8 @@ static frStatus fr_bo_study(const frBeamCli *r, frError *err) {
     db[i * b.n] = f->value;
     for (size_t p = 0; p < np; p++) {
       double *o = db + i * b.n + 1 + 4 * p;
-      o[0] = f->rmsi_mean[p], o[1] = q->rmsi_mean[p], o[2] = f->rmsi_peak[p], o[3] = q->rmsi_peak[p];
+      o[0] = f->rmsi_mean[p], o[1] = q->rmsi_mean[p], o[2] = f->rmsi_peak[p],
+      o[3] = q->rmsi_peak[p];
     }
   }
   frStatus st = fr_bo_csv(r, "study_position.csv", &a, da, npos, err);
@@ -160,8 +161,11 @@ static void fr_bo_plot_modes(const frBeamCli *r, json_t *warn) {
       fr_path_join(csv, sizeof csv, r->out, "mode_shapes.csv", &e))
     return;
   size_t nm = r->nmode < 8 ? r->nmode : 8;
-  frPlot p = {.png = png, .title = "Mode shapes (mass-normalised): exact and FE",
-              .xlabel = "x [m]", .ylabel = "Y [1/sqrt(kg)]", .height_px = (int)(170 * nm + 100)};
+  frPlot p = {.png = png,
+              .title = "Mode shapes (mass-normalised): exact and FE",
+              .xlabel = "x [m]",
+              .ylabel = "Y [1/sqrt(kg)]",
+              .height_px = (int)(170 * nm + 100)};
   p.npanels = (int)nm;
   for (size_t k = 0; k < nm; k++) {
     double f = r->w_ex[k] / (2 * FB_PI);
@@ -185,14 +189,19 @@ static void fr_bo_plot_seats(const frBeamCli *r, json_t *warn) {
       fr_path_join(csv, sizeof csv, r->out, "channels.csv", &e))
     return;
   size_t np = sc->model.npoint < 5 ? sc->model.npoint : 5, per = sc->newmark ? 3 : 2;
-  frPlot p = {.png = png, .title = "Vertical acceleration at the output points and its RMSI",
-              .xlabel = "time [s]", .ylabel = "[m/s^2]", .height_px = (int)(350 * np + 100)};
+  frPlot p = {.png = png,
+              .title = "Vertical acceleration at the output points and its RMSI",
+              .xlabel = "time [s]",
+              .ylabel = "[m/s^2]",
+              .height_px = (int)(350 * np + 100)};
   p.npanels = (int)np;
   for (size_t q = 0; q < np; q++) {
     int c0 = (int)(1 + per * q);
     snprintf(ylab[q], sizeof ylab[q], "%s [m/s^2]", sc->point_name[q]);
-    snprintf(lab[3 * q], sizeof lab[0], "%s a_z (modal, N = %zu)", sc->point_name[q], sc->nmode_forced);
-    snprintf(lab[3 * q + 1], sizeof lab[0], "%s RMSI (%.3g s)", sc->point_name[q], sc->rmsi_window_s);
+    snprintf(lab[3 * q], sizeof lab[0], "%s a_z (modal, N = %zu)", sc->point_name[q],
+             sc->nmode_forced);
+    snprintf(lab[3 * q + 1], sizeof lab[0], "%s RMSI (%.3g s)", sc->point_name[q],
+             sc->rmsi_window_s);
     snprintf(lab[3 * q + 2], sizeof lab[0], "%s a_z (Newmark, full FE)", sc->point_name[q]);
     p.panel_ylabel[q] = ylab[q];
     if (sc->newmark) {
@@ -216,9 +225,12 @@ static void fr_bo_plot_study(const frBeamCli *r, json_t *warn) {
       fr_path_join(cb, sizeof cb, r->out, "study_scale.csv", &e))
     return;
   size_t np = sc->model.npoint < 4 ? sc->model.npoint : 4;
-  frPlot p = {.png = png, .title = "Mean RMSI: stiffened region position, front/rear scaling",
-              .xlabel = "region centre x/L [-]", .ylabel = "mean RMSI [m/s^2]",
-              .height_px = 900, .npanels = 2};
+  frPlot p = {.png = png,
+              .title = "Mean RMSI: stiffened region position, front/rear scaling",
+              .xlabel = "region centre x/L [-]",
+              .ylabel = "mean RMSI [m/s^2]",
+              .height_px = 900,
+              .npanels = 2};
   p.panel_xlabel[1] = "factor on the front or rear region increments d_EI, d_m [-]";
   for (size_t q = 0; q < np; q++) {
     snprintf(lab[3 * q], sizeof lab[0], "%s, region moved", sc->point_name[q]);
@@ -236,9 +248,9 @@ static void fr_bo_plot_study(const frBeamCli *r, json_t *warn) {
 
 static json_t *fr_bo_metrics_json(const frChannelMetrics *m) {
   return json_pack("{s:f,s:f,s:f,s:f,s:f,s:f,s:f,s:f,s:s}", "a_w", m->a_w, "vdv", m->vdv, "mtvv",
-                   m->mtvv, "mtvv_exp", m->mtvv_exp, "crest_factor", m->crest_factor,
-                   "rmsi_peak", m->rmsi_peak, "rmsi_mean", m->rmsi_mean, "peak", m->peak,
-                   "comfort", m->comfort ? m->comfort : "");
+                   m->mtvv, "mtvv_exp", m->mtvv_exp, "crest_factor", m->crest_factor, "rmsi_peak",
+                   m->rmsi_peak, "rmsi_mean", m->rmsi_mean, "peak", m->peak, "comfort",
+                   m->comfort ? m->comfort : "");
 }
 
 static json_t *fr_bo_modes_json(const frBeamCli *r) {
@@ -260,9 +272,10 @@ static json_t *fr_bo_forced_json(const frBeamCli *r) {
   const frBeamScenario *sc = &r->sc;
   json_t *o = json_object(), *pts = json_object(), *conv = json_array();
   json_object_set_new(o, "modes", json_integer((json_int_t)sc->nmode_forced));
-  json_object_set_new(o, "integrator", json_pack("{s:s,s:f,s:f,s:I}", "method", "CVODE BDF, dense",
-                                                 "rtol", sc->run.rtol, "atol_m", sc->run.atol,
-                                                 "steps", (json_int_t)r->resp.nsteps));
+  json_object_set_new(o, "integrator",
+                      json_pack("{s:s,s:f,s:f,s:I}", "method", "CVODE BDF, dense", "rtol",
+                                sc->run.rtol, "atol_m", sc->run.atol, "steps",
+                                (json_int_t)r->resp.nsteps));
   json_object_set_new(o, "weighting", json_string(fr_weighting_name((frWeighting)sc->weighting)));
   for (size_t p = 0; p < sc->model.npoint; p++) {
     json_t *q = fr_bo_metrics_json(&r->met[p]);
@@ -277,9 +290,9 @@ static json_t *fr_bo_forced_json(const frBeamCli *r) {
   for (size_t i = 0; i < sc->nconv; i++) {
     json_t *c = json_pack("{s:I}", "modes", (json_int_t)sc->conv[i]);
     for (size_t p = 0; p < sc->model.npoint; p++)
-      json_object_set_new(c, sc->point_name[p], json_pack("{s:f,s:f}", "rmsi_peak",
-                                                          r->conv_peak[i][p], "rmsi_mean",
-                                                          r->conv_mean[i][p]));
+      json_object_set_new(
+          c, sc->point_name[p],
+          json_pack("{s:f,s:f}", "rmsi_peak", r->conv_peak[i][p], "rmsi_mean", r->conv_mean[i][p]));
     json_array_append_new(conv, c);
   }
   json_object_set_new(o, "convergence", conv);
@@ -293,8 +306,8 @@ static json_t *fr_bo_study_json(const frBeamCli *r) {
     json_t *c = json_pack("{s:s,s:f}", "case", kinds[r->cases[i].kind], "value", r->cases[i].value);
     for (size_t p = 0; p < r->sc.model.npoint; p++)
       json_object_set_new(c, r->sc.point_name[p],
-                          json_pack("{s:f,s:f}", "rmsi_peak", r->cases[i].rmsi_peak[p],
-                                    "rmsi_mean", r->cases[i].rmsi_mean[p]));
+                          json_pack("{s:f,s:f}", "rmsi_peak", r->cases[i].rmsi_peak[p], "rmsi_mean",
+                                    r->cases[i].rmsi_mean[p]));
     json_array_append_new(a, c);
   }
   return a;

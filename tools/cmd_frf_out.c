@@ -163,16 +163,16 @@ static frStatus fr_frf_convergence(const frFrfCli *r, const frCli *cli, const fb
   free(re), free(im), free(q);
   if (st != FR_OK) return st;
   char path[4096];
-  static const char *const names[7] = {"basis[-]",      "n_param[-]", "n_elastic[-]",
-                                       "f_top[Hz]",     "median_err[-]", "max_err[-]",
+  static const char *const names[7] = {"basis[-]",         "n_param[-]",    "n_elastic[-]",
+                                       "f_top[Hz]",        "median_err[-]", "max_err[-]",
                                        "max_err_07ftop[-]"};
   st = fr_path_join(path, sizeof path, r->outdir, "convergence.csv", err);
   if (st == FR_OK) st = fr_csv_write(path, names, 7, &rows[0][0], NROW, err);
   if (st != FR_OK || cli->quiet) return st;
   printf("\ninput point %d%s, %g-%g Hz: modal FRF against the direct FE solve\n", r->in[0].node,
          fr_dirs[r->in[0].dof], r->f0, r->f1);
-  printf("%-34s %8s %10s %12s %12s %16s\n", "basis", "elastic", "f_top_Hz", "median_err",
-         "max_err", "max_err<0.7ftop");
+  printf("%-34s %8s %10s %12s %12s %16s\n", "basis", "elastic", "f_top_Hz", "median_err", "max_err",
+         "max_err<0.7ftop");
   static const char *const fmt[3] = {"free modes, %.0f", "free + residual modes, %.0f",
                                      "Craig-Bampton, %.0f fixed"};
   for (int b = 0; b < NROW; b++) {

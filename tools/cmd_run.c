@@ -79,7 +79,8 @@ static void fr_run_print(const char *dir) {
            json_real_value(json_object_get(r, "body_above_wheel_centre_m")));
   }
   printf("\n");
-  printf("%-16s %-3s %12s %12s %12s %12s\n", "point", "dir", "rmsi_peak", "rmsi_mean", "a_w", "vdv");
+  printf("%-16s %-3s %12s %12s %12s %12s\n", "point", "dir", "rmsi_peak", "rmsi_mean", "a_w",
+         "vdv");
   const char *name;
   json_t *p;
   json_object_foreach(pts, name, p) {
@@ -89,7 +90,8 @@ static void fr_run_print(const char *dir) {
       printf("%-16s %-3s %12.5f %12.5f %12.5f %12.5f\n", name, ax[k],
              json_real_value(json_object_get(d, "rmsi_peak")),
              json_real_value(json_object_get(d, "rmsi_mean")),
-             json_real_value(json_object_get(d, "a_w")), json_real_value(json_object_get(d, "vdv")));
+             json_real_value(json_object_get(d, "a_w")),
+             json_real_value(json_object_get(d, "vdv")));
     }
   }
   json_decref(j);
@@ -107,9 +109,12 @@ static int fr_run_main(int argc, char **argv, const frCli *cli) {
     if (!strcmp(argv[i], "--quiet") || !strcmp(argv[i], "-q")) continue;
     if (!strcmp(argv[i], "--out") || !strcmp(argv[i], "--set")) {
       if (i + 1 >= argc) return fr_cli_usage("run", "%s: expected a value", argv[i]);
-      if (argv[i][2] == 'o') out = argv[++i];
-      else if (nset < FR_RUN_MAX_SET) sets[nset++] = argv[++i];
-      else return fr_cli_usage("run", "--set: at most %d overrides", FR_RUN_MAX_SET);
+      if (argv[i][2] == 'o')
+        out = argv[++i];
+      else if (nset < FR_RUN_MAX_SET)
+        sets[nset++] = argv[++i];
+      else
+        return fr_cli_usage("run", "--set: at most %d overrides", FR_RUN_MAX_SET);
     } else if (argv[i][0] == '-') {
       return fr_cli_usage("run", "unknown option '%s'", argv[i]);
     } else if (!scenario) {

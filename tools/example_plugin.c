@@ -36,7 +36,8 @@ int main(int argc, char **argv) {
   const double h = 2.5e-4, v_ref = 40.0 / 3.6;
   double t_settle = 0.0, loads = 0.0, weight = 9.81 * fr_vehicle_model_mass(model);
   if (fr_vehicle_settle(car, road, h, 20.0, 1e-4, &t_settle, &err) != FR_OK) goto fail;
-  for (int i = 0; i < 4; i++) loads += fr_vehicle_corner_out(car, i)->tire_fz;
+  for (int i = 0; i < 4; i++)
+    loads += fr_vehicle_corner_out(car, i)->tire_fz;
   printf("settled in %.2f s: wheel loads %.1f N, weight %.1f N\n", t_settle, loads, weight);
   /* the host's own loop: a proportional speed controller on the rear wheels, 2 s */
   fr_vehicle_set_speed(car, v_ref);
@@ -54,7 +55,9 @@ int main(int argc, char **argv) {
   printf("after 2 s: speed %.3f m/s, front-left tire peak %.0f N, %s at x = %.2f m\n", v, fz_peak,
          fr_vehicle_point_name(car, 0), pos[0]);
   rc = (fabs(loads / weight - 1.0) < 1e-3 && fabs(v / v_ref - 1.0) < 0.02 &&
-        fz_peak > 1.2 * loads / 4) ? 0 : 1;
+        fz_peak > 1.2 * loads / 4)
+           ? 0
+           : 1;
   if (rc) fprintf(stderr, "example_plugin: a check failed\n");
   goto done;
 fail:

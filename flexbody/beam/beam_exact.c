@@ -17,10 +17,14 @@ void fb_beam_krylov(double z, double *S, double *T, double *U, double *V) {
     double s = 0, t = 0, u = 0, v = 0, term = 1.0;
     for (int k = 0; k < 16; k++) {
       int r = k % 4;
-      if (r == 0) s += term;
-      else if (r == 1) t += term;
-      else if (r == 2) u += term;
-      else v += term;
+      if (r == 0)
+        s += term;
+      else if (r == 1)
+        t += term;
+      else if (r == 2)
+        u += term;
+      else
+        v += term;
       term *= z / (double)(k + 1);
     }
     *S = s, *T = t, *U = u, *V = v;
@@ -79,13 +83,13 @@ static void fb_member_dyn(const fbBeamMember *e, double omega, double D[4][4], l
  * unsprung DOFs follow the node they hang from, so the matrix is banded. */
 #define FB_EX_MAX_PIECES 1024
 typedef struct fbExLayout {
-  size_t npiece;                                /* pieces (uniform sub-members) */
-  fbBeamMember piece[FB_EX_MAX_PIECES];         /* the pieces */
-  size_t wdof[FB_EX_MAX_PIECES + 1];            /* DOF of w at each node (theta: +1) */
-  size_t udof[FB_BEAM_MAX_SUPPORTS];            /* DOF of each unsprung mass */
-  size_t unode[FB_BEAM_MAX_SUPPORTS];           /* node of each support */
-  size_t nu;                                    /* unsprung DOFs (0 for FB_BEAM_FREE) */
-  size_t ndof, bw;                              /* DOFs, half bandwidth */
+  size_t npiece;                        /* pieces (uniform sub-members) */
+  fbBeamMember piece[FB_EX_MAX_PIECES]; /* the pieces */
+  size_t wdof[FB_EX_MAX_PIECES + 1];    /* DOF of w at each node (theta: +1) */
+  size_t udof[FB_BEAM_MAX_SUPPORTS];    /* DOF of each unsprung mass */
+  size_t unode[FB_BEAM_MAX_SUPPORTS];   /* node of each support */
+  size_t nu;                            /* unsprung DOFs (0 for FB_BEAM_FREE) */
+  size_t ndof, bw;                      /* DOFs, half bandwidth */
 } fbExLayout;
 
 static fbStatus fb_ex_layout(const fbBeamModel *m, fbBeamSystem sys, const fbBeamMember *mem,
@@ -140,7 +144,8 @@ static void fb_ex_assemble(const fbBeamModel *m, const fbExLayout *L, double ome
     *j0sum += j0;
     size_t dof[4] = {L->wdof[e], L->wdof[e] + 1, L->wdof[e + 1], L->wdof[e + 1] + 1};
     for (int a = 0; a < 4; a++)
-      for (int b = 0; b < 4; b++) FB_BAND(A, L, dof[a], dof[b]) += D[a][b];
+      for (int b = 0; b < 4; b++)
+        FB_BAND(A, L, dof[a], dof[b]) += D[a][b];
   }
   for (size_t s = 0; s < L->nu; s++) {
     const fbBeamSupport *p = &m->support[s];
@@ -165,7 +170,8 @@ static long fb_neg_pivots(double *A, const fbExLayout *L) {
     for (size_t i = k + 1; i <= iend; i++) {
       double f = FB_BAND(A, L, i, k) / p;
       if (f == 0.0) continue;
-      for (size_t j = k + 1; j <= iend; j++) FB_BAND(A, L, i, j) -= f * FB_BAND(A, L, k, j);
+      for (size_t j = k + 1; j <= iend; j++)
+        FB_BAND(A, L, i, j) -= f * FB_BAND(A, L, k, j);
     }
   }
   return neg;
@@ -181,7 +187,8 @@ static long fb_exact_count_m(const fbBeamModel *m, fbBeamSystem sys, const fbBea
 }
 
 /* Workspace of the exact method: the layout and a band matrix. */
-#define FB_EX_BAND_MAX ((2 * FB_EX_MAX_PIECES + 2 + FB_BEAM_MAX_SUPPORTS) * (7 + 2 * FB_BEAM_MAX_SUPPORTS))
+#define FB_EX_BAND_MAX                                                                             \
+  ((2 * FB_EX_MAX_PIECES + 2 + FB_BEAM_MAX_SUPPORTS) * (7 + 2 * FB_BEAM_MAX_SUPPORTS))
 typedef struct fbExWork {
   fbBeamMember mem[FB_EX_MAX_NODES]; /* uniform members between break points */
   size_t nmem;                       /* members */
@@ -203,8 +210,7 @@ fbStatus fb_beam_exact_count(const fbBeamModel *m, fbBeamSystem sys, double omeg
   if (!w) return err ? err->status : FB_ERR_INPUT;
   *count = fb_exact_count_m(m, sys, w->mem, w->nmem, omega, &w->L, w->A);
   free(w);
-  return *count < 0 ? fb_error_set(err, FB_ERR_INPUT, "exact count: frequency too high")
-                    : FB_OK;
+  return *count < 0 ? fb_error_set(err, FB_ERR_INPUT, "exact count: frequency too high") : FB_OK;
 }
 
 /* The (k+1)-th natural frequency above lo by bisection on the count. */
@@ -220,15 +226,17 @@ static fbStatus fb_exact_bisect(const fbBeamModel *m, fbBeamSystem sys, fbExWork
   }
   while (hi - lo > 1e-13 * hi) {
     double mid = 0.5 * (lo + hi);
-    if (fb_exact_count_m(m, sys, w->mem, w->nmem, mid, &w->L, w->A) >= (long)(k + 1)) hi = mid;
-    else lo = mid;
+    if (fb_exact_count_m(m, sys, w->mem, w->nmem, mid, &w->L, w->A) >= (long)(k + 1))
+      hi = mid;
+    else
+      lo = mid;
   }
   *omega = 0.5 * (lo + hi);
   return FB_OK;
 }
 
-fbStatus fb_beam_exact_modes(const fbBeamModel *m, fbBeamSystem sys, size_t nmode,
-                             double *omega, fbError *err) {
+fbStatus fb_beam_exact_modes(const fbBeamModel *m, fbBeamSystem sys, size_t nmode, double *omega,
+                             fbError *err) {
   fbExWork *w = fb_ex_work(m, sys, err);
   if (!w) return err ? err->status : FB_ERR_INPUT;
   size_t nrigid = sys == FB_BEAM_FREE ? 2 : 0;
@@ -272,11 +280,12 @@ static fbStatus fb_exact_null(const fbExLayout *L, const double *B, double *d, f
   for (size_t i = 0; !s && i < n; i++)
     for (size_t j = i > L->bw ? i - L->bw : 0; j < n && j <= i + L->bw; j++)
       A[i * n + j] = FB_BAND(B, L, i, j);
-  if (!s && LAPACKE_dgetrf(LAPACK_ROW_MAJOR, (lapack_int)n, (lapack_int)n, A, (lapack_int)n,
-                           piv) < 0)
+  if (!s &&
+      LAPACKE_dgetrf(LAPACK_ROW_MAJOR, (lapack_int)n, (lapack_int)n, A, (lapack_int)n, piv) < 0)
     s = fb_error_set(err, FB_ERR_SOLVER, "exact shape: dgetrf failed");
   double amax = 0.0;
-  for (size_t i = 0; !s && i < n * n; i++) amax = fmax(amax, fabs(A[i]));
+  for (size_t i = 0; !s && i < n * n; i++)
+    amax = fmax(amax, fabs(A[i]));
   for (size_t i = 0; !s && i < n; i++) {
     if (fabs(A[i * n + i]) < 1e-300 + 1e-17 * amax) A[i * n + i] = 1e-17 * amax + 1e-300;
     d[i] = 1.0 + 0.1 * (double)i / (double)n;
@@ -289,10 +298,12 @@ static fbStatus fb_exact_null(const fbExLayout *L, const double *B, double *d, f
       break;
     }
     double nrm = 0.0;
-    for (size_t i = 0; i < n; i++) nrm = fmax(nrm, fabs(d[i]));
+    for (size_t i = 0; i < n; i++)
+      nrm = fmax(nrm, fabs(d[i]));
     if (!(nrm > 0.0) || !isfinite(nrm))
       s = fb_error_set(err, FB_ERR_NUMERIC, "exact shape: inverse iteration failed");
-    for (size_t i = 0; !s && i < n; i++) d[i] /= nrm;
+    for (size_t i = 0; !s && i < n; i++)
+      d[i] /= nrm;
   }
   free(A);
   free(piv);
@@ -333,18 +344,22 @@ static double fb_exact_norm(const fbBeamModel *m, const fbExLayout *L, double om
                             const double *d) {
   double dmax = 0.0;
   size_t nn = L->npiece + 1, imax = 0;
-  for (size_t k = 0; k < nn; k++) dmax = fmax(dmax, fabs(d[L->wdof[k]]));
-  while (imax + 1 < nn && fabs(d[L->wdof[imax]]) <= 0.5 * dmax) imax++;
+  for (size_t k = 0; k < nn; k++)
+    dmax = fmax(dmax, fabs(d[L->wdof[k]]));
+  while (imax + 1 < nn && fabs(d[L->wdof[imax]]) <= 0.5 * dmax)
+    imax++;
   double mass = fb_exact_mass_integral(L, omega, d);
-  for (size_t k = 0; k < L->nu; k++) mass += m->support[k].m_u * d[L->udof[k]] * d[L->udof[k]];
+  for (size_t k = 0; k < L->nu; k++)
+    mass += m->support[k].m_u * d[L->udof[k]] * d[L->udof[k]];
   return (d[L->wdof[imax]] < 0 ? -1.0 : 1.0) / sqrt(mass);
 }
 
-fbStatus fb_beam_exact_shape(const fbBeamModel *m, fbBeamSystem sys, double omega,
-                             const double *x, size_t nx, double *y, double *u, fbError *err) {
+fbStatus fb_beam_exact_shape(const fbBeamModel *m, fbBeamSystem sys, double omega, const double *x,
+                             size_t nx, double *y, double *u, fbError *err) {
   if (!(omega > 0.0))
-    return fb_error_set(err, FB_ERR_INPUT, "exact shape: omega must be > 0 (rigid modes are "
-                                           "given by fb_beam_rigid_props)");
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "exact shape: omega must be > 0 (rigid modes are "
+                        "given by fb_beam_rigid_props)");
   fbExWork *w = fb_ex_work(m, sys, err);
   if (!w) return err ? err->status : FB_ERR_INPUT;
   fbExLayout *L = &w->L;
@@ -360,13 +375,15 @@ fbStatus fb_beam_exact_shape(const fbBeamModel *m, fbBeamSystem sys, double omeg
     double f = fb_exact_norm(m, L, omega, d);
     for (size_t i = 0; i < nx; i++) {
       size_t e = 0, np = L->npiece;
-      while (e + 1 < np && x[i] >= L->piece[e + 1].x0) e++;
+      while (e + 1 < np && x[i] >= L->piece[e + 1].x0)
+        e++;
       double de[4];
       fb_piece_dofs(L, d, e, de);
       y[i] = f * fb_member_eval(&L->piece[e], omega, de, x[i] - L->piece[e].x0);
     }
     if (u)
-      for (size_t k = 0; k < L->nu; k++) u[k] = f * d[L->udof[k]];
+      for (size_t k = 0; k < L->nu; k++)
+        u[k] = f * d[L->udof[k]];
   }
   free(d);
   free(w);
@@ -375,27 +392,34 @@ fbStatus fb_beam_exact_shape(const fbBeamModel *m, fbBeamSystem sys, double omeg
 
 fbStatus fb_beam_basis_exact(const fbBeamModel *m, size_t nmode, fbBeamBasis *b, fbError *err) {
   if (nmode < 2 || nmode > FB_BEAM_MAX_MODES)
-    return fb_error_set(err, FB_ERR_INPUT, "modes: expected 2 .. %d, found %zu",
-                        FB_BEAM_MAX_MODES, nmode);
+    return fb_error_set(err, FB_ERR_INPUT, "modes: expected 2 .. %d, found %zu", FB_BEAM_MAX_MODES,
+                        nmode);
   memset(b, 0, sizeof *b);
   b->nmode = nmode;
   fbStatus s = fb_beam_exact_modes(m, FB_BEAM_FREE, nmode, b->omega, err);
   if (s) return s;
-  double xs[FB_BEAM_MAX_SUPPORTS + FB_BEAM_MAX_POINTS], ys[FB_BEAM_MAX_SUPPORTS + FB_BEAM_MAX_POINTS];
+  double xs[FB_BEAM_MAX_SUPPORTS + FB_BEAM_MAX_POINTS],
+      ys[FB_BEAM_MAX_SUPPORTS + FB_BEAM_MAX_POINTS];
   size_t ns = m->nsupport, np = m->npoint;
-  for (size_t i = 0; i < ns; i++) xs[i] = m->support[i].x;
-  for (size_t i = 0; i < np; i++) xs[ns + i] = m->point_x[i];
+  for (size_t i = 0; i < ns; i++)
+    xs[i] = m->support[i].x;
+  for (size_t i = 0; i < np; i++)
+    xs[ns + i] = m->point_x[i];
   /* Rigid modes (paper Eq. 7 with omega = 0): bounce and pitch about the centre of mass. */
   double M, xc, J;
   fb_beam_rigid_props(m, &M, &xc, &J);
   for (size_t r = 0; r < nmode; r++) {
     if (r < 2) {
-      for (size_t i = 0; i < ns + np; i++) ys[i] = r == 0 ? 1.0 / sqrt(M) : (xs[i] - xc) / sqrt(J);
-    } else if ((s = fb_beam_exact_shape(m, FB_BEAM_FREE, b->omega[r], xs, ns + np, ys, NULL, err))) {
+      for (size_t i = 0; i < ns + np; i++)
+        ys[i] = r == 0 ? 1.0 / sqrt(M) : (xs[i] - xc) / sqrt(J);
+    } else if ((s = fb_beam_exact_shape(m, FB_BEAM_FREE, b->omega[r], xs, ns + np, ys, NULL,
+                                        err))) {
       return s;
     }
-    for (size_t i = 0; i < ns; i++) b->y_support[r][i] = ys[i];
-    for (size_t i = 0; i < np; i++) b->y_point[r][i] = ys[ns + i];
+    for (size_t i = 0; i < ns; i++)
+      b->y_support[r][i] = ys[i];
+    for (size_t i = 0; i < np; i++)
+      b->y_point[r][i] = ys[ns + i];
   }
   return FB_OK;
 }

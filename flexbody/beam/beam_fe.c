@@ -110,11 +110,14 @@ static fbStatus fb_fe_eigen(fbBeamFE *fe, fbError *err) {
     fe->omega[k] = sqrt(fe->omega[k] > 0.0 ? fe->omega[k] : 0.0);
     /* Sign: the first nodal deflection over half the largest is positive (as exact). */
     double dmax = 0.0;
-    for (size_t i = 0; i < fe->nnode; i++) dmax = fmax(dmax, fabs(fe->phi[2 * i * n + k]));
+    for (size_t i = 0; i < fe->nnode; i++)
+      dmax = fmax(dmax, fabs(fe->phi[2 * i * n + k]));
     size_t imax = 0;
-    while (imax + 1 < fe->nnode && fabs(fe->phi[2 * imax * n + k]) <= 0.5 * dmax) imax++;
+    while (imax + 1 < fe->nnode && fabs(fe->phi[2 * imax * n + k]) <= 0.5 * dmax)
+      imax++;
     if (fe->phi[2 * imax * n + k] < 0.0)
-      for (size_t i = 0; i < n; i++) fe->phi[i * n + k] = -fe->phi[i * n + k];
+      for (size_t i = 0; i < n; i++)
+        fe->phi[i * n + k] = -fe->phi[i * n + k];
   }
   return FB_OK;
 }
@@ -153,7 +156,8 @@ fbStatus fb_beam_fe_solve(const fbBeamModel *m, fbBeamSystem sys, size_t nelem, 
 
 double fb_beam_fe_interp(const fbBeamFE *fe, const double *v, size_t stride, double x) {
   size_t e = 0;
-  while (e + 2 < fe->nnode && x >= fe->x[e + 1]) e++;
+  while (e + 2 < fe->nnode && x >= fe->x[e + 1])
+    e++;
   double h = fe->x[e + 1] - fe->x[e], t = (x - fe->x[e]) / h;
   double N1 = 1 - 3 * t * t + 2 * t * t * t, N2 = h * (t - 2 * t * t + t * t * t);
   double N3 = 3 * t * t - 2 * t * t * t, N4 = h * (t * t * t - t * t);

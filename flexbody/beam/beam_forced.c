@@ -5,12 +5,12 @@
  * road impulse is resolved by stop times at its start and end under each tire and a step
  * limit while a tire is on it. */
 #include <cvode/cvode.h>
+#include <lapacke.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <lapacke.h>
 #include <sundials/sundials_linearsolver.h>
 
 #include "beam_internal.h"
@@ -19,10 +19,10 @@
 typedef struct fbModalSys {
   const fbBeamModel *model;
   const fbBeamRoad *road;
-  size_t N, S, P;         /* modes, supports, P = N + S */
-  double *K, *C;          /* P x P generalized stiffness and damping (row-major) */
+  size_t N, S, P; /* modes, supports, P = N + S */
+  double *K, *C;  /* P x P generalized stiffness and damping (row-major) */
   double minv[FB_BEAM_MAX_MODES + FB_BEAM_MAX_SUPPORTS]; /* inverse diagonal mass */
-  char msg[512];          /* last CVODE error message */
+  char msg[512];                                         /* last CVODE error message */
 } fbModalSys;
 
 /* Assemble K and C of the modal system from basis b and the supports. */
@@ -60,7 +60,8 @@ static void fb_modal_accel(const fbModalSys *ms, double t, const double *q, cons
   size_t P = ms->P;
   for (size_t i = 0; i < P; i++) {
     double f = 0.0;
-    for (size_t j = 0; j < P; j++) f -= ms->K[i * P + j] * q[j] + ms->C[i * P + j] * v[j];
+    for (size_t j = 0; j < P; j++)
+      f -= ms->K[i * P + j] * q[j] + ms->C[i * P + j] * v[j];
     if (i >= ms->N) {
       const fbBeamSupport *p = &ms->model->support[i - ms->N];
       double z, zd;
@@ -107,10 +108,10 @@ static int fb_schur_factor(fbSchur *sc) {
   if (g == sc->gamma) return SUNLS_SUCCESS;
   for (size_t i = 0; i < P; i++)
     for (size_t j = 0; j < P; j++)
-      sc->S[i * P + j] = (i == j ? 1.0 : 0.0) +
-                         ms->minv[i] * (g * ms->C[i * P + j] + g * g * ms->K[i * P + j]);
-  lapack_int info = LAPACKE_dgetrf(LAPACK_ROW_MAJOR, (lapack_int)P, (lapack_int)P, sc->S,
-                                   (lapack_int)P, sc->piv);
+      sc->S[i * P + j] =
+          (i == j ? 1.0 : 0.0) + ms->minv[i] * (g * ms->C[i * P + j] + g * g * ms->K[i * P + j]);
+  lapack_int info =
+      LAPACKE_dgetrf(LAPACK_ROW_MAJOR, (lapack_int)P, (lapack_int)P, sc->S, (lapack_int)P, sc->piv);
   sc->gamma = info == 0 ? g : 0.0;
   return info == 0 ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
 }
@@ -120,7 +121,8 @@ static int fb_schur_setup(SUNLinearSolver LS, SUNMatrix A) {
   return fb_schur_factor(LS->content);
 }
 
-static int fb_schur_solve(SUNLinearSolver LS, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol) {
+static int fb_schur_solve(SUNLinearSolver LS, SUNMatrix A, N_Vector x, N_Vector b,
+                          sunrealtype tol) {
   (void)A, (void)tol;
   fbSchur *sc = LS->content;
   int f = fb_schur_factor(sc);
@@ -131,7 +133,8 @@ static int fb_schur_solve(SUNLinearSolver LS, SUNMatrix A, N_Vector x, N_Vector 
   double *xx = N_VGetArrayPointer(x), g = sc->gamma;
   for (size_t i = 0; i < P; i++) {
     double s = 0.0;
-    for (size_t j = 0; j < P; j++) s += ms->K[i * P + j] * bb[j];
+    for (size_t j = 0; j < P; j++)
+      s += ms->K[i * P + j] * bb[j];
     sc->w[i] = bb[P + i] - g * ms->minv[i] * s;
   }
   /* a failed solve is unrecoverable: CVODE stops and its handler names the call */
@@ -222,10 +225,10 @@ fbStatus fb_beam_response_alloc(const fbBeamModel *m, const fbBeamRun *run, fbBe
 }
 
 /* Times where the road input starts or ends under a tire, sorted, then t_end. */
-size_t fb_beam_road_breaks(const fbBeamModel *m, const fbBeamRoad *road, double t_end,
-                           double *tb) {
+size_t fb_beam_road_breaks(const fbBeamModel *m, const fbBeamRoad *road, double t_end, double *tb) {
   double x_front = m->support[0].x;
-  for (size_t k = 1; k < m->nsupport; k++) x_front = fmin(x_front, m->support[k].x);
+  for (size_t k = 1; k < m->nsupport; k++)
+    x_front = fmin(x_front, m->support[k].x);
   size_t n = 0;
   for (size_t s = 0; s < m->nsupport; s++) {
     double ts = road->t0 + (m->support[s].x - x_front) / road->speed;
@@ -245,8 +248,8 @@ size_t fb_beam_road_breaks(const fbBeamModel *m, const fbBeamRoad *road, double 
 }
 
 /* Store sample k of the record from the generalized state. */
-static void fb_modal_sample(const fbModalSys *ms, const fbBeamBasis *b, double t,
-                            const double *y, fbBeamResponse *out, size_t k) {
+static void fb_modal_sample(const fbModalSys *ms, const fbBeamBasis *b, double t, const double *y,
+                            fbBeamResponse *out, size_t k) {
   size_t N = ms->N, P = ms->P;
   double a[FB_BEAM_MAX_MODES + FB_BEAM_MAX_SUPPORTS], e = 0.0;
   fb_modal_accel(ms, t, y, y + P, a);
@@ -266,7 +269,8 @@ static void fb_modal_sample(const fbModalSys *ms, const fbBeamBasis *b, double t
   /* Energy: 1/2 v^T M v + 1/2 q^T K q (tire springs measured from the flat road). */
   for (size_t i = 0; i < P; i++) {
     double kq = 0.0;
-    for (size_t j = 0; j < P; j++) kq += ms->K[i * P + j] * y[j];
+    for (size_t j = 0; j < P; j++)
+      kq += ms->K[i * P + j] * y[j];
     e += 0.5 * y[P + i] * y[P + i] / ms->minv[i] + 0.5 * y[i] * kq;
   }
   out->energy[k] = e;
@@ -352,8 +356,8 @@ static fbStatus fb_modal_march(fbCvode *c, fbModalSys *ms, const fbBeamBasis *b,
       double tout = k < out->n && tk <= tb[seg] ? tk : tb[seg];
       int flag = CVode(c->mem, tout, c->y, &t, CV_NORMAL);
       if (flag < 0)
-        return fb_error_set(err, FB_ERR_SOLVER, "beam forced: CVODE failed at t = %.6g s: %s",
-                            t, ms->msg);
+        return fb_error_set(err, FB_ERR_SOLVER, "beam forced: CVODE failed at t = %.6g s: %s", t,
+                            ms->msg);
       for (size_t i = 0; i < 2 * ms->P; i++)
         if (!isfinite(y[i]))
           return fb_error_set(err, FB_ERR_NUMERIC,

@@ -22,7 +22,6 @@ fbStatus fb_beam_response_alloc(const fbBeamModel *m, const fbBeamRun *run, fbBe
                                 fbError *err);
 /* Times where the impulse starts or ends under a tire, sorted, then t_end; returns count
  * (tb holds at least 2 nsupport + 1). */
-size_t fb_beam_road_breaks(const fbBeamModel *m, const fbBeamRoad *road, double t_end,
-                           double *tb);
+size_t fb_beam_road_breaks(const fbBeamModel *m, const fbBeamRoad *road, double t_end, double *tb);
 
 #endif

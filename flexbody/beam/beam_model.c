@@ -95,9 +95,11 @@ size_t fb_beam_breaks(const fbBeamModel *m, int with_supports, int with_points, 
     tmp[n++] = m->region[i].x_b;
   }
   if (with_supports)
-    for (size_t i = 0; i < m->nsupport; i++) tmp[n++] = m->support[i].x;
+    for (size_t i = 0; i < m->nsupport; i++)
+      tmp[n++] = m->support[i].x;
   if (with_points)
-    for (size_t i = 0; i < m->npoint; i++) tmp[n++] = m->point_x[i];
+    for (size_t i = 0; i < m->npoint; i++)
+      tmp[n++] = m->point_x[i];
   qsort(tmp, n, sizeof tmp[0], fb_cmp_double);
   /* Points closer than 1e-9 L are one point. */
   size_t k = 0;
@@ -140,8 +142,8 @@ void fb_beam_road(const fbBeamModel *m, const fbBeamRoad *r, size_t i, double t,
   if (zdot) *zdot = zd;
 }
 
-void fb_beam_rmsi(const double *a, size_t n, size_t stride, double fs, double window_s,
-                  double *out, double *peak, double *mean) {
+void fb_beam_rmsi(const double *a, size_t n, size_t stride, double fs, double window_s, double *out,
+                  double *peak, double *mean) {
   double *buf = out ? out : malloc((n ? n : 1) * sizeof *buf);
   double pk = NAN, sum = NAN;
   if (buf && fb_rmsi(a, n, stride, fs, window_s, buf, NULL) == FB_OK)

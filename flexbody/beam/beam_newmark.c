@@ -31,13 +31,15 @@ static fbStatus fb_newmark_damping(const fbBeamModel *m, const fbBeamFE *fc, dou
   for (size_t i = 0; i < nb; i++)
     for (size_t k = 0; k < nb; k++) {
       double g = 0.0;
-      for (size_t j = 0; j < nb; j++) g += ff.M[i * nb + j] * ff.phi[j * nb + k];
+      for (size_t j = 0; j < nb; j++)
+        g += ff.M[i * nb + j] * ff.phi[j * nb + k];
       G[i * nb + k] = g;
     }
   for (size_t k = 2; k < nb; k++) {
     double d = 2.0 * fb_beam_zeta(m, ff.omega[k]) * ff.omega[k];
     for (size_t i = 0; i < nb; i++)
-      for (size_t j = 0; j < nb; j++) C[i * n + j] += d * G[i * nb + k] * G[j * nb + k];
+      for (size_t j = 0; j < nb; j++)
+        C[i * n + j] += d * G[i * nb + k] * G[j * nb + k];
   }
   free(G);
   fb_beam_fe_free(&ff);
@@ -93,7 +95,8 @@ static lapack_int fb_newmark_step(const fbBeamModel *m, const fbBeamRoad *road, 
   }
   for (size_t i = 0; i < n; i++) {
     double s = 0.0;
-    for (size_t j = 0; j < n; j++) s += fe->M[i * n + j] * w1[j] + C[i * n + j] * w2[j];
+    for (size_t j = 0; j < n; j++)
+      s += fe->M[i * n + j] * w1[j] + C[i * n + j] * w2[j];
     r[i] = s;
   }
   for (size_t s = 0; s < m->nsupport; s++) {
@@ -113,9 +116,8 @@ static lapack_int fb_newmark_step(const fbBeamModel *m, const fbBeamRoad *road, 
   return 0;
 }
 
-static fbStatus fb_newmark_run(const fbBeamModel *m, const fbBeamRoad *road,
-                               const fbBeamRun *run, const fbBeamFE *fe, double *C,
-                               fbBeamResponse *out, fbError *err) {
+static fbStatus fb_newmark_run(const fbBeamModel *m, const fbBeamRoad *road, const fbBeamRun *run,
+                               const fbBeamFE *fe, double *C, fbBeamResponse *out, fbError *err) {
   fb_lapack_deterministic();
   size_t n = fe->ndof, sub = fb_newmark_substeps(road, run);
   double dt = 1.0 / (run->fs * (double)sub);

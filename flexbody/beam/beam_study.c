@@ -23,8 +23,7 @@ static fbStatus fb_study_case(const fbBeamModel *m, const fbBeamStudy *s, const 
 }
 
 /* The model with one region of the study's length centred at pos * L (clipped to [0, L]). */
-static void fb_study_moved(const fbBeamModel *m, const fbBeamStudy *s, double pos,
-                           fbBeamModel *v) {
+static void fb_study_moved(const fbBeamModel *m, const fbBeamStudy *s, double pos, fbBeamModel *v) {
   *v = *m;
   double c = pos * m->L;
   v->nregion = 1;
@@ -59,8 +58,9 @@ fbStatus fb_beam_study(const fbBeamModel *m, const fbBeamStudy *s, const fbBeamR
   fbStatus st = fb_beam_validate(m, err);
   if (st) return st;
   if (s->npos > 32 || s->nscale > 16 || !(s->length > 0.0) || !(s->window_s > 0.0))
-    return fb_error_set(err, FB_ERR_INPUT, "study: expected <= 32 positions, <= 16 scales, "
-                                           "length > 0 and window > 0");
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "study: expected <= 32 positions, <= 16 scales, "
+                        "length > 0 and window > 0");
   size_t k = 0;
   for (size_t i = 0; i < s->npos; i++, k++) {
     fbBeamModel v;

@@ -91,8 +91,8 @@ fbStatus fb_eflex_init(const fbFeModel *fe, const fbModal *m, fbElasticFlex *g, 
     cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n, 6, (int)n, 1.0, fe->M, (int)n,
                 g->R, 6, 0.0, MR, 6);
     memcpy(g->Kt, fe->K, n * n * sizeof *g->Kt);
-    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)n, (int)n, 6, g->a, MR, 6, MR, 6,
-                1.0, g->Kt, (int)n);
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)n, (int)n, 6, g->a, MR, 6, MR, 6, 1.0,
+                g->Kt, (int)n);
     if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', (lapack_int)n, g->Kt, (lapack_int)n) != 0)
       st = fb_error_set(err, FB_ERR_NUMERIC,
                         "residual flexibility: K + M R R^T M is not "

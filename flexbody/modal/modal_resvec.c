@@ -66,8 +66,8 @@ static fbStatus fb_ritz(double *Kr, size_t nv, double *mu, fbError *err) {
  * inner product x^T M y of fe's mass (fe NULL: Euclidean, modified Gram-Schmidt); if what is
  * left is new (its norm above 1e-8 of v's) it becomes column nv of Q, normalised, and 1 is
  * returned, else 0. Wv: scratch (len). */
-static int fb_orth_add(const fbFeModel *fe, size_t len, double *Q, size_t cap, size_t nv,
-                       double *v, double *Wv) {
+static int fb_orth_add(const fbFeModel *fe, size_t len, double *Q, size_t cap, size_t nv, double *v,
+                       double *Wv) {
   double before = 0, after = 0;
   for (int pass = 0; pass <= 2; pass++) {
     if (fe)
@@ -116,9 +116,9 @@ static fbStatus fb_band_modes(const fbModal *mb, size_t j0, size_t j1, const lon
     size_t b1 = nv;
     for (size_t p = 0; p < (b == 0 ? npt : b1 - b0) && nv < cap; p++) {
       for (size_t j = 0; j < J; j++)
-        v[j] = (b == 0 ? fb_modal_phi(mb, j0 + j, (size_t)pidx[p], pts[p].dof)
-                       : Q[j * cap + b0 + p]) /
-               lam[j];
+        v[j] =
+            (b == 0 ? fb_modal_phi(mb, j0 + j, (size_t)pidx[p], pts[p].dof) : Q[j * cap + b0 + p]) /
+            lam[j];
       nv += (size_t)fb_orth_add(NULL, J, Q, cap, nv, v, Wv);
     }
     b0 = b1;
@@ -178,7 +178,8 @@ static fbStatus fb_high_modes(const fbFeModel *fe, const fbModal *mp, const fbFr
   size_t n = fe->n, nk = mp->nmode, cap = npt * nblock < n ? npt * nblock : n, nv = 0;
   fbElasticFlex g = {0};
   double *P = malloc((n * nk + 1) * sizeof *P), *V = calloc(n * cap + 1, sizeof *V);
-  double *v = malloc(n * sizeof *v), *Mv = malloc(n * sizeof *Mv), *y = malloc((nk + 1) * sizeof *y);
+  double *v = malloc(n * sizeof *v), *Mv = malloc(n * sizeof *Mv),
+         *y = malloc((nk + 1) * sizeof *y);
   double *KV = malloc((n * cap + 1) * sizeof *KV), *Kr = malloc((cap * cap + 1) * sizeof *Kr);
   double *mu = malloc((cap + 1) * sizeof *mu);
   fbStatus st = P && V && v && Mv && y && KV && Kr && mu
@@ -215,8 +216,8 @@ static fbStatus fb_high_modes(const fbFeModel *fe, const fbModal *mp, const fbFr
   if (st == FB_OK && nv) { /* Kr = V^T K V */
     cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)nv, (int)n, 1.0, fe->K,
                 (int)n, V, (int)cap, 0.0, KV, (int)nv);
-    cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)nv, (int)nv, (int)n, 1.0, V,
-                (int)cap, KV, (int)nv, 0.0, Kr, (int)nv);
+    cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)nv, (int)nv, (int)n, 1.0, V, (int)cap,
+                KV, (int)nv, 0.0, Kr, (int)nv);
     st = fb_ritz(Kr, nv, mu, err);
   }
   if (st == FB_OK && nv) /* Ritz vectors V q into KV (n x nv), shapes at m's nodes */
@@ -228,7 +229,8 @@ static fbStatus fb_high_modes(const fbFeModel *fe, const fbModal *mp, const fbFr
       long gi = fb_fe_grid_index(fe, m->node_id[k]);
       for (int d = 0; d < 6; d++) {
         double s = 0;
-        const fbFeTerm *t = gi < 0 ? NULL : &fe->terms[((size_t)gi * 6 + (size_t)d) * FB_FE_MAXTERM];
+        const fbFeTerm *t =
+            gi < 0 ? NULL : &fe->terms[((size_t)gi * 6 + (size_t)d) * FB_FE_MAXTERM];
         for (int q = 0; t && q < FB_FE_MAXTERM; q++)
           if (t[q].idx >= 0) s += t[q].c * KV[(size_t)t[q].idx * nv + r];
         phi[k * 6 + (size_t)d] = s;
@@ -242,7 +244,8 @@ static fbStatus fb_high_modes(const fbFeModel *fe, const fbModal *mp, const fbFr
 }
 
 /* The kept model m with the acc residual modes appended. */
-static fbStatus fb_append_modes(const fbModal *m, const fbResAcc *acc, fbModal **out, fbError *err) {
+static fbStatus fb_append_modes(const fbModal *m, const fbResAcc *acc, fbModal **out,
+                                fbError *err) {
   size_t nt0 = m->nrigid + m->nmode;
   fbModal *a = fb_modal_alloc(m->nrigid, m->nmode + acc->n, m->nnode, err);
   if (!a) return err->status;
@@ -323,8 +326,8 @@ fbStatus fb_modal_residual_modes(const fbFeModel *fe, const fbModal *m, const fb
         st = fb_error_set(err, FB_ERR_INPUT, "residual modes: node %d is not a grid", pts[p].node);
     for (size_t k = 0; k < m->nnode && st == FB_OK; k++)
       if ((nidx[k] = fb_modal_node_index(mb, m->node_id[k])) < 0)
-        st = fb_error_set(err, FB_ERR_INPUT, "residual modes: node %d is not a grid",
-                          m->node_id[k]);
+        st =
+            fb_error_set(err, FB_ERR_INPUT, "residual modes: node %d is not a grid", m->node_id[k]);
     size_t j = m->nrigid + m->nmode, jend = mb->nrigid + mb->nmode;
     for (size_t b = nb; st == FB_OK && b < nbrk; b++) {
       size_t j1 = j;

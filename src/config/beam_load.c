@@ -65,8 +65,8 @@ static frStatus fr_beam_section_read(frCfg root, fbBeamModel *m, frError *err) {
       (st = fr_cfg_real(beam, "EI", FR_REQUIRED, FR_BOUND_POS, &m->EI, err)) ||
       (st = fr_cfg_real(beam, "mass_per_length", FR_REQUIRED, FR_BOUND_POS, &m->m, err)) ||
       (st = fr_cfg_int(beam, "fe_elements", FR_OPTIONAL, 4, 2000, &ne, err)) ||
-      (st = fr_cfg_reals(beam, "modal_damping", FR_OPTIONAL, 3, FR_BOUND_RANGE(0.0, 10.0),
-                         m->zeta, err)))
+      (st = fr_cfg_reals(beam, "modal_damping", FR_OPTIONAL, 3, FR_BOUND_RANGE(0.0, 10.0), m->zeta,
+                         err)))
     return st;
   m->fe_elements = (size_t)ne;
   return fr_beam_regions(beam, m, err);
@@ -186,8 +186,8 @@ static frStatus fr_beam_forced_read(frCfg root, frBeamScenario *sc, frError *err
                         "found %g",
                         sc->run.t_end, sc->rmsi_window_s);
   if (fr_weighting_parse(wname, &w) != FR_OK)
-    return fr_cfg_error(f, "weighting", err, "expected Wk, Wd, Wc, We, Wj, Wf, Wb or none, found '%s'",
-                        wname);
+    return fr_cfg_error(f, "weighting", err,
+                        "expected Wk, Wd, Wc, We, Wj, Wf, Wb or none, found '%s'", wname);
   sc->weighting = (int)w;
   sc->road.speed = kmh / 3.6;
   sc->nmode_forced = (size_t)nm;
@@ -207,8 +207,8 @@ static frStatus fr_beam_study_read(frCfg root, frBeamScenario *sc, frError *err)
        (st = fr_cfg_real_list(c, "positions", FR_OPTIONAL, 32, FR_BOUND_RANGE(0.0, 1.0), s->pos,
                               &s->npos, err))) ||
       (fr_cfg_has(c, "scales") &&
-       (st = fr_cfg_real_list(c, "scales", FR_OPTIONAL, 16, FR_BOUND_NONNEG, s->scale,
-                              &s->nscale, err))) ||
+       (st = fr_cfg_real_list(c, "scales", FR_OPTIONAL, 16, FR_BOUND_NONNEG, s->scale, &s->nscale,
+                              err))) ||
       (st = fr_cfg_real(c, "length", FR_OPTIONAL, FR_BOUND_RANGE(1e-6, sc->model.L), &s->length,
                         err)) ||
       (st = fr_cfg_real(c, "d_EI", FR_OPTIONAL, FR_BOUND_RANGE(-sc->model.EI * (1 - 1e-9), 1e300),
@@ -236,7 +236,8 @@ static void fr_beam_defaults(frBeamScenario *sc) {
   sc->newmark = 1;
   fbBeamStudy *s = &sc->study;
   s->npos = 9;
-  for (size_t i = 0; i < 9; i++) s->pos[i] = 0.1 * (double)(i + 1);
+  for (size_t i = 0; i < 9; i++)
+    s->pos[i] = 0.1 * (double)(i + 1);
   s->nscale = 5;
   const double sc5[5] = {0.0, 0.5, 1.0, 2.0, 4.0};
   memcpy(s->scale, sc5, sizeof sc5);

@@ -7,23 +7,23 @@
 
 #define FR_SCN_FEATURES 32
 typedef struct frScenario {
-  char path[1024];          /* scenario file */
-  char vehicle_path[1024];  /* vehicle file */
-  double speed;             /* [m/s] */
-  double duration;          /* recorded time [s] */
-  double dt;                /* step [s] */
-  double settle_max;        /* longest settle at rest [s] */
-  double settle_tol;        /* settle speed tolerance [m/s] */
-  double run_in;            /* time at speed before recording [s] */
-  double rate;              /* output sample rate [Hz] */
-  double rmsi_window;       /* [s] */
-  double kp, ki;            /* driver gains */
-  double damper_scale;      /* [-] */
-  double x_start;           /* front axle x at the start of the run-in [m] */
-  int plots;                /* 1: write PNG plots */
-  size_t nchan;             /* output.channels entries (0: all) */
-  char (*channels)[80];     /* output.channels: names or groups (nchan) */
-  char channels_at[1100];   /* "file:line:col: output.channels" of the key, for messages */
+  char path[1024];         /* scenario file */
+  char vehicle_path[1024]; /* vehicle file */
+  double speed;            /* [m/s] */
+  double duration;         /* recorded time [s] */
+  double dt;               /* step [s] */
+  double settle_max;       /* longest settle at rest [s] */
+  double settle_tol;       /* settle speed tolerance [m/s] */
+  double run_in;           /* time at speed before recording [s] */
+  double rate;             /* output sample rate [Hz] */
+  double rmsi_window;      /* [s] */
+  double kp, ki;           /* driver gains */
+  double damper_scale;     /* [-] */
+  double x_start;          /* front axle x at the start of the run-in [m] */
+  int plots;               /* 1: write PNG plots */
+  size_t nchan;            /* output.channels entries (0: all) */
+  char (*channels)[80];    /* output.channels: names or groups (nchan) */
+  char channels_at[1100];  /* "file:line:col: output.channels" of the key, for messages */
   size_t nfeat;
   frRoadFeatureSpec feat[FR_SCN_FEATURES];
   void *resolved; /* json_t * of the scenario */

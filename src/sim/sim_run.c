@@ -11,7 +11,7 @@
 #include "sim_internal.h"
 #include "vehicle_internal.h"
 
-#define FR_G 9.81 /* [m/s^2] */
+#define FR_G 9.81                     /* [m/s^2] */
 #define FR_RUN_VEHICLE_SET "vehicle." /* key prefix of the overrides of the vehicle file */
 
 /* A JSON number, or null where it is not finite. */

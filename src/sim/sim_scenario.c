@@ -70,9 +70,10 @@ static frStatus fr_scenario_output(frCfg root, frScenario *s, frError *err) {
                         s->duration, s->rmsi_window);
   double k = 1.0 / (s->rate * s->dt);
   if (fabs(k - round(k)) > 1e-6 || round(k) < 1.0)
-    return fr_cfg_error(fr_cfg_is_null(m) ? root : m, fr_cfg_is_null(m) ? NULL : "rate", err,
-                        "expected a sample rate that divides the step rate 1/dt = %g Hz, found %g Hz",
-                        1.0 / s->dt, s->rate);
+    return fr_cfg_error(
+        fr_cfg_is_null(m) ? root : m, fr_cfg_is_null(m) ? NULL : "rate", err,
+        "expected a sample rate that divides the step rate 1/dt = %g Hz, found %g Hz", 1.0 / s->dt,
+        s->rate);
   return FR_OK;
 }
 
@@ -81,9 +82,11 @@ static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
   frStatus st;
   double kph = 40.0;
   size_t n = 0;
-  if ((st = fr_cfg_file(root, "vehicle", FR_REQUIRED, s->vehicle_path, sizeof s->vehicle_path, err)) ||
+  if ((st = fr_cfg_file(root, "vehicle", FR_REQUIRED, s->vehicle_path, sizeof s->vehicle_path,
+                        err)) ||
       (st = fr_cfg_real(root, "speed", FR_REQUIRED, FR_BOUND_RANGE(0.1, 300), &kph, err)) ||
-      (st = fr_cfg_real(root, "duration", FR_REQUIRED, FR_BOUND_RANGE(0.01, 3600), &s->duration, err)) ||
+      (st = fr_cfg_real(root, "duration", FR_REQUIRED, FR_BOUND_RANGE(0.01, 3600), &s->duration,
+                        err)) ||
       (st = fr_cfg_real(root, "x_start", FR_OPTIONAL, FR_BOUND_ANY, &s->x_start, err)) ||
       (st = fr_cfg_real(root, "damper_scale", FR_OPTIONAL, FR_BOUND_NONNEG, &s->damper_scale, err)))
     return st;

@@ -5,8 +5,8 @@
 
 const frCornerOps fr_corner_strut_rear_ops = {
     "strut_rear",
-    {"wheel_centre", "lca_front", "lca_rear", "lca_ball", "strut_top", "strut_lower",
-     "toe_inner", "toe_outer", "arb_link"},
+    {"wheel_centre", "lca_front", "lca_rear", "lca_ball", "strut_top", "strut_lower", "toe_inner",
+     "toe_outer", "arb_link"},
     "toe link",
     0,
 };

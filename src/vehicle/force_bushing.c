@@ -3,7 +3,8 @@
 #include "vehicle_internal.h"
 
 void fr_bushing_load(const frBushingModel *b, const double d[6], const double w[6], double f[6]) {
-  for (int k = 0; k < 6; k++) f[k] = -(b->k[k] * d[k] + b->c[k] * w[k]);
+  for (int k = 0; k < 6; k++)
+    f[k] = -(b->k[k] * d[k] + b->c[k] * w[k]);
 }
 
 frStatus fr_bushing_read(frCfg m, frBushingModel *b, frError *err) {

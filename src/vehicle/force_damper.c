@@ -11,14 +11,14 @@ frStatus fr_damper_load(frCfg m, frDamperModel *d, frError *err) {
   if (fr_cfg_has(m, "curve")) {
     if ((st = fr_cfg_table(m, "curve", FR_REQUIRED, 2, FR_CURVE_MAX, d->curve, &d->n, err)))
       return st;
-    if (d->n < 2)
-      return fr_cfg_error(m, "curve", err, "expected at least 2 rows, found %zu", d->n);
+    if (d->n < 2) return fr_cfg_error(m, "curve", err, "expected at least 2 rows, found %zu", d->n);
     if ((st = fr_curve_check(m, "curve", d->curve, d->n, err))) return st;
     for (size_t i = 0; i < d->n; i++)
       if (d->curve[2 * i] * d->curve[2 * i + 1] < 0.0)
-        return fr_cfg_error(m, "curve", err,
-                            "expected force with the sign of velocity (row %zu), found v = %g, F = %g",
-                            i + 1, d->curve[2 * i], d->curve[2 * i + 1]);
+        return fr_cfg_error(
+            m, "curve", err,
+            "expected force with the sign of velocity (row %zu), found v = %g, F = %g", i + 1,
+            d->curve[2 * i], d->curve[2 * i + 1]);
     return FR_OK;
   }
   double c = 0.0;

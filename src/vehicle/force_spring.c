@@ -6,7 +6,8 @@
 double fr_curve_eval(const double *curve, size_t n, double x) {
   if (n == 1) return curve[1];
   size_t i = 0;
-  while (i + 2 < n && x > curve[2 * (i + 1)]) i++;
+  while (i + 2 < n && x > curve[2 * (i + 1)])
+    i++;
   double x0 = curve[2 * i], y0 = curve[2 * i + 1], x1 = curve[2 * i + 2], y1 = curve[2 * i + 3];
   return y0 + (y1 - y0) * (x - x0) / (x1 - x0);
 }

@@ -213,8 +213,8 @@ static frStatus fr_vehicle_doc(frDoc *doc, const frVehicleSet *vs, frVehicleMode
   return fr_vehicle_checks(root, ch, m, err);
 }
 
-frStatus fr_vehicle_model_load(const char *path, const char *const *overrides,
-                               frVehicleModel **out, frError *err) {
+frStatus fr_vehicle_model_load(const char *path, const char *const *overrides, frVehicleModel **out,
+                               frError *err) {
   return fr_vehicle_model_load_at(path, overrides, 0, out, err);
 }
 

@@ -50,9 +50,9 @@ typedef struct fbBeamModel {
   fbBeamSupport support[FB_BEAM_MAX_SUPPORTS]; /* suspensions, front first */
   size_t npoint;                               /* number of output points */
   double point_x[FB_BEAM_MAX_POINTS];          /* output positions [m] (driver, rear seat) */
-  double zeta[3];       /* modal damping ratio of elastic beam modes below 100 Hz, below
-                           1 kHz, and above [-] (the usual 0.01, 0.1, 1) */
-  size_t fe_elements;   /* FE mesh: target element count over L (0: default 40) */
+  double zeta[3];     /* modal damping ratio of elastic beam modes below 100 Hz, below
+                         1 kHz, and above [-] (the usual 0.01, 0.1, 1) */
+  size_t fe_elements; /* FE mesh: target element count over L (0: default 40) */
 } fbBeamModel;
 
 /* Physical consistency: L, EI, m > 0; regions inside [0, L], ordered ends, no overlap,
@@ -83,8 +83,8 @@ typedef enum fbBeamSystem { FB_BEAM_COUPLED = 0, FB_BEAM_FREE = 1 } fbBeamSystem
 /* Exact natural frequencies: dynamic stiffness of piecewise-uniform members, unsprung masses
  * as extra DOFs, the Wittrick-Williams count J(omega) and bisection to 1e-13 relative, so
  * no mode is missed. omega[k] [rad/s] for the first nmode modes (rigid modes give 0). */
-fbStatus fb_beam_exact_modes(const fbBeamModel *m, fbBeamSystem sys, size_t nmode,
-                             double *omega, fbError *err);
+fbStatus fb_beam_exact_modes(const fbBeamModel *m, fbBeamSystem sys, size_t nmode, double *omega,
+                             fbError *err);
 /* Wittrick-Williams count: the number of natural frequencies below omega [rad/s]. */
 fbStatus fb_beam_exact_count(const fbBeamModel *m, fbBeamSystem sys, double omega, long *count,
                              fbError *err);
@@ -92,8 +92,8 @@ fbStatus fb_beam_exact_count(const fbBeamModel *m, fbBeamSystem sys, double omeg
  * sum of m_u u^2 equals 1): Y at nx positions x into y, unsprung motions into u (may be
  * NULL; FB_BEAM_COUPLED only). Sign: the first break point whose |Y| exceeds half the
  * largest has Y > 0. */
-fbStatus fb_beam_exact_shape(const fbBeamModel *m, fbBeamSystem sys, double omega,
-                             const double *x, size_t nx, double *y, double *u, fbError *err);
+fbStatus fb_beam_exact_shape(const fbBeamModel *m, fbBeamSystem sys, double omega, const double *x,
+                             size_t nx, double *y, double *u, fbError *err);
 
 /* The Hermite FE model: nodes at the break points, uniform subdivision between them. */
 typedef struct fbBeamFE {
@@ -106,7 +106,7 @@ typedef struct fbBeamFE {
   double *C;        /* discrete dampers c_s, c_t [N s/m] (ndof x ndof) */
   double *omega;    /* natural frequencies [rad/s] (ndof), ascending */
   double *phi;      /* mass-normalised mode shapes, column k = mode k (ndof x ndof) */
-  size_t support_dof[FB_BEAM_MAX_SUPPORTS]; /* DOF of each unsprung mass (coupled) */
+  size_t support_dof[FB_BEAM_MAX_SUPPORTS];  /* DOF of each unsprung mass (coupled) */
   size_t support_node[FB_BEAM_MAX_SUPPORTS]; /* beam node at each support */
 } fbBeamFE;
 
@@ -122,8 +122,8 @@ double fb_beam_fe_interp(const fbBeamFE *fe, const double *v, size_t stride, dou
 /* The modal basis of the free-free beam (paper Eq. 6-7): mass-normalised modes, the two
  * rigid-body modes first, their values at the supports and the output points. */
 typedef struct fbBeamBasis {
-  size_t nmode;                                        /* modes kept, N */
-  double omega[FB_BEAM_MAX_MODES];                     /* natural frequencies [rad/s] */
+  size_t nmode;                                              /* modes kept, N */
+  double omega[FB_BEAM_MAX_MODES];                           /* natural frequencies [rad/s] */
   double y_support[FB_BEAM_MAX_MODES][FB_BEAM_MAX_SUPPORTS]; /* Y_r at supports [1/sqrt(kg)] */
   double y_point[FB_BEAM_MAX_MODES][FB_BEAM_MAX_POINTS];     /* Y_r at points [1/sqrt(kg)] */
 } fbBeamBasis;
@@ -146,26 +146,26 @@ void fb_beam_road(const fbBeamModel *m, const fbBeamRoad *r, size_t i, double t,
 
 /* Run settings of a forced response. */
 typedef struct fbBeamRun {
-  double t_end; /* record length [s] */
-  double fs;    /* output sampling rate [Hz] */
-  double rtol;  /* CVODE relative tolerance [-] (0: 1e-8) */
-  double atol;  /* CVODE absolute tolerance on displacements [m] (0: 1e-12); on rates x100 */
+  double t_end;      /* record length [s] */
+  double fs;         /* output sampling rate [Hz] */
+  double rtol;       /* CVODE relative tolerance [-] (0: 1e-8) */
+  double atol;       /* CVODE absolute tolerance on displacements [m] (0: 1e-12); on rates x100 */
   double newmark_dt; /* Newmark step [s] (0: 1/(20 fs) capped by the impulse duration / 20) */
 } fbBeamRun;
 
 /* A forced response record: vertical accelerations at the output points and the unsprung
  * masses, the road under each support; sampled at t_k = k / fs, k = 0 .. n-1. */
 typedef struct fbBeamResponse {
-  size_t n;          /* samples */
-  double fs;         /* sampling rate [Hz] */
-  size_t npoint;     /* output points */
-  size_t nsupport;   /* supports */
-  double *acc;       /* point accelerations [m/s^2] (n x npoint, row-major) */
-  double *disp;      /* point displacements [m] (n x npoint) */
-  double *acc_u;     /* unsprung accelerations [m/s^2] (n x nsupport) */
-  double *road;      /* road height under each support [m] (n x nsupport) */
-  double *energy;    /* total mechanical energy [J] (n) */
-  long nsteps;       /* integrator steps taken */
+  size_t n;        /* samples */
+  double fs;       /* sampling rate [Hz] */
+  size_t npoint;   /* output points */
+  size_t nsupport; /* supports */
+  double *acc;     /* point accelerations [m/s^2] (n x npoint, row-major) */
+  double *disp;    /* point displacements [m] (n x npoint) */
+  double *acc_u;   /* unsprung accelerations [m/s^2] (n x nsupport) */
+  double *road;    /* road height under each support [m] (n x nsupport) */
+  double *energy;  /* total mechanical energy [J] (n) */
+  long nsteps;     /* integrator steps taken */
 } fbBeamResponse;
 
 /* Modal superposition (paper Eq. 8) of basis b coupled with the unsprung masses (Eq. 9),
@@ -183,8 +183,8 @@ void fb_beam_response_free(fbBeamResponse *r);
 
 /* RMSI (paper Eq. 10) of a[k * stride] (k < n) by fb_rmsi (flexbody/fb_signal.h) into
  * out[n] (NULL: not kept), and its peak and mean over the record; NaN on bad arguments. */
-void fb_beam_rmsi(const double *a, size_t n, size_t stride, double fs, double window_s,
-                  double *out, double *peak, double *mean);
+void fb_beam_rmsi(const double *a, size_t n, size_t stride, double fs, double window_s, double *out,
+                  double *peak, double *mean);
 
 /* ---- the stiffened-region study ---- */
 
@@ -192,21 +192,21 @@ void fb_beam_rmsi(const double *a, size_t n, size_t stride, double fs, double wi
  * positions (fractions of L), on the model without its own regions; and a scaling of the
  * model's front and rear regions (centre before / after L/2) increments by factors. */
 typedef struct fbBeamStudy {
-  size_t npos;          /* number of positions */
-  double pos[32];       /* region centres as fractions of L [-] */
-  double length;        /* moving region length [m] */
-  double d_EI;          /* moving region stiffness increment [N m^2] */
-  double d_m;           /* moving region mass increment [kg/m] */
-  size_t nscale;        /* number of scale factors */
-  double scale[16];     /* factors on the front or rear region increments [-] */
-  size_t nmode;         /* modes in the modal superposition */
-  double window_s;      /* RMSI window [s] */
+  size_t npos;      /* number of positions */
+  double pos[32];   /* region centres as fractions of L [-] */
+  double length;    /* moving region length [m] */
+  double d_EI;      /* moving region stiffness increment [N m^2] */
+  double d_m;       /* moving region mass increment [kg/m] */
+  size_t nscale;    /* number of scale factors */
+  double scale[16]; /* factors on the front or rear region increments [-] */
+  size_t nmode;     /* modes in the modal superposition */
+  double window_s;  /* RMSI window [s] */
 } fbBeamStudy;
 
 /* One case of the study: RMSI peak and mean [m/s^2] per output point. */
 typedef struct fbBeamStudyCase {
-  int kind;        /* 0: moving region, 1: front scaled, 2: rear scaled */
-  double value;    /* position fraction (kind 0) or scale factor */
+  int kind;                             /* 0: moving region, 1: front scaled, 2: rear scaled */
+  double value;                         /* position fraction (kind 0) or scale factor */
   double rmsi_peak[FB_BEAM_MAX_POINTS]; /* [m/s^2] */
   double rmsi_mean[FB_BEAM_MAX_POINTS]; /* [m/s^2] */
 } fbBeamStudyCase;

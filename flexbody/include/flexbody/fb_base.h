@@ -10,20 +10,20 @@ extern "C" {
 #endif
 
 /* Status codes, one list (X-macro): name, message. */
-#define FB_STATUS_LIST(X)                                                        \
-  X(FB_OK, "ok")                                                                 \
-  X(FB_ERR_INPUT, "bad input")                                                   \
-  X(FB_ERR_IO, "file could not be read or written")                              \
-  X(FB_ERR_NOMEM, "out of memory")                                               \
-  X(FB_ERR_NUMERIC, "numerical failure")                                         \
-  X(FB_ERR_SOLVER, "solver failure")                                             \
+#define FB_STATUS_LIST(X)                                                                          \
+  X(FB_OK, "ok")                                                                                   \
+  X(FB_ERR_INPUT, "bad input")                                                                     \
+  X(FB_ERR_IO, "file could not be read or written")                                                \
+  X(FB_ERR_NOMEM, "out of memory")                                                                 \
+  X(FB_ERR_NUMERIC, "numerical failure")                                                           \
+  X(FB_ERR_SOLVER, "solver failure")                                                               \
   X(FB_ERR_INTERNAL, "internal error")
 
 typedef enum fbStatus {
 #define FB_X_ENUM(name, msg) name,
   FB_STATUS_LIST(FB_X_ENUM)
 #undef FB_X_ENUM
-  FB_STATUS_COUNT
+      FB_STATUS_COUNT
 } fbStatus;
 
 /* The static message of a status code. */

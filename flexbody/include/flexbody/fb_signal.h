@@ -16,8 +16,8 @@ extern "C" {
  * (contiguous). a^2 is interpolated between samples by cubic Hermite pieces; near the record
  * ends the window is cut to the part inside [0, (n-1)/fs]. FB_ERR_INPUT for fs or window not
  * > 0 or n < 2, FB_ERR_NOMEM. */
-fbStatus fb_rmsi(const double *a, size_t n, size_t stride, double fs, double window_s,
-                 double *rmsi, fbError *err);
+fbStatus fb_rmsi(const double *a, size_t n, size_t stride, double fs, double window_s, double *rmsi,
+                 fbError *err);
 
 /* Peak and mean of an RMSI series rmsi[n] (from fb_rmsi at fs, window_s) over the samples whose
  * whole window lies inside the record (t from dT/2 to T - dT/2), so that the cut windows at the

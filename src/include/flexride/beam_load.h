@@ -16,22 +16,22 @@ extern "C" {
 
 /* Everything a `flexride beam` run needs. */
 typedef struct frBeamScenario {
-  fbBeamModel model;                             /* beam, regions, suspensions, points */
-  char support_name[FB_BEAM_MAX_SUPPORTS][32];   /* suspension names ("front", "rear") */
-  char point_name[FB_BEAM_MAX_POINTS][32];       /* output point names ("driver", ...) */
-  size_t nmode_table;                            /* modes in the frequency table */
-  size_t nref;                                   /* reference frequencies given */
-  double ref_hz[FB_BEAM_MAX_MODES];              /* reference (paper Table 1) [Hz] */
-  fbBeamRoad road;                               /* impulse road */
-  fbBeamRun run;                                 /* record length, sampling, tolerances */
-  size_t nmode_forced;                           /* modes in the modal superposition */
-  double rmsi_window_s;                          /* RMSI window [s] */
-  int weighting;                                 /* frWeighting for the ISO metrics */
-  size_t nconv;                                  /* mode counts of the convergence table */
-  size_t conv[FR_BEAM_MAX_CONV];                 /* mode counts */
-  int newmark;                                   /* 1: check against direct FE (Newmark) */
-  int has_study;                                 /* 1: a study section is present */
-  fbBeamStudy study;                             /* study settings */
+  fbBeamModel model;                           /* beam, regions, suspensions, points */
+  char support_name[FB_BEAM_MAX_SUPPORTS][32]; /* suspension names ("front", "rear") */
+  char point_name[FB_BEAM_MAX_POINTS][32];     /* output point names ("driver", ...) */
+  size_t nmode_table;                          /* modes in the frequency table */
+  size_t nref;                                 /* reference frequencies given */
+  double ref_hz[FB_BEAM_MAX_MODES];            /* reference (paper Table 1) [Hz] */
+  fbBeamRoad road;                             /* impulse road */
+  fbBeamRun run;                               /* record length, sampling, tolerances */
+  size_t nmode_forced;                         /* modes in the modal superposition */
+  double rmsi_window_s;                        /* RMSI window [s] */
+  int weighting;                               /* frWeighting for the ISO metrics */
+  size_t nconv;                                /* mode counts of the convergence table */
+  size_t conv[FR_BEAM_MAX_CONV];               /* mode counts */
+  int newmark;                                 /* 1: check against direct FE (Newmark) */
+  int has_study;                               /* 1: a study section is present */
+  fbBeamStudy study;                           /* study settings */
 } frBeamScenario;
 
 /* Read the scenario from a loaded document (overrides already applied). Checks the unknown

@@ -30,21 +30,21 @@ typedef struct frDoc frDoc; /* one loaded input file */
 
 /* A cursor on a node of a document: a mapping, a sequence or a scalar. Cheap to copy. */
 typedef struct frCfg {
-  frDoc *doc;   /* owning document */
-  void *node;   /* struct fy_node * */
-  int index;    /* internal: index into the document's node table, -1 if none */
+  frDoc *doc; /* owning document */
+  void *node; /* struct fy_node * */
+  int index;  /* internal: index into the document's node table, -1 if none */
 } frCfg;
 
 typedef enum frNeed { FR_OPTIONAL = 0, FR_REQUIRED = 1 } frNeed;
 
 /* A closed/open interval for range checks; use the FR_BOUND_* helpers. */
 typedef struct frBound {
-  double lo, hi;      /* limits */
+  double lo, hi;        /* limits */
   int lo_open, hi_open; /* 1: strict inequality at that end */
 } frBound;
 #define FR_BOUND_ANY ((frBound){-1e308, 1e308, 0, 0})
-#define FR_BOUND_POS ((frBound){0.0, 1e308, 1, 0})     /* > 0 */
-#define FR_BOUND_NONNEG ((frBound){0.0, 1e308, 0, 0})  /* >= 0 */
+#define FR_BOUND_POS ((frBound){0.0, 1e308, 1, 0})    /* > 0 */
+#define FR_BOUND_NONNEG ((frBound){0.0, 1e308, 0, 0}) /* >= 0 */
 #define FR_BOUND_RANGE(a, b) ((frBound){(a), (b), 0, 0})
 
 /* Load and parse a YAML file. Parser errors carry file:line:col. */
@@ -88,20 +88,18 @@ frStatus fr_cfg_int(frCfg m, const char *key, frNeed need, long lo, long hi, lon
                     frError *err);
 frStatus fr_cfg_bool(frCfg m, const char *key, frNeed need, int *out, frError *err);
 /* A string; copied into buf (size bytes). */
-frStatus fr_cfg_string(frCfg m, const char *key, frNeed need, char *buf, size_t size,
-                       frError *err);
+frStatus fr_cfg_string(frCfg m, const char *key, frNeed need, char *buf, size_t size, frError *err);
 /* One of a NULL-terminated list of names; *out is its index. */
-frStatus fr_cfg_choice(frCfg m, const char *key, frNeed need, const char *const *names,
-                       int *out, frError *err);
+frStatus fr_cfg_choice(frCfg m, const char *key, frNeed need, const char *const *names, int *out,
+                       frError *err);
 /* A file path, resolved against the document's folder when relative; copied into buf. */
-frStatus fr_cfg_path(frCfg m, const char *key, frNeed need, char *buf, size_t size,
-                     frError *err);
+frStatus fr_cfg_path(frCfg m, const char *key, frNeed need, char *buf, size_t size, frError *err);
 /* A fixed-length sequence of reals, such as a point [x, y, z]: exactly n items. */
 frStatus fr_cfg_reals(frCfg m, const char *key, frNeed need, size_t n, frBound b, double *out,
                       frError *err);
 /* A sequence of reals of any length ≤ max: *n gets the count (0 when the key is absent). */
-frStatus fr_cfg_real_list(frCfg m, const char *key, frNeed need, size_t max, frBound b,
-                          double *out, size_t *n, frError *err);
+frStatus fr_cfg_real_list(frCfg m, const char *key, frNeed need, size_t max, frBound b, double *out,
+                          size_t *n, frError *err);
 /* A table of rows of ncol reals each, e.g. a force–velocity curve [[v, F], …]: at most
  * max_rows rows into out (row-major); *nrows gets the count. */
 frStatus fr_cfg_table(frCfg m, const char *key, frNeed need, size_t ncol, size_t max_rows,
@@ -113,8 +111,7 @@ frStatus fr_cfg_item_real(frCfg seq, size_t i, frBound b, double *out, frError *
 frStatus fr_cfg_item_string(frCfg seq, size_t i, char *buf, size_t size, frError *err);
 
 /* Like fr_cfg_path, and the file must exist and be a regular file. */
-frStatus fr_cfg_file(frCfg m, const char *key, frNeed need, char *buf, size_t size,
-                     frError *err);
+frStatus fr_cfg_file(frCfg m, const char *key, frNeed need, char *buf, size_t size, frError *err);
 
 /* Generic walking (for tools that read arbitrary keys): what a cursor holds, how many pairs
  * or items it has, and the key of pair i of a mapping (copied into buf; NULL if none or if it

@@ -19,23 +19,23 @@ extern "C" {
 
 /* Status codes, one list (X-macro): name, process exit code, message.
  * Exit codes: 0 ok, 1 the run failed (numerics, solver, I/O), 2 bad input or usage. */
-#define FR_STATUS_LIST(X)                                                        \
-  X(FR_OK, 0, "ok")                                                              \
-  X(FR_ERR_INPUT, 2, "bad input")                                                \
-  X(FR_ERR_USAGE, 2, "bad command-line usage")                                   \
-  X(FR_ERR_IO, 1, "file could not be read or written")                           \
-  X(FR_ERR_NOMEM, 1, "out of memory")                                            \
-  X(FR_ERR_NUMERIC, 1, "numerical failure")                                      \
-  X(FR_ERR_DIVERGED, 1, "simulation diverged")                                   \
-  X(FR_ERR_SOLVER, 1, "solver failure")                                          \
-  X(FR_ERR_ODE, 1, "ODE configuration error")                                    \
+#define FR_STATUS_LIST(X)                                                                          \
+  X(FR_OK, 0, "ok")                                                                                \
+  X(FR_ERR_INPUT, 2, "bad input")                                                                  \
+  X(FR_ERR_USAGE, 2, "bad command-line usage")                                                     \
+  X(FR_ERR_IO, 1, "file could not be read or written")                                             \
+  X(FR_ERR_NOMEM, 1, "out of memory")                                                              \
+  X(FR_ERR_NUMERIC, 1, "numerical failure")                                                        \
+  X(FR_ERR_DIVERGED, 1, "simulation diverged")                                                     \
+  X(FR_ERR_SOLVER, 1, "solver failure")                                                            \
+  X(FR_ERR_ODE, 1, "ODE configuration error")                                                      \
   X(FR_ERR_INTERNAL, 1, "internal error")
 
 typedef enum frStatus {
 #define FR_X_ENUM(name, code, msg) name,
   FR_STATUS_LIST(FR_X_ENUM)
 #undef FR_X_ENUM
-  FR_STATUS_COUNT
+      FR_STATUS_COUNT
 } frStatus;
 
 const char *fr_status_str(frStatus s);

@@ -54,10 +54,10 @@ void fr_out_stage_abort(frOutStage *s);
 /* A table of named columns (row-major data), as written to or read from CSV. Column names
  * carry their unit: "time[s]", "driver_az[m/s^2]". */
 typedef struct frTable {
-  size_t nrow, ncol; /* rows, columns */
-  char **names;      /* column names (ncol) */
-  double *data;      /* values, row-major (nrow x ncol) */
-  size_t *line;      /* 1-based file line of each row, for messages (nrow; NULL if not read) */
+  size_t nrow, ncol;  /* rows, columns */
+  char **names;       /* column names (ncol) */
+  double *data;       /* values, row-major (nrow x ncol) */
+  size_t *line;       /* 1-based file line of each row, for messages (nrow; NULL if not read) */
   size_t header_line; /* 1-based file line of the header (0 if not read) */
   size_t *name_col;   /* 1-based column of each name in the header line (ncol; NULL if not read) */
 } frTable;
@@ -68,8 +68,8 @@ typedef struct frTable {
 size_t fr_fmt_g17(double v, char *out);
 
 /* Write a CSV (header row, then rows; %.17g so values round-trip bit for bit). */
-frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol,
-                      const double *data, size_t nrow, frError *err);
+frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol, const double *data,
+                      size_t nrow, frError *err);
 /* The same with only the columns c where keep[c] is nonzero (keep NULL: all). */
 frStatus fr_csv_write_cols(const char *path, const char *const *names, size_t ncol,
                            const double *data, size_t nrow, const unsigned char *keep,
@@ -101,17 +101,17 @@ typedef struct frPlotSeries {
 /* A PNG plot; with npanels > 1 the series are spread over stacked panels by .panel, each
  * with its legend right of the plot (x axes aligned) and about four y tick labels. */
 typedef struct frPlot {
-  const char *png;                 /* output PNG path */
-  const char *title;               /* plot title */
-  const char *xlabel, *ylabel;     /* axis labels with units */
-  int logx, logy;                  /* logarithmic axes */
-  int width_px, height_px;         /* 0: 1200 x 800 */
-  size_t nseries;                  /* number of curves */
+  const char *png;             /* output PNG path */
+  const char *title;           /* plot title */
+  const char *xlabel, *ylabel; /* axis labels with units */
+  int logx, logy;              /* logarithmic axes */
+  int width_px, height_px;     /* 0: 1200 x 800 */
+  size_t nseries;              /* number of curves */
   frPlotSeries series[FR_PLOT_MAX_SERIES];
-  int panel[FR_PLOT_MAX_SERIES];   /* panel index per series (0-based) */
-  int npanels;                     /* 0 or 1: one panel */
+  int panel[FR_PLOT_MAX_SERIES];                /* panel index per series (0-based) */
+  int npanels;                                  /* 0 or 1: one panel */
   const char *panel_ylabel[FR_PLOT_MAX_SERIES]; /* y label per panel (NULL: ylabel) */
-  int every;                       /* plot every n-th data row (0 or 1: all), for long records */
+  int every; /* plot every n-th data row (0 or 1: all), for long records */
   const char *panel_xlabel[FR_PLOT_MAX_SERIES]; /* x label per panel (NULL: xlabel) */
 } frPlot;
 

@@ -45,8 +45,8 @@ typedef struct frVehicleModel frVehicleModel;
  * to the vehicle file, NULL-terminated list or NULL; a key front.K or rear.K whose K is not a
  * key of the axle (corner, offset, anti_roll_bar, driven) is the key K of that axle's corner
  * file ("front.spring.rate=32000" sets both front corners). Errors: file:line:col: key: ... */
-frStatus fr_vehicle_model_load(const char *path, const char *const *overrides,
-                               frVehicleModel **out, frError *err);
+frStatus fr_vehicle_model_load(const char *path, const char *const *overrides, frVehicleModel **out,
+                               frError *err);
 void fr_vehicle_model_free(frVehicleModel *m);
 /* A variant of model m with other chassis mass properties (e.g. those of a body FE model, so
  * rigid and flexible runs share them), as a new model in *out (m is left as it is): mass
