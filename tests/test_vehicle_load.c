@@ -14,6 +14,8 @@
 #include <sys/stat.h>
 #include <cmocka.h>
 
+#include <jansson.h>
+
 #include "vehicle_internal.h"
 #include "vehicle_test.h"
 
@@ -185,6 +187,13 @@ static void test_copy_with_chassis(void **state) {
   assert_int_equal(fr_vehicle_model_copy_with_chassis(m, 1500.0, cg, I, &c, &err), FR_OK);
   fr_assert_near(fr_vehicle_model_mass(c) - before, 1500.0 - 1442.1, 1e-9);
   fr_assert_near(c->chassis.products[1], 30.0, 0);
+  /* the copy's resolved values state its chassis; the loaded model's keep the file's */
+  json_t *rc = json_object_get(c->resolved, "chassis"),
+         *rm = json_object_get(m->resolved, "chassis");
+  fr_assert_near(json_real_value(json_object_get(rc, "mass")), 1500.0, 0);
+  fr_assert_near(json_real_value(json_array_get(json_object_get(rc, "cg"), 0)), -1.4, 0);
+  fr_assert_near(json_real_value(json_array_get(json_object_get(rc, "products"), 1)), 30.0, 0);
+  fr_assert_near(json_number_value(json_object_get(rm, "mass")), 1442.1, 0);
   /* the loaded model is left as it was */
   fr_assert_near(m->chassis.mass, mass0, 0);
   fr_assert_near(fr_vehicle_model_mass(m), before, 0);

@@ -277,13 +277,25 @@ frStatus fr_vehicle_model_copy_with_chassis(const frVehicleModel *m, double mass
   frVehicleModel *c = malloc(sizeof *c);
   if (!c) return fr_error_set(err, FR_ERR_NOMEM, "vehicle model: out of memory");
   memcpy(c, m, sizeof *c);
-  if (c->resolved) json_incref(c->resolved); /* shared, read only */
   c->chassis.mass = mass;
   for (int k = 0; k < 3; k++) {
     c->chassis.cg[k] = cg[k];
     c->chassis.inertia[k] = I[k];
     c->chassis.products[k] = I[3 + k];
   }
+  /* its own resolved values: the file's, with the chassis the copy carries (a summary of a
+     run on the copy states the mass properties it ran with) */
+  c->resolved = m->resolved ? json_deep_copy(m->resolved) : NULL;
+  json_t *ch = json_pack("{s:f,s:[f,f,f],s:[f,f,f],s:[f,f,f]}", "mass", mass, "cg", cg[0], cg[1],
+                         cg[2], "inertia", I[0], I[1], I[2], "products", I[3], I[4], I[5]);
+  if ((m->resolved && !c->resolved) || !ch ||
+      (c->resolved && json_object_set_new(c->resolved, "chassis", ch) != 0)) {
+    if (ch && !c->resolved) json_decref(ch);
+    if (c->resolved) json_decref(c->resolved);
+    free(c);
+    return fr_error_set(err, FR_ERR_NOMEM, "vehicle model: out of memory");
+  }
+  if (!c->resolved) json_decref(ch);
   *out = c;
   return FR_OK;
 }
