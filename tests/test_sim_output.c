@@ -138,8 +138,8 @@ static void test_select(void **state) {
   assert_int_equal(h, r.sum.knuckle_acc[3][2]);
   assert_string_equal(r.names[h], "RR_knuckle_az[m/s^2]");
   assert_string_equal(r.names[r.sum.point_acc[1][0]], "rear_seat_ax[m/s^2]");
-  assert_string_equal(r.sum.plot_label[0], "driver_seat_az");
-  assert_string_equal(r.sum.plot_label[3], "rear_seat_ax");
+  assert_string_equal(r.chan[r.sum.plot_acc[0]].name, "driver_seat_az");
+  assert_string_equal(r.chan[r.sum.plot_acc[3]].name, "rear_seat_ax");
   assert_int_equal(fr_recorder_find(&r, "driver_seat_aw", &h, &err), FR_ERR_INPUT);
   assert_string_equal(err.msg, "outputs: no channel 'driver_seat_aw'");
   fr_recorder_free(&r);

@@ -18,6 +18,7 @@
 #include <cmocka.h>
 
 #include "flexride/output.h"
+#include "flexride/run.h"
 #include "vehicle_internal.h"
 #include "vehicle_test.h"
 
@@ -545,6 +546,101 @@ static void test_threads_and_sequence(void **state) {
   }
 }
 
+/* A run of a shared case, in its own thread: make, settle, step to the end, results. */
+typedef struct frCaseJob {
+  const frCase *c;
+  frRunResults *res;
+  frStatus st;
+  frError err;
+} frCaseJob;
+
+static void *fr_case_thread(void *arg) {
+  frCaseJob *j = arg;
+  fr_error_clear(&j->err);
+  if (!dAllocateODEDataForThread(dAllocateFlagBasicData)) {
+    j->st = FR_ERR_ODE;
+    return NULL;
+  }
+  frRun *r = NULL;
+  j->st = fr_run_make(j->c, NULL, &r, &j->err);
+  if (j->st == FR_OK) j->st = fr_run_go(r, NULL, NULL, &j->err);
+  if (j->st == FR_OK) j->st = fr_run_results(r, &j->res, &j->err);
+  fr_run_free(r);
+  return NULL;
+}
+
+/* The run API in memory: one case loaded once and run three times (stepped by hand here, and
+ * twice at once in two threads that share the case) gives the same record bit for bit, and
+ * the files the writer makes of it equal the command line's; the results' structs hold what
+ * summary.json says; steps before the settle or after the end are refused. */
+static void test_case_in_memory(void **state) {
+  (void)state;
+  const char *scn = SCN("impulse_40kph.yaml");
+  fr_cli_run(scn, OUT("mem_proc"));
+  frError err;
+  frCase *c = NULL;
+  assert_int_equal(fr_case_load(scn, fr_par_ov, &c, &err), FR_OK);
+  fr_assert_near(fr_case_duration(c), 0.6, 0.0);
+  frRun *r = NULL;
+  assert_int_equal(fr_run_make(c, NULL, &r, &err), FR_OK);
+  assert_int_equal(fr_run_step(r, &err), FR_ERR_USAGE);
+  assert_non_null(strstr(err.msg, "settle before the first step"));
+  assert_int_equal(fr_run_settle(r, &err), FR_OK);
+  assert_int_equal(fr_run_settle(r, &err), FR_ERR_USAGE);
+  double dt = fr_case_dt(c), t0 = fr_run_time(r);
+  fr_assert_near(t0, -1.0, 1e-12); /* the run-in of solver.run_in = 1 s */
+  long n = 0;
+  while (!fr_run_done(r)) {
+    assert_int_equal(fr_run_step(r, &err), FR_OK);
+    n++;
+  }
+  fr_assert_near(fr_run_time(r), 0.6, 1e-9);
+  assert_int_equal(n, lround((0.6 - t0) / dt));
+  assert_int_equal(fr_run_step(r, &err), FR_ERR_USAGE);
+  assert_non_null(strstr(err.msg, "the record is complete"));
+  frRunResults *res = NULL;
+  assert_int_equal(fr_run_results(r, &res, &err), FR_OK);
+  fr_run_free(r);
+  assert_int_equal(res->status, FR_OK);
+  assert_true(res->has_static && res->has_metrics && res->nrow > 1000 && res->npoint >= 2);
+  assert_int_equal(fr_run_results_write(c, res, OUT("mem_hand"), &err), FR_OK);
+  /* two at once, sharing the case */
+  frCaseJob job[2] = {{.c = c}, {.c = c}};
+  pthread_t th[2];
+  for (int k = 0; k < 2; k++)
+    assert_int_equal(pthread_create(&th[k], NULL, fr_case_thread, &job[k]), 0);
+  for (int k = 0; k < 2; k++)
+    assert_int_equal(pthread_join(th[k], NULL), 0);
+  size_t nv = res->nrow * res->ncol;
+  for (int k = 0; k < 2; k++) {
+    assert_int_equal(job[k].st, FR_OK);
+    assert_int_equal(job[k].res->nrow, res->nrow);
+    assert_int_equal(job[k].res->ncol, res->ncol);
+    assert_memory_equal(job[k].res->data, res->data, nv * sizeof *res->data);
+    assert_memory_equal(job[k].res->point, res->point, res->npoint * sizeof *res->point);
+    fr_run_results_free(job[k].res);
+  }
+  const char *files[3] = {"channels.csv", "summary.json", "spectra.csv"};
+  for (int f = 0; f < 3; f++) {
+    int same = fr_same_file(OUT("mem_proc"), OUT("mem_hand"), files[f]);
+    printf("  %s from memory %s the process's\n", files[f], same ? "equals" : "DIFFERS FROM");
+    assert_true(same);
+  }
+  /* the structs against summary.json */
+  json_t *j = fr_points(OUT("mem_hand"));
+  json_t *z =
+      json_object_get(json_object_get(json_object_get(j, "points"), res->point[0].name), "z");
+  fr_assert_near(json_number_value(json_object_get(z, "rmsi_peak")),
+                 res->point[0].axis[2].rmsi_peak, 0.0);
+  json_t *st = json_object_get(j, "static");
+  fr_assert_near(json_number_value(json_object_get(st, "wheel_load_sum_N")),
+                 res->stat.wheel_load_sum, 0.0);
+  assert_int_equal(json_array_size(json_object_get(j, "warnings")), res->nwarn);
+  json_decref(j);
+  fr_run_results_free(res);
+  fr_case_free(c);
+}
+
 /* The host (this test program) initialises ODE once; the library leaves it alone. */
 static int fr_ode_up(void **state) {
   (void)state;
@@ -563,6 +659,7 @@ int main(void) {
       cmocka_unit_test(test_golden),         cmocka_unit_test(test_spectrum_record_length),
       cmocka_unit_test(test_slow_bar_pulse), cmocka_unit_test(test_bit_for_bit),
       cmocka_unit_test(test_vehicle_set),    cmocka_unit_test(test_threads_and_sequence),
+      cmocka_unit_test(test_case_in_memory),
   };
   return cmocka_run_group_tests(tests, fr_ode_up, fr_ode_down);
 }

@@ -75,7 +75,13 @@ static void fill(frFix *f, frRecorder *r, frScenario *s, size_t nrow, char (*cha
 
 static json_t *write_and_load(frFix *f, frRecorder *r, frScenario *s, const frError *run_err) {
   frError err;
-  assert_int_equal(fr_run_write(s, f->m, r, NULL, TMP, run_err, &err), FR_OK);
+  frRunResults *res = calloc(1, sizeof *res);
+  assert_non_null(res);
+  res->status = run_err ? run_err->status : FR_OK;
+  if (run_err) res->error = *run_err;
+  assert_int_equal(fr_results_from_recorder(s, f->m, r, res, &err), FR_OK);
+  assert_int_equal(fr_results_write(s, f->m, res, TMP, &err), FR_OK);
+  fr_run_results_free(res); /* the record moved from r into res */
   json_t *j = json_load_file(TMP "/summary.json", 0, NULL);
   assert_non_null(j);
   return j;

@@ -31,13 +31,13 @@ typedef struct frStateRun {
   int renormalised;                  /* bodies whose saved quaternion ODE's setter changes */
 } frStateRun;
 
-typedef struct frCase {
+typedef struct frStateCase {
   frScenario s;
   frVehicleModel *m;
   frRoad *road;
-} frCase;
+} frStateCase;
 
-static void fr_case_load(frCase *c) {
+static void fr_state_case_load(frStateCase *c) {
   frError err;
   memset(c, 0, sizeof *c);
   assert_int_equal(fr_scenario_load(SCN, NULL, &c->s, &err), FR_OK);
@@ -49,14 +49,14 @@ static void fr_case_load(frCase *c) {
   assert_int_equal(fr_road_build(c->s.feat, c->s.nfeat, half_track, x0, x1, &c->road, &err), FR_OK);
 }
 
-static void fr_case_free(frCase *c) {
+static void fr_state_case_free(frStateCase *c) {
   fr_road_free(c->road);
   fr_vehicle_model_free(c->m);
   fr_scenario_free(&c->s);
 }
 
 /* A fresh world and vehicle, as the run makes them. */
-static frVehicle *fr_fresh(const frCase *c, dWorldID *w) {
+static frVehicle *fr_fresh(const frStateCase *c, dWorldID *w) {
   frError err;
   *w = dWorldCreate();
   dWorldSetGravity(*w, 0, 0, -9.81);
@@ -87,7 +87,7 @@ static int fr_count_renormalised(const frVehicle *v, dWorldID w) {
 /* The scripted run's sequence: settle, to speed under the driver, run-in and recorded steps
  * with a sample every `every` steps; in the restoring modes the vehicle is saved after the
  * step that ends at t = 1.0 s and the run goes on in a new world and vehicle. */
-static void fr_state_run(const frCase *c, int mode, frStateRun *out) {
+static void fr_state_run(const frStateCase *c, int mode, frStateRun *out) {
   frError err;
   fr_error_clear(&err);
   memset(out, 0, sizeof *out);
@@ -167,8 +167,8 @@ static size_t fr_ndiff(const double *a, const double *b, size_t n) {
 static void test_save_restore_bit_for_bit(void **state) {
   (void)state;
   dInitODE2(0);
-  frCase c;
-  fr_case_load(&c);
+  frStateCase c;
+  fr_state_case_load(&c);
   frStateRun whole, restored, no_tire;
   fr_state_run(&c, FR_RUN_WHOLE, &whole);
   fr_state_run(&c, FR_RUN_RESTORED, &restored);
@@ -194,7 +194,7 @@ static void test_save_restore_bit_for_bit(void **state) {
   fr_state_run_free(&whole);
   fr_state_run_free(&restored);
   fr_state_run_free(&no_tire);
-  fr_case_free(&c);
+  fr_state_case_free(&c);
   dCloseODE();
 }
 
@@ -202,8 +202,8 @@ static void test_save_restore_bit_for_bit(void **state) {
 static void test_state_size(void **state) {
   (void)state;
   dInitODE2(0);
-  frCase c;
-  fr_case_load(&c);
+  frStateCase c;
+  fr_state_case_load(&c);
   dWorldID w;
   frVehicle *v = fr_fresh(&c, &w);
   size_t n = fr_vehicle_state_size(v);
@@ -222,7 +222,7 @@ static void test_state_size(void **state) {
   dWorldDestroy(w2);
   fr_vehicle_destroy(v);
   dWorldDestroy(w);
-  fr_case_free(&c);
+  fr_state_case_free(&c);
   dCloseODE();
 }
 

@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "flexride/vehicle.h"
+#include "flexride/run.h"
 
 static int fr_cmp(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;

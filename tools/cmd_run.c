@@ -1,13 +1,12 @@
 /* flexride run: a scenario (vehicle, road, speed) driven at constant speed from static
  * equilibrium; writes channels.csv, spectra.csv, summary.json and PNG plots into --out and
  * prints the ride metrics of the measurement points. Arguments -> library calls. */
-#include <jansson.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "cli.h"
 #include "flexride/output.h"
-#include "flexride/vehicle.h"
+#include "flexride/run.h"
 
 #define FR_RUN_MAX_SET 64
 
@@ -55,46 +54,54 @@ static const char fr_run_help[] =
 
 static void fr_run_progress(double f, void *user) { fr_progress_update(user, f); }
 
-static void fr_run_print(const char *dir) {
-  char path[4096];
-  frError e;
-  if (fr_path_join(path, sizeof path, dir, "summary.json", &e) != FR_OK) return;
-  json_t *j = json_load_file(path, 0, NULL);
-  if (!j) return;
-  json_t *st = json_object_get(j, "static"), *pts = json_object_get(j, "points");
-  printf("static: wheel loads sum %.1f N (weight %.1f N, error %.2e), front share %.5f (CG %.5f)\n",
-         json_real_value(json_object_get(st, "wheel_load_sum_N")),
-         json_real_value(json_object_get(st, "weight_N")),
-         json_real_value(json_object_get(st, "wheel_load_sum_error")),
-         json_real_value(json_object_get(st, "front_share")),
-         json_real_value(json_object_get(st, "front_share_from_cg")));
-  json_t *rh = json_object_get(st, "ride_heights");
-  static const char *const corners[4] = {"FL", "FR", "RL", "RR"};
-  printf("ride heights (body at the design wheel centre above the ground, and above the wheel "
-         "centre):");
-  for (int c = 0; c < 4; c++) {
-    json_t *r = json_object_get(rh, corners[c]);
-    printf(" %s %.4f m (%+.4f m)", corners[c],
-           json_real_value(json_object_get(r, "body_point_height_m")),
-           json_real_value(json_object_get(r, "body_above_wheel_centre_m")));
+/* The static check and the metrics table, from the results. */
+static void fr_run_print(const frRunResults *res) {
+  const frRunStatic *st = &res->stat;
+  if (res->has_static) {
+    printf("static: wheel loads sum %.1f N (weight %.1f N, error %.2e), front share %.5f (CG "
+           "%.5f)\n",
+           st->wheel_load_sum, st->weight, st->wheel_load_sum_error, st->front_share,
+           st->front_share_from_cg);
+    static const char *const corners[4] = {"FL", "FR", "RL", "RR"};
+    printf("ride heights (body at the design wheel centre above the ground, and above the wheel "
+           "centre):");
+    for (int c = 0; c < 4; c++)
+      printf(" %s %.4f m (%+.4f m)", corners[c], st->body_point_height[c],
+             st->body_above_wheel_centre[c]);
+    printf("\n");
   }
-  printf("\n");
+  if (!res->has_metrics) return;
   printf("%-16s %-3s %12s %12s %12s %12s\n", "point", "dir", "rmsi_peak", "rmsi_mean", "a_w",
          "vdv");
-  const char *name;
-  json_t *p;
-  json_object_foreach(pts, name, p) {
-    const char *ax[3] = {"x", "y", "z"};
+  static const char *const ax[3] = {"x", "y", "z"};
+  for (size_t p = 0; p < res->npoint; p++)
     for (int k = 0; k < 3; k++) {
-      json_t *d = json_object_get(p, ax[k]);
-      printf("%-16s %-3s %12.5f %12.5f %12.5f %12.5f\n", name, ax[k],
-             json_real_value(json_object_get(d, "rmsi_peak")),
-             json_real_value(json_object_get(d, "rmsi_mean")),
-             json_real_value(json_object_get(d, "a_w")),
-             json_real_value(json_object_get(d, "vdv")));
+      const frChannelMetrics *m = &res->point[p].axis[k];
+      printf("%-16s %-3s %12.5f %12.5f %12.5f %12.5f\n", res->point[p].name, ax[k], m->rmsi_peak,
+             m->rmsi_mean, m->a_w, m->vdv);
     }
+}
+
+/* Load, run and write into dir: the library's in-memory run; *res gets the results (NULL
+ * where the run could not be made). A failed run still writes its record and summary. */
+static frStatus fr_run_case(const char *scenario, const char *const *sets, const char *dir,
+                            frProgress *prog, frRunResults **res, frError *err) {
+  frCase *c = NULL;
+  frRun *r = NULL;
+  *res = NULL;
+  frStatus st = fr_case_load(scenario, sets, &c, err);
+  if (st == FR_OK) st = fr_run_make(c, NULL, &r, err);
+  if (st == FR_OK) {
+    frError run_err;
+    fr_error_clear(&run_err);
+    frStatus rs = fr_run_go(r, fr_run_progress, prog, &run_err);
+    st = fr_run_results(r, res, err);
+    if (st == FR_OK) st = fr_run_results_write(c, *res, dir, err);
+    if (rs != FR_OK) st = rs, *err = run_err;
   }
-  json_decref(j);
+  fr_run_free(r);
+  fr_case_free(c);
+  return st;
 }
 
 /* The files flexride run writes: a rerun removes those it does not write again. */
@@ -135,7 +142,8 @@ static int fr_run_main(int argc, char **argv, const frCli *cli) {
   if (fr_out_stage_begin(&stage, out, &err) != FR_OK) return fr_cli_fail(&err);
   frProgress prog;
   fr_progress_start(&prog, cli, "run");
-  frStatus st = fr_run_scenario(scenario, sets, stage.stage, fr_run_progress, &prog, &err);
+  frRunResults *res = NULL;
+  frStatus st = fr_run_case(scenario, sets, stage.stage, &prog, &res, &err);
   fr_progress_end(&prog);
   if (fr_status_exit_code(st) == 2) {
     fr_out_stage_abort(&stage);
@@ -145,8 +153,9 @@ static int fr_run_main(int argc, char **argv, const frCli *cli) {
     frStatus ps = fr_out_stage_publish(&stage, fr_run_outputs, &perr);
     if (st == FR_OK && ps != FR_OK) st = ps, err = perr;
   }
+  if (st == FR_OK && !cli->quiet) fr_run_print(res);
+  fr_run_results_free(res);
   if (st != FR_OK) return fr_cli_fail(&err);
-  if (!cli->quiet) fr_run_print(out);
   return 0;
 }
 

@@ -3,6 +3,7 @@
 #ifndef FLEXRIDE_SIM_INTERNAL_H
 #define FLEXRIDE_SIM_INTERNAL_H
 
+#include "flexride/run.h"
 #include "vehicle_internal.h"
 
 #define FR_SCN_FEATURES 32
@@ -74,7 +75,6 @@ typedef struct frSummaryChannels {
   size_t point_acc[FR_POINT_MAX][3];      /* measurement point accelerations x, y, z */
   size_t knuckle_acc[FR_CORNER_COUNT][3]; /* knuckle accelerations x, y, z */
   size_t plot_acc[4];                     /* seat plot: two points' az, then their ax */
-  const char *plot_label[4];              /* their names */
   size_t nplot;                           /* series of the seat plot */
 } frSummaryChannels;
 
@@ -104,10 +104,22 @@ void fr_recorder_free(frRecorder *r);
 /* The summary's and plots' channels (sim_summary.c), found by name in r. */
 frStatus fr_summary_channels(frRecorder *r, const frVehicle *v, frError *err);
 
-/* Post-processing and files: channels.csv, summary.json, plots. static_info is a json_t *
- * of the settled state (stolen). */
-frStatus fr_run_write(const frScenario *s, const frVehicleModel *m, const frRecorder *r,
-                      void *static_info, const char *out_dir, const frError *run_err, frError *err);
+/* The case of flexride/run.h: the scenario, the vehicle model and the road it builds. */
+struct frCase {
+  frScenario s;
+  frVehicleModel *model;
+  frRoad *road;
+};
+
+/* Results (sim_summary.c). The warnings (a json_t * array of strings) into res. */
+frStatus fr_results_warnings(frRunResults *res, const void *warnings, frError *err);
+/* The record of r moves into res (r keeps its channel list and handles); for a complete run
+ * (res->status FR_OK) of at least 16 rows, the metrics, knuckle peaks and spectra. */
+frStatus fr_results_from_recorder(const frScenario *s, const frVehicleModel *m, frRecorder *r,
+                                  frRunResults *res, frError *err);
+/* The files: channels.csv, spectra.csv, plots, summary.json. */
+frStatus fr_results_write(const frScenario *s, const frVehicleModel *m, const frRunResults *res,
+                          const char *out_dir, frError *err);
 /* Run monitors (sim_monitor.c). Bounds: an error stops the run; bands: a warning. */
 #define FR_MON_ACC_FAIL_G 50.0       /* chassis acceleration bound [g] */
 #define FR_MON_REL_SPEED_FAIL 20.0   /* body speed relative to the chassis bound [m/s] */

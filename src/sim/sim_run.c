@@ -1,7 +1,8 @@
-/* The scripted run: load the scenario and vehicle, build the road, make the ODE data, settle
- * to static equilibrium at rest, bring the vehicle to speed and run it in under the driver,
- * then the fixed-step loop (the vehicle's stage list with the driver as its control hook,
- * monitors, outputs) and the output files. Input errors are found before anything is written. */
+/* The scripted run (flexride/run.h): the case (scenario, vehicle model, road) loaded once;
+ * a run of it: its ODE world, the settle to static equilibrium at rest, the vehicle brought
+ * to speed and run in under the driver, then the fixed-step record (the vehicle's stage list
+ * with the driver as its control hook, the monitors, the recorder); the results. Input
+ * errors are found before anything is written. */
 #include <jansson.h>
 #include <math.h>
 #include <stdlib.h>
@@ -14,15 +15,11 @@
 #define FR_G 9.81                     /* [m/s^2] */
 #define FR_RUN_VEHICLE_SET "vehicle." /* key prefix of the overrides of the vehicle file */
 
-/* A JSON number, or null where it is not finite. */
-static json_t *fr_jreal(double x) { return isfinite(x) ? json_real(x) : json_null(); }
-
 /* Static equilibrium report: wheel loads, their sum against the weight, the front share
  * against the one the centre of mass gives, ride heights. */
-static json_t *fr_static_info(const frVehicle *v, double t_settle) {
+static void fr_static_info(const frVehicle *v, double t_settle, frRunStatic *out) {
   const frVehicleModel *m = v->model;
   double W = fr_vehicle_model_mass(m) * FR_G, sum = 0.0, front = 0.0, mx = 0.0, xf = 0.0, xr = 0.0;
-  json_t *loads = json_object(), *rh = json_object(), *travel = json_object();
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     const frCornerOut *o = fr_vehicle_corner_out(v, i);
     sum += o->tire_fz;
@@ -33,8 +30,8 @@ static json_t *fr_static_info(const frVehicle *v, double t_settle) {
       xf += 0.5 * pw[0];
     else
       xr += 0.5 * pw[0];
-    json_object_set_new(loads, fr_corner_name(i), fr_jreal(o->tire_fz));
-    json_object_set_new(travel, fr_corner_name(i), fr_jreal(o->travel));
+    out->wheel_load[i] = o->tire_fz;
+    out->strut_compression[i] = o->travel;
     /* ride height: the body point at the design wheel centre, its height above the ground
        (design: the design wheel-centre height) and its height above the wheel centre (design:
        0; negative when the wheel stands in bump) */
@@ -43,10 +40,9 @@ static json_t *fr_static_info(const frVehicle *v, double t_settle) {
     const double *d = m->corner[i].hp[FR_HP_WHEEL_CENTRE];
     double zb = pc[2] + Rc[8] * (d[0] - m->chassis.cg[0]) + Rc[9] * (d[1] - m->chassis.cg[1]) +
                 Rc[10] * (d[2] - m->chassis.cg[2]);
-    json_object_set_new(rh, fr_corner_name(i),
-                        json_pack("{s:o,s:o,s:o}", "body_point_height_m", fr_jreal(zb),
-                                  "body_above_wheel_centre_m", fr_jreal(zb - pw[2]),
-                                  "wheel_centre_height_m", fr_jreal(pw[2])));
+    out->body_point_height[i] = zb;
+    out->body_above_wheel_centre[i] = zb - pw[2];
+    out->wheel_centre_height[i] = pw[2];
   }
   double msum = 0.0;
   for (int k = 0; k < FR_BODY_COUNT; k++) {
@@ -55,12 +51,10 @@ static json_t *fr_static_info(const frVehicle *v, double t_settle) {
     mx += dm.mass * dBodyGetPosition(v->body[k])[0];
     msum += dm.mass;
   }
-  double xcg = mx / msum, share_cg = (xcg - xr) / (xf - xr);
-  return json_pack("{s:o,s:o,s:o,s:o,s:o,s:o,s:o,s:o,s:o}", "settle_time_s", fr_jreal(t_settle),
-                   "weight_N", fr_jreal(W), "wheel_load_sum_N", fr_jreal(sum),
-                   "wheel_load_sum_error", fr_jreal(sum / W - 1.0), "front_share",
-                   fr_jreal(front / sum), "front_share_from_cg", fr_jreal(share_cg),
-                   "wheel_loads_N", loads, "ride_heights", rh, "strut_compression_m", travel);
+  double xcg = mx / msum;
+  out->settle_time = t_settle, out->weight = W, out->wheel_load_sum = sum;
+  out->wheel_load_sum_error = sum / W - 1.0, out->front_share = front / sum;
+  out->front_share_from_cg = (xcg - xr) / (xf - xr);
 }
 
 /* The force balance of the settled state: the wheel loads sum to the weight within
@@ -76,24 +70,36 @@ static frStatus fr_static_check(const frVehicle *v, double t_settle, frError *er
                       t_settle, sum, W, 100.0 * (sum / W - 1.0), 100.0 * FR_STATIC_LOAD_TOL);
 }
 
-typedef struct frRunCtx {
-  frScenario s;
-  frVehicleModel *model;
-  frRoad *road;
+enum { FR_RUN_BUILT, FR_RUN_SETTLED, FR_RUN_DRIVING, FR_RUN_DONE };
+
+struct frRun {
+  const frCase *c;
   dWorldID world;
   dThreadingImplementationID threading; /* the world's own (ODE's default is shared) */
   frVehicle *veh;
   frRecorder rec;
   frMonitor mon;
-  frRunTimings *tm; /* or NULL */
+  frRunTimings *tm;        /* or NULL */
+  long k;                  /* the state is at time k dt (k < 0 in the run-in) */
+  long n_in, n_run, every; /* steps of the run-in and the record, steps per sample */
+  int phase;               /* FR_RUN_* */
+  int reported;            /* the monitors' warnings are out */
+  frStatus st;             /* FR_OK, or the failure that ended the run */
+  frError err;             /*   and its message */
+  int has_static;
+  frRunStatic stat;
+  json_t *warnings; /* the scenario's, then the run's (strings) */
   double t_run_in0; /* wall clock when the run-in starts [s] */
-} frRunCtx;
+  double t_record0; /* and when the record starts [s] */
+};
 
 static double fr_now(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
+
+/* ---- the case ---- */
 
 /* The overrides split by their keys: "vehicle.K=V" goes to the vehicle file (and its corner
  * files) as K=V, the others to the scenario; two new NULL-terminated lists. */
@@ -113,7 +119,7 @@ static frStatus fr_run_split_set(const char *const *ov, const char ***scn, const
   return FR_OK;
 }
 
-static frStatus fr_run_prepare(frRunCtx *c, const char *path, const char *const *ov, frError *err) {
+static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *ov, frError *err) {
   const char **scn = NULL, **veh = NULL;
   frStatus st = fr_run_split_set(ov, &scn, &veh, err);
   if (st == FR_OK) st = fr_scenario_load(path, scn, &c->s, err);
@@ -129,161 +135,280 @@ static frStatus fr_run_prepare(frRunCtx *c, const char *path, const char *const 
   return fr_road_build(c->s.feat, c->s.nfeat, half_track, x0, x1, &c->road, err);
 }
 
-/* The vehicle's time after k steps of the loop [s] (t = 0 at the end of the run-in). */
-static double fr_run_time(const frRunCtx *c, long k) { return (double)k * c->s.dt; }
+frStatus fr_case_load(const char *scenario_path, const char *const *overrides, frCase **out,
+                      frError *err) {
+  *out = NULL;
+  frCase *c = calloc(1, sizeof *c);
+  if (!c) return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", scenario_path);
+  frStatus st = fr_case_prepare(c, scenario_path, overrides, err);
+  if (st != FR_OK) {
+    fr_case_free(c);
+    return st;
+  }
+  *out = c;
+  return FR_OK;
+}
 
-/* After step k: the monitors, and the sample every `every` steps (the caller times both as the
- * output). */
-static frStatus fr_run_after_step(frRunCtx *c, long k, long every, frError *err) {
-  frVehicle *v = c->veh;
+void fr_case_free(frCase *c) {
+  if (!c) return;
+  fr_road_free(c->road);
+  fr_vehicle_model_free(c->model);
+  fr_scenario_free(&c->s);
+  free(c);
+}
+
+const frVehicleModel *fr_case_model(const frCase *c) { return c->model; }
+const frRoad *fr_case_road(const frCase *c) { return c->road; }
+double fr_case_duration(const frCase *c) { return c->s.duration; }
+double fr_case_dt(const frCase *c) { return c->s.dt; }
+double fr_case_rate(const frCase *c) { return c->s.rate; }
+double fr_case_speed(const frCase *c) { return c->s.speed; }
+
+/* ---- the run ---- */
+
+/* The run's time after k steps [s] (t = 0 at the end of the run-in). */
+static double fr_run_t(const frRun *r, long k) { return (double)k * r->c->s.dt; }
+
+double fr_run_time(const frRun *r) { return fr_run_t(r, r->k); }
+int fr_run_done(const frRun *r) { return r->phase == FR_RUN_DONE; }
+frVehicle *fr_run_vehicle(frRun *r) { return r->veh; }
+
+/* The run's world with a threading implementation of its own: ODE's built-in default is one
+ * for all worlds, and two worlds stepped at once in two threads through it crash. */
+static frStatus fr_run_world(frRun *r, frError *err) {
+  r->world = dWorldCreate();
+  r->threading = dThreadingAllocateSelfThreadedImplementation();
+  if (!r->world || !r->threading)
+    return fr_error_set(err, FR_ERR_ODE, "cannot create the ODE world and its threading");
+  dWorldSetStepThreadingImplementation(r->world, dThreadingImplementationGetFunctions(r->threading),
+                                       r->threading);
+  dWorldSetGravity(r->world, 0, 0, -FR_G);
+  return FR_OK;
+}
+
+frStatus fr_run_make(const frCase *c, frRunTimings *timings, frRun **out, frError *err) {
+  *out = NULL;
+  frRun *r = calloc(1, sizeof *r);
+  if (!r) return fr_error_set(err, FR_ERR_NOMEM, "run: out of memory");
+  r->c = c, r->tm = timings, r->st = FR_OK;
+  fr_error_clear(&r->err);
+  if (timings) memset(timings, 0, sizeof *timings);
+  const frScenario *s = &c->s;
+  r->n_in = lround(s->run_in / s->dt), r->n_run = lround(s->duration / s->dt);
+  r->every = lround(1.0 / (s->rate * s->dt));
+  r->k = -r->n_in;
+  r->warnings = json_array();
+  frStatus st = r->warnings ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "run: out of memory");
+  if (st == FR_OK && s->warnings) json_array_extend(r->warnings, s->warnings);
+  if (st == FR_OK) st = fr_run_world(r, err);
+  if (st == FR_OK) {
+    double off[3] = {s->x_start, 0.0, 0.0};
+    st = fr_vehicle_build(c->model, r->world, off, &r->veh, err);
+  }
+  size_t rows = (size_t)lround(s->duration * s->rate) + 2;
+  if (st == FR_OK) st = fr_recorder_init(&r->rec, r->veh, s, rows, err);
+  if (st != FR_OK) {
+    fr_run_free(r);
+    return st;
+  }
+  *out = r;
+  return FR_OK;
+}
+
+void fr_run_free(frRun *r) {
+  if (!r) return;
+  fr_recorder_free(&r->rec);
+  fr_vehicle_destroy(r->veh);
+  if (r->world) dWorldDestroy(r->world);
+  if (r->threading) dThreadingFreeImplementation(r->threading);
+  if (r->warnings) json_decref(r->warnings);
+  free(r);
+}
+
+/* The run ends with status st (its message in e): the monitors' warnings once. */
+static frStatus fr_run_end(frRun *r, frStatus st, const frError *e) {
+  if (r->phase == FR_RUN_DRIVING && !r->reported) {
+    fr_monitor_report(&r->mon, r->warnings);
+    r->reported = 1;
+  }
+  r->phase = FR_RUN_DONE;
+  r->veh->d.timing = 0;
+  if (st != FR_OK) r->st = st, r->err = *e;
+  return st;
+}
+
+frStatus fr_run_settle(frRun *r, frError *err) {
+  if (r->phase != FR_RUN_BUILT)
+    return fr_error_set(err, FR_ERR_USAGE, "run: the settle comes once, before the first step");
+  const frScenario *s = &r->c->s;
+  double t_settle = 0.0, ws = fr_now();
+  frStatus st =
+      fr_vehicle_settle(r->veh, r->c->road, s->dt, s->settle_max, s->settle_tol, &t_settle, err);
+  if (r->tm) r->tm->wall_settle = fr_now() - ws;
+  fr_static_info(r->veh, t_settle, &r->stat);
+  r->has_static = 1;
+  if (st == FR_OK) st = fr_static_check(r->veh, t_settle, err);
+  if (st != FR_OK) return fr_run_end(r, st, err);
+  fr_monitor_static(r->veh, r->warnings);
+  r->phase = FR_RUN_SETTLED;
+  return FR_OK;
+}
+
+/* At speed: the dampers' scale, the moving ground, the speed, the driver, the monitors. */
+static void fr_run_start(frRun *r) {
+  const frScenario *s = &r->c->s;
+  fr_vehicle_set_damper_scale(r->veh, s->damper_scale);
+  fr_vehicle_set_ground(r->veh, s->speed, 0.0);
+  fr_vehicle_set_speed(r->veh, s->speed);
+  fr_driver_start(r->veh, s->speed, s->run_in, s->kp, s->ki);
+  fr_monitor_init(&r->mon, s->speed, s->dt);
+  r->phase = FR_RUN_DRIVING;
+  r->t_run_in0 = fr_now();
+}
+
+/* After step k: the monitors, and the sample every `every` steps (timed as the output). */
+static frStatus fr_run_after_step(frRun *r, long k, frError *err) {
+  frVehicle *v = r->veh;
+  const frScenario *s = &r->c->s;
   dBodyID ch = fr_vehicle_chassis(v);
-  double vb = dBodyGetLinearVel(ch)[0] + c->s.speed;
-  frStatus st = fr_monitor_step(&c->mon, v, fr_run_time(c, k), vb, k > 0, err);
-  if (st != FR_OK || k % every != 0 || k < -every) return st;
+  double vb = dBodyGetLinearVel(ch)[0] + s->speed;
+  frStatus st = fr_monitor_step(&r->mon, v, fr_run_t(r, k), vb, k > 0, err);
+  if (st != FR_OK || k % r->every != 0 || k < -r->every) return st;
   const dReal *p = dBodyGetPosition(ch), *vel = dBodyGetLinearVel(ch);
-  double shift = c->s.speed * (fr_run_time(c, k) + c->s.run_in);
-  fr_recorder_sample(&c->rec, v, fr_run_time(c, k), p[0] - c->model->chassis.cg[0] + shift,
-                     vel[0] + c->s.speed, v->d.drive.torque);
+  double shift = s->speed * (fr_run_t(r, k) + s->run_in);
+  fr_recorder_sample(&r->rec, v, fr_run_t(r, k), p[0] - r->c->model->chassis.cg[0] + shift,
+                     vel[0] + s->speed, v->d.drive.torque);
   return FR_OK;
 }
 
 /* The stage timers of the recorded steps into the run's timings, per step [us]. */
-static void fr_run_timings(frRunCtx *c, long n_run) {
-  const double *tm = c->veh->d.timer, n = (double)n_run;
-  c->tm->us_tire = 1e6 * (tm[FR_STAGE_CONTACT] + tm[FR_STAGE_TIRE]) / n;
-  c->tm->us_forces =
+static void fr_run_timings(frRun *r) {
+  const double *tm = r->veh->d.timer, n = (double)r->n_run;
+  r->tm->steps = r->n_run, r->tm->dt = r->c->s.dt, r->tm->duration = n * r->c->s.dt;
+  r->tm->us_tire = 1e6 * (tm[FR_STAGE_CONTACT] + tm[FR_STAGE_TIRE]) / n;
+  r->tm->us_forces =
       1e6 *
       (tm[FR_STAGE_CLEAR] + tm[FR_STAGE_HOLD] + tm[FR_STAGE_SUSPENSION] + tm[FR_STAGE_APPLY]) / n;
-  c->tm->us_ode = 1e6 * tm[FR_STAGE_WORLD] / n;
-  c->tm->us_output = 1e6 * (tm[FR_STAGE_CONTROL] + tm[FR_TIMER_OUTPUT]) / n;
+  r->tm->us_ode = 1e6 * tm[FR_STAGE_WORLD] / n;
+  r->tm->us_output = 1e6 * (tm[FR_STAGE_CONTROL] + tm[FR_TIMER_OUTPUT]) / n;
 }
 
-/* The run-in and the recorded steps: each the vehicle's stage list (the driver its control
- * hook), the monitors and the outputs; the stage timers run over the recorded steps. */
-static frStatus fr_run_loop(frRunCtx *c, frRunProgress progress, void *user, frError *err) {
-  long n_in = lround(c->s.run_in / c->s.dt), n_run = lround(c->s.duration / c->s.dt);
-  long every = lround(1.0 / (c->s.rate * c->s.dt));
-  double w0 = 0.0;
-  frVehicleData *d = &c->veh->d;
-  frStatus st = FR_OK;
-  c->t_run_in0 = fr_now();
-  for (long i = -n_in; i < n_run && st == FR_OK; i++) {
-    if (i == 0) {
-      w0 = fr_now();
-      if (c->tm) c->tm->wall_run_in = w0 - c->t_run_in0;
-      d->timing = c->tm != NULL;
+frStatus fr_run_step(frRun *r, frError *err) {
+  if (r->phase == FR_RUN_BUILT)
+    return fr_error_set(err, FR_ERR_USAGE, "run: settle before the first step");
+  if (r->phase == FR_RUN_DONE) {
+    if (r->st != FR_OK) {
+      *err = r->err;
+      return r->st;
     }
-    st = fr_vehicle_step(c->veh, c->road, fr_run_time(c, i), c->s.dt, err);
-    long k = i + 1; /* the state is now at time k dt */
-    double ts = d->timing ? fr_now() : 0.0;
-    if (st == FR_OK) st = fr_run_after_step(c, k, every, err);
-    if (d->timing) d->timer[FR_TIMER_OUTPUT] += fr_now() - ts;
-    if (progress && k > 0 && k % 2000 == 0) progress((double)k / (double)n_run, user);
+    return fr_error_set(err, FR_ERR_USAGE, "run: the record is complete");
   }
-  d->timing = 0;
-  if (c->tm && n_run > 0) {
-    c->tm->steps = n_run, c->tm->dt = c->s.dt, c->tm->duration = (double)n_run * c->s.dt;
-    c->tm->wall_loop = fr_now() - w0;
-    /* the floor: as many bare steps of the same world, no forces added (the recorded state is
-       kept; the bodies only fall) */
-    if (st == FR_OK) {
-      double f0 = fr_now();
-      for (long i = 0; i < n_run; i++)
-        dWorldStep(c->world, c->s.dt);
-      c->tm->us_floor = 1e6 * (fr_now() - f0) / (double)n_run;
-    }
-    fr_run_timings(c, n_run);
+  if (r->phase == FR_RUN_SETTLED) fr_run_start(r);
+  frVehicleData *d = &r->veh->d;
+  long i = r->k;
+  if (i == 0) { /* the record starts: the stage timers run from here */
+    r->t_record0 = fr_now();
+    if (r->tm) r->tm->wall_run_in = r->t_record0 - r->t_run_in0;
+    d->timing = r->tm != NULL;
   }
-  return st;
+  frStatus st = fr_vehicle_step(r->veh, r->c->road, fr_run_t(r, i), r->c->s.dt, err);
+  r->k = i + 1;
+  double ts = d->timing ? fr_now() : 0.0;
+  if (st == FR_OK) st = fr_run_after_step(r, r->k, err);
+  if (d->timing) d->timer[FR_TIMER_OUTPUT] += fr_now() - ts;
+  if (st != FR_OK) return fr_run_end(r, st, err);
+  if (r->k < r->n_run) return FR_OK;
+  if (r->tm && r->n_run > 0) {
+    r->tm->wall_loop = fr_now() - r->t_record0;
+    fr_run_timings(r);
+  }
+  return fr_run_end(r, FR_OK, err);
 }
+
+frStatus fr_run_go(frRun *r, frRunProgress progress, void *user, frError *err) {
+  frStatus st = r->phase == FR_RUN_BUILT ? fr_run_settle(r, err) : FR_OK;
+  while (st == FR_OK && r->phase != FR_RUN_DONE) {
+    st = fr_run_step(r, err);
+    if (progress && r->k > 0 && r->k % 2000 == 0) progress((double)r->k / (double)r->n_run, user);
+  }
+  if (st != FR_OK) return st;
+  if (r->st != FR_OK) {
+    *err = r->err;
+    return r->st;
+  }
+  /* the floor: as many bare steps of the same world, no forces added (the record is kept; the
+     bodies only fall) */
+  if (r->tm && r->n_run > 0) {
+    double f0 = fr_now();
+    for (long i = 0; i < r->n_run; i++)
+      dWorldStep(r->world, r->c->s.dt);
+    r->tm->us_floor = 1e6 * (fr_now() - f0) / (double)r->n_run;
+  }
+  return FR_OK;
+}
+
+/* ---- results ---- */
+
+frStatus fr_run_results(frRun *r, frRunResults **out, frError *err) {
+  *out = NULL;
+  if (r->phase == FR_RUN_DRIVING && !r->reported) {
+    fr_monitor_report(&r->mon, r->warnings);
+    r->reported = 1;
+  }
+  frRunResults *res = calloc(1, sizeof *res);
+  if (!res) return fr_error_set(err, FR_ERR_NOMEM, "results: out of memory");
+  res->status = r->st, res->error = r->err;
+  res->has_static = r->has_static, res->stat = r->stat;
+  frStatus st = fr_results_warnings(res, r->warnings, err);
+  if (st == FR_OK) st = fr_results_from_recorder(&r->c->s, r->c->model, &r->rec, res, err);
+  if (st != FR_OK) {
+    fr_run_results_free(res);
+    return st;
+  }
+  *out = res;
+  return FR_OK;
+}
+
+frStatus fr_run_results_write(const frCase *c, const frRunResults *res, const char *out_dir,
+                              frError *err) {
+  return fr_results_write(&c->s, c->model, res, out_dir, err);
+}
+
+/* ---- all of it ---- */
 
 frStatus fr_run_scenario(const char *scenario_path, const char *const *overrides,
                          const char *out_dir, frRunProgress progress, void *user, frError *err) {
   return fr_run_scenario_timed(scenario_path, overrides, out_dir, progress, user, NULL, err);
 }
 
-/* Settle at rest and check the force balance; the static report into *info and the static
- * stop warnings. A failure is a run error (the files are still written). */
-static frStatus fr_run_settle(frRunCtx *c, json_t **info, frError *err) {
-  double t_settle = 0.0, ws = fr_now();
-  frStatus st =
-      fr_vehicle_settle(c->veh, c->road, c->s.dt, c->s.settle_max, c->s.settle_tol, &t_settle, err);
-  if (c->tm) c->tm->wall_settle = fr_now() - ws;
-  *info = fr_static_info(c->veh, t_settle);
-  if (st == FR_OK) st = fr_static_check(c->veh, t_settle, err);
-  if (st == FR_OK) fr_monitor_static(c->veh, c->s.warnings);
-  return st;
-}
-
-/* At speed: driver, run-in and the recorded loop under the monitors. */
-static frStatus fr_run_drive(frRunCtx *c, frRunProgress progress, void *user, frError *err) {
-  fr_vehicle_set_damper_scale(c->veh, c->s.damper_scale);
-  fr_vehicle_set_ground(c->veh, c->s.speed, 0.0);
-  fr_vehicle_set_speed(c->veh, c->s.speed);
-  fr_driver_start(c->veh, c->s.speed, c->s.run_in, c->s.kp, c->s.ki);
-  fr_monitor_init(&c->mon, c->s.speed, c->s.dt);
-  frStatus st = fr_run_loop(c, progress, user, err);
-  fr_monitor_report(&c->mon, c->s.warnings);
-  return st;
-}
-
-/* The run's world with a threading implementation of its own: ODE's built-in default is one
- * for all worlds, and two worlds stepped at once in two threads through it crash. */
-static frStatus fr_run_world(frRunCtx *c, frError *err) {
-  c->world = dWorldCreate();
-  c->threading = dThreadingAllocateSelfThreadedImplementation();
-  if (!c->world || !c->threading)
-    return fr_error_set(err, FR_ERR_ODE, "cannot create the ODE world and its threading");
-  dWorldSetStepThreadingImplementation(c->world, dThreadingImplementationGetFunctions(c->threading),
-                                       c->threading);
-  dWorldSetGravity(c->world, 0, 0, -FR_G);
-  return FR_OK;
-}
-
-/* Input errors (load, road, assembly, recorder) return before anything is written; from the
- * settle on, a failure still writes the channels so far and a summary with the error. */
 frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *overrides,
                                const char *out_dir, frRunProgress progress, void *user,
                                frRunTimings *timings, frError *err) {
-  frRunCtx c;
-  memset(&c, 0, sizeof c);
-  c.tm = timings;
   double wall0 = fr_now();
-  if (timings) memset(timings, 0, sizeof *timings);
-  frStatus st = fr_run_prepare(&c, scenario_path, overrides, err);
-  json_t *info = NULL;
-  if (st == FR_OK) st = fr_run_world(&c, err);
+  frCase *c = NULL;
+  frRun *r = NULL;
+  frStatus st = fr_case_load(scenario_path, overrides, &c, err);
+  if (st == FR_OK) st = fr_run_make(c, timings, &r, err);
   if (st == FR_OK) {
-    double off[3] = {c.s.x_start, 0.0, 0.0};
-    st = fr_vehicle_build(c.model, c.world, off, &c.veh, err);
     if (timings) timings->wall_load = fr_now() - wall0;
-    size_t rows = (size_t)lround(c.s.duration * c.s.rate) + 2;
-    if (st == FR_OK) st = fr_recorder_init(&c.rec, c.veh, &c.s, rows, err);
-  }
-  if (st == FR_OK) {
     frError run_err;
     fr_error_clear(&run_err);
-    frStatus rs = fr_run_settle(&c, &info, &run_err);
-    if (rs == FR_OK) rs = fr_run_drive(&c, progress, user, &run_err);
+    frStatus rs = fr_run_go(r, progress, user, &run_err);
     double ww = fr_now();
-    st = fr_run_write(&c.s, c.model, &c.rec, info, out_dir, &run_err, err);
+    frRunResults *res = NULL;
+    st = fr_run_results(r, &res, err);
+    if (st == FR_OK) st = fr_run_results_write(c, res, out_dir, err);
+    fr_run_results_free(res);
     if (timings) timings->wall_write = fr_now() - ww;
-    info = NULL;
     if (rs != FR_OK) {
       *err = run_err;
       st = rs;
     }
+    /* the whole run's wall time without the floor measurement */
+    if (timings)
+      timings->wall_total = fr_now() - wall0 - 1e-6 * timings->us_floor * (double)timings->steps;
   }
-  if (info) json_decref(info);
-  /* the whole run's wall time without the floor measurement */
-  if (timings)
-    timings->wall_total = fr_now() - wall0 - 1e-6 * timings->us_floor * (double)timings->steps;
-  fr_recorder_free(&c.rec);
-  fr_vehicle_destroy(c.veh);
-  if (c.world) dWorldDestroy(c.world);
-  if (c.threading) dThreadingFreeImplementation(c.threading);
-  fr_road_free(c.road);
-  fr_vehicle_model_free(c.model);
-  fr_scenario_free(&c.s);
+  fr_run_free(r);
+  fr_case_free(c);
   return st;
 }

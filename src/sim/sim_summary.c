@@ -1,6 +1,7 @@
-/* After the run: channels.csv, the ride metrics per measurement point and direction (RMSI,
- * a_w, VDV, MTVV with ISO 2631-1 Wd for x, y and Wk for z), peak knuckle accelerations,
- * knuckle acceleration spectra (spectra.csv), summary.json and the PNG plots. */
+/* After the run: the results (the record, the ride metrics per measurement point and
+ * direction: RMSI, a_w, VDV, MTVV with ISO 2631-1 Wd for x, y and Wk for z; peak knuckle
+ * accelerations; the knuckle acceleration spectra; the warnings) and their files
+ * (channels.csv, spectra.csv, summary.json and the PNG plots). */
 #include <jansson.h>
 #include <math.h>
 #include <stdlib.h>
@@ -13,7 +14,7 @@
 
 #define FR_SPECTRUM_FMAX 250.0 /* [Hz] */
 
-static void fr_column(const frRecorder *r, size_t c, double *out) { /* channel handle c */
+static void fr_column(const frRunResults *r, size_t c, double *out) { /* channel handle c */
   for (size_t i = 0; i < r->nrow; i++)
     out[i] = r->data[i * r->ncol + c];
 }
@@ -40,64 +41,48 @@ frStatus fr_summary_channels(frRecorder *r, const frVehicle *v, frError *err) {
   for (size_t i = 0; i < h->nplot; i++) {
     size_t p = i % ns;
     h->plot_acc[i] = h->point_acc[p][i < ns ? 2 : 0];
-    h->plot_label[i] = r->chan[h->plot_acc[i]].name;
   }
   return st;
 }
 
 /* Metrics of every measurement point and direction. */
-static frStatus fr_point_metrics(const frScenario *s, const frVehicleModel *m, const frRecorder *r,
-                                 double *buf, json_t *out, frError *err) {
-  static const char ax[3] = {'x', 'y', 'z'};
+static frStatus fr_point_metrics(const frScenario *s, const frVehicleModel *m,
+                                 const frSummaryChannels *h, frRunResults *res, double *buf,
+                                 frError *err) {
+  res->point = calloc(m->npoint ? m->npoint : 1, sizeof *res->point);
+  if (!res->point) return fr_error_set(err, FR_ERR_NOMEM, "results: out of memory");
+  res->npoint = m->npoint;
   for (size_t p = 0; p < m->npoint; p++) {
-    json_t *pj = json_object();
+    frPointResult *pr = &res->point[p];
+    snprintf(pr->name, sizeof pr->name, "%s", m->point[p].name);
     for (int k = 0; k < 3; k++) {
-      fr_column(r, r->sum.point_acc[p][k], buf);
-      frChannelMetrics cm;
-      frStatus st = fr_metrics_channel(buf, r->nrow, s->rate, k < 2 ? FR_W_D : FR_W_K,
-                                       s->rmsi_window, &cm, err);
-      if (st != FR_OK) {
-        json_decref(pj);
-        return st;
-      }
-      json_t *d = json_pack("{s:f,s:f,s:f,s:f,s:f,s:f,s:f,s:s,s:s}", "rmsi_peak", cm.rmsi_peak,
-                            "rmsi_mean", cm.rmsi_mean, "a_w", cm.a_w, "vdv", cm.vdv, "mtvv",
-                            cm.mtvv, "crest_factor", cm.crest_factor, "peak", cm.peak, "weighting",
-                            fr_weighting_name(k < 2 ? FR_W_D : FR_W_K), "comfort",
-                            cm.comfort ? cm.comfort : "");
-      char key[2] = {ax[k], 0};
-      json_object_set_new(pj, key, d);
+      fr_column(res, h->point_acc[p][k], buf);
+      pr->weighting[k] = k < 2 ? FR_W_D : FR_W_K;
+      frStatus st = fr_metrics_channel(buf, res->nrow, s->rate, pr->weighting[k], s->rmsi_window,
+                                       &pr->axis[k], err);
+      if (st != FR_OK) return st;
     }
-    json_object_set_new(out, m->point[p].name, pj);
   }
   return FR_OK;
 }
 
-static json_t *fr_knuckle_peaks(const frRecorder *r, double *buf) {
-  json_t *o = json_object();
-  static const char ax[3] = {'x', 'y', 'z'};
-  for (int c = 0; c < FR_CORNER_COUNT; c++) {
-    json_t *cj = json_object();
+static void fr_knuckle_peaks(const frSummaryChannels *h, frRunResults *res, double *buf) {
+  for (int c = 0; c < FR_CORNER_COUNT; c++)
     for (int k = 0; k < 3; k++) {
-      char key[16];
-      fr_column(r, r->sum.knuckle_acc[c][k], buf);
+      fr_column(res, h->knuckle_acc[c][k], buf);
       double pk = 0.0;
-      for (size_t i = 0; i < r->nrow; i++)
+      for (size_t i = 0; i < res->nrow; i++)
         pk = fmax(pk, fabs(buf[i]));
-      snprintf(key, sizeof key, "peak_a%c", ax[k]);
-      json_object_set_new(cj, key, json_real(pk));
+      res->knuckle_peak[c][k] = pk;
     }
-    json_object_set_new(o, fr_corner_name(c), cj);
-  }
-  return o;
 }
 
-/* Fourier amplitude of the knuckle vertical accelerations into spectra.csv: |A(f)| = |X_k| dt
- * [m/s^2/Hz], the magnitude of the Fourier transform of the recorded transient (a bar, an
- * impulse), which does not depend on the record length as 2 |X_k| / n would. */
-static frStatus fr_spectra(const frScenario *s, const frRecorder *r, const char *path, double *buf,
-                           frError *err) {
-  size_t n = r->nrow, nf = n / 2 + 1, nkeep = 0;
+/* Fourier amplitude of the knuckle vertical accelerations: |A(f)| = |X_k| dt [m/s^2/Hz], the
+ * magnitude of the Fourier transform of the recorded transient (a bar, an impulse), which
+ * does not depend on the record length as 2 |X_k| / n would; up to FR_SPECTRUM_FMAX. */
+static frStatus fr_spectra(const frScenario *s, const frSummaryChannels *h, frRunResults *res,
+                           double *buf, frError *err) {
+  size_t n = res->nrow, nf = n / 2 + 1, nkeep = 0;
   double *re = malloc(nf * sizeof *re), *im = malloc(nf * sizeof *im);
   double *tab = malloc(nf * 5 * sizeof *tab);
   frStatus st =
@@ -111,17 +96,126 @@ static frStatus fr_spectra(const frScenario *s, const frRecorder *r, const char 
   frFftPlan *plan = NULL;
   if (st == FR_OK) st = fr_fft_plan_make(n, &plan, err);
   for (int c = 0; c < FR_CORNER_COUNT && st == FR_OK; c++) {
-    fr_column(r, r->sum.knuckle_acc[c][2], buf);
+    fr_column(res, h->knuckle_acc[c][2], buf);
     fr_fft_real_run(plan, buf, re, im);
     for (size_t k = 0; k < nkeep; k++)
       tab[5 * k + 1 + (size_t)c] = hypot(re[k], im[k]) / s->rate;
   }
   fr_fft_plan_free(plan);
-  const char *names[5] = {"frequency[Hz]", "FL_knuckle_az[m/s^2/Hz]", "FR_knuckle_az[m/s^2/Hz]",
-                          "RL_knuckle_az[m/s^2/Hz]", "RR_knuckle_az[m/s^2/Hz]"};
-  if (st == FR_OK) st = fr_csv_write(path, names, 5, tab, nkeep, err);
-  free(re), free(im), free(tab);
+  free(re), free(im);
+  if (st != FR_OK) {
+    free(tab);
+    return st;
+  }
+  res->spectrum = tab, res->nfreq = nkeep;
+  return FR_OK;
+}
+
+frStatus fr_results_warnings(frRunResults *res, const void *warnings, frError *err) {
+  const json_t *w = warnings;
+  size_t n = w ? json_array_size(w) : 0;
+  res->warning = calloc(n ? n : 1, sizeof *res->warning);
+  if (!res->warning) return fr_error_set(err, FR_ERR_NOMEM, "results: out of memory");
+  for (size_t i = 0; i < n; i++) {
+    const char *m = json_string_value(json_array_get(w, i));
+    if (!(res->warning[i] = strdup(m ? m : "")))
+      return fr_error_set(err, FR_ERR_NOMEM, "results: out of memory");
+    res->nwarn = i + 1;
+  }
+  return FR_OK;
+}
+
+frStatus fr_results_from_recorder(const frScenario *s, const frVehicleModel *m, frRecorder *r,
+                                  frRunResults *res, frError *err) {
+  res->nrow = r->nrow, res->ncol = r->ncol;
+  res->names = r->names, res->selected = r->write, res->data = r->data;
+  r->names = NULL, r->write = NULL, r->data = NULL, r->nrow = r->cap = 0;
+  res->nplot = r->sum.nplot;
+  memcpy(res->plot_col, r->sum.plot_acc, sizeof res->plot_col);
+  if (res->status != FR_OK || res->nrow < 16) return FR_OK;
+  double *buf = malloc(res->nrow * sizeof *buf);
+  frStatus st = buf ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "results: out of memory");
+  if (st == FR_OK) st = fr_point_metrics(s, m, &r->sum, res, buf, err);
+  if (st == FR_OK) fr_knuckle_peaks(&r->sum, res, buf);
+  if (st == FR_OK) st = fr_spectra(s, &r->sum, res, buf, err);
+  res->has_metrics = st == FR_OK;
+  free(buf);
   return st;
+}
+
+void fr_run_results_free(frRunResults *res) {
+  if (!res) return;
+  if (res->names)
+    for (size_t i = 0; i < res->ncol; i++)
+      free(res->names[i]);
+  free(res->names);
+  free(res->selected);
+  free(res->data);
+  free(res->point);
+  free(res->spectrum);
+  for (size_t i = 0; i < res->nwarn; i++)
+    free(res->warning[i]);
+  free(res->warning);
+  free(res);
+}
+
+/* ---- files ---- */
+
+/* A JSON number, or null where it is not finite. */
+static json_t *fr_jreal(double x) { return isfinite(x) ? json_real(x) : json_null(); }
+
+static json_t *fr_static_json(const frRunStatic *st) {
+  json_t *loads = json_object(), *rh = json_object(), *travel = json_object();
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    json_object_set_new(loads, fr_corner_name(i), fr_jreal(st->wheel_load[i]));
+    json_object_set_new(travel, fr_corner_name(i), fr_jreal(st->strut_compression[i]));
+    json_object_set_new(rh, fr_corner_name(i),
+                        json_pack("{s:o,s:o,s:o}", "body_point_height_m",
+                                  fr_jreal(st->body_point_height[i]), "body_above_wheel_centre_m",
+                                  fr_jreal(st->body_above_wheel_centre[i]), "wheel_centre_height_m",
+                                  fr_jreal(st->wheel_centre_height[i])));
+  }
+  return json_pack("{s:o,s:o,s:o,s:o,s:o,s:o,s:o,s:o,s:o}", "settle_time_s",
+                   fr_jreal(st->settle_time), "weight_N", fr_jreal(st->weight), "wheel_load_sum_N",
+                   fr_jreal(st->wheel_load_sum), "wheel_load_sum_error",
+                   fr_jreal(st->wheel_load_sum_error), "front_share", fr_jreal(st->front_share),
+                   "front_share_from_cg", fr_jreal(st->front_share_from_cg), "wheel_loads_N", loads,
+                   "ride_heights", rh, "strut_compression_m", travel);
+}
+
+static json_t *fr_points_json(const frRunResults *res) {
+  static const char ax[3] = {'x', 'y', 'z'};
+  json_t *out = json_object();
+  for (size_t p = 0; p < res->npoint; p++) {
+    json_t *pj = json_object();
+    for (int k = 0; k < 3; k++) {
+      const frChannelMetrics *cm = &res->point[p].axis[k];
+      json_t *d = json_pack("{s:f,s:f,s:f,s:f,s:f,s:f,s:f,s:s,s:s}", "rmsi_peak", cm->rmsi_peak,
+                            "rmsi_mean", cm->rmsi_mean, "a_w", cm->a_w, "vdv", cm->vdv, "mtvv",
+                            cm->mtvv, "crest_factor", cm->crest_factor, "peak", cm->peak,
+                            "weighting", fr_weighting_name(res->point[p].weighting[k]), "comfort",
+                            cm->comfort ? cm->comfort : "");
+      char key[2] = {ax[k], 0};
+      json_object_set_new(pj, key, d);
+    }
+    json_object_set_new(out, res->point[p].name, pj);
+  }
+  return out;
+}
+
+static json_t *fr_knuckles_json(const frRunResults *res) {
+  static const char ax[3] = {'x', 'y', 'z'};
+  json_t *o = json_object();
+  for (int c = 0; c < FR_CORNER_COUNT; c++) {
+    json_t *cj = json_object();
+    for (int k = 0; k < 3; k++) {
+      char key[16];
+      snprintf(key, sizeof key, "peak_a%c", ax[k]);
+      json_object_set_new(cj, key, json_real(res->knuckle_peak[c][k]));
+    }
+    json_object_set_new(o, fr_corner_name(c), cj);
+  }
+  return o;
 }
 
 /* A plot that could not be made: a warning on the log and in summary.json. */
@@ -132,10 +226,9 @@ static void fr_plot_warn(json_t *warnings, const frError *e) {
 
 /* PNG plots; a missing gnuplot is a warning. The seat plot reads a min/max envelope of its
  * channels (a hidden file, removed after), not the whole channels.csv. */
-static void fr_plots(const char *dir, const frRecorder *r, json_t *warnings) {
+static void fr_plots(const char *dir, const frRunResults *r, json_t *warnings) {
   char env[4096], spec[4096], png[4096];
   frError e;
-  const frSummaryChannels *h = &r->sum;
   fr_path_join(env, sizeof env, dir, ".seat_accelerations.csv", &e);
   fr_path_join(spec, sizeof spec, dir, "spectra.csv", &e);
   fr_path_join(png, sizeof png, dir, "seat_accelerations.png", &e);
@@ -144,15 +237,18 @@ static void fr_plots(const char *dir, const frRecorder *r, json_t *warnings) {
   p.png = png, p.title = "Seat accelerations", p.xlabel = "time [s]",
   p.ylabel = "acceleration [m/s^2]";
   const double *y[4];
-  for (size_t i = 0; i < h->nplot; i++) {
-    y[i] = r->data + h->plot_acc[i];
-    p.series[i] =
-        (frPlotSeries){.csv = env, .xcol = 0, .ycol = 1 + (int)i, .label = h->plot_label[i]};
-    p.panel[i] = i < h->nplot / 2 ? 0 : 1;
+  char label[4][96];
+  for (size_t i = 0; i < r->nplot; i++) {
+    y[i] = r->data + r->plot_col[i];
+    snprintf(label[i], sizeof label[i], "%s", r->names[r->plot_col[i]]);
+    char *u = strrchr(label[i], '[');
+    if (u) *u = '\0';
+    p.series[i] = (frPlotSeries){.csv = env, .xcol = 0, .ycol = 1 + (int)i, .label = label[i]};
+    p.panel[i] = i < r->nplot / 2 ? 0 : 1;
   }
-  p.nseries = h->nplot, p.npanels = 2;
+  p.nseries = r->nplot, p.npanels = 2;
   p.panel_ylabel[0] = "vertical [m/s^2]", p.panel_ylabel[1] = "longitudinal [m/s^2]";
-  frStatus st = fr_plot_envelope_write(env, r->data, r->ncol, y, r->ncol, h->nplot, r->nrow,
+  frStatus st = fr_plot_envelope_write(env, r->data, r->ncol, y, r->ncol, r->nplot, r->nrow,
                                        FR_PLOT_ENVELOPE_BINS, &e);
   if (st == FR_OK) st = fr_plot_png(&p, &e);
   if (st != FR_OK) fr_plot_warn(warnings, &e);
@@ -169,16 +265,16 @@ static void fr_plots(const char *dir, const frRecorder *r, json_t *warnings) {
 }
 
 static json_t *fr_summary_head(const frScenario *s, const frVehicleModel *m,
-                               const frError *run_err) {
+                               const frRunResults *res) {
   char libs[512];
   fr_library_versions(libs, sizeof libs);
-  int failed = run_err && run_err->status != FR_OK;
+  int failed = res->status != FR_OK;
   json_t *j =
       json_pack("{s:s,s:s,s:s,s:s,s:s}", "flexride", fr_version(), "libraries", libs, "scenario",
                 s->path, "vehicle", m->path, "status", failed ? "failed" : "ok");
   if (failed) {
-    json_object_set_new(j, "error", json_string(run_err->msg));
-    json_object_set_new(j, "error_kind", json_string(fr_status_str(run_err->status)));
+    json_object_set_new(j, "error", json_string(res->error.msg));
+    json_object_set_new(j, "error_kind", json_string(fr_status_str(res->error.status)));
   }
   json_t *in = json_object();
   if (s->resolved) json_object_set(in, "scenario", s->resolved);
@@ -187,34 +283,31 @@ static json_t *fr_summary_head(const frScenario *s, const frVehicleModel *m,
   return j;
 }
 
-frStatus fr_run_write(const frScenario *s, const frVehicleModel *m, const frRecorder *r,
-                      void *static_info, const char *out_dir, const frError *run_err,
-                      frError *err) {
+frStatus fr_results_write(const frScenario *s, const frVehicleModel *m, const frRunResults *res,
+                          const char *out_dir, frError *err) {
   char path[4096];
   frStatus st = fr_mkdir_p(out_dir, err);
-  json_t *sum = fr_summary_head(s, m, run_err), *warn = json_array();
-  if (s->warnings) json_array_extend(warn, s->warnings);
-  json_object_set_new(sum, "static", static_info ? (json_t *)static_info : json_object());
-  double *buf = malloc((r->nrow ? r->nrow : 1) * sizeof *buf);
-  if (!buf && st == FR_OK) st = fr_error_set(err, FR_ERR_NOMEM, "outputs: out of memory");
+  json_t *sum = fr_summary_head(s, m, res), *warn = json_array();
+  for (size_t i = 0; i < res->nwarn; i++)
+    json_array_append_new(warn, json_string(res->warning[i]));
+  json_object_set_new(sum, "static", res->has_static ? fr_static_json(&res->stat) : json_object());
   if (st == FR_OK) st = fr_path_join(path, sizeof path, out_dir, "channels.csv", err);
   if (st == FR_OK)
-    st = fr_csv_write_cols(path, (const char *const *)r->names, r->ncol, r->data, r->nrow, r->write,
-                           err);
-  int full = st == FR_OK && r->nrow >= 16 && (!run_err || run_err->status == FR_OK);
+    st = fr_csv_write_cols(path, (const char *const *)res->names, res->ncol, res->data, res->nrow,
+                           res->selected, err);
+  int full = st == FR_OK && res->has_metrics;
   if (full) {
-    json_t *pts = json_object();
-    st = fr_point_metrics(s, m, r, buf, pts, err);
-    json_object_set_new(sum, "points", pts);
-    json_object_set_new(sum, "knuckles", fr_knuckle_peaks(r, buf));
+    json_object_set_new(sum, "points", fr_points_json(res));
+    json_object_set_new(sum, "knuckles", fr_knuckles_json(res));
   }
-  if (full && st == FR_OK) st = fr_path_join(path, sizeof path, out_dir, "spectra.csv", err);
-  if (full && st == FR_OK) st = fr_spectra(s, r, path, buf, err);
-  if (full && st == FR_OK && s->plots) fr_plots(out_dir, r, warn);
+  const char *names[5] = {"frequency[Hz]", "FL_knuckle_az[m/s^2/Hz]", "FR_knuckle_az[m/s^2/Hz]",
+                          "RL_knuckle_az[m/s^2/Hz]", "RR_knuckle_az[m/s^2/Hz]"};
+  if (full) st = fr_path_join(path, sizeof path, out_dir, "spectra.csv", err);
+  if (full && st == FR_OK) st = fr_csv_write(path, names, 5, res->spectrum, res->nfreq, err);
+  if (full && st == FR_OK && s->plots) fr_plots(out_dir, res, warn);
   json_object_set_new(sum, "warnings", warn);
   if (st == FR_OK) st = fr_path_join(path, sizeof path, out_dir, "summary.json", err);
   if (st == FR_OK) st = fr_json_write(path, sum, err);
   json_decref(sum);
-  free(buf);
   return st;
 }

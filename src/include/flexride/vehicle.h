@@ -1,6 +1,6 @@
 /* The rigid vehicle on ODE, as a plugin: load a vehicle model (chassis, four strut corners,
  * force elements, tires) and a road from YAML, build the vehicle into a caller's dWorldID,
- * compute and apply its forces, step; and the scripted run (settle, drive, record, report).
+ * compute and apply its forces, step (the scripted run is in flexride/run.h).
  * Frames: ISO 8855 (x forward, y left, z up), origin on the ground below the front axle.
  * ODE belongs to the host program: it calls dInitODE2(0) once before any call here (and
  * dCloseODE at the end), and dAllocateODEDataForThread(dAllocateFlagBasicData) in each thread
@@ -8,7 +8,7 @@
  * different threads are independent when each has its own world with its own threading
  * implementation (dThreadingAllocateSelfThreadedImplementation and
  * dWorldSetStepThreadingImplementation: ODE's built-in default serves every world and crashes
- * when two step at once); fr_run_scenario makes both. */
+ * when two step at once); fr_run_make makes both. */
 #ifndef FLEXRIDE_VEHICLE_H
 #define FLEXRIDE_VEHICLE_H
 
@@ -154,38 +154,6 @@ frStatus fr_vehicle_settle(frVehicle *v, const frRoad *road, double h, double t_
  * (it moves freely in x and y); on = 0 releases it (and the chassis once no corner is held).
  * Step (with fr_vehicle_step or fr_vehicle_settle) to reach the new equilibrium. */
 frStatus fr_vehicle_corner_hold(frVehicle *v, int corner, int on, double dz, frError *err);
-
-/* ---- the run ---- */
-/* Run a scenario file: load, settle to static equilibrium at speed, step, write channels.csv,
- * summary.json and PNG plots into out_dir. overrides apply to the scenario file ("k=v",
- * NULL-terminated). progress (may be NULL) gets the fraction done. */
-typedef void (*frRunProgress)(double fraction, void *user);
-frStatus fr_run_scenario(const char *scenario_path, const char *const *overrides,
-                         const char *out_dir, frRunProgress progress, void *user, frError *err);
-
-/* Wall-clock costs of a run (monotonic clock), for benchmarks. */
-typedef struct frRunTimings {
-  long steps;         /* recorded steps (after the run-in) */
-  double dt;          /* step [s] */
-  double duration;    /* recorded simulated time [s] */
-  double wall_loop;   /* wall time of the recorded steps [s] */
-  double wall_total;  /* wall time of the whole run, files included [s] */
-  double wall_load;   /* of which: loading the inputs and building the vehicle [s] */
-  double wall_settle; /* settling to static equilibrium [s] */
-  double wall_run_in; /* the run-in at speed [s] */
-  double wall_write;  /* metrics and output files [s] */
-  double us_tire;     /* per recorded step: road contact and tires [us] */
-  double us_forces;   /* suspension force elements (struts, top mounts, anti-roll bars), the
-                         force buffer cleared and applied, corner holds [us] */
-  double us_ode;      /* dWorldStep, the state mirrored, the divergence check [us] */
-  double us_output;   /* the driver (control hook), monitors, output channel sampling [us] */
-  double us_floor;    /* the floor: a bare dWorldStep of the same bodies and joints with no
-                         forces, timed in the same world right after the recorded steps [us] */
-} frRunTimings;
-/* fr_run_scenario, filling timings (may be NULL). */
-frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *overrides,
-                               const char *out_dir, frRunProgress progress, void *user,
-                               frRunTimings *timings, frError *err);
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,160 @@
+/* The scripted run in memory: a case (scenario, vehicle model and road, loaded and built
+ * once, immutable), a run of it (its own ODE world, the vehicle, the recorder and the
+ * monitors: settle at rest, then steps of the run-in at speed and of the record), the
+ * results as structs (the static equilibrium, the record, the ride metrics, the knuckle
+ * spectra, the warnings), and a writer of the files (channels.csv, spectra.csv,
+ * summary.json, PNG plots). fr_run_scenario does all of it from paths to files.
+ *
+ * A case may be run any number of times, in sequence or at once in several threads (each
+ * run makes its own world with its own ODE threading implementation); the same case gives
+ * the same results bit for bit. ODE belongs to the host (see flexride/vehicle.h): dInitODE2
+ * once, dAllocateODEDataForThread in each thread that makes or steps a run. */
+#ifndef FLEXRIDE_RUN_H
+#define FLEXRIDE_RUN_H
+
+#include <stddef.h>
+
+#include "flexride/flexride.h"
+#include "flexride/metrics.h"
+#include "flexride/vehicle.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- the case ---- */
+typedef struct frCase frCase;
+
+/* Load a scenario file, the vehicle and corner files it names, and build its road.
+ * overrides: "key=value" strings (NULL-terminated, or NULL); "vehicle.K=V" sets key K of the
+ * vehicle file (and through front./rear. of a corner file, see fr_vehicle_model_load), any
+ * other key one of the scenario. Errors are input errors naming file:line:col and key. */
+frStatus fr_case_load(const char *scenario_path, const char *const *overrides, frCase **out,
+                      frError *err);
+void fr_case_free(frCase *c);
+const frVehicleModel *fr_case_model(const frCase *c);
+const frRoad *fr_case_road(const frCase *c);
+/* Recorded time [s], fixed step [s], output sample rate [Hz] and forward speed [m/s]. */
+double fr_case_duration(const frCase *c);
+double fr_case_dt(const frCase *c);
+double fr_case_rate(const frCase *c);
+double fr_case_speed(const frCase *c);
+
+/* ---- a run of a case ---- */
+typedef struct frRun frRun;
+
+/* Wall-clock costs of a run (monotonic clock), for benchmarks. */
+typedef struct frRunTimings {
+  long steps;         /* recorded steps (after the run-in) */
+  double dt;          /* step [s] */
+  double duration;    /* recorded simulated time [s] */
+  double wall_loop;   /* wall time of the recorded steps [s] */
+  double wall_total;  /* wall time of the whole run, files included [s] */
+  double wall_load;   /* of which: loading the inputs and building the vehicle [s] */
+  double wall_settle; /* settling to static equilibrium [s] */
+  double wall_run_in; /* the run-in at speed [s] */
+  double wall_write;  /* metrics and output files [s] */
+  double us_tire;     /* per recorded step: road contact and tires [us] */
+  double us_forces;   /* suspension force elements (struts, top mounts, anti-roll bars), the
+                         force buffer cleared and applied, corner holds [us] */
+  double us_ode;      /* dWorldStep, the state mirrored, the divergence check [us] */
+  double us_output;   /* the driver (control hook), monitors, output channel sampling [us] */
+  double us_floor;    /* the floor: a bare dWorldStep of the same bodies and joints with no
+                         forces, timed in the same world right after the recorded steps [us] */
+} frRunTimings;
+
+/* A run of case c (which must outlive it): its world, the vehicle at the start of the
+ * run-in, the recorder (output.channels checked: an unknown channel is an input error).
+ * timings (may be NULL) gets the costs of the run's stages as they happen. */
+frStatus fr_run_make(const frCase *c, frRunTimings *timings, frRun **out, frError *err);
+void fr_run_free(frRun *r);
+/* Settle at rest to static equilibrium and check the force balance (the wheel loads sum to
+ * the weight within 0.1 %): FR_ERR_NUMERIC naming what did not settle. */
+frStatus fr_run_settle(frRun *r, frError *err);
+/* One step: the first one starts the driver at speed; the run-in's steps, then the
+ * record's, each the vehicle's stage list, the monitors and the recorder. FR_ERR_USAGE before
+ * the settle or after the last step; a failure (divergence, a bound) ends the run. */
+frStatus fr_run_step(frRun *r, frError *err);
+/* The settle (unless done) and every step to the end of the record. progress (may be
+ * NULL) gets the fraction of the record done. */
+typedef void (*frRunProgress)(double fraction, void *user);
+frStatus fr_run_go(frRun *r, frRunProgress progress, void *user, frError *err);
+/* The run's time [s]: 0 where the record starts, negative in the run-in. */
+double fr_run_time(const frRun *r);
+/* 1 once the record is complete or the run failed. */
+int fr_run_done(const frRun *r);
+/* The vehicle of the run (to read its state; the run steps it). */
+frVehicle *fr_run_vehicle(frRun *r);
+
+/* ---- results ---- */
+/* The settled state at rest. */
+typedef struct frRunStatic {
+  double settle_time;                /* [s] */
+  double weight;                     /* of all bodies [N] */
+  double wheel_load_sum;             /* [N] */
+  double wheel_load_sum_error;       /* sum / weight - 1 [-] */
+  double front_share;                /* front wheel loads / sum [-] */
+  double front_share_from_cg;        /* the share the centre of mass gives [-] */
+  double wheel_load[4];              /* FL FR RL RR [N] */
+  double body_point_height[4];       /* body point at the design wheel centre above ground [m] */
+  double body_above_wheel_centre[4]; /* that point above the wheel centre [m] */
+  double wheel_centre_height[4];     /* [m] */
+  double strut_compression[4];       /* from design [m] */
+} frRunStatic;
+
+/* Ride metrics of one measurement point, x y z (ISO 2631-1: Wd for x and y, Wk for z). */
+typedef struct frPointResult {
+  char name[32]; /* "driver_seat" */
+  frChannelMetrics axis[3];
+  frWeighting weighting[3];
+} frPointResult;
+
+typedef struct frRunResults {
+  frStatus status; /* FR_OK, or the run's failure */
+  frError error;   /* the failure's message */
+  int has_static;  /* the settle ran: stat holds */
+  frRunStatic stat;
+  /* the record: nrow samples of ncol channels, row-major; names "name[unit]"; selected: 1
+     where output.channels puts the column into channels.csv */
+  size_t nrow, ncol;
+  char **names;
+  unsigned char *selected;
+  double *data;
+  size_t plot_col[4], nplot; /* the seat plot's columns: two points' az, then their ax */
+  /* metrics, for a complete run of at least 16 samples (has_metrics) */
+  int has_metrics;
+  size_t npoint;
+  frPointResult *point;
+  double knuckle_peak[4][3]; /* max |a| of the knuckle accelerations x y z [m/s^2] */
+  size_t nfreq;              /* spectrum rows: frequency [Hz], then |X| dt of the knuckle */
+  double *spectrum;          /*   az FL FR RL RR [m/s^2/Hz] (nfreq x 5) */
+  size_t nwarn;              /* warnings: the scenario's, the static state's, the */
+  char **warning;            /*   monitors' (also logged as they arise) */
+} frRunResults;
+
+/* The results of run r (done, failed, or never stepped): the record moves from the run into
+ * the results, then the metrics. */
+frStatus fr_run_results(frRun *r, frRunResults **out, frError *err);
+void fr_run_results_free(frRunResults *res);
+/* The files of res into out_dir (made if needed): channels.csv (the selected columns),
+ * summary.json (versions, status, the resolved inputs of c, static, metrics, warnings) and,
+ * for a complete record, spectra.csv and the plots (a plot that cannot be made is a warning
+ * in summary.json). */
+frStatus fr_run_results_write(const frCase *c, const frRunResults *res, const char *out_dir,
+                              frError *err);
+
+/* ---- all of it ---- */
+/* Load, run and write: fr_case_load, fr_run_make, fr_run_go, fr_run_results,
+ * fr_run_results_write. Input errors return before anything is written; a run that fails
+ * still writes the record so far and a summary.json with the error, and returns the
+ * failure. progress (may be NULL) gets the fraction done; timings (may be NULL) the costs. */
+frStatus fr_run_scenario(const char *scenario_path, const char *const *overrides,
+                         const char *out_dir, frRunProgress progress, void *user, frError *err);
+frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *overrides,
+                               const char *out_dir, frRunProgress progress, void *user,
+                               frRunTimings *timings, frError *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
