@@ -16,9 +16,10 @@ target_include_directories(flexride
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(flexride PRIVATE FLEXRIDE_ODE_VERSION="${ODE_VERSION}")
+find_package(Threads REQUIRED) # the run's channels.csv writer
 target_link_libraries(flexride
   PUBLIC flexbody PkgConfig::ODE m
-  PRIVATE PkgConfig::FYAML PkgConfig::JANSSON flexride_sundials)
+  PRIVATE PkgConfig::FYAML PkgConfig::JANSSON flexride_sundials Threads::Threads)
 install(TARGETS flexride EXPORT flexrideTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/flexride DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

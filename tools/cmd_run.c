@@ -91,6 +91,7 @@ static frStatus fr_run_case(const char *scenario, const char *const *sets, const
   *res = NULL;
   frStatus st = fr_case_load(scenario, sets, &c, err);
   if (st == FR_OK) st = fr_run_make(c, NULL, &r, err);
+  if (st == FR_OK) st = fr_run_stream_channels(r, dir, err); /* written while the run steps */
   if (st == FR_OK) {
     frError run_err;
     fr_error_clear(&run_err);

@@ -245,27 +245,45 @@ frStatus fr_path_join(char *buf, size_t size, const char *dir, const char *name,
   return FR_OK;
 }
 
-frStatus fr_csv_write_cols(const char *path, const char *const *names, size_t ncol,
-                           const double *data, size_t nrow, const unsigned char *keep,
-                           frError *err) {
+enum { FR_CSV_BUF = 1 << 16 };
+struct frCsvStream {
   frOutFile f;
-  frStatus st = fr_outfile_open(&f, path, err);
-  if (st != FR_OK) return st;
+  size_t ncol;
+  const unsigned char *keep;
+  size_t k;             /* bytes in buf */
+  char buf[FR_CSV_BUF]; /* rows formatted here, written in large blocks */
+};
+
+frStatus fr_csv_stream_open(const char *path, const char *const *names, size_t ncol,
+                            const unsigned char *keep, frCsvStream **out, frError *err) {
+  *out = NULL;
+  frCsvStream *s = malloc(sizeof *s);
+  if (!s) return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", FR_SHOWN(path));
+  frStatus st = fr_outfile_open(&s->f, path, err);
+  if (st != FR_OK) {
+    free(s);
+    return st;
+  }
+  s->ncol = ncol, s->keep = keep, s->k = 0;
   int first = 1;
   for (size_t c = 0; c < ncol; c++)
-    if (!keep || keep[c]) fprintf(f.fp, "%s%s", first ? "" : ",", names[c]), first = 0;
-  fputc('\n', f.fp);
-  /* rows formatted into a buffer written in large blocks */
-  enum { FR_CSV_BUF = 1 << 16 };
-  char buf[FR_CSV_BUF];
-  size_t k = 0;
+    if (!keep || keep[c]) fprintf(s->f.fp, "%s%s", first ? "" : ",", names[c]), first = 0;
+  fputc('\n', s->f.fp);
+  *out = s;
+  return FR_OK;
+}
+
+void fr_csv_stream_rows(frCsvStream *s, const double *data, size_t nrow) {
+  const unsigned char *keep = s->keep;
+  char *buf = s->buf;
+  size_t k = s->k;
   for (size_t r = 0; r < nrow; r++) {
-    const double *row = data + r * ncol;
-    first = 1;
-    for (size_t c = 0; c < ncol; c++) {
+    const double *row = data + r * s->ncol;
+    int first = 1;
+    for (size_t c = 0; c < s->ncol; c++) {
       if (keep && !keep[c]) continue;
-      if (k + FR_FMT_G17_MAX + 2 > sizeof buf) {
-        fwrite(buf, 1, k, f.fp);
+      if (k + FR_FMT_G17_MAX + 2 > FR_CSV_BUF) {
+        fwrite(buf, 1, k, s->f.fp);
         k = 0;
       }
       if (!first) buf[k++] = ',';
@@ -274,8 +292,30 @@ frStatus fr_csv_write_cols(const char *path, const char *const *names, size_t nc
     }
     buf[k++] = '\n';
   }
-  fwrite(buf, 1, k, f.fp);
-  return fr_outfile_commit(&f, err);
+  s->k = k;
+}
+
+frStatus fr_csv_stream_close(frCsvStream *s, int commit, frError *err) {
+  if (!s) return FR_OK;
+  frStatus st = FR_OK;
+  if (commit) {
+    fwrite(s->buf, 1, s->k, s->f.fp);
+    st = fr_outfile_commit(&s->f, err);
+  } else {
+    fr_outfile_abort(&s->f);
+  }
+  free(s);
+  return st;
+}
+
+frStatus fr_csv_write_cols(const char *path, const char *const *names, size_t ncol,
+                           const double *data, size_t nrow, const unsigned char *keep,
+                           frError *err) {
+  frCsvStream *s = NULL;
+  frStatus st = fr_csv_stream_open(path, names, ncol, keep, &s, err);
+  if (st != FR_OK) return st;
+  fr_csv_stream_rows(s, data, nrow);
+  return fr_csv_stream_close(s, 1, err);
 }
 
 frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol, const double *data,

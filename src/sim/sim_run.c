@@ -5,10 +5,13 @@
  * errors are found before anything is written. */
 #include <jansson.h>
 #include <math.h>
+#include <pthread.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
+#include "flexride/output.h"
 #include "sim_internal.h"
 #include "vehicle_internal.h"
 
@@ -72,6 +75,22 @@ static frStatus fr_static_check(const frVehicle *v, double t_settle, frError *er
 
 enum { FR_RUN_BUILT, FR_RUN_SETTLED, FR_RUN_DRIVING, FR_RUN_DONE };
 
+/* channels.csv written by a thread of its own as the record grows: the recorder publishes
+ * its row count every FR_STREAM_ROWS rows; the writer formats the published rows (which the
+ * recorder no longer touches) while the run steps on. */
+#define FR_STREAM_ROWS 256
+typedef struct frRunStream {
+  frCsvStream *csv;
+  pthread_t thread;
+  pthread_mutex_t mu;
+  pthread_cond_t cv;
+  const double *data; /* the recorder's rows */
+  size_t ncol;
+  size_t published; /* rows the writer may format (under mu) */
+  int finished;     /* no more rows (under mu) */
+  char path[4096];
+} frRunStream;
+
 struct frRun {
   const frCase *c;
   dWorldID world;
@@ -88,9 +107,10 @@ struct frRun {
   frError err;             /*   and its message */
   int has_static;
   frRunStatic stat;
-  json_t *warnings; /* the scenario's, then the run's (strings) */
-  double t_run_in0; /* wall clock when the run-in starts [s] */
-  double t_record0; /* and when the record starts [s] */
+  json_t *warnings;    /* the scenario's, then the run's (strings) */
+  double t_run_in0;    /* wall clock when the run-in starts [s] */
+  double t_record0;    /* and when the record starts [s] */
+  frRunStream *stream; /* channels.csv as the record grows, or NULL */
 };
 
 static double fr_now(void) {
@@ -186,6 +206,76 @@ static frStatus fr_run_world(frRun *r, frError *err) {
   return FR_OK;
 }
 
+static void *fr_stream_main(void *arg) {
+  frRunStream *w = arg;
+  size_t written = 0;
+  for (;;) {
+    pthread_mutex_lock(&w->mu);
+    while (w->published == written && !w->finished)
+      pthread_cond_wait(&w->cv, &w->mu);
+    size_t n = w->published;
+    int fin = w->finished;
+    pthread_mutex_unlock(&w->mu);
+    if (n > written) {
+      fr_csv_stream_rows(w->csv, w->data + written * w->ncol, n - written);
+      written = n;
+    } else if (fin) {
+      return NULL;
+    }
+  }
+}
+
+/* Rows up to n for the writer; finished: the last of them. */
+static void fr_stream_publish(frRunStream *w, size_t n, int finished) {
+  pthread_mutex_lock(&w->mu);
+  w->published = n;
+  w->finished |= finished;
+  pthread_cond_signal(&w->cv);
+  pthread_mutex_unlock(&w->mu);
+}
+
+/* Every row to the writer, the thread joined, the file in place (commit) or discarded. */
+static frStatus fr_stream_end(frRun *r, int commit, frError *err) {
+  frRunStream *w = r->stream;
+  if (!w) return FR_OK;
+  fr_stream_publish(w, r->rec.nrow, 1);
+  pthread_join(w->thread, NULL);
+  frStatus st = fr_csv_stream_close(w->csv, commit, err);
+  pthread_mutex_destroy(&w->mu);
+  pthread_cond_destroy(&w->cv);
+  free(w);
+  r->stream = NULL;
+  return st;
+}
+
+frStatus fr_run_stream_channels(frRun *r, const char *out_dir, frError *err) {
+  if (r->stream || r->phase != FR_RUN_BUILT)
+    return fr_error_set(err, FR_ERR_USAGE, "run: channels.csv streams once, before the settle");
+  frRunStream *w = calloc(1, sizeof *w);
+  if (!w) return fr_error_set(err, FR_ERR_NOMEM, "run: out of memory");
+  frStatus st = fr_mkdir_p(out_dir, err);
+  if (st == FR_OK) st = fr_path_join(w->path, sizeof w->path, out_dir, "channels.csv", err);
+  if (st == FR_OK)
+    st = fr_csv_stream_open(w->path, (const char *const *)r->rec.names, r->rec.ncol, r->rec.write,
+                            &w->csv, err);
+  if (st != FR_OK) {
+    free(w);
+    return st;
+  }
+  w->data = r->rec.data, w->ncol = r->rec.ncol;
+  pthread_mutex_init(&w->mu, NULL);
+  pthread_cond_init(&w->cv, NULL);
+  if (pthread_create(&w->thread, NULL, fr_stream_main, w) != 0) {
+    fr_csv_stream_close(w->csv, 0, NULL);
+    pthread_mutex_destroy(&w->mu);
+    pthread_cond_destroy(&w->cv);
+    free(w);
+    return fr_error_set(err, FR_ERR_INTERNAL, "run: cannot start the channels.csv writer");
+  }
+  r->stream = w;
+  return FR_OK;
+}
+
 frStatus fr_run_make(const frCase *c, frRunTimings *timings, frRun **out, frError *err) {
   *out = NULL;
   frRun *r = calloc(1, sizeof *r);
@@ -217,6 +307,7 @@ frStatus fr_run_make(const frCase *c, frRunTimings *timings, frRun **out, frErro
 
 void fr_run_free(frRun *r) {
   if (!r) return;
+  fr_stream_end(r, 0, NULL);
   fr_recorder_free(&r->rec);
   fr_vehicle_destroy(r->veh);
   if (r->world) dWorldDestroy(r->world);
@@ -278,6 +369,7 @@ static frStatus fr_run_after_step(frRun *r, long k, frError *err) {
   double shift = s->speed * (fr_run_t(r, k) + s->run_in);
   fr_recorder_sample(&r->rec, v, fr_run_t(r, k), p[0] - r->c->model->chassis.cg[0] + shift,
                      vel[0] + s->speed, v->d.drive.torque);
+  if (r->stream && r->rec.nrow % FR_STREAM_ROWS == 0) fr_stream_publish(r->stream, r->rec.nrow, 0);
   return FR_OK;
 }
 
@@ -359,7 +451,10 @@ frStatus fr_run_results(frRun *r, frRunResults **out, frError *err) {
   if (!res) return fr_error_set(err, FR_ERR_NOMEM, "results: out of memory");
   res->status = r->st, res->error = r->err;
   res->has_static = r->has_static, res->stat = r->stat;
-  frStatus st = fr_results_warnings(res, r->warnings, err);
+  int streamed = r->stream != NULL;
+  if (streamed) snprintf(res->channels_csv, sizeof res->channels_csv, "%s", r->stream->path);
+  frStatus st = fr_stream_end(r, 1, err);
+  if (st == FR_OK) st = fr_results_warnings(res, r->warnings, err);
   if (st == FR_OK) st = fr_results_from_recorder(&r->c->s, r->c->model, &r->rec, res, err);
   if (st != FR_OK) {
     fr_run_results_free(res);
@@ -389,6 +484,7 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
   frRun *r = NULL;
   frStatus st = fr_case_load(scenario_path, overrides, &c, err);
   if (st == FR_OK) st = fr_run_make(c, timings, &r, err);
+  if (st == FR_OK) st = fr_run_stream_channels(r, out_dir, err);
   if (st == FR_OK) {
     if (timings) timings->wall_load = fr_now() - wall0;
     frError run_err;

@@ -292,7 +292,7 @@ frStatus fr_results_write(const frScenario *s, const frVehicleModel *m, const fr
     json_array_append_new(warn, json_string(res->warning[i]));
   json_object_set_new(sum, "static", res->has_static ? fr_static_json(&res->stat) : json_object());
   if (st == FR_OK) st = fr_path_join(path, sizeof path, out_dir, "channels.csv", err);
-  if (st == FR_OK)
+  if (st == FR_OK && strcmp(path, res->channels_csv) != 0) /* unless streamed there */
     st = fr_csv_write_cols(path, (const char *const *)res->names, res->ncol, res->data, res->nrow,
                            res->selected, err);
   int full = st == FR_OK && res->has_metrics;

@@ -74,6 +74,16 @@ frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol, c
 frStatus fr_csv_write_cols(const char *path, const char *const *names, size_t ncol,
                            const double *data, size_t nrow, const unsigned char *keep,
                            frError *err);
+/* A CSV written in pieces: the header at open, then rows as they come (the same bytes as
+ * fr_csv_write_cols of all of them), the file in place at close (written atomically).
+ * keep (NULL: all columns) must outlive the stream. */
+typedef struct frCsvStream frCsvStream;
+frStatus fr_csv_stream_open(const char *path, const char *const *names, size_t ncol,
+                            const unsigned char *keep, frCsvStream **out, frError *err);
+/* nrow rows of ncol values, row-major. */
+void fr_csv_stream_rows(frCsvStream *s, const double *data, size_t nrow);
+/* commit 1: flush and put the file in place (an I/O error is reported); 0: discard it. */
+frStatus fr_csv_stream_close(frCsvStream *s, int commit, frError *err);
 /* Largest CSV file read [bytes] (channel histories for metrics, measured road profiles). */
 #define FR_CSV_MAX_BYTES ((size_t)256 << 20)
 #define FR_CSV_MAX_COLS 65536 /* columns of a CSV file */

@@ -79,6 +79,11 @@ frStatus fr_run_step(frRun *r, frError *err);
  * NULL) gets the fraction of the record done. */
 typedef void (*frRunProgress)(double fraction, void *user);
 frStatus fr_run_go(frRun *r, frRunProgress progress, void *user, frError *err);
+/* channels.csv into out_dir (made if needed) as the record grows, by a thread of the run's
+ * own, instead of by fr_run_results_write afterwards (which then leaves it alone): the same
+ * bytes, written while the run steps on. Before the settle; fr_run_results puts the file in
+ * place, fr_run_free without results discards it. */
+frStatus fr_run_stream_channels(frRun *r, const char *out_dir, frError *err);
 /* The run's time [s]: 0 where the record starts, negative in the run-in. */
 double fr_run_time(const frRun *r);
 /* 1 once the record is complete or the run failed. */
@@ -130,6 +135,8 @@ typedef struct frRunResults {
   double *spectrum;          /*   az FL FR RL RR [m/s^2/Hz] (nfreq x 5) */
   size_t nwarn;              /* warnings: the scenario's, the static state's, the */
   char **warning;            /*   monitors' (also logged as they arise) */
+  char channels_csv[4096];   /* the channels.csv the run streamed (fr_run_stream_channels), */
+                             /*   or empty */
 } frRunResults;
 
 /* The results of run r (done, failed, or never stepped): the record moves from the run into
