@@ -5,25 +5,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "bench.h"
 #include "flexbody/beam.h"
-
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static double median(double *v, int n) {
-  qsort(v, (size_t)n, sizeof *v, cmp);
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 static fbBeamModel paper_model(void) {
   fbBeamModel m;
@@ -48,47 +32,47 @@ int main(int argc, char **argv) {
   fbError err;
   double t[1000], w[8];
   for (int i = 0; i < runs; i++) {
-    double t0 = now_s();
+    double t0 = fr_now();
     if (fb_beam_exact_modes(&m, FB_BEAM_COUPLED, 8, w, &err))
       return fprintf(stderr, "%s\n", err.msg), 1;
-    t[i] = now_s() - t0;
+    t[i] = fr_now() - t0;
   }
   printf("exact, 8 modes (Wittrick-Williams + bisection 1e-13): median %8.3f ms (target < 10 ms)\n",
-         1e3 * median(t, runs));
+         1e3 * fr_median(t, runs));
   for (int i = 0; i < runs; i++) {
     fbBeamFE fe;
-    double t0 = now_s();
+    double t0 = fr_now();
     if (fb_beam_fe_solve(&m, FB_BEAM_COUPLED, 0, &fe, &err))
       return fprintf(stderr, "%s\n", err.msg), 1;
-    t[i] = now_s() - t0;
+    t[i] = fr_now() - t0;
     fb_beam_fe_free(&fe);
   }
   printf("FE, all modes, 40 elements (dsygvd):                median %8.3f ms\n",
-         1e3 * median(t, runs));
+         1e3 * fr_median(t, runs));
   const size_t ns[] = {8, 12, 16, 24};
   for (size_t k = 0; k < sizeof ns / sizeof ns[0]; k++) {
     for (int i = 0; i < runs; i++) {
       fbBeamBasis b;
       fbBeamResponse r;
-      double t0 = now_s();
+      double t0 = fr_now();
       if (fb_beam_basis_exact(&m, ns[k], &b, &err) || fb_beam_forced(&m, &b, &road, &run, &r, &err))
         return fprintf(stderr, "%s\n", err.msg), 1;
-      t[i] = now_s() - t0;
+      t[i] = fr_now() - t0;
       fb_beam_response_free(&r);
     }
     printf(
         "forced 2 s, N = %2zu (basis + CVODE BDF rtol 1e-8):  median %8.3f ms (target < 100 ms)\n",
-        ns[k], 1e3 * median(t, runs));
+        ns[k], 1e3 * fr_median(t, runs));
   }
   int nr = runs < 3 ? runs : 3;
   for (int i = 0; i < nr; i++) {
     fbBeamResponse r;
-    double t0 = now_s();
+    double t0 = fr_now();
     if (fb_beam_newmark(&m, &road, &run, &r, &err)) return fprintf(stderr, "%s\n", err.msg), 1;
-    t[i] = now_s() - t0;
+    t[i] = fr_now() - t0;
     fb_beam_response_free(&r);
   }
   printf("Newmark 2 s, full FE (check only):                  median %8.1f ms (%d runs)\n",
-         1e3 * median(t, nr), nr);
+         1e3 * fr_median(t, nr), nr);
   return 0;
 }

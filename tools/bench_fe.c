@@ -5,17 +5,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "bench.h"
 #include "flexbody/bdf.h"
 #include "flexbody/fe.h"
 #include "flexbody/modes.h"
-
-static double fb_now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 /* A tube frame of 125 bays x 4 corner grids, 3 m long: longerons, frames, diagonals. */
 static char *fb_bench_deck(void) {
@@ -44,11 +38,6 @@ static char *fb_bench_deck(void) {
   return s;
 }
 
-static int fb_dcmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
 int main(int argc, char **argv) {
   int runs = argc > 1 ? atoi(argv[1]) : 5;
   if (runs < 1 || runs > 100) runs = 5;
@@ -62,20 +51,20 @@ int main(int argc, char **argv) {
     fbBdfDeck *d = NULL;
     fbFeModel *fe = NULL;
     fbModal *m = NULL, *c = NULL;
-    double t0 = fb_now();
+    double t0 = fr_now();
     if (fb_bdf_read_string(text, "bench.bdf", NULL, &d, &err)) goto fail;
-    double t1 = fb_now();
+    double t1 = fr_now();
     if (fb_fe_build(d, NULL, &fe, &err)) goto fail;
-    double t2 = fb_now();
+    double t2 = fr_now();
     fbModesOptions o = fb_modes_options_default();
     o.nmodes = 30;
     if (fb_modes_solve(fe, &o, &m, &err)) goto fail;
-    double t3 = fb_now();
+    double t3 = fr_now();
     static const int ifc[4] = {1, 4, 497, 500};
     o.interface_ids = ifc;
     o.ninterface = 4;
     if (fb_modes_craig_bampton(fe, &o, &c, NULL, &err)) goto fail;
-    double t4 = fb_now();
+    double t4 = fr_now();
     t[0][r] = t1 - t0, t[1][r] = t2 - t1, t[2][r] = t3 - t2, t[3][r] = t4 - t3;
     ndof = fe->n, nmode = m->nmode, f7 = m->freq_hz[6];
     fb_modal_free(c);
@@ -92,8 +81,8 @@ int main(int argc, char **argv) {
   printf("bench_fe: %zu-DOF free-free frame, %zu elastic modes (first %.2f Hz), %d runs\n", ndof,
          nmode, f7, runs);
   for (int k = 0; k < 4; k++) {
-    qsort(t[k], (size_t)runs, sizeof(double), fb_dcmp);
-    printf("  %-36s median %8.3f s  (min %.3f, max %.3f)\n", names[k], t[k][runs / 2], t[k][0],
+    double med = fr_median(t[k], runs);
+    printf("  %-36s median %8.3f s  (min %.3f, max %.3f)\n", names[k], med, t[k][0],
            t[k][runs - 1]);
   }
   free(text);

@@ -5,24 +5,13 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
+#include "bench.h"
 #include "flexbody/fb_math.h"
 #include "flexride/metrics.h"
 
 #define FR_BENCH_RUNS 5
 #define FR_BENCH_RECORD_S 600.0
-
-static double fr_now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int fr_cmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return x < y ? -1 : x > y;
-}
 
 /* A test signal: three sines and deterministic noise [m/s^2]. */
 static void fr_signal(double *a, size_t n, double fs) {
@@ -57,8 +46,7 @@ static double fr_bench(frBenchKind k, const double *a, size_t n, double fs, doub
       exit(1);
     }
   }
-  qsort(t, FR_BENCH_RUNS, sizeof t[0], fr_cmp);
-  return t[FR_BENCH_RUNS / 2];
+  return fr_median(t, FR_BENCH_RUNS);
 }
 
 int main(void) {

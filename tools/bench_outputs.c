@@ -12,20 +12,10 @@
 #include <sys/wait.h>
 #include <time.h>
 
+#include "bench.h"
 #include "flexride/output.h"
 
 #define FR_BENCH_MAX_RUNS 15
-
-static double fr_now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int fr_cmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return x < y ? -1 : x > y;
-}
 
 /* Median wall time [s] of runs of cmd (a shell command line); -1 if it fails. */
 static double fr_bench_cmd(const char *cmd, int runs) {

@@ -8,17 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "bench.h"
 #include "flexride/vehicle.h"
-
-static int fr_cmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static double fr_median(double *v, int n) {
-  qsort(v, (size_t)n, sizeof *v, fr_cmp);
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 int main(int argc, char **argv) {
   const char *scn = argc > 1 ? argv[1] : "scenarios/bump_bar_40kph.yaml";
