@@ -19,19 +19,10 @@
 static void test_free_fall(void **state) {
   (void)state;
   frError err;
-  dInitODE2(0);
-  frVehicleModel *m = NULL;
-  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err),
-                   FR_OK);
-  dWorldID w = dWorldCreate();
-  dWorldSetGravity(w, 0, 0, -9.81);
-  frVehicle *v = NULL;
-  assert_int_equal(fr_vehicle_build(m, w, NULL, &v, &err), FR_OK);
-  frRoadFeatureSpec f;
-  assert_int_equal(fr_road_feature_parse("{type: flat, height: -10}", NULL, &f, &err), FR_OK);
-  frRoad *road = NULL;
-  assert_int_equal(fr_road_build(&f, 1, 0.75, -10, 10, &road, &err), FR_OK);
-  fr_road_specs_free(&f, 1);
+  frSedanFix fx; /* the road far below: no tire load */
+  fr_sedan_fix(&fx, "{type: flat, height: -10}", -10, 10, 9.81, 0.0);
+  frVehicle *v = fx.v;
+  dWorldID w = fx.w;
   frRecorder r;
   frScenario sc;
   memset(&sc, 0, sizeof sc);
@@ -81,11 +72,7 @@ static void test_free_fall(void **state) {
     }
   assert_int_equal(checked, (int)r.nrow * 3 * (4 + 8));
   fr_recorder_free(&r);
-  fr_road_free(road);
-  fr_vehicle_destroy(v);
-  dWorldDestroy(w);
-  fr_vehicle_model_free(m);
-  dCloseODE();
+  fr_sedan_free(&fx);
 }
 
 /* Columns chosen by output.channels with the given entries, as a count; -1 on an error. */
@@ -112,13 +99,9 @@ static int selected(const frVehicle *v, char (*names)[80], size_t n, frError *er
 static void test_select(void **state) {
   (void)state;
   frError err;
-  dInitODE2(0);
-  frVehicleModel *m = NULL;
-  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err),
-                   FR_OK);
-  dWorldID w = dWorldCreate();
-  frVehicle *v = NULL;
-  assert_int_equal(fr_vehicle_build(m, w, NULL, &v, &err), FR_OK);
+  frSedanFix fx;
+  fr_sedan_fix(&fx, "{type: flat}", -10, 10, 0.0, 0.0);
+  frVehicle *v = fx.v;
   char one[1][80] = {"seats"}, two[2][80] = {"knuckles", "FL_tire_fz"}, all[1][80] = {"all"};
   char bad[2][80] = {"tires", "FL_tyre_fz"}, grp[3][80] = {"struts", "tires", "road"};
   assert_int_equal(selected(v, one, 1, &err, NULL), 1 + 3 * 4); /* time + the points */
@@ -143,10 +126,7 @@ static void test_select(void **state) {
   assert_int_equal(fr_recorder_find(&r, "driver_seat_aw", &h, &err), FR_ERR_INPUT);
   assert_string_equal(err.msg, "outputs: no channel 'driver_seat_aw'");
   fr_recorder_free(&r);
-  fr_vehicle_destroy(v);
-  dWorldDestroy(w);
-  fr_vehicle_model_free(m);
-  dCloseODE();
+  fr_sedan_free(&fx);
 }
 
 int main(void) {

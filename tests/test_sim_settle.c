@@ -15,41 +15,14 @@
 #include "vehicle_internal.h"
 #include "vehicle_test.h"
 
-#define SEDAN FR_SOURCE_DIR "/vehicles/sedan.yaml"
 #define DT 2.5e-4
 
-typedef struct frSettleFix {
-  frVehicleModel *m;
-  frRoad *road;
-  dWorldID w;
-  frVehicle *v;
-} frSettleFix;
-
-static void fr_settle_fix(frSettleFix *f) {
-  frError err;
-  dInitODE2(0);
-  assert_int_equal(fr_vehicle_model_load(SEDAN, NULL, &f->m, &err), FR_OK);
-  frRoadFeatureSpec flat;
-  assert_int_equal(fr_road_feature_parse("{type: flat}", NULL, &flat, &err), FR_OK);
-  assert_int_equal(fr_road_build(&flat, 1, 0.75, -20, 20, &f->road, &err), FR_OK);
-  fr_road_specs_free(&flat, 1);
-  f->w = dWorldCreate();
-  dWorldSetGravity(f->w, 0, 0, -9.81);
-  dWorldSetLinearDamping(f->w, 0.001);
-  assert_int_equal(fr_vehicle_build(f->m, f->w, NULL, &f->v, &err), FR_OK);
-}
-
-static void fr_settle_free(frSettleFix *f) {
-  fr_vehicle_destroy(f->v);
-  dWorldDestroy(f->w);
-  fr_road_free(f->road);
-  fr_vehicle_model_free(f->m);
-  dCloseODE();
-}
+/* The sedan on a flat road under gravity, in a world with the host's own linear damping. */
+static void fr_settle_fix(frSedanFix *f) { fr_sedan_fix(f, "{type: flat}", -20, 20, 9.81, 0.001); }
 
 static void test_settle_converges(void **state) {
   (void)state;
-  frSettleFix f;
+  frSedanFix f;
   fr_settle_fix(&f);
   frError err;
   double t = 0.0;
@@ -68,12 +41,12 @@ static void test_settle_converges(void **state) {
   /* the last evaluation filled the buffer: the chassis carries its mounts' loads */
   assert_true(fb_norm3(f.v->d.force[FR_BODY_CHASSIS].f) > 1000.0);
   fr_assert_near(dWorldGetLinearDamping(f.w), 0.001, 0);
-  fr_settle_free(&f);
+  fr_sedan_free(&f);
 }
 
 static void test_not_settled(void **state) {
   (void)state;
-  frSettleFix f;
+  frSedanFix f;
   fr_settle_fix(&f);
   frError err;
   fr_error_clear(&err);
@@ -85,7 +58,7 @@ static void test_not_settled(void **state) {
   assert_non_null(strstr(err.msg, "(solver.settle_tol 1e-05 for 0.1 s)"));
   fr_assert_near(t, 0.05, DT);
   fr_assert_near(dWorldGetLinearDamping(f.w), 0.001, 0);
-  fr_settle_free(&f);
+  fr_sedan_free(&f);
 }
 
 int main(void) {

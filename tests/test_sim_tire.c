@@ -16,38 +16,14 @@
 #include "vehicle_internal.h"
 #include "vehicle_test.h"
 
-#define SEDAN FR_SOURCE_DIR "/vehicles/sedan.yaml"
-
-typedef struct frTireFix {
-  frVehicleModel *m;
-  frRoad *road;
-  dWorldID w;
-  frVehicle *v;
-} frTireFix;
-
-static void fr_tire_fix(frTireFix *f) {
-  frError err;
-  dInitODE2(0);
-  assert_int_equal(fr_vehicle_model_load(SEDAN, NULL, &f->m, &err), FR_OK);
-  frRoadFeatureSpec flat;
-  assert_int_equal(fr_road_feature_parse("{type: flat}", NULL, &flat, &err), FR_OK);
-  assert_int_equal(fr_road_build(&flat, 1, 0.75, -20, 20, &f->road, &err), FR_OK);
-  fr_road_specs_free(&flat, 1);
-  f->w = dWorldCreate();
-  assert_int_equal(fr_vehicle_build(f->m, f->w, NULL, &f->v, &err), FR_OK);
-  fr_vehicle_set_speed(f->v, 5.0); /* rolling: spin and slip states move */
-}
-
-static void fr_tire_free(frTireFix *f) {
-  fr_vehicle_destroy(f->v);
-  dWorldDestroy(f->w);
-  fr_road_free(f->road);
-  fr_vehicle_model_free(f->m);
-  dCloseODE();
+/* The sedan on a flat road, no gravity, rolling: spin and slip states move. */
+static void fr_tire_fix(frSedanFix *f) {
+  fr_sedan_fix(f, "{type: flat}", -20, 20, 0.0, 0.0);
+  fr_vehicle_set_speed(f->v, 5.0);
 }
 
 /* Clear the buffer, then road contact and tires over h. */
-static void fr_tire_eval(frTireFix *f, double h) {
+static void fr_tire_eval(frSedanFix *f, double h) {
   frStepArgs a = {f->road, 0.0, h};
   assert_int_equal(fr_stages_run(f->v, FR_STAGE_CLEAR, FR_STAGE_CLEAR, &a, NULL), FR_OK);
   assert_int_equal(fr_stage_contact(f->v, &a, NULL), FR_OK);
@@ -56,7 +32,7 @@ static void fr_tire_eval(frTireFix *f, double h) {
 
 static void test_tire_wrench(void **state) {
   (void)state;
-  frTireFix f;
+  frSedanFix f;
   fr_tire_fix(&f);
   frVehicle *v = f.v;
   fr_tire_eval(&f, 0.0);
@@ -76,12 +52,12 @@ static void test_tire_wrench(void **state) {
     /* the spin part went to the wheel, not the knuckle */
     fr_assert_near(fb_dot3(d->w_tire.t, s), 0.0, 1e-9 * (1.0 + fb_norm3(d->w_tire.t)));
   }
-  fr_tire_free(&f);
+  fr_sedan_free(&f);
 }
 
 static void test_drive_torque(void **state) {
   (void)state;
-  frTireFix f;
+  frSedanFix f;
   fr_tire_fix(&f);
   frVehicle *v = f.v;
   const double h = 1e-3, T = 300.0;
@@ -114,7 +90,7 @@ static void test_drive_torque(void **state) {
   fr_wheel_axis_left(v, 2, s);
   for (int k = 0; k < 3; k++)
     fr_assert_near(v->d.force[FR_BODY_CHASSIS].t[k], -T * s[k], 1e-12 * T);
-  fr_tire_free(&f);
+  fr_sedan_free(&f);
 }
 
 int main(void) {
