@@ -93,6 +93,18 @@ static void test_errors(void **state) {
   assert_int_equal(load(BASE "forced:\n  duration: 0.5\n  rmsi_window: 1\n", &sc, &err),
                    FR_ERR_INPUT);
   assert_non_null(strstr(err.msg, "forced.rmsi_window: expected a window shorter than the record"));
+  /* lists longer than the model holds */
+  char text[2048] = BASE "outputs:\n";
+  for (int i = 0; i < 9; i++)
+    strcat(text, "  - {x: 1.0}\n");
+  assert_int_equal(load(text, &sc, &err), FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "t.yaml:11:"));
+  assert_non_null(strstr(err.msg, ": outputs: expected at most 8 points, found 9"));
+  strcpy(text, "beam:\n  length: 4.0\n  EI: 3.5764e6\n  mass_per_length: 306.6\n  regions:\n");
+  for (int i = 0; i < 17; i++)
+    strcat(text, "    - {x_a: 0.0, x_b: 0.1}\n");
+  assert_int_equal(load(text, &sc, &err), FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "beam.regions: expected at most 16 regions, found 17"));
 }
 
 int main(void) {

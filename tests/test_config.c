@@ -385,6 +385,16 @@ static void test_walk(void **state) {
   assert_int_equal(fr_cfg_item_real(q, 2, FR_BOUND_ANY, &v, &err), FR_OK);
   assert_true(v == 3);
   assert_int_equal(fr_cfg_kind(fr_cfg_item(q, 0)), FR_CFG_SCALAR);
+  /* an item past the end, as a number and as a string: an error at the list */
+  fr_error_clear(&err);
+  assert_int_equal(fr_cfg_item_real(q, 3, FR_BOUND_ANY, &v, &err), FR_ERR_INPUT);
+  assert_string_equal(err.msg, "w:1:15: x.q.3: expected an item 3, found none");
+  char s[8];
+  fr_error_clear(&err);
+  assert_int_equal(fr_cfg_item_string(q, 4, s, sizeof s, &err), FR_ERR_INPUT);
+  assert_string_equal(err.msg, "w:1:15: x.q.4: expected an item 4, found none");
+  assert_int_equal(fr_cfg_item_string(q, 1, s, sizeof s, &err), FR_OK);
+  assert_string_equal(s, "2");
   /* p was never asked for */
   assert_int_equal(fr_doc_check_unknown(doc, &err), FR_ERR_INPUT);
   assert_string_equal(err.msg, "w:1:5: x.p: unknown key (known keys here: 'q')");

@@ -32,14 +32,22 @@ static frStatus fr_beam_region(frCfg it, const fbBeamModel *m, fbBeamRegion *r, 
   return FR_OK;
 }
 
+/* The optional list key of c, of at most max entries (what: their name in the message). */
+static frStatus fr_beam_list(frCfg c, const char *key, size_t max, const char *what, frCfg *seq,
+                             size_t *n, frError *err) {
+  *n = 0;
+  frStatus st = fr_cfg_seq(c, key, FR_OPTIONAL, seq, n, err);
+  if (st) return st;
+  if (*n > max)
+    return fr_cfg_error(c, key, err, "expected at most %zu %s, found %zu", max, what, *n);
+  return FR_OK;
+}
+
 static frStatus fr_beam_regions(frCfg beam, fbBeamModel *m, frError *err) {
   frCfg seq;
-  size_t n = 0;
-  frStatus st = fr_cfg_seq(beam, "regions", FR_OPTIONAL, &seq, &n, err);
+  size_t n;
+  frStatus st = fr_beam_list(beam, "regions", FB_BEAM_MAX_REGIONS, "regions", &seq, &n, err);
   if (st) return st;
-  if (n > FB_BEAM_MAX_REGIONS)
-    return fr_cfg_error(beam, "regions", err, "expected at most %d regions, found %zu",
-                        FB_BEAM_MAX_REGIONS, n);
   m->nregion = n;
   for (size_t i = 0; i < n; i++) {
     frCfg it = fr_cfg_item(seq, i);
@@ -105,12 +113,9 @@ static frStatus fr_beam_supports(frCfg root, frBeamScenario *sc, frError *err) {
 static frStatus fr_beam_points(frCfg root, frBeamScenario *sc, frError *err) {
   fbBeamModel *m = &sc->model;
   frCfg seq;
-  size_t n = 0;
-  frStatus st = fr_cfg_seq(root, "outputs", FR_OPTIONAL, &seq, &n, err);
+  size_t n;
+  frStatus st = fr_beam_list(root, "outputs", FB_BEAM_MAX_POINTS, "points", &seq, &n, err);
   if (st) return st;
-  if (n > FB_BEAM_MAX_POINTS)
-    return fr_cfg_error(root, "outputs", err, "expected at most %d points, found %zu",
-                        FB_BEAM_MAX_POINTS, n);
   if (n == 0) { /* the paper's seats */
     m->npoint = 2;
     m->point_x[0] = fmin(2.2, m->L), m->point_x[1] = fmin(2.85, m->L);

@@ -121,19 +121,29 @@ frStatus fr_cfg_real(frCfg m, const char *key, frNeed need, frBound b, double *o
   return FR_OK;
 }
 
-frStatus fr_cfg_item_real(frCfg seq, size_t i, frBound b, double *out, frError *err) {
+/* Item i of sequence seq and its dotted path (in dotted[size]); an error when there is none. */
+static frStatus seq_item(frCfg seq, size_t i, char *dotted, size_t size, struct fy_node **item,
+                         frError *err) {
   if (!cur_ok(seq)) return bad_cursor(seq, err);
-  char dotted[600], num[32];
+  char num[32];
   snprintf(num, sizeof num, "%zu", i);
-  fr_doc_key_path(seq.doc, seq.index, num, dotted, sizeof dotted);
-  struct fy_node *n = seq.node && fy_node_is_sequence(seq.node)
-                          ? fy_node_sequence_get_by_index(seq.node, (int)i)
-                          : NULL;
-  if (!n)
+  fr_doc_key_path(seq.doc, seq.index, num, dotted, size);
+  *item = seq.node && fy_node_is_sequence(seq.node)
+              ? fy_node_sequence_get_by_index(seq.node, (int)i)
+              : NULL;
+  if (!*item)
     return fr_doc_errorf(seq.doc, seq.node, seq.index, dotted, err,
                          "expected an item %zu, found none", i);
+  return FR_OK;
+}
+
+frStatus fr_cfg_item_real(frCfg seq, size_t i, frBound b, double *out, frError *err) {
+  char dotted[600];
+  struct fy_node *n;
+  frStatus s = seq_item(seq, i, dotted, sizeof dotted, &n, err);
+  if (s != FR_OK) return s;
   double x;
-  frStatus s = node_real(seq.doc, n, seq.index, dotted, b, &x, err);
+  s = node_real(seq.doc, n, seq.index, dotted, b, &x, err);
   if (s != FR_OK) return s;
   *out = x;
   fr_doc_record_item(seq.doc, seq.index, i, json_real(x));
@@ -252,16 +262,10 @@ frStatus fr_cfg_string(frCfg m, const char *key, frNeed need, char *buf, size_t 
 }
 
 frStatus fr_cfg_item_string(frCfg seq, size_t i, char *buf, size_t size, frError *err) {
-  if (!cur_ok(seq)) return bad_cursor(seq, err);
-  char dotted[600], num[32], what[160];
-  snprintf(num, sizeof num, "%zu", i);
-  fr_doc_key_path(seq.doc, seq.index, num, dotted, sizeof dotted);
-  struct fy_node *n = seq.node && fy_node_is_sequence(seq.node)
-                          ? fy_node_sequence_get_by_index(seq.node, (int)i)
-                          : NULL;
-  if (!n)
-    return fr_doc_errorf(seq.doc, seq.node, seq.index, dotted, err,
-                         "expected an item %zu, found none", i);
+  char dotted[600], what[160];
+  struct fy_node *n;
+  frStatus s = seq_item(seq, i, dotted, sizeof dotted, &n, err);
+  if (s != FR_OK) return s;
   size_t len = 0;
   const char *t = NULL;
   if (fy_node_is_scalar(n) && !(fr_node_is_plain(n) && fr_node_is_null(n))) {
