@@ -13,7 +13,7 @@
 
 static frStatus load(const char *text, frBeamScenario *sc, frError *err) {
   frDoc *doc = NULL;
-  frStatus st = fr_doc_load_string("t.yaml", NULL, text, strlen(text), &doc, err);
+  frStatus st = fr_doc_read_string("t.yaml", NULL, text, strlen(text), &doc, err);
   if (st == FR_OK) st = fr_beam_read(doc, sc, err);
   fr_doc_free(doc);
   return st;

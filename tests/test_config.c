@@ -99,7 +99,7 @@ static frStatus read_vehicle(frDoc *doc, tVehicle *v, frError *err) {
 static frStatus load_read(const char *name, const char *dir, const char *text,
                           const char *const *sets, tVehicle *v, frDoc **out, frError *err) {
   frDoc *doc = NULL;
-  frStatus s = fr_doc_load_string(name, dir, text, strlen(text), &doc, err);
+  frStatus s = fr_doc_read_string(name, dir, text, strlen(text), &doc, err);
   for (size_t i = 0; s == FR_OK && sets && sets[i]; i++)
     s = fr_doc_set(doc, sets[i], err);
   if (s == FR_OK) s = read_vehicle(doc, v, err);
@@ -237,7 +237,7 @@ static void test_relative_paths(void **state) {
   frError err;
   frDoc *doc = NULL;
   const char *text = "a: body.bdf\nb: /abs/x.bdf\nc: ../decks/y.bdf\nd: sub/z.bdf\n";
-  assert_int_equal(fr_doc_load_string("v.yaml", "/data/cars", text, strlen(text), &doc, &err),
+  assert_int_equal(fr_doc_read_string("v.yaml", "/data/cars", text, strlen(text), &doc, &err),
                    FR_OK);
   assert_int_equal(fr_doc_set(doc, "d=rel/w.bdf", &err), FR_OK);
   frCfg r = fr_doc_root(doc);
@@ -263,7 +263,7 @@ static void test_relative_paths(void **state) {
   fr_doc_free(doc);
   text = "deck: ../test_config.c\n";
   assert_int_equal(
-      fr_doc_load_string("t", FR_SOURCE_DIR "/tests/malformed", text, strlen(text), &doc, &err),
+      fr_doc_read_string("t", FR_SOURCE_DIR "/tests/malformed", text, strlen(text), &doc, &err),
       FR_OK);
   assert_int_equal(fr_cfg_file(fr_doc_root(doc), "deck", FR_REQUIRED, p, sizeof p, &err), FR_OK);
   assert_string_equal(p, FR_SOURCE_DIR "/tests/malformed/../test_config.c");
@@ -315,7 +315,7 @@ static void test_set_after_read(void **state) {
   (void)state;
   frError err;
   frDoc *doc = NULL;
-  assert_int_equal(fr_doc_load_string("t", NULL, "a: 1\n", 5, &doc, &err), FR_OK);
+  assert_int_equal(fr_doc_read_string("t", NULL, "a: 1\n", 5, &doc, &err), FR_OK);
   double a = 0;
   assert_int_equal(fr_cfg_real(fr_doc_root(doc), "a", FR_REQUIRED, FR_BOUND_ANY, &a, &err), FR_OK);
   assert_int_equal(fr_doc_set(doc, "a=2", &err), FR_ERR_USAGE);
@@ -334,7 +334,7 @@ static void test_numbers(void **state) {
   frError err;
   frDoc *doc = NULL;
   const char *text = "a: 3\nb: -7\nc: 2.0\nd: 99999999999999999999\ne: 0.1\n";
-  assert_int_equal(fr_doc_load_string("n", NULL, text, strlen(text), &doc, &err), FR_OK);
+  assert_int_equal(fr_doc_read_string("n", NULL, text, strlen(text), &doc, &err), FR_OK);
   frCfg r = fr_doc_root(doc);
   long k = 0;
   assert_int_equal(fr_cfg_int(r, "a", FR_REQUIRED, 0, 10, &k, &err), FR_OK);
@@ -369,7 +369,7 @@ static void test_walk(void **state) {
   frError err;
   frDoc *doc = NULL;
   const char *text = "x: {p: 1, q: [1, 2, 3]}\n";
-  assert_int_equal(fr_doc_load_string("w", NULL, text, strlen(text), &doc, &err), FR_OK);
+  assert_int_equal(fr_doc_read_string("w", NULL, text, strlen(text), &doc, &err), FR_OK);
   frCfg r = fr_doc_root(doc), x, q;
   assert_int_equal(fr_cfg_kind(r), FR_CFG_MAPPING);
   assert_int_equal(fr_cfg_map(r, "x", FR_REQUIRED, &x, &err), FR_OK);

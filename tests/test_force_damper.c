@@ -29,11 +29,11 @@ static void test_bad_curve(void **state) {
   const char *y = "damper:\n  curve: [[-1, -100], [0, 0], [1, -50]]\n";
   frDoc *doc = NULL;
   frError err;
-  assert_int_equal(fr_doc_load_string("d.yaml", NULL, y, strlen(y), &doc, &err), FR_OK);
+  assert_int_equal(fr_doc_read_string("d.yaml", NULL, y, strlen(y), &doc, &err), FR_OK);
   frCfg m;
   fr_cfg_map(fr_doc_root(doc), "damper", FR_REQUIRED, &m, &err);
   frDamperModel d;
-  assert_int_equal(fr_damper_load(m, &d, &err), FR_ERR_INPUT);
+  assert_int_equal(fr_damper_read(m, &d, &err), FR_ERR_INPUT);
   assert_non_null(strstr(err.msg, "d.yaml:2:"));
   assert_non_null(strstr(err.msg, "curve"));
   fr_doc_free(doc);

@@ -156,9 +156,9 @@ static frStatus fr_load(const char *yaml, frRoadFeatureSpec *f, frError *err) {
   frCfg seq;
   size_t n = 0;
   memset(f, 0, sizeof *f);
-  assert_int_equal(fr_doc_load_string("c.yaml", DIR, text, strlen(text), &doc, err), FR_OK);
+  assert_int_equal(fr_doc_read_string("c.yaml", DIR, text, strlen(text), &doc, err), FR_OK);
   assert_int_equal(fr_cfg_seq(fr_doc_root(doc), "road", FR_REQUIRED, &seq, &n, err), FR_OK);
-  frStatus st = fr_road_features_load(seq, n, f, err);
+  frStatus st = fr_road_features_read(seq, n, f, err);
   if (st == FR_OK) st = fr_doc_check_unknown(doc, err);
   fr_doc_free(doc);
   return st;
@@ -295,7 +295,7 @@ static void test_road_features(void **state) {
     const frFeatureCase *c = fr_feature_case(ops->name);
     if (!c) print_error("road feature '%s' has no conformance case\n", ops->name);
     assert_non_null(c);
-    assert_non_null(ops->load);
+    assert_non_null(ops->read);
     assert_non_null(ops->height);
     printf("road feature %s\n", ops->name);
     fr_check_feature(ops, c);
@@ -325,14 +325,15 @@ static const frBad fr_tire_bad_common[] = {{"width: -0.205", "width"},
                                            {"model: ftire", "model"}};
 
 /* Reads "tire: {model: name, r0: 0.3186, vertical_stiffness: 310500, extra}" from t.yaml. */
-static frStatus fr_tire_load(const char *name, const char *extra, frTireParams *p, frError *err) {
+static frStatus fr_tire_read_string(const char *name, const char *extra, frTireParams *p,
+                                    frError *err) {
   char text[512];
   snprintf(text, sizeof text, "tire: {model: %s, r0: 0.3186, vertical_stiffness: 310500%s%s}\n",
            name, extra ? ", " : "", extra ? extra : "");
   frDoc *doc = NULL;
   frCfg m;
   memset(p, 0, sizeof *p);
-  assert_int_equal(fr_doc_load_string("t.yaml", NULL, text, strlen(text), &doc, err), FR_OK);
+  assert_int_equal(fr_doc_read_string("t.yaml", NULL, text, strlen(text), &doc, err), FR_OK);
   assert_int_equal(fr_cfg_map(fr_doc_root(doc), "tire", FR_REQUIRED, &m, err), FR_OK);
   frStatus st = fr_tire_read(m, p, err);
   if (st == FR_OK) st = fr_doc_check_unknown(doc, err);
@@ -354,7 +355,7 @@ static void fr_check_tire(const frTireOps *ops, const frTireCase *c) {
   frTireParams p;
   frError err;
   double h, s, hl, sl, hr, sr;
-  assert_int_equal(fr_tire_load(ops->name, NULL, &p, &err), FR_OK);
+  assert_int_equal(fr_tire_read_string(ops->name, NULL, &p, &err), FR_OK);
   assert_ptr_equal(p.ops, ops); /* reached by its name */
   /* flat road: height 0, slope 0 */
   frRoad *road = fr_road_of("{type: flat}");
@@ -385,13 +386,13 @@ static void fr_check_tire(const frTireOps *ops, const frTireCase *c) {
     const char *extra = strncmp(b->yaml, "model:", 6) ? b->yaml : NULL;
     char key[64];
     snprintf(key, sizeof key, "tire\\.%s", b->key);
-    assert_int_equal(fr_tire_load(model, extra, &p, &err), FR_ERR_INPUT);
+    assert_int_equal(fr_tire_read_string(model, extra, &p, &err), FR_ERR_INPUT);
     fr_assert_message(err.msg, "t\\.yaml", 1, key);
   }
   for (size_t k = 0; k < NBAD && c->bad[k].yaml; k++) {
     char key[64];
     snprintf(key, sizeof key, "tire\\.%s", c->bad[k].key);
-    assert_int_equal(fr_tire_load(ops->name, c->bad[k].yaml, &p, &err), FR_ERR_INPUT);
+    assert_int_equal(fr_tire_read_string(ops->name, c->bad[k].yaml, &p, &err), FR_ERR_INPUT);
     fr_assert_message(err.msg, "t\\.yaml", 1, key);
   }
 }
@@ -425,9 +426,9 @@ static void test_tire_model_switch(void **state) {
   (void)state;
   frTireParams p;
   frError err;
-  assert_int_equal(fr_tire_load("point", "ellips_order: 2", &p, &err), FR_OK);
+  assert_int_equal(fr_tire_read_string("point", "ellips_order: 2", &p, &err), FR_OK);
   assert_ptr_equal(p.ops, &fr_tire_point_ops);
-  assert_int_equal(fr_tire_load("point", "ellips_order: 0.5", &p, &err), FR_ERR_INPUT);
+  assert_int_equal(fr_tire_read_string("point", "ellips_order: 0.5", &p, &err), FR_ERR_INPUT);
   fr_assert_message(err.msg, "t\\.yaml", 1, "tire\\.ellips_order");
 }
 

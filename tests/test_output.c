@@ -82,7 +82,7 @@ static void test_csv_round_trip(void **state) {
   const char *path = TMPDIR "/rt.csv";
   assert_int_equal(fr_csv_write(path, names, 3, data, 5, &err), FR_OK);
   frTable t;
-  assert_int_equal(fr_csv_read(path, &t, &err), FR_OK);
+  assert_int_equal(fr_csv_load(path, &t, &err), FR_OK);
   assert_int_equal(t.ncol, 3);
   assert_int_equal(t.nrow, 5);
   for (size_t i = 0; i < 15; i++)
@@ -102,7 +102,7 @@ static void expect_csv_error(const char *text, const char *fragment) {
   frTable t;
   frError err;
   fr_error_clear(&err);
-  assert_int_equal(fr_csv_read(path, &t, &err), FR_ERR_INPUT);
+  assert_int_equal(fr_csv_load(path, &t, &err), FR_ERR_INPUT);
   if (!strstr(err.msg, fragment)) fail_msg("message '%s' lacks '%s'", err.msg, fragment);
   assert_null(t.data);
 }
@@ -127,13 +127,13 @@ static void test_csv_read_errors(void **state) {
   assert_non_null(fp);
   fwrite("t,a\n0,1\n1,\0002\n", 1, 13, fp);
   fclose(fp);
-  assert_int_equal(fr_csv_read(TMPDIR "/bad.csv", &t, &err), FR_ERR_INPUT);
+  assert_int_equal(fr_csv_load(TMPDIR "/bad.csv", &t, &err), FR_ERR_INPUT);
   assert_non_null(strstr(err.msg, "bad.csv:3:3: expected text, found a NUL byte"));
-  assert_int_equal(fr_csv_read(TMPDIR "/missing.csv", &t, &err), FR_ERR_INPUT);
+  assert_int_equal(fr_csv_load(TMPDIR "/missing.csv", &t, &err), FR_ERR_INPUT);
   assert_non_null(strstr(err.msg, "missing.csv: cannot open"));
   /* CRLF line ends, comments, blank lines and spaces are accepted */
   write_text(TMPDIR "/ok.csv", "# measured\r\ntime[s], az[m/s^2]\r\n0, 1.5\r\n\r\n0.001,-2\r\n");
-  assert_int_equal(fr_csv_read(TMPDIR "/ok.csv", &t, &err), FR_OK);
+  assert_int_equal(fr_csv_load(TMPDIR "/ok.csv", &t, &err), FR_OK);
   assert_int_equal(t.nrow, 2);
   assert_string_equal(t.names[1], "az[m/s^2]");
   assert_true(t.data[3] == -2.0);
@@ -141,7 +141,7 @@ static void test_csv_read_errors(void **state) {
   assert_int_equal(t.line[1], 5);
   fr_table_free(&t);
   write_text(TMPDIR "/bom.csv", "\xEF\xBB\xBFtime[s],a\n0,1\n");
-  assert_int_equal(fr_csv_read(TMPDIR "/bom.csv", &t, &err), FR_OK);
+  assert_int_equal(fr_csv_load(TMPDIR "/bom.csv", &t, &err), FR_OK);
   assert_string_equal(t.names[0], "time[s]");
   fr_table_free(&t);
 }
@@ -324,7 +324,7 @@ static void test_csv_read_limits(void **state) {
   frError err;
   write_text(TMPDIR "/big.csv", "");
   assert_int_equal(truncate(TMPDIR "/big.csv", (off_t)FR_CSV_MAX_BYTES + (1 << 20)), 0);
-  assert_int_equal(fr_csv_read(TMPDIR "/big.csv", &t, &err), FR_ERR_INPUT);
+  assert_int_equal(fr_csv_load(TMPDIR "/big.csv", &t, &err), FR_ERR_INPUT);
   assert_non_null(
       strstr(err.msg, "big.csv: expected a CSV file of at most 256 MiB, found 257.0 MiB"));
   remove(TMPDIR "/big.csv");
@@ -336,7 +336,7 @@ static void test_csv_read_limits(void **state) {
     k += (size_t)sprintf(text + k, "%sa", c ? "," : "");
   text[k] = '\0';
   write_text(TMPDIR "/wide.csv", text);
-  assert_int_equal(fr_csv_read(TMPDIR "/wide.csv", &t, &err), FR_ERR_INPUT);
+  assert_int_equal(fr_csv_load(TMPDIR "/wide.csv", &t, &err), FR_ERR_INPUT);
   assert_non_null(
       strstr(err.msg, "wide.csv:1:1: header: expected at most 65536 columns, found 70000"));
   n = 60000, k = 0; /* distinct names: a name given twice is an error */
@@ -347,7 +347,7 @@ static void test_csv_read_limits(void **state) {
     k += (size_t)sprintf(text + k, "%s1", c ? "," : "");
   text[k] = '\0';
   write_text(TMPDIR "/wide.csv", text);
-  assert_int_equal(fr_csv_read(TMPDIR "/wide.csv", &t, &err), FR_OK);
+  assert_int_equal(fr_csv_load(TMPDIR "/wide.csv", &t, &err), FR_OK);
   assert_int_equal(t.ncol, n);
   assert_int_equal(t.nrow, 1);
   fr_table_free(&t);

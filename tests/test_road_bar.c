@@ -85,12 +85,12 @@ static void test_bad_input(void **state) {
   const char *y = "bar: {x: 1, height: 0.01, width: 0.05, shape: trapezoidal, top_width: 0.06}\n";
   frDoc *doc = NULL;
   frError err;
-  assert_int_equal(fr_doc_load_string("b.yaml", NULL, y, strlen(y), &doc, &err), FR_OK);
+  assert_int_equal(fr_doc_read_string("b.yaml", NULL, y, strlen(y), &doc, &err), FR_OK);
   frCfg m;
   fr_cfg_map(fr_doc_root(doc), "bar", FR_REQUIRED, &m, &err);
   frRoadFeatureSpec f;
   memset(&f, 0, sizeof f);
-  assert_int_equal(fr_road_bar_ops.load(m, &f, &err), FR_ERR_INPUT);
+  assert_int_equal(fr_road_bar_ops.read(m, &f, &err), FR_ERR_INPUT);
   assert_non_null(strstr(err.msg, "b.yaml:1:"));
   assert_non_null(strstr(err.msg, "top_width"));
   fr_road_specs_free(&f, 1);

@@ -22,13 +22,13 @@ static frStatus fr_load_csv_feature(const char *csv, frRoadFeatureSpec *f, frErr
   fclose(fp);
   const char *y = "m: {type: measured, file: road_profile.csv}\n";
   frDoc *doc = NULL;
-  frStatus st = fr_doc_load_string("r.yaml", dir, y, strlen(y), &doc, err);
+  frStatus st = fr_doc_read_string("r.yaml", dir, y, strlen(y), &doc, err);
   assert_int_equal(st, FR_OK);
   frCfg m;
   fr_cfg_map(fr_doc_root(doc), "m", FR_REQUIRED, &m, err);
   memset(f, 0, sizeof *f);
   f->ops = &fr_road_csv_ops;
-  st = f->ops->load(m, f, err);
+  st = f->ops->read(m, f, err);
   fr_doc_free(doc);
   return st;
 }

@@ -40,12 +40,12 @@ static void test_bad_extent(void **state) {
   const char *y = "p: {x: 1, length: 0.5, depth: 0.05, y_min: 0.5, y_max: -0.5}\n";
   frDoc *doc = NULL;
   frError err;
-  assert_int_equal(fr_doc_load_string("p.yaml", NULL, y, strlen(y), &doc, &err), FR_OK);
+  assert_int_equal(fr_doc_read_string("p.yaml", NULL, y, strlen(y), &doc, &err), FR_OK);
   frCfg m;
   fr_cfg_map(fr_doc_root(doc), "p", FR_REQUIRED, &m, &err);
   frRoadFeatureSpec f;
   memset(&f, 0, sizeof f);
-  assert_int_equal(fr_road_pothole_ops.load(m, &f, &err), FR_ERR_INPUT);
+  assert_int_equal(fr_road_pothole_ops.read(m, &f, &err), FR_ERR_INPUT);
   assert_string_equal(err.msg, "p.yaml:1:56: p.y_max: expected a value > y_min = 0.5, found -0.5");
   fr_road_specs_free(&f, 1);
   fr_doc_free(doc);

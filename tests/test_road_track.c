@@ -45,22 +45,22 @@ static void test_load_yaml(void **state) {
   frDoc *doc = NULL;
   frError err;
   fr_error_clear(&err);
-  assert_int_equal(fr_doc_load_string("s.yaml", NULL, y, strlen(y), &doc, &err), FR_OK);
+  assert_int_equal(fr_doc_read_string("s.yaml", NULL, y, strlen(y), &doc, &err), FR_OK);
   frCfg seq;
   size_t n = 0;
   assert_int_equal(fr_cfg_seq(fr_doc_root(doc), "road", FR_REQUIRED, &seq, &n, &err), FR_OK);
   assert_int_equal(n, 2);
   frRoadFeatureSpec f[2];
-  assert_int_equal(fr_road_features_load(seq, n, f, &err), FR_OK);
+  assert_int_equal(fr_road_features_read(seq, n, f, &err), FR_OK);
   assert_ptr_equal(f[1].ops, &fr_road_bar_ops);
   assert_int_equal(fr_doc_check_unknown(doc, &err), FR_OK);
   fr_road_specs_free(f, 2);
   fr_doc_free(doc);
   /* an unknown feature type names the file, line and key */
   const char *bad = "road:\n  - {type: speedbump, x: 1}\n";
-  assert_int_equal(fr_doc_load_string("s.yaml", NULL, bad, strlen(bad), &doc, &err), FR_OK);
+  assert_int_equal(fr_doc_read_string("s.yaml", NULL, bad, strlen(bad), &doc, &err), FR_OK);
   fr_cfg_seq(fr_doc_root(doc), "road", FR_REQUIRED, &seq, &n, &err);
-  assert_int_equal(fr_road_features_load(seq, n, f, &err), FR_ERR_INPUT);
+  assert_int_equal(fr_road_features_read(seq, n, f, &err), FR_ERR_INPUT);
   assert_non_null(strstr(err.msg, "s.yaml:2:"));
   assert_non_null(strstr(err.msg, "type"));
   fr_road_specs_free(f, 1);

@@ -36,7 +36,7 @@ static void fr_load(const char *out, frTable *t) {
   char p[1024];
   snprintf(p, sizeof p, "%s/channels.csv", out);
   frError err;
-  assert_int_equal(fr_csv_read(p, t, &err), FR_OK);
+  assert_int_equal(fr_csv_load(p, t, &err), FR_OK);
 }
 
 static double fr_col_max_diff(const frTable *t, const char *a, const char *b, double *scale) {
@@ -289,7 +289,7 @@ static double fr_spectrum_peak(const char *out, const char *col, double *f) {
   snprintf(p, sizeof p, "%s/spectra.csv", out);
   frTable t;
   frError err;
-  assert_int_equal(fr_csv_read(p, &t, &err), FR_OK);
+  assert_int_equal(fr_csv_load(p, &t, &err), FR_OK);
   int c = fr_table_column(&t, col);
   assert_true(c >= 0);
   double pk = 0;

@@ -113,7 +113,7 @@ static void test_metrics_and_peaks(void **state) {
   /* spectra.csv: |X(F)| dt = A T / 2 at the bin of F for the knuckle of each corner */
   frTable t;
   frError err;
-  assert_int_equal(fr_csv_read(TMP "/spectra.csv", &t, &err), FR_OK);
+  assert_int_equal(fr_csv_load(TMP "/spectra.csv", &t, &err), FR_OK);
   size_t k = (size_t)(F_HZ * T_S);
   fr_assert_near(t.data[k * t.ncol], F_HZ, 1e-12);
   for (int c = 0; c < 4; c++)
@@ -139,7 +139,7 @@ static void test_channels_leave_summary(void **state) {
   assert_true(json_equal(json_object_get(a, "knuckles"), json_object_get(b, "knuckles")));
   frTable t;
   frError err;
-  assert_int_equal(fr_csv_read(TMP "/channels.csv", &t, &err), FR_OK);
+  assert_int_equal(fr_csv_load(TMP "/channels.csv", &t, &err), FR_OK);
   assert_int_equal(t.ncol, 2);
   assert_string_equal(t.names[1], "FL_tire_fz[N]");
   fr_table_free(&t);

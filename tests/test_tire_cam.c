@@ -24,7 +24,7 @@ static frTireParams fr_params(void) {
   frError err;
   frTireParams p;
   memset(&p, 0, sizeof p);
-  assert_int_equal(fr_doc_load_string("t.yaml", NULL, y, strlen(y), &doc, &err), FR_OK);
+  assert_int_equal(fr_doc_read_string("t.yaml", NULL, y, strlen(y), &doc, &err), FR_OK);
   assert_int_equal(fr_tire_read(fr_doc_root(doc), &p, &err), FR_OK);
   fr_doc_free(doc);
   assert_ptr_equal(p.ops, &fr_tire_cam_ops);

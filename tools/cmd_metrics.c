@@ -440,7 +440,7 @@ static frStatus fr_mx_outdir(frMxRun *r, frError *err) {
 
 /* Load, check and compute everything; nothing is written here. */
 static frStatus fr_mx_compute(frMxRun *r, const frCli *cli, frError *err) {
-  frStatus st = fr_csv_read(r->args.csv, &r->t, err);
+  frStatus st = fr_csv_load(r->args.csv, &r->t, err);
   if (st == FR_OK) st = fr_mx_time(r, err);
   if (st == FR_OK) st = fr_mx_select(r, err);
   if (st == FR_OK) st = fr_mx_psd_check(r, err);

@@ -613,7 +613,7 @@ static frStatus doc_parse(frDoc *doc, size_t len, frError *err) {
   return check_node(doc, fy_document_root(doc->fyd), "", err);
 }
 
-frStatus fr_doc_load_string(const char *name, const char *dir, const char *text, size_t len,
+frStatus fr_doc_read_string(const char *name, const char *dir, const char *text, size_t len,
                             frDoc **out, frError *err) {
   *out = NULL;
   frDoc *doc = calloc(1, sizeof *doc);
@@ -683,7 +683,7 @@ frStatus fr_doc_load(const char *path, frDoc **out, frError *err) {
     dir[1] = '\0';
   else
     *slash = '\0';
-  s = fr_doc_load_string(path, dir, text, len, out, err);
+  s = fr_doc_read_string(path, dir, text, len, out, err);
   free(dir);
   free(text);
   return s;

@@ -492,7 +492,7 @@ static int fr_blank(const char *s) {
   return *s == '\0' || *s == '#';
 }
 
-frStatus fr_csv_read(const char *path, frTable *t, frError *err) {
+frStatus fr_csv_load(const char *path, frTable *t, frError *err) {
   memset(t, 0, sizeof *t);
   char *text = NULL;
   size_t len = 0;

@@ -92,7 +92,7 @@ static frStatus fr_bar_shape_check(frCfg c, frRoadBar *b, frError *err) {
   return FR_OK;
 }
 
-static frStatus fr_bar_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
+static frStatus fr_bar_read(frCfg c, frRoadFeatureSpec *f, frError *err) {
   static const char *const shapes[] = {"rectangular", "trapezoidal", "half_round", NULL};
   frRoadBar *b = fr_road_content_new(f, sizeof *b, err);
   if (!b) return FR_ERR_NOMEM;
@@ -116,7 +116,7 @@ static frStatus fr_bar_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
 }
 
 const frRoadFeatureOps fr_road_bar_ops = {.name = "bar",
-                                          .load = fr_bar_load,
+                                          .read = fr_bar_read,
                                           .height = fr_bar_height,
                                           .breaks = fr_bar_breaks,
                                           .position = fr_bar_position};

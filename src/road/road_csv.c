@@ -105,7 +105,7 @@ static frStatus fr_csv_take(frCfg c, frRoadCsv *f, const frTable *t, frError *er
   return FR_OK;
 }
 
-static frStatus fr_csv_load(frCfg c, frRoadFeatureSpec *spec, frError *err) {
+static frStatus fr_csv_read(frCfg c, frRoadFeatureSpec *spec, frError *err) {
   frRoadCsv *f = fr_road_content_new(spec, sizeof *f, err);
   if (!f) return FR_ERR_NOMEM;
   frStatus st = fr_cfg_file(c, "file", FR_REQUIRED, f->path, sizeof f->path, err);
@@ -114,14 +114,14 @@ static frStatus fr_csv_load(frCfg c, frRoadFeatureSpec *spec, frError *err) {
   memset(&t, 0, sizeof t);
   frError e2;
   fr_error_clear(&e2);
-  if (fr_csv_read(f->path, &t, &e2) != FR_OK) return fr_cfg_error(c, "file", err, "%s", e2.msg);
+  if (fr_csv_load(f->path, &t, &e2) != FR_OK) return fr_cfg_error(c, "file", err, "%s", e2.msg);
   st = fr_csv_take(c, f, &t, err);
   fr_table_free(&t);
   return st;
 }
 
 const frRoadFeatureOps fr_road_csv_ops = {.name = "measured",
-                                          .load = fr_csv_load,
+                                          .read = fr_csv_read,
                                           .height = fr_csv_height,
                                           .breaks = fr_csv_breaks,
                                           .free = fr_csv_free};

@@ -67,10 +67,10 @@ static frStatus fr_road_feature_read(frCfg item, frRoadFeatureSpec *f, frError *
   frStatus st = fr_cfg_choice(item, "type", FR_REQUIRED, names, &type, err);
   if (st != FR_OK) return st;
   f->ops = fr_road_feature_types[type];
-  return f->ops->load(item, f, err);
+  return f->ops->read(item, f, err);
 }
 
-frStatus fr_road_features_load(frCfg seq, size_t n, frRoadFeatureSpec *feat, frError *err) {
+frStatus fr_road_features_read(frCfg seq, size_t n, frRoadFeatureSpec *feat, frError *err) {
   for (size_t i = 0; i < n; i++) {
     frStatus st = fr_road_feature_read(fr_cfg_item(seq, i), &feat[i], err);
     if (st != FR_OK) return st;
@@ -82,7 +82,7 @@ frStatus fr_road_feature_parse(const char *text, const char *dir, frRoadFeatureS
                                frError *err) {
   frDoc *doc = NULL;
   memset(f, 0, sizeof *f);
-  frStatus st = fr_doc_load_string("feature", dir, text, strlen(text), &doc, err);
+  frStatus st = fr_doc_read_string("feature", dir, text, strlen(text), &doc, err);
   if (st == FR_OK) st = fr_road_feature_read(fr_doc_root(doc), f, err);
   if (st == FR_OK) st = fr_doc_check_unknown(doc, err);
   fr_doc_free(doc);

@@ -18,7 +18,7 @@ static double fr_flat_height(const frRoadFeatureSpec *f, double x, double y, int
   return p->height;
 }
 
-static frStatus fr_flat_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
+static frStatus fr_flat_read(frCfg c, frRoadFeatureSpec *f, frError *err) {
   frRoadFlat *p = fr_road_content_new(f, sizeof *p, err);
   if (!p) return FR_ERR_NOMEM;
   p->height = 0.0;
@@ -26,4 +26,4 @@ static frStatus fr_flat_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
 }
 
 const frRoadFeatureOps fr_road_flat_ops = {
-    .name = "flat", .load = fr_flat_load, .height = fr_flat_height, .breaks = fr_flat_breaks};
+    .name = "flat", .read = fr_flat_read, .height = fr_flat_height, .breaks = fr_flat_breaks};

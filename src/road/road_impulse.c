@@ -26,7 +26,7 @@ static double fr_impulse_height(const frRoadFeatureSpec *f, double x, double y, 
   return 0.5 * p->height * (1.0 - cos(2.0 * FB_PI * s));
 }
 
-static frStatus fr_impulse_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
+static frStatus fr_impulse_read(frCfg c, frRoadFeatureSpec *f, frError *err) {
   frRoadImpulse *p = fr_road_content_new(f, sizeof *p, err);
   if (!p) return FR_ERR_NOMEM;
   frStatus st;
@@ -37,6 +37,6 @@ static frStatus fr_impulse_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
 }
 
 const frRoadFeatureOps fr_road_impulse_ops = {.name = "impulse",
-                                              .load = fr_impulse_load,
+                                              .read = fr_impulse_read,
                                               .height = fr_impulse_height,
                                               .extent = fr_impulse_extent};

@@ -8,7 +8,7 @@
 #include "flexride/vehicle.h"
 
 typedef struct frRoadFeatureOps frRoadFeatureOps;
-/* One road feature: its type and that type's own parameters (allocated by its load, freed by
+/* One road feature: its type and that type's own parameters (allocated by its read, freed by
  * fr_road_specs_free; only the type's ops read them). */
 struct frRoadFeatureSpec {
   const frRoadFeatureOps *ops; /* feature type */
@@ -23,7 +23,7 @@ struct frRoadFeatureSpec {
 struct frRoadFeatureOps {
   const char *name; /* "type:" in a scenario's road list */
   /* Read the feature's keys from mapping c into a new f->content; file:line:col errors. */
-  frStatus (*load)(frCfg c, frRoadFeatureSpec *f, frError *err);
+  frStatus (*read)(frCfg c, frRoadFeatureSpec *f, frError *err);
   double (*height)(const frRoadFeatureSpec *f, double x, double y, int track);
   /* x positions [m] where the profile along y bends, for the road range [x0, x1]: with out
      NULL the count needed, else the count written (0 when cap is short). */
@@ -54,7 +54,7 @@ void fr_road_chords(double x_lo, double length, size_t n, double *out);
 void *fr_road_content_new(frRoadFeatureSpec *f, size_t size, frError *err);
 
 /* Read a "road:" sequence of features (each chosen by "type:" from the registry). */
-frStatus fr_road_features_load(frCfg seq, size_t n, frRoadFeatureSpec *feat, frError *err);
+frStatus fr_road_features_read(frCfg seq, size_t n, frRoadFeatureSpec *feat, frError *err);
 /* One feature from a YAML flow mapping such as "{type: ramp, x: 1, length: 2, height: 0.1}"
  * (files relative to dir, or the working folder when NULL); unknown keys refused. */
 frStatus fr_road_feature_parse(const char *text, const char *dir, frRoadFeatureSpec *f,

@@ -90,7 +90,7 @@ static void fr_iso_free(void *content) {
   free(p);
 }
 
-static frStatus fr_iso_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
+static frStatus fr_iso_read(frCfg c, frRoadFeatureSpec *f, frError *err) {
   static const char *const classes[] = {"A", "B", "C", "D", "E", "F", "G", "H", NULL};
   int cls = 2;
   long seed = 1, bands = 200;
@@ -119,7 +119,7 @@ static frStatus fr_iso_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
 }
 
 const frRoadFeatureOps fr_road_iso8608_ops = {.name = "iso8608",
-                                              .load = fr_iso_load,
+                                              .read = fr_iso_read,
                                               .height = fr_iso_height,
                                               .breaks = fr_iso_breaks,
                                               .free = fr_iso_free};

@@ -38,7 +38,7 @@ static int fr_pothole_position(const frRoadFeatureSpec *f, double *x) {
   return 1;
 }
 
-static frStatus fr_pothole_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
+static frStatus fr_pothole_read(frCfg c, frRoadFeatureSpec *f, frError *err) {
   frRoadPothole *p = fr_road_content_new(f, sizeof *p, err);
   if (!p) return FR_ERR_NOMEM;
   frStatus st;
@@ -63,7 +63,7 @@ static frStatus fr_pothole_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
 }
 
 const frRoadFeatureOps fr_road_pothole_ops = {.name = "pothole",
-                                              .load = fr_pothole_load,
+                                              .read = fr_pothole_read,
                                               .height = fr_pothole_height,
                                               .breaks = fr_pothole_breaks,
                                               .position = fr_pothole_position};

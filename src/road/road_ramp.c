@@ -32,7 +32,7 @@ static int fr_ramp_position(const frRoadFeatureSpec *f, double *x) {
   return 1;
 }
 
-static frStatus fr_ramp_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
+static frStatus fr_ramp_read(frCfg c, frRoadFeatureSpec *f, frError *err) {
   frRoadRamp *p = fr_road_content_new(f, sizeof *p, err);
   if (!p) return FR_ERR_NOMEM;
   frStatus st;
@@ -43,7 +43,7 @@ static frStatus fr_ramp_load(frCfg c, frRoadFeatureSpec *f, frError *err) {
 }
 
 const frRoadFeatureOps fr_road_ramp_ops = {.name = "ramp",
-                                           .load = fr_ramp_load,
+                                           .read = fr_ramp_read,
                                            .height = fr_ramp_height,
                                            .breaks = fr_ramp_breaks,
                                            .position = fr_ramp_position};

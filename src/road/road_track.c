@@ -111,7 +111,7 @@ frStatus fr_road_load_file(const char *path, double half_track, double x0, doubl
   if (st == FR_OK) st = fr_cfg_seq(fr_doc_root(doc), "road", FR_REQUIRED, &seq, &n, err);
   if (st == FR_OK && n > 64)
     st = fr_cfg_error(fr_doc_root(doc), "road", err, "expected at most 64 features, found %zu", n);
-  if (st == FR_OK) st = fr_road_features_load(seq, n, feat, err);
+  if (st == FR_OK) st = fr_road_features_read(seq, n, feat, err);
   if (st == FR_OK) st = fr_doc_check_unknown(doc, err);
   if (st == FR_OK) st = fr_road_build(feat, n, half_track, x0, x1, out, err);
   fr_road_specs_free(feat, n <= 64 ? n : 64);

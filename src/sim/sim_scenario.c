@@ -96,7 +96,7 @@ static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
     return fr_cfg_error(root, "road", err, "expected at most %d features, found %zu",
                         FR_SCN_FEATURES, n);
   s->nfeat = n;
-  if ((st = fr_road_features_load(seq, n, s->feat, err))) return st;
+  if ((st = fr_road_features_read(seq, n, s->feat, err))) return st;
   if ((st = fr_scenario_solver(root, s, err))) return st;
   if ((st = fr_cfg_map(root, "driver", FR_OPTIONAL, &m, err))) return st;
   if (!fr_cfg_is_null(m) &&

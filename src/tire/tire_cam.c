@@ -85,7 +85,7 @@ static void fr_cam_effective(const frTireParams *p, const frRoadTrack *t, double
 }
 
 /* The cam geometry from the ELLIPS_* factors and the contact length at the nominal load. */
-static frStatus fr_cam_load(frCfg m, frTireParams *p, frError *err) {
+static frStatus fr_cam_read(frCfg m, frTireParams *p, frError *err) {
   frTireCam *c = &p->contact.cam;
   c->shift = 0.8328, c->length = 1.4634, c->height = 0.9551, c->order = 1.5257;
   frStatus st;
@@ -104,4 +104,4 @@ static frStatus fr_cam_load(frCfg m, frTireParams *p, frError *err) {
 }
 
 const frTireOps fr_tire_cam_ops = {
-    .name = "cam", .load = fr_cam_load, .effective_road = fr_cam_effective};
+    .name = "cam", .read = fr_cam_read, .effective_road = fr_cam_effective};

@@ -27,7 +27,7 @@ typedef struct frTireOps {
   const char *name; /* "model:" in a tire mapping */
   /* optional: read the model's own keys of tire mapping m into p->contact, after the common
      parameters; file:line:col errors. NULL: the model has no keys of its own. */
-  frStatus (*load)(frCfg m, frTireParams *p, frError *err);
+  frStatus (*read)(frCfg m, frTireParams *p, frError *err);
   /* Effective road under the tire: height [m] and slope dz/dx [-] at wheel centre x [m]. */
   void (*effective_road)(const frTireParams *p, const frRoadTrack *t, double x, double *height,
                          double *slope);

@@ -94,7 +94,7 @@ static frStatus fr_tire_contact_read(frCfg m, frTireParams *p, frError *err) {
     const frTireOps *o = fr_tire_models[i];
     frTireParams other = *p;
     other.ops = o;
-    frStatus st = o->load ? o->load(m, o == p->ops ? p : &other, err) : FR_OK;
+    frStatus st = o->read ? o->read(m, o == p->ops ? p : &other, err) : FR_OK;
     if (st != FR_OK) return st;
   }
   return FR_OK;

@@ -13,5 +13,5 @@ static void fr_point_effective(const frTireParams *p, const frRoadTrack *t, doub
   *slope = (x >= x0 && x <= x1) ? g : 0.0;
 }
 
-/* no keys of its own: the table's load is absent */
+/* no keys of its own: the table's read is absent */
 const frTireOps fr_tire_point_ops = {.name = "point", .effective_road = fr_point_effective};

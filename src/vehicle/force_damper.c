@@ -6,7 +6,7 @@ double fr_damper_force(const frDamperModel *d, double v) {
   return fr_curve_eval(d->curve, d->n, v);
 }
 
-frStatus fr_damper_load(frCfg m, frDamperModel *d, frError *err) {
+frStatus fr_damper_read(frCfg m, frDamperModel *d, frError *err) {
   frStatus st;
   if (fr_cfg_has(m, "curve")) {
     if ((st = fr_cfg_table(m, "curve", FR_REQUIRED, 2, FR_CURVE_MAX, d->curve, &d->n, err)))

@@ -27,7 +27,7 @@ frStatus fr_curve_check(frCfg m, const char *key, const double *curve, size_t n,
   return FR_OK;
 }
 
-frStatus fr_spring_load(frCfg m, frSpringModel *s, frError *err) {
+frStatus fr_spring_read(frCfg m, frSpringModel *s, frError *err) {
   frStatus st;
   s->preload = 0.0;
   s->ncurve = 0;

@@ -9,7 +9,7 @@ double fr_stop_force(const frStopModel *s, double travel, double rate) {
   return f > 0.0 ? f : 0.0;
 }
 
-frStatus fr_stop_load(frCfg m, frStopModel *s, frError *err) {
+frStatus fr_stop_read(frCfg m, frStopModel *s, frError *err) {
   frStatus st;
   s->k3 = 0.0, s->c = 0.0;
   if ((st = fr_cfg_real(m, "clearance", FR_REQUIRED, FR_BOUND_NONNEG, &s->clearance, err)))

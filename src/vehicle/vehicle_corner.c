@@ -200,13 +200,13 @@ static frStatus fr_corner_parts(frCfg root, frCornerModel *c, double *lca_radius
     if ((st = fr_cfg_map(root, parts[i].key, FR_REQUIRED, &m, err))) return st;
     switch (parts[i].kind) {
     case 0:
-      st = fr_spring_load(m, parts[i].dst, err);
+      st = fr_spring_read(m, parts[i].dst, err);
       break;
     case 1:
-      st = fr_damper_load(m, parts[i].dst, err);
+      st = fr_damper_read(m, parts[i].dst, err);
       break;
     case 2:
-      st = fr_stop_load(m, parts[i].dst, err);
+      st = fr_stop_read(m, parts[i].dst, err);
       break;
     case 3:
       st = fr_bushing_read(m, parts[i].dst, err);

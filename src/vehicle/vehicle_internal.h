@@ -61,15 +61,15 @@ typedef struct frArbModel {
 double fr_arb_force(const frArbModel *a, double dz_l, double dz_r, double vz_l, double vz_r);
 
 /* Loaders of the force elements from a vehicle or corner file. */
-frStatus fr_spring_load(frCfg m, frSpringModel *s, frError *err);
+frStatus fr_spring_read(frCfg m, frSpringModel *s, frError *err);
 /* 1 if the inertia {Ixx Iyy Izz Ixy Ixz Iyz} [kg m^2] is positive definite with principal
  * moments that obey the triangle inequality (each at most the sum of the other two). */
 int fr_inertia_valid(const double I[6]);
 /* The same for principal moments I read at key of m: an input error at its mark if not. */
 frStatus fr_inertia_check(frCfg m, const char *key, const double I[3], frError *err);
 #define FR_WHEELBASE_TOL 1e-3 /* wheelbase against the wheel centres [m] */
-frStatus fr_damper_load(frCfg m, frDamperModel *d, frError *err);
-frStatus fr_stop_load(frCfg m, frStopModel *s, frError *err);
+frStatus fr_damper_read(frCfg m, frDamperModel *d, frError *err);
+frStatus fr_stop_read(frCfg m, frStopModel *s, frError *err);
 frStatus fr_bushing_read(frCfg m, frBushingModel *b, frError *err);
 frStatus fr_arb_read(frCfg m, frArbModel *a, frError *err);
 /* Piecewise-linear curve of rows [x, y], linear beyond the ends. */

@@ -193,7 +193,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   frDoc *doc = NULL;
   frError err;
   const char *text = (const char *)data;
-  frStatus s = fr_doc_load_string("fuzz", NULL, text, size, &doc, &err);
+  frStatus s = fr_doc_read_string("fuzz", NULL, text, size, &doc, &err);
   check_error(s, &err);
   if (s != FR_OK) return 0;
   char set[256] = "";

@@ -57,7 +57,7 @@ static void check_table(const frTable *t, const char *path) {
   frTable back;
   if (fr_csv_write(out, (const char *const *)t->names, t->ncol, t->data, t->nrow, &err) != FR_OK)
     return; /* e.g. a name with a comma cannot be written back as one cell */
-  frStatus s = fr_csv_read(out, &back, &err);
+  frStatus s = fr_csv_load(out, &back, &err);
   unlink(out);
   if (s != FR_OK) return; /* names that look like numbers or carry separators */
   if (back.nrow != t->nrow || back.ncol != t->ncol ||
@@ -73,7 +73,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   frTable t;
   frError err;
   fr_error_clear(&err);
-  frStatus s = fr_csv_read(path, &t, &err);
+  frStatus s = fr_csv_load(path, &t, &err);
   if (s == FR_OK) {
     check_table(&t, path);
     fr_table_free(&t);

@@ -63,7 +63,7 @@ static double fz_scale(const frTable *t, int c) {
 static void check_road(const frRoad *road) {
   frTable t;
   frError err;
-  if (fr_csv_read(fz_csv, &t, &err) != FR_OK) abort();
+  if (fr_csv_load(fz_csv, &t, &err) != FR_OK) abort();
   int cx = fr_table_column(&t, "x"),
       cs[2] = {fr_table_column(&t, "left"), fr_table_column(&t, "right")};
   if (cx < 0 || cs[0] < 0 || cs[1] < 0 || t.nrow < 2) abort();

@@ -10,11 +10,10 @@
  * summary.json reports.
  *
  * Loader names, in flexride and flexbody alike: `_load` opens a file by its path
- * (fr_doc_load, fr_scenario_load, fr_vehicle_model_load, fb_bdf_load, fb_modal_file_load);
- * `_read` reads what is already in memory, a document, a mapping or a text (fr_beam_read,
- * fb_bdf_read_string, fr_tire_read, fr_arb_read, fr_bushing_read). Still to follow it:
- * fr_spring_load, fr_damper_load, fr_stop_load, fr_road_features_load (mappings) and
- * fr_csv_read (a file). */
+ * (fr_doc_load, fr_scenario_load, fr_vehicle_model_load, fr_csv_load, fb_bdf_load,
+ * fb_modal_file_load); `_read` reads what is already in memory, a document, a mapping or a
+ * text (fr_doc_read_string, fr_beam_read, fb_bdf_read_string, fr_tire_read, fr_spring_read,
+ * fr_road_features_read, the ops tables' read). */
 #ifndef FLEXRIDE_CONFIG_H
 #define FLEXRIDE_CONFIG_H
 
@@ -51,7 +50,7 @@ typedef struct frBound {
 frStatus fr_doc_load(const char *path, frDoc **out, frError *err);
 /* Parse YAML text held in memory; name is used in messages in place of a file name, and
  * relative paths resolve against dir (NULL: the current folder). */
-frStatus fr_doc_load_string(const char *name, const char *dir, const char *text, size_t len,
+frStatus fr_doc_read_string(const char *name, const char *dir, const char *text, size_t len,
                             frDoc **out, frError *err);
 void fr_doc_free(frDoc *doc);
 

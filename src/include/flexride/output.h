@@ -80,7 +80,7 @@ frStatus fr_csv_write_cols(const char *path, const char *const *names, size_t nc
 /* Read a CSV with a header row; every other cell must be a finite number. Errors name the
  * file, line and column; a column name given twice (the same name before its "[unit]") is an
  * error; a file over FR_CSV_MAX_BYTES is refused (FR_ERR_INPUT). */
-frStatus fr_csv_read(const char *path, frTable *t, frError *err);
+frStatus fr_csv_load(const char *path, frTable *t, frError *err);
 void fr_table_free(frTable *t);
 /* Index of a column by name (exact, or the name before its "[unit]"); -1 if absent. */
 int fr_table_column(const frTable *t, const char *name);
