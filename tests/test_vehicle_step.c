@@ -3,7 +3,8 @@
  * kc-definitions.md (an independent constraint solve): camber, toe, wheel-centre dx, dy and
  * motion ratio over +-40 mm, with the lower arms on revolutes (the bundled corner files
  * without their lca_bushings) and, looser, on the bundled bushings; the body-point function
- * is the one hook for the top mounts. */
+ * is the one hook for the top mounts, and a body point id outside the mounts and the
+ * measurement points is refused. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -206,7 +207,18 @@ static void test_body_point_hook(void **state) {
   double tu, lift = 1e-3;
   assert_int_equal(fr_vehicle_settle(v, road, DT, 10.0, 1e-6, &tu, &err), FR_OK);
   double p0[3], p1[3];
-  fr_vehicle_body_point(v, 0, p0, NULL);
+  assert_int_equal(fr_vehicle_body_point(v, 0, p0, NULL), FR_OK);
+  /* ids outside the mounts and measurement points are refused, the outputs untouched */
+  int last = FR_MOUNT_COUNT + (int)fr_vehicle_point_count(v) - 1;
+  double q[3] = {7, 7, 7}, qv[3] = {7, 7, 7};
+  assert_int_equal(fr_vehicle_body_point(v, last, q, qv), FR_OK);
+  assert_true(q[0] != 7.0 && qv[0] != 7.0);
+  for (int k = 0; k < 3; k++)
+    q[k] = qv[k] = 7.0;
+  assert_int_equal(fr_vehicle_body_point(v, last + 1, q, qv), FR_ERR_USAGE);
+  assert_int_equal(fr_vehicle_body_point(v, -1, q, qv), FR_ERR_USAGE);
+  for (int k = 0; k < 3; k++)
+    assert_true(q[k] == 7.0 && qv[k] == 7.0);
   fr_vehicle_set_body_point_fn(v, fr_lifted, &lift);
   fr_vehicle_body_point(v, 0, p1, NULL);
   fr_assert_near(p1[2] - p0[2], lift, 1e-15);

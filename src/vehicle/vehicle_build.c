@@ -245,9 +245,11 @@ const char *fr_vehicle_point_name(const frVehicle *v, size_t i) {
   return i < v->model->npoint ? v->model->point[i].name : NULL;
 }
 
-void fr_vehicle_body_point(const frVehicle *v, int id, double pos[3], double vel[3]) {
+frStatus fr_vehicle_body_point(const frVehicle *v, int id, double pos[3], double vel[3]) {
+  if (id < 0 || id >= FR_MOUNT_COUNT + (int)v->model->npoint) return FR_ERR_USAGE;
   const double *r0 =
       id < FR_MOUNT_COUNT ? v->geo.c[id].r_mount : v->geo.r_point[id - FR_MOUNT_COUNT];
   double tmp[3];
   v->point_fn(v, id, r0, pos, vel ? vel : tmp, v->point_user);
+  return FR_OK;
 }

@@ -83,8 +83,9 @@ void fr_vehicle_set_body_point_fn(frVehicle *v, frBodyPointFn fn, void *user);
 /* Number of measurement points and their names (driver_seat, rear_seat, steering_wheel, floor). */
 size_t fr_vehicle_point_count(const frVehicle *v);
 const char *fr_vehicle_point_name(const frVehicle *v, size_t i);
-/* World position and velocity of body point id (mount 0..3 or 4 + measurement index). */
-void fr_vehicle_body_point(const frVehicle *v, int id, double pos[3], double vel[3]);
+/* World position and velocity (vel may be NULL) of body point id (mount 0..3 or 4 +
+ * measurement index); FR_ERR_USAGE, pos and vel untouched, for any other id. */
+frStatus fr_vehicle_body_point(const frVehicle *v, int id, double pos[3], double vel[3]);
 
 /* Install the control hook (NULL: none, the default). */
 void fr_vehicle_set_control(frVehicle *v, frControlFn fn, void *user);
