@@ -51,7 +51,10 @@ int main(int argc, char **argv) {
     fz_peak = fmax(fz_peak, fr_vehicle_corner_out(car, 0)->tire_fz);
   }
   double pos[3], vel[3];
-  fr_vehicle_body_point(car, 4, pos, vel); /* the first measurement point */
+  if (fr_vehicle_body_point(car, 4, pos, vel) != FR_OK) { /* the first measurement point */
+    fr_error_set(&err, FR_ERR_USAGE, "the sedan has no measurement point");
+    goto fail;
+  }
   printf("after 2 s: speed %.3f m/s, front-left tire peak %.0f N, %s at x = %.2f m\n", v, fz_peak,
          fr_vehicle_point_name(car, 0), pos[0]);
   rc = (fabs(loads / weight - 1.0) < 1e-3 && fabs(v / v_ref - 1.0) < 0.02 &&

@@ -88,7 +88,7 @@ static void fr_velocities(const frVehicle *v, double *vel) {
   size_t np = fr_vehicle_point_count(v), j = 0;
   for (size_t p = 0; p < np; p++, j += 3) {
     double pos[3];
-    fr_vehicle_body_point(v, FR_MOUNT_COUNT + (int)p, pos, vel + j);
+    (void)fr_vehicle_body_point(v, FR_MOUNT_COUNT + (int)p, pos, vel + j); /* p < np */
   }
   for (int c = 0; c < FR_CORNER_COUNT; c++, j += 6) {
     double pos[3];

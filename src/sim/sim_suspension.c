@@ -60,7 +60,7 @@ void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int 
 static void fr_top_mount(frVehicle *v, int i) {
   frCornerData *d = &v->d.c[i];
   double pb[3], vb[3];
-  fr_vehicle_body_point(v, i, pb, vb);
+  (void)fr_vehicle_body_point(v, i, pb, vb); /* a mount: a valid id */
   fr_bushing_apply(v, pb, vb, fr_body_index(i, FR_ROLE_ROD), v->geo.c[i].r_top_rod,
                    (const double(*)[3])v->geo.c[i].R_mount, &v->model->corner[i].top_mount,
                    &d->w_mount);
