@@ -4,6 +4,7 @@
  * (channels.csv, spectra.csv, summary.json and the PNG plots). */
 #include <jansson.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -224,14 +225,39 @@ static void fr_plot_warn(json_t *warnings, const frError *e) {
   json_array_append_new(warnings, json_string(e->msg));
 }
 
+/* A plot made in a thread of its own (gnuplot runs as a process: two plots take two cores). */
+typedef struct frPlotJob {
+  frPlot p;
+  frStatus st;
+  frError e;
+} frPlotJob;
+
+static void *fr_plot_thread(void *arg) {
+  frPlotJob *j = arg;
+  j->st = fr_plot_png(&j->p, &j->e);
+  return NULL;
+}
+
 /* PNG plots; a missing gnuplot is a warning. The seat plot reads a min/max envelope of its
- * channels (a hidden file, removed after), not the whole channels.csv. */
+ * channels (a hidden file, removed after), not the whole channels.csv; the knuckle spectra
+ * are plotted at the same time in a second thread. */
 static void fr_plots(const char *dir, const frRunResults *r, json_t *warnings) {
-  char env[4096], spec[4096], png[4096];
+  char env[4096], spec[4096], png[4096], png_k[4096];
   frError e;
   fr_path_join(env, sizeof env, dir, ".seat_accelerations.csv", &e);
   fr_path_join(spec, sizeof spec, dir, "spectra.csv", &e);
   fr_path_join(png, sizeof png, dir, "seat_accelerations.png", &e);
+  fr_path_join(png_k, sizeof png_k, dir, "knuckle_spectra.png", &e);
+  frPlotJob k;
+  memset(&k, 0, sizeof k);
+  k.p.png = png_k, k.p.title = "Knuckle vertical acceleration spectra";
+  k.p.xlabel = "frequency [Hz]", k.p.ylabel = "Fourier amplitude |X| dt [m/s^2/Hz]";
+  const char *lab[4] = {"FL knuckle", "FR knuckle", "RL knuckle", "RR knuckle"};
+  for (int i = 0; i < 4; i++)
+    k.p.series[i] = (frPlotSeries){.csv = spec, .xcol = 0, .ycol = 1 + i, .label = lab[i]};
+  k.p.nseries = 4;
+  pthread_t th;
+  int threaded = pthread_create(&th, NULL, fr_plot_thread, &k) == 0;
   frPlot p;
   memset(&p, 0, sizeof p);
   p.png = png, p.title = "Seat accelerations", p.xlabel = "time [s]",
@@ -253,15 +279,11 @@ static void fr_plots(const char *dir, const frRunResults *r, json_t *warnings) {
   if (st == FR_OK) st = fr_plot_png(&p, &e);
   if (st != FR_OK) fr_plot_warn(warnings, &e);
   remove(env);
-  fr_path_join(png, sizeof png, dir, "knuckle_spectra.png", &e);
-  memset(&p, 0, sizeof p);
-  p.png = png, p.title = "Knuckle vertical acceleration spectra", p.xlabel = "frequency [Hz]";
-  p.ylabel = "Fourier amplitude |X| dt [m/s^2/Hz]";
-  const char *lab[4] = {"FL knuckle", "FR knuckle", "RL knuckle", "RR knuckle"};
-  for (int i = 0; i < 4; i++)
-    p.series[i] = (frPlotSeries){.csv = spec, .xcol = 0, .ycol = 1 + i, .label = lab[i]};
-  p.nseries = 4;
-  if (fr_plot_png(&p, &e) != FR_OK) fr_plot_warn(warnings, &e);
+  if (threaded)
+    pthread_join(th, NULL);
+  else
+    fr_plot_thread(&k);
+  if (k.st != FR_OK) fr_plot_warn(warnings, &k.e);
 }
 
 static json_t *fr_summary_head(const frScenario *s, const frVehicleModel *m,
