@@ -1,6 +1,7 @@
 /* Road tracks: the road features of a scenario summed into one piecewise-linear profile per
  * wheel track (left, right), evaluated by position; a road read from its own YAML file. */
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -82,15 +83,40 @@ static frStatus fr_track_build(const frRoadFeatureSpec *feat, size_t n, int trac
   return FR_OK;
 }
 
+/* One track built in a thread of its own (a random road's synthesis is most of a long run's
+ * set-up: the two tracks take two cores). */
+typedef struct frTrackJob {
+  const frRoadFeatureSpec *feat;
+  size_t n;
+  int track;
+  double y, x0, x1;
+  frRoadTrack *out;
+  frStatus st;
+  frError err;
+} frTrackJob;
+
+static void *fr_track_thread(void *arg) {
+  frTrackJob *j = arg;
+  j->st = fr_track_build(j->feat, j->n, j->track, j->y, j->x0, j->x1, j->out, &j->err);
+  return NULL;
+}
+
 frStatus fr_road_build(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
                        double x1, frRoad **out, frError *err) {
   *out = NULL;
   if (!(x1 > x0)) return fr_error_set(err, FR_ERR_INPUT, "road: empty range [%g, %g] m", x0, x1);
   frRoad *road = calloc(1, sizeof *road);
   if (!road) return fr_error_set(err, FR_ERR_NOMEM, "road: out of memory");
+  frTrackJob right = {feat, n, FR_TRACK_RIGHT, -half_track, x0, x1, &road->track[1], FR_OK, {0}};
+  fr_error_clear(&right.err);
+  pthread_t th;
+  int threaded = pthread_create(&th, NULL, fr_track_thread, &right) == 0;
   frStatus st = fr_track_build(feat, n, FR_TRACK_LEFT, half_track, x0, x1, &road->track[0], err);
-  if (st == FR_OK)
-    st = fr_track_build(feat, n, FR_TRACK_RIGHT, -half_track, x0, x1, &road->track[1], err);
+  if (threaded)
+    pthread_join(th, NULL);
+  else
+    fr_track_thread(&right);
+  if (st == FR_OK && right.st != FR_OK) st = right.st, *err = right.err;
   if (st != FR_OK) {
     fr_road_free(road);
     return st;
