@@ -1,6 +1,7 @@
 /* Tests of src/tire_cam.c: the tandem cam on a flat road, on a rectangular bar against the
  * closed form (cam lift minimised over the bar's top), continuity of the effective road over
- * a 10 mm bar, and the pulse length against the contact length. */
+ * a 10 mm bar, the pulse length against the contact length, and the run's path with its work
+ * (hints, cache) against the full scan, bit for bit. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -108,11 +109,84 @@ static void test_pulse_smooth_and_long(void **state) {
   fr_road_free(r);
 }
 
+static frRoad *fr_road_of(const char *spec, double x0, double x1) {
+  frRoadFeatureSpec f;
+  frError err;
+  assert_int_equal(fr_road_feature_parse(spec, NULL, &f, &err), FR_OK);
+  frRoad *r = NULL;
+  assert_int_equal(fr_road_build(&f, 1, 0.75, x0, x1, &r, &err), FR_OK);
+  fr_road_specs_free(&f, 1);
+  return r;
+}
+
+/* The effective road with the work equals the one without, bit for bit, at x: counts the
+   differences. */
+static int fr_work_differs(const frTireParams *p, const frRoadTrack *t, double x, frTireWork *w) {
+  double h0, s0, h1, s1;
+  p->ops->effective_road(p, t, x, &h0, &s0);
+  p->ops->effective_road_work(p, t, x, w, &h1, &s1);
+  int d = memcmp(&h0, &h1, sizeof h0) != 0 || memcmp(&s0, &s1, sizeof s0) != 0;
+  if (d) printf("x = %.17g: %.17g %.17g against %.17g %.17g\n", x, h0, s0, h1, s1);
+  return d;
+}
+
+/* A wheel rolling along (4.2 mm a step, as at 60 km/h and dt = 0.25 ms), then jumping back
+   and forth at random, over and beyond the road's ends, for several cam orders. */
+static void fr_check_work(const char *cam, const frRoad *r, double x0, double x1) {
+  frTireParams p = fr_params();
+  if (cam) {
+    frDoc *doc = NULL;
+    frError err;
+    assert_int_equal(fr_doc_load_string("t.yaml", NULL, cam, strlen(cam), &doc, &err), FR_OK);
+    assert_int_equal(fr_tire_read(fr_doc_root(doc), &p, &err), FR_OK);
+    fr_doc_free(doc);
+  }
+  frTireWork w;
+  memset(&w, 0, sizeof w);
+  int bad = 0;
+  for (int k = 0; k < 2; k++)
+    for (double x = x0; x < x1; x += 0.0041666)
+      bad += fr_work_differs(&p, &r->track[k], x, &w);
+  unsigned long long s = 7;
+  for (int i = 0; i < 4000; i++) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    double x = x0 - 1.0 + (x1 - x0 + 2.0) * (double)(s >> 11) / 9007199254740992.0;
+    bad += fr_work_differs(&p, &r->track[i & 1], x, &w);
+  }
+  const double odd[] = {NAN, INFINITY, -INFINITY, -1e300, 1e300};
+  for (size_t i = 0; i < sizeof odd / sizeof *odd; i++)
+    bad += fr_work_differs(&p, &r->track[0], odd[i], &w);
+  assert_int_equal(bad, 0);
+}
+
+static void test_work_bit_identical(void **state) {
+  (void)state;
+  frRoad *iso = fr_road_of("{type: iso8608, class: C, seed: 1, x: 5.0, fade_in: 5.0, "
+                           "spacing: 0.02}",
+                           -2.0, 80.0);
+  frRoad *rough =
+      fr_road_of("{type: iso8608, class: H, seed: 3, x: 0.0, spacing: 0.005}", 0.0, 20.0);
+  frRoad *bar = fr_bar(2.0, 0.01, 0.01);
+  const char *orders[] = {
+      NULL, "{model: cam, r0: 0.3186, vertical_stiffness: 310500, ellips_order: 1.01}",
+      "{model: cam, r0: 0.3186, vertical_stiffness: 310500, ellips_order: 2.5}",
+      "{model: cam, r0: 0.3186, vertical_stiffness: 310500, ellips_order: 9}"};
+  for (size_t i = 0; i < sizeof orders / sizeof *orders; i++) {
+    fr_check_work(orders[i], iso, -1.0, 80.0);
+    fr_check_work(orders[i], rough, -1.0, 9.0);
+    fr_check_work(orders[i], bar, 1.0, 3.0);
+  }
+  fr_road_free(iso);
+  fr_road_free(rough);
+  fr_road_free(bar);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_flat),
       cmocka_unit_test(test_bar_closed_form),
       cmocka_unit_test(test_pulse_smooth_and_long),
+      cmocka_unit_test(test_work_bit_identical),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -10,8 +10,12 @@ frStatus fr_stage_contact(frVehicle *v, const frStepArgs *a, frError *err) {
     double p[3];
     fr_wheel_centre(v, i, p, NULL);
     const frRoadTrack *t = &a->road->track[c->side > 0 ? FR_TRACK_LEFT : FR_TRACK_RIGHT];
-    c->tire.ops->effective_road(&c->tire, t, p[0] + v->d.road_shift, &o->road_height,
-                                &o->road_slope);
+    const frTireOps *ops = c->tire.ops;
+    if (ops->effective_road_work)
+      ops->effective_road_work(&c->tire, t, p[0] + v->d.road_shift, &v->d.c[i].contact,
+                               &o->road_height, &o->road_slope);
+    else
+      ops->effective_road(&c->tire, t, p[0] + v->d.road_shift, &o->road_height, &o->road_slope);
   }
   return FR_OK;
 }

@@ -9,11 +9,17 @@
 
 typedef struct frTireParams frTireParams;
 
+/* Nodes of the cam's lift table, at v = k / FR_CAM_TABLE of the half-length. */
+#define FR_CAM_TABLE 128
+
 /* Parameters of the tandem elliptical cam (tire_cam.c only). */
 typedef struct frTireCam {
   double shift, length, height, order; /* MF-Swift ELLIPS_SHIFT, _LENGTH, _HEIGHT, _ORDER [-] */
   double a_e, b_e, c_e, l_s;           /* derived: ellipse half-length, height [m], order [-], cam
                                           spacing [m] */
+  double inv_a;                        /* 1 / a_e [1/m] */
+  double lift[FR_CAM_TABLE];           /* lift at the nodes [m] */
+  double lift_dv[FR_CAM_TABLE];        /* its derivative in v there [m] */
 } frTireCam;
 
 /* A contact model's own parameters: the member of the model in ops, which only its ops touch
@@ -21,6 +27,27 @@ typedef struct frTireCam {
 typedef union frTireContact {
   frTireCam cam; /* "cam" */
 } frTireContact;
+
+/* Slots of the cam's cache of slope points (by segment index). */
+#define FR_CAM_SLOTS 64
+
+/* Work of the cam for one tire over a run: hints and a cache, no state: the effective road
+ * is the same bit for bit whatever they hold (all zero is valid). */
+typedef struct frTireCamSlot {
+  double g;    /* slope of a segment [-] (the key) */
+  double u;    /* offset where the contour has slope g [m] */
+  double lift; /* lift there [m] */
+} frTireCamSlot;
+typedef struct frTireCamWork {
+  size_t hint[2][3]; /* per cam (front, rear): segment last found at the contour's start, centre,
+                        end */
+  frTireCamSlot slot[FR_CAM_SLOTS]; /* by segment index */
+} frTireCamWork;
+
+/* A contact model's work for one tire over a run (in the vehicle's data, never in the model). */
+typedef union frTireWork {
+  frTireCamWork cam; /* "cam" */
+} frTireWork;
 
 /* A vertical contact model. */
 typedef struct frTireOps {
@@ -31,6 +58,10 @@ typedef struct frTireOps {
   /* Effective road under the tire: height [m] and slope dz/dx [-] at wheel centre x [m]. */
   void (*effective_road)(const frTireParams *p, const frRoadTrack *t, double x, double *height,
                          double *slope);
+  /* optional: effective_road with the tire's work w (hints, caches), the same result bit for
+     bit. NULL: effective_road. */
+  void (*effective_road_work)(const frTireParams *p, const frRoadTrack *t, double x, frTireWork *w,
+                              double *height, double *slope);
 } frTireOps;
 extern const frTireOps fr_tire_cam_ops, fr_tire_point_ops;
 /* Every contact model, NULL-terminated: the tire loader and the conformance test use it. */
@@ -38,6 +69,9 @@ extern const frTireOps *const fr_tire_models[];
 const frTireOps *fr_tire_ops_find(const char *name);
 /* Height of the lowest point of one elliptical cam centred at xc on the track [m]. */
 double fr_cam_height(const frTireParams *p, const frRoadTrack *t, double xc);
+/* The same with the work w and the cam's segment hints hint[3] (bit for bit). */
+double fr_cam_height_work(const frTireParams *p, const frRoadTrack *t, double xc, size_t hint[3],
+                          frTireCamWork *w);
 
 struct frTireParams {
   const frTireOps *ops;  /* vertical contact model */

@@ -269,6 +269,7 @@ typedef struct frCornerData {
   frAttachWrench w_mount;  /* top mount's load on the chassis (body side) */
   frAttachWrench w_lca[2]; /* lower-arm bushings' loads on the chassis (front, rear pivot) */
   frAttachWrench w_tire;   /* tire's load on the knuckle at the wheel centre */
+  frTireWork contact;      /* the contact model's hints and caches (not state) */
 } frCornerData;
 
 /* Data: settings, states and the force buffer of a built vehicle. */
