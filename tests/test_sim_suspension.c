@@ -50,8 +50,8 @@ static void fr_bush_fix(frBushFix *f) {
   f->v->body[FR_BODY_CHASSIS] = dBodyCreate(f->w);
   f->v->body[f->k] = dBodyCreate(f->w);
   int ks[2] = {FR_BODY_CHASSIS, f->k};
-  for (int j = 0; j < 2; j++) /* what the build takes for the force buffer */
-    f->v->ode[ks[j]].pos = dBodyGetPosition(f->v->body[ks[j]]);
+  for (int j = 0; j < 2; j++) /* what the build takes from ODE */
+    fr_vehicle_bind_body(f->v, ks[j]);
   double n[3] = {0.36, -0.48, 0.8}, m[3] = {0.6, 0.8, 0.0};
   fr_axis_angle(n, 0.7, f->Rc);
   fr_axis_angle(m, -0.4, f->R);

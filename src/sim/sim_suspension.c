@@ -10,19 +10,23 @@
 /* A bushing between the chassis point (pb, vb, world) and point r of body k: relative
  * displacement and small rotation (the skew part of Rc^T Rb) in the bushing frame R (rows,
  * chassis frame), load added to both bodies; w gets the load on the chassis at pb (world). */
+/* y = A x and y = A^T x for a 3x3 row matrix (sums in index order). */
+static inline void fr_rows3(const double A[3][3], const double x[3], double y[3]) {
+  for (int q = 0; q < 3; q++)
+    y[q] = A[q][0] * x[0] + A[q][1] * x[1] + A[q][2] * x[2];
+}
+static inline void fr_cols3(const double A[3][3], const double x[3], double y[3]) {
+  for (int a = 0; a < 3; a++)
+    y[a] = A[0][a] * x[0] + A[1][a] * x[1] + A[2][a] * x[2];
+}
+
 void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int k_body,
                       const double r[3], const double R[3][3], const frBushingModel *bm,
                       frAttachWrench *w) {
-  dBodyID b = v->body[k_body], ch = v->body[FR_BODY_CHASSIS];
-  const dReal *Rb = dBodyGetRotation(b), *Rc = dBodyGetRotation(ch);
-  const dReal *xb = dBodyGetPosition(b), *lb = dBodyGetLinearVel(b);
-  const dReal *wr = dBodyGetAngularVel(b), *wc = dBodyGetAngularVel(ch);
-  double rw[3], pr[3], vr[3], dw[3], vw[3], dwr[3], dl[6], wl[6], db[6], wb[6], f[6], fc[6];
-  fr_ode_rot(Rb, r, rw); /* the point on b: x + R r, velocity v + w x (R r) */
-  pr[0] = xb[0] + rw[0], pr[1] = xb[1] + rw[1], pr[2] = xb[2] + rw[2];
-  vr[0] = lb[0] + wr[1] * rw[2] - wr[2] * rw[1];
-  vr[1] = lb[1] + wr[2] * rw[0] - wr[0] * rw[2];
-  vr[2] = lb[2] + wr[0] * rw[1] - wr[1] * rw[0];
+  const dReal *Rb = v->ode[k_body].rot, *Rc = v->ode[FR_BODY_CHASSIS].rot;
+  const dReal *wr = v->ode[k_body].avel, *wc = v->ode[FR_BODY_CHASSIS].avel;
+  double pr[3], vr[3], dw[3], vw[3], dwr[3], dl[6], wl[6], db[6], wb[6], f[6], fc[6];
+  fr_vehicle_point(v, k_body, r, pr, vr); /* the point on b: x + R r, velocity v + w x (R r) */
   for (int k = 0; k < 3; k++)
     dw[k] = pr[k] - pb[k], vw[k] = vr[k] - vb[k], dwr[k] = wr[k] - wc[k];
   fr_ode_rot_t(Rc, dw, dl);
@@ -34,17 +38,14 @@ void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int 
   dl[4] = 0.5 * (FR_RCRB(0, 2) - FR_RCRB(2, 0));
   dl[5] = 0.5 * (FR_RCRB(1, 0) - FR_RCRB(0, 1));
 #undef FR_RCRB
-  for (int q = 0; q < 6; q++) {
-    const double *row = R[q % 3];
-    int o = q < 3 ? 0 : 3;
-    db[q] = row[0] * dl[o] + row[1] * dl[o + 1] + row[2] * dl[o + 2];
-    wb[q] = row[0] * wl[o] + row[1] * wl[o + 1] + row[2] * wl[o + 2];
-  }
+  /* into the bushing frame, the load there, and back to the chassis frame */
+  fr_rows3(R, dl, db);
+  fr_rows3(R, dl + 3, db + 3);
+  fr_rows3(R, wl, wb);
+  fr_rows3(R, wl + 3, wb + 3);
   fr_bushing_load(bm, db, wb, f);
-  for (int q = 0; q < 6; q++) {
-    int o = q < 3 ? 0 : 3, a = q % 3;
-    fc[q] = R[0][a] * f[o] + R[1][a] * f[o + 1] + R[2][a] * f[o + 2];
-  }
+  fr_cols3(R, f, fc);
+  fr_cols3(R, f + 3, fc + 3);
   double F[3], T[3];
   fr_ode_rot(Rc, fc, F);
   fr_ode_rot(Rc, fc + 3, T);
@@ -56,7 +57,6 @@ void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int 
   fr_torque_add(v, FR_BODY_CHASSIS, w->t);
 }
 
-/* The top mount: rod to the chassis's body point (rigid or flexible). */
 static void fr_top_mount(frVehicle *v, int i) {
   frCornerData *d = &v->d.c[i];
   double pb[3], vb[3];
@@ -74,7 +74,7 @@ static void fr_lca_bushings(frVehicle *v, int i) {
   const frCornerGeom *g = &v->geo.c[i];
   for (int k = 0; k < 2; k++) {
     double pb[3], vb[3];
-    fr_body_point_world(v->body[FR_BODY_CHASSIS], g->r_piv_chassis[k], pb, vb);
+    fr_vehicle_point(v, FR_BODY_CHASSIS, g->r_piv_chassis[k], pb, vb);
     fr_bushing_apply(v, pb, vb, fr_body_index(i, FR_ROLE_LCA), g->r_piv_lca[k],
                      (const double(*)[3])g->R_lca, &v->model->corner[i].lca_bushing,
                      &v->d.c[i].w_lca[k]);
@@ -85,7 +85,7 @@ void fr_vehicle_corner_forces(frVehicle *v, int i) {
   const frCornerModel *c = &v->model->corner[i];
   frCornerData *d = &v->d.c[i];
   double pt[3], vt[3], pl[3], vl[3], e[3], dp[3], dv[3];
-  fr_body_point_world(fr_corner_body(v, i, FR_ROLE_ROD), v->geo.c[i].r_top_rod, pt, vt);
+  fr_vehicle_point(v, fr_body_index(i, FR_ROLE_ROD), v->geo.c[i].r_top_rod, pt, vt);
   fr_strut_lower_point(v, i, pl, vl);
   fb_sub3(pt, pl, dp);
   fb_sub3(vt, vl, dv);
@@ -113,24 +113,23 @@ void fr_vehicle_corner_forces(frVehicle *v, int i) {
 }
 
 void fr_vehicle_arb_forces(frVehicle *v) {
-  dBodyID ch = v->body[FR_BODY_CHASSIS];
   for (int a = 0; a < 2; a++) {
     if (!v->model->arb_on[a]) continue;
     double dz[2], vz[2], p[2][3], up[3];
     for (int s = 0; s < 2; s++) {
       int i = 2 * a + s;
       double pv[3], pc[3], vc[3], rel[3], rl[3], cl[3];
-      fr_body_point_world(fr_corner_body(v, i, FR_ROLE_LCA), v->geo.c[i].r_arb_lca, p[s], pv);
-      fr_body_point_world(ch, v->geo.c[i].r_arb_chassis, pc, vc);
+      fr_vehicle_point(v, fr_body_index(i, FR_ROLE_LCA), v->geo.c[i].r_arb_lca, p[s], pv);
+      fr_vehicle_point(v, FR_BODY_CHASSIS, v->geo.c[i].r_arb_chassis, pc, vc);
       fb_sub3(p[s], pc, rel);
       fb_sub3(pv, vc, rl);
-      fr_ode_rot_t(dBodyGetRotation(ch), rel, cl);
+      fr_ode_rot_t(v->ode[FR_BODY_CHASSIS].rot, rel, cl);
       dz[s] = cl[2];
-      fr_ode_rot_t(dBodyGetRotation(ch), rl, cl);
+      fr_ode_rot_t(v->ode[FR_BODY_CHASSIS].rot, rl, cl);
       vz[s] = cl[2];
     }
     double f = fr_arb_force(&v->model->arb[a], dz[0], dz[1], vz[0], vz[1]);
-    const dReal *R = dBodyGetRotation(ch);
+    const dReal *R = v->ode[FR_BODY_CHASSIS].rot;
     up[0] = R[2], up[1] = R[6], up[2] = R[10];
     for (int s = 0; s < 2; s++) {
       double fs = s == 0 ? f : -f;

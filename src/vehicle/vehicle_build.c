@@ -171,11 +171,11 @@ void fr_body_point_world(dBodyID b, const double r[3], double p[3], double vel[3
 }
 
 void fr_wheel_centre(const frVehicle *v, int i, double p[3], double vel[3]) {
-  fr_body_point_world(fr_corner_body(v, i, FR_ROLE_KNUCKLE), v->geo.c[i].r_wc_knuckle, p, vel);
+  fr_vehicle_point(v, fr_body_index(i, FR_ROLE_KNUCKLE), v->geo.c[i].r_wc_knuckle, p, vel);
 }
 
 void fr_strut_lower_point(const frVehicle *v, int i, double p[3], double vel[3]) {
-  fr_body_point_world(fr_corner_body(v, i, FR_ROLE_KNUCKLE), v->geo.c[i].r_low_knuckle, p, vel);
+  fr_vehicle_point(v, fr_body_index(i, FR_ROLE_KNUCKLE), v->geo.c[i].r_low_knuckle, p, vel);
 }
 
 void fr_wheel_axis_left(const frVehicle *v, int i, double s[3]) {
@@ -190,7 +190,14 @@ void fr_wheel_axis_left(const frVehicle *v, int i, double s[3]) {
 void fr_vehicle_rigid_point(const frVehicle *v, int id, const double r0[3], double pos[3],
                             double vel[3], void *user) {
   (void)id, (void)user;
-  fr_body_point_world(v->body[FR_BODY_CHASSIS], r0, pos, vel);
+  fr_vehicle_point(v, FR_BODY_CHASSIS, r0, pos, vel);
+}
+
+void fr_vehicle_bind_body(frVehicle *v, int k) {
+  dBodyID b = v->body[k];
+  v->ode[k].pos = dBodyGetPosition(b), v->ode[k].quat = dBodyGetQuaternion(b);
+  v->ode[k].lvel = dBodyGetLinearVel(b), v->ode[k].avel = dBodyGetAngularVel(b);
+  v->ode[k].rot = dBodyGetRotation(b);
 }
 
 frStatus fr_vehicle_build(const frVehicleModel *m, dWorldID world, const double offset[3],
@@ -212,11 +219,8 @@ frStatus fr_vehicle_build(const frVehicleModel *m, dWorldID world, const double 
     fr_world_pt(m->point[p].r, v->geo.offset, q);
     fr_local(v->body[FR_BODY_CHASSIS], q, v->geo.r_point[p]);
   }
-  for (int k = 0; k < FR_BODY_COUNT; k++) {
-    dBodyID b = v->body[k];
-    v->ode[k].pos = dBodyGetPosition(b), v->ode[k].quat = dBodyGetQuaternion(b);
-    v->ode[k].lvel = dBodyGetLinearVel(b), v->ode[k].avel = dBodyGetAngularVel(b);
-  }
+  for (int k = 0; k < FR_BODY_COUNT; k++)
+    fr_vehicle_bind_body(v, k);
   fr_vehicle_mirror(v);
   *out = v;
   return FR_OK;

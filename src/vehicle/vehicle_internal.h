@@ -293,7 +293,7 @@ struct frVehicle {
   dWorldID world;
   dBodyID body[FR_BODY_COUNT];
   struct {
-    const dReal *pos, *quat, *lvel, *avel;
+    const dReal *pos, *quat, *lvel, *avel, *rot; /* rot: 3x4 row-major */
   } ode[FR_BODY_COUNT]; /* each body's state in ODE: the getters return the body's own
                            storage, fixed for its lifetime (taken once at build) */
   dJointID j_fix;       /* chassis-to-world hold, or 0 */
@@ -307,6 +307,9 @@ struct frVehicle {
   void *control_user;
   frVehicleData d;
 };
+
+/* Take body k's state storage from ODE into v->ode[k] (the build does it for every body). */
+void fr_vehicle_bind_body(frVehicle *v, int k);
 
 static inline dBodyID fr_corner_body(const frVehicle *v, int corner, int role) {
   return v->body[fr_body_index(corner, role)];
@@ -359,6 +362,22 @@ static inline void fr_ode_rot(const dReal *R, const double r[3], double o[3]) {
 static inline void fr_ode_rot_t(const dReal *R, const double r[3], double o[3]) {
   for (int k = 0; k < 3; k++)
     o[k] = R[k] * r[0] + R[4 + k] * r[1] + R[8 + k] * r[2];
+}
+/* Point r (body frame) of body k in world, and its velocity if vel is not NULL: x + R r,
+ * v + w x (R r) (fr_body_point_world on the body's storage taken at build). */
+static inline void fr_vehicle_point(const frVehicle *v, int k, const double r[3], double p[3],
+                                    double vel[3]) {
+  const dReal *x = v->ode[k].pos;
+  double q[3];
+  fr_ode_rot(v->ode[k].rot, r, q);
+  for (int j = 0; j < 3; j++)
+    p[j] = x[j] + q[j];
+  if (vel) {
+    const dReal *lv = v->ode[k].lvel, *w = v->ode[k].avel;
+    vel[0] = lv[0] + w[1] * q[2] - w[2] * q[1];
+    vel[1] = lv[1] + w[2] * q[0] - w[0] * q[2];
+    vel[2] = lv[2] + w[0] * q[1] - w[1] * q[0];
+  }
 }
 /* Wheel centre position and velocity, world [m, m/s]; spin axis pointing to the vehicle's
  * left, world [-]; the strut's lower point on the knuckle. */
