@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "flexride/metrics.h"
+#include "flexride/output.h"
 
 #define PI 3.14159265358979323846
 #define TMP FR_BINARY_DIR "/cli_metrics_tmp"
@@ -236,6 +237,41 @@ static void test_deterministic(void **state) {
   }
 }
 
+/* weighted.csv and spectrum.csv (written in row batches on several threads) are exactly the
+   printf("%.17g") text of their own values, rows in order: each file read back and written
+   again here with snprintf, byte for byte; the time column is the input's. */
+static void test_csv_text(void **state) {
+  (void)state;
+  assert_int_equal(run_cli("metrics sines.csv --out txt --quiet --no-plots"), 0);
+  static const char *files[] = {"weighted.csv", "spectrum.csv"};
+  for (size_t f = 0; f < 2; f++) {
+    char path[512];
+    snprintf(path, sizeof path, "%s/txt/%s", TMP, files[f]);
+    frTable t;
+    frError err;
+    assert_int_equal(fr_csv_read(path, &t, &err), FR_OK);
+    assert_true(t.nrow > 10000);
+    FILE *fp = fopen(path, "rb");
+    assert_non_null(fp);
+    char line[1 << 14], want[1 << 14];
+    assert_non_null(fgets(line, sizeof line, fp)); /* the header */
+    for (size_t i = 0; i < t.nrow; i++) {
+      size_t k = 0;
+      for (size_t c = 0; c < t.ncol; c++)
+        k += (size_t)snprintf(want + k, sizeof want - k, "%s%.17g", c ? "," : "",
+                              t.data[i * t.ncol + c]);
+      snprintf(want + k, sizeof want - k, "\n");
+      if (!fgets(line, sizeof line, fp) || strcmp(line, want))
+        fail_msg("%s: row %zu: '%s', expected '%s'", files[f], i + 1, line, want);
+      if (f == 0 && t.data[i * t.ncol] != (double)i / 500)
+        fail_msg("weighted.csv: row %zu: time %.17g", i + 1, t.data[i * t.ncol]);
+    }
+    assert_null(fgets(line, sizeof line, fp));
+    fclose(fp);
+    fr_table_free(&t);
+  }
+}
+
 /* A bad input: exit 2, the message fragment on stderr, no output folder. */
 static void expect_bad(const char *csv_text, const char *args, const char *fragment) {
   if (csv_text) {
@@ -428,7 +464,7 @@ int main(void) {
       cmocka_unit_test(test_total_value),    cmocka_unit_test(test_remove_mean),
       cmocka_unit_test(test_deterministic),  cmocka_unit_test(test_bad_input),
       cmocka_unit_test(test_outputs),        cmocka_unit_test(test_rmsi_steady),
-      cmocka_unit_test(test_channel_choice),
+      cmocka_unit_test(test_channel_choice), cmocka_unit_test(test_csv_text),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }

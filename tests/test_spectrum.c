@@ -1,6 +1,7 @@
 /* Tests of src/spectrum.c: the FFT (radix 2 and Bluestein) against a direct DFT summed in
- * long double, inverse round trip, Parseval for the DFT and for the Welch PSD, and the PSD of
- * a sine and of white noise against their known levels. */
+ * long double, the radix-2 transform bit for bit against the plain stage-by-stage loop,
+ * inverse round trip, Parseval for the DFT and for the Welch PSD, and the PSD of a sine and
+ * of white noise against their known levels. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -10,6 +11,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "flexride/metrics.h"
 
@@ -52,6 +54,62 @@ static void test_fft_vs_direct_dft(void **state) {
     free(re);
     free(im);
   }
+}
+
+/* The textbook radix-2 loop: bit reversal, then stage after stage, group after group. */
+static void fr_fft_plain(double *re, double *im, size_t n, int sign) {
+  double *tw = malloc(n * sizeof *tw);
+  assert_non_null(tw);
+  for (size_t j = 0; j < n / 2; j++) {
+    tw[2 * j] = cos(2.0 * PI * (double)j / (double)n);
+    tw[2 * j + 1] = sin(2.0 * PI * (double)j / (double)n);
+  }
+  for (size_t i = 1, j = 0; i < n; i++) {
+    size_t bit = n >> 1;
+    for (; j & bit; bit >>= 1)
+      j ^= bit;
+    j ^= bit;
+    if (i < j) {
+      double t = re[i];
+      re[i] = re[j], re[j] = t;
+      t = im[i];
+      im[i] = im[j], im[j] = t;
+    }
+  }
+  for (size_t len = 2; len <= n; len <<= 1)
+    for (size_t s = 0; s < n; s += len)
+      for (size_t k = 0; k < len / 2; k++) {
+        double wr = tw[2 * k * (n / len)], wi = sign * tw[2 * k * (n / len) + 1];
+        size_t a = s + k, b = a + len / 2;
+        double xr = re[b] * wr - im[b] * wi, xi = re[b] * wi + im[b] * wr;
+        re[b] = re[a] - xr;
+        im[b] = im[a] - xi;
+        re[a] += xr;
+        im[a] += xi;
+      }
+  free(tw);
+}
+
+/* The library's radix-2 transform gives the plain loop's bits (the spectra the metrics write
+   stay the same bytes whatever order a faster transform runs its butterflies in). */
+static void test_fft_pow2_bits(void **state) {
+  (void)state;
+  static const size_t lens[] = {2, 64, 2048, 4096, 1 << 15};
+  uint64_t seed = 5;
+  frError err;
+  for (size_t li = 0; li < sizeof lens / sizeof lens[0]; li++)
+    for (int sign = -1; sign <= 1; sign += 2) {
+      size_t n = lens[li];
+      double *b = malloc(4 * n * sizeof *b), *re = b, *im = b + n, *pr = b + 2 * n, *pi = b + 3 * n;
+      assert_non_null(b);
+      for (size_t j = 0; j < n; j++)
+        re[j] = pr[j] = lcg(&seed), im[j] = pi[j] = lcg(&seed);
+      assert_int_equal(fr_fft_complex(re, im, n, sign, &err), FR_OK);
+      fr_fft_plain(pr, pi, n, sign);
+      if (memcmp(re, pr, n * sizeof *re) || memcmp(im, pi, n * sizeof *im))
+        fail_msg("n = %zu, sign %d: not the plain loop's bits", n, sign);
+      free(b);
+    }
 }
 
 /* Forward then inverse (unscaled) returns n x; sum |x|^2 = sum |X|^2 / n. */
@@ -149,9 +207,8 @@ static void test_welch_white_noise(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_fft_vs_direct_dft),
-      cmocka_unit_test(test_round_trip_and_parseval),
-      cmocka_unit_test(test_welch_sine),
+      cmocka_unit_test(test_fft_vs_direct_dft),       cmocka_unit_test(test_fft_pow2_bits),
+      cmocka_unit_test(test_round_trip_and_parseval), cmocka_unit_test(test_welch_sine),
       cmocka_unit_test(test_welch_white_noise),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

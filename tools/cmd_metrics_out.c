@@ -18,15 +18,70 @@ static char *fr_mx_colname(const char *name, const char *suffix, const char *uni
 
 /* Write a CSV whose column 0 is x[] and then k columns per channel from get(). */
 typedef double (*frMxGet)(const frMxChannel *c, int k, size_t i, const void *aux);
+
+/* Rows [row0, row1) of such a CSV formatted into buf, as fr_csv_write formats them. */
+typedef struct frMxRows {
+  const frMxRun *r;
+  const double *x;
+  int k;
+  frMxGet get;
+  const void *aux;
+  size_t row0, row1, len;
+  char *buf;
+} frMxRows;
+
+static void fr_mx_format_rows(frMxRows *f) {
+  const frMxRun *r = f->r;
+  size_t n = 0;
+  for (size_t i = f->row0; i < f->row1; i++) {
+    n += fr_fmt_g17(f->x[i], f->buf + n);
+    for (int c = 0; c < r->nch; c++)
+      for (int j = 0; j < f->k; j++) {
+        f->buf[n++] = ',';
+        n += fr_fmt_g17(f->get(&r->ch[c], j, i, f->aux), f->buf + n);
+      }
+    f->buf[n++] = '\n';
+  }
+  f->len = n;
+}
+
+/* Rows formatted per block written. */
+#define FR_MX_ROWS 256
+
+/* The rows in blocks straight from the channels' arrays (no table of them in memory): the
+ * bytes of fr_csv_write. */
+static frStatus fr_mx_write_rows(frMxRun *r, const char *path, char **names, size_t ncol,
+                                 const double *x, size_t nrow, int k, frMxGet get, const void *aux,
+                                 frError *err) {
+  char *buf = malloc(FR_MX_ROWS * (ncol * (FR_FMT_G17_MAX + 1) + 1));
+  if (!buf) return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
+  frOutFile out;
+  frStatus st = fr_outfile_open(&out, path, err);
+  if (st != FR_OK) {
+    free(buf);
+    return st;
+  }
+  for (size_t c = 0; c < ncol; c++)
+    fprintf(out.fp, "%s%s", c ? "," : "", names[c]);
+  fputc('\n', out.fp);
+  for (size_t i0 = 0; i0 < nrow; i0 += FR_MX_ROWS) {
+    frMxRows f = {r, x, k, get, aux, i0, i0 + FR_MX_ROWS < nrow ? i0 + FR_MX_ROWS : nrow, 0, buf};
+    fr_mx_format_rows(&f);
+    fwrite(buf, 1, f.len, out.fp);
+  }
+  free(buf);
+  return fr_outfile_commit(&out, err);
+}
+
 static frStatus fr_mx_write_table(frMxRun *r, const char *file, const char *xname, const double *x,
                                   size_t nrow, int k, const char *const *suffix,
                                   const char *const *units, frMxGet get, const void *aux,
                                   frError *err) {
   size_t ncol = 1 + (size_t)k * (size_t)r->nch;
   char **names = calloc(ncol, sizeof *names), path[4200];
-  double *d = malloc(ncol * nrow * sizeof *d);
-  frStatus st = names && d ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", file);
-  if (st == FR_OK) names[0] = strdup(xname);
+  frStatus st = names ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", file);
+  if (st == FR_OK && !(names[0] = strdup(xname)))
+    st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", file);
   for (int c = 0; st == FR_OK && c < r->nch; c++)
     for (int j = 0; j < k; j++) {
       char unit[64];
@@ -34,18 +89,11 @@ static frStatus fr_mx_write_table(frMxRun *r, const char *file, const char *xnam
       if (!(names[1 + c * k + j] = fr_mx_colname(r->ch[c].name, suffix[j], unit)))
         st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", file);
     }
-  for (size_t i = 0; st == FR_OK && i < nrow; i++) {
-    d[i * ncol] = x[i];
-    for (int c = 0; c < r->nch; c++)
-      for (int j = 0; j < k; j++)
-        d[i * ncol + 1 + (size_t)(c * k + j)] = get(&r->ch[c], j, i, aux);
-  }
   if (st == FR_OK) st = fr_path_join(path, sizeof path, r->outdir, file, err);
-  if (st == FR_OK) st = fr_csv_write(path, (const char *const *)names, ncol, d, nrow, err);
+  if (st == FR_OK) st = fr_mx_write_rows(r, path, names, ncol, x, nrow, k, get, aux, err);
   for (size_t c = 0; names && c < ncol; c++)
     free(names[c]);
   free(names);
-  free(d);
   return st;
 }
 
