@@ -98,7 +98,7 @@ static double channel_value(json_t *sum, const char *ch, const char *key) {
  * against the analog |Wk(4 Hz)| and the ISO table value 0.967. */
 static void test_wk_4hz(void **state) {
   (void)state;
-  assert_int_equal(run_cli("metrics sine4.csv --weighting Wk --out wk4 --no-plots"), 0);
+  assert_int_equal(run_cli("metrics sine4.csv --weighting Wk --out wk4 --no-plots --weighted"), 0);
   json_t *s = load_summary("wk4");
   double aw = channel_value(s, "az", "a_w");
   double exact = fr_weighting_analog(FR_W_K, 4.0) / sqrt(2.0);
@@ -116,6 +116,7 @@ static void test_wk_4hz(void **state) {
   assert_true(json_real_value(json_object_get(s, "psd_segment_s")) > 0);
   assert_int_equal(json_array_size(json_object_get(s, "k_factors")), 3);
   assert_true(json_is_false(json_object_get(s, "plots")));
+  assert_true(json_is_true(json_object_get(s, "weighted_csv")));
   json_decref(s);
   assert_true(exists(TMP "/wk4/weighted.csv"));
   assert_true(exists(TMP "/wk4/spectrum.csv"));
@@ -219,6 +220,10 @@ static void test_remove_mean(void **state) {
   assert_true(fabs(m - 9.81) < 1e-9);
   assert_true(fabs(aw / (fr_weighting_analog(FR_W_K, 4) / sqrt(2.0)) - 1) < 1e-3);
   assert_true(channel_value(s0, "az", "a_w") > aw); /* the offset's transient adds to a_w */
+  /* weighted.csv only on request (--weighted) */
+  assert_true(json_is_false(json_object_get(s0, "weighted_csv")));
+  assert_false(exists(TMP "/g0/weighted.csv"));
+  assert_true(exists(TMP "/g0/spectrum.csv"));
   assert_true(json_is_true(json_object_get(s1, "mean_removed")));
   json_decref(s0);
   json_decref(s1);
@@ -227,8 +232,8 @@ static void test_remove_mean(void **state) {
 /* Same input, same output, bit for bit. */
 static void test_deterministic(void **state) {
   (void)state;
-  assert_int_equal(run_cli("metrics seat.csv --out d1 --quiet"), 0);
-  assert_int_equal(run_cli("metrics seat.csv --out d2 --quiet"), 0);
+  assert_int_equal(run_cli("metrics seat.csv --out d1 --quiet --weighted"), 0);
+  assert_int_equal(run_cli("metrics seat.csv --out d2 --quiet --weighted"), 0);
   static const char *files[] = {"summary.json", "weighted.csv", "spectrum.csv", "psd.csv"};
   for (size_t i = 0; i < 4; i++) {
     char cmd[512];
@@ -242,7 +247,7 @@ static void test_deterministic(void **state) {
    again here with snprintf, byte for byte; the time column is the input's. */
 static void test_csv_text(void **state) {
   (void)state;
-  assert_int_equal(run_cli("metrics sines.csv --out txt --quiet --no-plots"), 0);
+  assert_int_equal(run_cli("metrics sines.csv --out txt --quiet --no-plots --weighted"), 0);
   static const char *files[] = {"weighted.csv", "spectrum.csv"};
   for (size_t f = 0; f < 2; f++) {
     char path[512];

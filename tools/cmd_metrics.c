@@ -17,7 +17,7 @@
 static const char fr_mx_help[] =
     "FILE.csv [--channel NAME]... [--all-channels] [--weighting Wk|Wd|Wc|We|Wj|Wf|Wb|none]\n"
     "       [--rmsi-window SECONDS] [--psd-segment SECONDS] [--start T] [--end T]\n"
-    "       [--remove-mean] [--k-factors KX,KY,KZ] [--out DIR] [--no-plots]\n\n"
+    "       [--remove-mean] [--k-factors KX,KY,KZ] [--out DIR] [--no-plots] [--weighted]\n\n"
     "Ride-comfort metrics of the time histories in FILE.csv (a time column 'time' or 't' in s,\n"
     "else the first column; uniform steps). The channels: those named with --channel, else\n"
     "the acceleration columns (unit [m/s^2] in the header, or no unit), or every column but\n"
@@ -30,8 +30,9 @@ static const char fr_mx_help[] =
     "weighting: Wd for x and y channels, Wk otherwise. --start/--end [s] evaluate the\n"
     "metrics over part of the record (the filters still run from its start);\n"
     "--remove-mean subtracts each channel's mean (e.g. gravity) before anything else.\n"
-    "Writes weighted.csv, spectrum.csv, psd.csv, summary.json and PNG plots to DIR\n"
-    "(default out/<FILE basename>/).\n";
+    "Writes spectrum.csv, psd.csv, summary.json and PNG plots to DIR (default\n"
+    "out/<FILE basename>/); with --weighted also weighted.csv (per channel the weighted\n"
+    "signal, both running RMS and the RMSI at every sample: about twice the input's size).\n";
 
 /* Value of option argv[*i] (advancing *i), or NULL with a usage message. */
 static const char *fr_mx_value(int argc, char **argv, int *i) {
@@ -85,6 +86,8 @@ static int fr_mx_parse(int argc, char **argv, frMxArgs *a) {
     if (!strcmp(o, "--quiet") || !strcmp(o, "-q")) continue;
     if (!strcmp(o, "--no-plots")) {
       a->plots = 0;
+    } else if (!strcmp(o, "--weighted")) {
+      a->weighted = 1;
     } else if (!strcmp(o, "--all-channels")) {
       a->all = 1;
     } else if (!strcmp(o, "--remove-mean")) {

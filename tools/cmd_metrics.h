@@ -26,6 +26,7 @@ typedef struct frMxArgs {
   double start_s, end_s; /* evaluated interval [s] (NAN: record start/end) */
   const char *out;       /* output folder, NULL: out/<basename> */
   int plots;             /* 1: write PNG plots */
+  int weighted;          /* 1: write weighted.csv (the weighted time histories) */
   int remove_mean;       /* 1: subtract each channel's mean first */
 } frMxArgs;
 
@@ -75,7 +76,8 @@ void fr_mx_warn(frMxRun *r, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
-/* Write weighted.csv, spectrum.csv, psd.csv, the plots and summary.json into r->outdir. */
+/* Write spectrum.csv, psd.csv, the plots, summary.json (and with --weighted weighted.csv) into
+ * r->outdir. */
 frStatus fr_mx_write(frMxRun *r, frError *err);
 /* The result table on stdout. */
 void fr_mx_print(const frMxRun *r);

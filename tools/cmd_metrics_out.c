@@ -362,6 +362,7 @@ static frStatus fr_mx_write_summary(frMxRun *r, frError *err) {
   json_object_set_new(root, "k_factors",
                       json_pack("[f,f,f]", r->args.k[0], r->args.k[1], r->args.k[2]));
   json_object_set_new(root, "plots", json_boolean(r->args.plots));
+  json_object_set_new(root, "weighted_csv", json_boolean(r->args.weighted));
   for (int c = 0; c < r->nch; c++)
     json_object_set_new(chans, r->ch[c].name, fr_mx_channel_json(r, &r->ch[c]));
   for (int c = 0; c < r->nch; c++) {
@@ -411,7 +412,7 @@ void fr_mx_print(const frMxRun *r) {
 }
 
 frStatus fr_mx_write(frMxRun *r, frError *err) {
-  frStatus st = fr_mx_write_weighted(r, err);
+  frStatus st = r->args.weighted ? fr_mx_write_weighted(r, err) : FR_OK;
   if (st == FR_OK) st = fr_mx_write_spectrum(r, err);
   if (st == FR_OK) st = fr_mx_write_psd(r, err);
   if (st == FR_OK && r->args.plots) fr_mx_plots(r);
