@@ -10,8 +10,9 @@ add_subdirectory(modes)
 add_subdirectory(modal)
 add_subdirectory(frf)
 add_subdirectory(beam)
+add_subdirectory(dyn)
 # the internal headers of every subsystem folder, for the unit tests and fuzz targets
-set(FB_INTERNAL_DIRS ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/bdf ${CMAKE_CURRENT_SOURCE_DIR}/fe ${CMAKE_CURRENT_SOURCE_DIR}/modes ${CMAKE_CURRENT_SOURCE_DIR}/modal ${CMAKE_CURRENT_SOURCE_DIR}/frf ${CMAKE_CURRENT_SOURCE_DIR}/beam PARENT_SCOPE)
+set(FB_INTERNAL_DIRS ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/bdf ${CMAKE_CURRENT_SOURCE_DIR}/fe ${CMAKE_CURRENT_SOURCE_DIR}/modes ${CMAKE_CURRENT_SOURCE_DIR}/modal ${CMAKE_CURRENT_SOURCE_DIR}/frf ${CMAKE_CURRENT_SOURCE_DIR}/beam ${CMAKE_CURRENT_SOURCE_DIR}/dyn PARENT_SCOPE)
 target_include_directories(flexbody PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -86,6 +86,7 @@ target_link_libraries(test_modes_krylov PRIVATE PkgConfig::LAPACKE ${OPENBLAS_LI
 fr_add_test(test_fe_assemble test_fe_assemble.c)
 fr_add_test(test_modes_cb test_modes_cb.c)
 fr_add_test(test_frf test_frf.c)
+fr_add_test(test_modal_body test_modal_body.c)
 fr_add_test(test_modal_file test_modal_file.c)
 fr_add_test(test_punch test_punch.c)
 fr_add_test(test_bdf_props test_bdf_props.c)
