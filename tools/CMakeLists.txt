@@ -42,3 +42,8 @@ add_dependencies(bench_outputs flexride_cli)
 # Benchmark of the flexible-body FE pipeline: 3000 DOF, 30 modes (medians of several runs).
 add_executable(bench_fe bench_fe.c)
 target_link_libraries(bench_fe PRIVATE flexbody)
+
+# Benchmark of the modal body's integrators: sedan body, 20 modes + residual modes, 4 mounts.
+add_executable(bench_modal_body bench_modal_body.c)
+target_link_libraries(bench_modal_body PRIVATE flexbody)
+target_compile_definitions(bench_modal_body PRIVATE FR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
