@@ -3,7 +3,8 @@
  * closed-form damped oscillator (free decay, ramp force and ramp other-end motion: state,
  * wrench at the step end and its mean over the step, point acceleration), both integrators;
  * the checks of ids, mode counts and matrices; the state round trip bit for bit; the static
- * solve against a direct solve of the coupled stiffness and against a long ring-down. */
+ * solve against a direct solve of the coupled stiffness and against a long ring-down; the
+ * stiffness scale's rigid limit. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -349,6 +350,44 @@ static void test_static(void **state) {
   fb_modal_free(m);
 }
 
+/* The stiffness scale s: frequencies x sqrt(s); with s = 1e6 the static deflection at the
+ * attachments is 1e-6 of that at s = 1 and the bushings' wrench is K r, as on a rigid body. */
+static void test_rigid_limit(void **state) {
+  (void)state;
+  fbModal *m = mbt_model(10, 4, 6, 20, 300, 0.03, 0.09);
+  fbModalAttach a[4];
+  for (int i = 0; i < 4; i++)
+    a[i] = mbt_attach(i + 1, 4e6, 2e4, 2e3, 10.0);
+  double r[24], u1[36], u2[36], scale[2] = {1.0, 1e6};
+  for (int c = 0; c < 24; c++)
+    r[c] = 1e-3 * cos(c);
+  double *u[2] = {u1, u2}, wmax = 0, umax[2] = {0, 0};
+  fbError err;
+  for (int j = 0; j < 2; j++) {
+    fbModalBodyOptions o = fb_modal_body_options_default();
+    o.attach = a;
+    o.nattach = 4;
+    o.stiffness_scale = scale[j];
+    fbModalBody *b;
+    assert_int_equal(fb_modal_body_make(m, &o, &b, &err), FB_OK);
+    assert_true(fabs(fb_modal_body_freq_hz(b, 0) / (sqrt(scale[j]) * 20.0) - 1) < 1e-12);
+    assert_int_equal(fb_modal_body_static(b, r, NULL, &err), FB_OK);
+    fb_modal_body_motion(b, u[j], NULL, NULL);
+    for (int c = 0; c < 24; c++)
+      umax[j] = fmax(umax[j], fabs(u[j][c]));
+    if (j == 1)
+      for (int c = 0; c < 24; c++)
+        wmax = fmax(wmax, fabs(fb_modal_body_wrench(b)[c] - a[c / 6].K[c % 6][c % 6] * r[c]) /
+                              (a[c / 6].K[c % 6][c % 6] * 1e-3));
+    fb_modal_body_free(b);
+  }
+  print_message("rigid limit: attachment deflection %.3g (s = 1), %.3g (s = 1e6); wrench - K r "
+                "%.3g of K |r|\n",
+                umax[0], umax[1], wmax);
+  assert_true(umax[0] > 1e-5 && umax[1] < 2e-6 * umax[0] && wmax < 1e-5);
+  fb_modal_free(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_expm),
@@ -357,6 +396,7 @@ int main(void) {
       cmocka_unit_test(test_checks),
       cmocka_unit_test(test_state_roundtrip),
       cmocka_unit_test(test_static),
+      cmocka_unit_test(test_rigid_limit),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
