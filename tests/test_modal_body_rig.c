@@ -5,7 +5,9 @@
  * stepped in free decay at h = 0.25 ms for 4 s; the frequencies of its response (peaks of the
  * Hann-windowed spectrum of q') are the first 14 eigenvalues of the FE model with the bushings as
  * grounded springs (CELAS2) within 0.5 % (and not without the residual modes). The static solve
- * under loads at the corners equals the FE direct solve at every node. */
+ * under loads at the corners equals the FE direct solve at every node. The same for the sedan
+ * body (vehicles/sedan_body.bdf) on its four top-mount bushings at 9001-9004, 8 s of free decay
+ * (its modes 10 and 11 lie 0.36 % apart and show as one peak). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -30,9 +32,11 @@
 #define KR 2e3    /* bushing rotational rate [N m/rad] */
 #define NCHECK 14 /* frequencies compared: the first 14 of the FE model on its bushings */
 #define H 2.5e-4
-#define NSTEP 16000
 
-static const int corners[4] = {1, 13, 101, 113};
+static const int corners[4] = {1, 13, 101, 113}, frame_outs[2] = {7, 222};
+static const int sedan_mounts[4] = {9001, 9002, 9003, 9004}, sedan_outs[2] = {9101, 9103};
+static const int *mounts = corners, *outs = frame_outs; /* the body on the rig */
+static int nstep = 16000;                               /* steps of the free decay */
 
 /* The ladder frame deck; with springs, the bushings as grounded CELAS2 at the corners. */
 static fbFeModel *frame(int springs) {
@@ -75,7 +79,7 @@ static fbFeModel *frame(int springs) {
   return fe;
 }
 
-/* Free-free modes of the frame (20 elastic) with the residual modes of the four corners. */
+/* Free-free modes of the body (20 elastic) with the residual modes of its four mounts. */
 static fbModal *frame_modes(const fbFeModel *fe) {
   fbModesOptions o = fb_modes_options_default();
   o.nmodes = 20;
@@ -84,12 +88,12 @@ static fbModal *frame_modes(const fbFeModel *fe) {
   assert_int_equal(fb_modes_solve(fe, &o, &m, &err), FB_OK);
   fbFrfPoint pts[24];
   for (int k = 0; k < 24; k++)
-    pts[k] = (fbFrfPoint){corners[k / 6], k % 6};
+    pts[k] = (fbFrfPoint){mounts[k / 6], k % 6};
   size_t nadded = 0;
   fbStatus s = fb_modal_residual_modes(fe, m, pts, 24, 1, &mr, &nadded, &err);
   if (s) print_message("%s\n", err.msg);
   assert_int_equal(s, FB_OK);
-  print_message("frame: %zu DOF, %.2f kg, elastic modes %.2f .. %.2f Hz, %zu residual modes "
+  print_message("body: %zu DOF, %.2f kg, elastic modes %.2f .. %.2f Hz, %zu residual modes "
                 "%.0f .. %.0f Hz\n",
                 fe->n, fe->mass.mass, mr->freq_hz[6], mr->freq_hz[6 + 19], nadded,
                 mr->freq_hz[6 + 20], mr->freq_hz[6 + mr->nmode - 1]);
@@ -102,8 +106,7 @@ static fbModal *frame_modes(const fbFeModel *fe) {
 static fbModalBody *rig_body(const fbModal *m, int residual) {
   fbModalAttach a[4];
   for (int k = 0; k < 4; k++)
-    a[k] = mbt_attach(corners[k], KT, KR, 0.0, 0.0);
-  static const int outs[2] = {7, 222};
+    a[k] = mbt_attach(mounts[k], KT, KR, 0.0, 0.0);
   fbModalBodyOptions o = fb_modal_body_options_default();
   o.rigid = 1;
   o.attach = a;
@@ -170,12 +173,12 @@ static double peak(const double *y, size_t ns, size_t nc, double dt, double f0) 
 static double free_decay_error(const fbModal *m, const fbModal *ref, int residual) {
   fbModalBody *b = rig_body(m, residual);
   fbError err;
-  size_t nq = fb_modal_body_nq(b), dec = 2, ns = NSTEP / dec;
+  size_t nq = fb_modal_body_nq(b), dec = 4, ns = (size_t)nstep / dec;
   double *qd0 = calloc(nq, sizeof *qd0), *y = calloc(ns * nq, sizeof *y);
   for (size_t k = 0; k < nq; k++)
     qd0[k] = 0.5 + cos(3.0 * (double)k);
   assert_int_equal(fb_modal_body_set(b, 0, NULL, qd0, NULL, NULL, NULL, &err), FB_OK);
-  for (int i = 0; i < NSTEP; i++) {
+  for (int i = 0; i < nstep; i++) {
     assert_int_equal(fb_modal_body_step(b, i * H, H, NULL, &err), FB_OK);
     if (i % (int)dec == 0) memcpy(&y[(size_t)i / dec * nq], fb_modal_body_qdot(b), nq * sizeof *y);
   }
@@ -275,10 +278,61 @@ static void test_rig_static(void **state) {
   fb_fe_free(fes);
 }
 
+/* The sedan body (vehicles/sedan_body.bdf); with springs, the top-mount bushings as grounded
+ * CELAS2 at its four mount nodes. */
+static fbFeModel *sedan(int springs) {
+  fbError err;
+  size_t len;
+  char *text =
+      fb_file_load(FR_SOURCE_DIR "/vehicles/sedan_body.bdf", FB_READ_MAX_DECK, "deck", &len, &err);
+  assert_non_null(text);
+  char *end = strstr(text, "ENDDATA");
+  assert_non_null(end);
+  size_t cap = len + 4096, n = (size_t)(end - text);
+  char *deck = malloc(cap);
+  memcpy(deck, text, n);
+  for (int k = 0; springs && k < 4; k++)
+    for (int c = 1; c <= 6; c++)
+      n += (size_t)snprintf(deck + n, cap - n, "CELAS2,%d,%.6g,%d,%d\n", 990000 + 10 * k + c,
+                            c <= 3 ? KT : KR, sedan_mounts[k], c);
+  snprintf(deck + n, cap - n, "ENDDATA\n");
+  free(text);
+  fbBdfDeck *d;
+  fbStatus s = fb_bdf_read_string(deck, "sedan_rig.bdf", FR_SOURCE_DIR "/vehicles", &d, &err);
+  if (s) print_message("%s\n", err.msg);
+  assert_int_equal(s, FB_OK);
+  free(deck);
+  fbFeModel *fe;
+  assert_int_equal(fb_fe_build(d, NULL, &fe, &err), FB_OK);
+  fb_bdf_free(d);
+  return fe;
+}
+
+/* The sedan on its four top-mount bushings: the first 14 frequencies within 0.5 %. */
+static void test_sedan_rig(void **state) {
+  (void)state;
+  mounts = sedan_mounts, outs = sedan_outs, nstep = 32000;
+  fbFeModel *fe = sedan(0), *fes = sedan(1);
+  fbModal *m = frame_modes(fe);
+  fbModesOptions o = fb_modes_options_default();
+  o.nmodes = NCHECK;
+  o.free_free = 0;
+  fbModal *ref;
+  fbError err;
+  assert_int_equal(fb_modes_solve(fes, &o, &ref, &err), FB_OK);
+  assert_true(free_decay_error(m, ref, 1) <= 0.005);
+  fb_modal_free(ref);
+  fb_modal_free(m);
+  fb_fe_free(fe);
+  fb_fe_free(fes);
+  mounts = corners, outs = frame_outs, nstep = 16000;
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_rig_frequencies),
       cmocka_unit_test(test_rig_static),
+      cmocka_unit_test(test_sedan_rig),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
