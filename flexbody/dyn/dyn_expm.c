@@ -37,38 +37,29 @@ static double fb_norm1(size_t n, const double *A) {
   return m;
 }
 
-fbStatus fb_expm(size_t n, const double *A, double *E, double *work, fbError *err) {
-  static const double b[14] = {64764752532480000.0,
-                               32382376266240000.0,
-                               7771770303897600.0,
-                               1187353796428800.0,
-                               129060195264000.0,
-                               10559470521600.0,
-                               670442572800.0,
-                               33522128640.0,
-                               1323241920.0,
-                               40840800.0,
-                               960960.0,
-                               16380.0,
-                               182.0,
-                               1.0};
-  const double theta13 = 5.371920351148152;
+/* Higham's coefficients of the degree-13 Pade approximant and the norm bound theta13. */
+static const double fb_b13[14] = {64764752532480000.0,
+                                  32382376266240000.0,
+                                  7771770303897600.0,
+                                  1187353796428800.0,
+                                  129060195264000.0,
+                                  10559470521600.0,
+                                  670442572800.0,
+                                  33522128640.0,
+                                  1323241920.0,
+                                  40840800.0,
+                                  960960.0,
+                                  16380.0,
+                                  182.0,
+                                  1.0};
+static const double fb_theta13 = 5.371920351148152;
+
+/* Numerator U + V and denominator V - U of the approximant of X (its powers A2, A4, A6
+ * computed here), into E and A2; U, V, T work. */
+static void fb_pade13(size_t n, const double *X, double *A2, double *A4, double *A6, double *U,
+                      double *V, double *T, double *E) {
+  const double *b = fb_b13;
   size_t nn = n * n;
-  double *X = work, *A2 = X + nn, *A4 = A2 + nn, *A6 = A4 + nn, *U = A6 + nn, *V = U + nn;
-  double *T = V + nn, *scale = T + nn;
-  lapack_int *piv = (lapack_int *)(scale + n), ilo, ihi;
-  fb_lapack_deterministic();
-  memcpy(X, A, nn * sizeof *X);
-  for (size_t i = 0; i < nn; i++)
-    if (!isfinite(X[i])) return fb_error_set(err, FB_ERR_NUMERIC, "matrix exponential: non-finite");
-  if (LAPACKE_dgebal_work(LAPACK_COL_MAJOR, 'S', (lapack_int)n, X, (lapack_int)n, &ilo, &ihi,
-                          scale) != 0)
-    return fb_error_set(err, FB_ERR_NUMERIC, "matrix exponential: balancing failed");
-  double nrm = fb_norm1(n, X);
-  int s = nrm > theta13 ? (int)ceil(log2(nrm / theta13)) : 0;
-  double f = ldexp(1.0, -s);
-  for (size_t i = 0; i < nn; i++)
-    X[i] *= f;
   fb_mul(n, X, X, A2);
   fb_mul(n, A2, A2, A4);
   fb_mul(n, A4, A2, A6);
@@ -85,9 +76,29 @@ fbStatus fb_expm(size_t n, const double *A, double *E, double *work, fbError *er
   fb_comb(n, T, 1.0, V, b[6], A6, b[4], A4, b[0]);
   for (size_t i = 0; i < nn; i++) {
     V[i] = T[i] + b[2] * A2[i];
-    A2[i] = V[i] - U[i]; /* the denominator */
-    E[i] = V[i] + U[i];  /* the numerator */
+    A2[i] = V[i] - U[i];
+    E[i] = V[i] + U[i];
   }
+}
+
+fbStatus fb_expm(size_t n, const double *A, double *E, double *work, fbError *err) {
+  size_t nn = n * n;
+  double *X = work, *A2 = X + nn, *A4 = A2 + nn, *A6 = A4 + nn, *U = A6 + nn, *V = U + nn;
+  double *T = V + nn, *scale = T + nn;
+  lapack_int *piv = (lapack_int *)(scale + n), ilo, ihi;
+  fb_lapack_deterministic();
+  memcpy(X, A, nn * sizeof *X);
+  for (size_t i = 0; i < nn; i++)
+    if (!isfinite(X[i])) return fb_error_set(err, FB_ERR_NUMERIC, "matrix exponential: non-finite");
+  if (LAPACKE_dgebal_work(LAPACK_COL_MAJOR, 'S', (lapack_int)n, X, (lapack_int)n, &ilo, &ihi,
+                          scale) != 0)
+    return fb_error_set(err, FB_ERR_NUMERIC, "matrix exponential: balancing failed");
+  double nrm = fb_norm1(n, X);
+  int s = nrm > fb_theta13 ? (int)ceil(log2(nrm / fb_theta13)) : 0;
+  double f = ldexp(1.0, -s);
+  for (size_t i = 0; i < nn; i++)
+    X[i] *= f;
+  fb_pade13(n, X, A2, A4, A6, U, V, T, E);
   if (LAPACKE_dgesv_work(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, A2, (lapack_int)n, piv, E,
                          (lapack_int)n) != 0)
     return fb_error_set(err, FB_ERR_NUMERIC, "matrix exponential: Pade denominator singular");
