@@ -96,13 +96,13 @@ void fb_modal_body_state_get(const fbModalBody *b, double *x);
 /* Restore (non-finite values: FB_ERR_INPUT); the next CVODE step restarts its history. */
 fbStatus fb_modal_body_state_set(fbModalBody *b, const double *x, fbError *err);
 /* Set q and q' (NULL: zero) at time t, accelerations and wrenches from the inputs at t (r, v
- * per attachment, loads per point; NULL: zero). */
+ * per attachment, loads per point; NULL: zero); the next CVODE step restarts. */
 fbStatus fb_modal_body_set(fbModalBody *b, double t, const double *q, const double *qdot,
                            const double *r, const double *v, const double *load, fbError *err);
 
 /* Static solve: q = Kt^-1 g with q' = 0, the attachments' other ends at r (6 per attachment,
- * NULL: 0) and constant loads (6 per point, NULL: none); t kept. Without attachments, rigid
- * modes make Kt singular (FB_ERR_NUMERIC). */
+ * NULL: 0) and constant loads (6 per point, NULL: none); t kept, the next CVODE step restarts.
+ * Rigid modes the attachments do not hold make Kt singular (FB_ERR_NUMERIC). */
 fbStatus fb_modal_body_static(fbModalBody *b, const double *r, const double *load, fbError *err);
 
 /* Inputs of one step over [t, t+h], linear in between: other-end displacement r and velocity
@@ -121,7 +121,9 @@ fbStatus fb_modal_body_step(fbModalBody *b, double t, double h, const fbModalBod
                             fbError *err);
 
 /* Wrench of each attachment on the body (nattach x 6: force, moment) at the end of the last
- * step, and its mean over the step (what an explicit rigid side applies over it). */
+ * step, and its mean over the step (what an explicit rigid side applies over it): the mean of
+ * q from Kt q_mean = g_mean - (q'(t+h) - q'(t))/h - Ct (q(t+h) - q(t))/h, exact for the linear
+ * system; the trapezoid of q where Kt is singular. */
 const double *fb_modal_body_wrench(const fbModalBody *b);
 const double *fb_modal_body_wrench_mean(const fbModalBody *b);
 /* Elastic motion at each point (npoint x 6: T1 T2 T3 R1 R2 R3) from Phi q, Phi q', Phi q''
