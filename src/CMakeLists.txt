@@ -10,8 +10,9 @@ add_subdirectory(vehicle)
 add_subdirectory(sim)
 add_subdirectory(metrics)
 add_subdirectory(io)
+add_subdirectory(flex)
 # the internal headers of every subsystem folder, for the unit tests and fuzz targets
-set(FR_SRC_INTERNAL_DIRS ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/config ${CMAKE_CURRENT_SOURCE_DIR}/road ${CMAKE_CURRENT_SOURCE_DIR}/tire ${CMAKE_CURRENT_SOURCE_DIR}/vehicle ${CMAKE_CURRENT_SOURCE_DIR}/sim ${CMAKE_CURRENT_SOURCE_DIR}/metrics ${CMAKE_CURRENT_SOURCE_DIR}/io PARENT_SCOPE)
+set(FR_SRC_INTERNAL_DIRS ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/config ${CMAKE_CURRENT_SOURCE_DIR}/road ${CMAKE_CURRENT_SOURCE_DIR}/tire ${CMAKE_CURRENT_SOURCE_DIR}/vehicle ${CMAKE_CURRENT_SOURCE_DIR}/sim ${CMAKE_CURRENT_SOURCE_DIR}/metrics ${CMAKE_CURRENT_SOURCE_DIR}/io ${CMAKE_CURRENT_SOURCE_DIR}/flex PARENT_SCOPE)
 target_include_directories(flexride
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
