@@ -215,6 +215,8 @@ add_test(NAME library_leaves_ode_init_to_host
 # The plugin example embeds the vehicle in its own ODE loop.
 add_test(NAME example_plugin COMMAND example_plugin ${PROJECT_SOURCE_DIR}/vehicles/sedan.yaml
          ${PROJECT_SOURCE_DIR}/scenarios/road_bar_10mm.yaml)
+# The flexible-body example: the sedan's modal body on a four-post rig in its own ODE world.
+add_test(NAME example_flexbody COMMAND example_flexbody ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.fbm)
 
 # End to end: a malformed scenario stops the run with exit code 2, its mark, and no output.
 fr_add_cli_test(NAME cli_config_bad_input EXPECT_EXIT 2

@@ -22,6 +22,8 @@ add_executable(bench_vehicle bench_vehicle.c)
 target_link_libraries(bench_vehicle PRIVATE flexride)
 add_executable(example_plugin example_plugin.c)
 target_link_libraries(example_plugin PRIVATE flexride)
+add_executable(example_flexbody example_flexbody.c)
+target_link_libraries(example_flexbody PRIVATE flexride)
 install(TARGETS flexride_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Benchmark of the 1-D beam model (medians of several runs).
