@@ -89,6 +89,8 @@ fr_add_test(test_frf test_frf.c)
 fr_add_test(test_modal_body test_modal_body.c)
 fr_add_test(test_modal_body_cvode test_modal_body_cvode.c)
 fr_add_test(test_modal_body_rig test_modal_body_rig.c)
+fr_add_test(test_flex_body test_flex_body.c)
+target_link_libraries(test_flex_body PRIVATE PkgConfig::LAPACKE)
 fr_add_test(test_modal_file test_modal_file.c)
 fr_add_test(test_punch test_punch.c)
 fr_add_test(test_bdf_props test_bdf_props.c)
@@ -213,6 +215,8 @@ add_test(NAME library_leaves_ode_init_to_host
 # The plugin example embeds the vehicle in its own ODE loop.
 add_test(NAME example_plugin COMMAND example_plugin ${PROJECT_SOURCE_DIR}/vehicles/sedan.yaml
          ${PROJECT_SOURCE_DIR}/scenarios/road_bar_10mm.yaml)
+# The flexible-body example: the sedan's modal body on a four-post rig in its own ODE world.
+add_test(NAME example_flexbody COMMAND example_flexbody ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.fbm)
 
 # End to end: a malformed scenario stops the run with exit code 2, its mark, and no output.
 fr_add_cli_test(NAME cli_config_bad_input EXPECT_EXIT 2
