@@ -11,21 +11,25 @@
 
 static int fr_is_pow2(size_t n) { return n && !(n & (n - 1)); }
 
-/* Twiddles cos, sin(2 pi j / n), j < n/2, computed directly per index (no recurrence), so
- * the error does not grow with n. NULL if out of memory. */
+/* Twiddles cos, sin(2 pi j / n) computed directly per index (no recurrence, so the error does
+ * not grow with n), laid out stage by stage as the radix-2 loop reads them: for each stage of
+ * length len = 2, 4, ..., n its len/2 twiddles j = k n / len in order (n - 1 pairs in all).
+ * NULL if out of memory. */
 static double *fr_twiddles(size_t n) {
-  size_t h = n / 2 ? n / 2 : 1;
-  double *w = malloc(2 * h * sizeof *w);
+  double *w = malloc(2 * (n ? n : 1) * sizeof *w);
   if (!w) return NULL;
-  for (size_t j = 0; j < h; j++) {
-    w[2 * j] = cos(2.0 * FB_PI * (double)j / (double)n);
-    w[2 * j + 1] = sin(2.0 * FB_PI * (double)j / (double)n);
-  }
+  size_t o = 0;
+  for (size_t len = 2; len <= n; len <<= 1)
+    for (size_t k = 0, h = len >> 1, stride = n / len; k < h; k++, o += 2) {
+      size_t j = k * stride;
+      w[o] = cos(2.0 * FB_PI * (double)j / (double)n);
+      w[o + 1] = sin(2.0 * FB_PI * (double)j / (double)n);
+    }
   return w;
 }
 
 /* In-place radix-2 FFT of length n (power of two), sign -1 forward, +1 inverse, with the
- * twiddle table tw of fr_twiddles(n). */
+ * twiddle table tw of fr_twiddles(n) (each stage's twiddles contiguous). */
 static void fr_fft_pow2(double *re, double *im, size_t n, int sign, const double *tw) {
   for (size_t i = 1, j = 0; i < n; i++) { /* bit reversal */
     size_t bit = n >> 1;
@@ -41,18 +45,21 @@ static void fr_fft_pow2(double *re, double *im, size_t n, int sign, const double
       im[j] = t;
     }
   }
+  const double *w = tw;
   for (size_t len = 2; len <= n; len <<= 1) {
-    size_t h = len >> 1, stride = n / len;
-    for (size_t s = 0; s < n; s += len)
+    size_t h = len >> 1;
+    for (size_t s = 0; s < n; s += len) {
+      double *ra = re + s, *ia = im + s, *rb = re + s + h, *ib = im + s + h;
       for (size_t k = 0; k < h; k++) {
-        double wr = tw[2 * k * stride], wi = sign * tw[2 * k * stride + 1];
-        size_t a = s + k, b = a + h;
-        double xr = re[b] * wr - im[b] * wi, xi = re[b] * wi + im[b] * wr;
-        re[b] = re[a] - xr;
-        im[b] = im[a] - xi;
-        re[a] += xr;
-        im[a] += xi;
+        double wr = w[2 * k], wi = sign * w[2 * k + 1];
+        double xr = rb[k] * wr - ib[k] * wi, xi = rb[k] * wi + ib[k] * wr;
+        rb[k] = ra[k] - xr;
+        ib[k] = ia[k] - xi;
+        ra[k] += xr;
+        ia[k] += xi;
       }
+    }
+    w += 2 * h;
   }
 }
 
