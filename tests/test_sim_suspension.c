@@ -97,7 +97,7 @@ static void fr_bush_case(frBushFix *f, const double d[3], const double n[3], dou
   dBodySetPosition(b, pb[0] + d[0] - rw[0], pb[1] + d[1] - rw[1], pb[2] + d[2] - rw[2]);
   dBodySetLinearVel(b, vrel[0], vrel[1], vrel[2]);
   memset(f->v->d.force, 0, sizeof f->v->d.force);
-  fr_bushing_apply(f->v, pb, vb, f->k, r, (const double(*)[3])f->R, &f->bm, w);
+  fr_bushing_apply(f->v, pb, vb, f->k, r, (const double(*)[3])f->R, &f->bm, NULL, w);
   /* displacement, rotation (sin a n) and velocity in the chassis frame, then the bushing's */
   double dc[3], nc[3], vc[3], db[3], nb[3], vbb[3], fb[3], tb[3], fc[3], tc[3];
   double sn[3] = {sin(a) * n[0], sin(a) * n[1], sin(a) * n[2]};

@@ -5,6 +5,7 @@ target_sources(flexride PRIVATE
   sim_suspension.c
   sim_world.c
   sim_settle.c
+  sim_body.c
   sim_monitor.c
   sim_scenario.c
   sim_channels.c

@@ -7,6 +7,19 @@
 #include "vehicle_internal.h"
 
 #define FR_SCN_FEATURES 32
+/* The scenario's body section: the chassis rigid or flexible (the vehicle file's body
+ * model), and the flexible body's modal basis and damping. */
+typedef struct frScnBody {
+  int flexible;           /* body.type: 0 rigid, 1 flexible */
+  long modes;             /* body.modes: normal elastic modes (default 20) */
+  int residual;           /* body.residual: residual modes at the mounts (default on) */
+  int damping;            /* body.damping: 0 the default law, 1 the modal model's zeta */
+  double stiffness_scale; /* body.stiffness_scale: modal stiffness factor (rigid limit) [-] */
+  int method;             /* body.method: 0 exact per-step update, 1 CVODE */
+  char at_type[1100];     /* "file:line:col" of body.type, body.modes, body.residual (of the */
+  char at_modes[1100];    /*   section or the file where absent), for messages */
+  char at_residual[1100];
+} frScnBody;
 typedef struct frScenario {
   char path[1024];         /* scenario file */
   char vehicle_path[1024]; /* vehicle file */
@@ -27,6 +40,7 @@ typedef struct frScenario {
   char channels_at[1100];  /* "file:line:col: output.channels" of the key, for messages */
   size_t nfeat;
   frRoadFeatureSpec feat[FR_SCN_FEATURES];
+  frScnBody body;
   void *resolved; /* json_t * of the scenario */
   void *warnings; /* json_t * array of warning strings */
 } frScenario;
@@ -109,7 +123,11 @@ struct frCase {
   frScenario s;
   frVehicleModel *model;
   frRoad *road;
+  fbModal *modal;              /* a flexible body's modes (mount and point nodes), or NULL */
+  fbModalBodyOptions body_opt; /*   and its options */
 };
+/* The modal model and options of a flexible case (sim_body.c); nothing for a rigid one. */
+frStatus fr_case_body(frCase *c, frError *err);
 
 /* Results (sim_summary.c). The warnings (a json_t * array of strings) into res. */
 frStatus fr_results_warnings(frRunResults *res, const void *warnings, frError *err);

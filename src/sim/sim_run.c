@@ -11,6 +11,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "flexride/flex.h"
 #include "flexride/output.h"
 #include "sim_internal.h"
 #include "vehicle_internal.h"
@@ -147,6 +148,7 @@ static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *
     st = fr_vehicle_model_load_at(c->s.vehicle_path, veh, strlen(FR_RUN_VEHICLE_SET), &c->model,
                                   err);
   free(scn), free(veh);
+  if (st == FR_OK) st = fr_case_body(c, err);
   if (st != FR_OK) return st;
   double half_track = 0.5 * (fabs(c->model->corner[0].hp[FR_HP_WHEEL_CENTRE][1]) +
                              fabs(c->model->corner[1].hp[FR_HP_WHEEL_CENTRE][1]));
@@ -172,6 +174,7 @@ frStatus fr_case_load(const char *scenario_path, const char *const *overrides, f
 void fr_case_free(frCase *c) {
   if (!c) return;
   fr_road_free(c->road);
+  fb_modal_free(c->modal);
   fr_vehicle_model_free(c->model);
   fr_scenario_free(&c->s);
   free(c);
@@ -295,6 +298,7 @@ frStatus fr_run_make(const frCase *c, frRunTimings *timings, frRun **out, frErro
     double off[3] = {s->x_start, 0.0, 0.0};
     st = fr_vehicle_build(c->model, r->world, off, &r->veh, err);
   }
+  if (st == FR_OK && c->modal) st = fr_vehicle_flex_attach(r->veh, c->modal, &c->body_opt, err);
   size_t rows = (size_t)lround(s->duration * s->rate) + 2;
   if (st == FR_OK) st = fr_recorder_init(&r->rec, r->veh, s, rows, err);
   if (st != FR_OK) {
@@ -333,8 +337,10 @@ frStatus fr_run_settle(frRun *r, frError *err) {
     return fr_error_set(err, FR_ERR_USAGE, "run: the settle comes once, before the first step");
   const frScenario *s = &r->c->s;
   double t_settle = 0.0, ws = fr_now();
+  fr_vehicle_flex_settle(r->veh, 1); /* a flexible body at its static deflection throughout */
   frStatus st =
       fr_vehicle_settle(r->veh, r->c->road, s->dt, s->settle_max, s->settle_tol, &t_settle, err);
+  fr_vehicle_flex_settle(r->veh, 0);
   if (r->tm) r->tm->wall_settle = fr_now() - ws;
   fr_static_info(r->veh, t_settle, &r->stat);
   r->has_static = 1;

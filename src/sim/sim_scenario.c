@@ -77,6 +77,34 @@ static frStatus fr_scenario_output(frCfg root, frScenario *s, frError *err) {
   return FR_OK;
 }
 
+/* body: type rigid | flexible, modes, residual, damping default | model, stiffness_scale,
+ * method exact | cvode. */
+static frStatus fr_scenario_body(frCfg root, frScenario *s, frError *err) {
+  static const char *const types[] = {"rigid", "flexible", NULL};
+  static const char *const damping[] = {"default", "model", NULL};
+  static const char *const methods[] = {"exact", "cvode", NULL};
+  frScnBody *b = &s->body;
+  frCfg m;
+  frStatus st = fr_cfg_map(root, "body", FR_OPTIONAL, &m, err);
+  if (st != FR_OK) return st;
+  if (fr_cfg_is_null(m)) {
+    fr_cfg_mark(root, NULL, b->at_type, sizeof b->at_type);
+    return FR_OK;
+  }
+  fr_cfg_mark(m, "type", b->at_type, sizeof b->at_type);
+  fr_cfg_mark(m, "modes", b->at_modes, sizeof b->at_modes);
+  fr_cfg_mark(m, "residual", b->at_residual, sizeof b->at_residual);
+  if ((st = fr_cfg_choice(m, "type", FR_OPTIONAL, types, &b->flexible, err)) ||
+      (st = fr_cfg_int(m, "modes", FR_OPTIONAL, 1, 10000, &b->modes, err)) ||
+      (st = fr_cfg_bool(m, "residual", FR_OPTIONAL, &b->residual, err)) ||
+      (st = fr_cfg_choice(m, "damping", FR_OPTIONAL, damping, &b->damping, err)) ||
+      (st = fr_cfg_real(m, "stiffness_scale", FR_OPTIONAL, FR_BOUND_RANGE(1e-3, 1e6),
+                        &b->stiffness_scale, err)) ||
+      (st = fr_cfg_choice(m, "method", FR_OPTIONAL, methods, &b->method, err)))
+    return st;
+  return FR_OK;
+}
+
 static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
   frCfg root = fr_doc_root(doc), m, seq;
   frStatus st;
@@ -97,7 +125,7 @@ static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
                         FR_SCN_FEATURES, n);
   s->nfeat = n;
   if ((st = fr_road_features_read(seq, n, s->feat, err))) return st;
-  if ((st = fr_scenario_solver(root, s, err))) return st;
+  if ((st = fr_scenario_solver(root, s, err)) || (st = fr_scenario_body(root, s, err))) return st;
   if ((st = fr_cfg_map(root, "driver", FR_OPTIONAL, &m, err))) return st;
   if (!fr_cfg_is_null(m) &&
       ((st = fr_cfg_real(m, "kp", FR_OPTIONAL, FR_BOUND_NONNEG, &s->kp, err)) ||
@@ -137,6 +165,7 @@ frStatus fr_scenario_load(const char *path, const char *const *overrides, frScen
   snprintf(s->path, sizeof s->path, "%s", path);
   s->dt = 2.5e-4, s->settle_max = 20.0, s->settle_tol = 1e-4, s->run_in = 1.0, s->rate = 2000.0;
   s->rmsi_window = 0.04, s->kp = 400.0, s->ki = 2000.0, s->damper_scale = 1.0, s->plots = 1;
+  s->body.modes = 20, s->body.residual = 1, s->body.stiffness_scale = 1.0;
   frDoc *doc = NULL;
   frStatus st = fr_doc_load(path, &doc, err);
   for (size_t i = 0; st == FR_OK && overrides && overrides[i]; i++)

@@ -4,6 +4,7 @@
  * and the constant chassis load; all into the force buffer, each bushing's body-side wrench
  * kept per attachment. */
 #include <math.h>
+#include <string.h>
 
 #include "vehicle_internal.h"
 
@@ -20,12 +21,11 @@ static inline void fr_cols3(const double A[3][3], const double x[3], double y[3]
     y[a] = A[0][a] * x[0] + A[1][a] * x[1] + A[2][a] * x[2];
 }
 
-void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int k_body,
-                      const double r[3], const double R[3][3], const frBushingModel *bm,
-                      frAttachWrench *w) {
+void fr_bushing_rel(const frVehicle *v, const double pb[3], const double vb[3], int k_body,
+                    const double r[3], double dl[6], double wl[6], double pr[3]) {
   const dReal *Rb = v->ode[k_body].rot, *Rc = v->ode[FR_BODY_CHASSIS].rot;
   const dReal *wr = v->ode[k_body].avel, *wc = v->ode[FR_BODY_CHASSIS].avel;
-  double pr[3], vr[3], dw[3], vw[3], dwr[3], dl[6], wl[6], db[6], wb[6], f[6], fc[6];
+  double vr[3], dw[3], vw[3], dwr[3];
   fr_vehicle_point(v, k_body, r, pr, vr); /* the point on b: x + R r, velocity v + w x (R r) */
   for (int k = 0; k < 3; k++)
     dw[k] = pr[k] - pb[k], vw[k] = vr[k] - vb[k], dwr[k] = wr[k] - wc[k];
@@ -38,6 +38,23 @@ void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int 
   dl[4] = 0.5 * (FR_RCRB(0, 2) - FR_RCRB(2, 0));
   dl[5] = 0.5 * (FR_RCRB(1, 0) - FR_RCRB(0, 1));
 #undef FR_RCRB
+}
+
+void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int k_body,
+                      const double r[3], const double R[3][3], const frBushingModel *bm,
+                      const double *u, frAttachWrench *w) {
+  const dReal *Rc = v->ode[FR_BODY_CHASSIS].rot;
+  double pr[3], dl[6], wl[6], db[6], wb[6], f[6], fc[6], pa[3];
+  fr_bushing_rel(v, pb, vb, k_body, r, dl, wl, pr);
+  memcpy(pa, pb, sizeof pa);
+  if (u) { /* the chassis end moved by the body's elastic deformation (chassis frame) */
+    double uw[3];
+    for (int k = 0; k < 6; k++)
+      dl[k] -= u[k], wl[k] -= u[6 + k];
+    fr_ode_rot(Rc, u, uw);
+    for (int k = 0; k < 3; k++)
+      pa[k] += uw[k];
+  }
   /* into the bushing frame, the load there, and back to the chassis frame */
   fr_rows3(R, dl, db);
   fr_rows3(R, dl + 3, db + 3);
@@ -52,17 +69,25 @@ void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int 
   fr_force_at(v, k_body, F, pr);
   fr_torque_add(v, k_body, T);
   for (int k = 0; k < 3; k++)
-    w->f[k] = -F[k], w->t[k] = -T[k], w->p[k] = pb[k];
-  fr_force_at(v, FR_BODY_CHASSIS, w->f, pb);
+    w->f[k] = -F[k], w->t[k] = -T[k], w->p[k] = pa[k];
+  fr_force_at(v, FR_BODY_CHASSIS, w->f, pa);
   fr_torque_add(v, FR_BODY_CHASSIS, w->t);
 }
 
 static void fr_top_mount(frVehicle *v, int i) {
   frCornerData *d = &v->d.c[i];
-  double pb[3], vb[3];
-  (void)fr_vehicle_body_point(v, i, pb, vb); /* a mount: a valid id */
+  double pb[3], vb[3], u[12];
+  const double *el = fr_flex_mount_motion(v, i, u);
+  if (el) { /* the undeformed mount, the elastic motion given to the bushing; the rod end
+               relative to it noted for the modal update over the step */
+    double pr[3];
+    fr_vehicle_point(v, FR_BODY_CHASSIS, v->geo.c[i].r_mount, pb, vb);
+    fr_bushing_rel(v, pb, vb, fr_body_index(i, FR_ROLE_ROD), v->geo.c[i].r_top_rod,
+                   v->flex.r0 + 6 * i, v->flex.v0 + 6 * i, pr);
+  } else
+    (void)fr_vehicle_body_point(v, i, pb, vb); /* a mount: a valid id */
   fr_bushing_apply(v, pb, vb, fr_body_index(i, FR_ROLE_ROD), v->geo.c[i].r_top_rod,
-                   (const double(*)[3])v->geo.c[i].R_mount, &v->model->corner[i].top_mount,
+                   (const double(*)[3])v->geo.c[i].R_mount, &v->model->corner[i].top_mount, el,
                    &d->w_mount);
   for (int k = 0; k < 3; k++)
     d->out.mount_force[k] = d->w_mount.f[k], d->out.mount_torque[k] = d->w_mount.t[k];
@@ -76,7 +101,7 @@ static void fr_lca_bushings(frVehicle *v, int i) {
     double pb[3], vb[3];
     fr_vehicle_point(v, FR_BODY_CHASSIS, g->r_piv_chassis[k], pb, vb);
     fr_bushing_apply(v, pb, vb, fr_body_index(i, FR_ROLE_LCA), g->r_piv_lca[k],
-                     (const double(*)[3])g->R_lca, &v->model->corner[i].lca_bushing,
+                     (const double(*)[3])g->R_lca, &v->model->corner[i].lca_bushing, NULL,
                      &v->d.c[i].w_lca[k]);
   }
 }

@@ -9,7 +9,9 @@ target_sources(flexride PRIVATE
   corner_strut_rear.c
   vehicle_corner.c
   vehicle_load.c
+  vehicle_body.c
   vehicle_build.c
   vehicle_step.c
-  vehicle_state.c)
+  vehicle_state.c
+  vehicle_flex.c)
 target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

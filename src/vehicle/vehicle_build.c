@@ -236,6 +236,7 @@ void fr_vehicle_destroy(frVehicle *v) {
   if (v->j_fix) dJointDestroy(v->j_fix);
   for (int k = FR_BODY_COUNT - 1; k >= 0; k--)
     if (v->body[k]) dBodyDestroy(v->body[k]);
+  fb_modal_body_free(v->flex.mb);
   free(v);
 }
 

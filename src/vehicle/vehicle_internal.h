@@ -4,7 +4,10 @@
 #ifndef FLEXRIDE_VEHICLE_INTERNAL_H
 #define FLEXRIDE_VEHICLE_INTERNAL_H
 
+#include <stdint.h>
+
 #include "flexbody/fb_math.h"
+#include "flexbody/modal_body.h"
 #include "flexride/config.h"
 #include "flexride/vehicle.h"
 #include "road_internal.h"
@@ -132,8 +135,27 @@ typedef struct frMeasPoint {
   double r[3];   /* vehicle frame [m] */
 } frMeasPoint;
 
+/* The body model a vehicle file names (its body section): the chassis's mass properties
+ * and the measurement points' positions come from it in every run, and a flexible run
+ * couples its elastic modes at the mount nodes (vehicle_body.c). */
+typedef struct frBodyRef {
+  int on;                              /* 1: the vehicle file has a body section */
+  char model[1024];                    /* body.model: a .bdf deck or a .fbm modal file */
+  char modal[1024];                    /* body.modal: the deck's modes (.fbm), or "" */
+  int model_fbm;                       /* 1: body.model is a modal file */
+  uint64_t checksum;                   /* the deck's (a modal file's: its source deck's) */
+  int mount[FR_CORNER_COUNT];          /* body.mounts: mount node per corner FL FR RL RR */
+  double mount_tol;                    /* body.mount_tol: node to strut-top hard point [m] */
+  double mount_dist[FR_CORNER_COUNT];  /* the distances found [m] */
+  int point[FR_POINT_MAX];             /* body.points: node per measurement point */
+  double rigid_coupling;               /* of a modal file (body.model or body.modal), or -1 */
+  char at_model[1100], at_modal[1100]; /* "file:line:col" of the keys, for messages */
+} frBodyRef;
+#define FR_MOUNT_TOL 1e-3 /* default body.mount_tol [m] */
+
 struct frVehicleModel {
   char path[1024];
+  frBodyRef body;
   frBodyModel chassis;
   frCornerModel corner[FR_CORNER_COUNT]; /* FL FR RL RR */
   frArbModel arb[2];                     /* front, rear */
@@ -143,6 +165,12 @@ struct frVehicleModel {
   double wheelbase; /* [m] */
   void *resolved;   /* json_t * resolved values of the vehicle file */
 };
+
+/* The body section of a vehicle file (vehicle_body.c): the model loaded for its mass
+ * properties (into m->chassis) and node positions (the measurement points, into m->point),
+ * its node ids checked, each mount node against its corner's strut-top hard point (the
+ * corners must be read). */
+frStatus fr_body_section_read(frCfg root, frVehicleModel *m, void *resolved, frError *err);
 
 /* Read a corner file into the left and right corners of an axle (hard points shifted by
  * offset[3]); overrides (NULL-terminated or NULL) are applied to it after a key prefix of skip
@@ -201,6 +229,7 @@ enum {
   FR_STAGE_SUSPENSION, /* struts, bushings, anti-roll bars, chassis load (sim_suspension.c) */
   FR_STAGE_APPLY,      /* the force buffer onto the ODE bodies (sim_world.c) */
   FR_STAGE_WORLD,      /* dWorldStep, state mirrored and checked (sim_world.c) */
+  FR_STAGE_BODY,       /* the flexible body's modal coordinates over the step (vehicle_flex.c) */
   FR_STAGE_COUNT
 };
 /* Timers (wall seconds, accumulated while timing is on): one per stage, then the host's own
@@ -287,8 +316,23 @@ typedef struct frVehicleData {
   double timer[FR_TIMER_COUNT];  /* [s] */
 } frVehicleData;
 
+/* The flexible chassis (vehicle_flex.c): the modal body coupled at the four top mounts, its
+ * points the mounts then the measurement points. */
+typedef struct frVehicleFlex {
+  fbModalBody *mb; /* NULL: a rigid chassis */
+  int settle;      /* 1: each step sets the static deflection (the settle) */
+  size_t npoint;   /* mounts + measurement points */
+  double r0[FR_MOUNT_COUNT * 6], v0[FR_MOUNT_COUNT * 6]; /* each mount's strut rod end at the */
+  double r1[FR_MOUNT_COUNT * 6], v1[FR_MOUNT_COUNT * 6]; /*   step's start and end (chassis
+                                                            frame, from the undeformed node) */
+  double disp[(FR_MOUNT_COUNT + FR_POINT_MAX) * 6];      /* elastic motion of the points, chassis */
+  double vel[(FR_MOUNT_COUNT + FR_POINT_MAX) * 6];       /*   frame: T1 T2 T3 R1 R2 R3 */
+  double acc[(FR_MOUNT_COUNT + FR_POINT_MAX) * 6];
+} frVehicleFlex;
+
 struct frVehicle {
   const frVehicleModel *model;
+  frVehicleFlex flex;
   frVehicleGeom geo; /* compiled at build, read-only afterwards */
   dWorldID world;
   dBodyID body[FR_BODY_COUNT];
@@ -328,7 +372,19 @@ void fr_vehicle_corner_forces(frVehicle *v, int i);
  * chassis in the force buffer; w gets the load on the chassis at pb, world. */
 void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int k,
                       const double r[3], const double R[3][3], const frBushingModel *bm,
-                      frAttachWrench *w);
+                      const double *u, frAttachWrench *w);
+/* The relative motion fr_bushing_apply works on, chassis frame: d (translation of body k's
+ * point r from pb, small rotation), w (rates); p gets the point on body k, world. */
+void fr_bushing_rel(const frVehicle *v, const double pb[3], const double vb[3], int k,
+                    const double r[3], double d[6], double w[6], double p[3]);
+/* Stage "body" (vehicle_flex.c), and the mount's elastic motion (12: displacement and rate,
+ * chassis frame) for the top mount bushing of corner i, or NULL for a rigid chassis. */
+frStatus fr_stage_body(frVehicle *v, const frStepArgs *a, frError *err);
+const double *fr_flex_mount_motion(frVehicle *v, int i, double u[12]);
+/* The modal state's share of the flat state array (0 for a rigid chassis). */
+size_t fr_flex_state_size(const frVehicle *v);
+void fr_flex_state_save(const frVehicle *v, double *x);
+void fr_flex_state_restore(frVehicle *v, const double *x);
 void fr_vehicle_arb_forces(frVehicle *v);
 /* The pose and velocity of every body copied from ODE into the data. */
 void fr_vehicle_mirror(frVehicle *v);

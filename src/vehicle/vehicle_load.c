@@ -195,21 +195,41 @@ static frStatus fr_points_read(frCfg root, frVehicleModel *m, frError *err) {
   return FR_OK;
 }
 
+/* A vehicle with a body section: no chassis or points of its own (the body model gives them). */
+static frStatus fr_vehicle_doc_body(frCfg root, frVehicleModel *m, json_t *res, frError *err) {
+  static const char *const own[] = {"chassis", "points"};
+  for (size_t i = 0; i < 2; i++)
+    if (fr_cfg_has(root, own[i]))
+      return fr_cfg_error(root, own[i], err,
+                          "expected no %s where the vehicle has a body section (the body model "
+                          "gives the chassis's mass properties, body.points the measurement "
+                          "points)",
+                          own[i]);
+  frStatus st = fr_body_section_read(root, m, res, err);
+  if (st == FR_OK) st = fr_wheelbase_check(root, m, err);
+  return st;
+}
+
 static frStatus fr_vehicle_doc(frDoc *doc, const frVehicleSet *vs, frVehicleModel *m, json_t *res,
                                frError *err) {
   frCfg root = fr_doc_root(doc), ch;
   frStatus st;
-  if ((st = fr_cfg_map(root, "chassis", FR_REQUIRED, &ch, err)) ||
-      (st = fr_cfg_real(ch, "mass", FR_REQUIRED, FR_BOUND_POS, &m->chassis.mass, err)) ||
-      (st = fr_cfg_reals(ch, "inertia", FR_REQUIRED, 3, FR_BOUND_POS, m->chassis.inertia, err)) ||
-      (st = fr_cfg_reals(ch, "cg", FR_REQUIRED, 3, FR_BOUND_ANY, m->chassis.cg, err)) ||
-      (st = fr_cfg_real(root, "wheelbase", FR_REQUIRED, FR_BOUND_POS, &m->wheelbase, err)))
+  int body = fr_cfg_has(root, "body");
+  if (!body &&
+      ((st = fr_cfg_map(root, "chassis", FR_REQUIRED, &ch, err)) ||
+       (st = fr_cfg_real(ch, "mass", FR_REQUIRED, FR_BOUND_POS, &m->chassis.mass, err)) ||
+       (st = fr_cfg_reals(ch, "inertia", FR_REQUIRED, 3, FR_BOUND_POS, m->chassis.inertia, err)) ||
+       (st = fr_cfg_reals(ch, "cg", FR_REQUIRED, 3, FR_BOUND_ANY, m->chassis.cg, err))))
+    return st;
+  if ((st = fr_cfg_real(root, "wheelbase", FR_REQUIRED, FR_BOUND_POS, &m->wheelbase, err)))
     return st;
   char name[128];
   if ((st = fr_cfg_string(root, "name", FR_OPTIONAL, name, sizeof name, err))) return st;
   if ((st = fr_axle_read(root, "front", 0, vs, m, res, err)) ||
-      (st = fr_axle_read(root, "rear", 1, vs, m, res, err)) || (st = fr_points_read(root, m, err)))
+      (st = fr_axle_read(root, "rear", 1, vs, m, res, err)))
     return st;
+  if (body) return fr_vehicle_doc_body(root, m, res, err);
+  if ((st = fr_points_read(root, m, err))) return st;
   return fr_vehicle_checks(root, ch, m, err);
 }
 

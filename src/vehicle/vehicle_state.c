@@ -1,7 +1,7 @@
 /* The vehicle's data as a flat array: the bodies' pose and velocity (mirrored from ODE after
  * each step), per corner the spin, drive torque, hold target, tire relaxation and last
- * results, the settings and the driver; saved and restored so that a run continues bit for
- * bit in a freshly built vehicle. */
+ * results, the settings and the driver, and a flexible chassis's modal state; saved and restored so
+ * that a run continues bit for bit in a freshly built vehicle. */
 #include <string.h>
 
 #include "vehicle_internal.h"
@@ -65,12 +65,13 @@ static void fr_data_xfer(frVehicleData *d, frXfer *x) {
 size_t fr_vehicle_state_size(const frVehicle *v) {
   frXfer x = {NULL, 0, FR_XFER_COUNT};
   fr_data_xfer((frVehicleData *)&v->d, &x);
-  return x.n;
+  return x.n + fr_flex_state_size(v);
 }
 
 void fr_vehicle_state_save(const frVehicle *v, double *state) {
   frXfer x = {state, 0, FR_XFER_SAVE};
   fr_data_xfer((frVehicleData *)&v->d, &x); /* read only when saving */
+  fr_flex_state_save(v, state + x.n);       /* the modal state after the data */
 }
 
 /* ODE normalises a quaternion it is given, which may change its last bits (measured: 1 to 3
@@ -101,4 +102,5 @@ void fr_vehicle_state_restore(frVehicle *v, const double *state) {
     dBodySetForce(b, 0, 0, 0);
     dBodySetTorque(b, 0, 0, 0);
   }
+  fr_flex_state_restore(v, state + x.n);
 }

@@ -39,6 +39,7 @@ const frStage fr_stages[FR_STAGE_COUNT] = {
     [FR_STAGE_SUSPENSION] = {"suspension", fr_stage_suspension},
     [FR_STAGE_APPLY] = {"apply", fr_stage_apply},
     [FR_STAGE_WORLD] = {"world step", fr_stage_world},
+    [FR_STAGE_BODY] = {"flexible body", fr_stage_body},
 };
 
 static double fr_clock(void) {
@@ -71,7 +72,7 @@ frStatus fr_vehicle_forces(frVehicle *v, const frRoad *road, double t, double h,
 
 frStatus fr_vehicle_step(frVehicle *v, const frRoad *road, double t, double h, frError *err) {
   frStepArgs a = {road, t, h};
-  return fr_stages_run(v, FR_STAGE_CLEAR, FR_STAGE_WORLD, &a, err);
+  return fr_stages_run(v, FR_STAGE_CLEAR, FR_STAGE_BODY, &a, err);
 }
 
 void fr_vehicle_set_control(frVehicle *v, frControlFn fn, void *user) {

@@ -18,6 +18,7 @@
 #include "flexbody/modal.h"
 #include "flexbody/modal_body.h"
 #include "flexride/flexride.h"
+#include "flexride/vehicle.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -66,6 +67,28 @@ frStatus fr_flex_point(const frFlexBody *f, size_t i, double pos[3], double vel[
 frStatus fr_flex_attach_wrench(const frFlexBody *f, size_t a, double force[3], double moment[3]);
 /* The modal body (coordinates, frequencies, state save/restore). */
 const fbModalBody *fr_flex_modal(const frFlexBody *f);
+
+/* ---- the vehicle's own chassis made flexible ---- */
+/* Couple modal model m (the modes of the vehicle's body model: the vehicle file's body
+ * section, whose mass properties the chassis already carries) to the chassis of v at its
+ * four top mounts (the mount nodes of body.mounts, each top mount bushing's stiffness and
+ * damping as the attachment), with output points at body.points; opt: modes, residual modes,
+ * damping, stiffness scale, integrator (attachments and outputs are set here). The modal
+ * state is part of the vehicle's flat state; stage "body" advances it after each world
+ * step, and the body points (fr_vehicle_body_point) become rigid + elastic. */
+frStatus fr_vehicle_flex_attach(frVehicle *v, const fbModal *m, const fbModalBodyOptions *opt,
+                                frError *err);
+/* The modal body of v, or NULL for a rigid chassis. */
+const fbModalBody *fr_vehicle_flex_body(const frVehicle *v);
+/* Elastic displacement, velocity and acceleration of measurement point p, chassis frame
+ * (any may be NULL); FR_ERR_USAGE for a rigid chassis or no such point. */
+frStatus fr_vehicle_flex_point(const frVehicle *v, size_t p, double u[3], double du[3],
+                               double ddu[3]);
+/* While on, each step sets the static deflection under the mounts as they stand instead of
+ * integrating (the settle at rest: no ring-down of lightly damped modes). */
+void fr_vehicle_flex_settle(frVehicle *v, int on);
+/* The static deflection now (q' = 0), from the strut rods' ends as they stand. */
+frStatus fr_vehicle_flex_static(frVehicle *v, frError *err);
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,20 @@
+# The paper's comparison: the sedan with its body model at 40 km/h over the 10 mm x 10 mm
+# rectangular bar, the body rigid and flexible (flexride compare runs both: same road, same
+# settle, same step). The rigid run uses the deck's mass properties too, so the two differ by
+# the body's elastic deformation alone.
+vehicle: ../vehicles/sedan_flex.yaml
+speed: 40                        # km/h
+duration: 3.0                    # recorded time, s
+road:
+  - {type: flat}
+  - {type: bar, shape: rectangular, x: 15.0, height: 0.01, width: 0.01}   # m
+body:
+  type: flexible                 # flexride run: the flexible body; compare: both
+  modes: 20                      # normal elastic modes (the sedan's below 80 Hz)
+  residual: true                 # residual modes at the mounts (static correction)
+  damping: default               # 1 % below 100 Hz, 10 % below 1 kHz, 100 % above
+solver:
+  dt: 0.00025                    # s
+output:
+  rate: 2000                     # Hz
+  rmsi_window: 0.04              # s

@@ -1,0 +1,176 @@
+/* The flexible chassis: the ODE chassis carries the body model's mass, centre of mass and
+ * inertia (the rigid motion, mean axes); flexbody's modal body adds the elastic modal
+ * coordinates q, u = Phi q in the chassis frame. Each top mount bushing joins the strut rod
+ * to the deformed mount node (translation and rotation of the node's shapes): its load acts
+ * on the rod and, reversed, on the chassis in ODE (sim_suspension.c), and through Phi_m^T on
+ * the modal equations, where it depends on q inside the update over the step (the rod's
+ * motion linear over it). Stage "body" advances q after the world step; the measurement
+ * points report rigid + elastic motion. */
+#include <math.h>
+#include <string.h>
+
+#include "flexride/flex.h"
+#include "vehicle_internal.h"
+
+/* Elastic motion of point j (mount or measurement point) in the world: R u, and the rate
+ * w x (R u) + R du. */
+static void fr_flex_point_world(const frVehicle *v, size_t j, const double r0[3], double pos[3],
+                                double vel[3]) {
+  const double *u = v->flex.disp + 6 * j, *du = v->flex.vel + 6 * j;
+  double r[3] = {r0[0] + u[0], r0[1] + u[1], r0[2] + u[2]}, q[3], dq[3];
+  const dReal *x = v->ode[FR_BODY_CHASSIS].pos, *R = v->ode[FR_BODY_CHASSIS].rot;
+  const dReal *lv = v->ode[FR_BODY_CHASSIS].lvel, *w = v->ode[FR_BODY_CHASSIS].avel;
+  fr_ode_rot(R, r, q);
+  fr_ode_rot(R, du, dq);
+  for (int k = 0; k < 3; k++)
+    pos[k] = x[k] + q[k];
+  vel[0] = lv[0] + w[1] * q[2] - w[2] * q[1] + dq[0];
+  vel[1] = lv[1] + w[2] * q[0] - w[0] * q[2] + dq[1];
+  vel[2] = lv[2] + w[0] * q[1] - w[1] * q[0] + dq[2];
+}
+
+/* The body point function of a flexible chassis: the mounts (ids 0..3) and the measurement
+ * points at pose o (r0 + Phi q). */
+static void fr_flex_point_fn(const frVehicle *v, int id, const double r0[3], double pos[3],
+                             double vel[3], void *user) {
+  (void)user;
+  fr_flex_point_world(v, (size_t)id, r0, pos, vel);
+}
+
+const double *fr_flex_mount_motion(frVehicle *v, int i, double u[12]) {
+  if (!v->flex.mb) return NULL;
+  memcpy(u, v->flex.disp + 6 * i, 6 * sizeof *u);
+  memcpy(u + 6, v->flex.vel + 6 * i, 6 * sizeof *u);
+  return u;
+}
+
+static void fr_flex_motion(frVehicle *v) {
+  fb_modal_body_motion(v->flex.mb, v->flex.disp, v->flex.vel, v->flex.acc);
+}
+
+/* The strut rods' ends relative to the undeformed mounts now (after the world step). */
+static void fr_flex_ends(const frVehicle *v, double *r, double *w) {
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    double pb[3], vb[3], pr[3];
+    fr_vehicle_point(v, FR_BODY_CHASSIS, v->geo.c[i].r_mount, pb, vb);
+    fr_bushing_rel(v, pb, vb, fr_body_index(i, FR_ROLE_ROD), v->geo.c[i].r_top_rod, r + 6 * i,
+                   w + 6 * i, pr);
+  }
+}
+
+static frStatus fr_flex_fail(const fbError *fe, frError *err) {
+  frStatus st = fr_error_from_fb(err, fe);
+  if (fe->status == FB_ERR_NUMERIC)
+    st = fr_error_set(err, FR_ERR_DIVERGED, "flexible body: %.900s", fe->msg);
+  return st;
+}
+
+frStatus fr_stage_body(frVehicle *v, const frStepArgs *a, frError *err) {
+  frVehicleFlex *f = &v->flex;
+  if (!f->mb || a->h <= 0.0) return FR_OK;
+  fr_flex_ends(v, f->r1, f->v1);
+  fbError fe;
+  fb_error_clear(&fe);
+  fbStatus s;
+  if (f->settle) {
+    s = fb_modal_body_static(f->mb, f->r1, NULL, &fe);
+  } else {
+    fbModalBodyInput in = {f->r0, f->v0, f->r1, f->v1, NULL, NULL};
+    s = fb_modal_body_step(f->mb, a->t, a->h, &in, &fe);
+  }
+  if (s != FB_OK) return fr_flex_fail(&fe, err);
+  fr_flex_motion(v);
+  return FR_OK;
+}
+
+/* A top mount bushing in the chassis frame (rows of R the bushing axes): R^T diag(k) R per
+ * 3 x 3 block. */
+static void fr_flex_bushing(const double R[3][3], const double *k, double out[6][6]) {
+  memset(out, 0, 36 * sizeof(double));
+  for (int b = 0; b < 2; b++)
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) {
+        double s = 0.0;
+        for (int m = 0; m < 3; m++)
+          s += R[m][i] * k[3 * b + m] * R[m][j];
+        out[3 * b + i][3 * b + j] = s;
+      }
+}
+
+frStatus fr_vehicle_flex_attach(frVehicle *v, const fbModal *m, const fbModalBodyOptions *opt,
+                                frError *err) {
+  const frVehicleModel *vm = v->model;
+  if (!vm->body.on)
+    return fr_error_set(err, FR_ERR_USAGE,
+                        "flexible body: the vehicle %s has no body section (body.model, "
+                        "body.mounts, body.points)",
+                        vm->path);
+  if (v->flex.mb) return fr_error_set(err, FR_ERR_USAGE, "flexible body: already attached");
+  fbModalAttach att[FR_CORNER_COUNT];
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    const frBushingModel *b = &vm->corner[i].top_mount;
+    att[i].node = vm->body.mount[i];
+    fr_flex_bushing((const double(*)[3])v->geo.c[i].R_mount, b->k, att[i].K);
+    fr_flex_bushing((const double(*)[3])v->geo.c[i].R_mount, b->c, att[i].C);
+  }
+  fbModalBodyOptions o = *opt;
+  o.attach = att, o.nattach = FR_CORNER_COUNT, o.rigid = 0;
+  o.output_ids = vm->body.point, o.noutput = vm->npoint;
+  fbError fe;
+  fb_error_clear(&fe);
+  if (fb_modal_body_make(m, &o, &v->flex.mb, &fe) != FB_OK) return fr_error_from_fb(err, &fe);
+  v->flex.npoint = FR_CORNER_COUNT + vm->npoint;
+  fr_vehicle_set_body_point_fn(v, fr_flex_point_fn, NULL);
+  fr_flex_ends(v, v->flex.r0, v->flex.v0);
+  if (fb_modal_body_set(v->flex.mb, 0.0, NULL, NULL, v->flex.r0, v->flex.v0, NULL, &fe) != FB_OK) {
+    frStatus st = fr_error_from_fb(err, &fe);
+    fb_modal_body_free(v->flex.mb);
+    v->flex.mb = NULL;
+    fr_vehicle_set_body_point_fn(v, NULL, NULL);
+    return st;
+  }
+  fr_flex_motion(v);
+  return FR_OK;
+}
+
+const fbModalBody *fr_vehicle_flex_body(const frVehicle *v) { return v->flex.mb; }
+
+frStatus fr_vehicle_flex_point(const frVehicle *v, size_t p, double u[3], double du[3],
+                               double ddu[3]) {
+  if (!v->flex.mb || p >= v->model->npoint) return FR_ERR_USAGE;
+  size_t j = FR_CORNER_COUNT + p;
+  for (int k = 0; k < 3; k++) {
+    if (u) u[k] = v->flex.disp[6 * j + (size_t)k];
+    if (du) du[k] = v->flex.vel[6 * j + (size_t)k];
+    if (ddu) ddu[k] = v->flex.acc[6 * j + (size_t)k];
+  }
+  return FR_OK;
+}
+
+void fr_vehicle_flex_settle(frVehicle *v, int on) { v->flex.settle = on; }
+
+frStatus fr_vehicle_flex_static(frVehicle *v, frError *err) {
+  if (!v->flex.mb) return FR_OK;
+  fr_flex_ends(v, v->flex.r1, v->flex.v1);
+  fbError fe;
+  fb_error_clear(&fe);
+  if (fb_modal_body_static(v->flex.mb, v->flex.r1, NULL, &fe) != FB_OK)
+    return fr_flex_fail(&fe, err);
+  fr_flex_motion(v);
+  return FR_OK;
+}
+
+size_t fr_flex_state_size(const frVehicle *v) {
+  return v->flex.mb ? fb_modal_body_state_size(v->flex.mb) : 0;
+}
+
+void fr_flex_state_save(const frVehicle *v, double *x) {
+  if (v->flex.mb) fb_modal_body_state_get(v->flex.mb, x);
+}
+
+void fr_flex_state_restore(frVehicle *v, const double *x) {
+  if (!v->flex.mb) return;
+  fbError fe;
+  /* a saved state is finite: the run's divergence checks stop before one is not */
+  if (fb_modal_body_state_set(v->flex.mb, x, &fe) == FB_OK) fr_flex_motion(v);
+}
