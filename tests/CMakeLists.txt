@@ -206,6 +206,11 @@ add_dependencies(test_sim_run flexride_cli)
 target_link_libraries(test_sim_monitor PRIVATE PkgConfig::JANSSON)
 fr_add_test(test_cmd_run test_cmd_run.c)
 add_dependencies(test_cmd_run flexride_cli)
+# flexride compare end to end (and its writer, tools/cmd_compare_out.c, compiled in)
+fr_add_test(test_cmd_compare test_cmd_compare.c ${PROJECT_SOURCE_DIR}/tools/cmd_compare_out.c)
+target_include_directories(test_cmd_compare PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+target_link_libraries(test_cmd_compare PRIVATE PkgConfig::JANSSON Threads::Threads)
+add_dependencies(test_cmd_compare flexride_cli)
 # ODE is initialised by the host program (the CLI, the bench, the plugin example, the tests),
 # never by the library: no dInitODE*/dCloseODE call in the library's sources (vehicle.h
 # documents the host's calls).

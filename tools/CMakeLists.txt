@@ -12,6 +12,8 @@ add_executable(flexride_cli
   cmd_beam.c
   cmd_beam_out.c
   cmd_run.c
+  cmd_compare.c
+  cmd_compare_out.c
 )
 set_target_properties(flexride_cli PROPERTIES OUTPUT_NAME flexride)
 target_link_libraries(flexride_cli PRIVATE flexride)

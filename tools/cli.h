@@ -60,5 +60,6 @@ extern const frCommand fr_cmd_modes;
 extern const frCommand fr_cmd_frf;
 extern const frCommand fr_cmd_beam;
 extern const frCommand fr_cmd_run;
+extern const frCommand fr_cmd_compare;
 
 #endif

@@ -92,6 +92,7 @@ static void fr_gp_script(FILE *fp, const frPlot *p, const char *png_tmp) {
         fp);
   if (p->logx) fputs("set logscale x\n", fp);
   if (p->logy) fputs("set logscale y\nset format y '%g'\n", fp);
+  if (p->xmin < p->xmax) fprintf(fp, "set xrange [%.9g:%.9g]\n", p->xmin, p->xmax);
   fputs("set xlabel ", fp);
   fr_gp_str(fp, p->xlabel);
   fputc('\n', fp);

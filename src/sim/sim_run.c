@@ -183,6 +183,7 @@ void fr_case_free(frCase *c) {
 const frVehicleModel *fr_case_model(const frCase *c) { return c->model; }
 const frRoad *fr_case_road(const frCase *c) { return c->road; }
 double fr_case_duration(const frCase *c) { return c->s.duration; }
+int fr_case_plots(const frCase *c) { return c->s.plots; }
 double fr_case_dt(const frCase *c) { return c->s.dt; }
 double fr_case_rate(const frCase *c) { return c->s.rate; }
 double fr_case_speed(const frCase *c) { return c->s.speed; }

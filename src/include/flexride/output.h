@@ -123,6 +123,7 @@ typedef struct frPlot {
   const char *panel_ylabel[FR_PLOT_MAX_SERIES]; /* y label per panel (NULL: ylabel) */
   int every; /* plot every n-th data row (0 or 1: all), for long records */
   const char *panel_xlabel[FR_PLOT_MAX_SERIES]; /* x label per panel (NULL: xlabel) */
+  double xmin, xmax; /* x range of every panel where xmin < xmax (else autoscaled) */
 } frPlot;
 
 /* A CSV to plot n samples of ny series from: column 0 is x[i * xstride], column 1 + j is

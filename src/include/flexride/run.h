@@ -39,6 +39,8 @@ double fr_case_duration(const frCase *c);
 double fr_case_dt(const frCase *c);
 double fr_case_rate(const frCase *c);
 double fr_case_speed(const frCase *c);
+/* 1 where output.plots asks for the PNG plots. */
+int fr_case_plots(const frCase *c);
 
 /* ---- a run of a case ---- */
 typedef struct frRun frRun;

@@ -1,0 +1,265 @@
+/* Tests of flexride compare (tools/cmd_compare.c, cmd_compare_out.c): end to end through the
+ * binary on the bundled comparison scenario (a short record): compare.csv's header and rows,
+ * each diff_pct 100 (f - r) / r of the two runs' own summary.json metrics, the rigid run the
+ * same bit for bit as flexride run with body.type=rigid (run at once with the flexible one),
+ * the runs' settings and the overlay PNGs; bad input (a vehicle without body section, a bad
+ * --set, usage) exits 2 and writes nothing; a failed run exits 1 with what exists written.
+ * The difference of a rigid 0 is empty in compare.csv (unit test of the writer). */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include "cmd_compare.h"
+
+#define BIN FR_BINARY_DIR "/tools/flexride"
+#define SCN FR_SOURCE_DIR "/scenarios/rigid_vs_flex_40kph.yaml"
+#define OUT FR_BINARY_DIR "/tests/cmd_compare_"
+/* a short record keeps the test lean (the body's modes are solved at load all the same) */
+#define SETS " --set duration=0.5 --set vehicle.body.mount_tol=0.2"
+
+/* Run a command line; stdout and stderr into buf; returns the exit code. */
+static int fr_sh(const char *cmd, char *buf, size_t size) {
+  char line[8192];
+  snprintf(line, sizeof line, "%s 2>&1", cmd);
+  FILE *p = popen(line, "r");
+  assert_non_null(p);
+  size_t n = fread(buf, 1, size - 1, p);
+  buf[n] = 0;
+  int st = pclose(p);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static int fr_exists(const char *path) {
+  struct stat s;
+  return stat(path, &s) == 0;
+}
+
+static json_t *fr_json(const char *path) {
+  json_error_t e;
+  json_t *j = json_load_file(path, 0, &e);
+  if (!j) fprintf(stderr, "%s: %s\n", path, e.text);
+  assert_non_null(j);
+  return j;
+}
+
+/* The value of (point, dir, metric) in a run's summary.json: points, or knuckles
+ * ("FL_knuckle", "z", "peak" -> knuckles.FL.peak_az). */
+static double fr_metric(const json_t *sum, const char *point, const char *dir, const char *metric) {
+  const json_t *v;
+  const char *k = strstr(point, "_knuckle");
+  if (k) {
+    char corner[8], key[16];
+    snprintf(corner, sizeof corner, "%.*s", (int)(k - point), point);
+    snprintf(key, sizeof key, "peak_a%s", dir);
+    v = json_object_get(json_object_get(json_object_get(sum, "knuckles"), corner), key);
+  } else {
+    v = json_object_get(
+        json_object_get(json_object_get(json_object_get(sum, "points"), point), dir), metric);
+  }
+  if (!v) fprintf(stderr, "no %s %s %s in the run's summary\n", point, dir, metric);
+  assert_non_null(v);
+  return json_number_value(v);
+}
+
+static void fr_same(double a, double b, const char *what, const char *point, const char *dir,
+                    const char *metric) {
+  if (memcmp(&a, &b, sizeof a) != 0)
+    fail_msg("%s %s %s %s: %.17g != %.17g", what, point, dir, metric, a, b);
+}
+
+/* One compare.csv row against the runs' summaries and the comparison's summary.json. */
+static void fr_check_row(char *line, json_t *const run[2], const json_t *cmp) {
+  char *f[6];
+  size_t n = 0;
+  f[n++] = line;
+  for (char *c = line; *c && n < 6; c++)
+    if (*c == ',') *c = '\0', f[n++] = c + 1;
+  assert_int_equal(n, 6);
+  f[5][strcspn(f[5], "\n")] = '\0';
+  double r = strtod(f[3], NULL), x = strtod(f[4], NULL);
+  fr_same(r, fr_metric(run[0], f[0], f[1], f[2]), "rigid", f[0], f[1], f[2]);
+  fr_same(x, fr_metric(run[1], f[0], f[1], f[2]), "flexible", f[0], f[1], f[2]);
+  const json_t *d = json_object_get(
+      json_object_get(json_object_get(json_object_get(cmp, "diff_pct"), f[0]), f[1]), f[2]);
+  assert_non_null(d);
+  if (r == 0.0) {
+    assert_string_equal(f[5], "");
+    assert_true(json_is_null(d));
+    return;
+  }
+  double want = 100 * (x - r) / r;
+  fr_same(strtod(f[5], NULL), want, "diff_pct", f[0], f[1], f[2]);
+  fr_same(json_number_value(d), want, "summary diff_pct", f[0], f[1], f[2]);
+  const json_t *rj = json_object_get(
+      json_object_get(json_object_get(json_object_get(cmp, "rigid"), f[0]), f[1]), f[2]);
+  fr_same(json_number_value(rj), r, "summary rigid", f[0], f[1], f[2]);
+}
+
+/* compare.csv: its header, a row per point, direction and metric (and knuckle), each equal to
+ * the runs' own metrics. */
+static void fr_check_csv(json_t *const run[2], const json_t *cmp) {
+  FILE *fp = fopen(OUT "ok/compare.csv", "r");
+  assert_non_null(fp);
+  char line[1024];
+  assert_non_null(fgets(line, sizeof line, fp));
+  assert_string_equal(line, "point,dir,metric,rigid,flexible,diff_pct\n");
+  size_t rows = 0;
+  while (fgets(line, sizeof line, fp)) {
+    fr_check_row(line, run, cmp);
+    rows++;
+  }
+  fclose(fp);
+  size_t npoint = json_object_size(json_object_get(run[0], "points"));
+  assert_int_equal(npoint, 4);
+  assert_int_equal(rows, npoint * 3 * 4 + 4 * 3);
+}
+
+/* The runs' settings in the comparison's summary: their own status, versions, inputs. */
+static void fr_check_settings(json_t *const run[2], const json_t *cmp) {
+  static const char *const label[2] = {"rigid", "flexible"};
+  assert_string_equal(json_string_value(json_object_get(cmp, "status")), "ok");
+  for (int i = 0; i < 2; i++) {
+    const json_t *s = json_object_get(json_object_get(cmp, "runs"), label[i]);
+    assert_non_null(s);
+    assert_true(json_equal(json_object_get(s, "inputs"), json_object_get(run[i], "inputs")));
+    assert_string_equal(json_string_value(json_object_get(s, "status")), "ok");
+    assert_non_null(json_object_get(s, "flexride"));
+    const json_t *type = json_object_get(
+        json_object_get(json_object_get(json_object_get(s, "inputs"), "scenario"), "body"), "type");
+    assert_string_equal(json_string_value(type), label[i]);
+  }
+  assert_int_equal(json_array_size(json_object_get(cmp, "plots")), 4);
+}
+
+static int fr_is_png(const char *path) {
+  unsigned char b[8] = {0};
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return 0;
+  size_t n = fread(b, 1, 8, fp);
+  fclose(fp);
+  return n == 8 && !memcmp(b, "\x89PNG\r\n\x1a\n", 8);
+}
+
+static void test_compare_ok(void **state) {
+  (void)state;
+  static char out[65536];
+  system("rm -rf " OUT "ok " OUT "plain");
+  assert_int_equal(fr_sh(BIN " compare " SCN " --out " OUT "ok" SETS, out, sizeof out), 0);
+  assert_non_null(strstr(out, "point            dir metric            rigid     flexible"));
+  assert_non_null(strstr(out, "FL_knuckle       z   peak"));
+  json_t *run[2] = {fr_json(OUT "ok/rigid/summary.json"), fr_json(OUT "ok/flexible/summary.json")};
+  json_t *cmp = fr_json(OUT "ok/summary.json");
+  fr_check_csv(run, cmp);
+  fr_check_settings(run, cmp);
+  /* the rigid run, made at once with the flexible one, as flexride run makes it alone */
+  assert_int_equal(fr_sh(BIN " run " SCN " --quiet --out " OUT "plain" SETS
+                             " --set body.type=rigid",
+                         out, sizeof out),
+                   0);
+  json_t *plain = fr_json(OUT "plain/summary.json");
+  static const char *const keys[3] = {"points", "knuckles", "static"};
+  for (int i = 0; i < 3; i++)
+    assert_true(json_equal(json_object_get(plain, keys[i]), json_object_get(run[0], keys[i])));
+  assert_int_equal(system("cmp -s " OUT "plain/channels.csv " OUT "ok/rigid/channels.csv"), 0);
+  static const char *const png[] = {"driver_seat_acceleration.png", "driver_seat_psd.png",
+                                    "rear_seat_acceleration.png",   "rear_seat_psd.png",
+                                    "rigid/seat_accelerations.png", "flexible/knuckle_spectra.png"};
+  for (size_t i = 0; i < sizeof png / sizeof png[0]; i++) {
+    char p[1024];
+    snprintf(p, sizeof p, "%sok/%s", OUT, png[i]);
+    if (!fr_is_png(p)) fail_msg("%s: no PNG", p);
+  }
+  assert_false(fr_exists(OUT "ok/.driver_seat_psd.csv"));
+  json_decref(plain), json_decref(cmp), json_decref(run[0]), json_decref(run[1]);
+}
+
+/* Bad input in either run's inputs: exit 2, the message, nothing written. */
+static void fr_bad(const char *args, const char *msg) {
+  static char out[16384];
+  char cmd[4096];
+  system("rm -rf " OUT "bad");
+  snprintf(cmd, sizeof cmd, BIN " compare --out " OUT "bad %s", args);
+  int rc = fr_sh(cmd, out, sizeof out);
+  if (rc != 2 || !strstr(out, msg)) fail_msg("%s: exit %d: %s", args, rc, out);
+  if (fr_exists(OUT "bad")) fail_msg("%s: output written", args);
+}
+
+static void test_compare_bad_input(void **state) {
+  (void)state;
+  /* the vehicle of the bump-bar scenario has no body: the flexible case fails to load, after
+     the rigid one loaded */
+  fr_bad(FR_SOURCE_DIR "/scenarios/bump_bar_40kph.yaml",
+         "vehicles/sedan.yaml has no body section (body.model, body.mounts, body.points) to make "
+         "flexible");
+  fr_bad(SCN SETS " --set duration=-1", "--set:1:10: duration: expected a number in [0.01, "
+                                        "3600], found -1");
+  fr_bad(SCN SETS " --set output.channels=[nope]", "output.channels.0: expected a channel");
+  fr_bad("", "expected a scenario file");
+  fr_bad(SCN " --bogus", "unknown option '--bogus'");
+  fr_bad(SCN " --set", "--set: expected a value");
+}
+
+/* A run that fails (the settle cut short): exit 1, both runs' record and summary, and the
+ * comparison's summary with status failed and the errors. */
+static void test_compare_failed(void **state) {
+  (void)state;
+  static char out[16384];
+  system("rm -rf " OUT "fail");
+  int rc =
+      fr_sh(BIN " compare " SCN " --quiet --out " OUT "fail" SETS " --set solver.settle_max=0.2",
+            out, sizeof out);
+  assert_int_equal(rc, 1);
+  assert_non_null(strstr(out, "rigid run: settling at rest: not settled within 0.2 s"));
+  json_t *cmp = fr_json(OUT "fail/summary.json");
+  assert_string_equal(json_string_value(json_object_get(cmp, "status")), "failed");
+  assert_non_null(strstr(json_string_value(json_object_get(cmp, "error")), "flexible run: "));
+  assert_int_equal(json_object_size(json_object_get(cmp, "diff_pct")), 0);
+  const json_t *fx = json_object_get(json_object_get(cmp, "runs"), "flexible");
+  assert_string_equal(json_string_value(json_object_get(fx, "status")), "failed");
+  assert_true(fr_exists(OUT "fail/rigid/channels.csv"));
+  assert_true(fr_exists(OUT "fail/flexible/summary.json"));
+  assert_false(fr_exists(OUT "fail/compare.csv"));
+  json_decref(cmp);
+}
+
+/* The writer: a rigid value of 0 has no difference (empty), never inf. */
+static void test_compare_csv_zero(void **state) {
+  (void)state;
+  assert_true(isnan(fr_cmp_diff_pct(0.0, 1.0)));
+  assert_true(fr_cmp_diff_pct(2.0, 3.0) == 50.0);
+  frCmpRow rows[2] = {{"p", "y", "a_w", 0.0, 0.25, NAN}, {"p", "z", "vdv", 2.0, 3.0, 50.0}};
+  rows[0].diff_pct = fr_cmp_diff_pct(rows[0].rigid, rows[0].flexible);
+  system("rm -rf " OUT "csv && mkdir -p " OUT "csv");
+  frError err;
+  fr_error_clear(&err);
+  assert_int_equal(fr_cmp_write_csv(OUT "csv", rows, 2, &err), FR_OK);
+  FILE *fp = fopen(OUT "csv/compare.csv", "r");
+  assert_non_null(fp);
+  char text[512];
+  size_t n = fread(text, 1, sizeof text - 1, fp);
+  text[n] = 0;
+  fclose(fp);
+  assert_string_equal(
+      text, "point,dir,metric,rigid,flexible,diff_pct\np,y,a_w,0,0.25,\np,z,vdv,2,3,50\n");
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_compare_csv_zero),
+      cmocka_unit_test(test_compare_bad_input),
+      cmocka_unit_test(test_compare_ok),
+      cmocka_unit_test(test_compare_failed),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
