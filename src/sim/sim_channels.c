@@ -7,11 +7,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flexride/flex.h"
 #include "sim_internal.h"
 #include "vehicle_internal.h"
 
-static const char *const fr_group_names[FR_CHG_COUNT] = {"time",   "motion", "points", "knuckles",
-                                                         "wheels", "struts", "tires",  "road"};
+static const char *const fr_group_names[FR_CHG_COUNT] = {
+    "time", "motion", "points", "knuckles", "wheels", "struts", "tires", "road", "elastic"};
 
 const char *fr_chan_group_name(frChanGroup g) {
   return g >= 0 && g < FR_CHG_COUNT ? fr_group_names[g] : "?";
@@ -57,6 +58,11 @@ static double fr_get_road(const frSample *s, int c, int k) {
 static double fr_get_wheel_travel(const frSample *s, int c, int k) {
   return (void)k, fr_chan_wheel_travel(s->v, c);
 }
+static double fr_get_elastic_disp(const frSample *s, int p, int k) {
+  double u[3] = {0, 0, 0};
+  (void)fr_vehicle_flex_point(s->v, (size_t)p, u, NULL, NULL);
+  return u[k];
+}
 
 /* The corner channels after the six accelerations, in the file's order. */
 typedef struct frCornerChan {
@@ -93,7 +99,8 @@ void fr_chan_knuckle_point(const frVehicle *v, int c, double pos[3], double vel[
 }
 
 size_t fr_chan_sensor_count(const frVehicle *v) {
-  return fr_vehicle_point_count(v) + 2 * FR_CORNER_COUNT;
+  size_t np = fr_vehicle_point_count(v);
+  return np + 2 * FR_CORNER_COUNT + (fr_vehicle_flex_body(v) ? np : 0);
 }
 
 static void fr_chan_set(frChannel *c, const char *name, const char *unit, frChanGet get, int i,
@@ -114,7 +121,7 @@ static void fr_chan_acc(frChannel *c, const char *prefix, int i, frChanGroup g) 
 
 frStatus fr_channels_list(const frVehicle *v, frChannel **out, size_t *n, frError *err) {
   size_t np = fr_vehicle_point_count(v);
-  size_t cap = 4 + 3 * np + FR_CORNER_COUNT * (6 + FR_CORNER_CHAN), j = 0;
+  size_t cap = 4 + 9 * np + FR_CORNER_COUNT * (6 + FR_CORNER_CHAN), j = 0;
   frChannel *c = calloc(cap, sizeof *c);
   if (!c) return fr_error_set(err, FR_ERR_NOMEM, "outputs: out of memory");
   fr_chan_set(&c[j++], "time", "s", fr_get_time, 0, 0, FR_CHG_TIME);
@@ -136,6 +143,18 @@ frStatus fr_channels_list(const frVehicle *v, frChannel **out, size_t *n, frErro
       fr_chan_set(&c[j], name, d->unit, d->get, k, d->k, d->group);
     }
   }
+  if (fr_vehicle_flex_body(v)) /* the elastic part alone: acceleration, then displacement */
+    for (size_t p = 0; p < np; p++) {
+      static const char ax[3] = {'x', 'y', 'z'};
+      char pre[64];
+      snprintf(pre, sizeof pre, "%s_elastic", fr_vehicle_point_name(v, p));
+      fr_chan_acc(&c[j], pre, (int)(np + 2 * FR_CORNER_COUNT + p), FR_CHG_ELASTIC), j += 3;
+      for (int k = 0; k < 3; k++) {
+        char name[80];
+        snprintf(name, sizeof name, "%s_elastic_d%c", fr_vehicle_point_name(v, p), ax[k]);
+        fr_chan_set(&c[j++], name, "m", fr_get_elastic_disp, (int)p, k, FR_CHG_ELASTIC);
+      }
+    }
   *out = c;
   *n = j;
   return FR_OK;

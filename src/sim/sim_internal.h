@@ -59,6 +59,7 @@ typedef enum frChanGroup {
   FR_CHG_STRUTS,   /* strut, spring, damper and stop forces, strut travel */
   FR_CHG_TIRES,    /* tire forces */
   FR_CHG_ROAD,     /* effective road height */
+  FR_CHG_ELASTIC,  /* a flexible body's elastic motion at the measurement points */
   FR_CHG_COUNT
 } frChanGroup;
 /* What a getter reads at one sample: the vehicle and the run state. */
@@ -79,7 +80,8 @@ typedef struct frChannel {
 frStatus fr_channels_list(const frVehicle *v, frChannel **out, size_t *n, frError *err);
 const char *fr_chan_group_name(frChanGroup g);
 int fr_chan_group_find(const char *name); /* -1 if no group has that name */
-/* Accelerometers: the measurement points, then per corner the knuckle and the wheel centre. */
+/* Accelerometers: the measurement points, then per corner the knuckle and the wheel centre,
+ * then (a flexible body) the elastic motion alone at each measurement point. */
 size_t fr_chan_sensor_count(const frVehicle *v);
 void fr_chan_knuckle_point(const frVehicle *v, int c, double pos[3], double vel[3]);
 double fr_chan_wheel_travel(const frVehicle *v, int c); /* [m] */
@@ -126,6 +128,21 @@ struct frCase {
   fbModal *modal;              /* a flexible body's modes (mount and point nodes), or NULL */
   fbModalBodyOptions body_opt; /*   and its options */
 };
+#define FR_RIGID_COUPLING_WARN 1e-3 /* a modal basis's rigid coupling above which runs warn [-] */
+/* The modal participation of a flexible run (sim_modes.c), sampled with the record. */
+typedef struct frModeStats {
+  size_t nq, np;
+  double *phi;              /* shapes at the points: np x nq x 3 (T1 T2 T3) */
+  double *num;              /* sum of a_kp . a_p: np x nq */
+  double den[FR_POINT_MAX]; /* sum of |a_p|^2 */
+  double *q_peak;           /* nq */
+} frModeStats;
+frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, frError *err);
+void fr_modes_sample(frModeStats *ms, const frVehicle *v);
+frStatus fr_modes_results(const frModeStats *ms, const fbModal *m, const frVehicle *v,
+                          frRunResults *res, frError *err);
+void fr_modes_free(frModeStats *ms);
+
 /* The modal model and options of a flexible case (sim_body.c); nothing for a rigid one. */
 frStatus fr_case_body(frCase *c, frError *err);
 

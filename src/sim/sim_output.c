@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flexride/flex.h"
 #include "sim_internal.h"
 #include "vehicle_internal.h"
 
@@ -95,11 +96,22 @@ static void fr_velocities(const frVehicle *v, double *vel) {
     fr_chan_knuckle_point(v, c, pos, vel + j);
     fr_wheel_centre(v, c, pos, vel + j + 3);
   }
+  if (!fr_vehicle_flex_body(v)) return;
+  /* the elastic rates, into the world as the recorder expects (it turns every sensor's
+     acceleration into the chassis frame) */
+  dBodyID ch = fr_vehicle_chassis(v);
+  for (size_t p = 0; p < np; p++, j += 3) {
+    double du[3];
+    dVector3 w;
+    (void)fr_vehicle_flex_point(v, p, NULL, du, NULL);
+    dBodyVectorToWorld(ch, du[0], du[1], du[2], w);
+    vel[j] = w[0], vel[j + 1] = w[1], vel[j + 2] = w[2];
+  }
 }
 
 void fr_recorder_sample(frRecorder *r, const frVehicle *v, double t, double x, double speed,
                         double torque) {
-  double vel[3 * (FR_POINT_MAX + 2 * FR_CORNER_COUNT)];
+  double vel[3 * (2 * FR_POINT_MAX + 2 * FR_CORNER_COUNT)];
   fr_velocities(v, vel);
   int prime = isnan(r->t_prev);
   dBodyID chassis = fr_vehicle_chassis(v);

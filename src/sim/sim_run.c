@@ -112,6 +112,7 @@ struct frRun {
   double t_run_in0;    /* wall clock when the run-in starts [s] */
   double t_record0;    /* and when the record starts [s] */
   frRunStream *stream; /* channels.csv as the record grows, or NULL */
+  frModeStats modes;   /* a flexible body's participation */
 };
 
 static double fr_now(void) {
@@ -299,8 +300,20 @@ frStatus fr_run_make(const frCase *c, frRunTimings *timings, frRun **out, frErro
     st = fr_vehicle_build(c->model, r->world, off, &r->veh, err);
   }
   if (st == FR_OK && c->modal) st = fr_vehicle_flex_attach(r->veh, c->modal, &c->body_opt, err);
+  if (st == FR_OK && c->modal &&
+      c->modal->rigid_coupling / sqrt(c->modal->mass.mass) > FR_RIGID_COUPLING_WARN) {
+    char msg[512];
+    snprintf(msg, sizeof msg,
+             "flexible body: the elastic modes are coupled to the rigid motion (max |D'M phi| / "
+             "sqrt(m) = %.3g, above %g): the mean axes do not hold, the body's inertia is "
+             "counted twice in part",
+             c->modal->rigid_coupling / sqrt(c->modal->mass.mass), FR_RIGID_COUPLING_WARN);
+    fr_log(FR_LOG_WARNING, "%s", msg);
+    json_array_append_new(r->warnings, json_string(msg));
+  }
   size_t rows = (size_t)lround(s->duration * s->rate) + 2;
   if (st == FR_OK) st = fr_recorder_init(&r->rec, r->veh, s, rows, err);
+  if (st == FR_OK && c->modal) st = fr_modes_init(&r->modes, c->modal, r->veh, err);
   if (st != FR_OK) {
     fr_run_free(r);
     return st;
@@ -313,6 +326,7 @@ void fr_run_free(frRun *r) {
   if (!r) return;
   fr_stream_end(r, 0, NULL);
   fr_recorder_free(&r->rec);
+  fr_modes_free(&r->modes);
   fr_vehicle_destroy(r->veh);
   if (r->world) dWorldDestroy(r->world);
   if (r->threading) dThreadingFreeImplementation(r->threading);
@@ -375,6 +389,7 @@ static frStatus fr_run_after_step(frRun *r, long k, frError *err) {
   double shift = s->speed * (fr_run_t(r, k) + s->run_in);
   fr_recorder_sample(&r->rec, v, fr_run_t(r, k), p[0] - r->c->model->chassis.cg[0] + shift,
                      vel[0] + s->speed, v->d.drive.torque);
+  if (k > 0) fr_modes_sample(&r->modes, v);
   if (r->stream && r->rec.nrow % FR_STREAM_ROWS == 0) fr_stream_publish(r->stream, r->rec.nrow, 0);
   return FR_OK;
 }
@@ -462,6 +477,7 @@ frStatus fr_run_results(frRun *r, frRunResults **out, frError *err) {
   frStatus st = fr_stream_end(r, 1, err);
   if (st == FR_OK) st = fr_results_warnings(res, r->warnings, err);
   if (st == FR_OK) st = fr_results_from_recorder(&r->c->s, r->c->model, &r->rec, res, err);
+  if (st == FR_OK && r->c->modal) st = fr_modes_results(&r->modes, r->c->modal, r->veh, res, err);
   if (st != FR_OK) {
     fr_run_results_free(res);
     return st;

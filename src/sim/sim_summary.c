@@ -154,6 +154,7 @@ void fr_run_results_free(frRunResults *res) {
   free(res->data);
   free(res->point);
   free(res->spectrum);
+  free(res->mode);
   for (size_t i = 0; i < res->nwarn; i++)
     free(res->warning[i]);
   free(res->warning);
@@ -305,6 +306,44 @@ static json_t *fr_summary_head(const frScenario *s, const frVehicleModel *m,
   return j;
 }
 
+/* The body: rigid or flexible, where the chassis's mass properties come from, the mount
+ * nodes' distances to their hard points; a flexible run's modal coordinates with their
+ * participation. */
+static json_t *fr_body_json(const frScenario *s, const frVehicleModel *m, const frRunResults *res) {
+  const frBodyRef *b = &m->body;
+  const frBodyModel *c = &m->chassis;
+  json_t *j = json_pack("{s:s,s:s,s:f,s:[f,f,f]}", "type", s->body.flexible ? "flexible" : "rigid",
+                        "mass_source", b->on ? b->model : m->path, "mass_kg", c->mass, "cg_m",
+                        c->cg[0], c->cg[1], c->cg[2]);
+  if (!b->on) return j;
+  char sum[32];
+  snprintf(sum, sizeof sum, "%016llx", (unsigned long long)b->checksum);
+  json_object_set_new(j, "model", json_string(b->model));
+  json_object_set_new(j, "modal", b->modal[0] ? json_string(b->modal) : json_null());
+  json_object_set_new(j, "checksum", json_string(sum));
+  json_t *md = json_object();
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    json_object_set_new(
+        md, fr_corner_name(i),
+        json_pack("{s:i,s:f}", "node", b->mount[i], "distance_m", b->mount_dist[i]));
+  json_object_set_new(j, "mounts", md);
+  if (!res->flexible) return j;
+  json_object_set_new(j, "rigid_coupling", fr_jreal(res->rigid_coupling));
+  json_object_set_new(j, "rigid_coupling_limit", json_real(FR_RIGID_COUPLING_WARN));
+  json_t *modes = json_array();
+  for (size_t k = 0; k < res->nmode; k++) {
+    const frModeResult *r = &res->mode[k];
+    json_t *sh = json_object();
+    for (size_t p = 0; p < m->npoint && p < FR_RUN_POINT_MAX; p++)
+      json_object_set_new(sh, m->point[p].name, fr_jreal(r->share[p]));
+    json_array_append_new(modes, json_pack("{s:i,s:o,s:b,s:o,s:o}", "mode", (int)r->mode, "freq_hz",
+                                           fr_jreal(r->freq_hz), "residual", r->residual, "q_peak",
+                                           fr_jreal(r->q_peak), "share", sh));
+  }
+  json_object_set_new(j, "modes", modes);
+  return j;
+}
+
 frStatus fr_results_write(const frScenario *s, const frVehicleModel *m, const frRunResults *res,
                           const char *out_dir, frError *err) {
   char path[4096];
@@ -313,6 +352,7 @@ frStatus fr_results_write(const frScenario *s, const frVehicleModel *m, const fr
   for (size_t i = 0; i < res->nwarn; i++)
     json_array_append_new(warn, json_string(res->warning[i]));
   json_object_set_new(sum, "static", res->has_static ? fr_static_json(&res->stat) : json_object());
+  json_object_set_new(sum, "body", fr_body_json(s, m, res));
   if (st == FR_OK) st = fr_path_join(path, sizeof path, out_dir, "channels.csv", err);
   if (st == FR_OK && strcmp(path, res->channels_csv) != 0) /* unless streamed there */
     st = fr_csv_write_cols(path, (const char *const *)res->names, res->ncol, res->data, res->nrow,

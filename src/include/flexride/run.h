@@ -114,6 +114,16 @@ typedef struct frPointResult {
   frWeighting weighting[3];
 } frPointResult;
 
+/* A flexible run's modal coordinate (the modal participation). */
+#define FR_RUN_POINT_MAX 8
+typedef struct frModeResult {
+  size_t mode;                    /* its mode in the modal model, 1-based, rigid modes counted */
+  double freq_hz;                 /* natural frequency (with body.stiffness_scale) [Hz] */
+  int residual;                   /* 1: a residual mode */
+  double q_peak;                  /* max |q| over the record [sqrt(kg) m] */
+  double share[FR_RUN_POINT_MAX]; /* share of the elastic mean-square acceleration at each */
+} frModeResult;                   /*   measurement point (the shares of a point sum to 1) */
+
 typedef struct frRunResults {
   frStatus status; /* FR_OK, or the run's failure */
   frError error;   /* the failure's message */
@@ -137,6 +147,11 @@ typedef struct frRunResults {
   char **warning;            /*   monitors' (also logged as they arise) */
   char channels_csv[4096];   /* the channels.csv the run streamed (fr_run_stream_channels), */
                              /*   or empty */
+  int flexible;              /* a flexible body: */
+  double rigid_coupling;     /*   max |D^T M phi| / sqrt(mass) of its modes (D unit rigid */
+                             /*   motions): how well the mean axes hold [-] */
+  size_t nmode;              /*   modal coordinates, and their participation */
+  frModeResult *mode;
 } frRunResults;
 
 /* The results of run r (done, failed, or never stepped): the record moves from the run into

@@ -1,0 +1,77 @@
+/* The modal participation of a flexible run: per modal coordinate, its peak |q| over the
+ * record and its share of the elastic mean-square acceleration at each measurement point,
+ * share_kp = sum_t a_kp . a_p / sum_t |a_p|^2 with a_kp = Phi_pk q''_k the coordinate's part of
+ * the elastic acceleration a_p = sum_k a_kp (T1 T2 T3, chassis frame). The shares of a point
+ * sum to 1; a negative share is a mode that cancels part of the others' motion there. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "flexride/flex.h"
+#include "sim_internal.h"
+
+frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, frError *err) {
+  memset(ms, 0, sizeof *ms);
+  const fbModalBody *b = fr_vehicle_flex_body(v);
+  if (!b) return FR_OK;
+  ms->nq = fb_modal_body_nq(b), ms->np = fr_vehicle_point_count(v);
+  ms->phi = calloc(ms->np * ms->nq * 3, sizeof *ms->phi);
+  ms->num = calloc(ms->np * ms->nq, sizeof *ms->num);
+  ms->q_peak = calloc(ms->nq, sizeof *ms->q_peak);
+  if (!ms->phi || !ms->num || !ms->q_peak)
+    return fr_error_set(err, FR_ERR_NOMEM, "modal participation: out of memory");
+  const int *ids = v->model->body.point;
+  for (size_t p = 0; p < ms->np; p++) {
+    long node = fb_modal_node_index(m, ids[p]); /* the case's model has every point */
+    for (size_t k = 0; k < ms->nq && node >= 0; k++)
+      for (int d = 0; d < 3; d++)
+        ms->phi[(p * ms->nq + k) * 3 + (size_t)d] =
+            fb_modal_phi(m, fb_modal_body_mode(b, k), (size_t)node, d);
+  }
+  return FR_OK;
+}
+
+void fr_modes_sample(frModeStats *ms, const frVehicle *v) {
+  const fbModalBody *b = fr_vehicle_flex_body(v);
+  if (!b || !ms->phi) return;
+  const double *q = fb_modal_body_q(b), *qdd = fb_modal_body_qddot(b);
+  for (size_t k = 0; k < ms->nq; k++)
+    ms->q_peak[k] = fmax(ms->q_peak[k], fabs(q[k]));
+  for (size_t p = 0; p < ms->np; p++) {
+    const double *phi = ms->phi + p * ms->nq * 3;
+    double a[3] = {0, 0, 0};
+    for (size_t k = 0; k < ms->nq; k++)
+      for (int d = 0; d < 3; d++)
+        a[d] += phi[3 * k + (size_t)d] * qdd[k];
+    for (size_t k = 0; k < ms->nq; k++)
+      ms->num[p * ms->nq + k] +=
+          qdd[k] * (phi[3 * k] * a[0] + phi[3 * k + 1] * a[1] + phi[3 * k + 2] * a[2]);
+    ms->den[p] += a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+  }
+}
+
+frStatus fr_modes_results(const frModeStats *ms, const fbModal *m, const frVehicle *v,
+                          frRunResults *res, frError *err) {
+  const fbModalBody *b = fr_vehicle_flex_body(v);
+  if (!b) return FR_OK;
+  res->flexible = 1;
+  res->rigid_coupling = m->rigid_coupling / sqrt(m->mass.mass);
+  res->mode = calloc(ms->nq ? ms->nq : 1, sizeof *res->mode);
+  if (!res->mode) return fr_error_set(err, FR_ERR_NOMEM, "modal participation: out of memory");
+  res->nmode = ms->nq;
+  size_t first_residual = m->nrigid + m->nmode - m->nresidual;
+  for (size_t k = 0; k < ms->nq; k++) {
+    frModeResult *r = &res->mode[k];
+    size_t idx = fb_modal_body_mode(b, k);
+    r->mode = idx + 1, r->freq_hz = fb_modal_body_freq_hz(b, k);
+    r->residual = idx >= first_residual, r->q_peak = ms->q_peak[k];
+    for (size_t p = 0; p < ms->np && p < FR_RUN_POINT_MAX; p++)
+      r->share[p] = ms->den[p] > 0.0 ? ms->num[p * ms->nq + k] / ms->den[p] : 0.0;
+  }
+  return FR_OK;
+}
+
+void fr_modes_free(frModeStats *ms) {
+  free(ms->phi), free(ms->num), free(ms->q_peak);
+  memset(ms, 0, sizeof *ms);
+}
