@@ -17,8 +17,7 @@ fbFeOptions fb_fe_options_default(void) {
   return o;
 }
 
-/* Rigid-body matrix row of a grid DOF: u = t + theta x x (6 entries). */
-static void fb_rigid_row(const double *x, int c, double *D) {
+void fb_fe_rigid_row(const double *x, int c, double *D) {
   memset(D, 0, 6 * sizeof *D);
   D[c] = 1.0;
   if (c == 0) D[4] = x[2], D[5] = -x[1];
@@ -53,7 +52,7 @@ static void fb_scatter(fbAsm *a, const size_t *fd, int nd, const double *ke, int
   if (!is_mass) return;
   double D[12][6];
   for (int i = 0; i < nd; i++)
-    fb_rigid_row(&m->xyz[3 * (fd[i] / 6)], (int)(fd[i] % 6), D[i]);
+    fb_fe_rigid_row(&m->xyz[3 * (fd[i] / 6)], (int)(fd[i] % 6), D[i]);
   for (int i = 0; i < nd; i++)
     for (int j = 0; j < nd; j++) {
       double v = ke[i * nd + j];

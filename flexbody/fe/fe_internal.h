@@ -1,4 +1,4 @@
-/* Internal pieces of the FE assembly (fe_dofs.c, fe_assemble.c). Not installed. */
+/* Internal pieces of the FE assembly (fe_dofs.c, fe_assemble.c, fe_static.c). Not installed. */
 #ifndef FLEXBODY_FE_INTERNAL_H
 #define FLEXBODY_FE_INTERNAL_H
 
@@ -6,5 +6,8 @@
 
 /* Build the grid DOF -> independent DOF terms, dof_grid, dof_comp and n. */
 fbStatus fb_fe_dofs(const fbBdfDeck *d, const fbFeOptions *o, fbFeModel *m, fbError *err);
+
+/* Rigid-body row of a grid DOF at x (component c 0..5): u = t + theta x x (D, 6 entries). */
+void fb_fe_rigid_row(const double *x, int c, double *D);
 
 #endif

@@ -1,7 +1,7 @@
 /* FE model assembled from a bulk-data deck: 3-D beams (Euler-Bernoulli, Timoshenko shear from
  * the K factors), lumped or consistent mass, scalar springs, concentrated masses, RBE2 by
  * elimination, SPC and AUTOSPC. Dense symmetric K and M over the independent DOFs, and the mass
- * properties (grid point weight generator). */
+ * properties (grid point weight generator); the inertia-relief static solve. */
 #ifndef FLEXBODY_FE_H
 #define FLEXBODY_FE_H
 
@@ -71,6 +71,18 @@ long fb_fe_grid_index(const fbFeModel *m, int id);
 
 /* Displacements of every grid (ngrid x 6) from independent DOFs x (n). */
 void fb_fe_expand(const fbFeModel *m, const double *x, double *u);
+
+/* Inertia-relief static deflection of the free model under nodal loads: the loads and the
+ * d'Alembert loads of the rigid acceleration they cause, a = (D^T M D)^-1 D^T F (D the six
+ * rigid-body motions about the centre of mass), so K u = F - M D a is self-balanced; solved on six
+ * statically determinate supports, then the rigid motion removed by mass orthogonality: u in the
+ * mean axes (D^T M u = 0), as the elastic modes give it. loads: 6 per load node (Fx Fy Fz Mx My
+ * Mz [N, N m], basic frame); u: 6 per output node (T1 T2 T3 [m], R1 R2 R3 [rad]). A node that
+ * is no grid, a non-finite load, a load on a constrained DOF or a model that is not free is
+ * FB_ERR_INPUT; a mechanism (singular K on the supports) FB_ERR_NUMERIC. */
+fbStatus fb_fe_inertia_relief(const fbFeModel *fe, const int *load_ids, const double *loads,
+                              size_t nload, const int *out_ids, size_t nout, double *u,
+                              fbError *err);
 
 /* Mass properties from a 6x6 rigid-body mass matrix about the origin. */
 void fb_mass_props_from_rigid(const double Mrr[6][6], fbMassProps *mp);
