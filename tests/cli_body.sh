@@ -73,7 +73,9 @@ sed '24s/E/x/3' "$tmp/p/modes.pch" > "$tmp/bad.pch"
 cmp -s "$tmp/bad.pch" "$tmp/p/modes.pch" && fail "bad.pch not edited"
 "$fr" modes "$src/vehicles/sedan_body.bdf" --punch "$tmp/bad.pch" --out "$tmp/pb" 2> "$tmp/err4.txt"; rc=$?
 [ $rc -eq 2 ] || fail "bad punch exit $rc"
-grep -q 'bad.pch:24:56: grid 9: expected a real number (T3), found' "$tmp/err4.txt" || fail "bad punch message: $(cat "$tmp/err4.txt")"
+# the column of the edited T3 value (one further right when it is positive: no sign)
+col=$(sed -n 24p "$tmp/bad.pch" | awk '{ print index($0, $5) }')
+grep -q "bad.pch:24:$col: grid 9: expected a real number (T3), found '$(sed -n 24p "$tmp/bad.pch" | awk '{ print $5 }')'" "$tmp/err4.txt" || fail "bad punch message (column $col): $(cat "$tmp/err4.txt")"
 [ ! -e "$tmp/pb" ] || fail "output written for a bad punch file"
 head -c 3000 "$tmp/p/modes.pch" > "$tmp/cut.pch"
 "$fr" modes "$src/vehicles/sedan_body.bdf" --punch "$tmp/cut.pch" --out "$tmp/pc" 2> "$tmp/err5.txt"; rc=$?

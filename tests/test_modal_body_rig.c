@@ -7,7 +7,8 @@
  * grounded springs (CELAS2) within 0.5 % (and not without the residual modes). The static solve
  * under loads at the corners equals the FE direct solve at every node. The same for the sedan
  * body (vehicles/sedan_body.bdf) on its four top-mount bushings at 9001-9004, 8 s of free decay
- * (its modes 10 and 11 lie 0.36 % apart and show as one peak). */
+ * (its modes 10 and 11 lie 0.95 % apart, the 10th, the steering wheel's, 13 times weaker in the
+ * spectrum: each is found as the highest local maximum of its window). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -146,16 +147,16 @@ static double power(const double *y, size_t ns, size_t nc, double dt, double f) 
   return p;
 }
 
-/* The spectrum's peak within 0.75 % of f0: a grid of 61, then golden-section refinement.
- * Returns -1 when the largest value is at the window's edge (no peak there). */
+/* The spectrum's peak within 0.75 % of f0: the highest local maximum inside a grid of 61
+ * (a stronger neighbouring mode's flank rising to the window's edge is not a peak), then
+ * golden-section refinement. Returns -1 when the window holds no local maximum. */
 static double peak(const double *y, size_t ns, size_t nc, double dt, double f0) {
-  double lo = 0.9925 * f0, step = 0.015 * f0 / 60, best = -1, fb = lo;
-  int ib = 0;
-  for (int i = 0; i <= 60; i++) {
-    double f = lo + step * i, p = power(y, ns, nc, dt, f);
-    if (p > best) best = p, fb = f, ib = i;
-  }
-  if (ib == 0 || ib == 60) return -1;
+  double lo = 0.9925 * f0, step = 0.015 * f0 / 60, best = -1, fb = lo, p[61];
+  for (int i = 0; i <= 60; i++)
+    p[i] = power(y, ns, nc, dt, lo + step * i);
+  for (int i = 1; i < 60; i++)
+    if (p[i] >= p[i - 1] && p[i] >= p[i + 1] && p[i] > best) best = p[i], fb = lo + step * i;
+  if (best < 0) return -1;
   double a = fb - step, b = fb + step, g = 0.5 * (sqrt(5.0) - 1);
   double x1 = b - g * (b - a), x2 = a + g * (b - a);
   double p1 = power(y, ns, nc, dt, x1), p2 = power(y, ns, nc, dt, x2);

@@ -1,6 +1,7 @@
 /* Tests of vehicles/sedan_body.bdf, the sedan's trimmed body: mass, centre of mass and inertia
- * of the sedan chassis within 1 %, first elastic modes (torsion, bending) between 25 and 45 Hz
- * and at least seven below 80 Hz, the named strut tower groups and the documented nodes. */
+ * of the sedan chassis within 1 %, the strut mounts at the corners' strut-top hard points, first
+ * elastic modes (torsion, bending) between 25 and 45 Hz and at least seven below 80 Hz, the
+ * named strut tower groups and the documented nodes. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -12,6 +13,7 @@
 #include <cmocka.h>
 
 #include "flexbody/bdf.h"
+#include "flexbody/fb_math.h"
 #include "flexbody/fe.h"
 #include "flexbody/modes.h"
 #include "flexride/vehicle.h"
@@ -23,6 +25,37 @@ static void within(double got, double want, double rel, const char *what) {
   double r = fabs(got - want) / fabs(want);
   print_message("%-8s %10.4f (target %10.4f, %+.2f %%)\n", what, got, want, 100 * (got / want - 1));
   assert_true(r <= rel);
+}
+
+/* The antisymmetric motion of a mode about the x-z plane (node pairs y -> -y; nodes on the
+ * plane count their v): vertical (w_l - w_r) and lateral (v_l + v_r) parts, and the symmetric
+ * whole, as squared sums. A torsion mode moves the sides vertically against each other. */
+static void antisymmetric_parts(const fbModal *m, size_t j, double *anti_w, double *anti_v,
+                                double *anti, double *sym) {
+  *anti_w = *anti_v = *anti = *sym = 0;
+  for (size_t k = 0; k < m->nnode; k++) {
+    const double *p = &m->xyz[3 * k];
+    double t[3];
+    for (int d = 0; d < 3; d++)
+      t[d] = fb_modal_phi(m, j, k, d);
+    if (fabs(p[1]) < 1e-4) {
+      *anti_v += t[1] * t[1], *anti += t[1] * t[1], *sym += t[0] * t[0] + t[2] * t[2];
+      continue;
+    }
+    if (p[1] < 0) continue;
+    size_t r = 0;
+    while (r < m->nnode &&
+           !(fabs(m->xyz[3 * r] - p[0]) < 1e-4 && fabs(m->xyz[3 * r + 1] + p[1]) < 1e-4 &&
+             fabs(m->xyz[3 * r + 2] - p[2]) < 1e-4))
+      r++;
+    if (r == m->nnode) continue;
+    double s[3] = {t[0] + fb_modal_phi(m, j, r, 0), t[1] - fb_modal_phi(m, j, r, 1),
+                   t[2] + fb_modal_phi(m, j, r, 2)};
+    double a[3] = {t[0] - fb_modal_phi(m, j, r, 0), t[1] + fb_modal_phi(m, j, r, 1),
+                   t[2] - fb_modal_phi(m, j, r, 2)};
+    *anti_w += a[2] * a[2] / 2, *anti_v += a[1] * a[1] / 2;
+    *anti += fb_dot3(a, a) / 2, *sym += fb_dot3(s, s) / 2;
+  }
 }
 
 static void test_sedan(void **state) {
@@ -49,16 +82,19 @@ static void test_sedan(void **state) {
   within(p->I_cg[0][0], c->inertia[0], 0.01, "Ixx");
   within(p->I_cg[1][1], c->inertia[1], 0.01, "Iyy");
   within(p->I_cg[2][2], c->inertia[2], 0.01, "Izz");
-  fr_vehicle_model_free(vm);
-  /* the documented nodes, where the vehicle expects them */
+  /* the documented nodes; the strut mounts FL FR RL RR at the corners' strut-top hard points
+   * (written with the hard points' digits, so to rounding) */
   static const int ids[8] = {9001, 9002, 9003, 9004, 9101, 9102, 9103, 9104};
   for (int k = 0; k < 8; k++)
     assert_true(fb_fe_grid_index(fe, ids[k]) >= 0);
-  const double *fl = &fe->xyz[3 * fb_fe_grid_index(fe, 9001)];
-  const double *rr = &fe->xyz[3 * fb_fe_grid_index(fe, 9004)];
-  assert_true(fl[0] >= 0.0 && fl[0] <= 0.05 && fabs(fl[1] - 0.56) < 0.02);
-  assert_true(fl[2] >= 0.80 && fl[2] <= 0.95);
-  assert_true(fabs(rr[0] + 2.757) < 0.01 && fabs(rr[1] + 0.55) < 0.02 && fabs(rr[2] - 0.85) < 0.05);
+  for (int k = 0; k < FR_CORNER_COUNT; k++) {
+    const double *node = &fe->xyz[3 * fb_fe_grid_index(fe, ids[k])];
+    double d[3];
+    fb_sub3(node, vm->corner[k].hp[FR_HP_STRUT_TOP], d);
+    print_message("mount %d: %.1e m from its strut-top hard point\n", ids[k], fb_norm3(d));
+    assert_true(fb_norm3(d) < 1e-9);
+  }
+  fr_vehicle_model_free(vm);
   static const char *const groups[4] = {"STRUT_FL", "STRUT_FR", "STRUT_RL", "STRUT_RR"};
   for (int g = 0; g < 4; g++) {
     long gi = fb_bdf_group_index(d, groups[g]);
@@ -82,9 +118,16 @@ static void test_sedan(void **state) {
     char desc[64];
     fb_modal_describe(m, j, desc, sizeof desc);
     if (m->freq_hz[j] < 80) below80++;
-    if (m->freq_hz[j] <= 45 && strstr(desc, "torsion")) torsion++;
+    /* torsion: an antisymmetric mode whose sides move vertically against each other at
+     * least half as much as they sway (the 37 Hz mode couples torsion with lateral bending,
+     * 0.94; the lateral bending modes at 26.7 and 41.6 Hz are at 0.07 and 0.38) */
+    double aw, av, anti, sym;
+    antisymmetric_parts(m, j, &aw, &av, &anti, &sym);
+    if (m->freq_hz[j] <= 45 && anti > sym && aw >= 0.5 * av) torsion++;
     if (m->freq_hz[j] <= 45 && strstr(desc, "bending")) bending++;
-    if (m->freq_hz[j] < 80) print_message("mode %2zu %7.2f Hz %s\n", j + 1, m->freq_hz[j], desc);
+    if (m->freq_hz[j] < 80)
+      print_message("mode %2zu %7.2f Hz %-20s antisymmetric %3.0f %%, vertical/lateral %.2f\n",
+                    j + 1, m->freq_hz[j], desc, 100 * anti / (anti + sym), aw / av);
   }
   assert_true(f1 >= 25.0 && f1 <= 45.0);
   assert_true(below80 >= 7);

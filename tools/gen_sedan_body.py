@@ -137,16 +137,27 @@ cross(-2.45, 0.40, [0.50, 0.0], 5)                # rear seat pan
 member([(-0.70, 0.72, 0.80), (-0.45, 0.72, 0.80)], 5)
 
 # ---- strut towers (named groups) ----
+# The tower tops (mount nodes 9001-9004) lie at the vehicle's strut-top hard points: each
+# corner file's strut_top (left side) plus its axle's offset in vehicles/sedan.yaml; the
+# vehicle model checks that every mount node is at its hard point when it couples the body.
+def hard_point(strut_top, offset):
+    return tuple(strut_top[i] + offset[i] for i in range(3))
+
+
+# vehicles/corners/macpherson_front.yaml strut_top; vehicles/sedan.yaml front offset
+STRUT_TOP_F = hard_point((-0.08382, 0.54102, 0.46863), (0.0, 0.0, 0.3057))
+# vehicles/corners/strut_rear.yaml strut_top; vehicles/sedan.yaml rear offset
+STRUT_TOP_R = hard_point((0.02, 0.56, 0.50), (-2.757, 0.0, 0.3077))
 for side in (1.0, -1.0):
     s = "L" if side > 0 else "R"
-    top = (X_ST_F, 0.56 * side, 0.88)
+    top = (STRUT_TOP_F[0], STRUT_TOP_F[1] * side, STRUT_TOP_F[2])
     node(top, 9001 if side > 0 else 9002)
     for x in (0.12, -0.08):
         member([(x, 0.45 * side, 0.45), top], 10, "STRUT_F" + s, both=False, seg=10)
         member([(x, 0.62 * side, 0.79 if x > 0 else 0.81), top], 10, "STRUT_F" + s, both=False,
                seg=10)
     member([(X_ST_F, 0.45 * side, 0.45), top], 10, "STRUT_F" + s, both=False, seg=10)
-    top = (X_ST_R, 0.55 * side, 0.85)
+    top = (STRUT_TOP_R[0], STRUT_TOP_R[1] * side, STRUT_TOP_R[2])
     node(top, 9003 if side > 0 else 9004)
     for x in (-2.657, -2.857):
         member([(x, 0.50 * side, 0.40), top], 10, "STRUT_R" + s, both=False, seg=10)
@@ -354,6 +365,12 @@ def tune():
     return pm, x
 
 
+def coord(v, exact):
+    """A grid coordinate: 4 decimals; the mount nodes as given (the hard points' digits)."""
+    s = "%.4f" % v
+    return repr(round(v, 10)) if exact and float(s) != round(v, 10) else s
+
+
 def main():
     pm, x = tune()
     out = sys.stdout.write
@@ -367,6 +384,7 @@ def main():
     out("$ Node ids read by the vehicle model:\n")
     out("$   9001 front left strut mount     9002 front right strut mount\n")
     out("$   9003 rear left strut mount      9004 rear right strut mount\n")
+    out("$   (the strut mounts at the strut-top hard points of vehicles/sedan.yaml)\n")
     out("$   9101 driver seat track          9102 rear seat track\n")
     out("$   9103 floor (front footwell)     9104 steering wheel\n")
     out("$   8001 engine centre of mass (CONM2 on RBE2 to mounts 8011-8013, CELAS2 to 8021-8023)\n")
@@ -385,7 +403,8 @@ def main():
     out("$ grids\n")
     for nid in sorted(nodes):
         p = nodes[nid]
-        out("GRID,%d,,%.4f,%.4f,%.4f\n" % (nid, p[0], p[1], p[2]))
+        exact = 9001 <= nid <= 9004
+        out("GRID,%d,,%s,%s,%s\n" % ((nid,) + tuple(coord(c, exact) for c in p)))
     out("$ beams\n")
     cur = None
     for eid, pid, ga, gb, v, g in elems:
