@@ -26,7 +26,7 @@
 #define SCN FR_SOURCE_DIR "/scenarios/rigid_vs_flex_40kph.yaml"
 #define OUT FR_BINARY_DIR "/tests/cmd_compare_"
 /* a short record keeps the test lean (the body's modes are solved at load all the same) */
-#define SETS " --set duration=0.5 --set vehicle.body.mount_tol=0.2"
+#define SETS " --set duration=0.5"
 
 /* Run a command line; stdout and stderr into buf; returns the exit code. */
 static int fr_sh(const char *cmd, char *buf, size_t size) {

@@ -90,20 +90,9 @@ static void *fr_cmp_thread(void *arg) {
   return NULL;
 }
 
-/* Both runs at once: the rigid one in a second thread, the flexible one in this thread. */
-static void fr_cmp_run_both(frCmpRun run[2]) {
-  pthread_t th;
-  int threaded = pthread_create(&th, NULL, fr_cmp_thread, &run[0]) == 0;
-  if (!threaded) fr_cmp_go(&run[0]);
-  fr_cmp_go(&run[1]);
-  fr_cmp_label = NULL;
-  if (threaded) pthread_join(th, NULL);
-}
-
-/* Output folders, cases and runs, before anything is written: DIR and DIR/<label> made and
- * staged, both scenarios loaded, both runs made (streaming channels.csv). */
-static frStatus fr_cmp_prepare(const char *scenario, const char *out, frOutStage *top,
-                               frCmpRun run[2], frError *err) {
+/* DIR and DIR/<label> made and staged before any work (an output folder that cannot be made
+ * or written is bad input). */
+static frStatus fr_cmp_stages(const char *out, frOutStage *top, frCmpRun run[2], frError *err) {
   frStatus st = fr_out_stage_begin(top, out, err);
   char sub[4200];
   for (int i = 0; i < 2 && st == FR_OK; i++) {
@@ -111,13 +100,34 @@ static frStatus fr_cmp_prepare(const char *scenario, const char *out, frOutStage
     if (st == FR_OK) st = fr_out_stage_begin(&run[i].stage, sub, err);
     run[i].staged = st == FR_OK;
   }
-  for (int i = 0; i < 2 && st == FR_OK; i++) { /* the rigid case (the quicker) first */
-    fr_cmp_label = run[i].label;
-    st = fr_case_load(scenario, run[i].sets, &run[i].c, err);
-    if (st == FR_OK) st = fr_run_make(run[i].c, NULL, &run[i].r, err);
-    if (st == FR_OK) st = fr_run_stream_channels(run[i].r, run[i].stage.stage, err);
-  }
+  return st;
+}
+
+/* Run u's case loaded and its run made, streaming channels.csv into its staging folder: the
+ * input errors of its scenario, vehicle and channels. */
+static frStatus fr_cmp_make(const char *scenario, frCmpRun *u, frError *err) {
+  fr_cmp_label = u->label;
+  frStatus st = fr_case_load(scenario, u->sets, &u->c, err);
+  if (st == FR_OK) st = fr_run_make(u->c, NULL, &u->r, err);
+  if (st == FR_OK) st = fr_run_stream_channels(u->r, u->stage.stage, err);
   fr_cmp_label = NULL;
+  return st;
+}
+
+/* Both runs: the rigid one (the quicker to load) made first and stepped in a second thread
+ * while the flexible case loads (its modes are solved at load) and runs in this thread. An
+ * input error of the flexible case waits for the rigid run, whose staged files are then
+ * discarded: nothing is written. */
+static frStatus fr_cmp_run_both(const char *scenario, frCmpRun run[2], frError *err) {
+  frStatus st = fr_cmp_make(scenario, &run[0], err);
+  if (st != FR_OK) return st;
+  pthread_t th;
+  int threaded = pthread_create(&th, NULL, fr_cmp_thread, &run[0]) == 0;
+  st = fr_cmp_make(scenario, &run[1], err);
+  if (st == FR_OK && !threaded) fr_cmp_go(&run[0]);
+  if (st == FR_OK) fr_cmp_go(&run[1]);
+  fr_cmp_label = NULL;
+  if (threaded) pthread_join(th, NULL);
   return st;
 }
 
@@ -257,13 +267,11 @@ static int fr_cmp_main(int argc, char **argv, const frCli *cli) {
   frOutStage top;
   memset(&top, 0, sizeof top);
   fr_progress_start(&prog.bar, cli, "compare");
-  frStatus st = fr_cmp_prepare(scenario, out, &top, run, &err);
+  frStatus st = fr_cmp_stages(out, &top, run, &err);
+  if (st == FR_OK) st = fr_cmp_run_both(scenario, run, &err);
   frCmpRow *rows = NULL;
   size_t nrow = 0;
-  if (st == FR_OK) {
-    fr_cmp_run_both(run);
-    st = fr_cmp_report(scenario, sets, &top, run, &rows, &nrow, &err);
-  }
+  if (st == FR_OK) st = fr_cmp_report(scenario, sets, &top, run, &rows, &nrow, &err);
   fr_progress_end(&prog.bar);
   st = fr_cmp_finish(st, &top, run, nrow, &err);
   if (st == FR_OK && !cli->quiet) fr_cmp_print(rows, nrow);

@@ -158,11 +158,15 @@ static void *fr_cmp_plot_thread(void *arg) {
   return NULL;
 }
 
-/* Four series on two panels: rigid and flexible of z (panel 0), then of x (panel 1). */
+/* Four series on two panels, z (panel 0) and x (panel 1): the data file's columns are rigid
+ * and flexible of each; the flexible curve is drawn first, so the smoother rigid one stays
+ * visible over it. */
 static void fr_cmp_plot_series(frCmpPlotJob *j) {
   static const char *const lab[2] = {"rigid", "flexible"};
   for (int i = 0; i < 4; i++) {
-    j->p.series[i] = (frPlotSeries){.csv = j->csv, .xcol = 0, .ycol = 1 + i, .label = lab[i % 2]};
+    int col = 1 + (i ^ 1); /* 2 1 4 3 */
+    j->p.series[i] =
+        (frPlotSeries){.csv = j->csv, .xcol = 0, .ycol = col, .label = lab[(col - 1) % 2]};
     j->p.panel[i] = i / 2;
   }
   j->p.nseries = 4, j->p.npanels = 2;
