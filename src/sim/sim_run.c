@@ -403,6 +403,7 @@ static void fr_run_timings(frRun *r) {
       1e6 *
       (tm[FR_STAGE_CLEAR] + tm[FR_STAGE_HOLD] + tm[FR_STAGE_SUSPENSION] + tm[FR_STAGE_APPLY]) / n;
   r->tm->us_ode = 1e6 * tm[FR_STAGE_WORLD] / n;
+  r->tm->us_body = 1e6 * tm[FR_STAGE_BODY] / n;
   r->tm->us_output = 1e6 * (tm[FR_STAGE_CONTROL] + tm[FR_TIMER_OUTPUT]) / n;
 }
 

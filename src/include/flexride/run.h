@@ -59,6 +59,7 @@ typedef struct frRunTimings {
                          force buffer cleared and applied, corner holds [us] */
   double us_ode;      /* dWorldStep, the state mirrored, the divergence check [us] */
   double us_output;   /* the driver (control hook), monitors, output channel sampling [us] */
+  double us_body;     /* a flexible body's modal update over the step [us] */
   double us_floor;    /* the floor: a bare dWorldStep of the same bodies and joints with no
                          forces, timed in the same world right after the recorded steps [us] */
 } frRunTimings;
