@@ -334,3 +334,9 @@ fr_add_cli_test(NAME cli_flex_chassis_and_body EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle.chassis.mass=1400
   --out ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad)
+# A diverging coupled run (the body 1000 times too soft) stops with exit 1 naming the point,
+# its node, the mode and the time; the record so far and summary.json are written.
+fr_add_cli_test(NAME cli_flex_diverges EXPECT_EXIT 1
+  EXPECT_STDERR "flexible body diverged at t = [0-9.]+ s: .* \\(node [0-9]+\\) deflects [0-9.]+ m \\(bound 0.05 m\\); the largest modal coordinate is mode [0-9]+ at [0-9.]+ Hz"
+  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set body.stiffness_scale=0.001
+  --set duration=0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/out_flex_diverges)

@@ -65,6 +65,40 @@ static frStatus fr_flex_fail(const fbError *fe, frError *err) {
   return st;
 }
 
+/* The elastic deflection beyond which a body has diverged (a car body's is below 1 mm). */
+#define FR_FLEX_MAX_DEFLECTION 0.05 /* [m] */
+
+/* After the update: every point's elastic deflection finite and below the bound, else the
+ * point furthest beyond it is named, with the coordinate of the largest |q|. */
+static frStatus fr_flex_check(const frVehicle *v, double t, frError *err) {
+  const frVehicleFlex *f = &v->flex;
+  size_t worst = 0;
+  double e = 0.0;
+  for (size_t j = 0; j < f->npoint; j++) {
+    const double *u = f->disp + 6 * j;
+    double d = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    if (!isfinite(d)) d = INFINITY;
+    if (d > e) e = d, worst = j;
+  }
+  if (e <= FR_FLEX_MAX_DEFLECTION) return FR_OK;
+  const double *q = fb_modal_body_q(f->mb);
+  size_t kq = 0, nq = fb_modal_body_nq(f->mb);
+  for (size_t k = 1; k < nq; k++)
+    if (!(fabs(q[k]) <= fabs(q[kq]))) kq = k;
+  char what[96];
+  if (worst < FR_CORNER_COUNT)
+    snprintf(what, sizeof what, "the %s mount (node %d)", fr_corner_name((int)worst),
+             v->model->body.mount[worst]);
+  else
+    snprintf(what, sizeof what, "%s (node %d)", v->model->point[worst - FR_CORNER_COUNT].name,
+             v->model->body.point[worst - FR_CORNER_COUNT]);
+  return fr_error_set(err, FR_ERR_DIVERGED,
+                      "flexible body diverged at t = %.6f s: %s deflects %.3g m (bound %g m); "
+                      "the largest modal coordinate is mode %zu at %.4g Hz",
+                      t, what, e, FR_FLEX_MAX_DEFLECTION, fb_modal_body_mode(f->mb, kq) + 1,
+                      fb_modal_body_freq_hz(f->mb, kq));
+}
+
 frStatus fr_stage_body(frVehicle *v, const frStepArgs *a, frError *err) {
   frVehicleFlex *f = &v->flex;
   if (!f->mb || a->h <= 0.0) return FR_OK;
@@ -80,7 +114,7 @@ frStatus fr_stage_body(frVehicle *v, const frStepArgs *a, frError *err) {
   }
   if (s != FB_OK) return fr_flex_fail(&fe, err);
   fr_flex_motion(v);
-  return FR_OK;
+  return fr_flex_check(v, a->t + a->h, err);
 }
 
 /* A top mount bushing in the chassis frame (rows of R the bushing axes): R^T diag(k) R per
