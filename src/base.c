@@ -7,6 +7,7 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <sundials/sundials_version.h>
+#include <time.h>
 
 static const char *const fr_status_msgs[] = {
 #define FR_X_MSG(name, code, msg) msg,
@@ -105,4 +106,10 @@ void fr_library_versions(char *buf, size_t size) {
   snprintf(buf, size, "flexride=%s ode=%s sundials=%s libfyaml=%s jansson=%s",
            FLEXRIDE_VERSION_STRING, FLEXRIDE_ODE_VERSION, sund, fy_library_version(),
            JANSSON_VERSION);
+}
+
+double fr_clock_seconds(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }

@@ -11,6 +11,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench.h"
 #include "flexbody/bdf.h"
 #include "flexbody/fb_math.h"
 #include "flexbody/fe.h"
@@ -24,17 +25,6 @@
 
 static const int mounts[4] = {9001, 9002, 9003, 9004};
 static const int outputs[4] = {9101, 9102, 9103, 9104};
-
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int dcmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
 
 /* 20 elastic modes of the deck and the residual modes of the four mounts. */
 static fbModal *sedan_modes(const char *path, fbError *err) {
@@ -92,14 +82,14 @@ static fbModalBody *make(const fbModal *m, fbModalBodyMethod method, fbError *er
 static double run(fbModalBody *b, int nstep, double *qout, fbError *err) {
   double r0[24], v0[24], r1[24], v1[24];
   if (fb_modal_body_set(b, 0, NULL, NULL, NULL, NULL, NULL, err)) return -1;
-  double t0 = now();
+  double t0 = fr_now();
   for (int i = 0; i < nstep; i++) {
     input(i, 0, r0, v0);
     input(i, 1, r1, v1);
     fbModalBodyInput in = {r0, v0, r1, v1, NULL, NULL};
     if (fb_modal_body_step(b, i * H, H, &in, err)) return -1;
   }
-  double dt = (now() - t0) / nstep;
+  double dt = (fr_now() - t0) / nstep;
   memcpy(qout, fb_modal_body_q(b), fb_modal_body_nq(b) * sizeof *qout);
   return dt;
 }
@@ -109,10 +99,10 @@ int main(int argc, char **argv) {
   if (runs < 1 || runs > 100) runs = 5;
   const char *path = argc > 2 ? argv[2] : FR_SOURCE_DIR "/vehicles/sedan_body.bdf";
   fbError err;
-  double t0 = now();
+  double t0 = fr_now();
   fbModal *m = sedan_modes(path, &err);
   if (!m) return fprintf(stderr, "bench_modal_body: %s\n", err.msg), 1;
-  double t_modes = now() - t0;
+  double t_modes = fr_now() - t0;
   fbModalBody *be = make(m, FB_MODAL_BODY_EXACT, &err);
   fbModalBody *bc = be ? make(m, FB_MODAL_BODY_CVODE, &err) : NULL;
   if (!bc) return fprintf(stderr, "bench_modal_body: %s\n", err.msg), 1;
@@ -122,10 +112,10 @@ int main(int argc, char **argv) {
   for (int r = 0; r < runs; r++) {
     fb_modal_body_free(be);
     be = make(m, FB_MODAL_BODY_EXACT, &err);
-    double t1 = now();
+    double t1 = fr_now();
     fbModalBodyInput none = {0};
     if (!be || fb_modal_body_step(be, 0, H, &none, &err)) break; /* builds the matrices */
-    tp = now() - t1;
+    tp = fr_now() - t1;
     te[r] = run(be, NSTEP_EXACT, qe, &err);
     tc[r] = run(bc, NSTEP_CVODE, qc, &err); /* from rest: CVODE's counts restart */
     cv_steps = fb_modal_body_cvode_steps(bc);
@@ -136,8 +126,8 @@ int main(int argc, char **argv) {
   double dq = 0, sq = 0;
   for (size_t k = 0; k < nq; k++)
     dq = fmax(dq, fabs(qe[k] - qc[k])), sq = fmax(sq, fabs(qe[k]));
-  qsort(te, (size_t)runs, sizeof *te, dcmp);
-  qsort(tc, (size_t)runs, sizeof *tc, dcmp);
+  qsort(te, (size_t)runs, sizeof *te, fr_cmp);
+  qsort(tc, (size_t)runs, sizeof *tc, fr_cmp);
   size_t nres = m->nresidual;
   printf("modal body: %s, %zu coordinates (20 elastic + %zu residual modes at 4 mounts, %.0f .. "
          "%.0f Hz), h = 0.25 ms; modes and residual modes %.2f s\n",

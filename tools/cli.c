@@ -5,7 +5,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 int fr_cli_fail(const frError *err) {
@@ -51,15 +50,9 @@ static void fr_cli_log(frLogLevel level, const char *msg, void *user) {
 
 void fr_cli_install_log(const frCli *cli) { fr_log_set_handler(fr_cli_log, (void *)cli); }
 
-static double fr_wall_now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 void fr_progress_start(frProgress *p, const frCli *cli, const char *label) {
   p->enabled = !cli->quiet && isatty(STDERR_FILENO);
-  p->t0_wall = fr_wall_now();
+  p->t0_wall = fr_clock_seconds();
   p->last_permil = -1;
   p->label = label;
 }
@@ -68,7 +61,7 @@ void fr_progress_update(frProgress *p, double fraction) {
   if (!p->enabled) return;
   int permil = (int)(fraction * 1000.0);
   if (permil == p->last_permil) return;
-  double elapsed = fr_wall_now() - p->t0_wall;
+  double elapsed = fr_clock_seconds() - p->t0_wall;
   if (elapsed < 1.0) return; /* only for work that runs over a second */
   p->last_permil = permil;
   int width = 40, fill = (int)(fraction * width);

@@ -9,7 +9,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "flexride/flex.h"
 #include "flexride/output.h"
@@ -114,12 +113,6 @@ struct frRun {
   frRunStream *stream; /* channels.csv as the record grows, or NULL */
   frModeStats modes;   /* a flexible body's participation */
 };
-
-static double fr_now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* ---- the case ---- */
 
@@ -334,12 +327,16 @@ void fr_run_free(frRun *r) {
   free(r);
 }
 
+/* The monitors' warnings into the run's, once, if the run got to drive. */
+static void fr_run_report(frRun *r) {
+  if (r->phase != FR_RUN_DRIVING || r->reported) return;
+  fr_monitor_report(&r->mon, r->warnings);
+  r->reported = 1;
+}
+
 /* The run ends with status st (its message in e): the monitors' warnings once. */
 static frStatus fr_run_end(frRun *r, frStatus st, const frError *e) {
-  if (r->phase == FR_RUN_DRIVING && !r->reported) {
-    fr_monitor_report(&r->mon, r->warnings);
-    r->reported = 1;
-  }
+  fr_run_report(r);
   r->phase = FR_RUN_DONE;
   r->veh->d.timing = 0;
   if (st != FR_OK) r->st = st, r->err = *e;
@@ -350,12 +347,12 @@ frStatus fr_run_settle(frRun *r, frError *err) {
   if (r->phase != FR_RUN_BUILT)
     return fr_error_set(err, FR_ERR_USAGE, "run: the settle comes once, before the first step");
   const frScenario *s = &r->c->s;
-  double t_settle = 0.0, ws = fr_now();
+  double t_settle = 0.0, ws = fr_clock_seconds();
   fr_vehicle_flex_settle(r->veh, 1); /* a flexible body at its static deflection throughout */
   frStatus st =
       fr_vehicle_settle(r->veh, r->c->road, s->dt, s->settle_max, s->settle_tol, &t_settle, err);
   fr_vehicle_flex_settle(r->veh, 0);
-  if (r->tm) r->tm->wall_settle = fr_now() - ws;
+  if (r->tm) r->tm->wall_settle = fr_clock_seconds() - ws;
   fr_static_info(r->veh, t_settle, &r->stat);
   r->has_static = 1;
   if (st == FR_OK) st = fr_static_check(r->veh, t_settle, err);
@@ -374,7 +371,7 @@ static void fr_run_start(frRun *r) {
   fr_driver_start(r->veh, s->speed, s->run_in, s->kp, s->ki);
   fr_monitor_init(&r->mon, s->speed, s->dt);
   r->phase = FR_RUN_DRIVING;
-  r->t_run_in0 = fr_now();
+  r->t_run_in0 = fr_clock_seconds();
 }
 
 /* After step k: the monitors, and the sample every `every` steps (timed as the output). */
@@ -421,19 +418,19 @@ frStatus fr_run_step(frRun *r, frError *err) {
   frVehicleData *d = &r->veh->d;
   long i = r->k;
   if (i == 0) { /* the record starts: the stage timers run from here */
-    r->t_record0 = fr_now();
+    r->t_record0 = fr_clock_seconds();
     if (r->tm) r->tm->wall_run_in = r->t_record0 - r->t_run_in0;
     d->timing = r->tm != NULL;
   }
   frStatus st = fr_vehicle_step(r->veh, r->c->road, fr_run_t(r, i), r->c->s.dt, err);
   r->k = i + 1;
-  double ts = d->timing ? fr_now() : 0.0;
+  double ts = d->timing ? fr_clock_seconds() : 0.0;
   if (st == FR_OK) st = fr_run_after_step(r, r->k, err);
-  if (d->timing) d->timer[FR_TIMER_OUTPUT] += fr_now() - ts;
+  if (d->timing) d->timer[FR_TIMER_OUTPUT] += fr_clock_seconds() - ts;
   if (st != FR_OK) return fr_run_end(r, st, err);
   if (r->k < r->n_run) return FR_OK;
   if (r->tm && r->n_run > 0) {
-    r->tm->wall_loop = fr_now() - r->t_record0;
+    r->tm->wall_loop = fr_clock_seconds() - r->t_record0;
     fr_run_timings(r);
   }
   return fr_run_end(r, FR_OK, err);
@@ -453,10 +450,10 @@ frStatus fr_run_go(frRun *r, frRunProgress progress, void *user, frError *err) {
   /* the floor: as many bare steps of the same world, no forces added (the record is kept; the
      bodies only fall) */
   if (r->tm && r->n_run > 0) {
-    double f0 = fr_now();
+    double f0 = fr_clock_seconds();
     for (long i = 0; i < r->n_run; i++)
       dWorldStep(r->world, r->c->s.dt);
-    r->tm->us_floor = 1e6 * (fr_now() - f0) / (double)r->n_run;
+    r->tm->us_floor = 1e6 * (fr_clock_seconds() - f0) / (double)r->n_run;
   }
   return FR_OK;
 }
@@ -465,10 +462,7 @@ frStatus fr_run_go(frRun *r, frRunProgress progress, void *user, frError *err) {
 
 frStatus fr_run_results(frRun *r, frRunResults **out, frError *err) {
   *out = NULL;
-  if (r->phase == FR_RUN_DRIVING && !r->reported) {
-    fr_monitor_report(&r->mon, r->warnings);
-    r->reported = 1;
-  }
+  fr_run_report(r);
   frRunResults *res = calloc(1, sizeof *res);
   if (!res) return fr_error_set(err, FR_ERR_NOMEM, "results: out of memory");
   res->status = r->st, res->error = r->err;
@@ -502,30 +496,31 @@ frStatus fr_run_scenario(const char *scenario_path, const char *const *overrides
 frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *overrides,
                                const char *out_dir, frRunProgress progress, void *user,
                                frRunTimings *timings, frError *err) {
-  double wall0 = fr_now();
+  double wall0 = fr_clock_seconds();
   frCase *c = NULL;
   frRun *r = NULL;
   frStatus st = fr_case_load(scenario_path, overrides, &c, err);
   if (st == FR_OK) st = fr_run_make(c, timings, &r, err);
   if (st == FR_OK) st = fr_run_stream_channels(r, out_dir, err);
   if (st == FR_OK) {
-    if (timings) timings->wall_load = fr_now() - wall0;
+    if (timings) timings->wall_load = fr_clock_seconds() - wall0;
     frError run_err;
     fr_error_clear(&run_err);
     frStatus rs = fr_run_go(r, progress, user, &run_err);
-    double ww = fr_now();
+    double ww = fr_clock_seconds();
     frRunResults *res = NULL;
     st = fr_run_results(r, &res, err);
     if (st == FR_OK) st = fr_run_results_write(c, res, out_dir, err);
     fr_run_results_free(res);
-    if (timings) timings->wall_write = fr_now() - ww;
+    if (timings) timings->wall_write = fr_clock_seconds() - ww;
     if (rs != FR_OK) {
       *err = run_err;
       st = rs;
     }
     /* the whole run's wall time without the floor measurement */
     if (timings)
-      timings->wall_total = fr_now() - wall0 - 1e-6 * timings->us_floor * (double)timings->steps;
+      timings->wall_total =
+          fr_clock_seconds() - wall0 - 1e-6 * timings->us_floor * (double)timings->steps;
   }
   fr_run_free(r);
   fr_case_free(c);

@@ -4,7 +4,6 @@
  * hold. */
 #include <math.h>
 #include <string.h>
-#include <time.h>
 
 #include "vehicle_internal.h"
 
@@ -42,12 +41,6 @@ const frStage fr_stages[FR_STAGE_COUNT] = {
     [FR_STAGE_BODY] = {"flexible body", fr_stage_body},
 };
 
-static double fr_clock(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 frStatus fr_stages_run(frVehicle *v, int first, int last, const frStepArgs *a, frError *err) {
   frStatus st = FR_OK;
   if (!v->d.timing) {
@@ -55,10 +48,10 @@ frStatus fr_stages_run(frVehicle *v, int first, int last, const frStepArgs *a, f
       st = fr_stages[s].fn(v, a, err);
     return st;
   }
-  double t0 = fr_clock();
+  double t0 = fr_clock_seconds();
   for (int s = first; s <= last && st == FR_OK; s++) {
     st = fr_stages[s].fn(v, a, err);
-    double t1 = fr_clock();
+    double t1 = fr_clock_seconds();
     v->d.timer[s] += t1 - t0;
     t0 = t1;
   }

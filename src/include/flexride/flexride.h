@@ -71,6 +71,8 @@ void fr_log(frLogLevel level, const char *fmt, ...)
 /* Library version string, and a check that the ODE linked at run time is double precision
  * (FR_ERR_ODE otherwise). Call once before building anything on ODE. */
 const char *fr_version(void);
+/* The monotonic clock [s] (CLOCK_MONOTONIC), for timings. */
+double fr_clock_seconds(void);
 frStatus fr_check_ode(frError *err);
 /* Versions of the libraries flexride was built with and runs on, for reports: writes
  * "ode=…, sundials=…, …" into buf. */
