@@ -345,3 +345,9 @@ fr_add_cli_test(NAME cli_flex_diverges EXPECT_EXIT 1
   EXPECT_STDERR "flexible body diverged at t = [0-9.]+ s: .* \\(node [0-9]+\\) deflects [0-9.]+ m \\(bound 0.05 m\\); the largest modal coordinate is mode [0-9]+ at [0-9.]+ Hz"
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set body.stiffness_scale=0.001
   --set duration=0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/out_flex_diverges)
+# A flexible run writes the modal participation: modes.csv and its bar chart.
+fr_add_cli_test(NAME cli_flex_run_files EXPECT_EXIT 0
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_flex_run
+  EXPECT_FILES channels.csv summary.json modes.csv participation.png seat_accelerations.png
+  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set duration=0.5
+  --out ${CMAKE_CURRENT_BINARY_DIR}/out_flex_run)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up a Debian 12 machine (as root: installs the missing packages), configures and builds
 # flexride, then runs either the main job or the whole test suite.
-#   bash tools/quickstart.sh main   # build, run the main job, print its result table
+#   bash tools/quickstart.sh main   # build, run the main job (rigid vs flexible body over the
+#                                   # bump bar), print its comparison table
 #   bash tools/quickstart.sh test   # build (plain and sanitized), run every test with ctest
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,7 +31,7 @@ build() { # build DIR [cmake args...]
 case "$what" in
   main)
     build build
-    ./build/tools/flexride run scenarios/bump_bar_40kph.yaml --out out/bump_bar_40kph
+    ./build/tools/flexride compare scenarios/rigid_vs_flex_40kph.yaml --out out/rigid_vs_flex_40kph
     ;;
   test)
     build build

@@ -34,7 +34,7 @@ static void fr_gp_panel(FILE *fp, const frPlot *p, int panel) {
     fr_gp_str(fp, s->csv);
     fprintf(fp, " using %d:%d skip 1", s->xcol + 1, s->ycol + 1);
     if (p->every > 1) fprintf(fp, " every %d", p->every);
-    fputs(" with lines lw 1.5 title ", fp);
+    fputs(p->bars ? " with impulses lw 6 title " : " with lines lw 1.5 title ", fp);
     fr_gp_str(fp, s->label ? s->label : "");
     first = 0;
   }

@@ -287,6 +287,52 @@ static void fr_plots(const char *dir, const frRunResults *r, json_t *warnings) {
   if (k.st != FR_OK) fr_plot_warn(warnings, &k.e);
 }
 
+/* A flexible run's modal participation: modes.csv (per coordinate: mode, frequency, residual,
+ * peak |q|, share at each point) and its bar chart, one panel per point, shares against the
+ * mode's frequency. */
+static frStatus fr_modes_files(const char *dir, const frVehicleModel *m, const frRunResults *r,
+                               int plots, json_t *warnings, frError *err) {
+  char csv[4096], png[4096];
+  size_t np = m->npoint < FR_RUN_POINT_MAX ? m->npoint : FR_RUN_POINT_MAX, nc = 4 + np;
+  frStatus st = fr_path_join(csv, sizeof csv, dir, "modes.csv", err);
+  if (st == FR_OK) st = fr_path_join(png, sizeof png, dir, "participation.png", err);
+  if (st != FR_OK) return st;
+  char names[4 + FR_RUN_POINT_MAX][64];
+  const char *cols[4 + FR_RUN_POINT_MAX];
+  snprintf(names[0], 64, "mode[-]"), snprintf(names[1], 64, "freq_hz[Hz]");
+  snprintf(names[2], 64, "residual[-]"), snprintf(names[3], 64, "q_peak[sqrt(kg) m]");
+  for (size_t p = 0; p < np; p++)
+    snprintf(names[4 + p], 64, "share_%s[-]", m->point[p].name);
+  for (size_t c = 0; c < nc; c++)
+    cols[c] = names[c];
+  double *t = malloc((r->nmode ? r->nmode : 1) * nc * sizeof *t);
+  if (!t) return fr_error_set(err, FR_ERR_NOMEM, "modes.csv: out of memory");
+  for (size_t k = 0; k < r->nmode; k++) {
+    const frModeResult *o = &r->mode[k];
+    double *row = t + k * nc;
+    row[0] = (double)o->mode, row[1] = o->freq_hz, row[2] = o->residual, row[3] = o->q_peak;
+    for (size_t p = 0; p < np; p++)
+      row[4 + p] = o->share[p];
+  }
+  st = fr_csv_write(csv, cols, nc, t, r->nmode, err);
+  free(t);
+  if (st != FR_OK || !plots) return st;
+  frPlot p;
+  memset(&p, 0, sizeof p);
+  p.png = png, p.title = "Modal participation: share of the elastic mean-square acceleration";
+  p.xlabel = "mode frequency [Hz]", p.ylabel = "share [-]", p.logx = 1, p.bars = 1;
+  p.height_px = (int)(220 * np + 120);
+  for (size_t i = 0; i < np; i++) {
+    p.series[i] =
+        (frPlotSeries){.csv = csv, .xcol = 1, .ycol = 4 + (int)i, .label = m->point[i].name};
+    p.panel[i] = (int)i;
+  }
+  p.nseries = np, p.npanels = (int)np;
+  frError e;
+  if (fr_plot_png(&p, &e) != FR_OK) fr_plot_warn(warnings, &e);
+  return FR_OK;
+}
+
 static json_t *fr_summary_head(const frScenario *s, const frVehicleModel *m,
                                const frRunResults *res) {
   char libs[512];
@@ -367,6 +413,8 @@ frStatus fr_results_write(const frScenario *s, const frVehicleModel *m, const fr
   if (full) st = fr_path_join(path, sizeof path, out_dir, "spectra.csv", err);
   if (full && st == FR_OK) st = fr_csv_write(path, names, 5, res->spectrum, res->nfreq, err);
   if (full && st == FR_OK && s->plots) fr_plots(out_dir, res, warn);
+  if (full && st == FR_OK && res->flexible)
+    st = fr_modes_files(out_dir, m, res, s->plots, warn, err);
   json_object_set_new(sum, "warnings", warn);
   if (st == FR_OK) st = fr_path_join(path, sizeof path, out_dir, "summary.json", err);
   if (st == FR_OK) st = fr_json_write(path, sum, err);

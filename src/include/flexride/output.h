@@ -124,6 +124,7 @@ typedef struct frPlot {
   int every; /* plot every n-th data row (0 or 1: all), for long records */
   const char *panel_xlabel[FR_PLOT_MAX_SERIES]; /* x label per panel (NULL: xlabel) */
   double xmin, xmax; /* x range of every panel where xmin < xmax (else autoscaled) */
+  int bars;          /* 1: each row a vertical bar from 0 (a bar chart), not a curve */
 } frPlot;
 
 /* A CSV to plot n samples of ny series from: column 0 is x[i * xstride], column 1 + j is
