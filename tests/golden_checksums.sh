@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Bit-for-bit regression of every bundled scenario: runs each with the flexride binary and
+# Bit-for-bit regression of every bundled scenario (the rigid vs flexible one through flexride
+# compare): runs each with the flexride binary and
 # compares the SHA-256 of its output files with tests/golden/checksums.txt.
 #   golden_checksums.sh FLEXRIDE SOURCE_DIR WORK_DIR           check
 #   golden_checksums.sh FLEXRIDE SOURCE_DIR WORK_DIR --update  rewrite checksums.txt
@@ -18,6 +19,15 @@ for s in bump_bar_40kph impulse_40kph iso8608_C_60kph bar_1kph; do
   for f in channels.csv spectra.csv summary.json; do
     echo "$(sha256sum < "$work/$s/$f" | cut -d' ' -f1)  $s/$f" >> "$out"
   done
+done
+# the comparison rigid vs flexible body; the body's modes come from LAPACK through OpenBLAS,
+# whose sums depend on its thread count: one thread, as on any machine
+s=rigid_vs_flex_40kph
+OPENBLAS_NUM_THREADS=1 "$flexride" --quiet compare "scenarios/$s.yaml" --set output.plots=false \
+  --out "$work/$s"
+for f in compare.csv summary.json rigid/channels.csv flexible/channels.csv flexible/modes.csv \
+  flexible/summary.json; do
+  echo "$(sha256sum < "$work/$s/$f" | cut -d' ' -f1)  $s/$f" >> "$out"
 done
 for s in paper_table1 beam_study; do
   "$flexride" --quiet beam "scenarios/$s.yaml" --out "$work/$s"
