@@ -20,6 +20,8 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include "cli_test.h"
+
 #include "cmd_compare.h"
 
 #define BIN FR_BINARY_DIR "/tools/flexride"
@@ -27,18 +29,6 @@
 #define OUT FR_BINARY_DIR "/tests/cmd_compare_"
 /* a short record keeps the test lean (the body's modes are solved at load all the same) */
 #define SETS " --set duration=0.5"
-
-/* Run a command line; stdout and stderr into buf; returns the exit code. */
-static int fr_sh(const char *cmd, char *buf, size_t size) {
-  char line[8192];
-  snprintf(line, sizeof line, "%s 2>&1", cmd);
-  FILE *p = popen(line, "r");
-  assert_non_null(p);
-  size_t n = fread(buf, 1, size - 1, p);
-  buf[n] = 0;
-  int st = pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
 
 static int fr_exists(const char *path) {
   struct stat s;

@@ -20,21 +20,11 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include "cli_test.h"
+
 #define BIN FR_BINARY_DIR "/tools/flexride"
 #define SCN FR_SOURCE_DIR "/scenarios/impulse_40kph.yaml"
 #define OUT FR_BINARY_DIR "/tests/cmd_run_"
-
-/* Run a command line; stdout and stderr into buf; returns the exit code. */
-static int fr_sh(const char *cmd, char *buf, size_t size) {
-  char line[8192];
-  snprintf(line, sizeof line, "%s 2>&1", cmd);
-  FILE *p = popen(line, "r");
-  assert_non_null(p);
-  size_t n = fread(buf, 1, size - 1, p);
-  buf[n] = 0;
-  int st = pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
 
 static void fr_file_has(const char *dir, const char *name, const char *const *needles);
 

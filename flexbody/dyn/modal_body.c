@@ -291,3 +291,22 @@ const double *fb_modal_body_wrench_mean(const fbModalBody *b) { return b->wrench
 long fb_modal_body_cvode_steps(const fbModalBody *b) {
   return b->cv ? fb_modal_body_cvode_nsteps(b->cv) : 0;
 }
+
+/* R^T diag(k) R per 3 x 3 block of a 6 x 6 matrix. */
+static void fb_axes_matrix(const double R[3][3], const double *k, double out[6][6]) {
+  memset(out, 0, 36 * sizeof(double));
+  for (int b = 0; b < 2; b++)
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) {
+        double s = 0.0;
+        for (int m = 0; m < 3; m++)
+          s += R[m][i] * k[3 * b + m] * R[m][j];
+        out[3 * b + i][3 * b + j] = s;
+      }
+}
+
+void fb_modal_attach_axes(fbModalAttach *a, const double R[3][3], const double k[6],
+                          const double c[6]) {
+  fb_axes_matrix(R, k, a->K);
+  fb_axes_matrix(R, c, a->C);
+}

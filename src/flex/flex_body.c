@@ -126,19 +126,6 @@ static void fr_flex_ends(const frFlexBody *f, double *r, double *v) {
 
 static frStatus fr_flex_fb(frError *err, const fbError *fe) { return fr_error_from_fb(err, fe); }
 
-/* K (or C) of a bushing in the body frame, per 3 x 3 block: R^T diag(k) R. */
-static void fr_bushing_body(double R[3][3], const double *k, double out[6][6]) {
-  memset(out, 0, 36 * sizeof(double));
-  for (int b = 0; b < 2; b++)
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++) {
-        double s = 0.0;
-        for (int m = 0; m < 3; m++)
-          s += R[m][i] * k[3 * b + m] * R[m][j];
-        out[3 * b + i][3 * b + j] = s;
-      }
-}
-
 static frStatus fr_flex_alloc(frFlexBody *f, size_t natt, size_t npoint, frError *err) {
   size_t nall = natt + npoint;
   f->natt = natt, f->npoint = npoint;
@@ -191,11 +178,10 @@ static void fr_flex_end_make(frFlexBody *f, const frFlexAttach *at, size_t a, fb
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++)
       R[i][j] = zero ? (i == j) : at->R[i][j];
-  fr_bushing_body(R, at->k, e->K);
-  fr_bushing_body(R, at->c, e->C);
   ma->node = at->node;
-  memcpy(ma->K, e->K, sizeof ma->K);
-  memcpy(ma->C, e->C, sizeof ma->C);
+  fb_modal_attach_axes(ma, (const double(*)[3])R, at->k, at->c);
+  memcpy(e->K, ma->K, sizeof e->K);
+  memcpy(e->C, ma->C, sizeof e->C);
 }
 
 frStatus fr_flex_make(dBodyID body, const fbModal *m, const fbModalBodyOptions *opt,

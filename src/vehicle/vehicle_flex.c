@@ -117,20 +117,6 @@ frStatus fr_stage_body(frVehicle *v, const frStepArgs *a, frError *err) {
   return fr_flex_check(v, a->t + a->h, err);
 }
 
-/* A top mount bushing in the chassis frame (rows of R the bushing axes): R^T diag(k) R per
- * 3 x 3 block. */
-static void fr_flex_bushing(const double R[3][3], const double *k, double out[6][6]) {
-  memset(out, 0, 36 * sizeof(double));
-  for (int b = 0; b < 2; b++)
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++) {
-        double s = 0.0;
-        for (int m = 0; m < 3; m++)
-          s += R[m][i] * k[3 * b + m] * R[m][j];
-        out[3 * b + i][3 * b + j] = s;
-      }
-}
-
 frStatus fr_vehicle_flex_attach(frVehicle *v, const fbModal *m, const fbModalBodyOptions *opt,
                                 frError *err) {
   const frVehicleModel *vm = v->model;
@@ -143,9 +129,8 @@ frStatus fr_vehicle_flex_attach(frVehicle *v, const fbModal *m, const fbModalBod
   fbModalAttach att[FR_CORNER_COUNT];
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     const frBushingModel *b = &vm->corner[i].top_mount;
-    att[i].node = vm->body.mount[i];
-    fr_flex_bushing((const double(*)[3])v->geo.c[i].R_mount, b->k, att[i].K);
-    fr_flex_bushing((const double(*)[3])v->geo.c[i].R_mount, b->c, att[i].C);
+    att[i].node = vm->body.mount[i]; /* the bushing frame's rows in the chassis frame */
+    fb_modal_attach_axes(&att[i], (const double(*)[3])v->geo.c[i].R_mount, b->k, b->c);
   }
   fbModalBodyOptions o = *opt;
   o.attach = att, o.nattach = FR_CORNER_COUNT, o.rigid = 0;

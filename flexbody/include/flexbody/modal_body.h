@@ -44,6 +44,11 @@ typedef struct fbModalAttach {
   double K[6][6]; /* stiffness, body frame, DOFs T1 T2 T3 R1 R2 R3 [N/m, N/rad, N m/m, N m/rad] */
   double C[6][6]; /* damping, same layout [N s/m, ..., N m s/rad] */
 } fbModalAttach;
+/* A bushing's K and C in the body frame from its rates along the axes of its own frame R
+ * (rows: the axes x y z in the body frame): R^T diag(k) R per translation and rotation block,
+ * k and c 6 rates each (x y z, then rx ry rz). */
+void fb_modal_attach_axes(fbModalAttach *a, const double R[3][3], const double k[6],
+                          const double c[6]);
 
 typedef struct fbModalBodyOptions {
   size_t nmodes;               /* normal elastic modes: the first nmodes of the non-residual ones */
