@@ -187,11 +187,12 @@ static void fr_bad(const char *args, const char *msg) {
 
 static void test_compare_bad_input(void **state) {
   (void)state;
-  /* the vehicle of the bump-bar scenario has no body: the flexible case fails to load, after
-     the rigid one loaded */
+  /* the vehicle of the bump-bar scenario has no body: refused once the rigid case is loaded,
+     before the flexible one */
   fr_bad(FR_SOURCE_DIR "/scenarios/bump_bar_40kph.yaml",
-         "vehicles/sedan.yaml has no body section (body.model, body.mounts, body.points) to make "
-         "flexible");
+         "bump_bar_40kph.yaml: vehicle: expected a vehicle with a body section (body.model, "
+         "body.mounts, body.points) to compare rigid and flexible, found " FR_SOURCE_DIR
+         "/scenarios/../vehicles/sedan.yaml without one");
   fr_bad(SCN SETS " --set duration=-1", "--set:1:10: duration: expected a number in [0.01, "
                                         "3600], found -1");
   fr_bad(SCN SETS " --set output.channels=[nope]", "output.channels.0: expected a channel");

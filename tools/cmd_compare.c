@@ -108,6 +108,12 @@ static frStatus fr_cmp_stages(const char *out, frOutStage *top, frCmpRun run[2],
 static frStatus fr_cmp_make(const char *scenario, frCmpRun *u, frError *err) {
   fr_cmp_label = u->label;
   frStatus st = fr_case_load(scenario, u->sets, &u->c, err);
+  if (st == FR_OK && !fr_case_body_model(u->c))
+    st = fr_error_set(err, FR_ERR_INPUT,
+                      "%s: vehicle: expected a vehicle with a body section (body.model, "
+                      "body.mounts, body.points) to compare rigid and flexible, found %s without "
+                      "one",
+                      scenario, fr_case_vehicle_path(u->c));
   if (st == FR_OK) st = fr_run_make(u->c, NULL, &u->r, err);
   if (st == FR_OK) st = fr_run_stream_channels(u->r, u->stage.stage, err);
   fr_cmp_label = NULL;

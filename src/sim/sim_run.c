@@ -181,6 +181,10 @@ int fr_case_plots(const frCase *c) { return c->s.plots; }
 double fr_case_dt(const frCase *c) { return c->s.dt; }
 double fr_case_rate(const frCase *c) { return c->s.rate; }
 double fr_case_speed(const frCase *c) { return c->s.speed; }
+const char *fr_case_body_model(const frCase *c) {
+  return c->model->body.on ? c->model->body.model : NULL;
+}
+const char *fr_case_vehicle_path(const frCase *c) { return c->model->path; }
 
 /* ---- the run ---- */
 

@@ -41,6 +41,10 @@ double fr_case_rate(const frCase *c);
 double fr_case_speed(const frCase *c);
 /* 1 where output.plots asks for the PNG plots. */
 int fr_case_plots(const frCase *c);
+/* The body model the vehicle file's body section names (a deck or a modal file), or NULL
+ * for a vehicle without one; and the vehicle file. */
+const char *fr_case_body_model(const frCase *c);
+const char *fr_case_vehicle_path(const frCase *c);
 
 /* ---- a run of a case ---- */
 typedef struct frRun frRun;
