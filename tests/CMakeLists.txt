@@ -301,44 +301,44 @@ fr_add_cli_test(NAME cli_run_rmsi_window EXPECT_EXIT 2
 set(FR_FLEX_SCN ${PROJECT_SOURCE_DIR}/scenarios/rigid_vs_flex_40kph.yaml)
 fr_add_cli_test(NAME cli_flex_mount_missing EXPECT_EXIT 2
   EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.mounts.FL: expected a node of the body model .*sedan_body.bdf, found 12345"
-  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_mount_missing
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle.body.mounts.FL=12345
-  --out ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad)
+  --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_mount_missing)
 fr_add_cli_test(NAME cli_flex_mount_off EXPECT_EXIT 2
   EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.mounts.FL: expected the FL mount node at the corner's strut-top hard point .* found node 9003 at .* m away"
-  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_mount_off
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle.body.mounts.FL=9003
-  --out ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad)
+  --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_mount_off)
 fr_add_cli_test(NAME cli_flex_modal_other_deck EXPECT_EXIT 2
   EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.modal: expected the modes of body.model .*sedan_body.bdf \\(deck checksum [0-9a-f]+\\), found a modal file of deck dd39e7f5da103935"
-  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_modal_other_deck
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN}
-  --set vehicle.body.modal=tests/fuzz/corpus_fbm/frame.fbm --out ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad)
+  --set vehicle.body.modal=tests/fuzz/corpus_fbm/frame.fbm --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_modal_other_deck)
 fr_add_cli_test(NAME cli_flex_modal_truncated EXPECT_EXIT 2
   EXPECT_STDERR "truncated.fbm:[0-9]+(:[0-9]+)?: "
-  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_modal_truncated
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN}
-  --set vehicle.body.modal=tests/fuzz/corpus_fbm/truncated.fbm --out ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad)
+  --set vehicle.body.modal=tests/fuzz/corpus_fbm/truncated.fbm --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_modal_truncated)
 fr_add_cli_test(NAME cli_flex_modal_nonfinite EXPECT_EXIT 2
   EXPECT_STDERR "frame_nan.fbm:21:3: mode 7: expected .* found .nan."
-  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_modal_nonfinite
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN}
-  --set vehicle.body.modal=tests/malformed/frame_nan.fbm --out ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad)
+  --set vehicle.body.modal=tests/malformed/frame_nan.fbm --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_modal_nonfinite)
 fr_add_cli_test(NAME cli_flex_no_model EXPECT_EXIT 2
   EXPECT_STDERR "--set:1:[0-9]+: body.type: expected rigid: the vehicle .*sedan.yaml has no body section"
-  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_no_model
   COMMAND $<TARGET_FILE:flexride_cli> run ${PROJECT_SOURCE_DIR}/scenarios/bump_bar_40kph.yaml
-  --set body.type=flexible --out ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad)
+  --set body.type=flexible --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_no_model)
 fr_add_cli_test(NAME cli_flex_too_many_modes EXPECT_EXIT 2
   EXPECT_STDERR "--set:1:[0-9]+: body.modes: expected at most [0-9]+ modes \\(the body model .*sedan_body.bdf has [0-9]+ DOFs"
-  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_too_many_modes
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set body.modes=9999
-  --out ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad)
+  --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_too_many_modes)
 fr_add_cli_test(NAME cli_flex_chassis_and_body EXPECT_EXIT 2
   EXPECT_STDERR "--set:1:[0-9]+: vehicle.chassis: expected no chassis where the vehicle has a body section"
-  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_chassis_and_body
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle.chassis.mass=1400
-  --out ${CMAKE_CURRENT_BINARY_DIR}/out_flex_bad)
+  --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_chassis_and_body)
 # A diverging coupled run (the body 1000 times too soft) stops with exit 1 naming the point,
 # its node, the mode and the time; the record so far and summary.json are written.
 fr_add_cli_test(NAME cli_flex_diverges EXPECT_EXIT 1
