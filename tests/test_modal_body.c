@@ -289,6 +289,79 @@ static void test_state_roundtrip(void **state) {
   fb_modal_free(m);
 }
 
+/* On demand (opt.on_demand): each step x1 = F x0 + H0 [r0 v0] + H1 [r1 v1] and the outputs
+ * when read, against the regular exact method on the same inputs (no point loads): q, q',
+ * q'', both wrenches after every step within 1e-10 of their largest value; reading them does
+ * not change the trajectory (a body read after every step and one read only at the end give
+ * the same state bit for bit); a state saved and restored continues bit for bit; with point
+ * loads the step takes the regular path. */
+static void test_on_demand(void **state) {
+  (void)state;
+  fbModal *m = mbt_model(10, 4, 6, 20, 300, 0.03, 0.09);
+  fbModalAttach a[4];
+  fbError err;
+  fbModalBody *reg = multi_body(m, a, FB_MODAL_BODY_EXACT), *od[2];
+  for (int j = 0; j < 2; j++) {
+    static const int outs[2] = {5, 6};
+    fbModalBodyOptions o = fb_modal_body_options_default();
+    o.damping = FB_MODAL_BODY_ZETA_DEFAULT;
+    o.attach = a, o.nattach = 4, o.output_ids = outs, o.noutput = 2, o.on_demand = 1;
+    assert_int_equal(fb_modal_body_make(m, &o, &od[j], &err), FB_OK);
+  }
+  size_t nq = fb_modal_body_nq(reg), n = fb_modal_body_state_size(reg);
+  double r0[24], v0[24], r1[24], v1[24], l0[36], l1[36], h = 2.5e-4, worst = 0.0;
+  double *s1 = malloc(n * sizeof *s1), *s2 = malloc(n * sizeof *s2), *x = malloc(n * sizeof *x);
+  for (int i = 0; i < 200; i++) {
+    multi_input(i, h, r0, v0, r1, v1, l0, l1);
+    fbModalBodyInput in = {r0, v0, r1, v1, NULL, NULL};
+    assert_int_equal(fb_modal_body_step(reg, i * h, h, &in, &err), FB_OK);
+    for (int j = 0; j < 2; j++)
+      assert_int_equal(fb_modal_body_step(od[j], i * h, h, &in, &err), FB_OK);
+    if (i == 120) fb_modal_body_state_get(od[0], x); /* saved mid-run */
+    const double *p[5] = {fb_modal_body_q(reg), fb_modal_body_qdot(reg), fb_modal_body_qddot(reg),
+                          fb_modal_body_wrench(reg), fb_modal_body_wrench_mean(reg)};
+    const double *o5[5] = {fb_modal_body_q(od[0]), fb_modal_body_qdot(od[0]),
+                           fb_modal_body_qddot(od[0]), fb_modal_body_wrench(od[0]),
+                           fb_modal_body_wrench_mean(od[0])};
+    for (int v = 0; v < 5; v++) {
+      size_t len = v < 3 ? nq : 24;
+      double big = 0.0, d = 0.0;
+      for (size_t k = 0; k < len; k++)
+        big = fmax(big, fabs(p[v][k])), d = fmax(d, fabs(p[v][k] - o5[v][k]));
+      if (big > 0.0) worst = fmax(worst, d / big);
+    }
+  }
+  print_message("on demand against the regular exact step: worst %.3g of the largest value\n",
+                worst);
+  assert_true(worst < 1e-10);
+  fb_modal_body_state_get(od[0], s1);
+  fb_modal_body_state_get(od[1], s2);
+  assert_memory_equal(s1, s2, n * sizeof *s1);
+  /* restored at step 120 into the second body: the same end */
+  assert_int_equal(fb_modal_body_state_set(od[1], x, &err), FB_OK);
+  for (int i = 121; i < 200; i++) {
+    multi_input(i, h, r0, v0, r1, v1, l0, l1);
+    fbModalBodyInput in = {r0, v0, r1, v1, NULL, NULL};
+    assert_int_equal(fb_modal_body_step(od[1], i * h, h, &in, &err), FB_OK);
+  }
+  fb_modal_body_state_get(od[1], s2);
+  assert_memory_equal(s1, s2, n * sizeof *s1);
+  /* point loads: the regular path, equal to the regular body bit for bit */
+  multi_input(200, h, r0, v0, r1, v1, l0, l1);
+  fbModalBodyInput in = {r0, v0, r1, v1, l0, l1};
+  assert_int_equal(fb_modal_body_state_set(od[0], s1, &err), FB_OK);
+  fb_modal_body_state_get(reg, x);
+  assert_int_equal(fb_modal_body_state_set(reg, s1, &err), FB_OK);
+  assert_int_equal(fb_modal_body_step(reg, 200 * h, h, &in, &err), FB_OK);
+  assert_int_equal(fb_modal_body_step(od[0], 200 * h, h, &in, &err), FB_OK);
+  fb_modal_body_state_get(reg, s1);
+  fb_modal_body_state_get(od[0], s2);
+  assert_memory_equal(s1, s2, n * sizeof *s1);
+  free(s1), free(s2), free(x);
+  fb_modal_body_free(reg), fb_modal_body_free(od[0]), fb_modal_body_free(od[1]);
+  fb_modal_free(m);
+}
+
 /* The static solve against Kt q = g solved here from the model's own numbers, and against
  * the end of a long run with the same constant inputs. */
 static void test_static(void **state) {
@@ -395,6 +468,7 @@ int main(void) {
       cmocka_unit_test(test_one_mode_ramp),
       cmocka_unit_test(test_checks),
       cmocka_unit_test(test_state_roundtrip),
+      cmocka_unit_test(test_on_demand),
       cmocka_unit_test(test_static),
       cmocka_unit_test(test_rigid_limit),
   };

@@ -25,7 +25,7 @@ int main(int argc, char **argv) {
   sets[0][n] = sets[1][n] = "output.plots=false";
   sets[0][n + 1] = "body.type=rigid", sets[1][n + 1] = "body.type=flexible";
   sets[0][n + 2] = sets[1][n + 2] = NULL;
-  double step[2][99], body[99], ode[2][99], ratio[99], load[2][99];
+  double step[2][99], body[99], ode[2][99], ratio[99], load[2][99], forces[2][99], outp[2][99];
   frRunTimings tm;
   frError err;
   fr_error_clear(&err);
@@ -43,6 +43,7 @@ int main(int argc, char **argv) {
       }
       step[f][r] = 1e6 * tm.wall_loop / (double)tm.steps;
       ode[f][r] = tm.us_ode, load[f][r] = tm.wall_load;
+      forces[f][r] = tm.us_forces, outp[f][r] = tm.us_output;
       if (f) body[r] = tm.us_body;
     }
     ratio[r] = step[1][r] / step[0][r];
@@ -56,6 +57,10 @@ int main(int argc, char **argv) {
   printf("us per step: flexible                %8.2f (ODE step %.2f)\n", fr_median(step[1], runs),
          fr_median(ode[1], runs));
   printf("us per step: the body stage          %8.2f\n", fr_median(body, runs));
+  printf("us per step: force elements          %8.2f rigid, %.2f flexible\n",
+         fr_median(forces[0], runs), fr_median(forces[1], runs));
+  printf("us per step: outputs and driver      %8.2f rigid, %.2f flexible\n",
+         fr_median(outp[0], runs), fr_median(outp[1], runs));
   printf("flexible / rigid per step            %8.2f\n", fr_median(ratio, runs));
   printf("load + build [ms]: rigid %.1f, flexible %.1f (the modes solved from the deck)\n",
          1e3 * fr_median(load[0], runs), 1e3 * fr_median(load[1], runs));

@@ -40,7 +40,25 @@ struct fbModalBody {
   double *G;
   double *aug, *expm, *expm_work; /* augmented matrix (4 nq)^2, its exponential, work */
   fbModalBodyCvode *cv;
+  /* on demand (exact method): x1 = H [q, q', r0, v0, r1, v1], H = [F, (G0 - G1) P, G1 P],
+     P = [PK PC] (2 nq x (2 nq + 24 natt)); the outputs of the last step computed when read */
+  int on_demand;
+  int stale;         /* FB_STALE_*: outputs of the last step not yet computed */
+  double h_last;     /* the last step [s] */
+  double *H, *xh;    /* the matrix, its input vector (2 nq + 24 natt) */
+  double *q0, *qd0;  /* the state at the last step's start (nq each) */
+  double *r0s, *v0s; /* the last step's start inputs (6 natt each) */
 };
+#define FB_STALE_QDD 1  /* q'' */
+#define FB_STALE_END 2  /* the end wrench */
+#define FB_STALE_MEAN 4 /* the mean wrench */
+#define FB_STALE_ALL 7
+/* The last step's outputs in want (FB_STALE_*) computed if stale (on demand; b's outputs
+ * are a cache of its state). */
+void fb_modal_body_fresh(const fbModalBody *b, int want);
+/* The on-demand step: FB_OK, or FB_ERR_NUMERIC naming the mode. */
+fbStatus fb_modal_body_exact_step_lean(fbModalBody *b, double t, double h,
+                                       const fbModalBodyInput *in, fbError *err);
 
 /* Modal force g (nq) from r, v (6 natt, NULL: 0) and loads (6 npt, NULL: none). */
 void fb_modal_body_force(const fbModalBody *b, const double *r, const double *v, const double *load,

@@ -23,10 +23,11 @@ fbModalBodyOptions fb_modal_body_options_default(void) {
 void fb_modal_body_free(fbModalBody *b) {
   if (!b) return;
   fb_modal_body_cvode_free(b->cv);
-  double *arrays[] = {b->freq_hz,     b->phi,   b->Ka,  b->Ca, b->Kt,  b->Ct,   b->PK,
-                      b->PC,          b->Kt_lu, b->W,   b->q,  b->qd,  b->qdd,  b->wrench,
-                      b->wrench_mean, b->g0,    b->g1,  b->x0, b->x1,  b->r1,   b->v1,
-                      b->ra,          b->va,    b->tmp, b->G,  b->aug, b->expm, b->expm_work};
+  double *arrays[] = {b->freq_hz,     b->phi,   b->Ka,  b->Ca,  b->Kt,  b->Ct,   b->PK,
+                      b->PC,          b->Kt_lu, b->W,   b->q,   b->qd,  b->qdd,  b->wrench,
+                      b->wrench_mean, b->g0,    b->g1,  b->x0,  b->x1,  b->r1,   b->v1,
+                      b->ra,          b->va,    b->tmp, b->G,   b->aug, b->expm, b->expm_work,
+                      b->H,           b->xh,    b->q0,  b->qd0, b->r0s, b->v0s};
   for (size_t i = 0; i < sizeof arrays / sizeof *arrays; i++)
     free(arrays[i]);
   free(b->mode);
@@ -229,7 +230,13 @@ static fbStatus fb_body_alloc(fbModalBody *b, fbError *err) {
            {&b->G, 2 * nq * n4},
            {&b->aug, n4 * n4},
            {&b->expm, n4 * n4},
-           {&b->expm_work, fb_expm_work_size(n4)}};
+           {&b->expm_work, fb_expm_work_size(n4)},
+           {&b->H, b->on_demand ? 2 * nq * (2 * nq + 4 * na6) : 0},
+           {&b->xh, b->on_demand ? 2 * nq + 4 * na6 : 0},
+           {&b->q0, nq},
+           {&b->qd0, nq},
+           {&b->r0s, na6},
+           {&b->v0s, na6}};
   for (size_t i = 0; i < sizeof a / sizeof *a; i++)
     if (!(*a[i].p = fb_calloc(a[i].n + 1, sizeof(double), err))) return FB_ERR_NOMEM;
   b->Kt_piv = fb_calloc(nq + 1, sizeof *b->Kt_piv, err);
@@ -257,6 +264,7 @@ fbStatus fb_modal_body_make(const fbModal *m, const fbModalBodyOptions *opt, fbM
   b->nout = o.noutput;
   b->npt = b->natt + b->nout;
   b->method = o.method;
+  b->on_demand = o.on_demand && o.method == FB_MODAL_BODY_EXACT && o.nattach > 0;
   b->rtol = o.rtol;
   b->atol = o.atol;
   b->restart = 1;
@@ -284,10 +292,19 @@ size_t fb_modal_body_mode(const fbModalBody *b, size_t k) { return b->mode[k]; }
 double fb_modal_body_freq_hz(const fbModalBody *b, size_t k) { return b->freq_hz[k]; }
 const double *fb_modal_body_q(const fbModalBody *b) { return b->q; }
 const double *fb_modal_body_qdot(const fbModalBody *b) { return b->qd; }
-const double *fb_modal_body_qddot(const fbModalBody *b) { return b->qdd; }
+const double *fb_modal_body_qddot(const fbModalBody *b) {
+  fb_modal_body_fresh(b, FB_STALE_QDD);
+  return b->qdd;
+}
 double fb_modal_body_time(const fbModalBody *b) { return b->t; }
-const double *fb_modal_body_wrench(const fbModalBody *b) { return b->wrench; }
-const double *fb_modal_body_wrench_mean(const fbModalBody *b) { return b->wrench_mean; }
+const double *fb_modal_body_wrench(const fbModalBody *b) {
+  fb_modal_body_fresh(b, FB_STALE_END);
+  return b->wrench;
+}
+const double *fb_modal_body_wrench_mean(const fbModalBody *b) {
+  fb_modal_body_fresh(b, FB_STALE_MEAN);
+  return b->wrench_mean;
+}
 long fb_modal_body_cvode_steps(const fbModalBody *b) {
   return b->cv ? fb_modal_body_cvode_nsteps(b->cv) : 0;
 }

@@ -36,6 +36,18 @@ fbStatus fb_modal_body_exact_prepare(fbModalBody *b, double h, fbError *err) {
       g[3 * nq + k] = e[3 * nq + k];
     }
   }
+  if (b->on_demand && b->natt) { /* H = [F, (G0 - G1) P, G1 P], P = [PK PC] */
+    size_t na6 = 6 * b->natt, n = n2 + 4 * na6;
+    for (size_t i = 0; i < n2; i++)
+      memcpy(&b->H[i * n], &b->G[i * n4], n2 * sizeof *b->H);
+    const double *P[2] = {b->PK, b->PC};
+    for (int e = 0; e < 2; e++)     /* the start (G0 - G1), the end G1 */
+      for (int m = 0; m < 2; m++) { /* r through PK, v through PC */
+        cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n2, (int)na6, (int)nq, 1.0,
+                    b->G + n2 + (size_t)e * nq, (int)n4, P[m], (int)na6, 0.0,
+                    b->H + n2 + (size_t)(2 * e + m) * na6, (int)n);
+      }
+  }
   b->h_exact = h;
   return FB_OK;
 }

@@ -50,32 +50,32 @@ static void fb_body_wrench(const fbModalBody *b, const double *r, const double *
     }
 }
 
-/* End wrench and accelerations from the current state, inputs r, v and modal force g. */
-static void fb_body_outputs(fbModalBody *b, const double *r, const double *v, const double *g) {
+/* End wrench from the current state and inputs r, v. */
+static void fb_body_end_wrench(fbModalBody *b, const double *r, const double *v) {
   double *uq = b->tmp, *uv = uq + 6 * b->natt;
-  fb_modal_body_accel(b, b->q, b->qd, g, b->qdd);
   if (!b->natt) return;
   fb_body_at_attach(b, b->q, uq);
   fb_body_at_attach(b, b->qd, uv);
   fb_body_wrench(b, r, v, uq, uv, b->wrench);
 }
 
-void fb_modal_body_commit(fbModalBody *b, double t1, double h, const double *x1,
-                          const fbModalBodyInput *in) {
+/* End wrench and accelerations from the current state, inputs r, v and modal force g. */
+static void fb_body_outputs(fbModalBody *b, const double *r, const double *v, const double *g) {
+  fb_modal_body_accel(b, b->q, b->qd, g, b->qdd);
+  fb_body_end_wrench(b, r, v);
+}
+
+/* The mean wrench over a step from qo, q'o to x1 = [q, q'] with the step's modal forces g0,
+ * g1 and the inputs' means ra, va. */
+static void fb_body_mean(fbModalBody *b, const double *qo, const double *qdo, const double *x1,
+                         double h) {
   size_t nq = b->nq, na6 = 6 * b->natt;
   double *s = b->tmp + 12 * b->npt, *dq = s + nq, *uq = b->tmp, *uv = uq + na6;
-  for (size_t c = 0; c < na6; c++) {
-    double r0 = in->r0 ? in->r0[c] : 0.0, v0 = in->v0 ? in->v0[c] : 0.0;
-    b->r1[c] = in->r1 ? in->r1[c] : 0.0;
-    b->v1[c] = in->v1 ? in->v1[c] : 0.0;
-    b->ra[c] = 0.5 * (r0 + b->r1[c]);
-    b->va[c] = 0.5 * (v0 + b->v1[c]);
-  }
   /* mean of q over the step from the integrated equations: Kt q_mean = g_mean - dq'/h - Ct dq/h
    * (exact for the linear system); the trapezoid where Kt is singular */
   for (size_t k = 0; k < nq; k++) {
-    dq[k] = (x1[k] - b->q[k]) / h;
-    s[k] = 0.5 * (b->g0[k] + b->g1[k]) - (x1[nq + k] - b->qd[k]) / h;
+    dq[k] = (x1[k] - qo[k]) / h;
+    s[k] = 0.5 * (b->g0[k] + b->g1[k]) - (x1[nq + k] - qdo[k]) / h;
   }
   if (na6) {
     cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)nq, (int)nq, -1.0, b->Ct, (int)nq, dq, 1, 1.0, s,
@@ -85,16 +85,86 @@ void fb_modal_body_commit(fbModalBody *b, double t1, double h, const double *x1,
                   1);
     else {
       for (size_t k = 0; k < nq; k++)
-        s[k] = 0.5 * (b->q[k] + x1[k]);
+        s[k] = 0.5 * (qo[k] + x1[k]);
       fb_body_at_attach(b, s, uq);
     }
     fb_body_at_attach(b, dq, uv);
     fb_body_wrench(b, b->ra, b->va, uq, uv, b->wrench_mean);
   }
+}
+
+/* The inputs' means over the step into ra, va; the end inputs into r1, v1. */
+static void fb_body_inputs(fbModalBody *b, const double *r0, const double *v0, const double *r1,
+                           const double *v1) {
+  for (size_t c = 0; c < 6 * b->natt; c++) {
+    b->r1[c] = r1 ? r1[c] : 0.0;
+    b->v1[c] = v1 ? v1[c] : 0.0;
+    b->ra[c] = 0.5 * ((r0 ? r0[c] : 0.0) + b->r1[c]);
+    b->va[c] = 0.5 * ((v0 ? v0[c] : 0.0) + b->v1[c]);
+  }
+}
+
+void fb_modal_body_commit(fbModalBody *b, double t1, double h, const double *x1,
+                          const fbModalBodyInput *in) {
+  size_t nq = b->nq;
+  fb_body_inputs(b, in->r0, in->v0, in->r1, in->v1);
+  fb_body_mean(b, b->q, b->qd, x1, h);
+  b->stale = 0;
   memcpy(b->q, x1, nq * sizeof *b->q);
   memcpy(b->qd, x1 + nq, nq * sizeof *b->qd);
   b->t = t1;
   fb_body_outputs(b, b->r1, b->v1, b->g1);
+}
+
+void fb_modal_body_fresh(const fbModalBody *cb, int want) {
+  fbModalBody *b = (fbModalBody *)cb; /* the outputs are a cache of the state */
+  int stale = b->stale & want;
+  if (!stale) return;
+  b->stale &= ~stale;
+  if (stale & (FB_STALE_QDD | FB_STALE_MEAN)) fb_modal_body_force(b, b->r1, b->v1, NULL, b->g1);
+  if (stale & FB_STALE_MEAN) {
+    double *x = b->x1; /* [q, q'] now, the end of the last step */
+    memcpy(x, b->q, b->nq * sizeof *x);
+    memcpy(x + b->nq, b->qd, b->nq * sizeof *x);
+    fb_modal_body_force(b, b->r0s, b->v0s, NULL, b->g0);
+    fb_body_inputs(b, b->r0s, b->v0s, b->r1, b->v1);
+    fb_body_mean(b, b->q0, b->qd0, x, b->h_last);
+  }
+  if (stale & FB_STALE_QDD) fb_modal_body_accel(b, b->q, b->qd, b->g1, b->qdd);
+  if (stale & FB_STALE_END) fb_body_end_wrench(b, b->r1, b->v1);
+}
+
+fbStatus fb_modal_body_exact_step_lean(fbModalBody *b, double t, double h,
+                                       const fbModalBodyInput *in, fbError *err) {
+  size_t nq = b->nq, na6 = 6 * b->natt, n = 2 * nq + 4 * na6;
+  const double *src[4] = {in->r0, in->v0, in->r1, in->v1};
+  double *xh = b->xh;
+  memcpy(xh, b->q, nq * sizeof *xh);
+  memcpy(xh + nq, b->qd, nq * sizeof *xh);
+  for (int i = 0; i < 4; i++)
+    for (size_t c = 0; c < na6; c++) {
+      double u = src[i] ? src[i][c] : 0.0;
+      if (!isfinite(u))
+        return fb_error_set(err, FB_ERR_INPUT,
+                            "modal body step at t = %.9g s: expected finite inputs, found a "
+                            "non-finite input of attachment %zu",
+                            t, c / 6);
+      xh[2 * nq + (size_t)i * na6 + c] = u;
+    }
+  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(2 * nq), (int)n, 1.0, b->H, (int)n, xh, 1, 0.0,
+              b->x1, 1);
+  fbStatus s = fb_modal_body_check_finite(b, b->x1, t + h, err);
+  if (s) return s;
+  memcpy(b->q0, b->q, nq * sizeof *b->q0); /* the last step's outputs, if unread, are dropped */
+  memcpy(b->qd0, b->qd, nq * sizeof *b->qd0);
+  memcpy(b->q, b->x1, nq * sizeof *b->q);
+  memcpy(b->qd, b->x1 + nq, nq * sizeof *b->qd);
+  memcpy(b->r0s, xh + 2 * nq, na6 * sizeof *xh);
+  memcpy(b->v0s, xh + 2 * nq + na6, na6 * sizeof *xh);
+  memcpy(b->r1, xh + 2 * nq + 2 * na6, na6 * sizeof *xh);
+  memcpy(b->v1, xh + 2 * nq + 3 * na6, na6 * sizeof *xh);
+  b->t = t + h, b->h_last = h, b->stale = FB_STALE_ALL;
+  return FB_OK;
 }
 
 fbStatus fb_modal_body_check_finite(const fbModalBody *b, const double *x, double t, fbError *err) {
@@ -112,6 +182,7 @@ size_t fb_modal_body_state_size(const fbModalBody *b) { return 1 + 3 * b->nq + 1
 
 void fb_modal_body_state_get(const fbModalBody *b, double *x) {
   size_t nq = b->nq, na6 = 6 * b->natt;
+  fb_modal_body_fresh(b, FB_STALE_ALL);
   x[0] = b->t;
   memcpy(x + 1, b->q, nq * sizeof *x);
   memcpy(x + 1 + nq, b->qd, nq * sizeof *x);
@@ -134,7 +205,7 @@ fbStatus fb_modal_body_state_set(fbModalBody *b, const double *x, fbError *err) 
   memcpy(b->qdd, x + 1 + 2 * nq, nq * sizeof *x);
   memcpy(b->wrench, x + 1 + 3 * nq, na6 * sizeof *x);
   memcpy(b->wrench_mean, x + 1 + 3 * nq + na6, na6 * sizeof *x);
-  b->restart = 1;
+  b->restart = 1, b->stale = 0;
   return FB_OK;
 }
 
@@ -153,7 +224,7 @@ fbStatus fb_modal_body_set(fbModalBody *b, double t, const double *q, const doub
   fb_modal_body_force(b, r, v, load, b->g1);
   fb_body_outputs(b, r, v, b->g1);
   memcpy(b->wrench_mean, b->wrench, 6 * b->natt * sizeof(double));
-  b->restart = 1;
+  b->restart = 1, b->stale = 0;
   return FB_OK;
 }
 
@@ -173,6 +244,7 @@ fbStatus fb_modal_body_static(fbModalBody *b, const double *r, const double *loa
 }
 
 void fb_modal_body_motion(const fbModalBody *b, double *disp, double *vel, double *acc) {
+  if (acc) fb_modal_body_fresh(b, FB_STALE_QDD);
   const double *src[3] = {b->q, b->qd, b->qdd};
   double *dst[3] = {disp, vel, acc};
   for (int i = 0; i < 3; i++)
@@ -190,6 +262,10 @@ fbStatus fb_modal_body_step(fbModalBody *b, double t, double h, const fbModalBod
                         "modal body step: expected finite t and h > 0, found "
                         "t = %g s, h = %g s",
                         t, h);
+  if (b->on_demand && b->method == FB_MODAL_BODY_EXACT && !in->load0 && !in->load1) {
+    fbStatus s = h != b->h_exact ? fb_modal_body_exact_prepare(b, h, err) : FB_OK;
+    return s ? s : fb_modal_body_exact_step_lean(b, t, h, in, err);
+  }
   fb_modal_body_force(b, in->r0, in->v0, in->load0, b->g0);
   fb_modal_body_force(b, in->r1, in->v1, in->load1, b->g1);
   for (size_t k = 0; k < b->nq; k++)

@@ -136,9 +136,11 @@ typedef struct frModeStats {
   double *num;              /* sum of a_kp . a_p: np x nq */
   double den[FR_POINT_MAX]; /* sum of |a_p|^2 */
   double *q_peak;           /* nq */
+  double *qd_prev, t_prev;  /* q' and the time at the last sample (NAN: none yet) */
+  double *a;                /* q'' over the last sample interval (nq) */
 } frModeStats;
 frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, frError *err);
-void fr_modes_sample(frModeStats *ms, const frVehicle *v);
+void fr_modes_sample(frModeStats *ms, const frVehicle *v, double t);
 frStatus fr_modes_results(const frModeStats *ms, const fbModal *m, const frVehicle *v,
                           frRunResults *res, frError *err);
 void fr_modes_free(frModeStats *ms);

@@ -1,8 +1,10 @@
 /* The modal participation of a flexible run: per modal coordinate, its peak |q| over the
  * record and its share of the elastic mean-square acceleration at each measurement point,
  * share_kp = sum_t a_kp . a_p / sum_t |a_p|^2 with a_kp = Phi_pk q''_k the coordinate's part of
- * the elastic acceleration a_p = sum_k a_kp (T1 T2 T3, chassis frame). The shares of a point
- * sum to 1; a negative share is a mode that cancels part of the others' motion there. */
+ * the elastic acceleration a_p = sum_k a_kp (T1 T2 T3, chassis frame), q'' the mean over each
+ * sample interval from the change of q' (as the recorder's elastic acceleration channels are
+ * the mean over it). The shares of a point sum to 1; a negative share is a mode that cancels
+ * part of the others' motion there. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,7 +20,10 @@ frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, fr
   ms->phi = calloc(ms->np * ms->nq * 3, sizeof *ms->phi);
   ms->num = calloc(ms->np * ms->nq, sizeof *ms->num);
   ms->q_peak = calloc(ms->nq, sizeof *ms->q_peak);
-  if (!ms->phi || !ms->num || !ms->q_peak)
+  ms->qd_prev = calloc(ms->nq, sizeof *ms->qd_prev);
+  ms->a = calloc(ms->nq, sizeof *ms->a);
+  ms->t_prev = NAN;
+  if (!ms->phi || !ms->num || !ms->q_peak || !ms->qd_prev || !ms->a)
     return fr_error_set(err, FR_ERR_NOMEM, "modal participation: out of memory");
   const int *ids = v->model->body.point;
   for (size_t p = 0; p < ms->np; p++) {
@@ -31,12 +36,19 @@ frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, fr
   return FR_OK;
 }
 
-void fr_modes_sample(frModeStats *ms, const frVehicle *v) {
+void fr_modes_sample(frModeStats *ms, const frVehicle *v, double t) {
   const fbModalBody *b = fr_vehicle_flex_body(v);
   if (!b || !ms->phi) return;
-  const double *q = fb_modal_body_q(b), *qdd = fb_modal_body_qddot(b);
-  for (size_t k = 0; k < ms->nq; k++)
+  const double *q = fb_modal_body_q(b), *qd = fb_modal_body_qdot(b);
+  double *qdd = ms->a, dt = t - ms->t_prev;
+  int first = isnan(ms->t_prev);
+  for (size_t k = 0; k < ms->nq; k++) {
     ms->q_peak[k] = fmax(ms->q_peak[k], fabs(q[k]));
+    qdd[k] = first ? 0.0 : (qd[k] - ms->qd_prev[k]) / dt;
+  }
+  memcpy(ms->qd_prev, qd, ms->nq * sizeof *qd);
+  ms->t_prev = t;
+  if (first) return;
   for (size_t p = 0; p < ms->np; p++) {
     const double *phi = ms->phi + p * ms->nq * 3;
     double a[3] = {0, 0, 0};
@@ -72,6 +84,6 @@ frStatus fr_modes_results(const frModeStats *ms, const fbModal *m, const frVehic
 }
 
 void fr_modes_free(frModeStats *ms) {
-  free(ms->phi), free(ms->num), free(ms->q_peak);
+  free(ms->phi), free(ms->num), free(ms->q_peak), free(ms->qd_prev), free(ms->a);
   memset(ms, 0, sizeof *ms);
 }

@@ -391,7 +391,7 @@ static frStatus fr_run_after_step(frRun *r, long k, frError *err) {
   double shift = s->speed * (fr_run_t(r, k) + s->run_in);
   fr_recorder_sample(&r->rec, v, fr_run_t(r, k), p[0] - r->c->model->chassis.cg[0] + shift,
                      vel[0] + s->speed, v->d.drive.torque);
-  if (k > 0) fr_modes_sample(&r->modes, v);
+  if (k >= 0) fr_modes_sample(&r->modes, v, fr_run_t(r, k));
   if (r->stream && r->rec.nrow % FR_STREAM_ROWS == 0) fr_stream_publish(r->stream, r->rec.nrow, 0);
   return FR_OK;
 }

@@ -44,8 +44,10 @@ const double *fr_flex_mount_motion(frVehicle *v, int i, double u[12]) {
   return u;
 }
 
+/* The points' elastic displacement and rate after an update (their acceleration is computed
+ * when asked for: fr_vehicle_flex_point). */
 static void fr_flex_motion(frVehicle *v) {
-  fb_modal_body_motion(v->flex.mb, v->flex.disp, v->flex.vel, v->flex.acc);
+  fb_modal_body_motion(v->flex.mb, v->flex.disp, v->flex.vel, NULL);
 }
 
 /* The strut rods' ends relative to the undeformed mounts now (after the world step). */
@@ -134,6 +136,7 @@ frStatus fr_vehicle_flex_attach(frVehicle *v, const fbModal *m, const fbModalBod
   }
   fbModalBodyOptions o = *opt;
   o.attach = att, o.nattach = FR_CORNER_COUNT, o.rigid = 0;
+  o.on_demand = 1; /* each step needs q and q' alone */
   o.output_ids = vm->body.point, o.noutput = vm->npoint;
   fbError fe;
   fb_error_clear(&fe);
@@ -158,10 +161,12 @@ frStatus fr_vehicle_flex_point(const frVehicle *v, size_t p, double u[3], double
                                double ddu[3]) {
   if (!v->flex.mb || p >= v->model->npoint) return FR_ERR_USAGE;
   size_t j = FR_CORNER_COUNT + p;
+  double acc[(FR_MOUNT_COUNT + FR_POINT_MAX) * 6];
+  if (ddu) fb_modal_body_motion(v->flex.mb, NULL, NULL, acc);
   for (int k = 0; k < 3; k++) {
     if (u) u[k] = v->flex.disp[6 * j + (size_t)k];
     if (du) du[k] = v->flex.vel[6 * j + (size_t)k];
-    if (ddu) ddu[k] = v->flex.acc[6 * j + (size_t)k];
+    if (ddu) ddu[k] = acc[6 * j + (size_t)k];
   }
   return FR_OK;
 }

@@ -65,6 +65,11 @@ typedef struct fbModalBodyOptions {
   double rtol;                 /* CVODE relative tolerance [-] (default 1e-8) */
   double atol;                 /* CVODE absolute tolerance on q [sqrt(kg) m] (default 1e-12);
                                   on q' it is atol times the mode's sqrt(Kt_ii) */
+  int on_demand;               /* exact method, steps without point loads: each step advances
+                                  q and q' alone, straight from the attachments' inputs
+                                  (x1 = F x0 + H0 [r0 v0] + H1 [r1 v1]); q'', the wrenches and
+                                  the state are computed when asked for (default 0: every
+                                  step computes them) */
 } fbModalBodyOptions;
 
 /* Defaults: every normal mode (nmodes = SIZE_MAX), residual modes on, no rigid modes, the
