@@ -14,7 +14,8 @@ body:
   residual: true                 # residual modes at the mounts (static correction)
   damping: default               # 1 % below 100 Hz, 10 % below 1 kHz, 100 % above
 solver:
-  dt: 0.00025                    # s
+  dt: 0.000125                   # s (convergence: halving it changes every rmsi_peak of the
+                                 # flexible run < 0.5 %; at 0.25 ms one lateral value by 1.04 %)
 output:
   rate: 2000                     # Hz
   rmsi_window: 0.04              # s
