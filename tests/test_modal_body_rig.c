@@ -203,12 +203,8 @@ static double free_decay_error(const fbModal *m, const fbModal *ref, int residua
   return emax;
 }
 
-/* Modes 13 and 14 of this frame lie 0.07 % apart: the 4 s record shows them as one peak. */
-static void test_rig_frequencies(void **state) {
-  (void)state;
-  fbFeModel *fe = frame(0), *fes = frame(1);
-  fbModal *m = frame_modes(fe);
-  /* the reference: the full FE model on its bushings */
+/* The reference: the first NCHECK modes of the full FE model on its bushings (fes). */
+static fbModal *rig_reference(const fbFeModel *fes) {
   fbModesOptions o = fb_modes_options_default();
   o.nmodes = NCHECK;
   o.free_free = 0;
@@ -216,6 +212,14 @@ static void test_rig_frequencies(void **state) {
   fbError err;
   assert_int_equal(fb_modes_solve(fes, &o, &ref, &err), FB_OK);
   assert_true(ref->nrigid == 0 && ref->nmode == NCHECK);
+  return ref;
+}
+
+/* Modes 13 and 14 of this frame lie 0.07 % apart: the 4 s record shows them as one peak. */
+static void test_rig_frequencies(void **state) {
+  (void)state;
+  fbFeModel *fe = frame(0), *fes = frame(1);
+  fbModal *m = frame_modes(fe), *ref = rig_reference(fes);
   assert_true(free_decay_error(m, ref, 1) <= 0.005);
   /* without the residual modes the truncated free-free modes make the corners too stiff */
   assert_true(free_decay_error(m, ref, 0) > 0.005);
@@ -314,13 +318,7 @@ static void test_sedan_rig(void **state) {
   (void)state;
   mounts = sedan_mounts, outs = sedan_outs, nstep = 32000;
   fbFeModel *fe = sedan(0), *fes = sedan(1);
-  fbModal *m = frame_modes(fe);
-  fbModesOptions o = fb_modes_options_default();
-  o.nmodes = NCHECK;
-  o.free_free = 0;
-  fbModal *ref;
-  fbError err;
-  assert_int_equal(fb_modes_solve(fes, &o, &ref, &err), FB_OK);
+  fbModal *m = frame_modes(fe), *ref = rig_reference(fes);
   assert_true(free_decay_error(m, ref, 1) <= 0.005);
   fb_modal_free(ref);
   fb_modal_free(m);

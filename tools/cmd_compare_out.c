@@ -3,7 +3,6 @@
  * (acceleration in time, ISO 2631-1 weighted PSD), rigid and flexible on one plot. */
 #include <jansson.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -141,22 +140,13 @@ static void fr_cmp_warn(json_t *warnings, const char *fmt, const char *a, const 
   json_array_append_new(warnings, json_string(msg));
 }
 
-/* A plot rendered in a thread of its own (gnuplot is a process: two plots take two cores). */
+/* A plot, its files and labels, rendered by a task of its own. */
 typedef struct frCmpPlotJob {
   frPlot p;
   char png[4400], csv[4400], title[160], ylab[2][96];
   int ready; /* its data file is written */
-  pthread_t th;
-  int threaded;
-  frStatus st;
-  frError e;
+  frPlotTask task;
 } frCmpPlotJob;
-
-static void *fr_cmp_plot_thread(void *arg) {
-  frCmpPlotJob *j = arg;
-  j->st = fr_plot_png(&j->p, &j->e);
-  return NULL;
-}
 
 /* Four series on two panels, z (panel 0) and x (panel 1): the data file's columns are rigid
  * and flexible of each; the flexible curve is drawn first, so the smoother rigid one stays
@@ -301,15 +291,10 @@ void fr_cmp_plots(const char *dir, const frRunResults *rg, const frRunResults *f
   for (size_t s = 0; s < nseat; s++)
     fr_cmp_seat_jobs(&j[2 * s], dir, r, seat[s], fs, warnings);
   for (size_t i = 0; i < 2 * nseat; i++)
-    if (j[i].ready) j[i].threaded = pthread_create(&j[i].th, NULL, fr_cmp_plot_thread, &j[i]) == 0;
-  for (size_t i = 0; i < 2 * nseat; i++) {
-    if (!j[i].ready) continue;
-    if (j[i].threaded)
-      pthread_join(j[i].th, NULL);
-    else
-      fr_cmp_plot_thread(&j[i]);
-    if (j[i].st != FR_OK) fr_cmp_warn(warnings, "%s%s", j[i].e.msg, "");
-  }
+    if (j[i].ready) fr_plot_task_start(&j[i].task, &j[i].p);
+  for (size_t i = 0; i < 2 * nseat; i++)
+    if (j[i].ready && fr_plot_task_join(&j[i].task) != FR_OK)
+      fr_cmp_warn(warnings, "%s%s", j[i].task.e.msg, "");
   for (size_t i = 0; i < 2 * nseat; i++)
     if (j[i].csv[0]) remove(j[i].csv);
   free(j);

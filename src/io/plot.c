@@ -249,3 +249,24 @@ frStatus fr_plot_png(const frPlot *p, frError *err) {
   fr_outfile_abort(&ge);
   return st;
 }
+
+static void *fr_plot_task_main(void *arg) {
+  frPlotTask *t = arg;
+  t->st = fr_plot_png(t->plot, &t->e);
+  return NULL;
+}
+
+void fr_plot_task_start(frPlotTask *t, const frPlot *p) {
+  t->plot = p, t->st = FR_OK;
+  fr_error_clear(&t->e);
+  t->threaded = pthread_create(&t->th, NULL, fr_plot_task_main, t) == 0;
+}
+
+frStatus fr_plot_task_join(frPlotTask *t) {
+  if (t->threaded)
+    pthread_join(t->th, NULL);
+  else
+    fr_plot_task_main(t);
+  t->threaded = 0;
+  return t->st;
+}

@@ -4,7 +4,6 @@
  * (channels.csv, spectra.csv, summary.json and the PNG plots). */
 #include <jansson.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -226,19 +225,6 @@ static void fr_plot_warn(json_t *warnings, const frError *e) {
   json_array_append_new(warnings, json_string(e->msg));
 }
 
-/* A plot made in a thread of its own (gnuplot runs as a process: two plots take two cores). */
-typedef struct frPlotJob {
-  frPlot p;
-  frStatus st;
-  frError e;
-} frPlotJob;
-
-static void *fr_plot_thread(void *arg) {
-  frPlotJob *j = arg;
-  j->st = fr_plot_png(&j->p, &j->e);
-  return NULL;
-}
-
 /* PNG plots; a missing gnuplot is a warning. The seat plot reads a min/max envelope of its
  * channels (a hidden file, removed after), not the whole channels.csv; the knuckle spectra
  * are plotted at the same time in a second thread. */
@@ -249,16 +235,16 @@ static void fr_plots(const char *dir, const frRunResults *r, json_t *warnings) {
   fr_path_join(spec, sizeof spec, dir, "spectra.csv", &e);
   fr_path_join(png, sizeof png, dir, "seat_accelerations.png", &e);
   fr_path_join(png_k, sizeof png_k, dir, "knuckle_spectra.png", &e);
-  frPlotJob k;
+  frPlot k;
   memset(&k, 0, sizeof k);
-  k.p.png = png_k, k.p.title = "Knuckle vertical acceleration spectra";
-  k.p.xlabel = "frequency [Hz]", k.p.ylabel = "Fourier amplitude |X| dt [m/s^2/Hz]";
+  k.png = png_k, k.title = "Knuckle vertical acceleration spectra";
+  k.xlabel = "frequency [Hz]", k.ylabel = "Fourier amplitude |X| dt [m/s^2/Hz]";
   const char *lab[4] = {"FL knuckle", "FR knuckle", "RL knuckle", "RR knuckle"};
   for (int i = 0; i < 4; i++)
-    k.p.series[i] = (frPlotSeries){.csv = spec, .xcol = 0, .ycol = 1 + i, .label = lab[i]};
-  k.p.nseries = 4;
-  pthread_t th;
-  int threaded = pthread_create(&th, NULL, fr_plot_thread, &k) == 0;
+    k.series[i] = (frPlotSeries){.csv = spec, .xcol = 0, .ycol = 1 + i, .label = lab[i]};
+  k.nseries = 4;
+  frPlotTask kt;
+  fr_plot_task_start(&kt, &k);
   frPlot p;
   memset(&p, 0, sizeof p);
   p.png = png, p.title = "Seat accelerations", p.xlabel = "time [s]",
@@ -280,11 +266,7 @@ static void fr_plots(const char *dir, const frRunResults *r, json_t *warnings) {
   if (st == FR_OK) st = fr_plot_png(&p, &e);
   if (st != FR_OK) fr_plot_warn(warnings, &e);
   remove(env);
-  if (threaded)
-    pthread_join(th, NULL);
-  else
-    fr_plot_thread(&k);
-  if (k.st != FR_OK) fr_plot_warn(warnings, &k.e);
+  if (fr_plot_task_join(&kt) != FR_OK) fr_plot_warn(warnings, &kt.e);
 }
 
 /* A flexible run's modal participation: modes.csv (per coordinate: mode, frequency, residual,

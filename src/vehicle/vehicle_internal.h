@@ -327,7 +327,6 @@ typedef struct frVehicleFlex {
                                                             frame, from the undeformed node) */
   double disp[(FR_MOUNT_COUNT + FR_POINT_MAX) * 6];      /* elastic motion of the points, chassis */
   double vel[(FR_MOUNT_COUNT + FR_POINT_MAX) * 6];       /*   frame: T1 T2 T3 R1 R2 R3 */
-  double acc[(FR_MOUNT_COUNT + FR_POINT_MAX) * 6];
 } frVehicleFlex;
 
 struct frVehicle {

@@ -3,6 +3,7 @@
 #ifndef FLEXRIDE_OUTPUT_H
 #define FLEXRIDE_OUTPUT_H
 
+#include <pthread.h>
 #include <stdio.h>
 
 #include "flexride/flexride.h"
@@ -139,6 +140,19 @@ frStatus fr_plot_envelope_write(const char *path, const double *x, size_t xstrid
 /* Render with gnuplot (written to a temporary PNG, then renamed). FR_ERR_IO if gnuplot is
  * missing or fails: callers treat that as a warning, not a failed run. */
 frStatus fr_plot_png(const frPlot *p, frError *err);
+
+/* A plot rendered by a thread of its own (gnuplot runs as a process: two plots take two
+ * cores): start, then join for its outcome (its message in .e). Where no thread can be
+ * made it is rendered at the join. The plot must outlive the task. */
+typedef struct frPlotTask {
+  const frPlot *plot;
+  pthread_t th;
+  int threaded;
+  frStatus st;
+  frError e;
+} frPlotTask;
+void fr_plot_task_start(frPlotTask *t, const frPlot *p);
+frStatus fr_plot_task_join(frPlotTask *t);
 
 #ifdef __cplusplus
 }
