@@ -3,6 +3,7 @@
 add_library(flexbody
   fb_base.c
   fb_signal.c
+  fb_linalg.c
 )
 add_subdirectory(bdf)
 add_subdirectory(fe)

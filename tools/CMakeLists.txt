@@ -5,6 +5,7 @@ add_executable(flexride_cli
   body_cli.c
   cmd_modes.c
   cmd_frf.c
+  cmd_kc.c
   cmd_frf_out.c
   cmd_metrics.c
   cmd_metrics_out.c
@@ -44,6 +45,10 @@ add_executable(bench_outputs bench_outputs.c)
 target_link_libraries(bench_outputs PRIVATE flexride)
 target_compile_definitions(bench_outputs PRIVATE FR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bench_outputs flexride_cli)
+
+# Benchmark of the K&C rig: a 161-increment parallel travel of one axle (medians of several runs).
+add_executable(bench_kc bench_kc.c)
+target_link_libraries(bench_kc PRIVATE flexride)
 
 # Benchmark of the flexible-body FE pipeline: 3000 DOF, 30 modes (medians of several runs).
 add_executable(bench_fe bench_fe.c)

@@ -61,5 +61,6 @@ extern const frCommand fr_cmd_frf;
 extern const frCommand fr_cmd_beam;
 extern const frCommand fr_cmd_run;
 extern const frCommand fr_cmd_compare;
+extern const frCommand fr_cmd_kc;
 
 #endif

@@ -142,6 +142,11 @@ static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *
     st = fr_vehicle_model_load_at(c->s.vehicle_path, veh, strlen(FR_RUN_VEHICLE_SET), &c->model,
                                   err);
   free(scn), free(veh);
+  if (st == FR_OK && (!c->model->axle_on[0] || !c->model->axle_on[1]))
+    st = fr_error_set(err, FR_ERR_INPUT,
+                      "%s: expected a vehicle with a front and a rear axle for a run, found "
+                      "the %s axle only (a vehicle of one axle serves flexride kc)",
+                      c->s.vehicle_path, c->model->axle_on[0] ? "front" : "rear");
   if (st == FR_OK) st = fr_case_body(c, err);
   if (st != FR_OK) return st;
   double half_track = 0.5 * (fabs(c->model->corner[0].hp[FR_HP_WHEEL_CENTRE][1]) +

@@ -76,6 +76,12 @@ void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int 
 
 static void fr_top_mount(frVehicle *v, int i) {
   frCornerData *d = &v->d.c[i];
+  if (v->model->rigid_joints) { /* an ideal joint: its load is ODE's (not in the buffer) */
+    memset(&d->w_mount, 0, sizeof d->w_mount);
+    memset(d->out.mount_force, 0, sizeof d->out.mount_force);
+    memset(d->out.mount_torque, 0, sizeof d->out.mount_torque);
+    return;
+  }
   double pb[3], vb[3], u[12];
   const double *el = fr_flex_mount_motion(v, i, u);
   if (el) { /* the undeformed mount, the elastic motion given to the bushing; the rod end
@@ -95,7 +101,7 @@ static void fr_top_mount(frVehicle *v, int i) {
 
 /* Lower-arm bushings at both pivots, where the corner has them instead of a revolute. */
 static void fr_lca_bushings(frVehicle *v, int i) {
-  if (!v->model->corner[i].lca_bushed) return;
+  if (!v->model->corner[i].lca_bushed || v->model->rigid_joints) return;
   const frCornerGeom *g = &v->geo.c[i];
   for (int k = 0; k < 2; k++) {
     double pb[3], vb[3];
@@ -139,7 +145,7 @@ void fr_vehicle_corner_forces(frVehicle *v, int i) {
 
 void fr_vehicle_arb_forces(frVehicle *v) {
   for (int a = 0; a < 2; a++) {
-    if (!v->model->arb_on[a]) continue;
+    if (!v->model->arb_on[a] || !v->model->axle_on[a]) continue;
     double dz[2], vz[2], p[2][3], up[3];
     for (int s = 0; s < 2; s++) {
       int i = 2 * a + s;
@@ -169,7 +175,7 @@ void fr_vehicle_arb_forces(frVehicle *v) {
 frStatus fr_stage_suspension(frVehicle *v, const frStepArgs *a, frError *err) {
   (void)a, (void)err;
   for (int i = 0; i < FR_CORNER_COUNT; i++)
-    fr_vehicle_corner_forces(v, i);
+    if (fr_corner_on(v->model, i)) fr_vehicle_corner_forces(v, i);
   fr_vehicle_arb_forces(v);
   const double *f = v->d.load_force, *t = v->d.load_torque;
   if (f[0] != 0.0 || f[1] != 0.0 || f[2] != 0.0) fr_force_add(v, FR_BODY_CHASSIS, f);

@@ -13,5 +13,6 @@ target_sources(flexride PRIVATE
   vehicle_build.c
   vehicle_step.c
   vehicle_state.c
-  vehicle_flex.c)
+  vehicle_flex.c
+  vehicle_static.c)
 target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

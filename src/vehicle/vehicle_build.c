@@ -91,12 +91,19 @@ static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
   g->spin_inertia = c->wheel.inertia[1];
   /* lower arm revolute about the two pivots, or two bushings there */
   const double *pf = hp[FR_HP_LCA_FRONT], *pr = hp[FR_HP_LCA_REAR];
-  if (!c->lca_bushed) {
+  double mid[3], ax[3];
+  for (int k = 0; k < 3; k++)
+    mid[k] = 0.5 * (pf[k] + pr[k]), ax[k] = pf[k] - pr[k];
+  double na = fb_norm3(ax);
+  for (int k = 0; k < 3; k++)
+    g->hinge_axis[k] = ax[k] / na;
+  fr_local(ch, mid, g->r_hinge_chassis);
+  fr_local(lca, mid, g->r_hinge_lca);
+  if (!c->lca_bushed || v->model->rigid_joints) {
     v->j[i].lca = dJointCreateHinge(w, 0);
     dJointAttach(v->j[i].lca, ch, lca);
-    dJointSetHingeAnchor(v->j[i].lca, 0.5 * (pf[0] + pr[0]), 0.5 * (pf[1] + pr[1]),
-                         0.5 * (pf[2] + pr[2]));
-    dJointSetHingeAxis(v->j[i].lca, pf[0] - pr[0], pf[1] - pr[1], pf[2] - pr[2]);
+    dJointSetHingeAnchor(v->j[i].lca, mid[0], mid[1], mid[2]);
+    dJointSetHingeAxis(v->j[i].lca, ax[0], ax[1], ax[2]);
   }
   fr_local(lca, pf, g->r_piv_lca[0]);
   fr_local(lca, pr, g->r_piv_lca[1]);
@@ -114,17 +121,33 @@ static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
   dJointAttach(v->j[i].ball, lca, kn);
   const double *pb = hp[FR_HP_LCA_BALL];
   dJointSetBallAnchor(v->j[i].ball, pb[0], pb[1], pb[2]);
+  fr_local(lca, pb, g->r_ball_lca);
+  fr_local(kn, pb, g->r_ball_knuckle);
   /* strut: slider between the knuckle (tube) and the rod along the design strut axis */
   const double *pt = hp[FR_HP_STRUT_TOP], *pl = hp[FR_HP_STRUT_LOWER];
   v->j[i].slider = dJointCreateSlider(w, 0);
   dJointAttach(v->j[i].slider, kn, rod);
   dJointSetSliderAxis(v->j[i].slider, pt[0] - pl[0], pt[1] - pl[1], pt[2] - pl[2]);
+  double sa[3], nsa;
+  fb_sub3(pt, pl, sa);
+  nsa = fb_norm3(sa);
+  const dReal *xk = dBodyGetPosition(kn), *xr = dBodyGetPosition(rod);
+  for (int k = 0; k < 3; k++)
+    g->slider_axis[k] = sa[k] / nsa, g->slider_d0[k] = xr[k] - xk[k];
+  if (v->model->rigid_joints) { /* the top mount as an ideal spherical joint */
+    v->j[i].top = dJointCreateBall(w, 0);
+    dJointAttach(v->j[i].top, rod, ch);
+    dJointSetBallAnchor(v->j[i].top, pt[0], pt[1], pt[2]);
+  }
   /* tie rod or toe link: fixed distance between the body and the knuckle */
   const double *pi = hp[FR_HP_LINK_INNER], *po = hp[FR_HP_LINK_OUTER];
   v->j[i].link = dJointCreateDBall(w, 0);
   dJointAttach(v->j[i].link, ch, kn);
   dJointSetDBallAnchor1(v->j[i].link, pi[0], pi[1], pi[2]);
   dJointSetDBallAnchor2(v->j[i].link, po[0], po[1], po[2]);
+  fr_local(ch, pi, g->r_link_chassis);
+  fr_local(kn, po, g->r_link_knuckle);
+  g->link_length = dJointGetDBallDistance(v->j[i].link);
   const double *pw = hp[FR_HP_WHEEL_CENTRE];
   dVector3 sk;
   dBodyVectorFromWorld(kn, c->spin[0], c->spin[1], c->spin[2], sk);
@@ -187,6 +210,19 @@ void fr_wheel_axis_left(const frVehicle *v, int i, double s[3]) {
     s[k] = sg * q[k];
 }
 
+void fr_wheel_contact_point(const frVehicle *v, int i, double r, double p[3]) {
+  double wc[3], s[3], d[3];
+  fr_wheel_centre(v, i, wc, NULL);
+  fr_wheel_axis_left(v, i, s);
+  /* down in the wheel plane: -z less its part along the spin axis */
+  double sz = s[2];
+  for (int k = 0; k < 3; k++)
+    d[k] = (k == 2 ? -1.0 : 0.0) + sz * s[k];
+  double n = fb_norm3(d);
+  for (int k = 0; k < 3; k++)
+    p[k] = wc[k] + r * d[k] / n;
+}
+
 void fr_vehicle_rigid_point(const frVehicle *v, int id, const double r0[3], double pos[3],
                             double vel[3], void *user) {
   (void)id, (void)user;
@@ -213,14 +249,14 @@ frStatus fr_vehicle_build(const frVehicleModel *m, dWorldID world, const double 
   v->d.damper_scale = 1.0;
   v->body[FR_BODY_CHASSIS] = fr_make_body(world, &m->chassis, v->geo.offset);
   for (int i = 0; i < FR_CORNER_COUNT; i++)
-    fr_corner_build(v, i, v->geo.offset);
+    if (fr_corner_on(m, i)) fr_corner_build(v, i, v->geo.offset);
   for (size_t p = 0; p < m->npoint; p++) {
     double q[3];
     fr_world_pt(m->point[p].r, v->geo.offset, q);
     fr_local(v->body[FR_BODY_CHASSIS], q, v->geo.r_point[p]);
   }
   for (int k = 0; k < FR_BODY_COUNT; k++)
-    fr_vehicle_bind_body(v, k);
+    if (v->body[k]) fr_vehicle_bind_body(v, k);
   fr_vehicle_mirror(v);
   *out = v;
   return FR_OK;
@@ -229,8 +265,9 @@ frStatus fr_vehicle_build(const frVehicleModel *m, dWorldID world, const double 
 void fr_vehicle_destroy(frVehicle *v) {
   if (!v) return;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
-    dJointID j[5] = {v->j[i].lca, v->j[i].ball, v->j[i].slider, v->j[i].link, v->j[i].hold};
-    for (int k = 0; k < 5; k++)
+    dJointID j[6] = {v->j[i].lca,  v->j[i].ball, v->j[i].slider,
+                     v->j[i].link, v->j[i].hold, v->j[i].top};
+    for (int k = 0; k < 6; k++)
       if (j[k]) dJointDestroy(j[k]);
   }
   if (v->j_fix) dJointDestroy(v->j_fix);

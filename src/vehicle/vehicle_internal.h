@@ -163,8 +163,16 @@ struct frVehicleModel {
   size_t npoint;
   frMeasPoint point[FR_POINT_MAX];
   double wheelbase; /* [m] */
+  int axle_on[2];   /* front, rear: 1 where the file has the axle (a K&C vehicle may have one) */
+  int rigid_joints; /* 1: ideal joints for the bushings (top mount spherical, lower arm
+                       revolute), the kinematics of the hard points (a K&C variant) */
   void *resolved;   /* json_t * resolved values of the vehicle file */
 };
+/* A variant of m: rigid_joints set as given, the anti-roll bar of axle a removed where bit a
+   of arb_off is set; the resolved values shared with m (m must outlive it). */
+frStatus fr_vehicle_model_variant(const frVehicleModel *m, int rigid_joints, int arb_off,
+                                  frVehicleModel **out, frError *err);
+static inline int fr_corner_on(const frVehicleModel *m, int i) { return m->axle_on[i / 2]; }
 
 /* The body section of a vehicle file (vehicle_body.c): the model loaded for its mass
  * properties (into m->chassis) and node positions (the measurement points, into m->point),
@@ -211,6 +219,16 @@ typedef struct frCornerGeom {
   double r_piv_chassis[2][3]; /* lower-arm pivots, chassis frame [m] */
   double r_arb_chassis[3];    /* ARB link point, chassis frame [m] */
   double r_wc_chassis[3];     /* design wheel centre, chassis frame [m] */
+  /* The joints, as the build gives them to ODE and as the static solver's constraints
+     (vehicle_static.c) hold them: every body is built with the vehicle frame's axes, so an
+     axis is the same vector in each body's frame. */
+  double r_hinge_chassis[3], r_hinge_lca[3];   /* lower-arm revolute: pivots' midpoint [m] */
+  double hinge_axis[3];                        /* its axis, front pivot minus rear, unit [-] */
+  double r_ball_lca[3], r_ball_knuckle[3];     /* ball joint [m] */
+  double slider_axis[3];                       /* strut axis (lower to top), unit [-] */
+  double slider_d0[3];                         /* rod's centre of mass from the knuckle's [m] */
+  double r_link_chassis[3], r_link_knuckle[3]; /* tie rod or toe link ends [m] */
+  double link_length;                          /* [m] */
 } frCornerGeom;
 typedef struct frVehicleGeom {
   double offset[3]; /* placement of the vehicle frame in the world [m] */
@@ -341,9 +359,10 @@ struct frVehicle {
                            storage, fixed for its lifetime (taken once at build) */
   dJointID j_fix;       /* chassis-to-world hold, or 0 */
   struct {
-    dJointID lca, ball, slider, link, hold;
+    dJointID lca, ball, slider, link, hold, top;
   } j[FR_CORNER_COUNT];   /* per corner: arm revolute (or 0), ball joint, strut slider, tie
-                             rod or toe link, height servo (or 0) */
+                             rod or toe link, height servo (or 0), spherical top mount of a
+                             rigid-joint model (or 0) */
   frBodyPointFn point_fn; /* body point function (rigid default) */
   void *point_user;
   frControlFn control; /* control hook, or NULL */
@@ -438,6 +457,9 @@ static inline void fr_vehicle_point(const frVehicle *v, int k, const double r[3]
  * left, world [-]; the strut's lower point on the knuckle. */
 void fr_wheel_centre(const frVehicle *v, int i, double p[3], double vel[3]);
 void fr_wheel_axis_left(const frVehicle *v, int i, double s[3]);
+/* The wheel's contact point: the lowest point of the wheel circle of radius r [m] (in the
+ * wheel plane through the wheel centre), world. */
+void fr_wheel_contact_point(const frVehicle *v, int i, double r, double p[3]);
 void fr_strut_lower_point(const frVehicle *v, int i, double p[3], double vel[3]);
 void fr_vehicle_rigid_point(const frVehicle *v, int id, const double r0[3], double pos[3],
                             double vel[3], void *user);
@@ -448,5 +470,58 @@ void fr_vehicle_rigid_point(const frVehicle *v, int id, const double r0[3], doub
  * hook. fr_driver_control is that hook. */
 void fr_driver_start(frVehicle *v, double speed, double t_shift, double kp, double ki);
 frStatus fr_driver_control(frVehicle *v, double t, double h, void *user, frError *err);
+
+/* ---- static equilibrium (vehicle_static.c) ---- */
+/* A static problem: the bodies solved for (the others held where they are), wheel-centre
+ * heights held, loads on the wheels, the rack. The force residual is the stage list's (force
+ * buffer cleared, suspension; road contact and tires where tires is set) with gravity and the
+ * loads; the joints are the build's (frCornerGeom), each a constraint with a multiplier. */
+typedef struct frStaticSpec {
+  unsigned free_mask;             /* bit k: body k solved for */
+  int hold[FR_CORNER_COUNT];      /* 1: wheel-centre height held at hold_z */
+  double hold_z[FR_CORNER_COUNT]; /* world [m] */
+  double f_contact[FR_CORNER_COUNT]
+                  [3]; /* force at the contact point (radius r_contact), world [N] */
+  double f_centre[FR_CORNER_COUNT][3]; /* force at the wheel centre, world [N] */
+  double m_z[FR_CORNER_COUNT];         /* torque about the world vertical on the knuckle [N m] */
+  double rack[2];                      /* rack travel per axle: the steering link's inner end moved
+                                          along the chassis y [m] */
+  double r_contact[FR_CORNER_COUNT];   /* radius of the contact point [m] */
+  const frRoad *road;                  /* with tires: the road (NULL: no tire forces) */
+} frStaticSpec;
+typedef struct frStaticInfo {
+  int iterations;                     /* Newton iterations of the last solve */
+  double f_res;                       /* largest force residual reached [N] */
+  double m_res;                       /* largest moment residual reached [N m] */
+  double g_res;                       /* largest joint residual reached [m or rad] */
+  double hold_force[FR_CORNER_COUNT]; /* upward force each hold puts on its wheel [N] */
+} frStaticInfo;
+#define FR_STATIC_FTOL 1e-8  /* force tolerance [N] */
+#define FR_STATIC_MTOL 1e-8  /* moment tolerance [N m] */
+#define FR_STATIC_GTOL 1e-11 /* joint tolerance [m, rad] */
+typedef struct frStatic frStatic;
+/* The solver for problems shaped as spec (free bodies, holds; the values may change between
+ * solves). */
+frStatus fr_static_make(frVehicle *v, const frStaticSpec *spec, frStatic **out, frError *err);
+void fr_static_free(frStatic *s);
+/* Newton on the force and joint residuals from the bodies' present poses to the
+ * equilibrium of spec (warm started from the last solve's multipliers); the bodies left
+ * there at rest. FR_ERR_NUMERIC naming the joint or body that does not close. */
+frStatus fr_static_solve(frStatic *s, const frStaticSpec *spec, frStaticInfo *info, frError *err);
+/* Tangent of the equilibrium along a change of spec at rate `rate` (the fields of spec that
+ * are values: hold_z, loads, rack): the free bodies' pose rates (6 per body: velocity of the
+ * centre of mass, angular rate; world) into dx, the holds' force rates into dhold (may be
+ * NULL). After fr_static_solve. */
+frStatus fr_static_tangent(frStatic *s, const frStaticSpec *spec, const frStaticSpec *rate,
+                           double *dx, double dhold[FR_CORNER_COUNT], frError *err);
+/* Number of pose rates fr_static_tangent gives (6 per free body). */
+size_t fr_static_dof(const frStatic *s);
+/* The rate of point r (body k's frame) under the pose rates dx: v + w x (R r) (zero for a
+ * body held). */
+void fr_static_point_rate(const frStatic *s, const double *dx, int k, const double r[3],
+                          double rate[3]);
+/* Move the free bodies by eps times the pose rates dx (from the solved poses), or back to
+ * them (dx NULL). */
+void fr_static_move(frStatic *s, const double *dx, double eps);
 
 #endif

@@ -210,6 +210,19 @@ static frStatus fr_vehicle_doc_body(frCfg root, frVehicleModel *m, json_t *res, 
   return st;
 }
 
+/* A vehicle of one axle (a K&C vehicle: flexride kc, not a run): no body section, no
+ * measurement points needed (read where given), the chassis's inertia checked. */
+static frStatus fr_vehicle_doc_axle(frCfg root, frCfg ch, int body, frVehicleModel *m,
+                                    frError *err) {
+  if (body)
+    return fr_cfg_error(root, "body", err,
+                        "expected no body section on a vehicle of one axle (%s only)",
+                        m->axle_on[0] ? "front" : "rear");
+  frStatus st = fr_inertia_check(ch, "inertia", m->chassis.inertia, err);
+  if (st == FR_OK && fr_cfg_has(root, "points")) st = fr_points_read(root, m, err);
+  return st;
+}
+
 static frStatus fr_vehicle_doc(frDoc *doc, const frVehicleSet *vs, frVehicleModel *m, json_t *res,
                                frError *err) {
   frCfg root = fr_doc_root(doc), ch;
@@ -225,9 +238,14 @@ static frStatus fr_vehicle_doc(frDoc *doc, const frVehicleSet *vs, frVehicleMode
     return st;
   char name[128];
   if ((st = fr_cfg_string(root, "name", FR_OPTIONAL, name, sizeof name, err))) return st;
-  if ((st = fr_axle_read(root, "front", 0, vs, m, res, err)) ||
-      (st = fr_axle_read(root, "rear", 1, vs, m, res, err)))
-    return st;
+  static const char *const axles[2] = {"front", "rear"};
+  for (int a = 0; a < 2; a++) {
+    m->axle_on[a] = fr_cfg_has(root, axles[a]);
+    if (m->axle_on[a] && (st = fr_axle_read(root, axles[a], a, vs, m, res, err))) return st;
+  }
+  if (!m->axle_on[0] && !m->axle_on[1])
+    return fr_cfg_error(root, "front", err, "expected a front or a rear axle, found neither");
+  if (!m->axle_on[0] || !m->axle_on[1]) return fr_vehicle_doc_axle(root, ch, body, m, err);
   if (body) return fr_vehicle_doc_body(root, m, res, err);
   if ((st = fr_points_read(root, m, err))) return st;
   return fr_vehicle_checks(root, ch, m, err);
@@ -274,9 +292,23 @@ void fr_vehicle_model_free(frVehicleModel *m) {
   free(m);
 }
 
+frStatus fr_vehicle_model_variant(const frVehicleModel *m, int rigid_joints, int arb_off,
+                                  frVehicleModel **out, frError *err) {
+  frVehicleModel *c = malloc(sizeof *c);
+  *out = c;
+  if (!c) return fr_error_set(err, FR_ERR_NOMEM, "vehicle model: out of memory");
+  memcpy(c, m, sizeof *c);
+  c->rigid_joints = rigid_joints;
+  for (int a = 0; a < 2; a++)
+    if (arb_off & (1 << a)) c->arb_on[a] = 0;
+  c->resolved = m->resolved ? json_incref(m->resolved) : NULL;
+  return FR_OK;
+}
+
 double fr_vehicle_model_mass(const frVehicleModel *m) {
   double s = m->chassis.mass;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    if (!fr_corner_on(m, i)) continue;
     const frCornerModel *c = &m->corner[i];
     s += c->lca.mass + c->knuckle.mass + c->rod.mass + c->wheel.mass;
   }

@@ -8,6 +8,7 @@
 
 void fr_vehicle_mirror(frVehicle *v) {
   for (int k = 0; k < FR_BODY_COUNT; k++) {
+    if (!v->body[k]) continue; /* a corner of an axle the model does not have */
     frBodyState *s = &v->d.body[k];
     memcpy(s->pos, v->ode[k].pos, sizeof s->pos);
     memcpy(s->quat, v->ode[k].quat, sizeof s->quat);
@@ -95,6 +96,7 @@ void fr_vehicle_state_restore(frVehicle *v, const double *state) {
   for (int k = 0; k < FR_BODY_COUNT; k++) {
     const frBodyState *s = &v->d.body[k];
     dBodyID b = v->body[k];
+    if (!b) continue; /* a corner of an axle the model does not have */
     dBodySetPosition(b, s->pos[0], s->pos[1], s->pos[2]);
     fr_body_set_quat_exact(b, s->quat);
     dBodySetLinearVel(b, s->lvel[0], s->lvel[1], s->lvel[2]);

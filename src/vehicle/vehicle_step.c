@@ -58,12 +58,22 @@ frStatus fr_stages_run(frVehicle *v, int first, int last, const frStepArgs *a, f
   return st;
 }
 
+/* A vehicle of one axle (a K&C vehicle) is not stepped. */
+static frStatus fr_vehicle_whole(const frVehicle *v, frError *err) {
+  if (v->model->axle_on[0] && v->model->axle_on[1]) return FR_OK;
+  return fr_error_set(err, FR_ERR_USAGE,
+                      "vehicle %s: a vehicle of one axle is for the K&C rig only, not stepped",
+                      v->model->path);
+}
+
 frStatus fr_vehicle_forces(frVehicle *v, const frRoad *road, double t, double h, frError *err) {
+  if (fr_vehicle_whole(v, err)) return err->status;
   frStepArgs a = {road, t, h};
   return fr_stages_run(v, FR_STAGE_CLEAR, FR_STAGE_APPLY, &a, err);
 }
 
 frStatus fr_vehicle_step(frVehicle *v, const frRoad *road, double t, double h, frError *err) {
+  if (fr_vehicle_whole(v, err)) return err->status;
   frStepArgs a = {road, t, h};
   return fr_stages_run(v, FR_STAGE_CLEAR, FR_STAGE_BODY, &a, err);
 }
@@ -86,10 +96,12 @@ void fr_vehicle_set_speed(frVehicle *v, double speed) {
   const dReal *R = dBodyGetRotation(v->body[FR_BODY_CHASSIS]);
   double fx[3] = {R[0] * speed - v->d.ground_speed, R[4] * speed, R[8] * speed};
   for (int k = 0; k < FR_BODY_COUNT; k++) {
+    if (!v->body[k]) continue;
     dBodySetLinearVel(v->body[k], fx[0], fx[1], fx[2]);
     dBodySetAngularVel(v->body[k], 0, 0, 0);
   }
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    if (!fr_corner_on(v->model, i)) continue;
     double p[3];
     fr_wheel_centre(v, i, p, NULL);
     double r = p[2] - v->d.c[i].out.road_height;
@@ -115,7 +127,7 @@ void fr_vehicle_set_chassis_load(frVehicle *v, const double force[3], const doub
 void fr_vehicle_set_damper_scale(frVehicle *v, double scale) { v->d.damper_scale = scale; }
 
 frStatus fr_vehicle_corner_hold(frVehicle *v, int corner, int on, double dz, frError *err) {
-  if (corner < 0 || corner >= FR_CORNER_COUNT)
+  if (corner < 0 || corner >= FR_CORNER_COUNT || !fr_corner_on(v->model, corner))
     return fr_error_set(err, FR_ERR_USAGE, "corner_hold: no corner %d", corner);
   dJointID *hold = &v->j[corner].hold;
   if (!on) {

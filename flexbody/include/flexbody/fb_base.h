@@ -80,6 +80,12 @@ char *fb_file_load(const char *path, size_t max, const char *what, size_t *len, 
  * an eigen solve or factorisation; cheap and idempotent (sets OpenBLAS to 1 thread). */
 void fb_lapack_deterministic(void);
 
+/* Dense LU of the n x n row-major matrix A in place, with row pivots piv[n] (LAPACK dgetrf):
+ * 0, or the 1-based column of the first zero pivot (a singular matrix). */
+int fb_lu_factor(size_t n, double *A, int *piv);
+/* Solve A x = b with the factors of fb_lu_factor, b[n] overwritten by x (dgetrs). */
+void fb_lu_solve(size_t n, const double *A, const int *piv, double *b);
+
 /* Assertion for broken internal invariants: on in release builds too. */
 void fb_assert_fail(const char *expr, const char *file, int line);
 #define FB_ASSERT(e) ((e) ? (void)0 : fb_assert_fail(#e, __FILE__, __LINE__))

@@ -1,0 +1,7 @@
+# src/kc: part of libflexride.
+target_sources(flexride PRIVATE
+  kc.c
+  kc_geom.c
+  kc_report.c
+  kc_out.c)
+target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,139 @@
+/* The rig report of an axle: gradients at design from the equilibrium's tangent along each
+ * test's value (bump steer and camber, caster change, wheel and ride rate, roll stiffness,
+ * anti-dive, anti-lift and anti-squat, compliance steer, camber and wheel-centre compliance),
+ * ranges and the roll centre's migration from the rows. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "kc_internal.h"
+
+void fr_kc_report_start(frKcAxle *a) {
+  double *f = &a->bump_steer_deg_per_m, *e = &a->steer_toe_deg_per_mm;
+  for (; f <= e; f++)
+    *f = NAN;
+  a->on = 1;
+}
+
+frStatus fr_kc_design(frKcRig *k, int test, frError *err) {
+  size_t nd = fr_static_dof(k->st);
+  double *dx = malloc(nd * sizeof *dx), dh[4], q[2][FR_KQ_COUNT];
+  if (!dx) return fr_error_set(err, FR_ERR_NOMEM, "kc: out of memory");
+  frStaticSpec sp, rate;
+  fr_kc_spec(k, test, 0.0, &sp, &rate);
+  frStatus st = fr_static_tangent(k->st, &sp, &rate, dx, dh, err);
+  if (st == FR_OK) {
+    fr_kc_geom_rates(k, dx, q, k->dq0[test]);
+    for (int s = 0; s < 2; s++) {
+      k->dh0[test][s] = dh[2 * k->axle + s];
+      k->fs0[s] = k->v->d.c[2 * k->axle + s].out.spring_force;
+    }
+    k->have0[test] = 1;
+  }
+  free(dx);
+  return st;
+}
+
+/* The left wheel's row of test at travel t [mm] (within 1e-6 mm), or NULL. */
+static const frKcRow *fr_kc_row_at(const frKcResult *res, int test, int corner, double t) {
+  for (size_t j = 0; j < res->nrow; j++) {
+    const frKcRow *r = &res->row[j];
+    if (r->test == test && r->corner == corner && fabs(r->travel_mm - t) < 1e-6) return r;
+  }
+  return NULL;
+}
+
+static void fr_kc_ranges(const frKcResult *res, int corner, frKcAxle *a) {
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (size_t j = 0; j < res->nrow; j++) {
+    const frKcRow *r = &res->row[j];
+    if (r->test != FR_KC_PARALLEL || r->corner != corner) continue;
+    double v[2] = {r->caster_deg, r->camber_deg};
+    for (int x = 0; x < 2; x++)
+      lo[x] = fmin(lo[x], v[x]), hi[x] = fmax(hi[x], v[x]);
+  }
+  if (hi[0] >= lo[0]) a->caster_range_deg = hi[0] - lo[0], a->camber_range_deg = hi[1] - lo[1];
+}
+
+/* Wheel rate from the spring alone, k MR^2 + F dMR/dz (the rows next to design give dMR/dz),
+ * and the roll centre's migration, from the parallel rows. */
+static void fr_kc_spring_share(const frKcRig *k, const frKcResult *res, int corner, frKcAxle *a) {
+  double h = 1e3 * res->opt.travel[2];
+  const frKcRow *r0 = fr_kc_row_at(res, FR_KC_PARALLEL, corner, 0.0);
+  const frKcRow *rp = fr_kc_row_at(res, FR_KC_PARALLEL, corner, h);
+  const frKcRow *rm = fr_kc_row_at(res, FR_KC_PARALLEL, corner, -h);
+  const frSpringModel *sm = &k->m->corner[corner].spring;
+  if (!r0 || sm->ncurve) return;
+  double dmr = rp && rm ? (rp->motion_ratio - rm->motion_ratio) / (2e-3 * h) : 0.0;
+  a->spring_wheel_rate_N_per_mm =
+      1e-3 * (sm->rate * r0->motion_ratio * r0->motion_ratio + k->fs0[0] * dmr);
+  if (rp && rm) a->rch_migration_mm_per_mm = (rp->rch_mm - rm->rch_mm) / (2.0 * h);
+  a->rch_mm = r0->rch_mm;
+}
+
+void fr_kc_report(const frKcRig *k, const frKcResult *res, frKcAxle *a) {
+  int c = 2 * k->axle; /* the left wheel (the right mirrors it) */
+  const frVehicleModel *m = k->m;
+  double L = m->wheelbase, h = m->chassis.cg[2], f = res->opt.brake_front;
+  if (k->have0[FR_KC_PARALLEL]) {
+    const double *d = k->dq0[FR_KC_PARALLEL][0];
+    a->bump_steer_deg_per_m = d[FR_KQ_TOE], a->bump_camber_deg_per_m = d[FR_KQ_CAMBER];
+    a->caster_change_deg_per_m = d[FR_KQ_CASTER];
+    a->wheel_rate_N_per_mm = 1e-3 * k->dh0[FR_KC_PARALLEL][0];
+    double kt = 1e-3 * m->corner[c].tire.cz, kw = a->wheel_rate_N_per_mm;
+    a->ride_rate_N_per_mm = kw * kt / (kw + kt);
+    if (k->axle == 0) a->anti_dive_pct = 100.0 * f * (L / h) * d[FR_KQ_CX];
+    if (k->axle == 1) a->anti_lift_pct = -100.0 * (1.0 - f) * (L / h) * d[FR_KQ_CX];
+    if (k->axle == 1 && m->corner[c].driven)
+      a->anti_squat_pct = -100.0 * (L / h) * 1e-3 * d[FR_KQ_WCX];
+    fr_kc_ranges(res, c, a);
+    fr_kc_spring_share(k, res, c, a);
+  }
+  if (k->have0[FR_KC_OPPOSITE]) {
+    double T = fabs(k->wc0[0][1] - k->wc0[1][1]);
+    const double *dh = k->dh0[FR_KC_OPPOSITE];
+    a->roll_stiffness_Nm_per_deg = (dh[0] - dh[1]) * T * T / 4.0 * FB_DEG;
+  }
+  if (k->have0[FR_KC_LATERAL]) {
+    const double *d = k->dq0[FR_KC_LATERAL][0];
+    a->lat_toe_deg_per_kN = 1e3 * d[FR_KQ_TOE], a->lat_camber_deg_per_kN = 1e3 * d[FR_KQ_CAMBER];
+    a->lat_wc_dy_mm_per_kN = 1e3 * d[FR_KQ_WCY];
+  }
+  if (k->have0[FR_KC_BRAKING]) {
+    const double *d = k->dq0[FR_KC_BRAKING][0];
+    a->brake_toe_deg_per_kN = 1e3 * d[FR_KQ_TOE];
+    a->brake_caster_deg_per_kN = 1e3 * d[FR_KQ_CASTER];
+    a->brake_wc_dx_mm_per_kN = 1e3 * d[FR_KQ_WCX];
+  }
+  if (k->have0[FR_KC_TRACTION]) {
+    const double *d = k->dq0[FR_KC_TRACTION][0];
+    a->trac_toe_deg_per_kN = 1e3 * d[FR_KQ_TOE], a->trac_wc_dx_mm_per_kN = 1e3 * d[FR_KQ_WCX];
+  }
+  if (k->have0[FR_KC_ALIGNING])
+    a->align_toe_deg_per_100Nm = 100.0 * k->dq0[FR_KC_ALIGNING][0][FR_KQ_TOE];
+  if (k->have0[FR_KC_STEER]) a->steer_toe_deg_per_mm = 1e-3 * k->dq0[FR_KC_STEER][0][FR_KQ_TOE];
+}
+
+frStatus fr_kc_roll_no_arb(const frVehicleModel *m, int axle, frKcResult *res, frError *err) {
+  if (!m->arb_on[axle]) return FR_OK;
+  frVehicleModel *var = NULL;
+  frStatus st = fr_vehicle_model_variant(m, m->rigid_joints, 1 << axle, &var, err);
+  frKcRig k;
+  int made = 0;
+  if (st == FR_OK) st = fr_kc_rig_make(&k, var, axle, err), made = 1;
+  frStaticSpec sp;
+  frStaticInfo info;
+  if (st == FR_OK) {
+    fr_kc_spec(&k, FR_KC_OPPOSITE, 0.0, &sp, NULL);
+    st = fr_static_solve(k.st, &sp, &info, err);
+  }
+  if (st == FR_OK) st = fr_kc_design(&k, FR_KC_OPPOSITE, err);
+  if (st == FR_OK) {
+    double T = fabs(k.wc0[0][1] - k.wc0[1][1]);
+    const double *dh = k.dh0[FR_KC_OPPOSITE];
+    res->axle[axle].roll_stiffness_no_arb_Nm_per_deg = (dh[0] - dh[1]) * T * T / 4.0 * FB_DEG;
+  }
+  if (made) fr_kc_rig_free(&k);
+  fr_vehicle_model_free(var);
+  return st;
+}

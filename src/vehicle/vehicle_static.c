@@ -1,0 +1,579 @@
+/* Static equilibrium of a built vehicle: Newton on the force residual and the joints. The
+ * unknowns are the free bodies' poses (centre of mass and a rotation increment, world) and
+ * one multiplier per joint row; the force residual is the stage list's force buffer (cleared,
+ * suspension; road contact and tires with a road) with gravity and the spec's loads, plus the
+ * joints' reactions J^T lambda. The joints are those the build gives ODE, from the same
+ * compiled geometry (frCornerGeom): lower-arm revolute (unless bushed), ball joint, strut
+ * slider, tie rod or toe link, the spherical top mount of a rigid-joint model, and the held
+ * wheel-centre heights. The stiffness is a central difference of the residual over each pose
+ * coordinate (the joints' own Jacobian is exact, so their geometric stiffness is in it); the
+ * system is solved by dense LU with a backtracking line search. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "flexbody/fb_base.h"
+#include "vehicle_internal.h"
+
+enum { FR_CON_POINT, FR_CON_DOT, FR_CON_SLIDE, FR_CON_DIST, FR_CON_HEIGHT };
+
+/* One joint constraint between bodies a and b (b < 0: the world). */
+typedef struct frCon {
+  int type;
+  int a, b;
+  double ra[3], rb[3]; /* points (from the centre of mass) or vectors, in a's and b's frames */
+  double c;            /* distance, height or dot value */
+  int corner;          /* for messages */
+  const char *joint;
+  int rack; /* POINT/DIST: axle whose rack moves rb along the chassis y, or -1 */
+  int hold; /* HEIGHT: the corner whose hold_z is c */
+  int row;  /* first row */
+} frCon;
+
+#define FR_CON_MAX 64
+
+struct frStatic {
+  frVehicle *v;
+  int nb;                  /* free bodies */
+  int body[FR_BODY_COUNT]; /* their indices */
+  int slot[FR_BODY_COUNT]; /* body -> free slot, or -1 */
+  int ncon, m, n;          /* constraints, rows, unknowns (6 nb + m) */
+  frCon con[FR_CON_MAX];
+  double *lam;                     /* multipliers [m] */
+  double *A, *r, *r1, *r2, *J, *y; /* Newton matrix, residuals, Jacobian, step */
+  double *A0;                      /* the Newton matrix before its factoring */
+  int *piv;
+  int factored;                                         /* 1: A holds the factors at the solution */
+  double pos[FR_BODY_COUNT][3], quat[FR_BODY_COUNT][4]; /* solved poses */
+};
+
+size_t fr_static_dof(const frStatic *s) { return 6 * (size_t)s->nb; }
+
+/* ---- poses ---- */
+static void fr_pose_set(frVehicle *v, int k, const double p[3], const double q[4]) {
+  dBodySetPosition(v->body[k], p[0], p[1], p[2]);
+  dQuaternion dq = {q[0], q[1], q[2], q[3]};
+  dBodySetQuaternion(v->body[k], dq);
+  dBodySetLinearVel(v->body[k], 0, 0, 0);
+  dBodySetAngularVel(v->body[k], 0, 0, 0);
+}
+
+/* The pose of body k moved by dx (centre of mass) and the rotation vector dt (world). */
+static void fr_pose_move(frVehicle *v, int k, const double p0[3], const double q0[4],
+                         const double dx[3], const double dt[3]) {
+  double p[3] = {p0[0] + dx[0], p0[1] + dx[1], p0[2] + dx[2]}, q[4];
+  double a = fb_norm3(dt), c = cos(0.5 * a), sn = a > 0.0 ? sin(0.5 * a) / a : 0.5;
+  double e[4] = {c, sn * dt[0], sn * dt[1], sn * dt[2]}; /* e * q0 */
+  q[0] = e[0] * q0[0] - e[1] * q0[1] - e[2] * q0[2] - e[3] * q0[3];
+  q[1] = e[0] * q0[1] + e[1] * q0[0] + e[2] * q0[3] - e[3] * q0[2];
+  q[2] = e[0] * q0[2] - e[1] * q0[3] + e[2] * q0[0] + e[3] * q0[1];
+  q[3] = e[0] * q0[3] + e[1] * q0[2] - e[2] * q0[1] + e[3] * q0[0];
+  fr_pose_set(v, k, p, q);
+}
+
+static void fr_static_take(frStatic *s) {
+  for (int j = 0; j < s->nb; j++) {
+    int k = s->body[j];
+    memcpy(s->pos[k], s->v->ode[k].pos, sizeof s->pos[k]);
+    memcpy(s->quat[k], s->v->ode[k].quat, sizeof s->quat[k]);
+  }
+}
+
+static void fr_static_put(frStatic *s) {
+  for (int j = 0; j < s->nb; j++) {
+    int k = s->body[j];
+    fr_pose_set(s->v, k, s->pos[k], s->quat[k]);
+  }
+}
+
+void fr_static_point_rate(const frStatic *s, const double *dx, int k, const double r[3],
+                          double rate[3]) {
+  memset(rate, 0, 3 * sizeof *rate);
+  if (k < 0 || s->slot[k] < 0) return;
+  const double *d = dx + 6 * s->slot[k];
+  double q[3], w[3];
+  fr_ode_rot(s->v->ode[k].rot, r, q);
+  fb_cross3(d + 3, q, w);
+  for (int j = 0; j < 3; j++)
+    rate[j] = d[j] + w[j];
+}
+
+void fr_static_move(frStatic *s, const double *dx, double eps) {
+  for (int j = 0; j < s->nb; j++) {
+    int k = s->body[j];
+    if (!dx) {
+      fr_pose_set(s->v, k, s->pos[k], s->quat[k]);
+      continue;
+    }
+    double d[6];
+    for (int q = 0; q < 6; q++)
+      d[q] = eps * dx[6 * j + q];
+    fr_pose_move(s->v, k, s->pos[k], s->quat[k], d, d + 3);
+  }
+  fr_vehicle_mirror(s->v);
+}
+
+/* ---- constraints ---- */
+static frCon *fr_con_add(frStatic *s, int type, int a, int b, int corner, const char *joint) {
+  frCon *c = &s->con[s->ncon++];
+  memset(c, 0, sizeof *c);
+  c->type = type, c->a = a, c->b = b, c->corner = corner, c->joint = joint;
+  c->rack = -1, c->hold = -1;
+  c->row = s->m;
+  s->m += type == FR_CON_POINT ? 3 : 1;
+  return c;
+}
+
+static void fr_perp(const double a[3], double n1[3], double n2[3]) {
+  double t[3] = {0, 0, 0};
+  t[fabs(a[0]) < 0.6 ? 0 : (fabs(a[1]) < 0.6 ? 1 : 2)] = 1.0;
+  fb_cross3(a, t, n1);
+  double n = fb_norm3(n1);
+  for (int k = 0; k < 3; k++)
+    n1[k] /= n;
+  fb_cross3(a, n1, n2);
+}
+
+/* The joints of corner i where one of their bodies is free. */
+static void fr_static_corner(frStatic *s, const frStaticSpec *sp, int i) {
+  const frVehicle *v = s->v;
+  const frCornerModel *cm = &v->model->corner[i];
+  const frCornerGeom *g = &v->geo.c[i];
+  int ch = FR_BODY_CHASSIS, lca = fr_body_index(i, FR_ROLE_LCA);
+  int kn = fr_body_index(i, FR_ROLE_KNUCKLE), rod = fr_body_index(i, FR_ROLE_ROD);
+  unsigned fm = sp->free_mask;
+#define FR_FREE(k) ((fm >> (k)) & 1u)
+  frCon *c;
+  if ((!cm->lca_bushed || v->model->rigid_joints) && (FR_FREE(ch) || FR_FREE(lca))) {
+    c = fr_con_add(s, FR_CON_POINT, lca, ch, i, "lower arm revolute");
+    memcpy(c->ra, g->r_hinge_lca, sizeof c->ra), memcpy(c->rb, g->r_hinge_chassis, sizeof c->rb);
+    double n1[3], n2[3];
+    fr_perp(g->hinge_axis, n1, n2);
+    for (int q = 0; q < 2; q++) {
+      c = fr_con_add(s, FR_CON_DOT, lca, ch, i, "lower arm revolute");
+      memcpy(c->ra, q ? n2 : n1, sizeof c->ra), memcpy(c->rb, g->hinge_axis, sizeof c->rb);
+    }
+  }
+  if (FR_FREE(lca) || FR_FREE(kn)) {
+    c = fr_con_add(s, FR_CON_POINT, kn, lca, i, "ball joint");
+    memcpy(c->ra, g->r_ball_knuckle, sizeof c->ra), memcpy(c->rb, g->r_ball_lca, sizeof c->rb);
+  }
+  if (FR_FREE(kn) || FR_FREE(rod)) {
+    static const double e[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    for (int q = 0; q < 3; q++) { /* no relative rotation */
+      c = fr_con_add(s, FR_CON_DOT, kn, rod, i, "strut");
+      memcpy(c->ra, e[q], sizeof c->ra), memcpy(c->rb, e[(q + 1) % 3], sizeof c->rb);
+    }
+    double n[2][3];
+    fr_perp(g->slider_axis, n[0], n[1]);
+    for (int q = 0; q < 2; q++) { /* the rod on the strut axis */
+      c = fr_con_add(s, FR_CON_SLIDE, kn, rod, i, "strut");
+      memcpy(c->ra, n[q], sizeof c->ra), memcpy(c->rb, g->slider_d0, sizeof c->rb);
+    }
+  }
+  if (FR_FREE(ch) || FR_FREE(kn)) {
+    c = fr_con_add(s, FR_CON_DIST, kn, ch, i, cm->ops->link_name);
+    memcpy(c->ra, g->r_link_knuckle, sizeof c->ra), memcpy(c->rb, g->r_link_chassis, sizeof c->rb);
+    c->c = g->link_length;
+    if (cm->ops->steerable) c->rack = i / 2;
+  }
+  if (v->model->rigid_joints && (FR_FREE(ch) || FR_FREE(rod))) {
+    c = fr_con_add(s, FR_CON_POINT, rod, ch, i, "top mount");
+    memcpy(c->ra, g->r_top_rod, sizeof c->ra), memcpy(c->rb, g->r_mount, sizeof c->rb);
+  }
+  if (sp->hold[i] && FR_FREE(kn)) {
+    c = fr_con_add(s, FR_CON_HEIGHT, kn, -1, i, "wheel-centre hold");
+    memcpy(c->ra, g->r_wc_knuckle, sizeof c->ra);
+    c->hold = i;
+  }
+#undef FR_FREE
+}
+
+/* World point (or vector with vec) r of body k: q = R r, p = x + q. */
+static void fr_con_point(const frVehicle *v, int k, const double r[3], int vec, double q[3],
+                         double p[3]) {
+  if (k < 0) {
+    memcpy(q, r, 3 * sizeof *q), memcpy(p, r, 3 * sizeof *p);
+    return;
+  }
+  fr_ode_rot(v->ode[k].rot, r, q);
+  for (int j = 0; j < 3; j++)
+    p[j] = (vec ? 0.0 : v->ode[k].pos[j]) + q[j];
+}
+
+/* Jacobian row entries of body k: the translation part t and rotation part w (world). */
+static void fr_jrow(frStatic *s, double *Jrow, int k, const double t[3], const double w[3],
+                    double sign) {
+  if (k < 0 || s->slot[k] < 0) return;
+  double *o = Jrow + 6 * s->slot[k];
+  for (int j = 0; j < 3; j++)
+    o[j] += sign * t[j], o[3 + j] += sign * w[j];
+}
+
+/* Residuals g (rows of constraint c) and, with J, their Jacobian rows (6 nb wide, zeroed). */
+static void fr_con_eval(frStatic *s, const frStaticSpec *sp, const frCon *c, double *g, double *J) {
+  const frVehicle *v = s->v;
+  int nx = 6 * s->nb;
+  double qa[3], pa[3], qb[3], pb[3], rb[3];
+  memcpy(rb, c->rb, sizeof rb);
+  if (c->rack >= 0) rb[1] += sp->rack[c->rack];
+  switch (c->type) {
+  case FR_CON_POINT:
+    fr_con_point(v, c->a, c->ra, 0, qa, pa);
+    fr_con_point(v, c->b, rb, 0, qb, pb);
+    for (int i = 0; i < 3; i++) {
+      g[i] = pa[i] - pb[i];
+      if (!J) continue;
+      double e[3] = {0, 0, 0}, wa[3], wb[3];
+      e[i] = 1.0;
+      fb_cross3(qa, e, wa);
+      fb_cross3(qb, e, wb);
+      fr_jrow(s, J + (size_t)i * nx, c->a, e, wa, 1.0);
+      fr_jrow(s, J + (size_t)i * nx, c->b, e, wb, -1.0);
+    }
+    break;
+  case FR_CON_DOT: {
+    fr_con_point(v, c->a, c->ra, 1, qa, pa);
+    fr_con_point(v, c->b, rb, 1, qb, pb);
+    g[0] = fb_dot3(qa, qb) - c->c;
+    if (J) {
+      double w[3], z[3] = {0, 0, 0};
+      fb_cross3(qa, qb, w);
+      fr_jrow(s, J, c->a, z, w, 1.0);
+      fr_jrow(s, J, c->b, z, w, -1.0);
+    }
+    break;
+  }
+  case FR_CON_SLIDE: {
+    double n[3], d0[3], xab[3], w[3];
+    fr_con_point(v, c->a, c->ra, 1, n, pa);
+    fr_con_point(v, c->a, rb, 1, d0, pa);
+    fb_sub3(v->ode[c->b].pos, v->ode[c->a].pos, xab);
+    g[0] = fb_dot3(n, xab) - fb_dot3(n, d0);
+    if (J) {
+      double z[3] = {0, 0, 0};
+      fb_cross3(n, xab, w);
+      fr_jrow(s, J, c->b, n, z, 1.0);
+      double mn[3] = {-n[0], -n[1], -n[2]}; /* a: -n, and n x (x_b - x_a) in rotation */
+      fr_jrow(s, J, c->a, mn, w, 1.0);
+    }
+    break;
+  }
+  case FR_CON_DIST: {
+    double d[3], u[3], wa[3], wb[3];
+    fr_con_point(v, c->a, c->ra, 0, qa, pa);
+    fr_con_point(v, c->b, rb, 0, qb, pb);
+    fb_sub3(pa, pb, d);
+    double L = fb_norm3(d);
+    g[0] = L - c->c;
+    if (J) {
+      for (int j = 0; j < 3; j++)
+        u[j] = d[j] / L;
+      fb_cross3(qa, u, wa);
+      fb_cross3(qb, u, wb);
+      fr_jrow(s, J, c->a, u, wa, 1.0);
+      fr_jrow(s, J, c->b, u, wb, -1.0);
+    }
+    break;
+  }
+  default: { /* FR_CON_HEIGHT */
+    fr_con_point(v, c->a, c->ra, 0, qa, pa);
+    g[0] = pa[2] - sp->hold_z[c->hold];
+    if (J) {
+      double e[3] = {0, 0, 1}, w[3];
+      fb_cross3(qa, e, w);
+      fr_jrow(s, J, c->a, e, w, 1.0);
+    }
+    break;
+  }
+  }
+}
+
+/* ---- the residual ---- */
+/* r[n]: force residual of the free bodies (6 each: force, moment about the centre of mass)
+ * with the reactions J^T lam, then the joint residuals; J (m x 6 nb) filled. */
+static frStatus fr_static_residual(frStatic *s, const frStaticSpec *sp, const double *lam,
+                                   double *r, double *J, frError *err) {
+  frVehicle *v = s->v;
+  int nx = 6 * s->nb;
+  frStepArgs a = {sp->road, 0.0, 0.0};
+  frStatus st = fr_stages[FR_STAGE_CLEAR].fn(v, &a, err);
+  if (st == FR_OK && sp->road) st = fr_stages[FR_STAGE_CONTACT].fn(v, &a, err);
+  if (st == FR_OK && sp->road) st = fr_stages[FR_STAGE_TIRE].fn(v, &a, err);
+  if (st == FR_OK) st = fr_stages[FR_STAGE_SUSPENSION].fn(v, &a, err);
+  if (st != FR_OK) return st;
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    if (!fr_corner_on(v->model, i)) continue;
+    int kn = fr_body_index(i, FR_ROLE_KNUCKLE);
+    const double *fc = sp->f_contact[i], *fw = sp->f_centre[i];
+    if (fc[0] != 0.0 || fc[1] != 0.0 || fc[2] != 0.0) {
+      double p[3];
+      fr_wheel_contact_point(v, i, sp->r_contact[i], p);
+      fr_force_at(v, kn, fc, p);
+    }
+    if (fw[0] != 0.0 || fw[1] != 0.0 || fw[2] != 0.0) {
+      double p[3];
+      fr_wheel_centre(v, i, p, NULL);
+      fr_force_at(v, kn, fw, p);
+    }
+    if (sp->m_z[i] != 0.0) fr_torque_add(v, kn, (const double[3]){0, 0, sp->m_z[i]});
+  }
+  dVector3 grav;
+  dWorldGetGravity(v->world, grav);
+  for (int j = 0; j < s->nb; j++) {
+    int k = s->body[j];
+    dMass mass;
+    dBodyGetMass(v->body[k], &mass);
+    for (int q = 0; q < 3; q++) {
+      r[6 * j + q] = v->d.force[k].f[q] + mass.mass * grav[q];
+      r[6 * j + 3 + q] = v->d.force[k].t[q];
+    }
+  }
+  memset(J, 0, (size_t)s->m * nx * sizeof *J);
+  for (int c = 0; c < s->ncon; c++)
+    fr_con_eval(s, sp, &s->con[c], r + nx + s->con[c].row, J + (size_t)s->con[c].row * nx);
+  for (int i = 0; i < s->m; i++)
+    for (int q = 0; q < nx; q++)
+      r[q] += J[(size_t)i * nx + q] * lam[i];
+  return FR_OK;
+}
+
+/* The Newton matrix at the solved poses: d r / d pose by central differences (steps of 1e-7 m
+ * and rad), the reactions' columns J^T, the joints' rows J; factored. */
+static frStatus fr_static_matrix(frStatic *s, const frStaticSpec *sp, frError *err) {
+  int nx = 6 * s->nb, n = s->n;
+  frStatus st = FR_OK;
+  const double h = 1e-5;
+  for (int col = 0; col < nx && st == FR_OK; col++) {
+    double d[6] = {0, 0, 0, 0, 0, 0};
+    int j = col / 6, k = s->body[j];
+    for (int sg = 0; sg < 2 && st == FR_OK; sg++) {
+      d[col % 6] = sg ? -h : h;
+      fr_pose_move(s->v, k, s->pos[k], s->quat[k], d, d + 3);
+      st = fr_static_residual(s, sp, s->lam, sg ? s->r2 : s->r1, s->J, err);
+      fr_pose_set(s->v, k, s->pos[k], s->quat[k]);
+    }
+    for (int row = 0; row < nx; row++)
+      s->A[(size_t)row * n + col] = (s->r1[row] - s->r2[row]) / (2.0 * h);
+  }
+  if (st == FR_OK) st = fr_static_residual(s, sp, s->lam, s->r, s->J, err);
+  if (st != FR_OK) return st;
+  for (int i = 0; i < s->m; i++)
+    for (int q = 0; q < nx; q++) {
+      double Jiq = s->J[(size_t)i * nx + q];
+      s->A[(size_t)q * n + nx + i] = Jiq;
+      s->A[(size_t)(nx + i) * n + q] = Jiq;
+    }
+  for (int i = 0; i < s->m; i++)
+    for (int q = 0; q < s->m; q++)
+      s->A[(size_t)(nx + i) * n + nx + q] = 0.0;
+  memcpy(s->A0, s->A, (size_t)n * n * sizeof *s->A);
+  int z = fb_lu_factor((size_t)n, s->A, s->piv);
+  if (z == 0) {
+    s->factored = 1;
+    return FR_OK;
+  }
+  char what[96];
+  if (z - 1 < nx)
+    fr_body_name(s->body[(z - 1) / 6], what, sizeof what);
+  else {
+    const frCon *c = &s->con[0];
+    for (int q = 0; q < s->ncon; q++)
+      if (s->con[q].row <= z - 1 - nx) c = &s->con[q];
+    snprintf(what, sizeof what, "corner %s, joint %s", fr_corner_name(c->corner), c->joint);
+  }
+  return fr_error_set(err, FR_ERR_NUMERIC,
+                      "static equilibrium: singular at %s (a free motion or redundant joint)",
+                      what);
+}
+
+/* Scaled size of a residual: force [N], moment [N m], joints [um, urad]. */
+static double fr_merit(const frStatic *s, const double *r) {
+  double e = 0.0;
+  int nx = 6 * s->nb;
+  for (int q = 0; q < nx; q++)
+    e += r[q] * r[q];
+  for (int i = 0; i < s->m; i++)
+    e += 1e12 * r[nx + i] * r[nx + i];
+  return e;
+}
+
+static void fr_static_norms(const frStatic *s, const double *r, frStaticInfo *info) {
+  int nx = 6 * s->nb;
+  info->f_res = info->m_res = info->g_res = 0.0;
+  for (int q = 0; q < nx; q++) {
+    double *t = q % 6 < 3 ? &info->f_res : &info->m_res;
+    *t = fmax(*t, fabs(r[q]));
+    if (!isfinite(r[q])) *t = INFINITY;
+  }
+  for (int i = 0; i < s->m; i++) {
+    info->g_res = fmax(info->g_res, fabs(r[nx + i]));
+    if (!isfinite(r[nx + i])) info->g_res = INFINITY;
+  }
+}
+
+static int fr_static_converged(const frStaticInfo *in) {
+  return in->f_res <= FR_STATIC_FTOL && in->m_res <= FR_STATIC_MTOL && in->g_res <= FR_STATIC_GTOL;
+}
+
+/* The joint with the largest residual, for a failure's message. */
+static const frCon *fr_static_worst(const frStatic *s, const double *r) {
+  const frCon *w = NULL;
+  double e = -1.0;
+  for (int c = 0; c < s->ncon; c++) {
+    const frCon *k = &s->con[c];
+    int rows = k->type == FR_CON_POINT ? 3 : 1;
+    for (int i = 0; i < rows; i++) {
+      double x = fabs(r[6 * s->nb + k->row + i]);
+      if (!isfinite(x)) x = INFINITY;
+      if (x > e) e = x, w = k;
+    }
+  }
+  return w;
+}
+
+static void fr_static_holds(const frStatic *s, frStaticInfo *info) {
+  memset(info->hold_force, 0, sizeof info->hold_force);
+  for (int c = 0; c < s->ncon; c++)
+    if (s->con[c].type == FR_CON_HEIGHT) info->hold_force[s->con[c].hold] = s->lam[s->con[c].row];
+}
+
+frStatus fr_static_solve(frStatic *s, const frStaticSpec *sp, frStaticInfo *info, frError *err) {
+  frStaticInfo in = {0};
+  int nx = 6 * s->nb, n = s->n;
+  fr_static_take(s);
+  s->factored = 0;
+  frStatus st = fr_static_residual(s, sp, s->lam, s->r, s->J, err);
+  double e = fr_merit(s, s->r);
+  fr_static_norms(s, s->r, &in);
+  int it = 0;
+  for (; st == FR_OK && !fr_static_converged(&in) && it < 50; it++) {
+    if ((st = fr_static_matrix(s, sp, err))) break;
+    for (int q = 0; q < n; q++)
+      s->y[q] = -s->r[q];
+    fb_lu_solve((size_t)n, s->A, s->piv, s->y);
+    s->factored = 0;
+    /* backtracking on the scaled residual */
+    double step = 1.0, e1 = e;
+    for (int ls = 0; ls < 30; ls++, step *= 0.5) {
+      for (int j = 0; j < s->nb; j++) {
+        double d[6];
+        for (int q = 0; q < 6; q++)
+          d[q] = step * s->y[6 * j + q];
+        fr_pose_move(s->v, s->body[j], s->pos[s->body[j]], s->quat[s->body[j]], d, d + 3);
+      }
+      for (int i = 0; i < s->m; i++)
+        s->r2[nx + i] = s->lam[i] + step * s->y[nx + i]; /* trial multipliers */
+      if ((st = fr_static_residual(s, sp, s->r2 + nx, s->r1, s->J, err))) break;
+      e1 = fr_merit(s, s->r1);
+      if (e1 < e || ls == 29) break;
+    }
+    if (st != FR_OK) break;
+    fr_static_take(s);
+    memcpy(s->lam, s->r2 + nx, (size_t)s->m * sizeof *s->lam);
+    memcpy(s->r, s->r1, (size_t)n * sizeof *s->r);
+    e = e1;
+    fr_static_norms(s, s->r, &in);
+    if (!isfinite(e)) break;
+  }
+  fr_static_put(s);
+  fr_vehicle_mirror(s->v);
+  in.iterations = it;
+  fr_static_holds(s, &in);
+  if (info) *info = in;
+  if (st != FR_OK) return st;
+  if (fr_static_converged(&in)) return FR_OK;
+  const frCon *w = fr_static_worst(s, s->r);
+  if (w && in.g_res > FR_STATIC_GTOL)
+    return fr_error_set(err, FR_ERR_NUMERIC,
+                        "static equilibrium not found in %d iterations: corner %s, joint %s "
+                        "does not close (residual %.3g)",
+                        it, fr_corner_name(w->corner), w->joint, in.g_res);
+  return fr_error_set(err, FR_ERR_NUMERIC,
+                      "static equilibrium not found in %d iterations: force residual %.3g N, "
+                      "moment residual %.3g N m",
+                      it, in.f_res, in.m_res);
+}
+
+frStatus fr_static_tangent(frStatic *s, const frStaticSpec *sp, const frStaticSpec *rate,
+                           double *dx, double dhold[FR_CORNER_COUNT], frError *err) {
+  int nx = 6 * s->nb, n = s->n;
+  frStatus st = s->factored ? FR_OK : fr_static_matrix(s, sp, err);
+  if (st != FR_OK) return st;
+  /* d r / d p by a central difference of the residual over the spec's values: the
+     residual is linear in the held heights and the loads (a unit step is exact to rounding),
+     not in the rack travel */
+  const double h = rate->rack[0] != 0.0 || rate->rack[1] != 0.0 ? 1e-6 : 1.0;
+  frStaticSpec a = *sp, b = *sp;
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    a.hold_z[i] += h * rate->hold_z[i], b.hold_z[i] -= h * rate->hold_z[i];
+    a.m_z[i] += h * rate->m_z[i], b.m_z[i] -= h * rate->m_z[i];
+    for (int q = 0; q < 3; q++) {
+      a.f_contact[i][q] += h * rate->f_contact[i][q],
+          b.f_contact[i][q] -= h * rate->f_contact[i][q];
+      a.f_centre[i][q] += h * rate->f_centre[i][q], b.f_centre[i][q] -= h * rate->f_centre[i][q];
+    }
+  }
+  for (int x = 0; x < 2; x++)
+    a.rack[x] += h * rate->rack[x], b.rack[x] -= h * rate->rack[x];
+  if ((st = fr_static_residual(s, &a, s->lam, s->r1, s->J, err)) ||
+      (st = fr_static_residual(s, &b, s->lam, s->r2, s->J, err)))
+    return st;
+  for (int q = 0; q < n; q++)
+    s->r[q] = s->y[q] = -(s->r1[q] - s->r2[q]) / (2.0 * h);
+  fb_lu_solve((size_t)n, s->A, s->piv, s->y);
+  /* one step of iterative refinement (the matrix mixes N/m, N and m: rounding in the
+     factors is reduced to that of the residual) */
+  for (int q = 0; q < n; q++) {
+    double e = s->r[q];
+    for (int c = 0; c < n; c++)
+      e -= s->A0[(size_t)q * n + c] * s->y[c];
+    s->r1[q] = e;
+  }
+  fb_lu_solve((size_t)n, s->A, s->piv, s->r1);
+  for (int q = 0; q < n; q++)
+    s->y[q] += s->r1[q];
+  memcpy(dx, s->y, (size_t)nx * sizeof *dx);
+  if (dhold) {
+    memset(dhold, 0, FR_CORNER_COUNT * sizeof *dhold);
+    for (int c = 0; c < s->ncon; c++)
+      if (s->con[c].type == FR_CON_HEIGHT) dhold[s->con[c].hold] = s->y[nx + s->con[c].row];
+  }
+  return fr_static_residual(s, sp, s->lam, s->r, s->J, err);
+}
+
+frStatus fr_static_make(frVehicle *v, const frStaticSpec *spec, frStatic **out, frError *err) {
+  *out = NULL;
+  frStatic *s = calloc(1, sizeof *s);
+  if (!s) return fr_error_set(err, FR_ERR_NOMEM, "static equilibrium: out of memory");
+  s->v = v;
+  for (int k = 0; k < FR_BODY_COUNT; k++) {
+    s->slot[k] = -1;
+    if (((spec->free_mask >> k) & 1u) && v->body[k]) s->slot[k] = s->nb, s->body[s->nb++] = k;
+  }
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    if (fr_corner_on(v->model, i)) fr_static_corner(s, spec, i);
+  s->n = 6 * s->nb + s->m;
+  size_t n = (size_t)s->n, m = (size_t)s->m;
+  s->lam = calloc(m + 1, sizeof *s->lam);
+  s->A = malloc(n * n * sizeof *s->A), s->A0 = malloc(n * n * sizeof *s->A0);
+  s->r = malloc(n * sizeof *s->r), s->r1 = malloc(n * sizeof *s->r1);
+  s->r2 = malloc(n * sizeof *s->r2), s->y = malloc(n * sizeof *s->y);
+  s->J = malloc((m + 1) * 6 * (size_t)(s->nb + 1) * sizeof *s->J);
+  s->piv = malloc(n * sizeof *s->piv);
+  if (!s->lam || !s->A || !s->A0 || !s->r || !s->r1 || !s->r2 || !s->y || !s->J || !s->piv) {
+    fr_static_free(s);
+    return fr_error_set(err, FR_ERR_NOMEM, "static equilibrium: out of memory");
+  }
+  *out = s;
+  return FR_OK;
+}
+
+void fr_static_free(frStatic *s) {
+  if (!s) return;
+  free(s->lam), free(s->A), free(s->A0), free(s->r), free(s->r1), free(s->r2), free(s->y),
+      free(s->J);
+  free(s->piv);
+  free(s);
+}
