@@ -102,6 +102,7 @@ fr_add_test(test_sedan_body test_sedan_body.c)
 # no ODE; kc_reference.c is compiled into each test that compares against it.
 fr_add_test(test_kc_reference test_kc_reference.c kc_reference.c)
 fr_add_test(test_kc test_kc.c kc_reference.c)
+fr_add_test(test_vehicle_static test_vehicle_static.c)
 
 # flexride modes / frf on the sedan body: outputs, exit codes, no output on bad input.
 add_test(NAME cli_body COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body.sh

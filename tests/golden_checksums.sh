@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Bit-for-bit regression of every bundled scenario (the rigid vs flexible one through flexride
-# compare): runs each with the flexride binary and
+# compare) and of flexride kc on the bundled vehicles: runs each with the flexride binary and
 # compares the SHA-256 of its output files with tests/golden/checksums.txt.
 #   golden_checksums.sh FLEXRIDE SOURCE_DIR WORK_DIR           check
 #   golden_checksums.sh FLEXRIDE SOURCE_DIR WORK_DIR --update  rewrite checksums.txt
@@ -28,6 +28,14 @@ OPENBLAS_NUM_THREADS=1 "$flexride" --quiet compare "scenarios/$s.yaml" --set out
 for f in compare.csv summary.json rigid/channels.csv flexible/channels.csv flexible/modes.csv \
   flexible/summary.json; do
   echo "$(sha256sum < "$work/$s/$f" | cut -d' ' -f1)  $s/$f" >> "$out"
+done
+# the K&C rig: both axles of the sedan, every test, bushings on; the E90 kinematics
+"$flexride" --quiet kc vehicles/sedan.yaml --no-plots --out "$work/kc_sedan"
+"$flexride" --quiet kc vehicles/e90_front_kc.yaml --rigid-joints --no-plots --out "$work/kc_e90"
+for s in kc_sedan kc_e90; do
+  for f in kc.csv summary.json; do
+    echo "$(sha256sum < "$work/$s/$f" | cut -d' ' -f1)  $s/$f" >> "$out"
+  done
 done
 for s in paper_table1 beam_study; do
   "$flexride" --quiet beam "scenarios/$s.yaml" --out "$work/$s"

@@ -207,9 +207,9 @@ static void test_compare_failed(void **state) {
   (void)state;
   static char out[16384];
   system("rm -rf " OUT "fail");
-  int rc =
-      fr_sh(BIN " compare " SCN " --quiet --out " OUT "fail" SETS " --set solver.settle_max=0.2",
-            out, sizeof out);
+  int rc = fr_sh(BIN " compare " SCN " --quiet --out " OUT "fail" SETS
+                     " --set solver.settle_max=0.2 --set solver.settle=dynamic",
+                 out, sizeof out);
   assert_int_equal(rc, 1);
   assert_non_null(strstr(out, "rigid run: settling at rest: not settled within 0.2 s"));
   json_t *cmp = fr_json(OUT "fail/summary.json");

@@ -219,32 +219,38 @@ static void test_divergence(void **state) {
                          out, sizeof out),
                    1);
   assert_non_null(strstr(out, "diverged at t ="));
-  assert_non_null(strstr(out, "strut rod")); /* the lightest body on the stiffest element */
-  /* 1/3400 s still settles and runs; from 1/3300 s the lower arms' rocking on their pivot
-     bushings (explicit) rings at the step's Nyquist rate and the settle fails, naming the arm */
+  assert_non_null(strstr(out, "lower arm")); /* the arm on its explicit pivot bushings */
+  /* 1/3400 s still runs; from 1/3300 s the lower arms' rocking on their pivot bushings
+     (explicit) rings at the step's Nyquist rate: from the static equilibrium the run-in
+     fails on the monitors' bound, the dynamic settle does not settle, naming the arm */
   assert_int_equal(fr_sh(BIN " run " SCN " -q --out " OUT
                              "wide --set solver.dt=0.000294117647058824 --set output.rate=680 "
                              "--set duration=0.5 --set output.plots=false",
                          out, sizeof out),
                    0);
+  fr_run_fails("dt3000", "--set solver.dt=0.00033333333333333 --set output.rate=1000",
+               "FL lower arm moves at ",
+               "relative to the chassis at t = -0.979000 s, beyond the "
+               "20 m/s bound");
+  fr_run_fails("dt3000d",
+               "--set solver.dt=0.00033333333333333 --set output.rate=1000 --set "
+               "solver.settle_max=3 --set solver.settle=dynamic",
+               "settling at rest: not settled within 3 s: ", "lower arm moves at");
   fr_run_fails(
-      "dt3000",
-      "--set solver.dt=0.00033333333333333 --set output.rate=1000 --set solver.settle_max=3",
-      "settling at rest: not settled within 3 s: ", "lower arm moves at");
-  fr_run_fails(
-      "dt04",
-      "--set solver.dt=0.0004 --set output.rate=2500 --set duration=2 --set solver.settle_max=3",
+      "dt04d",
+      "--set solver.dt=0.0004 --set output.rate=2500 --set duration=2 --set "
+      "solver.settle_max=3 --set solver.settle=dynamic",
       "settling at rest: not settled within 3 s: ", " relative to the chassis at t = 3.0004");
-  fr_run_fails("dt05", "--set solver.dt=0.0005",
+  fr_run_fails("dt05d", "--set solver.dt=0.0005 --set solver.settle=dynamic",
                "settling at rest: ", "lower arm diverged at t = ");
 }
 
-/* The settle's velocity criterion and its force balance. */
+/* The dynamic settle's velocity criterion and its force balance. */
 static void test_settle_residual(void **state) {
   (void)state;
-  fr_run_fails("short", "--set solver.settle_max=0.2",
+  fr_run_fails("short", "--set solver.settle_max=0.2 --set solver.settle=dynamic",
                "not settled within 0.2 s: ", "(solver.settle_tol 0.0001 for 0.1 s)");
-  fr_run_fails("loose", "--set solver.settle_tol=1",
+  fr_run_fails("loose", "--set solver.settle_tol=1 --set solver.settle=dynamic",
                "no static equilibrium after 0.5002 s: the wheel loads sum to 15871.1 N against the "
                "weight 15944 N",
                "(-0.457 %, tolerance 0.1 %)");
@@ -263,8 +269,7 @@ static void test_heavy_chassis(void **state) {
            d);
   assert_int_equal(fr_sh(cmd, out, sizeof out), 1);
   printf("  %s", out);
-  assert_non_null(strstr(out, "settling at rest: "));
-  assert_non_null(strstr(out, " diverged at t = "));
+  assert_non_null(strstr(out, "settling at rest: static equilibrium: "));
   const char *sum[] = {"\"status\": \"failed\"", "\"error\": \"settling at rest: ", NULL};
   snprintf(cmd, sizeof cmd, "%s/out", d);
   fr_file_has(cmd, "summary.json", sum);
@@ -334,12 +339,14 @@ static void test_monitor_stops(void **state) {
            "--set output.rate=500 --set output.plots=false",
            d, d, d, d, d, d, d, d, d);
   assert_int_equal(fr_sh(cmd, out, sizeof out), 0);
-  assert_non_null(strstr(out, "warning: RL strut at static 1.2 mm from its bump stop"));
-  assert_non_null(strstr(out, "warning: RR strut at static 1.2 mm from its bump stop"));
+  /* free-rolling wheels at rest (the static equilibrium): 60.2 mm of compression; the dynamic
+     settle, whose damped wheel spin holds the contacts like brakes, stops at 58.8 mm */
+  assert_non_null(strstr(out, "warning: RL strut at static 0.2 mm into its bump stop"));
+  assert_non_null(strstr(out, "warning: RR strut at static 0.2 mm into its bump stop"));
   assert_int_equal(fr_count(out, "RL on its bump stop"), 1);
   char dir[1024];
   snprintf(dir, sizeof dir, "%s/out", d);
-  const char *sum[] = {"RL strut at static 1.2 mm from its bump stop", "RR on its bump stop", NULL};
+  const char *sum[] = {"RL strut at static 0.2 mm into its bump stop", "RR on its bump stop", NULL};
   fr_file_has(dir, "summary.json", sum);
 }
 

@@ -9,9 +9,33 @@
 #include "kc_internal.h"
 
 void fr_kc_report_start(frKcAxle *a) {
-  double *f = &a->bump_steer_deg_per_m, *e = &a->steer_toe_deg_per_mm;
-  for (; f <= e; f++)
-    *f = NAN;
+  double *f[] = {&a->bump_steer_deg_per_m,
+                 &a->bump_camber_deg_per_m,
+                 &a->caster_change_deg_per_m,
+                 &a->caster_range_deg,
+                 &a->camber_range_deg,
+                 &a->wheel_rate_N_per_mm,
+                 &a->ride_rate_N_per_mm,
+                 &a->spring_wheel_rate_N_per_mm,
+                 &a->rch_mm,
+                 &a->rch_migration_mm_per_mm,
+                 &a->roll_stiffness_Nm_per_deg,
+                 &a->roll_stiffness_no_arb_Nm_per_deg,
+                 &a->anti_dive_pct,
+                 &a->anti_lift_pct,
+                 &a->anti_squat_pct,
+                 &a->lat_toe_deg_per_kN,
+                 &a->lat_camber_deg_per_kN,
+                 &a->lat_wc_dy_mm_per_kN,
+                 &a->brake_toe_deg_per_kN,
+                 &a->brake_caster_deg_per_kN,
+                 &a->brake_wc_dx_mm_per_kN,
+                 &a->trac_toe_deg_per_kN,
+                 &a->trac_wc_dx_mm_per_kN,
+                 &a->align_toe_deg_per_100Nm,
+                 &a->steer_toe_deg_per_mm};
+  for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
+    *f[i] = NAN;
   a->on = 1;
 }
 

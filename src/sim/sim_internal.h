@@ -28,6 +28,7 @@ typedef struct frScenario {
   double dt;               /* step [s] */
   double settle_max;       /* longest settle at rest [s] */
   double settle_tol;       /* settle speed tolerance [m/s] */
+  int settle_dynamic;      /* solver.settle: 0 static (Newton), 1 dynamic (damped steps) */
   double run_in;           /* time at speed before recording [s] */
   double rate;             /* output sample rate [Hz] */
   double rmsi_window;      /* [s] */

@@ -358,12 +358,19 @@ frStatus fr_run_settle(frRun *r, frError *err) {
     return fr_error_set(err, FR_ERR_USAGE, "run: the settle comes once, before the first step");
   const frScenario *s = &r->c->s;
   double t_settle = 0.0, ws = fr_clock_seconds();
-  fr_vehicle_flex_settle(r->veh, 1); /* a flexible body at its static deflection throughout */
-  frStatus st =
-      fr_vehicle_settle(r->veh, r->c->road, s->dt, s->settle_max, s->settle_tol, &t_settle, err);
-  fr_vehicle_flex_settle(r->veh, 0);
+  frStatus st;
+  frStaticInfo info = {0};
+  if (s->settle_dynamic) {
+    fr_vehicle_flex_settle(r->veh, 1); /* a flexible body at its static deflection throughout */
+    st = fr_vehicle_settle(r->veh, r->c->road, s->dt, s->settle_max, s->settle_tol, &t_settle, err);
+    fr_vehicle_flex_settle(r->veh, 0);
+  } else {
+    st = fr_vehicle_settle_static(r->veh, r->c->road, &info, err);
+  }
   if (r->tm) r->tm->wall_settle = fr_clock_seconds() - ws;
   fr_static_info(r->veh, t_settle, &r->stat);
+  r->stat.dynamic = s->settle_dynamic, r->stat.iterations = info.iterations;
+  r->stat.force_residual = info.f_res, r->stat.moment_residual = info.m_res;
   r->has_static = 1;
   if (st == FR_OK) st = fr_static_check(r->veh, t_settle, err);
   if (st != FR_OK) return fr_run_end(r, st, err);

@@ -26,7 +26,8 @@ static frStatus fr_scenario_solver(frCfg root, frScenario *s, frError *err) {
       (st = fr_cfg_real(m, "settle_tol", FR_OPTIONAL, FR_BOUND_POS, &s->settle_tol, err)) ||
       (st = fr_cfg_real(m, "run_in", FR_OPTIONAL, FR_SCN_RUN_IN, &s->run_in, err)))
     return st;
-  return FR_OK;
+  static const char *const settle[] = {"static", "dynamic", NULL};
+  return fr_cfg_choice(m, "settle", FR_OPTIONAL, settle, &s->settle_dynamic, err);
 }
 
 /* output.channels: a list of channel names and groups (checked against the vehicle's

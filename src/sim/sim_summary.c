@@ -176,7 +176,13 @@ static json_t *fr_static_json(const frRunStatic *st) {
                                   fr_jreal(st->body_above_wheel_centre[i]), "wheel_centre_height_m",
                                   fr_jreal(st->wheel_centre_height[i])));
   }
-  return json_pack("{s:o,s:o,s:o,s:o,s:o,s:o,s:o,s:o,s:o}", "settle_time_s",
+  json_t *how =
+      st->dynamic
+          ? json_pack("{s:s,s:o}", "method", "dynamic", "settle_time_s", fr_jreal(st->settle_time))
+          : json_pack("{s:s,s:i,s:o,s:o}", "method", "static", "iterations", st->iterations,
+                      "force_residual_N", fr_jreal(st->force_residual), "moment_residual_N_m",
+                      fr_jreal(st->moment_residual));
+  return json_pack("{s:o,s:o,s:o,s:o,s:o,s:o,s:o,s:o,s:o,s:o}", "settle", how, "settle_time_s",
                    fr_jreal(st->settle_time), "weight_N", fr_jreal(st->weight), "wheel_load_sum_N",
                    fr_jreal(st->wheel_load_sum), "wheel_load_sum_error",
                    fr_jreal(st->wheel_load_sum_error), "front_share", fr_jreal(st->front_share),

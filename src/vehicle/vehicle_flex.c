@@ -184,6 +184,17 @@ frStatus fr_vehicle_flex_static(frVehicle *v, frError *err) {
   return FR_OK;
 }
 
+frStatus fr_flex_static_update(frVehicle *v, double *change, frError *err) {
+  *change = 0.0;
+  if (!v->flex.mb) return FR_OK;
+  double before[FR_MOUNT_COUNT * 6];
+  memcpy(before, v->flex.disp, sizeof before);
+  frStatus st = fr_vehicle_flex_static(v, err);
+  for (int k = 0; k < FR_MOUNT_COUNT * 6; k++)
+    *change = fmax(*change, fabs(v->flex.disp[k] - before[k]));
+  return st == FR_OK ? fr_flex_check(v, 0.0, err) : st; /* a body too soft: its bound */
+}
+
 size_t fr_flex_state_size(const frVehicle *v) {
   return v->flex.mb ? fb_modal_body_state_size(v->flex.mb) : 0;
 }

@@ -488,6 +488,13 @@ typedef struct frStaticSpec {
                                           along the chassis y [m] */
   double r_contact[FR_CORNER_COUNT];   /* radius of the contact point [m] */
   const frRoad *road;                  /* with tires: the road (NULL: no tire forces) */
+  /* with a road, the tires at rest: free to spin (no longitudinal deflection), laterally the
+     deflection the contact's material point has made since the start, the knuckle point
+     tire_r (knuckle frame) that was at tire_p0 (world) there */
+  double tire_r[FR_CORNER_COUNT][3], tire_p0[FR_CORNER_COUNT][3];
+  int fix_x;      /* 1: the chassis's centre of mass held at x = x_fixed (a free-rolling
+                     vehicle has no longitudinal stiffness at rest) */
+  double x_fixed; /* [m] */
 } frStaticSpec;
 typedef struct frStaticInfo {
   int iterations;                     /* Newton iterations of the last solve */
@@ -514,6 +521,15 @@ frStatus fr_static_solve(frStatic *s, const frStaticSpec *spec, frStaticInfo *in
  * NULL). After fr_static_solve. */
 frStatus fr_static_tangent(frStatic *s, const frStaticSpec *spec, const frStaticSpec *rate,
                            double *dx, double dhold[FR_CORNER_COUNT], frError *err);
+/* The whole vehicle's static equilibrium at rest on the road from its present pose (the
+ * dynamic settle's alternative, fr_vehicle_settle): every body free, the tires at rest as
+ * in frStaticSpec, the chassis held in x; a flexible body's static deflection iterated with
+ * it. The corner results then hold the static loads. */
+frStatus fr_vehicle_settle_static(frVehicle *v, const frRoad *road, frStaticInfo *info,
+                                  frError *err);
+/* A flexible body's static deflection under the present mount loads; change gets the largest
+ * change of the mounts' elastic motion [m or rad] (0 for a rigid chassis). */
+frStatus fr_flex_static_update(frVehicle *v, double *change, frError *err);
 /* Number of pose rates fr_static_tangent gives (6 per free body). */
 size_t fr_static_dof(const frStatic *s);
 /* The rate of point r (body k's frame) under the pose rates dx: v + w x (R r) (zero for a

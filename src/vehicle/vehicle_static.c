@@ -16,7 +16,9 @@
 #include "flexbody/fb_base.h"
 #include "vehicle_internal.h"
 
-enum { FR_CON_POINT, FR_CON_DOT, FR_CON_SLIDE, FR_CON_DIST, FR_CON_HEIGHT };
+#define FR_STATIC_JSCALE 1e6 /* joint rows and multipliers in the Newton matrix [N/m] */
+
+enum { FR_CON_POINT, FR_CON_DOT, FR_CON_SLIDE, FR_CON_DIST, FR_CON_HEIGHT, FR_CON_XFIX };
 
 /* One joint constraint between bodies a and b (b < 0: the world). */
 typedef struct frCon {
@@ -190,6 +192,12 @@ static void fr_static_corner(frStatic *s, const frStaticSpec *sp, int i) {
 #undef FR_FREE
 }
 
+/* The chassis's centre of mass held in x (a whole vehicle at rest). */
+static void fr_static_xfix(frStatic *s, const frStaticSpec *sp) {
+  if (sp->fix_x && ((sp->free_mask >> FR_BODY_CHASSIS) & 1u))
+    (void)fr_con_add(s, FR_CON_XFIX, FR_BODY_CHASSIS, -1, 0, "chassis x hold");
+}
+
 /* World point (or vector with vec) r of body k: q = R r, p = x + q. */
 static void fr_con_point(const frVehicle *v, int k, const double r[3], int vec, double q[3],
                          double p[3]) {
@@ -277,6 +285,14 @@ static void fr_con_eval(frStatic *s, const frStaticSpec *sp, const frCon *c, dou
     }
     break;
   }
+  case FR_CON_XFIX: {
+    g[0] = v->ode[c->a].pos[0] - sp->x_fixed;
+    if (J) {
+      double e[3] = {1, 0, 0}, z[3] = {0, 0, 0};
+      fr_jrow(s, J, c->a, e, z, 1.0);
+    }
+    break;
+  }
   default: { /* FR_CON_HEIGHT */
     fr_con_point(v, c->a, c->ra, 0, qa, pa);
     g[0] = pa[2] - sp->hold_z[c->hold];
@@ -291,6 +307,27 @@ static void fr_con_eval(frStatic *s, const frStaticSpec *sp, const frCon *c, dou
 }
 
 /* ---- the residual ---- */
+/* The tires' relaxation states at rest (frStaticSpec): no longitudinal deflection, the
+ * lateral one u_y = -(P - P0) . lat of the contact's material point (the knuckle point that
+ * was there at the start; u' = -V_s at rest), lat the spin axis in the road plane. */
+static void fr_static_tires(frVehicle *v, const frStaticSpec *sp) {
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    if (!fr_corner_on(v->model, i)) continue;
+    double p[3], s[3], d[3], lat[3], slope = v->d.c[i].out.road_slope;
+    double nn = sqrt(1.0 + slope * slope), n[3] = {-slope / nn, 0.0, 1.0 / nn};
+    fr_vehicle_point(v, fr_body_index(i, FR_ROLE_KNUCKLE), sp->tire_r[i], p, NULL);
+    fr_wheel_axis_left(v, i, s);
+    double sn = fb_dot3(s, n);
+    for (int k = 0; k < 3; k++)
+      lat[k] = s[k] - sn * n[k];
+    double ln = fb_norm3(lat);
+    fb_sub3(p, sp->tire_p0[i], d);
+    v->d.c[i].tire.ux = 0.0;
+    v->d.c[i].tire.uy = -fb_dot3(d, lat) / ln;
+    v->d.c[i].spin_rate = 0.0;
+  }
+}
+
 /* r[n]: force residual of the free bodies (6 each: force, moment about the centre of mass)
  * with the reactions J^T lam, then the joint residuals; J (m x 6 nb) filled. */
 static frStatus fr_static_residual(frStatic *s, const frStaticSpec *sp, const double *lam,
@@ -300,6 +337,7 @@ static frStatus fr_static_residual(frStatic *s, const frStaticSpec *sp, const do
   frStepArgs a = {sp->road, 0.0, 0.0};
   frStatus st = fr_stages[FR_STAGE_CLEAR].fn(v, &a, err);
   if (st == FR_OK && sp->road) st = fr_stages[FR_STAGE_CONTACT].fn(v, &a, err);
+  if (st == FR_OK && sp->road) fr_static_tires(v, sp);
   if (st == FR_OK && sp->road) st = fr_stages[FR_STAGE_TIRE].fn(v, &a, err);
   if (st == FR_OK) st = fr_stages[FR_STAGE_SUSPENSION].fn(v, &a, err);
   if (st != FR_OK) return st;
@@ -361,7 +399,7 @@ static frStatus fr_static_matrix(frStatic *s, const frStaticSpec *sp, frError *e
   if (st != FR_OK) return st;
   for (int i = 0; i < s->m; i++)
     for (int q = 0; q < nx; q++) {
-      double Jiq = s->J[(size_t)i * nx + q];
+      double Jiq = FR_STATIC_JSCALE * s->J[(size_t)i * nx + q];
       s->A[(size_t)q * n + nx + i] = Jiq;
       s->A[(size_t)(nx + i) * n + q] = Jiq;
     }
@@ -386,6 +424,28 @@ static frStatus fr_static_matrix(frStatic *s, const frStaticSpec *sp, frError *e
   return fr_error_set(err, FR_ERR_NUMERIC,
                       "static equilibrium: singular at %s (a free motion or redundant joint)",
                       what);
+}
+
+/* Solve A y = b (b in y) with the factors of the matrix, whose joint rows and multiplier
+ * columns carry FR_STATIC_JSCALE (an equilibrated matrix: N/m against m/m entries), and one
+ * step of iterative refinement against its copy A0. */
+static void fr_static_lin(frStatic *s, double *y) {
+  int nx = 6 * s->nb, n = s->n;
+  for (int q = nx; q < n; q++)
+    y[q] *= FR_STATIC_JSCALE;
+  memcpy(s->r1, y, (size_t)n * sizeof *y);
+  fb_lu_solve((size_t)n, s->A, s->piv, y);
+  for (int q = 0; q < n; q++) {
+    double e = s->r1[q];
+    for (int c = 0; c < n; c++)
+      e -= s->A0[(size_t)q * n + c] * y[c];
+    s->r2[q] = e;
+  }
+  fb_lu_solve((size_t)n, s->A, s->piv, s->r2);
+  for (int q = 0; q < n; q++)
+    y[q] += s->r2[q];
+  for (int q = nx; q < n; q++)
+    y[q] *= FR_STATIC_JSCALE;
 }
 
 /* Scaled size of a residual: force [N], moment [N m], joints [um, urad]. */
@@ -452,7 +512,7 @@ frStatus fr_static_solve(frStatic *s, const frStaticSpec *sp, frStaticInfo *info
     if ((st = fr_static_matrix(s, sp, err))) break;
     for (int q = 0; q < n; q++)
       s->y[q] = -s->r[q];
-    fb_lu_solve((size_t)n, s->A, s->piv, s->y);
+    fr_static_lin(s, s->y);
     s->factored = 0;
     /* backtracking on the scaled residual */
     double step = 1.0, e1 = e;
@@ -521,19 +581,8 @@ frStatus fr_static_tangent(frStatic *s, const frStaticSpec *sp, const frStaticSp
       (st = fr_static_residual(s, &b, s->lam, s->r2, s->J, err)))
     return st;
   for (int q = 0; q < n; q++)
-    s->r[q] = s->y[q] = -(s->r1[q] - s->r2[q]) / (2.0 * h);
-  fb_lu_solve((size_t)n, s->A, s->piv, s->y);
-  /* one step of iterative refinement (the matrix mixes N/m, N and m: rounding in the
-     factors is reduced to that of the residual) */
-  for (int q = 0; q < n; q++) {
-    double e = s->r[q];
-    for (int c = 0; c < n; c++)
-      e -= s->A0[(size_t)q * n + c] * s->y[c];
-    s->r1[q] = e;
-  }
-  fb_lu_solve((size_t)n, s->A, s->piv, s->r1);
-  for (int q = 0; q < n; q++)
-    s->y[q] += s->r1[q];
+    s->y[q] = -(s->r1[q] - s->r2[q]) / (2.0 * h);
+  fr_static_lin(s, s->y);
   memcpy(dx, s->y, (size_t)nx * sizeof *dx);
   if (dhold) {
     memset(dhold, 0, FR_CORNER_COUNT * sizeof *dhold);
@@ -554,6 +603,7 @@ frStatus fr_static_make(frVehicle *v, const frStaticSpec *spec, frStatic **out, 
   }
   for (int i = 0; i < FR_CORNER_COUNT; i++)
     if (fr_corner_on(v->model, i)) fr_static_corner(s, spec, i);
+  fr_static_xfix(s, spec);
   s->n = 6 * s->nb + s->m;
   size_t n = (size_t)s->n, m = (size_t)s->m;
   s->lam = calloc(m + 1, sizeof *s->lam);
@@ -576,4 +626,61 @@ void fr_static_free(frStatic *s) {
       free(s->J);
   free(s->piv);
   free(s);
+}
+
+frStatus fr_vehicle_settle_static(frVehicle *v, const frRoad *road, frStaticInfo *info,
+                                  frError *err) {
+  frStaticSpec sp;
+  memset(&sp, 0, sizeof sp);
+  for (int k = 0; k < FR_BODY_COUNT; k++)
+    if (v->body[k]) sp.free_mask |= 1u << k;
+  sp.road = road;
+  sp.fix_x = 1, sp.x_fixed = v->ode[FR_BODY_CHASSIS].pos[0];
+  frStepArgs a = {road, 0.0, 0.0};
+  frStatus st = fr_stages[FR_STAGE_CONTACT].fn(v, &a, err);
+  for (int i = 0; i < FR_CORNER_COUNT && st == FR_OK; i++) {
+    if (!fr_corner_on(v->model, i)) continue;
+    int kn = fr_body_index(i, FR_ROLE_KNUCKLE);
+    double wc[3], d[3];
+    fr_wheel_centre(v, i, wc, NULL);
+    memcpy(sp.tire_p0[i], wc, sizeof wc); /* the road below the wheel centre */
+    sp.tire_p0[i][2] = v->d.c[i].out.road_height;
+    fb_sub3(sp.tire_p0[i], v->ode[kn].pos, d);
+    fr_ode_rot_t(v->ode[kn].rot, d, sp.tire_r[i]);
+    v->d.c[i].tire.ux = v->d.c[i].tire.uy = 0.0;
+  }
+  frStatic *s = NULL;
+  frStaticInfo in;
+  if (st == FR_OK) st = fr_static_make(v, &sp, &s, err);
+  /* a flexible body: its static deflection under the mount loads, and the equilibrium again
+     with it, until the deflection stays (the body is far stiffer than the suspension) */
+  for (int it = 0; st == FR_OK; it++) {
+    st = fr_static_solve(s, &sp, &in, err);
+    double change = 0.0;
+    if (st == FR_OK) st = fr_flex_static_update(v, &change, err);
+    if (st != FR_OK || change <= 1e-12) break;
+    if (it == 20) {
+      st = fr_error_set(err, FR_ERR_NUMERIC,
+                        "the flexible body's static deflection still changes by %.3g m after "
+                        "%d updates",
+                        change, it);
+      break;
+    }
+  }
+  fr_static_free(s);
+  if (info) *info = in;
+  if (st != FR_OK) {
+    char msg[sizeof err->msg];
+    snprintf(msg, sizeof msg, "settling at rest: static equilibrium: %.900s", err->msg);
+    memcpy(err->msg, msg, sizeof msg);
+    return st;
+  }
+  /* the corner results at the equilibrium (the tires' states as they are at rest) */
+  if ((st = fr_stages[FR_STAGE_CLEAR].fn(v, &a, err)) ||
+      (st = fr_stages[FR_STAGE_CONTACT].fn(v, &a, err)) ||
+      (st = fr_stages[FR_STAGE_TIRE].fn(v, &a, err)) ||
+      (st = fr_stages[FR_STAGE_SUSPENSION].fn(v, &a, err)))
+    return st;
+  fr_vehicle_mirror(v);
+  return FR_OK;
 }

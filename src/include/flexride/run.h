@@ -101,7 +101,11 @@ frVehicle *fr_run_vehicle(frRun *r);
 /* ---- results ---- */
 /* The settled state at rest. */
 typedef struct frRunStatic {
-  double settle_time;                /* [s] */
+  int dynamic;           /* 1: reached by the dynamic settle, 0: the static solve */
+  double settle_time;    /* simulated time of the dynamic settle (0: static) [s] */
+  int iterations;        /* Newton iterations of the static solve */
+  double force_residual; /* its largest force [N] and moment [N m] residuals */
+  double moment_residual;
   double weight;                     /* of all bodies [N] */
   double wheel_load_sum;             /* [N] */
   double wheel_load_sum_error;       /* sum / weight - 1 [-] */
