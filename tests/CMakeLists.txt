@@ -102,6 +102,47 @@ fr_add_test(test_sedan_body test_sedan_body.c)
 # no ODE; kc_reference.c is compiled into each test that compares against it.
 fr_add_test(test_kc_reference test_kc_reference.c kc_reference.c)
 fr_add_test(test_kc test_kc.c kc_reference.c)
+# flexride kc end to end: the failing travel's rows written, two runs bit for bit, the
+# report's '-' for figures whose test did not run (cli_kc.sh); bad input and usage refused
+# with exit 2, the option or the file's mark named, nothing written.
+add_test(NAME cli_kc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_kc.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set(FR_KC_OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_kc)
+fr_add_cli_test(NAME cli_kc_unknown_test EXPECT_EXIT 2
+  EXPECT_STDERR "--test: expected parallel, opposite, steer, lateral, braking, traction or aligning, found 'roll'"
+  OUT ${FR_KC_OUT}_unknown_test
+  COMMAND $<TARGET_FILE:flexride_cli> kc vehicles/sedan.yaml --test roll --out ${FR_KC_OUT}_unknown_test)
+fr_add_cli_test(NAME cli_kc_travel_zero_step EXPECT_EXIT 2
+  EXPECT_STDERR "--travel: expected FROM <= TO and a step > 0, found '0:10:0'"
+  OUT ${FR_KC_OUT}_travel_zero_step
+  COMMAND $<TARGET_FILE:flexride_cli> kc vehicles/sedan.yaml --travel 0:10:0
+          --out ${FR_KC_OUT}_travel_zero_step)
+fr_add_cli_test(NAME cli_kc_travel_reversed EXPECT_EXIT 2
+  EXPECT_STDERR "--travel: expected FROM <= TO and a step > 0, found '10:0:1'"
+  OUT ${FR_KC_OUT}_travel_reversed
+  COMMAND $<TARGET_FILE:flexride_cli> kc vehicles/sedan.yaml --travel 10:0:1
+          --out ${FR_KC_OUT}_travel_reversed)
+fr_add_cli_test(NAME cli_kc_no_rear_axle EXPECT_EXIT 2
+  EXPECT_STDERR "--axle rear: the vehicle vehicles/e90_front_kc.yaml has no rear axle"
+  OUT ${FR_KC_OUT}_no_rear_axle
+  COMMAND $<TARGET_FILE:flexride_cli> kc vehicles/e90_front_kc.yaml --axle rear
+          --out ${FR_KC_OUT}_no_rear_axle)
+fr_add_cli_test(NAME cli_kc_vehicle_bad_key EXPECT_EXIT 2
+  EXPECT_STDERR "tests/malformed/kc_front_only_typo.yaml:11:3: front.anti_rol_bar: unknown key \\(did you mean 'anti_roll_bar'\\?\\)"
+  OUT ${FR_KC_OUT}_vehicle_bad_key
+  COMMAND $<TARGET_FILE:flexride_cli> kc tests/malformed/kc_front_only_typo.yaml
+          --out ${FR_KC_OUT}_vehicle_bad_key)
+fr_add_cli_test(NAME cli_kc_steer_no_rack EXPECT_EXIT 2
+  EXPECT_STDERR "--test steer: the axle has no steering rack"
+  OUT ${FR_KC_OUT}_steer_no_rack
+  COMMAND $<TARGET_FILE:flexride_cli> kc vehicles/sedan.yaml --test steer --axle rear
+          --out ${FR_KC_OUT}_steer_no_rack)
+# a vehicle of one axle serves flexride kc only: flexride run refuses it
+fr_add_cli_test(NAME cli_run_one_axle_vehicle EXPECT_EXIT 2
+  EXPECT_STDERR "vehicles/e90_front_kc.yaml: expected a vehicle with a front and a rear axle for a run, found the front axle only"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_run_one_axle_vehicle
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml
+          --set vehicle=vehicles/e90_front_kc.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_run_one_axle_vehicle)
 
 # flexride modes / frf on the sedan body: outputs, exit codes, no output on bad input.
 add_test(NAME cli_body COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body.sh

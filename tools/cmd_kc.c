@@ -165,29 +165,49 @@ static int fr_kc_args(int argc, char **argv, frKcCli *r) {
   return -1;
 }
 
+/* x with prec decimals, or "-" where the figure does not apply (NaN: its test did not run,
+ * or not on this axle). */
+static const char *fr_kc_num(char b[32], int prec, double x) {
+  if (!isfinite(x)) return "-";
+  snprintf(b, 32, "%.*f", prec, x);
+  return b;
+}
+
 static void fr_kc_print(const frKcResult *res) {
   static const char *const axn[2] = {"front", "rear"};
+  char b[3][32];
   for (int a = 0; a < 2; a++) {
     const frKcAxle *x = &res->axle[a];
     if (!x->on) continue;
     printf("%s axle (%s):\n", axn[a], res->opt.rigid_joints ? "rigid joints" : "bushings");
-    printf("  bump steer %.4f deg/m, bump camber %.4f deg/m, caster change %.4f deg/m\n",
-           x->bump_steer_deg_per_m, x->bump_camber_deg_per_m, x->caster_change_deg_per_m);
-    printf("  camber range %.4f deg, caster range %.4f deg over the travel\n", x->camber_range_deg,
-           x->caster_range_deg);
-    printf("  wheel rate %.3f N/mm (spring %.3f N/mm), ride rate %.3f N/mm\n",
-           x->wheel_rate_N_per_mm, x->spring_wheel_rate_N_per_mm, x->ride_rate_N_per_mm);
-    printf("  roll centre %.1f mm, migration %.3f mm/mm\n", x->rch_mm, x->rch_migration_mm_per_mm);
-    printf("  roll stiffness %.1f N m/deg (without anti-roll bar %.1f)\n",
-           x->roll_stiffness_Nm_per_deg, x->roll_stiffness_no_arb_Nm_per_deg);
-    printf("  anti-dive %.1f %%, anti-lift %.1f %%, anti-squat %.1f %%\n", x->anti_dive_pct,
-           x->anti_lift_pct, x->anti_squat_pct);
-    printf("  lateral: toe %.4f deg/kN, camber %.4f deg/kN, wheel centre %.3f mm/kN\n",
-           x->lat_toe_deg_per_kN, x->lat_camber_deg_per_kN, x->lat_wc_dy_mm_per_kN);
-    printf("  braking: toe %.4f deg/kN, caster %.4f deg/kN, wheel centre %.3f mm/kN\n",
-           x->brake_toe_deg_per_kN, x->brake_caster_deg_per_kN, x->brake_wc_dx_mm_per_kN);
-    printf("  traction: toe %.4f deg/kN, wheel centre %.3f mm/kN; aligning: toe %.4f deg/100 N m\n",
-           x->trac_toe_deg_per_kN, x->trac_wc_dx_mm_per_kN, x->align_toe_deg_per_100Nm);
+    printf("  bump steer %s deg/m, bump camber %s deg/m, caster change %s deg/m\n",
+           fr_kc_num(b[0], 4, x->bump_steer_deg_per_m),
+           fr_kc_num(b[1], 4, x->bump_camber_deg_per_m),
+           fr_kc_num(b[2], 4, x->caster_change_deg_per_m));
+    printf("  camber range %s deg, caster range %s deg over the travel\n",
+           fr_kc_num(b[0], 4, x->camber_range_deg), fr_kc_num(b[1], 4, x->caster_range_deg));
+    printf("  wheel rate %s N/mm (spring %s N/mm), ride rate %s N/mm\n",
+           fr_kc_num(b[0], 3, x->wheel_rate_N_per_mm),
+           fr_kc_num(b[1], 3, x->spring_wheel_rate_N_per_mm),
+           fr_kc_num(b[2], 3, x->ride_rate_N_per_mm));
+    printf("  roll centre %s mm, migration %s mm/mm\n", fr_kc_num(b[0], 1, x->rch_mm),
+           fr_kc_num(b[1], 3, x->rch_migration_mm_per_mm));
+    printf("  roll stiffness %s N m/deg (without anti-roll bar %s)\n",
+           fr_kc_num(b[0], 1, x->roll_stiffness_Nm_per_deg),
+           fr_kc_num(b[1], 1, x->roll_stiffness_no_arb_Nm_per_deg));
+    printf("  anti-dive %s %%, anti-lift %s %%, anti-squat %s %%\n",
+           fr_kc_num(b[0], 1, x->anti_dive_pct), fr_kc_num(b[1], 1, x->anti_lift_pct),
+           fr_kc_num(b[2], 1, x->anti_squat_pct));
+    printf("  lateral: toe %s deg/kN, camber %s deg/kN, wheel centre %s mm/kN\n",
+           fr_kc_num(b[0], 4, x->lat_toe_deg_per_kN), fr_kc_num(b[1], 4, x->lat_camber_deg_per_kN),
+           fr_kc_num(b[2], 3, x->lat_wc_dy_mm_per_kN));
+    printf("  braking: toe %s deg/kN, caster %s deg/kN, wheel centre %s mm/kN\n",
+           fr_kc_num(b[0], 4, x->brake_toe_deg_per_kN),
+           fr_kc_num(b[1], 4, x->brake_caster_deg_per_kN),
+           fr_kc_num(b[2], 3, x->brake_wc_dx_mm_per_kN));
+    printf("  traction: toe %s deg/kN, wheel centre %s mm/kN; aligning: toe %s deg/100 N m\n",
+           fr_kc_num(b[0], 4, x->trac_toe_deg_per_kN), fr_kc_num(b[1], 3, x->trac_wc_dx_mm_per_kN),
+           fr_kc_num(b[2], 4, x->align_toe_deg_per_100Nm));
   }
   printf("tolerance reached: force %.2e N, moment %.2e N m, joints %.2e; %zu rows, %.3f s\n",
          res->f_res, res->m_res, res->g_res, res->nrow, res->wall_s);

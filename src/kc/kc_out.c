@@ -151,6 +151,7 @@ static frStatus fr_kc_plot(const frKcResult *res, int a, const char *dir, frErro
   frOutFile f;
   if ((st = fr_outfile_open(&f, csv, err))) return st;
   static const char *const q[6] = {"camber", "toe", "caster", "kpi", "wheel_rate", "rch"};
+  int mirror = 1; /* left and right alike (1e-9): the right curve covers the left */
   fprintf(f.fp, "travel_mm");
   for (int k = 0; k < 6; k++)
     fprintf(f.fp, ",%s_left,%s_right", q[k], q[k]);
@@ -163,8 +164,10 @@ static frStatus fr_kc_plot(const frKcResult *res, int a, const char *dir, frErro
     double vr[6] = {r->camber_deg,          r->toe_deg, r->caster_deg, r->kpi_deg,
                     r->wheel_rate_N_per_mm, r->rch_mm};
     fprintf(f.fp, "%.17g", l->travel_mm);
-    for (int k = 0; k < 6; k++)
+    for (int k = 0; k < 6; k++) {
       fprintf(f.fp, ",%.17g,%.17g", vl[k], vr[k]);
+      if (!(fabs(vl[k] - vr[k]) <= 1e-9 * (1.0 + fabs(vl[k])))) mirror = 0;
+    }
     fputc('\n', f.fp);
   }
   if ((st = fr_outfile_commit(&f, err))) return st;
@@ -175,13 +178,16 @@ static frStatus fr_kc_plot(const frKcResult *res, int a, const char *dir, frErro
   frPlot p = {0};
   p.png = png, p.title = title, p.xlabel = "wheel travel, bump + [mm]", p.ylabel = "";
   p.width_px = 1200, p.height_px = 1400;
+  p.xmin = 1e3 * res->opt.travel[0], p.xmax = 1e3 * res->opt.travel[1];
   p.npanels = 6;
   p.nseries = 12;
   for (int k = 0; k < 6; k++) {
     p.panel_ylabel[k] = yl[k];
+    p.panel_xlabel[k] = k < 5 ? "" : p.xlabel; /* the travel axis named once, at the bottom */
     for (int s = 0; s < 2; s++) {
       int i = 2 * k + s;
-      p.series[i] = (frPlotSeries){csv, 0, 1 + i, s ? "right" : "left"};
+      const char *label = s == 0 ? "left" : (mirror ? "right (= left)" : "right");
+      p.series[i] = (frPlotSeries){csv, 0, 1 + i, label};
       p.panel[i] = k;
     }
   }

@@ -1,0 +1,45 @@
+#!/bin/bash
+# CLI checks of flexride kc on the bundled sedan: a travel where the strut leaves its length
+# range stops the test with exit 2 naming the corner, the joint and the travel, and kc.csv
+# holds the increments solved before it (ascending, both wheels) with summary.json's status
+# failed; two runs give bit-identical kc.csv and summary.json; the report prints '-', never
+# 'nan', for a figure whose test did not run. usage: cli_kc.sh SOURCE_DIR BINARY_DIR
+set -u
+src=$1 bin=$2
+fr=$bin/tools/flexride
+tmp=$bin/cli_kc_tmp
+rm -rf "$tmp" && mkdir -p "$tmp" && cd "$src" || exit 1
+fail() { echo "FAIL: $*"; exit 1; }
+
+# the failing travel: 0..130 mm solved, 140 mm cannot close
+"$fr" kc vehicles/sedan.yaml --axle front --test parallel --travel 0:400:10 --no-plots \
+  --out "$tmp/fail" -q > /dev/null 2> "$tmp/fail.txt"; rc=$?
+[ $rc -eq 2 ] || fail "failing travel: exit $rc, not 2: $(cat "$tmp/fail.txt")"
+grep -q 'travel 140 mm: corner FL, joint strut: ' "$tmp/fail.txt" ||
+  fail "failing travel: message '$(cat "$tmp/fail.txt")' lacks the travel, corner and joint"
+[ -f "$tmp/fail/kc.csv" ] || fail "failing travel: no kc.csv"
+[ "$(wc -l < "$tmp/fail/kc.csv")" -eq 29 ] || fail "failing travel: kc.csv has $(wc -l < "$tmp/fail/kc.csv") lines, not 1 + 2 x 14"
+awk -F, 'NR > 1 { w = (NR % 2 == 0) ? "FL" : "FR"; t = 10 * int((NR - 2) / 2)
+                  d = $3 - t
+                  if ($1 != "parallel" || $2 != w || d > 1e-6 || d < -1e-6) exit 1 }' "$tmp/fail/kc.csv" ||
+  fail "failing travel: kc.csv rows are not parallel FL/FR at 0, 10, ... 130 mm"
+grep -q '"status": "failed"' "$tmp/fail/summary.json" || fail "failing travel: summary.json status"
+grep -q '"error": "kc parallel test at travel 140 mm: corner FL, joint strut' "$tmp/fail/summary.json" ||
+  fail "failing travel: summary.json error"
+
+# bit for bit: every test of both axles twice
+for r in 1 2; do
+  "$fr" kc vehicles/sedan.yaml --no-plots --out "$tmp/run$r" -q || fail "sedan run $r"
+done
+for f in kc.csv summary.json; do
+  cmp -s "$tmp/run1/$f" "$tmp/run2/$f" || fail "two runs differ in $f"
+done
+
+# the report of a parallel travel alone: the figures of the other tests are '-'
+"$fr" kc vehicles/e90_front_kc.yaml --rigid-joints --test parallel --no-plots \
+  --out "$tmp/e90" > "$tmp/e90.txt" || fail "e90 run"
+grep -q 'anti-dive -[0-9.]* %, anti-lift - %, anti-squat - %' "$tmp/e90.txt" ||
+  fail "e90 report: $(cat "$tmp/e90.txt")"
+grep -qi 'nan' "$tmp/e90.txt" && fail "e90 report prints nan: $(cat "$tmp/e90.txt")"
+rm -rf "$tmp"
+echo "cli_kc: ok"
