@@ -151,7 +151,7 @@ static frStatus fr_kc_plot(const frKcResult *res, int a, const char *dir, frErro
   frOutFile f;
   if ((st = fr_outfile_open(&f, csv, err))) return st;
   static const char *const q[6] = {"camber", "toe", "caster", "kpi", "wheel_rate", "rch"};
-  int mirror = 1; /* left and right alike (1e-9): the right curve covers the left */
+  int mirror = 1; /* left and right alike (1e-6): the right curve covers the left */
   fprintf(f.fp, "travel_mm");
   for (int k = 0; k < 6; k++)
     fprintf(f.fp, ",%s_left,%s_right", q[k], q[k]);
@@ -166,7 +166,7 @@ static frStatus fr_kc_plot(const frKcResult *res, int a, const char *dir, frErro
     fprintf(f.fp, "%.17g", l->travel_mm);
     for (int k = 0; k < 6; k++) {
       fprintf(f.fp, ",%.17g,%.17g", vl[k], vr[k]);
-      if (!(fabs(vl[k] - vr[k]) <= 1e-9 * (1.0 + fabs(vl[k])))) mirror = 0;
+      if (!(fabs(vl[k] - vr[k]) <= 1e-6 * (1.0 + fabs(vl[k])))) mirror = 0;
     }
     fputc('\n', f.fp);
   }
