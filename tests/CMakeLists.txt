@@ -134,7 +134,7 @@ fr_add_cli_test(NAME cli_kc_vehicle_bad_key EXPECT_EXIT 2
   COMMAND $<TARGET_FILE:flexride_cli> kc tests/malformed/kc_front_only_typo.yaml
           --out ${FR_KC_OUT}_vehicle_bad_key)
 fr_add_cli_test(NAME cli_kc_steer_no_rack EXPECT_EXIT 2
-  EXPECT_STDERR "--test steer: the axle has no steering rack"
+  EXPECT_STDERR "--test steer: the rear axle of vehicles/sedan.yaml has no steering rack"
   OUT ${FR_KC_OUT}_steer_no_rack
   COMMAND $<TARGET_FILE:flexride_cli> kc vehicles/sedan.yaml --test steer --axle rear
           --out ${FR_KC_OUT}_steer_no_rack)

@@ -226,17 +226,24 @@ static int fr_kc_main(int argc, char **argv, const frCli *cli) {
   frError err = {0};
   frVehicleModel *m = NULL;
   frStatus st = fr_vehicle_model_load(r.vehicle, r.set, &m, &err);
+  if (st != FR_OK) return fr_cli_fail(&err);
+  /* the output folder made and staged before the solve: one that cannot be written is found
+     first (exit 2, nothing written) */
+  frOutStage stage;
+  if ((st = fr_out_stage_begin(&stage, r.out, &err)) != FR_OK) {
+    fr_vehicle_model_free(m);
+    return fr_cli_fail(&err);
+  }
   frKcResult *res = NULL;
-  if (st == FR_OK) st = fr_kc_run(m, &r.o, &res, &err);
+  st = fr_kc_run(m, &r.o, &res, &err);
   fr_vehicle_model_free(m);
-  if (!res || res->nrow == 0) {
+  if (!res || res->nrow == 0) { /* usage, or the first increment failed: nothing written */
+    fr_out_stage_abort(&stage);
     fr_kc_result_free(res);
     return fr_cli_fail(&err);
   }
-  frOutStage stage;
   frError werr = {0};
-  frStatus ws = fr_out_stage_begin(&stage, r.out, &werr);
-  if (ws == FR_OK) ws = fr_kc_write(res, stage.stage, r.plots, &werr);
+  frStatus ws = fr_kc_write(res, stage.stage, r.plots, &werr);
   if (ws == FR_OK)
     ws = fr_out_stage_publish(&stage, fr_kc_owned, &werr);
   else

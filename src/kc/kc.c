@@ -339,8 +339,12 @@ frStatus fr_kc_run(const frVehicleModel *m, const frKcOptions *opt, frKcResult *
   for (int a = 0; a < 2; a++)
     steer_ok |= (res->opt.axles >> a & 1u) && fr_kc_applies(m, a, FR_KC_STEER);
   if (opt->tests != 0 && (opt->tests >> FR_KC_STEER & 1u) && !steer_ok) {
+    const char *which = res->opt.axles == 2u ? "rear" : "selected";
     free(res);
-    return fr_error_set(err, FR_ERR_USAGE, "--test steer: the axle has no steering rack");
+    return fr_error_set(err, FR_ERR_USAGE,
+                        "--test steer: the %s axle of %s has no steering rack (its corner "
+                        "template has a toe link)",
+                        which, m->path);
   }
   frVehicleModel *var = NULL;
   st = fr_vehicle_model_variant(m, res->opt.rigid_joints, 0, &var, err);
