@@ -13,17 +13,8 @@
 #include <cmocka.h>
 
 #include "flexbody/fb_math.h"
+#include "fr_assert.h"
 #include "kc_reference.h"
-
-#define kc_assert_near(a, b, tol)                                                                  \
-  do {                                                                                             \
-    double kc_a_ = (a), kc_b_ = (b), kc_t_ = (tol);                                                \
-    if (!(fabs(kc_a_ - kc_b_) <= kc_t_)) {                                                         \
-      print_error("%s = %.17g, %s = %.17g, |difference| %.3g > %.3g\n", #a, kc_a_, #b, kc_b_,      \
-                  fabs(kc_a_ - kc_b_), kc_t_);                                                     \
-      fail();                                                                                      \
-    }                                                                                              \
-  } while (0)
 
 /* The E90 table: travel mm, camber, toe, caster, KPI deg, dx, dy mm, MR, RCH mm. */
 static const double e90_table[5][9] = {
@@ -46,14 +37,14 @@ static const double rear_table[5][9] = {
 /* Asserts a row of a table; half is the fraction of the printed unit allowed (0.5: the value
  * rounds to the printed digits; 1.0: within one unit). */
 static void assert_row(const kcrefResult *r, const double row[9], double half, double rch_tol) {
-  kc_assert_near(r->camber_deg, row[1], half * 1e-4);
-  kc_assert_near(r->toe_deg, row[2], half * 1e-4);
-  kc_assert_near(r->caster_deg, row[3], half * 1e-4);
-  kc_assert_near(r->kpi_deg, row[4], half * 1e-4);
-  kc_assert_near(r->wc_dx_mm, row[5], half * 1e-2);
-  kc_assert_near(r->wc_dy_mm, row[6], half * 1e-2);
-  kc_assert_near(r->motion_ratio, row[7], half * 1e-4);
-  kc_assert_near(r->rch_mm, row[8], rch_tol);
+  fr_assert_near(r->camber_deg, row[1], half * 1e-4);
+  fr_assert_near(r->toe_deg, row[2], half * 1e-4);
+  fr_assert_near(r->caster_deg, row[3], half * 1e-4);
+  fr_assert_near(r->kpi_deg, row[4], half * 1e-4);
+  fr_assert_near(r->wc_dx_mm, row[5], half * 1e-2);
+  fr_assert_near(r->wc_dy_mm, row[6], half * 1e-2);
+  fr_assert_near(r->motion_ratio, row[7], half * 1e-4);
+  fr_assert_near(r->rch_mm, row[8], rch_tol);
 }
 
 static void test_e90_table(void **state) {
@@ -77,36 +68,36 @@ static void test_e90_design_trail_scrub(void **state) {
   kcref_e90_front(&c);
   kcrefResult r;
   assert_int_equal(kcref_solve(&c, KCREF_LEFT, 0.0, &r), KCREF_OK);
-  kc_assert_near(r.trail_mm, 69.75, 0.005); /* 69.748 */
-  kc_assert_near(r.scrub_mm, 52.63, 0.005); /* 52.632 */
-  kc_assert_near(r.strut_length_mm, 482.914, 0.0005);
+  fr_assert_near(r.trail_mm, 69.75, 0.005); /* 69.748 */
+  fr_assert_near(r.scrub_mm, 52.63, 0.005); /* 52.632 */
+  fr_assert_near(r.strut_length_mm, 482.914, 0.0005);
   /* the contact is the lowest point of the wheel circle, r cos(camber) below the centre */
-  kc_assert_near(r.contact[2], -0.3186 * cos(2.0 * FB_DEG), 1e-15);
-  kc_assert_near(r.contact[1], 0.750062 + 0.3186 * sin(2.0 * FB_DEG), 1e-15);
+  fr_assert_near(r.contact[2], -0.3186 * cos(2.0 * FB_DEG), 1e-15);
+  fr_assert_near(r.contact[1], 0.750062 + 0.3186 * sin(2.0 * FB_DEG), 1e-15);
 }
 
 /* Every reported scalar of the right corner equals the left's; its vectors mirror (y -> -y). */
 static void assert_mirror(const kcrefResult *l, const kcrefResult *r) {
   const double tol = 1e-12;
-  kc_assert_near(r->camber_deg, l->camber_deg, tol);
-  kc_assert_near(r->toe_deg, l->toe_deg, tol);
-  kc_assert_near(r->caster_deg, l->caster_deg, tol);
-  kc_assert_near(r->kpi_deg, l->kpi_deg, tol);
-  kc_assert_near(r->trail_mm, l->trail_mm, tol);
-  kc_assert_near(r->scrub_mm, l->scrub_mm, tol);
-  kc_assert_near(r->wc_dx_mm, l->wc_dx_mm, tol);
-  kc_assert_near(r->wc_dy_mm, l->wc_dy_mm, tol);
-  kc_assert_near(r->wc_dz_mm, l->wc_dz_mm, tol);
-  kc_assert_near(r->strut_length_mm, l->strut_length_mm, tol);
-  kc_assert_near(r->motion_ratio, l->motion_ratio, tol);
-  kc_assert_near(r->rch_mm, l->rch_mm, tol);
+  fr_assert_near(r->camber_deg, l->camber_deg, tol);
+  fr_assert_near(r->toe_deg, l->toe_deg, tol);
+  fr_assert_near(r->caster_deg, l->caster_deg, tol);
+  fr_assert_near(r->kpi_deg, l->kpi_deg, tol);
+  fr_assert_near(r->trail_mm, l->trail_mm, tol);
+  fr_assert_near(r->scrub_mm, l->scrub_mm, tol);
+  fr_assert_near(r->wc_dx_mm, l->wc_dx_mm, tol);
+  fr_assert_near(r->wc_dy_mm, l->wc_dy_mm, tol);
+  fr_assert_near(r->wc_dz_mm, l->wc_dz_mm, tol);
+  fr_assert_near(r->strut_length_mm, l->strut_length_mm, tol);
+  fr_assert_near(r->motion_ratio, l->motion_ratio, tol);
+  fr_assert_near(r->rch_mm, l->rch_mm, tol);
   for (int i = 0; i < 3; i++) {
     double m = i == 1 ? -1.0 : 1.0;
-    kc_assert_near(r->contact[i], m * l->contact[i], tol);
-    kc_assert_near(r->wheel_centre[i], m * l->wheel_centre[i], tol);
-    kc_assert_near(r->spin_axis[i], m * l->spin_axis[i], tol);
-    kc_assert_near(r->steer_axis[i], m * l->steer_axis[i], tol);
-    kc_assert_near(r->arm_ball[i], m * l->arm_ball[i], tol);
+    fr_assert_near(r->contact[i], m * l->contact[i], tol);
+    fr_assert_near(r->wheel_centre[i], m * l->wheel_centre[i], tol);
+    fr_assert_near(r->spin_axis[i], m * l->spin_axis[i], tol);
+    fr_assert_near(r->steer_axis[i], m * l->steer_axis[i], tol);
+    fr_assert_near(r->arm_ball[i], m * l->arm_ball[i], tol);
   }
   /* both wheels' actual y: the left outboard at +y, the right at -y */
   assert_true(l->wheel_centre[1] > 0 && r->wheel_centre[1] < 0);
@@ -163,17 +154,17 @@ static void assert_closure(const kcrefCorner *c, kcrefSide side, const kcrefResu
       double s = 0;
       for (int k = 0; k < 3; k++)
         s += r->rot[k][i] * r->rot[k][j];
-      kc_assert_near(s, i == j ? 1.0 : 0.0, tol);
+      fr_assert_near(s, i == j ? 1.0 : 0.0, tol);
     }
   double d[3], e[3];
   /* ball joint: the knuckle's ball point is the arm's, which keeps its distances to both
      pivots (a revolute about the pivot axis) */
   for (int i = 0; i < 3; i++)
-    kc_assert_near(x[BALL][i], r->arm_ball[i], tol);
+    fr_assert_near(x[BALL][i], r->arm_ball[i], tol);
   for (int p = FRONT; p <= REAR; p++) {
     fb_sub3(r->arm_ball, hp[p], d);
     fb_sub3(hp[BALL], hp[p], e);
-    kc_assert_near(fb_norm3(d), fb_norm3(e), tol);
+    fr_assert_near(fb_norm3(d), fb_norm3(e), tol);
   }
   /* strut: strut_top on the knuckle's strut line */
   double dir[3], dir0[3], v[3], cr[3];
@@ -182,17 +173,17 @@ static void assert_closure(const kcrefCorner *c, kcrefSide side, const kcrefResu
     dir[i] = r->rot[i][0] * dir0[0] + r->rot[i][1] * dir0[1] + r->rot[i][2] * dir0[2];
   fb_sub3(hp[TOP], x[LOWER], v);
   fb_cross3(v, dir, cr);
-  kc_assert_near(fb_norm3(cr) / fb_norm3(dir), 0.0, tol);
-  kc_assert_near(r->strut_length_mm, 1000.0 * fb_norm3(v), 1e-9);
+  fr_assert_near(fb_norm3(cr) / fb_norm3(dir), 0.0, tol);
+  fr_assert_near(r->strut_length_mm, 1000.0 * fb_norm3(v), 1e-9);
   /* link length with the rack shifted inner point */
   double inner[3] = {hp[INNER][0], hp[INNER][1] + c->rack_shift, hp[INNER][2]};
   fb_sub3(x[OUTER], inner, d);
   fb_sub3(hp[OUTER], hp[INNER], e);
-  kc_assert_near(fb_norm3(d), fb_norm3(e), tol);
+  fr_assert_near(fb_norm3(d), fb_norm3(e), tol);
   /* the wheel centre at its travel */
-  kc_assert_near(x[WC][2] - hp[WC][2], r->travel, tol);
+  fr_assert_near(x[WC][2] - hp[WC][2], r->travel, tol);
   for (int i = 0; i < 3; i++)
-    kc_assert_near(x[WC][i], r->wheel_centre[i], tol);
+    fr_assert_near(x[WC][i], r->wheel_centre[i], tol);
   assert_true(r->residual < 1e-12);
 }
 
@@ -250,18 +241,18 @@ static void test_derivatives_central(void **state) {
       assert_int_equal(kcref_solve(&c[k], KCREF_LEFT, z + h, &rp), KCREF_OK);
       assert_int_equal(kcref_solve(&c[k], KCREF_LEFT, z - h, &rm), KCREF_OK);
       double mr = -(rp.strut_length_mm - rm.strut_length_mm) * 1e-3 / (2 * h);
-      kc_assert_near(r.motion_ratio, mr, 1e-8);
-      kc_assert_near(r.rch_mm, rch_central(&c[k], z, h, p), 1e-5);
+      fr_assert_near(r.motion_ratio, mr, 1e-8);
+      fr_assert_near(r.rch_mm, rch_central(&c[k], z, h, p), 1e-5);
       /* the carried point's rate: its z rate is near 1 (the wheel centre moves 1) */
       for (int j = 0; j < 3; j++)
-        kc_assert_near(r.carried_rate[j], (rp.contact_carried[j] - rm.contact_carried[j]) / (2 * h),
+        fr_assert_near(r.carried_rate[j], (rp.contact_carried[j] - rm.contact_carried[j]) / (2 * h),
                        1e-8);
     }
   }
   /* the E90 table's -328.7 mm at +80 mm: the central difference over +-1 mm */
   kcrefResult d0;
   assert_int_equal(kcref_solve(&c[0], KCREF_LEFT, 0.0, &d0), KCREF_OK);
-  kc_assert_near(rch_central(&c[0], 0.08, 0.001, d0.contact), -328.7, 0.05);
+  fr_assert_near(rch_central(&c[0], 0.08, 0.001, d0.contact), -328.7, 0.05);
 }
 
 static void test_rear_sweep(void **state) {
@@ -274,16 +265,16 @@ static void test_rear_sweep(void **state) {
     assert_int_equal(kcref_sweep(&c, side, -0.08, 0.001, 161, r, &st), 161);
     assert_int_equal(st, KCREF_OK);
     /* static camber and toe at travel 0 */
-    kc_assert_near(r[80].travel, 0.0, 1e-15);
-    kc_assert_near(r[80].camber_deg, -1.5, 1e-12);
-    kc_assert_near(r[80].toe_deg, 0.1, 1e-12);
-    kc_assert_near(r[80].wc_dx_mm, 0.0, 1e-12);
-    kc_assert_near(r[80].wc_dy_mm, 0.0, 1e-12);
-    kc_assert_near(r[80].trail_mm, -6.79, 0.005);
-    kc_assert_near(r[80].scrub_mm, 36.84, 0.005);
+    fr_assert_near(r[80].travel, 0.0, 1e-15);
+    fr_assert_near(r[80].camber_deg, -1.5, 1e-12);
+    fr_assert_near(r[80].toe_deg, 0.1, 1e-12);
+    fr_assert_near(r[80].wc_dx_mm, 0.0, 1e-12);
+    fr_assert_near(r[80].wc_dy_mm, 0.0, 1e-12);
+    fr_assert_near(r[80].trail_mm, -6.79, 0.005);
+    fr_assert_near(r[80].scrub_mm, 36.84, 0.005);
     for (int i = 0; i < 161; i++) {
       assert_true(r[i].residual < 1e-12);
-      kc_assert_near(r[i].wc_dz_mm, r[i].travel * 1000.0, 1e-9);
+      fr_assert_near(r[i].wc_dz_mm, r[i].travel * 1000.0, 1e-9);
       /* bump: camber goes negative, toe out, the strut shortens */
       if (i > 0) {
         assert_true(r[i].camber_deg < r[i - 1].camber_deg);

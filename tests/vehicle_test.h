@@ -1,22 +1,12 @@
-/* Shared helpers of the vehicle tests: a double-precision closeness assertion (cmocka's
- * assert_float_equal compares in single precision) and the fixture of the sedan built in a
- * world of its own on a flat road. Include after <cmocka.h>. */
+/* Shared helpers of the vehicle tests: the closeness assertion of fr_assert.h and the fixture
+ * of the sedan built in a world of its own on a flat road. Include after <cmocka.h>. */
 #ifndef FLEXRIDE_TESTS_VEHICLE_TEST_H
 #define FLEXRIDE_TESTS_VEHICLE_TEST_H
 
 #include <math.h>
 
+#include "fr_assert.h"
 #include "road_internal.h"
-
-#define fr_assert_near(a, b, tol)                                                                  \
-  do {                                                                                             \
-    double fr_a_ = (a), fr_b_ = (b), fr_t_ = (tol);                                                \
-    if (!(fabs(fr_a_ - fr_b_) <= fr_t_)) {                                                         \
-      print_error("%s = %.17g, %s = %.17g, |difference| %.3g > %.3g\n", #a, fr_a_, #b, fr_b_,      \
-                  fabs(fr_a_ - fr_b_), fr_t_);                                                     \
-      fail();                                                                                      \
-    }                                                                                              \
-  } while (0)
 
 /* The sedan (vehicles/sedan.yaml) built at its design position in a world of its own, and a
  * road of one feature; fr_sedan_fix initialises ODE, fr_sedan_free closes it. */
