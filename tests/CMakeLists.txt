@@ -106,6 +106,11 @@ fr_add_test(test_vehicle_static test_vehicle_static.c)
 # flexride kc end to end: the failing travel's rows written, two runs bit for bit, the
 # report's '-' for figures whose test did not run (cli_kc.sh); bad input and usage refused
 # with exit 2, the option or the file's mark named, nothing written.
+# flexride sweep end to end: the factorial with two jobs, the rerun, a kill at a random moment
+# and its rerun, three shards and the merge, a failing case, a Latin hypercube, bad input
+# (cli_sweep.sh, the small studies of tests/sweep).
+add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME cli_kc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_kc.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set(FR_KC_OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_kc)

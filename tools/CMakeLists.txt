@@ -6,6 +6,7 @@ add_executable(flexride_cli
   cmd_modes.c
   cmd_frf.c
   cmd_kc.c
+  cmd_sweep.c
   cmd_frf_out.c
   cmd_metrics.c
   cmd_metrics_out.c

@@ -128,6 +128,7 @@ struct frCase {
   frRoad *road;
   fbModal *modal;              /* a flexible body's modes (mount and point nodes), or NULL */
   fbModalBodyOptions body_opt; /*   and its options */
+  int check_only;              /* fr_case_check: the files' checks, no road, no modes */
 };
 #define FR_RIGID_COUPLING_WARN 1e-3 /* a modal basis's rigid coupling above which runs warn [-] */
 /* The modal participation of a flexible run (sim_modes.c), sampled with the record. */

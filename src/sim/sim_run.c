@@ -147,13 +147,22 @@ static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *
                       "%s: expected a vehicle with a front and a rear axle for a run, found "
                       "the %s axle only (a vehicle of one axle serves flexride kc)",
                       c->s.vehicle_path, c->model->axle_on[0] ? "front" : "rear");
-  if (st == FR_OK) st = fr_case_body(c, err);
-  if (st != FR_OK) return st;
+  if (st == FR_OK && !c->check_only) st = fr_case_body(c, err);
+  if (st != FR_OK || c->check_only) return st;
   double half_track = 0.5 * (fabs(c->model->corner[0].hp[FR_HP_WHEEL_CENTRE][1]) +
                              fabs(c->model->corner[1].hp[FR_HP_WHEEL_CENTRE][1]));
   double x0 = c->s.x_start - c->model->wheelbase - 5.0;
   double x1 = c->s.x_start + c->s.speed * (c->s.run_in + c->s.duration) + 10.0;
   return fr_road_build(c->s.feat, c->s.nfeat, half_track, x0, x1, &c->road, err);
+}
+
+frStatus fr_case_check(const char *scenario_path, const char *const *overrides, frError *err) {
+  frCase *c = calloc(1, sizeof *c);
+  if (!c) return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", scenario_path);
+  c->check_only = 1;
+  frStatus st = fr_case_prepare(c, scenario_path, overrides, err);
+  fr_case_free(c);
+  return st;
 }
 
 frStatus fr_case_load(const char *scenario_path, const char *const *overrides, frCase **out,

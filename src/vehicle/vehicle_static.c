@@ -660,10 +660,11 @@ frStatus fr_vehicle_settle_static(frVehicle *v, const frRoad *road, frStaticInfo
     if (st == FR_OK) st = fr_flex_static_update(v, &change, err);
     if (st != FR_OK || change <= 1e-12) break;
     if (it == 20) {
-      st = fr_error_set(err, FR_ERR_NUMERIC,
-                        "the flexible body's static deflection still changes by %.3g m after "
-                        "%d updates",
-                        change, it);
+      st = fr_error_set(
+          err, FR_ERR_NUMERIC,
+          "static equilibrium: the flexible body's static deflection still changes by %.3g m after "
+          "%d updates",
+          change, it);
       break;
     }
   }
@@ -671,7 +672,7 @@ frStatus fr_vehicle_settle_static(frVehicle *v, const frRoad *road, frStaticInfo
   if (info) *info = in;
   if (st != FR_OK) {
     char msg[sizeof err->msg];
-    snprintf(msg, sizeof msg, "settling at rest: static equilibrium: %.900s", err->msg);
+    snprintf(msg, sizeof msg, "settling at rest: %.900s", err->msg);
     memcpy(err->msg, msg, sizeof msg);
     return st;
   }

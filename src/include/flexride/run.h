@@ -32,6 +32,10 @@ typedef struct frCase frCase;
 frStatus fr_case_load(const char *scenario_path, const char *const *overrides, frCase **out,
                       frError *err);
 void fr_case_free(frCase *c);
+/* The checks of fr_case_load on the scenario and its vehicle files with overrides (every key,
+ * value and mark), without building the road or solving a body's modes: FR_OK or the input
+ * error fr_case_load would give. */
+frStatus fr_case_check(const char *scenario_path, const char *const *overrides, frError *err);
 const frVehicleModel *fr_case_model(const frCase *c);
 const frRoad *fr_case_road(const frCase *c);
 /* Recorded time [s], fixed step [s], output sample rate [Hz] and forward speed [m/s]. */

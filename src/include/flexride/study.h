@@ -1,0 +1,74 @@
+/* Studies: a base scenario and factors (any scenario or vehicle key by its dotted path, a
+ * factor driving one or more keys with one value), crossed as a full factorial, sampled as a
+ * Latin hypercube with a seed, or listed as named cases; the outputs to collect (paths into
+ * each case's summary.json). The cases are numbered deterministically; each runs as
+ * `flexride run` of the base scenario with its overrides into a folder of its own
+ * (DIR/cases/NNNNN), and the merge reads them back into one table. */
+#ifndef FLEXRIDE_STUDY_H
+#define FLEXRIDE_STUDY_H
+
+#include <stddef.h>
+
+#include "flexride/flexride.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define FR_STUDY_MAX_KEYS 8 /* keys one factor drives */
+#define FR_STUDY_MAX_FACTORS 16
+#define FR_STUDY_MAX_OUTPUTS 64
+#define FR_STUDY_MAX_CASES 100000
+
+typedef struct frStudyFactor {
+  char name[64];
+  size_t nkey;
+  char key[FR_STUDY_MAX_KEYS][256]; /* dotted scenario keys ("vehicle." for the vehicle file) */
+  size_t nvalue;                    /* values (factorial, cases) */
+  double *value;
+  double lo, hi; /* the range (Latin hypercube) */
+  char at[1100]; /* "file:line:col" of the factor, for messages */
+} frStudyFactor;
+
+typedef struct frStudyCase {
+  char name[64];                      /* "00017" or the case's own name */
+  double value[FR_STUDY_MAX_FACTORS]; /* the factors' values */
+  size_t nset;                        /* its overrides "key=value" */
+  char **set;
+  char at[1100]; /* a listed case's "file:line:col", for messages */
+} frStudyCase;
+
+typedef struct frStudy {
+  char path[1024]; /* the study file */
+  char name[128];
+  char scenario[1024]; /* the base scenario, resolved against the study file's folder */
+  int design;          /* 0 factorial, 1 lhs, 2 cases */
+  size_t nfactor;
+  frStudyFactor factor[FR_STUDY_MAX_FACTORS];
+  size_t nout;
+  char out[FR_STUDY_MAX_OUTPUTS][128]; /* summary.json paths: points.driver_seat.z.rmsi_peak */
+  size_t ncase;
+  frStudyCase *cases;
+} frStudy;
+
+/* Read and check a study file: every key, value and factor (an empty list, a value the
+ * scenario refuses, an unknown dotted key: FR_ERR_INPUT at the factor's file:line:col). The
+ * keys are checked by loading the base scenario and its vehicle with each factor's first
+ * value (no body modes solved). */
+frStatus fr_study_load(const char *path, frStudy **out, frError *err);
+void fr_study_free(frStudy *s);
+/* The study's cases as JSON text (study.json of a sweep folder: the same study gives the same
+ * bytes), into a new string the caller frees. */
+char *fr_study_json(const frStudy *s);
+/* A sweep folder's study.json read back (names, factors, outputs, cases; not the overrides'
+ * checks): for the merge of a folder whose shards ran elsewhere. */
+frStatus fr_study_from_json(const char *path, frStudy **out, frError *err);
+/* Merge the cases' results in dir (dir/cases/NAME/summary.json): sweep.csv (case, factors,
+ * status, outputs, error) and sweep.json (the same, the best case per output); missing cases
+ * are counted in *missing and listed with status "missing". */
+frStatus fr_study_merge(const frStudy *s, const char *dir, size_t *missing, frError *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,328 @@
+/* A study file read into its cases: factors (lists or ranges of values driving dotted
+ * scenario keys), crossed as a full factorial (the first factor slowest), sampled as a Latin
+ * hypercube (a seeded permutation per factor, each stratum's midpoint jittered by the same
+ * generator), or listed as named cases; each case's overrides checked against the base
+ * scenario before anything runs. */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "flexride/config.h"
+#include "flexride/output.h"
+#include "flexride/run.h"
+#include "flexride/study.h"
+
+static const char *const fr_study_outputs_default[] = {
+    "points.driver_seat.x.rmsi_peak", "points.driver_seat.z.rmsi_peak",
+    "points.rear_seat.x.rmsi_peak", "points.rear_seat.z.rmsi_peak", NULL};
+
+/* splitmix64: a small deterministic generator, the same stream on every machine. */
+static uint64_t fr_mix(uint64_t *s) {
+  uint64_t z = (*s += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+static double fr_unit(uint64_t *s) { return (double)(fr_mix(s) >> 11) * 0x1.0p-53; }
+
+static frStatus fr_factor_read(frCfg f, frStudyFactor *x, int lhs, frError *err) {
+  frStatus st = fr_cfg_string(f, "name", FR_REQUIRED, x->name, sizeof x->name, err);
+  frCfg keys;
+  size_t nk = 0;
+  if (st == FR_OK) st = fr_cfg_seq(f, "keys", FR_REQUIRED, &keys, &nk, err);
+  if (st == FR_OK && (nk == 0 || nk > FR_STUDY_MAX_KEYS))
+    st = fr_cfg_error(f, "keys", err, "expected 1 to %d dotted keys, found %zu", FR_STUDY_MAX_KEYS,
+                      nk);
+  for (size_t k = 0; st == FR_OK && k < nk; k++)
+    st = fr_cfg_item_string(keys, k, x->key[k], sizeof x->key[k], err);
+  x->nkey = nk;
+  if (st != FR_OK) return st;
+  int has_v = fr_cfg_has(f, "values"), has_r = fr_cfg_has(f, "range");
+  if (has_v == has_r)
+    return fr_cfg_error(f, "name", err, "factor %s: expected values or range, found %s", x->name,
+                        has_v ? "both" : "neither");
+  if (has_v) {
+    frCfg v;
+    size_t n = 0;
+    if ((st = fr_cfg_seq(f, "values", FR_REQUIRED, &v, &n, err))) return st;
+    if (n == 0) return fr_cfg_error(f, "values", err, "expected at least one value, found none");
+    x->value = malloc(n * sizeof *x->value);
+    if (!x->value) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+    for (size_t i = 0; i < n && st == FR_OK; i++)
+      st = fr_cfg_item_real(v, i, FR_BOUND_ANY, &x->value[i], err);
+    x->nvalue = n;
+    x->lo = x->hi = x->value[0];
+    for (size_t i = 0; i < n; i++)
+      x->lo = fmin(x->lo, x->value[i]), x->hi = fmax(x->hi, x->value[i]);
+    return st;
+  }
+  double r[3] = {0, 0, 0};
+  size_t nr = 0;
+  if ((st = fr_cfg_real_list(f, "range", FR_REQUIRED, 3, FR_BOUND_ANY, r, &nr, err))) return st;
+  if (nr < 2 || !(r[1] > r[0]) || (nr == 3 && !(r[2] >= 2 && r[2] <= 1e5 && r[2] == floor(r[2]))) ||
+      (nr == 2 && !lhs))
+    return fr_cfg_error(f, "range", err,
+                        "expected [from, to, count] with from < to and a whole count of at least "
+                        "2 ([from, to] for a Latin hypercube)");
+  x->lo = r[0], x->hi = r[1];
+  size_t n = nr == 3 ? (size_t)r[2] : 0;
+  if (n) {
+    x->value = malloc(n * sizeof *x->value);
+    if (!x->value) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+    for (size_t i = 0; i < n; i++)
+      x->value[i] = r[0] + (r[1] - r[0]) * (double)i / (double)(n - 1);
+    x->nvalue = n;
+  }
+  return FR_OK;
+}
+
+/* A case's overrides: the study's fixed ones, each factor's keys at its value, the case's own. */
+static frStatus fr_case_make(const frStudy *s, frStudyCase *c, const char *const *fixed,
+                             size_t nfixed, const char *const *own, size_t nown, frError *err) {
+  size_t n = nfixed + nown;
+  for (size_t f = 0; f < s->nfactor; f++)
+    n += s->factor[f].nkey;
+  c->set = calloc(n + 1, sizeof *c->set);
+  if (!c->set) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+  size_t k = 0;
+  for (size_t i = 0; i < nfixed; i++)
+    c->set[k++] = strdup(fixed[i]);
+  for (size_t f = 0; f < s->nfactor; f++)
+    for (size_t j = 0; j < s->factor[f].nkey; j++) {
+      char num[FR_FMT_G17_MAX], buf[512];
+      fr_fmt_g17(c->value[f], num);
+      snprintf(buf, sizeof buf, "%s=%s", s->factor[f].key[j], num);
+      c->set[k++] = strdup(buf);
+    }
+  for (size_t i = 0; i < nown; i++)
+    c->set[k++] = strdup(own[i]);
+  c->nset = k;
+  for (size_t i = 0; i < k; i++)
+    if (!c->set[i]) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+  return FR_OK;
+}
+
+static frStatus fr_strings(frCfg m, const char *key, char ***out, size_t *n, frError *err) {
+  frCfg q;
+  *out = NULL, *n = 0;
+  if (!fr_cfg_has(m, key)) return FR_OK;
+  frStatus st = fr_cfg_seq(m, key, FR_REQUIRED, &q, n, err);
+  if (st != FR_OK) return st;
+  *out = calloc(*n + 1, sizeof **out);
+  if (!*out) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+  for (size_t i = 0; i < *n && st == FR_OK; i++) {
+    char buf[512];
+    st = fr_cfg_item_string(q, i, buf, sizeof buf, err);
+    if (st == FR_OK && !strchr(buf, '='))
+      st = fr_cfg_error(m, key, err, "expected KEY=VALUE items, found '%s'", buf);
+    if (st == FR_OK && !((*out)[i] = strdup(buf)))
+      st = fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+  }
+  return st;
+}
+
+static void fr_strings_free(char **v) {
+  for (size_t i = 0; v && v[i]; i++)
+    free(v[i]);
+  free(v);
+}
+
+/* The cases of the design. */
+static frStatus fr_study_cases(frStudy *s, frCfg root, char **fixed, size_t nfixed, long samples,
+                               long seed, frError *err) {
+  frStatus st = FR_OK;
+  if (s->design == 2) { /* listed */
+    frCfg cs;
+    size_t n = 0;
+    if ((st = fr_cfg_seq(root, "cases", FR_REQUIRED, &cs, &n, err))) return st;
+    if (n == 0) return fr_cfg_error(root, "cases", err, "expected at least one case, found none");
+    s->cases = calloc(n, sizeof *s->cases);
+    if (!s->cases) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+    s->ncase = n;
+    for (size_t i = 0; i < n && st == FR_OK; i++) {
+      frCfg c = fr_cfg_item(cs, i);
+      frStudyCase *k = &s->cases[i];
+      char **own = NULL;
+      size_t nown = 0, nv = 0;
+      st = fr_cfg_string(c, "name", FR_REQUIRED, k->name, sizeof k->name, err);
+      fr_cfg_mark(c, "name", k->at, sizeof k->at);
+      if (st == FR_OK && s->nfactor)
+        st = fr_cfg_real_list(c, "values", FR_REQUIRED, FR_STUDY_MAX_FACTORS, FR_BOUND_ANY,
+                              k->value, &nv, err);
+      if (st == FR_OK && nv != s->nfactor)
+        st = fr_cfg_error(c, "values", err, "expected %zu values (one per factor), found %zu",
+                          s->nfactor, nv);
+      if (st == FR_OK) st = fr_strings(c, "set", &own, &nown, err);
+      if (st == FR_OK)
+        st = fr_case_make(s, k, (const char *const *)fixed, nfixed, (const char *const *)own, nown,
+                          err);
+      fr_strings_free(own);
+    }
+    return st;
+  }
+  size_t n = 1;
+  if (s->design == 0) {
+    for (size_t f = 0; f < s->nfactor; f++) {
+      if (s->factor[f].nvalue == 0)
+        return fr_error_set(err, FR_ERR_INPUT, "%s: factor %s: a factorial needs a count",
+                            s->factor[f].at, s->factor[f].name);
+      n *= s->factor[f].nvalue;
+      if (n > FR_STUDY_MAX_CASES)
+        return fr_error_set(err, FR_ERR_INPUT, "%s: expected at most %d cases, found more", s->path,
+                            FR_STUDY_MAX_CASES);
+    }
+  } else {
+    n = (size_t)samples;
+  }
+  s->cases = calloc(n, sizeof *s->cases);
+  if (!s->cases) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+  s->ncase = n;
+  size_t *perm = s->design == 1 ? malloc(n * sizeof *perm) : NULL;
+  if (s->design == 1 && !perm) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+  uint64_t rng = (uint64_t)seed;
+  for (size_t f = 0; f < s->nfactor && s->design == 1; f++) {
+    for (size_t i = 0; i < n; i++)
+      perm[i] = i;
+    for (size_t i = n - 1; i > 0; i--) { /* Fisher-Yates */
+      size_t j = (size_t)(fr_mix(&rng) % (uint64_t)(i + 1)), t = perm[i];
+      perm[i] = perm[j], perm[j] = t;
+    }
+    const frStudyFactor *x = &s->factor[f];
+    for (size_t i = 0; i < n; i++) {
+      double u = ((double)perm[i] + fr_unit(&rng)) / (double)n;
+      s->cases[i].value[f] = x->nvalue ? x->value[(size_t)(u * (double)x->nvalue) % x->nvalue]
+                                       : x->lo + u * (x->hi - x->lo);
+    }
+  }
+  free(perm);
+  for (size_t i = 0; i < n && st == FR_OK; i++) {
+    frStudyCase *c = &s->cases[i];
+    if (s->design == 0) { /* the last factor fastest */
+      size_t r = i;
+      for (size_t f = s->nfactor; f-- > 0;) {
+        c->value[f] = s->factor[f].value[r % s->factor[f].nvalue];
+        r /= s->factor[f].nvalue;
+      }
+    }
+    snprintf(c->name, sizeof c->name, "%05zu", i);
+    st = fr_case_make(s, c, (const char *const *)fixed, nfixed, NULL, 0, err);
+  }
+  return st;
+}
+
+/* Each factor's keys at each of its values (a range: both ends) alone, and each listed case's
+ * overrides, against the base scenario and its vehicle: an error is the factor's or the
+ * case's, at its mark in the study file. */
+static frStatus fr_study_check(frStudy *s, char **fixed, frError *err) {
+  for (size_t f = 0; f < s->nfactor; f++) {
+    const frStudyFactor *x = &s->factor[f];
+    size_t nv = x->nvalue ? x->nvalue : 2;
+    for (size_t v = 0; v < nv; v++) {
+      double val = x->nvalue ? x->value[v] : (v ? x->hi : x->lo);
+      char *set[FR_STUDY_MAX_KEYS + 64];
+      char buf[FR_STUDY_MAX_KEYS][512], num[FR_FMT_G17_MAX];
+      size_t k = 0;
+      for (size_t i = 0; fixed && fixed[i] && k < 64; i++)
+        set[k++] = fixed[i];
+      fr_fmt_g17(val, num);
+      for (size_t j = 0; j < x->nkey; j++) {
+        snprintf(buf[j], sizeof buf[j], "%s=%s", x->key[j], num);
+        set[k++] = buf[j];
+      }
+      set[k] = NULL;
+      frError e;
+      fr_error_clear(&e);
+      if (fr_case_check(s->scenario, (const char *const *)set, &e) != FR_OK)
+        return fr_error_set(err, FR_ERR_INPUT, "%s: factor %s at %g: %s", x->at, x->name, val,
+                            e.msg);
+    }
+  }
+  for (size_t i = 0; s->design == 2 && i < s->ncase; i++) {
+    frError e;
+    fr_error_clear(&e);
+    if (fr_case_check(s->scenario, (const char *const *)s->cases[i].set, &e) != FR_OK)
+      return fr_error_set(err, FR_ERR_INPUT, "%s: case %s: %s", s->cases[i].at, s->cases[i].name,
+                          e.msg);
+  }
+  return FR_OK;
+}
+
+static frStatus fr_study_doc(frDoc *doc, frStudy *s, frError *err) {
+  frCfg root = fr_doc_root(doc), fs, outs;
+  static const char *const designs[] = {"factorial", "lhs", "cases", NULL};
+  long samples = 0, seed = 1;
+  size_t nf = 0, no = 0;
+  frStatus st = fr_cfg_string(root, "name", FR_REQUIRED, s->name, sizeof s->name, err);
+  if (st == FR_OK)
+    st = fr_cfg_file(root, "scenario", FR_REQUIRED, s->scenario, sizeof s->scenario, err);
+  if (st == FR_OK) st = fr_cfg_choice(root, "design", FR_OPTIONAL, designs, &s->design, err);
+  if (st == FR_OK && s->design == 1)
+    st = fr_cfg_int(root, "samples", FR_REQUIRED, 2, FR_STUDY_MAX_CASES, &samples, err);
+  if (st == FR_OK && s->design == 1)
+    st = fr_cfg_int(root, "seed", FR_OPTIONAL, 0, 2147483647L, &seed, err);
+  if (st == FR_OK)
+    st = fr_cfg_seq(root, "factors", s->design == 2 ? FR_OPTIONAL : FR_REQUIRED, &fs, &nf, err);
+  if (st == FR_OK && s->design != 2 && nf == 0)
+    st = fr_cfg_error(root, "factors", err, "expected at least one factor, found none");
+  if (st == FR_OK && nf > FR_STUDY_MAX_FACTORS)
+    st = fr_cfg_error(root, "factors", err, "expected at most %d factors, found %zu",
+                      FR_STUDY_MAX_FACTORS, nf);
+  for (size_t f = 0; f < nf && st == FR_OK; f++) {
+    frCfg x = fr_cfg_item(fs, f);
+    fr_cfg_mark(x, "name", s->factor[f].at, sizeof s->factor[f].at);
+    st = fr_factor_read(x, &s->factor[f], s->design == 1, err);
+    s->nfactor = f + 1;
+  }
+  if (st == FR_OK && fr_cfg_has(root, "outputs")) {
+    if ((st = fr_cfg_seq(root, "outputs", FR_REQUIRED, &outs, &no, err))) return st;
+    if (no == 0 || no > FR_STUDY_MAX_OUTPUTS)
+      return fr_cfg_error(root, "outputs", err, "expected 1 to %d summary.json paths, found %zu",
+                          FR_STUDY_MAX_OUTPUTS, no);
+    for (size_t i = 0; i < no && st == FR_OK; i++)
+      st = fr_cfg_item_string(outs, i, s->out[i], sizeof s->out[i], err);
+    s->nout = no;
+  } else if (st == FR_OK) {
+    for (; fr_study_outputs_default[s->nout]; s->nout++)
+      snprintf(s->out[s->nout], sizeof s->out[0], "%s", fr_study_outputs_default[s->nout]);
+  }
+  char **fixed = NULL;
+  size_t nfixed = 0;
+  if (st == FR_OK) st = fr_strings(root, "set", &fixed, &nfixed, err);
+  if (st == FR_OK) st = fr_study_cases(s, root, fixed, nfixed, samples, seed, err);
+  if (st == FR_OK) st = fr_doc_check_unknown(root.doc, err);
+  if (st == FR_OK) st = fr_study_check(s, fixed, err);
+  fr_strings_free(fixed);
+  return st;
+}
+
+frStatus fr_study_load(const char *path, frStudy **out, frError *err) {
+  *out = NULL;
+  frStudy *s = calloc(1, sizeof *s);
+  if (!s) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+  snprintf(s->path, sizeof s->path, "%s", path);
+  frDoc *doc = NULL;
+  frStatus st = fr_doc_load(path, &doc, err);
+  if (st == FR_OK) st = fr_study_doc(doc, s, err);
+  fr_doc_free(doc);
+  if (st != FR_OK) {
+    fr_study_free(s);
+    return st;
+  }
+  *out = s;
+  return FR_OK;
+}
+
+void fr_study_free(frStudy *s) {
+  if (!s) return;
+  for (size_t f = 0; f < s->nfactor; f++)
+    free(s->factor[f].value);
+  for (size_t i = 0; s->cases && i < s->ncase; i++) {
+    for (size_t k = 0; k < s->cases[i].nset; k++)
+      free(s->cases[i].set[k]);
+    free(s->cases[i].set);
+  }
+  free(s->cases);
+  free(s);
+}

@@ -1,0 +1,233 @@
+/* A study's cases as JSON (study.json of a sweep folder), and the merge of their results:
+ * each case's summary.json read back, its outputs looked up by their dotted paths, into one
+ * table (sweep.csv, sweep.json) with the best case per output (the smallest value: every
+ * output of a ride study is a level of vibration). */
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "flexride/output.h"
+#include "flexride/study.h"
+
+char *fr_study_json(const frStudy *s) {
+  json_t *j = json_object(), *fs = json_array(), *cs = json_array(), *os = json_array();
+  static const char *const designs[] = {"factorial", "lhs", "cases"};
+  json_object_set_new(j, "study", json_string(s->name));
+  json_object_set_new(j, "scenario", json_string(s->scenario));
+  json_object_set_new(j, "design", json_string(designs[s->design]));
+  for (size_t f = 0; f < s->nfactor; f++) {
+    json_t *k = json_array();
+    for (size_t i = 0; i < s->factor[f].nkey; i++)
+      json_array_append_new(k, json_string(s->factor[f].key[i]));
+    json_array_append_new(fs, json_pack("{s:s,s:o}", "name", s->factor[f].name, "keys", k));
+  }
+  for (size_t i = 0; i < s->nout; i++)
+    json_array_append_new(os, json_string(s->out[i]));
+  for (size_t i = 0; i < s->ncase; i++) {
+    const frStudyCase *c = &s->cases[i];
+    json_t *v = json_array(), *set = json_array();
+    for (size_t f = 0; f < s->nfactor; f++)
+      json_array_append_new(v, json_real(c->value[f]));
+    for (size_t k = 0; k < c->nset; k++)
+      json_array_append_new(set, json_string(c->set[k]));
+    json_array_append_new(cs, json_pack("{s:s,s:o,s:o}", "name", c->name, "values", v, "set", set));
+  }
+  json_object_set_new(j, "factors", fs);
+  json_object_set_new(j, "outputs", os);
+  json_object_set_new(j, "cases", cs);
+  char *text = json_dumps(j, JSON_SORT_KEYS | JSON_INDENT(2));
+  json_decref(j);
+  return text;
+}
+
+/* The value at a dotted path of a JSON document, or NaN. */
+static double fr_json_path(json_t *j, const char *path) {
+  char buf[256];
+  snprintf(buf, sizeof buf, "%s", path);
+  for (char *save = NULL, *t = strtok_r(buf, ".", &save); t && j; t = strtok_r(NULL, ".", &save))
+    j = json_is_object(j) ? json_object_get(j, t) : NULL;
+  return j && json_is_number(j) ? json_number_value(j) : NAN;
+}
+
+/* A CSV field: quoted, with its quotes doubled, where it holds a comma, quote or newline. */
+static void fr_csv_field(FILE *fp, const char *s) {
+  if (!strpbrk(s, ",\"\n")) {
+    fputs(s, fp);
+    return;
+  }
+  fputc('"', fp);
+  for (; *s; s++) {
+    if (*s == '"') fputc('"', fp);
+    fputc(*s == '\n' ? ' ' : *s, fp);
+  }
+  fputc('"', fp);
+}
+
+typedef struct frMergeRow {
+  const char *status; /* "ok", "failed", "missing" */
+  char error[1024];
+  double out[FR_STUDY_MAX_OUTPUTS];
+} frMergeRow;
+
+static void fr_merge_read(const frStudy *s, const char *dir, size_t i, frMergeRow *r) {
+  char path[4200];
+  snprintf(path, sizeof path, "%s/cases/%s/summary.json", dir, s->cases[i].name);
+  json_t *j = json_load_file(path, 0, NULL);
+  r->error[0] = 0;
+  for (size_t k = 0; k < s->nout; k++)
+    r->out[k] = NAN;
+  if (!j) {
+    r->status = "missing";
+    return;
+  }
+  const char *st = json_string_value(json_object_get(j, "status"));
+  r->status = st && !strcmp(st, "ok") ? "ok" : "failed";
+  const char *e = json_string_value(json_object_get(j, "error"));
+  if (e) snprintf(r->error, sizeof r->error, "%s", e);
+  for (size_t k = 0; k < s->nout; k++)
+    r->out[k] = fr_json_path(j, s->out[k]);
+  json_decref(j);
+}
+
+static frStatus fr_merge_csv(const frStudy *s, const frMergeRow *rows, const char *path,
+                             frError *err) {
+  frOutFile f;
+  frStatus st = fr_outfile_open(&f, path, err);
+  if (st != FR_OK) return st;
+  fputs("case", f.fp);
+  for (size_t k = 0; k < s->nfactor; k++)
+    fputc(',', f.fp), fr_csv_field(f.fp, s->factor[k].name);
+  fputs(",status", f.fp);
+  for (size_t k = 0; k < s->nout; k++)
+    fputc(',', f.fp), fr_csv_field(f.fp, s->out[k]);
+  fputs(",error\n", f.fp);
+  char num[FR_FMT_G17_MAX];
+  for (size_t i = 0; i < s->ncase; i++) {
+    fr_csv_field(f.fp, s->cases[i].name);
+    for (size_t k = 0; k < s->nfactor; k++)
+      fr_fmt_g17(s->cases[i].value[k], num), fprintf(f.fp, ",%s", num);
+    fprintf(f.fp, ",%s", rows[i].status);
+    for (size_t k = 0; k < s->nout; k++) {
+      fputc(',', f.fp);
+      if (isfinite(rows[i].out[k])) fr_fmt_g17(rows[i].out[k], num), fputs(num, f.fp);
+    }
+    fputc(',', f.fp);
+    fr_csv_field(f.fp, rows[i].error);
+    fputc('\n', f.fp);
+  }
+  return fr_outfile_commit(&f, err);
+}
+
+static frStatus fr_merge_json(const frStudy *s, const frMergeRow *rows, size_t missing,
+                              size_t failed, const char *path, frError *err) {
+  json_t *j = json_object(), *cs = json_array(), *best = json_object();
+  for (size_t i = 0; i < s->ncase; i++) {
+    json_t *v = json_object(), *o = json_object();
+    for (size_t k = 0; k < s->nfactor; k++)
+      json_object_set_new(v, s->factor[k].name, json_real(s->cases[i].value[k]));
+    for (size_t k = 0; k < s->nout; k++)
+      json_object_set_new(o, s->out[k],
+                          isfinite(rows[i].out[k]) ? json_real(rows[i].out[k]) : json_null());
+    json_t *c = json_pack("{s:s,s:o,s:s,s:o}", "case", s->cases[i].name, "factors", v, "status",
+                          rows[i].status, "outputs", o);
+    if (rows[i].error[0]) json_object_set_new(c, "error", json_string(rows[i].error));
+    json_array_append_new(cs, c);
+  }
+  for (size_t k = 0; k < s->nout; k++) {
+    size_t b = s->ncase;
+    for (size_t i = 0; i < s->ncase; i++)
+      if (!strcmp(rows[i].status, "ok") && isfinite(rows[i].out[k]) &&
+          (b == s->ncase || rows[i].out[k] < rows[b].out[k]))
+        b = i;
+    json_object_set_new(
+        best, s->out[k],
+        b < s->ncase ? json_pack("{s:s,s:f}", "case", s->cases[b].name, "value", rows[b].out[k])
+                     : json_null());
+  }
+  json_object_set_new(j, "study", json_string(s->name));
+  json_object_set_new(j, "cases", cs);
+  json_object_set_new(j, "best", best);
+  json_object_set_new(j, "missing", json_integer((json_int_t)missing));
+  json_object_set_new(j, "failed", json_integer((json_int_t)failed));
+  frStatus st = fr_json_write(path, j, err);
+  json_decref(j);
+  return st;
+}
+
+frStatus fr_study_merge(const frStudy *s, const char *dir, size_t *missing, frError *err) {
+  frMergeRow *rows = calloc(s->ncase ? s->ncase : 1, sizeof *rows);
+  if (!rows) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+  size_t miss = 0, failed = 0;
+  for (size_t i = 0; i < s->ncase; i++) {
+    fr_merge_read(s, dir, i, &rows[i]);
+    miss += !strcmp(rows[i].status, "missing");
+    failed += !strcmp(rows[i].status, "failed");
+  }
+  char path[4200];
+  frStatus st = fr_path_join(path, sizeof path, dir, "sweep.csv", err);
+  if (st == FR_OK) st = fr_merge_csv(s, rows, path, err);
+  if (st == FR_OK) st = fr_path_join(path, sizeof path, dir, "sweep.json", err);
+  if (st == FR_OK) st = fr_merge_json(s, rows, miss, failed, path, err);
+  free(rows);
+  if (missing) *missing = miss;
+  return st;
+}
+
+/* A sweep folder's study back from its study.json (what the merge needs: the factors' names
+ * and keys, the outputs, the cases). */
+static frStatus fr_study_json_read(json_t *j, frStudy *s, const char *path, frError *err) {
+  json_t *fs = json_object_get(j, "factors"), *os = json_object_get(j, "outputs");
+  json_t *cs = json_object_get(j, "cases");
+  const char *name = json_string_value(json_object_get(j, "study"));
+  const char *scn = json_string_value(json_object_get(j, "scenario"));
+  if (!name || !scn || !json_is_array(fs) || !json_is_array(os) || !json_is_array(cs) ||
+      json_array_size(fs) > FR_STUDY_MAX_FACTORS || json_array_size(os) > FR_STUDY_MAX_OUTPUTS ||
+      json_array_size(cs) > FR_STUDY_MAX_CASES)
+    return fr_error_set(err, FR_ERR_INPUT, "%s: expected a sweep folder's study.json", path);
+  snprintf(s->name, sizeof s->name, "%s", name);
+  snprintf(s->scenario, sizeof s->scenario, "%s", scn);
+  s->nfactor = json_array_size(fs);
+  for (size_t f = 0; f < s->nfactor; f++) {
+    const char *n = json_string_value(json_object_get(json_array_get(fs, f), "name"));
+    snprintf(s->factor[f].name, sizeof s->factor[f].name, "%s", n ? n : "?");
+  }
+  s->nout = json_array_size(os);
+  for (size_t k = 0; k < s->nout; k++) {
+    const char *o = json_string_value(json_array_get(os, k));
+    snprintf(s->out[k], sizeof s->out[k], "%s", o ? o : "");
+  }
+  s->ncase = json_array_size(cs);
+  s->cases = calloc(s->ncase ? s->ncase : 1, sizeof *s->cases);
+  if (!s->cases) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+  for (size_t i = 0; i < s->ncase; i++) {
+    json_t *c = json_array_get(cs, i), *v = json_object_get(c, "values");
+    const char *n = json_string_value(json_object_get(c, "name"));
+    if (!n || !json_is_array(v) || json_array_size(v) != s->nfactor || strchr(n, '/'))
+      return fr_error_set(err, FR_ERR_INPUT, "%s: case %zu: expected a name and %zu values", path,
+                          i, s->nfactor);
+    snprintf(s->cases[i].name, sizeof s->cases[i].name, "%s", n);
+    for (size_t f = 0; f < s->nfactor; f++)
+      s->cases[i].value[f] = json_number_value(json_array_get(v, f));
+  }
+  return FR_OK;
+}
+
+frStatus fr_study_from_json(const char *path, frStudy **out, frError *err) {
+  *out = NULL;
+  json_error_t je;
+  json_t *j = json_load_file(path, 0, &je);
+  if (!j) return fr_error_set(err, FR_ERR_INPUT, "%s:%d:%d: %s", path, je.line, je.column, je.text);
+  frStudy *s = calloc(1, sizeof *s);
+  frStatus st = s ? fr_study_json_read(j, s, path, err)
+                  : fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+  json_decref(j);
+  if (st != FR_OK) {
+    fr_study_free(s);
+    return st;
+  }
+  snprintf(s->path, sizeof s->path, "%s", path);
+  *out = s;
+  return FR_OK;
+}
