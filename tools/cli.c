@@ -69,7 +69,12 @@ void fr_progress_update(frProgress *p, double fraction) {
   for (int i = 0; i < width; i++)
     bar[i] = i < fill ? '#' : '.';
   bar[width] = '\0';
-  fprintf(stderr, "\r%s [%s] %5.1f%%  %.0f s", p->label, bar, 100.0 * fraction, elapsed);
+  if (fraction > 0.0 && fraction < 1.0) /* the time left at the rate so far */
+    fprintf(stderr, "\r%s [%s] %5.1f%%  %.0f s, ETA %.0f s ", p->label, bar, 100.0 * fraction,
+            elapsed, elapsed * (1.0 - fraction) / fraction);
+  else
+    fprintf(stderr, "\r%s [%s] %5.1f%%  %.0f s          ", p->label, bar, 100.0 * fraction,
+            elapsed);
   fflush(stderr);
 }
 
