@@ -21,6 +21,13 @@ fail() { echo "FAIL: $*"; exit 1; }
 head -1 "$tmp/a/sweep.csv" | grep -q '^case,damper,speed,front_spring,status,points.driver_seat.z.rmsi_peak,' ||
   fail "small: sweep.csv header $(head -1 "$tmp/a/sweep.csv")"
 grep -q '"best"' "$tmp/a/sweep.json" || fail "small: sweep.json has no best cases"
+# main effects: each factor's two levels over its four cases
+[ "$(grep -c ',4$' "$tmp/a/effects.csv")" -eq 6 ] || fail "small: effects.csv $(cat "$tmp/a/effects.csv")"
+awk -F, 'NR > 1 && $1 == "damper" { s += $3; n++ } END { exit n != 2 }' "$tmp/a/effects.csv" || fail "small: damper levels"
+# the damper's low level: its mean of the driver seat's z rmsi_peak, recomputed from sweep.csv
+m1=$(awk -F, 'NR > 1 && $2 < 1 { s += $6; n++ } END { printf "%.12g", s / n }' "$tmp/a/sweep.csv")
+m2=$(awk -F, '$1 == "damper" && $2 < 1 { printf "%.12g", $3 }' "$tmp/a/effects.csv")
+[ "$m1" = "$m2" ] || fail "small: effects.csv's mean $m2 against sweep.csv's $m1"
 # the factorial's order: the last factor fastest
 sed -n 2,3p "$tmp/a/sweep.csv" | cut -d, -f2-4 | tr '\n' ' ' | grep -q '^0.8.*,35,26000 0.8.*,35,33000 $' ||
   fail "small: case order $(sed -n 2,3p "$tmp/a/sweep.csv" | cut -d, -f2-4)"
@@ -52,6 +59,7 @@ done
 "$fr" sweep-merge "$tmp/s" || fail "sweep-merge: exit $?"
 cmp -s "$tmp/a/sweep.csv" "$tmp/s/sweep.csv" || fail "shards: sweep.csv differs from the single run"
 cmp -s "$tmp/a/sweep.json" "$tmp/s/sweep.json" || fail "shards: sweep.json differs from the single run"
+cmp -s "$tmp/a/effects.csv" "$tmp/s/effects.csv" || fail "shards: effects.csv differs from the single run"
 # a merge with cases missing: the table, status missing, exit 1
 rm -rf "$tmp/s/cases/00003"
 "$fr" sweep-merge "$tmp/s" 2> "$tmp/m.txt"; rc=$?

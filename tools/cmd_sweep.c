@@ -197,6 +197,18 @@ static int fr_sweep_reap(frSweepRun *w, int quiet) {
   return rc == 3 || rc >= 128;
 }
 
+/* The merge's report: the best case per output. */
+static void fr_sweep_report(const frStudy *s, const frStudyMerged *m) {
+  printf("%-40s %-12s %s\n", "output", "best case", "value");
+  for (size_t k = 0; k < s->nout; k++) {
+    if (m->best[k] < s->ncase)
+      printf("%-40s %-12s %.6g\n", s->out[k], s->cases[m->best[k]].name, m->value[k]);
+    else
+      printf("%-40s %-12s -\n", s->out[k], "none");
+  }
+  printf("%zu cases, %zu failed, %zu missing\n", s->ncase, m->failed, m->missing);
+}
+
 static int fr_sweep_main(int argc, char **argv, const frCli *cli) {
   frSweepCli r = {0};
   int rc = fr_sweep_args(argc, argv, &r);
@@ -269,8 +281,10 @@ static int fr_sweep_main(int argc, char **argv, const frCli *cli) {
   if (w.failed && !cli->quiet)
     fprintf(stderr, "sweep %s: %zu of %zu cases run failed (recorded with their errors)\n", s->name,
             w.failed, w.total);
-  size_t missing = 0;
-  if (!broken && r.shard_n == 1) st = fr_study_merge(s, r.out, &missing, &err);
+  frStudyMerged mg = {0};
+  if (!broken && r.shard_n == 1) st = fr_study_merge(s, r.out, &mg, &err);
+  if (st == FR_OK && !broken && r.shard_n == 1 && !cli->quiet) fr_sweep_report(s, &mg);
+  size_t missing = mg.missing;
   fr_study_free(s);
   if (st != FR_OK) return fr_cli_fail(&err);
   if (broken || missing) {
@@ -282,7 +296,6 @@ static int fr_sweep_main(int argc, char **argv, const frCli *cli) {
 }
 
 static int fr_merge_main(int argc, char **argv, const frCli *cli) {
-  (void)cli;
   const char *dir = NULL;
   for (int i = 1; i < argc; i++) {
     if (!strcmp(argv[i], "--quiet") || !strcmp(argv[i], "-q")) continue;
@@ -297,9 +310,10 @@ static int fr_merge_main(int argc, char **argv, const frCli *cli) {
   fr_error_clear(&err);
   frStudy *s = NULL;
   if (fr_study_from_json(path, &s, &err) != FR_OK) return fr_cli_fail(&err);
-  size_t missing = 0;
-  frStatus st = fr_study_merge(s, dir, &missing, &err);
-  size_t n = s->ncase;
+  frStudyMerged mg = {0};
+  frStatus st = fr_study_merge(s, dir, &mg, &err);
+  if (st == FR_OK && !cli->quiet) fr_sweep_report(s, &mg);
+  size_t n = s->ncase, missing = mg.missing;
   fr_study_free(s);
   if (st != FR_OK) return fr_cli_fail(&err);
   if (missing) {

@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "flexride/output.h"
-#include "flexride/study.h"
+#include "study_internal.h"
 
 char *fr_study_json(const frStudy *s) {
   json_t *j = json_object(), *fs = json_array(), *cs = json_array(), *os = json_array();
@@ -21,7 +21,12 @@ char *fr_study_json(const frStudy *s) {
     json_t *k = json_array();
     for (size_t i = 0; i < s->factor[f].nkey; i++)
       json_array_append_new(k, json_string(s->factor[f].key[i]));
-    json_array_append_new(fs, json_pack("{s:s,s:o}", "name", s->factor[f].name, "keys", k));
+    json_t *vals = json_array();
+    for (size_t i = 0; i < s->factor[f].nvalue; i++)
+      json_array_append_new(vals, json_real(s->factor[f].value[i]));
+    json_array_append_new(fs,
+                          json_pack("{s:s,s:o,s:o,s:[f,f]}", "name", s->factor[f].name, "keys", k,
+                                    "values", vals, "range", s->factor[f].lo, s->factor[f].hi));
   }
   for (size_t i = 0; i < s->nout; i++)
     json_array_append_new(os, json_string(s->out[i]));
@@ -64,12 +69,6 @@ static void fr_csv_field(FILE *fp, const char *s) {
   }
   fputc('"', fp);
 }
-
-typedef struct frMergeRow {
-  const char *status; /* "ok", "failed", "missing" */
-  char error[1024];
-  double out[FR_STUDY_MAX_OUTPUTS];
-} frMergeRow;
 
 static void fr_merge_read(const frStudy *s, const char *dir, size_t i, frMergeRow *r) {
   char path[4200];
@@ -156,7 +155,7 @@ static frStatus fr_merge_json(const frStudy *s, const frMergeRow *rows, size_t m
   return st;
 }
 
-frStatus fr_study_merge(const frStudy *s, const char *dir, size_t *missing, frError *err) {
+frStatus fr_study_merge(const frStudy *s, const char *dir, frStudyMerged *m, frError *err) {
   frMergeRow *rows = calloc(s->ncase ? s->ncase : 1, sizeof *rows);
   if (!rows) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
   size_t miss = 0, failed = 0;
@@ -170,8 +169,18 @@ frStatus fr_study_merge(const frStudy *s, const char *dir, size_t *missing, frEr
   if (st == FR_OK) st = fr_merge_csv(s, rows, path, err);
   if (st == FR_OK) st = fr_path_join(path, sizeof path, dir, "sweep.json", err);
   if (st == FR_OK) st = fr_merge_json(s, rows, miss, failed, path, err);
+  if (st == FR_OK && s->ncase) st = fr_study_plots(s, rows, dir, err);
+  if (m) {
+    m->missing = miss, m->failed = failed;
+    for (size_t k = 0; k < s->nout; k++) {
+      m->best[k] = s->ncase, m->value[k] = NAN;
+      for (size_t i = 0; i < s->ncase; i++)
+        if (!strcmp(rows[i].status, "ok") && isfinite(rows[i].out[k]) &&
+            (m->best[k] == s->ncase || rows[i].out[k] < m->value[k]))
+          m->best[k] = i, m->value[k] = rows[i].out[k];
+    }
+  }
   free(rows);
-  if (missing) *missing = miss;
   return st;
 }
 
@@ -189,9 +198,23 @@ static frStatus fr_study_json_read(json_t *j, frStudy *s, const char *path, frEr
   snprintf(s->name, sizeof s->name, "%s", name);
   snprintf(s->scenario, sizeof s->scenario, "%s", scn);
   s->nfactor = json_array_size(fs);
+  static const char *const designs[] = {"factorial", "lhs", "cases"};
+  const char *d = json_string_value(json_object_get(j, "design"));
+  for (int k = 0; k < 3; k++)
+    if (d && !strcmp(d, designs[k])) s->design = k;
   for (size_t f = 0; f < s->nfactor; f++) {
-    const char *n = json_string_value(json_object_get(json_array_get(fs, f), "name"));
+    json_t *x = json_array_get(fs, f), *v = json_object_get(x, "values");
+    json_t *r = json_object_get(x, "range");
+    const char *n = json_string_value(json_object_get(x, "name"));
     snprintf(s->factor[f].name, sizeof s->factor[f].name, "%s", n ? n : "?");
+    size_t nv = json_is_array(v) ? json_array_size(v) : 0;
+    s->factor[f].value = nv ? malloc(nv * sizeof *s->factor[f].value) : NULL;
+    if (nv && !s->factor[f].value) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+    for (size_t i = 0; i < nv; i++)
+      s->factor[f].value[i] = json_number_value(json_array_get(v, i));
+    s->factor[f].nvalue = nv;
+    s->factor[f].lo = json_number_value(json_array_get(r, 0));
+    s->factor[f].hi = json_number_value(json_array_get(r, 1));
   }
   s->nout = json_array_size(os);
   for (size_t k = 0; k < s->nout; k++) {

@@ -63,10 +63,19 @@ char *fr_study_json(const frStudy *s);
 /* A sweep folder's study.json read back (names, factors, outputs, cases; not the overrides'
  * checks): for the merge of a folder whose shards ran elsewhere. */
 frStatus fr_study_from_json(const char *path, frStudy **out, frError *err);
+/* What a merge found: cases missing and failed, and per output the best case (the smallest
+ * value among the finished cases; ncase where none) and its value. */
+typedef struct frStudyMerged {
+  size_t missing, failed;
+  size_t best[FR_STUDY_MAX_OUTPUTS];
+  double value[FR_STUDY_MAX_OUTPUTS];
+} frStudyMerged;
 /* Merge the cases' results in dir (dir/cases/NAME/summary.json): sweep.csv (case, factors,
- * status, outputs, error) and sweep.json (the same, the best case per output); missing cases
- * are counted in *missing and listed with status "missing". */
-frStatus fr_study_merge(const frStudy *s, const char *dir, size_t *missing, frError *err);
+ * status, outputs, error), sweep.json (the same, the best case per output), the figures
+ * (effects.csv and effect_<factor>.png of a factorial or hypercube, cases.png of listed
+ * cases); missing cases are listed with status "missing". m (may be NULL) gets the counts and
+ * the best cases. */
+frStatus fr_study_merge(const frStudy *s, const char *dir, frStudyMerged *m, frError *err);
 
 #ifdef __cplusplus
 }

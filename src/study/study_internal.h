@@ -1,0 +1,17 @@
+/* Inside the studies: one merged row per case, and the merge's figures (study_plot.c). */
+#ifndef FLEXRIDE_STUDY_INTERNAL_H
+#define FLEXRIDE_STUDY_INTERNAL_H
+
+#include "flexride/study.h"
+
+typedef struct frMergeRow {
+  const char *status; /* "ok", "failed", "missing" */
+  char error[1024];
+  double out[FR_STUDY_MAX_OUTPUTS];
+} frMergeRow;
+
+/* effects.csv and effect_<factor>.png (factorial, hypercube) or cases.png (listed cases) into
+ * dir; a plot that cannot be made is a warning. */
+frStatus fr_study_plots(const frStudy *s, const frMergeRow *rows, const char *dir, frError *err);
+
+#endif

@@ -1,0 +1,160 @@
+/* The merge's figures: for a factorial or a Latin hypercube the main effects (per factor, the
+ * mean of each output over the finished cases at each of its levels; a hypercube's range cut
+ * into five equal bins), effects.csv and one PNG per factor with a panel per output; for
+ * listed cases a bar chart of each output per case (cases.png). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "flexride/output.h"
+#include "study_internal.h"
+
+#define FR_PLOT_OUTPUTS 8 /* panels of a figure */
+
+/* The level of case i for factor f (an index), and the number of levels. */
+static size_t fr_level(const frStudy *s, size_t f, size_t i, size_t *nlevel) {
+  const frStudyFactor *x = &s->factor[f];
+  double v = s->cases[i].value[f];
+  if (s->design != 1 && x->nvalue) {
+    *nlevel = x->nvalue;
+    for (size_t k = 0; k < x->nvalue; k++)
+      if (x->value[k] == v) return k;
+    return 0;
+  }
+  *nlevel = 5;
+  size_t b = x->hi > x->lo ? (size_t)(5.0 * (v - x->lo) / (x->hi - x->lo)) : 0;
+  return b > 4 ? 4 : b;
+}
+
+static double fr_level_x(const frStudy *s, size_t f, size_t k) {
+  const frStudyFactor *x = &s->factor[f];
+  if (s->design != 1 && x->nvalue) return x->value[k];
+  return x->lo + (x->hi - x->lo) * (0.1 + 0.2 * (double)k);
+}
+
+static frStatus fr_plot_file(const frPlot *p, frError *err) {
+  frError pe;
+  if (fr_plot_png(p, &pe) != FR_OK) fr_log(FR_LOG_WARNING, "sweep-merge: plot: %s", pe.msg);
+  (void)err;
+  return FR_OK;
+}
+
+/* Main effects: effects.csv (factor, level, mean of each output, cases) and a PNG a factor. */
+static frStatus fr_effects(const frStudy *s, const frMergeRow *rows, const char *dir,
+                           frError *err) {
+  char path[4200];
+  frStatus st = fr_path_join(path, sizeof path, dir, "effects.csv", err);
+  frOutFile f;
+  if (st == FR_OK) st = fr_outfile_open(&f, path, err);
+  if (st != FR_OK) return st;
+  size_t no = s->nout;
+  fputs("factor,level", f.fp);
+  for (size_t k = 0; k < no; k++)
+    fprintf(f.fp, ",%s", s->out[k]);
+  fputs(",cases\n", f.fp);
+  char num[FR_FMT_G17_MAX];
+  for (size_t fa = 0; fa < s->nfactor; fa++) {
+    size_t nl = 0;
+    (void)fr_level(s, fa, 0, &nl);
+    for (size_t l = 0; l < nl; l++) {
+      double sum[FR_STUDY_MAX_OUTPUTS] = {0};
+      size_t n = 0, lv;
+      for (size_t i = 0; i < s->ncase; i++) {
+        if (strcmp(rows[i].status, "ok") || fr_level(s, fa, i, &lv) != l) continue;
+        for (size_t k = 0; k < no; k++)
+          sum[k] += rows[i].out[k];
+        n++;
+      }
+      fprintf(f.fp, "%s", s->factor[fa].name);
+      fr_fmt_g17(fr_level_x(s, fa, l), num);
+      fprintf(f.fp, ",%s", num);
+      for (size_t k = 0; k < no; k++) {
+        fputc(',', f.fp);
+        if (n) fr_fmt_g17(sum[k] / (double)n, num), fputs(num, f.fp);
+      }
+      fprintf(f.fp, ",%zu\n", n);
+    }
+  }
+  if ((st = fr_outfile_commit(&f, err))) return st;
+  /* a PNG a factor, from a CSV of its rows */
+  for (size_t fa = 0; fa < s->nfactor; fa++) {
+    char csv[4200], png[4200], name[160], title[256];
+    snprintf(name, sizeof name, ".effect_%s.csv", s->factor[fa].name);
+    if ((st = fr_path_join(csv, sizeof csv, dir, name, err))) return st;
+    snprintf(name, sizeof name, "effect_%s.png", s->factor[fa].name);
+    if ((st = fr_path_join(png, sizeof png, dir, name, err))) return st;
+    FILE *in = fopen(path, "r"), *out = fopen(csv, "w");
+    char line[65536];
+    if (!in || !out) {
+      if (in) fclose(in);
+      if (out) fclose(out);
+      continue;
+    }
+    size_t nrow = 0;
+    for (int first = 1; fgets(line, sizeof line, in); first = 0) {
+      size_t n = strlen(s->factor[fa].name);
+      if (first || (!strncmp(line, s->factor[fa].name, n) && line[n] == ','))
+        fputs(strchr(line, ',') + 1, out), nrow += !first;
+    }
+    fclose(in), fclose(out);
+    snprintf(title, sizeof title, "study %s: main effect of %s (mean over the cases)", s->name,
+             s->factor[fa].name);
+    frPlot p = {0};
+    p.png = png, p.title = title, p.xlabel = s->factor[fa].name, p.ylabel = "";
+    size_t np = no < FR_PLOT_OUTPUTS ? no : FR_PLOT_OUTPUTS;
+    p.npanels = (int)np, p.nseries = np, p.width_px = 1000, p.height_px = 250 + 200 * (int)np;
+    for (size_t k = 0; k < np; k++) {
+      p.series[k] = (frPlotSeries){csv, 0, 1 + (int)k, s->out[k]};
+      p.panel[k] = (int)k;
+      p.panel_ylabel[k] = "";
+    }
+    if (nrow >= 2) fr_plot_file(&p, err);
+    unlink(csv);
+  }
+  return FR_OK;
+}
+
+/* Listed cases: each output per case as bars (cases.png), x the case's row in sweep.csv. */
+static frStatus fr_cases_plot(const frStudy *s, const frMergeRow *rows, const char *dir,
+                              frError *err) {
+  char csv[4200], png[4200], title[256];
+  frStatus st = fr_path_join(csv, sizeof csv, dir, ".cases_plot.csv", err);
+  if (st == FR_OK) st = fr_path_join(png, sizeof png, dir, "cases.png", err);
+  if (st != FR_OK) return st;
+  FILE *out = fopen(csv, "w");
+  if (!out) return FR_OK;
+  fputs("case", out);
+  for (size_t k = 0; k < s->nout; k++)
+    fprintf(out, ",%s", s->out[k]);
+  fputc('\n', out);
+  for (size_t i = 0; i < s->ncase; i++) {
+    fprintf(out, "%zu", i + 1);
+    for (size_t k = 0; k < s->nout; k++)
+      fprintf(out, ",%.17g", strcmp(rows[i].status, "ok") ? NAN : rows[i].out[k]);
+    fputc('\n', out);
+  }
+  fclose(out);
+  char xl[2048];
+  size_t off = (size_t)snprintf(xl, sizeof xl, "case:");
+  for (size_t i = 0; i < s->ncase && off < sizeof xl - 80; i++)
+    off += (size_t)snprintf(xl + off, sizeof xl - off, " %zu %s", i + 1, s->cases[i].name);
+  snprintf(title, sizeof title, "study %s: outputs per case", s->name);
+  frPlot p = {0};
+  size_t np = s->nout < FR_PLOT_OUTPUTS ? s->nout : FR_PLOT_OUTPUTS;
+  p.png = png, p.title = title, p.xlabel = xl, p.ylabel = "", p.bars = 1;
+  p.npanels = (int)np, p.nseries = np, p.width_px = 1200, p.height_px = 250 + 200 * (int)np;
+  p.xmin = 0.5, p.xmax = (double)s->ncase + 0.5;
+  for (size_t k = 0; k < np; k++) {
+    p.series[k] = (frPlotSeries){csv, 0, 1 + (int)k, s->out[k]};
+    p.panel[k] = (int)k;
+  }
+  fr_plot_file(&p, err);
+  unlink(csv);
+  return FR_OK;
+}
+
+frStatus fr_study_plots(const frStudy *s, const frMergeRow *rows, const char *dir, frError *err) {
+  return s->design == 2 ? fr_cases_plot(s, rows, dir, err) : fr_effects(s, rows, dir, err);
+}
