@@ -176,11 +176,11 @@ static void test_mirror(void **state) {
   print_message("left - right over %zu row pairs: worst %.3g, of the rates along the travel "
                 "%.3g (relative to 1 or the value)\n",
                 n, worst, rates);
-  /* the geometry and loads to 1e-9; the rates (the equilibrium's tangent through the Newton
-     matrix) to 1e-8: the roll centre height P_y v_y / v_z multiplies the tangent's rounding
-     (about 1e-11) by the half track in mm */
+  /* the geometry and loads to 1e-9, and the rates along the travel (the equilibrium's tangent
+     through the Newton matrix, whose central differences of 0.1 mm and 0.1 mrad keep the
+     rounding of left and right below that) */
   assert_true(worst <= 1e-9);
-  assert_true(rates <= 1e-8);
+  assert_true(rates <= 1e-9);
   fr_kc_result_free(r);
   fr_vehicle_model_free(m);
   dCloseODE();

@@ -27,7 +27,8 @@ static uint64_t fr_mix(uint64_t *s) {
 }
 static double fr_unit(uint64_t *s) { return (double)(fr_mix(s) >> 11) * 0x1.0p-53; }
 
-static frStatus fr_factor_read(frCfg f, frStudyFactor *x, int lhs, frError *err) {
+static frStatus fr_factor_read(frCfg f, frStudyFactor *x, int design, frError *err) {
+  int lhs = design == 1;
   frStatus st = fr_cfg_string(f, "name", FR_REQUIRED, x->name, sizeof x->name, err);
   frCfg keys;
   size_t nk = 0;
@@ -40,6 +41,7 @@ static frStatus fr_factor_read(frCfg f, frStudyFactor *x, int lhs, frError *err)
   x->nkey = nk;
   if (st != FR_OK) return st;
   int has_v = fr_cfg_has(f, "values"), has_r = fr_cfg_has(f, "range");
+  if (design == 2 && !has_v && !has_r) return FR_OK; /* listed cases give the values */
   if (has_v == has_r)
     return fr_cfg_error(f, "name", err, "factor %s: expected values or range, found %s", x->name,
                         has_v ? "both" : "neither");
@@ -272,7 +274,7 @@ static frStatus fr_study_doc(frDoc *doc, frStudy *s, frError *err) {
   for (size_t f = 0; f < nf && st == FR_OK; f++) {
     frCfg x = fr_cfg_item(fs, f);
     fr_cfg_mark(x, "name", s->factor[f].at, sizeof s->factor[f].at);
-    st = fr_factor_read(x, &s->factor[f], s->design == 1, err);
+    st = fr_factor_read(x, &s->factor[f], s->design, err);
     s->nfactor = f + 1;
   }
   if (st == FR_OK && fr_cfg_has(root, "outputs")) {

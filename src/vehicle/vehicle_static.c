@@ -377,12 +377,14 @@ static frStatus fr_static_residual(frStatic *s, const frStaticSpec *sp, const do
   return FR_OK;
 }
 
-/* The Newton matrix at the solved poses: d r / d pose by central differences (steps of 1e-7 m
- * and rad), the reactions' columns J^T, the joints' rows J; factored. */
+/* The Newton matrix at the solved poses: d r / d pose by central differences (steps of 1e-4 m
+ * and rad: smaller ones let rounding part a mirrored pair's tangents by 1e-8, 1e-4 keeps them
+ * within 5e-10 and the compliances within 5e-5 of differences of the solutions), the reactions'
+ * columns J^T, the joints' rows J; factored. */
 static frStatus fr_static_matrix(frStatic *s, const frStaticSpec *sp, frError *err) {
   int nx = 6 * s->nb, n = s->n;
   frStatus st = FR_OK;
-  const double h = 1e-5;
+  const double h = 1e-4;
   for (int col = 0; col < nx && st == FR_OK; col++) {
     double d[6] = {0, 0, 0, 0, 0, 0};
     int j = col / 6, k = s->body[j];
