@@ -309,6 +309,8 @@ fbStatus fb_card_pbarl(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   b->J = s.J;
   b->K1 = s.K1;
   b->K2 = s.K2;
+  b->ndim = nd;
+  memcpy(b->dim, dim, (size_t)nd * sizeof *dim);
   p->deck->nprop++;
   return FB_OK;
 }

@@ -3,5 +3,6 @@ target_sources(flexbody PRIVATE
   fe_beam.c
   fe_dofs.c
   fe_assemble.c
+  fe_section.c
   fe_static.c)
 target_include_directories(flexbody PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

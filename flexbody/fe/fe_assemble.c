@@ -68,31 +68,33 @@ static void fb_grid_dofs(size_t ga, size_t gb, size_t *fd) {
     fd[c] = 6 * ga + (size_t)c, fd[6 + c] = 6 * gb + (size_t)c;
 }
 
-static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o, fbError *err) {
-  int consistent = o->coupmass < 0 ? d->coupmass > 0 : o->coupmass > 0;
-  long *gscale = calloc(d->ngroup + 1, sizeof *gscale);
-  if (!gscale) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
-  for (size_t s = 0; s < o->nscale; s++) {
-    long gi = fb_bdf_group_index(d, o->scale_group[s]);
-    if (gi < 0 || !(o->scale_E[s] > 0)) {
-      free(gscale);
-      return fb_error_set(err, FB_ERR_INPUT, "stiffness scaling: %s '%s'",
-                          gi < 0 ? "no $GROUP named" : "factor must be > 0 for group",
-                          o->scale_group[s]);
-    }
-    gscale[gi] = (long)s + 1;
+/* Per group, 1 + the index of its factor in names/f (0: none); an unknown group or a factor
+ * that is not > 0 and finite is FB_ERR_INPUT. */
+static fbStatus fb_group_factors(const fbBdfDeck *d, size_t n, const char *const *names,
+                                 const double *f, const char *what, long *gi_of, fbError *err) {
+  for (size_t s = 0; s < n; s++) {
+    long gi = fb_bdf_group_index(d, names[s]);
+    if (gi < 0 || !(f[s] > 0) || f[s] > 1e300)
+      return fb_error_set(err, FB_ERR_INPUT, "%s scaling: %s '%s'", what,
+                          gi < 0 ? "no $GROUP named" : "factor must be > 0 and finite for group",
+                          names[s]);
+    gi_of[gi] = (long)s + 1;
   }
-  fbStatus st = FB_OK;
-  for (size_t i = 0; i < d->nbeam && st == FB_OK; i++) {
-    const fbBdfBeam *b = &d->beams[i];
-    const fbBdfBeamProp *p = d->props;
-    while (p->id != b->pid)
-      p++;
-    const fbBdfMat *mt = d->mats;
-    while (mt->id != p->mid)
-      mt++;
-    double f = b->group >= 0 && gscale[b->group] ? o->scale_E[gscale[b->group] - 1] : 1.0;
-    fbBeamSection s = {mt->E * f,
+  return FB_OK;
+}
+
+/* The section of beam b: its property's, or scaled for its group. */
+static fbStatus fb_beam_section(const fbBdfDeck *d, const fbFeOptions *o, const long *gs,
+                                const long *gt, const fbBdfBeam *b, fbBeamSection *s,
+                                fbError *err) {
+  const fbBdfBeamProp *p = d->props;
+  while (p->id != b->pid)
+    p++;
+  const fbBdfMat *mt = d->mats;
+  while (mt->id != p->mid)
+    mt++;
+  double f = b->group >= 0 && gs[b->group] ? o->scale_E[gs[b->group] - 1] : 1.0;
+  *s = (fbBeamSection){mt->E * f,
                        mt->G * f,
                        mt->rho * d->wtmass,
                        p->A,
@@ -105,6 +107,26 @@ static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o,
                        p->nsm * d->wtmass,
                        p->nsi * d->wtmass,
                        b->is_beam};
+  if (b->group < 0 || !gt[b->group]) return FB_OK;
+  return fb_fe_section_scaled(p, o->section_t[gt[b->group] - 1], s, err);
+}
+
+static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o, fbError *err) {
+  int consistent = o->coupmass < 0 ? d->coupmass > 0 : o->coupmass > 0;
+  long *gs = calloc(2 * (d->ngroup + 1), sizeof *gs), *gt = gs + d->ngroup + 1;
+  if (!gs) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  fbStatus st = fb_group_factors(d, o->nscale, o->scale_group, o->scale_E, "stiffness", gs, err);
+  if (st == FB_OK)
+    st = fb_group_factors(d, o->nsection, o->section_group, o->section_t, "section", gt, err);
+  for (size_t i = 0; i < d->nbeam && st == FB_OK; i++) {
+    const fbBdfBeam *b = &d->beams[i];
+    fbBeamSection s;
+    fbError sub;
+    if (fb_beam_section(d, o, gs, gt, b, &s, &sub) != FB_OK) {
+      st = fb_error_set(err, FB_ERR_INPUT, "%s:%d: %s %d: %s", b->loc.file, b->loc.line,
+                        b->is_beam ? "CBEAM" : "CBAR", b->id, sub.msg);
+      break;
+    }
     size_t ga = (size_t)fb_bdf_grid_index(d, b->ga), gb = (size_t)fb_bdf_grid_index(d, b->gb);
     double v[3];
     if (b->g0) {
@@ -115,7 +137,6 @@ static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o,
       memcpy(v, b->v, sizeof v);
     }
     double ke[144], me[144];
-    fbError sub;
     if (fb_fe_beam_matrices(&s, d->grids[ga].x, d->grids[gb].x, v, b->wa, b->wb, consistent, ke, me,
                             &sub) != FB_OK) {
       st = fb_error_set(err, FB_ERR_INPUT, "%s:%d: %s %d: %s", b->loc.file, b->loc.line,
@@ -127,7 +148,7 @@ static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o,
     fb_scatter(a, fd, 12, ke, 0);
     fb_scatter(a, fd, 12, me, 1);
   }
-  free(gscale);
+  free(gs);
   return st;
 }
 

@@ -38,6 +38,8 @@ typedef struct fbBdfBeamProp {
   double nsi;      /* non-structural mass moment of inertia per length (PBEAM) [mass length] */
   double K1, K2;   /* shear area factors in planes 1 and 2; 0: no shear flexibility */
   char section[9]; /* PBARL/PBEAML type ("ROD", ...) or "" */
+  int ndim;        /* PBARL/PBEAML: number of DIMs (0: PBAR/PBEAM) */
+  double dim[8];   /* PBARL/PBEAML dimensions DIM1..DIMn [length] (ndim) */
   fbBdfLoc loc;
 } fbBdfBeamProp;
 

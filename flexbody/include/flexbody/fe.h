@@ -29,8 +29,12 @@ typedef struct fbFeOptions {
   int ignore_ps; /* 1: ignore GRID PS permanent constraints (free-free body) */
   int coupmass;  /* -1 the deck's PARAM,COUPMASS (default), 0 lumped, 1 consistent */
   size_t nscale; /* number of group stiffness scalings */
-  const char *const *scale_group; /* named groups ($GROUP) whose beams get E scaled (nscale) */
-  const double *scale_E;          /* factors on E (and G) of those beams [-] (nscale) */
+  const char *const *scale_group;   /* named groups ($GROUP) whose beams get E scaled (nscale) */
+  const double *scale_E;            /* factors on E (and G) of those beams [-] (nscale) */
+  size_t nsection;                  /* number of group section scalings */
+  const char *const *section_group; /* named groups whose beam sections are scaled (nsection) */
+  const double *section_t;          /* factors on the wall thickness of those beams' sections [-]
+                                       (nsection; see fb_fe_section_scaled) */
 } fbFeOptions;
 
 /* The default options (case-control SPC, deck PARAMs). */
@@ -96,6 +100,13 @@ typedef struct fbBeamSection {
   double nsm, nsi;          /* non-structural mass [kg/m] and its rotary inertia [kg m] */
   int is_beam;              /* CBEAM: lumped mass carries torsional inertia */
 } fbBeamSection;
+/* The section of a property with its wall thickness scaled by f > 0. PBARL/PBEAML: the
+ * thickness DIMs scaled (TUBE: the wall ro - ri, the outer radius kept; BOX DIM3, DIM4; I DIM4..
+ * DIM6; CHAN, T, L DIM3, DIM4) and the section recomputed, shear factors included; the solid
+ * ROD and BAR, and PBAR/PBEAM (properties only), as a thin-walled section: A, I1, I2, I12, J
+ * times f, K1, K2 kept. s gets A, I1, I2, I12, J, K1, K2; a wall that no longer fits the
+ * section is FB_ERR_INPUT naming the property. */
+fbStatus fb_fe_section_scaled(const fbBdfBeamProp *p, double f, fbBeamSection *s, fbError *err);
 fbStatus fb_fe_beam_matrices(const fbBeamSection *s, const double xa[3], const double xb[3],
                              const double v[3], const double *wa, const double *wb, int consistent,
                              double *k, double *m, fbError *err);
