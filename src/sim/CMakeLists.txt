@@ -6,6 +6,7 @@ target_sources(flexride PRIVATE
   sim_world.c
   sim_settle.c
   sim_body.c
+  sim_body_cache.c
   sim_modes.c
   sim_monitor.c
   sim_scenario.c

@@ -15,29 +15,60 @@
 
 #define FR_RESIDUAL_BLOCKS 2 /* Krylov blocks of residual vectors per mount load */
 
+/* The variant's groups are the deck's, and its section factors give walls that fit. */
+static frStatus fr_body_groups(const frScnBody *sb, const fbBdfDeck *d, const char *model,
+                               frError *err) {
+  for (int kind = 0; kind < 2; kind++) {
+    const frScnScale *sc = kind ? sb->scale_section : sb->scale_E;
+    size_t n = kind ? sb->nscale_section : sb->nscale_E;
+    const char *key = kind ? "body.scale_section" : "body.scale_E";
+    for (size_t i = 0; i < n; i++) {
+      long gi = fb_bdf_group_index(d, sc[i].group);
+      if (gi < 0) {
+        char names[512] = "";
+        for (size_t g = 0, len = 0; g < d->ngroup && len < sizeof names; g++)
+          len += (size_t)snprintf(names + len, sizeof names - len, "%s%s", g ? ", " : "",
+                                  d->groups[g].name);
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "%s: %s.%s: expected an element group of the body model %s "
+                            "($GROUP: %s), found '%s'",
+                            sc[i].at, key, sc[i].group, model, d->ngroup ? names : "none",
+                            sc[i].group);
+      }
+      for (size_t e = 0; kind && e < d->nbeam; e++) {
+        const fbBdfBeam *b = &d->beams[e];
+        const fbBdfBeamProp *p = d->props;
+        while (b->group == gi && p->id != b->pid)
+          p++;
+        fbBeamSection bs;
+        fbError fe_err;
+        if (b->group == gi && fb_fe_section_scaled(p, sc[i].factor, &bs, &fe_err) != FB_OK)
+          return fr_error_set(err, FR_ERR_INPUT,
+                              "%s: %s.%s: expected a factor that keeps the walls of the "
+                              "group's sections inside them, found %g (%s)",
+                              sc[i].at, key, sc[i].group, sc[i].factor, fe_err.msg);
+      }
+    }
+  }
+  return FR_OK;
+}
+
 /* The deck's modes: nmodes free-free normal modes (every grid), residual modes at the
  * mounts (x, y, z loads) if asked. */
-static frStatus fr_body_solve(const frScenario *s, const frBodyRef *b, fbModal **out,
+static frStatus fr_body_modes(const frScenario *s, const frBodyRef *b, const fbBdfDeck *deck,
+                              const fbFeOptions *fo, const fbModesOptions *mo, fbModal **out,
                               frError *err) {
   fbError fe_err;
   fb_error_clear(&fe_err);
-  fbBdfDeck *deck = NULL;
   fbFeModel *fe = NULL;
-  if (fb_bdf_load(b->model, &deck, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
-  fbFeOptions fo = fb_fe_options_default();
-  fo.spc_set = 0, fo.ignore_ps = 1;
-  fbStatus fs = fb_fe_build(deck, &fo, &fe, &fe_err);
-  fb_bdf_free(deck);
-  if (fs != FB_OK) return fr_error_from_fb(err, &fe_err);
+  if (fb_fe_build(deck, fo, &fe, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
   frStatus st = FR_OK;
   if (s->body.modes + 6 > (long)fe->n)
     st = fr_error_set(err, FR_ERR_INPUT,
                       "%s: body.modes: expected at most %zu modes (the body model %s has %zu "
                       "DOFs, six of them rigid-body modes), found %ld",
                       s->body.at_modes, fe->n > 6 ? fe->n - 6 : 0, b->model, fe->n, s->body.modes);
-  fbModesOptions mo = fb_modes_options_default();
-  mo.nmodes = (size_t)s->body.modes, mo.free_free = 1;
-  if (st == FR_OK && fb_modes_solve(fe, &mo, out, &fe_err) != FB_OK)
+  if (st == FR_OK && fb_modes_solve(fe, mo, out, &fe_err) != FB_OK)
     st = fr_error_from_fb(err, &fe_err);
   if (st == FR_OK && s->body.residual) {
     fbFrfPoint pts[3 * FR_CORNER_COUNT];
@@ -52,6 +83,41 @@ static frStatus fr_body_solve(const frScenario *s, const frBodyRef *b, fbModal *
     *out = a;
   }
   fb_fe_free(fe);
+  return st;
+}
+
+/* The body's modes from its deck; a body variant (scaled groups) from the cache when it holds
+ * the variant's checksum, else solved and stored there. */
+static frStatus fr_body_solve(frScenario *s, const frBodyRef *b, const int *ids, size_t nid,
+                              fbModal **out, frError *err) {
+  frScnBody *sb = &s->body;
+  fbError fe_err;
+  fb_error_clear(&fe_err);
+  fbBdfDeck *deck = NULL;
+  if (fb_bdf_load(b->model, &deck, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
+  const char *gE[FR_SCN_BODY_SCALES], *gt[FR_SCN_BODY_SCALES];
+  double fE[FR_SCN_BODY_SCALES], ft[FR_SCN_BODY_SCALES];
+  for (size_t i = 0; i < sb->nscale_E; i++)
+    gE[i] = sb->scale_E[i].group, fE[i] = sb->scale_E[i].factor;
+  for (size_t i = 0; i < sb->nscale_section; i++)
+    gt[i] = sb->scale_section[i].group, ft[i] = sb->scale_section[i].factor;
+  fbFeOptions fo = fb_fe_options_default();
+  fo.spc_set = 0, fo.ignore_ps = 1;
+  fo.nscale = sb->nscale_E, fo.scale_group = gE, fo.scale_E = fE;
+  fo.nsection = sb->nscale_section, fo.section_group = gt, fo.section_t = ft;
+  fbModesOptions mo = fb_modes_options_default();
+  mo.nmodes = (size_t)sb->modes, mo.free_free = 1;
+  int variant = sb->nscale_E + sb->nscale_section > 0;
+  frStatus st = fr_body_groups(sb, deck, b->model, err);
+  if (st == FR_OK && variant) {
+    sb->variant = fr_body_variant_checksum(sb, deck->checksum, &fo, &mo, b->mount, FR_CORNER_COUNT,
+                                           FR_RESIDUAL_BLOCKS);
+    *out = fr_body_cache_load(sb->variant, deck->checksum, mo.nmodes, sb->residual, ids, nid);
+    sb->from_cache = *out != NULL;
+  }
+  if (st == FR_OK && !*out) st = fr_body_modes(s, b, deck, &fo, &mo, out, err);
+  if (st == FR_OK && variant && !sb->from_cache) fr_body_cache_store(sb->variant, *out);
+  fb_bdf_free(deck);
   return st;
 }
 
@@ -80,8 +146,19 @@ static frStatus fr_body_file(const frScenario *s, const char *path, fbModal **ou
   return FR_OK;
 }
 
+/* A body variant needs the deck: a modal file's modes cannot be scaled. */
+static frStatus fr_body_variant_file(const frScenario *s, const char *file, frError *err) {
+  const frScnBody *sb = &s->body;
+  if (!file || sb->nscale_E + sb->nscale_section == 0) return FR_OK;
+  const frScnScale *sc = sb->nscale_E ? sb->scale_E : sb->scale_section;
+  return fr_error_set(err, FR_ERR_INPUT,
+                      "%s: %s: expected the body model as a deck (body.model a .bdf, without "
+                      "body.modal) to scale its groups, found the modal file %s",
+                      sc->at, sb->nscale_E ? "body.scale_E" : "body.scale_section", file);
+}
+
 frStatus fr_case_body(frCase *c, frError *err) {
-  const frScenario *s = &c->s;
+  frScenario *s = &c->s;
   const frBodyRef *b = &c->model->body;
   if (!s->body.flexible) return FR_OK;
   if (!b->on)
@@ -89,9 +166,6 @@ frStatus fr_case_body(frCase *c, frError *err) {
                         "%s: body.type: expected rigid: the vehicle %s has no body section "
                         "(body.model, body.mounts, body.points) to make flexible",
                         s->body.at_type, c->model->path);
-  fbModal *m = NULL;
-  const char *file = b->model_fbm ? b->model : b->modal[0] ? b->modal : NULL;
-  frStatus st = file ? fr_body_file(s, file, &m, err) : fr_body_solve(s, b, &m, err);
   /* shapes at the mounts and points only */
   int ids[FR_CORNER_COUNT + FR_POINT_MAX];
   size_t n = 0;
@@ -99,6 +173,11 @@ frStatus fr_case_body(frCase *c, frError *err) {
     ids[n++] = b->mount[i];
   for (size_t p = 0; p < c->model->npoint; p++)
     ids[n++] = b->point[p];
+  fbModal *m = NULL;
+  const char *file = b->model_fbm ? b->model : b->modal[0] ? b->modal : NULL;
+  frStatus st = fr_body_variant_file(s, file, err);
+  if (st == FR_OK)
+    st = file ? fr_body_file(s, file, &m, err) : fr_body_solve(s, b, ids, n, &m, err);
   fbError fe_err;
   fb_error_clear(&fe_err);
   if (st == FR_OK && fb_modal_subset(m, ids, n, &c->modal, &fe_err) != FB_OK)

@@ -3,10 +3,18 @@
 #ifndef FLEXRIDE_SIM_INTERNAL_H
 #define FLEXRIDE_SIM_INTERNAL_H
 
+#include "flexbody/modes.h"
 #include "flexride/run.h"
 #include "vehicle_internal.h"
 
 #define FR_SCN_FEATURES 32
+/* A body variant's factor on one element group of the deck (body.scale_E, body.scale_section). */
+#define FR_SCN_BODY_SCALES 8
+typedef struct frScnScale {
+  char group[64]; /* $GROUP name */
+  double factor;  /* factor on Young's modulus or on the wall thickness [-] */
+  char at[1100];  /* "file:line:col" of the key, for messages */
+} frScnScale;
 /* The scenario's body section: the chassis rigid or flexible (the vehicle file's body
  * model), and the flexible body's modal basis and damping. */
 typedef struct frScnBody {
@@ -19,6 +27,11 @@ typedef struct frScnBody {
   char at_type[1100];     /* "file:line:col" of body.type, body.modes, body.residual (of the */
   char at_modes[1100];    /*   section or the file where absent), for messages */
   char at_residual[1100];
+  size_t nscale_E, nscale_section;              /* entries of body.scale_E, body.scale_section */
+  frScnScale scale_E[FR_SCN_BODY_SCALES];       /* factors on E of named groups */
+  frScnScale scale_section[FR_SCN_BODY_SCALES]; /* factors on their sections' walls */
+  unsigned long long variant;                   /* set by the case load: the variant checksum */
+  int from_cache;                               /*   and 1 if its modes came from the cache */
 } frScnBody;
 typedef struct frScenario {
   char path[1024];         /* scenario file */
@@ -148,6 +161,18 @@ void fr_modes_free(frModeStats *ms);
 
 /* The modal model and options of a flexible case (sim_body.c); nothing for a rigid one. */
 frStatus fr_case_body(frCase *c, frError *err);
+/* The cache of body variants' modes (sim_body_cache.c): the variant's checksum (the deck
+ * checksum, the scalings in group order, the assembly and modal solver options, the residual
+ * modes' mounts and blocks, the LAPACK thread setting); its modes from the cache folder
+ * (NULL when absent, truncated or not the variant's: never trusted; the deck's checksum
+ * restored); and its modes stored there atomically, the file's source_checksum the variant's
+ * (a failure only logs a warning). */
+uint64_t fr_body_variant_checksum(const frScnBody *sb, uint64_t deck, const fbFeOptions *fo,
+                                  const fbModesOptions *mo, const int *mounts, int nmount,
+                                  int nblock);
+fbModal *fr_body_cache_load(uint64_t variant, uint64_t deck, size_t nmodes, int residual,
+                            const int *ids, size_t nid);
+void fr_body_cache_store(uint64_t variant, fbModal *m);
 
 /* Results (sim_summary.c). The warnings (a json_t * array of strings) into res. */
 frStatus fr_results_warnings(frRunResults *res, const void *warnings, frError *err);

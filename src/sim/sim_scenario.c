@@ -78,8 +78,34 @@ static frStatus fr_scenario_output(frCfg root, frScenario *s, frError *err) {
   return FR_OK;
 }
 
+/* body.scale_E / body.scale_section: {GROUP: factor, ...}, each factor > 0 and finite; the
+ * groups are checked against the deck when the case is loaded. */
+static frStatus fr_scenario_scales(frCfg m, const char *key, frScnScale *out, size_t *n,
+                                   frError *err) {
+  frCfg g;
+  frStatus st = fr_cfg_map(m, key, FR_OPTIONAL, &g, err);
+  if (st != FR_OK || fr_cfg_is_null(g)) return st;
+  size_t k = fr_cfg_size(g);
+  if (k == 0)
+    return fr_cfg_error(m, key, err,
+                        "expected element groups of the body model and their factors "
+                        "({GROUP: factor, ...}), found an empty mapping");
+  if (k > FR_SCN_BODY_SCALES)
+    return fr_cfg_error(m, key, err, "expected at most %d element groups, found %zu",
+                        FR_SCN_BODY_SCALES, k);
+  for (size_t i = 0; i < k && st == FR_OK; i++) {
+    if (!fr_cfg_key_at(g, i, out[i].group, sizeof out[i].group))
+      return fr_cfg_error(m, key, err, "expected group names of at most %zu characters",
+                          sizeof out[i].group - 1);
+    fr_cfg_mark(g, out[i].group, out[i].at, sizeof out[i].at);
+    st = fr_cfg_real(g, out[i].group, FR_REQUIRED, FR_BOUND_POS, &out[i].factor, err);
+  }
+  *n = k;
+  return st;
+}
+
 /* body: type rigid | flexible, modes, residual, damping default | model, stiffness_scale,
- * method exact | cvode. */
+ * method exact | cvode, scale_E and scale_section (a body variant). */
 static frStatus fr_scenario_body(frCfg root, frScenario *s, frError *err) {
   static const char *const types[] = {"rigid", "flexible", NULL};
   static const char *const damping[] = {"default", "model", NULL};
@@ -101,7 +127,9 @@ static frStatus fr_scenario_body(frCfg root, frScenario *s, frError *err) {
       (st = fr_cfg_choice(m, "damping", FR_OPTIONAL, damping, &b->damping, err)) ||
       (st = fr_cfg_real(m, "stiffness_scale", FR_OPTIONAL, FR_BOUND_RANGE(1e-3, 1e6),
                         &b->stiffness_scale, err)) ||
-      (st = fr_cfg_choice(m, "method", FR_OPTIONAL, methods, &b->method, err)))
+      (st = fr_cfg_choice(m, "method", FR_OPTIONAL, methods, &b->method, err)) ||
+      (st = fr_scenario_scales(m, "scale_E", b->scale_E, &b->nscale_E, err)) ||
+      (st = fr_scenario_scales(m, "scale_section", b->scale_section, &b->nscale_section, err)))
     return st;
   return FR_OK;
 }

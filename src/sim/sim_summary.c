@@ -362,6 +362,12 @@ static json_t *fr_body_json(const frScenario *s, const frVehicleModel *m, const 
         json_pack("{s:i,s:f}", "node", b->mount[i], "distance_m", b->mount_dist[i]));
   json_object_set_new(j, "mounts", md);
   if (!res->flexible) return j;
+  if (s->body.nscale_E + s->body.nscale_section > 0) { /* a body variant */
+    snprintf(sum, sizeof sum, "%016llx", s->body.variant);
+    json_object_set_new(
+        j, "variant",
+        json_pack("{s:s,s:b}", "checksum", sum, "modes_from_cache", s->body.from_cache));
+  }
   json_object_set_new(j, "rigid_coupling", fr_jreal(res->rigid_coupling));
   json_object_set_new(j, "rigid_coupling_limit", json_real(FR_RIGID_COUPLING_WARN));
   json_t *modes = json_array();
