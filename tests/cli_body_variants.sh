@@ -2,8 +2,9 @@
 # Body variants of the flexible sedan (body.scale_E, body.scale_section): the variant's modes
 # against flexride modes --scale and against the deck edited by hand; stiffer strut towers
 # raise the modes; the modes cache (a second load reads them, bit for bit the same run, and
-# faster; a truncated or foreign cache file is ignored and rewritten); bad input (exit 2, the
-# key's file:line:col, nothing written). usage: cli_body_variants.sh SOURCE_DIR BINARY_DIR
+# faster; a truncated or foreign cache file is ignored and rewritten; two processes writing it
+# at once); bad input (exit 2, the key's file:line:col, nothing written).
+# usage: cli_body_variants.sh SOURCE_DIR BINARY_DIR
 set -u
 src=$1
 fr=$2/tools/flexride
@@ -87,7 +88,20 @@ run e4_foreign "${E4[@]}"
 same e4 e4_foreign
 cmp -s "$f" "$FLEXRIDE_CACHE/$(variant s2).fbm" && fail "the foreign cache file not rewritten"
 
-# 5. bad input in a file: exit 2, the key's file:line:col, nothing written
+# 5. two processes solving the same variant at once into an empty cache: both runs as e4, one
+# whole cache file, no temporary left
+export FLEXRIDE_CACHE=$tmp/cache2
+run e4_p1 "${E4[@]}" & p1=$!
+run e4_p2 "${E4[@]}" & p2=$!
+wait $p1 || fail "concurrent run 1"
+wait $p2 || fail "concurrent run 2"
+same e4 e4_p1
+same e4 e4_p2
+[ "$(ls -A "$FLEXRIDE_CACHE")" = "$(variant e4).fbm" ] || fail "cache folder: $(ls -A "$FLEXRIDE_CACHE")"
+run e4_p3 "${E4[@]}"
+[ "$(cached e4_p3)" = true ] || fail "the concurrently written cache file not read"
+
+# 6. bad input in a file: exit 2, the key's file:line:col, nothing written
 sed "s|^vehicle: ../vehicles|vehicle: $src/vehicles|; s|^body:|body:\n  scale_E: {STRUT_FL: 2, STRUT_XX: 3}|" \
   "$scn" > "$tmp/bad.yaml"
 line=$(grep -n 'scale_E' "$tmp/bad.yaml" | cut -d: -f1)
