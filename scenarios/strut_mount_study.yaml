@@ -13,7 +13,7 @@ factors:
     keys: [body.scale_section.STRUT_FL, body.scale_section.STRUT_FR, body.scale_section.STRUT_RL,
            body.scale_section.STRUT_RR]
 cases:
-  - {name: RIGID, values: [1], set: [body.type=rigid]}
+  - {name: RIGID, values: [1], set: [body.type=rigid], reference: true}
   - {name: ORIGINAL, values: [1]}
   - {name: STIFF1, values: [0.5]}
   - {name: STIFF2, values: [2]}

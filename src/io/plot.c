@@ -58,6 +58,8 @@ static void fr_gp_yticks(FILE *fp, const frPlot *p, int panel, int ndiv) {
           "fr_hi\n",
           fp);
   }
+  if (p->bars) /* bars stand on 0: the axis spans it */
+    fputs("fr_lo = fr_lo > 0 ? 0 : fr_lo; fr_hi = fr_hi < 0 ? 0 : fr_hi\n", fp);
   fputs("fr_r = fr_hi - fr_lo\n"
         "if (fr_r <= 0) { fr_r = abs(fr_hi) > 0 ? abs(fr_hi) : 1 }\n"
         "fr_e = 10**floor(log10(fr_r / fr_ndiv)); fr_m = fr_r / fr_ndiv / fr_e\n"

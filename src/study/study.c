@@ -157,6 +157,7 @@ static frStatus fr_study_cases(frStudy *s, frCfg root, char **fixed, size_t nfix
         st = fr_cfg_error(c, "values", err, "expected %zu values (one per factor), found %zu",
                           s->nfactor, nv);
       if (st == FR_OK) st = fr_strings(c, "set", &own, &nown, err);
+      if (st == FR_OK) st = fr_cfg_bool(c, "reference", FR_OPTIONAL, &k->reference, err);
       if (st == FR_OK)
         st = fr_case_make(s, k, (const char *const *)fixed, nfixed, (const char *const *)own, nown,
                           err);
@@ -220,6 +221,7 @@ static frStatus fr_study_cases(frStudy *s, frCfg root, char **fixed, size_t nfix
 static frStatus fr_study_check(frStudy *s, char **fixed, frError *err) {
   for (size_t f = 0; f < s->nfactor; f++) {
     const frStudyFactor *x = &s->factor[f];
+    if (s->design == 2 && x->nvalue == 0) continue; /* the listed cases give its values */
     size_t nv = x->nvalue ? x->nvalue : 2;
     for (size_t v = 0; v < nv; v++) {
       double val = x->nvalue ? x->value[v] : (v ? x->hi : x->lo);

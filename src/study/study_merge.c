@@ -37,7 +37,8 @@ char *fr_study_json(const frStudy *s) {
       json_array_append_new(v, json_real(c->value[f]));
     for (size_t k = 0; k < c->nset; k++)
       json_array_append_new(set, json_string(c->set[k]));
-    json_array_append_new(cs, json_pack("{s:s,s:o,s:o}", "name", c->name, "values", v, "set", set));
+    json_array_append_new(cs, json_pack("{s:s,s:o,s:o,s:b}", "name", c->name, "values", v, "set",
+                                        set, "reference", c->reference));
   }
   json_object_set_new(j, "factors", fs);
   json_object_set_new(j, "outputs", os);
@@ -137,7 +138,7 @@ static frStatus fr_merge_json(const frStudy *s, const frMergeRow *rows, size_t m
   for (size_t k = 0; k < s->nout; k++) {
     size_t b = s->ncase;
     for (size_t i = 0; i < s->ncase; i++)
-      if (!strcmp(rows[i].status, "ok") && isfinite(rows[i].out[k]) &&
+      if (!strcmp(rows[i].status, "ok") && !s->cases[i].reference && isfinite(rows[i].out[k]) &&
           (b == s->ncase || rows[i].out[k] < rows[b].out[k]))
         b = i;
     json_object_set_new(
@@ -175,7 +176,7 @@ frStatus fr_study_merge(const frStudy *s, const char *dir, frStudyMerged *m, frE
     for (size_t k = 0; k < s->nout; k++) {
       m->best[k] = s->ncase, m->value[k] = NAN;
       for (size_t i = 0; i < s->ncase; i++)
-        if (!strcmp(rows[i].status, "ok") && isfinite(rows[i].out[k]) &&
+        if (!strcmp(rows[i].status, "ok") && !s->cases[i].reference && isfinite(rows[i].out[k]) &&
             (m->best[k] == s->ncase || rows[i].out[k] < m->value[k]))
           m->best[k] = i, m->value[k] = rows[i].out[k];
     }
@@ -231,6 +232,7 @@ static frStatus fr_study_json_read(json_t *j, frStudy *s, const char *path, frEr
       return fr_error_set(err, FR_ERR_INPUT, "%s: case %zu: expected a name and %zu values", path,
                           i, s->nfactor);
     snprintf(s->cases[i].name, sizeof s->cases[i].name, "%s", n);
+    s->cases[i].reference = json_is_true(json_object_get(c, "reference"));
     for (size_t f = 0; f < s->nfactor; f++)
       s->cases[i].value[f] = json_number_value(json_array_get(v, f));
   }

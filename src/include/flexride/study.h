@@ -36,6 +36,7 @@ typedef struct frStudyCase {
   size_t nset;                        /* its overrides "key=value" */
   char **set;
   char at[1100]; /* a listed case's "file:line:col", for messages */
+  int reference; /* 1: a reference row (a listed case's reference: true), never the best */
 } frStudyCase;
 
 typedef struct frStudy {
