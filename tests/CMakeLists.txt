@@ -398,9 +398,10 @@ fr_add_cli_test(NAME cli_flex_run_files EXPECT_EXIT 0
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set duration=0.5
   --out ${CMAKE_CURRENT_BINARY_DIR}/out_flex_run)
 # A real one-node Slurm (tools/slurm_local.sh) runs a job array and its afterok merge, a failed
-# task cancels the merge, and (once `flexride sweep` exists) a study through
-# tools/sweep_slurm.sh merges to the single-process tables; skipped (77) where Slurm cannot
-# start (not root, slurm-wlm or munge missing).
+# task cancels the merge, and a study through tools/sweep_slurm.sh and tools/sweep_parallel.sh
+# merges to the single-process tables (a stand-in for `flexride sweep`, and flexride itself
+# once `flexride sweep` exists); skipped (77) where Slurm cannot start (not root, slurm-wlm or
+# munge missing).
 add_test(NAME slurm_array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.sh
          $<TARGET_FILE:flexride_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_array_tmp)
 set_tests_properties(slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS slurm)

@@ -6,9 +6,12 @@
 #           merges them; the merged file must equal what a plain loop over the same script
 #           gives, and the merge must have seen all four task files (the dependency held);
 #           an array with a failing task must leave its afterok merge cancelled, not run.
-#   part 2: only where `flexride sweep --help` exits 0: tools/sweep_slurm.sh runs a small study
-#           as 2 shards and its merge; each merged table (*.csv in the output folder) must
-#           equal the single-process `flexride sweep` run's bit for bit.
+#   part 2: tools/sweep_slurm.sh (3 array tasks and the merge) and tools/sweep_parallel.sh
+#           (3 shards, 2 at once) run a study; each merged table (*.csv in the output folder)
+#           must equal the single-process run's bit for bit. First with a stand-in for
+#           `flexride sweep`/`sweep-merge` (same interface; a case run twice or missing fails),
+#           then, only where `flexride sweep --help` exits 0, with flexride itself on
+#           tests/sweep/slurm_study.yaml (or $SLURM_TEST_STUDY).
 # Exit 77 (skipped) where Slurm cannot start here: not root, slurm-wlm or munge not installed
 # (and, outside CI, a daemon that does not come up). Slurm is stopped on every exit.
 #   bash tests/slurm_array.sh FLEXRIDE SOURCE_DIR WORK_DIR
@@ -137,31 +140,86 @@ state=$(job_state "$bad_merge")
 echo "slurm_array: part 1 ok: a failed array task ($bad_id) cancels its afterok merge" \
   "($bad_merge: $state)"
 
-# --- part 2: a study through tools/sweep_slurm.sh ---------------------------------------------
-study=${SLURM_TEST_STUDY:-$src/tests/sweep/slurm_study.yaml}
-if ! "$flexride" sweep --help >/dev/null 2>&1; then
-  echo "slurm_array: part 2 skipped: 'flexride sweep' is not yet available in $flexride"
-elif [ ! -f "$study" ]; then
-  echo "slurm_array: part 2 skipped: no study file $study (SLURM_TEST_STUDY names another)"
-else
-  p2=$work/sweep
-  mkdir -p "$p2"
-  "$flexride" sweep "$study" --out "$p2/single" >"$p2/single.log" 2>&1 ||
-    fail "the single-process sweep failed: $(tail -n 5 "$p2/single.log")"
-  "$flexride" sweep-merge "$p2/single" >>"$p2/single.log" 2>&1 ||
-    fail "sweep-merge of the single-process run failed: $(tail -n 5 "$p2/single.log")"
+# --- part 2: a study through tools/sweep_slurm.sh and tools/sweep_parallel.sh -----------------
+# check_sweep NAME FLEXRIDE STUDY: the study run by one process, through Slurm (3 shards) and
+# through GNU parallel (3 shards, 2 at once, where parallel is installed) merges to the same
+# tables (every *.csv of the single run's folder, byte for byte).
+check_sweep() {
+  local name=$1 fr=$2 study=$3 d=$work/$1 rc t tables via="Slurm"
+  mkdir -p "$d"
+  "$fr" sweep "$study" --out "$d/single" >"$d/single.log" 2>&1 ||
+    fail "$name: the single-process sweep failed: $(tail -n 5 "$d/single.log")"
+  "$fr" sweep-merge "$d/single" >>"$d/single.log" 2>&1 ||
+    fail "$name: sweep-merge of the single-process run failed: $(tail -n 5 "$d/single.log")"
+  tables=$(cd "$d/single" && find . -maxdepth 1 -name '*.csv' -printf '%f\n' | sort)
+  [ -n "$tables" ] || fail "$name: the single-process sweep wrote no *.csv table in $d/single"
   set +e
-  FLEXRIDE=$flexride timeout "$wait_s" bash "$src/tools/sweep_slurm.sh" --wait "$study" \
-    "$p2/slurm" 2 >"$p2/slurm.ids" 2>"$p2/slurm.log"
+  FLEXRIDE=$fr timeout "$wait_s" bash "$src/tools/sweep_slurm.sh" --wait "$study" \
+    "$d/slurm" 3 >"$d/slurm.ids" 2>"$d/slurm.log"
   rc=$?
   set -e
-  [ $rc -eq 0 ] || fail "tools/sweep_slurm.sh ended with $rc: $(tail -n 5 "$p2/slurm.log")"
-  tables=$(cd "$p2/single" && ls -- *.csv 2>/dev/null || true)
-  [ -n "$tables" ] || fail "the single-process sweep wrote no *.csv table in $p2/single"
+  [ $rc -eq 0 ] || fail "$name: tools/sweep_slurm.sh ended with $rc: $(tail -n 5 "$d/slurm.log")"
   for t in $tables; do
-    cmp -s "$p2/single/$t" "$p2/slurm/$t" || fail "$t of the Slurm run differs from the single run's"
+    cmp -s "$d/single/$t" "$d/slurm/$t" || fail "$name: $t through Slurm differs from the single run's"
   done
-  echo "slurm_array: part 2 ok: the study through Slurm (2 shards, $(tr '\n' ' ' <"$p2/slurm.ids"))" \
-    "merges to the single-process tables: ${tables//$'\n'/ }"
+  if command -v parallel >/dev/null 2>&1; then
+    set +e
+    FLEXRIDE=$fr SWEEP_SHARDS=3 timeout "$wait_s" bash "$src/tools/sweep_parallel.sh" "$study" \
+      "$d/parallel" - 2 >"$d/parallel.log" 2>&1
+    rc=$?
+    set -e
+    [ $rc -eq 0 ] ||
+      fail "$name: tools/sweep_parallel.sh ended with $rc: $(tail -n 5 "$d/parallel.log")"
+    for t in $tables; do
+      cmp -s "$d/single/$t" "$d/parallel/$t" ||
+        fail "$name: $t through GNU parallel differs from the single run's"
+    done
+    via="Slurm and GNU parallel"
+  fi
+  echo "slurm_array: part 2 ok ($name): the study through $via (3 shards;" \
+    "$(tr '\n' ' ' <"$d/slurm.ids")) merges to the single-process tables: ${tables//$'\n'/ }"
+}
+
+# A stand-in for flexride sweep / sweep-merge with the same interface: 11 cases; a shard
+# refuses a case already written (a case run twice), the merge refuses a missing one.
+mkdir -p "$work/standin"
+cat >"$work/standin/flexride" <<'EOF'
+#!/bin/bash
+set -eu
+if [ "$1" = sweep-merge ]; then
+  for i in $(seq 0 10); do cat "$2/case_$i.txt"; done >"$2/table.csv"
+  exit 0
+fi
+[ "$1" = sweep ] || exit 2
+k=1 n=1 out=out
+shift 2
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --shard) k=${2%/*} n=${2#*/} ;;
+    --out) out=$2 ;;
+    --jobs) ;;
+    *) exit 2 ;;
+  esac
+  shift 2
+done
+[ "$k" -ge 1 ] && [ "$k" -le "$n" ] || exit 2
+mkdir -p "$out"
+for i in $(seq 0 10); do
+  [ $((i % n)) -eq $((k - 1)) ] || continue
+  [ ! -e "$out/case_$i.txt" ] || { echo "case $i run twice" >&2; exit 1; }
+  echo "$i,$((i * i * 7 % 13))" >"$out/case_$i.txt"
+done
+EOF
+chmod +x "$work/standin/flexride"
+echo "cases: 11" >"$work/standin/study.yaml"
+check_sweep standin "$work/standin/flexride" "$work/standin/study.yaml"
+
+study=${SLURM_TEST_STUDY:-$src/tests/sweep/slurm_study.yaml}
+if ! "$flexride" sweep --help >/dev/null 2>&1; then
+  echo "slurm_array: part 2 (flexride) skipped: 'flexride sweep' is not yet available in $flexride"
+elif [ ! -f "$study" ]; then
+  echo "slurm_array: part 2 (flexride) skipped: no study file $study (SLURM_TEST_STUDY names another)"
+else
+  check_sweep flexride "$flexride" "$study"
 fi
 echo "slurm_array: passed in $(($(date +%s) - t_start)) s"
