@@ -25,6 +25,8 @@ src=$(cd "$2" && pwd)
 work=$3
 slurm_local=$src/tools/slurm_local.sh
 
+# A run killed before its cleanup may have left its daemons: stop them before the folder goes.
+if [ -f "$work/slurm/slurm.conf" ]; then bash "$slurm_local" stop "$work/slurm" >/dev/null 2>&1 || true; fi
 rm -rf "$work"
 mkdir -p "$work"
 work=$(cd "$work" && pwd)

@@ -6,7 +6,8 @@
 #   bash tools/slurm_local.sh stop DIR     # cancels the jobs, stops every daemon it started
 #   bash tools/slurm_local.sh env DIR      # prints `export SLURM_CONF=DIR/slurm.conf`
 # Everything lives under DIR: the munge key and socket, slurm.conf (ports of its own), state,
-# spool, pid and log files. Nothing of a system Slurm or munge (/etc/slurm, /etc/munge,
+# spool, pid and log files (the sockets and spool in a /tmp/slurm_local.* folder of their own
+# where DIR's path is too long for a socket). Nothing of a system Slurm or munge (/etc/slurm, /etc/munge,
 # /run/munge, ports 6817/6818) is read or touched. The client tools (sbatch, squeue, sinfo...)
 # reach this cluster with SLURM_CONF=DIR/slurm.conf.
 # Exit codes: 0 ok; 1 a daemon did not start or the node did not come up (logs under DIR);
@@ -21,10 +22,26 @@ usage() {
 cmd=$1
 dir=$2
 case "$cmd" in start | stop | status | env) ;; *) usage ;; esac
+# slurm.conf cannot hold a path with spaces, '=' or ','.
+check_path() {
+  case "$1" in *[[:space:]]* | *=* | *,*)
+    echo "slurm_local: DIR: expected a path without spaces, '=' or ',' (slurm.conf), found '$1'" >&2
+    exit 2
+    ;;
+  esac
+}
+check_path "$dir"
 mkdir -p "$dir"
 dir=$(cd "$dir" && pwd)
+check_path "$dir"
 conf=$dir/slurm.conf
 timeout_s=${SLURM_LOCAL_TIMEOUT:-45}
+# The sockets (munged's, and slurmd's and its steps' in SlurmdSpoolDir) go to DIR/run, or to a
+# short folder of their own where DIR is long (a socket's path has at most 107 bytes); that
+# folder is named in DIR/rundir and removed by stop.
+run=$dir/run
+if [ -s "$dir/rundir" ]; then run=$(cat "$dir/rundir"); fi
+sock=$run/munge.socket
 
 say() { echo "slurm_local: $*" >&2; }
 
@@ -83,7 +100,7 @@ SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
 CredType=cred/munge
-AuthInfo=socket=$dir/munge/munge.socket
+AuthInfo=socket=$sock
 MpiDefault=none
 ProctrackType=proctrack/linuxproc
 TaskPlugin=task/none
@@ -96,7 +113,7 @@ SchedulerType=sched/backfill
 SchedulerParameters=sched_interval=1
 ReturnToService=2
 StateSaveLocation=$dir/state
-SlurmdSpoolDir=$dir/spool
+SlurmdSpoolDir=$run/spool
 SlurmctldPidFile=$dir/slurmctld.pid
 SlurmdPidFile=$dir/slurmd.pid
 SlurmctldLogFile=$dir/log/slurmctld.log
@@ -123,7 +140,7 @@ start_munge() {
       dd if=/dev/urandom of="$dir/munge/munge.key" bs=1024 count=1 status=none
   fi
   chmod 0400 "$dir/munge/munge.key"
-  munged --force --socket="$dir/munge/munge.socket" --key-file="$dir/munge/munge.key" \
+  munged --force --socket="$sock" --key-file="$dir/munge/munge.key" \
     --pid-file="$dir/munge/munged.pid" --log-file="$dir/munge/munged.log" \
     --seed-file="$dir/munge/munged.seed" >>"$dir/log/start.log" 2>&1 || {
     say "munged did not start: $(tail -n 3 "$dir/munge/munged.log" 2>/dev/null)"
@@ -131,10 +148,10 @@ start_munge() {
   }
   local _
   for _ in $(seq 50); do
-    [ -S "$dir/munge/munge.socket" ] && return 0
+    [ -S "$sock" ] && return 0
     sleep 0.1
   done
-  say "munged's socket $dir/munge/munge.socket did not appear"
+  say "munged's socket $sock did not appear"
   return 1
 }
 
@@ -151,8 +168,15 @@ do_start() {
     say "already running in $dir (stop it first)"
     exit 1
   fi
-  mkdir -p "$dir/state" "$dir/spool" "$dir/log"
+  mkdir -p "$dir/state" "$dir/log"
   chmod 0700 "$dir"
+  if [ ! -s "$dir/rundir" ] && [ ${#run} -gt 60 ]; then
+    mktemp -d /tmp/slurm_local.XXXXXX >"$dir/rundir"
+    run=$(cat "$dir/rundir")
+    sock=$run/munge.socket
+  fi
+  mkdir -p "$run/spool"
+  chmod 0700 "$run"
   write_conf
   start_munge || exit 1
   slurmctld -f "$conf" >>"$dir/log/start.log" 2>&1 || {
@@ -190,7 +214,7 @@ our_stepds() {
   local p fd
   for p in $(pgrep -x slurmstepd 2>/dev/null || true); do
     for fd in /proc/"$p"/fd/*; do
-      case "$(readlink "$fd" 2>/dev/null)" in "$dir"/*)
+      case "$(readlink "$fd" 2>/dev/null)" in "$dir"/* | "$run"/*)
         echo "$p"
         break
         ;;
@@ -230,6 +254,10 @@ do_stop() {
   fi
   local p
   stop_pidfiles "$dir/slurmd.pid" "$dir/slurmctld.pid" "$dir/munge/munged.pid"
+  if [ -s "$dir/rundir" ]; then
+    rm -rf "$run"
+    rm -f "$dir/rundir"
+  fi
   for p in $(our_stepds); do kill -9 "$p" 2>/dev/null || true; done
   say "stopped (state kept under $dir)"
 }
