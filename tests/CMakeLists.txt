@@ -438,3 +438,11 @@ fr_add_cli_test(NAME cli_flex_scale_modal_file EXPECT_EXIT 2
   --set body.scale_E.STRUT_FL=2 --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_scale_modal_file)
 add_test(NAME cli_body_variants COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_variants.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# A real one-node Slurm (tools/slurm_local.sh) runs a job array and its afterok merge, a failed
+# task cancels the merge, and a study through tools/sweep_slurm.sh and tools/sweep_parallel.sh
+# merges to the single-process tables (a stand-in for `flexride sweep`, and flexride itself
+# once `flexride sweep` exists); skipped (77) where Slurm cannot start (not root, slurm-wlm or
+# munge missing).
+add_test(NAME slurm_array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.sh
+         $<TARGET_FILE:flexride_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_array_tmp)
+set_tests_properties(slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS slurm)
