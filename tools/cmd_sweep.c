@@ -4,12 +4,14 @@
  * renamed), so a rerun skips the finished cases and redoes the others; a case that fails is
  * recorded (its summary.json with the error) and the others go on. The merge reads the
  * cases back into sweep.csv and sweep.json. Arguments -> library calls. */
+#define _DEFAULT_SOURCE /* wait4 */
 #include <dirent.h>
 #include <errno.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -180,6 +182,7 @@ static void fr_case_child(const frStudy *s, size_t i, const char *cases) {
 
 typedef struct frSweepRun {
   size_t done, total, failed;
+  long rss_min, rss_max; /* the case processes' peak resident memory [KB] */
   frProgress bar;
 } frSweepRun;
 
@@ -187,8 +190,11 @@ typedef struct frSweepRun {
  * case could not be run at all. */
 static int fr_sweep_reap(frSweepRun *w, int quiet) {
   int status = 0;
-  pid_t p = wait(&status);
+  struct rusage ru;
+  pid_t p = wait4(-1, &status, 0, &ru);
   if (p < 0) return 1;
+  if (w->done == 0 || ru.ru_maxrss < w->rss_min) w->rss_min = ru.ru_maxrss;
+  if (ru.ru_maxrss > w->rss_max) w->rss_max = ru.ru_maxrss;
   int rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   w->done++;
   if (rc != 0) w->failed++;
@@ -278,6 +284,9 @@ static int fr_sweep_main(int argc, char **argv, const frCli *cli) {
   while (running > 0)
     broken |= fr_sweep_reap(&w, cli->quiet), running--;
   fr_progress_end(&w.bar);
+  if (w.done && !cli->quiet)
+    fprintf(stderr, "sweep %s: %zu cases run, each process's peak memory %.1f to %.1f MB\n",
+            s->name, w.done, (double)w.rss_min / 1024.0, (double)w.rss_max / 1024.0);
   if (w.failed && !cli->quiet)
     fprintf(stderr, "sweep %s: %zu of %zu cases run failed (recorded with their errors)\n", s->name,
             w.failed, w.total);
