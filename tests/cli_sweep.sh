@@ -4,7 +4,7 @@
 # (SIGKILL, the parent and its cases) at a random moment and rerun gives the same table as the
 # uninterrupted one; three shards and sweep-merge give it too; a failing case is recorded with
 # its error while the others finish (exit 0); a Latin hypercube puts one sample per stratum;
-# bad input (an unknown dotted key, an empty value list, a refused value, a shard out of range,
+# bad input (an unknown dotted key, an unknown element group of the body, an empty value list, a refused value, a shard out of range,
 # another study in the same folder) is exit 2 with nothing written.
 # usage: cli_sweep.sh SOURCE_DIR BINARY_DIR
 set -u
@@ -89,6 +89,8 @@ bad tests/sweep/empty_values.yaml
 grep -q 'empty_values.yaml:4:.*values: expected at least one value' "$tmp/bad.txt" || fail "empty values: $(cat "$tmp/bad.txt")"
 bad tests/sweep/negative.yaml
 grep -q 'negative.yaml:4:12: factor damper at -0.5: .*damper_scale: expected a number >= 0' "$tmp/bad.txt" || fail "negative: $(cat "$tmp/bad.txt")"
+bad tests/sweep/unknown_group.yaml
+grep -q "unknown_group.yaml:4:12: factor mounts at 2: .*body.scale_section.STRUT_XX: expected an element group of the body model" "$tmp/bad.txt" || fail "unknown group: $(cat "$tmp/bad.txt")"
 bad tests/sweep/small.yaml --shard 4/3
 grep -q -- '--shard: expected K/N with 1 <= K <= N' "$tmp/bad.txt" || fail "shard: $(cat "$tmp/bad.txt")"
 bad tests/sweep/small.yaml --shard 0/3

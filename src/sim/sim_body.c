@@ -157,6 +157,27 @@ static frStatus fr_body_variant_file(const frScenario *s, const char *file, frEr
                       sc->at, sb->nscale_E ? "body.scale_E" : "body.scale_section", file);
 }
 
+frStatus fr_case_body_check(frCase *c, frError *err) {
+  frScenario *s = &c->s;
+  const frBodyRef *b = &c->model->body;
+  if (!s->body.flexible) return FR_OK;
+  if (!b->on)
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "%s: body.type: expected rigid: the vehicle %s has no body section "
+                        "(body.model, body.mounts, body.points) to make flexible",
+                        s->body.at_type, c->model->path);
+  const char *file = b->model_fbm ? b->model : b->modal[0] ? b->modal : NULL;
+  frStatus st = fr_body_variant_file(s, file, err);
+  if (st != FR_OK || file || s->body.nscale_E + s->body.nscale_section == 0) return st;
+  fbError fe_err;
+  fb_error_clear(&fe_err);
+  fbBdfDeck *deck = NULL;
+  if (fb_bdf_load(b->model, &deck, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
+  st = fr_body_groups(&s->body, deck, b->model, err);
+  fb_bdf_free(deck);
+  return st;
+}
+
 frStatus fr_case_body(frCase *c, frError *err) {
   frScenario *s = &c->s;
   const frBodyRef *b = &c->model->body;

@@ -162,6 +162,9 @@ void fr_modes_free(frModeStats *ms);
 
 /* The modal model and options of a flexible case (sim_body.c); nothing for a rigid one. */
 frStatus fr_case_body(frCase *c, frError *err);
+/* fr_case_body's checks without the solve (fr_case_check): the body section, a modal file's
+ * options, a variant's groups and walls against the deck. */
+frStatus fr_case_body_check(frCase *c, frError *err);
 /* The cache of body variants' modes (sim_body_cache.c): the variant's checksum (the deck
  * checksum, the scalings in group order, the assembly and modal solver options, the residual
  * modes' mounts and blocks, the LAPACK thread setting); its modes from the cache folder

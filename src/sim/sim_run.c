@@ -147,7 +147,7 @@ static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *
                       "%s: expected a vehicle with a front and a rear axle for a run, found "
                       "the %s axle only (a vehicle of one axle serves flexride kc)",
                       c->s.vehicle_path, c->model->axle_on[0] ? "front" : "rear");
-  if (st == FR_OK && !c->check_only) st = fr_case_body(c, err);
+  if (st == FR_OK) st = c->check_only ? fr_case_body_check(c, err) : fr_case_body(c, err);
   if (st != FR_OK || c->check_only) return st;
   double half_track = 0.5 * (fabs(c->model->corner[0].hp[FR_HP_WHEEL_CENTRE][1]) +
                              fabs(c->model->corner[1].hp[FR_HP_WHEEL_CENTRE][1]));
