@@ -158,6 +158,9 @@ frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, fr
 void fr_modes_sample(frModeStats *ms, const frVehicle *v, double t);
 frStatus fr_modes_results(const frModeStats *ms, const fbModal *m, const frVehicle *v,
                           frRunResults *res, frError *err);
+/* A flexible run's mounts' input point inertance in z from its modal model (sim_modes.c),
+ * into res (nipi, ipi_freq, ipi). */
+frStatus fr_modes_ipi(const fbModal *m, const frVehicleModel *vm, frRunResults *res, frError *err);
 void fr_modes_free(frModeStats *ms);
 
 /* The modal model and options of a flexible case (sim_body.c); nothing for a rigid one. */

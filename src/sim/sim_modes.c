@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "flexbody/frf.h"
 #include "flexride/flex.h"
 #include "sim_internal.h"
 
@@ -81,6 +82,34 @@ frStatus fr_modes_results(const frModeStats *ms, const fbModal *m, const frVehic
       r->share[p] = ms->den[p] > 0.0 ? ms->num[p * ms->nq + k] / ms->den[p] : 0.0;
   }
   return FR_OK;
+}
+
+#define FR_IPI_N 100 /* the mounts' inertance: 2 to 200 Hz */
+#define FR_IPI_DF_HZ 2.0
+
+frStatus fr_modes_ipi(const fbModal *m, const frVehicleModel *vm, frRunResults *res, frError *err) {
+  res->ipi_freq = malloc(FR_IPI_N * sizeof *res->ipi_freq);
+  res->ipi = malloc(FR_IPI_N * FR_CORNER_COUNT * sizeof *res->ipi);
+  double *re = malloc(FR_IPI_N * sizeof *re), *im = malloc(FR_IPI_N * sizeof *im);
+  frStatus st = res->ipi_freq && res->ipi && re && im
+                    ? FR_OK
+                    : fr_error_set(err, FR_ERR_NOMEM, "mount inertance: out of memory");
+  for (size_t k = 0; st == FR_OK && k < FR_IPI_N; k++)
+    res->ipi_freq[k] = FR_IPI_DF_HZ * (double)(k + 1);
+  for (int i = 0; st == FR_OK && i < FR_CORNER_COUNT; i++) {
+    fbFrfPoint p = {vm->body.mount[i], 2};
+    fbError fe;
+    fb_error_clear(&fe);
+    if (fb_frf_modal(m, p, &p, 1, res->ipi_freq, FR_IPI_N, 1, 0, re, im, &fe) != FB_OK) {
+      st = fr_error_from_fb(err, &fe);
+      break;
+    }
+    for (size_t k = 0; k < FR_IPI_N; k++)
+      res->ipi[k * FR_CORNER_COUNT + (size_t)i] = hypot(re[k], im[k]);
+  }
+  free(re), free(im);
+  if (st == FR_OK) res->nipi = FR_IPI_N;
+  return st;
 }
 
 void fr_modes_free(frModeStats *ms) {

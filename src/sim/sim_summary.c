@@ -154,6 +154,7 @@ void fr_run_results_free(frRunResults *res) {
   free(res->point);
   free(res->spectrum);
   free(res->mode);
+  free(res->ipi_freq), free(res->ipi);
   for (size_t i = 0; i < res->nwarn; i++)
     free(res->warning[i]);
   free(res->warning);
@@ -381,6 +382,19 @@ static json_t *fr_body_json(const frScenario *s, const frVehicleModel *m, const 
                                            fr_jreal(r->q_peak), "share", sh));
   }
   json_object_set_new(j, "modes", modes);
+  if (res->nipi) { /* the mounts' input point inertance */
+    json_t *ipi = json_object(), *f = json_array();
+    for (size_t k = 0; k < res->nipi; k++)
+      json_array_append_new(f, json_real(res->ipi_freq[k]));
+    json_object_set_new(ipi, "freq_hz", f);
+    for (int i = 0; i < FR_CORNER_COUNT; i++) {
+      json_t *a = json_array();
+      for (size_t k = 0; k < res->nipi; k++)
+        json_array_append_new(a, fr_jreal(res->ipi[k * FR_CORNER_COUNT + (size_t)i]));
+      json_object_set_new(ipi, fr_corner_name(i), a);
+    }
+    json_object_set_new(j, "ipi_z_m_s2_per_N", ipi);
+  }
   return j;
 }
 

@@ -1,7 +1,9 @@
 /* The merge's figures: for a factorial or a Latin hypercube the main effects (per factor, the
  * mean of each output over the finished cases at each of its levels; a hypercube's range cut
  * into five equal bins), effects.csv and one PNG per factor with a panel per output; for
- * listed cases a bar chart of each output per case (cases.png). */
+ * listed cases a bar chart of each output per case (cases.png); for flexible cases the
+ * mounts' input point inertance per case (ipi.csv, ipi.png). */
+#include <jansson.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -155,6 +157,72 @@ static frStatus fr_cases_plot(const frStudy *s, const frMergeRow *rows, const ch
   return FR_OK;
 }
 
+frStatus fr_study_ipi(const frStudy *s, const char *dir, frError *err);
+
 frStatus fr_study_plots(const frStudy *s, const frMergeRow *rows, const char *dir, frError *err) {
-  return s->design == 2 ? fr_cases_plot(s, rows, dir, err) : fr_effects(s, rows, dir, err);
+  frStatus st = s->design == 2 ? fr_cases_plot(s, rows, dir, err) : fr_effects(s, rows, dir, err);
+  return st == FR_OK ? fr_study_ipi(s, dir, err) : st;
+}
+
+/* The mounts' input point inertance per case, where the cases are flexible runs (their
+ * summary.json body.ipi_z_m_s2_per_N): ipi.csv (frequency, then per case the four mounts)
+ * and ipi.png, a panel per mount with a curve per case. */
+#define FR_IPI_CASES 11 /* curves a panel: 4 x 11 < FR_PLOT_MAX_SERIES */
+frStatus fr_study_ipi(const frStudy *s, const char *dir, frError *err) {
+  json_t *ipi[FR_IPI_CASES];
+  size_t which[FR_IPI_CASES], n = 0, nf = 0;
+  for (size_t i = 0; i < s->ncase && n < FR_IPI_CASES; i++) {
+    char path[4200];
+    snprintf(path, sizeof path, "%s/cases/%s/summary.json", dir, s->cases[i].name);
+    json_t *j = json_load_file(path, 0, NULL);
+    json_t *x = json_object_get(json_object_get(j, "body"), "ipi_z_m_s2_per_N");
+    size_t m = json_array_size(json_object_get(x, "freq_hz"));
+    if (x && m && (nf == 0 || m == nf)) {
+      ipi[n] = json_incref(x), which[n++] = i, nf = m;
+    }
+    json_decref(j);
+  }
+  if (n == 0) return FR_OK;
+  static const char *const mounts[4] = {"FL", "FR", "RL", "RR"};
+  char csv[4200], png[4200], title[256];
+  frStatus st = fr_path_join(csv, sizeof csv, dir, "ipi.csv", err);
+  if (st == FR_OK) st = fr_path_join(png, sizeof png, dir, "ipi.png", err);
+  frOutFile f;
+  if (st == FR_OK) st = fr_outfile_open(&f, csv, err);
+  if (st == FR_OK) {
+    fputs("freq_hz", f.fp);
+    for (size_t c = 0; c < n; c++)
+      for (int m = 0; m < 4; m++)
+        fprintf(f.fp, ",%s_%s", s->cases[which[c]].name, mounts[m]);
+    fputc('\n', f.fp);
+    char num[FR_FMT_G17_MAX];
+    for (size_t k = 0; k < nf; k++) {
+      fr_fmt_g17(json_number_value(json_array_get(json_object_get(ipi[0], "freq_hz"), k)), num);
+      fputs(num, f.fp);
+      for (size_t c = 0; c < n; c++)
+        for (int m = 0; m < 4; m++) {
+          fr_fmt_g17(json_number_value(json_array_get(json_object_get(ipi[c], mounts[m]), k)), num);
+          fprintf(f.fp, ",%s", num);
+        }
+      fputc('\n', f.fp);
+    }
+    st = fr_outfile_commit(&f, err);
+  }
+  for (size_t c = 0; c < n; c++)
+    json_decref(ipi[c]);
+  if (st != FR_OK) return st;
+  snprintf(title, sizeof title, "study %s: input point inertance at the strut mounts (z)", s->name);
+  frPlot p = {0};
+  p.png = png, p.title = title, p.xlabel = "frequency [Hz]", p.ylabel = "|IPI| [(m/s^2)/N]";
+  p.logy = 1, p.npanels = 4, p.width_px = 1200, p.height_px = 1300;
+  for (int m = 0; m < 4; m++) {
+    p.panel_ylabel[m] = mounts[m];
+    for (size_t c = 0; c < n; c++) {
+      size_t k = p.nseries++;
+      p.series[k] = (frPlotSeries){csv, 0, 1 + (int)(4 * c) + m, s->cases[which[c]].name};
+      p.panel[k] = m;
+    }
+  }
+  fr_plot_file(&p, err);
+  return FR_OK;
 }

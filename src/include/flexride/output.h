@@ -108,7 +108,7 @@ typedef struct frPlotSeries {
   const char *label; /* legend text */
 } frPlotSeries;
 
-#define FR_PLOT_MAX_SERIES 16
+#define FR_PLOT_MAX_SERIES 48
 /* A PNG plot; with npanels > 1 the series are spread over stacked panels by .panel, each
  * with its legend right of the plot (x axes aligned) and about four y tick labels. */
 typedef struct frPlot {

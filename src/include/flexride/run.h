@@ -167,6 +167,9 @@ typedef struct frRunResults {
                              /*   motions): how well the mean axes hold [-] */
   size_t nmode;              /*   modal coordinates, and their participation */
   frModeResult *mode;
+  size_t nipi;      /*   the mounts' input point inertance (z, the body's modes with */
+  double *ipi_freq; /*   their damping, rigid mass line): frequencies [Hz] and |H| */
+  double *ipi;      /*   at FL FR RL RR, nipi x 4 [(m/s^2)/N] */
 } frRunResults;
 
 /* The results of run r (done, failed, or never stepped): the record moves from the run into
