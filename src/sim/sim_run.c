@@ -499,7 +499,8 @@ frStatus fr_run_results(frRun *r, frRunResults **out, frError *err) {
   if (st == FR_OK) st = fr_results_warnings(res, r->warnings, err);
   if (st == FR_OK) st = fr_results_from_recorder(&r->c->s, r->c->model, &r->rec, res, err);
   if (st == FR_OK && r->c->modal) st = fr_modes_results(&r->modes, r->c->modal, r->veh, res, err);
-  if (st == FR_OK && r->c->modal && res->flexible) st = fr_modes_ipi(r->c->modal, r->c->model, res, err);
+  if (st == FR_OK && r->c->modal && res->flexible)
+    st = fr_modes_ipi(r->c->modal, r->c->model, res, err);
   if (st != FR_OK) {
     fr_run_results_free(res);
     return st;
