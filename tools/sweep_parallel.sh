@@ -41,17 +41,9 @@ command -v parallel >/dev/null 2>&1 || {
   exit 1
 }
 
-root=$(cd "$(dirname "$0")/.." && pwd)
-flexride=${FLEXRIDE:-$root/build/tools/flexride}
-[ -x "$flexride" ] || {
-  echo "sweep_parallel: no flexride at '$flexride' (build it, or set FLEXRIDE)" >&2
-  exit 2
-}
-abs() { echo "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"; }
-flexride=$(abs "$flexride")
-study=$(abs "$study")
-mkdir -p "$(dirname "$out")"
-out=$(abs "$out")
+# shellcheck source=tools/sweep_common.sh
+source "$(dirname "$0")/sweep_common.sh"
+sweep_paths sweep_parallel
 
 par=(parallel --halt never --joblog "$out.parallel.log" --line-buffer --tagstring 'shard {}')
 if [ "$hosts" = - ]; then
@@ -59,7 +51,7 @@ if [ "$hosts" = - ]; then
   jobs=${jobs:-$(nproc)}
   par+=(--jobs "$jobs")
 else
-  hosts=$(abs "$hosts")
+  hosts=$(sweep_abs "$hosts")
   nhosts=$(grep -cvE '^[[:space:]]*(#|$)' "$hosts" || true)
   [ "$nhosts" -ge 1 ] || {
     echo "sweep_parallel: HOSTS_FILE: expected at least one host, found none in $hosts" >&2

@@ -53,20 +53,12 @@ command -v sbatch >/dev/null 2>&1 || {
   exit 1
 }
 
-root=$(cd "$(dirname "$0")/.." && pwd)
-flexride=${FLEXRIDE:-$root/build/tools/flexride}
-[ -x "$flexride" ] || {
-  echo "sweep_slurm: no flexride at '$flexride' (build it, or set FLEXRIDE)" >&2
-  exit 2
-}
-abs() { echo "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"; }
-flexride=$(abs "$flexride")
-study=$(abs "$study")
-mkdir -p "$(dirname "$out")"
-out=$(abs "$out")
+# shellcheck source=tools/sweep_common.sh
+source "$(dirname "$0")/sweep_common.sh"
+sweep_paths sweep_slurm
 logs=${SWEEP_LOG_DIR:-$out.slurm}
 mkdir -p "$logs"
-logs=$(abs "$logs")
+logs=$(sweep_abs "$logs")
 
 # The job scripts, with the paths written in (quoted for bash).
 q() { printf '%q' "$1"; }

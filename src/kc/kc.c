@@ -129,9 +129,9 @@ static frStatus fr_kc_tangent(frKcRig *k, int test, double p, double *dx, double
   return fr_static_tangent(k->st, &sp, &rate, dx, dh, err);
 }
 
-/* A row per wheel at the solved increment. */
-static frStatus fr_kc_rows(frKcRig *k, frKcResult *res, int test, double p,
-                           const frStaticInfo *info, frError *err) {
+/* The two wheels' rows (left, right) at the solved increment. */
+static frStatus fr_kc_rows(frKcRig *k, int test, double p, const frStaticInfo *info, frKcRow row[2],
+                           frError *err) {
   size_t nd = fr_static_dof(k->st);
   double *dx = malloc(nd * sizeof *dx), dh[4], dzdt[2];
   if (!dx) return fr_error_set(err, FR_ERR_NOMEM, "kc: out of memory");
@@ -140,15 +140,9 @@ static frStatus fr_kc_rows(frKcRig *k, frKcResult *res, int test, double p,
   if (st == FR_OK) fr_kc_geom_rates(k, dx, q, dq);
   free(dx);
   if (st != FR_OK) return st;
-  if (res->nrow + 2 > res->cap) {
-    size_t cap = res->cap ? 2 * res->cap : 256;
-    frKcRow *r = realloc(res->row, cap * sizeof *r);
-    if (!r) return fr_error_set(err, FR_ERR_NOMEM, "kc: out of memory");
-    res->row = r, res->cap = cap;
-  }
   for (int s = 0; s < 2; s++) {
     int i = 2 * k->axle + s;
-    frKcRow *r = &res->row[res->nrow++];
+    frKcRow *r = &row[s];
     fr_kc_row_fill(k, s, q[s], dq[s], dzdt[s], r);
     r->test = test, r->corner = i;
     r->rack_mm = test == FR_KC_STEER ? 1e3 * p : 0.0;
@@ -240,7 +234,6 @@ static frStatus fr_kc_test(frKcRig *k, frKcResult *res, int test, frError *err) 
   size_t j0 = 0; /* the value nearest design */
   for (size_t j = 1; j < n; j++)
     if (fabs(val[j]) < fabs(val[j0])) j0 = j;
-  frKcResult one = {0};
   for (int dir = 0; dir < 2 && st == FR_OK; dir++) {
     fr_vehicle_state_restore(k->v, design);
     double last = 0.0;
@@ -254,31 +247,20 @@ static frStatus fr_kc_test(frKcRig *k, frKcResult *res, int test, frError *err) 
       for (int q = 1; q < sub && st == FR_OK; q++)
         st = fr_kc_solve_at(k, res, test, last + (val[j] - last) * q / sub, &info, err);
       if (st == FR_OK) st = fr_kc_solve_at(k, res, test, val[j], &info, err);
-      one.nrow = 0;
-      if (st == FR_OK) st = fr_kc_rows(k, &one, test, val[j], &info, err);
-      if (st == FR_OK) {
-        memcpy(&tmp[2 * j], one.row, 2 * sizeof *tmp);
-        done[j] = 1;
-      }
+      if (st == FR_OK) st = fr_kc_rows(k, test, val[j], &info, &tmp[2 * j], err);
+      if (st == FR_OK) done[j] = 1;
       last = val[j];
     }
   }
-  free(one.row);
   /* the rows solved, ascending (a failure keeps those before it) */
-  for (size_t j = 0; j < n && tmp && done; j++) {
-    if (!done[j]) continue;
-    if (res->nrow + 2 > res->cap) {
-      size_t cap = res->cap ? 2 * res->cap : 256;
-      frKcRow *r = realloc(res->row, cap * sizeof *r);
-      if (!r) {
-        st = fr_error_set(err, FR_ERR_NOMEM, "kc: out of memory");
-        break;
-      }
-      res->row = r, res->cap = cap;
-    }
-    memcpy(&res->row[res->nrow], &tmp[2 * j], 2 * sizeof *tmp);
-    res->nrow += 2;
-  }
+  size_t ndone = 0;
+  for (size_t j = 0; j < n && done; j++)
+    ndone += done[j];
+  frKcRow *r = ndone ? realloc(res->row, (res->nrow + 2 * ndone) * sizeof *r) : res->row;
+  if (ndone && !r) st = fr_error_set(err, FR_ERR_NOMEM, "kc: out of memory");
+  for (size_t j = 0; r && j < n && done; j++)
+    if (done[j]) memcpy(&r[res->nrow], &tmp[2 * j], 2 * sizeof *tmp), res->nrow += 2;
+  if (r) res->row = r;
   if (design) fr_vehicle_state_restore(k->v, design);
   free(val), free(design), free(tmp), free(done);
   return st;

@@ -157,17 +157,26 @@ static frStatus fr_body_variant_file(const frScenario *s, const char *file, frEr
                       sc->at, sb->nscale_E ? "body.scale_E" : "body.scale_section", file);
 }
 
-frStatus fr_case_body_check(frCase *c, frError *err) {
-  frScenario *s = &c->s;
+/* A flexible case's body source: the vehicle must have a body section; *file gets its modal
+ * file, or NULL for a deck (the modes solved). */
+static frStatus fr_body_source(const frCase *c, const char **file, frError *err) {
+  const frScenario *s = &c->s;
   const frBodyRef *b = &c->model->body;
-  if (!s->body.flexible) return FR_OK;
   if (!b->on)
     return fr_error_set(err, FR_ERR_INPUT,
                         "%s: body.type: expected rigid: the vehicle %s has no body section "
                         "(body.model, body.mounts, body.points) to make flexible",
                         s->body.at_type, c->model->path);
-  const char *file = b->model_fbm ? b->model : b->modal[0] ? b->modal : NULL;
-  frStatus st = fr_body_variant_file(s, file, err);
+  *file = b->model_fbm ? b->model : b->modal[0] ? b->modal : NULL;
+  return fr_body_variant_file(s, *file, err);
+}
+
+frStatus fr_case_body_check(frCase *c, frError *err) {
+  frScenario *s = &c->s;
+  const frBodyRef *b = &c->model->body;
+  const char *file = NULL;
+  if (!s->body.flexible) return FR_OK;
+  frStatus st = fr_body_source(c, &file, err);
   if (st != FR_OK || file || s->body.nscale_E + s->body.nscale_section == 0) return st;
   fbError fe_err;
   fb_error_clear(&fe_err);
@@ -182,11 +191,9 @@ frStatus fr_case_body(frCase *c, frError *err) {
   frScenario *s = &c->s;
   const frBodyRef *b = &c->model->body;
   if (!s->body.flexible) return FR_OK;
-  if (!b->on)
-    return fr_error_set(err, FR_ERR_INPUT,
-                        "%s: body.type: expected rigid: the vehicle %s has no body section "
-                        "(body.model, body.mounts, body.points) to make flexible",
-                        s->body.at_type, c->model->path);
+  const char *file = NULL;
+  frStatus st = fr_body_source(c, &file, err);
+  if (st != FR_OK) return st;
   /* shapes at the mounts and points only */
   int ids[FR_CORNER_COUNT + FR_POINT_MAX];
   size_t n = 0;
@@ -195,10 +202,7 @@ frStatus fr_case_body(frCase *c, frError *err) {
   for (size_t p = 0; p < c->model->npoint; p++)
     ids[n++] = b->point[p];
   fbModal *m = NULL;
-  const char *file = b->model_fbm ? b->model : b->modal[0] ? b->modal : NULL;
-  frStatus st = fr_body_variant_file(s, file, err);
-  if (st == FR_OK)
-    st = file ? fr_body_file(s, file, &m, err) : fr_body_solve(s, b, ids, n, &m, err);
+  st = file ? fr_body_file(s, file, &m, err) : fr_body_solve(s, b, ids, n, &m, err);
   fbError fe_err;
   fb_error_clear(&fe_err);
   if (st == FR_OK && fb_modal_subset(m, ids, n, &c->modal, &fe_err) != FB_OK)

@@ -43,6 +43,41 @@ static frStatus fr_plot_file(const frPlot *p, frError *err) {
   return FR_OK;
 }
 
+/* The header of the outputs' columns after the first columns `first`. */
+static void fr_effect_head(const frStudy *s, FILE *fp, const char *first) {
+  fputs(first, fp);
+  for (size_t k = 0; k < s->nout; k++)
+    fprintf(fp, ",%s", s->out[k]);
+  fputs(",cases\n", fp);
+}
+
+/* Factor fa's rows: per level (prefixed by the factor's name with named) its value, the mean of
+ * each output over the finished cases there, and their number. */
+static void fr_effect_rows(const frStudy *s, const frMergeRow *rows, size_t fa, FILE *fp,
+                           int named) {
+  char num[FR_FMT_G17_MAX];
+  size_t nl = 0;
+  (void)fr_level(s, fa, 0, &nl);
+  for (size_t l = 0; l < nl; l++) {
+    double sum[FR_STUDY_MAX_OUTPUTS] = {0};
+    size_t n = 0, lv;
+    for (size_t i = 0; i < s->ncase; i++) {
+      if (strcmp(rows[i].status, "ok") || fr_level(s, fa, i, &lv) != l) continue;
+      for (size_t k = 0; k < s->nout; k++)
+        sum[k] += rows[i].out[k];
+      n++;
+    }
+    if (named) fprintf(fp, "%s,", s->factor[fa].name);
+    fr_fmt_g17(fr_level_x(s, fa, l), num);
+    fputs(num, fp);
+    for (size_t k = 0; k < s->nout; k++) {
+      fputc(',', fp);
+      if (n) fr_fmt_g17(sum[k] / (double)n, num), fputs(num, fp);
+    }
+    fprintf(fp, ",%zu\n", n);
+  }
+}
+
 /* Main effects: effects.csv (factor, level, mean of each output, cases) and a PNG a factor. */
 static frStatus fr_effects(const frStudy *s, const frMergeRow *rows, const char *dir,
                            frError *err) {
@@ -51,35 +86,11 @@ static frStatus fr_effects(const frStudy *s, const frMergeRow *rows, const char 
   frOutFile f;
   if (st == FR_OK) st = fr_outfile_open(&f, path, err);
   if (st != FR_OK) return st;
-  size_t no = s->nout;
-  fputs("factor,level", f.fp);
-  for (size_t k = 0; k < no; k++)
-    fprintf(f.fp, ",%s", s->out[k]);
-  fputs(",cases\n", f.fp);
-  char num[FR_FMT_G17_MAX];
-  for (size_t fa = 0; fa < s->nfactor; fa++) {
-    size_t nl = 0;
-    (void)fr_level(s, fa, 0, &nl);
-    for (size_t l = 0; l < nl; l++) {
-      double sum[FR_STUDY_MAX_OUTPUTS] = {0};
-      size_t n = 0, lv;
-      for (size_t i = 0; i < s->ncase; i++) {
-        if (strcmp(rows[i].status, "ok") || fr_level(s, fa, i, &lv) != l) continue;
-        for (size_t k = 0; k < no; k++)
-          sum[k] += rows[i].out[k];
-        n++;
-      }
-      fprintf(f.fp, "%s", s->factor[fa].name);
-      fr_fmt_g17(fr_level_x(s, fa, l), num);
-      fprintf(f.fp, ",%s", num);
-      for (size_t k = 0; k < no; k++) {
-        fputc(',', f.fp);
-        if (n) fr_fmt_g17(sum[k] / (double)n, num), fputs(num, f.fp);
-      }
-      fprintf(f.fp, ",%zu\n", n);
-    }
-  }
+  fr_effect_head(s, f.fp, "factor,level");
+  for (size_t fa = 0; fa < s->nfactor; fa++)
+    fr_effect_rows(s, rows, fa, f.fp, 1);
   if ((st = fr_outfile_commit(&f, err))) return st;
+  size_t no = s->nout;
   /* a PNG a factor, from a CSV of its rows */
   for (size_t fa = 0; fa < s->nfactor; fa++) {
     char csv[4200], png[4200], name[160], title[256];
@@ -87,20 +98,13 @@ static frStatus fr_effects(const frStudy *s, const frMergeRow *rows, const char 
     if ((st = fr_path_join(csv, sizeof csv, dir, name, err))) return st;
     snprintf(name, sizeof name, "effect_%s.png", s->factor[fa].name);
     if ((st = fr_path_join(png, sizeof png, dir, name, err))) return st;
-    FILE *in = fopen(path, "r"), *out = fopen(csv, "w");
-    char line[65536];
-    if (!in || !out) {
-      if (in) fclose(in);
-      if (out) fclose(out);
-      continue;
-    }
+    FILE *out = fopen(csv, "w");
+    if (!out) continue;
+    fr_effect_head(s, out, "level");
+    fr_effect_rows(s, rows, fa, out, 0);
+    fclose(out);
     size_t nrow = 0;
-    for (int first = 1; fgets(line, sizeof line, in); first = 0) {
-      size_t n = strlen(s->factor[fa].name);
-      if (first || (!strncmp(line, s->factor[fa].name, n) && line[n] == ','))
-        fputs(strchr(line, ',') + 1, out), nrow += !first;
-    }
-    fclose(in), fclose(out);
+    (void)fr_level(s, fa, 0, &nrow);
     snprintf(title, sizeof title, "study %s: main effect of %s (mean over the cases)", s->name,
              s->factor[fa].name);
     frPlot p = {0};

@@ -86,7 +86,7 @@ typedef struct frKcAxle {
 
 typedef struct frKcResult {
   frKcOptions opt;
-  size_t nrow, cap;
+  size_t nrow;
   frKcRow *row;
   frKcAxle axle[2];
   double f_res, m_res, g_res; /* largest residuals reached: force [N], moment [N m], joints */
