@@ -6,6 +6,7 @@ duration: 8.0                    # s
 road:
   - {type: iso8608, class: C, seed: 1, x: 5.0, fade_in: 5.0, spacing: 0.02}
 solver:
-  dt: 0.00025                    # s
+  dt: 0.0005                     # s: a_w and VDV within 0.4 % (vertical) and 1.5 % (fore-aft)
+                                 # of the converged values on this road (README, Time step)
 output:
   rate: 2000                     # Hz

@@ -213,36 +213,24 @@ static void fr_run_fails(const char *name, const char *args, const char *a, cons
 
 static void test_divergence(void **state) {
   (void)state;
+  /* 1/550 s still runs (the lower arms' rocking on their pivot bushings is taken implicitly,
+     src/sim/sim_suspension.c); from 1/500 s the strut rod (3 kg) on its damper and top
+     mount, explicit, rings at the step's Nyquist rate: from the static equilibrium the run-in
+     fails on the monitors' bound, the dynamic settle diverges, each naming the rod */
   static char out[65536];
-  assert_int_equal(fr_sh(BIN " run " SCN " --out " OUT
-                             "div --set solver.dt=0.01 --set output.rate=100",
-                         out, sizeof out),
-                   1);
-  assert_non_null(strstr(out, "diverged at t ="));
-  assert_non_null(strstr(out, "lower arm")); /* the arm on its explicit pivot bushings */
-  /* 1/3400 s still runs; from 1/3300 s the lower arms' rocking on their pivot bushings
-     (explicit) rings at the step's Nyquist rate: from the static equilibrium the run-in
-     fails on the monitors' bound, the dynamic settle does not settle, naming the arm */
   assert_int_equal(fr_sh(BIN " run " SCN " -q --out " OUT
-                             "wide --set solver.dt=0.000294117647058824 --set output.rate=680 "
+                             "wide --set solver.dt=0.0018181818181818182 --set output.rate=550 "
                              "--set duration=0.5 --set output.plots=false",
                          out, sizeof out),
                    0);
-  fr_run_fails("dt3000", "--set solver.dt=0.00033333333333333 --set output.rate=1000",
-               "FL lower arm moves at ",
-               "relative to the chassis at t = -0.979000 s, beyond the "
-               "20 m/s bound");
-  fr_run_fails("dt3000d",
-               "--set solver.dt=0.00033333333333333 --set output.rate=1000 --set "
-               "solver.settle_max=3 --set solver.settle=dynamic",
-               "settling at rest: not settled within 3 s: ", "lower arm moves at");
-  fr_run_fails(
-      "dt04d",
-      "--set solver.dt=0.0004 --set output.rate=2500 --set duration=2 --set "
-      "solver.settle_max=3 --set solver.settle=dynamic",
-      "settling at rest: not settled within 3 s: ", " relative to the chassis at t = 3.0004");
-  fr_run_fails("dt05d", "--set solver.dt=0.0005 --set solver.settle=dynamic",
-               "settling at rest: ", "lower arm diverged at t = ");
+  fr_run_fails("dt500", "--set solver.dt=0.002 --set output.rate=500", "RL strut rod moves at ",
+               "relative to the chassis at t = -0.962000 s, beyond the 20 m/s bound");
+  fr_run_fails("dt500d",
+               "--set solver.dt=0.002 --set output.rate=500 --set solver.settle_max=3 --set "
+               "solver.settle=dynamic",
+               "settling at rest: ", "RR strut rod diverged at t = 0.034000 s");
+  fr_run_fails("dt100", "--set solver.dt=0.01 --set output.rate=100", "FL lower arm moves at ",
+               "beyond the 20 m/s bound");
 }
 
 /* The dynamic settle's velocity criterion and its force balance. */
@@ -251,7 +239,7 @@ static void test_settle_residual(void **state) {
   fr_run_fails("short", "--set solver.settle_max=0.2 --set solver.settle=dynamic",
                "not settled within 0.2 s: ", "(solver.settle_tol 0.0001 for 0.1 s)");
   fr_run_fails("loose", "--set solver.settle_tol=1 --set solver.settle=dynamic",
-               "no static equilibrium after 0.5002 s: the wheel loads sum to 15871.1 N against the "
+               "no static equilibrium after 0.5002 s: the wheel loads sum to 15871.2 N against the "
                "weight 15944 N",
                "(-0.457 %, tolerance 0.1 %)");
 }

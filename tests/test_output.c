@@ -107,6 +107,57 @@ static void expect_csv_error(const char *text, const char *fragment) {
   assert_null(t.data);
 }
 
+/* A CSV large enough to be read in two halves (over 8 MB of rows, with comments, blank lines
+ * and CRLF ends spread over it): the rows, their values and their line numbers as a file
+ * read line by line gives them; an error in either half named at its own line, the first in
+ * the file when both have one. */
+static void test_csv_read_halves(void **state) {
+  (void)state;
+  const char *path = TMPDIR "/big.csv";
+  enum { ROWS = 200000 };
+  FILE *fp = fopen(path, "wb");
+  assert_non_null(fp);
+  fputs("# a comment\ntime[s],a[m/s^2],b[N]\n", fp);
+  size_t line = 2, want_line[ROWS];
+  for (int i = 0; i < ROWS; i++) {
+    if (i % 9973 == 0) fputs(i % 2 ? "\n" : "# note\r\n", fp), line++;
+    fprintf(fp, "%.17g,%.17g,%d%s", i * 0.0005, sin(0.001 * i) * 1e-3, i, i % 7 ? "\n" : "\r\n");
+    want_line[i] = ++line;
+  }
+  fclose(fp);
+  frTable t;
+  frError err;
+  fr_error_clear(&err);
+  assert_int_equal(fr_csv_load(path, &t, &err), FR_OK);
+  assert_int_equal(t.nrow, ROWS);
+  for (int i = 0; i < ROWS; i++) {
+    char buf[64];
+    snprintf(buf, sizeof buf, "%.17g", sin(0.001 * i) * 1e-3);
+    if (t.data[3 * i + 1] != strtod(buf, NULL) || t.data[3 * i + 2] != (double)i ||
+        t.line[i] != want_line[i])
+      fail_msg("row %d: %g %g at line %zu, expected line %zu", i, t.data[3 * i + 1],
+               t.data[3 * i + 2], t.line[i], want_line[i]);
+  }
+  fr_table_free(&t);
+  /* errors: one in the second half, then one in each */
+  for (int pass = 0; pass < 2; pass++) {
+    fp = fopen(path, "wb");
+    assert_non_null(fp);
+    fputs("time[s],a[m/s^2],b[N]\n", fp);
+    for (int i = 0; i < ROWS; i++)
+      fprintf(fp, "%s,1.25,2\n",
+              (i == 3 * ROWS / 4 || (pass && i == ROWS / 4)) ? "x" : "0.123456789012345678");
+    fclose(fp);
+    assert_int_equal(fr_csv_load(path, &t, &err), FR_ERR_INPUT);
+    char want[96];
+    snprintf(want, sizeof want, "big.csv:%d:1: time[s]: expected a number, found 'x'",
+             pass ? ROWS / 4 + 2 : 3 * ROWS / 4 + 2);
+    if (!strstr(err.msg, want)) fail_msg("message '%s' lacks '%s'", err.msg, want);
+    assert_null(t.data);
+  }
+  remove(path);
+}
+
 static void test_csv_read_errors(void **state) {
   (void)state;
   expect_csv_error("t,a\n0,1\n0.1,abc\n", "bad.csv:3:5: a: expected a number, found 'abc'");
@@ -357,10 +408,11 @@ static void test_csv_read_limits(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_csv_round_trip),  cmocka_unit_test(test_csv_read_errors),
-      cmocka_unit_test(test_json_round_trip), cmocka_unit_test(test_atomic_files),
-      cmocka_unit_test(test_plot_png),        cmocka_unit_test(test_plot_without_gnuplot),
-      cmocka_unit_test(test_csv_read_limits), cmocka_unit_test(test_staged_names),
+      cmocka_unit_test(test_csv_round_trip),       cmocka_unit_test(test_csv_read_errors),
+      cmocka_unit_test(test_csv_read_halves),      cmocka_unit_test(test_json_round_trip),
+      cmocka_unit_test(test_atomic_files),         cmocka_unit_test(test_plot_png),
+      cmocka_unit_test(test_plot_without_gnuplot), cmocka_unit_test(test_csv_read_limits),
+      cmocka_unit_test(test_staged_names),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }

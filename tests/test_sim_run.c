@@ -140,6 +140,53 @@ static void test_step_convergence(void **state) {
   json_decref(a), json_decref(b);
 }
 
+/* The points' a_w and VDV of the ISO 8608 road (2 s) at step dt, in memory. */
+static void fr_iso_metrics(const char *dt, frRunResults **res) {
+  char set[64];
+  snprintf(set, sizeof set, "solver.dt=%s", dt);
+  const char *ov[] = {"duration=2", "output.plots=false", set, NULL};
+  frError err;
+  frCase *c = NULL;
+  frRun *r = NULL;
+  assert_int_equal(fr_case_load(SCN("iso8608_C_60kph.yaml"), ov, &c, &err), FR_OK);
+  assert_int_equal(fr_run_make(c, NULL, &r, &err), FR_OK);
+  assert_int_equal(fr_run_go(r, NULL, NULL, &err), FR_OK);
+  assert_int_equal(fr_run_results(r, res, &err), FR_OK);
+  assert_true((*res)->has_metrics);
+  fr_run_free(r);
+  fr_case_free(c);
+}
+
+/* The random road at the scenario's step of 0.5 ms (the lower arms' rocking taken implicitly,
+ * src/sim/sim_suspension.c) against a step of 1/16 ms: every point's a_w and VDV within
+ * 0.6 % vertically and laterally and 2.5 % fore-aft; at 0.25 ms the fore-aft difference is
+ * about half (the step's first order). */
+static void test_step_convergence_road(void **state) {
+  (void)state;
+  frRunResults *ref, *half, *quarter;
+  fr_iso_metrics("0.0000625", &ref);
+  fr_iso_metrics("0.0005", &half);
+  fr_iso_metrics("0.00025", &quarter);
+  assert_int_equal(ref->npoint, half->npoint);
+  double worst[3] = {0}, worst_q = 0;
+  for (size_t p = 0; p < ref->npoint; p++)
+    for (int k = 0; k < 3; k++) {
+      const frChannelMetrics *a = &ref->point[p].axis[k], *b = &half->point[p].axis[k],
+                             *q = &quarter->point[p].axis[k];
+      double e = fmax(fabs(b->a_w / a->a_w - 1), fabs(b->vdv / a->vdv - 1));
+      worst[k] = fmax(worst[k], e);
+      if (k == 0) worst_q = fmax(worst_q, fabs(q->a_w / a->a_w - 1));
+    }
+  printf("  a_w and VDV at 0.5 ms against 1/16 ms: x %.2f %%, y %.2f %%, z %.2f %%; x a_w at "
+         "0.25 ms %.2f %%\n",
+         100 * worst[0], 100 * worst[1], 100 * worst[2], 100 * worst_q);
+  assert_true(worst[0] < 0.025 && worst[1] < 0.006 && worst[2] < 0.006);
+  assert_true(worst_q > 0.3 * worst[0] && worst_q < 0.7 * worst[0]);
+  fr_run_results_free(ref);
+  fr_run_results_free(half);
+  fr_run_results_free(quarter);
+}
+
 /* Span of x where y - y[0] exceeds 10 % of its peak, and the largest isolated jump: a
  * sample-to-sample change beyond both neighbouring changes (a kink is not a jump). */
 static void fr_pulse(const double *x, const double *y, size_t n, size_t stride, double *len,
@@ -655,10 +702,15 @@ static int fr_ode_down(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_symmetric_bar),  cmocka_unit_test(test_step_convergence),
-      cmocka_unit_test(test_golden),         cmocka_unit_test(test_spectrum_record_length),
-      cmocka_unit_test(test_slow_bar_pulse), cmocka_unit_test(test_bit_for_bit),
-      cmocka_unit_test(test_vehicle_set),    cmocka_unit_test(test_threads_and_sequence),
+      cmocka_unit_test(test_symmetric_bar),
+      cmocka_unit_test(test_step_convergence),
+      cmocka_unit_test(test_step_convergence_road),
+      cmocka_unit_test(test_golden),
+      cmocka_unit_test(test_spectrum_record_length),
+      cmocka_unit_test(test_slow_bar_pulse),
+      cmocka_unit_test(test_bit_for_bit),
+      cmocka_unit_test(test_vehicle_set),
+      cmocka_unit_test(test_threads_and_sequence),
       cmocka_unit_test(test_case_in_memory),
   };
   return cmocka_run_group_tests(tests, fr_ode_up, fr_ode_down);

@@ -56,6 +56,53 @@ static void test_fft_vs_direct_dft(void **state) {
   }
 }
 
+/* Two real signals at once (fr_fft_real_pair_run) against the direct DFT of each, odd and
+ * even lengths, one signal a thousand times smaller than the other (as a weighted signal
+ * beside its input at high frequencies): each within the tolerance of the larger one's scale;
+ * for an even length the same bits as fr_fft_real_run. */
+static void test_fft_pair(void **state) {
+  (void)state;
+  static const size_t lens[] = {1, 2, 3, 7, 16, 31, 97, 100, 255, 1001};
+  uint64_t seed = 7;
+  frError err;
+  for (size_t li = 0; li < sizeof lens / sizeof lens[0]; li++) {
+    size_t n = lens[li], nb = n / 2 + 1;
+    double *x = malloc(2 * n * sizeof *x), *y = x + n, *v = malloc(6 * nb * sizeof *v);
+    assert_non_null(x);
+    assert_non_null(v);
+    double *xr = v, *xi = v + nb, *yr = v + 2 * nb, *yi = v + 3 * nb, *sr = v + 4 * nb,
+           *si = v + 5 * nb;
+    for (size_t j = 0; j < n; j++)
+      x[j] = lcg(&seed), y[j] = 1e-3 * lcg(&seed);
+    frFftPlan *p;
+    assert_int_equal(fr_fft_plan_make(n, &p, &err), FR_OK);
+    fr_fft_real_pair_run(p, x, y, xr, xi, yr, yi);
+    for (int s = 0; s < 2; s++) {
+      const double *u = s ? y : x, *ur = s ? yr : xr, *ui = s ? yi : xi;
+      if (n % 2 == 0) { /* the bits of the single transform */
+        fr_fft_real_run(p, u, sr, si);
+        assert_memory_equal(ur, sr, nb * sizeof *sr);
+        assert_memory_equal(ui, si, nb * sizeof *si);
+      }
+      for (size_t k = 0; k < nb; k++) {
+        long double dr = 0, di = 0;
+        for (size_t j = 0; j < n; j++) {
+          long double ang = -2.0L * 3.14159265358979323846264338L * (long double)((j * k) % n) / n;
+          dr += u[j] * cosl(ang);
+          di += u[j] * sinl(ang);
+        }
+        double tol = 1e-12 * sqrt((double)n) + 1e-14;
+        if (fabs(ur[k] - (double)dr) > tol || fabs(ui[k] - (double)di) > tol)
+          fail_msg("pair, n = %zu, signal %d, k = %zu: (%g, %g) vs (%g, %g)", n, s, k, ur[k], ui[k],
+                   (double)dr, (double)di);
+      }
+    }
+    fr_fft_plan_free(p);
+    free(x);
+    free(v);
+  }
+}
+
 /* The textbook radix-2 loop: bit reversal, then stage after stage, group after group. */
 static void fr_fft_plain(double *re, double *im, size_t n, int sign) {
   double *tw = malloc(n * sizeof *tw);
@@ -207,9 +254,9 @@ static void test_welch_white_noise(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_fft_vs_direct_dft),       cmocka_unit_test(test_fft_pow2_bits),
-      cmocka_unit_test(test_round_trip_and_parseval), cmocka_unit_test(test_welch_sine),
-      cmocka_unit_test(test_welch_white_noise),
+      cmocka_unit_test(test_fft_vs_direct_dft), cmocka_unit_test(test_fft_pair),
+      cmocka_unit_test(test_fft_pow2_bits),     cmocka_unit_test(test_round_trip_and_parseval),
+      cmocka_unit_test(test_welch_sine),        cmocka_unit_test(test_welch_white_noise),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,6 +1,7 @@
 /* Benchmark of the outputs at the size of real work: the whole `flexride run` of the 60 s ISO
- * 8608 class C road (scenarios/iso8608_C_60kph.yaml, duration=60) with plots and without,
- * and `flexride metrics` on its channels.csv; medians of several runs of each command, as
+ * 8608 class C road (scenarios/iso8608_C_60kph.yaml, duration=60, at its step of 0.5 ms)
+ * with plots and without, and with plots at the default step of 0.25 ms, and
+ * `flexride metrics` on its channels.csv; medians of several runs of each command, as
  * processes, and the number formatting alone (fr_fmt_g17 against printf "%.17g").
  * Usage: bench_outputs [FLEXRIDE [SOURCE_DIR [RUNS]]] (defaults: the flexride next to this
  * program, the source folder it was built from, 3). */
@@ -76,17 +77,18 @@ int main(int argc, char **argv) {
   if (runs < 1 || runs > FR_BENCH_MAX_RUNS) runs = 3;
   const char *dir = "bench_outputs_tmp";
   char cmd[9000], csv[4200];
-  snprintf(csv, sizeof csv, "%s/run/channels.csv", dir);
-  printf("medians of %d runs; 60 s of ISO 8608 class C road at 60 km/h, dt 0.25 ms, 2 kHz\n", runs);
+  snprintf(csv, sizeof csv, "%s/run0/channels.csv", dir);
+  printf("medians of %d runs; 60 s of ISO 8608 class C road at 60 km/h, 2 kHz output\n", runs);
   fr_bench_format();
-  static const char *const what[2] = {"flexride run, 60 s, with plots",
-                                      "flexride run, 60 s, output.plots=false"};
-  static const char *const extra[2] = {"", " --set output.plots=false"};
-  for (int k = 0; k < 2; k++) {
+  static const char *const what[3] = {"flexride run, 60 s, with plots (dt 0.5 ms)",
+                                      "flexride run, 60 s, output.plots=false",
+                                      "flexride run, 60 s, with plots, dt 0.25 ms"};
+  static const char *const extra[3] = {"", " --set output.plots=false", " --set solver.dt=0.00025"};
+  for (int k = 0; k < 3; k++) {
     snprintf(cmd, sizeof cmd,
-             "'%s' run '%s/scenarios/iso8608_C_60kph.yaml' --set duration=60%s --out %s/run -q "
+             "'%s' run '%s/scenarios/iso8608_C_60kph.yaml' --set duration=60%s --out %s/run%d -q "
              "2>/dev/null",
-             exe, src, extra[k], dir);
+             exe, src, extra[k], dir, k);
     double t = fr_bench_cmd(cmd, runs);
     if (t < 0) return 1;
     printf("%-44s %10.2f s (%.1f x real time)\n", what[k], t, 60.0 / t);

@@ -65,7 +65,7 @@ typedef struct frMxRun {
  * and its re, im (fft_n/2 + 1). Returns the first failing channel's error. */
 typedef struct frMxScratch {
   frFftPlan *plan;
-  double *re, *im;
+  double *re, *im, *re2, *im2; /* two spectra (n/2 + 1 each) */
 } frMxScratch;
 typedef frStatus (*frMxTask)(frMxRun *r, int c, void *arg, frMxScratch *s, frError *err);
 frStatus fr_mx_parallel(frMxRun *r, frMxTask task, void *arg, size_t fft_n, frError *err);

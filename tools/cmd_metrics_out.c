@@ -2,6 +2,7 @@
  * summary.json, and the result table on stdout. */
 #include <jansson.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -136,12 +137,13 @@ static frStatus fr_mx_spectrum_task(frMxRun *r, int c, void *arg, frMxScratch *t
   (void)err;
   frMxSpec *s = arg;
   size_t n = r->n, nb = s->nb;
+  fr_fft_real_pair_run(t->plan, r->ch[c].a, r->ch[c].aw, t->re, t->im, t->re2, t->im2);
   for (int k = 0; k < 2; k++) {
-    fr_fft_real_run(t->plan, k ? r->ch[c].aw : r->ch[c].a, t->re, t->im);
+    const double *re = k ? t->re2 : t->re, *im = k ? t->im2 : t->im;
     double *v = s->v + ((size_t)c * 2 + (size_t)k) * nb;
     for (size_t i = 0; i < nb; i++) {
       int single = i == 0 || (n % 2 == 0 && i == n / 2);
-      v[i] = hypot(t->re[i], t->im[i]) * (single ? 1.0 : 2.0) / (double)n;
+      v[i] = hypot(re[i], im[i]) * (single ? 1.0 : 2.0) / (double)n;
     }
   }
   return FR_OK;
@@ -217,67 +219,124 @@ static frStatus fr_mx_write_psd(frMxRun *r, frError *err) {
   if (st == FR_OK)
     st = fr_mx_write_table(r, "psd.csv", "frequency[Hz]", f, nb, 2, suf, un, fr_mx_get_spec, &s,
                            err);
-  /* the plotted curves alone for psd.png (a hidden file), not the whole psd.csv */
-  char path[4200];
-  const double *y[FR_PLOT_MAX_SERIES];
+  /* the plotted curves alone for psd.png, a hidden file per curve (gnuplot reads a curve's
+     file for it: two columns, not every curve's) */
   int ny = r->nch < FR_PLOT_MAX_SERIES ? r->nch : FR_PLOT_MAX_SERIES;
-  for (int c = 0; c < ny; c++)
-    y[c] = s.v + ((size_t)c * 2 + 1) * nb;
-  if (st == FR_OK && r->args.plots &&
-      (fr_path_join(path, sizeof path, r->outdir, ".psd_plot.csv", err) != FR_OK ||
-       fr_plot_envelope_write(path, f, 1, y, 1, (size_t)ny, nb, nb, err) != FR_OK))
-    fr_mx_warn(r, "psd.png skipped: %s", err->msg);
+  for (int c = 0; st == FR_OK && r->args.plots && c < ny; c++) {
+    char path[4200], name[64];
+    const double *y[1] = {s.v + ((size_t)c * 2 + 1) * nb};
+    snprintf(name, sizeof name, ".psd_plot_%d.csv", c + 1);
+    if (fr_path_join(path, sizeof path, r->outdir, name, err) != FR_OK ||
+        fr_plot_envelope_write(path, f, 1, y, 1, 1, nb, nb, err) != FR_OK) {
+      fr_mx_warn(r, "psd.png skipped: %s", err->msg);
+      break;
+    }
+  }
   free(s.v);
   free(f);
   return st;
 }
 
-/* PNG plots: weighted signal and running RMS per channel; weighted PSD of all channels (from
- * the hidden .psd_plot.csv of fr_mx_write_psd). A missing gnuplot is a warning, not a
- * failure. */
-static void fr_mx_plots(frMxRun *r) {
-  char pcsv[4200], wpng[4200], ppng[4200];
+/* A plot's warnings, kept until the plots are done (a plot may be drawn in a thread of its
+ * own) and then logged and listed in the fixed order of the plots. */
+typedef struct frMxPlotWarn {
+  int n;
+  char msg[4][1100];
+} frMxPlotWarn;
+
+static void fr_mx_plot_warn(frMxPlotWarn *w, const char *fmt, const char *a) {
+  if (w->n < 4) snprintf(w->msg[w->n++], sizeof w->msg[0], fmt, a);
+}
+
+/* weighted.png: weighted signal and running RMS per channel, each panel's curves from a min/max
+ * envelope in a hidden file of its own (gnuplot reads a panel's file for each curve and its
+ * range: three columns, not the whole table). A missing gnuplot is a warning, not a failure. */
+typedef struct frMxPlotJob {
+  frMxRun *r;
+  frMxPlotWarn warn;
+} frMxPlotJob;
+
+static void *fr_mx_plot_weighted(void *arg) {
+  frMxPlotJob *job = arg;
+  frMxRun *r = job->r;
+  frMxPlotWarn *wn = &job->warn;
+  char wpng[4200];
   frError err;
-  if (fr_path_join(pcsv, sizeof pcsv, r->outdir, ".psd_plot.csv", &err) != FR_OK ||
-      fr_path_join(wpng, sizeof wpng, r->outdir, "weighted.png", &err) != FR_OK ||
-      fr_path_join(ppng, sizeof ppng, r->outdir, "psd.png", &err) != FR_OK) {
-    fr_mx_warn(r, "plots skipped: %s", err.msg);
-    return;
+  if (fr_path_join(wpng, sizeof wpng, r->outdir, "weighted.png", &err) != FR_OK) {
+    fr_mx_plot_warn(wn, "plots skipped: %s", err.msg);
+    return NULL;
   }
   int np = r->nch < FR_PLOT_MAX_SERIES / 2 ? r->nch : FR_PLOT_MAX_SERIES / 2;
-  /* the curves from a min/max envelope of the signals (a hidden file), not weighted.csv */
-  char env[4200];
-  const double *y[FR_PLOT_MAX_SERIES];
-  for (int c = 0; c < np; c++)
-    y[2 * c] = r->ch[c].aw, y[2 * c + 1] = r->ch[c].rlin;
-  if (fr_path_join(env, sizeof env, r->outdir, ".weighted_plot.csv", &err) != FR_OK ||
-      fr_plot_envelope_write(env, r->t.data + r->tcol, r->t.ncol, y, 1, (size_t)(2 * np), r->n,
-                             FR_PLOT_ENVELOPE_BINS, &err) != FR_OK) {
-    fr_mx_warn(r, "plots skipped: %s", err.msg);
+  char(*env)[4200] = calloc((size_t)(np > 0 ? np : 1), sizeof *env);
+  if (!env) {
+    fr_mx_plot_warn(wn, "plots skipped: %s", "out of memory");
+    return NULL;
+  }
+  int nenv = 0;
+  for (; nenv < np; nenv++) {
+    const double *y[2] = {r->ch[nenv].aw, r->ch[nenv].rlin};
+    char name[64];
+    snprintf(name, sizeof name, ".weighted_plot_%d.csv", nenv + 1);
+    if (fr_path_join(env[nenv], sizeof env[nenv], r->outdir, name, &err) != FR_OK ||
+        fr_plot_envelope_write(env[nenv], r->t.data + r->tcol, r->t.ncol, y, 1, 2, r->n,
+                               FR_PLOT_ENVELOPE_BINS, &err) != FR_OK)
+      break;
+  }
+  if (nenv == np) {
+    char(*ylab)[200] = calloc(FR_PLOT_MAX_SERIES, sizeof *ylab);
+    char(*lab)[256] = calloc(FR_PLOT_MAX_SERIES, sizeof *lab);
+    frPlot p = {0};
+    p.png = wpng;
+    p.title = "Weighted acceleration and running RMS (tau = 1 s)";
+    p.xlabel = "time [s]";
+    p.ylabel = "";
+    p.npanels = np;
+    p.height_px = np > 8 ? 200 * np : np > 2 ? 300 * np : 800; /* 4800 px at most */
+    for (int c = 0; ylab && lab && c < np; c++) {
+      const frMxChannel *ch = &r->ch[c];
+      snprintf(ylab[c], sizeof ylab[c], "%s %s [%s]", ch->name, fr_weighting_name(ch->w), ch->unit);
+      snprintf(lab[2 * c], sizeof lab[0], "%s weighted (%s)", ch->name, fr_weighting_name(ch->w));
+      snprintf(lab[2 * c + 1], sizeof lab[0], "%s running RMS", ch->name);
+      p.panel_ylabel[c] = ylab[c];
+      p.series[p.nseries] = (frPlotSeries){env[c], 0, 1, lab[2 * c]};
+      p.panel[p.nseries++] = c;
+      p.series[p.nseries] = (frPlotSeries){env[c], 0, 2, lab[2 * c + 1]};
+      p.panel[p.nseries++] = c;
+    }
+    if (!ylab || !lab)
+      fr_mx_plot_warn(wn, "plots skipped: %s", "out of memory");
+    else if (fr_plot_png(&p, &err) != FR_OK)
+      fr_mx_plot_warn(wn, "%s", err.msg);
+    free(ylab);
+    free(lab);
+  } else {
+    fr_mx_plot_warn(wn, "plots skipped: %s", err.msg);
+  }
+  for (int c = 0; c <= nenv && c < np; c++)
+    remove(env[c]);
+  free(env);
+  return NULL;
+}
+
+/* psd.png: the weighted PSD of all channels (from the hidden .psd_plot_K.csv files of
+ * fr_mx_write_psd). */
+static void fr_mx_plot_psd(frMxRun *r, frMxPlotWarn *wn) {
+  char ppng[4200];
+  frError err;
+  int ny = r->nch < FR_PLOT_MAX_SERIES ? r->nch : FR_PLOT_MAX_SERIES;
+  char(*pcsv)[4200] = calloc((size_t)(ny > 0 ? ny : 1), sizeof *pcsv);
+  int ok = pcsv && fr_path_join(ppng, sizeof ppng, r->outdir, "psd.png", &err) == FR_OK;
+  for (int c = 0; ok && c < ny; c++) {
+    char name[64];
+    snprintf(name, sizeof name, ".psd_plot_%d.csv", c + 1);
+    ok = fr_path_join(pcsv[c], sizeof pcsv[c], r->outdir, name, &err) == FR_OK;
+  }
+  if (!ok) {
+    fr_mx_plot_warn(wn, "plots skipped: %s", pcsv ? err.msg : "out of memory");
+    free(pcsv);
     return;
   }
-
-  char ylab[FR_PLOT_MAX_SERIES][200], lab[FR_PLOT_MAX_SERIES][256];
-  frPlot p = {0};
-  p.png = wpng;
-  p.title = "Weighted acceleration and running RMS (tau = 1 s)";
-  p.xlabel = "time [s]";
-  p.ylabel = "";
-  p.npanels = np;
-  p.height_px = np > 2 ? 300 * np : 800;
-  for (int c = 0; c < np; c++) {
-    const frMxChannel *ch = &r->ch[c];
-    snprintf(ylab[c], sizeof ylab[c], "%s %s [%s]", ch->name, fr_weighting_name(ch->w), ch->unit);
-    snprintf(lab[2 * c], sizeof lab[0], "%s weighted (%s)", ch->name, fr_weighting_name(ch->w));
-    snprintf(lab[2 * c + 1], sizeof lab[0], "%s running RMS", ch->name);
-    p.panel_ylabel[c] = ylab[c];
-    p.series[p.nseries] = (frPlotSeries){env, 0, 1 + 2 * c, lab[2 * c]};
-    p.panel[p.nseries++] = c;
-    p.series[p.nseries] = (frPlotSeries){env, 0, 2 + 2 * c, lab[2 * c + 1]};
-    p.panel[p.nseries++] = c;
-  }
-  if (fr_plot_png(&p, &err) != FR_OK) fr_mx_warn(r, "%s", err.msg);
-  remove(env);
+  char lab[FR_PLOT_MAX_SERIES][256];
   frPlot q = {0};
   q.png = ppng;
   q.title = "Welch PSD of the weighted signals (Hann, 50 % overlap)";
@@ -289,13 +348,15 @@ static void fr_mx_plots(frMxRun *r) {
   if (same) snprintf(qy, sizeof qy, "PSD [(%s)^2/Hz]", r->ch[0].unit);
   q.ylabel = qy;
   q.logx = q.logy = 1;
-  for (int c = 0; c < r->nch && c < FR_PLOT_MAX_SERIES; c++) {
+  for (int c = 0; c < ny; c++) {
     snprintf(lab[c], sizeof lab[c], "%s (%s) [(%s)^2/Hz]", r->ch[c].name,
              fr_weighting_name(r->ch[c].w), r->ch[c].unit);
-    q.series[q.nseries++] = (frPlotSeries){pcsv, 0, 1 + c, lab[c]};
+    q.series[q.nseries++] = (frPlotSeries){pcsv[c], 0, 1, lab[c]};
   }
-  if (fr_plot_png(&q, &err) != FR_OK) fr_mx_warn(r, "%s", err.msg);
-  remove(pcsv);
+  if (fr_plot_png(&q, &err) != FR_OK) fr_mx_plot_warn(wn, "%s", err.msg);
+  for (int c = 0; c < ny; c++)
+    remove(pcsv[c]);
+  free(pcsv);
 }
 
 /* The channels of point P on axes x, y, z (indices into r->ch), if all three are there. */
@@ -411,11 +472,24 @@ void fr_mx_print(const frMxRun *r) {
   printf("units: a_w, MTVV, RMSI in the channel unit (m/s^2); VDV in m/s^1.75\n");
 }
 
+/* The files; weighted.png is drawn in a thread of its own while spectrum.csv and psd.csv are
+ * written (gnuplot is a process of its own: the plot and the files share the cores). */
 frStatus fr_mx_write(frMxRun *r, frError *err) {
   frStatus st = r->args.weighted ? fr_mx_write_weighted(r, err) : FR_OK;
+  frMxPlotJob wjob = {r, {0}};
+  frMxPlotWarn pwarn = {0};
+  pthread_t th;
+  int plots = st == FR_OK && r->args.plots, threaded = 0;
+  if (plots) threaded = pthread_create(&th, NULL, fr_mx_plot_weighted, &wjob) == 0;
+  if (plots && !threaded) fr_mx_plot_weighted(&wjob);
   if (st == FR_OK) st = fr_mx_write_spectrum(r, err);
   if (st == FR_OK) st = fr_mx_write_psd(r, err);
-  if (st == FR_OK && r->args.plots) fr_mx_plots(r);
+  if (st == FR_OK && plots) fr_mx_plot_psd(r, &pwarn);
+  if (threaded) pthread_join(th, NULL);
+  for (int i = 0; st == FR_OK && i < wjob.warn.n; i++)
+    fr_mx_warn(r, "%s", wjob.warn.msg[i]);
+  for (int i = 0; st == FR_OK && i < pwarn.n; i++)
+    fr_mx_warn(r, "%s", pwarn.msg[i]);
   if (st == FR_OK) st = fr_mx_write_summary(r, err);
   return st;
 }

@@ -29,8 +29,10 @@ static void *fr_mx_worker(void *p_) {
   int ok = 1;
   if (p->fft_n) {
     size_t nb = p->fft_n / 2 + 1;
-    s.re = malloc(2 * nb * sizeof *s.re);
+    s.re = malloc(4 * nb * sizeof *s.re);
     s.im = s.re ? s.re + nb : NULL;
+    s.re2 = s.re ? s.re + 2 * nb : NULL;
+    s.im2 = s.re ? s.re + 3 * nb : NULL;
     ok = s.re && fr_fft_plan_make(p->fft_n, &s.plan, &e) == FR_OK;
   }
   for (int c; (c = atomic_fetch_add(&p->next, 1)) < p->r->nch;) {

@@ -5,6 +5,7 @@
 #include <errno.h>
 #include <jansson.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -487,8 +488,28 @@ static frStatus fr_csv_header(const char *path, size_t ln, char *line, frTable *
 }
 
 /* Parse one data line (line number ln) into row[ncol]. */
+/* A row of plain decimals separated by ',' (blanks around a cell allowed), read in one pass
+ * with fr_parse_number: 1, or 0 where the row holds anything else (fr_csv_row then reads it
+ * cell by cell with strtod and names what is wrong). */
+static int fr_csv_row_fast(const char *line, size_t ncol, double *row) {
+  const char *p = line;
+  for (size_t c = 0; c < ncol; c++) {
+    while (*p == ' ' || *p == '\t')
+      p++;
+    const char *end;
+    if (!fr_parse_number(p, &end, &row[c]) || !isfinite(row[c])) return 0;
+    p = end;
+    while (*p == ' ' || *p == '\t')
+      p++;
+    if (*p != (c + 1 < ncol ? ',' : '\0')) return 0;
+    p++;
+  }
+  return 1;
+}
+
 static frStatus fr_csv_row(const char *path, size_t ln, char *line, const frTable *t, double *row,
                            char **cells, frError *err) {
+  if (fr_csv_row_fast(line, t->ncol, row)) return FR_OK;
   size_t nc = fr_csv_split(line, cells, t->ncol);
   if (nc != t->ncol)
     return fr_error_set(err, FR_ERR_INPUT,
@@ -532,6 +553,53 @@ static int fr_blank(const char *s) {
   return *s == '\0' || *s == '#';
 }
 
+/* Rows of a CSV from text p (up to its '\0'), lines numbered from ln + 1, into their own
+ * arrays: the row loop of fr_csv_load, for the whole text or for a part of it. */
+#define FR_CSV_SPLIT (8u << 20) /* bytes of rows above which two threads read them */
+typedef struct frCsvPart {
+  const char *path;
+  char *p;
+  size_t ln;        /* line before the part's first */
+  const frTable *t; /* the header: ncol and names */
+  size_t cap;       /* rows first allocated */
+  double *data;
+  size_t *line, nrow;
+  frStatus st;
+  frError err;
+} frCsvPart;
+
+static void *fr_csv_part_read(void *arg) {
+  frCsvPart *q = arg;
+  const frTable *t = q->t;
+  size_t cap = q->cap, ln = q->ln;
+  char **cells = malloc(t->ncol * sizeof *cells), *line, *p = q->p;
+  q->data = malloc(cap * t->ncol * sizeof *q->data);
+  q->line = malloc(cap * sizeof *q->line);
+  frStatus st = FR_OK;
+  if (!cells || !q->data || !q->line)
+    st = fr_error_set(&q->err, FR_ERR_NOMEM, "%s: out of memory", q->path);
+  while (st == FR_OK && (line = fr_next_line(&p))) {
+    ln++;
+    if (fr_blank(line)) continue;
+    if (q->nrow == cap) {
+      double *nd = realloc(q->data, 2 * cap * t->ncol * sizeof *nd);
+      if (nd) q->data = nd;
+      size_t *nl = nd ? realloc(q->line, 2 * cap * sizeof *nl) : NULL;
+      if (nl) q->line = nl;
+      if (!nd || !nl) {
+        st = fr_error_set(&q->err, FR_ERR_NOMEM, "%s: out of memory", q->path);
+        break;
+      }
+      cap *= 2;
+    }
+    st = fr_csv_row(q->path, ln, line, t, q->data + q->nrow * t->ncol, cells, &q->err);
+    if (st == FR_OK) q->line[q->nrow++] = ln;
+  }
+  free(cells);
+  q->st = st;
+  return NULL;
+}
+
 frStatus fr_csv_load(const char *path, frTable *t, frError *err) {
   memset(t, 0, sizeof *t);
   char *text = NULL;
@@ -572,29 +640,47 @@ frStatus fr_csv_load(const char *path, frTable *t, frError *err) {
   /* rows first allocated: no more than the rest of the text can hold (2 bytes a cell) */
   size_t cap = (len - (size_t)(p - text)) / (2 * ncol) + 1;
   if (cap > 1024) cap = 1024;
-  char **cells = malloc(t->ncol * sizeof *cells);
-  t->data = malloc(cap * t->ncol * sizeof *t->data);
-  t->line = malloc(cap * sizeof *t->line);
-  if (st == FR_OK && (!cells || !t->data || !t->line))
-    st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
-  while (st == FR_OK && (line = fr_next_line(&p))) {
-    ln++;
-    if (fr_blank(line)) continue;
-    if (t->nrow == cap) {
-      double *nd = realloc(t->data, 2 * cap * t->ncol * sizeof *nd);
-      if (nd) t->data = nd;
-      size_t *nl = nd ? realloc(t->line, 2 * cap * sizeof *nl) : NULL;
-      if (nl) t->line = nl;
-      if (!nd || !nl) {
-        st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
-        break;
-      }
-      cap *= 2;
-    }
-    st = fr_csv_row(path, ln, line, t, t->data + t->nrow * t->ncol, cells, err);
-    if (st == FR_OK) t->line[t->nrow++] = ln;
+  if (st != FR_OK) {
+    free(text);
+    fr_table_free(t);
+    return st;
   }
-  free(cells);
+  /* the rows; a large file in two halves, the second in a thread of its own */
+  frCsvPart a = {path, p, ln, t, cap, NULL, NULL, 0, FR_OK, {0}}, b = a;
+  size_t rest = len - (size_t)(p - text);
+  pthread_t th;
+  int two = 0;
+  char *mid = rest > FR_CSV_SPLIT ? memchr(p + rest / 2, '\n', rest - rest / 2) : NULL;
+  if (mid) {
+    size_t k = 1; /* lines up to and with the one mid ends */
+    for (const char *c = memchr(p, '\n', (size_t)(mid - p)); c;
+         c = memchr(c + 1, '\n', (size_t)(mid - c - 1)))
+      k++;
+    *mid = '\0';
+    b.p = mid + 1;
+    b.ln = ln + k;
+    two = pthread_create(&th, NULL, fr_csv_part_read, &b) == 0;
+    if (!two) *mid = '\n';
+  }
+  fr_csv_part_read(&a);
+  if (two) pthread_join(th, NULL);
+  st = a.st != FR_OK ? a.st : b.st;
+  if (st != FR_OK) *err = a.st != FR_OK ? a.err : b.err;
+  t->data = a.data, t->line = a.line, t->nrow = a.nrow;
+  if (st == FR_OK && two && b.nrow) {
+    double *nd = realloc(t->data, (a.nrow + b.nrow) * t->ncol * sizeof *nd);
+    if (nd) t->data = nd;
+    size_t *nl = nd ? realloc(t->line, (a.nrow + b.nrow) * sizeof *nl) : NULL;
+    if (nl) t->line = nl;
+    if (nd && nl) {
+      memcpy(t->data + a.nrow * t->ncol, b.data, b.nrow * t->ncol * sizeof *nd);
+      memcpy(t->line + a.nrow, b.line, b.nrow * sizeof *nl);
+      t->nrow += b.nrow;
+    } else {
+      st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
+    }
+  }
+  if (two) free(b.data), free(b.line);
   free(text);
   if (st != FR_OK) fr_table_free(t);
   return st;

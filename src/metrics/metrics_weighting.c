@@ -220,12 +220,20 @@ static void fr_w_filter_oversampled(const frSection *dig, int nsec, int l, const
   const long ntap = 2 * FR_W_FIR_K + 1, half = FR_W_FIR_K;
   long qend = (long)n - 1 + half;
   for (long q = 0; q <= qend; q++) {
+    int inside = q >= ntap - 1 && q < (long)n; /* every x[q - i] exists: no tests */
     for (long p = 0; p < l; p++) {
       double u = 0;
-      for (long i = 0; i < ntap; i++) {
-        long j = p + i * l, m = q - i;
-        if (j > 2 * half * l || m < 0) break;
-        if (m < (long)n) u += h[j] * x[m];
+      if (inside) {
+        const double *hp = h + p, *xq = x + q;
+        long cnt = p == 0 ? ntap : ntap - 1; /* taps p + i l <= 2 half l */
+        for (long i = 0; i < cnt; i++)
+          u += hp[i * l] * xq[-i];
+      } else {
+        for (long i = 0; i < ntap; i++) {
+          long j = p + i * l, m = q - i;
+          if (j > 2 * half * l || m < 0) break;
+          if (m < (long)n) u += h[j] * x[m];
+        }
       }
       double y = fr_cascade_step(dig, nsec, z, u);
       if (p == 0 && q >= half) out[q - half] = y;

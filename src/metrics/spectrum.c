@@ -239,6 +239,29 @@ void fr_fft_real_run(frFftPlan *p, const double *x, double *re, double *im) {
   im[0] = 0; /* exactly real for a real input */
 }
 
+void fr_fft_real_pair_run(frFftPlan *p, const double *x, const double *y, double *xre, double *xim,
+                          double *yre, double *yim) {
+  size_t n = p->n;
+  if (n % 2 == 0) {
+    fr_fft_real_even(p, x, xre, xim);
+    fr_fft_real_even(p, y, yre, yim);
+    return;
+  }
+  /* z = x + i y: X_k = (Z_k + conj Z_(n-k)) / 2, Y_k = (Z_k - conj Z_(n-k)) / 2i */
+  double *zr = p->zr, *zi = p->zi;
+  memcpy(zr, x, n * sizeof *x);
+  memcpy(zi, y, n * sizeof *y);
+  fr_cplx_plan_run(&p->c, zr, zi);
+  for (size_t k = 0; k <= n / 2; k++) {
+    size_t b = k ? n - k : 0;
+    xre[k] = 0.5 * (zr[k] + zr[b]);
+    xim[k] = 0.5 * (zi[k] - zi[b]);
+    yre[k] = 0.5 * (zi[k] + zi[b]);
+    yim[k] = -0.5 * (zr[k] - zr[b]);
+  }
+  xim[0] = yim[0] = 0; /* exactly real for a real input */
+}
+
 frStatus fr_fft_real(const double *x, size_t n, double *re, double *im, frError *err) {
   frFftPlan *p;
   frStatus st = fr_fft_plan_make(n, &p, err);

@@ -422,9 +422,10 @@ static void fr_run_timings(frRun *r) {
   const double *tm = r->veh->d.timer, n = (double)r->n_run;
   r->tm->steps = r->n_run, r->tm->dt = r->c->s.dt, r->tm->duration = n * r->c->s.dt;
   r->tm->us_tire = 1e6 * (tm[FR_STAGE_CONTACT] + tm[FR_STAGE_TIRE]) / n;
-  r->tm->us_forces =
-      1e6 *
-      (tm[FR_STAGE_CLEAR] + tm[FR_STAGE_HOLD] + tm[FR_STAGE_SUSPENSION] + tm[FR_STAGE_APPLY]) / n;
+  r->tm->us_forces = 1e6 *
+                     (tm[FR_STAGE_CLEAR] + tm[FR_STAGE_HOLD] + tm[FR_STAGE_SUSPENSION] +
+                      tm[FR_STAGE_IMPLICIT] + tm[FR_STAGE_APPLY]) /
+                     n;
   r->tm->us_ode = 1e6 * tm[FR_STAGE_WORLD] / n;
   r->tm->us_body = 1e6 * tm[FR_STAGE_BODY] / n;
   r->tm->us_output = 1e6 * (tm[FR_STAGE_CONTROL] + tm[FR_TIMER_OUTPUT]) / n;

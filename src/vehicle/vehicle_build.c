@@ -89,6 +89,12 @@ static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
   v->body[fr_body_index(i, FR_ROLE_KNUCKLE)] = kn;
   v->body[fr_body_index(i, FR_ROLE_ROD)] = rod;
   g->spin_inertia = c->wheel.inertia[1];
+  dMass ml;
+  dBodyGetMass(lca, &ml);
+  g->lca_mass = ml.mass;
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++)
+      g->lca_inertia[a][b] = ml.I[4 * a + b];
   /* lower arm revolute about the two pivots, or two bushings there */
   const double *pf = hp[FR_HP_LCA_FRONT], *pr = hp[FR_HP_LCA_REAR];
   double mid[3], ax[3];

@@ -229,6 +229,8 @@ typedef struct frCornerGeom {
   double slider_d0[3];                         /* rod's centre of mass from the knuckle's [m] */
   double r_link_chassis[3], r_link_knuckle[3]; /* tie rod or toe link ends [m] */
   double link_length;                          /* [m] */
+  double lca_mass, lca_inertia[3][3]; /* the lower arm's, about its centre of mass, body frame
+                                         [kg, kg m^2] */
 } frCornerGeom;
 typedef struct frVehicleGeom {
   double offset[3]; /* placement of the vehicle frame in the world [m] */
@@ -245,6 +247,7 @@ enum {
   FR_STAGE_CONTACT,    /* effective road under each tire (sim_contact.c) */
   FR_STAGE_TIRE,       /* tire forces, wheel spin (sim_tire.c) */
   FR_STAGE_SUSPENSION, /* struts, bushings, anti-roll bars, chassis load (sim_suspension.c) */
+  FR_STAGE_IMPLICIT,   /* the lower-arm bushings' change over the step (sim_suspension.c) */
   FR_STAGE_APPLY,      /* the force buffer onto the ODE bodies (sim_world.c) */
   FR_STAGE_WORLD,      /* dWorldStep, state mirrored and checked (sim_world.c) */
   FR_STAGE_BODY,       /* the flexible body's modal coordinates over the step (vehicle_flex.c) */
@@ -381,6 +384,7 @@ static inline dBodyID fr_corner_body(const frVehicle *v, int corner, int role) {
 frStatus fr_stage_contact(frVehicle *v, const frStepArgs *a, frError *err);
 frStatus fr_stage_tire(frVehicle *v, const frStepArgs *a, frError *err);
 frStatus fr_stage_suspension(frVehicle *v, const frStepArgs *a, frError *err);
+frStatus fr_stage_implicit(frVehicle *v, const frStepArgs *a, frError *err);
 frStatus fr_stage_apply(frVehicle *v, const frStepArgs *a, frError *err);
 frStatus fr_stage_world(frVehicle *v, const frStepArgs *a, frError *err);
 void fr_vehicle_corner_forces(frVehicle *v, int i);

@@ -36,6 +36,7 @@ const frStage fr_stages[FR_STAGE_COUNT] = {
     [FR_STAGE_CONTACT] = {"road contact", fr_stage_contact},
     [FR_STAGE_TIRE] = {"tire", fr_stage_tire},
     [FR_STAGE_SUSPENSION] = {"suspension", fr_stage_suspension},
+    [FR_STAGE_IMPLICIT] = {"arm bushings, implicit", fr_stage_implicit},
     [FR_STAGE_APPLY] = {"apply", fr_stage_apply},
     [FR_STAGE_WORLD] = {"world step", fr_stage_world},
     [FR_STAGE_BODY] = {"flexible body", fr_stage_body},

@@ -89,6 +89,12 @@ frStatus fr_fft_real(const double *x, size_t n, double *re, double *im, frError 
 typedef struct frFftPlan frFftPlan;
 frStatus fr_fft_plan_make(size_t n, frFftPlan **out, frError *err);
 void fr_fft_real_run(frFftPlan *p, const double *x, double *re, double *im);
+/* Two real signals x and y of the plan's length at once: for an odd length one complex
+ * transform of x + i y, split by symmetry (half the work of two; each spectrum within a few
+ * units of rounding of the larger one's scale of its own transform), for an even length the
+ * two transforms of fr_fft_real_run. */
+void fr_fft_real_pair_run(frFftPlan *p, const double *x, const double *y, double *xre, double *xim,
+                          double *yre, double *yim);
 void fr_fft_plan_free(frFftPlan *p);
 /* Complex DFT in place of (re, im)[n], sign -1 forward, +1 inverse (unscaled). */
 frStatus fr_fft_complex(double *re, double *im, size_t n, int sign, frError *err);

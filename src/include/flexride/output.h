@@ -67,6 +67,10 @@ typedef struct frTable {
  * FR_FMT_G17_MAX bytes, '\0'-terminated); returns the length. */
 #define FR_FMT_G17_MAX 32
 size_t fr_fmt_g17(double v, char *out);
+/* A plain decimal at s ([+-] digits [. digits] [e [+-] digits], at most 19 significant
+ * digits) as strtod reads it, the same double bit for bit: 1 with *out and *end (the first
+ * character after it), or 0 where it is anything else or this cannot tell (strtod then). */
+int fr_parse_number(const char *s, const char **end, double *out);
 
 /* Write a CSV (header row, then rows; %.17g so values round-trip bit for bit). */
 frStatus fr_csv_write(const char *path, const char *const *names, size_t ncol, const double *data,
