@@ -186,130 +186,112 @@ frStatus fr_stage_suspension(frVehicle *v, const frStepArgs *a, frError *err) {
 /* ---- stage "arm bushings, implicit": the lower-arm bushings' change over the step ----
  * The light arm on its stiff bushings rocks about the ball joint at several hundred hertz
  * (the sedan's front arm near 600 Hz); with the bushings' loads of the step's start alone
- * that mode bounds the step to about 0.45 ms. This stage adds to those loads the change the
- * step's own velocity change makes: F - (h K + C) dv at each pivot, dv = dw x r the arm's
+ * that mode bounds the step to about 0.3 ms. This stage adds to those loads the change the
+ * step's own velocity change makes: -(h K + C) dv at each pivot, dv = dw x r the arm's
  * rotation about the ball joint over the step, dw from
- *   (I_b + h C_q + h^2 K_q) dw = h tau,
- * I_b the arm's inertia about the ball (world), tau the torque about the ball of every load
- * on the arm (gravity included), K_q and C_q the pivots' stiffness and damping as that
- * rotation meets them (sum of [r]x^T K [r]x, and the rotational rows). The knuckle and the
- * chassis are held over the step in that prediction: their masses are ten and several
- * hundred times the arm's. The motion the arm already has stays explicit, so the slower
+ *   (I_b + h D + h sum_j [r_j]x^T (h K + C) [r_j]x) dw = h tau,
+ * I_b the arm's inertia about the ball, tau the torque about the ball of every load on it
+ * (gravity included), K and C a pivot's translational stiffness and damping, D = h K_r + C_r
+ * the rotational rows of both, r_j the pivots from the ball. The prediction takes the knuckle
+ * and the chassis as held over the step (their masses are ten and several hundred times the
+ * arm's) and the arm at its design attitude to the chassis (the matrix is then constant for
+ * a step h, factored once). The motion the arm already has stays explicit, so the slower
  * modes through the bushings (the wheel's fore-aft mode near 22 Hz) keep their damping; the
  * arm's rocking is stable at any step, and at rest in equilibrium (tau = 0) nothing is added,
  * so the static solutions are the same. The outputs keep the loads of the present state. */
 
 /* y = A x for a 3x3 matrix given as rows. */
-static void fr_mat3_vec(double A[3][3], const double x[3], double y[3]) {
+static inline void fr_mat3_vec(const double (*A)[3], const double x[3], double y[3]) {
   for (int q = 0; q < 3; q++)
     y[q] = A[q][0] * x[0] + A[q][1] * x[1] + A[q][2] * x[2];
 }
 
-/* A += s [r]x^T B [r]x (the stiffness that a rotation about a point meets at offset r). */
-static void fr_add_offset_stiffness(double A[3][3], double B[3][3], const double r[3], double s) {
-  const double S[3][3] = {{0, -r[2], r[1]}, {r[2], 0, -r[0]}, {-r[1], r[0], 0}};
-  double BS[3][3];
+/* The step's matrix of corner i at step h, from the design geometry (chassis frame): B, D
+ * and the Cholesky factor of I_b + h D + h sum_j [r_j]x^T B [r_j]x. */
+static void fr_arm_matrix(const frCornerGeom *g, double h, double L[3][3], double B[3][3],
+                          double D[3][3]) {
+  double A[3][3];
   for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++)
-      BS[a][b] = B[a][0] * S[0][b] + B[a][1] * S[1][b] + B[a][2] * S[2][b];
-  for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++)
-      A[a][b] += s * (S[0][a] * BS[0][b] + S[1][a] * BS[1][b] + S[2][a] * BS[2][b]);
-}
-
-/* Solve A x = b for symmetric positive definite A (Cholesky); 0 if A is not. */
-static int fr_spd3_solve(double A[3][3], const double b[3], double x[3]) {
-  double L[3][3] = {{0}};
-  for (int j = 0; j < 3; j++) {
-    double d = A[j][j];
-    for (int k = 0; k < j; k++)
-      d -= L[j][k] * L[j][k];
-    if (!(d > 0.0)) return 0;
-    L[j][j] = sqrt(d);
-    for (int i = j + 1; i < 3; i++) {
-      double e = A[i][j];
-      for (int k = 0; k < j; k++)
-        e -= L[i][k] * L[j][k];
-      L[i][j] = e / L[j][j];
+    for (int b = 0; b < 3; b++) {
+      B[a][b] = h * g->lca_K[a][b] + g->lca_C[a][b];
+      D[a][b] = h * g->lca_Kr[a][b] + g->lca_Cr[a][b];
+      A[a][b] = g->lca_Ib[a][b] + h * D[a][b];
+    }
+  for (int j = 0; j < 2; j++) {
+    const double *r = g->lca_r[j];
+    const double S[3][3] = {{0, -r[2], r[1]}, {r[2], 0, -r[0]}, {-r[1], r[0], 0}};
+    double BS[3][3];
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++)
+        BS[a][b] = B[a][0] * S[0][b] + B[a][1] * S[1][b] + B[a][2] * S[2][b];
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++)
+        A[a][b] += h * (S[0][a] * BS[0][b] + S[1][a] * BS[1][b] + S[2][a] * BS[2][b]);
+  }
+  memset(L, 0, 9 * sizeof(double));
+  for (int c = 0; c < 3; c++) { /* A is an inertia plus positive semidefinite terms */
+    double d = A[c][c];
+    for (int k = 0; k < c; k++)
+      d -= L[c][k] * L[c][k];
+    L[c][c] = sqrt(d);
+    for (int r = c + 1; r < 3; r++) {
+      double e = A[r][c];
+      for (int k = 0; k < c; k++)
+        e -= L[r][k] * L[c][k];
+      L[r][c] = e / L[c][c];
     }
   }
-  double y[3];
-  for (int i = 0; i < 3; i++) {
-    double e = b[i];
-    for (int k = 0; k < i; k++)
-      e -= L[i][k] * y[k];
-    y[i] = e / L[i][i];
-  }
-  for (int i = 2; i >= 0; i--) {
-    double e = y[i];
-    for (int k = i + 1; k < 3; k++)
-      e -= L[k][i] * x[k];
-    x[i] = e / L[i][i];
-  }
-  return 1;
 }
 
 static void fr_lca_implicit(frVehicle *v, int i, double h, const double grav[3]) {
   const frCornerGeom *g = &v->geo.c[i];
-  const frBushingModel *bm = &v->model->corner[i].lca_bushing;
+  frCornerData *d = &v->d.c[i];
+  if (d->arm.h != h) {
+    fr_arm_matrix(g, h, d->arm.L, d->arm.B, d->arm.D);
+    d->arm.h = h;
+  }
+  const double(*L)[3] = (const double(*)[3])d->arm.L;
   int k = fr_body_index(i, FR_ROLE_LCA);
-  const dReal *Rb = v->ode[k].rot, *Rc = v->ode[FR_BODY_CHASSIS].rot, *x = v->ode[k].pos;
-  double pball[3], s[3], Kw[3][3] = {{0}}, Cw[3][3] = {{0}}, Cr[3][3] = {{0}}, A[3][3], B[3][3];
+  const dReal *Rc = v->ode[FR_BODY_CHASSIS].rot, *x = v->ode[k].pos;
+  /* the torque about the ball of every load on the arm so far and of gravity, chassis frame */
+  double pball[3], s[3], fg[3], tw[3], tc[3], dw[3], y[3];
   fr_vehicle_point(v, k, g->r_ball_lca, pball, NULL);
-  fb_sub3(x, pball, s);
-  /* the pivots' translational stiffness and damping in the world; the rotational rows of
-     both pivots as h K + C */
-  for (int a = 0; a < 3; a++) {
-    double q[3];
-    fr_ode_rot(Rc, g->R_lca[a], q);
-    for (int r = 0; r < 3; r++)
-      for (int c = 0; c < 3; c++) {
-        double qq = q[r] * q[c];
-        Kw[r][c] += bm->k[a] * qq, Cw[r][c] += bm->c[a] * qq;
-        Cr[r][c] += 2.0 * (h * bm->k[3 + a] + bm->c[3 + a]) * qq;
-      }
-  }
-  /* the arm's inertia about the ball joint, world: R I R^T + m [s]x^T [s]x */
-  double IR[3][3], ss = fb_dot3(s, s);
-  for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++)
-      IR[a][b] = g->lca_inertia[a][0] * Rb[4 * b] + g->lca_inertia[a][1] * Rb[4 * b + 1] +
-                 g->lca_inertia[a][2] * Rb[4 * b + 2];
-  for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++)
-      A[a][b] = Rb[4 * a] * IR[0][b] + Rb[4 * a + 1] * IR[1][b] + Rb[4 * a + 2] * IR[2][b] +
-                g->lca_mass * ((a == b ? ss : 0.0) - s[a] * s[b]) + h * Cr[a][b];
-  for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++)
-      B[a][b] = h * Kw[a][b] + Cw[a][b];
-  /* the torque about the ball of every load on the arm so far, and of gravity */
   const frWrench *wb = &v->d.force[k];
-  double fg[3], tau[3], r[2][3], pb[2][3], dw[3];
   for (int a = 0; a < 3; a++)
-    fg[a] = wb->f[a] + g->lca_mass * grav[a];
-  fb_cross3(s, fg, tau);
+    s[a] = x[a] - pball[a], fg[a] = wb->f[a] + g->lca_mass * grav[a];
+  fb_cross3(s, fg, tw);
   for (int a = 0; a < 3; a++)
-    tau[a] = h * (tau[a] + wb->t[a]);
-  for (int j = 0; j < 2; j++) {
-    double pa[3];
-    fr_vehicle_point(v, k, g->r_piv_lca[j], pa, NULL);
-    fr_vehicle_point(v, FR_BODY_CHASSIS, g->r_piv_chassis[j], pb[j], NULL);
-    fb_sub3(pa, pball, r[j]);
-    fr_add_offset_stiffness(A, B, r[j], h);
+    tw[a] = h * (tw[a] + wb->t[a]);
+  fr_ode_rot_t(Rc, tw, tc);
+  /* dw = h A^-1 tau */
+  for (int a = 0; a < 3; a++) {
+    double e = tc[a];
+    for (int b = 0; b < a; b++)
+      e -= L[a][b] * y[b];
+    y[a] = e / L[a][a];
   }
-  if (!fr_spd3_solve(A, tau, dw)) return; /* not reached: A is an inertia plus PSD terms */
-  /* the loads' change onto the arm at its pivots, the opposite onto the chassis */
+  for (int a = 2; a >= 0; a--) {
+    double e = y[a];
+    for (int b = a + 1; b < 3; b++)
+      e -= L[b][a] * dw[b];
+    dw[a] = e / L[a][a];
+  }
+  /* the loads' change, -(h K + C) dv at each pivot onto the arm and the opposite onto the
+     chassis, both at the chassis pivot point; the rotational rows' -(h K_r + C_r) dw */
   for (int j = 0; j < 2; j++) {
-    double dv[3], F[3], Fc[3], pa[3];
-    fb_cross3(dw, r[j], dv);
-    fr_mat3_vec(B, dv, F);
+    double dv[3], fc[3], F[3], Fc[3];
+    const double *pc = d->w_lca[j].p; /* the chassis pivot point, from the suspension stage */
+    fb_cross3(dw, g->lca_r[j], dv);
+    fr_mat3_vec((const double(*)[3])d->arm.B, dv, fc);
+    fr_ode_rot(Rc, fc, F);
     for (int a = 0; a < 3; a++)
-      F[a] = -F[a], Fc[a] = -F[a], pa[a] = pball[a] + r[j][a];
-    fr_force_at(v, k, F, pa);
-    fr_force_at(v, FR_BODY_CHASSIS, Fc, pb[j]);
+      F[a] = -F[a], Fc[a] = -F[a];
+    fr_force_at(v, k, F, pc);
+    fr_force_at(v, FR_BODY_CHASSIS, Fc, pc);
   }
-  double T[3], Tc[3];
-  fr_mat3_vec(Cr, dw, T);
+  double tcr[3], T[3], Tc[3];
+  fr_mat3_vec((const double(*)[3])d->arm.D, dw, tcr);
+  fr_ode_rot(Rc, tcr, T);
   for (int a = 0; a < 3; a++)
     T[a] = -T[a], Tc[a] = -T[a];
   fr_torque_add(v, k, T);

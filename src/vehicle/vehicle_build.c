@@ -75,6 +75,32 @@ static void fr_frame(const double a[3], const double b[3], const double hint[3],
   fb_cross3(R[0], R[1], R[2]);
 }
 
+/* The lower arm's rocking about its ball joint pb at design (the bushings' implicit share,
+ * sim_suspension.c): every body is built with the vehicle frame's axes, the chassis frame. */
+static void fr_arm_rocking_geom(const frCornerModel *c, frCornerGeom *g, dBodyID lca,
+                                const double pb[3], const double *pf, const double *pr) {
+  dMass ml;
+  dBodyGetMass(lca, &ml);
+  const dReal *x = dBodyGetPosition(lca);
+  double s[3] = {x[0] - pb[0], x[1] - pb[1], x[2] - pb[2]}, ss = fb_dot3(s, s);
+  g->lca_mass = ml.mass;
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++)
+      g->lca_Ib[a][b] = ml.I[4 * a + b] + ml.mass * ((a == b ? ss : 0.0) - s[a] * s[b]);
+  for (int k = 0; k < 3; k++)
+    g->lca_r[0][k] = pf[k] - pb[k], g->lca_r[1][k] = pr[k] - pb[k];
+  const frBushingModel *bm = &c->lca_bushing;
+  memset(g->lca_K, 0, sizeof g->lca_K), memset(g->lca_C, 0, sizeof g->lca_C);
+  memset(g->lca_Kr, 0, sizeof g->lca_Kr), memset(g->lca_Cr, 0, sizeof g->lca_Cr);
+  for (int a = 0; a < 3; a++) /* the bushing axes (rows of R_lca) */
+    for (int r = 0; r < 3; r++)
+      for (int q = 0; q < 3; q++) {
+        double e = g->R_lca[a][r] * g->R_lca[a][q];
+        g->lca_K[r][q] += bm->k[a] * e, g->lca_C[r][q] += bm->c[a] * e;
+        g->lca_Kr[r][q] += 2.0 * bm->k[3 + a] * e, g->lca_Cr[r][q] += 2.0 * bm->c[3 + a] * e;
+      }
+}
+
 static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
   const frCornerModel *c = &v->model->corner[i];
   frCornerGeom *g = &v->geo.c[i];
@@ -89,12 +115,6 @@ static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
   v->body[fr_body_index(i, FR_ROLE_KNUCKLE)] = kn;
   v->body[fr_body_index(i, FR_ROLE_ROD)] = rod;
   g->spin_inertia = c->wheel.inertia[1];
-  dMass ml;
-  dBodyGetMass(lca, &ml);
-  g->lca_mass = ml.mass;
-  for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++)
-      g->lca_inertia[a][b] = ml.I[4 * a + b];
   /* lower arm revolute about the two pivots, or two bushings there */
   const double *pf = hp[FR_HP_LCA_FRONT], *pr = hp[FR_HP_LCA_REAR];
   double mid[3], ax[3];
@@ -123,6 +143,7 @@ static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
     g->R_lca[1][k] = -Rl[2][k];
     g->R_lca[2][k] = Rl[1][k];
   }
+  fr_arm_rocking_geom(c, g, lca, hp[FR_HP_LCA_BALL], pf, pr);
   v->j[i].ball = dJointCreateBall(w, 0);
   dJointAttach(v->j[i].ball, lca, kn);
   const double *pb = hp[FR_HP_LCA_BALL];

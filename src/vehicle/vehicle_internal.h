@@ -229,8 +229,13 @@ typedef struct frCornerGeom {
   double slider_d0[3];                         /* rod's centre of mass from the knuckle's [m] */
   double r_link_chassis[3], r_link_knuckle[3]; /* tie rod or toe link ends [m] */
   double link_length;                          /* [m] */
-  double lca_mass, lca_inertia[3][3]; /* the lower arm's, about its centre of mass, body frame
-                                         [kg, kg m^2] */
+  /* The lower arm's rocking about its ball joint at design, for the bushings' implicit share
+     (chassis frame): its mass, its inertia about the ball, the pivots from the ball, the
+     pivots' translational stiffness and damping and both pivots' rotational ones. */
+  double lca_mass;        /* [kg] */
+  double lca_Ib[3][3];    /* [kg m^2] */
+  double lca_r[2][3];     /* [m] */
+  double lca_K[3][3], lca_C[3][3], lca_Kr[3][3], lca_Cr[3][3]; /* [N/m, N s/m, N m/rad, N m s/rad] */
 } frCornerGeom;
 typedef struct frVehicleGeom {
   double offset[3]; /* placement of the vehicle frame in the world [m] */
@@ -320,6 +325,12 @@ typedef struct frCornerData {
   frAttachWrench w_lca[2]; /* lower-arm bushings' loads on the chassis (front, rear pivot) */
   frAttachWrench w_tire;   /* tire's load on the knuckle at the wheel centre */
   frTireWork contact;      /* the contact model's hints and caches (not state) */
+  struct {                 /* the arm bushings' implicit share at step h (a cache, not state): */
+    double h;              /*   the step it holds (0: none) */
+    double L[3][3];        /*   Cholesky factor of I_b + h D + h sum [r]x^T B [r]x */
+    double B[3][3];        /*   h K + C of a pivot */
+    double D[3][3];        /*   h K_r + C_r of both pivots */
+  } arm;
 } frCornerData;
 
 /* Data: settings, states and the force buffer of a built vehicle. */
