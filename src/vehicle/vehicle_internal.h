@@ -232,10 +232,11 @@ typedef struct frCornerGeom {
   /* The lower arm's rocking about its ball joint at design, for the bushings' implicit share
      (chassis frame): its mass, its inertia about the ball, the pivots from the ball, the
      pivots' translational stiffness and damping and both pivots' rotational ones. */
-  double lca_mass;        /* [kg] */
-  double lca_Ib[3][3];    /* [kg m^2] */
-  double lca_r[2][3];     /* [m] */
-  double lca_K[3][3], lca_C[3][3], lca_Kr[3][3], lca_Cr[3][3]; /* [N/m, N s/m, N m/rad, N m s/rad] */
+  double lca_mass;     /* [kg] */
+  double lca_Ib[3][3]; /* [kg m^2] */
+  double lca_r[2][3];  /* [m] */
+  double lca_K[3][3], lca_C[3][3], lca_Kr[3][3],
+      lca_Cr[3][3]; /* [N/m, N s/m, N m/rad, N m s/rad] */
 } frCornerGeom;
 typedef struct frVehicleGeom {
   double offset[3]; /* placement of the vehicle frame in the world [m] */
