@@ -23,6 +23,21 @@ static double lcg(uint64_t *s) {
   return (double)(*s >> 11) / 4503599627370496.0 - 1.0;
 }
 
+/* Bin k of x's DFT (long double, direct sum) against (re, im), within 1e-12 sqrt(n). */
+static void fr_check_bin(const double *x, size_t n, size_t k, double re, double im,
+                         const char *what) {
+  long double sr = 0, si = 0;
+  for (size_t j = 0; j < n; j++) {
+    long double ang = -2.0L * 3.14159265358979323846264338L * (long double)((j * k) % n) / n;
+    sr += x[j] * cosl(ang);
+    si += x[j] * sinl(ang);
+  }
+  double tol = 1e-12 * sqrt((double)n) + 1e-14;
+  if (fabs(re - (double)sr) > tol || fabs(im - (double)si) > tol)
+    fail_msg("%s, n = %zu, k = %zu: (%g, %g) vs (%g, %g)", what, n, k, re, im, (double)sr,
+             (double)si);
+}
+
 static void test_fft_vs_direct_dft(void **state) {
   (void)state;
   static const size_t lens[] = {1, 2, 3, 5, 7, 8, 12, 16, 17, 31, 64, 97, 100, 128, 255, 1000};
@@ -38,18 +53,8 @@ static void test_fft_vs_direct_dft(void **state) {
     for (size_t j = 0; j < n; j++)
       x[j] = lcg(&seed);
     assert_int_equal(fr_fft_real(x, n, re, im, &err), FR_OK);
-    for (size_t k = 0; k <= n / 2; k++) {
-      long double sr = 0, si = 0;
-      for (size_t j = 0; j < n; j++) {
-        long double ang = -2.0L * 3.14159265358979323846264338L * (long double)((j * k) % n) / n;
-        sr += x[j] * cosl(ang);
-        si += x[j] * sinl(ang);
-      }
-      double tol = 1e-12 * sqrt((double)n) + 1e-14;
-      if (fabs(re[k] - (double)sr) > tol || fabs(im[k] - (double)si) > tol)
-        fail_msg("n = %zu, k = %zu: (%g, %g) vs (%g, %g)", n, k, re[k], im[k], (double)sr,
-                 (double)si);
-    }
+    for (size_t k = 0; k <= n / 2; k++)
+      fr_check_bin(x, n, k, re[k], im[k], "single");
     free(x);
     free(re);
     free(im);
@@ -84,18 +89,8 @@ static void test_fft_pair(void **state) {
         assert_memory_equal(ur, sr, nb * sizeof *sr);
         assert_memory_equal(ui, si, nb * sizeof *si);
       }
-      for (size_t k = 0; k < nb; k++) {
-        long double dr = 0, di = 0;
-        for (size_t j = 0; j < n; j++) {
-          long double ang = -2.0L * 3.14159265358979323846264338L * (long double)((j * k) % n) / n;
-          dr += u[j] * cosl(ang);
-          di += u[j] * sinl(ang);
-        }
-        double tol = 1e-12 * sqrt((double)n) + 1e-14;
-        if (fabs(ur[k] - (double)dr) > tol || fabs(ui[k] - (double)di) > tol)
-          fail_msg("pair, n = %zu, signal %d, k = %zu: (%g, %g) vs (%g, %g)", n, s, k, ur[k], ui[k],
-                   (double)dr, (double)di);
-      }
+      for (size_t k = 0; k < nb; k++)
+        fr_check_bin(u, n, k, ur[k], ui[k], s ? "pair, second" : "pair, first");
     }
     fr_fft_plan_free(p);
     free(x);
