@@ -206,11 +206,12 @@ static inline void fr_mat3_vec(const double (*A)[3], const double x[3], double y
     y[q] = A[q][0] * x[0] + A[q][1] * x[1] + A[q][2] * x[2];
 }
 
-/* The step's matrix of corner i at step h, from the design geometry (chassis frame): B, D
- * and the Cholesky factor of I_b + h D + h sum_j [r_j]x^T B [r_j]x. */
-static void fr_arm_matrix(const frCornerGeom *g, double h, double L[3][3], double B[3][3],
-                          double D[3][3]) {
-  double A[3][3];
+/* The implicit share of corner i at step h from the design geometry (chassis frame), as
+ * matrices of the torque tau about the ball: dw = h A^-1 tau with
+ * A = I_b + h D + h sum_j [r_j]x^T B [r_j]x, B = h K + C, D = h K_r + C_r; a pivot's load
+ * change -B (dw x r_j) = M_j tau, the rotational rows' -D dw = N tau. */
+static void fr_arm_matrices(const frCornerGeom *g, double h, double M[2][3][3], double N[3][3]) {
+  double A[3][3], B[3][3], D[3][3], S[2][3][3];
   for (int a = 0; a < 3; a++)
     for (int b = 0; b < 3; b++) {
       B[a][b] = h * g->lca_K[a][b] + g->lca_C[a][b];
@@ -218,18 +219,21 @@ static void fr_arm_matrix(const frCornerGeom *g, double h, double L[3][3], doubl
       A[a][b] = g->lca_Ib[a][b] + h * D[a][b];
     }
   for (int j = 0; j < 2; j++) {
-    const double *r = g->lca_r[j];
-    const double S[3][3] = {{0, -r[2], r[1]}, {r[2], 0, -r[0]}, {-r[1], r[0], 0}};
+    const double *r = g->lca_r[j]; /* S = [r]x: S w = r x w */
+    const double Sj[3][3] = {{0, -r[2], r[1]}, {r[2], 0, -r[0]}, {-r[1], r[0], 0}};
+    memcpy(S[j], Sj, sizeof Sj);
     double BS[3][3];
     for (int a = 0; a < 3; a++)
       for (int b = 0; b < 3; b++)
-        BS[a][b] = B[a][0] * S[0][b] + B[a][1] * S[1][b] + B[a][2] * S[2][b];
+        BS[a][b] = B[a][0] * Sj[0][b] + B[a][1] * Sj[1][b] + B[a][2] * Sj[2][b];
     for (int a = 0; a < 3; a++)
       for (int b = 0; b < 3; b++)
-        A[a][b] += h * (S[0][a] * BS[0][b] + S[1][a] * BS[1][b] + S[2][a] * BS[2][b]);
+        A[a][b] += h * (Sj[0][a] * BS[0][b] + Sj[1][a] * BS[1][b] + Sj[2][a] * BS[2][b]);
   }
-  memset(L, 0, 9 * sizeof(double));
-  for (int c = 0; c < 3; c++) { /* A is an inertia plus positive semidefinite terms */
+  /* h A^-1, column by column through A's Cholesky factor (A: an inertia plus positive
+     semidefinite terms) */
+  double L[3][3] = {{0}}, Ai[3][3];
+  for (int c = 0; c < 3; c++) {
     double d = A[c][c];
     for (int k = 0; k < c; k++)
       d -= L[c][k] * L[c][k];
@@ -241,59 +245,74 @@ static void fr_arm_matrix(const frCornerGeom *g, double h, double L[3][3], doubl
       L[r][c] = e / L[c][c];
     }
   }
+  for (int c = 0; c < 3; c++) {
+    double y[3], x[3];
+    for (int a = 0; a < 3; a++) {
+      double e = (a == c) ? h : 0.0;
+      for (int b = 0; b < a; b++)
+        e -= L[a][b] * y[b];
+      y[a] = e / L[a][a];
+    }
+    for (int a = 2; a >= 0; a--) {
+      double e = y[a];
+      for (int b = a + 1; b < 3; b++)
+        e -= L[b][a] * x[b];
+      x[a] = e / L[a][a];
+    }
+    for (int a = 0; a < 3; a++)
+      Ai[a][c] = x[a];
+  }
+  /* dw x r_j = -[r_j]x dw: M_j = B [r_j]x hA^-1; N = -D hA^-1 */
+  for (int j = 0; j < 2; j++) {
+    double SA[3][3];
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++)
+        SA[a][b] = S[j][a][0] * Ai[0][b] + S[j][a][1] * Ai[1][b] + S[j][a][2] * Ai[2][b];
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++)
+        M[j][a][b] = B[a][0] * SA[0][b] + B[a][1] * SA[1][b] + B[a][2] * SA[2][b];
+  }
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++)
+      N[a][b] = -(D[a][0] * Ai[0][b] + D[a][1] * Ai[1][b] + D[a][2] * Ai[2][b]);
 }
 
 static void fr_lca_implicit(frVehicle *v, int i, double h, const double grav[3]) {
   const frCornerGeom *g = &v->geo.c[i];
   frCornerData *d = &v->d.c[i];
   if (d->arm.h != h) {
-    fr_arm_matrix(g, h, d->arm.L, d->arm.B, d->arm.D);
+    fr_arm_matrices(g, h, d->arm.M, d->arm.N);
     d->arm.h = h;
   }
-  const double(*L)[3] = (const double(*)[3])d->arm.L;
   int k = fr_body_index(i, FR_ROLE_LCA);
-  const dReal *Rc = v->ode[FR_BODY_CHASSIS].rot, *x = v->ode[k].pos;
-  /* the torque about the ball of every load on the arm so far and of gravity, chassis frame */
-  double pball[3], s[3], fg[3], tw[3], tc[3], dw[3], y[3];
-  fr_vehicle_point(v, k, g->r_ball_lca, pball, NULL);
+  const dReal *Rc = v->ode[FR_BODY_CHASSIS].rot;
+  /* the torque about the ball of every load on the arm so far and of gravity, chassis frame
+     (s: the centre of mass from the ball) */
+  double s[3], fg[3], tw[3], tc[3];
+  fr_ode_rot(v->ode[k].rot, g->r_ball_lca, s);
   const frWrench *wb = &v->d.force[k];
   for (int a = 0; a < 3; a++)
-    s[a] = x[a] - pball[a], fg[a] = wb->f[a] + g->lca_mass * grav[a];
+    s[a] = -s[a], fg[a] = wb->f[a] + g->lca_mass * grav[a];
   fb_cross3(s, fg, tw);
   for (int a = 0; a < 3; a++)
-    tw[a] = h * (tw[a] + wb->t[a]);
+    tw[a] += wb->t[a];
   fr_ode_rot_t(Rc, tw, tc);
-  /* dw = h A^-1 tau */
-  for (int a = 0; a < 3; a++) {
-    double e = tc[a];
-    for (int b = 0; b < a; b++)
-      e -= L[a][b] * y[b];
-    y[a] = e / L[a][a];
-  }
-  for (int a = 2; a >= 0; a--) {
-    double e = y[a];
-    for (int b = a + 1; b < 3; b++)
-      e -= L[b][a] * dw[b];
-    dw[a] = e / L[a][a];
-  }
-  /* the loads' change, -(h K + C) dv at each pivot onto the arm and the opposite onto the
-     chassis, both at the chassis pivot point; the rotational rows' -(h K_r + C_r) dw */
+  /* the loads' change onto the arm and the opposite onto the chassis, both at the chassis
+     pivot point (from the suspension stage); the rotational rows' torque */
   for (int j = 0; j < 2; j++) {
-    double dv[3], fc[3], F[3], Fc[3];
-    const double *pc = d->w_lca[j].p; /* the chassis pivot point, from the suspension stage */
-    fb_cross3(dw, g->lca_r[j], dv);
-    fr_mat3_vec((const double(*)[3])d->arm.B, dv, fc);
+    double fc[3], F[3], Fc[3];
+    fr_mat3_vec((const double(*)[3])d->arm.M[j], tc, fc);
     fr_ode_rot(Rc, fc, F);
     for (int a = 0; a < 3; a++)
-      F[a] = -F[a], Fc[a] = -F[a];
-    fr_force_at(v, k, F, pc);
-    fr_force_at(v, FR_BODY_CHASSIS, Fc, pc);
+      Fc[a] = -F[a];
+    fr_force_at(v, k, F, d->w_lca[j].p);
+    fr_force_at(v, FR_BODY_CHASSIS, Fc, d->w_lca[j].p);
   }
   double tcr[3], T[3], Tc[3];
-  fr_mat3_vec((const double(*)[3])d->arm.D, dw, tcr);
+  fr_mat3_vec((const double(*)[3])d->arm.N, tc, tcr);
   fr_ode_rot(Rc, tcr, T);
   for (int a = 0; a < 3; a++)
-    T[a] = -T[a], Tc[a] = -T[a];
+    Tc[a] = -T[a];
   fr_torque_add(v, k, T);
   fr_torque_add(v, FR_BODY_CHASSIS, Tc);
 }

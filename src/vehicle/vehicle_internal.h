@@ -326,11 +326,10 @@ typedef struct frCornerData {
   frAttachWrench w_lca[2]; /* lower-arm bushings' loads on the chassis (front, rear pivot) */
   frAttachWrench w_tire;   /* tire's load on the knuckle at the wheel centre */
   frTireWork contact;      /* the contact model's hints and caches (not state) */
-  struct {                 /* the arm bushings' implicit share at step h (a cache, not state): */
+  struct {                 /* the arm bushings' implicit share at step h (a cache, not state) */
     double h;              /*   the step it holds (0: none) */
-    double L[3][3];        /*   Cholesky factor of I_b + h D + h sum [r]x^T B [r]x */
-    double B[3][3];        /*   h K + C of a pivot */
-    double D[3][3];        /*   h K_r + C_r of both pivots */
+    double M[2][3][3];     /* each pivot's load change per torque about the ball, chassis frame */
+    double N[3][3];        /* the rotational rows' torque change per torque */
   } arm;
 } frCornerData;
 
