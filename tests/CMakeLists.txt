@@ -210,6 +210,11 @@ fr_add_fuzz(config LIBS flexride PkgConfig::JANSSON
   INPUTS ${PROJECT_SOURCE_DIR}/vehicles/*.yaml ${PROJECT_SOURCE_DIR}/vehicles/corners/*.yaml
          ${PROJECT_SOURCE_DIR}/scenarios/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/malformed/*.yaml)
 
+# Study files (flexride sweep), their factors checked against the bundled scenarios, and the
+# sweep folder's study.json.
+fr_add_fuzz(study LIBS flexride PkgConfig::JANSSON
+  INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.yaml ${PROJECT_SOURCE_DIR}/scenarios/*study*.yaml)
+
 # Bounded reads from the command line: a device that never ends is refused at each reader's
 # limit (exit 2, the file and the limit named, nothing written) instead of filling the memory
 # (a measured road must be a regular file: a device is refused at its key before any read);
@@ -219,6 +224,10 @@ fr_add_cli_test(NAME cli_read_limit_metrics EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_read_limit_metrics
   COMMAND timeout 20 $<TARGET_FILE:flexride_cli> metrics /dev/zero
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_read_limit_metrics)
+# a sweep folder's study.json that never ends (a pipe of blanks, valid JSON as far as it goes)
+fr_add_cli_test(NAME cli_read_limit_study_json EXPECT_EXIT 2
+  EXPECT_STDERR "study.json: expected a study.json of at most 64 MiB, found more"
+  COMMAND sh -c "d=${CMAKE_CURRENT_BINARY_DIR}/cli_read_limit_study_json && rm -rf $d && mkdir $d && mkfifo $d/study.json && (yes ' ' > $d/study.json 2>/dev/null &) && timeout 30 $<TARGET_FILE:flexride_cli> sweep-merge $d")
 fr_add_cli_test(NAME cli_read_limit_modes EXPECT_EXIT 2
   EXPECT_STDERR "/dev/urandom: expected a NASTRAN deck of at most 256 MiB, found more"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_read_limit_modes

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # libFuzzer campaigns on the input readers, with the libraries instrumented (clang, the
 # build folder build-fuzz configured with -DFLEXRIDE_BUILD_FUZZERS=ON, made if needed).
-#   tools/fuzz.sh TARGET SECONDS     one campaign: bdf fbm punch csv road_csv config
+#   tools/fuzz.sh TARGET SECONDS     one campaign: bdf fbm punch csv road_csv config study
 #   tools/fuzz.sh --smoke [SECONDS]  every target in turn, SECONDS each (default 30)
 #   tools/fuzz.sh --list             the targets
 # Seeds: the committed corpus tests/fuzz/corpus_TARGET and the bundled files; new inputs go
@@ -14,7 +14,7 @@
 # FUZZ_RUNS (stop after that many executions, within SECONDS).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(bdf fbm punch csv road_csv config)
+targets=(bdf fbm punch csv road_csv config study)
 build=${FUZZ_BUILD:-build-fuzz}
 nice_level=${FUZZ_NICE:-19}
 jobs=${FUZZ_JOBS:-2}
@@ -31,6 +31,7 @@ seeds() {
     bdf) echo "tests/nastran_beam_modes" ;;
     fbm) echo "vehicles" ;;
     config) echo "vehicles scenarios tests/malformed" ;;
+    study) echo "tests/sweep" ;;
     *) ;;
   esac
 }

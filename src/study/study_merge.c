@@ -2,6 +2,7 @@
  * each case's summary.json read back, its outputs looked up by their dotted paths, into one
  * table (sweep.csv, sweep.json) with the best case per output (the smallest value: every
  * output of a ride study is a level of vibration). */
+#include <errno.h>
 #include <jansson.h>
 #include <math.h>
 #include <stdio.h>
@@ -185,8 +186,16 @@ frStatus fr_study_merge(const frStudy *s, const char *dir, frStudyMerged *m, frE
   return st;
 }
 
-/* A sweep folder's study back from its study.json (what the merge needs: the factors' names
- * and keys, the outputs, the cases). */
+/* 1 if every item of JSON array a is a number. */
+static int fr_json_numbers(const json_t *a) {
+  for (size_t i = 0; i < json_array_size(a); i++)
+    if (!json_is_number(json_array_get(a, i))) return 0;
+  return 1;
+}
+
+/* A sweep folder's study back from its study.json: the factors' names, keys, values and
+ * ranges, the outputs, the cases with their values and overrides (what fr_study_json wrote,
+ * bit for bit; items of the wrong type are refused). */
 static frStatus fr_study_json_read(json_t *j, frStudy *s, const char *path, frError *err) {
   json_t *fs = json_object_get(j, "factors"), *os = json_object_get(j, "outputs");
   json_t *cs = json_object_get(j, "cases");
@@ -205,10 +214,24 @@ static frStatus fr_study_json_read(json_t *j, frStudy *s, const char *path, frEr
     if (d && !strcmp(d, designs[k])) s->design = k;
   for (size_t f = 0; f < s->nfactor; f++) {
     json_t *x = json_array_get(fs, f), *v = json_object_get(x, "values");
-    json_t *r = json_object_get(x, "range");
+    json_t *r = json_object_get(x, "range"), *ks = json_object_get(x, "keys");
     const char *n = json_string_value(json_object_get(x, "name"));
-    snprintf(s->factor[f].name, sizeof s->factor[f].name, "%s", n ? n : "?");
-    size_t nv = json_is_array(v) ? json_array_size(v) : 0;
+    if (!n || !json_is_array(v) || !fr_json_numbers(v) || !json_is_array(r) ||
+        json_array_size(r) != 2 || !fr_json_numbers(r) || !json_is_array(ks) ||
+        json_array_size(ks) > FR_STUDY_MAX_KEYS)
+      return fr_error_set(err, FR_ERR_INPUT,
+                          "%s: factor %zu: expected a name, keys, numeric values and a range", path,
+                          f + 1);
+    snprintf(s->factor[f].name, sizeof s->factor[f].name, "%s", n);
+    s->factor[f].nkey = json_array_size(ks);
+    for (size_t i = 0; i < s->factor[f].nkey; i++) {
+      const char *k = json_string_value(json_array_get(ks, i));
+      if (!k)
+        return fr_error_set(err, FR_ERR_INPUT, "%s: factor %zu: expected its keys as strings", path,
+                            f + 1);
+      snprintf(s->factor[f].key[i], sizeof s->factor[f].key[i], "%s", k);
+    }
+    size_t nv = json_array_size(v);
     s->factor[f].value = nv ? malloc(nv * sizeof *s->factor[f].value) : NULL;
     if (nv && !s->factor[f].value) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
     for (size_t i = 0; i < nv; i++)
@@ -227,22 +250,69 @@ static frStatus fr_study_json_read(json_t *j, frStudy *s, const char *path, frEr
   if (!s->cases) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
   for (size_t i = 0; i < s->ncase; i++) {
     json_t *c = json_array_get(cs, i), *v = json_object_get(c, "values");
+    json_t *set = json_object_get(c, "set");
     const char *n = json_string_value(json_object_get(c, "name"));
-    if (!n || !json_is_array(v) || json_array_size(v) != s->nfactor || strchr(n, '/'))
-      return fr_error_set(err, FR_ERR_INPUT, "%s: case %zu: expected a name and %zu values", path,
-                          i, s->nfactor);
+    if (!n || !json_is_array(v) || json_array_size(v) != s->nfactor || !fr_json_numbers(v) ||
+        strchr(n, '/') || (set && !json_is_array(set)))
+      return fr_error_set(err, FR_ERR_INPUT,
+                          "%s: case %zu: expected a name, %zu numeric values and its overrides",
+                          path, i, s->nfactor);
     snprintf(s->cases[i].name, sizeof s->cases[i].name, "%s", n);
     s->cases[i].reference = json_is_true(json_object_get(c, "reference"));
     for (size_t f = 0; f < s->nfactor; f++)
       s->cases[i].value[f] = json_number_value(json_array_get(v, f));
+    size_t ns = set ? json_array_size(set) : 0;
+    s->cases[i].set = calloc(ns ? ns : 1, sizeof *s->cases[i].set);
+    if (!s->cases[i].set) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+    for (size_t k = 0; k < ns; k++) {
+      const char *o = json_string_value(json_array_get(set, k));
+      if (!o)
+        return fr_error_set(err, FR_ERR_INPUT, "%s: case %zu: expected its overrides as strings",
+                            path, i);
+      if (!(s->cases[i].set[k] = strdup(o)))
+        return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+      s->cases[i].nset = k + 1;
+    }
   }
   return FR_OK;
+}
+
+/* study.json is read through this callback, at most FR_STUDY_JSON_MAX bytes (a larger file,
+ * or a pipe or device that passes it, is refused). */
+#define FR_STUDY_JSON_MAX ((size_t)64 << 20)
+typedef struct frJsonIn {
+  FILE *fp;
+  size_t n;
+  int over;
+} frJsonIn;
+
+static size_t fr_json_in(void *buf, size_t len, void *arg) {
+  frJsonIn *in = arg;
+  if (in->n >= FR_STUDY_JSON_MAX) {
+    if (fgetc(in->fp) == EOF) return 0;
+    in->over = 1;
+    return (size_t)-1;
+  }
+  size_t want = len < FR_STUDY_JSON_MAX - in->n ? len : FR_STUDY_JSON_MAX - in->n;
+  size_t got = fread(buf, 1, want, in->fp);
+  in->n += got;
+  return got;
 }
 
 frStatus fr_study_from_json(const char *path, frStudy **out, frError *err) {
   *out = NULL;
   json_error_t je;
-  json_t *j = json_load_file(path, 0, &je);
+  frJsonIn in = {fopen(path, "rb"), 0, 0};
+  if (!in.fp) return fr_error_set(err, FR_ERR_INPUT, "%s: cannot open: %s", path, strerror(errno));
+  json_t *j = json_load_callback(fr_json_in, &in, 0, &je);
+  fclose(in.fp);
+  if (in.over) {
+    json_decref(j);
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "%s: expected a study.json of at most %g MiB, found more (reading stopped "
+                        "there)",
+                        path, (double)FR_STUDY_JSON_MAX / (1 << 20));
+  }
   if (!j) return fr_error_set(err, FR_ERR_INPUT, "%s:%d:%d: %s", path, je.line, je.column, je.text);
   frStudy *s = calloc(1, sizeof *s);
   frStatus st = s ? fr_study_json_read(j, s, path, err)

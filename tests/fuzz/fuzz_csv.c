@@ -1,6 +1,8 @@
 /* Fuzz target of the CSV time-history reader: reads the bytes as a CSV file. A failure must be
  * an input error naming the file and a line:col mark; a success must hold only finite values,
- * find every column by its name, and write back and read again bit for bit. */
+ * find every column by its name, and write back and read again bit for bit. The reader's
+ * number parser is also checked against strtod at every cell start of the bytes: where it
+ * takes a text, the same double bit for bit and the same end. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -66,7 +68,30 @@ static void check_table(const frTable *t, const char *path) {
   fr_table_free(&back);
 }
 
+/* fr_parse_number against strtod at every start of a cell (the first byte, and after each
+ * ',' or line end) of the bytes as a '\0'-terminated text. */
+static void check_numbers(const uint8_t *data, size_t size) {
+  char *text = malloc(size + 1);
+  if (!text) return;
+  memcpy(text, data, size);
+  text[size] = '\0';
+  for (size_t i = 0; i < size; i++) {
+    if (i > 0 && text[i - 1] != ',' && text[i - 1] != '\n' && text[i - 1] != '\0') continue;
+    const char *end;
+    char *send;
+    double a, b;
+    if (!fr_parse_number(text + i, &end, &a)) continue;
+    b = strtod(text + i, &send);
+    if (memcmp(&a, &b, sizeof a) != 0 || end != send) {
+      fprintf(stderr, "fr_parse_number '%.40s': %.17g, strtod %.17g\n", text + i, a, b);
+      abort();
+    }
+  }
+  free(text);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+  check_numbers(data, size);
   char path[4096];
   write_input(data, size, path, sizeof path);
   if (!path[0]) return 0;

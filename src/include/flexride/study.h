@@ -61,8 +61,9 @@ void fr_study_free(frStudy *s);
 /* The study's cases as JSON text (study.json of a sweep folder: the same study gives the same
  * bytes), into a new string the caller frees. */
 char *fr_study_json(const frStudy *s);
-/* A sweep folder's study.json read back (names, factors, outputs, cases; not the overrides'
- * checks): for the merge of a folder whose shards ran elsewhere. */
+/* A sweep folder's study.json read back (names, factors with their keys, outputs, cases with
+ * their overrides, as fr_study_json wrote them; not the overrides' checks): for the merge of a
+ * folder whose shards ran elsewhere. */
 frStatus fr_study_from_json(const char *path, frStudy **out, frError *err);
 /* What a merge found: cases missing and failed, and per output the best case (the smallest
  * value among the finished cases; ncase where none) and its value. */
