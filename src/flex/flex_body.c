@@ -9,6 +9,7 @@
 
 #include "flexbody/fb_math.h"
 #include "flexride/flex.h"
+#include "vehicle_internal.h"
 
 typedef struct frFlexEnd {
   dBodyID other;           /* or NULL: the world */
@@ -260,11 +261,10 @@ frStatus fr_flex_forces(frFlexBody *f, frError *err) {
     fr_rot(Rb, x, xw);
     for (int k = 0; k < 3; k++)
       xw[k] += pb[k];
-    dBodyAddForceAtPos(f->body, F[0], F[1], F[2], xw[0], xw[1], xw[2]);
-    dBodyAddTorque(f->body, M[0], M[1], M[2]);
+    fr_ode_add_load(f->body, F, xw, M);
     if (f->end[a].other) {
-      dBodyAddForceAtPos(f->end[a].other, -F[0], -F[1], -F[2], xw[0], xw[1], xw[2]);
-      dBodyAddTorque(f->end[a].other, -M[0], -M[1], -M[2]);
+      const double Fo[3] = {-F[0], -F[1], -F[2]}, Mo[3] = {-M[0], -M[1], -M[2]};
+      fr_ode_add_load(f->end[a].other, Fo, xw, Mo);
     }
   }
   return FR_OK;

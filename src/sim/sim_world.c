@@ -1,7 +1,7 @@
-/* Step stages "apply" and "world step": the force buffer handed to the ODE bodies (the one
- * place that adds forces to them), the exact dWorldStep over h, the bodies' state mirrored
- * into the data, and a check that every body stayed finite and bounded; a failure names the
- * body and the time. */
+/* Step stages "apply" and "world step": the force buffer handed to the ODE bodies (through
+ * fr_ode_add_load, the one place that adds loads to ODE bodies), the exact dWorldStep over h, the
+ * bodies' state mirrored into the data, and a check that every body stayed finite and bounded; a
+ * failure names the body and the time. */
 #include <math.h>
 
 #include "vehicle_internal.h"
@@ -9,13 +9,18 @@
 #define FR_MAX_SPEED 1e3 /* [m/s] */
 #define FR_MAX_SPIN 1e4  /* [rad/s] */
 
+void fr_ode_add_load(dBodyID b, const double f[3], const double p[3], const double t[3]) {
+  if (p)
+    dBodyAddForceAtPos(b, f[0], f[1], f[2], p[0], p[1], p[2]);
+  else
+    dBodyAddForce(b, f[0], f[1], f[2]);
+  dBodyAddTorque(b, t[0], t[1], t[2]);
+}
+
 frStatus fr_stage_apply(frVehicle *v, const frStepArgs *a, frError *err) {
   (void)a, (void)err;
-  for (int k = 0; k < FR_BODY_COUNT; k++) {
-    const frWrench *w = &v->d.force[k];
-    dBodyAddForce(v->body[k], w->f[0], w->f[1], w->f[2]);
-    dBodyAddTorque(v->body[k], w->t[0], w->t[1], w->t[2]);
-  }
+  for (int k = 0; k < FR_BODY_COUNT; k++)
+    fr_ode_add_load(v->body[k], v->d.force[k].f, NULL, v->d.force[k].t);
   return FR_OK;
 }
 

@@ -397,6 +397,10 @@ frStatus fr_stage_tire(frVehicle *v, const frStepArgs *a, frError *err);
 frStatus fr_stage_suspension(frVehicle *v, const frStepArgs *a, frError *err);
 frStatus fr_stage_implicit(frVehicle *v, const frStepArgs *a, frError *err);
 frStatus fr_stage_apply(frVehicle *v, const frStepArgs *a, frError *err);
+/* The one place that adds loads to ODE bodies (sim_world.c): force f at world point p (at the
+ * centre of mass where p is NULL), then torque t, on body b; the apply stage and the flexible
+ * body on a host's bodies (flex_body.c) use it. */
+void fr_ode_add_load(dBodyID b, const double f[3], const double p[3], const double t[3]);
 frStatus fr_stage_world(frVehicle *v, const frStepArgs *a, frError *err);
 void fr_vehicle_corner_forces(frVehicle *v, int i);
 /* A bushing between the chassis point pb (velocity vb, world) and point r of body k (in its

@@ -48,8 +48,9 @@ frStatus fr_flex_make(dBodyID body, const fbModal *m, const fbModalBodyOptions *
                       const frFlexAttach *att, size_t natt, const int *point_ids, size_t npoint,
                       frFlexBody **out, frError *err);
 void fr_flex_free(frFlexBody *f);
-/* The attachment forces from the current state added to the host and other bodies
- * (dBodyAddForceAtPos / dBodyAddTorque), and the other ends' motion noted as the step start. */
+/* The attachment forces from the current state added to the host and other bodies (a force
+ * at each attachment point and a torque, into ODE's force accumulators), and the other
+ * ends' motion noted as the step start. */
 frStatus fr_flex_forces(frFlexBody *f, frError *err);
 /* After the world stepped from t by h: the modal coordinates over [t, t + h]. A non-finite
  * state is FR_ERR_DIVERGED naming the mode and the time. */

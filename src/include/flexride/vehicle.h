@@ -134,8 +134,9 @@ typedef struct frCornerOut {
 
 /* Compute all force elements and tire forces at time t [s] for a step h [s] (tire
  * relaxation states advance by h) and add them to the ODE bodies: the stage list (control
- * hook, corner holds, road contact, tires, suspension into the vehicle's force buffer, then
- * the buffer onto the bodies). Does not step the world. */
+ * hook, corner holds, road contact, tires, suspension into the vehicle's force buffer, the
+ * lower-arm bushings' implicit share for a step of h, then the buffer onto the bodies). Does
+ * not step the world; the host steps it by the same h. */
 frStatus fr_vehicle_forces(frVehicle *v, const frRoad *road, double t, double h, frError *err);
 /* fr_vehicle_forces, dWorldStep(world, h), and a check that the state stayed finite and
  * bounded (FR_ERR_DIVERGED naming the body and the time). */
