@@ -74,6 +74,25 @@ static void check_same(const frStudy *a, const frStudy *b) {
   }
 }
 
+/* s's study.json written to json_path reads back to the same study and writes the same
+ * bytes. */
+static void check_round_trip(const frStudy *s, const char *json_path) {
+  frError err;
+  char *json = fr_study_json(s);
+  if (!json || !fr_write(json_path, json, strlen(json))) abort();
+  frStudy *back = NULL;
+  if (fr_study_from_json(json_path, &back, &err) != FR_OK) {
+    fprintf(stderr, "study.json not read back: %s\n", err.msg);
+    abort();
+  }
+  check_same(s, back);
+  char *again = fr_study_json(back);
+  if (!again || strcmp(again, json)) abort();
+  free(again);
+  free(json);
+  fr_study_free(back);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (!fr_setup()) return 0;
   char path[1200], json_path[1200];
@@ -91,20 +110,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     if (s->ncase == 0 || !s->cases) abort();
     for (size_t i = 0; i < s->ncase; i++)
       if (s->cases[i].nset > 0 && !s->cases[i].set) abort();
-    char *json = fr_study_json(s);
-    if (!json) abort();
-    if (!fr_write(json_path, json, strlen(json))) abort();
-    frStudy *back = NULL;
-    if (fr_study_from_json(json_path, &back, &err) != FR_OK) {
-      fprintf(stderr, "study.json not read back: %s\n", err.msg);
-      abort();
-    }
-    check_same(s, back);
-    char *again = fr_study_json(back);
-    if (!again || strcmp(again, json)) abort();
-    free(again);
-    free(json);
-    fr_study_free(back);
+    check_round_trip(s, json_path);
     fr_study_free(s);
   }
   /* the same bytes as a sweep folder's study.json */
@@ -112,19 +118,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   frStudy *j = NULL;
   st = fr_study_from_json(json_path, &j, &err);
   check_error(st, &err);
-  if (st == FR_OK) { /* what it read writes and reads back the same */
-    char *json = fr_study_json(j);
-    frStudy *back = NULL;
-    if (!json || !fr_write(json_path, json, strlen(json)) ||
-        fr_study_from_json(json_path, &back, &err) != FR_OK)
-      abort();
-    check_same(j, back);
-    char *again = fr_study_json(back);
-    if (!again || strcmp(again, json)) abort();
-    free(again);
-    free(json);
-    fr_study_free(back);
-  }
+  if (st == FR_OK) check_round_trip(j, json_path); /* what it read writes and reads back */
   fr_study_free(j);
   return 0;
 }
