@@ -3,7 +3,9 @@
  * point by a pure translation d gives the load -(K R d_c) in the bushing frame (d_c: d in the
  * chassis frame), a small rotation by angle a about axis n gives the torque -(K_r R sin(a) n_c),
  * a relative velocity the damping -(C R v_c); the chassis gets the opposite load at its point,
- * and the force buffer holds both bodies' wrenches about their centres of mass. */
+ * and the force buffer holds both bodies' wrenches about their centres of mass. The lower-arm
+ * bushings' implicit share: nothing at rest in equilibrium, and the arm's rocking stable at
+ * 1 ms with it, diverging without it. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -171,11 +173,81 @@ static void test_damping(void **state) {
   fr_bush_free(&f);
 }
 
+/* The FL lower arm's rate about the chassis [rad/s]. */
+static double fr_arm_rate(const frVehicle *v) {
+  const dReal *wa = v->ode[fr_body_index(0, FR_ROLE_LCA)].avel, *wc = v->ode[0].avel;
+  double d[3] = {wa[0] - wc[0], wa[1] - wc[1], wa[2] - wc[2]};
+  return fb_norm3(d);
+}
+
+/* The sedan in its static equilibrium on a flat road, the FL lower arm given a rate of
+ * 2 rad/s about the vertical through its ball joint (its rocking on the pivot bushings), then
+ * 60 steps of 1 ms with the whole stage list (implicit: 1) or without the arm bushings'
+ * implicit share; the largest and the last arm rate [rad/s] (0 at the start of the steps:
+ * the stage adds nothing at rest, the buffer's change is returned in *at_rest [N]). */
+static void fr_rocking(int implicit, double *peak, double *last, double *at_rest) {
+  frSedanFix f;
+  fr_sedan_fix(&f, "{type: flat}", -20, 20, 9.81, 0.0);
+  frError err;
+  frStaticInfo info;
+  assert_int_equal(fr_vehicle_settle_static(f.v, f.road, &info, &err), FR_OK);
+  const double h = 1e-3;
+  frStepArgs a = {f.road, 0.0, h};
+  assert_int_equal(fr_stages_run(f.v, FR_STAGE_CLEAR, FR_STAGE_SUSPENSION, &a, &err), FR_OK);
+  frWrench before[FR_BODY_COUNT];
+  memcpy(before, f.v->d.force, sizeof before);
+  assert_int_equal(fr_stages[FR_STAGE_IMPLICIT].fn(f.v, &a, &err), FR_OK);
+  *at_rest = 0.0;
+  for (int k = 0; k < FR_BODY_COUNT; k++)
+    for (int q = 0; q < 3; q++)
+      *at_rest = fmax(*at_rest, fabs(f.v->d.force[k].f[q] - before[k].f[q]));
+  /* the kick: w about z through the ball, the ball point at rest */
+  int k = fr_body_index(0, FR_ROLE_LCA);
+  dBodyID arm = f.v->body[k];
+  double pb[3], w[3] = {0, 0, 2.0}, s[3], vel[3];
+  fr_vehicle_point(f.v, k, f.v->geo.c[0].r_ball_lca, pb, NULL);
+  fb_sub3(f.v->ode[k].pos, pb, s);
+  fb_cross3(w, s, vel);
+  dBodySetAngularVel(arm, w[0], w[1], w[2]);
+  dBodySetLinearVel(arm, vel[0], vel[1], vel[2]);
+  fr_vehicle_mirror(f.v);
+  *peak = 0.0;
+  for (int n = 0; n < 60; n++) {
+    a.t = n * h;
+    frStatus st = implicit ? fr_stages_run(f.v, FR_STAGE_CLEAR, FR_STAGE_BODY, &a, &err)
+                           : fr_stages_run(f.v, FR_STAGE_CLEAR, FR_STAGE_SUSPENSION, &a, &err);
+    if (st == FR_OK && !implicit) st = fr_stages_run(f.v, FR_STAGE_APPLY, FR_STAGE_BODY, &a, &err);
+    double r = st == FR_OK ? fr_arm_rate(f.v) : INFINITY;
+    *peak = fmax(*peak, r);
+    *last = r;
+    if (st != FR_OK) break;
+  }
+  fr_sedan_free(&f);
+}
+
+/* The arm bushings' implicit share (sim_suspension.c): at rest in equilibrium it adds nothing
+ * (within the static solve's tolerance); the arm's rocking, kicked at 2 rad/s, dies out at
+ * 1 ms with it and grows without bound without it (the explicit step's limit is near
+ * 0.3 ms). */
+static void test_arm_implicit(void **state) {
+  (void)state;
+  double peak_i, last_i, rest_i, peak_e, last_e, rest_e;
+  fr_rocking(1, &peak_i, &last_i, &rest_i);
+  fr_rocking(0, &peak_e, &last_e, &rest_e);
+  printf("  arm rate after 60 steps of 1 ms: %.3g rad/s with the implicit share (peak %.3g), "
+         "%.3g without (peak %.3g); its load at rest %.2g N\n",
+         last_i, peak_i, last_e, peak_e, rest_i);
+  assert_true(rest_i < 1e-6);
+  assert_true(last_i < 0.05 * 2.0 && peak_i < 2.5);
+  assert_true(!(last_e < 100.0 * 2.0));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_translation),
       cmocka_unit_test(test_small_rotation),
       cmocka_unit_test(test_damping),
+      cmocka_unit_test(test_arm_implicit),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
