@@ -428,6 +428,7 @@ static void fr_run_timings(frRun *r) {
                      n;
   r->tm->us_ode = 1e6 * tm[FR_STAGE_WORLD] / n;
   r->tm->us_body = 1e6 * tm[FR_STAGE_BODY] / n;
+  r->tm->us_implicit = 1e6 * tm[FR_STAGE_IMPLICIT] / n;
   r->tm->us_output = 1e6 * (tm[FR_STAGE_CONTROL] + tm[FR_TIMER_OUTPUT]) / n;
 }
 

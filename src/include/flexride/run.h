@@ -67,6 +67,7 @@ typedef struct frRunTimings {
   double us_tire;     /* per recorded step: road contact and tires [us] */
   double us_forces;   /* suspension force elements (struts, top mounts, anti-roll bars), the
                          force buffer cleared and applied, corner holds [us] */
+  double us_implicit; /* of which: the lower-arm bushings' implicit share [us] */
   double us_ode;      /* dWorldStep, the state mirrored, the divergence check [us] */
   double us_output;   /* the driver (control hook), monitors, output channel sampling [us] */
   double us_body;     /* a flexible body's modal update over the step [us] */
