@@ -294,7 +294,11 @@ static void *fr_mx_plot_weighted(void *arg) {
     p.height_px = np > 8 ? 200 * np : np > 2 ? 300 * np : 800; /* 4800 px at most */
     for (int c = 0; ylab && lab && c < np; c++) {
       const frMxChannel *ch = &r->ch[c];
-      snprintf(ylab[c], sizeof ylab[c], "%s %s [%s]", ch->name, fr_weighting_name(ch->w), ch->unit);
+      if (np > 8) /* 200 px panels: the channel's name is in the legend, the axis short */
+        snprintf(ylab[c], sizeof ylab[c], "%s [%s]", fr_weighting_name(ch->w), ch->unit);
+      else
+        snprintf(ylab[c], sizeof ylab[c], "%s %s [%s]", ch->name, fr_weighting_name(ch->w),
+                 ch->unit);
       snprintf(lab[2 * c], sizeof lab[0], "%s weighted (%s)", ch->name, fr_weighting_name(ch->w));
       snprintf(lab[2 * c + 1], sizeof lab[0], "%s running RMS", ch->name);
       p.panel_ylabel[c] = ylab[c];
