@@ -415,36 +415,32 @@ fr_add_cli_test(NAME cli_flex_run_files EXPECT_EXIT 0
 # Body variants (body.scale_E, body.scale_section): bad input stops the run with exit 2, the
 # key's mark, nothing written; the variants' modes, the direction of the change and the modes
 # cache (hit, miss, truncated or foreign files) in cli_body_variants.sh.
-fr_add_cli_test(NAME cli_flex_scale_unknown_group EXPECT_EXIT 2
-  EXPECT_STDERR "--set:1:23: body.scale_E.STRUT_XX: expected an element group of the body model .*sedan_body.bdf \\(\\$GROUP: STRUT_FL, STRUT_RL, STRUT_FR, STRUT_RR, ENGINE_MOUNTS\\), found 'STRUT_XX'"
-  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_scale_unknown_group
-  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set body.scale_E.STRUT_XX=2
-  --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_scale_unknown_group)
-fr_add_cli_test(NAME cli_flex_scale_zero EXPECT_EXIT 2
-  EXPECT_STDERR "--set:1:23: body.scale_E.STRUT_FL: expected a number > 0, found 0"
-  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_scale_zero
-  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set body.scale_E.STRUT_FL=0
-  --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_scale_zero)
-fr_add_cli_test(NAME cli_flex_scale_inf EXPECT_EXIT 2
-  EXPECT_STDERR "--set:1:29: body.scale_section.STRUT_FL: expected a finite number, found .inf"
-  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_scale_inf
-  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set body.scale_section.STRUT_FL=.inf
-  --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_scale_inf)
-fr_add_cli_test(NAME cli_flex_scale_empty EXPECT_EXIT 2
-  EXPECT_STDERR "--set:1:14: body.scale_E: expected element groups of the body model and their factors \\({GROUP: factor, ...}\\), found an empty mapping"
-  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_scale_empty
-  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set body.scale_E={}
-  --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_scale_empty)
-fr_add_cli_test(NAME cli_flex_scale_walls EXPECT_EXIT 2
-  EXPECT_STDERR "--set:1:29: body.scale_section.STRUT_FL: expected a factor that keeps the walls of the group's sections inside them, found 30 \\(.*sedan_body.bdf:51: PBARL 10: walls times 30: BOX walls thicker than the box\\)"
-  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_scale_walls
-  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set body.scale_section.STRUT_FL=30
-  --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_scale_walls)
-fr_add_cli_test(NAME cli_flex_scale_modal_file EXPECT_EXIT 2
-  EXPECT_STDERR "--set:1:23: body.scale_E: expected the body model as a deck \\(body.model a .bdf, without body.modal\\) to scale its groups, found the modal file vehicles/sedan_body.fbm"
-  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_scale_modal_file
-  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle.body.modal=vehicles/sedan_body.fbm
-  --set body.scale_E.STRUT_FL=2 --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_scale_modal_file)
+# fr_flex_scale_test(NAME STDERR ARGS...): run of the flexible scenario with ARGS, exit 2,
+# STDERR matched, nothing written.
+function(fr_flex_scale_test name stderr)
+  fr_add_cli_test(NAME ${name} EXPECT_EXIT 2 EXPECT_STDERR "${stderr}"
+    OUT ${CMAKE_CURRENT_BINARY_DIR}/out_${name}
+    COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} ${ARGN}
+    --out ${CMAKE_CURRENT_BINARY_DIR}/out_${name})
+endfunction()
+fr_flex_scale_test(cli_flex_scale_unknown_group
+  "--set:1:23: body.scale_E.STRUT_XX: expected an element group of the body model .*sedan_body.bdf \\(\\$GROUP: STRUT_FL, STRUT_RL, STRUT_FR, STRUT_RR, ENGINE_MOUNTS\\), found 'STRUT_XX'"
+  --set body.scale_E.STRUT_XX=2)
+fr_flex_scale_test(cli_flex_scale_zero
+  "--set:1:23: body.scale_E.STRUT_FL: expected a number > 0, found 0"
+  --set body.scale_E.STRUT_FL=0)
+fr_flex_scale_test(cli_flex_scale_inf
+  "--set:1:29: body.scale_section.STRUT_FL: expected a finite number, found .inf"
+  --set body.scale_section.STRUT_FL=.inf)
+fr_flex_scale_test(cli_flex_scale_empty
+  "--set:1:14: body.scale_E: expected element groups of the body model and their factors \\({GROUP: factor, ...}\\), found an empty mapping"
+  --set body.scale_E={})
+fr_flex_scale_test(cli_flex_scale_walls
+  "--set:1:29: body.scale_section.STRUT_FL: expected a factor that keeps the walls of the group's sections inside them, found 30 \\(.*sedan_body.bdf:51: PBARL 10: walls times 30: BOX walls thicker than the box\\)"
+  --set body.scale_section.STRUT_FL=30)
+fr_flex_scale_test(cli_flex_scale_modal_file
+  "--set:1:23: body.scale_E: expected the body model as a deck \\(body.model a .bdf, without body.modal\\) to scale its groups, found the modal file vehicles/sedan_body.fbm"
+  --set vehicle.body.modal=vehicles/sedan_body.fbm --set body.scale_E.STRUT_FL=2)
 add_test(NAME cli_body_variants COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_variants.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # A real one-node Slurm (tools/slurm_local.sh) runs a job array and its afterok merge, a failed

@@ -120,7 +120,7 @@ static int check_parse(const char *s) {
 
 static void test_parse_special(void **state) {
   (void)state;
-  static const char *const taken[] = {"0",
+  static const char *const texts[] = {/* taken or left to strtod: the same either way */ "0",
                                       "-0",
                                       "+0",
                                       "0.0",
@@ -161,8 +161,8 @@ static void test_parse_special(void **state) {
                                       "1e5x",
                                       "7,",
                                       "3 "};
-  for (size_t i = 0; i < sizeof taken / sizeof *taken; i++)
-    check_parse(taken[i]);
+  for (size_t i = 0; i < sizeof texts / sizeof *texts; i++)
+    check_parse(texts[i]);
   /* the plain decimals a CSV of channels holds are taken by the fast path */
   assert_true(check_parse("16.665538944757614"));
   assert_true(check_parse("-0.53553280000000003"));

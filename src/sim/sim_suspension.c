@@ -200,10 +200,16 @@ frStatus fr_stage_suspension(frVehicle *v, const frStepArgs *a, frError *err) {
  * arm's rocking is stable at any step, and at rest in equilibrium (tau = 0) nothing is added,
  * so the static solutions are the same. The outputs keep the loads of the present state. */
 
-/* y = A x for a 3x3 matrix given as rows. */
-static inline void fr_mat3_vec(const double (*A)[3], const double x[3], double y[3]) {
-  for (int q = 0; q < 3; q++)
-    y[q] = A[q][0] * x[0] + A[q][1] * x[1] + A[q][2] * x[2];
+/* C = A B, and C = A^T B, for 3x3 matrices (sums in index order). */
+static void fr_mat3_mul(const double A[3][3], const double B[3][3], double C[3][3]) {
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++)
+      C[a][b] = A[a][0] * B[0][b] + A[a][1] * B[1][b] + A[a][2] * B[2][b];
+}
+static void fr_mat3_tmul(const double A[3][3], const double B[3][3], double C[3][3]) {
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++)
+      C[a][b] = A[0][a] * B[0][b] + A[1][a] * B[1][b] + A[2][a] * B[2][b];
 }
 
 /* The implicit share of corner i at step h from the design geometry (chassis frame), as
@@ -222,13 +228,12 @@ static void fr_arm_matrices(const frCornerGeom *g, double h, double M[2][3][3], 
     const double *r = g->lca_r[j]; /* S = [r]x: S w = r x w */
     const double Sj[3][3] = {{0, -r[2], r[1]}, {r[2], 0, -r[0]}, {-r[1], r[0], 0}};
     memcpy(S[j], Sj, sizeof Sj);
-    double BS[3][3];
+    double BS[3][3], SBS[3][3];
+    fr_mat3_mul((const double(*)[3])B, Sj, BS);
+    fr_mat3_tmul(Sj, (const double(*)[3])BS, SBS);
     for (int a = 0; a < 3; a++)
       for (int b = 0; b < 3; b++)
-        BS[a][b] = B[a][0] * Sj[0][b] + B[a][1] * Sj[1][b] + B[a][2] * Sj[2][b];
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++)
-        A[a][b] += h * (Sj[0][a] * BS[0][b] + Sj[1][a] * BS[1][b] + Sj[2][a] * BS[2][b]);
+        A[a][b] += h * SBS[a][b];
   }
   /* h A^-1, column by column through A's Cholesky factor (A: an inertia plus positive
      semidefinite terms) */
@@ -265,16 +270,13 @@ static void fr_arm_matrices(const frCornerGeom *g, double h, double M[2][3][3], 
   /* dw x r_j = -[r_j]x dw: M_j = B [r_j]x hA^-1; N = -D hA^-1 */
   for (int j = 0; j < 2; j++) {
     double SA[3][3];
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++)
-        SA[a][b] = S[j][a][0] * Ai[0][b] + S[j][a][1] * Ai[1][b] + S[j][a][2] * Ai[2][b];
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++)
-        M[j][a][b] = B[a][0] * SA[0][b] + B[a][1] * SA[1][b] + B[a][2] * SA[2][b];
+    fr_mat3_mul((const double(*)[3])S[j], (const double(*)[3])Ai, SA);
+    fr_mat3_mul((const double(*)[3])B, (const double(*)[3])SA, M[j]);
   }
+  fr_mat3_mul((const double(*)[3])D, (const double(*)[3])Ai, N);
   for (int a = 0; a < 3; a++)
     for (int b = 0; b < 3; b++)
-      N[a][b] = -(D[a][0] * Ai[0][b] + D[a][1] * Ai[1][b] + D[a][2] * Ai[2][b]);
+      N[a][b] = -N[a][b];
 }
 
 static void fr_lca_implicit(frVehicle *v, int i, double h, const double grav[3]) {
@@ -301,7 +303,7 @@ static void fr_lca_implicit(frVehicle *v, int i, double h, const double grav[3])
      pivot point (from the suspension stage); the rotational rows' torque */
   for (int j = 0; j < 2; j++) {
     double fc[3], F[3], Fc[3];
-    fr_mat3_vec((const double(*)[3])d->arm.M[j], tc, fc);
+    fr_rows3((const double(*)[3])d->arm.M[j], tc, fc);
     fr_ode_rot(Rc, fc, F);
     for (int a = 0; a < 3; a++)
       Fc[a] = -F[a];
@@ -309,7 +311,7 @@ static void fr_lca_implicit(frVehicle *v, int i, double h, const double grav[3])
     fr_force_at(v, FR_BODY_CHASSIS, Fc, d->w_lca[j].p);
   }
   double tcr[3], T[3], Tc[3];
-  fr_mat3_vec((const double(*)[3])d->arm.N, tc, tcr);
+  fr_rows3((const double(*)[3])d->arm.N, tc, tcr);
   fr_ode_rot(Rc, tcr, T);
   for (int a = 0; a < 3; a++)
     Tc[a] = -T[a];
