@@ -2,7 +2,10 @@
  * medians of the real-time factor and of the microseconds per step split into road contact
  * and tires, force elements, ODE step and outputs; beside the floor, a bare dWorldStep of the
  * same bodies and joints with no forces, timed in the same world right after each run's
- * recorded steps. Usage: bench_vehicle [SCENARIO] [RUNS] [OUT_DIR]. */
+ * recorded steps. channels.csv is written after the record (the step alone is timed); with
+ * --stream it is written by its thread while the run steps, as flexride run does (on a
+ * single core that thread's formatting counts in the step).
+ * Usage: bench_vehicle [SCENARIO] [RUNS] [OUT_DIR] [--stream]. */
 #include <ode/ode.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,10 +14,43 @@
 #include "bench.h"
 #include "flexride/run.h"
 
+/* One run through the in-memory API, timed as fr_run_scenario_timed times it; stream: channels.csv
+ * written while the run steps. */
+static frStatus bench_run(const char *scn, const char *const *sets, const char *out, int stream,
+                          frRunTimings *tm, frError *err) {
+  double wall0 = fr_now();
+  frCase *c = NULL;
+  frRun *r = NULL;
+  frRunResults *res = NULL;
+  frStatus st = fr_case_load(scn, sets, &c, err);
+  if (st == FR_OK) st = fr_run_make(c, tm, &r, err);
+  if (st == FR_OK && stream) st = fr_run_stream_channels(r, out, err);
+  if (st == FR_OK) {
+    tm->wall_load = fr_now() - wall0;
+    st = fr_run_go(r, NULL, NULL, err);
+  }
+  double ww = fr_now();
+  if (st == FR_OK) st = fr_run_results(r, &res, err);
+  if (st == FR_OK) st = fr_run_results_write(c, res, out, err);
+  tm->wall_write = fr_now() - ww;
+  tm->wall_total = fr_now() - wall0 - 1e-6 * tm->us_floor * (double)tm->steps;
+  fr_run_results_free(res);
+  fr_run_free(r);
+  fr_case_free(c);
+  return st;
+}
+
 int main(int argc, char **argv) {
-  const char *scn = argc > 1 ? argv[1] : "scenarios/bump_bar_40kph.yaml";
-  int runs = argc > 2 ? atoi(argv[2]) : 7;
-  const char *out = argc > 3 ? argv[3] : "out/bench_vehicle";
+  const char *pos[3] = {"scenarios/bump_bar_40kph.yaml", "7", "out/bench_vehicle"};
+  int npos = 0, stream = 0;
+  for (int i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "--stream") == 0)
+      stream = 1;
+    else if (npos < 3)
+      pos[npos++] = argv[i];
+  }
+  const char *scn = pos[0], *out = pos[2];
+  int runs = atoi(pos[1]);
   if (runs < 1 || runs > 99) runs = 7;
   double rt[99], tire[99], forces[99], ode[99], outp[99], whole[99], floor_us[99], total[99];
   double ratio[99], ph[4][99], impl[99];
@@ -29,7 +65,8 @@ int main(int argc, char **argv) {
   }
   printf("run  whole step [us]  floor [us]  ratio\n");
   for (int r = 0; r < runs; r++) {
-    if (fr_run_scenario_timed(scn, sets, out, NULL, NULL, &tm, &err) != FR_OK) {
+    memset(&tm, 0, sizeof tm);
+    if (bench_run(scn, sets, out, stream, &tm, &err) != FR_OK) {
       fprintf(stderr, "bench_vehicle: %s\n", err.msg);
       dCloseODE();
       return fr_status_exit_code(err.status);
@@ -45,8 +82,10 @@ int main(int argc, char **argv) {
     ph[3][r] = tm.wall_write;
     printf("%3d  %15.2f  %10.2f  %5.2f\n", r + 1, whole[r], floor_us[r], ratio[r]);
   }
-  printf("scenario %s: %.3f s simulated at dt = %g s (%ld steps), medians of %d runs\n", scn,
-         tm.duration, tm.dt, tm.steps, runs);
+  printf("scenario %s: %.3f s simulated at dt = %g s (%ld steps), medians of %d runs; "
+         "channels.csv %s\n",
+         scn, tm.duration, tm.dt, tm.steps, runs,
+         stream ? "streamed while the run steps" : "written after the record");
   printf("real-time factor, stepping loop       %8.1f x\n", fr_median(rt, runs));
   printf("real-time factor, whole run (settle, run-in, files) %8.1f x\n", fr_median(total, runs));
   printf("whole run [ms]: load + build %.1f, settle %.1f, run-in %.1f, recorded steps %.1f, "

@@ -421,15 +421,12 @@ static frStatus fr_run_after_step(frRun *r, long k, frError *err) {
 static void fr_run_timings(frRun *r) {
   const double *tm = r->veh->d.timer, n = (double)r->n_run;
   r->tm->steps = r->n_run, r->tm->dt = r->c->s.dt, r->tm->duration = n * r->c->s.dt;
-  r->tm->us_tire = 1e6 * (tm[FR_STAGE_CONTACT] + tm[FR_STAGE_TIRE]) / n;
-  r->tm->us_forces = 1e6 *
-                     (tm[FR_STAGE_CLEAR] + tm[FR_STAGE_HOLD] + tm[FR_STAGE_SUSPENSION] +
-                      tm[FR_STAGE_IMPLICIT] + tm[FR_STAGE_APPLY]) /
-                     n;
-  r->tm->us_ode = 1e6 * tm[FR_STAGE_WORLD] / n;
-  r->tm->us_body = 1e6 * tm[FR_STAGE_BODY] / n;
-  r->tm->us_implicit = 1e6 * tm[FR_STAGE_IMPLICIT] / n;
-  r->tm->us_output = 1e6 * (tm[FR_STAGE_CONTROL] + tm[FR_TIMER_OUTPUT]) / n;
+  r->tm->us_tire = 1e6 * tm[FR_TIMER_TIRE] / n;
+  r->tm->us_forces = 1e6 * (tm[FR_TIMER_FORCES] + tm[FR_TIMER_IMPLICIT]) / n;
+  r->tm->us_ode = 1e6 * tm[FR_TIMER_ODE] / n;
+  r->tm->us_body = 1e6 * tm[FR_TIMER_BODY] / n;
+  r->tm->us_implicit = 1e6 * tm[FR_TIMER_IMPLICIT] / n;
+  r->tm->us_output = 1e6 * (tm[FR_TIMER_SETUP] + tm[FR_TIMER_OUTPUT]) / n;
 }
 
 frStatus fr_run_step(frRun *r, frError *err) {
@@ -452,7 +449,7 @@ frStatus fr_run_step(frRun *r, frError *err) {
   }
   frStatus st = fr_vehicle_step(r->veh, r->c->road, fr_run_t(r, i), r->c->s.dt, err);
   r->k = i + 1;
-  double ts = d->timing ? fr_clock_seconds() : 0.0;
+  double ts = d->clock; /* where the step's timing ended */
   if (st == FR_OK) st = fr_run_after_step(r, r->k, err);
   if (d->timing) d->timer[FR_TIMER_OUTPUT] += fr_clock_seconds() - ts;
   if (st != FR_OK) return fr_run_end(r, st, err);

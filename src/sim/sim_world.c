@@ -35,6 +35,21 @@ static double fr_body_excess(const frBodyState *b) {
   return e;
 }
 
+/* Every body finite and within the limits, every wheel spin too: the check's quick answer
+ * (|x| <= M is |x| / M <= 1 for the limits' exact M; a NaN fails each comparison). */
+static int fr_all_within(const frVehicle *v) {
+  int ok = 1;
+  for (int k = 0; k < FR_BODY_COUNT; k++) {
+    const frBodyState *b = &v->d.body[k];
+    for (int j = 0; j < 3; j++)
+      ok &= (b->pos[j] - b->pos[j] == 0.0) & (fabs(b->lvel[j]) <= FR_MAX_SPEED) &
+            (fabs(b->avel[j]) <= FR_MAX_SPIN);
+  }
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    ok &= fabs(v->d.c[i].spin_rate) <= FR_MAX_SPIN;
+  return ok;
+}
+
 /* After the step: the body furthest beyond the limits is named (a divergence starts at the
  * lightest, stiffest element and spreads through the joints within the step). */
 frStatus fr_stage_world(frVehicle *v, const frStepArgs *a, frError *err) {
@@ -42,6 +57,7 @@ frStatus fr_stage_world(frVehicle *v, const frStepArgs *a, frError *err) {
   if (!dWorldStep(v->world, a->h))
     return fr_error_set(err, FR_ERR_SOLVER, "ODE world step failed at t = %.6f s", t);
   fr_vehicle_mirror(v);
+  if (fr_all_within(v)) return FR_OK;
   double worst = fr_body_excess(&v->d.body[FR_BODY_CHASSIS]);
   int wb = FR_BODY_CHASSIS, wc = -1; /* worst body; corner of a wheel spin, or -1 */
   for (int i = 0; i < FR_CORNER_COUNT; i++) {

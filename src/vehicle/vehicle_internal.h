@@ -259,10 +259,19 @@ enum {
   FR_STAGE_BODY,       /* the flexible body's modal coordinates over the step (vehicle_flex.c) */
   FR_STAGE_COUNT
 };
-/* Timers (wall seconds, accumulated while timing is on): one per stage, then the host's own
- * work after a step (outputs). */
-#define FR_TIMER_OUTPUT FR_STAGE_COUNT
-#define FR_TIMER_COUNT (FR_STAGE_COUNT + 1)
+/* Timers (wall seconds, accumulated while timing is on), each over a run of consecutive
+ * stages (the clock is read where the timer changes, once per group and step); the last one
+ * is the host's own work after a step (outputs). */
+enum {
+  FR_TIMER_SETUP,    /* force buffer cleared, control hook, corner holds */
+  FR_TIMER_TIRE,     /* road contact and tires */
+  FR_TIMER_FORCES,   /* suspension force elements */
+  FR_TIMER_IMPLICIT, /* the lower-arm bushings' implicit share */
+  FR_TIMER_ODE,      /* the buffer handed to ODE, dWorldStep, state mirrored and checked */
+  FR_TIMER_BODY,     /* the flexible body's modal update */
+  FR_TIMER_OUTPUT,   /* the host's work after the step (monitors, sampling) */
+  FR_TIMER_COUNT
+};
 typedef struct frStepArgs {
   const frRoad *road;
   double t; /* time at the start of the step [s] */
@@ -272,9 +281,11 @@ typedef frStatus (*frStageFn)(frVehicle *v, const frStepArgs *a, frError *err);
 typedef struct frStage {
   const char *name;
   frStageFn fn;
+  int timer; /* FR_TIMER_*: where its time is counted */
 } frStage;
 extern const frStage fr_stages[FR_STAGE_COUNT];
-/* Run stages first..last (inclusive) of the list, timing each while v's timing is on. */
+/* Run stages first..last (inclusive) of the list, timing each group of them while v's timing
+ * is on (the clock at the end is left in v->d.clock). */
 frStatus fr_stages_run(frVehicle *v, int first, int last, const frStepArgs *a, frError *err);
 
 /* Wrench on a body: force and torque about its centre of mass, world [N, N m], accumulated as
@@ -346,6 +357,7 @@ typedef struct frVehicleData {
   frWrench force[FR_BODY_COUNT]; /* force buffer of the step (per body) */
   int timing;                    /* 1: the stage timers run */
   double timer[FR_TIMER_COUNT];  /* [s] */
+  double clock;                  /* the clock where the last timed stage list ended [s] */
 } frVehicleData;
 
 /* The flexible chassis (vehicle_flex.c): the modal body coupled at the four top mounts, its

@@ -30,16 +30,16 @@ static frStatus fr_stage_hold(frVehicle *v, const frStepArgs *a, frError *err) {
 }
 
 const frStage fr_stages[FR_STAGE_COUNT] = {
-    [FR_STAGE_CLEAR] = {"clear", fr_stage_clear},
-    [FR_STAGE_CONTROL] = {"control", fr_stage_control},
-    [FR_STAGE_HOLD] = {"hold", fr_stage_hold},
-    [FR_STAGE_CONTACT] = {"road contact", fr_stage_contact},
-    [FR_STAGE_TIRE] = {"tire", fr_stage_tire},
-    [FR_STAGE_SUSPENSION] = {"suspension", fr_stage_suspension},
-    [FR_STAGE_IMPLICIT] = {"arm bushings, implicit", fr_stage_implicit},
-    [FR_STAGE_APPLY] = {"apply", fr_stage_apply},
-    [FR_STAGE_WORLD] = {"world step", fr_stage_world},
-    [FR_STAGE_BODY] = {"flexible body", fr_stage_body},
+    [FR_STAGE_CLEAR] = {"clear", fr_stage_clear, FR_TIMER_SETUP},
+    [FR_STAGE_CONTROL] = {"control", fr_stage_control, FR_TIMER_SETUP},
+    [FR_STAGE_HOLD] = {"hold", fr_stage_hold, FR_TIMER_SETUP},
+    [FR_STAGE_CONTACT] = {"road contact", fr_stage_contact, FR_TIMER_TIRE},
+    [FR_STAGE_TIRE] = {"tire", fr_stage_tire, FR_TIMER_TIRE},
+    [FR_STAGE_SUSPENSION] = {"suspension", fr_stage_suspension, FR_TIMER_FORCES},
+    [FR_STAGE_IMPLICIT] = {"arm bushings, implicit", fr_stage_implicit, FR_TIMER_IMPLICIT},
+    [FR_STAGE_APPLY] = {"apply", fr_stage_apply, FR_TIMER_ODE},
+    [FR_STAGE_WORLD] = {"world step", fr_stage_world, FR_TIMER_ODE},
+    [FR_STAGE_BODY] = {"flexible body", fr_stage_body, FR_TIMER_BODY},
 };
 
 frStatus fr_stages_run(frVehicle *v, int first, int last, const frStepArgs *a, frError *err) {
@@ -49,13 +49,19 @@ frStatus fr_stages_run(frVehicle *v, int first, int last, const frStepArgs *a, f
       st = fr_stages[s].fn(v, a, err);
     return st;
   }
+  /* the clock read where the timer changes: a read per group, not per stage (a read costs
+     about as much as a small stage) */
   double t0 = fr_clock_seconds();
-  for (int s = first; s <= last && st == FR_OK; s++) {
+  for (int s = first; s <= last; s++) {
     st = fr_stages[s].fn(v, a, err);
+    int tm = fr_stages[s].timer;
+    if (s < last && st == FR_OK && fr_stages[s + 1].timer == tm) continue;
     double t1 = fr_clock_seconds();
-    v->d.timer[s] += t1 - t0;
+    v->d.timer[tm] += t1 - t0;
     t0 = t1;
+    if (st != FR_OK) break;
   }
+  v->d.clock = t0;
   return st;
 }
 
@@ -76,7 +82,8 @@ frStatus fr_vehicle_forces(frVehicle *v, const frRoad *road, double t, double h,
 frStatus fr_vehicle_step(frVehicle *v, const frRoad *road, double t, double h, frError *err) {
   if (fr_vehicle_whole(v, err)) return err->status;
   frStepArgs a = {road, t, h};
-  return fr_stages_run(v, FR_STAGE_CLEAR, FR_STAGE_BODY, &a, err);
+  /* a vehicle without a flexible body has no body stage */
+  return fr_stages_run(v, FR_STAGE_CLEAR, v->flex.mb ? FR_STAGE_BODY : FR_STAGE_WORLD, &a, err);
 }
 
 void fr_vehicle_set_control(frVehicle *v, frControlFn fn, void *user) {

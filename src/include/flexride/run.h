@@ -65,11 +65,13 @@ typedef struct frRunTimings {
   double wall_run_in; /* the run-in at speed [s] */
   double wall_write;  /* metrics and output files [s] */
   double us_tire;     /* per recorded step: road contact and tires [us] */
-  double us_forces;   /* suspension force elements (struts, top mounts, anti-roll bars), the
-                         force buffer cleared and applied, corner holds [us] */
+  double us_forces;   /* suspension force elements (struts, top mounts, lower-arm bushings,
+                         anti-roll bars) [us] */
   double us_implicit; /* of which: the lower-arm bushings' implicit share [us] */
-  double us_ode;      /* dWorldStep, the state mirrored, the divergence check [us] */
-  double us_output;   /* the driver (control hook), monitors, output channel sampling [us] */
+  double us_ode;      /* the force buffer handed to ODE, dWorldStep, the state mirrored, the
+                         divergence check [us] */
+  double us_output;   /* the step's set-up (force buffer cleared, the driver as control hook,
+                         corner holds), monitors, output channel sampling [us] */
   double us_body;     /* a flexible body's modal update over the step [us] */
   double us_floor;    /* the floor: a bare dWorldStep of the same bodies and joints with no
                          forces, timed in the same world right after the recorded steps [us] */
