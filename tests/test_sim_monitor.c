@@ -110,14 +110,17 @@ static void test_bounds(void **state) {
     dBodySetLinearVel(fr_corner_body(f.v, i, FR_ROLE_KNUCKLE), 0, 0, 0.1);
     dBodySetLinearVel(fr_corner_body(f.v, i, FR_ROLE_ROD), 0, 0, 0.1);
   }
+  fr_vehicle_mirror(f.v); /* the monitors read the state as the step leaves it */
   assert_int_equal(fr_monitor_step(&m, f.v, DT, 10.0, 1, &err), FR_OK);
   dBodySetLinearVel(fr_vehicle_chassis(f.v), 0, 0, 0.3);
+  fr_vehicle_mirror(f.v);
   assert_int_equal(fr_monitor_step(&m, f.v, 2 * DT, 10.0, 1, &err), FR_ERR_DIVERGED);
   printf("  %s\n", err.msg);
   assert_non_null(strstr(err.msg, "chassis acceleration 800 m/s^2 (81.5 g) at t = 0.000500 s"));
   /* a knuckle 25 m/s off the chassis */
   fr_monitor_init(&m, 10.0, DT);
   dBodySetLinearVel(fr_corner_body(f.v, 3, FR_ROLE_KNUCKLE), 0, 0, 25.3);
+  fr_vehicle_mirror(f.v);
   assert_int_equal(fr_monitor_step(&m, f.v, 0.0, 10.0, 1, &err), FR_ERR_DIVERGED);
   printf("  %s\n", err.msg);
   assert_non_null(strstr(err.msg, "RR knuckle moves at 25 m/s relative to the chassis"));

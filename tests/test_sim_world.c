@@ -42,6 +42,68 @@ static void test_divergence_named(void **state) {
   dCloseODE();
 }
 
+/* The bounds' quick answer against the full one: each state quantity of each body set at,
+ * just inside and just beyond its bound, NaN and infinite; the check passes exactly where every
+ * quantity is finite and within its bound (computed here), and a failure names the body. */
+static void test_bounds_edges(void **state) {
+  (void)state;
+  frError err;
+  dInitODE2(0);
+  frVehicleModel *m = NULL;
+  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err),
+                   FR_OK);
+  dWorldID w = dWorldCreate();
+  frVehicle *v = NULL;
+  assert_int_equal(fr_vehicle_build(m, w, NULL, &v, &err), FR_OK);
+  assert_int_equal(fr_vehicle_check_bounds(v, 0.0, &err), FR_OK);
+  const double lim[3] = {0.0, FR_MAX_SPEED, FR_MAX_SPIN}; /* pos (finite only), lvel, avel */
+  int checked = 0, failed = 0;
+  for (int k = 0; k < FR_BODY_COUNT; k += 4) /* the chassis and a body of each role */
+    for (int q = 0; q < 3; q++)
+      for (int j = 0; j < 3; j++)
+        for (int c = 0; c < 6; c++) {
+          frBodyState *b = &v->d.body[k], keep = *b;
+          double *x = q == 0 ? &b->pos[j] : q == 1 ? &b->lvel[j] : &b->avel[j];
+          double val[6] = {q ? lim[q] : 1e300,
+                           q ? -lim[q] : -1e300,
+                           q ? nextafter(lim[q], 0) : 0,
+                           q ? -nextafter(lim[q], 1e9) : 0,
+                           NAN,
+                           -INFINITY};
+          *x = val[c];
+          int within = isfinite(*x) && (q == 0 || fabs(*x) / lim[q] <= 1.0);
+          fr_error_clear(&err);
+          frStatus st = fr_vehicle_check_bounds(v, 0.5, &err);
+          assert_int_equal(st, within ? FR_OK : FR_ERR_DIVERGED);
+          if (!within) {
+            char name[64];
+            fr_body_name(k, name, sizeof name);
+            assert_non_null(strstr(err.msg, name));
+            assert_non_null(strstr(err.msg, "diverged at t = 0.500000 s"));
+            failed++;
+          }
+          *b = keep, checked++;
+        }
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    double keep = v->d.c[i].spin_rate;
+    v->d.c[i].spin_rate = -FR_MAX_SPIN;
+    assert_int_equal(fr_vehicle_check_bounds(v, 0.5, &err), FR_OK);
+    v->d.c[i].spin_rate = nextafter(FR_MAX_SPIN, 1e9);
+    assert_int_equal(fr_vehicle_check_bounds(v, 0.5, &err), FR_ERR_DIVERGED);
+    assert_non_null(strstr(err.msg, fr_corner_name(i)));
+    assert_non_null(strstr(err.msg, "wheel spin diverged"));
+    v->d.c[i].spin_rate = keep;
+  }
+  printf("  %d states checked, %d beyond the bounds refused with the body named\n", checked,
+         failed);
+  /* 4 bodies x 3 axes: NaN and inf of the position; beyond, NaN and inf of each velocity */
+  assert_int_equal(failed, 4 * 3 * (2 + 2 * 3));
+  fr_vehicle_destroy(v);
+  dWorldDestroy(w);
+  fr_vehicle_model_free(m);
+  dCloseODE();
+}
+
 static void fr_scn_error(const char *text, const char *a, const char *b) {
   const char *path = FR_BINARY_DIR "/tests/scn_err.yaml";
   FILE *fp = fopen(path, "w");
@@ -86,6 +148,7 @@ static void test_scenario_errors(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_divergence_named),
+      cmocka_unit_test(test_bounds_edges),
       cmocka_unit_test(test_scenario_errors),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

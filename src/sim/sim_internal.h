@@ -222,7 +222,8 @@ typedef struct frMonitor {
   frMonCount c[FR_MON_COUNT][FR_CORNER_COUNT]; /* per kind and corner (speed: corner 0) */
 } frMonitor;
 void fr_monitor_init(frMonitor *m, double v_target, double h);
-/* After a step ending at t [s]: bounds always, events and the speed band when recording. */
+/* After a step ending at t [s] (the vehicle's state as the step mirrored it): bounds always,
+ * events and the speed band when recording. */
 frStatus fr_monitor_step(frMonitor *m, const frVehicle *v, double t, double speed, int recording,
                          frError *err);
 /* Warnings (json_t * array, and the log): one per corner and kind; the static stop gaps. */

@@ -43,7 +43,7 @@ static void fr_monitor_corner(frMonitor *m, const frVehicle *v, int i, double t)
 
 /* Bounds on the chassis acceleration and on every body's speed relative to the chassis. */
 static frStatus fr_monitor_bounds(frMonitor *m, const frVehicle *v, double t, frError *err) {
-  const dReal *vc = dBodyGetLinearVel(v->body[FR_BODY_CHASSIS]);
+  const double *vc = v->d.body[FR_BODY_CHASSIS].lvel; /* the state mirrored after the step */
   if (m->primed) {
     double dv[3] = {vc[0] - m->vc_prev[0], vc[1] - m->vc_prev[1], vc[2] - m->vc_prev[2]};
     double a = fb_norm3(dv) / m->h;
@@ -56,7 +56,7 @@ static frStatus fr_monitor_bounds(frMonitor *m, const frVehicle *v, double t, fr
   memcpy(m->vc_prev, vc, sizeof m->vc_prev);
   m->primed = 1;
   for (int k = 1; k < FR_BODY_COUNT; k++) {
-    const dReal *vb = dBodyGetLinearVel(v->body[k]);
+    const double *vb = v->d.body[k].lvel;
     double dv[3] = {vb[0] - vc[0], vb[1] - vc[1], vb[2] - vc[2]}, s = fb_norm3(dv);
     if (!(s <= FR_MON_REL_SPEED_FAIL)) {
       char name[64];

@@ -114,14 +114,12 @@ void fr_recorder_sample(frRecorder *r, const frVehicle *v, double t, double x, d
   double vel[3 * (2 * FR_POINT_MAX + 2 * FR_CORNER_COUNT)];
   fr_velocities(v, vel);
   int prime = isnan(r->t_prev);
-  dBodyID chassis = fr_vehicle_chassis(v);
+  const dReal *Rc = v->ode[FR_BODY_CHASSIS].rot; /* into the chassis frame */
   for (size_t k = 0; k < r->nvel; k += 3) {
     double a[3];
     for (int j = 0; j < 3; j++)
       a[j] = prime ? 0.0 : (vel[k + j] - r->v_prev[k + j]) / (t - r->t_prev);
-    dVector3 ac;
-    dBodyVectorFromWorld(chassis, a[0], a[1], a[2], ac);
-    r->acc[k] = ac[0], r->acc[k + 1] = ac[1], r->acc[k + 2] = ac[2];
+    fr_ode_rot_t(Rc, a, r->acc + k);
   }
   memcpy(r->v_prev, vel, r->nvel * sizeof *vel);
   r->t_prev = t;

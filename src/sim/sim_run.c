@@ -451,9 +451,14 @@ frStatus fr_run_step(frRun *r, frError *err) {
   r->k = i + 1;
   double ts = d->clock; /* where the step's timing ended */
   if (st == FR_OK) st = fr_run_after_step(r, r->k, err);
-  if (d->timing) d->timer[FR_TIMER_OUTPUT] += fr_clock_seconds() - ts;
+  if (d->timing) { /* the output's end is the next step's start */
+    d->clock = fr_clock_seconds();
+    d->timer[FR_TIMER_OUTPUT] += d->clock - ts;
+    d->clock_chained = 1;
+  }
   if (st != FR_OK) return fr_run_end(r, st, err);
   if (r->k < r->n_run) return FR_OK;
+  d->timing = 0, d->clock_chained = 0; /* the record is complete */
   if (r->tm && r->n_run > 0) {
     r->tm->wall_loop = fr_clock_seconds() - r->t_record0;
     fr_run_timings(r);

@@ -6,9 +6,6 @@
 
 #include "vehicle_internal.h"
 
-#define FR_MAX_SPEED 1e3 /* [m/s] */
-#define FR_MAX_SPIN 1e4  /* [rad/s] */
-
 void fr_ode_add_load(dBodyID b, const double f[3], const double p[3], const double t[3]) {
   if (p)
     dBodyAddForceAtPos(b, f[0], f[1], f[2], p[0], p[1], p[2]);
@@ -50,13 +47,10 @@ static int fr_all_within(const frVehicle *v) {
   return ok;
 }
 
-/* After the step: the body furthest beyond the limits is named (a divergence starts at the
- * lightest, stiffest element and spreads through the joints within the step). */
-frStatus fr_stage_world(frVehicle *v, const frStepArgs *a, frError *err) {
-  double t = a->t;
-  if (!dWorldStep(v->world, a->h))
-    return fr_error_set(err, FR_ERR_SOLVER, "ODE world step failed at t = %.6f s", t);
-  fr_vehicle_mirror(v);
+/* The bodies and spins against their bounds: the body furthest beyond them is named (a
+ * divergence starts at the lightest, stiffest element and spreads through the joints within
+ * the step). */
+frStatus fr_vehicle_check_bounds(const frVehicle *v, double t, frError *err) {
   if (fr_all_within(v)) return FR_OK;
   double worst = fr_body_excess(&v->d.body[FR_BODY_CHASSIS]);
   int wb = FR_BODY_CHASSIS, wc = -1; /* worst body; corner of a wheel spin, or -1 */
@@ -77,4 +71,12 @@ frStatus fr_stage_world(frVehicle *v, const frStepArgs *a, frError *err) {
   char name[64];
   fr_body_name(wb, name, sizeof name);
   return fr_error_set(err, FR_ERR_DIVERGED, "%s diverged at t = %.6f s", name, t);
+}
+
+/* After the step: the bodies' state mirrored and checked. */
+frStatus fr_stage_world(frVehicle *v, const frStepArgs *a, frError *err) {
+  if (!dWorldStep(v->world, a->h))
+    return fr_error_set(err, FR_ERR_SOLVER, "ODE world step failed at t = %.6f s", a->t);
+  fr_vehicle_mirror(v);
+  return fr_vehicle_check_bounds(v, a->t, err);
 }

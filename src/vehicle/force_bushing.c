@@ -1,11 +1,7 @@
 /* 6-axis linear bushing: stiffness and damping per axis (x y z translation, rx ry rz small
- * rotation) in the bushing frame. The top mounts are bushings between strut rod and chassis. */
+ * rotation) in the bushing frame (the load itself, fr_bushing_load, is inline in
+ * vehicle_internal.h). The top mounts are bushings between strut rod and chassis. */
 #include "vehicle_internal.h"
-
-void fr_bushing_load(const frBushingModel *b, const double d[6], const double w[6], double f[6]) {
-  for (int k = 0; k < 6; k++)
-    f[k] = -(b->k[k] * d[k] + b->c[k] * w[k]);
-}
 
 frStatus fr_bushing_read(frCfg m, frBushingModel *b, frError *err) {
   frStatus st;

@@ -52,7 +52,11 @@ typedef struct frBushingModel {
 } frBushingModel;
 /* Bushing load in its frame: d[6] relative displacement (translation, small rotation), w[6]
  * relative velocity; f[6] = -(K d + C w) is the load on the second body [N, N m]. */
-void fr_bushing_load(const frBushingModel *b, const double d[6], const double w[6], double f[6]);
+static inline void fr_bushing_load(const frBushingModel *b, const double d[6], const double w[6],
+                                   double f[6]) {
+  for (int k = 0; k < 6; k++)
+    f[k] = -(b->k[k] * d[k] + b->c[k] * w[k]);
+}
 
 typedef struct frArbModel {
   double k;   /* torsional stiffness of the bar [N m/rad] */
@@ -285,7 +289,8 @@ typedef struct frStage {
 } frStage;
 extern const frStage fr_stages[FR_STAGE_COUNT];
 /* Run stages first..last (inclusive) of the list, timing each group of them while v's timing
- * is on (the clock at the end is left in v->d.clock). */
+ * is on (the clock at the end is left in v->d.clock; the start is v->d.clock where the host
+ * chained it, else a read). */
 frStatus fr_stages_run(frVehicle *v, int first, int last, const frStepArgs *a, frError *err);
 
 /* Wrench on a body: force and torque about its centre of mass, world [N, N m], accumulated as
@@ -358,6 +363,8 @@ typedef struct frVehicleData {
   int timing;                    /* 1: the stage timers run */
   double timer[FR_TIMER_COUNT];  /* [s] */
   double clock;                  /* the clock where the last timed stage list ended [s] */
+  int clock_chained;             /* 1: the next timed stage list starts at clock (the host
+                                    read it last, ending its own timer) */
 } frVehicleData;
 
 /* The flexible chassis (vehicle_flex.c): the modal body coupled at the four top mounts, its
@@ -414,6 +421,12 @@ frStatus fr_stage_apply(frVehicle *v, const frStepArgs *a, frError *err);
  * body on a host's bodies (flex_body.c) use it. */
 void fr_ode_add_load(dBodyID b, const double f[3], const double p[3], const double t[3]);
 frStatus fr_stage_world(frVehicle *v, const frStepArgs *a, frError *err);
+/* The bounds of a valid state: every body finite, |v| <= FR_MAX_SPEED and |w| <= FR_MAX_SPIN
+ * per world axis, every wheel spin within FR_MAX_SPIN; beyond them FR_ERR_DIVERGED naming the
+ * body (or wheel spin) furthest beyond and the time t (sim_world.c). */
+#define FR_MAX_SPEED 1e3 /* [m/s] */
+#define FR_MAX_SPIN 1e4  /* [rad/s] */
+frStatus fr_vehicle_check_bounds(const frVehicle *v, double t, frError *err);
 void fr_vehicle_corner_forces(frVehicle *v, int i);
 /* A bushing between the chassis point pb (velocity vb, world) and point r of body k (in its
  * frame): the relative displacement and small rotation (skew part of Rc^T Rb) in the bushing

@@ -51,7 +51,8 @@ frStatus fr_stages_run(frVehicle *v, int first, int last, const frStepArgs *a, f
   }
   /* the clock read where the timer changes: a read per group, not per stage (a read costs
      about as much as a small stage) */
-  double t0 = fr_clock_seconds();
+  double t0 = v->d.clock_chained ? v->d.clock : fr_clock_seconds();
+  v->d.clock_chained = 0;
   for (int s = first; s <= last; s++) {
     st = fr_stages[s].fn(v, a, err);
     int tm = fr_stages[s].timer;
