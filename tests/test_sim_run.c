@@ -3,7 +3,8 @@
  * less than 1 %; at 1 km/h the vertical tire force over the bar is a smooth pulse longer
  * than the bar by about the contact length (plotted to tire_pulse_1kph.png); the same input
  * gives the same output bit for bit; the bump-bar values match their golden values, each of
- * which is also checked by an independent calculation. */
+ * which is also checked by an independent calculation; the stage timers add up to the whole
+ * step. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -700,6 +701,33 @@ static int fr_ode_down(void **state) {
   return 0;
 }
 
+/* The stage timers cover the recorded steps: the groups' sums per step add up to the whole
+ * step (the chain leaves out only the two reads at the record's ends), the implicit share is
+ * part of the force elements, a rigid run has no body stage, the floor is measured. The
+ * figures themselves are bench_vehicle's; this checks their accounting only. */
+static void test_timings(void **state) {
+  (void)state;
+  const char *ov[] = {"duration=0.25", "output.plots=false", NULL};
+  frRunTimings tm;
+  memset(&tm, 0, sizeof tm);
+  frError err;
+  fr_error_clear(&err);
+  assert_int_equal(
+      fr_run_scenario_timed(SCN("bump_bar_40kph.yaml"), ov, OUT("timings"), NULL, NULL, &tm, &err),
+      FR_OK);
+  assert_int_equal(tm.steps, 1000);
+  double whole = 1e6 * tm.wall_loop / (double)tm.steps;
+  double sum = tm.us_tire + tm.us_forces + tm.us_ode + tm.us_output + tm.us_body;
+  printf("  whole step %.2f us, groups %.2f us (tires %.2f, forces %.2f of which implicit %.2f, "
+         "ODE %.2f, outputs %.2f), floor %.2f us\n",
+         whole, sum, tm.us_tire, tm.us_forces, tm.us_implicit, tm.us_ode, tm.us_output,
+         tm.us_floor);
+  assert_true(tm.us_tire > 0.0 && tm.us_implicit > 0.0 && tm.us_output > 0.0);
+  assert_true(tm.us_forces > tm.us_implicit && tm.us_ode > 0.0 && tm.us_floor > 0.0);
+  assert_true(tm.us_body == 0.0);
+  assert_true(sum <= whole * (1.0 + 1e-9) && whole - sum < 0.01 * whole);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_symmetric_bar),
@@ -712,6 +740,7 @@ int main(void) {
       cmocka_unit_test(test_vehicle_set),
       cmocka_unit_test(test_threads_and_sequence),
       cmocka_unit_test(test_case_in_memory),
+      cmocka_unit_test(test_timings),
   };
   return cmocka_run_group_tests(tests, fr_ode_up, fr_ode_down);
 }
