@@ -48,13 +48,9 @@ static void test_divergence_named(void **state) {
 static void test_bounds_edges(void **state) {
   (void)state;
   frError err;
-  dInitODE2(0);
-  frVehicleModel *m = NULL;
-  assert_int_equal(fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan.yaml", NULL, &m, &err),
-                   FR_OK);
-  dWorldID w = dWorldCreate();
-  frVehicle *v = NULL;
-  assert_int_equal(fr_vehicle_build(m, w, NULL, &v, &err), FR_OK);
+  frSedanFix f;
+  fr_sedan_fix(&f, "{type: flat}", -10.0, 10.0, 0.0, 0.0);
+  frVehicle *v = f.v;
   assert_int_equal(fr_vehicle_check_bounds(v, 0.0, &err), FR_OK);
   const double lim[3] = {0.0, FR_MAX_SPEED, FR_MAX_SPIN}; /* pos (finite only), lvel, avel */
   int checked = 0, failed = 0;
@@ -98,10 +94,7 @@ static void test_bounds_edges(void **state) {
          failed);
   /* 4 bodies x 3 axes: NaN and inf of the position; beyond, NaN and inf of each velocity */
   assert_int_equal(failed, 4 * 3 * (2 + 2 * 3));
-  fr_vehicle_destroy(v);
-  dWorldDestroy(w);
-  fr_vehicle_model_free(m);
-  dCloseODE();
+  fr_sedan_free(&f);
 }
 
 static void fr_scn_error(const char *text, const char *a, const char *b) {
