@@ -53,7 +53,7 @@ int main(int argc, char **argv) {
   int runs = atoi(pos[1]);
   if (runs < 1 || runs > 99) runs = 7;
   double rt[99], tire[99], forces[99], ode[99], outp[99], whole[99], floor_us[99], total[99];
-  double ratio[99], ph[4][99], impl[99];
+  double ratio[99], ph[4][99], impl[99], body[99];
   frRunTimings tm;
   frError err;
   fr_error_clear(&err);
@@ -75,7 +75,7 @@ int main(int argc, char **argv) {
     rt[r] = tm.duration / tm.wall_loop;
     total[r] = tm.duration / tm.wall_total;
     tire[r] = tm.us_tire, forces[r] = tm.us_forces, ode[r] = tm.us_ode, outp[r] = tm.us_output;
-    impl[r] = tm.us_implicit;
+    impl[r] = tm.us_implicit, body[r] = tm.us_body;
     whole[r] = 1e6 * tm.wall_loop / (double)tm.steps;
     ratio[r] = whole[r] / floor_us[r];
     ph[0][r] = tm.wall_load, ph[1][r] = tm.wall_settle, ph[2][r] = tm.wall_run_in;
@@ -96,6 +96,7 @@ int main(int argc, char **argv) {
   printf("us per step: force elements           %8.2f\n", fr_median(forces, runs));
   printf("us per step:   of which arm bushings' implicit share %8.2f\n", fr_median(impl, runs));
   printf("us per step: ODE step                 %8.2f\n", fr_median(ode, runs));
+  printf("us per step: flexible body            %8.2f\n", fr_median(body, runs));
   printf("us per step: outputs and driver       %8.2f\n", fr_median(outp, runs));
   printf("us per step: whole step               %8.2f\n", fr_median(whole, runs));
   printf("us per step: floor (bare dWorldStep)  %8.2f\n", fr_median(floor_us, runs));
