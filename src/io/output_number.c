@@ -100,11 +100,28 @@ static int fr_scaled_round(uint64_t m, int e, int p, uint64_t *q) {
   return 1;
 }
 
+/* "00" to "99": two digits per division. */
+static const char fr_two_digits[201] = "00010203040506070809101112131415161718192021222324"
+                                       "25262728293031323334353637383940414243444546474849"
+                                       "50515253545556575859606162636465666768697071727374"
+                                       "75767778798081828384858687888990919293949596979899";
+
+/* The 8 digits of x < 10^8 into o[0..7]. */
+static inline void fr_eight_digits(char *o, uint32_t x) {
+  uint32_t hi = x / 10000, lo = x % 10000;
+  memcpy(o, fr_two_digits + 2 * (hi / 100), 2);
+  memcpy(o + 2, fr_two_digits + 2 * (hi % 100), 2);
+  memcpy(o + 4, fr_two_digits + 2 * (lo / 100), 2);
+  memcpy(o + 6, fr_two_digits + 2 * (lo % 100), 2);
+}
+
 /* The 17 digits d (10^16 <= d < 10^17) of a value with decimal exponent k, as %.17g. */
 static size_t fr_fmt_digits(char *out, int neg, uint64_t d, int k) {
   char dig[17];
-  for (int i = 16; i >= 0; i--, d /= 10)
-    dig[i] = (char)('0' + d % 10);
+  uint64_t top = d / 100000000; /* 9 digits: the first, then 8 */
+  dig[0] = (char)('0' + top / 100000000);
+  fr_eight_digits(dig + 1, (uint32_t)(top % 100000000));
+  fr_eight_digits(dig + 9, (uint32_t)(d % 100000000));
   int nd = 17;
   while (nd > 1 && dig[nd - 1] == '0')
     nd--;
@@ -155,7 +172,10 @@ size_t fr_fmt_g17(double v, char *out) {
   if (be != 0 && be != 0x7ff) {
     uint64_t m = frac | (1ULL << 52);
     int e = be - 1075;
-    int k = (int)floor((double)(be - 1023) * 0.30102999566398120); /* k or k - 1 */
+    /* floor((be - 1023) log10 2), k or k - 1: floor(x 78913 / 2^18) is that floor for every
+       exponent of a normal double (checked against the floating product over all of them) */
+    int x = (be - 1023) * 78913;
+    int k = x >= 0 ? x >> 18 : -((-x + (1 << 18) - 1) >> 18);
     for (int tries = 0; tries < 2; tries++, k++) {
       int p = 16 - k;
       uint64_t q;
