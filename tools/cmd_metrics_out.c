@@ -206,6 +206,14 @@ static frStatus fr_mx_psd_task(frMxRun *r, int c, void *arg, frMxScratch *t, frE
   return st;
 }
 
+/* The hidden file of channel c's weighted PSD curve for psd.png (.psd_plot_K.csv, K = c + 1),
+ * in the output folder: written by fr_mx_write_psd, read by fr_mx_plot_psd. */
+static frStatus fr_mx_psd_plot_path(const frMxRun *r, int c, char path[4200], frError *err) {
+  char name[64];
+  snprintf(name, sizeof name, ".psd_plot_%d.csv", c + 1);
+  return fr_path_join(path, 4200, r->outdir, name, err);
+}
+
 /* psd.csv: Welch PSD (Hann, 50 % overlap, one-sided) of the unweighted and weighted signal. */
 static frStatus fr_mx_write_psd(frMxRun *r, frError *err) {
   size_t seg = fr_mx_psd_segment(r), nb = seg / 2 + 1;
@@ -223,10 +231,9 @@ static frStatus fr_mx_write_psd(frMxRun *r, frError *err) {
      file for it: two columns, not every curve's) */
   int ny = r->nch < FR_PLOT_MAX_SERIES ? r->nch : FR_PLOT_MAX_SERIES;
   for (int c = 0; st == FR_OK && r->args.plots && c < ny; c++) {
-    char path[4200], name[64];
+    char path[4200];
     const double *y[1] = {s.v + ((size_t)c * 2 + 1) * nb};
-    snprintf(name, sizeof name, ".psd_plot_%d.csv", c + 1);
-    if (fr_path_join(path, sizeof path, r->outdir, name, err) != FR_OK ||
+    if (fr_mx_psd_plot_path(r, c, path, err) != FR_OK ||
         fr_plot_envelope_write(path, f, 1, y, 1, 1, nb, nb, err) != FR_OK) {
       fr_mx_warn(r, "psd.png skipped: %s", err->msg);
       break;
@@ -330,11 +337,8 @@ static void fr_mx_plot_psd(frMxRun *r, frMxPlotWarn *wn) {
   int ny = r->nch < FR_PLOT_MAX_SERIES ? r->nch : FR_PLOT_MAX_SERIES;
   char(*pcsv)[4200] = calloc((size_t)(ny > 0 ? ny : 1), sizeof *pcsv);
   int ok = pcsv && fr_path_join(ppng, sizeof ppng, r->outdir, "psd.png", &err) == FR_OK;
-  for (int c = 0; ok && c < ny; c++) {
-    char name[64];
-    snprintf(name, sizeof name, ".psd_plot_%d.csv", c + 1);
-    ok = fr_path_join(pcsv[c], sizeof pcsv[c], r->outdir, name, &err) == FR_OK;
-  }
+  for (int c = 0; ok && c < ny; c++)
+    ok = fr_mx_psd_plot_path(r, c, pcsv[c], &err) == FR_OK;
   if (!ok) {
     fr_mx_plot_warn(wn, "plots skipped: %s", pcsv ? err.msg : "out of memory");
     free(pcsv);

@@ -487,7 +487,6 @@ static frStatus fr_csv_header(const char *path, size_t ln, char *line, frTable *
   return st;
 }
 
-/* Parse one data line (line number ln) into row[ncol]. */
 /* A row of plain decimals separated by ',' (blanks around a cell allowed), read in one pass
  * with fr_parse_number: 1, or 0 where the row holds anything else (fr_csv_row then reads it
  * cell by cell with strtod and names what is wrong). */
@@ -507,6 +506,7 @@ static int fr_csv_row_fast(const char *line, size_t ncol, double *row) {
   return 1;
 }
 
+/* Parse one data line (line number ln) into row[ncol]. */
 static frStatus fr_csv_row(const char *path, size_t ln, char *line, const frTable *t, double *row,
                            char **cells, frError *err) {
   if (fr_csv_row_fast(line, t->ncol, row)) return FR_OK;
@@ -568,6 +568,16 @@ typedef struct frCsvPart {
   frError err;
 } frCsvPart;
 
+/* A table's rows and their line numbers resized to n rows of ncol: 1, or 0 out of memory (what
+ * was there kept, in place or moved). */
+static int fr_rows_resize(double **data, size_t **line, size_t n, size_t ncol) {
+  double *nd = realloc(*data, n * ncol * sizeof *nd);
+  if (nd) *data = nd;
+  size_t *nl = nd ? realloc(*line, n * sizeof *nl) : NULL;
+  if (nl) *line = nl;
+  return nd && nl;
+}
+
 static void *fr_csv_part_read(void *arg) {
   frCsvPart *q = arg;
   const frTable *t = q->t;
@@ -582,11 +592,7 @@ static void *fr_csv_part_read(void *arg) {
     ln++;
     if (fr_blank(line)) continue;
     if (q->nrow == cap) {
-      double *nd = realloc(q->data, 2 * cap * t->ncol * sizeof *nd);
-      if (nd) q->data = nd;
-      size_t *nl = nd ? realloc(q->line, 2 * cap * sizeof *nl) : NULL;
-      if (nl) q->line = nl;
-      if (!nd || !nl) {
+      if (!fr_rows_resize(&q->data, &q->line, 2 * cap, t->ncol)) {
         st = fr_error_set(&q->err, FR_ERR_NOMEM, "%s: out of memory", q->path);
         break;
       }
@@ -668,13 +674,9 @@ frStatus fr_csv_load(const char *path, frTable *t, frError *err) {
   if (st != FR_OK) *err = a.st != FR_OK ? a.err : b.err;
   t->data = a.data, t->line = a.line, t->nrow = a.nrow;
   if (st == FR_OK && two && b.nrow) {
-    double *nd = realloc(t->data, (a.nrow + b.nrow) * t->ncol * sizeof *nd);
-    if (nd) t->data = nd;
-    size_t *nl = nd ? realloc(t->line, (a.nrow + b.nrow) * sizeof *nl) : NULL;
-    if (nl) t->line = nl;
-    if (nd && nl) {
-      memcpy(t->data + a.nrow * t->ncol, b.data, b.nrow * t->ncol * sizeof *nd);
-      memcpy(t->line + a.nrow, b.line, b.nrow * sizeof *nl);
+    if (fr_rows_resize(&t->data, &t->line, a.nrow + b.nrow, t->ncol)) {
+      memcpy(t->data + a.nrow * t->ncol, b.data, b.nrow * t->ncol * sizeof *t->data);
+      memcpy(t->line + a.nrow, b.line, b.nrow * sizeof *t->line);
       t->nrow += b.nrow;
     } else {
       st = fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", path);
