@@ -4,6 +4,7 @@
 #include "flexbody/fb_base.h"
 
 #include <errno.h>
+#include <gnu/libc-version.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -166,3 +167,15 @@ void fb_assert_fail(const char *expr, const char *file, int line) {
 extern void openblas_set_num_threads(int num_threads);
 
 void fb_lapack_deterministic(void) { openblas_set_num_threads(1); }
+
+/* OpenBLAS's names of the kernel it runs on this CPU and of its build (cblas.h of OpenBLAS). */
+extern char *openblas_get_corename(void);
+extern char *openblas_get_config(void);
+
+void fb_numeric_platform(char *buf, size_t size) {
+  /* glibc's libm picks its exp/log/pow/sin variants by the CPU's FMA and AVX2 */
+  __builtin_cpu_init();
+  snprintf(buf, size, "OpenBLAS %s (%s); glibc %s; fma %d avx2 %d", openblas_get_corename(),
+           openblas_get_config(), gnu_get_libc_version(), __builtin_cpu_supports("fma") != 0,
+           __builtin_cpu_supports("avx2") != 0);
+}

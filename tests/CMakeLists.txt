@@ -62,6 +62,7 @@ fr_add_test(test_beam_study test_beam_study.c)
 fr_add_test(test_beam_load test_beam_load.c)
 fr_add_test(test_fb_signal test_fb_signal.c)
 fr_add_test(test_fb_base test_fb_base.c)
+fr_add_test(test_fb_linalg test_fb_linalg.c)
 target_link_libraries(test_fb_base PRIVATE ${OPENBLAS_LIB})
 fr_add_test(test_cli_beam test_cli_beam.c)
 target_link_libraries(test_cli_beam PRIVATE PkgConfig::JANSSON)
@@ -154,10 +155,17 @@ fr_add_cli_test(NAME cli_run_one_axle_vehicle EXPECT_EXIT 2
 # flexride modes / frf on the sedan body: outputs, exit codes, no output on bad input.
 add_test(NAME cli_body COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-# every bundled scenario bit for bit against tests/golden/checksums.txt (rewrite with
-# tests/golden_checksums.sh FLEXRIDE SOURCE_DIR WORK_DIR --update when a change is meant)
-add_test(NAME golden_checksums COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_checksums.sh
-         $<TARGET_FILE:flexride_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/golden_checksums_tmp)
+# every bundled scenario, K&C and beam run against tests/golden/outputs: every number within
+# a stated relative tolerance (across machines and BLAS kernels), and bit for bit on a second run
+# on this machine (rewrite the copies with tests/golden_outputs.sh FLEXRIDE GOLDEN_NUMBERS
+# SOURCE_DIR WORK_DIR --update when a change is meant, and say in the commit why values moved)
+add_executable(golden_numbers golden_numbers.c)
+target_link_libraries(golden_numbers PRIVATE PkgConfig::JANSSON m)
+add_test(NAME golden_numbers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_numbers_test.sh
+         $<TARGET_FILE:golden_numbers> ${CMAKE_CURRENT_BINARY_DIR}/golden_numbers_tmp)
+add_test(NAME golden_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_outputs.sh
+         $<TARGET_FILE:flexride_cli> $<TARGET_FILE:golden_numbers> ${PROJECT_SOURCE_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/golden_outputs_tmp)
 # bad input to modes / frf (deck fields, options against the deck, files, output folder,
 # punched modes) refused before any work, on a 24-DOF frame: exit 2, message, nothing written.
 add_test(NAME cli_body_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_input.sh

@@ -55,6 +55,11 @@ same e4 e4_again
 [ "$(ls -A "$FLEXRIDE_CACHE")" = "$(variant e4).fbm" ] || fail "cache folder: $(ls -A "$FLEXRIDE_CACHE")"
 awk -v a="$t0" -v b="$t1" -v c="$t2" 'BEGIN {printf "solved load %.2f s, cached load %.2f s\n", b - a, c - b
   exit !(c - b < b - a)}' || fail "the cached run is not faster"
+# the same variant under another BLAS kernel: another key (its bits would differ), solved again
+OPENBLAS_CORETYPE=Prescott run e4_kernel "${E4[@]}"
+[ "$(cached e4_kernel)" = false ] || fail "another BLAS kernel read the cache"
+[ "$(variant e4_kernel)" != "$(variant e4)" ] || fail "the BLAS kernel is not in the variant key"
+rm -f "$FLEXRIDE_CACHE/$(variant e4_kernel).fbm"
 
 # 2. the variant's modes are flexride modes --scale's; stiffer towers: no mode lower, one up > 0.5 %
 "$fr" modes "$bdf" --modes 8 -q --out "$tmp/m0" || fail "flexride modes"

@@ -2,7 +2,6 @@
  * Euler-Bernoulli members (Krylov-Duncan form), unsprung masses on springs as extra DOFs,
  * the Wittrick-Williams count of natural frequencies below omega, bisection to 1e-13
  * relative, and exact mass-normalised mode shapes. */
-#include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -271,18 +270,16 @@ static double fb_member_eval(const fbBeamMember *e, double omega, const double d
 /* Null vector d of the band matrix (at a natural frequency) by inverse iteration on a
  * dense copy. */
 static fbStatus fb_exact_null(const fbExLayout *L, const double *B, double *d, fbError *err) {
-  fb_lapack_deterministic();
   size_t n = L->ndof;
   double *A = fb_calloc(n * n, sizeof *A, err);
-  lapack_int *piv = fb_calloc(n, sizeof *piv, err);
+  int *piv = fb_calloc(n, sizeof *piv, err);
   fbStatus s = FB_OK;
   if (!A || !piv) s = FB_ERR_NOMEM;
   for (size_t i = 0; !s && i < n; i++)
     for (size_t j = i > L->bw ? i - L->bw : 0; j < n && j <= i + L->bw; j++)
       A[i * n + j] = FB_BAND(B, L, i, j);
-  if (!s &&
-      LAPACKE_dgetrf(LAPACK_ROW_MAJOR, (lapack_int)n, (lapack_int)n, A, (lapack_int)n, piv) < 0)
-    s = fb_error_set(err, FB_ERR_SOLVER, "exact shape: dgetrf failed");
+  if (!s && fb_lu_factor(n, A, piv) < 0) /* plain C: the same bits on every CPU */
+    s = fb_error_set(err, FB_ERR_SOLVER, "exact shape: LU failed (not finite)");
   double amax = 0.0;
   for (size_t i = 0; !s && i < n * n; i++)
     amax = fmax(amax, fabs(A[i]));
@@ -291,12 +288,7 @@ static fbStatus fb_exact_null(const fbExLayout *L, const double *B, double *d, f
     d[i] = 1.0 + 0.1 * (double)i / (double)n;
   }
   for (int it = 0; !s && it < 3; it++) {
-    lapack_int info =
-        LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)n, 1, A, (lapack_int)n, piv, d, 1);
-    if (info != 0) {
-      s = fb_error_set(err, FB_ERR_SOLVER, "exact shape: dgetrs failed (info %d)", (int)info);
-      break;
-    }
+    fb_lu_solve(n, A, piv, d);
     double nrm = 0.0;
     for (size_t i = 0; i < n; i++)
       nrm = fmax(nrm, fabs(d[i]));

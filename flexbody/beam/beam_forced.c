@@ -5,7 +5,6 @@
  * road impulse is resolved by stop times at its start and end under each tire and a step
  * limit while a tire is on it. */
 #include <cvode/cvode.h>
-#include <lapacke.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
 #include <stdio.h>
@@ -90,7 +89,7 @@ typedef struct fbSchur {
   void *cvode;          /* CVODE memory, for the current gamma */
   double gamma;         /* gamma of the factorisation (0: none) */
   double *S;            /* LU factors (P x P) */
-  lapack_int *piv;      /* pivots (P) */
+  int *piv;             /* pivots (P) */
   double *w;            /* work (P) */
 } fbSchur;
 
@@ -100,7 +99,6 @@ static SUNLinearSolver_Type fb_schur_type(SUNLinearSolver LS) {
 }
 
 static int fb_schur_factor(fbSchur *sc) {
-  fb_lapack_deterministic();
   const fbModalSys *ms = sc->ms;
   size_t P = ms->P;
   double g = 0.0;
@@ -110,8 +108,7 @@ static int fb_schur_factor(fbSchur *sc) {
     for (size_t j = 0; j < P; j++)
       sc->S[i * P + j] =
           (i == j ? 1.0 : 0.0) + ms->minv[i] * (g * ms->C[i * P + j] + g * g * ms->K[i * P + j]);
-  lapack_int info =
-      LAPACKE_dgetrf(LAPACK_ROW_MAJOR, (lapack_int)P, (lapack_int)P, sc->S, (lapack_int)P, sc->piv);
+  int info = fb_lu_factor(P, sc->S, sc->piv); /* plain C: the same bits on every CPU */
   sc->gamma = info == 0 ? g : 0.0;
   return info == 0 ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
 }
@@ -137,10 +134,7 @@ static int fb_schur_solve(SUNLinearSolver LS, SUNMatrix A, N_Vector x, N_Vector 
       s += ms->K[i * P + j] * bb[j];
     sc->w[i] = bb[P + i] - g * ms->minv[i] * s;
   }
-  /* a failed solve is unrecoverable: CVODE stops and its handler names the call */
-  if (LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)P, 1, sc->S, (lapack_int)P, sc->piv, sc->w,
-                     1) != 0)
-    return SUNLS_PACKAGE_FAIL_UNREC;
+  fb_lu_solve(P, sc->S, sc->piv, sc->w);
   for (size_t i = 0; i < P; i++) {
     xx[P + i] = sc->w[i];
     xx[i] = bb[i] + g * sc->w[i];

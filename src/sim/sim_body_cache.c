@@ -12,7 +12,7 @@
 #include "flexride/output.h"
 #include "sim_internal.h"
 
-#define FR_BODY_CACHE_VERSION "flexride body variant modes 1"
+#define FR_BODY_CACHE_VERSION "flexride body variant modes 2"
 
 static uint64_t fr_hash(uint64_t h, const void *p, size_t n) { return fb_fnv1a(h, p, n); }
 
@@ -51,7 +51,11 @@ uint64_t fr_body_variant_checksum(const frScnBody *sb, uint64_t deck, const fbFe
   const char *thr = getenv("OPENBLAS_NUM_THREADS");
   long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
   h = fr_hash(h, thr ? thr : "", thr ? strlen(thr) + 1 : 1);
-  return fr_hash(h, &ncpu, sizeof ncpu);
+  h = fr_hash(h, &ncpu, sizeof ncpu);
+  /* and on the BLAS kernel and libm variant of this machine: another CPU gives other bits */
+  char plat[512];
+  fb_numeric_platform(plat, sizeof plat);
+  return fr_hash(h, plat, strlen(plat) + 1);
 }
 
 /* $FLEXRIDE_CACHE, else $XDG_CACHE_HOME/flexride, else ~/.cache/flexride; 0 if none. */

@@ -79,9 +79,14 @@ char *fb_file_load(const char *path, size_t max, const char *what, size_t *len, 
  * differently with the thread count, so flexbody runs BLAS/LAPACK on one thread. Call before
  * an eigen solve or factorisation; cheap and idempotent (sets OpenBLAS to 1 thread). */
 void fb_lapack_deterministic(void);
+/* What else sets the last bits of a result on this machine, as text: the kernel OpenBLAS chose
+ * for the CPU (or OPENBLAS_CORETYPE), its build, the C library's version and the CPU features
+ * by which its libm picks a variant. A cache of computed results is keyed on it. */
+void fb_numeric_platform(char *buf, size_t size);
 
-/* Dense LU of the n x n row-major matrix A in place, with row pivots piv[n] (LAPACK dgetrf):
- * 0, or the 1-based column of the first zero pivot (a singular matrix). */
+/* Dense LU of the n x n row-major matrix A in place, with row pivots piv[n] (LAPACK dgetrf's
+ * factors and pivots, written in plain C so that every CPU gives the same bits): 0, the
+ * 1-based column of the first zero pivot (a singular matrix), or -1 for a NaN met. */
 int fb_lu_factor(size_t n, double *A, int *piv);
 /* Solve A x = b with the factors of fb_lu_factor, b[n] overwritten by x (dgetrs). */
 void fb_lu_solve(size_t n, const double *A, const int *piv, double *b);
