@@ -9,6 +9,7 @@ target_sources(flexride PRIVATE
   sim_body_cache.c
   sim_modes.c
   sim_monitor.c
+  sim_step_check.c
   sim_scenario.c
   sim_channels.c
   sim_output.c

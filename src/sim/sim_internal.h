@@ -229,4 +229,35 @@ frStatus fr_monitor_step(frMonitor *m, const frVehicle *v, double t, double spee
 /* Warnings (json_t * array, and the log): one per corner and kind; the static stop gaps. */
 void fr_monitor_report(const frMonitor *m, void *warnings);
 void fr_monitor_static(const frVehicle *v, void *warnings);
+/* The step against the model (sim_step_check.c). The explicit elements' stability measure at
+ * a step h: (2 h c/m + h^2 k/m) / 4, stable below 1 (ODE's semi-implicit Euler); warned above
+ * FR_STEP_MARGIN. The worst element, and the largest step 1/(n rate) within the margin. */
+#define FR_STEP_MARGIN 0.8
+typedef struct frStepWorst {
+  double measure;   /* the largest measure [-] */
+  char element[96]; /* "FL strut rod on its top mount, ..." */
+  double h_ok;      /* a step that keeps it within FR_STEP_MARGIN [s] */
+} frStepWorst;
+void fr_step_worst(const frVehicleModel *m, double h, double rate, frStepWorst *out);
+/* The warning (log and json_t * array) where the worst measure is above the margin. */
+void fr_step_warn(const frVehicleModel *m, double h, double rate, void *warnings);
+/* The run-in's quiet test: on the flat road before the first feature, over the run-in's
+ * second half, the rms of the measurement points' vertical acceleration at the step's
+ * Nyquist rate above FR_QUIET_NYQ fails the run (a settled vehicle rings there only when the
+ * step is beyond an element's bound: 1e-4 m/s^2 at 0.5 ms on the sedan, 0.04-1.2 from
+ * 1/650 s). Fewer than FR_QUIET_MIN_STEPS flat steps: no test. */
+#define FR_QUIET_NYQ 0.005     /* [m/s^2] */
+#define FR_QUIET_MIN_STEPS 100 /* steps */
+typedef struct frQuiet {
+  double h, t_from;                          /* step [s]; the test's start [s] */
+  double vz[FR_POINT_MAX], az[FR_POINT_MAX]; /* vertical velocity and acceleration */
+  double sum2[FR_POINT_MAX];                 /* sum of the squared Nyquist part [m^2/s^4] */
+  long n;                                    /* steps summed */
+  int primed, off_flat;                      /* steps seen (up to 2); a wheel left the flat */
+} frQuiet;
+void fr_quiet_init(frQuiet *q, double h, double run_in);
+void fr_quiet_step(frQuiet *q, const frVehicle *v, double t);
+/* At the end of the run-in: FR_ERR_DIVERGED naming the point, the element and a step. */
+frStatus fr_quiet_check(const frQuiet *q, const frVehicle *v, double rate, frError *err);
+
 #endif

@@ -98,6 +98,7 @@ struct frRun {
   frVehicle *veh;
   frRecorder rec;
   frMonitor mon;
+  frQuiet quiet;           /* the run-in's quiet test */
   frRunTimings *tm;        /* or NULL */
   long k;                  /* the state is at time k dt (k < 0 in the run-in) */
   long n_in, n_run, every; /* steps of the run-in and the record, steps per sample */
@@ -323,6 +324,7 @@ frStatus fr_run_make(const frCase *c, frRunTimings *timings, frRun **out, frErro
     fr_log(FR_LOG_WARNING, "%s", msg);
     json_array_append_new(r->warnings, json_string(msg));
   }
+  if (st == FR_OK) fr_step_warn(c->model, s->dt, s->rate, r->warnings);
   size_t rows = (size_t)lround(s->duration * s->rate) + 2;
   if (st == FR_OK) st = fr_recorder_init(&r->rec, r->veh, s, rows, err);
   if (st == FR_OK && c->modal) st = fr_modes_init(&r->modes, c->modal, r->veh, err);
@@ -396,6 +398,7 @@ static void fr_run_start(frRun *r) {
   fr_vehicle_set_speed(r->veh, s->speed);
   fr_driver_start(r->veh, s->speed, s->run_in, s->kp, s->ki);
   fr_monitor_init(&r->mon, s->speed, s->dt);
+  fr_quiet_init(&r->quiet, s->dt, s->run_in);
   r->phase = FR_RUN_DRIVING;
   r->t_run_in0 = fr_clock_seconds();
 }
@@ -407,6 +410,8 @@ static frStatus fr_run_after_step(frRun *r, long k, frError *err) {
   dBodyID ch = fr_vehicle_chassis(v);
   double vb = dBodyGetLinearVel(ch)[0] + s->speed;
   frStatus st = fr_monitor_step(&r->mon, v, fr_run_t(r, k), vb, k > 0, err);
+  if (st == FR_OK && k <= 0) fr_quiet_step(&r->quiet, v, fr_run_t(r, k));
+  if (st == FR_OK && k == 0) st = fr_quiet_check(&r->quiet, v, s->rate, err);
   if (st != FR_OK || k % r->every != 0 || k < -r->every) return st;
   const dReal *p = dBodyGetPosition(ch), *vel = dBodyGetLinearVel(ch);
   double shift = s->speed * (fr_run_t(r, k) + s->run_in);
