@@ -452,11 +452,12 @@ static frStatus fr_mx_compute(frMxRun *r, const frCli *cli, frError *err) {
   if (st == FR_OK) st = fr_out_stage_begin(&r->stage, r->outdir, err);
   if (st != FR_OK) return st;
   snprintf(r->outdir, sizeof r->outdir, "%s", r->stage.stage);
-  if (r->fs < 500)
+  if (r->fs < fr_weighting_rate_min(FR_W_K))
     fr_mx_warn(r,
-               "sampling rate %.6g Hz < 500 Hz: the weightings are accurate to 0.01 dB only up to "
-               "0.16 fs = %.3g Hz",
-               r->fs, 0.16 * r->fs);
+               "sampling rate %.6g Hz < %g Hz: the weightings are accurate to 0.01 dB only up to "
+               "%g fs = %.3g Hz, below their band's upper edge %g Hz",
+               r->fs, fr_weighting_rate_min(FR_W_K), FR_W_BAND_FS, FR_W_BAND_FS * r->fs,
+               fr_weighting_band_hi(FR_W_K));
   frProgress pr;
   fr_progress_start(&pr, cli, "metrics");
   st = fr_mx_parallel(r, fr_mx_channel_task, NULL, 0, err);

@@ -194,6 +194,12 @@ static frStatus fr_beam_forced_read(frCfg root, frBeamScenario *sc, frError *err
     return fr_cfg_error(f, "weighting", err,
                         "expected Wk, Wd, Wc, We, Wj, Wf, Wb or none, found '%s'", wname);
   sc->weighting = (int)w;
+  if (sc->run.fs < fr_weighting_rate_min(w))
+    return fr_cfg_error(f, "sample_rate", err,
+                        "expected a rate of at least %g Hz (the %s weighting's band ends at %g "
+                        "Hz, carried up to %g of the rate), found %g Hz",
+                        fr_weighting_rate_min(w), fr_weighting_name(w), fr_weighting_band_hi(w),
+                        FR_W_BAND_FS, sc->run.fs);
   sc->road.speed = kmh / 3.6;
   sc->nmode_forced = (size_t)nm;
   return FR_OK;

@@ -55,6 +55,10 @@ static const frWeightingDef fr_w_defs[FR_W_COUNT] = {
     [FR_W_B] = {"Wb", 0.4, 100, 16, 16, 0.55, 2.5, 0.90, 4.0, 0.95, 1.024},
 };
 
+double fr_weighting_band_hi(frWeighting w) { return w == FR_W_F ? 0.5 : 80.0; }
+
+double fr_weighting_rate_min(frWeighting w) { return fr_weighting_band_hi(w) / FR_W_BAND_FS; }
+
 /* A second-order section in s: (b2 s^2 + b1 s + b0) / (a2 s^2 + a1 s + a0), and the
  * frequency its bilinear transform is pre-warped at. */
 typedef struct frSection {

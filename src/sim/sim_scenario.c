@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "flexride/config.h"
+#include "flexride/metrics.h"
 #include "sim_internal.h"
 #include "vehicle_internal.h"
 
@@ -69,6 +70,13 @@ static frStatus fr_scenario_output(frCfg root, frScenario *s, frError *err) {
                         fr_cfg_is_null(m) ? "duration" : "rmsi_window", err,
                         "expected a window shorter than the record duration %g s, found %g",
                         s->duration, s->rmsi_window);
+  /* the seats' metrics: Wd for x and y, Wk for z */
+  double fs_min = fmax(fr_weighting_rate_min(FR_W_K), fr_weighting_rate_min(FR_W_D));
+  if (s->rate < fs_min)
+    return fr_cfg_error(m, "rate", err,
+                        "expected a rate of at least %g Hz (the Wk and Wd weightings' band ends "
+                        "at %g Hz, carried up to %g of the rate), found %g Hz",
+                        fs_min, fr_weighting_band_hi(FR_W_K), FR_W_BAND_FS, s->rate);
   double k = 1.0 / (s->rate * s->dt);
   if (fabs(k - round(k)) > 1e-6 || round(k) < 1.0)
     return fr_cfg_error(

@@ -48,6 +48,15 @@ double fr_weighting_analog(frWeighting w, double f);
  * sampled at fs [Hz], from its z-domain transfer function [-]. */
 double fr_weighting_digital(frWeighting w, double f, double fs);
 
+/* The rate rule: the upper edge of w's frequency band [Hz] (ISO 2631-1: 80 Hz for Wk, Wd,
+ * Wc, We, Wj, and Wb of BS 6841; 0.5 Hz for Wf; none: the whole-body band's 80 Hz), and the
+ * lowest sample rate that carries it [Hz]: the edge at FR_W_BAND_FS of the rate, the highest
+ * frequency to which the realisation is measured within 0.003 dB of the analog weighting at
+ * its lowest measured rate (80 Hz at fs = 500 Hz, metrics_weighting.c). */
+#define FR_W_BAND_FS 0.16
+double fr_weighting_band_hi(frWeighting w);
+double fr_weighting_rate_min(frWeighting w);
+
 /* Apply weighting w to a[n] sampled at fs [Hz] into out[n] (out may equal a). */
 frStatus fr_weighting_apply(frWeighting w, const double *a, size_t n, double fs, double *out,
                             frError *err);
