@@ -82,6 +82,15 @@ static void fr_run_print(const frRunResults *res) {
       printf("%-16s %-3s %12.5f %12.5f %12.5f %12.5f\n", res->point[p].name, ax[k], m->rmsi_peak,
              m->rmsi_mean, m->a_w, m->vdv);
     }
+  if (!res->has_check) return;
+  printf("step check: the largest change of each metric at half the step (%.6g s), the step's "
+         "own error about twice it\n",
+         res->check_dt);
+  printf("%-14s %10s  %s\n", "metric", "change[%]", "at");
+  for (int j = 0; j < FR_CHECK_METRICS; j++) {
+    const frStepChange *c = &res->check[j];
+    printf("%-14s %+10.4f  %s %s\n", c->metric, 100.0 * c->change, c->point, ax[c->axis]);
+  }
 }
 
 /* Load, run and write into dir: the library's in-memory run; *res gets the results (NULL
@@ -99,6 +108,7 @@ static frStatus fr_run_case(const char *scenario, const char *const *sets, const
     fr_error_clear(&run_err);
     frStatus rs = fr_run_go(r, fr_run_progress, prog, &run_err);
     st = fr_run_results(r, res, err);
+    if (st == FR_OK && rs == FR_OK) st = fr_run_check_step(c, sets, *res, err);
     if (st == FR_OK) st = fr_run_results_write(c, *res, dir, err);
     if (rs != FR_OK) st = rs, *err = run_err;
   }

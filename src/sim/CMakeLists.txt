@@ -10,6 +10,7 @@ target_sources(flexride PRIVATE
   sim_modes.c
   sim_monitor.c
   sim_step_check.c
+  sim_check_step.c
   sim_scenario.c
   sim_channels.c
   sim_output.c

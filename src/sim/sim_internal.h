@@ -43,6 +43,7 @@ typedef struct frScenario {
   double settle_tol;       /* settle speed tolerance [m/s] */
   int settle_dynamic;      /* solver.settle: 0 static (Newton), 1 dynamic (damped steps) */
   double run_in;           /* time at speed before recording [s] */
+  int check_step;          /* solver.check_step: 1 repeats the run at dt / 2 */
   double rate;             /* output sample rate [Hz] */
   double rmsi_window;      /* [s] */
   double kp, ki;           /* driver gains */
@@ -255,6 +256,8 @@ typedef struct frQuiet {
   long n;                                    /* steps summed */
   int primed, off_flat;                      /* steps seen (up to 2); a wheel left the flat */
 } frQuiet;
+/* summary.json's check_step object (json_t *) of results with has_check. */
+void *fr_check_json(const frRunResults *res);
 void fr_quiet_init(frQuiet *q, double h, double run_in);
 void fr_quiet_step(frQuiet *q, const frVehicle *v, double t);
 /* At the end of the run-in: FR_ERR_DIVERGED naming the point, the element and a step. */

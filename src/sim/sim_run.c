@@ -547,6 +547,7 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
     double ww = fr_clock_seconds();
     frRunResults *res = NULL;
     st = fr_run_results(r, &res, err);
+    if (st == FR_OK && rs == FR_OK) st = fr_run_check_step(c, overrides, res, err);
     if (st == FR_OK) st = fr_run_results_write(c, res, out_dir, err);
     fr_run_results_free(res);
     if (timings) timings->wall_write = fr_clock_seconds() - ww;

@@ -25,7 +25,8 @@ static frStatus fr_scenario_solver(frCfg root, frScenario *s, frError *err) {
   if ((st = fr_cfg_real(m, "dt", FR_OPTIONAL, FR_BOUND_RANGE(1e-6, 0.01), &s->dt, err)) ||
       (st = fr_cfg_real(m, "settle_max", FR_OPTIONAL, FR_SCN_SETTLE_MAX, &s->settle_max, err)) ||
       (st = fr_cfg_real(m, "settle_tol", FR_OPTIONAL, FR_BOUND_POS, &s->settle_tol, err)) ||
-      (st = fr_cfg_real(m, "run_in", FR_OPTIONAL, FR_SCN_RUN_IN, &s->run_in, err)))
+      (st = fr_cfg_real(m, "run_in", FR_OPTIONAL, FR_SCN_RUN_IN, &s->run_in, err)) ||
+      (st = fr_cfg_bool(m, "check_step", FR_OPTIONAL, &s->check_step, err)))
     return st;
   static const char *const settle[] = {"static", "dynamic", NULL};
   return fr_cfg_choice(m, "settle", FR_OPTIONAL, settle, &s->settle_dynamic, err);

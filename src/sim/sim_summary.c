@@ -415,6 +415,7 @@ frStatus fr_results_write(const frScenario *s, const frVehicleModel *m, const fr
   if (full) {
     json_object_set_new(sum, "points", fr_points_json(res));
     json_object_set_new(sum, "knuckles", fr_knuckles_json(res));
+    if (res->has_check) json_object_set_new(sum, "check_step", fr_check_json(res));
   }
   const char *names[5] = {"frequency[Hz]", "FL_knuckle_az[m/s^2/Hz]", "FR_knuckle_az[m/s^2/Hz]",
                           "RL_knuckle_az[m/s^2/Hz]", "RR_knuckle_az[m/s^2/Hz]"};

@@ -142,6 +142,18 @@ typedef struct frModeResult {
   double share[FR_RUN_POINT_MAX]; /* share of the elastic mean-square acceleration at each */
 } frModeResult;                   /*   measurement point (the shares of a point sum to 1) */
 
+/* solver.check_step: the largest relative change of one metric when the run is repeated at
+ * half the step, over the points and directions whose value is above the noise floor. */
+#define FR_CHECK_METRICS 8
+#define FR_CHECK_WARN 0.01  /* warned above [-] */
+#define FR_CHECK_FLOOR 1e-3 /* values below this share of the metric's largest are noise [-] */
+typedef struct frStepChange {
+  const char *metric; /* "a_w", "rmsi_peak", ... (static string) */
+  double change;      /* h/2 value / h value - 1, the largest in magnitude [-] */
+  char point[32];     /* where */
+  int axis;           /*   and its direction 0 x, 1 y, 2 z */
+} frStepChange;
+
 typedef struct frRunResults {
   frStatus status; /* FR_OK, or the run's failure */
   frError error;   /* the failure's message */
@@ -173,6 +185,9 @@ typedef struct frRunResults {
   size_t nipi;      /*   the mounts' input point inertance (z, the body's modes with */
   double *ipi_freq; /*   their damping, rigid mass line): frequencies [Hz] and |H| */
   double *ipi;      /*   at FL FR RL RR, nipi x 4 [(m/s^2)/N] */
+  int has_check;    /* solver.check_step ran: the run at check_dt = dt / 2 [s] */
+  double check_dt;
+  frStepChange check[FR_CHECK_METRICS];
 } frRunResults;
 
 /* The results of run r (done, failed, or never stepped): the record moves from the run into
@@ -185,6 +200,13 @@ void fr_run_results_free(frRunResults *res);
  * in summary.json). */
 frStatus fr_run_results_write(const frCase *c, const frRunResults *res, const char *out_dir,
                               frError *err);
+
+/* solver.check_step (else nothing): case c run again at half its step (its scenario with
+ * overrides and solver.dt halved), the largest change of every metric into res (has_check,
+ * check) and a warning for each above FR_CHECK_WARN. A failure of the halved run is returned,
+ * its message prefixed. */
+frStatus fr_run_check_step(const frCase *c, const char *const *overrides, frRunResults *res,
+                           frError *err);
 
 /* ---- all of it ---- */
 /* Load, run and write: fr_case_load, fr_run_make, fr_run_go, fr_run_results,
