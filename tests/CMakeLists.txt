@@ -145,6 +145,30 @@ fr_add_cli_test(NAME cli_kc_steer_no_rack EXPECT_EXIT 2
   COMMAND $<TARGET_FILE:flexride_cli> kc vehicles/sedan.yaml --test steer --axle rear
           --out ${FR_KC_OUT}_steer_no_rack)
 # a vehicle of one axle serves flexride kc only: flexride run refuses it
+# A step beyond the strut rod's explicit bound (1/550 s on the sedan) fails in the run-in,
+# naming the element and a step that works; below the weighting band's rate is refused.
+fr_add_cli_test(NAME cli_run_step_too_large EXPECT_EXIT 1
+  EXPECT_STDERR "beyond the explicit step's stability bound of the FL strut rod.*solver.dt = 0.00181818 s is too large: in the run-in on the flat road .* rings at the step's Nyquist rate 275 Hz .*FL strut rod .*use a step of at most 0.000909091 s"
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set solver.dt=0.0018181818181818182
+          --set output.rate=550 --set duration=0.1 -q --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_run_step_too_large)
+fr_add_cli_test(NAME cli_run_step_check EXPECT_EXIT 0
+  EXPECT_STDOUT "step check: the largest change of each metric at half the step \\(0.00025 s\\).*rmsi_peak +-0\\.9[0-9]+  steering_wheel x.*summary check_step ok"
+  COMMAND sh -c "d=${CMAKE_CURRENT_BINARY_DIR}/out_cli_run_step_check && $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set solver.check_step=true --set solver.dt=0.0005 --set duration=1.5 --set output.plots=false --out $d && grep -q '\"largest_change\"' $d/summary.json && echo summary check_step ok")
+fr_add_cli_test(NAME cli_run_rate_too_low EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:13: output.rate: expected a rate of at least 500 Hz \\(the Wk and Wd weightings' band ends at 80 Hz, carried up to 0.16 of the rate\\), found 10 Hz"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_run_rate_too_low
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set output.rate=10
+          --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_run_rate_too_low)
+fr_add_cli_test(NAME cli_compare_rate_too_low EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:13: output.rate: expected a rate of at least 500 Hz"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_compare_rate_too_low
+  COMMAND $<TARGET_FILE:flexride_cli> compare scenarios/rigid_vs_flex_40kph.yaml --set output.rate=10
+          --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_compare_rate_too_low)
+fr_add_cli_test(NAME cli_beam_rate_too_low EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:20: forced.sample_rate: expected a rate of at least 500 Hz \\(the Wk weighting's band ends at 80 Hz"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_beam_rate_too_low
+  COMMAND $<TARGET_FILE:flexride_cli> beam scenarios/paper_table1.yaml --set forced.sample_rate=10
+          --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_beam_rate_too_low)
 fr_add_cli_test(NAME cli_run_one_axle_vehicle EXPECT_EXIT 2
   EXPECT_STDERR "vehicles/e90_front_kc.yaml: expected a vehicle with a front and a rear axle for a run, found the front axle only"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_run_one_axle_vehicle
