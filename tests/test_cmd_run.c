@@ -213,25 +213,35 @@ static void fr_run_fails(const char *name, const char *args, const char *a, cons
 
 static void test_divergence(void **state) {
   (void)state;
-  /* 1/550 s still runs (the lower arms' rocking on their pivot bushings is taken implicitly,
-     src/sim/sim_suspension.c); from 1/500 s the strut rod (3 kg) on its damper and top
-     mount, explicit, rings at the step's Nyquist rate: from the static equilibrium the run-in
-     fails on the monitors' bound, the dynamic settle diverges, each naming a rear rod (left
-     or right: the car is symmetric, rounding picks) */
+  /* 1/700 s runs (the lower arms' rocking on their pivot bushings is taken implicitly,
+     src/sim/sim_suspension.c; the strut rod near its explicit bound is warned); from 1/650 s
+     the strut rod (3 kg) on its damper and top mount, explicit, rings at the step's Nyquist
+     rate: at 1/550 s the run-in's quiet test fails naming it and a step that works; at 1/500
+     s from the static equilibrium the run-in fails on the monitors' bound, the dynamic settle
+     diverges, each naming a rear rod (left or right: the car is symmetric, rounding picks);
+     a step beyond 1/500 s leaves no output.rate of at least 500 Hz that divides it */
   static char out[65536];
   assert_int_equal(fr_sh(BIN " run " SCN " -q --out " OUT
-                             "wide --set solver.dt=0.0018181818181818182 --set output.rate=550 "
+                             "wide --set solver.dt=0.0014285714285714286 --set output.rate=700 "
                              "--set duration=0.5 --set output.plots=false",
                          out, sizeof out),
                    0);
+  assert_non_null(strstr(out, "near the explicit step's stability bound of the FL strut rod"));
+  fr_run_fails("dt550", "--set solver.dt=0.0018181818181818182 --set output.rate=550",
+               "solver.dt = 0.00181818 s is too large: in the run-in on the flat road",
+               "FL strut rod on its top mount, spring and damper (along the strut) (123 % of it): "
+               "use a step of at most 0.000909091 s");
   fr_run_fails("dt500", "--set solver.dt=0.002 --set output.rate=500", "RL strut rod moves at ",
                "relative to the chassis at t = -0.962000 s, beyond the 20 m/s bound");
   fr_run_fails("dt500d",
                "--set solver.dt=0.002 --set output.rate=500 --set solver.settle_max=3 --set "
                "solver.settle=dynamic",
                "settling at rest: ", " strut rod diverged at t = 0.034000 s");
-  fr_run_fails("dt100", "--set solver.dt=0.01 --set output.rate=100", "FL lower arm moves at ",
-               "beyond the 20 m/s bound");
+  assert_int_equal(fr_sh(BIN " run " SCN " -q --out " OUT
+                             "dt100 --set solver.dt=0.01 --set output.rate=100",
+                         out, sizeof out),
+                   2);
+  assert_non_null(strstr(out, "output.rate: expected a rate of at least 500 Hz"));
 }
 
 /* The dynamic settle's velocity criterion and its force balance. */
