@@ -255,6 +255,30 @@ static void test_parse_names(void **state) {
   assert_int_equal(fr_weighting_parse("", &w), FR_ERR_INPUT);
 }
 
+/* The rate rule: the band's upper edge at 0.16 of the lowest rate; at that rate each
+ * weighting's realisation holds the top two decades of its band to 0.01 dB of the analog
+ * definition. */
+static void test_rate_rule(void **state) {
+  (void)state;
+  assert_true(fabs(fr_weighting_rate_min(FR_W_K) - 500.0) < 1e-9);
+  assert_true(fabs(fr_weighting_rate_min(FR_W_D) - 500.0) < 1e-9);
+  assert_true(fabs(fr_weighting_rate_min(FR_W_F) - 3.125) < 1e-9);
+  assert_true(fabs(fr_weighting_band_hi(FR_W_B) - 80.0) < 1e-12);
+  for (int w = FR_W_K; w < FR_W_COUNT; w++) {
+    double fs = fr_weighting_rate_min((frWeighting)w), hi = fr_weighting_band_hi((frWeighting)w);
+    double worst = 0.0;
+    for (int i = 0; i <= 200; i++) {
+      double f = hi * pow(10.0, -2.0 * (1.0 - i / 200.0)); /* two decades below the edge */
+      double a = fr_weighting_analog((frWeighting)w, f);
+      double d = fr_weighting_digital((frWeighting)w, f, fs);
+      worst = fmax(worst, fabs(db(d / a)));
+    }
+    printf("  %s at %g Hz: %.2e dB over the band's top two decades\n",
+           fr_weighting_name((frWeighting)w), fs, worst);
+    assert_true(worst < 0.01);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_analog_vs_iso_table),
@@ -264,6 +288,7 @@ int main(void) {
       cmocka_unit_test(test_digital_vs_fft_weighting),
       cmocka_unit_test(test_apply_in_place_and_errors),
       cmocka_unit_test(test_parse_names),
+      cmocka_unit_test(test_rate_rule),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

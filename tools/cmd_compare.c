@@ -74,6 +74,7 @@ static void fr_cmp_go(frCmpRun *u) {
   fr_error_clear(&run_err);
   frStatus rs = fr_run_go(u->r, fr_cmp_progress, u, &run_err);
   u->st = fr_run_results(u->r, &u->res, &u->err);
+  if (u->st == FR_OK && rs == FR_OK) u->st = fr_run_check_step(u->c, u->sets, u->res, &u->err);
   if (u->st == FR_OK) u->st = fr_run_results_write(u->c, u->res, u->stage.stage, &u->err);
   if (rs != FR_OK) u->st = rs, u->err = run_err;
 }
