@@ -109,8 +109,8 @@ frStatus fr_run_check_step(const frCase *c, const char *const *overrides, frRunR
   if (st == FR_OK) st = fr_check_run(h, &hr, &e);
   free(ov);
   if (st != FR_OK) {
-    fr_error_set(err, st, "solver.check_step: the run at half the step (%.6g s): %s",
-                 0.5 * c->s.dt, e.msg);
+    fr_error_set(err, st, "solver.check_step: the run at half the step (%.6g s): %s", 0.5 * c->s.dt,
+                 e.msg);
   } else {
     res->has_check = 1, res->check_dt = 0.5 * c->s.dt;
     for (int j = 0; j < FR_CHECK_METRICS; j++)
@@ -131,9 +131,9 @@ void *fr_check_json(const frRunResults *res) {
   json_object_set_new(j, "floor", json_real(FR_CHECK_FLOOR));
   for (int i = 0; i < FR_CHECK_METRICS; i++) {
     const frStepChange *c = &res->check[i];
-    json_object_set_new(ch, c->metric,
-                        json_pack("{s:f,s:s,s:s}", "change", c->change, "point", c->point, "dir",
-                                  ax[c->axis]));
+    json_object_set_new(
+        ch, c->metric,
+        json_pack("{s:f,s:s,s:s}", "change", c->change, "point", c->point, "dir", ax[c->axis]));
   }
   json_object_set_new(j, "largest_change", ch);
   return j;
