@@ -9,7 +9,7 @@ target_sources(flexride PRIVATE
   sim_body_cache.c
   sim_modes.c
   sim_monitor.c
-  sim_step_check.c
+  sim_step_stability.c
   sim_check_step.c
   sim_scenario.c
   sim_channels.c

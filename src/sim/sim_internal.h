@@ -230,7 +230,7 @@ frStatus fr_monitor_step(frMonitor *m, const frVehicle *v, double t, double spee
 /* Warnings (json_t * array, and the log): one per corner and kind; the static stop gaps. */
 void fr_monitor_report(const frMonitor *m, void *warnings);
 void fr_monitor_static(const frVehicle *v, void *warnings);
-/* The step against the model (sim_step_check.c). The explicit elements' stability measure at
+/* The step against the model (sim_step_stability.c). The explicit elements' stability measure at
  * a step h: (2 h c/m + h^2 k/m) / 4, stable below 1 (ODE's semi-implicit Euler); warned above
  * FR_STEP_MARGIN. The worst element, and the largest step 1/(n rate) within the margin. */
 #define FR_STEP_MARGIN 0.8
