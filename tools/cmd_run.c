@@ -31,8 +31,10 @@ static const char fr_run_help[] =
     "damper_scale (-), road (list of features: flat, bar, impulse, ramp, pothole, iso8608,\n"
     "measured), solver.dt (s, 0.00025), solver.settle (static or dynamic),\n"
     "solver.settle_max (s, 20, at most 600; dynamic),\n"
-    "solver.settle_tol (m/s, 1e-4), solver.run_in (s, 1, at most 60), driver.kp (N m s/m, 400),\n"
-    "driver.ki (N m/m, 2000), output.rate (Hz, 2000), output.rmsi_window (s, 0.04),\n"
+    "solver.settle_tol (m/s, 1e-4), solver.run_in (s, 1, at most 60), solver.check_step (false:\n"
+    "true repeats the run at dt/2 and prints the largest change of every seat metric, warned\n"
+    "above 1 %), driver.kp (N m s/m, 400), driver.ki (N m/m, 2000), output.rate (Hz, 2000,\n"
+    "at least 500: the Wk/Wd band's 80 Hz at 0.16 of it), output.rmsi_window (s, 0.04),\n"
     "output.plots (true), output.channels (all; names or groups such as [seats, knuckles]).\n"
     "The README's run section lists every key, the road feature keys,\n"
     "and the vehicle and corner files.\n\n"
@@ -46,10 +48,13 @@ static const char fr_run_help[] =
     "Warnings (stderr and summary.json 'warnings', one line per corner and kind): wheel\n"
     "lift-off, bump/rebound stop contact, strut bottomed or topped out, the speed outside the\n"
     "larger of 2 % and 0.3 m/s, a strut at static within 5 mm of a stop, an obstacle reached\n"
-    "during the run-in or not within the record.\n\n"
+    "during the run-in or not within the record, solver.dt above 80 % of an explicit element's\n"
+    "stability bound (with a step that keeps it within).\n\n"
     "Exit codes: 0 ok; 1 the run failed (not settled within solver.settle_max, wheel loads\n"
     "more than 0.1 % off the weight, diverged, chassis above 50 g, a body above 20 m/s\n"
-    "relative to the chassis, the speed more than the larger of 25 % and 1 m/s off: the\n"
+    "relative to the chassis, the speed more than the larger of 25 % and 1 m/s off, a step\n"
+    "too large (the seats ringing at the step's Nyquist rate in the run-in on the flat road,\n"
+    "above 0.005 m/s^2 rms): the\n"
     "message names the element and the time; channels.csv with the rows so far and\n"
     "summary.json with status \"failed\" and the error are written); 2 bad input or usage\n"
     "(file:line:col: key: expected ..., found ...; nothing written).\n";
@@ -82,6 +87,15 @@ static void fr_run_print(const frRunResults *res) {
       printf("%-16s %-3s %12.5f %12.5f %12.5f %12.5f\n", res->point[p].name, ax[k], m->rmsi_peak,
              m->rmsi_mean, m->a_w, m->vdv);
     }
+  if (!res->has_check) return;
+  printf("step check: the largest change of each metric at half the step (%.6g s), the step's "
+         "own error about twice it\n",
+         res->check_dt);
+  printf("%-14s %10s  %s\n", "metric", "change[%]", "at");
+  for (int j = 0; j < FR_CHECK_METRICS; j++) {
+    const frStepChange *c = &res->check[j];
+    printf("%-14s %+10.4f  %s %s\n", c->metric, 100.0 * c->change, c->point, ax[c->axis]);
+  }
 }
 
 /* Load, run and write into dir: the library's in-memory run; *res gets the results (NULL
@@ -99,6 +113,7 @@ static frStatus fr_run_case(const char *scenario, const char *const *sets, const
     fr_error_clear(&run_err);
     frStatus rs = fr_run_go(r, fr_run_progress, prog, &run_err);
     st = fr_run_results(r, res, err);
+    if (st == FR_OK && rs == FR_OK) st = fr_run_check_step(c, sets, *res, err);
     if (st == FR_OK) st = fr_run_results_write(c, *res, dir, err);
     if (rs != FR_OK) st = rs, *err = run_err;
   }
