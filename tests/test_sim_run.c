@@ -310,6 +310,31 @@ static void fr_golden_check(json_t *gold, const frTable *t, int *n) {
   fr_vehicle_model_free(m);
 }
 
+/* FR_GOLDEN_UPDATE=1: the golden file's values rewritten from the run (the same keys), for a
+ * meant change whose commit says why the values moved. */
+static void fr_golden_update(json_t *gold, json_t *got) {
+  const char *pn, *ax;
+  json_t *pv, *av;
+  json_object_foreach(json_object_get(gold, "points"), pn, pv) {
+    json_object_foreach(pv, ax, av) {
+      json_t *g = json_object_get(json_object_get(json_object_get(got, "points"), pn), ax);
+      json_object_set(av, "rmsi_peak", json_object_get(g, "rmsi_peak"));
+    }
+  }
+  json_object_foreach(json_object_get(gold, "knuckles"), pn, pv) {
+    json_object_foreach(pv, ax, av) {
+      json_t *g = json_object_get(json_object_get(json_object_get(got, "knuckles"), pn), ax);
+      json_object_set(pv, ax, g);
+    }
+  }
+  json_t *st = json_object_get(gold, "static"), *gs = json_object_get(got, "static");
+  json_object_set(st, "front_share", json_object_get(gs, "front_share"));
+  json_object_set(st, "wheel_load_sum_N", json_object_get(gs, "wheel_load_sum_N"));
+  assert_int_equal(json_dump_file(gold, FR_SOURCE_DIR "/tests/golden/bump_bar_40kph.json",
+                                  JSON_INDENT(2) | JSON_SORT_KEYS | JSON_REAL_PRECISION(17)),
+                   0);
+}
+
 static void test_golden(void **state) {
   (void)state;
   const char *ov[] = {"output.plots=false", NULL};
@@ -317,6 +342,7 @@ static void test_golden(void **state) {
   json_t *gold = json_load_file(FR_SOURCE_DIR "/tests/golden/bump_bar_40kph.json", 0, NULL);
   assert_non_null(gold);
   json_t *got = fr_points(OUT("golden"));
+  if (getenv("FR_GOLDEN_UPDATE")) fr_golden_update(gold, got);
   double tol = json_real_value(json_object_get(gold, "tolerance_relative"));
   int n = 0, ni = 0;
   fr_golden_cmp(json_object_get(gold, "points"), json_object_get(got, "points"), "points", tol, &n);
@@ -326,7 +352,7 @@ static void test_golden(void **state) {
   frTable t;
   fr_load(OUT("golden"), &t);
   fr_golden_check(gold, &t, &ni);
-  printf("  %d golden values within %.1f %%; %d of them checked independently\n", n, 100 * tol, ni);
+  printf("  %d golden values within %.1e relative; %d of them checked independently\n", n, tol, ni);
   assert_int_equal(n, ni);
   fr_table_free(&t);
   json_decref(gold), json_decref(got);
