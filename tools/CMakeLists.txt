@@ -2,6 +2,7 @@
 add_executable(flexride_cli
   flexride.c
   cli.c
+  cli_signal.c
   body_cli.c
   cmd_modes.c
   cmd_frf.c

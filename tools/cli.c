@@ -12,6 +12,12 @@ int fr_cli_fail(const frError *err) {
   return fr_status_exit_code(err->status);
 }
 
+int fr_cli_fail_wrote(const frError *err, int wrote) {
+  if (err->status == FR_OK) return 0;
+  int rc = fr_cli_fail(err);
+  return wrote ? 1 : rc;
+}
+
 int fr_cli_usage(const char *cmd, const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);

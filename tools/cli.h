@@ -3,9 +3,12 @@
 #ifndef FLEXRIDE_TOOLS_CLI_H
 #define FLEXRIDE_TOOLS_CLI_H
 
+#include <signal.h>
 #include <stddef.h>
+#include <sys/types.h>
 
 #include "flexride/flexride.h"
+#include "flexride/output.h"
 
 /* Options common to every command. */
 typedef struct frCli {
@@ -53,6 +56,34 @@ const char *fr_cli_default_out(const char *input, char *buf, size_t n);
 
 /* Install the CLI's log handler (warnings to stderr unless quiet). */
 void fr_cli_install_log(const frCli *cli);
+
+/* Termination signals (cli_signal.c). SIGTERM, SIGINT and SIGHUP remove the tracked folders
+ * and exit 128 + the signal (143 for SIGTERM, 130 for SIGINT), after passing the signal on to
+ * the tracked child processes; while deferred, a signal is only recorded (and passed on) and
+ * acted on when the last deferral ends. Install once in main; fr_cli_signals_child in a forked
+ * child forgets the parent's folders, children and signal. */
+void fr_cli_signals_install(void);
+void fr_cli_signals_child(void);
+void fr_cli_signals_defer(int on);
+/* The first termination signal received (0: none). */
+int fr_cli_signal_received(void);
+/* block 1: the termination signals blocked (the mask before into *old); 0: *old restored.
+ * Around a fork, so the child is tracked before a signal can come. */
+void fr_cli_signals_block(int block, sigset_t *old);
+/* on 1: path (a folder) removed on a termination signal; 0: no longer. */
+void fr_cli_track_folder(const char *path, int on);
+/* on 1: pid is passed the termination signals; 0: no longer (reaped). */
+void fr_cli_track_child(pid_t pid, int on);
+/* fr_out_stage_begin, _publish, _abort with the staging folder tracked: removed on a
+ * termination signal, except during the publish (a signal then waits for its end). */
+frStatus fr_cli_stage_begin(frOutStage *s, const char *dir, frError *err);
+frStatus fr_cli_stage_publish(frOutStage *s, const char *const *owned, frError *err);
+void fr_cli_stage_abort(frOutStage *s);
+
+/* The exit code of a command whose work failed with err (printed as fr_cli_fail does):
+ * 2 (input refused) only where nothing was written, else 1 (a run that failed, what it wrote
+ * kept); 0 where err holds no error. */
+int fr_cli_fail_wrote(const frError *err, int wrote);
 
 /* The commands (each in its own cmd_*.c). */
 extern const frCommand fr_cmd_metrics;

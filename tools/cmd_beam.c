@@ -335,14 +335,14 @@ static int fr_beam_main(int argc, char **argv, const frCli *cli) {
   if (rc < 0) {
     st = fr_beam_cli_load(r, sets, nset, &err);
     /* the output folder is made and tested before the work; the files go to its staging folder */
-    if (!st) st = fr_out_stage_begin(&r->stage, r->out, &err);
+    if (!st) st = fr_cli_stage_begin(&r->stage, r->out, &err);
     if (!st) r->out = r->stage.stage;
     if (!st) st = fr_beam_cli_compute(r, cli, &err);
     if (!st) st = fr_beam_cli_write(r, &err);
     if (!st)
-      st = fr_out_stage_publish(&r->stage, fr_beam_outputs, &err);
+      st = fr_cli_stage_publish(&r->stage, fr_beam_outputs, &err);
     else
-      fr_out_stage_abort(&r->stage);
+      fr_cli_stage_abort(&r->stage);
     if (!st && !cli->quiet) {
       fr_beam_print_modes(r);
       fr_beam_print_forced(r);

@@ -93,11 +93,11 @@ static void *fr_cmp_thread(void *arg) {
 /* DIR and DIR/<label> made and staged before any work (an output folder that cannot be made
  * or written is bad input). */
 static frStatus fr_cmp_stages(const char *out, frOutStage *top, frCmpRun run[2], frError *err) {
-  frStatus st = fr_out_stage_begin(top, out, err);
+  frStatus st = fr_cli_stage_begin(top, out, err);
   char sub[4200];
   for (int i = 0; i < 2 && st == FR_OK; i++) {
     st = fr_path_join(sub, sizeof sub, out, run[i].label, err);
-    if (st == FR_OK) st = fr_out_stage_begin(&run[i].stage, sub, err);
+    if (st == FR_OK) st = fr_cli_stage_begin(&run[i].stage, sub, err);
     run[i].staged = st == FR_OK;
   }
   return st;
@@ -218,14 +218,14 @@ static frStatus fr_cmp_finish(frStatus st, frOutStage *top, frCmpRun run[2], siz
     fr_error_clear(&perr);
     frStatus ps = FR_OK;
     if (input)
-      fr_out_stage_abort(&run[i].stage);
+      fr_cli_stage_abort(&run[i].stage);
     else
-      ps = fr_out_stage_publish(&run[i].stage, fr_cmp_run_outputs, &perr);
+      ps = fr_cli_stage_publish(&run[i].stage, fr_cmp_run_outputs, &perr);
     if (st == FR_OK && ps != FR_OK) st = ps, *err = perr;
   }
   if (!top->stage[0]) return st;
   if (input) {
-    fr_out_stage_abort(top);
+    fr_cli_stage_abort(top);
     return st;
   }
   char plot[4][64];
@@ -238,7 +238,7 @@ static frStatus fr_cmp_finish(frStatus st, frOutStage *top, frCmpRun run[2], siz
   owned[k] = NULL;
   frError perr;
   fr_error_clear(&perr);
-  frStatus ps = fr_out_stage_publish(top, owned, &perr);
+  frStatus ps = fr_cli_stage_publish(top, owned, &perr);
   if (st == FR_OK && ps != FR_OK) st = ps, *err = perr;
   return st;
 }

@@ -308,7 +308,7 @@ static int fr_frf_main(int argc, char **argv, const frCli *cli) {
   /* the output folder made and tested before the work; the files go to its staging folder
      and appear together, or not at all */
   frOutStage stage;
-  int staged = st == FR_OK && (st = fr_out_stage_begin(&stage, r.outdir, &err)) == FR_OK;
+  int staged = st == FR_OK && (st = fr_cli_stage_begin(&stage, r.outdir, &err)) == FR_OK;
   if (staged) r.outdir = stage.stage;
   r.f = malloc(r.nf * sizeof *r.f);
   if (st == FR_OK && !r.f) st = fr_error_set(&err, FR_ERR_NOMEM, "frf: out of memory");
@@ -317,9 +317,9 @@ static int fr_frf_main(int argc, char **argv, const frCli *cli) {
   r.fe = fe;
   if (st == FR_OK) st = fr_frf_run(&r, cli, fe, &err);
   if (st == FR_OK)
-    st = fr_out_stage_publish(&stage, fr_frf_files, &err);
+    st = fr_cli_stage_publish(&stage, fr_frf_files, &err);
   else if (staged)
-    fr_out_stage_abort(&stage);
+    fr_cli_stage_abort(&stage);
   free(r.f);
   fb_fe_free(fe);
   fb_bdf_free(deck);

@@ -230,7 +230,7 @@ static int fr_kc_main(int argc, char **argv, const frCli *cli) {
   /* the output folder made and staged before the solve: one that cannot be written is found
      first (exit 2, nothing written) */
   frOutStage stage;
-  if ((st = fr_out_stage_begin(&stage, r.out, &err)) != FR_OK) {
+  if ((st = fr_cli_stage_begin(&stage, r.out, &err)) != FR_OK) {
     fr_vehicle_model_free(m);
     return fr_cli_fail(&err);
   }
@@ -238,16 +238,16 @@ static int fr_kc_main(int argc, char **argv, const frCli *cli) {
   st = fr_kc_run(m, &r.o, &res, &err);
   fr_vehicle_model_free(m);
   if (!res || res->nrow == 0) { /* usage, or the first increment failed: nothing written */
-    fr_out_stage_abort(&stage);
+    fr_cli_stage_abort(&stage);
     fr_kc_result_free(res);
     return fr_cli_fail(&err);
   }
   frError werr = {0};
   frStatus ws = fr_kc_write(res, stage.stage, r.plots, &werr);
   if (ws == FR_OK)
-    ws = fr_out_stage_publish(&stage, fr_kc_owned, &werr);
+    ws = fr_cli_stage_publish(&stage, fr_kc_owned, &werr);
   else
-    fr_out_stage_abort(&stage);
+    fr_cli_stage_abort(&stage);
   if (st == FR_OK && !cli->quiet) fr_kc_print(res);
   fr_kc_result_free(res);
   if (ws != FR_OK) return fr_cli_fail(&werr);

@@ -449,7 +449,7 @@ static frStatus fr_mx_compute(frMxRun *r, const frCli *cli, frError *err) {
   if (st == FR_OK) st = fr_mx_psd_check(r, err);
   if (st == FR_OK) st = fr_mx_outdir(r, err);
   /* the output folder is made and tested before the work; the files go to its staging folder */
-  if (st == FR_OK) st = fr_out_stage_begin(&r->stage, r->outdir, err);
+  if (st == FR_OK) st = fr_cli_stage_begin(&r->stage, r->outdir, err);
   if (st != FR_OK) return st;
   snprintf(r->outdir, sizeof r->outdir, "%s", r->stage.stage);
   if (r->fs < 500)
@@ -485,9 +485,9 @@ static int fr_mx_main(int argc, char **argv, const frCli *cli) {
     frStatus st = fr_mx_compute(r, cli, &err);
     if (st == FR_OK) st = fr_mx_write(r, &err);
     if (st == FR_OK)
-      st = fr_out_stage_publish(&r->stage, fr_mx_outputs, &err);
+      st = fr_cli_stage_publish(&r->stage, fr_mx_outputs, &err);
     else
-      fr_out_stage_abort(&r->stage);
+      fr_cli_stage_abort(&r->stage);
     if (st == FR_OK && !cli->quiet) fr_mx_print(r);
     rc = st == FR_OK ? 0 : fr_cli_fail(&err);
     if (st == FR_OK && !cli->quiet) printf("wrote %s/\n", r->stage.dir);

@@ -368,7 +368,7 @@ static int fr_modes_main(int argc, char **argv, const frCli *cli) {
   /* the output folder made and tested before the solve; the files go to its staging folder
      and appear together, or not at all */
   frOutStage stage;
-  int staged = st == FR_OK && (st = fr_out_stage_begin(&stage, r.out, &err)) == FR_OK;
+  int staged = st == FR_OK && (st = fr_cli_stage_begin(&stage, r.out, &err)) == FR_OK;
   fr_progress_update(&pg, 0.2);
   if (st == FR_OK)
     st = r.punch ? fr_modes_import(&r, fe, &m, &err) : fr_modes_solve(&r, fe, &m, &cutoff, &err);
@@ -376,9 +376,9 @@ static int fr_modes_main(int argc, char **argv, const frCli *cli) {
   fr_progress_update(&pg, 0.8);
   if (st == FR_OK) st = fr_modes_write(stage.stage, &r, fe, m, &err);
   if (st == FR_OK)
-    st = fr_out_stage_publish(&stage, fr_modes_outputs, &err);
+    st = fr_cli_stage_publish(&stage, fr_modes_outputs, &err);
   else if (staged)
-    fr_out_stage_abort(&stage);
+    fr_cli_stage_abort(&stage);
   fr_progress_end(&pg);
   if (st == FR_OK && !cli->quiet) fr_modes_print(&r, fe, m, cutoff);
   fb_modal_free(m);

@@ -142,18 +142,18 @@ static int fr_run_main(int argc, char **argv, const frCli *cli) {
   /* the output folder is made and tested before the work; the files go to its staging folder
      and appear together (a failed run's partial channels and summary included) */
   frOutStage stage;
-  if (fr_out_stage_begin(&stage, out, &err) != FR_OK) return fr_cli_fail(&err);
+  if (fr_cli_stage_begin(&stage, out, &err) != FR_OK) return fr_cli_fail(&err);
   frProgress prog;
   fr_progress_start(&prog, cli, "run");
   frRunResults *res = NULL;
   frStatus st = fr_run_case(scenario, sets, stage.stage, &prog, &res, &err);
   fr_progress_end(&prog);
   if (fr_status_exit_code(st) == 2) {
-    fr_out_stage_abort(&stage);
+    fr_cli_stage_abort(&stage);
   } else {
     frError perr;
     fr_error_clear(&perr);
-    frStatus ps = fr_out_stage_publish(&stage, fr_run_outputs, &perr);
+    frStatus ps = fr_cli_stage_publish(&stage, fr_run_outputs, &perr);
     if (st == FR_OK && ps != FR_OK) st = ps, err = perr;
   }
   if (st == FR_OK && !cli->quiet) fr_run_print(res);

@@ -19,7 +19,9 @@ static void fr_print_help(void) {
     printf("  %-10s %s\n", fr_commands[i]->name, fr_commands[i]->summary);
   printf("\n'flexride <command> --help' describes a command.\n"
          "--out DIR defaults to out/<the input file's name without its extension>.\n"
-         "exit codes: 0 ok, 1 run failed, 2 bad input or usage.\n");
+         "exit codes: 0 ok; 1 a run that failed (what it wrote is kept); 2 bad input or usage\n"
+         "(refused before any work, nothing written); 128 + the signal when stopped by SIGTERM\n"
+         "(143), SIGINT (130) or SIGHUP (129), its staging folder removed.\n");
 }
 
 int main(int argc, char **argv) {
@@ -49,6 +51,7 @@ int main(int argc, char **argv) {
   for (int j = i + 1; j < argc; j++)
     if (!strcmp(argv[j], "--quiet") || !strcmp(argv[j], "-q")) cli.quiet = 1;
   fr_cli_install_log(&cli);
+  fr_cli_signals_install();
   for (size_t c = 0; fr_commands[c]; c++) {
     if (strcmp(argv[i], fr_commands[c]->name)) continue;
     if (fr_cli_wants_help(argc - i, argv + i, fr_commands[c])) return 0;

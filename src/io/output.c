@@ -6,6 +6,7 @@
 #include <jansson.h>
 #include <math.h>
 #include <pthread.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -149,6 +150,59 @@ static void fr_rm_flat(const char *d) {
   rmdir(d);
 }
 
+/* A staging folder's owner, in its file .owner: "PID HOST". */
+#define FR_STAGE_OWNER ".owner"
+
+static void fr_stage_owner_text(char *buf, size_t n) {
+  char host[256] = "";
+  if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+  snprintf(buf, n, "%ld %s\n", (long)getpid(), host);
+}
+
+/* 1 if staging folder st was left by a process of this host that is gone (killed before it
+ * could remove it); 0 where it has no owner file (being made), or its owner may be alive or
+ * on another host (a shared file system). */
+static int fr_stage_is_stale(const char *st) {
+  char p[8400], text[300] = "", host[260], mine[256] = "";
+  if (fr_path_join(p, sizeof p, st, FR_STAGE_OWNER, NULL) != FR_OK) return 0;
+  FILE *fp = fopen(p, "r");
+  if (!fp) return 0;
+  size_t got = fread(text, 1, sizeof text - 1, fp);
+  fclose(fp);
+  text[got] = '\0';
+  long pid;
+  if (gethostname(mine, sizeof mine - 1) != 0 || sscanf(text, "%ld %259s", &pid, host) != 2 ||
+      pid <= 0 || strcmp(host, mine))
+    return 0;
+  return pid != (long)getpid() && kill((pid_t)pid, 0) != 0 && errno == ESRCH;
+}
+
+/* The stale staging folders in dir: removed. */
+static void fr_out_stage_reap(const char *dir) {
+  DIR *dp = opendir(dir);
+  if (!dp) return;
+  static const char pre[] = ".flexride.tmp.";
+  char p[8400];
+  for (struct dirent *e; (e = readdir(dp));)
+    if (!strncmp(e->d_name, pre, sizeof pre - 1) && strlen(e->d_name) == sizeof FR_STAGE_NAME - 1 &&
+        fr_path_join(p, sizeof p, dir, e->d_name, NULL) == FR_OK && fr_stage_is_stale(p))
+      fr_rm_flat(p);
+  closedir(dp);
+}
+
+/* The owner file of staging folder st: 0, or the errno of the failure. */
+static int fr_stage_own(const char *st) {
+  char p[8400], text[300];
+  if (fr_path_join(p, sizeof p, st, FR_STAGE_OWNER, NULL) != FR_OK) return ENAMETOOLONG;
+  fr_stage_owner_text(text, sizeof text);
+  FILE *fp = fopen(p, "w");
+  if (!fp) return errno;
+  int bad = fputs(text, fp) < 0 || fflush(fp) != 0;
+  int e = errno;
+  if (fclose(fp) != 0 && !bad) bad = 1, e = errno;
+  return bad ? (e ? e : EIO) : 0;
+}
+
 frStatus fr_out_stage_begin(frOutStage *s, const char *dir, frError *err) {
   memset(s, 0, sizeof *s);
   size_t len = strlen(dir);
@@ -169,6 +223,12 @@ frStatus fr_out_stage_begin(frOutStage *s, const char *dir, frError *err) {
     fr_out_stage_abort(s);
     return fr_error_set(err, FR_ERR_INPUT, "%s: output folder not writable: %s", dir, strerror(en));
   }
+  int en = fr_stage_own(s->stage);
+  if (en) {
+    fr_out_stage_abort(s);
+    return fr_error_set(err, FR_ERR_INPUT, "%s: output folder not writable: %s", dir, strerror(en));
+  }
+  fr_out_stage_reap(dir);
   return FR_OK;
 }
 
