@@ -132,13 +132,15 @@ static int fr_case_done(const char *cases, const char *name) {
 }
 
 /* A failure the run could not record itself (bad input of a case): its summary.json. */
-static void fr_case_record(const char *dir, const frError *err) {
+static frStatus fr_case_record(const char *dir, const frError *err, frError *e) {
   char p[8448];
-  if (snprintf(p, sizeof p, "%s/summary.json", dir) >= (int)sizeof p) return;
-  mkdir(dir, 0777);
+  if (snprintf(p, sizeof p, "%s/summary.json", dir) >= (int)sizeof p)
+    return fr_error_set(e, FR_ERR_IO, "%s/summary.json: path too long", dir);
+  if (mkdir(dir, 0777) != 0 && errno != EEXIST)
+    return fr_error_set(e, FR_ERR_IO, "%s: cannot create folder: %s", dir, strerror(errno));
   frOutFile f;
-  frError e;
-  if (fr_outfile_open(&f, p, &e) != FR_OK) return;
+  frStatus st = fr_outfile_open(&f, p, e);
+  if (st != FR_OK) return st;
   fputs("{\n  \"error\": \"", f.fp);
   for (const char *s = err->msg; *s; s++) {
     if (*s == '"' || *s == '\\') fputc('\\', f.fp);
@@ -146,10 +148,9 @@ static void fr_case_record(const char *dir, const frError *err) {
   }
   fprintf(f.fp, "\",\n  \"error_kind\": \"%s\",\n  \"status\": \"failed\"\n}\n",
           fr_status_str(err->status));
-  fr_outfile_commit(&f, &e);
+  return fr_outfile_commit(&f, e);
 }
 
-/* The child: one case into cases/.NAME.tmp.PID, renamed to cases/NAME when it ends. */
 /* A case's log lines, named by the case (its warnings are in its summary.json too). */
 static void fr_case_log(frLogLevel level, const char *msg, void *user) {
   if (level < FR_LOG_WARNING) return;
@@ -157,50 +158,97 @@ static void fr_case_log(frLogLevel level, const char *msg, void *user) {
           level == FR_LOG_WARNING ? "warning: " : "", msg);
 }
 
-static void fr_case_child(const frStudy *s, size_t i, const char *cases) {
+/* A case that could not be recorded (a write that failed: a full disk, say): its error on
+ * stderr, its temporary folder removed, nothing put in place; exit 3. */
+static void fr_case_unrecorded(const char *name, const char *tmp, const frError *err) {
+  fprintf(stderr, "flexride: sweep case %s: not recorded: %s\n", name,
+          err->msg[0] ? err->msg : fr_status_str(err->status));
+  fr_rmtree(tmp);
+  _exit(3);
+}
+
+/* The child: one case into cases/.NAME.tmp.PID, renamed to cases/NAME when it ends and its
+ * summary.json (the result or the error) is whole; exit 0 ok, 1 or 2 failed and recorded,
+ * 3 not recorded, 128 + a signal when stopped (its temporary folder removed). *mask: the
+ * signal mask to restore once the folder is tracked. */
+static void fr_case_child(const frStudy *s, size_t i, const char *cases, const sigset_t *mask) {
   const frStudyCase *c = &s->cases[i];
-  fr_log_set_handler(fr_case_log, (void *)c->name);
   char tmp[8448], fin[8448];
   snprintf(tmp, sizeof tmp, "%s/.%s.tmp.%ld", cases, c->name, (long)getpid());
   snprintf(fin, sizeof fin, "%s/%s", cases, c->name);
+  fr_cli_signals_child();
+  fr_cli_track_folder(tmp, 1);
+  fr_cli_signals_block(0, (sigset_t *)mask);
+  fr_log_set_handler(fr_case_log, (void *)c->name);
   const char **set = calloc(c->nset + 2, sizeof *set);
-  if (!set) _exit(1);
+  if (!set) fr_case_unrecorded(c->name, tmp, &(frError){FR_ERR_NOMEM, "out of memory"});
   for (size_t k = 0; k < c->nset; k++)
     set[k] = c->set[k];
   set[c->nset] = "output.plots=false";
-  frError err;
+  frError err, rerr;
   fr_error_clear(&err);
+  fr_error_clear(&rerr);
   frStatus st = fr_run_scenario(s->scenario, set, tmp, NULL, NULL, &err);
-  if (st == FR_ERR_INPUT || st == FR_ERR_USAGE) fr_case_record(tmp, &err);
-  int rc = fr_status_exit_code(st);
-  if (access(tmp, F_OK) != 0 || rename(tmp, fin) != 0) {
-    fr_rmtree(tmp);
-    _exit(3);
+  if (st == FR_ERR_IO) fr_case_unrecorded(c->name, tmp, &err);
+  if ((st == FR_ERR_INPUT || st == FR_ERR_USAGE) && fr_case_record(tmp, &err, &rerr) != FR_OK)
+    fr_case_unrecorded(c->name, tmp, &rerr);
+  char sum[8500];
+  snprintf(sum, sizeof sum, "%s/summary.json", tmp);
+  if (access(sum, F_OK) != 0) {
+    fr_error_set(&rerr, FR_ERR_IO, "%s/summary.json: not written (%s)", fin,
+                 err.msg[0] ? err.msg : fr_status_str(st));
+    fr_case_unrecorded(c->name, tmp, &rerr);
   }
-  _exit(rc);
+  fr_cli_signals_defer(1); /* the rename whole, or the folder removed */
+  if (rename(tmp, fin) != 0) {
+    fr_error_set(&rerr, FR_ERR_IO, "%s: cannot rename into place: %s", fin, strerror(errno));
+    fr_case_unrecorded(c->name, tmp, &rerr);
+  }
+  fr_cli_track_folder(tmp, 0);
+  fr_cli_signals_defer(0);
+  _exit(fr_status_exit_code(st));
 }
 
 typedef struct frSweepRun {
-  size_t done, total, failed;
+  size_t done, total, failed, unrecorded, stopped;
   long rss_min, rss_max; /* the case processes' peak resident memory [KB] */
   frProgress bar;
 } frSweepRun;
 
-/* Reap one child: its case counted (a failed run is a recorded result). 0, or 1 when the
- * case could not be run at all. */
-static int fr_sweep_reap(frSweepRun *w, int quiet) {
+/* Reap one child: its case counted (a failed run is a recorded result; one not recorded or
+ * stopped by a signal is not). 0, or 1 when the case could not be run or recorded. */
+static int fr_sweep_reap(frSweepRun *w) {
   int status = 0;
   struct rusage ru;
-  pid_t p = wait4(-1, &status, 0, &ru);
+  pid_t p;
+  while ((p = wait4(-1, &status, 0, &ru)) < 0 && errno == EINTR)
+    ;
   if (p < 0) return 1;
+  fr_cli_track_child(p, 0);
   if (w->done == 0 || ru.ru_maxrss < w->rss_min) w->rss_min = ru.ru_maxrss;
   if (ru.ru_maxrss > w->rss_max) w->rss_max = ru.ru_maxrss;
   int rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   w->done++;
-  if (rc != 0) w->failed++;
   fr_progress_update(&w->bar, (double)w->done / (double)w->total);
-  (void)quiet;
+  if (rc >= 128 && fr_cli_signal_received()) {
+    w->stopped++;
+    return 0;
+  }
+  if (rc == 1 || rc == 2) w->failed++;
+  if (rc == 3 || rc >= 128) w->unrecorded++;
   return rc == 3 || rc >= 128;
+}
+
+/* Case i started in a process of its own, tracked before a signal can come: 0, or 1 when
+ * no process could be made. */
+static int fr_sweep_fork(const frStudy *s, size_t i, const char *cases) {
+  sigset_t old;
+  fr_cli_signals_block(1, &old);
+  pid_t p = fork();
+  if (p == 0) fr_case_child(s, i, cases, &old);
+  if (p > 0) fr_cli_track_child(p, 1);
+  fr_cli_signals_block(0, &old);
+  return p < 0;
 }
 
 /* The merge's report: the best case per output. */
@@ -215,43 +263,97 @@ static void fr_sweep_report(const frStudy *s, const frStudyMerged *m) {
   printf("%zu cases, %zu failed, %zu missing\n", s->ncase, m->failed, m->missing);
 }
 
+/* The sweep folder and its cases/ made, its study.json written once (another study's folder
+ * is refused): a folder that cannot be made or written is refused before any work (a file in
+ * the way, a full disk: FR_ERR_INPUT, exit 2), as every command's --out. */
+static frStatus fr_sweep_folder(const frStudy *s, const frSweepCli *r, const char *cases,
+                                frError *err) {
+  char path[4200];
+  char *text = fr_study_json(s);
+  if (!text) return fr_error_set(err, FR_ERR_NOMEM, "out of memory");
+  frStatus st = fr_mkdir_p(cases, err);
+  if (st == FR_OK) st = fr_path_join(path, sizeof path, r->out, "study.json", err);
+  FILE *fp = st == FR_OK ? fopen(path, "rb") : NULL;
+  if (fp) {
+    size_t n = strlen(text);
+    char *old = malloc(n + 2);
+    size_t got = old ? fread(old, 1, n + 1, fp) : 0;
+    fclose(fp);
+    if (!old || got != n || memcmp(old, text, n))
+      st = fr_error_set(err, FR_ERR_INPUT,
+                        "%s: holds another study (or other settings of it) than %s: use "
+                        "another --out",
+                        r->out, r->study);
+    free(old);
+  } else if (st == FR_OK) {
+    frOutFile f;
+    if ((st = fr_outfile_open(&f, path, err)) == FR_OK) {
+      fputs(text, f.fp);
+      st = fr_outfile_commit(&f, err);
+    }
+  }
+  free(text);
+  if (st == FR_ERR_IO) err->status = st = FR_ERR_INPUT;
+  return st;
+}
+
+/* The sweep's end: counts on stderr, the merge (a whole sweep that nothing stopped), the
+ * exit code: 128 + the signal that stopped it; 1 where a case could not be run or recorded or
+ * cases are missing; 0. */
+static int fr_sweep_end(frStudy *s, const frSweepCli *r, const frSweepRun *w, int broken,
+                        const frCli *cli) {
+  int sig = fr_cli_signal_received();
+  if (w->done && !cli->quiet)
+    fprintf(stderr, "sweep %s: %zu cases run, each process's peak memory %.1f to %.1f MB\n",
+            s->name, w->done, (double)w->rss_min / 1024.0, (double)w->rss_max / 1024.0);
+  if (w->failed && !cli->quiet)
+    fprintf(stderr, "sweep %s: %zu of %zu cases run failed (recorded with their errors)\n", s->name,
+            w->failed, w->total);
+  if (sig) {
+    fprintf(stderr,
+            "flexride: sweep %s: stopped by signal %d: %zu cases stopped, their temporary "
+            "folders removed; a rerun runs them\n",
+            s->name, sig, w->stopped);
+    fr_study_free(s);
+    return 128 + sig;
+  }
+  frError err;
+  fr_error_clear(&err);
+  frStatus st = FR_OK;
+  frStudyMerged mg = {0};
+  if (!broken && r->shard_n == 1) st = fr_study_merge(s, r->out, &mg, &err);
+  if (st == FR_OK && !broken && r->shard_n == 1 && !cli->quiet) fr_sweep_report(s, &mg);
+  size_t missing = mg.missing;
+  fr_study_free(s);
+  if (st != FR_OK) return fr_cli_fail_wrote(&err, 1);
+  if (broken) {
+    fprintf(stderr,
+            "flexride: sweep stopped: %zu cases could not be run or recorded (no process, or a "
+            "write that failed: above), nothing of them put in place; a rerun runs them\n",
+            w->unrecorded ? w->unrecorded : 1);
+    return 1;
+  }
+  if (missing) {
+    fprintf(stderr, "flexride: sweep: cases missing\n");
+    return 1;
+  }
+  return 0;
+}
+
 static int fr_sweep_main(int argc, char **argv, const frCli *cli) {
   frSweepCli r = {0};
   int rc = fr_sweep_args(argc, argv, &r);
   if (rc >= 0) return rc;
+  /* a signal passed on to the cases, which remove their temporary folders; the sweep waits
+     for them and exits 128 + the signal */
+  fr_cli_signals_defer(1);
   frError err;
   fr_error_clear(&err);
   frStudy *s = NULL;
   if (fr_study_load(r.study, &s, &err) != FR_OK) return fr_cli_fail(&err);
-  char cases[4200], path[4200];
+  char cases[4200];
   snprintf(cases, sizeof cases, "%s/cases", r.out);
-  char *text = fr_study_json(s);
-  frStatus st = text ? fr_mkdir_p(cases, &err) : fr_error_set(&err, FR_ERR_NOMEM, "out of memory");
-  /* the folder's study: written once; another study's folder is refused */
-  if (st == FR_OK) st = fr_path_join(path, sizeof path, r.out, "study.json", &err);
-  if (st == FR_OK) {
-    FILE *fp = fopen(path, "rb");
-    if (fp) {
-      size_t n = strlen(text);
-      char *old = malloc(n + 2);
-      size_t got = old ? fread(old, 1, n + 1, fp) : 0;
-      fclose(fp);
-      if (!old || got != n || memcmp(old, text, n))
-        st = fr_error_set(&err, FR_ERR_INPUT,
-                          "%s: holds another study (or other settings of it) than %s: use "
-                          "another --out",
-                          r.out, r.study);
-      free(old);
-    } else {
-      frOutFile f;
-      if ((st = fr_outfile_open(&f, path, &err)) == FR_OK) {
-        fputs(text, f.fp);
-        st = fr_outfile_commit(&f, &err);
-      }
-    }
-  }
-  free(text);
-  if (st != FR_OK) {
+  if (fr_sweep_folder(s, &r, cases, &err) != FR_OK) {
     fr_study_free(s);
     return fr_cli_fail(&err);
   }
@@ -269,39 +371,19 @@ static int fr_sweep_main(int argc, char **argv, const frCli *cli) {
   size_t running = 0;
   int broken = 0;
   fflush(NULL);
-  for (size_t i = r.shard_k - 1; i < s->ncase; i += r.shard_n) {
+  for (size_t i = r.shard_k - 1; i < s->ncase && !broken; i += r.shard_n) {
     if (fr_case_done(cases, s->cases[i].name)) continue;
     fr_sweep_clean(cases, s->cases[i].name);
-    if (running == r.jobs) broken |= fr_sweep_reap(&w, cli->quiet), running--;
-    pid_t p = fork();
-    if (p == 0) fr_case_child(s, i, cases);
-    if (p < 0) {
-      broken = 1;
-      break;
-    }
-    running++;
+    if (running == r.jobs) broken |= fr_sweep_reap(&w), running--;
+    if (broken || fr_cli_signal_received()) break; /* a full disk fails every case */
+    int nofork = fr_sweep_fork(s, i, cases);
+    broken |= nofork;
+    running += !nofork;
   }
   while (running > 0)
-    broken |= fr_sweep_reap(&w, cli->quiet), running--;
+    broken |= fr_sweep_reap(&w), running--;
   fr_progress_end(&w.bar);
-  if (w.done && !cli->quiet)
-    fprintf(stderr, "sweep %s: %zu cases run, each process's peak memory %.1f to %.1f MB\n",
-            s->name, w.done, (double)w.rss_min / 1024.0, (double)w.rss_max / 1024.0);
-  if (w.failed && !cli->quiet)
-    fprintf(stderr, "sweep %s: %zu of %zu cases run failed (recorded with their errors)\n", s->name,
-            w.failed, w.total);
-  frStudyMerged mg = {0};
-  if (!broken && r.shard_n == 1) st = fr_study_merge(s, r.out, &mg, &err);
-  if (st == FR_OK && !broken && r.shard_n == 1 && !cli->quiet) fr_sweep_report(s, &mg);
-  size_t missing = mg.missing;
-  fr_study_free(s);
-  if (st != FR_OK) return fr_cli_fail(&err);
-  if (broken || missing) {
-    fprintf(stderr, "flexride: sweep: %s\n",
-            broken ? "a case could not be run (no process or folder)" : "cases missing");
-    return 1;
-  }
-  return 0;
+  return fr_sweep_end(s, &r, &w, broken, cli);
 }
 
 static int fr_merge_main(int argc, char **argv, const frCli *cli) {
