@@ -1,8 +1,8 @@
 #!/bin/bash
 # CLI checks of flexride kc on the bundled sedan: a travel where the strut leaves its length
-# range stops the test with exit 2 naming the corner, the joint and the travel, and kc.csv
-# holds the increments solved before it (ascending, both wheels) with summary.json's status
-# failed; two runs give bit-identical kc.csv and summary.json; the report prints '-', never
+# range stops the test with exit 1 (a run that failed, what it wrote kept) naming the corner,
+# the joint and the travel, and kc.csv holds the increments solved before it (ascending, both
+# wheels) with summary.json's status failed; two runs give bit-identical kc.csv and summary.json; the report prints '-', never
 # 'nan', for a figure whose test did not run. usage: cli_kc.sh SOURCE_DIR BINARY_DIR
 set -u
 src=$1 bin=$2
@@ -14,7 +14,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 # the failing travel: 0..130 mm solved, 140 mm cannot close
 "$fr" kc vehicles/sedan.yaml --axle front --test parallel --travel 0:400:10 --no-plots \
   --out "$tmp/fail" -q > /dev/null 2> "$tmp/fail.txt"; rc=$?
-[ $rc -eq 2 ] || fail "failing travel: exit $rc, not 2: $(cat "$tmp/fail.txt")"
+[ $rc -eq 1 ] || fail "failing travel: exit $rc, not 1: $(cat "$tmp/fail.txt")"
 grep -q 'travel 140 mm: corner FL, joint strut: ' "$tmp/fail.txt" ||
   fail "failing travel: message '$(cat "$tmp/fail.txt")' lacks the travel, corner and joint"
 [ -f "$tmp/fail/kc.csv" ] || fail "failing travel: no kc.csv"

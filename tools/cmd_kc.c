@@ -54,9 +54,10 @@ static const char fr_kc_help[] =
     "stiffness with and without the anti-roll bar, anti-dive, anti-lift, anti-squat,\n"
     "compliance steer and camber, wheel-centre compliance) and kc_front.png / kc_rear.png.\n"
     "Definitions and signs: the README's K&C section.\n\n"
-    "Exit codes: 0 ok; 2 bad input or usage (nothing written), or an increment that cannot be\n"
-    "solved (a joint that cannot close, a strut outside its length range: the message names\n"
-    "the corner, the joint and the travel; the increments solved before it are written).\n";
+    "Exit codes: 0 ok; 1 an increment that cannot be solved (a joint that cannot close, a\n"
+    "strut outside its length range: the message names the corner, the joint and the travel;\n"
+    "the increments solved before it are written); 2 bad input or usage, or the first\n"
+    "increment unsolvable (nothing written).\n";
 
 typedef struct frKcCli {
   const char *vehicle, *out;
@@ -251,7 +252,7 @@ static int fr_kc_main(int argc, char **argv, const frCli *cli) {
   if (st == FR_OK && !cli->quiet) fr_kc_print(res);
   fr_kc_result_free(res);
   if (ws != FR_OK) return fr_cli_fail(&werr);
-  return st == FR_OK ? 0 : fr_cli_fail(&err);
+  return st == FR_OK ? 0 : fr_cli_fail_wrote(&err, 1); /* stopped: the rows before it written */
 }
 
 const frCommand fr_cmd_kc = {"kc", "suspension kinematics and compliance on a virtual K&C rig",
