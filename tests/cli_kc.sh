@@ -2,8 +2,9 @@
 # CLI checks of flexride kc on the bundled sedan: a travel where the strut leaves its length
 # range stops the test with exit 1 (a run that failed, what it wrote kept) naming the corner,
 # the joint and the travel, and kc.csv holds the increments solved before it (ascending, both
-# wheels) with summary.json's status failed; two runs give bit-identical kc.csv and summary.json; the report prints '-', never
-# 'nan', for a figure whose test did not run. usage: cli_kc.sh SOURCE_DIR BINARY_DIR
+# wheels) with summary.json's status failed; two runs give bit-identical kc.csv and
+# summary.json; the report prints '-', never 'nan', for a figure whose test did not run.
+# usage: cli_kc.sh SOURCE_DIR BINARY_DIR
 set -u
 src=$1 bin=$2
 fr=$bin/tools/flexride
