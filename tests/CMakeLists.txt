@@ -112,6 +112,12 @@ fr_add_test(test_vehicle_static test_vehicle_static.c)
 # (cli_sweep.sh, the small studies of tests/sweep).
 add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# SIGTERM to run and sweep (exit 143, staging and case folders removed, no case process left),
+# a dead run's staging folder removed by the next run, a sweep into a full tmpfs (exit 1, the
+# file and the reason named, nothing put in place), a file in the way of every command's --out
+# (exit 2) (cli_signals.sh).
+add_test(NAME cli_signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME cli_kc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_kc.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set(FR_KC_OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_kc)
