@@ -18,6 +18,13 @@ int fr_cli_fail_wrote(const frError *err, int wrote) {
   return wrote ? 1 : rc;
 }
 
+void fr_cli_error_also(frError *e, const frError *also) {
+  size_t n = strlen(e->msg);
+  if (also->status != FR_OK && n + 8 < sizeof e->msg)
+    snprintf(e->msg + n, sizeof e->msg - n, "; also %.*s", (int)(sizeof e->msg - n - 8),
+             also->msg[0] ? also->msg : fr_status_str(also->status));
+}
+
 int fr_cli_usage(const char *cmd, const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);

@@ -85,6 +85,10 @@ void fr_cli_stage_abort(frOutStage *s);
  * kept); 0 where err holds no error. */
 int fr_cli_fail_wrote(const frError *err, int wrote);
 
+/* e's message followed by "; also <also's message>" where also holds an error (a write that
+ * failed after the run had failed: both named, the run's status kept). */
+void fr_cli_error_also(frError *e, const frError *also);
+
 /* The commands (each in its own cmd_*.c). */
 extern const frCommand fr_cmd_metrics;
 extern const frCommand fr_cmd_modes;

@@ -75,7 +75,10 @@ static void fr_cmp_go(frCmpRun *u) {
   frStatus rs = fr_run_go(u->r, fr_cmp_progress, u, &run_err);
   u->st = fr_run_results(u->r, &u->res, &u->err);
   if (u->st == FR_OK) u->st = fr_run_results_write(u->c, u->res, u->stage.stage, &u->err);
-  if (rs != FR_OK) u->st = rs, u->err = run_err;
+  if (rs != FR_OK) { /* the run's error, and the write's where that failed too */
+    if (u->st != FR_OK) fr_cli_error_also(&run_err, &u->err);
+    u->st = rs, u->err = run_err;
+  }
 }
 
 /* The second thread: ODE's data for it (see flexride/run.h), then the run. */

@@ -100,7 +100,10 @@ static frStatus fr_run_case(const char *scenario, const char *const *sets, const
     frStatus rs = fr_run_go(r, fr_run_progress, prog, &run_err);
     st = fr_run_results(r, res, err);
     if (st == FR_OK) st = fr_run_results_write(c, *res, dir, err);
-    if (rs != FR_OK) st = rs, *err = run_err;
+    if (rs != FR_OK) { /* the run's error, and the write's where that failed too */
+      if (st != FR_OK) fr_cli_error_also(&run_err, err);
+      st = rs, *err = run_err;
+    }
   }
   fr_run_free(r);
   fr_case_free(c);

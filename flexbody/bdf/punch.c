@@ -55,8 +55,9 @@ fbStatus fb_punch_write(const char *path, const fbModal *m, fbError *err) {
       fb_pch_line(fp, &seq, b);
     }
   }
-  int bad = ferror(fp);
-  if (fclose(fp) != 0 || bad) return fb_error_set(err, FB_ERR_IO, "%s: write failed", path);
+  int bad = ferror(fp), e = errno;
+  if (fclose(fp) != 0 && !bad) bad = 1, e = errno;
+  if (bad) return fb_error_set(err, FB_ERR_IO, "%s: write failed: %s", path, strerror(e));
   return FB_OK;
 }
 

@@ -55,10 +55,11 @@ fbStatus fb_modal_file_write(const char *path, const fbModal *m, fbError *err) {
   FILE *fp = fopen(tmp, "w");
   if (!fp) return fb_error_set(err, FB_ERR_IO, "%s: cannot write: %s", tmp, strerror(errno));
   fb_fbm_body(fp, m);
-  int bad = ferror(fp);
-  if (fclose(fp) != 0 || bad) {
+  int bad = ferror(fp), e = errno;
+  if (fclose(fp) != 0 && !bad) bad = 1, e = errno;
+  if (bad) {
     remove(tmp);
-    return fb_error_set(err, FB_ERR_IO, "%s: write failed", path);
+    return fb_error_set(err, FB_ERR_IO, "%s: write failed: %s", path, strerror(e));
   }
   if (rename(tmp, path) != 0) {
     remove(tmp);

@@ -197,8 +197,9 @@ frStatus fr_plot_envelope_write(const char *path, const double *x, size_t xstrid
       fputc('\n', fp);
     }
   }
-  int bad = ferror(fp);
-  if (fclose(fp) != 0 || bad) return fr_error_set(err, FR_ERR_IO, "%s: write failed", path);
+  int bad = ferror(fp), e = errno;
+  if (fclose(fp) != 0 && !bad) bad = 1, e = errno;
+  if (bad) return fr_error_set(err, FR_ERR_IO, "%s: write failed: %s", path, strerror(e));
   return FR_OK;
 }
 

@@ -3,6 +3,7 @@
  * into five equal bins), effects.csv and one PNG per factor with a panel per output; for
  * listed cases a bar chart of each output per case (cases.png); for flexible cases the
  * mounts' input point inertance per case (ipi.csv, ipi.png). */
+#include <errno.h>
 #include <jansson.h>
 #include <math.h>
 #include <stdio.h>
@@ -41,6 +42,17 @@ static frStatus fr_plot_file(const frPlot *p, frError *err) {
   if (fr_plot_png(p, &pe) != FR_OK) fr_log(FR_LOG_WARNING, "sweep-merge: plot: %s", pe.msg);
   (void)err;
   return FR_OK;
+}
+
+/* A plot's data file closed: 1, or 0 where a write failed (a full disk): the file removed and
+ * the plot skipped with a warning naming the file and the reason. */
+static int fr_plot_data_close(FILE *fp, const char *csv) {
+  int bad = ferror(fp), e = errno;
+  if (fclose(fp) != 0 && !bad) bad = 1, e = errno;
+  if (!bad) return 1;
+  fr_log(FR_LOG_WARNING, "sweep-merge: plot skipped: %s: write failed: %s", csv, strerror(e));
+  unlink(csv);
+  return 0;
 }
 
 /* The header of the outputs' columns after the first columns `first`. */
@@ -102,7 +114,7 @@ static frStatus fr_effects(const frStudy *s, const frMergeRow *rows, const char 
     if (!out) continue;
     fr_effect_head(s, out, "level");
     fr_effect_rows(s, rows, fa, out, 0);
-    fclose(out);
+    if (!fr_plot_data_close(out, csv)) continue;
     size_t nrow = 0;
     (void)fr_level(s, fa, 0, &nrow);
     snprintf(title, sizeof title, "study %s: main effect of %s (mean over the cases)", s->name,
@@ -141,7 +153,7 @@ static frStatus fr_cases_plot(const frStudy *s, const frMergeRow *rows, const ch
       fprintf(out, ",%.17g", strcmp(rows[i].status, "ok") ? NAN : rows[i].out[k]);
     fputc('\n', out);
   }
-  fclose(out);
+  if (!fr_plot_data_close(out, csv)) return FR_OK;
   char xl[2048];
   size_t off = (size_t)snprintf(xl, sizeof xl, "case:");
   for (size_t i = 0; i < s->ncase && off < sizeof xl - 80; i++)
