@@ -1,11 +1,12 @@
 #!/bin/bash
 # CLI checks of termination signals, full disks and the exit code of an output folder in the
-# way: SIGTERM to a running flexride run exits 143 with its staging folder removed; the
-# staging folder of a run killed by SIGKILL is removed by the next run into the folder (one of
-# another host stays); SIGTERM to flexride sweep reaches its case processes: exit 143, none of
-# them still running, no temporary folder left; a sweep into a 200 KiB tmpfs (skipped where
-# mount is not permitted) exits 1 naming the file and "No space left on device", with no case
-# folder put in place; a file in the way of --out is exit 2 for every command.
+# way: SIGTERM (SIGINT) to a running flexride run exits 143 (130) with its staging folder
+# removed; the staging folder of a run killed by SIGKILL is removed by the next run into the
+# folder (one of another host stays); SIGTERM to flexride sweep reaches its case processes:
+# exit 143, none of them still running, no temporary folder left; a sweep into a 200 KiB tmpfs
+# (skipped where mount is not permitted) exits 1 naming the file and "No space left on
+# device", with no case folder put in place; a file in the way of --out is exit 2 for every
+# command.
 # usage: cli_signals.sh SOURCE_DIR BINARY_DIR
 set -u
 src=$1 bin=$2
@@ -36,6 +37,18 @@ wait $pid; rc=$?
 [ $rc -eq 143 ] || fail "run: SIGTERM gave exit $rc, not 143: $(cat "$tmp/run.txt")"
 [ -z "$(ls -A "$tmp/run")" ] || fail "run: SIGTERM left $(ls -A "$tmp/run")"
 echo "run: SIGTERM -> exit 143, nothing left"
+
+# SIGINT likewise, 130 (job control on: a background job of a script ignores SIGINT otherwise)
+set -m
+"$fr" -q run scenarios/bump_bar_40kph.yaml --set duration=30 --out "$tmp/run" 2> "$tmp/run.txt" &
+pid=$!
+set +m
+await "$tmp/run/.flexride.tmp.*/.channels.csv.tmp.*" || fail "run: no staged channels.csv"
+kill -INT $pid
+wait $pid; rc=$?
+[ $rc -eq 130 ] || fail "run: SIGINT gave exit $rc, not 130: $(cat "$tmp/run.txt")"
+[ -z "$(ls -A "$tmp/run")" ] || fail "run: SIGINT left $(ls -A "$tmp/run")"
+echo "run: SIGINT -> exit 130, nothing left"
 
 # SIGKILL leaves the staging folder; the next run removes it, not another host's
 "$fr" -q run scenarios/bump_bar_40kph.yaml --set duration=30 --out "$tmp/run" 2> /dev/null &

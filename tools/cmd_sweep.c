@@ -171,14 +171,14 @@ static void fr_case_unrecorded(const char *name, const char *tmp, const frError 
  * summary.json (the result or the error) is whole; exit 0 ok, 1 or 2 failed and recorded,
  * 3 not recorded, 128 + a signal when stopped (its temporary folder removed). *mask: the
  * signal mask to restore once the folder is tracked. */
-static void fr_case_child(const frStudy *s, size_t i, const char *cases, const sigset_t *mask) {
+static void fr_case_child(const frStudy *s, size_t i, const char *cases, sigset_t *mask) {
   const frStudyCase *c = &s->cases[i];
   char tmp[8448], fin[8448];
   snprintf(tmp, sizeof tmp, "%s/.%s.tmp.%ld", cases, c->name, (long)getpid());
   snprintf(fin, sizeof fin, "%s/%s", cases, c->name);
   fr_cli_signals_child();
   fr_cli_track_folder(tmp, 1);
-  fr_cli_signals_block(0, (sigset_t *)mask);
+  fr_cli_signals_block(0, mask);
   fr_log_set_handler(fr_case_log, (void *)c->name);
   const char **set = calloc(c->nset + 2, sizeof *set);
   if (!set) fr_case_unrecorded(c->name, tmp, &(frError){FR_ERR_NOMEM, "out of memory"});
@@ -344,13 +344,13 @@ static int fr_sweep_main(int argc, char **argv, const frCli *cli) {
   frSweepCli r = {0};
   int rc = fr_sweep_args(argc, argv, &r);
   if (rc >= 0) return rc;
-  /* a signal passed on to the cases, which remove their temporary folders; the sweep waits
-     for them and exits 128 + the signal */
-  fr_cli_signals_defer(1);
   frError err;
   fr_error_clear(&err);
   frStudy *s = NULL;
   if (fr_study_load(r.study, &s, &err) != FR_OK) return fr_cli_fail(&err);
+  /* from here a signal is passed on to the cases, which remove their temporary folders; the
+     sweep waits for them and exits 128 + the signal */
+  fr_cli_signals_defer(1);
   char cases[4200];
   snprintf(cases, sizeof cases, "%s/cases", r.out);
   if (fr_sweep_folder(s, &r, cases, &err) != FR_OK) {
@@ -383,7 +383,9 @@ static int fr_sweep_main(int argc, char **argv, const frCli *cli) {
   while (running > 0)
     broken |= fr_sweep_reap(&w), running--;
   fr_progress_end(&w.bar);
-  return fr_sweep_end(s, &r, &w, broken, cli);
+  rc = fr_sweep_end(s, &r, &w, broken, cli);
+  fr_cli_signals_defer(0); /* a signal during the merge: exit 128 + it, the merge whole */
+  return rc;
 }
 
 static int fr_merge_main(int argc, char **argv, const frCli *cli) {
@@ -402,10 +404,12 @@ static int fr_merge_main(int argc, char **argv, const frCli *cli) {
   frStudy *s = NULL;
   if (fr_study_from_json(path, &s, &err) != FR_OK) return fr_cli_fail(&err);
   frStudyMerged mg = {0};
+  fr_cli_signals_defer(1); /* the merged files whole: a signal waits for the merge's end */
   frStatus st = fr_study_merge(s, dir, &mg, &err);
   if (st == FR_OK && !cli->quiet) fr_sweep_report(s, &mg);
   size_t n = s->ncase, missing = mg.missing;
   fr_study_free(s);
+  fr_cli_signals_defer(0);
   if (st != FR_OK) return fr_cli_fail(&err);
   if (missing) {
     fprintf(stderr, "flexride: sweep-merge: %zu of %zu cases missing in %s (status missing)\n",
