@@ -40,9 +40,13 @@ static const char fr_sweep_help[] =
     "keys], values: [...] or range: [from, to, count]}), cases (design cases: a list of {name,\n"
     "values: [one per factor], set: [KEY=VALUE...]}), set (overrides of every case), outputs\n"
     "(summary.json paths, default the driver and rear seats' x and z rmsi_peak).\n\n"
+    "SIGTERM or SIGINT is passed on to the running cases, which remove their temporary\n"
+    "folders; the sweep waits for them and exits 128 + the signal (143, 130) without merging.\n\n"
     "Exit codes: 0 every case of the shard ran (failed cases are recorded and counted on\n"
-    "stderr); 1 a case could not be run at all (no process, no folder); 2 bad input or usage\n"
-    "(file:line:col; nothing written).\n";
+    "stderr); 1 a case could not be run or recorded (no process, or a write that failed, such\n"
+    "as a full disk: the file and the reason named, nothing of the case put in place; the\n"
+    "sweep starts no further case); 2 bad input or usage, or an output folder that cannot be\n"
+    "made or written (file:line:col; nothing written).\n";
 
 static const char fr_merge_help[] =
     "DIR\n\n"
