@@ -52,7 +52,8 @@ static const char fr_run_help[] =
     "relative to the chassis, the speed more than the larger of 25 % and 1 m/s off: the\n"
     "message names the element and the time; channels.csv with the rows so far and\n"
     "summary.json with status \"failed\" and the error are written); 2 bad input or usage\n"
-    "(file:line:col: key: expected ..., found ...; nothing written).\n";
+    "(file:line:col: key: expected ..., found ...; nothing written); 143 (130) stopped by\n"
+    "SIGTERM (SIGINT): the staging folder removed, nothing written.\n";
 
 static void fr_run_progress(double f, void *user) { fr_progress_update(user, f); }
 
