@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "flexride/output.h"
@@ -366,6 +367,60 @@ static void test_staged_names(void **state) {
   assert_int_equal(access(TMPDIR "/staged", F_OK), -1); /* abort removed the folder it made */
 }
 
+/* A staging folder names its owner (.owner: pid and host); the next begin in the folder
+ * removes those of a dead process of this host (a run killed by SIGKILL) and keeps those of a
+ * live process, of another host and without an owner file (one being made). */
+static void test_stale_stages(void **state) {
+  (void)state;
+  const char *dir = TMPDIR "/stale";
+  frError err;
+  assert_int_equal(fr_mkdir_p(dir, &err), FR_OK);
+  pid_t dead = fork(); /* a pid that is gone: a child reaped */
+  assert_true(dead >= 0);
+  if (dead == 0) _exit(0);
+  int ws;
+  assert_int_equal(waitpid(dead, &ws, 0), dead);
+  char host[256] = "", text[512];
+  assert_int_equal(gethostname(host, sizeof host - 1), 0);
+  const struct {
+    const char *name;
+    long pid;
+    const char *host; /* NULL: no owner file */
+    int stays;
+  } c[] = {{".flexride.tmp.DEAD01", (long)dead, host, 0},
+           {".flexride.tmp.LIVE01", (long)getpid(), host, 1},
+           {".flexride.tmp.HOST01", (long)dead, "another-host", 1},
+           {".flexride.tmp.NONE01", 0, NULL, 1}};
+  char p[4400];
+  for (size_t i = 0; i < sizeof c / sizeof c[0]; i++) {
+    snprintf(p, sizeof p, "%s/%s", dir, c[i].name);
+    assert_int_equal(mkdir(p, 0755), 0);
+    snprintf(p, sizeof p, "%s/%s/channels.csv", dir, c[i].name);
+    write_text(p, "time[s]\n0\n");
+    if (!c[i].host) continue;
+    snprintf(p, sizeof p, "%s/%s/.owner", dir, c[i].name);
+    snprintf(text, sizeof text, "%ld %s\n", c[i].pid, c[i].host);
+    write_text(p, text);
+  }
+  frOutStage s;
+  assert_int_equal(fr_out_stage_begin(&s, dir, &err), FR_OK);
+  snprintf(p, sizeof p, "%s/.owner", s.stage); /* its own owner: this process, this host */
+  FILE *fp = fopen(p, "r");
+  assert_non_null(fp);
+  long pid = 0;
+  char h[300] = "";
+  assert_int_equal(fscanf(fp, "%ld %299s", &pid, h), 2);
+  fclose(fp);
+  assert_int_equal(pid, (long)getpid());
+  assert_string_equal(h, host);
+  for (size_t i = 0; i < sizeof c / sizeof c[0]; i++) {
+    snprintf(p, sizeof p, "%s/%s", dir, c[i].name);
+    assert_int_equal(access(p, F_OK) == 0, c[i].stays);
+  }
+  assert_int_equal(fr_out_stage_publish(&s, NULL, &err), FR_OK); /* nothing staged */
+  assert_int_equal(access(s.stage, F_OK), -1);
+}
+
 /* Reads are bounded: a file over FR_CSV_MAX_BYTES is refused unread (a sparse file, no
  * disk used), a header over FR_CSV_MAX_COLS columns before its names are stored, and a wide
  * table allocates rows as its text holds them (one row of 60000 columns took 491 MB). */
@@ -412,7 +467,7 @@ int main(void) {
       cmocka_unit_test(test_csv_read_halves),      cmocka_unit_test(test_json_round_trip),
       cmocka_unit_test(test_atomic_files),         cmocka_unit_test(test_plot_png),
       cmocka_unit_test(test_plot_without_gnuplot), cmocka_unit_test(test_csv_read_limits),
-      cmocka_unit_test(test_staged_names),
+      cmocka_unit_test(test_staged_names),         cmocka_unit_test(test_stale_stages),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }
