@@ -545,7 +545,11 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
     if (st == FR_OK) st = fr_run_results_write(c, res, out_dir, err);
     fr_run_results_free(res);
     if (timings) timings->wall_write = fr_clock_seconds() - ww;
-    if (rs != FR_OK) {
+    if (rs != FR_OK) { /* the run's error, and the write's where that failed too */
+      size_t n = strlen(run_err.msg);
+      if (st != FR_OK && n + 8 < sizeof run_err.msg)
+        snprintf(run_err.msg + n, sizeof run_err.msg - n, "; also %.*s",
+                 (int)(sizeof run_err.msg - n - 8), err->msg);
       *err = run_err;
       st = rs;
     }
