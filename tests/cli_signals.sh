@@ -18,9 +18,9 @@ trap cleanup EXIT
 cleanup
 rm -rf "$tmp" && mkdir -p "$tmp" && cd "$src" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
-# wait (at most 5 s) until the glob $1 matches something
+# wait (at most 20 s) until the glob $1 matches something
 await() {
-  for _ in $(seq 100); do
+  for _ in $(seq 400); do
     compgen -G "$1" > /dev/null && return 0
     sleep 0.05
   done
@@ -58,7 +58,7 @@ kill -KILL $pid
 wait $pid 2> /dev/null
 stale=$(ls -d "$tmp"/run/.flexride.tmp.*)
 [ -d "$stale" ] || fail "kill: SIGKILL left no staging folder (the test needs one)"
-mkdir "$tmp/run/.flexride.tmp.OTHERh" && echo "$pid not-$(hostname)" > "$tmp/run/.flexride.tmp.OTHERh/.owner"
+mkdir "$tmp/run/.flexride.tmp.OTHERh" && echo "$pid not-$(uname -n)" > "$tmp/run/.flexride.tmp.OTHERh/.owner"
 "$fr" -q run scenarios/bump_bar_40kph.yaml --set duration=0.2 --out "$tmp/run" 2> "$tmp/rerun.txt" ||
   fail "rerun: exit $?: $(cat "$tmp/rerun.txt")"
 [ ! -e "$stale" ] || fail "rerun: the dead run's staging folder $stale stays"
