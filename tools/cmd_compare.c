@@ -76,7 +76,10 @@ static void fr_cmp_go(frCmpRun *u) {
   u->st = fr_run_results(u->r, &u->res, &u->err);
   if (u->st == FR_OK && rs == FR_OK) u->st = fr_run_check_step(u->c, u->sets, u->res, &u->err);
   if (u->st == FR_OK) u->st = fr_run_results_write(u->c, u->res, u->stage.stage, &u->err);
-  if (rs != FR_OK) u->st = rs, u->err = run_err;
+  if (rs != FR_OK) { /* the run's error, and the write's where that failed too */
+    if (u->st != FR_OK) fr_cli_error_also(&run_err, &u->err);
+    u->st = rs, u->err = run_err;
+  }
 }
 
 /* The second thread: ODE's data for it (see flexride/run.h), then the run. */
@@ -94,11 +97,11 @@ static void *fr_cmp_thread(void *arg) {
 /* DIR and DIR/<label> made and staged before any work (an output folder that cannot be made
  * or written is bad input). */
 static frStatus fr_cmp_stages(const char *out, frOutStage *top, frCmpRun run[2], frError *err) {
-  frStatus st = fr_out_stage_begin(top, out, err);
+  frStatus st = fr_cli_stage_begin(top, out, err);
   char sub[4200];
   for (int i = 0; i < 2 && st == FR_OK; i++) {
     st = fr_path_join(sub, sizeof sub, out, run[i].label, err);
-    if (st == FR_OK) st = fr_out_stage_begin(&run[i].stage, sub, err);
+    if (st == FR_OK) st = fr_cli_stage_begin(&run[i].stage, sub, err);
     run[i].staged = st == FR_OK;
   }
   return st;
@@ -219,14 +222,14 @@ static frStatus fr_cmp_finish(frStatus st, frOutStage *top, frCmpRun run[2], siz
     fr_error_clear(&perr);
     frStatus ps = FR_OK;
     if (input)
-      fr_out_stage_abort(&run[i].stage);
+      fr_cli_stage_abort(&run[i].stage);
     else
-      ps = fr_out_stage_publish(&run[i].stage, fr_cmp_run_outputs, &perr);
+      ps = fr_cli_stage_publish(&run[i].stage, fr_cmp_run_outputs, &perr);
     if (st == FR_OK && ps != FR_OK) st = ps, *err = perr;
   }
   if (!top->stage[0]) return st;
   if (input) {
-    fr_out_stage_abort(top);
+    fr_cli_stage_abort(top);
     return st;
   }
   char plot[4][64];
@@ -239,7 +242,7 @@ static frStatus fr_cmp_finish(frStatus st, frOutStage *top, frCmpRun run[2], siz
   owned[k] = NULL;
   frError perr;
   fr_error_clear(&perr);
-  frStatus ps = fr_out_stage_publish(top, owned, &perr);
+  frStatus ps = fr_cli_stage_publish(top, owned, &perr);
   if (st == FR_OK && ps != FR_OK) st = ps, *err = perr;
   return st;
 }

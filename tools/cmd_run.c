@@ -57,7 +57,8 @@ static const char fr_run_help[] =
     "above 0.005 m/s^2 rms): the\n"
     "message names the element and the time; channels.csv with the rows so far and\n"
     "summary.json with status \"failed\" and the error are written); 2 bad input or usage\n"
-    "(file:line:col: key: expected ..., found ...; nothing written).\n";
+    "(file:line:col: key: expected ..., found ...; nothing written); 143 (130) stopped by\n"
+    "SIGTERM (SIGINT): the staging folder removed, nothing written.\n";
 
 static void fr_run_progress(double f, void *user) { fr_progress_update(user, f); }
 
@@ -115,7 +116,10 @@ static frStatus fr_run_case(const char *scenario, const char *const *sets, const
     st = fr_run_results(r, res, err);
     if (st == FR_OK && rs == FR_OK) st = fr_run_check_step(c, sets, *res, err);
     if (st == FR_OK) st = fr_run_results_write(c, *res, dir, err);
-    if (rs != FR_OK) st = rs, *err = run_err;
+    if (rs != FR_OK) { /* the run's error, and the write's where that failed too */
+      if (st != FR_OK) fr_cli_error_also(&run_err, err);
+      st = rs, *err = run_err;
+    }
   }
   fr_run_free(r);
   fr_case_free(c);
@@ -157,18 +161,18 @@ static int fr_run_main(int argc, char **argv, const frCli *cli) {
   /* the output folder is made and tested before the work; the files go to its staging folder
      and appear together (a failed run's partial channels and summary included) */
   frOutStage stage;
-  if (fr_out_stage_begin(&stage, out, &err) != FR_OK) return fr_cli_fail(&err);
+  if (fr_cli_stage_begin(&stage, out, &err) != FR_OK) return fr_cli_fail(&err);
   frProgress prog;
   fr_progress_start(&prog, cli, "run");
   frRunResults *res = NULL;
   frStatus st = fr_run_case(scenario, sets, stage.stage, &prog, &res, &err);
   fr_progress_end(&prog);
   if (fr_status_exit_code(st) == 2) {
-    fr_out_stage_abort(&stage);
+    fr_cli_stage_abort(&stage);
   } else {
     frError perr;
     fr_error_clear(&perr);
-    frStatus ps = fr_out_stage_publish(&stage, fr_run_outputs, &perr);
+    frStatus ps = fr_cli_stage_publish(&stage, fr_run_outputs, &perr);
     if (st == FR_OK && ps != FR_OK) st = ps, err = perr;
   }
   if (st == FR_OK && !cli->quiet) fr_run_print(res);
