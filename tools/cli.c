@@ -7,6 +7,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "flexride/output.h"
+
 int fr_cli_fail(const frError *err) {
   fprintf(stderr, "flexride: %s\n", err->msg[0] ? err->msg : fr_status_str(err->status));
   return fr_status_exit_code(err->status);
@@ -82,11 +84,25 @@ void fr_progress_end(frProgress *p) {
   if (p->enabled && p->last_permil >= 0) fprintf(stderr, "\r\033[K");
 }
 
-const char *fr_cli_default_out(const char *input, char *buf, size_t n) {
+frStatus fr_cli_default_dir(const char *input, const char *suffix, char *buf, size_t n,
+                            frError *err) {
   const char *b = strrchr(input, '/');
   b = b ? b + 1 : input;
   const char *dot = strrchr(b, '.');
   int l = dot && dot != b ? (int)(dot - b) : (int)strlen(b);
-  snprintf(buf, n, "out/%.*s", l, b);
-  return buf;
+  char stem[256];
+  snprintf(stem, sizeof stem, "%.*s", l, b);
+  if (fr_path_join_name(buf, n, "out", "", stem, suffix, NULL) == FR_OK) return FR_OK;
+  return fr_error_set(err, FR_ERR_USAGE,
+                      "--out: the default folder out/<input file name> needs %s, found '%.*s': "
+                      "name the folder with --out DIR",
+                      FR_NAME_RULE, l > 80 ? 80 : l, b);
+}
+
+const char *fr_cli_default_out(const char *cmd, const char *input, const char *suffix, char *buf,
+                               size_t n) {
+  frError err;
+  if (fr_cli_default_dir(input, suffix, buf, n, &err) == FR_OK) return buf;
+  fr_cli_usage(cmd, "%s", err.msg);
+  return NULL;
 }

@@ -47,9 +47,15 @@ void fr_progress_start(frProgress *p, const frCli *cli, const char *label);
 void fr_progress_update(frProgress *p, double fraction);
 void fr_progress_end(frProgress *p);
 
-/* The default output folder of a run on INPUT: out/<INPUT's basename without its extension>,
- * written into buf (n bytes; cut to fit); returns buf. */
-const char *fr_cli_default_out(const char *input, char *buf, size_t n);
+/* The default output folder of command cmd on INPUT: out/<INPUT's basename without its
+ * extension><suffix>, written into buf (n bytes); returns buf. NULL (the usage error printed:
+ * exit 2) where the basename is not a file name by fr_name_ok ("..", "a b") or the path does
+ * not fit. */
+const char *fr_cli_default_out(const char *cmd, const char *input, const char *suffix, char *buf,
+                               size_t n);
+/* The same folder into buf without printing: FR_OK, or FR_ERR_USAGE with the message. */
+frStatus fr_cli_default_dir(const char *input, const char *suffix, char *buf, size_t n,
+                            frError *err);
 
 /* Install the CLI's log handler (warnings to stderr unless quiet). */
 void fr_cli_install_log(const frCli *cli);

@@ -52,7 +52,8 @@ static int fr_beam_args(int argc, char **argv, frBeamCli *r, const char **sets, 
     }
   }
   if (!r->file) return fr_cli_usage("beam", "expected a scenario file");
-  if (!r->out) r->out = fr_cli_default_out(r->file, r->outbuf, sizeof r->outbuf);
+  if (!r->out && !(r->out = fr_cli_default_out("beam", r->file, "", r->outbuf, sizeof r->outbuf)))
+    return 2;
   if (!r->out[0]) return fr_cli_usage("beam", "--out: expected a folder");
   return -1;
 }

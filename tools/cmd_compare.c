@@ -257,7 +257,7 @@ static int fr_cmp_main(int argc, char **argv, const frCli *cli) {
   int nset = 0, rc = fr_cmp_args(argc, argv, &scenario, &out, sets, &nset);
   if (rc) return rc;
   char outbuf[1024];
-  if (!out) out = fr_cli_default_out(scenario, outbuf, sizeof outbuf);
+  if (!out && !(out = fr_cli_default_out("compare", scenario, "", outbuf, sizeof outbuf))) return 2;
   /* the body's type appended last: it wins over a body.type of the user's */
   memcpy(sets_r, sets, (size_t)nset * sizeof *sets);
   memcpy(sets_f, sets, (size_t)nset * sizeof *sets);

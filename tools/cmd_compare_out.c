@@ -196,9 +196,9 @@ static frStatus fr_cmp_acc_job(frCmpPlotJob *j, const char *dir, const frRunResu
   fr_cmp_plot_series(j);
   j->p.xlabel = "time [s]", j->p.ylabel = "acceleration [m/s^2]";
   const double *y[4] = {buf, buf + n, buf + 2 * n, buf + 3 * n};
-  snprintf(csv, sizeof csv, ".%.40s_acceleration.csv", name);
-  frStatus st = fr_path_join(j->png, sizeof j->png, dir, an, err);
-  if (st == FR_OK) st = fr_path_join(j->csv, sizeof j->csv, dir, csv, err);
+  snprintf(csv, sizeof csv, "%.40s_acceleration.csv", name);
+  frStatus st = fr_path_join_name(j->png, sizeof j->png, dir, "", an, "", err);
+  if (st == FR_OK) st = fr_path_join_name(j->csv, sizeof j->csv, dir, ".", csv, "", err);
   if (st == FR_OK)
     st = fr_plot_envelope_write(j->csv, r[0]->data + tc, r[0]->ncol, y, 1, 4, n,
                                 FR_PLOT_ENVELOPE_BINS, err);
@@ -240,9 +240,9 @@ static frStatus fr_cmp_psd_job(frCmpPlotJob *j, const char *dir, const frRunResu
     k1++;
   char an[64], pn[64], csv[96];
   fr_cmp_plot_names(name, an, pn);
-  snprintf(csv, sizeof csv, ".%.40s_psd.csv", name);
-  if (st == FR_OK) st = fr_path_join(j->png, sizeof j->png, dir, pn, err);
-  if (st == FR_OK) st = fr_path_join(j->csv, sizeof j->csv, dir, csv, err);
+  snprintf(csv, sizeof csv, "%.40s_psd.csv", name);
+  if (st == FR_OK) st = fr_path_join_name(j->png, sizeof j->png, dir, "", pn, "", err);
+  if (st == FR_OK) st = fr_path_join_name(j->csv, sizeof j->csv, dir, ".", csv, "", err);
   const double *y[4] = {psd + k0, psd + nb + k0, psd + 2 * nb + k0, psd + 3 * nb + k0};
   if (st == FR_OK && k1 > k0)
     st = fr_plot_envelope_write(j->csv, f + k0, 1, y, 1, 4, k1 - k0, k1 - k0, err);

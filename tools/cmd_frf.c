@@ -138,7 +138,9 @@ static int fr_frf_args(int argc, char **argv, frFrfCli *r) {
     if (rc >= 0) return rc;
   }
   if (!r->body.path) return fr_cli_usage("frf", "expected a BODY deck");
-  if (!r->outdir) r->outdir = fr_cli_default_out(r->body.path, r->outbuf, sizeof r->outbuf);
+  if (!r->outdir &&
+      !(r->outdir = fr_cli_default_out("frf", r->body.path, "", r->outbuf, sizeof r->outbuf)))
+    return 2;
   if (!r->outdir[0]) return fr_cli_usage("frf", "--out: expected a folder");
   if (r->npair == 0) return fr_cli_usage("frf", "expected --input and --output, or --preset");
   if (r->body.constrained) return fr_cli_usage("frf", "--constrained: the FRF is of the free body");

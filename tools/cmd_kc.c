@@ -156,11 +156,9 @@ static int fr_kc_args(int argc, char **argv, frKcCli *r) {
     if (rc >= 0) return rc;
   }
   if (!r->vehicle) return fr_cli_usage("kc", "expected a VEHICLE file");
-  if (!r->out) {
-    fr_cli_default_out(r->vehicle, r->outbuf, sizeof r->outbuf - 4);
-    strcat(r->outbuf, "_kc");
-    r->out = r->outbuf;
-  }
+  if (!r->out &&
+      !(r->out = fr_cli_default_out("kc", r->vehicle, "_kc", r->outbuf, sizeof r->outbuf)))
+    return 2;
   if (!r->out[0]) return fr_cli_usage("kc", "--out: expected a folder");
   return -1;
 }

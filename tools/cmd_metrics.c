@@ -437,8 +437,7 @@ static frStatus fr_mx_outdir(frMxRun *r, frError *err) {
                ? FR_OK
                : fr_error_set(err, FR_ERR_USAGE, "--out: path too long");
   }
-  fr_cli_default_out(r->args.csv, r->outdir, sizeof r->outdir);
-  return FR_OK;
+  return fr_cli_default_dir(r->args.csv, "", r->outdir, sizeof r->outdir, err);
 }
 
 /* Load, check and compute everything; nothing is written here. */

@@ -93,7 +93,9 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
     }
   }
   if (!r->body.path) return fr_cli_usage("modes", "expected a BODY deck");
-  if (!r->out) r->out = fr_cli_default_out(r->body.path, r->outbuf, sizeof r->outbuf);
+  if (!r->out &&
+      !(r->out = fr_cli_default_out("modes", r->body.path, "", r->outbuf, sizeof r->outbuf)))
+    return 2;
   if (!r->out[0]) return fr_cli_usage("modes", "--out: expected a folder");
   if (r->punch && (r->cb || r->nmodes))
     return fr_cli_usage("modes", "--punch imports the punched modes: no --method cb or --modes");

@@ -135,7 +135,7 @@ static int fr_run_main(int argc, char **argv, const frCli *cli) {
   }
   if (!scenario) return fr_cli_usage("run", "expected a scenario file");
   char outbuf[1024];
-  if (!out) out = fr_cli_default_out(scenario, outbuf, sizeof outbuf);
+  if (!out && !(out = fr_cli_default_out("run", scenario, "", outbuf, sizeof outbuf))) return 2;
   sets[nset] = NULL;
   frError err;
   fr_error_clear(&err);

@@ -22,14 +22,17 @@
 #include "flexride/study.h"
 
 static const char fr_sweep_help[] =
-    "STUDY.yaml [--jobs N] [--shard K/N] [--out DIR] [--quiet]\n\n"
+    "STUDY.yaml [--jobs N] [--shard K/N] [--max-cases N] [--out DIR] [--quiet]\n\n"
     "Runs a study: its base scenario once per case with the case's overrides (a factor's value\n"
     "on each of its dotted keys), each as flexride run without plots into DIR/cases/<case>/.\n"
     "Cases are numbered deterministically (00000, 00001, ... or the names of a listed design).\n"
     "  --jobs N     run N cases at once on this machine, one process each (default 1)\n"
     "  --shard K/N  run only the cases i with i mod N = K - 1 (K in 1..N), e.g. one Slurm array\n"
     "               task each; the merge then comes by flexride sweep-merge DIR\n"
-    "  --out DIR    the sweep folder (default out/<study name>/)\n"
+    "  --max-cases N  run a design of more than 10000 cases, up to N (at most 100000); a\n"
+    "               larger design is refused before anything is written\n"
+    "  --out DIR    the sweep folder (default out/<study file name>/); nothing is written\n"
+    "               outside it\n"
     "A case's folder is written under a temporary name and renamed when the case ends, so a\n"
     "rerun skips every finished case and redoes the others (a killed sweep loses nothing and\n"
     "duplicates nothing). A case whose run fails is recorded with its error (its summary.json,\n"
@@ -39,7 +42,9 @@ static const char fr_sweep_help[] =
     "(factorial, lhs or cases), samples and seed (lhs), factors (a list of {name, keys: [dotted\n"
     "keys], values: [...] or range: [from, to, count]}), cases (design cases: a list of {name,\n"
     "values: [one per factor], set: [KEY=VALUE...]}), set (overrides of every case), outputs\n"
-    "(summary.json paths, default the driver and rear seats' x and z rmsi_peak).\n\n"
+    "(summary.json paths, default the driver and rear seats' x and z rmsi_peak). Factor and\n"
+    "case names name files and columns: 1 to 63 letters, digits and _ . + -, the first\n"
+    "neither '.' nor '-', no two alike.\n\n"
     "Exit codes: 0 every case of the shard ran (failed cases are recorded and counted on\n"
     "stderr); 1 a case could not be run at all (no process, no folder); 2 bad input or usage\n"
     "(file:line:col; nothing written).\n";
@@ -54,7 +59,7 @@ static const char fr_merge_help[] =
 typedef struct frSweepCli {
   const char *study, *out;
   char outbuf[4096];
-  size_t jobs, shard_k, shard_n;
+  size_t jobs, shard_k, shard_n, max_cases;
 } frSweepCli;
 
 static int fr_sweep_args(int argc, char **argv, frSweepCli *r) {
@@ -71,6 +76,8 @@ static int fr_sweep_args(int argc, char **argv, frSweepCli *r) {
     const char *v = argv[++i];
     if (!strcmp(o, "--out")) {
       r->out = v;
+    } else if (!strcmp(o, "--max-cases")) {
+      if (fr_cli_count("sweep", o, v, 1, FR_STUDY_MAX_CASES, &r->max_cases)) return 2;
     } else if (!strcmp(o, "--jobs")) {
       if (fr_cli_count("sweep", o, v, 1, 256, &r->jobs)) return 2;
     } else if (!strcmp(o, "--shard")) {
@@ -84,7 +91,8 @@ static int fr_sweep_args(int argc, char **argv, frSweepCli *r) {
     }
   }
   if (!r->study) return fr_cli_usage("sweep", "expected a STUDY file");
-  if (!r->out) r->out = fr_cli_default_out(r->study, r->outbuf, sizeof r->outbuf);
+  if (!r->out && !(r->out = fr_cli_default_out("sweep", r->study, "", r->outbuf, sizeof r->outbuf)))
+    return 2;
   if (!r->out[0]) return fr_cli_usage("sweep", "--out: expected a folder");
   return -1;
 }
@@ -111,10 +119,10 @@ static void fr_rmtree(const char *path) {
 
 /* Temporary folders a killed sweep left for case `name`: removed. */
 static void fr_sweep_clean(const char *cases, const char *name) {
+  char prefix[8448];
+  if (fr_path_join_name(prefix, sizeof prefix, "", ".", name, ".tmp.", NULL) != FR_OK) return;
   DIR *d = opendir(cases);
   if (!d) return;
-  char prefix[128];
-  snprintf(prefix, sizeof prefix, ".%s.tmp.", name);
   struct dirent *e;
   while ((e = readdir(d))) {
     if (strncmp(e->d_name, prefix, strlen(prefix))) continue;
@@ -127,7 +135,7 @@ static void fr_sweep_clean(const char *cases, const char *name) {
 
 static int fr_case_done(const char *cases, const char *name) {
   char p[8448];
-  if (snprintf(p, sizeof p, "%s/%s/summary.json", cases, name) >= (int)sizeof p) return 0;
+  if (fr_path_join_name(p, sizeof p, cases, "", name, "/summary.json", NULL) != FR_OK) return 0;
   return access(p, F_OK) == 0;
 }
 
@@ -160,9 +168,11 @@ static void fr_case_log(frLogLevel level, const char *msg, void *user) {
 static void fr_case_child(const frStudy *s, size_t i, const char *cases) {
   const frStudyCase *c = &s->cases[i];
   fr_log_set_handler(fr_case_log, (void *)c->name);
-  char tmp[8448], fin[8448];
-  snprintf(tmp, sizeof tmp, "%s/.%s.tmp.%ld", cases, c->name, (long)getpid());
-  snprintf(fin, sizeof fin, "%s/%s", cases, c->name);
+  char tmp[8448], fin[8448], pid[32];
+  snprintf(pid, sizeof pid, ".tmp.%ld", (long)getpid());
+  if (fr_path_join_name(tmp, sizeof tmp, cases, ".", c->name, pid, NULL) != FR_OK ||
+      fr_path_join_name(fin, sizeof fin, cases, "", c->name, "", NULL) != FR_OK)
+    _exit(3);
   const char **set = calloc(c->nset + 2, sizeof *set);
   if (!set) _exit(1);
   for (size_t k = 0; k < c->nset; k++)
@@ -222,7 +232,7 @@ static int fr_sweep_main(int argc, char **argv, const frCli *cli) {
   frError err;
   fr_error_clear(&err);
   frStudy *s = NULL;
-  if (fr_study_load(r.study, &s, &err) != FR_OK) return fr_cli_fail(&err);
+  if (fr_study_load(r.study, r.max_cases, &s, &err) != FR_OK) return fr_cli_fail(&err);
   char cases[4200], path[4200];
   snprintf(cases, sizeof cases, "%s/cases", r.out);
   char *text = fr_study_json(s);

@@ -8,11 +8,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "flexride/config.h"
 #include "flexride/output.h"
 #include "flexride/run.h"
 #include "flexride/study.h"
+#include "study_internal.h"
 
 static const char *const fr_study_outputs_default[] = {
     "points.driver_seat.x.rmsi_peak", "points.driver_seat.z.rmsi_peak",
@@ -27,9 +29,61 @@ static uint64_t fr_mix(uint64_t *s) {
 }
 static double fr_unit(uint64_t *s) { return (double)(fr_mix(s) >> 11) * 0x1.0p-53; }
 
+/* A factor's or a listed case's name: it names files (the case's folder, a factor's figure)
+ * and columns, so it follows the file-name rule; a factor is never named like the table's
+ * own columns. */
+static frStatus fr_name_read(frCfg m, int factor, char *name, size_t size, frError *err) {
+  static const char *const columns[] = {"case", "status", "error", NULL};
+  frStatus st = fr_cfg_string(m, "name", FR_REQUIRED, name, size, err);
+  if (st == FR_OK && !fr_name_ok(name))
+    return fr_cfg_error(m, "name", err, "expected %s, found '%s'", FR_NAME_RULE, name);
+  for (size_t i = 0; st == FR_OK && factor && columns[i]; i++)
+    if (!strcasecmp(name, columns[i]))
+      return fr_cfg_error(m, "name", err,
+                          "expected a factor name other than sweep.csv's columns case, status "
+                          "and error, found '%s'",
+                          name);
+  return st;
+}
+
+typedef struct frNameAt {
+  const char *name;
+  size_t i;
+} frNameAt;
+
+static int fr_name_cmp(const void *a, const void *b) {
+  const frNameAt *x = a, *y = b;
+  int c = strcasecmp(x->name, y->name);
+  return c ? c : (x->i > y->i) - (x->i < y->i);
+}
+
+size_t fr_study_twin(const char *names, size_t stride, size_t n, size_t *twin) {
+  frNameAt *v = malloc((n ? n : 1) * sizeof *v);
+  size_t first = n;
+  *twin = n;
+  if (!v) { /* no room to sort: pair by pair */
+    for (size_t i = 1; i < n && first == n; i++)
+      for (size_t j = 0; j < i && first == n; j++)
+        if (!strcasecmp(names + i * stride, names + j * stride)) first = i, *twin = j;
+    return first;
+  }
+  for (size_t i = 0; i < n; i++)
+    v[i] = (frNameAt){names + i * stride, i};
+  qsort(v, n, sizeof *v, fr_name_cmp);
+  for (size_t k = 1, run = 0; k < n; k++) {
+    if (strcasecmp(v[k].name, v[run].name)) {
+      run = k;
+    } else if (v[k].i < first) {
+      first = v[k].i, *twin = v[run].i;
+    }
+  }
+  free(v);
+  return first;
+}
+
 static frStatus fr_factor_read(frCfg f, frStudyFactor *x, int design, frError *err) {
   int lhs = design == 1;
-  frStatus st = fr_cfg_string(f, "name", FR_REQUIRED, x->name, sizeof x->name, err);
+  frStatus st = fr_name_read(f, 1, x->name, sizeof x->name, err);
   frCfg keys;
   size_t nk = 0;
   if (st == FR_OK) st = fr_cfg_seq(f, "keys", FR_REQUIRED, &keys, &nk, err);
@@ -131,59 +185,59 @@ static void fr_strings_free(char **v) {
   free(v);
 }
 
-/* The cases of the design. */
-static frStatus fr_study_cases(frStudy *s, frCfg root, char **fixed, size_t nfixed, long samples,
-                               long seed, frError *err) {
-  frStatus st = FR_OK;
-  if (s->design == 2) { /* listed */
-    frCfg cs;
-    size_t n = 0;
-    if ((st = fr_cfg_seq(root, "cases", FR_REQUIRED, &cs, &n, err))) return st;
-    if (n == 0) return fr_cfg_error(root, "cases", err, "expected at least one case, found none");
-    s->cases = calloc(n, sizeof *s->cases);
-    if (!s->cases) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
-    s->ncase = n;
-    for (size_t i = 0; i < n && st == FR_OK; i++) {
-      frCfg c = fr_cfg_item(cs, i);
-      frStudyCase *k = &s->cases[i];
-      char **own = NULL;
-      size_t nown = 0, nv = 0;
-      st = fr_cfg_string(c, "name", FR_REQUIRED, k->name, sizeof k->name, err);
-      fr_cfg_mark(c, "name", k->at, sizeof k->at);
-      if (st == FR_OK && s->nfactor)
-        st = fr_cfg_real_list(c, "values", FR_REQUIRED, FR_STUDY_MAX_FACTORS, FR_BOUND_ANY,
-                              k->value, &nv, err);
-      if (st == FR_OK && nv != s->nfactor)
-        st = fr_cfg_error(c, "values", err, "expected %zu values (one per factor), found %zu",
-                          s->nfactor, nv);
-      if (st == FR_OK) st = fr_strings(c, "set", &own, &nown, err);
-      if (st == FR_OK) st = fr_cfg_bool(c, "reference", FR_OPTIONAL, &k->reference, err);
-      if (st == FR_OK)
-        st = fr_case_make(s, k, (const char *const *)fixed, nfixed, (const char *const *)own, nown,
-                          err);
-      fr_strings_free(own);
-    }
-    return st;
-  }
-  size_t n = 1;
-  if (s->design == 0) {
-    for (size_t f = 0; f < s->nfactor; f++) {
-      if (s->factor[f].nvalue == 0)
-        return fr_error_set(err, FR_ERR_INPUT, "%s: factor %s: a factorial needs a count",
-                            s->factor[f].at, s->factor[f].name);
-      n *= s->factor[f].nvalue;
-      if (n > FR_STUDY_MAX_CASES)
-        return fr_error_set(err, FR_ERR_INPUT, "%s: expected at most %d cases, found more", s->path,
-                            FR_STUDY_MAX_CASES);
-    }
-  } else {
-    n = (size_t)samples;
-  }
+/* A design of n cases (count: n as a real, a factorial's product may not fit) against the
+ * limit max, at key of the study file: refused above it before any case is made. */
+static frStatus fr_study_limit(frCfg root, const char *key, double count, size_t max,
+                               frError *err) {
+  if (count <= (double)max) return FR_OK;
+  return fr_cfg_error(root, key, err,
+                      "expected at most %zu cases (--max-cases N runs up to %d), found %.15g", max,
+                      FR_STUDY_MAX_CASES, count);
+}
+
+/* Listed cases: each its name (the file-name rule; no two alike), values and overrides. */
+static frStatus fr_study_listed(frStudy *s, frCfg root, char **fixed, size_t nfixed, size_t max,
+                                frError *err) {
+  frCfg cs;
+  size_t n = 0;
+  frStatus st = fr_cfg_seq(root, "cases", FR_REQUIRED, &cs, &n, err);
+  if (st != FR_OK) return st;
+  if (n == 0) return fr_cfg_error(root, "cases", err, "expected at least one case, found none");
+  if ((st = fr_study_limit(root, "cases", (double)n, max, err))) return st;
   s->cases = calloc(n, sizeof *s->cases);
   if (!s->cases) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
   s->ncase = n;
-  size_t *perm = s->design == 1 ? malloc(n * sizeof *perm) : NULL;
-  if (s->design == 1 && !perm) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+  for (size_t i = 0; i < n && st == FR_OK; i++) {
+    frCfg c = fr_cfg_item(cs, i);
+    frStudyCase *k = &s->cases[i];
+    char **own = NULL;
+    size_t nown = 0, nv = 0;
+    st = fr_name_read(c, 0, k->name, sizeof k->name, err);
+    fr_cfg_mark(c, "name", k->at, sizeof k->at);
+    if (st == FR_OK && s->nfactor)
+      st = fr_cfg_real_list(c, "values", FR_REQUIRED, FR_STUDY_MAX_FACTORS, FR_BOUND_ANY, k->value,
+                            &nv, err);
+    if (st == FR_OK && nv != s->nfactor)
+      st = fr_cfg_error(c, "values", err, "expected %zu values (one per factor), found %zu",
+                        s->nfactor, nv);
+    if (st == FR_OK) st = fr_strings(c, "set", &own, &nown, err);
+    if (st == FR_OK) st = fr_cfg_bool(c, "reference", FR_OPTIONAL, &k->reference, err);
+    if (st == FR_OK)
+      st = fr_case_make(s, k, (const char *const *)fixed, nfixed, (const char *const *)own, nown,
+                        err);
+    fr_strings_free(own);
+  }
+  size_t twin, i = st == FR_OK ? fr_study_twin(s->cases[0].name, sizeof s->cases[0], n, &twin) : n;
+  if (i < n) /* one folder for both: the second would run into the first */
+    st = fr_cfg_error(fr_cfg_item(cs, i), "name", err,
+                      "expected a case name of its own, found '%s' (the case at %s; names "
+                      "differing only in case are one folder on some file systems)",
+                      s->cases[i].name, s->cases[twin].at);
+  return st;
+}
+
+/* A factorial's or a hypercube's cases: the values of each (a hypercube's drawn here). */
+static void fr_study_values(frStudy *s, size_t n, long seed, size_t *perm) {
   uint64_t rng = (uint64_t)seed;
   for (size_t f = 0; f < s->nfactor && s->design == 1; f++) {
     for (size_t i = 0; i < n; i++)
@@ -199,38 +253,79 @@ static frStatus fr_study_cases(frStudy *s, frCfg root, char **fixed, size_t nfix
                                        : x->lo + u * (x->hi - x->lo);
     }
   }
+  for (size_t i = 0; i < n && s->design == 0; i++) { /* the last factor fastest */
+    size_t r = i;
+    for (size_t f = s->nfactor; f-- > 0;) {
+      s->cases[i].value[f] = s->factor[f].value[r % s->factor[f].nvalue];
+      r /= s->factor[f].nvalue;
+    }
+  }
+}
+
+/* The cases of the design, at most max of them. */
+static frStatus fr_study_cases(frStudy *s, frCfg root, char **fixed, size_t nfixed, long samples,
+                               long seed, size_t max, frError *err) {
+  if (s->design == 2) return fr_study_listed(s, root, fixed, nfixed, max, err);
+  double count = (double)samples;
+  if (s->design == 0) {
+    count = 1;
+    for (size_t f = 0; f < s->nfactor; f++) {
+      if (s->factor[f].nvalue == 0)
+        return fr_error_set(err, FR_ERR_INPUT, "%s: factor %s: a factorial needs a count",
+                            s->factor[f].at, s->factor[f].name);
+      count *= (double)s->factor[f].nvalue;
+    }
+  }
+  frStatus st = fr_study_limit(root, s->design == 0 ? "factors" : "samples", count, max, err);
+  if (st != FR_OK) return st;
+  size_t n = (size_t)count;
+  s->cases = calloc(n, sizeof *s->cases);
+  if (!s->cases) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+  s->ncase = n;
+  size_t *perm = s->design == 1 ? malloc(n * sizeof *perm) : NULL;
+  if (s->design == 1 && !perm) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+  fr_study_values(s, n, seed, perm);
   free(perm);
   for (size_t i = 0; i < n && st == FR_OK; i++) {
-    frStudyCase *c = &s->cases[i];
-    if (s->design == 0) { /* the last factor fastest */
-      size_t r = i;
-      for (size_t f = s->nfactor; f-- > 0;) {
-        c->value[f] = s->factor[f].value[r % s->factor[f].nvalue];
-        r /= s->factor[f].nvalue;
-      }
-    }
-    snprintf(c->name, sizeof c->name, "%05zu", i);
-    st = fr_case_make(s, c, (const char *const *)fixed, nfixed, NULL, 0, err);
+    snprintf(s->cases[i].name, sizeof s->cases[i].name, "%05zu", i);
+    st = fr_case_make(s, &s->cases[i], (const char *const *)fixed, nfixed, NULL, 0, err);
   }
   return st;
 }
 
-/* Each factor's keys at each of its values (a range: both ends) alone, and each listed case's
+/* The values factor x is checked at: its smallest and largest (a range's ends, a list's
+ * extremes: a key's bounds are an interval) and, where both are whole numbers, the first of
+ * its values that is not (a key that takes whole numbers refuses it): at most 3, whatever
+ * the number of values, so a study loads in time proportional to its factors. */
+static size_t fr_check_values(const frStudyFactor *x, double v[3]) {
+  size_t n = 0;
+  v[n++] = x->lo;
+  if (x->hi != x->lo) v[n++] = x->hi;
+  if (x->lo != floor(x->lo) || x->hi != floor(x->hi)) return n;
+  for (size_t i = 0; i < x->nvalue; i++)
+    if (x->value[i] != floor(x->value[i])) {
+      v[n++] = x->value[i];
+      break;
+    }
+  return n;
+}
+
+/* Each factor's keys at its check values alone (fr_check_values), and each listed case's
  * overrides, against the base scenario and its vehicle: an error is the factor's or the
  * case's, at its mark in the study file. */
 static frStatus fr_study_check(frStudy *s, char **fixed, frError *err) {
   for (size_t f = 0; f < s->nfactor; f++) {
     const frStudyFactor *x = &s->factor[f];
     if (s->design == 2 && x->nvalue == 0) continue; /* the listed cases give its values */
-    size_t nv = x->nvalue ? x->nvalue : 2;
+    double vals[3];
+    size_t nv = fr_check_values(x, vals);
     for (size_t v = 0; v < nv; v++) {
-      double val = x->nvalue ? x->value[v] : (v ? x->hi : x->lo);
       char *set[FR_STUDY_MAX_KEYS + 64];
       char buf[FR_STUDY_MAX_KEYS][512], num[FR_FMT_G17_MAX];
       size_t k = 0;
       for (size_t i = 0; fixed && fixed[i] && k < 64; i++)
         set[k++] = fixed[i];
-      fr_fmt_g17(val, num);
+      fr_fmt_g17(vals[v], num);
       for (size_t j = 0; j < x->nkey; j++) {
         snprintf(buf[j], sizeof buf[j], "%s=%s", x->key[j], num);
         set[k++] = buf[j];
@@ -239,7 +334,7 @@ static frStatus fr_study_check(frStudy *s, char **fixed, frError *err) {
       frError e;
       fr_error_clear(&e);
       if (fr_case_check(s->scenario, (const char *const *)set, &e) != FR_OK)
-        return fr_error_set(err, FR_ERR_INPUT, "%s: factor %s at %g: %s", x->at, x->name, val,
+        return fr_error_set(err, FR_ERR_INPUT, "%s: factor %s at %g: %s", x->at, x->name, vals[v],
                             e.msg);
     }
   }
@@ -253,21 +348,12 @@ static frStatus fr_study_check(frStudy *s, char **fixed, frError *err) {
   return FR_OK;
 }
 
-static frStatus fr_study_doc(frDoc *doc, frStudy *s, frError *err) {
-  frCfg root = fr_doc_root(doc), fs, outs;
-  static const char *const designs[] = {"factorial", "lhs", "cases", NULL};
-  long samples = 0, seed = 1;
-  size_t nf = 0, no = 0;
-  frStatus st = fr_cfg_string(root, "name", FR_REQUIRED, s->name, sizeof s->name, err);
-  if (st == FR_OK)
-    st = fr_cfg_file(root, "scenario", FR_REQUIRED, s->scenario, sizeof s->scenario, err);
-  if (st == FR_OK) st = fr_cfg_choice(root, "design", FR_OPTIONAL, designs, &s->design, err);
-  if (st == FR_OK && s->design == 1)
-    st = fr_cfg_int(root, "samples", FR_REQUIRED, 2, FR_STUDY_MAX_CASES, &samples, err);
-  if (st == FR_OK && s->design == 1)
-    st = fr_cfg_int(root, "seed", FR_OPTIONAL, 0, 2147483647L, &seed, err);
-  if (st == FR_OK)
-    st = fr_cfg_seq(root, "factors", s->design == 2 ? FR_OPTIONAL : FR_REQUIRED, &fs, &nf, err);
+/* The factors: each read, no two named alike (one column, one figure for both). */
+static frStatus fr_study_factors(frCfg root, frStudy *s, frError *err) {
+  frCfg fs;
+  size_t nf = 0, twin;
+  frStatus st =
+      fr_cfg_seq(root, "factors", s->design == 2 ? FR_OPTIONAL : FR_REQUIRED, &fs, &nf, err);
   if (st == FR_OK && s->design != 2 && nf == 0)
     st = fr_cfg_error(root, "factors", err, "expected at least one factor, found none");
   if (st == FR_OK && nf > FR_STUDY_MAX_FACTORS)
@@ -279,36 +365,74 @@ static frStatus fr_study_doc(frDoc *doc, frStudy *s, frError *err) {
     st = fr_factor_read(x, &s->factor[f], s->design, err);
     s->nfactor = f + 1;
   }
-  if (st == FR_OK && fr_cfg_has(root, "outputs")) {
-    if ((st = fr_cfg_seq(root, "outputs", FR_REQUIRED, &outs, &no, err))) return st;
-    if (no == 0 || no > FR_STUDY_MAX_OUTPUTS)
-      return fr_cfg_error(root, "outputs", err, "expected 1 to %d summary.json paths, found %zu",
-                          FR_STUDY_MAX_OUTPUTS, no);
-    for (size_t i = 0; i < no && st == FR_OK; i++)
-      st = fr_cfg_item_string(outs, i, s->out[i], sizeof s->out[i], err);
-    s->nout = no;
-  } else if (st == FR_OK) {
+  size_t f = st == FR_OK ? fr_study_twin(s->factor[0].name, sizeof s->factor[0], nf, &twin) : nf;
+  if (f < nf)
+    st = fr_cfg_error(fr_cfg_item(fs, f), "name", err,
+                      "expected a factor name of its own, found '%s' (the factor at %s)",
+                      s->factor[f].name, s->factor[twin].at);
+  return st;
+}
+
+/* The outputs (summary.json paths, columns of sweep.csv): no two alike. */
+static frStatus fr_study_outputs(frCfg root, frStudy *s, frError *err) {
+  frCfg outs;
+  size_t no = 0;
+  if (!fr_cfg_has(root, "outputs")) {
     for (; fr_study_outputs_default[s->nout]; s->nout++)
       snprintf(s->out[s->nout], sizeof s->out[0], "%s", fr_study_outputs_default[s->nout]);
+    return FR_OK;
   }
+  frStatus st = fr_cfg_seq(root, "outputs", FR_REQUIRED, &outs, &no, err);
+  if (st != FR_OK) return st;
+  if (no == 0 || no > FR_STUDY_MAX_OUTPUTS)
+    return fr_cfg_error(root, "outputs", err, "expected 1 to %d summary.json paths, found %zu",
+                        FR_STUDY_MAX_OUTPUTS, no);
+  for (size_t i = 0; i < no && st == FR_OK; i++) {
+    st = fr_cfg_item_string(outs, i, s->out[i], sizeof s->out[i], err);
+    for (size_t j = 0; j < i && st == FR_OK; j++)
+      if (!strcmp(s->out[i], s->out[j]))
+        st = fr_cfg_error(root, "outputs", err, "expected each output once, found '%s' twice",
+                          s->out[i]);
+  }
+  s->nout = no;
+  return st;
+}
+
+static frStatus fr_study_doc(frDoc *doc, frStudy *s, size_t max, frError *err) {
+  frCfg root = fr_doc_root(doc);
+  static const char *const designs[] = {"factorial", "lhs", "cases", NULL};
+  long samples = 0, seed = 1;
+  frStatus st = fr_cfg_string(root, "name", FR_REQUIRED, s->name, sizeof s->name, err);
+  if (st == FR_OK)
+    st = fr_cfg_file(root, "scenario", FR_REQUIRED, s->scenario, sizeof s->scenario, err);
+  if (st == FR_OK) st = fr_cfg_choice(root, "design", FR_OPTIONAL, designs, &s->design, err);
+  if (st == FR_OK && s->design == 1)
+    st = fr_cfg_int(root, "samples", FR_REQUIRED, 2, FR_STUDY_MAX_CASES, &samples, err);
+  if (st == FR_OK && s->design == 1)
+    st = fr_cfg_int(root, "seed", FR_OPTIONAL, 0, 2147483647L, &seed, err);
+  if (st == FR_OK) st = fr_study_factors(root, s, err);
+  if (st == FR_OK) st = fr_study_outputs(root, s, err);
   char **fixed = NULL;
   size_t nfixed = 0;
   if (st == FR_OK) st = fr_strings(root, "set", &fixed, &nfixed, err);
-  if (st == FR_OK) st = fr_study_cases(s, root, fixed, nfixed, samples, seed, err);
+  if (st == FR_OK) st = fr_study_cases(s, root, fixed, nfixed, samples, seed, max, err);
   if (st == FR_OK) st = fr_doc_check_unknown(root.doc, err);
   if (st == FR_OK) st = fr_study_check(s, fixed, err);
   fr_strings_free(fixed);
   return st;
 }
 
-frStatus fr_study_load(const char *path, frStudy **out, frError *err) {
+frStatus fr_study_load(const char *path, size_t max_cases, frStudy **out, frError *err) {
   *out = NULL;
   frStudy *s = calloc(1, sizeof *s);
   if (!s) return fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
   snprintf(s->path, sizeof s->path, "%s", path);
+  size_t max = max_cases == 0                   ? FR_STUDY_CASES_DEFAULT
+               : max_cases < FR_STUDY_MAX_CASES ? max_cases
+                                                : FR_STUDY_MAX_CASES;
   frDoc *doc = NULL;
   frStatus st = fr_doc_load(path, &doc, err);
-  if (st == FR_OK) st = fr_study_doc(doc, s, err);
+  if (st == FR_OK) st = fr_study_doc(doc, s, max, err);
   fr_doc_free(doc);
   if (st != FR_OK) {
     fr_study_free(s);

@@ -10,6 +10,11 @@ typedef struct frMergeRow {
   double out[FR_STUDY_MAX_OUTPUTS];
 } frMergeRow;
 
+/* The first of n names (stride bytes apart from names) in their order that an earlier one
+ * has, ignoring case (a case-blind file system makes them one file): its index, and the
+ * earlier one's in *twin; n when no two are alike. */
+size_t fr_study_twin(const char *names, size_t stride, size_t n, size_t *twin);
+
 /* effects.csv and effect_<factor>.png (factorial, hypercube) or cases.png (listed cases) into
  * dir; a plot that cannot be made is a warning. */
 frStatus fr_study_plots(const frStudy *s, const frMergeRow *rows, const char *dir, frError *err);

@@ -72,10 +72,18 @@ static void fr_csv_field(FILE *fp, const char *s) {
   fputc('"', fp);
 }
 
+frStatus fr_study_case_path(const frStudy *s, size_t i, const char *dir, const char *suffix,
+                            char *buf, size_t size, frError *err) {
+  char cases[4200];
+  frStatus st = fr_path_join(cases, sizeof cases, dir, "cases", err);
+  return st == FR_OK ? fr_path_join_name(buf, size, cases, "", s->cases[i].name, suffix, err) : st;
+}
+
 static void fr_merge_read(const frStudy *s, const char *dir, size_t i, frMergeRow *r) {
   char path[4200];
-  snprintf(path, sizeof path, "%s/cases/%s/summary.json", dir, s->cases[i].name);
-  json_t *j = json_load_file(path, 0, NULL);
+  json_t *j = fr_study_case_path(s, i, dir, "/summary.json", path, sizeof path, NULL) == FR_OK
+                  ? json_load_file(path, 0, NULL)
+                  : NULL;
   r->error[0] = 0;
   for (size_t k = 0; k < s->nout; k++)
     r->out[k] = NAN;
@@ -216,12 +224,12 @@ static frStatus fr_study_json_read(json_t *j, frStudy *s, const char *path, frEr
     json_t *x = json_array_get(fs, f), *v = json_object_get(x, "values");
     json_t *r = json_object_get(x, "range"), *ks = json_object_get(x, "keys");
     const char *n = json_string_value(json_object_get(x, "name"));
-    if (!n || !json_is_array(v) || !fr_json_numbers(v) || !json_is_array(r) ||
+    if (!fr_name_ok(n) || !json_is_array(v) || !fr_json_numbers(v) || !json_is_array(r) ||
         json_array_size(r) != 2 || !fr_json_numbers(r) || !json_is_array(ks) ||
         json_array_size(ks) > FR_STUDY_MAX_KEYS)
       return fr_error_set(err, FR_ERR_INPUT,
-                          "%s: factor %zu: expected a name, keys, numeric values and a range", path,
-                          f + 1);
+                          "%s: factor %zu: expected %s, keys, numeric values and a range", path,
+                          f + 1, FR_NAME_RULE);
     snprintf(s->factor[f].name, sizeof s->factor[f].name, "%s", n);
     s->factor[f].nkey = json_array_size(ks);
     for (size_t i = 0; i < s->factor[f].nkey; i++) {
@@ -252,11 +260,11 @@ static frStatus fr_study_json_read(json_t *j, frStudy *s, const char *path, frEr
     json_t *c = json_array_get(cs, i), *v = json_object_get(c, "values");
     json_t *set = json_object_get(c, "set");
     const char *n = json_string_value(json_object_get(c, "name"));
-    if (!n || !json_is_array(v) || json_array_size(v) != s->nfactor || !fr_json_numbers(v) ||
-        strchr(n, '/') || (set && !json_is_array(set)))
+    if (!fr_name_ok(n) || !json_is_array(v) || json_array_size(v) != s->nfactor ||
+        !fr_json_numbers(v) || (set && !json_is_array(set)))
       return fr_error_set(err, FR_ERR_INPUT,
-                          "%s: case %zu: expected a name, %zu numeric values and its overrides",
-                          path, i, s->nfactor);
+                          "%s: case %zu: expected %s, %zu numeric values and its overrides", path,
+                          i, FR_NAME_RULE, s->nfactor);
     snprintf(s->cases[i].name, sizeof s->cases[i].name, "%s", n);
     s->cases[i].reference = json_is_true(json_object_get(c, "reference"));
     for (size_t f = 0; f < s->nfactor; f++)
@@ -274,6 +282,21 @@ static frStatus fr_study_json_read(json_t *j, frStudy *s, const char *path, frEr
       s->cases[i].nset = k + 1;
     }
   }
+  return FR_OK;
+}
+
+/* No two factors, no two cases of a study.json named alike (as fr_study_load refuses). */
+static frStatus fr_study_json_twins(const frStudy *s, const char *path, frError *err) {
+  size_t twin, f = fr_study_twin(s->factor[0].name, sizeof s->factor[0], s->nfactor, &twin);
+  if (f < s->nfactor)
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "%s: factor %zu: expected a name of its own, found '%s' (factor %zu)", path,
+                        f + 1, s->factor[f].name, twin + 1);
+  size_t i = s->ncase ? fr_study_twin(s->cases[0].name, sizeof s->cases[0], s->ncase, &twin) : 0;
+  if (i < s->ncase)
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "%s: case %zu: expected a name of its own, found '%s' (case %zu)", path, i,
+                        s->cases[i].name, twin);
   return FR_OK;
 }
 
@@ -317,6 +340,7 @@ frStatus fr_study_from_json(const char *path, frStudy **out, frError *err) {
   frStudy *s = calloc(1, sizeof *s);
   frStatus st = s ? fr_study_json_read(j, s, path, err)
                   : fr_error_set(err, FR_ERR_NOMEM, "study: out of memory");
+  if (st == FR_OK) st = fr_study_json_twins(s, path, err);
   json_decref(j);
   if (st != FR_OK) {
     fr_study_free(s);

@@ -93,11 +93,10 @@ static frStatus fr_effects(const frStudy *s, const frMergeRow *rows, const char 
   size_t no = s->nout;
   /* a PNG a factor, from a CSV of its rows */
   for (size_t fa = 0; fa < s->nfactor; fa++) {
-    char csv[4200], png[4200], name[160], title[256];
-    snprintf(name, sizeof name, ".effect_%s.csv", s->factor[fa].name);
-    if ((st = fr_path_join(csv, sizeof csv, dir, name, err))) return st;
-    snprintf(name, sizeof name, "effect_%s.png", s->factor[fa].name);
-    if ((st = fr_path_join(png, sizeof png, dir, name, err))) return st;
+    char csv[4200], png[4200], title[256];
+    const char *name = s->factor[fa].name;
+    if ((st = fr_path_join_name(csv, sizeof csv, dir, ".effect_", name, ".csv", err))) return st;
+    if ((st = fr_path_join_name(png, sizeof png, dir, "effect_", name, ".png", err))) return st;
     FILE *out = fopen(csv, "w");
     if (!out) continue;
     fr_effect_head(s, out, "level");
@@ -177,8 +176,9 @@ frStatus fr_study_ipi(const frStudy *s, const char *dir, frError *err) {
   size_t which[FR_IPI_CASES], n = 0, nf = 0;
   for (size_t i = 0; i < s->ncase && n < FR_IPI_CASES; i++) {
     char path[4200];
-    snprintf(path, sizeof path, "%s/cases/%s/summary.json", dir, s->cases[i].name);
-    json_t *j = json_load_file(path, 0, NULL);
+    json_t *j = fr_study_case_path(s, i, dir, "/summary.json", path, sizeof path, NULL) == FR_OK
+                    ? json_load_file(path, 0, NULL)
+                    : NULL;
     json_t *x = json_object_get(json_object_get(j, "body"), "ipi_z_m_s2_per_N");
     size_t m = json_array_size(json_object_get(x, "freq_hz"));
     if (x && m && (nf == 0 || m == nf)) {

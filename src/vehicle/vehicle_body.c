@@ -12,6 +12,7 @@
 #include "flexbody/bdf.h"
 #include "flexbody/fe.h"
 #include "flexbody/modal.h"
+#include "flexride/output.h"
 #include "vehicle_internal.h"
 
 /* The loaded model: a deck's FE model or a modal file (one of them). */
@@ -115,6 +116,8 @@ static frStatus fr_body_points(frCfg m, const frBodyFile *b, frVehicleModel *vm,
     if (!fr_cfg_key_at(p, i, key, sizeof key) || strlen(key) >= sizeof vm->point[0].name)
       return fr_cfg_error(m, "points", err, "expected point names of at most %zu characters",
                           sizeof vm->point[0].name - 1);
+    if (!fr_name_ok(key)) /* a point names files (compare's plots) and columns */
+      return fr_cfg_error(p, key, err, "expected %s, found '%s'", FR_NAME_RULE, key);
     long id = 0;
     if ((st = fr_cfg_int(p, key, FR_REQUIRED, 1, 999999999, &id, err))) return st;
     frMeasPoint *q = &vm->point[vm->npoint];

@@ -102,7 +102,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   frError err;
   fr_error_clear(&err);
   frStudy *s = NULL;
-  frStatus st = fr_study_load(path, &s, &err);
+  frStatus st = fr_study_load(path, 0, &s, &err);
   if (getenv("FUZZ_STUDY_VERBOSE")) /* what each input gave, for a look at the corpus */
     fprintf(stderr, "%s\n", st == FR_OK ? "study read" : err.msg);
   check_error(st, &err);

@@ -30,6 +30,21 @@ frStatus fr_mkdir_p(const char *dir, frError *err);
 /* dir + "/" + name into buf; FR_ERR_IO if it does not fit. */
 frStatus fr_path_join(char *buf, size_t size, const char *dir, const char *name, frError *err);
 
+/* Names that input gives to files (a study's cases and factors, a body's measurement points,
+ * an input file's stem for the default output folder): 1 to FR_NAME_MAX characters of
+ * [A-Za-z0-9_.+-], the first neither '.' nor '-', so never "." or "..", a path, an absolute
+ * name, a hidden file or an option. */
+#define FR_NAME_MAX 63
+#define FR_NAME_RULE "a name of 1 to 63 letters, digits and _ . + - (the first neither '.' nor '-')"
+/* 1 if name may become a file or folder name (the rule above). */
+int fr_name_ok(const char *name);
+/* dir + "/" + prefix + name + suffix into buf, where name came from input and prefix and
+ * suffix are the program's own: the one way a path is built from an input's name.
+ * FR_ERR_INPUT ("DIR: expected " FR_NAME_RULE ", found 'NAME'") unless fr_name_ok(name);
+ * FR_ERR_IO if it does not fit. */
+frStatus fr_path_join_name(char *buf, size_t size, const char *dir, const char *prefix,
+                           const char *name, const char *suffix, frError *err);
+
 /* The set of output files of one command, all or nothing: fr_out_stage_begin creates the
  * output folder (with its parents) and a staging folder inside it before any work, so a
  * folder that cannot be created or written is found first (FR_ERR_INPUT, exit 2); the command

@@ -18,7 +18,8 @@ extern "C" {
 #define FR_STUDY_MAX_KEYS 8 /* keys one factor drives */
 #define FR_STUDY_MAX_FACTORS 16
 #define FR_STUDY_MAX_OUTPUTS 64
-#define FR_STUDY_MAX_CASES 100000
+#define FR_STUDY_MAX_CASES 100000    /* cases of a design, --max-cases at most */
+#define FR_STUDY_CASES_DEFAULT 10000 /* cases of a design without --max-cases */
 
 typedef struct frStudyFactor {
   char name[64];
@@ -54,9 +55,12 @@ typedef struct frStudy {
 
 /* Read and check a study file: every key, value and factor (an empty list, a value the
  * scenario refuses, an unknown dotted key: FR_ERR_INPUT at the factor's file:line:col). The
- * keys are checked by loading the base scenario and its vehicle with each factor's first
- * value (no body modes solved). */
-frStatus fr_study_load(const char *path, frStudy **out, frError *err);
+ * keys are checked by loading the base scenario and its vehicle with each factor's smallest
+ * and largest value (a range's ends; no body modes solved), and each listed case's
+ * overrides. Factor and case names follow fr_name_ok (they name files), no two alike. A
+ * design of more than max_cases cases (0: FR_STUDY_CASES_DEFAULT; at most
+ * FR_STUDY_MAX_CASES) is refused before any case is made. */
+frStatus fr_study_load(const char *path, size_t max_cases, frStudy **out, frError *err);
 void fr_study_free(frStudy *s);
 /* The study's cases as JSON text (study.json of a sweep folder: the same study gives the same
  * bytes), into a new string the caller frees. */
@@ -65,6 +69,11 @@ char *fr_study_json(const frStudy *s);
  * their overrides, as fr_study_json wrote them; not the overrides' checks): for the merge of a
  * folder whose shards ran elsewhere. */
 frStatus fr_study_from_json(const char *path, frStudy **out, frError *err);
+/* A path of case i in sweep folder dir: dir/cases/<case name><suffix> (suffix the program's
+ * own: "" the case's folder, "/summary.json"), built by fr_path_join_name (FR_ERR_INPUT for a
+ * name that is not a file name). */
+frStatus fr_study_case_path(const frStudy *s, size_t i, const char *dir, const char *suffix,
+                            char *buf, size_t size, frError *err);
 /* What a merge found: cases missing and failed, and per output the best case (the smallest
  * value among the finished cases; ncase where none) and its value. */
 typedef struct frStudyMerged {
