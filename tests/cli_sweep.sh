@@ -5,7 +5,8 @@
 # uninterrupted one; three shards and sweep-merge give it too; a failing case is recorded with
 # its error while the others finish (exit 0); a Latin hypercube puts one sample per stratum;
 # bad input (an unknown dotted key, an unknown element group of the body, an empty value list, a refused value, a shard out of range,
-# another study in the same folder) is exit 2 with nothing written.
+# another study in the same folder, a case or factor name that is no file name or names two, a
+# design above 10000 cases without --max-cases) is exit 2 with nothing written.
 # usage: cli_sweep.sh SOURCE_DIR BINARY_DIR
 set -u
 src=$1 bin=$2
@@ -94,6 +95,60 @@ grep -q "unknown_group.yaml:4:12: factor mounts at 2: .*body.scale_section.STRUT
 bad tests/sweep/small.yaml --shard 4/3
 grep -q -- '--shard: expected K/N with 1 <= K <= N' "$tmp/bad.txt" || fail "shard: $(cat "$tmp/bad.txt")"
 bad tests/sweep/small.yaml --shard 0/3
+# names that name files and columns: a case climbing out of the sweep folder (it wrote
+# DIR/../evil with exit 0), an absolute name, a leading dot or dash, a slash, a space; a
+# factor named like a column of sweep.csv; two factors or two cases of one name
+bad tests/sweep/escape.yaml
+grep -q "escape.yaml:9:12: cases.0.name: expected a name of 1 to 63 letters, digits and _ . + - (the first neither '.' nor '-'), found '../../evil'" "$tmp/bad.txt" ||
+  fail "escape: $(cat "$tmp/bad.txt")"
+[ ! -e "$tmp/evil" ] || fail "escape: wrote $tmp/evil outside the sweep folder"
+mkdir -p "$tmp/names"
+for name in /tmp/flexride_abs .hidden -dash a/b 'x y' '..' ''; do
+  f=$tmp/names/case.yaml
+  printf 'name: n\nscenario: %s/scenarios/bump_bar_40kph.yaml\ndesign: cases\nfactors:\n  - {name: speed, keys: [speed]}\ncases:\n  - {name: "%s", values: [30]}\n' "$src" "$name" > "$f"
+  bad "$f"
+  grep -q "case.yaml:7:12: cases.0.name: expected a name of 1 to 63 letters.*, found '$name'" "$tmp/bad.txt" ||
+    fail "case name '$name': $(cat "$tmp/bad.txt")"
+  f=$tmp/names/factor.yaml
+  printf 'name: n\nscenario: %s/scenarios/bump_bar_40kph.yaml\nfactors:\n  - {name: "%s", keys: [speed], values: [30]}\n' "$src" "$name" > "$f"
+  bad "$f"
+  grep -q "factor.yaml:4:12: factors.0.name: expected a name of 1 to 63 letters.*, found '$name'" "$tmp/bad.txt" ||
+    fail "factor name '$name': $(cat "$tmp/bad.txt")"
+done
+[ ! -e /tmp/flexride_abs ] || fail "an absolute case name wrote /tmp/flexride_abs"
+printf 'name: n\nscenario: %s/scenarios/bump_bar_40kph.yaml\nfactors:\n  - {name: status, keys: [speed], values: [30]}\n' "$src" > "$tmp/names/column.yaml"
+bad "$tmp/names/column.yaml"
+grep -q "column.yaml:4:12: factors.0.name: expected a factor name other than sweep.csv's columns case, status and error, found 'status'" "$tmp/bad.txt" ||
+  fail "factor named status: $(cat "$tmp/bad.txt")"
+bad tests/sweep/dup_factor.yaml
+grep -q "dup_factor.yaml:6:12: factors.1.name: expected a factor name of its own, found 'sp' (the factor at tests/sweep/dup_factor.yaml:5:12)" "$tmp/bad.txt" ||
+  fail "two factors sp: $(cat "$tmp/bad.txt")"
+bad tests/sweep/dup_case.yaml
+grep -q "dup_case.yaml:11:12: cases.2.name: expected a case name of its own, found 'a' (the case at tests/sweep/dup_case.yaml:9:12" "$tmp/bad.txt" ||
+  fail "cases A and a: $(cat "$tmp/bad.txt")"
+# a merge of a study.json whose case names climb out (a folder written by hand)
+mkdir -p "$tmp/tamper" && sed 's/"name": "00000"/"name": "..\/..\/x"/' "$tmp/a/study.json" > "$tmp/tamper/study.json"
+"$fr" sweep-merge "$tmp/tamper" 2> "$tmp/tamper.txt"; rc=$?
+[ $rc -eq 2 ] || fail "merge of a climbing case name: exit $rc"
+grep -q "study.json: case 0: expected a name of 1 to 63 letters" "$tmp/tamper.txt" || fail "merge of a climbing case name: $(cat "$tmp/tamper.txt")"
+[ ! -e "$tmp/tamper/sweep.csv" ] || fail "merge of a climbing case name: wrote sweep.csv"
+
+# a design above 10000 cases needs --max-cases (66000 planned silently before); with it, the
+# study loads at once (each factor checked at its ends: 33000 checks took 48 s) and runs
+bad tests/sweep/many_cases.yaml
+grep -q "many_cases.yaml:6:6: factors: expected at most 10000 cases (--max-cases N runs up to 100000), found 66000" "$tmp/bad.txt" ||
+  fail "many cases: $(cat "$tmp/bad.txt")"
+bad tests/sweep/many_cases.yaml --max-cases 0
+grep -q -- "--max-cases: expected 1..100000, found '0'" "$tmp/bad.txt" || fail "--max-cases 0: $(cat "$tmp/bad.txt")"
+t0=$(date +%s)
+"$fr" -q sweep tests/sweep/many_cases.yaml --max-cases 66000 --shard 1/66000 --out "$tmp/many" 2> "$tmp/many.txt" ||
+  fail "many cases with --max-cases: exit $?: $(cat "$tmp/many.txt")"
+t=$(( $(date +%s) - t0 ))
+[ "$(ls "$tmp/many/cases")" = 00000 ] || fail "many cases: case folders $(ls "$tmp/many/cases" | head)"
+[ "$t" -lt 20 ] || fail "many cases: $t s to load and run one case"
+rm -rf "$tmp/many"
+echo "many cases: 66000 planned, one run, $t s"
+
 # another study in the same folder
 "$fr" sweep tests/sweep/lhs.yaml --out "$tmp/a" 2> "$tmp/other.txt"; rc=$?
 [ $rc -eq 2 ] || fail "another study: exit $rc"
