@@ -300,6 +300,20 @@ fr_add_cli_test(NAME cli_config_bad_set EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_config_bad_set
   COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set solver.dt=-1
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_config_bad_set)
+# Names that input gives files follow one rule (README "Names that become files"): a body's
+# measurement point named /../../pwn (compare wrote its plots beside --out) is refused at its
+# mark with nothing written; an input whose file name is no folder name gets no default
+# out/<name> (out/.. was the working folder), in every command.
+fr_add_cli_test(NAME cli_compare_point_escape EXPECT_EXIT 2
+  EXPECT_STDERR "point_escape_vehicle.yaml:9:17: body.points./../../pwn: expected a name of 1 to 63 letters, digits and _ . \\+ - \\(the first neither '.' nor '-'\\), found '/../../pwn'"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_compare_point_escape/out
+  COMMAND $<TARGET_FILE:flexride_cli> compare tests/malformed/point_escape.yaml -q
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_compare_point_escape/out)
+foreach(cmd run kc sweep modes)
+  fr_add_cli_test(NAME cli_${cmd}_default_out_dots EXPECT_EXIT 2
+    EXPECT_STDERR "flexride ${cmd}: --out: the default folder out/<input file name> needs a name of 1 to 63 letters.*, found '..': name the folder with --out DIR"
+    COMMAND $<TARGET_FILE:flexride_cli> ${cmd} tests/...yaml)
+endforeach()
 # Output folders are checked before any work (exit 2, the folder named) and input folders are
 # bad input; the shared staging and its stale-file rule are tested in test_cli_metrics.
 fr_add_cli_test(NAME cli_run_out_blocked EXPECT_EXIT 2
