@@ -13,11 +13,19 @@
 
 static void test_name_rule(void **state) {
   (void)state;
-  static const char *const ok[] = {"a", "A-1", "00017", "x.y", "a..b", "v_1.5+x-y", "Z.", "a-",
-                                   "012345678901234567890123456789012345678901234567890123456789012"};
-  static const char *const bad[] = {"", ".", "..", "../x", "/abs", "a/b", ".hidden", "-rf",
-                                    "a b", "a\\b", "tab\t", "x:y", "a,b", "\"q\"", "\xc3\xa9",
-                                    "0123456789012345678901234567890123456789012345678901234567890123"};
+  static const char *const ok[] = {
+      "a",   "A-1",  "00017",
+      "x.y", "a..b", "v_1.5+x-y",
+      "Z.",  "a-",   "012345678901234567890123456789012345678901234567890123456789012"};
+  static const char *const bad[] = {
+      "",         ".",
+      "..",       "../x",
+      "/abs",     "a/b",
+      ".hidden",  "-rf",
+      "a b",      "a\\b",
+      "tab\t",    "x:y",
+      "a,b",      "\"q\"",
+      "\xc3\xa9", "0123456789012345678901234567890123456789012345678901234567890123"};
   for (size_t i = 0; i < sizeof ok / sizeof ok[0]; i++)
     if (!fr_name_ok(ok[i])) fail_msg("'%s' refused", ok[i]);
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)

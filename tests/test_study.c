@@ -52,16 +52,17 @@ static frStudy *load(const char *text, size_t max, const char *fragment) {
 
 static void test_names_refused(void **state) {
   (void)state;
-  static const char *const bad[] = {"../../evil", "/tmp/evil", "..", ".", ".hidden", "-rf",
-                                    "a/b", "a b", "x\\\\y", "", "tab\\t"};
+  static const char *const bad[] = {"../../evil", "/tmp/evil", "..",     ".", ".hidden", "-rf",
+                                    "a/b",        "a b",       "x\\\\y", "",  "tab\\t"};
   char text[1024], want[256];
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
     snprintf(text, sizeof text,
              HEAD "design: cases\nfactors:\n  - {name: speed, keys: [speed]}\ncases:\n"
                   "  - {name: \"%s\", values: [30]}\n",
              bad[i]);
-    load(text, 0, "study.yaml:7:12: cases.0.name: expected a name of 1 to 63 letters, digits "
-                  "and _ . + - (the first neither '.' nor '-'), found '");
+    load(text, 0,
+         "study.yaml:7:12: cases.0.name: expected a name of 1 to 63 letters, digits "
+         "and _ . + - (the first neither '.' nor '-'), found '");
     snprintf(text, sizeof text, HEAD "factors:\n  - {name: \"%s\", keys: [speed], values: [30]}\n",
              bad[i]);
     snprintf(want, sizeof want, "study.yaml:4:12: factors.0.name: expected a name of 1 to 63");
@@ -98,13 +99,15 @@ static void test_twins(void **state) {
   (void)state;
   load(HEAD "factors:\n  - {name: sp, keys: [speed], values: [30]}\n"
             "  - {name: SP, keys: [damper_scale], values: [1]}\n",
-       0, "study.yaml:5:12: factors.1.name: expected a factor name of its own, found 'SP' (the "
-          "factor at " STUDY ":4:12)");
+       0,
+       "study.yaml:5:12: factors.1.name: expected a factor name of its own, found 'SP' (the "
+       "factor at " STUDY ":4:12)");
   load(HEAD "design: cases\nfactors:\n  - {name: speed, keys: [speed]}\ncases:\n"
             "  - {name: A, values: [30]}\n  - {name: B, values: [31]}\n"
             "  - {name: b, values: [32]}\n  - {name: a, values: [33]}\n",
-       0, "study.yaml:9:12: cases.2.name: expected a case name of its own, found 'b' (the case at "
-          STUDY ":8:12;");
+       0,
+       "study.yaml:9:12: cases.2.name: expected a case name of its own, found 'b' (the case "
+       "at " STUDY ":8:12;");
   load(HEAD "factors:\n  - {name: sp, keys: [speed], values: [30]}\n"
             "outputs: [points.driver_seat.z.rmsi_peak, points.driver_seat.z.rmsi_peak]\n",
        0, "outputs: expected each output once, found 'points.driver_seat.z.rmsi_peak' twice");
@@ -127,8 +130,9 @@ static void test_case_limit(void **state) {
   static const char many[] = HEAD "factors:\n  - {name: speed, keys: [speed], range: [17, 40, "
                                   "33000]}\n  - {name: d, keys: [damper_scale], values: [1, "
                                   "1.2]}\n";
-  load(many, 0, "study.yaml:4:6: factors: expected at most 10000 cases (--max-cases N runs up "
-                "to 100000), found 66000");
+  load(many, 0,
+       "study.yaml:4:6: factors: expected at most 10000 cases (--max-cases N runs up "
+       "to 100000), found 66000");
   load(many, 65999, "expected at most 65999 cases");
   double t0 = fr_now();
   frStudy *s = load(many, 66000, NULL);
@@ -144,9 +148,11 @@ static void test_case_limit(void **state) {
   load(HEAD "design: lhs\nsamples: 10001\nfactors:\n  - {name: a, keys: [speed], range: [17, "
             "40]}\n",
        0, "study.yaml:4:10: samples: expected at most 10000 cases");
-  load(HEAD "design: cases\nfactors:\n  - {name: a, keys: [speed]}\ncases:\n"
-            "  - {name: x, values: [30]}\n  - {name: y, values: [31]}\n",
-       1, "study.yaml:7:6: cases: expected at most 1 cases (--max-cases N runs up to 100000), found 2");
+  load(
+      HEAD "design: cases\nfactors:\n  - {name: a, keys: [speed]}\ncases:\n"
+           "  - {name: x, values: [30]}\n  - {name: y, values: [31]}\n",
+      1,
+      "study.yaml:7:6: cases: expected at most 1 cases (--max-cases N runs up to 100000), found 2");
 }
 
 /* A factor is checked at its ends and, inside, at its first value a whole-number key
@@ -155,8 +161,8 @@ static void test_checked_values(void **state) {
   (void)state;
   load(HEAD "factors:\n  - {name: m, keys: [body.modes], range: [10, 20, 4]}\n", 0,
        "study.yaml:4:12: factor m at 13.3333: --set:1:12: body.modes: expected an integer");
-  frStudy *s = load(HEAD "factors:\n  - {name: m, keys: [body.modes], range: [10, 20, 3]}\n", 0,
-                    NULL);
+  frStudy *s =
+      load(HEAD "factors:\n  - {name: m, keys: [body.modes], range: [10, 20, 3]}\n", 0, NULL);
   assert_int_equal(s->ncase, 3);
   fr_study_free(s);
   load(HEAD "factors:\n  - {name: d, keys: [damper_scale], values: [0.8, 1.2, -0.5, 1]}\n", 0,
@@ -201,8 +207,8 @@ static void test_json_names(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_names_refused), cmocka_unit_test(test_names_accepted),
-      cmocka_unit_test(test_twins),         cmocka_unit_test(test_case_limit),
+      cmocka_unit_test(test_names_refused),  cmocka_unit_test(test_names_accepted),
+      cmocka_unit_test(test_twins),          cmocka_unit_test(test_case_limit),
       cmocka_unit_test(test_checked_values), cmocka_unit_test(test_json_names),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -206,11 +206,13 @@ frStatus fr_out_stage_publish(frOutStage *s, const char *const *owned, frError *
     fr_out_stage_abort(s);
     return FR_OK;
   }
-  /* stale outputs: the command's own names that this run did not write */
+  /* stale outputs: the command's own names that this run did not write (a name that is no
+     plain file name, one made from input, never removes anything) */
   for (size_t i = 0; owned && owned[i]; i++) {
     struct stat sb;
-    if (fr_path_join(from, sizeof from, s->stage, owned[i], NULL) == FR_OK &&
-        stat(from, &sb) != 0 && fr_path_join(to, sizeof to, s->dir, owned[i], NULL) == FR_OK)
+    if (fr_path_join_name(from, sizeof from, s->stage, "", owned[i], "", NULL) == FR_OK &&
+        stat(from, &sb) != 0 &&
+        fr_path_join_name(to, sizeof to, s->dir, "", owned[i], "", NULL) == FR_OK)
       unlink(to);
   }
   char done[64][256];
