@@ -327,6 +327,9 @@ static void test_bad_input(void **state) {
   expect_bad(c, "bad.csv", "bad.csv:9:");
   expect_bad(NULL, "bad.csv", "az[m/s^2]: expected a finite number, found 'nan'");
   free(c);
+  c = make_csv(3, 7, "-1e300", 0); /* its square overflows: a_w inf, RMSI 0 before */
+  expect_bad(c, "bad.csv", "bad.csv:9:22: az[m/s^2]: expected |value| < 1e+60");
+  free(c);
   c = make_csv(3, 7, "1.5.3", 0);
   expect_bad(c, "bad.csv", "bad.csv:9:");
   expect_bad(NULL, "bad.csv", "expected a number, found '1.5.3'");

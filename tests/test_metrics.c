@@ -208,12 +208,47 @@ static void test_weighted_sine(void **state) {
   free(a);
 }
 
+/* The range the metrics take: a sine just below FR_METRICS_MAX_ABS gives every metric the
+ * unit sine's times its amplitude (VDV's fourth powers and the running RMS's squares finite);
+ * one of 1e300 (whose squares overflow: a_w and VDV inf, RMSI and crest factor 0 before) is
+ * refused with the sample named. */
+static void test_range(void **state) {
+  (void)state;
+  double fs = 500;
+  size_t n = 5000;
+  double *a = malloc(n * sizeof *a);
+  assert_non_null(a);
+  frChannelMetrics m1, mb;
+  frError err;
+  for (size_t i = 0; i < n; i++)
+    a[i] = sin(2 * PI * 4 * (double)i / fs);
+  assert_int_equal(fr_metrics_channel(a, n, fs, FR_W_K, 0.04, &m1, &err), FR_OK);
+  double amp = ldexp(1.0, 199); /* 8.0e59: a power of 2, so the scaled sums round alike */
+  assert_true(amp < FR_METRICS_MAX_ABS);
+  for (size_t i = 0; i < n; i++)
+    a[i] *= amp;
+  assert_int_equal(fr_metrics_channel(a, n, fs, FR_W_K, 0.04, &mb, &err), FR_OK);
+  assert_rel(mb.a_w / amp, m1.a_w, 1e-12, "a_w scaled");
+  assert_rel(mb.vdv / amp, m1.vdv, 1e-12, "VDV scaled");
+  assert_rel(mb.mtvv / amp, m1.mtvv, 1e-12, "MTVV scaled");
+  assert_rel(mb.rmsi_peak / amp, m1.rmsi_peak, 1e-12, "RMSI peak scaled");
+  assert_rel(mb.crest_factor, m1.crest_factor, 1e-12, "crest factor");
+  a[10] = 1e300;
+  assert_int_equal(fr_metrics_channel(a, n, fs, FR_W_K, 0.04, &mb, &err), FR_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "sample 10"));
+  assert_non_null(strstr(err.msg, "expected |a| < 1e+60"));
+  a[10] = -FR_METRICS_MAX_ABS;
+  assert_int_equal(fr_metrics_channel(a, n, fs, FR_W_K, 0.04, &mb, &err), FR_ERR_INPUT);
+  free(a);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_vector_a),      cmocka_unit_test(test_vector_b),
       cmocka_unit_test(test_vector_c_rmsi), cmocka_unit_test(test_rmsi_ends),
       cmocka_unit_test(test_running_rms),   cmocka_unit_test(test_total_value_and_bands),
       cmocka_unit_test(test_weighted_sine), cmocka_unit_test(test_rmsi_full_windows),
+      cmocka_unit_test(test_range),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

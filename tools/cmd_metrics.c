@@ -328,6 +328,41 @@ static frStatus fr_mx_select(frMxRun *r, frError *err) {
   return FR_OK;
 }
 
+/* 1-based character column of cell c on line ln of path (1 where the file cannot say). */
+static size_t fr_mx_cell_col(const char *path, size_t ln, size_t c) {
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return 1;
+  size_t line = 1, col = 1, cell = 0;
+  int ch;
+  while (line < ln && (ch = getc(fp)) != EOF)
+    line += ch == '\n';
+  while (cell < c && (ch = getc(fp)) != EOF && ch != '\n') {
+    col++;
+    cell += ch == ',';
+  }
+  fclose(fp);
+  return col;
+}
+
+/* Every value of the analysed channels below FR_METRICS_MAX_ABS: a larger one would overflow
+ * the fourth powers of VDV and the squares of the spectra (inf or 0 written as results). */
+static frStatus fr_mx_range(const frMxRun *r, frError *err) {
+  const frTable *t = &r->t;
+  for (size_t i = 0; i < t->nrow; i++)
+    for (int k = 0; k < r->nch; k++) {
+      size_t c = (size_t)r->ch[k].col;
+      double v = t->data[i * t->ncol + c];
+      if (fabs(v) < FR_METRICS_MAX_ABS) continue;
+      size_t ln = t->line ? t->line[i] : i + 2;
+      return fr_error_set(err, FR_ERR_INPUT,
+                          "%s:%zu:%zu: %s: expected |value| < %g (its fourth power, summed for "
+                          "VDV, must stay finite), found %.6g",
+                          r->args.csv, ln, fr_mx_cell_col(r->args.csv, ln, c), t->names[c],
+                          FR_METRICS_MAX_ABS, v);
+    }
+  return FR_OK;
+}
+
 /* Signals and metrics of one channel. */
 static frStatus fr_mx_channel(frMxRun *r, frMxChannel *c, frError *err) {
   size_t n = r->n;
@@ -446,6 +481,7 @@ static frStatus fr_mx_compute(frMxRun *r, const frCli *cli, frError *err) {
   frStatus st = fr_csv_load(r->args.csv, &r->t, err);
   if (st == FR_OK) st = fr_mx_time(r, err);
   if (st == FR_OK) st = fr_mx_select(r, err);
+  if (st == FR_OK) st = fr_mx_range(r, err);
   if (st == FR_OK) st = fr_mx_psd_check(r, err);
   if (st == FR_OK) st = fr_mx_outdir(r, err);
   /* the output folder is made and tested before the work; the files go to its staging folder */

@@ -34,10 +34,15 @@ static frStatus fr_check_signal(const double *a, size_t n, double fs, frError *e
                         fs);
   if (n < 2)
     return fr_error_set(err, FR_ERR_INPUT, "metrics: expected at least 2 samples, found %zu", n);
-  for (size_t i = 0; i < n; i++)
+  for (size_t i = 0; i < n; i++) {
     if (!isfinite(a[i]))
       return fr_error_set(err, FR_ERR_INPUT, "metrics: sample %zu (t = %g s) is not finite", i,
                           (double)i / fs);
+    if (!(fabs(a[i]) < FR_METRICS_MAX_ABS)) /* its fourth power's sums would overflow */
+      return fr_error_set(err, FR_ERR_INPUT,
+                          "metrics: sample %zu (t = %g s): expected |a| < %g, found %.6g", i,
+                          (double)i / fs, FR_METRICS_MAX_ABS, a[i]);
+  }
   return FR_OK;
 }
 

@@ -4,6 +4,7 @@
  * (channels.csv, spectra.csv, summary.json and the PNG plots). */
 #include <jansson.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -60,6 +61,14 @@ static frStatus fr_point_metrics(const frScenario *s, const frVehicleModel *m,
       pr->weighting[k] = k < 2 ? FR_W_D : FR_W_K;
       frStatus st = fr_metrics_channel(buf, res->nrow, s->rate, pr->weighting[k], s->rmsi_window,
                                        &pr->axis[k], err);
+      /* the run's own channel out of the metrics' range (FR_METRICS_MAX_ABS): a run that
+         failed, not bad input; the channels written stay */
+      if (st == FR_ERR_INPUT) {
+        char why[sizeof err->msg];
+        snprintf(why, sizeof why, "%s", err->msg);
+        return fr_error_set(err, FR_ERR_NUMERIC, "%s_a%c: %s (the run diverged?)", pr->name,
+                            "xyz"[k], why);
+      }
       if (st != FR_OK) return st;
     }
   }

@@ -38,6 +38,13 @@ typedef struct frChannelMetrics {
   const char *comfort; /* ISO 2631-1 Annex C comfort band of a_w (static string) */
 } frChannelMetrics;
 
+/* Largest magnitude of a sample the metrics take [signal unit]: VDV sums fourth powers, the
+ * PSD squares scaled by the segment length, and the weighting filters overshoot a step, so
+ * |a| < 1e60 keeps a^4 (1e240) and its sums over any record (a 256 MiB CSV holds fewer than
+ * 1e9 samples) far below the largest double (1.8e308); a larger value is refused, as a
+ * non-finite one is: no metric is ever inf or 0 for want of range. */
+#define FR_METRICS_MAX_ABS 1e60
+
 /* Parse a weighting name ("Wk", "wk", "k", "none"); FR_ERR_INPUT if unknown. */
 frStatus fr_weighting_parse(const char *name, frWeighting *w);
 /* "Wk", ..., "none". */
@@ -56,7 +63,8 @@ frStatus fr_weighting_apply(frWeighting w, const double *a, size_t n, double fs,
  * computed on the UNWEIGHTED signal, as the paper does); rmsi_window_s <= 0 means 0.04 s.
  * The filters start at rest and the signal is taken as zero before a[0], so for a record
  * shorter than the 1 s running-RMS window MTVV stays below a_w. FR_ERR_INPUT for n < 2, a bad
- * fs or a non-finite sample (the message names its index and time). */
+ * fs or a sample not finite or of magnitude FR_METRICS_MAX_ABS or more (the message names its
+ * index and time). */
 frStatus fr_metrics_channel(const double *a, size_t n, double fs, frWeighting w,
                             double rmsi_window_s, frChannelMetrics *out, frError *err);
 /* Same on an already weighted signal aw[n] (rmsi from the unweighted a[n], may be aw). */
