@@ -337,6 +337,13 @@ fr_add_cli_test(NAME cli_run_set_corner_bad EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_corner_bad
   COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle.front.spring.rate=-5
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_corner_bad)
+# A vehicle without a driven wheel under the speed driver is refused before the run, at the
+# driven key that was set (here the override), naming the other axle's and a value that works.
+fr_add_cli_test(NAME cli_run_no_driven_axle EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:21: vehicle.rear.driven: expected a driven axle for the speed driver, found none \\(vehicle.front.driven is false or absent at .*sedan.yaml:15:11\\): set vehicle.rear.driven=true"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_no_driven_axle
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle.rear.driven=false
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_no_driven_axle)
 # output.channels: an unknown name is refused before the run, naming the list item.
 fr_add_cli_test(NAME cli_run_channels_unknown EXPECT_EXIT 2
   EXPECT_STDERR "output.channels.1: expected a channel of the vehicle .*found 'FL_tyre_fz'"

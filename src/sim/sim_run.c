@@ -134,6 +134,20 @@ static frStatus fr_run_split_set(const char *const *ov, const char ***scn, const
   return FR_OK;
 }
 
+/* A driven wheel for the speed driver: without one nothing holds the speed (the run coasts
+ * and only the speed band warns, seconds in). */
+static frStatus fr_case_driven(const frVehicleModel *m, frError *err) {
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    if (m->corner[i].driven) return FR_OK;
+  int a = m->driven_set[1] || !m->driven_set[0]; /* the axle to point at: rear, or front */
+  const char *name[2] = {"front", "rear"};
+  return fr_error_set(err, FR_ERR_INPUT,
+                      "%s: vehicle.%s.driven: expected a driven axle for the speed driver, found "
+                      "none (vehicle.%s.driven is false or absent at %s): set vehicle.%s.driven="
+                      "true",
+                      m->driven_at[a], name[a], name[!a], m->driven_at[!a], name[a]);
+}
+
 static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *ov, frError *err) {
   const char **scn = NULL, **veh = NULL;
   frStatus st = fr_run_split_set(ov, &scn, &veh, err);
@@ -147,6 +161,7 @@ static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *
                       "%s: expected a vehicle with a front and a rear axle for a run, found "
                       "the %s axle only (a vehicle of one axle serves flexride kc)",
                       c->s.vehicle_path, c->model->axle_on[0] ? "front" : "rear");
+  if (st == FR_OK) st = fr_case_driven(c->model, err);
   if (st == FR_OK) st = c->check_only ? fr_case_body_check(c, err) : fr_case_body(c, err);
   if (st != FR_OK || c->check_only) return st;
   double half_track = 0.5 * (fabs(c->model->corner[0].hp[FR_HP_WHEEL_CENTRE][1]) +

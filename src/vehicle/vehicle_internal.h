@@ -166,11 +166,14 @@ struct frVehicleModel {
   int arb_on[2];
   size_t npoint;
   frMeasPoint point[FR_POINT_MAX];
-  double wheelbase; /* [m] */
-  int axle_on[2];   /* front, rear: 1 where the file has the axle (a K&C vehicle may have one) */
-  int rigid_joints; /* 1: ideal joints for the bushings (top mount spherical, lower arm
-                       revolute), the kinematics of the hard points (a K&C variant) */
-  void *resolved;   /* json_t * resolved values of the vehicle file */
+  double wheelbase;  /* [m] */
+  int axle_on[2];    /* front, rear: 1 where the file has the axle (a K&C vehicle may have one) */
+  int driven_set[2]; /* front, rear: 1 where the axle has a driven key */
+  char driven_at[2][1100]; /* "file:line:col" of each axle's driven key (of the axle without
+                              one), for messages */
+  int rigid_joints;        /* 1: ideal joints for the bushings (top mount spherical, lower arm
+                              revolute), the kinematics of the hard points (a K&C variant) */
+  void *resolved;          /* json_t * resolved values of the vehicle file */
 };
 /* A variant of m: rigid_joints set as given, the anti-roll bar of axle a removed where bit a
    of arb_off is set; the resolved values shared with m (m must outlive it). */

@@ -65,6 +65,8 @@ static frStatus fr_axle_read(frCfg root, const char *key, int axle, const frVehi
       (st = fr_cfg_reals(a, "offset", FR_REQUIRED, 3, FR_BOUND_ANY, offset, err)) ||
       (st = fr_cfg_bool(a, "driven", FR_OPTIONAL, &driven, err)))
     return st;
+  m->driven_set[axle] = fr_cfg_has(a, "driven");
+  fr_cfg_mark(a, "driven", m->driven_at[axle], sizeof m->driven_at[axle]);
   m->arb_on[axle] = fr_cfg_has(a, "anti_roll_bar");
   if (m->arb_on[axle]) {
     if ((st = fr_cfg_map(a, "anti_roll_bar", FR_REQUIRED, &bar, err)) ||
