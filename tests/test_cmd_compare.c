@@ -4,7 +4,8 @@
  * same bit for bit as flexride run with body.type=rigid (run at once with the flexible one),
  * the runs' settings and the overlay PNGs; bad input (a vehicle without body section, a bad
  * --set, usage) exits 2 and writes nothing; a failed run exits 1 with what exists written.
- * The difference of a rigid 0 is empty in compare.csv (unit test of the writer). */
+ * The difference of a rigid 0, or of one below the noise floor (1 % of its metric's largest
+ * value), is empty in compare.csv and marked not significant (unit test of the writer). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -68,51 +69,86 @@ static void fr_same(double a, double b, const char *what, const char *point, con
     fail_msg("%s %s %s %s: %.17g != %.17g", what, point, dir, metric, a, b);
 }
 
-/* One compare.csv row against the runs' summaries and the comparison's summary.json. */
-static void fr_check_row(char *line, json_t *const run[2], const json_t *cmp) {
-  char *f[6];
+/* One compare.csv row against the runs' summaries and the comparison's summary.json; floor:
+ * the noise floor of its metric, 1 % of its largest value (a rigid value below it has no
+ * difference: empty, significant 0, null). Returns significant. */
+static int fr_check_row(char *line, json_t *const run[2], const json_t *cmp, double floor) {
+  char *f[7];
   size_t n = 0;
   f[n++] = line;
-  for (char *c = line; *c && n < 6; c++)
+  for (char *c = line; *c && n < 7; c++)
     if (*c == ',') *c = '\0', f[n++] = c + 1;
-  assert_int_equal(n, 6);
-  f[5][strcspn(f[5], "\n")] = '\0';
+  assert_int_equal(n, 7);
+  f[6][strcspn(f[6], "\n")] = '\0';
   double r = strtod(f[3], NULL), x = strtod(f[4], NULL);
   fr_same(r, fr_metric(run[0], f[0], f[1], f[2]), "rigid", f[0], f[1], f[2]);
   fr_same(x, fr_metric(run[1], f[0], f[1], f[2]), "flexible", f[0], f[1], f[2]);
   const json_t *d = json_object_get(
       json_object_get(json_object_get(json_object_get(cmp, "diff_pct"), f[0]), f[1]), f[2]);
+  const json_t *fl = json_object_get(json_object_get(cmp, "diff_noise_floor"), f[2]);
+  fr_same(json_number_value(fl), floor, "noise floor", f[0], f[1], f[2]);
   assert_non_null(d);
-  if (r == 0.0) {
+  if (r == 0.0 || fabs(r) < floor) {
     assert_string_equal(f[5], "");
+    assert_string_equal(f[6], "0");
     assert_true(json_is_null(d));
-    return;
+    return 0;
   }
+  assert_string_equal(f[6], "1");
   double want = 100 * (x - r) / r;
   fr_same(strtod(f[5], NULL), want, "diff_pct", f[0], f[1], f[2]);
   fr_same(json_number_value(d), want, "summary diff_pct", f[0], f[1], f[2]);
   const json_t *rj = json_object_get(
       json_object_get(json_object_get(json_object_get(cmp, "rigid"), f[0]), f[1]), f[2]);
   fr_same(json_number_value(rj), r, "summary rigid", f[0], f[1], f[2]);
+  return 1;
+}
+
+/* The largest |rigid|, |flexible| of metric over the rows, times 0.01. */
+static double fr_floor(char lines[][256], size_t n, const char *metric) {
+  double top = 0;
+  for (size_t i = 0; i < n; i++) {
+    char p[64], d[8], m[32];
+    double r, x;
+    if (sscanf(lines[i], "%63[^,],%7[^,],%31[^,],%lf,%lf", p, d, m, &r, &x) == 5 &&
+        !strcmp(m, metric))
+      top = fmax(top, fmax(fabs(r), fabs(x)));
+  }
+  return 0.01 * top;
 }
 
 /* compare.csv: its header, a row per point, direction and metric (and knuckle), each equal to
- * the runs' own metrics. */
+ * the runs' own metrics; the points' lateral values of the symmetric run (rigid: 0.02-0.08 %
+ * of the largest of their metric, a ratio of noise before: +1216 %) have no difference, their
+ * vertical ones all have one (of the knuckles' lateral peaks, under 1 % in this short record,
+ * some may fall below the floor too). */
 static void fr_check_csv(json_t *const run[2], const json_t *cmp) {
   FILE *fp = fopen(OUT "ok/compare.csv", "r");
   assert_non_null(fp);
+  static char lines[128][256];
   char line[1024];
   assert_non_null(fgets(line, sizeof line, fp));
-  assert_string_equal(line, "point,dir,metric,rigid,flexible,diff_pct\n");
+  assert_string_equal(line, "point,dir,metric,rigid,flexible,diff_pct,significant\n");
   size_t rows = 0;
-  while (fgets(line, sizeof line, fp)) {
-    fr_check_row(line, run, cmp);
+  while (rows < 128 && fgets(lines[rows], sizeof lines[rows], fp))
     rows++;
-  }
   fclose(fp);
+  size_t nsig = 0;
+  for (size_t i = 0; i < rows; i++) {
+    char m[32];
+    assert_int_equal(sscanf(lines[i], "%*[^,],%*[^,],%31[^,]", m), 1);
+    double floor = fr_floor(lines, rows, m);
+    int seat = !strstr(lines[i], "_knuckle"), lateral = seat && strstr(lines[i], ",y,");
+    int vertical = seat && strstr(lines[i], ",z,");
+    strcpy(line, lines[i]);
+    int sig = fr_check_row(line, run, cmp, floor);
+    if ((lateral && sig) || (vertical && !sig)) fail_msg("significant %d: %s", sig, lines[i]);
+    nsig += (size_t)sig;
+  }
   size_t npoint = json_object_size(json_object_get(run[0], "points"));
   assert_int_equal(npoint, 4);
   assert_int_equal(rows, npoint * 3 * 4 + 4 * 3);
+  assert_true(nsig >= rows - npoint * 4 - 4 && nsig <= rows - npoint * 4);
 }
 
 /* The runs' settings in the comparison's summary: their own status, versions, inputs. */
@@ -229,20 +265,32 @@ static void test_compare_csv_zero(void **state) {
   (void)state;
   assert_true(isnan(fr_cmp_diff_pct(0.0, 1.0)));
   assert_true(fr_cmp_diff_pct(2.0, 3.0) == 50.0);
-  frCmpRow rows[2] = {{"p", "y", "a_w", 0.0, 0.25, NAN}, {"p", "z", "vdv", 2.0, 3.0, 50.0}};
-  rows[0].diff_pct = fr_cmp_diff_pct(rows[0].rigid, rows[0].flexible);
+  /* the noise floor: 1 % of the largest value of each metric over both runs */
+  frCmpRow rows[4] = {{"p", "y", "a_w", 0.0, 0.25, NAN, 0, 0},
+                      {"p", "z", "vdv", 2.0, 3.0, 50.0, 0, 0},
+                      {"p", "x", "vdv", 0.0299, 0.5, 0, 0, 0},
+                      {"p", "y", "vdv", 0.03, 0.06, 0, 0, 0}};
+  for (int i = 0; i < 4; i++)
+    rows[i].diff_pct = fr_cmp_diff_pct(rows[i].rigid, rows[i].flexible);
+  fr_cmp_noise_floor(rows, 4);
+  assert_true(rows[0].floor == 0.0025 && rows[1].floor == 0.03);
+  assert_true(rows[1].significant && rows[3].significant && rows[3].diff_pct == 100.0);
+  assert_false(rows[0].significant || rows[2].significant);
+  assert_true(isnan(rows[2].diff_pct));
   system("rm -rf " OUT "csv && mkdir -p " OUT "csv");
   frError err;
   fr_error_clear(&err);
-  assert_int_equal(fr_cmp_write_csv(OUT "csv", rows, 2, &err), FR_OK);
+  assert_int_equal(fr_cmp_write_csv(OUT "csv", rows, 4, &err), FR_OK);
   FILE *fp = fopen(OUT "csv/compare.csv", "r");
   assert_non_null(fp);
   char text[512];
   size_t n = fread(text, 1, sizeof text - 1, fp);
   text[n] = 0;
   fclose(fp);
-  assert_string_equal(
-      text, "point,dir,metric,rigid,flexible,diff_pct\np,y,a_w,0,0.25,\np,z,vdv,2,3,50\n");
+  assert_string_equal(text,
+                      "point,dir,metric,rigid,flexible,diff_pct,significant\n"
+                      "p,y,a_w,0,0.25,,0\np,z,vdv,2,3,50,1\np,x,vdv,0.029899999999999999,0.5,,0\n"
+                      "p,y,vdv,0.029999999999999999,0.059999999999999998,100,1\n");
 }
 
 int main(void) {

@@ -30,11 +30,22 @@ typedef struct frCmpRow {
   char dir[2];        /* "x", "y" or "z" */
   const char *metric; /* "rmsi_peak", "rmsi_mean", "a_w", "vdv"; "peak" of a knuckle */
   double rigid, flexible;
-  double diff_pct; /* 100 (flexible - rigid) / rigid [%]; NaN where rigid is 0 */
+  double diff_pct; /* 100 (flexible - rigid) / rigid [%]; NaN where rigid is 0 or below floor */
+  double floor;    /* noise floor of the metric: FR_CMP_NOISE_FLOOR of its largest value [unit] */
+  int significant; /* 1: rigid at or above floor, diff_pct stands; 0: below it (diff_pct NaN) */
 } frCmpRow;
+
+/* The noise floor of a difference, relative to the largest value of the same metric over all
+ * points and directions of both runs: a rigid value below it is numerical noise (a symmetric
+ * run's lateral values lie at 0.02-0.08 % of the largest, its real ones at 6 % or more), and
+ * a ratio to noise is no result. A direction below 1 % of the largest adds under 0.005 % to
+ * the ISO 2631-1 total value. */
+#define FR_CMP_NOISE_FLOOR 0.01
 
 /* 100 (f - r) / r, NaN where r is 0 or either is not finite. */
 double fr_cmp_diff_pct(double r, double f);
+/* floor and significant of rows[n] (diff_pct NaN where not significant). */
+void fr_cmp_noise_floor(frCmpRow *rows, size_t n);
 /* The values of res (with metrics) in the table's order into rows[] (capacity max), rigid
  * and flexible both set to the value; returns the count. fr_cmp_rows_max: the capacity. */
 size_t fr_cmp_rows_max(const frRunResults *res);
@@ -44,7 +55,8 @@ size_t fr_cmp_rows(const frRunResults *rg, const frRunResults *fx, frCmpRow *row
 
 /* The terminal table. */
 void fr_cmp_print(const frCmpRow *rows, size_t n);
-/* DIR/compare.csv (point,dir,metric,rigid,flexible,diff_pct), written atomically. */
+/* DIR/compare.csv (point,dir,metric,rigid,flexible,diff_pct,significant), written atomically:
+ * diff_pct empty and significant 0 where the difference is not significant. */
 frStatus fr_cmp_write_csv(const char *dir, const frCmpRow *rows, size_t n, frError *err);
 
 /* The seats of the overlay plots: driver_seat and rear_seat where the vehicle has them, else

@@ -70,7 +70,20 @@ size_t fr_cmp_rows(const frRunResults *rg, const frRunResults *fx, frCmpRow *row
     n++;
   }
   free(f);
+  fr_cmp_noise_floor(rows, n);
   return n;
+}
+
+void fr_cmp_noise_floor(frCmpRow *rows, size_t n) {
+  for (size_t i = 0; i < n; i++) {
+    double top = 0;
+    for (size_t j = 0; j < n; j++)
+      if (!strcmp(rows[j].metric, rows[i].metric))
+        top = fmax(top, fmax(fabs(rows[j].rigid), fabs(rows[j].flexible)));
+    rows[i].floor = FR_CMP_NOISE_FLOOR * top;
+    rows[i].significant = isfinite(rows[i].diff_pct) && fabs(rows[i].rigid) >= rows[i].floor;
+    if (!rows[i].significant) rows[i].diff_pct = NAN;
+  }
 }
 
 void fr_cmp_print(const frCmpRow *rows, size_t n) {
@@ -83,6 +96,9 @@ void fr_cmp_print(const frCmpRow *rows, size_t n) {
     printf("%-16s %-3s %-10s %12.5f %12.5f %10s\n", r->point, r->dir, r->metric, r->rigid,
            r->flexible, d);
   }
+  printf("diff_%%: - where the rigid value is below the noise floor, %g %% of the largest value "
+         "of its metric (the values stand, their ratio does not)\n",
+         100 * FR_CMP_NOISE_FLOOR);
 }
 
 frStatus fr_cmp_write_csv(const char *dir, const frCmpRow *rows, size_t n, frError *err) {
@@ -91,13 +107,14 @@ frStatus fr_cmp_write_csv(const char *dir, const frCmpRow *rows, size_t n, frErr
   frStatus st = fr_path_join(path, sizeof path, dir, "compare.csv", err);
   if (st == FR_OK) st = fr_outfile_open(&f, path, err);
   if (st != FR_OK) return st;
-  fputs("point,dir,metric,rigid,flexible,diff_pct\n", f.fp);
+  fputs("point,dir,metric,rigid,flexible,diff_pct,significant\n", f.fp);
   for (size_t i = 0; i < n; i++) {
     const frCmpRow *r = &rows[i];
     fr_fmt_g17(r->rigid, a), fr_fmt_g17(r->flexible, b);
-    d[0] = '\0'; /* empty where the difference has no value (rigid 0) */
-    if (isfinite(r->diff_pct)) fr_fmt_g17(r->diff_pct, d);
-    fprintf(f.fp, "%s,%s,%s,%s,%s,%s\n", r->point, r->dir, r->metric, a, b, d);
+    d[0] = '\0'; /* empty where the difference has no value (rigid 0 or below the floor) */
+    int sig = r->significant && isfinite(r->diff_pct);
+    if (sig) fr_fmt_g17(r->diff_pct, d);
+    fprintf(f.fp, "%s,%s,%s,%s,%s,%s,%d\n", r->point, r->dir, r->metric, a, b, d, sig);
   }
   return fr_outfile_commit(&f, err);
 }
@@ -376,6 +393,11 @@ frStatus fr_cmp_write_summary(const frCmpSummary *s, frError *err) {
   json_object_set_new(j, "rigid", fr_cmp_run_metrics(s->run[0]->res));
   json_object_set_new(j, "flexible", fr_cmp_run_metrics(s->run[1]->res));
   json_object_set_new(j, "diff_pct", fr_cmp_nested(s->rows, s->nrow, 2));
+  json_t *fl = json_object(); /* metric -> its noise floor: diff_pct null below it */
+  for (size_t i = 0; i < s->nrow; i++)
+    json_object_set_new(fl, s->rows[i].metric, fr_cmp_jnum(s->rows[i].floor));
+  json_object_set_new(j, "diff_noise_floor", fl);
+  json_object_set_new(j, "diff_noise_floor_fraction", json_real(FR_CMP_NOISE_FLOOR));
   json_t *runs = json_object();
   for (int i = 0; i < 2; i++)
     json_object_set_new(runs, s->run[i]->label, fr_cmp_run_settings(s->run[i], warn));
