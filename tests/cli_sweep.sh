@@ -69,7 +69,7 @@ grep -q '^00003,.*,missing,' "$tmp/s/sweep.csv" || fail "merge with a missing ca
 # a failing case is recorded, the others finish
 "$fr" sweep tests/sweep/failing.yaml --jobs 2 --out "$tmp/f" 2> "$tmp/f.txt" || fail "failing: exit $?: $(cat "$tmp/f.txt")"
 grep -q '1 of 3 cases run failed' "$tmp/f.txt" || fail "failing: $(cat "$tmp/f.txt")"
-grep -q '^00001,1e+30,failed,.*settling at rest: ' "$tmp/f/sweep.csv" || fail "failing: $(cat "$tmp/f/sweep.csv")"
+grep -q '^00001,0.26214399999999999,failed,.*settling at rest: ' "$tmp/f/sweep.csv" || fail "failing: $(cat "$tmp/f/sweep.csv")"
 [ "$(grep -c ',ok,' "$tmp/f/sweep.csv")" -eq 2 ] || fail "failing: the other cases did not finish"
 
 # a Latin hypercube: one sample per stratum of each factor

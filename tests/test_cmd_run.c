@@ -245,25 +245,70 @@ static void test_settle_residual(void **state) {
                "(-0.457 %, tolerance 0.1 %)");
 }
 
-/* A chassis of 1e30 kg (a valid number, no valid car): the settle fails, exit 1, and the
- * failed run still writes channels.csv and summary.json with the error. */
-static void test_heavy_chassis(void **state) {
+/* A rough road under the wheels at rest (class H from x = 0, the settle's ground not level):
+ * the settle fails, exit 1, the message names the feature and a start that works, and the
+ * failed run still writes channels.csv and summary.json with the error ("no static
+ * equilibrium after 0 s" before, with no cause). */
+static void test_settle_on_rough_road(void **state) {
   (void)state;
   static char out[65536];
-  const char *d = OUT "badveh";
-  fr_vehicle_copy("s/mass: 1442.1 /mass: 1e30 /", "");
+  const char *d = OUT "rough";
   char cmd[4096];
   snprintf(cmd, sizeof cmd,
-           BIN " run %s/scenarios/bump_bar_40kph.yaml -q --set output.plots=false --out %s/out", d,
-           d);
+           "rm -rf %s && " BIN " run " SCN " -q --set output.plots=false --set duration=0.2 "
+           "--set 'road.1={type: iso8608, class: H}' --out %s",
+           d, d);
   assert_int_equal(fr_sh(cmd, out, sizeof out), 1);
   printf("  %s", out);
-  assert_non_null(strstr(out, "settling at rest: static equilibrium: "));
+  assert_non_null(strstr(out, "settling at rest: no static equilibrium from the static solve: "));
+  assert_non_null(strstr(out, "; the FL wheel stands on road.1 (iso8608) at x = "));
+  assert_non_null(strstr(out, "start the feature ahead of the front wheels (road.1.x > 1 m"));
   const char *sum[] = {"\"status\": \"failed\"", "\"error\": \"settling at rest: ", NULL};
-  snprintf(cmd, sizeof cmd, "%s/out", d);
-  fr_file_has(cmd, "summary.json", sum);
+  fr_file_has(d, "summary.json", sum);
   const char *ch[] = {"time[s],", NULL};
-  fr_file_has(cmd, "channels.csv", ch);
+  fr_file_has(d, "channels.csv", ch);
+  /* the start it names works */
+  snprintf(cmd, sizeof cmd,
+           "rm -rf %s && " BIN " run " SCN " -q --set output.plots=false --set duration=0.2 "
+           "--set 'road.1={type: iso8608, class: H, x: 1.01}' --out %s",
+           d, d);
+  assert_int_equal(fr_sh(cmd, out, sizeof out), 0);
+}
+
+/* Values far off refused before the static solve (exit 2, nothing written) at their key with
+ * a value that works, where the solve named a joint that does not close (or the run rested
+ * on its bump stops): a chassis of 1e30 kg (as of 1e6 kg: every corner alike, so the mass), of 1
+ * kg, a front spring of 1 N/m, a preload of 1 MN, a tire of 1 N/m; each value named works. */
+static void test_implausible_vehicle(void **state) {
+  (void)state;
+  fr_bad_vehicle("s/mass: 1442.1 /mass: 1e30 /", "", "sedan.yaml:7:9: vehicle.chassis.mass: ",
+                 "expected a chassis mass the springs hold above their bump stops, at most about "
+                 "2175 kg, found 1e+30 kg");
+  fr_bad_vehicle("s/mass: 1442.1 /mass: 1 /", "",
+                 "sedan.yaml:7:9: vehicle.chassis.mass: ", "at least about 568.4 kg, found 1 kg");
+  fr_bad_vehicle("", "s/rate: 29770 /rate: 1 /",
+                 "macpherson_front.yaml:31:9: vehicle.front.spring.rate: corner FL: the spring "
+                 "pushes 0.1808 N at its bump stop",
+                 "expected a rate of at least 1.967e+04 N/m, found 1");
+  fr_bad_vehicle("", "s/preload: 0.0 /preload: 1e6 /",
+                 "macpherson_front.yaml:33:12: vehicle.front.spring.preload: corner FL: ",
+                 "expected a preload of at most 2342 N, found 1e+06");
+  fr_bad_vehicle("", "s/vertical_stiffness: 310500 /vertical_stiffness: 1 /",
+                 "vehicle.front.tire.vertical_stiffness: corner FL: a static load of about 4043 N",
+                 "expected a stiffness of at least 8.461e+04 N/m, found 1");
+  static char out[65536];
+  static const char *const works[] = {
+      "vehicle.chassis.mass=2170", "vehicle.chassis.mass=570", "vehicle.front.spring.rate=19700",
+      "vehicle.front.spring.preload=2340", "vehicle.front.tire.vertical_stiffness=84700"};
+  for (size_t i = 0; i < sizeof works / sizeof works[0]; i++) {
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd,
+             "rm -rf " OUT "works && " BIN " run " SCN " -q --set output.plots=false --set "
+             "duration=0.1 --set output.rate=500 --set %s --out " OUT "works",
+             works[i]);
+    int rc = fr_sh(cmd, out, sizeof out);
+    if (rc != 0) fail_msg("%s: exit %d: %s", works[i], rc, out);
+  }
 }
 
 /* Wheel lift-off over a 20 mm bar: one warning per corner (not per step) in stderr, with
@@ -341,11 +386,17 @@ static void test_monitor_stops(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_run_ok),          cmocka_unit_test(test_bad_input),
-      cmocka_unit_test(test_solver_bounds),   cmocka_unit_test(test_plot_warning),
-      cmocka_unit_test(test_bad_vehicle),     cmocka_unit_test(test_divergence),
-      cmocka_unit_test(test_settle_residual), cmocka_unit_test(test_heavy_chassis),
-      cmocka_unit_test(test_monitor_liftoff), cmocka_unit_test(test_scenario_events),
+      cmocka_unit_test(test_run_ok),
+      cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_solver_bounds),
+      cmocka_unit_test(test_plot_warning),
+      cmocka_unit_test(test_bad_vehicle),
+      cmocka_unit_test(test_divergence),
+      cmocka_unit_test(test_settle_residual),
+      cmocka_unit_test(test_settle_on_rough_road),
+      cmocka_unit_test(test_implausible_vehicle),
+      cmocka_unit_test(test_monitor_liftoff),
+      cmocka_unit_test(test_scenario_events),
       cmocka_unit_test(test_monitor_stops),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -60,17 +60,51 @@ static void fr_static_info(const frVehicle *v, double t_settle, frRunStatic *out
   out->front_share_from_cg = (xcg - xr) / (xf - xr);
 }
 
+/* The likely cause of a settle that found no equilibrium: a road feature under a wheel (the
+ * settle needs level ground there; a rough road from x = 0 puts the wheels on slopes) into
+ * buf as "; ..." (empty where the ground under every wheel is level). */
+#define FR_SETTLE_LEVEL_TOL 1e-6 /* height change under a wheel's contact, +-0.15 m [m] */
+static void fr_settle_road_hint(const frVehicle *v, const frScenario *s, char *buf, size_t size) {
+  buf[0] = '\0';
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    double pw[3];
+    fr_wheel_centre(v, i, pw, NULL);
+    int track = i % 2 ? FR_TRACK_RIGHT : FR_TRACK_LEFT;
+    for (size_t k = 0; k < s->nfeat; k++) {
+      const frRoadFeatureSpec *f = &s->feat[k];
+      double lo = f->ops->height(f, pw[0] - 0.15, pw[1], track);
+      double mid = f->ops->height(f, pw[0], pw[1], track);
+      double hi = f->ops->height(f, pw[0] + 0.15, pw[1], track);
+      if (fmax(fabs(hi - mid), fabs(mid - lo)) <= FR_SETTLE_LEVEL_TOL) continue;
+      snprintf(buf, size,
+               "; the %s wheel stands on road.%zu (%s) at x = %.3g m, where it is not level "
+               "(%.3g mm over 0.3 m): the settle needs level ground under the wheels; start "
+               "the feature ahead of the front wheels (road.%zu.x > %.3g m, x_start %g m)",
+               fr_corner_name(i), k, f->ops->name, pw[0], 1e3 * fabs(hi - lo), k, s->x_start + 1.0,
+               s->x_start);
+      return;
+    }
+  }
+}
+
 /* The force balance of the settled state: the wheel loads sum to the weight within
  * FR_STATIC_LOAD_TOL, else the settle has not found the equilibrium. */
-static frStatus fr_static_check(const frVehicle *v, double t_settle, frError *err) {
+static frStatus fr_static_check(const frVehicle *v, const frScenario *s, double t_settle,
+                                frError *err) {
   double W = fr_vehicle_model_mass(v->model) * FR_G, sum = 0.0;
   for (int i = 0; i < FR_CORNER_COUNT; i++)
     sum += fr_vehicle_corner_out(v, i)->tire_fz;
   if (fabs(sum / W - 1.0) <= FR_STATIC_LOAD_TOL) return FR_OK;
+  char how[64], hint[512];
+  if (s->settle_dynamic)
+    snprintf(how, sizeof how, "after %.4g s", t_settle);
+  else
+    snprintf(how, sizeof how, "from the static solve");
+  fr_settle_road_hint(v, s, hint, sizeof hint);
   return fr_error_set(err, FR_ERR_NUMERIC,
-                      "settling at rest: no static equilibrium after %.4g s: the wheel loads "
-                      "sum to %.6g N against the weight %.6g N (%+.3g %%, tolerance %g %%)",
-                      t_settle, sum, W, 100.0 * (sum / W - 1.0), 100.0 * FR_STATIC_LOAD_TOL);
+                      "settling at rest: no static equilibrium %s: the wheel loads sum to %.6g "
+                      "N against the weight %.6g N (%+.3g %%, tolerance %g %%)%s",
+                      how, sum, W, 100.0 * (sum / W - 1.0), 100.0 * FR_STATIC_LOAD_TOL, hint);
 }
 
 enum { FR_RUN_BUILT, FR_RUN_SETTLED, FR_RUN_DRIVING, FR_RUN_DONE };
@@ -162,6 +196,7 @@ static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *
                       "the %s axle only (a vehicle of one axle serves flexride kc)",
                       c->s.vehicle_path, c->model->axle_on[0] ? "front" : "rear");
   if (st == FR_OK) st = fr_case_driven(c->model, err);
+  if (st == FR_OK) st = fr_vehicle_model_plausible(c->model, err);
   if (st == FR_OK) st = c->check_only ? fr_case_body_check(c, err) : fr_case_body(c, err);
   if (st != FR_OK || c->check_only) return st;
   double half_track = 0.5 * (fabs(c->model->corner[0].hp[FR_HP_WHEEL_CENTRE][1]) +
@@ -396,7 +431,7 @@ frStatus fr_run_settle(frRun *r, frError *err) {
   r->stat.dynamic = s->settle_dynamic, r->stat.iterations = info.iterations;
   r->stat.force_residual = info.f_res, r->stat.moment_residual = info.m_res;
   r->has_static = 1;
-  if (st == FR_OK) st = fr_static_check(r->veh, t_settle, err);
+  if (st == FR_OK) st = fr_static_check(r->veh, s, t_settle, err);
   if (st != FR_OK) return fr_run_end(r, st, err);
   fr_monitor_static(r->veh, r->warnings);
   r->phase = FR_RUN_SETTLED;

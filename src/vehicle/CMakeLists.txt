@@ -14,5 +14,6 @@ target_sources(flexride PRIVATE
   vehicle_step.c
   vehicle_state.c
   vehicle_flex.c
-  vehicle_static.c)
+  vehicle_static.c
+  vehicle_plausible.c)
 target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

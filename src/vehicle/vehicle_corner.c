@@ -217,6 +217,12 @@ static frStatus fr_corner_parts(frCfg root, frCornerModel *c, double *lca_radius
     }
     if (st != FR_OK) return st;
   }
+  if ((st = fr_cfg_map(root, "spring", FR_REQUIRED, &m, err))) return st;
+  fr_cfg_mark(m, fr_cfg_has(m, "curve") ? "curve" : "rate", c->at_rate, sizeof c->at_rate);
+  fr_cfg_mark(m, "preload", c->at_preload, sizeof c->at_preload);
+  fr_cfg_mark(m, "free_length", c->at_free, sizeof c->at_free);
+  if ((st = fr_cfg_map(root, "tire", FR_REQUIRED, &m, err))) return st;
+  fr_cfg_mark(m, "vertical_stiffness", c->at_tire_k, sizeof c->at_tire_k);
   c->lca_bushed = fr_cfg_has(root, "lca_bushings");
   if (c->lca_bushed && ((st = fr_cfg_map(root, "lca_bushings", FR_REQUIRED, &m, err)) ||
                         (st = fr_bushing_read(m, &c->lca_bushing, err))))

@@ -84,6 +84,12 @@ double fr_curve_eval(const double *curve, size_t n, double x);
 /* Input check: the first column of a curve read from key ascends strictly. */
 frStatus fr_curve_check(frCfg m, const char *key, const double *curve, size_t n, frError *err);
 
+/* Physical plausibility of a run's vehicle before its static solve (vehicle_plausible.c):
+ * the static load of each corner from the chassis mass and centre of mass against what its
+ * spring holds between the stops and its tire's static deflection; a failure names the key
+ * (the mass where every corner fails alike) and a value that works. FR_ERR_INPUT. */
+frStatus fr_vehicle_model_plausible(const frVehicleModel *m, frError *err);
+
 /* ---- corners ---- */
 /* Hard points, common index list; a template uses a subset (names in its ops). */
 enum {
@@ -132,6 +138,9 @@ struct frCornerModel {
   double strut_design;         /* design seat distance [m] */
   frTireParams tire;
   int driven; /* 1 if drive torque acts on this wheel */
+  /* "file:line:col" of spring.rate (or curve), spring.preload (or spring), spring.free_length
+     and tire.vertical_stiffness, for the plausibility messages (vehicle_plausible.c) */
+  char at_rate[1100], at_preload[1100], at_free[1100], at_tire_k[1100];
 };
 
 typedef struct frMeasPoint {
@@ -166,9 +175,10 @@ struct frVehicleModel {
   int arb_on[2];
   size_t npoint;
   frMeasPoint point[FR_POINT_MAX];
-  double wheelbase;  /* [m] */
-  int axle_on[2];    /* front, rear: 1 where the file has the axle (a K&C vehicle may have one) */
-  int driven_set[2]; /* front, rear: 1 where the axle has a driven key */
+  double wheelbase;   /* [m] */
+  int axle_on[2];     /* front, rear: 1 where the file has the axle (a K&C vehicle may have one) */
+  char at_mass[1100]; /* "file:line:col" of chassis.mass (of body.model with a body) */
+  int driven_set[2];  /* front, rear: 1 where the axle has a driven key */
   char driven_at[2][1100]; /* "file:line:col" of each axle's driven key (of the axle without
                               one), for messages */
   int rigid_joints;        /* 1: ideal joints for the bushings (top mount spherical, lower arm

@@ -236,6 +236,7 @@ static frStatus fr_vehicle_doc(frDoc *doc, const frVehicleSet *vs, frVehicleMode
        (st = fr_cfg_reals(ch, "inertia", FR_REQUIRED, 3, FR_BOUND_POS, m->chassis.inertia, err)) ||
        (st = fr_cfg_reals(ch, "cg", FR_REQUIRED, 3, FR_BOUND_ANY, m->chassis.cg, err))))
     return st;
+  if (!body) fr_cfg_mark(ch, "mass", m->at_mass, sizeof m->at_mass);
   if ((st = fr_cfg_real(root, "wheelbase", FR_REQUIRED, FR_BOUND_POS, &m->wheelbase, err)))
     return st;
   char name[128];

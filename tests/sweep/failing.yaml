@@ -1,7 +1,8 @@
-# A study with a case whose run fails (a chassis of 1e30 kg: no static equilibrium): it is
-# recorded with its error and the others finish.
+# A study with a case whose run fails (a road of ISO 8608 class H level, G_d(n0) = 0.262144
+# m^3, under the wheels at rest: no static equilibrium): it is recorded with its error and
+# the others finish.
 name: failing
 scenario: ../../scenarios/bump_bar_40kph.yaml
 factors:
-  - {name: mass, keys: [vehicle.chassis.mass], values: [1442.1, 1e30, 1500]}
-set: [duration=1, output.rate=500]
+  - {name: gd_n0, keys: [road.1.gd_n0], values: [0, 0.262144, 1e-9]}
+set: ["road.1={type: iso8608}", duration=1, output.rate=500]
