@@ -224,14 +224,20 @@ static void test_divergence(void **state) {
                              "--set duration=0.5 --set output.plots=false",
                          out, sizeof out),
                    0);
+  /* each names the element and the time, then the likely cause and a step that works */
   fr_run_fails("dt500", "--set solver.dt=0.002 --set output.rate=500", "RL strut rod moves at ",
-               "relative to the chassis at t = -0.962000 s, beyond the 20 m/s bound");
+               "relative to the chassis at t = -0.962000 s, beyond the 20 m/s bound; the step "
+               "solver.dt = 0.002 s may be too large for the stiffest element: try solver.dt = "
+               "0.00025 (the default is 0.00025 s)");
   fr_run_fails("dt500d",
                "--set solver.dt=0.002 --set output.rate=500 --set solver.settle_max=3 --set "
                "solver.settle=dynamic",
-               "settling at rest: ", " strut rod diverged at t = 0.034000 s");
+               "settling at rest: ",
+               " strut rod diverged at t = 0.034000 s; the step solver.dt = 0.002 s may be too "
+               "large");
   fr_run_fails("dt100", "--set solver.dt=0.01 --set output.rate=100", "FL lower arm moves at ",
-               "beyond the 20 m/s bound");
+               "beyond the 20 m/s bound; the step solver.dt = 0.01 s may be too large for the "
+               "stiffest element: try solver.dt = 0.00015625");
 }
 
 /* The dynamic settle's velocity criterion and its force balance. */

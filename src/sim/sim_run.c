@@ -403,11 +403,27 @@ static void fr_run_report(frRun *r) {
   r->reported = 1;
 }
 
+/* A divergence's likely cause, added to its message (which names the element and the time):
+ * the step too large for the stiffest element; a smaller one that works, the step halved
+ * until at most the scenario default (so that output.rate still divides the step rate). */
+#define FR_DIVERGE_DT_DEFAULT 2.5e-4 /* the scenario's default solver.dt [s] */
+static void fr_run_diverged_hint(const frRun *r, frError *e) {
+  double dt = r->c->s.dt, h = dt / 2;
+  while (h > FR_DIVERGE_DT_DEFAULT * (1 + 1e-9))
+    h /= 2;
+  size_t n = strlen(e->msg);
+  snprintf(e->msg + n, sizeof e->msg - n,
+           "; the step solver.dt = %g s may be too large for the stiffest element: try "
+           "solver.dt = %g (the default is %g s)",
+           dt, h, FR_DIVERGE_DT_DEFAULT);
+}
+
 /* The run ends with status st (its message in e): the monitors' warnings once. */
-static frStatus fr_run_end(frRun *r, frStatus st, const frError *e) {
+static frStatus fr_run_end(frRun *r, frStatus st, frError *e) {
   fr_run_report(r);
   r->phase = FR_RUN_DONE;
   r->veh->d.timing = 0;
+  if (st == FR_ERR_DIVERGED) fr_run_diverged_hint(r, e);
   if (st != FR_OK) r->st = st, r->err = *e;
   return st;
 }

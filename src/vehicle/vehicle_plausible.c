@@ -18,12 +18,12 @@
 #define FR_PL_TIRE_SAG 0.15
 
 typedef struct frPlCorner {
-  double share;    /* fraction of the chassis weight on the corner [-] */
-  double ws, wt;   /* sprung load, load on the tire [N] */
-  double hold;     /* spring push at the bump stop's contact [N] */
-  double lift;     /* spring push at the rebound stop's contact [N] */
-  double span_b;   /* spring deflection from free length at the bump contact [m] */
-  double span_r;   /* the same at the rebound contact [m] */
+  double share;  /* fraction of the chassis weight on the corner [-] */
+  double ws, wt; /* sprung load, load on the tire [N] */
+  double hold;   /* spring push at the bump stop's contact [N] */
+  double lift;   /* spring push at the rebound stop's contact [N] */
+  double span_b; /* spring deflection from free length at the bump contact [m] */
+  double span_r; /* the same at the rebound contact [m] */
 } frPlCorner;
 
 static const char *const fr_pl_axle[2] = {"front", "rear"};
@@ -129,16 +129,19 @@ frStatus fr_vehicle_model_plausible(const frVehicleModel *m, frError *err) {
   frStatus st = fr_pl_mass(m, p, err);
   for (int i = 0; i < FR_CORNER_COUNT && st == FR_OK; i++) {
     const frCornerModel *c = &m->corner[i];
-    if (p[i].hold * FR_PL_MARGIN < p[i].ws) st = fr_pl_sink(c, i, &p[i], err);
-    else if (p[i].lift > FR_PL_MARGIN * p[i].ws) st = fr_pl_rise(c, i, &p[i], err);
+    if (p[i].hold * FR_PL_MARGIN < p[i].ws)
+      st = fr_pl_sink(c, i, &p[i], err);
+    else if (p[i].lift > FR_PL_MARGIN * p[i].ws)
+      st = fr_pl_rise(c, i, &p[i], err);
     else if (p[i].wt / c->tire.cz > FR_PL_TIRE_SAG * c->tire.r0)
       st = fr_error_set(err, FR_ERR_INPUT,
                         "%s: vehicle.%s.tire.vertical_stiffness: corner %s: a static load of "
                         "about %.4g N deflects the tire %.4g mm, beyond %g of its radius "
                         "(%.4g mm): expected a stiffness of at least %.4g N/m, found %g",
                         c->at_tire_k, fr_pl_axle[i / 2], fr_corner_name(i), p[i].wt,
-                        1e3 * p[i].wt / c->tire.cz, FR_PL_TIRE_SAG, 1e3 * FR_PL_TIRE_SAG * c->tire.r0,
-                        p[i].wt / (FR_PL_TIRE_SAG * c->tire.r0), c->tire.cz);
+                        1e3 * p[i].wt / c->tire.cz, FR_PL_TIRE_SAG,
+                        1e3 * FR_PL_TIRE_SAG * c->tire.r0, p[i].wt / (FR_PL_TIRE_SAG * c->tire.r0),
+                        c->tire.cz);
   }
   return st;
 }
