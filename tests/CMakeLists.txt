@@ -402,6 +402,13 @@ fr_add_cli_test(NAME cli_flex_too_many_modes EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_too_many_modes
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set body.modes=9999
   --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_too_many_modes)
+# below the DOFs but above the DOFs with mass: refused at the key, the limit and the count
+# asked for as the key counts them (the solver's "at most 777 ... found 1536" before)
+fr_add_cli_test(NAME cli_flex_modes_mass_dofs EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:12: body.modes: expected at most 771 modes \\(the body model .*sedan_body.bdf has 777 DOFs with mass of its 1542 DOFs, six of them rigid-body modes\\), found 1530"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_modes_mass_dofs
+  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set body.modes=1530
+  --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_modes_mass_dofs)
 fr_add_cli_test(NAME cli_flex_chassis_and_body EXPECT_EXIT 2
   EXPECT_STDERR "--set:1:[0-9]+: vehicle.chassis: expected no chassis where the vehicle has a body section"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_chassis_and_body

@@ -63,13 +63,27 @@ static frStatus fr_body_modes(const frScenario *s, const frBodyRef *b, const fbB
   fbFeModel *fe = NULL;
   if (fb_fe_build(deck, fo, &fe, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
   frStatus st = FR_OK;
-  if (s->body.modes + 6 > (long)fe->n)
+  /* at most one mode per DOF with mass (M_ii > 0), six of them the rigid-body modes */
+  size_t nmass = 0;
+  for (size_t i = 0; i < fe->n; i++)
+    nmass += fe->M[i * fe->n + i] > 0;
+  if (s->body.modes + 6 > (long)nmass)
     st = fr_error_set(err, FR_ERR_INPUT,
                       "%s: body.modes: expected at most %zu modes (the body model %s has %zu "
-                      "DOFs, six of them rigid-body modes), found %ld",
-                      s->body.at_modes, fe->n > 6 ? fe->n - 6 : 0, b->model, fe->n, s->body.modes);
-  if (st == FR_OK && fb_modes_solve(fe, mo, out, &fe_err) != FB_OK)
+                      "DOFs with mass of its %zu DOFs, six of them rigid-body modes), found %ld",
+                      s->body.at_modes, nmass > 6 ? nmass - 6 : 0, b->model, nmass, fe->n,
+                      s->body.modes);
+  if (st == FR_OK && fb_modes_solve(fe, mo, out, &fe_err) != FB_OK) {
     st = fr_error_from_fb(err, &fe_err);
+    if (st == FR_ERR_INPUT) { /* the solver counts the six rigid-body modes in its numbers */
+      char why[sizeof err->msg];
+      snprintf(why, sizeof why, "%s", err->msg);
+      st = fr_error_set(err, FR_ERR_INPUT,
+                        "%s: body.modes: %ld elastic modes: %s (its counts include the six "
+                        "rigid-body modes)",
+                        s->body.at_modes, s->body.modes, why);
+    }
+  }
   if (st == FR_OK && s->body.residual) {
     fbFrfPoint pts[3 * FR_CORNER_COUNT];
     for (int i = 0; i < FR_CORNER_COUNT; i++)
