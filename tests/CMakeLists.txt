@@ -337,6 +337,30 @@ fr_add_cli_test(NAME cli_run_set_corner_bad EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_corner_bad
   COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set vehicle.front.spring.rate=-5
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_set_corner_bad)
+# A file given to the command that does not read it names the command that does (before:
+# "expected key 'vehicle' at the top level"); an empty road list is refused (a level road is
+# {type: flat}).
+foreach(kind_case
+    "run_beam|run|scenarios/beam_study.yaml|scenarios/beam_study.yaml:8:3: beam: this looks like a beam file \\(key 'beam'\\), not a scenario \\(no key 'vehicle' at the top level\\): use flexride beam scenarios/beam_study.yaml"
+    "run_study|run|scenarios/strut_mount_study.yaml|this looks like a study file \\(key 'factors'\\), not a scenario .*: use flexride sweep scenarios/strut_mount_study.yaml"
+    "run_vehicle|run|vehicles/sedan.yaml|this looks like a vehicle file \\(key 'wheelbase'\\), not a scenario .*: use flexride kc vehicles/sedan.yaml"
+    "beam_scenario|beam|scenarios/bump_bar_40kph.yaml|scenarios/bump_bar_40kph.yaml:4:10: vehicle: this looks like a scenario \\(key 'vehicle'\\), not a beam file .*: use flexride run scenarios/bump_bar_40kph.yaml"
+    "sweep_scenario|sweep|scenarios/bump_bar_40kph.yaml|this looks like a scenario \\(key 'vehicle'\\), not a study file \\(no key 'scenario' at the top level\\): use flexride run"
+    "kc_corner|kc|vehicles/corners/strut_rear.yaml|this looks like a corner file \\(key 'hardpoints'\\), not a vehicle file .*: a vehicle file names it")
+  string(REPLACE "|" ";" kc_parts "${kind_case}")
+  list(GET kc_parts 0 kc_name)
+  list(GET kc_parts 1 kc_cmd)
+  list(GET kc_parts 2 kc_file)
+  list(GET kc_parts 3 kc_msg)
+  fr_add_cli_test(NAME cli_kind_${kc_name} EXPECT_EXIT 2 EXPECT_STDERR "${kc_msg}"
+    OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_kind_${kc_name}
+    COMMAND $<TARGET_FILE:flexride_cli> ${kc_cmd} ${kc_file} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_kind_${kc_name})
+endforeach()
+fr_add_cli_test(NAME cli_run_road_empty EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:6: road: expected at least one feature \\(\\{type: flat\\} for a level road\\), found an empty list"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_road_empty
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set road=[]
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_road_empty)
 # A vehicle without a driven wheel under the speed driver is refused before the run, at the
 # driven key that was set (here the override), naming the other axle's and a value that works.
 fr_add_cli_test(NAME cli_run_no_driven_axle EXPECT_EXIT 2

@@ -68,7 +68,8 @@ static frStatus fr_beam_section_read(frCfg root, fbBeamModel *m, frError *err) {
   long ne = FB_BEAM_DEFAULT_ELEMENTS;
   m->zeta[0] = 0.01, m->zeta[1] = 0.1, m->zeta[2] = 1.0;
   frStatus st;
-  if ((st = fr_cfg_map(root, "beam", FR_REQUIRED, &beam, err)) ||
+  if ((st = fr_cfg_expect_kind(root, "beam", "beam file", err)) ||
+      (st = fr_cfg_map(root, "beam", FR_REQUIRED, &beam, err)) ||
       (st = fr_cfg_real(beam, "length", FR_REQUIRED, FR_BOUND_POS, &m->L, err)) ||
       (st = fr_cfg_real(beam, "EI", FR_REQUIRED, FR_BOUND_POS, &m->EI, err)) ||
       (st = fr_cfg_real(beam, "mass_per_length", FR_REQUIRED, FR_BOUND_POS, &m->m, err)) ||

@@ -461,6 +461,15 @@ static frStatus check_node(const frDoc *doc, struct fy_node *n, const char *path
     return fr_doc_errorf(doc, n, -1, path, err,
                          "expected a value, found an alias (aliases are "
                          "not supported: write the value out)");
+  struct fy_anchor *anchor = fy_node_get_anchor(n);
+  if (anchor) { /* an anchor alone reads as its value, but the rule is one: neither is taken */
+    size_t al = 0;
+    const char *a = fy_anchor_get_text(anchor, &al);
+    return fr_doc_errorf(doc, n, -1, path, err,
+                         "expected a value, found the anchor '&%.*s' (anchors and aliases are "
+                         "not supported: write the value out)",
+                         (int)(a && al < 60 ? al : 0), a ? a : "");
+  }
   if (tag) {
     /* the tag as written (the token's text is the resolved tag URI) */
     struct fy_token *t = fy_node_get_tag_token(n);

@@ -139,7 +139,8 @@ static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
   frStatus st;
   double kph = 40.0;
   size_t n = 0;
-  if ((st = fr_cfg_file(root, "vehicle", FR_REQUIRED, s->vehicle_path, sizeof s->vehicle_path,
+  if ((st = fr_cfg_expect_kind(root, "vehicle", "scenario", err)) ||
+      (st = fr_cfg_file(root, "vehicle", FR_REQUIRED, s->vehicle_path, sizeof s->vehicle_path,
                         err)) ||
       (st = fr_cfg_real(root, "speed", FR_REQUIRED, FR_BOUND_RANGE(0.1, 300), &kph, err)) ||
       (st = fr_cfg_real(root, "duration", FR_REQUIRED, FR_BOUND_RANGE(0.01, 3600), &s->duration,
@@ -149,6 +150,10 @@ static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
     return st;
   s->speed = kph / 3.6;
   if ((st = fr_cfg_seq(root, "road", FR_REQUIRED, &seq, &n, err))) return st;
+  if (n == 0)
+    return fr_cfg_error(root, "road", err,
+                        "expected at least one feature ({type: flat} for a level road), found "
+                        "an empty list");
   if (n > FR_SCN_FEATURES)
     return fr_cfg_error(root, "road", err, "expected at most %d features, found %zu",
                         FR_SCN_FEATURES, n);

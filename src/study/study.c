@@ -258,7 +258,8 @@ static frStatus fr_study_doc(frDoc *doc, frStudy *s, frError *err) {
   static const char *const designs[] = {"factorial", "lhs", "cases", NULL};
   long samples = 0, seed = 1;
   size_t nf = 0, no = 0;
-  frStatus st = fr_cfg_string(root, "name", FR_REQUIRED, s->name, sizeof s->name, err);
+  frStatus st = fr_cfg_expect_kind(root, "scenario", "study file", err);
+  if (st == FR_OK) st = fr_cfg_string(root, "name", FR_REQUIRED, s->name, sizeof s->name, err);
   if (st == FR_OK)
     st = fr_cfg_file(root, "scenario", FR_REQUIRED, s->scenario, sizeof s->scenario, err);
   if (st == FR_OK) st = fr_cfg_choice(root, "design", FR_OPTIONAL, designs, &s->design, err);

@@ -230,6 +230,7 @@ static frStatus fr_vehicle_doc(frDoc *doc, const frVehicleSet *vs, frVehicleMode
   frCfg root = fr_doc_root(doc), ch;
   frStatus st;
   int body = fr_cfg_has(root, "body");
+  if ((st = fr_cfg_expect_kind(root, "wheelbase", "vehicle file", err))) return st;
   if (!body &&
       ((st = fr_cfg_map(root, "chassis", FR_REQUIRED, &ch, err)) ||
        (st = fr_cfg_real(ch, "mass", FR_REQUIRED, FR_BOUND_POS, &m->chassis.mass, err)) ||

@@ -120,6 +120,12 @@ frCfgKind fr_cfg_kind(frCfg c);
 size_t fr_cfg_size(frCfg c);
 const char *fr_cfg_key_at(frCfg m, size_t i, char *buf, size_t size);
 
+/* A document given where another kind is read: where root lacks key (the one every file of
+ * the kind `what` has, e.g. "vehicle" of a "scenario") but has the top-level key of another
+ * kind (beam file, study file, vehicle file, corner file), an input error at that key naming
+ * the command that reads it; FR_OK otherwise (the reader then names what is missing). */
+frStatus fr_cfg_expect_kind(frCfg root, const char *key, const char *what, frError *err);
+
 /* Report an error at the mark of key in mapping m (or of the mapping itself if key is NULL):
  * "file:line:col: dotted.key: <message>". Returns FR_ERR_INPUT. */
 frStatus fr_cfg_error(frCfg m, const char *key, frError *err, const char *fmt, ...)
