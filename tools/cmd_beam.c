@@ -137,6 +137,11 @@ static frStatus fr_beam_cli_metrics(const frBeamCli *r, const fbBeamResponse *x,
   frStatus st = fr_metrics_channel(a, x->n, x->fs, (frWeighting)r->sc.weighting,
                                    r->sc.rmsi_window_s, met, err);
   free(a);
+  if (st == FR_ERR_INPUT) { /* the response out of the metrics' range: a failed run */
+    char why[sizeof err->msg];
+    snprintf(why, sizeof why, "%s", err->msg);
+    st = fr_error_set(err, FR_ERR_NUMERIC, "beam: point %zu: %s", p + 1, why);
+  }
   return st;
 }
 
