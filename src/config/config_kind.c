@@ -9,8 +9,8 @@
 static const struct {
   const char *key, *what, *command;
 } fr_kinds[] = {
-    {"vehicle", "scenario", "flexride run"}, {"beam", "beam file", "flexride beam"},
-    {"factors", "study file", "flexride sweep"}, {"cases", "study file", "flexride sweep"},
+    {"vehicle", "scenario", "flexride run"},      {"beam", "beam file", "flexride beam"},
+    {"factors", "study file", "flexride sweep"},  {"cases", "study file", "flexride sweep"},
     {"wheelbase", "vehicle file", "flexride kc"}, {"hardpoints", "corner file", NULL},
 };
 
