@@ -65,6 +65,8 @@ static frStatus fr_axle_read(frCfg root, const char *key, int axle, const frVehi
       (st = fr_cfg_reals(a, "offset", FR_REQUIRED, 3, FR_BOUND_ANY, offset, err)) ||
       (st = fr_cfg_bool(a, "driven", FR_OPTIONAL, &driven, err)))
     return st;
+  m->driven_set[axle] = fr_cfg_has(a, "driven");
+  fr_cfg_mark(a, "driven", m->driven_at[axle], sizeof m->driven_at[axle]);
   m->arb_on[axle] = fr_cfg_has(a, "anti_roll_bar");
   if (m->arb_on[axle]) {
     if ((st = fr_cfg_map(a, "anti_roll_bar", FR_REQUIRED, &bar, err)) ||
@@ -228,12 +230,14 @@ static frStatus fr_vehicle_doc(frDoc *doc, const frVehicleSet *vs, frVehicleMode
   frCfg root = fr_doc_root(doc), ch;
   frStatus st;
   int body = fr_cfg_has(root, "body");
+  if ((st = fr_cfg_expect_kind(root, "wheelbase", "vehicle file", err))) return st;
   if (!body &&
       ((st = fr_cfg_map(root, "chassis", FR_REQUIRED, &ch, err)) ||
        (st = fr_cfg_real(ch, "mass", FR_REQUIRED, FR_BOUND_POS, &m->chassis.mass, err)) ||
        (st = fr_cfg_reals(ch, "inertia", FR_REQUIRED, 3, FR_BOUND_POS, m->chassis.inertia, err)) ||
        (st = fr_cfg_reals(ch, "cg", FR_REQUIRED, 3, FR_BOUND_ANY, m->chassis.cg, err))))
     return st;
+  if (!body) fr_cfg_mark(ch, "mass", m->at_mass, sizeof m->at_mass);
   if ((st = fr_cfg_real(root, "wheelbase", FR_REQUIRED, FR_BOUND_POS, &m->wheelbase, err)))
     return st;
   char name[128];
