@@ -277,7 +277,10 @@ static void fr_json_cmp(json_t *g, json_t *a, const char *key, double floor, con
   } else if (json_is_object(g)) {
     const char *k;
     json_t *v;
-    if (json_object_size(g) != json_object_size(a)) fr_mismatch(w, file, "keys differ at", path);
+    json_object_foreach(a, k, v) {
+      snprintf(sub, sizeof sub, "%s.%s", path, k);
+      if (!json_object_get(g, k)) fr_mismatch(w, file, "key not in the golden copy:", sub);
+    }
     json_object_foreach(g, k, v) {
       snprintf(sub, sizeof sub, "%s.%s", path, k);
       json_t *av = json_object_get(a, k);
@@ -347,7 +350,8 @@ int main(int argc, char **argv) {
     fr_check_csv(argv[2], argv[3], &w);
   }
   int bad = w.mismatch || !(w.ratio <= rtol);
-  printf("%-4s %9.2e (rtol %.0e, %ld numbers) worst at %s: %.17g, golden %.17g\n",
-         bad ? "FAIL" : "ok", w.ratio, rtol, w.n, w.where, w.got, w.want);
+  printf("%-4s %9.2e (rtol %.0e, %ld numbers%s) worst at %s: %.17g, golden %.17g\n",
+         bad ? "FAIL" : "ok", w.ratio, rtol, w.n, w.mismatch ? "; its form differs, above" : "",
+         w.where, w.got, w.want);
   return bad;
 }
