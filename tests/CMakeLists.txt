@@ -114,6 +114,10 @@ add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME cli_kc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_kc.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# every command's CSV columns name[unit] (labels bare) and a units line under every stdout
+# table (cli_units.sh)
+add_test(NAME cli_units COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_units.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set(FR_KC_OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_kc)
 fr_add_cli_test(NAME cli_kc_unknown_test EXPECT_EXIT 2
   EXPECT_STDERR "--test: expected parallel, opposite, steer, lateral, braking, traction or aligning, found 'roll'"

@@ -10,7 +10,7 @@ rm -rf "$tmp" && mkdir -p "$tmp"
 fail() { echo "FAIL: $*"; exit 1; }
 
 "$fr" modes "$src/vehicles/sedan_body.bdf" --modes 12 --out "$tmp/m" > "$tmp/m.txt" || fail "modes run"
-head -1 "$tmp/m/modes.csv" | grep -qx 'mode,freq_hz,zeta,description' || fail "modes.csv header"
+head -1 "$tmp/m/modes.csv" | grep -qx 'mode,frequency\[Hz\],zeta\[-\],description' || fail "modes.csv header"
 [ "$(wc -l < "$tmp/m/modes.csv")" -eq 19 ] || fail "modes.csv rows"
 grep -q '^FBM 1$' "$tmp/m/body.fbm" || fail "body.fbm"
 grep -q '^nnode 8$' "$tmp/m/body.fbm" || fail "body.fbm default nodes (9001-9004, 9101-9104)"
@@ -82,7 +82,7 @@ head -c 3000 "$tmp/p/modes.pch" > "$tmp/cut.pch"
 [ $rc -eq 2 ] && grep -q 'cut.pch:[0-9]*:' "$tmp/err5.txt" && [ ! -e "$tmp/pc" ] || fail "truncated punch: $rc $(cat "$tmp/err5.txt")"
 
 "$fr" frf "$src/vehicles/sedan_body.bdf" --preset ipi --range 1:60 --step 2 --out "$tmp/f" > /dev/null || fail "frf run"
-head -1 "$tmp/f/frf.csv" | grep -q '^freq_hz\[Hz\],in9001z_out9001z_mag\[(m/s^2)/N\],in9001z_out9001z_phase\[deg\]' || fail "frf.csv header"
+head -1 "$tmp/f/frf.csv" | grep -q '^frequency\[Hz\],in9001z_out9001z_mag\[(m/s^2)/N\],in9001z_out9001z_phase\[deg\]' || fail "frf.csv header"
 [ "$(wc -l < "$tmp/f/frf.csv")" -eq 31 ] || fail "frf.csv rows"
 # free modes carry residual modes by default; --no-residual drops them; misused options exit 2
 "$fr" frf "$src/vehicles/sedan_body.bdf" --input 9001:z --output 9001:z --range 1:20 --out "$tmp/fr1" | grep -q 'and [0-9]* residual modes' || fail "frf default residual modes"

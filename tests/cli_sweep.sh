@@ -18,7 +18,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 "$fr" -q sweep tests/sweep/small.yaml --jobs 2 --out "$tmp/a" 2> "$tmp/a.txt" || fail "small: exit $?: $(cat "$tmp/a.txt")"
 [ "$(ls "$tmp/a/cases" | wc -l)" -eq 8 ] || fail "small: $(ls "$tmp/a/cases" | wc -l) case folders, not 8"
 [ "$(grep -c ',ok,' "$tmp/a/sweep.csv")" -eq 8 ] || fail "small: not 8 ok rows: $(cat "$tmp/a/sweep.csv")"
-head -1 "$tmp/a/sweep.csv" | grep -q '^case,damper,speed,front_spring,status,points.driver_seat.z.rmsi_peak,' ||
+head -1 "$tmp/a/sweep.csv" | grep -q '^case,damper,speed,front_spring,status,points.driver_seat.z.rmsi_peak\[m/s^2\],points.rear_seat.z.rmsi_peak\[m/s^2\],static.wheel_loads_N.FL\[N\],error$' ||
   fail "small: sweep.csv header $(head -1 "$tmp/a/sweep.csv")"
 grep -q '"best"' "$tmp/a/sweep.json" || fail "small: sweep.json has no best cases"
 # main effects: each factor's two levels over its four cases

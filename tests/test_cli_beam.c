@@ -57,8 +57,9 @@ static void test_paper_table1(void **state) {
   assert_int_equal(run_cli("'" SCN "/paper_table1.yaml' --out paper"), 0);
   char *out = read_text(TMP "/stdout.txt");
   assert_non_null(out);
-  assert_non_null(strstr(out, "theory_hz"));
-  assert_non_null(strstr(out, "paper_diff_pct"));
+  assert_non_null(strstr(out, "theory"));
+  assert_non_null(strstr(out, "paper_diff"));
+  assert_non_null(strstr(out, "[Hz]"));
   free(out);
   const char *files[] = {"modes.csv",    "mode_shapes.csv",       "modes.png",
                          "channels.csv", "seat_acceleration.png", "summary.json"};

@@ -103,7 +103,8 @@ static void fr_check_csv(json_t *const run[2], const json_t *cmp) {
   assert_non_null(fp);
   char line[1024];
   assert_non_null(fgets(line, sizeof line, fp));
-  assert_string_equal(line, "point,dir,metric,rigid,flexible,diff_pct\n");
+  assert_string_equal(line, "point,dir,metric,rigid[m/s^2; vdv m/s^1.75],flexible[m/s^2; vdv "
+                            "m/s^1.75],diff[%]\n");
   size_t rows = 0;
   while (fgets(line, sizeof line, fp)) {
     fr_check_row(line, run, cmp);
@@ -242,7 +243,8 @@ static void test_compare_csv_zero(void **state) {
   text[n] = 0;
   fclose(fp);
   assert_string_equal(
-      text, "point,dir,metric,rigid,flexible,diff_pct\np,y,a_w,0,0.25,\np,z,vdv,2,3,50\n");
+      text, "point,dir,metric,rigid[m/s^2; vdv m/s^1.75],flexible[m/s^2; vdv m/s^1.75],diff[%]\n"
+            "p,y,a_w,0,0.25,\np,z,vdv,2,3,50\n");
 }
 
 int main(void) {

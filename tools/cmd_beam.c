@@ -194,8 +194,8 @@ static frStatus fr_beam_cli_study(frBeamCli *r, frError *err) {
 static double fr_pct(double a, double b) { return 100.0 * (a / b - 1.0); }
 
 static void fr_beam_print_modes(const frBeamCli *r) {
-  printf("%4s %12s %12s %10s %10s %15s\n", "mode", "theory_hz", "fe_hz", "diff_pct", "paper_hz",
-         "paper_diff_pct");
+  printf("%4s %12s %12s %10s %10s %15s\n", "mode", "theory", "fe", "diff", "paper", "paper_diff");
+  printf("%4s %12s %12s %10s %10s %15s\n", "", "[Hz]", "[Hz]", "[%]", "[Hz]", "[%]");
   for (size_t k = 0; k < r->nmode; k++) {
     double ft = r->w_ex[k] / (2 * FB_PI), ff = r->w_fe[k] / (2 * FB_PI);
     printf("%4zu %12.6f %12.6f %10.5f", k + 1, ft, ff, ft > 0 ? fr_pct(ff, ft) : 0.0);
@@ -217,6 +217,9 @@ static void fr_beam_print_forced(const frBeamCli *r) {
          "N");
   for (size_t p = 0; p < np; p++)
     printf(" %20.20s_peak %20.20s_mean", sc->point_name[p], sc->point_name[p]);
+  printf("\n%8s", "");
+  for (size_t p = 0; p < np; p++)
+    printf(" %25s %25s", "[m/s^2]", "[m/s^2]");
   printf("\n");
   for (size_t i = 0; i < sc->nconv; i++) {
     printf("%8zu", sc->conv[i]);
@@ -228,7 +231,7 @@ static void fr_beam_print_forced(const frBeamCli *r) {
     printf("%8s", "Newmark");
     for (size_t p = 0; p < np; p++)
       printf(" %25.6e %25.6e", r->met_nm[p].rmsi_peak, r->met_nm[p].rmsi_mean);
-    printf("\n%8s", "diff_pct");
+    printf("\n%8s", "diff[%]");
     for (size_t p = 0; p < np; p++)
       printf(" %25.4f %25.4f", fr_pct(r->met[p].rmsi_peak, r->met_nm[p].rmsi_peak),
              fr_pct(r->met[p].rmsi_mean, r->met_nm[p].rmsi_mean));
@@ -240,8 +243,10 @@ static void fr_beam_print_forced(const frBeamCli *r) {
     printf(")\n");
   }
   printf("\nseat metrics (N = %zu, weighting %s):\n%-16s %8s %8s %10s %8s %8s %10s %10s  %s\n",
-         sc->nmode_forced, fr_weighting_name((frWeighting)sc->weighting), "point", "x_m", "a_w",
+         sc->nmode_forced, fr_weighting_name((frWeighting)sc->weighting), "point", "x", "a_w",
          "vdv", "mtvv", "crest", "rmsi_peak", "rmsi_mean", "comfort");
+  printf("%-16s %8s %8s %10s %8s %8s %10s %10s\n", "", "[m]", "[m/s^2]", "[m/s^1.75]", "[m/s^2]",
+         "[-]", "[m/s^2]", "[m/s^2]");
   for (size_t p = 0; p < np; p++) {
     const frChannelMetrics *q = &r->met[p];
     printf("%-16s %8.3f %8.4f %10.4f %8.4f %8.3f %10.5f %10.6f  %s\n", sc->point_name[p],
@@ -270,6 +275,9 @@ static void fr_beam_print_study(const frBeamCli *r) {
          sc->study.length, sc->study.d_EI, sc->study.d_m, "case", "value");
   for (size_t p = 0; p < np; p++)
     printf(" %16.16s_peak %16.16s_mean", sc->point_name[p], sc->point_name[p]);
+  printf("\n%-12s %6s", "", "[-]");
+  for (size_t p = 0; p < np; p++)
+    printf(" %21s %21s", "[m/s^2]", "[m/s^2]");
   printf("\n");
   for (size_t i = 0; i < r->ncase; i++) {
     printf("%-12s %6.3g", kinds[r->cases[i].kind], r->cases[i].value);

@@ -38,7 +38,7 @@ static frStatus fr_bo_csv(const frBeamCli *r, const char *file, const frBoCols *
 }
 
 static frStatus fr_bo_modes(const frBeamCli *r, frError *err) {
-  static const char *const names[4] = {"mode", "theory_hz", "fe_hz", "diff_pct"};
+  static const char *const names[4] = {"mode", "theory[Hz]", "fe[Hz]", "diff[%]"};
   double d[FB_BEAM_MAX_MODES * 4];
   for (size_t k = 0; k < r->nmode; k++) {
     double ft = r->w_ex[k] / (2 * FB_PI), ff = r->w_fe[k] / (2 * FB_PI);

@@ -11,6 +11,9 @@
 #include "cmd_compare.h"
 #include "flexride/metrics.h"
 
+/* The value columns of compare.csv: vdv in m/s^1.75, every other metric in m/s^2. */
+#define FR_CMP_VALUE_COLS "rigid[m/s^2; vdv m/s^1.75],flexible[m/s^2; vdv m/s^1.75],diff[%]"
+
 static const char *const fr_cmp_axes[3] = {"x", "y", "z"};
 static const char *const fr_cmp_corners[4] = {"FL", "FR", "RL", "RR"};
 
@@ -75,7 +78,8 @@ size_t fr_cmp_rows(const frRunResults *rg, const frRunResults *fx, frCmpRow *row
 
 void fr_cmp_print(const frCmpRow *rows, size_t n) {
   printf("%-16s %-3s %-10s %12s %12s %10s\n", "point", "dir", "metric", "rigid", "flexible",
-         "diff_%");
+         "diff");
+  printf("%-16s %-3s %-10s %12s %12s %10s\n", "", "", "", "[m/s^2]*", "[m/s^2]*", "[%]");
   for (size_t i = 0; i < n; i++) {
     const frCmpRow *r = &rows[i];
     char d[32] = "-";
@@ -83,6 +87,7 @@ void fr_cmp_print(const frCmpRow *rows, size_t n) {
     printf("%-16s %-3s %-10s %12.5f %12.5f %10s\n", r->point, r->dir, r->metric, r->rigid,
            r->flexible, d);
   }
+  printf("* vdv in m/s^1.75\n");
 }
 
 frStatus fr_cmp_write_csv(const char *dir, const frCmpRow *rows, size_t n, frError *err) {
@@ -91,7 +96,7 @@ frStatus fr_cmp_write_csv(const char *dir, const frCmpRow *rows, size_t n, frErr
   frStatus st = fr_path_join(path, sizeof path, dir, "compare.csv", err);
   if (st == FR_OK) st = fr_outfile_open(&f, path, err);
   if (st != FR_OK) return st;
-  fputs("point,dir,metric,rigid,flexible,diff_pct\n", f.fp);
+  fputs("point,dir,metric," FR_CMP_VALUE_COLS "\n", f.fp);
   for (size_t i = 0; i < n; i++) {
     const frCmpRow *r = &rows[i];
     fr_fmt_g17(r->rigid, a), fr_fmt_g17(r->flexible, b);

@@ -33,7 +33,7 @@ static frStatus fr_frf_csv(const frFrfCli *r, const double *re, const double *im
   for (size_t c = 0; st == FR_OK && c < nc; c++)
     np[c] = names[c];
   if (st == FR_OK) {
-    snprintf(names[0], sizeof names[0], "freq_hz[Hz]");
+    snprintf(names[0], sizeof names[0], "frequency[Hz]");
     static const char *const what[6] = {"mag[(m/s^2)/N]",        "phase[deg]",
                                         "re[(m/s^2)/N]",         "im[(m/s^2)/N]",
                                         "direct_mag[(m/s^2)/N]", "direct_err[-]"};
@@ -163,16 +163,17 @@ static frStatus fr_frf_convergence(const frFrfCli *r, const frCli *cli, const fb
   free(re), free(im), free(q);
   if (st != FR_OK) return st;
   char path[4096];
-  static const char *const names[7] = {"basis[-]",         "n_param[-]",    "n_elastic[-]",
-                                       "f_top[Hz]",        "median_err[-]", "max_err[-]",
-                                       "max_err_07ftop[-]"};
+  static const char *const names[7] = {
+      "basis",         "n_param[-]", "n_elastic[-]",     "f_top[Hz]",
+      "median_err[-]", "max_err[-]", "max_err_07ftop[-]"};
   st = fr_path_join(path, sizeof path, r->outdir, "convergence.csv", err);
   if (st == FR_OK) st = fr_csv_write(path, names, 7, &rows[0][0], NROW, err);
   if (st != FR_OK || cli->quiet) return st;
   printf("\ninput point %d%s, %g-%g Hz: modal FRF against the direct FE solve\n", r->in[0].node,
          fr_dirs[r->in[0].dof], r->f0, r->f1);
-  printf("%-34s %8s %10s %12s %12s %16s\n", "basis", "elastic", "f_top_Hz", "median_err", "max_err",
+  printf("%-34s %8s %10s %12s %12s %16s\n", "basis", "elastic", "f_top", "median_err", "max_err",
          "max_err<0.7ftop");
+  printf("%-34s %8s %10s %12s %12s %16s\n", "", "[-]", "[Hz]", "[%]", "[%]", "[%]");
   static const char *const fmt[3] = {"free modes, %.0f", "free + residual modes, %.0f",
                                      "Craig-Bampton, %.0f fixed"};
   for (int b = 0; b < NROW; b++) {
@@ -195,8 +196,10 @@ static void fr_frf_print(const frFrfCli *r, const fbModal *m, const double *re, 
     printf(", and %zu residual modes %.0f-%.0f Hz", m->nresidual,
            m->freq_hz[m->nrigid + m->nmode - m->nresidual], m->freq_hz[m->nrigid + m->nmode - 1]);
   printf("; %zu frequencies %g-%g Hz\n", r->nf, r->f0, r->f1);
-  printf("%-22s %14s %10s", "pair", "peak_(m/s2)/N", "at_Hz");
+  printf("%-22s %14s %10s", "pair", "peak", "at");
   if (dr) printf(" %16s %14s", "max_err<0.7ftop", "median_err");
+  printf("\n%-22s %14s %10s", "", "[(m/s^2)/N]", "[Hz]");
+  if (dr) printf(" %16s %14s", "[%]", "[%]");
   printf("\n");
   for (size_t p = 0; p < r->npair; p++) {
     double pk = 0, fpk = 0, mx = 0;

@@ -464,6 +464,8 @@ void fr_mx_print(const frMxRun *r) {
   putchar('\n');
   printf("%-20s %-5s %10s %10s %10s %10s %8s %10s %10s  %s\n", "channel", "W", "a_w", "VDV", "MTVV",
          "MTVV_exp", "crest", "RMSI_peak", "RMSI_mean", "comfort (a_w)");
+  printf("%-20s %-5s %10s %10s %10s %10s %8s %10s %10s\n", "", "", "[m/s^2]", "[m/s^1.75]",
+         "[m/s^2]", "[m/s^2]", "[-]", "[m/s^2]", "[m/s^2]");
   for (int c = 0; c < r->nch; c++) {
     const frChannelMetrics *m = &r->ch[c].m;
     printf("%-20s %-5s %10.5g %10.5g %10.5g %10.5g %8.4g %10.5g %10.5g  %s\n", r->ch[c].name,

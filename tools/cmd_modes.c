@@ -23,7 +23,7 @@ static const char fr_modes_help[] =
     "Craig-Bampton with the interface nodes (default 9001-9004, the strut mounts), all\n"
     "reduced-model modes kept. --scale multiplies E and G of the beams of a $GROUP (e.g.\n"
     "STRUT_FL=1.5). --constrained applies the deck's SPC set (no rigid modes expected).\n"
-    "Writes DIR/modes.csv (mode,freq_hz,zeta,description), DIR/body.fbm (shapes at the\n"
+    "Writes DIR/modes.csv (mode,frequency[Hz],zeta[-],description), DIR/body.fbm (shapes at the\n"
     "interface nodes and nodes 9000-9999, or --nodes, or --all-nodes) and DIR/modes.vtk\n"
     "(every node and element, one vector field per mode); with --write-punch also\n"
     "DIR/modes.pch (NASTRAN punch, every node). --punch FILE.pch takes the modes\n"
@@ -113,7 +113,7 @@ static frStatus fr_modes_csv(const char *dir, const fbModal *m, frError *err) {
   frStatus st = fr_path_join(path, sizeof path, dir, "modes.csv", err);
   if (st == FR_OK) st = fr_outfile_open(&f, path, err);
   if (st != FR_OK) return st;
-  fprintf(f.fp, "mode,freq_hz,zeta,description\n");
+  fprintf(f.fp, "mode,frequency[Hz],zeta[-],description\n");
   for (size_t j = 0; j < m->nrigid + m->nmode; j++) {
     char d[64];
     fb_modal_describe(m, j, d, sizeof d);
@@ -202,7 +202,8 @@ static void fr_modes_print(const frModesCli *r, const fbFeModel *fe, const fbMod
   if (r->cb)
     printf("Craig-Bampton: %zu interface nodes, %zu fixed-interface modes up to %.2f Hz\n", r->nifc,
            r->nmodes, cutoff);
-  printf("%5s %12s %8s  %s\n", "mode", "freq_hz", "zeta", "description");
+  printf("%5s %12s %8s  %s\n", "mode", "frequency", "zeta", "description");
+  printf("%5s %12s %8s\n", "", "[Hz]", "[-]");
   for (size_t j = 0; j < m->nrigid + m->nmode; j++) {
     char d[64];
     fb_modal_describe(m, j, d, sizeof d);

@@ -75,6 +75,7 @@ static void fr_run_print(const frRunResults *res) {
   if (!res->has_metrics) return;
   printf("%-16s %-3s %12s %12s %12s %12s\n", "point", "dir", "rmsi_peak", "rmsi_mean", "a_w",
          "vdv");
+  printf("%-16s %-3s %12s %12s %12s %12s\n", "", "", "[m/s^2]", "[m/s^2]", "[m/s^2]", "[m/s^1.75]");
   static const char *const ax[3] = {"x", "y", "z"};
   for (size_t p = 0; p < res->npoint; p++)
     for (int k = 0; k < 3; k++) {

@@ -205,12 +205,15 @@ static int fr_sweep_reap(frSweepRun *w, int quiet) {
 
 /* The merge's report: the best case per output. */
 static void fr_sweep_report(const frStudy *s, const frStudyMerged *m) {
-  printf("%-40s %-12s %s\n", "output", "best case", "value");
+  printf("%-40s %-12s %12s  %s\n", "output", "best case", "value", "unit");
   for (size_t k = 0; k < s->nout; k++) {
+    const char *u = fr_study_output_unit(s->out[k]);
+    char unit[32];
+    snprintf(unit, sizeof unit, u ? "[%s]" : "-", u);
     if (m->best[k] < s->ncase)
-      printf("%-40s %-12s %.6g\n", s->out[k], s->cases[m->best[k]].name, m->value[k]);
+      printf("%-40s %-12s %12.6g  %s\n", s->out[k], s->cases[m->best[k]].name, m->value[k], unit);
     else
-      printf("%-40s %-12s -\n", s->out[k], "none");
+      printf("%-40s %-12s %12s  %s\n", s->out[k], "none", "-", unit);
   }
   printf("%zu cases, %zu failed, %zu missing\n", s->ncase, m->failed, m->missing);
 }

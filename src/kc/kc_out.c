@@ -12,10 +12,10 @@
 #include "kc_internal.h"
 
 static const char *const fr_kc_cols[] = {
-    "test",         "wheel",    "travel_mm",       "camber_deg",   "toe_deg",
-    "caster_deg",   "kpi_deg",  "trail_mm",        "scrub_mm",     "wc_dx_mm",
-    "wc_dy_mm",     "wc_dz_mm", "strut_length_mm", "motion_ratio", "wheel_rate_N_per_mm",
-    "wheel_load_N", "rch_mm",   "rack_mm",         "force"};
+    "test",          "wheel",     "travel[mm]",       "camber[deg]",     "toe[deg]",
+    "caster[deg]",   "kpi[deg]",  "trail[mm]",        "scrub[mm]",       "wc_dx[mm]",
+    "wc_dy[mm]",     "wc_dz[mm]", "strut_length[mm]", "motion_ratio[-]", "wheel_rate[N/mm]",
+    "wheel_load[N]", "rch[mm]",   "rack[mm]",         "force[N]",        "torque[N m]"};
 #define FR_KC_NCOL (sizeof fr_kc_cols / sizeof fr_kc_cols[0])
 
 static void fr_kc_row_values(const frKcRow *r, double v[FR_KC_NCOL - 2]) {
@@ -35,7 +35,8 @@ static void fr_kc_row_values(const frKcRow *r, double v[FR_KC_NCOL - 2]) {
                 r->wheel_load_N,
                 r->rch_mm,
                 r->rack_mm,
-                r->force};
+                r->test == FR_KC_ALIGNING ? 0.0 : r->force,
+                r->test == FR_KC_ALIGNING ? r->force : 0.0};
   memcpy(v, x, sizeof x);
 }
 

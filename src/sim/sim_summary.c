@@ -288,7 +288,7 @@ static frStatus fr_modes_files(const char *dir, const frVehicleModel *m, const f
   if (st != FR_OK) return st;
   char names[4 + FR_RUN_POINT_MAX][64];
   const char *cols[4 + FR_RUN_POINT_MAX];
-  snprintf(names[0], 64, "mode[-]"), snprintf(names[1], 64, "freq_hz[Hz]");
+  snprintf(names[0], 64, "mode"), snprintf(names[1], 64, "frequency[Hz]");
   snprintf(names[2], 64, "residual[-]"), snprintf(names[3], 64, "q_peak[sqrt(kg) m]");
   for (size_t p = 0; p < np; p++)
     snprintf(names[4 + p], 64, "share_%s[-]", m->point[p].name);

@@ -2,6 +2,8 @@
 #ifndef FLEXRIDE_STUDY_INTERNAL_H
 #define FLEXRIDE_STUDY_INTERNAL_H
 
+#include <stdio.h>
+
 #include "flexride/study.h"
 
 typedef struct frMergeRow {
@@ -9,6 +11,10 @@ typedef struct frMergeRow {
   char error[1024];
   double out[FR_STUDY_MAX_OUTPUTS];
 } frMergeRow;
+
+/* fp gets the column name of output out, out[unit] (out alone where its unit is not known), as
+ * a CSV field. */
+void fr_study_out_head(FILE *fp, const char *out);
 
 /* effects.csv and effect_<factor>.png (factorial, hypercube) or cases.png (listed cases) into
  * dir; a plot that cannot be made is a warning. */

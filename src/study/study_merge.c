@@ -58,6 +58,46 @@ static double fr_json_path(json_t *j, const char *path) {
   return j && json_is_number(j) ? json_number_value(j) : NAN;
 }
 
+/* The unit of an output, a dotted path of a case's summary.json: that of its metric (the last
+ * component, e.g. rmsi_peak) or, scanning back from the end, of the first component whose name
+ * ends in a unit (wheel_loads_N.FL: N); NULL where none says it. */
+const char *fr_study_output_unit(const char *path) {
+  static const struct {
+    const char *name, *unit;
+  } metric[] = {{"rmsi_peak", "m/s^2"}, {"rmsi_mean", "m/s^2"}, {"a_w", "m/s^2"},
+                {"mtvv", "m/s^2"},      {"mtvv_exp", "m/s^2"},  {"peak", "m/s^2"},
+                {"vdv", "m/s^1.75"},    {"crest_factor", "-"},  {"a_v", "m/s^2"}},
+    suffix[] = {{"_N_per_mm", "N/mm"},
+                {"_Nm_per_deg", "N m/deg"},
+                {"_m_s2_per_N", "(m/s^2)/N"},
+                {"_m_s2", "m/s^2"},
+                {"_Nm", "N m"},
+                {"_N", "N"},
+                {"_mm", "mm"},
+                {"_m", "m"},
+                {"_deg", "deg"},
+                {"_hz", "Hz"},
+                {"_s", "s"},
+                {"_kg", "kg"},
+                {"_pct", "%"},
+                {"_share", "-"}};
+  const char *end = path + strlen(path), *last = strrchr(path, '.');
+  last = last ? last + 1 : path;
+  for (size_t i = 0; i < sizeof metric / sizeof metric[0]; i++)
+    if (!strcmp(last, metric[i].name)) return metric[i].unit;
+  while (end > path) {
+    const char *b = end;
+    while (b > path && b[-1] != '.')
+      b--;
+    for (size_t i = 0; i < sizeof suffix / sizeof suffix[0]; i++) {
+      size_t n = strlen(suffix[i].name);
+      if ((size_t)(end - b) > n && !strncmp(end - n, suffix[i].name, n)) return suffix[i].unit;
+    }
+    end = b > path ? b - 1 : path;
+  }
+  return NULL;
+}
+
 /* A CSV field: quoted, with its quotes doubled, where it holds a comma, quote or newline. */
 static void fr_csv_field(FILE *fp, const char *s) {
   if (!strpbrk(s, ",\"\n")) {
@@ -70,6 +110,13 @@ static void fr_csv_field(FILE *fp, const char *s) {
     fputc(*s == '\n' ? ' ' : *s, fp);
   }
   fputc('"', fp);
+}
+
+void fr_study_out_head(FILE *fp, const char *out) {
+  const char *u = fr_study_output_unit(out);
+  char buf[160];
+  snprintf(buf, sizeof buf, u ? "%s[%s]" : "%s", out, u);
+  fr_csv_field(fp, buf);
 }
 
 static void fr_merge_read(const frStudy *s, const char *dir, size_t i, frMergeRow *r) {
@@ -102,7 +149,7 @@ static frStatus fr_merge_csv(const frStudy *s, const frMergeRow *rows, const cha
     fputc(',', f.fp), fr_csv_field(f.fp, s->factor[k].name);
   fputs(",status", f.fp);
   for (size_t k = 0; k < s->nout; k++)
-    fputc(',', f.fp), fr_csv_field(f.fp, s->out[k]);
+    fputc(',', f.fp), fr_study_out_head(f.fp, s->out[k]);
   fputs(",error\n", f.fp);
   char num[FR_FMT_G17_MAX];
   for (size_t i = 0; i < s->ncase; i++) {

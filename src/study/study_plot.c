@@ -47,7 +47,7 @@ static frStatus fr_plot_file(const frPlot *p, frError *err) {
 static void fr_effect_head(const frStudy *s, FILE *fp, const char *first) {
   fputs(first, fp);
   for (size_t k = 0; k < s->nout; k++)
-    fprintf(fp, ",%s", s->out[k]);
+    fputc(',', fp), fr_study_out_head(fp, s->out[k]);
   fputs(",cases\n", fp);
 }
 
@@ -194,10 +194,10 @@ frStatus fr_study_ipi(const frStudy *s, const char *dir, frError *err) {
   frOutFile f;
   if (st == FR_OK) st = fr_outfile_open(&f, csv, err);
   if (st == FR_OK) {
-    fputs("freq_hz", f.fp);
+    fputs("frequency[Hz]", f.fp);
     for (size_t c = 0; c < n; c++)
       for (int m = 0; m < 4; m++)
-        fprintf(f.fp, ",%s_%s", s->cases[which[c]].name, mounts[m]);
+        fprintf(f.fp, ",%s_%s[(m/s^2)/N]", s->cases[which[c]].name, mounts[m]);
     fputc('\n', f.fp);
     char num[FR_FMT_G17_MAX];
     for (size_t k = 0; k < nf; k++) {

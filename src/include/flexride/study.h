@@ -79,6 +79,12 @@ typedef struct frStudyMerged {
  * the best cases. */
 frStatus fr_study_merge(const frStudy *s, const char *dir, frStudyMerged *m, frError *err);
 
+/* The unit of an output (a dotted summary.json path): that of its metric (rmsi_peak: "m/s^2",
+ * vdv "m/s^1.75", crest_factor "-") or of the last component whose name ends in one
+ * (static.wheel_loads_N.FL: "N"); NULL where the path names none. sweep.csv and effects.csv
+ * head the output's column out[unit]. */
+const char *fr_study_output_unit(const char *out);
+
 #ifdef __cplusplus
 }
 #endif
