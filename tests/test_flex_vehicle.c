@@ -6,7 +6,10 @@
  * - the flexible run differs from the rigid one at the seats (the body's modes are excited);
  * - the settled state against the full FE deck: the elastic deflection at every point and
  *   mount equals an inertia-relief static solve of the deck under the four settled top-mount
- *   loads within 1 % of the largest (with residual modes; without them it does not);
+ *   loads within 1 % of the largest (with residual modes; without them it does not), the loads
+ *   read from the summary.json of the settled run (body.mounts.<c>.static_force_N and
+ *   static_torque_N_m, chassis frame), left and right alike and summing to the chassis weight
+ *   less the lower arms' share;
  * - the modal participation's shares of each point sum to 1;
  * - the flat state with the modal coordinates: a vehicle saved mid-run and restored into a
  *   fresh one continues bit for bit. */
@@ -17,6 +20,7 @@
 
 #include <cmocka.h>
 
+#include <jansson.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -30,6 +34,7 @@
 #include "vehicle_internal.h"
 
 #define SCN FR_SOURCE_DIR "/scenarios/rigid_vs_flex_40kph.yaml"
+#define TMP_SUMMARY FR_BINARY_DIR "/test_flex_vehicle_tmp"
 
 static frRunResults *run_case(const char *const *ov) {
   frCase *c = NULL;
@@ -115,6 +120,23 @@ static void steps(Rig *g, const frCase *c, int n, double *t) {
     assert_int_equal(fr_vehicle_step(g->v, fr_case_road(c), *t, 2.5e-4, &err), FR_OK);
 }
 
+/* The settled run's summary.json (the results written after the settle alone): its
+ * body.mounts (a new reference). */
+static json_t *settled_mounts(frRun *r, const frCase *c) {
+  frRunResults *res = NULL;
+  frError err;
+  assert_int_equal(fr_run_results(r, &res, &err), FR_OK);
+  assert_int_equal(fr_run_results_write(c, res, TMP_SUMMARY, &err), FR_OK);
+  fr_run_results_free(res);
+  json_error_t je;
+  json_t *j = json_load_file(TMP_SUMMARY "/summary.json", 0, &je);
+  assert_non_null(j);
+  json_t *mounts = json_incref(json_object_get(json_object_get(j, "body"), "mounts"));
+  json_decref(j);
+  assert_non_null(mounts);
+  return mounts;
+}
+
 /* After the settle: the elastic deflection of every measurement point and mount against an
  * inertia-relief static solve of the full FE deck under the four settled top-mount loads
  * (ODE side: the bushing's load on the chassis, into the chassis frame), both in the mean
@@ -132,15 +154,34 @@ static double static_check(const char *residual) {
   int ids[FR_MOUNT_COUNT], out[FR_POINT_MAX + FR_MOUNT_COUNT];
   double loads[6 * FR_MOUNT_COUNT], u[6 * (FR_POINT_MAX + FR_MOUNT_COUNT)];
   dBodyID ch = fr_vehicle_chassis(v);
+  json_t *mounts = settled_mounts(r, c);
+  double fz = 0.0;
   for (int i = 0; i < FR_MOUNT_COUNT; i++) {
     const frAttachWrench *w = &v->d.c[i].w_mount;
     dVector3 f, t;
     dBodyVectorFromWorld(ch, w->f[0], w->f[1], w->f[2], f);
     dBodyVectorFromWorld(ch, w->t[0], w->t[1], w->t[2], t);
     ids[i] = out[m->npoint + (size_t)i] = m->body.mount[i];
-    for (int k = 0; k < 3; k++)
-      loads[6 * i + k] = f[k], loads[6 * i + 3 + k] = t[k];
+    /* the loads as summary.json states them: the vehicle's own, to the last bit */
+    json_t *mj = json_object_get(mounts, fr_corner_name(i));
+    for (int k = 0; k < 3; k++) {
+      loads[6 * i + k] =
+          json_number_value(json_array_get(json_object_get(mj, "static_force_N"), k));
+      loads[6 * i + 3 + k] =
+          json_number_value(json_array_get(json_object_get(mj, "static_torque_N_m"), k));
+      assert_true(loads[6 * i + k] == f[k] && loads[6 * i + 3 + k] == t[k]);
+    }
+    fz += loads[6 * i + 2];
   }
+  /* the load split: left and right alike (1 %), and the four carry the chassis weight but
+     the share the lower arms' bushings and the anti-roll bars take (97-100 %; 98.3 %) */
+  double weight = m->chassis.mass * 9.81;
+  for (int i = 0; i < FR_MOUNT_COUNT; i += 2)
+    assert_true(fabs(loads[6 * i + 2] / loads[6 * (i + 1) + 2] - 1.0) < 0.01);
+  print_message("settled top-mount loads: sum Fz %.1f N, %.2f %% of the chassis weight %.1f N\n",
+                fz, 100 * fz / weight, weight);
+  assert_true(fz > 0.97 * weight && fz <= weight);
+  json_decref(mounts);
   for (size_t p = 0; p < m->npoint; p++)
     out[p] = m->body.point[p];
   size_t nout = m->npoint + FR_MOUNT_COUNT;

@@ -35,6 +35,13 @@ static void fr_static_info(const frVehicle *v, double t_settle, frRunStatic *out
       xr += 0.5 * pw[0];
     out->wheel_load[i] = o->tire_fz;
     out->strut_compression[i] = o->travel;
+    dVector3 fc, tc; /* the top mount's load on the body, into the chassis frame */
+    dBodyVectorFromWorld(fr_vehicle_chassis(v), o->mount_force[0], o->mount_force[1],
+                         o->mount_force[2], fc);
+    dBodyVectorFromWorld(fr_vehicle_chassis(v), o->mount_torque[0], o->mount_torque[1],
+                         o->mount_torque[2], tc);
+    for (int k = 0; k < 3; k++)
+      out->mount_force[i][k] = fc[k], out->mount_torque[i][k] = tc[k];
     /* ride height: the body point at the design wheel centre, its height above the ground
        (design: the design wheel-centre height) and its height above the wheel centre (design:
        0; negative when the wheel stands in bump) */

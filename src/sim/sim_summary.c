@@ -357,10 +357,17 @@ static json_t *fr_body_json(const frScenario *s, const frVehicleModel *m, const 
   json_object_set_new(j, "modal", b->modal[0] ? json_string(b->modal) : json_null());
   json_object_set_new(j, "checksum", json_string(sum));
   json_t *md = json_object();
-  for (int i = 0; i < FR_CORNER_COUNT; i++)
-    json_object_set_new(
-        md, fr_corner_name(i),
-        json_pack("{s:i,s:f}", "node", b->mount[i], "distance_m", b->mount_dist[i]));
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    json_t *mj = json_pack("{s:i,s:f}", "node", b->mount[i], "distance_m", b->mount_dist[i]);
+    if (res->has_static) { /* the settled load of the top mount on the body, chassis frame */
+      const double *f = res->stat.mount_force[i], *t = res->stat.mount_torque[i];
+      json_object_set_new(mj, "static_force_N",
+                          json_pack("[o,o,o]", fr_jreal(f[0]), fr_jreal(f[1]), fr_jreal(f[2])));
+      json_object_set_new(mj, "static_torque_N_m",
+                          json_pack("[o,o,o]", fr_jreal(t[0]), fr_jreal(t[1]), fr_jreal(t[2])));
+    }
+    json_object_set_new(md, fr_corner_name(i), mj);
+  }
   json_object_set_new(j, "mounts", md);
   if (!res->flexible) return j;
   if (s->body.nscale_E + s->body.nscale_section > 0) { /* a body variant */

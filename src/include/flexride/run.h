@@ -123,6 +123,8 @@ typedef struct frRunStatic {
   double body_above_wheel_centre[4]; /* that point above the wheel centre [m] */
   double wheel_centre_height[4];     /* [m] */
   double strut_compression[4];       /* from design [m] */
+  double mount_force[4][3];          /* top-mount load on the chassis, chassis frame [N] */
+  double mount_torque[4][3];         /* its torque, chassis frame [N m] */
 } frRunStatic;
 
 /* Ride metrics of one measurement point, x y z (ISO 2631-1: Wd for x and y, Wk for z). */
