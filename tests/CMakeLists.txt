@@ -118,6 +118,10 @@ add_test(NAME cli_kc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_kc.sh
 # table (cli_units.sh)
 add_test(NAME cli_units COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_units.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# the plots' panels: metrics psd.png and weighted.png a panel per point and every channel,
+# the knuckle spectra front and rear apart (cli_plots.sh, by the PNGs' heights)
+add_test(NAME cli_plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_plots.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set(FR_KC_OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_kc)
 fr_add_cli_test(NAME cli_kc_unknown_test EXPECT_EXIT 2
   EXPECT_STDERR "--test: expected parallel, opposite, steer, lateral, braking, traction or aligning, found 'roll'"

@@ -275,8 +275,8 @@ static void test_plot_png(void **state) {
   p.xlabel = "time [s]";
   p.ylabel = "acceleration [m/s^2]";
   p.nseries = 2;
-  p.series[0] = (frPlotSeries){csv, 0, 1, "a"};
-  p.series[1] = (frPlotSeries){csv, 0, 2, "b"};
+  p.series[0] = (frPlotSeries){csv, 0, 1, "a", 0, 0};
+  p.series[1] = (frPlotSeries){csv, 0, 2, "b", 0, 0};
   p.npanels = 2;
   p.panel[1] = 1;
   p.every = 2; /* thinned */
@@ -297,7 +297,7 @@ static void test_plot_png(void **state) {
   p.png = TMPDIR "/plot8.png";
   p.height_px = 1460;
   for (int k = 0; k < 8; k++) {
-    p.series[k] = (frPlotSeries){csv, 0, k == 7 ? 0 : 1 + k % 2, "a rather long legend text"};
+    p.series[k] = (frPlotSeries){csv, 0, k == 7 ? 0 : 1 + k % 2, "a rather long legend text", 0, 0};
     p.panel[k] = k;
   }
   for (int i = 0; i < 200; i++)

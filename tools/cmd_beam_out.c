@@ -173,9 +173,9 @@ static void fr_bo_plot_modes(const frBeamCli *r, json_t *warn) {
     snprintf(lab[2 * k + 1], sizeof lab[0], "mode %zu FE", k + 1);
     snprintf(ylab[k], sizeof ylab[k], "mode %zu [kg^-1/2]", k + 1);
     p.panel_ylabel[k] = ylab[k];
-    p.series[p.nseries] = (frPlotSeries){csv, 0, (int)(1 + 2 * k), lab[2 * k]};
+    p.series[p.nseries] = (frPlotSeries){csv, 0, (int)(1 + 2 * k), lab[2 * k], 0, 0};
     p.panel[p.nseries++] = (int)k;
-    p.series[p.nseries] = (frPlotSeries){csv, 0, (int)(2 + 2 * k), lab[2 * k + 1]};
+    p.series[p.nseries] = (frPlotSeries){csv, 0, (int)(2 + 2 * k), lab[2 * k + 1], 0, 0};
     p.panel[p.nseries++] = (int)k;
   }
   if (fr_plot_png(&p, &e)) fr_bo_warn(warn, &e);
@@ -205,12 +205,12 @@ static void fr_bo_plot_seats(const frBeamCli *r, json_t *warn) {
     snprintf(lab[3 * q + 2], sizeof lab[0], "%s a_z (Newmark, full FE)", sc->point_name[q]);
     p.panel_ylabel[q] = ylab[q];
     if (sc->newmark) {
-      p.series[p.nseries] = (frPlotSeries){csv, 0, c0 + 2, lab[3 * q + 2]};
+      p.series[p.nseries] = (frPlotSeries){csv, 0, c0 + 2, lab[3 * q + 2], 0, 0};
       p.panel[p.nseries++] = (int)q;
     }
-    p.series[p.nseries] = (frPlotSeries){csv, 0, c0, lab[3 * q]};
+    p.series[p.nseries] = (frPlotSeries){csv, 0, c0, lab[3 * q], 0, 0};
     p.panel[p.nseries++] = (int)q;
-    p.series[p.nseries] = (frPlotSeries){csv, 0, c0 + 1, lab[3 * q + 1]};
+    p.series[p.nseries] = (frPlotSeries){csv, 0, c0 + 1, lab[3 * q + 1], 0, 0};
     p.panel[p.nseries++] = (int)q;
   }
   if (fr_plot_png(&p, &e)) fr_bo_warn(warn, &e);
@@ -236,11 +236,11 @@ static void fr_bo_plot_study(const frBeamCli *r, json_t *warn) {
     snprintf(lab[3 * q], sizeof lab[0], "%s, region moved", sc->point_name[q]);
     snprintf(lab[3 * q + 1], sizeof lab[0], "%s, front region scaled", sc->point_name[q]);
     snprintf(lab[3 * q + 2], sizeof lab[0], "%s, rear region scaled", sc->point_name[q]);
-    p.series[p.nseries] = (frPlotSeries){ca, 0, (int)(2 + 2 * q), lab[3 * q]};
+    p.series[p.nseries] = (frPlotSeries){ca, 0, (int)(2 + 2 * q), lab[3 * q], 0, 0};
     p.panel[p.nseries++] = 0;
-    p.series[p.nseries] = (frPlotSeries){cb, 0, (int)(1 + 4 * q), lab[3 * q + 1]};
+    p.series[p.nseries] = (frPlotSeries){cb, 0, (int)(1 + 4 * q), lab[3 * q + 1], 0, 0};
     p.panel[p.nseries++] = 1;
-    p.series[p.nseries] = (frPlotSeries){cb, 0, (int)(2 + 4 * q), lab[3 * q + 2]};
+    p.series[p.nseries] = (frPlotSeries){cb, 0, (int)(2 + 4 * q), lab[3 * q + 2], 0, 0};
     p.panel[p.nseries++] = 1;
   }
   if (sc->study.npos && sc->study.nscale && fr_plot_png(&p, &e)) fr_bo_warn(warn, &e);

@@ -101,7 +101,7 @@ static void fr_frf_png(const frFrfCli *r, int direct) {
                fr_dirs[r->in[q].dof], r->out[q].node, fr_dirs[r->out[q].dof],
                d ? "direct" : "modal");
       p.series[p.nseries] =
-          (frPlotSeries){csv, 0, (int)(1 + per * q + (d ? 4 : 0)), labels[p.nseries]};
+          (frPlotSeries){csv, 0, (int)(1 + per * q + (d ? 4 : 0)), labels[p.nseries], 0, 0};
       p.panel[p.nseries] = panels ? panel_of[q] : 0;
       p.nseries++;
     }

@@ -255,6 +255,36 @@ static void fr_mx_plot_warn(frMxPlotWarn *w, const char *fmt, const char *a) {
   if (w->n < 4) snprintf(w->msg[w->n++], sizeof w->msg[0], fmt, a);
 }
 
+/* The plots' panels: one per measurement point (its x, y and z channels together), one per
+ * channel without an axis; panel[c] for channel c, the count returned. ylab[k] gets the
+ * panel's y label, its point or channel and unit. */
+static int fr_mx_panels(const frMxRun *r, int *panel, char (*ylab)[200], const char *what) {
+  int np = 0;
+  for (int c = 0; c < r->nch; c++) {
+    const frMxChannel *ch = &r->ch[c];
+    panel[c] = -1;
+    for (int j = 0; j < c && ch->axis >= 0; j++)
+      if (r->ch[j].axis >= 0 && !strcmp(r->ch[j].point, ch->point)) panel[c] = panel[j];
+    if (panel[c] >= 0) continue;
+    panel[c] = np;
+    snprintf(ylab[np++], 200, what, ch->axis >= 0 ? ch->point : ch->name, ch->unit);
+  }
+  return np;
+}
+
+/* The channels that fit a plot of FR_PLOT_MAX_SERIES curves, per_channel curves each; a
+ * warning names the rest. */
+static int fr_mx_fit(const frMxRun *r, int per_channel, const char *png, frMxPlotWarn *wn) {
+  int n = r->nch * per_channel <= FR_PLOT_MAX_SERIES ? r->nch : FR_PLOT_MAX_SERIES / per_channel;
+  if (n < r->nch) {
+    char msg[200];
+    snprintf(msg, sizeof msg, "%s shows the first %d of %d channels (%d curves at most)", png, n,
+             r->nch, FR_PLOT_MAX_SERIES);
+    fr_mx_plot_warn(wn, "%s", msg);
+  }
+  return n;
+}
+
 /* weighted.png: weighted signal and running RMS per channel, each panel's curves from a min/max
  * envelope in a hidden file of its own (gnuplot reads a panel's file for each curve and its
  * range: three columns, not the whole table). A missing gnuplot is a warning, not a failure. */
@@ -273,7 +303,7 @@ static void *fr_mx_plot_weighted(void *arg) {
     fr_mx_plot_warn(wn, "plots skipped: %s", err.msg);
     return NULL;
   }
-  int np = r->nch < FR_PLOT_MAX_SERIES / 2 ? r->nch : FR_PLOT_MAX_SERIES / 2;
+  int np = fr_mx_fit(r, 2, "weighted.png", wn);
   char(*env)[4200] = calloc((size_t)(np > 0 ? np : 1), sizeof *env);
   if (!env) {
     fr_mx_plot_warn(wn, "plots skipped: %s", "out of memory");
@@ -290,30 +320,35 @@ static void *fr_mx_plot_weighted(void *arg) {
       break;
   }
   if (nenv == np) {
-    char(*ylab)[200] = calloc(FR_PLOT_MAX_SERIES, sizeof *ylab);
+    char(*ylab)[200] = calloc((size_t)r->nch + 1, sizeof *ylab);
     char(*lab)[256] = calloc(FR_PLOT_MAX_SERIES, sizeof *lab);
+    int *panel = calloc((size_t)r->nch + 1, sizeof *panel);
     frPlot p = {0};
     p.png = wpng;
-    p.title = "Weighted acceleration and running RMS (tau = 1 s)";
+    p.title = "Weighted acceleration (solid) and running RMS, tau = 1 s (dashed, same colour): x "
+              "blue, y orange, z red";
     p.xlabel = "time [s]";
     p.ylabel = "";
-    p.npanels = np;
-    p.height_px = np > 8 ? 200 * np : np > 2 ? 300 * np : 800; /* 4800 px at most */
-    for (int c = 0; ylab && lab && c < np; c++) {
+    if (ylab && lab && panel) fr_mx_panels(r, panel, ylab, "%s [%s]");
+    for (int c = 0; ylab && lab && panel && c < np; c++) {
       const frMxChannel *ch = &r->ch[c];
-      if (np > 8) /* 200 px panels: the channel's name is in the legend, the axis short */
-        snprintf(ylab[c], sizeof ylab[c], "%s [%s]", fr_weighting_name(ch->w), ch->unit);
-      else
-        snprintf(ylab[c], sizeof ylab[c], "%s %s [%s]", ch->name, fr_weighting_name(ch->w),
-                 ch->unit);
+      int k = panel[c];
+      if (k + 1 > p.npanels) p.npanels = k + 1;
       snprintf(lab[2 * c], sizeof lab[0], "%s weighted (%s)", ch->name, fr_weighting_name(ch->w));
       snprintf(lab[2 * c + 1], sizeof lab[0], "%s running RMS", ch->name);
-      p.panel_ylabel[c] = ylab[c];
-      p.series[p.nseries] = (frPlotSeries){env[c], 0, 1, lab[2 * c]};
-      p.panel[p.nseries++] = c;
-      p.series[p.nseries] = (frPlotSeries){env[c], 0, 2, lab[2 * c + 1]};
-      p.panel[p.nseries++] = c;
+      p.panel_ylabel[k] = ylab[k];
+      static const int axis_colour[3] = {6, 4, 7}; /* x blue, y orange, z red, as psd.png */
+      int colour = ch->axis >= 0 ? axis_colour[ch->axis] : 1;
+      p.series[p.nseries] = (frPlotSeries){env[c], 0, 1, lab[2 * c], 1, colour};
+      p.panel[p.nseries++] = k;
+      p.series[p.nseries] = (frPlotSeries){env[c], 0, 2, lab[2 * c + 1], 2, colour};
+      p.panel[p.nseries++] = k;
     }
+    p.height_px = p.npanels > 2 ? 260 * p.npanels : 800; /* 4160 px for 16 points */
+    for (int k = 0; k + 1 < p.npanels; k++)
+      p.panel_xlabel[k] = ""; /* the time axis named once, at the bottom */
+    if (!panel) free(lab), lab = NULL;
+    free(panel);
     if (!ylab || !lab)
       fr_mx_plot_warn(wn, "plots skipped: %s", "out of memory");
     else if (fr_plot_png(&p, &err) != FR_OK)
@@ -334,7 +369,7 @@ static void *fr_mx_plot_weighted(void *arg) {
 static void fr_mx_plot_psd(frMxRun *r, frMxPlotWarn *wn) {
   char ppng[4200];
   frError err;
-  int ny = r->nch < FR_PLOT_MAX_SERIES ? r->nch : FR_PLOT_MAX_SERIES;
+  int ny = fr_mx_fit(r, 1, "psd.png", wn);
   char(*pcsv)[4200] = calloc((size_t)(ny > 0 ? ny : 1), sizeof *pcsv);
   int ok = pcsv && fr_path_join(ppng, sizeof ppng, r->outdir, "psd.png", &err) == FR_OK;
   for (int c = 0; ok && c < ny; c++)
@@ -344,24 +379,43 @@ static void fr_mx_plot_psd(frMxRun *r, frMxPlotWarn *wn) {
     free(pcsv);
     return;
   }
-  char lab[FR_PLOT_MAX_SERIES][256];
+  char(*lab)[256] = calloc(FR_PLOT_MAX_SERIES, sizeof *lab);
+  char(*ylab)[200] = calloc((size_t)r->nch + 1, sizeof *ylab);
+  int *panel = calloc((size_t)r->nch + 1, sizeof *panel);
+  if (!panel || !lab || !ylab) {
+    fr_mx_plot_warn(wn, "plots skipped: %s", "out of memory");
+    free(pcsv), free(lab), free(ylab), free(panel);
+    return;
+  }
   frPlot q = {0};
   q.png = ppng;
-  q.title = "Welch PSD of the weighted signals (Hann, 50 % overlap)";
+  char title[200];
+  snprintf(title, sizeof title,
+           "Welch PSD of the weighted signals [(%s)^2/Hz] (Hann, 50 %% overlap): x blue dashed, "
+           "y orange dotted, z red solid",
+           r->nch ? r->ch[0].unit : "m/s^2");
+  q.title = title;
   q.xlabel = "frequency [Hz]";
-  char qy[96] = "PSD [(unit)^2/Hz]"; /* the channels' unit when they share one */
-  int same = r->nch > 0;
-  for (int c = 1; c < r->nch; c++)
-    same = same && !strcmp(r->ch[c].unit, r->ch[0].unit);
-  if (same) snprintf(qy, sizeof qy, "PSD [(%s)^2/Hz]", r->ch[0].unit);
-  q.ylabel = qy;
+  q.ylabel = "PSD";
   q.logx = q.logy = 1;
+  q.ydecades = 8; /* a numerically zero channel (1e-30) does not squash the others */
+  fr_mx_panels(r, panel, ylab, "%s%.0s"); /* the point; the unit is in the title */
   for (int c = 0; c < ny; c++) {
-    snprintf(lab[c], sizeof lab[c], "%s (%s) [(%s)^2/Hz]", r->ch[c].name,
-             fr_weighting_name(r->ch[c].w), r->ch[c].unit);
-    q.series[q.nseries++] = (frPlotSeries){pcsv[c], 0, 1, lab[c]};
+    int k = panel[c], ax = r->ch[c].axis;
+    if (k + 1 > q.npanels) q.npanels = k + 1;
+    q.panel_ylabel[k] = ylab[k];
+    snprintf(lab[c], sizeof lab[c], "%s (%s)", r->ch[c].name, fr_weighting_name(r->ch[c].w));
+    static const int dash[3] = {2, 3, 1}, colour[3] = {6, 4, 7};
+    q.series[q.nseries] =
+        (frPlotSeries){pcsv[c], 0, 1, lab[c], ax >= 0 ? dash[ax] : 0, ax >= 0 ? colour[ax] : 0};
+    q.panel[q.nseries++] = k;
   }
+  free(panel);
+  for (int k = 0; k + 1 < q.npanels; k++)
+    q.panel_xlabel[k] = ""; /* the frequency axis named once, at the bottom */
+  q.height_px = q.npanels > 2 ? 260 * q.npanels : 800;
   if (fr_plot_png(&q, &err) != FR_OK) fr_mx_plot_warn(wn, "%s", err.msg);
+  free(lab), free(ylab);
   for (int c = 0; c < ny; c++)
     remove(pcsv[c]);
   free(pcsv);

@@ -26,7 +26,7 @@ static void fr_gp_str(FILE *fp, const char *s) {
 
 /* The plot commands of one panel (series with panel index `panel`, or all if panel < 0). */
 static void fr_gp_panel(FILE *fp, const frPlot *p, int panel) {
-  int first = 1;
+  int first = 1, k = 0;
   for (size_t i = 0; i < p->nseries; i++) {
     if (panel >= 0 && p->panel[i] != panel) continue;
     const frPlotSeries *s = &p->series[i];
@@ -34,9 +34,17 @@ static void fr_gp_panel(FILE *fp, const frPlot *p, int panel) {
     fr_gp_str(fp, s->csv);
     fprintf(fp, " using %d:%d skip 1", s->xcol + 1, s->ycol + 1);
     if (p->every > 1) fprintf(fp, " every %d", p->every);
-    fputs(p->bars ? " with impulses lw 6 title " : " with lines lw 1.5 title ", fp);
+    int dt = s->dash > 0 ? s->dash : k % 5 + 1;
+    if (p->bars)
+      fputs(" with impulses lw 6", fp);
+    else if (p->points)
+      fprintf(fp, " with linespoints lw 1 pt %d ps 1.5 dt %d", 7 + 2 * (k % 4), dt);
+    else
+      fprintf(fp, " with lines lw %.1f dt %d", dt == 1 ? 2.0 : 1.5, dt);
+    if (s->colour > 0) fprintf(fp, " lc %d", s->colour);
+    fputs(" title ", fp);
     fr_gp_str(fp, s->label ? s->label : "");
-    first = 0;
+    first = 0, k++;
   }
   if (first) fputs("plot NaN notitle", fp);
   fputc('\n', fp);
@@ -68,6 +76,24 @@ static void fr_gp_yticks(FILE *fp, const frPlot *p, int panel, int ndiv) {
         fp);
 }
 
+/* A log y axis spanning at most p->ydecades decades below the largest value of the panel's
+ * series (gnuplot stats), the top a little above it. */
+static void fr_gp_ydecades(FILE *fp, const frPlot *p, int panel) {
+  fputs("set autoscale y\nfr_hi = 0\n", fp); /* stats counts only points inside the y range */
+  for (size_t i = 0; i < p->nseries; i++) {
+    if (panel >= 0 && p->panel[i] != panel) continue;
+    fputs("stats ", fp);
+    fr_gp_str(fp, p->series[i].csv);
+    fprintf(fp, " using %d skip 1 nooutput\nfr_hi = STATS_max > fr_hi ? STATS_max : fr_hi\n",
+            p->series[i].ycol + 1);
+  }
+  fprintf(
+      fp,
+      "if (fr_hi > 0) { set yrange [fr_hi * 10**(-%d) : fr_hi * 3] } else { set autoscale y }\n",
+      p->ydecades);
+  if (p->ydecades > 4) fputs("set ytics 100\nset format y '1e%T'\n", fp); /* every 2nd decade */
+}
+
 /* Right margin (screen fraction) of stacked panels that leaves room for the longest legend
  * text outside the plot, at about 8 px a character plus the line sample and a gap. */
 static double fr_gp_rmargin(const frPlot *p, int w) {
@@ -94,10 +120,19 @@ static void fr_gp_script(FILE *fp, const frPlot *p, const char *png_tmp) {
         fp);
   if (p->logx) fputs("set logscale x\n", fp);
   if (p->logy) fputs("set logscale y\nset format y '%g'\n", fp);
-  if (p->xmin < p->xmax) fprintf(fp, "set xrange [%.9g:%.9g]\n", p->xmin, p->xmax);
+  if (p->xmin < p->xmax)
+    fprintf(fp, "set xrange [%.9g:%.9g]\n", p->xmin, p->xmax);
+  else if (!p->bars) /* the x axis ends at the data, not at the next round tick */
+    fputs("set autoscale xfix\n", fp);
   fputs("set xlabel ", fp);
   fr_gp_str(fp, p->xlabel);
   fputc('\n', fp);
+  for (size_t i = 0; i < p->nxtic && p->xtic_label; i++) { /* named ticks, slanted */
+    fputs(i ? ", " : "set xtics rotate by -25 (", fp);
+    fr_gp_str(fp, p->xtic_label[i]);
+    fprintf(fp, " %zu", i + 1);
+    if (i + 1 == p->nxtic) fputs(")\n", fp);
+  }
   int np = p->npanels > 1 ? p->npanels : 1;
   if (np == 1) {
     if (p->nseries > 4) /* a long key beside the plot, not over the curves */
@@ -108,6 +143,7 @@ static void fr_gp_script(FILE *fp, const frPlot *p, const char *png_tmp) {
     fputs("\nset ylabel ", fp);
     fr_gp_str(fp, p->ylabel);
     fputc('\n', fp);
+    if (p->logy && p->ydecades > 0) fr_gp_ydecades(fp, p, -1);
     fr_gp_panel(fp, p, -1);
   } else {
     fprintf(
@@ -126,6 +162,7 @@ static void fr_gp_script(FILE *fp, const frPlot *p, const char *png_tmp) {
       fr_gp_str(fp, p->panel_xlabel[k] ? p->panel_xlabel[k] : p->xlabel);
       fputc('\n', fp);
       if (!p->logy) fr_gp_yticks(fp, p, k, ndiv);
+      if (p->logy && p->ydecades > 0) fr_gp_ydecades(fp, p, k);
       fr_gp_panel(fp, p, k);
     }
     fputs("unset multiplot\n", fp);

@@ -188,7 +188,7 @@ static frStatus fr_kc_plot(const frKcResult *res, int a, const char *dir, frErro
     for (int s = 0; s < 2; s++) {
       int i = 2 * k + s;
       const char *label = s == 0 ? "left" : (mirror ? "right (= left)" : "right");
-      p.series[i] = (frPlotSeries){csv, 0, 1 + i, label};
+      p.series[i] = (frPlotSeries){csv, 0, 1 + i, label, 0, 0};
       p.panel[i] = k;
     }
   }

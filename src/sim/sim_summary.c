@@ -244,11 +244,21 @@ static void fr_plots(const char *dir, const frRunResults *r, json_t *warnings) {
   fr_path_join(png_k, sizeof png_k, dir, "knuckle_spectra.png", &e);
   frPlot k;
   memset(&k, 0, sizeof k);
-  k.png = png_k, k.title = "Knuckle vertical acceleration spectra";
+  k.png = png_k, k.title = "Knuckle vertical acceleration spectra (left solid, right dashed)";
   k.xlabel = "frequency [Hz]", k.ylabel = "Fourier amplitude |X| dt [m/s^2/Hz]";
+  k.npanels = 2, k.height_px = 900; /* front and rear apart, the right wheel dashed on the left */
+  k.panel_ylabel[0] = "front |X| dt [m/s^2/Hz]", k.panel_ylabel[1] = "rear |X| dt [m/s^2/Hz]";
+  k.panel_xlabel[0] = "";
   const char *lab[4] = {"FL knuckle", "FR knuckle", "RL knuckle", "RR knuckle"};
-  for (int i = 0; i < 4; i++)
-    k.series[i] = (frPlotSeries){.csv = spec, .xcol = 0, .ycol = 1 + i, .label = lab[i]};
+  for (int i = 0; i < 4; i++) {
+    k.series[i] = (frPlotSeries){.csv = spec,
+                                 .xcol = 0,
+                                 .ycol = 1 + i,
+                                 .label = lab[i],
+                                 .dash = 1 + i % 2,
+                                 .colour = 6 + i % 2};
+    k.panel[i] = i / 2;
+  }
   k.nseries = 4;
   frPlotTask kt;
   fr_plot_task_start(&kt, &k);
@@ -309,12 +319,21 @@ static frStatus fr_modes_files(const char *dir, const frVehicleModel *m, const f
   frPlot p;
   memset(&p, 0, sizeof p);
   p.png = png, p.title = "Modal participation: share of the elastic mean-square acceleration";
-  p.xlabel = "mode frequency [Hz]", p.ylabel = "share [-]", p.logx = 1, p.bars = 1;
+  p.xlabel = "mode frequency [Hz]", p.ylabel = "share [-]", p.bars = 1;
+  /* the x axis (linear) up to the highest mode that carries a share (|share| >= 1e-3 at some
+     point), not to the residual modes' kHz */
+  double fhi = 0.0;
+  for (size_t k = 0; k < r->nmode; k++)
+    for (size_t q = 0; q < np; q++)
+      if (fabs(r->mode[k].share[q]) >= 1e-3 && r->mode[k].freq_hz > 0)
+        fhi = fmax(fhi, r->mode[k].freq_hz);
+  if (fhi > 0) p.xmin = 0.0, p.xmax = 10.0 * ceil(fhi * 1.05 / 10.0);
   p.height_px = (int)(220 * np + 120);
   for (size_t i = 0; i < np; i++) {
     p.series[i] =
         (frPlotSeries){.csv = csv, .xcol = 1, .ycol = 4 + (int)i, .label = m->point[i].name};
     p.panel[i] = (int)i;
+    p.panel_xlabel[i] = i + 1 < np ? "" : p.xlabel;
   }
   p.nseries = np, p.npanels = (int)np;
   frError e;

@@ -43,6 +43,12 @@ static frStatus fr_plot_file(const frPlot *p, frError *err) {
   return FR_OK;
 }
 
+/* The y label of output k's panel: its metric (the path's last component) and unit. */
+static void fr_out_ylabel(const frStudy *s, size_t k, char buf[160]) {
+  const char *last = strrchr(s->out[k], '.'), *u = fr_study_output_unit(s->out[k]);
+  snprintf(buf, 160, u ? "%s [%s]" : "%s", last ? last + 1 : s->out[k], u);
+}
+
 /* The header of the outputs' columns after the first columns `first`. */
 static void fr_effect_head(const frStudy *s, FILE *fp, const char *first) {
   fputs(first, fp);
@@ -108,13 +114,16 @@ static frStatus fr_effects(const frStudy *s, const frMergeRow *rows, const char 
     snprintf(title, sizeof title, "study %s: main effect of %s (mean over the cases)", s->name,
              s->factor[fa].name);
     frPlot p = {0};
-    p.png = png, p.title = title, p.xlabel = s->factor[fa].name, p.ylabel = "";
+    p.png = png, p.title = title, p.xlabel = s->factor[fa].name, p.ylabel = "", p.points = 1;
     size_t np = no < FR_PLOT_OUTPUTS ? no : FR_PLOT_OUTPUTS;
     p.npanels = (int)np, p.nseries = np, p.width_px = 1000, p.height_px = 250 + 200 * (int)np;
+    char ylab[FR_PLOT_OUTPUTS][160];
     for (size_t k = 0; k < np; k++) {
-      p.series[k] = (frPlotSeries){csv, 0, 1 + (int)k, s->out[k]};
+      p.series[k] = (frPlotSeries){csv, 0, 1 + (int)k, s->out[k], 0, 0};
       p.panel[k] = (int)k;
-      p.panel_ylabel[k] = "";
+      fr_out_ylabel(s, k, ylab[k]);
+      p.panel_ylabel[k] = ylab[k];
+      p.panel_xlabel[k] = k + 1 < np ? "" : p.xlabel;
     }
     if (nrow >= 2) fr_plot_file(&p, err);
     unlink(csv);
@@ -142,21 +151,28 @@ static frStatus fr_cases_plot(const frStudy *s, const frMergeRow *rows, const ch
     fputc('\n', out);
   }
   fclose(out);
-  char xl[2048];
-  size_t off = (size_t)snprintf(xl, sizeof xl, "case:");
-  for (size_t i = 0; i < s->ncase && off < sizeof xl - 80; i++)
-    off += (size_t)snprintf(xl + off, sizeof xl - off, " %zu %s", i + 1, s->cases[i].name);
+  const char **names = calloc(s->ncase + 1, sizeof *names);
+  for (size_t i = 0; names && i < s->ncase; i++)
+    names[i] = s->cases[i].name;
+  const char *xl = "case (its row in sweep.csv)";
   snprintf(title, sizeof title, "study %s: outputs per case", s->name);
   frPlot p = {0};
   size_t np = s->nout < FR_PLOT_OUTPUTS ? s->nout : FR_PLOT_OUTPUTS;
-  p.png = png, p.title = title, p.xlabel = xl, p.ylabel = "", p.bars = 1;
+  /* points on an axis spanning the values, not bars from 0: a 2 % difference stays visible */
+  p.png = png, p.title = title, p.xlabel = xl, p.ylabel = "", p.points = 1;
   p.npanels = (int)np, p.nseries = np, p.width_px = 1200, p.height_px = 250 + 200 * (int)np;
   p.xmin = 0.5, p.xmax = (double)s->ncase + 0.5;
+  char ylab[FR_PLOT_OUTPUTS][160];
   for (size_t k = 0; k < np; k++) {
-    p.series[k] = (frPlotSeries){csv, 0, 1 + (int)k, s->out[k]};
+    p.series[k] = (frPlotSeries){csv, 0, 1 + (int)k, s->out[k], 0, 0};
     p.panel[k] = (int)k;
+    fr_out_ylabel(s, k, ylab[k]);
+    p.panel_ylabel[k] = ylab[k];
+    p.panel_xlabel[k] = k + 1 < np ? "" : xl; /* the cases named once, at the bottom */
   }
+  p.xtic_label = names, p.nxtic = names ? s->ncase : 0;
   fr_plot_file(&p, err);
+  free(names);
   unlink(csv);
   return FR_OK;
 }
@@ -219,11 +235,15 @@ frStatus fr_study_ipi(const frStudy *s, const char *dir, frError *err) {
   frPlot p = {0};
   p.png = png, p.title = title, p.xlabel = "frequency [Hz]", p.ylabel = "|IPI| [(m/s^2)/N]";
   p.logy = 1, p.npanels = 4, p.width_px = 1200, p.height_px = 1300;
+  char ylab[4][64];
+  for (int m = 0; m < 4; m++)
+    snprintf(ylab[m], sizeof ylab[m], "%s mount |H| [(m/s^2)/N]", mounts[m]);
   for (int m = 0; m < 4; m++) {
-    p.panel_ylabel[m] = mounts[m];
+    p.panel_ylabel[m] = ylab[m];
+    p.panel_xlabel[m] = m < 3 ? "" : p.xlabel;
     for (size_t c = 0; c < n; c++) {
       size_t k = p.nseries++;
-      p.series[k] = (frPlotSeries){csv, 0, 1 + (int)(4 * c) + m, s->cases[which[c]].name};
+      p.series[k] = (frPlotSeries){csv, 0, 1 + (int)(4 * c) + m, s->cases[which[c]].name, 0, 0};
       p.panel[k] = m;
     }
   }

@@ -110,11 +110,16 @@ typedef struct frPlotSeries {
   const char *csv;   /* CSV file with a header row */
   int xcol, ycol;    /* 0-based columns */
   const char *label; /* legend text */
+  int dash;          /* gnuplot dash type (1 solid, 2 dashed, 3 dotted...); 0: by order */
+  int colour;        /* gnuplot line type's colour (1..8); 0: by order */
 } frPlotSeries;
 
-#define FR_PLOT_MAX_SERIES 48
+#define FR_PLOT_MAX_SERIES 96
 /* A PNG plot; with npanels > 1 the series are spread over stacked panels by .panel, each
- * with its legend right of the plot (x axes aligned) and about four y tick labels. */
+ * with its legend right of the plot (x axes aligned) and about four y tick labels. The k-th
+ * curve of a panel is drawn, unless its series says otherwise, with dash type k mod 5 + 1
+ * (solid, dashed, dotted, dash-dot, dash-dot-dot) over the earlier ones, so a curve lying on
+ * another stays visible. */
 typedef struct frPlot {
   const char *png;             /* output PNG path */
   const char *title;           /* plot title */
@@ -130,6 +135,11 @@ typedef struct frPlot {
   const char *panel_xlabel[FR_PLOT_MAX_SERIES]; /* x label per panel (NULL: xlabel) */
   double xmin, xmax; /* x range of every panel where xmin < xmax (else autoscaled) */
   int bars;          /* 1: each row a vertical bar from 0 (a bar chart), not a curve */
+  int ydecades;      /* logy: each panel's y axis spans at most this many decades below its
+                        largest value (0: autoscaled), so numerical noise does not squash it */
+  int points;        /* 1: each row a point joined by a thin line (values, not bars) */
+  const char *const *xtic_label; /* x tick labels, label i at x = i + 1 (NULL: numbers) */
+  size_t nxtic;
 } frPlot;
 
 /* A CSV to plot n samples of ny series from: column 0 is x[i * xstride], column 1 + j is
