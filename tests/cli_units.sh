@@ -2,7 +2,8 @@
 # Units of every table: each column of every CSV file each command writes is name[unit]
 # ([-] dimensionless), bare only for the labels (test, wheel, point, dir, metric, mode, case,
 # status, error, factor, level, cases, description, basis) and a study's factor columns;
-# every table on stdout has its units line ([...]) right under its header.
+# every table on stdout has its units line ([...]) right under its header; the --set examples
+# of compare --help run on the bundled comparison scenario.
 # usage: cli_units.sh SOURCE_DIR BINARY_DIR
 set -u
 src=$1 bin=$2
@@ -60,5 +61,13 @@ units_under "$tmp/beam.txt" '^ +N +driver' || fail "beam convergence table"
 units_under "$tmp/beam.txt" '^point +x +a_w' || fail "beam seat table"
 units_under "$tmp/metrics.txt" '^channel +W +a_w' || fail "metrics table: $(cat "$tmp/metrics.txt")"
 grep -q '^points.driver_seat.z.rmsi_peak .*\[m/s^2\]$' "$tmp/sweep.txt" || fail "sweep report: $(cat "$tmp/sweep.txt")"
+
+# the --set examples compare --help gives are taken by the bundled comparison scenario
+sets=$("$fr" compare --help | sed -n 's/.*flexride run (\(.*\))$/\1/p' | tr -d ' ' | tr ',' ' ')
+[ -n "$sets" ] || fail "compare --help: no --set examples found"
+args=()
+for kv in $sets; do args+=(--set "$kv"); done
+"$fr" -q compare scenarios/rigid_vs_flex_40kph.yaml --set duration=0.3 --set output.plots=false \
+  "${args[@]}" --out "$tmp/help" 2> "$tmp/help.err" || fail "compare --help's examples ($sets) refused: $(cat "$tmp/help.err")"
 rm -rf "$tmp"
 echo "cli_units: ok"
