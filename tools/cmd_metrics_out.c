@@ -285,6 +285,30 @@ static int fr_mx_fit(const frMxRun *r, int per_channel, const char *png, frMxPlo
   return n;
 }
 
+/* weighted.png's curves: per channel its weighted signal (solid) and running RMS (dashed) in
+ * its point's panel, a colour per axis; the panels' y labels. */
+static void fr_mx_weighted_series(const frMxRun *r, int np, char (*env)[4200], int *panel,
+                                  char (*ylab)[200], char (*lab)[256], frPlot *p) {
+  fr_mx_panels(r, panel, ylab, "%s [%s]");
+  for (int c = 0; c < np; c++) {
+    const frMxChannel *ch = &r->ch[c];
+    int k = panel[c];
+    if (k + 1 > p->npanels) p->npanels = k + 1;
+    snprintf(lab[2 * c], sizeof lab[0], "%s weighted (%s)", ch->name, fr_weighting_name(ch->w));
+    snprintf(lab[2 * c + 1], sizeof lab[0], "%s running RMS", ch->name);
+    p->panel_ylabel[k] = ylab[k];
+    static const int axis_colour[3] = {6, 4, 7}; /* x blue, y orange, z red, as psd.png */
+    int colour = ch->axis >= 0 ? axis_colour[ch->axis] : 1;
+    p->series[p->nseries] = (frPlotSeries){env[c], 0, 1, lab[2 * c], 1, colour};
+    p->panel[p->nseries++] = k;
+    p->series[p->nseries] = (frPlotSeries){env[c], 0, 2, lab[2 * c + 1], 2, colour};
+    p->panel[p->nseries++] = k;
+  }
+  p->height_px = p->npanels > 2 ? 260 * p->npanels : 800; /* 4160 px for 16 points */
+  for (int k = 0; k + 1 < p->npanels; k++)
+    p->panel_xlabel[k] = ""; /* the time axis named once, at the bottom */
+}
+
 /* weighted.png: weighted signal and running RMS per channel, each panel's curves from a min/max
  * envelope in a hidden file of its own (gnuplot reads a panel's file for each curve and its
  * range: three columns, not the whole table). A missing gnuplot is a warning, not a failure. */
@@ -325,28 +349,15 @@ static void *fr_mx_plot_weighted(void *arg) {
     int *panel = calloc((size_t)r->nch + 1, sizeof *panel);
     frPlot p = {0};
     p.png = wpng;
-    p.title = "Weighted acceleration (solid) and running RMS, tau = 1 s (dashed, same colour): x "
-              "blue, y orange, z red";
+    int axes = 0;
+    for (int c = 0; c < r->nch; c++)
+      axes |= r->ch[c].axis >= 0;
+    p.title = axes ? "Weighted acceleration (solid) and running RMS, tau = 1 s (dashed, same "
+                     "colour): x blue, y orange, z red"
+                   : "Weighted acceleration (solid) and running RMS, tau = 1 s (dashed)";
     p.xlabel = "time [s]";
     p.ylabel = "";
-    if (ylab && lab && panel) fr_mx_panels(r, panel, ylab, "%s [%s]");
-    for (int c = 0; ylab && lab && panel && c < np; c++) {
-      const frMxChannel *ch = &r->ch[c];
-      int k = panel[c];
-      if (k + 1 > p.npanels) p.npanels = k + 1;
-      snprintf(lab[2 * c], sizeof lab[0], "%s weighted (%s)", ch->name, fr_weighting_name(ch->w));
-      snprintf(lab[2 * c + 1], sizeof lab[0], "%s running RMS", ch->name);
-      p.panel_ylabel[k] = ylab[k];
-      static const int axis_colour[3] = {6, 4, 7}; /* x blue, y orange, z red, as psd.png */
-      int colour = ch->axis >= 0 ? axis_colour[ch->axis] : 1;
-      p.series[p.nseries] = (frPlotSeries){env[c], 0, 1, lab[2 * c], 1, colour};
-      p.panel[p.nseries++] = k;
-      p.series[p.nseries] = (frPlotSeries){env[c], 0, 2, lab[2 * c + 1], 2, colour};
-      p.panel[p.nseries++] = k;
-    }
-    p.height_px = p.npanels > 2 ? 260 * p.npanels : 800; /* 4160 px for 16 points */
-    for (int k = 0; k + 1 < p.npanels; k++)
-      p.panel_xlabel[k] = ""; /* the time axis named once, at the bottom */
+    if (ylab && lab && panel) fr_mx_weighted_series(r, np, env, panel, ylab, lab, &p);
     if (!panel) free(lab), lab = NULL;
     free(panel);
     if (!ylab || !lab)
@@ -390,10 +401,13 @@ static void fr_mx_plot_psd(frMxRun *r, frMxPlotWarn *wn) {
   frPlot q = {0};
   q.png = ppng;
   char title[200];
+  int axes = 0;
+  for (int c = 0; c < r->nch; c++)
+    axes |= r->ch[c].axis >= 0;
   snprintf(title, sizeof title,
-           "Welch PSD of the weighted signals [(%s)^2/Hz] (Hann, 50 %% overlap): x blue dashed, "
-           "y orange dotted, z red solid",
-           r->nch ? r->ch[0].unit : "m/s^2");
+           "Welch PSD of the weighted signals [(%s)^2/Hz] (Hann, 50 %% overlap)%s",
+           r->nch ? r->ch[0].unit : "m/s^2",
+           axes ? ": x blue dashed, y orange dotted, z red solid" : "");
   q.title = title;
   q.xlabel = "frequency [Hz]";
   q.ylabel = "PSD";

@@ -104,6 +104,16 @@ static double fr_gp_rmargin(const frPlot *p, int w) {
   return f < 0.5 ? 0.5 : f > 0.9 ? 0.9 : f;
 }
 
+/* Named x ticks, slanted: label i at x = i + 1. */
+static void fr_gp_xtics(FILE *fp, const frPlot *p) {
+  for (size_t i = 0; i < p->nxtic && p->xtic_label; i++) {
+    fputs(i ? ", " : "set xtics rotate by -25 (", fp);
+    fr_gp_str(fp, p->xtic_label[i]);
+    fprintf(fp, " %zu", i + 1);
+    if (i + 1 == p->nxtic) fputs(")\n", fp);
+  }
+}
+
 /* The whole gnuplot script writing to png_tmp. */
 static void fr_gp_script(FILE *fp, const frPlot *p, const char *png_tmp) {
   int w = p->width_px > 0 ? p->width_px : 1200, h = p->height_px > 0 ? p->height_px : 800;
@@ -127,12 +137,7 @@ static void fr_gp_script(FILE *fp, const frPlot *p, const char *png_tmp) {
   fputs("set xlabel ", fp);
   fr_gp_str(fp, p->xlabel);
   fputc('\n', fp);
-  for (size_t i = 0; i < p->nxtic && p->xtic_label; i++) { /* named ticks, slanted */
-    fputs(i ? ", " : "set xtics rotate by -25 (", fp);
-    fr_gp_str(fp, p->xtic_label[i]);
-    fprintf(fp, " %zu", i + 1);
-    if (i + 1 == p->nxtic) fputs(")\n", fp);
-  }
+  fr_gp_xtics(fp, p);
   int np = p->npanels > 1 ? p->npanels : 1;
   if (np == 1) {
     if (p->nseries > 4) /* a long key beside the plot, not over the curves */
