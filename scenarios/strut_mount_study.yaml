@@ -10,6 +10,7 @@ scenario: rigid_vs_flex_40kph.yaml
 design: cases
 factors:
   - name: strut_mount_factor
+    unit: '-'                    # a scale of the wall thickness
     keys: [body.scale_section.STRUT_FL, body.scale_section.STRUT_FR, body.scale_section.STRUT_RL,
            body.scale_section.STRUT_RR]
 cases:

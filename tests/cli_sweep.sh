@@ -18,7 +18,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 "$fr" -q sweep tests/sweep/small.yaml --jobs 2 --out "$tmp/a" 2> "$tmp/a.txt" || fail "small: exit $?: $(cat "$tmp/a.txt")"
 [ "$(ls "$tmp/a/cases" | wc -l)" -eq 8 ] || fail "small: $(ls "$tmp/a/cases" | wc -l) case folders, not 8"
 [ "$(grep -c ',ok,' "$tmp/a/sweep.csv")" -eq 8 ] || fail "small: not 8 ok rows: $(cat "$tmp/a/sweep.csv")"
-head -1 "$tmp/a/sweep.csv" | grep -q '^case,damper,speed,front_spring,status,points.driver_seat.z.rmsi_peak\[m/s^2\],points.rear_seat.z.rmsi_peak\[m/s^2\],static.wheel_loads_N.FL\[N\],error$' ||
+head -1 "$tmp/a/sweep.csv" | grep -q '^case,damper\[-\],speed\[km/h\],front_spring\[N/m\],status,points.driver_seat.z.rmsi_peak\[m/s^2\],points.rear_seat.z.rmsi_peak\[m/s^2\],static.wheel_loads_N.FL\[N\],error$' ||
   fail "small: sweep.csv header $(head -1 "$tmp/a/sweep.csv")"
 grep -q '"best"' "$tmp/a/sweep.json" || fail "small: sweep.json has no best cases"
 # main effects: each factor's two levels over its four cases
@@ -91,6 +91,9 @@ bad tests/sweep/negative.yaml
 grep -q 'negative.yaml:4:12: factor damper at -0.5: .*damper_scale: expected a number >= 0' "$tmp/bad.txt" || fail "negative: $(cat "$tmp/bad.txt")"
 bad tests/sweep/unknown_group.yaml
 grep -q "unknown_group.yaml:4:12: factor mounts at 2: .*body.scale_section.STRUT_XX: expected an element group of the body model" "$tmp/bad.txt" || fail "unknown group: $(cat "$tmp/bad.txt")"
+bad tests/sweep/bad_unit.yaml
+grep -q "bad_unit.yaml:5:.*unit: expected a unit of letters, digits and / ^ \* . % ( ) -, found 'N,m'" "$tmp/bad.txt" ||
+  fail "bad unit: $(cat "$tmp/bad.txt")"
 bad tests/sweep/small.yaml --shard 4/3
 grep -q -- '--shard: expected K/N with 1 <= K <= N' "$tmp/bad.txt" || fail "shard: $(cat "$tmp/bad.txt")"
 bad tests/sweep/small.yaml --shard 0/3

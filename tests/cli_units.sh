@@ -1,7 +1,8 @@
 #!/bin/bash
 # Units of every table: each column of every CSV file each command writes is name[unit]
 # ([-] dimensionless), bare only for the labels (test, wheel, point, dir, metric, mode, case,
-# status, error, factor, level, cases, description, basis) and a study's factor columns;
+# status, error, factor, level, cases, description, basis); a study's factor columns carry the
+# unit its study gives them (tests/sweep/small.yaml);
 # every table on stdout has its units line ([...]) right under its header; the --set examples
 # of compare --help run on the bundled comparison scenario.
 # usage: cli_units.sh SOURCE_DIR BINARY_DIR
@@ -11,7 +12,7 @@ fr=$bin/tools/flexride
 tmp=$bin/cli_units_tmp
 rm -rf "$tmp" && mkdir -p "$tmp" && cd "$src" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
-labels='^(test|wheel|point|dir|metric|mode|case|status|error|factor|level|cases|description|basis|damper|speed|front_spring)$'
+labels='^(test|wheel|point|dir|metric|mode|case|status|error|factor|level|cases|description|basis)$'
 
 "$fr" run scenarios/bump_bar_40kph.yaml --set duration=1.2 --set output.plots=false \
   --out "$tmp/run" > "$tmp/run.txt" || fail "run"

@@ -3,6 +3,7 @@
  * hypercube (a seeded permutation per factor, each stratum's midpoint jittered by the same
  * generator), or listed as named cases; each case's overrides checked against the base
  * scenario before anything runs. */
+#include <ctype.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -27,6 +28,20 @@ static uint64_t fr_mix(uint64_t *s) {
 }
 static double fr_unit(uint64_t *s) { return (double)(fr_mix(s) >> 11) * 0x1.0p-53; }
 
+/* The factor's optional unit, sweep.csv's name[unit]: letters, digits and / ^ * . % ( ) - and
+ * blanks, nothing that would break the CSV header or the brackets. */
+static frStatus fr_factor_unit(frCfg f, frStudyFactor *x, frError *err) {
+  x->unit[0] = '\0';
+  frStatus st = fr_cfg_string(f, "unit", FR_OPTIONAL, x->unit, sizeof x->unit, err);
+  if (st != FR_OK) return st;
+  for (const char *c = x->unit; *c; c++)
+    if (!isalnum((unsigned char)*c) && !strchr("/^*.%()- ", *c))
+      return fr_cfg_error(f, "unit", err,
+                          "expected a unit of letters, digits and / ^ * . %% ( ) -, found '%s'",
+                          x->unit);
+  return FR_OK;
+}
+
 static frStatus fr_factor_read(frCfg f, frStudyFactor *x, int design, frError *err) {
   int lhs = design == 1;
   frStatus st = fr_cfg_string(f, "name", FR_REQUIRED, x->name, sizeof x->name, err);
@@ -39,6 +54,7 @@ static frStatus fr_factor_read(frCfg f, frStudyFactor *x, int design, frError *e
   for (size_t k = 0; st == FR_OK && k < nk; k++)
     st = fr_cfg_item_string(keys, k, x->key[k], sizeof x->key[k], err);
   x->nkey = nk;
+  if (st == FR_OK) st = fr_factor_unit(f, x, err);
   if (st != FR_OK) return st;
   int has_v = fr_cfg_has(f, "values"), has_r = fr_cfg_has(f, "range");
   if (design == 2 && !has_v && !has_r) return FR_OK; /* listed cases give the values */

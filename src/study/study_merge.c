@@ -25,9 +25,12 @@ char *fr_study_json(const frStudy *s) {
     json_t *vals = json_array();
     for (size_t i = 0; i < s->factor[f].nvalue; i++)
       json_array_append_new(vals, json_real(s->factor[f].value[i]));
-    json_array_append_new(fs,
-                          json_pack("{s:s,s:o,s:o,s:[f,f]}", "name", s->factor[f].name, "keys", k,
-                                    "values", vals, "range", s->factor[f].lo, s->factor[f].hi));
+    json_t *x = json_pack("{s:s,s:o,s:o,s:[f,f]}", "name", s->factor[f].name, "keys", k, "values",
+                          vals, "range", s->factor[f].lo, s->factor[f].hi);
+    /* the unit only where the study gives one: a study without units keeps the study.json of
+       a sweep folder written before them (a rerun resumes it) */
+    if (s->factor[f].unit[0]) json_object_set_new(x, "unit", json_string(s->factor[f].unit));
+    json_array_append_new(fs, x);
   }
   for (size_t i = 0; i < s->nout; i++)
     json_array_append_new(os, json_string(s->out[i]));
@@ -145,8 +148,12 @@ static frStatus fr_merge_csv(const frStudy *s, const frMergeRow *rows, const cha
   frStatus st = fr_outfile_open(&f, path, err);
   if (st != FR_OK) return st;
   fputs("case", f.fp);
-  for (size_t k = 0; k < s->nfactor; k++)
-    fputc(',', f.fp), fr_csv_field(f.fp, s->factor[k].name);
+  for (size_t k = 0; k < s->nfactor; k++) { /* name[unit] where the study gives the unit */
+    char head[128];
+    snprintf(head, sizeof head, s->factor[k].unit[0] ? "%s[%s]" : "%s", s->factor[k].name,
+             s->factor[k].unit);
+    fputc(',', f.fp), fr_csv_field(f.fp, head);
+  }
   fputs(",status", f.fp);
   for (size_t k = 0; k < s->nout; k++)
     fputc(',', f.fp), fr_study_out_head(f.fp, s->out[k]);
@@ -270,6 +277,8 @@ static frStatus fr_study_json_read(json_t *j, frStudy *s, const char *path, frEr
                           "%s: factor %zu: expected a name, keys, numeric values and a range", path,
                           f + 1);
     snprintf(s->factor[f].name, sizeof s->factor[f].name, "%s", n);
+    const char *u = json_string_value(json_object_get(x, "unit")); /* absent before units */
+    snprintf(s->factor[f].unit, sizeof s->factor[f].unit, "%s", u ? u : "");
     s->factor[f].nkey = json_array_size(ks);
     for (size_t i = 0; i < s->factor[f].nkey; i++) {
       const char *k = json_string_value(json_array_get(ks, i));

@@ -3,8 +3,8 @@
 name: small
 scenario: ../../scenarios/bump_bar_40kph.yaml
 factors:
-  - {name: damper, keys: [damper_scale], values: [0.8, 1.2]}
-  - {name: speed, keys: [speed], range: [35, 45, 2]}
-  - {name: front_spring, keys: [vehicle.front.spring.rate], values: [26000, 33000]}
+  - {name: damper, unit: '-', keys: [damper_scale], values: [0.8, 1.2]}
+  - {name: speed, unit: km/h, keys: [speed], range: [35, 45, 2]}
+  - {name: front_spring, unit: N/m, keys: [vehicle.front.spring.rate], values: [26000, 33000]}
 set: [duration=1, output.rate=500]
 outputs: [points.driver_seat.z.rmsi_peak, points.rear_seat.z.rmsi_peak, static.wheel_loads_N.FL]

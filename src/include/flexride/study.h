@@ -22,6 +22,7 @@ extern "C" {
 
 typedef struct frStudyFactor {
   char name[64];
+  char unit[32]; /* the unit of its values as the study states it ("N/m", "-"); "" none */
   size_t nkey;
   char key[FR_STUDY_MAX_KEYS][256]; /* dotted scenario keys ("vehicle." for the vehicle file) */
   size_t nvalue;                    /* values (factorial, cases) */
