@@ -3,20 +3,23 @@
  * within a relative tolerance, the worst difference printed with its file, row and column (or
  * JSON path).
  *   golden_numbers make GOLDEN FILE          write the golden copy of FILE
- *   golden_numbers check GOLDEN FILE RTOL [KEY=SCALE]...
+ *   golden_numbers check GOLDEN FILE RTOL [KEY=SCALE | RATIO/BASE=F]...
  *                                           compare FILE with it; exit 1 beyond RTOL
  * A number a passes against its golden g when |a - g| <= RTOL max(|a|, |g|, S): S is the scale
  * of its group, the largest magnitude in the golden file of the numbers of the same unit (CSV:
  * the columns whose header names the same `[unit]`, a column without one its own group; JSON:
  * the values of the same key, or the value of the key `KEY_limit` beside it where that is
- * larger: a check value is read against its limit; or the SCALE given for KEY), at least 100 for percentages (`%` or a
- * name ending in `pct`: a relative error e of the quantities compared moves them by 100 e). So a lateral acceleration of
- * 1e-12 m/s^2 in a symmetric run is compared on the scale of the vertical ones, as its physics
- * is. Strings, headers, keys, row and array counts must match exactly.
- * A long CSV (more than FR_GOLD_ROWS rows) is kept as every k-th row, so that about FR_GOLD_ROWS
- * remain, plus per column over every row: the largest magnitude, the mean, the root mean
- * square and the root mean square of the row-to-row difference; the golden copy is a CSV with a
- * first column `row` naming the row (its index, or max, mean, rms, drms, rows). */
+ * larger: a check value is read against its limit; or the SCALE given for KEY), at least 100 for
+ * percentages (`%` or a name ending in `pct`: a relative error e of the quantities compared moves
+ * them by 100 e). So a lateral acceleration of 1e-12 m/s^2 in a symmetric run is compared on the
+ * scale of the vertical ones, as its physics is. JSON: RATIO/BASE=F leaves out the key RATIO of an
+ * object whose key BASE is below F times BASE's scale: a ratio of two rounding noises (the crest
+ * factor of a channel that is zero but for rounding) is a number of order one that no machine
+ * reproduces. Strings, headers, keys, row and array counts must match exactly. A long CSV (more
+ * than FR_GOLD_ROWS rows) is kept as every k-th row, so that about FR_GOLD_ROWS remain, plus per
+ * column over every row: the largest magnitude, the mean, the root mean square and the root mean
+ * square of the row-to-row difference; the golden copy is a CSV with a first column `row` naming
+ * the row (its index, or max, mean, rms, drms, rows). */
 #include <jansson.h>
 #include <math.h>
 #include <stdio.h>
@@ -148,8 +151,10 @@ static void fr_make_csv(const char *golden, const char *path) {
     fprintf(f, "%s", fr_agg_name[a]);
     for (size_t j = 0; j < t.ncol; j++) {
       double agg[FR_GOLD_AGG] = {0};
-      if (fr_column_numeric(&t, j)) fr_aggregates(&t, j, agg), fprintf(f, ",%.17g", agg[a]);
-      else fprintf(f, ",-");
+      if (fr_column_numeric(&t, j))
+        fr_aggregates(&t, j, agg), fprintf(f, ",%.17g", agg[a]);
+      else
+        fprintf(f, ",-");
     }
     fprintf(f, "\n");
   }
@@ -161,9 +166,25 @@ typedef struct frWorst {
   double ratio; /* |a - g| / (rtol-free scale): compared with rtol */
   char where[512];
   double got, want;
-  long n;        /* numbers compared */
-  int mismatch;  /* a structural or text difference */
+  long n;       /* numbers compared */
+  int mismatch; /* a structural or text difference */
+  /* RATIO/BASE=F rules: RATIO not compared where its sibling BASE is below F x BASE's scale */
+  char rname[8][64], rbase[8][64];
+  double frac[8];
+  int nrule;
+  long skipped; /* numbers not compared by those rules */
 } frWorst;
+
+/* 1 where the value of key k in object g is a ratio of noise by a rule of w. */
+static int fr_ratio_of_noise(const frWorst *w, json_t *g, const char *k, json_t *scales) {
+  for (int r = 0; r < w->nrule; r++) {
+    json_t *b = json_object_get(g, w->rbase[r]);
+    if (strcmp(k, w->rname[r]) || !json_is_number(b)) continue;
+    double sc = json_number_value(json_object_get(scales, w->rbase[r]));
+    if (fabs(json_number_value(b)) < w->frac[r] * sc) return 1;
+  }
+  return 0;
+}
 
 static void fr_note(frWorst *w, double a, double g, double scale, const char *file,
                     const char *where) {
@@ -202,8 +223,10 @@ static void fr_csv_scales(const frCsv *g, double *scale) {
 static void fr_check_cell(const char *gc, const char *ac, double scale, const char *file,
                           const char *where, frWorst *w) {
   double a, g;
-  if (fr_number(gc, &g) && fr_number(ac, &a)) fr_note(w, a, g, scale, file, where);
-  else if (strcmp(gc, ac)) fr_mismatch(w, file, "text differs at", where);
+  if (fr_number(gc, &g) && fr_number(ac, &a))
+    fr_note(w, a, g, scale, file, where);
+  else if (strcmp(gc, ac))
+    fr_mismatch(w, file, "text differs at", where);
 }
 
 static void fr_check_csv(const char *golden, const char *path, frWorst *w) {
@@ -287,8 +310,12 @@ static void fr_json_cmp(json_t *g, json_t *a, const char *key, double floor, con
       char lim[256]; /* a check value is compared on the scale of the limit beside it */
       snprintf(lim, sizeof lim, "%s_limit", k);
       double fl = fabs(json_number_value(json_object_get(g, lim)));
-      if (!av) fr_mismatch(w, file, "key missing:", sub);
-      else fr_json_cmp(v, av, k, fl, sub, scales, file, w);
+      if (!av)
+        fr_mismatch(w, file, "key missing:", sub);
+      else if (json_is_number(v) && fr_ratio_of_noise(w, g, k, scales))
+        w->skipped++;
+      else
+        fr_json_cmp(v, av, k, fl, sub, scales, file, w);
     }
   } else if (json_is_array(g)) {
     if (json_array_size(g) != json_array_size(a)) {
@@ -329,7 +356,8 @@ int main(int argc, char **argv) {
     return 0;
   }
   if (argc < 5 || strcmp(argv[1], "check")) {
-    fprintf(stderr, "usage: golden_numbers make GOLDEN FILE | check GOLDEN FILE RTOL [KEY=SCALE]...\n");
+    fprintf(stderr,
+            "usage: golden_numbers make GOLDEN FILE | check GOLDEN FILE RTOL [KEY=SCALE]...\n");
     return 2;
   }
   double rtol = atof(argv[4]);
@@ -338,8 +366,15 @@ int main(int argc, char **argv) {
     json_t *g = fr_json_load(argv[2]), *a = fr_json_load(argv[3]), *scales = json_object();
     for (int i = 5; i < argc; i++) { /* KEY=SCALE: the scale of a key, at least */
       char key[256];
-      const char *eq = strchr(argv[i], '=');
-      if (!eq || eq == argv[i]) fr_die("expected KEY=SCALE, found %s%s", argv[i], "");
+      const char *eq = strchr(argv[i], '='), *sl = strchr(argv[i], '/');
+      if (!eq || eq == argv[i])
+        fr_die("expected KEY=SCALE or RATIO/BASE=F, found %s%s", argv[i], "");
+      if (sl && sl < eq && w.nrule < 8) { /* RATIO/BASE=F */
+        snprintf(w.rname[w.nrule], 64, "%.*s", (int)(sl - argv[i]), argv[i]);
+        snprintf(w.rbase[w.nrule], 64, "%.*s", (int)(eq - sl - 1), sl + 1);
+        w.frac[w.nrule++] = atof(eq + 1);
+        continue;
+      }
       snprintf(key, sizeof key, "%.*s", (int)(eq - argv[i]), argv[i]);
       json_object_set_new(scales, key, json_real(atof(eq + 1)));
     }
@@ -350,8 +385,10 @@ int main(int argc, char **argv) {
     fr_check_csv(argv[2], argv[3], &w);
   }
   int bad = w.mismatch || !(w.ratio <= rtol);
-  printf("%-4s %9.2e (rtol %.0e, %ld numbers%s) worst at %s: %.17g, golden %.17g\n",
-         bad ? "FAIL" : "ok", w.ratio, rtol, w.n, w.mismatch ? "; its form differs, above" : "",
-         w.where, w.got, w.want);
+  char skip[64] = "";
+  if (w.skipped) snprintf(skip, sizeof skip, ", %ld ratios of noise not", w.skipped);
+  printf("%-4s %9.2e (rtol %.0e, %ld numbers%s%s) worst at %s: %.17g, golden %.17g\n",
+         bad ? "FAIL" : "ok", w.ratio, rtol, w.n, skip,
+         w.mismatch ? "; its form differs, above" : "", w.where, w.got, w.want);
   return bad;
 }

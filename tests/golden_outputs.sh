@@ -7,22 +7,30 @@
 #  - on this machine bit for bit: every run is made twice and the two sets of files are equal.
 #   golden_outputs.sh FLEXRIDE GOLDEN_NUMBERS SOURCE_DIR WORK_DIR           check
 #   golden_outputs.sh FLEXRIDE GOLDEN_NUMBERS SOURCE_DIR WORK_DIR --update  rewrite the copies
-# Tolerance: 1e-9 relative to the scale of each quantity. The runs use no BLAS kernel on their
-# path except the dense eigensolver of the flexible body's modes, whose eigenvalues LAPACK gives
-# to about eps x the largest one: between OpenBLAS's kernels (SkylakeX, Haswell, Zen,
-# Sandybridge) the flexible run's numbers differ by up to 3e-11 of their scale, and every other
-# run's not at all (the small dense solves are plain C, libm rounds correctly in all but rare
-# last bits). 1e-9 leaves that noise a factor of 30, while a change of the model, the step or
-# a parameter moves these numbers by 1e-6 and far more. The beam's finite-element modes and the
-# Newmark run on them are compared at 1e-6 (FE_RTOL): its 40-element free-free beam has
-# lambda_max / lambda_1 of about 1e10, so a dense eigensolver's eps x lambda_max is 1e-7 of the
-# lowest modes' values and shapes (measured: 3e-7 between kernels).
+# Tolerance: 1e-9 relative to the scale of each quantity. The vehicle runs' small dense solves
+# are plain C (the same bits under every OpenBLAS kernel); what differs between machines is
+# the LAPACK eigensolution of the flexible body's modes (eigenvalues to about eps x the largest)
+# and glibc's libm, whose exp/sin/pow variants differ in rare last bits between CPUs with and
+# without FMA. Measured: between OpenBLAS's kernels (SkylakeX, Cooperlake, Haswell, Zen,
+# Sandybridge) up to 3e-11 of scale; on a CPU without AVX and FMA (Nehalem, emulated by
+# qemu-x86_64 -cpu Nehalem: other libm variants and OpenBLAS kernels) up to 1.6e-10. 1e-9
+# leaves that noise a factor of 6 and more, while a change of the model, the step or a
+# parameter moves these numbers by 1e-6 and far more.
+# The beam runs are compared at 1e-3 (BEAM_RTOL): their forced response is integrated by CVODE
+# with adaptive steps (rtol 1e-8), whose choices are not continuous in the last bits of its
+# inputs: on the emulated Nehalem CVODE took 4294 steps for 4104 and the results moved by up to
+# 8e-5 of scale (the integrator's own error); the finite-element modes and the Newmark run on
+# them differ by up to 2e-7 (a dense eigensolver's eps x lambda_max over ten decades of
+# eigenvalues). The step count itself is compared on a scale of 1e6 steps, and the relative
+# difference of the Newmark run from CVODE's (newmark_rms_diff) on the scale of its operands, 1.
+# The crest factor of a channel at rounding level (its a_w below 1e-6 of the file's largest:
+# the lateral channels of a symmetric run) is a ratio of two noises and is not compared.
 # The static solve's residuals (summary.json) are rounding noise of a force balance of the weight:
 # compared on the scale of the weight (2e4 N, 2e4 N m), as the equilibrium they measure.
 # Vehicle runs go without plots; the PNG files of beam runs are not compared.
 set -euo pipefail
 flexride=$1 numbers=$2 src=$3 work=$4 mode=${5:-check}
-RTOL=1e-9 FE_RTOL=1e-6
+RTOL=1e-9 BEAM_RTOL=1e-3
 golden=$src/tests/golden/outputs
 cd "$src" # summary.json names the inputs by the paths given: relative, the same in every checkout
 rm -rf "$work"
@@ -70,9 +78,10 @@ while read -r f; do
   case $f in
     paper_table1/mode_shapes.csv | beam_study/mode_shapes.csv | paper_table1/modes.csv | \
     beam_study/modes.csv | paper_table1/channels.csv | beam_study/channels.csv | \
-    paper_table1/summary.json | beam_study/summary.json) tol=$FE_RTOL ;;
+    paper_table1/summary.json | beam_study/summary.json | beam_study/study_*.csv) tol=$BEAM_RTOL ;;
   esac
-  "$numbers" check "$golden/$f" "$work/a/$f" "$tol" force_residual_N=2e4 moment_residual_N_m=2e4 |
+  "$numbers" check "$golden/$f" "$work/a/$f" "$tol" force_residual_N=2e4 moment_residual_N_m=2e4 \
+    crest_factor/a_w=1e-6 steps=1e6 newmark_rms_diff=1 |
     sed "s|$work/a/||" || fail=1
 done < "$work/files.txt"
 

@@ -128,7 +128,8 @@ static void fr_check_csv(json_t *const run[2], const json_t *cmp) {
   static char lines[128][256];
   char line[1024];
   assert_non_null(fgets(line, sizeof line, fp));
-  assert_string_equal(line, "point,dir,metric,rigid,flexible,diff_pct,significant\n");
+  assert_string_equal(line, "point,dir,metric,rigid[m/s^2; vdv m/s^1.75],flexible[m/s^2; vdv "
+                            "m/s^1.75],diff[%],significant[-]\n");
   size_t rows = 0;
   while (rows < 128 && fgets(lines[rows], sizeof lines[rows], fp))
     rows++;
@@ -287,10 +288,11 @@ static void test_compare_csv_zero(void **state) {
   size_t n = fread(text, 1, sizeof text - 1, fp);
   text[n] = 0;
   fclose(fp);
-  assert_string_equal(text,
-                      "point,dir,metric,rigid,flexible,diff_pct,significant\n"
-                      "p,y,a_w,0,0.25,,0\np,z,vdv,2,3,50,1\np,x,vdv,0.029899999999999999,0.5,,0\n"
-                      "p,y,vdv,0.029999999999999999,0.059999999999999998,100,1\n");
+  assert_string_equal(
+      text, "point,dir,metric,rigid[m/s^2; vdv m/s^1.75],flexible[m/s^2; vdv m/s^1.75],diff[%],"
+            "significant[-]\n"
+            "p,y,a_w,0,0.25,,0\np,z,vdv,2,3,50,1\np,x,vdv,0.029899999999999999,0.5,,0\n"
+            "p,y,vdv,0.029999999999999999,0.059999999999999998,100,1\n");
 }
 
 int main(void) {

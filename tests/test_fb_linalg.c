@@ -1,15 +1,15 @@
 /* Tests of flexbody/fb_linalg.c, the plain-C dense LU: solutions against LAPACK's dgesv and
  * against known answers, pivoting, a singular matrix reported as dgetrf reports it, NaN
  * refused, and the same bits under every OpenBLAS kernel (it calls no BLAS). */
+#include <lapacke.h>
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
-#include <cmocka.h>
-#include <lapacke.h>
-#include <math.h>
 #include <string.h>
+#include <cmocka.h>
 
 #include "flexbody/fb_base.h"
 

@@ -64,8 +64,8 @@ static void test_bound_is_the_integrators(void **state) {
   assert_non_null(strstr(w.element, "strut rod on its top mount, spring and damper"));
   double below = fr_oscillate(k, c, cm->rod.mass, 0.97 * hb, 20000);
   double above = fr_oscillate(k, c, cm->rod.mass, 1.03 * hb, 20000);
-  printf("  bound 1/%.1f s: |x| stays %.3g at 0.97 of it, grows to %.3g at 1.03\n", 1.0 / hb,
-         below, above);
+  printf("  bound 1/%.1f s: |x| stays %.3g at 0.97 of it, grows to %.3g at 1.03\n", 1.0 / hb, below,
+         above);
   assert_true(below <= 1.0 + 1e-12);
   assert_true(above > 1e6);
   fr_vehicle_model_free(m);

@@ -253,11 +253,21 @@ static void fr_plots(const char *dir, const frRunResults *r, json_t *warnings) {
   fr_path_join(png_k, sizeof png_k, dir, "knuckle_spectra.png", &e);
   frPlot k;
   memset(&k, 0, sizeof k);
-  k.png = png_k, k.title = "Knuckle vertical acceleration spectra";
+  k.png = png_k, k.title = "Knuckle vertical acceleration spectra (left solid, right dashed)";
   k.xlabel = "frequency [Hz]", k.ylabel = "Fourier amplitude |X| dt [m/s^2/Hz]";
+  k.npanels = 2, k.height_px = 900; /* front and rear apart, the right wheel dashed on the left */
+  k.panel_ylabel[0] = "front |X| dt [m/s^2/Hz]", k.panel_ylabel[1] = "rear |X| dt [m/s^2/Hz]";
+  k.panel_xlabel[0] = "";
   const char *lab[4] = {"FL knuckle", "FR knuckle", "RL knuckle", "RR knuckle"};
-  for (int i = 0; i < 4; i++)
-    k.series[i] = (frPlotSeries){.csv = spec, .xcol = 0, .ycol = 1 + i, .label = lab[i]};
+  for (int i = 0; i < 4; i++) {
+    k.series[i] = (frPlotSeries){.csv = spec,
+                                 .xcol = 0,
+                                 .ycol = 1 + i,
+                                 .label = lab[i],
+                                 .dash = 1 + i % 2,
+                                 .colour = 6 + i % 2};
+    k.panel[i] = i / 2;
+  }
   k.nseries = 4;
   frPlotTask kt;
   fr_plot_task_start(&kt, &k);
@@ -297,7 +307,7 @@ static frStatus fr_modes_files(const char *dir, const frVehicleModel *m, const f
   if (st != FR_OK) return st;
   char names[4 + FR_RUN_POINT_MAX][64];
   const char *cols[4 + FR_RUN_POINT_MAX];
-  snprintf(names[0], 64, "mode[-]"), snprintf(names[1], 64, "freq_hz[Hz]");
+  snprintf(names[0], 64, "mode"), snprintf(names[1], 64, "frequency[Hz]");
   snprintf(names[2], 64, "residual[-]"), snprintf(names[3], 64, "q_peak[sqrt(kg) m]");
   for (size_t p = 0; p < np; p++)
     snprintf(names[4 + p], 64, "share_%s[-]", m->point[p].name);
@@ -318,12 +328,21 @@ static frStatus fr_modes_files(const char *dir, const frVehicleModel *m, const f
   frPlot p;
   memset(&p, 0, sizeof p);
   p.png = png, p.title = "Modal participation: share of the elastic mean-square acceleration";
-  p.xlabel = "mode frequency [Hz]", p.ylabel = "share [-]", p.logx = 1, p.bars = 1;
+  p.xlabel = "mode frequency [Hz]", p.ylabel = "share [-]", p.bars = 1;
+  /* the x axis (linear) up to the highest mode that carries a share (|share| >= 1e-3 at some
+     point), not to the residual modes' kHz */
+  double fhi = 0.0;
+  for (size_t k = 0; k < r->nmode; k++)
+    for (size_t q = 0; q < np; q++)
+      if (fabs(r->mode[k].share[q]) >= 1e-3 && r->mode[k].freq_hz > 0)
+        fhi = fmax(fhi, r->mode[k].freq_hz);
+  if (fhi > 0) p.xmin = 0.0, p.xmax = 10.0 * ceil(fhi * 1.05 / 10.0);
   p.height_px = (int)(220 * np + 120);
   for (size_t i = 0; i < np; i++) {
     p.series[i] =
         (frPlotSeries){.csv = csv, .xcol = 1, .ycol = 4 + (int)i, .label = m->point[i].name};
     p.panel[i] = (int)i;
+    p.panel_xlabel[i] = i + 1 < np ? "" : p.xlabel;
   }
   p.nseries = np, p.npanels = (int)np;
   frError e;
@@ -366,10 +385,17 @@ static json_t *fr_body_json(const frScenario *s, const frVehicleModel *m, const 
   json_object_set_new(j, "modal", b->modal[0] ? json_string(b->modal) : json_null());
   json_object_set_new(j, "checksum", json_string(sum));
   json_t *md = json_object();
-  for (int i = 0; i < FR_CORNER_COUNT; i++)
-    json_object_set_new(
-        md, fr_corner_name(i),
-        json_pack("{s:i,s:f}", "node", b->mount[i], "distance_m", b->mount_dist[i]));
+  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    json_t *mj = json_pack("{s:i,s:f}", "node", b->mount[i], "distance_m", b->mount_dist[i]);
+    if (res->has_static) { /* the settled load of the top mount on the body, chassis frame */
+      const double *f = res->stat.mount_force[i], *t = res->stat.mount_torque[i];
+      json_object_set_new(mj, "static_force_N",
+                          json_pack("[o,o,o]", fr_jreal(f[0]), fr_jreal(f[1]), fr_jreal(f[2])));
+      json_object_set_new(mj, "static_torque_N_m",
+                          json_pack("[o,o,o]", fr_jreal(t[0]), fr_jreal(t[1]), fr_jreal(t[2])));
+    }
+    json_object_set_new(md, fr_corner_name(i), mj);
+  }
   json_object_set_new(j, "mounts", md);
   if (!res->flexible) return j;
   if (s->body.nscale_E + s->body.nscale_section > 0) { /* a body variant */

@@ -2,6 +2,8 @@
 #ifndef FLEXRIDE_STUDY_INTERNAL_H
 #define FLEXRIDE_STUDY_INTERNAL_H
 
+#include <stdio.h>
+
 #include "flexride/study.h"
 
 typedef struct frMergeRow {
@@ -14,6 +16,10 @@ typedef struct frMergeRow {
  * has, ignoring case (a case-blind file system makes them one file): its index, and the
  * earlier one's in *twin; n when no two are alike. */
 size_t fr_study_twin(const char *names, size_t stride, size_t n, size_t *twin);
+
+/* fp gets the column name of output out, out[unit] (out alone where its unit is not known), as
+ * a CSV field. */
+void fr_study_out_head(FILE *fp, const char *out);
 
 /* effects.csv and effect_<factor>.png (factorial, hypercube) or cases.png (listed cases) into
  * dir; a plot that cannot be made is a warning. */

@@ -25,9 +25,12 @@ char *fr_study_json(const frStudy *s) {
     json_t *vals = json_array();
     for (size_t i = 0; i < s->factor[f].nvalue; i++)
       json_array_append_new(vals, json_real(s->factor[f].value[i]));
-    json_array_append_new(fs,
-                          json_pack("{s:s,s:o,s:o,s:[f,f]}", "name", s->factor[f].name, "keys", k,
-                                    "values", vals, "range", s->factor[f].lo, s->factor[f].hi));
+    json_t *x = json_pack("{s:s,s:o,s:o,s:[f,f]}", "name", s->factor[f].name, "keys", k, "values",
+                          vals, "range", s->factor[f].lo, s->factor[f].hi);
+    /* the unit only where the study gives one: a study without units keeps the study.json of
+       a sweep folder written before them (a rerun resumes it) */
+    if (s->factor[f].unit[0]) json_object_set_new(x, "unit", json_string(s->factor[f].unit));
+    json_array_append_new(fs, x);
   }
   for (size_t i = 0; i < s->nout; i++)
     json_array_append_new(os, json_string(s->out[i]));
@@ -58,6 +61,46 @@ static double fr_json_path(json_t *j, const char *path) {
   return j && json_is_number(j) ? json_number_value(j) : NAN;
 }
 
+/* The unit of an output, a dotted path of a case's summary.json: that of its metric (the last
+ * component, e.g. rmsi_peak) or, scanning back from the end, of the first component whose name
+ * ends in a unit (wheel_loads_N.FL: N); NULL where none says it. */
+const char *fr_study_output_unit(const char *path) {
+  static const struct {
+    const char *name, *unit;
+  } metric[] = {{"rmsi_peak", "m/s^2"}, {"rmsi_mean", "m/s^2"}, {"a_w", "m/s^2"},
+                {"mtvv", "m/s^2"},      {"mtvv_exp", "m/s^2"},  {"peak", "m/s^2"},
+                {"vdv", "m/s^1.75"},    {"crest_factor", "-"},  {"a_v", "m/s^2"}},
+    suffix[] = {{"_N_per_mm", "N/mm"},
+                {"_Nm_per_deg", "N m/deg"},
+                {"_m_s2_per_N", "(m/s^2)/N"},
+                {"_m_s2", "m/s^2"},
+                {"_Nm", "N m"},
+                {"_N", "N"},
+                {"_mm", "mm"},
+                {"_m", "m"},
+                {"_deg", "deg"},
+                {"_hz", "Hz"},
+                {"_s", "s"},
+                {"_kg", "kg"},
+                {"_pct", "%"},
+                {"_share", "-"}};
+  const char *end = path + strlen(path), *last = strrchr(path, '.');
+  last = last ? last + 1 : path;
+  for (size_t i = 0; i < sizeof metric / sizeof metric[0]; i++)
+    if (!strcmp(last, metric[i].name)) return metric[i].unit;
+  while (end > path) {
+    const char *b = end;
+    while (b > path && b[-1] != '.')
+      b--;
+    for (size_t i = 0; i < sizeof suffix / sizeof suffix[0]; i++) {
+      size_t n = strlen(suffix[i].name);
+      if ((size_t)(end - b) > n && !strncmp(end - n, suffix[i].name, n)) return suffix[i].unit;
+    }
+    end = b > path ? b - 1 : path;
+  }
+  return NULL;
+}
+
 /* A CSV field: quoted, with its quotes doubled, where it holds a comma, quote or newline. */
 static void fr_csv_field(FILE *fp, const char *s) {
   if (!strpbrk(s, ",\"\n")) {
@@ -77,6 +120,13 @@ frStatus fr_study_case_path(const frStudy *s, size_t i, const char *dir, const c
   char cases[4200];
   frStatus st = fr_path_join(cases, sizeof cases, dir, "cases", err);
   return st == FR_OK ? fr_path_join_name(buf, size, cases, "", s->cases[i].name, suffix, err) : st;
+}
+
+void fr_study_out_head(FILE *fp, const char *out) {
+  const char *u = fr_study_output_unit(out);
+  char buf[160];
+  snprintf(buf, sizeof buf, u ? "%s[%s]" : "%s", out, u);
+  fr_csv_field(fp, buf);
 }
 
 static void fr_merge_read(const frStudy *s, const char *dir, size_t i, frMergeRow *r) {
@@ -106,11 +156,15 @@ static frStatus fr_merge_csv(const frStudy *s, const frMergeRow *rows, const cha
   frStatus st = fr_outfile_open(&f, path, err);
   if (st != FR_OK) return st;
   fputs("case", f.fp);
-  for (size_t k = 0; k < s->nfactor; k++)
-    fputc(',', f.fp), fr_csv_field(f.fp, s->factor[k].name);
+  for (size_t k = 0; k < s->nfactor; k++) { /* name[unit] where the study gives the unit */
+    char head[128];
+    snprintf(head, sizeof head, s->factor[k].unit[0] ? "%s[%s]" : "%s", s->factor[k].name,
+             s->factor[k].unit);
+    fputc(',', f.fp), fr_csv_field(f.fp, head);
+  }
   fputs(",status", f.fp);
   for (size_t k = 0; k < s->nout; k++)
-    fputc(',', f.fp), fr_csv_field(f.fp, s->out[k]);
+    fputc(',', f.fp), fr_study_out_head(f.fp, s->out[k]);
   fputs(",error\n", f.fp);
   char num[FR_FMT_G17_MAX];
   for (size_t i = 0; i < s->ncase; i++) {
@@ -231,6 +285,8 @@ static frStatus fr_study_json_read(json_t *j, frStudy *s, const char *path, frEr
                           "%s: factor %zu: expected %s, keys, numeric values and a range", path,
                           f + 1, FR_NAME_RULE);
     snprintf(s->factor[f].name, sizeof s->factor[f].name, "%s", n);
+    const char *u = json_string_value(json_object_get(x, "unit")); /* absent before units */
+    snprintf(s->factor[f].unit, sizeof s->factor[f].unit, "%s", u ? u : "");
     s->factor[f].nkey = json_array_size(ks);
     for (size_t i = 0; i < s->factor[f].nkey; i++) {
       const char *k = json_string_value(json_array_get(ks, i));

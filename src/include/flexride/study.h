@@ -23,6 +23,7 @@ extern "C" {
 
 typedef struct frStudyFactor {
   char name[64];
+  char unit[32]; /* the unit of its values as the study states it ("N/m", "-"); "" none */
   size_t nkey;
   char key[FR_STUDY_MAX_KEYS][256]; /* dotted scenario keys ("vehicle." for the vehicle file) */
   size_t nvalue;                    /* values (factorial, cases) */
@@ -87,6 +88,12 @@ typedef struct frStudyMerged {
  * cases); missing cases are listed with status "missing". m (may be NULL) gets the counts and
  * the best cases. */
 frStatus fr_study_merge(const frStudy *s, const char *dir, frStudyMerged *m, frError *err);
+
+/* The unit of an output (a dotted summary.json path): that of its metric (rmsi_peak: "m/s^2",
+ * vdv "m/s^1.75", crest_factor "-") or of the last component whose name ends in one
+ * (static.wheel_loads_N.FL: "N"); NULL where the path names none. sweep.csv and effects.csv
+ * head the output's column out[unit]. */
+const char *fr_study_output_unit(const char *out);
 
 #ifdef __cplusplus
 }
