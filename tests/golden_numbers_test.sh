@@ -46,4 +46,13 @@ printf '{"r":1e-9,"w":2e4}' > a.json && "$gn" make g.json a.json
 printf '{"r":3e-9,"w":2e4}' > b.json
 fail g.json b.json 1e-9
 pass g.json b.json 1e-9 r=2e4
+# a ratio of noises (the crest factor of a channel at rounding level) left out by RATIO/BASE=F
+printf '{"z":{"a_w":0.5,"crest_factor":3.0},"y":{"a_w":1e-12,"crest_factor":3.05}}' > a.json
+"$gn" make g.json a.json
+sed 's/3.05/3.40/' a.json > b.json
+fail g.json b.json 1e-9
+pass g.json b.json 1e-9 crest_factor/a_w=1e-6
+grep -q '1 ratios of noise not' out.txt
+sed 's/"crest_factor":3.0}/"crest_factor":3.1}/' a.json > b.json # a real channel's stays compared
+fail g.json b.json 1e-9 crest_factor/a_w=1e-6
 echo "golden_numbers: every known answer holds"
