@@ -3,7 +3,9 @@
 # range stops the test with exit 2 naming the corner, the joint and the travel, and kc.csv
 # holds the increments solved before it (ascending, both wheels) with summary.json's status
 # failed; two runs give bit-identical kc.csv and summary.json; the report prints '-', never
-# 'nan', for a figure whose test did not run. usage: cli_kc.sh SOURCE_DIR BINARY_DIR
+# 'nan', for a figure whose test did not run; a vehicle at the lock of its linkage fails with
+# a message (exit 1 or 2), never an abort, and leaves no staging folder.
+# usage: cli_kc.sh SOURCE_DIR BINARY_DIR
 set -u
 src=$1 bin=$2
 fr=$bin/tools/flexride
@@ -41,5 +43,15 @@ done
 grep -q 'anti-dive -[0-9.]* %, anti-lift - %, anti-squat - %' "$tmp/e90.txt" ||
   fail "e90 report: $(cat "$tmp/e90.txt")"
 grep -qi 'nan' "$tmp/e90.txt" && fail "e90 report prints nan: $(cat "$tmp/e90.txt")"
+# a valid corner at the lock of its linkage (tests/kc/lock_pose.yaml): with and without
+# rigid joints a failure with a message (exit 1 or 2), never an abort, and no staging folder
+for j in "" --rigid-joints; do
+  "$fr" kc tests/kc/lock_pose.yaml $j --no-plots --out "$tmp/lock$j" -q > /dev/null \
+    2> "$tmp/lock.txt"; rc=$?
+  [ $rc -eq 1 ] || [ $rc -eq 2 ] || fail "lock pose $j: exit $rc: $(cat "$tmp/lock.txt")"
+  grep -q 'corner F[LR]' "$tmp/lock.txt" || fail "lock pose $j: message '$(cat "$tmp/lock.txt")'"
+  [ -z "$(find "$tmp" -name '.flexride.tmp*')" ] || fail "lock pose $j: staging folder left"
+done
+
 rm -rf "$tmp"
 echo "cli_kc: ok"

@@ -203,7 +203,7 @@ static void test_state_restore(void **state) {
   double t1 = t;
   steps(&a, c, 300, &t);
   fr_vehicle_state_save(a.v, s1);
-  fr_vehicle_state_restore(b.v, s0);
+  assert_int_equal(fr_vehicle_state_restore(b.v, s0, &err), FR_OK);
   steps(&b, c, 300, &t1);
   fr_vehicle_state_save(b.v, s2);
   assert_memory_equal(s1, s2, n * sizeof *s1);

@@ -127,7 +127,7 @@ static void fr_state_run(const frStateCase *c, int mode, frStateRun *out) {
     fr_vehicle_destroy(v);
     dWorldDestroy(w);
     v = fr_fresh(c, &w);
-    fr_vehicle_state_restore(v, out->saved);
+    assert_int_equal(fr_vehicle_state_restore(v, out->saved, &err), FR_OK);
     fr_vehicle_set_control(v, fr_driver_control, NULL);
     /* the restored bodies hold the saved quaternions and rotation matrices exactly */
     double R[FR_BODY_COUNT][12];
@@ -213,7 +213,8 @@ static void test_state_size(void **state) {
   fr_vehicle_state_save(v, a);
   dWorldID w2;
   frVehicle *v2 = fr_fresh(&c, &w2);
-  fr_vehicle_state_restore(v2, a);
+  frError err;
+  assert_int_equal(fr_vehicle_state_restore(v2, a, &err), FR_OK);
   fr_vehicle_state_save(v2, b);
   assert_memory_equal(a, b, n * sizeof *a);
   free(a);
@@ -226,9 +227,46 @@ static void test_state_size(void **state) {
   dCloseODE();
 }
 
+/* A state ODE could not take is refused before any of it reaches ODE (whose quaternion
+ * setter aborts on one it cannot normalise): a zero quaternion (an array never saved, as
+ * the K&C rig once restored after a failed design solve), one not of unit length, a value
+ * that is not finite; each names the body or entry, and the vehicle stays as it was. */
+static void test_restore_refuses_bad_state(void **state) {
+  (void)state;
+  dInitODE2(0);
+  frStateCase c;
+  fr_state_case_load(&c);
+  dWorldID w;
+  frVehicle *v = fr_fresh(&c, &w);
+  size_t n = fr_vehicle_state_size(v), q = offsetof(frBodyState, quat) / sizeof(double);
+  size_t per = sizeof(frBodyState) / sizeof(double);
+  double *a = malloc(n * sizeof *a), *b = malloc(n * sizeof *b), *bad = malloc(n * sizeof *bad);
+  fr_vehicle_state_save(v, a);
+  frError err;
+  int knuckle = fr_body_index(0, FR_ROLE_KNUCKLE);
+  for (int kind = 0; kind < 3; kind++) {
+    memcpy(bad, a, n * sizeof *a);
+    double *qk = bad + (size_t)knuckle * per + q;
+    if (kind == 0) memset(bad, 0, n * sizeof *bad);
+    if (kind == 1) qk[0] *= 1.5;
+    if (kind == 2) bad[n - 1] = NAN;
+    assert_int_equal(fr_vehicle_state_restore(v, bad, &err), FR_ERR_INPUT);
+    assert_non_null(strstr(err.msg, kind == 2 ? "finite" : "unit quaternion"));
+    if (kind == 1) assert_non_null(strstr(err.msg, "FL knuckle"));
+    fr_vehicle_state_save(v, b);
+    assert_memory_equal(a, b, n * sizeof *a);
+  }
+  free(a), free(b), free(bad);
+  fr_vehicle_destroy(v);
+  dWorldDestroy(w);
+  fr_state_case_free(&c);
+  dCloseODE();
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_state_size),
+      cmocka_unit_test(test_restore_refuses_bad_state),
       cmocka_unit_test(test_save_restore_bit_for_bit),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

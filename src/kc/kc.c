@@ -230,12 +230,13 @@ static frStatus fr_kc_test(frKcRig *k, frKcResult *res, int test, frError *err) 
   /* design: the tangent there for the report */
   if (st == FR_OK) st = fr_kc_solve_at(k, res, test, 0.0, &info, err);
   if (st == FR_OK) st = fr_kc_design(k, test, err);
-  if (st == FR_OK) fr_vehicle_state_save(k->v, design);
+  int saved = st == FR_OK; /* design holds a state only once saved */
+  if (saved) fr_vehicle_state_save(k->v, design);
   size_t j0 = 0; /* the value nearest design */
   for (size_t j = 1; j < n; j++)
     if (fabs(val[j]) < fabs(val[j0])) j0 = j;
   for (int dir = 0; dir < 2 && st == FR_OK; dir++) {
-    fr_vehicle_state_restore(k->v, design);
+    st = fr_vehicle_state_restore(k->v, design, err);
     double last = 0.0;
     for (size_t c = 0; st == FR_OK; c++) {
       long j = dir == 0 ? (long)j0 + (long)c : (long)j0 - 1 - (long)c;
@@ -261,7 +262,11 @@ static frStatus fr_kc_test(frKcRig *k, frKcResult *res, int test, frError *err) 
   for (size_t j = 0; r && j < n && done; j++)
     if (done[j]) memcpy(&r[res->nrow], &tmp[2 * j], 2 * sizeof *tmp), res->nrow += 2;
   if (r) res->row = r;
-  if (design) fr_vehicle_state_restore(k->v, design);
+  if (saved) { /* the next test starts from design (a failure's own message kept) */
+    frError rerr;
+    frStatus rs = fr_vehicle_state_restore(k->v, design, &rerr);
+    if (st == FR_OK && rs != FR_OK) st = rs, *err = rerr;
+  }
   free(val), free(design), free(tmp), free(done);
   return st;
 }

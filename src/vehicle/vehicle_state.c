@@ -2,6 +2,8 @@
  * each step), per corner the spin, drive torque, hold target, tire relaxation and last
  * results, the settings and the driver, and a flexible chassis's modal state; saved and restored so
  * that a run continues bit for bit in a freshly built vehicle. */
+#include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "vehicle_internal.h"
@@ -90,7 +92,35 @@ static void fr_body_set_quat_exact(dBodyID b, const double q[4]) {
   dRfromQ((dReal *)dBodyGetRotation(b), qb);
 }
 
-void fr_vehicle_state_restore(frVehicle *v, const double *state) {
+/* A state ODE can take: every value finite and every body's quaternion of unit length to
+ * 1e-9 (a saved one is within a few units in the last place; ODE's setter asserts on one it
+ * cannot normalise, and one far from unit length is no saved state). */
+static frStatus fr_vehicle_state_check(const frVehicle *v, const double *state, frError *err) {
+  size_t n = fr_vehicle_state_size(v);
+  for (size_t j = 0; j < n; j++)
+    if (!isfinite(state[j]))
+      return fr_error_set(err, FR_ERR_INPUT,
+                          "vehicle state: expected finite values, found %g at entry %zu", state[j],
+                          j);
+  const size_t per = sizeof(frBodyState) / sizeof(double); /* the bodies lead the array */
+  for (int k = 0; k < FR_BODY_COUNT; k++) {
+    const double *q = state + (size_t)k * per + offsetof(frBodyState, quat) / sizeof(double);
+    double qq = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+    if (v->body[k] && !(fabs(qq - 1.0) <= 1e-9)) {
+      char name[64];
+      fr_body_name(k, name, sizeof name);
+      return fr_error_set(err, FR_ERR_INPUT,
+                          "vehicle state: %s: expected a unit quaternion, found (%g, %g, %g, "
+                          "%g)",
+                          name, q[0], q[1], q[2], q[3]);
+    }
+  }
+  return FR_OK;
+}
+
+frStatus fr_vehicle_state_restore(frVehicle *v, const double *state, frError *err) {
+  frStatus st = fr_vehicle_state_check(v, state, err);
+  if (st != FR_OK) return st;                    /* the vehicle left as it was */
   frXfer x = {(double *)state, 0, FR_XFER_LOAD}; /* read only when loading */
   fr_data_xfer(&v->d, &x);
   for (int k = 0; k < FR_BODY_COUNT; k++) {
@@ -105,4 +135,5 @@ void fr_vehicle_state_restore(frVehicle *v, const double *state) {
     dBodySetTorque(b, 0, 0, 0);
   }
   fr_flex_state_restore(v, state + x.n);
+  return FR_OK;
 }

@@ -53,7 +53,12 @@ struct frStatic {
 size_t fr_static_dof(const frStatic *s) { return 6 * (size_t)s->nb; }
 
 /* ---- poses ---- */
+/* The solver hands ODE only finite poses with a quaternion it can normalise (the steps and
+ * tangents are checked before they move a body; this is the last guard: a pose ODE would
+ * assert on leaves the body where it is, and the residual there says the solve failed). */
 static void fr_pose_set(frVehicle *v, int k, const double p[3], const double q[4]) {
+  double qq = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  if (!(qq > 1e-12 && qq < 1e12) || !isfinite(p[0] + p[1] + p[2])) return;
   dBodySetPosition(v->body[k], p[0], p[1], p[2]);
   dQuaternion dq = {q[0], q[1], q[2], q[3]};
   dBodySetQuaternion(v->body[k], dq);
@@ -377,6 +382,19 @@ static frStatus fr_static_residual(frStatic *s, const frStaticSpec *sp, const do
   return FR_OK;
 }
 
+/* The body of pose unknown q, or the joint of multiplier q (0-based), for messages. */
+static void fr_static_unknown_name(const frStatic *s, int q, char *name, size_t size) {
+  int nx = 6 * s->nb;
+  if (q < nx) {
+    fr_body_name(s->body[q / 6], name, size);
+    return;
+  }
+  const frCon *c = &s->con[0];
+  for (int j = 0; j < s->ncon; j++)
+    if (s->con[j].row <= q - nx) c = &s->con[j];
+  snprintf(name, size, "corner %s, joint %s", fr_corner_name(c->corner), c->joint);
+}
+
 /* The Newton matrix at the solved poses: d r / d pose by central differences (steps of 1e-4 m
  * and rad: smaller ones let rounding part a mirrored pair's tangents by 1e-8, 1e-4 keeps them
  * within 5e-10 and the compliances within 5e-5 of differences of the solutions), the reactions'
@@ -415,14 +433,7 @@ static frStatus fr_static_matrix(frStatic *s, const frStaticSpec *sp, frError *e
     return FR_OK;
   }
   char what[96];
-  if (z - 1 < nx)
-    fr_body_name(s->body[(z - 1) / 6], what, sizeof what);
-  else {
-    const frCon *c = &s->con[0];
-    for (int q = 0; q < s->ncon; q++)
-      if (s->con[q].row <= z - 1 - nx) c = &s->con[q];
-    snprintf(what, sizeof what, "corner %s, joint %s", fr_corner_name(c->corner), c->joint);
-  }
+  fr_static_unknown_name(s, z - 1, what, sizeof what);
   return fr_error_set(err, FR_ERR_NUMERIC,
                       "static equilibrium: singular at %s (a free motion or redundant joint)",
                       what);
@@ -448,6 +459,21 @@ static void fr_static_lin(frStatic *s, double *y) {
     y[q] += s->r2[q];
   for (int q = nx; q < n; q++)
     y[q] *= FR_STATIC_JSCALE;
+}
+
+/* A solve's vector y (pose rates, then multipliers) finite, else FR_ERR_NUMERIC naming the
+ * first body or joint where it is not (a linkage at or near a lock). */
+static frStatus fr_static_finite(const frStatic *s, const double *y, const char *what,
+                                 frError *err) {
+  for (int q = 0; q < s->n; q++) {
+    if (isfinite(y[q])) continue;
+    char name[96];
+    fr_static_unknown_name(s, q, name, sizeof name);
+    return fr_error_set(err, FR_ERR_NUMERIC,
+                        "static equilibrium: the %s is not finite at %s (a singular linkage)", what,
+                        name);
+  }
+  return FR_OK;
 }
 
 /* Scaled size of a residual: force [N], moment [N m], joints [um, urad]. */
@@ -516,6 +542,7 @@ frStatus fr_static_solve(frStatic *s, const frStaticSpec *sp, frStaticInfo *info
       s->y[q] = -s->r[q];
     fr_static_lin(s, s->y);
     s->factored = 0;
+    if ((st = fr_static_finite(s, s->y, "Newton step", err))) break;
     /* backtracking on the scaled residual */
     double step = 1.0, e1 = e;
     for (int ls = 0; ls < 30; ls++, step *= 0.5) {
@@ -585,6 +612,7 @@ frStatus fr_static_tangent(frStatic *s, const frStaticSpec *sp, const frStaticSp
   for (int q = 0; q < n; q++)
     s->y[q] = -(s->r1[q] - s->r2[q]) / (2.0 * h);
   fr_static_lin(s, s->y);
+  if ((st = fr_static_finite(s, s->y, "tangent", err))) return st;
   memcpy(dx, s->y, (size_t)nx * sizeof *dx);
   if (dhold) {
     memset(dhold, 0, FR_CORNER_COUNT * sizeof *dhold);

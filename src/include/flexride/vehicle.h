@@ -94,10 +94,12 @@ void fr_vehicle_set_control(frVehicle *v, frControlFn fn, void *user);
  * torques, holds' targets, the driver, the settings) as a flat array of
  * fr_vehicle_state_size(v) doubles. Restored into a vehicle built from the same model with
  * the same offset (in a world with the same settings), stepping continues bit for bit. The
- * joints (corner holds) and the hooks are not part of it. */
+ * joints (corner holds) and the hooks are not part of it. A state with a value that is not
+ * finite or a body quaternion not of unit length is refused (FR_ERR_INPUT naming it, the
+ * vehicle left as it was) before anything reaches ODE. */
 size_t fr_vehicle_state_size(const frVehicle *v);
 void fr_vehicle_state_save(const frVehicle *v, double *state);
-void fr_vehicle_state_restore(frVehicle *v, const double *state);
+frStatus fr_vehicle_state_restore(frVehicle *v, const double *state, frError *err);
 
 /* Give the vehicle the forward speed v [m/s] over the ground along the chassis x axis: the
  * bodies move at v minus the ground speed, the wheels spin at v over their radius. */
