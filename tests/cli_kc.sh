@@ -4,7 +4,8 @@
 # holds the increments solved before it (ascending, both wheels) with summary.json's status
 # failed; two runs give bit-identical kc.csv and summary.json; the report prints '-', never
 # 'nan', for a figure whose test did not run; a vehicle at the lock of its linkage fails with
-# a message (exit 1 or 2), never an abort, and leaves no staging folder.
+# a message (exit 1 or 2), never an abort, and leaves no staging folder; a rack sweep past the
+# steering lock stops there (exit 1) with the rows before it.
 # usage: cli_kc.sh SOURCE_DIR BINARY_DIR
 set -u
 src=$1 bin=$2
@@ -43,6 +44,19 @@ done
 grep -q 'anti-dive -[0-9.]* %, anti-lift - %, anti-squat - %' "$tmp/e90.txt" ||
   fail "e90 report: $(cat "$tmp/e90.txt")"
 grep -qi 'nan' "$tmp/e90.txt" && fail "e90 report prints nan: $(cat "$tmp/e90.txt")"
+# the rack past the steering lock: with bushings the sweep stops at 118 mm (exit 1), 3 mm past
+# the rigid linkage's lock, naming the corner and the lock; the rows 0 .. 117 mm kept
+"$fr" kc vehicles/sedan.yaml --axle front --test steer --rack -200:200:1 --no-plots \
+  --out "$tmp/lock_rack" -q > /dev/null 2> "$tmp/lock_rack.txt"; rc=$?
+[ $rc -eq 1 ] || fail "rack past the lock: exit $rc, not 1: $(cat "$tmp/lock_rack.txt")"
+grep -q 'rack travel 118 mm: corner FR: the linkage is at or past a lock' "$tmp/lock_rack.txt" ||
+  fail "rack past the lock: message '$(cat "$tmp/lock_rack.txt")'"
+[ "$(wc -l < "$tmp/lock_rack/kc.csv")" -eq 237 ] ||
+  fail "rack past the lock: kc.csv has $(wc -l < "$tmp/lock_rack/kc.csv") lines, not 1 + 2 x 118"
+awk -F, 'NR > 1 && ($18 < -1e-9 || $18 > 117.5 || $5 > 55 || $5 < -55) { exit 1 }' \
+  "$tmp/lock_rack/kc.csv" || fail "rack past the lock: a row beyond 117 mm or a toe beyond 55 deg"
+grep -q '"status": "failed"' "$tmp/lock_rack/summary.json" || fail "rack past the lock: status"
+
 # a valid corner at the lock of its linkage (tests/kc/lock_pose.yaml): with and without
 # rigid joints a failure with a message (exit 1 or 2), never an abort, and no staging folder
 for j in "" --rigid-joints; do

@@ -364,6 +364,56 @@ static void test_failures(void **state) {
   dCloseODE();
 }
 
+/* Past a lock the bushings carry what the linkage cannot: with bushings the sedan's rack
+ * sweep to 200 mm (a toe of -62.6 deg and 3.2 x the design wheel load at 200 mm, all once
+ * exit 0) stops at 118 mm, 3 mm past the rigid linkage's steering lock, naming the corner and
+ * the lock (FR_ERR_NUMERIC), the rows before it kept (0 .. 117 mm, toes within 55 deg). A
+ * braking force of 2.5 x the wheel load (20 kN ladder) stops where the wheel load is more
+ * than half its design load off design. The lock-pose vehicle (its design pose at the
+ * rebound lock of the linkage) fails at design with and without rigid joints, no rows. */
+static void test_past_lock(void **state) {
+  (void)state;
+  frVehicleModel *m = fr_load("vehicles/sedan.yaml");
+  frKcOptions o;
+  fr_kc_options_default(&o);
+  o.axles = 1u, o.tests = 1u << FR_KC_STEER;
+  o.rack[0] = -0.2, o.rack[1] = 0.2, o.rack[2] = 0.001;
+  frKcResult *r = NULL;
+  frError err;
+  assert_int_equal(fr_kc_run(m, &o, &r, &err), FR_ERR_NUMERIC);
+  print_message("%s\n", err.msg);
+  assert_non_null(strstr(err.msg, "kc steer test at rack travel 118 mm: corner FR: the linkage "
+                                  "is at or past a lock"));
+  assert_int_equal(r->nrow, 2 * 118);
+  for (size_t j = 0; j < r->nrow; j++) {
+    assert_true(r->row[j].rack_mm > -1e-9 && r->row[j].rack_mm < 117.5);
+    assert_true(fabs(r->row[j].toe_deg) < 55.0);
+  }
+  assert_true(r->failed);
+  fr_kc_result_free(r);
+  fr_kc_options_default(&o);
+  o.axles = 1u, o.tests = 1u << FR_KC_BRAKING, o.force = 20000.0;
+  assert_int_equal(fr_kc_run(m, &o, &r, &err), FR_ERR_NUMERIC);
+  print_message("%s\n", err.msg);
+  assert_non_null(strstr(err.msg, "kc braking test at load 10000 N: corner FL: wheel load"));
+  assert_int_equal(r->nrow, 2 * 5); /* 0 .. 8000 N */
+  fr_kc_result_free(r);
+  fr_vehicle_model_free(m);
+  m = fr_load("tests/kc/lock_pose.yaml");
+  for (int rigid = 0; rigid < 2; rigid++) {
+    fr_kc_options_default(&o);
+    o.rigid_joints = rigid;
+    assert_int_not_equal(fr_kc_run(m, &o, &r, &err), FR_OK);
+    print_message("lock pose, rigid %d: %s\n", rigid, err.msg);
+    assert_non_null(strstr(err.msg, "kc parallel test at travel 0 mm: "));
+    assert_non_null(strstr(err.msg, "corner F"));
+    assert_int_equal(r->nrow, 0);
+    fr_kc_result_free(r);
+  }
+  fr_vehicle_model_free(m);
+  dCloseODE();
+}
+
 static void test_bit_identical(void **state) {
   (void)state;
   frVehicleModel *m = fr_load("vehicles/sedan.yaml");
@@ -387,6 +437,7 @@ int main(void) {
       cmocka_unit_test(test_compliance_fd),
       cmocka_unit_test(test_wheel_rate),
       cmocka_unit_test(test_failures),
+      cmocka_unit_test(test_past_lock),
       cmocka_unit_test(test_bit_identical),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -56,7 +56,9 @@ static const char fr_kc_help[] =
     "Definitions and signs: the README's K&C section.\n\n"
     "Exit codes: 0 ok; 2 bad input or usage (nothing written), or an increment that cannot be\n"
     "solved (a joint that cannot close, a strut outside its length range: the message names\n"
-    "the corner, the joint and the travel; the increments solved before it are written).\n";
+    "the corner, the joint and the travel; the increments solved before it are written).\n"
+    "1 where an increment is past what the rig can trust (the linkage at or past a lock, a\n"
+    "bushing beyond its range, a held wheel's load far off design), the rows before it written.\n";
 
 typedef struct frKcCli {
   const char *vehicle, *out;

@@ -1,6 +1,7 @@
 # src/kc: part of libflexride.
 target_sources(flexride PRIVATE
   kc.c
+  kc_check.c
   kc_geom.c
   kc_report.c
   kc_out.c)

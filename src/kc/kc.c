@@ -175,7 +175,7 @@ static size_t fr_kc_values(const frKcOptions *o, int test, double **out) {
 
 /* Failure at an increment: the corner and joint named by the solver, with the test and its
  * value. */
-static frStatus fr_kc_fail(int test, double p, frError *err) {
+static frStatus fr_kc_fail(int test, double p, frStatus status, frError *err) {
   char msg[sizeof err->msg];
   const char *what = test == FR_KC_PARALLEL || test == FR_KC_OPPOSITE
                          ? "travel"
@@ -185,8 +185,8 @@ static frStatus fr_kc_fail(int test, double p, frError *err) {
   snprintf(msg, sizeof msg, "kc %s test at %s %g %s: %.900s", fr_kc_names[test], what, shown, unit,
            err->msg);
   memcpy(err->msg, msg, sizeof msg);
-  err->status = FR_ERR_INPUT;
-  return FR_ERR_INPUT;
+  err->status = status;
+  return status;
 }
 
 /* Solve at p and check the struts' seat distances against their range. */
@@ -196,7 +196,7 @@ static frStatus fr_kc_solve_at(frKcRig *k, frKcResult *res, int test, double p, 
   fr_kc_spec(k, test, p, &sp, NULL);
   frStatus st = fr_static_solve(k->st, &sp, info, err);
   res->iterations += info->iterations;
-  if (st != FR_OK) return fr_kc_fail(test, p, err);
+  if (st != FR_OK) return fr_kc_fail(test, p, FR_ERR_INPUT, err);
   res->f_res = fmax(res->f_res, info->f_res), res->m_res = fmax(res->m_res, info->m_res);
   res->g_res = fmax(res->g_res, info->g_res);
   for (int s = 0; s < 2; s++) {
@@ -208,9 +208,12 @@ static frStatus fr_kc_solve_at(frKcRig *k, frKcResult *res, int test, double p, 
                    "corner %s, joint strut: seat distance %.4f m outside its range [%g, %g] m "
                    "(strut.min_length, strut.max_length)",
                    fr_corner_name(i), L, c->strut_min, c->strut_max);
-      return fr_kc_fail(test, p, err);
+      return fr_kc_fail(test, p, FR_ERR_INPUT, err);
     }
   }
+  /* a row to trust: the linkage away from a lock, the bushings and loads within range */
+  if ((st = fr_kc_check_row(k, test, p, &sp, info, err)))
+    return fr_kc_fail(test, p, FR_ERR_NUMERIC, err);
   return FR_OK;
 }
 
@@ -229,6 +232,8 @@ static frStatus fr_kc_test(frKcRig *k, frKcResult *res, int test, frError *err) 
   frStaticInfo info;
   /* design: the tangent there for the report */
   if (st == FR_OK) st = fr_kc_solve_at(k, res, test, 0.0, &info, err);
+  for (int s = 0; s < 2 && st == FR_OK; s++)
+    k->fz0[s] = info.hold_force[2 * k->axle + s];
   if (st == FR_OK) st = fr_kc_design(k, test, err);
   int saved = st == FR_OK; /* design holds a state only once saved */
   if (saved) fr_vehicle_state_save(k->v, design);

@@ -40,6 +40,7 @@ typedef struct frKcRig {
   double dq0[FR_KC_TEST_COUNT][2][FR_KQ_COUNT]; /* d quantity / d test value at design */
   double dh0[FR_KC_TEST_COUNT][2];              /* d wheel load / d test value at design */
   double fs0[2];                                /* spring force at design [N] */
+  double fz0[2]; /* wheel loads at design [N] (0 until the design is solved) */
 } frKcRig;
 
 /* Geometry of wheel s (0 left, 1 right) of the rig in its present pose. */
@@ -61,6 +62,11 @@ void fr_kc_report_start(frKcAxle *a);
 void fr_kc_report(const frKcRig *k, const frKcResult *res, frKcAxle *a);
 /* The roll stiffness of the axle without its anti-roll bar (NaN where it has none). */
 frStatus fr_kc_roll_no_arb(const frVehicleModel *m, int axle, frKcResult *res, frError *err);
+/* The checks of the increment solved at test value p (spec sp): each corner's linkage away
+ * from a lock, its bushings within range, the wheel load near design where the test holds
+ * the wheels at design height; FR_ERR_NUMERIC naming the corner and the element (kc_check.c). */
+frStatus fr_kc_check_row(const frKcRig *k, int test, double p, const frStaticSpec *sp,
+                         const frStaticInfo *info, frError *err);
 /* The rig of one axle of m (gravity as in a run, the chassis held, the wheel centres held). */
 frStatus fr_kc_rig_make(frKcRig *k, const frVehicleModel *m, int axle, frError *err);
 void fr_kc_rig_free(frKcRig *k);

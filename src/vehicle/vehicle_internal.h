@@ -583,5 +583,16 @@ void fr_static_point_rate(const frStatic *s, const double *dx, int k, const doub
 /* Move the free bodies by eps times the pose rates dx (from the solved poses), or back to
  * them (dx NULL). */
 void fr_static_move(frStatic *s, const double *dx, double eps);
+/* The ideal-joint linkage of corner i at the present pose: the Jacobian of the rigid-joint
+ * model's joints of the corner (lower-arm revolute, ball joint, strut, tie rod or toe link,
+ * spherical top mount, the wheel-centre hold of spec; ideal joints in place of bushings) in
+ * the corner's bodies' pose rates (lower arm, knuckle, rod: 6 each, velocity of the centre
+ * of mass then angular rate, world; zero for a body held), and each row's joint. Returns the
+ * number of rows (0: out of memory). Singular where the linkage is at a lock. */
+#define FR_LINKAGE_ROWS 18
+#define FR_LINKAGE_COLS (6 * FR_ROLE_COUNT)
+int fr_static_linkage(const frStatic *s, const frStaticSpec *sp, int i,
+                      double J[FR_LINKAGE_ROWS][FR_LINKAGE_COLS],
+                      const char *joint[FR_LINKAGE_ROWS]);
 
 #endif

@@ -142,8 +142,9 @@ static void fr_perp(const double a[3], double n1[3], double n2[3]) {
   fb_cross3(a, n1, n2);
 }
 
-/* The joints of corner i where one of their bodies is free. */
-static void fr_static_corner(frStatic *s, const frStaticSpec *sp, int i) {
+/* The joints of corner i where one of their bodies is free (ideal: the ideal joints in place
+ * of the bushings too, the rigid-joint model's). */
+static void fr_static_corner(frStatic *s, const frStaticSpec *sp, int i, int ideal) {
   const frVehicle *v = s->v;
   const frCornerModel *cm = &v->model->corner[i];
   const frCornerGeom *g = &v->geo.c[i];
@@ -152,7 +153,8 @@ static void fr_static_corner(frStatic *s, const frStaticSpec *sp, int i) {
   unsigned fm = sp->free_mask;
 #define FR_FREE(k) ((fm >> (k)) & 1u)
   frCon *c;
-  if ((!cm->lca_bushed || v->model->rigid_joints) && (FR_FREE(ch) || FR_FREE(lca))) {
+  int rigid = ideal || v->model->rigid_joints;
+  if ((!cm->lca_bushed || rigid) && (FR_FREE(ch) || FR_FREE(lca))) {
     c = fr_con_add(s, FR_CON_POINT, lca, ch, i, "lower arm revolute");
     memcpy(c->ra, g->r_hinge_lca, sizeof c->ra), memcpy(c->rb, g->r_hinge_chassis, sizeof c->rb);
     double n1[3], n2[3];
@@ -185,7 +187,7 @@ static void fr_static_corner(frStatic *s, const frStaticSpec *sp, int i) {
     c->c = g->link_length;
     if (cm->ops->steerable) c->rack = i / 2;
   }
-  if (v->model->rigid_joints && (FR_FREE(ch) || FR_FREE(rod))) {
+  if (rigid && (FR_FREE(ch) || FR_FREE(rod))) {
     c = fr_con_add(s, FR_CON_POINT, rod, ch, i, "top mount");
     memcpy(c->ra, g->r_top_rod, sizeof c->ra), memcpy(c->rb, g->r_mount, sizeof c->rb);
   }
@@ -622,6 +624,35 @@ frStatus fr_static_tangent(frStatic *s, const frStaticSpec *sp, const frStaticSp
   return fr_static_residual(s, sp, s->lam, s->r, s->J, err);
 }
 
+int fr_static_linkage(const frStatic *s, const frStaticSpec *sp, int i,
+                      double J[FR_LINKAGE_ROWS][FR_LINKAGE_COLS],
+                      const char *joint[FR_LINKAGE_ROWS]) {
+  frStatic *t = malloc(sizeof *t);
+  double *Jw = malloc(FR_LINKAGE_ROWS * 6 * (size_t)s->nb * sizeof *Jw), g[3];
+  int m = 0, nx = 6 * s->nb;
+  if (t && Jw) {
+    *t = *s; /* the same bodies, the corner's ideal joints alone */
+    t->ncon = 0, t->m = 0;
+    fr_static_corner(t, sp, i, 1);
+    m = t->m <= FR_LINKAGE_ROWS ? t->m : 0;
+    memset(Jw, 0, (size_t)m * nx * sizeof *Jw);
+    for (int c = 0; c < t->ncon && m; c++) {
+      const frCon *k = &t->con[c];
+      fr_con_eval(t, sp, k, g, Jw + (size_t)k->row * nx);
+      for (int r = 0; r < (k->type == FR_CON_POINT ? 3 : 1); r++)
+        joint[k->row + r] = k->joint;
+    }
+    for (int r = 0; r < m; r++)
+      for (int role = 0; role < FR_ROLE_COUNT; role++) {
+        int slot = s->slot[fr_body_index(i, role)];
+        for (int q = 0; q < 6; q++)
+          J[r][6 * role + q] = slot < 0 ? 0.0 : Jw[(size_t)r * nx + 6 * slot + q];
+      }
+  }
+  free(t), free(Jw);
+  return m;
+}
+
 frStatus fr_static_make(frVehicle *v, const frStaticSpec *spec, frStatic **out, frError *err) {
   *out = NULL;
   frStatic *s = calloc(1, sizeof *s);
@@ -632,7 +663,7 @@ frStatus fr_static_make(frVehicle *v, const frStaticSpec *spec, frStatic **out, 
     if (((spec->free_mask >> k) & 1u) && v->body[k]) s->slot[k] = s->nb, s->body[s->nb++] = k;
   }
   for (int i = 0; i < FR_CORNER_COUNT; i++)
-    if (fr_corner_on(v->model, i)) fr_static_corner(s, spec, i);
+    if (fr_corner_on(v->model, i)) fr_static_corner(s, spec, i, 0);
   fr_static_xfix(s, spec);
   s->n = 6 * s->nb + s->m;
   size_t n = (size_t)s->n, m = (size_t)s->m;
