@@ -364,6 +364,61 @@ static void test_failures(void **state) {
   dCloseODE();
 }
 
+/* The spring's share of the wheel rate (k MR^2 + F dMR/dz) and the roll centre's migration
+ * come from the design's own tangents, not from the rows: travel grids with no row one step
+ * either side of design (0:80:1, 0:0:1, -80:0:1 mm, once 29.264 instead of 33.240 N/mm, dMR/dz
+ * taken as 0) and tiny steps (-1e-6:1e-6:1e-8 mm, once 318.30 N/mm from cancellation) give the
+ * centred grid's figures to 1e-12 relative (the same solves: in fact the same bits). The
+ * centred figure against the rows of a fine grid (+-0.1 mm, a second estimate of dMR/dz and
+ * the migration whose own truncation error is 1e-6 and 1e-5 relative): 1e-5 and 1e-4. */
+static void test_spring_share_grids(void **state) {
+  (void)state;
+  frVehicleModel *m = fr_load("vehicles/e90_front_kc.yaml");
+  static const double grid[5][3] = {{-0.08, 0.08, 1e-3},
+                                    {0.0, 0.08, 1e-3},
+                                    {0.0, 0.0, 1e-3},
+                                    {-0.08, 0.0, 1e-3},
+                                    {-1e-9, 1e-9, 1e-11}};
+  double ref[2] = {0, 0};
+  for (int g = 0; g < 5; g++) {
+    frKcOptions o;
+    fr_kc_options_default(&o);
+    o.axles = 1u, o.tests = 1u << FR_KC_PARALLEL, o.rigid_joints = 1;
+    memcpy(o.travel, grid[g], sizeof o.travel);
+    frKcResult *r = NULL;
+    frError err;
+    assert_int_equal(fr_kc_run(m, &o, &r, &err), FR_OK);
+    double v[2] = {r->axle[0].spring_wheel_rate_N_per_mm, r->axle[0].rch_migration_mm_per_mm};
+    print_message("grid %g:%g:%g mm: spring share %.6f N/mm, migration %.6f mm/mm\n",
+                  1e3 * grid[g][0], 1e3 * grid[g][1], 1e3 * grid[g][2], v[0], v[1]);
+    if (g == 0) memcpy(ref, v, sizeof ref);
+    for (int q = 0; q < 2; q++)
+      assert_true(fabs(v[q] - ref[q]) <= 1e-12 * fabs(ref[q]));
+    fr_kc_result_free(r);
+  }
+  frKcResult *r = NULL;
+  frKcOptions o;
+  fr_kc_options_default(&o);
+  o.axles = 1u, o.tests = 1u << FR_KC_PARALLEL, o.rigid_joints = 1;
+  o.travel[0] = -1e-4, o.travel[1] = 1e-4, o.travel[2] = 1e-4;
+  frError err;
+  assert_int_equal(fr_kc_run(m, &o, &r, &err), FR_OK);
+  const frKcRow *p = fr_row(r, FR_KC_PARALLEL, 0, 0.1), *n = fr_row(r, FR_KC_PARALLEL, 0, -0.1);
+  const frKcRow *z = fr_row(r, FR_KC_PARALLEL, 0, 0.0);
+  double dmr = (p->motion_ratio - n->motion_ratio) / 2e-4, k = m->corner[0].spring.rate;
+  double fs = fr_spring_force(&m->corner[0].spring, 1e-3 * z->strut_length_mm);
+  double rows_rate = 1e-3 * (k * z->motion_ratio * z->motion_ratio + fs * dmr);
+  double rows_mig = (p->rch_mm - n->rch_mm) / 0.2;
+  print_message("rows +-0.1 mm: dMR/dz %.6f 1/m, spring force %.1f N: spring share %.6f N/mm, "
+                "migration %.6f mm/mm\n",
+                dmr, fs, rows_rate, rows_mig);
+  assert_true(fabs(rows_rate - ref[0]) <= 1e-5 * fabs(ref[0]));
+  assert_true(fabs(rows_mig - ref[1]) <= 1e-4 * fabs(ref[1]));
+  fr_kc_result_free(r);
+  fr_vehicle_model_free(m);
+  dCloseODE();
+}
+
 /* Past a lock the bushings carry what the linkage cannot: with bushings the sedan's rack
  * sweep to 200 mm (a toe of -62.6 deg and 3.2 x the design wheel load at 200 mm, all once
  * exit 0) stops at 118 mm, 3 mm past the rigid linkage's steering lock, naming the corner and
@@ -438,6 +493,7 @@ int main(void) {
       cmocka_unit_test(test_wheel_rate),
       cmocka_unit_test(test_failures),
       cmocka_unit_test(test_past_lock),
+      cmocka_unit_test(test_spring_share_grids),
       cmocka_unit_test(test_bit_identical),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -8,6 +8,8 @@
 
 #define FR_KC_G 9.81 /* gravity [m/s^2], as in a run */
 
+#define FR_KC_CURV_DZ 1e-3 /* parallel travel either side of design for d MR/dz [m] */
+
 /* Quantities of a wheel, left-wheel formulas on the mirrored vectors (right: y -> -y). */
 enum {
   FR_KQ_CAMBER, /* [deg] */
@@ -40,7 +42,10 @@ typedef struct frKcRig {
   double dq0[FR_KC_TEST_COUNT][2][FR_KQ_COUNT]; /* d quantity / d test value at design */
   double dh0[FR_KC_TEST_COUNT][2];              /* d wheel load / d test value at design */
   double fs0[2];                                /* spring force at design [N] */
-  double fz0[2]; /* wheel loads at design [N] (0 until the design is solved) */
+  double fz0[2];          /* wheel loads at design [N] (0 until the design is solved) */
+  double q0[FR_KQ_COUNT]; /* the left wheel's quantities at design (parallel test) */
+  double mr_pm[2];        /* its motion ratio at design + and - FR_KC_CURV_DZ, NaN: none */
+  double rch_pm[2];       /* its roll centre height there [mm], NaN: none */
 } frKcRig;
 
 /* Geometry of wheel s (0 left, 1 right) of the rig in its present pose. */

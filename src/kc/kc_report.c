@@ -1,7 +1,8 @@
 /* The rig report of an axle: gradients at design from the equilibrium's tangent along each
  * test's value (bump steer and camber, caster change, wheel and ride rate, roll stiffness,
- * anti-dive, anti-lift and anti-squat, compliance steer, camber and wheel-centre compliance),
- * ranges and the roll centre's migration from the rows. */
+ * anti-dive, anti-lift and anti-squat, compliance steer, camber and wheel-centre compliance,
+ * the spring's share of the wheel rate and the roll centre's migration), the ranges from the
+ * rows. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,6 +40,41 @@ void fr_kc_report_start(frKcAxle *a) {
   a->on = 1;
 }
 
+/* The left wheel's motion ratio and roll centre height at design +- FR_KC_CURV_DZ of
+ * parallel travel, each from the tangent of its own equilibrium, solved from design with the
+ * rig put back after (poses and the solver's multipliers: what follows runs as without
+ * them). Their central difference gives d MR/dz and the roll centre's migration whatever the
+ * sweep's grid (error O(dz^2): 1e-6 relative on the bundled corners); NaN where a side cannot
+ * be solved (not computed). */
+static void fr_kc_design_curvature(frKcRig *k) {
+  size_t ns = fr_vehicle_state_size(k->v), nm = fr_static_mult_count(k->st);
+  double *x = malloc(ns * sizeof *x), *lam = malloc((nm + 1) * sizeof *lam);
+  double *dx = malloc(fr_static_dof(k->st) * sizeof *dx);
+  for (int side = 0; side < 2; side++)
+    k->mr_pm[side] = k->rch_pm[side] = NAN;
+  if (x && lam && dx) {
+    fr_vehicle_state_save(k->v, x);
+    fr_static_mult_get(k->st, lam);
+    for (int side = 0; side < 2; side++) {
+      frStaticSpec sp, rate;
+      frStaticInfo info;
+      frError e;
+      double dh[FR_CORNER_COUNT], q[2][FR_KQ_COUNT], dq[2][FR_KQ_COUNT];
+      fr_kc_spec(k, FR_KC_PARALLEL, side ? -FR_KC_CURV_DZ : FR_KC_CURV_DZ, &sp, &rate);
+      if (fr_static_solve(k->st, &sp, &info, &e) == FR_OK &&
+          fr_static_tangent(k->st, &sp, &rate, dx, dh, &e) == FR_OK) {
+        fr_kc_geom_rates(k, dx, q, dq);
+        k->mr_pm[side] = -dq[0][FR_KQ_L]; /* the left wheel's dz/dt is 1 */
+        k->rch_pm[side] = fr_kc_rch(q[0], dq[0]);
+      }
+      if (fr_vehicle_state_restore(k->v, x, &e) != FR_OK) /* a state saved here: never */
+        k->mr_pm[side] = k->rch_pm[side] = NAN;
+      fr_static_mult_set(k->st, lam);
+    }
+  }
+  free(x), free(lam), free(dx);
+}
+
 frStatus fr_kc_design(frKcRig *k, int test, frError *err) {
   size_t nd = fr_static_dof(k->st);
   double *dx = malloc(nd * sizeof *dx), dh[4], q[2][FR_KQ_COUNT];
@@ -53,18 +89,11 @@ frStatus fr_kc_design(frKcRig *k, int test, frError *err) {
       k->fs0[s] = k->v->d.c[2 * k->axle + s].out.spring_force;
     }
     k->have0[test] = 1;
+    if (test == FR_KC_PARALLEL) memcpy(k->q0, q[0], sizeof k->q0);
   }
   free(dx);
+  if (st == FR_OK && test == FR_KC_PARALLEL) fr_kc_design_curvature(k);
   return st;
-}
-
-/* The left wheel's row of test at travel t [mm] (within 1e-6 mm), or NULL. */
-static const frKcRow *fr_kc_row_at(const frKcResult *res, int test, int corner, double t) {
-  for (size_t j = 0; j < res->nrow; j++) {
-    const frKcRow *r = &res->row[j];
-    if (r->test == test && r->corner == corner && fabs(r->travel_mm - t) < 1e-6) return r;
-  }
-  return NULL;
 }
 
 static void fr_kc_ranges(const frKcResult *res, int corner, frKcAxle *a) {
@@ -79,20 +108,17 @@ static void fr_kc_ranges(const frKcResult *res, int corner, frKcAxle *a) {
   if (hi[0] >= lo[0]) a->caster_range_deg = hi[0] - lo[0], a->camber_range_deg = hi[1] - lo[1];
 }
 
-/* Wheel rate from the spring alone, k MR^2 + F dMR/dz (the rows next to design give dMR/dz),
- * and the roll centre's migration, from the parallel rows. */
-static void fr_kc_spring_share(const frKcRig *k, const frKcResult *res, int corner, frKcAxle *a) {
-  double h = 1e3 * res->opt.travel[2];
-  const frKcRow *r0 = fr_kc_row_at(res, FR_KC_PARALLEL, corner, 0.0);
-  const frKcRow *rp = fr_kc_row_at(res, FR_KC_PARALLEL, corner, h);
-  const frKcRow *rm = fr_kc_row_at(res, FR_KC_PARALLEL, corner, -h);
+/* Wheel rate from the spring alone, k MR^2 + F dMR/dz, the roll centre and its migration at
+ * design, all from the equilibrium's tangents (fr_kc_design_curvature), none from the rows:
+ * the same on any travel grid, NaN (not computed) where the sides could not be solved. */
+static void fr_kc_spring_share(const frKcRig *k, int corner, frKcAxle *a) {
+  const double *d = k->dq0[FR_KC_PARALLEL][0], h = 2.0 * FR_KC_CURV_DZ;
   const frSpringModel *sm = &k->m->corner[corner].spring;
-  if (!r0 || sm->ncurve) return;
-  double dmr = rp && rm ? (rp->motion_ratio - rm->motion_ratio) / (2e-3 * h) : 0.0;
-  a->spring_wheel_rate_N_per_mm =
-      1e-3 * (sm->rate * r0->motion_ratio * r0->motion_ratio + k->fs0[0] * dmr);
-  if (rp && rm) a->rch_migration_mm_per_mm = (rp->rch_mm - rm->rch_mm) / (2.0 * h);
-  a->rch_mm = r0->rch_mm;
+  a->rch_mm = fr_kc_rch(k->q0, d);
+  a->rch_migration_mm_per_mm = (k->rch_pm[0] - k->rch_pm[1]) / (1e3 * h);
+  if (sm->ncurve) return;
+  double mr = -d[FR_KQ_L], dmr = (k->mr_pm[0] - k->mr_pm[1]) / h;
+  a->spring_wheel_rate_N_per_mm = 1e-3 * (sm->rate * mr * mr + k->fs0[0] * dmr);
 }
 
 void fr_kc_report(const frKcRig *k, const frKcResult *res, frKcAxle *a) {
@@ -111,7 +137,7 @@ void fr_kc_report(const frKcRig *k, const frKcResult *res, frKcAxle *a) {
     if (k->axle == 1 && m->corner[c].driven)
       a->anti_squat_pct = -100.0 * (L / h) * 1e-3 * d[FR_KQ_WCX];
     fr_kc_ranges(res, c, a);
-    fr_kc_spring_share(k, res, c, a);
+    fr_kc_spring_share(k, c, a);
   }
   if (k->have0[FR_KC_OPPOSITE]) {
     double T = fabs(k->wc0[0][1] - k->wc0[1][1]);

@@ -576,6 +576,12 @@ frStatus fr_vehicle_settle_static(frVehicle *v, const frRoad *road, frStaticInfo
 frStatus fr_flex_static_update(frVehicle *v, double *change, frError *err);
 /* Number of pose rates fr_static_tangent gives (6 per free body). */
 size_t fr_static_dof(const frStatic *s);
+/* The multipliers a solve starts from (the last solve's), fr_static_mult_count of them: taken
+ * and put back with the poses (fr_vehicle_state_save) around solves aside, the next solve
+ * runs as if those had not been made. */
+size_t fr_static_mult_count(const frStatic *s);
+void fr_static_mult_get(const frStatic *s, double *lam);
+void fr_static_mult_set(frStatic *s, const double *lam);
 /* The rate of point r (body k's frame) under the pose rates dx: v + w x (R r) (zero for a
  * body held). */
 void fr_static_point_rate(const frStatic *s, const double *dx, int k, const double r[3],

@@ -51,6 +51,14 @@ struct frStatic {
 };
 
 size_t fr_static_dof(const frStatic *s) { return 6 * (size_t)s->nb; }
+size_t fr_static_mult_count(const frStatic *s) { return (size_t)s->m; }
+void fr_static_mult_get(const frStatic *s, double *lam) {
+  memcpy(lam, s->lam, (size_t)s->m * sizeof *lam);
+}
+void fr_static_mult_set(frStatic *s, const double *lam) {
+  memcpy(s->lam, lam, (size_t)s->m * sizeof *lam);
+  s->factored = 0;
+}
 
 /* ---- poses ---- */
 /* The solver hands ODE only finite poses with a quaternion it can normalise (the steps and
