@@ -210,6 +210,12 @@ fr_add_fuzz(config LIBS flexride PkgConfig::JANSSON
   INPUTS ${PROJECT_SOURCE_DIR}/vehicles/*.yaml ${PROJECT_SOURCE_DIR}/vehicles/corners/*.yaml
          ${PROJECT_SOURCE_DIR}/scenarios/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/malformed/*.yaml)
 
+# The K&C rig on vehicle and corner files: a short K&C test with bushings and rigid joints
+# of every model that loads; no input reaches an ODE assertion.
+fr_add_fuzz(kc LIBS flexride
+  INPUTS ${PROJECT_SOURCE_DIR}/vehicles/*.yaml ${PROJECT_SOURCE_DIR}/vehicles/corners/*.yaml
+         ${CMAKE_CURRENT_SOURCE_DIR}/kc/*.yaml)
+
 # Study files (flexride sweep), their factors checked against the bundled scenarios, and the
 # sweep folder's study.json.
 fr_add_fuzz(study LIBS flexride PkgConfig::JANSSON

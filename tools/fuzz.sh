@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # libFuzzer campaigns on the input readers, with the libraries instrumented (clang, the
 # build folder build-fuzz configured with -DFLEXRIDE_BUILD_FUZZERS=ON, made if needed).
-#   tools/fuzz.sh TARGET SECONDS     one campaign: bdf fbm punch csv road_csv config study
-#   tools/fuzz.sh --smoke [SECONDS]  every target in turn, SECONDS each (default 30)
+#   tools/fuzz.sh TARGET SECONDS     one campaign: bdf fbm punch csv road_csv config study kc
+#   tools/fuzz.sh --smoke [SECONDS]  every target but kc in turn, SECONDS each (default 30)
 #   tools/fuzz.sh --list             the targets
 # Seeds: the committed corpus tests/fuzz/corpus_TARGET and the bundled files; new inputs go
 # to a scratch corpus build-fuzz/fuzz/corpus_TARGET (the committed one is never written);
@@ -14,7 +14,10 @@
 # FUZZ_RUNS (stop after that many executions, within SECONDS).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(bdf fbm punch csv road_csv config study)
+targets=(bdf fbm punch csv road_csv config study kc)
+# the smoke campaign's targets: kc (a K&C run per input, some 30 executions a second) runs
+# in campaigns of its own, the smoke campaign's time unchanged
+smoke_targets=(bdf fbm punch csv road_csv config study)
 build=${FUZZ_BUILD:-build-fuzz}
 nice_level=${FUZZ_NICE:-19}
 jobs=${FUZZ_JOBS:-2}
@@ -32,6 +35,7 @@ seeds() {
     fbm) echo "vehicles" ;;
     config) echo "vehicles scenarios tests/malformed" ;;
     study) echo "tests/sweep" ;;
+    kc) echo "vehicles vehicles/corners tests/kc" ;;
     *) ;;
   esac
 }
@@ -39,6 +43,7 @@ seeds() {
 dict() {
   case $1 in
     road_csv) echo tests/fuzz/csv.dict ;;
+    kc) echo tests/fuzz/config.dict ;;
     *) echo "tests/fuzz/$1.dict" ;;
   esac
 }
@@ -99,9 +104,9 @@ case $1 in
     ;;
   --smoke)
     secs=${2:-30}
-    build_targets "${targets[@]}"
+    build_targets "${smoke_targets[@]}"
     bad=0
-    for t in "${targets[@]}"; do campaign "$t" "$secs" || bad=1; done
+    for t in "${smoke_targets[@]}"; do campaign "$t" "$secs" || bad=1; done
     [ $bad -eq 0 ] || { echo "fuzz.sh --smoke: a target failed" >&2; exit 1; }
     ;;
   *)
