@@ -4,7 +4,7 @@
 # holds the increments solved before it (ascending, both wheels) with summary.json's status
 # failed; two runs give bit-identical kc.csv and summary.json; the report prints '-', never
 # 'nan', for a figure whose test did not run; a vehicle at the lock of its linkage fails with
-# a message (exit 1 or 2), never an abort, and leaves no staging folder; a rack sweep past the
+# a message (exit 2), never an abort, and leaves no staging folder; a rack sweep past the
 # steering lock stops there (exit 1) with the rows before it.
 # usage: cli_kc.sh SOURCE_DIR BINARY_DIR
 set -u
@@ -58,12 +58,15 @@ awk -F, 'NR > 1 && ($18 < -1e-9 || $18 > 117.5 || $5 > 55 || $5 < -55) { exit 1 
 grep -q '"status": "failed"' "$tmp/lock_rack/summary.json" || fail "rack past the lock: status"
 
 # a valid corner at the lock of its linkage (tests/kc/lock_pose.yaml): with and without
-# rigid joints a failure with a message (exit 1 or 2), never an abort, and no staging folder
+# rigid joints refused before any solve (exit 2, the file, corner and lock named), never an
+# abort, nothing written and no staging folder
 for j in "" --rigid-joints; do
   "$fr" kc tests/kc/lock_pose.yaml $j --no-plots --out "$tmp/lock$j" -q > /dev/null \
     2> "$tmp/lock.txt"; rc=$?
-  [ $rc -eq 1 ] || [ $rc -eq 2 ] || fail "lock pose $j: exit $rc: $(cat "$tmp/lock.txt")"
-  grep -q 'corner F[LR]' "$tmp/lock.txt" || fail "lock pose $j: message '$(cat "$tmp/lock.txt")'"
+  [ $rc -eq 2 ] || fail "lock pose $j: exit $rc, not 2: $(cat "$tmp/lock.txt")"
+  grep -q 'lock_pose.yaml: the design pose of its hard points: corner FL: the linkage is at or past a lock' \
+    "$tmp/lock.txt" || fail "lock pose $j: message '$(cat "$tmp/lock.txt")'"
+  [ ! -e "$tmp/lock$j" ] || fail "lock pose $j: output folder written"
   [ -z "$(find "$tmp" -name '.flexride.tmp*')" ] || fail "lock pose $j: staging folder left"
 done
 

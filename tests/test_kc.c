@@ -425,7 +425,8 @@ static void test_spring_share_grids(void **state) {
  * the lock (FR_ERR_NUMERIC), the rows before it kept (0 .. 117 mm, toes within 55 deg). A
  * braking force of 2.5 x the wheel load (20 kN ladder) stops where the wheel load is more
  * than half its design load off design. The lock-pose vehicle (its design pose at the
- * rebound lock of the linkage) fails at design with and without rigid joints, no rows. */
+ * rebound lock of the linkage) is refused before any solve, with and without rigid joints
+ * (FR_ERR_INPUT naming the file, the corner and the lock), no rows. */
 static void test_past_lock(void **state) {
   (void)state;
   frVehicleModel *m = fr_load("vehicles/sedan.yaml");
@@ -458,10 +459,10 @@ static void test_past_lock(void **state) {
   for (int rigid = 0; rigid < 2; rigid++) {
     fr_kc_options_default(&o);
     o.rigid_joints = rigid;
-    assert_int_not_equal(fr_kc_run(m, &o, &r, &err), FR_OK);
+    assert_int_equal(fr_kc_run(m, &o, &r, &err), FR_ERR_INPUT);
     print_message("lock pose, rigid %d: %s\n", rigid, err.msg);
-    assert_non_null(strstr(err.msg, "kc parallel test at travel 0 mm: "));
-    assert_non_null(strstr(err.msg, "corner F"));
+    assert_non_null(strstr(err.msg, "lock_pose.yaml: the design pose of its hard points: "
+                                    "corner FL: the linkage is at or past a lock"));
     assert_int_equal(r->nrow, 0);
     fr_kc_result_free(r);
   }

@@ -56,7 +56,16 @@ frStatus fr_kc_rig_make(frKcRig *k, const frVehicleModel *m, int axle, frError *
     for (int j = 0; j < 3; j++) /* every body is built with the vehicle frame's axes */
       k->r_c0[s][j] = c[j] - k->v->ode[fr_body_index(i, FR_ROLE_KNUCKLE)].pos[j];
   }
-  return fr_static_make(k->v, sp, &k->st, err);
+  st = fr_static_make(k->v, sp, &k->st, err);
+  /* the hard points themselves at a lock: refused before any solve */
+  for (int s = 0; s < 2 && st == FR_OK; s++)
+    if ((st = fr_kc_check_linkage(k, sp, 2 * axle + s, FR_ERR_INPUT, err)) != FR_OK) {
+      char msg[sizeof err->msg];
+      snprintf(msg, sizeof msg, "%.200s: the design pose of its hard points: %.700s", m->path,
+               err->msg);
+      memcpy(err->msg, msg, sizeof msg);
+    }
+  return st;
 }
 
 void fr_kc_rig_free(frKcRig *k) {

@@ -145,6 +145,18 @@ static int fr_kc_bushing_over(const double d[6], int torsion, char *what, size_t
   return 0;
 }
 
+frStatus fr_kc_check_linkage(const frKcRig *k, const frStaticSpec *sp, int i, frStatus status,
+                             frError *err) {
+  const char *joint;
+  double rc = fr_kc_link_rcond(k, sp, i, &joint);
+  if (rc >= FR_KC_RCOND_MIN) return FR_OK;
+  return fr_error_set(err, status,
+                      "corner %s: the linkage is at or past a lock: its ideal joints' Jacobian "
+                      "has an inverse condition number %.2g, below %g (the %s weighs most in "
+                      "its singular direction)",
+                      fr_corner_name(i), rc, FR_KC_RCOND_MIN, joint);
+}
+
 frStatus fr_kc_check_row(const frKcRig *k, int test, double p, const frStaticSpec *sp,
                          const frStaticInfo *info, frError *err) {
   (void)p;
@@ -152,14 +164,9 @@ frStatus fr_kc_check_row(const frKcRig *k, int test, double p, const frStaticSpe
                                     "lower-arm rear bushing"};
   for (int s = 0; s < 2; s++) {
     int i = 2 * k->axle + s;
-    const char *joint;
-    double rc = fr_kc_link_rcond(k, sp, i, &joint), d[3][6];
-    if (!(rc >= FR_KC_RCOND_MIN))
-      return fr_error_set(err, FR_ERR_NUMERIC,
-                          "corner %s: the linkage is at or past a lock: its ideal joints' "
-                          "Jacobian has an inverse condition number %.2g, below %g (the %s "
-                          "weighs most in its singular direction)",
-                          fr_corner_name(i), rc, FR_KC_RCOND_MIN, joint);
+    frStatus st = fr_kc_check_linkage(k, sp, i, FR_ERR_NUMERIC, err);
+    if (st != FR_OK) return st;
+    double d[3][6];
     char what[160];
     int nb = fr_kc_bushings(k, i, d);
     for (int b = 0; b < nb; b++)

@@ -67,9 +67,12 @@ void fr_kc_report_start(frKcAxle *a);
 void fr_kc_report(const frKcRig *k, const frKcResult *res, frKcAxle *a);
 /* The roll stiffness of the axle without its anti-roll bar (NaN where it has none). */
 frStatus fr_kc_roll_no_arb(const frVehicleModel *m, int axle, frKcResult *res, frError *err);
-/* The checks of the increment solved at test value p (spec sp): each corner's linkage away
+/* Corner i's linkage at the present pose away from a lock, else status naming it; and the
+ * checks of the increment solved at test value p (spec sp): each corner's linkage away
  * from a lock, its bushings within range, the wheel load near design where the test holds
  * the wheels at design height; FR_ERR_NUMERIC naming the corner and the element (kc_check.c). */
+frStatus fr_kc_check_linkage(const frKcRig *k, const frStaticSpec *sp, int i, frStatus status,
+                             frError *err);
 frStatus fr_kc_check_row(const frKcRig *k, int test, double p, const frStaticSpec *sp,
                          const frStaticInfo *info, frError *err);
 /* The rig of one axle of m (gravity as in a run, the chassis held, the wheel centres held). */
