@@ -57,6 +57,14 @@ awk -F, 'NR > 1 && ($18 < -1e-9 || $18 > 117.5 || $5 > 55 || $5 < -55) { exit 1 
   "$tmp/lock_rack/kc.csv" || fail "rack past the lock: a row beyond 117 mm or a toe beyond 55 deg"
 grep -q '"status": "failed"' "$tmp/lock_rack/summary.json" || fail "rack past the lock: status"
 
+# the spring's share of the wheel rate on a one-sided travel grid (no row below design): the
+# centred grid's 33.240 N/mm (once 29.264, dMR/dz taken as 0) and its roll centre migration
+"$fr" kc vehicles/e90_front_kc.yaml --rigid-joints --test parallel --travel 0:80:1 --no-plots \
+  --out "$tmp/e90_up" > "$tmp/e90_up.txt" || fail "e90 one-sided run"
+grep -q 'wheel rate 33.306 N/mm (spring 33.240 N/mm)' "$tmp/e90_up.txt" &&
+  grep -q 'migration -3.377 mm/mm' "$tmp/e90_up.txt" ||
+  fail "e90 one-sided grid: $(cat "$tmp/e90_up.txt")"
+
 # a valid corner at the lock of its linkage (tests/kc/lock_pose.yaml): with and without
 # rigid joints refused before any solve (exit 2, the file, corner and lock named), never an
 # abort, nothing written and no staging folder

@@ -366,21 +366,21 @@ static void test_failures(void **state) {
 
 /* The spring's share of the wheel rate (k MR^2 + F dMR/dz) and the roll centre's migration
  * come from the design's own tangents, not from the rows: travel grids with no row one step
- * either side of design (0:80:1, 0:0:1, -80:0:1 mm, once 29.264 instead of 33.240 N/mm, dMR/dz
- * taken as 0) and tiny steps (-1e-6:1e-6:1e-8 mm, once 318.30 N/mm from cancellation) give the
- * centred grid's figures to 1e-12 relative (the same solves: in fact the same bits). The
- * centred figure against the rows of a fine grid (+-0.1 mm, a second estimate of dMR/dz and
- * the migration whose own truncation error is 1e-6 and 1e-5 relative): 1e-5 and 1e-4. */
+ * either side of design (0:80:1, 0:0:1, -80:0:1 mm: once 29.264 instead of 33.240 N/mm, dMR/dz
+ * taken as 0) and tiny steps (-1e-6:1e-6:1e-8 and -1e-7:1e-7:1e-9 mm, rows within the solver's
+ * tolerance of design: once 29.264 N/mm and a migration of 0 here, 318.30 N/mm where the
+ * difference cancelled less evenly) give the centred grid's figures to 1e-12 relative (the
+ * same solves: in fact the same bits). The centred figures against the rows of a fine grid
+ * (+-0.1 mm, a second estimate of dMR/dz and of the migration, whose own truncation errors
+ * are 1e-6 and 1e-5 relative): 1e-5 and 1e-4. */
 static void test_spring_share_grids(void **state) {
   (void)state;
   frVehicleModel *m = fr_load("vehicles/e90_front_kc.yaml");
-  static const double grid[5][3] = {{-0.08, 0.08, 1e-3},
-                                    {0.0, 0.08, 1e-3},
-                                    {0.0, 0.0, 1e-3},
-                                    {-0.08, 0.0, 1e-3},
-                                    {-1e-9, 1e-9, 1e-11}};
+  static const double grid[6][3] = {{-0.08, 0.08, 1e-3},  {0.0, 0.08, 1e-3},
+                                    {0.0, 0.0, 1e-3},     {-0.08, 0.0, 1e-3},
+                                    {-1e-9, 1e-9, 1e-11}, {-1e-10, 1e-10, 1e-12}};
   double ref[2] = {0, 0};
-  for (int g = 0; g < 5; g++) {
+  for (int g = 0; g < 6; g++) {
     frKcOptions o;
     fr_kc_options_default(&o);
     o.axles = 1u, o.tests = 1u << FR_KC_PARALLEL, o.rigid_joints = 1;
