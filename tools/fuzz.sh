@@ -15,7 +15,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 targets=(bdf fbm punch csv road_csv config study kc)
-# the smoke campaign's targets: kc (a K&C run per input, some 30 executions a second) runs
+# the smoke campaign's targets: kc (a K&C run per input loaded, some 200 executions a second) runs
 # in campaigns of its own, the smoke campaign's time unchanged
 smoke_targets=(bdf fbm punch csv road_csv config study)
 build=${FUZZ_BUILD:-build-fuzz}

@@ -1,10 +1,10 @@
 /* Fuzz target of the K&C rig on vehicle files: the bytes are a vehicle file (its corners from
  * vehicles/corners) or, with a "template" or "hardpoints" key, a corner file placed as the
  * front axle of a one-axle K&C vehicle; a model that loads runs a short K&C test (parallel
- * travel and rack travel one step either side of design, a lateral load ladder of one step
- * each side) with bushings and with rigid joints. No input may reach an ODE assertion or
- * abort (a crash for the harness); a run ends in success (all rows) or in a status with a
- * message, the rows kept before the failure and none past it. */
+ * travel and, by the input's size, rack travel one step either side of design or a lateral
+ * load ladder of one step each side; with bushings or rigid joints, by the size's parity). No input
+ * may reach an ODE assertion or abort (a crash for the harness); a run ends in success (all rows)
+ * or in a status with a message, the rows kept before the failure and none past it. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -58,12 +58,13 @@ static void check_status(frStatus st, const frError *err) {
   abort();
 }
 
-/* One short K&C run of m; its rows against the status. */
-static void kc_run(const frVehicleModel *m, int rigid) {
+/* One short K&C run of m (rigid joints or bushings; parallel travel, then rack travel or
+ * the lateral load as pick says); its rows against the status. */
+static void kc_run(const frVehicleModel *m, int rigid, int pick) {
   frKcOptions o;
   fr_kc_options_default(&o);
-  o.tests = (1u << FR_KC_PARALLEL) | (1u << FR_KC_LATERAL);
-  if (m->axle_on[0] && m->corner[0].ops->steerable) o.tests |= 1u << FR_KC_STEER;
+  int steer = pick && m->axle_on[0] && m->corner[0].ops->steerable;
+  o.tests = (1u << FR_KC_PARALLEL) | (1u << (steer ? FR_KC_STEER : FR_KC_LATERAL));
   o.travel[0] = -0.01, o.travel[1] = 0.01, o.travel[2] = 0.01;
   o.rack[0] = -0.005, o.rack[1] = 0.005, o.rack[2] = 0.005;
   o.force = 1000.0, o.load_steps = 1, o.rigid_joints = rigid;
@@ -94,8 +95,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   frVehicleModel *m = NULL;
   frError err;
   if (fr_vehicle_model_load(corner ? fz_pair : fz_vehicle, NULL, &m, &err) == FR_OK) {
-    kc_run(m, 0);
-    kc_run(m, 1);
+    kc_run(m, (int)(size & 1u), (int)(size >> 1 & 1u)); /* one run an input: twice as many */
   }
   fr_vehicle_model_free(m);
   unlink(path);
