@@ -98,9 +98,12 @@ typedef struct frKcResult {
 } frKcResult;
 
 /* Run the tests of o on the model m. On a failure at an increment (a joint that cannot
- * close, a strut outside its length range) *out still holds the increments solved before
- * it, and the error names the corner, the joint and the travel (FR_ERR_INPUT). Options
- * outside their range: FR_ERR_USAGE naming the option. */
+ * close, a strut outside its length range: FR_ERR_INPUT; an increment past what the rig can
+ * trust, the linkage at or past a lock, a bushing beyond its range, a held wheel's load far
+ * off design: FR_ERR_NUMERIC) *out still holds the increments solved before it, and the
+ * error names the corner, the joint or element and the travel. Hard points whose design
+ * pose is at a lock: FR_ERR_INPUT before any solve. Options outside their range:
+ * FR_ERR_USAGE naming the option. */
 frStatus fr_kc_run(const frVehicleModel *m, const frKcOptions *o, frKcResult **out, frError *err);
 void fr_kc_result_free(frKcResult *r);
 /* kc.csv, summary.json and (plots) the PNG rig report into dir (made if needed). */
