@@ -236,7 +236,7 @@ static frStatus fr_vehicle_doc(frDoc *doc, const frVehicleSet *vs, frVehicleMode
     return st;
   if ((st = fr_cfg_real(root, "wheelbase", FR_REQUIRED, FR_BOUND_POS, &m->wheelbase, err)))
     return st;
-  char name[128];
+  char name[128] = ""; /* recorded as read even when the optional key is absent */
   if ((st = fr_cfg_string(root, "name", FR_OPTIONAL, name, sizeof name, err))) return st;
   static const char *const axles[2] = {"front", "rear"};
   for (int a = 0; a < 2; a++) {
