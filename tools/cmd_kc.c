@@ -55,9 +55,10 @@ static const char fr_kc_help[] =
     "compliance steer and camber, wheel-centre compliance) and kc_front.png / kc_rear.png.\n"
     "Definitions and signs: the README's K&C section.\n\n"
     "Exit codes: 0 ok; 1 an increment that cannot be solved (a joint that cannot close, a\n"
-    "strut outside its length range: the message names the corner, the joint and the travel;\n"
-    "the increments solved before it are written); 2 bad input or usage, or the first\n"
-    "increment unsolvable (nothing written).\n";
+    "strut outside its length range: the message names the corner, the joint and the travel),\n"
+    "or one past what the rig can trust (the linkage at or past a lock, a bushing beyond its\n"
+    "range, a held wheel's load far off design): the increments before it are written; 2 bad\n"
+    "input or usage, or the first increment unsolvable (nothing written).\n";
 
 typedef struct frKcCli {
   const char *vehicle, *out;

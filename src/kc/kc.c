@@ -56,7 +56,16 @@ frStatus fr_kc_rig_make(frKcRig *k, const frVehicleModel *m, int axle, frError *
     for (int j = 0; j < 3; j++) /* every body is built with the vehicle frame's axes */
       k->r_c0[s][j] = c[j] - k->v->ode[fr_body_index(i, FR_ROLE_KNUCKLE)].pos[j];
   }
-  return fr_static_make(k->v, sp, &k->st, err);
+  st = fr_static_make(k->v, sp, &k->st, err);
+  /* the hard points themselves at a lock: refused before any solve */
+  for (int s = 0; s < 2 && st == FR_OK; s++)
+    if ((st = fr_kc_check_linkage(k, sp, 2 * axle + s, FR_ERR_INPUT, err)) != FR_OK) {
+      char msg[sizeof err->msg];
+      snprintf(msg, sizeof msg, "%.200s: the design pose of its hard points: %.700s", m->path,
+               err->msg);
+      memcpy(err->msg, msg, sizeof msg);
+    }
+  return st;
 }
 
 void fr_kc_rig_free(frKcRig *k) {
@@ -175,7 +184,7 @@ static size_t fr_kc_values(const frKcOptions *o, int test, double **out) {
 
 /* Failure at an increment: the corner and joint named by the solver, with the test and its
  * value. */
-static frStatus fr_kc_fail(int test, double p, frError *err) {
+static frStatus fr_kc_fail(int test, double p, frStatus status, frError *err) {
   char msg[sizeof err->msg];
   const char *what = test == FR_KC_PARALLEL || test == FR_KC_OPPOSITE
                          ? "travel"
@@ -185,8 +194,8 @@ static frStatus fr_kc_fail(int test, double p, frError *err) {
   snprintf(msg, sizeof msg, "kc %s test at %s %g %s: %.900s", fr_kc_names[test], what, shown, unit,
            err->msg);
   memcpy(err->msg, msg, sizeof msg);
-  err->status = FR_ERR_INPUT;
-  return FR_ERR_INPUT;
+  err->status = status;
+  return status;
 }
 
 /* Solve at p and check the struts' seat distances against their range. */
@@ -196,7 +205,7 @@ static frStatus fr_kc_solve_at(frKcRig *k, frKcResult *res, int test, double p, 
   fr_kc_spec(k, test, p, &sp, NULL);
   frStatus st = fr_static_solve(k->st, &sp, info, err);
   res->iterations += info->iterations;
-  if (st != FR_OK) return fr_kc_fail(test, p, err);
+  if (st != FR_OK) return fr_kc_fail(test, p, FR_ERR_INPUT, err);
   res->f_res = fmax(res->f_res, info->f_res), res->m_res = fmax(res->m_res, info->m_res);
   res->g_res = fmax(res->g_res, info->g_res);
   for (int s = 0; s < 2; s++) {
@@ -208,9 +217,12 @@ static frStatus fr_kc_solve_at(frKcRig *k, frKcResult *res, int test, double p, 
                    "corner %s, joint strut: seat distance %.4f m outside its range [%g, %g] m "
                    "(strut.min_length, strut.max_length)",
                    fr_corner_name(i), L, c->strut_min, c->strut_max);
-      return fr_kc_fail(test, p, err);
+      return fr_kc_fail(test, p, FR_ERR_INPUT, err);
     }
   }
+  /* a row to trust: the linkage away from a lock, the bushings and loads within range */
+  if ((st = fr_kc_check_row(k, test, p, &sp, info, err)))
+    return fr_kc_fail(test, p, FR_ERR_NUMERIC, err);
   return FR_OK;
 }
 
@@ -229,13 +241,16 @@ static frStatus fr_kc_test(frKcRig *k, frKcResult *res, int test, frError *err) 
   frStaticInfo info;
   /* design: the tangent there for the report */
   if (st == FR_OK) st = fr_kc_solve_at(k, res, test, 0.0, &info, err);
+  for (int s = 0; s < 2 && st == FR_OK; s++)
+    k->fz0[s] = info.hold_force[2 * k->axle + s];
   if (st == FR_OK) st = fr_kc_design(k, test, err);
-  if (st == FR_OK) fr_vehicle_state_save(k->v, design);
+  int saved = st == FR_OK; /* design holds a state only once saved */
+  if (saved) fr_vehicle_state_save(k->v, design);
   size_t j0 = 0; /* the value nearest design */
   for (size_t j = 1; j < n; j++)
     if (fabs(val[j]) < fabs(val[j0])) j0 = j;
   for (int dir = 0; dir < 2 && st == FR_OK; dir++) {
-    fr_vehicle_state_restore(k->v, design);
+    st = fr_vehicle_state_restore(k->v, design, err);
     double last = 0.0;
     for (size_t c = 0; st == FR_OK; c++) {
       long j = dir == 0 ? (long)j0 + (long)c : (long)j0 - 1 - (long)c;
@@ -261,7 +276,11 @@ static frStatus fr_kc_test(frKcRig *k, frKcResult *res, int test, frError *err) 
   for (size_t j = 0; r && j < n && done; j++)
     if (done[j]) memcpy(&r[res->nrow], &tmp[2 * j], 2 * sizeof *tmp), res->nrow += 2;
   if (r) res->row = r;
-  if (design) fr_vehicle_state_restore(k->v, design);
+  if (saved) { /* the next test starts from design (a failure's own message kept) */
+    frError rerr;
+    frStatus rs = fr_vehicle_state_restore(k->v, design, &rerr);
+    if (st == FR_OK && rs != FR_OK) st = rs, *err = rerr;
+  }
   free(val), free(design), free(tmp), free(done);
   return st;
 }

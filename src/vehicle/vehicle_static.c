@@ -51,9 +51,22 @@ struct frStatic {
 };
 
 size_t fr_static_dof(const frStatic *s) { return 6 * (size_t)s->nb; }
+size_t fr_static_mult_count(const frStatic *s) { return (size_t)s->m; }
+void fr_static_mult_get(const frStatic *s, double *lam) {
+  memcpy(lam, s->lam, (size_t)s->m * sizeof *lam);
+}
+void fr_static_mult_set(frStatic *s, const double *lam) {
+  memcpy(s->lam, lam, (size_t)s->m * sizeof *lam);
+  s->factored = 0;
+}
 
 /* ---- poses ---- */
+/* The solver hands ODE only finite poses with a quaternion it can normalise (the steps and
+ * tangents are checked before they move a body; this is the last guard: a pose ODE would
+ * assert on leaves the body where it is, and the residual there says the solve failed). */
 static void fr_pose_set(frVehicle *v, int k, const double p[3], const double q[4]) {
+  double qq = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  if (!(qq > 1e-12 && qq < 1e12) || !isfinite(p[0] + p[1] + p[2])) return;
   dBodySetPosition(v->body[k], p[0], p[1], p[2]);
   dQuaternion dq = {q[0], q[1], q[2], q[3]};
   dBodySetQuaternion(v->body[k], dq);
@@ -137,8 +150,9 @@ static void fr_perp(const double a[3], double n1[3], double n2[3]) {
   fb_cross3(a, n1, n2);
 }
 
-/* The joints of corner i where one of their bodies is free. */
-static void fr_static_corner(frStatic *s, const frStaticSpec *sp, int i) {
+/* The joints of corner i where one of their bodies is free (ideal: the ideal joints in place
+ * of the bushings too, the rigid-joint model's). */
+static void fr_static_corner(frStatic *s, const frStaticSpec *sp, int i, int ideal) {
   const frVehicle *v = s->v;
   const frCornerModel *cm = &v->model->corner[i];
   const frCornerGeom *g = &v->geo.c[i];
@@ -147,7 +161,8 @@ static void fr_static_corner(frStatic *s, const frStaticSpec *sp, int i) {
   unsigned fm = sp->free_mask;
 #define FR_FREE(k) ((fm >> (k)) & 1u)
   frCon *c;
-  if ((!cm->lca_bushed || v->model->rigid_joints) && (FR_FREE(ch) || FR_FREE(lca))) {
+  int rigid = ideal || v->model->rigid_joints;
+  if ((!cm->lca_bushed || rigid) && (FR_FREE(ch) || FR_FREE(lca))) {
     c = fr_con_add(s, FR_CON_POINT, lca, ch, i, "lower arm revolute");
     memcpy(c->ra, g->r_hinge_lca, sizeof c->ra), memcpy(c->rb, g->r_hinge_chassis, sizeof c->rb);
     double n1[3], n2[3];
@@ -180,7 +195,7 @@ static void fr_static_corner(frStatic *s, const frStaticSpec *sp, int i) {
     c->c = g->link_length;
     if (cm->ops->steerable) c->rack = i / 2;
   }
-  if (v->model->rigid_joints && (FR_FREE(ch) || FR_FREE(rod))) {
+  if (rigid && (FR_FREE(ch) || FR_FREE(rod))) {
     c = fr_con_add(s, FR_CON_POINT, rod, ch, i, "top mount");
     memcpy(c->ra, g->r_top_rod, sizeof c->ra), memcpy(c->rb, g->r_mount, sizeof c->rb);
   }
@@ -377,6 +392,19 @@ static frStatus fr_static_residual(frStatic *s, const frStaticSpec *sp, const do
   return FR_OK;
 }
 
+/* The body of pose unknown q, or the joint of multiplier q (0-based), for messages. */
+static void fr_static_unknown_name(const frStatic *s, int q, char *name, size_t size) {
+  int nx = 6 * s->nb;
+  if (q < nx) {
+    fr_body_name(s->body[q / 6], name, size);
+    return;
+  }
+  const frCon *c = &s->con[0];
+  for (int j = 0; j < s->ncon; j++)
+    if (s->con[j].row <= q - nx) c = &s->con[j];
+  snprintf(name, size, "corner %s, joint %s", fr_corner_name(c->corner), c->joint);
+}
+
 /* The Newton matrix at the solved poses: d r / d pose by central differences (steps of 1e-4 m
  * and rad: smaller ones let rounding part a mirrored pair's tangents by 1e-8, 1e-4 keeps them
  * within 5e-10 and the compliances within 5e-5 of differences of the solutions), the reactions'
@@ -415,14 +443,7 @@ static frStatus fr_static_matrix(frStatic *s, const frStaticSpec *sp, frError *e
     return FR_OK;
   }
   char what[96];
-  if (z - 1 < nx)
-    fr_body_name(s->body[(z - 1) / 6], what, sizeof what);
-  else {
-    const frCon *c = &s->con[0];
-    for (int q = 0; q < s->ncon; q++)
-      if (s->con[q].row <= z - 1 - nx) c = &s->con[q];
-    snprintf(what, sizeof what, "corner %s, joint %s", fr_corner_name(c->corner), c->joint);
-  }
+  fr_static_unknown_name(s, z - 1, what, sizeof what);
   return fr_error_set(err, FR_ERR_NUMERIC,
                       "static equilibrium: singular at %s (a free motion or redundant joint)",
                       what);
@@ -448,6 +469,21 @@ static void fr_static_lin(frStatic *s, double *y) {
     y[q] += s->r2[q];
   for (int q = nx; q < n; q++)
     y[q] *= FR_STATIC_JSCALE;
+}
+
+/* A solve's vector y (pose rates, then multipliers) finite, else FR_ERR_NUMERIC naming the
+ * first body or joint where it is not (a linkage at or near a lock). */
+static frStatus fr_static_finite(const frStatic *s, const double *y, const char *what,
+                                 frError *err) {
+  for (int q = 0; q < s->n; q++) {
+    if (isfinite(y[q])) continue;
+    char name[96];
+    fr_static_unknown_name(s, q, name, sizeof name);
+    return fr_error_set(err, FR_ERR_NUMERIC,
+                        "static equilibrium: the %s is not finite at %s (a singular linkage)", what,
+                        name);
+  }
+  return FR_OK;
 }
 
 /* Scaled size of a residual: force [N], moment [N m], joints [um, urad]. */
@@ -516,6 +552,7 @@ frStatus fr_static_solve(frStatic *s, const frStaticSpec *sp, frStaticInfo *info
       s->y[q] = -s->r[q];
     fr_static_lin(s, s->y);
     s->factored = 0;
+    if ((st = fr_static_finite(s, s->y, "Newton step", err))) break;
     /* backtracking on the scaled residual */
     double step = 1.0, e1 = e;
     for (int ls = 0; ls < 30; ls++, step *= 0.5) {
@@ -585,6 +622,7 @@ frStatus fr_static_tangent(frStatic *s, const frStaticSpec *sp, const frStaticSp
   for (int q = 0; q < n; q++)
     s->y[q] = -(s->r1[q] - s->r2[q]) / (2.0 * h);
   fr_static_lin(s, s->y);
+  if ((st = fr_static_finite(s, s->y, "tangent", err))) return st;
   memcpy(dx, s->y, (size_t)nx * sizeof *dx);
   if (dhold) {
     memset(dhold, 0, FR_CORNER_COUNT * sizeof *dhold);
@@ -592,6 +630,35 @@ frStatus fr_static_tangent(frStatic *s, const frStaticSpec *sp, const frStaticSp
       if (s->con[c].type == FR_CON_HEIGHT) dhold[s->con[c].hold] = s->y[nx + s->con[c].row];
   }
   return fr_static_residual(s, sp, s->lam, s->r, s->J, err);
+}
+
+int fr_static_linkage(const frStatic *s, const frStaticSpec *sp, int i,
+                      double J[FR_LINKAGE_ROWS][FR_LINKAGE_COLS],
+                      const char *joint[FR_LINKAGE_ROWS]) {
+  frStatic *t = malloc(sizeof *t);
+  double *Jw = malloc(FR_LINKAGE_ROWS * 6 * (size_t)s->nb * sizeof *Jw), g[3];
+  int m = 0, nx = 6 * s->nb;
+  if (t && Jw) {
+    *t = *s; /* the same bodies, the corner's ideal joints alone */
+    t->ncon = 0, t->m = 0;
+    fr_static_corner(t, sp, i, 1);
+    m = t->m <= FR_LINKAGE_ROWS ? t->m : 0;
+    memset(Jw, 0, (size_t)m * nx * sizeof *Jw);
+    for (int c = 0; c < t->ncon && m; c++) {
+      const frCon *k = &t->con[c];
+      fr_con_eval(t, sp, k, g, Jw + (size_t)k->row * nx);
+      for (int r = 0; r < (k->type == FR_CON_POINT ? 3 : 1); r++)
+        joint[k->row + r] = k->joint;
+    }
+    for (int r = 0; r < m; r++)
+      for (int role = 0; role < FR_ROLE_COUNT; role++) {
+        int slot = s->slot[fr_body_index(i, role)];
+        for (int q = 0; q < 6; q++)
+          J[r][6 * role + q] = slot < 0 ? 0.0 : Jw[(size_t)r * nx + 6 * slot + q];
+      }
+  }
+  free(t), free(Jw);
+  return m;
 }
 
 frStatus fr_static_make(frVehicle *v, const frStaticSpec *spec, frStatic **out, frError *err) {
@@ -604,7 +671,7 @@ frStatus fr_static_make(frVehicle *v, const frStaticSpec *spec, frStatic **out, 
     if (((spec->free_mask >> k) & 1u) && v->body[k]) s->slot[k] = s->nb, s->body[s->nb++] = k;
   }
   for (int i = 0; i < FR_CORNER_COUNT; i++)
-    if (fr_corner_on(v->model, i)) fr_static_corner(s, spec, i);
+    if (fr_corner_on(v->model, i)) fr_static_corner(s, spec, i, 0);
   fr_static_xfix(s, spec);
   s->n = 6 * s->nb + s->m;
   size_t n = (size_t)s->n, m = (size_t)s->m;
