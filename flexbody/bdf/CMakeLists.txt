@@ -3,5 +3,6 @@ target_sources(flexbody PRIVATE
   bdf_lex.c
   bdf_cards.c
   bdf_props.c
+  bdf_coord.c
   punch.c)
 target_include_directories(flexbody PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,7 @@
 /* NASTRAN bulk-data card interpreter: field accessors with NASTRAN defaults and located errors,
  * and one handler per supported card (GRID, CBAR, CBEAM, CONM2, CELAS1/2, PELAS, RBE2, SPC,
- * SPC1, MAT1, PARAM, EIGRL, and the accepted output-only cards). Sections are in bdf_props.c. */
+ * SPC1, MAT1, PARAM, EIGRL, and the accepted output-only cards). Sections are in bdf_props.c,
+ * coordinate systems in bdf_coord.c. */
 #include <ctype.h>
 #include <errno.h>
 #include <stdio.h>
@@ -139,14 +140,19 @@ static fbStatus fb_bdf_no_more(const fbBdfCard *c, size_t max, fbError *err) {
 static fbStatus fb_card_grid(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   if (!FB_PUSH(p, grids, ngrid, cap_grid)) return err->status;
   fbBdfGrid *g = &p->deck->grids[p->deck->ngrid];
-  int cp, cd, seid;
+  int seid;
+  memset(g, 0, sizeof *g);
   FB_TRY(fb_bdf_int(c, 1, "ID", 0, 0, &g->id, err));
-  FB_TRY(fb_bdf_int(c, 2, "CP", 1, 0, &cp, err));
-  if (cp != 0) return fb_bdf_field_error(c, 2, "CP", "0 (basic frame; others unsupported)", err);
+  FB_TRY(fb_bdf_int(c, 2, "CP", 1, 0, &g->cp, err));
+  if (g->cp < 0) return fb_bdf_field_error(c, 2, "CP", "a system id >= 0 or blank", err);
   for (int k = 0; k < 3; k++)
     FB_TRY(fb_bdf_real(c, 3 + (size_t)k, "X", 1, 0.0, &g->x[k], err));
-  FB_TRY(fb_bdf_int(c, 6, "CD", 1, 0, &cd, err));
-  if (cd != 0) return fb_bdf_field_error(c, 6, "CD", "0 (basic frame; others unsupported)", err);
+  FB_TRY(fb_bdf_int(c, 6, "CD", 1, 0, &g->cd, err));
+  if (g->cd < 0) return fb_bdf_field_error(c, 6, "CD", "a system id >= 0 or blank", err);
+  for (int k = 0; k < 3; k++) /* resolved with the systems (bdf_coord.c) */
+    g->cd_axes[k][k] = 1.0;
+  g->at_cp[0] = c->nf > 2 ? c->line[2] : c->line0, g->at_cp[1] = c->nf > 2 ? c->col[2] : 1;
+  g->at_cd[0] = c->nf > 6 ? c->line[6] : c->line0, g->at_cd[1] = c->nf > 6 ? c->col[6] : 1;
   FB_TRY(fb_bdf_dofs(c, 7, "PS", 1, &g->ps, err));
   FB_TRY(fb_bdf_int(c, 8, "SEID", 1, 0, &seid, err));
   if (g->id <= 0) return fb_bdf_field_error(c, 1, "ID", "a positive integer", err);
@@ -224,8 +230,8 @@ static fbStatus fb_card_conm2(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   FB_TRY(fb_bdf_int(c, 1, "EID", 0, 0, &m->id, err));
   FB_TRY(fb_bdf_int(c, 2, "G", 0, 0, &m->grid, err));
   FB_TRY(fb_bdf_int(c, 3, "CID", 1, 0, &cid, err));
-  if (cid != 0 && cid != -1)
-    return fb_bdf_field_error(c, 3, "CID", "0, -1 or blank (others unsupported)", err);
+  if (cid < -1) return fb_bdf_field_error(c, 3, "CID", "a system id >= -1 or blank", err);
+  m->cid = cid;
   FB_TRY(fb_bdf_real(c, 4, "M", 1, 0.0, &m->m, err));
   for (int k = 0; k < 3; k++)
     FB_TRY(fb_bdf_real(c, 5 + (size_t)k, "X", 1, 0.0, &m->off[k], err));
@@ -487,13 +493,15 @@ static const struct {
   const char *name;
   fbCardFn fn;
 } fb_cards[] = {
-    {"GRID", fb_card_grid},    {"CBAR", fb_c_cbar},      {"CBEAM", fb_c_cbeam},
-    {"PBAR", fb_card_pbar},    {"PBEAM", fb_card_pbeam}, {"PBARL", fb_card_pbarl},
-    {"PBEAML", fb_card_pbarl}, {"MAT1", fb_card_mat1},   {"CONM2", fb_card_conm2},
-    {"CELAS1", fb_c_celas1},   {"CELAS2", fb_c_celas2},  {"PELAS", fb_card_pelas},
-    {"RBE2", fb_card_rbe2},    {"SPC", fb_card_spc},     {"SPC1", fb_card_spc1},
-    {"PARAM", fb_card_param},  {"EIGRL", fb_card_eigrl}, {"PROD", fb_c_ignore},
-    {"USET", fb_c_ignore},     {"USET1", fb_c_ignore},
+    {"GRID", fb_card_grid},       {"CBAR", fb_c_cbar},          {"CBEAM", fb_c_cbeam},
+    {"PBAR", fb_card_pbar},       {"PBEAM", fb_card_pbeam},     {"PBARL", fb_card_pbarl},
+    {"PBEAML", fb_card_pbarl},    {"MAT1", fb_card_mat1},       {"CONM2", fb_card_conm2},
+    {"CELAS1", fb_c_celas1},      {"CELAS2", fb_c_celas2},      {"PELAS", fb_card_pelas},
+    {"RBE2", fb_card_rbe2},       {"SPC", fb_card_spc},         {"SPC1", fb_card_spc1},
+    {"PARAM", fb_card_param},     {"EIGRL", fb_card_eigrl},     {"PROD", fb_c_ignore},
+    {"USET", fb_c_ignore},        {"USET1", fb_c_ignore},       {"CORD1R", fb_bdf_card_cord},
+    {"CORD1C", fb_bdf_card_cord}, {"CORD1S", fb_bdf_card_cord}, {"CORD2R", fb_bdf_card_cord},
+    {"CORD2C", fb_bdf_card_cord}, {"CORD2S", fb_bdf_card_cord},
 };
 
 fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
@@ -502,7 +510,7 @@ fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   return fb_error_set(err, FB_ERR_INPUT,
                       "%s:%d:%d: unsupported bulk data card '%s' (supported: GRID, CBAR, CBEAM, "
                       "PBAR, PBEAM, PBARL, PBEAML, MAT1, CONM2, CELAS1, CELAS2, PELAS, RBE2, SPC, "
-                      "SPC1, PARAM, EIGRL, PROD, USET, USET1)",
+                      "SPC1, PARAM, EIGRL, PROD, USET, USET1, CORD1R/C/S, CORD2R/C/S)",
                       c->file, c->line0, c->col[0], c->name);
 }
 
@@ -564,6 +572,11 @@ fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
     FB_NEED_GRID(b->loc, b->gb, b->is_beam ? "CBEAM GB" : "CBAR GB");
     if (b->g0) FB_NEED_GRID(b->loc, b->g0, "CBAR G0");
   }
+  for (size_t i = 0; i < d->nconm2; i++)
+    FB_NEED_GRID(d->conm2s[i].loc, d->conm2s[i].grid, "CONM2 G");
+  /* systems, CP positions and CD frames to basic before anything uses the geometry */
+  fbStatus cst = fb_bdf_coord_finish(d, err);
+  if (cst != FB_OK) return cst;
   for (size_t i = 0; i < d->nconm2; i++) {
     fbBdfConm2 *m = &d->conm2s[i];
     FB_NEED_GRID(m->loc, m->grid, "CONM2 G");

@@ -25,10 +25,10 @@ typedef struct fbBdfCard {
 typedef struct fbBdfParse {
   fbBdfDeck *deck;
   size_t cap_grid, cap_beam, cap_prop, cap_mat, cap_conm2, cap_spring, cap_rbe2, cap_spc, cap_eigrl,
-      cap_pelas, cap_group; /* allocated sizes of the deck arrays */
-  int group;                /* open group, -1 none */
-  int depth;                /* INCLUDE depth */
-  int done;                 /* ENDDATA seen */
+      cap_pelas, cap_group, cap_coord; /* allocated sizes of the deck arrays */
+  int group;                           /* open group, -1 none */
+  int depth;                           /* INCLUDE depth */
+  int done;                            /* ENDDATA seen */
 } fbBdfParse;
 
 /* Interpret one card into the deck (bdf_cards.c). */
@@ -37,6 +37,12 @@ fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err);
 void fb_bdf_case_line(fbBdfParse *p, const char *line);
 /* Resolve derived data after all cards: PELAS into CELAS1, checks of references. */
 fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err);
+
+/* Coordinate systems (bdf_coord.c): the CORD1R/C/S and CORD2R/C/S cards, and their resolution
+ * after all cards (grids sorted): systems, GRID CP positions, CD frames, CBAR/CBEAM vectors and
+ * offsets, CONM2 CID, all turned to the basic frame. */
+fbStatus fb_bdf_card_cord(fbBdfParse *p, const fbBdfCard *c, fbError *err);
+fbStatus fb_bdf_coord_finish(fbBdfDeck *d, fbError *err);
 
 /* Grow *arr (element size sz) so that n+1 elements fit; 0 on failure (err set). */
 int fb_bdf_grow(void **arr, size_t *cap, size_t n, size_t sz, fbError *err);

@@ -465,6 +465,7 @@ void fb_bdf_free(fbBdfDeck *d) {
   free(d->eigrls);
   free(d->pelas);
   free(d->groups);
+  free(d->coords);
   for (size_t i = 0; i < d->nfiles; i++)
     free(d->files[i]);
   free(d->files);

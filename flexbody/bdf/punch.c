@@ -279,6 +279,15 @@ fbStatus fb_punch_load(const char *path, double rigid_tol_hz, fbModal **out, fbE
   return FB_OK;
 }
 
+/* Mode j of m (basic-frame shapes) at the independent DOF i of fe, in that DOF's CD frame. */
+static double fb_punch_dof(const fbModal *m, const fbFeModel *fe, size_t j, const long *at,
+                           size_t i) {
+  double u[6];
+  for (int c = 0; c < 6; c++)
+    u[c] = fb_modal_phi(m, j, (size_t)at[fe->dof_grid[i]], c);
+  return fb_fe_dof_value(fe, i, u);
+}
+
 fbStatus fb_modal_attach_model(fbModal *m, const fbFeModel *fe, int normalise, fbError *err) {
   long *gi = malloc((m->nnode + 1) * sizeof *gi);
   long *at = malloc((fe->ngrid + 1) * sizeof *at);
@@ -304,7 +313,7 @@ fbStatus fb_modal_attach_model(fbModal *m, const fbFeModel *fe, int normalise, f
   /* generalized mass phi^T M phi over the independent DOFs, shapes scaled to 1 */
   for (size_t j = 0; st == FB_OK && normalise && j < m->nrigid + m->nmode; j++) {
     for (size_t i = 0; i < fe->n; i++)
-      x[i] = fb_modal_phi(m, j, (size_t)at[fe->dof_grid[i]], fe->dof_comp[i] - 1);
+      x[i] = fb_punch_dof(m, fe, j, at, i);
     double gm = 0;
     for (size_t i = 0; i < fe->n; i++) {
       Mx[i] = 0;
@@ -329,7 +338,7 @@ fbStatus fb_modal_attach_model(fbModal *m, const fbFeModel *fe, int normalise, f
     for (size_t j = 0; j < nt; j++) {
       lam[j] = pow(FB_TWO_PI * m->freq_hz[j], 2);
       for (size_t i = 0; i < fe->n; i++)
-        X[i * nt + j] = fb_modal_phi(m, j, (size_t)at[fe->dof_grid[i]], fe->dof_comp[i] - 1);
+        X[i * nt + j] = fb_punch_dof(m, fe, j, at, i);
     }
     fb_modes_ortho(fe, X, nt, lam, m, err);
   }

@@ -1,5 +1,6 @@
-/* FE assembly: element matrices (beams, scalar springs, CONM2) scattered through the DOF terms
- * into dense K and M over the independent DOFs; singular DOFs removed as AUTOSPC does; mass
+/* FE assembly: element matrices (beams, scalar springs, CONM2) in the basic frame scattered
+ * through the DOF terms (the CD-frame transformation T^T K T) into dense K and M over the
+ * independent DOFs; singular DOFs removed as AUTOSPC does; mass
  * properties from the rigid-body motions of the unconstrained model. */
 #include <math.h>
 #include <stdlib.h>
@@ -152,17 +153,27 @@ static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o,
   return st;
 }
 
+/* Scalar springs on components in the grids' CD frames: the relative motion a^T u over the
+ * basic DOFs of the component's block, a = +axis at G1, -axis at G2; K = k a a^T. */
 static void fb_asm_springs(fbAsm *a, const fbBdfDeck *d) {
   for (size_t i = 0; i < d->nspring; i++) {
     const fbBdfSpring *s = &d->springs[i];
-    size_t fd[2] = {6 * (size_t)fb_bdf_grid_index(d, s->g1) + (size_t)s->c1 - 1, 0};
-    if (!s->g2) {
-      fb_scatter(a, fd, 1, &s->k, 0);
-      continue;
+    size_t fd[6];
+    double v[6], ke[36];
+    int nd = 0;
+    for (int e = 0; e < 2; e++) {
+      int gid = e ? s->g2 : s->g1, c = (e ? s->c2 : s->c1) - 1;
+      if (!gid) continue;
+      const fbBdfGrid *g = &d->grids[fb_bdf_grid_index(d, gid)];
+      for (int k = 0; k < 3; k++) {
+        fd[nd] = 6 * (size_t)fb_bdf_grid_index(d, gid) + (size_t)(c / 3 * 3 + k);
+        v[nd++] = (e ? -1.0 : 1.0) * (g->cd ? g->cd_axes[c % 3][k] : (double)(c % 3 == k));
+      }
     }
-    fd[1] = 6 * (size_t)fb_bdf_grid_index(d, s->g2) + (size_t)s->c2 - 1;
-    double ke[4] = {s->k, -s->k, -s->k, s->k};
-    fb_scatter(a, fd, 2, ke, 0);
+    for (int p = 0; p < nd; p++)
+      for (int q = 0; q < nd; q++)
+        ke[p * nd + q] = s->k * v[p] * v[q];
+    fb_scatter(a, fd, nd, ke, 0);
   }
 }
 
@@ -226,6 +237,7 @@ static fbStatus fb_compact(fbFeModel *m, int autospc, fbError *err) {
     }
     m->dof_grid[map[i]] = m->dof_grid[i];
     m->dof_comp[map[i]] = m->dof_comp[i];
+    memmove(&m->dof_axis[3 * (size_t)map[i]], &m->dof_axis[3 * i], 3 * sizeof *m->dof_axis);
   }
   for (size_t t = 0; t < 6 * m->ngrid * FB_FE_MAXTERM; t++)
     if (m->terms[t].idx >= 0) m->terms[t].idx = map[m->terms[t].idx];
@@ -321,6 +333,7 @@ void fb_fe_free(fbFeModel *m) {
   free(m->terms);
   free(m->dof_grid);
   free(m->dof_comp);
+  free(m->dof_axis);
   free(m->K);
   free(m->M);
   free(m->lines);
@@ -337,6 +350,28 @@ long fb_fe_grid_index(const fbFeModel *m, int id) {
       hi = mid;
   }
   return lo < m->ngrid && m->grid_id[lo] == id ? (long)lo : -1;
+}
+
+void fb_fe_dof_rigid(const fbFeModel *m, size_t i, const double r[3], double *D) {
+  int b = (m->dof_comp[i] - 1) / 3 * 3;
+  const double *e = &m->dof_axis[3 * i];
+  memset(D, 0, 6 * sizeof *D);
+  for (int k = 0; k < 3; k++) {
+    if (e[k] == 0.0) continue;
+    double Dk[6];
+    fb_fe_rigid_row(r, b + k, Dk);
+    for (int p = 0; p < 6; p++)
+      D[p] += e[k] * Dk[p];
+  }
+}
+
+double fb_fe_dof_value(const fbFeModel *m, size_t i, const double u[6]) {
+  int b = (m->dof_comp[i] - 1) / 3 * 3;
+  const double *e = &m->dof_axis[3 * i];
+  double s = 0;
+  for (int k = 0; k < 3; k++)
+    if (e[k] != 0.0) s += e[k] * u[b + k];
+  return s;
 }
 
 void fb_fe_expand(const fbFeModel *m, const double *x, double *u) {

@@ -1,6 +1,7 @@
-/* DOF sets of the FE model: each grid DOF becomes an independent DOF, a combination of
- * independent DOFs (RBE2 dependent: u_d = u_n + theta_n x (x_d - x_n), theta_d = theta_n), or
- * is removed (SPC, GRID PS, AUTOSPC of unconnected grids). */
+/* DOF sets of the FE model: each grid DOF, in the grid's CD frame, becomes an independent DOF,
+ * a combination of independent DOFs (RBE2 dependent: u_d = u_n + theta_n x (x_d - x_n),
+ * theta_d = theta_n), or is removed (SPC, GRID PS, AUTOSPC of unconnected grids); the basic
+ * DOFs of each grid are expressed through them. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -111,6 +112,16 @@ static fbStatus fb_mark_rbe2(const fbBdfDeck *d, unsigned char *st, int *master,
                             "%s:%d: RBE2 %d: grid %d is both independent "
                             "and dependent",
                             r->loc.file, r->loc.line, r->id, r->gn);
+      if (d->grids[g].cd && r->cm != 123456 && r->cm != 654321) {
+        int cm = 0; /* the digits in any order: all six make the CD frame irrelevant */
+        for (int x = r->cm; x > 0; x /= 10)
+          cm |= 1 << (x % 10);
+        if (cm != 0x7e)
+          return fb_error_set(err, FB_ERR_INPUT,
+                              "%s:%d: RBE2 %d: dependent grid %d has CD %d: expected CM 123456 "
+                              "for a grid in a displacement frame other than basic, found %d",
+                              r->loc.file, r->loc.line, r->id, r->dep[k], d->grids[g].cd, r->cm);
+      }
       for (int x = r->cm; x > 0; x /= 10) {
         size_t f = 6 * (size_t)g + (size_t)(x % 10 - 1);
         if (st[f] == FB_DEP)
@@ -141,6 +152,34 @@ static fbStatus fb_mark_rbe2(const fbBdfDeck *d, unsigned char *st, int *master,
   return FB_OK;
 }
 
+/* Independent DOFs: the free components in each grid's CD frame; the terms of the basic DOFs
+ * of grids that are not dependent, u_basic = sum_j u_cd[j] * axis_j (T^T K T in the assembly). */
+static void fb_free_terms(const fbBdfDeck *d, const unsigned char *st, fbFeModel *m) {
+  for (size_t f = 0; f < 6 * d->ngrid * FB_FE_MAXTERM; f++)
+    m->terms[f].idx = -1;
+  m->n = 0;
+  for (size_t g = 0; g < d->ngrid; g++) {
+    const fbBdfGrid *q = &d->grids[g];
+    const unsigned char *s = &st[6 * g];
+    int pos[6];
+    for (int c = 0; c < 6; c++) {
+      if (s[c] != FB_FREE) continue;
+      m->dof_grid[m->n] = (int)g;
+      m->dof_comp[m->n] = c + 1;
+      memcpy(&m->dof_axis[3 * m->n], q->cd_axes[c % 3], 3 * sizeof(double));
+      pos[c] = (int)m->n++;
+    }
+    for (int c = 0; c < 6; c++) {
+      fbFeTerm *t = &m->terms[(6 * g + (size_t)c) * FB_FE_MAXTERM];
+      int b = c / 3 * 3, k = c % 3, nt = 0;
+      for (int j = 0; j < 3; j++) {
+        double w = q->cd ? q->cd_axes[j][k] : (double)(j == k);
+        if (s[b + j] == FB_FREE && w != 0.0) t[nt].idx = pos[b + j], t[nt].c = w, nt++;
+      }
+    }
+  }
+}
+
 fbStatus fb_fe_dofs(const fbBdfDeck *d, const fbFeOptions *o, fbFeModel *m, fbError *err) {
   size_t nf = 6 * d->ngrid;
   unsigned char *st = calloc(nf + 1, 1);
@@ -148,8 +187,9 @@ fbStatus fb_fe_dofs(const fbBdfDeck *d, const fbFeOptions *o, fbFeModel *m, fbEr
   m->terms = calloc(nf * FB_FE_MAXTERM + 1, sizeof *m->terms);
   m->dof_grid = calloc(nf + 1, sizeof *m->dof_grid);
   m->dof_comp = calloc(nf + 1, sizeof *m->dof_comp);
+  m->dof_axis = calloc(3 * nf + 1, sizeof *m->dof_axis);
   fbStatus s = FB_OK;
-  if (!st || !master || !m->terms || !m->dof_grid || !m->dof_comp)
+  if (!st || !master || !m->terms || !m->dof_grid || !m->dof_comp || !m->dof_axis)
     s = fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   if (s == FB_OK) s = fb_mark_spc(d, o, st, err);
   if (s == FB_OK && d->autospc) {
@@ -161,17 +201,7 @@ fbStatus fb_fe_dofs(const fbBdfDeck *d, const fbFeOptions *o, fbFeModel *m, fbEr
   }
   if (s == FB_OK) s = fb_mark_rbe2(d, st, master, err);
   if (s == FB_OK) {
-    for (size_t f = 0; f < nf * FB_FE_MAXTERM; f++)
-      m->terms[f].idx = -1;
-    m->n = 0;
-    for (size_t f = 0; f < nf; f++) {
-      if (st[f] != FB_FREE) continue;
-      m->terms[f * FB_FE_MAXTERM].idx = (int)m->n;
-      m->terms[f * FB_FE_MAXTERM].c = 1.0;
-      m->dof_grid[m->n] = (int)(f / 6);
-      m->dof_comp[m->n] = (int)(f % 6) + 1;
-      m->n++;
-    }
+    fb_free_terms(d, st, m);
     for (size_t f = 0; f < nf; f++)
       if (st[f] == FB_DEP)
         fb_dep_terms(m, (size_t)master[f], f / 6, (int)(f % 6), &m->terms[f * FB_FE_MAXTERM]);

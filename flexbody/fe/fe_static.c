@@ -71,7 +71,7 @@ static fbStatus fb_ir_rigid(const fbFeModel *fe, fbIrWork *w, fbError *err) {
   for (size_t i = 0; i < n; i++) {
     double r[3];
     fb_sub3(&fe->xyz[3 * (size_t)fe->dof_grid[i]], fe->mass.cg, r);
-    fb_fe_rigid_row(r, fe->dof_comp[i] - 1, &w->D[6 * i]);
+    fb_fe_dof_rigid(fe, i, r, &w->D[6 * i]);
   }
   int ni = (int)n;
   cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, ni, 6, ni, 1.0, fe->M, ni, w->D, 6, 0.0,

@@ -19,14 +19,7 @@
 static fbStatus fb_rigid_modes(const fbFeModel *fe, double *R, fbError *err) {
   size_t n = fe->n;
   for (size_t i = 0; i < n; i++) {
-    const double *x = &fe->xyz[3 * (size_t)fe->dof_grid[i]];
-    int c = fe->dof_comp[i] - 1;
-    double *D = &R[6 * i];
-    memset(D, 0, 6 * sizeof *D);
-    D[c] = 1.0;
-    if (c == 0) D[4] = x[2], D[5] = -x[1];
-    if (c == 1) D[5] = x[0], D[3] = -x[2];
-    if (c == 2) D[3] = x[1], D[4] = -x[0];
+    fb_fe_dof_rigid(fe, i, &fe->xyz[3 * (size_t)fe->dof_grid[i]], &R[6 * i]);
   }
   double G[36] = {0};
   for (size_t i = 0; i < n; i++)

@@ -165,8 +165,12 @@ static fbStatus fb_full_modes(const fbFeModel *fe, const fbModal *mp, double *P,
                           "residual modes: grid %d has no mode shape (they need the shapes "
                           "at every grid)",
                           gid);
-    for (size_t r = 0; r < nk; r++)
-      P[i * nk + r] = fb_modal_phi(mp, mp->nrigid + r, (size_t)at, fe->dof_comp[i] - 1);
+    for (size_t r = 0; r < nk; r++) {
+      double u[6]; /* the grid's basic shape, to the DOF's CD-frame direction */
+      for (int c = 0; c < 6; c++)
+        u[c] = fb_modal_phi(mp, mp->nrigid + r, (size_t)at, c);
+      P[i * nk + r] = fb_fe_dof_value(fe, i, u);
+    }
   }
   return FB_OK;
 }

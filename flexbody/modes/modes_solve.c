@@ -163,16 +163,9 @@ void fb_modes_ortho(const fbFeModel *fe, const double *X, size_t m, const double
       for (int p = 0; p < 6; p++) {
         double s = 0;
         for (size_t i = 0; i < n; i++) {
-          const double *x = &fe->xyz[3 * (size_t)fe->dof_grid[i]];
-          int c = fe->dof_comp[i] - 1;
-          double D = c == p ? 1.0 : 0.0; /* row of the rigid motion p at this DOF */
-          if (c < 3 && p >= 3) {
-            int a = p - 3; /* u_c = (theta_a e_a x x)_c */
-            if (c == 0) D = a == 1 ? x[2] : (a == 2 ? -x[1] : 0.0);
-            if (c == 1) D = a == 2 ? x[0] : (a == 0 ? -x[2] : 0.0);
-            if (c == 2) D = a == 0 ? x[1] : (a == 1 ? -x[0] : 0.0);
-          }
-          s += D * T[i * m + j];
+          double D[6]; /* row of the rigid motions at this DOF */
+          fb_fe_dof_rigid(fe, i, &fe->xyz[3 * (size_t)fe->dof_grid[i]], D);
+          s += D[p] * T[i * m + j];
         }
         rc = fmax(rc, fabs(s));
       }

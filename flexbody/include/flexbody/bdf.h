@@ -21,10 +21,32 @@ typedef struct fbBdfLoc {
 
 typedef struct fbBdfGrid {
   int id;      /* grid id */
-  double x[3]; /* position in the basic frame [length] */
-  int ps;      /* permanent single-point constraints, DOF digits (e.g. 123456), 0 none */
+  double x[3]; /* position in the basic frame [length] (as read: in system cp, until resolved) */
+  int ps;      /* permanent single-point constraints in the CD frame, DOF digits, 0 none */
+  int cp, cd;  /* coordinate systems of the position and of the displacements (0 basic) */
+  double cd_axes[3][3];   /* rows: the displacement frame's axes 1, 2, 3 in basic at the grid
+                             (identity for CD 0); DOFs 1-3 and 4-6 are along them */
+  int at_cp[2], at_cd[2]; /* line and column of the CP and CD fields (messages) */
   fbBdfLoc loc;
 } fbBdfGrid;
+
+/* A coordinate system, CORD1R/C/S (three grids) or CORD2R/C/S (three points in system RID),
+ * resolved to the basic frame (QRG: A the origin, B on the z axis, C in the xz plane). */
+typedef struct fbBdfCoord {
+  int id;            /* CID > 0 */
+  char type;         /* 'R' rectangular, 'C' cylindrical (R, theta deg, Z), 'S' spherical
+                        (R, theta deg from z, phi deg) */
+  int form;          /* 1: CORD1 (grids g), 2: CORD2 (points abc in system rid) */
+  int rid;           /* CORD2 reference system, 0 basic */
+  int g[3];          /* CORD1 grids G1 G2 G3 */
+  double abc[3][3];  /* CORD2 points A, B, C in system rid */
+  int at[3][2];      /* line and column of RID (at[0]) or of G1..G3 (messages) */
+  double origin[3];  /* origin in basic (resolved) */
+  double axes[3][3]; /* rows: unit x, y, z axes in basic (resolved) */
+  int resolved;      /* 1 once origin and axes are known */
+  int col;           /* column of the card name */
+  fbBdfLoc loc;
+} fbBdfCoord;
 
 /* A beam section, as PBAR / PBEAM give it or as derived from PBARL / PBEAML dimensions. */
 typedef struct fbBdfBeamProp {
@@ -55,17 +77,19 @@ typedef struct fbBdfBeam {
   int ga, gb;          /* end grids */
   int is_beam;         /* 1: CBEAM, 0: CBAR */
   int g0;              /* orientation grid (0: use v) */
-  double v[3];         /* orientation vector in the basic frame (when g0 == 0) */
-  double wa[3], wb[3]; /* end offsets in the basic frame (OFFT GGG) [length] */
+  double v[3];         /* orientation vector in the basic frame (when g0 == 0; read in GA's CD) */
+  double wa[3], wb[3]; /* end offsets in the basic frame (OFFT GGG; read in GA's, GB's CD) */
   int group;           /* index into fbBdfDeck.groups, -1 none */
   fbBdfLoc loc;
 } fbBdfBeam;
 
 typedef struct fbBdfConm2 {
   int id, grid;
+  int cid;           /* system of X and I as read (-1: X the basic centre of mass) */
   double m;          /* mass [mass] */
   double off[3];     /* offset of the centre of mass from the grid, basic frame [length] */
-  double inertia[6]; /* I11 I21 I22 I31 I32 I33 about the centre of mass [mass length^2] */
+  double inertia[6]; /* I11 I21 I22 I31 I32 I33 about the centre of mass, basic axes
+                        [mass length^2] */
   int group;
   fbBdfLoc loc;
 } fbBdfConm2;
@@ -114,6 +138,8 @@ typedef struct fbBdfGroup {
 
 typedef struct fbBdfDeck {
   size_t ngrid, nbeam, nprop, nmat, nconm2, nspring, nrbe2, nspc, neigrl, npelas, ngroup;
+  size_t ncoord;      /* coordinate systems */
+  fbBdfCoord *coords; /* sorted by id after reading (ncoord) */
   fbBdfGrid *grids;
   fbBdfBeam *beams;
   fbBdfBeamProp *props;
@@ -145,6 +171,13 @@ void fb_bdf_free(fbBdfDeck *deck);
 /* Lookups (index or -1). */
 long fb_bdf_grid_index(const fbBdfDeck *deck, int id);
 long fb_bdf_group_index(const fbBdfDeck *deck, const char *name);
+long fb_bdf_coord_index(const fbBdfDeck *deck, int id);
+
+/* Basic-frame position of the point with coordinates x in resolved system c. */
+void fb_bdf_coord_to_basic(const fbBdfCoord *c, const double x[3], double out[3]);
+/* Rows: the unit directions of system c's components 1, 2, 3 at the basic point xb (for a
+ * cylindrical or spherical system those at xb; on its axis, those of theta = phi = 0). */
+void fb_bdf_coord_axes_at(const fbBdfCoord *c, const double xb[3], double axes[3][3]);
 
 /* FNV-1a 64-bit hash, continued from h (start with FB_FNV1A_INIT). */
 #define FB_FNV1A_INIT 0xcbf29ce484222325ULL

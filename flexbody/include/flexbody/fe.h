@@ -46,17 +46,21 @@ typedef struct fbFeTerm {
   double c; /* coefficient [-, m or 1/m] */
 } fbFeTerm;
 
-#define FB_FE_MAXTERM 3
+/* Terms per grid DOF: an RBE2 dependent of an independent grid in a rotated CD frame moves with
+ * its three translations and three rotations. */
+#define FB_FE_MAXTERM 6
 
 typedef struct fbFeModel {
   size_t ngrid;      /* grids in the deck */
   int *grid_id;      /* grid ids (ngrid), ascending */
   double *xyz;       /* grid positions [m] (ngrid x 3) */
-  fbFeTerm *terms;   /* each grid DOF as independent DOFs (ngrid x 6 x FB_FE_MAXTERM);
+  fbFeTerm *terms;   /* each grid DOF, basic frame, as independent DOFs (ngrid x 6 x FB_FE_MAXTERM);
                         no term: constrained (SPC/AUTOSPC) */
   size_t n;          /* independent (analysis) DOFs */
   int *dof_grid;     /* grid index of each independent DOF (n) */
-  int *dof_comp;     /* component 1..6 of each independent DOF (n) */
+  int *dof_comp;     /* component 1..6 of each independent DOF in its grid's CD frame (n) */
+  double *dof_axis;  /* direction of each independent DOF in basic (n x 3): a translation
+                        (dof_comp 1-3) or a rotation (4-6) along it */
   double *K, *M;     /* stiffness and mass, dense symmetric row-major (n x n) [SI] */
   size_t nline;      /* element lines (beams, springs between grids, RBE2 legs) for plots */
   int (*lines)[2];   /* grid index pairs (nline) */
@@ -73,7 +77,13 @@ void fb_fe_free(fbFeModel *m);
 /* Index of a grid id in the model, -1 if absent. */
 long fb_fe_grid_index(const fbFeModel *m, int id);
 
-/* Displacements of every grid (ngrid x 6) from independent DOFs x (n). */
+/* Row of the six rigid-body motions (basic translations, rotations about the point r is taken
+ * from) at independent DOF i, r the grid's position relative to that point (D: 6 entries). */
+void fb_fe_dof_rigid(const fbFeModel *m, size_t i, const double r[3], double *D);
+/* Value of independent DOF i from the six basic-frame displacements u of its grid. */
+double fb_fe_dof_value(const fbFeModel *m, size_t i, const double u[6]);
+
+/* Displacements of every grid (ngrid x 6, basic frame) from independent DOFs x (n). */
 void fb_fe_expand(const fbFeModel *m, const double *x, double *u);
 
 /* Inertia-relief static deflection of the free model under nodal loads: the loads and the
