@@ -114,4 +114,47 @@ expect 2 "modes: --nodes: expected grids of frame.bdf, found node 9" modes frame
 # folders made are removed again
 "$fr" modes frame.bdf --punch seven.pch -q --out new/a/b 2> /dev/null; rc=$?
 [ $rc -eq 2 ] && [ ! -e new ] || fail "modes bad punch into new/a/b: exit $rc, new/ left"
+# coordinate systems: the frame in a CORD2R (GRID CP and CD, CONM2 CID; turned 90 deg about z,
+# moved to (1, 2, 3)) has the basic frame's frequencies and mass, and basic-frame shapes
+cat > cord.bdf <<'DECK'
+CORD2R,5,,1.,2.,3.,1.,2.,4.,+
++,1.,3.,3.
+GRID,1,5,-2.,1.,-3.,5
+GRID,2,5,-2.,0.,-3.,5
+GRID,3,5,-1.,0.,-3.,5
+GRID,4,5,-1.,1.,-2.5,5
+CBAR,1,1,1,2,0.,0.,1.
+CBAR,2,1,2,3,0.,0.,1.
+CBAR,3,1,3,4,0.,0.,1.
+PBAR,1,1,1.e-3,1.e-6,2.e-6,1.e-6
+MAT1,1,2.1e11,,0.3,7850.
+CONM2,11,1,5,1.,,,,,+
++,0.1,,0.1,,,0.1
+DECK
+"$fr" modes cord.bdf --modes 4 -q --out pc || fail "cord modes run"
+paste -d, p/modes.csv pc/modes.csv | awk -F, 'NR > 1 { d = $2 - $6; if (d < 0) d = -d;
+  if (d > 1e-10 * $2 + 1e-9) { print "mode " $1 ": " $2 " vs " $6; bad = 1 } } END { exit bad }' ||
+  fail "cord.bdf frequencies differ from frame.bdf's"
+for key in mass cg inertia; do
+  paste -d' ' <(grep "^$key " p/body.fbm) <(grep "^$key " pc/body.fbm) | awk '{ n = (NF - 2) / 2;
+    for (i = 2; i <= n + 1; i++) { d = $i - $(i + n + 1); if (d < 0) d = -d; if (d > 1e-9) bad = 1 } }
+    END { exit bad }' || fail "cord.bdf $key differs: $(grep "^$key " p/body.fbm pc/body.fbm)"
+done
+# the shapes at the grids, basic frame, to their sign
+paste -d' ' <(sed -n '/^shapes/,$p' p/body.fbm) <(sed -n '/^shapes/,$p' pc/body.fbm) |
+  awk '$1 != "shapes" && $1 > 6 { n = NF / 2; for (i = 1; i <= n; i++) { a = $i; b = $(i + n);
+    if (a < 0) a = -a; if (b < 0) b = -b; d = a - b; if (d < 0) d = -d; if (d > 1e-6 * (a + 1e-3)) bad = 1 } }
+    END { exit bad }' || fail "cord.bdf shapes differ from frame.bdf's"
+# bad systems: exit 2 at the card, nothing written
+{ echo "CORD2R,5,5,0.,0.,0.,0.,0.,1.,+"; echo "+,1.,0.,0."; cat frame.bdf; } > self.bdf
+expect 2 "self.bdf:1:10: CORD2R field 3 \(RID\): expected a system other than the card's own CID, found '5'" modes self.bdf --modes 4
+{ cat frame.bdf; echo "CORD2R,5,6,0.,0.,0.,0.,0.,1.,+"; echo "+,1.,0.,0.";
+  echo "CORD2C,6,5,0.,0.,0.,0.,0.,1.,+"; echo "+,1.,0.,0."; } > cycle.bdf
+expect 2 "cycle.bdf:12:1: CORD2R 5: expected references that end in the basic system, found a cycle 5 -> 6 -> 5" modes cycle.bdf --modes 4
+sed 's/^GRID,3,,1.,1.,0./GRID,3,,1.,1.,0.,9/' frame.bdf > nocd.bdf
+expect 2 "nocd.bdf:3:18: GRID 3 field 7 \(CD\): expected a defined coordinate system, found 9" modes nocd.bdf --modes 4
+{ cat frame.bdf; echo "CORD2R,5,,0.,0.,0.,0.,0.,1.,+"; echo "+,0.,0.,2."; } > line.bdf
+expect 2 "line.bdf:12:1: CORD2R 5: expected A, B, C not on one line \(origin, z axis, xz plane\), found collinear points" modes line.bdf --modes 4
+{ cat frame.bdf; echo "GRID,5,,1.,0.,0."; echo "CORD1R,7,1,2,5"; } > same.bdf
+expect 2 "same.bdf:13:1: CORD1R 7: expected G1, G2, G3 not on one line \(distinct grids\), found coincident points" modes same.bdf --modes 4
 echo "cli_body_input: all checks passed"

@@ -56,12 +56,14 @@ static void test_grid(void **state) {
   fb_bdf_free(d);
   parse_fails("GRID,0,,0.,0.,0.\n",
               "c.bdf:1:6: GRID field 2 (ID): expected a positive integer, found '0'");
-  parse_fails(
-      "GRID,1,5,0.,0.,0.\n",
-      "c.bdf:1:8: GRID field 3 (CP): expected 0 (basic frame; others unsupported), found '5'");
+  parse_fails("GRID,1,5,0.,0.,0.\n",
+              "c.bdf:1:8: GRID 1 field 3 (CP): expected a defined coordinate system, found 5");
+  parse_fails("GRID,1,-1,0.,0.,0.\n",
+              "c.bdf:1:8: GRID field 3 (CP): expected a system id >= 0 or blank, found '-1'");
   parse_fails("GRID,1,,0.,x,0.\n",
               "c.bdf:1:12: GRID field 5 (X): expected a real number, found 'x'");
-  parse_fails("GRID,1,,0.,0.,0.,2\n", "GRID field 7 (CD): expected 0 (basic frame");
+  parse_fails("GRID,1,,0.,0.,0.,2\n",
+              "c.bdf:1:18: GRID 1 field 7 (CD): expected a defined coordinate system, found 2");
   parse_fails("GRID,1,,0.,0.,0.,,117\n",
               "GRID field 8 (PS): expected DOF digits 1-6, each once, found '117'");
   parse_fails("GRID,1.5,,0.,0.,0.\n", "GRID field 2 (ID): expected an integer, found '1.5'");

@@ -472,6 +472,29 @@ static void test_rbe2_cd(void **state) {
   fb_fe_free(m);
 }
 
+/* Springs on CD-frame components act on those components exactly: the grids' other DOFs stay
+ * empty and AUTOSPC removes them (through basic, round-off left them with K ~ 1e-28 k and a
+ * singular K + s M). */
+static void test_celas_cd(void **state) {
+  (void)state;
+  char deck[1024];
+  snprintf(deck, sizeof deck,
+           "%sGRID,1,,0.,0.,0.,5\nGRID,2,5,1.,0.,0.,5\n"
+           "CELAS2,1,1.e4,1,2,2,2\nCELAS2,2,3.e4,2,2\n",
+           CORD5);
+  fbFeModel *fe = build(deck);
+  assert_int_equal(fe->n, 2);
+  assert_int_equal(fe->nautospc, 10);
+  assert_int_equal(fe->dof_comp[0], 2);
+  assert_int_equal(fe->dof_comp[1], 2);
+  assert_true(fe->K[0] == 1.e4 && fe->K[1] == -1.e4 && fe->K[3] == 4.e4);
+  /* DOF 2 of grid 1 is the system's y axis in basic */
+  frame f = frame5();
+  for (int k = 0; k < 3; k++)
+    assert_true(fabs(fe->dof_axis[k] - f.A[1][k]) < 1e-15);
+  fb_fe_free(fe);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_cord2r_frame),
@@ -482,6 +505,7 @@ int main(void) {
       cmocka_unit_test(test_cd_spc_incline),
       cmocka_unit_test(test_bad_systems),
       cmocka_unit_test(test_rbe2_cd),
+      cmocka_unit_test(test_celas_cd),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

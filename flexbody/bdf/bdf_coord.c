@@ -171,6 +171,12 @@ static fbStatus fb_coord_axes(fbBdfCoord *s, double P[3][3], fbError *err) {
   double lbc =
       sqrt(pow(P[2][0] - P[1][0], 2) + pow(P[2][1] - P[1][1], 2) + pow(P[2][2] - P[1][2], 2));
   const char *pts = s->form == 2 ? "A, B, C" : "G1, G2, G3";
+  if (!isfinite(lz) || !isfinite(lac) || !isfinite(P[0][0] + P[0][1] + P[0][2]))
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d:%d: %s %d: expected points finite in basic, found (%g, %g, %g), "
+                        "(%g, %g, %g), (%g, %g, %g)",
+                        s->loc.file, s->loc.line, s->col, fb_cname(s), s->id, P[0][0], P[0][1],
+                        P[0][2], P[1][0], P[1][1], P[1][2], P[2][0], P[2][1], P[2][2]);
   if (!(lz > 0) || !(lac > 0) || !(ly > FB_COORD_COLLINEAR * lz * lac) || !isfinite(ly))
     return fb_error_set(
         err, FB_ERR_INPUT,
@@ -272,6 +278,14 @@ static size_t fb_coord_pass(fbBdfDeck *d, unsigned char *done, fbStatus *st, fbE
     if (!s->resolved) continue;
     double x[3];
     fb_bdf_coord_to_basic(s, q->x, x);
+    if (!isfinite(x[0]) || !isfinite(x[1]) || !isfinite(x[2])) {
+      *st = fb_error_set(err, FB_ERR_INPUT,
+                         "%s:%d:%d: GRID %d field 3 (CP): expected a position that is finite in "
+                         "basic, found (%g, %g, %g) in system %d",
+                         q->loc.file, q->at_cp[0], q->at_cp[1], q->id, q->x[0], q->x[1], q->x[2],
+                         q->cp);
+      break;
+    }
     memcpy(q->x, x, sizeof x);
     done[g] = 1;
     n++;

@@ -153,27 +153,61 @@ static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o,
   return st;
 }
 
-/* Scalar springs on components in the grids' CD frames: the relative motion a^T u over the
- * basic DOFs of the component's block, a = +axis at G1, -axis at G2; K = k a a^T. */
+/* Terms of component c (0..5, in the grid's CD frame) of grid g: the independent DOF itself
+ * when it is one (exact, so that AUTOSPC still sees the untouched components as empty), none
+ * when it is constrained, else (an RBE2 dependent grid) the projection of its basic terms. */
+static int fb_cd_terms(const fbFeModel *m, const fbBdfGrid *q, size_t g, int c, fbFeTerm *out) {
+  const fbFeTerm *tb = &m->terms[(6 * g + (size_t)(c / 3 * 3)) * FB_FE_MAXTERM];
+  if (!q->cd) {
+    memcpy(out, &tb[(size_t)(c % 3) * FB_FE_MAXTERM], FB_FE_MAXTERM * sizeof *out);
+    return FB_FE_MAXTERM;
+  }
+  size_t lo = 0, hi = m->n;
+  while (lo < hi) { /* the grid's first independent DOF */
+    size_t mid = (lo + hi) / 2;
+    if ((size_t)m->dof_grid[mid] < g)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  int own = lo < m->n && (size_t)m->dof_grid[lo] == g;
+  for (size_t i = lo; own && i < m->n && (size_t)m->dof_grid[i] == g; i++)
+    if (m->dof_comp[i] == c + 1) {
+      out[0].idx = (int)i, out[0].c = 1.0;
+      return 1;
+    }
+  if (own) return 0;
+  int n = 0;
+  for (int k = 0; k < 3; k++)
+    for (int t = 0; t < FB_FE_MAXTERM; t++)
+      if (tb[k * FB_FE_MAXTERM + t].idx >= 0 && n < 3 * FB_FE_MAXTERM) {
+        out[n] = tb[k * FB_FE_MAXTERM + t];
+        out[n++].c *= q->cd_axes[c % 3][k];
+      }
+  return n;
+}
+
+/* Scalar springs on components in the grids' CD frames: K = k a a^T, a the terms of
+ * component C1 of G1 minus those of C2 of G2. */
 static void fb_asm_springs(fbAsm *a, const fbBdfDeck *d) {
+  fbFeModel *m = a->m;
   for (size_t i = 0; i < d->nspring; i++) {
     const fbBdfSpring *s = &d->springs[i];
-    size_t fd[6];
-    double v[6], ke[36];
-    int nd = 0;
+    fbFeTerm t[6 * FB_FE_MAXTERM];
+    int nt = 0;
     for (int e = 0; e < 2; e++) {
-      int gid = e ? s->g2 : s->g1, c = (e ? s->c2 : s->c1) - 1;
+      int gid = e ? s->g2 : s->g1;
       if (!gid) continue;
-      const fbBdfGrid *g = &d->grids[fb_bdf_grid_index(d, gid)];
-      for (int k = 0; k < 3; k++) {
-        fd[nd] = 6 * (size_t)fb_bdf_grid_index(d, gid) + (size_t)(c / 3 * 3 + k);
-        v[nd++] = (e ? -1.0 : 1.0) * (g->cd ? g->cd_axes[c % 3][k] : (double)(c % 3 == k));
-      }
+      size_t g = (size_t)fb_bdf_grid_index(d, gid);
+      int n = fb_cd_terms(m, &d->grids[g], g, (e ? s->c2 : s->c1) - 1, &t[nt]);
+      for (int k = 0; k < n; k++)
+        t[nt + k].c *= e ? -1.0 : 1.0;
+      nt += n;
     }
-    for (int p = 0; p < nd; p++)
-      for (int q = 0; q < nd; q++)
-        ke[p * nd + q] = s->k * v[p] * v[q];
-    fb_scatter(a, fd, nd, ke, 0);
+    for (int p = 0; p < nt; p++)
+      for (int q = 0; q < nt; q++)
+        if (t[p].idx >= 0 && t[q].idx >= 0)
+          m->K[(size_t)t[p].idx * m->n + (size_t)t[q].idx] += s->k * t[p].c * t[q].c;
   }
 }
 
