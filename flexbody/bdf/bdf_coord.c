@@ -243,97 +243,117 @@ static fbStatus fb_coord_refs(const fbBdfDeck *d, fbError *err) {
   return FB_OK;
 }
 
-/* One pass: resolve the systems whose references are resolved, then the grids in them.
- * done[g] marks grids whose basic position is known. Returns the number resolved. */
-static size_t fb_coord_pass(fbBdfDeck *d, unsigned char *done, fbStatus *st, fbError *err) {
-  size_t n = 0;
-  for (size_t i = 0; i < d->ncoord && *st == FB_OK; i++) {
-    fbBdfCoord *s = &d->coords[i];
-    if (s->resolved) continue;
-    double P[3][3];
-    if (s->form == 2) {
-      const fbBdfCoord *r = s->rid ? &d->coords[fb_bdf_coord_index(d, s->rid)] : NULL;
-      if (r && !r->resolved) continue;
-      for (int j = 0; j < 3; j++)
-        if (r)
-          fb_bdf_coord_to_basic(r, s->abc[j], P[j]);
-        else
-          memcpy(P[j], s->abc[j], sizeof P[j]);
-    } else {
-      int ok = 1;
-      for (int j = 0; j < 3; j++) {
-        long g = fb_bdf_grid_index(d, s->g[j]);
-        ok = ok && done[g];
-        if (ok) memcpy(P[j], d->grids[g].x, sizeof P[j]);
-      }
-      if (!ok) continue;
-    }
-    *st = fb_coord_axes(s, P, err);
-    n++;
-  }
-  for (size_t g = 0; g < d->ngrid && *st == FB_OK; g++) {
-    fbBdfGrid *q = &d->grids[g];
-    if (done[g]) continue;
-    const fbBdfCoord *s = &d->coords[fb_bdf_coord_index(d, q->cp)];
-    if (!s->resolved) continue;
-    double x[3];
-    fb_bdf_coord_to_basic(s, q->x, x);
-    if (!isfinite(x[0]) || !isfinite(x[1]) || !isfinite(x[2])) {
-      *st = fb_error_set(err, FB_ERR_INPUT,
-                         "%s:%d:%d: GRID %d field 3 (CP): expected a position that is finite in "
-                         "basic, found (%g, %g, %g) in system %d",
-                         q->loc.file, q->at_cp[0], q->at_cp[1], q->id, q->x[0], q->x[1], q->x[2],
-                         q->cp);
-      break;
-    }
-    memcpy(q->x, x, sizeof x);
-    done[g] = 1;
-    n++;
-  }
-  return n;
+/* Grid g's position to basic, its CP system resolved; done[g] marks it. */
+static fbStatus fb_grid_resolve(fbBdfDeck *d, size_t g, unsigned char *done, fbError *err) {
+  fbBdfGrid *q = &d->grids[g];
+  if (done[g]) return FB_OK;
+  double x[3];
+  fb_bdf_coord_to_basic(&d->coords[fb_bdf_coord_index(d, q->cp)], q->x, x);
+  if (!isfinite(x[0]) || !isfinite(x[1]) || !isfinite(x[2]))
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d:%d: GRID %d field 3 (CP): expected a position that is finite in "
+                        "basic, found (%g, %g, %g) in system %d",
+                        q->loc.file, q->at_cp[0], q->at_cp[1], q->id, q->x[0], q->x[1], q->x[2],
+                        q->cp);
+  memcpy(q->x, x, sizeof x);
+  done[g] = 1;
+  return FB_OK;
 }
 
-/* The unresolved system that s waits for (through a grid's CP for CORD1); via names the grid. */
-static const fbBdfCoord *fb_coord_next(const fbBdfDeck *d, const fbBdfCoord *s, int *via) {
+/* The first system that s needs and that is not resolved (-1 none): RID, or the CP systems of
+ * the CORD1 grids; *via gets the grid (0 for RID). */
+static long fb_coord_need(const fbBdfDeck *d, const fbBdfCoord *s, const unsigned char *done,
+                          int *via) {
   *via = 0;
-  for (int j = 0; s->form == 1 && j < 3; j++) {
-    const fbBdfGrid *q = &d->grids[fb_bdf_grid_index(d, s->g[j])];
-    if (q->cp && !d->coords[fb_bdf_coord_index(d, q->cp)].resolved) {
-      *via = q->id;
-      return &d->coords[fb_bdf_coord_index(d, q->cp)];
+  if (s->form == 2) {
+    long r = s->rid ? fb_bdf_coord_index(d, s->rid) : -1;
+    return r >= 0 && !d->coords[r].resolved ? r : -1;
+  }
+  for (int j = 0; j < 3; j++) {
+    long g = fb_bdf_grid_index(d, s->g[j]);
+    if (done[g]) continue;
+    long r = fb_bdf_coord_index(d, d->grids[g].cp);
+    if (!d->coords[r].resolved) {
+      *via = s->g[j];
+      return r;
     }
   }
-  return &d->coords[fb_bdf_coord_index(d, s->rid)];
+  return -1;
 }
 
-/* A system left unresolved: follow its references onto the cycle and name it. */
-static fbStatus fb_coord_cycle(const fbBdfDeck *d, fbError *err) {
-  size_t i = 0;
-  while (d->coords[i].resolved)
-    i++;
-  const fbBdfCoord *s0 = &d->coords[i];
-  int via;
-  for (size_t step = 0; step < d->ncoord; step++)
-    s0 = fb_coord_next(d, s0, &via);
+/* System s, whose references are resolved. */
+static fbStatus fb_coord_resolve(fbBdfDeck *d, fbBdfCoord *s, unsigned char *done, fbError *err) {
+  double P[3][3];
+  if (s->form == 2) {
+    const fbBdfCoord *r = s->rid ? &d->coords[fb_bdf_coord_index(d, s->rid)] : NULL;
+    for (int j = 0; j < 3; j++)
+      if (r)
+        fb_bdf_coord_to_basic(r, s->abc[j], P[j]);
+      else
+        memcpy(P[j], s->abc[j], sizeof P[j]);
+  } else {
+    for (int j = 0; j < 3; j++) {
+      size_t g = (size_t)fb_bdf_grid_index(d, s->g[j]);
+      FB_TRY(fb_grid_resolve(d, g, done, err));
+      memcpy(P[j], d->grids[g].x, sizeof P[j]);
+    }
+  }
+  return fb_coord_axes(s, P, err);
+}
+
+/* A cycle: stack[from..top] wait on each other, the top on stack[from]. */
+static fbStatus fb_coord_cycle(const fbBdfDeck *d, const long *stack, size_t from, size_t top,
+                               const unsigned char *done, fbError *err) {
+  const fbBdfCoord *s0 = &d->coords[stack[from]];
   char path[256];
   size_t n = (size_t)snprintf(path, sizeof path, "%d", s0->id);
-  const fbBdfCoord *s = s0;
-  do {
-    s = fb_coord_next(d, s, &via);
+  for (size_t k = from; k <= top; k++) {
+    int via;
+    long next = fb_coord_need(d, &d->coords[stack[k]], done, &via);
     char step[48];
     if (via)
-      snprintf(step, sizeof step, " -> GRID %d -> %d", via, s->id);
+      snprintf(step, sizeof step, " -> GRID %d -> %d", via, d->coords[next].id);
     else
-      snprintf(step, sizeof step, " -> %d", s->id);
+      snprintf(step, sizeof step, " -> %d", d->coords[next].id);
     size_t len = strlen(step);
     if (n + len >= sizeof path) break;
     memcpy(path + n, step, len + 1);
     n += len;
-  } while (s != s0);
+  }
   return fb_error_set(err, FB_ERR_INPUT,
                       "%s:%d:%d: %s %d: expected references that end in the basic system, found "
                       "a cycle %s",
                       s0->loc.file, s0->loc.line, s0->col, fb_cname(s0), s0->id, path);
+}
+
+/* Every system, depth first along its references (an explicit stack: chains may be long). */
+static fbStatus fb_coord_resolve_all(fbBdfDeck *d, unsigned char *done, fbError *err) {
+  long *stack = malloc((d->ncoord + 1) * sizeof *stack);
+  unsigned char *on = calloc(d->ncoord + 1, 1);
+  fbStatus st = stack && on ? FB_OK : fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  for (size_t i = 0; i < d->ncoord && st == FB_OK; i++) {
+    if (d->coords[i].resolved) continue;
+    size_t top = 0;
+    stack[0] = (long)i, on[i] = 1;
+    while (st == FB_OK) {
+      int via;
+      long need = fb_coord_need(d, &d->coords[stack[top]], done, &via);
+      if (need < 0) {
+        st = fb_coord_resolve(d, &d->coords[stack[top]], done, err);
+        on[stack[top]] = 0;
+        if (top-- == 0) break;
+      } else if (on[need]) {
+        size_t from = 0;
+        while (stack[from] != need)
+          from++;
+        st = fb_coord_cycle(d, stack, from, top, done, err);
+      } else {
+        stack[++top] = need, on[need] = 1;
+      }
+    }
+  }
+  free(stack), free(on);
+  return st;
 }
 
 /* A vector given in grid g's CD frame, in basic. */
@@ -388,21 +408,13 @@ fbStatus fb_bdf_coord_finish(fbBdfDeck *d, fbError *err) {
   FB_TRY(fb_coord_refs(d, err));
   unsigned char *done = calloc(d->ngrid + 1, 1);
   if (!done) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
-  size_t todo = d->ncoord;
   for (size_t g = 0; g < d->ngrid; g++)
-    done[g] = d->grids[g].cp == 0, todo += !done[g];
-  fbStatus st = FB_OK;
-  while (todo > 0 && st == FB_OK) {
-    size_t n = fb_coord_pass(d, done, &st, err);
-    if (n == 0) break;
-    todo -= n;
-  }
+    done[g] = d->grids[g].cp == 0;
+  fbStatus st = fb_coord_resolve_all(d, done, err);
+  for (size_t g = 0; g < d->ngrid && st == FB_OK; g++)
+    st = fb_grid_resolve(d, g, done, err);
   free(done);
   if (st != FB_OK) return st;
-  if (todo > 0) {
-    for (size_t i = 0; i < d->ncoord; i++)
-      if (!d->coords[i].resolved) return fb_coord_cycle(d, err);
-  }
   fb_coord_frames(d);
   return FB_OK;
 }
