@@ -145,6 +145,20 @@ paste -d' ' <(sed -n '/^shapes/,$p' p/body.fbm) <(sed -n '/^shapes/,$p' pc/body.
   awk '$1 != "shapes" && $1 > 6 { n = NF / 2; for (i = 1; i <= n; i++) { a = $i; b = $(i + n);
     if (a < 0) a = -a; if (b < 0) b = -b; d = a - b; if (d < 0) d = -d; if (d > 1e-6 * (a + 1e-3)) bad = 1 } }
     END { exit bad }' || fail "cord.bdf shapes differ from frame.bdf's"
+# the punch is in the grids' CD frames, as NASTRAN punches: x' = basic y, y' = -basic x; read
+# back, the shapes are the basic ones again
+"$fr" modes cord.bdf --modes 4 --write-punch -q --out pcp || fail "cord punch run"
+l7=$(grep -n 'MODE =     7' p/modes.pch | cut -d: -f1)
+b1=$(sed -n "$((l7 + 1))p" p/modes.pch | awk '{print $3, $4}')
+c1=$(sed -n "$((l7 + 1))p" pcp/modes.pch | awk '{print $3, $4}')
+echo "$b1 $c1" | awk '{ d1 = $3 - $2; d2 = $4 + $1; if (d1 < 0) d1 = -d1; if (d2 < 0) d2 = -d2;
+  exit !(d1 < 1e-9 && d2 < 1e-9 && ($1 > 1e-6 || $1 < -1e-6)) }' ||
+  fail "cord.bdf punch not in the CD frame: basic T1 T2 $b1, punched $c1"
+"$fr" modes cord.bdf --punch pcp/modes.pch -q --out pcr || fail "cord punch read back"
+paste -d' ' <(sed -n '/^shapes/,$p' pc/body.fbm) <(sed -n '/^shapes/,$p' pcr/body.fbm) |
+  awk '$1 != "shapes" && $1 > 6 { n = NF / 2; for (i = 3; i <= n; i++) { d = $i - $(i + n);
+    if (d < 0) d = -d; if (d > 1e-8) bad = 1 } } END { exit bad }' ||
+  fail "cord.bdf punch read back: shapes differ"
 # bad systems: exit 2 at the card, nothing written
 { echo "CORD2R,5,5,0.,0.,0.,0.,0.,1.,+"; echo "+,1.,0.,0."; cat frame.bdf; } > self.bdf
 expect 2 "self.bdf:1:10: CORD2R field 3 \(RID\): expected a system other than the card's own CID, found '5'" modes self.bdf --modes 4

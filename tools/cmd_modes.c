@@ -339,7 +339,7 @@ static frStatus fr_modes_write(const char *dir, const frModesCli *r, const fbFeM
     char path[4096];
     fbError fe_err;
     st = fr_path_join(path, sizeof path, dir, "modes.pch", err);
-    if (st == FR_OK && fb_punch_write(path, m, &fe_err) != FB_OK)
+    if (st == FR_OK && fb_punch_write_model(path, m, fe, &fe_err) != FB_OK)
       st = fr_error_from_fb(err, &fe_err);
   }
   return st;

@@ -30,6 +30,11 @@ static void fb_pch_values3(char *out, size_t size, const double *v) {
 }
 
 fbStatus fb_punch_write(const char *path, const fbModal *m, fbError *err) {
+  return fb_punch_write_model(path, m, NULL, err);
+}
+
+fbStatus fb_punch_write_model(const char *path, const fbModal *m, const fbFeModel *fe,
+                              fbError *err) {
   FILE *fp = fopen(path, "w");
   if (!fp) return fb_error_set(err, FB_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
   long seq = 0;
@@ -45,7 +50,10 @@ fbStatus fb_punch_write(const char *path, const fbModal *m, fbError *err) {
     snprintf(b, sizeof b, "$EIGENVALUE = %17.10E  MODE = %5zu", lam, j + 1);
     fb_pch_line(fp, &seq, b);
     for (size_t k = 0; k < m->nnode; k++) {
-      const double *p = &m->phi[(j * m->nnode + k) * 6];
+      double p[6];
+      memcpy(p, &m->phi[(j * m->nnode + k) * 6], sizeof p);
+      long g = fe ? fb_fe_grid_index(fe, m->node_id[k]) : -1;
+      if (g >= 0) fb_fe_grid_frame(fe, (size_t)g, 1, p);
       char v[64];
       fb_pch_values3(v, sizeof v, p);
       snprintf(b, sizeof b, "%10d       G%s", m->node_id[k], v);
@@ -279,15 +287,6 @@ fbStatus fb_punch_load(const char *path, double rigid_tol_hz, fbModal **out, fbE
   return FB_OK;
 }
 
-/* Mode j of m (basic-frame shapes) at the independent DOF i of fe, in that DOF's CD frame. */
-static double fb_punch_dof(const fbModal *m, const fbFeModel *fe, size_t j, const long *at,
-                           size_t i) {
-  double u[6];
-  for (int c = 0; c < 6; c++)
-    u[c] = fb_modal_phi(m, j, (size_t)at[fe->dof_grid[i]], c);
-  return fb_fe_dof_value(fe, i, u);
-}
-
 fbStatus fb_modal_attach_model(fbModal *m, const fbFeModel *fe, int normalise, fbError *err) {
   long *gi = malloc((m->nnode + 1) * sizeof *gi);
   long *at = malloc((fe->ngrid + 1) * sizeof *at);
@@ -313,7 +312,7 @@ fbStatus fb_modal_attach_model(fbModal *m, const fbFeModel *fe, int normalise, f
   /* generalized mass phi^T M phi over the independent DOFs, shapes scaled to 1 */
   for (size_t j = 0; st == FB_OK && normalise && j < m->nrigid + m->nmode; j++) {
     for (size_t i = 0; i < fe->n; i++)
-      x[i] = fb_punch_dof(m, fe, j, at, i);
+      x[i] = fb_modal_phi(m, j, (size_t)at[fe->dof_grid[i]], fe->dof_comp[i] - 1);
     double gm = 0;
     for (size_t i = 0; i < fe->n; i++) {
       Mx[i] = 0;
@@ -338,10 +337,14 @@ fbStatus fb_modal_attach_model(fbModal *m, const fbFeModel *fe, int normalise, f
     for (size_t j = 0; j < nt; j++) {
       lam[j] = pow(FB_TWO_PI * m->freq_hz[j], 2);
       for (size_t i = 0; i < fe->n; i++)
-        X[i * nt + j] = fb_punch_dof(m, fe, j, at, i);
+        X[i * nt + j] = fb_modal_phi(m, j, (size_t)at[fe->dof_grid[i]], fe->dof_comp[i] - 1);
     }
     fb_modes_ortho(fe, X, nt, lam, m, err);
   }
+  /* punched shapes are in each grid's CD frame (NASTRAN's global output frame): to basic */
+  for (size_t j = 0; st == FB_OK && j < nt; j++)
+    for (size_t k = 0; k < m->nnode; k++)
+      fb_fe_grid_frame(fe, (size_t)gi[k], 0, &m->phi[(j * m->nnode + k) * 6]);
   free(X), free(lam);
   free(gi), free(at), free(x), free(Mx);
   return st;

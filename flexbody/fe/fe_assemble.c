@@ -328,10 +328,14 @@ fbStatus fb_fe_build(const fbBdfDeck *d, const fbFeOptions *opt, fbFeModel **out
   m->checksum = d->checksum;
   m->grid_id = calloc(d->ngrid, sizeof *m->grid_id);
   m->xyz = calloc(3 * d->ngrid, sizeof *m->xyz);
-  fbStatus st = (m->grid_id && m->xyz) ? FB_OK : fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  m->grid_axes = calloc(9 * d->ngrid, sizeof *m->grid_axes);
+  fbStatus st = (m->grid_id && m->xyz && m->grid_axes)
+                    ? FB_OK
+                    : fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   for (size_t g = 0; st == FB_OK && g < d->ngrid; g++) {
     m->grid_id[g] = d->grids[g].id;
     memcpy(&m->xyz[3 * g], d->grids[g].x, sizeof d->grids[g].x);
+    memcpy(&m->grid_axes[9 * g], d->grids[g].cd_axes, sizeof d->grids[g].cd_axes);
   }
   if (st == FB_OK) st = fb_fe_dofs(d, &o, m, err);
   if (st == FB_OK && m->n == 0) st = fb_error_set(err, FB_ERR_INPUT, "model has no free DOF");
@@ -364,6 +368,7 @@ void fb_fe_free(fbFeModel *m) {
   if (!m) return;
   free(m->grid_id);
   free(m->xyz);
+  free(m->grid_axes);
   free(m->terms);
   free(m->dof_grid);
   free(m->dof_comp);
@@ -406,6 +411,17 @@ double fb_fe_dof_value(const fbFeModel *m, size_t i, const double u[6]) {
   for (int k = 0; k < 3; k++)
     if (e[k] != 0.0) s += e[k] * u[b + k];
   return s;
+}
+
+void fb_fe_grid_frame(const fbFeModel *m, size_t g, int to_cd, double u[6]) {
+  const double *A = &m->grid_axes[9 * g];
+  for (int b = 0; b < 6; b += 3) {
+    double v[3];
+    for (int i = 0; i < 3; i++)
+      v[i] = to_cd ? A[3 * i] * u[b] + A[3 * i + 1] * u[b + 1] + A[3 * i + 2] * u[b + 2]
+                   : A[i] * u[b] + A[3 + i] * u[b + 1] + A[6 + i] * u[b + 2];
+    memcpy(&u[b], v, sizeof v);
+  }
 }
 
 void fb_fe_expand(const fbFeModel *m, const double *x, double *u) {

@@ -54,6 +54,7 @@ typedef struct fbFeModel {
   size_t ngrid;      /* grids in the deck */
   int *grid_id;      /* grid ids (ngrid), ascending */
   double *xyz;       /* grid positions [m] (ngrid x 3) */
+  double *grid_axes; /* rows: each grid's CD frame axes in basic (ngrid x 3 x 3) */
   fbFeTerm *terms;   /* each grid DOF, basic frame, as independent DOFs (ngrid x 6 x FB_FE_MAXTERM);
                         no term: constrained (SPC/AUTOSPC) */
   size_t n;          /* independent (analysis) DOFs */
@@ -82,6 +83,9 @@ long fb_fe_grid_index(const fbFeModel *m, int id);
 void fb_fe_dof_rigid(const fbFeModel *m, size_t i, const double r[3], double *D);
 /* Value of independent DOF i from the six basic-frame displacements u of its grid. */
 double fb_fe_dof_value(const fbFeModel *m, size_t i, const double u[6]);
+
+/* The six displacements u of grid index g turned from basic into its CD frame (to_cd) or back. */
+void fb_fe_grid_frame(const fbFeModel *m, size_t g, int to_cd, double u[6]);
 
 /* Displacements of every grid (ngrid x 6, basic frame) from independent DOFs x (n). */
 void fb_fe_expand(const fbFeModel *m, const double *x, double *u);

@@ -65,10 +65,15 @@ fbStatus fb_modal_file_load(const char *path, fbModal **m, fbError *err);
  * the modes below rigid_tol_hz as rigid-body modes (they must come first) and applies the
  * default damping; coordinates are unknown until fb_modal_attach_model. */
 fbStatus fb_punch_write(const char *path, const fbModal *m, fbError *err);
+/* The same with each grid's shape in its CD frame of fe (NASTRAN's global output frame, as
+ * fb_modal_attach_model reads it back); fe NULL: as stored (basic). */
+fbStatus fb_punch_write_model(const char *path, const fbModal *m, const fbFeModel *fe,
+                              fbError *err);
 fbStatus fb_punch_load(const char *path, double rigid_tol_hz, fbModal **m, fbError *err);
 /* Give an imported modal model the coordinates and mass properties of the FE model it came
- * from and, with normalise, scale each shape to unit generalized mass phi^T M phi (needs the
- * shapes at every grid with independent DOFs, as DISPLACEMENT(PUNCH) = ALL gives). */
+ * from, its shapes turned from the grids' CD frames (as punched) into basic, and, with normalise,
+ * scale each shape to unit generalized mass phi^T M phi (needs the shapes at every grid with
+ * independent DOFs, as DISPLACEMENT(PUNCH) = ALL gives). */
 fbStatus fb_modal_attach_model(fbModal *m, const fbFeModel *fe, int normalise, fbError *err);
 
 #ifdef __cplusplus
