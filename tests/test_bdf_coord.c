@@ -495,6 +495,31 @@ static void test_celas_cd(void **state) {
   fb_fe_free(fe);
 }
 
+/* CBAR OFFT BGG: the orientation vector in basic, the offsets in the CD frames (GGG: both in
+ * the CD frames). */
+static void test_offt_bgg(void **state) {
+  (void)state;
+  frame f = frame5();
+  double vl[3], wl[3];
+  const double w[3] = {0.01, -0.02, 0.03};
+  vec_local(&f, V, vl);
+  vec_local(&f, w, wl);
+  char g[4096], b[4096];
+  const char *rest = "GRID,1,,0.,0.,0.,5\nGRID,2,,1.,0.2,0.1,5\nPBAR,1,1,1.e-3,1.e-6,2.e-6,1.e-6\n"
+                     "MAT1,1,2.1e11,,0.3,7850.\n";
+  snprintf(g, sizeof g, "%s%sCBAR,1,1,1,2,%s,%s,%s,GGG,+\n+,,,%s,%s,%s\n", CORD5, rest, F(vl[0]),
+           F(vl[1]), F(vl[2]), F(wl[0]), F(wl[1]), F(wl[2]));
+  snprintf(b, sizeof b, "%s%sCBAR,1,1,1,2,%s,%s,%s,BGG,+\n+,,,%s,%s,%s\n", CORD5, rest, F(V[0]),
+           F(V[1]), F(V[2]), F(wl[0]), F(wl[1]), F(wl[2]));
+  fbFeModel *mg = build(g), *mb = build(b);
+  assert_int_equal(mg->n, 12);
+  double kmax = 0, dk = 0;
+  for (size_t i = 0; i < 144; i++)
+    kmax = fmax(kmax, fabs(mg->K[i])), dk = fmax(dk, fabs(mg->K[i] - mb->K[i]));
+  assert_true(dk <= 1e-12 * kmax);
+  fb_fe_free(mg), fb_fe_free(mb);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_cord2r_frame),
@@ -506,6 +531,7 @@ int main(void) {
       cmocka_unit_test(test_bad_systems),
       cmocka_unit_test(test_rbe2_cd),
       cmocka_unit_test(test_celas_cd),
+      cmocka_unit_test(test_offt_bgg),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

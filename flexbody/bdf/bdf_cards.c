@@ -181,6 +181,7 @@ static fbStatus fb_card_bar(fbBdfParse *p, const fbBdfCard *c, int is_beam, fbEr
   if (!fb_bdf_blank(c, 8)) {
     if (strcasecmp(c->f[8], "GGG") && strcasecmp(c->f[8], "BGG"))
       return fb_bdf_field_error(c, 8, "OFFT", "GGG or blank (others unsupported)", err);
+    b->v_basic = !strcasecmp(c->f[8], "BGG");
   }
   int pa, pb;
   FB_TRY(fb_bdf_int(c, 9, "PA", 1, 0, &pa, err));

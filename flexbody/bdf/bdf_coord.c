@@ -375,7 +375,7 @@ static void fb_coord_frames(fbBdfDeck *d) {
     fbBdfBeam *b = &d->beams[i];
     const fbBdfGrid *ga = &d->grids[fb_bdf_grid_index(d, b->ga)];
     const fbBdfGrid *gb = &d->grids[fb_bdf_grid_index(d, b->gb)];
-    if (!b->g0) fb_cd_to_basic(ga, b->v);
+    if (!b->g0 && !b->v_basic) fb_cd_to_basic(ga, b->v);
     fb_cd_to_basic(ga, b->wa);
     fb_cd_to_basic(gb, b->wb);
   }

@@ -79,6 +79,7 @@ typedef struct fbBdfBeam {
   int g0;              /* orientation grid (0: use v) */
   double v[3];         /* orientation vector in the basic frame (when g0 == 0; read in GA's CD) */
   double wa[3], wb[3]; /* end offsets in the basic frame (OFFT GGG; read in GA's, GB's CD) */
+  int v_basic;         /* OFFT BGG: v was given in basic (else in GA's CD frame) */
   int group;           /* index into fbBdfDeck.groups, -1 none */
   fbBdfLoc loc;
 } fbBdfBeam;
