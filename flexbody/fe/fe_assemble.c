@@ -193,6 +193,14 @@ static void fb_asm_springs(fbAsm *a, const fbBdfDeck *d) {
   fbFeModel *m = a->m;
   for (size_t i = 0; i < d->nspring; i++) {
     const fbBdfSpring *s = &d->springs[i];
+    long g1 = fb_bdf_grid_index(d, s->g1), g2 = s->g2 ? fb_bdf_grid_index(d, s->g2) : -1;
+    if (!d->grids[g1].cd && (g2 < 0 || !d->grids[g2].cd)) { /* basic components */
+      size_t fd[2] = {6 * (size_t)g1 + (size_t)s->c1 - 1, 0};
+      double ke[4] = {s->k, -s->k, -s->k, s->k};
+      if (g2 >= 0) fd[1] = 6 * (size_t)g2 + (size_t)s->c2 - 1;
+      fb_scatter(a, fd, g2 < 0 ? 1 : 2, ke, 0);
+      continue;
+    }
     fbFeTerm t[6 * FB_FE_MAXTERM];
     int nt = 0;
     for (int e = 0; e < 2; e++) {
@@ -207,7 +215,7 @@ static void fb_asm_springs(fbAsm *a, const fbBdfDeck *d) {
     for (int p = 0; p < nt; p++)
       for (int q = 0; q < nt; q++)
         if (t[p].idx >= 0 && t[q].idx >= 0)
-          m->K[(size_t)t[p].idx * m->n + (size_t)t[q].idx] += s->k * t[p].c * t[q].c;
+          m->K[(size_t)t[p].idx * m->n + (size_t)t[q].idx] += t[p].c * t[q].c * s->k;
   }
 }
 
@@ -415,6 +423,8 @@ double fb_fe_dof_value(const fbFeModel *m, size_t i, const double u[6]) {
 
 void fb_fe_grid_frame(const fbFeModel *m, size_t g, int to_cd, double u[6]) {
   const double *A = &m->grid_axes[9 * g];
+  static const double I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  if (!memcmp(A, I, sizeof I)) return; /* basic: the values untouched (signed zeros too) */
   for (int b = 0; b < 6; b += 3) {
     double v[3];
     for (int i = 0; i < 3; i++)
