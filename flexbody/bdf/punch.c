@@ -30,6 +30,11 @@ static void fb_pch_values3(char *out, size_t size, const double *v) {
 }
 
 fbStatus fb_punch_write(const char *path, const fbModal *m, fbError *err) {
+  return fb_punch_write_model(path, m, NULL, err);
+}
+
+fbStatus fb_punch_write_model(const char *path, const fbModal *m, const fbFeModel *fe,
+                              fbError *err) {
   FILE *fp = fopen(path, "w");
   if (!fp) return fb_error_set(err, FB_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
   long seq = 0;
@@ -45,7 +50,10 @@ fbStatus fb_punch_write(const char *path, const fbModal *m, fbError *err) {
     snprintf(b, sizeof b, "$EIGENVALUE = %17.10E  MODE = %5zu", lam, j + 1);
     fb_pch_line(fp, &seq, b);
     for (size_t k = 0; k < m->nnode; k++) {
-      const double *p = &m->phi[(j * m->nnode + k) * 6];
+      double p[6];
+      memcpy(p, &m->phi[(j * m->nnode + k) * 6], sizeof p);
+      long g = fe ? fb_fe_grid_index(fe, m->node_id[k]) : -1;
+      if (g >= 0) fb_fe_grid_frame(fe, (size_t)g, 1, p);
       char v[64];
       fb_pch_values3(v, sizeof v, p);
       snprintf(b, sizeof b, "%10d       G%s", m->node_id[k], v);
@@ -333,6 +341,10 @@ fbStatus fb_modal_attach_model(fbModal *m, const fbFeModel *fe, int normalise, f
     }
     fb_modes_ortho(fe, X, nt, lam, m, err);
   }
+  /* punched shapes are in each grid's CD frame (NASTRAN's global output frame): to basic */
+  for (size_t j = 0; st == FB_OK && j < nt; j++)
+    for (size_t k = 0; k < m->nnode; k++)
+      fb_fe_grid_frame(fe, (size_t)gi[k], 0, &m->phi[(j * m->nnode + k) * 6]);
   free(X), free(lam);
   free(gi), free(at), free(x), free(Mx);
   return st;

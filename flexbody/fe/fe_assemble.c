@@ -1,5 +1,6 @@
-/* FE assembly: element matrices (beams, scalar springs, CONM2) scattered through the DOF terms
- * into dense K and M over the independent DOFs; singular DOFs removed as AUTOSPC does; mass
+/* FE assembly: element matrices (beams, scalar springs, CONM2) in the basic frame scattered
+ * through the DOF terms (the CD-frame transformation T^T K T) into dense K and M over the
+ * independent DOFs; singular DOFs removed as AUTOSPC does; mass
  * properties from the rigid-body motions of the unconstrained model. */
 #include <math.h>
 #include <stdlib.h>
@@ -152,17 +153,69 @@ static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o,
   return st;
 }
 
+/* Terms of component c (0..5, in the grid's CD frame) of grid g: the independent DOF itself
+ * when it is one (exact, so that AUTOSPC still sees the untouched components as empty), none
+ * when it is constrained, else (an RBE2 dependent grid) the projection of its basic terms. */
+static int fb_cd_terms(const fbFeModel *m, const fbBdfGrid *q, size_t g, int c, fbFeTerm *out) {
+  const fbFeTerm *tb = &m->terms[(6 * g + (size_t)(c / 3 * 3)) * FB_FE_MAXTERM];
+  if (!q->cd) {
+    memcpy(out, &tb[(size_t)(c % 3) * FB_FE_MAXTERM], FB_FE_MAXTERM * sizeof *out);
+    return FB_FE_MAXTERM;
+  }
+  size_t lo = 0, hi = m->n;
+  while (lo < hi) { /* the grid's first independent DOF */
+    size_t mid = (lo + hi) / 2;
+    if ((size_t)m->dof_grid[mid] < g)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  int own = lo < m->n && (size_t)m->dof_grid[lo] == g;
+  for (size_t i = lo; own && i < m->n && (size_t)m->dof_grid[i] == g; i++)
+    if (m->dof_comp[i] == c + 1) {
+      out[0].idx = (int)i, out[0].c = 1.0;
+      return 1;
+    }
+  if (own) return 0;
+  int n = 0;
+  for (int k = 0; k < 3; k++)
+    for (int t = 0; t < FB_FE_MAXTERM; t++)
+      if (tb[k * FB_FE_MAXTERM + t].idx >= 0 && n < 3 * FB_FE_MAXTERM) {
+        out[n] = tb[k * FB_FE_MAXTERM + t];
+        out[n++].c *= q->cd_axes[c % 3][k];
+      }
+  return n;
+}
+
+/* Scalar springs on components in the grids' CD frames: K = k a a^T, a the terms of
+ * component C1 of G1 minus those of C2 of G2. */
 static void fb_asm_springs(fbAsm *a, const fbBdfDeck *d) {
+  fbFeModel *m = a->m;
   for (size_t i = 0; i < d->nspring; i++) {
     const fbBdfSpring *s = &d->springs[i];
-    size_t fd[2] = {6 * (size_t)fb_bdf_grid_index(d, s->g1) + (size_t)s->c1 - 1, 0};
-    if (!s->g2) {
-      fb_scatter(a, fd, 1, &s->k, 0);
+    long g1 = fb_bdf_grid_index(d, s->g1), g2 = s->g2 ? fb_bdf_grid_index(d, s->g2) : -1;
+    if (!d->grids[g1].cd && (g2 < 0 || !d->grids[g2].cd)) { /* basic components */
+      size_t fd[2] = {6 * (size_t)g1 + (size_t)s->c1 - 1, 0};
+      double ke[4] = {s->k, -s->k, -s->k, s->k};
+      if (g2 >= 0) fd[1] = 6 * (size_t)g2 + (size_t)s->c2 - 1;
+      fb_scatter(a, fd, g2 < 0 ? 1 : 2, ke, 0);
       continue;
     }
-    fd[1] = 6 * (size_t)fb_bdf_grid_index(d, s->g2) + (size_t)s->c2 - 1;
-    double ke[4] = {s->k, -s->k, -s->k, s->k};
-    fb_scatter(a, fd, 2, ke, 0);
+    fbFeTerm t[6 * FB_FE_MAXTERM];
+    int nt = 0;
+    for (int e = 0; e < 2; e++) {
+      int gid = e ? s->g2 : s->g1;
+      if (!gid) continue;
+      size_t g = (size_t)fb_bdf_grid_index(d, gid);
+      int n = fb_cd_terms(m, &d->grids[g], g, (e ? s->c2 : s->c1) - 1, &t[nt]);
+      for (int k = 0; k < n; k++)
+        t[nt + k].c *= e ? -1.0 : 1.0;
+      nt += n;
+    }
+    for (int p = 0; p < nt; p++)
+      for (int q = 0; q < nt; q++)
+        if (t[p].idx >= 0 && t[q].idx >= 0)
+          m->K[(size_t)t[p].idx * m->n + (size_t)t[q].idx] += t[p].c * t[q].c * s->k;
   }
 }
 
@@ -226,6 +279,7 @@ static fbStatus fb_compact(fbFeModel *m, int autospc, fbError *err) {
     }
     m->dof_grid[map[i]] = m->dof_grid[i];
     m->dof_comp[map[i]] = m->dof_comp[i];
+    memmove(&m->dof_axis[3 * (size_t)map[i]], &m->dof_axis[3 * i], 3 * sizeof *m->dof_axis);
   }
   for (size_t t = 0; t < 6 * m->ngrid * FB_FE_MAXTERM; t++)
     if (m->terms[t].idx >= 0) m->terms[t].idx = map[m->terms[t].idx];
@@ -282,10 +336,14 @@ fbStatus fb_fe_build(const fbBdfDeck *d, const fbFeOptions *opt, fbFeModel **out
   m->checksum = d->checksum;
   m->grid_id = calloc(d->ngrid, sizeof *m->grid_id);
   m->xyz = calloc(3 * d->ngrid, sizeof *m->xyz);
-  fbStatus st = (m->grid_id && m->xyz) ? FB_OK : fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  m->grid_axes = calloc(9 * d->ngrid, sizeof *m->grid_axes);
+  fbStatus st = (m->grid_id && m->xyz && m->grid_axes)
+                    ? FB_OK
+                    : fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   for (size_t g = 0; st == FB_OK && g < d->ngrid; g++) {
     m->grid_id[g] = d->grids[g].id;
     memcpy(&m->xyz[3 * g], d->grids[g].x, sizeof d->grids[g].x);
+    memcpy(&m->grid_axes[9 * g], d->grids[g].cd_axes, sizeof d->grids[g].cd_axes);
   }
   if (st == FB_OK) st = fb_fe_dofs(d, &o, m, err);
   if (st == FB_OK && m->n == 0) st = fb_error_set(err, FB_ERR_INPUT, "model has no free DOF");
@@ -318,9 +376,11 @@ void fb_fe_free(fbFeModel *m) {
   if (!m) return;
   free(m->grid_id);
   free(m->xyz);
+  free(m->grid_axes);
   free(m->terms);
   free(m->dof_grid);
   free(m->dof_comp);
+  free(m->dof_axis);
   free(m->K);
   free(m->M);
   free(m->lines);
@@ -337,6 +397,41 @@ long fb_fe_grid_index(const fbFeModel *m, int id) {
       hi = mid;
   }
   return lo < m->ngrid && m->grid_id[lo] == id ? (long)lo : -1;
+}
+
+void fb_fe_dof_rigid(const fbFeModel *m, size_t i, const double r[3], double *D) {
+  int b = (m->dof_comp[i] - 1) / 3 * 3;
+  const double *e = &m->dof_axis[3 * i];
+  memset(D, 0, 6 * sizeof *D);
+  for (int k = 0; k < 3; k++) {
+    if (e[k] == 0.0) continue;
+    double Dk[6];
+    fb_fe_rigid_row(r, b + k, Dk);
+    for (int p = 0; p < 6; p++)
+      D[p] += e[k] * Dk[p];
+  }
+}
+
+double fb_fe_dof_value(const fbFeModel *m, size_t i, const double u[6]) {
+  int b = (m->dof_comp[i] - 1) / 3 * 3;
+  const double *e = &m->dof_axis[3 * i];
+  double s = 0;
+  for (int k = 0; k < 3; k++)
+    if (e[k] != 0.0) s += e[k] * u[b + k];
+  return s;
+}
+
+void fb_fe_grid_frame(const fbFeModel *m, size_t g, int to_cd, double u[6]) {
+  const double *A = &m->grid_axes[9 * g];
+  static const double I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  if (!memcmp(A, I, sizeof I)) return; /* basic: the values untouched (signed zeros too) */
+  for (int b = 0; b < 6; b += 3) {
+    double v[3];
+    for (int i = 0; i < 3; i++)
+      v[i] = to_cd ? A[3 * i] * u[b] + A[3 * i + 1] * u[b + 1] + A[3 * i + 2] * u[b + 2]
+                   : A[i] * u[b] + A[3 + i] * u[b + 1] + A[6 + i] * u[b + 2];
+    memcpy(&u[b], v, sizeof v);
+  }
 }
 
 void fb_fe_expand(const fbFeModel *m, const double *x, double *u) {
