@@ -102,13 +102,13 @@ static void test_reals(void **state) {
 static void test_control_and_groups(void **state) {
   (void)state;
   const char *t = "SOL 103\nCEND\nTITLE = x\nSPCFORCES = ALL\nSPC = 7\nMETHOD(STRUCTURE) = 3\n"
-                  "BEGIN BULK\nGRID,1,,0.,0.,0.\n$GROUP STRUT_FL\nGRID,2,,1.,0.,0.\n"
+                  "BEGIN BULK\nGRID,1,,0.,0.,0.\nSPC1,7,123,1\nEIGRL,3,,,2\n$GROUP STRUT_FL\nGRID,2,,1.,0.,0.\n"
                   "CELAS2,1,10.,1,1,2,1\n$ END GROUP\nCELAS2,2,10.,1,2,2,2\nENDDATA\nGARBAGE\n";
   fbBdfDeck *d = parse_ok(t);
   /* the same input cut short of ENDDATA: truncated */
   char cut[512];
   snprintf(cut, sizeof cut, "%.*s", (int)(strstr(t, "ENDDATA") - t), t);
-  parse_fails(cut, "t.bdf:14:1: BEGIN BULK: expected ENDDATA, found the end of the file");
+  parse_fails(cut, "t.bdf:16:1: BEGIN BULK: expected ENDDATA, found the end of the file");
   assert_int_equal(d->case_spc, 7);
   assert_int_equal(d->case_method, 3);
   assert_int_equal(d->ngroup, 1);

@@ -49,11 +49,12 @@ int fr_body_cli_ids(const char *cmd, const char *opt, const char *s, int *ids, s
   return 1;
 }
 
-frStatus fr_body_cli_load(const frBodyCli *b, fbBdfDeck **deck, fbFeModel **fe, frError *err) {
+frStatus fr_body_cli_load(frBodyCli *b, fbBdfDeck **deck, fbFeModel **fe, frError *err) {
   fbError fe_err;
   *deck = NULL;
   *fe = NULL;
   if (fb_bdf_load(b->path, deck, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
+  if (b->case_spc && !b->free && (*deck)->case_spc > 0) b->constrained = 1;
   fbFeOptions o = fb_fe_options_default();
   if (!b->constrained) {
     o.spc_set = 0;

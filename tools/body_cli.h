@@ -12,9 +12,11 @@
 
 /* Options common to the body commands. */
 typedef struct frBodyCli {
-  const char *path;                           /* BODY deck */
-  int constrained;                            /* 1: apply the deck's SPCs (no rigid modes) */
-  size_t nscale;                              /* --scale GROUP=F count */
+  const char *path; /* BODY deck */
+  int constrained;  /* 1: apply the deck's SPCs (no rigid modes) */
+  int free;         /* 1: --free, the free-free body (no SPC set, no GRID PS) */
+  int case_spc;  /* 1: a deck whose case control selects an SPC set is constrained (unless free) */
+  size_t nscale; /* --scale GROUP=F count */
   const char *scale_group[FR_BODY_MAX_SCALE]; /* group names */
   double scale_E[FR_BODY_MAX_SCALE];          /* factors on E [-] */
   char scale_buf[FR_BODY_MAX_SCALE][64];      /* storage for the names */
@@ -25,8 +27,9 @@ typedef struct frBodyCli {
 int fr_body_cli_option(const char *cmd, int argc, char **argv, int *i, frBodyCli *b);
 /* Parse "ID,ID,..." into ids (at most FR_BODY_MAX_IDS); 0 on a usage error (printed). */
 int fr_body_cli_ids(const char *cmd, const char *opt, const char *s, int *ids, size_t *n);
-/* Read the deck and assemble the model. */
-frStatus fr_body_cli_load(const frBodyCli *b, fbBdfDeck **deck, fbFeModel **fe, frError *err);
+/* Read the deck and assemble the model; with case_spc and without free, a deck whose case
+ * control selects an SPC set sets b->constrained, as NASTRAN constrains it. */
+frStatus fr_body_cli_load(frBodyCli *b, fbBdfDeck **deck, fbFeModel **fe, frError *err);
 
 /* Option values checked against the loaded model before any work (FR_ERR_USAGE, exit 2, the
  * option named): every id a grid of the body. */

@@ -14,15 +14,18 @@
 
 static const char fr_modes_help[] =
     "BODY.bdf [--out DIR] [--modes N] [--method free|cb] [--interface ID,ID,...] [--punch PCH]\n"
-    "         [--nodes ID,ID,... | --all-nodes] [--scale GROUP=FACTOR]... [--constrained]\n"
-    "         [--write-punch] [--residual-vector [--blocks B]]\n\n"
+    "         [--nodes ID,ID,... | --all-nodes] [--scale GROUP=FACTOR]...\n"
+    "         [--constrained | --free] [--write-punch] [--residual-vector [--blocks B]]\n\n"
     "Normal modes of a flexible body from a NASTRAN bulk-data deck. Free-free by default: the\n"
     "six rigid-body modes are found (an error if not six) and listed first. --modes N: elastic\n"
     "modes (free; default the EIGRL ND that METHOD selects, else 20) or fixed-interface\n"
     "modes (cb, default 40). --method cb:\n"
     "Craig-Bampton with the interface nodes (default 9001-9004, the strut mounts), all\n"
     "reduced-model modes kept. --scale multiplies E and G of the beams of a $GROUP (e.g.\n"
-    "STRUT_FL=1.5). --constrained applies the deck's SPC set (no rigid modes expected).\n"
+    "STRUT_FL=1.5). A deck whose case control selects an SPC set (SPC = n) is constrained\n"
+    "as NASTRAN constrains it (the set and GRID PS; no rigid modes expected); --free asks for\n"
+    "the free-free body of such a deck; --constrained keeps GRID PS on a deck that selects\n"
+    "no set. --method cb and --residual-vector use the free body.\n"
     "Writes DIR/modes.csv (mode,freq_hz,zeta,description), DIR/body.fbm (shapes at the\n"
     "interface nodes and nodes 9000-9999, or --nodes, or --all-nodes) and DIR/modes.vtk\n"
     "(every node and element, one vector field per mode); with --write-punch also\n"
@@ -54,6 +57,10 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
     int used = fr_body_cli_option("modes", argc, argv, &i, &r->body);
     if (used < 0) return 2;
     if (used || !strcmp(o, "--quiet") || !strcmp(o, "-q")) continue;
+    if (!strcmp(o, "--free")) {
+      r->body.free = 1;
+      continue;
+    }
     if (!strcmp(o, "--all-nodes") || !strcmp(o, "--write-punch") ||
         !strcmp(o, "--residual-vector")) {
       if (!strcmp(o, "--all-nodes"))
@@ -99,6 +106,9 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
   if (!r->out[0]) return fr_cli_usage("modes", "--out: expected a folder");
   if (r->punch && (r->cb || r->nmodes))
     return fr_cli_usage("modes", "--punch imports the punched modes: no --method cb or --modes");
+  if (r->body.free && r->body.constrained)
+    return fr_cli_usage("modes", "--free and --constrained exclude each other");
+  r->body.case_spc = !r->cb && !r->residual; /* those are of the free body */
   if (r->cb && r->body.constrained)
     return fr_cli_usage("modes", "--constrained and --method cb exclude each other");
   if (r->blocks && !r->residual)
@@ -190,8 +200,8 @@ static frStatus fr_modes_fbm(const char *dir, const frModesCli *r, const fbModal
   return st;
 }
 
-static void fr_modes_print(const frModesCli *r, const fbFeModel *fe, const fbModal *m,
-                           double cutoff) {
+static void fr_modes_print(const frModesCli *r, const fbBdfDeck *deck, const fbFeModel *fe,
+                           const fbModal *m, double cutoff) {
   const fbMassProps *p = &fe->mass;
   printf("body %s: %zu grids, %zu DOF (%zu removed by AUTOSPC)\n", r->body.path, fe->ngrid, fe->n,
          fe->nautospc);
@@ -201,6 +211,10 @@ static void fr_modes_print(const frModesCli *r, const fbFeModel *fe, const fbMod
          "Iyz %.4g kg m^2\n",
          p->I_cg[0][0], p->I_cg[1][1], p->I_cg[2][2], 0.0 - p->I_cg[0][1], 0.0 - p->I_cg[0][2],
          0.0 - p->I_cg[1][2]);
+  if (r->body.constrained)
+    printf(deck->case_spc ? "constrained: SPC set %d of the case control and GRID PS\n"
+                          : "constrained: GRID PS only (the case control selects no SPC set)\n",
+           deck->case_spc);
   if (r->cb)
     printf("Craig-Bampton: %zu interface nodes, %zu fixed-interface modes up to %.2f Hz\n", r->nifc,
            r->nmodes, cutoff);
@@ -382,7 +396,7 @@ static int fr_modes_main(int argc, char **argv, const frCli *cli) {
   else if (staged)
     fr_cli_stage_abort(&stage);
   fr_progress_end(&pg);
-  if (st == FR_OK && !cli->quiet) fr_modes_print(&r, fe, m, cutoff);
+  if (st == FR_OK && !cli->quiet) fr_modes_print(&r, deck, fe, m, cutoff);
   fb_modal_free(m);
   fb_fe_free(fe);
   fb_bdf_free(deck);

@@ -2,6 +2,7 @@
 target_sources(flexbody PRIVATE
   bdf_lex.c
   bdf_cards.c
+  bdf_control.c
   bdf_props.c
   punch.c)
 target_include_directories(flexbody PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -418,35 +418,64 @@ static fbStatus fb_card_mat1(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   return FB_OK;
 }
 
+/* PARAMs that only steer NASTRAN's output (printing, post-processing files, checks of the
+ * solution, resequencing): accepted, listed in one warning. */
+static const char *const fb_param_output[] = {
+    "POST",     "POSTEXT",  "PRTMAXIM", "OGEOM",    "AUTOSKIP", "NOCOMPS",  "MAXRATIO", "BAILOUT",
+    "OUGCORD",  "PRGPST",   "PATVER",   "EST",      "SRCOMPS",  "PRTGPL",   "PRTGPDT",  "PRTCSTM",
+    "PRTBGPDT", "PRTEQXIN", "PRTGPTT",  "USETPRT",  "NEWSEQ",   "SEQOUT",   "OMACHPR",  "CHECKOUT",
+    "DBALL",    "DBDICT",   "ERROR",    "EXTOUT",   "OLDSEQ",   "PRTRESLT", "PRTMGG",   "PRTKGG",
+    "NASPRT",   "OPGTKG",   "OMID",     "PRTPCOEF", "SESDAMP",  "BIGSTRN",  "CURVPLOT", "SECOMB",
+    "TINY",     "ADSTAT",   "PEDGEP",   "EPPRT",    "OPTEXIT",  "OPPHIPA",  "PROUT",    "RMSINT",
+    "XFLAG",    NULL};
+
+/* A PARAM's V1 as YES or NO. */
+static fbStatus fb_param_yesno(const fbBdfCard *c, int *out, fbError *err) {
+  if (fb_bdf_blank(c, 2)) return fb_bdf_field_error(c, 2, "V1", "YES or NO", err);
+  if (!strcasecmp(c->f[2], "YES"))
+    *out = 1;
+  else if (!strcasecmp(c->f[2], "NO"))
+    *out = 0;
+  else
+    return fb_bdf_field_error(c, 2, "V1", "YES or NO", err);
+  return FB_OK;
+}
+
+/* PARAM N V1: those that change K or M applied (WTMASS, COUPMASS, AUTOSPC), K6ROT and GRDPNT
+ * recorded (no shells; the weight output's reference point), SNORM, AUTOMSET and RESVEC
+ * without effect on this reader's elements, the output-only ones noted; any other refused. */
 static fbStatus fb_card_param(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   if (fb_bdf_blank(c, 1)) return fb_bdf_field_error(c, 1, "N", "a parameter name", err);
   const char *n = c->f[1];
   fbBdfDeck *d = p->deck;
-  if (!strcasecmp(n, "COUPMASS")) return fb_bdf_int(c, 2, "V1", 0, 0, &d->coupmass, err);
-  if (!strcasecmp(n, "WTMASS")) {
+  if (!strcasecmp(n, "COUPMASS")) {
+    FB_TRY(fb_bdf_int(c, 2, "V1", 0, 0, &d->coupmass, err));
+  } else if (!strcasecmp(n, "WTMASS")) {
     FB_TRY(fb_bdf_real(c, 2, "V1", 0, 1.0, &d->wtmass, err));
-    if (d->wtmass <= 0) return fb_bdf_field_error(c, 2, "V1", "a factor > 0", err);
+    if (!(d->wtmass > 0)) return fb_bdf_field_error(c, 2, "V1", "a factor > 0", err);
+  } else if (!strcasecmp(n, "AUTOSPC")) {
+    FB_TRY(fb_param_yesno(c, &d->autospc, err));
+  } else if (!strcasecmp(n, "K6ROT")) {
+    FB_TRY(fb_bdf_real(c, 2, "V1", 0, 100.0, &d->k6rot, err));
+    if (!(d->k6rot >= 0)) return fb_bdf_field_error(c, 2, "V1", "a factor >= 0", err);
+  } else if (!strcasecmp(n, "GRDPNT")) {
+    FB_TRY(fb_bdf_int(c, 2, "V1", 0, -1, &d->grdpnt, err));
+    if (d->grdpnt < -1) return fb_bdf_field_error(c, 2, "V1", "a grid id, 0 or -1", err);
+  } else if (!strcasecmp(n, "SNORM") || !strcasecmp(n, "AUTOMSET") || !strcasecmp(n, "RESVEC")) {
+    return FB_OK; /* shell normals, MPC dependents, NASTRAN's residual vectors: README */
+  } else {
+    size_t i = 0;
+    while (fb_param_output[i] && strcasecmp(n, fb_param_output[i]))
+      i++;
+    if (!fb_param_output[i])
+      return fb_bdf_field_error(c, 1, "N",
+                                "a PARAM that changes K or M (WTMASS, COUPMASS, AUTOSPC, K6ROT, "
+                                "GRDPNT) or one that only steers output (POST, PRTMAXIM, ...)",
+                                err);
+    fb_bdf_note(d->ignored_params, sizeof d->ignored_params, fb_param_output[i]);
     return FB_OK;
   }
-  if (!strcasecmp(n, "AUTOSPC")) {
-    if (!strcasecmp(c->f[2], "YES"))
-      d->autospc = 1;
-    else if (!strcasecmp(c->f[2], "NO"))
-      d->autospc = 0;
-    else
-      return fb_bdf_field_error(c, 2, "V1", "YES or NO", err);
-    return FB_OK;
-  }
-  /* Parameters that only steer output or elements this reader does not have. */
-  static const char *const ignored[] = {"GRDPNT",  "K6ROT",    "POST",     "POSTEXT", "OUGCORD",
-                                        "PRGPST",  "MAXRATIO", "SNORM",    "NOCOMPS", "PATVER",
-                                        "BAILOUT", "EST",      "AUTOMSET", "RESVEC",  NULL};
-  for (size_t i = 0; ignored[i]; i++)
-    if (!strcasecmp(n, ignored[i])) return FB_OK;
-  return fb_bdf_field_error(c, 1, "N",
-                            "a supported PARAM (COUPMASS, WTMASS, AUTOSPC, or an "
-                            "output-only one such as GRDPNT, POST)",
-                            err);
+  return fb_bdf_no_more(c, 3, err);
 }
 
 static fbStatus fb_card_eigrl(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
@@ -506,25 +535,6 @@ fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
                       c->file, c->line0, c->col[0], c->name);
 }
 
-void fb_bdf_case_line(fbBdfParse *p, const char *line) {
-  char key[32] = "";
-  size_t k = 0;
-  const char *s = line;
-  while (*s == ' ')
-    s++;
-  while (*s && (isalnum((unsigned char)*s) || *s == '_') && k + 1 < sizeof key)
-    key[k++] = (char)toupper((unsigned char)*s++);
-  key[k] = '\0';
-  if (*s == '(') s = strchr(s, ')') ? strchr(s, ')') + 1 : s;
-  while (*s == ' ')
-    s++;
-  if (*s != '=') return;
-  int v = 0;
-  if (sscanf(s + 1, "%d", &v) != 1) return;
-  if (!strcmp(key, "SPC")) p->deck->case_spc = v;
-  if (!strcmp(key, "METHOD")) p->deck->case_method = v;
-}
-
 static int fb_grid_cmp(const void *a, const void *b) {
   int x = ((const fbBdfGrid *)a)->id, y = ((const fbBdfGrid *)b)->id;
   return (x > y) - (x < y);
@@ -548,6 +558,32 @@ long fb_bdf_grid_index(const fbBdfDeck *d, int id) {
       return fb_error_set(err, FB_ERR_INPUT, "%s:%d: %s: grid %d is not defined", (loc).file,      \
                           (loc).line, (what), (id));                                               \
   } while (0)
+
+/* What the case control and the PARAMs name exists: the SPC set, the EIGRL of METHOD, the
+ * GRDPNT grid (NASTRAN stops on each). */
+static fbStatus fb_bdf_control_refs(const fbBdfDeck *d, fbError *err) {
+  size_t i = 0;
+  while (d->case_spc > 0 && i < d->nspc && d->spcs[i].sid != d->case_spc)
+    i++;
+  if (d->case_spc > 0 && i == d->nspc)
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d: case control SPC = %d: expected an SPC or SPC1 set %d in the "
+                        "bulk data, found none",
+                        d->case_spc_at.file, d->case_spc_at.line, d->case_spc, d->case_spc);
+  i = 0;
+  while (d->case_method > 0 && i < d->neigrl && d->eigrls[i].sid != d->case_method)
+    i++;
+  if (d->case_method > 0 && i == d->neigrl)
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d: case control METHOD = %d: expected an EIGRL %d in the bulk data, "
+                        "found none",
+                        d->case_method_at.file, d->case_method_at.line, d->case_method,
+                        d->case_method);
+  if (d->grdpnt > 0 && fb_bdf_grid_index(d, d->grdpnt) < 0)
+    return fb_error_set(err, FB_ERR_INPUT, "PARAM GRDPNT %d: grid %d is not defined", d->grdpnt,
+                        d->grdpnt);
+  return FB_OK;
+}
 
 /* Sort grids, check ids and references, resolve CELAS1 through PELAS and CONM2 CID=-1. */
 fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
@@ -592,5 +628,6 @@ fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
     for (int k = 0; k < d->rbe2s[i].ndep; k++)
       FB_NEED_GRID(d->rbe2s[i].loc, d->rbe2s[i].dep[k], "RBE2 GM");
   }
+  FB_TRY(fb_bdf_control_refs(d, err));
   return fb_bdf_props_finish(d, err);
 }

@@ -29,12 +29,26 @@ typedef struct fbBdfParse {
   int group;                /* open group, -1 none */
   int depth;                /* INCLUDE depth */
   int done;                 /* ENDDATA seen */
+  int ctl_cont;             /* the previous control line ended with ',' (continued) */
+  int ctl_plot;             /* inside an OUTPUT(PLOT/XYPLOT/...) section */
+  int nsubcase;             /* SUBCASEs met */
+  int sub_id, sub_line;     /* the open SUBCASE and its line */
+  int g_spc, g_method;      /* global (above the first SUBCASE) selections, 0 none */
+  int s_spc, s_method;      /* the open SUBCASE's own selections, -1 none */
+  fbBdfLoc g_spc_at, g_method_at, s_spc_at, s_method_at;
 } fbBdfParse;
+
+/* One executive or case control line (bdf_control.c); in_case 0: executive, 1: case control.
+ * Sets *is_param for a case control PARAM, which the caller reads as a bulk PARAM card. */
+fbStatus fb_bdf_control_line(fbBdfParse *p, const char *line, const char *file, int lineno,
+                             int in_case, int *is_param, fbError *err);
+/* End of the case control (BEGIN BULK): the SUBCASEs' selections resolved into the deck. */
+fbStatus fb_bdf_control_end(fbBdfParse *p, const char *file, fbError *err);
+/* Append name to a ", "-separated list of size bytes, once. */
+void fb_bdf_note(char *list, size_t size, const char *name);
 
 /* Interpret one card into the deck (bdf_cards.c). */
 fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err);
-/* Case control line "KEY = value" (bdf_cards.c): reads SPC and METHOD. */
-void fb_bdf_case_line(fbBdfParse *p, const char *line);
 /* Resolve derived data after all cards: PELAS into CELAS1, checks of references. */
 fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err);
 

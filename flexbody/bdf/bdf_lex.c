@@ -344,12 +344,16 @@ static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file, c
     }
     if (!in_bulk) {
       if (is_comment || fb_is_blank(buf)) continue;
-      if (fb_is_begin_bulk(buf))
+      int is_param = 0;
+      if (fb_is_begin_bulk(buf)) {
         in_bulk = 1;
-      else if (fb_starts(buf, "CEND"))
+        st = fb_bdf_control_end(p, file, err);
+      } else if (!in_case && fb_starts(buf, "CEND")) {
         in_case = 1;
-      else if (in_case)
-        fb_bdf_case_line(p, buf);
+      } else if ((st = fb_bdf_control_line(p, buf, file, line, in_case, &is_param, err)) == FB_OK &&
+                 is_param) { /* a case control PARAM: read as the bulk data card */
+        st = fb_card_start(&c, buf, file, line, -1, err) ? fb_bdf_card(p, &c, err) : err->status;
+      }
       continue;
     }
     if (is_comment) {
@@ -402,6 +406,8 @@ static fbStatus fb_bdf_parse(const char *text, size_t len, const char *name, con
   if (!d) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   d->wtmass = 1.0;
   d->autospc = 1;
+  d->k6rot = 100.0;
+  d->grdpnt = -1;
   d->checksum = fb_fnv1a(FB_FNV1A_INIT, text, len);
   fbBdfParse p = {0};
   p.deck = d;
@@ -418,6 +424,14 @@ static fbStatus fb_bdf_parse(const char *text, size_t len, const char *name, con
     fb_bdf_free(d);
     return st;
   }
+  if (d->ignored_params[0])
+    fb_log(FB_LOG_WARNING, "%s: PARAMs that only steer NASTRAN's output, ignored: %s", name,
+           d->ignored_params);
+  if (d->ignored_control[0])
+    fb_log(FB_LOG_WARNING,
+           "%s: case control output requests and inputs of other solutions, ignored "
+           "(flexride writes its own outputs): %s",
+           name, d->ignored_control);
   *out = d;
   return FB_OK;
 }

@@ -125,13 +125,20 @@ typedef struct fbBdfDeck {
   fbBdfEigrl *eigrls;
   fbBdfPelas *pelas;
   fbBdfGroup *groups;
-  int case_spc;      /* SPC set selected in case control, 0 none */
-  int case_method;   /* METHOD set selected in case control, 0 none */
-  int coupmass;      /* PARAM,COUPMASS > 0: consistent beam mass */
-  double wtmass;     /* PARAM,WTMASS (default 1) */
-  int autospc;       /* PARAM,AUTOSPC (default 1: YES) */
-  uint64_t checksum; /* FNV-1a 64 of the bytes of every file read, in reading order */
-  size_t nfiles;     /* file names kept for locations */
+  int case_spc;              /* SPC set selected in case control, 0 none */
+  int case_method;           /* METHOD set selected in case control, 0 none */
+  fbBdfLoc case_spc_at;      /* the case control line that selects the SPC set */
+  fbBdfLoc case_method_at;   /* the case control line that selects the METHOD */
+  int sol;                   /* SOL of the executive control (103, ...), 0 none */
+  int coupmass;              /* PARAM,COUPMASS > 0: consistent beam mass */
+  double wtmass;             /* PARAM,WTMASS (default 1) */
+  int autospc;               /* PARAM,AUTOSPC (default 1: YES) */
+  double k6rot;              /* PARAM,K6ROT (default 100): recorded; acts on shells only */
+  int grdpnt;                /* PARAM,GRDPNT reference grid of the weight output (-1 none) */
+  char ignored_params[256];  /* output-only PARAMs met, "PRTMAXIM, POST" ("" none) */
+  char ignored_control[256]; /* output requests and other case control not used, likewise */
+  uint64_t checksum;         /* FNV-1a 64 of the bytes of every file read, in reading order */
+  size_t nfiles;             /* file names kept for locations */
   char **files;
 } fbBdfDeck;
 
