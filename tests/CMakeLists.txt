@@ -203,6 +203,10 @@ add_test(NAME golden_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_out
 # punched modes) refused before any work, on a 24-DOF frame: exit 2, message, nothing written.
 add_test(NAME cli_body_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_input.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# decks as NASTRAN users write them (executive and case control, PARAMs, scalar springs)
+# against analytic frequencies, and their bad input refused at file:line:col.
+add_test(NAME cli_body_deck COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_deck.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # fr_add_fuzz(NAME LIBS lib... [INPUTS pattern...]): the harness fuzz/fuzz_NAME.c as
 # fuzz_NAME_replay, run under ctest over its committed corpus fuzz/corpus_NAME (every file,
 # crash regressions included) and the INPUTS (glob patterns or files); with
