@@ -214,6 +214,63 @@ static void test_springs_and_eigrl(void **state) {
   fb_bdf_free(d);
 }
 
+/* Warnings the reader logs, counted. */
+static int n_warnings;
+static char last_warning[1024];
+static void count_warning(fbLogLevel level, const char *msg, void *user) {
+  (void)user;
+  if (level != FB_LOG_WARNING) return;
+  n_warnings++;
+  snprintf(last_warning, sizeof last_warning, "%s", msg);
+}
+
+/* PARAM: WTMASS, COUPMASS, AUTOSPC applied, K6ROT and GRDPNT recorded (NASTRAN's defaults
+ * 100 and -1 when absent), output-only PARAMs listed once in one warning, a bad value refused
+ * at its field and an unknown PARAM or card refused by name. */
+static void test_params(void **state) {
+  (void)state;
+  fbBdfDeck *d = parse("GRID,1\n");
+  assert_true(d->wtmass == 1.0 && d->k6rot == 100.0);
+  assert_int_equal(d->grdpnt, -1);
+  assert_int_equal(d->autospc, 1);
+  assert_int_equal(d->coupmass, 0);
+  assert_string_equal(d->ignored_params, "");
+  fb_bdf_free(d);
+  fb_log_set_handler(count_warning, NULL);
+  n_warnings = 0;
+  d = parse("GRID,1\nPARAM,WTMASS,0.00259\nPARAM,COUPMASS,1\nPARAM,AUTOSPC,NO\n"
+            "PARAM,K6ROT,0.\nPARAM,GRDPNT,1\nPARAM,PRTMAXIM,YES\nPARAM,POST,-1\n"
+            "PARAM   PRTMAXIM     YES\nPARAM,OGEOM,NO\nPARAM,AUTOSKIP,YES\nPARAM,NOCOMPS,-1\n"
+            "PARAM,MAXRATIO,1.e7\nPARAM,BAILOUT,-1\nPARAM,SNORM,20.\n");
+  fb_log_set_handler(NULL, NULL);
+  assert_true(d->wtmass == 0.00259 && d->k6rot == 0.0);
+  assert_int_equal(d->coupmass, 1);
+  assert_int_equal(d->autospc, 0);
+  assert_int_equal(d->grdpnt, 1);
+  assert_string_equal(d->ignored_params, "PRTMAXIM, POST, OGEOM, AUTOSKIP, NOCOMPS, MAXRATIO, "
+                                         "BAILOUT");
+  assert_int_equal(n_warnings, 1);
+  assert_non_null(strstr(last_warning, "c.bdf: PARAMs that only steer NASTRAN's output, ignored: "
+                                       "PRTMAXIM, POST, OGEOM"));
+  fb_bdf_free(d);
+  parse_fails("PARAM,WTMASS,-1.\n",
+              "c.bdf:1:14: PARAM field 3 (V1): expected a factor > 0, found '-1.'");
+  parse_fails("PARAM,WTMASS\n", "c.bdf:1:1: PARAM field 3 (V1): expected a real number, found "
+                                "'blank'");
+  parse_fails("PARAM,COUPMASS,X\n",
+              "c.bdf:1:16: PARAM field 3 (V1): expected an integer, found 'X'");
+  parse_fails("PARAM,AUTOSPC\n", "PARAM field 3 (V1): expected YES or NO, found 'blank'");
+  parse_fails("PARAM,AUTOSPC,MAYBE\n", "c.bdf:1:15: PARAM field 3 (V1): expected YES or NO");
+  parse_fails("PARAM,K6ROT,-5.\n", "c.bdf:1:13: PARAM field 3 (V1): expected a factor >= 0");
+  parse_fails("PARAM,GRDPNT,-2\n", "c.bdf:1:14: PARAM field 3 (V1): expected a grid id, 0 or -1");
+  parse_fails("GRID,1\nPARAM,GRDPNT,7\n", "PARAM GRDPNT 7: grid 7 is not defined");
+  parse_fails("PARAM,WTMASS,1.,2.\n", "c.bdf:1:17: PARAM field 4 (unused): expected blank");
+  parse_fails("PARAM,LGDISP,1\n", "c.bdf:1:7: PARAM field 2 (N): expected a PARAM that changes K "
+                                  "or M (WTMASS, COUPMASS, AUTOSPC, K6ROT, GRDPNT) or one that "
+                                  "only steers output (POST, PRTMAXIM, ...), found 'LGDISP'");
+  parse_fails("GRID,1\nPSHELL,1,1,0.01\n", "c.bdf:2:1: unsupported bulk data card 'PSHELL'");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_grid),
@@ -222,6 +279,7 @@ int main(void) {
       cmocka_unit_test(test_mat1),
       cmocka_unit_test(test_conm2),
       cmocka_unit_test(test_springs_and_eigrl),
+      cmocka_unit_test(test_params),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

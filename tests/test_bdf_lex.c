@@ -101,9 +101,10 @@ static void test_reals(void **state) {
 
 static void test_control_and_groups(void **state) {
   (void)state;
-  const char *t = "SOL 103\nCEND\nTITLE = x\nSPCFORCES = ALL\nSPC = 7\nMETHOD(STRUCTURE) = 3\n"
-                  "BEGIN BULK\nGRID,1,,0.,0.,0.\nSPC1,7,123,1\nEIGRL,3,,,2\n$GROUP STRUT_FL\nGRID,2,,1.,0.,0.\n"
-                  "CELAS2,1,10.,1,1,2,1\n$ END GROUP\nCELAS2,2,10.,1,2,2,2\nENDDATA\nGARBAGE\n";
+  const char *t =
+      "SOL 103\nCEND\nTITLE = x\nSPCFORCES = ALL\nSPC = 7\nMETHOD(STRUCTURE) = 3\n"
+      "BEGIN BULK\nGRID,1,,0.,0.,0.\nSPC1,7,123,1\nEIGRL,3,,,2\n$GROUP STRUT_FL\nGRID,2,,1.,0.,0.\n"
+      "CELAS2,1,10.,1,1,2,1\n$ END GROUP\nCELAS2,2,10.,1,2,2,2\nENDDATA\nGARBAGE\n";
   fbBdfDeck *d = parse_ok(t);
   /* the same input cut short of ENDDATA: truncated */
   char cut[512];
@@ -119,6 +120,67 @@ static void test_control_and_groups(void **state) {
   fb_bdf_free(d);
   parse_fails("$GROUP A\nGRID,1\n", "$GROUP A is not closed");
   parse_fails("$END GROUP\n", "t.bdf:1:1: $END GROUP without an open $GROUP");
+}
+
+/* Executive and case control as real decks have them: statements without effect skipped
+ * (ASSIGN continued, TIME, titles, SET continued, ECHO), SOL read, SUBCASE selections over
+ * the global ones, abbreviations (DISP, SPCF), plot sections skipped, output requests listed
+ * once, a case control PARAM read as the bulk card; anything else refused at line:col. */
+static void test_case_control(void **state) {
+  (void)state;
+  const char *bulk = "BEGIN BULK\nGRID,1,,0.,0.,0.\nSPC1,2,123,1\nSPC1,7,123,1\nEIGRL,3,,,2\n"
+                     "EIGRL,4,,,5\nENDDATA\n";
+  char t[2048];
+  snprintf(t, sizeof t,
+           "NASTRAN SYSTEM(151)=1\nID a,b\nASSIGN OUTPUT2='x.op2',\n  UNIT=12\nSOL SEMODES\n"
+           "TIME 5\nDIAG 8\nCEND\nTITLE = SPC = 5 in a title\nECHO = NONE\nSPC = 2\n"
+           "METHOD = 3\nSET 1 = 1,\n  SPC, 3\nPARAM,POST,-1\nSUBCASE 10\n  SPC = 7\n"
+           "  DISP(PLOT) = ALL\n  SPCF = ALL\n  STRESS = 1\n  DISP = 1\nOUTPUT(XYPLOT)\n"
+           "XYPLOT DISP / 1(T1)\nFOO BAR\n%s",
+           bulk);
+  fbBdfDeck *d = parse_ok(t);
+  assert_int_equal(d->sol, 103);
+  assert_int_equal(d->case_spc, 7);    /* the subcase's */
+  assert_int_equal(d->case_method, 3); /* the global one */
+  assert_int_equal(d->case_spc_at.line, 17);
+  assert_int_equal(d->case_method_at.line, 12);
+  assert_string_equal(d->ignored_params, "POST");
+  assert_string_equal(d->ignored_control, "DISPLACEMENT, SPCFORCES, STRESS, OUTPUT(XYPLOT)");
+  fb_bdf_free(d);
+  /* no case control selection: none */
+  snprintf(t, sizeof t, "SOL 103\nCEND\n%s", bulk);
+  d = parse_ok(t);
+  assert_int_equal(d->case_spc, 0);
+  assert_int_equal(d->case_method, 0);
+  fb_bdf_free(d);
+  static const struct {
+    const char *ctl, *msg;
+  } bad[] = {
+      {"SOL 103\nALTER 'x'\nCEND\n", "t.bdf:2:1: executive control: expected a statement "
+                                     "without effect on the model"},
+      {"SOL 200\nCEND\n", "t.bdf:1:5: SOL: expected 103 or SEMODES"},
+      {"CEND\n  MPC = 4\n", "t.bdf:2:3: case control: expected a statement flexride reads (SPC, "
+                            "METHOD, SUBCASE, PARAM) or skips (titles, ECHO, SET, output "
+                            "requests), found 'MPC' (MPC equations unsupported)"},
+      {"CEND\nSUPORT1 = 3\n", "t.bdf:2:1: case control: expected a statement flexride reads"},
+      {"CEND\nSPC = ALL\n", "t.bdf:2:7: case control SPC: expected a set id > 0, found 'ALL'"},
+      {"CEND\nSPC = 0\n", "t.bdf:2:7: case control SPC: expected a set id > 0, found '0'"},
+      {"CEND\nSPC = 5\n", "t.bdf:2: case control SPC = 5: expected an SPC or SPC1 set 5"},
+      {"CEND\nMETHOD = 9\n", "t.bdf:2: case control METHOD = 9: expected an EIGRL 9"},
+      {"CEND\nSUBCASE 1\nSPC = 2\nSUBCASE 2\nSPC = 7\n",
+       "t.bdf:4:1: SUBCASE 2: expected the SPC and METHOD of the first SUBCASE (SPC 2, METHOD 0"},
+      {"CEND\nPARAM,WTMASS,0.\n", "t.bdf:2:14: PARAM field 3 (V1): expected a factor > 0"},
+  };
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    snprintf(t, sizeof t, "%s%s", bad[i].ctl, bulk);
+    parse_fails(t, bad[i].msg);
+  }
+  /* subcases that agree are one set of modes */
+  snprintf(t, sizeof t, "CEND\nSPC = 2\nSUBCASE 1\nMETHOD = 4\nSUBCASE 2\nMETHOD = 4\n%s", bulk);
+  d = parse_ok(t);
+  assert_int_equal(d->case_spc, 2);
+  assert_int_equal(d->case_method, 4);
+  fb_bdf_free(d);
 }
 
 static void write_file(const char *path, const char *text) {
@@ -222,7 +284,7 @@ int main(void) {
       cmocka_unit_test(test_field_formats), cmocka_unit_test(test_continuations),
       cmocka_unit_test(test_reals),         cmocka_unit_test(test_control_and_groups),
       cmocka_unit_test(test_include),       cmocka_unit_test(test_errors),
-      cmocka_unit_test(test_long_lines),
+      cmocka_unit_test(test_long_lines),    cmocka_unit_test(test_case_control),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -25,34 +25,33 @@ void fb_bdf_note(char *list, size_t size, const char *name) {
 /* Executive statements that do not change the model or the modes (file management, run time,
  * echo, diagnostics, the solver's domain options). */
 static const char *const fb_exec_skip[] = {
-    "ID",     "TIME",   "ASSIGN", "INIT", "EXPAND", "DIAG", "ECHOON", "ECHOOFF", "APP",
-    "GEOMCHECK", "DOMAINSOLVER", "NASTRAN", "SOL",  "CEND", NULL};
+    "ID",  "TIME",      "ASSIGN",       "INIT",    "EXPAND", "DIAG", "ECHOON", "ECHOOFF",
+    "APP", "GEOMCHECK", "DOMAINSOLVER", "NASTRAN", "SOL",    "CEND", NULL};
 
 /* SOLs whose structure is linear and whose normal modes are those of SOL 103. */
 static const struct {
   const char *name;
   int sol;
-} fb_sols[] = {{"103", 103},     {"SEMODES", 103}, {"101", 101},     {"SESTATIC", 101},
-               {"108", 108},     {"SEDFREQ", 108}, {"109", 109},     {"SEDTRAN", 109},
-               {"110", 110},     {"SEMCEIG", 110}, {"111", 111},     {"SEMFREQ", 111},
-               {"112", 112},     {"SEMTRAN", 112}};
+} fb_sols[] = {{"103", 103}, {"SEMODES", 103}, {"101", 101}, {"SESTATIC", 101},
+               {"108", 108}, {"SEDFREQ", 108}, {"109", 109}, {"SEDTRAN", 109},
+               {"110", 110}, {"SEMCEIG", 110}, {"111", 111}, {"SEMFREQ", 111},
+               {"112", 112}, {"SEMTRAN", 112}};
 
 /* Case control statements without effect on the normal modes: titles, echo, sets, paging,
  * superelement selection. Skipped without a word. */
 static const char *const fb_case_skip[] = {
-    "TITLE", "SUBTITLE", "LABEL", "ECHO",  "ECHOON", "ECHOOFF", "LINE", "MAXLINES",
-    "PAGE",  "SET",      "SEALL", "SUPER", "ANALYSIS", "SKIP", "SUBCOM", "SUBSEQ", NULL};
+    "TITLE", "SUBTITLE", "LABEL", "ECHO",     "ECHOON", "ECHOOFF", "LINE",   "MAXLINES", "PAGE",
+    "SET",   "SEALL",    "SUPER", "ANALYSIS", "SKIP",   "SUBCOM",  "SUBSEQ", NULL};
 
 /* Case control statements that request output or steer other solutions (loads, frequency
  * response): accepted, listed in one warning (flexride writes its own outputs). */
 static const char *const fb_case_output[] = {
-    "DISPLACEMENT", "VECTOR",      "PRESSURE", "SPCFORCES", "MPCFORCES", "OLOAD",
-    "FORCE",        "ELFORCE",     "STRESS",   "ELSTRESS",  "STRAIN",    "ESE",
-    "EKE",          "EDE",         "GPFORCE",  "GPSTRESS",  "GPKE",      "VELOCITY",
-    "ACCELERATION", "MEFFMASS",    "GROUNDCHECK", "WEIGHTCHECK", "MODALKE", "MODALSE",
-    "SVECTOR",      "SDISPLACEMENT", "ELSUM",  "MPRES",     "OUTPUT",    "LOAD",
-    "DLOAD",        "FREQUENCY",   "SDAMPING", "TSTEP",     "RANDOM",    "IC",
-    NULL};
+    "DISPLACEMENT", "VECTOR",   "PRESSURE", "SPCFORCES", "MPCFORCES",     "OLOAD",    "FORCE",
+    "ELFORCE",      "STRESS",   "ELSTRESS", "STRAIN",    "ESE",           "EKE",      "EDE",
+    "GPFORCE",      "GPSTRESS", "GPKE",     "VELOCITY",  "ACCELERATION",  "MEFFMASS", "GROUNDCHECK",
+    "WEIGHTCHECK",  "MODALKE",  "MODALSE",  "SVECTOR",   "SDISPLACEMENT", "ELSUM",    "MPRES",
+    "OUTPUT",       "LOAD",     "DLOAD",    "FREQUENCY", "SDAMPING",      "TSTEP",    "RANDOM",
+    "IC",           NULL};
 
 /* Index of key in list: exact, or NASTRAN's abbreviation (at least 4 leading characters). */
 static int fb_ctl_find(const char *const *list, const char *key) {
