@@ -202,6 +202,11 @@ static void test_springs_and_eigrl(void **state) {
   parse_fails(t, "c.bdf:2:10: CELAS2 field 3 (K): expected a stiffness >= 0, found '-1.e5'");
   snprintf(t, sizeof t, "%sCELAS1,1,2,1,3\nPELAS,2,1.e5,,,3,-4.\n", g);
   parse_fails(t, "c.bdf:3:18: PELAS field 7 (K): expected a stiffness >= 0, found '-4.'");
+  snprintf(t, sizeof t, "%sCELAS2,1,1.e5,1,3,1,3\n", g);
+  parse_fails(t, "c.bdf:2:19: CELAS2 field 6 (G2): expected a grid or component other than G1, "
+                 "C1, found '1'");
+  snprintf(t, sizeof t, "%sCELAS2,1,1.e5,1,3,1,2\n", g); /* two DOFs of one grid */
+  fb_bdf_free(parse(t));
   parse_fails("EIGRL,1,,,-3\n", "EIGRL field 5 (ND): expected a number of modes >= 0");
   parse_fails("EIGRL,1,100.,10.\n", "EIGRL field 4 (V2): expected a frequency > V1");
   /* a THRU range of 2e8 ids (one entry per id ran out of memory) is one entry */
@@ -263,7 +268,7 @@ static void test_params(void **state) {
   parse_fails("PARAM,AUTOSPC,MAYBE\n", "c.bdf:1:15: PARAM field 3 (V1): expected YES or NO");
   parse_fails("PARAM,K6ROT,-5.\n", "c.bdf:1:13: PARAM field 3 (V1): expected a factor >= 0");
   parse_fails("PARAM,GRDPNT,-2\n", "c.bdf:1:14: PARAM field 3 (V1): expected a grid id, 0 or -1");
-  parse_fails("GRID,1\nPARAM,GRDPNT,7\n", "PARAM GRDPNT 7: grid 7 is not defined");
+  parse_fails("GRID,1\nPARAM,GRDPNT,7\n", "c.bdf:2: PARAM GRDPNT 7: grid 7 is not defined");
   parse_fails("PARAM,WTMASS,1.,2.\n", "c.bdf:1:17: PARAM field 4 (unused): expected blank");
   parse_fails("PARAM,LGDISP,1\n", "c.bdf:1:7: PARAM field 2 (N): expected a PARAM that changes K "
                                   "or M (WTMASS, COUPMASS, AUTOSPC, K6ROT, GRDPNT) or one that "

@@ -257,6 +257,8 @@ static fbStatus fb_card_celas(fbBdfParse *p, const fbBdfCard *c, int type, fbErr
   if (s->c1 < 1 || s->c1 > 6) return fb_bdf_field_error(c, 4, "C1", "a component 1-6", err);
   if (s->g2 && (s->c2 < 1 || s->c2 > 6))
     return fb_bdf_field_error(c, 6, "C2", "a component 1-6", err);
+  if (s->g2 == s->g1 && s->c2 == s->c1) /* QRG: the two connection points must differ */
+    return fb_bdf_field_error(c, 5, "G2", "a grid or component other than G1, C1", err);
   if (type == 2) {
     double ge, sc;
     FB_TRY(fb_bdf_real(c, 7, "GE", 1, 0.0, &ge, err));
@@ -461,6 +463,7 @@ static fbStatus fb_card_param(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   } else if (!strcasecmp(n, "GRDPNT")) {
     FB_TRY(fb_bdf_int(c, 2, "V1", 0, -1, &d->grdpnt, err));
     if (d->grdpnt < -1) return fb_bdf_field_error(c, 2, "V1", "a grid id, 0 or -1", err);
+    d->grdpnt_at = fb_loc(c);
   } else if (!strcasecmp(n, "SNORM") || !strcasecmp(n, "AUTOMSET") || !strcasecmp(n, "RESVEC")) {
     return FB_OK; /* shell normals, MPC dependents, NASTRAN's residual vectors: README */
   } else {
@@ -580,8 +583,8 @@ static fbStatus fb_bdf_control_refs(const fbBdfDeck *d, fbError *err) {
                         d->case_method_at.file, d->case_method_at.line, d->case_method,
                         d->case_method);
   if (d->grdpnt > 0 && fb_bdf_grid_index(d, d->grdpnt) < 0)
-    return fb_error_set(err, FB_ERR_INPUT, "PARAM GRDPNT %d: grid %d is not defined", d->grdpnt,
-                        d->grdpnt);
+    return fb_error_set(err, FB_ERR_INPUT, "%s:%d: PARAM GRDPNT %d: grid %d is not defined",
+                        d->grdpnt_at.file, d->grdpnt_at.line, d->grdpnt, d->grdpnt);
   return FB_OK;
 }
 

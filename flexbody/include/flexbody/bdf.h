@@ -135,6 +135,7 @@ typedef struct fbBdfDeck {
   int autospc;               /* PARAM,AUTOSPC (default 1: YES) */
   double k6rot;              /* PARAM,K6ROT (default 100): recorded; acts on shells only */
   int grdpnt;                /* PARAM,GRDPNT reference grid of the weight output (-1 none) */
+  fbBdfLoc grdpnt_at;        /* the PARAM,GRDPNT card */
   char ignored_params[256];  /* output-only PARAMs met, "PRTMAXIM, POST" ("" none) */
   char ignored_control[256]; /* output requests and other case control not used, likewise */
   uint64_t checksum;         /* FNV-1a 64 of the bytes of every file read, in reading order */
