@@ -51,6 +51,8 @@ typedef struct frModesCli {
   size_t nifc, nnodes;
 } frModesCli;
 
+static int fr_modes_args_check(frModesCli *r);
+
 static int fr_modes_args(int argc, char **argv, frModesCli *r) {
   for (int i = 1; i < argc; i++) {
     const char *o = argv[i];
@@ -99,6 +101,11 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
       return 2;
     }
   }
+  return fr_modes_args_check(r);
+}
+
+/* The options together: a deck, an output folder, no exclusive pair. */
+static int fr_modes_args_check(frModesCli *r) {
   if (!r->body.path) return fr_cli_usage("modes", "expected a BODY deck");
   if (!r->out &&
       !(r->out = fr_cli_default_out("modes", r->body.path, "", r->outbuf, sizeof r->outbuf)))
