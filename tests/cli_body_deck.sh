@@ -84,6 +84,11 @@ sed 's/^PARAM,POST,-1/PARAM,WTMASS,0.25/' chain.bdf > wt.bdf
 near "$(freq wt 1)" "$(awk -v f="$f1" 'BEGIN { printf "%.12g", 2 * f }')" 1e-9 &&
   near "$(freq wt 2)" "$(awk -v f="$f2" 'BEGIN { printf "%.12g", 2 * f }')" 1e-9 || fail "wtmass: $(freq wt 1) $(freq wt 2)"
 
+# CONM1 with the same unit translational mass: the same two frequencies
+sed 's/^CONM2,12,2,,1\./CONM1,12,2,,1.,,1.,,,+\n+,1./' chain.bdf > conm1.bdf
+"$fr" modes conm1.bdf -q --out conm1 2> /dev/null || fail "conm1 run"
+near "$(freq conm1 1)" "$f1" 1e-9 && near "$(freq conm1 2)" "$f2" 1e-9 || fail "conm1: $(freq conm1 1) $(freq conm1 2)"
+
 # A steel rod cantilever (20 CBAR, consistent mass) selected by SPC = 1: the cantilever roots
 # 1.8751^2, 4.6941^2; --free: the free-free roots 4.7300^2, 7.8532^2 after six rigid modes.
 {

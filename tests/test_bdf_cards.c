@@ -276,6 +276,28 @@ static void test_params(void **state) {
   parse_fails("GRID,1\nPSHELL,1,1,0.01\n", "c.bdf:2:1: unsupported bulk data card 'PSHELL'");
 }
 
+/* CONM1: the lower triangle by rows over three lines, symmetric; CID other than 0, a mass
+ * matrix with a negative eigenvalue, an undefined grid and a 25th field refused. */
+static void test_conm1(void **state) {
+  (void)state;
+  fbBdfDeck *d = parse("GRID,1\nCONM1,7,1,,2.,0.1,3.,,,+\n+,4.,,,,5.,,,0.2\n+,,6.,,,,,,7.\n");
+  assert_int_equal(d->nconm1, 1);
+  const fbBdfConm1 *m = &d->conm1s[0];
+  assert_int_equal(m->id, 7);
+  assert_true(m->m[0][0] == 2.0 && m->m[1][1] == 3.0 && m->m[2][2] == 4.0);
+  assert_true(m->m[3][3] == 5.0 && m->m[4][4] == 6.0 && m->m[5][5] == 7.0);
+  assert_true(m->m[1][0] == 0.1 && m->m[0][1] == 0.1);
+  assert_true(m->m[4][2] == 0.2 && m->m[2][4] == 0.2); /* M53 */
+  fb_bdf_free(d);
+  parse_fails("GRID,1\nCONM1,7,1,2,1.\n",
+              "c.bdf:2:11: CONM1 field 4 (CID): expected 0 or blank (others unsupported)");
+  parse_fails("GRID,1\nCONM1,7,1,,1.,2.,1.\n",
+              "c.bdf:2:1: CONM1 fields M11..M66: expected a positive semi-definite mass matrix");
+  parse_fails("GRID,1\nCONM1,7,1,,-1.\n", "CONM1 fields M11..M66: expected a positive semi");
+  parse_fails("CONM1,7,3,,1.\n", "c.bdf:1: CONM1 G: grid 3 is not defined");
+  parse_fails("GRID,1\nCONM1,7,1,,1.\n+,x\n", "c.bdf:3:3: CONM1 field 2 (M33): expected a real");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_grid),
@@ -285,6 +307,7 @@ int main(void) {
       cmocka_unit_test(test_conm2),
       cmocka_unit_test(test_springs_and_eigrl),
       cmocka_unit_test(test_params),
+      cmocka_unit_test(test_conm1),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

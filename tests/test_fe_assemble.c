@@ -305,12 +305,60 @@ static void test_spc1_thru(void **state) {
   fb_fe_free(fe);
 }
 
+/* CONM1 holding the 6x6 mass matrix that a CONM2 with an offset and an inertia makes
+ * (M = T'mT + diag(0, I), T = [I, -S(r)]) gives the same M and mass properties; with
+ * PARAM,WTMASS both are scaled alike. */
+static void test_conm1_equals_conm2(void **state) {
+  (void)state;
+  const char *g = "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nCELAS2,1,1.e3,1,1,2,1\n";
+  char a[1024], b[2048];
+  snprintf(a, sizeof a, "%sCONM2,5,2,,2.,0.1,0.2,0.3,,+\n+,0.5,0.01,0.6,0.02,0.03,0.7\n", g);
+  /* m = 2, r = (0.1, 0.2, 0.3): m S(r)' blocks and m (r.r I - r r') + I_cg */
+  const double m = 2, r[3] = {0.1, 0.2, 0.3};
+  const double Ic[3][3] = {{0.5, -0.01, -0.02}, {-0.01, 0.6, -0.03}, {-0.02, -0.03, 0.7}};
+  double M[6][6] = {{0}};
+  const double S[3][3] = {{0, -r[2], r[1]}, {r[2], 0, -r[0]}, {-r[1], r[0], 0}};
+  for (int i = 0; i < 3; i++) {
+    M[i][i] = m;
+    for (int j = 0; j < 3; j++) {
+      M[i][3 + j] = M[3 + j][i] = -m * S[i][j]; /* T'mT, T = [I, -S(r)] */
+      double rr = (i == j ? r[0] * r[0] + r[1] * r[1] + r[2] * r[2] : 0) - r[i] * r[j];
+      M[3 + i][3 + j] = m * rr + Ic[i][j];
+    }
+  }
+  /* the lower triangle by rows, M11 in field 5, continued after fields 9 */
+  int n = snprintf(b, sizeof b, "%sCONM1,5,2,", g);
+  int f = 3;
+  for (int i = 0; i < 6; i++)
+    for (int j = 0; j <= i; j++) {
+      f++;
+      n += snprintf(b + n, sizeof b - (size_t)n, ",%.10g", M[i][j]);
+      if (f % 8 == 0 && f < 24) n += snprintf(b + n, sizeof b - (size_t)n, "\n+");
+    }
+  snprintf(b + n, sizeof b - (size_t)n, "\n");
+  for (int wt = 0; wt < 2; wt++) {
+    char a2[1200], b2[2200];
+    snprintf(a2, sizeof a2, "%s%s", wt ? "PARAM,WTMASS,0.5\n" : "", a);
+    snprintf(b2, sizeof b2, "%s%s", wt ? "PARAM,WTMASS,0.5\n" : "", b);
+    fbFeOptions o = fb_fe_options_default();
+    fbFeModel *fa = build(a2, &o), *fb = build(b2, &o);
+    assert_int_equal(fa->n, fb->n);
+    for (size_t k = 0; k < fa->n * fa->n; k++)
+      assert_true(fabs(fa->M[k] - fb->M[k]) <= 1e-14 * (1 + fabs(fa->M[k])));
+    rel_close(fb->mass.mass, wt ? 1.0 : 2.0, 1e-14, "CONM1 mass");
+    rel_close(fb->mass.cg[2], fa->mass.cg[2], 1e-13, "CONM1 cg z");
+    rel_close(fb->mass.I_cg[0][0], fa->mass.I_cg[0][0], 1e-13, "CONM1 Ixx");
+    fb_fe_free(fa);
+    fb_fe_free(fb);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_cantilever),       cmocka_unit_test(test_rbe2_celas2_frame),
       cmocka_unit_test(test_mass_properties),  cmocka_unit_test(test_autospc_and_scaling),
       cmocka_unit_test(test_equivalent_decks), cmocka_unit_test(test_errors),
-      cmocka_unit_test(test_spc1_thru),
+      cmocka_unit_test(test_spc1_thru),        cmocka_unit_test(test_conm1_equals_conm2),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,8 +1,9 @@
 /* NASTRAN bulk-data card interpreter: field accessors with NASTRAN defaults and located errors,
- * and one handler per supported card (GRID, CBAR, CBEAM, CONM2, CELAS1/2, PELAS, RBE2, SPC,
+ * and one handler per supported card (GRID, CBAR, CBEAM, CONM1, CONM2, CELAS1/2, PELAS, RBE2, SPC,
  * SPC1, MAT1, PARAM, EIGRL, and the accepted output-only cards). Sections are in bdf_props.c. */
 #include <ctype.h>
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -237,6 +238,58 @@ static fbStatus fb_card_conm2(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   m->group = cid == -1 ? -2 : c->group; /* -2 marks absolute CG position until resolved */
   m->loc = fb_loc(c);
   p->deck->nconm2++;
+  return FB_OK;
+}
+
+/* Whether a symmetric 6x6 matrix is positive semi-definite (to tol of its largest diagonal
+ * term): Gaussian elimination, a pivot at zero needing a zero row beside it. */
+static int fb_psd6(const double in[6][6]) {
+  double A[6][6], big = 0;
+  memcpy(A, in, sizeof A);
+  for (int k = 0; k < 6; k++)
+    big = fmax(big, fabs(A[k][k]));
+  double tol = 1e-9 * big;
+  for (int k = 0; k < 6; k++) {
+    if (A[k][k] < -tol) return 0;
+    if (A[k][k] <= tol) {
+      for (int j = k + 1; j < 6; j++)
+        if (fabs(A[k][j]) > sqrt(tol * big)) return 0;
+      continue;
+    }
+    for (int i = k + 1; i < 6; i++)
+      for (int j = k + 1; j < 6; j++)
+        A[i][j] -= A[i][k] * A[k][j] / A[k][k];
+  }
+  return 1;
+}
+
+/* CONM1 EID G CID M11 M21 M22 M31 M32 / M33 ... M53 / M54 ... M66: the lower triangle by rows
+ * of a 6x6 mass matrix at G, CID 0 (the basic frame). */
+static fbStatus fb_card_conm1(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
+  if (!FB_PUSH(p, conm1s, nconm1, cap_conm1)) return err->status;
+  fbBdfConm1 *m = &p->deck->conm1s[p->deck->nconm1];
+  memset(m, 0, sizeof *m);
+  int cid;
+  FB_TRY(fb_bdf_int(c, 1, "EID", 0, 0, &m->id, err));
+  FB_TRY(fb_bdf_int(c, 2, "G", 0, 0, &m->grid, err));
+  FB_TRY(fb_bdf_int(c, 3, "CID", 1, 0, &cid, err));
+  if (cid != 0) return fb_bdf_field_error(c, 3, "CID", "0 or blank (others unsupported)", err);
+  size_t f = 4;
+  for (int i = 0; i < 6; i++)
+    for (int j = 0; j <= i; j++, f++) {
+      char what[8];
+      snprintf(what, sizeof what, "M%d%d", i + 1, j + 1);
+      FB_TRY(fb_bdf_real(c, f, what, 1, 0.0, &m->m[i][j], err));
+      m->m[j][i] = m->m[i][j];
+    }
+  FB_TRY(fb_bdf_no_more(c, 25, err));
+  if (!fb_psd6((const double(*)[6])m->m))
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d:%d: CONM1 fields M11..M66: expected a positive semi-definite "
+                        "mass matrix, found one with a negative eigenvalue",
+                        c->file, c->line0, c->col[0]);
+  m->loc = fb_loc(c);
+  p->deck->nconm1++;
   return FB_OK;
 }
 
@@ -522,20 +575,21 @@ static const struct {
     {"GRID", fb_card_grid},    {"CBAR", fb_c_cbar},      {"CBEAM", fb_c_cbeam},
     {"PBAR", fb_card_pbar},    {"PBEAM", fb_card_pbeam}, {"PBARL", fb_card_pbarl},
     {"PBEAML", fb_card_pbarl}, {"MAT1", fb_card_mat1},   {"CONM2", fb_card_conm2},
-    {"CELAS1", fb_c_celas1},   {"CELAS2", fb_c_celas2},  {"PELAS", fb_card_pelas},
-    {"RBE2", fb_card_rbe2},    {"SPC", fb_card_spc},     {"SPC1", fb_card_spc1},
-    {"PARAM", fb_card_param},  {"EIGRL", fb_card_eigrl}, {"PROD", fb_c_ignore},
-    {"USET", fb_c_ignore},     {"USET1", fb_c_ignore},
+    {"CONM1", fb_card_conm1},  {"CELAS1", fb_c_celas1},  {"CELAS2", fb_c_celas2},
+    {"PELAS", fb_card_pelas},  {"RBE2", fb_card_rbe2},   {"SPC", fb_card_spc},
+    {"SPC1", fb_card_spc1},    {"PARAM", fb_card_param}, {"EIGRL", fb_card_eigrl},
+    {"PROD", fb_c_ignore},     {"USET", fb_c_ignore},    {"USET1", fb_c_ignore},
 };
 
 fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   for (size_t i = 0; i < sizeof fb_cards / sizeof fb_cards[0]; i++)
     if (!strcmp(c->name, fb_cards[i].name)) return fb_cards[i].fn(p, c, err);
-  return fb_error_set(err, FB_ERR_INPUT,
-                      "%s:%d:%d: unsupported bulk data card '%s' (supported: GRID, CBAR, CBEAM, "
-                      "PBAR, PBEAM, PBARL, PBEAML, MAT1, CONM2, CELAS1, CELAS2, PELAS, RBE2, SPC, "
-                      "SPC1, PARAM, EIGRL, PROD, USET, USET1)",
-                      c->file, c->line0, c->col[0], c->name);
+  return fb_error_set(
+      err, FB_ERR_INPUT,
+      "%s:%d:%d: unsupported bulk data card '%s' (supported: GRID, CBAR, CBEAM, "
+      "PBAR, PBEAM, PBARL, PBEAML, MAT1, CONM1, CONM2, CELAS1, CELAS2, PELAS, RBE2, SPC, "
+      "SPC1, PARAM, EIGRL, PROD, USET, USET1)",
+      c->file, c->line0, c->col[0], c->name);
 }
 
 static int fb_grid_cmp(const void *a, const void *b) {
@@ -603,6 +657,8 @@ fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
     FB_NEED_GRID(b->loc, b->gb, b->is_beam ? "CBEAM GB" : "CBAR GB");
     if (b->g0) FB_NEED_GRID(b->loc, b->g0, "CBAR G0");
   }
+  for (size_t i = 0; i < d->nconm1; i++)
+    FB_NEED_GRID(d->conm1s[i].loc, d->conm1s[i].grid, "CONM1 G");
   for (size_t i = 0; i < d->nconm2; i++) {
     fbBdfConm2 *m = &d->conm2s[i];
     FB_NEED_GRID(m->loc, m->grid, "CONM2 G");

@@ -25,16 +25,16 @@ typedef struct fbBdfCard {
 typedef struct fbBdfParse {
   fbBdfDeck *deck;
   size_t cap_grid, cap_beam, cap_prop, cap_mat, cap_conm2, cap_spring, cap_rbe2, cap_spc, cap_eigrl,
-      cap_pelas, cap_group; /* allocated sizes of the deck arrays */
-  int group;                /* open group, -1 none */
-  int depth;                /* INCLUDE depth */
-  int done;                 /* ENDDATA seen */
-  int ctl_cont;             /* the previous control line ended with ',' (continued) */
-  int ctl_plot;             /* inside an OUTPUT(PLOT/XYPLOT/...) section */
-  int nsubcase;             /* SUBCASEs met */
-  int sub_id, sub_line;     /* the open SUBCASE and its line */
-  int g_spc, g_method;      /* global (above the first SUBCASE) selections, 0 none */
-  int s_spc, s_method;      /* the open SUBCASE's own selections, -1 none */
+      cap_pelas, cap_group, cap_conm1; /* allocated sizes of the deck arrays */
+  int group;                           /* open group, -1 none */
+  int depth;                           /* INCLUDE depth */
+  int done;                            /* ENDDATA seen */
+  int ctl_cont;                        /* the previous control line ended with ',' (continued) */
+  int ctl_plot;                        /* inside an OUTPUT(PLOT/XYPLOT/...) section */
+  int nsubcase;                        /* SUBCASEs met */
+  int sub_id, sub_line;                /* the open SUBCASE and its line */
+  int g_spc, g_method;                 /* global (above the first SUBCASE) selections, 0 none */
+  int s_spc, s_method;                 /* the open SUBCASE's own selections, -1 none */
   fbBdfLoc g_spc_at, g_method_at, s_spc_at, s_method_at;
 } fbBdfParse;
 

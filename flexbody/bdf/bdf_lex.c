@@ -473,6 +473,7 @@ void fb_bdf_free(fbBdfDeck *d) {
   free(d->props);
   free(d->mats);
   free(d->conm2s);
+  free(d->conm1s);
   free(d->springs);
   free(d->rbe2s);
   free(d->spcs);

@@ -197,6 +197,20 @@ static void fb_asm_conm2(fbAsm *a, const fbBdfDeck *d) {
   }
 }
 
+/* CONM1: the 6x6 mass matrix at its grid, times WTMASS. */
+static void fb_asm_conm1(fbAsm *a, const fbBdfDeck *d) {
+  for (size_t i = 0; i < d->nconm1; i++) {
+    const fbBdfConm1 *c = &d->conm1s[i];
+    double me[36];
+    for (int p = 0; p < 36; p++)
+      me[p] = c->m[p / 6][p % 6] * d->wtmass;
+    size_t g = (size_t)fb_bdf_grid_index(d, c->grid), fd[6];
+    for (int k = 0; k < 6; k++)
+      fd[k] = 6 * g + (size_t)k;
+    fb_scatter(a, fd, 6, me, 1);
+  }
+}
+
 /* Remove independent DOFs with no stiffness and no mass (AUTOSPC), or report them. */
 static fbStatus fb_compact(fbFeModel *m, int autospc, fbError *err) {
   size_t n = m->n, k = 0;
@@ -302,6 +316,7 @@ fbStatus fb_fe_build(const fbBdfDeck *d, const fbFeOptions *opt, fbFeModel **out
   if (st == FB_OK) {
     fb_asm_springs(&a, d);
     fb_asm_conm2(&a, d);
+    fb_asm_conm1(&a, d);
     st = fb_compact(m, d->autospc, err);
   }
   if (st == FB_OK) st = fb_lines(m, d, err);

@@ -53,6 +53,8 @@ static size_t fb_mark_unconnected(const fbBdfDeck *d, unsigned char *st, fbError
   }
   for (size_t i = 0; i < d->nconm2; i++)
     USE(d->conm2s[i].grid);
+  for (size_t i = 0; i < d->nconm1; i++)
+    USE(d->conm1s[i].grid);
   for (size_t i = 0; i < d->nrbe2; i++) {
     USE(d->rbe2s[i].gn);
     for (int k = 0; k < d->rbe2s[i].ndep; k++)

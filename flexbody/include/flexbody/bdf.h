@@ -70,6 +70,13 @@ typedef struct fbBdfConm2 {
   fbBdfLoc loc;
 } fbBdfConm2;
 
+/* A 6x6 mass matrix at a grid (CONM1), in the basic frame. */
+typedef struct fbBdfConm1 {
+  int id, grid;
+  double m[6][6]; /* symmetric mass [mass, mass length, mass length^2] (from M11..M66) */
+  fbBdfLoc loc;
+} fbBdfConm1;
+
 /* A scalar spring (CELAS1 resolved through PELAS, or CELAS2). g2 == 0: grounded. */
 typedef struct fbBdfSpring {
   int id;
@@ -114,6 +121,8 @@ typedef struct fbBdfGroup {
 
 typedef struct fbBdfDeck {
   size_t ngrid, nbeam, nprop, nmat, nconm2, nspring, nrbe2, nspc, neigrl, npelas, ngroup;
+  size_t nconm1;
+  fbBdfConm1 *conm1s;
   fbBdfGrid *grids;
   fbBdfBeam *beams;
   fbBdfBeamProp *props;
