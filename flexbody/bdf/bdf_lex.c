@@ -315,6 +315,24 @@ static fbStatus fb_flush(fbBdfParse *p, fbBdfCard *c, int *open, fbError *err) {
   return fb_bdf_card(p, c, err);
 }
 
+/* One line of the executive (before CEND) or case control (before BEGIN BULK); a case
+ * control PARAM is read as the bulk data card. */
+static fbStatus fb_control(fbBdfParse *p, fbBdfCard *c, const char *buf, const char *file, int line,
+                           int *in_bulk, int *in_case, fbError *err) {
+  if (fb_is_begin_bulk(buf)) {
+    *in_bulk = 1;
+    return fb_bdf_control_end(p, file, err);
+  }
+  if (!*in_case && fb_starts(buf, "CEND")) {
+    *in_case = 1;
+    return FB_OK;
+  }
+  int is_param = 0;
+  fbStatus st = fb_bdf_control_line(p, buf, file, line, *in_case, &is_param, err);
+  if (st != FB_OK || !is_param) return st;
+  return fb_card_start(c, buf, file, line, -1, err) ? fb_bdf_card(p, c, err) : err->status;
+}
+
 static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file, const char *base_dir,
                             int bulk_only, fbError *err) {
   int in_bulk = bulk_only, in_case = 0, has_begin = 0;
@@ -343,17 +361,8 @@ static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file, c
       break;
     }
     if (!in_bulk) {
-      if (is_comment || fb_is_blank(buf)) continue;
-      int is_param = 0;
-      if (fb_is_begin_bulk(buf)) {
-        in_bulk = 1;
-        st = fb_bdf_control_end(p, file, err);
-      } else if (!in_case && fb_starts(buf, "CEND")) {
-        in_case = 1;
-      } else if ((st = fb_bdf_control_line(p, buf, file, line, in_case, &is_param, err)) == FB_OK &&
-                 is_param) { /* a case control PARAM: read as the bulk data card */
-        st = fb_card_start(&c, buf, file, line, -1, err) ? fb_bdf_card(p, &c, err) : err->status;
-      }
+      if (!is_comment && !fb_is_blank(buf))
+        st = fb_control(p, &c, buf, file, line, &in_bulk, &in_case, err);
       continue;
     }
     if (is_comment) {
