@@ -175,6 +175,11 @@ static void test_case_control(void **state) {
     snprintf(t, sizeof t, "%s%s", bad[i].ctl, bulk);
     parse_fails(t, bad[i].msg);
   }
+  /* a title ending in a comma continues nothing: the SPC below it is read */
+  snprintf(t, sizeof t, "CEND\nTITLE = beam, free,\nSPC = 2\n%s", bulk);
+  d = parse_ok(t);
+  assert_int_equal(d->case_spc, 2);
+  fb_bdf_free(d);
   /* subcases that agree are one set of modes */
   snprintf(t, sizeof t, "CEND\nSPC = 2\nSUBCASE 1\nMETHOD = 4\nSUBCASE 2\nMETHOD = 4\n%s", bulk);
   d = parse_ok(t);

@@ -224,11 +224,14 @@ fbStatus fb_bdf_control_line(fbBdfParse *p, const char *line, const char *file, 
   while (n && isspace((unsigned char)s[n - 1]))
     n--;
   int cont = p->ctl_cont;
-  p->ctl_cont = n > 0 && s[n - 1] == ',';
-  if (cont) return FB_OK; /* a continuation of the statement above (SET lists, ASSIGN) */
-  if (!in_case) return fb_exec_line(p, line, s, file, lineno, err);
   char key[32], desc[32];
   fb_ctl_key(s, key, sizeof key, desc, sizeof desc);
+  /* a title is text to the end of its line, commas included: it continues nothing */
+  int text = !cont && in_case &&
+             (!strcmp(key, "TITLE") || !strcmp(key, "SUBTITLE") || !strcmp(key, "LABEL"));
+  p->ctl_cont = !text && n > 0 && s[n - 1] == ',';
+  if (cont) return FB_OK; /* a continuation of the statement above (SET lists, ASSIGN) */
+  if (!in_case) return fb_exec_line(p, line, s, file, lineno, err);
   /* inside OUTPUT(PLOT/XYPLOT): plot commands until the next OUTPUT or BEGIN BULK */
   if (p->ctl_plot && strcmp(key, "OUTPUT")) return FB_OK;
   return fb_case_line(p, line, s, file, lineno, is_param, err);

@@ -325,6 +325,7 @@ static fbStatus fb_control(fbBdfParse *p, fbBdfCard *c, const char *buf, const c
   }
   if (!*in_case && fb_starts(buf, "CEND")) {
     *in_case = 1;
+    p->ctl_cont = 0;
     return FB_OK;
   }
   int is_param = 0;
