@@ -204,6 +204,11 @@ static void test_springs_and_eigrl(void **state) {
   parse_fails(t, "c.bdf:2:10: CELAS2 field 3 (K): expected a stiffness >= 0, found '-1.e5'");
   snprintf(t, sizeof t, "%sCELAS1,1,2,1,3\nPELAS,2,1.e5,,,3,-4.\n", g);
   parse_fails(t, "c.bdf:3:18: PELAS field 7 (K): expected a stiffness >= 0, found '-4.'");
+  snprintf(t, sizeof t, "%sCELAS2,1,1.e5,1,3,1,3\n", g);
+  parse_fails(t, "c.bdf:2:19: CELAS2 field 6 (G2): expected a grid or component other than G1, "
+                 "C1, found '1'");
+  snprintf(t, sizeof t, "%sCELAS2,1,1.e5,1,3,1,2\n", g); /* two DOFs of one grid */
+  fb_bdf_free(parse(t));
   parse_fails("EIGRL,1,,,-3\n", "EIGRL field 5 (ND): expected a number of modes >= 0");
   parse_fails("EIGRL,1,100.,10.\n", "EIGRL field 4 (V2): expected a frequency > V1");
   /* a THRU range of 2e8 ids (one entry per id ran out of memory) is one entry */
@@ -216,6 +221,85 @@ static void test_springs_and_eigrl(void **state) {
   fb_bdf_free(d);
 }
 
+/* Warnings the reader logs, counted. */
+static int n_warnings;
+static char last_warning[1024];
+static void count_warning(fbLogLevel level, const char *msg, void *user) {
+  (void)user;
+  if (level != FB_LOG_WARNING) return;
+  n_warnings++;
+  snprintf(last_warning, sizeof last_warning, "%s", msg);
+}
+
+/* PARAM: WTMASS, COUPMASS, AUTOSPC applied, K6ROT and GRDPNT recorded (NASTRAN's defaults
+ * 100 and -1 when absent), output-only PARAMs listed once in one warning, a bad value refused
+ * at its field and an unknown PARAM or card refused by name. */
+static void test_params(void **state) {
+  (void)state;
+  fbBdfDeck *d = parse("GRID,1\n");
+  assert_true(d->wtmass == 1.0 && d->k6rot == 100.0);
+  assert_int_equal(d->grdpnt, -1);
+  assert_int_equal(d->autospc, 1);
+  assert_int_equal(d->coupmass, 0);
+  assert_string_equal(d->ignored_params, "");
+  fb_bdf_free(d);
+  fb_log_set_handler(count_warning, NULL);
+  n_warnings = 0;
+  d = parse("GRID,1\nPARAM,WTMASS,0.00259\nPARAM,COUPMASS,1\nPARAM,AUTOSPC,NO\n"
+            "PARAM,K6ROT,0.\nPARAM,GRDPNT,1\nPARAM,PRTMAXIM,YES\nPARAM,POST,-1\n"
+            "PARAM   PRTMAXIM     YES\nPARAM,OGEOM,NO\nPARAM,AUTOSKIP,YES\nPARAM,NOCOMPS,-1\n"
+            "PARAM,MAXRATIO,1.e7\nPARAM,BAILOUT,-1\nPARAM,SNORM,20.\n");
+  fb_log_set_handler(NULL, NULL);
+  assert_true(d->wtmass == 0.00259 && d->k6rot == 0.0);
+  assert_int_equal(d->coupmass, 1);
+  assert_int_equal(d->autospc, 0);
+  assert_int_equal(d->grdpnt, 1);
+  assert_string_equal(d->ignored_params, "PRTMAXIM, POST, OGEOM, AUTOSKIP, NOCOMPS, MAXRATIO, "
+                                         "BAILOUT");
+  assert_int_equal(n_warnings, 1);
+  assert_non_null(strstr(last_warning, "c.bdf: PARAMs that only steer NASTRAN's output, ignored: "
+                                       "PRTMAXIM, POST, OGEOM"));
+  fb_bdf_free(d);
+  parse_fails("PARAM,WTMASS,-1.\n",
+              "c.bdf:1:14: PARAM field 3 (V1): expected a factor > 0, found '-1.'");
+  parse_fails("PARAM,WTMASS\n", "c.bdf:1:1: PARAM field 3 (V1): expected a real number, found "
+                                "'blank'");
+  parse_fails("PARAM,COUPMASS,X\n",
+              "c.bdf:1:16: PARAM field 3 (V1): expected an integer, found 'X'");
+  parse_fails("PARAM,AUTOSPC\n", "PARAM field 3 (V1): expected YES or NO, found 'blank'");
+  parse_fails("PARAM,AUTOSPC,MAYBE\n", "c.bdf:1:15: PARAM field 3 (V1): expected YES or NO");
+  parse_fails("PARAM,K6ROT,-5.\n", "c.bdf:1:13: PARAM field 3 (V1): expected a factor >= 0");
+  parse_fails("PARAM,GRDPNT,-2\n", "c.bdf:1:14: PARAM field 3 (V1): expected a grid id, 0 or -1");
+  parse_fails("GRID,1\nPARAM,GRDPNT,7\n", "c.bdf:2: PARAM GRDPNT 7: grid 7 is not defined");
+  parse_fails("PARAM,WTMASS,1.,2.\n", "c.bdf:1:17: PARAM field 4 (unused): expected blank");
+  parse_fails("PARAM,LGDISP,1\n", "c.bdf:1:7: PARAM field 2 (N): expected a PARAM that changes K "
+                                  "or M (WTMASS, COUPMASS, AUTOSPC, K6ROT, GRDPNT) or one that "
+                                  "only steers output (POST, PRTMAXIM, ...), found 'LGDISP'");
+  parse_fails("GRID,1\nPSHELL,1,1,0.01\n", "c.bdf:2:1: unsupported bulk data card 'PSHELL'");
+}
+
+/* CONM1: the lower triangle by rows over three lines, symmetric; CID other than 0, a mass
+ * matrix with a negative eigenvalue, an undefined grid and a 25th field refused. */
+static void test_conm1(void **state) {
+  (void)state;
+  fbBdfDeck *d = parse("GRID,1\nCONM1,7,1,,2.,0.1,3.,,,+\n+,4.,,,,5.,,,0.2\n+,,6.,,,,,,7.\n");
+  assert_int_equal(d->nconm1, 1);
+  const fbBdfConm1 *m = &d->conm1s[0];
+  assert_int_equal(m->id, 7);
+  assert_true(m->m[0][0] == 2.0 && m->m[1][1] == 3.0 && m->m[2][2] == 4.0);
+  assert_true(m->m[3][3] == 5.0 && m->m[4][4] == 6.0 && m->m[5][5] == 7.0);
+  assert_true(m->m[1][0] == 0.1 && m->m[0][1] == 0.1);
+  assert_true(m->m[4][2] == 0.2 && m->m[2][4] == 0.2); /* M53 */
+  fb_bdf_free(d);
+  parse_fails("GRID,1\nCONM1,7,1,2,1.\n",
+              "c.bdf:2:11: CONM1 field 4 (CID): expected 0 or blank (others unsupported)");
+  parse_fails("GRID,1\nCONM1,7,1,,1.,2.,1.\n",
+              "c.bdf:2:1: CONM1 fields M11..M66: expected a positive semi-definite mass matrix");
+  parse_fails("GRID,1\nCONM1,7,1,,-1.\n", "CONM1 fields M11..M66: expected a positive semi");
+  parse_fails("CONM1,7,3,,1.\n", "c.bdf:1: CONM1 G: grid 3 is not defined");
+  parse_fails("GRID,1\nCONM1,7,1,,1.\n+,x\n", "c.bdf:3:3: CONM1 field 2 (M33): expected a real");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_grid),
@@ -224,6 +308,8 @@ int main(void) {
       cmocka_unit_test(test_mat1),
       cmocka_unit_test(test_conm2),
       cmocka_unit_test(test_springs_and_eigrl),
+      cmocka_unit_test(test_params),
+      cmocka_unit_test(test_conm1),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -352,10 +352,10 @@ static void test_cd_spc_incline(void **state) {
   for (int variant = 0; variant < 2; variant++) {
     size_t nb = 0, nr = 0;
     const char *hold = variant ? "" : "SPC1,1,3,1\nSPC,1,2,123,,6,2\n";
-    nb +=
-        (size_t)snprintf(b + nb, sizeof b - nb, "CEND\nSPC = 1\nBEGIN BULK\n%s%s", hold, tilt_card);
-    nr +=
-        (size_t)snprintf(r + nr, sizeof r - nr, "CEND\nSPC = 1\nBEGIN BULK\n%s%s", hold, tilt_card);
+    /* the case control selects the SPC set where there is one (PS needs none) */
+    const char *head = variant ? "CEND\nBEGIN BULK\n%s%s" : "CEND\nSPC = 1\nBEGIN BULK\n%s%s";
+    nb += (size_t)snprintf(b + nb, sizeof b - nb, head, hold, tilt_card);
+    nr += (size_t)snprintf(r + nr, sizeof r - nr, head, hold, tilt_card);
     for (int g = 0; g < 6; g++) {
       double xr[3];
       to_basic(&tilt, P6[g], xr); /* the tilted frame, in basic */

@@ -1,9 +1,10 @@
 /* NASTRAN bulk-data card interpreter: field accessors with NASTRAN defaults and located errors,
- * and one handler per supported card (GRID, CBAR, CBEAM, CONM2, CELAS1/2, PELAS, RBE2, SPC,
+ * and one handler per supported card (GRID, CBAR, CBEAM, CONM1, CONM2, CELAS1/2, PELAS, RBE2, SPC,
  * SPC1, MAT1, PARAM, EIGRL, and the accepted output-only cards). Sections are in bdf_props.c,
  * coordinate systems in bdf_coord.c. */
 #include <ctype.h>
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -247,6 +248,58 @@ static fbStatus fb_card_conm2(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   return FB_OK;
 }
 
+/* Whether a symmetric 6x6 matrix is positive semi-definite (to tol of its largest diagonal
+ * term): Gaussian elimination, a pivot at zero needing a zero row beside it. */
+static int fb_psd6(const double in[6][6]) {
+  double A[6][6], big = 0;
+  memcpy(A, in, sizeof A);
+  for (int k = 0; k < 6; k++)
+    big = fmax(big, fabs(A[k][k]));
+  double tol = 1e-9 * big;
+  for (int k = 0; k < 6; k++) {
+    if (A[k][k] < -tol) return 0;
+    if (A[k][k] <= tol) {
+      for (int j = k + 1; j < 6; j++)
+        if (fabs(A[k][j]) > sqrt(tol * big)) return 0;
+      continue;
+    }
+    for (int i = k + 1; i < 6; i++)
+      for (int j = k + 1; j < 6; j++)
+        A[i][j] -= A[i][k] * A[k][j] / A[k][k];
+  }
+  return 1;
+}
+
+/* CONM1 EID G CID M11 M21 M22 M31 M32 / M33 ... M53 / M54 ... M66: the lower triangle by rows
+ * of a 6x6 mass matrix at G, CID 0 (the basic frame). */
+static fbStatus fb_card_conm1(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
+  if (!FB_PUSH(p, conm1s, nconm1, cap_conm1)) return err->status;
+  fbBdfConm1 *m = &p->deck->conm1s[p->deck->nconm1];
+  memset(m, 0, sizeof *m);
+  int cid;
+  FB_TRY(fb_bdf_int(c, 1, "EID", 0, 0, &m->id, err));
+  FB_TRY(fb_bdf_int(c, 2, "G", 0, 0, &m->grid, err));
+  FB_TRY(fb_bdf_int(c, 3, "CID", 1, 0, &cid, err));
+  if (cid != 0) return fb_bdf_field_error(c, 3, "CID", "0 or blank (others unsupported)", err);
+  size_t f = 4;
+  for (int i = 0; i < 6; i++)
+    for (int j = 0; j <= i; j++, f++) {
+      char what[8];
+      snprintf(what, sizeof what, "M%d%d", i + 1, j + 1);
+      FB_TRY(fb_bdf_real(c, f, what, 1, 0.0, &m->m[i][j], err));
+      m->m[j][i] = m->m[i][j];
+    }
+  FB_TRY(fb_bdf_no_more(c, 25, err));
+  if (!fb_psd6((const double(*)[6])m->m))
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d:%d: CONM1 fields M11..M66: expected a positive semi-definite "
+                        "mass matrix, found one with a negative eigenvalue",
+                        c->file, c->line0, c->col[0]);
+  m->loc = fb_loc(c);
+  p->deck->nconm1++;
+  return FB_OK;
+}
+
 static fbStatus fb_card_celas(fbBdfParse *p, const fbBdfCard *c, int type, fbError *err) {
   if (!FB_PUSH(p, springs, nspring, cap_spring)) return err->status;
   fbBdfSpring *s = &p->deck->springs[p->deck->nspring];
@@ -264,6 +317,8 @@ static fbStatus fb_card_celas(fbBdfParse *p, const fbBdfCard *c, int type, fbErr
   if (s->c1 < 1 || s->c1 > 6) return fb_bdf_field_error(c, 4, "C1", "a component 1-6", err);
   if (s->g2 && (s->c2 < 1 || s->c2 > 6))
     return fb_bdf_field_error(c, 6, "C2", "a component 1-6", err);
+  if (s->g2 == s->g1 && s->c2 == s->c1) /* QRG: the two connection points must differ */
+    return fb_bdf_field_error(c, 5, "G2", "a grid or component other than G1, C1", err);
   if (type == 2) {
     double ge, sc;
     FB_TRY(fb_bdf_real(c, 7, "GE", 1, 0.0, &ge, err));
@@ -425,35 +480,65 @@ static fbStatus fb_card_mat1(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   return FB_OK;
 }
 
+/* PARAMs that only steer NASTRAN's output (printing, post-processing files, checks of the
+ * solution, resequencing): accepted, listed in one warning. */
+static const char *const fb_param_output[] = {
+    "POST",     "POSTEXT",  "PRTMAXIM", "OGEOM",    "AUTOSKIP", "NOCOMPS",  "MAXRATIO", "BAILOUT",
+    "OUGCORD",  "PRGPST",   "PATVER",   "EST",      "SRCOMPS",  "PRTGPL",   "PRTGPDT",  "PRTCSTM",
+    "PRTBGPDT", "PRTEQXIN", "PRTGPTT",  "USETPRT",  "NEWSEQ",   "SEQOUT",   "OMACHPR",  "CHECKOUT",
+    "DBALL",    "DBDICT",   "ERROR",    "EXTOUT",   "OLDSEQ",   "PRTRESLT", "PRTMGG",   "PRTKGG",
+    "NASPRT",   "OPGTKG",   "OMID",     "PRTPCOEF", "SESDAMP",  "BIGSTRN",  "CURVPLOT", "SECOMB",
+    "TINY",     "ADSTAT",   "PEDGEP",   "EPPRT",    "OPTEXIT",  "OPPHIPA",  "PROUT",    "RMSINT",
+    "XFLAG",    NULL};
+
+/* A PARAM's V1 as YES or NO. */
+static fbStatus fb_param_yesno(const fbBdfCard *c, int *out, fbError *err) {
+  if (fb_bdf_blank(c, 2)) return fb_bdf_field_error(c, 2, "V1", "YES or NO", err);
+  if (!strcasecmp(c->f[2], "YES"))
+    *out = 1;
+  else if (!strcasecmp(c->f[2], "NO"))
+    *out = 0;
+  else
+    return fb_bdf_field_error(c, 2, "V1", "YES or NO", err);
+  return FB_OK;
+}
+
+/* PARAM N V1: those that change K or M applied (WTMASS, COUPMASS, AUTOSPC), K6ROT and GRDPNT
+ * recorded (no shells; the weight output's reference point), SNORM, AUTOMSET and RESVEC
+ * without effect on this reader's elements, the output-only ones noted; any other refused. */
 static fbStatus fb_card_param(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   if (fb_bdf_blank(c, 1)) return fb_bdf_field_error(c, 1, "N", "a parameter name", err);
   const char *n = c->f[1];
   fbBdfDeck *d = p->deck;
-  if (!strcasecmp(n, "COUPMASS")) return fb_bdf_int(c, 2, "V1", 0, 0, &d->coupmass, err);
-  if (!strcasecmp(n, "WTMASS")) {
+  if (!strcasecmp(n, "COUPMASS")) {
+    FB_TRY(fb_bdf_int(c, 2, "V1", 0, 0, &d->coupmass, err));
+  } else if (!strcasecmp(n, "WTMASS")) {
     FB_TRY(fb_bdf_real(c, 2, "V1", 0, 1.0, &d->wtmass, err));
-    if (d->wtmass <= 0) return fb_bdf_field_error(c, 2, "V1", "a factor > 0", err);
+    if (!(d->wtmass > 0)) return fb_bdf_field_error(c, 2, "V1", "a factor > 0", err);
+  } else if (!strcasecmp(n, "AUTOSPC")) {
+    FB_TRY(fb_param_yesno(c, &d->autospc, err));
+  } else if (!strcasecmp(n, "K6ROT")) {
+    FB_TRY(fb_bdf_real(c, 2, "V1", 0, 100.0, &d->k6rot, err));
+    if (!(d->k6rot >= 0)) return fb_bdf_field_error(c, 2, "V1", "a factor >= 0", err);
+  } else if (!strcasecmp(n, "GRDPNT")) {
+    FB_TRY(fb_bdf_int(c, 2, "V1", 0, -1, &d->grdpnt, err));
+    if (d->grdpnt < -1) return fb_bdf_field_error(c, 2, "V1", "a grid id, 0 or -1", err);
+    d->grdpnt_at = fb_loc(c);
+  } else if (!strcasecmp(n, "SNORM") || !strcasecmp(n, "AUTOMSET") || !strcasecmp(n, "RESVEC")) {
+    return FB_OK; /* shell normals, MPC dependents, NASTRAN's residual vectors: README */
+  } else {
+    size_t i = 0;
+    while (fb_param_output[i] && strcasecmp(n, fb_param_output[i]))
+      i++;
+    if (!fb_param_output[i])
+      return fb_bdf_field_error(c, 1, "N",
+                                "a PARAM that changes K or M (WTMASS, COUPMASS, AUTOSPC, K6ROT, "
+                                "GRDPNT) or one that only steers output (POST, PRTMAXIM, ...)",
+                                err);
+    fb_bdf_note(d->ignored_params, sizeof d->ignored_params, fb_param_output[i]);
     return FB_OK;
   }
-  if (!strcasecmp(n, "AUTOSPC")) {
-    if (!strcasecmp(c->f[2], "YES"))
-      d->autospc = 1;
-    else if (!strcasecmp(c->f[2], "NO"))
-      d->autospc = 0;
-    else
-      return fb_bdf_field_error(c, 2, "V1", "YES or NO", err);
-    return FB_OK;
-  }
-  /* Parameters that only steer output or elements this reader does not have. */
-  static const char *const ignored[] = {"GRDPNT",  "K6ROT",    "POST",     "POSTEXT", "OUGCORD",
-                                        "PRGPST",  "MAXRATIO", "SNORM",    "NOCOMPS", "PATVER",
-                                        "BAILOUT", "EST",      "AUTOMSET", "RESVEC",  NULL};
-  for (size_t i = 0; ignored[i]; i++)
-    if (!strcasecmp(n, ignored[i])) return FB_OK;
-  return fb_bdf_field_error(c, 1, "N",
-                            "a supported PARAM (COUPMASS, WTMASS, AUTOSPC, or an "
-                            "output-only one such as GRDPNT, POST)",
-                            err);
+  return fb_bdf_no_more(c, 3, err);
 }
 
 static fbStatus fb_card_eigrl(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
@@ -497,41 +582,23 @@ static const struct {
     {"GRID", fb_card_grid},       {"CBAR", fb_c_cbar},          {"CBEAM", fb_c_cbeam},
     {"PBAR", fb_card_pbar},       {"PBEAM", fb_card_pbeam},     {"PBARL", fb_card_pbarl},
     {"PBEAML", fb_card_pbarl},    {"MAT1", fb_card_mat1},       {"CONM2", fb_card_conm2},
-    {"CELAS1", fb_c_celas1},      {"CELAS2", fb_c_celas2},      {"PELAS", fb_card_pelas},
-    {"RBE2", fb_card_rbe2},       {"SPC", fb_card_spc},         {"SPC1", fb_card_spc1},
-    {"PARAM", fb_card_param},     {"EIGRL", fb_card_eigrl},     {"PROD", fb_c_ignore},
-    {"USET", fb_c_ignore},        {"USET1", fb_c_ignore},       {"CORD1R", fb_bdf_card_cord},
-    {"CORD1C", fb_bdf_card_cord}, {"CORD1S", fb_bdf_card_cord}, {"CORD2R", fb_bdf_card_cord},
-    {"CORD2C", fb_bdf_card_cord}, {"CORD2S", fb_bdf_card_cord},
+    {"CONM1", fb_card_conm1},     {"CELAS1", fb_c_celas1},      {"CELAS2", fb_c_celas2},
+    {"PELAS", fb_card_pelas},     {"RBE2", fb_card_rbe2},       {"SPC", fb_card_spc},
+    {"SPC1", fb_card_spc1},       {"PARAM", fb_card_param},     {"EIGRL", fb_card_eigrl},
+    {"PROD", fb_c_ignore},        {"USET", fb_c_ignore},        {"USET1", fb_c_ignore},
+    {"CORD1R", fb_bdf_card_cord}, {"CORD1C", fb_bdf_card_cord}, {"CORD1S", fb_bdf_card_cord},
+    {"CORD2R", fb_bdf_card_cord}, {"CORD2C", fb_bdf_card_cord}, {"CORD2S", fb_bdf_card_cord},
 };
 
 fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   for (size_t i = 0; i < sizeof fb_cards / sizeof fb_cards[0]; i++)
     if (!strcmp(c->name, fb_cards[i].name)) return fb_cards[i].fn(p, c, err);
-  return fb_error_set(err, FB_ERR_INPUT,
-                      "%s:%d:%d: unsupported bulk data card '%s' (supported: GRID, CBAR, CBEAM, "
-                      "PBAR, PBEAM, PBARL, PBEAML, MAT1, CONM2, CELAS1, CELAS2, PELAS, RBE2, SPC, "
-                      "SPC1, PARAM, EIGRL, PROD, USET, USET1, CORD1R/C/S, CORD2R/C/S)",
-                      c->file, c->line0, c->col[0], c->name);
-}
-
-void fb_bdf_case_line(fbBdfParse *p, const char *line) {
-  char key[32] = "";
-  size_t k = 0;
-  const char *s = line;
-  while (*s == ' ')
-    s++;
-  while (*s && (isalnum((unsigned char)*s) || *s == '_') && k + 1 < sizeof key)
-    key[k++] = (char)toupper((unsigned char)*s++);
-  key[k] = '\0';
-  if (*s == '(') s = strchr(s, ')') ? strchr(s, ')') + 1 : s;
-  while (*s == ' ')
-    s++;
-  if (*s != '=') return;
-  int v = 0;
-  if (sscanf(s + 1, "%d", &v) != 1) return;
-  if (!strcmp(key, "SPC")) p->deck->case_spc = v;
-  if (!strcmp(key, "METHOD")) p->deck->case_method = v;
+  return fb_error_set(
+      err, FB_ERR_INPUT,
+      "%s:%d:%d: unsupported bulk data card '%s' (supported: GRID, CBAR, CBEAM, "
+      "PBAR, PBEAM, PBARL, PBEAML, MAT1, CONM1, CONM2, CELAS1, CELAS2, PELAS, RBE2, SPC, "
+      "SPC1, PARAM, EIGRL, PROD, USET, USET1, CORD1R/C/S, CORD2R/C/S)",
+      c->file, c->line0, c->col[0], c->name);
 }
 
 static int fb_grid_cmp(const void *a, const void *b) {
@@ -558,6 +625,32 @@ long fb_bdf_grid_index(const fbBdfDeck *d, int id) {
                           (loc).line, (what), (id));                                               \
   } while (0)
 
+/* What the case control and the PARAMs name exists: the SPC set, the EIGRL of METHOD, the
+ * GRDPNT grid (NASTRAN stops on each). */
+static fbStatus fb_bdf_control_refs(const fbBdfDeck *d, fbError *err) {
+  size_t i = 0;
+  while (d->case_spc > 0 && i < d->nspc && d->spcs[i].sid != d->case_spc)
+    i++;
+  if (d->case_spc > 0 && i == d->nspc)
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d: case control SPC = %d: expected an SPC or SPC1 set %d in the "
+                        "bulk data, found none",
+                        d->case_spc_at.file, d->case_spc_at.line, d->case_spc, d->case_spc);
+  i = 0;
+  while (d->case_method > 0 && i < d->neigrl && d->eigrls[i].sid != d->case_method)
+    i++;
+  if (d->case_method > 0 && i == d->neigrl)
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d: case control METHOD = %d: expected an EIGRL %d in the bulk data, "
+                        "found none",
+                        d->case_method_at.file, d->case_method_at.line, d->case_method,
+                        d->case_method);
+  if (d->grdpnt > 0 && fb_bdf_grid_index(d, d->grdpnt) < 0)
+    return fb_error_set(err, FB_ERR_INPUT, "%s:%d: PARAM GRDPNT %d: grid %d is not defined",
+                        d->grdpnt_at.file, d->grdpnt_at.line, d->grdpnt, d->grdpnt);
+  return FB_OK;
+}
+
 /* Sort grids, check ids and references, resolve CELAS1 through PELAS and CONM2 CID=-1. */
 fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
   fbBdfDeck *d = p->deck;
@@ -575,6 +668,8 @@ fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
   }
   for (size_t i = 0; i < d->nconm2; i++)
     FB_NEED_GRID(d->conm2s[i].loc, d->conm2s[i].grid, "CONM2 G");
+  for (size_t i = 0; i < d->nconm1; i++)
+    FB_NEED_GRID(d->conm1s[i].loc, d->conm1s[i].grid, "CONM1 G");
   /* systems, CP positions and CD frames to basic before anything uses the geometry */
   fbStatus cst = fb_bdf_coord_finish(d, err);
   if (cst != FB_OK) return cst;
@@ -606,5 +701,6 @@ fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
     for (int k = 0; k < d->rbe2s[i].ndep; k++)
       FB_NEED_GRID(d->rbe2s[i].loc, d->rbe2s[i].dep[k], "RBE2 GM");
   }
+  FB_TRY(fb_bdf_control_refs(d, err));
   return fb_bdf_props_finish(d, err);
 }

@@ -315,6 +315,25 @@ static fbStatus fb_flush(fbBdfParse *p, fbBdfCard *c, int *open, fbError *err) {
   return fb_bdf_card(p, c, err);
 }
 
+/* One line of the executive (before CEND) or case control (before BEGIN BULK); a case
+ * control PARAM is read as the bulk data card. */
+static fbStatus fb_control(fbBdfParse *p, fbBdfCard *c, const char *buf, const char *file, int line,
+                           int *in_bulk, int *in_case, fbError *err) {
+  if (fb_is_begin_bulk(buf)) {
+    *in_bulk = 1;
+    return fb_bdf_control_end(p, file, err);
+  }
+  if (!*in_case && fb_starts(buf, "CEND")) {
+    *in_case = 1;
+    p->ctl_cont = 0;
+    return FB_OK;
+  }
+  int is_param = 0;
+  fbStatus st = fb_bdf_control_line(p, buf, file, line, *in_case, &is_param, err);
+  if (st != FB_OK || !is_param) return st;
+  return fb_card_start(c, buf, file, line, -1, err) ? fb_bdf_card(p, c, err) : err->status;
+}
+
 static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file, const char *base_dir,
                             int bulk_only, fbError *err) {
   int in_bulk = bulk_only, in_case = 0, has_begin = 0;
@@ -343,13 +362,8 @@ static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file, c
       break;
     }
     if (!in_bulk) {
-      if (is_comment || fb_is_blank(buf)) continue;
-      if (fb_is_begin_bulk(buf))
-        in_bulk = 1;
-      else if (fb_starts(buf, "CEND"))
-        in_case = 1;
-      else if (in_case)
-        fb_bdf_case_line(p, buf);
+      if (!is_comment && !fb_is_blank(buf))
+        st = fb_control(p, &c, buf, file, line, &in_bulk, &in_case, err);
       continue;
     }
     if (is_comment) {
@@ -402,6 +416,8 @@ static fbStatus fb_bdf_parse(const char *text, size_t len, const char *name, con
   if (!d) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   d->wtmass = 1.0;
   d->autospc = 1;
+  d->k6rot = 100.0;
+  d->grdpnt = -1;
   d->checksum = fb_fnv1a(FB_FNV1A_INIT, text, len);
   fbBdfParse p = {0};
   p.deck = d;
@@ -418,6 +434,14 @@ static fbStatus fb_bdf_parse(const char *text, size_t len, const char *name, con
     fb_bdf_free(d);
     return st;
   }
+  if (d->ignored_params[0])
+    fb_log(FB_LOG_WARNING, "%s: PARAMs that only steer NASTRAN's output, ignored: %s", name,
+           d->ignored_params);
+  if (d->ignored_control[0])
+    fb_log(FB_LOG_WARNING,
+           "%s: case control output requests and inputs of other solutions, ignored "
+           "(flexride writes its own outputs): %s",
+           name, d->ignored_control);
   *out = d;
   return FB_OK;
 }
@@ -459,6 +483,7 @@ void fb_bdf_free(fbBdfDeck *d) {
   free(d->props);
   free(d->mats);
   free(d->conm2s);
+  free(d->conm1s);
   free(d->springs);
   free(d->rbe2s);
   free(d->spcs);

@@ -95,6 +95,13 @@ typedef struct fbBdfConm2 {
   fbBdfLoc loc;
 } fbBdfConm2;
 
+/* A 6x6 mass matrix at a grid (CONM1), in the basic frame. */
+typedef struct fbBdfConm1 {
+  int id, grid;
+  double m[6][6]; /* symmetric mass [mass, mass length, mass length^2] (from M11..M66) */
+  fbBdfLoc loc;
+} fbBdfConm1;
+
 /* A scalar spring (CELAS1 resolved through PELAS, or CELAS2). g2 == 0: grounded. */
 typedef struct fbBdfSpring {
   int id;
@@ -141,6 +148,8 @@ typedef struct fbBdfDeck {
   size_t ngrid, nbeam, nprop, nmat, nconm2, nspring, nrbe2, nspc, neigrl, npelas, ngroup;
   size_t ncoord;      /* coordinate systems */
   fbBdfCoord *coords; /* sorted by id after reading (ncoord) */
+  size_t nconm1;
+  fbBdfConm1 *conm1s;
   fbBdfGrid *grids;
   fbBdfBeam *beams;
   fbBdfBeamProp *props;
@@ -152,13 +161,21 @@ typedef struct fbBdfDeck {
   fbBdfEigrl *eigrls;
   fbBdfPelas *pelas;
   fbBdfGroup *groups;
-  int case_spc;      /* SPC set selected in case control, 0 none */
-  int case_method;   /* METHOD set selected in case control, 0 none */
-  int coupmass;      /* PARAM,COUPMASS > 0: consistent beam mass */
-  double wtmass;     /* PARAM,WTMASS (default 1) */
-  int autospc;       /* PARAM,AUTOSPC (default 1: YES) */
-  uint64_t checksum; /* FNV-1a 64 of the bytes of every file read, in reading order */
-  size_t nfiles;     /* file names kept for locations */
+  int case_spc;              /* SPC set selected in case control, 0 none */
+  int case_method;           /* METHOD set selected in case control, 0 none */
+  fbBdfLoc case_spc_at;      /* the case control line that selects the SPC set */
+  fbBdfLoc case_method_at;   /* the case control line that selects the METHOD */
+  int sol;                   /* SOL of the executive control (103, ...), 0 none */
+  int coupmass;              /* PARAM,COUPMASS > 0: consistent beam mass */
+  double wtmass;             /* PARAM,WTMASS (default 1) */
+  int autospc;               /* PARAM,AUTOSPC (default 1: YES) */
+  double k6rot;              /* PARAM,K6ROT (default 100): recorded; acts on shells only */
+  int grdpnt;                /* PARAM,GRDPNT reference grid of the weight output (-1 none) */
+  fbBdfLoc grdpnt_at;        /* the PARAM,GRDPNT card */
+  char ignored_params[256];  /* output-only PARAMs met, "PRTMAXIM, POST" ("" none) */
+  char ignored_control[256]; /* output requests and other case control not used, likewise */
+  uint64_t checksum;         /* FNV-1a 64 of the bytes of every file read, in reading order */
+  size_t nfiles;             /* file names kept for locations */
   char **files;
 } fbBdfDeck;
 
