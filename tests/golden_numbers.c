@@ -33,6 +33,7 @@ static const char *const fr_agg_name[FR_GOLD_AGG] = {"rows", "max", "mean", "rms
 
 /* A CSV read whole: the header cells and the rows' cells as text. */
 typedef struct frCsv {
+  char *text;   /* the file's bytes, which the cells point into */
   char **head;  /* header cells (ncol) */
   char ***cell; /* cells (nrow x ncol) */
   size_t ncol, nrow;
@@ -79,6 +80,7 @@ static char **fr_split(char **pos, size_t *n) {
 static void fr_csv_read(const char *path, frCsv *t) {
   char *s = fr_slurp(path), *pos = s;
   memset(t, 0, sizeof *t);
+  t->text = s;
   t->head = fr_split(&pos, &t->ncol);
   size_t cap = 1024;
   t->cell = malloc(cap * sizeof *t->cell);
@@ -89,6 +91,12 @@ static void fr_csv_read(const char *path, frCsv *t) {
     if (t->nrow == cap) t->cell = realloc(t->cell, (cap *= 2) * sizeof *t->cell);
     t->cell[t->nrow++] = row;
   }
+}
+
+static void fr_csv_free(frCsv *t) {
+  for (size_t i = 0; i < t->nrow; i++)
+    free(t->cell[i]);
+  free(t->cell), free(t->head), free(t->text);
 }
 
 static int fr_number(const char *s, double *x) {
@@ -159,6 +167,7 @@ static void fr_make_csv(const char *golden, const char *path) {
     fprintf(f, "\n");
   }
   if (fclose(f)) fr_die("cannot write %s%s", golden, "");
+  fr_csv_free(&t);
 }
 
 /* The worst difference found, where. */
@@ -231,18 +240,19 @@ static void fr_check_cell(const char *gc, const char *ac, double scale, const ch
 
 static void fr_check_csv(const char *golden, const char *path, frWorst *w) {
   frCsv g, t;
+  double *scale = NULL;
   fr_csv_read(golden, &g);
   fr_csv_read(path, &t);
   if (g.ncol != t.ncol + 1) {
     fr_mismatch(w, path, "column count differs", "");
-    return;
+    goto done;
   }
   for (size_t j = 0; j < t.ncol; j++)
     if (strcmp(g.head[j + 1], t.head[j])) {
       fr_mismatch(w, path, "header differs:", t.head[j]);
-      return;
+      goto done;
     }
-  double *scale = calloc(g.ncol, sizeof *scale);
+  scale = calloc(g.ncol, sizeof *scale);
   fr_csv_scales(&g, scale);
   for (size_t i = 0; i < g.nrow; i++) {
     const char *rn = g.cell[i][0];
@@ -268,7 +278,9 @@ static void fr_check_csv(const char *golden, const char *path, frWorst *w) {
       fr_check_cell(g.cell[i][j + 1], ac, agg == 0 ? 0.0 : scale[j + 1], path, where, w);
     }
   }
+done:
   free(scale);
+  fr_csv_free(&g), fr_csv_free(&t);
 }
 
 /* JSON: the scale of a key is the largest magnitude of its numbers in the golden document. */
