@@ -588,6 +588,7 @@ static const struct {
     {"PROD", fb_c_ignore},        {"USET", fb_c_ignore},        {"USET1", fb_c_ignore},
     {"CORD1R", fb_bdf_card_cord}, {"CORD1C", fb_bdf_card_cord}, {"CORD1S", fb_bdf_card_cord},
     {"CORD2R", fb_bdf_card_cord}, {"CORD2C", fb_bdf_card_cord}, {"CORD2S", fb_bdf_card_cord},
+    {"CBUSH", fb_bdf_card_cbush}, {"PBUSH", fb_bdf_card_pbush},
 };
 
 fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
@@ -597,7 +598,7 @@ fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
       err, FB_ERR_INPUT,
       "%s:%d:%d: unsupported bulk data card '%s' (supported: GRID, CBAR, CBEAM, "
       "PBAR, PBEAM, PBARL, PBEAML, MAT1, CONM1, CONM2, CELAS1, CELAS2, PELAS, RBE2, SPC, "
-      "SPC1, PARAM, EIGRL, PROD, USET, USET1, CORD1R/C/S, CORD2R/C/S)",
+      "SPC1, PARAM, EIGRL, PROD, USET, USET1, CORD1R/C/S, CORD2R/C/S, CBUSH, PBUSH)",
       c->file, c->line0, c->col[0], c->name);
 }
 
@@ -701,6 +702,7 @@ fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
     for (int k = 0; k < d->rbe2s[i].ndep; k++)
       FB_NEED_GRID(d->rbe2s[i].loc, d->rbe2s[i].dep[k], "RBE2 GM");
   }
+  FB_TRY(fb_bdf_bush_finish(d, err));
   FB_TRY(fb_bdf_control_refs(d, err));
   return fb_bdf_props_finish(d, err);
 }

@@ -26,6 +26,7 @@ typedef struct fbBdfParse {
   fbBdfDeck *deck;
   size_t cap_grid, cap_beam, cap_prop, cap_mat, cap_conm2, cap_spring, cap_rbe2, cap_spc, cap_eigrl,
       cap_pelas, cap_group, cap_coord, cap_conm1; /* allocated sizes of the deck arrays */
+  size_t cap_bush, cap_pbush;                     /* likewise, CBUSH and PBUSH */
   int group;                                      /* open group, -1 none */
   int depth;                                      /* INCLUDE depth */
   int done;                                       /* ENDDATA seen */
@@ -57,6 +58,12 @@ fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err);
  * offsets, CONM2 CID, all turned to the basic frame. */
 fbStatus fb_bdf_card_cord(fbBdfParse *p, const fbBdfCard *c, fbError *err);
 fbStatus fb_bdf_coord_finish(fbBdfDeck *d, fbError *err);
+
+/* CBUSH and PBUSH (bdf_bush.c); their resolution after the coordinate systems: PBUSH
+ * stiffness, grids, element axes and the spring-damper point in basic. */
+fbStatus fb_bdf_card_cbush(fbBdfParse *p, const fbBdfCard *c, fbError *err);
+fbStatus fb_bdf_card_pbush(fbBdfParse *p, const fbBdfCard *c, fbError *err);
+fbStatus fb_bdf_bush_finish(fbBdfDeck *d, fbError *err);
 
 /* Grow *arr (element size sz) so that n+1 elements fit; 0 on failure (err set). */
 int fb_bdf_grow(void **arr, size_t *cap, size_t n, size_t sz, fbError *err);

@@ -491,6 +491,8 @@ void fb_bdf_free(fbBdfDeck *d) {
   free(d->pelas);
   free(d->groups);
   free(d->coords);
+  free(d->bushes);
+  free(d->pbushes);
   for (size_t i = 0; i < d->nfiles; i++)
     free(d->files[i]);
   free(d->files);

@@ -1,6 +1,7 @@
 # flexbody/fe: part of libflexbody.
 target_sources(flexbody PRIVATE
   fe_beam.c
+  fe_bush.c
   fe_dofs.c
   fe_assemble.c
   fe_section.c

@@ -1,4 +1,4 @@
-/* FE assembly: element matrices (beams, scalar springs, CONM2) in the basic frame scattered
+/* FE assembly: element matrices (beams, scalar springs, CBUSH, CONM2) in the basic frame scattered
  * through the DOF terms (the CD-frame transformation T^T K T) into dense K and M over the
  * independent DOFs; singular DOFs removed as AUTOSPC does; mass
  * properties from the rigid-body motions of the unconstrained model. */
@@ -219,6 +219,19 @@ static void fb_asm_springs(fbAsm *a, const fbBdfDeck *d) {
   }
 }
 
+/* CBUSH: the basic-frame element matrix (fe_bush.c) over GA's and GB's DOFs. */
+static void fb_asm_bushes(fbAsm *a, const fbBdfDeck *d) {
+  for (size_t i = 0; i < d->nbush; i++) {
+    const fbBdfBush *b = &d->bushes[i];
+    size_t ga = (size_t)fb_bdf_grid_index(d, b->ga), gb = ga, fd[12];
+    if (b->gb) gb = (size_t)fb_bdf_grid_index(d, b->gb);
+    double ke[144];
+    int nd = fb_fe_bush_matrix(b, d->grids[ga].x, d->grids[gb].x, ke);
+    fb_grid_dofs(ga, gb, fd);
+    fb_scatter(a, fd, nd, ke, 0);
+  }
+}
+
 /* CONM2: M = T^T m T + diag(0, I_cg), T = [I, -S(r)], r the offset of the centre of mass;
  * I_cg = [I11 -I21 -I31; -I21 I22 -I32; -I31 -I32 I33] (NASTRAN's convention). */
 static void fb_asm_conm2(fbAsm *a, const fbBdfDeck *d) {
@@ -319,7 +332,7 @@ void fb_mass_props_from_rigid(const double Mrr[6][6], fbMassProps *mp) {
 }
 
 static fbStatus fb_lines(fbFeModel *m, const fbBdfDeck *d, fbError *err) {
-  size_t n = d->nbeam + d->nspring;
+  size_t n = d->nbeam + d->nspring + d->nbush;
   for (size_t i = 0; i < d->nrbe2; i++)
     n += (size_t)d->rbe2s[i].ndep;
   m->lines = calloc(n + 1, sizeof *m->lines);
@@ -332,6 +345,8 @@ static fbStatus fb_lines(fbFeModel *m, const fbBdfDeck *d, fbError *err) {
   for (size_t i = 0; i < d->nspring; i++)
     if (d->springs[i].g2 && d->springs[i].g2 != d->springs[i].g1)
       LINE(d->springs[i].g1, d->springs[i].g2);
+  for (size_t i = 0; i < d->nbush; i++)
+    if (d->bushes[i].gb) LINE(d->bushes[i].ga, d->bushes[i].gb);
   for (size_t i = 0; i < d->nrbe2; i++)
     for (int k = 0; k < d->rbe2s[i].ndep; k++)
       LINE(d->rbe2s[i].gn, d->rbe2s[i].dep[k]);
@@ -373,6 +388,7 @@ fbStatus fb_fe_build(const fbBdfDeck *d, const fbFeOptions *opt, fbFeModel **out
   if (st == FB_OK) st = fb_asm_beams(&a, d, &o, err);
   if (st == FB_OK) {
     fb_asm_springs(&a, d);
+    fb_asm_bushes(&a, d);
     fb_asm_conm2(&a, d);
     fb_asm_conm1(&a, d);
     st = fb_compact(m, d->autospc, err);

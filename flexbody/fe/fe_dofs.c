@@ -52,6 +52,10 @@ static size_t fb_mark_unconnected(const fbBdfDeck *d, unsigned char *st, fbError
     USE(d->springs[i].g1);
     if (d->springs[i].g2) USE(d->springs[i].g2);
   }
+  for (size_t i = 0; i < d->nbush; i++) {
+    USE(d->bushes[i].ga);
+    if (d->bushes[i].gb) USE(d->bushes[i].gb);
+  }
   for (size_t i = 0; i < d->nconm2; i++)
     USE(d->conm2s[i].grid);
   for (size_t i = 0; i < d->nconm1; i++)

@@ -10,4 +10,8 @@ fbStatus fb_fe_dofs(const fbBdfDeck *d, const fbFeOptions *o, fbFeModel *m, fbEr
 /* Rigid-body row of a grid DOF at x (component c 0..5): u = t + theta x x (D, 6 entries). */
 void fb_fe_rigid_row(const double *x, int c, double *D);
 
+/* CBUSH stiffness over the basic DOFs of GA (and GB) at xa, xb (fe_bush.c): ke (nd x nd),
+ * returns nd, 12, or 6 for a grounded CBUSH. */
+int fb_fe_bush_matrix(const fbBdfBush *b, const double *xa, const double *xb, double *ke);
+
 #endif

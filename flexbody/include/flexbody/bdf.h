@@ -139,6 +139,33 @@ typedef struct fbBdfPelas {
   fbBdfLoc loc;
 } fbBdfPelas;
 
+/* A CBUSH: six uncoupled springs along and about the element axes, from GA to GB (0:
+ * grounded) at the point S of the way from GA to GB, rigidly tied to both grids. */
+typedef struct fbBdfBush {
+  int id, pid;       /* element and PBUSH id */
+  int ga, gb;        /* grids, gb 0: grounded */
+  int g0;            /* orientation grid (0: use v) */
+  int has_v;         /* 1: X1-X3 given (v, read in GA's CD frame) */
+  double v[3];       /* orientation vector (basic once resolved) */
+  int cid;           /* element system, -1 blank (axes from GA->GB and v) */
+  double s;          /* spring-damper location along GA->GB [-] (default 0.5) */
+  double axes[3][3]; /* rows: element x, y, z in basic (resolved) */
+  double at[3];      /* the spring-damper point in basic [length] (resolved) */
+  double k[6];       /* K1..K6 from the PBUSH (resolved) [force/length, moment/rad] */
+  int at_pid[2];     /* line and column of PID (messages) */
+  int col;           /* column of the card name (messages) */
+  fbBdfLoc loc;
+} fbBdfBush;
+
+/* A PBUSH: nominal stiffness and damping along the element axes. */
+typedef struct fbBdfPbush {
+  int id;
+  double k[6];  /* K1..K6 [force/length, moment/rad] */
+  double b[6];  /* B1..B6 viscous damping [force s/length, moment s/rad] (recorded) */
+  double ge[6]; /* GE1..GE6 structural damping [-] (recorded; GE1 alone: all six) */
+  fbBdfLoc loc;
+} fbBdfPbush;
+
 /* A named element group, from "$GROUP NAME" ... "$END GROUP" comment lines. */
 typedef struct fbBdfGroup {
   char name[64];
@@ -177,6 +204,9 @@ typedef struct fbBdfDeck {
   uint64_t checksum;         /* FNV-1a 64 of the bytes of every file read, in reading order */
   size_t nfiles;             /* file names kept for locations */
   char **files;
+  size_t nbush, npbush; /* CBUSH elements and PBUSH properties */
+  fbBdfBush *bushes;
+  fbBdfPbush *pbushes;
 } fbBdfDeck;
 
 /* Read a deck from a file (INCLUDE paths relative to the including file). */
