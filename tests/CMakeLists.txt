@@ -304,6 +304,20 @@ fr_add_cli_test(NAME cli_deck_tab_line EXPECT_EXIT 0 EXPECT_STDOUT "4 grids, 24 
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_deck_tab_line EXPECT_FILES modes.csv body.fbm
   COMMAND $<TARGET_FILE:flexride_cli> modes tests/fuzz/corpus_bdf/crash_tab_overflow_frame.bdf
           --modes 4 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_deck_tab_line)
+fr_add_cli_test(NAME cli_deck_cbush EXPECT_EXIT 0 EXPECT_STDOUT "4 grids, 24 DOF"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_deck_cbush EXPECT_FILES modes.csv body.fbm
+  COMMAND $<TARGET_FILE:flexride_cli> modes tests/fuzz/corpus_bdf/cbush_pbush.bdf --constrained
+          --modes 4 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_deck_cbush)
+fr_add_cli_test(NAME cli_deck_cbush_zero_length EXPECT_EXIT 2
+  EXPECT_STDERR "tests/malformed/cbush_zero_length.bdf:4:1: CBUSH 3 field 9 \\(CID\\): expected a coordinate system for a zero-length CBUSH, found blank"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_deck_cbush_zero_length
+  COMMAND $<TARGET_FILE:flexride_cli> modes tests/malformed/cbush_zero_length.bdf
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_deck_cbush_zero_length)
+fr_add_cli_test(NAME cli_deck_pbush_negative EXPECT_EXIT 2
+  EXPECT_STDERR "tests/malformed/pbush_negative_k.bdf:4:17: PBUSH field 5 \\(K1-K6\\): expected a finite value >= 0, found '-1.0E3'"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_deck_pbush_negative
+  COMMAND $<TARGET_FILE:flexride_cli> modes tests/malformed/pbush_negative_k.bdf
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_deck_pbush_negative)
 
 # The installed package (CMake config and pkg-config) serves an outside ODE program.
 set(FR_CONSUMER_FLAGS "")

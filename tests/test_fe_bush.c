@@ -77,8 +77,9 @@ static void test_grounded_equals_celas2(void **state) {
   fbError err;
   assert_int_equal(fb_modes_solve(a, &o, &m, &err), FB_OK);
   assert_int_equal(m->nmode, 6);
-  double want[6] = {sqrt(1e4 / 2), sqrt(2e4 / 2), sqrt(3e4 / 2),
-                    sqrt(4e2 / .5), sqrt(5e2 / .7), sqrt(6e2 / .9)}, worst = 0;
+  double want[6] = {sqrt(1e4 / 2),  sqrt(2e4 / 2),  sqrt(3e4 / 2),
+                    sqrt(4e2 / .5), sqrt(5e2 / .7), sqrt(6e2 / .9)},
+         worst = 0;
   for (int i = 0; i < 6; i++)
     want[i] /= 2 * FB_PI;
   qsort(want, 6, sizeof *want, cmp_double);
@@ -102,8 +103,8 @@ static void test_rotated_cid(void **state) {
                           {-sin(a) * cos(t), cos(a) * cos(t), sin(t)},
                           {sin(a) * sin(t), -cos(a) * sin(t), cos(t)}};
   char cord[512], da[2048], db[2048];
-  snprintf(cord, sizeof cord, CORD, 1 + R[2][0], 2 + R[2][1], 3 + R[2][2], 1 + R[0][0],
-           2 + R[0][1], 3 + R[0][2]);
+  snprintf(cord, sizeof cord, CORD, 1 + R[2][0], 2 + R[2][1], 3 + R[2][2], 1 + R[0][0], 2 + R[0][1],
+           3 + R[0][2]);
   snprintf(da, sizeof da, "%sGRID,1,,1.,2.,3.,5\nCBUSH,3,7,1,,,,,5\n" PBUSH_K MASS, cord);
   snprintf(db, sizeof db,
            "%sGRID,1,,1.,2.,3.,5\nCELAS2,1,1.0E4,1,1\nCELAS2,2,2.0E4,1,2\n"

@@ -67,8 +67,7 @@ fbStatus fb_bdf_card_cbush(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
 /* One PBUSH line j: a flag (K, B, GE, RCV) in field 3 and its values in fields 4-9. */
 static fbStatus fb_pbush_line(const fbBdfCard *c, size_t j, fbBdfPbush *e, fbError *err) {
   size_t f = 2 + 8 * j;
-  if (j > 0 && !fb_bdf_blank(c, f - 1))
-    return fb_bdf_field_error(c, f - 1, "unused", "blank", err);
+  if (j > 0 && !fb_bdf_blank(c, f - 1)) return fb_bdf_field_error(c, f - 1, "unused", "blank", err);
   int empty = 1;
   for (size_t i = f; i < f + 7; i++)
     empty &= fb_bdf_blank(c, i);
@@ -124,8 +123,8 @@ static const fbBdfGrid *fb_bush_grid(const fbBdfDeck *d, const fbBdfBush *b, int
 }
 
 /* Element axes without CID: x along GA->GB, y in the plane of x and v, z = x cross y. */
-static fbStatus fb_bush_axes_v(const fbBdfDeck *d, fbBdfBush *b, const double *xa,
-                               const double *dx, double len, fbError *err) {
+static fbStatus fb_bush_axes_v(const fbBdfDeck *d, fbBdfBush *b, const double *xa, const double *dx,
+                               double len, fbError *err) {
   double v[3];
   memcpy(v, b->v, sizeof v);
   if (b->g0) {
@@ -134,9 +133,10 @@ static fbStatus fb_bush_axes_v(const fbBdfDeck *d, fbBdfBush *b, const double *x
     for (int k = 0; k < 3; k++)
       v[k] = g0->x[k] - xa[k];
   } else if (!b->has_v) {
-    return fb_error_set(err, FB_ERR_INPUT,
-                        "%s:%d:%d: CBUSH %d: expected an orientation (X1-X3, G0 or CID), found none",
-                        b->loc.file, b->loc.line, b->col, b->id);
+    return fb_error_set(
+        err, FB_ERR_INPUT,
+        "%s:%d:%d: CBUSH %d: expected an orientation (X1-X3, G0 or CID), found none", b->loc.file,
+        b->loc.line, b->col, b->id);
   }
   double *x = b->axes[0], *y = b->axes[1], *z = b->axes[2];
   for (int k = 0; k < 3; k++)
@@ -146,10 +146,11 @@ static fbStatus fb_bush_axes_v(const fbBdfDeck *d, fbBdfBush *b, const double *x
     y[k] = v[k] - vx * x[k];
   double ny = sqrt(fb_dot3(y, y));
   if (!(ny > 1e-8 * sqrt(fb_dot3(v, v))) || !(ny > 0))
-    return fb_error_set(err, FB_ERR_INPUT,
-                        "%s:%d:%d: CBUSH %d: expected an orientation vector not parallel to GA->GB, "
-                        "found one along it",
-                        b->loc.file, b->loc.line, b->col, b->id);
+    return fb_error_set(
+        err, FB_ERR_INPUT,
+        "%s:%d:%d: CBUSH %d: expected an orientation vector not parallel to GA->GB, "
+        "found one along it",
+        b->loc.file, b->loc.line, b->col, b->id);
   for (int k = 0; k < 3; k++)
     y[k] /= ny;
   z[0] = x[1] * y[2] - x[2] * y[1];
@@ -167,7 +168,8 @@ static fbStatus fb_bush_resolve(fbBdfDeck *d, fbBdfBush *b, fbError *err) {
   while (j < d->npbush && d->pbushes[j].id != b->pid)
     j++;
   if (j == d->npbush)
-    return fb_error_set(err, FB_ERR_INPUT, "%s:%d:%d: CBUSH %d field 3 (PID): expected a PBUSH, "
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d:%d: CBUSH %d field 3 (PID): expected a PBUSH, "
                         "found PBUSH %d not defined",
                         b->loc.file, b->at_pid[0], b->at_pid[1], b->id, b->pid);
   memcpy(b->k, d->pbushes[j].k, sizeof b->k);
@@ -180,8 +182,8 @@ static fbStatus fb_bush_resolve(fbBdfDeck *d, fbBdfBush *b, fbError *err) {
   if (b->has_v) { /* X1-X3 in GA's CD frame */
     double w[3];
     for (int k = 0; k < 3; k++)
-      w[k] = b->v[0] * ga->cd_axes[0][k] + b->v[1] * ga->cd_axes[1][k] +
-             b->v[2] * ga->cd_axes[2][k];
+      w[k] =
+          b->v[0] * ga->cd_axes[0][k] + b->v[1] * ga->cd_axes[1][k] + b->v[2] * ga->cd_axes[2][k];
     memcpy(b->v, w, sizeof w);
   }
   if (b->cid == 0) {
@@ -193,7 +195,8 @@ static fbStatus fb_bush_resolve(fbBdfDeck *d, fbBdfBush *b, fbError *err) {
   if (b->cid > 0) {
     long ci = fb_bdf_coord_index(d, b->cid);
     if (ci < 0)
-      return fb_error_set(err, FB_ERR_INPUT, "%s:%d:%d: CBUSH %d field 9 (CID): expected a defined "
+      return fb_error_set(err, FB_ERR_INPUT,
+                          "%s:%d:%d: CBUSH %d field 9 (CID): expected a defined "
                           "coordinate system, found %d",
                           b->loc.file, b->loc.line, b->col, b->id, b->cid);
     fb_bdf_coord_axes_at(&d->coords[ci], ga->x, b->axes);
