@@ -5,5 +5,6 @@ target_sources(flexbody PRIVATE
   bdf_control.c
   bdf_props.c
   bdf_coord.c
+  bdf_rbe3.c
   punch.c)
 target_include_directories(flexbody PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

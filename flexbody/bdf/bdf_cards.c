@@ -1,6 +1,6 @@
 /* NASTRAN bulk-data card interpreter: field accessors with NASTRAN defaults and located errors,
- * and one handler per supported card (GRID, CBAR, CBEAM, CONM1, CONM2, CELAS1/2, PELAS, RBE2, SPC,
- * SPC1, MAT1, PARAM, EIGRL, and the accepted output-only cards). Sections are in bdf_props.c,
+ * and one handler per supported card (GRID, CBAR, CBEAM, CONM1, CONM2, CELAS1/2, PELAS, RBE2, RBE3,
+ * SPC, SPC1, MAT1, PARAM, EIGRL, and the accepted output-only cards). Sections are in bdf_props.c,
  * coordinate systems in bdf_coord.c. */
 #include <ctype.h>
 #include <errno.h>
@@ -94,8 +94,8 @@ fbStatus fb_bdf_real(const fbBdfCard *c, size_t i, const char *what, int has_def
 }
 
 /* A DOF component list such as 123456: digits 1..6, each at most once; 0 allowed if zero_ok. */
-static fbStatus fb_bdf_dofs(const fbBdfCard *c, size_t i, const char *what, int zero_ok, int *out,
-                            fbError *err) {
+fbStatus fb_bdf_dofs(const fbBdfCard *c, size_t i, const char *what, int zero_ok, int *out,
+                     fbError *err) {
   int v = 0;
   fbStatus st = fb_bdf_int(c, i, what, zero_ok, 0, &v, err);
   if (st != FB_OK) return st;
@@ -583,11 +583,12 @@ static const struct {
     {"PBAR", fb_card_pbar},       {"PBEAM", fb_card_pbeam},     {"PBARL", fb_card_pbarl},
     {"PBEAML", fb_card_pbarl},    {"MAT1", fb_card_mat1},       {"CONM2", fb_card_conm2},
     {"CONM1", fb_card_conm1},     {"CELAS1", fb_c_celas1},      {"CELAS2", fb_c_celas2},
-    {"PELAS", fb_card_pelas},     {"RBE2", fb_card_rbe2},       {"SPC", fb_card_spc},
-    {"SPC1", fb_card_spc1},       {"PARAM", fb_card_param},     {"EIGRL", fb_card_eigrl},
-    {"PROD", fb_c_ignore},        {"USET", fb_c_ignore},        {"USET1", fb_c_ignore},
-    {"CORD1R", fb_bdf_card_cord}, {"CORD1C", fb_bdf_card_cord}, {"CORD1S", fb_bdf_card_cord},
-    {"CORD2R", fb_bdf_card_cord}, {"CORD2C", fb_bdf_card_cord}, {"CORD2S", fb_bdf_card_cord},
+    {"PELAS", fb_card_pelas},     {"RBE2", fb_card_rbe2},       {"RBE3", fb_bdf_card_rbe3},
+    {"SPC", fb_card_spc},         {"SPC1", fb_card_spc1},       {"PARAM", fb_card_param},
+    {"EIGRL", fb_card_eigrl},     {"PROD", fb_c_ignore},        {"USET", fb_c_ignore},
+    {"USET1", fb_c_ignore},       {"CORD1R", fb_bdf_card_cord}, {"CORD1C", fb_bdf_card_cord},
+    {"CORD1S", fb_bdf_card_cord}, {"CORD2R", fb_bdf_card_cord}, {"CORD2C", fb_bdf_card_cord},
+    {"CORD2S", fb_bdf_card_cord},
 };
 
 fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
@@ -596,7 +597,7 @@ fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   return fb_error_set(
       err, FB_ERR_INPUT,
       "%s:%d:%d: unsupported bulk data card '%s' (supported: GRID, CBAR, CBEAM, "
-      "PBAR, PBEAM, PBARL, PBEAML, MAT1, CONM1, CONM2, CELAS1, CELAS2, PELAS, RBE2, SPC, "
+      "PBAR, PBEAM, PBARL, PBEAML, MAT1, CONM1, CONM2, CELAS1, CELAS2, PELAS, RBE2, RBE3, SPC, "
       "SPC1, PARAM, EIGRL, PROD, USET, USET1, CORD1R/C/S, CORD2R/C/S)",
       c->file, c->line0, c->col[0], c->name);
 }
@@ -701,6 +702,7 @@ fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
     for (int k = 0; k < d->rbe2s[i].ndep; k++)
       FB_NEED_GRID(d->rbe2s[i].loc, d->rbe2s[i].dep[k], "RBE2 GM");
   }
+  FB_TRY(fb_bdf_rbe3_finish(d, err));
   FB_TRY(fb_bdf_control_refs(d, err));
   return fb_bdf_props_finish(d, err);
 }

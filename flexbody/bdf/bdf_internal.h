@@ -25,10 +25,10 @@ typedef struct fbBdfCard {
 typedef struct fbBdfParse {
   fbBdfDeck *deck;
   size_t cap_grid, cap_beam, cap_prop, cap_mat, cap_conm2, cap_spring, cap_rbe2, cap_spc, cap_eigrl,
-      cap_pelas, cap_group, cap_coord, cap_conm1; /* allocated sizes of the deck arrays */
-  int group;                                      /* open group, -1 none */
-  int depth;                                      /* INCLUDE depth */
-  int done;                                       /* ENDDATA seen */
+      cap_pelas, cap_group, cap_coord, cap_conm1, cap_rbe3; /* allocated sizes of the deck arrays */
+  int group;                                                /* open group, -1 none */
+  int depth;                                                /* INCLUDE depth */
+  int done;                                                 /* ENDDATA seen */
   int ctl_cont;         /* the previous control line ended with ',' (continued) */
   int ctl_plot;         /* inside an OUTPUT(PLOT/XYPLOT/...) section */
   int nsubcase;         /* SUBCASEs met */
@@ -77,4 +77,10 @@ int fb_bdf_parse_real(const char *s, double *v);
 fbStatus fb_bdf_field_error(const fbBdfCard *c, size_t i, const char *what, const char *expected,
                             fbError *err);
 
+/* A DOF component list such as 123456 (bdf_cards.c). */
+fbStatus fb_bdf_dofs(const fbBdfCard *c, size_t i, const char *what, int zero_ok, int *out,
+                     fbError *err);
+/* The RBE3 card and the check of its grids after all cards (bdf_rbe3.c). */
+fbStatus fb_bdf_card_rbe3(fbBdfParse *p, const fbBdfCard *c, fbError *err);
+fbStatus fb_bdf_rbe3_finish(const fbBdfDeck *d, fbError *err);
 #endif

@@ -486,6 +486,12 @@ void fb_bdf_free(fbBdfDeck *d) {
   free(d->conm1s);
   free(d->springs);
   free(d->rbe2s);
+  for (size_t i = 0; i < d->nrbe3; i++) {
+    free(d->rbe3s[i].grid);
+    free(d->rbe3s[i].comp);
+    free(d->rbe3s[i].wt);
+  }
+  free(d->rbe3s);
   free(d->spcs);
   free(d->eigrls);
   free(d->pelas);

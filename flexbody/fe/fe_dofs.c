@@ -8,7 +8,7 @@
 #include "fe_internal.h"
 
 /* Per grid DOF status while building: 0 free, 1 fixed, 2 dependent. */
-enum { FB_FREE = 0, FB_FIXED = 1, FB_DEP = 2 };
+enum { FB_FREE = 0, FB_FIXED = 1, FB_DEP = 2, FB_DEP3 = 3 }; /* FB_DEP3: RBE3 reference */
 
 /* Mark SPC (chosen set) and PS constraints. */
 static fbStatus fb_mark_spc(const fbBdfDeck *d, const fbFeOptions *o, unsigned char *st,
@@ -60,6 +60,11 @@ static size_t fb_mark_unconnected(const fbBdfDeck *d, unsigned char *st, fbError
     USE(d->rbe2s[i].gn);
     for (int k = 0; k < d->rbe2s[i].ndep; k++)
       USE(d->rbe2s[i].dep[k]);
+  }
+  for (size_t i = 0; i < d->nrbe3; i++) {
+    USE(d->rbe3s[i].refgrid);
+    for (int k = 0; k < d->rbe3s[i].nind; k++)
+      USE(d->rbe3s[i].grid[k]);
   }
 #undef USE
   size_t n = 0;
@@ -202,11 +207,13 @@ fbStatus fb_fe_dofs(const fbBdfDeck *d, const fbFeOptions *o, fbFeModel *m, fbEr
       m->nautospc = n;
   }
   if (s == FB_OK) s = fb_mark_rbe2(d, st, master, err);
+  if (s == FB_OK) s = fb_fe_rbe3_mark(d, st, FB_DEP3, err);
   if (s == FB_OK) {
     fb_free_terms(d, st, m);
     for (size_t f = 0; f < nf; f++)
       if (st[f] == FB_DEP)
         fb_dep_terms(m, (size_t)master[f], f / 6, (int)(f % 6), &m->terms[f * FB_FE_MAXTERM]);
+    s = fb_fe_rbe3_terms(d, m, err);
   }
   free(st);
   free(master);

@@ -8,6 +8,10 @@
 fbStatus fb_fe_dofs(const fbBdfDeck *d, const fbFeOptions *o, fbFeModel *m, fbError *err);
 
 /* Rigid-body row of a grid DOF at x (component c 0..5): u = t + theta x x (D, 6 entries). */
+/* RBE3 (fe_rbe3.c): mark the reference DOFs with st value dep, then, once every other grid
+ * DOF has its terms, the reference DOFs' terms. */
+fbStatus fb_fe_rbe3_mark(const fbBdfDeck *d, unsigned char *st, unsigned char dep, fbError *err);
+fbStatus fb_fe_rbe3_terms(const fbBdfDeck *d, fbFeModel *m, fbError *err);
 void fb_fe_rigid_row(const double *x, int c, double *D);
 
 #endif

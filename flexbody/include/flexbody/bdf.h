@@ -120,6 +120,18 @@ typedef struct fbBdfRbe2 {
   fbBdfLoc loc;
 } fbBdfRbe2;
 
+/* RBE3: the reference grid's REFC DOFs follow the weighted least-squares rigid motion of the
+ * independent grids' components. */
+typedef struct fbBdfRbe3 {
+  int id, refgrid; /* element id, reference (dependent) grid */
+  int refc;        /* dependent DOF digits of the reference grid */
+  int nind;        /* independent grids, one entry per grid of each weight group */
+  int *grid;       /* independent grid ids (nind) */
+  int *comp;       /* their component digits Ci (nind) */
+  double *wt;      /* their weights WTi > 0 (nind) */
+  fbBdfLoc loc;
+} fbBdfRbe3;
+
 typedef struct fbBdfSpc {
   int sid, grid, dofs; /* set id, grid (the first of a THRU range), DOFs */
   int grid_thru;       /* last grid of a THRU range (its absent ids skipped), 0 none */
@@ -157,6 +169,8 @@ typedef struct fbBdfDeck {
   fbBdfConm2 *conm2s;
   fbBdfSpring *springs;
   fbBdfRbe2 *rbe2s;
+  size_t nrbe3;
+  fbBdfRbe3 *rbe3s;
   fbBdfSpc *spcs;
   fbBdfEigrl *eigrls;
   fbBdfPelas *pelas;

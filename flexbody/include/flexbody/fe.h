@@ -47,8 +47,8 @@ typedef struct fbFeTerm {
 } fbFeTerm;
 
 /* Terms per grid DOF: an RBE2 dependent of an independent grid in a rotated CD frame moves with
- * its three translations and three rotations. */
-#define FB_FE_MAXTERM 6
+ * its three translations and three rotations; an RBE3 reference with up to 8 grids' 123. */
+#define FB_FE_MAXTERM 24
 
 typedef struct fbFeModel {
   size_t ngrid;      /* grids in the deck */
