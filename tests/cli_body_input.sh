@@ -35,6 +35,11 @@ expect() {
 # a card field out of its physical range, at its file:line:col
 sed 's/^MAT1,1,2.1e11,,/MAT1,1,-2.1e11,8.e10,/' frame.bdf > negE.bdf
 expect 2 "negE.bdf:9:8: MAT1 field 3 \(E\): expected a Young's modulus > 0, found '-2.1e11'" modes negE.bdf --modes 4
+# RBE3: a weight <= 0 at its field, an undefined independent grid at the card
+{ cat frame.bdf; echo 'GRID,5,,0.5,0.5,0.'; echo 'RBE3,7,,5,123456,0.,123,1,2,+'; echo '+,3,4'; } > rbe3w.bdf
+expect 2 "rbe3w.bdf:13:18: RBE3 field 6 \(WT\): expected a weight > 0, found '0.'" modes rbe3w.bdf --modes 4
+sed 's/^RBE3,7,,5,123456,0\.,/RBE3,7,,5,123456,1.,/; s/^+,3,4/+,3,9/' rbe3w.bdf > rbe3g.bdf
+expect 2 "rbe3g.bdf:13: RBE3 7: independent grid 9 is not defined" modes rbe3g.bdf --modes 4
 sed 's/^+,0.1,,0.1,,,0.1/+,0.1,,0.1,,,0.3/' frame.bdf > conm2.bdf
 expect 2 "conm2.bdf:11:3: CONM2 fields I11..I33: expected principal moments of inertia that satisfy the triangle inequality" modes conm2.bdf --modes 4
 
