@@ -1,7 +1,8 @@
 /* Tests of the RBE3 card (flexbody/bdf/bdf_rbe3.c) and its elimination (flexbody/fe/fe_rbe3.c):
  * the reference DOFs' rows of the constraint against the closed-form weighted averages of a
  * square spider (translations: the weighted mean; rotations: sum w (r x u) / sum w r^2), a
- * rigid motion of an irregular spider reproduced exactly, and bad cards refused at their
+ * rigid motion of an irregular spider reproduced exactly, a point mass on the reference against
+ * its hand-assembled mass matrix, and bad cards refused at their
  * file:line:col. */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -41,7 +42,19 @@ static double coef(const fbFeModel *m, int g, int c, int gi, int ci) {
 }
 
 /* Grounded springs on the translations of grids 1-4 (rotations left empty: AUTOSPC). */
-#define SPRINGS "CELAS2,11,1.e3,1,1\n""CELAS2,12,1.e3,1,2\n""CELAS2,13,1.e3,1,3\n""CELAS2,21,1.e3,2,1\n""CELAS2,22,1.e3,2,2\n""CELAS2,23,1.e3,2,3\n""CELAS2,31,1.e3,3,1\n""CELAS2,32,1.e3,3,2\n""CELAS2,33,1.e3,3,3\n""CELAS2,41,1.e3,4,1\n""CELAS2,42,1.e3,4,2\n""CELAS2,43,1.e3,4,3\n"
+#define SPRINGS                                                                                    \
+  "CELAS2,11,1.e3,1,1\n"                                                                           \
+  "CELAS2,12,1.e3,1,2\n"                                                                           \
+  "CELAS2,13,1.e3,1,3\n"                                                                           \
+  "CELAS2,21,1.e3,2,1\n"                                                                           \
+  "CELAS2,22,1.e3,2,2\n"                                                                           \
+  "CELAS2,23,1.e3,2,3\n"                                                                           \
+  "CELAS2,31,1.e3,3,1\n"                                                                           \
+  "CELAS2,32,1.e3,3,2\n"                                                                           \
+  "CELAS2,33,1.e3,3,3\n"                                                                           \
+  "CELAS2,41,1.e3,4,1\n"                                                                           \
+  "CELAS2,42,1.e3,4,2\n"                                                                           \
+  "CELAS2,43,1.e3,4,3\n"
 #define SPIDER                                                                                     \
   "GRID,1,,1.,0.,0.\nGRID,2,,-1.,0.,0.\nGRID,3,,0.,1.,0.\nGRID,4,,0.,-1.,0.\n"                     \
   "GRID,100,,0.,0.,0.\n" SPRINGS
@@ -56,12 +69,35 @@ static void test_equal_weights(void **state) {
     for (int c = 0; c < 3; c++)
       for (int ci = 1; ci <= 3; ci++)
         assert_true(fabs(coef(m, 100, c, g, ci) - (c + 1 == ci ? 0.25 : 0.0)) < 1e-12);
-  assert_true(fabs(coef(m, 100, 5, 1, 2) - 0.25) < 1e-12);  /* theta_z = (x uy - y ux) / 4 */
+  assert_true(fabs(coef(m, 100, 5, 1, 2) - 0.25) < 1e-12); /* theta_z = (x uy - y ux) / 4 */
   assert_true(fabs(coef(m, 100, 5, 3, 1) + 0.25) < 1e-12);
-  assert_true(fabs(coef(m, 100, 3, 3, 3) - 0.5) < 1e-12);   /* theta_x = y uz / 2 */
+  assert_true(fabs(coef(m, 100, 3, 3, 3) - 0.5) < 1e-12); /* theta_x = y uz / 2 */
   assert_true(fabs(coef(m, 100, 3, 4, 3) + 0.5) < 1e-12);
-  assert_true(fabs(coef(m, 100, 4, 1, 3) + 0.5) < 1e-12);   /* theta_y = -x uz / 2 */
+  assert_true(fabs(coef(m, 100, 4, 1, 3) + 0.5) < 1e-12); /* theta_y = -x uz / 2 */
   assert_true(fabs(coef(m, 100, 3, 1, 3)) < 1e-12);
+  fb_fe_free(m);
+}
+
+/* Index of independent DOF (grid id g, component c 1..6). */
+static size_t dof(const fbFeModel *m, int g, int c) {
+  for (size_t i = 0; i < m->n; i++)
+    if (m->dof_grid[i] == fb_fe_grid_index(m, g) && m->dof_comp[i] == c) return i;
+  fail_msg("grid %d component %d is not an independent DOF", g, c);
+  return 0;
+}
+
+/* A 16 kg point mass on the reference, assembled by hand: its kinetic energy m/2 (mean u)^2
+ * puts m/16 = 1 kg between every two same-direction translations of the four grids. */
+static void test_mass_on_reference(void **state) {
+  (void)state;
+  fbFeModel *m = build(SPIDER "RBE3,9,,100,123456,1.,123,1,2,+\n+,3,4\nCONM2,20,100,,16.\n");
+  assert_true(fabs(m->mass.mass - 16.0) < 1e-12);
+  for (int c = 1; c <= 3; c++)
+    for (int g = 1; g <= 4; g++)
+      for (int h = 1; h <= 4; h++)
+        for (int e = 1; e <= 3; e++)
+          assert_true(fabs(m->M[dof(m, g, c) * m->n + dof(m, h, e)] - (c == e ? 1.0 : 0.0)) <
+                      1e-12);
   fb_fe_free(m);
 }
 
@@ -126,23 +162,28 @@ static void test_bad_cards(void **state) {
   (void)state;
   refused("RBE3,9,,100,123456", 0, "t.bdf:18:1: RBE3 field 6 (WT1): expected a weight");
   refused("RBE3,9,,100,123456,1.,123", 0, "t.bdf:18:");
-  refused("RBE3,9,,100,123456,1.,123,1,100", 0, "t.bdf:18:29: RBE3 field 9 (G): expected an "
-                                                "independent grid other than REFGRID");
-  refused("RBE3,9,,100,123456,0.,123,1,2", 0, "t.bdf:18:20: RBE3 field 6 (WT): expected a weight > 0");
+  refused("RBE3,9,,100,123456,1.,123,1,100", 0,
+          "t.bdf:18:29: RBE3 field 9 (G): expected an "
+          "independent grid other than REFGRID");
+  refused("RBE3,9,,100,123456,0.,123,1,2", 0,
+          "t.bdf:18:20: RBE3 field 6 (WT): expected a weight > 0");
   refused("RBE3,9,,100,123456,-1.,123,1,2", 0, "RBE3 field 6 (WT): expected a weight > 0");
-  refused("RBE3,9,,100,123456,abc,123,1,2", 0, "RBE3 field 6 (WT): expected a weight > 0, found 'abc'");
-  refused("RBE3,9,,100,123456,1.,123,1,7", 0, "t.bdf:18: RBE3 9: independent grid 7 is not defined");
+  refused("RBE3,9,,100,123456,abc,123,1,2", 0,
+          "RBE3 field 6 (WT): expected a weight > 0, found 'abc'");
+  refused("RBE3,9,,100,123456,1.,123,1,7", 0,
+          "t.bdf:18: RBE3 9: independent grid 7 is not defined");
   refused("RBE3,9,,77,123456,1.,123,1,2", 0, "t.bdf:18: RBE3 9: reference grid 77 is not defined");
-  refused("RBE3,9,,100,123,1.,123,1,2,+\n+,3,UM,100,4", 0, "t.bdf:19:5: RBE3 field 3 (UM): expected");
-  refused("RBE3,9,,100,123456,1.,123,1,2", 1, "t.bdf:18: RBE3 9: the independent components do "
-                                              "not determine a rigid motion");
+  refused("RBE3,9,,100,123,1.,123,1,2,+\n+,3,UM,100,4", 0,
+          "t.bdf:19:5: RBE3 field 3 (UM): expected");
+  refused("RBE3,9,,100,123456,1.,123,1,2", 1,
+          "t.bdf:18: RBE3 9: the independent components do "
+          "not determine a rigid motion");
 }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_equal_weights),
-      cmocka_unit_test(test_unequal_weights),
-      cmocka_unit_test(test_rigid_motion),
+      cmocka_unit_test(test_equal_weights),   cmocka_unit_test(test_mass_on_reference),
+      cmocka_unit_test(test_unequal_weights), cmocka_unit_test(test_rigid_motion),
       cmocka_unit_test(test_bad_cards),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
