@@ -19,12 +19,11 @@ static fbStatus fb_rbe3_groups(const fbBdfCard *c, fbBdfRbe3 *r, fbError *err) {
   for (size_t i = 5; i < c->nf; i++) {
     if (fb_bdf_blank(c, i)) continue;
     if (!strcmp(c->f[i], "UM") || !strcmp(c->f[i], "ALPHA"))
-      return fb_bdf_field_error(c, i, "UM",
-                                "WTi, Ci and grids (UM and ALPHA are not supported)", err);
+      return fb_bdf_field_error(c, i, "UM", "WTi, Ci and grids (UM and ALPHA are not supported)",
+                                err);
     if (comp && fb_bdf_is_int(c, i)) { /* a grid of the open group */
       FB_TRY3(fb_bdf_int(c, i, "G", 0, 0, &r->grid[r->nind], err));
-      if (r->grid[r->nind] <= 0)
-        return fb_bdf_field_error(c, i, "G", "a grid id > 0", err);
+      if (r->grid[r->nind] <= 0) return fb_bdf_field_error(c, i, "G", "a grid id > 0", err);
       if (r->grid[r->nind] == r->refgrid)
         return fb_bdf_field_error(c, i, "G", "an independent grid other than REFGRID", err);
       r->comp[r->nind] = comp, r->wt[r->nind] = wt, r->nind++, ngrid_in_group++;
@@ -41,8 +40,7 @@ static fbStatus fb_rbe3_groups(const fbBdfCard *c, fbBdfRbe3 *r, fbError *err) {
   if (comp && !ngrid_in_group)
     return fb_bdf_field_error(c, wt_at + 1, "G", "an independent grid after Ci", err);
   if (r->nind == 0)
-    return fb_bdf_field_error(c, 5, "WT1", "a weight, components and independent grids",
-                              err);
+    return fb_bdf_field_error(c, 5, "WT1", "a weight, components and independent grids", err);
   return FB_OK;
 }
 

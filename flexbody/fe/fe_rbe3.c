@@ -47,8 +47,8 @@ fbStatus fb_fe_rbe3_mark(const fbBdfDeck *d, unsigned char *st, unsigned char de
         return fb_error_set(err, FB_ERR_INPUT,
                             "%s:%d: RBE2 %d: independent grid %d is the reference grid of "
                             "RBE3 %d (chains unsupported)",
-                            d->rbe2s[j].loc.file, d->rbe2s[j].loc.line, d->rbe2s[j].id,
-                            r->refgrid, r->id);
+                            d->rbe2s[j].loc.file, d->rbe2s[j].loc.line, d->rbe2s[j].id, r->refgrid,
+                            r->id);
   }
   return FB_OK;
 }
