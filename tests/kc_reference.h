@@ -1,4 +1,4 @@
-/* Independent kinematic reference of a strut corner, for the tests (issue 12, point 3):
+/* Independent kinematic reference of a strut corner, for the tests:
  * a Newton solve of the loop-closure equations, no ODE and no flexride source (libm and
  * flexbody/fb_math.h only), against which the K&C of the ODE corners is checked.
  *
