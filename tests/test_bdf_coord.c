@@ -18,6 +18,8 @@
 #include "flexbody/modal.h"
 #include "flexbody/modes.h"
 
+#include "fe_test.h"
+
 #define DEG (3.14159265358979323846 / 180.0)
 
 typedef struct frame {
@@ -71,19 +73,7 @@ static const char *F(double x) {
   return b;
 }
 
-static fbFeModel *build(const char *text) {
-  fbBdfDeck *d = NULL;
-  fbError err;
-  fbStatus st = fb_bdf_read_string(text, "t.bdf", NULL, &d, &err);
-  if (st != FB_OK) print_message("%s\n", err.msg);
-  assert_int_equal(st, FB_OK);
-  fbFeModel *fe = NULL;
-  st = fb_fe_build(d, NULL, &fe, &err);
-  if (st != FB_OK) print_message("%s\n", err.msg);
-  assert_int_equal(st, FB_OK);
-  fb_bdf_free(d);
-  return fe;
-}
+static fbFeModel *build(const char *text) { return fe_test_build(text, NULL); }
 
 /* K_r == T^T K_b T and M likewise, T from the CD axes of r's DOFs (the same grids and DOFs). */
 static void same_after_transform(const fbFeModel *b, const fbFeModel *r) {

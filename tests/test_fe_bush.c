@@ -16,21 +16,11 @@
 #include "flexbody/fe.h"
 #include "flexbody/modes.h"
 
+#include "fe_test.h"
+
 #define FB_PI 3.14159265358979323846
 
-static fbFeModel *build(const char *text) {
-  fbBdfDeck *d = NULL;
-  fbError err;
-  fbStatus st = fb_bdf_read_string(text, "t.bdf", NULL, &d, &err);
-  if (st != FB_OK) print_message("%s\n", err.msg);
-  assert_int_equal(st, FB_OK);
-  fbFeModel *fe = NULL;
-  st = fb_fe_build(d, NULL, &fe, &err);
-  if (st != FB_OK) print_message("%s\n", err.msg);
-  assert_int_equal(st, FB_OK);
-  fb_bdf_free(d);
-  return fe;
-}
+static fbFeModel *build(const char *text) { return fe_test_build(text, NULL); }
 
 static void read_fails(const char *text, const char *needle) {
   fbBdfDeck *d = NULL;

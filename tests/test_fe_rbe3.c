@@ -17,19 +17,9 @@
 #include "flexbody/bdf.h"
 #include "flexbody/fe.h"
 
-static fbFeModel *build(const char *text) {
-  fbBdfDeck *d = NULL;
-  fbError err;
-  fbStatus st = fb_bdf_read_string(text, "t.bdf", NULL, &d, &err);
-  if (st != FB_OK) print_message("%s\n", err.msg);
-  assert_int_equal(st, FB_OK);
-  fbFeModel *fe = NULL;
-  st = fb_fe_build(d, NULL, &fe, &err);
-  if (st != FB_OK) print_message("%s\n", err.msg);
-  assert_int_equal(st, FB_OK);
-  fb_bdf_free(d);
-  return fe;
-}
+#include "fe_test.h"
+
+static fbFeModel *build(const char *text) { return fe_test_build(text, NULL); }
 
 /* Coefficient of independent DOF (grid id gi, component ci 1..6) in DOF c (0..5) of grid g. */
 static double coef(const fbFeModel *m, int g, int c, int gi, int ci) {
