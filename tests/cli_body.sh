@@ -14,7 +14,20 @@ head -1 "$tmp/m/modes.csv" | grep -qx 'mode,frequency\[Hz\],zeta\[-\],descriptio
 [ "$(wc -l < "$tmp/m/modes.csv")" -eq 19 ] || fail "modes.csv rows"
 grep -q '^FBM 1$' "$tmp/m/body.fbm" || fail "body.fbm"
 grep -q '^nnode 8$' "$tmp/m/body.fbm" || fail "body.fbm default nodes (9001-9004, 9101-9104)"
-grep -q 'DATASET POLYDATA' "$tmp/m/modes.vtk" || fail "modes.vtk"
+[ ! -e "$tmp/m/modes.vtk" ] || fail "a VTK file without --vtk"
+# the modal file keeps each mode's description from the shapes at every node
+[ "$(sed -n '/^descriptions$/,/^nodes$/p' "$tmp/m/body.fbm" | sed '1d;$d' | cut -d' ' -f2- | tr '\n' ,)" = \
+  "$(tail -n +2 "$tmp/m/modes.csv" | cut -d, -f4 | tr '\n' ,)" ] || fail "body.fbm descriptions"
+# --vtk: the mesh and the shapes at every node, read back by a legacy VTK reader
+"$fr" modes "$src/vehicles/sedan_body.bdf" --modes 12 --out "$tmp/v" --vtk "$tmp/v.vtk" -q || fail "modes --vtk"
+[ "$(awk -f "$src/tests/vtk_check.awk" "$tmp/v.vtk")" = "points 260 cells 378 vectors 12" ] ||
+  fail "modes --vtk: $(awk -f "$src/tests/vtk_check.awk" "$tmp/v.vtk")"
+"$fr" modes "$src/vehicles/sedan_body.bdf" --modes 12 --out "$tmp/vx" --vtk "$tmp/none/v.vtk" -q 2> "$tmp/err.txt"; rc=$?
+[ $rc -eq 2 ] && [ ! -e "$tmp/vx" ] && grep -q -- "--vtk: expected a file in an existing folder" "$tmp/err.txt" ||
+  fail "modes --vtk in a missing folder: $rc $(cat "$tmp/err.txt")"
+# --all-nodes: every grid
+"$fr" modes "$src/vehicles/sedan_body.bdf" --modes 4 --all-nodes --out "$tmp/an" -q || fail "modes --all-nodes"
+grep -q '^nnode 260$' "$tmp/an/body.fbm" || fail "--all-nodes: $(grep nnode "$tmp/an/body.fbm")"
 grep -q 'torsion' "$tmp/m/modes.csv" || fail "a torsion mode"
 [ -z "$("$fr" modes "$src/vehicles/sedan_body.bdf" --modes 8 --quiet --out "$tmp/q")" ] || fail "--quiet prints"
 

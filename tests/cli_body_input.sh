@@ -82,19 +82,19 @@ rm -rf out; "$fr" modes frame.bdf --modes 4 -q --out afile/sub 2> err.txt; rc=$?
 rm -rf st; mkdir st; touch st/mine.txt
 "$fr" modes frame.bdf --modes 4 --write-punch -q --out st && [ -f st/modes.pch ] || fail "modes --write-punch"
 "$fr" modes frame.bdf --modes 4 -q --out st || fail "modes rerun"
-[ ! -e st/modes.pch ] && [ -f st/modes.csv ] && [ -f st/body.fbm ] && [ -f st/modes.vtk ] && [ -f st/mine.txt ] || fail "modes rerun: $(ls -A st)"
+[ ! -e st/modes.pch ] && [ -f st/modes.csv ] && [ -f st/body.fbm ] && [ ! -e st/modes.vtk ] && [ -f st/mine.txt ] || fail "modes rerun: $(ls -A st)"
 "$fr" frf frame.bdf --modes 4 --input 1:z --output 3:z -q --out st && touch st/frf.png || fail "frf"
 PATH=/nonexistent "$fr" frf frame.bdf --modes 4 --input 1:z --output 3:z -q --out st 2> err.txt || fail "frf without gnuplot: $(cat err.txt)"
 [ ! -e st/frf.png ] && [ -f st/frf.csv ] || fail "frf rerun without a plot: $(ls -A st)"
 # the warning names the plot where it would have been, not the staging folder
 grep -q "warning: frf: no plot: st/frf.png: plot skipped: gnuplot could not be run" err.txt && ! grep -q "flexride.tmp" err.txt || fail "frf plot warning: $(cat err.txt)"
-[ "$(LC_ALL=C ls -A st | tr '\n' ' ')" = "body.fbm frf.csv mine.txt modes.csv modes.vtk " ] || fail "st/: $(ls -A st)"
+[ "$(LC_ALL=C ls -A st | tr '\n' ' ')" = "body.fbm frf.csv mine.txt modes.csv " ] || fail "st/: $(ls -A st)"
 # a file that cannot be renamed into place (a folder of its name in the way): exit 1, none of
 # the new files stay, no staging folder left
-rm -rf pub; mkdir -p pub/modes.vtk
+rm -rf pub; mkdir -p pub/modes.csv
 "$fr" modes frame.bdf --modes 4 -q --out pub 2> err.txt; rc=$?
-[ $rc -eq 1 ] && grep -q "pub/modes.vtk: cannot rename into place" err.txt || fail "modes publish blocked: $rc $(cat err.txt)"
-[ "$(ls -A pub)" = "modes.vtk" ] || fail "modes publish blocked: pub/ holds $(ls -A pub)"
+[ $rc -eq 1 ] && grep -q "pub/modes.csv: cannot rename into place" err.txt || fail "modes publish blocked: $rc $(cat err.txt)"
+[ "$(ls -A pub)" = "modes.csv" ] || fail "modes publish blocked: pub/ holds $(ls -A pub)"
 rm -rf pub; mkdir -p pub/frf.csv
 "$fr" frf frame.bdf --modes 4 --input 1:z --output 3:z -q --out pub 2> err.txt; rc=$?
 [ $rc -eq 1 ] && grep -q "pub/frf.csv: cannot rename into place" err.txt || fail "frf publish blocked: $rc $(cat err.txt)"

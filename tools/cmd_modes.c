@@ -1,10 +1,13 @@
 /* flexride modes: normal modes of a flexible body from its NASTRAN deck, free-free or
  * Craig-Bampton; writes modes.csv (with a shape-based description), the modal file body.fbm
- * and the mode shapes at every node as a legacy VTK file for ParaView. */
+ * (the shapes at the nodes a vehicle needs) and, when asked, the mode shapes at every node as
+ * a legacy VTK file for ParaView. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "body_cli.h"
 #include "cli.h"
@@ -14,7 +17,7 @@
 
 static const char fr_modes_help[] =
     "BODY.bdf [--out DIR] [--modes N] [--method free|cb] [--interface ID,ID,...] [--punch PCH]\n"
-    "         [--nodes ID,ID,... | --all-nodes] [--scale GROUP=FACTOR]...\n"
+    "         [--nodes ID,ID,... | --all-nodes] [--vtk FILE] [--scale GROUP=FACTOR]...\n"
     "         [--constrained | --free] [--write-punch] [--residual-vector [--blocks B]]\n\n"
     "Normal modes of a flexible body from a NASTRAN bulk-data deck. Free-free unless the case\n"
     "control selects an SPC set (below): the six rigid-body modes are found (an error if not\n"
@@ -27,9 +30,12 @@ static const char fr_modes_help[] =
     "as NASTRAN constrains it (the set and GRID PS; no rigid modes expected); --free asks for\n"
     "the free-free body of such a deck; --constrained keeps GRID PS on a deck that selects\n"
     "no set. --method cb and --residual-vector use the free body.\n"
-    "Writes DIR/modes.csv (mode,frequency[Hz],zeta[-],description), DIR/body.fbm (shapes at the\n"
-    "interface nodes and nodes 9000-9999, or --nodes, or --all-nodes) and DIR/modes.vtk\n"
-    "(every node and element, one vector field per mode); with --write-punch also\n"
+    "Writes DIR/modes.csv (mode,frequency[Hz],zeta[-],description) and DIR/body.fbm: the\n"
+    "shapes at the interface nodes and nodes 9000-9999 (the mounts, seats and other points a\n"
+    "vehicle names), or --nodes, or every node with --all-nodes; each mode's description,\n"
+    "made from the shapes at every node, is kept in it. --vtk FILE: the mesh and the mode\n"
+    "shapes at every node as a legacy VTK file for ParaView (one vector field per mode). With\n"
+    "--write-punch also\n"
     "DIR/modes.pch (NASTRAN punch, every node). --punch FILE.pch takes the modes\n"
     "from NASTRAN SOL 103 punch output instead (coordinates and mass properties from BODY,\n"
     "shapes re-normalised to unit modal mass when every grid is punched).\n"
@@ -46,6 +52,7 @@ typedef struct frModesCli {
   char outbuf[1024]; /* the default output folder */
   size_t nmodes;
   const char *punch; /* --punch: NASTRAN SOL 103 punch modes instead of solving */
+  const char *vtk;   /* --vtk: the legacy VTK file of the mesh and shapes, or NULL */
   int cb, all_nodes, write_punch, residual;
   size_t blocks; /* --blocks (residual modes) */
   int ifc[FR_BODY_MAX_IDS], nodes[FR_BODY_MAX_IDS];
@@ -53,6 +60,24 @@ typedef struct frModesCli {
 } frModesCli;
 
 static int fr_modes_args_check(frModesCli *r);
+
+/* 0 if the folder of path exists and takes new files (errno set otherwise). */
+static int fr_modes_vtk_dir_ok(const char *path) {
+  char dir[4096];
+  if (!path[0] || path[strlen(path) - 1] == '/') {
+    errno = EISDIR;
+    return -1;
+  }
+  snprintf(dir, sizeof dir, "%s", path);
+  char *slash = strrchr(dir, '/');
+  if (!slash)
+    snprintf(dir, sizeof dir, ".");
+  else if (slash == dir)
+    dir[1] = '\0';
+  else
+    *slash = '\0';
+  return access(dir, W_OK | X_OK);
+}
 
 static int fr_modes_args(int argc, char **argv, frModesCli *r) {
   for (int i = 1; i < argc; i++) {
@@ -76,7 +101,7 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
     }
     if (o[0] == '-' && strcmp(o, "--out") && strcmp(o, "--modes") && strcmp(o, "--method") &&
         strcmp(o, "--interface") && strcmp(o, "--nodes") && strcmp(o, "--punch") &&
-        strcmp(o, "--blocks"))
+        strcmp(o, "--blocks") && strcmp(o, "--vtk"))
       return fr_cli_usage("modes", "unknown option '%s'", o);
     if (o[0] != '-') {
       if (r->body.path) return fr_cli_usage("modes", "unexpected argument '%s'", o);
@@ -89,6 +114,8 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
       r->out = v;
     } else if (!strcmp(o, "--punch")) {
       r->punch = v;
+    } else if (!strcmp(o, "--vtk")) {
+      r->vtk = v;
     } else if (!strcmp(o, "--modes") || !strcmp(o, "--blocks")) {
       int modes = !strcmp(o, "--modes");
       if (fr_cli_count("modes", o, v, 1, modes ? 2000 : 20, modes ? &r->nmodes : &r->blocks))
@@ -112,6 +139,9 @@ static int fr_modes_args_check(frModesCli *r) {
       !(r->out = fr_cli_default_out("modes", r->body.path, "", r->outbuf, sizeof r->outbuf)))
     return 2;
   if (!r->out[0]) return fr_cli_usage("modes", "--out: expected a folder");
+  if (r->vtk && fr_modes_vtk_dir_ok(r->vtk) != 0)
+    return fr_cli_usage("modes", "--vtk: expected a file in an existing folder, found '%s' (%s)",
+                        r->vtk, strerror(errno));
   if (r->punch && (r->cb || r->nmodes))
     return fr_cli_usage("modes", "--punch imports the punched modes: no --method cb or --modes");
   if (r->body.free && r->body.constrained)
@@ -142,12 +172,12 @@ static frStatus fr_modes_csv(const char *dir, const fbModal *m, frError *err) {
   return fr_outfile_commit(&f, err);
 }
 
-/* Legacy VTK polydata: grids as points, elements as lines, one vector field per mode. */
-static frStatus fr_modes_vtk(const char *dir, const fbFeModel *fe, const fbModal *m, frError *err) {
-  char path[4096];
+/* Legacy VTK polydata (VTK file formats, "Simple Legacy Formats"): grids as points, elements
+ * as lines, the grid ids and one vector field per mode as point data. */
+static frStatus fr_modes_vtk(const char *path, const fbFeModel *fe, const fbModal *m,
+                             frError *err) {
   frOutFile f;
-  frStatus st = fr_path_join(path, sizeof path, dir, "modes.vtk", err);
-  if (st == FR_OK) st = fr_outfile_open(&f, path, err);
+  frStatus st = fr_outfile_open(&f, path, err);
   if (st != FR_OK) return st;
   FILE *fp = f.fp;
   fprintf(fp,
@@ -179,7 +209,7 @@ static frStatus fr_modes_vtk(const char *dir, const fbFeModel *fe, const fbModal
 
 /* The modal file with the chosen nodes. */
 static frStatus fr_modes_fbm(const char *dir, const frModesCli *r, const fbModal *m, frError *err) {
-  int *ids = malloc((m->nnode + FR_BODY_MAX_IDS + 1) * sizeof *ids);
+  int *ids = malloc((m->nnode + 2 * FR_BODY_MAX_IDS + 1) * sizeof *ids);
   if (!ids) return fr_error_set(err, FR_ERR_NOMEM, "modes: out of memory");
   size_t n = 0;
   if (r->nnodes) {
@@ -349,15 +379,14 @@ static frStatus fr_modes_import_check(const frModesCli *r, const fbModal *m, frE
 }
 
 /* The command's own output files (a rerun removes those it does not write again). */
-static const char *const fr_modes_outputs[] = {"modes.csv", "body.fbm", "modes.vtk", "modes.pch",
-                                               NULL};
+static const char *const fr_modes_outputs[] = {"modes.csv", "body.fbm", "modes.pch", NULL};
 
 /* Write every output into dir (the staging folder). */
 static frStatus fr_modes_write(const char *dir, const frModesCli *r, const fbFeModel *fe,
                                const fbModal *m, frError *err) {
   frStatus st = fr_modes_csv(dir, m, err);
   if (st == FR_OK) st = fr_modes_fbm(dir, r, m, err);
-  if (st == FR_OK) st = fr_modes_vtk(dir, fe, m, err);
+  if (st == FR_OK && r->vtk) st = fr_modes_vtk(r->vtk, fe, m, err);
   if (st == FR_OK && r->write_punch) {
     char path[4096];
     fbError fe_err;
@@ -399,6 +428,7 @@ static int fr_modes_main(int argc, char **argv, const frCli *cli) {
     st = r.punch ? fr_modes_import(&r, fe, &m, &err) : fr_modes_solve(&r, fe, &m, &cutoff, &err);
   if (st == FR_OK && r.punch) st = fr_modes_import_check(&r, m, &err);
   fr_progress_update(&pg, 0.8);
+  if (st == FR_OK) fb_modal_describe_keep(m); /* from every node, before the file's cut */
   if (st == FR_OK) st = fr_modes_write(stage.stage, &r, fe, m, &err);
   if (st == FR_OK)
     st = fr_cli_stage_publish(&stage, fr_modes_outputs, &err);

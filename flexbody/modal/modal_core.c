@@ -16,8 +16,9 @@ fbModal *fb_modal_alloc(size_t nrigid, size_t nmode, size_t nnode, fbError *err)
     m->node_id = calloc(nnode + 1, sizeof *m->node_id);
     m->xyz = calloc(3 * nnode + 1, sizeof *m->xyz);
     m->phi = calloc(6 * nnode * nt + 1, sizeof *m->phi);
+    m->desc = calloc(nt + 1, sizeof *m->desc);
   }
-  if (!m || !m->freq_hz || !m->zeta || !m->node_id || !m->xyz || !m->phi) {
+  if (!m || !m->freq_hz || !m->zeta || !m->node_id || !m->xyz || !m->phi || !m->desc) {
     fb_modal_free(m);
     fb_error_set(err, FB_ERR_NOMEM, "out of memory for a modal model of %zu modes x %zu nodes", nt,
                  nnode);
@@ -33,6 +34,7 @@ void fb_modal_free(fbModal *m) {
   free(m->node_id);
   free(m->xyz);
   free(m->phi);
+  free(m->desc);
   free(m);
 }
 
@@ -60,6 +62,7 @@ fbStatus fb_modal_subset(const fbModal *m, const int *ids, size_t n, fbModal **o
   memcpy(s->zeta, m->zeta, nt * sizeof *s->zeta);
   s->nresidual = m->nresidual;
   fb_modal_copy_props(s, m);
+  memcpy(s->desc, m->desc, nt * sizeof *s->desc);
   for (size_t k = 0; k < n; k++) {
     long i = fb_modal_node_index(m, ids[k]);
     if (i < 0) {

@@ -34,6 +34,12 @@ static void fb_fbm_body(FILE *fp, const fbModal *m) {
   fprintf(fp, "modes\n");
   for (size_t j = 0; j < nt; j++)
     fprintf(fp, "%zu %.17g %.17g\n", j + 1, m->freq_hz[j], m->zeta[j]);
+  int described = 0;
+  for (size_t j = 0; j < nt; j++)
+    described |= m->desc[j][0] != '\0';
+  if (described) fprintf(fp, "descriptions\n");
+  for (size_t j = 0; described && j < nt; j++)
+    fprintf(fp, "%zu %s\n", j + 1, m->desc[j]);
   fprintf(fp, "nodes\n");
   for (size_t k = 0; k < m->nnode; k++)
     fprintf(fp, "%d %.17g %.17g %.17g\n", m->node_id[k], m->xyz[3 * k], m->xyz[3 * k + 1],
@@ -151,13 +157,52 @@ static fbStatus fb_fbm_key(fbFbmReader *r, const char *key, int n, int nan_ok, d
   return fb_fbm_key_at(r, 1, key, n, nan_ok, v, err);
 }
 
-static fbStatus fb_fbm_word(fbFbmReader *r, const char *w, fbError *err) {
+/* Whether the current line is the word w alone. */
+static int fb_fbm_is_word(const fbFbmReader *r, const char *w) {
+  size_t n = strlen(w);
+  return !strncmp(r->buf, w, n) && strspn(r->buf + n, " \t\r\n") == strlen(r->buf + n);
+}
+
+static fbStatus fb_fbm_word_at(fbFbmReader *r, int next, const char *w, fbError *err) {
   char what[64];
   snprintf(what, sizeof what, "'%s'", w);
-  if (!fb_fbm_next(r) || strncmp(r->buf, w, strlen(w)) ||
-      strspn(r->buf + strlen(w), " \t\r\n") != strlen(r->buf + strlen(w)))
-    return fb_fbm_fail(r, 0, w, what, err);
+  if ((next && !fb_fbm_next(r)) || !fb_fbm_is_word(r, w)) return fb_fbm_fail(r, 0, w, what, err);
   return FB_OK;
+}
+
+static fbStatus fb_fbm_word(fbFbmReader *r, const char *w, fbError *err) {
+  return fb_fbm_word_at(r, 1, w, err);
+}
+
+/* The optional section "descriptions": per mode "j TEXT" (printable, 1 to
+ * FB_MODAL_DESC_MAX - 1 characters), then the word "nodes". */
+static fbStatus fb_fbm_descriptions(fbFbmReader *r, fbModal *m, fbError *err) {
+  if (!fb_fbm_next(r) || !fb_fbm_is_word(r, "descriptions"))
+    return fb_fbm_word_at(r, 0, "nodes", err);
+  for (size_t j = 0; j < m->nrigid + m->nmode; j++) {
+    char key[64], what[96];
+    snprintf(key, sizeof key, "description of mode %zu", j + 1);
+    snprintf(what, sizeof what, "'%zu TEXT' (1 to %d printable characters)", j + 1,
+             FB_MODAL_DESC_MAX - 1);
+    if (!fb_fbm_next(r)) return fb_fbm_fail(r, 0, key, what, err);
+    size_t pos = 0, at, len = fb_text_token(r->buf, &pos, &at);
+    char *e;
+    errno = 0;
+    unsigned long long idx = len ? strtoull(r->buf + at, &e, 10) : 0;
+    if (!len || e != r->buf + at + len || errno || idx != j + 1 || r->buf[at] == '-')
+      return fb_fbm_fail(r, at + 1, key, what, err);
+    const char *t = r->buf + pos + strspn(r->buf + pos, " \t");
+    size_t n = strcspn(t, "\r\n");
+    while (n > 0 && (t[n - 1] == ' ' || t[n - 1] == '\t'))
+      n--;
+    int ok = n > 0 && n < FB_MODAL_DESC_MAX;
+    for (size_t c = 0; ok && c < n; c++)
+      ok = t[c] >= 0x20 && t[c] < 0x7f;
+    if (!ok) return fb_fbm_fail(r, (size_t)(t - r->buf) + 1, key, what, err);
+    memcpy(m->desc[j], t, n);
+    m->desc[j][n] = '\0';
+  }
+  return fb_fbm_word(r, "nodes", err);
 }
 
 /* A count 0..1e7 after its key (next: on the next line, else on the current one). */
@@ -264,7 +309,7 @@ static fbStatus fb_fbm_data(fbFbmReader *r, fbModal *m, fbError *err) {
     st = fb_fbm_record(r, key, what, 3, &want, 1, 1, v, err);
     if (!st) m->freq_hz[j] = v[1], m->zeta[j] = v[2];
   }
-  if (!st) st = fb_fbm_word(r, "nodes", err);
+  if (!st) st = fb_fbm_descriptions(r, m, err);
   for (size_t k = 0; !st && k < m->nnode; k++) {
     snprintf(key, sizeof key, "node %zu of %zu", k + 1, m->nnode);
     st = fb_fbm_record(r, key, "'node_id x y z' (a grid id)", 4, NULL, 0, 0, v, err);

@@ -25,6 +25,10 @@ static long fb_mirror(const fbModal *m, size_t k) {
 }
 
 void fb_modal_describe(const fbModal *m, size_t mode, char *buf, size_t size) {
+  if (m->desc && m->desc[mode][0]) { /* from the shapes at every node, before a cut */
+    snprintf(buf, size, "%s", m->desc[mode]);
+    return;
+  }
   if (mode < m->nrigid) {
     snprintf(buf, size, "rigid body");
     return;
@@ -101,5 +105,16 @@ void fb_modal_describe(const fbModal *m, size_t mode, char *buf, size_t size) {
       snprintf(buf, size, "breathing (lateral)");
     else
       snprintf(buf, size, "longitudinal");
+  }
+}
+
+void fb_modal_describe_keep(fbModal *m) {
+  size_t nt = m->nrigid + m->nmode;
+  for (size_t j = 0; j < nt; j++)
+    m->desc[j][0] = '\0';
+  for (size_t j = 0; j < nt; j++) {
+    char d[FB_MODAL_DESC_MAX];
+    fb_modal_describe(m, j, d, sizeof d);
+    memcpy(m->desc[j], d, sizeof d);
   }
 }

@@ -1,6 +1,7 @@
 /* The case's flexible body: for a scenario with body.type flexible, the modal model of the
  * vehicle's body model (a modal file, or the deck's free-free modes solved here with residual
- * modes at the four mounts), cut to the mount and point nodes, and the modal body's options;
+ * modes at the four mounts), cut to the nodes the vehicle couples or measures at
+ * (fr_vehicle_model_body_nodes: mounts, points, attachments), and the modal body's options;
  * checked against the scenario's body section. */
 #include <math.h>
 #include <stdio.h>
@@ -53,8 +54,18 @@ static frStatus fr_body_groups(const frScnBody *sb, const fbBdfDeck *d, const ch
   return FR_OK;
 }
 
+/* The nodes that take loads: the four mounts, then the body.attachments. */
+static size_t fr_body_loaded_nodes(const frBodyRef *b, int nodes[FR_FLEX_SLOTS]) {
+  size_t n = 0;
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    nodes[n++] = b->mount[i];
+  for (size_t a = 0; a < b->nattach; a++)
+    nodes[n++] = b->attach[a].node;
+  return n;
+}
+
 /* The deck's modes: nmodes free-free normal modes (every grid), residual modes at the
- * mounts (x, y, z loads) if asked. */
+ * mounts and attachments (x, y, z loads) if asked. */
 static frStatus fr_body_modes(const frScenario *s, const frBodyRef *b, const fbBdfDeck *deck,
                               const fbFeOptions *fo, const fbModesOptions *mo, fbModal **out,
                               frError *err) {
@@ -85,13 +96,15 @@ static frStatus fr_body_modes(const frScenario *s, const frBodyRef *b, const fbB
     }
   }
   if (st == FR_OK && s->body.residual) {
-    fbFrfPoint pts[3 * FR_CORNER_COUNT];
-    for (int i = 0; i < FR_CORNER_COUNT; i++)
+    int nodes[FR_FLEX_SLOTS];
+    size_t n = fr_body_loaded_nodes(b, nodes);
+    fbFrfPoint pts[3 * FR_FLEX_SLOTS];
+    for (size_t i = 0; i < n; i++)
       for (int d = 0; d < 3; d++)
-        pts[3 * i + d] = (fbFrfPoint){b->mount[i], d};
+        pts[3 * i + (size_t)d] = (fbFrfPoint){nodes[i], d};
     fbModal *a = NULL;
-    if (fb_modal_residual_modes(fe, *out, pts, 3 * FR_CORNER_COUNT, FR_RESIDUAL_BLOCKS, &a, NULL,
-                                &fe_err) != FB_OK)
+    if (fb_modal_residual_modes(fe, *out, pts, 3 * n, FR_RESIDUAL_BLOCKS, &a, NULL, &fe_err) !=
+        FB_OK)
       st = fr_error_from_fb(err, &fe_err);
     fb_modal_free(*out);
     *out = a;
@@ -124,13 +137,22 @@ static frStatus fr_body_solve(frScenario *s, const frBodyRef *b, const int *ids,
   int variant = sb->nscale_E + sb->nscale_section > 0;
   frStatus st = fr_body_groups(sb, deck, b->model, err);
   if (st == FR_OK && variant) {
-    sb->variant = fr_body_variant_checksum(sb, deck->checksum, &fo, &mo, b->mount, FR_CORNER_COUNT,
-                                           FR_RESIDUAL_BLOCKS);
+    int nodes[FR_FLEX_SLOTS];
+    size_t nn = fr_body_loaded_nodes(b, nodes);
+    sb->variant =
+        fr_body_variant_checksum(sb, deck->checksum, &fo, &mo, nodes, (int)nn, FR_RESIDUAL_BLOCKS);
     *out = fr_body_cache_load(sb->variant, deck->checksum, mo.nmodes, sb->residual, ids, nid);
     sb->from_cache = *out != NULL;
   }
   if (st == FR_OK && !*out) st = fr_body_modes(s, b, deck, &fo, &mo, out, err);
-  if (st == FR_OK && variant && !sb->from_cache) fr_body_cache_store(sb->variant, *out);
+  if (st == FR_OK && variant && !sb->from_cache) { /* the variant's modes at the nodes only */
+    fbModal *cut = NULL;
+    if (fb_modal_subset(*out, ids, nid, &cut, &fe_err) != FB_OK)
+      st = fr_error_from_fb(err, &fe_err);
+    if (st == FR_OK) fr_body_cache_store(sb->variant, cut);
+    fb_modal_free(*out);
+    *out = cut;
+  }
   fb_bdf_free(deck);
   return st;
 }
@@ -208,13 +230,9 @@ frStatus fr_case_body(frCase *c, frError *err) {
   const char *file = NULL;
   frStatus st = fr_body_source(c, &file, err);
   if (st != FR_OK) return st;
-  /* shapes at the mounts and points only */
-  int ids[FR_CORNER_COUNT + FR_POINT_MAX];
-  size_t n = 0;
-  for (int i = 0; i < FR_CORNER_COUNT; i++)
-    ids[n++] = b->mount[i];
-  for (size_t p = 0; p < c->model->npoint; p++)
-    ids[n++] = b->point[p];
+  /* shapes at the nodes the vehicle couples or measures at only */
+  int ids[FR_BODY_NODE_MAX];
+  size_t n = fr_vehicle_model_body_nodes(c->model, ids);
   fbModal *m = NULL;
   st = file ? fr_body_file(s, file, &m, err) : fr_body_solve(s, b, ids, n, &m, err);
   fbError fe_err;

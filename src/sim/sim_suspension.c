@@ -99,15 +99,23 @@ static void fr_top_mount(frVehicle *v, int i) {
     d->out.mount_force[k] = d->w_mount.f[k], d->out.mount_torque[k] = d->w_mount.t[k];
 }
 
-/* Lower-arm bushings at both pivots, where the corner has them instead of a revolute. */
+/* Lower-arm bushings at both pivots, where the corner has them instead of a revolute; a pivot
+ * with a body.attachments node on a flexible chassis takes that node's elastic motion. */
 static void fr_lca_bushings(frVehicle *v, int i) {
   if (!v->model->corner[i].lca_bushed || v->model->rigid_joints) return;
   const frCornerGeom *g = &v->geo.c[i];
   for (int k = 0; k < 2; k++) {
-    double pb[3], vb[3];
+    double pb[3], vb[3], u[12];
     fr_vehicle_point(v, FR_BODY_CHASSIS, g->r_piv_chassis[k], pb, vb);
+    int slot = fr_flex_lca_slot(v, i, k);
+    const double *el = slot >= 0 ? fr_flex_mount_motion(v, slot, u) : NULL;
+    if (el) { /* a body.attachments node: coupled as the top mount is */
+      double pr[3];
+      fr_bushing_rel(v, pb, vb, fr_body_index(i, FR_ROLE_LCA), g->r_piv_lca[k],
+                     v->flex.r0 + 6 * slot, v->flex.v0 + 6 * slot, pr);
+    }
     fr_bushing_apply(v, pb, vb, fr_body_index(i, FR_ROLE_LCA), g->r_piv_lca[k],
-                     (const double(*)[3])g->R_lca, &v->model->corner[i].lca_bushing, NULL,
+                     (const double(*)[3])g->R_lca, &v->model->corner[i].lca_bushing, el,
                      &v->d.c[i].w_lca[k]);
   }
 }

@@ -130,6 +130,115 @@ static frStatus fr_body_points(frCfg m, const frBodyFile *b, frVehicleModel *vm,
   return FR_OK;
 }
 
+_Static_assert(FR_CORNER_COUNT + FR_POINT_MAX + FR_ATTACH_MAX <= FR_BODY_NODE_MAX,
+               "FR_BODY_NODE_MAX holds every node a vehicle names");
+
+size_t fr_vehicle_model_body_nodes(const frVehicleModel *m, int ids[FR_BODY_NODE_MAX]) {
+  const frBodyRef *b = &m->body;
+  int all[FR_BODY_NODE_MAX];
+  size_t n = 0, k = 0;
+  if (!b->on) return 0;
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    all[n++] = b->mount[i];
+  for (size_t p = 0; p < m->npoint; p++)
+    all[n++] = b->point[p];
+  for (size_t a = 0; a < b->nattach; a++)
+    all[n++] = b->attach[a].node;
+  for (size_t i = 0; i < n; i++) { /* each once, the first place kept */
+    size_t j = 0;
+    while (j < k && ids[j] != all[i])
+      j++;
+    if (j == k) ids[k++] = all[i];
+  }
+  return k;
+}
+
+/* The hard point of corner c a body.attachments key names: a lower-arm pivot of a corner on
+ * bushings (FR_HP_*), or -1 with the reason in why. */
+static int fr_attach_hp(const frCornerModel *c, const char *key, const char **why) {
+  const frCornerOps *o = c->ops;
+  int hp = -1;
+  for (int k = 0; k < FR_HP_COUNT; k++)
+    if (o->hp_names[k] && !strcmp(o->hp_names[k], key)) hp = k;
+  *why = NULL;
+  if (hp == FR_HP_STRUT_TOP)
+    *why = "the strut top is coupled through body.mounts";
+  else if (hp == FR_HP_LINK_INNER)
+    *why = "an ideal link: its load reaches the rigid chassis only";
+  else if (hp >= 0 && hp != FR_HP_LCA_FRONT && hp != FR_HP_LCA_REAR)
+    *why = "not a chassis-side hard point";
+  else if (hp < 0)
+    *why = "not a hard point of the corner";
+  else if (!c->lca_bushed)
+    *why = "the corner's lower arm is on an ideal revolute (no lca_bushings)";
+  return *why ? -1 : hp;
+}
+
+/* One corner's map of body.attachments: {hard point: node id, ...}. */
+static frStatus fr_body_attach_corner(frCfg cm, int c, const frBodyFile *b, frVehicleModel *vm,
+                                      frError *err) {
+  frBodyRef *r = &vm->body;
+  const frCornerModel *cn = &vm->corner[c];
+  for (size_t i = 0; i < fr_cfg_size(cm); i++) {
+    char key[64] = "";
+    const char *why = NULL;
+    int hp = fr_cfg_key_at(cm, i, key, sizeof key) ? fr_attach_hp(cn, key, &why) : -1;
+    if (hp < 0)
+      return fr_cfg_error(cm, key, err,
+                          "expected a lower-arm pivot of the %s corner on bushings (%s, %s), "
+                          "found '%s' (%s)",
+                          fr_corner_name(c), cn->ops->hp_names[FR_HP_LCA_FRONT],
+                          cn->ops->hp_names[FR_HP_LCA_REAR], key, why ? why : "a long name");
+    long id = 0;
+    frStatus st = fr_cfg_int(cm, key, FR_REQUIRED, 1, 999999999, &id, err);
+    if (st != FR_OK) return st;
+    if (r->nattach >= FR_ATTACH_MAX)
+      return fr_cfg_error(cm, key, err, "expected at most %d attachments in all, found more",
+                          FR_ATTACH_MAX);
+    double xyz[3], d[3];
+    if (!fr_body_node(b, (int)id, xyz))
+      return fr_cfg_error(cm, key, err, "expected a node of the body model %s, found %ld", r->model,
+                          id);
+    const double *p = cn->hp[hp];
+    fb_sub3(xyz, p, d);
+    double dist = fb_norm3(d);
+    if (!(dist <= r->mount_tol))
+      return fr_cfg_error(cm, key, err,
+                          "expected the node at the %s %s hard point [%g, %g, %g] m "
+                          "(body.mount_tol %g m), found node %ld at [%g, %g, %g] m, %.4g m away",
+                          fr_corner_name(c), key, p[0], p[1], p[2], r->mount_tol, id, xyz[0],
+                          xyz[1], xyz[2], dist);
+    r->attach[r->nattach++] = (frBodyAttach){c, hp, (int)id, dist};
+  }
+  return FR_OK;
+}
+
+/* body.attachments: {CORNER: {hard point: node id, ...}, ...}, optional: chassis-side hard
+ * points joined to body nodes, each within body.mount_tol of its hard point. */
+static frStatus fr_body_attachments(frCfg m, const frBodyFile *b, frVehicleModel *vm,
+                                    frError *err) {
+  frCfg a;
+  vm->body.nattach = 0;
+  frStatus st = fr_cfg_map(m, "attachments", FR_OPTIONAL, &a, err);
+  for (size_t i = 0; st == FR_OK && !fr_cfg_is_null(a) && i < fr_cfg_size(a); i++) {
+    char key[64] = "";
+    int c = -1;
+    fr_cfg_key_at(a, i, key, sizeof key);
+    for (int k = 0; k < FR_CORNER_COUNT; k++)
+      if (!strcmp(key, fr_corner_name(k))) c = k;
+    if (c < 0 || !fr_corner_on(vm, c))
+      return fr_cfg_error(a, key, err, "expected a corner of the vehicle (%s), found '%s'",
+                          vm->axle_on[0] && vm->axle_on[1] ? "FL, FR, RL, RR"
+                          : vm->axle_on[0]                 ? "FL, FR"
+                                                           : "RL, RR",
+                          key);
+    frCfg cm;
+    st = fr_cfg_map(a, key, FR_REQUIRED, &cm, err);
+    if (st == FR_OK) st = fr_body_attach_corner(cm, c, b, vm, err);
+  }
+  return st;
+}
+
 /* body.modal: the deck's modes; the file must come from that deck and hold every node. */
 static frStatus fr_body_modal(frCfg m, const frBodyFile *b, frVehicleModel *vm, frError *err) {
   frBodyRef *r = &vm->body;
@@ -143,14 +252,15 @@ static frStatus fr_body_modal(frCfg m, const frBodyFile *b, frVehicleModel *vm, 
                       "file of deck %016llx",
                       r->model, (unsigned long long)b->fe->checksum,
                       (unsigned long long)f.mod->checksum);
-  for (int i = 0; i < FR_CORNER_COUNT + (int)vm->npoint && st == FR_OK; i++) {
-    int id = i < FR_CORNER_COUNT ? r->mount[i] : r->point[i - FR_CORNER_COUNT];
+  int ids[FR_BODY_NODE_MAX];
+  size_t n = fr_vehicle_model_body_nodes(vm, ids);
+  for (size_t i = 0; i < n && st == FR_OK; i++) {
     double xyz[3];
-    if (!fr_body_node(&f, id, xyz))
+    if (!fr_body_node(&f, ids[i], xyz))
       st = fr_cfg_error(m, "modal", err,
-                        "expected shapes at node %d (a mount or point of the body "
+                        "expected shapes at node %d (a mount, point or attachment of the body "
                         "section), found none in %s",
-                        id, r->modal);
+                        ids[i], r->modal);
   }
   if (st == FR_OK) r->rigid_coupling = f.mod->rigid_coupling;
   fb_modal_free(f.mod);
@@ -191,6 +301,7 @@ frStatus fr_body_section_read(frCfg root, frVehicleModel *vm, void *resolved, fr
   if (st == FR_OK) st = fr_body_mass(m, &b, &vm->chassis, err);
   if (st == FR_OK) st = fr_body_mounts(m, &b, vm, err);
   if (st == FR_OK) st = fr_body_points(m, &b, vm, err);
+  if (st == FR_OK) st = fr_body_attachments(m, &b, vm, err);
   if (st == FR_OK && r->modal[0]) st = fr_body_modal(m, &b, vm, err);
   if (st == FR_OK && resolved) fr_body_resolved(vm, resolved);
   fb_fe_free(b.fe);

@@ -4,8 +4,10 @@
  * to the deformed mount node (translation and rotation of the node's shapes): its load acts
  * on the rod and, reversed, on the chassis in ODE (sim_suspension.c), and through Phi_m^T on
  * the modal equations, where it depends on q inside the update over the step (the rod's
- * motion linear over it). Stage "body" advances q after the world step; the measurement
- * points report rigid + elastic motion. */
+ * motion linear over it). Each body.attachments node (a lower-arm pivot) is coupled the same
+ * way: the pivot bushing joins the arm to the deformed node, its load acts on the arm and,
+ * reversed, on the chassis in ODE and on the modal equations through Phi_a^T. Stage "body"
+ * advances q after the world step; the measurement points report rigid + elastic motion. */
 #include <math.h>
 #include <string.h>
 
@@ -30,11 +32,12 @@ static void fr_flex_point_world(const frVehicle *v, size_t j, const double r0[3]
 }
 
 /* The body point function of a flexible chassis: the mounts (ids 0..3) and the measurement
- * points at pose o (r0 + Phi q). */
+ * points at pose o (r0 + Phi q); the points come after the attachments' slots. */
 static void fr_flex_point_fn(const frVehicle *v, int id, const double r0[3], double pos[3],
                              double vel[3], void *user) {
   (void)user;
-  fr_flex_point_world(v, (size_t)id, r0, pos, vel);
+  size_t j = (size_t)id < FR_CORNER_COUNT ? (size_t)id : (size_t)id + v->flex.nattach;
+  fr_flex_point_world(v, j, r0, pos, vel);
 }
 
 const double *fr_flex_mount_motion(frVehicle *v, int i, double u[12]) {
@@ -50,13 +53,24 @@ static void fr_flex_motion(frVehicle *v) {
   fb_modal_body_motion(v->flex.mb, v->flex.disp, v->flex.vel, NULL);
 }
 
-/* The strut rods' ends relative to the undeformed mounts now (after the world step). */
+/* The strut rods' ends relative to the undeformed mounts now (after the world step), and
+ * the arm pivots' relative to their undeformed attachment nodes. */
 static void fr_flex_ends(const frVehicle *v, double *r, double *w) {
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     double pb[3], vb[3], pr[3];
     fr_vehicle_point(v, FR_BODY_CHASSIS, v->geo.c[i].r_mount, pb, vb);
     fr_bushing_rel(v, pb, vb, fr_body_index(i, FR_ROLE_ROD), v->geo.c[i].r_top_rod, r + 6 * i,
                    w + 6 * i, pr);
+  }
+  for (size_t a = 0; a < v->flex.nattach; a++) {
+    const frBodyAttach *at = &v->model->body.attach[a];
+    const frCornerGeom *g = &v->geo.c[at->corner];
+    int k = at->hp == FR_HP_LCA_REAR;
+    size_t j = FR_CORNER_COUNT + a;
+    double pb[3], vb[3], pr[3];
+    fr_vehicle_point(v, FR_BODY_CHASSIS, g->r_piv_chassis[k], pb, vb);
+    fr_bushing_rel(v, pb, vb, fr_body_index(at->corner, FR_ROLE_LCA), g->r_piv_lca[k], r + 6 * j,
+                   w + 6 * j, pr);
   }
 }
 
@@ -88,12 +102,18 @@ static frStatus fr_flex_check(const frVehicle *v, double t, frError *err) {
   for (size_t k = 1; k < nq; k++)
     if (!(fabs(q[k]) <= fabs(q[kq]))) kq = k;
   char what[96];
+  const frBodyRef *br = &v->model->body;
+  size_t na = FR_CORNER_COUNT + f->nattach;
   if (worst < FR_CORNER_COUNT)
     snprintf(what, sizeof what, "the %s mount (node %d)", fr_corner_name((int)worst),
-             v->model->body.mount[worst]);
-  else
-    snprintf(what, sizeof what, "%s (node %d)", v->model->point[worst - FR_CORNER_COUNT].name,
-             v->model->body.point[worst - FR_CORNER_COUNT]);
+             br->mount[worst]);
+  else if (worst < na) {
+    const frBodyAttach *at = &br->attach[worst - FR_CORNER_COUNT];
+    snprintf(what, sizeof what, "the %s %s attachment (node %d)", fr_corner_name(at->corner),
+             v->model->corner[at->corner].ops->hp_names[at->hp], at->node);
+  } else
+    snprintf(what, sizeof what, "%s (node %d)", v->model->point[worst - na].name,
+             br->point[worst - na]);
   return fr_error_set(err, FR_ERR_DIVERGED,
                       "flexible body diverged at t = %.6f s: %s deflects %.3g m (bound %g m); "
                       "the largest modal coordinate is mode %zu at %.4g Hz",
@@ -128,20 +148,31 @@ frStatus fr_vehicle_flex_attach(frVehicle *v, const fbModal *m, const fbModalBod
                         "body.mounts, body.points)",
                         vm->path);
   if (v->flex.mb) return fr_error_set(err, FR_ERR_USAGE, "flexible body: already attached");
-  fbModalAttach att[FR_CORNER_COUNT];
+  fbModalAttach att[FR_FLEX_SLOTS];
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     const frBushingModel *b = &vm->corner[i].top_mount;
     att[i].node = vm->body.mount[i]; /* the bushing frame's rows in the chassis frame */
     fb_modal_attach_axes(&att[i], (const double(*)[3])v->geo.c[i].R_mount, b->k, b->c);
   }
+  memset(v->flex.lca_slot, 0, sizeof v->flex.lca_slot);
+  size_t na = vm->rigid_joints ? 0 : vm->body.nattach; /* ideal joints: no pivot bushings */
+  for (size_t a = 0; a < na; a++) {                    /* the lower-arm pivot bushings */
+    const frBodyAttach *at = &vm->body.attach[a];
+    const frBushingModel *b = &vm->corner[at->corner].lca_bushing;
+    size_t j = FR_CORNER_COUNT + a;
+    att[j].node = at->node;
+    fb_modal_attach_axes(&att[j], (const double(*)[3])v->geo.c[at->corner].R_lca, b->k, b->c);
+    v->flex.lca_slot[at->corner][at->hp == FR_HP_LCA_REAR] = (int)j + 1;
+  }
+  v->flex.nattach = na;
   fbModalBodyOptions o = *opt;
-  o.attach = att, o.nattach = FR_CORNER_COUNT, o.rigid = 0;
+  o.attach = att, o.nattach = FR_CORNER_COUNT + na, o.rigid = 0;
   o.on_demand = 1; /* each step needs q and q' alone */
   o.output_ids = vm->body.point, o.noutput = vm->npoint;
   fbError fe;
   fb_error_clear(&fe);
   if (fb_modal_body_make(m, &o, &v->flex.mb, &fe) != FB_OK) return fr_error_from_fb(err, &fe);
-  v->flex.npoint = FR_CORNER_COUNT + vm->npoint;
+  v->flex.npoint = FR_CORNER_COUNT + na + vm->npoint;
   fr_vehicle_set_body_point_fn(v, fr_flex_point_fn, NULL);
   fr_flex_ends(v, v->flex.r0, v->flex.v0);
   if (fb_modal_body_set(v->flex.mb, 0.0, NULL, NULL, v->flex.r0, v->flex.v0, NULL, &fe) != FB_OK) {
@@ -160,8 +191,8 @@ const fbModalBody *fr_vehicle_flex_body(const frVehicle *v) { return v->flex.mb;
 frStatus fr_vehicle_flex_point(const frVehicle *v, size_t p, double u[3], double du[3],
                                double ddu[3]) {
   if (!v->flex.mb || p >= v->model->npoint) return FR_ERR_USAGE;
-  size_t j = FR_CORNER_COUNT + p;
-  double acc[(FR_MOUNT_COUNT + FR_POINT_MAX) * 6];
+  size_t j = FR_CORNER_COUNT + v->flex.nattach + p;
+  double acc[(FR_FLEX_SLOTS + FR_POINT_MAX) * 6];
   if (ddu) fb_modal_body_motion(v->flex.mb, NULL, NULL, acc);
   for (int k = 0; k < 3; k++) {
     if (u) u[k] = v->flex.disp[6 * j + (size_t)k];
@@ -187,10 +218,11 @@ frStatus fr_vehicle_flex_static(frVehicle *v, frError *err) {
 frStatus fr_flex_static_update(frVehicle *v, double *change, frError *err) {
   *change = 0.0;
   if (!v->flex.mb) return FR_OK;
-  double before[FR_MOUNT_COUNT * 6];
-  memcpy(before, v->flex.disp, sizeof before);
+  double before[FR_FLEX_SLOTS * 6];
+  size_t n = (FR_MOUNT_COUNT + v->flex.nattach) * 6;
+  memcpy(before, v->flex.disp, n * sizeof *before);
   frStatus st = fr_vehicle_flex_static(v, err);
-  for (int k = 0; k < FR_MOUNT_COUNT * 6; k++)
+  for (size_t k = 0; k < n; k++)
     *change = fmax(*change, fabs(v->flex.disp[k] - before[k]));
   return st == FR_OK ? fr_flex_check(v, 0.0, err) : st; /* a body too soft: its bound */
 }

@@ -148,6 +148,16 @@ typedef struct frMeasPoint {
   double r[3];   /* vehicle frame [m] */
 } frMeasPoint;
 
+/* A chassis-side hard point joined to a node of the body model (body.attachments): the
+ * load of its joint on the chassis also acts on the elastic modes at the node. */
+#define FR_ATTACH_MAX 16
+typedef struct frBodyAttach {
+  int corner;  /* FL FR RL RR */
+  int hp;      /* the hard point, FR_HP_* (a lower-arm pivot) */
+  int node;    /* body node id */
+  double dist; /* node to hard point [m] */
+} frBodyAttach;
+
 /* The body model a vehicle file names (its body section): the chassis's mass properties
  * and the measurement points' positions come from it in every run, and a flexible run
  * couples its elastic modes at the mount nodes (vehicle_body.c). */
@@ -161,6 +171,8 @@ typedef struct frBodyRef {
   double mount_tol;                    /* body.mount_tol: node to strut-top hard point [m] */
   double mount_dist[FR_CORNER_COUNT];  /* the distances found [m] */
   int point[FR_POINT_MAX];             /* body.points: node per measurement point */
+  frBodyAttach attach[FR_ATTACH_MAX];  /* body.attachments, in the file's order */
+  size_t nattach;                      /* their number */
   double rigid_coupling;               /* of a modal file (body.model or body.modal), or -1 */
   char at_model[1100], at_modal[1100]; /* "file:line:col" of the keys, for messages */
 } frBodyRef;
@@ -380,17 +392,23 @@ typedef struct frVehicleData {
                                     read it last, ending its own timer) */
 } frVehicleData;
 
-/* The flexible chassis (vehicle_flex.c): the modal body coupled at the four top mounts, its
- * points the mounts then the measurement points. */
+/* The flexible chassis (vehicle_flex.c): the modal body coupled at the four top mounts and
+ * the body.attachments (the lower-arm pivot bushings), its points those attachments (slots:
+ * the mounts 0..3, then the attachments) then the measurement points. */
+#define FR_FLEX_SLOTS (FR_MOUNT_COUNT + FR_ATTACH_MAX)
 typedef struct frVehicleFlex {
-  fbModalBody *mb; /* NULL: a rigid chassis */
-  int settle;      /* 1: each step sets the static deflection (the settle) */
-  size_t npoint;   /* mounts + measurement points */
-  double r0[FR_MOUNT_COUNT * 6], v0[FR_MOUNT_COUNT * 6]; /* each mount's strut rod end at the */
-  double r1[FR_MOUNT_COUNT * 6], v1[FR_MOUNT_COUNT * 6]; /*   step's start and end (chassis
-                                                            frame, from the undeformed node) */
-  double disp[(FR_MOUNT_COUNT + FR_POINT_MAX) * 6];      /* elastic motion of the points, chassis */
-  double vel[(FR_MOUNT_COUNT + FR_POINT_MAX) * 6];       /*   frame: T1 T2 T3 R1 R2 R3 */
+  fbModalBody *mb;                  /* NULL: a rigid chassis */
+  int settle;                       /* 1: each step sets the static deflection (the settle) */
+  size_t npoint;                    /* attachments (mounts included) + measurement points */
+  size_t nattach;                   /* the body.attachments coupled (slots 4 ..) */
+  int lca_slot[FR_CORNER_COUNT][2]; /* slot + 1 of each lower-arm pivot (front, rear), 0: on
+                                       the rigid chassis alone */
+  double r0[FR_FLEX_SLOTS * 6], v0[FR_FLEX_SLOTS * 6]; /* each attachment's other end (strut
+                                                          rod end, arm pivot) at the */
+  double r1[FR_FLEX_SLOTS * 6], v1[FR_FLEX_SLOTS * 6]; /*   step's start and end (chassis
+                                                          frame, from the undeformed node) */
+  double disp[(FR_FLEX_SLOTS + FR_POINT_MAX) * 6];     /* elastic motion of the points, chassis */
+  double vel[(FR_FLEX_SLOTS + FR_POINT_MAX) * 6];      /*   frame: T1 T2 T3 R1 R2 R3 */
 } frVehicleFlex;
 
 struct frVehicle {
@@ -452,10 +470,16 @@ void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int 
  * point r from pb, small rotation), w (rates); p gets the point on body k, world. */
 void fr_bushing_rel(const frVehicle *v, const double pb[3], const double vb[3], int k,
                     const double r[3], double d[6], double w[6], double p[3]);
-/* Stage "body" (vehicle_flex.c), and the mount's elastic motion (12: displacement and rate,
- * chassis frame) for the top mount bushing of corner i, or NULL for a rigid chassis. */
+/* Stage "body" (vehicle_flex.c), and the elastic motion (12: displacement and rate, chassis
+ * frame) of attachment slot i (the top mount of corner i for i < 4, a body.attachments node
+ * after them) for its bushing, or NULL for a rigid chassis. */
 frStatus fr_stage_body(frVehicle *v, const frStepArgs *a, frError *err);
 const double *fr_flex_mount_motion(frVehicle *v, int i, double u[12]);
+/* The slot of lower-arm pivot k (0 front, 1 rear) of corner i on a flexible chassis, or -1
+ * where the pivot loads the rigid chassis alone. */
+static inline int fr_flex_lca_slot(const frVehicle *v, int i, int k) {
+  return v->flex.mb ? v->flex.lca_slot[i][k] - 1 : -1;
+}
 /* The modal state's share of the flat state array (0 for a rigid chassis). */
 size_t fr_flex_state_size(const frVehicle *v);
 void fr_flex_state_save(const frVehicle *v, double *x);

@@ -15,6 +15,8 @@
 extern "C" {
 #endif
 
+#define FB_MODAL_DESC_MAX 32 /* a mode description's characters, its end included */
+
 typedef struct fbModal {
   size_t nrigid;         /* rigid-body modes, stored first (0 or 6) */
   size_t nmode;          /* elastic modes, after the rigid ones */
@@ -34,6 +36,9 @@ typedef struct fbModal {
                             m] */
   uint64_t checksum;     /* FNV-1a 64 of the source deck (0 unknown) */
   char method[16];       /* "free", "cb" or "punch" */
+  char (*desc)[FB_MODAL_DESC_MAX]; /* each mode's description from its shape at every node,
+                                      kept when the nodes are cut ("": computed from the
+                                      shapes held) (nrigid + nmode) */
 } fbModal;
 
 /* Allocate an empty (zeroed) modal model of nrigid rigid-body and nmode elastic modes (arrays
@@ -48,7 +53,8 @@ static inline double fb_modal_phi(const fbModal *m, size_t mode, size_t node, in
 long fb_modal_node_index(const fbModal *m, int id);
 /* Copy mass properties, quality figures, checksum and method from src to dst. */
 void fb_modal_copy_props(fbModal *dst, const fbModal *src);
-/* A copy holding only the nodes ids[n] (all must exist). */
+/* A copy holding only the nodes ids[n] (all must exist), the descriptions m holds kept
+ * (fb_modal_describe_keep on m first, so the copy names its modes as m's nodes do). */
 fbStatus fb_modal_subset(const fbModal *m, const int *ids, size_t n, fbModal **out, fbError *err);
 
 /* The default modal damping: 1 % below 100 Hz, 10 % below 1 kHz, 100 % above. */

@@ -33,8 +33,12 @@ fbStatus fb_modes_craig_bampton(const fbFeModel *fe, const fbModesOptions *opt, 
                                 double *cutoff_hz, fbError *err);
 
 /* A short description of mode `mode` from its shape ("torsion", "vertical bending", "lateral
- * bending", "local (node N)", "rigid body", ...), written to buf. Needs shapes at many nodes. */
+ * bending", "local (node N)", "rigid body", ...), written to buf. Needs shapes at many nodes;
+ * a description m keeps (m->desc, fb_modal_describe_keep) is given as kept. */
 void fb_modal_describe(const fbModal *m, size_t mode, char *buf, size_t size);
+/* Each mode's description from the shapes m holds now, kept in m->desc (a cut to fewer
+ * nodes, fb_modal_subset, keeps them; the modal file stores them). */
+void fb_modal_describe_keep(fbModal *m);
 
 /* Lower-level: the lowest nwant eigenpairs of K x = lambda M x (dense, symmetric, M >= 0),
  * lambda ascending (nwant), X mass-normalised columns (n x nwant, row-major). A mode needs

@@ -59,6 +59,11 @@ frStatus fr_vehicle_model_copy_with_chassis(const frVehicleModel *m, double mass
 double fr_vehicle_model_mass(const frVehicleModel *m);
 /* Corner names "FL" "FR" "RL" "RR". */
 const char *fr_corner_name(int corner);
+/* The nodes of the body model a vehicle couples or measures at: the strut mounts, the
+ * measurement points and the body.attachments (each once, in that order), at most
+ * FR_BODY_NODE_MAX; the modal files and mode caches of the vehicle hold these nodes. */
+#define FR_BODY_NODE_MAX 32
+size_t fr_vehicle_model_body_nodes(const frVehicleModel *m, int ids[FR_BODY_NODE_MAX]);
 
 /* ---- the vehicle on ODE (mutable) ---- */
 typedef struct frVehicle frVehicle;
