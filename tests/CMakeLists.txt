@@ -98,6 +98,7 @@ fr_add_test(test_modal_body_cvode test_modal_body_cvode.c)
 fr_add_test(test_modal_body_rig test_modal_body_rig.c)
 fr_add_test(test_flex_body test_flex_body.c)
 fr_add_test(test_flex_vehicle test_flex_vehicle.c)
+fr_add_test(test_flex_attach test_flex_attach.c)
 target_link_libraries(test_flex_body PRIVATE PkgConfig::LAPACKE)
 fr_add_test(test_modal_file test_modal_file.c)
 fr_add_test(test_punch test_punch.c)
@@ -491,6 +492,49 @@ fr_add_cli_test(NAME cli_flex_mount_off EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_mount_off
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle.body.mounts.FL=9003
   --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_mount_off)
+# body.attachments (vehicles/sedan_flex_pivots.yaml): a key that is no lower-arm pivot on
+# bushings, a node not in the deck or off its hard point, a bad value: exit 2 at the mark.
+set(FR_PIVOTS_VEH ${PROJECT_SOURCE_DIR}/vehicles/sedan_flex_pivots.yaml)
+fr_add_cli_test(NAME cli_flex_attach_hp EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.FL.lca_middle: expected a lower-arm pivot of the FL corner on bushings \\(lca_front, lca_rear\\), found 'lca_middle' \\(not a hard point of the corner\\)"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_hp
+  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle=${FR_PIVOTS_VEH}
+  "--set" "vehicle.body.attachments.FL.lca_middle=9201" --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_hp)
+fr_add_cli_test(NAME cli_flex_attach_link EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.FL.tierod_inner: expected a lower-arm pivot .* found 'tierod_inner' \\(an ideal link: its load reaches the rigid chassis only\\)"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_link
+  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle=${FR_PIVOTS_VEH}
+  "--set" "vehicle.body.attachments.FL.tierod_inner=9201" --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_link)
+fr_add_cli_test(NAME cli_flex_attach_mount EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.RL.strut_top: expected a lower-arm pivot of the RL corner .* \\(the strut top is coupled through body.mounts\\)"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_mount
+  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle=${FR_PIVOTS_VEH}
+  "--set" "vehicle.body.attachments.RL.strut_top=9003" --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_mount)
+fr_add_cli_test(NAME cli_flex_attach_arm_side EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.FL.lca_ball: expected .* found 'lca_ball' \\(not a chassis-side hard point\\)"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_arm_side
+  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle=${FR_PIVOTS_VEH}
+  "--set" "vehicle.body.attachments.FL.lca_ball=9201" --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_arm_side)
+fr_add_cli_test(NAME cli_flex_attach_missing EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.FL.lca_front: expected a node of the body model .*sedan_body_pivots.bdf, found 12345"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_missing
+  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle=${FR_PIVOTS_VEH}
+  "--set" "vehicle.body.attachments.FL.lca_front=12345" --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_missing)
+fr_add_cli_test(NAME cli_flex_attach_value EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.FL.lca_front: expected an integer in \\[1, 999999999\\], found 'abc'"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_value
+  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle=${FR_PIVOTS_VEH}
+  "--set" "vehicle.body.attachments.FL.lca_front=abc" --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_value)
+fr_add_cli_test(NAME cli_flex_attach_corner EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.XL: expected a corner of the vehicle \\(FL, FR, RL, RR\\), found 'XL'"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_corner
+  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle=${FR_PIVOTS_VEH}
+  "--set" "vehicle.body.attachments.XL={lca_front: 9201}" --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_corner)
+fr_add_cli_test(NAME cli_flex_attach_far EXPECT_EXIT 2
+  EXPECT_STDERR "tests/malformed/attach_far_vehicle.yaml:16:37: body.attachments.RL.lca_rear: expected the node at the RL lca_rear hard point \\[-2.957, 0.33, 0.2277\\] m \\(body.mount_tol 0.001 m\\), found node 9205 at \\[-2.557, 0.33, 0.2277\\] m, 0.4 m away"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_far
+  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle=tests/malformed/attach_far_vehicle.yaml
+  --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_far)
 fr_add_cli_test(NAME cli_flex_modal_other_deck EXPECT_EXIT 2
   EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.modal: expected the modes of body.model .*sedan_body.bdf \\(deck checksum [0-9a-f]+\\), found a modal file of deck dd39e7f5da103935"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_modal_other_deck
