@@ -1,5 +1,6 @@
 /* Tests of flexbody/modal_file.c and modal_core.c: a .fbm file written from the modes of a
- * frame reads back bit for bit; node subsets; bad and truncated files fail with the line. */
+ * frame reads back bit for bit; node subsets; the modes' descriptions kept through a cut and
+ * the file; bad and truncated files fail with the line. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -213,10 +214,54 @@ static void test_declared_sizes(void **state) {
   remove(bad);
 }
 
+/* Descriptions made from every node survive a cut to one node and the file; a file without
+ * them describes from its shapes; a bad description line fails at its line and column. */
+static void test_descriptions(void **state) {
+  (void)state;
+  fbModal *m = frame_modes(), *cut = NULL, *r = NULL;
+  fbError err;
+  size_t nt = m->nrigid + m->nmode;
+  assert_string_equal(m->desc[7], ""); /* none kept yet */
+  fb_modal_describe_keep(m);
+  char d[FB_MODAL_DESC_MAX];
+  fb_modal_describe(m, 0, d, sizeof d);
+  assert_string_equal(d, "rigid body");
+  for (size_t j = 0; j < nt; j++)
+    assert_true(m->desc[j][0] != '\0');
+  int id = 3;
+  assert_int_equal(fb_modal_subset(m, &id, 1, &cut, &err), FB_OK);
+  char good[1024], bad[1024], want[1200];
+  path_of(good, sizeof good, "d.fbm");
+  path_of(bad, sizeof bad, "dbad.fbm");
+  assert_int_equal(fb_modal_file_write(good, cut, &err), FB_OK);
+  assert_int_equal(fb_modal_file_load(good, &r, &err), FB_OK);
+  assert_int_equal(r->nnode, 1);
+  for (size_t j = 0; j < nt; j++) {
+    fb_modal_describe(r, j, d, sizeof d);
+    assert_string_equal(d, m->desc[j]);
+  }
+  /* line 31: the description of mode 2 (modes on 15-28, "descriptions" on 29) */
+  cut_file(good, bad, 100000, 31, "3 rigid body\n");
+  snprintf(want, sizeof want,
+           "%s:31:1: description of mode 2: expected '2 TEXT' (1 to 31 printable characters), "
+           "found '3'",
+           bad);
+  expect_error(bad, want);
+  cut_file(good, bad, 100000, 31, "2 a description longer than thirty-one characters\n");
+  expect_error(bad, ":31:3: description of mode 2: expected '2 TEXT'");
+  cut_file(good, bad, 100000, 31, "2   \n");
+  expect_error(bad, ":31:5: description of mode 2: expected '2 TEXT' (1 to 31 printable "
+                    "characters), found the end of the line");
+  cut_file(good, bad, 30, 0, ""); /* cut inside the section */
+  expect_error(bad, ":31:1: description of mode 2: expected '2 TEXT'");
+  fb_modal_free(r), fb_modal_free(cut), fb_modal_free(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_round_trip),
       cmocka_unit_test(test_bad_files),
+      cmocka_unit_test(test_descriptions),
       cmocka_unit_test(test_declared_sizes),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
