@@ -12,7 +12,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 "$fr" modes "$src/vehicles/sedan_body.bdf" --modes 12 --out "$tmp/m" > "$tmp/m.txt" || fail "modes run"
 head -1 "$tmp/m/modes.csv" | grep -qx 'mode,frequency\[Hz\],zeta\[-\],description' || fail "modes.csv header"
 [ "$(wc -l < "$tmp/m/modes.csv")" -eq 19 ] || fail "modes.csv rows"
-grep -q '^FBM 1$' "$tmp/m/body.fbm" || fail "body.fbm"
+grep -q '^FBM 2$' "$tmp/m/body.fbm" || fail "body.fbm (version 2: with descriptions)"
 grep -q '^nnode 8$' "$tmp/m/body.fbm" || fail "body.fbm default nodes (9001-9004, 9101-9104)"
 [ ! -e "$tmp/m/modes.vtk" ] || fail "a VTK file without --vtk"
 # the modal file keeps each mode's description from the shapes at every node

@@ -26,12 +26,12 @@
 #include "vehicle_internal.h"
 
 #define SCN FR_SOURCE_DIR "/scenarios/rigid_vs_flex_40kph.yaml"
-#define H 2.5e-4     /* step [s] */
-#define PUSH 2000.0  /* fore-aft force on the FL lower arm [N] */
-#define NSTEP 200    /* steps pushed (50 ms) */
+#define H 2.5e-4    /* step [s] */
+#define PUSH 2000.0 /* fore-aft force on the FL lower arm [N] */
+#define NSTEP 200   /* steps pushed (50 ms) */
 
-static const char *const pivots[] = {
-    "vehicle=" FR_SOURCE_DIR "/vehicles/sedan_flex_pivots.yaml", NULL};
+static const char *const pivots[] = {"vehicle=" FR_SOURCE_DIR "/vehicles/sedan_flex_pivots.yaml",
+                                     NULL};
 
 /* The control hook: PUSH forward on the FL lower arm at its centre of mass. */
 static frStatus push(frVehicle *v, double t, double h, void *user, frError *err) {

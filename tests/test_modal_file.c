@@ -134,7 +134,7 @@ static void test_bad_files(void **state) {
   cut_file(good, bad, 100000, 16, "2 1.5 0.01 7\n");
   expect_error(bad, ":16:12: mode 2: expected the end of the line, found '7'");
   cut_file(good, bad, 100000, 1, "FBM 7\n");
-  expect_error(bad, ":1:5: FBM: expected version 1, found '7'");
+  expect_error(bad, ":1:5: FBM: expected version 1 or 2, found '7'");
   cut_file(good, bad, 100000, 8, "mass heavy\n");
   expect_error(bad, ":8:6: mass: expected a number, found 'heavy'");
   cut_file(good, bad, 100000, 9, "cg 1 2\n");
@@ -236,6 +236,11 @@ static void test_descriptions(void **state) {
   assert_int_equal(fb_modal_file_write(good, cut, &err), FB_OK);
   assert_int_equal(fb_modal_file_load(good, &r, &err), FB_OK);
   assert_int_equal(r->nnode, 1);
+  FILE *f = fopen(good, "r");
+  char first[16] = "";
+  assert_non_null(fgets(first, sizeof first, f));
+  fclose(f);
+  assert_string_equal(first, "FBM 2\n"); /* version 1 readers refuse it at its first line */
   for (size_t j = 0; j < nt; j++) {
     fb_modal_describe(r, j, d, sizeof d);
     assert_string_equal(d, m->desc[j]);
@@ -252,6 +257,13 @@ static void test_descriptions(void **state) {
   cut_file(good, bad, 100000, 31, "2   \n");
   expect_error(bad, ":31:5: description of mode 2: expected '2 TEXT' (1 to 31 printable "
                     "characters), found the end of the line");
+  /* a version 1 file has no descriptions */
+  FILE *o = fopen(bad, "w"), *in = fopen(good, "r");
+  char line[512];
+  for (int k = 1; fgets(line, sizeof line, in); k++)
+    fputs(k == 1 ? "FBM 1\n" : line, o);
+  fclose(in), fclose(o);
+  expect_error(bad, ":29:1: nodes: expected 'nodes', found 'descriptions'");
   cut_file(good, bad, 30, 0, ""); /* cut inside the section */
   expect_error(bad, ":31:1: description of mode 2: expected '2 TEXT'");
   fb_modal_free(r), fb_modal_free(cut), fb_modal_free(m);

@@ -11,11 +11,15 @@
 #include "flexbody/modal.h"
 #include "modes_internal.h"
 
-#define FB_FBM_VERSION 1
+#define FB_FBM_VERSION 1      /* a file without descriptions (readers of version 1 take it) */
+#define FB_FBM_VERSION_DESC 2 /* with the optional descriptions section */
 
 static void fb_fbm_body(FILE *fp, const fbModal *m) {
   size_t nt = m->nrigid + m->nmode;
-  fprintf(fp, "FBM %d\n", FB_FBM_VERSION);
+  int described = 0;
+  for (size_t j = 0; j < nt; j++)
+    described |= m->desc[j][0] != '\0';
+  fprintf(fp, "FBM %d\n", described ? FB_FBM_VERSION_DESC : FB_FBM_VERSION);
   fprintf(fp, "# flexride modal model: mass-normalised shapes, T1 T2 T3 [m/sqrt(kg)] "
               "R1 R2 R3 [rad/sqrt(kg m^2)]\n");
   fprintf(fp, "method %s\n", m->method[0] ? m->method : "unknown");
@@ -34,9 +38,6 @@ static void fb_fbm_body(FILE *fp, const fbModal *m) {
   fprintf(fp, "modes\n");
   for (size_t j = 0; j < nt; j++)
     fprintf(fp, "%zu %.17g %.17g\n", j + 1, m->freq_hz[j], m->zeta[j]);
-  int described = 0;
-  for (size_t j = 0; j < nt; j++)
-    described |= m->desc[j][0] != '\0';
   if (described) fprintf(fp, "descriptions\n");
   for (size_t j = 0; described && j < nt; j++)
     fprintf(fp, "%zu %s\n", j + 1, m->desc[j]);
@@ -80,6 +81,7 @@ typedef struct fbFbmReader {
   FILE *fp;
   const char *path;
   int line;
+  int version; /* the file's FBM version */
   char buf[1024];
 } fbFbmReader;
 
@@ -174,10 +176,10 @@ static fbStatus fb_fbm_word(fbFbmReader *r, const char *w, fbError *err) {
   return fb_fbm_word_at(r, 1, w, err);
 }
 
-/* The optional section "descriptions": per mode "j TEXT" (printable, 1 to
+/* The optional section "descriptions" (version 2): per mode "j TEXT" (printable, 1 to
  * FB_MODAL_DESC_MAX - 1 characters), then the word "nodes". */
 static fbStatus fb_fbm_descriptions(fbFbmReader *r, fbModal *m, fbError *err) {
-  if (!fb_fbm_next(r) || !fb_fbm_is_word(r, "descriptions"))
+  if (!fb_fbm_next(r) || r->version < FB_FBM_VERSION_DESC || !fb_fbm_is_word(r, "descriptions"))
     return fb_fbm_word_at(r, 0, "nodes", err);
   for (size_t j = 0; j < m->nrigid + m->nmode; j++) {
     char key[64], what[96];
@@ -227,7 +229,9 @@ static fbStatus fb_fbm_header(fbFbmReader *r, fbModal *h, fbError *err) {
     return fb_fbm_fail(r, 0, "FBM", "'FBM 1' (a flexride modal file)", err);
   int bad;
   size_t col = fb_fbm_numbers(r->buf, 3, 1, &ver, 0, &bad);
-  if (col || ver != FB_FBM_VERSION) return fb_fbm_fail(r, col ? col : 5, "FBM", "version 1", err);
+  if (col || (ver != FB_FBM_VERSION && ver != FB_FBM_VERSION_DESC))
+    return fb_fbm_fail(r, col ? col : 5, "FBM", "version 1 or 2", err);
+  r->version = (int)ver;
   char meth[16];
   size_t pos = 0, at, len;
   if (!fb_fbm_next(r) || strncmp(r->buf, "method ", 7) ||
@@ -354,7 +358,7 @@ fbStatus fb_modal_file_load(const char *path, fbModal **out, fbError *err) {
   size_t len = 0;
   char *text = fb_file_load(path, FB_READ_MAX_MODAL, "a modal file", &len, err);
   if (!text) return err->status;
-  fbFbmReader r = {NULL, path, 0, ""};
+  fbFbmReader r = {NULL, path, 0, 0, ""};
   r.fp = fmemopen(text, len, "r");
   if (!r.fp) {
     free(text);

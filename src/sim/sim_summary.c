@@ -370,8 +370,8 @@ static json_t *fr_summary_head(const frScenario *s, const frVehicleModel *m,
 }
 
 /* The body: rigid or flexible, where the chassis's mass properties come from, the mount
- * nodes' distances to their hard points; a flexible run's modal coordinates with their
- * participation. */
+ * and attachment nodes' distances to their hard points; a flexible run's modal coordinates with
+ * their participation. */
 static json_t *fr_body_json(const frScenario *s, const frVehicleModel *m, const frRunResults *res) {
   const frBodyRef *b = &m->body;
   const frBodyModel *c = &m->chassis;
@@ -397,6 +397,18 @@ static json_t *fr_body_json(const frScenario *s, const frVehicleModel *m, const 
     json_object_set_new(md, fr_corner_name(i), mj);
   }
   json_object_set_new(j, "mounts", md);
+  if (b->nattach) { /* body.attachments: "FL.lca_front": {node, distance_m} */
+    json_t *aj = json_object();
+    for (size_t a = 0; a < b->nattach; a++) {
+      const frBodyAttach *at = &b->attach[a];
+      char key[64];
+      snprintf(key, sizeof key, "%s.%s", fr_corner_name(at->corner),
+               m->corner[at->corner].ops->hp_names[at->hp]);
+      json_object_set_new(aj, key,
+                          json_pack("{s:i,s:f}", "node", at->node, "distance_m", at->dist));
+    }
+    json_object_set_new(j, "attachments", aj);
+  }
   if (!res->flexible) return j;
   if (s->body.nscale_E + s->body.nscale_section > 0) { /* a body variant */
     snprintf(sum, sizeof sum, "%016llx", s->body.variant);
