@@ -25,6 +25,14 @@ grep -q '^nnode 8$' "$tmp/m/body.fbm" || fail "body.fbm default nodes (9001-9004
 "$fr" modes "$src/vehicles/sedan_body.bdf" --modes 12 --out "$tmp/vx" --vtk "$tmp/none/v.vtk" -q 2> "$tmp/err.txt"; rc=$?
 [ $rc -eq 2 ] && [ ! -e "$tmp/vx" ] && grep -q -- "--vtk: expected a file in an existing folder" "$tmp/err.txt" ||
   fail "modes --vtk in a missing folder: $rc $(cat "$tmp/err.txt")"
+# --vehicle: the nodes the vehicle couples or measures at (mounts, points, attachments), its
+# body this deck, else exit 2 with nothing written
+"$fr" modes "$src/vehicles/sedan_body_pivots.bdf" --modes 4 --vehicle "$src/vehicles/sedan_flex_pivots.yaml" --out "$tmp/vh" -q || fail "modes --vehicle"
+[ "$(sed -n '/^nodes$/,/^shapes$/p' "$tmp/vh/body.fbm" | sed '1d;$d' | cut -d' ' -f1 | tr '\n' ' ')" = \
+  "9001 9002 9003 9004 9101 9102 9104 9103 9201 9202 9203 9204 9205 9206 9207 9208 " ] || fail "--vehicle nodes"
+"$fr" modes "$src/vehicles/sedan_body.bdf" --modes 4 --vehicle "$src/vehicles/sedan_flex_pivots.yaml" --out "$tmp/vh2" -q 2> "$tmp/err.txt"; rc=$?
+[ $rc -eq 2 ] && [ ! -e "$tmp/vh2" ] && grep -q -- "--vehicle: expected a vehicle whose body model is .*sedan_body.bdf" "$tmp/err.txt" ||
+  fail "modes --vehicle of another body: $rc $(cat "$tmp/err.txt")"
 # --all-nodes: every grid
 "$fr" modes "$src/vehicles/sedan_body.bdf" --modes 4 --all-nodes --out "$tmp/an" -q || fail "modes --all-nodes"
 grep -q '^nnode 260$' "$tmp/an/body.fbm" || fail "--all-nodes: $(grep nnode "$tmp/an/body.fbm")"

@@ -14,10 +14,12 @@
 #include "flexbody/frf.h"
 #include "flexbody/modes.h"
 #include "flexride/output.h"
+#include "flexride/vehicle.h"
 
 static const char fr_modes_help[] =
     "BODY.bdf [--out DIR] [--modes N] [--method free|cb] [--interface ID,ID,...] [--punch PCH]\n"
-    "         [--nodes ID,ID,... | --all-nodes] [--vtk FILE] [--scale GROUP=FACTOR]...\n"
+    "         [--nodes ID,ID,... | --all-nodes | --vehicle V.yaml] [--vtk FILE]\n"
+    "         [--scale GROUP=FACTOR]...\n"
     "         [--constrained | --free] [--write-punch] [--residual-vector [--blocks B]]\n\n"
     "Normal modes of a flexible body from a NASTRAN bulk-data deck. Free-free unless the case\n"
     "control selects an SPC set (below): the six rigid-body modes are found (an error if not\n"
@@ -32,7 +34,9 @@ static const char fr_modes_help[] =
     "no set. --method cb and --residual-vector use the free body.\n"
     "Writes DIR/modes.csv (mode,frequency[Hz],zeta[-],description) and DIR/body.fbm: the\n"
     "shapes at the interface nodes and nodes 9000-9999 (the mounts, seats and other points a\n"
-    "vehicle names), or --nodes, or every node with --all-nodes; each mode's description,\n"
+    "vehicle names), or --nodes, or the nodes vehicle V.yaml couples or measures at (its\n"
+    "mounts, points and attachments; its body must be this deck), or every node with\n"
+    "--all-nodes; each mode's description,\n"
     "made from the shapes at every node, is kept in it. --vtk FILE: the mesh and the mode\n"
     "shapes at every node as a legacy VTK file for ParaView (one vector field per mode). With\n"
     "--write-punch also\n"
@@ -51,8 +55,9 @@ typedef struct frModesCli {
   const char *out;
   char outbuf[1024]; /* the default output folder */
   size_t nmodes;
-  const char *punch; /* --punch: NASTRAN SOL 103 punch modes instead of solving */
-  const char *vtk;   /* --vtk: the legacy VTK file of the mesh and shapes, or NULL */
+  const char *punch;   /* --punch: NASTRAN SOL 103 punch modes instead of solving */
+  const char *vtk;     /* --vtk: the legacy VTK file of the mesh and shapes, or NULL */
+  const char *vehicle; /* --vehicle: the modal file's nodes those of this vehicle, or NULL */
   int cb, all_nodes, write_punch, residual;
   size_t blocks; /* --blocks (residual modes) */
   int ifc[FR_BODY_MAX_IDS], nodes[FR_BODY_MAX_IDS];
@@ -101,7 +106,7 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
     }
     if (o[0] == '-' && strcmp(o, "--out") && strcmp(o, "--modes") && strcmp(o, "--method") &&
         strcmp(o, "--interface") && strcmp(o, "--nodes") && strcmp(o, "--punch") &&
-        strcmp(o, "--blocks") && strcmp(o, "--vtk"))
+        strcmp(o, "--blocks") && strcmp(o, "--vtk") && strcmp(o, "--vehicle"))
       return fr_cli_usage("modes", "unknown option '%s'", o);
     if (o[0] != '-') {
       if (r->body.path) return fr_cli_usage("modes", "unexpected argument '%s'", o);
@@ -116,6 +121,8 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
       r->punch = v;
     } else if (!strcmp(o, "--vtk")) {
       r->vtk = v;
+    } else if (!strcmp(o, "--vehicle")) {
+      r->vehicle = v;
     } else if (!strcmp(o, "--modes") || !strcmp(o, "--blocks")) {
       int modes = !strcmp(o, "--modes");
       if (fr_cli_count("modes", o, v, 1, modes ? 2000 : 20, modes ? &r->nmodes : &r->blocks))
@@ -149,6 +156,8 @@ static int fr_modes_args_check(frModesCli *r) {
   r->body.case_spc = !r->cb && !r->residual; /* those are of the free body */
   if (r->cb && r->body.constrained)
     return fr_cli_usage("modes", "--constrained and --method cb exclude each other");
+  if (r->vehicle && (r->nnodes || r->all_nodes))
+    return fr_cli_usage("modes", "--vehicle, --nodes and --all-nodes exclude each other");
   if (r->blocks && !r->residual)
     return fr_cli_usage("modes", "--blocks: only with --residual-vector");
   if (r->residual && (r->cb || r->punch || r->body.constrained))
@@ -332,11 +341,34 @@ static frStatus fr_modes_import(const frModesCli *r, const fbFeModel *fe, fbModa
   return FR_OK;
 }
 
+/* --vehicle: the nodes the vehicle couples or measures at (fr_vehicle_model_body_nodes),
+ * its body model this deck. */
+static frStatus fr_modes_vehicle_nodes(frModesCli *r, const fbFeModel *fe, frError *err) {
+  frVehicleModel *vm = NULL;
+  frStatus st = fr_vehicle_model_load(r->vehicle, NULL, &vm, err);
+  if (st != FR_OK) return st;
+  uint64_t sum = fr_vehicle_model_body_checksum(vm);
+  int ids[FR_BODY_NODE_MAX];
+  size_t n = fr_vehicle_model_body_nodes(vm, ids);
+  fr_vehicle_model_free(vm);
+  if (sum != fe->checksum)
+    return fr_error_set(err, FR_ERR_USAGE,
+                        "modes: --vehicle: expected a vehicle whose body model is %s (deck "
+                        "checksum %016llx), found %s with %s",
+                        r->body.path, (unsigned long long)fe->checksum, r->vehicle,
+                        sum ? "another body" : "no body section");
+  memcpy(r->nodes, ids, n * sizeof *ids);
+  r->nnodes = n;
+  return FR_OK;
+}
+
 /* The options against the loaded body, before any work: node ids are grids, the mode count
  * fits the DOFs. */
 static frStatus fr_modes_check(frModesCli *r, const fbFeModel *fe, int given, int nd_from_deck,
                                frError *err) {
-  frStatus st = fr_body_cli_check_ids("modes", "--nodes", &r->body, fe, r->nodes, r->nnodes, err);
+  frStatus st = r->vehicle ? fr_modes_vehicle_nodes(r, fe, err) : FR_OK;
+  if (st == FR_OK)
+    st = fr_body_cli_check_ids("modes", "--nodes", &r->body, fe, r->nodes, r->nnodes, err);
   if (st == FR_OK)
     st = fr_body_cli_check_ids("modes", "--interface", &r->body, fe, r->ifc, r->nifc, err);
   if (st != FR_OK) return st;

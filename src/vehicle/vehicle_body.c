@@ -153,6 +153,10 @@ size_t fr_vehicle_model_body_nodes(const frVehicleModel *m, int ids[FR_BODY_NODE
   return k;
 }
 
+uint64_t fr_vehicle_model_body_checksum(const frVehicleModel *m) {
+  return m->body.on ? m->body.checksum : 0;
+}
+
 /* The hard point of corner c a body.attachments key names: a lower-arm pivot of a corner on
  * bushings (FR_HP_*), or -1 with the reason in why. */
 static int fr_attach_hp(const frCornerModel *c, const char *key, const char **why) {

@@ -14,6 +14,7 @@
 
 #include <ode/ode.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include "flexride/flexride.h"
 
@@ -64,6 +65,9 @@ const char *fr_corner_name(int corner);
  * FR_BODY_NODE_MAX; the modal files and mode caches of the vehicle hold these nodes. */
 #define FR_BODY_NODE_MAX 32
 size_t fr_vehicle_model_body_nodes(const frVehicleModel *m, int ids[FR_BODY_NODE_MAX]);
+/* The checksum of the vehicle's body deck (FNV-1a 64 of the deck and its INCLUDE files; of a
+ * modal file: its source deck's), 0 without a body section. */
+uint64_t fr_vehicle_model_body_checksum(const frVehicleModel *m);
 
 /* ---- the vehicle on ODE (mutable) ---- */
 typedef struct frVehicle frVehicle;
