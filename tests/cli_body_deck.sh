@@ -135,8 +135,8 @@ sed 's/^  SPC = 3/  SPC = 9/' chain.bdf > b9.bdf
 expect 2 "b9.bdf:14: case control SPC = 9: expected an SPC or SPC1 set 9 in the bulk data, found none" modes b9.bdf
 sed 's/^  METHOD = 4/  METHOD = x/' chain.bdf > b10.bdf
 expect 2 "b10.bdf:13:12: case control METHOD: expected a set id > 0, found 'x'" modes b10.bdf
-sed 's/^PELAS,7,1000./PSHELL,7,1,0.001/' chain.bdf > b11.bdf
-expect 2 "b11.bdf:33:1: unsupported bulk data card 'PSHELL'" modes b11.bdf
+sed 's/^PELAS,7,1000./PCOMP,7,1,0.001/' chain.bdf > b11.bdf
+expect 2 "b11.bdf:33:1: unsupported bulk data card 'PCOMP'" modes b11.bdf
 printf 'SUBCASE 2\n  SPC = 3\n  METHOD = 5\nOUTPUT(XYPLOT)\n' > sub.txt
 sed -e '/^OUTPUT(XYPLOT)/{r sub.txt' -e 'd}' chain.bdf > b12.bdf
 expect 2 "b12.bdf:18:1: SUBCASE 2: expected the SPC and METHOD of the first SUBCASE \(SPC 3, METHOD 4; one set of modes is solved\), found SPC 3, METHOD 5" modes b12.bdf

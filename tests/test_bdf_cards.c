@@ -275,7 +275,7 @@ static void test_params(void **state) {
   parse_fails("PARAM,LGDISP,1\n", "c.bdf:1:7: PARAM field 2 (N): expected a PARAM that changes K "
                                   "or M (WTMASS, COUPMASS, AUTOSPC, K6ROT, GRDPNT) or one that "
                                   "only steers output (POST, PRTMAXIM, ...), found 'LGDISP'");
-  parse_fails("GRID,1\nPSHELL,1,1,0.01\n", "c.bdf:2:1: unsupported bulk data card 'PSHELL'");
+  parse_fails("GRID,1\nPCOMP,1,1,0.01\n", "c.bdf:2:1: unsupported bulk data card 'PCOMP'");
 }
 
 /* CONM1: the lower triangle by rows over three lines, symmetric; CID other than 0, a mass

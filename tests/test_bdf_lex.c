@@ -235,8 +235,8 @@ static void test_include(void **state) {
 
 static void test_errors(void **state) {
   (void)state;
-  parse_fails("GRID,1,,0.,0.,0.\nCQUAD4,1,1,1,2,3,4\n",
-              "t.bdf:2:1: unsupported bulk data card 'CQUAD4'");
+  parse_fails("GRID,1,,0.,0.,0.\nCHEXA,1,1,1,2,3,4\n",
+              "t.bdf:2:1: unsupported bulk data card 'CHEXA'");
   parse_fails("+CONT   1.0\n", "t.bdf:1:1: continuation line without a card");
   parse_fails("GRID,1,,0.,0.,0.\nGRID,1,,1.,0.,0.\n", "GRID 1 defined twice");
   parse_fails("CBAR,1,1,1,2,0.,1.,0.\n", "CBAR GA: grid 1 is not defined");

@@ -579,16 +579,23 @@ static const struct {
   const char *name;
   fbCardFn fn;
 } fb_cards[] = {
-    {"GRID", fb_card_grid},       {"CBAR", fb_c_cbar},          {"CBEAM", fb_c_cbeam},
-    {"PBAR", fb_card_pbar},       {"PBEAM", fb_card_pbeam},     {"PBARL", fb_card_pbarl},
-    {"PBEAML", fb_card_pbarl},    {"MAT1", fb_card_mat1},       {"CONM2", fb_card_conm2},
-    {"CONM1", fb_card_conm1},     {"CELAS1", fb_c_celas1},      {"CELAS2", fb_c_celas2},
-    {"PELAS", fb_card_pelas},     {"RBE2", fb_card_rbe2},       {"RBE3", fb_bdf_card_rbe3},
-    {"SPC", fb_card_spc},         {"SPC1", fb_card_spc1},       {"PARAM", fb_card_param},
-    {"EIGRL", fb_card_eigrl},     {"PROD", fb_c_ignore},        {"USET", fb_c_ignore},
-    {"USET1", fb_c_ignore},       {"CORD1R", fb_bdf_card_cord}, {"CORD1C", fb_bdf_card_cord},
-    {"CORD1S", fb_bdf_card_cord}, {"CORD2R", fb_bdf_card_cord}, {"CORD2C", fb_bdf_card_cord},
-    {"CORD2S", fb_bdf_card_cord}, {"CBUSH", fb_bdf_card_cbush}, {"PBUSH", fb_bdf_card_pbush},
+    {"GRID", fb_card_grid},         {"CBAR", fb_c_cbar},
+    {"CBEAM", fb_c_cbeam},          {"PBAR", fb_card_pbar},
+    {"PBEAM", fb_card_pbeam},       {"PBARL", fb_card_pbarl},
+    {"PBEAML", fb_card_pbarl},      {"MAT1", fb_card_mat1},
+    {"CONM2", fb_card_conm2},       {"CONM1", fb_card_conm1},
+    {"CELAS1", fb_c_celas1},        {"CELAS2", fb_c_celas2},
+    {"PELAS", fb_card_pelas},       {"RBE2", fb_card_rbe2},
+    {"RBE3", fb_bdf_card_rbe3},     {"SPC", fb_card_spc},
+    {"SPC1", fb_card_spc1},         {"PARAM", fb_card_param},
+    {"EIGRL", fb_card_eigrl},       {"PROD", fb_c_ignore},
+    {"USET", fb_c_ignore},          {"USET1", fb_c_ignore},
+    {"CORD1R", fb_bdf_card_cord},   {"CORD1C", fb_bdf_card_cord},
+    {"CORD1S", fb_bdf_card_cord},   {"CORD2R", fb_bdf_card_cord},
+    {"CORD2C", fb_bdf_card_cord},   {"CORD2S", fb_bdf_card_cord},
+    {"CBUSH", fb_bdf_card_cbush},   {"PBUSH", fb_bdf_card_pbush},
+    {"PSHELL", fb_bdf_card_pshell}, {"CQUAD4", fb_bdf_card_cquad4},
+    {"CTRIA3", fb_bdf_card_ctria3},
 };
 
 fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
@@ -598,7 +605,8 @@ fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
       err, FB_ERR_INPUT,
       "%s:%d:%d: unsupported bulk data card '%s' (supported: GRID, CBAR, CBEAM, "
       "PBAR, PBEAM, PBARL, PBEAML, MAT1, CONM1, CONM2, CELAS1, CELAS2, PELAS, RBE2, RBE3, SPC, "
-      "SPC1, PARAM, EIGRL, PROD, USET, USET1, CORD1R/C/S, CORD2R/C/S, CBUSH, PBUSH)",
+      "SPC1, PARAM, EIGRL, PROD, USET, USET1, CORD1R/C/S, CORD2R/C/S, CBUSH, PBUSH, "
+      "PSHELL, CQUAD4, CTRIA3)",
       c->file, c->line0, c->col[0], c->name);
 }
 
@@ -703,6 +711,7 @@ fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
       FB_NEED_GRID(d->rbe2s[i].loc, d->rbe2s[i].dep[k], "RBE2 GM");
   }
   FB_TRY(fb_bdf_bush_finish(d, err));
+  FB_TRY(fb_bdf_shell_finish(d, err));
   FB_TRY(fb_bdf_rbe3_finish(d, err));
   FB_TRY(fb_bdf_control_refs(d, err));
   return fb_bdf_props_finish(d, err);

@@ -27,6 +27,7 @@ typedef struct fbBdfParse {
   size_t cap_grid, cap_beam, cap_prop, cap_mat, cap_conm2, cap_spring, cap_rbe2, cap_spc, cap_eigrl,
       cap_pelas, cap_group, cap_coord, cap_conm1, cap_rbe3; /* allocated sizes of the deck arrays */
   size_t cap_bush, cap_pbush;                               /* likewise, CBUSH and PBUSH */
+  size_t cap_shell, cap_pshell;                             /* CQUAD4/CTRIA3 and PSHELL */
   int group;                                                /* open group, -1 none */
   int depth;                                                /* INCLUDE depth */
   int done;                                                 /* ENDDATA seen */
@@ -64,6 +65,13 @@ fbStatus fb_bdf_coord_finish(fbBdfDeck *d, fbError *err);
 fbStatus fb_bdf_card_cbush(fbBdfParse *p, const fbBdfCard *c, fbError *err);
 fbStatus fb_bdf_card_pbush(fbBdfParse *p, const fbBdfCard *c, fbError *err);
 fbStatus fb_bdf_bush_finish(fbBdfDeck *d, fbError *err);
+
+/* PSHELL, CQUAD4 and CTRIA3 (bdf_shell.c); their resolution after the coordinate systems:
+ * grids, PSHELL and its MAT1s, MCID, corner thicknesses. */
+fbStatus fb_bdf_card_pshell(fbBdfParse *p, const fbBdfCard *c, fbError *err);
+fbStatus fb_bdf_card_cquad4(fbBdfParse *p, const fbBdfCard *c, fbError *err);
+fbStatus fb_bdf_card_ctria3(fbBdfParse *p, const fbBdfCard *c, fbError *err);
+fbStatus fb_bdf_shell_finish(fbBdfDeck *d, fbError *err);
 
 /* Grow *arr (element size sz) so that n+1 elements fit; 0 on failure (err set). */
 int fb_bdf_grow(void **arr, size_t *cap, size_t n, size_t sz, fbError *err);

@@ -499,6 +499,8 @@ void fb_bdf_free(fbBdfDeck *d) {
   free(d->coords);
   free(d->bushes);
   free(d->pbushes);
+  free(d->shells);
+  free(d->pshells);
   for (size_t i = 0; i < d->nfiles; i++)
     free(d->files[i]);
   free(d->files);

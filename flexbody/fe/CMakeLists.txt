@@ -6,5 +6,6 @@ target_sources(flexbody PRIVATE
   fe_assemble.c
   fe_section.c
   fe_rbe3.c
+  fe_shell.c
   fe_static.c)
 target_include_directories(flexbody PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

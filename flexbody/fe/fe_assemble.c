@@ -1,5 +1,5 @@
-/* FE assembly: element matrices (beams, scalar springs, CBUSH, CONM2) in the basic frame scattered
- * through the DOF terms (the CD-frame transformation T^T K T) into dense K and M over the
+/* FE assembly: element matrices (beams, shells, scalar springs, CBUSH, CONM2) in the basic frame
+ * scattered through the DOF terms (the CD-frame transformation T^T K T) into dense K and M over the
  * independent DOFs; singular DOFs removed as AUTOSPC does; mass
  * properties from the rigid-body motions of the unconstrained model. */
 #include <math.h>
@@ -51,7 +51,7 @@ static void fb_scatter(fbAsm *a, const size_t *fd, int nd, const double *ke, int
     }
   }
   if (!is_mass) return;
-  double D[12][6];
+  double D[FB_FE_MAXND][6];
   for (int i = 0; i < nd; i++)
     fb_fe_rigid_row(&m->xyz[3 * (fd[i] / 6)], (int)(fd[i] % 6), D[i]);
   for (int i = 0; i < nd; i++)
@@ -148,6 +148,30 @@ static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o,
     fb_grid_dofs(ga, gb, fd);
     fb_scatter(a, fd, 12, ke, 0);
     fb_scatter(a, fd, 12, me, 1);
+  }
+  free(gs);
+  return st;
+}
+
+/* CQUAD4 / CTRIA3 (fe_shell.c), their group factors as the beams': E and the thickness T. */
+static fbStatus fb_asm_shells(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o, fbError *err) {
+  if (!d->nshell) return FB_OK;
+  int consistent = o->coupmass < 0 ? d->coupmass > 0 : o->coupmass > 0;
+  long *gs = calloc(2 * (d->ngroup + 1), sizeof *gs), *gt = gs + d->ngroup + 1;
+  if (!gs) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  fbStatus st = fb_group_factors(d, o->nscale, o->scale_group, o->scale_E, "stiffness", gs, err);
+  if (st == FB_OK)
+    st = fb_group_factors(d, o->nsection, o->section_group, o->section_t, "section", gt, err);
+  for (size_t i = 0; i < d->nshell && st == FB_OK; i++) {
+    int g = d->shells[i].group, nd;
+    double fE = g >= 0 && gs[g] ? o->scale_E[gs[g] - 1] : 1.0;
+    double ft = g >= 0 && gt[g] ? o->section_t[gt[g] - 1] : 1.0;
+    double ke[FB_FE_MAXND * FB_FE_MAXND], me[FB_FE_MAXND * FB_FE_MAXND];
+    size_t fd[FB_FE_MAXND];
+    st = fb_fe_shell_element(d, i, fE, ft, consistent, ke, me, fd, &nd, err);
+    if (st != FB_OK) break;
+    fb_scatter(a, fd, nd, ke, 0);
+    fb_scatter(a, fd, nd, me, 1);
   }
   free(gs);
   return st;
@@ -333,6 +357,8 @@ void fb_mass_props_from_rigid(const double Mrr[6][6], fbMassProps *mp) {
 
 static fbStatus fb_lines(fbFeModel *m, const fbBdfDeck *d, fbError *err) {
   size_t n = d->nbeam + d->nspring + d->nbush;
+  for (size_t i = 0; i < d->nshell; i++)
+    n += (size_t)d->shells[i].nn;
   for (size_t i = 0; i < d->nrbe2; i++)
     n += (size_t)d->rbe2s[i].ndep;
   m->lines = calloc(n + 1, sizeof *m->lines);
@@ -350,6 +376,9 @@ static fbStatus fb_lines(fbFeModel *m, const fbBdfDeck *d, fbError *err) {
   for (size_t i = 0; i < d->nrbe2; i++)
     for (int k = 0; k < d->rbe2s[i].ndep; k++)
       LINE(d->rbe2s[i].gn, d->rbe2s[i].dep[k]);
+  for (size_t i = 0; i < d->nshell; i++) /* element edges */
+    for (int k = 0; k < d->shells[i].nn; k++)
+      LINE(d->shells[i].g[k], d->shells[i].g[(k + 1) % d->shells[i].nn]);
 #undef LINE
   return FB_OK;
 }
@@ -386,6 +415,7 @@ fbStatus fb_fe_build(const fbBdfDeck *d, const fbFeOptions *opt, fbFeModel **out
   memset(&a, 0, sizeof a);
   a.m = m;
   if (st == FB_OK) st = fb_asm_beams(&a, d, &o, err);
+  if (st == FB_OK) st = fb_asm_shells(&a, d, &o, err);
   if (st == FB_OK) {
     fb_asm_springs(&a, d);
     fb_asm_bushes(&a, d);

@@ -65,6 +65,9 @@ static size_t fb_mark_unconnected(const fbBdfDeck *d, unsigned char *st, fbError
     for (int k = 0; k < d->rbe2s[i].ndep; k++)
       USE(d->rbe2s[i].dep[k]);
   }
+  for (size_t i = 0; i < d->nshell; i++)
+    for (int k = 0; k < d->shells[i].nn; k++)
+      USE(d->shells[i].g[k]);
   for (size_t i = 0; i < d->nrbe3; i++) {
     USE(d->rbe3s[i].refgrid);
     for (int k = 0; k < d->rbe3s[i].nind; k++)

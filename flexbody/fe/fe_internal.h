@@ -4,6 +4,15 @@
 
 #include "flexbody/fe.h"
 
+/* Most DOFs of one element matrix (a CQUAD4's 4 grids x 6). */
+#define FB_FE_MAXND 24
+
+/* Shell element i of the deck (fe_shell.c): its section with the E factor fE and the
+ * thickness factor ft, ke and me (nd x nd) and the full grid DOFs fd (nd = 6 grids). Errors
+ * name the element and its card. */
+fbStatus fb_fe_shell_element(const fbBdfDeck *d, size_t i, double fE, double ft, int consistent,
+                             double *ke, double *me, size_t *fd, int *nd, fbError *err);
+
 /* Build the grid DOF -> independent DOF terms, dof_grid, dof_comp and n. */
 fbStatus fb_fe_dofs(const fbBdfDeck *d, const fbFeOptions *o, fbFeModel *m, fbError *err);
 

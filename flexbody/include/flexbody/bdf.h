@@ -178,6 +178,40 @@ typedef struct fbBdfPbush {
   fbBdfLoc loc;
 } fbBdfPbush;
 
+/* A PSHELL: the shell section (QRG field order PID MID1 T MID2 12I/T**3 MID3 TS/T NSM / Z1 Z2
+ * MID4). A blank MID is 0; MID4 (membrane-bending coupling) is refused. */
+typedef struct fbBdfPshell {
+  int id;
+  int mid1;          /* membrane material (0: no membrane stiffness) */
+  int mid2;          /* bending material (0: membrane only) */
+  int mid3;          /* transverse shear material (0 with MID2: shear-rigid, a thin plate) */
+  double t;          /* membrane thickness [length], 0 blank (then every element gives T1-T4) */
+  double bend_ratio; /* 12I/T**3: bending inertia over that of a solid plate of thickness T [-] */
+  double ts_ratio;   /* TS/T: transverse shear thickness over T [-] (default 0.833333) */
+  double nsm;        /* non-structural mass per area [mass/length^2] */
+  double z1, z2;     /* stress fibre distances [length] (recorded; no effect on K or M) */
+  int at_mid[3][2];  /* line and column of MID1, MID2, MID3 (messages) */
+  fbBdfLoc loc;
+} fbBdfPshell;
+
+/* A CQUAD4 (nn 4) or CTRIA3 (nn 3): grids, PSHELL, material orientation (recorded: with MAT1
+ * it changes neither K nor M), corner thicknesses. */
+typedef struct fbBdfShell {
+  int id, pid;    /* element and PSHELL id */
+  int nn;         /* grids: 4 CQUAD4, 3 CTRIA3 */
+  int g[4];       /* grids G1..Gnn, in order around the element */
+  int mcid;       /* material system MCID, -1: THETA given (or blank) */
+  double theta;   /* material orientation angle [deg] (recorded) */
+  int tflag;      /* TFLAG: 0 T1-T4 are thicknesses, 1 fractions of the PSHELL T */
+  double tc[4];   /* T1..Tnn as read, -1 blank */
+  double t[4];    /* corner thicknesses [length] (resolved: PSHELL T where Ti blank) */
+  int group;      /* index into fbBdfDeck.groups, -1 none */
+  int at_pid[2];  /* line and column of PID (messages) */
+  int at_g[4][2]; /* line and column of each grid field (messages) */
+  int col;        /* column of the card name */
+  fbBdfLoc loc;
+} fbBdfShell;
+
 /* A named element group, from "$GROUP NAME" ... "$END GROUP" comment lines. */
 typedef struct fbBdfGroup {
   char name[64];
@@ -221,6 +255,9 @@ typedef struct fbBdfDeck {
   size_t nbush, npbush; /* CBUSH elements and PBUSH properties */
   fbBdfBush *bushes;
   fbBdfPbush *pbushes;
+  size_t nshell, npshell; /* CQUAD4/CTRIA3 elements and PSHELL properties */
+  fbBdfShell *shells;
+  fbBdfPshell *pshells;
 } fbBdfDeck;
 
 /* Read a deck from a file (INCLUDE paths relative to the including file). */

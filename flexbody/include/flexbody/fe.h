@@ -1,7 +1,8 @@
 /* FE model assembled from a bulk-data deck: 3-D beams (Euler-Bernoulli, Timoshenko shear from
  * the K factors), lumped or consistent mass, scalar springs, concentrated masses, RBE2 by
- * elimination, SPC and AUTOSPC. Dense symmetric K and M over the independent DOFs, and the mass
- * properties (grid point weight generator); the inertia-relief static solve. */
+ * elimination, SPC and AUTOSPC; CQUAD4 / CTRIA3 shells (MITC4 / MITC3). Dense symmetric K and M
+ * over the independent DOFs, and the mass properties (grid point weight generator); the
+ * inertia-relief static solve. */
 #ifndef FLEXBODY_FE_H
 #define FLEXBODY_FE_H
 
@@ -124,6 +125,31 @@ fbStatus fb_fe_section_scaled(const fbBdfBeamProp *p, double f, fbBeamSection *s
 fbStatus fb_fe_beam_matrices(const fbBeamSection *s, const double xa[3], const double xb[3],
                              const double v[3], const double *wa, const double *wb, int consistent,
                              double *k, double *m, fbError *err);
+
+/* A shell section (PSHELL with its MAT1s, group scaling applied) for CQUAD4 / CTRIA3. */
+typedef struct fbShellSection {
+  double E1, nu1, G1; /* membrane material (MID1) [Pa, -, Pa]; E1 0: no membrane stiffness */
+  double E2, nu2, G2; /* bending material (MID2); E2 0: membrane only */
+  double G3;          /* transverse shear modulus (MID3's G) [Pa]; 0: shear-rigid (thin) */
+  double bend_ratio;  /* 12I/T^3 [-]: bending stiffness bend_ratio E2 t^3 / (12 (1 - nu2^2)) */
+  double ts_ratio;    /* TS/T [-]: transverse shear stiffness ts_ratio t G3 */
+  double rho;         /* density (MID1's, else MID2's) [kg/m^3] */
+  double nsm;         /* non-structural mass per area [kg/m^2] */
+  double k6rot;       /* PARAM,K6ROT: drilling penalty 1e-6 K6ROT G t on (theta_z - rotation)^2 */
+} fbShellSection;
+
+/* Warping coefficient of a quad above which it is refused: the height h of the corners over
+ * the mean plane (through the centroid, parallel to both diagonals) over the mean diagonal. */
+#define FB_SHELL_WARP_MAX 0.1
+double fb_fe_shell_warp(int nn, const double x[][3]);
+/* Element matrices of a CQUAD4 (nn 4) or CTRIA3 (nn 3) in the basic frame at its grids x,
+ * corner thicknesses t [m]: k and m (6 nn x 6 nn row-major, 6 DOFs per grid in grid order).
+ * MITC4 / MITC3 bending and shear, Q4 / CST membrane, K6ROT drilling; lumped mass, or
+ * consistent (with rotary inertia) when consistent. Coincident or collinear grids, an interior
+ * angle of 180 deg or more, a Jacobian <= 0 at a Gauss point, a thickness <= 0 and a warping
+ * coefficient above FB_SHELL_WARP_MAX are FB_ERR_INPUT. */
+fbStatus fb_fe_shell_matrices(const fbShellSection *s, int nn, const double x[][3], const double *t,
+                              int consistent, double *k, double *m, fbError *err);
 
 #ifdef __cplusplus
 }
