@@ -406,12 +406,59 @@ static void test_cylinder_ring(void **state) {
   assert_true(best < 0.015);
 }
 
+/* $GROUP factors on shells: the section factor multiplies T (bending ~ T^3 with 12I/T^3 kept,
+ * mass ~ T: frequencies ~ T; NSM per area kept), the E factor E and G (frequencies ~ sqrt);
+ * the mass (rho T + NSM) A, and PARAM,COUPMASS the consistent mass (the same total). */
+static void test_group_scaling(void **state) {
+  (void)state;
+  char *plate = st_plate(8, 8, 1.0, 1.0, 0.01, 0, ST_SS, 2.1e11, 0.3, 7800.0);
+  stBuf d = {0};
+  char *at = strstr(plate, ",1,,1\n");
+  assert_non_null(at);
+  st_put(&d, "$GROUP PANEL\n%.*s,1,,1,,2.5\n%s$END GROUP\n", (int)(at - plate), plate, at + 6);
+  free(plate);
+  const char *names[1] = {"PANEL"};
+  double f0[2], f1[2], f2[2], f3[2];
+  fbFeModel *fe = fe_test_build(d.s, NULL);
+  assert_true(fabs(fe->mass.mass / (7800 * 0.01 + 2.5) - 1) < 1e-12);
+  st_freqs(fe, 2, 0.0, f0);
+  fb_fe_free(fe);
+  fbFeOptions o = fb_fe_options_default();
+  const double two = 2.0, four = 4.0;
+  o.nsection = 1, o.section_group = names, o.section_t = &two;
+  fe = fe_test_build(d.s, &o);
+  assert_true(fabs(fe->mass.mass / (7800 * 0.02 + 2.5) - 1) < 1e-12);
+  st_freqs(fe, 2, 0.0, f1);
+  fb_fe_free(fe);
+  o = fb_fe_options_default();
+  o.nscale = 1, o.scale_group = names, o.scale_E = &four;
+  fe = fe_test_build(d.s, &o);
+  st_freqs(fe, 2, 0.0, f2);
+  fb_fe_free(fe);
+  o = fb_fe_options_default();
+  o.coupmass = 1;
+  fe = fe_test_build(d.s, &o);
+  assert_true(fabs(fe->mass.mass / (7800 * 0.01 + 2.5) - 1) < 1e-12);
+  st_freqs(fe, 2, 0.0, f3);
+  fb_fe_free(fe);
+  free(d.s);
+  /* T doubled: f ~ sqrt(T^3 / (rho T + nsm)) (Mindlin shear adds a little at t/a 0.02) */
+  double r = sqrt(8.0 * (7800 * 0.01 + 2.5) / (7800 * 0.02 + 2.5));
+  print_message("section x2: f %.4f -> %.4f (x %.5f, Kirchhoff %.5f); E x4: x %.8f; "
+                "consistent mass %.4f\n",
+                f0[0], f1[0], f1[0] / f0[0], r, f2[0] / f0[0], f3[0]);
+  assert_true(fabs(f1[0] / f0[0] / r - 1) < 2e-3);
+  assert_true(fabs(f2[0] / f0[0] - 2) < 1e-9 && fabs(f2[1] / f0[1] - 2) < 1e-9);
+  assert_true(f3[0] > f0[0] && f3[0] < 1.04 * f0[0]); /* the upper bound of the two */
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_element_rigid),    cmocka_unit_test(test_patch),
       cmocka_unit_test(test_no_shear_locking), cmocka_unit_test(test_leissa_ss),
       cmocka_unit_test(test_leissa_clamped),   cmocka_unit_test(test_thick_mindlin),
       cmocka_unit_test(test_nafems_fv12_fv16), cmocka_unit_test(test_cylinder_ring),
+      cmocka_unit_test(test_group_scaling),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
