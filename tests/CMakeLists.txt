@@ -220,6 +220,10 @@ add_test(NAME cli_body_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_i
 # against analytic frequencies, and their bad input refused at file:line:col.
 add_test(NAME cli_body_deck COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_deck.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# shell decks (CQUAD4, CTRIA3, PSHELL): NAFEMS FV12 free and FV16 clamped through modes, and
+# their bad input (warped, degenerate, zero thickness, missing PSHELL/MAT1, unsupported field).
+add_test(NAME cli_body_shell COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_shell.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # fr_add_fuzz(NAME LIBS lib... [INPUTS pattern...]): the harness fuzz/fuzz_NAME.c as
 # fuzz_NAME_replay, run under ctest over its committed corpus fuzz/corpus_NAME (every file,
 # crash regressions included) and the INPUTS (glob patterns or files); with
