@@ -365,12 +365,11 @@ static void test_nafems_fv12_fv16(void **state) {
 /* A free cylinder R 1 m, L 1 m, t 0.01 m, nu 0 (no coupling of the ring bending to the free
  * ends): its lowest elastic modes are the inextensional ring modes uniform along the axis,
  * omega^2 = E t^2 / (12 rho R^4) n^2 (n^2 - 1)^2 / (n^2 + 1) (Soedel, Vibrations of Shells
- * and Plates, the ring in plane strain), n = 2 twice then n = 3; 48 x 4 quads, 6 rigid modes:
- * n = 2 within 1 %, n = 3 within 1.5 % (the 48 facets). */
-static void test_cylinder_ring(void **state) {
-  (void)state;
+ * and Plates, the ring in plane strain), n = 2 twice, then n = 3 among the next four.
+ * nt x 4 quads (or each split into two CTRIA3); six rigid modes. Errors of n = 2 and 3 in e. */
+static void cylinder(int nt, int tri, double e[2]) {
   const double R = 1.0, L = 1.0, t = 0.01, E = 2.1e11, rho = 7800.0;
-  const int nt = 48, nz = 4;
+  const int nz = 4;
   stBuf d = {0};
   st_put(&d, "MAT1,1,%.10g,,0.,%.10g\nPSHELL,1,1,%.10g,1,,1\n", E, rho, t);
   for (int j = 0; j <= nz; j++)
@@ -380,30 +379,46 @@ static void test_cylinder_ring(void **state) {
   for (int j = 0; j < nz; j++)
     for (int i = 0; i < nt; i++) {
       int g1 = 1 + i + nt * j, g2 = 1 + (i + 1) % nt + nt * j;
-      st_put(&d, "CQUAD4,%d,1,%d,%d,%d,%d\n", g1, g1, g2, g2 + nt, g1 + nt);
+      if (tri)
+        st_put(&d, "CTRIA3,%d,1,%d,%d,%d\nCTRIA3,%d,1,%d,%d,%d\n", 2 * g1, g1, g2, g2 + nt,
+               2 * g1 + 1, g1, g2 + nt, g1 + nt);
+      else
+        st_put(&d, "CQUAD4,%d,1,%d,%d,%d,%d\n", g1, g1, g2, g2 + nt, g1 + nt);
     }
   fbFeModel *fe = fe_test_build(d.s, NULL);
   free(d.s);
-  double f[12];
+  double f[12], fr[2];
   st_freqs(fe, 12, 100.0, f);
   fb_fe_free(fe);
   for (int k = 0; k < 6; k++)
     assert_true(f[k] < 1e-2);
-  double f2 = 0, f3 = 0;
-  for (int n = 2; n <= 3; n++) {
-    double w2 = E * t * t / (12 * rho * R * R * R * R) * n * n * (n * n - 1.0) * (n * n - 1.0) /
-                (n * n + 1.0);
-    *(n == 2 ? &f2 : &f3) = sqrt(w2) / (2 * PI);
-  }
-  print_message("cylinder:");
-  for (int k = 6; k < 12; k++)
-    print_message(" %.4f", f[k]);
-  print_message(" Hz; ring n = 2 %.4f, n = 3 %.4f\n", f2, f3);
-  assert_true(fabs(f[6] / f2 - 1) < 0.01 && fabs(f[7] / f2 - 1) < 0.01);
-  double best = 1e9;
+  for (int n = 2; n <= 3; n++)
+    fr[n - 2] = sqrt(E * t * t / (12 * rho * R * R * R * R) * n * n * (n * n - 1.0) *
+                     (n * n - 1.0) / (n * n + 1.0)) /
+                (2 * PI);
+  assert_true(fabs(f[7] / f[6] - 1) < 1e-6); /* the n = 2 pair */
+  e[0] = f[6] / fr[0] - 1;
+  e[1] = 1e9;
   for (int k = 8; k < 12; k++)
-    best = fmin(best, fabs(f[k] / f3 - 1));
-  assert_true(best < 0.015);
+    if (fabs(f[k] / fr[1] - 1) < fabs(e[1])) e[1] = f[k] / fr[1] - 1;
+  print_message("cylinder %s %d x %d: n = 2 %.4f Hz (ring %.4f, %+.2f%%), n = 3 %.4f (%+.2f%%)\n",
+                tri ? "CTRIA3" : "CQUAD4", nt, nz, f[6], fr[0], 100 * e[0], fr[1] * (1 + e[1]),
+                100 * e[1]);
+}
+
+/* 16, 32 and 48 facets around: the errors fall (the facets' chord error); 48 quads within
+ * 1 % (n = 2) and 1.5 % (n = 3), 48 triangles within 2 %. */
+static void test_cylinder_ring(void **state) {
+  (void)state;
+  double prev[2] = {1e9, 1e9}, e[2];
+  for (int nt = 16; nt <= 48; nt += 16) {
+    cylinder(nt, 0, e);
+    assert_true(fabs(e[0]) < prev[0] && fabs(e[1]) < prev[1]);
+    prev[0] = fabs(e[0]), prev[1] = fabs(e[1]);
+  }
+  assert_true(prev[0] < 0.01 && prev[1] < 0.015);
+  cylinder(48, 1, e);
+  assert_true(fabs(e[0]) < 0.02 && fabs(e[1]) < 0.02);
 }
 
 /* $GROUP factors on shells: the section factor multiplies T (bending ~ T^3 with 12I/T^3 kept,
