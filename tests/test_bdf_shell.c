@@ -110,6 +110,8 @@ static void test_field_errors(void **state) {
   parse_fails(GRIDS "PSHELL,7,1\nCQUAD4,1,7,1,2,3,4,,,+Q\n+Q,,,0.01,0.01,,0.01\n",
               "s.bdf:8: CQUAD4 1 T3: expected a corner thickness (PSHELL 7 has T blank), found "
               "blank");
+  parse_fails(GRIDS "PSHELL,7,1,0.01\nCQUAD4,3,7,1,2,3,4\nCTRIA3,2,7,1,2,3\nCTRIA3,3,7,1,3,4\n",
+              "s.bdf:10:1: CTRIA3 3: element id already used (CQUAD4 3 at s.bdf:8)");
   parse_fails(GRIDS "PSHELL,7,1,0.01\nCQUAD4,1,7,1,2,3,4,,,+Q\n+Q,x\n",
               "s.bdf:9:4: CQUAD4 field 2 (unused): expected blank");
 }

@@ -2,6 +2,7 @@
  * errors, and their resolution once all cards are read: the grids, the PSHELL and its MAT1s,
  * the material system MCID and the corner thicknesses. Features not modelled are refused with
  * the field named: ZOFFS, MID4, MID2 = -1 (plane strain). */
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
@@ -202,7 +203,34 @@ static fbStatus fb_shell_resolve(const fbBdfDeck *d, fbBdfShell *e, fbError *err
   return FB_OK;
 }
 
+static int fb_shell_cmp(const void *a, const void *b) {
+  const fbBdfShell *x = *(const fbBdfShell *const *)a, *y = *(const fbBdfShell *const *)b;
+  return (x->id > y->id) - (x->id < y->id);
+}
+
+/* Element ids unique among the shells (QRG: unique among all elements). */
+static fbStatus fb_shell_unique(const fbBdfDeck *d, fbError *err) {
+  if (d->nshell < 2) return FB_OK;
+  const fbBdfShell **s = malloc(d->nshell * sizeof *s);
+  if (!s) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  for (size_t i = 0; i < d->nshell; i++)
+    s[i] = &d->shells[i];
+  qsort(s, d->nshell, sizeof *s, fb_shell_cmp);
+  fbStatus st = FB_OK;
+  for (size_t i = 1; i < d->nshell && st == FB_OK; i++)
+    if (s[i]->id == s[i - 1]->id) {
+      const fbBdfShell *a = s[i - 1] < s[i] ? s[i - 1] : s[i], *b = a == s[i] ? s[i - 1] : s[i];
+      st = fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d:%d: %s %d: element id already used (%s %d at %s:%d)", b->loc.file,
+                        b->loc.line, b->col, fb_shell_name(b), b->id, fb_shell_name(a), a->id,
+                        a->loc.file, a->loc.line);
+    }
+  free(s);
+  return st;
+}
+
 fbStatus fb_bdf_shell_finish(fbBdfDeck *d, fbError *err) {
+  FB_TRY(fb_shell_unique(d, err));
   for (size_t i = 0; i < d->npshell; i++)
     FB_TRY(fb_pshell_mats(d, &d->pshells[i], err));
   for (size_t i = 0; i < d->nshell; i++)
