@@ -230,6 +230,60 @@ static void test_no_shear_locking(void **state) {
     }
 }
 
+/* A clamped strip in its own plane, L 1 x depth 0.1 x t 0.01, nu 0, nx x 1 elements, an end
+ * shear load along y: tip deflection over Timoshenko's (bending and 5/6 shear). */
+static double membrane_tip(int tri, int nx) {
+  const double L = 1.0, h = 0.1, t = 0.01, E = 2.1e11, F = 1.0;
+  stBuf d = {0};
+  st_put(&d, "MAT1,1,%.10g,,0.,7800.\nPSHELL,1,1,%.10g,1,,1\n", E, t);
+  for (int j = 0; j <= 1; j++)
+    for (int i = 0; i <= nx; i++)
+      st_put(&d, "GRID,%d,,%.12g,%.12g,0.,,%s\n", 1 + i + (nx + 1) * j, L * i / nx, h * j,
+             i ? "345" : "123456");
+  for (int i = 0; i < nx; i++) {
+    int g1 = 1 + i, g2 = g1 + 1, g3 = g2 + nx + 1, g4 = g1 + nx + 1;
+    if (tri)
+      st_put(&d, "CTRIA3,%d,1,%d,%d,%d\nCTRIA3,%d,1,%d,%d,%d\n", 2 * i + 1, g1, g2, g3, 2 * i + 2,
+             g1, g3, g4);
+    else
+      st_put(&d, "CQUAD4,%d,1,%d,%d,%d,%d\n", i + 1, g1, g2, g3, g4);
+  }
+  fbFeModel *fe = fe_test_build(d.s, NULL);
+  free(d.s);
+  size_t n = fe->n;
+  double *K = malloc(n * n * sizeof *K), *f = calloc(n, sizeof *f);
+  assert_non_null(K);
+  assert_non_null(f);
+  memcpy(K, fe->K, n * n * sizeof *K);
+  for (size_t i = 0; i < n; i++)
+    if (fe->dof_comp[i] == 2 && fe->xyz[3 * fe->dof_grid[i]] > L - 1e-9) f[i] = 0.5 * F;
+  assert_int_equal(LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)n, 1, K, (lapack_int)n, f, 1),
+                   0);
+  double v = 0;
+  for (size_t i = 0; i < n; i++)
+    if (fe->dof_comp[i] == 2 && fe->xyz[3 * fe->dof_grid[i]] > L - 1e-9) v += 0.5 * f[i];
+  double Ib = t * h * h * h / 12,
+         ref = F * L * L * L / (3 * E * Ib) + F * L / (5.0 / 6 * E / 2 * t * h);
+  free(K);
+  free(f);
+  fb_fe_free(fe);
+  return v / ref;
+}
+
+/* In-plane bending, one element through the depth: the quads' incompatible modes give the
+ * beam within 3 % on 8 elements (a bilinear membrane gives a fraction); the constant-strain
+ * triangles lock here, as CST does (reported, and asserted only to converge). */
+static void test_membrane_bending(void **state) {
+  (void)state;
+  double q8 = membrane_tip(0, 8), q4 = membrane_tip(0, 4), t8 = membrane_tip(1, 8),
+         t32 = membrane_tip(1, 32);
+  print_message("in-plane bending, tip / Timoshenko: CQUAD4 4 x 1 %.4f, 8 x 1 %.4f; CTRIA3 8 x 1 "
+                "%.4f, 32 x 1 %.4f\n",
+                q4, q8, t8, t32);
+  assert_true(fabs(q8 - 1) < 0.03 && fabs(q4 - 1) < 0.05);
+  assert_true(t8 < t32 && t32 < 1.0);
+}
+
 /* The nf lowest frequencies of a plate mesh [Hz]. */
 static void plate_freqs(int n, double a, double t, int tri, int bc, int consistent, size_t nf,
                         double shift, double *f) {
@@ -473,7 +527,7 @@ int main(void) {
       cmocka_unit_test(test_no_shear_locking), cmocka_unit_test(test_leissa_ss),
       cmocka_unit_test(test_leissa_clamped),   cmocka_unit_test(test_thick_mindlin),
       cmocka_unit_test(test_nafems_fv12_fv16), cmocka_unit_test(test_cylinder_ring),
-      cmocka_unit_test(test_group_scaling),
+      cmocka_unit_test(test_group_scaling),    cmocka_unit_test(test_membrane_bending),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

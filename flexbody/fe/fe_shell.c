@@ -1,9 +1,10 @@
 /* The CQUAD4 / CTRIA3 shell element: a flat Reissner-Mindlin facet with 6 DOFs per grid.
  * Bending with MITC4 (Bathe & Dvorkin 1985) on quads and MITC3 (Lee & Bathe 2004) on
  * triangles: covariant transverse shear strains tied at the edge midpoints, so thin shells do
- * not lock and thick ones keep their Mindlin shear. Membrane bilinear (Q4) or constant strain
- * (CST); drilling DOF by NASTRAN's K6ROT penalty. A warped quad is built on its mean plane and
- * tied rigidly to the grids (the offsets along the normal), so rigid motions stay exact. */
+ * not lock and thick ones keep their Mindlin shear. Membrane bilinear with Wilson-Taylor
+ * incompatible modes (QM6) or constant strain (CST); drilling DOF by NASTRAN's K6ROT penalty. A
+ * warped quad is built on its mean plane and tied rigidly to the grids (the offsets along the
+ * normal), so rigid motions stay exact. */
 #include <math.h>
 #include <string.h>
 
@@ -256,6 +257,64 @@ static fbStatus fb_shell_b(const fbShellGeo *g, double r, double s, fbShellB *B,
   return FB_OK;
 }
 
+/* Incompatible membrane modes of the quad (Wilson; Taylor, Beresford & Wilson 1976): u, v +=
+ * a1 (1 - r^2) + a2 (1 - s^2), their derivatives taken with the centre Jacobian J0 and scaled
+ * by det J0 / det J so that constant strain stays exact (the patch test); one Gauss point's
+ * share of Kii (4 x 4) and Kci (nd x 4). Without them the bilinear membrane locks in
+ * in-plane bending. */
+static void fb_shell_inc(const fbShellGeo *g, double r, double s, const fbShellB *B,
+                         double Dm[3][3], double w, double Kii[4][4], double Kci[24][4]) {
+  double N[4], dN[2][4], J0[2][2];
+  fb_shell_shape(4, 0, 0, N, dN);
+  double d0 = fb_shell_jac(g, (const double(*)[4])dN, J0), f = d0 / B->detJ;
+  const double dp[2][2] = {{-2 * r, 0}, {0, -2 * s}};
+  double px[2], py[2];
+  for (int k = 0; k < 2; k++) {
+    px[k] = f * (J0[1][1] * dp[k][0] - J0[0][1] * dp[k][1]) / d0;
+    py[k] = f * (-J0[1][0] * dp[k][0] + J0[0][0] * dp[k][1]) / d0;
+  }
+  const double Bi[3][4] = {
+      {px[0], px[1], 0, 0}, {0, 0, py[0], py[1]}, {py[0], py[1], px[0], px[1]}};
+  double DB[3][4];
+  for (int p = 0; p < 3; p++)
+    for (int j = 0; j < 4; j++)
+      DB[p][j] = w * (Dm[p][0] * Bi[0][j] + Dm[p][1] * Bi[1][j] + Dm[p][2] * Bi[2][j]);
+  for (int i = 0; i < 4; i++)
+    for (int j = 0; j < 4; j++)
+      for (int p = 0; p < 3; p++)
+        Kii[i][j] += Bi[p][i] * DB[p][j];
+  for (int i = 0; i < g->nd; i++)
+    for (int j = 0; j < 4; j++)
+      for (int p = 0; p < 3; p++)
+        Kci[i][j] += B->m[p][i] * DB[p][j];
+}
+
+/* K -= Kci Kii^-1 Kci^T (Kii symmetric positive definite: Gauss elimination in place). */
+static void fb_shell_condense(int nd, double Kii[4][4], double Kci[24][4], double *K) {
+  double X[4][24];
+  for (int i = 0; i < 4; i++)
+    for (int j = 0; j < nd; j++)
+      X[i][j] = Kci[j][i];
+  for (int k = 0; k < 4; k++)
+    for (int i = k + 1; i < 4; i++) {
+      double l = Kii[i][k] / Kii[k][k];
+      for (int j = k; j < 4; j++)
+        Kii[i][j] -= l * Kii[k][j];
+      for (int j = 0; j < nd; j++)
+        X[i][j] -= l * X[k][j];
+    }
+  for (int k = 3; k >= 0; k--)
+    for (int j = 0; j < nd; j++) {
+      for (int i = k + 1; i < 4; i++)
+        X[k][j] -= Kii[k][i] * X[i][j];
+      X[k][j] /= Kii[k][k];
+    }
+  for (int i = 0; i < nd; i++)
+    for (int j = 0; j < nd; j++)
+      for (int k = 0; k < 4; k++)
+        K[i * nd + j] -= Kci[i][k] * X[k][j];
+}
+
 /* Flat-element stiffness and mass in the local DOFs (u v w tx ty tz per grid). Lumped mass:
  * each grid's share of the mass per area, int (rho t + nsm) N_i dA, on its translations (no
  * rotary inertia, as NASTRAN lumps shells); consistent: int mu N_i N_j dA on the translations
@@ -266,6 +325,7 @@ static fbStatus fb_shell_local(const fbShellSection *sec, const fbShellGeo *g, c
   int ng = fb_shell_gauss(g->nn, gp), nd = g->nd;
   memset(K, 0, (size_t)(nd * nd) * sizeof *K);
   memset(M, 0, (size_t)(nd * nd) * sizeof *M);
+  double Kii[4][4] = {{0}}, Kci[24][4] = {{0}};
   for (int q = 0; q < ng; q++) {
     fbShellB B;
     if (fb_shell_b(g, gp[q][0], gp[q][1], &B, err) != FB_OK) return err->status;
@@ -276,6 +336,7 @@ static fbStatus fb_shell_local(const fbShellSection *sec, const fbShellGeo *g, c
     fb_shell_d(sec, tq, &D);
     double w = gp[q][2] * B.detJ, Ds[4] = {D.s, 0, 0, D.s};
     fb_shell_btdb(nd, 3, &B.m[0][0], &D.m[0][0], w, K);
+    if (g->nn == 4 && sec->E1 > 0) fb_shell_inc(g, gp[q][0], gp[q][1], &B, D.m, w, Kii, Kci);
     fb_shell_btdb(nd, 3, &B.b[0][0], &D.b[0][0], w, K);
     fb_shell_btdb(nd, 2, &B.s[0][0], Ds, w, K);
     fb_shell_btdb(nd, 1, B.d, &D.drill, w, K);
@@ -289,6 +350,7 @@ static fbStatus fb_shell_local(const fbShellSection *sec, const fbShellGeo *g, c
           M[(6 * i + c) * nd + 6 * j + c] += ir * nij;
       }
   }
+  if (g->nn == 4 && sec->E1 > 0) fb_shell_condense(nd, Kii, Kci, K);
   return FB_OK;
 }
 
