@@ -380,6 +380,31 @@ static void test_thick_mindlin(void **state) {
   }
 }
 
+/* MID3 blank (shear-rigid, NASTRAN's thin plate): the same thick plate (16 x 16 quads,
+ * consistent mass) follows Kirchhoff with rotary inertia, omega^2 = D k^4 / (rho t + rho I
+ * k^2), within 1 % for (1,1), where Mindlin is 2.6 % lower. */
+static void test_shear_rigid(void **state) {
+  (void)state;
+  const double a = 1.0, t = 0.1, E = 2.1e11, nu = 0.3, rho = 7800.0;
+  char *plate = st_plate(16, 16, a, a, t, 0, ST_SS, E, nu, rho);
+  char *at = strstr(plate, ",1,,1\n");
+  assert_non_null(at);
+  memmove(at + 2, at + 5, strlen(at + 5) + 1); /* PSHELL,1,1,T,1 */
+  fbFeOptions o = fb_fe_options_default();
+  o.coupmass = 1;
+  fbFeModel *fe = fe_test_build(plate, &o);
+  free(plate);
+  double f[1];
+  st_freqs(fe, 1, 0.0, f);
+  fb_fe_free(fe);
+  double D = E * t * t * t / (12 * (1 - nu * nu)), k2 = 2 * PI * PI / (a * a);
+  double ref = sqrt(D * k2 * k2 / (rho * t + rho * t * t * t / 12 * k2)) / (2 * PI);
+  print_message("shear-rigid thick plate (1,1): %.3f Hz, Kirchhoff with rotary inertia %.3f "
+                "(%+.2f%%), Mindlin %.3f\n",
+                f[0], ref, 100 * (f[0] / ref - 1), mindlin_hz(1, 1, a, t, E, nu, rho));
+  assert_true(fabs(f[0] / ref - 1) < 0.01);
+}
+
 /* NAFEMS FV12 (R0015, the values of the OptiStruct and CATIA verification manuals): the free
  * 10 m x 10 m x 0.05 m plate, E 200 GPa, nu 0.3, rho 8000, u v theta_z held at every grid
  * (three rigid modes); modes 4-9: 1.622, 2.360, 2.922, 4.233, 4.233, 7.416 Hz. FV16: the same
@@ -528,6 +553,7 @@ int main(void) {
       cmocka_unit_test(test_leissa_clamped),   cmocka_unit_test(test_thick_mindlin),
       cmocka_unit_test(test_nafems_fv12_fv16), cmocka_unit_test(test_cylinder_ring),
       cmocka_unit_test(test_group_scaling),    cmocka_unit_test(test_membrane_bending),
+      cmocka_unit_test(test_shear_rigid),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
