@@ -359,32 +359,38 @@ static fbStatus fb_shell_local(const fbShellSection *sec, const fbShellGeo *g, c
  * for the mass, which stays at the grids). */
 static void fb_shell_to_basic(const fbShellGeo *g, int warp_tie, double *A) {
   int nd = g->nd;
-  double T[24][24], tmp[24 * 24];
+  double T[4][6][6]; /* one block per grid: T is block diagonal */
   memset(T, 0, sizeof T);
   for (int i = 0; i < g->nn; i++) {
     for (int b = 0; b < 6; b += 3)
       for (int p = 0; p < 3; p++)
         for (int k = 0; k < 3; k++)
-          T[6 * i + b + p][6 * i + b + k] = g->R[p][k];
+          T[i][b + p][b + k] = g->R[p][k];
     double h = warp_tie ? g->h[i] : 0.0;
     for (int k = 0; k < 3; k++) {
-      T[6 * i][6 * i + 3 + k] -= h * g->R[1][k];
-      T[6 * i + 1][6 * i + 3 + k] += h * g->R[0][k];
+      T[i][0][3 + k] -= h * g->R[1][k];
+      T[i][1][3 + k] += h * g->R[0][k];
     }
   }
-  for (int i = 0; i < nd; i++)
-    for (int j = 0; j < nd; j++) {
-      double v = 0;
-      for (int k = 0; k < nd; k++)
-        v += A[i * nd + k] * T[k][j];
-      tmp[i * nd + j] = v;
-    }
-  for (int i = 0; i < nd; i++)
-    for (int j = 0; j < nd; j++) {
-      double v = 0;
-      for (int k = 0; k < nd; k++)
-        v += T[k][i] * tmp[k * nd + j];
-      A[i * nd + j] = v;
+  for (int bi = 0; bi < g->nn; bi++)
+    for (int bj = 0; bj < g->nn; bj++) {
+      double tmp[6][6], out[6][6];
+      for (int p = 0; p < 6; p++) /* tmp = A_ij T_j */
+        for (int q = 0; q < 6; q++) {
+          double v = 0;
+          for (int k = 0; k < 6; k++)
+            v += A[(6 * bi + p) * nd + 6 * bj + k] * T[bj][k][q];
+          tmp[p][q] = v;
+        }
+      for (int p = 0; p < 6; p++) /* out = T_i^T tmp */
+        for (int q = 0; q < 6; q++) {
+          double v = 0;
+          for (int k = 0; k < 6; k++)
+            v += T[bi][k][p] * tmp[k][q];
+          out[p][q] = v;
+        }
+      for (int p = 0; p < 6; p++)
+        memcpy(&A[(6 * bi + p) * nd + 6 * bj], out[p], sizeof out[p]);
     }
 }
 
