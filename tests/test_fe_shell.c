@@ -300,10 +300,7 @@ static void plate_freqs(int n, double a, double t, int tri, int bc, int consiste
  * with nu 0.3: simply supported pi^2 (m^2 + n^2); clamped 35.985, 73.394 (twice), 108.22,
  * 131.58, 132.20 (Table 4.23, the converged values of the later superposition solutions). On
  * 4 x 4, 8 x 8 and 16 x 16 meshes the error of mode 1 and the mean error of modes 1-6
- * decrease; on the finest mesh the quads are within 1 % (mode 1) and 2 % (modes 2-6), the
- * triangles within 2.5 % and 6 %: MITC3 keeps some of the thin-plate constraint on coarse
- * meshes (Lee & Bathe 2004 note it; their MITC3+ adds a bubble), stiff on 4 x 4, then
- * converging. */
+ * decrease; on the finest mesh they are within 1 % (mode 1) and 2 % (modes 2-6). */
 static void leissa(int bc, int tri) {
   const double a = 1.0, t = 0.01, E = 2.1e11, nu = 0.3, rho = 7800.0;
   const double D = E * t * t * t / (12 * (1 - nu * nu)), s = sqrt(D / (rho * t)) / (2 * PI * a * a);
@@ -326,9 +323,9 @@ static void leissa(int bc, int tri) {
     assert_true(fabs(e[0]) < prev1 && mean < prevm);
     prev1 = fabs(e[0]), prevm = mean;
   }
-  assert_true(fabs(e[0]) < (tri ? 0.025 : 0.01));
+  assert_true(fabs(e[0]) < 0.01);
   for (int k = 1; k < 6; k++)
-    assert_true(fabs(e[k]) < (tri ? 0.06 : 0.02));
+    assert_true(fabs(e[k]) < 0.02);
 }
 
 static void test_leissa_ss(void **state) {
@@ -341,6 +338,23 @@ static void test_leissa_clamped(void **state) {
   (void)state;
   leissa(ST_CLAMPED, 0);
   leissa(ST_CLAMPED, 1);
+}
+
+/* The thin limit on a coarse mesh: a clamped plate, t/a = 1e-3, 4 x 4: the fundamental
+ * within 10 % of Leissa's 35.985 for quads and triangles (a locking element is several times
+ * too stiff: MITC3 without the bubble gave 7.8 times on this mesh at t/a = 1e-2). */
+static void test_no_locking_clamped(void **state) {
+  (void)state;
+  const double a = 1.0, t = 1e-3, E = 2.1e11, nu = 0.3, rho = 7800.0;
+  const double D = E * t * t * t / (12 * (1 - nu * nu));
+  double ref = 35.985 * sqrt(D / (rho * t)) / (2 * PI * a * a);
+  for (int tri = 0; tri < 2; tri++) {
+    double f[1];
+    plate_freqs(4, a, t, tri, ST_CLAMPED, 0, 1, 0.0, f);
+    print_message("clamped t/a 1e-3 %s 4 x 4: %.4f Hz, Leissa %.4f (%+.2f%%)\n",
+                  tri ? "CTRIA3" : "CQUAD4", f[0], ref, 100 * (f[0] / ref - 1));
+    assert_true(fabs(f[0] / ref - 1) < 0.10);
+  }
 }
 
 /* Mindlin (1951) plate with hard simple supports, mode (m, n): with k^2 = (m^2 + n^2) pi^2
@@ -356,7 +370,7 @@ static double mindlin_hz(int m, int n, double a, double t, double E, double nu, 
 }
 
 /* A thick plate, t/a = 0.1, 16 x 16, consistent mass (rotary inertia as Mindlin's): modes
- * (1,1) within 1 % of Mindlin, (1,2) and (2,2) within 2 % (quads) and 4 % (triangles), the
+ * (1,1) within 1 % of Mindlin, (1,2) and (2,2) within 2 % (quads) and 3 % (triangles), the
  * consistent mass bounding them
  * from above; Mindlin lies 3-12 % under Kirchhoff there. */
 static void test_thick_mindlin(void **state) {
@@ -374,7 +388,7 @@ static void test_thick_mindlin(void **state) {
       print_message("thick %s (%d,%d): %.3f Hz, Mindlin %.3f (%+.2f%%), Kirchhoff %.3f\n",
                     tri ? "CTRIA3" : "CQUAD4", mn[k][0], mn[k][1], fe, ref, 100 * (fe / ref - 1),
                     kir);
-      assert_true(fabs(fe / ref - 1) < (k == 0 ? 0.01 : tri ? 0.04 : 0.02));
+      assert_true(fabs(fe / ref - 1) < (k == 0 ? 0.01 : tri ? 0.03 : 0.02));
       assert_true(ref < 0.975 * kir && fabs(fe - ref) < 0.5 * fabs(fe - kir));
     }
   }
@@ -486,7 +500,7 @@ static void cylinder(int nt, int tri, double e[2]) {
 }
 
 /* 16, 32 and 48 facets around: the errors fall (the facets' chord error); 48 quads within
- * 1 % (n = 2) and 1.5 % (n = 3), 48 triangles within 2 %. */
+ * 1 % (n = 2) and 1.5 % (n = 3), 48 triangles likewise. */
 static void test_cylinder_ring(void **state) {
   (void)state;
   double prev[2] = {1e9, 1e9}, e[2];
@@ -497,7 +511,7 @@ static void test_cylinder_ring(void **state) {
   }
   assert_true(prev[0] < 0.01 && prev[1] < 0.015);
   cylinder(48, 1, e);
-  assert_true(fabs(e[0]) < 0.02 && fabs(e[1]) < 0.02);
+  assert_true(fabs(e[0]) < 0.01 && fabs(e[1]) < 0.015);
 }
 
 /* $GROUP factors on shells: the section factor multiplies T (bending ~ T^3 with 12I/T^3 kept,
@@ -553,7 +567,7 @@ int main(void) {
       cmocka_unit_test(test_leissa_clamped),   cmocka_unit_test(test_thick_mindlin),
       cmocka_unit_test(test_nafems_fv12_fv16), cmocka_unit_test(test_cylinder_ring),
       cmocka_unit_test(test_group_scaling),    cmocka_unit_test(test_membrane_bending),
-      cmocka_unit_test(test_shear_rigid),
+      cmocka_unit_test(test_shear_rigid),      cmocka_unit_test(test_no_locking_clamped),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,7 +1,8 @@
 /* The CQUAD4 / CTRIA3 shell element: a flat Reissner-Mindlin facet with 6 DOFs per grid.
- * Bending with MITC4 (Bathe & Dvorkin 1985) on quads and MITC3 (Lee & Bathe 2004) on
- * triangles: covariant transverse shear strains tied at the edge midpoints, so thin shells do
- * not lock and thick ones keep their Mindlin shear. Membrane bilinear with Wilson-Taylor
+ * Bending with MITC4 (Bathe & Dvorkin 1985) on quads and MITC3+ (Lee, Lee & Bathe 2014: a
+ * cubic bubble on the rotations, condensed out) on triangles: covariant transverse shear
+ * strains tied inside the element, so thin shells do not lock and thick ones keep their
+ * Mindlin shear. Membrane bilinear with Wilson-Taylor
  * incompatible modes (QM6) or constant strain (CST); drilling DOF by NASTRAN's K6ROT penalty. A
  * warped quad is built on its mean plane and tied rigidly to the grids (the offsets along the
  * normal), so rigid motions stay exact. */
@@ -18,6 +19,7 @@
 /* One element's local geometry: frame, projected corners, warp heights. */
 typedef struct fbShellGeo {
   int nn, nd;
+  int ne;          /* integration columns: nd, and the triangle's two bubble rotations */
   double R[3][3];  /* rows: local x, y, z (normal) in basic */
   double xl[4][2]; /* corners on the mean plane, local x y [m] */
   double h[4];     /* height of each grid above the mean plane [m] */
@@ -69,7 +71,7 @@ double fb_fe_shell_warp(int nn, const double x[][3]) {
  * projected on the mean plane, the warp; coincident or collinear grids are an error. */
 static fbStatus fb_shell_frame(int nn, const double x[][3], fbShellGeo *g, fbError *err) {
   double c[3] = {0, 0, 0}, n[3], ex[3], a[3], b[3], size = 0;
-  g->nn = nn, g->nd = 6 * nn;
+  g->nn = nn, g->nd = 6 * nn, g->ne = 6 * nn + (nn == 3 ? 2 : 0);
   for (int i = 0; i < nn; i++)
     for (int k = 0; k < 3; k++)
       c[k] += x[i][k] / nn;
@@ -131,39 +133,50 @@ static void fb_shell_cov(const fbShellGeo *g, double r, double s, int dir, doubl
   double N[4], dN[2][4], J[2][2];
   fb_shell_shape(g->nn, r, s, N, dN);
   fb_shell_jac(g, (const double(*)[4])dN, J);
-  memset(row, 0, (size_t)g->nd * sizeof *row);
+  memset(row, 0, (size_t)g->ne * sizeof *row);
   for (int i = 0; i < g->nn; i++) {
     row[6 * i + 2] = dN[dir][i];
     row[6 * i + 4] = N[i] * J[dir][0];
     row[6 * i + 3] = -N[i] * J[dir][1];
   }
+  if (g->nn == 3) { /* the cubic bubble of the rotations, DOFs theta_x 18, theta_y 19 */
+    double f4 = 27 * r * s * (1 - r - s);
+    row[19] = f4 * J[dir][0];
+    row[18] = -f4 * J[dir][1];
+  }
 }
 
-/* Assumed covariant shear at (r, s): MITC4 gamma_r tied at (0, -+1), gamma_s at (-+1, 0);
- * MITC3 e_rt = e1 + c s, e_st = e2 - c r, c = e2 - e1 - (e_st - e_rt)(1/2, 1/2). */
+/* Assumed covariant shear at (r, s). MITC4: gamma_r tied at (0, -+1), gamma_s at (-+1, 0).
+ * MITC3+ (Lee, Lee & Bathe 2014): e_rt = 2/3 (e_rt^B - e_st^B / 2) + 1/3 (e_rt^C + e_st^C)
+ * + c (3 s - 1) / 3, e_st = 2/3 (e_st^A - e_rt^A / 2) + 1/3 (e_rt^C + e_st^C) + c (1 - 3 r)
+ * / 3, c = e_rt^F - e_rt^D - e_st^F + e_st^E, tied at A (1/6, 2/3), B (2/3, 1/6), C (1/6,
+ * 1/6) and D, E, F within d = 1e-4 of the centroid. */
 static void fb_shell_mitc(const fbShellGeo *g, double r, double s, double cov[2][24]) {
-  int nd = g->nd;
+  int ne = g->ne;
   double a[24], b[24];
   if (g->nn == 4) {
     fb_shell_cov(g, 0, -1, 0, a);
     fb_shell_cov(g, 0, 1, 0, b);
-    for (int j = 0; j < nd; j++)
+    for (int j = 0; j < ne; j++)
       cov[0][j] = 0.5 * (1 - s) * a[j] + 0.5 * (1 + s) * b[j];
     fb_shell_cov(g, -1, 0, 1, a);
     fb_shell_cov(g, 1, 0, 1, b);
-    for (int j = 0; j < nd; j++)
+    for (int j = 0; j < ne; j++)
       cov[1][j] = 0.5 * (1 - r) * a[j] + 0.5 * (1 + r) * b[j];
     return;
   }
-  double e3r[24], e3s[24];
-  fb_shell_cov(g, 0.5, 0, 0, a);
-  fb_shell_cov(g, 0, 0.5, 1, b);
-  fb_shell_cov(g, 0.5, 0.5, 0, e3r);
-  fb_shell_cov(g, 0.5, 0.5, 1, e3s);
-  for (int j = 0; j < nd; j++) {
-    double c = b[j] - a[j] - e3s[j] + e3r[j];
-    cov[0][j] = a[j] + c * s;
-    cov[1][j] = b[j] - c * r;
+  const double d = 1e-4, t3 = 1.0 / 3;
+  const double pt[6][2] = {{1.0 / 6, 2.0 / 3},   {2.0 / 3, 1.0 / 6},   {1.0 / 6, 1.0 / 6},
+                           {t3 + d, t3 - 2 * d}, {t3 - 2 * d, t3 + d}, {t3 + d, t3 + d}};
+  double e[6][2][24]; /* A..F, rt and st */
+  for (int k = 0; k < 6; k++)
+    for (int dir = 0; dir < 2; dir++)
+      fb_shell_cov(g, pt[k][0], pt[k][1], dir, e[k][dir]);
+  for (int j = 0; j < ne; j++) {
+    double c = e[5][0][j] - e[3][0][j] - e[5][1][j] + e[4][1][j];
+    double m = (e[2][0][j] + e[2][1][j]) / 3;
+    cov[0][j] = 2.0 / 3 * (e[1][0][j] - 0.5 * e[1][1][j]) + m + c * (3 * s - 1) / 3;
+    cov[1][j] = 2.0 / 3 * (e[0][1][j] - 0.5 * e[0][0][j]) + m + c * (1 - 3 * r) / 3;
   }
 }
 
@@ -251,7 +264,12 @@ static fbStatus fb_shell_b(const fbShellGeo *g, double r, double s, fbShellB *B,
     B->b[0][ty] = nx, B->b[1][tx] = -ny, B->b[2][ty] = ny, B->b[2][tx] = -nx;
     B->d[tz] = B->N[i], B->d[v] = -0.5 * nx, B->d[u] = 0.5 * ny;
   }
-  for (int j = 0; j < g->nd; j++)
+  if (g->nn == 3) { /* bubble rotations: bending from f4 = 27 r s (1 - r - s) */
+    double fr = 27 * s * (1 - 2 * r - s), fs = 27 * r * (1 - r - 2 * s);
+    double fx = Ji[0][0] * fr + Ji[0][1] * fs, fy = Ji[1][0] * fr + Ji[1][1] * fs;
+    B->b[0][19] = fx, B->b[1][18] = -fy, B->b[2][19] = fy, B->b[2][18] = -fx;
+  }
+  for (int j = 0; j < g->ne; j++)
     for (int a = 0; a < 2; a++)
       B->s[a][j] = Ji[a][0] * cov[0][j] + Ji[a][1] * cov[1][j];
   return FB_OK;
@@ -315,6 +333,26 @@ static void fb_shell_condense(int nd, double Kii[4][4], double Kci[24][4], doubl
         K[i * nd + j] -= Kci[i][k] * X[k][j];
 }
 
+/* The triangle's bubble rotations (columns nd, nd + 1 of Ke, stride nd + 2) condensed out:
+ * K = Kcc - Kcb Kbb^-1 Kbc; without bending (has_b 0) they carry nothing. */
+static void fb_shell_bubble(int nd, int has_b, const double *Ke, double *K) {
+  int ne = nd + 2;
+  for (int i = 0; i < nd; i++)
+    for (int j = 0; j < nd; j++)
+      K[i * nd + j] = Ke[i * ne + j];
+  if (!has_b) return;
+  double a = Ke[nd * ne + nd], b = Ke[nd * ne + nd + 1], c = Ke[(nd + 1) * ne + nd + 1];
+  double det = a * c - b * b, inv[2][2] = {{c / det, -b / det}, {-b / det, a / det}};
+  for (int i = 0; i < nd; i++)
+    for (int j = 0; j < nd; j++) {
+      double v = 0;
+      for (int p = 0; p < 2; p++)
+        for (int q = 0; q < 2; q++)
+          v += Ke[i * ne + nd + p] * inv[p][q] * Ke[(nd + q) * ne + j];
+      K[i * nd + j] -= v;
+    }
+}
+
 /* Flat-element stiffness and mass in the local DOFs (u v w tx ty tz per grid). Lumped mass:
  * each grid's share of the mass per area, int (rho t + nsm) N_i dA, on its translations (no
  * rotary inertia, as NASTRAN lumps shells); consistent: int mu N_i N_j dA on the translations
@@ -322,8 +360,9 @@ static void fb_shell_condense(int nd, double Kii[4][4], double Kci[24][4], doubl
 static fbStatus fb_shell_local(const fbShellSection *sec, const fbShellGeo *g, const double *t,
                                int consistent, double *K, double *M, fbError *err) {
   double gp[4][3];
-  int ng = fb_shell_gauss(g->nn, gp), nd = g->nd;
-  memset(K, 0, (size_t)(nd * nd) * sizeof *K);
+  int ng = fb_shell_gauss(g->nn, gp), nd = g->nd, ne = g->ne;
+  double Ke[24 * 24];
+  memset(Ke, 0, (size_t)(ne * ne) * sizeof *Ke);
   memset(M, 0, (size_t)(nd * nd) * sizeof *M);
   double Kii[4][4] = {{0}}, Kci[24][4] = {{0}};
   for (int q = 0; q < ng; q++) {
@@ -335,11 +374,11 @@ static fbStatus fb_shell_local(const fbShellSection *sec, const fbShellGeo *g, c
     fbShellD D;
     fb_shell_d(sec, tq, &D);
     double w = gp[q][2] * B.detJ, Ds[4] = {D.s, 0, 0, D.s};
-    fb_shell_btdb(nd, 3, &B.m[0][0], &D.m[0][0], w, K);
+    fb_shell_btdb(ne, 3, &B.m[0][0], &D.m[0][0], w, Ke);
     if (g->nn == 4 && sec->E1 > 0) fb_shell_inc(g, gp[q][0], gp[q][1], &B, D.m, w, Kii, Kci);
-    fb_shell_btdb(nd, 3, &B.b[0][0], &D.b[0][0], w, K);
-    fb_shell_btdb(nd, 2, &B.s[0][0], Ds, w, K);
-    fb_shell_btdb(nd, 1, B.d, &D.drill, w, K);
+    fb_shell_btdb(ne, 3, &B.b[0][0], &D.b[0][0], w, Ke);
+    fb_shell_btdb(ne, 2, &B.s[0][0], Ds, w, Ke);
+    fb_shell_btdb(ne, 1, B.d, &D.drill, w, Ke);
     double mu = (sec->rho * tq + sec->nsm) * w, ir = sec->rho * tq * tq * tq / 12.0 * w;
     for (int i = 0; i < g->nn; i++)
       for (int j = 0; j < g->nn; j++) {
@@ -350,7 +389,12 @@ static fbStatus fb_shell_local(const fbShellSection *sec, const fbShellGeo *g, c
           M[(6 * i + c) * nd + 6 * j + c] += ir * nij;
       }
   }
-  if (g->nn == 4 && sec->E1 > 0) fb_shell_condense(nd, Kii, Kci, K);
+  if (g->nn == 4) {
+    memcpy(K, Ke, (size_t)(nd * nd) * sizeof *K);
+    if (sec->E1 > 0) fb_shell_condense(nd, Kii, Kci, K);
+  } else {
+    fb_shell_bubble(nd, sec->E2 > 0, Ke, K);
+  }
   return FB_OK;
 }
 

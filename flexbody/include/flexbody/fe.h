@@ -1,6 +1,6 @@
 /* FE model assembled from a bulk-data deck: 3-D beams (Euler-Bernoulli, Timoshenko shear from
  * the K factors), lumped or consistent mass, scalar springs, concentrated masses, RBE2 by
- * elimination, SPC and AUTOSPC; CQUAD4 / CTRIA3 shells (MITC4 / MITC3). Dense symmetric K and M
+ * elimination, SPC and AUTOSPC; CQUAD4 / CTRIA3 shells (MITC4 / MITC3+). Dense symmetric K and M
  * over the independent DOFs, and the mass properties (grid point weight generator); the
  * inertia-relief static solve. */
 #ifndef FLEXBODY_FE_H
@@ -144,7 +144,7 @@ typedef struct fbShellSection {
 double fb_fe_shell_warp(int nn, const double x[][3]);
 /* Element matrices of a CQUAD4 (nn 4) or CTRIA3 (nn 3) in the basic frame at its grids x,
  * corner thicknesses t [m]: k and m (6 nn x 6 nn row-major, 6 DOFs per grid in grid order).
- * MITC4 / MITC3 bending and shear, Q4 / CST membrane, K6ROT drilling; lumped mass, or
+ * MITC4 / MITC3+ bending and shear, QM6 / CST membrane, K6ROT drilling; lumped mass, or
  * consistent (with rotary inertia) when consistent. Coincident or collinear grids, an interior
  * angle of 180 deg or more, a Jacobian <= 0 at a Gauss point, a thickness <= 0 and a warping
  * coefficient above FB_SHELL_WARP_MAX are FB_ERR_INPUT. */
