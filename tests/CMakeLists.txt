@@ -105,6 +105,7 @@ fr_add_test(test_bdf_props test_bdf_props.c)
 fr_add_test(test_bdf_cards test_bdf_cards.c)
 fr_add_test(test_bdf_coord test_bdf_coord.c)
 fr_add_test(test_fe_rbe3 test_fe_rbe3.c)
+fr_add_test(test_bdf_rbar test_bdf_rbar.c)
 fr_add_test(test_sedan_body test_sedan_body.c)
 # The independent kinematic reference of the strut corners (K&C check of issue 12): libm only,
 # no ODE; kc_reference.c is compiled into each test that compares against it.

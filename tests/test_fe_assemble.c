@@ -266,8 +266,8 @@ static void test_errors(void **state) {
               "CELAS2,1,1.0,1,1,2,1\nRBE2,5,1,123456,2\nSPC1,1,3,2\nENDDATA\n",
               "RBE2 5: grid 2 component 3 is constrained by an SPC and dependent");
   build_fails("GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,3,,2.,0.,0.\nCELAS2,1,1.0,1,1,3,1\n"
-              "RBE2,5,1,123456,2\nRBE2,6,2,123456,3\n",
-              "chains unsupported");
+              "RBE2,5,1,123456,2\nRBE2,6,2,123456,1\n",
+              "RBE2 5: independent grid 1 is dependent on its own dependent grids through a loop");
 }
 
 /* SPC1 G1 THRU G2 fixes the defined grids in the range, stored as one entry: a range to the

@@ -7,5 +7,6 @@ target_sources(flexbody PRIVATE
   bdf_coord.c
   bdf_bush.c
   bdf_rbe3.c
+  bdf_rbar.c
   punch.c)
 target_include_directories(flexbody PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

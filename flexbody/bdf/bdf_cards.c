@@ -1,7 +1,7 @@
 /* NASTRAN bulk-data card interpreter: field accessors with NASTRAN defaults and located errors,
  * and one handler per supported card (GRID, CBAR, CBEAM, CONM1, CONM2, CELAS1/2, PELAS, RBE2, RBE3,
  * SPC, SPC1, MAT1, PARAM, EIGRL, and the accepted output-only cards). Sections are in bdf_props.c,
- * coordinate systems in bdf_coord.c. */
+ * coordinate systems in bdf_coord.c, RBAR in bdf_rbar.c. */
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
@@ -366,8 +366,7 @@ static fbStatus fb_card_rbe2(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
     r->ndep++;
   }
   if (i < c->nf) {
-    double alpha;
-    FB_TRY(fb_bdf_real(c, i, "ALPHA", 1, 0.0, &alpha, err));
+    FB_TRY(fb_bdf_real(c, i, "ALPHA", 1, 0.0, &r->alpha, err));
     FB_TRY(fb_bdf_no_more(c, i + 1, err));
   }
   if (r->ndep == 0) return fb_bdf_field_error(c, 4, "GM1", "a dependent grid", err);
@@ -589,6 +588,7 @@ static const struct {
     {"USET1", fb_c_ignore},       {"CORD1R", fb_bdf_card_cord}, {"CORD1C", fb_bdf_card_cord},
     {"CORD1S", fb_bdf_card_cord}, {"CORD2R", fb_bdf_card_cord}, {"CORD2C", fb_bdf_card_cord},
     {"CORD2S", fb_bdf_card_cord}, {"CBUSH", fb_bdf_card_cbush}, {"PBUSH", fb_bdf_card_pbush},
+    {"RBAR", fb_bdf_card_rbar},
 };
 
 fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
@@ -597,8 +597,8 @@ fbStatus fb_bdf_card(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   return fb_error_set(
       err, FB_ERR_INPUT,
       "%s:%d:%d: unsupported bulk data card '%s' (supported: GRID, CBAR, CBEAM, "
-      "PBAR, PBEAM, PBARL, PBEAML, MAT1, CONM1, CONM2, CELAS1, CELAS2, PELAS, RBE2, RBE3, SPC, "
-      "SPC1, PARAM, EIGRL, PROD, USET, USET1, CORD1R/C/S, CORD2R/C/S, CBUSH, PBUSH)",
+      "PBAR, PBEAM, PBARL, PBEAML, MAT1, CONM1, CONM2, CELAS1, CELAS2, PELAS, RBE2, RBE3, RBAR, "
+      "SPC, SPC1, PARAM, EIGRL, PROD, USET, USET1, CORD1R/C/S, CORD2R/C/S, CBUSH, PBUSH)",
       c->file, c->line0, c->col[0], c->name);
 }
 
@@ -698,9 +698,12 @@ fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
     s->k = d->pelas[j].k;
   }
   for (size_t i = 0; i < d->nrbe2; i++) {
-    FB_NEED_GRID(d->rbe2s[i].loc, d->rbe2s[i].gn, "RBE2 GN");
-    for (int k = 0; k < d->rbe2s[i].ndep; k++)
-      FB_NEED_GRID(d->rbe2s[i].loc, d->rbe2s[i].dep[k], "RBE2 GM");
+    const fbBdfRbe2 *r = &d->rbe2s[i];
+    const char *gn = r->is_rbar ? (r->is_rbar == 1 ? "RBAR GA" : "RBAR GB") : "RBE2 GN";
+    const char *gm = r->is_rbar ? (r->is_rbar == 1 ? "RBAR GB" : "RBAR GA") : "RBE2 GM";
+    FB_NEED_GRID(r->loc, r->gn, gn);
+    for (int k = 0; k < r->ndep; k++)
+      FB_NEED_GRID(r->loc, r->dep[k], gm);
   }
   FB_TRY(fb_bdf_bush_finish(d, err));
   FB_TRY(fb_bdf_rbe3_finish(d, err));

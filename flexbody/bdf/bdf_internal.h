@@ -90,4 +90,6 @@ fbStatus fb_bdf_dofs(const fbBdfCard *c, size_t i, const char *what, int zero_ok
 /* The RBE3 card and the check of its grids after all cards (bdf_rbe3.c). */
 fbStatus fb_bdf_card_rbe3(fbBdfParse *p, const fbBdfCard *c, fbError *err);
 fbStatus fb_bdf_rbe3_finish(const fbBdfDeck *d, fbError *err);
+/* The RBAR card, read as the RBE2 it equals (bdf_rbar.c). */
+fbStatus fb_bdf_card_rbar(fbBdfParse *p, const fbBdfCard *c, fbError *err);
 #endif

@@ -1,7 +1,7 @@
 /* DOF sets of the FE model: each grid DOF, in the grid's CD frame, becomes an independent DOF,
- * a combination of independent DOFs (RBE2 dependent: u_d = u_n + theta_n x (x_d - x_n),
- * theta_d = theta_n), or is removed (SPC, GRID PS, AUTOSPC of unconnected grids); the basic
- * DOFs of each grid are expressed through them. */
+ * a combination of independent DOFs (RBE2 or RBAR dependent: u_d = u_n + theta_n x (x_d - x_n),
+ * theta_d = theta_n, chains in order), or is removed (SPC, GRID PS, AUTOSPC of unconnected grids);
+ * the basic DOFs of each grid are expressed through them. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -80,8 +80,9 @@ static size_t fb_mark_unconnected(const fbBdfDeck *d, unsigned char *st, fbError
   return n;
 }
 
-/* Terms of grid g's DOF c in independent DOFs, given the terms of every independent grid. */
-static void fb_dep_terms(const fbFeModel *m, size_t gn, size_t gd, int c, fbFeTerm *out) {
+/* Terms of grid g's DOF c in independent DOFs, given the terms of every independent grid;
+ * 0 when they would need more than FB_FE_MAXTERM terms (a long chain of partial CMs). */
+static int fb_dep_terms(const fbFeModel *m, size_t gn, size_t gd, int c, fbFeTerm *out) {
   for (int t = 0; t < FB_FE_MAXTERM; t++)
     out[t].idx = -1, out[t].c = 0;
   const fbFeTerm *tn = m->terms;
@@ -104,63 +105,110 @@ static void fb_dep_terms(const fbFeModel *m, size_t gn, size_t gd, int c, fbFeTe
       while (j < n && out[j].idx != src[t].idx)
         j++;
       if (j == n) {
-        FB_ASSERT(n < FB_FE_MAXTERM);
+        if (n == FB_FE_MAXTERM) return 0;
         out[n].idx = src[t].idx, out[n].c = 0, n++;
       }
       out[j].c += fac[q] * src[t].c;
     }
   }
+  return 1;
 }
 
-/* Mark RBE2 dependent DOFs; an RBE2 whose independent grid is dependent is an error. */
-static fbStatus fb_mark_rbe2(const fbBdfDeck *d, unsigned char *st, int *master, fbError *err) {
+/* "RBE2" or "RBAR", for messages. */
+static const char *fb_rbe2_card(const fbBdfRbe2 *r) { return r->is_rbar ? "RBAR" : "RBE2"; }
+
+/* Mark RBE2 (and RBAR) dependent DOFs, each DOF dependent in one element only. */
+static fbStatus fb_mark_rbe2(const fbBdfDeck *d, unsigned char *st, fbError *err) {
   for (size_t i = 0; i < d->nrbe2; i++) {
     const fbBdfRbe2 *r = &d->rbe2s[i];
+    const char *card = fb_rbe2_card(r);
     for (int k = 0; k < r->ndep; k++) {
       long g = fb_bdf_grid_index(d, r->dep[k]);
       if (r->dep[k] == r->gn)
         return fb_error_set(err, FB_ERR_INPUT,
-                            "%s:%d: RBE2 %d: grid %d is both independent "
-                            "and dependent",
-                            r->loc.file, r->loc.line, r->id, r->gn);
+                            "%s:%d: %s %d: grid %d is both independent and dependent", r->loc.file,
+                            r->loc.line, card, r->id, r->gn);
       if (d->grids[g].cd && r->cm != 123456 && r->cm != 654321) {
         int cm = 0; /* the digits in any order: all six make the CD frame irrelevant */
         for (int x = r->cm; x > 0; x /= 10)
           cm |= 1 << (x % 10);
         if (cm != 0x7e)
           return fb_error_set(err, FB_ERR_INPUT,
-                              "%s:%d: RBE2 %d: dependent grid %d has CD %d: expected CM 123456 "
+                              "%s:%d: %s %d: dependent grid %d has CD %d: expected CM 123456 "
                               "for a grid in a displacement frame other than basic, found %d",
-                              r->loc.file, r->loc.line, r->id, r->dep[k], d->grids[g].cd, r->cm);
+                              r->loc.file, r->loc.line, card, r->id, r->dep[k], d->grids[g].cd,
+                              r->cm);
       }
       for (int x = r->cm; x > 0; x /= 10) {
         size_t f = 6 * (size_t)g + (size_t)(x % 10 - 1);
         if (st[f] == FB_DEP)
           return fb_error_set(err, FB_ERR_INPUT,
-                              "%s:%d: RBE2 %d: grid %d component %d is "
-                              "already dependent",
-                              r->loc.file, r->loc.line, r->id, r->dep[k], x % 10);
+                              "%s:%d: %s %d: grid %d component %d is already dependent (in "
+                              "another RBE2 or RBAR)",
+                              r->loc.file, r->loc.line, card, r->id, r->dep[k], x % 10);
         if (st[f] == FB_FIXED)
           return fb_error_set(err, FB_ERR_INPUT,
-                              "%s:%d: RBE2 %d: grid %d component %d is "
-                              "constrained by an SPC and dependent",
-                              r->loc.file, r->loc.line, r->id, r->dep[k], x % 10);
+                              "%s:%d: %s %d: grid %d component %d is constrained by an SPC and "
+                              "dependent",
+                              r->loc.file, r->loc.line, card, r->id, r->dep[k], x % 10);
         st[f] = FB_DEP;
-        master[f] = (int)fb_bdf_grid_index(d, r->gn);
       }
     }
   }
-  for (size_t i = 0; i < d->nrbe2; i++) {
-    long gn = fb_bdf_grid_index(d, d->rbe2s[i].gn);
-    for (int c = 0; c < 6; c++)
-      if (st[6 * gn + c] == FB_DEP)
-        return fb_error_set(err, FB_ERR_INPUT,
-                            "%s:%d: RBE2 %d: independent grid %d is "
-                            "dependent in another RBE2 (chains unsupported)",
-                            d->rbe2s[i].loc.file, d->rbe2s[i].loc.line, d->rbe2s[i].id,
-                            d->rbe2s[i].gn);
-  }
   return FB_OK;
+}
+
+/* 1 if no DOF of grid g still waits for its terms (pending: dependent, terms not yet made). */
+static int fb_grid_ready(const unsigned char *pending, size_t g) {
+  for (int c = 0; c < 6; c++)
+    if (pending[6 * g + (size_t)c]) return 0;
+  return 1;
+}
+
+/* The dependent DOFs' terms, element by element in chain order: an RBE2 or RBAR whose
+ * independent grid is dependent in another waits until that one's terms are made; a loop of
+ * them is refused. */
+static fbStatus fb_rbe2_terms(const fbBdfDeck *d, const unsigned char *st, fbFeModel *m,
+                              fbError *err) {
+  size_t nf = 6 * d->ngrid;
+  unsigned char *pending = calloc(nf + 1, 1), *done = calloc(d->nrbe2 + 1, 1);
+  fbStatus s = FB_OK;
+  if (!pending || !done) s = fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  for (size_t f = 0; s == FB_OK && f < nf; f++)
+    pending[f] = st[f] == FB_DEP;
+  for (size_t left = d->nrbe2, progress = 1; s == FB_OK && left && progress;) {
+    progress = 0;
+    for (size_t i = 0; s == FB_OK && i < d->nrbe2; i++) {
+      const fbBdfRbe2 *r = &d->rbe2s[i];
+      size_t gn = (size_t)fb_bdf_grid_index(d, r->gn);
+      if (done[i] || !fb_grid_ready(pending, gn)) continue;
+      for (int k = 0; s == FB_OK && k < r->ndep; k++) {
+        size_t g = (size_t)fb_bdf_grid_index(d, r->dep[k]);
+        for (int x = r->cm; s == FB_OK && x > 0; x /= 10) {
+          size_t f = 6 * g + (size_t)(x % 10 - 1);
+          if (!fb_dep_terms(m, gn, g, x % 10 - 1, &m->terms[f * FB_FE_MAXTERM]))
+            s = fb_error_set(err, FB_ERR_INPUT,
+                             "%s:%d: %s %d: grid %d component %d depends on more than %d "
+                             "independent DOFs through a chain of rigid elements (supported "
+                             "at most)",
+                             r->loc.file, r->loc.line, fb_rbe2_card(r), r->id, r->dep[k], x % 10,
+                             FB_FE_MAXTERM);
+          pending[f] = 0;
+        }
+      }
+      done[i] = 1, left--, progress = 1;
+    }
+  }
+  for (size_t i = 0; s == FB_OK && i < d->nrbe2; i++)
+    if (!done[i])
+      s = fb_error_set(err, FB_ERR_INPUT,
+                       "%s:%d: %s %d: independent grid %d is dependent on its own dependent "
+                       "grids through a loop of RBE2/RBAR elements",
+                       d->rbe2s[i].loc.file, d->rbe2s[i].loc.line, fb_rbe2_card(&d->rbe2s[i]),
+                       d->rbe2s[i].id, d->rbe2s[i].gn);
+  free(pending);
+  free(done);
+  return s;
 }
 
 /* Independent DOFs: the free components in each grid's CD frame; the terms of the basic DOFs
@@ -194,13 +242,12 @@ static void fb_free_terms(const fbBdfDeck *d, const unsigned char *st, fbFeModel
 fbStatus fb_fe_dofs(const fbBdfDeck *d, const fbFeOptions *o, fbFeModel *m, fbError *err) {
   size_t nf = 6 * d->ngrid;
   unsigned char *st = calloc(nf + 1, 1);
-  int *master = calloc(nf + 1, sizeof *master);
   m->terms = calloc(nf * FB_FE_MAXTERM + 1, sizeof *m->terms);
   m->dof_grid = calloc(nf + 1, sizeof *m->dof_grid);
   m->dof_comp = calloc(nf + 1, sizeof *m->dof_comp);
   m->dof_axis = calloc(3 * nf + 1, sizeof *m->dof_axis);
   fbStatus s = FB_OK;
-  if (!st || !master || !m->terms || !m->dof_grid || !m->dof_comp || !m->dof_axis)
+  if (!st || !m->terms || !m->dof_grid || !m->dof_comp || !m->dof_axis)
     s = fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   if (s == FB_OK) s = fb_mark_spc(d, o, st, err);
   if (s == FB_OK && d->autospc) {
@@ -210,16 +257,13 @@ fbStatus fb_fe_dofs(const fbBdfDeck *d, const fbFeOptions *o, fbFeModel *m, fbEr
     else
       m->nautospc = n;
   }
-  if (s == FB_OK) s = fb_mark_rbe2(d, st, master, err);
+  if (s == FB_OK) s = fb_mark_rbe2(d, st, err);
   if (s == FB_OK) s = fb_fe_rbe3_mark(d, st, FB_DEP3, err);
   if (s == FB_OK) {
     fb_free_terms(d, st, m);
-    for (size_t f = 0; f < nf; f++)
-      if (st[f] == FB_DEP)
-        fb_dep_terms(m, (size_t)master[f], f / 6, (int)(f % 6), &m->terms[f * FB_FE_MAXTERM]);
-    s = fb_fe_rbe3_terms(d, m, err);
+    s = fb_rbe2_terms(d, st, m, err);
+    if (s == FB_OK) s = fb_fe_rbe3_terms(d, m, err);
   }
   free(st);
-  free(master);
   return s;
 }

@@ -45,9 +45,11 @@ fbStatus fb_fe_rbe3_mark(const fbBdfDeck *d, unsigned char *st, unsigned char de
     for (size_t j = 0; j < d->nrbe2; j++)
       if (d->rbe2s[j].gn == r->refgrid)
         return fb_error_set(err, FB_ERR_INPUT,
-                            "%s:%d: RBE2 %d: independent grid %d is the reference grid of "
-                            "RBE3 %d (chains unsupported)",
-                            d->rbe2s[j].loc.file, d->rbe2s[j].loc.line, d->rbe2s[j].id, r->refgrid,
+                            "%s:%d: %s %d: independent grid %d is the reference grid of "
+                            "RBE3 %d (an RBE3 reference driving a rigid element is not "
+                            "supported)",
+                            d->rbe2s[j].loc.file, d->rbe2s[j].loc.line,
+                            d->rbe2s[j].is_rbar ? "RBAR" : "RBE2", d->rbe2s[j].id, r->refgrid,
                             r->id);
   }
   return FB_OK;

@@ -112,11 +112,15 @@ typedef struct fbBdfSpring {
   fbBdfLoc loc;
 } fbBdfSpring;
 
+/* An RBE2, or an RBAR read as the RBE2 it equals (one end holding the six independent
+ * components: GN that end, the other end the one dependent grid). */
 typedef struct fbBdfRbe2 {
-  int id, gn; /* element id, independent grid */
-  int cm;     /* dependent DOF digits (e.g. 123456) */
-  int ndep;   /* number of dependent grids */
-  int *dep;   /* dependent grids (ndep) */
+  int id, gn;   /* element id, independent grid */
+  int cm;       /* dependent DOF digits (e.g. 123456) */
+  int ndep;     /* number of dependent grids */
+  int *dep;     /* dependent grids (ndep) */
+  int is_rbar;  /* 0: RBE2; an RBAR with GN its GA (1) or its GB (2) (messages) */
+  double alpha; /* ALPHA, thermal expansion coefficient (recorded; no effect on modes) */
   fbBdfLoc loc;
 } fbBdfRbe2;
 
