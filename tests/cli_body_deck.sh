@@ -114,6 +114,31 @@ echo "rod: cantilever $(freq rod 1) $(freq rod 3) Hz, free-free $(freq rodf 7) $
 [ "$(awk 'END { print NR }' nb/modes.csv)" -eq 11 ] || fail "reference deck: 10 modes"
 near "$(freq nb 1)" "$(awk 'BEGIN { printf "%.12g", sqrt(8.232776e6) / (8 * atan2(1, 1)) }')" 1e-6 || fail "reference deck: $(freq nb 1)"
 
+# The chain deck split into INCLUDEs in the executive, the case control and the bulk data
+# (nested, each relative to its including file): the same frequencies; the modal file's
+# source_checksum changes with any byte of an included file (the modes cache keys on it).
+mkdir -p inc/case
+sed -e "s|^TIME 10|INCLUDE 'inc/exec.inc'|" -e "/^SUBCASE 1/,/^  SPC = 3/c INCLUDE 'inc/case/sub.inc'" \
+  -e "/^CONM2/d" -e "s|^EIGRL,4,,,2|INCLUDE 'inc/mass.bdf'|" chain.bdf > inc.bdf
+printf 'TIME 10\n' > inc/exec.inc
+printf "SUBCASE 1\n  LABEL = modes\n  INCLUDE 'method.inc'\n  SPC = 3\n" > inc/case/sub.inc
+printf '  METHOD = 4\n' > inc/case/method.inc
+printf "EIGRL,4,,,2\nINCLUDE 'case/../masses.bdf'\n" > inc/mass.bdf
+printf 'CONM2,11,1,,1.\nCONM2,12,2,,1.\n' > inc/masses.bdf
+"$fr" modes inc.bdf -q --out inc1 2> /dev/null || fail "include run: $("$fr" modes inc.bdf -q --out inc1 2>&1)"
+near "$(freq inc1 1)" "$f1" 1e-9 && near "$(freq inc1 2)" "$f2" 1e-9 || fail "include: $(freq inc1 1) $(freq inc1 2)"
+sum() { awk '$1 == "source_checksum" { print $2 }' "$1/body.fbm"; }
+printf '$ trim\nCONM2,11,1,,1.\nCONM2,12,2,,1.\n' > inc/masses.bdf
+"$fr" modes inc.bdf -q --out inc2 2> /dev/null || fail "include run 2"
+[ -n "$(sum inc1)" ] && [ "$(sum inc1)" != "$(sum inc2)" ] || fail "include: checksum $(sum inc1) unchanged by an included file"
+printf '  METHOD = 4 $\n' > inc/case/method.inc
+"$fr" modes inc.bdf -q --out inc3 2> /dev/null || fail "include run 3"
+[ "$(sum inc3)" != "$(sum inc2)" ] || fail "include: checksum unchanged by a case control INCLUDE"
+printf '  METHOD = 0\n' > inc/case/method.inc
+expect 2 "inc/case/method.inc:1:12: case control METHOD: expected a set id > 0, found '0'" modes inc.bdf
+printf '  METHOD = 4\n' > inc/case/method.inc
+echo "include: $(freq inc1 1) $(freq inc1 2) Hz, checksums $(sum inc1) $(sum inc2) $(sum inc3)"
+
 # bad input: exit 2, file:line:col, nothing written
 sed 's/^PARAM,POST,-1/PARAM,WTMASS,-1./' chain.bdf > b1.bdf
 expect 2 "b1.bdf:22:14: PARAM field 3 \(V1\): expected a factor > 0, found '-1.'" modes b1.bdf

@@ -233,6 +233,61 @@ static void test_include(void **state) {
   assert_non_null(strstr(err.msg, "sub: cannot read: Is a directory"));
 }
 
+/* INCLUDE in the executive and the case control (nested, each relative to its including
+ * file), an included case control going on into the bulk data; errors located in the
+ * included file; the checksum covers every included file's bytes. */
+static void test_include_control(void **state) {
+  (void)state;
+  char dir[512], p[6][700];
+  snprintf(dir, sizeof dir, "%s/test_bdf_lex_ctl", FR_BINARY_DIR);
+  mkdir(dir, 0777);
+  snprintf(p[0], sizeof p[0], "%s/case", dir);
+  mkdir(p[0], 0777);
+  snprintf(p[0], sizeof p[0], "%s/main.dat", dir);
+  snprintf(p[1], sizeof p[1], "%s/exec.inc", dir);
+  snprintf(p[2], sizeof p[2], "%s/case/case.inc", dir);
+  snprintf(p[3], sizeof p[3], "%s/case/meth.inc", dir);
+  snprintf(p[4], sizeof p[4], "%s/case/bulk.bdf", dir);
+  snprintf(p[5], sizeof p[5], "%s/self.inc", dir);
+  write_file(p[0], "SOL 103\nINCLUDE 'exec.inc'\nCEND\nTITLE = t\nINCLUDE 'case/case.inc'\n"
+                   "EIGRL,4,,,2\nENDDATA\n");
+  write_file(p[1], "TIME 10\nDIAG 8\n");
+  write_file(p[2], "SUBCASE 1\n  SPC = 3\n  INCLUDE 'meth.inc'\nBEGIN BULK\nINCLUDE 'bulk.bdf'\n");
+  write_file(p[3], "  METHOD = 4\n");
+  write_file(p[4], "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nCELAS2,1,1.,1,1,2,1\nSPC1,3,1,1\n");
+  fbBdfDeck *d = NULL;
+  fbError err;
+  fbStatus st = fb_bdf_load(p[0], &d, &err);
+  if (st != FB_OK) print_message("%s\n", err.msg);
+  assert_int_equal(st, FB_OK);
+  assert_int_equal(d->sol, 103);
+  assert_int_equal(d->case_spc, 3);
+  assert_int_equal(d->case_method, 4);
+  assert_non_null(strstr(d->case_method_at.file, "case/meth.inc"));
+  assert_int_equal(d->ngrid, 2);
+  assert_int_equal(d->nfiles, 5);
+  uint64_t c1 = d->checksum;
+  fb_bdf_free(d);
+  write_file(p[3], "  METHOD = 4 $ the modes\n"); /* a comment: another checksum */
+  assert_int_equal(fb_bdf_load(p[0], &d, &err), FB_OK);
+  assert_true(d->checksum != c1);
+  fb_bdf_free(d);
+  write_file(p[3], "  METHOD = x\n");
+  assert_int_equal(fb_bdf_load(p[0], &d, &err), FB_ERR_INPUT);
+  print_message("%s\n", err.msg);
+  assert_non_null(
+      strstr(err.msg, "case/meth.inc:1:12: case control METHOD: expected a set id > 0"));
+  write_file(p[3], "  METHOD = 4\n");
+  write_file(p[1], "TIME 10\nCOMPILE SEMODES\n");
+  assert_int_equal(fb_bdf_load(p[0], &d, &err), FB_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "exec.inc:2:1: executive control: expected a statement"));
+  write_file(p[1], "INCLUDE 'self.inc'\n");
+  write_file(p[5], "INCLUDE 'self.inc'\n");
+  assert_int_equal(fb_bdf_load(p[0], &d, &err), FB_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "self.inc:1:1: INCLUDE nested deeper than 16"));
+  assert_null(d);
+}
+
 static void test_errors(void **state) {
   (void)state;
   parse_fails("GRID,1,,0.,0.,0.\nCQUAD4,1,1,1,2,3,4\n",
@@ -288,8 +343,9 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_field_formats), cmocka_unit_test(test_continuations),
       cmocka_unit_test(test_reals),         cmocka_unit_test(test_control_and_groups),
-      cmocka_unit_test(test_include),       cmocka_unit_test(test_errors),
-      cmocka_unit_test(test_long_lines),    cmocka_unit_test(test_case_control),
+      cmocka_unit_test(test_include),       cmocka_unit_test(test_include_control),
+      cmocka_unit_test(test_errors),        cmocka_unit_test(test_long_lines),
+      cmocka_unit_test(test_case_control),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

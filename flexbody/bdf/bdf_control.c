@@ -131,7 +131,7 @@ static fbStatus fb_exec_line(fbBdfParse *p, const char *line, const char *s, con
   return fb_error_set(err, FB_ERR_INPUT,
                       "%s:%d:%d: executive control: expected a statement without effect on the "
                       "model (ID, SOL, TIME, ASSIGN, INIT, DIAG, ECHOON, ECHOOFF, GEOMCHECK, "
-                      "DOMAINSOLVER, CEND), found '%s' (DMAP, RESTART and INCLUDE unsupported)",
+                      "DOMAINSOLVER, CEND), found '%s' (DMAP and RESTART unsupported)",
                       file, lineno, col, key);
 }
 

@@ -29,7 +29,9 @@ typedef struct fbBdfParse {
   size_t cap_bush, cap_pbush;                               /* likewise, CBUSH and PBUSH */
   int group;                                                /* open group, -1 none */
   int depth;                                                /* INCLUDE depth */
-  int done;                                                 /* ENDDATA seen */
+  int in_bulk, in_case; /* the section being read (kept across INCLUDEs): bulk data; case
+                           control (else executive control) */
+  int done;             /* ENDDATA seen */
   int ctl_cont;         /* the previous control line ended with ',' (continued) */
   int ctl_plot;         /* inside an OUTPUT(PLOT/XYPLOT/...) section */
   int nsubcase;         /* SUBCASEs met */

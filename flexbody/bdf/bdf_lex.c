@@ -1,7 +1,8 @@
 /* NASTRAN bulk-data lexer: files into lines, lines into cards of fields. Handles free field
  * (commas), small (8-column) and large (16-column, name ending in '*') fixed field,
  * continuation lines ('+', '*', ',' or a blank first field), comments, "$GROUP" directives,
- * INCLUDE relative to the including file, and the executive and case control sections. */
+ * the executive and case control sections, and INCLUDE in any of them (nested, relative to the
+ * including file, every file's bytes in the deck's checksum). */
 #include <ctype.h>
 #include <errno.h>
 #include <stdio.h>
@@ -210,9 +211,10 @@ static fbStatus fb_comment(fbBdfParse *p, const char *s, const char *file, int l
 }
 
 static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file, const char *base_dir,
-                            int bulk_only, fbError *err);
+                            int top, fbError *err);
 
-/* INCLUDE 'name': read the named file relative to base_dir. */
+/* INCLUDE 'name': read the named file relative to base_dir, in the section the INCLUDE is in
+ * (executive, case control or bulk data; the file may go on to the next section). */
 static fbStatus fb_include(fbBdfParse *p, const char *s, const char *file, int line,
                            const char *base_dir, fbError *err) {
   const char *a = strchr(s, '\''), *b = a ? strchr(a + 1, '\'') : NULL;
@@ -241,7 +243,7 @@ static fbStatus fb_include(fbBdfParse *p, const char *s, const char *file, int l
   else
     dir[0] = '\0';
   p->depth++;
-  fbStatus st = fname ? fb_lex_text(p, buf, fname, dir, 1, err) : err->status;
+  fbStatus st = fname ? fb_lex_text(p, buf, fname, dir, 0, err) : err->status;
   p->depth--;
   free(buf);
   return st;
@@ -262,6 +264,16 @@ static int fb_is_begin_bulk(const char *s) {
   while (*s == ' ')
     s++;
   return !strncasecmp(s, "BULK", 4);
+}
+
+/* 1 if line s is CEND (the end of the executive control). */
+static int fb_is_cend(const char *s) {
+  while (*s == ' ' || *s == '\t')
+    s++;
+  if (strncasecmp(s, "CEND", 4)) return 0;
+  for (s += 4; *s == ' ' || *s == '\t' || *s == '\r';)
+    s++;
+  return !*s || *s == '\n' || *s == '$';
 }
 
 /* Copy one line (tabs expanded to 8-column stops, comment after '$' cut) into out (size
@@ -316,35 +328,40 @@ static fbStatus fb_flush(fbBdfParse *p, fbBdfCard *c, int *open, fbError *err) {
 }
 
 /* One line of the executive (before CEND) or case control (before BEGIN BULK); a case
- * control PARAM is read as the bulk data card. */
+ * control PARAM is read as the bulk data card, an INCLUDE read in place. */
 static fbStatus fb_control(fbBdfParse *p, fbBdfCard *c, const char *buf, const char *file, int line,
-                           int *in_bulk, int *in_case, fbError *err) {
+                           const char *base_dir, fbError *err) {
   if (fb_is_begin_bulk(buf)) {
-    *in_bulk = 1;
+    p->in_bulk = 1;
     return fb_bdf_control_end(p, file, err);
   }
-  if (!*in_case && fb_starts(buf, "CEND")) {
-    *in_case = 1;
+  if (!p->in_case && fb_starts(buf, "CEND")) {
+    p->in_case = 1;
     p->ctl_cont = 0;
     return FB_OK;
   }
+  if (!p->ctl_cont && fb_starts(buf, "INCLUDE"))
+    return fb_include(p, buf, file, line, base_dir, err);
   int is_param = 0;
-  fbStatus st = fb_bdf_control_line(p, buf, file, line, *in_case, &is_param, err);
+  fbStatus st = fb_bdf_control_line(p, buf, file, line, p->in_case, &is_param, err);
   if (st != FB_OK || !is_param) return st;
   return fb_card_start(c, buf, file, line, -1, err) ? fb_bdf_card(p, c, err) : err->status;
 }
 
+/* Lex one file: the top file (top 1) starts in the executive control when a BEGIN BULK or
+ * CEND line is in it, else in the bulk data; an included file goes on in the section of its
+ * INCLUDE. */
 static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file, const char *base_dir,
-                            int bulk_only, fbError *err) {
-  int in_bulk = bulk_only, in_case = 0, has_begin = 0;
-  if (!bulk_only) { /* executive and case control only when a BEGIN BULK line is present */
+                            int top, fbError *err) {
+  int has_control = 0; /* a BEGIN BULK or CEND line (either may be in an INCLUDE) */
+  if (top) {
     for (const char *q = text; *q;) {
-      if (fb_is_begin_bulk(q)) has_begin = 1;
+      if (fb_is_begin_bulk(q) || fb_is_cend(q)) has_control = 1;
       const char *nl = strchr(q, '\n');
       if (!nl) break;
       q = nl + 1;
     }
-    in_bulk = !has_begin;
+    p->in_bulk = !has_control, p->in_case = 0;
   }
   fbBdfCard c = {0};
   int open = 0, line = 0, is_comment, too_long;
@@ -361,9 +378,8 @@ static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file, c
                         file, line, FB_BDF_MAX_LINE, FB_BDF_MAX_LINE - 1);
       break;
     }
-    if (!in_bulk) {
-      if (!is_comment && !fb_is_blank(buf))
-        st = fb_control(p, &c, buf, file, line, &in_bulk, &in_case, err);
+    if (!p->in_bulk) {
+      if (!is_comment && !fb_is_blank(buf)) st = fb_control(p, &c, buf, file, line, base_dir, err);
       continue;
     }
     if (is_comment) {
@@ -397,7 +413,12 @@ static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file, c
   }
   if (st == FB_OK) st = fb_flush(p, &c, &open, err);
   /* a complete input file (BEGIN BULK) ends with ENDDATA: without it, it was cut short */
-  if (st == FB_OK && has_begin && !p->done)
+  if (st == FB_OK && top && has_control && !p->in_bulk)
+    st = fb_error_set(err, FB_ERR_INPUT,
+                      "%s:%d:1: CEND: expected BEGIN BULK, found the end of the file "
+                      "(truncated?)",
+                      file, line + 1);
+  if (st == FB_OK && top && has_control && !p->done)
     st = fb_error_set(err, FB_ERR_INPUT,
                       "%s:%d:1: BEGIN BULK: expected ENDDATA, found the end of the file "
                       "(truncated?)",
@@ -425,7 +446,7 @@ static fbStatus fb_bdf_parse(const char *text, size_t len, const char *name, con
   fbStatus st = FB_OK;
   const char *fname = fb_deck_file(d, name, err);
   if (!fname) st = err->status;
-  if (st == FB_OK) st = fb_lex_text(&p, text, fname, base_dir, 0, err);
+  if (st == FB_OK) st = fb_lex_text(&p, text, fname, base_dir, 1, err);
   if (st == FB_OK && p.group >= 0)
     st = fb_error_set(err, FB_ERR_INPUT, "%s: $GROUP %s is not closed by $END GROUP", name,
                       d->groups[p.group].name);

@@ -61,8 +61,7 @@ static fbStatus fb_rbar_split(const fbBdfCard *c, int m[4], fbError *err) {
                               "components split between GA and GB are not supported)",
                               err);
   if (!m[2] && !m[3])
-    return fb_bdf_field_error(c, m[0] ? 7 : 6, m[0] ? "CMB" : "CMA", "dependent components",
-                              err);
+    return fb_bdf_field_error(c, m[0] ? 7 : 6, m[0] ? "CMB" : "CMA", "dependent components", err);
   return FB_OK;
 }
 
@@ -75,7 +74,8 @@ fbStatus fb_bdf_card_rbar(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   FB_TRYR(fb_bdf_int(c, 2, "GA", 0, 0, &ga, err));
   if (ga <= 0) return fb_bdf_field_error(c, 2, "GA", "a grid id > 0", err);
   FB_TRYR(fb_bdf_int(c, 3, "GB", 0, 0, &gb, err));
-  if (gb <= 0 || gb == ga) return fb_bdf_field_error(c, 3, "GB", "a grid id > 0 other than GA", err);
+  if (gb <= 0 || gb == ga)
+    return fb_bdf_field_error(c, 3, "GB", "a grid id > 0 other than GA", err);
   FB_TRYR(fb_rbar_split(c, m, err));
   FB_TRYR(fb_bdf_real(c, 8, "ALPHA", 1, 0.0, &alpha, err));
   FB_TRYR(fb_bdf_real(c, 9, "TREF", 1, 0.0, &tref, err));
