@@ -39,7 +39,7 @@ expect 2 "negE.bdf:9:8: MAT1 field 3 \(E\): expected a Young's modulus > 0, foun
 { cat frame.bdf; echo 'GRID,5,,0.5,0.5,0.'; echo 'RBE3,7,,5,123456,0.,123,1,2,+'; echo '+,3,4'; } > rbe3w.bdf
 expect 2 "rbe3w.bdf:13:18: RBE3 field 6 \(WT\): expected a weight > 0, found '0.'" modes rbe3w.bdf --modes 4
 sed 's/^RBE3,7,,5,123456,0\.,/RBE3,7,,5,123456,1.,/; s/^+,3,4/+,3,9/' rbe3w.bdf > rbe3g.bdf
-expect 2 "rbe3g.bdf:13: RBE3 7: independent grid 9 is not defined" modes rbe3g.bdf --modes 4
+expect 2 "rbe3g.bdf:14:5: RBE3 7 field 3 \(G\): expected a defined GRID, found 9" modes rbe3g.bdf --modes 4
 sed 's/^+,0.1,,0.1,,,0.1/+,0.1,,0.1,,,0.3/' frame.bdf > conm2.bdf
 expect 2 "conm2.bdf:11:3: CONM2 fields I11..I33: expected principal moments of inertia that satisfy the triangle inequality" modes conm2.bdf --modes 4
 
@@ -169,7 +169,7 @@ paste -d' ' <(sed -n '/^shapes/,$p' pc/body.fbm) <(sed -n '/^shapes/,$p' pcr/bod
 expect 2 "self.bdf:1:10: CORD2R field 3 \(RID\): expected a system other than the card's own CID, found '5'" modes self.bdf --modes 4
 { cat frame.bdf; echo "CORD2R,5,6,0.,0.,0.,0.,0.,1.,+"; echo "+,1.,0.,0.";
   echo "CORD2C,6,5,0.,0.,0.,0.,0.,1.,+"; echo "+,1.,0.,0."; } > cycle.bdf
-expect 2 "cycle.bdf:12:1: CORD2R 5: expected references that end in the basic system, found a cycle 5 -> 6 -> 5" modes cycle.bdf --modes 4
+expect 2 "cycle.bdf:12:10: CORD2R 5 RID: expected references that end in the basic system, found a cycle 5 -> 6 -> 5" modes cycle.bdf --modes 4
 sed 's/^GRID,3,,1.,1.,0./GRID,3,,1.,1.,0.,9/' frame.bdf > nocd.bdf
 expect 2 "nocd.bdf:3:18: GRID 3 field 7 \(CD\): expected a defined coordinate system, found 9" modes nocd.bdf --modes 4
 { cat frame.bdf; echo "CORD2R,5,,0.,0.,0.,0.,0.,1.,+"; echo "+,0.,0.,2."; } > line.bdf

@@ -407,10 +407,10 @@ static void test_bad_systems(void **state) {
              "t.bdf:1:10: CORD2R field 3 (RID): expected a system other than the card's own CID, "
              "found '5'");
   read_fails("GRID,1\nCORD2R,5,6,0.,0.,0.,0.,0.,1.,+\n+,1.\nCORD2C,6,5,0.,0.,0.,0.,0.,1.,+\n+,1.\n",
-             "t.bdf:2:1: CORD2R 5: expected references that end in the basic system, found a "
+             "t.bdf:2:10: CORD2R 5 RID: expected references that end in the basic system, found a "
              "cycle 5 -> 6 -> 5");
   read_fails("CORD1R,7,1,2,3\nGRID,1,7\nGRID,2\nGRID,3,,1.\n",
-             "t.bdf:1:1: CORD1R 7: expected references that end in the basic system, found a "
+             "t.bdf:1:10: CORD1R 7 G1: expected references that end in the basic system, found a "
              "cycle 7 -> GRID 1 -> 7");
   read_fails("GRID,1,,0.,0.,0.,9\n",
              "t.bdf:1:18: GRID 1 field 7 (CD): expected a defined coordinate system, found 9");

@@ -64,8 +64,8 @@ static void test_rbar_equals_rbe2(void **state) {
   expect_same("RBAR,9,2,3,123456,,,123456\nRBE2,10,3,123456,4\n", 0, rbe2, 0, 0.0);
   expect_same("RBAR,9,2,3,123456\nRBAR,10,3,4,123456,,,,6.5-6\n", 0, rbe2, 0, 0.0);
   expect_same("RBAR,9,3,2,,123456\nRBAR,10,4,3,,123456,654321\n", 0, rbe2, 0, 0.0);
-  expect_same("RBAR,9,2,3,123456,,,123\nRBE2,10,3,123,4\n", 0,
-              "RBE2,9,2,123,3\nRBE2,10,3,123,4\n", 0, 0.0);
+  expect_same("RBAR,9,2,3,123456,,,123\nRBE2,10,3,123,4\n", 0, "RBE2,9,2,123,3\nRBE2,10,3,123,4\n",
+              0, 0.0);
   fbBdfDeck *d = NULL;
   fbError err;
   char buf[2048];
@@ -123,10 +123,11 @@ static void test_bad_rbar(void **state) {
         "t.bdf:19:20: RBAR field 7 (CMA): expected components not in CNA, found '1'");
   fails("RBAR,9,2,3,123456,,,1237\n",
         "t.bdf:19:21: RBAR field 8 (CMB): expected DOF digits 1-6, each once, found '1237'");
-  fails("RBAR,9,2,2,123456\n", "t.bdf:19:10: RBAR field 4 (GB): expected a grid id > 0 other than GA");
+  fails("RBAR,9,2,2,123456\n",
+        "t.bdf:19:10: RBAR field 4 (GB): expected a grid id > 0 other than GA");
   fails("RBAR,9,2,3,123456,,,,x\n", "t.bdf:19:22: RBAR field 9 (ALPHA): expected a real number");
-  fails("RBAR,9,2,7,123456\n", "t.bdf:19: RBAR GB: grid 7 is not defined");
-  fails("RBAR,9,7,2,,123456\n", "t.bdf:19: RBAR GA: grid 7 is not defined");
+  fails("RBAR,9,2,7,123456\n", "t.bdf:19:10: RBAR 9 field 4 (GB): expected a defined GRID, found 7");
+  fails("RBAR,9,7,2,,123456\n", "t.bdf:19:8: RBAR 9 field 3 (GA): expected a defined GRID, found 7");
   fails("RBAR,10,2,1,123456\n",
         "t.bdf:19: RBAR 10: grid 1 component 6 is constrained by an SPC and dependent");
   fails("RBE2,9,2,123456,3\nRBAR,10,3,2,123456\n",

@@ -150,7 +150,7 @@ static void refused(const char *card, int at_build, const char *want) {
 
 static void test_bad_cards(void **state) {
   (void)state;
-  refused("RBE3,9,,100,123456", 0, "t.bdf:18:1: RBE3 field 6 (WT1): expected a weight");
+  refused("RBE3,9,,100,123456", 0, "t.bdf:18:20: RBE3 field 6 (WT1): expected a weight");
   refused("RBE3,9,,100,123456,1.,123", 0, "t.bdf:18:");
   refused("RBE3,9,,100,123456,1.,123,1,100", 0,
           "t.bdf:18:29: RBE3 field 9 (G): expected an "
@@ -161,8 +161,8 @@ static void test_bad_cards(void **state) {
   refused("RBE3,9,,100,123456,abc,123,1,2", 0,
           "RBE3 field 6 (WT): expected a weight > 0, found 'abc'");
   refused("RBE3,9,,100,123456,1.,123,1,7", 0,
-          "t.bdf:18: RBE3 9: independent grid 7 is not defined");
-  refused("RBE3,9,,77,123456,1.,123,1,2", 0, "t.bdf:18: RBE3 9: reference grid 77 is not defined");
+          "t.bdf:18:29: RBE3 9 field 9 (G): expected a defined GRID, found 7");
+  refused("RBE3,9,,77,123456,1.,123,1,2", 0, "t.bdf:18:9: RBE3 9 field 4 (REFGRID): expected a defined GRID, found 77");
   refused("RBE3,9,,100,123,1.,123,1,2,+\n+,3,UM,100,4", 0,
           "t.bdf:19:5: RBE3 field 3 (UM): expected");
   refused("RBE3,9,,100,123456,1.,123,1,2", 1,

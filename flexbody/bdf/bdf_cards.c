@@ -61,14 +61,30 @@ int fb_bdf_is_real(const fbBdfCard *c, size_t i) {
   return !fb_bdf_blank(c, i) && !fb_bdf_is_int(c, i) && fb_bdf_parse_real(c->f[i], &v);
 }
 
+fbBdfAt fb_bdf_at(const fbBdfCard *c, size_t i) {
+  fbBdfAt at = {c->line0, 1, i == 0 ? 1 : (int)((i - 1) % 8 + 2)};
+  if (i < c->nf) {
+    at.line = c->line[i], at.col = c->col[i];
+  } else if (c->nf) { /* absent (free field cut short): just after the last field */
+    at.line = c->line[c->nf - 1];
+    at.col = c->col[c->nf - 1] + (int)strlen(c->f[c->nf - 1]) + 1;
+  }
+  return at;
+}
+
+fbStatus fb_bdf_undefined(const char *file, fbBdfAt at, const char *card, int eid, const char *what,
+                          const char *kind, int id, fbError *err) {
+  return fb_error_set(err, FB_ERR_INPUT,
+                      "%s:%d:%d: %s %d field %d (%s): expected a defined %s, found %d", file,
+                      at.line, at.col, card, eid, at.field, what, kind, id);
+}
+
 fbStatus fb_bdf_field_error(const fbBdfCard *c, size_t i, const char *what, const char *expected,
                             fbError *err) {
-  int line = i < c->nf ? c->line[i] : c->line[c->nf - 1];
-  int col = i < c->nf ? c->col[i] : 1;
+  fbBdfAt at = fb_bdf_at(c, i);
   const char *found = fb_bdf_blank(c, i) ? "blank" : c->f[i];
-  return fb_error_set(err, FB_ERR_INPUT, "%s:%d:%d: %s field %zu (%s): expected %s, found '%s'",
-                      c->file, line, col, c->name, i == 0 ? (size_t)1 : (i - 1) % 8 + 2, what,
-                      expected, found);
+  return fb_error_set(err, FB_ERR_INPUT, "%s:%d:%d: %s field %d (%s): expected %s, found '%s'",
+                      c->file, at.line, at.col, c->name, at.field, what, expected, found);
 }
 
 fbStatus fb_bdf_int(const fbBdfCard *c, size_t i, const char *what, int has_def, int def, int *out,
@@ -173,6 +189,8 @@ static fbStatus fb_card_bar(fbBdfParse *p, const fbBdfCard *c, int is_beam, fbEr
   FB_TRY(fb_bdf_int(c, 2, "PID", 1, b->id, &b->pid, err));
   FB_TRY(fb_bdf_int(c, 3, "GA", 0, 0, &b->ga, err));
   FB_TRY(fb_bdf_int(c, 4, "GB", 0, 0, &b->gb, err));
+  b->at_pid = fb_bdf_at(c, 2), b->at_ga = fb_bdf_at(c, 3), b->at_gb = fb_bdf_at(c, 4);
+  b->at_g0 = fb_bdf_at(c, 5);
   if (fb_bdf_is_int(c, 5) && fb_bdf_blank(c, 6) && fb_bdf_blank(c, 7)) {
     FB_TRY(fb_bdf_int(c, 5, "G0", 0, 0, &b->g0, err));
   } else {
@@ -231,6 +249,7 @@ static fbStatus fb_card_conm2(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   int cid;
   FB_TRY(fb_bdf_int(c, 1, "EID", 0, 0, &m->id, err));
   FB_TRY(fb_bdf_int(c, 2, "G", 0, 0, &m->grid, err));
+  m->at_g = fb_bdf_at(c, 2);
   FB_TRY(fb_bdf_int(c, 3, "CID", 1, 0, &cid, err));
   if (cid < -1) return fb_bdf_field_error(c, 3, "CID", "a system id >= -1 or blank", err);
   m->cid = cid;
@@ -279,6 +298,7 @@ static fbStatus fb_card_conm1(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   int cid;
   FB_TRY(fb_bdf_int(c, 1, "EID", 0, 0, &m->id, err));
   FB_TRY(fb_bdf_int(c, 2, "G", 0, 0, &m->grid, err));
+  m->at_g = fb_bdf_at(c, 2);
   FB_TRY(fb_bdf_int(c, 3, "CID", 1, 0, &cid, err));
   if (cid != 0) return fb_bdf_field_error(c, 3, "CID", "0 or blank (others unsupported)", err);
   size_t f = 4;
@@ -314,6 +334,7 @@ static fbStatus fb_card_celas(fbBdfParse *p, const fbBdfCard *c, int type, fbErr
   FB_TRY(fb_bdf_int(c, 4, "C1", 1, 0, &s->c1, err));
   FB_TRY(fb_bdf_int(c, 5, "G2", 1, 0, &s->g2, err));
   FB_TRY(fb_bdf_int(c, 6, "C2", 1, 0, &s->c2, err));
+  s->at_pid = fb_bdf_at(c, 2), s->at_g1 = fb_bdf_at(c, 3), s->at_g2 = fb_bdf_at(c, 5);
   if (s->c1 < 1 || s->c1 > 6) return fb_bdf_field_error(c, 4, "C1", "a component 1-6", err);
   if (s->g2 && (s->c2 < 1 || s->c2 > 6))
     return fb_bdf_field_error(c, 6, "C2", "a component 1-6", err);
@@ -356,14 +377,16 @@ static fbStatus fb_card_rbe2(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   FB_TRY(fb_bdf_int(c, 2, "GN", 0, 0, &r->gn, err));
   FB_TRY(fb_bdf_dofs(c, 3, "CM", 0, &r->cm, err));
   r->dep = calloc(c->nf, sizeof *r->dep);
-  if (!r->dep) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  r->at_dep = calloc(c->nf, sizeof *r->at_dep);
   p->deck->nrbe2++; /* owned by the deck from here, so it is freed on error */
+  if (!r->dep || !r->at_dep) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  r->at_gn = fb_bdf_at(c, 2);
   size_t i = 4;
   for (; i < c->nf; i++) {
     if (fb_bdf_blank(c, i)) continue;
     if (!fb_bdf_is_int(c, i)) break; /* ALPHA (real) ends the list */
     FB_TRY(fb_bdf_int(c, i, "GM", 0, 0, &r->dep[r->ndep], err));
-    r->ndep++;
+    r->at_dep[r->ndep++] = fb_bdf_at(c, i);
   }
   if (i < c->nf) {
     FB_TRY(fb_bdf_real(c, i, "ALPHA", 1, 0.0, &r->alpha, err));
@@ -374,8 +397,8 @@ static fbStatus fb_card_rbe2(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   return FB_OK;
 }
 
-static fbStatus fb_add_spc(fbBdfParse *p, const fbBdfCard *c, int sid, int grid, int dofs,
-                           double value, fbError *err) {
+static fbStatus fb_add_spc(fbBdfParse *p, const fbBdfCard *c, size_t gi, int sid, int grid,
+                           int dofs, double value, fbError *err) {
   if (!FB_PUSH(p, spcs, nspc, cap_spc)) return err->status;
   fbBdfSpc *s = &p->deck->spcs[p->deck->nspc++];
   s->sid = sid;
@@ -383,6 +406,7 @@ static fbStatus fb_add_spc(fbBdfParse *p, const fbBdfCard *c, int sid, int grid,
   s->grid_thru = 0;
   s->dofs = dofs;
   s->value = value;
+  s->at_g = fb_bdf_at(c, gi);
   s->loc = fb_loc(c);
   return FB_OK;
 }
@@ -401,7 +425,7 @@ static fbStatus fb_card_spc(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
                                 "0.0 (modes: no enforced "
                                 "motion)",
                                 err);
-    FB_TRY(fb_add_spc(p, c, sid, g, dofs, v, err));
+    FB_TRY(fb_add_spc(p, c, 2 + 3 * k, sid, g, dofs, v, err));
   }
   return fb_bdf_no_more(c, 8, err);
 }
@@ -416,7 +440,7 @@ static fbStatus fb_card_spc1(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
     FB_TRY(fb_bdf_int(c, 5, "G2", 0, 0, &g2, err));
     if (g2 < g1) return fb_bdf_field_error(c, 5, "G2", "an id >= G1", err);
     /* one entry for the range (1 THRU 99999999 took 2.4 GB as one entry per id) */
-    FB_TRY(fb_add_spc(p, c, sid, g1, dofs, 0.0, err));
+    FB_TRY(fb_add_spc(p, c, 3, sid, g1, dofs, 0.0, err));
     p->deck->spcs[p->deck->nspc - 1].grid_thru = g2;
     return fb_bdf_no_more(c, 6, err);
   }
@@ -424,7 +448,7 @@ static fbStatus fb_card_spc1(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
     if (fb_bdf_blank(c, i)) continue;
     int g;
     FB_TRY(fb_bdf_int(c, i, "G", 0, 0, &g, err));
-    FB_TRY(fb_add_spc(p, c, sid, g, dofs, 0.0, err));
+    FB_TRY(fb_add_spc(p, c, i, sid, g, dofs, 0.0, err));
   }
   return FB_OK;
 }
@@ -523,6 +547,7 @@ static fbStatus fb_card_param(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
     FB_TRY(fb_bdf_int(c, 2, "V1", 0, -1, &d->grdpnt, err));
     if (d->grdpnt < -1) return fb_bdf_field_error(c, 2, "V1", "a grid id, 0 or -1", err);
     d->grdpnt_at = fb_loc(c);
+    d->grdpnt_field = fb_bdf_at(c, 2);
   } else if (!strcasecmp(n, "SNORM") || !strcasecmp(n, "AUTOMSET") || !strcasecmp(n, "RESVEC")) {
     return FB_OK; /* shell normals, MPC dependents, NASTRAN's residual vectors: README */
   } else {
@@ -619,11 +644,11 @@ long fb_bdf_grid_index(const fbBdfDeck *d, int id) {
   return lo < d->ngrid && d->grids[lo].id == id ? (long)lo : -1;
 }
 
-#define FB_NEED_GRID(loc, id, what)                                                                \
+/* The grid id of an element's field (at, named what) is defined. */
+#define FB_NEED_GRID(e, card, at, gid, what)                                                       \
   do {                                                                                             \
-    if (fb_bdf_grid_index(d, (id)) < 0)                                                            \
-      return fb_error_set(err, FB_ERR_INPUT, "%s:%d: %s: grid %d is not defined", (loc).file,      \
-                          (loc).line, (what), (id));                                               \
+    if (fb_bdf_grid_index(d, (gid)) < 0)                                                           \
+      return fb_bdf_undefined((e)->loc.file, (at), (card), (e)->id, (what), "GRID", (gid), err);   \
   } while (0)
 
 /* What the case control and the PARAMs name exists: the SPC set, the EIGRL of METHOD, the
@@ -647,8 +672,11 @@ static fbStatus fb_bdf_control_refs(const fbBdfDeck *d, fbError *err) {
                         d->case_method_at.file, d->case_method_at.line, d->case_method,
                         d->case_method);
   if (d->grdpnt > 0 && fb_bdf_grid_index(d, d->grdpnt) < 0)
-    return fb_error_set(err, FB_ERR_INPUT, "%s:%d: PARAM GRDPNT %d: grid %d is not defined",
-                        d->grdpnt_at.file, d->grdpnt_at.line, d->grdpnt, d->grdpnt);
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d:%d: PARAM GRDPNT field %d (V1): expected a defined GRID (or 0, -1), "
+                        "found %d",
+                        d->grdpnt_at.file, d->grdpnt_field.line, d->grdpnt_field.col,
+                        d->grdpnt_field.field, d->grdpnt);
   return FB_OK;
 }
 
@@ -663,20 +691,20 @@ fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
                           d->grids[i - 1].loc.file, d->grids[i - 1].loc.line);
   for (size_t i = 0; i < d->nbeam; i++) {
     fbBdfBeam *b = &d->beams[i];
-    FB_NEED_GRID(b->loc, b->ga, b->is_beam ? "CBEAM GA" : "CBAR GA");
-    FB_NEED_GRID(b->loc, b->gb, b->is_beam ? "CBEAM GB" : "CBAR GB");
-    if (b->g0) FB_NEED_GRID(b->loc, b->g0, "CBAR G0");
+    const char *card = b->is_beam ? "CBEAM" : "CBAR";
+    FB_NEED_GRID(b, card, b->at_ga, b->ga, "GA");
+    FB_NEED_GRID(b, card, b->at_gb, b->gb, "GB");
+    if (b->g0) FB_NEED_GRID(b, card, b->at_g0, b->g0, "G0");
   }
   for (size_t i = 0; i < d->nconm2; i++)
-    FB_NEED_GRID(d->conm2s[i].loc, d->conm2s[i].grid, "CONM2 G");
+    FB_NEED_GRID(&d->conm2s[i], "CONM2", d->conm2s[i].at_g, d->conm2s[i].grid, "G");
   for (size_t i = 0; i < d->nconm1; i++)
-    FB_NEED_GRID(d->conm1s[i].loc, d->conm1s[i].grid, "CONM1 G");
+    FB_NEED_GRID(&d->conm1s[i], "CONM1", d->conm1s[i].at_g, d->conm1s[i].grid, "G");
   /* systems, CP positions and CD frames to basic before anything uses the geometry */
   fbStatus cst = fb_bdf_coord_finish(d, err);
   if (cst != FB_OK) return cst;
   for (size_t i = 0; i < d->nconm2; i++) {
     fbBdfConm2 *m = &d->conm2s[i];
-    FB_NEED_GRID(m->loc, m->grid, "CONM2 G");
     if (m->group == -2) { /* CID = -1: X is the centre of mass in the basic frame */
       const double *x = d->grids[fb_bdf_grid_index(d, m->grid)].x;
       for (int k = 0; k < 3; k++)
@@ -686,24 +714,25 @@ fbStatus fb_bdf_finish(fbBdfParse *p, fbError *err) {
   }
   for (size_t i = 0; i < d->nspring; i++) {
     fbBdfSpring *s = &d->springs[i];
-    FB_NEED_GRID(s->loc, s->g1, "CELAS G1");
-    if (s->g2) FB_NEED_GRID(s->loc, s->g2, "CELAS G2");
+    const char *card = s->pid ? "CELAS1" : "CELAS2";
+    FB_NEED_GRID(s, card, s->at_g1, s->g1, "G1");
+    if (s->g2) FB_NEED_GRID(s, card, s->at_g2, s->g2, "G2");
     if (!s->pid) continue;
     size_t j = 0;
     while (j < d->npelas && d->pelas[j].id != s->pid)
       j++;
     if (j == d->npelas)
-      return fb_error_set(err, FB_ERR_INPUT, "%s:%d: CELAS1 %d: PELAS %d is not defined",
-                          s->loc.file, s->loc.line, s->id, s->pid);
+      return fb_bdf_undefined(s->loc.file, s->at_pid, "CELAS1", s->id, "PID", "PELAS", s->pid, err);
     s->k = d->pelas[j].k;
   }
   for (size_t i = 0; i < d->nrbe2; i++) {
     const fbBdfRbe2 *r = &d->rbe2s[i];
-    const char *gn = r->is_rbar ? (r->is_rbar == 1 ? "RBAR GA" : "RBAR GB") : "RBE2 GN";
-    const char *gm = r->is_rbar ? (r->is_rbar == 1 ? "RBAR GB" : "RBAR GA") : "RBE2 GM";
-    FB_NEED_GRID(r->loc, r->gn, gn);
+    const char *card = r->is_rbar ? "RBAR" : "RBE2";
+    const char *gn = r->is_rbar ? (r->is_rbar == 1 ? "GA" : "GB") : "GN";
+    const char *gm = r->is_rbar ? (r->is_rbar == 1 ? "GB" : "GA") : "GM";
+    FB_NEED_GRID(r, card, r->at_gn, r->gn, gn);
     for (int k = 0; k < r->ndep; k++)
-      FB_NEED_GRID(r->loc, r->dep[k], gm);
+      FB_NEED_GRID(r, card, r->at_dep[k], r->dep[k], gm);
   }
   FB_TRY(fb_bdf_bush_finish(d, err));
   FB_TRY(fb_bdf_rbe3_finish(d, err));

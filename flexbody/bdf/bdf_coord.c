@@ -320,10 +320,17 @@ static fbStatus fb_coord_cycle(const fbBdfDeck *d, const long *stack, size_t fro
     memcpy(path + n, step, len + 1);
     n += len;
   }
+  /* the field that starts the cycle: RID, or the grid Gj that waits on a system in it */
+  int via0, j = 0;
+  fb_coord_need(d, s0, done, &via0);
+  while (s0->form == 1 && j < 2 && s0->g[j] != via0)
+    j++;
+  char what[8];
+  snprintf(what, sizeof what, s0->form == 2 ? "RID" : "G%d", j + 1);
   return fb_error_set(err, FB_ERR_INPUT,
-                      "%s:%d:%d: %s %d: expected references that end in the basic system, found "
-                      "a cycle %s",
-                      s0->loc.file, s0->loc.line, s0->col, fb_cname(s0), s0->id, path);
+                      "%s:%d:%d: %s %d %s: expected references that end in the basic system, "
+                      "found a cycle %s",
+                      s0->loc.file, s0->at[j][0], s0->at[j][1], fb_cname(s0), s0->id, what, path);
 }
 
 /* Every system, depth first along its references (an explicit stack: chains may be long). */

@@ -82,6 +82,12 @@ int fb_bdf_is_int(const fbBdfCard *c, size_t i);
 int fb_bdf_is_real(const fbBdfCard *c, size_t i);
 /* Parse NASTRAN real text ("1.0", "2.59-3", "1.D+3", ".5"); 0 on failure. */
 int fb_bdf_parse_real(const char *s, double *v);
+/* Where field i of c is (absent: just after the card's last field). */
+fbBdfAt fb_bdf_at(const fbBdfCard *c, size_t i);
+/* The error of a field referring to a card that is not in the deck:
+ * "file:line:col: CARD EID field N (WHAT): expected a defined KIND, found ID". */
+fbStatus fb_bdf_undefined(const char *file, fbBdfAt at, const char *card, int eid, const char *what,
+                          const char *kind, int id, fbError *err);
 /* Set an input error located at field i of c. */
 fbStatus fb_bdf_field_error(const fbBdfCard *c, size_t i, const char *what, const char *expected,
                             fbError *err);

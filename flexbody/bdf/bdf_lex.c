@@ -497,8 +497,10 @@ fbStatus fb_bdf_load(const char *path, fbBdfDeck **deck, fbError *err) {
 
 void fb_bdf_free(fbBdfDeck *d) {
   if (!d) return;
-  for (size_t i = 0; i < d->nrbe2; i++)
+  for (size_t i = 0; i < d->nrbe2; i++) {
     free(d->rbe2s[i].dep);
+    free(d->rbe2s[i].at_dep);
+  }
   free(d->grids);
   free(d->beams);
   free(d->props);
@@ -511,6 +513,7 @@ void fb_bdf_free(fbBdfDeck *d) {
     free(d->rbe3s[i].grid);
     free(d->rbe3s[i].comp);
     free(d->rbe3s[i].wt);
+    free(d->rbe3s[i].at_grid);
   }
   free(d->rbe3s);
   free(d->spcs);

@@ -166,6 +166,7 @@ static fbStatus fb_new_prop(fbBdfParse *p, const fbBdfCard *c, fbBdfBeamProp **o
   b->loc.line = c->line0;
   FB_TRY(fb_bdf_int(c, 1, "PID", 0, 0, &b->id, err));
   FB_TRY(fb_bdf_int(c, 2, "MID", 0, 0, &b->mid, err));
+  b->at_mid = fb_bdf_at(c, 2);
   *out = b;
   return FB_OK;
 }
@@ -325,18 +326,17 @@ fbStatus fb_bdf_props_finish(fbBdfDeck *d, fbError *err) {
     while (m < d->nmat && d->mats[m].id != d->props[i].mid)
       m++;
     if (m == d->nmat)
-      return fb_error_set(err, FB_ERR_INPUT, "%s:%d: property %d: MAT1 %d is not defined",
-                          d->props[i].loc.file, d->props[i].loc.line, d->props[i].id,
-                          d->props[i].mid);
+      return fb_bdf_undefined(d->props[i].loc.file, d->props[i].at_mid, "property", d->props[i].id,
+                              "MID", "MAT1", d->props[i].mid, err);
   }
   for (size_t i = 0; i < d->nbeam; i++) {
     size_t j = 0;
     while (j < d->nprop && d->props[j].id != d->beams[i].pid)
       j++;
     if (j == d->nprop)
-      return fb_error_set(err, FB_ERR_INPUT, "%s:%d: %s %d: beam property %d is not defined",
-                          d->beams[i].loc.file, d->beams[i].loc.line,
-                          d->beams[i].is_beam ? "CBEAM" : "CBAR", d->beams[i].id, d->beams[i].pid);
+      return fb_bdf_undefined(d->beams[i].loc.file, d->beams[i].at_pid,
+                              d->beams[i].is_beam ? "CBEAM" : "CBAR", d->beams[i].id, "PID",
+                              "beam property (PBAR, PBEAM, PBARL, PBEAML)", d->beams[i].pid, err);
   }
   return FB_OK;
 }

@@ -86,12 +86,14 @@ fbStatus fb_bdf_card_rbar(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   fbBdfRbe2 *r = &d->rbe2s[d->nrbe2];
   memset(r, 0, sizeof *r);
   r->dep = calloc(1, sizeof *r->dep);
-  if (!r->dep) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  r->at_dep = calloc(1, sizeof *r->at_dep);
   d->nrbe2++; /* owned by the deck from here */
+  if (!r->dep || !r->at_dep) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   int from_a = m[0] == FB_RBAR_ALL;
   r->id = id, r->is_rbar = from_a ? 1 : 2, r->alpha = alpha;
   r->gn = from_a ? ga : gb;
   r->dep[0] = from_a ? gb : ga, r->ndep = 1;
+  r->at_gn = fb_bdf_at(c, from_a ? 2 : 3), r->at_dep[0] = fb_bdf_at(c, from_a ? 3 : 2);
   r->cm = fb_rbar_digits(from_a ? m[3] : m[2]);
   r->loc.file = c->file, r->loc.line = c->line0;
   return FB_OK;

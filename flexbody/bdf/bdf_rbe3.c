@@ -26,6 +26,7 @@ static fbStatus fb_rbe3_groups(const fbBdfCard *c, fbBdfRbe3 *r, fbError *err) {
       if (r->grid[r->nind] <= 0) return fb_bdf_field_error(c, i, "G", "a grid id > 0", err);
       if (r->grid[r->nind] == r->refgrid)
         return fb_bdf_field_error(c, i, "G", "an independent grid other than REFGRID", err);
+      r->at_grid[r->nind] = fb_bdf_at(c, i);
       r->comp[r->nind] = comp, r->wt[r->nind] = wt, r->nind++, ngrid_in_group++;
       continue;
     }
@@ -53,11 +54,14 @@ fbStatus fb_bdf_card_rbe3(fbBdfParse *p, const fbBdfCard *c, fbError *err) {
   r->grid = calloc(c->nf + 1, sizeof *r->grid);
   r->comp = calloc(c->nf + 1, sizeof *r->comp);
   r->wt = calloc(c->nf + 1, sizeof *r->wt);
+  r->at_grid = calloc(c->nf + 1, sizeof *r->at_grid);
   d->nrbe3++; /* owned by the deck from here, so it is freed on error */
-  if (!r->grid || !r->comp || !r->wt) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  if (!r->grid || !r->comp || !r->wt || !r->at_grid)
+    return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   r->loc.file = c->file, r->loc.line = c->line0;
   FB_TRY3(fb_bdf_int(c, 1, "EID", 0, 0, &r->id, err));
   FB_TRY3(fb_bdf_int(c, 3, "REFGRID", 0, 0, &r->refgrid, err));
+  r->at_ref = fb_bdf_at(c, 3);
   FB_TRY3(fb_bdf_dofs(c, 4, "REFC", 0, &r->refc, err));
   FB_TRY3(fb_rbe3_groups(c, r, err));
   return FB_OK;
@@ -69,9 +73,8 @@ fbStatus fb_bdf_rbe3_finish(const fbBdfDeck *d, fbError *err) {
     for (int k = -1; k < r->nind; k++) {
       int g = k < 0 ? r->refgrid : r->grid[k];
       if (fb_bdf_grid_index(d, g) < 0)
-        return fb_error_set(err, FB_ERR_INPUT, "%s:%d: RBE3 %d: %s grid %d is not defined",
-                            r->loc.file, r->loc.line, r->id, k < 0 ? "reference" : "independent",
-                            g);
+        return fb_bdf_undefined(r->loc.file, k < 0 ? r->at_ref : r->at_grid[k], "RBE3", r->id,
+                                k < 0 ? "REFGRID" : "G", "GRID", g, err);
     }
   }
   return FB_OK;

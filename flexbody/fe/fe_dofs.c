@@ -26,8 +26,9 @@ static fbStatus fb_mark_spc(const fbBdfDeck *d, const fbFeOptions *o, unsigned c
     }
     long g = fb_bdf_grid_index(d, s->grid);
     if (g < 0)
-      return fb_error_set(err, FB_ERR_INPUT, "%s:%d: SPC %d: grid %d is not defined", s->loc.file,
-                          s->loc.line, s->sid, s->grid);
+      return fb_error_set(err, FB_ERR_INPUT,
+                          "%s:%d:%d: SPC set %d field %d (G): expected a defined GRID, found %d",
+                          s->loc.file, s->at_g.line, s->at_g.col, s->sid, s->at_g.field, s->grid);
     for (int x = s->dofs; x > 0; x /= 10)
       st[6 * (size_t)g + x % 10 - 1] = FB_FIXED;
   }

@@ -19,6 +19,12 @@ typedef struct fbBdfLoc {
   int line;         /* 1-based line of the card's first line */
 } fbBdfLoc;
 
+/* Where a field that refers to another card was read, for messages: 1-based line and column,
+ * and its NASTRAN field number (2-9 on each line). */
+typedef struct fbBdfAt {
+  int line, col, field;
+} fbBdfAt;
+
 typedef struct fbBdfGrid {
   int id;      /* grid id */
   double x[3]; /* position in the basic frame [length] (as read: in system cp, until resolved) */
@@ -62,6 +68,7 @@ typedef struct fbBdfBeamProp {
   char section[9]; /* PBARL/PBEAML type ("ROD", ...) or "" */
   int ndim;        /* PBARL/PBEAML: number of DIMs (0: PBAR/PBEAM) */
   double dim[8];   /* PBARL/PBEAML dimensions DIM1..DIMn [length] (ndim) */
+  fbBdfAt at_mid;  /* the MID field (messages) */
   fbBdfLoc loc;
 } fbBdfBeamProp;
 
@@ -81,6 +88,7 @@ typedef struct fbBdfBeam {
   double wa[3], wb[3]; /* end offsets in the basic frame (OFFT GGG; read in GA's, GB's CD) */
   int v_basic;         /* OFFT BGG: v was given in basic (else in GA's CD frame) */
   int group;           /* index into fbBdfDeck.groups, -1 none */
+  fbBdfAt at_pid, at_ga, at_gb, at_g0; /* those fields (messages) */
   fbBdfLoc loc;
 } fbBdfBeam;
 
@@ -92,6 +100,7 @@ typedef struct fbBdfConm2 {
   double inertia[6]; /* I11 I21 I22 I31 I32 I33 about the centre of mass, basic axes
                         [mass length^2] */
   int group;
+  fbBdfAt at_g; /* the G field (messages) */
   fbBdfLoc loc;
 } fbBdfConm2;
 
@@ -99,6 +108,7 @@ typedef struct fbBdfConm2 {
 typedef struct fbBdfConm1 {
   int id, grid;
   double m[6][6]; /* symmetric mass [mass, mass length, mass length^2] (from M11..M66) */
+  fbBdfAt at_g;   /* the G field (messages) */
   fbBdfLoc loc;
 } fbBdfConm1;
 
@@ -109,30 +119,35 @@ typedef struct fbBdfSpring {
   double k;           /* stiffness [force/length or moment/rad] */
   int pid;            /* PELAS id for CELAS1 (0 for CELAS2) */
   int group;
+  fbBdfAt at_pid, at_g1, at_g2; /* those fields (messages) */
   fbBdfLoc loc;
 } fbBdfSpring;
 
 /* An RBE2, or an RBAR read as the RBE2 it equals (one end holding the six independent
  * components: GN that end, the other end the one dependent grid). */
 typedef struct fbBdfRbe2 {
-  int id, gn;   /* element id, independent grid */
-  int cm;       /* dependent DOF digits (e.g. 123456) */
-  int ndep;     /* number of dependent grids */
-  int *dep;     /* dependent grids (ndep) */
-  int is_rbar;  /* 0: RBE2; an RBAR with GN its GA (1) or its GB (2) (messages) */
-  double alpha; /* ALPHA, thermal expansion coefficient (recorded; no effect on modes) */
+  int id, gn;      /* element id, independent grid */
+  int cm;          /* dependent DOF digits (e.g. 123456) */
+  int ndep;        /* number of dependent grids */
+  int *dep;        /* dependent grids (ndep) */
+  int is_rbar;     /* 0: RBE2; an RBAR with GN its GA (1) or its GB (2) (messages) */
+  double alpha;    /* ALPHA, thermal expansion coefficient (recorded; no effect on modes) */
+  fbBdfAt at_gn;   /* the GN (RBAR: GA or GB) field (messages) */
+  fbBdfAt *at_dep; /* the GMi (RBAR: the other grid) fields (ndep) */
   fbBdfLoc loc;
 } fbBdfRbe2;
 
 /* RBE3: the reference grid's REFC DOFs follow the weighted least-squares rigid motion of the
  * independent grids' components. */
 typedef struct fbBdfRbe3 {
-  int id, refgrid; /* element id, reference (dependent) grid */
-  int refc;        /* dependent DOF digits of the reference grid */
-  int nind;        /* independent grids, one entry per grid of each weight group */
-  int *grid;       /* independent grid ids (nind) */
-  int *comp;       /* their component digits Ci (nind) */
-  double *wt;      /* their weights WTi > 0 (nind) */
+  int id, refgrid;  /* element id, reference (dependent) grid */
+  int refc;         /* dependent DOF digits of the reference grid */
+  int nind;         /* independent grids, one entry per grid of each weight group */
+  int *grid;        /* independent grid ids (nind) */
+  int *comp;        /* their component digits Ci (nind) */
+  double *wt;       /* their weights WTi > 0 (nind) */
+  fbBdfAt at_ref;   /* the REFGRID field (messages) */
+  fbBdfAt *at_grid; /* the independent grids' fields (nind) */
   fbBdfLoc loc;
 } fbBdfRbe3;
 
@@ -140,6 +155,7 @@ typedef struct fbBdfSpc {
   int sid, grid, dofs; /* set id, grid (the first of a THRU range), DOFs */
   int grid_thru;       /* last grid of a THRU range (its absent ids skipped), 0 none */
   double value;        /* enforced value (must be 0 for modes) */
+  fbBdfAt at_g;        /* the grid field (messages) */
   fbBdfLoc loc;
 } fbBdfSpc;
 
@@ -217,6 +233,7 @@ typedef struct fbBdfDeck {
   double k6rot;              /* PARAM,K6ROT (default 100): recorded; acts on shells only */
   int grdpnt;                /* PARAM,GRDPNT reference grid of the weight output (-1 none) */
   fbBdfLoc grdpnt_at;        /* the PARAM,GRDPNT card */
+  fbBdfAt grdpnt_field;      /* its V1 field */
   char ignored_params[256];  /* output-only PARAMs met, "PRTMAXIM, POST" ("" none) */
   char ignored_control[256]; /* output requests and other case control not used, likewise */
   uint64_t checksum;         /* FNV-1a 64 of the bytes of every file read, in reading order */
