@@ -166,4 +166,33 @@ printf 'SUBCASE 2\n  SPC = 3\n  METHOD = 5\nOUTPUT(XYPLOT)\n' > sub.txt
 sed -e '/^OUTPUT(XYPLOT)/{r sub.txt' -e 'd}' chain.bdf > b12.bdf
 expect 2 "b12.bdf:18:1: SUBCASE 2: expected the SPC and METHOD of the first SUBCASE \(SPC 3, METHOD 4; one set of modes is solved\), found SPC 3, METHOD 5" modes b12.bdf
 expect 2 "modes: --free and --constrained exclude each other" modes chain.bdf --free --constrained
+
+# bad cards, each before ENDDATA of the chain deck (line $L on): exit 2 at the field, nothing written
+L=$(grep -n '^ENDDATA' chain.bdf | cut -d: -f1)
+bad() { # NAME CARDS REGEX: the chain deck with CARDS ('\n'-separated) before its ENDDATA
+  { head -n $((L - 1)) chain.bdf; printf "$2"; echo ENDDATA; } > "$1.bdf"
+  expect 2 "$1.bdf:$3" modes "$1.bdf"
+}
+bad rbe3none 'RBE3,7,,2,123456\n' "$L:18: RBE3 field 6 \(WT1\): expected a weight, components and independent grids, found 'blank'"
+bad rbe3nog 'RBE3,7,,2,123456,1.,123\n' "$L:25: RBE3 field 8 \(G\): expected an independent grid after Ci, found 'blank'"
+bad cordself 'CORD2R,5,5,0.,0.,0.,0.,0.,1.,+\n+,1.,0.,0.\n' "$L:10: CORD2R field 3 \(RID\): expected a system other than the card's own CID, found '5'"
+bad cordcycle 'CORD2R,5,6,0.,0.,0.,0.,0.,1.\nCORD2C,6,7,0.,0.,0.,0.,0.,1.\nCORD2S,7,5,0.,0.,0.,0.,0.,1.\n' \
+  "$L:10: CORD2R 5 RID: expected references that end in the basic system, found a cycle 5 -> 6 -> 7 -> 5"
+bad cord1self 'CORD1R,5,1,3,2\nGRID,3,5,0.,0.,1.\n' "$L:12: CORD1R 5 G2: expected references that end in the basic system, found a cycle 5 -> GRID 3 -> 5"
+bad cord1cycle 'CORD1C,5,3,1,2,6,4,1,2\nGRID,3,6,0.,0.,1.\nGRID,4,5,0.,1.,1.\n' \
+  "$L:10: CORD1C 5 G1: expected references that end in the basic system, found a cycle 5 -> GRID 3 -> 6 -> GRID 4 -> 5"
+bad cdmissing 'GRID,3,,0.,0.,1.,9\nCONM2,13,3,,1.\n' "$L:18: GRID 3 field 7 \(CD\): expected a defined coordinate system, found 9"
+bad wtzero 'PARAM,WTMASS,0.\n' "$L:14: PARAM field 3 \(V1\): expected a factor > 0, found '0.'"
+bad wtnan 'PARAM,WTMASS,NaN\n' "$L:14: PARAM field 3 \(V1\): expected a real number, found 'NaN'"
+bad coupmass 'PARAM,COUPMASS,YES\n' "$L:16: PARAM field 3 \(V1\): expected an integer, found 'YES'"
+bad autospc 'PARAM,AUTOSPC,MAYBE\n' "$L:15: PARAM field 3 \(V1\): expected YES or NO, found 'MAYBE'"
+bad k6rot 'PARAM,K6ROT,-1.\n' "$L:13: PARAM field 3 \(V1\): expected a factor >= 0, found '-1.'"
+bad grdpnt 'PARAM,GRDPNT,77\n' "$L:14: PARAM GRDPNT field 3 \(V1\): expected a defined GRID \(or 0, -1\), found 77"
+bad nopbush 'CBUSH,31,9,1,2,0.,1.,0.\n' "$L:10: CBUSH 31 field 3 \(PID\): expected a PBUSH, found PBUSH 9 not defined"
+bad conm1grid 'CONM1,41,77,,1.,,1.,,,+\n+,1.\n' "$L:10: CONM1 41 field 3 \(G\): expected a defined GRID, found 77"
+bad rbarsplit 'RBAR,51,1,2,123,456\n' "$L:13: RBAR field 5 \(CNA\): expected 123456 with CNB blank, or blank with CNB 123456 \(independent components split between GA and GB are not supported\), found '123'"
+bad rbarsix 'RBAR,51,1,2,1236,3\n' "$L:13: RBAR field 5 \(CNA\): expected six independent components in CNA and CNB together, found '1236'"
+bad rbargrid 'RBAR,51,1,7,123456\n' "$L:11: RBAR 51 field 4 \(GB\): expected a defined GRID, found 7"
+bad rbarloop 'GRID,3,,2.,0.,0.\nGRID,4,,3.,0.,0.\nRBAR,51,3,4,123456\nRBE2,52,4,123456,3\n' \
+  "$((L + 2)):9: RBAR 51: independent grid 3 is dependent on its own dependent grids through a loop of RBE2/RBAR elements"
 echo "cli_body_deck: ok"

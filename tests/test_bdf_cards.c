@@ -270,7 +270,8 @@ static void test_params(void **state) {
   parse_fails("PARAM,AUTOSPC,MAYBE\n", "c.bdf:1:15: PARAM field 3 (V1): expected YES or NO");
   parse_fails("PARAM,K6ROT,-5.\n", "c.bdf:1:13: PARAM field 3 (V1): expected a factor >= 0");
   parse_fails("PARAM,GRDPNT,-2\n", "c.bdf:1:14: PARAM field 3 (V1): expected a grid id, 0 or -1");
-  parse_fails("GRID,1\nPARAM,GRDPNT,7\n", "c.bdf:2:14: PARAM GRDPNT field 3 (V1): expected a defined GRID (or 0, -1), found 7");
+  parse_fails("GRID,1\nPARAM,GRDPNT,7\n",
+              "c.bdf:2:14: PARAM GRDPNT field 3 (V1): expected a defined GRID (or 0, -1), found 7");
   parse_fails("PARAM,WTMASS,1.,2.\n", "c.bdf:1:17: PARAM field 4 (unused): expected blank");
   parse_fails("PARAM,LGDISP,1\n", "c.bdf:1:7: PARAM field 2 (N): expected a PARAM that changes K "
                                   "or M (WTMASS, COUPMASS, AUTOSPC, K6ROT, GRDPNT) or one that "
@@ -296,7 +297,8 @@ static void test_conm1(void **state) {
   parse_fails("GRID,1\nCONM1,7,1,,1.,2.,1.\n",
               "c.bdf:2:1: CONM1 fields M11..M66: expected a positive semi-definite mass matrix");
   parse_fails("GRID,1\nCONM1,7,1,,-1.\n", "CONM1 fields M11..M66: expected a positive semi");
-  parse_fails("CONM1,7,3,,1.\n", "c.bdf:1:9: CONM1 7 field 3 (G): expected a defined GRID, found 3");
+  parse_fails("CONM1,7,3,,1.\n",
+              "c.bdf:1:9: CONM1 7 field 3 (G): expected a defined GRID, found 3");
   parse_fails("GRID,1\nCONM1,7,1,,1.\n+,x\n", "c.bdf:3:3: CONM1 field 2 (M33): expected a real");
 }
 

@@ -450,7 +450,7 @@ static void test_rbe2_cd(void **state) {
   assert_int_equal(fb_bdf_read_string(deck, "t.bdf", NULL, &d, &err), FB_OK);
   fbFeModel *fe = NULL;
   assert_int_equal(fb_fe_build(d, NULL, &fe, &err), FB_ERR_INPUT);
-  assert_non_null(strstr(err.msg, "t.bdf:9: RBE2 9: dependent grid 2 has CD 5: expected CM "
+  assert_non_null(strstr(err.msg, "t.bdf:9:14: RBE2 9: dependent grid 2 has CD 5: expected CM "
                                   "123456"));
   fb_bdf_free(d);
   /* all six: grid 2 moves rigidly with grid 1 whatever its CD frame */

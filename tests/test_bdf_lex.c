@@ -294,7 +294,8 @@ static void test_errors(void **state) {
               "t.bdf:2:1: unsupported bulk data card 'CQUAD4'");
   parse_fails("+CONT   1.0\n", "t.bdf:1:1: continuation line without a card");
   parse_fails("GRID,1,,0.,0.,0.\nGRID,1,,1.,0.,0.\n", "GRID 1 defined twice");
-  parse_fails("CBAR,1,1,1,2,0.,1.,0.\n", "t.bdf:1:10: CBAR 1 field 4 (GA): expected a defined GRID, found 1");
+  parse_fails("CBAR,1,1,1,2,0.,1.,0.\n",
+              "t.bdf:1:10: CBAR 1 field 4 (GA): expected a defined GRID, found 1");
   parse_fails("GRID,1,,0.,0.,0.,,7\n", "GRID field 8 (PS): expected DOF digits");
   parse_fails("GRID    1.5\n", "t.bdf:1:9: GRID field 2 (ID): expected an integer, found '1.5'");
   /* a truncated CBAR (orientation missing) */

@@ -122,7 +122,8 @@ static void test_cards(void **state) {
               "p.bdf:3:32: PBEAML field 9 (DIM): expected the end A value");
   parse_fails("PBARL,1,1,,HAT\n,1.0\n", "PBARL field 5 (TYPE): expected ROD, TUBE, BAR, BOX");
   parse_fails("PBAR,1,1,-1.0,2.0,3.0,4.0\n", "PBAR field 4 (A): expected an area > 0");
-  parse_fails("PBAR,1,7,1.0,2.0,3.0,4.0\n", "p.bdf:1:8: property 1 field 3 (MID): expected a defined MAT1, found 7");
+  parse_fails("PBAR,1,7,1.0,2.0,3.0,4.0\n",
+              "p.bdf:1:8: property 1 field 3 (MID): expected a defined MAT1, found 7");
   /* every field with a physical range, named at its own field */
   parse_fails("PBAR,1,1,1.0,2.0,3.0,4.0,-0.5\n",
               "p.bdf:1:26: PBAR field 8 (NSM): expected a mass per length >= 0, found '-0.5'");

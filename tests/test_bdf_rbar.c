@@ -126,20 +126,22 @@ static void test_bad_rbar(void **state) {
   fails("RBAR,9,2,2,123456\n",
         "t.bdf:19:10: RBAR field 4 (GB): expected a grid id > 0 other than GA");
   fails("RBAR,9,2,3,123456,,,,x\n", "t.bdf:19:22: RBAR field 9 (ALPHA): expected a real number");
-  fails("RBAR,9,2,7,123456\n", "t.bdf:19:10: RBAR 9 field 4 (GB): expected a defined GRID, found 7");
-  fails("RBAR,9,7,2,,123456\n", "t.bdf:19:8: RBAR 9 field 3 (GA): expected a defined GRID, found 7");
+  fails("RBAR,9,2,7,123456\n",
+        "t.bdf:19:10: RBAR 9 field 4 (GB): expected a defined GRID, found 7");
+  fails("RBAR,9,7,2,,123456\n",
+        "t.bdf:19:8: RBAR 9 field 3 (GA): expected a defined GRID, found 7");
   fails("RBAR,10,2,1,123456\n",
-        "t.bdf:19: RBAR 10: grid 1 component 6 is constrained by an SPC and dependent");
+        "t.bdf:19:11: RBAR 10: grid 1 component 6 is constrained by an SPC and dependent");
   fails("RBE2,9,2,123456,3\nRBAR,10,3,2,123456\n",
-        "t.bdf:19: RBE2 9: independent grid 2 is dependent on its own dependent grids through a "
+        "t.bdf:19:8: RBE2 9: independent grid 2 is dependent on its own dependent grids through a "
         "loop of RBE2/RBAR elements");
   fails("RBE2,9,4,123456,3\nRBAR,10,3,4,123456\n",
-        "t.bdf:19: RBE2 9: independent grid 4 is dependent on its own dependent grids through a "
+        "t.bdf:19:8: RBE2 9: independent grid 4 is dependent on its own dependent grids through a "
         "loop of RBE2/RBAR elements");
   fails("RBAR,9,2,3,123456\nRBE2,10,4,3,3\n",
-        "t.bdf:20: RBE2 10: grid 3 component 3 is already dependent (in another RBE2 or RBAR)");
+        "t.bdf:20:13: RBE2 10: grid 3 component 3 is already dependent (in another RBE2 or RBAR)");
   fails("RBE3,8,,3,123,1.0,123,2,4\nRBAR,9,3,4,123456\n",
-        "t.bdf:20: RBAR 9: independent grid 3 is the reference grid of RBE3 8");
+        "t.bdf:20:8: RBAR 9: independent grid 3 is the reference grid of RBE3 8");
 }
 
 int main(void) {

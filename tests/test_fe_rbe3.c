@@ -162,11 +162,12 @@ static void test_bad_cards(void **state) {
           "RBE3 field 6 (WT): expected a weight > 0, found 'abc'");
   refused("RBE3,9,,100,123456,1.,123,1,7", 0,
           "t.bdf:18:29: RBE3 9 field 9 (G): expected a defined GRID, found 7");
-  refused("RBE3,9,,77,123456,1.,123,1,2", 0, "t.bdf:18:9: RBE3 9 field 4 (REFGRID): expected a defined GRID, found 77");
+  refused("RBE3,9,,77,123456,1.,123,1,2", 0,
+          "t.bdf:18:9: RBE3 9 field 4 (REFGRID): expected a defined GRID, found 77");
   refused("RBE3,9,,100,123,1.,123,1,2,+\n+,3,UM,100,4", 0,
           "t.bdf:19:5: RBE3 field 3 (UM): expected");
   refused("RBE3,9,,100,123456,1.,123,1,2", 1,
-          "t.bdf:18: RBE3 9: the independent components do "
+          "t.bdf:18:9: RBE3 9: the independent components do "
           "not determine a rigid motion");
 }
 

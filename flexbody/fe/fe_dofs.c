@@ -127,31 +127,33 @@ static fbStatus fb_mark_rbe2(const fbBdfDeck *d, unsigned char *st, fbError *err
       long g = fb_bdf_grid_index(d, r->dep[k]);
       if (r->dep[k] == r->gn)
         return fb_error_set(err, FB_ERR_INPUT,
-                            "%s:%d: %s %d: grid %d is both independent and dependent", r->loc.file,
-                            r->loc.line, card, r->id, r->gn);
+                            "%s:%d:%d: %s %d: grid %d is both independent and dependent",
+                            r->loc.file, r->at_dep[k].line, r->at_dep[k].col, card, r->id, r->gn);
       if (d->grids[g].cd && r->cm != 123456 && r->cm != 654321) {
         int cm = 0; /* the digits in any order: all six make the CD frame irrelevant */
         for (int x = r->cm; x > 0; x /= 10)
           cm |= 1 << (x % 10);
         if (cm != 0x7e)
           return fb_error_set(err, FB_ERR_INPUT,
-                              "%s:%d: %s %d: dependent grid %d has CD %d: expected CM 123456 "
+                              "%s:%d:%d: %s %d: dependent grid %d has CD %d: expected CM 123456 "
                               "for a grid in a displacement frame other than basic, found %d",
-                              r->loc.file, r->loc.line, card, r->id, r->dep[k], d->grids[g].cd,
-                              r->cm);
+                              r->loc.file, r->at_dep[k].line, r->at_dep[k].col, card, r->id,
+                              r->dep[k], d->grids[g].cd, r->cm);
       }
       for (int x = r->cm; x > 0; x /= 10) {
         size_t f = 6 * (size_t)g + (size_t)(x % 10 - 1);
         if (st[f] == FB_DEP)
           return fb_error_set(err, FB_ERR_INPUT,
-                              "%s:%d: %s %d: grid %d component %d is already dependent (in "
+                              "%s:%d:%d: %s %d: grid %d component %d is already dependent (in "
                               "another RBE2 or RBAR)",
-                              r->loc.file, r->loc.line, card, r->id, r->dep[k], x % 10);
+                              r->loc.file, r->at_dep[k].line, r->at_dep[k].col, card, r->id,
+                              r->dep[k], x % 10);
         if (st[f] == FB_FIXED)
           return fb_error_set(err, FB_ERR_INPUT,
-                              "%s:%d: %s %d: grid %d component %d is constrained by an SPC and "
+                              "%s:%d:%d: %s %d: grid %d component %d is constrained by an SPC and "
                               "dependent",
-                              r->loc.file, r->loc.line, card, r->id, r->dep[k], x % 10);
+                              r->loc.file, r->at_dep[k].line, r->at_dep[k].col, card, r->id,
+                              r->dep[k], x % 10);
         st[f] = FB_DEP;
       }
     }
@@ -189,11 +191,11 @@ static fbStatus fb_rbe2_terms(const fbBdfDeck *d, const unsigned char *st, fbFeM
           size_t f = 6 * g + (size_t)(x % 10 - 1);
           if (!fb_dep_terms(m, gn, g, x % 10 - 1, &m->terms[f * FB_FE_MAXTERM]))
             s = fb_error_set(err, FB_ERR_INPUT,
-                             "%s:%d: %s %d: grid %d component %d depends on more than %d "
+                             "%s:%d:%d: %s %d: grid %d component %d depends on more than %d "
                              "independent DOFs through a chain of rigid elements (supported "
                              "at most)",
-                             r->loc.file, r->loc.line, fb_rbe2_card(r), r->id, r->dep[k], x % 10,
-                             FB_FE_MAXTERM);
+                             r->loc.file, r->at_dep[k].line, r->at_dep[k].col, fb_rbe2_card(r),
+                             r->id, r->dep[k], x % 10, FB_FE_MAXTERM);
           pending[f] = 0;
         }
       }
@@ -203,10 +205,10 @@ static fbStatus fb_rbe2_terms(const fbBdfDeck *d, const unsigned char *st, fbFeM
   for (size_t i = 0; s == FB_OK && i < d->nrbe2; i++)
     if (!done[i])
       s = fb_error_set(err, FB_ERR_INPUT,
-                       "%s:%d: %s %d: independent grid %d is dependent on its own dependent "
+                       "%s:%d:%d: %s %d: independent grid %d is dependent on its own dependent "
                        "grids through a loop of RBE2/RBAR elements",
-                       d->rbe2s[i].loc.file, d->rbe2s[i].loc.line, fb_rbe2_card(&d->rbe2s[i]),
-                       d->rbe2s[i].id, d->rbe2s[i].gn);
+                       d->rbe2s[i].loc.file, d->rbe2s[i].at_gn.line, d->rbe2s[i].at_gn.col,
+                       fb_rbe2_card(&d->rbe2s[i]), d->rbe2s[i].id, d->rbe2s[i].gn);
   free(pending);
   free(done);
   return s;

@@ -15,20 +15,21 @@ fbStatus fb_fe_rbe3_mark(const fbBdfDeck *d, unsigned char *st, unsigned char de
     long g = fb_bdf_grid_index(d, r->refgrid);
     for (int k = -1; k < r->nind; k++) {
       int id = k < 0 ? r->refgrid : r->grid[k];
+      fbBdfAt at = k < 0 ? r->at_ref : r->at_grid[k];
       if (d->grids[fb_bdf_grid_index(d, id)].cd)
         return fb_error_set(err, FB_ERR_INPUT,
-                            "%s:%d: RBE3 %d: grid %d: expected CD 0 (basic) for an RBE3 grid, "
+                            "%s:%d:%d: RBE3 %d: grid %d: expected CD 0 (basic) for an RBE3 grid, "
                             "found CD %d",
-                            r->loc.file, r->loc.line, r->id, id,
+                            r->loc.file, at.line, at.col, r->id, id,
                             d->grids[fb_bdf_grid_index(d, id)].cd);
     }
     for (int x = r->refc; x > 0; x /= 10) {
       size_t f = 6 * (size_t)g + (size_t)(x % 10 - 1);
       if (st[f] != 0)
         return fb_error_set(err, FB_ERR_INPUT,
-                            "%s:%d: RBE3 %d: reference grid %d component %d is already "
+                            "%s:%d:%d: RBE3 %d: reference grid %d component %d is already "
                             "dependent or constrained",
-                            r->loc.file, r->loc.line, r->id, r->refgrid, x % 10);
+                            r->loc.file, r->at_ref.line, r->at_ref.col, r->id, r->refgrid, x % 10);
       st[f] = dep;
     }
   }
@@ -38,17 +39,17 @@ fbStatus fb_fe_rbe3_mark(const fbBdfDeck *d, unsigned char *st, unsigned char de
       for (int k = 0; k < d->rbe3s[j].nind; k++)
         if (d->rbe3s[j].grid[k] == r->refgrid)
           return fb_error_set(err, FB_ERR_INPUT,
-                              "%s:%d: RBE3 %d: independent grid %d is the reference grid of "
+                              "%s:%d:%d: RBE3 %d: independent grid %d is the reference grid of "
                               "RBE3 %d (chains unsupported)",
-                              d->rbe3s[j].loc.file, d->rbe3s[j].loc.line, d->rbe3s[j].id,
-                              r->refgrid, r->id);
+                              d->rbe3s[j].loc.file, d->rbe3s[j].at_grid[k].line,
+                              d->rbe3s[j].at_grid[k].col, d->rbe3s[j].id, r->refgrid, r->id);
     for (size_t j = 0; j < d->nrbe2; j++)
       if (d->rbe2s[j].gn == r->refgrid)
         return fb_error_set(err, FB_ERR_INPUT,
-                            "%s:%d: %s %d: independent grid %d is the reference grid of "
+                            "%s:%d:%d: %s %d: independent grid %d is the reference grid of "
                             "RBE3 %d (an RBE3 reference driving a rigid element is not "
                             "supported)",
-                            d->rbe2s[j].loc.file, d->rbe2s[j].loc.line,
+                            d->rbe2s[j].loc.file, d->rbe2s[j].at_gn.line, d->rbe2s[j].at_gn.col,
                             d->rbe2s[j].is_rbar ? "RBAR" : "RBE2", d->rbe2s[j].id, r->refgrid,
                             r->id);
   }
@@ -145,10 +146,10 @@ static fbStatus fb_rbe3_one(const fbBdfDeck *d, const fbBdfRbe3 *r, fbFeModel *m
   }
   if (!fb_rbe3_solve(A, G, nrow))
     return fb_error_set(err, FB_ERR_INPUT,
-                        "%s:%d: RBE3 %d: the independent components do not determine a rigid "
+                        "%s:%d:%d: RBE3 %d: the independent components do not determine a rigid "
                         "motion of reference grid %d (too few grids, or collinear with only "
                         "translations)",
-                        r->loc.file, r->loc.line, r->id, r->refgrid);
+                        r->loc.file, r->at_ref.line, r->at_ref.col, r->id, r->refgrid);
   for (int x = r->refc; x > 0; x /= 10) {
     int c = x % 10 - 1, n = 0;
     fbFeTerm *out = &m->terms[(6 * g0 + (size_t)c) * FB_FE_MAXTERM];
@@ -159,9 +160,10 @@ static fbStatus fb_rbe3_one(const fbBdfDeck *d, const fbBdfRbe3 *r, fbFeModel *m
       if (!fb_rbe3_add(out, &n, &m->terms[(6 * g + (size_t)rc[q]) * FB_FE_MAXTERM],
                        G[c * nrow + q]))
         return fb_error_set(err, FB_ERR_INPUT,
-                            "%s:%d: RBE3 %d: reference grid %d component %d depends on more "
+                            "%s:%d:%d: RBE3 %d: reference grid %d component %d depends on more "
                             "than %d independent DOFs (supported at most)",
-                            r->loc.file, r->loc.line, r->id, r->refgrid, c + 1, FB_FE_MAXTERM);
+                            r->loc.file, r->at_ref.line, r->at_ref.col, r->id, r->refgrid, c + 1,
+                            FB_FE_MAXTERM);
     }
   }
   return FB_OK;
