@@ -2,7 +2,8 @@
  * elimination (flexbody/fe/fe_dofs.c): an RBAR with all six independent components at one end
  * equals the RBE2 with one dependent grid (K and M), with CMA/CMB blank or given, from GA or
  * from GB; a chain of RBAR and RBE2 equals the one RBE2 fan from the chain's root, a chain
- * through a grid in a rotated CD frame equals the same chain in basic; bad splits, loops and
+ * through a grid in a rotated CD frame equals the same chain in basic, a chain from a root in
+ * a rotated CD frame has the basic K and M turned (trace and norm kept); bad splits, loops and
  * missing grids refused at file:line(:col) naming the field. */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -20,21 +21,21 @@
 #include "fe_test.h"
 
 /* A bar 1-2 clamped at 1; grids 3 and 4 off its end with masses and springs, tied by the
- * rigid elements appended (grid 3 in CD 5, a rotated system, when cd3 is set). */
-static void deck(char *buf, size_t n, int cd3, const char *rigid) {
+ * rigid elements appended; cd bit 1: grid 3 in CD 5 (a rotated system), bit 2: grid 2 too. */
+static void deck(char *buf, size_t n, int cd, const char *rigid) {
   snprintf(buf, n,
            "CEND\nSPC = 1\nBEGIN BULK\nMAT1,1,2.0E11,8.0E10,,7800.\n"
-           "PBAR,1,1,1.0E-3,2.0E-7,5.0E-7,3.0E-7\nGRID,1,,0.,0.,0.\nGRID,2,,2.,0.,0.\n"
+           "PBAR,1,1,1.0E-3,2.0E-7,5.0E-7,3.0E-7\nGRID,1,,0.,0.,0.\nGRID,2,,2.,0.,0.,%s\n"
            "GRID,3,,2.3,0.5,-0.2,%s\nGRID,4,,2.9,0.1,0.4\n"
            "CORD2R,5,,0.,0.,0.,0.3,0.4,1.,+\n+,1.,0.2,0.\nCBAR,1,1,1,2,0.,1.,0.\n"
            "CONM2,11,3,,12.,0.1,0.,0.,+\n+,0.5,0.,0.4,0.,0.,0.3\nCONM2,12,4,,7.\n"
            "CELAS2,21,4.0E5,4,3\nCELAS2,22,2.0E5,4,1\nSPC1,1,123456,1\n%sENDDATA\n",
-           cd3 ? "5" : "", rigid);
+           cd & 2 ? "5" : "", cd & 1 ? "5" : "", rigid);
 }
 
-static fbFeModel *build(int cd3, const char *rigid) {
+static fbFeModel *build(int cd, const char *rigid) {
   char buf[2048];
-  deck(buf, sizeof buf, cd3, rigid);
+  deck(buf, sizeof buf, cd, rigid);
   return fe_test_build(buf, NULL);
 }
 
@@ -93,6 +94,38 @@ static void test_chains(void **state) {
               0.0);
 }
 
+/* Trace and Frobenius norm of a symmetric n x n matrix: unchanged by an orthogonal change of
+ * the DOF directions (T' A T). */
+static void invariants(const double *A, size_t n, double out[2]) {
+  out[0] = out[1] = 0;
+  for (size_t i = 0; i < n; i++) {
+    out[0] += A[i * n + i];
+    for (size_t j = 0; j < n; j++)
+      out[1] += A[i * n + j] * A[i * n + j];
+  }
+}
+
+/* The chain's root, grid 2, in the rotated CD frame 5: K and M are those in basic turned by
+ * the frame's axes, T' K T (the same trace and norm), the chain carried alike. */
+static void test_chain_root_cd(void **state) {
+  (void)state;
+  const char *chain = "RBAR,9,2,3,123456\nRBE2,10,3,123456,4\n";
+  fbFeModel *a = build(0, chain), *b = build(3, chain);
+  assert_int_equal(a->n, b->n);
+  double ka[2], kb[2], ma[2], mb[2];
+  invariants(a->K, a->n, ka), invariants(b->K, b->n, kb);
+  invariants(a->M, a->n, ma), invariants(b->M, b->n, mb);
+  print_message("root in CD 5: trace K %.12g / %.12g, M %.12g / %.12g\n", ka[0], kb[0], ma[0],
+                mb[0]);
+  for (int k = 0; k < 2; k++) {
+    assert_true(fabs(ka[k] - kb[k]) <= 1e-12 * fabs(ka[k]));
+    assert_true(fabs(ma[k] - mb[k]) <= 1e-12 * fabs(ma[k]));
+  }
+  double d = km_diff(a, b); /* and it is a turn, not the same matrices */
+  assert_true(d > 1e-3);
+  fb_fe_free(a), fb_fe_free(b);
+}
+
 static void fails(const char *rigid, const char *msg) {
   char buf[2048];
   deck(buf, sizeof buf, 0, rigid);
@@ -148,6 +181,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_rbar_equals_rbe2),
       cmocka_unit_test(test_chains),
+      cmocka_unit_test(test_chain_root_cd),
       cmocka_unit_test(test_bad_rbar),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
