@@ -193,6 +193,11 @@ bad conm1grid 'CONM1,41,77,,1.,,1.,,,+\n+,1.\n' "$L:10: CONM1 41 field 3 \(G\): 
 bad rbarsplit 'RBAR,51,1,2,123,456\n' "$L:13: RBAR field 5 \(CNA\): expected 123456 with CNB blank, or blank with CNB 123456 \(independent components split between GA and GB are not supported\), found '123'"
 bad rbarsix 'RBAR,51,1,2,1236,3\n' "$L:13: RBAR field 5 \(CNA\): expected six independent components in CNA and CNB together, found '1236'"
 bad rbargrid 'RBAR,51,1,7,123456\n' "$L:11: RBAR 51 field 4 \(GB\): expected a defined GRID, found 7"
+# values whose products overflow: refused at the grid (before: exit 2 "expected at most 0 modes"
+# and exit 1 "8 modes below 0.5 Hz")
+G1=$(grep -n '^GRID,1,' chain.bdf | cut -d: -f1)
+bad wtbig 'PARAM,WTMASS,1.E300\nCONM2,13,1,,1.E10\n' "$G1: GRID 1 component 1: expected a finite stiffness and mass, found K 1000, M -?nan"
+bad farout 'GRID,9,,1.E200,0.,0.\nCONM2,13,9,,1.\nCELAS2,24,1.,9,1\n' " expected finite mass properties, found mass 3, centre of mass \(3\.3+e\+199"
 bad rbarloop 'GRID,3,,2.,0.,0.\nGRID,4,,3.,0.,0.\nRBAR,51,3,4,123456\nRBE2,52,4,123456,3\n' \
   "$((L + 2)):9: RBAR 51: independent grid 3 is dependent on its own dependent grids through a loop of RBE2/RBAR elements"
 echo "cli_body_deck: ok"

@@ -316,6 +316,36 @@ static fbStatus fb_compact(fbFeModel *m, int autospc, fbError *err) {
   return FB_OK;
 }
 
+/* K and M are finite: a diagonal term that overflowed (a coordinate, modulus, mass or WTMASS
+ * out of range) is bad input at its grid, not a model to solve. Off-diagonal terms of the
+ * positive semi-definite element matrices are bounded by the diagonal ones. */
+static fbStatus fb_check_finite(const fbFeModel *m, const fbBdfDeck *d, fbError *err) {
+  for (size_t i = 0; i < m->n; i++) {
+    double k = m->K[i * m->n + i], mm = m->M[i * m->n + i];
+    if (isfinite(k) && isfinite(mm)) continue;
+    const fbBdfGrid *g = &d->grids[m->dof_grid[i]];
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "%s:%d: GRID %d component %d: expected a finite stiffness and mass, found "
+                        "K %g, M %g (a coordinate, modulus, stiffness, mass or PARAM WTMASS out "
+                        "of range)",
+                        g->loc.file, g->loc.line, g->id, m->dof_comp[i], k, mm);
+  }
+  return FB_OK;
+}
+
+/* The mass properties are finite (grid coordinates or masses out of range overflow them). */
+static fbStatus fb_check_mass(const fbMassProps *mp, const fbBdfDeck *d, fbError *err) {
+  double sum = mp->mass + mp->cg[0] + mp->cg[1] + mp->cg[2];
+  for (int p = 0; p < 9; p++)
+    sum += mp->I_cg[p / 3][p % 3];
+  if (isfinite(sum)) return FB_OK;
+  return fb_error_set(err, FB_ERR_INPUT,
+                      "%s: expected finite mass properties, found mass %g, centre of mass (%g, %g, "
+                      "%g), inertia trace %g (grid coordinates or masses out of range)",
+                      d->nfiles ? d->files[0] : "deck", mp->mass, mp->cg[0], mp->cg[1], mp->cg[2],
+                      mp->I_cg[0][0] + mp->I_cg[1][1] + mp->I_cg[2][2]);
+}
+
 void fb_mass_props_from_rigid(const double Mrr[6][6], fbMassProps *mp) {
   memset(mp, 0, sizeof *mp);
   double m = Mrr[0][0];
@@ -393,12 +423,17 @@ fbStatus fb_fe_build(const fbBdfDeck *d, const fbFeOptions *opt, fbFeModel **out
     fb_asm_conm1(&a, d);
     st = fb_compact(m, d->autospc, err);
   }
+  if (st == FB_OK) st = fb_check_finite(m, d, err);
   if (st == FB_OK) st = fb_lines(m, d, err);
   if (st != FB_OK) {
     fb_fe_free(m);
     return st;
   }
   fb_mass_props_from_rigid((const double(*)[6])a.Mrr, &m->mass);
+  if (fb_check_mass(&m->mass, d, err) != FB_OK) {
+    fb_fe_free(m);
+    return FB_ERR_INPUT;
+  }
   *out = m;
   return FB_OK;
 }
