@@ -348,21 +348,24 @@ static fbStatus fb_control(fbBdfParse *p, fbBdfCard *c, const char *buf, const c
   return fb_card_start(c, buf, file, line, -1, err) ? fb_bdf_card(p, c, err) : err->status;
 }
 
+/* 1 if text has a BEGIN BULK or a CEND line (either of the two may be in an INCLUDE). */
+static int fb_has_control(const char *text) {
+  for (const char *q = text; *q;) {
+    if (fb_is_begin_bulk(q) || fb_is_cend(q)) return 1;
+    const char *nl = strchr(q, '\n');
+    if (!nl) break;
+    q = nl + 1;
+  }
+  return 0;
+}
+
 /* Lex one file: the top file (top 1) starts in the executive control when a BEGIN BULK or
  * CEND line is in it, else in the bulk data; an included file goes on in the section of its
  * INCLUDE. */
 static fbStatus fb_lex_text(fbBdfParse *p, const char *text, const char *file, const char *base_dir,
                             int top, fbError *err) {
-  int has_control = 0; /* a BEGIN BULK or CEND line (either may be in an INCLUDE) */
-  if (top) {
-    for (const char *q = text; *q;) {
-      if (fb_is_begin_bulk(q) || fb_is_cend(q)) has_control = 1;
-      const char *nl = strchr(q, '\n');
-      if (!nl) break;
-      q = nl + 1;
-    }
-    p->in_bulk = !has_control, p->in_case = 0;
-  }
+  int has_control = top && fb_has_control(text);
+  if (top) p->in_bulk = !has_control, p->in_case = 0;
   fbBdfCard c = {0};
   int open = 0, line = 0, is_comment, too_long;
   fbStatus st = FB_OK;
