@@ -8,5 +8,6 @@ target_sources(flexbody PRIVATE
   bdf_bush.c
   bdf_rbe3.c
   bdf_shell.c
+  bdf_rbar.c
   punch.c)
 target_include_directories(flexbody PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

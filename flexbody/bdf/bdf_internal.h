@@ -30,7 +30,9 @@ typedef struct fbBdfParse {
   size_t cap_shell, cap_pshell;                             /* CQUAD4/CTRIA3 and PSHELL */
   int group;                                                /* open group, -1 none */
   int depth;                                                /* INCLUDE depth */
-  int done;                                                 /* ENDDATA seen */
+  int in_bulk, in_case; /* the section being read (kept across INCLUDEs): bulk data; case
+                           control (else executive control) */
+  int done;             /* ENDDATA seen */
   int ctl_cont;         /* the previous control line ended with ',' (continued) */
   int ctl_plot;         /* inside an OUTPUT(PLOT/XYPLOT/...) section */
   int nsubcase;         /* SUBCASEs met */
@@ -88,6 +90,12 @@ int fb_bdf_is_int(const fbBdfCard *c, size_t i);
 int fb_bdf_is_real(const fbBdfCard *c, size_t i);
 /* Parse NASTRAN real text ("1.0", "2.59-3", "1.D+3", ".5"); 0 on failure. */
 int fb_bdf_parse_real(const char *s, double *v);
+/* Where field i of c is (absent: just after the card's last field). */
+fbBdfAt fb_bdf_at(const fbBdfCard *c, size_t i);
+/* The error of a field referring to a card that is not in the deck:
+ * "file:line:col: CARD EID field N (WHAT): expected a defined KIND, found ID". */
+fbStatus fb_bdf_undefined(const char *file, fbBdfAt at, const char *card, int eid, const char *what,
+                          const char *kind, int id, fbError *err);
 /* Set an input error located at field i of c. */
 fbStatus fb_bdf_field_error(const fbBdfCard *c, size_t i, const char *what, const char *expected,
                             fbError *err);
@@ -98,4 +106,6 @@ fbStatus fb_bdf_dofs(const fbBdfCard *c, size_t i, const char *what, int zero_ok
 /* The RBE3 card and the check of its grids after all cards (bdf_rbe3.c). */
 fbStatus fb_bdf_card_rbe3(fbBdfParse *p, const fbBdfCard *c, fbError *err);
 fbStatus fb_bdf_rbe3_finish(const fbBdfDeck *d, fbError *err);
+/* The RBAR card, read as the RBE2 it equals (bdf_rbar.c). */
+fbStatus fb_bdf_card_rbar(fbBdfParse *p, const fbBdfCard *c, fbError *err);
 #endif
