@@ -5,6 +5,7 @@ project(flexride VERSION 0.1.0 LANGUAGES C)
 option(FLEXRIDE_BUILD_TESTS "Build the test suite" ON)
 option(FLEXRIDE_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(FLEXRIDE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(FLEXRIDE_WITH_SLEPC "Sparse eigen solver on SLEPc/PETSc (MUMPS) and MPI" ON)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -44,6 +45,14 @@ pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 find_library(OPENBLAS_LIB NAMES openblas REQUIRED)
+# SLEPc on PETSc (Debian libslepc-real-dev; PETSc brings MUMPS and OpenMPI): the sparse eigen
+# solver of large bodies, on one process or under mpirun. Off: the dense solver alone.
+if(FLEXRIDE_WITH_SLEPC)
+  pkg_check_modules(SLEPC REQUIRED IMPORTED_TARGET slepc PETSc)
+  pkg_search_module(MPIC REQUIRED IMPORTED_TARGET mpi ompi-c)
+  find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec)
+  set(FLEXRIDE_PC_SLEPC " slepc PETSc ${MPIC_MODULE_NAME}")
+endif()
 
 # ODE must be the double-precision build: checked here and again at run time.
 include(CheckCSourceCompiles)

@@ -18,6 +18,10 @@ target_include_directories(flexbody PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(flexbody PUBLIC m PRIVATE PkgConfig::LAPACKE ${OPENBLAS_LIB} flexride_sundials)
+if(FLEXRIDE_WITH_SLEPC)
+  target_compile_definitions(flexbody PRIVATE FB_HAVE_SLEPC=1)
+  target_link_libraries(flexbody PRIVATE PkgConfig::SLEPC PkgConfig::MPIC)
+endif()
 install(TARGETS flexbody flexride_sundials EXPORT flexrideTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/flexbody DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

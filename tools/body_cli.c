@@ -102,8 +102,9 @@ frStatus fr_body_cli_check_modes(const char *cmd, const char *what, const frBody
     for (size_t k = 0; k < nifc; k++)
       at_ifc |= fe->grid_id[fe->dof_grid[i]] == ifc[k];
     nb += at_ifc;
-    nmass += fe->M[i * fe->n + i] > 0;
-    noff += !at_ifc && fe->M[i * fe->n + i] > 0;
+    int has_mass = fb_fe_diag(fe, i, 1) > 0;
+    nmass += has_mass;
+    noff += !at_ifc && has_mass;
   }
   size_t most = nmass, room = nmass > nb ? nmass - nb : 0; /* room: beside the interface */
   if (nifc) most = noff < room ? noff : room;

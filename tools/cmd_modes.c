@@ -15,7 +15,8 @@
 static const char fr_modes_help[] =
     "BODY.bdf [--out DIR] [--modes N] [--method free|cb] [--interface ID,ID,...] [--punch PCH]\n"
     "         [--nodes ID,ID,... | --all-nodes] [--scale GROUP=FACTOR]...\n"
-    "         [--constrained | --free] [--write-punch] [--residual-vector [--blocks B]]\n\n"
+    "         [--constrained | --free] [--write-punch] [--residual-vector [--blocks B]]\n"
+    "         [--solver auto|dense|sparse] [--export-mtx DIR]\n\n"
     "Normal modes of a flexible body from a NASTRAN bulk-data deck. Free-free unless the case\n"
     "control selects an SPC set (below): the six rigid-body modes are found (an error if not\n"
     "six) and listed first. --modes N: elastic\n"
@@ -35,7 +36,12 @@ static const char fr_modes_help[] =
     "shapes re-normalised to unit modal mass when every grid is punched).\n"
     "--residual-vector (free modes) appends residual modes for unit loads x, y, z at the\n"
     "interface nodes (default 9001-9004): B blocks (default 2) of Krylov vectors of the dropped\n"
-    "modes' flexibility, reduced in each band of uniform default damping (see flexride frf).\n";
+    "modes' flexibility, reduced in each band of uniform default damping (see flexride frf).\n"
+    "--solver: dense (LAPACKE, models up to 10000 DOFs), sparse (SLEPc Krylov-Schur, shift-\n"
+    "and-invert on a MUMPS factor; the rigid modes exact from the geometry; also as mpirun -n N\n"
+    "flexride modes ..., rank 0 writes) or auto (default: dense up to 10000 DOFs, else sparse).\n"
+    "--export-mtx DIR writes K and M over the analysis DOFs as DIR/K.mtx and DIR/M.mtx\n"
+    "(Matrix Market, symmetric) for another solver (tools/bench_modes_scipy.py).\n";
 
 /* Orthogonality residuals above which punched modes are not those of the deck. */
 #define FR_MODES_PUNCH_ORTHO 1e-3
@@ -50,6 +56,8 @@ typedef struct frModesCli {
   size_t blocks; /* --blocks (residual modes) */
   int ifc[FR_BODY_MAX_IDS], nodes[FR_BODY_MAX_IDS];
   size_t nifc, nnodes;
+  fbModesSolver solver;   /* --solver */
+  const char *export_mtx; /* --export-mtx DIR */
 } frModesCli;
 
 static int fr_modes_args_check(frModesCli *r);
@@ -76,7 +84,7 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
     }
     if (o[0] == '-' && strcmp(o, "--out") && strcmp(o, "--modes") && strcmp(o, "--method") &&
         strcmp(o, "--interface") && strcmp(o, "--nodes") && strcmp(o, "--punch") &&
-        strcmp(o, "--blocks"))
+        strcmp(o, "--blocks") && strcmp(o, "--solver") && strcmp(o, "--export-mtx"))
       return fr_cli_usage("modes", "unknown option '%s'", o);
     if (o[0] != '-') {
       if (r->body.path) return fr_cli_usage("modes", "unexpected argument '%s'", o);
@@ -87,6 +95,16 @@ static int fr_modes_args(int argc, char **argv, frModesCli *r) {
     const char *v = argv[++i];
     if (!strcmp(o, "--out")) {
       r->out = v;
+    } else if (!strcmp(o, "--export-mtx")) {
+      r->export_mtx = v;
+    } else if (!strcmp(o, "--solver")) {
+      static const char *const names[] = {"auto", "dense", "sparse"};
+      int k = 0;
+      while (k < 3 && strcmp(v, names[k]))
+        k++;
+      if (k == 3)
+        return fr_cli_usage("modes", "--solver: expected auto, dense or sparse, found '%s'", v);
+      r->solver = (fbModesSolver)k;
     } else if (!strcmp(o, "--punch")) {
       r->punch = v;
     } else if (!strcmp(o, "--modes") || !strcmp(o, "--blocks")) {
@@ -121,6 +139,11 @@ static int fr_modes_args_check(frModesCli *r) {
     return fr_cli_usage("modes", "--constrained and --method cb exclude each other");
   if (r->blocks && !r->residual)
     return fr_cli_usage("modes", "--blocks: only with --residual-vector");
+  if (r->solver && (r->cb || r->punch))
+    return fr_cli_usage("modes", "--solver: the free or constrained modes of the deck only (not "
+                                 "with --method cb or --punch)");
+  if (r->export_mtx && !r->export_mtx[0])
+    return fr_cli_usage("modes", "--export-mtx: expected a folder");
   if (r->residual && (r->cb || r->punch || r->body.constrained))
     return fr_cli_usage("modes", "--residual-vector: free-free modes of the deck only (not with "
                                  "--method cb, --punch or --constrained)");
@@ -256,6 +279,7 @@ static frStatus fr_modes_solve(frModesCli *r, const fbFeModel *fe, fbModal **m, 
   fbModesOptions o = fb_modes_options_default();
   o.nmodes = r->nmodes;
   o.free_free = !r->body.constrained;
+  o.solver = r->solver;
   fbError fe_err;
   if (r->cb) {
     if (!r->nifc) { /* the strut mounts */
@@ -348,6 +372,18 @@ static frStatus fr_modes_import_check(const frModesCli *r, const fbModal *m, frE
   return FR_OK;
 }
 
+/* K and M in Matrix Market into the folder dir. */
+static frStatus fr_modes_export(const char *dir, const fbFeModel *fe, frError *err) {
+  char kp[4096], mp[4096];
+  frStatus st = fr_mkdir_p(dir, err);
+  if (st == FR_OK) st = fr_path_join(kp, sizeof kp, dir, "K.mtx", err);
+  if (st == FR_OK) st = fr_path_join(mp, sizeof mp, dir, "M.mtx", err);
+  fbError fe_err;
+  if (st == FR_OK && fb_fe_write_mtx(fe, kp, mp, &fe_err) != FB_OK)
+    st = fr_error_from_fb(err, &fe_err);
+  return st;
+}
+
 /* The command's own output files (a rerun removes those it does not write again). */
 static const char *const fr_modes_outputs[] = {"modes.csv", "body.fbm", "modes.vtk", "modes.pch",
                                                NULL};
@@ -390,22 +426,25 @@ static int fr_modes_main(int argc, char **argv, const frCli *cli) {
     }
   if (!r.nmodes) r.nmodes = r.cb ? 40 : 20;
   if (st == FR_OK) st = fr_modes_check(&r, fe, given, nd_from_deck, &err);
+  /* under mpirun every rank solves, rank 0 writes */
+  int writer = fb_parallel_rank() == 0;
+  if (st == FR_OK && r.export_mtx && writer) st = fr_modes_export(r.export_mtx, fe, &err);
   /* the output folder made and tested before the solve; the files go to its staging folder
      and appear together, or not at all */
   frOutStage stage;
-  int staged = st == FR_OK && (st = fr_cli_stage_begin(&stage, r.out, &err)) == FR_OK;
+  int staged = st == FR_OK && writer && (st = fr_cli_stage_begin(&stage, r.out, &err)) == FR_OK;
   fr_progress_update(&pg, 0.2);
   if (st == FR_OK)
     st = r.punch ? fr_modes_import(&r, fe, &m, &err) : fr_modes_solve(&r, fe, &m, &cutoff, &err);
   if (st == FR_OK && r.punch) st = fr_modes_import_check(&r, m, &err);
   fr_progress_update(&pg, 0.8);
-  if (st == FR_OK) st = fr_modes_write(stage.stage, &r, fe, m, &err);
-  if (st == FR_OK)
+  if (st == FR_OK && staged) st = fr_modes_write(stage.stage, &r, fe, m, &err);
+  if (st == FR_OK && staged)
     st = fr_cli_stage_publish(&stage, fr_modes_outputs, &err);
   else if (staged)
     fr_cli_stage_abort(&stage);
   fr_progress_end(&pg);
-  if (st == FR_OK && !cli->quiet) fr_modes_print(&r, deck, fe, m, cutoff);
+  if (st == FR_OK && !cli->quiet && writer) fr_modes_print(&r, deck, fe, m, cutoff);
   fb_modal_free(m);
   fb_fe_free(fe);
   fb_bdf_free(deck);

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 what=${1:-main}
 jobs=${FLEXRIDE_JOBS:-2}
 
-packages=(build-essential cmake pkg-config libode-dev libccd-dev libsundials-dev
+packages=(build-essential cmake pkg-config libode-dev libccd-dev libsundials-dev libslepc-real-dev
           liblapacke-dev libopenblas-dev libfyaml-dev libjansson-dev libcmocka-dev gnuplot-nox)
 missing=()
 for p in "${packages[@]}"; do

@@ -314,10 +314,13 @@ fbStatus fb_modal_attach_model(fbModal *m, const fbFeModel *fe, int normalise, f
     for (size_t i = 0; i < fe->n; i++)
       x[i] = fb_modal_phi(m, j, (size_t)at[fe->dof_grid[i]], fe->dof_comp[i] - 1);
     double gm = 0;
+    if (!fe->M) fb_fe_spmv(fe, 1, x, Mx);
     for (size_t i = 0; i < fe->n; i++) {
-      Mx[i] = 0;
-      for (size_t q = 0; q < fe->n; q++)
-        Mx[i] += fe->M[i * fe->n + q] * x[q];
+      if (fe->M) {
+        Mx[i] = 0;
+        for (size_t q = 0; q < fe->n; q++)
+          Mx[i] += fe->M[i * fe->n + q] * x[q];
+      }
       gm += x[i] * Mx[i];
     }
     if (!(gm > 0)) {

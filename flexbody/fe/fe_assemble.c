@@ -1,7 +1,7 @@
 /* FE assembly: element matrices (beams, scalar springs, CBUSH, CONM2) in the basic frame scattered
- * through the DOF terms (the CD-frame transformation T^T K T) into dense K and M over the
- * independent DOFs; singular DOFs removed as AUTOSPC does; mass
- * properties from the rigid-body motions of the unconstrained model. */
+ * through the DOF terms (the CD-frame transformation T^T K T) into sparse K and M over the
+ * independent DOFs (fe_sparse.c; dense copies for small models); singular DOFs removed as AUTOSPC
+ * does; mass properties from the rigid-body motions of the unconstrained model. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +15,7 @@ fbFeOptions fb_fe_options_default(void) {
   memset(&o, 0, sizeof o);
   o.spc_set = -1;
   o.coupmass = -1;
+  o.dense = -1;
   return o;
 }
 
@@ -28,15 +29,15 @@ void fb_fe_rigid_row(const double *x, int c, double *D) {
 
 typedef struct fbAsm {
   fbFeModel *m;
-  double Mrr[6][6]; /* rigid-body mass about the origin, accumulated */
+  fbSpAsm sp;       /* the sparse assembly and its pass */
+  double Mrr[6][6]; /* rigid-body mass about the origin, accumulated (last pass) */
 } fbAsm;
 
-/* Scatter an element matrix over full grid DOFs fd[nd] into A (n x n); mass matrices also
- * feed the rigid-body mass. */
+/* Scatter an element matrix over full grid DOFs fd[nd] (nd <= FB_FE_MAXND) into the sparse K or
+ * M through the DOF terms; mass matrices also feed the rigid-body mass. */
 static void fb_scatter(fbAsm *a, const size_t *fd, int nd, const double *ke, int is_mass) {
+  FB_ASSERT(nd <= FB_FE_MAXND);
   fbFeModel *m = a->m;
-  double *A = is_mass ? m->M : m->K;
-  size_t n = m->n;
   for (int i = 0; i < nd; i++) {
     const fbFeTerm *ti = &m->terms[fd[i] * FB_FE_MAXTERM];
     for (int j = 0; j < nd; j++) {
@@ -46,12 +47,13 @@ static void fb_scatter(fbAsm *a, const size_t *fd, int nd, const double *ke, int
       for (int p = 0; p < FB_FE_MAXTERM; p++) {
         if (ti[p].idx < 0) continue;
         for (int q = 0; q < FB_FE_MAXTERM; q++)
-          if (tj[q].idx >= 0) A[(size_t)ti[p].idx * n + (size_t)tj[q].idx] += ti[p].c * tj[q].c * v;
+          if (tj[q].idx >= 0)
+            fb_sp_add(&a->sp, ti[p].idx, tj[q].idx, ti[p].c * tj[q].c * v, is_mass);
       }
     }
   }
-  if (!is_mass) return;
-  double D[12][6];
+  if (!is_mass || a->sp.pass != FB_SP_ADD) return;
+  double D[FB_FE_MAXND][6];
   for (int i = 0; i < nd; i++)
     fb_fe_rigid_row(&m->xyz[3 * (fd[i] / 6)], (int)(fd[i] % 6), D[i]);
   for (int i = 0; i < nd; i++)
@@ -215,7 +217,7 @@ static void fb_asm_springs(fbAsm *a, const fbBdfDeck *d) {
     for (int p = 0; p < nt; p++)
       for (int q = 0; q < nt; q++)
         if (t[p].idx >= 0 && t[q].idx >= 0)
-          m->K[(size_t)t[p].idx * m->n + (size_t)t[q].idx] += t[p].c * t[q].c * s->k;
+          fb_sp_add(&a->sp, t[p].idx, t[q].idx, t[p].c * t[q].c * s->k, 0);
   }
 }
 
@@ -283,7 +285,7 @@ static fbStatus fb_compact(fbFeModel *m, int autospc, fbError *err) {
   int *map = malloc((n + 1) * sizeof *map);
   if (!map) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   for (size_t i = 0; i < n; i++) {
-    int dead = m->K[i * n + i] == 0.0 && m->M[i * n + i] == 0.0;
+    int dead = fb_fe_diag(m, i, 0) == 0.0 && fb_fe_diag(m, i, 1) == 0.0;
     if (dead && !autospc) {
       free(map);
       return fb_error_set(err, FB_ERR_INPUT,
@@ -297,13 +299,9 @@ static fbStatus fb_compact(fbFeModel *m, int autospc, fbError *err) {
     free(map);
     return FB_OK;
   }
+  fb_fe_sparse_compact(&m->S, n, map);
   for (size_t i = 0; i < n; i++) {
     if (map[i] < 0) continue;
-    for (size_t j = 0; j < n; j++) {
-      if (map[j] < 0) continue;
-      m->K[(size_t)map[i] * k + (size_t)map[j]] = m->K[i * n + j];
-      m->M[(size_t)map[i] * k + (size_t)map[j]] = m->M[i * n + j];
-    }
     m->dof_grid[map[i]] = m->dof_grid[i];
     m->dof_comp[map[i]] = m->dof_comp[i];
     memmove(&m->dof_axis[3 * (size_t)map[i]], &m->dof_axis[3 * i], 3 * sizeof *m->dof_axis);
@@ -329,6 +327,17 @@ void fb_mass_props_from_rigid(const double Mrr[6][6], fbMassProps *mp) {
   for (int p = 0; p < 3; p++)
     for (int q = 0; q < 3; q++)
       mp->I_cg[p][q] = Mrr[3 + p][3 + q] - m * ((p == q ? c2 : 0.0) - c[p] * c[q]);
+}
+
+/* Every element's matrices, through fb_scatter (one pass of the sparse assembly). */
+static fbStatus fb_asm_elements(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o, fbError *err) {
+  fbStatus st = fb_asm_beams(a, d, o, err);
+  if (st != FB_OK) return st;
+  fb_asm_springs(a, d);
+  fb_asm_bushes(a, d);
+  fb_asm_conm2(a, d);
+  fb_asm_conm1(a, d);
+  return FB_OK;
 }
 
 static fbStatus fb_lines(fbFeModel *m, const fbBdfDeck *d, fbError *err) {
@@ -376,23 +385,19 @@ fbStatus fb_fe_build(const fbBdfDeck *d, const fbFeOptions *opt, fbFeModel **out
   }
   if (st == FB_OK) st = fb_fe_dofs(d, &o, m, err);
   if (st == FB_OK && m->n == 0) st = fb_error_set(err, FB_ERR_INPUT, "model has no free DOF");
-  if (st == FB_OK) {
-    m->K = calloc(m->n * m->n, sizeof *m->K);
-    m->M = calloc(m->n * m->n, sizeof *m->M);
-    if (!m->K || !m->M)
-      st = fb_error_set(err, FB_ERR_NOMEM, "out of memory for %zu x %zu matrices", m->n, m->n);
-  }
   fbAsm a;
   memset(&a, 0, sizeof a);
   a.m = m;
-  if (st == FB_OK) st = fb_asm_beams(&a, d, &o, err);
-  if (st == FB_OK) {
-    fb_asm_springs(&a, d);
-    fb_asm_bushes(&a, d);
-    fb_asm_conm2(&a, d);
-    fb_asm_conm1(&a, d);
-    st = fb_compact(m, d->autospc, err);
+  if (st == FB_OK) st = fb_sp_begin(&a.sp, &m->S, m->n, err);
+  for (int pass = FB_SP_COUNT; st == FB_OK && pass <= FB_SP_ADD; pass++) {
+    memset(a.Mrr, 0, sizeof a.Mrr);
+    st = fb_asm_elements(&a, d, &o, err);
+    if (st == FB_OK) st = fb_sp_next(&a.sp, err);
   }
+  fb_sp_end(&a.sp);
+  if (st == FB_OK) st = fb_compact(m, d->autospc, err);
+  if (st == FB_OK && (o.dense > 0 || (o.dense < 0 && m->n <= FB_FE_DENSE_MAX_DOF)))
+    st = fb_fe_sparse_dense(&m->S, m->n, &m->K, &m->M, err);
   if (st == FB_OK) st = fb_lines(m, d, err);
   if (st != FB_OK) {
     fb_fe_free(m);
@@ -414,6 +419,7 @@ void fb_fe_free(fbFeModel *m) {
   free(m->dof_axis);
   free(m->K);
   free(m->M);
+  fb_fe_sparse_free(&m->S);
   free(m->lines);
   free(m);
 }

@@ -4,6 +4,34 @@
 
 #include "flexbody/fe.h"
 
+/* Most DOFs of one element matrix entering fb_scatter (a 4-grid shell: 24). */
+#define FB_FE_MAXND 24
+
+/* Sparse assembly in three passes over the same element loops (fe_sparse.c): count the
+ * contributions of each row, list their columns, then (the pattern sorted and merged) add the
+ * values in element order, as a dense matrix would sum them. */
+enum { FB_SP_COUNT, FB_SP_LIST, FB_SP_ADD };
+typedef struct fbSpAsm {
+  int pass;      /* FB_SP_COUNT, FB_SP_LIST or FB_SP_ADD */
+  size_t n;      /* rows */
+  size_t *start; /* first raw column of each row (n + 1) */
+  size_t *fill;  /* contributions counted / listed so far per row (n) */
+  int *raw;      /* the listed columns, row by row, repeats included */
+  fbFeSparse *S; /* the matrices built */
+} fbSpAsm;
+
+fbStatus fb_sp_begin(fbSpAsm *a, fbFeSparse *S, size_t n, fbError *err);
+/* One contribution v to entry (i, j) of K or M (is_mass). */
+void fb_sp_add(fbSpAsm *a, int i, int j, double v, int is_mass);
+/* End of a pass: the raw lists allocated (after COUNT), the pattern built (after LIST). */
+fbStatus fb_sp_next(fbSpAsm *a, fbError *err);
+void fb_sp_end(fbSpAsm *a);
+void fb_fe_sparse_free(fbFeSparse *S);
+/* Keep the rows and columns i with map[i] >= 0, renumbered to map[i] (ascending in i). */
+void fb_fe_sparse_compact(fbFeSparse *S, size_t n, const int *map);
+/* Dense row-major copies of K and M (n x n). */
+fbStatus fb_fe_sparse_dense(const fbFeSparse *S, size_t n, double **K, double **M, fbError *err);
+
 /* Build the grid DOF -> independent DOF terms, dof_grid, dof_comp and n. */
 fbStatus fb_fe_dofs(const fbBdfDeck *d, const fbFeOptions *o, fbFeModel *m, fbError *err);
 

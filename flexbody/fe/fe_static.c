@@ -213,6 +213,7 @@ fbStatus fb_fe_inertia_relief(const fbFeModel *fe, const int *load_ids, const do
   if (fe->n <= 6)
     return fb_error_set(err, FB_ERR_INPUT,
                         "inertia relief: expected a model of more than 6 DOFs, found %zu", fe->n);
+  if (fb_fe_need_dense(fe, "inertia relief", err) != FB_OK) return err->status;
   fbStatus st = fb_ir_check_ids(fe, load_ids, nload, "load", err);
   if (st == FB_OK) st = fb_ir_check_ids(fe, out_ids, nout, "output", err);
   if (st != FB_OK) return st;

@@ -75,6 +75,7 @@ fbStatus fb_frf_modal(const fbModal *m, fbFrfPoint in, const fbFrfPoint *out, si
 fbStatus fb_frf_direct_init(const fbFeModel *fe, fbFrfDirect *d, fbError *err) {
   memset(d, 0, sizeof *d);
   d->fe = fe;
+  if (fb_fe_need_dense(fe, "direct FRF", err) != FB_OK) return err->status;
   size_t n = fe->n;
   double shift = pow(FB_TWO_PI * 10.0, 2);
   double *A = malloc(n * n * sizeof *A), *B = malloc(n * n * sizeof *B);

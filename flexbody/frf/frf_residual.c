@@ -66,6 +66,7 @@ void fb_eflex_free(fbElasticFlex *g) {
 }
 
 fbStatus fb_eflex_init(const fbFeModel *fe, const fbModal *m, fbElasticFlex *g, fbError *err) {
+  if (fb_fe_need_dense(fe, "residual flexibility", err) != FB_OK) return err->status;
   size_t n = fe->n;
   g->n = n;
   g->Kt = malloc(n * n * sizeof *g->Kt), g->R = malloc(6 * n * sizeof *g->R);

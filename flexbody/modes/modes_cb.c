@@ -105,6 +105,7 @@ fbStatus fb_modes_craig_bampton(const fbFeModel *fe, const fbModesOptions *opt, 
                                 double *cutoff_hz, fbError *err) {
   FB_ASSERT(fe && opt && out);
   *out = NULL;
+  if (fb_fe_need_dense(fe, "Craig-Bampton", err) != FB_OK) return err->status;
   fbModesOptions o = *opt;
   o.free_free = 1;
   size_t n = fe->n, nb = 0;

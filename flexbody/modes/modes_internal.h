@@ -29,6 +29,15 @@ fbStatus fb_eig_lowest_krylov(const double *K, const double *M, size_t n, size_t
                               double shift, double *lambda, double *X, int *converged,
                               fbError *err);
 
+/* Sparse eigen solver (modes_sparse.c): nwant elastic eigenpairs of K x = lambda M x nearest
+ * above -shift into lambda[nrigid..] and columns nrigid.. of X (n x (nrigid + nwant),
+ * row-major), M-orthogonal to the nrigid deflation vectors R (n x nrigid, row-major). */
+fbStatus fb_eig_sparse(const fbFeModel *fe, size_t nwant, double shift, const double *R,
+                       size_t nrigid, double *lambda, double *X, fbError *err);
+/* The sparse path of fb_modes_solve (modes_solve_sparse.c). */
+fbStatus fb_modes_solve_sparse(const fbFeModel *fe, const fbModesOptions *o, fbModal **out,
+                               fbError *err);
+
 /* Text files of modes (modal file, punch): the next blank-separated token of line s at or
  * after *pos: *start its first character, *pos moved past it; returns its length (0 at the
  * end of the line). */

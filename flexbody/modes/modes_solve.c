@@ -18,6 +18,7 @@ fbModesOptions fb_modes_options_default(void) {
   o.free_free = 1;
   o.rigid_tol_hz = 0.5;
   o.shift_hz = 10.0;
+  o.solver = FB_SOLVER_AUTO;
   return o;
 }
 
@@ -126,6 +127,28 @@ fbStatus fb_eig_lowest(const double *K, const double *M, size_t n, size_t nwant,
   return fb_eig_lowest_dense(K, M, n, nwant, shift, lambda, X, err);
 }
 
+/* T = A X (n x m, row-major) for A = K (pass 1) or M: dense when the model has it. */
+static void fb_ortho_product(const fbFeModel *fe, int pass, const double *X, size_t m, double *T) {
+  size_t n = fe->n;
+  const double *A = pass ? fe->K : fe->M;
+  if (A) {
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)m, (int)n, 1.0, A, (int)n,
+                X, (int)m, 0.0, T, (int)m);
+    return;
+  }
+  const fbFeSparse *S = &fe->S;
+  const double *v = pass ? S->K : S->M;
+  for (size_t i = 0; i < n; i++) {
+    double *t = &T[i * m];
+    memset(t, 0, m * sizeof *t);
+    for (size_t p = S->rowptr[i]; p < S->rowptr[i + 1]; p++) {
+      const double *x = &X[(size_t)S->col[p] * m];
+      for (size_t j = 0; j < m; j++)
+        t[j] += v[p] * x[j];
+    }
+  }
+}
+
 /* Orthogonality residuals of X (n x m, row-major) against M and K. */
 void fb_modes_ortho(const fbFeModel *fe, const double *X, size_t m, const double *lambda,
                     fbModal *out, fbError *err) {
@@ -141,9 +164,7 @@ void fb_modes_ortho(const fbFeModel *fe, const double *X, size_t m, const double
   for (size_t j = 0; j < m; j++)
     lmax = fmax(lmax, fabs(lambda[j]));
   for (int pass = 0; pass < 2; pass++) {
-    const double *A = pass ? fe->K : fe->M;
-    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)m, (int)n, 1.0, A, (int)n,
-                X, (int)m, 0.0, T, (int)m);
+    fb_ortho_product(fe, pass, X, m, T);
     cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)m, (int)m, (int)n, 1.0, X, (int)m, T,
                 (int)m, 0.0, G, (int)m);
     double r = 0;
@@ -240,6 +261,9 @@ fbStatus fb_modes_solve(const fbFeModel *fe, const fbModesOptions *opt, fbModal 
   FB_ASSERT(fe && out);
   *out = NULL;
   fbModesOptions o = opt ? *opt : fb_modes_options_default();
+  if (o.solver == FB_SOLVER_SPARSE || (o.solver == FB_SOLVER_AUTO && !fe->K))
+    return fb_modes_solve_sparse(fe, &o, out, err);
+  if (fb_fe_need_dense(fe, "dense eigen solver", err) != FB_OK) return err->status;
   size_t want = o.nmodes + (o.free_free ? 6 : 0);
   if (want > fe->n) want = fe->n;
   double *lambda = malloc(want * sizeof *lambda), *X = malloc(fe->n * want * sizeof *X);

@@ -66,7 +66,7 @@ static frStatus fr_body_modes(const frScenario *s, const frBodyRef *b, const fbB
   /* at most one mode per DOF with mass (M_ii > 0), six of them the rigid-body modes */
   size_t nmass = 0;
   for (size_t i = 0; i < fe->n; i++)
-    nmass += fe->M[i * fe->n + i] > 0;
+    nmass += fb_fe_diag(fe, i, 1) > 0;
   if (s->body.modes + 6 > (long)nmass)
     st = fr_error_set(err, FR_ERR_INPUT,
                       "%s: body.modes: expected at most %zu modes (the body model %s has %zu "

@@ -1,7 +1,8 @@
 /* FE model assembled from a bulk-data deck: 3-D beams (Euler-Bernoulli, Timoshenko shear from
  * the K factors), lumped or consistent mass, scalar springs, concentrated masses, RBE2 by
- * elimination, SPC and AUTOSPC. Dense symmetric K and M over the independent DOFs, and the mass
- * properties (grid point weight generator); the inertia-relief static solve. */
+ * elimination, SPC and AUTOSPC. Sparse symmetric K and M over the independent DOFs (dense copies
+ * too for small models), the mass properties (grid point weight generator); the inertia-relief
+ * static solve. */
 #ifndef FLEXBODY_FE_H
 #define FLEXBODY_FE_H
 
@@ -35,7 +36,12 @@ typedef struct fbFeOptions {
   const char *const *section_group; /* named groups whose beam sections are scaled (nsection) */
   const double *section_t;          /* factors on the wall thickness of those beams' sections [-]
                                        (nsection; see fb_fe_section_scaled) */
+  int dense; /* dense K and M too: -1 up to FB_FE_DENSE_MAX_DOF DOFs (default), 0 never, 1 always */
 } fbFeOptions;
+
+/* Models of up to this many independent DOFs get dense K and M by default (8 n^2 bytes each:
+ * 0.8 GB at the limit); larger ones are sparse only. */
+#define FB_FE_DENSE_MAX_DOF 10000
 
 /* The default options (case-control SPC, deck PARAMs). */
 fbFeOptions fb_fe_options_default(void);
@@ -50,6 +56,15 @@ typedef struct fbFeTerm {
  * its three translations and three rotations; an RBE3 reference with up to 8 grids' 123. */
 #define FB_FE_MAXTERM 24
 
+/* Sparse K and M on one pattern: compressed rows, both triangles, columns ascending in each
+ * row; entries summed in element order, so the dense copies are bit for bit the same. */
+typedef struct fbFeSparse {
+  size_t nnz;     /* stored entries */
+  size_t *rowptr; /* start of each row's entries (n + 1) */
+  int *col;       /* column of each entry (nnz) */
+  double *K, *M;  /* stiffness and mass values [SI] (nnz) */
+} fbFeSparse;
+
 typedef struct fbFeModel {
   size_t ngrid;      /* grids in the deck */
   int *grid_id;      /* grid ids (ngrid), ascending */
@@ -62,7 +77,9 @@ typedef struct fbFeModel {
   int *dof_comp;     /* component 1..6 of each independent DOF in its grid's CD frame (n) */
   double *dof_axis;  /* direction of each independent DOF in basic (n x 3): a translation
                         (dof_comp 1-3) or a rotation (4-6) along it */
-  double *K, *M;     /* stiffness and mass, dense symmetric row-major (n x n) [SI] */
+  fbFeSparse S;      /* stiffness and mass, sparse (always) */
+  double *K, *M;     /* stiffness and mass, dense symmetric row-major (n x n) [SI]; NULL above
+                        FB_FE_DENSE_MAX_DOF unless asked for (fbFeOptions.dense) */
   size_t nline;      /* element lines (beams, springs between grids, RBE2 legs) for plots */
   int (*lines)[2];   /* grid index pairs (nline) */
   fbMassProps mass;  /* mass properties of the unconstrained model */
@@ -74,6 +91,17 @@ typedef struct fbFeModel {
 fbStatus fb_fe_build(const fbBdfDeck *deck, const fbFeOptions *opt, fbFeModel **model,
                      fbError *err);
 void fb_fe_free(fbFeModel *m);
+
+/* FB_OK when the model has dense K and M, else FB_ERR_INPUT naming `what` (the computation
+ * that needs them) and the DOF count. */
+fbStatus fb_fe_need_dense(const fbFeModel *m, const char *what, fbError *err);
+/* Diagonal entry i of M (is_mass) or K, from the sparse matrices. */
+double fb_fe_diag(const fbFeModel *m, size_t i, int is_mass);
+/* y = A x for A the sparse K (is_mass 0) or M (is_mass 1), x and y of length n. */
+void fb_fe_spmv(const fbFeModel *m, int is_mass, const double *x, double *y);
+/* Write K and M in Matrix Market (coordinate real symmetric, lower triangle, 1-based) to the
+ * files kpath and mpath. */
+fbStatus fb_fe_write_mtx(const fbFeModel *m, const char *kpath, const char *mpath, fbError *err);
 
 /* Index of a grid id in the model, -1 if absent. */
 long fb_fe_grid_index(const fbFeModel *m, int id);

@@ -1,0 +1,211 @@
+/* Normal modes of a large model by SLEPc: Krylov-Schur on the shift-inverted pencil, the shift
+ * below the spectrum (K - sigma M positive definite, sigma = -(2 pi shift_hz)^2, as the dense
+ * path's B = K + s M), factored by MUMPS (LDL^T, sequential fill-reducing ordering); the six
+ * rigid-body motions of a free body from the geometry, M-orthonormalised, as the deflation
+ * space, so that the elastic modes come out M-orthogonal to them. Runs on one process or under
+ * mpirun (rows split over the ranks, every rank gets the whole result). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "flexbody/fb_math.h"
+#include "modes_internal.h"
+
+#ifndef FB_HAVE_SLEPC
+int fb_parallel_rank(void) { return 0; }
+int fb_parallel_size(void) { return 1; }
+fbStatus fb_eig_sparse(const fbFeModel *fe, size_t nwant, double shift, const double *R,
+                       size_t nrigid, double *lambda, double *X, fbError *err) {
+  (void)fe, (void)nwant, (void)shift, (void)R, (void)nrigid, (void)lambda, (void)X;
+  return fb_error_set(err, FB_ERR_INPUT,
+                      "sparse eigen solver: expected a build with SLEPc (FLEXRIDE_WITH_SLEPC), "
+                      "found none");
+}
+#else
+#include <slepceps.h>
+
+static void fb_slepc_finalize(void) { SlepcFinalize(); }
+
+/* SLEPc (and PETSc, MPI) started once per process; PETSc errors returned, never printed. */
+static fbStatus fb_slepc_init(fbError *err) {
+  PetscBool up = PETSC_FALSE;
+  SlepcInitialized(&up);
+  if (up) return FB_OK;
+  PetscOptionsSetValue(NULL, "-no_signal_handler", NULL);
+  if (SlepcInitializeNoArguments() != 0)
+    return fb_error_set(err, FB_ERR_SOLVER, "sparse eigen solver: SLEPc failed to start");
+  PetscPushErrorHandler(PetscReturnErrorHandler, NULL);
+  atexit(fb_slepc_finalize);
+  return FB_OK;
+}
+
+int fb_parallel_rank(void) {
+  PetscBool up = PETSC_FALSE;
+  SlepcInitialized(&up);
+  if (up) {
+    PetscMPIInt r = 0;
+    MPI_Comm_rank(PETSC_COMM_WORLD, &r);
+    return r;
+  }
+  static const char *const env[] = {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK", NULL};
+  for (int k = 0; env[k]; k++) /* launched by mpirun, before the solver started MPI */
+    if (getenv(env[k])) return atoi(getenv(env[k]));
+  return 0;
+}
+
+int fb_parallel_size(void) {
+  PetscBool up = PETSC_FALSE;
+  SlepcInitialized(&up);
+  PetscMPIInt s = 1;
+  if (up) MPI_Comm_size(PETSC_COMM_WORLD, &s);
+  return s;
+}
+
+/* This rank's rows [r0, r0 + nl) of K or M (is_mass) as a PETSc AIJ matrix, symmetric. */
+static PetscErrorCode fb_petsc_mat(const fbFeModel *fe, int is_mass, PetscInt r0, PetscInt nl,
+                                   Mat *A) {
+  const fbFeSparse *S = &fe->S;
+  PetscInt N = (PetscInt)fe->n, *ii, *jj;
+  PetscScalar *vv;
+  size_t b = S->rowptr[r0], nz = S->rowptr[r0 + nl] - b;
+  PetscCall(PetscMalloc3(nl + 1, &ii, nz + 1, &jj, nz + 1, &vv));
+  for (PetscInt i = 0; i <= nl; i++)
+    ii[i] = (PetscInt)(S->rowptr[r0 + i] - b);
+  for (size_t p = 0; p < nz; p++)
+    jj[p] = S->col[b + p], vv[p] = (is_mass ? S->M : S->K)[b + p];
+  PetscCall(MatCreate(PETSC_COMM_WORLD, A));
+  PetscCall(MatSetSizes(*A, nl, nl, N, N));
+  PetscCall(MatSetType(*A, MATAIJ));
+  PetscCall(MatSeqAIJSetPreallocationCSR(*A, ii, jj, vv));
+  PetscCall(MatMPIAIJSetPreallocationCSR(*A, ii, jj, vv));
+  PetscCall(MatSetOption(*A, MAT_SYMMETRIC, PETSC_TRUE));
+  PetscCall(MatSetOption(*A, MAT_SYMMETRY_ETERNAL, PETSC_TRUE));
+  PetscCall(PetscFree3(ii, jj, vv));
+  return 0;
+}
+
+/* The six rigid vectors (R: n x 6 row-major) as distributed vectors. */
+static PetscErrorCode fb_petsc_rigid(Mat K, const double *R, size_t nrigid, Vec *V) {
+  PetscInt r0, r1;
+  for (size_t k = 0; k < nrigid; k++) {
+    PetscCall(MatCreateVecs(K, &V[k], NULL));
+    PetscCall(VecGetOwnershipRange(V[k], &r0, &r1));
+    PetscScalar *a;
+    PetscCall(VecGetArray(V[k], &a));
+    for (PetscInt i = r0; i < r1; i++)
+      a[i - r0] = R[(size_t)i * nrigid + k];
+    PetscCall(VecRestoreArray(V[k], &a));
+  }
+  return 0;
+}
+
+/* Krylov-Schur, shift-and-invert at the target, MUMPS Cholesky (LDL^T); options from
+ * PETSC_OPTIONS (-eps_*, -mat_mumps_*) on top. */
+static PetscErrorCode fb_petsc_eps(EPS eps, Mat K, Mat M, PetscInt nev, double target, Vec *V,
+                                   size_t nrigid) {
+  ST st;
+  KSP ksp;
+  PC pc;
+  PetscCall(EPSSetOperators(eps, K, M));
+  PetscCall(EPSSetProblemType(eps, EPS_GHEP));
+  PetscCall(EPSSetType(eps, EPSKRYLOVSCHUR));
+  PetscCall(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE));
+  PetscCall(EPSSetTarget(eps, target));
+  PetscCall(EPSSetDimensions(eps, nev, PETSC_DEFAULT, PETSC_DEFAULT));
+  PetscCall(EPSSetTolerances(eps, 1e-12, 500));
+  PetscCall(EPSGetST(eps, &st));
+  PetscCall(STSetType(st, STSINVERT));
+  PetscCall(STSetMatStructure(st, SAME_NONZERO_PATTERN));
+  PetscCall(STGetKSP(st, &ksp));
+  PetscCall(KSPSetType(ksp, KSPPREONLY));
+  PetscCall(KSPGetPC(ksp, &pc));
+  PetscCall(PCSetType(pc, PCCHOLESKY));
+  PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  if (nrigid) PetscCall(EPSSetDeflationSpace(eps, (PetscInt)nrigid, V));
+  PetscCall(EPSSetFromOptions(eps));
+  return 0;
+}
+
+/* Eigenpair j gathered on every rank into column j of X (n x m row-major). */
+static PetscErrorCode fb_petsc_pair(EPS eps, PetscInt j, Vec x, Vec xall, VecScatter sc, size_t n,
+                                    size_t m, size_t col, double *lambda, double *X) {
+  PetscScalar kr;
+  PetscCall(EPSGetEigenpair(eps, j, &kr, NULL, x, NULL));
+  PetscCall(VecScatterBegin(sc, x, xall, INSERT_VALUES, SCATTER_FORWARD));
+  PetscCall(VecScatterEnd(sc, x, xall, INSERT_VALUES, SCATTER_FORWARD));
+  const PetscScalar *a;
+  PetscCall(VecGetArrayRead(xall, &a));
+  for (size_t i = 0; i < n; i++)
+    X[i * m + col] = a[i];
+  PetscCall(VecRestoreArrayRead(xall, &a));
+  *lambda = kr;
+  return 0;
+}
+
+typedef struct fbEpsRun {
+  Mat K, M;
+  EPS eps;
+  Vec V[6], x, xall;
+  VecScatter sc;
+} fbEpsRun;
+
+static PetscErrorCode fb_petsc_solve(const fbFeModel *fe, fbEpsRun *r, size_t nwant, double shift,
+                                     const double *R, size_t nrigid, double *lambda, double *X,
+                                     PetscInt *nconv) {
+  PetscInt N = (PetscInt)fe->n, nl = PETSC_DECIDE, r0 = 0;
+  PetscCall(PetscSplitOwnership(PETSC_COMM_WORLD, &nl, &N));
+  PetscCallMPI(MPI_Exscan(&nl, &r0, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
+  if (fb_parallel_rank() == 0) r0 = 0; /* MPI_Exscan leaves rank 0's undefined */
+  PetscCall(fb_petsc_mat(fe, 0, r0, nl, &r->K));
+  PetscCall(fb_petsc_mat(fe, 1, r0, nl, &r->M));
+  PetscCall(fb_petsc_rigid(r->K, R, nrigid, r->V));
+  PetscCall(EPSCreate(PETSC_COMM_WORLD, &r->eps));
+  PetscCall(fb_petsc_eps(r->eps, r->K, r->M, (PetscInt)nwant, -shift, r->V, nrigid));
+  PetscCall(EPSSolve(r->eps));
+  PetscCall(EPSGetConverged(r->eps, nconv));
+  if (*nconv < (PetscInt)nwant) return 0;
+  size_t m = nrigid + nwant;
+  PetscCall(MatCreateVecs(r->K, &r->x, NULL));
+  PetscCall(VecScatterCreateToAll(r->x, &r->sc, &r->xall));
+  for (PetscInt j = 0; j < (PetscInt)nwant; j++)
+    PetscCall(fb_petsc_pair(r->eps, j, r->x, r->xall, r->sc, fe->n, m, nrigid + (size_t)j,
+                            &lambda[nrigid + (size_t)j], X));
+  return 0;
+}
+
+static void fb_eps_free(fbEpsRun *r) {
+  for (int k = 0; k < 6; k++)
+    VecDestroy(&r->V[k]);
+  VecDestroy(&r->x);
+  VecDestroy(&r->xall);
+  VecScatterDestroy(&r->sc);
+  EPSDestroy(&r->eps);
+  MatDestroy(&r->K);
+  MatDestroy(&r->M);
+}
+
+fbStatus fb_eig_sparse(const fbFeModel *fe, size_t nwant, double shift, const double *R,
+                       size_t nrigid, double *lambda, double *X, fbError *err) {
+  fbStatus st = fb_slepc_init(err);
+  if (st != FB_OK) return st;
+  fbEpsRun r;
+  memset(&r, 0, sizeof r);
+  PetscInt nconv = 0;
+  PetscErrorCode pe = fb_petsc_solve(fe, &r, nwant, shift, R, nrigid, lambda, X, &nconv);
+  if (pe != 0) {
+    const char *text = NULL;
+    PetscErrorMessage(pe, &text, NULL);
+    st = fb_error_set(err, pe == PETSC_ERR_MEM ? FB_ERR_NOMEM : FB_ERR_NUMERIC,
+                      "sparse eigen solver (SLEPc/MUMPS, %zu DOFs): %s (PETSc error %d; K - s M "
+                      "singular: a mechanism with no mass?)",
+                      fe->n, text ? text : "failed", (int)pe);
+  } else if (nconv < (PetscInt)nwant) {
+    st = fb_error_set(err, FB_ERR_SOLVER,
+                      "sparse eigen solver: %d of %zu modes converged (Krylov-Schur, 500 "
+                      "restarts)",
+                      (int)nconv, nwant);
+  }
+  fb_eps_free(&r);
+  return st;
+}
+#endif
