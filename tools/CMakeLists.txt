@@ -56,6 +56,13 @@ target_link_libraries(bench_kc PRIVATE flexride)
 add_executable(bench_fe bench_fe.c)
 target_link_libraries(bench_fe PRIVATE flexbody)
 
+# Benchmark of the sparse eigen solver: a generated free-free cylinder of --dof DOFs (default
+# 300000), assembly, MUMPS factor and 30 modes (medians), peak memory, scipy ratio (--scipy).
+add_executable(bench_sparse bench_sparse.c)
+target_link_libraries(bench_sparse PRIVATE flexbody m)
+target_include_directories(bench_sparse PRIVATE ${FB_INTERNAL_DIRS})
+target_compile_definitions(bench_sparse PRIVATE FR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Benchmark of the modal body's integrators: sedan body, 20 modes + residual modes, 4 mounts.
 add_executable(bench_modal_body bench_modal_body.c)
 target_link_libraries(bench_modal_body PRIVATE flexbody)

@@ -38,20 +38,23 @@ typedef struct fbAsm {
 static void fb_scatter(fbAsm *a, const size_t *fd, int nd, const double *ke, int is_mass) {
   FB_ASSERT(nd <= FB_FE_MAXND);
   fbFeModel *m = a->m;
+  /* each DOF's used terms, in term order (the sums run in the same order as over all terms) */
+  fbFeTerm t[FB_FE_MAXND][FB_FE_MAXTERM];
+  int nt[FB_FE_MAXND];
   for (int i = 0; i < nd; i++) {
     const fbFeTerm *ti = &m->terms[fd[i] * FB_FE_MAXTERM];
+    nt[i] = 0;
+    for (int p = 0; p < FB_FE_MAXTERM; p++)
+      if (ti[p].idx >= 0) t[i][nt[i]++] = ti[p];
+  }
+  for (int i = 0; i < nd; i++)
     for (int j = 0; j < nd; j++) {
       double v = ke[i * nd + j];
       if (v == 0.0) continue;
-      const fbFeTerm *tj = &m->terms[fd[j] * FB_FE_MAXTERM];
-      for (int p = 0; p < FB_FE_MAXTERM; p++) {
-        if (ti[p].idx < 0) continue;
-        for (int q = 0; q < FB_FE_MAXTERM; q++)
-          if (tj[q].idx >= 0)
-            fb_sp_add(&a->sp, ti[p].idx, tj[q].idx, ti[p].c * tj[q].c * v, is_mass);
-      }
+      for (int p = 0; p < nt[i]; p++)
+        for (int q = 0; q < nt[j]; q++)
+          fb_sp_add(&a->sp, t[i][p].idx, t[j][q].idx, t[i][p].c * t[j][q].c * v, is_mass);
     }
-  }
   if (!is_mass || a->sp.pass != FB_SP_ADD) return;
   double D[FB_FE_MAXND][6];
   for (int i = 0; i < nd; i++)

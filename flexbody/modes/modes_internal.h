@@ -34,6 +34,11 @@ fbStatus fb_eig_lowest_krylov(const double *K, const double *M, size_t n, size_t
  * row-major), M-orthogonal to the nrigid deflation vectors R (n x nrigid, row-major). */
 fbStatus fb_eig_sparse(const fbFeModel *fe, size_t nwant, double shift, const double *R,
                        size_t nrigid, double *lambda, double *X, fbError *err);
+/* Time of one factorisation of K + shift M [s] as the sparse solver makes it (benchmark,
+ * modes_sparse.c, one process); MUMPS: its entries and the fill-reducing ordering it used
+ * (INFOG(7)); CHOLMOD: entries 0, ordering -1. */
+fbStatus fb_eig_sparse_factor(const fbFeModel *fe, double shift, double *seconds, double *entries,
+                              int *ordering, fbError *err);
 /* The sparse path of fb_modes_solve (modes_solve_sparse.c). */
 fbStatus fb_modes_solve_sparse(const fbFeModel *fe, const fbModesOptions *o, fbModal **out,
                                fbError *err);

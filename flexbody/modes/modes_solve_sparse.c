@@ -78,24 +78,38 @@ static void fb_fix_signs(double *X, size_t n, size_t m, size_t j0) {
   }
 }
 
-/* Mass normalisation and residual of each elastic mode. w: 3 n scratch. */
-static fbStatus fb_check_modes(const fbFeModel *fe, double *X, size_t m, size_t j0,
-                               const double *lambda, double *w, fbError *err) {
+/* Each elastic mode made M-orthogonal to the rigid ones (R, n x j0; the solver's deflation
+ * leaves round-off of the factor there), mass-normalised, its eigenvalue the Rayleigh quotient,
+ * and its residual checked (relative to the shift where lambda is about 0).
+ * w: 3 n scratch. */
+static fbStatus fb_check_modes(const fbFeModel *fe, const double *R, double *X, size_t m, size_t j0,
+                               double shift, double *lambda, double *w, fbError *err) {
   size_t n = fe->n;
   double *x = w, *Kx = w + n, *Mx = w + 2 * n;
   for (size_t j = j0; j < m; j++) {
     fb_col_get(X, n, m, j, x);
+    for (size_t k = 0; k < j0; k++) {
+      fb_fe_spmv(fe, 1, x, Mx);
+      double c = 0;
+      for (size_t i = 0; i < n; i++)
+        c += R[6 * i + k] * Mx[i];
+      for (size_t i = 0; i < n; i++)
+        x[i] -= c * R[6 * i + k];
+    }
+    for (size_t i = 0; i < n; i++)
+      X[i * m + j] = x[i];
     fb_fe_spmv(fe, 1, x, Mx);
     double g = fb_vdot(x, Mx, n), s = g > 0 ? 1.0 / sqrt(g) : 0.0;
     for (size_t i = 0; i < n; i++)
       X[i * m + j] *= s, x[i] *= s, Mx[i] *= s;
     fb_fe_spmv(fe, 0, x, Kx);
+    lambda[j] = fb_vdot(x, Kx, n); /* the Rayleigh quotient: error of the order residual^2 */
     double r = 0, a = 0, b = 0;
     for (size_t i = 0; i < n; i++) {
       double e = Kx[i] - lambda[j] * Mx[i];
       r += e * e, a += Kx[i] * Kx[i], b += Mx[i] * Mx[i];
     }
-    double rel = sqrt(r) / (sqrt(a) + fabs(lambda[j]) * sqrt(b));
+    double rel = sqrt(r) / (sqrt(a) + (fabs(lambda[j]) + shift) * sqrt(b));
     if (!(g > 0) || !(rel <= FB_SPARSE_RESIDUAL))
       return fb_error_set(err, FB_ERR_NUMERIC,
                           "sparse eigen solver: mode %zu (%.6g Hz): relative residual "
@@ -127,12 +141,12 @@ fbStatus fb_modes_solve_sparse(const fbFeModel *fe, const fbModesOptions *o, fbM
       X[i * want + k] = R[6 * i + k];
   double s = FB_TWO_PI * o->shift_hz;
   if (st == FB_OK) st = fb_eig_sparse(fe, want - nr, s * s, R, nr, lambda, X, err);
-  if (st == FB_OK) {
-    fb_fix_signs(X, n, want, nr);
-    st = fb_check_modes(fe, X, want, nr, lambda, w, err);
-  }
   size_t nrigid = 0;
   if (st == FB_OK) st = fb_modes_rigid_count(lambda, want, o, &nrigid, err);
+  if (st == FB_OK) {
+    fb_fix_signs(X, n, want, nr);
+    st = fb_check_modes(fe, R, X, want, nr, s * s, lambda, w, err);
+  }
   if (st == FB_OK) st = fb_modes_pack(fe, o, lambda, X, want, nrigid, "free", out, err);
   free(lambda), free(X), free(R), free(w);
   return st;

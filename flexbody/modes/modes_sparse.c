@@ -1,6 +1,8 @@
 /* Normal modes of a large model by SLEPc: Krylov-Schur on the shift-inverted pencil, the shift
  * below the spectrum (K - sigma M positive definite, sigma = -(2 pi shift_hz)^2, as the dense
- * path's B = K + s M), factored by MUMPS (LDL^T, sequential fill-reducing ordering); the six
+ * path's B = K + s M), factored by CHOLMOD on one process (supernodal Cholesky, METIS
+ * ordering) or MUMPS on several (distributed LDL^T, PORD ordering: Debian's MUMPS has neither
+ * METIS nor SCOTCH), MUMPS also where CHOLMOD finds K - sigma M not positive definite; the six
  * rigid-body motions of a free body from the geometry, M-orthonormalised, as the deflation
  * space, so that the elastic modes come out M-orthogonal to them. Runs on one process or under
  * mpirun (rows split over the ranks, every rank gets the whole result). */
@@ -21,10 +23,24 @@ fbStatus fb_eig_sparse(const fbFeModel *fe, size_t nwant, double shift, const do
                       "sparse eigen solver: expected a build with SLEPc (FLEXRIDE_WITH_SLEPC), "
                       "found none");
 }
+fbStatus fb_eig_sparse_factor(const fbFeModel *fe, double shift, double *seconds, double *entries,
+                              int *ordering, fbError *err) {
+  (void)fe, (void)shift, (void)seconds, (void)entries, (void)ordering;
+  return fb_eig_sparse(fe, 0, 0, NULL, 0, NULL, NULL, err);
+}
 #else
 #include <slepceps.h>
 
 static void fb_slepc_finalize(void) { SlepcFinalize(); }
+
+/* The factor package: CHOLMOD alone on one process (unless retry), else MUMPS. */
+static MatSolverType fb_factor_package(int retry) {
+#ifdef PETSC_HAVE_SUITESPARSE
+  if (!retry && fb_parallel_size() == 1) return MATSOLVERCHOLMOD;
+#endif
+  (void)retry;
+  return MATSOLVERMUMPS;
+}
 
 /* SLEPc (and PETSc, MPI) started once per process; PETSc errors returned, never printed. */
 static fbStatus fb_slepc_init(fbError *err) {
@@ -102,7 +118,7 @@ static PetscErrorCode fb_petsc_rigid(Mat K, const double *R, size_t nrigid, Vec 
 /* Krylov-Schur, shift-and-invert at the target, MUMPS Cholesky (LDL^T); options from
  * PETSC_OPTIONS (-eps_*, -mat_mumps_*) on top. */
 static PetscErrorCode fb_petsc_eps(EPS eps, Mat K, Mat M, PetscInt nev, double target, Vec *V,
-                                   size_t nrigid) {
+                                   size_t nrigid, MatSolverType pkg) {
   ST st;
   KSP ksp;
   PC pc;
@@ -120,7 +136,7 @@ static PetscErrorCode fb_petsc_eps(EPS eps, Mat K, Mat M, PetscInt nev, double t
   PetscCall(KSPSetType(ksp, KSPPREONLY));
   PetscCall(KSPGetPC(ksp, &pc));
   PetscCall(PCSetType(pc, PCCHOLESKY));
-  PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  PetscCall(PCFactorSetMatSolverType(pc, pkg));
   if (nrigid) PetscCall(EPSSetDeflationSpace(eps, (PetscInt)nrigid, V));
   PetscCall(EPSSetFromOptions(eps));
   return 0;
@@ -151,7 +167,7 @@ typedef struct fbEpsRun {
 
 static PetscErrorCode fb_petsc_solve(const fbFeModel *fe, fbEpsRun *r, size_t nwant, double shift,
                                      const double *R, size_t nrigid, double *lambda, double *X,
-                                     PetscInt *nconv) {
+                                     PetscInt *nconv, MatSolverType pkg) {
   PetscInt N = (PetscInt)fe->n, nl = PETSC_DECIDE, r0 = 0;
   PetscCall(PetscSplitOwnership(PETSC_COMM_WORLD, &nl, &N));
   PetscCallMPI(MPI_Exscan(&nl, &r0, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
@@ -160,7 +176,7 @@ static PetscErrorCode fb_petsc_solve(const fbFeModel *fe, fbEpsRun *r, size_t nw
   PetscCall(fb_petsc_mat(fe, 1, r0, nl, &r->M));
   PetscCall(fb_petsc_rigid(r->K, R, nrigid, r->V));
   PetscCall(EPSCreate(PETSC_COMM_WORLD, &r->eps));
-  PetscCall(fb_petsc_eps(r->eps, r->K, r->M, (PetscInt)nwant, -shift, r->V, nrigid));
+  PetscCall(fb_petsc_eps(r->eps, r->K, r->M, (PetscInt)nwant, -shift, r->V, nrigid, pkg));
   PetscCall(EPSSolve(r->eps));
   PetscCall(EPSGetConverged(r->eps, nconv));
   if (*nconv < (PetscInt)nwant) return 0;
@@ -184,6 +200,57 @@ static void fb_eps_free(fbEpsRun *r) {
   MatDestroy(&r->M);
 }
 
+/* The factor of K + shift M as the solver's ST makes it: time; MUMPS: entries, ordering. */
+static PetscErrorCode fb_petsc_factor(const fbFeModel *fe, double shift, double *seconds,
+                                      double *entries, int *ordering) {
+  PetscInt N = (PetscInt)fe->n, nl = PETSC_DECIDE, r0 = 0;
+  PetscCall(PetscSplitOwnership(PETSC_COMM_WORLD, &nl, &N));
+  PetscCallMPI(MPI_Exscan(&nl, &r0, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
+  if (fb_parallel_rank() == 0) r0 = 0;
+  Mat K, M, F;
+  PetscCall(fb_petsc_mat(fe, 0, r0, nl, &K));
+  PetscCall(fb_petsc_mat(fe, 1, r0, nl, &M));
+  PetscCall(MatAXPY(K, shift, M, SAME_NONZERO_PATTERN));
+  PetscCall(MatSetOption(K, MAT_SPD, PETSC_FALSE));
+  PetscLogDouble t0, t1;
+  PetscCall(PetscTime(&t0));
+  MatSolverType pkg = fb_factor_package(0);
+  PetscCall(MatGetFactor(K, pkg, MAT_FACTOR_CHOLESKY, &F));
+  PetscCall(MatSetOptionsPrefix(F, "st_"));
+  PetscCall(MatSetFromOptions(F));
+  MatFactorInfo info;
+  PetscCall(MatFactorInfoInitialize(&info));
+  PetscCall(MatCholeskyFactorSymbolic(F, K, NULL, &info));
+  PetscCall(MatCholeskyFactorNumeric(F, K, &info));
+  PetscCall(PetscTime(&t1));
+  *seconds = t1 - t0;
+  *entries = 0, *ordering = -1; /* CHOLMOD: not reported */
+  if (!strcmp(pkg, MATSOLVERMUMPS)) {
+    PetscInt ord = 0, e1 = 0;
+    PetscCall(MatMumpsGetInfog(F, 7, &ord));
+    PetscCall(MatMumpsGetInfog(F, 29, &e1)); /* entries in the factors (negative: millions) */
+    *entries = e1 < 0 ? -1e6 * (double)e1 : (double)e1;
+    *ordering = (int)ord;
+  }
+  PetscCall(MatDestroy(&F));
+  PetscCall(MatDestroy(&K));
+  PetscCall(MatDestroy(&M));
+  return 0;
+}
+
+fbStatus fb_eig_sparse_factor(const fbFeModel *fe, double shift, double *seconds, double *entries,
+                              int *ordering, fbError *err) {
+  fbStatus st = fb_slepc_init(err);
+  if (st == FB_OK && fb_parallel_size() > 1)
+    st = fb_error_set(err, FB_ERR_INPUT, "factor timing: one process only");
+  if (st != FB_OK) return st;
+  PetscErrorCode pe = fb_petsc_factor(fe, shift, seconds, entries, ordering);
+  if (pe != 0)
+    return fb_error_set(err, FB_ERR_NUMERIC, "MUMPS factorisation failed (PETSc error %d)",
+                        (int)pe);
+  return FB_OK;
+}
+
 fbStatus fb_eig_sparse(const fbFeModel *fe, size_t nwant, double shift, const double *R,
                        size_t nrigid, double *lambda, double *X, fbError *err) {
   fbStatus st = fb_slepc_init(err);
@@ -191,12 +258,18 @@ fbStatus fb_eig_sparse(const fbFeModel *fe, size_t nwant, double shift, const do
   fbEpsRun r;
   memset(&r, 0, sizeof r);
   PetscInt nconv = 0;
-  PetscErrorCode pe = fb_petsc_solve(fe, &r, nwant, shift, R, nrigid, lambda, X, &nconv);
+  MatSolverType pkg = fb_factor_package(0);
+  PetscErrorCode pe = fb_petsc_solve(fe, &r, nwant, shift, R, nrigid, lambda, X, &nconv, pkg);
+  if (pe != 0 && pkg != fb_factor_package(1)) { /* not positive definite: LDL^T */
+    fb_eps_free(&r);
+    memset(&r, 0, sizeof r);
+    pe = fb_petsc_solve(fe, &r, nwant, shift, R, nrigid, lambda, X, &nconv, fb_factor_package(1));
+  }
   if (pe != 0) {
     const char *text = NULL;
     PetscErrorMessage(pe, &text, NULL);
     st = fb_error_set(err, pe == PETSC_ERR_MEM ? FB_ERR_NOMEM : FB_ERR_NUMERIC,
-                      "sparse eigen solver (SLEPc/MUMPS, %zu DOFs): %s (PETSc error %d; K - s M "
+                      "sparse eigen solver (SLEPc, %zu DOFs): %s (PETSc error %d; K - s M "
                       "singular: a mechanism with no mass?)",
                       fe->n, text ? text : "failed", (int)pe);
   } else if (nconv < (PetscInt)nwant) {
