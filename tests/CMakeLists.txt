@@ -211,6 +211,11 @@ add_test(NAME golden_numbers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_num
 add_test(NAME golden_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_outputs.sh
          $<TARGET_FILE:flexride_cli> $<TARGET_FILE:golden_numbers> ${PROJECT_SOURCE_DIR}
          ${CMAKE_CURRENT_BINARY_DIR}/golden_outputs_tmp)
+# flexride modes --solver sparse against dense, on 1 and 2 MPI ranks (skipped without mpirun),
+# --export-mtx; bad --solver refused.
+add_test(NAME cli_modes_sparse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_modes_sparse.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(cli_modes_sparse PROPERTIES SKIP_RETURN_CODE 77)
 # bad input to modes / frf (deck fields, options against the deck, files, output folder,
 # punched modes) refused before any work, on a 24-DOF frame: exit 2, message, nothing written.
 add_test(NAME cli_body_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_input.sh

@@ -11,7 +11,11 @@
 # flexride is $FLEXRIDE, else build/tools/flexride of this source tree. Paths are made
 # absolute; the nodes must see the same file system. The job scripts and the Slurm logs go to
 # $SWEEP_LOG_DIR (default OUT_DIR.slurm/). A shard that is rerun (sbatch again, or scontrol
-# requeue) skips the cases it finished. Prints the job ids on stdout:
+# requeue) skips the cases it finished. SWEEP_MODES_DECK=BODY.bdf first runs the modes of that
+# body deck as an MPI job (SWEEP_MODES_TASKS ranks, default 2, across nodes as Slurm places
+# them: srun flexride modes BODY.bdf --solver sparse --out OUT_DIR.modes), the array after it
+# (afterok). Prints the job ids on stdout:
+#   modes_job=ID    (with SWEEP_MODES_DECK)
 #   array_job=ID
 #   merge_job=ID
 # Exit codes: 0 submitted (with --wait: merged); 1 sbatch or the merge failed; 2 bad usage.
@@ -78,8 +82,38 @@ exec $(q "$flexride") sweep-merge $(q "$out")
 EOF
 chmod +x "$logs/shard.sh" "$logs/merge.sh"
 
+# The modes of a large body deck, one MPI job (the sparse solver on every rank, rank 0 writes).
+array_after=()
+if [ -n "${SWEEP_MODES_DECK:-}" ]; then
+  deck=$(sweep_abs "$SWEEP_MODES_DECK")
+  [ -f "$deck" ] || {
+    echo "sweep_slurm: SWEEP_MODES_DECK: expected a deck, found no file '$deck'" >&2
+    exit 2
+  }
+  tasks=${SWEEP_MODES_TASKS:-2}
+  [[ $tasks =~ ^[1-9][0-9]*$ ]] || {
+    echo "sweep_slurm: SWEEP_MODES_TASKS: expected a whole number >= 1, found '$tasks'" >&2
+    exit 2
+  }
+  cat >"$logs/modes.sh" <<EOF
+#!/bin/bash
+# The normal modes of $(q "$deck") on \$SLURM_NTASKS MPI ranks.
+exec srun $(q "$flexride") modes $(q "$deck") --solver sparse --out $(q "$out.modes")
+EOF
+  chmod +x "$logs/modes.sh"
+  modes_id=$(sbatch --parsable --ntasks="$tasks" --job-name=flexride-modes -o "$logs/modes.out" \
+    "${sbatch_args[@]}" "$logs/modes.sh")
+  modes_id=${modes_id%%;*}
+  [[ $modes_id =~ ^[0-9]+$ ]] || {
+    echo "sweep_slurm: sbatch gave no job id for the modes: '$modes_id'" >&2
+    exit 1
+  }
+  echo "modes_job=$modes_id"
+  array_after=(--dependency="afterok:$modes_id" --kill-on-invalid-dep=yes)
+fi
+
 array_id=$(sbatch --parsable --array=0-$((shards - 1)) --job-name=flexride-sweep \
-  -o "$logs/shard_%a.out" "${sbatch_args[@]}" "$logs/shard.sh")
+  -o "$logs/shard_%a.out" "${array_after[@]}" "${sbatch_args[@]}" "$logs/shard.sh")
 array_id=${array_id%%;*}
 [[ $array_id =~ ^[0-9]+$ ]] || {
   echo "sweep_slurm: sbatch gave no job id for the array: '$array_id'" >&2
