@@ -13,6 +13,7 @@
 #include <cmocka.h>
 
 #include "fe_test.h"
+#include "flexbody/frf.h"
 #include "flexbody/modes.h"
 
 static const char *const decks[] = {
@@ -118,8 +119,8 @@ static void compare_solvers(const char *name, fbFeModel *fe, int free_free) {
   o.solver = FB_SOLVER_SPARSE;
   fbStatus sts = fb_modes_solve(fe, &o, &s, &es);
   print_message("%s (%s, %zu DOF, %zu modes): dense %s, sparse %s\n", name,
-                free_free ? "free" : "constrained", fe->n, o.nmodes,
-                std == FB_OK ? "ok" : ed.msg, sts == FB_OK ? "ok" : es.msg);
+                free_free ? "free" : "constrained", fe->n, o.nmodes, std == FB_OK ? "ok" : ed.msg,
+                sts == FB_OK ? "ok" : es.msg);
   assert_int_equal(std, sts);
   if (std == FB_OK) {
     assert_int_equal(d->nrigid, s->nrigid);
@@ -135,7 +136,9 @@ static void compare_solvers(const char *name, fbFeModel *fe, int free_free) {
       /* without modes beyond, the top mode may be one of a cut pair (rbe3_spider's ring) */
       if (dx && (extra || j + 1 < d->nrigid + d->nmode)) check_shape(dx, s, j);
     }
-    print_message("  ortho mass %.2e/%.2e stiff %.2e/%.2e coupling %.2e/%.2e\n", d->ortho_mass, s->ortho_mass, d->ortho_stiff, s->ortho_stiff, d->rigid_coupling, s->rigid_coupling);
+    print_message("  ortho mass %.2e/%.2e stiff %.2e/%.2e coupling %.2e/%.2e\n", d->ortho_mass,
+                  s->ortho_mass, d->ortho_stiff, s->ortho_stiff, d->rigid_coupling,
+                  s->rigid_coupling);
     /* as orthogonal as the dense modes (within 10 x theirs, or 1e-10) */
     assert_true(s->ortho_mass <= fmax(1e-10, 10 * d->ortho_mass));
     assert_true(s->ortho_stiff <= fmax(1e-10, 10 * d->ortho_stiff));
@@ -219,6 +222,9 @@ static void test_sparse_only_model(void **state) {
   double u[6];
   static const double load[6] = {1, 0, 0, 0, 0, 0};
   assert_int_equal(fb_fe_inertia_relief(fe, ifc, load, 1, ifc, 1, u, &err), FB_ERR_INPUT);
+  fbFrfPoint pts[1] = {{9001, 0}};
+  assert_int_equal(fb_modal_residual_modes(fe, m, pts, 1, 2, &d, NULL, &err), FB_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "residual modes: expected a model of at most"));
   fb_modal_free(m);
   fb_fe_free(fe);
 }

@@ -278,6 +278,7 @@ fbStatus fb_modal_residual_modes(const fbFeModel *fe, const fbModal *m, const fb
     return fb_error_set(err, FB_ERR_INPUT,
                         "residual modes: need a free-free model of normal modes (6 rigid, "
                         "elastic > 0, no residual modes yet) and load points");
+  if (fb_fe_need_dense(fe, "residual modes", err) != FB_OK) return err->status;
   double ftop = m->freq_hz[m->nrigid + m->nmode - 1];
   const double *brk;
   size_t nbrk = fb_modal_default_zeta_breaks(&brk), nb = 0;

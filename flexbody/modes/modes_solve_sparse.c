@@ -136,6 +136,13 @@ fbStatus fb_modes_solve_sparse(const fbFeModel *fe, const fbModesOptions *o, fbM
   double *R = calloc(6 * n + 1, sizeof *R), *w = calloc(3 * n, sizeof *w);
   fbStatus st = lambda && X && R && w ? FB_OK : fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   if (st == FB_OK && nr) st = fb_rigid_basis(fe, R, lambda, w, err);
+  double tol = FB_TWO_PI * o->rigid_tol_hz;
+  for (size_t k = 0; st == FB_OK && k < nr; k++)
+    if (!(lambda[k] < tol * tol))
+      st = fb_error_set(err, FB_ERR_NUMERIC,
+                        "rigid-body motion %zu of the model strains it (%.4g Hz, above %g Hz): "
+                        "the model is constrained or grounded; use a free-free model",
+                        k + 1, sqrt(fmax(lambda[k], 0.0)) / FB_TWO_PI, o->rigid_tol_hz);
   for (size_t i = 0; st == FB_OK && i < n; i++)
     for (size_t k = 0; k < nr; k++)
       X[i * want + k] = R[6 * i + k];
