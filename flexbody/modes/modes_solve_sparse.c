@@ -88,13 +88,15 @@ static fbStatus fb_check_modes(const fbFeModel *fe, const double *R, double *X, 
   double *x = w, *Kx = w + n, *Mx = w + 2 * n;
   for (size_t j = j0; j < m; j++) {
     fb_col_get(X, n, m, j, x);
-    for (size_t k = 0; k < j0; k++) {
+    if (j0) { /* x -= R R'M x (R M-orthonormal), once: the remainder is of round-off size */
       fb_fe_spmv(fe, 1, x, Mx);
-      double c = 0;
+      double c[6] = {0};
       for (size_t i = 0; i < n; i++)
-        c += R[6 * i + k] * Mx[i];
+        for (size_t k = 0; k < j0; k++)
+          c[k] += R[6 * i + k] * Mx[i];
       for (size_t i = 0; i < n; i++)
-        x[i] -= c * R[6 * i + k];
+        for (size_t k = 0; k < j0; k++)
+          x[i] -= c[k] * R[6 * i + k];
     }
     for (size_t i = 0; i < n; i++)
       X[i * m + j] = x[i];
