@@ -166,7 +166,6 @@ int main(int argc, char **argv) {
   double t_parse = fr_now() - t0, t[3][50], c[3][50], ent = 0, f7 = 0, fl = 0;
   int ord = 0;
   size_t ndof = 0, nnz = 0;
-  fbModal *keep = NULL;
   for (int r = 0; r < a.runs; r++) {
     fbFeModel *fe = NULL;
     fbModal *m = NULL;
@@ -202,13 +201,13 @@ int main(int argc, char **argv) {
     fb_modal_free(m);
     fb_fe_free(fe);
   }
-  (void)keep;
   printf("bench_sparse: free-free %s cylinder %d x %d grids, %zu DOF, %zu nonzeros in K; %zu "
          "elastic modes %.3f..%.3f Hz; %d runs (parse %.2f s)\n",
-         a.quad ? "CQUAD4" : "beam-lattice", nth, nz, ndof, nnz, a.modes, f7, fl, a.runs,
-         t_parse);
-  printf("  factor: %.3g entries%s\n", ent, ord >= 0 ? "" : " (CHOLMOD, METIS ordering)");
-  if (ord >= 0) printf("  MUMPS ordering INFOG(7) = %d\n", ord);
+         a.quad ? "CQUAD4" : "beam-lattice", nth, nz, ndof, nnz, a.modes, f7, fl, a.runs, t_parse);
+  if (ord >= 0)
+    printf("  factor: MUMPS, %.3g entries, ordering INFOG(7) = %d\n", ent, ord);
+  else
+    printf("  factor: CHOLMOD (supernodal, METIS ordering)\n");
   static const char *const names[3] = {"FE assembly (sparse)", "factor of K + s M",
                                        "eigen solve (factor + Krylov-Schur)"};
   for (int k = 0; k < 3; k++) {
