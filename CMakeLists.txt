@@ -51,7 +51,12 @@ if(FLEXRIDE_WITH_SLEPC)
   pkg_check_modules(SLEPC REQUIRED IMPORTED_TARGET slepc PETSc)
   pkg_search_module(MPIC REQUIRED IMPORTED_TARGET mpi ompi-c)
   find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec)
-  set(FLEXRIDE_PC_SLEPC " slepc PETSc ${MPIC_MODULE_NAME}")
+  # the installed pkg-config file links the shared SLEPc, PETSc and MPI libraries themselves
+  # (PETSc's own .pc --static would ask for its private dependencies' development files)
+  set(FLEXRIDE_PC_SLEPC "")
+  foreach(_lib ${SLEPC_LINK_LIBRARIES} ${MPIC_LINK_LIBRARIES})
+    string(APPEND FLEXRIDE_PC_SLEPC " ${_lib}")
+  endforeach()
 endif()
 
 # ODE must be the double-precision build: checked here and again at run time.
