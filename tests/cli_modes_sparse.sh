@@ -2,7 +2,8 @@
 # flexride modes --solver and --export-mtx on the sedan body: the sparse solver's frequencies
 # equal the dense one's to 1e-9; under mpirun on 1 and 2 ranks the same frequencies and shapes
 # to 1e-8, rank 0 alone writing (skipped, exit 77, where mpirun is absent); the Matrix Market
-# files; a bad --solver refused with exit 2 and nothing written.
+# files; a bad --solver refused with exit 2 and nothing written; a 14400-DOF deck solved by
+# auto (sparse), and refused with the limit named by --solver dense and --method cb.
 # usage: cli_modes_sparse.sh SOURCE_DIR BINARY_DIR
 set -u
 src=$1 bin=$2
@@ -49,6 +50,30 @@ for bad in "--solver lanczos" "--solver sparse --method cb"; do
 done
 grep -q "expected auto, dense or sparse, found 'lanczos'" "$tmp/err.txt" ||
   grep -q -- "--solver" "$tmp/err.txt" || fail "bad --solver message: $(cat "$tmp/err.txt")"
+
+# above 10000 DOFs (a 60 x 40 beam-lattice cylinder, 14400 DOFs): auto takes the sparse solver,
+# --solver dense and --method cb refuse (exit 2, the limit named, nothing written)
+awk 'BEGIN { nth = 60; nz = 40; pi = atan2(0, -1); h = 2 * pi / nth
+  print "MAT1,1,2.1E11,,0.3,7850.\nPBARL,1,1,,TUBE\n,0.008,0.006"
+  for (k = 0; k < nz; k++) for (j = 0; j < nth; j++)
+    printf "GRID,%d,,%.9f,%.9f,%.9f\n", 1 + k * nth + j, cos(j * h), sin(j * h), h * k
+  e = 1
+  for (k = 0; k < nz; k++) for (j = 0; j < nth; j++) {
+    g = 1 + k * nth + j; gj = 1 + k * nth + (j + 1) % nth; c = cos(j * h); s = sin(j * h)
+    printf "CBAR,%d,1,%d,%d,0.,0.,1.\n", e++, g, gj
+    if (k + 1 < nz) {
+      printf "CBAR,%d,1,%d,%d,%.6f,%.6f,0.\n", e++, g, g + nth, c, s
+      printf "CBAR,%d,1,%d,%d,%.6f,%.6f,0.\n", e++, g, gj + nth, c, s } } }' > "$tmp/cyl.bdf"
+"$fr" modes "$tmp/cyl.bdf" --modes 10 --out "$tmp/cyl" > "$tmp/cyl.txt" || fail "large deck, auto"
+grep -q '14400 DOF' "$tmp/cyl.txt" || fail "large deck size: $(head -1 "$tmp/cyl.txt")"
+awk -F, 'NR == 8 && !($2 > 7 && $2 < 8) { exit 1 }' "$tmp/cyl/modes.csv" ||
+  fail "large deck first elastic mode: $(sed -n 8p "$tmp/cyl/modes.csv")"
+for bad in "--solver dense" "--method cb --interface 1,2"; do
+  "$fr" modes "$tmp/cyl.bdf" $bad --out "$tmp/cylbad" 2> "$tmp/err.txt"; rc=$?
+  [ $rc -eq 2 ] && [ ! -e "$tmp/cylbad" ] || fail "large deck, modes $bad: exit $rc"
+  grep -q 'expected a model of at most 10000 DOFs (it needs the dense K and M), found 14400' \
+    "$tmp/err.txt" || fail "large deck, modes $bad: message $(cat "$tmp/err.txt")"
+done
 
 # MPI: 1 and 2 ranks
 mpirun=$(command -v mpirun || command -v mpiexec) || { echo "SKIP: no mpirun"; exit 77; }

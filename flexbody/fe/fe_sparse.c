@@ -139,8 +139,9 @@ fbStatus fb_fe_sparse_dense(const fbFeSparse *S, size_t n, double **K, double **
 fbStatus fb_fe_need_dense(const fbFeModel *m, const char *what, fbError *err) {
   if (m->K && m->M) return FB_OK;
   return fb_error_set(err, FB_ERR_INPUT,
-                      "%s: expected a model of at most %d DOFs (dense K and M), found %zu DOFs "
-                      "(sparse only; use the sparse eigen solver)",
+                      "%s: expected a model of at most %d DOFs (it needs the dense K and M), "
+                      "found %zu DOFs (a larger model: normal modes by the sparse eigen solver "
+                      "only)",
                       what, FB_FE_DENSE_MAX_DOF, m->n);
 }
 
