@@ -10,8 +10,12 @@
 #include "flexbody/fb_math.h"
 #include "modes_internal.h"
 
-/* Relative residual ||K x - lambda M x|| / (||K x|| + |lambda| ||M x||) a mode must meet. */
-#define FB_SPARSE_RESIDUAL 1e-8
+/* Relative residual ||K x - lambda M x|| / (||K x|| + (|lambda| + s) ||M x||) a mode must
+ * meet. The eigenvalue is the Rayleigh quotient, in error by the order of the residual squared
+ * (1e-12 at the limit); the solver's own test (1e-12 on the inverted problem) leaves 1e-13 on
+ * the test decks and 1.6e-8 on a 10^6-DOF shell cylinder; a broken mode (a massless direction
+ * left in it) shows 1e-3. */
+#define FB_SPARSE_RESIDUAL 1e-6
 
 /* Column k of X (n x m row-major) into v. */
 static void fb_col_get(const double *X, size_t n, size_t m, size_t k, double *v) {
