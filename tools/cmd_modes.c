@@ -38,8 +38,9 @@ static const char fr_modes_help[] =
     "interface nodes (default 9001-9004): B blocks (default 2) of Krylov vectors of the dropped\n"
     "modes' flexibility, reduced in each band of uniform default damping (see flexride frf).\n"
     "--solver: dense (LAPACKE, models up to 10000 DOFs), sparse (SLEPc Krylov-Schur, shift-\n"
-    "and-invert on a MUMPS factor; the rigid modes exact from the geometry; also as mpirun -n N\n"
-    "flexride modes ..., rank 0 writes) or auto (default: dense up to 10000 DOFs, else sparse).\n"
+    "and-invert on a CHOLMOD factor, MUMPS under MPI; the rigid modes exact from the geometry;\n"
+    "also as mpirun -n N flexride modes ..., rank 0 writes) or auto (default: dense up to 10000\n"
+    "DOFs, else sparse).\n"
     "--export-mtx DIR writes K and M over the analysis DOFs as DIR/K.mtx and DIR/M.mtx\n"
     "(Matrix Market, symmetric) for another solver (tools/bench_modes_scipy.py).\n";
 
