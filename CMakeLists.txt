@@ -5,6 +5,7 @@ project(flexride VERSION 0.1.0 LANGUAGES C)
 option(FLEXRIDE_BUILD_TESTS "Build the test suite" ON)
 option(FLEXRIDE_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(FLEXRIDE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(FLEXRIDE_WITH_SLEPC "Sparse eigen solver on SLEPc/PETSc (MUMPS) and MPI" ON)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -44,6 +45,19 @@ pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 find_library(OPENBLAS_LIB NAMES openblas REQUIRED)
+# SLEPc on PETSc (Debian libslepc-real-dev; PETSc brings MUMPS and OpenMPI): the sparse eigen
+# solver of large bodies, on one process or under mpirun. Off: the dense solver alone.
+if(FLEXRIDE_WITH_SLEPC)
+  pkg_check_modules(SLEPC REQUIRED IMPORTED_TARGET slepc PETSc)
+  pkg_search_module(MPIC REQUIRED IMPORTED_TARGET mpi ompi-c)
+  find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec)
+  # the installed pkg-config file links the shared SLEPc, PETSc and MPI libraries themselves
+  # (PETSc's own .pc --static would ask for its private dependencies' development files)
+  set(FLEXRIDE_PC_SLEPC "")
+  foreach(_lib ${SLEPC_LINK_LIBRARIES} ${MPIC_LINK_LIBRARIES})
+    string(APPEND FLEXRIDE_PC_SLEPC " ${_lib}")
+  endforeach()
+endif()
 
 # ODE must be the double-precision build: checked here and again at run time.
 include(CheckCSourceCompiles)
