@@ -105,6 +105,8 @@ fr_add_test(test_bdf_props test_bdf_props.c)
 fr_add_test(test_bdf_cards test_bdf_cards.c)
 fr_add_test(test_bdf_coord test_bdf_coord.c)
 fr_add_test(test_fe_rbe3 test_fe_rbe3.c)
+fr_add_test(test_fe_shell test_fe_shell.c)
+fr_add_test(test_bdf_shell test_bdf_shell.c)
 fr_add_test(test_sedan_body test_sedan_body.c)
 # The independent kinematic reference of the strut corners (K&C check of issue 12): libm only,
 # no ODE; kc_reference.c is compiled into each test that compares against it.
@@ -217,6 +219,10 @@ add_test(NAME cli_body_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_i
 # decks as NASTRAN users write them (executive and case control, PARAMs, scalar springs)
 # against analytic frequencies, and their bad input refused at file:line:col.
 add_test(NAME cli_body_deck COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_deck.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# shell decks (CQUAD4, CTRIA3, PSHELL): NAFEMS FV12 free and FV16 clamped through modes, and
+# their bad input (warped, degenerate, zero thickness, missing PSHELL/MAT1, unsupported field).
+add_test(NAME cli_body_shell COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_shell.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # fr_add_fuzz(NAME LIBS lib... [INPUTS pattern...]): the harness fuzz/fuzz_NAME.c as
 # fuzz_NAME_replay, run under ctest over its committed corpus fuzz/corpus_NAME (every file,
