@@ -72,24 +72,24 @@ prop("firewall", 9, 0.0010, comment="firewall (dash panel)")
 prop("cowl", 10, 0.0012, comment="cowl")
 prop("sill", 11, 0.0016, comment="sills")
 prop("hinge", 12, 0.0018, comment="hinge pillars")
-prop("a_pillar", 13, 0.0016, comment="A pillars")
-prop("b_pillar", 14, 0.0018, comment="B pillars")
+prop("a_pillar", 13, 0.0014, comment="A pillars")
+prop("b_pillar", 14, 0.0016, comment="B pillars")
 prop("c_pillar", 15, 0.0014, comment="C pillars and rear door shut pillars")
 prop("roof_rail", 16, 0.0014, comment="roof rails")
 prop("header", 17, 0.0010, comment="front and rear roof headers")
 prop("bow", 18, 0.0008, comment="roof bows")
 prop("roof", 19, 0.0007, comment="roof panel")
 prop("heel", 20, 0.0010, comment="heelboard")
-prop("rear_floor", 21, 0.0008, comment="rear floor")
+prop("rear_floor", 21, 0.0010, comment="rear floor")
 prop("rear_rail", 22, 0.0016, comment="rear rails (hats under the rear floor)")
 prop("bulkhead", 23, 0.0009, comment="rear seat bulkhead")
 prop("parcel", 24, 0.0009, comment="parcel shelf")
 prop("quarter", 25, 0.0009, comment="quarter inner panels")
 prop("quarter_rail", 26, 0.0012, comment="quarter (belt) rails")
-prop("rear_panel", 27, 0.0010, comment="rear end panel")
-prop("seat_cm", 28, 0.0014, comment="seat cross members")
+prop("rear_panel", 27, 0.0012, comment="rear end panel and trunk sill")
+prop("seat_cm", 28, 0.0014, comment="seat cross members, rear floor cross members")
 prop("cross", 29, 0.0016, comment="front cross member (engine rear mount)")
-prop("glass", 30, 0.0045, mat=2, comment="bonded windscreen and backlight (glass)")
+prop("glass", 30, 0.0040, mat=2, comment="bonded windscreen and backlight (glass)")
 prop("tower_FL", 41, 0.0020, comment="front left strut tower (group STRUT_FL)")
 prop("tower_FR", 42, 0.0020, comment="front right strut tower (group STRUT_FR)")
 prop("tower_RL", 43, 0.0018, comment="rear left strut tower (group STRUT_RL)")
@@ -249,6 +249,10 @@ def build():
          "heel")   # triangle closing the tunnel's end beside the heelboard
     plate_z(0.38, (X_HEEL, X_KICK), (0.0, 0.12), "rear_floor")
     plate_z(0.38, (X_KICK, X_RE), (0.0, 0.67), "rear_floor")
+    for xa, xb in ((X_CP[1], X_CP[1] - 0.08), (-3.30, -3.38)):   # cross members under it
+        quad((xa, YRL[0], 0.38), (xa, 0.0, 0.38), (xa, 0.0, 0.30), (xa, YRL[0], 0.30), "seat_cm")
+        quad((xb, 0.0, 0.38), (xb, YRL[0], 0.38), (xb, YRL[0], 0.30), (xb, 0.0, 0.30), "seat_cm")
+        quad((xa, 0.0, 0.30), (xb, 0.0, 0.30), (xb, YRL[0], 0.30), (xa, YRL[0], 0.30), "seat_cm")
     # seat cross members (hats on the floor, tunnel to sill)
     for xa, xb in (X_HDR_F, X_B):
         quad((xa, 0.12, 0.25), (xa, 0.67, 0.25), (xa, 0.67, 0.31), (xa, 0.12, 0.31), "seat_cm")
@@ -313,6 +317,8 @@ def build():
     quad((X_SHUT, 0.67, 0.38), (X_RE, 0.67, 0.38), (X_RE, 0.67, 0.87), (X_SHUT, 0.67, 0.87),
          "quarter")
     plate_x(X_RE, (0.0, 0.67), (0.30, 0.95), "rear_panel")
+    tube(secy(0.0, X_RE, X_RE + 0.08, 0.87, 0.95), secy(0.67, X_RE, X_RE + 0.08, 0.87, 0.95),
+         "rear_panel", (1, 2, 3))   # trunk sill: a box on the rear panel's top edge
 
 
 # ---- splitting: every key point on a patch becomes a line of the patch ----
@@ -654,10 +660,10 @@ def connect(m):
     d.special.update({9101: "driver seat track", 9105: "front passenger seat track",
                       9102: "rear seat track", 9103: "floor (front footwell)"})
     # steering column: a tube from a bracket on the firewall to the steering wheel
-    G[8101] = (-0.52, 0.37, 0.75)
+    G[8101] = (-0.55, 0.37, 0.78)
     G[8102] = (-0.76, 0.37, 0.85)
     G[9104] = (-1.00, 0.37, 0.95)
-    d.rbe2.append((8101, 8101, near(m, pids_of("firewall"), (X_FW, 0.37, 0.75), 0.06, 4)))
+    d.rbe2.append((8101, 8101, near(m, pids_of("cowl"), (X_FW - 0.05, 0.37, 0.80), 0.12, 6)))
     d.cbar += [(8102, 99, 8101, 8102, (0.0, 1.0, 0.0)), (8103, 99, 8102, 9104, (0.0, 1.0, 0.0))]
     d.special.update({9104: "steering wheel", 8101: "steering column bracket"})
     # engine: CONM2 at 8001 rigid to its mount points 8011-8013, CBUSH to the body side
@@ -769,11 +775,11 @@ def fixed_masses(m, d):
     tank = [g for g in near(m, pids_of("rear_floor"), (-2.60, 0.0, 0.38), 0.25, 4,
                             plane=(2, 0.38)) if G[g][0] > -2.85]
     for g in tank:
-        d.conm2.append((e, g, FUEL / len(tank), (0, 0, -0.12), None, "fuel and tank"))
+        d.conm2.append((e, g, FUEL / len(tank), (0, 0, 0), None, "fuel and tank"))
         e += 1
     bench = [g for g in near(m, pids_of("heel"), (-2.40, 0.0, 0.3), 0.6, 4)]
     for g in bench:
-        d.conm2.append((e, g, BENCH / len(bench), (0, 0, 0.12), None, "rear bench"))
+        d.conm2.append((e, g, BENCH / len(bench), (0, 0, 0), None, "rear bench"))
         e += 1
     return e
 
@@ -786,9 +792,12 @@ def trim_groups(m):
             by.setdefault(g, set()).add(pid)
     G = m.grids
 
+    lines = {g for k, g in m.node_of.items() if k[0] in ("k", "e")}
+
     def pick(names, pred=lambda x, y, z: True):
+        """Grids of those panels on their edges and joints (where trim is fastened)."""
         ps = pids_of(*names)
-        return sorted(g for g, s in by.items() if s & ps and pred(*G[g]))
+        return sorted(g for g, s in by.items() if s & ps and g in lines and pred(*G[g]))
 
     return [
         ("front end: bumper, radiator and cooling, lamps", 60,
@@ -800,7 +809,6 @@ def trim_groups(m):
          pick(("front_rail", "cross"), lambda x, y, z: -0.35 < x < 0.35)),
         ("doors and side glass (at the hinges and latches)", 130,
          pick(("hinge", "b_pillar", "c_pillar"), lambda x, y, z: z < 0.9)),
-        ("rear quarter trim", 15, pick(("quarter",))),
         ("carpet, deadener, floor trim", 40, pick(("floor", "tunnel", "seat_cm"))),
         ("headliner, roof trim", 12, pick(("roof", "bow", "header"))),
         ("sills: door bottoms and seals, sill trim, jacking points", 15, pick(("sill",))),
