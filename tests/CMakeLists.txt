@@ -230,6 +230,13 @@ add_test(NAME cli_body_deck COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_de
 # their bad input (warped, degenerate, zero thickness, missing PSHELL/MAT1, unsupported field).
 add_test(NAME cli_body_shell COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_shell.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# the bundled shell body: the coarse deck is its generator's output, reads with the sedan's mass
+# and centre of mass, and has its first torsion and vertical bending modes in 25-45 Hz.
+find_program(FR_PYTHON3 python3)
+if(FR_PYTHON3)
+  add_test(NAME cli_sedan_shell COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sedan_shell.sh
+           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+endif()
 # fr_add_fuzz(NAME LIBS lib... [INPUTS pattern...]): the harness fuzz/fuzz_NAME.c as
 # fuzz_NAME_replay, run under ctest over its committed corpus fuzz/corpus_NAME (every file,
 # crash regressions included) and the INPUTS (glob patterns or files); with
