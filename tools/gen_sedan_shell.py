@@ -60,36 +60,36 @@ def prop(name, pid, t, mat=1, comment=""):
     PROPS[name] = (pid, t, mat, comment)
 
 
-prop("floor", 1, 0.0008, comment="front floor")
-prop("tunnel", 2, 0.0010, comment="tunnel")
-prop("floor_rail", 3, 0.0016, comment="floor rails (hats under the floor), kick-ups")
+prop("floor", 1, 0.0009, comment="front floor")
+prop("tunnel", 2, 0.0012, comment="tunnel")
+prop("floor_rail", 3, 0.0018, comment="floor rails (hats under the floor), kick-ups")
 prop("front_rail", 4, 0.0020, comment="front rails and kick-downs")
-prop("bumper", 5, 0.0020, comment="front bumper beam")
+prop("bumper", 5, 0.0020, comment="front and rear bumper beams")
 prop("rad", 6, 0.0012, comment="radiator support beam and posts")
-prop("upper_rail", 7, 0.0014, comment="upper rails")
-prop("apron", 8, 0.0010, comment="front wheelhouse aprons")
+prop("upper_rail", 7, 0.0018, comment="upper rails")
+prop("apron", 8, 0.0012, comment="front wheelhouse aprons")
 prop("firewall", 9, 0.0010, comment="firewall (dash panel)")
-prop("cowl", 10, 0.0012, comment="cowl")
-prop("sill", 11, 0.0016, comment="sills")
+prop("cowl", 10, 0.0015, comment="cowl")
+prop("sill", 11, 0.0018, comment="sills")
 prop("hinge", 12, 0.0018, comment="hinge pillars")
-prop("a_pillar", 13, 0.0014, comment="A pillars")
-prop("b_pillar", 14, 0.0016, comment="B pillars")
-prop("c_pillar", 15, 0.0014, comment="C pillars and rear door shut pillars")
-prop("roof_rail", 16, 0.0014, comment="roof rails")
+prop("a_pillar", 13, 0.0016, comment="A pillars")
+prop("b_pillar", 14, 0.0018, comment="B pillars")
+prop("c_pillar", 15, 0.0016, comment="C pillars and rear door shut pillars")
+prop("roof_rail", 16, 0.0016, comment="roof rails")
 prop("header", 17, 0.0010, comment="front and rear roof headers")
 prop("bow", 18, 0.0008, comment="roof bows")
 prop("roof", 19, 0.0007, comment="roof panel")
 prop("heel", 20, 0.0010, comment="heelboard")
 prop("rear_floor", 21, 0.0010, comment="rear floor")
 prop("rear_rail", 22, 0.0016, comment="rear rails (hats under the rear floor)")
-prop("bulkhead", 23, 0.0009, comment="rear seat bulkhead")
+prop("bulkhead", 23, 0.0010, comment="rear seat bulkhead")
 prop("parcel", 24, 0.0009, comment="parcel shelf")
 prop("quarter", 25, 0.0009, comment="quarter inner panels")
 prop("quarter_rail", 26, 0.0012, comment="quarter (belt) rails")
 prop("rear_panel", 27, 0.0012, comment="rear end panel and trunk sill")
 prop("seat_cm", 28, 0.0014, comment="seat cross members, rear floor cross members")
 prop("cross", 29, 0.0016, comment="front cross member (engine rear mount)")
-prop("glass", 30, 0.0040, mat=2, comment="bonded windscreen and backlight (glass)")
+prop("glass", 30, 0.0050, mat=2, comment="bonded windscreen and backlight (glass)")
 prop("tower_FL", 41, 0.0020, comment="front left strut tower (group STRUT_FL)")
 prop("tower_FR", 42, 0.0020, comment="front right strut tower (group STRUT_FR)")
 prop("tower_RL", 43, 0.0018, comment="rear left strut tower (group STRUT_RL)")
@@ -319,6 +319,8 @@ def build():
     plate_x(X_RE, (0.0, 0.67), (0.30, 0.95), "rear_panel")
     tube(secy(0.0, X_RE, X_RE + 0.08, 0.87, 0.95), secy(0.67, X_RE, X_RE + 0.08, 0.87, 0.95),
          "rear_panel", (1, 2, 3))   # trunk sill: a box on the rear panel's top edge
+    tube(secy(0.0, X_RE - 0.08, X_RE, 0.30, 0.38), secy(0.67, X_RE - 0.08, X_RE, 0.30, 0.38),
+         "bumper", (0, 2, 3))       # rear bumper beam on the rear panel's foot
 
 
 # ---- splitting: every key point on a patch becomes a line of the patch ----
@@ -686,7 +688,7 @@ def connect(m):
 
 ENGINE = (185.0, (14.0, 9.0, 13.0))
 K_MOUNT = (3.0e6, 5.0e6, 4.0e6, 1.0e3, 1.0e3, 1.0e3)  # per mount: N/m, N m/rad
-COLUMN = (0.030, 0.027)    # steering column tube radii [m]
+COLUMN = (0.019, 0.0165)   # steering column tube radii [m]
 WHEEL = (6.0, (0.15, 0.08, 0.08))
 # Fixed items of the mass budget: (comment, mass, [(grid, offset)] ) -- seats and occupants
 # on the seat track spiders at their centres of mass, the tank below the rear seat.
@@ -772,8 +774,12 @@ def fixed_masses(m, d):
         if OCCUPANT:
             d.conm2.append((e, nid, OCCUPANT, (0.10, 0.0, 0.30), (5.0, 5.0, 2.0), who))
             e += 1
-    tank = [g for g in near(m, pids_of("rear_floor"), (-2.60, 0.0, 0.38), 0.25, 4,
-                            plane=(2, 0.38)) if G[g][0] > -2.85]
+    # the tank hangs on straps from the rear rails' and the first cross member's bottoms
+    on = set()
+    for eid, pid, q in m.shell:
+        if pid in pids_of("rear_rail", "seat_cm"):
+            on.update(q)
+    tank = sorted(g for g in on if abs(G[g][2] - 0.30) < 1e-6 and -3.02 < G[g][0] < -2.45)
     for g in tank:
         d.conm2.append((e, g, FUEL / len(tank), (0, 0, 0), None, "fuel and tank"))
         e += 1
@@ -801,7 +807,7 @@ def trim_groups(m):
 
     return [
         ("front end: bumper, radiator and cooling, lamps", 60,
-         pick(("bumper", "rad"))),
+         pick(("bumper", "rad"), lambda x, y, z: x > 0)),
         ("front fenders, wheelhouse liners, battery", 45, pick(("apron", "upper_rail"))),
         ("dash, instrument panel, HVAC", 50,
          pick(("cowl", "firewall"), lambda x, y, z: z > 0.6)),
@@ -816,7 +822,7 @@ def trim_groups(m):
         ("underbody: lines, shields, protection", 20, pick(("floor_rail", "rear_rail"))),
         ("parcel shelf, speakers, rear lamps", 15, pick(("parcel", "quarter_rail"))),
         ("trunk: spare wheel, trim, rear bumper", 45,
-         pick(("rear_floor", "rear_panel"), lambda x, y, z: x < -3.0)),
+         pick(("rear_floor", "bumper"), lambda x, y, z: x < -3.0)),
         ("exhaust, heat shields", 30, pick(("tunnel", "floor_rail"))),
     ]
 
