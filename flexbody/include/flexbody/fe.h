@@ -1,8 +1,8 @@
 /* FE model assembled from a bulk-data deck: 3-D beams (Euler-Bernoulli, Timoshenko shear from
  * the K factors), lumped or consistent mass, scalar springs, concentrated masses, RBE2 by
- * elimination, SPC and AUTOSPC; CQUAD4 / CTRIA3 shells (MITC4 / MITC3). Sparse symmetric K and M over the independent DOFs (dense copies
- * too for small models), the mass properties (grid point weight generator); the inertia-relief
- * static solve. */
+ * elimination, SPC and AUTOSPC; CQUAD4 / CTRIA3 shells (MITC4 / MITC3). Sparse symmetric K and M
+ * over the independent DOFs (dense copies too for small models), the mass properties (grid point
+ * weight generator); the inertia-relief static solve. */
 #ifndef FLEXBODY_FE_H
 #define FLEXBODY_FE_H
 
