@@ -8,7 +8,7 @@ sills, hinge, A, B, C pillars and the rear door shut pillars, roof rails, header
 the cambered roof, heelboard, rear floor with rear rails, rear strut towers, rear bulkhead,
 parcel shelf, quarter inner panels and rails, rear end panel; the bonded windscreen and
 backlight as glass shells. RBE2 spiders from the strut mount nodes 9001-9004 (at the vehicle's
-strut-top hard points) to the edge of the hole in each tower's top plate; RBE3 spiders from the
+strut-top hard points) to each tower's top plate within 50 mm of them; RBE3 spiders from the
 seat track and floor points 9101-9103 and 9105 to the seat cross members and the floor; the
 engine (CONM2) on three CBUSH mounts; a steering column (CBAR) to the steering wheel 9104;
 trim masses (CONM2) distributed so that mass, centre of mass and inertia match the sedan
@@ -26,7 +26,7 @@ header (the same figures `flexride modes` prints from the deck).
 
 usage: python3 tools/gen_sedan_shell.py [--size H | --coarse] [--check] [-o FILE]
   --size H   element edge length in m (default 0.035: about 1.7e5 DOF)
-  --coarse   H = 0.25 (about 9e3 DOF, for fast tests)
+  --coarse   H = 0.25 (about 1e4 DOF, for fast tests)
   --check    print the checks and mass properties to stderr (always run; failures exit 1)
 """
 import argparse
@@ -47,7 +47,6 @@ STRUT_TOP_F = (-0.08382 + 0.0, 0.54102, 0.46863 + 0.3057)
 STRUT_TOP_R = (0.02 - 2.757, 0.56, 0.50 + 0.3077)
 XF, YF, ZF = STRUT_TOP_F
 XR, YR, ZR = STRUT_TOP_R
-HOLE = 0.035  # half width of the square hole in the tower top plates [m]
 
 STEEL = (1, 2.1e11, 8.077e10, 0.3, 7850.0)
 GLASS = (2, 7.0e10, 2.869e10, 0.22, 2500.0)
@@ -861,36 +860,6 @@ def solve(A, b):
                 f = M[r][c] / M[c][c]
                 M[r] = [M[r][k] - f * M[c][k] for k in range(n + 1)]
     return [M[i][n] / M[i][i] for i in range(n)]
-
-
-def nnls(A, b):
-    """Non-negative least squares (Lawson-Hanson active set) for a small system."""
-    m, n = len(A), len(A[0])
-    x, P = [0.0] * n, []
-
-    def grad(x):
-        r = [b[i] - sum(A[i][j] * x[j] for j in range(n)) for i in range(m)]
-        return [sum(A[i][j] * r[i] for i in range(m)) for j in range(n)]
-    for _ in range(3 * n):
-        w = grad(x)
-        cand = [j for j in range(n) if j not in P and w[j] > 1e-12]
-        if not cand:
-            break
-        P.append(max(cand, key=lambda j: w[j]))
-        while True:
-            AtA = [[sum(A[i][p] * A[i][q] for i in range(m)) for q in P] for p in P]
-            Atb = [sum(A[i][p] * b[i] for i in range(m)) for p in P]
-            z = solve(AtA, Atb)
-            if all(v > 0 for v in z):
-                x = [0.0] * n
-                for k, p in enumerate(P):
-                    x[p] = z[k]
-                break
-            alpha = min(x[p] / (x[p] - z[k]) for k, p in enumerate(P) if z[k] <= 0)
-            for k, p in enumerate(P):
-                x[p] += alpha * (z[k] - x[p])
-            P = [p for p in P if x[p] > 1e-12]
-    return x
 
 
 def target_row(sums):
