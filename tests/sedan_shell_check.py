@@ -23,7 +23,7 @@ def read_fbm(path):
             t = line.split()
             if not t or t[0].startswith("#"):
                 continue
-            if t[0] in ("modes", "nodes", "shapes", "end"):
+            if t[0] in ("modes", "nodes", "shapes", "descriptions", "end"):
                 sec = t[0]
                 continue
             if t[0] == "mass":
