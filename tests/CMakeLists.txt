@@ -238,6 +238,8 @@ find_program(FR_PYTHON3 python3)
 if(FR_PYTHON3)
   add_test(NAME cli_sedan_shell COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sedan_shell.sh
            ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+else()
+  message(WARNING "python3 not found: the test cli_sedan_shell (the bundled shell body) is not run")
 endif()
 # fr_add_fuzz(NAME LIBS lib... [INPUTS pattern...]): the harness fuzz/fuzz_NAME.c as
 # fuzz_NAME_replay, run under ctest over its committed corpus fuzz/corpus_NAME (every file,

@@ -10,7 +10,8 @@ what=${1:-main}
 jobs=${FLEXRIDE_JOBS:-2}
 
 packages=(build-essential cmake pkg-config libode-dev libccd-dev libsundials-dev libslepc-real-dev
-          liblapacke-dev libopenblas-dev libfyaml-dev libjansson-dev libcmocka-dev gnuplot-nox)
+          liblapacke-dev libopenblas-dev libfyaml-dev libjansson-dev libcmocka-dev gnuplot-nox
+          python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
