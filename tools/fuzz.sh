@@ -86,8 +86,13 @@ campaign() {
   rate=$(grep -oE 'stat::average_exec_per_sec: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo "?")
   local crash
   crash=$(grep -oE "Test unit written to [^ ]+" "$log" | tail -1 | sed 's/Test unit written to //' || true)
-  printf 'fuzz_%s: cov %s -> %s, %s executions in %s s (%s/s), scratch corpus %s files\n' \
+  printf 'fuzz_%s: cov %s -> %s, %s executions in at most %s s (%s/s), scratch corpus %s files\n' \
     "$t" "$start" "$end" "$execs" "$secs" "$rate" "$(find "$scratch" -type f | wc -l)"
+  # libFuzzer's exit 72 on SIGINT/SIGTERM with no unit written: stopped, not a finding
+  if [ $rc -eq 72 ] && [ -z "$crash" ] && grep -q 'libFuzzer: run interrupted' "$log"; then
+    echo "fuzz_$t: stopped by a signal before its time, no finding" >&2
+    return 1
+  fi
   if [ $rc -ne 0 ] || [ -n "$crash" ]; then
     grep -m1 -E '^==[0-9]+==ERROR|runtime error|bad .*error|SUMMARY|ERROR: libFuzzer' "$log" >&2 || true
     echo "fuzz_$t: FOUND a failure (exit $rc), input kept: ${crash:-see $log}; log: $log" >&2
