@@ -197,7 +197,8 @@ static void test_dense_copy_is_sparse(void **state) {
   fb_fe_free(fe);
 }
 
-/* Without dense matrices: auto takes the sparse solver, the dense consumers refuse. */
+/* Without dense matrices: auto takes the sparse solver (residual modes too), the dense
+ * consumers refuse. */
 static void test_sparse_only_model(void **state) {
   (void)state;
   fbFeModel *fe = build("vehicles/sedan_body.bdf", 0, 0);
@@ -223,7 +224,13 @@ static void test_sparse_only_model(void **state) {
   static const double load[6] = {1, 0, 0, 0, 0, 0};
   assert_int_equal(fb_fe_inertia_relief(fe, ifc, load, 1, ifc, 1, u, &err), FB_ERR_INPUT);
   fbFrfPoint pts[1] = {{9001, 0}};
-  assert_int_equal(fb_modal_residual_modes(fe, m, pts, 1, 2, &d, NULL, &err), FB_ERR_INPUT);
+  size_t nadd = 0; /* the residual modes on the sparse matrices alone */
+  assert_int_equal(fb_modal_residual_modes(fe, m, pts, 1, 2, &d, &nadd, &err), FB_OK);
+  assert_true(nadd > 0 && d->nresidual == nadd);
+  fb_modal_free(d);
+  assert_int_equal(
+      fb_modal_residual_modes_solver(fe, m, pts, 1, 2, FB_SOLVER_DENSE, &d, NULL, &err),
+      FB_ERR_INPUT);
   assert_non_null(strstr(err.msg, "residual modes: expected a model of at most"));
   fb_modal_free(m);
   fb_fe_free(fe);

@@ -348,8 +348,8 @@ static frStatus fr_modes_solve(frModesCli *r, const fbFeModel *fe, fbModal **m, 
     for (int d = 0; d < 3; d++)
       pts[3 * k + (size_t)d] = (fbFrfPoint){r->ifc[k], d};
   fbModal *a = NULL;
-  fbStatus s = fb_modal_residual_modes(fe, *m, pts, 3 * r->nifc, r->blocks ? r->blocks : 2, &a,
-                                       NULL, &fe_err);
+  fbStatus s = fb_modal_residual_modes_solver(fe, *m, pts, 3 * r->nifc, r->blocks ? r->blocks : 2,
+                                              o.solver, &a, NULL, &fe_err);
   fb_modal_free(*m);
   *m = a;
   return s == FB_OK ? FR_OK : fr_error_from_fb(err, &fe_err);

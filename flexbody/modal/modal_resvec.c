@@ -21,6 +21,7 @@
 #include "flexbody/frf.h"
 #include "flexbody/modes.h"
 #include "frf_internal.h"
+#include "modes_internal.h"
 
 /* Residual modes found so far: frequencies and shapes at the model's nnode nodes. */
 typedef struct fbResAcc {
@@ -31,6 +32,12 @@ typedef struct fbResAcc {
 
 /* Eigenvalues of K x = lambda M x below w2: the negative pivots of K - w2 M = L D L^T. */
 static fbStatus fb_sturm_count(const fbFeModel *fe, double w2, size_t *count, fbError *err) {
+  if (!fe->K) { /* sparse: the inertia of MUMPS's LDL^T */
+    fbSpFactor *f = NULL;
+    fbStatus st = fb_sp_factor_new(fe, w2, &f, count, err);
+    fb_sp_factor_free(f);
+    return st;
+  }
   size_t n = fe->n, neg = 0;
   double *A = malloc(n * n * sizeof *A);
   lapack_int *ipiv = malloc(n * sizeof *ipiv);
@@ -55,6 +62,33 @@ static fbStatus fb_sturm_count(const fbFeModel *fe, double w2, size_t *count, fb
   return st;
 }
 
+/* y = M x (is_mass) or K x: dense where fe has the dense matrices, else sparse. */
+static void fb_mv(const fbFeModel *fe, int is_mass, const double *x, double *y) {
+  const double *A = is_mass ? fe->M : fe->K;
+  if (A)
+    cblas_dsymv(CblasRowMajor, CblasLower, (int)fe->n, 1.0, A, (int)fe->n, x, 1, 0.0, y, 1);
+  else
+    fb_fe_spmv(fe, is_mass, x, y);
+}
+
+/* Kr (nv x nv) = V^T K V, V: columns 0..nv-1 of n x cap; KV (n x nv) scratch; w: 2 n. */
+static void fb_kr(const fbFeModel *fe, const double *V, size_t cap, size_t nv, double *KV,
+                  double *Kr, double *w) {
+  int n = (int)fe->n;
+  if (fe->K)
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, n, (int)nv, n, 1.0, fe->K, n, V,
+                (int)cap, 0.0, KV, (int)nv);
+  for (size_t c = 0; !fe->K && c < nv; c++) {
+    for (size_t i = 0; i < fe->n; i++)
+      w[i] = V[i * cap + c];
+    fb_fe_spmv(fe, 0, w, w + fe->n);
+    for (size_t i = 0; i < fe->n; i++)
+      KV[i * nv + c] = w[fe->n + i];
+  }
+  cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)nv, (int)nv, n, 1.0, V, (int)cap, KV,
+              (int)nv, 0.0, Kr, (int)nv);
+}
+
 /* Rayleigh-Ritz of the symmetric nv x nv Kr in place: eigenvalues mu ascending, vectors in Kr. */
 static fbStatus fb_ritz(double *Kr, size_t nv, double *mu, fbError *err) {
   if (LAPACKE_dsyev(LAPACK_ROW_MAJOR, 'V', 'L', (lapack_int)nv, Kr, (lapack_int)nv, mu) != 0)
@@ -71,7 +105,7 @@ static int fb_orth_add(const fbFeModel *fe, size_t len, double *Q, size_t cap, s
   double before = 0, after = 0;
   for (int pass = 0; pass <= 2; pass++) {
     if (fe)
-      cblas_dsymv(CblasRowMajor, CblasLower, (int)len, 1.0, fe->M, (int)len, v, 1, 0.0, Wv, 1);
+      fb_mv(fe, 1, v, Wv);
     else
       memcpy(Wv, v, len * sizeof *Wv);
     double nrm = sqrt(fmax(cblas_ddot((int)len, v, 1, Wv, 1), 0.0));
@@ -182,7 +216,7 @@ static fbStatus fb_high_modes(const fbFeModel *fe, const fbModal *mp, const fbFr
   size_t n = fe->n, nk = mp->nmode, cap = npt * nblock < n ? npt * nblock : n, nv = 0;
   fbElasticFlex g = {0};
   double *P = malloc((n * nk + 1) * sizeof *P), *V = calloc(n * cap + 1, sizeof *V);
-  double *v = malloc(n * sizeof *v), *Mv = malloc(n * sizeof *Mv),
+  double *v = malloc(2 * n * sizeof *v), *Mv = malloc(2 * n * sizeof *Mv),
          *y = malloc((nk + 1) * sizeof *y);
   double *KV = malloc((n * cap + 1) * sizeof *KV), *Kr = malloc((cap * cap + 1) * sizeof *Kr);
   double *mu = malloc((cap + 1) * sizeof *mu);
@@ -190,7 +224,8 @@ static fbStatus fb_high_modes(const fbFeModel *fe, const fbModal *mp, const fbFr
                     ? FB_OK
                     : fb_error_set(err, FB_ERR_NOMEM, "out of memory for residual modes");
   if (st == FB_OK) st = fb_full_modes(fe, mp, P, err);
-  if (st == FB_OK) st = fb_eflex_init(fe, mp, &g, err);
+  if (st == FB_OK)
+    st = fe->K ? fb_eflex_init(fe, mp, &g, err) : fb_eflex_init_sparse(fe, mp, &g, err);
   size_t b0 = 0;
   for (size_t b = 0; st == FB_OK && b < nblock && nv < cap; b++) {
     size_t b1 = nv;
@@ -203,11 +238,11 @@ static fbStatus fb_high_modes(const fbFeModel *fe, const fbModal *mp, const fbFr
       } else { /* v = M V[:, b0 + p] */
         for (size_t i = 0; i < n; i++)
           Mv[i] = V[i * cap + b0 + p];
-        cblas_dsymv(CblasRowMajor, CblasLower, (int)n, 1.0, fe->M, (int)n, Mv, 1, 0.0, v, 1);
+        fb_mv(fe, 1, Mv, v);
       }
       st = fb_eflex_apply(&g, v, err);
       for (int pass = 0; st == FB_OK && nk && pass < 2; pass++) { /* off mp's modes */
-        cblas_dsymv(CblasRowMajor, CblasLower, (int)n, 1.0, fe->M, (int)n, v, 1, 0.0, Mv, 1);
+        fb_mv(fe, 1, v, Mv);
         cblas_dgemv(CblasRowMajor, CblasTrans, (int)n, (int)nk, 1.0, P, (int)nk, Mv, 1, 0.0, y, 1);
         cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)n, (int)nk, -1.0, P, (int)nk, y, 1, 1.0, v,
                     1);
@@ -218,10 +253,7 @@ static fbStatus fb_high_modes(const fbFeModel *fe, const fbModal *mp, const fbFr
     if (nv == b0) break;
   }
   if (st == FB_OK && nv) { /* Kr = V^T K V */
-    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)nv, (int)n, 1.0, fe->K,
-                (int)n, V, (int)cap, 0.0, KV, (int)nv);
-    cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)nv, (int)nv, (int)n, 1.0, V, (int)cap,
-                KV, (int)nv, 0.0, Kr, (int)nv);
+    fb_kr(fe, V, cap, nv, KV, Kr, v);
     st = fb_ritz(Kr, nv, mu, err);
   }
   if (st == FB_OK && nv) /* Ritz vectors V q into KV (n x nv), shapes at m's nodes */
@@ -269,16 +301,37 @@ static fbStatus fb_append_modes(const fbModal *m, const fbResAcc *acc, fbModal *
   return FB_OK;
 }
 
+static fbStatus fb_resvec(const fbFeModel *fe, const fbModal *m, const fbFrfPoint *pts, size_t npt,
+                          size_t nblock, fbModal **out, size_t *nadded, fbError *err);
+
 fbStatus fb_modal_residual_modes(const fbFeModel *fe, const fbModal *m, const fbFrfPoint *pts,
                                  size_t npt, size_t nblock, fbModal **out, size_t *nadded,
                                  fbError *err) {
+  return fb_modal_residual_modes_solver(fe, m, pts, npt, nblock, FB_SOLVER_AUTO, out, nadded, err);
+}
+
+fbStatus fb_modal_residual_modes_solver(const fbFeModel *fe, const fbModal *m,
+                                        const fbFrfPoint *pts, size_t npt, size_t nblock,
+                                        fbModesSolver solver, fbModal **out, size_t *nadded,
+                                        fbError *err) {
+  *out = NULL;
+  if (nadded) *nadded = 0;
+  if (solver == FB_SOLVER_DENSE && fb_fe_need_dense(fe, "residual modes", err) != FB_OK)
+    return err->status;
+  fbFeModel fs = *fe; /* sparse: the same model without its dense matrices */
+  if (solver == FB_SOLVER_SPARSE || !(fe->K && fe->M)) fs.K = fs.M = NULL;
+  return fb_resvec(&fs, m, pts, npt, nblock, out, nadded, err);
+}
+
+/* The residual modes on fe's dense matrices, or its sparse ones where it has no dense. */
+static fbStatus fb_resvec(const fbFeModel *fe, const fbModal *m, const fbFrfPoint *pts, size_t npt,
+                          size_t nblock, fbModal **out, size_t *nadded, fbError *err) {
   *out = NULL;
   if (nadded) *nadded = 0;
   if (npt == 0 || nblock == 0 || m->nmode == 0 || m->nresidual || m->nrigid != 6)
     return fb_error_set(err, FB_ERR_INPUT,
                         "residual modes: need a free-free model of normal modes (6 rigid, "
                         "elastic > 0, no residual modes yet) and load points");
-  if (fb_fe_need_dense(fe, "residual modes", err) != FB_OK) return err->status;
   double ftop = m->freq_hz[m->nrigid + m->nmode - 1];
   const double *brk;
   size_t nbrk = fb_modal_default_zeta_breaks(&brk), nb = 0;
@@ -301,6 +354,7 @@ fbStatus fb_modal_residual_modes(const fbFeModel *fe, const fbModal *m, const fb
   if (st == FB_OK && nel > m->nmode) {
     fbModesOptions o = fb_modes_options_default();
     o.nmodes = nel;
+    o.solver = fe->K ? FB_SOLVER_DENSE : FB_SOLVER_SPARSE;
     st = fb_modes_solve(fe, &o, &mb, err);
     for (size_t r = m->nrigid; st == FB_OK && r < m->nrigid + m->nmode; r++)
       if (!(fabs(mb->freq_hz[r] - m->freq_hz[r]) <= 1e-6 * mb->freq_hz[r]))

@@ -39,6 +39,16 @@ fbStatus fb_eig_sparse(const fbFeModel *fe, size_t nwant, double shift, const do
  * (INFOG(7)); CHOLMOD: entries 0, ordering -1. */
 fbStatus fb_eig_sparse_factor(const fbFeModel *fe, double shift, double *seconds, double *entries,
                               int *ordering, fbError *err);
+/* A sparse LDL^T factor of K - sigma M (MUMPS through PETSc, on every MPI rank), for the
+ * residual modes: its inertia (the Sturm count) and solves. */
+typedef struct fbSpFactor fbSpFactor;
+/* Factor K - sigma M into *f; nneg (may be NULL): its negative pivots, the eigenvalues of
+ * K x = lambda M x below sigma. */
+fbStatus fb_sp_factor_new(const fbFeModel *fe, double sigma, fbSpFactor **f, size_t *nneg,
+                          fbError *err);
+/* x (n) <- (K - sigma M)^-1 b (n); x may be b. */
+fbStatus fb_sp_factor_solve(const fbSpFactor *f, const double *b, double *x, fbError *err);
+void fb_sp_factor_free(fbSpFactor *f);
 /* The sparse path of fb_modes_solve (modes_solve_sparse.c). */
 fbStatus fb_modes_solve_sparse(const fbFeModel *fe, const fbModesOptions *o, fbModal **out,
                                fbError *err);

@@ -28,6 +28,17 @@ fbStatus fb_eig_sparse_factor(const fbFeModel *fe, double shift, double *seconds
   (void)fe, (void)shift, (void)seconds, (void)entries, (void)ordering;
   return fb_eig_sparse(fe, 0, 0, NULL, 0, NULL, NULL, err);
 }
+fbStatus fb_sp_factor_new(const fbFeModel *fe, double sigma, fbSpFactor **f, size_t *nneg,
+                          fbError *err) {
+  (void)sigma, (void)nneg;
+  *f = NULL;
+  return fb_eig_sparse(fe, 0, 0, NULL, 0, NULL, NULL, err);
+}
+fbStatus fb_sp_factor_solve(const fbSpFactor *f, const double *b, double *x, fbError *err) {
+  (void)f, (void)b, (void)x;
+  return fb_error_set(err, FB_ERR_INPUT, "sparse factor: a build without SLEPc");
+}
+void fb_sp_factor_free(fbSpFactor *f) { (void)f; }
 #else
 #include <slepceps.h>
 
@@ -280,5 +291,94 @@ fbStatus fb_eig_sparse(const fbFeModel *fe, size_t nwant, double shift, const do
   }
   fb_eps_free(&r);
   return st;
+}
+
+struct fbSpFactor {
+  size_t n;
+  Mat A, F;
+  Vec b, x, xall;
+  VecScatter sc;
+};
+
+void fb_sp_factor_free(fbSpFactor *f) {
+  if (!f) return;
+  VecScatterDestroy(&f->sc);
+  VecDestroy(&f->b), VecDestroy(&f->x), VecDestroy(&f->xall);
+  MatDestroy(&f->F), MatDestroy(&f->A);
+  free(f);
+}
+
+/* K - sigma M factored by MUMPS LDL^T; its inertia needs ICNTL(24) = 1 (null pivots
+ * detected) and, on several ranks, ICNTL(13) = 1 (no ScaLAPACK root). */
+static PetscErrorCode fb_sp_factor_make(const fbFeModel *fe, double sigma, fbSpFactor *f,
+                                        PetscInt *nneg) {
+  PetscInt N = (PetscInt)fe->n, nl = PETSC_DECIDE, r0 = 0, nz = 0, np = 0;
+  PetscCall(PetscSplitOwnership(PETSC_COMM_WORLD, &nl, &N));
+  PetscCallMPI(MPI_Exscan(&nl, &r0, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
+  if (fb_parallel_rank() == 0) r0 = 0;
+  Mat M;
+  PetscCall(fb_petsc_mat(fe, 0, r0, nl, &f->A));
+  PetscCall(fb_petsc_mat(fe, 1, r0, nl, &M));
+  PetscCall(MatAXPY(f->A, -sigma, M, SAME_NONZERO_PATTERN));
+  PetscCall(MatDestroy(&M));
+  PetscCall(MatSetOption(f->A, MAT_SPD, PETSC_FALSE));
+  PetscCall(MatGetFactor(f->A, MATSOLVERMUMPS, MAT_FACTOR_CHOLESKY, &f->F));
+  PetscCall(MatMumpsSetIcntl(f->F, 13, 1));
+  PetscCall(MatMumpsSetIcntl(f->F, 24, 1));
+  MatFactorInfo info;
+  PetscCall(MatFactorInfoInitialize(&info));
+  PetscCall(MatCholeskyFactorSymbolic(f->F, f->A, NULL, &info));
+  PetscCall(MatCholeskyFactorNumeric(f->F, f->A, &info));
+  PetscCall(MatGetInertia(f->F, nneg, &nz, &np));
+  PetscCall(MatCreateVecs(f->A, &f->x, &f->b));
+  PetscCall(VecScatterCreateToAll(f->x, &f->sc, &f->xall));
+  return 0;
+}
+
+fbStatus fb_sp_factor_new(const fbFeModel *fe, double sigma, fbSpFactor **f, size_t *nneg,
+                          fbError *err) {
+  *f = NULL;
+  fbStatus st = fb_slepc_init(err);
+  if (st != FB_OK) return st;
+  fbSpFactor *a = calloc(1, sizeof *a);
+  if (!a) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  a->n = fe->n;
+  PetscInt neg = 0;
+  PetscErrorCode pe = fb_sp_factor_make(fe, sigma, a, &neg);
+  if (pe != 0) {
+    fb_sp_factor_free(a);
+    return fb_error_set(err, pe == PETSC_ERR_MEM ? FB_ERR_NOMEM : FB_ERR_NUMERIC,
+                        "sparse LDL^T of K - %.6g M (MUMPS, %zu DOFs) failed (PETSc error %d)",
+                        sigma, fe->n, (int)pe);
+  }
+  if (nneg) *nneg = (size_t)neg;
+  *f = a;
+  return FB_OK;
+}
+
+static PetscErrorCode fb_sp_solve_petsc(const fbSpFactor *f, const double *b, double *x) {
+  PetscInt r0, r1;
+  PetscScalar *a;
+  PetscCall(VecGetOwnershipRange(f->b, &r0, &r1));
+  PetscCall(VecGetArray(f->b, &a));
+  for (PetscInt i = r0; i < r1; i++)
+    a[i - r0] = b[i];
+  PetscCall(VecRestoreArray(f->b, &a));
+  PetscCall(MatSolve(f->F, f->b, f->x));
+  PetscCall(VecScatterBegin(f->sc, f->x, f->xall, INSERT_VALUES, SCATTER_FORWARD));
+  PetscCall(VecScatterEnd(f->sc, f->x, f->xall, INSERT_VALUES, SCATTER_FORWARD));
+  const PetscScalar *c;
+  PetscCall(VecGetArrayRead(f->xall, &c));
+  for (size_t i = 0; i < f->n; i++)
+    x[i] = c[i];
+  PetscCall(VecRestoreArrayRead(f->xall, &c));
+  return 0;
+}
+
+fbStatus fb_sp_factor_solve(const fbSpFactor *f, const double *b, double *x, fbError *err) {
+  PetscErrorCode pe = fb_sp_solve_petsc(f, b, x);
+  if (pe != 0)
+    return fb_error_set(err, FB_ERR_NUMERIC, "sparse solve failed (PETSc error %d)", (int)pe);
+  return FB_OK;
 }
 #endif

@@ -103,8 +103,8 @@ static frStatus fr_body_modes(const frScenario *s, const frBodyRef *b, const fbB
       for (int d = 0; d < 3; d++)
         pts[3 * i + (size_t)d] = (fbFrfPoint){nodes[i], d};
     fbModal *a = NULL;
-    if (fb_modal_residual_modes(fe, *out, pts, 3 * n, FR_RESIDUAL_BLOCKS, &a, NULL, &fe_err) !=
-        FB_OK)
+    if (fb_modal_residual_modes_solver(fe, *out, pts, 3 * n, FR_RESIDUAL_BLOCKS, mo->solver, &a,
+                                       NULL, &fe_err) != FB_OK)
       st = fr_error_from_fb(err, &fe_err);
     fb_modal_free(*out);
     *out = a;

@@ -9,6 +9,7 @@
 
 #include "flexbody/fe.h"
 #include "flexbody/modal.h"
+#include "flexbody/modes.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -51,6 +52,13 @@ fbStatus fb_frf_residual(const fbFeModel *fe, const fbModal *m, fbFrfPoint in,
 fbStatus fb_modal_residual_modes(const fbFeModel *fe, const fbModal *m, const fbFrfPoint *pts,
                                  size_t npt, size_t nblock, fbModal **out, size_t *nadded,
                                  fbError *err);
+/* The same with the solver of m's modes: FB_SOLVER_SPARSE (or AUTO on a model without dense
+ * K and M) works on the sparse matrices alone: the Sturm count from the inertia of a sparse
+ * LDL^T (MUMPS), the band modes by the sparse eigen solver, G_d by sparse solves. */
+fbStatus fb_modal_residual_modes_solver(const fbFeModel *fe, const fbModal *m,
+                                        const fbFrfPoint *pts, size_t npt, size_t nblock,
+                                        fbModesSolver solver, fbModal **out, size_t *nadded,
+                                        fbError *err);
 /* The modal-equivalent damping matrix of an FE model (n x n): all modes with mass, each with
  * the default damping for its frequency. */
 typedef struct fbFrfDirect {
