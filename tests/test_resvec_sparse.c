@@ -74,8 +74,8 @@ static void test_resvec_sparse_vs_dense(void **state) {
       for (size_t b = 0; b < 12; b++) {
         double fd = flex(d, pass ? 6 : r0, pts[a], pts[b]);
         double fs = flex(s, pass ? 6 : r0, pts[a], pts[b]);
-        double scale = sqrt(fabs(flex(d, pass ? 6 : r0, pts[a], pts[a]) *
-                                 flex(d, pass ? 6 : r0, pts[b], pts[b])));
+        double scale = sqrt(
+            fabs(flex(d, pass ? 6 : r0, pts[a], pts[a]) * flex(d, pass ? 6 : r0, pts[b], pts[b])));
         assert_true(fabs(fd - fs) <= 1e-6 * scale);
       }
   fb_modal_free(m), fb_modal_free(d), fb_modal_free(s);

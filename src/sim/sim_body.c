@@ -17,6 +17,11 @@
 #define FR_RESIDUAL_BLOCKS 2 /* Krylov blocks of residual vectors per mount load */
 
 /* The variant's groups are the deck's, and its section factors give walls that fit. */
+/* Above this many DOFs the body's modes and residual modes come from the sparse solver: the
+ * dense path's n^3 factorisations (112 s and 3.1 GB for the 9654-DOF shell deck) cost more
+ * than its sparse twin (20 s) there; below, the dense path stays as it was. */
+#define FR_BODY_SPARSE_DOF 4000
+
 static frStatus fr_body_groups(const frScnBody *sb, const fbBdfDeck *d, const char *model,
                                frError *err) {
   for (int kind = 0; kind < 2; kind++) {
@@ -84,7 +89,9 @@ static frStatus fr_body_modes(const frScenario *s, const frBodyRef *b, const fbB
                       "DOFs with mass of its %zu DOFs, six of them rigid-body modes), found %ld",
                       s->body.at_modes, nmass > 6 ? nmass - 6 : 0, b->model, nmass, fe->n,
                       s->body.modes);
-  if (st == FR_OK && fb_modes_solve(fe, mo, out, &fe_err) != FB_OK) {
+  fbModesOptions ms = *mo; /* a large deck: the sparse solver, the residual modes with it */
+  if (ms.solver == FB_SOLVER_AUTO && fe->n > FR_BODY_SPARSE_DOF) ms.solver = FB_SOLVER_SPARSE;
+  if (st == FR_OK && fb_modes_solve(fe, &ms, out, &fe_err) != FB_OK) {
     st = fr_error_from_fb(err, &fe_err);
     if (st == FR_ERR_INPUT) { /* the solver counts the six rigid-body modes in its numbers */
       char why[sizeof err->msg];
@@ -103,7 +110,7 @@ static frStatus fr_body_modes(const frScenario *s, const frBodyRef *b, const fbB
       for (int d = 0; d < 3; d++)
         pts[3 * i + (size_t)d] = (fbFrfPoint){nodes[i], d};
     fbModal *a = NULL;
-    if (fb_modal_residual_modes_solver(fe, *out, pts, 3 * n, FR_RESIDUAL_BLOCKS, mo->solver, &a,
+    if (fb_modal_residual_modes_solver(fe, *out, pts, 3 * n, FR_RESIDUAL_BLOCKS, ms.solver, &a,
                                        NULL, &fe_err) != FB_OK)
       st = fr_error_from_fb(err, &fe_err);
     fb_modal_free(*out);
