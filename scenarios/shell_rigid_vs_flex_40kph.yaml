@@ -3,7 +3,8 @@
 # rectangular bar, the body rigid and flexible (flexride compare runs both: same road, same
 # settle, same step). The rigid run uses the deck's mass properties, those of the beam-frame
 # body's too, so the two differ by the body's elastic deformation alone. The production-size
-# body (1.7e5 DOF, sparse eigensolver, no residual modes above 1e4 DOF), from the repository
+# body (1.7e5 DOF, sparse eigensolver; its residual modes would need every mode below 1 kHz,
+# so they are left out), from the repository
 # root: --set vehicle=vehicles/sedan_shell.yaml --set body.residual=false
 vehicle: ../vehicles/sedan_shell_coarse.yaml
 speed: 40                        # km/h
