@@ -87,6 +87,11 @@ fr_add_test(test_bdf_lex test_bdf_lex.c)
 fr_add_test(test_modes_solve test_modes_solve.c)
 fr_add_test(test_modes_sparse test_modes_sparse.c)
 fr_add_test(test_resvec_sparse test_resvec_sparse.c)
+# the tests that start Open MPI and PETSc (the sparse eigen solver): their allocations kept to
+# the end of the process are not leaks of flexride's (lsan_mpi.supp)
+set(FR_LSAN_MPI
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mpi.supp:fast_unwind_on_malloc=0")
+set_tests_properties(test_modes_sparse test_resvec_sparse PROPERTIES ENVIRONMENT "${FR_LSAN_MPI}")
 fr_add_test(test_modes_krylov test_modes_krylov.c)
 target_link_libraries(test_modes_krylov PRIVATE PkgConfig::LAPACKE ${OPENBLAS_LIB})
 fr_add_test(test_fe_assemble test_fe_assemble.c)
@@ -220,7 +225,7 @@ add_test(NAME golden_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_out
 # --export-mtx; bad --solver refused.
 add_test(NAME cli_modes_sparse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_modes_sparse.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(cli_modes_sparse PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(cli_modes_sparse PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${FR_LSAN_MPI}")
 # bad input to modes / frf (deck fields, options against the deck, files, output folder,
 # punched modes) refused before any work, on a 24-DOF frame: exit 2, message, nothing written.
 add_test(NAME cli_body_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_input.sh
@@ -239,6 +244,7 @@ find_program(FR_PYTHON3 python3)
 if(FR_PYTHON3)
   add_test(NAME cli_sedan_shell COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sedan_shell.sh
            ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(cli_sedan_shell PROPERTIES ENVIRONMENT "${FR_LSAN_MPI}")
 else()
   message(WARNING "python3 not found: the test cli_sedan_shell (the bundled shell body) is not run")
 endif()
