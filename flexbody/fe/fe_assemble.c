@@ -117,13 +117,23 @@ static fbStatus fb_beam_section(const fbBdfDeck *d, const fbFeOptions *o, const 
   return fb_fe_section_scaled(p, o->section_t[gt[b->group] - 1], s, err);
 }
 
+/* Both group tables of the options (stiffness gs, section gt; see fb_group_factors), gt inside
+ * gs's block: free gs alone. On an error gs is NULL or still to be freed. */
+static fbStatus fb_group_tables(const fbBdfDeck *d, const fbFeOptions *o, long **gs, long **gt,
+                                fbError *err) {
+  *gs = calloc(2 * (d->ngroup + 1), sizeof **gs);
+  if (!*gs) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  *gt = *gs + d->ngroup + 1;
+  fbStatus st = fb_group_factors(d, o->nscale, o->scale_group, o->scale_E, "stiffness", *gs, err);
+  if (st == FB_OK)
+    st = fb_group_factors(d, o->nsection, o->section_group, o->section_t, "section", *gt, err);
+  return st;
+}
+
 static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o, fbError *err) {
   int consistent = o->coupmass < 0 ? d->coupmass > 0 : o->coupmass > 0;
-  long *gs = calloc(2 * (d->ngroup + 1), sizeof *gs), *gt = gs + d->ngroup + 1;
-  if (!gs) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
-  fbStatus st = fb_group_factors(d, o->nscale, o->scale_group, o->scale_E, "stiffness", gs, err);
-  if (st == FB_OK)
-    st = fb_group_factors(d, o->nsection, o->section_group, o->section_t, "section", gt, err);
+  long *gs, *gt;
+  fbStatus st = fb_group_tables(d, o, &gs, &gt, err);
   for (size_t i = 0; i < d->nbeam && st == FB_OK; i++) {
     const fbBdfBeam *b = &d->beams[i];
     fbBeamSection s;
@@ -162,11 +172,8 @@ static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o,
 static fbStatus fb_asm_shells(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o, fbError *err) {
   if (!d->nshell) return FB_OK;
   int consistent = o->coupmass < 0 ? d->coupmass > 0 : o->coupmass > 0;
-  long *gs = calloc(2 * (d->ngroup + 1), sizeof *gs), *gt = gs + d->ngroup + 1;
-  if (!gs) return fb_error_set(err, FB_ERR_NOMEM, "out of memory");
-  fbStatus st = fb_group_factors(d, o->nscale, o->scale_group, o->scale_E, "stiffness", gs, err);
-  if (st == FB_OK)
-    st = fb_group_factors(d, o->nsection, o->section_group, o->section_t, "section", gt, err);
+  long *gs, *gt;
+  fbStatus st = fb_group_tables(d, o, &gs, &gt, err);
   for (size_t i = 0; i < d->nshell && st == FB_OK; i++) {
     int g = d->shells[i].group, nd;
     double fE = g >= 0 && gs[g] ? o->scale_E[gs[g] - 1] : 1.0;
