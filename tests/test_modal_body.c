@@ -289,6 +289,51 @@ static void test_state_roundtrip(void **state) {
   fb_modal_free(m);
 }
 
+/* Load points (opt.load_points): a body told that only output 0 (point 4) takes loads steps
+ * bit for bit as one that reads every point's loads with the others zero, whatever the other
+ * entries hold; an index past the points, or one named twice, is refused. */
+static void test_load_points(void **state) {
+  (void)state;
+  fbModal *m = mbt_model(10, 4, 6, 20, 300, 0.03, 0.09);
+  fbModalAttach a[4];
+  fbError err;
+  fbModalBody *all = multi_body(m, a, FB_MODAL_BODY_EXACT), *one;
+  static const int outs[2] = {5, 6};
+  size_t lp[2] = {4, 4};
+  fbModalBodyOptions o = fb_modal_body_options_default();
+  o.damping = FB_MODAL_BODY_ZETA_DEFAULT;
+  o.attach = a, o.nattach = 4, o.output_ids = outs, o.noutput = 2;
+  o.load_points = lp, o.nload_points = 2;
+  assert_int_equal(fb_modal_body_make(m, &o, &one, &err), FB_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "named twice"));
+  lp[1] = 6, o.nload_points = 2;
+  assert_int_equal(fb_modal_body_make(m, &o, &one, &err), FB_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "below 6"));
+  o.nload_points = 1;
+  assert_int_equal(fb_modal_body_make(m, &o, &one, &err), FB_OK);
+  double r0[24], v0[24], r1[24], v1[24], l0[36], l1[36], j0[36], j1[36], h = 2.5e-4;
+  for (int i = 0; i < 40; i++) {
+    multi_input(i, h, r0, v0, r1, v1, l0, l1);
+    for (int c = 0; c < 36; c++) { /* junk at the points that take no loads */
+      int load = c / 6 == 4;
+      j0[c] = load ? l0[c] : 1e3 * (c + 1), j1[c] = load ? l1[c] : -7e2 * (c + 1);
+    }
+    fbModalBodyInput in = {r0, v0, r1, v1, l0, l1}, jn = {r0, v0, r1, v1, j0, j1};
+    assert_int_equal(fb_modal_body_step(all, i * h, h, &in, &err), FB_OK);
+    assert_int_equal(fb_modal_body_step(one, i * h, h, &jn, &err), FB_OK);
+  }
+  size_t nq = fb_modal_body_nq(all);
+  assert_memory_equal(fb_modal_body_q(all), fb_modal_body_q(one), nq * sizeof(double));
+  assert_memory_equal(fb_modal_body_qddot(all), fb_modal_body_qddot(one), nq * sizeof(double));
+  double amax = 0.0;
+  for (size_t k = 0; k < nq; k++)
+    amax = fmax(amax, fabs(fb_modal_body_q(all)[k]));
+  assert_true(amax > 0.0);
+  fb_modal_body_free(all);
+  fb_modal_body_free(one);
+  fb_modal_free(m);
+}
+
 /* On demand (opt.on_demand): each step x1 = F x0 + H0 [r0 v0] + H1 [r1 v1] and the outputs
  * when read, against the regular exact method on the same inputs (no point loads): q, q',
  * q'', both wrenches after every step within 1e-10 of their largest value; reading them does
@@ -469,6 +514,7 @@ int main(void) {
       cmocka_unit_test(test_checks),
       cmocka_unit_test(test_state_roundtrip),
       cmocka_unit_test(test_on_demand),
+      cmocka_unit_test(test_load_points),
       cmocka_unit_test(test_static),
       cmocka_unit_test(test_rigid_limit),
   };

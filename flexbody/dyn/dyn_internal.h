@@ -15,6 +15,7 @@ struct fbModalBody {
   size_t *mode;               /* modal model index of each coordinate (nq) */
   double *freq_hz;            /* frequency of each coordinate, sqrt(s) scaled [Hz] (nq) */
   double *phi;                /* shapes at the points: (6 npt) x nq */
+  size_t *lpt, nlpt;          /* the points that take loads (nlpt; 0: every point) */
   double *Ka, *Ca;            /* attachment matrices (natt x 36) */
   double *Kt, *Ct;            /* coupled modal stiffness and damping (nq x nq) */
   double *PK, *PC;            /* Phi_a^T K_a, Phi_a^T C_a: nq x (6 natt) */

@@ -31,6 +31,7 @@ void fb_modal_body_free(fbModalBody *b) {
   for (size_t i = 0; i < sizeof arrays / sizeof *arrays; i++)
     free(arrays[i]);
   free(b->mode);
+  free(b->lpt);
   free(b->Kt_piv);
   free(b);
 }
@@ -65,6 +66,28 @@ static fbStatus fb_body_select(const fbModal *m, const fbModalBodyOptions *o, fb
     b->mode[k++] = m->nrigid + i;
   for (size_t i = 0; i < nres; i++)
     b->mode[k++] = m->nrigid + nnormal + i;
+  return FB_OK;
+}
+
+/* The points that take loads: each index below npoint, none twice. */
+static fbStatus fb_body_load_points(const fbModalBodyOptions *o, fbModalBody *b, fbError *err) {
+  if (!o->nload_points) return FB_OK;
+  if (!o->load_points)
+    return fb_error_set(err, FB_ERR_INPUT, "load points: expected an array, found NULL");
+  b->lpt = fb_calloc(o->nload_points, sizeof *b->lpt, err);
+  if (!b->lpt) return FB_ERR_NOMEM;
+  for (size_t i = 0; i < o->nload_points; i++) {
+    size_t p = o->load_points[i];
+    if (p >= b->npt)
+      return fb_error_set(err, FB_ERR_INPUT,
+                          "load point %zu: expected a point index below %zu, found %zu", i + 1,
+                          b->npt, p);
+    for (size_t j = 0; j < i; j++)
+      if (b->lpt[j] == p)
+        return fb_error_set(err, FB_ERR_INPUT, "load point %zu: point %zu named twice", i + 1, p);
+    b->lpt[i] = p;
+  }
+  b->nlpt = o->nload_points;
   return FB_OK;
 }
 
@@ -269,6 +292,7 @@ fbStatus fb_modal_body_make(const fbModal *m, const fbModalBodyOptions *opt, fbM
   b->atol = o.atol;
   b->restart = 1;
   fbStatus s = fb_body_select(m, &o, b, err);
+  if (!s) s = fb_body_load_points(&o, b, err);
   if (!s) s = fb_body_check_modes(m, &o, b, err);
   if (!s) s = fb_body_alloc(b, err);
   if (!s) s = fb_body_points(m, &o, b, err);

@@ -16,9 +16,14 @@ void fb_modal_body_force(const fbModalBody *b, const double *r, const double *v,
   if (v && na6)
     cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)nq, (int)na6, 1.0, b->PC, (int)na6, v, 1, 1.0, g,
                 1);
-  if (load && b->npt)
+  if (load && b->npt && !b->nlpt)
     cblas_dgemv(CblasRowMajor, CblasTrans, (int)(6 * b->npt), (int)nq, 1.0, b->phi, (int)nq, load,
                 1, 1.0, g, 1);
+  for (size_t i = 0; load && i < b->nlpt; i++) {
+    size_t p = b->lpt[i];
+    cblas_dgemv(CblasRowMajor, CblasTrans, 6, (int)nq, 1.0, b->phi + 6 * p * nq, (int)nq,
+                load + 6 * p, 1, 1.0, g, 1);
+  }
 }
 
 void fb_modal_body_accel(const fbModalBody *b, const double *q, const double *qd, const double *g,

@@ -70,6 +70,11 @@ typedef struct fbModalBodyOptions {
                                   (x1 = F x0 + H0 [r0 v0] + H1 [r1 v1]); q'', the wrenches and
                                   the state are computed when asked for (default 0: every
                                   step computes them) */
+  const size_t *load_points;   /* the points that take loads (indices: the attachments
+                                  0 .. nattach-1, then the outputs), nload_points of them; the
+                                  load arrays stay 6 per point, the other points' entries are
+                                  not read. nload_points 0: every point takes loads */
+  size_t nload_points;
 } fbModalBodyOptions;
 
 /* Defaults: every normal mode (nmodes = SIZE_MAX), residual modes on, no rigid modes, the
