@@ -53,7 +53,7 @@ static const char fr_kc_help[] =
     "camber, caster change, wheel and ride rate, roll centre and its migration, roll\n"
     "stiffness with and without the anti-roll bar, anti-dive, anti-lift, anti-squat,\n"
     "compliance steer and camber, wheel-centre compliance) and kc_front.png / kc_rear.png.\n"
-    "Definitions and signs: the README's K&C section.\n\n"
+    "Definitions and signs: docs/kc.md and docs/kc-reference.md.\n\n"
     "Exit codes: 0 ok; 1 an increment that cannot be solved (a joint that cannot close, a\n"
     "strut outside its length range: the message names the corner, the joint and the travel),\n"
     "or one past what the rig can trust (the linkage at or past a lock, a bushing beyond its\n"

@@ -36,7 +36,7 @@ static const char fr_run_help[] =
     "above 1 %), driver.kp (N m s/m, 400), driver.ki (N m/m, 2000), output.rate (Hz, 2000,\n"
     "at least 500: the Wk/Wd band's 80 Hz at 0.16 of it), output.rmsi_window (s, 0.04),\n"
     "output.plots (true), output.channels (all; names or groups such as [seats, knuckles]).\n"
-    "The README's run section lists every key, the road feature keys,\n"
+    "docs/input-files.md lists every key, the road feature keys,\n"
     "and the vehicle and corner files.\n\n"
     "Writes DIR/channels.csv (time, position, speed, drive torque; accelerations x y z of the\n"
     "measurement points, knuckles and wheel centres; strut, spring, damper, stop and tire\n"
