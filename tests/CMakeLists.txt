@@ -277,7 +277,7 @@ function(fr_add_fuzz name)
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lsan.supp")
 endfunction()
 
-# The readers' fuzz targets (README "Tests and fuzzing" lists each oracle), e.g.
+# The readers' fuzz targets (docs/testing.md lists each oracle), e.g.
 #   tools/fuzz.sh bdf 60     or     build-fuzz/tests/fuzz_bdf -dict=tests/fuzz/bdf.dict DIR
 # NASTRAN bulk data, then the FE assembly of small decks.
 fr_add_fuzz(bdf LIBS flexbody INPUTS ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.bdf
@@ -403,7 +403,7 @@ fr_add_cli_test(NAME cli_config_bad_set EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_config_bad_set
   COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set solver.dt=-1
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_config_bad_set)
-# Names that input gives files follow one rule (README "Names that become files"): a body's
+# Names that input gives files follow one rule (README.md): a body's
 # measurement point named /../../pwn (compare wrote its plots beside --out) is refused at its
 # mark with nothing written; an input whose file name is no folder name gets no default
 # out/<name> (out/.. was the working folder), in every command.
@@ -652,3 +652,8 @@ add_test(NAME cli_body_variants COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bod
 add_test(NAME slurm_array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.sh
          $<TARGET_FILE:flexride_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_array_tmp)
 set_tests_properties(slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS slurm)
+
+# README.md and docs/: every relative link and heading it names, and every repository path
+# named in backticks, resolves; none leaves the repository (tools/check_doc_links.py).
+add_test(NAME docs_links COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_doc_links.py
+         ${PROJECT_SOURCE_DIR})

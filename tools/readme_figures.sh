@@ -75,7 +75,8 @@ for sec in $sections; do
     awk -F, 'NR > 1 && $3 == "peak" { a = $6 < 0 ? -$6 : $6; if (a > w) w = a }
              END { printf "  knuckle peaks: largest difference %.1f %%\n", w }' "$tmp/cmp/compare.csv"
     awk -F, 'NR > 1 && $1 ~ /seat|steering|floor/ && ($3 == "rmsi_peak" || $3 == "a_w") {
-               printf "  %-16s %s %-10s %10.4f %10.4f %+8.1f %%\n", $1, $2, $3, $4, $5, $6 }' "$tmp/cmp/compare.csv"
+               d = $6 == "" ? "       - (below the noise floor)" : sprintf("%+8.1f %%", $6)
+               printf "  %-16s %s %-10s %10.4f %10.4f %s\n", $1, $2, $3, $4, $5, d }' "$tmp/cmp/compare.csv"
     echo "  weighted PSD, mean square in a band, flexible against rigid:"
     for b in rigid flexible; do
       "$fr" -q metrics "$tmp/cmp/$b/channels.csv" --channel driver_seat_az --channel rear_seat_az \
@@ -95,7 +96,7 @@ for sec in $sections; do
   strut)
     echo "== strut: flexride sweep scenarios/strut_mount_study.yaml (rmsi_peak [m/s^2])"
     "$fr" -q sweep scenarios/strut_mount_study.yaml --jobs 2 --out "$tmp/strut" > /dev/null 2>&1
-    awk -F, 'NR > 1 { printf "  %-12s %8s  driver x %.4f  driver z %.4f  rear x %.4f  rear z %.4f\n", $1, $2, $4, $5, $6, $7 }' \
+    awk -F, 'NR > 1 { printf "  %-12s %8.4g  driver x %.4f  driver z %.4f  rear x %.4f  rear z %.4f\n", $1, $2, $4, $5, $6, $7 }' \
       "$tmp/strut/sweep.csv"
     for col in 4 5 6 7; do
       awk -F, -v c=$col 'NR > 2 { if (lo == "" || $c < lo) lo = $c; if ($c > hi) hi = $c }

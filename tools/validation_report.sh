@@ -41,7 +41,7 @@ start=$(date +%s)
 # The tests whose printed figures the report holds, in the report's order.
 tests=(test_vehicle_build test_vehicle_static test_vehicle_step test_sim_run test_sim_step_stability test_tire_cam
   test_kc test_kc_reference
-  test_flex_vehicle test_flex_attach test_flex_body test_cmd_compare
+  test_flex_vehicle test_flex_attach test_flex_body example_flexbody test_cmd_compare
   test_modes_solve test_modes_krylov test_fe_assemble test_fe_bush test_fe_section test_fe_shell
   test_sedan_body test_modes_cb test_frf test_fe_static test_punch test_modes_sparse
   test_resvec_sparse
@@ -245,6 +245,11 @@ EOF
   kc_table
   cat << EOF
 
+The wheel rate rises where the bump stop engages (its clearance in the corner files): at
++80 mm it is $(kcrow "$tmp/kc_b" FL 80 wheel_rate %.1f) N/mm at the front and $(kcrow "$tmp/kc_b" RL 80 wheel_rate %.1f) N/mm at the rear
+(bushings). The negative anti-dive is the geometry's: the carried contact point moves back in
+bump, as the wheel centre does ($(kcrow "$tmp/kc_r" FL 80 wc_dx %.1f) mm at +80 mm, rigid joints).
+
 The paper's MacPherson front shows a caster change of 0.7–0.8° and a camber change of 1.8°
 over its travel (its Figures 5 and 6, SPMD test and quasi-static simulation; it does not say
 which travel, so the table takes −80…80 mm). The bundled front carries the E90 hard points,
@@ -270,6 +275,7 @@ EOF
   test_out test_flex_vehicle "After the settle, the elastic deflection of the four points and the four mounts against an inertia-relief static solve of the whole deck under the four settled top-mount loads, both in the mean axes, with and without residual modes; the rigid limit (\`body.stiffness_scale: 1000\` against \`body.type: rigid\`: every \`rmsi_peak\` and \`a_w\`); the flexible against the rigid body at the driver seat; a flexible run saved mid-run continues bit for bit."
   test_out test_flex_attach "The lower-arm pivots attached to the body (\`vehicles/sedan_flex_pivots.yaml\`): a fore-aft push on the FL lower arm reaches the modes with the pivots attached and not without; the modal body's load at the pivots is the bushings' load on the chassis."
   test_out test_flex_body "The sedan body as an ODE body plus its modal body on four bushings to the world, free decay: the spectrum of the nodes' motion against the same body and bushings in modal coordinates alone (LAPACK; no ODE, no partition)."
+  test_out example_flexbody "\`tools/example_flexbody.c\`, a host program of the [Plugin API](plugin-api.md): the sedan body on a four-post rig of kinematic pads in its own ODE world, settled under gravity (the sag against the weight over the four vertical rates), the front pads shaken at 12 Hz."
   cat << EOF
 ### Convergence of the modal basis
 
@@ -309,6 +315,13 @@ and the spread of the variants.
 
 EOF
   figure strut
+  cat << EOF
+
+The paper found its stiffer variant best at both seats; in this body model the front and rear
+mounts want opposite changes (each flexible case's \`summary.json\` gives the modes' participation
+at the seats, \`body.modes\`, and the mounts' inertance, \`body.ipi_z_m_s2_per_N\`), so a study
+with the front and rear factors apart is the next step.
+EOF
   cat << EOF
 
 ## Bodies: modes and FRF
