@@ -151,7 +151,7 @@ int kcref_sweep(const kcrefCorner *c, kcrefSide side, double from, double step, 
 
 const char *kcref_status_text(kcrefStatus st);
 
-/* The BMW E90 front MacPherson of ../shared/reference/kc-definitions.md (= the hard points
+/* The BMW E90 front MacPherson of docs/kc-reference.md (= the hard points
  * of vehicles/corners/macpherson_front.yaml), camber -2, toe 0, r 0.3186 m. */
 void kcref_e90_front(kcrefCorner *c);
 

@@ -1,5 +1,5 @@
 /* Tests of the independent kinematic reference (tests/kc_reference.c): the BMW E90 front
- * MacPherson table of ../shared/reference/kc-definitions.md, the right corner mirroring the
+ * MacPherson table of docs/kc-reference.md, the right corner mirroring the
  * left, the closure equations checked from the reported pose, the exact motion ratio and roll
  * centre height against central differences of solves, the bundled rear strut corner over
  * -80..80 mm, and the failures where a link cannot close. */
