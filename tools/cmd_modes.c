@@ -206,6 +206,14 @@ static frStatus fr_modes_csv(const char *dir, const fbModal *m, frError *err) {
   return fr_outfile_commit(&f, err);
 }
 
+/* Each mode's description from its shape at every node, mass-weighted by the deck's masses. */
+static frStatus fr_modes_describe(const fbFeModel *fe, fbModal *m, frError *err) {
+  fbError fe_err;
+  fb_error_clear(&fe_err);
+  if (fb_modal_describe_keep_fe(m, fe, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
+  return FR_OK;
+}
+
 /* Legacy VTK polydata (VTK file formats, "Simple Legacy Formats"): grids as points, elements
  * as lines, the grid ids and one vector field per mode as point data. */
 static frStatus fr_modes_vtk(const char *path, const fbFeModel *fe, const fbModal *m,
@@ -501,7 +509,7 @@ static int fr_modes_main(int argc, char **argv, const frCli *cli) {
     st = r.punch ? fr_modes_import(&r, fe, &m, &err) : fr_modes_solve(&r, fe, &m, &cutoff, &err);
   if (st == FR_OK && r.punch) st = fr_modes_import_check(&r, m, &err);
   fr_progress_update(&pg, 0.8);
-  if (st == FR_OK) fb_modal_describe_keep(m); /* from every node, before the file's cut */
+  if (st == FR_OK) st = fr_modes_describe(fe, m, &err); /* every node, before the file's cut */
   if (st == FR_OK && staged) st = fr_modes_write(stage.stage, &r, fe, m, &err);
   if (st == FR_OK && staged)
     st = fr_cli_stage_publish(&stage, fr_modes_outputs, &err);

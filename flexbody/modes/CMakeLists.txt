@@ -2,6 +2,7 @@
 target_sources(flexbody PRIVATE
   modes_solve.c
   modes_describe.c
+  modes_describe_geom.c
   modes_cb.c
   modes_krylov.c
   modes_sparse.c

@@ -116,6 +116,9 @@ static frStatus fr_body_modes(const frScenario *s, const frBodyRef *b, const fbB
     fb_modal_free(*out);
     *out = a;
   }
+  /* the descriptions from the shapes at every grid, mass-weighted, kept through the cut */
+  if (st == FR_OK && fb_modal_describe_keep_fe(*out, fe, &fe_err) != FB_OK)
+    st = fr_error_from_fb(err, &fe_err);
   fb_fe_free(fe);
   return st;
 }

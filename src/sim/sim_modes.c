@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "flexbody/frf.h"
+#include "flexbody/modes.h"
 #include "flexride/flex.h"
 #include "sim_internal.h"
 
@@ -78,6 +79,7 @@ frStatus fr_modes_results(const frModeStats *ms, const fbModal *m, const frVehic
     size_t idx = fb_modal_body_mode(b, k);
     r->mode = idx + 1, r->freq_hz = fb_modal_body_freq_hz(b, k);
     r->residual = idx >= first_residual, r->q_peak = ms->q_peak[k];
+    fb_modal_describe(m, idx, r->desc, sizeof r->desc);
     for (size_t p = 0; p < ms->np && p < FR_RUN_POINT_MAX; p++)
       r->share[p] = ms->den[p] > 0.0 ? ms->num[p * ms->nq + k] / ms->den[p] : 0.0;
   }

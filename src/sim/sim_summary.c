@@ -295,6 +295,31 @@ static void fr_plots(const char *dir, const frRunResults *r, json_t *warnings) {
   if (fr_plot_task_join(&kt) != FR_OK) fr_plot_warn(warnings, &kt.e);
 }
 
+/* modes.csv's rows: the numbers of each modal coordinate, then its description (text last, no
+ * comma in it). */
+static frStatus fr_modes_csv_write(const char *path, const char *const *cols, size_t nc,
+                                   const frRunResults *r, size_t np, frError *err) {
+  frOutFile f;
+  frStatus st = fr_outfile_open(&f, path, err);
+  if (st != FR_OK) return st;
+  for (size_t c = 0; c < nc; c++)
+    fprintf(f.fp, "%s,", cols[c]);
+  fprintf(f.fp, "description\n");
+  for (size_t k = 0; k < r->nmode; k++) {
+    const frModeResult *o = &r->mode[k];
+    double row[4 + FR_RUN_POINT_MAX] = {(double)o->mode, o->freq_hz, o->residual, o->q_peak};
+    for (size_t p = 0; p < np; p++)
+      row[4 + p] = o->share[p];
+    for (size_t c = 0; c < nc; c++) {
+      char num[40];
+      num[fr_fmt_g17(row[c], num)] = '\0';
+      fprintf(f.fp, "%s,", num);
+    }
+    fprintf(f.fp, "%s\n", o->desc);
+  }
+  return fr_outfile_commit(&f, err);
+}
+
 /* A flexible run's modal participation: modes.csv (per coordinate: mode, frequency, residual,
  * peak |q|, share at each point) and its bar chart, one panel per point, shares against the
  * mode's frequency. */
@@ -313,17 +338,7 @@ static frStatus fr_modes_files(const char *dir, const frVehicleModel *m, const f
     snprintf(names[4 + p], 64, "share_%s[-]", m->point[p].name);
   for (size_t c = 0; c < nc; c++)
     cols[c] = names[c];
-  double *t = malloc((r->nmode ? r->nmode : 1) * nc * sizeof *t);
-  if (!t) return fr_error_set(err, FR_ERR_NOMEM, "modes.csv: out of memory");
-  for (size_t k = 0; k < r->nmode; k++) {
-    const frModeResult *o = &r->mode[k];
-    double *row = t + k * nc;
-    row[0] = (double)o->mode, row[1] = o->freq_hz, row[2] = o->residual, row[3] = o->q_peak;
-    for (size_t p = 0; p < np; p++)
-      row[4 + p] = o->share[p];
-  }
-  st = fr_csv_write(csv, cols, nc, t, r->nmode, err);
-  free(t);
+  st = fr_modes_csv_write(csv, cols, nc, r, np, err);
   if (st != FR_OK || !plots) return st;
   frPlot p;
   memset(&p, 0, sizeof p);
@@ -424,9 +439,10 @@ static json_t *fr_body_json(const frScenario *s, const frVehicleModel *m, const 
     json_t *sh = json_object();
     for (size_t p = 0; p < m->npoint && p < FR_RUN_POINT_MAX; p++)
       json_object_set_new(sh, m->point[p].name, fr_jreal(r->share[p]));
-    json_array_append_new(modes, json_pack("{s:i,s:o,s:b,s:o,s:o}", "mode", (int)r->mode, "freq_hz",
-                                           fr_jreal(r->freq_hz), "residual", r->residual, "q_peak",
-                                           fr_jreal(r->q_peak), "share", sh));
+    json_array_append_new(modes,
+                          json_pack("{s:i,s:o,s:s,s:b,s:o,s:o}", "mode", (int)r->mode, "freq_hz",
+                                    fr_jreal(r->freq_hz), "description", r->desc, "residual",
+                                    r->residual, "q_peak", fr_jreal(r->q_peak), "share", sh));
   }
   json_object_set_new(j, "modes", modes);
   if (res->nipi) { /* the mounts' input point inertance */

@@ -47,13 +47,47 @@ int fb_parallel_size(void);
 fbStatus fb_modes_craig_bampton(const fbFeModel *fe, const fbModesOptions *opt, fbModal **out,
                                 double *cutoff_hz, fbError *err);
 
+/* What a mode's description is made from: its kinetic energy (node masses times the squared
+ * shape, rotary inertias times the squared rotations) and the part of it in the body's
+ * beam-like motion, each of FB_DESC_NSLICE slices along x moving rigidly (a mass-weighted
+ * least-squares fit); torsion is the slices' rotation about x, vertical bending their z
+ * translation and pitch, lateral bending their y translation and yaw. */
+typedef struct fbModeShape {
+  double energy;       /* the mode's kinetic energy, sum m |u|^2 + j |r|^2 [-] */
+  double global;       /* share of it in the slices' rigid motion [-] */
+  double part[4];      /* shares of that motion: torsion, vertical bending, lateral bending,
+                          longitudinal [-] (sum 1) */
+  double anti;         /* antisymmetric share about y = 0 of the energy at mirrored nodes [-] */
+  double paired;       /* share of the energy at nodes with a mirror node or on y = 0 [-] */
+  int region;          /* the body region with the most energy (fb_modal_region_name) */
+  double region_share; /* its share of the energy [-] (both sides, where both_sides) */
+  int both_sides;      /* 1: its mirror region holds at least half as much, named as a pair */
+} fbModeShape;
+
 /* A short description of mode `mode` from its shape ("torsion", "vertical bending", "lateral
- * bending", "local (node N)", "rigid body", ...), written to buf. Needs shapes at many nodes;
- * a description m keeps (m->desc, fb_modal_describe_keep) is given as kept. */
+ * bending", "longitudinal", two of them joined ("torsion + lateral bending"), "local: roof",
+ * "rigid body", "residual"), written to buf: global when at least half of the mode's kinetic
+ * energy is in the slices' rigid motion (fbModeShape), else local, named by the region that
+ * holds most energy. A description m keeps (m->desc) is given as kept; else it is made with
+ * unit node masses. */
 void fb_modal_describe(const fbModal *m, size_t mode, char *buf, size_t size);
 /* Each mode's description from the shapes m holds now, kept in m->desc (a cut to fewer
- * nodes, fb_modal_subset, keeps them; the modal file stores them). */
+ * nodes, fb_modal_subset, keeps them; the modal file stores them), with unit node masses. */
 void fb_modal_describe_keep(fbModal *m);
+/* The same with the masses of the FE model m was solved from (fb_modal_node_masses): the
+ * descriptions of a shell body, whose light panel nodes are many. FB_ERR_NOMEM. */
+fbStatus fb_modal_describe_keep_fe(fbModal *m, const fbFeModel *fe, fbError *err);
+/* The node masses [kg] and rotary inertias [kg m^2] (m->nnode each) of the FE model at m's
+ * nodes: the row sums of M over the rigid translations, the rotational diagonal; 0 at a node
+ * without independent DOFs (an RBE2 dependent grid) or not in fe. */
+fbStatus fb_modal_node_masses(const fbModal *m, const fbFeModel *fe, double *mass, double *rot,
+                              fbError *err);
+/* The measures of mode `mode` of m with node masses and rotary inertias (NULL: unit). */
+fbStatus fb_modal_mode_shape(const fbModal *m, const double *mass, const double *rot, size_t mode,
+                             fbModeShape *s, fbError *err);
+/* A region's name ("roof", "floor", "sill L", "door ring R", "front L", "rear end", ...), or
+ * the pair's ("sills") with both_sides. */
+const char *fb_modal_region_name(int region, int both_sides);
 
 /* Lower-level: the lowest nwant eigenpairs of K x = lambda M x (dense, symmetric, M >= 0),
  * lambda ascending (nwant), X mass-normalised columns (n x nwant, row-major). A mode needs

@@ -141,6 +141,8 @@ typedef struct frModeResult {
   double freq_hz;                 /* natural frequency (with body.stiffness_scale) [Hz] */
   int residual;                   /* 1: a residual mode */
   double q_peak;                  /* max |q| over the record [sqrt(kg) m] */
+  char desc[32];                  /* its description from its shape ("torsion", "local: roof",
+                                     ...; fb_modal_describe) */
   double share[FR_RUN_POINT_MAX]; /* share of the elastic mean-square acceleration at each */
 } frModeResult;                   /*   measurement point (the shares of a point sum to 1) */
 
