@@ -117,6 +117,7 @@ fr_add_test(test_fe_shell test_fe_shell.c)
 fr_add_test(test_bdf_shell test_bdf_shell.c)
 fr_add_test(test_bdf_rbar test_bdf_rbar.c)
 fr_add_test(test_sedan_body test_sedan_body.c)
+fr_add_test(test_modes_describe test_modes_describe.c)
 # The independent kinematic reference of the strut corners (K&C check of issue 12): libm only,
 # no ODE; kc_reference.c is compiled into each test that compares against it.
 fr_add_test(test_kc_reference test_kc_reference.c kc_reference.c)
@@ -652,3 +653,4 @@ add_test(NAME cli_body_variants COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bod
 add_test(NAME slurm_array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.sh
          $<TARGET_FILE:flexride_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_array_tmp)
 set_tests_properties(slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS slurm)
+

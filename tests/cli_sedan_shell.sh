@@ -3,7 +3,8 @@
 # from its generator (vehicles/sedan_shell_coarse.bdf is what the generator writes, and the
 # generator's own checks pass: connectivity, no unjoined seams, element quality, mass
 # properties); flexride reads it with the sedan's mass and centre of mass; its first torsion
-# and first vertical bending modes lie in 25-45 Hz (tests/sedan_shell_check.py).
+# and first vertical bending modes lie in 25-45 Hz and flexride names them so
+# (tests/sedan_shell_check.py).
 # usage: cli_sedan_shell.sh SOURCE_DIR BINARY_DIR
 set -u
 src=$1 bin=$2
@@ -24,6 +25,6 @@ solver=()
   fail "flexride modes: $(cat modes.txt)"
 grep -q "mass 1442.1 kg, centre of mass (-1.3710, 0.00[0-9]*, 0.5100) m" modes.txt ||
   fail "mass properties: $(head -3 modes.txt)"
-python3 "$src/tests/sedan_shell_check.py" out --mass 1442.1 --cg=-1.371,0,0.51 --band 25,45 ||
+python3 "$src/tests/sedan_shell_check.py" out --mass 1442.1 --cg=-1.371,0,0.51 --band 25,45 --names ||
   fail "modes out of range"
 echo "cli_sedan_shell: ok"

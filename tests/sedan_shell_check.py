@@ -7,9 +7,11 @@ rear's, ((zFL - zFR) - (zRL - zRR)) / 2: the first torsion mode is the lowest wh
 least half the largest among the modes solved. Its bending is the least of the front mounts', the
 rear mounts' and the seat tracks' mean vertical motions (all three move when the whole body
 bends, not when a floor panel or one end does): the first vertical bending mode is the lowest
-whose bending is at least half the largest. flexride's description is printed beside.
+whose bending is at least half the largest. flexride's description is printed beside; with
+--names it must name them (its description of the first torsion mode has "torsion" in it, of
+the first vertical bending mode "vertical bending").
 
-usage: sedan_shell_check.py DIR [--mass M --cg X,Y,Z --band LO,HI]
+usage: sedan_shell_check.py DIR [--mass M --cg X,Y,Z --band LO,HI --names]
 """
 import argparse
 import sys
@@ -69,6 +71,7 @@ def main():
     ap.add_argument("--mass", type=float)
     ap.add_argument("--cg")
     ap.add_argument("--band", default="25,45")
+    ap.add_argument("--names", action="store_true")
     a = ap.parse_args()
     freq, shape, mass, cg = read_fbm(a.dir + "/body.fbm")
     desc = {k: d for k, f, d in described(a.dir + "/modes.csv")}
@@ -97,6 +100,8 @@ def main():
         print("first %s: mode %d, %.2f Hz (flexride: %s)" % (name, k, f, desc.get(k, "?")))
         if name != "lateral bending" and not lo <= f <= hi:
             fail.append("%s at %.2f Hz, expected %g-%g Hz" % (name, f, lo, hi))
+        if a.names and name != "lateral bending" and name not in desc.get(k, ""):
+            fail.append("mode %d (first %s) described '%s'" % (k, name, desc.get(k, "?")))
     for line in fail:
         print("sedan_shell_check: " + line, file=sys.stderr)
     sys.exit(1 if fail else 0)

@@ -113,7 +113,8 @@ static void test_sedan(void **state) {
   assert_int_equal(m->nrigid, 6);
   assert_true(m->freq_hz[6 + m->nmode - 1] > 80); /* every mode below 80 Hz is counted */
   double f1 = m->freq_hz[6];
-  int below80 = 0, torsion = 0, bending = 0;
+  int below80 = 0, torsion = 0, bending = 0, named_torsion = 0;
+  assert_int_equal(fb_modal_describe_keep_fe(m, fe, &err), FB_OK); /* mass-weighted */
   for (size_t j = 6; j < 6 + m->nmode; j++) {
     char desc[64];
     fb_modal_describe(m, j, desc, sizeof desc);
@@ -123,15 +124,17 @@ static void test_sedan(void **state) {
      * 0.94; the lateral bending modes at 26.7 and 41.6 Hz are at 0.07 and 0.38) */
     double aw, av, anti, sym;
     antisymmetric_parts(m, j, &aw, &av, &anti, &sym);
-    if (m->freq_hz[j] <= 45 && anti > sym && aw >= 0.5 * av) torsion++;
-    if (m->freq_hz[j] <= 45 && strstr(desc, "bending")) bending++;
+    int twists = m->freq_hz[j] <= 45 && anti > sym && aw >= 0.5 * av;
+    torsion += twists;
+    named_torsion += twists && strstr(desc, "torsion") != NULL; /* and named so */
+    if (m->freq_hz[j] <= 45 && strstr(desc, "vertical bending")) bending++;
     if (m->freq_hz[j] < 80)
       print_message("mode %2zu %7.2f Hz %-20s antisymmetric %3.0f %%, vertical/lateral %.2f\n",
                     j + 1, m->freq_hz[j], desc, 100 * anti / (anti + sym), aw / av);
   }
   assert_true(f1 >= 25.0 && f1 <= 45.0);
   assert_true(below80 >= 7);
-  assert_true(torsion >= 1 && bending >= 1);
+  assert_true(torsion >= 1 && bending >= 1 && named_torsion == torsion);
   print_message("first elastic mode %.2f Hz; %d elastic modes below 80 Hz\n", f1, below80);
   fb_modal_free(m);
   fb_fe_free(fe);

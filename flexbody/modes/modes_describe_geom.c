@@ -86,10 +86,10 @@ static int fb_desc_mirror(const fbModal *m, long *mirror) {
  * q -1 right to 1 left. */
 static int fb_desc_region_of(double s, double h, double q) {
   int left = q > 0;
-  if (s > 0.78) return fabs(q) > 0.45 ? (left ? FB_REGION_FRONT_L : FB_REGION_FRONT_R)
-                                      : FB_REGION_FRONT;
-  if (s < 0.2) return fabs(q) > 0.45 ? (left ? FB_REGION_REAR_L : FB_REGION_REAR_R)
-                                     : FB_REGION_REAR;
+  if (s > 0.78)
+    return fabs(q) > 0.45 ? (left ? FB_REGION_FRONT_L : FB_REGION_FRONT_R) : FB_REGION_FRONT;
+  if (s < 0.2)
+    return fabs(q) > 0.45 ? (left ? FB_REGION_REAR_L : FB_REGION_REAR_R) : FB_REGION_REAR;
   if (h > 0.75) return FB_REGION_ROOF;
   if (fabs(q) > 0.8)
     return h < 0.35 ? (left ? FB_REGION_SILL_L : FB_REGION_SILL_R)
@@ -100,11 +100,11 @@ static int fb_desc_region_of(double s, double h, double q) {
 
 const char *fb_modal_region_name(int region, int both_sides) {
   static const char *one[FB_REGION_COUNT] = {
-      "roof",    "floor",           "sill L",  "sill R",  "door ring L",
+      "roof",        "floor",         "sill L",        "sill R",  "door ring L",
       "door ring R", "firewall/dash", "rear bulkhead", "front L", "front R",
-      "front end",   "rear L",        "rear R",  "rear end"};
+      "front end",   "rear L",        "rear R",        "rear end"};
   static const char *pair[FB_REGION_COUNT] = {
-      "roof",  "floor",         "sills",         "sills",      "door rings",
+      "roof",       "floor",         "sills",         "sills",       "door rings",
       "door rings", "firewall/dash", "rear bulkhead", "front sides", "front sides",
       "front end",  "rear sides",    "rear sides",    "rear end"};
   if (region < 0 || region >= FB_REGION_COUNT) return "?";
@@ -113,10 +113,9 @@ const char *fb_modal_region_name(int region, int both_sides) {
 
 int fb_desc_region_mirror(int region) {
   static const int side[FB_REGION_COUNT] = {
-      FB_REGION_ROOF,     FB_REGION_FLOOR,    FB_REGION_SILL_R,  FB_REGION_SILL_L,
-      FB_REGION_SIDE_R,   FB_REGION_SIDE_L,   FB_REGION_DASH,    FB_REGION_BULKHEAD,
-      FB_REGION_FRONT_R,  FB_REGION_FRONT_L,  FB_REGION_FRONT,   FB_REGION_REAR_R,
-      FB_REGION_REAR_L,   FB_REGION_REAR};
+      FB_REGION_ROOF,   FB_REGION_FLOOR,  FB_REGION_SILL_R,   FB_REGION_SILL_L,  FB_REGION_SIDE_R,
+      FB_REGION_SIDE_L, FB_REGION_DASH,   FB_REGION_BULKHEAD, FB_REGION_FRONT_R, FB_REGION_FRONT_L,
+      FB_REGION_FRONT,  FB_REGION_REAR_R, FB_REGION_REAR_L,   FB_REGION_REAR};
   return region >= 0 && region < FB_REGION_COUNT ? side[region] : region;
 }
 
@@ -147,7 +146,8 @@ int fb_desc_geom_make(const fbModal *m, const double *mass, const double *rot, f
   g->mass = malloc(nb * sizeof *g->mass), g->rot = malloc(nb * sizeof *g->rot);
   g->slice = malloc(nb * sizeof *g->slice), g->mirror = malloc(nb * sizeof *g->mirror);
   g->region = malloc(nb);
-  if (!g->mass || !g->rot || !g->slice || !g->mirror || !g->region || fb_desc_mirror(m, g->mirror)) {
+  if (!g->mass || !g->rot || !g->slice || !g->mirror || !g->region ||
+      fb_desc_mirror(m, g->mirror)) {
     fb_desc_geom_free(g);
     return -1;
   }
