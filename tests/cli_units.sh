@@ -63,6 +63,18 @@ units_under "$tmp/beam.txt" '^point +x +a_w' || fail "beam seat table"
 units_under "$tmp/metrics.txt" '^channel +W +a_w' || fail "metrics table: $(cat "$tmp/metrics.txt")"
 grep -q '^points.driver_seat.z.rmsi_peak .*\[m/s^2\]$' "$tmp/sweep.txt" || fail "sweep report: $(cat "$tmp/sweep.txt")"
 
+# a flexible run names its modes (described on the whole deck before the cut to the vehicle's
+# nodes): the description column of modes.csv, the same in summary.json's body.modes; the stick
+# body's first vertical bending (30.2 Hz) and its twisting 37.0 Hz mode
+fm=$tmp/cmp/flexible
+head -1 "$fm/modes.csv" | grep -q ',share_floor\[-\],description$' || fail "run modes.csv header: $(head -1 "$fm/modes.csv")"
+[ "$(tail -n +2 "$fm/modes.csv" | awk -F, '{ print $NF }' | tr '\n' ,)" = \
+  "$(grep -o '"description": *"[^"]*"' "$fm/summary.json" | sed 's/.*: *"//; s/"$//' | tr '\n' ,)" ] ||
+  fail "summary.json descriptions differ from modes.csv's"
+awk -F, '$1 == 8 && $NF == "vertical bending" { v = 1 } $1 == 10 && $NF ~ /^torsion/ { t = 1 }
+         NR > 1 && $NF == "" { exit 1 } END { exit !(v && t) }' "$fm/modes.csv" ||
+  fail "run modes.csv descriptions: $(cut -d, -f1,2,9 "$fm/modes.csv" | head -8)"
+
 # the --set examples compare --help gives are taken by the bundled comparison scenario
 sets=$("$fr" compare --help | sed -n 's/.*flexride run (\(.*\))$/\1/p' | tr -d ' ' | tr ',' ' ')
 [ -n "$sets" ] || fail "compare --help: no --set examples found"
