@@ -55,6 +55,9 @@ units_under() { # FILE HEADER_REGEX
 }
 units_under "$tmp/run.txt" '^point +dir +rmsi_peak' || fail "run table: $(cat "$tmp/run.txt")"
 units_under "$tmp/cmp.txt" '^point +dir +metric' || fail "compare table: $(cat "$tmp/cmp.txt")"
+units_under "$tmp/cmp.txt" '^point +mode +frequency +share' || fail "compare participation table: $(cat "$tmp/cmp.txt")"
+grep -Eq '^driver_seat +8 +30\.19 +[0-9.]+  vertical bending$' "$tmp/cmp.txt" ||
+  fail "compare participation: the driver seat's mode 8: $(grep -A14 '^modal participation' "$tmp/cmp.txt")"
 units_under "$tmp/modes.txt" '^ *mode +frequency' || fail "modes table: $(cat "$tmp/modes.txt")"
 units_under "$tmp/frf.txt" '^pair ' || fail "frf table: $(cat "$tmp/frf.txt")"
 units_under "$tmp/beam.txt" '^mode +theory' || fail "beam modes table: $(cat "$tmp/beam.txt")"

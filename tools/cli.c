@@ -119,3 +119,28 @@ const char *fr_cli_default_out(const char *cmd, const char *input, const char *s
   fr_cli_usage(cmd, "%s", err.msg);
   return NULL;
 }
+
+void fr_cli_print_participation(const frRunResults *res) {
+  if (!res->flexible || !res->nmode) return;
+  printf("modal participation: the largest shares of each point's elastic mean-square "
+         "acceleration\n");
+  printf("%-16s %5s %10s %8s  %s\n", "point", "mode", "frequency", "share", "description");
+  printf("%-16s %5s %10s %8s\n", "", "", "[Hz]", "[-]");
+  for (size_t p = 0; p < res->npoint && p < FR_RUN_POINT_MAX; p++) {
+    size_t top[FR_CLI_PARTICIPATION_TOP], ntop = 0;
+    for (size_t k = 0; k < res->nmode; k++) { /* insertion into the few largest */
+      double s = res->mode[k].share[p];
+      size_t i = ntop < FR_CLI_PARTICIPATION_TOP ? ntop++ : FR_CLI_PARTICIPATION_TOP;
+      if (i == FR_CLI_PARTICIPATION_TOP && s <= res->mode[top[i - 1]].share[p]) continue;
+      if (i == FR_CLI_PARTICIPATION_TOP) i--;
+      for (; i > 0 && res->mode[top[i - 1]].share[p] < s; i--)
+        top[i] = top[i - 1];
+      top[i] = k;
+    }
+    for (size_t i = 0; i < ntop; i++) {
+      const frModeResult *m = &res->mode[top[i]];
+      printf("%-16s %5zu %10.2f %8.3f  %s\n", res->point[p].name, m->mode, m->freq_hz, m->share[p],
+             m->desc);
+    }
+  }
+}

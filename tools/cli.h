@@ -9,6 +9,7 @@
 
 #include "flexride/flexride.h"
 #include "flexride/output.h"
+#include "flexride/run.h"
 
 /* Options common to every command. */
 typedef struct frCli {
@@ -94,6 +95,12 @@ int fr_cli_fail_wrote(const frError *err, int wrote);
 /* e's message followed by "; also <also's message>" where also holds an error (a write that
  * failed after the run had failed: both named, the run's status kept). */
 void fr_cli_error_also(frError *e, const frError *also);
+
+/* A flexible run's modal participation on stdout: at each measurement point the modes with
+ * the FR_CLI_PARTICIPATION_TOP largest shares of its elastic mean-square acceleration, with
+ * their frequencies and descriptions (nothing for a rigid run). */
+#define FR_CLI_PARTICIPATION_TOP 3
+void fr_cli_print_participation(const frRunResults *res);
 
 /* The commands (each in its own cmd_*.c). */
 extern const frCommand fr_cmd_metrics;

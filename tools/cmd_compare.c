@@ -286,6 +286,7 @@ static int fr_cmp_main(int argc, char **argv, const frCli *cli) {
   fr_progress_end(&prog.bar);
   st = fr_cmp_finish(st, &top, run, nrow, &err);
   if (st == FR_OK && !cli->quiet) fr_cmp_print(rows, nrow);
+  if (st == FR_OK && !cli->quiet && run[1].res) fr_cli_print_participation(run[1].res);
   free(rows);
   fr_cmp_free(run);
   pthread_mutex_destroy(&prog.lock);

@@ -89,6 +89,7 @@ static void fr_run_print(const frRunResults *res) {
       printf("%-16s %-3s %12.5f %12.5f %12.5f %12.5f\n", res->point[p].name, ax[k], m->rmsi_peak,
              m->rmsi_mean, m->a_w, m->vdv);
     }
+  fr_cli_print_participation(res);
   if (!res->has_check) return;
   printf("step check: the largest change of each metric at half the step (%.6g s), the step's "
          "own error about twice it\n",
