@@ -202,7 +202,7 @@ static void fb_desc_name(const fbModal *m, const fbDescGeom *g, size_t mode, cha
   }
   fbModeShape s;
   fb_desc_measure(m, g, mode, &s);
-  if (s.energy <= 0)
+  if (!(s.energy > 0) || !isfinite(s.energy) || !isfinite(s.global)) /* no motion, or not finite */
     snprintf(buf, size, "elastic");
   else if (s.global < FB_DESC_GLOBAL_MIN)
     snprintf(buf, size, "local: %s", fb_modal_region_name(s.region, s.both_sides));

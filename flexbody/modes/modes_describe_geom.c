@@ -62,6 +62,8 @@ static int fb_desc_mirror(const fbModal *m, long *mirror) {
   for (size_t k = 0; k < n; k++) {
     const double *p = &m->xyz[3 * k];
     key[k] = (fbDescKey){{p[0], p[2], fabs(p[1]), p[1]}, k};
+    for (int i = 0; i < 4; i++) /* a total order: no NaN in the keys */
+      if (isnan(key[k].k[i])) key[k].k[i] = HUGE_VAL;
     mirror[k] = -1;
   }
   qsort(key, n, sizeof *key, fb_desc_cmp);
@@ -128,12 +130,11 @@ static void fb_desc_place(const fbModal *m, fbDescGeom *g) {
       g->lo[d] = fmin(g->lo[d], m->xyz[3 * k + d]), g->hi[d] = fmax(g->hi[d], m->xyz[3 * k + d]);
   double len[3], ymid = 0.5 * (g->lo[1] + g->hi[1]);
   for (int d = 0; d < 3; d++)
-    len[d] = g->hi[d] - g->lo[d] > 0 ? g->hi[d] - g->lo[d] : 1.0;
+    len[d] = g->hi[d] - g->lo[d] > 0 && isfinite(g->hi[d] - g->lo[d]) ? g->hi[d] - g->lo[d] : 1.0;
   for (size_t k = 0; k < g->n; k++) {
     const double *p = &m->xyz[3 * k];
-    double s = (p[0] - g->lo[0]) / len[0];
-    int i = (int)(s * FB_DESC_NSLICE);
-    g->slice[k] = i < 0 ? 0 : i >= FB_DESC_NSLICE ? FB_DESC_NSLICE - 1 : i;
+    double s = (p[0] - g->lo[0]) / len[0], f = s * FB_DESC_NSLICE;
+    g->slice[k] = !(f >= 0) ? 0 : f >= FB_DESC_NSLICE ? FB_DESC_NSLICE - 1 : (int)f; /* NaN: 0 */
     g->region[k] = (unsigned char)fb_desc_region_of(s, (p[2] - g->lo[2]) / len[2],
                                                     2.0 * (p[1] - ymid) / len[1]);
   }
