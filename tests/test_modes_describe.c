@@ -1,7 +1,8 @@
 /* Tests of flexbody/modes/modes_describe*.c: a free-free box-section tube of shells, its first
  * vertical and lateral bending and torsion modes named so and at the beam's analytic
  * frequencies; the same tube with a thin roof panel, whose panel mode is named local on the
- * roof; the node masses sum to the deck's mass; mirror nodes found by the sort; a body of
+ * roof; the node masses sum to the deck's mass; the descriptions kept through a cut to a few
+ * nodes, and none made from those few; mirror nodes found by the sort; a body of
  * 28,507 nodes (the size of the 1.7e5-DOF shell deck) described in a fraction of a second. */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -119,6 +120,17 @@ static void test_tube_global(void **state) {
   fb_error_clear(&err);
   assert_int_equal(fb_modal_mode_shape(m, NULL, NULL, 6, &s, &err), FB_OK);
   assert_true(s.global > 0.9 && s.part[1] > 0.9 && s.anti < 0.01 && s.paired > 0.99);
+  /* a cut to 8 nodes keeps the descriptions; without them, 8 nodes are too few to tell */
+  int ids[8] = {1, 3, 5, 7, 1201, 1203, 2401, 2405};
+  fbModal *cut = NULL;
+  assert_int_equal(fb_modal_subset(m, ids, 8, &cut, &err), FB_OK);
+  char d[FB_MODAL_DESC_MAX];
+  fb_modal_describe(cut, 6, d, sizeof d);
+  assert_string_equal(d, "vertical bending");
+  cut->desc[6][0] = '\0';
+  fb_modal_describe(cut, 6, d, sizeof d);
+  assert_string_equal(d, "elastic");
+  fb_modal_free(cut);
   fb_modal_free(m);
   fb_fe_free(fe);
 }

@@ -11,6 +11,7 @@
 
 #define FB_DESC_GLOBAL_MIN 0.5 /* global: this share of the energy in the slices' motion */
 #define FB_DESC_JOIN 0.5       /* two parts named: the second at least this of the first */
+#define FB_DESC_MIN_NODES 40   /* a description not kept is made from this many nodes or more */
 
 /* One slice's raw moments: mass, first and second moments of position, of the shape's
  * momentum and of its angular momentum, the rotary inertias and their rotations. */
@@ -215,9 +216,11 @@ void fb_modal_describe(const fbModal *m, size_t mode, char *buf, size_t size) {
     snprintf(buf, size, "%s", m->desc[mode]);
     return;
   }
+  /* shapes at a few nodes only (a file cut to the vehicle's nodes, without descriptions): too
+     few to tell a mode's shape by */
   fbDescGeom g;
   if (mode >= m->nrigid && mode < m->nrigid + m->nmode - m->nresidual &&
-      fb_desc_geom_make(m, NULL, NULL, &g) == 0) {
+      m->nnode >= FB_DESC_MIN_NODES && fb_desc_geom_make(m, NULL, NULL, &g) == 0) {
     fb_desc_name(m, &g, mode, buf, size);
     fb_desc_geom_free(&g);
     return;

@@ -69,7 +69,8 @@ typedef struct fbModeShape {
  * "rigid body", "residual"), written to buf: global when at least half of the mode's kinetic
  * energy is in the slices' rigid motion (fbModeShape), else local, named by the region that
  * holds most energy. A description m keeps (m->desc) is given as kept; else it is made with
- * unit node masses. */
+ * unit node masses from 40 nodes or more, and is "elastic" below (a file cut to a vehicle's
+ * few nodes without its descriptions). */
 void fb_modal_describe(const fbModal *m, size_t mode, char *buf, size_t size);
 /* Each mode's description from the shapes m holds now, kept in m->desc (a cut to fewer
  * nodes, fb_modal_subset, keeps them; the modal file stores them), with unit node masses. */
