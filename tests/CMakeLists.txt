@@ -117,6 +117,7 @@ fr_add_test(test_fe_shell test_fe_shell.c)
 fr_add_test(test_bdf_shell test_bdf_shell.c)
 fr_add_test(test_bdf_rbar test_bdf_rbar.c)
 fr_add_test(test_sedan_body test_sedan_body.c)
+fr_add_test(test_modes_describe test_modes_describe.c)
 # The independent kinematic reference of the strut corners (K&C check of issue 12): libm only,
 # no ODE; kc_reference.c is compiled into each test that compares against it.
 fr_add_test(test_kc_reference test_kc_reference.c kc_reference.c)
