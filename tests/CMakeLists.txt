@@ -106,6 +106,7 @@ fr_add_test(test_modal_body_rig test_modal_body_rig.c)
 fr_add_test(test_flex_body test_flex_body.c)
 fr_add_test(test_flex_vehicle test_flex_vehicle.c)
 fr_add_test(test_flex_attach test_flex_attach.c)
+fr_add_test(test_flex_loads test_flex_loads.c)
 target_link_libraries(test_flex_body PRIVATE PkgConfig::LAPACKE)
 fr_add_test(test_modal_file test_modal_file.c)
 fr_add_test(test_punch test_punch.c)
@@ -521,21 +522,22 @@ fr_add_cli_test(NAME cli_flex_mount_off EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_mount_off
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle.body.mounts.FL=9003
   --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_mount_off)
-# body.attachments (vehicles/sedan_flex_pivots.yaml): a key that is no lower-arm pivot on
-# bushings, a node not in the deck or off its hard point, a bad value: exit 2 at the mark.
+# body.attachments (vehicles/sedan_flex_pivots.yaml): a key that is no chassis-side hard point
+# (the allowed ones named), a node not in the deck or off its hard point, a bad value: exit 2
+# at the mark.
 set(FR_PIVOTS_VEH ${PROJECT_SOURCE_DIR}/vehicles/sedan_flex_pivots.yaml)
 fr_add_cli_test(NAME cli_flex_attach_hp EXPECT_EXIT 2
-  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.FL.lca_middle: expected a lower-arm pivot of the FL corner on bushings \\(lca_front, lca_rear\\), found 'lca_middle' \\(not a hard point of the corner\\)"
+  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.FL.lca_middle: expected a chassis-side hard point of the FL corner \\(lca_front, lca_rear, tierod_inner, arb_link\\), found 'lca_middle' \\(not a hard point of the corner\\)"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_hp
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle=${FR_PIVOTS_VEH}
   "--set" "vehicle.body.attachments.FL.lca_middle=9201" --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_hp)
 fr_add_cli_test(NAME cli_flex_attach_link EXPECT_EXIT 2
-  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.FL.tierod_inner: expected a lower-arm pivot .* found 'tierod_inner' \\(an ideal link: its load reaches the rigid chassis only\\)"
+  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.FL.tierod_inner: expected the node at the FL tierod_inner hard point \\[-0.2, 0.2, 0.2557\\] m \\(body.mount_tol 0.001 m\\), found node 9201 at \\[0.27051, 0.34544, 0.24601\\] m, 0.4926 m away"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_link
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle=${FR_PIVOTS_VEH}
   "--set" "vehicle.body.attachments.FL.tierod_inner=9201" --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_link)
 fr_add_cli_test(NAME cli_flex_attach_mount EXPECT_EXIT 2
-  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.RL.strut_top: expected a lower-arm pivot of the RL corner .* \\(the strut top is coupled through body.mounts\\)"
+  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.RL.strut_top: expected a chassis-side hard point of the RL corner \\(lca_front, lca_rear, toe_inner, arb_link\\), found 'strut_top' \\(the strut top is coupled through body.mounts\\)"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_mount
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle=${FR_PIVOTS_VEH}
   "--set" "vehicle.body.attachments.RL.strut_top=9003" --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_mount)

@@ -168,6 +168,7 @@ void fr_vehicle_arb_forces(frVehicle *v) {
       vz[s] = cl[2];
     }
     double f = fr_arb_force(&v->model->arb[a], dz[0], dz[1], vz[0], vz[1]);
+    v->d.arb_force[a] = f; /* its chassis side: -f up at the left link, +f at the right */
     const dReal *R = v->ode[FR_BODY_CHASSIS].rot;
     up[0] = R[2], up[1] = R[6], up[2] = R[10];
     for (int s = 0; s < 2; s++) {

@@ -157,8 +157,16 @@ uint64_t fr_vehicle_model_body_checksum(const frVehicleModel *m) {
   return m->body.on ? m->body.checksum : 0;
 }
 
-/* The hard point of corner c a body.attachments key names: a lower-arm pivot of a corner on
- * bushings (FR_HP_*), or -1 with the reason in why. */
+/* Whether hard point hp of corner c may take a body.attachments node: the lower-arm pivots
+ * of a corner on bushings (two-way), the tie rod's or toe link's inner joint and the anti-roll
+ * bar's chassis point (one-way loads). */
+static int fr_attach_allowed(const frCornerModel *c, int hp) {
+  return ((hp == FR_HP_LCA_FRONT || hp == FR_HP_LCA_REAR) && c->lca_bushed) ||
+         hp == FR_HP_LINK_INNER || hp == FR_HP_ARB_LINK;
+}
+
+/* The hard point of corner c a body.attachments key names (FR_HP_*), or -1 with the reason
+ * in why. */
 static int fr_attach_hp(const frCornerModel *c, const char *key, const char **why) {
   const frCornerOps *o = c->ops;
   int hp = -1;
@@ -167,15 +175,23 @@ static int fr_attach_hp(const frCornerModel *c, const char *key, const char **wh
   *why = NULL;
   if (hp == FR_HP_STRUT_TOP)
     *why = "the strut top is coupled through body.mounts";
-  else if (hp == FR_HP_LINK_INNER)
-    *why = "an ideal link: its load reaches the rigid chassis only";
-  else if (hp >= 0 && hp != FR_HP_LCA_FRONT && hp != FR_HP_LCA_REAR)
+  else if ((hp == FR_HP_LCA_FRONT || hp == FR_HP_LCA_REAR) && !c->lca_bushed)
+    *why = "the corner's lower arm is on an ideal revolute (no lca_bushings)";
+  else if (hp >= 0 && !fr_attach_allowed(c, hp))
     *why = "not a chassis-side hard point";
   else if (hp < 0)
     *why = "not a hard point of the corner";
-  else if (!c->lca_bushed)
-    *why = "the corner's lower arm is on an ideal revolute (no lca_bushings)";
   return *why ? -1 : hp;
+}
+
+/* The hard points of corner c that may take a node, comma-separated, into buf. */
+static const char *fr_attach_allowed_list(const frCornerModel *c, char *buf, size_t size) {
+  size_t n = 0;
+  buf[0] = '\0';
+  for (int k = 0; k < FR_HP_COUNT; k++)
+    if (c->ops->hp_names[k] && fr_attach_allowed(c, k) && n < size)
+      n += (size_t)snprintf(buf + n, size - n, "%s%s", n ? ", " : "", c->ops->hp_names[k]);
+  return buf;
 }
 
 /* One corner's map of body.attachments: {hard point: node id, ...}. */
@@ -187,12 +203,13 @@ static frStatus fr_body_attach_corner(frCfg cm, int c, const frBodyFile *b, frVe
     char key[64] = "";
     const char *why = NULL;
     int hp = fr_cfg_key_at(cm, i, key, sizeof key) ? fr_attach_hp(cn, key, &why) : -1;
+    char allowed[160];
     if (hp < 0)
       return fr_cfg_error(cm, key, err,
-                          "expected a lower-arm pivot of the %s corner on bushings (%s, %s), "
-                          "found '%s' (%s)",
-                          fr_corner_name(c), cn->ops->hp_names[FR_HP_LCA_FRONT],
-                          cn->ops->hp_names[FR_HP_LCA_REAR], key, why ? why : "a long name");
+                          "expected a chassis-side hard point of the %s corner (%s), found "
+                          "'%s' (%s)",
+                          fr_corner_name(c), fr_attach_allowed_list(cn, allowed, sizeof allowed),
+                          key, why ? why : "a long name");
     long id = 0;
     frStatus st = fr_cfg_int(cm, key, FR_REQUIRED, 1, 999999999, &id, err);
     if (st != FR_OK) return st;

@@ -6,9 +6,14 @@
  * the modal equations, where it depends on q inside the update over the step (the rod's
  * motion linear over it). Each body.attachments node (a lower-arm pivot) is coupled the same
  * way: the pivot bushing joins the arm to the deformed node, its load acts on the arm and,
- * reversed, on the chassis in ODE and on the modal equations through Phi_a^T. Stage "body"
+ * reversed, on the chassis in ODE and on the modal equations through Phi_a^T. The tie rods',
+ * toe links' and anti-roll bars' body.attachments are one-way: their load on the chassis
+ * (the link's ODE joint reaction, the bar's drop-link force) acts on the rigid chassis in ODE
+ * as before and, as a point load at the node (first-order hold over the step), on the
+ * elastic modes; the joint's chassis anchor does not follow the deformation. Stage "body"
  * advances q after the world step; the measurement points report rigid + elastic motion. */
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "flexride/flex.h"
@@ -63,7 +68,7 @@ static void fr_flex_ends(const frVehicle *v, double *r, double *w) {
                    w + 6 * i, pr);
   }
   for (size_t a = 0; a < v->flex.nattach; a++) {
-    const frBodyAttach *at = &v->model->body.attach[a];
+    const frBodyAttach *at = &v->model->body.attach[v->flex.slot_attach[a]];
     const frCornerGeom *g = &v->geo.c[at->corner];
     int k = at->hp == FR_HP_LCA_REAR;
     size_t j = FR_CORNER_COUNT + a;
@@ -79,6 +84,38 @@ static frStatus fr_flex_fail(const fbError *fe, frError *err) {
   if (fe->status == FB_ERR_NUMERIC)
     st = fr_error_set(err, FR_ERR_DIVERGED, "flexible body: %.900s", fe->msg);
   return st;
+}
+
+/* The body.attachments entry of point j, a bushing slot or an appended load point. */
+static size_t fr_flex_point_attach(const frVehicleFlex *f, size_t j) {
+  if (j < FR_CORNER_COUNT + f->nattach) return f->slot_attach[j - FR_CORNER_COUNT];
+  for (size_t l = 0; l < f->nload; l++)
+    if (f->load_point[l] == j) return f->load_attach[l];
+  return 0; /* not reached: every point past the measurement points is a load's */
+}
+
+/* The one-way loads at the end of the step into load1 (chassis frame, 6 per point): each
+ * link's ODE joint reaction on the chassis (body 1 of the joint, the force at its chassis
+ * anchor) and each anti-roll bar's drop-link force on the chassis. */
+static void fr_flex_loads(frVehicle *v) {
+  frVehicleFlex *f = &v->flex;
+  const dReal *R = v->ode[FR_BODY_CHASSIS].rot;
+  for (size_t l = 0; l < f->nload; l++)
+    memset(f->load1 + 6 * f->load_point[l], 0, 6 * sizeof *f->load1);
+  for (size_t l = 0; l < f->nload; l++) {
+    const frBodyAttach *at = &v->model->body.attach[f->load_attach[l]];
+    double F[3] = {0.0, 0.0, 0.0}, *dst = f->load1 + 6 * f->load_point[l];
+    if (at->hp == FR_HP_LINK_INNER) {
+      const dReal *fw = f->link_fb[at->corner].f1;
+      double w[3] = {fw[0], fw[1], fw[2]};
+      fr_ode_rot_t(R, w, F);
+    } else { /* the bar: -f along the chassis z at the left link, +f at the right */
+      double fa = v->d.arb_force[at->corner / 2];
+      F[2] = at->corner % 2 ? fa : -fa;
+    }
+    for (int k = 0; k < 3; k++)
+      dst[k] += F[k];
+  }
 }
 
 /* The elastic deflection beyond which a body has diverged (a car body's is below 1 mm). */
@@ -107,8 +144,8 @@ static frStatus fr_flex_check(const frVehicle *v, double t, frError *err) {
   if (worst < FR_CORNER_COUNT)
     snprintf(what, sizeof what, "the %s mount (node %d)", fr_corner_name((int)worst),
              br->mount[worst]);
-  else if (worst < na) {
-    const frBodyAttach *at = &br->attach[worst - FR_CORNER_COUNT];
+  else if (worst < na || worst >= na + v->model->npoint) {
+    const frBodyAttach *at = &br->attach[fr_flex_point_attach(f, worst)];
     snprintf(what, sizeof what, "the %s %s attachment (node %d)", fr_corner_name(at->corner),
              v->model->corner[at->corner].ops->hp_names[at->hp], at->node);
   } else
@@ -125,18 +162,64 @@ frStatus fr_stage_body(frVehicle *v, const frStepArgs *a, frError *err) {
   frVehicleFlex *f = &v->flex;
   if (!f->mb || a->h <= 0.0) return FR_OK;
   fr_flex_ends(v, f->r1, f->v1);
+  if (f->nload) fr_flex_loads(v);
+  const double *l0 = f->nload ? f->load0 : NULL, *l1 = f->nload ? f->load1 : NULL;
   fbError fe;
   fb_error_clear(&fe);
   fbStatus s;
   if (f->settle) {
-    s = fb_modal_body_static(f->mb, f->r1, NULL, &fe);
+    s = fb_modal_body_static(f->mb, f->r1, l1, &fe);
   } else {
-    fbModalBodyInput in = {f->r0, f->v0, f->r1, f->v1, NULL, NULL};
+    fbModalBodyInput in = {f->r0, f->v0, f->r1, f->v1, l0, l1};
     s = fb_modal_body_step(f->mb, a->t, a->h, &in, &fe);
   }
   if (s != FB_OK) return fr_flex_fail(&fe, err);
+  if (f->nload) memcpy(f->load0, f->load1, sizeof f->load0); /* the next step's start */
   fr_flex_motion(v);
   return fr_flex_check(v, a->t + a->h, err);
+}
+
+/* The lower-arm pivot bushings' slots (4 ..) into att, and their attachments' order. */
+static size_t fr_flex_slots(frVehicle *v, fbModalAttach *att) {
+  const frVehicleModel *vm = v->model;
+  size_t nb = 0;
+  memset(v->flex.lca_slot, 0, sizeof v->flex.lca_slot);
+  for (size_t a = 0; a < vm->body.nattach && !vm->rigid_joints; a++) {
+    const frBodyAttach *at = &vm->body.attach[a]; /* ideal joints: no pivot bushings */
+    if (at->hp != FR_HP_LCA_FRONT && at->hp != FR_HP_LCA_REAR) continue;
+    const frBushingModel *b = &vm->corner[at->corner].lca_bushing;
+    size_t j = FR_CORNER_COUNT + nb;
+    att[j].node = at->node;
+    fb_modal_attach_axes(&att[j], (const double(*)[3])v->geo.c[at->corner].R_lca, b->k, b->c);
+    v->flex.lca_slot[at->corner][at->hp == FR_HP_LCA_REAR] = (int)j + 1;
+    v->flex.slot_attach[nb++] = a;
+  }
+  return nb;
+}
+
+/* The one-way loads' points: a point of the same node (a mount, a bushing slot, a measurement
+ * point or an earlier load's), else one appended to the outputs ids (nout of them so far);
+ * each link's ODE joint reports its reaction. Returns the outputs. */
+static size_t fr_flex_load_points(frVehicle *v, size_t nb, int *ids, size_t nout) {
+  const frVehicleModel *vm = v->model;
+  frVehicleFlex *f = &v->flex;
+  f->nload = 0;
+  for (size_t a = 0; a < vm->body.nattach; a++) {
+    const frBodyAttach *at = &vm->body.attach[a];
+    if (at->hp != FR_HP_LINK_INNER && at->hp != FR_HP_ARB_LINK) continue;
+    size_t p = SIZE_MAX, na = FR_CORNER_COUNT + nb;
+    for (size_t j = 0; j < na + nout && p == SIZE_MAX; j++) {
+      int node = j < FR_CORNER_COUNT ? vm->body.mount[j]
+                 : j < na            ? vm->body.attach[f->slot_attach[j - FR_CORNER_COUNT]].node
+                                     : ids[j - na];
+      if (node == at->node) p = j;
+    }
+    if (p == SIZE_MAX) ids[nout] = at->node, p = na + nout++;
+    if (at->hp == FR_HP_LINK_INNER)
+      dJointSetFeedback(v->j[at->corner].link, &f->link_fb[at->corner]);
+    f->load_attach[f->nload] = a, f->load_point[f->nload++] = p;
+  }
+  return nout;
 }
 
 frStatus fr_vehicle_flex_attach(frVehicle *v, const fbModal *m, const fbModalBodyOptions *opt,
@@ -154,25 +237,22 @@ frStatus fr_vehicle_flex_attach(frVehicle *v, const fbModal *m, const fbModalBod
     att[i].node = vm->body.mount[i]; /* the bushing frame's rows in the chassis frame */
     fb_modal_attach_axes(&att[i], (const double(*)[3])v->geo.c[i].R_mount, b->k, b->c);
   }
-  memset(v->flex.lca_slot, 0, sizeof v->flex.lca_slot);
-  size_t na = vm->rigid_joints ? 0 : vm->body.nattach; /* ideal joints: no pivot bushings */
-  for (size_t a = 0; a < na; a++) {                    /* the lower-arm pivot bushings */
-    const frBodyAttach *at = &vm->body.attach[a];
-    const frBushingModel *b = &vm->corner[at->corner].lca_bushing;
-    size_t j = FR_CORNER_COUNT + a;
-    att[j].node = at->node;
-    fb_modal_attach_axes(&att[j], (const double(*)[3])v->geo.c[at->corner].R_lca, b->k, b->c);
-    v->flex.lca_slot[at->corner][at->hp == FR_HP_LCA_REAR] = (int)j + 1;
-  }
+  size_t na = fr_flex_slots(v, att);
+  int ids[FR_POINT_MAX + FR_ATTACH_MAX];
+  memcpy(ids, vm->body.point, vm->npoint * sizeof *ids);
+  size_t nout = fr_flex_load_points(v, na, ids, vm->npoint);
   v->flex.nattach = na;
+  memset(v->flex.load0, 0, sizeof v->flex.load0);
+  memset(v->flex.load1, 0, sizeof v->flex.load1);
   fbModalBodyOptions o = *opt;
   o.attach = att, o.nattach = FR_CORNER_COUNT + na, o.rigid = 0;
   o.on_demand = 1; /* each step needs q and q' alone */
-  o.output_ids = vm->body.point, o.noutput = vm->npoint;
+  o.output_ids = ids, o.noutput = nout;
+  o.load_points = v->flex.load_point, o.nload_points = v->flex.nload;
   fbError fe;
   fb_error_clear(&fe);
   if (fb_modal_body_make(m, &o, &v->flex.mb, &fe) != FB_OK) return fr_error_from_fb(err, &fe);
-  v->flex.npoint = FR_CORNER_COUNT + na + vm->npoint;
+  v->flex.npoint = FR_CORNER_COUNT + na + nout;
   fr_vehicle_set_body_point_fn(v, fr_flex_point_fn, NULL);
   fr_flex_ends(v, v->flex.r0, v->flex.v0);
   if (fb_modal_body_set(v->flex.mb, 0.0, NULL, NULL, v->flex.r0, v->flex.v0, NULL, &fe) != FB_OK) {
@@ -209,7 +289,9 @@ frStatus fr_vehicle_flex_static(frVehicle *v, frError *err) {
   fr_flex_ends(v, v->flex.r1, v->flex.v1);
   fbError fe;
   fb_error_clear(&fe);
-  if (fb_modal_body_static(v->flex.mb, v->flex.r1, NULL, &fe) != FB_OK)
+  /* the one-way loads as the last step left them (none before a step) */
+  if (fb_modal_body_static(v->flex.mb, v->flex.r1, v->flex.nload ? v->flex.load0 : NULL, &fe) !=
+      FB_OK)
     return fr_flex_fail(&fe, err);
   fr_flex_motion(v);
   return FR_OK;
@@ -227,17 +309,25 @@ frStatus fr_flex_static_update(frVehicle *v, double *change, frError *err) {
   return st == FR_OK ? fr_flex_check(v, 0.0, err) : st; /* a body too soft: its bound */
 }
 
+/* The one-way loads' share of the state: the last step's loads (6 per point), where any. */
+static size_t fr_flex_load_size(const frVehicle *v) {
+  return v->flex.nload ? 6 * fb_modal_body_npoint(v->flex.mb) : 0;
+}
+
 size_t fr_flex_state_size(const frVehicle *v) {
-  return v->flex.mb ? fb_modal_body_state_size(v->flex.mb) : 0;
+  return v->flex.mb ? fb_modal_body_state_size(v->flex.mb) + fr_flex_load_size(v) : 0;
 }
 
 void fr_flex_state_save(const frVehicle *v, double *x) {
-  if (v->flex.mb) fb_modal_body_state_get(v->flex.mb, x);
+  if (!v->flex.mb) return;
+  fb_modal_body_state_get(v->flex.mb, x);
+  memcpy(x + fb_modal_body_state_size(v->flex.mb), v->flex.load0, fr_flex_load_size(v) * sizeof *x);
 }
 
 void fr_flex_state_restore(frVehicle *v, const double *x) {
   if (!v->flex.mb) return;
   fbError fe;
+  memcpy(v->flex.load0, x + fb_modal_body_state_size(v->flex.mb), fr_flex_load_size(v) * sizeof *x);
   /* a saved state is finite: the run's divergence checks stop before one is not */
   if (fb_modal_body_state_set(v->flex.mb, x, &fe) == FB_OK) fr_flex_motion(v);
 }

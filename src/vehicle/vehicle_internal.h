@@ -149,11 +149,14 @@ typedef struct frMeasPoint {
 } frMeasPoint;
 
 /* A chassis-side hard point joined to a node of the body model (body.attachments): the
- * load of its joint on the chassis also acts on the elastic modes at the node. */
+ * load of its joint on the chassis also acts on the elastic modes at the node. A lower-arm
+ * pivot's bushing joins the arm to the deformed node (two-way); the tie rod's or toe link's
+ * inner joint and the anti-roll bar's chassis point load the node (one-way: the joint's
+ * chassis anchor does not follow the deformation). */
 #define FR_ATTACH_MAX 16
 typedef struct frBodyAttach {
   int corner;  /* FL FR RL RR */
-  int hp;      /* the hard point, FR_HP_* (a lower-arm pivot) */
+  int hp;      /* the hard point, FR_HP_* (lower-arm pivot, link inner, ARB link) */
   int node;    /* body node id */
   double dist; /* node to hard point [m] */
 } frBodyAttach;
@@ -383,6 +386,8 @@ typedef struct frVehicleData {
   double road_shift;     /* distance the world frame has travelled [m] */
   double load_force[3];  /* constant chassis load, world [N] */
   double load_torque[3]; /* constant chassis torque, world [N m] */
+  double arb_force[2];   /* each axle's anti-roll bar: its force on the left arm along the
+                            chassis z (the right arm's is minus it), the last step's [N] */
   frDriver drive;
   frWrench force[FR_BODY_COUNT]; /* force buffer of the step (per body) */
   int timing;                    /* 1: the stage timers run */
@@ -409,6 +414,17 @@ typedef struct frVehicleFlex {
                                                           frame, from the undeformed node) */
   double disp[(FR_FLEX_SLOTS + FR_POINT_MAX) * 6];     /* elastic motion of the points, chassis */
   double vel[(FR_FLEX_SLOTS + FR_POINT_MAX) * 6];      /*   frame: T1 T2 T3 R1 R2 R3 */
+  /* The bushing slots' body.attachments (slot 4 + k holds attach[slot_attach[k]]) and the
+     one-way loads (tie rod, toe link, anti-roll bar): attach[load_attach[l]] loads point
+     load_point[l] of the modal body (a point of the same node, else one appended after the
+     measurement points). */
+  size_t slot_attach[FR_ATTACH_MAX];
+  size_t nload;                                     /* one-way loads */
+  size_t load_attach[FR_ATTACH_MAX];                /* (nload) */
+  size_t load_point[FR_ATTACH_MAX];                 /* (nload) */
+  dJointFeedback link_fb[FR_CORNER_COUNT];          /* the links' reactions after the world step */
+  double load0[(FR_FLEX_SLOTS + FR_POINT_MAX) * 6]; /* point loads at the step's start and */
+  double load1[(FR_FLEX_SLOTS + FR_POINT_MAX) * 6]; /*   end, chassis frame [N] (6 per point) */
 } frVehicleFlex;
 
 struct frVehicle {
