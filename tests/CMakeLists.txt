@@ -211,6 +211,11 @@ fr_add_cli_test(NAME cli_run_one_axle_vehicle EXPECT_EXIT 2
 # flexride modes / frf on the sedan body: outputs, exit codes, no output on bad input.
 add_test(NAME cli_body COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# flexride run with the tie rods, toe links and anti-roll bars on body nodes
+# (vehicles/sedan_flex_links.yaml): the runs complete, the loads deflect the body at their
+# nodes with their sign; the deck is its generator's output.
+add_test(NAME cli_flex_links COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_flex_links.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # every bundled scenario, K&C and beam run against tests/golden/outputs: every number within
 # a stated relative tolerance (across machines and BLAS kernels), and bit for bit on a second run
 # on this machine (rewrite the copies with tests/golden_outputs.sh FLEXRIDE GOLDEN_NUMBERS

@@ -204,6 +204,28 @@ static void test_static_load(void **state) {
   rig_free(&g);
 }
 
+/* The static settle's loads (the links' multipliers, the bars' forces) are the ODE ones of the
+ * first step from rest: the run starts without a jump of the loads. */
+static void test_settled_loads(void **state) {
+  const frCase *c = *state;
+  frError err;
+  Rig g;
+  rig_make(c, fr_case_model(c), &g);
+  frVehicleFlex *f = &g.v->flex;
+  double rest[(FR_FLEX_SLOTS + FR_POINT_MAX) * 6];
+  memcpy(rest, f->load0, sizeof rest);
+  if (fr_vehicle_step(g.v, fr_case_road(c), 0.0, H, &err) != FR_OK) fail_msg("%s", err.msg);
+  for (size_t l = 0; l < f->nload; l++) {
+    const double *a = rest + 6 * f->load_point[l], *b = f->load0 + 6 * f->load_point[l];
+    print_message("load %zu at rest [%.2f %.2f %.2f] N, after a step [%.2f %.2f %.2f] N\n", l, a[0],
+                  a[1], a[2], b[0], b[1], b[2]);
+    for (int d = 0; d < 3; d++)
+      fr_assert_near(a[d], b[d], 0.01 * fb_norm3(b) + 0.5);
+  }
+  assert_true(fb_norm3(rest + 6 * f->load_point[load_of(g.v, 0, FR_HP_LINK_INNER)]) > 100.0);
+  rig_free(&g);
+}
+
 static void test_push(void **state) {
   const frCase *c = *state;
   frError err;
@@ -269,6 +291,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_layout),
       cmocka_unit_test(test_static_load),
+      cmocka_unit_test(test_settled_loads),
       cmocka_unit_test(test_push),
   };
   int rc = cmocka_run_group_tests(tests, case_load, case_free);

@@ -94,21 +94,19 @@ static size_t fr_flex_point_attach(const frVehicleFlex *f, size_t j) {
   return 0; /* not reached: every point past the measurement points is a load's */
 }
 
-/* The one-way loads at the end of the step into load1 (chassis frame, 6 per point): each
- * link's ODE joint reaction on the chassis (body 1 of the joint, the force at its chassis
- * anchor) and each anti-roll bar's drop-link force on the chassis. */
-static void fr_flex_loads(frVehicle *v) {
+/* The one-way loads into load (chassis frame, 6 per point): each link's force on the chassis
+ * at its inner joint (world, per corner: link_w) and each anti-roll bar's drop-link force on
+ * the chassis (v->d.arb_force). */
+static void fr_flex_loads(frVehicle *v, const double link_w[FR_CORNER_COUNT][3], double *load) {
   frVehicleFlex *f = &v->flex;
   const dReal *R = v->ode[FR_BODY_CHASSIS].rot;
   for (size_t l = 0; l < f->nload; l++)
-    memset(f->load1 + 6 * f->load_point[l], 0, 6 * sizeof *f->load1);
+    memset(load + 6 * f->load_point[l], 0, 6 * sizeof *load);
   for (size_t l = 0; l < f->nload; l++) {
     const frBodyAttach *at = &v->model->body.attach[f->load_attach[l]];
-    double F[3] = {0.0, 0.0, 0.0}, *dst = f->load1 + 6 * f->load_point[l];
+    double F[3] = {0.0, 0.0, 0.0}, *dst = load + 6 * f->load_point[l];
     if (at->hp == FR_HP_LINK_INNER) {
-      const dReal *fw = f->link_fb[at->corner].f1;
-      double w[3] = {fw[0], fw[1], fw[2]};
-      fr_ode_rot_t(R, w, F);
+      fr_ode_rot_t(R, link_w[at->corner], F);
     } else { /* the bar: -f along the chassis z at the left link, +f at the right */
       double fa = v->d.arb_force[at->corner / 2];
       F[2] = at->corner % 2 ? fa : -fa;
@@ -116,6 +114,18 @@ static void fr_flex_loads(frVehicle *v) {
     for (int k = 0; k < 3; k++)
       dst[k] += F[k];
   }
+}
+
+/* The links' reactions on the chassis after the world step: their ODE joints' feedback (the
+ * chassis is body 1 of each; the force acts at its anchor, the inner joint). */
+static void fr_flex_link_feedback(const frVehicle *v, double link_w[FR_CORNER_COUNT][3]) {
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    for (int k = 0; k < 3; k++)
+      link_w[i][k] = v->flex.link_fb[i].f1[k];
+}
+
+void fr_flex_static_loads(frVehicle *v, const double link_w[FR_CORNER_COUNT][3]) {
+  if (v->flex.mb && v->flex.nload) fr_flex_loads(v, link_w, v->flex.load0);
 }
 
 /* The elastic deflection beyond which a body has diverged (a car body's is below 1 mm). */
@@ -162,7 +172,11 @@ frStatus fr_stage_body(frVehicle *v, const frStepArgs *a, frError *err) {
   frVehicleFlex *f = &v->flex;
   if (!f->mb || a->h <= 0.0) return FR_OK;
   fr_flex_ends(v, f->r1, f->v1);
-  if (f->nload) fr_flex_loads(v);
+  if (f->nload) {
+    double link_w[FR_CORNER_COUNT][3];
+    fr_flex_link_feedback(v, link_w);
+    fr_flex_loads(v, (const double(*)[3])link_w, f->load1);
+  }
   const double *l0 = f->nload ? f->load0 : NULL, *l1 = f->nload ? f->load1 : NULL;
   fbError fe;
   fb_error_clear(&fe);

@@ -627,6 +627,14 @@ frStatus fr_vehicle_settle_static(frVehicle *v, const frRoad *road, frStaticInfo
 /* A flexible body's static deflection under the present mount loads; change gets the largest
  * change of the mounts' elastic motion [m or rad] (0 for a rigid chassis). */
 frStatus fr_flex_static_update(frVehicle *v, double *change, frError *err);
+/* Each corner's tie rod or toe link force on the chassis at the last solve (world [N]; zero
+ * where the solve has no link). */
+void fr_static_link_forces(const frStatic *s, const frStaticSpec *spec,
+                           double f[FR_CORNER_COUNT][3]);
+/* A flexible body's one-way loads (tie rods, toe links, anti-roll bars) at rest: the links'
+ * forces on the chassis link_w (world) and the bars' v->d.arb_force, as the loads of the last
+ * step (what fr_vehicle_flex_static and the next step start from). */
+void fr_flex_static_loads(frVehicle *v, const double link_w[FR_CORNER_COUNT][3]);
 /* Number of pose rates fr_static_tangent gives (6 per free body). */
 size_t fr_static_dof(const frStatic *s);
 /* The multipliers a solve starts from (the last solve's), fr_static_mult_count of them: taken

@@ -16,7 +16,8 @@
 #include "flexbody/fb_base.h"
 #include "vehicle_internal.h"
 
-#define FR_STATIC_JSCALE 1e6 /* joint rows and multipliers in the Newton matrix [N/m] */
+#define FR_FLEX_STATIC_UPDATES 40 /* a flexible body's static deflection: updates at most */
+#define FR_STATIC_JSCALE 1e6      /* joint rows and multipliers in the Newton matrix [N/m] */
 
 enum { FR_CON_POINT, FR_CON_DOT, FR_CON_SLIDE, FR_CON_DIST, FR_CON_HEIGHT, FR_CON_XFIX };
 
@@ -318,6 +319,24 @@ static void fr_con_eval(frStatic *s, const frStaticSpec *sp, const frCon *c, dou
     }
     break;
   }
+  }
+}
+
+void fr_static_link_forces(const frStatic *s, const frStaticSpec *sp,
+                           double f[FR_CORNER_COUNT][3]) {
+  memset(f, 0, FR_CORNER_COUNT * sizeof *f);
+  for (int c = 0; c < s->ncon; c++) {
+    const frCon *k = &s->con[c];
+    if (k->type != FR_CON_DIST || k->b != FR_BODY_CHASSIS) continue;
+    double qa[3], pa[3], qb[3], pb[3], rb[3], d[3];
+    memcpy(rb, k->rb, sizeof rb);
+    if (k->rack >= 0) rb[1] += sp->rack[k->rack];
+    fr_con_point(s->v, k->a, k->ra, 0, qa, pa);
+    fr_con_point(s->v, k->b, rb, 0, qb, pb);
+    fb_sub3(pa, pb, d);
+    double L = fb_norm3(d), lam = s->lam[k->row];
+    for (int j = 0; j < 3; j++) /* the reaction J^T lam on the chassis: -u lam */
+      f[k->corner][j] = -d[j] / L * lam;
   }
 }
 
@@ -722,13 +741,21 @@ frStatus fr_vehicle_settle_static(frVehicle *v, const frRoad *road, frStaticInfo
   frStaticInfo in;
   if (st == FR_OK) st = fr_static_make(v, &sp, &s, err);
   /* a flexible body: its static deflection under the mount loads, and the equilibrium again
-     with it, until the deflection stays (the body is far stiffer than the suspension) */
+     with it, until the deflection stays (the body is far stiffer than the suspension; with
+     stiff pivot bushings on body nodes each update still shrinks the change only to about
+     0.4 of the last, so the sedan with its pivots coupled takes some 20 of them) */
   for (int it = 0; st == FR_OK; it++) {
     st = fr_static_solve(s, &sp, &in, err);
     double change = 0.0;
+    if (st == FR_OK && v->flex.nload) { /* the one-way loads at this equilibrium */
+      double lf[FR_CORNER_COUNT][3];
+      fr_static_link_forces(s, &sp, lf);
+      fr_vehicle_arb_forces(v); /* the bars' forces (into a force buffer cleared before use) */
+      fr_flex_static_loads(v, (const double(*)[3])lf);
+    }
     if (st == FR_OK) st = fr_flex_static_update(v, &change, err);
     if (st != FR_OK || change <= 1e-12) break;
-    if (it == 20) {
+    if (it == FR_FLEX_STATIC_UPDATES) {
       st = fr_error_set(
           err, FR_ERR_NUMERIC,
           "static equilibrium: the flexible body's static deflection still changes by %.3g m after "
