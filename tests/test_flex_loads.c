@@ -226,6 +226,33 @@ static void test_settled_loads(void **state) {
   rig_free(&g);
 }
 
+/* A saved state (the last step's loads in it) continues bit for bit in a fresh vehicle. */
+static void test_state(void **state) {
+  const frCase *c = *state;
+  frError err;
+  Rig a, b;
+  rig_make(c, fr_case_model(c), &a), rig_make(c, fr_case_model(c), &b);
+  const double F[3] = {0, PUSH, 0};
+  fr_vehicle_set_control(a.v, push, (void *)F), fr_vehicle_set_control(b.v, push, (void *)F);
+  double t = 0;
+  for (int i = 0; i < 20; i++, t += H)
+    if (fr_vehicle_step(a.v, fr_case_road(c), t, H, &err) != FR_OK) fail_msg("%s", err.msg);
+  size_t n = fr_vehicle_state_size(a.v);
+  assert_int_equal(n, fr_vehicle_state_size(b.v));
+  double *x = malloc(n * sizeof *x);
+  fr_vehicle_state_save(a.v, x);
+  assert_int_equal(fr_vehicle_state_restore(b.v, x, &err), FR_OK);
+  for (int i = 0; i < 20; i++, t += H) {
+    if (fr_vehicle_step(a.v, fr_case_road(c), t, H, &err) != FR_OK) fail_msg("%s", err.msg);
+    if (fr_vehicle_step(b.v, fr_case_road(c), t, H, &err) != FR_OK) fail_msg("%s", err.msg);
+  }
+  const fbModalBody *ma = fr_vehicle_flex_body(a.v), *mb = fr_vehicle_flex_body(b.v);
+  assert_memory_equal(fb_modal_body_q(ma), fb_modal_body_q(mb),
+                      fb_modal_body_nq(ma) * sizeof(double));
+  free(x);
+  rig_free(&a), rig_free(&b);
+}
+
 static void test_push(void **state) {
   const frCase *c = *state;
   frError err;
@@ -289,9 +316,8 @@ static void test_push(void **state) {
 int main(void) {
   dInitODE2(0);
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_layout),
-      cmocka_unit_test(test_static_load),
-      cmocka_unit_test(test_settled_loads),
+      cmocka_unit_test(test_layout),        cmocka_unit_test(test_static_load),
+      cmocka_unit_test(test_settled_loads), cmocka_unit_test(test_state),
       cmocka_unit_test(test_push),
   };
   int rc = cmocka_run_group_tests(tests, case_load, case_free);
