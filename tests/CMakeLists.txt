@@ -547,10 +547,16 @@ fr_add_cli_test(NAME cli_flex_attach_mount EXPECT_EXIT 2
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle=${FR_PIVOTS_VEH}
   "--set" "vehicle.body.attachments.RL.strut_top=9003" --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_mount)
 fr_add_cli_test(NAME cli_flex_attach_arm_side EXPECT_EXIT 2
-  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.FL.lca_ball: expected .* found 'lca_ball' \\(not a chassis-side hard point\\)"
+  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.FL.lca_ball: expected a chassis-side hard point of the FL corner \\(lca_front, lca_rear, tierod_inner, arb_link\\), found 'lca_ball' \\(not a chassis-side hard point\\)"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_arm_side
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle=${FR_PIVOTS_VEH}
   "--set" "vehicle.body.attachments.FL.lca_ball=9201" --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_arm_side)
+set(FR_LINKS_VEH ${PROJECT_SOURCE_DIR}/vehicles/sedan_flex_links.yaml)
+fr_add_cli_test(NAME cli_flex_attach_toe_off EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.RL.toe_inner: expected the node at the RL toe_inner hard point \\[-2.977, 0.33, 0.2677\\] m \\(body.mount_tol 0.001 m\\), found node 9304 at \\[-2.977, -0.33, 0.2677\\] m, 0.66 m away"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_toe_off
+  COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle=${FR_LINKS_VEH}
+  "--set" "vehicle.body.attachments.RL.toe_inner=9304" --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_toe_off)
 fr_add_cli_test(NAME cli_flex_attach_missing EXPECT_EXIT 2
   EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.attachments.FL.lca_front: expected a node of the body model .*sedan_body_pivots.bdf, found 12345"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_attach_missing
