@@ -398,8 +398,9 @@ typedef struct frVehicleData {
 } frVehicleData;
 
 /* The flexible chassis (vehicle_flex.c): the modal body coupled at the four top mounts and
- * the body.attachments (the lower-arm pivot bushings), its points those attachments (slots:
- * the mounts 0..3, then the attachments) then the measurement points. */
+ * the lower-arm pivot bushings of body.attachments, its points those attachments (slots: the
+ * mounts 0..3, then the pivots), the measurement points, then the nodes of the one-way loads
+ * (tie rods, toe links, anti-roll bars) that are none of those. */
 #define FR_FLEX_SLOTS (FR_MOUNT_COUNT + FR_ATTACH_MAX)
 typedef struct frVehicleFlex {
   fbModalBody *mb;                  /* NULL: a rigid chassis */
