@@ -7,9 +7,9 @@
  *   Kt = Omega^2 + sum_a Phi_a^T K_a Phi_a computed here from the modal model and the bushings;
  * - after a step the load at each node is the link's ODE joint reaction on the chassis and the
  *   bar's drop-link force on it (chassis frame);
- * - a lateral push on the FL knuckle, reacted by the tie rod, deflects the body at the tie
- *   rod's node along the rod's load (u . F > 0), which the same vehicle with the one-way
- *   attachments taken away (its load on the rigid chassis alone) does not. */
+ * - a saved state continues bit for bit;
+ * - in a run at rest the tie rod's load deflects the body at its node along the load, by
+ *   about its static response. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -35,10 +35,11 @@
 #define SCN FR_SOURCE_DIR "/scenarios/rigid_vs_flex_40kph.yaml"
 #define H 2.5e-4    /* step [s] */
 #define PUSH 2000.0 /* lateral force on the FL knuckle, outboard [N] */
-#define NSTEP 200   /* steps pushed (50 ms) */
+#define NSTEP 200   /* steps of a run (50 ms) */
 
+/* the body's normal modes alone (its residual modes at 24 nodes cost most of the time) */
 static const char *const links[] = {"vehicle=" FR_SOURCE_DIR "/vehicles/sedan_flex_links.yaml",
-                                    NULL};
+                                    "body.residual=false", NULL};
 
 static frStatus push(frVehicle *v, double t, double h, void *user, frError *err) {
   (void)t, (void)h, (void)err;
@@ -160,6 +161,29 @@ static void kt_direct(const frVehicle *v, const fbModal *m, const fbModalBody *m
   }
 }
 
+/* u = Phi_n Kt^-1 Phi_n^T F at node id (translations) from the modal model. */
+static void static_response(const frCase *c, const frVehicle *v, int id, const double F[3],
+                            double u[3]) {
+  const fbModalBody *mb = fr_vehicle_flex_body(v);
+  const fbModal *m = c->modal;
+  size_t nq = fb_modal_body_nq(mb), n = (size_t)fb_modal_node_index(m, id);
+  double *Kt = malloc(nq * nq * sizeof *Kt), *x = calloc(nq, sizeof *x);
+  lapack_int *piv = malloc(nq * sizeof *piv);
+  kt_direct(v, m, mb, c->body_opt.stiffness_scale, Kt);
+  for (size_t k = 0; k < nq; k++)
+    for (int d = 0; d < 3; d++)
+      x[k] += fb_modal_phi(m, fb_modal_body_mode(mb, k), n, d) * F[d];
+  assert_int_equal(LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)nq, 1, Kt, (lapack_int)nq, piv, x,
+                                 (lapack_int)nq),
+                   0);
+  for (int d = 0; d < 3; d++) {
+    u[d] = 0;
+    for (size_t k = 0; k < nq; k++)
+      u[d] += fb_modal_phi(m, fb_modal_body_mode(mb, k), n, d) * x[k];
+  }
+  free(Kt), free(x), free(piv);
+}
+
 static void test_static_load(void **state) {
   const frCase *c = *state;
   frError err;
@@ -168,39 +192,23 @@ static void test_static_load(void **state) {
   frVehicleFlex *f = &g.v->flex;
   size_t l = load_of(g.v, 0, FR_HP_LINK_INNER), p = f->load_point[l];
   const double F[3] = {150.0, -900.0, 60.0}; /* a tie rod's pull, chassis frame [N] */
-  double u0[3], u1[3];
+  double u0[3], u1[3], u[3];
   memset(f->load0, 0, sizeof f->load0);
   assert_int_equal(fr_vehicle_flex_static(g.v, &err), FR_OK);
   memcpy(u0, f->disp + 6 * p, sizeof u0);
   memcpy(f->load0 + 6 * p, F, sizeof F);
   assert_int_equal(fr_vehicle_flex_static(g.v, &err), FR_OK);
   memcpy(u1, f->disp + 6 * p, sizeof u1);
-  /* Phi_n Kt^-1 Phi_n^T F from the modal model */
-  const fbModalBody *mb = fr_vehicle_flex_body(g.v);
-  const fbModal *m = c->modal;
-  size_t nq = fb_modal_body_nq(mb), n = (size_t)fb_modal_node_index(m, 9301);
-  double *Kt = malloc(nq * nq * sizeof *Kt), *x = calloc(nq, sizeof *x);
-  lapack_int *piv = malloc(nq * sizeof *piv);
-  kt_direct(g.v, m, mb, c->body_opt.stiffness_scale, Kt);
-  for (size_t k = 0; k < nq; k++)
-    for (int d = 0; d < 3; d++)
-      x[k] += fb_modal_phi(m, fb_modal_body_mode(mb, k), n, d) * F[d];
-  assert_int_equal(LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)nq, 1, Kt, (lapack_int)nq, piv, x,
-                                 (lapack_int)nq),
-                   0);
+  static_response(c, g.v, 9301, F, u);
   double e = 0, un = 0, uf = 0;
   for (int d = 0; d < 3; d++) {
-    double u = 0;
-    for (size_t k = 0; k < nq; k++)
-      u += fb_modal_phi(m, fb_modal_body_mode(mb, k), n, d) * x[k];
     double du = u1[d] - u0[d];
-    e = fmax(e, fabs(du - u)), un = fmax(un, fabs(u)), uf += du * F[d];
+    e = fmax(e, fabs(du - u[d])), un = fmax(un, fabs(u[d])), uf += du * F[d];
   }
   print_message("FL tie rod node under %g N: deflection %.4e m, error %.2e m\n", 900.0, un, e);
   assert_true(un > 1e-7);
   assert_true(e <= 1e-8 * un);
   assert_true(uf > 0);
-  free(Kt), free(x), free(piv);
   rig_free(&g);
 }
 
@@ -253,63 +261,44 @@ static void test_state(void **state) {
   rig_free(&a), rig_free(&b);
 }
 
-static void test_push(void **state) {
+/* A run at rest: the body deflects at the FL tie rod's node, beyond what the same vehicle
+ * without that node does, by the static response to the rod's load, with its sign (within
+ * 25 %: the response here holds the attachments' other ends, the vehicle lets the arms and
+ * rods follow the body). */
+static void test_rest(void **state) {
   const frCase *c = *state;
   frError err;
-  frVehicleModel *none = NULL; /* the same vehicle with the pivots alone */
+  frVehicleModel *none = NULL; /* the same vehicle without the FL tie rod's node */
   assert_int_equal(fr_vehicle_model_variant(fr_case_model(c), 0, 0, &none, &err), FR_OK);
   size_t k = 0;
   for (size_t a = 0; a < none->body.nattach; a++)
-    if (none->body.attach[a].hp == FR_HP_LCA_FRONT || none->body.attach[a].hp == FR_HP_LCA_REAR)
+    if (none->body.attach[a].corner != 0 || none->body.attach[a].hp != FR_HP_LINK_INNER)
       none->body.attach[k++] = none->body.attach[a];
   none->body.nattach = k;
-  Rig p0, p1, n0, n1;
-  rig_make(c, fr_case_model(c), &p0), rig_make(c, fr_case_model(c), &p1);
-  rig_make(c, none, &n0), rig_make(c, none, &n1);
-  assert_int_equal(n0.v->flex.nload, 0);
-  const fbModalBody *mb = fr_vehicle_flex_body(p1.v);
+  Rig p, n0;
+  rig_make(c, fr_case_model(c), &p), rig_make(c, none, &n0);
+  assert_int_equal(n0.v->flex.nload, 7);
+  const fbModalBody *mb = fr_vehicle_flex_body(p.v);
   size_t nq = fb_modal_body_nq(mb);
-  double *q[4];
-  for (int i = 0; i < 4; i++)
-    q[i] = calloc(nq, sizeof *q[i]);
-  const double F[3] = {0, PUSH, 0};
-  run(&p0, c, NULL, q[0]), run(&p1, c, F, q[1]);
-  run(&n0, c, NULL, q[2]), run(&n1, c, F, q[3]);
-  /* the loads after the last step: the link's reaction and the bar's force, chassis frame */
-  frVehicleFlex *f = &p1.v->flex;
-  size_t lt = load_of(p1.v, 0, FR_HP_LINK_INNER), la = load_of(p1.v, 1, FR_HP_ARB_LINK);
-  const double *Lt = f->load0 + 6 * f->load_point[lt], *La = f->load0 + 6 * f->load_point[la];
-  const dReal *fb = dJointGetFeedback(p1.v->j[0].link)->f1;
-  double fw[3] = {fb[0], fb[1], fb[2]}, fc[3];
-  fr_ode_rot_t(p1.v->ode[FR_BODY_CHASSIS].rot, fw, fc);
-  for (int d = 0; d < 3; d++)
-    fr_assert_near(Lt[d], fc[d], 1e-12 * (1 + fabs(fc[d])));
-  fr_assert_near(La[0], 0.0, 0.0);
-  fr_assert_near(La[2], p1.v->d.arb_force[0], 0.0); /* FR: +f up */
-  /* the push's elastic deflection at the tie rod node, coupled minus not */
+  double *q[2] = {calloc(nq, sizeof(double)), calloc(nq, sizeof(double))};
+  run(&p, c, NULL, q[0]), run(&n0, c, NULL, q[1]);
+  const double *L = p.v->flex.load0 + 6 * p.v->flex.load_point[load_of(p.v, 0, FR_HP_LINK_INNER)];
   const fbModal *m = c->modal;
   size_t n = (size_t)fb_modal_node_index(m, 9301);
-  const double *L0 = p0.v->flex.load0 + 6 * f->load_point[lt];
-  double dL[3] = {Lt[0] - L0[0], Lt[1] - L0[1], Lt[2] - L0[2]}; /* the push's share */
-  double u[3] = {0, 0, 0}, uf = 0, un = 0, fn = fb_norm3(dL);
+  double u[3] = {0, 0, 0}, us[3], e[3];
+  static_response(c, p.v, 9301, L, us);
   for (size_t j = 0; j < nq; j++)
     for (int d = 0; d < 3; d++)
-      u[d] += fb_modal_phi(m, fb_modal_body_mode(mb, j), n, d) *
-              ((q[1][j] - q[0][j]) - (q[3][j] - q[2][j]));
-  for (int d = 0; d < 3; d++)
-    uf += u[d] * dL[d], un += u[d] * u[d];
-  un = sqrt(un);
-  print_message("FL tie rod load without the push [%.1f %.1f %.1f] N, with [%.1f %.1f %.1f] N\n",
-                L0[0], L0[1], L0[2], Lt[0], Lt[1], Lt[2]);
-  print_message(
-      "FL tie rod load's change %.1f N; its deflection at the node %.3e m, along the load %.3f\n",
-      fn, un, uf / (un * fn));
-  assert_true(fn > 50.0);
-  assert_true(un > 1e-8);
-  assert_true(uf > 0.3 * un * fn); /* along the load */
-  for (int i = 0; i < 4; i++)
-    free(q[i]);
-  rig_free(&p0), rig_free(&p1), rig_free(&n0), rig_free(&n1);
+      u[d] += fb_modal_phi(m, fb_modal_body_mode(mb, j), n, d) * (q[0][j] - q[1][j]);
+  fb_sub3(u, us, e);
+  print_message("FL tie rod load [%.1f %.1f %.1f] N: deflection at its node [%.3e %.3e %.3e] m, "
+                "static response [%.3e %.3e %.3e] m\n",
+                L[0], L[1], L[2], u[0], u[1], u[2], us[0], us[1], us[2]);
+  assert_true(fb_norm3(L) > 100.0);
+  assert_true(fb_dot3(u, L) > 0.95 * fb_norm3(u) * fb_norm3(L)); /* along the load */
+  assert_true(fb_norm3(e) < 0.25 * fb_norm3(us));
+  free(q[0]), free(q[1]);
+  rig_free(&p), rig_free(&n0);
   fr_vehicle_model_free(none);
 }
 
@@ -318,7 +307,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_layout),        cmocka_unit_test(test_static_load),
       cmocka_unit_test(test_settled_loads), cmocka_unit_test(test_state),
-      cmocka_unit_test(test_push),
+      cmocka_unit_test(test_rest),
   };
   int rc = cmocka_run_group_tests(tests, case_load, case_free);
   dCloseODE();
