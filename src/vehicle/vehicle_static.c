@@ -716,6 +716,16 @@ void fr_static_free(frStatic *s) {
   free(s);
 }
 
+/* A flexible body's one-way loads (tie rods, toe links, anti-roll bars) at the equilibrium
+ * just solved: the links' forces from their multipliers, the bars' from the poses. */
+static void fr_settle_flex_loads(const frStatic *s, const frStaticSpec *sp, frVehicle *v) {
+  if (!v->flex.nload) return;
+  double lf[FR_CORNER_COUNT][3];
+  fr_static_link_forces(s, sp, lf);
+  fr_vehicle_arb_forces(v); /* the bars' forces (into a force buffer cleared before use) */
+  fr_flex_static_loads(v, (const double(*)[3])lf);
+}
+
 frStatus fr_vehicle_settle_static(frVehicle *v, const frRoad *road, frStaticInfo *info,
                                   frError *err) {
   frStaticSpec sp;
@@ -747,12 +757,7 @@ frStatus fr_vehicle_settle_static(frVehicle *v, const frRoad *road, frStaticInfo
   for (int it = 0; st == FR_OK; it++) {
     st = fr_static_solve(s, &sp, &in, err);
     double change = 0.0;
-    if (st == FR_OK && v->flex.nload) { /* the one-way loads at this equilibrium */
-      double lf[FR_CORNER_COUNT][3];
-      fr_static_link_forces(s, &sp, lf);
-      fr_vehicle_arb_forces(v); /* the bars' forces (into a force buffer cleared before use) */
-      fr_flex_static_loads(v, (const double(*)[3])lf);
-    }
+    if (st == FR_OK) fr_settle_flex_loads(s, &sp, v);
     if (st == FR_OK) st = fr_flex_static_update(v, &change, err);
     if (st != FR_OK || change <= 1e-12) break;
     if (it == FR_FLEX_STATIC_UPDATES) {
