@@ -351,6 +351,7 @@ static void test_on_demand(void **state) {
     fbModalBodyOptions o = fb_modal_body_options_default();
     o.damping = FB_MODAL_BODY_ZETA_DEFAULT;
     o.attach = a, o.nattach = 4, o.output_ids = outs, o.noutput = 2, o.on_demand = 1;
+    o.dense_step = 1; /* the dense H (the block step: test_modal_body_blocks.c) */
     assert_int_equal(fb_modal_body_make(m, &o, &od[j], &err), FB_OK);
   }
   size_t nq = fb_modal_body_nq(reg), n = fb_modal_body_state_size(reg);

@@ -9,6 +9,27 @@
 
 typedef struct fbModalBodyCvode fbModalBodyCvode;
 
+/* The exact step in the coupled system's eigen-coordinates (modal_body_blocks.c): x = S z,
+ * S^-1 A S = T block diagonal, xi = z - Z1 u the stepping state. */
+typedef struct fbModalBodyBlocks {
+  size_t m;                  /* inputs u: r, v (6 natt each), the load points' loads (6 nlpt) */
+  size_t nblk, kmax, *n;     /* blocks, the largest, their sizes (nblk) */
+  double cond, resid;        /* condition number of S, off-block residual of S^-1 A S */
+  double *S, *S_lu;          /* the basis (2 nq x 2 nq) and its LU (of S^T, column-major) */
+  lapack_int *piv;           /* its pivots (2 nq) */
+  double *T, *F;             /* the blocks of T and of exp(T h), packed */
+  double *Bz, *D, *Z1;       /* S^-1 [0; B], (F G1 + G0 - G1) Bz, G1 Bz (2 nq x m each) */
+  double *X, *Y;             /* [S, S Z1] (2 nq x (2 nq + m)), its attachment rows (12 natt) */
+  double *xu, *xu0;          /* [xi, u1] now, [xi0, u0] at the last step's start (2 nq + m) */
+  double *u, *xn, *y;        /* work: inputs (2 m), new xi (2 nq); attachment motion (12 natt) */
+  double *l0, *l1;           /* the last step's loads per point (6 npt), zero elsewhere */
+  int loads;                 /* 1: the last step had loads */
+  double *aug, *expw, *work; /* work of the blocks' exponentials and of the solves */
+  double h;                  /* the step of F, D, Z1 (0: none) */
+  double xh;                 /* the step xi belongs to (0: none; q, q' hold the state, xi is
+                                set from them at the next step) */
+} fbModalBodyBlocks;
+
 struct fbModalBody {
   /* model: sizes and the matrices of the coupled system (row-major) */
   size_t nq, natt, nout, npt; /* coordinates, attachments, outputs, points (natt + nout) */
@@ -41,6 +62,8 @@ struct fbModalBody {
   double *G;
   double *aug, *expm, *expm_work; /* augmented matrix (4 nq)^2, its exponential, work */
   fbModalBodyCvode *cv;
+  fbModalBodyBlocks *blk;     /* the block-diagonal exact step (NULL: none) */
+  double blk_cond, blk_resid; /* its basis' condition number and residual (also where refused) */
   /* on demand (exact method): x1 = H [q, q', r0, v0, r1, v1], H = [F, (G0 - G1) P, G1 P],
      P = [PK PC] (2 nq x (2 nq + 24 natt)); the outputs of the last step computed when read */
   int on_demand;
@@ -54,6 +77,7 @@ struct fbModalBody {
 #define FB_STALE_END 2  /* the end wrench */
 #define FB_STALE_MEAN 4 /* the mean wrench */
 #define FB_STALE_ALL 7
+#define FB_STALE_X 8 /* q, q' (and the last step's start) not yet computed from xi */
 /* The last step's outputs in want (FB_STALE_*) computed if stale (on demand; b's outputs
  * are a cache of its state). */
 void fb_modal_body_fresh(const fbModalBody *b, int want);
@@ -78,6 +102,18 @@ fbStatus fb_modal_body_check_finite(const fbModalBody *b, const double *x, doubl
 fbStatus fb_modal_body_exact_prepare(fbModalBody *b, double h, fbError *err);
 fbStatus fb_modal_body_exact_step(fbModalBody *b, double t, double h, const fbModalBodyInput *in,
                                   fbError *err);
+/* The block-diagonal step: made at make where S is well-conditioned (b->blk left NULL where
+ * not: the dense H step then); freed; a step (FB_OK, FB_ERR_INPUT or FB_ERR_NUMERIC); q, q'
+ * and the last step's start from xi (FB_STALE_X); xi from q, q' at the next step. */
+fbStatus fb_modal_body_blocks_make(fbModalBody *b, double cond_max, fbError *err);
+void fb_modal_body_blocks_free(fbModalBodyBlocks *k);
+fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbModalBodyInput *in,
+                                   fbError *err);
+void fb_modal_body_blocks_x(fbModalBody *b);
+/* The last step's loads (6 npt) at its start and end, NULL where it had none. */
+const double *fb_modal_body_load0(const fbModalBody *b);
+const double *fb_modal_body_load1(const fbModalBody *b);
+
 /* CVODE: create (at make), free, advance. */
 fbStatus fb_modal_body_cvode_make(fbModalBody *b, fbError *err);
 void fb_modal_body_cvode_free(fbModalBodyCvode *cv);

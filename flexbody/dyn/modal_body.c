@@ -23,6 +23,7 @@ fbModalBodyOptions fb_modal_body_options_default(void) {
 void fb_modal_body_free(fbModalBody *b) {
   if (!b) return;
   fb_modal_body_cvode_free(b->cv);
+  fb_modal_body_blocks_free(b->blk);
   double *arrays[] = {b->freq_hz,     b->phi,   b->Ka,  b->Ca,  b->Kt,  b->Ct,   b->PK,
                       b->PC,          b->Kt_lu, b->W,   b->q,   b->qd,  b->qdd,  b->wrench,
                       b->wrench_mean, b->g0,    b->g1,  b->x0,  b->x1,  b->r1,   b->v1,
@@ -301,6 +302,8 @@ fbStatus fb_modal_body_make(const fbModal *m, const fbModalBodyOptions *opt, fbM
     fb_body_factor(b);
   }
   if (!s && b->method == FB_MODAL_BODY_CVODE) s = fb_modal_body_cvode_make(b, err);
+  if (!s && b->on_demand && !o.dense_step)
+    s = fb_modal_body_blocks_make(b, o.step_cond_max > 0.0 ? o.step_cond_max : 1e8, err);
   if (s) {
     fb_modal_body_free(b);
     return s;
@@ -314,8 +317,14 @@ size_t fb_modal_body_npoint(const fbModalBody *b) { return b->npt; }
 size_t fb_modal_body_nattach(const fbModalBody *b) { return b->natt; }
 size_t fb_modal_body_mode(const fbModalBody *b, size_t k) { return b->mode[k]; }
 double fb_modal_body_freq_hz(const fbModalBody *b, size_t k) { return b->freq_hz[k]; }
-const double *fb_modal_body_q(const fbModalBody *b) { return b->q; }
-const double *fb_modal_body_qdot(const fbModalBody *b) { return b->qd; }
+const double *fb_modal_body_q(const fbModalBody *b) {
+  fb_modal_body_fresh(b, FB_STALE_X);
+  return b->q;
+}
+const double *fb_modal_body_qdot(const fbModalBody *b) {
+  fb_modal_body_fresh(b, FB_STALE_X);
+  return b->qd;
+}
 const double *fb_modal_body_qddot(const fbModalBody *b) {
   fb_modal_body_fresh(b, FB_STALE_QDD);
   return b->qdd;

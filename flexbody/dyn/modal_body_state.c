@@ -123,15 +123,20 @@ void fb_modal_body_commit(fbModalBody *b, double t1, double h, const double *x1,
 
 void fb_modal_body_fresh(const fbModalBody *cb, int want) {
   fbModalBody *b = (fbModalBody *)cb; /* the outputs are a cache of the state */
+  if (want && (b->stale & FB_STALE_X)) {
+    fb_modal_body_blocks_x(b);
+    b->stale &= ~FB_STALE_X;
+  }
   int stale = b->stale & want;
   if (!stale) return;
   b->stale &= ~stale;
-  if (stale & (FB_STALE_QDD | FB_STALE_MEAN)) fb_modal_body_force(b, b->r1, b->v1, NULL, b->g1);
+  const double *l0 = fb_modal_body_load0(b), *l1 = fb_modal_body_load1(b);
+  if (stale & (FB_STALE_QDD | FB_STALE_MEAN)) fb_modal_body_force(b, b->r1, b->v1, l1, b->g1);
   if (stale & FB_STALE_MEAN) {
     double *x = b->x1; /* [q, q'] now, the end of the last step */
     memcpy(x, b->q, b->nq * sizeof *x);
     memcpy(x + b->nq, b->qd, b->nq * sizeof *x);
-    fb_modal_body_force(b, b->r0s, b->v0s, NULL, b->g0);
+    fb_modal_body_force(b, b->r0s, b->v0s, l0, b->g0);
     fb_body_inputs(b, b->r0s, b->v0s, b->r1, b->v1);
     fb_body_mean(b, b->q0, b->qd0, x, b->h_last);
   }
@@ -183,17 +188,24 @@ fbStatus fb_modal_body_check_finite(const fbModalBody *b, const double *x, doubl
   return FB_OK;
 }
 
-size_t fb_modal_body_state_size(const fbModalBody *b) { return 1 + 3 * b->nq + 12 * b->natt; }
+/* The state: t, q, q', q'', the wrenches; with the block step also the step of xi (0: none)
+ * and [xi, u1]. */
+size_t fb_modal_body_state_size(const fbModalBody *b) {
+  return 1 + 3 * b->nq + 12 * b->natt + (b->blk ? 1 + 2 * b->nq + b->blk->m : 0);
+}
 
 void fb_modal_body_state_get(const fbModalBody *b, double *x) {
   size_t nq = b->nq, na6 = 6 * b->natt;
-  fb_modal_body_fresh(b, FB_STALE_ALL);
+  fb_modal_body_fresh(b, FB_STALE_ALL | FB_STALE_X);
   x[0] = b->t;
   memcpy(x + 1, b->q, nq * sizeof *x);
   memcpy(x + 1 + nq, b->qd, nq * sizeof *x);
   memcpy(x + 1 + 2 * nq, b->qdd, nq * sizeof *x);
   memcpy(x + 1 + 3 * nq, b->wrench, na6 * sizeof *x);
   memcpy(x + 1 + 3 * nq + na6, b->wrench_mean, na6 * sizeof *x);
+  if (!b->blk) return;
+  x[1 + 3 * nq + 2 * na6] = b->blk->xh;
+  memcpy(x + 2 + 3 * nq + 2 * na6, b->blk->xu, (2 * nq + b->blk->m) * sizeof *x);
 }
 
 fbStatus fb_modal_body_state_set(fbModalBody *b, const double *x, fbError *err) {
@@ -210,6 +222,10 @@ fbStatus fb_modal_body_state_set(fbModalBody *b, const double *x, fbError *err) 
   memcpy(b->qdd, x + 1 + 2 * nq, nq * sizeof *x);
   memcpy(b->wrench, x + 1 + 3 * nq, na6 * sizeof *x);
   memcpy(b->wrench_mean, x + 1 + 3 * nq + na6, na6 * sizeof *x);
+  if (b->blk) {
+    b->blk->xh = x[1 + 3 * nq + 2 * na6];
+    memcpy(b->blk->xu, x + 2 + 3 * nq + 2 * na6, (2 * nq + b->blk->m) * sizeof *x);
+  }
   b->restart = 1, b->stale = 0;
   return FB_OK;
 }
@@ -230,6 +246,7 @@ fbStatus fb_modal_body_set(fbModalBody *b, double t, const double *q, const doub
   fb_body_outputs(b, r, v, b->g1);
   memcpy(b->wrench_mean, b->wrench, 6 * b->natt * sizeof(double));
   b->restart = 1, b->stale = 0;
+  if (b->blk) b->blk->xh = 0.0; /* xi from q, q' at the next step */
   return FB_OK;
 }
 
@@ -249,7 +266,7 @@ fbStatus fb_modal_body_static(fbModalBody *b, const double *r, const double *loa
 }
 
 void fb_modal_body_motion(const fbModalBody *b, double *disp, double *vel, double *acc) {
-  if (acc) fb_modal_body_fresh(b, FB_STALE_QDD);
+  fb_modal_body_fresh(b, FB_STALE_X | (acc ? FB_STALE_QDD : 0));
   const double *src[3] = {b->q, b->qd, b->qdd};
   double *dst[3] = {disp, vel, acc};
   for (int i = 0; i < 3; i++)
@@ -267,10 +284,14 @@ fbStatus fb_modal_body_step(fbModalBody *b, double t, double h, const fbModalBod
                         "modal body step: expected finite t and h > 0, found "
                         "t = %g s, h = %g s",
                         t, h);
-  if (b->on_demand && b->method == FB_MODAL_BODY_EXACT && !in->load0 && !in->load1) {
+  int loads = in->load0 || in->load1;
+  if (b->blk && (!loads || b->nlpt)) return fb_modal_body_blocks_step(b, t, h, in, err);
+  if (b->on_demand && b->method == FB_MODAL_BODY_EXACT && !loads) {
     fbStatus s = h != b->h_exact ? fb_modal_body_exact_prepare(b, h, err) : FB_OK;
     return s ? s : fb_modal_body_exact_step_lean(b, t, h, in, err);
   }
+  fb_modal_body_fresh(b, FB_STALE_X); /* the regular step from q, q' */
+  if (b->blk) b->blk->xh = 0.0;
   fb_modal_body_force(b, in->r0, in->v0, in->load0, b->g0);
   fb_modal_body_force(b, in->r1, in->v1, in->load1, b->g1);
   for (size_t k = 0; k < b->nq; k++)
@@ -281,4 +302,37 @@ fbStatus fb_modal_body_step(fbModalBody *b, double t, double h, const fbModalBod
                           t, b->mode[k] + 1);
   if (b->method == FB_MODAL_BODY_CVODE) return fb_modal_body_cvode_step(b, t, h, in, err);
   return fb_modal_body_exact_step(b, t, h, in, err);
+}
+
+void fb_modal_body_attach_motion(const fbModalBody *b, double *disp, double *vel) {
+  size_t na6 = 6 * b->natt;
+  if (b->stale & FB_STALE_X) { /* the block step's own */
+    if (disp) memcpy(disp, b->blk->y, na6 * sizeof *disp);
+    if (vel) memcpy(vel, b->blk->y + na6, na6 * sizeof *vel);
+    return;
+  }
+  if (disp && na6)
+    cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)na6, (int)b->nq, 1.0, b->phi, (int)b->nq, b->q, 1,
+                0.0, disp, 1);
+  if (vel && na6)
+    cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)na6, (int)b->nq, 1.0, b->phi, (int)b->nq, b->qd,
+                1, 0.0, vel, 1);
+}
+
+void fb_modal_body_point_motion(const fbModalBody *b, size_t p, double *disp, double *vel,
+                                double *acc) {
+  fb_modal_body_fresh(b, FB_STALE_X | (acc ? FB_STALE_QDD : 0));
+  const double *src[3] = {b->q, b->qd, b->qdd};
+  double *dst[3] = {disp, vel, acc};
+  for (int i = 0; i < 3; i++)
+    if (dst[i] && p < b->npt)
+      cblas_dgemv(CblasRowMajor, CblasNoTrans, 6, (int)b->nq, 1.0, b->phi + 6 * p * b->nq,
+                  (int)b->nq, src[i], 1, 0.0, dst[i], 1);
+}
+
+int fb_modal_body_step_blocks(const fbModalBody *b, size_t *nblock, double *cond, double *resid) {
+  if (nblock) *nblock = b->blk ? b->blk->nblk : 0;
+  if (cond) *cond = b->blk_cond;
+  if (resid) *resid = b->blk_resid;
+  return b->blk != NULL;
 }

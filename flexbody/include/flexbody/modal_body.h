@@ -75,6 +75,13 @@ typedef struct fbModalBodyOptions {
                                   load arrays stay 6 per point, the other points' entries are
                                   not read. nload_points 0: every point takes loads */
   size_t nload_points;
+  int dense_step;       /* on demand: 1 steps with the dense H above (the cross-check);
+                           0 (default) steps in the coupled system's eigen-coordinates
+                           (block diagonal, the same exact first-order hold; steps with
+                           loads at the load points too) where its basis is
+                           well-conditioned, else with H */
+  double step_cond_max; /* the largest condition number of that basis accepted
+                           (0: 1e8) */
 } fbModalBodyOptions;
 
 /* Defaults: every normal mode (nmodes = SIZE_MAX), residual modes on, no rigid modes, the
@@ -144,6 +151,16 @@ const double *fb_modal_body_wrench_mean(const fbModalBody *b);
 /* Elastic motion at each point (npoint x 6: T1 T2 T3 R1 R2 R3) from Phi q, Phi q', Phi q''
  * (any may be NULL). */
 void fb_modal_body_motion(const fbModalBody *b, double *disp, double *vel, double *acc);
+/* The attachments' elastic motion alone (natt x 6 each, any may be NULL), what a host's
+ * mounts need every step: the block step computes it with the step, the others from q, q'. */
+void fb_modal_body_attach_motion(const fbModalBody *b, double *disp, double *vel);
+/* Point p's elastic motion (6 each: Phi_p q, Phi_p q', Phi_p q''; any may be NULL). */
+void fb_modal_body_point_motion(const fbModalBody *b, size_t p, double *disp, double *vel,
+                                double *acc);
+/* 1 where the body steps in its eigen-coordinates (opt.on_demand, opt.dense_step 0): the
+ * number of diagonal blocks; the basis' condition number and the relative off-block residual
+ * of S^-1 A S, also where the body was refused it and steps with H (0 where not tried). */
+int fb_modal_body_step_blocks(const fbModalBody *b, size_t *nblock, double *cond, double *resid);
 /* CVODE internal steps taken so far (0 for the exact method). */
 long fb_modal_body_cvode_steps(const fbModalBody *b);
 

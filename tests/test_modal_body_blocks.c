@@ -1,0 +1,275 @@
+/* Tests of flexbody/dyn/modal_body_blocks.c, the exact step in the coupled system's
+ * eigen-coordinates: against the dense H step and the regular exact step (the same system and
+ * hold, independent matrices) on the test body and on random bodies with critically damped
+ * modes (near-defective pairs), with loads at the load points, inputs that jump between steps
+ * and a change of step; against CVODE; the state round trip bit for bit; the attachment
+ * and point motions; the fallback to H where the basis is refused. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "flexbody/modal_body.h"
+#include "modal_body_test.h"
+
+/* A random well-posed body model: nn normal modes over 5..800 Hz and nr residual ones over
+ * 0.6..6 kHz at 8 nodes, a few modes exactly critically damped, some sharing a frequency. */
+static fbModal *random_model(uint64_t seed, size_t nn, size_t nr) {
+  fbError err;
+  fbModal *m = fb_modal_alloc(6, nn + nr, 8, &err);
+  m->nresidual = nr;
+  for (size_t k = 0; k < 8; k++)
+    m->node_id[k] = (int)k + 1;
+  for (size_t j = 6; j < 6 + nn + nr; j++) {
+    double r = 0.5 * (mbt_rand(&seed) + 1.0);
+    double f = j < 6 + nn ? 5.0 * pow(160.0, r) : 600.0 * pow(10.0, r);
+    if (j > 6 && j % 7 == 0) f = m->freq_hz[j - 1]; /* a repeated frequency */
+    m->freq_hz[j] = f;
+    m->zeta[j] = j % 5 == 0 ? 1.0 : (f > 1000.0 ? 1.0 : 0.02 + 0.1 * r);
+    double a = j < 6 + nn ? 0.05 : 0.01;
+    for (size_t k = 0; k < 8; k++)
+      for (int d = 0; d < 6; d++)
+        m->phi[(j * 8 + k) * 6 + (size_t)d] = a * mbt_rand(&seed) * (d < 3 ? 1.0 : 0.5);
+  }
+  strcpy(m->method, "free");
+  return m;
+}
+
+typedef struct {
+  int on_demand, dense, cvode, nlp;
+  double cond_max;
+} bodyKind;
+
+/* Four attachments at nodes 1-4 (one with a full K), outputs at nodes 5, 6; load points:
+ * nlp of the outputs (points 4, 5). */
+static fbModalBody *make_body(const fbModal *m, bodyKind k, fbModalAttach *a) {
+  static const int outs[2] = {5, 6};
+  static const size_t lp[2] = {4, 5};
+  for (int i = 0; i < 4; i++)
+    a[i] = mbt_attach(i + 1, 4e6 * (1 + 0.3 * i), 2e4, 2e3, 10.0);
+  a[2].K[0][2] = a[2].K[2][0] = 1e6;
+  fbModalBodyOptions o = fb_modal_body_options_default();
+  o.attach = a, o.nattach = 4, o.output_ids = outs, o.noutput = 2;
+  o.on_demand = k.on_demand, o.dense_step = k.dense, o.step_cond_max = k.cond_max;
+  o.load_points = lp, o.nload_points = (size_t)k.nlp;
+  if (k.cvode) o.method = FB_MODAL_BODY_CVODE, o.rtol = 1e-10, o.atol = 1e-14;
+  fbModalBody *b;
+  fbError err;
+  fbStatus s = fb_modal_body_make(m, &o, &b, &err);
+  if (s) print_message("%s\n", err.msg);
+  assert_int_equal(s, FB_OK);
+  return b;
+}
+
+/* Inputs of step i (the start at t, the end at t + h): smooth curves; jump: the start
+ * differs from the last step's end; loads at points 4 and 5. */
+static void inputs(int i, double h, int jump, double *u) {
+  for (int e = 0; e < 2; e++) {
+    double t = (i + e) * h, *r = u + 48 * e, *v = r + 24, *l = u + 96 + 36 * e;
+    for (int c = 0; c < 24; c++) {
+      double om = FB_TWO_PI * (3.0 + 2.0 * c), amp = c % 6 < 3 ? 1e-3 : 1e-4;
+      r[c] = amp * sin(om * t + c) + (jump && !e ? 1e-5 * cos(i + c) : 0.0);
+      v[c] = amp * om * cos(om * t + c);
+    }
+    memset(l, 0, 36 * sizeof *l);
+    l[24 + 2] = 500.0 * sin(FB_TWO_PI * 40.0 * t);
+    l[30 + 0] = 300.0 * cos(FB_TWO_PI * 25.0 * t);
+  }
+}
+
+/* Largest difference of b's outputs from ref's (q, q', q'', both wrenches, the attachments'
+ * and the points' motion), each relative to ref's largest value. */
+static double differ(const fbModalBody *ref, const fbModalBody *b) {
+  size_t nq = fb_modal_body_nq(ref);
+  double ua[48], ra[48], rd[36], rv[36], racc[36], pb[18], pr[18], w = 0.0;
+  fb_modal_body_attach_motion(b, ua, ua + 24);
+  fb_modal_body_point_motion(b, 5, pb, pb + 6, pb + 12);
+  fb_modal_body_motion(ref, rd, rv, racc);
+  memcpy(ra, rd, 24 * sizeof *ra);
+  memcpy(ra + 24, rv, 24 * sizeof *ra);
+  memcpy(pr, rd + 30, 6 * sizeof *pr);
+  memcpy(pr + 6, rv + 30, 6 * sizeof *pr);
+  memcpy(pr + 12, racc + 30, 6 * sizeof *pr);
+  const double *x[7] = {fb_modal_body_q(ref),
+                        fb_modal_body_qdot(ref),
+                        fb_modal_body_qddot(ref),
+                        fb_modal_body_wrench(ref),
+                        fb_modal_body_wrench_mean(ref),
+                        ra,
+                        pr};
+  const double *y[7] = {fb_modal_body_q(b),
+                        fb_modal_body_qdot(b),
+                        fb_modal_body_qddot(b),
+                        fb_modal_body_wrench(b),
+                        fb_modal_body_wrench_mean(b),
+                        ua,
+                        pb};
+  size_t len[7] = {nq, nq, nq, 24, 24, 48, 18};
+  for (int v = 0; v < 7; v++) {
+    double big = 0.0, d = 0.0;
+    for (size_t k = 0; k < len[v]; k++)
+      big = fmax(big, fabs(x[v][k])), d = fmax(d, fabs(x[v][k] - y[v][k]));
+    if (big > 0.0) w = fmax(w, d / big);
+  }
+  return w;
+}
+
+/* ref and b stepped together over n steps from step i0 (step h, loads or not), the worst
+ * relative difference after each step (checked every step where every). */
+static double run_pair(fbModalBody *ref, fbModalBody *b, int i0, int n, double h, int loads,
+                       int jump, int every) {
+  double u[168], worst = 0.0;
+  fbError err;
+  for (int i = i0; i < i0 + n; i++) {
+    inputs(i, h, jump, u);
+    fbModalBodyInput in = {
+        u, u + 24, u + 48, u + 72, loads ? u + 96 : NULL, loads ? u + 132 : NULL};
+    assert_int_equal(fb_modal_body_step(ref, i * h, h, &in, &err), FB_OK);
+    assert_int_equal(fb_modal_body_step(b, i * h, h, &in, &err), FB_OK);
+    if (every || i == i0 + n - 1) worst = fmax(worst, differ(ref, b));
+  }
+  return worst;
+}
+
+/* The block step against the dense H and the regular exact step: the test body (default
+ * damping: its residual modes critically damped) and random bodies, without and with loads
+ * at the load points, inputs continuous and jumping, and a change of step. */
+static void test_blocks_exact(void **state) {
+  (void)state;
+  for (int model = 0; model < 4; model++) {
+    fbModal *m = model == 0 ? mbt_model(10, 4, 6, 20, 300, 0.03, 0.09)
+                            : random_model(1000 + (uint64_t)model, 12 * (size_t)model, 8);
+    fbModalAttach a[3][4];
+    fbModalBody *blk = make_body(m, (bodyKind){1, 0, 0, 2, 0}, a[0]);
+    fbModalBody *dense = make_body(m, (bodyKind){1, 1, 0, 0, 0}, a[1]);
+    fbModalBody *reg = make_body(m, (bodyKind){0, 0, 0, 0, 0}, a[2]);
+    size_t nb;
+    double cond, resid;
+    assert_true(fb_modal_body_step_blocks(blk, &nb, &cond, &resid));
+    assert_false(fb_modal_body_step_blocks(dense, NULL, NULL, NULL));
+    double h = 2.5e-4, w[5];
+    w[0] = run_pair(dense, blk, 0, 300, h, 0, 0, 1);
+    w[1] = run_pair(dense, blk, 300, 50, h, 0, 1, 1);
+    w[2] = run_pair(dense, blk, 350, 50, 1e-4, 0, 0, 1);
+    /* loads: the regular step (every point read) from the same state */
+    size_t n = fb_modal_body_state_size(reg);
+    double *x = malloc(fb_modal_body_state_size(blk) * sizeof *x);
+    fbError err;
+    fb_modal_body_state_get(blk, x);
+    assert_int_equal(fb_modal_body_state_set(reg, x, &err), FB_OK);
+    (void)n;
+    w[3] = run_pair(reg, blk, 1000, 300, h, 1, 0, 1);
+    w[4] = run_pair(reg, blk, 1300, 50, h, 1, 1, 1);
+    print_message("model %d: nq %zu, %zu blocks, cond(S) %.3g, residual %.2g; worst relative "
+                  "difference: dense %.2g, jumps %.2g, new step %.2g; loads %.2g, jumps %.2g\n",
+                  model, fb_modal_body_nq(blk), nb, cond, resid, w[0], w[1], w[2], w[3], w[4]);
+    for (int i = 0; i < 5; i++)
+      assert_true(w[i] < 1e-10);
+    free(x);
+    fb_modal_body_free(blk), fb_modal_body_free(dense), fb_modal_body_free(reg);
+    fb_modal_free(m);
+  }
+}
+
+/* Against CVODE (rtol 1e-10) with loads: within the tolerance of CVODE itself. */
+static void test_blocks_cvode(void **state) {
+  (void)state;
+  fbModal *m = random_model(77, 20, 8);
+  fbModalAttach a[2][4];
+  fbModalBody *blk = make_body(m, (bodyKind){1, 0, 0, 2, 0}, a[0]);
+  fbModalBody *cv = make_body(m, (bodyKind){0, 0, 1, 0, 0}, a[1]);
+  double w = run_pair(cv, blk, 0, 400, 2.5e-4, 1, 0, 0);
+  print_message("block step against CVODE (rtol 1e-10), 400 steps with loads: %.2g\n", w);
+  assert_true(w < 1e-5);
+  fb_modal_body_free(blk), fb_modal_body_free(cv);
+  fb_modal_free(m);
+}
+
+/* The state round trip: a body restored mid-run continues bit for bit; reading the outputs
+ * after every step does not change the trajectory; a state with xi unset (after a static
+ * solve) also continues bit for bit. */
+static void test_blocks_state(void **state) {
+  (void)state;
+  fbModal *m = random_model(5, 16, 8);
+  fbModalAttach a[3][4];
+  fbModalBody *b[3];
+  for (int j = 0; j < 3; j++)
+    b[j] = make_body(m, (bodyKind){1, 0, 0, 2, 0}, a[j]);
+  size_t n = fb_modal_body_state_size(b[0]);
+  assert_int_equal(n, 1 + 3 * fb_modal_body_nq(b[0]) + 48 + 1 + 2 * fb_modal_body_nq(b[0]) + 60);
+  double *x = malloc(n * sizeof *x), *s0 = malloc(n * sizeof *x), *s1 = malloc(n * sizeof *x);
+  double u[168], h = 2.5e-4;
+  fbError err;
+  for (int pass = 0; pass < 2; pass++) {
+    if (pass) { /* from a static solve: xi unset in the saved state */
+      for (int j = 0; j < 3; j++)
+        assert_int_equal(fb_modal_body_static(b[j], u, NULL, &err), FB_OK);
+    }
+    int start = pass ? 0 : 120; /* b[2] from b[0]'s state there */
+    for (int i = 0; i < 200; i++) {
+      if (i == start) {
+        fb_modal_body_state_get(b[0], x);
+        assert_true((x[n - 61 - 2 * fb_modal_body_nq(b[0])] != 0.0) == !pass);
+        assert_int_equal(fb_modal_body_state_set(b[2], x, &err), FB_OK);
+      }
+      inputs(i, h, i % 3 == 0, u);
+      fbModalBodyInput in = {u, u + 24, u + 48, u + 72, u + 96, u + 132};
+      for (int j = 0; j < 3; j++)
+        if (j < 2 || i >= start)
+          assert_int_equal(fb_modal_body_step(b[j], i * h, h, &in, &err), FB_OK);
+      (void)fb_modal_body_wrench_mean(b[0]); /* b[0] read every step, b[1] not */
+      (void)fb_modal_body_q(b[0]);
+    }
+    fb_modal_body_state_get(b[0], s0);
+    fb_modal_body_state_get(b[1], s1);
+    assert_memory_equal(s0, s1, n * sizeof *s0);
+    fb_modal_body_state_get(b[2], s1);
+    assert_memory_equal(s0, s1, n * sizeof *s0);
+  }
+  free(x), free(s0), free(s1);
+  for (int j = 0; j < 3; j++)
+    fb_modal_body_free(b[j]);
+  fb_modal_free(m);
+}
+
+/* The fallback: a basis refused (condition number above the bound) leaves the body on the
+ * dense H step, bit for bit the dense body's, steps with loads on the regular path. */
+static void test_blocks_fallback(void **state) {
+  (void)state;
+  fbModal *m = mbt_model(10, 4, 6, 20, 300, 0.03, 0.09);
+  fbModalAttach a[2][4];
+  fbModalBody *fb = make_body(m, (bodyKind){1, 0, 0, 0, 1.0}, a[0]);
+  fbModalBody *dense = make_body(m, (bodyKind){1, 1, 0, 0, 0}, a[1]);
+  double cond = 0.0;
+  assert_false(fb_modal_body_step_blocks(fb, NULL, &cond, NULL));
+  assert_true(cond > 1.0);
+  assert_int_equal(fb_modal_body_state_size(fb), fb_modal_body_state_size(dense));
+  size_t n = fb_modal_body_state_size(fb);
+  double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y);
+  for (int loads = 0; loads < 2; loads++) {
+    assert_true(run_pair(dense, fb, 100 * loads, 100, 2.5e-4, loads, 0, 0) < 1e-14);
+    fb_modal_body_state_get(fb, x);
+    fb_modal_body_state_get(dense, y);
+    assert_memory_equal(x, y, n * sizeof *x);
+  }
+  free(x), free(y);
+  fb_modal_body_free(fb), fb_modal_body_free(dense);
+  fb_modal_free(m);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_blocks_exact),
+      cmocka_unit_test(test_blocks_cvode),
+      cmocka_unit_test(test_blocks_state),
+      cmocka_unit_test(test_blocks_fallback),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
