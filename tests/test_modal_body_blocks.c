@@ -90,13 +90,15 @@ static double differ(const fbModalBody *ref, const fbModalBody *b) {
   size_t nq = fb_modal_body_nq(ref);
   double ua[48], ra[48], rd[36], rv[36], racc[36], pb[18], pr[18], w = 0.0;
   fb_modal_body_attach_motion(b, ua, ua + 24);
-  fb_modal_body_point_motion(b, 5, pb, pb + 6, pb + 12);
+  fb_modal_body_point_motion(b, 5, pb, pb + 3, pb + 6);
+  fb_modal_body_point_motion(b, 2, pb + 9, pb + 12, pb + 15); /* an attachment's */
   fb_modal_body_motion(ref, rd, rv, racc);
   memcpy(ra, rd, 24 * sizeof *ra);
   memcpy(ra + 24, rv, 24 * sizeof *ra);
-  memcpy(pr, rd + 30, 6 * sizeof *pr);
-  memcpy(pr + 6, rv + 30, 6 * sizeof *pr);
-  memcpy(pr + 12, racc + 30, 6 * sizeof *pr);
+  for (int i = 0; i < 3; i++) {
+    pr[i] = rd[30 + i], pr[3 + i] = rv[30 + i], pr[6 + i] = racc[30 + i];
+    pr[9 + i] = rd[12 + i], pr[12 + i] = rv[12 + i], pr[15 + i] = racc[12 + i];
+  }
   const double *x[7] = {fb_modal_body_q(ref),
                         fb_modal_body_qdot(ref),
                         fb_modal_body_qddot(ref),

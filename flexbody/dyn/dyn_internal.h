@@ -19,9 +19,12 @@ typedef struct fbModalBodyBlocks {
   lapack_int *piv;           /* its pivots (2 nq) */
   double *T, *F;             /* the blocks of T and of exp(T h), packed */
   double *Bz, *D, *Z1;       /* S^-1 [0; B], (F G1 + G0 - G1) Bz, G1 Bz (2 nq x m each) */
-  double *X, *Y;             /* [S, S Z1] (2 nq x (2 nq + m)), its attachment rows (12 natt) */
+  double *X, *Y;             /* [S, S Z1] (2 nq x (2 nq + m)), its point rows (as y) */
   double *xu, *xu0;          /* [xi, u1] now, [xi0, u0] at the last step's start (2 nq + m) */
-  double *u, *xn, *y;        /* work: inputs (2 m), new xi (2 nq); attachment motion (12 natt) */
+  double *u, *xn, *y;        /* work: inputs (2 m), new xi (2 nq); the motion Y [xi, u1]
+                                (the attachments' disp, vel: 12 natt; then the outputs'
+                                translations, disp, vel: 6 nout) */
+  int pts;                   /* 1: the outputs' rows of y are current */
   double *l0, *l1;           /* the last step's loads per point (6 npt), zero elsewhere */
   int loads;                 /* 1: the last step had loads */
   double *aug, *expw, *work; /* work of the blocks' exponentials and of the solves */
@@ -77,7 +80,8 @@ struct fbModalBody {
 #define FB_STALE_END 2  /* the end wrench */
 #define FB_STALE_MEAN 4 /* the mean wrench */
 #define FB_STALE_ALL 7
-#define FB_STALE_X 8 /* q, q' (and the last step's start) not yet computed from xi */
+#define FB_STALE_X 8   /* q, q' not yet computed from xi */
+#define FB_STALE_X0 16 /* the last step's start q0, q'0 not yet computed from xi0 */
 /* The last step's outputs in want (FB_STALE_*) computed if stale (on demand; b's outputs
  * are a cache of its state). */
 void fb_modal_body_fresh(const fbModalBody *b, int want);
@@ -104,12 +108,18 @@ fbStatus fb_modal_body_exact_step(fbModalBody *b, double t, double h, const fbMo
                                   fbError *err);
 /* The block-diagonal step: made at make where S is well-conditioned (b->blk left NULL where
  * not: the dense H step then); freed; a step (FB_OK, FB_ERR_INPUT or FB_ERR_NUMERIC); q, q'
- * and the last step's start from xi (FB_STALE_X); xi from q, q' at the next step. */
+ * from xi, or (start) the last step's start from xi0 (FB_STALE_X, X0); xi from q, q' at the
+ * next step. */
 fbStatus fb_modal_body_blocks_make(fbModalBody *b, double cond_max, fbError *err);
 void fb_modal_body_blocks_free(fbModalBodyBlocks *k);
 fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbModalBodyInput *in,
                                    fbError *err);
-void fb_modal_body_blocks_x(fbModalBody *b);
+void fb_modal_body_blocks_x(fbModalBody *b, int start);
+/* F, D, Z1, X, Y for step h; the attachments' motion Y [xi, u1] (12 natt) into y. */
+fbStatus fb_modal_body_blocks_prepare(fbModalBody *b, double h, fbError *err);
+void fb_modal_body_blocks_y(const fbModalBody *b, double *y);
+/* The outputs' rows of y, if not current (the outputs' motion is a cache of xi). */
+void fb_modal_body_blocks_points(const fbModalBody *b);
 /* The last step's loads (6 npt) at its start and end, NULL where it had none. */
 const double *fb_modal_body_load0(const fbModalBody *b);
 const double *fb_modal_body_load1(const fbModalBody *b);

@@ -10,6 +10,7 @@
 #include <cblas.h>
 #include <complex.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -164,11 +165,17 @@ static int fb_blk_decompose(const fbModalBody *b, fbModalBodyBlocks *k, double c
   fb_lapack_deterministic();
   fb_blk_state_matrix(b, A);
   if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', n, A, n, wr, wr + n2, NULL, 1, VR, n)) return 0;
+  if (getenv("FB_BLK_DEBUG"))
+    for (size_t i = 0; i < n2; i++)
+      fprintf(stderr, "EIG %zu %.6g %.6g\n", i, wr[i], wr[n2 + i]);
   for (size_t d = 0; d < sizeof fb_blk_delta / sizeof *fb_blk_delta; d++) {
     fb_blk_cluster(k, n2, wr, wr + n2, fb_blk_delta[d], perm, perm + n2);
     if (fb_blk_basis(k, n2, VR, perm)) continue;
     fb_blk_state_matrix(b, k->T);
     k->resid = fb_blk_reduce(k, n2, A);
+    if (getenv("FB_BLK_DEBUG"))
+      fprintf(stderr, "BLK delta %g nblk %zu cond %g resid %g\n", fb_blk_delta[d], k->nblk, k->cond,
+              k->resid);
     if (k->resid <= FB_BLK_RESIDUAL && k->cond <= cond_max) return 1;
   }
   return 0;
@@ -181,11 +188,21 @@ static fbStatus fb_blk_alloc(fbModalBodyBlocks *k, const fbModalBody *b, fbError
   struct {
     double **p;
     size_t n;
-  } a[] = {{&k->F, sq},          {&k->Bz, n2 * m},        {&k->D, n2 * m},
-           {&k->Z1, n2 * m},     {&k->X, n2 * nc},        {&k->Y, 12 * b->natt * nc},
-           {&k->xu, nc},         {&k->xu0, nc},           {&k->u, 2 * m},
-           {&k->xn, n2},         {&k->y, 12 * b->natt},   {&k->l0, 6 * b->npt},
-           {&k->l1, 6 * b->npt}, {&k->aug, 21 * kk * kk}, {&k->expw, fb_expm_work_size(3 * kk)}};
+  } a[] = {{&k->F, sq},
+           {&k->Bz, n2 * m},
+           {&k->D, n2 * m},
+           {&k->Z1, n2 * m},
+           {&k->X, n2 * nc},
+           {&k->Y, (12 * b->natt + 6 * b->nout) * nc},
+           {&k->xu, nc},
+           {&k->xu0, nc},
+           {&k->u, 2 * m},
+           {&k->xn, n2},
+           {&k->y, 12 * b->natt + 6 * b->nout},
+           {&k->l0, 6 * b->npt},
+           {&k->l1, 6 * b->npt},
+           {&k->aug, 21 * kk * kk},
+           {&k->expw, fb_expm_work_size(3 * kk)}};
   for (size_t i = 0; i < sizeof a / sizeof *a; i++)
     if (!(*a[i].p = fb_calloc(a[i].n + 1, sizeof(double), err))) return FB_ERR_NOMEM;
   return FB_OK;
@@ -285,7 +302,7 @@ static void fb_blk_rows(fbModalBodyBlocks *k, size_t c0, size_t n, const double 
 }
 
 /* F, D, Z1, X and Y for step h. */
-static fbStatus fb_blk_prepare(fbModalBody *b, double h, fbError *err) {
+fbStatus fb_modal_body_blocks_prepare(fbModalBody *b, double h, fbError *err) {
   fbModalBodyBlocks *k = b->blk;
   size_t nq = b->nq, n2 = 2 * nq, m = k->m, kk = k->kmax, nc = n2 + m, na6 = 6 * b->natt;
   double *f = k->F, *g0 = k->aug + 18 * kk * kk, *g1 = g0 + kk * kk, *t = g1 + kk * kk;
@@ -304,11 +321,19 @@ static fbStatus fb_blk_prepare(fbModalBody *b, double h, fbError *err) {
     memcpy(k->X + i * nc, k->S + i * n2, n2 * sizeof *k->S);
   cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n2, (int)m, (int)n2, 1.0, k->S,
               (int)n2, k->Z1, (int)m, 0.0, k->X + n2, (int)nc);
-  for (size_t r = 0; r < 2 * na6; r++) { /* Y: Phi_a q rows, then Phi_a q' rows */
-    size_t half = r >= na6;
+  /* Y: Phi_a q, Phi_a q' rows, then the outputs' translations Phi_o q, Phi_o q' (3 each) */
+  for (size_t r = 0; r < 2 * na6 + 6 * b->nout; r++) {
+    size_t row, half;
+    if (r < 2 * na6)
+      half = r >= na6, row = r - half * na6;
+    else {
+      size_t o = r - 2 * na6, n3 = 3 * b->nout;
+      half = o >= n3, o -= half * n3, row = na6 + 6 * (o / 3) + o % 3;
+    }
     cblas_dgemv(CblasRowMajor, CblasTrans, (int)nq, (int)nc, 1.0, k->X + half * nq * nc, (int)nc,
-                b->phi + (r - half * na6) * nq, 1, 0.0, k->Y + r * nc, 1);
+                b->phi + row * nq, 1, 0.0, k->Y + r * nc, 1);
   }
+  k->pts = 0;
   k->h = h;
   return FB_OK;
 }
@@ -370,7 +395,7 @@ fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbM
     fb_modal_body_fresh(b, FB_STALE_X);
     k->xh = 0.0;
   }
-  if (h != k->h && (s = fb_blk_prepare(b, h, err))) return s;
+  if (h != k->h && (s = fb_modal_body_blocks_prepare(b, h, err))) return s;
   double *u0 = k->u, *u1 = k->u + m, *xi = k->xu;
   if (fb_blk_u(b, in->r0, in->v0, in->load0, u0, k->l0) |
       fb_blk_u(b, in->r1, in->v1, in->load1, u1, k->l1))
@@ -401,29 +426,41 @@ fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbM
   memcpy(k->xu0 + n2, u0, m * sizeof *xi);
   memcpy(xi, k->xn, n2 * sizeof *xi);
   memcpy(xi + n2, u1, m * sizeof *xi);
-  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(2 * na6), (int)nc, 1.0, k->Y, (int)nc, xi, 1, 0.0,
-              k->y, 1);
+  fb_modal_body_blocks_y(b, k->y);
+  k->pts = 0;
   memcpy(b->r0s, u0, na6 * sizeof *u0);
   memcpy(b->v0s, u0 + na6, na6 * sizeof *u0);
   memcpy(b->r1, u1, na6 * sizeof *u1);
   memcpy(b->v1, u1 + na6, na6 * sizeof *u1);
   k->loads = b->nlpt && (in->load0 || in->load1);
-  b->t = t + h, b->h_last = h, b->stale = FB_STALE_ALL | FB_STALE_X;
+  b->t = t + h, b->h_last = h, b->stale = FB_STALE_ALL | FB_STALE_X | FB_STALE_X0;
   return FB_OK;
 }
 
-void fb_modal_body_blocks_x(fbModalBody *b) {
+void fb_modal_body_blocks_y(const fbModalBody *b, double *y) {
+  const fbModalBodyBlocks *k = b->blk;
+  size_t nc = 2 * b->nq + k->m;
+  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(12 * b->natt), (int)nc, 1.0, k->Y, (int)nc, k->xu,
+              1, 0.0, y, 1);
+}
+
+void fb_modal_body_blocks_points(const fbModalBody *b) {
+  fbModalBodyBlocks *k = b->blk;
+  size_t nc = 2 * b->nq + k->m, na12 = 12 * b->natt;
+  if (k->pts || !b->nout) return;
+  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(6 * b->nout), (int)nc, 1.0, k->Y + na12 * nc,
+              (int)nc, k->xu, 1, 0.0, k->y + na12, 1);
+  k->pts = 1;
+}
+
+void fb_modal_body_blocks_x(fbModalBody *b, int start) {
   fbModalBodyBlocks *k = b->blk;
   size_t nq = b->nq, n2 = 2 * nq, nc = n2 + k->m;
   double *x = b->x1;
-  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)n2, (int)nc, 1.0, k->X, (int)nc, k->xu, 1, 0.0, x,
-              1);
-  memcpy(b->q, x, nq * sizeof *x);
-  memcpy(b->qd, x + nq, nq * sizeof *x);
-  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)n2, (int)nc, 1.0, k->X, (int)nc, k->xu0, 1, 0.0, x,
-              1);
-  memcpy(b->q0, x, nq * sizeof *x);
-  memcpy(b->qd0, x + nq, nq * sizeof *x);
+  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)n2, (int)nc, 1.0, k->X, (int)nc,
+              start ? k->xu0 : k->xu, 1, 0.0, x, 1);
+  memcpy(start ? b->q0 : b->q, x, nq * sizeof *x);
+  memcpy(start ? b->qd0 : b->qd, x + nq, nq * sizeof *x);
 }
 
 const double *fb_modal_body_load0(const fbModalBody *b) {

@@ -124,8 +124,12 @@ void fb_modal_body_commit(fbModalBody *b, double t1, double h, const double *x1,
 void fb_modal_body_fresh(const fbModalBody *cb, int want) {
   fbModalBody *b = (fbModalBody *)cb; /* the outputs are a cache of the state */
   if (want && (b->stale & FB_STALE_X)) {
-    fb_modal_body_blocks_x(b);
+    fb_modal_body_blocks_x(b, 0);
     b->stale &= ~FB_STALE_X;
+  }
+  if ((want & FB_STALE_MEAN) && (b->stale & FB_STALE_X0)) {
+    fb_modal_body_blocks_x(b, 1);
+    b->stale &= ~FB_STALE_X0;
   }
   int stale = b->stale & want;
   if (!stale) return;
@@ -196,7 +200,7 @@ size_t fb_modal_body_state_size(const fbModalBody *b) {
 
 void fb_modal_body_state_get(const fbModalBody *b, double *x) {
   size_t nq = b->nq, na6 = 6 * b->natt;
-  fb_modal_body_fresh(b, FB_STALE_ALL | FB_STALE_X);
+  fb_modal_body_fresh(b, FB_STALE_ALL | FB_STALE_X | FB_STALE_X0);
   x[0] = b->t;
   memcpy(x + 1, b->q, nq * sizeof *x);
   memcpy(x + 1 + nq, b->qd, nq * sizeof *x);
@@ -222,11 +226,15 @@ fbStatus fb_modal_body_state_set(fbModalBody *b, const double *x, fbError *err) 
   memcpy(b->qdd, x + 1 + 2 * nq, nq * sizeof *x);
   memcpy(b->wrench, x + 1 + 3 * nq, na6 * sizeof *x);
   memcpy(b->wrench_mean, x + 1 + 3 * nq + na6, na6 * sizeof *x);
-  if (b->blk) {
+  b->restart = 1, b->stale = 0;
+  if (b->blk) { /* xi's matrices, so the attachments' motion is the step's own */
     b->blk->xh = x[1 + 3 * nq + 2 * na6];
     memcpy(b->blk->xu, x + 2 + 3 * nq + 2 * na6, (2 * nq + b->blk->m) * sizeof *x);
+    b->blk->pts = 0;
+    if (b->blk->xh < 0.0 || (b->blk->xh != b->blk->h && b->blk->xh > 0.0 &&
+                             fb_modal_body_blocks_prepare(b, b->blk->xh, err)))
+      b->blk->xh = 0.0;
   }
-  b->restart = 1, b->stale = 0;
   return FB_OK;
 }
 
@@ -306,7 +314,8 @@ fbStatus fb_modal_body_step(fbModalBody *b, double t, double h, const fbModalBod
 
 void fb_modal_body_attach_motion(const fbModalBody *b, double *disp, double *vel) {
   size_t na6 = 6 * b->natt;
-  if (b->stale & FB_STALE_X) { /* the block step's own */
+  if (b->blk && b->blk->xh != 0.0) { /* the block step's own, Y [xi, u1] */
+    if (!(b->stale & FB_STALE_X)) fb_modal_body_blocks_y(b, b->blk->y); /* after a restore */
     if (disp) memcpy(disp, b->blk->y, na6 * sizeof *disp);
     if (vel) memcpy(vel, b->blk->y + na6, na6 * sizeof *vel);
     return;
@@ -321,12 +330,26 @@ void fb_modal_body_attach_motion(const fbModalBody *b, double *disp, double *vel
 
 void fb_modal_body_point_motion(const fbModalBody *b, size_t p, double *disp, double *vel,
                                 double *acc) {
-  fb_modal_body_fresh(b, FB_STALE_X | (acc ? FB_STALE_QDD : 0));
+  if (p >= b->npt) return;
+  const fbModalBodyBlocks *k = b->blk;
+  if (k && k->xh != 0.0) { /* Y [xi, u1], as the attachments' */
+    size_t na6 = 6 * b->natt, n3 = 3 * b->nout, o = 3 * (p - b->natt);
+    if (p < b->natt)
+      fb_modal_body_attach_motion(b, NULL, NULL);
+    else
+      fb_modal_body_blocks_points(b);
+    const double *yd = p < b->natt ? k->y + 6 * p : k->y + 2 * na6 + o;
+    const double *yv = p < b->natt ? k->y + na6 + 6 * p : k->y + 2 * na6 + n3 + o;
+    if (disp) memcpy(disp, yd, 3 * sizeof *disp);
+    if (vel) memcpy(vel, yv, 3 * sizeof *vel);
+    disp = vel = NULL;
+  }
+  fb_modal_body_fresh(b, (disp || vel ? FB_STALE_X : 0) | (acc ? FB_STALE_QDD : 0));
   const double *src[3] = {b->q, b->qd, b->qdd};
   double *dst[3] = {disp, vel, acc};
   for (int i = 0; i < 3; i++)
-    if (dst[i] && p < b->npt)
-      cblas_dgemv(CblasRowMajor, CblasNoTrans, 6, (int)b->nq, 1.0, b->phi + 6 * p * b->nq,
+    if (dst[i])
+      cblas_dgemv(CblasRowMajor, CblasNoTrans, 3, (int)b->nq, 1.0, b->phi + 6 * p * b->nq,
                   (int)b->nq, src[i], 1, 0.0, dst[i], 1);
 }
 

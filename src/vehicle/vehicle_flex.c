@@ -15,10 +15,16 @@
 #include "vehicle_internal.h"
 
 /* Elastic motion of point j (mount or measurement point) in the world: R u, and the rate
- * w x (R u) + R du. */
+ * w x (R u) + R du; a measurement point's u from the body when asked (the step updates the
+ * attachments' alone). */
 static void fr_flex_point_world(const frVehicle *v, size_t j, const double r0[3], double pos[3],
                                 double vel[3]) {
   const double *u = v->flex.disp + 6 * j, *du = v->flex.vel + 6 * j;
+  double up[6];
+  if (j >= FR_CORNER_COUNT + v->flex.nattach) {
+    fb_modal_body_point_motion(v->flex.mb, j, up, up + 3, NULL);
+    u = up, du = up + 3;
+  }
   double r[3] = {r0[0] + u[0], r0[1] + u[1], r0[2] + u[2]}, q[3], dq[3];
   const dReal *x = v->ode[FR_BODY_CHASSIS].pos, *R = v->ode[FR_BODY_CHASSIS].rot;
   const dReal *lv = v->ode[FR_BODY_CHASSIS].lvel, *w = v->ode[FR_BODY_CHASSIS].avel;
@@ -47,10 +53,10 @@ const double *fr_flex_mount_motion(frVehicle *v, int i, double u[12]) {
   return u;
 }
 
-/* The points' elastic displacement and rate after an update (their acceleration is computed
- * when asked for: fr_vehicle_flex_point). */
+/* The attachments' elastic displacement and rate after an update (the measurement points'
+ * are computed when asked for: fr_flex_point_world, fr_vehicle_flex_point). */
 static void fr_flex_motion(frVehicle *v) {
-  fb_modal_body_motion(v->flex.mb, v->flex.disp, v->flex.vel, NULL);
+  fb_modal_body_attach_motion(v->flex.mb, v->flex.disp, v->flex.vel);
 }
 
 /* The strut rods' ends relative to the undeformed mounts now (after the world step), and
@@ -84,13 +90,14 @@ static frStatus fr_flex_fail(const fbError *fe, frError *err) {
 /* The elastic deflection beyond which a body has diverged (a car body's is below 1 mm). */
 #define FR_FLEX_MAX_DEFLECTION 0.05 /* [m] */
 
-/* After the update: every point's elastic deflection finite and below the bound, else the
- * point furthest beyond it is named, with the coordinate of the largest |q|. */
+/* After the update: every attachment's elastic deflection finite and below the bound, else
+ * the one furthest beyond it is named, with the coordinate of the largest |q| (a diverging
+ * body diverges at its attachments). */
 static frStatus fr_flex_check(const frVehicle *v, double t, frError *err) {
   const frVehicleFlex *f = &v->flex;
   size_t worst = 0;
   double e = 0.0;
-  for (size_t j = 0; j < f->npoint; j++) {
+  for (size_t j = 0; j < FR_CORNER_COUNT + f->nattach; j++) {
     const double *u = f->disp + 6 * j;
     double d = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
     if (!isfinite(d)) d = INFINITY;
@@ -192,12 +199,12 @@ frStatus fr_vehicle_flex_point(const frVehicle *v, size_t p, double u[3], double
                                double ddu[3]) {
   if (!v->flex.mb || p >= v->model->npoint) return FR_ERR_USAGE;
   size_t j = FR_CORNER_COUNT + v->flex.nattach + p;
-  double acc[(FR_FLEX_SLOTS + FR_POINT_MAX) * 6];
-  if (ddu) fb_modal_body_motion(v->flex.mb, NULL, NULL, acc);
+  double m[9];
+  fb_modal_body_point_motion(v->flex.mb, j, m, m + 3, ddu ? m + 6 : NULL);
   for (int k = 0; k < 3; k++) {
-    if (u) u[k] = v->flex.disp[6 * j + (size_t)k];
-    if (du) du[k] = v->flex.vel[6 * j + (size_t)k];
-    if (ddu) ddu[k] = acc[6 * j + (size_t)k];
+    if (u) u[k] = m[k];
+    if (du) du[k] = m[3 + k];
+    if (ddu) ddu[k] = m[6 + k];
   }
   return FR_OK;
 }

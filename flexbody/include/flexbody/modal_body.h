@@ -154,7 +154,9 @@ void fb_modal_body_motion(const fbModalBody *b, double *disp, double *vel, doubl
 /* The attachments' elastic motion alone (natt x 6 each, any may be NULL), what a host's
  * mounts need every step: the block step computes it with the step, the others from q, q'. */
 void fb_modal_body_attach_motion(const fbModalBody *b, double *disp, double *vel);
-/* Point p's elastic motion (6 each: Phi_p q, Phi_p q', Phi_p q''; any may be NULL). */
+/* Point p's elastic translation (T1 T2 T3: 3 each of Phi_p q, Phi_p q', Phi_p q''; any may
+ * be NULL), what a host's measurement points need: the block step computes the outputs'
+ * displacement and rate together, once after a step, when first asked. */
 void fb_modal_body_point_motion(const fbModalBody *b, size_t p, double *disp, double *vel,
                                 double *acc);
 /* 1 where the body steps in its eigen-coordinates (opt.on_demand, opt.dense_step 0): the
