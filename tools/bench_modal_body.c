@@ -3,7 +3,9 @@
  * strut-top mounts (9001-9004), each held by a 6-DOF top-mount bushing (4 MN/m, 2 kN s/m),
  * outputs at the four seat and steering nodes, h = 0.25 ms, strut tops moving on smooth curves.
  * Prints the median of several runs per integrator, the one-off time of the exact method's
- * transition matrices and how far CVODE lies from the exact result.
+ * transition matrices and how far CVODE lies from the exact result; then the exact method on
+ * demand (what the vehicle runs: q, q' and the attachments' motion each step), with the dense
+ * H and in the eigen-coordinates, and how far the two lie apart.
  * usage: bench_modal_body [runs] [deck] */
 #include <math.h>
 #include <stdio.h>
@@ -56,7 +58,8 @@ static void input(int i, int e, double *r, double *v) {
   }
 }
 
-static fbModalBody *make(const fbModal *m, fbModalBodyMethod method, fbError *err) {
+/* od: 0 every output each step, 1 on demand with the dense H, 2 on demand in blocks. */
+static fbModalBody *make_od(const fbModal *m, fbModalBodyMethod method, int od, fbError *err) {
   fbModalAttach a[4];
   memset(a, 0, sizeof a);
   for (int k = 0; k < 4; k++) {
@@ -73,9 +76,63 @@ static fbModalBody *make(const fbModal *m, fbModalBodyMethod method, fbError *er
   o.output_ids = outputs;
   o.noutput = 4;
   o.method = method;
+  o.on_demand = od > 0, o.dense_step = od == 1;
   fbModalBody *b = NULL;
   fb_modal_body_make(m, &o, &b, err);
   return b;
+}
+
+static fbModalBody *make(const fbModal *m, fbModalBodyMethod method, fbError *err) {
+  return make_od(m, method, 0, err);
+}
+
+/* The on-demand step (od 1 dense, 2 blocks; 0: the inputs alone) with the attachments' motion
+ * read each step: the median seconds per step over runs, less the inputs' own time (od > 0);
+ * the attachments' motion at the end into u (48). */
+static double run_od(const fbModal *m, int od, int runs, double *u, fbError *err) {
+  double r0[24], v0[24], r1[24], v1[24], t[100], t_in = od ? run_od(m, 0, runs, u, err) : 0.0;
+  for (int r = 0; r < runs; r++) {
+    if (!od) {
+      double t0 = fr_now();
+      for (int i = 1; i < NSTEP_EXACT; i++)
+        input(i, 0, r0, v0), input(i, 1, r1, v1), u[i % 48] = r0[0] + v1[0];
+      t[r] = (fr_now() - t0) / (NSTEP_EXACT - 1);
+      continue;
+    }
+    fbModalBody *b = make_od(m, FB_MODAL_BODY_EXACT, od, err);
+    fbModalBodyInput in = {r0, v0, r1, v1, NULL, NULL};
+    input(0, 0, r0, v0), input(0, 1, r1, v1);
+    if (!b || fb_modal_body_step(b, 0, H, &in, err)) return -1; /* builds the matrices */
+    double t0 = fr_now();
+    for (int i = 1; i < NSTEP_EXACT; i++) {
+      input(i, 0, r0, v0), input(i, 1, r1, v1);
+      if (fb_modal_body_step(b, i * H, H, &in, err)) return -1;
+      fb_modal_body_attach_motion(b, u, u + 24);
+    }
+    t[r] = (fr_now() - t0) / (NSTEP_EXACT - 1);
+    fb_modal_body_free(b);
+  }
+  qsort(t, (size_t)runs, sizeof *t, fr_cmp);
+  return t[runs / 2] - t_in;
+}
+
+/* The on-demand rows of the report. */
+static int report_od(const fbModal *m, int runs, fbError *err) {
+  double ud[48], ub[48], dd = 0, sd = 0, cond = 0;
+  double td = run_od(m, 1, runs, ud, err), tb = td < 0 ? -1 : run_od(m, 2, runs, ub, err);
+  if (tb < 0) return fprintf(stderr, "bench_modal_body: %s\n", err->msg), 1;
+  fbModalBody *b = make_od(m, FB_MODAL_BODY_EXACT, 2, err);
+  size_t nb = 0;
+  int blocks = b && fb_modal_body_step_blocks(b, &nb, &cond, NULL);
+  fb_modal_body_free(b);
+  for (int c = 0; c < 48; c++)
+    dd = fmax(dd, fabs(ud[c] - ub[c])), sd = fmax(sd, fabs(ud[c]));
+  printf("on demand, dense H:       %8.2f us/step (median of %d runs of %d steps)\n", 1e6 * td,
+         runs, NSTEP_EXACT);
+  printf("on demand, %s: %8.2f us/step (%zu blocks, cond(S) %.3g); attachments' motion "
+         "%.3g of its largest apart from the dense H's\n",
+         blocks ? "eigen-blocks" : "fallback H ", 1e6 * tb, nb, cond, sd > 0 ? dd / sd : 0.0);
+  return 0;
 }
 
 /* Run nstep steps; the seconds per step, the final q into qout (nq). */
@@ -139,6 +196,7 @@ int main(int argc, char **argv) {
          "internal steps per step\n",
          1e6 * tc[runs / 2], runs, NSTEP_CVODE, (double)cv_steps / NSTEP_CVODE);
   printf("CVODE vs exact after %d steps: max |dq| %.3g of max |q| %.3g\n", NSTEP_CVODE, dq, sq);
+  if (report_od(m, runs, &err)) return 1;
   free(qe), free(qc);
   fb_modal_body_free(be);
   fb_modal_body_free(bc);

@@ -10,7 +10,6 @@
 #include <cblas.h>
 #include <complex.h>
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -165,17 +164,11 @@ static int fb_blk_decompose(const fbModalBody *b, fbModalBodyBlocks *k, double c
   fb_lapack_deterministic();
   fb_blk_state_matrix(b, A);
   if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', n, A, n, wr, wr + n2, NULL, 1, VR, n)) return 0;
-  if (getenv("FB_BLK_DEBUG"))
-    for (size_t i = 0; i < n2; i++)
-      fprintf(stderr, "EIG %zu %.6g %.6g\n", i, wr[i], wr[n2 + i]);
   for (size_t d = 0; d < sizeof fb_blk_delta / sizeof *fb_blk_delta; d++) {
     fb_blk_cluster(k, n2, wr, wr + n2, fb_blk_delta[d], perm, perm + n2);
     if (fb_blk_basis(k, n2, VR, perm)) continue;
     fb_blk_state_matrix(b, k->T);
     k->resid = fb_blk_reduce(k, n2, A);
-    if (getenv("FB_BLK_DEBUG"))
-      fprintf(stderr, "BLK delta %g nblk %zu cond %g resid %g\n", fb_blk_delta[d], k->nblk, k->cond,
-              k->resid);
     if (k->resid <= FB_BLK_RESIDUAL && k->cond <= cond_max) return 1;
   }
   return 0;
