@@ -226,6 +226,32 @@ static void test_static_deflection(void **state) {
   assert_true(static_check("body.residual=false") > 0.01); /* the residual modes matter */
 }
 
+/* body.residual_blocks: one block (the static correction alone) gives fewer residual modes
+ * than the default two, and the same static deflection (one block reproduces the dropped
+ * modes' static flexibility exactly); 0 is refused naming the key. */
+static void test_residual_blocks(void **state) {
+  (void)state;
+  size_t nres[3] = {0, 0, 0};
+  for (int k = 1; k <= 2; k++) {
+    char set[64];
+    snprintf(set, sizeof set, "body.residual_blocks=%d", k);
+    const char *ov[] = {set, NULL};
+    frCase *c = NULL;
+    frError err;
+    assert_int_equal(fr_case_load(SCN, ov, &c, &err), FR_OK);
+    nres[k] = c->modal->nresidual;
+    fr_case_free(c);
+  }
+  print_message("residual modes: %zu with one block, %zu with two\n", nres[1], nres[2]);
+  assert_true(nres[1] > 0 && nres[1] < nres[2]);
+  assert_true(static_check("body.residual_blocks=1") < 0.01);
+  const char *bad[] = {"body.residual_blocks=0", NULL};
+  frCase *c = NULL;
+  frError err;
+  assert_int_not_equal(fr_case_load(SCN, bad, &c, &err), FR_OK);
+  assert_non_null(strstr(err.msg, "residual_blocks"));
+}
+
 static void test_state_restore(void **state) {
   (void)state;
   frCase *c = NULL;
@@ -263,6 +289,7 @@ int main(void) {
   dInitODE2(0);
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_static_deflection),
+      cmocka_unit_test(test_residual_blocks),
       cmocka_unit_test(test_state_restore),
       cmocka_unit_test(test_rigid_limit),
   };

@@ -14,8 +14,6 @@
 #include "flexbody/modes.h"
 #include "sim_internal.h"
 
-#define FR_RESIDUAL_BLOCKS 2 /* Krylov blocks of residual vectors per mount load */
-
 /* The variant's groups are the deck's, and its section factors give walls that fit. */
 /* Above this many DOFs the body's modes and residual modes come from the sparse solver: the
  * dense path's n^3 factorisations (112 s and 3.1 GB for the 9654-DOF shell deck) cost more
@@ -110,8 +108,8 @@ static frStatus fr_body_modes(const frScenario *s, const frBodyRef *b, const fbB
       for (int d = 0; d < 3; d++)
         pts[3 * i + (size_t)d] = (fbFrfPoint){nodes[i], d};
     fbModal *a = NULL;
-    if (fb_modal_residual_modes_solver(fe, *out, pts, 3 * n, FR_RESIDUAL_BLOCKS, ms.solver, &a,
-                                       NULL, &fe_err) != FB_OK)
+    if (fb_modal_residual_modes_solver(fe, *out, pts, 3 * n, (size_t)s->body.residual_blocks,
+                                       ms.solver, &a, NULL, &fe_err) != FB_OK)
       st = fr_error_from_fb(err, &fe_err);
     fb_modal_free(*out);
     *out = a;
@@ -146,8 +144,8 @@ static frStatus fr_body_solve(frScenario *s, const frBodyRef *b, const int *ids,
   if (st == FR_OK && variant) {
     int nodes[FR_FLEX_SLOTS];
     size_t nn = fr_body_loaded_nodes(b, nodes);
-    sb->variant =
-        fr_body_variant_checksum(sb, deck->checksum, &fo, &mo, nodes, (int)nn, FR_RESIDUAL_BLOCKS);
+    sb->variant = fr_body_variant_checksum(sb, deck->checksum, &fo, &mo, nodes, (int)nn,
+                                           (int)sb->residual_blocks);
     *out = fr_body_cache_load(sb->variant, deck->checksum, mo.nmodes, sb->residual, ids, nid);
     sb->from_cache = *out != NULL;
   }

@@ -21,6 +21,8 @@ typedef struct frScnBody {
   int flexible;           /* body.type: 0 rigid, 1 flexible */
   long modes;             /* body.modes: normal elastic modes (default 20) */
   int residual;           /* body.residual: residual modes at the mounts (default on) */
+  long residual_blocks;   /* body.residual_blocks: Krylov blocks of residual vectors per mount
+                             load (default 2; 1 the static correction alone) */
   int damping;            /* body.damping: 0 the default law, 1 the modal model's zeta */
   double stiffness_scale; /* body.stiffness_scale: modal stiffness factor (rigid limit) [-] */
   int method;             /* body.method: 0 exact per-step update, 1 CVODE */

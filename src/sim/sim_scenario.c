@@ -113,7 +113,8 @@ static frStatus fr_scenario_scales(frCfg m, const char *key, frScnScale *out, si
   return st;
 }
 
-/* body: type rigid | flexible, modes, residual, damping default | model, stiffness_scale,
+/* body: type rigid | flexible, modes, residual, residual_blocks, damping default | model,
+ * stiffness_scale,
  * method exact | cvode, scale_E and scale_section (a body variant). */
 static frStatus fr_scenario_body(frCfg root, frScenario *s, frError *err) {
   static const char *const types[] = {"rigid", "flexible", NULL};
@@ -133,6 +134,7 @@ static frStatus fr_scenario_body(frCfg root, frScenario *s, frError *err) {
   if ((st = fr_cfg_choice(m, "type", FR_OPTIONAL, types, &b->flexible, err)) ||
       (st = fr_cfg_int(m, "modes", FR_OPTIONAL, 1, 10000, &b->modes, err)) ||
       (st = fr_cfg_bool(m, "residual", FR_OPTIONAL, &b->residual, err)) ||
+      (st = fr_cfg_int(m, "residual_blocks", FR_OPTIONAL, 1, 4, &b->residual_blocks, err)) ||
       (st = fr_cfg_choice(m, "damping", FR_OPTIONAL, damping, &b->damping, err)) ||
       (st = fr_cfg_real(m, "stiffness_scale", FR_OPTIONAL, FR_BOUND_RANGE(1e-3, 1e6),
                         &b->stiffness_scale, err)) ||
@@ -209,6 +211,7 @@ frStatus fr_scenario_load(const char *path, const char *const *overrides, frScen
   s->dt = 2.5e-4, s->settle_max = 20.0, s->settle_tol = 1e-4, s->run_in = 1.0, s->rate = 2000.0;
   s->rmsi_window = 0.04, s->kp = 400.0, s->ki = 2000.0, s->damper_scale = 1.0, s->plots = 1;
   s->body.modes = 20, s->body.residual = 1, s->body.stiffness_scale = 1.0;
+  s->body.residual_blocks = 2;
   frDoc *doc = NULL;
   frStatus st = fr_doc_load(path, &doc, err);
   for (size_t i = 0; st == FR_OK && overrides && overrides[i]; i++)
