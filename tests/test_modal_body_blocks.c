@@ -235,6 +235,14 @@ static void test_blocks_state(void **state) {
     fb_modal_body_state_get(b[2], s1);
     assert_memory_equal(s0, s1, n * sizeof *s0);
   }
+  /* a non-finite input: refused, the state as it was */
+  inputs(200, h, 0, u);
+  u[48 + 5] = NAN;
+  fbModalBodyInput in = {u, u + 24, u + 48, u + 72, u + 96, u + 132};
+  assert_int_equal(fb_modal_body_step(b[0], 200 * h, h, &in, &err), FB_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "non-finite input"));
+  fb_modal_body_state_get(b[0], s1);
+  assert_memory_equal(s0, s1, n * sizeof *s0);
   free(x), free(s0), free(s1);
   for (int j = 0; j < 3; j++)
     fb_modal_body_free(b[j]);

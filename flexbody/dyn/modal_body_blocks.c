@@ -407,10 +407,10 @@ fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbM
   fb_blk_advance(k, n2, xi, u0);
   for (size_t i = 0; i < n2; i++)
     if (!isfinite(k->xn[i])) {
-      memcpy(k->xu0, k->xn, n2 * sizeof *xi); /* name the mode from x */
-      memcpy(k->xu0 + n2, u1, m * sizeof *xi);
-      cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)n2, (int)nc, 1.0, k->X, (int)nc, k->xu0, 1, 0.0,
-                  b->x1, 1);
+      memcpy(k->work, k->xn, n2 * sizeof *xi); /* name the mode from x; the state kept */
+      memcpy(k->work + n2, u1, m * sizeof *xi);
+      cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)n2, (int)nc, 1.0, k->X, (int)nc, k->work, 1,
+                  0.0, b->x1, 1);
       s = fb_modal_body_check_finite(b, b->x1, t + h, err);
       return s ? s
                : fb_error_set(err, FB_ERR_NUMERIC, "modal body: non-finite at t = %.9g s", t + h);
