@@ -195,10 +195,10 @@ static void test_static_load(void **state) {
   double u0[3], u1[3], u[3];
   memset(f->load0, 0, sizeof f->load0);
   assert_int_equal(fr_vehicle_flex_static(g.v, &err), FR_OK);
-  memcpy(u0, f->disp + 6 * p, sizeof u0);
+  fb_modal_body_point_motion(f->mb, p, u0, NULL, NULL);
   memcpy(f->load0 + 6 * p, F, sizeof F);
   assert_int_equal(fr_vehicle_flex_static(g.v, &err), FR_OK);
-  memcpy(u1, f->disp + 6 * p, sizeof u1);
+  fb_modal_body_point_motion(f->mb, p, u1, NULL, NULL);
   static_response(c, g.v, 9301, F, u);
   double e = 0, un = 0, uf = 0;
   for (int d = 0; d < 3; d++) {

@@ -413,8 +413,10 @@ typedef struct frVehicleFlex {
                                                           rod end, arm pivot) at the */
   double r1[FR_FLEX_SLOTS * 6], v1[FR_FLEX_SLOTS * 6]; /*   step's start and end (chassis
                                                           frame, from the undeformed node) */
-  double disp[(FR_FLEX_SLOTS + FR_POINT_MAX) * 6];     /* elastic motion of the points, chassis */
-  double vel[(FR_FLEX_SLOTS + FR_POINT_MAX) * 6];      /*   frame: T1 T2 T3 R1 R2 R3 */
+  double disp[(FR_FLEX_SLOTS + FR_POINT_MAX) * 6];     /* elastic motion of the attachments */
+  double vel[(FR_FLEX_SLOTS + FR_POINT_MAX) * 6];      /*   (mounts first), chassis frame:
+                                                          T1 T2 T3 R1 R2 R3 (the other points'
+                                                          from fb_modal_body_point_motion) */
   /* The bushing slots' body.attachments (slot 4 + k holds attach[slot_attach[k]]) and the
      one-way loads (tie rod, toe link, anti-roll bar): attach[load_attach[l]] loads point
      load_point[l] of the modal body (a point of the same node, else one appended after the
