@@ -251,6 +251,53 @@ static void test_blocks_state(void **state) {
 
 /* The fallback: a basis refused (condition number above the bound) leaves the body on the
  * dense H step, bit for bit the dense body's, steps with loads on the regular path. */
+/* The eigen-coordinates (fb_modal_body_eigen_coords/states): z after each of many steps
+ * (loads, jumping inputs) and after a static solve, their [q; q'] in one product within
+ * 1e-12 of the largest |q|, |q'| the body gives; a body that steps with H has none. */
+static void test_blocks_eigen_coords(void **state) {
+  (void)state;
+  fbModal *m = random_model(7, 16, 8);
+  fbModalAttach a[4];
+  fbModalBody *b = make_body(m, (bodyKind){1, 0, 0, 2, 0}, a);
+  size_t nq = fb_modal_body_nq(b), n2 = 2 * nq, ns = 41;
+  double *z = calloc(ns * n2, sizeof *z), *x = calloc(ns * n2, sizeof *x);
+  double *ref = calloc(ns * n2, sizeof *ref), u[168], h = 2.5e-4;
+  fbError err;
+  for (size_t i = 0; i < ns; i++) {
+    if (i == 20) { /* the state from a static solve: q, q' hold it */
+      assert_int_equal(fb_modal_body_static(b, u, NULL, &err), FB_OK);
+    } else {
+      inputs((int)i, h, i % 3 == 0, u);
+      fbModalBodyInput in = {u, u + 24, u + 48, u + 72, u + 96, u + 132};
+      assert_int_equal(fb_modal_body_step(b, (double)i * h, h, &in, &err), FB_OK);
+    }
+    assert_int_equal(fb_modal_body_eigen_coords(b, z + i * n2), 1);
+    memcpy(ref + i * n2, fb_modal_body_q(b), nq * sizeof *ref);
+    memcpy(ref + i * n2 + nq, fb_modal_body_qdot(b), nq * sizeof *ref);
+  }
+  fb_modal_body_eigen_states(b, z, ns, x);
+  for (int part = 0; part < 2; part++) {
+    double scale = 0.0, e = 0.0;
+    for (size_t i = 0; i < ns; i++)
+      for (size_t k = 0; k < nq; k++) {
+        size_t c = i * n2 + (size_t)part * nq + k;
+        scale = fmax(scale, fabs(ref[c])), e = fmax(e, fabs(x[c] - ref[c]));
+      }
+    print_message("%s: largest %.3e, eigen-coordinates' difference %.2e\n", part ? "q'" : "q",
+                  scale, e);
+    assert_true(scale > 0.0 && e <= 1e-12 * scale);
+  }
+  fb_modal_body_free(b);
+  b = make_body(m, (bodyKind){1, 1, 0, 2, 0}, a);
+  size_t nb;
+  double cond, resid;
+  assert_int_equal(fb_modal_body_step_blocks(b, &nb, &cond, &resid), 0);
+  assert_int_equal(fb_modal_body_eigen_coords(b, z), 0);
+  fb_modal_body_free(b);
+  free(z), free(x), free(ref);
+  fb_modal_free(m);
+}
+
 static void test_blocks_fallback(void **state) {
   (void)state;
   fbModal *m = mbt_model(10, 4, 6, 20, 300, 0.03, 0.09);
@@ -276,10 +323,9 @@ static void test_blocks_fallback(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_blocks_exact),
-      cmocka_unit_test(test_blocks_cvode),
-      cmocka_unit_test(test_blocks_state),
-      cmocka_unit_test(test_blocks_fallback),
+      cmocka_unit_test(test_blocks_exact),        cmocka_unit_test(test_blocks_cvode),
+      cmocka_unit_test(test_blocks_state),        cmocka_unit_test(test_blocks_fallback),
+      cmocka_unit_test(test_blocks_eigen_coords),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -5,7 +5,10 @@
  * recorded steps. channels.csv is written after the record (the step alone is timed); with
  * --stream it is written by its thread while the run steps, as flexride run does (on a
  * single core that thread's formatting counts in the step).
- * Usage: bench_vehicle [SCENARIO] [RUNS] [OUT_DIR] [--stream]. */
+ * With --vs-rigid each run is followed by the same scenario with body.type=rigid (a flexible
+ * scenario against its rigid body, alternating), and the medians of both whole steps and
+ * their ratio are printed.
+ * Usage: bench_vehicle [SCENARIO] [RUNS] [OUT_DIR] [--stream] [--vs-rigid]. */
 #include <ode/ode.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -42,10 +45,12 @@ static frStatus bench_run(const char *scn, const char *const *sets, const char *
 
 int main(int argc, char **argv) {
   const char *pos[3] = {"scenarios/bump_bar_40kph.yaml", "7", "out/bench_vehicle"};
-  int npos = 0, stream = 0;
+  int npos = 0, stream = 0, vs_rigid = 0;
   for (int i = 1; i < argc; i++) {
     if (strcmp(argv[i], "--stream") == 0)
       stream = 1;
+    else if (strcmp(argv[i], "--vs-rigid") == 0)
+      vs_rigid = 1;
     else if (npos < 3)
       pos[npos++] = argv[i];
   }
@@ -53,7 +58,7 @@ int main(int argc, char **argv) {
   int runs = atoi(pos[1]);
   if (runs < 1 || runs > 99) runs = 7;
   double rt[99], tire[99], forces[99], ode[99], outp[99], whole[99], floor_us[99], total[99];
-  double ratio[99], ph[4][99], impl[99], body[99];
+  double ratio[99], ph[4][99], impl[99], body[99], rigid[99];
   frRunTimings tm;
   frError err;
   fr_error_clear(&err);
@@ -81,6 +86,18 @@ int main(int argc, char **argv) {
     ph[0][r] = tm.wall_load, ph[1][r] = tm.wall_settle, ph[2][r] = tm.wall_run_in;
     ph[3][r] = tm.wall_write;
     printf("%3d  %15.2f  %10.2f  %5.2f\n", r + 1, whole[r], floor_us[r], ratio[r]);
+    if (vs_rigid) { /* the same scenario, the body rigid, right after */
+      const char *rsets[] = {"output.plots=false", "body.type=rigid", NULL};
+      frRunTimings tr;
+      memset(&tr, 0, sizeof tr);
+      if (bench_run(scn, rsets, out, stream, &tr, &err) != FR_OK) {
+        fprintf(stderr, "bench_vehicle: %s\n", err.msg);
+        dCloseODE();
+        return fr_status_exit_code(err.status);
+      }
+      rigid[r] = 1e6 * tr.wall_loop / (double)tr.steps;
+      printf("     %15.2f  (the body rigid)\n", rigid[r]);
+    }
   }
   printf("scenario %s: %.3f s simulated at dt = %g s (%ld steps), medians of %d runs; "
          "channels.csv %s\n",
@@ -101,6 +118,13 @@ int main(int argc, char **argv) {
   printf("us per step: whole step               %8.2f\n", fr_median(whole, runs));
   printf("us per step: floor (bare dWorldStep)  %8.2f\n", fr_median(floor_us, runs));
   printf("whole step / floor (median per run)   %8.2f\n", fr_median(ratio, runs));
+  if (vs_rigid) {
+    double q[99];
+    for (int r = 0; r < runs; r++)
+      q[r] = whole[r] / rigid[r];
+    printf("us per step: whole step, body rigid   %8.2f\n", fr_median(rigid, runs));
+    printf("whole step / rigid (median per run)   %8.2f\n", fr_median(q, runs));
+  }
   dCloseODE();
   return 0;
 }

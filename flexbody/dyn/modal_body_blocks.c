@@ -462,3 +462,27 @@ const double *fb_modal_body_load0(const fbModalBody *b) {
 const double *fb_modal_body_load1(const fbModalBody *b) {
   return b->blk && b->blk->loads ? b->blk->l1 : NULL;
 }
+
+int fb_modal_body_eigen_coords(const fbModalBody *b, double *z) {
+  const fbModalBodyBlocks *k = b->blk;
+  if (!k) return 0;
+  size_t n2 = 2 * b->nq;
+  if (k->xh != 0.0) { /* z = xi + Z1 u1 */
+    memcpy(z, k->xu, n2 * sizeof *z);
+    cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)n2, (int)k->m, 1.0, k->Z1, (int)k->m, k->xu + n2,
+                1, 1.0, z, 1);
+  } else { /* q, q' hold the state: z = S^-1 x */
+    memcpy(z, b->q, b->nq * sizeof *z);
+    memcpy(z + b->nq, b->qd, b->nq * sizeof *z);
+    LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'T', (lapack_int)n2, 1, k->S_lu, (lapack_int)n2, k->piv,
+                        z, (lapack_int)n2);
+  }
+  return 1;
+}
+
+void fb_modal_body_eigen_states(const fbModalBody *b, const double *z, size_t n, double *x) {
+  size_t n2 = 2 * b->nq;
+  if (b->blk && n)
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)n, (int)n2, (int)n2, 1.0, z, (int)n2,
+                b->blk->S, (int)n2, 0.0, x, (int)n2);
+}

@@ -156,11 +156,16 @@ typedef struct frModeStats {
   double *q_peak;           /* nq */
   double *qd_prev, t_prev;  /* q' and the time at the last sample (NAN: none yet) */
   double *a;                /* q'' over the last sample interval (nq) */
+  /* a body that steps in eigen-blocks: its samples' coordinates z kept, their [q; q'] for a
+     chunk of them in one product (FR_MODES_CHUNK samples, fb_modal_body_eigen_states) */
+  int blocks; /* 1: the body steps in eigen-blocks (else q, q' read per sample) */
+  double *zbuf, *xbuf, *tbuf;
+  size_t nbuf;
 } frModeStats;
 frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, frError *err);
 void fr_modes_sample(frModeStats *ms, const frVehicle *v, double t);
-frStatus fr_modes_results(const frModeStats *ms, const fbModal *m, const frVehicle *v,
-                          frRunResults *res, frError *err);
+frStatus fr_modes_results(frModeStats *ms, const fbModal *m, const frVehicle *v, frRunResults *res,
+                          frError *err);
 /* A flexible run's mounts' input point inertance in z from its modal model (sim_modes.c),
  * into res (nipi, ipi_freq, ipi). */
 frStatus fr_modes_ipi(const fbModal *m, const frVehicleModel *vm, frRunResults *res, frError *err);

@@ -14,6 +14,8 @@
 #include "flexride/flex.h"
 #include "sim_internal.h"
 
+#define FR_MODES_CHUNK 64 /* samples per product */
+
 frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, frError *err) {
   memset(ms, 0, sizeof *ms);
   const fbModalBody *b = fr_vehicle_flex_body(v);
@@ -27,6 +29,18 @@ frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, fr
   ms->t_prev = NAN;
   if (!ms->phi || !ms->num || !ms->q_peak || !ms->qd_prev || !ms->a)
     return fr_error_set(err, FR_ERR_NOMEM, "modal participation: out of memory");
+  size_t n2 = 2 * ms->nq;
+  double *z = malloc(n2 * sizeof *z);
+  if (!z) return fr_error_set(err, FR_ERR_NOMEM, "modal participation: out of memory");
+  ms->blocks = fb_modal_body_eigen_coords(b, z);
+  free(z);
+  if (ms->blocks) {
+    ms->zbuf = malloc(FR_MODES_CHUNK * n2 * sizeof *ms->zbuf);
+    ms->xbuf = malloc(FR_MODES_CHUNK * n2 * sizeof *ms->xbuf);
+    ms->tbuf = malloc(FR_MODES_CHUNK * sizeof *ms->tbuf);
+    if (!ms->zbuf || !ms->xbuf || !ms->tbuf)
+      return fr_error_set(err, FR_ERR_NOMEM, "modal participation: out of memory");
+  }
   const int *ids = v->model->body.point;
   for (size_t p = 0; p < ms->np; p++) {
     long node = fb_modal_node_index(m, ids[p]); /* the case's model has every point */
@@ -38,10 +52,8 @@ frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, fr
   return FR_OK;
 }
 
-void fr_modes_sample(frModeStats *ms, const frVehicle *v, double t) {
-  const fbModalBody *b = fr_vehicle_flex_body(v);
-  if (!b || !ms->phi) return;
-  const double *q = fb_modal_body_q(b), *qd = fb_modal_body_qdot(b);
+/* One sample's q and q' at t into the statistics. */
+static void fr_modes_take(frModeStats *ms, const double *q, const double *qd, double t) {
   double *qdd = ms->a, dt = t - ms->t_prev;
   int first = isnan(ms->t_prev);
   for (size_t k = 0; k < ms->nq; k++) {
@@ -64,10 +76,33 @@ void fr_modes_sample(frModeStats *ms, const frVehicle *v, double t) {
   }
 }
 
-frStatus fr_modes_results(const frModeStats *ms, const fbModal *m, const frVehicle *v,
-                          frRunResults *res, frError *err) {
+/* The kept samples' [q; q'] (one product), taken in their order. */
+static void fr_modes_flush(frModeStats *ms, const fbModalBody *b) {
+  size_t nq = ms->nq, n2 = 2 * nq;
+  if (!ms->nbuf) return;
+  fb_modal_body_eigen_states(b, ms->zbuf, ms->nbuf, ms->xbuf);
+  for (size_t i = 0; i < ms->nbuf; i++)
+    fr_modes_take(ms, ms->xbuf + i * n2, ms->xbuf + i * n2 + nq, ms->tbuf[i]);
+  ms->nbuf = 0;
+}
+
+void fr_modes_sample(frModeStats *ms, const frVehicle *v, double t) {
+  const fbModalBody *b = fr_vehicle_flex_body(v);
+  if (!b || !ms->phi) return;
+  if (ms->blocks) {
+    ms->tbuf[ms->nbuf] = t;
+    fb_modal_body_eigen_coords(b, ms->zbuf + ms->nbuf * 2 * ms->nq);
+    if (++ms->nbuf == FR_MODES_CHUNK) fr_modes_flush(ms, b);
+    return;
+  }
+  fr_modes_take(ms, fb_modal_body_q(b), fb_modal_body_qdot(b), t);
+}
+
+frStatus fr_modes_results(frModeStats *ms, const fbModal *m, const frVehicle *v, frRunResults *res,
+                          frError *err) {
   const fbModalBody *b = fr_vehicle_flex_body(v);
   if (!b) return FR_OK;
+  fr_modes_flush(ms, b);
   res->flexible = 1;
   res->rigid_coupling = m->rigid_coupling / sqrt(m->mass.mass);
   res->mode = calloc(ms->nq ? ms->nq : 1, sizeof *res->mode);
@@ -116,5 +151,6 @@ frStatus fr_modes_ipi(const fbModal *m, const frVehicleModel *vm, frRunResults *
 
 void fr_modes_free(frModeStats *ms) {
   free(ms->phi), free(ms->num), free(ms->q_peak), free(ms->qd_prev), free(ms->a);
+  free(ms->zbuf), free(ms->xbuf), free(ms->tbuf);
   memset(ms, 0, sizeof *ms);
 }

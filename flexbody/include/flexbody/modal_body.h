@@ -163,6 +163,13 @@ void fb_modal_body_point_motion(const fbModalBody *b, size_t p, double *disp, do
  * number of diagonal blocks; the basis' condition number and the relative off-block residual
  * of S^-1 A S, also where the body was refused it and steps with H (0 where not tried). */
 int fb_modal_body_step_blocks(const fbModalBody *b, size_t *nblock, double *cond, double *resid);
+/* A body that steps in eigen-blocks: its coupled system's coordinates z now (2 nq values,
+ * [q; q'] = S z with S fixed for the body's life): 1, or 0 (z untouched) where the body steps
+ * otherwise. z costs one (2 nq x m) product where q and q' cost a (2 nq x (2 nq + m)) one: a
+ * host that keeps many states (a record's statistics) recovers their q and q' together, n
+ * states z (n x 2 nq, row-major) into x (n x 2 nq: q, q' per row) in one matrix product. */
+int fb_modal_body_eigen_coords(const fbModalBody *b, double *z);
+void fb_modal_body_eigen_states(const fbModalBody *b, const double *z, size_t n, double *x);
 /* CVODE internal steps taken so far (0 for the exact method). */
 long fb_modal_body_cvode_steps(const fbModalBody *b);
 
