@@ -25,6 +25,8 @@
 #include "sim_internal.h"
 #include "vehicle_internal.h"
 
+#include "flex_rig.h"
+
 #define SCN FR_SOURCE_DIR "/scenarios/rigid_vs_flex_40kph.yaml"
 #define H 2.5e-4    /* step [s] */
 #define PUSH 2000.0 /* fore-aft force on the FL lower arm [N] */
@@ -41,55 +43,12 @@ static frStatus push(frVehicle *v, double t, double h, void *user, frError *err)
   return FR_OK;
 }
 
-typedef struct Rig {
-  dWorldID w;
-  frVehicle *v;
-} Rig;
-
-/* The vehicle of model m built and made flexible with c's modal model, settled at rest. */
-static void rig_make(const frCase *c, const frVehicleModel *m, Rig *g) {
-  frError err;
-  g->w = dWorldCreate();
-  dWorldSetGravity(g->w, 0, 0, -9.81);
-  assert_int_equal(fr_vehicle_build(m, g->w, NULL, &g->v, &err), FR_OK);
-  if (fr_vehicle_flex_attach(g->v, c->modal, &c->body_opt, &err) != FR_OK) fail_msg("%s", err.msg);
-  frStaticInfo info;
-  if (fr_vehicle_settle_static(g->v, fr_case_road(c), &info, &err) != FR_OK)
-    fail_msg("%s", err.msg);
-}
-
-static void rig_free(Rig *g) {
-  fr_vehicle_destroy(g->v);
-  dWorldDestroy(g->w);
-}
-
 /* n steps pushed (F NULL: not) from t = 0; q copied out (nq). */
 static void run(Rig *g, const frCase *c, const double *F, double *q) {
-  frError err;
-  fr_vehicle_set_control(g->v, F ? push : NULL, (void *)F);
-  double t = 0;
-  for (int i = 0; i < NSTEP; i++, t += H)
-    if (fr_vehicle_step(g->v, fr_case_road(c), t, H, &err) != FR_OK) fail_msg("%s", err.msg);
-  const fbModalBody *b = fr_vehicle_flex_body(g->v);
-  memcpy(q, fb_modal_body_q(b), fb_modal_body_nq(b) * sizeof *q);
+  rig_steps(g, c, F ? push : NULL, (void *)F, NSTEP, H, q);
 }
 
-/* The case, loaded once (its modes solved from the deck). */
-static int case_load(void **state) {
-  frCase *c = NULL;
-  frError err;
-  if (fr_case_load(SCN, pivots, &c, &err) != FR_OK) {
-    print_error("%s\n", err.msg);
-    return -1;
-  }
-  *state = c;
-  return 0;
-}
-
-static int case_free(void **state) {
-  fr_case_free(*state);
-  return 0;
-}
+static int case_load(void **state) { return rig_case_load(state, SCN, pivots); }
 
 static void test_node_set(void **state) {
   const frCase *c = *state;

@@ -30,6 +30,7 @@
 #include <lapacke.h> /* after the headers using I as a name (complex.h defines it) */
 #undef I
 
+#include "flex_rig.h"
 #include "fr_assert.h"
 
 #define SCN FR_SOURCE_DIR "/scenarios/rigid_vs_flex_40kph.yaml"
@@ -47,52 +48,12 @@ static frStatus push(frVehicle *v, double t, double h, void *user, frError *err)
   return FR_OK;
 }
 
-typedef struct Rig {
-  dWorldID w;
-  frVehicle *v;
-} Rig;
-
-static void rig_make(const frCase *c, const frVehicleModel *m, Rig *g) {
-  frError err;
-  g->w = dWorldCreate();
-  dWorldSetGravity(g->w, 0, 0, -9.81);
-  assert_int_equal(fr_vehicle_build(m, g->w, NULL, &g->v, &err), FR_OK);
-  if (fr_vehicle_flex_attach(g->v, c->modal, &c->body_opt, &err) != FR_OK) fail_msg("%s", err.msg);
-  frStaticInfo info;
-  if (fr_vehicle_settle_static(g->v, fr_case_road(c), &info, &err) != FR_OK)
-    fail_msg("%s", err.msg);
-}
-
-static void rig_free(Rig *g) {
-  fr_vehicle_destroy(g->v);
-  dWorldDestroy(g->w);
-}
-
+/* n steps pushed (F NULL: not) from t = 0; q copied out (nq). */
 static void run(Rig *g, const frCase *c, const double *F, double *q) {
-  frError err;
-  fr_vehicle_set_control(g->v, F ? push : NULL, (void *)F);
-  double t = 0;
-  for (int i = 0; i < NSTEP; i++, t += H)
-    if (fr_vehicle_step(g->v, fr_case_road(c), t, H, &err) != FR_OK) fail_msg("%s", err.msg);
-  const fbModalBody *b = fr_vehicle_flex_body(g->v);
-  memcpy(q, fb_modal_body_q(b), fb_modal_body_nq(b) * sizeof *q);
+  rig_steps(g, c, F ? push : NULL, (void *)F, NSTEP, H, q);
 }
 
-static int case_load(void **state) {
-  frCase *c = NULL;
-  frError err;
-  if (fr_case_load(SCN, links, &c, &err) != FR_OK) {
-    print_error("%s\n", err.msg);
-    return -1;
-  }
-  *state = c;
-  return 0;
-}
-
-static int case_free(void **state) {
-  fr_case_free(*state);
-  return 0;
-}
+static int case_load(void **state) { return rig_case_load(state, SCN, links); }
 
 /* The load of v's body.attachments entry at corner c, hard point hp: its index in the loads. */
 static size_t load_of(const frVehicle *v, int c, int hp) {
