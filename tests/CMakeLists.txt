@@ -672,3 +672,35 @@ set_tests_properties(slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABE
 # named in backticks, resolves; none leaves the repository (tools/check_doc_links.py).
 add_test(NAME docs_links COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_doc_links.py
          ${PROJECT_SOURCE_DIR})
+
+# Labels. slow: the tests that take more than about 5 s on a 2-core machine (the modes of the
+# body decks, the compare and sweep runs, the plots); slurm: the cluster runs (skipped without
+# Slurm); fuzz: the corpus replays; quick: every test that is neither slow nor slurm, the
+# subset `ctest --test-dir build -L quick -j2` runs in about a minute (docs/testing.md).
+set(FR_SLOW_TESTS
+    cli_body test_output test_frf test_fe_shell cli_units cli_body_variants test_modes_cb
+    test_cmd_compare test_cli_metrics cli_sedan_shell test_cli_beam test_flex_vehicle
+    cli_body_deck test_cmd_run cli_sweep test_metrics_weighting cli_body_input cli_modes_sparse
+    test_sim_run test_vehicle_build install_consumer test_flex_attach test_resvec_sparse
+    cli_read_limit_modes cli_flex_run_files cli_flex_diverges golden_outputs)
+get_property(fr_all_tests DIRECTORY PROPERTY TESTS)
+foreach(fr_slow IN LISTS FR_SLOW_TESTS)
+  if(NOT fr_slow IN_LIST fr_all_tests)
+    message(FATAL_ERROR "FR_SLOW_TESTS names ${fr_slow}, which is not a test")
+  endif()
+endforeach()
+foreach(fr_t IN LISTS fr_all_tests)
+  get_test_property(${fr_t} LABELS fr_labels)
+  if(NOT fr_labels)
+    set(fr_labels "")
+  endif()
+  if(fr_t IN_LIST FR_SLOW_TESTS)
+    list(APPEND fr_labels slow)
+  elseif(NOT "slurm" IN_LIST fr_labels)
+    list(APPEND fr_labels quick)
+  endif()
+  if(fr_t MATCHES "^fuzz_")
+    list(APPEND fr_labels fuzz)
+  endif()
+  set_tests_properties(${fr_t} PROPERTIES LABELS "${fr_labels}")
+endforeach()
