@@ -34,7 +34,9 @@ typedef struct fbAsm {
 } fbAsm;
 
 /* Scatter an element matrix over full grid DOFs fd[nd] (nd <= FB_FE_MAXND) into the sparse K or
- * M through the DOF terms; mass matrices also feed the rigid-body mass. */
+ * M through the DOF terms; mass matrices also feed the rigid-body mass. ke NULL (the counting
+ * pass only): every entry counted, an upper bound of the entries the listing pass lists, so
+ * that the element matrices need not be computed for it. */
 static void fb_scatter(fbAsm *a, const size_t *fd, int nd, const double *ke, int is_mass) {
   FB_ASSERT(nd <= FB_FE_MAXND);
   fbFeModel *m = a->m;
@@ -49,12 +51,13 @@ static void fb_scatter(fbAsm *a, const size_t *fd, int nd, const double *ke, int
   }
   for (int i = 0; i < nd; i++)
     for (int j = 0; j < nd; j++) {
-      double v = ke[i * nd + j];
+      double v = ke ? ke[i * nd + j] : 1.0;
       if (v == 0.0) continue;
       for (int p = 0; p < nt[i]; p++)
         for (int q = 0; q < nt[j]; q++)
           fb_sp_add(&a->sp, t[i][p].idx, t[j][q].idx, t[i][p].c * t[j][q].c * v, is_mass);
     }
+  FB_ASSERT(ke || a->sp.pass == FB_SP_COUNT);
   if (!is_mass || a->sp.pass != FB_SP_ADD) return;
   double D[FB_FE_MAXND][6];
   for (int i = 0; i < nd; i++)
@@ -136,6 +139,14 @@ static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o,
   fbStatus st = fb_group_tables(d, o, &gs, &gt, err);
   for (size_t i = 0; i < d->nbeam && st == FB_OK; i++) {
     const fbBdfBeam *b = &d->beams[i];
+    size_t ga = (size_t)fb_bdf_grid_index(d, b->ga), gb = (size_t)fb_bdf_grid_index(d, b->gb);
+    size_t fd[12];
+    fb_grid_dofs(ga, gb, fd);
+    if (a->sp.pass == FB_SP_COUNT) { /* the pattern pass needs the DOFs only */
+      fb_scatter(a, fd, 12, NULL, 0);
+      fb_scatter(a, fd, 12, NULL, 1);
+      continue;
+    }
     fbBeamSection s;
     fbError sub;
     if (fb_beam_section(d, o, gs, gt, b, &s, &sub) != FB_OK) {
@@ -143,7 +154,6 @@ static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o,
                         b->is_beam ? "CBEAM" : "CBAR", b->id, sub.msg);
       break;
     }
-    size_t ga = (size_t)fb_bdf_grid_index(d, b->ga), gb = (size_t)fb_bdf_grid_index(d, b->gb);
     double v[3];
     if (b->g0) {
       const double *x0 = d->grids[fb_bdf_grid_index(d, b->g0)].x;
@@ -159,8 +169,6 @@ static fbStatus fb_asm_beams(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o,
                         b->is_beam ? "CBEAM" : "CBAR", b->id, sub.msg);
       break;
     }
-    size_t fd[12];
-    fb_grid_dofs(ga, gb, fd);
     fb_scatter(a, fd, 12, ke, 0);
     fb_scatter(a, fd, 12, me, 1);
   }
@@ -180,10 +188,11 @@ static fbStatus fb_asm_shells(fbAsm *a, const fbBdfDeck *d, const fbFeOptions *o
     double ft = g >= 0 && gt[g] ? o->section_t[gt[g] - 1] : 1.0;
     double ke[FB_FE_MAXND * FB_FE_MAXND], me[FB_FE_MAXND * FB_FE_MAXND];
     size_t fd[FB_FE_MAXND];
-    st = fb_fe_shell_element(d, i, fE, ft, consistent, ke, me, fd, &nd, err);
+    int count = a->sp.pass == FB_SP_COUNT; /* the DOFs only */
+    st = fb_fe_shell_element(d, i, fE, ft, consistent, count ? NULL : ke, me, fd, &nd, err);
     if (st != FB_OK) break;
-    fb_scatter(a, fd, nd, ke, 0);
-    fb_scatter(a, fd, nd, me, 1);
+    fb_scatter(a, fd, nd, count ? NULL : ke, 0);
+    fb_scatter(a, fd, nd, count ? NULL : me, 1);
   }
   free(gs);
   return st;

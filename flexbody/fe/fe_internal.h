@@ -8,8 +8,9 @@
 #define FB_FE_MAXND 24
 
 /* Sparse assembly in three passes over the same element loops (fe_sparse.c): count the
- * contributions of each row, list their columns, then (the pattern sorted and merged) add the
- * values in element order, as a dense matrix would sum them. */
+ * contributions of each row (an upper bound: beams and shells count their whole DOF block, their
+ * matrices not computed), list their columns (the nonzero entries), then (the pattern sorted and
+ * merged) add the values in element order, as a dense matrix would sum them. */
 enum { FB_SP_COUNT, FB_SP_LIST, FB_SP_ADD };
 typedef struct fbSpAsm {
   int pass;      /* FB_SP_COUNT, FB_SP_LIST or FB_SP_ADD */
@@ -34,7 +35,7 @@ fbStatus fb_fe_sparse_dense(const fbFeSparse *S, size_t n, double **K, double **
 
 /* Shell element i of the deck (fe_shell.c): its section with the E factor fE and the
  * thickness factor ft, ke and me (nd x nd) and the full grid DOFs fd (nd = 6 grids). Errors
- * name the element and its card. */
+ * name the element and its card. ke NULL: fd and nd only, no matrix computed. */
 fbStatus fb_fe_shell_element(const fbBdfDeck *d, size_t i, double fE, double ft, int consistent,
                              double *ke, double *me, size_t *fd, int *nd, fbError *err);
 

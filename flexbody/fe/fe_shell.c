@@ -499,6 +499,7 @@ fbStatus fb_fe_shell_element(const fbBdfDeck *d, size_t i, double fE, double ft,
       fd[6 * k + c] = 6 * g + (size_t)c;
   }
   *nd = 6 * e->nn;
+  if (!ke) return FB_OK;
   fbError sub;
   if (fb_fe_shell_matrices(&s, e->nn, (const double(*)[3])x, t, consistent, ke, me, &sub) != FB_OK)
     return fb_error_set(err, FB_ERR_INPUT, "%s:%d: %s %d: %s", e->loc.file, e->loc.line,

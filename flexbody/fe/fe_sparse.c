@@ -58,7 +58,7 @@ static fbStatus fb_sp_pattern(fbSpAsm *a, fbError *err) {
   size_t k = 0;
   for (size_t i = 0; i < a->n; i++) { /* in place: row i's merged columns never pass its start */
     int *r = &a->raw[a->start[i]];
-    size_t len = a->start[i + 1] - a->start[i];
+    size_t len = a->fill[i]; /* listed; the count was an upper bound */
     qsort(r, len, sizeof *r, fb_int_cmp);
     S->rowptr[i] = k;
     for (size_t p = 0; p < len; p++)
@@ -134,6 +134,15 @@ fbStatus fb_fe_sparse_dense(const fbFeSparse *S, size_t n, double **K, double **
       (*M)[i * n + (size_t)S->col[p]] = S->M[p];
     }
   return FB_OK;
+}
+
+fbStatus fb_fe_dense(fbFeModel *m, fbError *err) {
+  if (m->K && m->M) return FB_OK;
+  free(m->K), free(m->M);
+  m->K = m->M = NULL;
+  fbStatus st = fb_fe_sparse_dense(&m->S, m->n, &m->K, &m->M, err);
+  if (st != FB_OK) free(m->K), free(m->M), m->K = m->M = NULL;
+  return st;
 }
 
 fbStatus fb_fe_need_dense(const fbFeModel *m, const char *what, fbError *err) {

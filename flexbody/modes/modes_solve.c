@@ -149,6 +149,24 @@ static void fb_ortho_product(const fbFeModel *fe, int pass, const double *X, siz
   }
 }
 
+/* Largest rigid coupling |D^T M phi| of the elastic modes j >= j0, T = M X (n x m): one sweep
+ * over the DOFs, each DOF's rigid row computed once. */
+static double fb_rigid_coupling(const fbFeModel *fe, const double *T, size_t m, size_t j0) {
+  double *s = calloc(6 * m, sizeof *s), rc = 0;
+  if (!s) return NAN;
+  for (size_t i = 0; i < fe->n; i++) {
+    double D[6]; /* row of the rigid motions at this DOF */
+    fb_fe_dof_rigid(fe, i, &fe->xyz[3 * (size_t)fe->dof_grid[i]], D);
+    for (size_t j = j0; j < m; j++)
+      for (int p = 0; p < 6; p++)
+        s[6 * j + (size_t)p] += D[p] * T[i * m + j];
+  }
+  for (size_t k = 6 * j0; k < 6 * m; k++)
+    rc = fmax(rc, fabs(s[k]));
+  free(s);
+  return rc;
+}
+
 /* Orthogonality residuals of X (n x m, row-major) against M and K. */
 void fb_modes_ortho(const fbFeModel *fe, const double *X, size_t m, const double *lambda,
                     fbModal *out, fbError *err) {
@@ -178,19 +196,7 @@ void fb_modes_ortho(const fbFeModel *fe, const double *X, size_t m, const double
     else
       out->ortho_mass = r;
     if (pass) break;
-    /* rigid coupling D^T M phi of the elastic modes (T holds M X) */
-    double rc = 0;
-    for (size_t j = out->nrigid; j < m; j++)
-      for (int p = 0; p < 6; p++) {
-        double s = 0;
-        for (size_t i = 0; i < n; i++) {
-          double D[6]; /* row of the rigid motions at this DOF */
-          fb_fe_dof_rigid(fe, i, &fe->xyz[3 * (size_t)fe->dof_grid[i]], D);
-          s += D[p] * T[i * m + j];
-        }
-        rc = fmax(rc, fabs(s));
-      }
-    out->rigid_coupling = out->nrigid ? rc : NAN; /* meaningless for a constrained model */
+    out->rigid_coupling = out->nrigid ? fb_rigid_coupling(fe, T, m, out->nrigid) : NAN;
   }
   free(T);
   free(G);

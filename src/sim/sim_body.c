@@ -77,7 +77,10 @@ static frStatus fr_body_modes(const frScenario *s, const frBodyRef *b, const fbB
   fbError fe_err;
   fb_error_clear(&fe_err);
   fbFeModel *fe = NULL;
-  if (fb_fe_build(deck, fo, &fe, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
+  fbFeOptions fs = *fo; /* the dense K and M made below, only for the dense solver */
+  fs.dense = 0;
+  if (fb_fe_build(deck, &fs, &fe, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
+  fr_log(FR_LOG_DEBUG, "body %s: FE model built, %zu DOFs", b->model, fe->n);
   frStatus st = FR_OK;
   /* at most one mode per DOF with mass (M_ii > 0), six of them the rigid-body modes */
   size_t nmass = 0;
@@ -90,7 +93,10 @@ static frStatus fr_body_modes(const frScenario *s, const frBodyRef *b, const fbB
                       s->body.at_modes, nmass > 6 ? nmass - 6 : 0, b->model, nmass, fe->n,
                       s->body.modes);
   fbModesOptions ms = *mo; /* a large deck: the sparse solver, the residual modes with it */
-  if (ms.solver == FB_SOLVER_AUTO && fe->n > FR_BODY_SPARSE_DOF) ms.solver = FB_SOLVER_SPARSE;
+  if (ms.solver == FB_SOLVER_AUTO)
+    ms.solver = fe->n > FR_BODY_SPARSE_DOF ? FB_SOLVER_SPARSE : FB_SOLVER_DENSE;
+  if (st == FR_OK && ms.solver == FB_SOLVER_DENSE && fb_fe_dense(fe, &fe_err) != FB_OK)
+    st = fr_error_from_fb(err, &fe_err);
   if (st == FR_OK && fb_modes_solve(fe, &ms, out, &fe_err) != FB_OK) {
     st = fr_error_from_fb(err, &fe_err);
     if (st == FR_ERR_INPUT) { /* the solver counts the six rigid-body modes in its numbers */
@@ -120,8 +126,9 @@ static frStatus fr_body_modes(const frScenario *s, const frBodyRef *b, const fbB
   return st;
 }
 
-/* The body's modes from its deck; a body variant (scaled groups) from the cache when it holds
- * the variant's checksum, else solved and stored there. */
+/* The body's modes from its deck: from the cache when it holds the checksum of the deck and
+ * its variant (scaled groups) with every option of the solve (the FE model then not built),
+ * else solved and stored there. */
 static frStatus fr_body_solve(frScenario *s, const frBodyRef *b, const int *ids, size_t nid,
                               fbModal **out, frError *err) {
   frScnBody *sb = &s->body;
@@ -141,18 +148,17 @@ static frStatus fr_body_solve(frScenario *s, const frBodyRef *b, const int *ids,
   fo.nsection = sb->nscale_section, fo.section_group = gt, fo.section_t = ft;
   fbModesOptions mo = fb_modes_options_default();
   mo.nmodes = (size_t)sb->modes, mo.free_free = 1;
-  int variant = sb->nscale_E + sb->nscale_section > 0;
   frStatus st = fr_body_groups(sb, deck, b->model, err);
-  if (st == FR_OK && variant) {
+  if (st == FR_OK) {
     int nodes[FR_FLEX_SLOTS];
     size_t nn = fr_body_loaded_nodes(b, nodes);
-    sb->variant =
-        fr_body_variant_checksum(sb, deck->checksum, &fo, &mo, nodes, (int)nn, FR_RESIDUAL_BLOCKS);
+    sb->variant = fr_body_variant_checksum(sb, deck->checksum, &fo, &mo, FR_BODY_SPARSE_DOF, nodes,
+                                           (int)nn, FR_RESIDUAL_BLOCKS);
     *out = fr_body_cache_load(sb->variant, deck->checksum, mo.nmodes, sb->residual, ids, nid);
     sb->from_cache = *out != NULL;
   }
   if (st == FR_OK && !*out) st = fr_body_modes(s, b, deck, &fo, &mo, out, err);
-  if (st == FR_OK && variant && !sb->from_cache) { /* the variant's modes at the nodes only */
+  if (st == FR_OK && !sb->from_cache) { /* the modes at the nodes only */
     fbModal *cut = NULL;
     if (fb_modal_subset(*out, ids, nid, &cut, &fe_err) != FB_OK)
       st = fr_error_from_fb(err, &fe_err);

@@ -1,7 +1,7 @@
-/* The modes of body variants cached on disk: a variant's checksum (the deck's, its group
- * scalings and every option of the modal solve), the cache folder, and the .fbm file of the
- * variant's modes there (its source_checksum the variant's checksum), read back only when it is
- * whole and matches. */
+/* The modes of deck bodies and their variants cached on disk: a variant's checksum (the deck's,
+ * its group scalings and every option of the modal solve, the solver included), the cache folder,
+ * and the .fbm file of the variant's modes there (its source_checksum the variant's checksum), read
+ * back only when it is whole and matches. */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,7 +12,7 @@
 #include "flexride/output.h"
 #include "sim_internal.h"
 
-#define FR_BODY_CACHE_VERSION "flexride body variant modes 2"
+#define FR_BODY_CACHE_VERSION "flexride body variant modes 3"
 
 static uint64_t fr_hash(uint64_t h, const void *p, size_t n) { return fb_fnv1a(h, p, n); }
 
@@ -32,8 +32,8 @@ static uint64_t fr_hash_scales(uint64_t h, const frScnScale *sc, size_t n) {
 }
 
 uint64_t fr_body_variant_checksum(const frScnBody *sb, uint64_t deck, const fbFeOptions *fo,
-                                  const fbModesOptions *mo, const int *mounts, int nmount,
-                                  int nblock) {
+                                  const fbModesOptions *mo, long sparse_above, const int *mounts,
+                                  int nmount, int nblock) {
   uint64_t h = fr_hash(FB_FNV1A_INIT, FR_BODY_CACHE_VERSION, sizeof FR_BODY_CACHE_VERSION);
   h = fr_hash(h, &deck, sizeof deck);
   h = fr_hash_scales(h, sb->scale_E, sb->nscale_E);
@@ -44,6 +44,9 @@ uint64_t fr_body_variant_checksum(const frScnBody *sb, uint64_t deck, const fbFe
   h = fr_hash(h, &mo->free_free, sizeof mo->free_free);
   h = fr_hash(h, &mo->rigid_tol_hz, sizeof mo->rigid_tol_hz);
   h = fr_hash(h, &mo->shift_hz, sizeof mo->shift_hz);
+  /* the eigen solver (dense and sparse agree to 1e-9 only), auto's choice by the DOF count */
+  long solver[2] = {(long)mo->solver, mo->solver == FB_SOLVER_AUTO ? sparse_above : 0};
+  h = fr_hash(h, solver, sizeof solver);
   int res[2] = {sb->residual, nblock};
   h = fr_hash(h, res, sizeof res);
   if (sb->residual) h = fr_hash(h, mounts, (size_t)nmount * sizeof *mounts);

@@ -46,6 +46,7 @@ static frStatus fr_body_load(frCfg m, const char *path, frBodyFile *b, frError *
   if (fb_bdf_load(path, &deck, &fe) != FB_OK) return fr_error_from_fb(err, &fe);
   fbFeOptions o = fb_fe_options_default();
   o.spc_set = 0, o.ignore_ps = 1; /* the free body */
+  o.dense = 0;                    /* its mass properties and grids only: no dense K and M */
   fbStatus s = fb_fe_build(deck, &o, &b->fe, &fe);
   fb_bdf_free(deck);
   if (s != FB_OK) {

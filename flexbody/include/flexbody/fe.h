@@ -92,6 +92,9 @@ fbStatus fb_fe_build(const fbBdfDeck *deck, const fbFeOptions *opt, fbFeModel **
                      fbError *err);
 void fb_fe_free(fbFeModel *m);
 
+/* The dense K and M of the model made from its sparse ones where it has none yet (a model
+ * built with fbFeOptions.dense 0, for a dense consumer; 16 n^2 bytes). */
+fbStatus fb_fe_dense(fbFeModel *m, fbError *err);
 /* FB_OK when the model has dense K and M, else FB_ERR_INPUT naming `what` (the computation
  * that needs them) and the DOF count. */
 fbStatus fb_fe_need_dense(const fbFeModel *m, const char *what, fbError *err);
