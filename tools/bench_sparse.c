@@ -163,7 +163,7 @@ int main(int argc, char **argv) {
   fbBdfDeck *d = NULL;
   double t0 = fr_now();
   if (fb_bdf_read_string(text, "cylinder.bdf", NULL, &d, &err) != FB_OK) goto fail;
-  double t_parse = fr_now() - t0, t[3][50], c[3][50], ent = 0, f7 = 0, fl = 0;
+  double t_parse = fr_now() - t0, t[3][50], c[3][50], tot[50], ent = 0, f7 = 0, fl = 0;
   int ord = 0;
   size_t ndof = 0, nnz = 0;
   for (int r = 0; r < a.runs; r++) {
@@ -182,7 +182,7 @@ int main(int argc, char **argv) {
     o.nnode = 1;
     double t3 = fr_now(), c3 = fb_cpu();
     if (fb_modes_solve(fe, &o, &m, &err) != FB_OK) goto fail;
-    t[0][r] = t2 - t1, t[2][r] = fr_now() - t3;
+    t[0][r] = t2 - t1, t[2][r] = fr_now() - t3, tot[r] = t[0][r] + t[2][r];
     c[0][r] = c2 - c1, c[2][r] = fb_cpu() - c3;
     ndof = fe->n, nnz = fe->S.nnz, f7 = m->freq_hz[6], fl = m->freq_hz[m->nrigid + m->nmode - 1];
     if (r + 1 == a.runs && a.scipy) {
@@ -215,7 +215,11 @@ int main(int argc, char **argv) {
     printf("  %-38s median %8.3f s  (min %.3f, max %.3f; CPU median %.3f s)\n", names[k], med,
            t[k][0], t[k][a.runs - 1], fr_median(c[k], a.runs));
   }
-  printf("  peak memory (getrusage): %.2f GB\n", fb_peak_gb());
+  printf("  %-38s median %8.3f s  (the modes from the deck: assembly + eigen solve)\n", "total",
+         fr_median(tot, a.runs));
+  printf("  peak memory (getrusage): %.2f GB; Krylov-Schur tolerance 1e-12, residual check "
+         "%.0e\n",
+         fb_peak_gb(), FB_SPARSE_RESIDUAL);
   fb_bdf_free(d);
   free(text);
   return 0;

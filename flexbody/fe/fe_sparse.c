@@ -172,6 +172,18 @@ void fb_fe_spmv(const fbFeModel *m, int is_mass, const double *x, double *y) {
   }
 }
 
+void fb_fe_spmv_km(const fbFeModel *m, const double *x, double *Kx, double *Mx) {
+  const fbFeSparse *S = &m->S;
+  for (size_t i = 0; i < m->n; i++) {
+    double k = 0, g = 0;
+    for (size_t p = S->rowptr[i]; p < S->rowptr[i + 1]; p++) {
+      double v = x[S->col[p]];
+      k += S->K[p] * v, g += S->M[p] * v;
+    }
+    Kx[i] = k, Mx[i] = g;
+  }
+}
+
 /* One matrix, lower triangle, 1-based, %.17g (exact round trip). */
 static fbStatus fb_mtx_one(const fbFeModel *m, int is_mass, const char *path, fbError *err) {
   const fbFeSparse *S = &m->S;

@@ -8,6 +8,13 @@
 
 #include "flexbody/modes.h"
 
+/* Relative residual ||K x - lambda M x|| / (||K x|| + (|lambda| + s) ||M x||) a mode of the
+ * sparse solver must meet (modes_solve_sparse.c). The eigenvalue is the Rayleigh quotient, in
+ * error by the order of the residual squared (1e-12 at the limit); the solver's own test
+ * (1e-12 on the inverted problem) leaves 1e-13 on the test decks and 1.6e-8 on a 10^6-DOF
+ * shell cylinder; a broken mode (a massless direction left in it) shows 1e-3. */
+#define FB_SPARSE_RESIDUAL 1e-6
+
 /* Build the modal model from m eigenpairs (lambda, X n x m row-major, nrigid first). */
 fbStatus fb_modes_pack(const fbFeModel *fe, const fbModesOptions *o, const double *lambda,
                        const double *X, size_t m, size_t nrigid, const char *method, fbModal **out,

@@ -10,13 +10,6 @@
 #include "flexbody/fb_math.h"
 #include "modes_internal.h"
 
-/* Relative residual ||K x - lambda M x|| / (||K x|| + (|lambda| + s) ||M x||) a mode must
- * meet. The eigenvalue is the Rayleigh quotient, in error by the order of the residual squared
- * (1e-12 at the limit); the solver's own test (1e-12 on the inverted problem) leaves 1e-13 on
- * the test decks and 1.6e-8 on a 10^6-DOF shell cylinder; a broken mode (a massless direction
- * left in it) shows 1e-3. */
-#define FB_SPARSE_RESIDUAL 1e-6
-
 /* Column k of X (n x m row-major) into v. */
 static void fb_col_get(const double *X, size_t n, size_t m, size_t k, double *v) {
   for (size_t i = 0; i < n; i++)
@@ -82,33 +75,43 @@ static void fb_fix_signs(double *X, size_t n, size_t m, size_t j0) {
   }
 }
 
+/* KR and MR (n x j0 each, row-major with stride 6): K and M times the rigid vectors R. */
+static void fb_rigid_products(const fbFeModel *fe, const double *R, size_t j0, double *KR,
+                              double *MR, double *w) {
+  size_t n = fe->n;
+  for (size_t k = 0; k < j0; k++) {
+    fb_col_get(R, n, 6, k, w);
+    fb_fe_spmv_km(fe, w, w + n, w + 2 * n);
+    for (size_t i = 0; i < n; i++)
+      KR[6 * i + k] = w[n + i], MR[6 * i + k] = w[2 * n + i];
+  }
+}
+
 /* Each elastic mode made M-orthogonal to the rigid ones (R, n x j0; the solver's deflation
  * leaves round-off of the factor there), mass-normalised, its eigenvalue the Rayleigh quotient,
- * and its residual checked (relative to the shift where lambda is about 0).
+ * and its residual checked (relative to the shift where lambda is about 0). One sweep of K and
+ * M per mode: K x and M x of the projected x from those of x and KR, MR (n x 6, K R and M R).
  * w: 3 n scratch. */
-static fbStatus fb_check_modes(const fbFeModel *fe, const double *R, double *X, size_t m, size_t j0,
-                               double shift, double *lambda, double *w, fbError *err) {
+static fbStatus fb_check_modes(const fbFeModel *fe, const double *R, const double *KR,
+                               const double *MR, double *X, size_t m, size_t j0, double shift,
+                               double *lambda, double *w, fbError *err) {
   size_t n = fe->n;
   double *x = w, *Kx = w + n, *Mx = w + 2 * n;
   for (size_t j = j0; j < m; j++) {
     fb_col_get(X, n, m, j, x);
+    fb_fe_spmv_km(fe, x, Kx, Mx);
     if (j0) { /* x -= R R'M x (R M-orthonormal), once: the remainder is of round-off size */
-      fb_fe_spmv(fe, 1, x, Mx);
       double c[6] = {0};
       for (size_t i = 0; i < n; i++)
         for (size_t k = 0; k < j0; k++)
           c[k] += R[6 * i + k] * Mx[i];
       for (size_t i = 0; i < n; i++)
         for (size_t k = 0; k < j0; k++)
-          x[i] -= c[k] * R[6 * i + k];
+          x[i] -= c[k] * R[6 * i + k], Kx[i] -= c[k] * KR[6 * i + k], Mx[i] -= c[k] * MR[6 * i + k];
     }
-    for (size_t i = 0; i < n; i++)
-      X[i * m + j] = x[i];
-    fb_fe_spmv(fe, 1, x, Mx);
     double g = fb_vdot(x, Mx, n), s = g > 0 ? 1.0 / sqrt(g) : 0.0;
     for (size_t i = 0; i < n; i++)
-      X[i * m + j] *= s, x[i] *= s, Mx[i] *= s;
-    fb_fe_spmv(fe, 0, x, Kx);
+      X[i * m + j] = x[i] * s, x[i] *= s, Kx[i] *= s, Mx[i] *= s;
     lambda[j] = fb_vdot(x, Kx, n); /* the Rayleigh quotient: error of the order residual^2 */
     double r = 0, a = 0, b = 0;
     for (size_t i = 0; i < n; i++) {
@@ -139,7 +142,8 @@ fbStatus fb_modes_solve_sparse(const fbFeModel *fe, const fbModesOptions *o, fbM
   if (want <= nr)
     return fb_error_set(err, FB_ERR_INPUT, "asked for %zu modes of a %zu-DOF model", want, n);
   double *lambda = calloc(want, sizeof *lambda), *X = calloc(n * want, sizeof *X);
-  double *R = calloc(6 * n + 1, sizeof *R), *w = calloc(3 * n, sizeof *w);
+  double *R = calloc(18 * n + 1, sizeof *R), *w = calloc(3 * n, sizeof *w);
+  double *KR = R + 6 * n, *MR = R + 12 * n;
   fbStatus st = lambda && X && R && w ? FB_OK : fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   if (st == FB_OK && nr) st = fb_rigid_basis(fe, R, lambda, w, err);
   double tol = FB_TWO_PI * o->rigid_tol_hz;
@@ -158,7 +162,8 @@ fbStatus fb_modes_solve_sparse(const fbFeModel *fe, const fbModesOptions *o, fbM
   if (st == FB_OK) st = fb_modes_rigid_count(lambda, want, o, &nrigid, err);
   if (st == FB_OK) {
     fb_fix_signs(X, n, want, nr);
-    st = fb_check_modes(fe, R, X, want, nr, s * s, lambda, w, err);
+    fb_rigid_products(fe, R, nr, KR, MR, w);
+    st = fb_check_modes(fe, R, KR, MR, X, want, nr, s * s, lambda, w, err);
   }
   if (st == FB_OK) st = fb_modes_pack(fe, o, lambda, X, want, nrigid, "free", out, err);
   free(lambda), free(X), free(R), free(w);

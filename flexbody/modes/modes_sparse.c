@@ -142,7 +142,12 @@ static PetscErrorCode fb_petsc_eps(EPS eps, Mat K, Mat M, PetscInt nev, double t
   PetscCall(EPSSetType(eps, EPSKRYLOVSCHUR));
   PetscCall(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE));
   PetscCall(EPSSetTarget(eps, target));
-  PetscCall(EPSSetDimensions(eps, nev, PETSC_DEFAULT, PETSC_DEFAULT));
+  /* 20 basis vectors over SLEPc's default 2 nev: the 30 modes of a 3e5-DOF shell cylinder in
+   * one restart, 113 solves with the factor instead of 133 in three */
+  PetscInt N, ncv;
+  PetscCall(MatGetSize(K, &N, NULL));
+  ncv = PetscMin(N, 2 * nev + 20);
+  PetscCall(EPSSetDimensions(eps, nev, ncv, PETSC_DEFAULT));
   PetscCall(EPSSetTolerances(eps, 1e-12, 500));
   PetscCall(EPSGetST(eps, &st));
   PetscCall(STSetType(st, STSINVERT));

@@ -102,6 +102,8 @@ fbStatus fb_fe_need_dense(const fbFeModel *m, const char *what, fbError *err);
 double fb_fe_diag(const fbFeModel *m, size_t i, int is_mass);
 /* y = A x for A the sparse K (is_mass 0) or M (is_mass 1), x and y of length n. */
 void fb_fe_spmv(const fbFeModel *m, int is_mass, const double *x, double *y);
+/* Kx = K x and Mx = M x in one sweep of the sparse rows (each as fb_fe_spmv sums it). */
+void fb_fe_spmv_km(const fbFeModel *m, const double *x, double *Kx, double *Mx);
 /* Write K and M in Matrix Market (coordinate real symmetric, lower triangle, 1-based) to the
  * files kpath and mpath. */
 fbStatus fb_fe_write_mtx(const fbFeModel *m, const char *kpath, const char *mpath, fbError *err);
