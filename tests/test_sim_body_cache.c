@@ -1,6 +1,6 @@
 /* Tests of the deck body's modes cache (src/sim/sim_body.c, src/sim/sim_body_cache.c):
  * - the key differs by the eigen solver asked for (dense, sparse, auto) and by auto's DOF
- *   threshold: the dense and the sparse solver agree to 1e-9 only;
+ *   threshold (the dense and the sparse solver agree to 1e-9 only), and by the nodes kept;
  * - a deck body without group scalings (scenarios/rigid_vs_flex_40kph.yaml, 8 modes) is
  *   solved and stored on the first load, and read from the cache on the second: the FE model
  *   of the body's modes is not built (its log line absent), the modes are the solved ones bit
@@ -36,16 +36,18 @@ static void test_key_by_solver(void **state) {
   const fbModesSolver s[3] = {FB_SOLVER_AUTO, FB_SOLVER_DENSE, FB_SOLVER_SPARSE};
   for (int i = 0; i < 3; i++) {
     mo.solver = s[i];
-    k[i] = fr_body_variant_checksum(&sb, 42, &fo, &mo, 4000, mounts, 4, 2);
+    k[i] = fr_body_variant_checksum(&sb, 42, &fo, &mo, 4000, mounts, 4, 2, mounts, 4);
   }
   mo.solver = FB_SOLVER_AUTO;
-  k[3] = fr_body_variant_checksum(&sb, 42, &fo, &mo, 8000, mounts, 4, 2);
+  k[3] = fr_body_variant_checksum(&sb, 42, &fo, &mo, 8000, mounts, 4, 2, mounts, 4);
   for (int i = 0; i < 4; i++)
     for (int j = i + 1; j < 4; j++)
       assert_true(k[i] != k[j]);
   /* the threshold is auto's alone: an explicit solver's key does not depend on it */
   mo.solver = FB_SOLVER_SPARSE;
-  assert_true(fr_body_variant_checksum(&sb, 42, &fo, &mo, 8000, mounts, 4, 2) == k[2]);
+  assert_true(fr_body_variant_checksum(&sb, 42, &fo, &mo, 8000, mounts, 4, 2, mounts, 4) == k[2]);
+  /* the nodes of the shapes kept: another set, another key */
+  assert_true(fr_body_variant_checksum(&sb, 42, &fo, &mo, 8000, mounts, 4, 2, mounts, 3) != k[2]);
 }
 
 typedef struct logCount {

@@ -153,7 +153,7 @@ static frStatus fr_body_solve(frScenario *s, const frBodyRef *b, const int *ids,
     int nodes[FR_FLEX_SLOTS];
     size_t nn = fr_body_loaded_nodes(b, nodes);
     sb->variant = fr_body_variant_checksum(sb, deck->checksum, &fo, &mo, FR_BODY_SPARSE_DOF, nodes,
-                                           (int)nn, FR_RESIDUAL_BLOCKS);
+                                           (int)nn, FR_RESIDUAL_BLOCKS, ids, nid);
     *out = fr_body_cache_load(sb->variant, deck->checksum, mo.nmodes, sb->residual, ids, nid);
     sb->from_cache = *out != NULL;
   }

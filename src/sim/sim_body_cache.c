@@ -33,7 +33,7 @@ static uint64_t fr_hash_scales(uint64_t h, const frScnScale *sc, size_t n) {
 
 uint64_t fr_body_variant_checksum(const frScnBody *sb, uint64_t deck, const fbFeOptions *fo,
                                   const fbModesOptions *mo, long sparse_above, const int *mounts,
-                                  int nmount, int nblock) {
+                                  int nmount, int nblock, const int *ids, size_t nid) {
   uint64_t h = fr_hash(FB_FNV1A_INIT, FR_BODY_CACHE_VERSION, sizeof FR_BODY_CACHE_VERSION);
   h = fr_hash(h, &deck, sizeof deck);
   h = fr_hash_scales(h, sb->scale_E, sb->nscale_E);
@@ -50,6 +50,9 @@ uint64_t fr_body_variant_checksum(const frScnBody *sb, uint64_t deck, const fbFe
   int res[2] = {sb->residual, nblock};
   h = fr_hash(h, res, sizeof res);
   if (sb->residual) h = fr_hash(h, mounts, (size_t)nmount * sizeof *mounts);
+  /* the nodes the file holds shapes at: another vehicle file on the deck, another file */
+  h = fr_hash(h, &nid, sizeof nid);
+  h = fr_hash(h, ids, nid * sizeof *ids);
   /* LAPACK through OpenBLAS sums in an order set by its thread count */
   const char *thr = getenv("OPENBLAS_NUM_THREADS");
   long ncpu = sysconf(_SC_NPROCESSORS_ONLN);

@@ -172,13 +172,14 @@ frStatus fr_case_body_check(frCase *c, frError *err);
 /* The cache of deck bodies' modes, variants or not (sim_body_cache.c): the variant's checksum
  * (the deck checksum, the scalings in group order, the assembly and modal solver options, the
  * eigen solver asked for and, for auto, the DOF count above which it is the sparse one, the
- * residual modes' mounts and blocks, the LAPACK thread setting); its modes from the cache folder
+ * residual modes' mounts and blocks, the nodes ids[nid] of the shapes kept, the LAPACK thread
+ * setting); its modes from the cache folder
  * (NULL when absent, truncated or not the variant's: never trusted; the deck's checksum
  * restored); and its modes stored there atomically, the file's source_checksum the variant's
  * (a failure only logs a warning). */
 uint64_t fr_body_variant_checksum(const frScnBody *sb, uint64_t deck, const fbFeOptions *fo,
                                   const fbModesOptions *mo, long sparse_above, const int *mounts,
-                                  int nmount, int nblock);
+                                  int nmount, int nblock, const int *ids, size_t nid);
 fbModal *fr_body_cache_load(uint64_t variant, uint64_t deck, size_t nmodes, int residual,
                             const int *ids, size_t nid);
 void fr_body_cache_store(uint64_t variant, fbModal *m);
