@@ -142,8 +142,7 @@ fbStatus fb_modes_solve_sparse(const fbFeModel *fe, const fbModesOptions *o, fbM
   if (want <= nr)
     return fb_error_set(err, FB_ERR_INPUT, "asked for %zu modes of a %zu-DOF model", want, n);
   double *lambda = calloc(want, sizeof *lambda), *X = calloc(n * want, sizeof *X);
-  double *R = calloc(18 * n + 1, sizeof *R), *w = calloc(3 * n, sizeof *w);
-  double *KR = R + 6 * n, *MR = R + 12 * n;
+  double *R = calloc(6 * n + 1, sizeof *R), *w = calloc(3 * n, sizeof *w), *KR = NULL;
   fbStatus st = lambda && X && R && w ? FB_OK : fb_error_set(err, FB_ERR_NOMEM, "out of memory");
   if (st == FB_OK && nr) st = fb_rigid_basis(fe, R, lambda, w, err);
   double tol = FB_TWO_PI * o->rigid_tol_hz;
@@ -162,10 +161,14 @@ fbStatus fb_modes_solve_sparse(const fbFeModel *fe, const fbModesOptions *o, fbM
   if (st == FB_OK) st = fb_modes_rigid_count(lambda, want, o, &nrigid, err);
   if (st == FB_OK) {
     fb_fix_signs(X, n, want, nr);
-    fb_rigid_products(fe, R, nr, KR, MR, w);
-    st = fb_check_modes(fe, R, KR, MR, X, want, nr, s * s, lambda, w, err);
+    KR = calloc(12 * n + 1, sizeof *KR); /* K R and M R, once the factor is freed */
+    if (!KR) st = fb_error_set(err, FB_ERR_NOMEM, "out of memory");
+  }
+  if (st == FB_OK) {
+    fb_rigid_products(fe, R, nr, KR, KR + 6 * n, w);
+    st = fb_check_modes(fe, R, KR, KR + 6 * n, X, want, nr, s * s, lambda, w, err);
   }
   if (st == FB_OK) st = fb_modes_pack(fe, o, lambda, X, want, nrigid, "free", out, err);
-  free(lambda), free(X), free(R), free(w);
+  free(lambda), free(X), free(R), free(w), free(KR);
   return st;
 }
