@@ -1,6 +1,7 @@
 /* Tests of flexbody/fe_assemble.c, fe_dofs.c and fe_beam.c: a cantilever in the deck format
  * against its analytic frequencies, a frame with an RBE2 and a CELAS2 against K and M
- * assembled by hand, CONM2 mass properties, AUTOSPC, group scaling and located errors. */
+ * assembled by hand, CONM2 mass properties, AUTOSPC, group scaling and located errors; the
+ * sparse pattern (nonzero entries only), dense copies on demand, the fused K x, M x. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -343,12 +344,60 @@ static void test_conm1_equals_conm2(void **state) {
   }
 }
 
+/* A flat CQUAD4 in the xy plane (membrane and bending uncoupled: zeros in its matrices) and a
+ * CBAR: the pattern holds the nonzero entries only (the counting pass's upper bound of the
+ * element blocks does not reach it); dense copies made on demand equal the default build's;
+ * K x and M x in one sweep equal the two products bit for bit. */
+static void test_pattern_dense_on_demand(void **state) {
+  (void)state;
+  const char *deck = "PARAM,K6ROT,100.\nMAT1,1,2.1E11,,0.3,7850.\nPSHELL,1,1,0.002,1,,1\n"
+                     "PBAR,2,1,4.0E-4,1.0E-8,3.0E-8,2.0E-8\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\n"
+                     "GRID,3,,1.,1.,0.\nGRID,4,,0.,1.,0.\nGRID,5,,0.,1.,1.\n"
+                     "CQUAD4,1,1,1,2,3,4\nCBAR,2,2,4,5,1.,0.,0.\n";
+  fbFeOptions o = fb_fe_options_default();
+  fbFeModel *a = build(deck, NULL);
+  o.dense = 0;
+  fbFeModel *b = build(deck, &o);
+  assert_non_null(a->K);
+  assert_null(b->K);
+  assert_null(b->M);
+  size_t n = b->n, nz = 0;
+  assert_int_equal(n, a->n);
+  assert_int_equal(b->S.nnz, a->S.nnz);
+  for (size_t p = 0; p < b->S.nnz; p++) /* a single contribution each: none cancels */
+    assert_true(b->S.K[p] != 0.0 || b->S.M[p] != 0.0);
+  fbError err;
+  assert_int_equal(fb_fe_dense(b, &err), FB_OK);
+  for (size_t i = 0; i < n * n; i++)
+    nz += a->K[i] != 0.0 || a->M[i] != 0.0;
+  assert_int_equal(nz, b->S.nnz);
+  assert_true(nz < 24 * 24 + 12 * 12 - 6 * 6); /* fewer than the element blocks count */
+  assert_memory_equal(a->K, b->K, n * n * sizeof *a->K);
+  assert_memory_equal(a->M, b->M, n * n * sizeof *a->M);
+  double x[64], k1[64], m1[64], k2[64], m2[64];
+  assert_true(n <= 64);
+  for (size_t i = 0; i < n; i++)
+    x[i] = sin(1.0 + (double)i);
+  fb_fe_spmv(b, 0, x, k1);
+  fb_fe_spmv(b, 1, x, m1);
+  fb_fe_spmv_km(b, x, k2, m2);
+  assert_memory_equal(k1, k2, n * sizeof *k1);
+  assert_memory_equal(m1, m2, n * sizeof *m1);
+  fb_fe_free(a);
+  fb_fe_free(b);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_cantilever),       cmocka_unit_test(test_rbe2_celas2_frame),
-      cmocka_unit_test(test_mass_properties),  cmocka_unit_test(test_autospc_and_scaling),
-      cmocka_unit_test(test_equivalent_decks), cmocka_unit_test(test_errors),
-      cmocka_unit_test(test_spc1_thru),        cmocka_unit_test(test_conm1_equals_conm2),
+      cmocka_unit_test(test_cantilever),
+      cmocka_unit_test(test_rbe2_celas2_frame),
+      cmocka_unit_test(test_mass_properties),
+      cmocka_unit_test(test_autospc_and_scaling),
+      cmocka_unit_test(test_equivalent_decks),
+      cmocka_unit_test(test_errors),
+      cmocka_unit_test(test_spc1_thru),
+      cmocka_unit_test(test_conm1_equals_conm2),
+      cmocka_unit_test(test_pattern_dense_on_demand),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
