@@ -142,12 +142,9 @@ static PetscErrorCode fb_petsc_eps(EPS eps, Mat K, Mat M, PetscInt nev, double t
   PetscCall(EPSSetType(eps, EPSKRYLOVSCHUR));
   PetscCall(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE));
   PetscCall(EPSSetTarget(eps, target));
-  /* 20 basis vectors over SLEPc's default 2 nev: the 30 modes of a 3e5-DOF shell cylinder in
-   * one restart, 113 solves with the factor instead of 133 in three */
-  PetscInt N, ncv;
-  PetscCall(MatGetSize(K, &N, NULL));
-  ncv = PetscMin(N, 2 * nev + 20);
-  PetscCall(EPSSetDimensions(eps, nev, ncv, PETSC_DEFAULT));
+  /* SLEPc's 2 nev basis vectors: 2 nev + 20 solves the 30 modes of a 3e5-DOF shell cylinder
+   * with 113 solves instead of 133, no faster there nor at 1e6 DOF, and 0.8 GB more at 1e6 */
+  PetscCall(EPSSetDimensions(eps, nev, PETSC_DEFAULT, PETSC_DEFAULT));
   PetscCall(EPSSetTolerances(eps, 1e-12, 500));
   PetscCall(EPSGetST(eps, &st));
   PetscCall(STSetType(st, STSINVERT));
