@@ -42,10 +42,6 @@ void fb_sp_factor_free(fbSpFactor *f) { (void)f; }
 #else
 #include <slepceps.h>
 
-/* OpenBLAS's thread count (the library is linked by name, see CMakeLists.txt). */
-int openblas_get_num_threads(void);
-void openblas_set_num_threads(int num_threads);
-
 static void fb_slepc_finalize(void) { SlepcFinalize(); }
 
 /* The factor package: CHOLMOD alone on one process (unless retry), else MUMPS. */
@@ -194,15 +190,7 @@ static PetscErrorCode fb_petsc_solve(const fbFeModel *fe, fbEpsRun *r, size_t nw
   PetscCall(fb_petsc_rigid(r->K, R, nrigid, r->V));
   PetscCall(EPSCreate(PETSC_COMM_WORLD, &r->eps));
   PetscCall(fb_petsc_eps(r->eps, r->K, r->M, (PetscInt)nwant, -shift, r->V, nrigid, pkg));
-  /* The factor (dense supernode updates) on every BLAS thread; the Krylov iteration's
-   * triangular solves (one vector, memory-bound) on one: their BLAS-2 calls per supernode
-   * are too short for threads, which then spin (measured on 2 cores: 1.5-2x less time). */
-  PetscCall(EPSSetUp(r->eps));
-  int nthreads = openblas_get_num_threads();
-  openblas_set_num_threads(1);
-  PetscErrorCode pe = EPSSolve(r->eps);
-  openblas_set_num_threads(nthreads);
-  PetscCall(pe);
+  PetscCall(EPSSolve(r->eps));
   PetscCall(EPSGetConverged(r->eps, nconv));
   if (*nconv < (PetscInt)nwant) return 0;
   size_t m = nrigid + nwant;
