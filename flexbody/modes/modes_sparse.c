@@ -138,6 +138,8 @@ static PetscErrorCode fb_petsc_eps(EPS eps, Mat K, Mat M, PetscInt nev, double t
   PetscCall(EPSSetType(eps, EPSKRYLOVSCHUR));
   PetscCall(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE));
   PetscCall(EPSSetTarget(eps, target));
+  /* SLEPc's 2 nev basis vectors: 2 nev + 20 solves the 30 modes of a 3e5-DOF shell cylinder
+   * with 113 solves instead of 133, no faster there nor at 1e6 DOF, and 0.8 GB more at 1e6 */
   PetscCall(EPSSetDimensions(eps, nev, PETSC_DEFAULT, PETSC_DEFAULT));
   PetscCall(EPSSetTolerances(eps, 1e-12, 500));
   PetscCall(EPSGetST(eps, &st));

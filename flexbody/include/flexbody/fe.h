@@ -92,6 +92,9 @@ fbStatus fb_fe_build(const fbBdfDeck *deck, const fbFeOptions *opt, fbFeModel **
                      fbError *err);
 void fb_fe_free(fbFeModel *m);
 
+/* The dense K and M of the model made from its sparse ones where it has none yet (a model
+ * built with fbFeOptions.dense 0, for a dense consumer; 16 n^2 bytes). */
+fbStatus fb_fe_dense(fbFeModel *m, fbError *err);
 /* FB_OK when the model has dense K and M, else FB_ERR_INPUT naming `what` (the computation
  * that needs them) and the DOF count. */
 fbStatus fb_fe_need_dense(const fbFeModel *m, const char *what, fbError *err);
@@ -99,6 +102,8 @@ fbStatus fb_fe_need_dense(const fbFeModel *m, const char *what, fbError *err);
 double fb_fe_diag(const fbFeModel *m, size_t i, int is_mass);
 /* y = A x for A the sparse K (is_mass 0) or M (is_mass 1), x and y of length n. */
 void fb_fe_spmv(const fbFeModel *m, int is_mass, const double *x, double *y);
+/* Kx = K x and Mx = M x in one sweep of the sparse rows (each as fb_fe_spmv sums it). */
+void fb_fe_spmv_km(const fbFeModel *m, const double *x, double *Kx, double *Mx);
 /* Write K and M in Matrix Market (coordinate real symmetric, lower triangle, 1-based) to the
  * files kpath and mpath. */
 fbStatus fb_fe_write_mtx(const fbFeModel *m, const char *kpath, const char *mpath, fbError *err);
