@@ -12,7 +12,9 @@
 #include "flexride/output.h"
 #include "sim_internal.h"
 
-#define FR_BODY_CACHE_VERSION "flexride body variant modes 3"
+/* 4: the modes carry their descriptions, made on the full model (a file without them would
+   name its modes "elastic") */
+#define FR_BODY_CACHE_VERSION "flexride body variant modes 4"
 
 static uint64_t fr_hash(uint64_t h, const void *p, size_t n) { return fb_fnv1a(h, p, n); }
 
