@@ -12,6 +12,17 @@
 #include "flexbody/modal.h"
 #include "flexbody/modal_body.h"
 
+/* A body made from m with o; a refusal fails the test with its message (the includer has
+ * cmocka.h included). */
+static inline fbModalBody *mbt_make(const fbModal *m, const fbModalBodyOptions *o) {
+  fbModalBody *b;
+  fbError err;
+  fbStatus s = fb_modal_body_make(m, o, &b, &err);
+  if (s) print_message("%s\n", err.msg);
+  assert_int_equal(s, FB_OK);
+  return b;
+}
+
 /* Deterministic uniform numbers in [-1, 1). */
 static inline double mbt_rand(uint64_t *s) {
   *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;

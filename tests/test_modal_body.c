@@ -70,12 +70,7 @@ static fbModalBody *one_body(const fbModal *m, fbModalBodyMethod method, double 
   o.method = method;
   o.rtol = 1e-10;
   o.atol = 1e-14;
-  fbModalBody *b;
-  fbError err;
-  fbStatus s = fb_modal_body_make(m, &o, &b, &err);
-  if (s) print_message("%s\n", err.msg);
-  assert_int_equal(s, FB_OK);
-  return b;
+  return mbt_make(m, &o);
 }
 
 /* Run 1000 steps of 1 ms with other end r = R t (v = R) and a load F0 + F1d t at node 2, and

@@ -60,12 +60,7 @@ static fbModalBody *make_body(const fbModal *m, bodyKind k, fbModalAttach *a) {
   o.on_demand = k.on_demand, o.dense_step = k.dense, o.step_cond_max = k.cond_max;
   o.load_points = lp, o.nload_points = (size_t)k.nlp;
   if (k.cvode) o.method = FB_MODAL_BODY_CVODE, o.rtol = 1e-10, o.atol = 1e-14;
-  fbModalBody *b;
-  fbError err;
-  fbStatus s = fb_modal_body_make(m, &o, &b, &err);
-  if (s) print_message("%s\n", err.msg);
-  assert_int_equal(s, FB_OK);
-  return b;
+  return mbt_make(m, &o);
 }
 
 /* Inputs of step i (the start at t, the end at t + h): smooth curves; jump: the start

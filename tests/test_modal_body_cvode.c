@@ -41,12 +41,7 @@ static fbModalBody *body(const fbModal *m, const fbModalAttach *a, size_t natt,
   o.output_ids = natt ? outs + 4 : outs;
   o.noutput = natt ? 2 : 6;
   o.method = method;
-  fbModalBody *b;
-  fbError err;
-  fbStatus s = fb_modal_body_make(m, &o, &b, &err);
-  if (s) print_message("%s\n", err.msg);
-  assert_int_equal(s, FB_OK);
-  return b;
+  return mbt_make(m, &o);
 }
 
 /* Other ends of step i at its start (e = 0) and end (e = 1): strut tops moving on smooth

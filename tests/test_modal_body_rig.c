@@ -115,12 +115,7 @@ static fbModalBody *rig_body(const fbModal *m, int residual) {
   o.output_ids = outs;
   o.noutput = 2;
   o.residual = residual;
-  fbModalBody *b;
-  fbError err;
-  fbStatus s = fb_modal_body_make(m, &o, &b, &err);
-  if (s) print_message("%s\n", err.msg);
-  assert_int_equal(s, FB_OK);
-  return b;
+  return mbt_make(m, &o);
 }
 
 /* Sum over the channels of |sum_n w_n y_n e^(-i 2 pi f n dt)|^2 (y: ns x nc, w: Hann). */
