@@ -371,7 +371,7 @@ add_test(NAME install_consumer
 # The rigid vehicle: roads, tires, force elements, corners, assembly, run.
 foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 road_csv
            tire_cam tire_point tire_model ops_conformance
-           force_spring force_damper force_stop force_bushing force_arb
+           force_spring force_damper force_stop force_bushing force_arb force_conformance
            vehicle_load vehicle_build vehicle_step vehicle_state sim_run driver sim_output sim_world
            sim_monitor sim_contact sim_tire sim_suspension sim_settle sim_step_stability)
   fr_add_test(test_${_t} test_${_t}.c)

@@ -1,4 +1,4 @@
-/* Tests of src/force_stop.c: no force inside the clearance, k1 d + k3 d^3 + c d' beyond,
+/* Tests of src/vehicle/force_stop.c: no force inside the clearance, k1 d + k3 d^3 + c d' beyond,
  * never pulling. */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -6,16 +6,23 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+#include "force_test.h"
 #include "vehicle_internal.h"
 #include "vehicle_test.h"
 
 static void test_stop(void **state) {
   (void)state;
-  frStopModel s = {0.05, 2e4, 5e7, 100.0};
+  frStopModel s;
+  frError err;
+  assert_int_equal(fr_force_test_read(FR_FORCE_STOP,
+                                      "{clearance: 0.05, k1: 2e4, k3: 5e7, damping: 100}", &s,
+                                      sizeof s, &err),
+                   FR_OK);
   fr_assert_near(fr_stop_force(&s, 0.04, 1.0), 0.0, 0);
   double d = 0.01;
   fr_assert_near(fr_stop_force(&s, 0.06, 0.5), 2e4 * d + 5e7 * d * d * d + 50.0, 1e-9);
   fr_assert_near(fr_stop_force(&s, 0.0501, -10.0), 0.0, 0); /* never pulls */
+  fr_force_elem_free(&s.e);
 }
 
 int main(void) {

@@ -53,10 +53,11 @@ static void test_bound_is_the_integrators(void **state) {
   (void)state;
   frVehicleModel *m = fr_sedan();
   const frCornerModel *cm = &m->corner[0];
-  double slope = 0.0; /* the damper curve's steepest segment, taken here from the curve */
-  for (size_t i = 1; i < cm->damper.n; i++)
-    slope = fmax(slope, (cm->damper.curve[2 * i + 1] - cm->damper.curve[2 * i - 1]) /
-                            (cm->damper.curve[2 * i] - cm->damper.curve[2 * i - 2]));
+  double slope = 0.0; /* the damper curve's steepest segment, taken here from its forces */
+  for (double v = -2.0; v < 2.0; v += 1e-3)
+    slope = fmax(slope,
+                 (fr_damper_force(&cm->damper, v + 1e-4) - fr_damper_force(&cm->damper, v - 1e-4)) /
+                     2e-4);
   double k = cm->top_mount.k[2] + cm->spring.rate, c = cm->top_mount.c[2] + slope;
   double hb = fr_bound_step(m);
   frStepWorst w;

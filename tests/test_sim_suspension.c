@@ -61,12 +61,15 @@ static void fr_bush_fix(frBushFix *f) {
   dBodySetPosition(f->v->body[FR_BODY_CHASSIS], 3.0, -1.0, 0.5);
   for (int q = 0; q < 6; q++)
     f->bm.k[q] = 1e4 * (q + 1), f->bm.c[q] = 10.0 * (q + 2);
+  frError err;
+  assert_int_equal(fr_bushing_linear_set(&f->bm, &err), FR_OK);
 }
 
 static void fr_bush_free(frBushFix *f) {
   dBodyDestroy(f->v->body[f->k]);
   dBodyDestroy(f->v->body[FR_BODY_CHASSIS]);
   free(f->v);
+  fr_force_elem_free(&f->bm.e);
   dWorldDestroy(f->w);
   dCloseODE();
 }

@@ -386,7 +386,7 @@ static double fr_strut_force(const frCornerModel *c, double L) {
 }
 
 static void fr_rate(const frCornerModel *c, double N, frRate *r) {
-  assert_int_equal(c->spring.ncurve, 0);
+  assert_ptr_equal(c->spring.e.ops, &fr_spring_linear_ops);
   const double h = 1e-3, g = G;
   double mku = c->knuckle.mass + c->wheel.mass, z = 0.0, zp = 0.0, gp = 0.0;
   double rl = c->tire.r0 - N / c->tire.cz;

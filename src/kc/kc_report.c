@@ -116,7 +116,7 @@ static void fr_kc_spring_share(const frKcRig *k, int corner, frKcAxle *a) {
   const frSpringModel *sm = &k->m->corner[corner].spring;
   a->rch_mm = fr_kc_rch(k->q0, d);
   a->rch_migration_mm_per_mm = (k->rch_pm[0] - k->rch_pm[1]) / (1e3 * h);
-  if (sm->ncurve) return;
+  if (!(sm->rate > 0)) return; /* not a linear spring */
   double mr = -d[FR_KQ_L], dmr = (k->mr_pm[0] - k->mr_pm[1]) / h;
   a->spring_wheel_rate_N_per_mm = 1e-3 * (sm->rate * mr * mr + k->fs0[0] * dmr);
 }

@@ -19,14 +19,7 @@ static double fr_step_measure(double k, double c, double m, double h) {
 }
 
 /* The steepest slope of a damper curve [N s/m] (its small velocities on the bundled curves). */
-static double fr_damper_slope_max(const frDamperModel *d) {
-  double s = 0.0;
-  for (size_t i = 1; i < d->n; i++) {
-    double dv = d->curve[2 * i] - d->curve[2 * i - 2];
-    if (dv > 0.0) s = fmax(s, (d->curve[2 * i + 1] - d->curve[2 * i - 1]) / dv);
-  }
-  return s;
-}
+static double fr_damper_slope_max(const frDamperModel *d) { return d->slope_max; }
 
 /* The explicit elements of a corner: the strut rod along the strut (top mount axial, spring
  * and damper; the chassis and the knuckle are ten and several hundred times heavier), the

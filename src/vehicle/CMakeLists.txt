@@ -1,6 +1,9 @@
 # src/vehicle: part of libflexride.
 target_sources(flexride PRIVATE
+  force_element.c
   force_spring.c
+  force_spring_curve.c
+  force_spring_progressive.c
   force_damper.c
   force_stop.c
   force_bushing.c

@@ -273,6 +273,7 @@ static frStatus fr_corner_doc(frDoc *doc, const double offset[3], const char *na
         lb[i]->cg[j] += offset[j];
   fr_corner_default_cgs(l, cg_given);
   fr_corner_mirror(l, r, have_right);
+  if ((st = fr_corner_forces_copy(r, err))) return st;
   if (have_right) fr_corner_default_cgs(r, (int[4]){0, 0, 0, 0});
   l->strut_design = fr_dist(l->hp[FR_HP_STRUT_TOP], l->hp[FR_HP_STRUT_LOWER]);
   r->strut_design = fr_dist(r->hp[FR_HP_STRUT_TOP], r->hp[FR_HP_STRUT_LOWER]);

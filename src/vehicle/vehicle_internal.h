@@ -18,54 +18,129 @@
 #define FR_POINT_MAX 8
 #define FR_CORNER_COUNT 4
 
+typedef struct frCornerModel frCornerModel;
+
 /* ---- force elements ---- */
+/* A force element is an implementation from its kind's registry (force_element.c), chosen by
+ * the "model:" key of the element's mapping, and that implementation's own parameters behind
+ * a pointer (ops->size bytes of plain data, so a copy is a memcpy; owned by the model that
+ * holds the element, freed with it). The kind's struct adds the common part that callers
+ * read (free length, clearance, linear rates), which the implementation's read fills. The
+ * force maps a deflection x[dim] and its rate v[dim] to a force f[dim]. */
+enum {
+  FR_FORCE_SPRING,
+  FR_FORCE_DAMPER,
+  FR_FORCE_STOP,
+  FR_FORCE_BUSHING,
+  FR_FORCE_ARB,
+  FR_FORCE_KINDS
+};
+typedef struct frForceOps {
+  const char *name; /* "model:" value in the element's mapping */
+  int kind;         /* FR_FORCE_* */
+  int dim;          /* components of x, v and f (1; 6 for a bushing) */
+  size_t size;      /* bytes of the parameters */
+  /* The implementation's keys of mapping m into p (size bytes, zeroed) and the common part of
+     the kind's struct elem; file:line:col errors. */
+  frStatus (*read)(frCfg m, void *elem, void *p, frError *err);
+  /* Force f[dim] at deflection x[dim] and rate v[dim]. */
+  void (*force)(const void *p, const double *x, const double *v, double *f);
+  /* optional: its derivatives df/dx and df/dv [dim x dim, row-major], analytic. NULL: central
+     differences (fr_force_deriv). */
+  void (*deriv)(const void *p, const double *x, const double *v, double *dfdx, double *dfdv);
+  /* optional: a check of the parameters read, at mapping m; NULL: none. */
+  frStatus (*check)(frCfg m, const void *p, frError *err);
+} frForceOps;
+typedef struct frForceElem {
+  const frForceOps *ops; /* implementation (NULL: none read) */
+  void *p;               /* its parameters (ops->size bytes), owned by the holder */
+} frForceElem;
+/* Every implementation, NULL-terminated (the loaders and the conformance test use it); the
+ * first of each kind is its default. */
+extern const frForceOps *const fr_force_models[];
+extern const frForceOps fr_spring_linear_ops, fr_spring_curve_ops, fr_spring_progressive_ops,
+    fr_damper_table_ops, fr_stop_poly_ops, fr_bushing_linear_ops, fr_arb_torsion_ops;
+const frForceOps *fr_force_ops_find(int kind, const char *name);
+/* The element's implementation by the "model:" key of m (dflt where absent), its parameters
+ * allocated and read, then checked (e empty before). The element owns what it holds on any
+ * return. */
+frStatus fr_force_elem_read(frCfg m, int kind, const char *dflt, void *elem, frForceElem *e,
+                            frError *err);
+/* df/dx and df/dv: the implementation's op, else central differences in each component of x
+ * and v (steps FR_FORCE_DX, FR_FORCE_DV scaled by 1 + |x|, 1 + |v|). */
+#define FR_FORCE_DX 1e-7
+#define FR_FORCE_DV 1e-7
+void fr_force_deriv(const frForceElem *e, const double *x, const double *v, double *dfdx,
+                    double *dfdv);
+void fr_force_deriv_central(const frForceElem *e, const double *x, const double *v, double *dfdx,
+                            double *dfdv);
+/* e's parameters replaced by a copy of their own (e shared them with another holder); on
+ * failure e holds none. FR_ERR_NOMEM. */
+frStatus fr_force_elem_copy(frForceElem *e, frError *err);
+void fr_force_elem_free(frForceElem *e);
+
 typedef struct frSpringModel {
-  double rate;                    /* linear rate [N/m] (used when ncurve == 0) */
-  double free_length;             /* length at zero force, preload excluded [m] */
-  double preload;                 /* force added at every length, compression + [N] */
-  size_t ncurve;                  /* points of the force-deflection curve (0: linear) */
-  double curve[FR_CURVE_MAX * 2]; /* [deflection from free length m, force N] rows */
+  frForceElem e;      /* "linear" (rate), "curve" (the default with a curve key), "progressive" */
+  double free_length; /* length at zero force, preload excluded [m] */
+  double preload;     /* force added at every length, compression + [N] */
+  double rate;        /* the linear rate [N/m]; 0 where the implementation is not linear */
 } frSpringModel;
-/* Spring force, compression positive [N], at length L [m]. */
-double fr_spring_force(const frSpringModel *s, double length);
+/* Spring force, compression positive [N], at length L [m]: preload + f(free_length - L). */
+static inline double fr_spring_force(const frSpringModel *s, double length) {
+  double defl = s->free_length - length, v = 0.0, f;
+  s->e.ops->force(s->e.p, &defl, &v, &f);
+  return s->preload + f;
+}
 
 typedef struct frDamperModel {
-  size_t n;                       /* curve points */
-  double curve[FR_CURVE_MAX * 2]; /* [velocity m/s (extension +), force N] rows, v ascending */
+  frForceElem e;    /* "table": a force-velocity curve or a linear coefficient */
+  double slope_max; /* the steepest slope of its force in velocity [N s/m] (step bound) */
 } frDamperModel;
-/* Damper force, extension positive [N], at extension velocity v [m/s]; linear beyond ends. */
-double fr_damper_force(const frDamperModel *d, double v);
+/* Damper force, extension positive [N], at extension velocity v [m/s]. */
+static inline double fr_damper_force(const frDamperModel *d, double v) {
+  double x = 0.0, f;
+  d->e.ops->force(d->e.p, &x, &v, &f);
+  return f;
+}
 
 typedef struct frStopModel {
+  frForceElem e;    /* "poly": k1 d + k3 d^3 + c d' */
   double clearance; /* travel from design before contact [m] */
-  double k1;        /* linear rate [N/m] */
-  double k3;        /* cubic rate [N/m^3] */
-  double c;         /* damping when engaged [N s/m] */
 } frStopModel;
 /* Stop force [N] (>= 0) at penetration beyond the clearance, given travel [m] into the stop
  * and its rate [m/s]. */
-double fr_stop_force(const frStopModel *s, double travel, double rate);
-
-typedef struct frBushingModel {
-  double k[6]; /* stiffness x y z [N/m], rx ry rz [N m/rad], in the bushing frame */
-  double c[6]; /* damping x y z [N s/m], rx ry rz [N m s/rad] */
-} frBushingModel;
-/* Bushing load in its frame: d[6] relative displacement (translation, small rotation), w[6]
- * relative velocity; f[6] = -(K d + C w) is the load on the second body [N, N m]. */
-static inline void fr_bushing_load(const frBushingModel *b, const double d[6], const double w[6],
-                                   double f[6]) {
-  for (int k = 0; k < 6; k++)
-    f[k] = -(b->k[k] * d[k] + b->c[k] * w[k]);
+static inline double fr_stop_force(const frStopModel *s, double travel, double rate) {
+  double d = travel - s->clearance, f;
+  s->e.ops->force(s->e.p, &d, &rate, &f);
+  return f;
 }
 
+typedef struct frBushingModel {
+  frForceElem e; /* "linear" */
+  double k[6];   /* stiffness at zero deflection x y z [N/m], rx ry rz [N m/rad], in the bushing
+                    frame (the implicit share, the flexible coupling and the step bound use it) */
+  double c[6];   /* damping at zero rate x y z [N s/m], rx ry rz [N m s/rad] */
+} frBushingModel;
+/* Bushing load in its frame: d[6] relative displacement (translation, small rotation), w[6]
+ * relative velocity; f[6] is the load on the second body [N, N m]. */
+static inline void fr_bushing_load(const frBushingModel *b, const double d[6], const double w[6],
+                                   double f[6]) {
+  b->e.ops->force(b->e.p, d, w, f);
+}
+/* b a linear bushing of its k and c (set by hand). FR_ERR_NOMEM. */
+frStatus fr_bushing_linear_set(frBushingModel *b, frError *err);
+
 typedef struct frArbModel {
-  double k;   /* torsional stiffness of the bar [N m/rad] */
-  double c;   /* torsional damping [N m s/rad] */
-  double arm; /* lever arm length [m] */
+  frForceElem e; /* "torsion": a torsion bar on two lever arms */
 } frArbModel;
 /* Vertical force on the left link [N] (the right gets the opposite) for link heights dz_l,
  * dz_r relative to the chassis from design [m] and their rates [m/s]. */
-double fr_arb_force(const frArbModel *a, double dz_l, double dz_r, double vz_l, double vz_r);
+static inline double fr_arb_force(const frArbModel *a, double dz_l, double dz_r, double vz_l,
+                                  double vz_r) {
+  double x = dz_l - dz_r, v = vz_l - vz_r, f;
+  a->e.ops->force(a->e.p, &x, &v, &f);
+  return f;
+}
 
 /* Loaders of the force elements from a vehicle or corner file. */
 frStatus fr_spring_read(frCfg m, frSpringModel *s, frError *err);
@@ -79,6 +154,12 @@ frStatus fr_damper_read(frCfg m, frDamperModel *d, frError *err);
 frStatus fr_stop_read(frCfg m, frStopModel *s, frError *err);
 frStatus fr_bushing_read(frCfg m, frBushingModel *b, frError *err);
 frStatus fr_arb_read(frCfg m, frArbModel *a, frError *err);
+/* The elements' parameters of a corner (of a vehicle: its corners and bars) replaced by
+ * copies of their own after the struct was copied from another (FR_ERR_NOMEM), and freed. */
+frStatus fr_corner_forces_copy(frCornerModel *c, frError *err);
+void fr_corner_forces_free(frCornerModel *c);
+frStatus fr_vehicle_forces_copy(frVehicleModel *m, frError *err);
+void fr_vehicle_forces_free(frVehicleModel *m);
 /* Piecewise-linear curve of rows [x, y], linear beyond the ends. */
 double fr_curve_eval(const double *curve, size_t n, double x);
 /* Input check: the first column of a curve read from key ascends strictly. */
@@ -104,7 +185,6 @@ enum {
   FR_HP_ARB_LINK,
   FR_HP_COUNT
 };
-typedef struct frCornerModel frCornerModel;
 typedef struct frCornerOps {
   const char *name;                  /* template name in vehicle files */
   const char *hp_names[FR_HP_COUNT]; /* YAML key per hard point (NULL: unused) */

@@ -293,6 +293,7 @@ frStatus fr_vehicle_model_load_at(const char *path, const char *const *overrides
 void fr_vehicle_model_free(frVehicleModel *m) {
   if (!m) return;
   if (m->resolved) json_decref(m->resolved);
+  fr_vehicle_forces_free(m);
   free(m);
 }
 
@@ -302,6 +303,13 @@ frStatus fr_vehicle_model_variant(const frVehicleModel *m, int rigid_joints, int
   *out = c;
   if (!c) return fr_error_set(err, FR_ERR_NOMEM, "vehicle model: out of memory");
   memcpy(c, m, sizeof *c);
+  c->resolved = NULL;
+  frStatus st = fr_vehicle_forces_copy(c, err);
+  if (st) {
+    fr_vehicle_model_free(c);
+    *out = NULL;
+    return st;
+  }
   c->rigid_joints = rigid_joints;
   for (int a = 0; a < 2; a++)
     if (arb_off & (1 << a)) c->arb_on[a] = 0;
@@ -333,6 +341,12 @@ frStatus fr_vehicle_model_copy_with_chassis(const frVehicleModel *m, double mass
   frVehicleModel *c = malloc(sizeof *c);
   if (!c) return fr_error_set(err, FR_ERR_NOMEM, "vehicle model: out of memory");
   memcpy(c, m, sizeof *c);
+  c->resolved = NULL;
+  frStatus st = fr_vehicle_forces_copy(c, err);
+  if (st) {
+    fr_vehicle_model_free(c);
+    return st;
+  }
   c->chassis.mass = mass;
   for (int k = 0; k < 3; k++) {
     c->chassis.cg[k] = cg[k];
@@ -348,7 +362,8 @@ frStatus fr_vehicle_model_copy_with_chassis(const frVehicleModel *m, double mass
       (c->resolved && json_object_set_new(c->resolved, "chassis", ch) != 0)) {
     if (ch && !c->resolved) json_decref(ch);
     if (c->resolved) json_decref(c->resolved);
-    free(c);
+    c->resolved = NULL;
+    fr_vehicle_model_free(c);
     return fr_error_set(err, FR_ERR_NOMEM, "vehicle model: out of memory");
   }
   if (!c->resolved) json_decref(ch);

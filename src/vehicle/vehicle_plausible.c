@@ -80,7 +80,7 @@ static frStatus fr_pl_mass(const frVehicleModel *m, const frPlCorner *p, frError
 static frStatus fr_pl_sink(const frCornerModel *c, int i, const frPlCorner *p, frError *err) {
   const char *ax = fr_pl_axle[i / 2], *name = fr_corner_name(i);
   double need = p->ws; /* the push that holds the load: works whatever the margin */
-  if (c->spring.ncurve == 0 && p->span_b > 0)
+  if (c->spring.rate > 0 && p->span_b > 0)
     return fr_error_set(err, FR_ERR_INPUT,
                         "%s: vehicle.%s.spring.rate: corner %s: the spring pushes %.4g N at its "
                         "bump stop (%g mm of compression from design) against a static load of "
@@ -109,7 +109,7 @@ static frStatus fr_pl_rise(const frCornerModel *c, int i, const frPlCorner *p, f
                         "preload of at most %.4g N, found %g",
                         c->at_preload, ax, name, p->lift, 1e3 * c->rebound.clearance, p->ws,
                         fmax(0.0, c->spring.preload - excess), c->spring.preload);
-  double k = c->spring.ncurve == 0 ? c->spring.rate : 0;
+  double k = c->spring.rate;
   return fr_error_set(err, FR_ERR_INPUT,
                       "%s: vehicle.%s.spring.free_length: corner %s: the spring pushes %.4g N "
                       "at its rebound stop against a static load of about %.4g N (the corner "

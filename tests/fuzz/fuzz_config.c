@@ -165,12 +165,14 @@ static void load_file(const uint8_t *data, size_t size, const char *set, int loa
     check_file_error(fr_vehicle_model_load(fz_file, ov, &vm, &err), &err);
     fr_vehicle_model_free(vm);
   } else if (loader == 1) {
-    frCornerModel l, r;
+    frCornerModel l = {0}, r = {0};
     void *res = NULL;
     const double offset[3] = {0, 0, 0.3};
     const char *names[2] = {"FL", "FR"};
     check_file_error(fr_corner_file_load(fz_file, NULL, 0, offset, names, &l, &r, &res, &err),
                      &err);
+    fr_corner_forces_free(&l);
+    fr_corner_forces_free(&r);
     if (res) json_decref(res);
   } else if (loader == 2) {
     frScenario sc;
