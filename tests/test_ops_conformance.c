@@ -6,7 +6,9 @@
  * error of a sampled curve), and its loader refuses bad parameters at file:line:col; a tire
  * model gives height 0 and slope 0 on a flat road, a continuous effective road (slope too
  * where the model's slope is continuous), a mirror-symmetric one over a symmetric bar, and
- * bad parameters are refused. A type without a case here fails the test. */
+ * bad parameters are refused, and its effective road with a work (reused across calls in any
+ * order) is the plain one bit for bit over a road of bars, ramps and a random profile. A type
+ * without a case here fails the test. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -379,6 +381,7 @@ static void fr_check_tire(const frTireOps *ops, const frTireCase *c) {
     fr_assert_near(sr, -sl, 1e-9);
   }
   fr_road_free(road);
+  fr_tire_params_free(&p);
   /* bad parameters: the common ones and the model's own */
   for (size_t k = 0; k < sizeof fr_tire_bad_common / sizeof fr_tire_bad_common[0]; k++) {
     const frBad *b = &fr_tire_bad_common[k];
@@ -395,6 +398,71 @@ static void fr_check_tire(const frTireOps *ops, const frTireCase *c) {
     assert_int_equal(fr_tire_read_string(ops->name, c->bad[k].yaml, &p, &err), FR_ERR_INPUT);
     fr_assert_message(err.msg, "t\\.yaml", 1, key);
   }
+}
+
+/* A road of several features: bars (one skewed), a ramp up and down, a pothole and a random
+   profile over them, x in [X0, X1] on both tracks. */
+static frRoad *fr_road_mixed(void) {
+  const char *yaml[] = {"{type: bar, x: 0.5, height: 0.01, width: 0.05}",
+                        "{type: bar, x: 1.2, height: 0.02, width: 0.1, shape: trapezoidal, "
+                        "top_width: 0.04}",
+                        "{type: bar, x: 2.2, height: 0.015, width: 0.06, angle: 20}",
+                        "{type: ramp, x: 2.8, length: 0.6, height: 0.04}",
+                        "{type: ramp, x: 3.6, length: 0.4, height: -0.04}",
+                        "{type: pothole, x: 4.3, length: 0.4, depth: 0.03, edge: 0.05}",
+                        "{type: iso8608, class: D, seed: 5, bands: 40, x: -0.5, fade_in: 1, "
+                        "spacing: 0.01}"};
+  enum { NF = sizeof yaml / sizeof yaml[0] };
+  frRoadFeatureSpec f[NF];
+  frError err;
+  frRoad *road = NULL;
+  for (size_t i = 0; i < NF; i++)
+    assert_int_equal(fr_road_feature_parse(yaml[i], NULL, &f[i], &err), FR_OK);
+  assert_int_equal(fr_road_build(f, NF, HALF_TRACK, X0, X1, &road, &err), FR_OK);
+  fr_road_specs_free(f, NF);
+  return road;
+}
+
+/* The effective road with the work equals the one without, bit for bit, at x on track t. */
+static int fr_tire_work_differs(const frTireParams *p, const frRoadTrack *t, double x, void *w) {
+  double h0, s0, h1, s1;
+  p->ops->effective_road(p, t, x, &h0, &s0);
+  p->ops->effective_road_work(p, t, x, w, &h1, &s1);
+  int d = memcmp(&h0, &h1, sizeof h0) != 0 || memcmp(&s0, &s1, sizeof s0) != 0;
+  if (d)
+    printf("%s: x = %.17g: %.17g %.17g against %.17g %.17g\n", p->ops->name, x, h0, s0, h1, s1);
+  return d;
+}
+
+/* A model's work op against its plain op: one work reused over rolling sweeps forward and back
+   on both tracks, then jumps at random (over and beyond the ends, track at random), then a
+   second work started in the middle. */
+static void fr_check_tire_work(const frTireOps *ops) {
+  frTireParams p;
+  frError err;
+  if (!ops->effective_road_work) return; /* the plain op serves */
+  assert_int_equal(fr_tire_read_string(ops->name, NULL, &p, &err), FR_OK);
+  frRoad *road = fr_road_mixed();
+  void *w = fr_tire_work_new(&p), *w2 = fr_tire_work_new(&p);
+  assert_true(w != NULL && w2 != NULL);
+  int bad = 0;
+  for (int k = 0; k < 2; k++) {
+    for (double x = X0; x < X1; x += 0.0041666)
+      bad += fr_tire_work_differs(&p, &road->track[k], x, w);
+    for (double x = X1; x > X0; x -= 0.0037)
+      bad += fr_tire_work_differs(&p, &road->track[k], x, w);
+  }
+  uint64_t s = 11;
+  for (int i = 0; i < 6000; i++) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    double x = X0 - 1.0 + (X1 - X0 + 2.0) * (double)(s >> 11) / 9007199254740992.0;
+    bad += fr_tire_work_differs(&p, &road->track[(s >> 7) & 1], x, i & 1 ? w : w2);
+  }
+  assert_int_equal(bad, 0);
+  fr_tire_work_free(w);
+  fr_tire_work_free(w2);
+  fr_road_free(road);
+  fr_tire_params_free(&p);
 }
 
 static const frTireCase *fr_tire_case(const char *name) {
@@ -415,6 +483,7 @@ static void test_tire_models(void **state) {
     assert_ptr_equal(fr_tire_ops_find(ops->name), ops);
     printf("tire model %s\n", ops->name);
     fr_check_tire(ops, c);
+    fr_check_tire_work(ops);
   }
   assert_int_equal(n, NTIRE);
   assert_null(fr_tire_ops_find("ftire"));
@@ -428,6 +497,7 @@ static void test_tire_model_switch(void **state) {
   frError err;
   assert_int_equal(fr_tire_read_string("point", "ellips_order: 2", &p, &err), FR_OK);
   assert_ptr_equal(p.ops, &fr_tire_point_ops);
+  fr_tire_params_free(&p);
   assert_int_equal(fr_tire_read_string("point", "ellips_order: 0.5", &p, &err), FR_ERR_INPUT);
   fr_assert_message(err.msg, "t\\.yaml", 1, "tire\\.ellips_order");
 }

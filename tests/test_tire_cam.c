@@ -13,7 +13,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "tire_internal.h"
+#include "tire_cam.h"
 #include "vehicle_test.h"
 
 #define R0 0.3186
@@ -73,6 +73,7 @@ static void test_flat(void **state) {
   fr_assert_near(h, 0.0, 1e-15);
   fr_assert_near(s, 0.0, 1e-15);
   fr_road_free(r);
+  fr_tire_params_free(&p);
 }
 
 static void test_bar_closed_form(void **state) {
@@ -85,6 +86,7 @@ static void test_bar_closed_form(void **state) {
     fr_assert_near(got, fr_cam_on_box(xc, xa, xb, 0.01), 1e-12);
   }
   fr_road_free(r);
+  fr_tire_params_free(&p);
 }
 
 static void test_pulse_smooth_and_long(void **state) {
@@ -107,6 +109,7 @@ static void test_pulse_smooth_and_long(void **state) {
   printf("pulse length (h > 1 mm) %.4f m, bar 0.010 m, contact length %.4f m\n", len, two_a);
   assert_true(len > 0.01 + 1.0 * two_a && len < 0.01 + 1.6 * two_a);
   fr_road_free(r);
+  fr_tire_params_free(&p);
 }
 
 static frRoad *fr_road_of(const char *spec, double x0, double x1) {
@@ -121,7 +124,7 @@ static frRoad *fr_road_of(const char *spec, double x0, double x1) {
 
 /* The effective road with the work equals the one without, bit for bit, at x: counts the
    differences. */
-static int fr_work_differs(const frTireParams *p, const frRoadTrack *t, double x, frTireWork *w) {
+static int fr_work_differs(const frTireParams *p, const frRoadTrack *t, double x, void *w) {
   double h0, s0, h1, s1;
   p->ops->effective_road(p, t, x, &h0, &s0);
   p->ops->effective_road_work(p, t, x, w, &h1, &s1);
@@ -138,25 +141,28 @@ static void fr_check_work(const char *cam, const frRoad *r, double x0, double x1
     frDoc *doc = NULL;
     frError err;
     assert_int_equal(fr_doc_read_string("t.yaml", NULL, cam, strlen(cam), &doc, &err), FR_OK);
+    fr_tire_params_free(&p);
     assert_int_equal(fr_tire_read(fr_doc_root(doc), &p, &err), FR_OK);
     fr_doc_free(doc);
   }
-  frTireWork w;
-  memset(&w, 0, sizeof w);
+  void *w = fr_tire_work_new(&p);
+  assert_non_null(w);
   int bad = 0;
   for (int k = 0; k < 2; k++)
     for (double x = x0; x < x1; x += 0.0041666)
-      bad += fr_work_differs(&p, &r->track[k], x, &w);
+      bad += fr_work_differs(&p, &r->track[k], x, w);
   unsigned long long s = 7;
   for (int i = 0; i < 4000; i++) {
     s = s * 6364136223846793005ULL + 1442695040888963407ULL;
     double x = x0 - 1.0 + (x1 - x0 + 2.0) * (double)(s >> 11) / 9007199254740992.0;
-    bad += fr_work_differs(&p, &r->track[i & 1], x, &w);
+    bad += fr_work_differs(&p, &r->track[i & 1], x, w);
   }
   const double odd[] = {NAN, INFINITY, -INFINITY, -1e300, 1e300};
   for (size_t i = 0; i < sizeof odd / sizeof *odd; i++)
-    bad += fr_work_differs(&p, &r->track[0], odd[i], &w);
+    bad += fr_work_differs(&p, &r->track[0], odd[i], w);
   assert_int_equal(bad, 0);
+  fr_tire_work_free(w);
+  fr_tire_params_free(&p);
 }
 
 static void test_work_bit_identical(void **state) {

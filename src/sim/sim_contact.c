@@ -12,7 +12,7 @@ frStatus fr_stage_contact(frVehicle *v, const frStepArgs *a, frError *err) {
     const frRoadTrack *t = &a->road->track[c->side > 0 ? FR_TRACK_LEFT : FR_TRACK_RIGHT];
     const frTireOps *ops = c->tire.ops;
     if (ops->effective_road_work)
-      ops->effective_road_work(&c->tire, t, p[0] + v->d.road_shift, &v->d.c[i].contact,
+      ops->effective_road_work(&c->tire, t, p[0] + v->d.road_shift, v->d.c[i].contact,
                                &o->road_height, &o->road_slope);
     else
       ops->effective_road(&c->tire, t, p[0] + v->d.road_shift, &o->road_height, &o->road_slope);

@@ -7,7 +7,7 @@
  * cam lift is maximised in closed form. */
 #include <math.h>
 
-#include "tire_internal.h"
+#include "tire_cam.h"
 
 /* Lift of the cam's lower contour above its lowest point at offset u [m]. */
 static double fr_cam_lift(const frTireCam *c, double u) {
@@ -63,7 +63,7 @@ static double fr_cam_segment_bound(const frTireCam *c, const frRoadTrack *t, siz
  * below the best so far cannot win (the lift is >= 0) and is skipped, which leaves the
  * maximum exactly as the full scan gives it. */
 double fr_cam_height(const frTireParams *p, const frRoadTrack *t, double xc) {
-  const frTireCam *c = &p->contact.cam;
+  const frTireCam *c = p->contact;
   double lo = xc - c->a_e, hi = xc + c->a_e;
   size_t i = fr_road_segment(t, lo), ic = fr_road_segment(t, xc);
   double best = t->n > 1 && t->x[ic] < hi ? fr_cam_segment(c, t, ic, xc, lo, hi) : -1e300;
@@ -169,7 +169,7 @@ static double fr_cam_piece_height(const frTireCam *c, const frCamPiece *p, doubl
  * is no higher than the best so far. The maximum does not depend on the order. */
 double fr_cam_height_work(const frTireParams *p, const frRoadTrack *t, double xc, size_t hint[3],
                           frTireCamWork *w) {
-  const frTireCam *c = &p->contact.cam;
+  const frTireCam *c = p->contact;
   if (t->n < 2 || !isfinite(xc)) return fr_cam_height(p, t, xc);
   double lo = xc - c->a_e, hi = xc + c->a_e;
   size_t i0 = fr_cam_seek(t, lo, &hint[0]), ic = fr_cam_seek(t, xc, &hint[1]);
@@ -201,17 +201,18 @@ double fr_cam_height_work(const frTireParams *p, const frRoadTrack *t, double xc
 
 static void fr_cam_effective(const frTireParams *p, const frRoadTrack *t, double x, double *height,
                              double *slope) {
-  const frTireCam *c = &p->contact.cam;
+  const frTireCam *c = p->contact;
   double wf = fr_cam_height(p, t, x + 0.5 * c->l_s), wr = fr_cam_height(p, t, x - 0.5 * c->l_s);
   *height = 0.5 * (wf + wr);
   *slope = (wf - wr) / c->l_s;
 }
 
-static void fr_cam_effective_work(const frTireParams *p, const frRoadTrack *t, double x,
-                                  frTireWork *w, double *height, double *slope) {
-  const frTireCam *c = &p->contact.cam;
-  double wf = fr_cam_height_work(p, t, x + 0.5 * c->l_s, w->cam.hint[0], &w->cam);
-  double wr = fr_cam_height_work(p, t, x - 0.5 * c->l_s, w->cam.hint[1], &w->cam);
+static void fr_cam_effective_work(const frTireParams *p, const frRoadTrack *t, double x, void *work,
+                                  double *height, double *slope) {
+  const frTireCam *c = p->contact;
+  frTireCamWork *w = work;
+  double wf = fr_cam_height_work(p, t, x + 0.5 * c->l_s, w->hint[0], w);
+  double wr = fr_cam_height_work(p, t, x - 0.5 * c->l_s, w->hint[1], w);
   *height = 0.5 * (wf + wr);
   *slope = (wf - wr) / c->l_s;
 }
@@ -229,7 +230,7 @@ static void fr_cam_table(frTireCam *c) {
 
 /* The cam geometry from the ELLIPS_* factors and the contact length at the nominal load. */
 static frStatus fr_cam_read(frCfg m, frTireParams *p, frError *err) {
-  frTireCam *c = &p->contact.cam;
+  frTireCam *c = p->contact;
   c->shift = 0.8328, c->length = 1.4634, c->height = 0.9551, c->order = 1.5257;
   frStatus st;
   if ((st = fr_cfg_real(m, "ellips_shift", FR_OPTIONAL, FR_BOUND_POS, &c->shift, err)) ||
@@ -248,6 +249,8 @@ static frStatus fr_cam_read(frCfg m, frTireParams *p, frError *err) {
 }
 
 const frTireOps fr_tire_cam_ops = {.name = "cam",
+                                   .size = sizeof(frTireCam),
+                                   .work_size = sizeof(frTireCamWork),
                                    .read = fr_cam_read,
                                    .effective_road = fr_cam_effective,
                                    .effective_road_work = fr_cam_effective_work};

@@ -1,6 +1,7 @@
 /* Tires: the vertical contact models behind their table of operations (each model's own
- * parameters touched only by its file, tire_<model>.c), the registry of all models, and the
- * tire force element with its relaxation state (tire_model.c). Not part of the public API. */
+ * parameters and work behind pointers, their types in its own file, tire_<model>.c), the
+ * registry of all models, and the tire force element with its relaxation state
+ * (tire_model.c). Not part of the public API. */
 #ifndef FLEXRIDE_TIRE_INTERNAL_H
 #define FLEXRIDE_TIRE_INTERNAL_H
 
@@ -9,90 +10,58 @@
 
 typedef struct frTireParams frTireParams;
 
-/* Nodes of the cam's lift table, at v = k / FR_CAM_TABLE of the half-length. */
-#define FR_CAM_TABLE 128
-
-/* Parameters of the tandem elliptical cam (tire_cam.c only). */
-typedef struct frTireCam {
-  double shift, length, height, order; /* MF-Swift ELLIPS_SHIFT, _LENGTH, _HEIGHT, _ORDER [-] */
-  double a_e, b_e, c_e, l_s;           /* derived: ellipse half-length, height [m], order [-], cam
-                                          spacing [m] */
-  double inv_a;                        /* 1 / a_e [1/m] */
-  double lift[FR_CAM_TABLE];           /* lift at the nodes [m] */
-  double lift_dv[FR_CAM_TABLE];        /* its derivative in v there [m] */
-} frTireCam;
-
-/* A contact model's own parameters: the member of the model in ops, which only its ops touch
- * (the tire parameters stay a flat value, copied left to right and saved with the model). */
-typedef union frTireContact {
-  frTireCam cam; /* "cam" */
-} frTireContact;
-
-/* Slots of the cam's cache of slope points (by segment index). */
-#define FR_CAM_SLOTS 64
-
-/* Work of the cam for one tire over a run: hints and a cache, no state: the effective road
- * is the same bit for bit whatever they hold (all zero is valid). */
-typedef struct frTireCamSlot {
-  double g;    /* slope of a segment [-] (the key) */
-  double u;    /* offset where the contour has slope g [m] */
-  double lift; /* lift there [m] */
-} frTireCamSlot;
-typedef struct frTireCamWork {
-  size_t hint[2][3]; /* per cam (front, rear): segment last found at the contour's start, centre,
-                        end */
-  frTireCamSlot slot[FR_CAM_SLOTS]; /* by segment index */
-} frTireCamWork;
-
-/* A contact model's work for one tire over a run (in the vehicle's data, never in the model). */
-typedef union frTireWork {
-  frTireCamWork cam; /* "cam" */
-} frTireWork;
-
-/* A vertical contact model. */
+/* A vertical contact model. Its own parameters (size bytes of plain data: a copy is a memcpy)
+ * hang behind p->contact, allocated by the loader, owned by the holder of the parameters and
+ * freed with it; its work for one tire (work_size bytes of hints and caches, no state: all
+ * zero is valid) is the host's (fr_tire_work_new). */
 typedef struct frTireOps {
   const char *name; /* "model:" in a tire mapping */
-  /* optional: read the model's own keys of tire mapping m into p->contact, after the common
-     parameters; file:line:col errors. NULL: the model has no keys of its own. */
+  size_t size;      /* bytes of its parameters (0: none) */
+  size_t work_size; /* bytes of its work for one tire (0: none) */
+  /* optional: read the model's own keys of tire mapping m into p->contact (size bytes,
+     zeroed), after the common parameters; file:line:col errors. NULL: no keys of its own. */
   frStatus (*read)(frCfg m, frTireParams *p, frError *err);
   /* Effective road under the tire: height [m] and slope dz/dx [-] at wheel centre x [m]. */
   void (*effective_road)(const frTireParams *p, const frRoadTrack *t, double x, double *height,
                          double *slope);
   /* optional: effective_road with the tire's work w (hints, caches), the same result bit for
      bit. NULL: effective_road. */
-  void (*effective_road_work)(const frTireParams *p, const frRoadTrack *t, double x, frTireWork *w,
+  void (*effective_road_work)(const frTireParams *p, const frRoadTrack *t, double x, void *w,
                               double *height, double *slope);
 } frTireOps;
 extern const frTireOps fr_tire_cam_ops, fr_tire_point_ops;
 /* Every contact model, NULL-terminated: the tire loader and the conformance test use it. */
 extern const frTireOps *const fr_tire_models[];
 const frTireOps *fr_tire_ops_find(const char *name);
-/* Height of the lowest point of one elliptical cam centred at xc on the track [m]. */
-double fr_cam_height(const frTireParams *p, const frRoadTrack *t, double xc);
-/* The same with the work w and the cam's segment hints hint[3] (bit for bit). */
-double fr_cam_height_work(const frTireParams *p, const frRoadTrack *t, double xc, size_t hint[3],
-                          frTireCamWork *w);
 
 struct frTireParams {
-  const frTireOps *ops;  /* vertical contact model */
-  double r0;             /* unloaded radius [m] */
-  double cz;             /* vertical stiffness [N/m] */
-  double kz;             /* vertical damping [N s/m] */
-  double width;          /* section width [m] */
-  double fz_nom;         /* nominal load [N] (contact length) */
-  double q_ra1, q_ra2;   /* contact half-length a = r0 (q_ra2 rho/r0 + q_ra1 sqrt(rho/r0)) [-] */
-  frTireContact contact; /* the contact model's own parameters */
-  double c_kappa;        /* longitudinal slip stiffness [N] */
-  double c_alpha;        /* cornering stiffness [N/rad] */
-  double sigma_x;        /* longitudinal relaxation length [m] */
-  double sigma_y;        /* lateral relaxation length [m] */
-  double c_x, c_y;       /* carcass damping, longitudinal and lateral [N s/m] */
-  double mu;             /* friction coefficient [-] */
-  double f_rr;           /* rolling resistance coefficient [-] */
+  const frTireOps *ops; /* vertical contact model */
+  double r0;            /* unloaded radius [m] */
+  double cz;            /* vertical stiffness [N/m] */
+  double kz;            /* vertical damping [N s/m] */
+  double width;         /* section width [m] */
+  double fz_nom;        /* nominal load [N] (contact length) */
+  double q_ra1, q_ra2;  /* contact half-length a = r0 (q_ra2 rho/r0 + q_ra1 sqrt(rho/r0)) [-] */
+  void *contact;        /* the contact model's own parameters (ops->size bytes), owned */
+  double c_kappa;       /* longitudinal slip stiffness [N] */
+  double c_alpha;       /* cornering stiffness [N/rad] */
+  double sigma_x;       /* longitudinal relaxation length [m] */
+  double sigma_y;       /* lateral relaxation length [m] */
+  double c_x, c_y;      /* carcass damping, longitudinal and lateral [N s/m] */
+  double mu;            /* friction coefficient [-] */
+  double f_rr;          /* rolling resistance coefficient [-] */
 };
 /* Read a "tire:" mapping (defaults: MF-Swift 205/60R15), the contact model by "model:" from
- * the registry (default cam). */
+ * the registry (default cam); p->contact allocated on success only (free it with
+ * fr_tire_params_free). */
 frStatus fr_tire_read(frCfg m, frTireParams *p, frError *err);
+/* p's contact parameters replaced by a copy of their own (p was copied from another holder);
+ * on failure p holds none. FR_ERR_NOMEM. */
+frStatus fr_tire_params_copy(frTireParams *p, frError *err);
+void fr_tire_params_free(frTireParams *p);
+/* A zeroed work of p's contact model for one tire (NULL: out of memory), and its release. */
+void *fr_tire_work_new(const frTireParams *p);
+void fr_tire_work_free(void *w);
 /* Half contact length [m] at deflection rho [m]. */
 double fr_tire_half_length(const frTireParams *p, double rho);
 

@@ -5,6 +5,7 @@
  * = -V_s, integrated exactly over a step) through the carcass spring C/sigma and an optional
  * carcass damper, friction-limited; rolling resistance as a moment on the wheel spin. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "flexbody/fb_math.h"
@@ -88,17 +89,57 @@ void fr_tire_force(const frTireParams *p, const frTireIn *in, double h, frTireSt
 }
 
 /* The contact model's own keys: every model's are read and checked, the chosen model's kept
- * (so a file switches model by its "model:" key alone). */
+ * (so a file switches model by its "model:" key alone). p->contact set on success only. */
 static frStatus fr_tire_contact_read(frCfg m, frTireParams *p, frError *err) {
+  void *keep = NULL;
+  p->contact = NULL;
   for (size_t i = 0; fr_tire_models[i]; i++) {
     const frTireOps *o = fr_tire_models[i];
+    if (!o->read && o != p->ops) continue;
     frTireParams other = *p;
     other.ops = o;
-    frStatus st = o->read ? o->read(m, o == p->ops ? p : &other, err) : FR_OK;
-    if (st != FR_OK) return st;
+    other.contact = calloc(1, o->size ? o->size : 1);
+    if (!other.contact) {
+      free(keep);
+      return fr_error_set(err, FR_ERR_NOMEM, "tire: out of memory");
+    }
+    frStatus st = o->read ? o->read(m, &other, err) : FR_OK;
+    if (st != FR_OK) {
+      free(other.contact);
+      free(keep);
+      return st;
+    }
+    if (o == p->ops)
+      keep = other.contact;
+    else
+      free(other.contact);
   }
+  p->contact = keep;
   return FR_OK;
 }
+
+frStatus fr_tire_params_copy(frTireParams *p, frError *err) {
+  if (!p->contact) return FR_OK;
+  void *c = malloc(p->ops->size ? p->ops->size : 1);
+  if (!c) {
+    p->contact = NULL;
+    return fr_error_set(err, FR_ERR_NOMEM, "tire: out of memory");
+  }
+  memcpy(c, p->contact, p->ops->size);
+  p->contact = c;
+  return FR_OK;
+}
+
+void fr_tire_params_free(frTireParams *p) {
+  free(p->contact);
+  p->contact = NULL;
+}
+
+void *fr_tire_work_new(const frTireParams *p) {
+  return calloc(1, p->ops && p->ops->work_size ? p->ops->work_size : 1);
+}
+
+void fr_tire_work_free(void *w) { free(w); }
 
 /* Tire parameters from a "tire:" mapping; defaults follow the MF-Swift 205/60R15 set. */
 frStatus fr_tire_read(frCfg m, frTireParams *p, frError *err) {
@@ -109,7 +150,7 @@ frStatus fr_tire_read(frCfg m, frTireParams *p, frError *err) {
   models[nm] = NULL;
   int model = 0;
   frStatus st = FR_OK;
-  memset(&p->contact, 0, sizeof p->contact);
+  p->contact = NULL;
   p->kz = 150.0, p->width = 0.205, p->fz_nom = 4000.0, p->q_ra1 = 0.6715, p->q_ra2 = 0.7308;
   p->c_kappa = 1.0e5, p->c_alpha = 8.0e4, p->sigma_x = 0.15;
   p->sigma_y = 0.4, p->mu = 1.0, p->f_rr = 0.01, p->c_x = 0.0, p->c_y = 0.0;

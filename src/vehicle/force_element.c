@@ -7,9 +7,8 @@
 #include "vehicle_internal.h"
 
 const frForceOps *const fr_force_models[] = {
-    &fr_spring_linear_ops, &fr_spring_curve_ops,   &fr_spring_progressive_ops,
-    &fr_damper_table_ops,  &fr_stop_poly_ops,      &fr_bushing_linear_ops,
-    &fr_arb_torsion_ops,   NULL};
+    &fr_spring_linear_ops, &fr_spring_curve_ops,   &fr_spring_progressive_ops, &fr_damper_table_ops,
+    &fr_stop_poly_ops,     &fr_bushing_linear_ops, &fr_arb_torsion_ops,        NULL};
 
 #define FR_FORCE_MODELS_MAX 16
 
@@ -105,6 +104,9 @@ frStatus fr_corner_forces_copy(frCornerModel *c, frError *err) {
     else
       e[i]->p = NULL, e[i]->ops = NULL;
   }
+  /* and the tire's contact parameters */
+  if (st == FR_OK) return fr_tire_params_copy(&c->tire, err);
+  c->tire.contact = NULL;
   return st;
 }
 
@@ -113,6 +115,7 @@ void fr_corner_forces_free(frCornerModel *c) {
   int n = fr_corner_elems(c, e);
   for (int i = 0; i < n; i++)
     fr_force_elem_free(e[i]);
+  fr_tire_params_free(&c->tire);
 }
 
 frStatus fr_vehicle_forces_copy(frVehicleModel *m, frError *err) {

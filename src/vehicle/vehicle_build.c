@@ -274,6 +274,11 @@ frStatus fr_vehicle_build(const frVehicleModel *m, dWorldID world, const double 
   if (offset) memcpy(v->geo.offset, offset, sizeof v->geo.offset);
   v->point_fn = fr_vehicle_rigid_point;
   v->d.damper_scale = 1.0;
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    if (!(v->d.c[i].contact = fr_tire_work_new(&m->corner[i].tire))) {
+      fr_vehicle_destroy(v);
+      return fr_error_set(err, FR_ERR_NOMEM, "vehicle: out of memory");
+    }
   v->body[FR_BODY_CHASSIS] = fr_make_body(world, &m->chassis, v->geo.offset);
   for (int i = 0; i < FR_CORNER_COUNT; i++)
     if (fr_corner_on(m, i)) fr_corner_build(v, i, v->geo.offset);
@@ -301,6 +306,8 @@ void fr_vehicle_destroy(frVehicle *v) {
   for (int k = FR_BODY_COUNT - 1; k >= 0; k--)
     if (v->body[k]) dBodyDestroy(v->body[k]);
   fb_modal_body_free(v->flex.mb);
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    fr_tire_work_free(v->d.c[i].contact);
   free(v);
 }
 

@@ -154,8 +154,9 @@ frStatus fr_damper_read(frCfg m, frDamperModel *d, frError *err);
 frStatus fr_stop_read(frCfg m, frStopModel *s, frError *err);
 frStatus fr_bushing_read(frCfg m, frBushingModel *b, frError *err);
 frStatus fr_arb_read(frCfg m, frArbModel *a, frError *err);
-/* The elements' parameters of a corner (of a vehicle: its corners and bars) replaced by
- * copies of their own after the struct was copied from another (FR_ERR_NOMEM), and freed. */
+/* The elements' parameters of a corner, its tire's contact parameters included (of a vehicle:
+ * its corners and bars), replaced by copies of their own after the struct was copied from
+ * another (FR_ERR_NOMEM), and freed. */
 frStatus fr_corner_forces_copy(frCornerModel *c, frError *err);
 void fr_corner_forces_free(frCornerModel *c);
 frStatus fr_vehicle_forces_copy(frVehicleModel *m, frError *err);
@@ -449,7 +450,7 @@ typedef struct frCornerData {
   frAttachWrench w_mount;  /* top mount's load on the chassis (body side) */
   frAttachWrench w_lca[2]; /* lower-arm bushings' loads on the chassis (front, rear pivot) */
   frAttachWrench w_tire;   /* tire's load on the knuckle at the wheel centre */
-  frTireWork contact;      /* the contact model's hints and caches (not state) */
+  void *contact;           /* the contact model's work: hints and caches (not state) */
   struct {                 /* the arm bushings' implicit share at step h (a cache, not state) */
     double h;              /*   the step it holds (0: none) */
     double M[2][3][3];     /* each pivot's load change per torque about the ball, chassis frame */
