@@ -19,13 +19,13 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "vehicle_test.h"
 #include "force_test.h"
+#include "vehicle_test.h"
 
 #define NSAMPLE 4000
-#define STEP 1e-10      /* across which the force is continuous [m, m/s] */
-#define JUMP_TOL 1e-3   /* largest force change across 2 STEP [N] (slopes to 5e6 N/m) */
-#define DERIV_TOL 1e-6  /* derivative op against central differences, relative to 1 + |df| */
+#define STEP 1e-10     /* across which the force is continuous [m, m/s] */
+#define JUMP_TOL 1e-3  /* largest force change across 2 STEP [N] (slopes to 5e6 N/m) */
+#define DERIV_TOL 1e-6 /* derivative op against central differences, relative to 1 + |df| */
 #define NBAD 4
 
 typedef struct frBad {
@@ -36,9 +36,9 @@ typedef struct frBad {
 typedef struct frForceCase {
   int kind;
   const char *name;
-  const char *yaml;     /* a representative instance, its model named */
-  double x_max, v_max;  /* sampled deflections and rates: within +- these */
-  frBad bad[NBAD];      /* ended by a NULL yaml */
+  const char *yaml;    /* a representative instance, its model named */
+  double x_max, v_max; /* sampled deflections and rates: within +- these */
+  frBad bad[NBAD];     /* ended by a NULL yaml */
 } frForceCase;
 
 static const frForceCase fr_cases[] = {
@@ -130,7 +130,8 @@ static frForceElem *fr_elem_of(frAnyElem *a, int kind) {
 
 static void fr_assert_message(const char *msg, const char *key) {
   char pattern[256];
-  snprintf(pattern, sizeof pattern, "^f\\.yaml:1:[0-9]+: e\\.%s: expected .+", key); /* key: a regex */
+  snprintf(pattern, sizeof pattern, "^f\\.yaml:1:[0-9]+: e\\.%s: expected .+",
+           key); /* key: a regex */
   regex_t re;
   assert_int_equal(regcomp(&re, pattern, REG_EXTENDED | REG_NOSUB), 0);
   int ok = regexec(&re, msg, 0, NULL, 0) == 0;
@@ -240,8 +241,7 @@ static void fr_check_case(const frForceOps *ops, const frForceCase *c) {
   fr_force_elem_free(e);
   /* bad values, and a model the kind has not */
   for (size_t k = 0; k < NBAD && c->bad[k].yaml; k++) {
-    assert_int_equal(fr_force_test_read(c->kind, c->bad[k].yaml, &a, sizeof a, &err),
-                     FR_ERR_INPUT);
+    assert_int_equal(fr_force_test_read(c->kind, c->bad[k].yaml, &a, sizeof a, &err), FR_ERR_INPUT);
     fr_assert_message(err.msg, c->bad[k].key);
     fr_force_elem_free(fr_elem_of(&a, c->kind));
   }

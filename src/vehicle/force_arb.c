@@ -32,11 +32,10 @@ static void fr_arb_torsion_deriv(const void *p, const double *x, const double *v
   *dfdx = -a->k / (a->arm * a->arm), *dfdv = -a->c / (a->arm * a->arm);
 }
 
-const frForceOps fr_arb_torsion_ops = {"torsion",
-                                       FR_FORCE_ARB,
-                                       1,
-                                       sizeof(frArbTorsion),
-                                       fr_arb_torsion_read,
-                                       fr_arb_torsion_force,
-                                       fr_arb_torsion_deriv,
-                                       NULL};
+const frForceOps fr_arb_torsion_ops = {.name = "torsion",
+                                       .kind = FR_FORCE_ARB,
+                                       .dim = 1,
+                                       .size = sizeof(frArbTorsion),
+                                       .read = fr_arb_torsion_read,
+                                       .force = fr_arb_torsion_force,
+                                       .deriv = fr_arb_torsion_deriv};

@@ -45,14 +45,13 @@ static void fr_bushing_linear_deriv(const void *p, const double *d, const double
     dfdx[7 * k] = -b->k[k], dfdv[7 * k] = -b->c[k];
 }
 
-const frForceOps fr_bushing_linear_ops = {"linear",
-                                          FR_FORCE_BUSHING,
-                                          6,
-                                          sizeof(frBushingLinear),
-                                          fr_bushing_linear_read,
-                                          fr_bushing_linear_force,
-                                          fr_bushing_linear_deriv,
-                                          NULL};
+const frForceOps fr_bushing_linear_ops = {.name = "linear",
+                                          .kind = FR_FORCE_BUSHING,
+                                          .dim = 6,
+                                          .size = sizeof(frBushingLinear),
+                                          .read = fr_bushing_linear_read,
+                                          .force = fr_bushing_linear_force,
+                                          .deriv = fr_bushing_linear_deriv};
 
 frStatus fr_bushing_linear_set(frBushingModel *b, frError *err) {
   frBushingLinear *p = malloc(sizeof *p);

@@ -56,11 +56,9 @@ static void fr_damper_table_force(const void *p, const double *x, const double *
   *f = fr_curve_eval(d->curve, d->n, *v);
 }
 
-const frForceOps fr_damper_table_ops = {"table",
-                                        FR_FORCE_DAMPER,
-                                        1,
-                                        sizeof(frDamperTable),
-                                        fr_damper_table_read,
-                                        fr_damper_table_force,
-                                        NULL,
-                                        NULL};
+const frForceOps fr_damper_table_ops = {.name = "table",
+                                        .kind = FR_FORCE_DAMPER,
+                                        .dim = 1,
+                                        .size = sizeof(frDamperTable),
+                                        .read = fr_damper_table_read,
+                                        .force = fr_damper_table_force};

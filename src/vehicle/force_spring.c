@@ -44,11 +44,10 @@ static void fr_spring_linear_deriv(const void *p, const double *x, const double 
   *dfdx = ((const frSpringLinear *)p)->rate, *dfdv = 0.0;
 }
 
-const frForceOps fr_spring_linear_ops = {"linear",
-                                         FR_FORCE_SPRING,
-                                         1,
-                                         sizeof(frSpringLinear),
-                                         fr_spring_linear_read,
-                                         fr_spring_linear_force,
-                                         fr_spring_linear_deriv,
-                                         NULL};
+const frForceOps fr_spring_linear_ops = {.name = "linear",
+                                         .kind = FR_FORCE_SPRING,
+                                         .dim = 1,
+                                         .size = sizeof(frSpringLinear),
+                                         .read = fr_spring_linear_read,
+                                         .force = fr_spring_linear_force,
+                                         .deriv = fr_spring_linear_deriv};

@@ -31,6 +31,9 @@ static void fr_spring_curve_force(const void *p, const double *x, const double *
   *f = fr_curve_eval(s->curve, s->n, *x);
 }
 
-const frForceOps fr_spring_curve_ops = {
-    "curve", FR_FORCE_SPRING, 1, sizeof(frSpringCurve), fr_spring_curve_read,
-    fr_spring_curve_force, NULL, NULL};
+const frForceOps fr_spring_curve_ops = {.name = "curve",
+                                        .kind = FR_FORCE_SPRING,
+                                        .dim = 1,
+                                        .size = sizeof(frSpringCurve),
+                                        .read = fr_spring_curve_read,
+                                        .force = fr_spring_curve_force};

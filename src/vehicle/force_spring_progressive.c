@@ -44,11 +44,11 @@ static void fr_spring_progressive_deriv(const void *p, const double *x, const do
   *dfdx = s->k0 + (s->k1 - s->k0) * fabs(*x) / s->x1, *dfdv = 0.0;
 }
 
-const frForceOps fr_spring_progressive_ops = {"progressive",
-                                              FR_FORCE_SPRING,
-                                              1,
-                                              sizeof(frSpringProgressive),
-                                              fr_spring_progressive_read,
-                                              fr_spring_progressive_force,
-                                              fr_spring_progressive_deriv,
-                                              fr_spring_progressive_check};
+const frForceOps fr_spring_progressive_ops = {.name = "progressive",
+                                              .kind = FR_FORCE_SPRING,
+                                              .dim = 1,
+                                              .size = sizeof(frSpringProgressive),
+                                              .read = fr_spring_progressive_read,
+                                              .force = fr_spring_progressive_force,
+                                              .deriv = fr_spring_progressive_deriv,
+                                              .check = fr_spring_progressive_check};

@@ -40,11 +40,10 @@ static void fr_stop_poly_deriv(const void *p, const double *x, const double *v, 
   *dfdv = on ? s->c : 0.0;
 }
 
-const frForceOps fr_stop_poly_ops = {"poly",
-                                     FR_FORCE_STOP,
-                                     1,
-                                     sizeof(frStopPoly),
-                                     fr_stop_poly_read,
-                                     fr_stop_poly_force,
-                                     fr_stop_poly_deriv,
-                                     NULL};
+const frForceOps fr_stop_poly_ops = {.name = "poly",
+                                     .kind = FR_FORCE_STOP,
+                                     .dim = 1,
+                                     .size = sizeof(frStopPoly),
+                                     .read = fr_stop_poly_read,
+                                     .force = fr_stop_poly_force,
+                                     .deriv = fr_stop_poly_deriv};
