@@ -214,6 +214,10 @@ fr_add_cli_test(NAME cli_run_one_axle_vehicle EXPECT_EXIT 2
 # flexride modes / frf on the sedan body: outputs, exit codes, no output on bad input.
 add_test(NAME cli_body COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# the strut mounts of modes / frf: a vehicle file's body.mounts, else the deck's 9001-9004 with
+# a warning, else refused.
+add_test(NAME cli_body_mounts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_mounts.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # flexride run with the tie rods, toe links and anti-roll bars on body nodes
 # (vehicles/sedan_flex_links.yaml): the runs complete, the loads deflect the body at their
 # nodes with their sign; the deck is its generator's output.

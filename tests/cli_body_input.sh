@@ -55,13 +55,13 @@ expect 2 "modes: --modes: expected at most 3 modes \(frame.bdf has 24 DOF, 15 wi
 "$fr" modes frame.bdf --method cb --interface 1,2 --modes 3 -q --out cb3 || fail "cb with 3 fixed-interface modes"
 # 15 DOF with mass: --modes 12 gave three modes at 0.5-0.7 GHz with max |Phi'M Phi - I| = 1, exit 0
 expect 2 "modes: --modes: expected at most 9 modes" modes frame.bdf --modes 10
-expect 2 "modes: --residual-vector needs --interface \(frame.bdf has no nodes 9001-9004\)" modes frame.bdf --modes 4 --residual-vector
+expect 2 "modes: --residual-vector needs --interface or --vehicle \(the strut mounts: frame.bdf has no nodes 9001-9004\)" modes frame.bdf --modes 4 --residual-vector
 expect 2 "--scale: stiffness scaling: no \\\$GROUP named 'NOPE' in frame.bdf" modes frame.bdf --modes 4 --scale NOPE=2
-expect 2 "frf: --preset ipi: expected grids of frame.bdf, found node 9001" frf frame.bdf --modes 4 --preset ipi
+expect 2 "frf: --preset needs --vehicle \(the strut mounts: frame.bdf has 0 of the nodes 9001-9004\)" frf frame.bdf --modes 4 --preset ipi
 expect 2 "frf: --output: expected grids of frame.bdf, found node 777" frf frame.bdf --modes 4 --input 1:z --output 3:z,777:x
 expect 2 "frf: --input: expected grids of frame.bdf, found node 5" frf frame.bdf --modes 4 --input 5:z --output 3:z
 expect 2 "frf: --modes \(default 40\): expected at most 9 modes" frf frame.bdf --input 1:z --output 3:z
-expect 2 "frf: --method cb \(interface 9001-9004\): expected grids of frame.bdf, found node 9001" frf frame.bdf --modes 4 --input 1:z --output 3:z --method cb
+expect 2 "frf: --method cb needs --vehicle \(the strut mounts: frame.bdf has 0 of the nodes 9001-9004\)" frf frame.bdf --modes 4 --input 1:z --output 3:z --method cb
 expect 2 "frf: --range, --step: expected at most 100000 frequencies" frf frame.bdf --modes 4 --input 1:z --output 3:z --range 1:1000 --step 0.001
 
 # files that cannot be read are bad input (exit 2), named

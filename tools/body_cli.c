@@ -1,5 +1,6 @@
 /* Shared command-line handling of a flexible body: the --scale and --constrained options,
- * node id lists, and loading deck -> free-free FE model. */
+ * node id lists, loading deck -> free-free FE model, and the body's mount nodes (from a
+ * vehicle file, else the deck's default numbering). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -118,4 +119,38 @@ frStatus fr_body_cli_check_modes(const char *cmd, const char *what, const frBody
                       "%s: %s: expected at most %zu modes (%s has %zu DOF, %zu with mass%s, %zu "
                       "rigid-body modes), found %zu",
                       cmd, what, most, b->path, fe->n, nmass, ifc_note, nrigid, nmodes);
+}
+
+frStatus fr_body_cli_vehicle(const char *cmd, const char *vehicle, const frBodyCli *b,
+                             const fbFeModel *fe, int nodes[FR_BODY_NODE_MAX], size_t *nnode,
+                             frError *err) {
+  frVehicleModel *vm = NULL;
+  *nnode = 0;
+  frStatus st = fr_vehicle_model_load(vehicle, NULL, &vm, err);
+  if (st != FR_OK) return st;
+  uint64_t sum = fr_vehicle_model_body_checksum(vm);
+  size_t n = fr_vehicle_model_body_nodes(vm, nodes);
+  fr_vehicle_model_free(vm);
+  if (sum != fe->checksum)
+    return fr_error_set(err, FR_ERR_USAGE,
+                        "%s: --vehicle: expected a vehicle whose body model is %s (deck "
+                        "checksum %016llx), found %s with %s",
+                        cmd, b->path, (unsigned long long)fe->checksum, vehicle,
+                        sum ? "another body" : "no body section");
+  *nnode = n;
+  return FR_OK;
+}
+
+size_t fr_body_cli_deck_mounts(const char *cmd, const char *what, const fbFeModel *fe,
+                               int ids[FR_MOUNT_COUNT]) {
+  static const int deck[FR_MOUNT_COUNT] = {9001, 9002, 9003, 9004};
+  size_t n = 0;
+  for (int k = 0; k < FR_MOUNT_COUNT; k++)
+    if (fb_fe_grid_index(fe, deck[k]) >= 0) ids[n++] = deck[k];
+  if (n)
+    fr_log(FR_LOG_WARNING,
+           "%s: %s: the strut mounts taken as the deck's nodes 9001-9004 (%zu of them; the "
+           "bundled decks' numbering); --vehicle V.yaml takes its body.mounts",
+           cmd, what, n);
+  return n;
 }

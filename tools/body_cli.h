@@ -6,6 +6,7 @@
 #include "flexbody/bdf.h"
 #include "flexbody/fe.h"
 #include "flexride/flexride.h"
+#include "flexride/vehicle.h"
 
 #define FR_BODY_MAX_SCALE 16
 #define FR_BODY_MAX_IDS 256
@@ -40,5 +41,17 @@ frStatus fr_body_cli_check_ids(const char *cmd, const char *opt, const frBodyCli
 frStatus fr_body_cli_check_modes(const char *cmd, const char *what, const frBodyCli *b,
                                  const fbFeModel *fe, size_t nmodes, size_t nrigid, const int *ifc,
                                  size_t nifc, frError *err);
+
+/* The nodes vehicle (a vehicle file whose body model is this deck, else FR_ERR_USAGE) couples
+ * or measures at (fr_vehicle_model_body_nodes: mounts, points, attachments) into nodes
+ * (nnode of them), its body.mounts FL FR RL RR first. */
+frStatus fr_body_cli_vehicle(const char *cmd, const char *vehicle, const frBodyCli *b,
+                             const fbFeModel *fe, int nodes[FR_BODY_NODE_MAX], size_t *nnode,
+                             frError *err);
+/* The strut mounts of a body without a vehicle file: the deck's nodes 9001-9004 (the bundled
+ * decks' numbering of FL FR RL RR), those it has, into ids; a warning names them as a
+ * fallback (what: the option that needs them). 0 where the deck has none of them. */
+size_t fr_body_cli_deck_mounts(const char *cmd, const char *what, const fbFeModel *fe,
+                               int ids[FR_MOUNT_COUNT]);
 
 #endif

@@ -16,13 +16,16 @@
 
 static const char fr_frf_help[] =
     "BODY.bdf [--out DIR] (--input NODE:DIR --output NODE:DIR[,NODE:DIR...] | --preset ipi|tpi)\n"
-    "         [--range F0:F1] [--step DF] [--modes N] [--method free|cb] [--direct]\n"
+    "         [--vehicle V.yaml] [--range F0:F1] [--step DF] [--modes N] [--method free|cb]\n"
+    "         [--direct]\n"
     "         [--convergence] [--residual-vector [--blocks B] | --residual | --no-residual]\n"
     "         [--scale GROUP=FACTOR]...\n\n"
     "Inertance (m/s^2)/N of the free-free body from its modal model (rigid-body mass line\n"
     "included), DIR one of x y z rx ry rz. --preset ipi: input point inertance at the strut\n"
-    "mounts 9001-9004 (z); tpi: transfer from each mount (z) to the seat tracks 9101, 9102,\n"
-    "the floor 9103 and the steering wheel 9104 (z). --range in Hz (default 1:200), --step\n"
+    "mounts (z); tpi: transfer from each mount (z) to the seat tracks 9101, 9102,\n"
+    "the floor 9103 and the steering wheel 9104 (z). The strut mounts (the presets, the\n"
+    "Craig-Bampton interface): the body.mounts of vehicle V.yaml (its body model this deck),\n"
+    "else with a warning the deck's nodes 9001-9004. --range in Hz (default 1:200), --step\n"
     "(default 1 Hz). --modes N elastic modes (free, default 40) or fixed-interface modes (cb,\n"
     "default 40). Free modes carry residual modes for the dropped ones by default\n"
     "(--residual-vector, NASTRAN's RESVEC): B blocks (default 2) of Krylov vectors of the\n"
@@ -42,20 +45,24 @@ static int fr_frf_pair_add(frFrfCli *r, fbFrfPoint in, fbFrfPoint out) {
   return 1;
 }
 
+/* The preset's pairs at the mounts, after the pairs given before it (0 if not a preset). */
 static int fr_frf_preset(frFrfCli *r, const char *v) {
-  static const int mounts[4] = {9001, 9002, 9003, 9004}, dest[4] = {9101, 9102, 9103, 9104};
-  if (!strcmp(v, "ipi")) {
-    for (int m = 0; m < 4; m++)
-      fr_frf_pair_add(r, (fbFrfPoint){mounts[m], 2}, (fbFrfPoint){mounts[m], 2});
-    return 1;
-  }
-  if (!strcmp(v, "tpi")) {
-    for (int m = 0; m < 4; m++)
-      for (int q = 0; q < 4; q++)
-        fr_frf_pair_add(r, (fbFrfPoint){mounts[m], 2}, (fbFrfPoint){dest[q], 2});
-    return 1;
-  }
-  return 0;
+  static const int dest[4] = {9101, 9102, 9103, 9104};
+  int ipi = !strcmp(v, "ipi");
+  if (!ipi && strcmp(v, "tpi")) return 0;
+  if (!r->nmount) return 1; /* the name checked; the pairs once the mounts are known */
+  fbFrfPoint in[FR_FRF_MAX_PAIRS], out[FR_FRF_MAX_PAIRS];
+  size_t tail = r->npair - r->preset_at;
+  memcpy(in, r->in + r->preset_at, tail * sizeof *in);
+  memcpy(out, r->out + r->preset_at, tail * sizeof *out);
+  r->npair = r->preset_at;
+  for (size_t m = 0; m < r->nmount; m++)
+    for (int q = 0; q < (ipi ? 1 : 4); q++)
+      fr_frf_pair_add(r, (fbFrfPoint){r->mounts[m], 2},
+                      (fbFrfPoint){ipi ? r->mounts[m] : dest[q], 2});
+  for (size_t k = 0; k < tail; k++)
+    fr_frf_pair_add(r, in[k], out[k]);
+  return 1;
 }
 
 /* --output NODE:DIR[,NODE:DIR...] against the input given. */
@@ -88,6 +95,9 @@ static int fr_frf_value(frFrfCli *r, const char *o, const char *v) {
     if (!fr_frf_preset(r, v))
       return fr_cli_usage("frf", "--preset: expected ipi or tpi, found '%s'", v);
     r->preset = v;
+    r->preset_at = r->npair;
+  } else if (!strcmp(o, "--vehicle")) {
+    r->vehicle = v;
   } else if (!strcmp(o, "--range")) {
     if (sscanf(v, "%lf:%lf", &r->f0, &r->f1) != 2 || !(r->f0 > 0) || !(r->f1 > r->f0))
       return fr_cli_usage("frf", "--range: expected F0:F1 with 0 < F0 < F1 [Hz], found '%s'", v);
@@ -142,7 +152,8 @@ static int fr_frf_args(int argc, char **argv, frFrfCli *r) {
       !(r->outdir = fr_cli_default_out("frf", r->body.path, "", r->outbuf, sizeof r->outbuf)))
     return 2;
   if (!r->outdir[0]) return fr_cli_usage("frf", "--out: expected a folder");
-  if (r->npair == 0) return fr_cli_usage("frf", "expected --input and --output, or --preset");
+  if (r->npair == 0 && !r->preset)
+    return fr_cli_usage("frf", "expected --input and --output, or --preset");
   if (r->body.constrained) return fr_cli_usage("frf", "--constrained: the FRF is of the free body");
   if (r->residual > 0 && r->cb)
     return fr_cli_usage("frf", "--residual and --residual-vector correct free modes; "
@@ -159,17 +170,13 @@ frStatus fr_frf_modal_model(const frFrfCli *r, const fbFeModel *fe, int cb, size
                             frError *err) {
   fbModesOptions o = fb_modes_options_default();
   o.nmodes = n;
-  static const int mounts[4] = {9001, 9002, 9003, 9004};
   fbError fe_err;
   fbStatus st;
   if (cb) {
-    o.interface_ids = mounts;
-    o.ninterface = 4;
+    o.interface_ids = r->mounts;
+    o.ninterface = r->nmount;
     st = fb_modes_craig_bampton(fe, &o, m, NULL, &fe_err);
-  } else {
-    st = fb_modes_solve(fe, &o, m, &fe_err);
-  }
-  if (st == FB_OK && !cb && r->residual == 2) {
+  } else { /* the residual modes of every point of the pairs, each once */
     fbFrfPoint pts[2 * FR_FRF_MAX_PAIRS];
     size_t np = 0;
     for (size_t p = 0; p < 2 * r->npair; p++) {
@@ -179,10 +186,8 @@ frStatus fr_frf_modal_model(const frFrfCli *r, const fbFeModel *fe, int cb, size
         k++;
       if (k == np) pts[np++] = q;
     }
-    fbModal *a = NULL;
-    st = fb_modal_residual_modes(fe, *m, pts, np, r->blocks, &a, NULL, &fe_err);
-    fb_modal_free(*m);
-    *m = a;
+    st = fb_modes_solve_residual(fe, &o, pts, np, r->residual == 2 ? r->blocks : 0, m, NULL,
+                                 &fe_err);
   }
   return st == FB_OK ? FR_OK : fr_error_from_fb(err, &fe_err);
 }
@@ -254,7 +259,7 @@ frStatus fr_frf_eval(const frFrfCli *r, const fbModal *m, const fbFrfDirect *d, 
 /* The options against the loaded body, before any work: the points of the pairs (and of
  * Craig-Bampton's interface) are grids, the mode counts fit the DOFs. */
 static frStatus fr_frf_check(const frFrfCli *r, const fbFeModel *fe, frError *err) {
-  static const int mounts[4] = {9001, 9002, 9003, 9004};
+  const int *mounts = r->mounts;
   char opt[64];
   frStatus st = FR_OK;
   for (size_t p = 0; st == FR_OK && p < 2 * r->npair; p++) {
@@ -267,9 +272,9 @@ static frStatus fr_frf_check(const frFrfCli *r, const fbFeModel *fe, frError *er
   }
   if (st == FR_OK && (r->cb || r->convergence))
     st = fr_body_cli_check_ids("frf",
-                               r->cb ? "--method cb (interface 9001-9004)"
-                                     : "--convergence (Craig-Bampton at 9001-9004)",
-                               &r->body, fe, mounts, 4, err);
+                               r->cb ? "--method cb (interface: the strut mounts)"
+                                     : "--convergence (Craig-Bampton at the strut mounts)",
+                               &r->body, fe, mounts, r->nmount, err);
   /* --convergence takes up to 80 free and 40 fixed-interface modes */
   size_t nfree = r->convergence && r->nmodes < 80 ? 80 : r->nmodes;
   if (st == FR_OK && !r->cb)
@@ -280,8 +285,32 @@ static frStatus fr_frf_check(const frFrfCli *r, const fbFeModel *fe, frError *er
                                  &r->body, fe, nfree, 6, NULL, 0, err);
   if (st == FR_OK && (r->cb || r->convergence))
     st = fr_body_cli_check_modes("frf", "--modes (Craig-Bampton)", &r->body, fe,
-                                 r->cb ? r->nmodes : 40, 0, mounts, 4, err);
+                                 r->cb ? r->nmodes : 40, 0, mounts, r->nmount, err);
   return st;
+}
+
+/* The strut mounts, where a preset or Craig-Bampton needs them: the vehicle's body.mounts,
+ * else the deck's four nodes 9001-9004 (with a warning); refused where neither. */
+static frStatus fr_frf_mounts(frFrfCli *r, const fbFeModel *fe, frError *err) {
+  int need = r->preset || r->cb || r->convergence;
+  const char *what = r->preset ? "--preset" : r->cb ? "--method cb" : "--convergence";
+  if (need && r->vehicle) {
+    int nodes[FR_BODY_NODE_MAX];
+    size_t n;
+    frStatus st = fr_body_cli_vehicle("frf", r->vehicle, &r->body, fe, nodes, &n, err);
+    if (st != FR_OK) return st;
+    memcpy(r->mounts, nodes, sizeof r->mounts); /* body.mounts come first */
+    r->nmount = FR_MOUNT_COUNT;
+  } else if (need) {
+    r->nmount = fr_body_cli_deck_mounts("frf", what, fe, r->mounts);
+    if (r->nmount != FR_MOUNT_COUNT)
+      return fr_error_set(err, FR_ERR_USAGE,
+                          "frf: %s needs --vehicle (the strut mounts: %s has %zu of the nodes "
+                          "9001-9004)",
+                          what, r->body.path, r->nmount);
+  }
+  if (r->preset) fr_frf_preset(r, r->preset);
+  return FR_OK;
 }
 
 /* The command's own output files (a rerun removes those it does not write again). */
@@ -306,6 +335,7 @@ static int fr_frf_main(int argc, char **argv, const frCli *cli) {
   fbBdfDeck *deck = NULL;
   fbFeModel *fe = NULL;
   frStatus st = fr_body_cli_load(&r.body, &deck, &fe, &err);
+  if (st == FR_OK) st = fr_frf_mounts(&r, fe, &err);
   if (st == FR_OK) st = fr_frf_check(&r, fe, &err);
   /* the output folder made and tested before the work; the files go to its staging folder
      and appear together, or not at all */

@@ -14,8 +14,12 @@ typedef struct frFrfCli {
   char outbuf[1024];  /* the default output folder */
   fbFrfPoint input;   /* --input */
   int has_input;
-  const char *preset; /* --preset name, NULL if none */
-  size_t npair;       /* (input, output) pairs */
+  const char *preset;         /* --preset name, NULL if none */
+  size_t preset_at;           /* the pairs given before --preset (its pairs follow them) */
+  const char *vehicle;        /* --vehicle: the mounts its body.mounts, or NULL */
+  int mounts[FR_MOUNT_COUNT]; /* strut mounts FL FR RL RR (presets, Craig-Bampton) */
+  size_t nmount;              /* mounts known (0 until the body is loaded) */
+  size_t npair;               /* (input, output) pairs */
   fbFrfPoint in[FR_FRF_MAX_PAIRS], out[FR_FRF_MAX_PAIRS];
   double f0, f1, df;           /* frequency range and step [Hz] */
   size_t nmodes;               /* --modes */
@@ -29,7 +33,7 @@ typedef struct frFrfCli {
   double *f;                   /* frequencies [Hz] (nf) */
 } frFrfCli;
 
-/* Modal model: free (n elastic modes) or Craig-Bampton at 9001-9004 (n fixed-interface); free
+/* Modal model: free (n elastic modes) or Craig-Bampton at the mounts (n fixed-interface); free
  * with r->residual 2: plus the residual modes of every input and output point. */
 frStatus fr_frf_modal_model(const frFrfCli *r, const fbFeModel *fe, int cb, size_t n, fbModal **m,
                             frError *err);

@@ -27,7 +27,8 @@ static const char fr_modes_help[] =
     "six) and listed first. --modes N: elastic\n"
     "modes (free; default the EIGRL ND that METHOD selects, else 20) or fixed-interface\n"
     "modes (cb, default 40). --method cb:\n"
-    "Craig-Bampton with the interface nodes (default 9001-9004, the strut mounts), all\n"
+    "Craig-Bampton with the interface nodes (default the strut mounts: --vehicle's\n"
+    "body.mounts, else with a warning the deck's nodes 9001-9004), all\n"
     "reduced-model modes kept. --scale multiplies E and G of the beams of a $GROUP (e.g.\n"
     "STRUT_FL=1.5). A deck whose case control selects an SPC set (SPC = n) is constrained\n"
     "as NASTRAN constrains it (the set and GRID PS; no rigid modes expected); --free asks for\n"
@@ -45,7 +46,8 @@ static const char fr_modes_help[] =
     "from NASTRAN SOL 103 punch output instead (coordinates and mass properties from BODY,\n"
     "shapes re-normalised to unit modal mass when every grid is punched).\n"
     "--residual-vector (free modes) appends residual modes for unit loads x, y, z at the\n"
-    "interface nodes (default 9001-9004): B blocks (default 2) of Krylov vectors of the dropped\n"
+    "interface nodes (default the strut mounts, as for cb): B blocks (default 2) of Krylov\n"
+    "vectors of the dropped\n"
     "modes' flexibility, reduced in each band of uniform default damping (see flexride frf).\n"
     "--solver: dense (LAPACKE, models up to 10000 DOFs), sparse (SLEPc Krylov-Schur, shift-\n"
     "and-invert on a CHOLMOD factor, MUMPS under MPI; the rigid modes exact from the geometry;\n"
@@ -315,14 +317,7 @@ static void fr_modes_print(const frModesCli *r, const fbBdfDeck *deck, const fbF
          q[0], q[1], q[2]);
 }
 
-/* The interface nodes by default: those of the strut mounts 9001-9004 the body has. */
-static void fr_modes_mounts(frModesCli *r, const fbFeModel *fe) {
-  static const int mounts[4] = {9001, 9002, 9003, 9004};
-  for (int k = 0; k < 4; k++)
-    if (fb_fe_grid_index(fe, mounts[k]) >= 0) r->ifc[r->nifc++] = mounts[k];
-}
-
-/* Solve the modes of the loaded model as the options ask. */
+/* Solve the modes of the loaded model as the options ask (the interface nodes known). */
 static frStatus fr_modes_solve(frModesCli *r, const fbFeModel *fe, fbModal **m, double *cutoff,
                                frError *err) {
   fbModesOptions o = fb_modes_options_default();
@@ -330,36 +325,17 @@ static frStatus fr_modes_solve(frModesCli *r, const fbFeModel *fe, fbModal **m, 
   o.free_free = !r->body.constrained;
   o.solver = r->solver;
   fbError fe_err;
+  fbStatus s;
   if (r->cb) {
-    if (!r->nifc) { /* the strut mounts */
-      fr_modes_mounts(r, fe);
-      if (r->nifc == 0)
-        return fr_error_set(err, FR_ERR_USAGE,
-                            "modes: --method cb needs --interface (the body "
-                            "has no nodes 9001-9004)");
-    }
     o.interface_ids = r->ifc;
     o.ninterface = r->nifc;
-    if (fb_modes_craig_bampton(fe, &o, m, cutoff, &fe_err) != FB_OK)
-      return fr_error_from_fb(err, &fe_err);
-    return FR_OK;
+    s = fb_modes_craig_bampton(fe, &o, m, cutoff, &fe_err);
+  } else {
+    fbFrfPoint pts[3 * FR_BODY_MAX_IDS];
+    size_t npt = fb_frf_points_xyz(r->ifc, r->nifc, pts);
+    size_t nblock = !r->residual ? 0 : r->blocks ? r->blocks : 2;
+    s = fb_modes_solve_residual(fe, &o, pts, npt, nblock, m, NULL, &fe_err);
   }
-  if (fb_modes_solve(fe, &o, m, &fe_err) != FB_OK) return fr_error_from_fb(err, &fe_err);
-  if (!r->residual) return FR_OK;
-  if (!r->nifc) fr_modes_mounts(r, fe);
-  if (!r->nifc)
-    return fr_error_set(err, FR_ERR_USAGE,
-                        "modes: --residual-vector needs --interface (the body has no nodes "
-                        "9001-9004)");
-  fbFrfPoint pts[3 * FR_BODY_MAX_IDS];
-  for (size_t k = 0; k < r->nifc; k++)
-    for (int d = 0; d < 3; d++)
-      pts[3 * k + (size_t)d] = (fbFrfPoint){r->ifc[k], d};
-  fbModal *a = NULL;
-  fbStatus s = fb_modal_residual_modes_solver(fe, *m, pts, 3 * r->nifc, r->blocks ? r->blocks : 2,
-                                              o.solver, &a, NULL, &fe_err);
-  fb_modal_free(*m);
-  *m = a;
   return s == FB_OK ? FR_OK : fr_error_from_fb(err, &fe_err);
 }
 
@@ -376,24 +352,14 @@ static frStatus fr_modes_import(const frModesCli *r, const fbFeModel *fe, fbModa
 }
 
 /* --vehicle: the nodes the vehicle couples or measures at (fr_vehicle_model_body_nodes),
- * its body model this deck. */
+ * its body model this deck; its body.mounts the interface unless --interface is given. */
 static frStatus fr_modes_vehicle_nodes(frModesCli *r, const fbFeModel *fe, frError *err) {
-  frVehicleModel *vm = NULL;
-  frStatus st = fr_vehicle_model_load(r->vehicle, NULL, &vm, err);
-  if (st != FR_OK) return st;
-  uint64_t sum = fr_vehicle_model_body_checksum(vm);
-  int ids[FR_BODY_NODE_MAX];
-  size_t n = fr_vehicle_model_body_nodes(vm, ids);
-  fr_vehicle_model_free(vm);
-  if (sum != fe->checksum)
-    return fr_error_set(err, FR_ERR_USAGE,
-                        "modes: --vehicle: expected a vehicle whose body model is %s (deck "
-                        "checksum %016llx), found %s with %s",
-                        r->body.path, (unsigned long long)fe->checksum, r->vehicle,
-                        sum ? "another body" : "no body section");
-  memcpy(r->nodes, ids, n * sizeof *ids);
-  r->nnodes = n;
-  return FR_OK;
+  frStatus st = fr_body_cli_vehicle("modes", r->vehicle, &r->body, fe, r->nodes, &r->nnodes, err);
+  if (st == FR_OK && (r->cb || r->residual) && !r->nifc) {
+    memcpy(r->ifc, r->nodes, FR_MOUNT_COUNT * sizeof *r->ifc); /* body.mounts come first */
+    r->nifc = FR_MOUNT_COUNT;
+  }
+  return st;
 }
 
 /* The options against the loaded body, before any work: node ids are grids, the mode count
@@ -406,11 +372,14 @@ static frStatus fr_modes_check(frModesCli *r, const fbFeModel *fe, int given, in
   if (st == FR_OK)
     st = fr_body_cli_check_ids("modes", "--interface", &r->body, fe, r->ifc, r->nifc, err);
   if (st != FR_OK) return st;
-  if ((r->cb || r->residual) && !r->nifc) fr_modes_mounts(r, fe); /* the strut mounts */
+  const char *opt = r->cb ? "--method cb" : "--residual-vector";
+  if ((r->cb || r->residual) && !r->nifc) /* the strut mounts, by the deck's numbering */
+    r->nifc = fr_body_cli_deck_mounts("modes", opt, fe, r->ifc);
   if ((r->cb || r->residual) && !r->nifc)
     return fr_error_set(err, FR_ERR_USAGE,
-                        "modes: %s needs --interface (%s has no nodes 9001-9004)",
-                        r->cb ? "--method cb" : "--residual-vector", r->body.path);
+                        "modes: %s needs --interface or --vehicle (the strut mounts: %s has no "
+                        "nodes 9001-9004)",
+                        opt, r->body.path);
   const char *what = given          ? "--modes"
                      : nd_from_deck ? "EIGRL ND of the case control's METHOD"
                      : r->cb        ? "--modes (default 40)"

@@ -406,3 +406,28 @@ static fbStatus fb_resvec(const fbFeModel *fe, const fbModal *m, const fbFrfPoin
   free(acc.f), free(acc.phi), free(pidx), free(nidx);
   return st;
 }
+
+fbStatus fb_modes_solve_residual(const fbFeModel *fe, const fbModesOptions *opt,
+                                 const fbFrfPoint *pts, size_t npt, size_t nblock, fbModal **out,
+                                 int *solved, fbError *err) {
+  *out = NULL;
+  if (solved) *solved = 0;
+  fbModal *m = NULL;
+  fbStatus st = fb_modes_solve(fe, opt, &m, err);
+  if (st != FB_OK) return st;
+  if (solved) *solved = 1;
+  if (nblock == 0 || npt == 0) {
+    *out = m;
+    return FB_OK;
+  }
+  st = fb_modal_residual_modes_solver(fe, m, pts, npt, nblock, opt->solver, out, NULL, err);
+  fb_modal_free(m);
+  return st;
+}
+
+size_t fb_frf_points_xyz(const int *nodes, size_t n, fbFrfPoint *pts) {
+  for (size_t i = 0; i < n; i++)
+    for (int d = 0; d < 3; d++)
+      pts[3 * i + (size_t)d] = (fbFrfPoint){nodes[i], d};
+  return 3 * n;
+}

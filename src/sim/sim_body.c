@@ -95,9 +95,16 @@ static frStatus fr_body_modes(const frScenario *s, const frBodyRef *b, const fbB
     ms.solver = fe->n > FR_BODY_SPARSE_DOF ? FB_SOLVER_SPARSE : FB_SOLVER_DENSE;
   if (st == FR_OK && ms.solver == FB_SOLVER_DENSE && fb_fe_dense(fe, &fe_err) != FB_OK)
     st = fr_error_from_fb(err, &fe_err);
-  if (st == FR_OK && fb_modes_solve(fe, &ms, out, &fe_err) != FB_OK) {
+  /* the residual modes at the mounts and attachments (x, y, z loads) if asked */
+  int nodes[FR_FLEX_SLOTS], solved = 0;
+  fbFrfPoint pts[3 * FR_FLEX_SLOTS];
+  size_t nnode = fr_body_loaded_nodes(b, nodes);
+  size_t npt = fb_frf_points_xyz(nodes, nnode, pts);
+  size_t nblock = s->body.residual ? (size_t)s->body.residual_blocks : 0;
+  if (st == FR_OK &&
+      fb_modes_solve_residual(fe, &ms, pts, npt, nblock, out, &solved, &fe_err) != FB_OK) {
     st = fr_error_from_fb(err, &fe_err);
-    if (st == FR_ERR_INPUT) { /* the solver counts the six rigid-body modes in its numbers */
+    if (st == FR_ERR_INPUT && !solved) { /* the solver counts the six rigid-body modes */
       char why[sizeof err->msg];
       snprintf(why, sizeof why, "%s", err->msg);
       st = fr_error_set(err, FR_ERR_INPUT,
@@ -105,20 +112,6 @@ static frStatus fr_body_modes(const frScenario *s, const frBodyRef *b, const fbB
                         "rigid-body modes)",
                         s->body.at_modes, s->body.modes, why);
     }
-  }
-  if (st == FR_OK && s->body.residual) {
-    int nodes[FR_FLEX_SLOTS];
-    size_t n = fr_body_loaded_nodes(b, nodes);
-    fbFrfPoint pts[3 * FR_FLEX_SLOTS];
-    for (size_t i = 0; i < n; i++)
-      for (int d = 0; d < 3; d++)
-        pts[3 * i + (size_t)d] = (fbFrfPoint){nodes[i], d};
-    fbModal *a = NULL;
-    if (fb_modal_residual_modes_solver(fe, *out, pts, 3 * n, (size_t)s->body.residual_blocks,
-                                       ms.solver, &a, NULL, &fe_err) != FB_OK)
-      st = fr_error_from_fb(err, &fe_err);
-    fb_modal_free(*out);
-    *out = a;
   }
   /* the descriptions from the shapes at every grid, mass-weighted, kept through the cut */
   if (st == FR_OK && fb_modal_describe_keep_fe(*out, fe, &fe_err) != FB_OK)

@@ -59,6 +59,15 @@ fbStatus fb_modal_residual_modes_solver(const fbFeModel *fe, const fbModal *m,
                                         const fbFrfPoint *pts, size_t npt, size_t nblock,
                                         fbModesSolver solver, fbModal **out, size_t *nadded,
                                         fbError *err);
+/* The modes of fe as fb_modes_solve finds them with opt, with nblock blocks of residual modes
+ * for unit loads at pts appended (fb_modal_residual_modes_solver with opt->solver); nblock 0
+ * or npt 0: the normal modes alone. solved (may be NULL): 1 once the normal modes are found,
+ * so a failure is known to be of the solve (0) or of the residual modes (1). */
+fbStatus fb_modes_solve_residual(const fbFeModel *fe, const fbModesOptions *opt,
+                                 const fbFrfPoint *pts, size_t npt, size_t nblock, fbModal **out,
+                                 int *solved, fbError *err);
+/* Unit loads x, y, z at each of n nodes: pts[3 i + d] = (nodes[i], d) (3 n of them); 3 n. */
+size_t fb_frf_points_xyz(const int *nodes, size_t n, fbFrfPoint *pts);
 /* The modal-equivalent damping matrix of an FE model (n x n): all modes with mass, each with
  * the default damping for its frequency. */
 typedef struct fbFrfDirect {
