@@ -1,6 +1,7 @@
-/* Tests of src/metrics.c: the ISO 2631 test vectors (a) and (b) and the paper's RMSI vector
- * (c) against their closed forms, running RMS, total value, comfort bands, and the full
- * channel metrics of a weighted sine against |W(f)|. */
+/* Tests of src/metrics/metrics.c: the ISO 2631 test vectors (a) and (b) and the paper's RMSI
+ * vector (c) against their closed forms, running RMS, total value, comfort bands, the full
+ * channel metrics of a weighted sine against |W(f)|, metrics over part of a record and the
+ * ISO 2631-1 6.3 checks against the standard's definitions. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -242,13 +243,112 @@ static void test_range(void **state) {
   free(a);
 }
 
+/* ISO 2631-1 6.2.1 and 6.3.3 at their thresholds: crest factor 9, MTVV / a_w 1.5,
+ * VDV / (a_w T^1/4) 1.75, each "above", not "at"; nothing for a_w 0. */
+static void test_iso_check_thresholds(void **state) {
+  (void)state;
+  double T = 16; /* T^1/4 = 2 */
+  frChannelMetrics m = {0};
+  m.a_w = 0.5, m.mtvv = 0.75, m.vdv = 1.75, m.crest_factor = 9;
+  frIsoCheck c = fr_metrics_iso_check(&m, T);
+  assert_rel(c.mtvv_ratio, 1.5, 1e-15, "MTVV ratio");
+  assert_rel(c.vdv_ratio, 1.75, 1e-15, "VDV ratio");
+  assert_false(c.report_mtvv || c.report_vdv || c.crest_high);
+  m.mtvv = nextafter(0.75, 1), m.vdv = nextafter(1.75, 2), m.crest_factor = nextafter(9, 10);
+  c = fr_metrics_iso_check(&m, T);
+  assert_true(c.report_mtvv && c.report_vdv && c.crest_high);
+  m.a_w = 0;
+  c = fr_metrics_iso_check(&m, T);
+  assert_false(c.report_mtvv || c.report_vdv || c.crest_high);
+  assert_true(c.mtvv_ratio == 0 && c.vdv_ratio == 0);
+}
+
+/* A steady sine passes the checks (crest factor sqrt 2, VDV ratio (3/8)^1/4 sqrt 2, MTVV
+ * ratio 1); a rectangular shock of amplitude A and length d in a record of length T (taken as
+ * weighted) has a_w = A sqrt(d/T), crest factor sqrt(T/d), VDV = A d^1/4 and, for d <= tau
+ * = 1 s, MTVV = A sqrt(d / tau): ratios (T/d)^1/4 and sqrt(T / tau), above 9, 1.75 and 1.5. */
+static void test_iso_check_signals(void **state) {
+  (void)state;
+  size_t n = 10000;
+  double fs = 100, T = (double)n / fs, d = 0.25, *a = calloc(n, sizeof *a);
+  assert_non_null(a);
+  for (size_t i = 0; i < n; i++)
+    a[i] = sin(2 * PI * 2.5 * (double)i / fs);
+  frChannelMetrics m;
+  frError err;
+  assert_int_equal(fr_metrics_weighted(a, a, n, fs, 0.04, &m, &err), FR_OK);
+  frIsoCheck c = fr_metrics_iso_check(&m, T);
+  assert_false(c.report_mtvv || c.report_vdv || c.crest_high);
+  assert_rel(c.vdv_ratio, pow(3.0 / 8, 0.25) * sqrt(2.0), 1e-3, "sine VDV ratio");
+  assert_rel(c.mtvv_ratio, 1, 1e-3, "sine MTVV ratio");
+  for (size_t i = 0; i < n; i++)
+    a[i] = i >= 5000 && i < 5000 + (size_t)(d * fs) ? 3.0 : 0.0;
+  assert_int_equal(fr_metrics_weighted(a, a, n, fs, 0.04, &m, &err), FR_OK);
+  c = fr_metrics_iso_check(&m, T);
+  assert_rel(m.crest_factor, sqrt(T / d), 1e-12, "shock crest factor");
+  assert_rel(c.vdv_ratio, pow(T / d, 0.25), 1e-12, "shock VDV ratio");
+  assert_rel(c.mtvv_ratio, sqrt(T), 1e-12, "shock MTVV ratio");
+  assert_true(c.crest_high && c.report_vdv && c.report_mtvv);
+  free(a);
+}
+
+/* Metrics of part of a record: a_w, VDV, crest factor and peak those of the part alone; MTVV
+ * the largest linear running RMS (1 s trailing window, summed directly here) of the whole
+ * record at the part's samples; the same with the histories given; the whole record
+ * fr_metrics_weighted's; an empty part or one past the record refused. */
+static void test_metrics_window(void **state) {
+  (void)state;
+  size_t n = 1000, i0 = 420, i1 = 800, win = 100;
+  double fs = 100, *a = malloc(n * sizeof *a);
+  assert_non_null(a);
+  for (size_t i = 0; i < n; i++) /* a burst just before the part, then a sine */
+    a[i] = (i >= 380 && i < 420 ? 4.0 : 0.0) + 0.5 * sin(2 * PI * 3 * (double)i / fs);
+  frChannelMetrics w, p, h, whole, m;
+  frError err;
+  assert_int_equal(fr_metrics_window(a, a, n, fs, i0, i1, 0.04, NULL, &w, &err), FR_OK);
+  assert_int_equal(fr_metrics_weighted(a + i0, a + i0, i1 - i0, fs, 0.04, &p, &err), FR_OK);
+  assert_true(w.a_w == p.a_w && w.vdv == p.vdv && w.crest_factor == p.crest_factor &&
+              w.peak == p.peak);
+  double mtvv = 0;
+  for (size_t i = i0; i < i1; i++) {
+    double s = 0;
+    for (size_t j = i + 1 > win ? i + 1 - win : 0; j <= i; j++)
+      s += a[j] * a[j];
+    mtvv = fmax(mtvv, sqrt(s / (double)win));
+  }
+  assert_rel(w.mtvv, mtvv, 1e-12, "MTVV with the history");
+  assert_true(w.mtvv > 2 * p.mtvv); /* the burst before the part */
+  double *buf = malloc(3 * n * sizeof *buf);
+  assert_non_null(buf);
+  assert_int_equal(fr_running_rms_linear(a, n, fs, 1.0, buf, &err), FR_OK);
+  assert_int_equal(fr_running_rms_exp(a, n, fs, 1.0, buf + n, &err), FR_OK);
+  assert_int_equal(fr_rmsi(a, n, fs, 0.04, buf + 2 * n, &err), FR_OK);
+  const frMetricsHistory hist = {buf, buf + n, buf + 2 * n};
+  assert_int_equal(fr_metrics_window(a, a, n, fs, i0, i1, 0.04, &hist, &h, &err), FR_OK);
+  assert_memory_equal(&h, &w, sizeof h);
+  assert_int_equal(fr_metrics_window(a, a, n, fs, 0, n, 0.04, NULL, &whole, &err), FR_OK);
+  assert_int_equal(fr_metrics_weighted(a, a, n, fs, 0.04, &m, &err), FR_OK);
+  assert_memory_equal(&whole, &m, sizeof m);
+  assert_int_equal(fr_metrics_window(a, a, n, fs, 5, 5, 0.04, NULL, &m, &err), FR_ERR_INPUT);
+  assert_int_equal(fr_metrics_window(a, a, n, fs, 5, n + 1, 0.04, NULL, &m, &err), FR_ERR_INPUT);
+  free(buf);
+  free(a);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_vector_a),      cmocka_unit_test(test_vector_b),
-      cmocka_unit_test(test_vector_c_rmsi), cmocka_unit_test(test_rmsi_ends),
-      cmocka_unit_test(test_running_rms),   cmocka_unit_test(test_total_value_and_bands),
-      cmocka_unit_test(test_weighted_sine), cmocka_unit_test(test_rmsi_full_windows),
+      cmocka_unit_test(test_vector_a),
+      cmocka_unit_test(test_vector_b),
+      cmocka_unit_test(test_vector_c_rmsi),
+      cmocka_unit_test(test_rmsi_ends),
+      cmocka_unit_test(test_running_rms),
+      cmocka_unit_test(test_total_value_and_bands),
+      cmocka_unit_test(test_weighted_sine),
+      cmocka_unit_test(test_rmsi_full_windows),
       cmocka_unit_test(test_range),
+      cmocka_unit_test(test_iso_check_thresholds),
+      cmocka_unit_test(test_iso_check_signals),
+      cmocka_unit_test(test_metrics_window),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,7 +1,7 @@
-/* Tests of src/spectrum.c: the FFT (radix 2 and Bluestein) against a direct DFT summed in
- * long double, the radix-2 transform bit for bit against the plain stage-by-stage loop,
- * inverse round trip, Parseval for the DFT and for the Welch PSD, and the PSD of a sine and
- * of white noise against their known levels. */
+/* Tests of src/metrics/spectrum.c: the FFT (radix 2 and Bluestein) against a direct DFT
+ * summed in long double, the radix-2 transform bit for bit against the plain stage-by-stage
+ * loop, inverse round trip, Parseval for the DFT and for the Welch PSD, the PSD of a sine and
+ * of white noise against their known levels, the Welch segment rule and the weighted PSD. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -247,11 +247,52 @@ static void test_welch_white_noise(void **state) {
   free(p);
 }
 
+/* The Welch segment rule: the smallest power of two of at least 4 s, halved until 3 segments
+ * fit (50 % overlap), at most the record; a given length rounded, at least 2 samples. */
+static void test_psd_segment(void **state) {
+  (void)state;
+  assert_int_equal(fr_psd_segment(10000, 100, 0), 512);
+  assert_int_equal(fr_psd_segment(1000, 100, 0), 256); /* 2 x 1000 < 4 x 512 */
+  assert_int_equal(fr_psd_segment(5, 100, 0), 5);
+  assert_int_equal(fr_psd_segment(10000, 1024, 0), 4096);
+  assert_int_equal(fr_psd_segment(10000, 100, 2.5), 250);
+  assert_int_equal(fr_psd_segment(10000, 100, 0.001), 2);
+  assert_int_equal(fr_psd_segment(100, 100, 3), 100);
+}
+
+/* The weighted PSD: unweighted it is fr_psd_welch's, bit for bit; a Wk-weighted sine's mean
+ * square is |Wk(f0)|^2 of the sine's (digital realisation; the filters' start-up aside). */
+static void test_psd_weighted(void **state) {
+  (void)state;
+  double fs = 512, f0 = 8;
+  size_t n = 20480, nseg = fr_psd_segment(n, fs, 0), nb = nseg / 2 + 1;
+  double *x = malloc(n * sizeof *x), *f = malloc(nb * sizeof *f), *p = malloc(2 * nb * sizeof *p);
+  assert_non_null(x);
+  assert_non_null(f);
+  assert_non_null(p);
+  for (size_t i = 0; i < n; i++)
+    x[i] = sin(2 * PI * f0 * (double)i / fs);
+  frError err;
+  assert_int_equal(fr_psd_welch(x, n, fs, nseg, f, p, &err), FR_OK);
+  assert_int_equal(fr_psd_weighted(x, n, fs, FR_W_NONE, nseg, f, p + nb, &err), FR_OK);
+  assert_memory_equal(p, p + nb, nb * sizeof *p);
+  assert_int_equal(fr_psd_weighted(x, n, fs, FR_W_K, nseg, f, p + nb, &err), FR_OK);
+  double s = 0, sw = 0, g = fr_weighting_digital(FR_W_K, f0, fs);
+  for (size_t k = 0; k < nb; k++)
+    s += p[k], sw += p[nb + k];
+  assert_true(fabs(sw / s / (g * g) - 1) < 0.01);
+  assert_int_equal(fr_psd_weighted(x, 10, fs, FR_W_K, 20, f, p, &err), FR_ERR_INPUT);
+  free(x);
+  free(f);
+  free(p);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_fft_vs_direct_dft), cmocka_unit_test(test_fft_pair),
       cmocka_unit_test(test_fft_pow2_bits),     cmocka_unit_test(test_round_trip_and_parseval),
       cmocka_unit_test(test_welch_sine),        cmocka_unit_test(test_welch_white_noise),
+      cmocka_unit_test(test_psd_segment),       cmocka_unit_test(test_psd_weighted),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

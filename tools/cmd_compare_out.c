@@ -230,31 +230,17 @@ static frStatus fr_cmp_acc_job(frCmpPlotJob *j, const char *dir, const frRunResu
 #define FR_CMP_PSD_FMIN 0.5   /* plotted band [Hz] */
 #define FR_CMP_PSD_FMAX 100.0 /* [Hz] */
 
-/* The Welch segment flexride metrics takes: the smallest power of two of at least 4 s,
- * halved until the record holds at least 3 segments (50 % overlap); at least 8 samples. */
-static size_t fr_cmp_psd_segment(size_t n, double fs) {
-  size_t seg = 8;
-  while ((double)seg < 4.0 * fs)
-    seg *= 2;
-  while (seg > 8 && 2 * n < 4 * seg)
-    seg /= 2;
-  return seg > n ? n : seg;
-}
-
 /* The ISO 2631-1 weighted PSD (Wk for z, Wd for x, as the metrics weight them), rigid and
- * flexible, from FR_CMP_PSD_FMIN to FR_CMP_PSD_FMAX (a hidden file); buf is weighted in
- * place. */
+ * flexible, from FR_CMP_PSD_FMIN to FR_CMP_PSD_FMAX (a hidden file). */
 static frStatus fr_cmp_psd_job(frCmpPlotJob *j, const char *dir, const frRunResults *const r[2],
                                size_t p, double fs, double *buf, frError *err) {
   const char *name = r[0]->point[p].name;
   const frWeighting w[2] = {r[0]->point[p].weighting[2], r[0]->point[p].weighting[0]};
-  size_t n = r[0]->nrow, seg = fr_cmp_psd_segment(n, fs), nb = seg / 2 + 1;
+  size_t n = r[0]->nrow, seg = fr_psd_segment(n, fs, 0), nb = seg / 2 + 1;
   double *f = malloc(nb * sizeof *f), *psd = malloc(4 * nb * sizeof *psd);
   frStatus st = f && psd ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "out of memory");
-  for (int i = 0; i < 4 && st == FR_OK; i++) {
-    st = fr_weighting_apply(w[i / 2], buf + (size_t)i * n, n, fs, buf + (size_t)i * n, err);
-    if (st == FR_OK) st = fr_psd_welch(buf + (size_t)i * n, n, fs, seg, f, psd + i * nb, err);
-  }
+  for (int i = 0; i < 4 && st == FR_OK; i++) /* the segment flexride metrics takes */
+    st = fr_psd_weighted(buf + (size_t)i * n, n, fs, w[i / 2], seg, f, psd + i * nb, err);
   size_t k0 = 1, k1 = 1; /* the rows in the band (never the 0 Hz row on a log axis) */
   while (st == FR_OK && k0 < nb && f[k0] < FR_CMP_PSD_FMIN)
     k0++;

@@ -381,25 +381,14 @@ static frStatus fr_mx_channel(frMxRun *r, frMxChannel *c, frError *err) {
   if (r->args.remove_mean)
     for (size_t i = 0; i < n; i++)
       c->a[i] -= c->mean;
-  size_t i0 = r->i0, ne = r->i1 - r->i0;
   frStatus st = fr_weighting_apply(c->w, c->a, n, r->fs, c->aw, err);
-  if (st == FR_OK)
-    st = fr_metrics_weighted(c->a + i0, c->aw + i0, ne, r->fs, r->args.rmsi_s, &c->m, err);
   if (st == FR_OK) st = fr_running_rms_linear(c->aw, n, r->fs, FR_MX_TAU_S, c->rlin, err);
   if (st == FR_OK) st = fr_running_rms_exp(c->aw, n, r->fs, FR_MX_TAU_S, c->rexp, err);
   if (st == FR_OK) st = fr_rmsi(c->a, n, r->fs, r->args.rmsi_s, c->rmsi, err);
-  if (st != FR_OK || ne == n) return st;
   /* over part of the record, the running values carry the history before it */
-  c->m.mtvv = c->m.mtvv_exp = 0;
-  for (size_t i = i0; i < r->i1; i++) {
-    c->m.mtvv = fmax(c->m.mtvv, c->rlin[i]);
-    c->m.mtvv_exp = fmax(c->m.mtvv_exp, c->rexp[i]);
-  }
-  /* RMSI over the samples of [i0, i1) whose window lies whole inside the record */
-  size_t h = (size_t)ceil(0.5 * r->args.rmsi_s * r->fs - 1e-9);
-  size_t lo = i0 > h ? i0 : h, hi = r->i1 + h <= n ? r->i1 : (n > h ? n - h : 0);
-  if (hi <= lo) lo = i0, hi = r->i1;
-  fb_rmsi_stats(c->rmsi + lo, hi - lo, r->fs, r->args.rmsi_s, 1, &c->m.rmsi_peak, &c->m.rmsi_mean);
+  const frMetricsHistory h = {c->rlin, c->rexp, c->rmsi};
+  if (st == FR_OK)
+    st = fr_metrics_window(c->a, c->aw, n, r->fs, r->i0, r->i1, r->args.rmsi_s, &h, &c->m, err);
   return st;
 }
 
@@ -433,15 +422,14 @@ static void fr_mx_iso_checks(frMxRun *r, const frMxChannel *c) {
                "%s: mean %.4g exceeds the standard deviation %.4g (gravity or an offset?): "
                "the filters' response to it inflates the metrics; see --remove-mean, --start",
                c->name, c->mean, sqrt(var));
-  if (m->a_w <= 0) return;
-  if (m->mtvv / m->a_w > 1.5)
+  frIsoCheck iso = fr_metrics_iso_check(m, T);
+  if (iso.report_mtvv)
     fr_mx_warn(r, "%s: MTVV/a_w = %.3g > 1.5: report MTVV as well as a_w (ISO 2631-1 6.3.3)",
-               c->name, m->mtvv / m->a_w);
-  double vr = m->vdv / (m->a_w * pow(T, 0.25));
-  if (vr > 1.75)
+               c->name, iso.mtvv_ratio);
+  if (iso.report_vdv)
     fr_mx_warn(r, "%s: VDV/(a_w T^1/4) = %.3g > 1.75: report VDV as well as a_w (ISO 2631-1 6.3.3)",
-               c->name, vr);
-  if (m->crest_factor > 9)
+               c->name, iso.vdv_ratio);
+  if (iso.crest_high)
     fr_mx_warn(r,
                "%s: crest factor %.3g > 9: the basic evaluation method may underestimate (ISO "
                "2631-1 6.2.1)",

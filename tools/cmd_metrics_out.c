@@ -169,21 +169,9 @@ static frStatus fr_mx_write_spectrum(frMxRun *r, frError *err) {
   return st;
 }
 
-/* Welch segment: --psd-segment, else the smallest power of two >= 4 s, halved until the
- * record holds at least 3 segments (50 % overlap); at least 8 samples. */
+/* Welch segment: --psd-segment, else the library's default (fr_psd_segment). */
 static size_t fr_mx_psd_segment(const frMxRun *r) {
-  size_t seg;
-  if (r->args.psd_seg_s > 0) {
-    seg = (size_t)llround(r->args.psd_seg_s * r->fs);
-  } else {
-    seg = 8;
-    while ((double)seg < 4.0 * r->fs)
-      seg *= 2;
-    while (seg > 8 && 2 * r->n < 4 * seg)
-      seg /= 2;
-  }
-  if (seg > r->n) seg = r->n;
-  return seg < 2 ? 2 : seg;
+  return fr_psd_segment(r->n, r->fs, r->args.psd_seg_s);
 }
 
 /* The Welch PSD of channel c, unweighted and weighted, into q->s->v (frequencies into q->f). */

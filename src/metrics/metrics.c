@@ -1,6 +1,7 @@
 /* Ride-comfort metrics of a sampled channel: weighted RMS, running RMS (linear and
  * exponential, ISO 2631-1 6.3), MTVV, VDV, crest factor, the paper's RMSI (Eq. 10), the total
- * value with k-factors (ISO 2631-1 Eq. 9) and the Annex C comfort bands. */
+ * value with k-factors (ISO 2631-1 Eq. 9), the Annex C comfort bands, metrics over part of a
+ * record and the ISO 2631-1 6.3 checks of the basic method. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -146,6 +147,65 @@ frStatus fr_metrics_channel(const double *a, size_t n, double fs, frWeighting w,
   if (st == FR_OK) st = fr_metrics_weighted(a, aw, n, fs, rmsi_window_s, out, err);
   free(aw);
   return st;
+}
+
+/* MTVV and RMSI of the part [i0, i1) from the record's histories h. */
+static void fr_metrics_part_running(const frMetricsHistory *h, size_t n, double fs, size_t i0,
+                                    size_t i1, double rmsi_window_s, frChannelMetrics *m) {
+  m->mtvv = m->mtvv_exp = 0;
+  for (size_t i = i0; i < i1; i++) {
+    m->mtvv = fmax(m->mtvv, h->rms_lin[i]);
+    m->mtvv_exp = fmax(m->mtvv_exp, h->rms_exp[i]);
+  }
+  /* RMSI over the samples of [i0, i1) whose window lies whole inside the record */
+  size_t hw = (size_t)ceil(0.5 * rmsi_window_s * fs - 1e-9);
+  size_t lo = i0 > hw ? i0 : hw, hi = i1 + hw <= n ? i1 : (n > hw ? n - hw : 0);
+  if (hi <= lo) lo = i0, hi = i1;
+  fb_rmsi_stats(h->rmsi + lo, hi - lo, fs, rmsi_window_s, 1, &m->rmsi_peak, &m->rmsi_mean);
+}
+
+frStatus fr_metrics_window(const double *a, const double *aw, size_t n, double fs, size_t i0,
+                           size_t i1, double rmsi_window_s, const frMetricsHistory *hist,
+                           frChannelMetrics *out, frError *err) {
+  if (!(i0 < i1 && i1 <= n))
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "metrics: expected a part [i0, i1) with i0 < i1 <= %zu, found [%zu, %zu)",
+                        n, i0, i1);
+  frChannelMetrics m;
+  frStatus st = fr_metrics_weighted(a + i0, aw + i0, i1 - i0, fs, rmsi_window_s, &m, err);
+  if (st == FR_OK && i1 - i0 < n) st = fr_check_signal(a, n, fs, err); /* the whole record */
+  if (st == FR_OK && i1 - i0 < n && aw != a) st = fr_check_signal(aw, n, fs, err);
+  if (st != FR_OK) return st;
+  if (i1 - i0 == n) {
+    *out = m;
+    return FR_OK;
+  }
+  if (!(rmsi_window_s > 0)) rmsi_window_s = FR_RMSI_DEFAULT_S;
+  double *buf = NULL;
+  frMetricsHistory h = hist ? *hist : (frMetricsHistory){NULL, NULL, NULL};
+  if (!hist) {
+    buf = malloc(3 * n * sizeof *buf);
+    if (!buf) return fr_error_set(err, FR_ERR_NOMEM, "metrics: out of memory for %zu samples", n);
+    st = fr_running_rms_linear(aw, n, fs, FR_RUNNING_TAU_S, buf, err);
+    if (st == FR_OK) st = fr_running_rms_exp(aw, n, fs, FR_RUNNING_TAU_S, buf + n, err);
+    if (st == FR_OK) st = fr_rmsi(a, n, fs, rmsi_window_s, buf + 2 * n, err);
+    h = (frMetricsHistory){buf, buf + n, buf + 2 * n};
+  }
+  if (st == FR_OK) fr_metrics_part_running(&h, n, fs, i0, i1, rmsi_window_s, &m);
+  free(buf);
+  if (st == FR_OK) *out = m;
+  return st;
+}
+
+frIsoCheck fr_metrics_iso_check(const frChannelMetrics *m, double duration_s) {
+  frIsoCheck c = {0, 0, 0, 0, 0};
+  if (!(m->a_w > 0)) return c;
+  c.mtvv_ratio = m->mtvv / m->a_w;
+  c.vdv_ratio = m->vdv / (m->a_w * pow(duration_s, 0.25));
+  c.crest_high = m->crest_factor > FR_ISO_CREST_MAX;
+  c.report_mtvv = c.mtvv_ratio > FR_ISO_MTVV_RATIO_MAX;
+  c.report_vdv = c.vdv_ratio > FR_ISO_VDV_RATIO_MAX;
+  return c;
 }
 
 double fr_total_value(const double aw[3], const double k[3]) {

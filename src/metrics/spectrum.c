@@ -1,6 +1,7 @@
 /* Spectra: complex FFT of any length (iterative radix 2; Bluestein's chirp-z for other
  * lengths), real FFT (with a plan made once for many transforms of one length), and the
- * Welch power spectral density (Hann window, 50 % overlap, one-sided). */
+ * Welch power spectral density (Hann window, 50 % overlap, one-sided), its segment rule and
+ * the weighted PSD. */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -307,5 +308,30 @@ frStatus fr_psd_welch(const double *x, size_t n, double fs, size_t nseg, double 
     f[k] = (double)k * fs / (double)nseg;
   }
   free(buf);
+  return st;
+}
+
+size_t fr_psd_segment(size_t n, double fs, double segment_s) {
+  size_t seg;
+  if (segment_s > 0) {
+    seg = (size_t)llround(segment_s * fs);
+  } else {
+    seg = 8;
+    while ((double)seg < 4.0 * fs)
+      seg *= 2;
+    while (seg > 8 && 2 * n < 4 * seg)
+      seg /= 2;
+  }
+  if (seg < 2) seg = 2;
+  return seg > n ? n : seg;
+}
+
+frStatus fr_psd_weighted(const double *x, size_t n, double fs, frWeighting w, size_t nseg,
+                         double *f, double *psd, frError *err) {
+  double *xw = malloc((n ? n : 1) * sizeof *xw);
+  if (!xw) return fr_error_set(err, FR_ERR_NOMEM, "PSD: out of memory for %zu samples", n);
+  frStatus st = fr_weighting_apply(w, x, n, fs, xw, err);
+  if (st == FR_OK) st = fr_psd_welch(xw, n, fs, nseg, f, psd, err);
+  free(xw);
   return st;
 }

@@ -80,6 +80,43 @@ frStatus fr_metrics_channel(const double *a, size_t n, double fs, frWeighting w,
 frStatus fr_metrics_weighted(const double *a, const double *aw, size_t n, double fs,
                              double rmsi_window_s, frChannelMetrics *out, frError *err);
 
+/* The record's time histories the metrics of a part of it read (each over the whole record,
+ * n samples): the linear and exponential running RMS of the weighted signal with tau 1 s
+ * [m/s^2] and the RMSI of the unweighted one [m/s^2]. */
+typedef struct frMetricsHistory {
+  const double *rms_lin; /* fr_running_rms_linear(aw, tau 1 s) (n) */
+  const double *rms_exp; /* fr_running_rms_exp(aw, tau 1 s) (n) */
+  const double *rmsi;    /* fr_rmsi(a, rmsi_window_s) (n) */
+} frMetricsHistory;
+/* Metrics of the part [i0, i1) of a record a[n] (weighted aw[n], both of the whole record,
+ * the filters run from its start): a_w, VDV, crest factor and peak of the part alone; MTVV
+ * from the running RMS of the whole record at the part's samples (the history before i0
+ * carried in, as a meter running through the record reads it); RMSI peak and mean over the
+ * part's samples whose RMSI window lies whole inside the record (over all of the part's
+ * samples where none does). hist (may be NULL): those histories when the caller has them,
+ * else computed here. i0 0 and i1 n: fr_metrics_weighted. FR_ERR_INPUT for an empty part or
+ * one past the record, and as fr_metrics_weighted. */
+frStatus fr_metrics_window(const double *a, const double *aw, size_t n, double fs, size_t i0,
+                           size_t i1, double rmsi_window_s, const frMetricsHistory *hist,
+                           frChannelMetrics *out, frError *err);
+
+/* ISO 2631-1 6.2.1 and 6.3: when the basic evaluation (a_w) may underestimate a channel's
+ * effect. Crest factor above 9: the basic method may underestimate (6.2.1); MTVV / a_w above
+ * 1.5 or VDV / (a_w T^1/4) above 1.75: report MTVV or VDV as well as a_w (6.3.3). */
+#define FR_ISO_CREST_MAX 9.0
+#define FR_ISO_MTVV_RATIO_MAX 1.5
+#define FR_ISO_VDV_RATIO_MAX 1.75
+typedef struct frIsoCheck {
+  double mtvv_ratio; /* MTVV / a_w [-] (0 where a_w is 0) */
+  double vdv_ratio;  /* VDV / (a_w T^1/4) [-] (0 where a_w is 0) */
+  int crest_high;    /* 1: crest factor > FR_ISO_CREST_MAX */
+  int report_mtvv;   /* 1: mtvv_ratio > FR_ISO_MTVV_RATIO_MAX */
+  int report_vdv;    /* 1: vdv_ratio > FR_ISO_VDV_RATIO_MAX */
+} frIsoCheck;
+/* The checks of the metrics m of a record (or part of one) of duration_s [s]; none where a_w
+ * is 0 (no vibration). */
+frIsoCheck fr_metrics_iso_check(const frChannelMetrics *m, double duration_s);
+
 /* RMSI time history (paper Eq. 10, centred window, window in seconds) into rmsi[n]. */
 frStatus fr_rmsi(const double *a, size_t n, double fs, double window_s, double *rmsi, frError *err);
 /* Running RMS with integration time tau [s] (ISO 2631-1 6.3.3) into out[n]:
@@ -119,6 +156,14 @@ frStatus fr_fft_complex(double *re, double *im, size_t n, int sign, frError *err
  * one-sided, [(unit)^2/Hz] into psd[nseg/2+1] at f[k] = k fs / nseg [Hz]. */
 frStatus fr_psd_welch(const double *x, size_t n, double fs, size_t nseg, double *f, double *psd,
                       frError *err);
+/* The Welch segment [samples] of a record of n samples at fs [Hz]: round(segment_s fs) when
+ * segment_s > 0, else the smallest power of two of at least 4 s (8 samples at least), halved
+ * until the record holds at least 3 segments (50 % overlap); at least 2, at most n. */
+size_t fr_psd_segment(size_t n, double fs, double segment_s);
+/* Welch PSD (fr_psd_welch) of x[n] weighted with w (fr_weighting_apply, filters from rest)
+ * [(unit)^2/Hz] into psd[nseg/2+1] at f[nseg/2+1] [Hz]. */
+frStatus fr_psd_weighted(const double *x, size_t n, double fs, frWeighting w, size_t nseg,
+                         double *f, double *psd, frError *err);
 
 #ifdef __cplusplus
 }
