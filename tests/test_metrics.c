@@ -23,14 +23,20 @@ static void assert_rel(double got, double want, double tol, const char *what) {
     fail_msg("%s: got %.9g, expected %.9g (rel. tol %g)", what, got, want, tol);
 }
 
+/* n samples at fs [Hz] of sin(2 pi f t) (the caller frees). */
+static double *sine_new(size_t n, double fs, double f) {
+  double *a = malloc(n * sizeof *a);
+  assert_non_null(a);
+  for (size_t i = 0; i < n; i++)
+    a[i] = sin(2 * PI * f * (double)i / fs);
+  return a;
+}
+
 /* (a) a = sin(2 pi 4 t), T = 10 s, fs = 1024 Hz, taken as already weighted. */
 static void test_vector_a(void **state) {
   (void)state;
   size_t n = 10240;
-  double fs = 1024, *a = malloc(n * sizeof *a);
-  assert_non_null(a);
-  for (size_t i = 0; i < n; i++)
-    a[i] = sin(2 * PI * 4 * (double)i / fs);
+  double fs = 1024, *a = sine_new(n, fs, 4);
   frChannelMetrics m;
   frError err;
   assert_int_equal(fr_metrics_weighted(a, a, n, fs, 0.04, &m, &err), FR_OK);
@@ -270,10 +276,7 @@ static void test_iso_check_thresholds(void **state) {
 static void test_iso_check_signals(void **state) {
   (void)state;
   size_t n = 10000;
-  double fs = 100, T = (double)n / fs, d = 0.25, *a = calloc(n, sizeof *a);
-  assert_non_null(a);
-  for (size_t i = 0; i < n; i++)
-    a[i] = sin(2 * PI * 2.5 * (double)i / fs);
+  double fs = 100, T = (double)n / fs, d = 0.25, *a = sine_new(n, fs, 2.5);
   frChannelMetrics m;
   frError err;
   assert_int_equal(fr_metrics_weighted(a, a, n, fs, 0.04, &m, &err), FR_OK);
