@@ -303,8 +303,8 @@ static void fr_golden_check(json_t *gold, const frTable *t, int *n) {
   double sum = json_number_value(json_object_get(st, "wheel_load_sum_N"));
   double share = json_number_value(json_object_get(st, "front_share"));
   printf("  golden static: wheel loads %.2f N, weight %.2f N; front share %.5f, lever rule %.5f\n",
-         sum, M * 9.81, share, (Mx / M - xr) / (xf - xr));
-  fr_assert_near(sum / (M * 9.81), 1.0, 1e-3);
+         sum, M * FR_GRAVITY, share, (Mx / M - xr) / (xf - xr));
+  fr_assert_near(sum / (M * FR_GRAVITY), 1.0, 1e-3); /* the library's one gravity */
   fr_assert_near(share, (Mx / M - xr) / (xf - xr), 1e-3);
   *n += 2;
   fr_vehicle_model_free(m);

@@ -43,7 +43,7 @@ int main(int argc, char **argv) {
     return 2;
   }
   dWorldID world = dWorldCreate();
-  dWorldSetGravity(world, 0, 0, -9.81);
+  dWorldSetGravity(world, 0, 0, -FR_GRAVITY);
   /* the host's body: the modal model's mass at its centre of mass */
   dBodyID body = dBodyCreate(world);
   dMass dm;
@@ -90,7 +90,7 @@ int main(int argc, char **argv) {
     }
     vz_prev = vel[2];
   }
-  double sag_ref = dm.mass * 9.81 / (4.0 * KZ);
+  double sag_ref = dm.mass * FR_GRAVITY / (4.0 * KZ);
   printf("static sag %.4f mm (weight over the four vertical rates %.4f mm)\n", 1e3 * sag,
          1e3 * sag_ref);
   printf("front pads at %.0f Hz, %.1f mm: driver seat vertical acceleration peak %.3f m/s^2, "

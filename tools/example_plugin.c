@@ -21,7 +21,7 @@ int main(int argc, char **argv) {
     return 1;
   }
   dWorldID world = dWorldCreate();
-  dWorldSetGravity(world, 0, 0, -9.81);
+  dWorldSetGravity(world, 0, 0, -FR_GRAVITY);
   frVehicleModel *model = NULL;
   frVehicle *car = NULL;
   frRoad *road = NULL;
@@ -34,7 +34,7 @@ int main(int argc, char **argv) {
     goto done;
   }
   const double h = 2.5e-4, v_ref = 40.0 / 3.6;
-  double t_settle = 0.0, loads = 0.0, weight = 9.81 * fr_vehicle_model_mass(model);
+  double t_settle = 0.0, loads = 0.0, weight = FR_GRAVITY * fr_vehicle_model_mass(model);
   if (fr_vehicle_settle(car, road, h, 20.0, 1e-4, &t_settle, &err) != FR_OK) goto fail;
   for (int i = 0; i < 4; i++)
     loads += fr_vehicle_corner_out(car, i)->tire_fz;

@@ -38,7 +38,7 @@ frStatus fr_kc_rig_make(frKcRig *k, const frVehicleModel *m, int axle, frError *
   k->m = m, k->axle = axle;
   k->world = dWorldCreate();
   if (!k->world) return fr_error_set(err, FR_ERR_ODE, "kc: cannot create the ODE world");
-  dWorldSetGravity(k->world, 0, 0, -FR_KC_G);
+  dWorldSetGravity(k->world, 0, 0, -FR_GRAVITY);
   frStatus st = fr_vehicle_build(m, k->world, NULL, &k->v, err);
   if (st != FR_OK) return st;
   frStaticSpec *sp = &k->spec;

@@ -6,8 +6,6 @@
 #include "flexride/kc.h"
 #include "vehicle_internal.h"
 
-#define FR_KC_G 9.81 /* gravity [m/s^2], as in a run */
-
 #define FR_KC_CURV_DZ 1e-3 /* parallel travel either side of design for d MR/dz [m] */
 
 /* Quantities of a wheel, left-wheel formulas on the mirrored vectors (right: y -> -y). */

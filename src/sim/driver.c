@@ -7,8 +7,6 @@
 #include "flexride/vehicle.h"
 #include "vehicle_internal.h"
 
-#define FR_G 9.81 /* [m/s^2] */
-
 /* Corner of the high-pass that moves the speed controller's proportional part from the
  * body onto the driven wheels [Hz]: far below the wheels' fore-aft mode on the lower-arm
  * bushings (20-30 Hz); with the stiff walking-pace gains (kp 20000) the body's speed rings
@@ -71,7 +69,7 @@ static void fr_driver_split_init(frVehicle *v, double t_ff) {
 
 void fr_driver_start(frVehicle *v, double speed, double t_shift, double kp, double ki) {
   const frVehicleModel *m = v->model;
-  double ff = m->corner[0].tire.f_rr * fr_vehicle_model_mass(m) * FR_G * m->corner[0].tire.r0;
+  double ff = m->corner[0].tire.f_rr * fr_vehicle_model_mass(m) * FR_GRAVITY * m->corner[0].tire.r0;
   frDriver *d = &v->d.drive;
   fr_driver_init(d, speed, kp, ki, ff);
   d->t_shift = t_shift;

@@ -10,8 +10,6 @@
 
 #include "sim_internal.h"
 
-#define FR_G 9.81 /* [m/s^2] */
-
 void fr_monitor_init(frMonitor *m, double v_target, double h) {
   memset(m, 0, sizeof *m);
   m->v_target = v_target, m->h = h;
@@ -47,11 +45,11 @@ static frStatus fr_monitor_bounds(frMonitor *m, const frVehicle *v, double t, fr
   if (m->primed) {
     double dv[3] = {vc[0] - m->vc_prev[0], vc[1] - m->vc_prev[1], vc[2] - m->vc_prev[2]};
     double a = fb_norm3(dv) / m->h;
-    if (!(a <= FR_MON_ACC_FAIL_G * FR_G))
+    if (!(a <= FR_MON_ACC_FAIL_G * FR_GRAVITY))
       return fr_error_set(err, FR_ERR_DIVERGED,
                           "chassis acceleration %.3g m/s^2 (%.3g g) at t = %.6f s, beyond the "
                           "%g g bound",
-                          a, a / FR_G, t, FR_MON_ACC_FAIL_G);
+                          a, a / FR_GRAVITY, t, FR_MON_ACC_FAIL_G);
   }
   memcpy(m->vc_prev, vc, sizeof m->vc_prev);
   m->primed = 1;

@@ -15,14 +15,14 @@
 #include "sim_internal.h"
 #include "vehicle_internal.h"
 
-#define FR_G 9.81                     /* [m/s^2] */
 #define FR_RUN_VEHICLE_SET "vehicle." /* key prefix of the overrides of the vehicle file */
 
 /* Static equilibrium report: wheel loads, their sum against the weight, the front share
  * against the one the centre of mass gives, ride heights. */
 static void fr_static_info(const frVehicle *v, double t_settle, frRunStatic *out) {
   const frVehicleModel *m = v->model;
-  double W = fr_vehicle_model_mass(m) * FR_G, sum = 0.0, front = 0.0, mx = 0.0, xf = 0.0, xr = 0.0;
+  double W = fr_vehicle_model_mass(m) * FR_GRAVITY, sum = 0.0, front = 0.0, mx = 0.0, xf = 0.0,
+         xr = 0.0;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     const frCornerOut *o = fr_vehicle_corner_out(v, i);
     sum += o->tire_fz;
@@ -98,7 +98,7 @@ static void fr_settle_road_hint(const frVehicle *v, const frScenario *s, char *b
  * FR_STATIC_LOAD_TOL, else the settle has not found the equilibrium. */
 static frStatus fr_static_check(const frVehicle *v, const frScenario *s, double t_settle,
                                 frError *err) {
-  double W = fr_vehicle_model_mass(v->model) * FR_G, sum = 0.0;
+  double W = fr_vehicle_model_mass(v->model) * FR_GRAVITY, sum = 0.0;
   for (int i = 0; i < FR_CORNER_COUNT; i++)
     sum += fr_vehicle_corner_out(v, i)->tire_fz;
   if (fabs(sum / W - 1.0) <= FR_STATIC_LOAD_TOL) return FR_OK;
@@ -276,7 +276,7 @@ static frStatus fr_run_world(frRun *r, frError *err) {
     return fr_error_set(err, FR_ERR_ODE, "cannot create the ODE world and its threading");
   dWorldSetStepThreadingImplementation(r->world, dThreadingImplementationGetFunctions(r->threading),
                                        r->threading);
-  dWorldSetGravity(r->world, 0, 0, -FR_G);
+  dWorldSetGravity(r->world, 0, 0, -FR_GRAVITY);
   return FR_OK;
 }
 

@@ -17,6 +17,11 @@ extern "C" {
 #define FLEXRIDE_VERSION_PATCH 0
 #define FLEXRIDE_VERSION_STRING "0.1.0"
 
+/* Gravity of every run, K&C rig and static solve, along -z [m/s^2]: the 9.81 the bundled
+ * results are computed with (standard gravity is 9.80665); a host that builds the vehicle
+ * into its own world sets the same to get the same results. */
+#define FR_GRAVITY 9.81
+
 /* Status codes, one list (X-macro): name, process exit code, message.
  * Exit codes: 0 ok, 1 the run failed (numerics, solver, I/O), 2 bad input or usage. */
 #define FR_STATUS_LIST(X)                                                                          \
