@@ -29,18 +29,6 @@ struct frFlexBody {
   double *disp, *vel, *acc; /* elastic motion of every point (npoint_all x 6) */
 };
 
-/* World from body: R (row-major 3x4 of ODE) times a. */
-static void fr_rot(const dReal *R, const double a[3], double out[3]) {
-  for (int i = 0; i < 3; i++)
-    out[i] = R[4 * i] * a[0] + R[4 * i + 1] * a[1] + R[4 * i + 2] * a[2];
-}
-
-/* Body from world: R^T a. */
-static void fr_rot_t(const dReal *R, const double a[3], double out[3]) {
-  for (int i = 0; i < 3; i++)
-    out[i] = R[i] * a[0] + R[4 + i] * a[1] + R[8 + i] * a[2];
-}
-
 frStatus fr_flex_mass(const fbModal *m, dMass *mass, frError *err) {
   const fbMassProps *p = &m->mass;
   if (!(p->mass > 0.0) || !(p->I_cg[0][0] > 0.0) || !(p->I_cg[1][1] > 0.0) ||
@@ -88,19 +76,19 @@ static void fr_flex_ends(const frFlexBody *f, double *r, double *v) {
   const dReal *pb = dBodyGetPosition(f->body), *Rb = dBodyGetRotation(f->body);
   const dReal *vb = dBodyGetLinearVel(f->body), *wb = dBodyGetAngularVel(f->body);
   double wbb[3], wbw[3] = {wb[0], wb[1], wb[2]};
-  fr_rot_t(Rb, wbw, wbb);
+  fr_ode_rot_t(Rb, wbw, wbb);
   for (size_t a = 0; a < f->natt; a++) {
     const frFlexEnd *e = &f->end[a];
     double pe[3], ve[3], rr[3], d[3], dv[3];
     fr_end_point(e, pe, ve);
-    fr_rot(Rb, f->r0[a], rr);
+    fr_ode_rot(Rb, f->r0[a], rr);
     double vr[3];
     fb_cross3(wbw, rr, vr);
     for (int k = 0; k < 3; k++)
       d[k] = pe[k] - (pb[k] + rr[k]), dv[k] = ve[k] - (vb[k] + vr[k]);
     double *ra = r + 6 * a, *va = v + 6 * a, wd[3];
-    fr_rot_t(Rb, d, ra);
-    fr_rot_t(Rb, dv, va);
+    fr_ode_rot_t(Rb, d, ra);
+    fr_ode_rot_t(Rb, dv, va);
     fb_cross3(wbb, ra, wd); /* the rate seen in the rotating body frame */
     for (int k = 0; k < 3; k++)
       va[k] -= wd[k];
@@ -121,7 +109,7 @@ static void fr_flex_ends(const frFlexBody *f, double *r, double *v) {
     }
     for (int k = 0; k < 3; k++)
       dw[k] = wo[k] - wbw[k];
-    fr_rot_t(Rb, dw, va + 3);
+    fr_ode_rot_t(Rb, dw, va + 3);
   }
 }
 
@@ -160,7 +148,7 @@ static void fr_flex_end_make(frFlexBody *f, const frFlexAttach *at, size_t a, fb
   frFlexEnd *e = &f->end[a];
   const dReal *pb = dBodyGetPosition(f->body), *Rb = dBodyGetRotation(f->body);
   double rr[3], pw[3];
-  fr_rot(Rb, f->r0[a], rr);
+  fr_ode_rot(Rb, f->r0[a], rr);
   for (int k = 0; k < 3; k++)
     pw[k] = pb[k] + rr[k];
   e->other = at->other;
@@ -254,11 +242,11 @@ frStatus fr_flex_forces(frFlexBody *f, frError *err) {
   for (size_t a = 0; a < f->natt; a++) {
     double w[6], F[3], M[3], x[3], xw[3];
     fr_flex_wrench(f, a, f->r, f->v, w);
-    fr_rot(Rb, w, F);
-    fr_rot(Rb, w + 3, M);
+    fr_ode_rot(Rb, w, F);
+    fr_ode_rot(Rb, w + 3, M);
     for (int k = 0; k < 3; k++)
       x[k] = f->r0[a][k] + f->disp[6 * a + k];
-    fr_rot(Rb, x, xw);
+    fr_ode_rot(Rb, x, xw);
     for (int k = 0; k < 3; k++)
       xw[k] += pb[k];
     fr_ode_add_load(f->body, F, xw, M);
@@ -311,8 +299,8 @@ frStatus fr_flex_point(const frFlexBody *f, size_t i, double pos[3], double vel[
   double x[3], xw[3], dvw[3], wbw[3] = {wb[0], wb[1], wb[2]}, wx[3];
   for (int k = 0; k < 3; k++)
     x[k] = f->r0[j][k] + d[k];
-  fr_rot(Rb, x, xw);
-  fr_rot(Rb, dv, dvw);
+  fr_ode_rot(Rb, x, xw);
+  fr_ode_rot(Rb, dv, dvw);
   fb_cross3(wbw, xw, wx);
   for (int k = 0; k < 3; k++) {
     if (pos) pos[k] = pb[k] + xw[k];
@@ -329,8 +317,8 @@ frStatus fr_flex_attach_wrench(const frFlexBody *f, size_t a, double force[3], d
   double w[6];
   fr_flex_wrench(f, a, f->r1, f->v1, w);
   const dReal *Rb = dBodyGetRotation(f->body);
-  fr_rot(Rb, w, force);
-  fr_rot(Rb, w + 3, moment);
+  fr_ode_rot(Rb, w, force);
+  fr_ode_rot(Rb, w + 3, moment);
   return FR_OK;
 }
 
