@@ -4,6 +4,7 @@ add_library(flexbody
   fb_base.c
   fb_signal.c
   fb_linalg.c
+  fb_newton2.c
 )
 add_subdirectory(bdf)
 add_subdirectory(fe)
@@ -14,6 +15,8 @@ add_subdirectory(beam)
 add_subdirectory(dyn)
 # the internal headers of every subsystem folder, for the unit tests and fuzz targets
 set(FB_INTERNAL_DIRS ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/bdf ${CMAKE_CURRENT_SOURCE_DIR}/fe ${CMAKE_CURRENT_SOURCE_DIR}/modes ${CMAKE_CURRENT_SOURCE_DIR}/modal ${CMAKE_CURRENT_SOURCE_DIR}/frf ${CMAKE_CURRENT_SOURCE_DIR}/beam ${CMAKE_CURRENT_SOURCE_DIR}/dyn PARENT_SCOPE)
+# fb_newton2.h, shared by beam/ and dyn/
+target_include_directories(flexbody PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(flexbody PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

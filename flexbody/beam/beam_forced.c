@@ -13,6 +13,7 @@
 #include <sundials/sundials_linearsolver.h>
 
 #include "beam_internal.h"
+#include "fb_newton2.h"
 
 /* The generalized second-order system M q'' + C q' + K q = f(t), q = [eta (N), u (S)]. */
 typedef struct fbModalSys {
@@ -80,105 +81,28 @@ static int fb_modal_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user) {
   return 0;
 }
 
-/* The Newton systems (I - gamma J) x = b of CVODE, solved by the Schur complement of the
- * second-order structure: J = [0 I; -A_K -A_C] with A_K = M^-1 K, A_C = M^-1 C, so
- * (I + gamma A_C + gamma^2 A_K) x2 = b2 - gamma A_K b1 and x1 = b1 + gamma x2: a dense LU of
- * P = N + S unknowns instead of 2P, refactored whenever CVODE's gamma changes. */
-typedef struct fbSchur {
-  const fbModalSys *ms; /* the system */
-  void *cvode;          /* CVODE memory, for the current gamma */
-  double gamma;         /* gamma of the factorisation (0: none) */
-  double *S;            /* LU factors (P x P) */
-  int *piv;             /* pivots (P) */
-  double *w;            /* work (P) */
-} fbSchur;
-
-static SUNLinearSolver_Type fb_schur_type(SUNLinearSolver LS) {
-  (void)LS;
-  return SUNLINEARSOLVER_MATRIX_EMBEDDED;
-}
-
-static int fb_schur_factor(fbSchur *sc) {
-  const fbModalSys *ms = sc->ms;
+/* The Newton systems (I - gamma J) x = b of CVODE through the second-order structure
+ * (fb_newton2.h): J = [0 I; -A_K -A_C] with A_K = M^-1 K, A_C = M^-1 C, a dense plain-C LU of
+ * P = N + S unknowns instead of 2P. S = I + gamma A_C + gamma^2 A_K, row-major. */
+static void fb_schur_fill(void *user, double g, double *S) {
+  const fbModalSys *ms = user;
   size_t P = ms->P;
-  double g = 0.0;
-  if (CVodeGetCurrentGamma(sc->cvode, &g)) return SUNLS_PACKAGE_FAIL_REC;
-  if (g == sc->gamma) return SUNLS_SUCCESS;
   for (size_t i = 0; i < P; i++)
     for (size_t j = 0; j < P; j++)
-      sc->S[i * P + j] =
+      S[i * P + j] =
           (i == j ? 1.0 : 0.0) + ms->minv[i] * (g * ms->C[i * P + j] + g * g * ms->K[i * P + j]);
-  int info = fb_lu_factor(P, sc->S, sc->piv); /* plain C: the same bits on every CPU */
-  sc->gamma = info == 0 ? g : 0.0;
-  return info == 0 ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
 }
 
-static int fb_schur_setup(SUNLinearSolver LS, SUNMatrix A) {
-  (void)A;
-  return fb_schur_factor(LS->content);
-}
-
-static int fb_schur_solve(SUNLinearSolver LS, SUNMatrix A, N_Vector x, N_Vector b,
-                          sunrealtype tol) {
-  (void)A, (void)tol;
-  fbSchur *sc = LS->content;
-  int f = fb_schur_factor(sc);
-  if (f) return f;
-  const fbModalSys *ms = sc->ms;
+/* w = b2 - gamma A_K b1. */
+static void fb_schur_rhs(void *user, double g, const double *bb, double *w) {
+  const fbModalSys *ms = user;
   size_t P = ms->P;
-  const double *bb = N_VGetArrayPointer(b);
-  double *xx = N_VGetArrayPointer(x), g = sc->gamma;
   for (size_t i = 0; i < P; i++) {
     double s = 0.0;
     for (size_t j = 0; j < P; j++)
       s += ms->K[i * P + j] * bb[j];
-    sc->w[i] = bb[P + i] - g * ms->minv[i] * s;
+    w[i] = bb[P + i] - g * ms->minv[i] * s;
   }
-  fb_lu_solve(P, sc->S, sc->piv, sc->w);
-  for (size_t i = 0; i < P; i++) {
-    xx[P + i] = sc->w[i];
-    xx[i] = bb[i] + g * sc->w[i];
-  }
-  return SUNLS_SUCCESS;
-}
-
-static int fb_schur_free(SUNLinearSolver LS) {
-  if (!LS) return SUNLS_SUCCESS;
-  fbSchur *sc = LS->content;
-  if (sc) {
-    free(sc->S);
-    free(sc->piv);
-    free(sc->w);
-    free(sc);
-  }
-  LS->content = NULL;
-  SUNLinSolFreeEmpty(LS);
-  return SUNLS_SUCCESS;
-}
-
-static SUNLinearSolver fb_schur_new(const fbModalSys *ms, void *cvode, SUNContext ctx) {
-  SUNLinearSolver LS = SUNLinSolNewEmpty(ctx);
-  fbSchur *sc = calloc(1, sizeof *sc);
-  if (!LS || !sc) {
-    free(sc);
-    if (LS) SUNLinSolFreeEmpty(LS);
-    return NULL;
-  }
-  LS->content = sc;
-  LS->ops->gettype = fb_schur_type;
-  LS->ops->setup = fb_schur_setup;
-  LS->ops->solve = fb_schur_solve;
-  LS->ops->free = fb_schur_free;
-  sc->ms = ms;
-  sc->cvode = cvode;
-  sc->S = calloc(ms->P * ms->P, sizeof *sc->S);
-  sc->piv = calloc(ms->P, sizeof *sc->piv);
-  sc->w = calloc(ms->P, sizeof *sc->w);
-  if (!sc->S || !sc->piv || !sc->w) {
-    fb_schur_free(LS);
-    return NULL;
-  }
-  return LS;
 }
 
 static void fb_modal_errh(int code, const char *module, const char *fn, char *msg, void *user) {
@@ -304,7 +228,8 @@ static fbStatus fb_cvode_setup(fbCvode *c, fbModalSys *ms, const fbBeamRun *run,
     at[i] = i < ms->N ? atol * sqrt(M) : atol;
     at[ms->P + i] = 100.0 * at[i];
   }
-  c->LS = fb_schur_new(ms, c->mem, c->ctx);
+  const fbNewton2Sys sys = {ms->P, (void *)ms, fb_schur_fill, fb_schur_rhs, 0};
+  c->LS = fb_newton2_new(c->ctx, c->mem, &sys);
   int f = CVodeSetErrHandlerFn(c->mem, fb_modal_errh, ms);
   f = f || CVodeInit(c->mem, fb_modal_rhs, 0.0, c->y);
   f = f || CVodeSVtolerances(c->mem, rtol, c->atol);
