@@ -56,11 +56,6 @@ int fb_bdf_is_int(const fbBdfCard *c, size_t i) {
   return !fb_bdf_blank(c, i) && fb_parse_int(c->f[i], &v);
 }
 
-int fb_bdf_is_real(const fbBdfCard *c, size_t i) {
-  double v;
-  return !fb_bdf_blank(c, i) && !fb_bdf_is_int(c, i) && fb_bdf_parse_real(c->f[i], &v);
-}
-
 fbBdfAt fb_bdf_at(const fbBdfCard *c, size_t i) {
   fbBdfAt at = {c->line0, 1, i == 0 ? 1 : (int)((i - 1) % 8 + 2)};
   if (i < c->nf) {

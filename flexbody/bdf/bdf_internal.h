@@ -85,9 +85,8 @@ fbStatus fb_bdf_real(const fbBdfCard *c, size_t i, const char *what, int has_def
                      double *out, fbError *err);
 /* 1 if field i is blank or absent. */
 int fb_bdf_blank(const fbBdfCard *c, size_t i);
-/* 1 if field i holds an integer / a real number. */
+/* 1 if field i holds an integer. */
 int fb_bdf_is_int(const fbBdfCard *c, size_t i);
-int fb_bdf_is_real(const fbBdfCard *c, size_t i);
 /* Parse NASTRAN real text ("1.0", "2.59-3", "1.D+3", ".5"); 0 on failure. */
 int fb_bdf_parse_real(const char *s, double *v);
 /* Where field i of c is (absent: just after the card's last field). */
