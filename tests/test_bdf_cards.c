@@ -1,4 +1,4 @@
-/* Tests of flexbody/bdf_cards.c: GRID, CBAR and CBEAM read in free and fixed fields, with their
+/* Tests of flexbody/bdf/bdf_cards.c: GRID, CBAR and CBEAM read in free and fixed fields, with their
  * defaults for blank fields and their continuations; MAT1 with blanks and a continuation; the
  * physical range of every card field (MAT1 moduli and density, CONM2 mass and inertia, CELAS2
  * and PELAS stiffness, EIGRL, SPC1 THRU), refused with the card, field and value, and MAT1's

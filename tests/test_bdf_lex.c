@@ -1,4 +1,4 @@
-/* Tests of flexbody/bdf_lex.c: free, small and large field, continuations, implicit-exponent
+/* Tests of flexbody/bdf/bdf_lex.c: free, small and large field, continuations, implicit-exponent
  * reals, INCLUDE, executive/case control, $GROUP comments, located errors. */
 #include <setjmp.h>
 #include <stdarg.h>

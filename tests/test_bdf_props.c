@@ -1,4 +1,4 @@
-/* Tests of flexbody/bdf_props.c: PBARL/PBEAML sections against hand formulas (ROD as NASTRAN
+/* Tests of flexbody/bdf/bdf_props.c: PBARL/PBEAML sections against hand formulas (ROD as NASTRAN
  * echoes it, TUBE, BAR, BOX, I, CHAN, T, L), PBAR/PBEAM fields and defaults, located errors. */
 #include <setjmp.h>
 #include <stdarg.h>

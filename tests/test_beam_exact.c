@@ -1,4 +1,4 @@
-/* Tests of flexbody/beam_exact.c: the exact dynamic-stiffness method against the analytic
+/* Tests of flexbody/beam/beam_exact.c: the exact dynamic-stiffness method against the analytic
  * free-free beam (roots and mode shapes), its Wittrick-Williams count against the FE
  * eigenvalue count, and the mass normalisation of its shapes. */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* Tests of flexbody/beam_fe.c: the Hermite FE model converges at h^4 in frequency (error
+/* Tests of flexbody/beam/beam_fe.c: the Hermite FE model converges at h^4 in frequency (error
  * ratio ~16 on mesh halving) and agrees with the exact method within 0.05 % on the first 8
  * modes at the default mesh for several models, shapes included (MAC). */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* Tests of flexbody/beam_forced.c: energy conservation of the modal integration with all
+/* Tests of flexbody/beam/beam_forced.c: energy conservation of the modal integration with all
  * damping off, convergence of RMSI in the number of modes, and the static deflection the
  * rear wheel's slow lift gives against the hand (rigid) solution. */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* Tests of src/beam_load.c: a beam scenario read into the flexbody model with its units
+/* Tests of src/config/beam_load.c: a beam scenario read into the flexbody model with its units
  * (km/h to m/s), the defaults of the forced case and the study, and errors at the mark of
  * the offending key. */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* Tests of flexbody/beam_model.c: validation of physical consistency, section and rigid
+/* Tests of flexbody/beam/beam_model.c: validation of physical consistency, section and rigid
  * properties of a stepped beam against hand values, the haversine road, and RMSI of
  * signals with known running RMS. */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* Tests of flexbody/beam_newmark.c: with damping off the average-acceleration rule keeps
+/* Tests of flexbody/beam/beam_newmark.c: with damping off the average-acceleration rule keeps
  * the energy of the free motion after the impulse; and the direct FE integration agrees
  * with the modal superposition (fb_beam_forced, exact modes) within 1 % in RMSI peak and
  * mean at both seats and in the RMS of the acceleration difference. */

@@ -1,4 +1,4 @@
-/* Tests of flexbody/beam_study.c: a region with no increments gives the same RMSI at every
+/* Tests of flexbody/beam/beam_study.c: a region with no increments gives the same RMSI at every
  * position and equals a direct run of the plain beam; a stiffer region changes it; the
  * front/rear scaling cases apply to the right region. */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* Tests of src/driver.c: the PI speed controller on a first-order plant m dv/dt = T/r - F,
+/* Tests of src/sim/driver.c: the PI speed controller on a first-order plant m dv/dt = T/r - F,
  * against the closed-loop solution: it holds the speed exactly when the feed-forward
  * matches the resistance; a step in resistance follows the analytic second-order error and
  * leaves no steady error. */

@@ -1,6 +1,6 @@
 /* Tests of flexbody/fb_signal.c: the RMSI (paper Eq. 10) against its closed form on a sine,
  * strided input, window edges between samples, the record ends, bad arguments; and that
- * fr_rmsi (src/metrics.c) is the same computation bit for bit. */
+ * fr_rmsi (src/metrics/metrics.c) is the same computation bit for bit. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>

@@ -1,4 +1,4 @@
-/* Tests of flexbody/fe_assemble.c, fe_dofs.c and fe_beam.c: a cantilever in the deck format
+/* Tests of flexbody/fe/fe_assemble.c, fe_dofs.c and fe_beam.c: a cantilever in the deck format
  * against its analytic frequencies, a frame with an RBE2 and a CELAS2 against K and M
  * assembled by hand, CONM2 mass properties, AUTOSPC, group scaling and located errors; the
  * sparse pattern (nonzero entries only), dense copies on demand, the fused K x, M x. */

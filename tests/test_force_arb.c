@@ -1,4 +1,4 @@
-/* Tests of src/force_arb.c: link force k (dz_l - dz_r) / arm^2 for the torsion bar, zero in
+/* Tests of src/vehicle/force_arb.c: link force k (dz_l - dz_r) / arm^2 for the torsion bar, zero in
  * parallel travel. */
 #include <setjmp.h>
 #include <stdarg.h>

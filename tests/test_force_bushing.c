@@ -1,4 +1,4 @@
-/* Tests of src/force_bushing.c: per-axis stiffness and damping, load on the second body. */
+/* Tests of src/vehicle/force_bushing.c: per-axis stiffness and damping, load on the second body. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>

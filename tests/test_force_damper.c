@@ -1,4 +1,4 @@
-/* Tests of src/force_damper.c: an asymmetric curve interpolated and extended linearly; the
+/* Tests of src/vehicle/force_damper.c: an asymmetric curve interpolated and extended linearly; the
  * loader rejects a curve whose force opposes its velocity. */
 #include <setjmp.h>
 #include <stdarg.h>

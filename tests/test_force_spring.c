@@ -1,4 +1,4 @@
-/* Tests of src/force_spring.c: linear rate with free length and preload; a curve. */
+/* Tests of src/vehicle/force_spring.c: linear rate with free length and preload; a curve. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>

@@ -1,4 +1,4 @@
-/* Tests of src/force_stop.c: no force inside the clearance, k1 d + k3 d^3 + c d' beyond,
+/* Tests of src/vehicle/force_stop.c: no force inside the clearance, k1 d + k3 d^3 + c d' beyond,
  * never pulling. */
 #include <setjmp.h>
 #include <stdarg.h>

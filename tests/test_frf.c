@@ -1,4 +1,4 @@
-/* Tests of flexbody/frf.c and frf_residual.c on a free-free beam: the rigid-body mass line
+/* Tests of flexbody/frf/frf.c and frf_residual.c on a free-free beam: the rigid-body mass line
  * against the analytic 4/m at the end of a uniform beam, the modal FRF over all modes against
  * the direct FE solve (same damping), 60 modes within 2 % of it up to 1.2 kHz and the error
  * over the whole band below 0.7 x the highest retained frequency (it grows above 1 kHz,

@@ -1,4 +1,4 @@
-/* Tests of src/metrics_weighting.c: the analog weightings against the ISO 2631-1 Table 3
+/* Tests of src/metrics/metrics_weighting.c: the analog weightings against the ISO 2631-1 Table 3
  * values and against a literal complex-arithmetic evaluation of the Annex A formulas; the
  * digital realisation against the analog definition, from its z-domain transfer function and
  * from the steady-state amplitude of filtered sines. */

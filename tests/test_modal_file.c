@@ -1,4 +1,4 @@
-/* Tests of flexbody/modal_file.c and modal_core.c: a .fbm file written from the modes of a
+/* Tests of flexbody/modal/modal_file.c and modal_core.c: a .fbm file written from the modes of a
  * frame reads back bit for bit; node subsets; the modes' descriptions kept through a cut and
  * the file; bad and truncated files fail with the line. */
 #include <setjmp.h>

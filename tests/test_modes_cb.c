@@ -1,4 +1,4 @@
-/* Tests of flexbody/modes_cb.c on the sedan body: Craig-Bampton frequencies match the full
+/* Tests of flexbody/modes/modes_cb.c on the sedan body: Craig-Bampton frequencies match the full
  * free-free ones below half the cut-off within 0.5 %, six rigid modes, orthonormality; the
  * input point inertance at a mount converges to the direct FE solve with N; below the first
  * mode the residual flexibility or Craig-Bampton's constraint modes (the static correction)

@@ -1,4 +1,4 @@
-/* Tests of flexbody/modes_krylov.c (the shift-invert block Krylov eigensolver): a fixed-fixed
+/* Tests of flexbody/modes/modes_krylov.c (the shift-invert block Krylov eigensolver): a fixed-fixed
  * and a free-free spring-mass chain against their closed-form eigenvalues (the free one through
  * the shift, with its rigid mode), a random symmetric positive definite pair against LAPACKE
  * dsygv (eigenvalues and M-normalised vectors), and the fallback and error cases. */

@@ -1,5 +1,5 @@
-/* Tests of flexbody/modes_solve.c: the real NASTRAN deck in tests/nastran_beam_modes gives MSC
- * Nastran's ten eigenvalues and grid point weight generator numbers; a free-free beam gives
+/* Tests of flexbody/modes/modes_solve.c: the real NASTRAN deck in tests/nastran_beam_modes gives
+ * MSC Nastran's ten eigenvalues and grid point weight generator numbers; a free-free beam gives
  * exactly six rigid modes and the analytic elastic ones; orthogonality; errors. */
 #include <setjmp.h>
 #include <stdarg.h>

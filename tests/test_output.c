@@ -1,4 +1,4 @@
-/* Tests of src/output.c and src/plot.c: CSV round trip bit for bit, CSV read errors with
+/* Tests of src/io/output.c and src/io/plot.c: CSV round trip bit for bit, CSV read errors with
  * file:line:col, JSON round trip, atomic files (abort leaves nothing, commit leaves no
  * temporary), folders and paths, and PNG plots (skipped when gnuplot is not installed). */
 #include <setjmp.h>

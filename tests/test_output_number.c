@@ -1,4 +1,4 @@
-/* Tests of src/output_number.c: fr_fmt_g17 gives the bytes of printf("%.17g") for special
+/* Tests of src/io/output_number.c: fr_fmt_g17 gives the bytes of printf("%.17g") for special
  * values, exact ties (rounded half to even), decade boundaries, every exponent style, and
  * millions of random doubles of every magnitude; fr_parse_number gives strtod's double bit
  * for bit (and its end) wherever it takes a text: special texts, random doubles in five

@@ -1,4 +1,4 @@
-/* Tests of flexbody/punch.c: a punch file written from our own modes imports back to the same
+/* Tests of flexbody/bdf/punch.c: a punch file written from our own modes imports back to the same
  * frequencies and shapes; shapes scaled arbitrarily are mass-normalised again with the FE
  * model; bad and truncated punch files fail with the line. */
 #include <setjmp.h>

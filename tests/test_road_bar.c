@@ -1,4 +1,4 @@
-/* Tests of src/road_bar.c: cross-section areas against geometry (rectangle, trapezoid,
+/* Tests of src/road/road_bar.c: cross-section areas against geometry (rectangle, trapezoid,
  * circular segment), the angle to the track, the lateral extent. */
 #include <setjmp.h>
 #include <stdarg.h>

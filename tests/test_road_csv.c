@@ -1,4 +1,4 @@
-/* Tests of src/road_csv.c: a measured profile read from CSV through a scenario mapping and
+/* Tests of src/road/road_csv.c: a measured profile read from CSV through a scenario mapping and
  * interpolated per track; a descending x is an input error. */
 #include <setjmp.h>
 #include <stdarg.h>

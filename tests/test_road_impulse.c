@@ -1,4 +1,4 @@
-/* Tests of src/road_impulse.c: the (1 - cos) impulse has area
+/* Tests of src/road/road_impulse.c: the (1 - cos) impulse has area
  * h w / 2 and its peak h at mid-width. */
 #include <setjmp.h>
 #include <stdarg.h>

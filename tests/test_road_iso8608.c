@@ -1,4 +1,4 @@
-/* Tests of src/road_iso8608.c: the class table, the synthesised variance against the
+/* Tests of src/road/road_iso8608.c: the class table, the synthesised variance against the
  * integral of G_d over the band (midpoint frequencies), the sample variance of a long
  * profile, seeding and independent left/right tracks. */
 #include <setjmp.h>

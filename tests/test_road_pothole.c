@@ -1,4 +1,4 @@
-/* Tests of src/road_pothole.c: depth, edge ramps, volume per width, lateral extent. */
+/* Tests of src/road/road_pothole.c: depth, edge ramps, volume per width, lateral extent. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>

@@ -1,4 +1,4 @@
-/* Tests of src/road_ramp.c: linear rise over its length, constant after. */
+/* Tests of src/road/road_ramp.c: linear rise over its length, constant after. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>

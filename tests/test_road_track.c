@@ -1,5 +1,5 @@
-/* Tests of src/road_track.c and src/road_flat.c: tracks are the sum of their features, the
- * segment search and interpolation, the feature table read from YAML. */
+/* Tests of src/road/road_track.c and src/road/road_flat.c: tracks are the sum of their features,
+ * the segment search and interpolation, the feature table read from YAML. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>

@@ -1,4 +1,4 @@
-/* Tests of src/sim_contact.c: with the point contact model the effective road under each
+/* Tests of src/sim/sim_contact.c: with the point contact model the effective road under each
  * wheel is its own track's height and slope at the wheel centre's x plus the frame's travel
  * (left wheels on the left track, right on the right: a bar under the left side only raises
  * the left wheel), read again after the frame has moved. */

@@ -1,4 +1,4 @@
-/* Tests of src/sim_monitor.c on the built sedan with set states: the speed band warns and the
+/* Tests of src/sim/sim_monitor.c on the built sedan with set states: the speed band warns and the
  * speed far off fails; lift-off, stop contact and strut bottoming are counted per corner and
  * reported once each with first and last time; the chassis acceleration and relative body speed
  * bounds fail naming the body; a strut resting near its bump stop at static warns. */

@@ -1,4 +1,4 @@
-/* Tests of src/sim_output.c and src/sim_channels.c: channel names carry units; in free fall
+/* Tests of src/sim/sim_output.c and src/sim/sim_channels.c: channel names carry units; in free fall
  * of the pitched skeleton every accelerometer reads gravity rotated into the chassis frame;
  * output.channels selects by group and name, an unknown entry or channel is an error when
  * the recorder is built. */

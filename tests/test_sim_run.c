@@ -1,4 +1,4 @@
-/* Tests of src/sim_run.c (the scripted run, end to end through the library): a symmetric bar
+/* Tests of src/sim/sim_run.c (the scripted run, end to end through the library): a symmetric bar
  * gives equal left and right responses; halving the default step changes every rmsi_peak by
  * less than 1 %; at 1 km/h the vertical tire force over the bar is a smooth pulse longer
  * than the bar by about the contact length (plotted to tire_pulse_1kph.png); the same input

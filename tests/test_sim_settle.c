@@ -1,4 +1,4 @@
-/* Tests of src/sim_settle.c: the sedan on a flat road settles within the time bound, with the
+/* Tests of src/sim/sim_settle.c: the sedan on a flat road settles within the time bound, with the
  * wheel loads summing to the weight (1e-3), nothing pending on the bodies and the host's world
  * damping restored; a settle cut short fails with FR_ERR_NUMERIC naming what still moves, its
  * speed, the time and the tolerance. */

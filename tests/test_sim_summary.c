@@ -1,4 +1,4 @@
-/* Tests of src/sim_summary.c on a recorder filled here (the sedan's channels, no run): the
+/* Tests of src/sim/sim_summary.c on a recorder filled here (the sedan's channels, no run): the
  * seat and knuckle signals are sines of known amplitude, so the peaks, a_w of an unweighted
  * sine (weighting by axis: Wk for z) and the spectrum peak |X(f)| dt = A T / 2 are known in
  * closed form; output.channels leaves summary.json alone; a failed run is reported as such

@@ -1,4 +1,4 @@
-/* Tests of src/sim_suspension.c, the bushing kinematics against the analytic small-motion
+/* Tests of src/sim/sim_suspension.c, the bushing kinematics against the analytic small-motion
  * load: with the chassis turned and placed anywhere, a body point moved from the chassis
  * point by a pure translation d gives the load -(K R d_c) in the bushing frame (d_c: d in the
  * chassis frame), a small rotation by angle a about axis n gives the torque -(K_r R sin(a) n_c),

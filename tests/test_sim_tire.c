@@ -1,4 +1,4 @@
-/* Tests of src/sim_tire.c: the tire stage's bookkeeping on the built sedan standing on a flat
+/* Tests of src/sim/sim_tire.c: the tire stage's bookkeeping on the built sedan standing on a flat
  * road at its design position: the knuckle's buffer force is the tire force, its torque about
  * the knuckle's centre of mass the force's moment at the wheel centre plus the tire's moment
  * without its spin part; a drive torque T turns the wheel by h T / I_spin more and puts -T

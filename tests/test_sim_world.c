@@ -1,4 +1,4 @@
-/* Tests of src/sim_world.c and src/sim_scenario.c: a non-finite or runaway state stops the
+/* Tests of src/sim/sim_world.c and src/sim/sim_scenario.c: a non-finite or runaway state stops the
  * step with FR_ERR_DIVERGED naming the corner, the body and the time; scenario input errors
  * (a sample rate that does not divide the step rate, a missing road) name file:line:col. */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* Tests of src/tire_cam.c: the tandem cam on a flat road, on a rectangular bar against the
+/* Tests of src/tire/tire_cam.c: the tandem cam on a flat road, on a rectangular bar against the
  * closed form (cam lift minimised over the bar's top), continuity of the effective road over
  * a 10 mm bar, the pulse length against the contact length, and the run's path with its work
  * (hints, cache) against the full scan, bit for bit. */

@@ -1,4 +1,4 @@
-/* Tests of src/tire_model.c: static load Cz rho, the force normal to an inclined effective
+/* Tests of src/tire/tire_model.c: static load Cz rho, the force normal to an inclined effective
  * road, first-order lateral relaxation against exp(-V t / sigma), the steady cornering force
  * C_alpha tan(alpha), rolling resistance (a moment: a free wheel is retarded by f_rr Fz), the
  * friction limit, the contact length formula. */

@@ -1,4 +1,4 @@
-/* Tests of src/tire_point.c: the point follower returns the road height and slope below the
+/* Tests of src/tire/tire_point.c: the point follower returns the road height and slope below the
  * wheel centre. */
 #include <setjmp.h>
 #include <stdarg.h>

@@ -1,11 +1,11 @@
-/* Tests of src/vehicle_build.c with the step stages: the sedan assembled on ODE settles to a
- * static equilibrium whose wheel loads sum to the weight and split front/rear as the centre
- * of mass says; left equals right; the top mount load is returned per mount; a free decay
- * (dampers off) gives body bounce and pitch and front and rear wheel hop within 3 % of the
- * linear estimate formed from the vehicle data alone: wheel rates from spring, top mount and
- * the motion ratio of a rigid-joint kinematics solve of the hard points (checked against the
- * kc-definitions.md table), tire rates and lateral scrub, masses and inertias (with the
- * wheels' fore-aft motion along their paths). */
+/* Tests of src/vehicle/vehicle_build.c with the step stages: the sedan assembled on ODE settles to
+ * a static equilibrium whose wheel loads sum to the weight and split front/rear as the centre of
+ * mass says; left equals right; the top mount load is returned per mount; a free decay (dampers
+ * off) gives body bounce and pitch and front and rear wheel hop within 3 % of the linear estimate
+ * formed from the vehicle data alone: wheel rates from spring, top mount and the motion ratio of a
+ * rigid-joint kinematics solve of the hard points (checked against the kc-definitions.md table),
+ * tire rates and lateral scrub, masses and inertias (with the wheels' fore-aft motion along their
+ * paths). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>

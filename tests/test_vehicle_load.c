@@ -1,5 +1,5 @@
-/* Tests of src/vehicle_load.c and src/vehicle_corner.c: the bundled sedan loads with the
- * right masses and mirrored hard points; bad input (negative mass, missing hard point, an
+/* Tests of src/vehicle/vehicle_load.c and src/vehicle/vehicle_corner.c: the bundled sedan loads
+ * with the right masses and mirrored hard points; bad input (negative mass, missing hard point, an
  * unassemblable corner, an unknown key) is an input error naming file:line:col, the key,
  * and for geometry the corner and the joint. */
 #include <math.h>

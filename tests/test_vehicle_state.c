@@ -1,4 +1,4 @@
-/* Tests of src/vehicle_state.c: the bump-bar run (settle, run-in, 3 s recorded under the
+/* Tests of src/vehicle/vehicle_state.c: the bump-bar run (settle, run-in, 3 s recorded under the
  * driver) saved at t = 1.0 s and restored into a freshly built vehicle in a new world runs on
  * bit for bit: every state, every body's rotation matrix and every recorded channel equal the
  * uninterrupted run's; a restore that leaves out one state (the tire relaxation) differs, so

@@ -1,5 +1,5 @@
-/* Tests of src/vehicle_step.c: the quasi-static corner hold (body fixed, wheel centre driven)
- * reproduces the rigid-joint kinematics of the BMW E90 front hard points of
+/* Tests of src/vehicle/vehicle_step.c: the quasi-static corner hold (body fixed, wheel centre
+ * driven) reproduces the rigid-joint kinematics of the BMW E90 front hard points of
  * kc-definitions.md (an independent constraint solve): camber, toe, wheel-centre dx, dy and
  * motion ratio over +-40 mm, with the lower arms on revolutes (the bundled corner files
  * without their lca_bushings) and, looser, on the bundled bushings; the body-point function
