@@ -403,12 +403,57 @@ static void test_residual_modes(void **state) {
   fb_fe_free(fe);
 }
 
+/* The same modal model: every frequency, damping ratio and shape bit for bit. */
+static void assert_same_modal(const fbModal *a, const fbModal *b) {
+  assert_int_equal(a->nrigid, b->nrigid);
+  assert_int_equal(a->nmode, b->nmode);
+  assert_int_equal(a->nresidual, b->nresidual);
+  assert_int_equal(a->nnode, b->nnode);
+  for (size_t j = 0; j < a->nrigid + a->nmode; j++) {
+    assert_true(a->freq_hz[j] == b->freq_hz[j] && a->zeta[j] == b->zeta[j]);
+    for (size_t k = 0; k < a->nnode; k++)
+      for (int d = 0; d < 6; d++)
+        assert_true(fb_modal_phi(a, j, k, d) == fb_modal_phi(b, j, k, d));
+  }
+}
+
+/* fb_modes_solve_residual: no blocks, the modes of fb_modes_solve; with blocks at the x, y, z
+ * loads of two nodes (fb_frf_points_xyz), those modes with fb_modal_residual_modes_solver's
+ * appended; a failed solve said to be the solve's. */
+static void test_modes_solve_residual(void **state) {
+  (void)state;
+  fbFeModel *fe = beam();
+  fbModesOptions o = fb_modes_options_default();
+  o.nmodes = 20;
+  const int nodes[2] = {1, 8};
+  fbFrfPoint pts[6];
+  assert_int_equal(fb_frf_points_xyz(nodes, 2, pts), 6);
+  assert_true(pts[4].node == 8 && pts[4].dof == 1 && pts[2].node == 1 && pts[2].dof == 2);
+  fbModal *m = modes(fe, 20), *a = NULL, *r = NULL, *b = NULL;
+  fbError err;
+  int solved = -1;
+  assert_int_equal(fb_modes_solve_residual(fe, &o, pts, 6, 0, &a, &solved, &err), FB_OK);
+  assert_int_equal(solved, 1);
+  assert_same_modal(a, m);
+  assert_int_equal(fb_modal_residual_modes_solver(fe, m, pts, 6, 2, o.solver, &r, NULL, &err),
+                   FB_OK);
+  assert_int_equal(fb_modes_solve_residual(fe, &o, pts, 6, 2, &b, &solved, &err), FB_OK);
+  assert_true(b->nresidual > 0);
+  assert_same_modal(b, r);
+  fb_modal_free(b);
+  o.rigid_tol_hz = 1e9; /* every mode below it: not the six rigid-body modes of a free body */
+  assert_int_not_equal(fb_modes_solve_residual(fe, &o, pts, 6, 2, &b, &solved, &err), FB_OK);
+  assert_int_equal(solved, 0);
+  assert_null(b);
+  fb_modal_free(a), fb_modal_free(r), fb_modal_free(m);
+  fb_fe_free(fe);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_point_parse),
-      cmocka_unit_test(test_mass_line),
-      cmocka_unit_test(test_modal_vs_direct),
-      cmocka_unit_test(test_residual_modes),
+      cmocka_unit_test(test_point_parse),          cmocka_unit_test(test_mass_line),
+      cmocka_unit_test(test_modal_vs_direct),      cmocka_unit_test(test_residual_modes),
+      cmocka_unit_test(test_modes_solve_residual),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
