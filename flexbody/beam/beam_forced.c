@@ -291,11 +291,8 @@ static fbStatus fb_modal_march(fbCvode *c, fbModalSys *ms, const fbBeamBasis *b,
 fbStatus fb_beam_forced(const fbBeamModel *m, const fbBeamBasis *b, const fbBeamRoad *road,
                         const fbBeamRun *run, fbBeamResponse *out, fbError *err) {
   memset(out, 0, sizeof *out);
-  fbStatus s = fb_beam_validate(m, err);
+  fbStatus s = fb_beam_validate_road(m, road, err);
   if (s) return s;
-  if (!(road->speed > 0.0) || !(road->width > 0.0) || !(road->t0 >= 0.0) || !m->nsupport)
-    return fb_error_set(err, FB_ERR_INPUT,
-                        "road: expected speed > 0, width > 0, t0 >= 0 and a support");
   if (b->nmode < 2 || b->nmode > FB_BEAM_MAX_MODES)
     return fb_error_set(err, FB_ERR_INPUT, "basis: expected 2 .. %d modes", FB_BEAM_MAX_MODES);
   if ((s = fb_beam_response_alloc(m, run, out, err))) return s;

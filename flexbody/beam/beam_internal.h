@@ -24,4 +24,8 @@ fbStatus fb_beam_response_alloc(const fbBeamModel *m, const fbBeamRun *run, fbBe
  * (tb holds at least 2 nsupport + 1). */
 size_t fb_beam_road_breaks(const fbBeamModel *m, const fbBeamRoad *road, double t_end, double *tb);
 
+/* The model valid (fb_beam_validate) and a road it can be driven over: speed > 0, width > 0,
+ * t0 >= 0, a support (FB_ERR_INPUT otherwise). */
+fbStatus fb_beam_validate_road(const fbBeamModel *m, const fbBeamRoad *road, fbError *err);
+
 #endif

@@ -152,3 +152,12 @@ void fb_beam_rmsi(const double *a, size_t n, size_t stride, double fs, double wi
   if (peak) *peak = pk;
   if (mean) *mean = sum;
 }
+
+fbStatus fb_beam_validate_road(const fbBeamModel *m, const fbBeamRoad *road, fbError *err) {
+  fbStatus s = fb_beam_validate(m, err);
+  if (s) return s;
+  if (!(road->speed > 0.0) || !(road->width > 0.0) || !(road->t0 >= 0.0) || !m->nsupport)
+    return fb_error_set(err, FB_ERR_INPUT,
+                        "road: expected speed > 0, width > 0, t0 >= 0 and a support");
+  return FB_OK;
+}

@@ -163,11 +163,8 @@ static fbStatus fb_newmark_run(const fbBeamModel *m, const fbBeamRoad *road, con
 fbStatus fb_beam_newmark(const fbBeamModel *m, const fbBeamRoad *road, const fbBeamRun *run,
                          fbBeamResponse *out, fbError *err) {
   memset(out, 0, sizeof *out);
-  fbStatus s = fb_beam_validate(m, err);
+  fbStatus s = fb_beam_validate_road(m, road, err);
   if (s) return s;
-  if (!(road->speed > 0.0) || !(road->width > 0.0) || !(road->t0 >= 0.0) || !m->nsupport)
-    return fb_error_set(err, FB_ERR_INPUT,
-                        "road: expected speed > 0, width > 0, t0 >= 0 and a support");
   fbBeamFE fe;
   if ((s = fb_beam_fe_solve(m, FB_BEAM_COUPLED, 0, &fe, err))) return s;
   size_t n = fe.ndof;
