@@ -17,9 +17,8 @@
 static const char fr_frf_help[] =
     "BODY.bdf [--out DIR] (--input NODE:DIR --output NODE:DIR[,NODE:DIR...] | --preset ipi|tpi)\n"
     "         [--vehicle V.yaml] [--range F0:F1] [--step DF] [--modes N] [--method free|cb]\n"
-    "         [--direct]\n"
-    "         [--convergence] [--residual-vector [--blocks B] | --residual | --no-residual]\n"
-    "         [--scale GROUP=FACTOR]...\n\n"
+    "         [--direct] [--convergence] [--residual-vector [--blocks B] | --residual |\n"
+    "         --no-residual] [--scale GROUP=FACTOR]...\n\n"
     "Inertance (m/s^2)/N of the free-free body from its modal model (rigid-body mass line\n"
     "included), DIR one of x y z rx ry rz. --preset ipi: input point inertance at the strut\n"
     "mounts (z); tpi: transfer from each mount (z) to the seat tracks 9101, 9102,\n"
