@@ -59,4 +59,7 @@ same "$tmp/fref.csv" "$tmp/fveh.csv" || fail "frf --vehicle: other values"
 "$fr" frf "$tmp/renum.bdf" --preset ipi --range 1:20 --out "$tmp/fnone" -q 2> "$tmp/err.txt"; rc=$?
 [ $rc -eq 2 ] && [ ! -e "$tmp/fnone" ] && grep -q -- "needs --vehicle" "$tmp/err.txt" ||
   fail "frf without mounts: $rc $(cat "$tmp/err.txt")"
+"$fr" frf "$tmp/renum.bdf" --input 9801:z --output 9801:z --vehicle "$tmp/renum.yaml" --out "$tmp/fnone" -q 2> "$tmp/err.txt"; rc=$?
+[ $rc -eq 2 ] && [ ! -e "$tmp/fnone" ] && grep -q -- "--vehicle: its strut mounts serve" "$tmp/err.txt" ||
+  fail "frf --vehicle unused: $rc $(cat "$tmp/err.txt")"
 echo "cli_body_mounts: OK"

@@ -153,6 +153,9 @@ static int fr_frf_args(int argc, char **argv, frFrfCli *r) {
   if (!r->outdir[0]) return fr_cli_usage("frf", "--out: expected a folder");
   if (r->npair == 0 && !r->preset)
     return fr_cli_usage("frf", "expected --input and --output, or --preset");
+  if (r->vehicle && !r->preset && !r->cb && !r->convergence)
+    return fr_cli_usage("frf", "--vehicle: its strut mounts serve --preset, --method cb and "
+                               "--convergence, none given");
   if (r->body.constrained) return fr_cli_usage("frf", "--constrained: the FRF is of the free body");
   if (r->residual > 0 && r->cb)
     return fr_cli_usage("frf", "--residual and --residual-vector correct free modes; "
