@@ -63,6 +63,8 @@ fr_add_test(test_beam_load test_beam_load.c)
 fr_add_test(test_fb_signal test_fb_signal.c)
 fr_add_test(test_fb_base test_fb_base.c)
 fr_add_test(test_fb_linalg test_fb_linalg.c)
+fr_add_test(test_fb_newton2 test_fb_newton2.c)
+target_link_libraries(test_fb_newton2 PRIVATE flexride_sundials)
 target_link_libraries(test_fb_base PRIVATE ${OPENBLAS_LIB})
 fr_add_test(test_cli_beam test_cli_beam.c)
 target_link_libraries(test_cli_beam PRIVATE PkgConfig::JANSSON)
@@ -213,6 +215,10 @@ fr_add_cli_test(NAME cli_run_one_axle_vehicle EXPECT_EXIT 2
 
 # flexride modes / frf on the sedan body: outputs, exit codes, no output on bad input.
 add_test(NAME cli_body COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# the strut mounts of modes / frf: a vehicle file's body.mounts, else the deck's 9001-9004 with
+# a warning, else refused.
+add_test(NAME cli_body_mounts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_mounts.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # flexride run with the tie rods, toe links and anti-roll bars on body nodes
 # (vehicles/sedan_flex_links.yaml): the runs complete, the loads deflect the body at their
@@ -683,7 +689,7 @@ set(FR_SLOW_TESTS
     test_cmd_compare test_cli_metrics cli_sedan_shell test_cli_beam test_flex_vehicle
     cli_body_deck test_cmd_run cli_sweep test_metrics_weighting cli_body_input cli_modes_sparse
     test_sim_run test_vehicle_build install_consumer test_flex_attach test_resvec_sparse
-    cli_read_limit_modes cli_flex_run_files cli_flex_diverges golden_outputs)
+    cli_read_limit_modes cli_flex_run_files cli_flex_diverges golden_outputs cli_body_mounts)
 get_property(fr_all_tests DIRECTORY PROPERTY TESTS)
 foreach(fr_slow IN LISTS FR_SLOW_TESTS)
   if(NOT fr_slow IN_LIST fr_all_tests)
