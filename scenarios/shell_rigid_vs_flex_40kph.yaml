@@ -1,5 +1,5 @@
 # The paper's comparison with the shell body: the sedan with the shell model of its trimmed body
-# (vehicles/sedan_shell_coarse.yaml; tools/gen_sedan_shell.py) at 40 km/h over the 10 mm x 10 mm
+# (vehicles/sedan_shell_coarse.yaml; tools/scripts/gen_sedan_shell.py) at 40 km/h over the 10 mm x 10 mm
 # rectangular bar, the body rigid and flexible (flexride compare runs both: same road, same
 # settle, same step). The rigid run uses the deck's mass properties, those of the beam-frame
 # body's too, so the two differ by the body's elastic deformation alone. The production-size

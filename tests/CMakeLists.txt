@@ -261,7 +261,7 @@ endif()
 # fuzz_NAME_replay, run under ctest over its committed corpus fuzz/corpus_NAME (every file,
 # crash regressions included) and the INPUTS (glob patterns or files); with
 # FLEXRIDE_BUILD_FUZZERS (clang, every library instrumented, see the top CMakeLists.txt) also
-# as the libFuzzer target fuzz_NAME. tools/fuzz.sh runs the campaigns with fuzz/NAME.dict.
+# as the libFuzzer target fuzz_NAME. tools/scripts/fuzz.sh runs the campaigns with fuzz/NAME.dict.
 function(fr_add_fuzz name)
   cmake_parse_arguments(A "" "" "LIBS;INPUTS" ${ARGN})
   set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_${name})
@@ -287,7 +287,7 @@ function(fr_add_fuzz name)
 endfunction()
 
 # The readers' fuzz targets (docs/testing.md lists each oracle), e.g.
-#   tools/fuzz.sh bdf 60     or     build-fuzz/tests/fuzz_bdf -dict=tests/fuzz/bdf.dict DIR
+#   tools/scripts/fuzz.sh bdf 60     or     build-fuzz/tests/fuzz_bdf -dict=tests/fuzz/bdf.dict DIR
 # NASTRAN bulk data, then the FE assembly of small decks.
 fr_add_fuzz(bdf LIBS flexbody INPUTS ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.bdf
             ${CMAKE_CURRENT_SOURCE_DIR}/nastran_beam_modes/*.dat)
@@ -384,9 +384,9 @@ add_dependencies(test_sim_run flexride_cli)
 target_link_libraries(test_sim_monitor PRIVATE PkgConfig::JANSSON)
 fr_add_test(test_cmd_run test_cmd_run.c)
 add_dependencies(test_cmd_run flexride_cli)
-# flexride compare end to end (and its writer, tools/cmd_compare_out.c, compiled in)
-fr_add_test(test_cmd_compare test_cmd_compare.c ${PROJECT_SOURCE_DIR}/tools/cmd_compare_out.c)
-target_include_directories(test_cmd_compare PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+# flexride compare end to end (and its writer, tools/cli/cmd_compare_out.c, compiled in)
+fr_add_test(test_cmd_compare test_cmd_compare.c ${PROJECT_SOURCE_DIR}/tools/cli/cmd_compare_out.c)
+target_include_directories(test_cmd_compare PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
 target_link_libraries(test_cmd_compare PRIVATE PkgConfig::JANSSON Threads::Threads)
 add_dependencies(test_cmd_compare flexride_cli)
 # ODE is initialised by the host program (the CLI, the bench, the plugin example, the tests),
@@ -660,8 +660,8 @@ fr_flex_scale_test(cli_flex_scale_modal_file
   --set vehicle.body.modal=vehicles/sedan_body.fbm --set body.scale_E.STRUT_FL=2)
 add_test(NAME cli_body_variants COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_variants.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-# A real one-node Slurm (tools/slurm_local.sh) runs a job array and its afterok merge, a failed
-# task cancels the merge, and a study through tools/sweep_slurm.sh and tools/sweep_parallel.sh
+# A real one-node Slurm (tools/scripts/slurm_local.sh) runs a job array and its afterok merge, a failed
+# task cancels the merge, and a study through tools/scripts/sweep_slurm.sh and tools/scripts/sweep_parallel.sh
 # merges to the single-process tables (a stand-in for `flexride sweep`, and flexride itself
 # once `flexride sweep` exists); skipped (77) where Slurm cannot start (not root, slurm-wlm or
 # munge missing).
@@ -670,8 +670,8 @@ add_test(NAME slurm_array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.s
 set_tests_properties(slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS slurm)
 
 # README.md and docs/: every relative link and heading it names, and every repository path
-# named in backticks, resolves; none leaves the repository (tools/check_doc_links.py).
-add_test(NAME docs_links COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_doc_links.py
+# named in backticks, resolves; none leaves the repository (tools/scripts/check_doc_links.py).
+add_test(NAME docs_links COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/scripts/check_doc_links.py
          ${PROJECT_SOURCE_DIR})
 
 # Labels. slow: the tests that take more than about 5 s on a 2-core machine (the modes of the

@@ -16,8 +16,8 @@ rm -rf "$tmp" && mkdir -p "$tmp"
 fail() { echo "FAIL: $*"; exit 1; }
 
 if command -v python3 > /dev/null; then # the deck is its generator's output
-  python3 "$src/tools/gen_sedan_body.py" --links | cmp -s - "$src/vehicles/sedan_body_links.bdf" ||
-    fail "vehicles/sedan_body_links.bdf differs from tools/gen_sedan_body.py --links"
+  python3 "$src/tools/scripts/gen_sedan_body.py" --links | cmp -s - "$src/vehicles/sedan_body_links.bdf" ||
+    fail "vehicles/sedan_body_links.bdf differs from tools/scripts/gen_sedan_body.py --links"
 fi
 common=(--set "vehicle=$src/vehicles/sedan_flex_links.yaml" --set duration=0.25 --set solver.run_in=0.1
   --set road.1.x=3.0 --set road.1.y_min=0.0 --set road.1.y_max=2.0

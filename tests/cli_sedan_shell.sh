@@ -1,5 +1,5 @@
 #!/bin/bash
-# The bundled shell body (tools/gen_sedan_shell.py): the coarse deck regenerates byte for byte
+# The bundled shell body (tools/scripts/gen_sedan_shell.py): the coarse deck regenerates byte for byte
 # from its generator (vehicles/sedan_shell_coarse.bdf is what the generator writes, and the
 # generator's own checks pass: connectivity, no unjoined seams, element quality, mass
 # properties); flexride reads it with the sedan's mass and centre of mass; its first torsion
@@ -12,7 +12,7 @@ fr=$bin/tools/flexride
 tmp=$bin/cli_sedan_shell_tmp
 rm -rf "$tmp" && mkdir -p "$tmp" && cd "$tmp" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
-python3 "$src/tools/gen_sedan_shell.py" --coarse --check -o sedan_shell_coarse.bdf 2> gen.txt ||
+python3 "$src/tools/scripts/gen_sedan_shell.py" --coarse --check -o sedan_shell_coarse.bdf 2> gen.txt ||
   fail "generator: $(cat gen.txt)"
 cat gen.txt
 cmp -s sedan_shell_coarse.bdf "$src/vehicles/sedan_shell_coarse.bdf" ||

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# A real one-node Slurm (tools/slurm_local.sh: munged, slurmctld, slurmd in a private folder)
+# A real one-node Slurm (tools/scripts/slurm_local.sh: munged, slurmctld, slurmd in a private folder)
 # runs a job array and a job that depends on it:
 #   part 1: `sbatch --array=0-3` of a script that writes one file per task (its task id and a
 #           value computed from it), then a job with --dependency=afterok on the array that
 #           merges them; the merged file must equal what a plain loop over the same script
 #           gives, and the merge must have seen all four task files (the dependency held);
 #           an array with a failing task must leave its afterok merge cancelled, not run.
-#   part 2: tools/sweep_slurm.sh (3 array tasks and the merge) and tools/sweep_parallel.sh
+#   part 2: tools/scripts/sweep_slurm.sh (3 array tasks and the merge) and tools/scripts/sweep_parallel.sh
 #           (3 shards, 2 at once) run a study; each merged table (*.csv in the output folder)
 #           must equal the single-process run's bit for bit. First with a stand-in for
 #           `flexride sweep`/`sweep-merge` (same interface; a case run twice or missing fails),
@@ -23,7 +23,7 @@ set -euo pipefail
 flexride=$1
 src=$(cd "$2" && pwd)
 work=$3
-slurm_local=$src/tools/slurm_local.sh
+slurm_local=$src/tools/scripts/slurm_local.sh
 
 # A run killed before its cleanup may have left its daemons: stop them before the folder goes.
 if [ -f "$work/slurm/slurm.conf" ]; then bash "$slurm_local" stop "$work/slurm" >/dev/null 2>&1 || true; fi
@@ -142,7 +142,7 @@ state=$(job_state "$bad_merge")
 echo "slurm_array: part 1 ok: a failed array task ($bad_id) cancels its afterok merge" \
   "($bad_merge: $state)"
 
-# --- part 2: a study through tools/sweep_slurm.sh and tools/sweep_parallel.sh -----------------
+# --- part 2: a study through tools/scripts/sweep_slurm.sh and tools/scripts/sweep_parallel.sh -----------------
 # check_sweep NAME FLEXRIDE STUDY: the study run by one process, through Slurm (3 shards) and
 # through GNU parallel (3 shards, 2 at once, where parallel is installed) merges to the same
 # tables (every *.csv of the single run's folder, byte for byte).
@@ -156,22 +156,22 @@ check_sweep() {
   tables=$(cd "$d/single" && find . -maxdepth 1 -name '*.csv' -printf '%f\n' | sort)
   [ -n "$tables" ] || fail "$name: the single-process sweep wrote no *.csv table in $d/single"
   set +e
-  FLEXRIDE=$fr timeout "$wait_s" bash "$src/tools/sweep_slurm.sh" --wait "$study" \
+  FLEXRIDE=$fr timeout "$wait_s" bash "$src/tools/scripts/sweep_slurm.sh" --wait "$study" \
     "$d/slurm" 3 >"$d/slurm.ids" 2>"$d/slurm.log"
   rc=$?
   set -e
-  [ $rc -eq 0 ] || fail "$name: tools/sweep_slurm.sh ended with $rc: $(tail -n 5 "$d/slurm.log")"
+  [ $rc -eq 0 ] || fail "$name: tools/scripts/sweep_slurm.sh ended with $rc: $(tail -n 5 "$d/slurm.log")"
   for t in $tables; do
     cmp -s "$d/single/$t" "$d/slurm/$t" || fail "$name: $t through Slurm differs from the single run's"
   done
   if command -v parallel >/dev/null 2>&1; then
     set +e
-    FLEXRIDE=$fr SWEEP_SHARDS=3 timeout "$wait_s" bash "$src/tools/sweep_parallel.sh" "$study" \
+    FLEXRIDE=$fr SWEEP_SHARDS=3 timeout "$wait_s" bash "$src/tools/scripts/sweep_parallel.sh" "$study" \
       "$d/parallel" - 2 >"$d/parallel.log" 2>&1
     rc=$?
     set -e
     [ $rc -eq 0 ] ||
-      fail "$name: tools/sweep_parallel.sh ended with $rc: $(tail -n 5 "$d/parallel.log")"
+      fail "$name: tools/scripts/sweep_parallel.sh ended with $rc: $(tail -n 5 "$d/parallel.log")"
     for t in $tables; do
       cmp -s "$d/single/$t" "$d/parallel/$t" ||
         fail "$name: $t through GNU parallel differs from the single run's"

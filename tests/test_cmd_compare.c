@@ -1,4 +1,4 @@
-/* Tests of flexride compare (tools/cmd_compare.c, cmd_compare_out.c): end to end through the
+/* Tests of flexride compare (tools/cli/cmd_compare.c, cmd_compare_out.c): end to end through the
  * binary on the bundled comparison scenario (a short record): compare.csv's header and rows,
  * each diff_pct 100 (f - r) / r of the two runs' own summary.json metrics, the rigid run the
  * same bit for bit as flexride run with body.type=rigid (run at once with the flexible one),

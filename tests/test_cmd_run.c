@@ -1,4 +1,4 @@
-/* End-to-end tests of tools/cmd_run.c through the flexride binary: a run writes its files
+/* End-to-end tests of tools/cli/cmd_run.c through the flexride binary: a run writes its files
  * and prints the metrics table (nothing with --quiet); bad input (scenario keys, a negative
  * mass, a missing hard point, a corner that does not assemble) exits 2 with its
  * file:line:col message and writes nothing; usage errors exit 2; a step far beyond stability

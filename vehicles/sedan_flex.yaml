@@ -1,5 +1,5 @@
 # The bundled sedan with its body model: the suspension, wheels and tires of sedan.yaml, and
-# the body of sedan_body.bdf (a beam-frame model of the trimmed body, tools/gen_sedan_body.py).
+# the body of sedan_body.bdf (a beam-frame model of the trimmed body, tools/scripts/gen_sedan_body.py).
 # The deck gives the chassis's mass properties and the measurement points in every run of
 # this vehicle, rigid or flexible (one source); a scenario with body.type flexible couples
 # its elastic modes at the four strut mounts. ISO 8855, SI.

@@ -1,6 +1,6 @@
 # The bundled sedan with its body model coupled at every chassis-side hard point: the body of
 # sedan_body_links.bdf (sedan_body_pivots.bdf plus a grid at each tie rod / toe link inner
-# joint and at each anti-roll bar link point, RBE2 to the frame: tools/gen_sedan_body.py
+# joint and at each anti-roll bar link point, RBE2 to the frame: tools/scripts/gen_sedan_body.py
 # --links). In a flexible run the lower-arm bushings load the elastic modes at their nodes
 # as the top mounts do (two-way: the bushing joins the arm to the deformed node); the tie
 # rods, toe links and anti-roll bars load them one way (their reaction on the chassis as a

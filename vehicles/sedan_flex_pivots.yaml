@@ -1,6 +1,6 @@
 # The bundled sedan with its body model coupled at the lower-arm pivots too: sedan_flex.yaml
 # with the body of sedan_body_pivots.bdf (sedan_body.bdf plus a grid at each lower-arm pivot
-# hard point, RBE2 to the frame: tools/gen_sedan_body.py --pivots). In a flexible run the
+# hard point, RBE2 to the frame: tools/scripts/gen_sedan_body.py --pivots). In a flexible run the
 # lower-arm bushings load the elastic modes at those nodes as the top mounts do at theirs.
 # ISO 8855, SI.
 name: sedan_flex_pivots

@@ -1,5 +1,5 @@
 # The bundled sedan with a shell model of its trimmed body: the suspension, wheels and tires
-# of sedan.yaml, and the shell body of sedan_shell.bdf (tools/gen_sedan_shell.py at its default element
+# of sedan.yaml, and the shell body of sedan_shell.bdf (tools/scripts/gen_sedan_shell.py at its default element
 # size, 0.035 m: 28507 grids, 171042 DOF; its modes need the sparse eigensolver).
 # The deck gives the chassis's mass properties (those of sedan.yaml) and the measurement
 # points; a scenario with body.type flexible couples its elastic modes at the four strut

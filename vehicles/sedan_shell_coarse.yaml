@@ -1,5 +1,5 @@
 # The bundled sedan with a shell model of its trimmed body: the suspension, wheels and tires
-# of sedan.yaml, and the coarse shell body of sedan_shell_coarse.bdf (tools/gen_sedan_shell.py --coarse,
+# of sedan.yaml, and the coarse shell body of sedan_shell_coarse.bdf (tools/scripts/gen_sedan_shell.py --coarse,
 # element size 0.25 m: 1650 grids, 9900 DOF; for fast tests).
 # The deck gives the chassis's mass properties (those of sedan.yaml) and the measurement
 # points; a scenario with body.type flexible couples its elastic modes at the four strut

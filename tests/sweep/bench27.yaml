@@ -1,4 +1,4 @@
-# The 27-case, 3-factor sweep of the sweep benchmark (tools/bench_sweep.sh): damper scale x
+# The 27-case, 3-factor sweep of the sweep benchmark (tools/bench/bench_sweep.sh): damper scale x
 # speed x front spring rate over the bump bar, 2 s records.
 name: bench27
 scenario: ../../scenarios/bump_bar_40kph.yaml

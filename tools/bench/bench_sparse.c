@@ -3,7 +3,7 @@
  * --element cquad4 writes the same mesh in CQUAD4/PSHELL shells once the deck reader has them),
  * then times FE assembly, one MUMPS factorisation and the 30-mode SLEPc solve over several
  * runs: medians, peak memory (getrusage), and with --scipy the same K and M solved by
- * tools/bench_modes_scipy.py (scipy.sparse.linalg.eigsh, shift-invert): its frequencies and
+ * tools/bench/bench_modes_scipy.py (scipy.sparse.linalg.eigsh, shift-invert): its frequencies and
  * the time ratio. usage: bench_sparse [--dof N] [--runs R] [--modes M] [--element cbar|cquad4]
  * [--scipy] (FR_PYTHON: the python3 with scipy, default python3) */
 #include <math.h>
@@ -101,7 +101,7 @@ static int fb_scipy(const fbFeModel *fe, size_t nwant, double *time_s, double *f
   int ok = 0;
   if (fb_fe_write_mtx(fe, kp, mp, &err) == FB_OK) {
     const char *py = getenv("FR_PYTHON"); /* a python3 with scipy (default: python3) */
-    snprintf(cmd, sizeof cmd, "%s %s/tools/bench_modes_scipy.py %s --modes %zu --shift-hz 10",
+    snprintf(cmd, sizeof cmd, "%s %s/tools/bench/bench_modes_scipy.py %s --modes %zu --shift-hz 10",
              py && py[0] ? py : "python3", FR_SOURCE_DIR, dir, nwant);
     FILE *p = popen(cmd, "r");
     size_t k = 0;

@@ -2,7 +2,7 @@
 # Benchmark of flexride sweep: the 27-case, 3-factor study tests/sweep/bench27.yaml with one
 # job and with two, RUNS times each (default 3), into fresh folders; prints each wall time, the
 # medians, the throughput ratio and the largest resident memory of one case process (GNU time).
-# usage: tools/bench_sweep.sh [FLEXRIDE] [RUNS]
+# usage: tools/bench/bench_sweep.sh [FLEXRIDE] [RUNS]
 set -eu
 fr=${1:-build/tools/flexride} runs=${2:-3}
 study=tests/sweep/bench27.yaml

@@ -1,5 +1,5 @@
-/* flexride beam: the run record shared by the command (tools/cmd_beam.c: arguments, the
- * library calls, the printed tables) and its output writer (tools/cmd_beam_out.c). */
+/* flexride beam: the run record shared by the command (tools/cli/cmd_beam.c: arguments, the
+ * library calls, the printed tables) and its output writer (tools/cli/cmd_beam_out.c). */
 #ifndef FLEXRIDE_TOOLS_CMD_BEAM_H
 #define FLEXRIDE_TOOLS_CMD_BEAM_H
 

@@ -1,6 +1,6 @@
 /* flexride metrics, internal: the settings, channels and run state shared by the command
- * (tools/cmd_metrics.c: arguments, checks, computation) and its outputs
- * (tools/cmd_metrics_out.c: CSV files, plots, summary.json, the table). */
+ * (tools/cli/cmd_metrics.c: arguments, checks, computation) and its outputs
+ * (tools/cli/cmd_metrics_out.c: CSV files, plots, summary.json, the table). */
 #ifndef FLEXRIDE_TOOLS_CMD_METRICS_H
 #define FLEXRIDE_TOOLS_CMD_METRICS_H
 

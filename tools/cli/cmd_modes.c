@@ -52,7 +52,7 @@ static const char fr_modes_help[] =
     "also as mpirun -n N flexride modes ..., rank 0 writes) or auto (default: dense up to 10000\n"
     "DOFs, else sparse).\n"
     "--export-mtx DIR writes K and M over the analysis DOFs as DIR/K.mtx and DIR/M.mtx\n"
-    "(Matrix Market, symmetric) for another solver (tools/bench_modes_scipy.py).\n";
+    "(Matrix Market, symmetric) for another solver (tools/bench/bench_modes_scipy.py).\n";
 
 /* Orthogonality residuals above which punched modes are not those of the deck. */
 #define FR_MODES_PUNCH_ORTHO 1e-3

@@ -4,12 +4,12 @@ and, with a #fragment, to a heading of that file (GitHub's anchors); every repos
 named in backticks (src/..., tools/..., tests/..., vehicles/..., scenarios/..., flexbody/...,
 docs/..., .ci/...) exists; no path leaves the repository (../). Prints each fault as
 FILE:LINE: message and exits 1 if there is one.
-usage: tools/check_doc_links.py [SOURCE_DIR]"""
+usage: tools/scripts/check_doc_links.py [SOURCE_DIR]"""
 import os
 import re
 import sys
 
-root = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), '..'))
+root = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), '..', '..'))
 files = ['README.md'] + sorted('docs/' + f for f in os.listdir(os.path.join(root, 'docs')) if f.endswith('.md'))
 link_re = re.compile(r'\[[^\]]*\]\(([^)\s]+)\)')
 code_re = re.compile(r'`([^`\n]+)`')

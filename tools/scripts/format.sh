@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # clang-format (the committed .clang-format) over every C source and header of the project.
-#   tools/format.sh          format in place
-#   tools/format.sh --check  list the files that are not formatted; exit 1 if any
+#   tools/scripts/format.sh          format in place
+#   tools/scripts/format.sh --check  list the files that are not formatted; exit 1 if any
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 command -v clang-format > /dev/null || { echo "format.sh: clang-format not found" >&2; exit 2; }
 mapfile -t files < <(git ls-files '*.c' '*.h' | grep -E '^(src|flexbody|tools|tests)/')
 if [ "${1:-}" = --check ]; then

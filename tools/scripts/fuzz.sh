@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # libFuzzer campaigns on the input readers, with the libraries instrumented (clang, the
 # build folder build-fuzz configured with -DFLEXRIDE_BUILD_FUZZERS=ON, made if needed).
-#   tools/fuzz.sh TARGET SECONDS     one campaign: bdf fbm punch csv road_csv config study kc
-#   tools/fuzz.sh --smoke [SECONDS]  every target but kc in turn, SECONDS each (default 30)
-#   tools/fuzz.sh --list             the targets
+#   tools/scripts/fuzz.sh TARGET SECONDS     one campaign: bdf fbm punch csv road_csv config study kc
+#   tools/scripts/fuzz.sh --smoke [SECONDS]  every target but kc in turn, SECONDS each (default 30)
+#   tools/scripts/fuzz.sh --list             the targets
 # Seeds: the committed corpus tests/fuzz/corpus_TARGET and the bundled files; new inputs go
 # to a scratch corpus build-fuzz/fuzz/corpus_TARGET (the committed one is never written);
 # the dictionary is tests/fuzz/TARGET.dict. Prints the cov: at start and end and the
@@ -13,7 +13,7 @@
 # FUZZ_JOBS (build jobs, default 2), FUZZ_NO_BUILD=1 (run the targets already in FUZZ_BUILD),
 # FUZZ_RUNS (stop after that many executions, within SECONDS).
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 targets=(bdf fbm punch csv road_csv config study kc)
 # the smoke campaign's targets: kc (a K&C run per input loaded, some 200 executions a second) runs
 # in campaigns of its own, the smoke campaign's time unchanged
@@ -23,7 +23,7 @@ nice_level=${FUZZ_NICE:-19}
 jobs=${FUZZ_JOBS:-2}
 
 usage() {
-  echo "usage: tools/fuzz.sh TARGET SECONDS | --smoke [SECONDS] | --list" >&2
+  echo "usage: tools/scripts/fuzz.sh TARGET SECONDS | --smoke [SECONDS] | --list" >&2
   echo "targets: ${targets[*]}" >&2
   exit 2
 }

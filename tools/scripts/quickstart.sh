@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Sets up a Debian 12 machine (as root: installs the missing packages), configures and builds
 # flexride, then runs either the main job or the whole test suite.
-#   bash tools/quickstart.sh main   # build, run the main job (rigid vs flexible body over the
+#   bash tools/scripts/quickstart.sh main   # build, run the main job (rigid vs flexible body over the
 #                                   # bump bar), print its comparison table
-#   bash tools/quickstart.sh test   # build (plain and sanitized), run every test with ctest
+#   bash tools/scripts/quickstart.sh test   # build (plain and sanitized), run every test with ctest
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 what=${1:-main}
 jobs=${FLEXRIDE_JOBS:-2}
 
@@ -42,7 +42,7 @@ case "$what" in
       ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
     ;;
   *)
-    echo "usage: bash tools/quickstart.sh main|test" >&2
+    echo "usage: bash tools/scripts/quickstart.sh main|test" >&2
     exit 2
     ;;
 esac

@@ -1,13 +1,13 @@
 #!/bin/bash
 # Reruns the commands behind the figures of the flexible body and its studies in
-# docs/validation.md (tools/validation_report.sh calls it) and prints each figure (the
+# docs/validation.md (tools/scripts/validation_report.sh calls it) and prints each figure (the
 # report's section named in brackets):
 #   step      halving the comparison scenario's step (The flexible body in the vehicle)
 #   conv      the convergence table of the modal basis (The flexible body in the vehicle)
 #   compare   the rigid against the flexible body, metrics and PSD bands
 #   strut     the strut-mount study's sweep.csv table (The strut-mount study)
 #   rig       the modal body on a rig against the FE model (The modal body)
-# usage: tools/readme_figures.sh [BUILD_DIR] [SECTION...]   (default build, every section)
+# usage: tools/scripts/readme_figures.sh [BUILD_DIR] [SECTION...]   (default build, every section)
 # About 4 minutes on two cores; OPENBLAS_NUM_THREADS=1 as the golden files are made.
 set -eu
 build=${1:-build}

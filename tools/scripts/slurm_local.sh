@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # A private one-node Slurm cluster on this machine, for tests and for trying a study's Slurm
 # scripts without a cluster (Debian 12: apt-get install slurm-wlm munge; run as root).
-#   bash tools/slurm_local.sh start DIR    # munged, slurmctld, slurmd; waits for the node idle
-#   bash tools/slurm_local.sh status DIR   # the daemons and sinfo
-#   bash tools/slurm_local.sh stop DIR     # cancels the jobs, stops every daemon it started
-#   bash tools/slurm_local.sh env DIR      # prints `export SLURM_CONF=DIR/slurm.conf`
+#   bash tools/scripts/slurm_local.sh start DIR    # munged, slurmctld, slurmd; waits for the node idle
+#   bash tools/scripts/slurm_local.sh status DIR   # the daemons and sinfo
+#   bash tools/scripts/slurm_local.sh stop DIR     # cancels the jobs, stops every daemon it started
+#   bash tools/scripts/slurm_local.sh env DIR      # prints `export SLURM_CONF=DIR/slurm.conf`
 # Everything lives under DIR: the munge key and socket, slurm.conf (ports of its own), state,
 # spool, pid and log files (the sockets and spool in a /tmp/slurm_local.* folder of their own
 # where DIR's path is too long for a socket). Nothing of a system Slurm or munge (/etc/slurm, /etc/munge,
@@ -15,7 +15,7 @@
 set -euo pipefail
 
 usage() {
-  echo "usage: bash tools/slurm_local.sh start|stop|status|env DIR" >&2
+  echo "usage: bash tools/scripts/slurm_local.sh start|stop|status|env DIR" >&2
   exit 2
 }
 [ $# -eq 2 ] || usage
@@ -91,7 +91,7 @@ write_conf() {
   layout=$(grep -o 'Boards=[0-9]* SocketsPerBoard=[0-9]* CoresPerSocket=[0-9]* ThreadsPerCore=[0-9]*' \
     <<<"$node" || true)
   cat >"$conf" <<EOF
-# A private one-node cluster written by tools/slurm_local.sh; everything under $dir.
+# A private one-node cluster written by tools/scripts/slurm_local.sh; everything under $dir.
 ClusterName=flexride_local
 SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$ctld_port

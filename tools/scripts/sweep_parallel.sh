@@ -2,7 +2,7 @@
 # Runs a study with GNU parallel, on this machine or over ssh on a list of hosts: one
 #   flexride sweep STUDY --shard K/N --out OUT_DIR
 # per shard, then `flexride sweep-merge OUT_DIR` here.
-#   bash tools/sweep_parallel.sh STUDY OUT_DIR HOSTS_FILE|- [JOBS]
+#   bash tools/scripts/sweep_parallel.sh STUDY OUT_DIR HOSTS_FILE|- [JOBS]
 # HOSTS_FILE: GNU parallel's --sshloginfile (one host a line, `8/user@host` to run 8 shards at
 # once there, `:` for this machine); the hosts must see OUT_DIR, the study and flexride at the
 # same paths (a shared file system) and be reachable by ssh without a password.
@@ -16,7 +16,7 @@
 set -euo pipefail
 
 usage() {
-  echo "usage: bash tools/sweep_parallel.sh STUDY OUT_DIR HOSTS_FILE|- [JOBS]" >&2
+  echo "usage: bash tools/scripts/sweep_parallel.sh STUDY OUT_DIR HOSTS_FILE|- [JOBS]" >&2
   exit 2
 }
 [ $# -ge 3 ] && [ $# -le 4 ] || usage
@@ -41,7 +41,7 @@ command -v parallel >/dev/null 2>&1 || {
   exit 1
 }
 
-# shellcheck source=tools/sweep_common.sh
+# shellcheck source=tools/scripts/sweep_common.sh
 source "$(dirname "$0")/sweep_common.sh"
 sweep_paths sweep_parallel
 

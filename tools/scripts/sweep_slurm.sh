@@ -4,7 +4,7 @@
 # and a job that runs `flexride sweep-merge OUT_DIR` once every shard has ended well
 # (--dependency=afterok on the array; cancelled by Slurm if a shard fails; SWEEP_MERGE_AFTER=
 # afterany merges whatever the shards finished, even after a failed shard).
-#   bash tools/sweep_slurm.sh [--wait] STUDY OUT_DIR [SHARDS] [-- SBATCH_ARGS...]
+#   bash tools/scripts/sweep_slurm.sh [--wait] STUDY OUT_DIR [SHARDS] [-- SBATCH_ARGS...]
 # SHARDS defaults to 4. SBATCH_ARGS go to both submissions (e.g. --partition=short
 # --time=2:00:00 --cpus-per-task=8: a shard given more than one CPU runs that many cases at
 # once, flexride sweep --jobs). --wait: returns when the merge has ended, with its exit code.
@@ -22,7 +22,7 @@
 set -euo pipefail
 
 usage() {
-  echo "usage: bash tools/sweep_slurm.sh [--wait] STUDY OUT_DIR [SHARDS] [-- SBATCH_ARGS...]" >&2
+  echo "usage: bash tools/scripts/sweep_slurm.sh [--wait] STUDY OUT_DIR [SHARDS] [-- SBATCH_ARGS...]" >&2
   exit 2
 }
 wait_merge=0
@@ -57,7 +57,7 @@ command -v sbatch >/dev/null 2>&1 || {
   exit 1
 }
 
-# shellcheck source=tools/sweep_common.sh
+# shellcheck source=tools/scripts/sweep_common.sh
 source "$(dirname "$0")/sweep_common.sh"
 sweep_paths sweep_slurm
 logs=${SWEEP_LOG_DIR:-$out.slurm}
