@@ -1,7 +1,14 @@
-# libflexride: model and data, loading, the vehicle on ODE, tires, roads, driver, step loop,
-# outputs, metrics, K&C.
+# libflexride, the plugin library: model and data, loading, the vehicle on ODE, tires, roads,
+# driver, step loop, the run and its results, metrics, K&C. It starts no thread, runs no
+# program and keeps no file between runs: the host gives those (flexride/run.h frHostOps).
 add_library(flexride
   base.c
+)
+# libflexride_app, the command line's support: the host operations of the command line
+# (threads, the modes cache on disk, gnuplot), staging folders, studies, the beam scenario,
+# the K&C files. Its headers (src/app/include) are not the plugin's.
+add_library(flexride_app
+  app/app_host.c
 )
 add_subdirectory(config)
 add_subdirectory(road)
@@ -15,13 +22,24 @@ add_subdirectory(kc)
 add_subdirectory(study)
 # the internal headers of every subsystem folder, for the unit tests and fuzz targets
 set(FR_SRC_INTERNAL_DIRS ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/config ${CMAKE_CURRENT_SOURCE_DIR}/road ${CMAKE_CURRENT_SOURCE_DIR}/tire ${CMAKE_CURRENT_SOURCE_DIR}/vehicle ${CMAKE_CURRENT_SOURCE_DIR}/sim ${CMAKE_CURRENT_SOURCE_DIR}/metrics ${CMAKE_CURRENT_SOURCE_DIR}/io ${CMAKE_CURRENT_SOURCE_DIR}/flex ${CMAKE_CURRENT_SOURCE_DIR}/kc ${CMAKE_CURRENT_SOURCE_DIR}/study PARENT_SCOPE)
+# the library's own sources read the file helpers' declarations (flexride/output.h,
+# flexride/config.h) from the app's include folder; its public headers never include them
 target_include_directories(flexride
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/app/include)
 target_compile_definitions(flexride PRIVATE FLEXRIDE_ODE_VERSION="${ODE_VERSION}")
-find_package(Threads REQUIRED) # the run's channels.csv writer
+find_package(Threads REQUIRED) # the mutex of the run's channels.csv writer (the host's thread)
 target_link_libraries(flexride
   PUBLIC flexbody PkgConfig::ODE m
+  PRIVATE PkgConfig::FYAML PkgConfig::JANSSON flexride_sundials Threads::Threads)
+target_include_directories(flexride_app
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/io ${CMAKE_CURRENT_SOURCE_DIR}/sim
+          ${CMAKE_CURRENT_SOURCE_DIR}/config ${CMAKE_CURRENT_SOURCE_DIR}/kc
+          ${CMAKE_CURRENT_SOURCE_DIR}/vehicle ${CMAKE_CURRENT_SOURCE_DIR}/road
+          ${CMAKE_CURRENT_SOURCE_DIR}/tire ${CMAKE_CURRENT_SOURCE_DIR}/study)
+target_link_libraries(flexride_app
+  PUBLIC flexride flexbody PkgConfig::ODE m
   PRIVATE PkgConfig::FYAML PkgConfig::JANSSON flexride_sundials Threads::Threads)
 install(TARGETS flexride EXPORT flexrideTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

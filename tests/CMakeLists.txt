@@ -2,7 +2,7 @@
 # fr_add_test(NAME SOURCES...): a cmocka test executable registered with ctest.
 function(fr_add_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE flexride flexbody PkgConfig::CMOCKA m)
+  target_link_libraries(${name} PRIVATE flexride_app flexride flexbody PkgConfig::CMOCKA m)
   target_include_directories(${name} PRIVATE ${FR_SRC_INTERNAL_DIRS} ${FB_INTERNAL_DIRS})
   target_compile_definitions(${name} PRIVATE
     FR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FR_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -296,24 +296,24 @@ fr_add_fuzz(fbm LIBS flexbody INPUTS ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.f
 # NASTRAN punch modes; one that reads writes and reads back.
 fr_add_fuzz(punch LIBS flexbody)
 # The CSV time-history reader of flexride metrics.
-fr_add_fuzz(csv LIBS flexride)
+fr_add_fuzz(csv LIBS flexride_app)
 # The measured road profile (road type "measured"): the CSV through the road loader.
-fr_add_fuzz(road_csv LIBS flexride)
+fr_add_fuzz(road_csv LIBS flexride_app)
 # YAML input files with a --set override: the document walker, and the vehicle, corner and
 # scenario loaders.
-fr_add_fuzz(config LIBS flexride PkgConfig::JANSSON
+fr_add_fuzz(config LIBS flexride_app PkgConfig::JANSSON
   INPUTS ${PROJECT_SOURCE_DIR}/vehicles/*.yaml ${PROJECT_SOURCE_DIR}/vehicles/corners/*.yaml
          ${PROJECT_SOURCE_DIR}/scenarios/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/malformed/*.yaml)
 
 # The K&C rig on vehicle and corner files: a short K&C test with bushings and rigid joints
 # of every model that loads; no input reaches an ODE assertion.
-fr_add_fuzz(kc LIBS flexride
+fr_add_fuzz(kc LIBS flexride_app
   INPUTS ${PROJECT_SOURCE_DIR}/vehicles/*.yaml ${PROJECT_SOURCE_DIR}/vehicles/corners/*.yaml
          ${CMAKE_CURRENT_SOURCE_DIR}/kc/*.yaml)
 
 # Study files (flexride sweep), their factors checked against the bundled scenarios, and the
 # sweep folder's study.json.
-fr_add_fuzz(study LIBS flexride PkgConfig::JANSSON
+fr_add_fuzz(study LIBS flexride_app PkgConfig::JANSSON
   INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.yaml ${PROJECT_SOURCE_DIR}/scenarios/*study*.yaml)
 
 # Bounded reads from the command line: a device that never ends is refused at each reader's
@@ -395,7 +395,13 @@ add_dependencies(test_cmd_compare flexride_cli)
 add_test(NAME library_leaves_ode_init_to_host
   COMMAND sh -c "! grep -rn --include=*.c 'dInitODE\\|dCloseODE' src/"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-# The plugin example embeds the vehicle in its own ODE loop.
+# libflexride starts no thread, runs no program, reads no environment and names no cache
+# folder (those are flexride_app's, the host operations of the command line).
+add_test(NAME plugin_lib_no_host_calls
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_lib_check.sh $<TARGET_FILE:flexride>
+          $<TARGET_FILE:flexride_app>)
+# The plugin example embeds the vehicle in its own ODE loop; it is built against the plugin's
+# headers alone (flexride_app's are not on its include path).
 add_test(NAME example_plugin COMMAND example_plugin ${PROJECT_SOURCE_DIR}/vehicles/sedan.yaml
          ${PROJECT_SOURCE_DIR}/scenarios/road_bar_10mm.yaml)
 # The flexible-body example: the sedan's modal body on a four-post rig in its own ODE world.

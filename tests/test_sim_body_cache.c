@@ -18,6 +18,7 @@
 
 #include "flexbody/fe.h"
 #include "flexbody/modes.h"
+#include "flexride/app.h"
 #include "flexride/run.h"
 #include "sim_internal.h"
 
@@ -69,7 +70,7 @@ static frCase *load(logCount *lc) {
   fr_error_clear(&err);
   memset(lc, 0, sizeof *lc);
   fr_log_set_handler(count_log, lc);
-  frStatus st = fr_case_load(SCN, ov, &c, &err);
+  frStatus st = fr_app_case_load(SCN, ov, &c, &err);
   fr_log_set_handler(NULL, NULL);
   if (st != FR_OK) fail_msg("%s", err.msg);
   assert_non_null(c->modal);

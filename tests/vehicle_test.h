@@ -5,6 +5,7 @@
 
 #include <math.h>
 
+#include "flexride/vehicle.h"
 #include "fr_assert.h"
 #include "road_internal.h"
 

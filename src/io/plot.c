@@ -1,8 +1,10 @@
 /* PNG plots through gnuplot: a script written to a temporary file, gnuplot run on it with its
  * output to a temporary PNG that is checked and renamed into place. One panel, or stacked
- * panels (multiplot). No font is named, so the plot renders wherever gnuplot does. */
+ * panels (multiplot). No font is named, so the plot renders wherever gnuplot does. Part of
+ * flexride_app (the library spawns no program): fr_app_host's plot. */
 #include <errno.h>
 #include <fcntl.h>
+#include <pthread.h>
 #include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -209,42 +211,6 @@ static frStatus fr_gp_run(const char *script, const char *errfile, const char *p
   return fr_error_set(err, FR_ERR_IO, "%s: gnuplot failed: %s", png, msg[0] ? msg : "no message");
 }
 
-/* One value as CSV text (the plot data need no more than 9 digits). */
-static void fr_env_cell(FILE *fp, int first, double v) { fprintf(fp, first ? "%.9g" : ",%.9g", v); }
-
-frStatus fr_plot_envelope_write(const char *path, const double *x, size_t xstride,
-                                const double *const *y, size_t ystride, size_t ny, size_t n,
-                                size_t nbin, frError *err) {
-  FILE *fp = fopen(path, "w");
-  if (!fp) return fr_error_set(err, FR_ERR_IO, "%s: cannot create: %s", path, strerror(errno));
-  fputs("x", fp);
-  for (size_t j = 0; j < ny; j++)
-    fprintf(fp, ",y%zu", j + 1);
-  fputc('\n', fp);
-  int all = n <= 2 * nbin;
-  size_t nb = all ? n : nbin;
-  for (size_t b = 0; b < nb; b++) {
-    size_t i0 = all ? b : b * n / nbin, i1 = all ? b + 1 : (b + 1) * n / nbin;
-    for (int half = 0; half < (all ? 1 : 2); half++) {
-      fr_env_cell(fp, 1, x[(half ? i1 - 1 : i0) * xstride]);
-      for (size_t j = 0; j < ny; j++) {
-        size_t lo = i0, hi = i0;
-        for (size_t i = i0; i < i1; i++) {
-          if (y[j][i * ystride] < y[j][lo * ystride]) lo = i;
-          if (y[j][i * ystride] > y[j][hi * ystride]) hi = i;
-        }
-        size_t pick = (lo < hi) == !half ? lo : hi; /* the earlier extreme first */
-        fr_env_cell(fp, 0, y[j][pick * ystride]);
-      }
-      fputc('\n', fp);
-    }
-  }
-  int bad = ferror(fp), e = errno;
-  if (fclose(fp) != 0 && !bad) bad = 1, e = errno;
-  if (bad) return fr_error_set(err, FR_ERR_IO, "%s: write failed: %s", path, strerror(e));
-  return FR_OK;
-}
-
 /* 1 if path starts with the 8-byte PNG signature. */
 static int fr_is_png(const char *path) {
   static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
@@ -304,14 +270,18 @@ static void *fr_plot_task_main(void *arg) {
 void fr_plot_task_start(frPlotTask *t, const frPlot *p) {
   t->plot = p, t->st = FR_OK;
   fr_error_clear(&t->e);
-  t->threaded = pthread_create(&t->th, NULL, fr_plot_task_main, t) == 0;
+  pthread_t *th = malloc(sizeof *th);
+  t->threaded = th && pthread_create(th, NULL, fr_plot_task_main, t) == 0;
+  if (!t->threaded) free(th), th = NULL;
+  t->th = th;
 }
 
 frStatus fr_plot_task_join(frPlotTask *t) {
   if (t->threaded)
-    pthread_join(t->th, NULL);
+    pthread_join(*(pthread_t *)t->th, NULL);
   else
     fr_plot_task_main(t);
-  t->threaded = 0;
+  free(t->th);
+  t->th = NULL, t->threaded = 0;
   return t->st;
 }

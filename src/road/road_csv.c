@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "flexride/output.h"
+#include "io_internal.h"
 #include "road_internal.h"
 
 #define FR_ROAD_CSV_MAX_HEIGHT 1000.0 /* largest measured road height [m] */
@@ -114,7 +114,8 @@ static frStatus fr_csv_read(frCfg c, frRoadFeatureSpec *spec, frError *err) {
   memset(&t, 0, sizeof t);
   frError e2;
   fr_error_clear(&e2);
-  if (fr_csv_load(f->path, &t, &e2) != FR_OK) return fr_cfg_error(c, "file", err, "%s", e2.msg);
+  if (fr_csv_load_host(f->path, &t, NULL, &e2) != FR_OK)
+    return fr_cfg_error(c, "file", err, "%s", e2.msg);
   st = fr_csv_take(c, f, &t, err);
   fr_table_free(&t);
   return st;

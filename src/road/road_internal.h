@@ -5,7 +5,8 @@
 #define FLEXRIDE_ROAD_INTERNAL_H
 
 #include "flexride/config.h"
-#include "flexride/vehicle.h"
+#include "flexride/host.h"
+#include "flexride/road.h"
 
 typedef struct frRoadFeatureOps frRoadFeatureOps;
 /* One road feature: its type and that type's own parameters (allocated by its read, freed by
@@ -79,6 +80,9 @@ struct frRoad {
 /* Build the two tracks at y = +-half_track over [x0, x1] from features (summed). */
 frStatus fr_road_build(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
                        double x1, frRoad **out, frError *err);
+/* fr_road_build with the two tracks built at once where host (may be NULL) gives a thread. */
+frStatus fr_road_build_host(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
+                            double x1, const frHostOps *host, frRoad **out, frError *err);
 /* First segment index i with x[i+1] > x (clamped to [0, n-2]). */
 size_t fr_road_segment(const frRoadTrack *t, double x);
 /* Height of a track polyline at x [m] (clamped to its ends). */

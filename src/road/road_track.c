@@ -1,7 +1,6 @@
 /* Road tracks: the road features of a scenario summed into one piecewise-linear profile per
  * wheel track (left, right), evaluated by position; a road read from its own YAML file. */
 #include <math.h>
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -83,7 +82,7 @@ static frStatus fr_track_build(const frRoadFeatureSpec *feat, size_t n, int trac
   return FR_OK;
 }
 
-/* One track built in a thread of its own (a random road's synthesis is most of a long run's
+/* One track built in a thread of the host's (a random road's synthesis is most of a long run's
  * set-up: the two tracks take two cores). */
 typedef struct frTrackJob {
   const frRoadFeatureSpec *feat;
@@ -103,17 +102,23 @@ static void *fr_track_thread(void *arg) {
 
 frStatus fr_road_build(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
                        double x1, frRoad **out, frError *err) {
+  return fr_road_build_host(feat, n, half_track, x0, x1, NULL, out, err);
+}
+
+frStatus fr_road_build_host(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
+                            double x1, const frHostOps *host, frRoad **out, frError *err) {
   *out = NULL;
   if (!(x1 > x0)) return fr_error_set(err, FR_ERR_INPUT, "road: empty range [%g, %g] m", x0, x1);
   frRoad *road = calloc(1, sizeof *road);
   if (!road) return fr_error_set(err, FR_ERR_NOMEM, "road: out of memory");
   frTrackJob right = {feat, n, FR_TRACK_RIGHT, -half_track, x0, x1, &road->track[1], FR_OK, {0}};
   fr_error_clear(&right.err);
-  pthread_t th;
-  int threaded = pthread_create(&th, NULL, fr_track_thread, &right) == 0;
+  void *th = NULL;
+  int threaded = host && host->thread_start && host->thread_join &&
+                 host->thread_start(&th, fr_track_thread, &right, host->user) == 0;
   frStatus st = fr_track_build(feat, n, FR_TRACK_LEFT, half_track, x0, x1, &road->track[0], err);
   if (threaded)
-    pthread_join(th, NULL);
+    host->thread_join(th, host->user);
   else
     fr_track_thread(&right);
   if (st == FR_OK && right.st != FR_OK) st = right.st, *err = right.err;

@@ -6,7 +6,7 @@ target_sources(flexride PRIVATE
   sim_world.c
   sim_settle.c
   sim_body.c
-  sim_body_cache.c
+  sim_body_variant.c
   sim_modes.c
   sim_monitor.c
   sim_step_stability.c
@@ -18,3 +18,5 @@ target_sources(flexride PRIVATE
   sim_run.c
   driver.c)
 target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# the modes cache on disk (frHostOps modes_load / modes_store of fr_app_host)
+target_sources(flexride_app PRIVATE sim_body_cache.c)

@@ -155,7 +155,10 @@ static frStatus fr_body_solve(frScenario *s, const frBodyRef *b, const int *ids,
     size_t nn = fr_body_loaded_nodes(b, nodes);
     sb->variant = fr_body_variant_checksum(sb, deck->checksum, &fo, &mo, FR_BODY_SPARSE_DOF, nodes,
                                            (int)nn, (int)sb->residual_blocks, ids, nid);
-    *out = fr_body_cache_load(sb->variant, deck->checksum, mo.nmodes, sb->residual, ids, nid);
+    const frHostOps *h = &s->host; /* the host's cache, if any */
+    *out = h->modes_load ? h->modes_load(sb->variant, deck->checksum, mo.nmodes, sb->residual, ids,
+                                         nid, h->user)
+                         : NULL;
     sb->from_cache = *out != NULL;
   }
   if (st == FR_OK && !*out) st = fr_body_modes(s, b, deck, &fo, &mo, out, err);
@@ -163,7 +166,7 @@ static frStatus fr_body_solve(frScenario *s, const frBodyRef *b, const int *ids,
     fbModal *cut = NULL;
     if (fb_modal_subset(*out, ids, nid, &cut, &fe_err) != FB_OK)
       st = fr_error_from_fb(err, &fe_err);
-    if (st == FR_OK) fr_body_cache_store(sb->variant, cut);
+    if (st == FR_OK && s->host.modes_store) s->host.modes_store(sb->variant, cut, s->host.user);
     fb_modal_free(*out);
     *out = cut;
   }

@@ -105,7 +105,7 @@ frStatus fr_run_check_step(const frCase *c, const char *const *overrides, frRunR
   frRunResults *hr = NULL;
   frError e;
   fr_error_clear(&e);
-  frStatus st = fr_case_load(c->s.path, ov, &h, &e);
+  frStatus st = fr_case_load_with(c->s.path, ov, &c->s.host, &h, &e);
   if (st == FR_OK) st = fr_check_run(h, &hr, &e);
   free(ov);
   if (st != FR_OK) {

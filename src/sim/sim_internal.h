@@ -60,6 +60,7 @@ typedef struct frScenario {
   frScnBody body;
   void *resolved; /* json_t * of the scenario */
   void *warnings; /* json_t * array of warning strings */
+  frHostOps host; /* the host's operations (fr_case_load_with; zero: none) */
 } frScenario;
 frStatus fr_scenario_load(const char *path, const char *const *overrides, frScenario *s,
                           frError *err);
@@ -176,11 +177,12 @@ frStatus fr_case_body(frCase *c, frError *err);
 /* fr_case_body's checks without the solve (fr_case_check): the body section, a modal file's
  * options, a variant's groups and walls against the deck. */
 frStatus fr_case_body_check(frCase *c, frError *err);
-/* The cache of deck bodies' modes, variants or not (sim_body_cache.c): the variant's checksum
+/* The cache of deck bodies' modes, variants or not: the variant's checksum (sim_body_variant.c)
  * (the deck checksum, the scalings in group order, the assembly and modal solver options, the
  * eigen solver asked for and, for auto, the DOF count above which it is the sparse one, the
  * residual modes' mounts and blocks, the nodes ids[nid] of the shapes kept, the LAPACK thread
- * setting); its modes from the cache folder
+ * setting); and the command line's cache on disk (sim_body_cache.c, flexride_app, the
+ * frHostOps modes_load / modes_store of fr_app_host): its modes from the cache folder
  * (NULL when absent, truncated or not the variant's: never trusted; the deck's checksum
  * restored); and its modes stored there atomically, the file's source_checksum the variant's
  * (a failure only logs a warning). */

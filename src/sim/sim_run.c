@@ -122,7 +122,8 @@ enum { FR_RUN_BUILT, FR_RUN_SETTLED, FR_RUN_DRIVING, FR_RUN_DONE };
 #define FR_STREAM_ROWS 256
 typedef struct frRunStream {
   frCsvStream *csv;
-  pthread_t thread;
+  const frHostOps *host; /* its thread_start and thread_join */
+  void *thread;
   pthread_mutex_t mu;
   pthread_cond_t cv;
   const double *data; /* the recorder's rows */
@@ -190,10 +191,12 @@ static frStatus fr_case_driven(const frVehicleModel *m, frError *err) {
                       m->driven_at[a], name[a], name[!a], m->driven_at[!a], name[a]);
 }
 
-static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *ov, frError *err) {
+static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *ov,
+                                const frHostOps *host, frError *err) {
   const char **scn = NULL, **veh = NULL;
   frStatus st = fr_run_split_set(ov, &scn, &veh, err);
   if (st == FR_OK) st = fr_scenario_load(path, scn, &c->s, err);
+  if (st == FR_OK && host) c->s.host = *host;
   if (st == FR_OK)
     st = fr_vehicle_model_load_at(c->s.vehicle_path, veh, strlen(FR_RUN_VEHICLE_SET), &c->model,
                                   err);
@@ -211,24 +214,29 @@ static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *
                              fabs(c->model->corner[1].hp[FR_HP_WHEEL_CENTRE][1]));
   double x0 = c->s.x_start - c->model->wheelbase - 5.0;
   double x1 = c->s.x_start + c->s.speed * (c->s.run_in + c->s.duration) + 10.0;
-  return fr_road_build(c->s.feat, c->s.nfeat, half_track, x0, x1, &c->road, err);
+  return fr_road_build_host(c->s.feat, c->s.nfeat, half_track, x0, x1, &c->s.host, &c->road, err);
 }
 
 frStatus fr_case_check(const char *scenario_path, const char *const *overrides, frError *err) {
   frCase *c = calloc(1, sizeof *c);
   if (!c) return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", scenario_path);
   c->check_only = 1;
-  frStatus st = fr_case_prepare(c, scenario_path, overrides, err);
+  frStatus st = fr_case_prepare(c, scenario_path, overrides, NULL, err);
   fr_case_free(c);
   return st;
 }
 
 frStatus fr_case_load(const char *scenario_path, const char *const *overrides, frCase **out,
                       frError *err) {
+  return fr_case_load_with(scenario_path, overrides, NULL, out, err);
+}
+
+frStatus fr_case_load_with(const char *scenario_path, const char *const *overrides,
+                           const frHostOps *host, frCase **out, frError *err) {
   *out = NULL;
   frCase *c = calloc(1, sizeof *c);
   if (!c) return fr_error_set(err, FR_ERR_NOMEM, "%s: out of memory", scenario_path);
-  frStatus st = fr_case_prepare(c, scenario_path, overrides, err);
+  frStatus st = fr_case_prepare(c, scenario_path, overrides, host, err);
   if (st != FR_OK) {
     fr_case_free(c);
     return st;
@@ -313,7 +321,7 @@ static frStatus fr_stream_end(frRun *r, int commit, frError *err) {
   frRunStream *w = r->stream;
   if (!w) return FR_OK;
   fr_stream_publish(w, r->rec.nrow, 1);
-  pthread_join(w->thread, NULL);
+  w->host->thread_join(w->thread, w->host->user);
   frStatus st = fr_csv_stream_close(w->csv, commit, err);
   pthread_mutex_destroy(&w->mu);
   pthread_cond_destroy(&w->cv);
@@ -325,6 +333,11 @@ static frStatus fr_stream_end(frRun *r, int commit, frError *err) {
 frStatus fr_run_stream_channels(frRun *r, const char *out_dir, frError *err) {
   if (r->stream || r->phase != FR_RUN_BUILT)
     return fr_error_set(err, FR_ERR_USAGE, "run: channels.csv streams once, before the settle");
+  const frHostOps *host = &r->c->s.host;
+  if (!host->thread_start || !host->thread_join)
+    return fr_error_set(err, FR_ERR_USAGE,
+                        "run: channels.csv streams in a thread of the host's (frHostOps "
+                        "thread_start and thread_join), and none was given");
   frRunStream *w = calloc(1, sizeof *w);
   if (!w) return fr_error_set(err, FR_ERR_NOMEM, "run: out of memory");
   frStatus st = fr_mkdir_p(out_dir, err);
@@ -336,10 +349,10 @@ frStatus fr_run_stream_channels(frRun *r, const char *out_dir, frError *err) {
     free(w);
     return st;
   }
-  w->data = r->rec.data, w->ncol = r->rec.ncol;
+  w->data = r->rec.data, w->ncol = r->rec.ncol, w->host = host;
   pthread_mutex_init(&w->mu, NULL);
   pthread_cond_init(&w->cv, NULL);
-  if (pthread_create(&w->thread, NULL, fr_stream_main, w) != 0) {
+  if (host->thread_start(&w->thread, fr_stream_main, w, host->user) != 0) {
     fr_csv_stream_close(w->csv, 0, NULL);
     pthread_mutex_destroy(&w->mu);
     pthread_cond_destroy(&w->cv);
@@ -606,12 +619,20 @@ frStatus fr_run_scenario(const char *scenario_path, const char *const *overrides
 frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *overrides,
                                const char *out_dir, frRunProgress progress, void *user,
                                frRunTimings *timings, frError *err) {
+  return fr_run_scenario_host(scenario_path, overrides, out_dir, NULL, progress, user, timings,
+                              err);
+}
+
+frStatus fr_run_scenario_host(const char *scenario_path, const char *const *overrides,
+                              const char *out_dir, const frHostOps *host, frRunProgress progress,
+                              void *user, frRunTimings *timings, frError *err) {
   double wall0 = fr_clock_seconds();
   frCase *c = NULL;
   frRun *r = NULL;
-  frStatus st = fr_case_load(scenario_path, overrides, &c, err);
+  frStatus st = fr_case_load_with(scenario_path, overrides, host, &c, err);
   if (st == FR_OK) st = fr_run_make(c, timings, &r, err);
-  if (st == FR_OK) st = fr_run_stream_channels(r, out_dir, err);
+  /* channels.csv as the run steps where the host gives a thread, else written afterwards */
+  if (st == FR_OK && c->s.host.thread_start) st = fr_run_stream_channels(r, out_dir, err);
   if (st == FR_OK) {
     if (timings) timings->wall_load = fr_clock_seconds() - wall0;
     frError run_err;

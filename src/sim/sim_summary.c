@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "flexride/metrics.h"
-#include "flexride/output.h"
+#include "io_internal.h"
 #include "sim_internal.h"
 #include "vehicle_internal.h"
 
@@ -241,10 +241,11 @@ static void fr_plot_warn(json_t *warnings, const frError *e) {
   json_array_append_new(warnings, json_string(e->msg));
 }
 
-/* PNG plots; a missing gnuplot is a warning. The seat plot reads a min/max envelope of its
- * channels (a hidden file, removed after), not the whole channels.csv; the knuckle spectra
- * are plotted at the same time in a second thread. */
-static void fr_plots(const char *dir, const frRunResults *r, json_t *warnings) {
+/* PNG plots by the host's renderer; a plot it cannot make (or no renderer) is a warning. The
+ * seat plot reads a min/max envelope of its channels (a hidden file, removed after), not the
+ * whole channels.csv; the knuckle spectra are plotted at the same time in a host thread. */
+static void fr_plots(const frHostOps *host, const char *dir, const frRunResults *r,
+                     json_t *warnings) {
   char env[4096], spec[4096], png[4096], png_k[4096];
   frError e;
   fr_path_join(env, sizeof env, dir, ".seat_accelerations.csv", &e);
@@ -269,8 +270,8 @@ static void fr_plots(const char *dir, const frRunResults *r, json_t *warnings) {
     k.panel[i] = i / 2;
   }
   k.nseries = 4;
-  frPlotTask kt;
-  fr_plot_task_start(&kt, &k);
+  frHostPlotTask kt;
+  fr_host_plot_start(&kt, host, &k);
   frPlot p;
   memset(&p, 0, sizeof p);
   p.png = png, p.title = "Seat accelerations", p.xlabel = "time [s]",
@@ -289,10 +290,10 @@ static void fr_plots(const char *dir, const frRunResults *r, json_t *warnings) {
   p.panel_ylabel[0] = "vertical [m/s^2]", p.panel_ylabel[1] = "longitudinal [m/s^2]";
   frStatus st = fr_plot_envelope_write(env, r->data, r->ncol, y, r->ncol, r->nplot, r->nrow,
                                        FR_PLOT_ENVELOPE_BINS, &e);
-  if (st == FR_OK) st = fr_plot_png(&p, &e);
+  if (st == FR_OK) st = fr_host_plot(host, &p, &e);
   if (st != FR_OK) fr_plot_warn(warnings, &e);
   remove(env);
-  if (fr_plot_task_join(&kt) != FR_OK) fr_plot_warn(warnings, &kt.e);
+  if (fr_host_plot_join(&kt) != FR_OK) fr_plot_warn(warnings, &kt.e);
 }
 
 /* modes.csv's rows: the numbers of each modal coordinate, then its description (text last, no
@@ -324,7 +325,7 @@ static frStatus fr_modes_csv_write(const char *path, const char *const *cols, si
  * peak |q|, share at each point) and its bar chart, one panel per point, shares against the
  * mode's frequency. */
 static frStatus fr_modes_files(const char *dir, const frVehicleModel *m, const frRunResults *r,
-                               int plots, json_t *warnings, frError *err) {
+                               const frHostOps *plots, json_t *warnings, frError *err) {
   char csv[4096], png[4096];
   size_t np = m->npoint < FR_RUN_POINT_MAX ? m->npoint : FR_RUN_POINT_MAX, nc = 4 + np;
   frStatus st = fr_path_join(csv, sizeof csv, dir, "modes.csv", err);
@@ -361,7 +362,7 @@ static frStatus fr_modes_files(const char *dir, const frVehicleModel *m, const f
   }
   p.nseries = np, p.npanels = (int)np;
   frError e;
-  if (fr_plot_png(&p, &e) != FR_OK) fr_plot_warn(warnings, &e);
+  if (fr_host_plot(plots, &p, &e) != FR_OK) fr_plot_warn(warnings, &e);
   return FR_OK;
 }
 
@@ -484,9 +485,9 @@ frStatus fr_results_write(const frScenario *s, const frVehicleModel *m, const fr
                           "RL_knuckle_az[m/s^2/Hz]", "RR_knuckle_az[m/s^2/Hz]"};
   if (full) st = fr_path_join(path, sizeof path, out_dir, "spectra.csv", err);
   if (full && st == FR_OK) st = fr_csv_write(path, names, 5, res->spectrum, res->nfreq, err);
-  if (full && st == FR_OK && s->plots) fr_plots(out_dir, res, warn);
+  if (full && st == FR_OK && s->plots) fr_plots(&s->host, out_dir, res, warn);
   if (full && st == FR_OK && res->flexible)
-    st = fr_modes_files(out_dir, m, res, s->plots, warn, err);
+    st = fr_modes_files(out_dir, m, res, s->plots ? &s->host : NULL, warn, err);
   json_object_set_new(sum, "warnings", warn);
   if (st == FR_OK) st = fr_path_join(path, sizeof path, out_dir, "summary.json", err);
   if (st == FR_OK) st = fr_json_write(path, sum, err);

@@ -1,8 +1,8 @@
 # The benchmarks (medians of several runs; docs/benchmarks.md).
 add_executable(bench_flex bench_flex.c)
-target_link_libraries(bench_flex PRIVATE flexride)
+target_link_libraries(bench_flex PRIVATE flexride_app)
 add_executable(bench_vehicle bench_vehicle.c)
-target_link_libraries(bench_vehicle PRIVATE flexride)
+target_link_libraries(bench_vehicle PRIVATE flexride_app)
 
 # Benchmark of the 1-D beam model (medians of several runs).
 add_executable(bench_beam bench_beam.c)
@@ -10,18 +10,18 @@ target_link_libraries(bench_beam PRIVATE flexbody)
 
 # Benchmark of the ride-comfort metrics (medians of several runs).
 add_executable(bench_metrics bench_metrics.c)
-target_link_libraries(bench_metrics PRIVATE flexride)
+target_link_libraries(bench_metrics PRIVATE flexride_app)
 
 # Benchmark of the outputs: the 60 s ISO road run with and without plots and flexride
 # metrics on its channels (medians of several runs of the commands).
 add_executable(bench_outputs bench_outputs.c)
-target_link_libraries(bench_outputs PRIVATE flexride)
+target_link_libraries(bench_outputs PRIVATE flexride_app)
 target_compile_definitions(bench_outputs PRIVATE FR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bench_outputs flexride_cli)
 
 # Benchmark of the K&C rig: a 161-increment parallel travel of one axle (medians of several runs).
 add_executable(bench_kc bench_kc.c)
-target_link_libraries(bench_kc PRIVATE flexride)
+target_link_libraries(bench_kc PRIVATE flexride_app)
 
 # Benchmark of the flexible-body FE pipeline: 3000 DOF, 30 modes (medians of several runs).
 add_executable(bench_fe bench_fe.c)

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "bench.h"
+#include "flexride/app.h"
 #include "flexride/run.h"
 
 #define FR_BENCH_SETS 16
@@ -36,7 +37,7 @@ int main(int argc, char **argv) {
   printf("run  rigid step [us]  flexible step [us]  body stage [us]  ratio\n");
   for (int r = 0; r < runs; r++) {
     for (int f = 0; f < 2; f++) {
-      if (fr_run_scenario_timed(scn, sets[f], out, NULL, NULL, &tm, &err) != FR_OK) {
+      if (fr_run_scenario_host(scn, sets[f], out, fr_app_host(), NULL, NULL, &tm, &err) != FR_OK) {
         fprintf(stderr, "bench_flex: %s\n", err.msg);
         dCloseODE();
         return fr_status_exit_code(err.status);

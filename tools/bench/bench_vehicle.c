@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "bench.h"
+#include "flexride/app.h"
 #include "flexride/run.h"
 
 /* One run through the in-memory API, timed as fr_run_scenario_timed times it; stream: channels.csv
@@ -25,7 +26,7 @@ static frStatus bench_run(const char *scn, const char *const *sets, const char *
   frCase *c = NULL;
   frRun *r = NULL;
   frRunResults *res = NULL;
-  frStatus st = fr_case_load(scn, sets, &c, err);
+  frStatus st = fr_app_case_load(scn, sets, &c, err);
   if (st == FR_OK) st = fr_run_make(c, tm, &r, err);
   if (st == FR_OK && stream) st = fr_run_stream_channels(r, out, err);
   if (st == FR_OK) {

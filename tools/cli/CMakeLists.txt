@@ -19,7 +19,7 @@ add_executable(flexride_cli
   cmd_compare_out.c
 )
 set_target_properties(flexride_cli PROPERTIES OUTPUT_NAME flexride)
-target_link_libraries(flexride_cli PRIVATE flexride)
+target_link_libraries(flexride_cli PRIVATE flexride_app)
 target_link_libraries(flexride_cli PRIVATE PkgConfig::JANSSON)
 find_package(Threads REQUIRED)
 target_link_libraries(flexride_cli PRIVATE Threads::Threads)

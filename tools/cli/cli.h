@@ -7,6 +7,7 @@
 #include <stddef.h>
 #include <sys/types.h>
 
+#include "flexride/app.h"
 #include "flexride/flexride.h"
 #include "flexride/output.h"
 #include "flexride/run.h"

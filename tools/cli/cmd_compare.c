@@ -112,7 +112,7 @@ static frStatus fr_cmp_stages(const char *out, frOutStage *top, frCmpRun run[2],
  * input errors of its scenario, vehicle and channels. */
 static frStatus fr_cmp_make(const char *scenario, frCmpRun *u, frError *err) {
   fr_cmp_label = u->label;
-  frStatus st = fr_case_load(scenario, u->sets, &u->c, err);
+  frStatus st = fr_app_case_load(scenario, u->sets, &u->c, err);
   if (st == FR_OK && !fr_case_body_model(u->c))
     st = fr_error_set(err, FR_ERR_INPUT,
                       "%s: vehicle: expected a vehicle with a body section (body.model, "

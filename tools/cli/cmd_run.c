@@ -108,7 +108,7 @@ static frStatus fr_run_case(const char *scenario, const char *const *sets, const
   frCase *c = NULL;
   frRun *r = NULL;
   *res = NULL;
-  frStatus st = fr_case_load(scenario, sets, &c, err);
+  frStatus st = fr_app_case_load(scenario, sets, &c, err);
   if (st == FR_OK) st = fr_run_make(c, NULL, &r, err);
   if (st == FR_OK) st = fr_run_stream_channels(r, dir, err); /* written while the run steps */
   if (st == FR_OK) {

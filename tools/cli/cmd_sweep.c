@@ -202,7 +202,7 @@ static void fr_case_child(const frStudy *s, size_t i, const char *cases, sigset_
   frError err, rerr;
   fr_error_clear(&err);
   fr_error_clear(&rerr);
-  frStatus st = fr_run_scenario(s->scenario, set, tmp, NULL, NULL, &err);
+  frStatus st = fr_run_scenario_host(s->scenario, set, tmp, fr_app_host(), NULL, NULL, NULL, &err);
   if (st == FR_ERR_IO) fr_case_unrecorded(c->name, tmp, &err);
   if ((st == FR_ERR_INPUT || st == FR_ERR_USAGE) && fr_case_record(tmp, &err, &rerr) != FR_OK)
     fr_case_unrecorded(c->name, tmp, &rerr);

@@ -106,8 +106,7 @@ typedef struct frKcResult {
  * FR_ERR_USAGE naming the option. */
 frStatus fr_kc_run(const frVehicleModel *m, const frKcOptions *o, frKcResult **out, frError *err);
 void fr_kc_result_free(frKcResult *r);
-/* kc.csv, summary.json and (plots) the PNG rig report into dir (made if needed). */
-frStatus fr_kc_write(const frKcResult *r, const char *dir, int plots, frError *err);
+/* The files of a result: fr_kc_write (flexride_app, flexride/app.h). */
 
 #ifdef __cplusplus
 }

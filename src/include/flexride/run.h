@@ -15,6 +15,7 @@
 #include <stddef.h>
 
 #include "flexride/flexride.h"
+#include "flexride/host.h"
 #include "flexride/metrics.h"
 #include "flexride/vehicle.h"
 
@@ -31,6 +32,10 @@ typedef struct frCase frCase;
  * other key one of the scenario. Errors are input errors naming file:line:col and key. */
 frStatus fr_case_load(const char *scenario_path, const char *const *overrides, frCase **out,
                       frError *err);
+/* fr_case_load with the host's operations (NULL: none), kept by the case for its runs and
+ * their files. */
+frStatus fr_case_load_with(const char *scenario_path, const char *const *overrides,
+                           const frHostOps *host, frCase **out, frError *err);
 void fr_case_free(frCase *c);
 /* The checks of fr_case_load on the scenario and its vehicle files with overrides (every key,
  * value and mark), without building the road or solving a body's modes: FR_OK or the input
@@ -94,9 +99,10 @@ frStatus fr_run_step(frRun *r, frError *err);
 typedef void (*frRunProgress)(double fraction, void *user);
 frStatus fr_run_go(frRun *r, frRunProgress progress, void *user, frError *err);
 /* channels.csv into out_dir (made if needed) as the record grows, by a thread of the run's
- * own, instead of by fr_run_results_write afterwards (which then leaves it alone): the same
- * bytes, written while the run steps on. Before the settle; fr_run_results puts the file in
- * place, fr_run_free without results discards it. */
+ * own (the host's thread_start: FR_ERR_USAGE without one), instead of by
+ * fr_run_results_write afterwards (which then leaves it alone): the same bytes, written
+ * while the run steps on. Before the settle; fr_run_results puts the file in place,
+ * fr_run_free without results discards it. */
 frStatus fr_run_stream_channels(frRun *r, const char *out_dir, frError *err);
 /* The run's time [s]: 0 where the record starts, negative in the run-in. */
 double fr_run_time(const frRun *r);
@@ -219,6 +225,10 @@ frStatus fr_run_check_step(const frCase *c, const char *const *overrides, frRunR
  * failure. progress (may be NULL) gets the fraction done; timings (may be NULL) the costs. */
 frStatus fr_run_scenario(const char *scenario_path, const char *const *overrides,
                          const char *out_dir, frRunProgress progress, void *user, frError *err);
+/* fr_run_scenario_timed with the host's operations (NULL: none). */
+frStatus fr_run_scenario_host(const char *scenario_path, const char *const *overrides,
+                              const char *out_dir, const frHostOps *host, frRunProgress progress,
+                              void *user, frRunTimings *timings, frError *err);
 frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *overrides,
                                const char *out_dir, frRunProgress progress, void *user,
                                frRunTimings *timings, frError *err);

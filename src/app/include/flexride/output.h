@@ -3,7 +3,6 @@
 #ifndef FLEXRIDE_OUTPUT_H
 #define FLEXRIDE_OUTPUT_H
 
-#include <pthread.h>
 #include <stdio.h>
 
 #include "flexride/flexride.h"
@@ -175,7 +174,7 @@ frStatus fr_plot_png(const frPlot *p, frError *err);
  * made it is rendered at the join. The plot must outlive the task. */
 typedef struct frPlotTask {
   const frPlot *plot;
-  pthread_t th;
+  void *th; /* its thread (a pthread_t), or NULL */
   int threaded;
   frStatus st;
   frError e;
