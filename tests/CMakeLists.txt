@@ -395,6 +395,10 @@ add_dependencies(test_cmd_compare flexride_cli)
 add_test(NAME library_leaves_ode_init_to_host
   COMMAND sh -c "! grep -rn --include=*.c 'dInitODE\\|dCloseODE' src/"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The host operations: a run's files without them (no plots, no stream) and with a counting
+# host (every thread and plot asked of it, the streamed channels.csv the same bytes).
+fr_add_test(test_host_ops test_host_ops.c)
+target_link_libraries(test_host_ops PRIVATE Threads::Threads)
 # libflexride starts no thread, runs no program, reads no environment and names no cache
 # folder (those are flexride_app's, the host operations of the command line).
 add_test(NAME plugin_lib_no_host_calls
