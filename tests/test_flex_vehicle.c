@@ -28,6 +28,7 @@
 
 #include "flexbody/bdf.h"
 #include "flexbody/fe.h"
+#include "flexride/app.h" /* the modes cache of the command line: the body solved once */
 #include "flexride/flex.h"
 #include "flexride/run.h"
 #include "sim_internal.h"
@@ -42,7 +43,7 @@ static frRunResults *run_case(const char *const *ov) {
   frRunResults *res = NULL;
   frError err;
   fr_error_clear(&err);
-  if (fr_case_load(SCN, ov, &c, &err) != FR_OK) fail_msg("%s", err.msg);
+  if (fr_app_case_load(SCN, ov, &c, &err) != FR_OK) fail_msg("%s", err.msg);
   assert_int_equal(fr_run_make(c, NULL, &r, &err), FR_OK);
   if (fr_run_go(r, NULL, NULL, &err) != FR_OK) fail_msg("%s", err.msg);
   assert_int_equal(fr_run_results(r, &res, &err), FR_OK);
@@ -146,7 +147,7 @@ static double static_check(const char *residual) {
   frCase *c = NULL;
   frRun *r = NULL;
   frError err;
-  assert_int_equal(fr_case_load(SCN, ov, &c, &err), FR_OK);
+  assert_int_equal(fr_app_case_load(SCN, ov, &c, &err), FR_OK);
   assert_int_equal(fr_run_make(c, NULL, &r, &err), FR_OK);
   assert_int_equal(fr_run_settle(r, &err), FR_OK);
   frVehicle *v = fr_run_vehicle(r);
@@ -238,7 +239,7 @@ static void test_residual_blocks(void **state) {
     const char *ov[] = {set, NULL};
     frCase *c = NULL;
     frError err;
-    assert_int_equal(fr_case_load(SCN, ov, &c, &err), FR_OK);
+    assert_int_equal(fr_app_case_load(SCN, ov, &c, &err), FR_OK);
     nres[k] = c->modal->nresidual;
     fr_case_free(c);
   }
@@ -248,7 +249,7 @@ static void test_residual_blocks(void **state) {
   const char *bad[] = {"body.residual_blocks=0", NULL};
   frCase *c = NULL;
   frError err;
-  assert_int_not_equal(fr_case_load(SCN, bad, &c, &err), FR_OK);
+  assert_int_not_equal(fr_app_case_load(SCN, bad, &c, &err), FR_OK);
   assert_non_null(strstr(err.msg, "residual_blocks"));
 }
 
@@ -256,7 +257,7 @@ static void test_state_restore(void **state) {
   (void)state;
   frCase *c = NULL;
   frError err;
-  assert_int_equal(fr_case_load(SCN, NULL, &c, &err), FR_OK);
+  assert_int_equal(fr_app_case_load(SCN, NULL, &c, &err), FR_OK);
   Rig a, b;
   rig_make(c, &a);
   rig_make(c, &b);

@@ -112,10 +112,8 @@ static void test_counting_host(void **state) {
   (void)state;
   static char sum[1 << 20];
   hostCount n = {0, 0, 0};
-  frHostOps host = {.thread_start = count_start,
-                    .thread_join = count_join,
-                    .plot = count_plot,
-                    .user = &n};
+  frHostOps host = {
+      .thread_start = count_start, .thread_join = count_join, .plot = count_plot, .user = &n};
   run_into("counted", &host, 1, sum, sizeof sum);
   /* the road's second track, the channels.csv writer, the knuckle plot: each a host thread */
   assert_int_equal(n.threads, 3);

@@ -10,6 +10,7 @@
 
 #include <cmocka.h>
 
+#include "flexride/app.h" /* the modes cache of the command line: the body solved once */
 #include "flexride/run.h"
 #include "vehicle_internal.h"
 #include "vehicle_test.h"
@@ -91,7 +92,7 @@ static void fr_case_static(const char *scn, int dynamic, const char *tol, frRunS
   frRun *r = NULL;
   frRunResults *res = NULL;
   frError err;
-  assert_int_equal(fr_case_load(path, set, &c, &err), FR_OK);
+  assert_int_equal(fr_app_case_load(path, set, &c, &err), FR_OK);
   assert_int_equal(fr_run_make(c, NULL, &r, &err), FR_OK);
   double w0 = fr_clock_seconds();
   frStatus st = fr_run_settle(r, &err);
