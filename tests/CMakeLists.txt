@@ -395,6 +395,9 @@ add_dependencies(test_cmd_compare flexride_cli)
 add_test(NAME library_leaves_ode_init_to_host
   COMMAND sh -c "! grep -rn --include=*.c 'dInitODE\\|dCloseODE' src/"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The road API (flexride/road.h) reads without ODE: its includes name no ODE header.
+add_test(NAME road_header_without_ode
+  COMMAND sh -c "${CMAKE_C_COMPILER} -M -I${PROJECT_SOURCE_DIR}/src/include -I${PROJECT_SOURCE_DIR}/flexbody/include ${PROJECT_SOURCE_DIR}/src/include/flexride/road.h > road_h.dep && ! grep -q 'ode/' road_h.dep")
 # The host operations: a run's files without them (no plots, no stream) and with a counting
 # host (every thread and plot asked of it, the streamed channels.csv the same bytes).
 fr_add_test(test_host_ops test_host_ops.c)
