@@ -1,15 +1,14 @@
 # libflexride, the plugin library: model and data, loading, the vehicle on ODE, tires, roads,
 # driver, step loop, the run and its results, metrics, K&C. It starts no thread, runs no
-# program and keeps no file between runs: the host gives those (flexride/run.h frHostOps).
+# program and keeps no file between runs: the host gives those (flexride/host.h frHostOps).
 add_library(flexride
   base.c
 )
 # libflexride_app, the command line's support: the host operations of the command line
 # (threads, the modes cache on disk, gnuplot), staging folders, studies, the beam scenario,
 # the K&C files. Its headers (src/app/include) are not the plugin's.
-add_library(flexride_app
-  app/app_host.c
-)
+add_library(flexride_app)
+add_subdirectory(app)
 add_subdirectory(config)
 add_subdirectory(road)
 add_subdirectory(tire)

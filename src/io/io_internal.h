@@ -1,11 +1,11 @@
-/* The library's side of the host's operations (flexride/run.h frHostOps) for its files: a plot
+/* The library's side of the host's operations (flexride/host.h frHostOps) for its files: a plot
  * by the host's renderer, two at once in a host thread, and a CSV read in two halves where the
  * host gives a thread. */
 #ifndef FLEXRIDE_IO_INTERNAL_H
 #define FLEXRIDE_IO_INTERNAL_H
 
+#include "flexride/host.h"
 #include "flexride/output.h"
-#include "flexride/run.h"
 
 /* p by host's plot: FR_ERR_IO naming the PNG where there is none ("plot skipped"). */
 frStatus fr_host_plot(const frHostOps *host, const frPlot *p, frError *err);

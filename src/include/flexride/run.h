@@ -3,7 +3,9 @@
  * monitors: settle at rest, then steps of the run-in at speed and of the record), the
  * results as structs (the static equilibrium, the record, the ride metrics, the knuckle
  * spectra, the warnings), and a writer of the files (channels.csv, spectra.csv,
- * summary.json, PNG plots). fr_run_scenario does all of it from paths to files.
+ * summary.json, PNG plots by the host's renderer). fr_run_scenario does all of it from paths
+ * to files. Threads, a modes cache and plots are the host's (flexride/host.h, given to
+ * fr_case_load_with); without them a case runs in the calling thread and solves its body.
  *
  * A case may be run any number of times, in sequence or at once in several threads (each
  * run makes its own world with its own ODE threading implementation); the same case gives
