@@ -696,7 +696,9 @@ set(FR_SLOW_TESTS
     test_cmd_compare test_cli_metrics cli_sedan_shell test_cli_beam test_flex_vehicle
     cli_body_deck test_cmd_run cli_sweep test_metrics_weighting cli_body_input cli_modes_sparse
     test_sim_run test_vehicle_build install_consumer test_flex_attach test_resvec_sparse
-    cli_read_limit_modes cli_flex_run_files cli_flex_diverges golden_outputs)
+    cli_read_limit_modes cli_flex_run_files cli_flex_diverges golden_outputs test_kc cli_signals
+    test_modal_body_rig test_vehicle_static cli_kc test_modes_sparse cli_body_shell
+    test_sim_body_cache)
 get_property(fr_all_tests DIRECTORY PROPERTY TESTS)
 foreach(fr_slow IN LISTS FR_SLOW_TESTS)
   if(NOT fr_slow IN_LIST fr_all_tests)
