@@ -2,7 +2,7 @@
 # fr_add_test(NAME SOURCES...): a cmocka test executable registered with ctest.
 function(fr_add_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE flexride flexbody PkgConfig::CMOCKA m)
+  target_link_libraries(${name} PRIVATE flexride_app flexride flexbody PkgConfig::CMOCKA m)
   target_include_directories(${name} PRIVATE ${FR_SRC_INTERNAL_DIRS} ${FB_INTERNAL_DIRS})
   target_compile_definitions(${name} PRIVATE
     FR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FR_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -267,7 +267,7 @@ endif()
 # fuzz_NAME_replay, run under ctest over its committed corpus fuzz/corpus_NAME (every file,
 # crash regressions included) and the INPUTS (glob patterns or files); with
 # FLEXRIDE_BUILD_FUZZERS (clang, every library instrumented, see the top CMakeLists.txt) also
-# as the libFuzzer target fuzz_NAME. tools/fuzz.sh runs the campaigns with fuzz/NAME.dict.
+# as the libFuzzer target fuzz_NAME. tools/scripts/fuzz.sh runs the campaigns with fuzz/NAME.dict.
 function(fr_add_fuzz name)
   cmake_parse_arguments(A "" "" "LIBS;INPUTS" ${ARGN})
   set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_${name})
@@ -293,7 +293,7 @@ function(fr_add_fuzz name)
 endfunction()
 
 # The readers' fuzz targets (docs/testing.md lists each oracle), e.g.
-#   tools/fuzz.sh bdf 60     or     build-fuzz/tests/fuzz_bdf -dict=tests/fuzz/bdf.dict DIR
+#   tools/scripts/fuzz.sh bdf 60     or     build-fuzz/tests/fuzz_bdf -dict=tests/fuzz/bdf.dict DIR
 # NASTRAN bulk data, then the FE assembly of small decks.
 fr_add_fuzz(bdf LIBS flexbody INPUTS ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.bdf
             ${CMAKE_CURRENT_SOURCE_DIR}/nastran_beam_modes/*.dat)
@@ -302,24 +302,24 @@ fr_add_fuzz(fbm LIBS flexbody INPUTS ${PROJECT_SOURCE_DIR}/vehicles/sedan_body.f
 # NASTRAN punch modes; one that reads writes and reads back.
 fr_add_fuzz(punch LIBS flexbody)
 # The CSV time-history reader of flexride metrics.
-fr_add_fuzz(csv LIBS flexride)
+fr_add_fuzz(csv LIBS flexride_app)
 # The measured road profile (road type "measured"): the CSV through the road loader.
-fr_add_fuzz(road_csv LIBS flexride)
+fr_add_fuzz(road_csv LIBS flexride_app)
 # YAML input files with a --set override: the document walker, and the vehicle, corner and
 # scenario loaders.
-fr_add_fuzz(config LIBS flexride PkgConfig::JANSSON
+fr_add_fuzz(config LIBS flexride_app PkgConfig::JANSSON
   INPUTS ${PROJECT_SOURCE_DIR}/vehicles/*.yaml ${PROJECT_SOURCE_DIR}/vehicles/corners/*.yaml
          ${PROJECT_SOURCE_DIR}/scenarios/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/malformed/*.yaml)
 
 # The K&C rig on vehicle and corner files: a short K&C test with bushings and rigid joints
 # of every model that loads; no input reaches an ODE assertion.
-fr_add_fuzz(kc LIBS flexride
+fr_add_fuzz(kc LIBS flexride_app
   INPUTS ${PROJECT_SOURCE_DIR}/vehicles/*.yaml ${PROJECT_SOURCE_DIR}/vehicles/corners/*.yaml
          ${CMAKE_CURRENT_SOURCE_DIR}/kc/*.yaml)
 
 # Study files (flexride sweep), their factors checked against the bundled scenarios, and the
 # sweep folder's study.json.
-fr_add_fuzz(study LIBS flexride PkgConfig::JANSSON
+fr_add_fuzz(study LIBS flexride_app PkgConfig::JANSSON
   INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.yaml ${PROJECT_SOURCE_DIR}/scenarios/*study*.yaml)
 
 # Bounded reads from the command line: a device that never ends is refused at each reader's
@@ -390,9 +390,9 @@ add_dependencies(test_sim_run flexride_cli)
 target_link_libraries(test_sim_monitor PRIVATE PkgConfig::JANSSON)
 fr_add_test(test_cmd_run test_cmd_run.c)
 add_dependencies(test_cmd_run flexride_cli)
-# flexride compare end to end (and its writer, tools/cmd_compare_out.c, compiled in)
-fr_add_test(test_cmd_compare test_cmd_compare.c ${PROJECT_SOURCE_DIR}/tools/cmd_compare_out.c)
-target_include_directories(test_cmd_compare PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+# flexride compare end to end (and its writer, tools/cli/cmd_compare_out.c, compiled in)
+fr_add_test(test_cmd_compare test_cmd_compare.c ${PROJECT_SOURCE_DIR}/tools/cli/cmd_compare_out.c)
+target_include_directories(test_cmd_compare PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
 target_link_libraries(test_cmd_compare PRIVATE PkgConfig::JANSSON Threads::Threads)
 add_dependencies(test_cmd_compare flexride_cli)
 # ODE is initialised by the host program (the CLI, the bench, the plugin example, the tests),
@@ -401,7 +401,20 @@ add_dependencies(test_cmd_compare flexride_cli)
 add_test(NAME library_leaves_ode_init_to_host
   COMMAND sh -c "! grep -rn --include=*.c 'dInitODE\\|dCloseODE' src/"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-# The plugin example embeds the vehicle in its own ODE loop.
+# The road API (flexride/road.h) reads without ODE: its includes name no ODE header.
+add_test(NAME road_header_without_ode
+  COMMAND sh -c "${CMAKE_C_COMPILER} -M -I${PROJECT_SOURCE_DIR}/src/include -I${PROJECT_SOURCE_DIR}/flexbody/include ${PROJECT_SOURCE_DIR}/src/include/flexride/road.h > road_h.dep && ! grep -q 'ode/' road_h.dep")
+# The host operations: a run's files without them (no plots, no stream) and with a counting
+# host (every thread and plot asked of it, the streamed channels.csv the same bytes).
+fr_add_test(test_host_ops test_host_ops.c)
+target_link_libraries(test_host_ops PRIVATE Threads::Threads)
+# libflexride starts no thread, runs no program, reads no environment and names no cache
+# folder (those are flexride_app's, the host operations of the command line).
+add_test(NAME plugin_lib_no_host_calls
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_lib_check.sh $<TARGET_FILE:flexride>
+          $<TARGET_FILE:flexride_app>)
+# The plugin example embeds the vehicle in its own ODE loop; it is built against the plugin's
+# headers alone (flexride_app's are not on its include path).
 add_test(NAME example_plugin COMMAND example_plugin ${PROJECT_SOURCE_DIR}/vehicles/sedan.yaml
          ${PROJECT_SOURCE_DIR}/scenarios/road_bar_10mm.yaml)
 # The flexible-body example: the sedan's modal body on a four-post rig in its own ODE world.
@@ -666,8 +679,8 @@ fr_flex_scale_test(cli_flex_scale_modal_file
   --set vehicle.body.modal=vehicles/sedan_body.fbm --set body.scale_E.STRUT_FL=2)
 add_test(NAME cli_body_variants COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_body_variants.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-# A real one-node Slurm (tools/slurm_local.sh) runs a job array and its afterok merge, a failed
-# task cancels the merge, and a study through tools/sweep_slurm.sh and tools/sweep_parallel.sh
+# A real one-node Slurm (tools/scripts/slurm_local.sh) runs a job array and its afterok merge, a failed
+# task cancels the merge, and a study through tools/scripts/sweep_slurm.sh and tools/scripts/sweep_parallel.sh
 # merges to the single-process tables (a stand-in for `flexride sweep`, and flexride itself
 # once `flexride sweep` exists); skipped (77) where Slurm cannot start (not root, slurm-wlm or
 # munge missing).
@@ -676,8 +689,8 @@ add_test(NAME slurm_array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.s
 set_tests_properties(slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS slurm)
 
 # README.md and docs/: every relative link and heading it names, and every repository path
-# named in backticks, resolves; none leaves the repository (tools/check_doc_links.py).
-add_test(NAME docs_links COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_doc_links.py
+# named in backticks, resolves; none leaves the repository (tools/scripts/check_doc_links.py).
+add_test(NAME docs_links COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/scripts/check_doc_links.py
          ${PROJECT_SOURCE_DIR})
 
 # Labels. slow: the tests that take more than about 5 s on a 2-core machine (the modes of the
@@ -689,7 +702,9 @@ set(FR_SLOW_TESTS
     test_cmd_compare test_cli_metrics cli_sedan_shell test_cli_beam test_flex_vehicle
     cli_body_deck test_cmd_run cli_sweep test_metrics_weighting cli_body_input cli_modes_sparse
     test_sim_run test_vehicle_build install_consumer test_flex_attach test_resvec_sparse
-    cli_read_limit_modes cli_flex_run_files cli_flex_diverges golden_outputs cli_body_mounts)
+    cli_read_limit_modes cli_flex_run_files cli_flex_diverges golden_outputs test_kc cli_signals
+    test_modal_body_rig test_vehicle_static cli_kc test_modes_sparse cli_body_shell
+    test_sim_body_cache cli_body_mounts)
 get_property(fr_all_tests DIRECTORY PROPERTY TESTS)
 foreach(fr_slow IN LISTS FR_SLOW_TESTS)
   if(NOT fr_slow IN_LIST fr_all_tests)

@@ -3,7 +3,9 @@
  * monitors: settle at rest, then steps of the run-in at speed and of the record), the
  * results as structs (the static equilibrium, the record, the ride metrics, the knuckle
  * spectra, the warnings), and a writer of the files (channels.csv, spectra.csv,
- * summary.json, PNG plots). fr_run_scenario does all of it from paths to files.
+ * summary.json, PNG plots by the host's renderer). fr_run_scenario does all of it from paths
+ * to files. Threads, a modes cache and plots are the host's (flexride/host.h, given to
+ * fr_case_load_with); without them a case runs in the calling thread and solves its body.
  *
  * A case may be run any number of times, in sequence or at once in several threads (each
  * run makes its own world with its own ODE threading implementation); the same case gives
@@ -15,6 +17,7 @@
 #include <stddef.h>
 
 #include "flexride/flexride.h"
+#include "flexride/host.h"
 #include "flexride/metrics.h"
 #include "flexride/vehicle.h"
 
@@ -31,6 +34,10 @@ typedef struct frCase frCase;
  * other key one of the scenario. Errors are input errors naming file:line:col and key. */
 frStatus fr_case_load(const char *scenario_path, const char *const *overrides, frCase **out,
                       frError *err);
+/* fr_case_load with the host's operations (NULL: none), kept by the case for its runs and
+ * their files. */
+frStatus fr_case_load_with(const char *scenario_path, const char *const *overrides,
+                           const frHostOps *host, frCase **out, frError *err);
 void fr_case_free(frCase *c);
 /* The checks of fr_case_load on the scenario and its vehicle files with overrides (every key,
  * value and mark), without building the road or solving a body's modes: FR_OK or the input
@@ -94,9 +101,10 @@ frStatus fr_run_step(frRun *r, frError *err);
 typedef void (*frRunProgress)(double fraction, void *user);
 frStatus fr_run_go(frRun *r, frRunProgress progress, void *user, frError *err);
 /* channels.csv into out_dir (made if needed) as the record grows, by a thread of the run's
- * own, instead of by fr_run_results_write afterwards (which then leaves it alone): the same
- * bytes, written while the run steps on. Before the settle; fr_run_results puts the file in
- * place, fr_run_free without results discards it. */
+ * own (the host's thread_start: FR_ERR_USAGE without one), instead of by
+ * fr_run_results_write afterwards (which then leaves it alone): the same bytes, written
+ * while the run steps on. Before the settle; fr_run_results puts the file in place,
+ * fr_run_free without results discards it. */
 frStatus fr_run_stream_channels(frRun *r, const char *out_dir, frError *err);
 /* The run's time [s]: 0 where the record starts, negative in the run-in. */
 double fr_run_time(const frRun *r);
@@ -219,6 +227,10 @@ frStatus fr_run_check_step(const frCase *c, const char *const *overrides, frRunR
  * failure. progress (may be NULL) gets the fraction done; timings (may be NULL) the costs. */
 frStatus fr_run_scenario(const char *scenario_path, const char *const *overrides,
                          const char *out_dir, frRunProgress progress, void *user, frError *err);
+/* fr_run_scenario_timed with the host's operations (NULL: none). */
+frStatus fr_run_scenario_host(const char *scenario_path, const char *const *overrides,
+                              const char *out_dir, const frHostOps *host, frRunProgress progress,
+                              void *user, frRunTimings *timings, frError *err);
 frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *overrides,
                                const char *out_dir, frRunProgress progress, void *user,
                                frRunTimings *timings, frError *err);
