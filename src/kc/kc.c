@@ -45,7 +45,7 @@ frStatus fr_kc_rig_make(frKcRig *k, const frVehicleModel *m, int axle, frError *
   memset(sp, 0, sizeof *sp);
   for (int s = 0; s < 2; s++) {
     int i = 2 * axle + s;
-    for (int r = 0; r < FR_ROLE_COUNT; r++)
+    for (int r = 0; r < m->corner[i].ops->nrole; r++)
       sp->free_mask |= 1u << fr_body_index(i, r);
     sp->hold[i] = 1;
     fr_wheel_centre(k->v, i, k->wc0[s], NULL);
@@ -213,10 +213,11 @@ static frStatus fr_kc_solve_at(frKcRig *k, frKcResult *res, int test, double p, 
     const frCornerModel *c = &k->m->corner[i];
     double L = fr_kc_strut_length(k, i);
     if (L < c->strut_min || L > c->strut_max) {
+      const char *u = c->ops->unit_key;
       fr_error_set(err, FR_ERR_INPUT,
-                   "corner %s, joint strut: seat distance %.4f m outside its range [%g, %g] m "
-                   "(strut.min_length, strut.max_length)",
-                   fr_corner_name(i), L, c->strut_min, c->strut_max);
+                   "corner %s, joint %s: seat distance %.4f m outside its range [%g, %g] m "
+                   "(%s.min_length, %s.max_length)",
+                   fr_corner_name(i), u, L, c->strut_min, c->strut_max, u, u);
       return fr_kc_fail(test, p, FR_ERR_INPUT, err);
     }
   }

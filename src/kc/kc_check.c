@@ -86,27 +86,33 @@ static double fr_kc_link_rcond(const frKcRig *k, const frStaticSpec *sp, int i,
   return smax > 0.0 ? s[lo] / smax : 0.0;
 }
 
-/* The deflections of corner i's bushings in their frames: top mount, lower-arm front and
- * rear pivots (d[b][0..2] translation [m], d[b][3..5] small rotation [rad]); the count (0
- * with rigid joints, 1 without lower-arm bushings). */
+/* The deflections of corner i's bushings in their frames: the top mount where the corner has
+ * one, lower-arm front and rear pivots where it has them (d[b][0..2] translation [m],
+ * d[b][3..5] small rotation [rad]); the count (0 with rigid joints). */
 static int fr_kc_bushings(const frKcRig *k, int i, double d[3][6]) {
   const frVehicle *v = k->v;
   if (v->model->rigid_joints) return 0;
   const frCornerGeom *g = &v->geo.c[i];
   double pb[3], vb[3], dl[6], wl[6], p[3];
   const double(*R)[3] = (const double(*)[3])g->R_mount;
-  fr_vehicle_point(v, FR_BODY_CHASSIS, g->r_mount, pb, vb);
-  fr_bushing_rel(v, pb, vb, fr_body_index(i, FR_ROLE_ROD), g->r_top_rod, dl, wl, p);
-  int nb = v->model->corner[i].lca_bushed ? 3 : 1;
-  for (int b = 0; b < nb; b++) {
-    if (b > 0) {
-      R = (const double(*)[3])g->R_lca;
-      fr_vehicle_point(v, FR_BODY_CHASSIS, g->r_piv_chassis[b - 1], pb, vb);
-      fr_bushing_rel(v, pb, vb, fr_body_index(i, FR_ROLE_LCA), g->r_piv_lca[b - 1], dl, wl, p);
-    }
+  int nb = 0;
+  if (g->mount_on) {
+    fr_vehicle_point(v, FR_BODY_CHASSIS, g->r_mount, pb, vb);
+    fr_bushing_rel(v, pb, vb, fr_body_index(i, FR_ROLE_ROD), g->r_top_rod, dl, wl, p);
     for (int a = 0; a < 3; a++) {
-      d[b][a] = fb_dot3(R[a], dl);
-      d[b][3 + a] = fb_dot3(R[a], dl + 3);
+      d[nb][a] = fb_dot3(R[a], dl);
+      d[nb][3 + a] = fb_dot3(R[a], dl + 3);
+    }
+    nb++;
+  }
+  if (!v->model->corner[i].lca_bushed) return nb;
+  R = (const double(*)[3])g->R_lca;
+  for (int b = 0; b < 2; b++, nb++) {
+    fr_vehicle_point(v, FR_BODY_CHASSIS, g->r_piv_chassis[b], pb, vb);
+    fr_bushing_rel(v, pb, vb, fr_body_index(i, FR_ROLE_LCA), g->r_piv_lca[b], dl, wl, p);
+    for (int a = 0; a < 3; a++) {
+      d[nb][a] = fb_dot3(R[a], dl);
+      d[nb][3 + a] = fb_dot3(R[a], dl + 3);
     }
   }
   return nb;
@@ -168,12 +174,12 @@ frStatus fr_kc_check_row(const frKcRig *k, int test, double p, const frStaticSpe
     if (st != FR_OK) return st;
     double d[3][6];
     char what[160];
-    int nb = fr_kc_bushings(k, i, d);
+    int nb = fr_kc_bushings(k, i, d), o = k->v->geo.c[i].mount_on ? 0 : 1; /* bn's first */
     for (int b = 0; b < nb; b++)
-      if (fr_kc_bushing_over(d[b], b == 0 ? 5 : 3, what, sizeof what))
+      if (fr_kc_bushing_over(d[b], b + o == 0 ? 5 : 3, what, sizeof what))
         return fr_error_set(err, FR_ERR_NUMERIC,
                             "corner %s, %s: %s (the bushings carry what the linkage cannot)",
-                            fr_corner_name(i), bn[b], what);
+                            fr_corner_name(i), bn[b + o], what);
     double fz = info->hold_force[i], f0 = k->fz0[s];
     int held = test != FR_KC_PARALLEL && test != FR_KC_OPPOSITE;
     if (held && f0 > 0.0 && !(fabs(fz - f0) <= FR_KC_LOAD_DEV * f0))

@@ -1,10 +1,10 @@
 /* The geometry of a wheel on the rig (kc-definitions of the reference; left-wheel formulas,
  * the right wheel's vectors mirrored y -> -y first): camber and toe from the spin axis, caster
- * and kingpin inclination from the steer axis (lower ball joint to the strut's top point on
- * the rod), trail and scrub where the steer axis meets the ground plane through the contact
- * point (along the wheel's heading and across it), wheel-centre displacement, strut seat
- * distance, the design contact point carried by the knuckle; their rates along an
- * equilibrium tangent by a central difference of the poses. */
+ * and kingpin inclination from the steer axis (lower ball joint to its upper point: the
+ * strut's top on the rod, the upper ball joint), trail and scrub where the steer axis meets the
+ * ground plane through the contact point (along the wheel's heading and across it), wheel-centre
+ * displacement, strut seat distance, the design contact point carried by the knuckle; their rates
+ * along an equilibrium tangent by a central difference of the poses. */
 #include <math.h>
 #include <string.h>
 
@@ -16,8 +16,8 @@ static void fr_mirror(int s, double v[3]) {
 
 double fr_kc_strut_length(const frKcRig *k, int i) {
   double pt[3], pl[3], d[3];
-  fr_vehicle_point(k->v, fr_body_index(i, FR_ROLE_ROD), k->v->geo.c[i].r_top_rod, pt, NULL);
-  fr_strut_lower_point(k->v, i, pl, NULL);
+  fr_seat_point(k->v, i, 0, pt, NULL);
+  fr_seat_point(k->v, i, 1, pl, NULL);
   fb_sub3(pt, pl, d);
   return fb_norm3(d);
 }
@@ -33,7 +33,7 @@ void fr_kc_geom(const frKcRig *k, int s, double q[FR_KQ_COUNT]) {
   fr_mirror(s, sp);
   q[FR_KQ_CAMBER] = atan2(-sp[2], sp[1]) / FB_DEG;
   q[FR_KQ_TOE] = atan2(sp[0], sp[1]) / FB_DEG;
-  fr_vehicle_point(v, fr_body_index(i, FR_ROLE_ROD), v->geo.c[i].r_top_rod, top, NULL);
+  fr_vehicle_point(v, v->geo.c[i].kp_body, v->geo.c[i].r_kp, top, NULL);
   fr_vehicle_point(v, fr_body_index(i, FR_ROLE_KNUCKLE), v->geo.c[i].r_ball_knuckle, ball, NULL);
   fr_mirror(s, top), fr_mirror(s, ball);
   fb_sub3(top, ball, kv);
@@ -91,10 +91,10 @@ void fr_kc_geom_rates(frKcRig *k, const double *dx, double q[2][FR_KQ_COUNT],
     double vw[3], vc[3], vt[3], vl[3], pt[3], pl[3], e[3];
     fr_static_point_rate(k->st, dx, kn, g->r_wc_knuckle, vw);
     fr_static_point_rate(k->st, dx, kn, k->r_c0[s], vc);
-    fr_static_point_rate(k->st, dx, fr_body_index(i, FR_ROLE_ROD), g->r_top_rod, vt);
-    fr_static_point_rate(k->st, dx, kn, g->r_low_knuckle, vl);
-    fr_vehicle_point(k->v, fr_body_index(i, FR_ROLE_ROD), g->r_top_rod, pt, NULL);
-    fr_strut_lower_point(k->v, i, pl, NULL);
+    fr_static_point_rate(k->st, dx, g->seat_body[0], g->r_seat[0], vt);
+    fr_static_point_rate(k->st, dx, g->seat_body[1], g->r_seat[1], vl);
+    fr_seat_point(k->v, i, 0, pt, NULL);
+    fr_seat_point(k->v, i, 1, pl, NULL);
     fb_sub3(pt, pl, e);
     double L = fb_norm3(e), dv[3];
     fb_sub3(vt, vl, dv);

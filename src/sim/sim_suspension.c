@@ -1,8 +1,9 @@
-/* Step stage "suspension forces": per corner the strut (spring, damper, bump and rebound
- * stops between rod and knuckle along the strut), the top mount bushing between the rod and
- * the chassis body point, the lower-arm bushings where a corner has them, the anti-roll bars
- * and the constant chassis load; all into the force buffer, each bushing's body-side wrench
- * kept per attachment. */
+/* Step stage "suspension forces": per corner its template's force op (corner_*.c) from the
+ * elements here: spring, damper, bump and rebound stops between the seats of its
+ * spring-damper unit (a strut's rod and knuckle, a coil-over's chassis and arm), the top
+ * mount bushing between a strut's rod and the chassis body point, the lower-arm bushings
+ * where a corner has them; the anti-roll bars and the constant chassis load; all into the
+ * force buffer, each bushing's body-side wrench kept per attachment. */
 #include <math.h>
 #include <string.h>
 
@@ -74,7 +75,7 @@ void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int 
   fr_torque_add(v, FR_BODY_CHASSIS, w->t);
 }
 
-static void fr_top_mount(frVehicle *v, int i) {
+void fr_top_mount(frVehicle *v, int i) {
   frCornerData *d = &v->d.c[i];
   if (v->model->rigid_joints) { /* an ideal joint: its load is ODE's (not in the buffer) */
     memset(&d->w_mount, 0, sizeof d->w_mount);
@@ -101,7 +102,7 @@ static void fr_top_mount(frVehicle *v, int i) {
 
 /* Lower-arm bushings at both pivots, where the corner has them instead of a revolute; a pivot
  * with a body.attachments node on a flexible chassis takes that node's elastic motion. */
-static void fr_lca_bushings(frVehicle *v, int i) {
+void fr_lca_bushings(frVehicle *v, int i) {
   if (!v->model->corner[i].lca_bushed || v->model->rigid_joints) return;
   const frCornerGeom *g = &v->geo.c[i];
   for (int k = 0; k < 2; k++) {
@@ -120,12 +121,13 @@ static void fr_lca_bushings(frVehicle *v, int i) {
   }
 }
 
-void fr_vehicle_corner_forces(frVehicle *v, int i) {
+void fr_seat_forces(frVehicle *v, int i, double *fax_out, double e[3]) {
   const frCornerModel *c = &v->model->corner[i];
+  const frCornerGeom *g = &v->geo.c[i];
   frCornerData *d = &v->d.c[i];
-  double pt[3], vt[3], pl[3], vl[3], e[3], dp[3], dv[3];
-  fr_vehicle_point(v, fr_body_index(i, FR_ROLE_ROD), v->geo.c[i].r_top_rod, pt, vt);
-  fr_strut_lower_point(v, i, pl, vl);
+  double pt[3], vt[3], pl[3], vl[3], dp[3], dv[3];
+  fr_seat_point(v, i, 0, pt, vt);
+  fr_seat_point(v, i, 1, pl, vl);
   fb_sub3(pt, pl, dp);
   fb_sub3(vt, vl, dv);
   double L = fb_norm3(dp);
@@ -136,20 +138,20 @@ void fr_vehicle_corner_forces(frVehicle *v, int i) {
   double fd = v->d.damper_scale * fr_damper_force(&c->damper, Ld);
   double comp = c->strut_design - L;
   double fb = fr_stop_force(&c->bump, comp, -Ld), fr = fr_stop_force(&c->rebound, -comp, Ld);
-  double fax = fs - fd + fb - fr; /* pushes rod and knuckle apart */
-  double f_rod[3] = {fax * e[0], fax * e[1], fax * e[2]},
-         f_kn[3] = {-fax * e[0], -fax * e[1], -fax * e[2]};
-  fr_force_at(v, fr_body_index(i, FR_ROLE_ROD), f_rod, pt);
-  fr_force_at(v, fr_body_index(i, FR_ROLE_KNUCKLE), f_kn, pl);
+  double fax = fs - fd + fb - fr; /* pushes the seats apart */
+  double f_up[3] = {fax * e[0], fax * e[1], fax * e[2]},
+         f_lo[3] = {-fax * e[0], -fax * e[1], -fax * e[2]};
+  fr_force_at(v, g->seat_body[0], f_up, pt);
+  fr_force_at(v, g->seat_body[1], f_lo, pl);
   d->out.spring_force = fs;
   d->out.damper_force = fd;
   d->out.stop_force = fb - fr;
   d->out.strut_length = L;
   d->out.travel = comp;
-  fr_top_mount(v, i);
-  fr_lca_bushings(v, i);
-  d->out.strut_force = -fb_dot3(d->out.mount_force, e);
+  *fax_out = fax;
 }
+
+void fr_vehicle_corner_forces(frVehicle *v, int i) { v->model->corner[i].ops->forces(v, i); }
 
 void fr_vehicle_arb_forces(frVehicle *v) {
   for (int a = 0; a < 2; a++) {

@@ -7,6 +7,7 @@ target_sources(flexride PRIVATE
   force_arb.c
   corner_macpherson.c
   corner_strut_rear.c
+  corner_strut.c
   vehicle_corner.c
   vehicle_load.c
   vehicle_body.c

@@ -1,6 +1,7 @@
-/* Assembly of the vehicle on ODE from its model: the chassis and, per corner, lower arm,
- * knuckle and strut rod bodies with their joints (arm revolute, ball joint, strut slider, tie
- * rod or toe link as a fixed distance). The wheel's mass and transverse inertia ride on the
+/* Assembly of the vehicle on ODE from its model: the chassis and, per corner, the bodies and
+ * joints its template's build op makes (corner_*.c) from the helpers here (lower arm on a
+ * revolute or bushings with its ball joint, an arm revolute, tie rod or toe link as a fixed
+ * distance, wheel). The wheel's mass and transverse inertia ride on the
  * knuckle; its spin about the bearing is a state of its own (sim_tire.c), which keeps the
  * wheel revolutes out of ODE's constraint solve. Also the body points of the chassis (top
  * mounts, measurement points), and the rigid body-point function. */
@@ -22,10 +23,18 @@ static dBodyID fr_make_body(dWorldID w, const frBodyModel *b, const double off[3
   return id;
 }
 
+dBodyID fr_build_body(frVehicle *v, int i, int role, const frBodyModel *b) {
+  dBodyID id = fr_make_body(v->world, b, v->geo.offset);
+  v->body[fr_body_index(i, role)] = id;
+  return id;
+}
+
 /* Knuckle carrying the wheel: masses added, the wheel's transverse inertia (vehicle x and z)
  * moved to the common centre of mass; its spin inertia stays with the spin state. */
-static dBodyID fr_make_knuckle(dWorldID w, const frCornerModel *c, const double off[3]) {
+dBodyID fr_build_knuckle(frVehicle *v, int i) {
+  const frCornerModel *c = &v->model->corner[i];
   const frBodyModel *k = &c->knuckle, *wh = &c->wheel;
+  const double *off = v->geo.offset;
   dMass a, b;
   dMassSetZero(&a);
   dMassSetZero(&b);
@@ -39,9 +48,11 @@ static dBodyID fr_make_knuckle(dWorldID w, const frCornerModel *c, const double 
   dMassTranslate(&b, wh->cg[0] - cg[0], wh->cg[1] - cg[1], wh->cg[2] - cg[2]);
   dMassAdd(&a, &b);
   dMassTranslate(&a, -a.c[0], -a.c[1], -a.c[2]);
-  dBodyID id = dBodyCreate(w);
+  dBodyID id = dBodyCreate(v->world);
   dBodySetMass(id, &a);
   dBodySetPosition(id, cg[0] + off[0], cg[1] + off[1], cg[2] + off[2]);
+  v->body[fr_body_index(i, FR_ROLE_KNUCKLE)] = id;
+  v->geo.c[i].spin_inertia = c->wheel.inertia[1];
   return id;
 }
 
@@ -50,17 +61,14 @@ static void fr_world_pt(const double p[3], const double off[3], double out[3]) {
     out[k] = p[k] + off[k];
 }
 
-/* Local coordinates of world point p in body b. */
-static void fr_local(dBodyID b, const double p[3], double r[3]) {
+void fr_body_local(dBodyID b, const double p[3], double r[3]) {
   dVector3 v;
   dBodyGetPosRelPoint(b, p[0], p[1], p[2], v);
   for (int k = 0; k < 3; k++)
     r[k] = v[k];
 }
 
-/* An orthonormal frame (rows): first axis along a - b, second the part of `hint` normal to
- * it, third their cross product. */
-static void fr_frame(const double a[3], const double b[3], const double hint[3], double R[3][3]) {
+void fr_frame_rows(const double a[3], const double b[3], const double hint[3], double R[3][3]) {
   double e[3], r1[3];
   fb_sub3(a, b, e);
   double L = fb_norm3(e);
@@ -73,6 +81,10 @@ static void fr_frame(const double a[3], const double b[3], const double hint[3],
   for (int k = 0; k < 3; k++)
     R[0][k] = e[k], R[1][k] = r1[k] / n;
   fb_cross3(R[0], R[1], R[2]);
+}
+
+void fr_build_keep(frVehicle *v, int i, dJointID j) {
+  if (v->j[i].npart < FR_CORNER_JOINT_MAX) v->j[i].part[v->j[i].npart++] = j;
 }
 
 /* The lower arm's rocking about its ball joint pb at design (the bushings' implicit share,
@@ -101,110 +113,102 @@ static void fr_arm_rocking_geom(const frCornerModel *c, frCornerGeom *g, dBodyID
       }
 }
 
-static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
-  const frCornerModel *c = &v->model->corner[i];
-  frCornerGeom *g = &v->geo.c[i];
-  dWorldID w = v->world;
+void fr_build_revolute(frVehicle *v, int i, dBodyID arm, const double pf[3], const double pr[3],
+                       int joint, double r_chassis[3], double r_arm[3], double axis[3]) {
   dBodyID ch = v->body[FR_BODY_CHASSIS];
-  double hp[FR_HP_COUNT][3];
-  for (int k = 0; k < FR_HP_COUNT; k++)
-    fr_world_pt(c->hp[k], off, hp[k]);
-  dBodyID lca = fr_make_body(w, &c->lca, off), kn = fr_make_knuckle(w, c, off);
-  dBodyID rod = fr_make_body(w, &c->rod, off);
-  v->body[fr_body_index(i, FR_ROLE_LCA)] = lca;
-  v->body[fr_body_index(i, FR_ROLE_KNUCKLE)] = kn;
-  v->body[fr_body_index(i, FR_ROLE_ROD)] = rod;
-  g->spin_inertia = c->wheel.inertia[1];
-  /* lower arm revolute about the two pivots, or two bushings there */
-  const double *pf = hp[FR_HP_LCA_FRONT], *pr = hp[FR_HP_LCA_REAR];
   double mid[3], ax[3];
   for (int k = 0; k < 3; k++)
     mid[k] = 0.5 * (pf[k] + pr[k]), ax[k] = pf[k] - pr[k];
   double na = fb_norm3(ax);
   for (int k = 0; k < 3; k++)
-    g->hinge_axis[k] = ax[k] / na;
-  fr_local(ch, mid, g->r_hinge_chassis);
-  fr_local(lca, mid, g->r_hinge_lca);
-  if (!c->lca_bushed || v->model->rigid_joints) {
-    v->j[i].lca = dJointCreateHinge(w, 0);
-    dJointAttach(v->j[i].lca, ch, lca);
-    dJointSetHingeAnchor(v->j[i].lca, mid[0], mid[1], mid[2]);
-    dJointSetHingeAxis(v->j[i].lca, ax[0], ax[1], ax[2]);
-  }
-  fr_local(lca, pf, g->r_piv_lca[0]);
-  fr_local(lca, pr, g->r_piv_lca[1]);
-  fr_local(ch, pf, g->r_piv_chassis[0]);
-  fr_local(ch, pr, g->r_piv_chassis[1]);
+    axis[k] = ax[k] / na;
+  fr_body_local(ch, mid, r_chassis);
+  fr_body_local(arm, mid, r_arm);
+  if (!joint) return;
+  dJointID j = dJointCreateHinge(v->world, 0);
+  dJointAttach(j, ch, arm);
+  dJointSetHingeAnchor(j, mid[0], mid[1], mid[2]);
+  dJointSetHingeAxis(j, ax[0], ax[1], ax[2]);
+  fr_build_keep(v, i, j);
+}
+
+void fr_build_lower_arm(frVehicle *v, int i, const double hp[FR_HP_COUNT][3]) {
+  const frCornerModel *c = &v->model->corner[i];
+  frCornerGeom *g = &v->geo.c[i];
+  dBodyID ch = v->body[FR_BODY_CHASSIS], lca = fr_corner_body(v, i, FR_ROLE_LCA);
+  dBodyID kn = fr_corner_body(v, i, FR_ROLE_KNUCKLE);
+  /* lower arm revolute about the two pivots, or two bushings there */
+  const double *pf = hp[FR_HP_LCA_FRONT], *pr = hp[FR_HP_LCA_REAR];
+  fr_build_revolute(v, i, lca, pf, pr, !c->lca_bushed || v->model->rigid_joints, g->r_hinge_chassis,
+                    g->r_hinge_lca, g->hinge_axis);
+  fr_body_local(lca, pf, g->r_piv_lca[0]);
+  fr_body_local(lca, pr, g->r_piv_lca[1]);
+  fr_body_local(ch, pf, g->r_piv_chassis[0]);
+  fr_body_local(ch, pr, g->r_piv_chassis[1]);
   /* lower-arm bushing frame: x along the pivot axis, z up, y = z x x */
   double Rl[3][3];
-  fr_frame(pf, pr, (const double[3]){0, 0, 1}, Rl);
+  fr_frame_rows(pf, pr, (const double[3]){0, 0, 1}, Rl);
   for (int k = 0; k < 3; k++) {
     g->R_lca[0][k] = Rl[0][k];
     g->R_lca[1][k] = -Rl[2][k];
     g->R_lca[2][k] = Rl[1][k];
   }
   fr_arm_rocking_geom(c, g, lca, hp[FR_HP_LCA_BALL], pf, pr);
-  v->j[i].ball = dJointCreateBall(w, 0);
-  dJointAttach(v->j[i].ball, lca, kn);
+  dJointID ball = dJointCreateBall(v->world, 0);
+  dJointAttach(ball, lca, kn);
   const double *pb = hp[FR_HP_LCA_BALL];
-  dJointSetBallAnchor(v->j[i].ball, pb[0], pb[1], pb[2]);
-  fr_local(lca, pb, g->r_ball_lca);
-  fr_local(kn, pb, g->r_ball_knuckle);
-  /* strut: slider between the knuckle (tube) and the rod along the design strut axis */
-  const double *pt = hp[FR_HP_STRUT_TOP], *pl = hp[FR_HP_STRUT_LOWER];
-  v->j[i].slider = dJointCreateSlider(w, 0);
-  dJointAttach(v->j[i].slider, kn, rod);
-  dJointSetSliderAxis(v->j[i].slider, pt[0] - pl[0], pt[1] - pl[1], pt[2] - pl[2]);
-  double sa[3], nsa;
-  fb_sub3(pt, pl, sa);
-  nsa = fb_norm3(sa);
-  const dReal *xk = dBodyGetPosition(kn), *xr = dBodyGetPosition(rod);
-  for (int k = 0; k < 3; k++)
-    g->slider_axis[k] = sa[k] / nsa, g->slider_d0[k] = xr[k] - xk[k];
-  if (v->model->rigid_joints) { /* the top mount as an ideal spherical joint */
-    v->j[i].top = dJointCreateBall(w, 0);
-    dJointAttach(v->j[i].top, rod, ch);
-    dJointSetBallAnchor(v->j[i].top, pt[0], pt[1], pt[2]);
-  }
+  dJointSetBallAnchor(ball, pb[0], pb[1], pb[2]);
+  fr_build_keep(v, i, ball);
+  fr_body_local(lca, pb, g->r_ball_lca);
+  fr_body_local(kn, pb, g->r_ball_knuckle);
+}
+
+void fr_build_link_wheel(frVehicle *v, int i, const double hp[FR_HP_COUNT][3]) {
+  const frCornerModel *c = &v->model->corner[i];
+  frCornerGeom *g = &v->geo.c[i];
+  dBodyID ch = v->body[FR_BODY_CHASSIS], lca = fr_corner_body(v, i, FR_ROLE_LCA);
+  dBodyID kn = fr_corner_body(v, i, FR_ROLE_KNUCKLE);
   /* tie rod or toe link: fixed distance between the body and the knuckle */
   const double *pi = hp[FR_HP_LINK_INNER], *po = hp[FR_HP_LINK_OUTER];
-  v->j[i].link = dJointCreateDBall(w, 0);
+  v->j[i].link = dJointCreateDBall(v->world, 0);
   dJointAttach(v->j[i].link, ch, kn);
   dJointSetDBallAnchor1(v->j[i].link, pi[0], pi[1], pi[2]);
   dJointSetDBallAnchor2(v->j[i].link, po[0], po[1], po[2]);
-  fr_local(ch, pi, g->r_link_chassis);
-  fr_local(kn, po, g->r_link_knuckle);
+  fr_body_local(ch, pi, g->r_link_chassis);
+  fr_body_local(kn, po, g->r_link_knuckle);
   g->link_length = dJointGetDBallDistance(v->j[i].link);
   const double *pw = hp[FR_HP_WHEEL_CENTRE];
   dVector3 sk;
   dBodyVectorFromWorld(kn, c->spin[0], c->spin[1], c->spin[2], sk);
   for (int k = 0; k < 3; k++)
     g->r_spin_knuckle[k] = sk[k];
-  fr_local(rod, pt, g->r_top_rod);
-  fr_local(kn, pl, g->r_low_knuckle);
-  fr_local(lca, hp[FR_HP_ARB_LINK], g->r_arb_lca);
-  fr_local(kn, pw, g->r_wc_knuckle);
-  fr_local(ch, pt, g->r_mount);
-  fr_local(ch, hp[FR_HP_ARB_LINK], g->r_arb_chassis);
-  fr_local(ch, pw, g->r_wc_chassis);
-  /* top mount bushing frame: z along the strut, x towards the vehicle's front */
-  double Rz[3][3];
-  fr_frame(pt, pl, (const double[3]){1, 0, 0}, Rz);
-  for (int k = 0; k < 3; k++) {
-    g->R_mount[0][k] = Rz[1][k];
-    g->R_mount[1][k] = Rz[2][k];
-    g->R_mount[2][k] = Rz[0][k];
-  }
+  fr_body_local(lca, hp[FR_HP_ARB_LINK], g->r_arb_lca);
+  fr_body_local(kn, pw, g->r_wc_knuckle);
+  fr_body_local(ch, hp[FR_HP_ARB_LINK], g->r_arb_chassis);
+  fr_body_local(ch, pw, g->r_wc_chassis);
 }
 
-void fr_body_name(int k, char *buf, size_t size) {
-  static const char *const part[FR_ROLE_COUNT] = {"lower arm", "knuckle", "strut rod"};
-  if (k == FR_BODY_CHASSIS)
-    snprintf(buf, size, "chassis");
-  else
-    snprintf(buf, size, "%s %s", fr_corner_name((k - 1) / FR_ROLE_COUNT),
-             part[(k - 1) % FR_ROLE_COUNT]);
+static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
+  const frCornerModel *c = &v->model->corner[i];
+  double hp[FR_HP_COUNT][3];
+  for (int k = 0; k < FR_HP_COUNT; k++)
+    fr_world_pt(c->hp[k], off, hp[k]);
+  c->ops->build(v, i, (const double(*)[3])hp);
 }
+
+void fr_body_name_of(const frVehicleModel *m, int k, char *buf, size_t size) {
+  static const char *const part[FR_ROLE_MAX] = {"lower arm", "knuckle", "strut rod"};
+  if (k == FR_BODY_CHASSIS) {
+    snprintf(buf, size, "chassis");
+    return;
+  }
+  int i = (k - 1) / FR_ROLE_MAX, r = (k - 1) % FR_ROLE_MAX;
+  const frCornerOps *o = m && i < FR_CORNER_COUNT ? m->corner[i].ops : NULL;
+  const char *name = o && r < o->nrole && o->role_names[r] ? o->role_names[r] : part[r];
+  snprintf(buf, size, "%s %s", fr_corner_name(i), name);
+}
+
+void fr_body_name(int k, char *buf, size_t size) { fr_body_name_of(NULL, k, buf, size); }
 
 void fr_body_point_world(dBodyID b, const double r[3], double p[3], double vel[3]) {
   const dReal *R = dBodyGetRotation(b), *x = dBodyGetPosition(b); /* R: 3x4 row-major */
@@ -225,7 +229,11 @@ void fr_wheel_centre(const frVehicle *v, int i, double p[3], double vel[3]) {
 }
 
 void fr_strut_lower_point(const frVehicle *v, int i, double p[3], double vel[3]) {
-  fr_vehicle_point(v, fr_body_index(i, FR_ROLE_KNUCKLE), v->geo.c[i].r_low_knuckle, p, vel);
+  fr_vehicle_point(v, v->geo.c[i].seat_body[1], v->geo.c[i].r_seat[1], p, vel);
+}
+
+void fr_seat_point(const frVehicle *v, int i, int end, double p[3], double vel[3]) {
+  fr_vehicle_point(v, v->geo.c[i].seat_body[end], v->geo.c[i].r_seat[end], p, vel);
 }
 
 void fr_wheel_axis_left(const frVehicle *v, int i, double s[3]) {
@@ -280,7 +288,7 @@ frStatus fr_vehicle_build(const frVehicleModel *m, dWorldID world, const double 
   for (size_t p = 0; p < m->npoint; p++) {
     double q[3];
     fr_world_pt(m->point[p].r, v->geo.offset, q);
-    fr_local(v->body[FR_BODY_CHASSIS], q, v->geo.r_point[p]);
+    fr_body_local(v->body[FR_BODY_CHASSIS], q, v->geo.r_point[p]);
   }
   for (int k = 0; k < FR_BODY_COUNT; k++)
     if (v->body[k]) fr_vehicle_bind_body(v, k);
@@ -292,10 +300,10 @@ frStatus fr_vehicle_build(const frVehicleModel *m, dWorldID world, const double 
 void fr_vehicle_destroy(frVehicle *v) {
   if (!v) return;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
-    dJointID j[6] = {v->j[i].lca,  v->j[i].ball, v->j[i].slider,
-                     v->j[i].link, v->j[i].hold, v->j[i].top};
-    for (int k = 0; k < 6; k++)
-      if (j[k]) dJointDestroy(j[k]);
+    for (int k = 0; k < v->j[i].npart; k++)
+      dJointDestroy(v->j[i].part[k]);
+    if (v->j[i].link) dJointDestroy(v->j[i].link);
+    if (v->j[i].hold) dJointDestroy(v->j[i].hold);
   }
   if (v->j_fix) dJointDestroy(v->j_fix);
   for (int k = FR_BODY_COUNT - 1; k >= 0; k--)

@@ -6,8 +6,8 @@
 
 #include "vehicle_internal.h"
 
-static const frCornerOps *const fr_corner_types[] = {&fr_corner_macpherson_ops,
-                                                     &fr_corner_strut_rear_ops, NULL};
+const frCornerOps *const fr_corner_types[] = {&fr_corner_macpherson_ops, &fr_corner_strut_rear_ops,
+                                              NULL};
 
 const frCornerOps *fr_corner_ops_find(const char *name) {
   for (size_t i = 0; fr_corner_types[i]; i++)
@@ -15,7 +15,7 @@ const frCornerOps *fr_corner_ops_find(const char *name) {
   return NULL;
 }
 
-static double fr_dist(const double a[3], const double b[3]) {
+double fr_dist(const double a[3], const double b[3]) {
   double d[3];
   fb_sub3(a, b, d);
   return fb_norm3(d);
@@ -42,23 +42,6 @@ static frStatus fr_hp_read(frCfg m, const frCornerOps *ops, double hp[FR_HP_COUN
     if (st != FR_OK) return st;
   }
   return FR_OK;
-}
-
-/* Default centres of mass from the hard points where the file gives none. */
-static void fr_corner_default_cgs(frCornerModel *c, const int given[4]) {
-  double(*hp)[3] = c->hp;
-  double L = fr_dist(hp[FR_HP_STRUT_TOP], hp[FR_HP_STRUT_LOWER]);
-  for (int j = 0; j < 3; j++) {
-    if (!given[0])
-      c->lca.cg[j] = (hp[FR_HP_LCA_FRONT][j] + hp[FR_HP_LCA_REAR][j] + hp[FR_HP_LCA_BALL][j]) / 3;
-    if (!given[1])
-      c->knuckle.cg[j] =
-          (2 * hp[FR_HP_WHEEL_CENTRE][j] + hp[FR_HP_LCA_BALL][j] + hp[FR_HP_STRUT_LOWER][j]) / 4;
-    if (!given[2])
-      c->rod.cg[j] =
-          hp[FR_HP_STRUT_TOP][j] + 0.1 / L * (hp[FR_HP_STRUT_LOWER][j] - hp[FR_HP_STRUT_TOP][j]);
-    if (!given[3]) c->wheel.cg[j] = hp[FR_HP_WHEEL_CENTRE][j];
-  }
 }
 
 /* The right corner from the left: mirrored y -> -y (hard points unless given, centres of
@@ -88,21 +71,10 @@ static void fr_spin_axis(double camber_deg, double toe_deg, double s[3]) {
     s[k] = v[k] / n;
 }
 
-/* Geometry checks: each failure names the corner and the joint at the hard point's mark. */
-static frStatus fr_corner_geometry(frCfg hpm, const frCornerModel *c, const char *name,
-                                   double lca_radius, double link_length, frError *err) {
+frStatus fr_corner_check_common(frCfg hpm, const frCornerModel *c, const char *name,
+                                const frCornerCheckIn *in, int kp_top, frError *err) {
   const frCornerOps *o = c->ops;
   const double(*hp)[3] = c->hp;
-  double L = fr_dist(hp[FR_HP_STRUT_TOP], hp[FR_HP_STRUT_LOWER]);
-  if (L < c->strut_min || L > c->strut_max)
-    return fr_cfg_error(hpm, o->hp_names[FR_HP_STRUT_TOP], err,
-                        "corner %s, joint strut: expected a strut length within [%g, %g] m, "
-                        "found %g m",
-                        name, c->strut_min, c->strut_max, L);
-  if (hp[FR_HP_STRUT_TOP][2] <= hp[FR_HP_STRUT_LOWER][2])
-    return fr_cfg_error(hpm, o->hp_names[FR_HP_STRUT_TOP], err,
-                        "corner %s, joint top mount: expected above %s, found z = %g m", name,
-                        o->hp_names[FR_HP_STRUT_LOWER], hp[FR_HP_STRUT_TOP][2]);
   double ax[3], w[3], n = fr_dist(hp[FR_HP_LCA_FRONT], hp[FR_HP_LCA_REAR]);
   if (n < 1e-3)
     return fr_cfg_error(hpm, o->hp_names[FR_HP_LCA_REAR], err,
@@ -120,21 +92,21 @@ static frStatus fr_corner_geometry(frCfg hpm, const frCornerModel *c, const char
                         "corner %s, joint ball joint: expected at least 0.05 m off the lower "
                         "arm axis, found %g m",
                         name, r);
-  if (lca_radius > 0.0 && fabs(r - lca_radius) > 1e-3)
+  if (in->lca_radius > 0.0 && fabs(r - in->lca_radius) > 1e-3)
     return fr_cfg_error(hpm, o->hp_names[FR_HP_LCA_BALL], err,
                         "corner %s, joint ball joint: expected on the lower arm radius %g m, "
                         "found %g m from its axis",
-                        name, lca_radius, r);
-  double ll = fr_dist(hp[FR_HP_LINK_INNER], hp[FR_HP_LINK_OUTER]);
+                        name, in->lca_radius, r);
+  double ll = fr_dist(hp[FR_HP_LINK_INNER], hp[FR_HP_LINK_OUTER]), link_length = in->link_length;
   if (ll < 0.02 || (link_length > 0.0 && fabs(ll - link_length) > 1e-3))
     return fr_cfg_error(hpm, o->hp_names[FR_HP_LINK_OUTER], err,
                         "corner %s, joint %s: expected a link length %g m, found %g m", name,
                         o->link_name, link_length > 0.0 ? link_length : 0.02, ll);
-  /* the link holds the knuckle's turning about the kingpin axis (ball joint to strut top)
-     only with a lever about it: the moment arm of a force along the link */
-  double kp[3], ul[3], rb[3], kn = fr_dist(hp[FR_HP_STRUT_TOP], hp[FR_HP_LCA_BALL]);
+  /* the link holds the knuckle's turning about the kingpin axis (lower ball joint to its
+     upper point) only with a lever about it: the moment arm of a force along the link */
+  double kp[3], ul[3], rb[3], kn = fr_dist(hp[kp_top], hp[FR_HP_LCA_BALL]);
   for (int k = 0; k < 3; k++) {
-    kp[k] = (hp[FR_HP_STRUT_TOP][k] - hp[FR_HP_LCA_BALL][k]) / kn;
+    kp[k] = (hp[kp_top][k] - hp[FR_HP_LCA_BALL][k]) / kn;
     ul[k] = (hp[FR_HP_LINK_OUTER][k] - hp[FR_HP_LINK_INNER][k]) / ll;
     rb[k] = hp[FR_HP_LINK_OUTER][k] - hp[FR_HP_LCA_BALL][k];
   }
@@ -145,8 +117,7 @@ static frStatus fr_corner_geometry(frCfg hpm, const frCornerModel *c, const char
     return fr_cfg_error(hpm, o->hp_names[FR_HP_LINK_OUTER], err,
                         "corner %s, joint %s: expected a lever of at least 0.02 m about the "
                         "kingpin axis (%s to %s), found %g m",
-                        name, o->link_name, o->hp_names[FR_HP_LCA_BALL],
-                        o->hp_names[FR_HP_STRUT_TOP], arm);
+                        name, o->link_name, o->hp_names[FR_HP_LCA_BALL], o->hp_names[kp_top], arm);
   if (fabs(hp[FR_HP_WHEEL_CENTRE][1]) <= fabs(hp[FR_HP_LCA_BALL][1]))
     return fr_cfg_error(hpm, o->hp_names[FR_HP_WHEEL_CENTRE], err,
                         "corner %s, joint wheel bearing: expected outboard of the ball joint, "
@@ -179,7 +150,7 @@ static frStatus fr_corner_parts(frCfg root, frCornerModel *c, double *lca_radius
   fr_spin_axis(c->camber_deg, c->toe_deg, c->spin);
   if ((st = fr_cfg_map(root, "bodies", FR_REQUIRED, &m, err))) return st;
   frBodyModel *b[4] = {&c->lca, &c->knuckle, &c->rod, &c->wheel};
-  const char *bn[4] = {"lca", "knuckle", "rod", "wheel"};
+  const char *bn[4] = {c->ops->body_keys[0], c->ops->body_keys[1], c->ops->body_keys[2], "wheel"};
   for (int i = 0; i < 4; i++) {
     if ((st = fr_body_read(m, bn[i], b[i], err))) return st;
     given[i] = !isnan(b[i]->cg[0]);
@@ -193,9 +164,11 @@ static frStatus fr_corner_parts(frCfg root, frCornerModel *c, double *lca_radius
     const char *key;
     int kind;
     void *dst;
-  } parts[] = {{"spring", 0, &c->spring},       {"damper", 1, &c->damper},
-               {"bump_stop", 2, &c->bump},      {"rebound_stop", 2, &c->rebound},
-               {"top_mount", 3, &c->top_mount}, {"tire", 4, &c->tire}};
+  } parts[] = {{"spring", 0, &c->spring},
+               {"damper", 1, &c->damper},
+               {"bump_stop", 2, &c->bump},
+               {"rebound_stop", 2, &c->rebound},
+               {"tire", 4, &c->tire}};
   for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++) {
     if ((st = fr_cfg_map(root, parts[i].key, FR_REQUIRED, &m, err))) return st;
     switch (parts[i].kind) {
@@ -207,9 +180,6 @@ static frStatus fr_corner_parts(frCfg root, frCornerModel *c, double *lca_radius
       break;
     case 2:
       st = fr_stop_read(m, parts[i].dst, err);
-      break;
-    case 3:
-      st = fr_bushing_read(m, parts[i].dst, err);
       break;
     default:
       st = fr_tire_read(m, parts[i].dst, err);
@@ -227,7 +197,8 @@ static frStatus fr_corner_parts(frCfg root, frCornerModel *c, double *lca_radius
   if (c->lca_bushed && ((st = fr_cfg_map(root, "lca_bushings", FR_REQUIRED, &m, err)) ||
                         (st = fr_bushing_read(m, &c->lca_bushing, err))))
     return st;
-  if ((st = fr_cfg_map(root, "strut", FR_REQUIRED, &m, err)) ||
+  if ((st = c->ops->read(root, c, err))) return st;
+  if ((st = fr_cfg_map(root, c->ops->unit_key, FR_REQUIRED, &m, err)) ||
       (st = fr_cfg_real(m, "min_length", FR_REQUIRED, FR_BOUND_POS, &c->strut_min, err)) ||
       (st = fr_cfg_real(m, "max_length", FR_REQUIRED, FR_BOUND_POS, &c->strut_max, err)))
     return st;
@@ -240,18 +211,22 @@ static frStatus fr_corner_parts(frCfg root, frCornerModel *c, double *lca_radius
 static frStatus fr_corner_doc(frDoc *doc, const double offset[3], const char *names[2],
                               frCornerModel *l, frCornerModel *r, frError *err) {
   frCfg root = fr_doc_root(doc), hpm, hpr;
-  static const char *const tnames[] = {"macpherson", "strut_rear", NULL};
+  const char *tnames[8];
+  size_t nt = 0;
+  for (; fr_corner_types[nt] && nt < 7; nt++)
+    tnames[nt] = fr_corner_types[nt]->name;
+  tnames[nt] = NULL;
   int t = 0, given[4];
-  double lca_radius = 0.0, link_length = 0.0;
+  frCornerCheckIn in = {0.0, 0.0};
   frStatus st = fr_cfg_choice(root, "template", FR_REQUIRED, tnames, &t, err);
   if (st) return st;
   memset(l, 0, sizeof *l);
-  l->ops = fr_corner_ops_find(tnames[t]);
+  l->ops = fr_corner_types[t];
   l->side = 1;
   if ((st = fr_cfg_map(root, "hardpoints", FR_REQUIRED, &hpm, err)) ||
       (st = fr_hp_read(hpm, l->ops, l->hp, err)))
     return st;
-  if ((st = fr_corner_parts(root, l, &lca_radius, &link_length, given, err))) return st;
+  if ((st = fr_corner_parts(root, l, &in.lca_radius, &in.link_length, given, err))) return st;
   int have_right = fr_cfg_has(root, "hardpoints_right");
   if (have_right) {
     if ((st = fr_cfg_map(root, "hardpoints_right", FR_REQUIRED, &hpr, err)) ||
@@ -271,13 +246,13 @@ static frStatus fr_corner_doc(frDoc *doc, const double offset[3], const char *na
     if (given[i])
       for (int j = 0; j < 3; j++)
         lb[i]->cg[j] += offset[j];
-  fr_corner_default_cgs(l, cg_given);
+  l->ops->derive(l, cg_given);
   fr_corner_mirror(l, r, have_right);
-  if (have_right) fr_corner_default_cgs(r, (int[4]){0, 0, 0, 0});
+  if (have_right) l->ops->derive(r, (int[4]){0, 0, 0, 0});
   l->strut_design = fr_dist(l->hp[FR_HP_STRUT_TOP], l->hp[FR_HP_STRUT_LOWER]);
   r->strut_design = fr_dist(r->hp[FR_HP_STRUT_TOP], r->hp[FR_HP_STRUT_LOWER]);
-  if ((st = fr_corner_geometry(hpm, l, names[0], lca_radius, link_length, err)) ||
-      (st = fr_corner_geometry(have_right ? hpr : hpm, r, names[1], lca_radius, link_length, err)))
+  if ((st = l->ops->check(hpm, l, names[0], &in, err)) ||
+      (st = l->ops->check(have_right ? hpr : hpm, r, names[1], &in, err)))
     return st;
   frCfg sp;
   if ((st = fr_cfg_map(root, "spring", FR_REQUIRED, &sp, err))) return st;

@@ -17,6 +17,7 @@
 #define FR_HP_MAX 12
 #define FR_POINT_MAX 8
 #define FR_CORNER_COUNT 4
+#define FR_CORNER_JOINT_MAX 8 /* ODE joints a template builds per corner, link and hold aside */
 
 /* ---- force elements ---- */
 typedef struct frSpringModel {
@@ -91,7 +92,10 @@ frStatus fr_curve_check(frCfg m, const char *key, const double *curve, size_t n,
 frStatus fr_vehicle_model_plausible(const frVehicleModel *m, frError *err);
 
 /* ---- corners ---- */
-/* Hard points, common index list; a template uses a subset (names in its ops). */
+/* Hard points, common index list; a template uses a subset (names in its ops). STRUT_TOP and
+ * STRUT_LOWER are the spring-damper unit's upper (chassis or rod side) and lower ends: the
+ * strut's top and lower points, a coil-over's damper_upper and damper_lower; LCA_BALL is the
+ * lower arm's outer ball joint; LINK_* the tie rod's or toe link's ends. */
 enum {
   FR_HP_WHEEL_CENTRE,
   FR_HP_LCA_FRONT,
@@ -102,17 +106,67 @@ enum {
   FR_HP_LINK_INNER,
   FR_HP_LINK_OUTER,
   FR_HP_ARB_LINK,
+  FR_HP_UCA_FRONT, /* upper arm pivots and outer ball joint (double wishbone) */
+  FR_HP_UCA_REAR,
+  FR_HP_UCA_OUTER,
   FR_HP_COUNT
 };
+/* Bodies of a corner, by role: a template uses the first ops->nrole of them. The third is the
+ * strut rod of a strut, the upper arm of a double wishbone. */
+enum { FR_ROLE_LCA, FR_ROLE_KNUCKLE, FR_ROLE_ROD, FR_ROLE_MAX };
+#define FR_ROLE_UCA FR_ROLE_ROD
+#define FR_ROLE_COUNT FR_ROLE_MAX
 typedef struct frCornerModel frCornerModel;
+typedef struct frJointSet frJointSet;
+/* The input checks a template's check op may use besides the hard points: the file's
+ * bodies.lca.radius and link_length (0: not given). */
+typedef struct frCornerCheckIn {
+  double lca_radius, link_length; /* [m] */
+} frCornerCheckIn;
+/* A corner template: its keys and, as functions, what differs between topologies. The shared
+ * code (vehicle_corner.c, vehicle_build.c, vehicle_static.c, src/kc, sim_suspension.c) calls
+ * these and holds no branch on the template. */
 typedef struct frCornerOps {
-  const char *name;                  /* template name in vehicle files */
-  const char *hp_names[FR_HP_COUNT]; /* YAML key per hard point (NULL: unused) */
-  const char *link_name;             /* "tie rod" or "toe link" */
-  int steerable;                     /* 1 if the link's inner end is the steering rack */
+  const char *name;                    /* template name in vehicle files */
+  const char *hp_names[FR_HP_COUNT];   /* YAML key per hard point (NULL: unused) */
+  const char *link_name;               /* "tie rod" or "toe link" */
+  const char *unit_key;                /* key of its seat distance range: "strut" */
+  int steerable;                       /* 1 if the link's inner end is the steering rack */
+  int nrole;                           /* bodies per corner (<= FR_ROLE_MAX) */
+  const char *role_names[FR_ROLE_MAX]; /* "lower arm", "knuckle", "strut rod" */
+  const char *body_keys[FR_ROLE_MAX];  /* their keys under bodies: */
+  /* The template's own keys besides hard points, bodies and the common force elements
+     (a top mount): read into c; an input error at the key's mark. */
+  frStatus (*read)(frCfg root, frCornerModel *c, frError *err);
+  /* Centres of mass from the hard points where the file gives none (given[4]: lca, knuckle,
+     third body, wheel); the design seat distance. */
+  void (*derive)(frCornerModel *c, const int given[4]);
+  /* Geometry checks of corner c (named name) read from hpm: an input error at the offending
+     hard point's mark naming the corner and the joint. */
+  frStatus (*check)(frCfg hpm, const frCornerModel *c, const char *name, const frCornerCheckIn *in,
+                    frError *err);
+  /* The corner's bodies (v->body[fr_body_index(i, role)]), ODE joints and compiled geometry
+     (v->geo.c[i]); hp: its hard points, world. */
+  void (*build)(frVehicle *v, int i, const double hp[FR_HP_COUNT][3]);
+  /* Its joint constraints for the static solver and K&C (fr_joint_* on s), ideal: the ideal
+     joints in place of bushings (a rigid-joint model's, the linkage check's). */
+  void (*joints)(frJointSet *s, const frVehicle *v, int i, int ideal);
+  /* Its force elements into the force buffer (sim_suspension.c's stage): spring, damper and
+     stops between its seats, its bushings; the corner's outputs. */
+  void (*forces)(frVehicle *v, int i);
 } frCornerOps;
-extern const frCornerOps fr_corner_macpherson_ops, fr_corner_strut_rear_ops;
+extern const frCornerOps fr_corner_macpherson_ops, fr_corner_strut_rear_ops,
+    fr_corner_double_wishbone_ops;
 const frCornerOps *fr_corner_ops_find(const char *name);
+/* The registered templates, NULL-terminated (their names are the template key's choices). */
+extern const frCornerOps *const fr_corner_types[];
+/* The checks every template with a lower arm, a ball joint, a link and a steer axis from the
+ * lower ball joint to hard point kp_top shares (vehicle_corner.c): pivots distinct, the ball
+ * off the arm axis (on bodies.lca.radius where given), the link's length and its lever about
+ * the steer axis, the wheel centre outboard of the ball joint. */
+frStatus fr_corner_check_common(frCfg hpm, const frCornerModel *c, const char *name,
+                                const frCornerCheckIn *in, int kp_top, frError *err);
+double fr_dist(const double a[3], const double b[3]);
 
 typedef struct frBodyModel {
   double mass;        /* [kg] */
@@ -122,19 +176,24 @@ typedef struct frBodyModel {
 } frBodyModel;
 
 struct frCornerModel {
-  const frCornerOps *ops;               /* template */
-  int side;                             /* +1 left, -1 right */
-  double hp[FR_HP_COUNT][3];            /* hard points, vehicle frame [m] */
-  double spin[3];                       /* unit spin axis, outboard [-] */
-  double camber_deg, toe_deg;           /* static camber and toe [deg] */
-  frBodyModel lca, knuckle, rod, wheel; /* bodies */
+  const frCornerOps *ops;     /* template */
+  int side;                   /* +1 left, -1 right */
+  double hp[FR_HP_COUNT][3];  /* hard points, vehicle frame [m] */
+  double spin[3];             /* unit spin axis, outboard [-] */
+  double camber_deg, toe_deg; /* static camber and toe [deg] */
+  frBodyModel lca, knuckle;   /* bodies: lower arm, knuckle, */
+  union {                     /*   the third role (FR_ROLE_ROD) */
+    frBodyModel rod;          /*   strut rod */
+    frBodyModel uca;          /*   upper arm */
+  };
+  frBodyModel wheel;
   frSpringModel spring;
   frDamperModel damper;
   frStopModel bump, rebound;
-  frBushingModel top_mount;    /* bushing frame: z along the strut axis */
+  frBushingModel top_mount;    /* bushing frame: z along the strut axis (a strut's) */
   int lca_bushed;              /* 1: lower arm on two bushings instead of a revolute */
   frBushingModel lca_bushing;  /* each pivot; frame x along the pivot axis, z up */
-  double strut_min, strut_max; /* strut seat distance range [m] */
+  double strut_min, strut_max; /* seat distance range of the spring-damper unit [m] */
   double strut_design;         /* design seat distance [m] */
   frTireParams tire;
   int driven; /* 1 if drive torque acts on this wheel */
@@ -225,26 +284,63 @@ frStatus fr_vehicle_model_load_at(const char *path, const char *const *overrides
                                   frVehicleModel **out, frError *err);
 
 /* ---- the built vehicle ---- */
-/* Bodies, one array: the chassis, then per corner the lower arm, the knuckle (carrying the
- * wheel) and the strut rod. */
-enum { FR_ROLE_LCA, FR_ROLE_KNUCKLE, FR_ROLE_ROD, FR_ROLE_COUNT };
+/* Bodies, one array: the chassis, then per corner FR_ROLE_MAX slots (the lower arm, the
+ * knuckle carrying the wheel and the template's third body; a slot a template does not use
+ * holds no body). */
 #define FR_BODY_CHASSIS 0
-#define FR_BODY_COUNT (1 + FR_ROLE_COUNT * FR_CORNER_COUNT)
-static inline int fr_body_index(int corner, int role) { return 1 + FR_ROLE_COUNT * corner + role; }
-/* "chassis", or the corner and part of body k: "FL lower arm", "RR strut rod". */
-void fr_body_name(int k, char *buf, size_t size);
+#define FR_BODY_COUNT (1 + FR_ROLE_MAX * FR_CORNER_COUNT)
+static inline int fr_body_index(int corner, int role) { return 1 + FR_ROLE_MAX * corner + role; }
+/* "chassis", or the corner and part of body k named by its template: "FL lower arm", "RR
+   strut rod" (m: the model the bodies were built from). */
+void fr_body_name_of(const frVehicleModel *m, int k, char *buf, size_t size);
+void fr_body_name(int k, char *buf, size_t size); /* with the strut's names */
+
+/* The static solver's joint rows as templates give them (vehicle_static.c): each adds its
+ * rows where one of the bodies a, b (FR_BODY_* index; b < 0: the world) is free, named
+ * joint in messages, for corner i. Points and vectors in the bodies' frames (from the centre
+ * of mass). point: 3 rows, a's ra on b's rb; dot: 1 row, (R_a ua).(R_b ub) = c; slide: 1
+ * row, n.(x_b - x_a - R_a d0) = 0 with n = R_a ua (b moves along a's axis); dist: 1 row,
+ * |p_a - p_b| = c (rack: the axle whose rack moves rb along the chassis y, or -1); revolute:
+ * the point and the two dot rows that hold axis (same in both frames at build). */
+void fr_joint_point(frJointSet *s, int i, const char *joint, int a, const double ra[3], int b,
+                    const double rb[3]);
+void fr_joint_dot(frJointSet *s, int i, const char *joint, int a, const double ua[3], int b,
+                  const double ub[3], double c);
+void fr_joint_slide(frJointSet *s, int i, const char *joint, int a, const double ua[3], int b,
+                    const double d0[3]);
+void fr_joint_dist(frJointSet *s, int i, const char *joint, int a, const double ra[3], int b,
+                   const double rb[3], double c, int rack);
+void fr_joint_revolute(frJointSet *s, int i, const char *joint, int a, const double ra[3], int b,
+                       const double rb[3], const double axis[3]);
+/* A slider: no relative rotation (3 dot rows), b's centre of mass on the line through a's
+ * along axis at d0 from a's (2 slide rows). */
+void fr_joint_slider(frJointSet *s, int i, const char *joint, int a, int b, const double axis[3],
+                     const double d0[3]);
 
 /* Compiled geometry: everything derived once from the model and the placement at build,
  * read-only afterwards. Points in a body's frame are relative to its centre of mass. */
 typedef struct frCornerGeom {
-  double r_top_rod[3];        /* strut top in the rod frame [m] */
-  double r_low_knuckle[3];    /* strut lower point in the knuckle frame [m] */
+  /* The spring-damper unit's ends (upper, lower): the body each is on (FR_BODY_* index) and
+     the point in its frame; the steer axis's upper point likewise (its lower one is the
+     lower ball joint on the knuckle); whether a top mount bushing joins the rod to the
+     chassis (a strut's). */
+  int seat_body[2];
+  double r_seat[2][3];     /* [m] */
+  int kp_body;             /* steer axis upper point: strut top on the rod, upper ball joint */
+  double r_kp[3];          /* [m] */
+  int mount_on;            /* 1: the top mount bushing (r_top_rod, r_mount, R_mount) */
+  double r_top_rod[3];     /* strut top in the rod frame [m] */
+  double r_low_knuckle[3]; /* strut lower point in the knuckle frame [m] */
+  /* A double wishbone's upper arm: revolute about its pivots (chassis, arm frame; axis) and
+     its ball joint (arm, knuckle frame) [m] */
+  double r_uhinge_chassis[3], r_uhinge_uca[3], uhinge_axis[3];
+  double r_uball_uca[3], r_uball_knuckle[3];
   double r_arb_lca[3];        /* anti-roll bar link point in the LCA frame [m] */
   double r_piv_lca[2][3];     /* lower-arm pivots (front, rear) in the LCA frame [m] */
   double r_wc_knuckle[3];     /* wheel centre in the knuckle frame [m] */
   double r_spin_knuckle[3];   /* spin axis (outboard) in the knuckle frame [-] */
   double spin_inertia;        /* wheel inertia about its spin axis [kg m^2] */
-  double r_mount[3];          /* top mount, chassis frame [m] */
+  double r_mount[3];          /* top mount (else the unit's chassis end), chassis frame [m] */
   double R_mount[3][3];       /* top mount bushing frame: rows x y z in the chassis frame, z
                                  along the strut [-] */
   double R_lca[3][3];         /* lower-arm bushing frame, x along the pivots [-] */
@@ -442,16 +538,38 @@ struct frVehicle {
                            storage, fixed for its lifetime (taken once at build) */
   dJointID j_fix;       /* chassis-to-world hold, or 0 */
   struct {
-    dJointID lca, ball, slider, link, hold, top;
-  } j[FR_CORNER_COUNT];   /* per corner: arm revolute (or 0), ball joint, strut slider, tie
-                             rod or toe link, height servo (or 0), spherical top mount of a
-                             rigid-joint model (or 0) */
+    dJointID link, hold;                /* tie rod or toe link, height servo (or 0) */
+    dJointID part[FR_CORNER_JOINT_MAX]; /* the template's other joints (arm revolutes, */
+    int npart;                          /*   ball joints, strut slider, ...), built order */
+  } j[FR_CORNER_COUNT];
   frBodyPointFn point_fn; /* body point function (rigid default) */
   void *point_user;
   frControlFn control; /* control hook, or NULL */
   void *control_user;
   frVehicleData d;
 };
+
+/* Helpers of the templates' build ops (vehicle_build.c): every body is built with the
+ * vehicle frame's axes, so a vector is the same in each body's frame at build. A body of
+ * role for corner i (its model b; the knuckle with the wheel's mass and transverse inertia)
+ * into v->body; a world point's coordinates in body b; an orthonormal frame (rows) with x
+ * along a - b, y the part of hint normal to it; a joint of corner i kept for destruction. */
+dBodyID fr_build_body(frVehicle *v, int i, int role, const frBodyModel *b);
+dBodyID fr_build_knuckle(frVehicle *v, int i);
+void fr_body_local(dBodyID b, const double p[3], double r[3]);
+void fr_frame_rows(const double a[3], const double b[3], const double hint[3], double R[3][3]);
+void fr_build_keep(frVehicle *v, int i, dJointID j);
+/* An arm of corner i on a revolute to the chassis about pivots pf, pr (ODE hinge where
+ * joint is set): its midpoint in the chassis's and the arm's frames, the unit axis pf - pr. */
+void fr_build_revolute(frVehicle *v, int i, dBodyID arm, const double pf[3], const double pr[3],
+                       int joint, double r_chassis[3], double r_arm[3], double axis[3]);
+/* The lower arm of corner i: revolute to the chassis about its pivots (or the two bushings of
+ * lca_bushings), their frame, its rocking about the ball joint, the ball joint to the
+ * knuckle (LCA_BALL). */
+void fr_build_lower_arm(frVehicle *v, int i, const double hp[FR_HP_COUNT][3]);
+/* The tie rod or toe link (fixed distance from the chassis to the knuckle), the wheel's spin
+ * axis and centre, the anti-roll bar link on the lower arm. */
+void fr_build_link_wheel(frVehicle *v, int i, const double hp[FR_HP_COUNT][3]);
 
 /* Take body k's state storage from ODE into v->ode[k] (the build does it for every body). */
 void fr_vehicle_bind_body(frVehicle *v, int k);
@@ -561,6 +679,16 @@ void fr_wheel_axis_left(const frVehicle *v, int i, double s[3]);
  * wheel plane through the wheel centre), world. */
 void fr_wheel_contact_point(const frVehicle *v, int i, double r, double p[3]);
 void fr_strut_lower_point(const frVehicle *v, int i, double p[3], double vel[3]);
+/* End `end` (0 upper, 1 lower: frCornerGeom's seats) of corner i's spring-damper unit, world,
+ * and its velocity if vel is not NULL (fr_strut_lower_point is end 1). */
+void fr_seat_point(const frVehicle *v, int i, int end, double p[3], double vel[3]);
+/* The spring, damper and stops of corner i between its seats (force buffer and outputs);
+ * the unit's axial force (pushing the seats apart [N]) and its axis (upper minus lower, unit)
+ * into fax and e (sim_suspension.c). The lower-arm bushings where the corner has them. */
+void fr_seat_forces(frVehicle *v, int i, double *fax, double e[3]);
+void fr_lca_bushings(frVehicle *v, int i);
+/* The strut's top mount bushing between its rod and the chassis (sim_suspension.c). */
+void fr_top_mount(frVehicle *v, int i);
 void fr_vehicle_rigid_point(const frVehicle *v, int id, const double r0[3], double pos[3],
                             double vel[3], void *user);
 

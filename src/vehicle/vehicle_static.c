@@ -3,9 +3,9 @@
  * one multiplier per joint row; the force residual is the stage list's force buffer (cleared,
  * suspension; road contact and tires with a road) with gravity and the spec's loads, plus the
  * joints' reactions J^T lambda. The joints are those the build gives ODE, from the same
- * compiled geometry (frCornerGeom): lower-arm revolute (unless bushed), ball joint, strut
- * slider, tie rod or toe link, the spherical top mount of a rigid-joint model, and the held
- * wheel-centre heights. The stiffness is a central difference of the residual over each pose
+ * compiled geometry (frCornerGeom), as each corner's template gives them (its joints op, from
+ * the primitives here: point, dot, slide, distance, revolute), and the held wheel-centre
+ * heights. The stiffness is a central difference of the residual over each pose
  * coordinate (the joints' own Jacobian is exact, so their geometric stiffness is in it); the
  * system is solved by dense LU with a backtracking line search. */
 #include <math.h>
@@ -151,61 +151,82 @@ static void fr_perp(const double a[3], double n1[3], double n2[3]) {
   fb_cross3(a, n1, n2);
 }
 
-/* The joints of corner i where one of their bodies is free (ideal: the ideal joints in place
- * of the bushings too, the rigid-joint model's). */
+/* The rows a template's joints op adds (vehicle_internal.h), onto the solver s where one of
+ * a joint's bodies is free. */
+struct frJointSet {
+  frStatic *s;
+  unsigned free_mask;
+};
+
+static int fr_js_free(const frJointSet *js, int a, int b) {
+  return (a >= 0 && ((js->free_mask >> a) & 1u)) || (b >= 0 && ((js->free_mask >> b) & 1u));
+}
+
+static frCon *fr_js_add(frJointSet *js, int type, int i, const char *joint, int a,
+                        const double ra[3], int b, const double rb[3]) {
+  if (!fr_js_free(js, a, b) || js->s->ncon >= FR_CON_MAX) return NULL;
+  frCon *c = fr_con_add(js->s, type, a, b, i, joint);
+  memcpy(c->ra, ra, sizeof c->ra);
+  if (rb) memcpy(c->rb, rb, sizeof c->rb);
+  return c;
+}
+
+void fr_joint_point(frJointSet *s, int i, const char *joint, int a, const double ra[3], int b,
+                    const double rb[3]) {
+  (void)fr_js_add(s, FR_CON_POINT, i, joint, a, ra, b, rb);
+}
+
+void fr_joint_dot(frJointSet *s, int i, const char *joint, int a, const double ua[3], int b,
+                  const double ub[3], double cv) {
+  frCon *c = fr_js_add(s, FR_CON_DOT, i, joint, a, ua, b, ub);
+  if (c) c->c = cv;
+}
+
+void fr_joint_slide(frJointSet *s, int i, const char *joint, int a, const double ua[3], int b,
+                    const double d0[3]) {
+  (void)fr_js_add(s, FR_CON_SLIDE, i, joint, a, ua, b, d0);
+}
+
+void fr_joint_dist(frJointSet *s, int i, const char *joint, int a, const double ra[3], int b,
+                   const double rb[3], double cv, int rack) {
+  frCon *c = fr_js_add(s, FR_CON_DIST, i, joint, a, ra, b, rb);
+  if (c) c->c = cv, c->rack = rack;
+}
+
+void fr_joint_revolute(frJointSet *s, int i, const char *joint, int a, const double ra[3], int b,
+                       const double rb[3], const double axis[3]) {
+  if (!fr_js_free(s, a, b)) return;
+  fr_joint_point(s, i, joint, a, ra, b, rb);
+  double n1[3], n2[3];
+  fr_perp(axis, n1, n2);
+  fr_joint_dot(s, i, joint, a, n1, b, axis, 0.0);
+  fr_joint_dot(s, i, joint, a, n2, b, axis, 0.0);
+}
+
+void fr_joint_slider(frJointSet *s, int i, const char *joint, int a, int b, const double axis[3],
+                     const double d0[3]) {
+  static const double e[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int q = 0; q < 3; q++) /* no relative rotation */
+    fr_joint_dot(s, i, joint, a, e[q], b, e[(q + 1) % 3], 0.0);
+  double n[2][3];
+  fr_perp(axis, n[0], n[1]);
+  for (int q = 0; q < 2; q++) /* b on the axis */
+    fr_joint_slide(s, i, joint, a, n[q], b, d0);
+}
+
+/* The joints of corner i where one of their bodies is free (its template's, ideal: the ideal
+ * joints in place of the bushings too, the rigid-joint model's), and the wheel-centre hold. */
 static void fr_static_corner(frStatic *s, const frStaticSpec *sp, int i, int ideal) {
   const frVehicle *v = s->v;
-  const frCornerModel *cm = &v->model->corner[i];
   const frCornerGeom *g = &v->geo.c[i];
-  int ch = FR_BODY_CHASSIS, lca = fr_body_index(i, FR_ROLE_LCA);
-  int kn = fr_body_index(i, FR_ROLE_KNUCKLE), rod = fr_body_index(i, FR_ROLE_ROD);
-  unsigned fm = sp->free_mask;
-#define FR_FREE(k) ((fm >> (k)) & 1u)
-  frCon *c;
-  int rigid = ideal || v->model->rigid_joints;
-  if ((!cm->lca_bushed || rigid) && (FR_FREE(ch) || FR_FREE(lca))) {
-    c = fr_con_add(s, FR_CON_POINT, lca, ch, i, "lower arm revolute");
-    memcpy(c->ra, g->r_hinge_lca, sizeof c->ra), memcpy(c->rb, g->r_hinge_chassis, sizeof c->rb);
-    double n1[3], n2[3];
-    fr_perp(g->hinge_axis, n1, n2);
-    for (int q = 0; q < 2; q++) {
-      c = fr_con_add(s, FR_CON_DOT, lca, ch, i, "lower arm revolute");
-      memcpy(c->ra, q ? n2 : n1, sizeof c->ra), memcpy(c->rb, g->hinge_axis, sizeof c->rb);
-    }
-  }
-  if (FR_FREE(lca) || FR_FREE(kn)) {
-    c = fr_con_add(s, FR_CON_POINT, kn, lca, i, "ball joint");
-    memcpy(c->ra, g->r_ball_knuckle, sizeof c->ra), memcpy(c->rb, g->r_ball_lca, sizeof c->rb);
-  }
-  if (FR_FREE(kn) || FR_FREE(rod)) {
-    static const double e[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    for (int q = 0; q < 3; q++) { /* no relative rotation */
-      c = fr_con_add(s, FR_CON_DOT, kn, rod, i, "strut");
-      memcpy(c->ra, e[q], sizeof c->ra), memcpy(c->rb, e[(q + 1) % 3], sizeof c->rb);
-    }
-    double n[2][3];
-    fr_perp(g->slider_axis, n[0], n[1]);
-    for (int q = 0; q < 2; q++) { /* the rod on the strut axis */
-      c = fr_con_add(s, FR_CON_SLIDE, kn, rod, i, "strut");
-      memcpy(c->ra, n[q], sizeof c->ra), memcpy(c->rb, g->slider_d0, sizeof c->rb);
-    }
-  }
-  if (FR_FREE(ch) || FR_FREE(kn)) {
-    c = fr_con_add(s, FR_CON_DIST, kn, ch, i, cm->ops->link_name);
-    memcpy(c->ra, g->r_link_knuckle, sizeof c->ra), memcpy(c->rb, g->r_link_chassis, sizeof c->rb);
-    c->c = g->link_length;
-    if (cm->ops->steerable) c->rack = i / 2;
-  }
-  if (rigid && (FR_FREE(ch) || FR_FREE(rod))) {
-    c = fr_con_add(s, FR_CON_POINT, rod, ch, i, "top mount");
-    memcpy(c->ra, g->r_top_rod, sizeof c->ra), memcpy(c->rb, g->r_mount, sizeof c->rb);
-  }
-  if (sp->hold[i] && FR_FREE(kn)) {
-    c = fr_con_add(s, FR_CON_HEIGHT, kn, -1, i, "wheel-centre hold");
+  int kn = fr_body_index(i, FR_ROLE_KNUCKLE);
+  frJointSet js = {s, sp->free_mask};
+  v->model->corner[i].ops->joints(&js, v, i, ideal || v->model->rigid_joints);
+  if (sp->hold[i] && ((sp->free_mask >> kn) & 1u)) {
+    frCon *c = fr_con_add(s, FR_CON_HEIGHT, kn, -1, i, "wheel-centre hold");
     memcpy(c->ra, g->r_wc_knuckle, sizeof c->ra);
     c->hold = i;
   }
-#undef FR_FREE
 }
 
 /* The chassis's centre of mass held in x (a whole vehicle at rest). */
@@ -415,7 +436,7 @@ static frStatus fr_static_residual(frStatic *s, const frStaticSpec *sp, const do
 static void fr_static_unknown_name(const frStatic *s, int q, char *name, size_t size) {
   int nx = 6 * s->nb;
   if (q < nx) {
-    fr_body_name(s->body[q / 6], name, size);
+    fr_body_name_of(s->v->model, s->body[q / 6], name, size);
     return;
   }
   const frCon *c = &s->con[0];
@@ -670,7 +691,7 @@ int fr_static_linkage(const frStatic *s, const frStaticSpec *sp, int i,
         joint[k->row + r] = k->joint;
     }
     for (int r = 0; r < m; r++)
-      for (int role = 0; role < FR_ROLE_COUNT; role++) {
+      for (int role = 0; role < FR_ROLE_MAX; role++) {
         int slot = s->slot[fr_body_index(i, role)];
         for (int q = 0; q < 6; q++)
           J[r][6 * role + q] = slot < 0 ? 0.0 : Jw[(size_t)r * nx + 6 * slot + q];
