@@ -125,6 +125,8 @@ fr_add_test(test_modes_describe test_modes_describe.c)
 # no ODE; kc_reference.c is compiled into each test that compares against it.
 fr_add_test(test_kc_reference test_kc_reference.c kc_reference.c)
 fr_add_test(test_kc test_kc.c kc_reference.c)
+# the double-wishbone template against its own loop closure (test_kc_dw.c)
+fr_add_test(test_kc_dw test_kc_dw.c)
 fr_add_test(test_vehicle_static test_vehicle_static.c)
 # flexride kc end to end: the failing travel's rows written, two runs bit for bit, the
 # report's '-' for figures whose test did not run (cli_kc.sh); bad input and usage refused

@@ -322,7 +322,7 @@ static frStatus fr_kc_check(const frVehicleModel *m, frKcOptions *o, frError *er
 
 /* The tests that apply to an axle: steer only where the axle has a rack. */
 static int fr_kc_applies(const frVehicleModel *m, int axle, int test) {
-  return test != FR_KC_STEER || m->corner[2 * axle].ops->steerable;
+  return test != FR_KC_STEER || m->corner[2 * axle].steerable;
 }
 
 frStatus fr_kc_run(const frVehicleModel *m, const frKcOptions *opt, frKcResult **out,

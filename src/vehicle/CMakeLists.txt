@@ -8,6 +8,7 @@ target_sources(flexride PRIVATE
   corner_macpherson.c
   corner_strut_rear.c
   corner_strut.c
+  corner_double_wishbone.c
   vehicle_corner.c
   vehicle_load.c
   vehicle_body.c

@@ -24,6 +24,7 @@ void fr_strut_derive(frCornerModel *c, const int given[4]) {
           hp[FR_HP_STRUT_TOP][j] + 0.1 / L * (hp[FR_HP_STRUT_LOWER][j] - hp[FR_HP_STRUT_TOP][j]);
     if (!given[3]) c->wheel.cg[j] = hp[FR_HP_WHEEL_CENTRE][j];
   }
+  c->seat_ratio = 1.0;
 }
 
 frStatus fr_strut_check(frCfg hpm, const frCornerModel *c, const char *name,
@@ -115,8 +116,8 @@ void fr_strut_joints(frJointSet *s, const frVehicle *v, int i, int ideal) {
                       g->hinge_axis);
   fr_joint_point(s, i, "ball joint", kn, g->r_ball_knuckle, lca, g->r_ball_lca);
   fr_joint_slider(s, i, "strut", kn, rod, g->slider_axis, g->slider_d0);
-  fr_joint_dist(s, i, cm->ops->link_name, kn, g->r_link_knuckle, ch, g->r_link_chassis,
-                g->link_length, cm->ops->steerable ? i / 2 : -1);
+  fr_joint_dist(s, i, cm->link_name, kn, g->r_link_knuckle, ch, g->r_link_chassis, g->link_length,
+                cm->steerable ? i / 2 : -1);
   if (ideal) fr_joint_point(s, i, "top mount", rod, g->r_top_rod, ch, g->r_mount);
 }
 

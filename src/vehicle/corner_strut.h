@@ -17,6 +17,7 @@ void fr_strut_forces(frVehicle *v, int i);
 #define FR_STRUT_ROLES                                                                             \
   {"lower arm", "knuckle", "strut rod"}, { "lca", "knuckle", "rod" }
 #define FR_STRUT_OPS                                                                               \
-  fr_strut_read, fr_strut_derive, fr_strut_check, fr_strut_build, fr_strut_joints, fr_strut_forces
+  fr_strut_read, fr_strut_derive, fr_strut_check, fr_strut_build, fr_strut_joints,                 \
+      fr_strut_forces, 1
 
 #endif

@@ -7,7 +7,7 @@
 #include "vehicle_internal.h"
 
 const frCornerOps *const fr_corner_types[] = {&fr_corner_macpherson_ops, &fr_corner_strut_rear_ops,
-                                              NULL};
+                                              &fr_corner_double_wishbone_ops, NULL};
 
 const frCornerOps *fr_corner_ops_find(const char *name) {
   for (size_t i = 0; fr_corner_types[i]; i++)
@@ -101,7 +101,7 @@ frStatus fr_corner_check_common(frCfg hpm, const frCornerModel *c, const char *n
   if (ll < 0.02 || (link_length > 0.0 && fabs(ll - link_length) > 1e-3))
     return fr_cfg_error(hpm, o->hp_names[FR_HP_LINK_OUTER], err,
                         "corner %s, joint %s: expected a link length %g m, found %g m", name,
-                        o->link_name, link_length > 0.0 ? link_length : 0.02, ll);
+                        c->link_name, link_length > 0.0 ? link_length : 0.02, ll);
   /* the link holds the knuckle's turning about the kingpin axis (lower ball joint to its
      upper point) only with a lever about it: the moment arm of a force along the link */
   double kp[3], ul[3], rb[3], kn = fr_dist(hp[kp_top], hp[FR_HP_LCA_BALL]);
@@ -117,7 +117,7 @@ frStatus fr_corner_check_common(frCfg hpm, const frCornerModel *c, const char *n
     return fr_cfg_error(hpm, o->hp_names[FR_HP_LINK_OUTER], err,
                         "corner %s, joint %s: expected a lever of at least 0.02 m about the "
                         "kingpin axis (%s to %s), found %g m",
-                        name, o->link_name, o->hp_names[FR_HP_LCA_BALL], o->hp_names[kp_top], arm);
+                        name, c->link_name, o->hp_names[FR_HP_LCA_BALL], o->hp_names[kp_top], arm);
   if (fabs(hp[FR_HP_WHEEL_CENTRE][1]) <= fabs(hp[FR_HP_LCA_BALL][1]))
     return fr_cfg_error(hpm, o->hp_names[FR_HP_WHEEL_CENTRE], err,
                         "corner %s, joint wheel bearing: expected outboard of the ball joint, "
@@ -222,6 +222,7 @@ static frStatus fr_corner_doc(frDoc *doc, const double offset[3], const char *na
   if (st) return st;
   memset(l, 0, sizeof *l);
   l->ops = fr_corner_types[t];
+  l->steerable = l->ops->steerable, l->link_name = l->ops->link_name;
   l->side = 1;
   if ((st = fr_cfg_map(root, "hardpoints", FR_REQUIRED, &hpm, err)) ||
       (st = fr_hp_read(hpm, l->ops, l->hp, err)))

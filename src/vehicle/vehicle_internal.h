@@ -154,6 +154,8 @@ typedef struct frCornerOps {
   /* Its force elements into the force buffer (sim_suspension.c's stage): spring, damper and
      stops between its seats, its bushings; the corner's outputs. */
   void (*forces)(frVehicle *v, int i);
+  int top_mount; /* 1: a top mount bushing joins the unit's upper end to the chassis (where a
+                    flexible body couples, body.mounts) */
 } frCornerOps;
 extern const frCornerOps fr_corner_macpherson_ops, fr_corner_strut_rear_ops,
     fr_corner_double_wishbone_ops;
@@ -195,6 +197,12 @@ struct frCornerModel {
   frBushingModel lca_bushing;  /* each pivot; frame x along the pivot axis, z up */
   double strut_min, strut_max; /* seat distance range of the spring-damper unit [m] */
   double strut_design;         /* design seat distance [m] */
+  double seat_ratio;           /* the unit's travel per wheel travel at design, estimated from
+                                  the hard points by the template (1 for a strut) [-] */
+  int steerable;               /* 1: the link's inner end is the steering rack (the template's
+                                  default, or the file's steered key) */
+  const char *link_name;       /* "tie rod" or "toe link" */
+  double uca_radius;           /* bodies.uca.radius of a double wishbone (0: not given) [m] */
   frTireParams tire;
   int driven; /* 1 if drive torque acts on this wheel */
   /* "file:line:col" of spring.rate (or curve), spring.preload (or spring), spring.free_length

@@ -2,7 +2,8 @@
  * far off (a spring rate of 1 N/m, a preload of 1 MN, a chassis of 1e6 kg, a tire of 1 N/m)
  * is refused at its key with a value that works, not found later as a linkage that does not
  * close. Each corner's static load (the chassis weight shared by the wheel centres' lever
- * arms, the unsprung parts added at the tire) against what its spring pushes at the stops. */
+ * arms, the unsprung parts added at the tire) against what its spring pushes at the stops
+ * (at the wheel: times the template's seat ratio, the unit's travel per wheel travel). */
 #include <math.h>
 #include <stdio.h>
 
@@ -22,6 +23,8 @@ typedef struct frPlCorner {
   double ws, wt; /* sprung load, load on the tire [N] */
   double hold;   /* spring push at the bump stop's contact [N] */
   double lift;   /* spring push at the rebound stop's contact [N] */
+  double ratio;  /* the template's seat ratio: pushes at the wheel are ratio times the
+                    spring's (hold, lift are at the wheel) [-] */
   double span_b; /* spring deflection from free length at the bump contact [m] */
   double span_r; /* the same at the rebound contact [m] */
 } frPlCorner;
@@ -44,8 +47,9 @@ static void fr_pl_corner(const frVehicleModel *m, int i, frPlCorner *p) {
   double mu = c->lca.mass + c->knuckle.mass + c->rod.mass + c->wheel.mass;
   p->wt = p->ws + mu * FR_PL_G;
   double lb = c->strut_design - c->bump.clearance, lr = c->strut_design + c->rebound.clearance;
-  p->hold = fr_spring_force(&c->spring, lb);
-  p->lift = fr_spring_force(&c->spring, lr);
+  p->ratio = c->seat_ratio;
+  p->hold = p->ratio * fr_spring_force(&c->spring, lb);
+  p->lift = p->ratio * fr_spring_force(&c->spring, lr);
   p->span_b = c->spring.free_length - lb, p->span_r = c->spring.free_length - lr;
 }
 
@@ -79,35 +83,36 @@ static frStatus fr_pl_mass(const frVehicleModel *m, const frPlCorner *p, frError
  * would. */
 static frStatus fr_pl_sink(const frCornerModel *c, int i, const frPlCorner *p, frError *err) {
   const char *ax = fr_pl_axle[i / 2], *name = fr_corner_name(i);
-  double need = p->ws; /* the push that holds the load: works whatever the margin */
+  double need = p->ws / p->ratio; /* the spring's push that holds the load: works whatever
+                                     the margin */
   if (c->spring.ncurve == 0 && p->span_b > 0)
     return fr_error_set(err, FR_ERR_INPUT,
                         "%s: vehicle.%s.spring.rate: corner %s: the spring pushes %.4g N at its "
                         "bump stop (%g mm of compression from design) against a static load of "
                         "about %.4g N: the corner would sink onto its stops; expected a rate of "
                         "at least %.4g N/m, found %g",
-                        c->at_rate, ax, name, p->hold, 1e3 * c->bump.clearance, p->ws,
+                        c->at_rate, ax, name, p->hold / p->ratio, 1e3 * c->bump.clearance, need,
                         (need - c->spring.preload) / p->span_b, c->spring.rate);
   return fr_error_set(err, FR_ERR_INPUT,
                       "%s: vehicle.%s.spring: corner %s: the spring pushes %.4g N at its bump "
                       "stop against a static load of about %.4g N (the corner would sink onto "
                       "its stops): expected a spring (rate or curve, free_length, preload) "
                       "pushing at least %.4g N there",
-                      c->at_rate, ax, name, p->hold, p->ws, need);
+                      c->at_rate, ax, name, p->hold / p->ratio, need, need);
 }
 
 /* A spring that lifts its corner onto the rebound stop: the preload (or free length) that
  * would not. */
 static frStatus fr_pl_rise(const frCornerModel *c, int i, const frPlCorner *p, frError *err) {
   const char *ax = fr_pl_axle[i / 2], *name = fr_corner_name(i);
-  double excess = p->lift - p->ws;
+  double excess = (p->lift - p->ws) / p->ratio, lift = p->lift / p->ratio, ws = p->ws / p->ratio;
   if (c->spring.preload > 0)
     return fr_error_set(err, FR_ERR_INPUT,
                         "%s: vehicle.%s.spring.preload: corner %s: the spring pushes %.4g N at "
                         "its rebound stop (%g mm of extension from design) against a static "
                         "load of about %.4g N: the corner would lift onto its stop; expected a "
                         "preload of at most %.4g N, found %g",
-                        c->at_preload, ax, name, p->lift, 1e3 * c->rebound.clearance, p->ws,
+                        c->at_preload, ax, name, lift, 1e3 * c->rebound.clearance, ws,
                         fmax(0.0, c->spring.preload - excess), c->spring.preload);
   double k = c->spring.ncurve == 0 ? c->spring.rate : 0;
   return fr_error_set(err, FR_ERR_INPUT,
@@ -115,7 +120,7 @@ static frStatus fr_pl_rise(const frCornerModel *c, int i, const frPlCorner *p, f
                       "at its rebound stop against a static load of about %.4g N (the corner "
                       "would lift onto its stop): expected a free length of at most %.6g m, "
                       "found %g",
-                      c->at_free, ax, name, p->lift, p->ws,
+                      c->at_free, ax, name, lift, ws,
                       k > 0 ? c->spring.free_length - excess / k : c->strut_design,
                       c->spring.free_length);
 }
