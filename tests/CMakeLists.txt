@@ -144,6 +144,32 @@ add_test(NAME cli_signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.s
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME cli_kc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_kc.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# the double-wishbone sedan: a run with finite outputs and its ride heights at design, every
+# K&C test (cli_dw.sh); hard points where the arms cannot close refused at file:line:col
+# (exit 2, no output), and compare (a body section) refused for corners without top mounts
+add_test(NAME cli_dw COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_dw.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+fr_add_cli_test(NAME cli_dw_coincident_pivots EXPECT_EXIT 2
+  EXPECT_STDERR "tests/dw/coincident_uca_pivots.yaml:10:14: hardpoints.uca_rear: corner FL, joint upper arm pivots: expected two distinct pivots, found 0 m apart"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_dw_coincident_pivots
+  COMMAND $<TARGET_FILE:flexride_cli> kc tests/dw/coincident_uca_pivots_vehicle.yaml
+          --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_dw_coincident_pivots)
+fr_add_cli_test(NAME cli_dw_short_upper_arm EXPECT_EXIT 2
+  EXPECT_STDERR "vehicles/corners/double_wishbone_front.yaml:18:15: hardpoints.uca_outer: corner FL, joint upper arm ball joint: the upper arm cannot close: expected the ball joint on its radius 0.15 m from the pivot axis, found 0.21[0-9]+ m"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_dw_short_upper_arm
+  COMMAND $<TARGET_FILE:flexride_cli> kc vehicles/sedan_dw.yaml --set front.bodies.uca.radius=0.15
+          --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_dw_short_upper_arm)
+fr_add_cli_test(NAME cli_dw_upper_ball_low EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:35: vehicle.rear.hardpoints.uca_outer: corner RL, joint upper ball joint: expected at least 0.05 m above lca_outer"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_dw_upper_ball_low
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph_dw.yaml
+          --set vehicle.rear.hardpoints.uca_outer=[0.0,0.68,-0.10]
+          --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_dw_upper_ball_low)
+fr_add_cli_test(NAME cli_dw_compare_refused EXPECT_EXIT 2
+  EXPECT_STDERR "expected a vehicle with a body section"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_dw_compare_refused
+  COMMAND $<TARGET_FILE:flexride_cli> compare scenarios/rigid_vs_flex_40kph.yaml
+          --set vehicle=vehicles/sedan_dw.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_dw_compare_refused)
 # every command's CSV columns name[unit] (labels bare) and a units line under every stdout
 # table (cli_units.sh)
 add_test(NAME cli_units COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_units.sh

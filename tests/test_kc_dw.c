@@ -10,6 +10,7 @@
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -270,10 +271,37 @@ static void test_body_names(void **state) {
   dCloseODE();
 }
 
+/* A body section couples the body at the top mounts: a vehicle of double wishbones (none)
+ * with one is refused at its body key (the value's mark) before the body model is read. */
+static void test_body_section_refused(void **state) {
+  (void)state;
+  const char *path = FR_BINARY_DIR "/test_kc_dw_body.yaml";
+  FILE *f = fopen(path, "w");
+  assert_non_null(f);
+  fprintf(
+      f,
+      "wheelbase: 2.757\n"
+      "front: {corner: %s/vehicles/corners/double_wishbone_front.yaml, offset: [0, 0, 0.3057]}\n"
+      "rear: {corner: %s/vehicles/corners/double_wishbone_rear.yaml, offset: [-2.757, 0, "
+      "0.3077], driven: true}\n"
+      "body: {model: %s/vehicles/sedan_body.bdf}\n",
+      FR_SOURCE_DIR, FR_SOURCE_DIR, FR_SOURCE_DIR);
+  fclose(f);
+  frVehicleModel *m = NULL;
+  frError err;
+  assert_int_equal(fr_vehicle_model_load(path, NULL, &m, &err), FR_ERR_INPUT);
+  print_message("%s\n", err.msg);
+  assert_non_null(strstr(err.msg, "test_kc_dw_body.yaml:4:8: body: expected corners with top "
+                                  "mounts where the vehicle has a body section"));
+  assert_non_null(strstr(err.msg, "found template double_wishbone on the front axle"));
+  remove(path);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_parallel_vs_closure),
       cmocka_unit_test(test_body_names),
+      cmocka_unit_test(test_body_section_refused),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

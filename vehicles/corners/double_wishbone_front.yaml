@@ -13,11 +13,11 @@ hardpoints:                      # m
   lca_front: [0.20, 0.35, -0.10]
   lca_rear: [-0.20, 0.35, -0.10]
   lca_outer: [0.0, 0.70, -0.13]
-  uca_front: [0.12, 0.45, 0.20]
-  uca_rear: [-0.12, 0.45, 0.19]
-  uca_outer: [-0.02, 0.665, 0.18]
-  tierod_inner: [-0.15, 0.33, -0.03]
-  tierod_outer: [-0.13, 0.68, -0.03]
+  uca_front: [0.12, 0.45, 0.16]
+  uca_rear: [-0.12, 0.45, 0.15]
+  uca_outer: [-0.02, 0.665, 0.17]
+  tierod_inner: [-0.15, 0.375, -0.03]
+  tierod_outer: [-0.13, 0.688, -0.03]
   damper_lower: [0.0, 0.58, -0.11]
   damper_upper: [0.0, 0.52, 0.42]
   arb_link: [0.0, 0.55, -0.11]   # anti-roll bar drop link on the lower arm
@@ -30,7 +30,7 @@ bodies:                          # mass kg; principal inertia about the CG, vehi
   wheel: {mass: 18.0, inertia: [0.60, 1.00, 0.60]}
 spring:
   rate: 71000                    # N/m
-  free_length: 0.6120            # m (design coil-over length 0.5334 m)
+  free_length: 0.6130            # m (design coil-over length 0.5334 m)
   preload: 0.0                   # N
 damper:                          # [velocity m/s (extension +), force N]: the strut's / 0.65
   curve: [[-1.3, -1282], [-0.65, -1003], [-0.325, -700], [-0.1625, -435], [-0.065, -205],

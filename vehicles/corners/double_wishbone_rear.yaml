@@ -11,11 +11,11 @@ hardpoints:                      # m
   lca_front: [0.22, 0.33, -0.10]
   lca_rear: [-0.18, 0.33, -0.10]
   lca_outer: [0.0, 0.70, -0.12]
-  uca_front: [0.12, 0.45, 0.18]
-  uca_rear: [-0.12, 0.45, 0.18]
+  uca_front: [0.12, 0.45, 0.16]
+  uca_rear: [-0.12, 0.45, 0.16]
   uca_outer: [0.0, 0.68, 0.17]
-  tierod_inner: [-0.25, 0.35, -0.04]
-  tierod_outer: [-0.22, 0.68, -0.04]
+  tierod_inner: [-0.25, 0.356, -0.04]
+  tierod_outer: [-0.22, 0.694, -0.04]
   damper_lower: [0.0, 0.60, -0.11]
   damper_upper: [0.02, 0.55, 0.42]
   arb_link: [0.0, 0.56, -0.11]
@@ -28,7 +28,7 @@ bodies:
   wheel: {mass: 15.4, inertia: [0.55, 0.95, 0.55]}
 spring:
   rate: 57000                    # N/m
-  free_length: 0.6170            # m (design coil-over length 0.5329 m)
+  free_length: 0.6201            # m (design coil-over length 0.5329 m)
   preload: 0.0
 damper:                          # the strut's / 0.7
   curve: [[-1.4, -1190], [-0.7, -931], [-0.35, -650], [-0.175, -404], [-0.07, -190],
