@@ -60,7 +60,7 @@ static frStatus fr_monitor_bounds(frMonitor *m, const frVehicle *v, double t, fr
     double dv[3] = {vb[0] - vc[0], vb[1] - vc[1], vb[2] - vc[2]}, s = fb_norm3(dv);
     if (!(s <= FR_MON_REL_SPEED_FAIL)) {
       char name[64];
-      fr_body_name(k, name, sizeof name);
+      fr_body_name_of(v->model, k, name, sizeof name);
       return fr_error_set(err, FR_ERR_DIVERGED,
                           "%s moves at %.3g m/s relative to the chassis at t = %.6f s, beyond "
                           "the %g m/s bound",

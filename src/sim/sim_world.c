@@ -69,7 +69,7 @@ frStatus fr_vehicle_check_bounds(const frVehicle *v, double t, frError *err) {
     return fr_error_set(err, FR_ERR_DIVERGED, "%s wheel spin diverged at t = %.6f s",
                         fr_corner_name(wc), t);
   char name[64];
-  fr_body_name(wb, name, sizeof name);
+  fr_body_name_of(v->model, wb, name, sizeof name);
   return fr_error_set(err, FR_ERR_DIVERGED, "%s diverged at t = %.6f s", name, t);
 }
 

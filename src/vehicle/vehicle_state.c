@@ -108,7 +108,7 @@ static frStatus fr_vehicle_state_check(const frVehicle *v, const double *state, 
     double qq = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
     if (v->body[k] && !(fabs(qq - 1.0) <= 1e-9)) {
       char name[64];
-      fr_body_name(k, name, sizeof name);
+      fr_body_name_of(v->model, k, name, sizeof name);
       return fr_error_set(err, FR_ERR_INPUT,
                           "vehicle state: %s: expected a unit quaternion, found (%g, %g, %g, "
                           "%g)",
