@@ -29,6 +29,7 @@ typedef struct dwRef {
   double wc[3], dl[3], du[3]; /* wheel centre, coil-over lower (arm) and upper (body) ends */
   double spin[3];
   int right;
+  int dl_upright; /* 1: the coil-over's lower end on the upright (else on the lower arm) */
 } dwRef;
 
 static void sub(const double a[3], const double b[3], double o[3]) {
@@ -167,6 +168,7 @@ static void ref_of(const frCornerModel *c, int right, dwRef *g) {
     g->spin[k] = v[k] / n;
   if (right) g->spin[1] = -g->spin[1];
   g->right = right;
+  g->dl_upright = c->seat_role == FR_ROLE_KNUCKLE;
 }
 
 typedef struct dwOut {
@@ -179,7 +181,10 @@ static void ref_out(const dwRef *g, const double x[3], dwOut *o) {
   arm(g->lf, g->lr, g->lb, x[0], bl);
   arm(g->uf, g->ur, g->ub, x[1], bu);
   upright(g, x, g->wc, 0, w);
-  arm(g->lf, g->lr, g->dl, x[0], pl);
+  if (g->dl_upright)
+    upright(g, x, g->dl, 0, pl);
+  else
+    arm(g->lf, g->lr, g->dl, x[0], pl);
   double m = g->right ? -1.0 : 1.0, kv[3];
   sub(bu, bl, kv);
   o->camber = atan2(-s[2], m * s[1]) / DEG;
@@ -191,15 +196,17 @@ static void ref_out(const dwRef *g, const double x[3], dwOut *o) {
   o->L = 1e3 * dist(pl, g->du);
 }
 
-static frVehicleModel *dw_load(void) {
+static frVehicleModel *dw_load_set(const char *const *set) {
   frVehicleModel *m = NULL;
   frError err;
   dInitODE2(0);
-  frStatus st = fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan_dw.yaml", NULL, &m, &err);
+  frStatus st = fr_vehicle_model_load(FR_SOURCE_DIR "/vehicles/sedan_dw.yaml", set, &m, &err);
   if (st != FR_OK) print_error("%s\n", err.msg);
   assert_int_equal(st, FR_OK);
   return m;
 }
+
+static frVehicleModel *dw_load(void) { return dw_load_set(NULL); }
 
 static const frKcRow *dw_row(const frKcResult *r, int corner, double t) {
   for (size_t j = 0; j < r->nrow; j++)
@@ -210,9 +217,10 @@ static const frKcRow *dw_row(const frKcResult *r, int corner, double t) {
   return NULL;
 }
 
-static void test_parallel_vs_closure(void **state) {
-  (void)state;
-  frVehicleModel *m = dw_load();
+static void dw_vs_closure(const char *const *set) {
+  frVehicleModel *m = dw_load_set(set);
+  assert_int_equal(m->corner[0].seat_role, set ? FR_ROLE_KNUCKLE : FR_ROLE_LCA);
+  assert_int_equal(m->corner[2].seat_role, FR_ROLE_LCA);
   frKcOptions o;
   fr_kc_options_default(&o);
   o.axles = 3u, o.tests = 1u << FR_KC_PARALLEL, o.rigid_joints = 1;
@@ -251,6 +259,21 @@ static void test_parallel_vs_closure(void **state) {
   fr_kc_result_free(r);
   fr_vehicle_model_free(m);
   dCloseODE();
+}
+
+static void test_parallel_vs_closure(void **state) {
+  (void)state;
+  dw_vs_closure(NULL);
+}
+
+/* The coil-over on the upright (coilover_on: knuckle) at the front: its length follows the
+ * upright, the kinematics the same closure. */
+static void test_parallel_upright_coilover(void **state) {
+  (void)state;
+  const char *const set[] = {"front.coilover_on=knuckle",
+                             "front.hardpoints.damper_lower=[0.0,0.64,0.05]",
+                             "front.coilover.min_length=0.30", NULL};
+  dw_vs_closure(set);
 }
 
 /* The corner's bodies are the template's: the upper arm in the body names, three per corner. */
@@ -300,6 +323,7 @@ static void test_body_section_refused(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_parallel_vs_closure),
+      cmocka_unit_test(test_parallel_upright_coilover),
       cmocka_unit_test(test_body_names),
       cmocka_unit_test(test_body_section_refused),
   };

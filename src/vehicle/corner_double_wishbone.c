@@ -2,19 +2,23 @@
  * about its two pivots (the lower one on two bushings where the file has lca_bushings), ball
  * joints from both to the upright (knuckle), a tie rod from the steering rack (or, with
  * steered: false, a toe link from the body) at fixed distance to the upright, and a coil-over
- * (spring, damper, bump and rebound stops on its length) from the body to the lower arm;
+ * (spring, damper, bump and rebound stops on its length) from the body to the lower arm (or,
+ * with coilover_on: knuckle, to the upright);
  * wheel on a revolute to the upright. Hard points as Adams/Car names them. */
 #include <math.h>
 #include <string.h>
 
 #include "vehicle_internal.h"
 
-/* The optional keys: steered (default true: the tie rod's inner end on the rack) and the
- * upper arm's radius bodies.uca.radius (checked against the hard points). */
+/* The optional keys: steered (default true: the tie rod's inner end on the rack), coilover_on
+ * (lca, the default, or knuckle: the body of damper_lower) and the upper arm's radius
+ * bodies.uca.radius (checked against the hard points). */
 static frStatus fr_dw_read(frCfg root, frCornerModel *c, frError *err) {
-  int steered = 1;
+  int steered = 1, on = 0;
+  static const char *const ons[] = {"lca", "knuckle", NULL};
   frStatus st = fr_cfg_bool(root, "steered", FR_OPTIONAL, &steered, err);
-  if (st) return st;
+  if (st || (st = fr_cfg_choice(root, "coilover_on", FR_OPTIONAL, ons, &on, err))) return st;
+  c->seat_role = on ? FR_ROLE_KNUCKLE : FR_ROLE_LCA;
   c->steerable = steered;
   c->link_name = steered ? "tie rod" : "toe link";
   frCfg b, u;
@@ -52,15 +56,18 @@ static void fr_dw_derive(frCornerModel *c, const int given[4]) {
       c->uca.cg[j] = (hp[FR_HP_UCA_FRONT][j] + hp[FR_HP_UCA_REAR][j] + hp[FR_HP_UCA_OUTER][j]) / 3;
     if (!given[3]) c->wheel.cg[j] = hp[FR_HP_WHEEL_CENTRE][j];
   }
-  /* the unit's travel per wheel travel: the damper's lower end and the ball joint turning
-     about the lower arm's axis, the ball's motion taken as the wheel's vertical one */
+  /* the unit's travel per wheel travel: on the arm, the damper's lower end and the ball joint
+     turning about the lower arm's axis, the ball's motion taken as the wheel's vertical one;
+     on the upright, the lower end moving with the wheel */
   double td[3], tb[3], u[3];
   double rd = fr_dw_radius(hp[FR_HP_LCA_FRONT], hp[FR_HP_LCA_REAR], hp[FR_HP_STRUT_LOWER], td);
   double rb = fr_dw_radius(hp[FR_HP_LCA_FRONT], hp[FR_HP_LCA_REAR], hp[FR_HP_LCA_BALL], tb);
   double L = fr_dist(hp[FR_HP_STRUT_TOP], hp[FR_HP_STRUT_LOWER]);
   for (int k = 0; k < 3; k++)
     u[k] = (hp[FR_HP_STRUT_TOP][k] - hp[FR_HP_STRUT_LOWER][k]) / L;
-  double r = rb > 0.0 && fabs(tb[2]) > 0.0 ? rd * fabs(fb_dot3(u, td)) / (rb * fabs(tb[2])) : 1.0;
+  double r = fabs(u[2]);
+  if (c->seat_role == FR_ROLE_LCA)
+    r = rb > 0.0 && fabs(tb[2]) > 0.0 ? rd * fabs(fb_dot3(u, td)) / (rb * fabs(tb[2])) : 1.0;
   c->seat_ratio = r > 0.05 && r < 2.0 ? r : 1.0;
 }
 
@@ -111,7 +118,8 @@ static frStatus fr_dw_check(frCfg hpm, const frCornerModel *c, const char *name,
                         "(z = %g m), found z = %g m",
                         name, o->hp_names[FR_HP_LCA_BALL], hp[FR_HP_LCA_BALL][2],
                         hp[FR_HP_UCA_OUTER][2]);
-  if (fr_dw_radius(hp[FR_HP_LCA_FRONT], hp[FR_HP_LCA_REAR], hp[FR_HP_STRUT_LOWER], t) < 0.02)
+  if (c->seat_role == FR_ROLE_LCA &&
+      fr_dw_radius(hp[FR_HP_LCA_FRONT], hp[FR_HP_LCA_REAR], hp[FR_HP_STRUT_LOWER], t) < 0.02)
     return fr_cfg_error(hpm, o->hp_names[FR_HP_STRUT_LOWER], err,
                         "corner %s, joint coil-over: expected its lower end at least 0.02 m off "
                         "the lower arm axis (on the arm), found on it",
@@ -136,11 +144,11 @@ static void fr_dw_build(frVehicle *v, int i, const double hp[FR_HP_COUNT][3]) {
   fr_body_local(uca, pu, g->r_uball_uca);
   fr_body_local(kn, pu, g->r_uball_knuckle);
   fr_build_link_wheel(v, i, hp);
-  /* the coil-over from the body (damper_upper) to the lower arm (damper_lower) */
+  /* the coil-over from the body (damper_upper) to the lower arm or the upright (damper_lower) */
   const double *pt = hp[FR_HP_STRUT_TOP], *pl = hp[FR_HP_STRUT_LOWER];
-  g->seat_body[0] = FR_BODY_CHASSIS, g->seat_body[1] = fr_body_index(i, FR_ROLE_LCA);
+  g->seat_body[0] = FR_BODY_CHASSIS, g->seat_body[1] = fr_body_index(i, c->seat_role);
   fr_body_local(ch, pt, g->r_seat[0]);
-  fr_body_local(lca, pl, g->r_seat[1]);
+  fr_body_local(c->seat_role == FR_ROLE_LCA ? lca : kn, pl, g->r_seat[1]);
   memcpy(g->r_mount, g->r_seat[0], sizeof g->r_mount);
   g->kp_body = fr_body_index(i, FR_ROLE_KNUCKLE);
   memcpy(g->r_kp, g->r_uball_knuckle, sizeof g->r_kp);

@@ -24,7 +24,7 @@ void fr_strut_derive(frCornerModel *c, const int given[4]) {
           hp[FR_HP_STRUT_TOP][j] + 0.1 / L * (hp[FR_HP_STRUT_LOWER][j] - hp[FR_HP_STRUT_TOP][j]);
     if (!given[3]) c->wheel.cg[j] = hp[FR_HP_WHEEL_CENTRE][j];
   }
-  c->seat_ratio = 1.0;
+  c->seat_ratio = 1.0, c->seat_role = FR_ROLE_KNUCKLE;
 }
 
 frStatus fr_strut_check(frCfg hpm, const frCornerModel *c, const char *name,

@@ -203,6 +203,8 @@ struct frCornerModel {
                                   default, or the file's steered key) */
   const char *link_name;       /* "tie rod" or "toe link" */
   double uca_radius;           /* bodies.uca.radius of a double wishbone (0: not given) [m] */
+  int seat_role;               /* body role of the unit's lower end (a coil-over's coilover_on:
+                                  FR_ROLE_LCA or FR_ROLE_KNUCKLE) */
   frTireParams tire;
   int driven; /* 1 if drive torque acts on this wheel */
   /* "file:line:col" of spring.rate (or curve), spring.preload (or spring), spring.free_length
@@ -333,16 +335,25 @@ typedef struct frCornerGeom {
      lower ball joint on the knuckle); whether a top mount bushing joins the rod to the
      chassis (a strut's). */
   int seat_body[2];
-  double r_seat[2][3];     /* [m] */
-  int kp_body;             /* steer axis upper point: strut top on the rod, upper ball joint */
-  double r_kp[3];          /* [m] */
-  int mount_on;            /* 1: the top mount bushing (r_top_rod, r_mount, R_mount) */
-  double r_top_rod[3];     /* strut top in the rod frame [m] */
-  double r_low_knuckle[3]; /* strut lower point in the knuckle frame [m] */
-  /* A double wishbone's upper arm: revolute about its pivots (chassis, arm frame; axis) and
-     its ball joint (arm, knuckle frame) [m] */
-  double r_uhinge_chassis[3], r_uhinge_uca[3], uhinge_axis[3];
-  double r_uball_uca[3], r_uball_knuckle[3];
+  double r_seat[2][3]; /* [m] */
+  int kp_body;         /* steer axis upper point: strut top on the rod, upper ball joint */
+  double r_kp[3];      /* [m] */
+  int mount_on;        /* 1: the top mount bushing (r_top_rod, r_mount, R_mount) */
+  /* The template's own joints, one member per topology (its build fills the one it uses,
+     its joints and forces ops read it). */
+  union {
+    struct {                   /* a strut's (corner_strut.c) */
+      double r_top_rod[3];     /* strut top in the rod frame [m] */
+      double r_low_knuckle[3]; /* strut lower point in the knuckle frame [m] */
+      double slider_axis[3];   /* strut axis (lower to top), unit [-] */
+      double slider_d0[3];     /* rod's centre of mass from the knuckle's [m] */
+    };
+    struct { /* a double wishbone's upper arm (corner_double_wishbone.c): revolute about its
+                pivots (chassis, arm frame; axis), ball joint (arm, knuckle frame) [m] */
+      double r_uhinge_chassis[3], r_uhinge_uca[3], uhinge_axis[3];
+      double r_uball_uca[3], r_uball_knuckle[3];
+    };
+  };
   double r_arb_lca[3];        /* anti-roll bar link point in the LCA frame [m] */
   double r_piv_lca[2][3];     /* lower-arm pivots (front, rear) in the LCA frame [m] */
   double r_wc_knuckle[3];     /* wheel centre in the knuckle frame [m] */
@@ -361,8 +372,6 @@ typedef struct frCornerGeom {
   double r_hinge_chassis[3], r_hinge_lca[3];   /* lower-arm revolute: pivots' midpoint [m] */
   double hinge_axis[3];                        /* its axis, front pivot minus rear, unit [-] */
   double r_ball_lca[3], r_ball_knuckle[3];     /* ball joint [m] */
-  double slider_axis[3];                       /* strut axis (lower to top), unit [-] */
-  double slider_d0[3];                         /* rod's centre of mass from the knuckle's [m] */
   double r_link_chassis[3], r_link_knuckle[3]; /* tie rod or toe link ends [m] */
   double link_length;                          /* [m] */
   /* The lower arm's rocking about its ball joint at design, for the bushings' implicit share
