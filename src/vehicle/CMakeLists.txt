@@ -10,6 +10,8 @@ target_sources(flexride PRIVATE
   force_arb.c
   corner_macpherson.c
   corner_strut_rear.c
+  corner_strut.c
+  corner_double_wishbone.c
   vehicle_corner.c
   vehicle_load.c
   vehicle_body.c
