@@ -44,7 +44,7 @@ static fbModal *random_model(uint64_t seed, size_t nn, size_t nr) {
 
 typedef struct {
   int on_demand, dense, cvode, nlp;
-  double cond_max;
+  double cond_max, cutoff_hz;
 } bodyKind;
 
 /* Four attachments at nodes 1-4 (one with a full K), outputs at nodes 5, 6; load points:
@@ -58,6 +58,7 @@ static fbModalBody *make_body(const fbModal *m, bodyKind k, fbModalAttach *a) {
   fbModalBodyOptions o = fb_modal_body_options_default();
   o.attach = a, o.nattach = 4, o.output_ids = outs, o.noutput = 2;
   o.on_demand = k.on_demand, o.dense_step = k.dense, o.step_cond_max = k.cond_max;
+  o.step_cutoff_hz = k.cutoff_hz;
   o.load_points = lp, o.nload_points = (size_t)k.nlp;
   if (k.cvode) o.method = FB_MODAL_BODY_CVODE, o.rtol = 1e-10, o.atol = 1e-14;
   return mbt_make(m, &o);
@@ -144,9 +145,9 @@ static void test_blocks_exact(void **state) {
     fbModal *m = model == 0 ? mbt_model(10, 4, 6, 20, 300, 0.03, 0.09)
                             : random_model(1000 + (uint64_t)model, 12 * (size_t)model, 8);
     fbModalAttach a[3][4];
-    fbModalBody *blk = make_body(m, (bodyKind){1, 0, 0, 2, 0}, a[0]);
-    fbModalBody *dense = make_body(m, (bodyKind){1, 1, 0, 0, 0}, a[1]);
-    fbModalBody *reg = make_body(m, (bodyKind){0, 0, 0, 0, 0}, a[2]);
+    fbModalBody *blk = make_body(m, (bodyKind){1, 0, 0, 2, 0, 0.0}, a[0]);
+    fbModalBody *dense = make_body(m, (bodyKind){1, 1, 0, 0, 0, 0.0}, a[1]);
+    fbModalBody *reg = make_body(m, (bodyKind){0, 0, 0, 0, 0, 0.0}, a[2]);
     size_t nb;
     double cond, resid;
     assert_true(fb_modal_body_step_blocks(blk, &nb, &cond, &resid));
@@ -180,8 +181,8 @@ static void test_blocks_cvode(void **state) {
   (void)state;
   fbModal *m = random_model(77, 20, 8);
   fbModalAttach a[2][4];
-  fbModalBody *blk = make_body(m, (bodyKind){1, 0, 0, 2, 0}, a[0]);
-  fbModalBody *cv = make_body(m, (bodyKind){0, 0, 1, 0, 0}, a[1]);
+  fbModalBody *blk = make_body(m, (bodyKind){1, 0, 0, 2, 0, 0.0}, a[0]);
+  fbModalBody *cv = make_body(m, (bodyKind){0, 0, 1, 0, 0, 0.0}, a[1]);
   double w = run_pair(cv, blk, 0, 400, 2.5e-4, 1, 0, 0);
   print_message("block step against CVODE (rtol 1e-10), 400 steps with loads: %.2g\n", w);
   assert_true(w < 1e-5);
@@ -192,15 +193,15 @@ static void test_blocks_cvode(void **state) {
 /* The state round trip: a body restored mid-run continues bit for bit; reading the outputs
  * after every step does not change the trajectory; a state with xi unset (after a static
  * solve) also continues bit for bit. */
-static void test_blocks_state(void **state) {
-  (void)state;
+static void state_case(double cutoff_hz) {
   fbModal *m = random_model(5, 16, 8);
   fbModalAttach a[3][4];
   fbModalBody *b[3];
   for (int j = 0; j < 3; j++)
-    b[j] = make_body(m, (bodyKind){1, 0, 0, 2, 0}, a[j]);
-  size_t n = fb_modal_body_state_size(b[0]);
-  assert_int_equal(n, 1 + 3 * fb_modal_body_nq(b[0]) + 48 + 1 + 2 * fb_modal_body_nq(b[0]) + 60);
+    b[j] = make_body(m, (bodyKind){1, 0, 0, 2, 0, cutoff_hz}, a[j]);
+  size_t n = fb_modal_body_state_size(b[0]), ns = fb_modal_body_eigen_stepped(b[0]);
+  assert_true(cutoff_hz > 0.0 ? ns < 2 * fb_modal_body_nq(b[0]) : ns == 2 * fb_modal_body_nq(b[0]));
+  assert_int_equal(n, 1 + 3 * fb_modal_body_nq(b[0]) + 48 + 1 + ns + 60);
   double *x = malloc(n * sizeof *x), *s0 = malloc(n * sizeof *x), *s1 = malloc(n * sizeof *x);
   double u[168], h = 2.5e-4;
   fbError err;
@@ -213,7 +214,7 @@ static void test_blocks_state(void **state) {
     for (int i = 0; i < 200; i++) {
       if (i == start) {
         fb_modal_body_state_get(b[0], x);
-        assert_true((x[n - 61 - 2 * fb_modal_body_nq(b[0])] != 0.0) == !pass);
+        assert_true((x[n - 61 - ns] != 0.0) == !pass);
         assert_int_equal(fb_modal_body_state_set(b[2], x, &err), FB_OK);
       }
       inputs(i, h, i % 3 == 0, u);
@@ -244,18 +245,26 @@ static void test_blocks_state(void **state) {
   fb_modal_free(m);
 }
 
+/* ... every block stepped, and the blocks above 1 kHz condensed. */
+static void test_blocks_state(void **state) {
+  (void)state;
+  state_case(0.0);
+  state_case(1000.0);
+}
+
 /* The fallback: a basis refused (condition number above the bound) leaves the body on the
  * dense H step, bit for bit the dense body's, steps with loads on the regular path. */
-/* The eigen-coordinates (fb_modal_body_eigen_coords/states): z after each of many steps
- * (loads, jumping inputs) and after a static solve, their [q; q'] in one product within
- * 1e-12 of the largest |q|, |q'| the body gives; a body that steps with H has none. */
-static void test_blocks_eigen_coords(void **state) {
-  (void)state;
+/* The eigen-coordinates (fb_modal_body_eigen_coords/states), every block stepped and the
+ * blocks above 1 kHz condensed: z after each of many steps (loads, jumping inputs), their
+ * [q; q'] in one product within 1e-12 of the largest |q|, |q'| the body gives; none after a
+ * static solve (q, q' hold the state) nor from a body that steps with H. */
+static void eigen_case(double cutoff_hz) {
   fbModal *m = random_model(7, 16, 8);
   fbModalAttach a[4];
-  fbModalBody *b = make_body(m, (bodyKind){1, 0, 0, 2, 0}, a);
-  size_t nq = fb_modal_body_nq(b), n2 = 2 * nq, ns = 41;
-  double *z = calloc(ns * n2, sizeof *z), *x = calloc(ns * n2, sizeof *x);
+  fbModalBody *b = make_body(m, (bodyKind){1, 0, 0, 2, 0, cutoff_hz}, a);
+  size_t nq = fb_modal_body_nq(b), n2 = 2 * nq, ns = 41, ne = fb_modal_body_eigen_size(b);
+  assert_int_equal(ne, fb_modal_body_eigen_stepped(b) + 60);
+  double *z = calloc(ns * ne, sizeof *z), *x = calloc(ns * n2, sizeof *x);
   double *ref = calloc(ns * n2, sizeof *ref), u[168], h = 2.5e-4;
   fbError err;
   for (size_t i = 0; i < ns; i++) {
@@ -266,7 +275,7 @@ static void test_blocks_eigen_coords(void **state) {
       fbModalBodyInput in = {u, u + 24, u + 48, u + 72, u + 96, u + 132};
       assert_int_equal(fb_modal_body_step(b, (double)i * h, h, &in, &err), FB_OK);
     }
-    assert_int_equal(fb_modal_body_eigen_coords(b, z + i * n2), 1);
+    assert_int_equal(fb_modal_body_eigen_coords(b, z + i * ne), i != 20);
     memcpy(ref + i * n2, fb_modal_body_q(b), nq * sizeof *ref);
     memcpy(ref + i * n2 + nq, fb_modal_body_qdot(b), nq * sizeof *ref);
   }
@@ -274,7 +283,7 @@ static void test_blocks_eigen_coords(void **state) {
   for (int part = 0; part < 2; part++) {
     double scale = 0.0, e = 0.0;
     for (size_t i = 0; i < ns; i++)
-      for (size_t k = 0; k < nq; k++) {
+      for (size_t k = 0; k < nq && i != 20; k++) {
         size_t c = i * n2 + (size_t)part * nq + k;
         scale = fmax(scale, fabs(ref[c])), e = fmax(e, fabs(x[c] - ref[c]));
       }
@@ -283,7 +292,7 @@ static void test_blocks_eigen_coords(void **state) {
     assert_true(scale > 0.0 && e <= 1e-12 * scale);
   }
   fb_modal_body_free(b);
-  b = make_body(m, (bodyKind){1, 1, 0, 2, 0}, a);
+  b = make_body(m, (bodyKind){1, 1, 0, 2, 0, 0.0}, a);
   size_t nb;
   double cond, resid;
   assert_int_equal(fb_modal_body_step_blocks(b, &nb, &cond, &resid), 0);
@@ -293,12 +302,18 @@ static void test_blocks_eigen_coords(void **state) {
   fb_modal_free(m);
 }
 
+static void test_blocks_eigen_coords(void **state) {
+  (void)state;
+  eigen_case(0.0);
+  eigen_case(1000.0);
+}
+
 static void test_blocks_fallback(void **state) {
   (void)state;
   fbModal *m = mbt_model(10, 4, 6, 20, 300, 0.03, 0.09);
   fbModalAttach a[2][4];
-  fbModalBody *fb = make_body(m, (bodyKind){1, 0, 0, 0, 1.0}, a[0]);
-  fbModalBody *dense = make_body(m, (bodyKind){1, 1, 0, 0, 0}, a[1]);
+  fbModalBody *fb = make_body(m, (bodyKind){1, 0, 0, 0, 1.0, 0.0}, a[0]);
+  fbModalBody *dense = make_body(m, (bodyKind){1, 1, 0, 0, 0, 0.0}, a[1]);
   double cond = 0.0;
   assert_false(fb_modal_body_step_blocks(fb, NULL, &cond, NULL));
   assert_true(cond > 1.0);
@@ -316,11 +331,79 @@ static void test_blocks_fallback(void **state) {
   fb_modal_free(m);
 }
 
+/* One body driven from rest at mount 0 in z (its other end's r and v a sine at f, amplitude
+ * 1 mm) for 0.3 s and then whole periods (at least 0.2 s): the DFT at f over those of the
+ * z force of each mount (w, re and im of 4) and of the z acceleration at mount 0 and at the
+ * output points (acc, re and im of 3). */
+static void drive(fbModalBody *b, double f, double h, double *w, double *acc) {
+  fbError err;
+  double om = FB_TWO_PI * f, u[96] = {0}, a3[3];
+  int per = (int)lround(1.0 / (f * h)), i0 = (int)lround(0.3 / h);
+  int n = per * (int)ceil(0.2 * f);
+  assert_int_equal(fb_modal_body_set(b, 0.0, NULL, NULL, NULL, NULL, NULL, &err), FB_OK);
+  memset(w, 0, 8 * sizeof *w), memset(acc, 0, 6 * sizeof *acc);
+  for (int i = 0; i < i0 + n; i++) {
+    for (int e = 0; e < 2; e++) {
+      double t = (i + e) * h;
+      u[48 * e + 2] = 1e-3 * sin(om * t), u[48 * e + 24 + 2] = 1e-3 * om * cos(om * t);
+    }
+    fbModalBodyInput in = {u, u + 24, u + 48, u + 72, NULL, NULL};
+    assert_int_equal(fb_modal_body_step(b, i * h, h, &in, &err), FB_OK);
+    if (i + 1 < i0) continue;
+    double t = (i + 1) * h, c = cos(om * t), s = -sin(om * t);
+    const double *wr = fb_modal_body_wrench(b);
+    for (int j = 0; j < 4; j++)
+      w[2 * j] += wr[6 * j + 2] * c, w[2 * j + 1] += wr[6 * j + 2] * s;
+    for (int p = 0; p < 3; p++) {
+      fb_modal_body_point_motion(b, p ? (size_t)(3 + p) : 0, NULL, NULL, a3);
+      acc[2 * p] += a3[2] * c, acc[2 * p + 1] += a3[2] * s;
+    }
+  }
+}
+
+/* The largest |x_j - y_j| over the largest |y_j| (n complex values). */
+static double cdiff(const double *x, const double *y, int n) {
+  double d = 0.0, big = 0.0;
+  for (int j = 0; j < n; j++)
+    d = fmax(d, hypot(x[2 * j] - y[2 * j], x[2 * j + 1] - y[2 * j + 1])),
+    big = fmax(big, hypot(y[2 * j], y[2 * j + 1]));
+  return d / big;
+}
+
+/* Static condensation (step_cutoff_hz): the coupled blocks above 1 kHz (the residual modes,
+ * 0.6-6 kHz on stiff mounts, most of them critically damped) quasi-static. Driven at a mount,
+ * the transfer to every mount's force and the inertance at the mount and the output points
+ * from 2 to 100 Hz within 1 % of the full body's (0.5 % at 100 Hz for this body; an error
+ * that grows as f / f_c). */
+static void test_blocks_condense(void **state) {
+  (void)state;
+  static const double freq[] = {2.0, 10.0, 25.0, 50.0, 100.0};
+  fbModal *m = random_model(11, 24, 8);
+  fbModalAttach a[2][4];
+  fbModalBody *full = make_body(m, (bodyKind){1, 0, 0, 0, 0, 0.0}, a[0]);
+  fbModalBody *cond = make_body(m, (bodyKind){1, 0, 0, 0, 0, 1000.0}, a[1]);
+  size_t nq = fb_modal_body_nq(full), ns = fb_modal_body_eigen_stepped(cond);
+  assert_int_equal(fb_modal_body_eigen_stepped(full), 2 * nq);
+  assert_true(ns < 2 * nq && ns > 2 * 24 - 8);
+  for (size_t i = 0; i < sizeof freq / sizeof *freq; i++) {
+    double wf[8], wc[8], af[6], ac[6];
+    drive(full, freq[i], 1.25e-4, wf, af);
+    drive(cond, freq[i], 1.25e-4, wc, ac);
+    double ew = cdiff(wc, wf, 4), ea = cdiff(ac, af, 3);
+    print_message("%5.0f Hz: %zu of %zu coordinates stepped; mount forces %.2e, inertance "
+                  "%.2e\n",
+                  freq[i], ns, 2 * nq, ew, ea);
+    assert_true(ew < 0.01 && ea < 0.01);
+  }
+  fb_modal_body_free(full), fb_modal_body_free(cond);
+  fb_modal_free(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_blocks_exact),        cmocka_unit_test(test_blocks_cvode),
       cmocka_unit_test(test_blocks_state),        cmocka_unit_test(test_blocks_fallback),
-      cmocka_unit_test(test_blocks_eigen_coords),
+      cmocka_unit_test(test_blocks_eigen_coords), cmocka_unit_test(test_blocks_condense),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -10,18 +10,23 @@
 typedef struct fbModalBodyCvode fbModalBodyCvode;
 
 /* The exact step in the coupled system's eigen-coordinates (modal_body_blocks.c): x = S z,
- * S^-1 A S = T block diagonal, xi = z - Z1 u the stepping state. */
+ * S^-1 A S = T block diagonal, xi = z - Z1 u the stepping state of the blocks stepped (the
+ * first nstep, ns coordinates), the others (eigenvalues above the cutoff) at their
+ * quasi-static response z = Zs u. */
 typedef struct fbModalBodyBlocks {
   size_t m;                  /* inputs u: r, v (6 natt each), the load points' loads (6 nlpt) */
   size_t nblk, kmax, *n;     /* blocks, the largest, their sizes (nblk) */
+  size_t nstep, ns;          /* the blocks stepped (the first nstep) and their coordinates */
+  double cutoff;             /* blocks whose eigenvalues all exceed it are condensed [rad/s] */
   double cond, resid;        /* condition number of S, off-block residual of S^-1 A S */
   double *S, *S_lu;          /* the basis (2 nq x 2 nq) and its LU (of S^T, column-major) */
   lapack_int *piv;           /* its pivots (2 nq) */
   double *T, *F;             /* the blocks of T and of exp(T h), packed */
-  double *Bz, *D, *Z1;       /* S^-1 [0; B], (F G1 + G0 - G1) Bz, G1 Bz (2 nq x m each) */
-  double *X, *Y;             /* [S, S Z1] (2 nq x (2 nq + m)), its point rows (as y) */
-  double *xu, *xu0;          /* [xi, u1] now, [xi0, u0] at the last step's start (2 nq + m) */
-  double *u, *xn, *y;        /* work: inputs (2 m), new xi (2 nq); the motion Y [xi, u1]
+  double *Bz, *D, *Z1;       /* S^-1 [0; B] (2 nq x m); (F G1 + G0 - G1) Bz, G1 Bz (ns x m) */
+  double *X, *Y;             /* [S_s, S_s Z1 + S_c Zs] (2 nq x (ns + m); S_s, S_c the columns
+                                of S stepped and condensed), its point rows (as y) */
+  double *xu, *xu0;          /* [xi, u1] now, [xi0, u0] at the last step's start (ns + m) */
+  double *u, *xn, *y;        /* work: inputs (2 m), new xi (ns); the motion Y [xi, u1]
                                 (the attachments' disp, vel: 12 natt; then the outputs'
                                 translations, disp, vel: 6 nout) */
   int pts;                   /* 1: the outputs' rows of y are current */
@@ -110,7 +115,7 @@ fbStatus fb_modal_body_exact_step(fbModalBody *b, double t, double h, const fbMo
  * not: the dense H step then); freed; a step (FB_OK, FB_ERR_INPUT or FB_ERR_NUMERIC); q, q'
  * from xi, or (start) the last step's start from xi0 (FB_STALE_X, X0); xi from q, q' at the
  * next step. */
-fbStatus fb_modal_body_blocks_make(fbModalBody *b, double cond_max, fbError *err);
+fbStatus fb_modal_body_blocks_make(fbModalBody *b, double cond_max, double cutoff_hz, fbError *err);
 void fb_modal_body_blocks_free(fbModalBodyBlocks *k);
 fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbModalBodyInput *in,
                                    fbError *err);

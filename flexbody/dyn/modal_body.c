@@ -282,6 +282,9 @@ fbStatus fb_modal_body_make(const fbModal *m, const fbModalBodyOptions *opt, fbM
                         "tolerances: expected rtol > 0 and atol > 0, found "
                         "%g and %g",
                         o.rtol, o.atol);
+  if (!(isfinite(o.step_cutoff_hz) && o.step_cutoff_hz >= 0.0))
+    return fb_error_set(err, FB_ERR_INPUT, "step_cutoff_hz: expected a frequency >= 0, found %g",
+                        o.step_cutoff_hz);
   fbModalBody *b = fb_calloc(1, sizeof *b, err);
   if (!b) return FB_ERR_NOMEM;
   b->natt = o.nattach;
@@ -303,7 +306,8 @@ fbStatus fb_modal_body_make(const fbModal *m, const fbModalBodyOptions *opt, fbM
   }
   if (!s && b->method == FB_MODAL_BODY_CVODE) s = fb_modal_body_cvode_make(b, err);
   if (!s && b->on_demand && !o.dense_step)
-    s = fb_modal_body_blocks_make(b, o.step_cond_max > 0.0 ? o.step_cond_max : 1e8, err);
+    s = fb_modal_body_blocks_make(b, o.step_cond_max > 0.0 ? o.step_cond_max : 1e8,
+                                  o.step_cutoff_hz, err);
   if (s) {
     fb_modal_body_free(b);
     return s;

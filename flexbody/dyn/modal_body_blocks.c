@@ -6,7 +6,13 @@
  * system, in other coordinates. With the inputs u = [r, v, loads at the load points] (m) and
  * z1 = F z0 + (G0 - G1) Bz u0 + G1 Bz u1 (Bz = S^-1 [0; B]), the state xi = z - G1 Bz u steps
  * as xi1 = F xi0 + D u0, D = (F G1 + G0 - G1) Bz: one (2 nq x m) product, F block diagonal,
- * and the attachments' motion y = Cy S xi1 + Cy S G1 Bz u1 (12 natt x (2 nq + m)). */
+ * and the attachments' motion y = Cy S xi1 + Cy S G1 Bz u1 (12 natt x (2 nq + m)).
+ * Static condensation: a block whose eigenvalues all exceed the cutoff in magnitude (the
+ * stiff residual modes on the mounts, well above the ride band) is not stepped; it takes its
+ * quasi-static response z_c = Zs u, Zs = -T_c^-1 Bz_c (exact at zero frequency, its inertia
+ * lost), which folds into the inputs' columns of X: x = S_s xi + (S_s Z1 + S_c Zs) u1. The
+ * blocks stepped come first in S (ns coordinates), so the products are (ns x m) and
+ * (12 natt x (ns + m)). */
 #include <cblas.h>
 #include <complex.h>
 #include <math.h>
@@ -53,6 +59,28 @@ static void fb_blk_cluster(fbModalBodyBlocks *k, size_t n2, const double *wr, co
         if (wi[i] > 0.0) perm[c++] = i + 1;
       }
     k->n[k->nblk++] = c - start;
+  }
+}
+
+/* The blocks whose eigenvalues all exceed wc in magnitude (wc 0: none) moved after the
+ * others, both in their order (perm and k->n reordered; tmp: 2 n2 + nblk); k->nstep, k->ns. */
+static void fb_blk_split(fbModalBodyBlocks *k, size_t n2, const double *wr, const double *wi,
+                         double wc, size_t *perm, size_t *tmp) {
+  size_t *pn = tmp + n2, *nn = tmp + 2 * n2, c = 0, nb = 0;
+  memcpy(pn, perm, n2 * sizeof *perm);
+  memcpy(nn, k->n, k->nblk * sizeof *nn);
+  k->ns = 0, k->nstep = 0;
+  for (int high = 0; high < 2; high++) {
+    size_t c0 = 0;
+    for (size_t j = 0; j < k->nblk; c0 += nn[j++]) {
+      int above = wc > 0.0;
+      for (size_t i = c0; i < c0 + nn[j]; i++)
+        above &= cabs(wr[pn[i]] + I * wi[pn[i]]) > wc;
+      if (above != high) continue;
+      memcpy(perm + c, pn + c0, nn[j] * sizeof *perm);
+      c += nn[j], k->n[nb++] = nn[j];
+      if (!high) k->ns += nn[j], k->nstep++;
+    }
   }
 }
 
@@ -166,6 +194,7 @@ static int fb_blk_decompose(const fbModalBody *b, fbModalBodyBlocks *k, double c
   if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', n, A, n, wr, wr + n2, NULL, 1, VR, n)) return 0;
   for (size_t d = 0; d < sizeof fb_blk_delta / sizeof *fb_blk_delta; d++) {
     fb_blk_cluster(k, n2, wr, wr + n2, fb_blk_delta[d], perm, perm + n2);
+    fb_blk_split(k, n2, wr, wr + n2, k->cutoff, perm, perm + n2);
     if (fb_blk_basis(k, n2, VR, perm)) continue;
     fb_blk_state_matrix(b, k->T);
     k->resid = fb_blk_reduce(k, n2, A);
@@ -175,22 +204,22 @@ static int fb_blk_decompose(const fbModalBody *b, fbModalBodyBlocks *k, double c
 }
 
 static fbStatus fb_blk_alloc(fbModalBodyBlocks *k, const fbModalBody *b, fbError *err) {
-  size_t n2 = 2 * b->nq, m = k->m, nc = n2 + m, kk = k->kmax, sq = 0;
-  for (size_t j = 0; j < k->nblk; j++)
+  size_t n2 = 2 * b->nq, m = k->m, ns = k->ns, nc = ns + m, kk = k->kmax, sq = 0;
+  for (size_t j = 0; j < k->nstep; j++)
     sq += k->n[j] * k->n[j];
   struct {
     double **p;
     size_t n;
   } a[] = {{&k->F, sq},
            {&k->Bz, n2 * m},
-           {&k->D, n2 * m},
-           {&k->Z1, n2 * m},
+           {&k->D, ns * m},
+           {&k->Z1, ns * m},
            {&k->X, n2 * nc},
            {&k->Y, (12 * b->natt + 6 * b->nout) * nc},
            {&k->xu, nc},
            {&k->xu0, nc},
            {&k->u, 2 * m},
-           {&k->xn, n2},
+           {&k->xn, ns},
            {&k->y, 12 * b->natt + 6 * b->nout},
            {&k->l0, 6 * b->npt},
            {&k->l1, 6 * b->npt},
@@ -201,14 +230,16 @@ static fbStatus fb_blk_alloc(fbModalBodyBlocks *k, const fbModalBody *b, fbError
   return FB_OK;
 }
 
-fbStatus fb_modal_body_blocks_make(fbModalBody *b, double cond_max, fbError *err) {
+fbStatus fb_modal_body_blocks_make(fbModalBody *b, double cond_max, double cutoff_hz,
+                                   fbError *err) {
   size_t n2 = 2 * b->nq;
   fbModalBodyBlocks *k = fb_calloc(1, sizeof *k, err);
   if (!k) return FB_ERR_NOMEM;
   k->m = 12 * b->natt + 6 * b->nlpt;
+  k->cutoff = cutoff_hz > 0.0 ? FB_TWO_PI * cutoff_hz : 0.0;
   double *A = fb_calloc(n2 * n2, sizeof *A, err), *VR = fb_calloc(n2 * n2, sizeof *VR, err);
   double *wr = fb_calloc(2 * n2, sizeof *wr, err);
-  size_t *perm = fb_calloc(2 * n2, sizeof *perm, err);
+  size_t *perm = fb_calloc(4 * n2, sizeof *perm, err);
   k->n = fb_calloc(n2, sizeof *k->n, err);
   k->piv = fb_calloc(n2, sizeof *k->piv, err);
   k->S = fb_calloc(n2 * n2, sizeof *k->S, err);
@@ -294,26 +325,78 @@ static void fb_blk_rows(fbModalBodyBlocks *k, size_t c0, size_t n, const double 
     }
 }
 
-/* F, D, Z1, X and Y for step h. */
+/* The condensed block's quasi-static response Zs = -T^-1 Bz (n x n block T, its rows of Bz:
+ * bz, n x m) into zs: Gaussian elimination with partial pivoting on a copy of T (a: n x n). */
+static void fb_blk_static(size_t n, size_t m, const double *T, const double *bz, double *a,
+                          double *zs) {
+  memcpy(a, T, n * n * sizeof *a);
+  for (size_t i = 0; i < n * m; i++)
+    zs[i] = -bz[i];
+  for (size_t c = 0; c < n; c++) {
+    size_t p = c;
+    for (size_t r = c + 1; r < n; r++)
+      if (fabs(a[r * n + c]) > fabs(a[p * n + c])) p = r;
+    for (size_t j = 0; p != c && j < n; j++) {
+      double w = a[c * n + j];
+      a[c * n + j] = a[p * n + j], a[p * n + j] = w;
+    }
+    for (size_t j = 0; p != c && j < m; j++) {
+      double w = zs[c * m + j];
+      zs[c * m + j] = zs[p * m + j], zs[p * m + j] = w;
+    }
+    for (size_t r = c + 1; r < n; r++) {
+      double l = a[r * n + c] / a[c * n + c];
+      for (size_t j = c; j < n; j++)
+        a[r * n + j] -= l * a[c * n + j];
+      for (size_t j = 0; j < m; j++)
+        zs[r * m + j] -= l * zs[c * m + j];
+    }
+  }
+  for (size_t c = n; c-- > 0;) {
+    for (size_t r = c + 1; r < n; r++)
+      for (size_t j = 0; j < m; j++)
+        zs[c * m + j] -= a[c * n + r] * zs[r * m + j];
+    for (size_t j = 0; j < m; j++)
+      zs[c * m + j] /= a[c * n + c];
+  }
+}
+
+/* X = [S_s, S_s Z1 + S_c Zs]: the condensed blocks' Zs (from T at Tc, their first row c0)
+ * into k->work. */
+static void fb_blk_states(fbModalBodyBlocks *k, size_t n2, const double *Tc) {
+  size_t m = k->m, ns = k->ns, nc = ns + m, c0 = ns;
+  double *zs = k->work;
+  for (size_t j = k->nstep; j < k->nblk; Tc += k->n[j] * k->n[j], c0 += k->n[j++])
+    fb_blk_static(k->n[j], m, Tc, k->Bz + c0 * m, k->aug, zs + (c0 - ns) * m);
+  for (size_t i = 0; i < n2; i++) {
+    memcpy(k->X + i * nc, k->S + i * n2, ns * sizeof *k->S);
+    memset(k->X + i * nc + ns, 0, m * sizeof *k->X);
+  }
+  if (ns)
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n2, (int)m, (int)ns, 1.0, k->S,
+                (int)n2, k->Z1, (int)m, 0.0, k->X + ns, (int)nc);
+  if (ns < n2)
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n2, (int)m, (int)(n2 - ns), 1.0,
+                k->S + ns, (int)n2, zs, (int)m, 1.0, k->X + ns, (int)nc);
+}
+
+/* F, D, Z1 (the blocks stepped), X and Y for step h. */
 fbStatus fb_modal_body_blocks_prepare(fbModalBody *b, double h, fbError *err) {
   fbModalBodyBlocks *k = b->blk;
-  size_t nq = b->nq, n2 = 2 * nq, m = k->m, kk = k->kmax, nc = n2 + m, na6 = 6 * b->natt;
+  size_t nq = b->nq, n2 = 2 * nq, m = k->m, kk = k->kmax, nc = k->ns + m, na6 = 6 * b->natt;
   double *f = k->F, *g0 = k->aug + 18 * kk * kk, *g1 = g0 + kk * kk, *t = g1 + kk * kk;
   const double *T = k->T;
   k->h = 0.0;
   fb_blk_input(b, k);
   size_t c0 = 0;
-  for (size_t j = 0; j < k->nblk; c0 += k->n[j++]) {
+  for (size_t j = 0; j < k->nstep; c0 += k->n[j++]) {
     size_t n = k->n[j];
     fbStatus s = fb_blk_hold(k, n, T, h, f, g0, g1, err);
     if (s) return s;
     fb_blk_rows(k, c0, n, f, g0, g1, t);
     T += n * n, f += n * n;
   }
-  for (size_t i = 0; i < n2; i++) /* X = [S, S Z1] */
-    memcpy(k->X + i * nc, k->S + i * n2, n2 * sizeof *k->S);
-  cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n2, (int)m, (int)n2, 1.0, k->S,
-              (int)n2, k->Z1, (int)m, 0.0, k->X + n2, (int)nc);
+  fb_blk_states(k, n2, T);
   /* Y: Phi_a q, Phi_a q' rows, then the outputs' translations Phi_o q, Phi_o q' (3 each) */
   for (size_t r = 0; r < 2 * na6 + 6 * b->nout; r++) {
     size_t row, half;
@@ -342,47 +425,63 @@ static int fb_blk_u(const fbModalBody *b, const double *r, const double *v, cons
   for (size_t i = 0; i < b->nlpt; i++)
     for (size_t d = 0; d < 6; d++) {
       size_t e = 6 * b->lpt[i] + d;
-      u[2 * na6 + 6 * i + d] = keep[e] = load ? load[e] : 0.0;
+      u[2 * na6 + 6 * i + d] = load ? load[e] : 0.0;
+      if (keep) keep[e] = u[2 * na6 + 6 * i + d];
     }
   for (size_t c = 0; c < b->blk->m; c++)
     bad |= !isfinite(u[c]);
   return bad;
 }
 
-/* xi = S^-1 x - Z1 u0 from x = [q, q'] (q, q' current). */
-static void fb_blk_sync(fbModalBody *b, const double *u0) {
-  fbModalBodyBlocks *k = b->blk;
-  size_t nq = b->nq, n2 = 2 * nq;
-  double *xi = k->xu;
-  memcpy(xi, b->q, nq * sizeof *xi);
-  memcpy(xi + nq, b->qd, nq * sizeof *xi);
-  LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'T', (lapack_int)n2, 1, k->S_lu, (lapack_int)n2, k->piv, xi,
+/* [xi, u] = [(S^-1 x)_s - Z1 u, u] from x = [q, q'] (q, q' current) into xi (ns + m); the
+ * condensed coordinates of S^-1 x are left (their quasi-static part is Zs u). */
+static void fb_blk_from_x(const fbModalBody *b, const double *u, double *xi) {
+  const fbModalBodyBlocks *k = b->blk;
+  size_t nq = b->nq, n2 = 2 * nq, ns = k->ns;
+  double *z = k->work;
+  memcpy(z, b->q, nq * sizeof *z);
+  memcpy(z + nq, b->qd, nq * sizeof *z);
+  LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'T', (lapack_int)n2, 1, k->S_lu, (lapack_int)n2, k->piv, z,
                       (lapack_int)n2);
-  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)n2, (int)k->m, -1.0, k->Z1, (int)k->m, u0, 1, 1.0,
-              xi, 1);
-  memcpy(xi + n2, u0, k->m * sizeof *xi);
-  k->xh = k->h;
+  memmove(xi + ns, u, k->m * sizeof *xi);
+  memcpy(xi, z, ns * sizeof *xi);
+  if (ns)
+    cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)ns, (int)k->m, -1.0, k->Z1, (int)k->m, xi + ns, 1,
+                1.0, xi, 1);
 }
 
-/* xn = F xi + D u0 (block by block). */
-static void fb_blk_advance(fbModalBodyBlocks *k, size_t n2, const double *xi, const double *u0) {
-  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)n2, (int)k->m, 1.0, k->D, (int)k->m, u0, 1, 0.0,
-              k->xn, 1);
-  const double *f = k->F;
-  size_t c0 = 0;
-  for (size_t j = 0; j < k->nblk; c0 += k->n[j], f += k->n[j] * k->n[j], j++)
-    for (size_t i = 0; i < k->n[j]; i++) {
-      double s = 0.0;
-      for (size_t p = 0; p < k->n[j]; p++)
-        s += f[i * k->n[j] + p] * xi[c0 + p];
-      k->xn[c0 + i] += s;
+/* xn = F xi + D u0 (block by block, the blocks stepped: most are 1 x 1 or 2 x 2). */
+static void fb_blk_advance(fbModalBodyBlocks *k, size_t ns, const double *restrict xi,
+                           const double *u0) {
+  double *restrict xn = k->xn;
+  const double *restrict f = k->F;
+  const size_t *restrict n = k->n;
+  if (ns)
+    cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)ns, (int)k->m, 1.0, k->D, (int)k->m, u0, 1, 0.0,
+                xn, 1);
+  for (size_t j = 0, c0 = 0, nb = k->nstep; j < nb; c0 += n[j], f += n[j] * n[j], j++) {
+    size_t nj = n[j];
+    if (nj == 1) {
+      xn[c0] += f[0] * xi[c0];
+    } else if (nj == 2) {
+      double a = xi[c0], b = xi[c0 + 1];
+      xn[c0] += f[0] * a + f[1] * b;
+      xn[c0 + 1] += f[2] * a + f[3] * b;
+    } else {
+      for (size_t i = 0; i < nj; i++) {
+        double s = 0.0;
+        for (size_t p = 0; p < nj; p++)
+          s += f[i * nj + p] * xi[c0 + p];
+        xn[c0 + i] += s;
+      }
     }
+  }
 }
 
 fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbModalBodyInput *in,
                                    fbError *err) {
   fbModalBodyBlocks *k = b->blk;
-  size_t n2 = 2 * b->nq, m = k->m, na6 = 6 * b->natt, nc = n2 + m;
+  size_t ns = k->ns, m = k->m, na6 = 6 * b->natt, nc = ns + m;
   fbStatus s;
   if (k->xh != 0.0 && k->xh != h) { /* xi of another step's Z1: set again from q, q' */
     fb_modal_body_fresh(b, FB_STALE_X);
@@ -396,29 +495,33 @@ fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbM
                         "modal body step at t = %.9g s: expected finite inputs, found a "
                         "non-finite input",
                         t);
-  if (k->xh == 0.0)
-    fb_blk_sync(b, u0);
-  else if (memcmp(xi + n2, u0, m * sizeof *u0)) { /* xi to this step's start inputs */
+  if (k->xh == 0.0) {
+    fb_blk_from_x(b, u0, xi);
+    k->xh = k->h;
+  } else if (ns && memcmp(xi + ns, u0, m * sizeof *u0)) { /* xi to this step's start inputs */
     for (size_t c = 0; c < m; c++)
-      k->work[c] = xi[n2 + c] - u0[c];
-    cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)n2, (int)m, 1.0, k->Z1, (int)m, k->work, 1, 1.0,
+      k->work[c] = xi[ns + c] - u0[c];
+    cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)ns, (int)m, 1.0, k->Z1, (int)m, k->work, 1, 1.0,
                 xi, 1);
   }
-  fb_blk_advance(k, n2, xi, u0);
-  for (size_t i = 0; i < n2; i++)
+  fb_blk_advance(k, ns, xi, u0);
+  double inf = 0.0; /* not finite where any is (inf - inf, NaN) */
+  for (size_t i = 0; i < ns; i++)
+    inf += k->xn[i] - k->xn[i];
+  for (size_t i = 0; i < ns && !isfinite(inf); i++)
     if (!isfinite(k->xn[i])) {
-      memcpy(k->work, k->xn, n2 * sizeof *xi); /* name the mode from x; the state kept */
-      memcpy(k->work + n2, u1, m * sizeof *xi);
-      cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)n2, (int)nc, 1.0, k->X, (int)nc, k->work, 1,
-                  0.0, b->x1, 1);
+      memcpy(k->work, k->xn, ns * sizeof *xi); /* name the mode from x; the state kept */
+      memcpy(k->work + ns, u1, m * sizeof *xi);
+      cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(2 * b->nq), (int)nc, 1.0, k->X, (int)nc,
+                  k->work, 1, 0.0, b->x1, 1);
       s = fb_modal_body_check_finite(b, b->x1, t + h, err);
       return s ? s
                : fb_error_set(err, FB_ERR_NUMERIC, "modal body: non-finite at t = %.9g s", t + h);
     }
-  memcpy(k->xu0, xi, n2 * sizeof *xi);
-  memcpy(k->xu0 + n2, u0, m * sizeof *xi);
-  memcpy(xi, k->xn, n2 * sizeof *xi);
-  memcpy(xi + n2, u1, m * sizeof *xi);
+  memcpy(k->xu0, xi, ns * sizeof *xi);
+  memcpy(k->xu0 + ns, u0, m * sizeof *xi);
+  memcpy(xi, k->xn, ns * sizeof *xi);
+  memcpy(xi + ns, u1, m * sizeof *xi);
   fb_modal_body_blocks_y(b, k->y);
   k->pts = 0;
   memcpy(b->r0s, u0, na6 * sizeof *u0);
@@ -432,14 +535,14 @@ fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbM
 
 void fb_modal_body_blocks_y(const fbModalBody *b, double *y) {
   const fbModalBodyBlocks *k = b->blk;
-  size_t nc = 2 * b->nq + k->m;
+  size_t nc = k->ns + k->m;
   cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(12 * b->natt), (int)nc, 1.0, k->Y, (int)nc, k->xu,
               1, 0.0, y, 1);
 }
 
 void fb_modal_body_blocks_points(const fbModalBody *b) {
   fbModalBodyBlocks *k = b->blk;
-  size_t nc = 2 * b->nq + k->m, na12 = 12 * b->natt;
+  size_t nc = k->ns + k->m, na12 = 12 * b->natt;
   if (k->pts || !b->nout) return;
   cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(6 * b->nout), (int)nc, 1.0, k->Y + na12 * nc,
               (int)nc, k->xu, 1, 0.0, k->y + na12, 1);
@@ -448,7 +551,7 @@ void fb_modal_body_blocks_points(const fbModalBody *b) {
 
 void fb_modal_body_blocks_x(fbModalBody *b, int start) {
   fbModalBodyBlocks *k = b->blk;
-  size_t nq = b->nq, n2 = 2 * nq, nc = n2 + k->m;
+  size_t nq = b->nq, n2 = 2 * nq, nc = k->ns + k->m;
   double *x = b->x1;
   cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)n2, (int)nc, 1.0, k->X, (int)nc,
               start ? k->xu0 : k->xu, 1, 0.0, x, 1);
@@ -465,24 +568,20 @@ const double *fb_modal_body_load1(const fbModalBody *b) {
 
 int fb_modal_body_eigen_coords(const fbModalBody *b, double *z) {
   const fbModalBodyBlocks *k = b->blk;
-  if (!k) return 0;
-  size_t n2 = 2 * b->nq;
-  if (k->xh != 0.0) { /* z = xi + Z1 u1 */
-    memcpy(z, k->xu, n2 * sizeof *z);
-    cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)n2, (int)k->m, 1.0, k->Z1, (int)k->m, k->xu + n2,
-                1, 1.0, z, 1);
-  } else { /* q, q' hold the state: z = S^-1 x */
-    memcpy(z, b->q, b->nq * sizeof *z);
-    memcpy(z + b->nq, b->qd, b->nq * sizeof *z);
-    LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'T', (lapack_int)n2, 1, k->S_lu, (lapack_int)n2, k->piv,
-                        z, (lapack_int)n2);
-  }
+  if (!k || k->xh == 0.0) return 0;
+  memcpy(z, k->xu, (k->ns + k->m) * sizeof *z);
   return 1;
 }
 
 void fb_modal_body_eigen_states(const fbModalBody *b, const double *z, size_t n, double *x) {
   size_t n2 = 2 * b->nq;
   if (b->blk && n)
-    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)n, (int)n2, (int)n2, 1.0, z, (int)n2,
-                b->blk->S, (int)n2, 0.0, x, (int)n2);
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)n, (int)n2,
+                (int)(b->blk->ns + b->blk->m), 1.0, z, (int)(b->blk->ns + b->blk->m), b->blk->X,
+                (int)(b->blk->ns + b->blk->m), 0.0, x, (int)n2);
 }
+
+size_t fb_modal_body_eigen_size(const fbModalBody *b) {
+  return b->blk ? b->blk->ns + b->blk->m : 0;
+}
+size_t fb_modal_body_eigen_stepped(const fbModalBody *b) { return b->blk ? b->blk->ns : 2 * b->nq; }

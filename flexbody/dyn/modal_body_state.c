@@ -195,7 +195,7 @@ fbStatus fb_modal_body_check_finite(const fbModalBody *b, const double *x, doubl
 /* The state: t, q, q', q'', the wrenches; with the block step also the step of xi (0: none)
  * and [xi, u1]. */
 size_t fb_modal_body_state_size(const fbModalBody *b) {
-  return 1 + 3 * b->nq + 12 * b->natt + (b->blk ? 1 + 2 * b->nq + b->blk->m : 0);
+  return 1 + 3 * b->nq + 12 * b->natt + (b->blk ? 1 + b->blk->ns + b->blk->m : 0);
 }
 
 void fb_modal_body_state_get(const fbModalBody *b, double *x) {
@@ -209,7 +209,7 @@ void fb_modal_body_state_get(const fbModalBody *b, double *x) {
   memcpy(x + 1 + 3 * nq + na6, b->wrench_mean, na6 * sizeof *x);
   if (!b->blk) return;
   x[1 + 3 * nq + 2 * na6] = b->blk->xh;
-  memcpy(x + 2 + 3 * nq + 2 * na6, b->blk->xu, (2 * nq + b->blk->m) * sizeof *x);
+  memcpy(x + 2 + 3 * nq + 2 * na6, b->blk->xu, (b->blk->ns + b->blk->m) * sizeof *x);
 }
 
 fbStatus fb_modal_body_state_set(fbModalBody *b, const double *x, fbError *err) {
@@ -229,7 +229,7 @@ fbStatus fb_modal_body_state_set(fbModalBody *b, const double *x, fbError *err) 
   b->restart = 1, b->stale = 0;
   if (b->blk) { /* xi's matrices, so the attachments' motion is the step's own */
     b->blk->xh = x[1 + 3 * nq + 2 * na6];
-    memcpy(b->blk->xu, x + 2 + 3 * nq + 2 * na6, (2 * nq + b->blk->m) * sizeof *x);
+    memcpy(b->blk->xu, x + 2 + 3 * nq + 2 * na6, (b->blk->ns + b->blk->m) * sizeof *x);
     b->blk->pts = 0;
     if (b->blk->xh < 0.0 || (b->blk->xh != b->blk->h && b->blk->xh > 0.0 &&
                              fb_modal_body_blocks_prepare(b, b->blk->xh, err)))

@@ -29,13 +29,10 @@ frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, fr
   ms->t_prev = NAN;
   if (!ms->phi || !ms->num || !ms->q_peak || !ms->qd_prev || !ms->a)
     return fr_error_set(err, FR_ERR_NOMEM, "modal participation: out of memory");
-  size_t n2 = 2 * ms->nq;
-  double *z = malloc(n2 * sizeof *z);
-  if (!z) return fr_error_set(err, FR_ERR_NOMEM, "modal participation: out of memory");
-  ms->blocks = fb_modal_body_eigen_coords(b, z);
-  free(z);
+  size_t n2 = 2 * ms->nq, ne = fb_modal_body_eigen_size(b);
+  ms->blocks = ne > 0;
   if (ms->blocks) {
-    ms->zbuf = malloc(FR_MODES_CHUNK * n2 * sizeof *ms->zbuf);
+    ms->zbuf = malloc(FR_MODES_CHUNK * ne * sizeof *ms->zbuf);
     ms->xbuf = malloc(FR_MODES_CHUNK * n2 * sizeof *ms->xbuf);
     ms->tbuf = malloc(FR_MODES_CHUNK * sizeof *ms->tbuf);
     if (!ms->zbuf || !ms->xbuf || !ms->tbuf)
@@ -89,12 +86,13 @@ static void fr_modes_flush(frModeStats *ms, const fbModalBody *b) {
 void fr_modes_sample(frModeStats *ms, const frVehicle *v, double t) {
   const fbModalBody *b = fr_vehicle_flex_body(v);
   if (!b || !ms->phi) return;
-  if (ms->blocks) {
+  if (ms->blocks &&
+      fb_modal_body_eigen_coords(b, ms->zbuf + ms->nbuf * fb_modal_body_eigen_size(b))) {
     ms->tbuf[ms->nbuf] = t;
-    fb_modal_body_eigen_coords(b, ms->zbuf + ms->nbuf * 2 * ms->nq);
     if (++ms->nbuf == FR_MODES_CHUNK) fr_modes_flush(ms, b);
     return;
   }
+  fr_modes_flush(ms, b); /* the samples in their order; this one's state is in q, q' */
   fr_modes_take(ms, fb_modal_body_q(b), fb_modal_body_qdot(b), t);
 }
 

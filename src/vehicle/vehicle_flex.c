@@ -268,6 +268,7 @@ frStatus fr_vehicle_flex_attach(frVehicle *v, const fbModal *m, const fbModalBod
   fbModalBodyOptions o = *opt;
   o.attach = att, o.nattach = FR_CORNER_COUNT + na, o.rigid = 0;
   o.on_demand = 1; /* each step needs q and q' alone */
+  o.step_cutoff_hz = vm->body.dynamic_cutoff_hz;
   o.output_ids = ids, o.noutput = nout;
   o.load_points = v->flex.load_point, o.nload_points = v->flex.nload;
   fbError fe;

@@ -177,9 +177,13 @@ typedef struct frBodyRef {
   frBodyAttach attach[FR_ATTACH_MAX];  /* body.attachments, in the file's order */
   size_t nattach;                      /* their number */
   double rigid_coupling;               /* of a modal file (body.model or body.modal), or -1 */
+  double dynamic_cutoff_hz;            /* body.dynamic_cutoff_hz: the flexible body's coupled
+                                          eigen-blocks above it condensed (quasi-static), 0:
+                                          none [Hz] */
   char at_model[1100], at_modal[1100]; /* "file:line:col" of the keys, for messages */
 } frBodyRef;
-#define FR_MOUNT_TOL 1e-3 /* default body.mount_tol [m] */
+#define FR_MOUNT_TOL 1e-3     /* default body.mount_tol [m] */
+#define FR_BODY_CUTOFF_HZ 0.0 /* default body.dynamic_cutoff_hz [Hz] */
 
 struct frVehicleModel {
   char path[1024];

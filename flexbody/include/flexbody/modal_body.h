@@ -75,13 +75,19 @@ typedef struct fbModalBodyOptions {
                                   load arrays stay 6 per point, the other points' entries are
                                   not read. nload_points 0: every point takes loads */
   size_t nload_points;
-  int dense_step;       /* on demand: 1 steps with the dense H above (the cross-check);
-                           0 (default) steps in the coupled system's eigen-coordinates
-                           (block diagonal, the same exact first-order hold; steps with
-                           loads at the load points too) where its basis is
-                           well-conditioned, else with H */
-  double step_cond_max; /* the largest condition number of that basis accepted
-                           (0: 1e8) */
+  int dense_step;        /* on demand: 1 steps with the dense H above (the cross-check);
+                            0 (default) steps in the coupled system's eigen-coordinates
+                            (block diagonal, the same exact first-order hold; steps with
+                            loads at the load points too) where its basis is
+                            well-conditioned, else with H */
+  double step_cond_max;  /* the largest condition number of that basis accepted
+                            (0: 1e8) */
+  double step_cutoff_hz; /* the eigen-coordinate step: the blocks whose eigenvalues all
+                            exceed 2 pi step_cutoff_hz in magnitude are not stepped but take
+                            their quasi-static response -T_blk^-1 Bz_blk u to the inputs (static
+                            condensation: exact at zero frequency, the block's inertia lost,
+                            an error of order (f / f_blk) in its share at frequency f); 0
+                            (default): every block stepped */
 } fbModalBodyOptions;
 
 /* Defaults: every normal mode (nmodes = SIZE_MAX), residual modes on, no rigid modes, the
@@ -163,13 +169,21 @@ void fb_modal_body_point_motion(const fbModalBody *b, size_t p, double *disp, do
  * number of diagonal blocks; the basis' condition number and the relative off-block residual
  * of S^-1 A S, also where the body was refused it and steps with H (0 where not tried). */
 int fb_modal_body_step_blocks(const fbModalBody *b, size_t *nblock, double *cond, double *resid);
-/* A body that steps in eigen-blocks: its coupled system's coordinates z now (2 nq values,
- * [q; q'] = S z with S fixed for the body's life): 1, or 0 (z untouched) where the body steps
- * otherwise. z costs one (2 nq x m) product where q and q' cost a (2 nq x (2 nq + m)) one: a
- * host that keeps many states (a record's statistics) recovers their q and q' together, n
- * states z (n x 2 nq, row-major) into x (n x 2 nq: q, q' per row) in one matrix product. */
+/* A body that steps in eigen-blocks: its stepping state z now, [xi; u] (the stepped
+ * eigen-coordinates and the step's end inputs, fb_modal_body_eigen_size values; [q; q'] =
+ * X z with X fixed while the step is): 1, or 0 (z untouched) where the body steps otherwise
+ * or its state is held in q, q' (set, restored or solved static, not yet stepped: read them).
+ * z costs a copy where q and q' cost a (2 nq x (ns + m)) product: a host that keeps many
+ * states (a record's statistics) recovers their q and q' together, n states z (n x
+ * fb_modal_body_eigen_size, row-major) into x (n x 2 nq: q, q' per row) in one matrix
+ * product (with the X of the step the states were taken with). */
 int fb_modal_body_eigen_coords(const fbModalBody *b, double *z);
 void fb_modal_body_eigen_states(const fbModalBody *b, const double *z, size_t n, double *x);
+/* The number of values of z above (the stepped eigen-coordinates and the inputs: ns + m, the
+ * states of x = X z, X fixed while the step h is), 0 where the body steps otherwise; and the
+ * eigen-coordinates stepped (ns: 2 nq where no block is condensed). */
+size_t fb_modal_body_eigen_size(const fbModalBody *b);
+size_t fb_modal_body_eigen_stepped(const fbModalBody *b);
 /* CVODE internal steps taken so far (0 for the exact method). */
 long fb_modal_body_cvode_steps(const fbModalBody *b);
 
