@@ -23,6 +23,7 @@ typedef struct fbModalBodyBlocks {
   lapack_int *piv;           /* its pivots (2 nq) */
   double *T, *F;             /* the blocks of T and of exp(T h), packed */
   double *Bz, *D, *Z1;       /* S^-1 [0; B] (2 nq x m); (F G1 + G0 - G1) Bz, G1 Bz (ns x m) */
+  double *Zs;                /* the condensed blocks' -T_c^-1 Bz_c ((2 nq - ns) x m) */
   double *X, *Y;             /* [S_s, S_s Z1 + S_c Zs] (2 nq x (ns + m); S_s, S_c the columns
                                 of S stepped and condensed), its point rows (as y) */
   double *xu, *xu0;          /* [xi, u1] now, [xi0, u0] at the last step's start (ns + m) */
@@ -125,6 +126,12 @@ fbStatus fb_modal_body_blocks_prepare(fbModalBody *b, double h, fbError *err);
 void fb_modal_body_blocks_y(const fbModalBody *b, double *y);
 /* The outputs' rows of y, if not current (the outputs' motion is a cache of xi). */
 void fb_modal_body_blocks_points(const fbModalBody *b);
+/* A condensed body's q'' (nq), the rate of its q': the stepped blocks' S_s z_s' (z_s' = T_s
+ * z_s + Bz_s u1), the condensed ones' the rate of their quasi-static q'_c = S_c,q' Zs u +
+ * S_c,q Zs [v, 0, 0], the inputs' rates from their change over the last step (their own
+ * equation of motion does not hold for it to first order in f / f_blk): 1, or 0 (q''
+ * untouched) where no block is condensed or xi is not set. */
+int fb_modal_body_blocks_qdd(const fbModalBody *b, double *qdd);
 /* The last step's loads (6 npt) at its start and end, NULL where it had none. */
 const double *fb_modal_body_load0(const fbModalBody *b);
 const double *fb_modal_body_load1(const fbModalBody *b);

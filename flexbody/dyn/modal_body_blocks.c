@@ -175,8 +175,8 @@ static void fb_blk_state_matrix(const fbModalBody *b, double *A) {
 
 void fb_modal_body_blocks_free(fbModalBodyBlocks *k) {
   if (!k) return;
-  double *a[] = {k->S,   k->S_lu, k->T,  k->F, k->Bz, k->D,  k->Z1,  k->X,    k->Y,   k->xu,
-                 k->xu0, k->u,    k->xn, k->y, k->l0, k->l1, k->aug, k->expw, k->work};
+  double *a[] = {k->S,  k->S_lu, k->T, k->F,  k->Bz, k->Zs, k->D,  k->Z1,  k->X,    k->Y,
+                 k->xu, k->xu0,  k->u, k->xn, k->y,  k->l0, k->l1, k->aug, k->expw, k->work};
   for (size_t i = 0; i < sizeof a / sizeof *a; i++)
     free(a[i]);
   free(k->n);
@@ -212,6 +212,7 @@ static fbStatus fb_blk_alloc(fbModalBodyBlocks *k, const fbModalBody *b, fbError
     size_t n;
   } a[] = {{&k->F, sq},
            {&k->Bz, n2 * m},
+           {&k->Zs, (n2 - ns) * m},
            {&k->D, ns * m},
            {&k->Z1, ns * m},
            {&k->X, n2 * nc},
@@ -245,7 +246,7 @@ fbStatus fb_modal_body_blocks_make(fbModalBody *b, double cond_max, double cutof
   k->S = fb_calloc(n2 * n2, sizeof *k->S, err);
   k->S_lu = fb_calloc(n2 * n2, sizeof *k->S_lu, err);
   k->T = fb_calloc(n2 * n2, sizeof *k->T, err);
-  k->work = fb_calloc(n2 * (n2 > k->m ? n2 : k->m), sizeof *k->work, err);
+  k->work = fb_calloc(n2 * (n2 > k->m ? n2 : k->m) + 2 * (n2 + k->m), sizeof *k->work, err);
   fbStatus s = A && VR && wr && perm && k->n && k->piv && k->S && k->S_lu && k->T && k->work
                    ? FB_OK
                    : FB_ERR_NOMEM;
@@ -362,10 +363,10 @@ static void fb_blk_static(size_t n, size_t m, const double *T, const double *bz,
 }
 
 /* X = [S_s, S_s Z1 + S_c Zs]: the condensed blocks' Zs (from T at Tc, their first row c0)
- * into k->work. */
-static void fb_blk_states(fbModalBodyBlocks *k, size_t n2, const double *Tc) {
+ * into k->Zs. */
+static void fb_blk_states(fbModalBodyBlocks *k, size_t n2, size_t na6, const double *Tc) {
   size_t m = k->m, ns = k->ns, nc = ns + m, c0 = ns;
-  double *zs = k->work;
+  double *zs = k->Zs;
   for (size_t j = k->nstep; j < k->nblk; Tc += k->n[j] * k->n[j], c0 += k->n[j++])
     fb_blk_static(k->n[j], m, Tc, k->Bz + c0 * m, k->aug, zs + (c0 - ns) * m);
   for (size_t i = 0; i < n2; i++) {
@@ -375,9 +376,19 @@ static void fb_blk_states(fbModalBodyBlocks *k, size_t n2, const double *Tc) {
   if (ns)
     cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n2, (int)m, (int)ns, 1.0, k->S,
                 (int)n2, k->Z1, (int)m, 0.0, k->X + ns, (int)nc);
-  if (ns < n2)
-    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n2, (int)m, (int)(n2 - ns), 1.0,
-                k->S + ns, (int)n2, zs, (int)m, 1.0, k->X + ns, (int)nc);
+  if (ns == n2) return;
+  cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)n2, (int)m, (int)(n2 - ns), 1.0,
+              k->S + ns, (int)n2, zs, (int)m, 1.0, k->X + ns, (int)nc);
+  /* the rate of the quasi-static state: q'_c += S_c,q Zs u' (S_c,q' = S_c,q T_c, so the
+     first-order term -T_c^-2 Bz_c u' of z_c gives it), u' = [v, 0, 0] (r' = v exact; the
+     rates of v and of the loads left out): S_c,q Zs_r onto the v columns' q' rows */
+  size_t nq = n2 / 2;
+  double *w = k->work;
+  cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)nq, (int)na6, (int)(n2 - ns), 1.0,
+              k->S + ns, (int)n2, zs, (int)m, 0.0, w, (int)na6);
+  for (size_t i = 0; i < nq; i++)
+    for (size_t c = 0; c < na6; c++)
+      k->X[(nq + i) * nc + ns + na6 + c] += w[i * na6 + c];
 }
 
 /* F, D, Z1 (the blocks stepped), X and Y for step h. */
@@ -396,7 +407,7 @@ fbStatus fb_modal_body_blocks_prepare(fbModalBody *b, double h, fbError *err) {
     fb_blk_rows(k, c0, n, f, g0, g1, t);
     T += n * n, f += n * n;
   }
-  fb_blk_states(k, n2, T);
+  fb_blk_states(k, n2, na6, T);
   /* Y: Phi_a q, Phi_a q' rows, then the outputs' translations Phi_o q, Phi_o q' (3 each) */
   for (size_t r = 0; r < 2 * na6 + 6 * b->nout; r++) {
     size_t row, half;
@@ -564,6 +575,39 @@ const double *fb_modal_body_load0(const fbModalBody *b) {
 }
 const double *fb_modal_body_load1(const fbModalBody *b) {
   return b->blk && b->blk->loads ? b->blk->l1 : NULL;
+}
+
+int fb_modal_body_blocks_qdd(const fbModalBody *b, double *qdd) {
+  const fbModalBodyBlocks *k = b->blk;
+  size_t nq = b->nq, n2 = 2 * nq, ns = k ? k->ns : 0, m = k ? k->m : 0, na6 = 6 * b->natt;
+  if (!k || ns == n2 || k->xh == 0.0) return 0;
+  double *z = k->work, *zd = z + ns; /* z_s = xi + Z1 u1, its rate T_s z_s + Bz_s u1 */
+  double *du = zd + n2;              /* the inputs' rate over the last step */
+  const double *T = k->T, *u1 = k->xu + ns, *u0 = k->xu0 + ns;
+  for (size_t c = 0; c < m; c++)
+    du[c] = (u1[c] - u0[c]) / k->xh;
+  memcpy(z, k->xu, ns * sizeof *z);
+  if (ns) {
+    cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)ns, (int)m, 1.0, k->Z1, (int)m, u1, 1, 1.0, z, 1);
+    cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)ns, (int)m, 1.0, k->Bz, (int)m, u1, 1, 0.0, zd,
+                1);
+  }
+  for (size_t j = 0, c0 = 0; j < k->nstep; T += k->n[j] * k->n[j], c0 += k->n[j++])
+    for (size_t i = 0; i < k->n[j]; i++)
+      for (size_t p = 0; p < k->n[j]; p++)
+        zd[c0 + i] += T[i * k->n[j] + p] * z[c0 + p];
+  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(n2 - ns), (int)m, 1.0, k->Zs, (int)m, du, 1, 0.0,
+              zd + ns, 1); /* the condensed blocks' z_c' = Zs u' */
+  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)nq, (int)n2, 1.0, k->S + nq * n2, (int)n2, zd, 1,
+              0.0, qdd, 1);
+  double *w = du + m, *t = w + m; /* + S_c,q Zs [v', 0, 0], the rate of q'_c's own term */
+  memset(w, 0, m * sizeof *w);
+  memcpy(w, du + na6, na6 * sizeof *w);
+  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(n2 - ns), (int)m, 1.0, k->Zs, (int)m, w, 1, 0.0, t,
+              1);
+  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)nq, (int)(n2 - ns), 1.0, k->S + ns, (int)n2, t, 1,
+              1.0, qdd, 1);
+  return 1;
 }
 
 int fb_modal_body_eigen_coords(const fbModalBody *b, double *z) {

@@ -144,7 +144,8 @@ void fb_modal_body_fresh(const fbModalBody *cb, int want) {
     fb_body_inputs(b, b->r0s, b->v0s, b->r1, b->v1);
     fb_body_mean(b, b->q0, b->qd0, x, b->h_last);
   }
-  if (stale & FB_STALE_QDD) fb_modal_body_accel(b, b->q, b->qd, b->g1, b->qdd);
+  if ((stale & FB_STALE_QDD) && !fb_modal_body_blocks_qdd(b, b->qdd))
+    fb_modal_body_accel(b, b->q, b->qd, b->g1, b->qdd);
   if (stale & FB_STALE_END) fb_body_end_wrench(b, b->r1, b->v1);
 }
 

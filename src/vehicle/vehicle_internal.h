@@ -182,8 +182,8 @@ typedef struct frBodyRef {
                                           none [Hz] */
   char at_model[1100], at_modal[1100]; /* "file:line:col" of the keys, for messages */
 } frBodyRef;
-#define FR_MOUNT_TOL 1e-3     /* default body.mount_tol [m] */
-#define FR_BODY_CUTOFF_HZ 0.0 /* default body.dynamic_cutoff_hz [Hz] */
+#define FR_MOUNT_TOL 1e-3        /* default body.mount_tol [m] */
+#define FR_BODY_CUTOFF_HZ 1000.0 /* default body.dynamic_cutoff_hz [Hz] */
 
 struct frVehicleModel {
   char path[1024];
