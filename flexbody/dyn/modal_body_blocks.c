@@ -625,6 +625,23 @@ void fb_modal_body_eigen_states(const fbModalBody *b, const double *z, size_t n,
                 (int)(b->blk->ns + b->blk->m), 0.0, x, (int)n2);
 }
 
+void fb_modal_body_eigen_q(const fbModalBody *b, const double *z, size_t n, double *q) {
+  size_t nq = b->nq;
+  if (b->blk && n)
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)n, (int)nq,
+                (int)(b->blk->ns + b->blk->m), 1.0, z, (int)(b->blk->ns + b->blk->m), b->blk->X,
+                (int)(b->blk->ns + b->blk->m), 0.0, q, (int)nq);
+}
+
+void fb_modal_body_eigen_rows(const fbModalBody *b, const double *c, size_t nr, int rate,
+                              double *out) {
+  const fbModalBodyBlocks *k = b->blk;
+  if (!k || !nr) return;
+  size_t nq = b->nq, ne = k->ns + k->m;
+  cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)nr, (int)ne, (int)nq, 1.0, c, (int)nq,
+              k->X + (rate ? nq * ne : 0), (int)ne, 0.0, out, (int)ne);
+}
+
 size_t fb_modal_body_eigen_size(const fbModalBody *b) {
   return b->blk ? b->blk->ns + b->blk->m : 0;
 }

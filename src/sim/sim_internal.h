@@ -156,11 +156,16 @@ typedef struct frModeStats {
   double *q_peak;           /* nq */
   double *qd_prev, t_prev;  /* q' and the time at the last sample (NAN: none yet) */
   double *a;                /* q'' over the last sample interval (nq) */
-  /* a body that steps in eigen-blocks: its samples' coordinates z kept, their [q; q'] for a
-     chunk of them in one product (FR_MODES_CHUNK samples, fb_modal_body_eigen_states) */
+  /* a body that steps in eigen-blocks: its samples' stepping states z kept, their q for a
+     chunk of them in one product (FR_MODES_CHUNK samples, fb_modal_body_eigen_q); the points'
+     elastic acceleration a_p from the change of z (pv z: pv the rows of Phi_p q' in z) and the
+     shares' sums from sum_t a_pd dz / dt (msum), mapped to q'' once at the end */
   int blocks; /* 1: the body steps in eigen-blocks (else q, q' read per sample) */
   double *zbuf, *xbuf, *tbuf;
-  size_t nbuf;
+  size_t nbuf, ne;            /* samples kept, values of a z */
+  double *prow, *pv, *msum;   /* Phi_p rows (3 np x nq), pv and msum (3 np x ne) */
+  double *zprev, *pprev, *wv; /* the last sample's z and pv z, work (ne) */
+  int pv_ok, zprev_ok;        /* pv made; zprev holds the last sample (its q' not kept) */
 } frModeStats;
 frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, frError *err);
 void fr_modes_sample(frModeStats *ms, const frVehicle *v, double t);

@@ -4,7 +4,10 @@
  * the elastic acceleration a_p = sum_k a_kp (T1 T2 T3, chassis frame), q'' the mean over each
  * sample interval from the change of q' (as the recorder's elastic acceleration channels are
  * the mean over it). The shares of a point sum to 1; a negative share is a mode that cancels
- * part of the others' motion there. */
+ * part of the others' motion there. A body that steps in eigen-blocks: q'' is linear in the
+ * change of its stepping state z (fixed X), so the sums run in z (a_p from its rows of Phi_p
+ * q', sum_t a_pd dz / dt per point and direction) and map to q'' once at the end; only the
+ * peaks need q per sample, in one product per chunk. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -29,13 +32,20 @@ frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, fr
   ms->t_prev = NAN;
   if (!ms->phi || !ms->num || !ms->q_peak || !ms->qd_prev || !ms->a)
     return fr_error_set(err, FR_ERR_NOMEM, "modal participation: out of memory");
-  size_t n2 = 2 * ms->nq, ne = fb_modal_body_eigen_size(b);
-  ms->blocks = ne > 0;
+  size_t n2 = 2 * ms->nq, ne = fb_modal_body_eigen_size(b), n3 = 3 * ms->np;
+  ms->blocks = ne > 0, ms->ne = ne;
   if (ms->blocks) {
     ms->zbuf = malloc(FR_MODES_CHUNK * ne * sizeof *ms->zbuf);
     ms->xbuf = malloc(FR_MODES_CHUNK * n2 * sizeof *ms->xbuf);
     ms->tbuf = malloc(FR_MODES_CHUNK * sizeof *ms->tbuf);
-    if (!ms->zbuf || !ms->xbuf || !ms->tbuf)
+    ms->prow = calloc(n3 * ms->nq + 1, sizeof *ms->prow);
+    ms->pv = calloc(n3 * ne + 1, sizeof *ms->pv);
+    ms->msum = calloc(n3 * ne + 1, sizeof *ms->msum);
+    ms->zprev = calloc(ne, sizeof *ms->zprev);
+    ms->pprev = calloc(n3 + 1, sizeof *ms->pprev);
+    ms->wv = calloc(ne, sizeof *ms->wv);
+    if (!ms->zbuf || !ms->xbuf || !ms->tbuf || !ms->prow || !ms->pv || !ms->msum || !ms->zprev ||
+        !ms->pprev || !ms->wv)
       return fr_error_set(err, FR_ERR_NOMEM, "modal participation: out of memory");
   }
   const int *ids = v->model->body.point;
@@ -46,6 +56,9 @@ frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, fr
         ms->phi[(p * ms->nq + k) * 3 + (size_t)d] =
             fb_modal_phi(m, fb_modal_body_mode(b, k), (size_t)node, d);
   }
+  for (size_t r = 0; ms->blocks && r < n3; r++) /* Phi_p's rows (p, d) */
+    for (size_t k = 0; k < ms->nq; k++)
+      ms->prow[r * ms->nq + k] = ms->phi[((r / 3) * ms->nq + k) * 3 + r % 3];
   return FR_OK;
 }
 
@@ -73,13 +86,52 @@ static void fr_modes_take(frModeStats *ms, const double *q, const double *qd, do
   }
 }
 
-/* The kept samples' [q; q'] (one product), taken in their order. */
+/* A kept sample after another (z, its pv z in pz, q): the peaks, a_p = pv dz / dt, |a_p|^2,
+ * and a_pd dz / dt into msum. */
+static void fr_modes_take_z(frModeStats *ms, const double *z, const double *pz, const double *q,
+                            double t) {
+  size_t ne = ms->ne, n3 = 3 * ms->np;
+  double dt = t - ms->t_prev, *w = ms->wv;
+  for (size_t k = 0; k < ms->nq; k++)
+    ms->q_peak[k] = fmax(ms->q_peak[k], fabs(q[k]));
+  for (size_t c = 0; c < ne; c++)
+    w[c] = (z[c] - ms->zprev[c]) / dt;
+  for (size_t r = 0; r < n3; r++) {
+    double a = (pz[r] - ms->pprev[r]) / dt, *mr = ms->msum + r * ne;
+    ms->den[r / 3] += a * a;
+    for (size_t c = 0; c < ne; c++)
+      mr[c] += a * w[c];
+  }
+  ms->t_prev = t;
+}
+
+/* The kept samples in their order: their q in one product; each after a kept one from the
+ * change of z, else (the first, or after one read from q, q') from its q' (z's product). */
 static void fr_modes_flush(frModeStats *ms, const fbModalBody *b) {
-  size_t nq = ms->nq, n2 = 2 * nq;
+  size_t nq = ms->nq, ne = ms->ne, n3 = 3 * ms->np;
   if (!ms->nbuf) return;
-  fb_modal_body_eigen_states(b, ms->zbuf, ms->nbuf, ms->xbuf);
-  for (size_t i = 0; i < ms->nbuf; i++)
-    fr_modes_take(ms, ms->xbuf + i * n2, ms->xbuf + i * n2 + nq, ms->tbuf[i]);
+  if (!ms->pv_ok) fb_modal_body_eigen_rows(b, ms->prow, n3, 1, ms->pv);
+  ms->pv_ok = 1;
+  fb_modal_body_eigen_q(b, ms->zbuf, ms->nbuf, ms->xbuf);
+  double *x = ms->xbuf + FR_MODES_CHUNK * nq, pz[3 * FR_POINT_MAX];
+  for (size_t i = 0; i < ms->nbuf; i++) {
+    const double *z = ms->zbuf + i * ne, *q = ms->xbuf + i * nq;
+    for (size_t r = 0; r < n3; r++) {
+      double s = 0.0;
+      for (size_t c = 0; c < ne; c++)
+        s += ms->pv[r * ne + c] * z[c];
+      pz[r] = s;
+    }
+    if (ms->zprev_ok) {
+      fr_modes_take_z(ms, z, pz, q, ms->tbuf[i]);
+    } else {
+      fb_modal_body_eigen_states(b, z, 1, x);
+      fr_modes_take(ms, q, x + nq, ms->tbuf[i]);
+    }
+    memcpy(ms->zprev, z, ne * sizeof *z);
+    memcpy(ms->pprev, pz, n3 * sizeof *pz);
+    ms->zprev_ok = 1;
+  }
   ms->nbuf = 0;
 }
 
@@ -93,6 +145,12 @@ void fr_modes_sample(frModeStats *ms, const frVehicle *v, double t) {
     return;
   }
   fr_modes_flush(ms, b); /* the samples in their order; this one's state is in q, q' */
+  if (ms->zprev_ok) {    /* the last kept sample's q' */
+    double *x = ms->xbuf + FR_MODES_CHUNK * ms->nq;
+    fb_modal_body_eigen_states(b, ms->zprev, 1, x);
+    memcpy(ms->qd_prev, x + ms->nq, ms->nq * sizeof *x);
+    ms->zprev_ok = 0;
+  }
   fr_modes_take(ms, fb_modal_body_q(b), fb_modal_body_qdot(b), t);
 }
 
@@ -101,6 +159,18 @@ frStatus fr_modes_results(frModeStats *ms, const fbModal *m, const frVehicle *v,
   const fbModalBody *b = fr_vehicle_flex_body(v);
   if (!b) return FR_OK;
   fr_modes_flush(ms, b);
+  if (ms->blocks && ms->pv_ok) { /* the shares' sums: q'' of msum's rows */
+    size_t nq = ms->nq, n3 = 3 * ms->np;
+    double *x = malloc((n3 ? n3 : 1) * 2 * nq * sizeof *x);
+    if (!x) return fr_error_set(err, FR_ERR_NOMEM, "modal participation: out of memory");
+    fb_modal_body_eigen_states(b, ms->msum, n3, x);
+    for (size_t r = 0; r < n3; r++)
+      for (size_t k = 0; k < nq; k++)
+        ms->num[(r / 3) * nq + k] +=
+            ms->phi[((r / 3) * nq + k) * 3 + r % 3] * x[r * 2 * nq + nq + k];
+    free(x);
+    memset(ms->msum, 0, n3 * ms->ne * sizeof *ms->msum); /* taken into num */
+  }
   res->flexible = 1;
   res->rigid_coupling = m->rigid_coupling / sqrt(m->mass.mass);
   res->mode = calloc(ms->nq ? ms->nq : 1, sizeof *res->mode);
@@ -150,5 +220,6 @@ frStatus fr_modes_ipi(const fbModal *m, const frVehicleModel *vm, frRunResults *
 void fr_modes_free(frModeStats *ms) {
   free(ms->phi), free(ms->num), free(ms->q_peak), free(ms->qd_prev), free(ms->a);
   free(ms->zbuf), free(ms->xbuf), free(ms->tbuf);
+  free(ms->prow), free(ms->pv), free(ms->msum), free(ms->zprev), free(ms->pprev), free(ms->wv);
   memset(ms, 0, sizeof *ms);
 }

@@ -183,6 +183,12 @@ void fb_modal_body_eigen_states(const fbModalBody *b, const double *z, size_t n,
  * states of x = X z, X fixed while the step h is), 0 where the body steps otherwise; and the
  * eigen-coordinates stepped (ns: 2 nq where no block is condensed). */
 size_t fb_modal_body_eigen_size(const fbModalBody *b);
+/* The q rows alone of fb_modal_body_eigen_states (n states z into q: n x nq); and the rows of
+ * X that give C q (rate 0) or C q' (rate 1) from z, C (nr x nq) into out (nr x
+ * fb_modal_body_eigen_size): a host's linear combinations of q or q' straight from z. */
+void fb_modal_body_eigen_q(const fbModalBody *b, const double *z, size_t n, double *q);
+void fb_modal_body_eigen_rows(const fbModalBody *b, const double *c, size_t nr, int rate,
+                              double *out);
 size_t fb_modal_body_eigen_stepped(const fbModalBody *b);
 /* CVODE internal steps taken so far (0 for the exact method). */
 long fb_modal_body_cvode_steps(const fbModalBody *b);
