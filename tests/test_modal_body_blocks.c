@@ -372,9 +372,9 @@ static double cdiff(const double *x, const double *y, int n) {
 
 /* Static condensation (step_cutoff_hz): the coupled blocks above 1 kHz (the residual modes,
  * 0.6-6 kHz on stiff mounts, most of them critically damped) quasi-static. Driven at a mount,
- * the transfer to every mount's force and the inertance at the mount and the output points
- * from 2 to 100 Hz within 1 % of the full body's (0.5 % at 100 Hz for this body; an error
- * that grows as f / f_c). */
+ * the transfer to every mount's force and the inertance (from q'') at the mount and the output
+ * points from 2 to 100 Hz within 1 % of the full body's (about 1e-6 for this body, whose
+ * residual modes carry little of the mounts' static flexibility). */
 static void test_blocks_condense(void **state) {
   (void)state;
   static const double freq[] = {2.0, 10.0, 25.0, 50.0, 100.0};

@@ -642,6 +642,22 @@ void fb_modal_body_eigen_rows(const fbModalBody *b, const double *c, size_t nr, 
               k->X + (rate ? nq * ne : 0), (int)ne, 0.0, out, (int)ne);
 }
 
+void fb_modal_body_eigen_dot(const fbModalBody *b, const double *R, size_t nr, const double *z,
+                             size_t n, double *out) {
+  size_t ne = fb_modal_body_eigen_size(b);
+  if (ne && nr && n)
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)n, (int)nr, (int)ne, 1.0, z, (int)ne,
+                R, (int)ne, 0.0, out, (int)nr);
+}
+
+void fb_modal_body_eigen_accumulate(const fbModalBody *b, const double *A, size_t nr,
+                                    const double *W, size_t n, double *acc) {
+  size_t ne = fb_modal_body_eigen_size(b);
+  if (ne && nr && n)
+    cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)nr, (int)ne, (int)n, 1.0, A, (int)nr,
+                W, (int)ne, 1.0, acc, (int)ne);
+}
+
 size_t fb_modal_body_eigen_size(const fbModalBody *b) {
   return b->blk ? b->blk->ns + b->blk->m : 0;
 }

@@ -162,10 +162,11 @@ typedef struct frModeStats {
      shares' sums from sum_t a_pd dz / dt (msum), mapped to q'' once at the end */
   int blocks; /* 1: the body steps in eigen-blocks (else q, q' read per sample) */
   double *zbuf, *xbuf, *tbuf;
-  size_t nbuf, ne;            /* samples kept, values of a z */
-  double *prow, *pv, *msum;   /* Phi_p rows (3 np x nq), pv and msum (3 np x ne) */
-  double *zprev, *pprev, *wv; /* the last sample's z and pv z, work (ne) */
-  int pv_ok, zprev_ok;        /* pv made; zprev holds the last sample (its q' not kept) */
+  size_t nbuf, ne;          /* samples kept, values of a z */
+  double *prow, *pv, *msum; /* Phi_p rows (3 np x nq), pv and msum (3 np x ne) */
+  double *zprev, *pprev;    /* the last sample's z and pv z */
+  double *wv, *pbuf, *abuf; /* per chunk: dz / dt (ne), pv z and a_p (3 np) per sample */
+  int pv_ok, zprev_ok;      /* pv made; zprev holds the last sample (its q' not kept) */
 } frModeStats;
 frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, frError *err);
 void fr_modes_sample(frModeStats *ms, const frVehicle *v, double t);

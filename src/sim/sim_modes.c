@@ -43,9 +43,11 @@ frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, fr
     ms->msum = calloc(n3 * ne + 1, sizeof *ms->msum);
     ms->zprev = calloc(ne, sizeof *ms->zprev);
     ms->pprev = calloc(n3 + 1, sizeof *ms->pprev);
-    ms->wv = calloc(ne, sizeof *ms->wv);
+    ms->wv = calloc(FR_MODES_CHUNK * ne, sizeof *ms->wv);
+    ms->pbuf = calloc(FR_MODES_CHUNK * n3 + 1, sizeof *ms->pbuf);
+    ms->abuf = calloc(FR_MODES_CHUNK * n3 + 1, sizeof *ms->abuf);
     if (!ms->zbuf || !ms->xbuf || !ms->tbuf || !ms->prow || !ms->pv || !ms->msum || !ms->zprev ||
-        !ms->pprev || !ms->wv)
+        !ms->pprev || !ms->wv || !ms->pbuf || !ms->abuf)
       return fr_error_set(err, FR_ERR_NOMEM, "modal participation: out of memory");
   }
   const int *ids = v->model->body.point;
@@ -86,45 +88,41 @@ static void fr_modes_take(frModeStats *ms, const double *q, const double *qd, do
   }
 }
 
-/* A kept sample after another (z, its pv z in pz, q): the peaks, a_p = pv dz / dt, |a_p|^2,
- * and a_pd dz / dt into msum. */
-static void fr_modes_take_z(frModeStats *ms, const double *z, const double *pz, const double *q,
-                            double t) {
+/* Kept sample i after another (z, its pv z in pz, q): the peaks, |a_p|^2; a_p = pv dz / dt and
+ * dz / dt into row i of abuf and wv (their product into msum after the chunk). */
+static void fr_modes_take_z(frModeStats *ms, size_t i, const double *z, const double *pz,
+                            const double *q, double t) {
   size_t ne = ms->ne, n3 = 3 * ms->np;
-  double dt = t - ms->t_prev, *w = ms->wv;
+  double dt = t - ms->t_prev, *w = ms->wv + i * ne, *a = ms->abuf + i * n3;
   for (size_t k = 0; k < ms->nq; k++)
     ms->q_peak[k] = fmax(ms->q_peak[k], fabs(q[k]));
   for (size_t c = 0; c < ne; c++)
     w[c] = (z[c] - ms->zprev[c]) / dt;
   for (size_t r = 0; r < n3; r++) {
-    double a = (pz[r] - ms->pprev[r]) / dt, *mr = ms->msum + r * ne;
-    ms->den[r / 3] += a * a;
-    for (size_t c = 0; c < ne; c++)
-      mr[c] += a * w[c];
+    a[r] = (pz[r] - ms->pprev[r]) / dt;
+    ms->den[r / 3] += a[r] * a[r];
   }
   ms->t_prev = t;
 }
 
-/* The kept samples in their order: their q in one product; each after a kept one from the
- * change of z, else (the first, or after one read from q, q') from its q' (z's product). */
+/* The kept samples in their order: their q and pv z in one product each; each after a kept one
+ * from the change of z, else (the first, or after one read from q, q') from its q' (z's
+ * product). */
 static void fr_modes_flush(frModeStats *ms, const fbModalBody *b) {
-  size_t nq = ms->nq, ne = ms->ne, n3 = 3 * ms->np;
-  if (!ms->nbuf) return;
+  size_t nq = ms->nq, ne = ms->ne, n3 = 3 * ms->np, nb = ms->nbuf;
+  if (!nb) return;
   if (!ms->pv_ok) fb_modal_body_eigen_rows(b, ms->prow, n3, 1, ms->pv);
   ms->pv_ok = 1;
-  fb_modal_body_eigen_q(b, ms->zbuf, ms->nbuf, ms->xbuf);
-  double *x = ms->xbuf + FR_MODES_CHUNK * nq, pz[3 * FR_POINT_MAX];
-  for (size_t i = 0; i < ms->nbuf; i++) {
-    const double *z = ms->zbuf + i * ne, *q = ms->xbuf + i * nq;
-    for (size_t r = 0; r < n3; r++) {
-      double s = 0.0;
-      for (size_t c = 0; c < ne; c++)
-        s += ms->pv[r * ne + c] * z[c];
-      pz[r] = s;
-    }
+  fb_modal_body_eigen_q(b, ms->zbuf, nb, ms->xbuf);
+  fb_modal_body_eigen_dot(b, ms->pv, n3, ms->zbuf, nb, ms->pbuf);
+  double *x = ms->xbuf + FR_MODES_CHUNK * nq;
+  for (size_t i = 0; i < nb; i++) {
+    const double *z = ms->zbuf + i * ne, *q = ms->xbuf + i * nq, *pz = ms->pbuf + i * n3;
     if (ms->zprev_ok) {
-      fr_modes_take_z(ms, z, pz, q, ms->tbuf[i]);
-    } else {
+      fr_modes_take_z(ms, i, z, pz, q, ms->tbuf[i]);
+    } else { /* no sums from this one */
+      memset(ms->wv + i * ne, 0, ne * sizeof *x);
+      memset(ms->abuf + i * n3, 0, n3 * sizeof *x);
       fb_modal_body_eigen_states(b, z, 1, x);
       fr_modes_take(ms, q, x + nq, ms->tbuf[i]);
     }
@@ -132,6 +130,7 @@ static void fr_modes_flush(frModeStats *ms, const fbModalBody *b) {
     memcpy(ms->pprev, pz, n3 * sizeof *pz);
     ms->zprev_ok = 1;
   }
+  fb_modal_body_eigen_accumulate(b, ms->abuf, n3, ms->wv, nb, ms->msum);
   ms->nbuf = 0;
 }
 
@@ -221,5 +220,6 @@ void fr_modes_free(frModeStats *ms) {
   free(ms->phi), free(ms->num), free(ms->q_peak), free(ms->qd_prev), free(ms->a);
   free(ms->zbuf), free(ms->xbuf), free(ms->tbuf);
   free(ms->prow), free(ms->pv), free(ms->msum), free(ms->zprev), free(ms->pprev), free(ms->wv);
+  free(ms->pbuf), free(ms->abuf);
   memset(ms, 0, sizeof *ms);
 }

@@ -84,10 +84,11 @@ typedef struct fbModalBodyOptions {
                             (0: 1e8) */
   double step_cutoff_hz; /* the eigen-coordinate step: the blocks whose eigenvalues all
                             exceed 2 pi step_cutoff_hz in magnitude are not stepped but take
-                            their quasi-static response -T_blk^-1 Bz_blk u to the inputs (static
-                            condensation: exact at zero frequency, the block's inertia lost,
-                            an error of order (f / f_blk) in its share at frequency f); 0
-                            (default): every block stepped */
+                            their quasi-static response -T_blk^-1 Bz_blk u to the inputs, with
+                            its rate from the other ends' velocity (static condensation: exact
+                            at zero frequency, the block's inertia lost, an error of order
+                            f / f_blk in its share at frequency f); 0 (default): every block
+                            stepped */
 } fbModalBodyOptions;
 
 /* Defaults: every normal mode (nmodes = SIZE_MAX), residual modes on, no rigid modes, the
@@ -189,6 +190,13 @@ size_t fb_modal_body_eigen_size(const fbModalBody *b);
 void fb_modal_body_eigen_q(const fbModalBody *b, const double *z, size_t n, double *q);
 void fb_modal_body_eigen_rows(const fbModalBody *b, const double *c, size_t nr, int rate,
                               double *out);
+/* A host's sums over many states z (rows of fb_modal_body_eigen_size values), as products:
+ * out (n x nr) = z (n x ne) R^T for rows R (nr x ne, e.g. from fb_modal_body_eigen_rows), and
+ * acc (nr x ne) += A^T W (A: n x nr, W: n x ne). */
+void fb_modal_body_eigen_dot(const fbModalBody *b, const double *R, size_t nr, const double *z,
+                             size_t n, double *out);
+void fb_modal_body_eigen_accumulate(const fbModalBody *b, const double *A, size_t nr,
+                                    const double *W, size_t n, double *acc);
 size_t fb_modal_body_eigen_stepped(const fbModalBody *b);
 /* CVODE internal steps taken so far (0 for the exact method). */
 long fb_modal_body_cvode_steps(const fbModalBody *b);
