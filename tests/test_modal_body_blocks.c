@@ -396,6 +396,16 @@ static void test_blocks_condense(void **state) {
     assert_true(ew < 0.01 && ea < 0.01);
   }
   fb_modal_body_free(full), fb_modal_body_free(cond);
+  /* a cutoff below 0 or not finite: refused, naming the option */
+  fbModalBodyOptions o = fb_modal_body_options_default();
+  fbModalBody *bad = NULL;
+  fbError err;
+  o.on_demand = 1, o.step_cutoff_hz = -1.0;
+  assert_int_equal(fb_modal_body_make(m, &o, &bad, &err), FB_ERR_INPUT);
+  assert_null(bad);
+  assert_non_null(strstr(err.msg, "step_cutoff_hz"));
+  o.step_cutoff_hz = NAN;
+  assert_int_equal(fb_modal_body_make(m, &o, &bad, &err), FB_ERR_INPUT);
   fb_modal_free(m);
 }
 

@@ -156,7 +156,7 @@ static void test_condense_comfort(void **state) {
       const frChannelMetrics *x = &c->point[p].axis[d], *y = &f->point[p].axis[d];
       double ea = x->a_w / y->a_w - 1, ev = x->vdv / y->vdv - 1;
       print_message("%-12s %c a_w %.5f (%+.3f %%) VDV %.5f (%+.3f %%)\n", f->point[p].name,
-                    "xyz"[d], y->a_w, 100 * ea, y->vdv, 100 * ev);
+                    "xyz"[d], y -> a_w, 100 * ea, y -> vdv, 100 * ev);
       assert_true(fabs(ea) < 0.005 && fabs(ev) < 0.005);
     }
   }
