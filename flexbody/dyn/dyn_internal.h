@@ -10,18 +10,24 @@
 typedef struct fbModalBodyCvode fbModalBodyCvode;
 
 /* The exact step in the coupled system's eigen-coordinates (modal_body_blocks.c): x = S z,
- * S^-1 A S = T block diagonal, xi = z - Z1 u the stepping state. */
+ * S^-1 A S = T block diagonal, xi = z - Z1 u the stepping state of the blocks stepped (the
+ * first nstep, ns coordinates), the others (eigenvalues above the cutoff) at their
+ * quasi-static response z = Zs u. */
 typedef struct fbModalBodyBlocks {
   size_t m;                  /* inputs u: r, v (6 natt each), the load points' loads (6 nlpt) */
   size_t nblk, kmax, *n;     /* blocks, the largest, their sizes (nblk) */
+  size_t nstep, ns;          /* the blocks stepped (the first nstep) and their coordinates */
+  double cutoff;             /* blocks whose eigenvalues all exceed it are condensed [rad/s] */
   double cond, resid;        /* condition number of S, off-block residual of S^-1 A S */
   double *S, *S_lu;          /* the basis (2 nq x 2 nq) and its LU (of S^T, column-major) */
   lapack_int *piv;           /* its pivots (2 nq) */
   double *T, *F;             /* the blocks of T and of exp(T h), packed */
-  double *Bz, *D, *Z1;       /* S^-1 [0; B], (F G1 + G0 - G1) Bz, G1 Bz (2 nq x m each) */
-  double *X, *Y;             /* [S, S Z1] (2 nq x (2 nq + m)), its point rows (as y) */
-  double *xu, *xu0;          /* [xi, u1] now, [xi0, u0] at the last step's start (2 nq + m) */
-  double *u, *xn, *y;        /* work: inputs (2 m), new xi (2 nq); the motion Y [xi, u1]
+  double *Bz, *D, *Z1;       /* S^-1 [0; B] (2 nq x m); (F G1 + G0 - G1) Bz, G1 Bz (ns x m) */
+  double *Zs;                /* the condensed blocks' -T_c^-1 Bz_c ((2 nq - ns) x m) */
+  double *X, *Y;             /* [S_s, S_s Z1 + S_c Zs] (2 nq x (ns + m); S_s, S_c the columns
+                                of S stepped and condensed), its point rows (as y) */
+  double *xu, *xu0;          /* [xi, u1] now, [xi0, u0] at the last step's start (ns + m) */
+  double *u, *xn, *y;        /* work: inputs (2 m), new xi (ns); the motion Y [xi, u1]
                                 (the attachments' disp, vel: 12 natt; then the outputs'
                                 translations, disp, vel: 6 nout) */
   int pts;                   /* 1: the outputs' rows of y are current */
@@ -110,7 +116,7 @@ fbStatus fb_modal_body_exact_step(fbModalBody *b, double t, double h, const fbMo
  * not: the dense H step then); freed; a step (FB_OK, FB_ERR_INPUT or FB_ERR_NUMERIC); q, q'
  * from xi, or (start) the last step's start from xi0 (FB_STALE_X, X0); xi from q, q' at the
  * next step. */
-fbStatus fb_modal_body_blocks_make(fbModalBody *b, double cond_max, fbError *err);
+fbStatus fb_modal_body_blocks_make(fbModalBody *b, double cond_max, double cutoff_hz, fbError *err);
 void fb_modal_body_blocks_free(fbModalBodyBlocks *k);
 fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbModalBodyInput *in,
                                    fbError *err);
@@ -120,6 +126,12 @@ fbStatus fb_modal_body_blocks_prepare(fbModalBody *b, double h, fbError *err);
 void fb_modal_body_blocks_y(const fbModalBody *b, double *y);
 /* The outputs' rows of y, if not current (the outputs' motion is a cache of xi). */
 void fb_modal_body_blocks_points(const fbModalBody *b);
+/* A condensed body's q'' (nq), the rate of its q': the stepped blocks' S_s z_s' (z_s' = T_s
+ * z_s + Bz_s u1), the condensed ones' the rate of their quasi-static q'_c = S_c,q' Zs u +
+ * S_c,q Zs [v, 0, 0], the inputs' rates from their change over the last step (their own
+ * equation of motion does not hold for it to first order in f / f_blk): 1, or 0 (q''
+ * untouched) where no block is condensed or xi is not set. */
+int fb_modal_body_blocks_qdd(const fbModalBody *b, double *qdd);
 /* The last step's loads (6 npt) at its start and end, NULL where it had none. */
 const double *fb_modal_body_load0(const fbModalBody *b);
 const double *fb_modal_body_load1(const fbModalBody *b);
