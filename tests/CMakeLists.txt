@@ -376,6 +376,7 @@ foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 
            sim_monitor sim_contact sim_tire sim_suspension sim_settle sim_step_stability)
   fr_add_test(test_${_t} test_${_t}.c)
 endforeach()
+fr_add_test(test_vehicle_forces_idempotent test_vehicle_forces_idempotent.c)
 find_package(Threads REQUIRED)
 target_link_libraries(test_sim_run PRIVATE PkgConfig::JANSSON Threads::Threads)
 # test_sim_run compares runs in threads with runs of the command line

@@ -51,6 +51,7 @@ static void test_free_fall(void **state) {
     dBodySetRotation(bodies[k], R);
   }
   for (int i = 0; i <= 20; i++) {
+    fr_vehicle_mirror(v); /* the recorder reads the data's mirror of the bodies */
     if (i % 2 == 0) fr_recorder_sample(&r, v, i * 2.5e-4, 0, 0, 0);
     dWorldStep(w, 2.5e-4);
   }

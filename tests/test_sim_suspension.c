@@ -98,6 +98,7 @@ static void fr_bush_case(frBushFix *f, const double d[3], const double n[3], dou
   fr_mul(Rb, r, rw);
   dBodySetPosition(b, pb[0] + d[0] - rw[0], pb[1] + d[1] - rw[1], pb[2] + d[2] - rw[2]);
   dBodySetLinearVel(b, vrel[0], vrel[1], vrel[2]);
+  fr_vehicle_mirror(f->v); /* the force elements read the data's mirror of the bodies */
   memset(f->v->d.force, 0, sizeof f->v->d.force);
   fr_bushing_apply(f->v, pb, vb, f->k, r, (const double(*)[3])f->R, &f->bm, NULL, w);
   /* displacement, rotation (sin a n) and velocity in the chassis frame, then the bushing's */

@@ -1,8 +1,9 @@
 /* Tests of src/sim_tire.c: the tire stage's bookkeeping on the built sedan standing on a flat
  * road at its design position: the knuckle's buffer force is the tire force, its torque about
  * the knuckle's centre of mass the force's moment at the wheel centre plus the tire's moment
- * without its spin part; a drive torque T turns the wheel by h T / I_spin more and puts -T
- * about the spin axis on the chassis; h = 0 leaves spin and relaxation as they are. */
+ * without its spin part; a drive torque T turns the wheel by h T / I_spin more over the step
+ * (the look-ahead the integrate stage commits) and puts -T about the spin axis on the
+ * chassis; at any h the stage leaves spin and relaxation as they are. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -23,9 +24,9 @@ static void fr_tire_fix(frSedanFix *f) {
 }
 
 /* Clear the buffer, then road contact and tires over h. */
-static void fr_tire_eval(frSedanFix *f, double h) {
+static void fr_tire_stages(frSedanFix *f, double h) {
   frStepArgs a = {f->road, 0.0, h};
-  assert_int_equal(fr_stages_run(f->v, FR_STAGE_CLEAR, FR_STAGE_CLEAR, &a, NULL), FR_OK);
+  assert_int_equal(fr_stages_run(f->v, FR_STAGE_CLEAR, FR_STAGE_CONTROL, &a, NULL), FR_OK);
   assert_int_equal(fr_stage_contact(f->v, &a, NULL), FR_OK);
   assert_int_equal(fr_stage_tire(f->v, &a, NULL), FR_OK);
 }
@@ -35,7 +36,7 @@ static void test_tire_wrench(void **state) {
   frSedanFix f;
   fr_tire_fix(&f);
   frVehicle *v = f.v;
-  fr_tire_eval(&f, 0.0);
+  fr_tire_stages(&f, 0.0);
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     const frCornerData *d = &v->d.c[i];
     const frWrench *w = &v->d.force[fr_body_index(i, FR_ROLE_KNUCKLE)];
@@ -65,27 +66,26 @@ static void test_drive_torque(void **state) {
   for (int i = 0; i < FR_CORNER_COUNT; i++)
     saved[i][0] = v->d.c[i].spin_rate, saved[i][1] = v->d.c[i].tire.ux,
     saved[i][2] = v->d.c[i].tire.uy;
-  /* h = 0: nothing advances */
-  fr_tire_eval(&f, 0.0);
-  for (int i = 0; i < FR_CORNER_COUNT; i++) {
-    fr_assert_near(v->d.c[i].spin_rate, saved[i][0], 0);
-    fr_assert_near(v->d.c[i].tire.ux, saved[i][1], 0);
-    fr_assert_near(v->d.c[i].tire.uy, saved[i][2], 0);
+  /* no h moves the states: the spin and relaxation over h are the look-ahead */
+  for (int n = 0; n < 2; n++) {
+    fr_tire_stages(&f, n ? h : 0.0);
+    for (int i = 0; i < FR_CORNER_COUNT; i++) {
+      fr_assert_near(v->d.c[i].spin_rate, saved[i][0], 0);
+      fr_assert_near(v->d.c[i].tire.ux, saved[i][1], 0);
+      fr_assert_near(v->d.c[i].tire.uy, saved[i][2], 0);
+    }
   }
-  fr_tire_eval(&f, h);
-  double free_spin = v->d.c[2].spin_rate;
-  for (int i = 0; i < FR_CORNER_COUNT; i++) /* back to the start */
-    v->d.c[i].spin_rate = saved[i][0], v->d.c[i].tire.ux = saved[i][1],
-    v->d.c[i].tire.uy = saved[i][2];
+  assert_true(v->d.c[2].next.tire.ux != saved[2][1]); /* over h the relaxation moves */
+  double free_spin = v->d.c[2].next.spin_rate;
   assert_int_equal(fr_vehicle_set_drive_torque(v, 2, T), FR_OK);
   assert_int_equal(fr_vehicle_set_drive_torque(v, 4, T), FR_ERR_USAGE);
   assert_int_equal(fr_vehicle_set_drive_torque(v, -1, T), FR_ERR_USAGE);
   assert_null(fr_vehicle_corner_out(v, 4));
-  fr_tire_eval(&f, h);
+  fr_tire_stages(&f, h);
   double I = f.m->corner[2].wheel.inertia[1];
   printf("  spin change by the drive torque %.6g rad/s, h T / I = %.6g rad/s\n",
-         v->d.c[2].spin_rate - free_spin, h * T / I);
-  fr_assert_near(v->d.c[2].spin_rate - free_spin, h * T / I, 1e-9 * h * T / I);
+         v->d.c[2].next.spin_rate - free_spin, h * T / I);
+  fr_assert_near(v->d.c[2].next.spin_rate - free_spin, h * T / I, 1e-9 * h * T / I);
   double s[3];
   fr_wheel_axis_left(v, 2, s);
   for (int k = 0; k < 3; k++)

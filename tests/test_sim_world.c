@@ -24,17 +24,22 @@ static void test_divergence_named(void **state) {
   dWorldID w = dWorldCreate();
   frVehicle *v = NULL;
   assert_int_equal(fr_vehicle_build(m, w, NULL, &v, &err), FR_OK);
-  frStatus st0 = fr_stage_world(v, &(frStepArgs){NULL, 1.25, 2.5e-4}, &err);
+  frStatus st0 =
+      fr_stages_run(v, FR_STAGE_WORLD, FR_STAGE_INTEGRATE, &(frStepArgs){NULL, 1.25, 2.5e-4}, &err);
   if (st0 != FR_OK) printf("  %s\n", err.msg);
   assert_int_equal(st0, FR_OK);
   dBodySetLinearVel(fr_corner_body(v, 3, FR_ROLE_ROD), 0, 0, 1e8); /* a kick on the lightest body */
-  assert_int_equal(fr_stage_world(v, &(frStepArgs){NULL, 1.5, 2.5e-4}, &err), FR_ERR_DIVERGED);
+  assert_int_equal(
+      fr_stages_run(v, FR_STAGE_WORLD, FR_STAGE_INTEGRATE, &(frStepArgs){NULL, 1.5, 2.5e-4}, &err),
+      FR_ERR_DIVERGED);
   printf("  %s\n", err.msg);
   assert_non_null(strstr(err.msg, "RR strut rod diverged at t = 1.500000 s"));
   fr_vehicle_destroy(v);
   assert_int_equal(fr_vehicle_build(m, w, NULL, &v, &err), FR_OK);
   v->d.c[1].spin_rate = NAN;
-  assert_int_equal(fr_stage_world(v, &(frStepArgs){NULL, 2.0, 2.5e-4}, &err), FR_ERR_DIVERGED);
+  assert_int_equal(
+      fr_stages_run(v, FR_STAGE_WORLD, FR_STAGE_INTEGRATE, &(frStepArgs){NULL, 2.0, 2.5e-4}, &err),
+      FR_ERR_DIVERGED);
   assert_non_null(strstr(err.msg, "FR wheel spin"));
   fr_vehicle_destroy(v);
   dWorldDestroy(w);

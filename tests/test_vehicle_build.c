@@ -120,6 +120,7 @@ static void test_free_bearing(void **state) {
   dBodySetAngularVel(fr_corner_body(v, 0, FR_ROLE_KNUCKLE), w * s[0], w * s[1], w * s[2]);
   dBodySetLinearVel(fr_corner_body(v, 0, FR_ROLE_KNUCKLE), -w * (s[1] * r[2] - s[2] * r[1]),
                     -w * (s[2] * r[0] - s[0] * r[2]), -w * (s[0] * r[1] - s[1] * r[0]));
+  fr_vehicle_mirror(v); /* the stages read the data's mirror of the bodies */
   v->d.c[0].spin_rate = 0.0;
   v->d.c[0].tire.ux = v->d.c[0].tire.uy = 0.0;
   double vwc[3];

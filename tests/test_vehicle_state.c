@@ -207,7 +207,7 @@ static void test_state_size(void **state) {
   dWorldID w;
   frVehicle *v = fr_fresh(&c, &w);
   size_t n = fr_vehicle_state_size(v);
-  assert_int_equal(n, FR_BODY_COUNT * 13 + FR_CORNER_COUNT * (3 + 2 + 18) + 9 + 9);
+  assert_int_equal(n, FR_BODY_COUNT * 13 + FR_CORNER_COUNT * (3 + 2 + 1) + 9 + 9);
   /* a save of a fresh vehicle restored into another leaves it as built */
   double *a = malloc(n * sizeof *a), *b = malloc(n * sizeof *b);
   fr_vehicle_state_save(v, a);

@@ -38,15 +38,15 @@ static int fr_driven_count(const frVehicle *v) {
 }
 
 /* The driven wheels' mean rolling speed: spin rate times the loaded radius (the wheel
- * centre's height over the effective road), what a speedometer on the transmission output
- * reads. */
+ * centre's height over the last step's effective road), what a speedometer on the
+ * transmission output reads. */
 static double fr_driver_wheel_speed(const frVehicle *v, int nd) {
   double s = 0.0;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     if (!v->model->corner[i].driven) continue;
     double p[3];
     fr_wheel_centre(v, i, p, NULL);
-    s += v->d.c[i].spin_rate * (p[2] - v->d.c[i].out.road_height);
+    s += v->d.c[i].spin_rate * (p[2] - v->d.c[i].road_last);
   }
   return s / nd;
 }
@@ -80,29 +80,41 @@ void fr_driver_start(frVehicle *v, double speed, double t_shift, double kp, doub
   fr_vehicle_set_control(v, fr_driver_control, NULL);
 }
 
+/* The driver's step on a copy of its states (the look-ahead, v->d.drive_next), its torque
+ * as the step's drive torques: the states move only with fr_driver_commit. */
 frStatus fr_driver_control(frVehicle *v, double t, double h, void *user, frError *err) {
   (void)user, (void)err;
-  frDriver *d = &v->d.drive;
-  if (!d->on) return FR_OK;
+  if (!v->d.drive.on) return FR_OK;
+  frDriver n = v->d.drive;
   int nd = fr_driven_count(v);
   /* the world frame moves with the vehicle at the target speed; the road passes under it */
-  fr_vehicle_set_ground(v, d->v_ref, d->v_ref * (t + d->t_shift));
+  fr_vehicle_set_ground(v, n.v_ref, n.v_ref * (t + n.t_shift));
   /* PI speed control on the body's speed, its proportional part moved onto the driven
      wheels' rolling speed above FR_DRIVE_SPLIT_HZ: there the drive torque acts where it is
      measured and only damps the wheel spin. On the body's speed alone, a stiff proportional
      part reaches the body only through the tires and the lower-arm bushings and drives the
      wheels' fore-aft mode on those bushings unstable (at any step). Below it the body's
      speed holds, so the drive slip leaves the equilibrium at speed as it is. */
-  double v_body = dBodyGetLinearVel(v->body[FR_BODY_CHASSIS])[0] + d->v_ref;
-  double T = fr_driver_update(d, v_body, h);
+  double v_body = v->d.body[FR_BODY_CHASSIS].lvel[0] + n.v_ref;
+  double T = fr_driver_update(&n, v_body, h);
   if (nd > 0) {
     double dv = v_body - fr_driver_wheel_speed(v, nd);
     double a = 1.0 / (1.0 + FB_TWO_PI * FR_DRIVE_SPLIT_HZ * h);
-    d->dv_high = a * (d->dv_high + dv - d->dv_prev);
-    d->dv_prev = dv;
-    d->torque = T += d->kp * d->dv_high;
+    n.dv_high = a * (n.dv_high + dv - n.dv_prev);
+    n.dv_prev = dv;
+    n.torque = T += n.kp * n.dv_high;
   }
   for (int i = 0; i < FR_CORNER_COUNT; i++)
-    v->d.c[i].drive_torque = v->model->corner[i].driven && nd ? T / nd : 0.0;
+    v->d.c[i].next.drive_torque = v->model->corner[i].driven && nd ? T / nd : 0.0;
+  v->d.drive_next = n;
+  v->d.next_set |= FR_NEXT_DRIVER;
   return FR_OK;
+}
+
+/* The frame at the step's end as the next step's control puts it (the state then describes
+ * one time: a force evaluation there leaves it as it is). */
+void fr_driver_commit(frVehicle *v, double t_end) {
+  frDriver *d = &v->d.drive;
+  *d = v->d.drive_next;
+  fr_vehicle_set_ground(v, d->v_ref, d->v_ref * (t_end + d->t_shift));
 }

@@ -17,5 +17,6 @@ frStatus fr_stage_contact(frVehicle *v, const frStepArgs *a, frError *err) {
     else
       ops->effective_road(&c->tire, t, p[0] + v->d.road_shift, &o->road_height, &o->road_slope);
   }
+  v->d.next_set |= FR_NEXT_ROAD;
   return FR_OK;
 }

@@ -99,12 +99,10 @@ static void fr_velocities(const frVehicle *v, double *vel) {
   if (!fr_vehicle_flex_body(v)) return;
   /* the elastic rates, into the world as the recorder expects (it turns every sensor's
      acceleration into the chassis frame) */
-  dBodyID ch = fr_vehicle_chassis(v);
   for (size_t p = 0; p < np; p++, j += 3) {
-    double du[3];
-    dVector3 w;
+    double du[3], w[3];
     (void)fr_vehicle_flex_point(v, p, NULL, du, NULL);
-    dBodyVectorToWorld(ch, du[0], du[1], du[2], w);
+    fr_ode_rot(v->d.rot[FR_BODY_CHASSIS], du, w);
     vel[j] = w[0], vel[j + 1] = w[1], vel[j + 2] = w[2];
   }
 }
@@ -114,7 +112,7 @@ void fr_recorder_sample(frRecorder *r, const frVehicle *v, double t, double x, d
   double vel[3 * (2 * FR_POINT_MAX + 2 * FR_CORNER_COUNT)];
   fr_velocities(v, vel);
   int prime = isnan(r->t_prev);
-  const dReal *Rc = v->ode[FR_BODY_CHASSIS].rot; /* into the chassis frame */
+  const double *Rc = v->d.rot[FR_BODY_CHASSIS]; /* into the chassis frame */
   for (size_t k = 0; k < r->nvel; k += 3) {
     double a[3];
     for (int j = 0; j < 3; j++)

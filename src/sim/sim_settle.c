@@ -83,6 +83,7 @@ frStatus fr_vehicle_settle(frVehicle *v, const frRoad *road, double h, double t_
   if (st == FR_OK) {
     frStepArgs a = {road, t, 0.0};
     st = fr_stages_run(v, FR_STAGE_CLEAR, FR_STAGE_SUSPENSION, &a, err);
+    fr_vehicle_commit_road(v); /* the road under the settled wheels, for the driver */
   }
   return st;
 }

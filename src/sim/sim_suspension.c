@@ -23,8 +23,8 @@ static inline void fr_cols3(const double A[3][3], const double x[3], double y[3]
 
 void fr_bushing_rel(const frVehicle *v, const double pb[3], const double vb[3], int k_body,
                     const double r[3], double dl[6], double wl[6], double pr[3]) {
-  const dReal *Rb = v->ode[k_body].rot, *Rc = v->ode[FR_BODY_CHASSIS].rot;
-  const dReal *wr = v->ode[k_body].avel, *wc = v->ode[FR_BODY_CHASSIS].avel;
+  const double *Rb = v->d.rot[k_body], *Rc = v->d.rot[FR_BODY_CHASSIS];
+  const double *wr = v->d.body[k_body].avel, *wc = v->d.body[FR_BODY_CHASSIS].avel;
   double vr[3], dw[3], vw[3], dwr[3];
   fr_vehicle_point(v, k_body, r, pr, vr); /* the point on b: x + R r, velocity v + w x (R r) */
   for (int k = 0; k < 3; k++)
@@ -43,7 +43,7 @@ void fr_bushing_rel(const frVehicle *v, const double pb[3], const double vb[3], 
 void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int k_body,
                       const double r[3], const double R[3][3], const frBushingModel *bm,
                       const double *u, frAttachWrench *w) {
-  const dReal *Rc = v->ode[FR_BODY_CHASSIS].rot;
+  const double *Rc = v->d.rot[FR_BODY_CHASSIS];
   double pr[3], dl[6], wl[6], db[6], wb[6], f[6], fc[6], pa[3];
   fr_bushing_rel(v, pb, vb, k_body, r, dl, wl, pr);
   memcpy(pa, pb, sizeof pa);
@@ -162,14 +162,14 @@ void fr_vehicle_arb_forces(frVehicle *v) {
       fr_vehicle_point(v, FR_BODY_CHASSIS, v->geo.c[i].r_arb_chassis, pc, vc);
       fb_sub3(p[s], pc, rel);
       fb_sub3(pv, vc, rl);
-      fr_ode_rot_t(v->ode[FR_BODY_CHASSIS].rot, rel, cl);
+      fr_ode_rot_t(v->d.rot[FR_BODY_CHASSIS], rel, cl);
       dz[s] = cl[2];
-      fr_ode_rot_t(v->ode[FR_BODY_CHASSIS].rot, rl, cl);
+      fr_ode_rot_t(v->d.rot[FR_BODY_CHASSIS], rl, cl);
       vz[s] = cl[2];
     }
     double f = fr_arb_force(&v->model->arb[a], dz[0], dz[1], vz[0], vz[1]);
     v->d.arb_force[a] = f; /* its chassis side: -f up at the left link, +f at the right */
-    const dReal *R = v->ode[FR_BODY_CHASSIS].rot;
+    const double *R = v->d.rot[FR_BODY_CHASSIS];
     up[0] = R[2], up[1] = R[6], up[2] = R[10];
     for (int s = 0; s < 2; s++) {
       double fs = s == 0 ? f : -f;
@@ -296,11 +296,11 @@ static void fr_lca_implicit(frVehicle *v, int i, double h, const double grav[3])
     d->arm.h = h;
   }
   int k = fr_body_index(i, FR_ROLE_LCA);
-  const dReal *Rc = v->ode[FR_BODY_CHASSIS].rot;
+  const double *Rc = v->d.rot[FR_BODY_CHASSIS];
   /* the torque about the ball of every load on the arm so far and of gravity, chassis frame
      (s: the centre of mass from the ball) */
   double s[3], fg[3], tw[3], tc[3];
-  fr_ode_rot(v->ode[k].rot, g->r_ball_lca, s);
+  fr_ode_rot(v->d.rot[k], g->r_ball_lca, s);
   const frWrench *wb = &v->d.force[k];
   for (int a = 0; a < 3; a++)
     s[a] = -s[a], fg[a] = wb->f[a] + g->lca_mass * grav[a];

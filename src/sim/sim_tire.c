@@ -1,8 +1,9 @@
 /* Step stage "tire": tire forces on the knuckles (which carry the wheels) from the effective
- * road, the wheel spin advanced by the tire's moment about the spin axis, its rolling
+ * road, the wheel spin over the step from the tire's moment about the spin axis, its rolling
  * resistance moment and the drive torque (reaction on the chassis through the driveline).
  * The loads go into the force buffer; the tire's wrench at the wheel centre is kept per
- * corner. */
+ * corner; the spin and the tire's relaxation at the step's end (what the forces use) into the
+ * look-ahead, which the integrate stage commits (the state is not moved here). */
 #include "vehicle_internal.h"
 
 static void fr_tire_corner(frVehicle *v, int i, double h) {
@@ -13,7 +14,7 @@ static void fr_tire_corner(frVehicle *v, int i, double h) {
   fr_wheel_centre(v, i, in.wc, in.vwc);
   in.vwc[0] += v->d.ground_speed; /* velocity over the ground */
   fr_wheel_axis_left(v, i, in.spin);
-  const dReal *wk = dBodyGetAngularVel(v->body[kn]);
+  const double *wk = v->d.body[kn].avel;
   /* the wheel turns with the knuckle except about its bearing, where its own (absolute)
      spin rate holds: the knuckle's rotation about the spin axis does not drag the wheel */
   double wks = wk[0] * in.spin[0] + wk[1] * in.spin[1] + wk[2] * in.spin[2];
@@ -22,7 +23,7 @@ static void fr_tire_corner(frVehicle *v, int i, double h) {
   in.height = d->out.road_height;
   in.slope = d->out.road_slope;
   frTireOut o;
-  fr_tire_force(&c->tire, &in, h, &d->tire, &o);
+  fr_tire_eval(&c->tire, &in, h, &d->tire, &o);
   /* the tire's moment about the wheel centre: its spin component turns the wheel, the rest
      acts on the knuckle */
   double r[3], m[3];
@@ -34,12 +35,13 @@ static void fr_tire_corner(frVehicle *v, int i, double h) {
     w->f[k] = o.f[k], w->t[k] = m[k] - ms * in.spin[k], w->p[k] = in.wc[k];
   fr_force_at(v, kn, w->f, w->p);
   fr_torque_add(v, kn, w->t);
-  double t = d->drive_torque;
+  double t = d->next.drive_torque; /* the step's (the control stage's) */
   if (t != 0.0) {
     double tc[3] = {-t * in.spin[0], -t * in.spin[1], -t * in.spin[2]};
     fr_torque_add(v, FR_BODY_CHASSIS, tc);
   }
-  d->spin_rate += h * (ms + o.m_rr + t) / v->geo.c[i].spin_inertia;
+  d->next.tire = o.next;
+  d->next.spin_rate = d->spin_rate + h * (ms + o.m_rr + t) / v->geo.c[i].spin_inertia;
   for (int k = 0; k < 3; k++)
     d->out.tire_force[k] = o.f[k];
   d->out.tire_fz = o.fz;
@@ -49,5 +51,6 @@ frStatus fr_stage_tire(frVehicle *v, const frStepArgs *a, frError *err) {
   (void)err;
   for (int i = 0; i < FR_CORNER_COUNT; i++)
     fr_tire_corner(v, i, a->h);
+  v->d.next_set |= FR_NEXT_TIRE;
   return FR_OK;
 }

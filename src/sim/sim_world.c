@@ -1,7 +1,8 @@
 /* Step stages "apply" and "world step": the force buffer handed to the ODE bodies (through
- * fr_ode_add_load, the one place that adds loads to ODE bodies), the exact dWorldStep over h, the
- * bodies' state mirrored into the data, and a check that every body stayed finite and bounded; a
- * failure names the body and the time. */
+ * fr_ode_add_load, the one place that adds loads to ODE bodies) and the holds' servo
+ * velocities to their joints, the exact dWorldStep over h and the bodies' state mirrored into
+ * the data; the check (after the commit) that every body stayed finite and bounded, a failure
+ * naming the body and the time. */
 #include <math.h>
 
 #include "vehicle_internal.h"
@@ -15,9 +16,12 @@ void fr_ode_add_load(dBodyID b, const double f[3], const double p[3], const doub
 }
 
 frStatus fr_stage_apply(frVehicle *v, const frStepArgs *a, frError *err) {
-  (void)a, (void)err;
+  (void)err;
   for (int k = 0; k < FR_BODY_COUNT; k++)
     fr_ode_add_load(v->body[k], v->d.force[k].f, NULL, v->d.force[k].t);
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    if (v->j[i].hold && a->h > 0.0)
+      dJointSetLMotorParam(v->j[i].hold, dParamVel, v->d.c[i].hold_vel);
   return FR_OK;
 }
 
@@ -73,10 +77,10 @@ frStatus fr_vehicle_check_bounds(const frVehicle *v, double t, frError *err) {
   return fr_error_set(err, FR_ERR_DIVERGED, "%s diverged at t = %.6f s", name, t);
 }
 
-/* After the step: the bodies' state mirrored and checked. */
+/* The step, and the bodies' state mirrored (checked by the integrate stage). */
 frStatus fr_stage_world(frVehicle *v, const frStepArgs *a, frError *err) {
   if (!dWorldStep(v->world, a->h))
     return fr_error_set(err, FR_ERR_SOLVER, "ODE world step failed at t = %.6f s", a->t);
   fr_vehicle_mirror(v);
-  return fr_vehicle_check_bounds(v, a->t, err);
+  return FR_OK;
 }

@@ -114,8 +114,13 @@ typedef struct frTireOut {
   double fz, fx, fy; /* normal, longitudinal, lateral [N] */
   double m_rr;       /* rolling resistance moment about the spin axis (left +) [N m] */
   double rho;        /* vertical deflection [m] */
+  frTireState next;  /* the relaxation state at the step's end: what the forces use */
 } frTireOut;
-/* Tire forces; advances the relaxation state by h [s]. */
+/* Tire forces over a step h [s] from the relaxation state s, which is not moved: the forces
+ * use the state relaxed over h (out->next; h = 0: s itself), for the caller to commit. */
+void fr_tire_eval(const frTireParams *p, const frTireIn *in, double h, const frTireState *s,
+                  frTireOut *out);
+/* fr_tire_eval and the commit: s advanced to out->next (the element on its own). */
 void fr_tire_force(const frTireParams *p, const frTireIn *in, double h, frTireState *s,
                    frTireOut *out);
 

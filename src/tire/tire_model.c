@@ -26,11 +26,12 @@ double fr_tire_half_length(const frTireParams *p, double rho) {
   return p->r0 * (p->q_ra2 * s + p->q_ra1 * sqrt(s));
 }
 
-/* Longitudinal and lateral force from the relaxation states, friction-limited. */
+/* Longitudinal and lateral force from the relaxation states s relaxed over the step h into
+ * n (what the force uses; s itself is not moved), friction-limited. */
 static void fr_tire_slip(const frTireParams *p, double fz, double vx, double vsx, double vsy,
-                         double h, frTireState *s, double *fx, double *fy) {
+                         double h, const frTireState *s, frTireState *n, double *fx, double *fy) {
   if (fz <= 0.0) {
-    s->ux = s->uy = 0.0;
+    n->ux = n->uy = 0.0;
     *fx = *fy = 0.0;
     return;
   }
@@ -38,19 +39,19 @@ static void fr_tire_slip(const frTireParams *p, double fz, double vx, double vsx
   double ax = fabs(vx) / p->sigma_x, ay = fabs(vx) / p->sigma_y;
   double ex = exp(-ax * h), ey = exp(-ay * h);
   double gx = ax * h > 1e-9 ? (1.0 - ex) / ax : h, gy = ay * h > 1e-9 ? (1.0 - ey) / ay : h;
-  s->ux = s->ux * ex - vsx * gx;
-  s->uy = s->uy * ey - vsy * gy;
+  n->ux = s->ux * ex - vsx * gx;
+  n->uy = s->uy * ey - vsy * gy;
   /* carcass spring C/sigma and damper c in parallel, on the deflection and its rate */
-  double lx = p->c_kappa * s->ux / p->sigma_x + p->c_x * (-vsx - ax * s->ux);
-  double ly = p->c_alpha * s->uy / p->sigma_y + p->c_y * (-vsy - ay * s->uy);
+  double lx = p->c_kappa * n->ux / p->sigma_x + p->c_x * (-vsx - ax * n->ux);
+  double ly = p->c_alpha * n->uy / p->sigma_y + p->c_y * (-vsy - ay * n->uy);
   double mag = hypot(lx, ly), lim = p->mu * fz;
   double scale = mag > 1e-12 ? lim * tanh(mag / lim) / mag : 1.0;
   *fx = lx * scale;
   *fy = ly * scale;
 }
 
-void fr_tire_force(const frTireParams *p, const frTireIn *in, double h, frTireState *s,
-                   frTireOut *out) {
+void fr_tire_eval(const frTireParams *p, const frTireIn *in, double h, const frTireState *s,
+                  frTireOut *out) {
   double nn = sqrt(1.0 + in->slope * in->slope);
   double n[3] = {-in->slope / nn, 0.0, 1.0 / nn};
   double d = (in->wc[2] - in->height) * n[2];
@@ -75,7 +76,7 @@ void fr_tire_force(const frTireParams *p, const frTireIn *in, double h, frTireSt
   for (int k = 0; k < 3; k++)
     vc[k] = in->vwc[k] + w_x_r[k];
   double vx = fb_dot3(in->vwc, lon), fx, fy;
-  fr_tire_slip(p, fz, vx, fb_dot3(vc, lon), fb_dot3(vc, lat), h, s, &fx, &fy);
+  fr_tire_slip(p, fz, vx, fb_dot3(vc, lon), fb_dot3(vc, lat), h, s, &out->next, &fx, &fy);
   /* rolling resistance: a moment against the wheel's rolling (the normal pressure's offset
      ahead of the contact centre), so a free-rolling wheel needs f_rr Fz of longitudinal force */
   out->m_rr = -p->f_rr * fz * rl * tanh(vx / 0.5);
@@ -85,6 +86,12 @@ void fr_tire_force(const frTireParams *p, const frTireIn *in, double h, frTireSt
   out->fx = fx;
   out->fy = fy;
   out->rho = rho;
+}
+
+void fr_tire_force(const frTireParams *p, const frTireIn *in, double h, frTireState *s,
+                   frTireOut *out) {
+  fr_tire_eval(p, in, h, s, out);
+  *s = out->next;
 }
 
 /* The contact model's own keys: every model's are read and checked, the chosen model's kept

@@ -230,8 +230,8 @@ void fr_strut_lower_point(const frVehicle *v, int i, double p[3], double vel[3])
 
 void fr_wheel_axis_left(const frVehicle *v, int i, double s[3]) {
   const double *r = v->geo.c[i].r_spin_knuckle;
-  dVector3 q;
-  dBodyVectorToWorld(fr_corner_body(v, i, FR_ROLE_KNUCKLE), r[0], r[1], r[2], q);
+  double q[3];
+  fr_ode_rot(v->d.rot[fr_body_index(i, FR_ROLE_KNUCKLE)], r, q);
   double sg = v->model->corner[i].side > 0 ? 1.0 : -1.0;
   for (int k = 0; k < 3; k++)
     s[k] = sg * q[k];

@@ -31,8 +31,8 @@ static void fr_flex_point_world(const frVehicle *v, size_t j, const double r0[3]
     u = up, du = up + 3;
   }
   double r[3] = {r0[0] + u[0], r0[1] + u[1], r0[2] + u[2]}, q[3], dq[3];
-  const dReal *x = v->ode[FR_BODY_CHASSIS].pos, *R = v->ode[FR_BODY_CHASSIS].rot;
-  const dReal *lv = v->ode[FR_BODY_CHASSIS].lvel, *w = v->ode[FR_BODY_CHASSIS].avel;
+  const double *x = v->d.body[FR_BODY_CHASSIS].pos, *R = v->d.rot[FR_BODY_CHASSIS];
+  const double *lv = v->d.body[FR_BODY_CHASSIS].lvel, *w = v->d.body[FR_BODY_CHASSIS].avel;
   fr_ode_rot(R, r, q);
   fr_ode_rot(R, du, dq);
   for (int k = 0; k < 3; k++)
@@ -105,7 +105,7 @@ static size_t fr_flex_point_attach(const frVehicleFlex *f, size_t j) {
  * the chassis (v->d.arb_force). */
 static void fr_flex_loads(frVehicle *v, const double link_w[FR_CORNER_COUNT][3], double *load) {
   frVehicleFlex *f = &v->flex;
-  const dReal *R = v->ode[FR_BODY_CHASSIS].rot;
+  const double *R = v->d.rot[FR_BODY_CHASSIS];
   for (size_t l = 0; l < f->nload; l++)
     memset(load + 6 * f->load_point[l], 0, 6 * sizeof *load);
   for (size_t l = 0; l < f->nload; l++) {

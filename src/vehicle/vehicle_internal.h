@@ -276,30 +276,44 @@ typedef struct frVehicleGeom {
   double r_point[FR_POINT_MAX][3]; /* measurement points, chassis frame [m] */
 } frVehicleGeom;
 
-/* Stages of a step, in order (vehicle_step.c holds the list). The force stages write the
- * force buffer; "apply" hands it to ODE; "world" steps. */
+/* Stages, in order (vehicle_step.c holds the list). The force stages read the data only
+ * (the mirror of the bodies, the settings and states) and write the force buffer and the
+ * step's look-ahead values (v->d.c[i].next, v->d.drive_next), never a state: evaluated twice
+ * at one state they give the same forces. "apply" hands the buffer to ODE, "world" steps ODE
+ * and mirrors the bodies into the data, "integrate" commits the look-ahead values. */
 enum {
+  FR_STAGE_KINEMATICS, /* the bodies mirrored from ODE into the data (after a host moved them) */
   FR_STAGE_CLEAR,      /* force buffer zeroed */
   FR_STAGE_CONTROL,    /* the host's control hook (drive torques, ground), if installed */
-  FR_STAGE_HOLD,       /* quasi-static corner holds */
+  FR_STAGE_HOLD,       /* quasi-static corner holds: the servo velocities */
   FR_STAGE_CONTACT,    /* effective road under each tire (sim_contact.c) */
-  FR_STAGE_TIRE,       /* tire forces, wheel spin (sim_tire.c) */
+  FR_STAGE_TIRE,       /* tire forces, the spin and relaxation over the step (sim_tire.c) */
   FR_STAGE_SUSPENSION, /* struts, bushings, anti-roll bars, chassis load (sim_suspension.c) */
   FR_STAGE_IMPLICIT,   /* the lower-arm bushings' change over the step (sim_suspension.c) */
-  FR_STAGE_APPLY,      /* the force buffer onto the ODE bodies (sim_world.c) */
-  FR_STAGE_WORLD,      /* dWorldStep, state mirrored and checked (sim_world.c) */
+  FR_STAGE_APPLY,      /* the force buffer and the holds onto ODE (sim_world.c) */
+  FR_STAGE_WORLD,      /* dWorldStep, the bodies mirrored (sim_world.c) */
+  FR_STAGE_INTEGRATE,  /* the look-ahead committed (spin, relaxation, driver), bounds checked */
   FR_STAGE_BODY,       /* the flexible body's modal coordinates over the step (vehicle_flex.c) */
   FR_STAGE_COUNT
 };
+/* The look-ahead values a force evaluation filled (frVehicleData.next_set). */
+#define FR_NEXT_TIRE 1u   /* the corners' next (tire stage) */
+#define FR_NEXT_DRIVER 2u /* drive_next (the driver's control) */
+#define FR_NEXT_ROAD 4u   /* the corners' out.road_height (contact stage), for road_last */
+/* Stage masks: bit s runs stage s. */
+#define FR_STAGE_BIT(s) (1u << (s))
+#define FR_STAGES_RANGE(first, last) ((FR_STAGE_BIT((last) + 1) - 1u) & ~(FR_STAGE_BIT(first) - 1u))
+/* The force stages (what a force evaluation runs after the mirror is current). */
+#define FR_STAGES_FORCES FR_STAGES_RANGE(FR_STAGE_CLEAR, FR_STAGE_IMPLICIT)
 /* Timers (wall seconds, accumulated while timing is on), each over a run of consecutive
  * stages (the clock is read where the timer changes, once per group and step); the last one
  * is the host's own work after a step (outputs). */
 enum {
-  FR_TIMER_SETUP,    /* force buffer cleared, control hook, corner holds */
+  FR_TIMER_SETUP,    /* mirror, force buffer cleared, control hook, corner holds */
   FR_TIMER_TIRE,     /* road contact and tires */
   FR_TIMER_FORCES,   /* suspension force elements */
   FR_TIMER_IMPLICIT, /* the lower-arm bushings' implicit share */
-  FR_TIMER_ODE,      /* the buffer handed to ODE, dWorldStep, state mirrored and checked */
+  FR_TIMER_ODE,      /* the buffer handed to ODE, dWorldStep, state mirrored, committed, checked */
   FR_TIMER_BODY,     /* the flexible body's modal update */
   FR_TIMER_OUTPUT,   /* the host's work after the step (monitors, sampling) */
   FR_TIMER_COUNT
@@ -307,7 +321,7 @@ enum {
 typedef struct frStepArgs {
   const frRoad *road;
   double t; /* time at the start of the step [s] */
-  double h; /* step [s] (0: evaluate without advancing the relaxation and spin states) */
+  double h; /* step [s]: the look-ahead of the force stages (0: the forces at the state itself) */
 } frStepArgs;
 typedef frStatus (*frStageFn)(frVehicle *v, const frStepArgs *a, frError *err);
 typedef struct frStage {
@@ -316,10 +330,18 @@ typedef struct frStage {
   int timer; /* FR_TIMER_*: where its time is counted */
 } frStage;
 extern const frStage fr_stages[FR_STAGE_COUNT];
-/* Run stages first..last (inclusive) of the list, timing each group of them while v's timing
- * is on (the clock at the end is left in v->d.clock; the start is v->d.clock where the host
- * chained it, else a read). */
-frStatus fr_stages_run(frVehicle *v, int first, int last, const frStepArgs *a, frError *err);
+/* The last contact's road heights as the corners' road_last (the integrate stage; a settle at
+ * its settled state). */
+void fr_vehicle_commit_road(frVehicle *v);
+/* The one stage runner: the stages of mask (FR_STAGE_BIT) in list order, stopping at the
+ * first failure, timing each group of them while v's timing is on (the clock at the end is
+ * left in v->d.clock; the start is v->d.clock where the host chained it, else a read). */
+frStatus fr_stages_mask(frVehicle *v, unsigned mask, const frStepArgs *a, frError *err);
+/* fr_stages_mask over stages first..last (inclusive). */
+static inline frStatus fr_stages_run(frVehicle *v, int first, int last, const frStepArgs *a,
+                                     frError *err) {
+  return fr_stages_mask(v, FR_STAGES_RANGE(first, last), a, err);
+}
 
 /* Wrench on a body: force and torque about its centre of mass, world [N, N m], accumulated as
  * ODE's add-force-at-position and add-torque calls do (same operations, same order). */
@@ -361,10 +383,18 @@ void fr_driver_init(frDriver *d, double v_ref, double kp, double ki, double t_ff
 double fr_driver_update(frDriver *d, double v, double h);
 
 typedef struct frCornerData {
-  double hold_z;           /* target wheel-centre height, world [m] */
-  double spin_rate;        /* wheel spin about the left-pointing axis, forward + [rad/s] */
-  double drive_torque;     /* [N m] */
-  frTireState tire;        /* relaxation state */
+  double hold_z;         /* target wheel-centre height, world [m] */
+  double spin_rate;      /* wheel spin about the left-pointing axis, forward + [rad/s] */
+  double drive_torque;   /* [N m] */
+  frTireState tire;      /* relaxation state */
+  struct {               /* the step's look-ahead (the force stages', committed by the */
+    frTireState tire;    /*   integrate stage; not state): relaxation at the step's end, */
+    double spin_rate;    /*   spin at the step's end [rad/s], the step's drive torque */
+    double drive_torque; /*   (the setting or the driver's) [N m] */
+  } next;
+  double hold_vel;         /* the height servo's velocity over the step (hold stage) [m/s] */
+  double road_last;        /* effective road height of the last step's contact (committed; the
+                              driver's rolling radius reads it before the step's own) [m] */
   frCornerOut out;         /* last forces */
   frAttachWrench w_mount;  /* top mount's load on the chassis (body side) */
   frAttachWrench w_lca[2]; /* lower-arm bushings' loads on the chassis (front, rear pivot) */
@@ -389,6 +419,11 @@ typedef struct frVehicleData {
   double arb_force[2];   /* each axle's anti-roll bar: its force on the left arm along the
                             chassis z (the right arm's is minus it), the last step's [N] */
   frDriver drive;
+  frDriver drive_next;           /* the driver over the step (control stage; not state) */
+  unsigned next_set;             /* FR_NEXT_*: the look-ahead values filled since the last
+                                    commit (bookkeeping, not state) */
+  double rot[FR_BODY_COUNT][12]; /* each body's rotation, ODE's 3x4 row-major, mirrored with
+                                    body[] (derived from its quaternion, not saved) */
   frWrench force[FR_BODY_COUNT]; /* force buffer of the step (per body) */
   int timing;                    /* 1: the stage timers run */
   double timer[FR_TIMER_COUNT];  /* [s] */
@@ -504,13 +539,14 @@ size_t fr_flex_state_size(const frVehicle *v);
 void fr_flex_state_save(const frVehicle *v, double *x);
 void fr_flex_state_restore(frVehicle *v, const double *x);
 void fr_vehicle_arb_forces(frVehicle *v);
-/* The pose and velocity of every body copied from ODE into the data. */
+/* The pose, rotation and velocity of every body copied from ODE into the data (the world and
+ * kinematics stages; after a build, a restore, a pose set): what every stage reads. */
 void fr_vehicle_mirror(frVehicle *v);
 
 /* The force buffer: force f at world point p on body k, a force at its centre of mass, a
  * torque (ODE's add-force-at-position, add-force and add-torque, on the buffer). */
 static inline void fr_force_at(frVehicle *v, int k, const double f[3], const double p[3]) {
-  const dReal *x = v->ode[k].pos;
+  const double *x = v->d.body[k].pos;
   frWrench *w = &v->d.force[k];
   double q[3] = {p[0] - x[0], p[1] - x[1], p[2] - x[2]}, c[3];
   w->f[0] += f[0], w->f[1] += f[1], w->f[2] += f[2];
@@ -538,16 +574,16 @@ static inline void fr_ode_rot_t(const dReal *R, const double r[3], double o[3]) 
     o[k] = R[k] * r[0] + R[4 + k] * r[1] + R[8 + k] * r[2];
 }
 /* Point r (body frame) of body k in world, and its velocity if vel is not NULL: x + R r,
- * v + w x (R r) (fr_body_point_world on the body's storage taken at build). */
+ * v + w x (R r) (fr_body_point_world on the data's mirror of the body). */
 static inline void fr_vehicle_point(const frVehicle *v, int k, const double r[3], double p[3],
                                     double vel[3]) {
-  const dReal *x = v->ode[k].pos;
+  const double *x = v->d.body[k].pos;
   double q[3];
-  fr_ode_rot(v->ode[k].rot, r, q);
+  fr_ode_rot(v->d.rot[k], r, q);
   for (int j = 0; j < 3; j++)
     p[j] = x[j] + q[j];
   if (vel) {
-    const dReal *lv = v->ode[k].lvel, *w = v->ode[k].avel;
+    const double *lv = v->d.body[k].lvel, *w = v->d.body[k].avel;
     vel[0] = lv[0] + w[1] * q[2] - w[2] * q[1];
     vel[1] = lv[1] + w[2] * q[0] - w[0] * q[2];
     vel[2] = lv[2] + w[0] * q[1] - w[1] * q[0];
@@ -570,6 +606,9 @@ void fr_vehicle_rigid_point(const frVehicle *v, int id, const double r0[3], doub
  * hook. fr_driver_control is that hook. */
 void fr_driver_start(frVehicle *v, double speed, double t_shift, double kp, double ki);
 frStatus fr_driver_control(frVehicle *v, double t, double h, void *user, frError *err);
+/* The driver's step committed (the integrate stage): its states, and the world frame at the
+ * step's end time t_end [s]. */
+void fr_driver_commit(frVehicle *v, double t_end);
 
 /* ---- static equilibrium (vehicle_static.c) ---- */
 /* A static problem: the bodies solved for (the others held where they are), wheel-centre

@@ -1,7 +1,8 @@
 /* The vehicle's data as a flat array: the bodies' pose and velocity (mirrored from ODE after
- * each step), per corner the spin, drive torque, hold target, tire relaxation and last
- * results, the settings and the driver, and a flexible chassis's modal state; saved and restored so
- * that a run continues bit for bit in a freshly built vehicle. */
+ * each step), per corner the spin, drive torque, hold target, tire relaxation and the last
+ * step's road height (not the results: a force evaluation recomputes them), the settings and the
+ * driver, and a flexible chassis's modal state; saved and restored so that a run continues bit for
+ * bit in a freshly built vehicle. */
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
@@ -16,6 +17,7 @@ void fr_vehicle_mirror(frVehicle *v) {
     memcpy(s->quat, v->ode[k].quat, sizeof s->quat);
     memcpy(s->lvel, v->ode[k].lvel, sizeof s->lvel);
     memcpy(s->avel, v->ode[k].avel, sizeof s->avel);
+    memcpy(v->d.rot[k], v->ode[k].rot, sizeof v->d.rot[k]);
   }
 }
 
@@ -44,7 +46,7 @@ static void fr_data_xfer(frVehicleData *d, frXfer *x) {
     FR_XFER(x, c->spin_rate);
     FR_XFER(x, c->drive_torque);
     FR_XFER(x, c->tire);
-    FR_XFER(x, c->out);
+    FR_XFER(x, c->road_last);
   }
   FR_XFER(x, d->damper_scale);
   FR_XFER(x, d->ground_speed);
@@ -135,5 +137,6 @@ frStatus fr_vehicle_state_restore(frVehicle *v, const double *state, frError *er
     dBodySetTorque(b, 0, 0, 0);
   }
   fr_flex_state_restore(v, state + x.n);
+  fr_vehicle_mirror(v); /* the rotations, from the quaternions as ODE holds them */
   return FR_OK;
 }

@@ -341,6 +341,9 @@ void fr_static_link_forces(const frStatic *s, const frStaticSpec *sp,
 }
 
 /* ---- the residual ---- */
+/* The head of every force evaluation at a pose the solver set: the bodies' mirror from ODE,
+ * the force buffer cleared (the stage list's own stages, run by its runner). */
+#define FR_STATIC_HEAD (FR_STAGE_BIT(FR_STAGE_KINEMATICS) | FR_STAGE_BIT(FR_STAGE_CLEAR))
 /* The tires' relaxation states at rest (frStaticSpec): no longitudinal deflection, the
  * lateral one u_y = -(P - P0) . lat of the contact's material point (the knuckle point that
  * was there at the start; u' = -V_s at rest), lat the spin axis in the road plane. */
@@ -368,12 +371,12 @@ static frStatus fr_static_residual(frStatic *s, const frStaticSpec *sp, const do
                                    double *r, double *J, frError *err) {
   frVehicle *v = s->v;
   int nx = 6 * s->nb;
-  frStepArgs a = {sp->road, 0.0, 0.0};
-  frStatus st = fr_stages[FR_STAGE_CLEAR].fn(v, &a, err);
-  if (st == FR_OK && sp->road) st = fr_stages[FR_STAGE_CONTACT].fn(v, &a, err);
+  frStepArgs a = {sp->road, 0.0, 0.0}; /* h = 0: the forces at the pose itself */
+  unsigned road = sp->road ? FR_STAGE_BIT(FR_STAGE_CONTACT) : 0u;
+  frStatus st = fr_stages_mask(v, FR_STATIC_HEAD | road, &a, err);
   if (st == FR_OK && sp->road) fr_static_tires(v, sp);
-  if (st == FR_OK && sp->road) st = fr_stages[FR_STAGE_TIRE].fn(v, &a, err);
-  if (st == FR_OK) st = fr_stages[FR_STAGE_SUSPENSION].fn(v, &a, err);
+  road = sp->road ? FR_STAGE_BIT(FR_STAGE_TIRE) : 0u;
+  if (st == FR_OK) st = fr_stages_mask(v, road | FR_STAGE_BIT(FR_STAGE_SUSPENSION), &a, err);
   if (st != FR_OK) return st;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     if (!fr_corner_on(v->model, i)) continue;
@@ -733,9 +736,10 @@ frStatus fr_vehicle_settle_static(frVehicle *v, const frRoad *road, frStaticInfo
   for (int k = 0; k < FR_BODY_COUNT; k++)
     if (v->body[k]) sp.free_mask |= 1u << k;
   sp.road = road;
-  sp.fix_x = 1, sp.x_fixed = v->ode[FR_BODY_CHASSIS].pos[0];
+  sp.fix_x = 1, sp.x_fixed = v->d.body[FR_BODY_CHASSIS].pos[0];
   frStepArgs a = {road, 0.0, 0.0};
-  frStatus st = fr_stages[FR_STAGE_CONTACT].fn(v, &a, err);
+  frStatus st = fr_stages_mask(
+      v, FR_STAGE_BIT(FR_STAGE_KINEMATICS) | FR_STAGE_BIT(FR_STAGE_CONTACT), &a, err);
   for (int i = 0; i < FR_CORNER_COUNT && st == FR_OK; i++) {
     if (!fr_corner_on(v->model, i)) continue;
     int kn = fr_body_index(i, FR_ROLE_KNUCKLE);
@@ -743,8 +747,8 @@ frStatus fr_vehicle_settle_static(frVehicle *v, const frRoad *road, frStaticInfo
     fr_wheel_centre(v, i, wc, NULL);
     memcpy(sp.tire_p0[i], wc, sizeof wc); /* the road below the wheel centre */
     sp.tire_p0[i][2] = v->d.c[i].out.road_height;
-    fb_sub3(sp.tire_p0[i], v->ode[kn].pos, d);
-    fr_ode_rot_t(v->ode[kn].rot, d, sp.tire_r[i]);
+    fb_sub3(sp.tire_p0[i], v->d.body[kn].pos, d);
+    fr_ode_rot_t(v->d.rot[kn], d, sp.tire_r[i]);
     v->d.c[i].tire.ux = v->d.c[i].tire.uy = 0.0;
   }
   frStatic *s = NULL;
@@ -778,11 +782,9 @@ frStatus fr_vehicle_settle_static(frVehicle *v, const frRoad *road, frStaticInfo
     return st;
   }
   /* the corner results at the equilibrium (the tires' states as they are at rest) */
-  if ((st = fr_stages[FR_STAGE_CLEAR].fn(v, &a, err)) ||
-      (st = fr_stages[FR_STAGE_CONTACT].fn(v, &a, err)) ||
-      (st = fr_stages[FR_STAGE_TIRE].fn(v, &a, err)) ||
-      (st = fr_stages[FR_STAGE_SUSPENSION].fn(v, &a, err)))
-    return st;
-  fr_vehicle_mirror(v);
+  unsigned mask = FR_STATIC_HEAD | FR_STAGE_BIT(FR_STAGE_CONTACT) | FR_STAGE_BIT(FR_STAGE_TIRE) |
+                  FR_STAGE_BIT(FR_STAGE_SUSPENSION);
+  if ((st = fr_stages_mask(v, mask, &a, err))) return st;
+  fr_vehicle_commit_road(v); /* the road under the settled wheels, for the driver */
   return FR_OK;
 }

@@ -7,29 +7,63 @@
 
 #include "vehicle_internal.h"
 
+/* The bodies' mirror refreshed from ODE: the head of a force evaluation after the host (or a
+ * pose set) moved them; the step's own mirror is the world stage's. */
+static frStatus fr_stage_kinematics(frVehicle *v, const frStepArgs *a, frError *err) {
+  (void)a, (void)err;
+  fr_vehicle_mirror(v);
+  return FR_OK;
+}
+
 static frStatus fr_stage_clear(frVehicle *v, const frStepArgs *a, frError *err) {
   (void)a, (void)err;
   memset(v->d.force, 0, sizeof v->d.force);
   return FR_OK;
 }
 
+/* The step's drive torques start as the settings; the hook (the driver) may set its own. */
 static frStatus fr_stage_control(frVehicle *v, const frStepArgs *a, frError *err) {
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    v->d.c[i].next.drive_torque = v->d.c[i].drive_torque;
   return v->control ? v->control(v, a->t, a->h, v->control_user, err) : FR_OK;
 }
 
-/* Before a step: the held corners' servo velocities reach their target height in one step. */
+/* Before a step: the held corners' servo velocities that reach their target height in one
+ * step (handed to the joints by the apply stage). */
 static frStatus fr_stage_hold(frVehicle *v, const frStepArgs *a, frError *err) {
   (void)err;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     if (!v->j[i].hold || a->h <= 0.0) continue;
     double p[3];
     fr_wheel_centre(v, i, p, NULL);
-    dJointSetLMotorParam(v->j[i].hold, dParamVel, (v->d.c[i].hold_z - p[2]) / a->h);
+    v->d.c[i].hold_vel = (v->d.c[i].hold_z - p[2]) / a->h;
   }
   return FR_OK;
 }
 
+/* After the world step: the look-ahead the force stages used becomes the state (the wheel
+ * spins and tire relaxation, the step's drive torques, the driver), then the bounds. */
+static frStatus fr_stage_integrate(frVehicle *v, const frStepArgs *a, frError *err) {
+  if (v->d.next_set & FR_NEXT_TIRE)
+    for (int i = 0; i < FR_CORNER_COUNT; i++) {
+      frCornerData *c = &v->d.c[i];
+      c->tire = c->next.tire;
+      c->spin_rate = c->next.spin_rate;
+      c->drive_torque = c->next.drive_torque;
+    }
+  if (v->d.next_set & FR_NEXT_ROAD) fr_vehicle_commit_road(v);
+  if (v->d.next_set & FR_NEXT_DRIVER) fr_driver_commit(v, a->t + a->h);
+  v->d.next_set = 0;
+  return fr_vehicle_check_bounds(v, a->t, err);
+}
+
+void fr_vehicle_commit_road(frVehicle *v) {
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    v->d.c[i].road_last = v->d.c[i].out.road_height;
+}
+
 const frStage fr_stages[FR_STAGE_COUNT] = {
+    [FR_STAGE_KINEMATICS] = {"kinematics", fr_stage_kinematics, FR_TIMER_SETUP},
     [FR_STAGE_CLEAR] = {"clear", fr_stage_clear, FR_TIMER_SETUP},
     [FR_STAGE_CONTROL] = {"control", fr_stage_control, FR_TIMER_SETUP},
     [FR_STAGE_HOLD] = {"hold", fr_stage_hold, FR_TIMER_SETUP},
@@ -39,13 +73,22 @@ const frStage fr_stages[FR_STAGE_COUNT] = {
     [FR_STAGE_IMPLICIT] = {"arm bushings, implicit", fr_stage_implicit, FR_TIMER_IMPLICIT},
     [FR_STAGE_APPLY] = {"apply", fr_stage_apply, FR_TIMER_ODE},
     [FR_STAGE_WORLD] = {"world step", fr_stage_world, FR_TIMER_ODE},
+    [FR_STAGE_INTEGRATE] = {"integrate", fr_stage_integrate, FR_TIMER_ODE},
     [FR_STAGE_BODY] = {"flexible body", fr_stage_body, FR_TIMER_BODY},
 };
 
-frStatus fr_stages_run(frVehicle *v, int first, int last, const frStepArgs *a, frError *err) {
+/* The next stage of mask after s, or FR_STAGE_COUNT. */
+static int fr_stage_next(unsigned mask, int s) {
+  for (s++; s < FR_STAGE_COUNT && !(mask & FR_STAGE_BIT(s)); s++)
+    ;
+  return s;
+}
+
+frStatus fr_stages_mask(frVehicle *v, unsigned mask, const frStepArgs *a, frError *err) {
   frStatus st = FR_OK;
+  int s = fr_stage_next(mask, -1);
   if (!v->d.timing) {
-    for (int s = first; s <= last && st == FR_OK; s++)
+    for (; s < FR_STAGE_COUNT && st == FR_OK; s = fr_stage_next(mask, s))
       st = fr_stages[s].fn(v, a, err);
     return st;
   }
@@ -53,10 +96,10 @@ frStatus fr_stages_run(frVehicle *v, int first, int last, const frStepArgs *a, f
      about as much as a small stage) */
   double t0 = v->d.clock_chained ? v->d.clock : fr_clock_seconds();
   v->d.clock_chained = 0;
-  for (int s = first; s <= last; s++) {
+  for (; s < FR_STAGE_COUNT; s = fr_stage_next(mask, s)) {
     st = fr_stages[s].fn(v, a, err);
-    int tm = fr_stages[s].timer;
-    if (s < last && st == FR_OK && fr_stages[s + 1].timer == tm) continue;
+    int tm = fr_stages[s].timer, n = fr_stage_next(mask, s);
+    if (n < FR_STAGE_COUNT && st == FR_OK && fr_stages[n].timer == tm) continue;
     double t1 = fr_clock_seconds();
     v->d.timer[tm] += t1 - t0;
     t0 = t1;
@@ -74,17 +117,29 @@ static frStatus fr_vehicle_whole(const frVehicle *v, frError *err) {
                       v->model->path);
 }
 
+/* The host may have moved the bodies since the last step: the mirror first. */
 frStatus fr_vehicle_forces(frVehicle *v, const frRoad *road, double t, double h, frError *err) {
   if (fr_vehicle_whole(v, err)) return err->status;
   frStepArgs a = {road, t, h};
-  return fr_stages_run(v, FR_STAGE_CLEAR, FR_STAGE_APPLY, &a, err);
+  return fr_stages_run(v, FR_STAGE_KINEMATICS, FR_STAGE_APPLY, &a, err);
 }
 
+/* After the host's world step: the mirror, the commit and the flexible body. */
+frStatus fr_vehicle_advance(frVehicle *v, double t, double h, frError *err) {
+  if (fr_vehicle_whole(v, err)) return err->status;
+  frStepArgs a = {NULL, t, h};
+  unsigned mask = FR_STAGE_BIT(FR_STAGE_KINEMATICS) | FR_STAGE_BIT(FR_STAGE_INTEGRATE);
+  return fr_stages_mask(v, mask | (v->flex.mb ? FR_STAGE_BIT(FR_STAGE_BODY) : 0u), &a, err);
+}
+
+/* The whole list: the bodies read (a host may have moved them since the last step), the
+ * forces, the world step and the commit. */
 frStatus fr_vehicle_step(frVehicle *v, const frRoad *road, double t, double h, frError *err) {
   if (fr_vehicle_whole(v, err)) return err->status;
   frStepArgs a = {road, t, h};
   /* a vehicle without a flexible body has no body stage */
-  return fr_stages_run(v, FR_STAGE_CLEAR, v->flex.mb ? FR_STAGE_BODY : FR_STAGE_WORLD, &a, err);
+  unsigned mask = FR_STAGES_RANGE(FR_STAGE_KINEMATICS, FR_STAGE_INTEGRATE);
+  return fr_stages_mask(v, mask | (v->flex.mb ? FR_STAGE_BIT(FR_STAGE_BODY) : 0u), &a, err);
 }
 
 void fr_vehicle_set_control(frVehicle *v, frControlFn fn, void *user) {
@@ -102,7 +157,7 @@ void fr_vehicle_set_ground(frVehicle *v, double ground_speed, double road_shift)
 }
 
 void fr_vehicle_set_speed(frVehicle *v, double speed) {
-  const dReal *R = dBodyGetRotation(v->body[FR_BODY_CHASSIS]);
+  const double *R = v->d.rot[FR_BODY_CHASSIS];
   double fx[3] = {R[0] * speed - v->d.ground_speed, R[4] * speed, R[8] * speed};
   for (int k = 0; k < FR_BODY_COUNT; k++) {
     if (!v->body[k]) continue;
@@ -123,6 +178,7 @@ void fr_vehicle_set_speed(frVehicle *v, double speed) {
 frStatus fr_vehicle_set_drive_torque(frVehicle *v, int corner, double torque) {
   if (corner < 0 || corner >= FR_CORNER_COUNT) return FR_ERR_USAGE;
   v->d.c[corner].drive_torque = torque;
+  v->d.c[corner].next.drive_torque = torque; /* set from a control hook: this step's too */
   return FR_OK;
 }
 

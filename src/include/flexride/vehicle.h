@@ -143,14 +143,21 @@ typedef struct frCornerOut {
   double mount_torque[3]; /* top mount torque on the chassis, world frame [N m] */
 } frCornerOut;
 
-/* Compute all force elements and tire forces at time t [s] for a step h [s] (tire
- * relaxation states advance by h) and add them to the ODE bodies: the stage list (control
- * hook, corner holds, road contact, tires, suspension into the vehicle's force buffer, the
- * lower-arm bushings' implicit share for a step of h, then the buffer onto the bodies). Does
- * not step the world; the host steps it by the same h. */
+/* Compute all force elements and tire forces at time t [s] for a step h [s] and add them to
+ * the ODE bodies: the stage list (the bodies read from ODE, control hook, corner holds, road
+ * contact, tires, suspension into the vehicle's force buffer, the lower-arm bushings' implicit
+ * share for a step of h, then the buffer onto the bodies). The forces use the tires'
+ * relaxation over h (h = 0: none); it and the wheel spins over h are kept aside, and no
+ * state moves: called twice at one state (at the time the last step ended) it gives the same
+ * forces and leaves the vehicle's state as it was (each call adds to ODE's force
+ * accumulators). Does not step the world; the host steps it by the same h, then calls
+ * fr_vehicle_advance. */
 frStatus fr_vehicle_forces(frVehicle *v, const frRoad *road, double t, double h, frError *err);
-/* fr_vehicle_forces, dWorldStep(world, h), and a check that the state stayed finite and
- * bounded (FR_ERR_DIVERGED naming the body and the time). */
+/* After the host's world step over h from t: the bodies read from ODE, the wheel spins, tire
+ * relaxation and driver committed as the last fr_vehicle_forces used them, the bounds checked
+ * (FR_ERR_DIVERGED naming the body and the time), a flexible body advanced. */
+frStatus fr_vehicle_advance(frVehicle *v, double t, double h, frError *err);
+/* fr_vehicle_forces, dWorldStep(world, h) and fr_vehicle_advance (the stage list once). */
 frStatus fr_vehicle_step(frVehicle *v, const frRoad *road, double t, double h, frError *err);
 /* NULL for a corner outside 0..3. */
 const frCornerOut *fr_vehicle_corner_out(const frVehicle *v, int corner);
