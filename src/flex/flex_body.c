@@ -35,12 +35,6 @@ static void fr_rot(const dReal *R, const double a[3], double out[3]) {
     out[i] = R[4 * i] * a[0] + R[4 * i + 1] * a[1] + R[4 * i + 2] * a[2];
 }
 
-/* Body from world: R^T a. */
-static void fr_rot_t(const dReal *R, const double a[3], double out[3]) {
-  for (int i = 0; i < 3; i++)
-    out[i] = R[i] * a[0] + R[4 + i] * a[1] + R[8 + i] * a[2];
-}
-
 frStatus fr_flex_mass(const fbModal *m, dMass *mass, frError *err) {
   const fbMassProps *p = &m->mass;
   if (!(p->mass > 0.0) || !(p->I_cg[0][0] > 0.0) || !(p->I_cg[1][1] > 0.0) ||
@@ -83,45 +77,22 @@ static void fr_end_point(const frFlexEnd *e, double p[3], double v[3]) {
     p[k] = pw[k], v[k] = vw[k];
 }
 
-/* The other ends now: r, v (6 per attachment, body frame, relative to the rigid node). */
+/* The other ends now: r, v (6 per attachment, body frame, relative to the rigid node), read
+ * from the host's ODE bodies into fr_rel_motion (the vehicle's flexible chassis's adapter). */
 static void fr_flex_ends(const frFlexBody *f, double *r, double *v) {
   const dReal *pb = dBodyGetPosition(f->body), *Rb = dBodyGetRotation(f->body);
   const dReal *vb = dBodyGetLinearVel(f->body), *wb = dBodyGetAngularVel(f->body);
-  double wbb[3], wbw[3] = {wb[0], wb[1], wb[2]};
-  fr_rot_t(Rb, wbw, wbb);
   for (size_t a = 0; a < f->natt; a++) {
     const frFlexEnd *e = &f->end[a];
-    double pe[3], ve[3], rr[3], d[3], dv[3];
+    double pe[3], ve[3], rr[3], vr[3], pn[3], vn[3];
     fr_end_point(e, pe, ve);
     fr_rot(Rb, f->r0[a], rr);
-    double vr[3];
-    fb_cross3(wbw, rr, vr);
+    fb_cross3(wb, rr, vr);
     for (int k = 0; k < 3; k++)
-      d[k] = pe[k] - (pb[k] + rr[k]), dv[k] = ve[k] - (vb[k] + vr[k]);
-    double *ra = r + 6 * a, *va = v + 6 * a, wd[3];
-    fr_rot_t(Rb, d, ra);
-    fr_rot_t(Rb, dv, va);
-    fb_cross3(wbb, ra, wd); /* the rate seen in the rotating body frame */
-    for (int k = 0; k < 3; k++)
-      va[k] -= wd[k];
-    /* small rotation of the other end relative to the body since make: vee(dQ - dQ^T) / 2,
-       dQ = Q Q0^T */
-    double Q[3][3], dQ[3][3];
-    fr_end_orient(f, e, Q);
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++)
-        dQ[i][j] = Q[i][0] * e->Q0[j][0] + Q[i][1] * e->Q0[j][1] + Q[i][2] * e->Q0[j][2];
-    ra[3] = 0.5 * (dQ[2][1] - dQ[1][2]);
-    ra[4] = 0.5 * (dQ[0][2] - dQ[2][0]);
-    ra[5] = 0.5 * (dQ[1][0] - dQ[0][1]);
-    double wo[3] = {0, 0, 0}, dw[3];
-    if (e->other) {
-      const dReal *w = dBodyGetAngularVel(e->other);
-      wo[0] = w[0], wo[1] = w[1], wo[2] = w[2];
-    }
-    for (int k = 0; k < 3; k++)
-      dw[k] = wo[k] - wbw[k];
-    fr_rot_t(Rb, dw, va + 3);
+      pn[k] = pb[k] + rr[k], vn[k] = vb[k] + vr[k]; /* the undeformed node */
+    const dReal *Ro = e->other ? dBodyGetRotation(e->other) : NULL;
+    const dReal *wo = e->other ? dBodyGetAngularVel(e->other) : NULL;
+    fr_rel_motion(Rb, wb, pn, vn, Ro, wo, pe, ve, (const double(*)[3])e->Q0, r + 6 * a, v + 6 * a);
   }
 }
 
@@ -284,11 +255,31 @@ frStatus fr_flex_advance(frFlexBody *f, double t, double h, frError *err) {
   return FR_OK;
 }
 
+/* The step as a stage list on the vehicle's runner: the loads onto the bodies, the world
+ * step (its failure an error), the modal advance. */
+enum { FR_FLEX_STAGE_FORCES, FR_FLEX_STAGE_WORLD, FR_FLEX_STAGE_ADVANCE, FR_FLEX_STAGE_COUNT };
+typedef struct frFlexStep {
+  frFlexBody *f;
+  dWorldID world;
+} frFlexStep;
+
+static frStatus fr_flex_stage(void *obj, int s, const frStepArgs *a, frError *err) {
+  frFlexStep *x = obj;
+  if (s == FR_FLEX_STAGE_FORCES) return fr_flex_forces(x->f, err);
+  if (s == FR_FLEX_STAGE_ADVANCE) return fr_flex_advance(x->f, a->t, a->h, err);
+  if (!dWorldStep(x->world, a->h))
+    return fr_error_set(err, FR_ERR_SOLVER, "ODE world step failed at t = %.6f s", a->t);
+  return FR_OK;
+}
+static int fr_flex_stage_timer(int s) {
+  return s == FR_FLEX_STAGE_ADVANCE ? FR_TIMER_BODY : FR_TIMER_ODE;
+}
+static const frStageList fr_flex_stages = {FR_FLEX_STAGE_COUNT, fr_flex_stage, fr_flex_stage_timer};
+
 frStatus fr_flex_step(frFlexBody *f, dWorldID world, double t, double h, frError *err) {
-  frStatus st = fr_flex_forces(f, err);
-  if (st != FR_OK) return st;
-  dWorldStep(world, h);
-  return fr_flex_advance(f, t, h, err);
+  frFlexStep x = {f, world};
+  frStepArgs a = {NULL, t, h};
+  return fr_stage_list_run(&fr_flex_stages, &x, (1u << FR_FLEX_STAGE_COUNT) - 1u, &a, NULL, err);
 }
 
 frStatus fr_flex_static(frFlexBody *f, frError *err) {

@@ -23,21 +23,10 @@ static inline void fr_cols3(const double A[3][3], const double x[3], double y[3]
 
 void fr_bushing_rel(const frVehicle *v, const double pb[3], const double vb[3], int k_body,
                     const double r[3], double dl[6], double wl[6], double pr[3]) {
-  const double *Rb = v->d.rot[k_body], *Rc = v->d.rot[FR_BODY_CHASSIS];
-  const double *wr = v->d.body[k_body].avel, *wc = v->d.body[FR_BODY_CHASSIS].avel;
-  double vr[3], dw[3], vw[3], dwr[3];
+  double vr[3];
   fr_vehicle_point(v, k_body, r, pr, vr); /* the point on b: x + R r, velocity v + w x (R r) */
-  for (int k = 0; k < 3; k++)
-    dw[k] = pr[k] - pb[k], vw[k] = vr[k] - vb[k], dwr[k] = wr[k] - wc[k];
-  fr_ode_rot_t(Rc, dw, dl);
-  fr_ode_rot_t(Rc, vw, wl);
-  fr_ode_rot_t(Rc, dwr, wl + 3);
-  /* (Rc^T Rb)_ij = sum_k Rc_ki Rb_kj: the three skew pairs only */
-#define FR_RCRB(i, j) (Rc[i] * Rb[j] + Rc[4 + (i)] * Rb[4 + (j)] + Rc[8 + (i)] * Rb[8 + (j)])
-  dl[3] = 0.5 * (FR_RCRB(2, 1) - FR_RCRB(1, 2));
-  dl[4] = 0.5 * (FR_RCRB(0, 2) - FR_RCRB(2, 0));
-  dl[5] = 0.5 * (FR_RCRB(1, 0) - FR_RCRB(0, 1));
-#undef FR_RCRB
+  fr_rel_motion(v->d.rot[FR_BODY_CHASSIS], v->d.body[FR_BODY_CHASSIS].avel, pb, vb,
+                v->d.rot[k_body], v->d.body[k_body].avel, pr, vr, NULL, dl, wl);
 }
 
 void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int k_body,
@@ -331,11 +320,8 @@ static void fr_lca_implicit(frVehicle *v, int i, double h, const double grav[3])
 frStatus fr_stage_implicit(frVehicle *v, const frStepArgs *a, frError *err) {
   (void)err;
   if (!(a->h > 0.0) || v->model->rigid_joints) return FR_OK;
-  dVector3 grav;
-  dWorldGetGravity(v->world, grav);
-  const double gr[3] = {grav[0], grav[1], grav[2]};
   for (int i = 0; i < FR_CORNER_COUNT; i++)
     if (fr_corner_on(v->model, i) && v->model->corner[i].lca_bushed)
-      fr_lca_implicit(v, i, a->h, gr);
+      fr_lca_implicit(v, i, a->h, v->d.gravity);
   return FR_OK;
 }

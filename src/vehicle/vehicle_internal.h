@@ -330,12 +330,29 @@ typedef struct frStage {
   int timer; /* FR_TIMER_*: where its time is counted */
 } frStage;
 extern const frStage fr_stages[FR_STAGE_COUNT];
+/* The one stage runner, over any list of count stages on an object (the vehicle's fr_stages,
+ * the plugin flexible body's step): the stages of mask (bit s: stage s) in list order, each
+ * by call(obj, s, ...), stopping at the first failure; with a clock, timed into
+ * timer[timer_of(s)] by groups of consecutive stages of one timer (the clock read where the
+ * timer changes; the start is *clock where *chained is set, else a read; the end left in
+ * *clock). Like MuJoCo's mj_forwardSkip: a caller picks its stages by the mask. */
+typedef struct frStageList {
+  int count;
+  frStatus (*call)(void *obj, int s, const frStepArgs *a, frError *err);
+  int (*timer)(int s);
+} frStageList;
+typedef struct frStageClock {
+  double *timer; /* [s] per timer */
+  double *clock; /* [s] */
+  int *chained;
+} frStageClock;
+frStatus fr_stage_list_run(const frStageList *l, void *obj, unsigned mask, const frStepArgs *a,
+                           frStageClock *ck, frError *err);
 /* The last contact's road heights as the corners' road_last (the integrate stage; a settle at
  * its settled state). */
 void fr_vehicle_commit_road(frVehicle *v);
-/* The one stage runner: the stages of mask (FR_STAGE_BIT) in list order, stopping at the
- * first failure, timing each group of them while v's timing is on (the clock at the end is
- * left in v->d.clock; the start is v->d.clock where the host chained it, else a read). */
+/* The vehicle's stages of mask (FR_STAGE_BIT) through the runner, timed while v's timing is
+ * on (v->d.timer, the clock in v->d.clock, chained by v->d.clock_chained). */
 frStatus fr_stages_mask(frVehicle *v, unsigned mask, const frStepArgs *a, frError *err);
 /* fr_stages_mask over stages first..last (inclusive). */
 static inline frStatus fr_stages_run(frVehicle *v, int first, int last, const frStepArgs *a,
@@ -424,6 +441,7 @@ typedef struct frVehicleData {
                                     commit (bookkeeping, not state) */
   double rot[FR_BODY_COUNT][12]; /* each body's rotation, ODE's 3x4 row-major, mirrored with
                                     body[] (derived from its quaternion, not saved) */
+  double gravity[3];             /* the world's, mirrored with body[] [m/s^2] */
   frWrench force[FR_BODY_COUNT]; /* force buffer of the step (per body) */
   int timing;                    /* 1: the stage timers run */
   double timer[FR_TIMER_COUNT];  /* [s] */
@@ -529,6 +547,16 @@ void fr_bushing_rel(const frVehicle *v, const double pb[3], const double vb[3], 
  * after them) for its bushing, or NULL for a rigid chassis. */
 frStatus fr_stage_body(frVehicle *v, const frStepArgs *a, frError *err);
 const double *fr_flex_mount_motion(frVehicle *v, int i, double u[12]);
+/* The relative motion fbModalBody takes for an attachment, and a bushing's (the one adapter of
+ * the vehicle's flexible chassis, its bushings and the plugin's flexible body, flex_body.c):
+ * the other end's point po (velocity vo, world) against the base point pb (vb), in the frame
+ * of the base body's rotation R (ODE's 3x4; angular velocity wb): d = R^T (po - pb), then the
+ * small rotation, the skew part of Q Q0^T for Q = R^T Ro (Ro NULL: the world; Q0 NULL: the
+ * identity, the other end's orientation in the base frame at design); w = R^T (vo - vb),
+ * then R^T (wo - wb) (wo NULL: at rest). */
+void fr_rel_motion(const double *R, const double wb[3], const double pb[3], const double vb[3],
+                   const double *Ro, const double *wo, const double po[3], const double vo[3],
+                   const double (*Q0)[3], double d[6], double w[6]);
 /* The slot of lower-arm pivot k (0 front, 1 rear) of corner i on a flexible chassis, or -1
  * where the pivot loads the rigid chassis alone. */
 static inline int fr_flex_lca_slot(const frVehicle *v, int i, int k) {

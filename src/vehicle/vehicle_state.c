@@ -10,6 +10,11 @@
 #include "vehicle_internal.h"
 
 void fr_vehicle_mirror(frVehicle *v) {
+  if (v->world) {
+    dVector3 g;
+    dWorldGetGravity(v->world, g);
+    v->d.gravity[0] = g[0], v->d.gravity[1] = g[1], v->d.gravity[2] = g[2];
+  }
   for (int k = 0; k < FR_BODY_COUNT; k++) {
     if (!v->body[k]) continue; /* a corner of an axle the model does not have */
     frBodyState *s = &v->d.body[k];

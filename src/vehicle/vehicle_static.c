@@ -49,6 +49,7 @@ struct frStatic {
   int *piv;
   int factored;                                         /* 1: A holds the factors at the solution */
   double pos[FR_BODY_COUNT][3], quat[FR_BODY_COUNT][4]; /* solved poses */
+  double mass[FR_BODY_COUNT];                           /* the bodies' (taken at make) [kg] */
 };
 
 size_t fr_static_dof(const frStatic *s) { return 6 * (size_t)s->nb; }
@@ -394,14 +395,11 @@ static frStatus fr_static_residual(frStatic *s, const frStaticSpec *sp, const do
     }
     if (sp->m_z[i] != 0.0) fr_torque_add(v, kn, (const double[3]){0, 0, sp->m_z[i]});
   }
-  dVector3 grav;
-  dWorldGetGravity(v->world, grav);
+  const double *grav = v->d.gravity; /* mirrored by the head of the stages */
   for (int j = 0; j < s->nb; j++) {
     int k = s->body[j];
-    dMass mass;
-    dBodyGetMass(v->body[k], &mass);
     for (int q = 0; q < 3; q++) {
-      r[6 * j + q] = v->d.force[k].f[q] + mass.mass * grav[q];
+      r[6 * j + q] = v->d.force[k].f[q] + s->mass[k] * grav[q];
       r[6 * j + 3 + q] = v->d.force[k].t[q];
     }
   }
@@ -691,6 +689,11 @@ frStatus fr_static_make(frVehicle *v, const frStaticSpec *spec, frStatic **out, 
   for (int k = 0; k < FR_BODY_COUNT; k++) {
     s->slot[k] = -1;
     if (((spec->free_mask >> k) & 1u) && v->body[k]) s->slot[k] = s->nb, s->body[s->nb++] = k;
+    if (v->body[k]) {
+      dMass mass;
+      dBodyGetMass(v->body[k], &mass);
+      s->mass[k] = mass.mass;
+    }
   }
   for (int i = 0; i < FR_CORNER_COUNT; i++)
     if (fr_corner_on(v->model, i)) fr_static_corner(s, spec, i, 0);

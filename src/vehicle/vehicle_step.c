@@ -77,36 +77,49 @@ const frStage fr_stages[FR_STAGE_COUNT] = {
     [FR_STAGE_BODY] = {"flexible body", fr_stage_body, FR_TIMER_BODY},
 };
 
-/* The next stage of mask after s, or FR_STAGE_COUNT. */
-static int fr_stage_next(unsigned mask, int s) {
-  for (s++; s < FR_STAGE_COUNT && !(mask & FR_STAGE_BIT(s)); s++)
+/* The next stage of mask after s, or count. */
+static int fr_stage_next(unsigned mask, int count, int s) {
+  for (s++; s < count && !(mask & (1u << s)); s++)
     ;
   return s;
 }
 
-frStatus fr_stages_mask(frVehicle *v, unsigned mask, const frStepArgs *a, frError *err) {
+frStatus fr_stage_list_run(const frStageList *l, void *obj, unsigned mask, const frStepArgs *a,
+                           frStageClock *ck, frError *err) {
   frStatus st = FR_OK;
-  int s = fr_stage_next(mask, -1);
-  if (!v->d.timing) {
-    for (; s < FR_STAGE_COUNT && st == FR_OK; s = fr_stage_next(mask, s))
-      st = fr_stages[s].fn(v, a, err);
+  int s = fr_stage_next(mask, l->count, -1);
+  if (!ck) {
+    for (; s < l->count && st == FR_OK; s = fr_stage_next(mask, l->count, s))
+      st = l->call(obj, s, a, err);
     return st;
   }
   /* the clock read where the timer changes: a read per group, not per stage (a read costs
      about as much as a small stage) */
-  double t0 = v->d.clock_chained ? v->d.clock : fr_clock_seconds();
-  v->d.clock_chained = 0;
-  for (; s < FR_STAGE_COUNT; s = fr_stage_next(mask, s)) {
-    st = fr_stages[s].fn(v, a, err);
-    int tm = fr_stages[s].timer, n = fr_stage_next(mask, s);
-    if (n < FR_STAGE_COUNT && st == FR_OK && fr_stages[n].timer == tm) continue;
+  double t0 = *ck->chained ? *ck->clock : fr_clock_seconds();
+  *ck->chained = 0;
+  for (; s < l->count; s = fr_stage_next(mask, l->count, s)) {
+    st = l->call(obj, s, a, err);
+    int tm = l->timer(s), n = fr_stage_next(mask, l->count, s);
+    if (n < l->count && st == FR_OK && l->timer(n) == tm) continue;
     double t1 = fr_clock_seconds();
-    v->d.timer[tm] += t1 - t0;
+    ck->timer[tm] += t1 - t0;
     t0 = t1;
     if (st != FR_OK) break;
   }
-  v->d.clock = t0;
+  *ck->clock = t0;
   return st;
+}
+
+static frStatus fr_vehicle_stage_call(void *obj, int s, const frStepArgs *a, frError *err) {
+  return fr_stages[s].fn(obj, a, err);
+}
+static int fr_vehicle_stage_timer(int s) { return fr_stages[s].timer; }
+static const frStageList fr_vehicle_stage_list = {FR_STAGE_COUNT, fr_vehicle_stage_call,
+                                                  fr_vehicle_stage_timer};
+
+frStatus fr_stages_mask(frVehicle *v, unsigned mask, const frStepArgs *a, frError *err) {
+  frStageClock ck = {v->d.timer, &v->d.clock, &v->d.clock_chained};
+  return fr_stage_list_run(&fr_vehicle_stage_list, v, mask, a, v->d.timing ? &ck : NULL, err);
 }
 
 /* A vehicle of one axle (a K&C vehicle) is not stepped. */
