@@ -222,6 +222,7 @@ static void fr_free_decay(frFix *f, double vdown, double wq, double vk, size_t n
     const dReal *vk0 = dBodyGetLinearVel(fr_corner_body(f->v, i, FR_ROLE_KNUCKLE));
     dBodySetLinearVel(fr_corner_body(f->v, i, FR_ROLE_KNUCKLE), vk0[0], vk0[1], vk0[2] + vk);
   }
+  fr_vehicle_sync(f->v); /* the step reads the vehicle's copy of the bodies */
   *sig = malloc(n * sizeof **sig), *zk = malloc(n * sizeof **zk), *zr = malloc(n * sizeof **zr);
   frError err;
   double z0 = dBodyGetPosition(fr_vehicle_chassis(f->v))[2];

@@ -44,9 +44,7 @@ static double fr_driver_wheel_speed(const frVehicle *v, int nd) {
   double s = 0.0;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     if (!v->model->corner[i].driven) continue;
-    double p[3];
-    fr_wheel_centre(v, i, p, NULL);
-    s += v->d.c[i].spin_rate * (p[2] - v->d.c[i].road_last);
+    s += v->d.c[i].spin_rate * (v->d.wheel[i].wc[2] - v->d.c[i].road_last);
   }
   return s / nd;
 }

@@ -7,8 +7,7 @@ frStatus fr_stage_contact(frVehicle *v, const frStepArgs *a, frError *err) {
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     const frCornerModel *c = &v->model->corner[i];
     frCornerOut *o = &v->d.c[i].out;
-    double p[3];
-    fr_wheel_centre(v, i, p, NULL);
+    const double *p = v->d.wheel[i].wc;
     const frRoadTrack *t = &a->road->track[c->side > 0 ? FR_TRACK_LEFT : FR_TRACK_RIGHT];
     const frTireOps *ops = c->tire.ops;
     if (ops->effective_road_work)

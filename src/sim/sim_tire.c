@@ -4,6 +4,8 @@
  * The loads go into the force buffer; the tire's wrench at the wheel centre is kept per
  * corner; the spin and the tire's relaxation at the step's end (what the forces use) into the
  * look-ahead, which the integrate stage commits (the state is not moved here). */
+#include <string.h>
+
 #include "vehicle_internal.h"
 
 static void fr_tire_corner(frVehicle *v, int i, double h) {
@@ -11,9 +13,10 @@ static void fr_tire_corner(frVehicle *v, int i, double h) {
   frCornerData *d = &v->d.c[i];
   int kn = fr_body_index(i, FR_ROLE_KNUCKLE);
   frTireIn in;
-  fr_wheel_centre(v, i, in.wc, in.vwc);
+  memcpy(in.wc, v->d.wheel[i].wc, sizeof in.wc);
+  memcpy(in.vwc, v->d.wheel[i].vwc, sizeof in.vwc);
   in.vwc[0] += v->d.ground_speed; /* velocity over the ground */
-  fr_wheel_axis_left(v, i, in.spin);
+  memcpy(in.spin, v->d.wheel[i].spin, sizeof in.spin);
   const double *wk = v->d.body[kn].avel;
   /* the wheel turns with the knuckle except about its bearing, where its own (absolute)
      spin rate holds: the knuckle's rotation about the spin axis does not drag the wheel */

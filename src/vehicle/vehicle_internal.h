@@ -442,6 +442,10 @@ typedef struct frVehicleData {
   double rot[FR_BODY_COUNT][12]; /* each body's rotation, ODE's 3x4 row-major, mirrored with
                                     body[] (derived from its quaternion, not saved) */
   double gravity[3];             /* the world's, mirrored with body[] [m/s^2] */
+  struct {                       /* each wheel from the mirror (the stages read it): */
+    double wc[3], vwc[3];        /*   centre and its velocity, world [m, m/s] */
+    double spin[3];              /*   spin axis, to the vehicle's left, world [-] */
+  } wheel[FR_CORNER_COUNT];
   frWrench force[FR_BODY_COUNT]; /* force buffer of the step (per body) */
   int timing;                    /* 1: the stage timers run */
   double timer[FR_TIMER_COUNT];  /* [s] */

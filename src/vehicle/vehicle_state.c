@@ -9,6 +9,7 @@
 
 #include "vehicle_internal.h"
 
+/* The bodies, the world's gravity and the wheels (from the bodies' copies). */
 void fr_vehicle_mirror(frVehicle *v) {
   if (v->world) {
     dVector3 g;
@@ -23,6 +24,11 @@ void fr_vehicle_mirror(frVehicle *v) {
     memcpy(s->lvel, v->ode[k].lvel, sizeof s->lvel);
     memcpy(s->avel, v->ode[k].avel, sizeof s->avel);
     memcpy(v->d.rot[k], v->ode[k].rot, sizeof v->d.rot[k]);
+  }
+  for (int i = 0; i < FR_CORNER_COUNT && v->model; i++) { /* what the stages read of the wheels */
+    if (!fr_corner_on(v->model, i)) continue;
+    fr_wheel_centre(v, i, v->d.wheel[i].wc, v->d.wheel[i].vwc);
+    fr_wheel_axis_left(v, i, v->d.wheel[i].spin);
   }
 }
 

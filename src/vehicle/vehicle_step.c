@@ -34,9 +34,7 @@ static frStatus fr_stage_hold(frVehicle *v, const frStepArgs *a, frError *err) {
   (void)err;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     if (!v->j[i].hold || a->h <= 0.0) continue;
-    double p[3];
-    fr_wheel_centre(v, i, p, NULL);
-    v->d.c[i].hold_vel = (v->d.c[i].hold_z - p[2]) / a->h;
+    v->d.c[i].hold_vel = (v->d.c[i].hold_z - v->d.wheel[i].wc[2]) / a->h;
   }
   return FR_OK;
 }
@@ -145,15 +143,17 @@ frStatus fr_vehicle_advance(frVehicle *v, double t, double h, frError *err) {
   return fr_stages_mask(v, mask | (v->flex.mb ? FR_STAGE_BIT(FR_STAGE_BODY) : 0u), &a, err);
 }
 
-/* The whole list: the bodies read (a host may have moved them since the last step), the
- * forces, the world step and the commit. */
+/* The mirror is current (the last world step, the build, a restore, a speed or pose set, a
+ * sync left it): the forces, the world step and the commit. */
 frStatus fr_vehicle_step(frVehicle *v, const frRoad *road, double t, double h, frError *err) {
   if (fr_vehicle_whole(v, err)) return err->status;
   frStepArgs a = {road, t, h};
   /* a vehicle without a flexible body has no body stage */
-  unsigned mask = FR_STAGES_RANGE(FR_STAGE_KINEMATICS, FR_STAGE_INTEGRATE);
+  unsigned mask = FR_STAGES_RANGE(FR_STAGE_CLEAR, FR_STAGE_INTEGRATE);
   return fr_stages_mask(v, mask | (v->flex.mb ? FR_STAGE_BIT(FR_STAGE_BODY) : 0u), &a, err);
 }
+
+void fr_vehicle_sync(frVehicle *v) { fr_vehicle_mirror(v); }
 
 void fr_vehicle_set_control(frVehicle *v, frControlFn fn, void *user) {
   v->control = fn;

@@ -157,8 +157,13 @@ frStatus fr_vehicle_forces(frVehicle *v, const frRoad *road, double t, double h,
  * relaxation and driver committed as the last fr_vehicle_forces used them, the bounds checked
  * (FR_ERR_DIVERGED naming the body and the time), a flexible body advanced. */
 frStatus fr_vehicle_advance(frVehicle *v, double t, double h, frError *err);
-/* fr_vehicle_forces, dWorldStep(world, h) and fr_vehicle_advance (the stage list once). */
+/* The force stages, dWorldStep(world, h) and the commit of fr_vehicle_advance (the stage list
+ * once). It reads the bodies as the vehicle last saw them (its last step, the build, a
+ * restore, fr_vehicle_set_speed): after setting a body's state in ODE directly, call
+ * fr_vehicle_sync first. */
 frStatus fr_vehicle_step(frVehicle *v, const frRoad *road, double t, double h, frError *err);
+/* The vehicle's copy of its bodies' state read again from ODE. */
+void fr_vehicle_sync(frVehicle *v);
 /* NULL for a corner outside 0..3. */
 const frCornerOut *fr_vehicle_corner_out(const frVehicle *v, int corner);
 
