@@ -78,11 +78,12 @@ frStatus fr_vehicle_settle(frVehicle *v, const frRoad *road, double h, double t_
     snprintf(msg, sizeof msg, "settling at rest: %.1000s", err->msg);
     memcpy(err->msg, msg, sizeof msg);
   }
-  /* the corner results at the settled state: the force stages fill the buffer and the
-     outputs, nothing is applied to the bodies (the caller's next step starts afresh) */
+  /* the corner results at the settled state (h = 0: at the state itself, not over a step):
+     the force stages fill the buffer and the outputs, nothing is applied to the bodies (the
+     caller's next step starts afresh) */
   if (st == FR_OK) {
     frStepArgs a = {road, t, 0.0};
-    st = fr_stages_run(v, FR_STAGE_CLEAR, FR_STAGE_SUSPENSION, &a, err);
+    st = fr_stages_mask(v, FR_STAGES_RANGE(FR_STAGE_CLEAR, FR_STAGE_SUSPENSION), &a, err);
     fr_vehicle_commit_road(v); /* the road under the settled wheels, for the driver */
   }
   return st;

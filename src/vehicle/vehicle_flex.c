@@ -51,34 +51,6 @@ static void fr_flex_point_fn(const frVehicle *v, int id, const double r0[3], dou
   fr_flex_point_world(v, j, r0, pos, vel);
 }
 
-void fr_rel_motion(const double *R, const double wb[3], const double pb[3], const double vb[3],
-                   const double *Ro, const double *wo, const double po[3], const double vo[3],
-                   const double (*Q0)[3], double d[6], double w[6]) {
-  static const double I[12] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
-  const double *Rr = Ro ? Ro : I;
-  double dp[3], dv[3], dw[3];
-  for (int k = 0; k < 3; k++)
-    dp[k] = po[k] - pb[k], dv[k] = vo[k] - vb[k], dw[k] = (wo ? wo[k] : 0.0) - wb[k];
-  fr_ode_rot_t(R, dp, d);
-  fr_ode_rot_t(R, dv, w);
-  fr_ode_rot_t(R, dw, w + 3);
-  /* Q = R^T Ro: Q_ij = sum_k R_ki Ro_kj; against the design orientation, dQ = Q Q0^T */
-  double Q[3][3];
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++)
-      Q[i][j] = R[i] * Rr[j] + R[4 + i] * Rr[4 + j] + R[8 + i] * Rr[8 + j];
-  if (Q0) {
-    double dQ[3][3];
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++)
-        dQ[i][j] = Q[i][0] * Q0[j][0] + Q[i][1] * Q0[j][1] + Q[i][2] * Q0[j][2];
-    memcpy(Q, dQ, sizeof Q);
-  }
-  d[3] = 0.5 * (Q[2][1] - Q[1][2]);
-  d[4] = 0.5 * (Q[0][2] - Q[2][0]);
-  d[5] = 0.5 * (Q[1][0] - Q[0][1]);
-}
-
 const double *fr_flex_mount_motion(frVehicle *v, int i, double u[12]) {
   if (!v->flex.mb) return NULL;
   memcpy(u, v->flex.disp + 6 * i, 6 * sizeof *u);

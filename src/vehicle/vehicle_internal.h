@@ -551,16 +551,6 @@ void fr_bushing_rel(const frVehicle *v, const double pb[3], const double vb[3], 
  * after them) for its bushing, or NULL for a rigid chassis. */
 frStatus fr_stage_body(frVehicle *v, const frStepArgs *a, frError *err);
 const double *fr_flex_mount_motion(frVehicle *v, int i, double u[12]);
-/* The relative motion fbModalBody takes for an attachment, and a bushing's (the one adapter of
- * the vehicle's flexible chassis, its bushings and the plugin's flexible body, flex_body.c):
- * the other end's point po (velocity vo, world) against the base point pb (vb), in the frame
- * of the base body's rotation R (ODE's 3x4; angular velocity wb): d = R^T (po - pb), then the
- * small rotation, the skew part of Q Q0^T for Q = R^T Ro (Ro NULL: the world; Q0 NULL: the
- * identity, the other end's orientation in the base frame at design); w = R^T (vo - vb),
- * then R^T (wo - wb) (wo NULL: at rest). */
-void fr_rel_motion(const double *R, const double wb[3], const double pb[3], const double vb[3],
-                   const double *Ro, const double *wo, const double po[3], const double vo[3],
-                   const double (*Q0)[3], double d[6], double w[6]);
 /* The slot of lower-arm pivot k (0 front, 1 rear) of corner i on a flexible chassis, or -1
  * where the pivot loads the rigid chassis alone. */
 static inline int fr_flex_lca_slot(const frVehicle *v, int i, int k) {
@@ -604,6 +594,45 @@ static inline void fr_ode_rot(const dReal *R, const double r[3], double o[3]) {
 static inline void fr_ode_rot_t(const dReal *R, const double r[3], double o[3]) {
   for (int k = 0; k < 3; k++)
     o[k] = R[k] * r[0] + R[4 + k] * r[1] + R[8 + k] * r[2];
+}
+/* The relative motion fbModalBody takes for an attachment, and a bushing's (the one adapter of
+ * the vehicle's flexible chassis, its bushings and the plugin's flexible body, flex_body.c):
+ * the other end's point po (velocity vo, world) against the base point pb (vb), in the frame
+ * of the base body's rotation R (ODE's 3x4; angular velocity wb): d = R^T (po - pb), then the
+ * small rotation, the skew part of Q Q0^T for Q = R^T Ro (Ro NULL: the world; Q0 NULL: the
+ * identity, the other end's orientation in the base frame at design); w = R^T (vo - vb),
+ * then R^T (wo - wb) (wo NULL: at rest). */
+static inline void fr_rel_motion(const double *R, const double wb[3], const double pb[3],
+                                 const double vb[3], const double *Ro, const double *wo,
+                                 const double po[3], const double vo[3], const double (*Q0)[3],
+                                 double d[6], double w[6]) {
+  static const double I[12] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
+  const double *Rr = Ro ? Ro : I;
+  double dp[3], dv[3], dw[3];
+  for (int k = 0; k < 3; k++)
+    dp[k] = po[k] - pb[k], dv[k] = vo[k] - vb[k], dw[k] = (wo ? wo[k] : 0.0) - wb[k];
+  fr_ode_rot_t(R, dp, d);
+  fr_ode_rot_t(R, dv, w);
+  fr_ode_rot_t(R, dw, w + 3);
+  /* Q = R^T Ro: Q_ij = sum_k R_ki Ro_kj (the skew pairs alone where Q0 is the identity) */
+#define FR_RQ(i, j) (R[i] * Rr[j] + R[4 + (i)] * Rr[4 + (j)] + R[8 + (i)] * Rr[8 + (j)])
+  if (!Q0) {
+    d[3] = 0.5 * (FR_RQ(2, 1) - FR_RQ(1, 2));
+    d[4] = 0.5 * (FR_RQ(0, 2) - FR_RQ(2, 0));
+    d[5] = 0.5 * (FR_RQ(1, 0) - FR_RQ(0, 1));
+    return;
+  }
+  double Q[3][3], dQ[3][3]; /* against the design orientation: dQ = Q Q0^T */
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      Q[i][j] = FR_RQ(i, j);
+#undef FR_RQ
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      dQ[i][j] = Q[i][0] * Q0[j][0] + Q[i][1] * Q0[j][1] + Q[i][2] * Q0[j][2];
+  d[3] = 0.5 * (dQ[2][1] - dQ[1][2]);
+  d[4] = 0.5 * (dQ[0][2] - dQ[2][0]);
+  d[5] = 0.5 * (dQ[1][0] - dQ[0][1]);
 }
 /* Point r (body frame) of body k in world, and its velocity if vel is not NULL: x + R r,
  * v + w x (R r) (fr_body_point_world on the data's mirror of the body). */

@@ -82,8 +82,10 @@ static int fr_stage_next(unsigned mask, int count, int s) {
   return s;
 }
 
-frStatus fr_stage_list_run(const frStageList *l, void *obj, unsigned mask, const frStepArgs *a,
-                           frStageClock *ck, frError *err) {
+/* The runner itself, inlined into each list's entry (the vehicle's calls then go straight to
+ * its table). */
+static inline frStatus fr_stage_core(const frStageList *l, void *obj, unsigned mask,
+                                     const frStepArgs *a, frStageClock *ck, frError *err) {
   frStatus st = FR_OK;
   int s = fr_stage_next(mask, l->count, -1);
   if (!ck) {
@@ -108,6 +110,11 @@ frStatus fr_stage_list_run(const frStageList *l, void *obj, unsigned mask, const
   return st;
 }
 
+frStatus fr_stage_list_run(const frStageList *l, void *obj, unsigned mask, const frStepArgs *a,
+                           frStageClock *ck, frError *err) {
+  return fr_stage_core(l, obj, mask, a, ck, err);
+}
+
 static frStatus fr_vehicle_stage_call(void *obj, int s, const frStepArgs *a, frError *err) {
   return fr_stages[s].fn(obj, a, err);
 }
@@ -117,7 +124,7 @@ static const frStageList fr_vehicle_stage_list = {FR_STAGE_COUNT, fr_vehicle_sta
 
 frStatus fr_stages_mask(frVehicle *v, unsigned mask, const frStepArgs *a, frError *err) {
   frStageClock ck = {v->d.timer, &v->d.clock, &v->d.clock_chained};
-  return fr_stage_list_run(&fr_vehicle_stage_list, v, mask, a, v->d.timing ? &ck : NULL, err);
+  return fr_stage_core(&fr_vehicle_stage_list, v, mask, a, v->d.timing ? &ck : NULL, err);
 }
 
 /* A vehicle of one axle (a K&C vehicle) is not stepped. */
