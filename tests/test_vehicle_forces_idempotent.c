@@ -3,7 +3,9 @@
  * its front tires are on the bar (relaxation, spin and the driver all moving): two
  * evaluations at that state give the same force buffer and corner results bit for bit and
  * leave the saved state as it was; the step then goes on to the same state as a vehicle that
- * never evaluated. Also the tire element alone: fr_tire_eval leaves its state as it is. */
+ * never evaluated, and a host's own loop (fr_vehicle_forces, dWorldStep, fr_vehicle_advance)
+ * steps as fr_vehicle_step does. Also the tire element alone: fr_tire_eval leaves its state as
+ * it is. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -157,6 +159,33 @@ static void test_step_after_forces(void **state) {
   dCloseODE();
 }
 
+/* A host's own loop (fr_vehicle_forces, dWorldStep, fr_vehicle_advance) steps as
+ * fr_vehicle_step does, bit for bit. */
+static void test_host_loop(void **state) {
+  (void)state;
+  dInitODE2(0);
+  frIdemCase c, d;
+  fr_idem_make(&c, 10);
+  fr_idem_make(&d, 10);
+  frError err;
+  for (int k = 0; k < 20; k++) {
+    assert_int_equal(fr_vehicle_step(c.v, c.road, c.t, c.s.dt, &err), FR_OK);
+    assert_int_equal(fr_vehicle_forces(d.v, d.road, d.t, d.s.dt, &err), FR_OK);
+    assert_int_not_equal(dWorldStep(d.w, d.s.dt), 0);
+    assert_int_equal(fr_vehicle_advance(d.v, d.t, d.s.dt, &err), FR_OK);
+    c.t += c.s.dt, d.t += d.s.dt;
+  }
+  size_t n = fr_vehicle_state_size(c.v);
+  double *sc = malloc(n * sizeof *sc), *sd = malloc(n * sizeof *sd);
+  fr_vehicle_state_save(c.v, sc);
+  fr_vehicle_state_save(d.v, sd);
+  assert_int_equal(fr_ndiff(sc, sd, n), 0);
+  free(sc), free(sd);
+  fr_idem_free(&c);
+  fr_idem_free(&d);
+  dCloseODE();
+}
+
 /* The element alone: an evaluation leaves the relaxation state; its look-ahead is the step's
  * (fr_tire_force, which commits it, moves the state to it). */
 static void test_tire_eval_const(void **state) {
@@ -186,6 +215,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_forces_twice),
       cmocka_unit_test(test_step_after_forces),
+      cmocka_unit_test(test_host_loop),
       cmocka_unit_test(test_tire_eval_const),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
