@@ -120,6 +120,7 @@ static void test_free_bearing(void **state) {
   dBodySetAngularVel(fr_corner_body(v, 0, FR_ROLE_KNUCKLE), w * s[0], w * s[1], w * s[2]);
   dBodySetLinearVel(fr_corner_body(v, 0, FR_ROLE_KNUCKLE), -w * (s[1] * r[2] - s[2] * r[1]),
                     -w * (s[2] * r[0] - s[0] * r[2]), -w * (s[0] * r[1] - s[1] * r[0]));
+  fr_vehicle_mirror(v); /* the stages read the data's mirror of the bodies */
   v->d.c[0].spin_rate = 0.0;
   v->d.c[0].tire.ux = v->d.c[0].tire.uy = 0.0;
   double vwc[3];
@@ -221,6 +222,7 @@ static void fr_free_decay(frFix *f, double vdown, double wq, double vk, size_t n
     const dReal *vk0 = dBodyGetLinearVel(fr_corner_body(f->v, i, FR_ROLE_KNUCKLE));
     dBodySetLinearVel(fr_corner_body(f->v, i, FR_ROLE_KNUCKLE), vk0[0], vk0[1], vk0[2] + vk);
   }
+  fr_vehicle_sync(f->v); /* the step reads the vehicle's copy of the bodies */
   *sig = malloc(n * sizeof **sig), *zk = malloc(n * sizeof **zk), *zr = malloc(n * sizeof **zr);
   frError err;
   double z0 = dBodyGetPosition(fr_vehicle_chassis(f->v))[2];

@@ -1,14 +1,21 @@
 /* The vehicle's data as a flat array: the bodies' pose and velocity (mirrored from ODE after
- * each step), per corner the spin, drive torque, hold target, tire relaxation and last
- * results, the settings and the driver, and a flexible chassis's modal state; saved and restored so
- * that a run continues bit for bit in a freshly built vehicle. */
+ * each step), per corner the spin, drive torque, hold target, tire relaxation and the last
+ * step's road height (not the results: a force evaluation recomputes them), the settings and the
+ * driver, and a flexible chassis's modal state; saved and restored so that a run continues bit for
+ * bit in a freshly built vehicle. */
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
 
 #include "vehicle_internal.h"
 
+/* The bodies, the world's gravity and the wheels (from the bodies' copies). */
 void fr_vehicle_mirror(frVehicle *v) {
+  if (v->world) {
+    dVector3 g;
+    dWorldGetGravity(v->world, g);
+    v->d.gravity[0] = g[0], v->d.gravity[1] = g[1], v->d.gravity[2] = g[2];
+  }
   for (int k = 0; k < FR_BODY_COUNT; k++) {
     if (!v->body[k]) continue; /* a corner of an axle the model does not have */
     frBodyState *s = &v->d.body[k];
@@ -16,6 +23,12 @@ void fr_vehicle_mirror(frVehicle *v) {
     memcpy(s->quat, v->ode[k].quat, sizeof s->quat);
     memcpy(s->lvel, v->ode[k].lvel, sizeof s->lvel);
     memcpy(s->avel, v->ode[k].avel, sizeof s->avel);
+    memcpy(v->d.rot[k], v->ode[k].rot, sizeof v->d.rot[k]);
+  }
+  for (int i = 0; i < FR_CORNER_COUNT && v->model; i++) { /* what the stages read of the wheels */
+    if (!fr_corner_on(v->model, i)) continue;
+    fr_wheel_centre(v, i, v->d.wheel[i].wc, v->d.wheel[i].vwc);
+    fr_wheel_axis_left(v, i, v->d.wheel[i].spin);
   }
 }
 
@@ -44,7 +57,7 @@ static void fr_data_xfer(frVehicleData *d, frXfer *x) {
     FR_XFER(x, c->spin_rate);
     FR_XFER(x, c->drive_torque);
     FR_XFER(x, c->tire);
-    FR_XFER(x, c->out);
+    FR_XFER(x, c->road_last);
   }
   FR_XFER(x, d->damper_scale);
   FR_XFER(x, d->ground_speed);
@@ -135,5 +148,6 @@ frStatus fr_vehicle_state_restore(frVehicle *v, const double *state, frError *er
     dBodySetTorque(b, 0, 0, 0);
   }
   fr_flex_state_restore(v, state + x.n);
+  fr_vehicle_mirror(v); /* the rotations, from the quaternions as ODE holds them */
   return FR_OK;
 }
