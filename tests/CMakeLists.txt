@@ -372,8 +372,8 @@ add_test(NAME install_consumer
 foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 road_csv
            tire_cam tire_point tire_model ops_conformance
            force_spring force_damper force_stop force_bushing force_arb
-           vehicle_load vehicle_build vehicle_step vehicle_state sim_run driver sim_output sim_world
-           sim_monitor sim_contact sim_tire sim_suspension sim_settle sim_step_stability)
+           vehicle_load vehicle_build vehicle_step vehicle_state run_state sim_run driver sim_output
+           sim_world sim_monitor sim_contact sim_tire sim_suspension sim_settle sim_step_stability)
   fr_add_test(test_${_t} test_${_t}.c)
 endforeach()
 find_package(Threads REQUIRED)

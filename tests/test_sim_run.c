@@ -745,11 +745,10 @@ static void test_timings(void **state) {
   double whole = 1e6 * tm.wall_loop / (double)tm.steps;
   double sum = tm.us_tire + tm.us_forces + tm.us_ode + tm.us_output + tm.us_body;
   printf("  whole step %.2f us, groups %.2f us (tires %.2f, forces %.2f of which implicit %.2f, "
-         "ODE %.2f, outputs %.2f), floor %.2f us\n",
-         whole, sum, tm.us_tire, tm.us_forces, tm.us_implicit, tm.us_ode, tm.us_output,
-         tm.us_floor);
+         "ODE %.2f, outputs %.2f)\n",
+         whole, sum, tm.us_tire, tm.us_forces, tm.us_implicit, tm.us_ode, tm.us_output);
   assert_true(tm.us_tire > 0.0 && tm.us_implicit > 0.0 && tm.us_output > 0.0);
-  assert_true(tm.us_forces > tm.us_implicit && tm.us_ode > 0.0 && tm.us_floor > 0.0);
+  assert_true(tm.us_forces > tm.us_implicit && tm.us_ode > 0.0);
   assert_true(tm.us_body == 0.0);
   assert_true(sum <= whole * (1.0 + 1e-9) && whole - sum < 0.01 * whole);
 }

@@ -31,29 +31,21 @@ typedef struct frStateRun {
   int renormalised;                  /* bodies whose saved quaternion ODE's setter changes */
 } frStateRun;
 
+/* The bump-bar case (its scenario, vehicle and road), loaded once. */
 typedef struct frStateCase {
-  frScenario s;
+  frCase *c;
+  frScenario s; /* the case's scenario (a copy of its settings) */
   frVehicleModel *m;
-  frRoad *road;
 } frStateCase;
 
 static void fr_state_case_load(frStateCase *c) {
   frError err;
   memset(c, 0, sizeof *c);
-  assert_int_equal(fr_scenario_load(SCN, NULL, &c->s, &err), FR_OK);
-  assert_int_equal(fr_vehicle_model_load(c->s.vehicle_path, NULL, &c->m, &err), FR_OK);
-  double half_track = 0.5 * (fabs(c->m->corner[0].hp[FR_HP_WHEEL_CENTRE][1]) +
-                             fabs(c->m->corner[1].hp[FR_HP_WHEEL_CENTRE][1]));
-  double x0 = c->s.x_start - c->m->wheelbase - 5.0;
-  double x1 = c->s.x_start + c->s.speed * (c->s.run_in + c->s.duration) + 10.0;
-  assert_int_equal(fr_road_build(c->s.feat, c->s.nfeat, half_track, x0, x1, &c->road, &err), FR_OK);
+  assert_int_equal(fr_case_load(SCN, NULL, &c->c, &err), FR_OK);
+  c->s = c->c->s, c->m = c->c->model;
 }
 
-static void fr_state_case_free(frStateCase *c) {
-  fr_road_free(c->road);
-  fr_vehicle_model_free(c->m);
-  fr_scenario_free(&c->s);
-}
+static void fr_state_case_free(frStateCase *c) { fr_case_free(c->c); }
 
 /* A fresh world and vehicle, as the run makes them. */
 static frVehicle *fr_fresh(const frStateCase *c, dWorldID *w) {
@@ -72,82 +64,79 @@ static void fr_rotations(const frVehicle *v, double R[FR_BODY_COUNT][12]) {
 }
 
 /* Bodies whose quaternion changes when set again as it is (ODE normalises it). */
-static int fr_count_renormalised(const frVehicle *v, dWorldID w) {
+static int fr_count_renormalised(const frVehicle *v) {
   int n = 0;
+  dWorldID w = dWorldCreate();
   dBodyID b = dBodyCreate(w);
   for (int k = 0; k < FR_BODY_COUNT; k++) {
     const dReal *q = dBodyGetQuaternion(v->body[k]);
     dBodySetQuaternion(b, q);
     n += memcmp(dBodyGetQuaternion(b), q, 4 * sizeof *q) != 0;
   }
-  dBodyDestroy(b);
+  dWorldDestroy(w);
   return n;
 }
 
-/* The scripted run's sequence: settle, to speed under the driver, run-in and recorded steps
- * with a sample every `every` steps; in the restoring modes the vehicle is saved after the
- * step that ends at t = 1.0 s and the run goes on in a new world and vehicle. */
+/* A fresh run of the case in the restoring modes: its vehicle restored from the vehicle state
+ * saved, the run's own state (step, monitors, record so far) from the run state; the bodies
+ * hold the saved quaternions and rotation matrices exactly. */
+static frRun *fr_state_restored(const frStateCase *c, const double *run_state, size_t n,
+                                frStateRun *out) {
+  frError err;
+  frRun *r = NULL;
+  assert_int_equal(fr_run_make(c->c, NULL, &r, &err), FR_OK);
+  assert_int_equal(fr_run_state_restore(r, run_state, n, &err), FR_OK);
+  frVehicle *v = fr_run_vehicle(r);
+  double R[FR_BODY_COUNT][12];
+  fr_rotations(v, R);
+  for (int b = 0; b < FR_BODY_COUNT; b++)
+    assert_memory_equal(dBodyGetQuaternion(v->body[b]), v->d.body[b].quat,
+                        sizeof v->d.body[b].quat);
+  assert_memory_equal(R, out->R_saved, sizeof R);
+  return r;
+}
+
+/* The scripted run through the run API (settle, to speed under the driver, run-in and the
+ * record); in the restoring modes the run is saved after the step that ends at t = 1.0 s and
+ * goes on in a fresh run of the case (a new world and vehicle). */
 static void fr_state_run(const frStateCase *c, int mode, frStateRun *out) {
   frError err;
   fr_error_clear(&err);
   memset(out, 0, sizeof *out);
-  const frScenario *s = &c->s;
-  dWorldID w;
-  frVehicle *v = fr_fresh(c, &w);
-  frRecorder rec;
-  assert_int_equal(fr_recorder_init(&rec, v, s, (size_t)lround(s->duration * s->rate) + 2, &err),
-                   FR_OK);
-  assert_int_equal(fr_vehicle_settle(v, c->road, s->dt, s->settle_max, s->settle_tol, NULL, &err),
-                   FR_OK);
-  fr_vehicle_set_damper_scale(v, s->damper_scale);
-  fr_vehicle_set_ground(v, s->speed, 0.0);
-  fr_vehicle_set_speed(v, s->speed);
-  fr_driver_start(v, s->speed, s->run_in, s->kp, s->ki);
-  long n_in = lround(s->run_in / s->dt), n_run = lround(s->duration / s->dt);
-  long every = lround(1.0 / (s->rate * s->dt)), k_save = lround(1.0 / s->dt);
-  out->nstate = fr_vehicle_state_size(v);
+  frRun *r = NULL;
+  assert_int_equal(fr_run_make(c->c, NULL, &r, &err), FR_OK);
+  assert_int_equal(fr_run_settle(r, &err), FR_OK);
+  long k_save = lround(1.0 / c->s.dt);
+  out->nstate = fr_vehicle_state_size(fr_run_vehicle(r));
   out->state = malloc(out->nstate * sizeof(double));
   out->saved = malloc(out->nstate * sizeof(double));
-  for (long i = -n_in; i < n_run; i++) {
-    assert_int_equal(fr_vehicle_step(v, c->road, (double)i * s->dt, s->dt, &err), FR_OK);
-    long k = i + 1;
-    dBodyID ch = fr_vehicle_chassis(v);
-    if (k % every == 0 && k >= -every) {
-      const dReal *p = dBodyGetPosition(ch), *vel = dBodyGetLinearVel(ch);
-      double shift = s->speed * ((double)k * s->dt + s->run_in);
-      fr_recorder_sample(&rec, v, (double)k * s->dt, p[0] - c->m->chassis.cg[0] + shift,
-                         vel[0] + s->speed, v->d.drive.torque);
-    }
-    if (k != k_save) continue;
+  while (!fr_run_done(r)) {
+    assert_int_equal(fr_run_step(r, &err), FR_OK);
+    if (lround(fr_run_time(r) / c->s.dt) != k_save) continue;
+    frVehicle *v = fr_run_vehicle(r);
     fr_vehicle_state_save(v, out->saved);
     fr_rotations(v, out->R_saved);
-
-    out->renormalised = fr_count_renormalised(v, w);
+    out->renormalised = fr_count_renormalised(v);
     if (mode == FR_RUN_WHOLE) continue;
-    fr_vehicle_destroy(v);
-    dWorldDestroy(w);
-    v = fr_fresh(c, &w);
-    assert_int_equal(fr_vehicle_state_restore(v, out->saved, &err), FR_OK);
-    fr_vehicle_set_control(v, fr_driver_control, NULL);
-    /* the restored bodies hold the saved quaternions and rotation matrices exactly */
-    double R[FR_BODY_COUNT][12];
-    fr_rotations(v, R);
-    for (int b = 0; b < FR_BODY_COUNT; b++)
-      assert_memory_equal(dBodyGetQuaternion(v->body[b]), v->d.body[b].quat,
-                          sizeof v->d.body[b].quat);
-    assert_memory_equal(R, out->R_saved, sizeof R);
+    size_t n = fr_run_state_size(r);
+    double *rs = malloc(n * sizeof *rs);
+    fr_run_state_save(r, rs);
+    fr_run_free(r);
+    r = fr_state_restored(c, rs, n, out);
+    free(rs);
     if (mode == FR_RUN_NO_TIRE_STATE)
       for (int q = 0; q < FR_CORNER_COUNT; q++)
-        v->d.c[q].tire.ux = v->d.c[q].tire.uy = 0.0;
+        fr_run_vehicle(r)->d.c[q].tire.ux = fr_run_vehicle(r)->d.c[q].tire.uy = 0.0;
   }
-  fr_vehicle_state_save(v, out->state);
-  fr_rotations(v, out->R);
-  out->nrow = rec.nrow, out->ncol = rec.ncol;
-  out->rows = malloc(rec.nrow * rec.ncol * sizeof(double));
-  memcpy(out->rows, rec.data, rec.nrow * rec.ncol * sizeof(double));
-  fr_recorder_free(&rec);
-  fr_vehicle_destroy(v);
-  dWorldDestroy(w);
+  fr_vehicle_state_save(fr_run_vehicle(r), out->state);
+  fr_rotations(fr_run_vehicle(r), out->R);
+  frRunResults *res = NULL;
+  assert_int_equal(fr_run_results(r, &res, &err), FR_OK);
+  out->nrow = res->nrow, out->ncol = res->ncol;
+  out->rows = malloc(res->nrow * res->ncol * sizeof(double));
+  memcpy(out->rows, res->data, res->nrow * res->ncol * sizeof(double));
+  fr_run_results_free(res);
+  fr_run_free(r);
 }
 
 static void fr_state_run_free(frStateRun *r) {
@@ -167,6 +156,7 @@ static size_t fr_ndiff(const double *a, const double *b, size_t n) {
 static void test_save_restore_bit_for_bit(void **state) {
   (void)state;
   dInitODE2(0);
+  dAllocateODEDataForThread(dAllocateMaskAll);
   frStateCase c;
   fr_state_case_load(&c);
   frStateRun whole, restored, no_tire;
@@ -207,7 +197,9 @@ static void test_state_size(void **state) {
   dWorldID w;
   frVehicle *v = fr_fresh(&c, &w);
   size_t n = fr_vehicle_state_size(v);
-  assert_int_equal(n, FR_BODY_COUNT * 13 + FR_CORNER_COUNT * (3 + 2 + 18) + 9 + 9);
+  /* bodies; per corner the hold (on, target), spin, drive torque, tire state and results; the
+     chassis hold's pose (3 + 4 + 12); the settings and the driver */
+  assert_int_equal(n, FR_BODY_COUNT * 13 + FR_CORNER_COUNT * (1 + 3 + 2 + 18) + 19 + 9 + 9);
   /* a save of a fresh vehicle restored into another leaves it as built */
   double *a = malloc(n * sizeof *a), *b = malloc(n * sizeof *b);
   fr_vehicle_state_save(v, a);
@@ -263,10 +255,64 @@ static void test_restore_refuses_bad_state(void **state) {
   dCloseODE();
 }
 
+/* n steps of v from step k0 on the case's road, each as the run makes them. */
+static void fr_steps(const frStateCase *c, frVehicle *v, long k0, long n) {
+  frError err;
+  for (long i = k0; i < k0 + n; i++)
+    assert_int_equal(fr_vehicle_step(v, c->c->road, (double)i * c->s.dt, c->s.dt, &err), FR_OK);
+}
+
+/* The corner holds are part of the state: a vehicle with the FL and RR wheel centres held
+ * (the chassis fixed to the world) saved mid-way and restored into a fresh vehicle without
+ * holds gets their joints (the servos and the chassis fixed where it was fixed) and runs on
+ * bit for bit; a state without holds restored into the held vehicle releases them. */
+static void test_holds_restored(void **state) {
+  (void)state;
+  dInitODE2(0);
+  frStateCase c;
+  fr_state_case_load(&c);
+  frError err;
+  dWorldID w, w2;
+  frVehicle *v = fr_fresh(&c, &w), *v2 = fr_fresh(&c, &w2);
+  size_t n = fr_vehicle_state_size(v);
+  double *free_state = malloc(n * sizeof(double)), *mid = malloc(n * sizeof(double));
+  double *a = malloc(n * sizeof(double)), *b = malloc(n * sizeof(double));
+  fr_vehicle_state_save(v2, free_state);
+  fr_steps(&c, v, 0, 50); /* the chassis moves before it is held */
+  assert_int_equal(fr_vehicle_corner_hold(v, 0, 1, 0.02, &err), FR_OK);
+  assert_int_equal(fr_vehicle_corner_hold(v, 3, 1, -0.01, &err), FR_OK);
+  fr_steps(&c, v, 50, 200);
+  fr_vehicle_state_save(v, mid);
+  fr_steps(&c, v, 250, 200);
+  fr_vehicle_state_save(v, a);
+  assert_int_equal(fr_vehicle_state_restore(v2, mid, &err), FR_OK);
+  int joints = v2->j[0].hold && v2->j[3].hold && !v2->j[1].hold && !v2->j[2].hold && v2->j_fix;
+  fr_steps(&c, v2, 250, 200);
+  fr_vehicle_state_save(v2, b);
+  size_t d = 0;
+  for (size_t i = 0; i < n; i++)
+    d += memcmp(&a[i], &b[i], sizeof *a) != 0;
+  printf("  held corners restored: %zu of %zu states differ after 200 steps\n", d, n);
+  assert_true(joints);
+  assert_int_equal(d, 0);
+  assert_int_equal(fr_vehicle_state_restore(v, free_state, &err), FR_OK);
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    assert_null(v->j[i].hold);
+  assert_null(v->j_fix);
+  free(free_state), free(mid), free(a), free(b);
+  fr_vehicle_destroy(v2);
+  dWorldDestroy(w2);
+  fr_vehicle_destroy(v);
+  dWorldDestroy(w);
+  fr_state_case_free(&c);
+  dCloseODE();
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_state_size),
       cmocka_unit_test(test_restore_refuses_bad_state),
+      cmocka_unit_test(test_holds_restored),
       cmocka_unit_test(test_save_restore_bit_for_bit),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -1,8 +1,9 @@
 /* Benchmark of the rigid vehicle: the bump-bar scenario at its default step, several runs,
  * medians of the real-time factor and of the microseconds per step split into road contact
  * and tires, force elements, ODE step and outputs; beside the floor, a bare dWorldStep of the
- * same bodies and joints with no forces, timed in the same world right after each run's
- * recorded steps. channels.csv is written after the record (the step alone is timed); with
+ * same bodies and joints with no forces, timed here in the run's world right after each run's
+ * recorded steps, the run's state saved before and restored after. channels.csv is written after
+ * the record (the step alone is timed); with
  * --stream it is written by its thread while the run steps, as flexride run does (on a
  * single core that thread's formatting counts in the step).
  * With --vs-rigid each run is followed by the same scenario with body.type=rigid (a flexible
@@ -17,10 +18,29 @@
 #include "bench.h"
 #include "flexride/run.h"
 
-/* One run through the in-memory API, timed as fr_run_scenario_timed times it; stream: channels.csv
- * written while the run steps. */
+/* The floor: as many bare dWorldStep calls of the run's world (the same bodies and joints,
+ * no forces added) as the record had steps, right after them, per step [us]. The run's state
+ * is saved before and restored after (the bodies only fall meanwhile); a run that streams
+ * channels.csv is not restored, and its results, read from the record, stay as they are. */
+static double bench_floor(frRun *r, const frRunTimings *tm) {
+  size_t n = fr_run_state_size(r);
+  double *keep = malloc(n * sizeof *keep);
+  if (keep) fr_run_state_save(r, keep);
+  dWorldID w = fr_run_world(r);
+  double f0 = fr_now();
+  for (long i = 0; i < tm->steps; i++)
+    dWorldStep(w, tm->dt);
+  double us = tm->steps > 0 ? 1e6 * (fr_now() - f0) / (double)tm->steps : 0.0;
+  frError e;
+  if (keep) (void)fr_run_state_restore(r, keep, n, &e);
+  free(keep);
+  return us;
+}
+
+/* One run through the in-memory API, timed as fr_run_scenario_timed times it, then its floor
+ * (floor_us); stream: channels.csv written while the run steps. */
 static frStatus bench_run(const char *scn, const char *const *sets, const char *out, int stream,
-                          frRunTimings *tm, frError *err) {
+                          frRunTimings *tm, double *floor_us, frError *err) {
   double wall0 = fr_now();
   frCase *c = NULL;
   frRun *r = NULL;
@@ -32,11 +52,13 @@ static frStatus bench_run(const char *scn, const char *const *sets, const char *
     tm->wall_load = fr_now() - wall0;
     st = fr_run_go(r, NULL, NULL, err);
   }
+  double f0 = fr_now();
+  if (st == FR_OK && floor_us) *floor_us = bench_floor(r, tm);
   double ww = fr_now();
   if (st == FR_OK) st = fr_run_results(r, &res, err);
   if (st == FR_OK) st = fr_run_results_write(c, res, out, err);
   tm->wall_write = fr_now() - ww;
-  tm->wall_total = fr_now() - wall0 - 1e-6 * tm->us_floor * (double)tm->steps;
+  tm->wall_total = fr_now() - wall0 - (ww - f0); /* without the floor */
   fr_run_results_free(res);
   fr_run_free(r);
   fr_case_free(c);
@@ -71,12 +93,11 @@ int main(int argc, char **argv) {
   printf("run  whole step [us]  floor [us]  ratio\n");
   for (int r = 0; r < runs; r++) {
     memset(&tm, 0, sizeof tm);
-    if (bench_run(scn, sets, out, stream, &tm, &err) != FR_OK) {
+    if (bench_run(scn, sets, out, stream, &tm, &floor_us[r], &err) != FR_OK) {
       fprintf(stderr, "bench_vehicle: %s\n", err.msg);
       dCloseODE();
       return fr_status_exit_code(err.status);
     }
-    floor_us[r] = tm.us_floor;
     rt[r] = tm.duration / tm.wall_loop;
     total[r] = tm.duration / tm.wall_total;
     tire[r] = tm.us_tire, forces[r] = tm.us_forces, ode[r] = tm.us_ode, outp[r] = tm.us_output;
@@ -90,7 +111,7 @@ int main(int argc, char **argv) {
       const char *rsets[] = {"output.plots=false", "body.type=rigid", NULL};
       frRunTimings tr;
       memset(&tr, 0, sizeof tr);
-      if (bench_run(scn, rsets, out, stream, &tr, &err) != FR_OK) {
+      if (bench_run(scn, rsets, out, stream, &tr, NULL, &err) != FR_OK) {
         fprintf(stderr, "bench_vehicle: %s\n", err.msg);
         dCloseODE();
         return fr_status_exit_code(err.status);

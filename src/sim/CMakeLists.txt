@@ -16,5 +16,6 @@ target_sources(flexride PRIVATE
   sim_output.c
   sim_summary.c
   sim_run.c
+  sim_run_state.c
   driver.c)
 target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

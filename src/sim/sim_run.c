@@ -12,8 +12,7 @@
 
 #include "flexride/flex.h"
 #include "flexride/output.h"
-#include "sim_internal.h"
-#include "vehicle_internal.h"
+#include "sim_run_internal.h"
 
 #define FR_G 9.81                     /* [m/s^2] */
 #define FR_RUN_VEHICLE_SET "vehicle." /* key prefix of the overrides of the vehicle file */
@@ -113,48 +112,6 @@ static frStatus fr_static_check(const frVehicle *v, const frScenario *s, double 
                       "N against the weight %.6g N (%+.3g %%, tolerance %g %%)%s",
                       how, sum, W, 100.0 * (sum / W - 1.0), 100.0 * FR_STATIC_LOAD_TOL, hint);
 }
-
-enum { FR_RUN_BUILT, FR_RUN_SETTLED, FR_RUN_DRIVING, FR_RUN_DONE };
-
-/* channels.csv written by a thread of its own as the record grows: the recorder publishes
- * its row count every FR_STREAM_ROWS rows; the writer formats the published rows (which the
- * recorder no longer touches) while the run steps on. */
-#define FR_STREAM_ROWS 256
-typedef struct frRunStream {
-  frCsvStream *csv;
-  pthread_t thread;
-  pthread_mutex_t mu;
-  pthread_cond_t cv;
-  const double *data; /* the recorder's rows */
-  size_t ncol;
-  size_t published; /* rows the writer may format (under mu) */
-  int finished;     /* no more rows (under mu) */
-  char path[4096];
-} frRunStream;
-
-struct frRun {
-  const frCase *c;
-  dWorldID world;
-  dThreadingImplementationID threading; /* the world's own (ODE's default is shared) */
-  frVehicle *veh;
-  frRecorder rec;
-  frMonitor mon;
-  frQuiet quiet;           /* the run-in's quiet test */
-  frRunTimings *tm;        /* or NULL */
-  long k;                  /* the state is at time k dt (k < 0 in the run-in) */
-  long n_in, n_run, every; /* steps of the run-in and the record, steps per sample */
-  int phase;               /* FR_RUN_* */
-  int reported;            /* the monitors' warnings are out */
-  frStatus st;             /* FR_OK, or the failure that ended the run */
-  frError err;             /*   and its message */
-  int has_static;
-  frRunStatic stat;
-  json_t *warnings;    /* the scenario's, then the run's (strings) */
-  double t_run_in0;    /* wall clock when the run-in starts [s] */
-  double t_record0;    /* and when the record starts [s] */
-  frRunStream *stream; /* channels.csv as the record grows, or NULL */
-  frModeStats modes;   /* a flexible body's participation */
-};
 
 /* ---- the case ---- */
 
@@ -266,10 +223,11 @@ static double fr_run_t(const frRun *r, long k) { return (double)k * r->c->s.dt; 
 double fr_run_time(const frRun *r) { return fr_run_t(r, r->k); }
 int fr_run_done(const frRun *r) { return r->phase == FR_RUN_DONE; }
 frVehicle *fr_run_vehicle(frRun *r) { return r->veh; }
+dWorldID fr_run_world(frRun *r) { return r->world; }
 
 /* The run's world with a threading implementation of its own: ODE's built-in default is one
  * for all worlds, and two worlds stepped at once in two threads through it crash. */
-static frStatus fr_run_world(frRun *r, frError *err) {
+static frStatus fr_run_world_make(frRun *r, frError *err) {
   r->world = dWorldCreate();
   r->threading = dThreadingAllocateSelfThreadedImplementation();
   if (!r->world || !r->threading)
@@ -364,7 +322,7 @@ frStatus fr_run_make(const frCase *c, frRunTimings *timings, frRun **out, frErro
   r->warnings = json_array();
   frStatus st = r->warnings ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "run: out of memory");
   if (st == FR_OK && s->warnings) json_array_extend(r->warnings, s->warnings);
-  if (st == FR_OK) st = fr_run_world(r, err);
+  if (st == FR_OK) st = fr_run_world_make(r, err);
   if (st == FR_OK) {
     double off[3] = {s->x_start, 0.0, 0.0};
     st = fr_vehicle_build(c->model, r->world, off, &r->veh, err);
@@ -555,14 +513,6 @@ frStatus fr_run_go(frRun *r, frRunProgress progress, void *user, frError *err) {
     *err = r->err;
     return r->st;
   }
-  /* the floor: as many bare steps of the same world, no forces added (the record is kept; the
-     bodies only fall) */
-  if (r->tm && r->n_run > 0) {
-    double f0 = fr_clock_seconds();
-    for (long i = 0; i < r->n_run; i++)
-      dWorldStep(r->world, r->c->s.dt);
-    r->tm->us_floor = 1e6 * (fr_clock_seconds() - f0) / (double)r->n_run;
-  }
   return FR_OK;
 }
 
@@ -632,10 +582,7 @@ frStatus fr_run_scenario_timed(const char *scenario_path, const char *const *ove
       *err = run_err;
       st = rs;
     }
-    /* the whole run's wall time without the floor measurement */
-    if (timings)
-      timings->wall_total =
-          fr_clock_seconds() - wall0 - 1e-6 * timings->us_floor * (double)timings->steps;
+    if (timings) timings->wall_total = fr_clock_seconds() - wall0;
   }
   fr_run_free(r);
   fr_case_free(c);

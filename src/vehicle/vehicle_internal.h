@@ -389,6 +389,9 @@ typedef struct frVehicleData {
   double arb_force[2];   /* each axle's anti-roll bar: its force on the left arm along the
                             chassis z (the right arm's is minus it), the last step's [N] */
   frDriver drive;
+  double fix_pos[3];  /* the chassis pose the chassis-to-world hold (j_fix) keeps: where it */
+  double fix_quat[4]; /*   stood when the hold was made, world [m], [-], 3x4 row-major */
+  double fix_rot[12]; /*   (its fixed joint is made again from it on a restore) */
   frWrench force[FR_BODY_COUNT]; /* force buffer of the step (per body) */
   int timing;                    /* 1: the stage timers run */
   double timer[FR_TIMER_COUNT];  /* [s] */
@@ -506,6 +509,9 @@ void fr_flex_state_restore(frVehicle *v, const double *x);
 void fr_vehicle_arb_forces(frVehicle *v);
 /* The pose and velocity of every body copied from ODE into the data. */
 void fr_vehicle_mirror(frVehicle *v);
+/* The chassis fixed to the world where it stands (j_fix made and its pose kept in the data,
+ * so that a restore makes the same joint again). */
+void fr_vehicle_fix_chassis(frVehicle *v);
 
 /* The force buffer: force f at world point p on body k, a force at its centre of mass, a
  * torque (ODE's add-force-at-position, add-force and add-torque, on the buffer). */

@@ -1,7 +1,8 @@
 /* The vehicle's data as a flat array: the bodies' pose and velocity (mirrored from ODE after
- * each step), per corner the spin, drive torque, hold target, tire relaxation and last
- * results, the settings and the driver, and a flexible chassis's modal state; saved and restored so
- * that a run continues bit for bit in a freshly built vehicle. */
+ * each step), per corner the spin, drive torque, hold (on or off, and its target), tire
+ * relaxation and last results, the chassis-to-world hold's pose, the settings and the driver,
+ * and a flexible chassis's modal state; saved and restored so that a run continues bit for
+ * bit in a freshly built vehicle (the holds' joints made or released to match). */
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
@@ -35,9 +36,26 @@ static void fr_xfer(frXfer *x, void *field, size_t bytes) {
 }
 #define FR_XFER(x, f) fr_xfer(x, &(f), sizeof(f))
 
-static void fr_data_xfer(frVehicleData *d, frXfer *x) {
+void fr_vehicle_fix_chassis(frVehicle *v) {
+  const int k = FR_BODY_CHASSIS;
+  memcpy(v->d.fix_pos, v->ode[k].pos, sizeof v->d.fix_pos);
+  memcpy(v->d.fix_quat, v->ode[k].quat, sizeof v->d.fix_quat);
+  memcpy(v->d.fix_rot, v->ode[k].rot, sizeof v->d.fix_rot);
+  if (!v->j_fix) {
+    v->j_fix = dJointCreateFixed(v->world, 0);
+    dJointAttach(v->j_fix, v->body[k], 0);
+  }
+  dJointSetFixed(v->j_fix);
+}
+
+/* The data, and hold_on: 1 per corner whose hold is on (its joint is not data). */
+static void fr_data_xfer(frVehicleData *d, double hold_on[FR_CORNER_COUNT], frXfer *x) {
   for (int k = 0; k < FR_BODY_COUNT; k++)
     FR_XFER(x, d->body[k]);
+  fr_xfer(x, hold_on, FR_CORNER_COUNT * sizeof *hold_on);
+  FR_XFER(x, d->fix_pos);
+  FR_XFER(x, d->fix_quat);
+  FR_XFER(x, d->fix_rot);
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     frCornerData *c = &d->c[i];
     FR_XFER(x, c->hold_z);
@@ -67,14 +85,39 @@ static void fr_data_xfer(frVehicleData *d, frXfer *x) {
 
 size_t fr_vehicle_state_size(const frVehicle *v) {
   frXfer x = {NULL, 0, FR_XFER_COUNT};
-  fr_data_xfer((frVehicleData *)&v->d, &x);
+  double on[FR_CORNER_COUNT];
+  fr_data_xfer((frVehicleData *)&v->d, on, &x);
   return x.n + fr_flex_state_size(v);
 }
 
 void fr_vehicle_state_save(const frVehicle *v, double *state) {
   frXfer x = {state, 0, FR_XFER_SAVE};
-  fr_data_xfer((frVehicleData *)&v->d, &x); /* read only when saving */
-  fr_flex_state_save(v, state + x.n);       /* the modal state after the data */
+  double on[FR_CORNER_COUNT];
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    on[i] = v->j[i].hold != 0;
+  fr_data_xfer((frVehicleData *)&v->d, on, &x); /* read only when saving */
+  fr_flex_state_save(v, state + x.n);           /* the modal state after the data */
+}
+
+/* The holds' joints as the state has them: each corner's servo made or released (its target
+   and the chassis pose as restored), and the chassis-to-world joint made again from the pose
+   it keeps (the chassis put there for dJointSetFixed, then where the state has it). */
+static void fr_holds_restore(frVehicle *v, const double on[FR_CORNER_COUNT]) {
+  frVehicleData *d = &v->d, keep = *d;
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    if ((on[i] != 0.0) != (v->j[i].hold != 0))
+      (void)fr_vehicle_corner_hold(v, i, on[i] != 0.0, 0.0, NULL);
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    d->c[i].hold_z = keep.c[i].hold_z;
+  if (!v->j_fix) return;
+  memcpy(d->fix_pos, keep.fix_pos, sizeof d->fix_pos);
+  memcpy(d->fix_quat, keep.fix_quat, sizeof d->fix_quat);
+  memcpy(d->fix_rot, keep.fix_rot, sizeof d->fix_rot);
+  dBodyID b = v->body[FR_BODY_CHASSIS];
+  dBodySetPosition(b, d->fix_pos[0], d->fix_pos[1], d->fix_pos[2]);
+  memcpy((dReal *)dBodyGetQuaternion(b), d->fix_quat, sizeof d->fix_quat);
+  memcpy((dReal *)dBodyGetRotation(b), d->fix_rot, sizeof d->fix_rot);
+  dJointSetFixed(v->j_fix);
 }
 
 /* ODE normalises a quaternion it is given, which may change its last bits (measured: 1 to 3
@@ -122,7 +165,9 @@ frStatus fr_vehicle_state_restore(frVehicle *v, const double *state, frError *er
   frStatus st = fr_vehicle_state_check(v, state, err);
   if (st != FR_OK) return st;                    /* the vehicle left as it was */
   frXfer x = {(double *)state, 0, FR_XFER_LOAD}; /* read only when loading */
-  fr_data_xfer(&v->d, &x);
+  double on[FR_CORNER_COUNT];
+  fr_data_xfer(&v->d, on, &x);
+  fr_holds_restore(v, on); /* before the poses: it moves the chassis */
   for (int k = 0; k < FR_BODY_COUNT; k++) {
     const frBodyState *s = &v->d.body[k];
     dBodyID b = v->body[k];

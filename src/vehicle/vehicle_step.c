@@ -148,11 +148,7 @@ frStatus fr_vehicle_corner_hold(frVehicle *v, int corner, int on, double dz, frE
     if (!any && v->j_fix) dJointDestroy(v->j_fix), v->j_fix = 0;
     return FR_OK;
   }
-  if (!v->j_fix) {
-    v->j_fix = dJointCreateFixed(v->world, 0);
-    dJointAttach(v->j_fix, v->body[FR_BODY_CHASSIS], 0);
-    dJointSetFixed(v->j_fix);
-  }
+  if (!v->j_fix) fr_vehicle_fix_chassis(v);
   if (!*hold) {
     /* one constraint row: the knuckle's vertical velocity, servoed to the target height */
     *hold = dJointCreateLMotor(v->world, 0);

@@ -73,8 +73,6 @@ typedef struct frRunTimings {
   double us_output;   /* the step's set-up (force buffer cleared, the driver as control hook,
                          corner holds), monitors, output channel sampling [us] */
   double us_body;     /* a flexible body's modal update over the step [us] */
-  double us_floor;    /* the floor: a bare dWorldStep of the same bodies and joints with no
-                         forces, timed in the same world right after the recorded steps [us] */
 } frRunTimings;
 
 /* A run of case c (which must outlive it): its world, the vehicle at the start of the
@@ -102,8 +100,22 @@ frStatus fr_run_stream_channels(frRun *r, const char *out_dir, frError *err);
 double fr_run_time(const frRun *r);
 /* 1 once the record is complete or the run failed. */
 int fr_run_done(const frRun *r);
-/* The vehicle of the run (to read its state; the run steps it). */
+/* The vehicle of the run (to read its state; the run steps it), and its world. */
 frVehicle *fr_run_vehicle(frRun *r);
+dWorldID fr_run_world(frRun *r);
+
+/* The run's whole state as a flat array of fr_run_state_size(r) doubles: its step and phase,
+ * the settled state, the monitors and the run-in's quiet test, the record so far (its rows,
+ * so the size grows with the record), a flexible body's participation sums, the warnings,
+ * and the vehicle's state (fr_vehicle_state_save: bodies, holds, driver, a flexible body's
+ * modal state). Restored into a run of the same case (this one, earlier or later, or a fresh
+ * one from fr_run_make, settled or not), the steps that follow give the same record, results
+ * and state bit for bit. n: the array's length. A state that is not of this case's run (its
+ * size, channels, step, a length or a value) is refused with FR_ERR_INPUT and the run left as
+ * it was; a run that streams channels.csv, with FR_ERR_USAGE. Timings are not part of it. */
+size_t fr_run_state_size(const frRun *r);
+void fr_run_state_save(const frRun *r, double *state);
+frStatus fr_run_state_restore(frRun *r, const double *state, size_t n, frError *err);
 
 /* ---- results ---- */
 /* The settled state at rest. */

@@ -103,7 +103,8 @@ void fr_vehicle_set_control(frVehicle *v, frControlFn fn, void *user);
  * torques, holds' targets, the driver, the settings) as a flat array of
  * fr_vehicle_state_size(v) doubles. Restored into a vehicle built from the same model with
  * the same offset (in a world with the same settings), stepping continues bit for bit. The
- * joints (corner holds) and the hooks are not part of it. A state with a value that is not
+ * corner holds are part of it (their joints made or released to match); the hooks are not
+ * (the run's state, flexride/run.h, puts the driver back). A state with a value that is not
  * finite or a body quaternion not of unit length is refused (FR_ERR_INPUT naming it, the
  * vehicle left as it was) before anything reaches ODE. */
 size_t fr_vehicle_state_size(const frVehicle *v);
