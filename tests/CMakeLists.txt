@@ -372,10 +372,13 @@ add_test(NAME install_consumer
 foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 road_csv
            tire_cam tire_point tire_model ops_conformance
            force_spring force_damper force_stop force_bushing force_arb
-           vehicle_load vehicle_build vehicle_step vehicle_state run_state sim_run driver sim_output
-           sim_world sim_monitor sim_contact sim_tire sim_suspension sim_settle sim_step_stability)
+           vehicle_load vehicle_build vehicle_step vehicle_state sim_run driver sim_output sim_world
+           sim_monitor sim_contact sim_tire sim_suspension sim_settle sim_step_stability)
   fr_add_test(test_${_t} test_${_t}.c)
 endforeach()
+# the run's whole state, the channel handles
+fr_add_test(test_run_state test_run_state.c)
+fr_add_test(test_run_channels test_run_channels.c)
 find_package(Threads REQUIRED)
 target_link_libraries(test_sim_run PRIVATE PkgConfig::JANSSON Threads::Threads)
 # test_sim_run compares runs in threads with runs of the command line

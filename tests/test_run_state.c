@@ -27,6 +27,14 @@ static frCase *fr_test_case(void) {
   return c;
 }
 
+/* A run of c (timings into tm, may be NULL). */
+static frRun *fr_test_run(const frCase *c, frRunTimings *tm) {
+  frRun *r = NULL;
+  frError err;
+  assert_int_equal(fr_run_make(c, tm, &r, &err), FR_OK);
+  return r;
+}
+
 /* The run's state (malloc'd, its length in *n). */
 static double *fr_test_save(const frRun *r, size_t *n) {
   *n = fr_run_state_size(r);
@@ -55,8 +63,7 @@ static void test_restore_continues_bit_for_bit(void **state) {
   (void)state;
   frCase *c = fr_test_case();
   frError err;
-  frRun *r = NULL, *f = NULL;
-  assert_int_equal(fr_run_make(c, NULL, &r, &err), FR_OK);
+  frRun *r = fr_test_run(c, NULL), *f = NULL;
   assert_int_equal(fr_run_settle(r, &err), FR_OK);
   while (fr_run_time(r) < 0.2 - 1e-9)
     assert_int_equal(fr_run_step(r, &err), FR_OK);
@@ -72,7 +79,7 @@ static void test_restore_continues_bit_for_bit(void **state) {
   fr_test_to_end(r);
   double *end2 = fr_test_save(r, &ne2);
   /* into a fresh run of the case, never settled */
-  assert_int_equal(fr_run_make(c, NULL, &f, &err), FR_OK);
+  f = fr_test_run(c, NULL);
   assert_int_equal(fr_run_state_restore(f, s1, n1, &err), FR_OK);
   fr_test_to_end(f);
   double *end3 = fr_test_save(f, &ne3);
@@ -106,8 +113,7 @@ static void test_restore_refuses(void **state) {
   (void)state;
   frCase *c = fr_test_case();
   frError err;
-  frRun *r = NULL;
-  assert_int_equal(fr_run_make(c, NULL, &r, &err), FR_OK);
+  frRun *r = fr_test_run(c, NULL);
   assert_int_equal(fr_run_settle(r, &err), FR_OK);
   for (int i = 0; i < 10; i++)
     assert_int_equal(fr_run_step(r, &err), FR_OK);
@@ -138,8 +144,7 @@ static void test_restore_streaming_refused(void **state) {
   (void)state;
   frCase *c = fr_test_case();
   frError err;
-  frRun *r = NULL;
-  assert_int_equal(fr_run_make(c, NULL, &r, &err), FR_OK);
+  frRun *r = fr_test_run(c, NULL);
   assert_int_equal(fr_run_stream_channels(r, FR_BINARY_DIR "/tests/out_run_state_stream", &err),
                    FR_OK);
   size_t n;
@@ -158,9 +163,7 @@ static void test_timed_run_ends_as_untimed(void **state) {
   frCase *c = fr_test_case();
   frError err;
   frRunTimings tm;
-  frRun *a = NULL, *b = NULL;
-  assert_int_equal(fr_run_make(c, NULL, &a, &err), FR_OK);
-  assert_int_equal(fr_run_make(c, &tm, &b, &err), FR_OK);
+  frRun *a = fr_test_run(c, NULL), *b = fr_test_run(c, &tm);
   assert_int_equal(fr_run_go(a, NULL, NULL, &err), FR_OK);
   assert_int_equal(fr_run_go(b, NULL, NULL, &err), FR_OK);
   assert_true(tm.steps > 0 && tm.wall_loop > 0.0);

@@ -58,6 +58,11 @@ static frVehicle *fr_fresh(const frStateCase *c, dWorldID *w) {
   return v;
 }
 
+static void fr_fresh_free(frVehicle *v, dWorldID w) {
+  fr_vehicle_destroy(v);
+  dWorldDestroy(w);
+}
+
 static void fr_rotations(const frVehicle *v, double R[FR_BODY_COUNT][12]) {
   for (int k = 0; k < FR_BODY_COUNT; k++)
     memcpy(R[k], dBodyGetRotation(v->body[k]), sizeof R[k]);
@@ -211,10 +216,8 @@ static void test_state_size(void **state) {
   assert_memory_equal(a, b, n * sizeof *a);
   free(a);
   free(b);
-  fr_vehicle_destroy(v2);
-  dWorldDestroy(w2);
-  fr_vehicle_destroy(v);
-  dWorldDestroy(w);
+  fr_fresh_free(v2, w2);
+  fr_fresh_free(v, w);
   fr_state_case_free(&c);
   dCloseODE();
 }
@@ -249,8 +252,7 @@ static void test_restore_refuses_bad_state(void **state) {
     assert_memory_equal(a, b, n * sizeof *a);
   }
   free(a), free(b), free(bad);
-  fr_vehicle_destroy(v);
-  dWorldDestroy(w);
+  fr_fresh_free(v, w);
   fr_state_case_free(&c);
   dCloseODE();
 }
@@ -289,9 +291,7 @@ static void test_holds_restored(void **state) {
   int joints = v2->j[0].hold && v2->j[3].hold && !v2->j[1].hold && !v2->j[2].hold && v2->j_fix;
   fr_steps(&c, v2, 250, 200);
   fr_vehicle_state_save(v2, b);
-  size_t d = 0;
-  for (size_t i = 0; i < n; i++)
-    d += memcmp(&a[i], &b[i], sizeof *a) != 0;
+  size_t d = fr_ndiff(a, b, n);
   printf("  held corners restored: %zu of %zu states differ after 200 steps\n", d, n);
   assert_true(joints);
   assert_int_equal(d, 0);
@@ -300,10 +300,8 @@ static void test_holds_restored(void **state) {
     assert_null(v->j[i].hold);
   assert_null(v->j_fix);
   free(free_state), free(mid), free(a), free(b);
-  fr_vehicle_destroy(v2);
-  dWorldDestroy(w2);
-  fr_vehicle_destroy(v);
-  dWorldDestroy(w);
+  fr_fresh_free(v2, w2);
+  fr_fresh_free(v, w);
   fr_state_case_free(&c);
   dCloseODE();
 }

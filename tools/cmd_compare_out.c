@@ -144,16 +144,6 @@ void fr_cmp_plot_names(const char *point, char acc[64], char psd[64]) {
   snprintf(psd, 64, "%.40s_psd.png", point);
 }
 
-/* The column of res named `name` before its "[unit]", or ncol. */
-static size_t fr_cmp_col(const frRunResults *res, const char *name) {
-  size_t len = strlen(name);
-  for (size_t c = 0; c < res->ncol; c++)
-    if (!strncmp(res->names[c], name, len) &&
-        (res->names[c][len] == '\0' || res->names[c][len] == '['))
-      return c;
-  return res->ncol;
-}
-
 /* A plot that cannot be made: a warning on the log and in the summary. */
 static void fr_cmp_warn(json_t *warnings, const char *fmt, const char *a, const char *b) {
   char msg[1200];
@@ -191,14 +181,15 @@ static void fr_cmp_plot_series(frCmpPlotJob *j) {
 static frStatus fr_cmp_columns(const frRunResults *const r[2], size_t p, double *buf,
                                frError *err) {
   const char *name = r[0]->point[p].name;
-  char col[80];
   for (int i = 0; i < 4; i++) {
     const frRunResults *ri = r[i % 2];
-    snprintf(col, sizeof col, "%s_a%s", name, i < 2 ? "z" : "x");
-    size_t c = fr_cmp_col(ri, col);
-    if (c == ri->ncol) return fr_error_set(err, FR_ERR_INTERNAL, "no channel %s", col);
+    long c = -1; /* the point of the same name in run i % 2: its z, then its x acceleration */
+    for (size_t q = 0; q < ri->npoint && c < 0; q++)
+      if (!strcmp(ri->point[q].name, name))
+        c = fr_results_channel_of(ri, "points", (int)q, i < 2 ? 2 : 0);
+    if (c < 0) return fr_error_set(err, FR_ERR_INTERNAL, "no acceleration channel of %s", name);
     for (size_t k = 0; k < ri->nrow; k++)
-      buf[(size_t)i * ri->nrow + k] = ri->data[k * ri->ncol + c];
+      buf[(size_t)i * ri->nrow + k] = fr_results_value(ri, k, c);
   }
   return FR_OK;
 }
@@ -210,8 +201,9 @@ static frStatus fr_cmp_acc_job(frCmpPlotJob *j, const char *dir, const frRunResu
   const char *name = r[0]->point[p].name;
   char an[64], pn[64], csv[96];
   fr_cmp_plot_names(name, an, pn);
-  size_t tc = fr_cmp_col(r[0], "time"), n = r[0]->nrow;
-  if (tc == r[0]->ncol) return fr_error_set(err, FR_ERR_INTERNAL, "no time channel");
+  long tc = fr_results_channel_find(r[0], "time");
+  size_t n = r[0]->nrow;
+  if (tc < 0) return fr_error_set(err, FR_ERR_INTERNAL, "no time channel");
   snprintf(j->title, sizeof j->title, "%s acceleration, rigid and flexible body", name);
   snprintf(j->ylab[0], sizeof j->ylab[0], "vertical z [m/s^2]");
   snprintf(j->ylab[1], sizeof j->ylab[1], "longitudinal x [m/s^2]");

@@ -148,22 +148,10 @@ static void fr_mx_split_name(const char *col, char *name, size_t nsz, char *unit
     snprintf(unit, usz, "%s", "m/s^2");
 }
 
-/* Naming rule for the total value: P_ax, P_ay, P_az or P.x, P.y, P.z. */
+/* The total value's point and axis, by the channel registry's naming rule (P_ax, P_ay, P_az;
+   or P.x, P.y, P.z). */
 static void fr_mx_axis(frMxChannel *c) {
-  size_t l = strlen(c->name);
-  c->axis = -1;
-  c->point[0] = '\0';
-  if (l < 2) return;
-  char ax = c->name[l - 1];
-  if (ax != 'x' && ax != 'y' && ax != 'z') return;
-  size_t pl = 0;
-  if (l >= 4 && c->name[l - 2] == 'a' && c->name[l - 3] == '_')
-    pl = l - 3;
-  else if (l >= 3 && c->name[l - 2] == '.')
-    pl = l - 2;
-  if (!pl) return;
-  c->axis = ax - 'x';
-  snprintf(c->point, sizeof c->point, "%.*s", (int)pl, c->name);
+  c->axis = fr_channel_name_axis(c->name, c->point, sizeof c->point);
 }
 
 static int fr_mx_cmp(const void *a, const void *b) {

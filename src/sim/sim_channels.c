@@ -107,15 +107,18 @@ static void fr_chan_set(frChannel *c, const char *name, const char *unit, frChan
                         int k, frChanGroup g) {
   snprintf(c->name, sizeof c->name, "%s", name);
   c->unit = unit, c->get = get, c->index = i, c->k = k, c->group = g;
+  c->element = c->axis = -1;
 }
 
-/* The three accelerations of accelerometer i named "<prefix>_a{x,y,z}". */
-static void fr_chan_acc(frChannel *c, const char *prefix, int i, frChanGroup g) {
+/* The three accelerations of accelerometer i (of point or corner `element`) named
+   "<prefix>_a{x,y,z}". */
+static void fr_chan_acc(frChannel *c, const char *prefix, int i, int element, frChanGroup g) {
   static const char ax[3] = {'x', 'y', 'z'};
   for (int k = 0; k < 3; k++) {
     char name[80];
-    snprintf(name, sizeof name, "%s_a%c", prefix, ax[k]);
+    snprintf(name, sizeof name, "%s" FR_CHAN_ACC_SEP "%c", prefix, ax[k]);
     fr_chan_set(&c[k], name, "m/s^2", fr_get_acc, i, k, g);
+    c[k].element = element, c[k].axis = k;
   }
 }
 
@@ -129,18 +132,19 @@ frStatus fr_channels_list(const frVehicle *v, frChannel **out, size_t *n, frErro
   fr_chan_set(&c[j++], "speed", "m/s", fr_get_speed, 0, 0, FR_CHG_MOTION);
   fr_chan_set(&c[j++], "drive_torque", "N m", fr_get_torque, 0, 0, FR_CHG_MOTION);
   for (size_t p = 0; p < np; p++, j += 3)
-    fr_chan_acc(&c[j], fr_vehicle_point_name(v, p), (int)p, FR_CHG_POINTS);
+    fr_chan_acc(&c[j], fr_vehicle_point_name(v, p), (int)p, (int)p, FR_CHG_POINTS);
   for (int k = 0; k < FR_CORNER_COUNT; k++) {
     char pre[32];
     snprintf(pre, sizeof pre, "%s_knuckle", fr_corner_name(k));
-    fr_chan_acc(&c[j], pre, (int)np + 2 * k, FR_CHG_KNUCKLES), j += 3;
+    fr_chan_acc(&c[j], pre, (int)np + 2 * k, k, FR_CHG_KNUCKLES), j += 3;
     snprintf(pre, sizeof pre, "%s_wheel", fr_corner_name(k));
-    fr_chan_acc(&c[j], pre, (int)np + 2 * k + 1, FR_CHG_WHEELS), j += 3;
+    fr_chan_acc(&c[j], pre, (int)np + 2 * k + 1, k, FR_CHG_WHEELS), j += 3;
     for (size_t q = 0; q < FR_CORNER_CHAN; q++, j++) {
       const frCornerChan *d = &fr_corner_chan[q];
       char name[80];
       snprintf(name, sizeof name, "%s_%s", fr_corner_name(k), d->suffix);
       fr_chan_set(&c[j], name, d->unit, d->get, k, d->k, d->group);
+      c[j].element = k;
     }
   }
   if (fr_vehicle_flex_body(v)) /* the elastic part alone: acceleration, then displacement */
@@ -148,11 +152,12 @@ frStatus fr_channels_list(const frVehicle *v, frChannel **out, size_t *n, frErro
       static const char ax[3] = {'x', 'y', 'z'};
       char pre[64];
       snprintf(pre, sizeof pre, "%s_elastic", fr_vehicle_point_name(v, p));
-      fr_chan_acc(&c[j], pre, (int)(np + 2 * FR_CORNER_COUNT + p), FR_CHG_ELASTIC), j += 3;
+      fr_chan_acc(&c[j], pre, (int)(np + 2 * FR_CORNER_COUNT + p), (int)p, FR_CHG_ELASTIC), j += 3;
       for (int k = 0; k < 3; k++) {
         char name[80];
         snprintf(name, sizeof name, "%s_elastic_d%c", fr_vehicle_point_name(v, p), ax[k]);
-        fr_chan_set(&c[j++], name, "m", fr_get_elastic_disp, (int)p, k, FR_CHG_ELASTIC);
+        fr_chan_set(&c[j], name, "m", fr_get_elastic_disp, (int)p, k, FR_CHG_ELASTIC);
+        c[j].element = (int)p, c[j++].axis = k;
       }
     }
   *out = c;

@@ -86,12 +86,15 @@ typedef struct frSample {
   const double *acc;          /* chassis-frame accelerations, 3 per accelerometer [m/s^2] */
 } frSample;
 typedef double (*frChanGet)(const frSample *s, int index, int k);
+/* An accelerometer's channels are "<prefix>" FR_CHAN_ACC_SEP "<x|y|z>" ("driver_seat_az"). */
+#define FR_CHAN_ACC_SEP "_a"
 typedef struct frChannel {
   char name[80];     /* "FL_knuckle_az" */
   const char *unit;  /* "m/s^2" */
   frChanGet get;     /* the value at a sample */
   int index, k;      /* getter arguments: accelerometer or corner, axis or component */
   frChanGroup group; /* for output.channels */
+  int element, axis; /* what it measures (frChannelInfo's): point or corner, axis; -1 none */
 } frChannel;
 /* Every channel of v in the order channels.csv lists them (*out from malloc). */
 frStatus fr_channels_list(const frVehicle *v, frChannel **out, size_t *n, frError *err);
@@ -134,8 +137,10 @@ frStatus fr_recorder_find(const frRecorder *r, const char *name, size_t *h, frEr
 void fr_recorder_sample(frRecorder *r, const frVehicle *v, double t, double x, double speed,
                         double torque);
 void fr_recorder_free(frRecorder *r);
-/* The summary's and plots' channels (sim_summary.c), found by name in r. */
+/* The summary's and plots' channels (sim_summary.c), found in r by what they measure. */
 frStatus fr_summary_channels(frRecorder *r, const frVehicle *v, frError *err);
+/* The public description of n registry channels into info (n). */
+void fr_chan_info(const frChannel *c, size_t n, frChannelInfo *info);
 
 /* The case of flexride/run.h: the scenario, the vehicle model and the road it builds. */
 struct frCase {

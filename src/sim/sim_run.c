@@ -224,6 +224,10 @@ double fr_run_time(const frRun *r) { return fr_run_t(r, r->k); }
 int fr_run_done(const frRun *r) { return r->phase == FR_RUN_DONE; }
 frVehicle *fr_run_vehicle(frRun *r) { return r->veh; }
 dWorldID fr_run_world(frRun *r) { return r->world; }
+long fr_run_channel_find(const frRun *r, const char *name) {
+  size_t h;
+  return fr_recorder_find(&r->rec, name, &h, NULL) == FR_OK ? (long)h : -1;
+}
 
 /* The run's world with a threading implementation of its own: ODE's built-in default is one
  * for all worlds, and two worlds stepped at once in two threads through it crash. */

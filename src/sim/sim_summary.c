@@ -20,22 +20,34 @@ static void fr_column(const frRunResults *r, size_t c, double *out) { /* channel
     out[i] = r->data[i * r->ncol + c];
 }
 
+void fr_chan_info(const frChannel *c, size_t n, frChannelInfo *info) {
+  for (size_t i = 0; i < n; i++) {
+    snprintf(info[i].name, sizeof info[i].name, "%s", c[i].name);
+    info[i].unit = c[i].unit, info[i].group = fr_chan_group_name(c[i].group);
+    info[i].element = c[i].element, info[i].axis = c[i].axis;
+  }
+}
+
+/* The handle of r's channel of group g, element and axis (an error where there is none). */
+static frStatus fr_summary_of(const frRecorder *r, frChanGroup g, int element, int axis, size_t *h,
+                              frError *err) {
+  for (*h = 0; *h < r->ncol; ++*h)
+    if (r->chan[*h].group == g && r->chan[*h].element == element && r->chan[*h].axis == axis)
+      return FR_OK;
+  return fr_error_set(err, FR_ERR_INTERNAL, "outputs: no %s channel %d axis %d",
+                      fr_chan_group_name(g), element, axis);
+}
+
 frStatus fr_summary_channels(frRecorder *r, const frVehicle *v, frError *err) {
-  static const char ax[3] = {'x', 'y', 'z'};
   frSummaryChannels *h = &r->sum;
   size_t np = fr_vehicle_point_count(v);
   frStatus st = FR_OK;
-  char name[96];
   for (size_t p = 0; p < np && st == FR_OK; p++)
-    for (int k = 0; k < 3 && st == FR_OK; k++) {
-      snprintf(name, sizeof name, "%s_a%c", fr_vehicle_point_name(v, p), ax[k]);
-      st = fr_recorder_find(r, name, &h->point_acc[p][k], err);
-    }
+    for (int k = 0; k < 3 && st == FR_OK; k++)
+      st = fr_summary_of(r, FR_CHG_POINTS, (int)p, k, &h->point_acc[p][k], err);
   for (int c = 0; c < FR_CORNER_COUNT && st == FR_OK; c++)
-    for (int k = 0; k < 3 && st == FR_OK; k++) {
-      snprintf(name, sizeof name, "%s_knuckle_a%c", fr_corner_name(c), ax[k]);
-      st = fr_recorder_find(r, name, &h->knuckle_acc[c][k], err);
-    }
+    for (int k = 0; k < 3 && st == FR_OK; k++)
+      st = fr_summary_of(r, FR_CHG_KNUCKLES, c, k, &h->knuckle_acc[c][k], err);
   /* the seat plot: vertical, then longitudinal, of the first two measurement points */
   size_t ns = np < 2 ? np : 2;
   h->nplot = 2 * ns;
@@ -66,8 +78,8 @@ static frStatus fr_point_metrics(const frScenario *s, const frVehicleModel *m,
       if (st == FR_ERR_INPUT) {
         char why[sizeof err->msg];
         snprintf(why, sizeof why, "%s", err->msg);
-        return fr_error_set(err, FR_ERR_NUMERIC, "%s_a%c: %s (the run diverged?)", pr->name,
-                            "xyz"[k], why);
+        return fr_error_set(err, FR_ERR_NUMERIC, "%s: %s (the run diverged?)",
+                            res->chan[h->point_acc[p][k]].name, why);
       }
       if (st != FR_OK) return st;
     }
@@ -120,6 +132,19 @@ static frStatus fr_spectra(const frScenario *s, const frSummaryChannels *h, frRu
   return FR_OK;
 }
 
+/* spectra.csv: the frequency, then the spectrum of each knuckle's vertical acceleration,
+   named by its channel. */
+static frStatus fr_spectra_write(const char *path, const frRunResults *res, frError *err) {
+  char col[FR_CORNER_COUNT][96];
+  const char *names[1 + FR_CORNER_COUNT] = {"frequency[Hz]"};
+  for (int c = 0; c < FR_CORNER_COUNT; c++) {
+    long h = fr_results_channel_of(res, "knuckles", c, 2);
+    snprintf(col[c], sizeof col[c], "%s[m/s^2/Hz]", h >= 0 ? res->chan[h].name : "?");
+    names[1 + c] = col[c];
+  }
+  return fr_csv_write(path, names, 1 + FR_CORNER_COUNT, res->spectrum, res->nfreq, err);
+}
+
 frStatus fr_results_warnings(frRunResults *res, const void *warnings, frError *err) {
   const json_t *w = warnings;
   size_t n = w ? json_array_size(w) : 0;
@@ -139,6 +164,9 @@ frStatus fr_results_from_recorder(const frScenario *s, const frVehicleModel *m, 
   res->nrow = r->nrow, res->ncol = r->ncol;
   res->names = r->names, res->selected = r->write, res->data = r->data;
   r->names = NULL, r->write = NULL, r->data = NULL, r->nrow = r->cap = 0;
+  res->chan = malloc((res->ncol ? res->ncol : 1) * sizeof *res->chan);
+  if (!res->chan) return fr_error_set(err, FR_ERR_NOMEM, "results: out of memory");
+  fr_chan_info(r->chan, res->ncol, res->chan);
   res->nplot = r->sum.nplot;
   memcpy(res->plot_col, r->sum.plot_acc, sizeof res->plot_col);
   if (res->status != FR_OK || res->nrow < 16) return FR_OK;
@@ -160,6 +188,7 @@ void fr_run_results_free(frRunResults *res) {
   free(res->names);
   free(res->selected);
   free(res->data);
+  free(res->chan);
   free(res->point);
   free(res->spectrum);
   free(res->mode);
@@ -168,6 +197,41 @@ void fr_run_results_free(frRunResults *res) {
     free(res->warning[i]);
   free(res->warning);
   free(res);
+}
+
+/* ---- channels by handle ---- */
+
+long fr_results_channel_find(const frRunResults *res, const char *name) {
+  for (size_t c = 0; res->chan && c < res->ncol; c++)
+    if (!strcmp(res->chan[c].name, name)) return (long)c;
+  return -1;
+}
+
+long fr_results_channel_of(const frRunResults *res, const char *group, int element, int axis) {
+  for (size_t c = 0; res->chan && c < res->ncol; c++) {
+    const frChannelInfo *ch = &res->chan[c];
+    if (ch->element == element && ch->axis == axis && !strcmp(ch->group, group)) return (long)c;
+  }
+  return -1;
+}
+
+double fr_results_value(const frRunResults *res, size_t i, long h) {
+  if (h < 0 || (size_t)h >= res->ncol || i >= res->nrow) return NAN;
+  return res->data[i * res->ncol + (size_t)h];
+}
+
+int fr_channel_name_axis(const char *name, char *point, size_t size) {
+  size_t l = strlen(name), sep = strlen(FR_CHAN_ACC_SEP), pl = 0;
+  char ax = l ? name[l - 1] : '\0';
+  if (size) point[0] = '\0';
+  if (ax < 'x' || ax > 'z') return -1;
+  if (l > sep + 1 && !strncmp(name + l - 1 - sep, FR_CHAN_ACC_SEP, sep))
+    pl = l - 1 - sep; /* the registry's "<point>_a<axis>" */
+  else if (l > 2 && name[l - 2] == '.')
+    pl = l - 2; /* "<point>.<axis>" */
+  if (!pl) return -1;
+  snprintf(point, size, "%.*s", (int)pl, name);
+  return ax - 'x';
 }
 
 /* ---- files ---- */
@@ -480,10 +544,8 @@ frStatus fr_results_write(const frScenario *s, const frVehicleModel *m, const fr
     json_object_set_new(sum, "knuckles", fr_knuckles_json(res));
     if (res->has_check) json_object_set_new(sum, "check_step", fr_check_json(res));
   }
-  const char *names[5] = {"frequency[Hz]", "FL_knuckle_az[m/s^2/Hz]", "FR_knuckle_az[m/s^2/Hz]",
-                          "RL_knuckle_az[m/s^2/Hz]", "RR_knuckle_az[m/s^2/Hz]"};
   if (full) st = fr_path_join(path, sizeof path, out_dir, "spectra.csv", err);
-  if (full && st == FR_OK) st = fr_csv_write(path, names, 5, res->spectrum, res->nfreq, err);
+  if (full && st == FR_OK) st = fr_spectra_write(path, res, err);
   if (full && st == FR_OK && s->plots) fr_plots(out_dir, res, warn);
   if (full && st == FR_OK && res->flexible)
     st = fr_modes_files(out_dir, m, res, s->plots, warn, err);

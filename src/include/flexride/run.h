@@ -170,6 +170,17 @@ typedef struct frStepChange {
   int axis;           /*   and its direction 0 x, 1 y, 2 z */
 } frStepChange;
 
+/* A recorded channel as the channel registry names it. */
+typedef struct frChannelInfo {
+  char name[80];     /* "driver_seat_az" (channels.csv's header without "[unit]") */
+  const char *unit;  /* "m/s^2" (static) */
+  const char *group; /* its output.channels group: "time", "motion", "points", "knuckles",
+                        "wheels", "struts", "tires", "road", "elastic" (static) */
+  int element;       /* what it belongs to: the measurement point (points, elastic), the
+                        corner 0..3 FL FR RL RR (knuckles, wheels, struts, tires, road); -1 none */
+  int axis;          /* 0 x, 1 y, 2 z of an acceleration or a displacement; -1 none */
+} frChannelInfo;
+
 typedef struct frRunResults {
   frStatus status; /* FR_OK, or the run's failure */
   frError error;   /* the failure's message */
@@ -181,6 +192,7 @@ typedef struct frRunResults {
   char **names;
   unsigned char *selected;
   double *data;
+  frChannelInfo *chan;       /* each column's channel (ncol): fr_results_channel_find, _of */
   size_t plot_col[4], nplot; /* the seat plot's columns: two points' az, then their ax */
   /* metrics, for a complete run of at least 16 samples (has_metrics) */
   int has_metrics;
@@ -210,6 +222,22 @@ typedef struct frRunResults {
  * the results, then the metrics. */
 frStatus fr_run_results(frRun *r, frRunResults **out, frError *err);
 void fr_run_results_free(frRunResults *res);
+
+/* ---- channels by handle ---- */
+/* A channel's handle, looked up once and then used for its values: its column in the record
+ * (the same in the run and in its results, and in every run of the case). By name (as
+ * channels.csv's header names it, without "[unit]"), or by what it measures (group as
+ * frChannelInfo's, its element, its axis, -1 for a channel without one): -1 where there is no
+ * such channel. */
+long fr_run_channel_find(const frRun *r, const char *name);
+long fr_results_channel_find(const frRunResults *res, const char *name);
+long fr_results_channel_of(const frRunResults *res, const char *group, int element, int axis);
+/* The value of channel h at row i of the record (NAN outside it). */
+double fr_results_value(const frRunResults *res, size_t i, long h);
+/* The point and axis of an acceleration channel's name: the registry's "<point>_a<x|y|z>"
+ * (also "<point>.<x|y|z>", as other recorders name them): the axis 0..2 and the point's name
+ * into point (size bytes), or -1 and point empty for any other name. */
+int fr_channel_name_axis(const char *name, char *point, size_t size);
 /* The files of res into out_dir (made if needed): channels.csv (the selected columns),
  * summary.json (versions, status, the resolved inputs of c, static, metrics, warnings) and,
  * for a complete record, spectra.csv and the plots (a plot that cannot be made is a warning
