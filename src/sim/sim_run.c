@@ -18,9 +18,14 @@
 #define FR_RUN_VEHICLE_SET "vehicle." /* key prefix of the overrides of the vehicle file */
 
 /* Static equilibrium report: wheel loads, their sum against the weight, the front share
- * against the one the centre of mass gives, ride heights. */
+ * against the one the centre of mass gives, ride heights; from the vehicle's data (the
+ * bodies' poses as mirrored, the chassis's rotation from its quaternion as ODE's step derives
+ * it) and its API. */
 static void fr_static_info(const frVehicle *v, double t_settle, frRunStatic *out) {
   const frVehicleModel *m = v->model;
+  const frBodyState *ch = &v->d.body[FR_BODY_CHASSIS];
+  dMatrix3 Rc;
+  dRfromQ(Rc, ch->quat);
   double W = fr_vehicle_model_mass(m) * FR_G, sum = 0.0, front = 0.0, mx = 0.0, xf = 0.0, xr = 0.0;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     const frCornerOut *o = fr_vehicle_corner_out(v, i);
@@ -34,20 +39,14 @@ static void fr_static_info(const frVehicle *v, double t_settle, frRunStatic *out
       xr += 0.5 * pw[0];
     out->wheel_load[i] = o->tire_fz;
     out->strut_compression[i] = o->travel;
-    dVector3 fc, tc; /* the top mount's load on the body, into the chassis frame */
-    dBodyVectorFromWorld(fr_vehicle_chassis(v), o->mount_force[0], o->mount_force[1],
-                         o->mount_force[2], fc);
-    dBodyVectorFromWorld(fr_vehicle_chassis(v), o->mount_torque[0], o->mount_torque[1],
-                         o->mount_torque[2], tc);
-    for (int k = 0; k < 3; k++)
-      out->mount_force[i][k] = fc[k], out->mount_torque[i][k] = tc[k];
+    /* the top mount's load on the body, into the chassis frame */
+    fr_ode_rot_t(Rc, o->mount_force, out->mount_force[i]);
+    fr_ode_rot_t(Rc, o->mount_torque, out->mount_torque[i]);
     /* ride height: the body point at the design wheel centre, its height above the ground
        (design: the design wheel-centre height) and its height above the wheel centre (design:
        0; negative when the wheel stands in bump) */
-    dBodyID ch = fr_vehicle_chassis(v);
-    const dReal *Rc = dBodyGetRotation(ch), *pc = dBodyGetPosition(ch);
     const double *d = m->corner[i].hp[FR_HP_WHEEL_CENTRE];
-    double zb = pc[2] + Rc[8] * (d[0] - m->chassis.cg[0]) + Rc[9] * (d[1] - m->chassis.cg[1]) +
+    double zb = ch->pos[2] + Rc[8] * (d[0] - m->chassis.cg[0]) + Rc[9] * (d[1] - m->chassis.cg[1]) +
                 Rc[10] * (d[2] - m->chassis.cg[2]);
     out->body_point_height[i] = zb;
     out->body_above_wheel_centre[i] = zb - pw[2];
@@ -55,10 +54,9 @@ static void fr_static_info(const frVehicle *v, double t_settle, frRunStatic *out
   }
   double msum = 0.0;
   for (int k = 0; k < FR_BODY_COUNT; k++) {
-    dMass dm;
-    dBodyGetMass(v->body[k], &dm);
-    mx += dm.mass * dBodyGetPosition(v->body[k])[0];
-    msum += dm.mass;
+    if (!v->body[k]) continue; /* a corner of an axle the model does not have */
+    mx += v->ode[k].mass * v->d.body[k].pos[0];
+    msum += v->ode[k].mass;
   }
   double xcg = mx / msum;
   out->settle_time = t_settle, out->weight = W, out->wheel_load_sum = sum;
@@ -442,16 +440,15 @@ static void fr_run_start(frRun *r) {
 static frStatus fr_run_after_step(frRun *r, long k, frError *err) {
   frVehicle *v = r->veh;
   const frScenario *s = &r->c->s;
-  dBodyID ch = fr_vehicle_chassis(v);
-  double vb = dBodyGetLinearVel(ch)[0] + s->speed;
+  const frBodyState *ch = &v->d.body[FR_BODY_CHASSIS]; /* as the step mirrored it */
+  double vb = ch->lvel[0] + s->speed;
   frStatus st = fr_monitor_step(&r->mon, v, fr_run_t(r, k), vb, k > 0, err);
   if (st == FR_OK && k <= 0) fr_quiet_step(&r->quiet, v, fr_run_t(r, k));
   if (st == FR_OK && k == 0) st = fr_quiet_check(&r->quiet, v, s->rate, err);
   if (st != FR_OK || k % r->every != 0 || k < -r->every) return st;
-  const dReal *p = dBodyGetPosition(ch), *vel = dBodyGetLinearVel(ch);
   double shift = s->speed * (fr_run_t(r, k) + s->run_in);
-  fr_recorder_sample(&r->rec, v, fr_run_t(r, k), p[0] - r->c->model->chassis.cg[0] + shift,
-                     vel[0] + s->speed, v->d.drive.torque);
+  fr_recorder_sample(&r->rec, v, fr_run_t(r, k), ch->pos[0] - r->c->model->chassis.cg[0] + shift,
+                     ch->lvel[0] + s->speed, v->d.drive.torque);
   if (k >= 0) fr_modes_sample(&r->modes, v, fr_run_t(r, k));
   if (r->stream && r->rec.nrow % FR_STREAM_ROWS == 0) fr_stream_publish(r->stream, r->rec.nrow, 0);
   return FR_OK;

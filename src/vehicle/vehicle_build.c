@@ -261,6 +261,9 @@ void fr_vehicle_bind_body(frVehicle *v, int k) {
   v->ode[k].pos = dBodyGetPosition(b), v->ode[k].quat = dBodyGetQuaternion(b);
   v->ode[k].lvel = dBodyGetLinearVel(b), v->ode[k].avel = dBodyGetAngularVel(b);
   v->ode[k].rot = dBodyGetRotation(b);
+  dMass dm;
+  dBodyGetMass(b, &dm);
+  v->ode[k].mass = dm.mass;
 }
 
 frStatus fr_vehicle_build(const frVehicleModel *m, dWorldID world, const double offset[3],

@@ -441,6 +441,7 @@ struct frVehicle {
   dBodyID body[FR_BODY_COUNT];
   struct {
     const dReal *pos, *quat, *lvel, *avel, *rot; /* rot: 3x4 row-major */
+    double mass;                                 /* the body's mass [kg] */
   } ode[FR_BODY_COUNT]; /* each body's state in ODE: the getters return the body's own
                            storage, fixed for its lifetime (taken once at build) */
   dJointID j_fix;       /* chassis-to-world hold, or 0 */
