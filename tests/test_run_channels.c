@@ -1,7 +1,8 @@
 /* Tests of the channel handles of flexride/run.h (src/sim/sim_summary.c, sim_run.c): a
  * channel looked up by name once (in the run and in its results, the same handle), by what it
  * measures (group, element, axis as the registry names them), its values by handle; the
- * registry's naming rule read back from a name (fr_channel_name_axis). */
+ * registry's naming rule read back from a name (fr_channel_name_axis); the per-corner results
+ * and the seat plot's columns sized by the vehicle and found by handle. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -69,6 +70,23 @@ static void test_handles(void **state) {
     }
   }
   assert_true(corners >= 16);
+  /* the per-corner results sized by the vehicle: each knuckle's peak is its channels' */
+  assert_int_equal(res->ncorner, 4);
+  for (size_t q = 0; q < res->ncorner; q++)
+    for (int k = 0; k < 3; k++) {
+      long hk = fr_results_channel_of(res, "knuckles", (int)q, k);
+      double pk = 0.0;
+      for (size_t i = 0; i < res->nrow; i++)
+        pk = fmax(pk, fabs(fr_results_value(res, i, hk)));
+      assert_true(hk > 0 && pk > 0.0 && pk == res->knuckle_peak[q][k]);
+    }
+  /* the seat plot: points' vertical accelerations, then their longitudinal ones */
+  assert_true(res->nplot == 4 && res->plot_col);
+  for (size_t i = 0; i < res->nplot; i++) {
+    const frChannelInfo *pc = &res->chan[res->plot_col[i]];
+    assert_string_equal(pc->group, "points");
+    assert_int_equal(pc->axis, i < res->nplot / 2 ? 2 : 0);
+  }
   fr_run_results_free(res);
   fr_run_free(r);
   fr_case_free(c);

@@ -15,14 +15,13 @@
 #define FR_CMP_VALUE_COLS "rigid[m/s^2; vdv m/s^1.75],flexible[m/s^2; vdv m/s^1.75],diff[%]"
 
 static const char *const fr_cmp_axes[3] = {"x", "y", "z"};
-static const char *const fr_cmp_corners[4] = {"FL", "FR", "RL", "RR"};
 
 double fr_cmp_diff_pct(double r, double f) {
   if (r == 0.0 || !isfinite(r) || !isfinite(f)) return NAN;
   return 100.0 * (f - r) / r;
 }
 
-size_t fr_cmp_rows_max(const frRunResults *res) { return 12 * res->npoint + 12; }
+size_t fr_cmp_rows_max(const frRunResults *res) { return 12 * res->npoint + 3 * res->ncorner; }
 
 static void fr_cmp_row_set(frCmpRow *row, const char *point, int k, const char *metric, double v) {
   snprintf(row->point, sizeof row->point, "%s", point);
@@ -42,9 +41,10 @@ size_t fr_cmp_values(const frRunResults *res, frCmpRow *rows, size_t max) {
       for (int j = 0; j < 4 && n < max; j++)
         fr_cmp_row_set(&rows[n++], res->point[p].name, k, metric[j], v[j]);
     }
-  char name[40];
-  for (int c = 0; c < 4; c++) {
-    snprintf(name, sizeof name, "%s_knuckle", fr_cmp_corners[c]);
+  for (size_t c = 0; c < res->ncorner; c++) { /* the knuckle named as its channels name it */
+    char name[40];
+    long h = fr_results_channel_of(res, "knuckles", (int)c, 0);
+    if (h < 0 || fr_channel_name_axis(res->chan[h].name, name, sizeof name) < 0) continue;
     for (int k = 0; k < 3 && n < max; k++)
       fr_cmp_row_set(&rows[n++], name, k, "peak", res->knuckle_peak[c][k]);
   }

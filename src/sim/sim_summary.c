@@ -88,7 +88,7 @@ static frStatus fr_point_metrics(const frScenario *s, const frVehicleModel *m,
 }
 
 static void fr_knuckle_peaks(const frSummaryChannels *h, frRunResults *res, double *buf) {
-  for (int c = 0; c < FR_CORNER_COUNT; c++)
+  for (size_t c = 0; c < res->ncorner; c++)
     for (int k = 0; k < 3; k++) {
       fr_column(res, h->knuckle_acc[c][k], buf);
       double pk = 0.0;
@@ -105,22 +105,23 @@ static frStatus fr_spectra(const frScenario *s, const frSummaryChannels *h, frRu
                            double *buf, frError *err) {
   size_t n = res->nrow, nf = n / 2 + 1, nkeep = 0;
   double *re = malloc(nf * sizeof *re), *im = malloc(nf * sizeof *im);
-  double *tab = malloc(nf * 5 * sizeof *tab);
+  size_t nc = 1 + res->ncorner; /* the table's columns */
+  double *tab = malloc(nf * nc * sizeof *tab);
   frStatus st =
       (!re || !im || !tab) ? fr_error_set(err, FR_ERR_NOMEM, "spectra: out of memory") : FR_OK;
   for (size_t k = 0; k < nf && st == FR_OK; k++) {
     double f = (double)k * s->rate / (double)n;
     if (f > FR_SPECTRUM_FMAX) break;
-    tab[5 * k] = f;
+    tab[nc * k] = f;
     nkeep = k + 1;
   }
   frFftPlan *plan = NULL;
   if (st == FR_OK) st = fr_fft_plan_make(n, &plan, err);
-  for (int c = 0; c < FR_CORNER_COUNT && st == FR_OK; c++) {
+  for (size_t c = 0; c < res->ncorner && st == FR_OK; c++) {
     fr_column(res, h->knuckle_acc[c][2], buf);
     fr_fft_real_run(plan, buf, re, im);
     for (size_t k = 0; k < nkeep; k++)
-      tab[5 * k + 1 + (size_t)c] = hypot(re[k], im[k]) / s->rate;
+      tab[nc * k + 1 + c] = hypot(re[k], im[k]) / s->rate;
   }
   fr_fft_plan_free(plan);
   free(re), free(im);
@@ -135,14 +136,19 @@ static frStatus fr_spectra(const frScenario *s, const frSummaryChannels *h, frRu
 /* spectra.csv: the frequency, then the spectrum of each knuckle's vertical acceleration,
    named by its channel. */
 static frStatus fr_spectra_write(const char *path, const frRunResults *res, frError *err) {
-  char col[FR_CORNER_COUNT][96];
-  const char *names[1 + FR_CORNER_COUNT] = {"frequency[Hz]"};
-  for (int c = 0; c < FR_CORNER_COUNT; c++) {
-    long h = fr_results_channel_of(res, "knuckles", c, 2);
-    snprintf(col[c], sizeof col[c], "%s[m/s^2/Hz]", h >= 0 ? res->chan[h].name : "?");
-    names[1 + c] = col[c];
+  size_t nc = 1 + res->ncorner;
+  char(*col)[96] = calloc(nc, sizeof *col);
+  const char **names = calloc(nc, sizeof *names);
+  frStatus st = col && names ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "spectra: out of memory");
+  for (size_t c = 0; c < nc && st == FR_OK; c++) {
+    long h = c ? fr_results_channel_of(res, "knuckles", (int)c - 1, 2) : 0;
+    snprintf(col[c], sizeof col[c], c ? "%s[m/s^2/Hz]" : "frequency[Hz]",
+             h >= 0 ? res->chan[h].name : "?");
+    names[c] = col[c];
   }
-  return fr_csv_write(path, names, 1 + FR_CORNER_COUNT, res->spectrum, res->nfreq, err);
+  if (st == FR_OK) st = fr_csv_write(path, names, nc, res->spectrum, res->nfreq, err);
+  free(col), free(names);
+  return st;
 }
 
 frStatus fr_results_warnings(frRunResults *res, const void *warnings, frError *err) {
@@ -167,8 +173,12 @@ frStatus fr_results_from_recorder(const frScenario *s, const frVehicleModel *m, 
   res->chan = malloc((res->ncol ? res->ncol : 1) * sizeof *res->chan);
   if (!res->chan) return fr_error_set(err, FR_ERR_NOMEM, "results: out of memory");
   fr_chan_info(r->chan, res->ncol, res->chan);
-  res->nplot = r->sum.nplot;
-  memcpy(res->plot_col, r->sum.plot_acc, sizeof res->plot_col);
+  res->nplot = r->sum.nplot, res->ncorner = FR_CORNER_COUNT;
+  res->plot_col = malloc((res->nplot ? res->nplot : 1) * sizeof *res->plot_col);
+  res->knuckle_peak = calloc(res->ncorner, sizeof *res->knuckle_peak);
+  if (!res->plot_col || !res->knuckle_peak)
+    return fr_error_set(err, FR_ERR_NOMEM, "results: out of memory");
+  memcpy(res->plot_col, r->sum.plot_acc, res->nplot * sizeof *res->plot_col);
   if (res->status != FR_OK || res->nrow < 16) return FR_OK;
   double *buf = malloc(res->nrow * sizeof *buf);
   frStatus st = buf ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "results: out of memory");
@@ -189,6 +199,8 @@ void fr_run_results_free(frRunResults *res) {
   free(res->selected);
   free(res->data);
   free(res->chan);
+  free(res->plot_col);
+  free(res->knuckle_peak);
   free(res->point);
   free(res->spectrum);
   free(res->mode);
@@ -287,14 +299,14 @@ static json_t *fr_points_json(const frRunResults *res) {
 static json_t *fr_knuckles_json(const frRunResults *res) {
   static const char ax[3] = {'x', 'y', 'z'};
   json_t *o = json_object();
-  for (int c = 0; c < FR_CORNER_COUNT; c++) {
+  for (size_t c = 0; c < res->ncorner; c++) {
     json_t *cj = json_object();
     for (int k = 0; k < 3; k++) {
       char key[16];
       snprintf(key, sizeof key, "peak_a%c", ax[k]);
       json_object_set_new(cj, key, json_real(res->knuckle_peak[c][k]));
     }
-    json_object_set_new(o, fr_corner_name(c), cj);
+    json_object_set_new(o, fr_corner_name((int)c), cj);
   }
   return o;
 }
@@ -514,11 +526,11 @@ static json_t *fr_body_json(const frScenario *s, const frVehicleModel *m, const 
     for (size_t k = 0; k < res->nipi; k++)
       json_array_append_new(f, json_real(res->ipi_freq[k]));
     json_object_set_new(ipi, "freq_hz", f);
-    for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    for (size_t i = 0; i < res->ncorner; i++) {
       json_t *a = json_array();
       for (size_t k = 0; k < res->nipi; k++)
-        json_array_append_new(a, fr_jreal(res->ipi[k * FR_CORNER_COUNT + (size_t)i]));
-      json_object_set_new(ipi, fr_corner_name(i), a);
+        json_array_append_new(a, fr_jreal(res->ipi[k * res->ncorner + i]));
+      json_object_set_new(ipi, fr_corner_name((int)i), a);
     }
     json_object_set_new(j, "ipi_z_m_s2_per_N", ipi);
   }

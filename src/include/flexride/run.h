@@ -192,15 +192,16 @@ typedef struct frRunResults {
   char **names;
   unsigned char *selected;
   double *data;
-  frChannelInfo *chan;       /* each column's channel (ncol): fr_results_channel_find, _of */
-  size_t plot_col[4], nplot; /* the seat plot's columns: two points' az, then their ax */
+  frChannelInfo *chan;     /* each column's channel (ncol): fr_results_channel_find, _of */
+  size_t *plot_col, nplot; /* the seat plot's columns (nplot): points' az, then their ax */
   /* metrics, for a complete run of at least 16 samples (has_metrics) */
   int has_metrics;
   size_t npoint;
   frPointResult *point;
-  double knuckle_peak[4][3]; /* max |a| of the knuckle accelerations x y z [m/s^2] */
-  size_t nfreq;              /* spectrum rows: frequency [Hz], then |X| dt of the knuckle */
-  double *spectrum;          /*   az FL FR RL RR [m/s^2/Hz] (nfreq x 5) */
+  size_t ncorner;            /* the vehicle's corners (FL FR RL RR) */
+  double (*knuckle_peak)[3]; /* max |a| of the knuckle accelerations x y z [m/s^2] (ncorner) */
+  size_t nfreq;              /* spectrum rows: frequency [Hz], then |X| dt of each corner's */
+  double *spectrum;          /*   knuckle az [m/s^2/Hz] (nfreq x (1 + ncorner)) */
   size_t nwarn;              /* warnings: the scenario's, the static state's, the */
   char **warning;            /*   monitors' (also logged as they arise) */
   char channels_csv[4096];   /* the channels.csv the run streamed (fr_run_stream_channels), */
@@ -212,7 +213,7 @@ typedef struct frRunResults {
   frModeResult *mode;
   size_t nipi;      /*   the mounts' input point inertance (z, the body's modes with */
   double *ipi_freq; /*   their damping, rigid mass line): frequencies [Hz] and |H| */
-  double *ipi;      /*   at FL FR RL RR, nipi x 4 [(m/s^2)/N] */
+  double *ipi;      /*   at each corner's mount, nipi x ncorner [(m/s^2)/N] */
   int has_check;    /* solver.check_step ran: the run at check_dt = dt / 2 [s] */
   double check_dt;
   frStepChange check[FR_CHECK_METRICS];
