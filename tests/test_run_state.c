@@ -106,6 +106,42 @@ static void test_restore_continues_bit_for_bit(void **state) {
   fr_case_free(c);
 }
 
+/* A flexible body (the modal state, its participation sums and samples) restored into a
+ * fresh run of the case at t1 = 0.1 s: the end state and the modal participation equal the
+ * uninterrupted run's. */
+static void test_flexible_restore(void **state) {
+  (void)state;
+  const char *ov[] = {"duration=0.3", "output.plots=false", NULL};
+  frCase *c = NULL;
+  frError err;
+  assert_int_equal(fr_case_load(FR_SOURCE_DIR "/scenarios/rigid_vs_flex_40kph.yaml", ov, &c, &err),
+                   FR_OK);
+  frRun *r = fr_test_run(c, NULL), *f = fr_test_run(c, NULL);
+  assert_int_equal(fr_run_settle(r, &err), FR_OK);
+  while (fr_run_time(r) < 0.1 - 1e-9)
+    assert_int_equal(fr_run_step(r, &err), FR_OK);
+  size_t n1, ne, nf;
+  double *s1 = fr_test_save(r, &n1);
+  fr_test_to_end(r);
+  double *end = fr_test_save(r, &ne);
+  assert_int_equal(fr_run_state_restore(f, s1, n1, &err), FR_OK);
+  fr_test_to_end(f);
+  double *endf = fr_test_save(f, &nf);
+  assert_int_equal(nf, ne);
+  size_t d = fr_test_ndiff(end, endf, ne);
+  printf("  flexible body: %zu of %zu doubles of the end state differ\n", d, ne);
+  assert_int_equal(d, 0);
+  frRunResults *a = NULL, *b = NULL;
+  assert_int_equal(fr_run_results(r, &a, &err), FR_OK);
+  assert_int_equal(fr_run_results(f, &b, &err), FR_OK);
+  assert_true(a->flexible && a->nmode > 0 && a->nmode == b->nmode);
+  assert_memory_equal(a->mode, b->mode, a->nmode * sizeof *a->mode);
+  fr_run_results_free(a), fr_run_results_free(b);
+  free(s1), free(end), free(endf);
+  fr_run_free(r), fr_run_free(f);
+  fr_case_free(c);
+}
+
 /* Arrays that are not the run's state are refused (FR_ERR_INPUT) and the run stays as it
  * was: a wrong length, a foreign array, a head whose size is not the array's, a step out of
  * range, a vehicle state with a value that is not finite. */
@@ -208,6 +244,7 @@ static int fr_teardown(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_restore_continues_bit_for_bit),
+      cmocka_unit_test(test_flexible_restore),
       cmocka_unit_test(test_restore_refuses),
       cmocka_unit_test(test_restore_streaming_refused),
       cmocka_unit_test(test_timed_run_ends_as_untimed),
