@@ -112,7 +112,8 @@ dWorldID fr_run_world(frRun *r);
  * one from fr_run_make, settled or not), the steps that follow give the same record, results
  * and state bit for bit. n: the array's length. A state that is not of this case's run (its
  * size, channels, step, a length or a value) is refused with FR_ERR_INPUT and the run left as
- * it was; a run that streams channels.csv, with FR_ERR_USAGE. Timings are not part of it. */
+ * it was (also a state with rows restored into a run whose record moved into its results);
+ * a run that streams channels.csv, with FR_ERR_USAGE. Timings are not part of it. */
 size_t fr_run_state_size(const frRun *r);
 void fr_run_state_save(const frRun *r, double *state);
 frStatus fr_run_state_restore(frRun *r, const double *state, size_t n, frError *err);
