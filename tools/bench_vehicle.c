@@ -2,10 +2,10 @@
  * medians of the real-time factor and of the microseconds per step split into road contact
  * and tires, force elements, ODE step and outputs; beside the floor, a bare dWorldStep of the
  * same bodies and joints with no forces, timed here in the run's world right after each run's
- * recorded steps, the run's state saved before and restored after. channels.csv is written after
- * the record (the step alone is timed); with
- * --stream it is written by its thread while the run steps, as flexride run does (on a
- * single core that thread's formatting counts in the step).
+ * recorded steps, the vehicle's state saved before and restored after. channels.csv is written
+ * after the record (the step alone is timed); with --stream it is written by its thread while
+ * the run steps, as flexride run does (on a single core that thread's formatting counts in
+ * the step).
  * With --vs-rigid each run is followed by the same scenario with body.type=rigid (a flexible
  * scenario against its rigid body, alternating), and the medians of both whole steps and
  * their ratio are printed.
@@ -19,20 +19,21 @@
 #include "flexride/run.h"
 
 /* The floor: as many bare dWorldStep calls of the run's world (the same bodies and joints,
- * no forces added) as the record had steps, right after them, per step [us]. The run's state
- * is saved before and restored after (the bodies only fall meanwhile); a run that streams
- * channels.csv is not restored, and its results, read from the record, stay as they are. */
+ * no forces added) as the record had steps, right after them, per step [us]. The vehicle's
+ * state (a few hundred doubles: nothing that cools the caches) is saved before and restored
+ * after, so the run's vehicle is where its record left it (the bodies only fall meanwhile). */
 static double bench_floor(frRun *r, const frRunTimings *tm) {
-  size_t n = fr_run_state_size(r);
+  frVehicle *v = fr_run_vehicle(r);
+  size_t n = fr_vehicle_state_size(v);
   double *keep = malloc(n * sizeof *keep);
-  if (keep) fr_run_state_save(r, keep);
+  if (keep) fr_vehicle_state_save(v, keep);
   dWorldID w = fr_run_world(r);
   double f0 = fr_now();
   for (long i = 0; i < tm->steps; i++)
     dWorldStep(w, tm->dt);
   double us = tm->steps > 0 ? 1e6 * (fr_now() - f0) / (double)tm->steps : 0.0;
   frError e;
-  if (keep) (void)fr_run_state_restore(r, keep, n, &e);
+  if (keep) (void)fr_vehicle_state_restore(v, keep, &e);
   free(keep);
   return us;
 }
