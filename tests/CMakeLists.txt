@@ -412,6 +412,9 @@ foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 
   fr_add_test(test_${_t} test_${_t}.c)
 endforeach()
 fr_add_test(test_vehicle_forces_idempotent test_vehicle_forces_idempotent.c)
+# the run's whole state, the channel handles
+fr_add_test(test_run_state test_run_state.c)
+fr_add_test(test_run_channels test_run_channels.c)
 find_package(Threads REQUIRED)
 target_link_libraries(test_sim_run PRIVATE PkgConfig::JANSSON Threads::Threads)
 # test_sim_run compares runs in threads with runs of the command line

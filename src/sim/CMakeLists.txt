@@ -16,6 +16,7 @@ target_sources(flexride PRIVATE
   sim_output.c
   sim_summary.c
   sim_run.c
+  sim_run_state.c
   driver.c)
 target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # the modes cache on disk (frHostOps modes_load / modes_store of fr_app_host)

@@ -12,17 +12,20 @@
 
 #include "flexride/flex.h"
 #include "flexride/output.h"
-#include "sim_internal.h"
-#include "vehicle_internal.h"
+#include "sim_run_internal.h"
 
 #define FR_RUN_VEHICLE_SET "vehicle." /* key prefix of the overrides of the vehicle file */
 
 /* Static equilibrium report: wheel loads, their sum against the weight, the front share
- * against the one the centre of mass gives, ride heights. */
+ * against the one the centre of mass gives, ride heights; from the vehicle's data (the
+ * bodies' poses as mirrored, the chassis's rotation from its quaternion as ODE's step derives
+ * it) and its API. */
 static void fr_static_info(const frVehicle *v, double t_settle, frRunStatic *out) {
   const frVehicleModel *m = v->model;
-  double W = fr_vehicle_model_mass(m) * FR_GRAVITY, sum = 0.0, front = 0.0, mx = 0.0, xf = 0.0,
-         xr = 0.0;
+  const frBodyState *ch = &v->d.body[FR_BODY_CHASSIS];
+  dMatrix3 Rc;
+  dRfromQ(Rc, ch->quat);
+  double W = fr_vehicle_model_mass(m) * FR_GRAVITY, sum = 0.0, front = 0.0, mx = 0.0, xf = 0.0, xr = 0.0;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     const frCornerOut *o = fr_vehicle_corner_out(v, i);
     sum += o->tire_fz;
@@ -35,20 +38,14 @@ static void fr_static_info(const frVehicle *v, double t_settle, frRunStatic *out
       xr += 0.5 * pw[0];
     out->wheel_load[i] = o->tire_fz;
     out->strut_compression[i] = o->travel;
-    dVector3 fc, tc; /* the top mount's load on the body, into the chassis frame */
-    dBodyVectorFromWorld(fr_vehicle_chassis(v), o->mount_force[0], o->mount_force[1],
-                         o->mount_force[2], fc);
-    dBodyVectorFromWorld(fr_vehicle_chassis(v), o->mount_torque[0], o->mount_torque[1],
-                         o->mount_torque[2], tc);
-    for (int k = 0; k < 3; k++)
-      out->mount_force[i][k] = fc[k], out->mount_torque[i][k] = tc[k];
+    /* the top mount's load on the body, into the chassis frame */
+    fr_ode_rot_t(Rc, o->mount_force, out->mount_force[i]);
+    fr_ode_rot_t(Rc, o->mount_torque, out->mount_torque[i]);
     /* ride height: the body point at the design wheel centre, its height above the ground
        (design: the design wheel-centre height) and its height above the wheel centre (design:
        0; negative when the wheel stands in bump) */
-    dBodyID ch = fr_vehicle_chassis(v);
-    const dReal *Rc = dBodyGetRotation(ch), *pc = dBodyGetPosition(ch);
     const double *d = m->corner[i].hp[FR_HP_WHEEL_CENTRE];
-    double zb = pc[2] + Rc[8] * (d[0] - m->chassis.cg[0]) + Rc[9] * (d[1] - m->chassis.cg[1]) +
+    double zb = ch->pos[2] + Rc[8] * (d[0] - m->chassis.cg[0]) + Rc[9] * (d[1] - m->chassis.cg[1]) +
                 Rc[10] * (d[2] - m->chassis.cg[2]);
     out->body_point_height[i] = zb;
     out->body_above_wheel_centre[i] = zb - pw[2];
@@ -56,10 +53,9 @@ static void fr_static_info(const frVehicle *v, double t_settle, frRunStatic *out
   }
   double msum = 0.0;
   for (int k = 0; k < FR_BODY_COUNT; k++) {
-    dMass dm;
-    dBodyGetMass(v->body[k], &dm);
-    mx += dm.mass * dBodyGetPosition(v->body[k])[0];
-    msum += dm.mass;
+    if (!v->body[k]) continue; /* a corner of an axle the model does not have */
+    mx += v->ode[k].mass * v->d.body[k].pos[0];
+    msum += v->ode[k].mass;
   }
   double xcg = mx / msum;
   out->settle_time = t_settle, out->weight = W, out->wheel_load_sum = sum;
@@ -113,49 +109,6 @@ static frStatus fr_static_check(const frVehicle *v, const frScenario *s, double 
                       "N against the weight %.6g N (%+.3g %%, tolerance %g %%)%s",
                       how, sum, W, 100.0 * (sum / W - 1.0), 100.0 * FR_STATIC_LOAD_TOL, hint);
 }
-
-enum { FR_RUN_BUILT, FR_RUN_SETTLED, FR_RUN_DRIVING, FR_RUN_DONE };
-
-/* channels.csv written by a thread of its own as the record grows: the recorder publishes
- * its row count every FR_STREAM_ROWS rows; the writer formats the published rows (which the
- * recorder no longer touches) while the run steps on. */
-#define FR_STREAM_ROWS 256
-typedef struct frRunStream {
-  frCsvStream *csv;
-  const frHostOps *host; /* its thread_start and thread_join */
-  void *thread;
-  pthread_mutex_t mu;
-  pthread_cond_t cv;
-  const double *data; /* the recorder's rows */
-  size_t ncol;
-  size_t published; /* rows the writer may format (under mu) */
-  int finished;     /* no more rows (under mu) */
-  char path[4096];
-} frRunStream;
-
-struct frRun {
-  const frCase *c;
-  dWorldID world;
-  dThreadingImplementationID threading; /* the world's own (ODE's default is shared) */
-  frVehicle *veh;
-  frRecorder rec;
-  frMonitor mon;
-  frQuiet quiet;           /* the run-in's quiet test */
-  frRunTimings *tm;        /* or NULL */
-  long k;                  /* the state is at time k dt (k < 0 in the run-in) */
-  long n_in, n_run, every; /* steps of the run-in and the record, steps per sample */
-  int phase;               /* FR_RUN_* */
-  int reported;            /* the monitors' warnings are out */
-  frStatus st;             /* FR_OK, or the failure that ended the run */
-  frError err;             /*   and its message */
-  int has_static;
-  frRunStatic stat;
-  json_t *warnings;    /* the scenario's, then the run's (strings) */
-  double t_run_in0;    /* wall clock when the run-in starts [s] */
-  double t_record0;    /* and when the record starts [s] */
-  frRunStream *stream; /* channels.csv as the record grows, or NULL */
-  frModeStats modes;   /* a flexible body's participation */
-};
 
 /* ---- the case ---- */
 
@@ -274,10 +227,15 @@ static double fr_run_t(const frRun *r, long k) { return (double)k * r->c->s.dt; 
 double fr_run_time(const frRun *r) { return fr_run_t(r, r->k); }
 int fr_run_done(const frRun *r) { return r->phase == FR_RUN_DONE; }
 frVehicle *fr_run_vehicle(frRun *r) { return r->veh; }
+dWorldID fr_run_world(frRun *r) { return r->world; }
+long fr_run_channel_find(const frRun *r, const char *name) {
+  size_t h;
+  return fr_recorder_find(&r->rec, name, &h, NULL) == FR_OK ? (long)h : -1;
+}
 
 /* The run's world with a threading implementation of its own: ODE's built-in default is one
  * for all worlds, and two worlds stepped at once in two threads through it crash. */
-static frStatus fr_run_world(frRun *r, frError *err) {
+static frStatus fr_run_world_make(frRun *r, frError *err) {
   r->world = dWorldCreate();
   r->threading = dThreadingAllocateSelfThreadedImplementation();
   if (!r->world || !r->threading)
@@ -377,7 +335,7 @@ frStatus fr_run_make(const frCase *c, frRunTimings *timings, frRun **out, frErro
   r->warnings = json_array();
   frStatus st = r->warnings ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "run: out of memory");
   if (st == FR_OK && s->warnings) json_array_extend(r->warnings, s->warnings);
-  if (st == FR_OK) st = fr_run_world(r, err);
+  if (st == FR_OK) st = fr_run_world_make(r, err);
   if (st == FR_OK) {
     double off[3] = {s->x_start, 0.0, 0.0};
     st = fr_vehicle_build(c->model, r->world, off, &r->veh, err);
@@ -493,16 +451,15 @@ static void fr_run_start(frRun *r) {
 static frStatus fr_run_after_step(frRun *r, long k, frError *err) {
   frVehicle *v = r->veh;
   const frScenario *s = &r->c->s;
-  dBodyID ch = fr_vehicle_chassis(v);
-  double vb = dBodyGetLinearVel(ch)[0] + s->speed;
+  const frBodyState *ch = &v->d.body[FR_BODY_CHASSIS]; /* as the step mirrored it */
+  double vb = ch->lvel[0] + s->speed;
   frStatus st = fr_monitor_step(&r->mon, v, fr_run_t(r, k), vb, k > 0, err);
   if (st == FR_OK && k <= 0) fr_quiet_step(&r->quiet, v, fr_run_t(r, k));
   if (st == FR_OK && k == 0) st = fr_quiet_check(&r->quiet, v, s->rate, err);
   if (st != FR_OK || k % r->every != 0 || k < -r->every) return st;
-  const dReal *p = dBodyGetPosition(ch), *vel = dBodyGetLinearVel(ch);
   double shift = s->speed * (fr_run_t(r, k) + s->run_in);
-  fr_recorder_sample(&r->rec, v, fr_run_t(r, k), p[0] - r->c->model->chassis.cg[0] + shift,
-                     vel[0] + s->speed, v->d.drive.torque);
+  fr_recorder_sample(&r->rec, v, fr_run_t(r, k), ch->pos[0] - r->c->model->chassis.cg[0] + shift,
+                     ch->lvel[0] + s->speed, v->d.drive.torque);
   if (k >= 0) fr_modes_sample(&r->modes, v, fr_run_t(r, k));
   if (r->stream && r->rec.nrow % FR_STREAM_ROWS == 0) fr_stream_publish(r->stream, r->rec.nrow, 0);
   return FR_OK;
@@ -567,14 +524,6 @@ frStatus fr_run_go(frRun *r, frRunProgress progress, void *user, frError *err) {
   if (r->st != FR_OK) {
     *err = r->err;
     return r->st;
-  }
-  /* the floor: as many bare steps of the same world, no forces added (the record is kept; the
-     bodies only fall) */
-  if (r->tm && r->n_run > 0) {
-    double f0 = fr_clock_seconds();
-    for (long i = 0; i < r->n_run; i++)
-      dWorldStep(r->world, r->c->s.dt);
-    r->tm->us_floor = 1e6 * (fr_clock_seconds() - f0) / (double)r->n_run;
   }
   return FR_OK;
 }
@@ -653,10 +602,7 @@ frStatus fr_run_scenario_host(const char *scenario_path, const char *const *over
       *err = run_err;
       st = rs;
     }
-    /* the whole run's wall time without the floor measurement */
-    if (timings)
-      timings->wall_total =
-          fr_clock_seconds() - wall0 - 1e-6 * timings->us_floor * (double)timings->steps;
+    if (timings) timings->wall_total = fr_clock_seconds() - wall0;
   }
   fr_run_free(r);
   fr_case_free(c);

@@ -20,22 +20,34 @@ static void fr_column(const frRunResults *r, size_t c, double *out) { /* channel
     out[i] = r->data[i * r->ncol + c];
 }
 
+void fr_chan_info(const frChannel *c, size_t n, frChannelInfo *info) {
+  for (size_t i = 0; i < n; i++) {
+    snprintf(info[i].name, sizeof info[i].name, "%s", c[i].name);
+    info[i].unit = c[i].unit, info[i].group = fr_chan_group_name(c[i].group);
+    info[i].element = c[i].element, info[i].axis = c[i].axis;
+  }
+}
+
+/* The handle of r's channel of group g, element and axis (an error where there is none). */
+static frStatus fr_summary_of(const frRecorder *r, frChanGroup g, int element, int axis, size_t *h,
+                              frError *err) {
+  for (*h = 0; *h < r->ncol; ++*h)
+    if (r->chan[*h].group == g && r->chan[*h].element == element && r->chan[*h].axis == axis)
+      return FR_OK;
+  return fr_error_set(err, FR_ERR_INTERNAL, "outputs: no %s channel %d axis %d",
+                      fr_chan_group_name(g), element, axis);
+}
+
 frStatus fr_summary_channels(frRecorder *r, const frVehicle *v, frError *err) {
-  static const char ax[3] = {'x', 'y', 'z'};
   frSummaryChannels *h = &r->sum;
   size_t np = fr_vehicle_point_count(v);
   frStatus st = FR_OK;
-  char name[96];
   for (size_t p = 0; p < np && st == FR_OK; p++)
-    for (int k = 0; k < 3 && st == FR_OK; k++) {
-      snprintf(name, sizeof name, "%s_a%c", fr_vehicle_point_name(v, p), ax[k]);
-      st = fr_recorder_find(r, name, &h->point_acc[p][k], err);
-    }
+    for (int k = 0; k < 3 && st == FR_OK; k++)
+      st = fr_summary_of(r, FR_CHG_POINTS, (int)p, k, &h->point_acc[p][k], err);
   for (int c = 0; c < FR_CORNER_COUNT && st == FR_OK; c++)
-    for (int k = 0; k < 3 && st == FR_OK; k++) {
-      snprintf(name, sizeof name, "%s_knuckle_a%c", fr_corner_name(c), ax[k]);
-      st = fr_recorder_find(r, name, &h->knuckle_acc[c][k], err);
-    }
+    for (int k = 0; k < 3 && st == FR_OK; k++)
+      st = fr_summary_of(r, FR_CHG_KNUCKLES, c, k, &h->knuckle_acc[c][k], err);
   /* the seat plot: vertical, then longitudinal, of the first two measurement points */
   size_t ns = np < 2 ? np : 2;
   h->nplot = 2 * ns;
@@ -66,8 +78,8 @@ static frStatus fr_point_metrics(const frScenario *s, const frVehicleModel *m,
       if (st == FR_ERR_INPUT) {
         char why[sizeof err->msg];
         snprintf(why, sizeof why, "%s", err->msg);
-        return fr_error_set(err, FR_ERR_NUMERIC, "%s_a%c: %s (the run diverged?)", pr->name,
-                            "xyz"[k], why);
+        return fr_error_set(err, FR_ERR_NUMERIC, "%s: %s (the run diverged?)",
+                            res->chan[h->point_acc[p][k]].name, why);
       }
       if (st != FR_OK) return st;
     }
@@ -76,7 +88,7 @@ static frStatus fr_point_metrics(const frScenario *s, const frVehicleModel *m,
 }
 
 static void fr_knuckle_peaks(const frSummaryChannels *h, frRunResults *res, double *buf) {
-  for (int c = 0; c < FR_CORNER_COUNT; c++)
+  for (size_t c = 0; c < res->ncorner; c++)
     for (int k = 0; k < 3; k++) {
       fr_column(res, h->knuckle_acc[c][k], buf);
       double pk = 0.0;
@@ -93,22 +105,23 @@ static frStatus fr_spectra(const frScenario *s, const frSummaryChannels *h, frRu
                            double *buf, frError *err) {
   size_t n = res->nrow, nf = n / 2 + 1, nkeep = 0;
   double *re = malloc(nf * sizeof *re), *im = malloc(nf * sizeof *im);
-  double *tab = malloc(nf * 5 * sizeof *tab);
+  size_t nc = 1 + res->ncorner; /* the table's columns */
+  double *tab = malloc(nf * nc * sizeof *tab);
   frStatus st =
       (!re || !im || !tab) ? fr_error_set(err, FR_ERR_NOMEM, "spectra: out of memory") : FR_OK;
   for (size_t k = 0; k < nf && st == FR_OK; k++) {
     double f = (double)k * s->rate / (double)n;
     if (f > FR_SPECTRUM_FMAX) break;
-    tab[5 * k] = f;
+    tab[nc * k] = f;
     nkeep = k + 1;
   }
   frFftPlan *plan = NULL;
   if (st == FR_OK) st = fr_fft_plan_make(n, &plan, err);
-  for (int c = 0; c < FR_CORNER_COUNT && st == FR_OK; c++) {
+  for (size_t c = 0; c < res->ncorner && st == FR_OK; c++) {
     fr_column(res, h->knuckle_acc[c][2], buf);
     fr_fft_real_run(plan, buf, re, im);
     for (size_t k = 0; k < nkeep; k++)
-      tab[5 * k + 1 + (size_t)c] = hypot(re[k], im[k]) / s->rate;
+      tab[nc * k + 1 + c] = hypot(re[k], im[k]) / s->rate;
   }
   fr_fft_plan_free(plan);
   free(re), free(im);
@@ -118,6 +131,24 @@ static frStatus fr_spectra(const frScenario *s, const frSummaryChannels *h, frRu
   }
   res->spectrum = tab, res->nfreq = nkeep;
   return FR_OK;
+}
+
+/* spectra.csv: the frequency, then the spectrum of each knuckle's vertical acceleration,
+   named by its channel. */
+static frStatus fr_spectra_write(const char *path, const frRunResults *res, frError *err) {
+  size_t nc = 1 + res->ncorner;
+  char(*col)[96] = calloc(nc, sizeof *col);
+  const char **names = calloc(nc, sizeof *names);
+  frStatus st = col && names ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "spectra: out of memory");
+  for (size_t c = 0; c < nc && st == FR_OK; c++) {
+    long h = c ? fr_results_channel_of(res, "knuckles", (int)c - 1, 2) : 0;
+    snprintf(col[c], sizeof col[c], c ? "%s[m/s^2/Hz]" : "frequency[Hz]",
+             h >= 0 ? res->chan[h].name : "?");
+    names[c] = col[c];
+  }
+  if (st == FR_OK) st = fr_csv_write(path, names, nc, res->spectrum, res->nfreq, err);
+  free(col), free(names);
+  return st;
 }
 
 frStatus fr_results_warnings(frRunResults *res, const void *warnings, frError *err) {
@@ -139,8 +170,15 @@ frStatus fr_results_from_recorder(const frScenario *s, const frVehicleModel *m, 
   res->nrow = r->nrow, res->ncol = r->ncol;
   res->names = r->names, res->selected = r->write, res->data = r->data;
   r->names = NULL, r->write = NULL, r->data = NULL, r->nrow = r->cap = 0;
-  res->nplot = r->sum.nplot;
-  memcpy(res->plot_col, r->sum.plot_acc, sizeof res->plot_col);
+  res->chan = malloc((res->ncol ? res->ncol : 1) * sizeof *res->chan);
+  if (!res->chan) return fr_error_set(err, FR_ERR_NOMEM, "results: out of memory");
+  fr_chan_info(r->chan, res->ncol, res->chan);
+  res->nplot = r->sum.nplot, res->ncorner = FR_CORNER_COUNT;
+  res->plot_col = malloc((res->nplot ? res->nplot : 1) * sizeof *res->plot_col);
+  res->knuckle_peak = calloc(res->ncorner, sizeof *res->knuckle_peak);
+  if (!res->plot_col || !res->knuckle_peak)
+    return fr_error_set(err, FR_ERR_NOMEM, "results: out of memory");
+  memcpy(res->plot_col, r->sum.plot_acc, res->nplot * sizeof *res->plot_col);
   if (res->status != FR_OK || res->nrow < 16) return FR_OK;
   double *buf = malloc(res->nrow * sizeof *buf);
   frStatus st = buf ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "results: out of memory");
@@ -160,6 +198,9 @@ void fr_run_results_free(frRunResults *res) {
   free(res->names);
   free(res->selected);
   free(res->data);
+  free(res->chan);
+  free(res->plot_col);
+  free(res->knuckle_peak);
   free(res->point);
   free(res->spectrum);
   free(res->mode);
@@ -168,6 +209,41 @@ void fr_run_results_free(frRunResults *res) {
     free(res->warning[i]);
   free(res->warning);
   free(res);
+}
+
+/* ---- channels by handle ---- */
+
+long fr_results_channel_find(const frRunResults *res, const char *name) {
+  for (size_t c = 0; res->chan && c < res->ncol; c++)
+    if (!strcmp(res->chan[c].name, name)) return (long)c;
+  return -1;
+}
+
+long fr_results_channel_of(const frRunResults *res, const char *group, int element, int axis) {
+  for (size_t c = 0; res->chan && c < res->ncol; c++) {
+    const frChannelInfo *ch = &res->chan[c];
+    if (ch->element == element && ch->axis == axis && !strcmp(ch->group, group)) return (long)c;
+  }
+  return -1;
+}
+
+double fr_results_value(const frRunResults *res, size_t i, long h) {
+  if (h < 0 || (size_t)h >= res->ncol || i >= res->nrow) return NAN;
+  return res->data[i * res->ncol + (size_t)h];
+}
+
+int fr_channel_name_axis(const char *name, char *point, size_t size) {
+  size_t l = strlen(name), sep = strlen(FR_CHAN_ACC_SEP), pl = 0;
+  char ax = l ? name[l - 1] : '\0';
+  if (size) point[0] = '\0';
+  if (ax < 'x' || ax > 'z') return -1;
+  if (l > sep + 1 && !strncmp(name + l - 1 - sep, FR_CHAN_ACC_SEP, sep))
+    pl = l - 1 - sep; /* the registry's "<point>_a<axis>" */
+  else if (l > 2 && name[l - 2] == '.')
+    pl = l - 2; /* "<point>.<axis>" */
+  if (!pl) return -1;
+  snprintf(point, size, "%.*s", (int)pl, name);
+  return ax - 'x';
 }
 
 /* ---- files ---- */
@@ -223,14 +299,14 @@ static json_t *fr_points_json(const frRunResults *res) {
 static json_t *fr_knuckles_json(const frRunResults *res) {
   static const char ax[3] = {'x', 'y', 'z'};
   json_t *o = json_object();
-  for (int c = 0; c < FR_CORNER_COUNT; c++) {
+  for (size_t c = 0; c < res->ncorner; c++) {
     json_t *cj = json_object();
     for (int k = 0; k < 3; k++) {
       char key[16];
       snprintf(key, sizeof key, "peak_a%c", ax[k]);
       json_object_set_new(cj, key, json_real(res->knuckle_peak[c][k]));
     }
-    json_object_set_new(o, fr_corner_name(c), cj);
+    json_object_set_new(o, fr_corner_name((int)c), cj);
   }
   return o;
 }
@@ -451,11 +527,11 @@ static json_t *fr_body_json(const frScenario *s, const frVehicleModel *m, const 
     for (size_t k = 0; k < res->nipi; k++)
       json_array_append_new(f, json_real(res->ipi_freq[k]));
     json_object_set_new(ipi, "freq_hz", f);
-    for (int i = 0; i < FR_CORNER_COUNT; i++) {
+    for (size_t i = 0; i < res->ncorner; i++) {
       json_t *a = json_array();
       for (size_t k = 0; k < res->nipi; k++)
-        json_array_append_new(a, fr_jreal(res->ipi[k * FR_CORNER_COUNT + (size_t)i]));
-      json_object_set_new(ipi, fr_corner_name(i), a);
+        json_array_append_new(a, fr_jreal(res->ipi[k * res->ncorner + i]));
+      json_object_set_new(ipi, fr_corner_name((int)i), a);
     }
     json_object_set_new(j, "ipi_z_m_s2_per_N", ipi);
   }
@@ -481,10 +557,8 @@ frStatus fr_results_write(const frScenario *s, const frVehicleModel *m, const fr
     json_object_set_new(sum, "knuckles", fr_knuckles_json(res));
     if (res->has_check) json_object_set_new(sum, "check_step", fr_check_json(res));
   }
-  const char *names[5] = {"frequency[Hz]", "FL_knuckle_az[m/s^2/Hz]", "FR_knuckle_az[m/s^2/Hz]",
-                          "RL_knuckle_az[m/s^2/Hz]", "RR_knuckle_az[m/s^2/Hz]"};
   if (full) st = fr_path_join(path, sizeof path, out_dir, "spectra.csv", err);
-  if (full && st == FR_OK) st = fr_csv_write(path, names, 5, res->spectrum, res->nfreq, err);
+  if (full && st == FR_OK) st = fr_spectra_write(path, res, err);
   if (full && st == FR_OK && s->plots) fr_plots(&s->host, out_dir, res, warn);
   if (full && st == FR_OK && res->flexible)
     st = fr_modes_files(out_dir, m, res, s->plots ? &s->host : NULL, warn, err);

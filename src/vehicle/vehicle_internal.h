@@ -645,6 +645,9 @@ typedef struct frVehicleData {
     double wc[3], vwc[3];        /*   centre and its velocity, world [m, m/s] */
     double spin[3];              /*   spin axis, to the vehicle's left, world [-] */
   } wheel[FR_CORNER_COUNT];
+  double fix_pos[3];  /* the chassis pose the chassis-to-world hold (j_fix) keeps: where it */
+  double fix_quat[4]; /*   stood when the hold was made, world [m], [-], 3x4 row-major */
+  double fix_rot[12]; /*   (its fixed joint is made again from it on a restore) */
   frWrench force[FR_BODY_COUNT]; /* force buffer of the step (per body) */
   int timing;                    /* 1: the stage timers run */
   double timer[FR_TIMER_COUNT];  /* [s] */
@@ -694,6 +697,7 @@ struct frVehicle {
   dBodyID body[FR_BODY_COUNT];
   struct {
     const dReal *pos, *quat, *lvel, *avel, *rot; /* rot: 3x4 row-major */
+    double mass;                                 /* the body's mass [kg] */
   } ode[FR_BODY_COUNT]; /* each body's state in ODE: the getters return the body's own
                            storage, fixed for its lifetime (taken once at build) */
   dJointID j_fix;       /* chassis-to-world hold, or 0 */
@@ -785,6 +789,9 @@ void fr_vehicle_arb_forces(frVehicle *v);
 /* The pose, rotation and velocity of every body copied from ODE into the data (the world and
  * kinematics stages; after a build, a restore, a pose set): what every stage reads. */
 void fr_vehicle_mirror(frVehicle *v);
+/* The chassis fixed to the world where it stands (j_fix made and its pose kept in the data,
+ * so that a restore makes the same joint again). */
+void fr_vehicle_fix_chassis(frVehicle *v);
 
 /* The force buffer: force f at world point p on body k, a force at its centre of mass, a
  * torque (ODE's add-force-at-position, add-force and add-torque, on the buffer). */

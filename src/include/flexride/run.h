@@ -80,8 +80,6 @@ typedef struct frRunTimings {
   double us_output;   /* the step's set-up (force buffer cleared, the driver as control hook,
                          corner holds), monitors, output channel sampling [us] */
   double us_body;     /* a flexible body's modal update over the step [us] */
-  double us_floor;    /* the floor: a bare dWorldStep of the same bodies and joints with no
-                         forces, timed in the same world right after the recorded steps [us] */
 } frRunTimings;
 
 /* A run of case c (which must outlive it): its world, the vehicle at the start of the
@@ -110,8 +108,23 @@ frStatus fr_run_stream_channels(frRun *r, const char *out_dir, frError *err);
 double fr_run_time(const frRun *r);
 /* 1 once the record is complete or the run failed. */
 int fr_run_done(const frRun *r);
-/* The vehicle of the run (to read its state; the run steps it). */
+/* The vehicle of the run (to read its state; the run steps it), and its world. */
 frVehicle *fr_run_vehicle(frRun *r);
+dWorldID fr_run_world(frRun *r);
+
+/* The run's whole state as a flat array of fr_run_state_size(r) doubles: its step and phase,
+ * the settled state, the monitors and the run-in's quiet test, the record so far (its rows,
+ * so the size grows with the record), a flexible body's participation sums, the warnings,
+ * and the vehicle's state (fr_vehicle_state_save: bodies, holds, driver, a flexible body's
+ * modal state). Restored into a run of the same case (this one, earlier or later, or a fresh
+ * one from fr_run_make, settled or not), the steps that follow give the same record, results
+ * and state bit for bit. n: the array's length. A state that is not of this case's run (its
+ * size, channels, step, a length or a value) is refused with FR_ERR_INPUT and the run left as
+ * it was (also a state with rows restored into a run whose record moved into its results);
+ * a run that streams channels.csv, with FR_ERR_USAGE. Timings are not part of it. */
+size_t fr_run_state_size(const frRun *r);
+void fr_run_state_save(const frRun *r, double *state);
+frStatus fr_run_state_restore(frRun *r, const double *state, size_t n, frError *err);
 
 /* ---- results ---- */
 /* The settled state at rest. */
@@ -166,6 +179,17 @@ typedef struct frStepChange {
   int axis;           /*   and its direction 0 x, 1 y, 2 z */
 } frStepChange;
 
+/* A recorded channel as the channel registry names it. */
+typedef struct frChannelInfo {
+  char name[80];     /* "driver_seat_az" (channels.csv's header without "[unit]") */
+  const char *unit;  /* "m/s^2" (static) */
+  const char *group; /* its output.channels group: "time", "motion", "points", "knuckles",
+                        "wheels", "struts", "tires", "road", "elastic" (static) */
+  int element;       /* what it belongs to: the measurement point (points, elastic), the
+                        corner 0..3 FL FR RL RR (knuckles, wheels, struts, tires, road); -1 none */
+  int axis;          /* 0 x, 1 y, 2 z of an acceleration or a displacement; -1 none */
+} frChannelInfo;
+
 typedef struct frRunResults {
   frStatus status; /* FR_OK, or the run's failure */
   frError error;   /* the failure's message */
@@ -177,14 +201,16 @@ typedef struct frRunResults {
   char **names;
   unsigned char *selected;
   double *data;
-  size_t plot_col[4], nplot; /* the seat plot's columns: two points' az, then their ax */
+  frChannelInfo *chan;     /* each column's channel (ncol): fr_results_channel_find, _of */
+  size_t *plot_col, nplot; /* the seat plot's columns (nplot): points' az, then their ax */
   /* metrics, for a complete run of at least 16 samples (has_metrics) */
   int has_metrics;
   size_t npoint;
   frPointResult *point;
-  double knuckle_peak[4][3]; /* max |a| of the knuckle accelerations x y z [m/s^2] */
-  size_t nfreq;              /* spectrum rows: frequency [Hz], then |X| dt of the knuckle */
-  double *spectrum;          /*   az FL FR RL RR [m/s^2/Hz] (nfreq x 5) */
+  size_t ncorner;            /* the vehicle's corners (FL FR RL RR) */
+  double (*knuckle_peak)[3]; /* max |a| of the knuckle accelerations x y z [m/s^2] (ncorner) */
+  size_t nfreq;              /* spectrum rows: frequency [Hz], then |X| dt of each corner's */
+  double *spectrum;          /*   knuckle az [m/s^2/Hz] (nfreq x (1 + ncorner)) */
   size_t nwarn;              /* warnings: the scenario's, the static state's, the */
   char **warning;            /*   monitors' (also logged as they arise) */
   char channels_csv[4096];   /* the channels.csv the run streamed (fr_run_stream_channels), */
@@ -196,7 +222,7 @@ typedef struct frRunResults {
   frModeResult *mode;
   size_t nipi;      /*   the mounts' input point inertance (z, the body's modes with */
   double *ipi_freq; /*   their damping, rigid mass line): frequencies [Hz] and |H| */
-  double *ipi;      /*   at FL FR RL RR, nipi x 4 [(m/s^2)/N] */
+  double *ipi;      /*   at each corner's mount, nipi x ncorner [(m/s^2)/N] */
   int has_check;    /* solver.check_step ran: the run at check_dt = dt / 2 [s] */
   double check_dt;
   frStepChange check[FR_CHECK_METRICS];
@@ -206,6 +232,22 @@ typedef struct frRunResults {
  * the results, then the metrics. */
 frStatus fr_run_results(frRun *r, frRunResults **out, frError *err);
 void fr_run_results_free(frRunResults *res);
+
+/* ---- channels by handle ---- */
+/* A channel's handle, looked up once and then used for its values: its column in the record
+ * (the same in the run and in its results, and in every run of the case). By name (as
+ * channels.csv's header names it, without "[unit]"), or by what it measures (group as
+ * frChannelInfo's, its element, its axis, -1 for a channel without one): -1 where there is no
+ * such channel. */
+long fr_run_channel_find(const frRun *r, const char *name);
+long fr_results_channel_find(const frRunResults *res, const char *name);
+long fr_results_channel_of(const frRunResults *res, const char *group, int element, int axis);
+/* The value of channel h at row i of the record (NAN outside it). */
+double fr_results_value(const frRunResults *res, size_t i, long h);
+/* The point and axis of an acceleration channel's name: the registry's "<point>_a<x|y|z>"
+ * (also "<point>.<x|y|z>", as other recorders name them): the axis 0..2 and the point's name
+ * into point (size bytes), or -1 and point empty for any other name. */
+int fr_channel_name_axis(const char *name, char *point, size_t size);
 /* The files of res into out_dir (made if needed): channels.csv (the selected columns),
  * summary.json (versions, status, the resolved inputs of c, static, metrics, warnings) and,
  * for a complete record, spectra.csv and the plots (a plot that cannot be made is a warning
