@@ -15,6 +15,7 @@
 #include <string.h>
 #include <cmocka.h>
 
+#include "flexride/app.h"
 #include "flexride/run.h"
 
 #define SCN FR_SOURCE_DIR "/scenarios/bump_bar_40kph.yaml"
@@ -178,8 +179,11 @@ static void test_restore_refuses(void **state) {
 /* A run that streams channels.csv is not restored: the file has its rows. */
 static void test_restore_streaming_refused(void **state) {
   (void)state;
-  frCase *c = fr_test_case();
+  const char *ov[] = {"duration=0.6", "output.plots=false", NULL};
+  frCase *c = NULL;
   frError err;
+  /* the stream's thread is the host's: the command line's */
+  assert_int_equal(fr_app_case_load(SCN, ov, &c, &err), FR_OK);
   frRun *r = fr_test_run(c, NULL);
   assert_int_equal(fr_run_stream_channels(r, FR_BINARY_DIR "/tests/out_run_state_stream", &err),
                    FR_OK);

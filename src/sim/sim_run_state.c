@@ -5,6 +5,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "flexride/flex.h"
 #include "sim_run_internal.h"
 
 #define FR_RUN_STATE_MAGIC 20261225.0 /* the array's first value: a run state */
@@ -104,8 +105,8 @@ static void fr_rs_monitors(frRunXfer *x, frMonitor *m, frQuiet *q) {
 /* A flexible body's participation sums, and the samples a body stepping in eigen-blocks
    keeps for its next product (at most FR_RS_MODES_CHUNK). */
 #define FR_RS_MODES_CHUNK 64
-static void fr_rs_modes(frRunXfer *x, frModeStats *ms) {
-  size_t nq = ms->nq, np = ms->np;
+static void fr_rs_modes(frRunXfer *x, frModeStats *ms, const fbModalBody *b) {
+  size_t nq = ms->nq, np = ms->np, n3 = 3 * np, ne = ms->ne;
   fr_rs_doubles(x, ms->num, np * nq);
   FR_RS(x, ms->den);
   fr_rs_doubles(x, ms->q_peak, nq);
@@ -114,8 +115,21 @@ static void fr_rs_modes(frRunXfer *x, frModeStats *ms) {
   fr_rs_doubles(x, ms->a, nq);
   size_t nbuf = fr_rs_len(x, ms->nbuf, ms->blocks ? FR_RS_MODES_CHUNK : 0);
   if (x->mode == FR_RS_LOAD) ms->nbuf = nbuf;
-  fr_rs_doubles(x, ms->zbuf, nbuf * 2 * nq);
+  fr_rs_doubles(x, ms->zbuf, nbuf * ne);
   fr_rs_doubles(x, ms->tbuf, nbuf);
+  if (!ms->blocks) return;
+  /* the shares' sums in the stepping state and the last sample they were taken from; the
+     rows pv are made again from the body where the saved run had made them */
+  fr_rs_doubles(x, ms->msum, n3 * ne);
+  fr_rs_doubles(x, ms->zprev, ne);
+  fr_rs_doubles(x, ms->pprev, n3);
+  FR_RS_INT(x, ms->zprev_ok);
+  int pv_ok = ms->pv_ok;
+  FR_RS_INT(x, pv_ok);
+  if (x->mode == FR_RS_LOAD && pv_ok && !ms->pv_ok && b) {
+    fb_modal_body_eigen_rows(b, ms->prow, n3, 1, ms->pv);
+    ms->pv_ok = 1;
+  }
 }
 
 /* A string into whole doubles: its length, then its bytes. */
@@ -161,7 +175,7 @@ static void fr_rs_walk(frRun *r, frRunXfer *x) {
   size_t nrow = fr_rs_len(x, rec->nrow, rec->cap);
   if (x->mode == FR_RS_LOAD) rec->nrow = nrow;
   fr_rs_doubles(x, rec->data, nrow * rec->ncol);
-  fr_rs_modes(x, &r->modes);
+  fr_rs_modes(x, &r->modes, r->veh ? fr_vehicle_flex_body(r->veh) : NULL);
   fr_rs_warnings(x, r->warnings);
 }
 
