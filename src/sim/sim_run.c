@@ -25,7 +25,8 @@ static void fr_static_info(const frVehicle *v, double t_settle, frRunStatic *out
   const frBodyState *ch = &v->d.body[FR_BODY_CHASSIS];
   dMatrix3 Rc;
   dRfromQ(Rc, ch->quat);
-  double W = fr_vehicle_model_mass(m) * FR_GRAVITY, sum = 0.0, front = 0.0, mx = 0.0, xf = 0.0, xr = 0.0;
+  double W = fr_vehicle_model_mass(m) * FR_GRAVITY, sum = 0.0, front = 0.0, mx = 0.0, xf = 0.0,
+         xr = 0.0;
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     const frCornerOut *o = fr_vehicle_corner_out(v, i);
     sum += o->tire_fz;
