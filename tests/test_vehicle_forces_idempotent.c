@@ -128,6 +128,19 @@ static void test_forces_twice(void **state) {
   dCloseODE();
 }
 
+/* c and d in the same state, bit for bit; both freed and ODE closed. */
+static void fr_idem_same_end(frIdemCase *c, frIdemCase *d) {
+  size_t n = fr_vehicle_state_size(c->v);
+  double *sc = malloc(n * sizeof *sc), *sd = malloc(n * sizeof *sd);
+  fr_vehicle_state_save(c->v, sc);
+  fr_vehicle_state_save(d->v, sd);
+  assert_int_equal(fr_ndiff(sc, sd, n), 0);
+  free(sc), free(sd);
+  fr_idem_free(c);
+  fr_idem_free(d);
+  dCloseODE();
+}
+
 /* A step after evaluations (their ODE loads cleared) reaches the state of a step without. */
 static void test_step_after_forces(void **state) {
   (void)state;
@@ -148,15 +161,7 @@ static void test_step_after_forces(void **state) {
     assert_int_equal(fr_vehicle_step(d.v, d.road, d.t, d.s.dt, &err), FR_OK);
     c.t += c.s.dt, d.t += d.s.dt;
   }
-  size_t n = fr_vehicle_state_size(c.v);
-  double *sc = malloc(n * sizeof *sc), *sd = malloc(n * sizeof *sd);
-  fr_vehicle_state_save(c.v, sc);
-  fr_vehicle_state_save(d.v, sd);
-  assert_int_equal(fr_ndiff(sc, sd, n), 0);
-  free(sc), free(sd);
-  fr_idem_free(&c);
-  fr_idem_free(&d);
-  dCloseODE();
+  fr_idem_same_end(&c, &d);
 }
 
 /* A host's own loop (fr_vehicle_forces, dWorldStep, fr_vehicle_advance) steps as
@@ -175,15 +180,7 @@ static void test_host_loop(void **state) {
     assert_int_equal(fr_vehicle_advance(d.v, d.t, d.s.dt, &err), FR_OK);
     c.t += c.s.dt, d.t += d.s.dt;
   }
-  size_t n = fr_vehicle_state_size(c.v);
-  double *sc = malloc(n * sizeof *sc), *sd = malloc(n * sizeof *sd);
-  fr_vehicle_state_save(c.v, sc);
-  fr_vehicle_state_save(d.v, sd);
-  assert_int_equal(fr_ndiff(sc, sd, n), 0);
-  free(sc), free(sd);
-  fr_idem_free(&c);
-  fr_idem_free(&d);
-  dCloseODE();
+  fr_idem_same_end(&c, &d);
 }
 
 /* The element alone: an evaluation leaves the relaxation state; its look-ahead is the step's
