@@ -14,7 +14,7 @@ typedef struct fbModalBodyCvode fbModalBodyCvode;
  * first nstep, ns coordinates), the others (eigenvalues above the cutoff) at their
  * quasi-static response z = Zs u. */
 typedef struct fbModalBodyBlocks {
-  size_t m;                  /* inputs u: r, v (6 natt each), the load points' loads (6 nlpt) */
+  size_t m;                  /* inputs u: r, v (nact each), the load points' loads (6 nlpt) */
   size_t nblk, kmax, *n;     /* blocks, the largest, their sizes (nblk) */
   size_t nstep, ns;          /* the blocks stepped (the first nstep) and their coordinates */
   double cutoff;             /* blocks whose eigenvalues all exceed it are condensed [rad/s] */
@@ -28,7 +28,7 @@ typedef struct fbModalBodyBlocks {
                                 of S stepped and condensed), its point rows (as y) */
   double *xu, *xu0;          /* [xi, u1] now, [xi0, u0] at the last step's start (ns + m) */
   double *u, *xn, *y;        /* work: inputs (2 m), new xi (ns); the motion Y [xi, u1]
-                                (the attachments' disp, vel: 12 natt; then the outputs'
+                                (the attachments' disp, vel: 2 nact; then the outputs'
                                 translations, disp, vel: 6 nout) */
   int pts;                   /* 1: the outputs' rows of y are current */
   double *l0, *l1;           /* the last step's loads per point (6 npt), zero elsewhere */
@@ -47,6 +47,9 @@ struct fbModalBody {
   double *phi;                /* shapes at the points: (6 npt) x nq */
   size_t *lpt, nlpt;          /* the points that take loads (nlpt; 0: every point) */
   double *Ka, *Ca;            /* attachment matrices (natt x 36) */
+  size_t nact, *act;          /* the attachment DOFs that are inputs and outputs (of 6 natt:
+                                 all, or those K or C holds: held_dofs_only), in order */
+  size_t *act_of;             /* each DOF's place in act, SIZE_MAX where none (6 natt) */
   double *Kt, *Ct;            /* coupled modal stiffness and damping (nq x nq) */
   double *PK, *PC;            /* Phi_a^T K_a, Phi_a^T C_a: nq x (6 natt) */
   double *Kt_lu;              /* LU factors of Kt (nq x nq), for the static solve */

@@ -33,6 +33,8 @@ void fb_modal_body_free(fbModalBody *b) {
     free(arrays[i]);
   free(b->mode);
   free(b->lpt);
+  free(b->act);
+  free(b->act_of);
   free(b->Kt_piv);
   free(b);
 }
@@ -267,6 +269,27 @@ static fbStatus fb_body_alloc(fbModalBody *b, fbError *err) {
   return b->Kt_piv ? FB_OK : FB_ERR_NOMEM;
 }
 
+/* The attachment DOFs that are inputs and outputs into b->act (b->nact), their places into
+ * b->act_of: every DOF, or (held) those with a non-zero entry in their row or column of K or
+ * C. */
+static fbStatus fb_body_active(fbModalBody *b, int held, fbError *err) {
+  size_t na6 = 6 * b->natt;
+  b->act = fb_calloc(na6 + 1, sizeof *b->act, err);
+  b->act_of = fb_calloc(na6 + 1, sizeof *b->act_of, err);
+  if (!b->act || !b->act_of) return FB_ERR_NOMEM;
+  b->nact = 0;
+  for (size_t c = 0; c < na6; c++) {
+    const double *K = b->Ka + 36 * (c / 6), *C = b->Ca + 36 * (c / 6);
+    size_t d = c % 6;
+    int on = !held;
+    for (size_t e = 0; e < 6 && !on; e++)
+      on = K[d * 6 + e] != 0.0 || K[e * 6 + d] != 0.0 || C[d * 6 + e] != 0.0 || C[e * 6 + d] != 0.0;
+    b->act_of[c] = on ? b->nact : SIZE_MAX;
+    if (on) b->act[b->nact++] = c;
+  }
+  return FB_OK;
+}
+
 fbStatus fb_modal_body_make(const fbModal *m, const fbModalBodyOptions *opt, fbModalBody **out,
                             fbError *err) {
   *out = NULL;
@@ -303,6 +326,7 @@ fbStatus fb_modal_body_make(const fbModal *m, const fbModalBodyOptions *opt, fbM
   if (!s) {
     fb_body_assemble(m, &o, b);
     fb_body_factor(b);
+    s = fb_body_active(b, o.held_dofs_only, err);
   }
   if (!s && b->method == FB_MODAL_BODY_CVODE) s = fb_modal_body_cvode_make(b, err);
   if (!s && b->on_demand && !o.dense_step)

@@ -6,13 +6,14 @@
  * system, in other coordinates. With the inputs u = [r, v, loads at the load points] (m) and
  * z1 = F z0 + (G0 - G1) Bz u0 + G1 Bz u1 (Bz = S^-1 [0; B]), the state xi = z - G1 Bz u steps
  * as xi1 = F xi0 + D u0, D = (F G1 + G0 - G1) Bz: one (2 nq x m) product, F block diagonal,
- * and the attachments' motion y = Cy S xi1 + Cy S G1 Bz u1 (12 natt x (2 nq + m)).
+ * and the attachments' motion y = Cy S xi1 + Cy S G1 Bz u1 (2 nact x (2 nq + m); the
+ * attachment DOFs taken: every one, or those K or C holds, held_dofs_only).
  * Static condensation: a block whose eigenvalues all exceed the cutoff in magnitude (the
  * stiff residual modes on the mounts, well above the ride band) is not stepped; it takes its
  * quasi-static response z_c = Zs u, Zs = -T_c^-1 Bz_c (exact at zero frequency, its inertia
  * lost), which folds into the inputs' columns of X: x = S_s xi + (S_s Z1 + S_c Zs) u1. The
  * blocks stepped come first in S (ns coordinates), so the products are (ns x m) and
- * (12 natt x (ns + m)). */
+ * (2 nact x (ns + m)). */
 #include <cblas.h>
 #include <complex.h>
 #include <math.h>
@@ -236,7 +237,7 @@ fbStatus fb_modal_body_blocks_make(fbModalBody *b, double cond_max, double cutof
   size_t n2 = 2 * b->nq;
   fbModalBodyBlocks *k = fb_calloc(1, sizeof *k, err);
   if (!k) return FB_ERR_NOMEM;
-  k->m = 12 * b->natt + 6 * b->nlpt;
+  k->m = 2 * b->nact + 6 * b->nlpt;
   k->cutoff = cutoff_hz > 0.0 ? FB_TWO_PI * cutoff_hz : 0.0;
   double *A = fb_calloc(n2 * n2, sizeof *A, err), *VR = fb_calloc(n2 * n2, sizeof *VR, err);
   double *wr = fb_calloc(2 * n2, sizeof *wr, err);
@@ -288,18 +289,18 @@ static fbStatus fb_blk_hold(fbModalBodyBlocks *k, size_t n, const double *T, dou
   return s;
 }
 
-/* Bz = S^-1 [0; B], B = [PK PC Phi_L^T] (nq x m). */
+/* Bz = S^-1 [0; B], B = [PK PC Phi_L^T] (nq x m; the active DOFs' columns of PK, PC). */
 static void fb_blk_input(const fbModalBody *b, fbModalBodyBlocks *k) {
-  size_t nq = b->nq, na6 = 6 * b->natt, m = k->m;
+  size_t nq = b->nq, na6 = 6 * b->natt, na = b->nact, m = k->m;
   double *Z = k->Bz;
   memset(Z, 0, nq * m * sizeof *Z);
   for (size_t q = 0; q < nq; q++) {
     double *z = Z + (nq + q) * m;
-    for (size_t c = 0; c < na6; c++)
-      z[c] = b->PK[q * na6 + c], z[na6 + c] = b->PC[q * na6 + c];
+    for (size_t c = 0; c < na; c++)
+      z[c] = b->PK[q * na6 + b->act[c]], z[na + c] = b->PC[q * na6 + b->act[c]];
     for (size_t i = 0; i < b->nlpt; i++)
       for (size_t d = 0; d < 6; d++)
-        z[2 * na6 + 6 * i + d] = b->phi[(6 * b->lpt[i] + d) * nq + q];
+        z[2 * na + 6 * i + d] = b->phi[(6 * b->lpt[i] + d) * nq + q];
   }
   fb_blk_solve(k, 2 * nq, Z, m);
 }
@@ -364,7 +365,7 @@ static void fb_blk_static(size_t n, size_t m, const double *T, const double *bz,
 
 /* X = [S_s, S_s Z1 + S_c Zs]: the condensed blocks' Zs (from T at Tc, their first row c0)
  * into k->Zs. */
-static void fb_blk_states(fbModalBodyBlocks *k, size_t n2, size_t na6, const double *Tc) {
+static void fb_blk_states(fbModalBodyBlocks *k, size_t n2, size_t na, const double *Tc) {
   size_t m = k->m, ns = k->ns, nc = ns + m, c0 = ns;
   double *zs = k->Zs;
   for (size_t j = k->nstep; j < k->nblk; Tc += k->n[j] * k->n[j], c0 += k->n[j++])
@@ -384,17 +385,17 @@ static void fb_blk_states(fbModalBodyBlocks *k, size_t n2, size_t na6, const dou
      rates of v and of the loads left out): S_c,q Zs_r onto the v columns' q' rows */
   size_t nq = n2 / 2;
   double *w = k->work;
-  cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)nq, (int)na6, (int)(n2 - ns), 1.0,
-              k->S + ns, (int)n2, zs, (int)m, 0.0, w, (int)na6);
+  cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)nq, (int)na, (int)(n2 - ns), 1.0,
+              k->S + ns, (int)n2, zs, (int)m, 0.0, w, (int)na);
   for (size_t i = 0; i < nq; i++)
-    for (size_t c = 0; c < na6; c++)
-      k->X[(nq + i) * nc + ns + na6 + c] += w[i * na6 + c];
+    for (size_t c = 0; c < na; c++)
+      k->X[(nq + i) * nc + ns + na + c] += w[i * na + c];
 }
 
 /* F, D, Z1 (the blocks stepped), X and Y for step h. */
 fbStatus fb_modal_body_blocks_prepare(fbModalBody *b, double h, fbError *err) {
   fbModalBodyBlocks *k = b->blk;
-  size_t nq = b->nq, n2 = 2 * nq, m = k->m, kk = k->kmax, nc = k->ns + m, na6 = 6 * b->natt;
+  size_t nq = b->nq, n2 = 2 * nq, m = k->m, kk = k->kmax, nc = k->ns + m, na = b->nact;
   double *f = k->F, *g0 = k->aug + 18 * kk * kk, *g1 = g0 + kk * kk, *t = g1 + kk * kk;
   const double *T = k->T;
   k->h = 0.0;
@@ -407,15 +408,16 @@ fbStatus fb_modal_body_blocks_prepare(fbModalBody *b, double h, fbError *err) {
     fb_blk_rows(k, c0, n, f, g0, g1, t);
     T += n * n, f += n * n;
   }
-  fb_blk_states(k, n2, na6, T);
-  /* Y: Phi_a q, Phi_a q' rows, then the outputs' translations Phi_o q, Phi_o q' (3 each) */
-  for (size_t r = 0; r < 2 * na6 + 6 * b->nout; r++) {
+  fb_blk_states(k, n2, na, T);
+  /* Y: Phi_a q, Phi_a q' rows (the active DOFs'), then the outputs' translations Phi_o q,
+     Phi_o q' (3 each) */
+  for (size_t r = 0; r < 2 * na + 6 * b->nout; r++) {
     size_t row, half;
-    if (r < 2 * na6)
-      half = r >= na6, row = r - half * na6;
+    if (r < 2 * na)
+      half = r >= na, row = b->act[r - half * na];
     else {
-      size_t o = r - 2 * na6, n3 = 3 * b->nout;
-      half = o >= n3, o -= half * n3, row = na6 + 6 * (o / 3) + o % 3;
+      size_t o = r - 2 * na, n3 = 3 * b->nout;
+      half = o >= n3, o -= half * n3, row = 6 * b->natt + 6 * (o / 3) + o % 3;
     }
     cblas_dgemv(CblasRowMajor, CblasTrans, (int)nq, (int)nc, 1.0, k->X + half * nq * nc, (int)nc,
                 b->phi + row * nq, 1, 0.0, k->Y + r * nc, 1);
@@ -429,15 +431,15 @@ fbStatus fb_modal_body_blocks_prepare(fbModalBody *b, double h, fbError *err) {
  * finite. loads: the points' loads kept (6 npt, zero elsewhere) where load is given. */
 static int fb_blk_u(const fbModalBody *b, const double *r, const double *v, const double *load,
                     double *u, double *keep) {
-  size_t na6 = 6 * b->natt;
+  size_t na = b->nact;
   int bad = 0;
-  for (size_t c = 0; c < na6; c++)
-    u[c] = r ? r[c] : 0.0, u[na6 + c] = v ? v[c] : 0.0;
+  for (size_t c = 0; c < na; c++)
+    u[c] = r ? r[b->act[c]] : 0.0, u[na + c] = v ? v[b->act[c]] : 0.0;
   for (size_t i = 0; i < b->nlpt; i++)
     for (size_t d = 0; d < 6; d++) {
       size_t e = 6 * b->lpt[i] + d;
-      u[2 * na6 + 6 * i + d] = load ? load[e] : 0.0;
-      if (keep) keep[e] = u[2 * na6 + 6 * i + d];
+      u[2 * na + 6 * i + d] = load ? load[e] : 0.0;
+      if (keep) keep[e] = u[2 * na + 6 * i + d];
     }
   for (size_t c = 0; c < b->blk->m; c++)
     bad |= !isfinite(u[c]);
@@ -489,6 +491,14 @@ static void fb_blk_advance(fbModalBodyBlocks *k, size_t ns, const double *restri
   }
 }
 
+/* x into dst (n), zeros where x is NULL. */
+static void fb_blk_keep(double *dst, const double *x, size_t n) {
+  if (x)
+    memcpy(dst, x, n * sizeof *dst);
+  else
+    memset(dst, 0, n * sizeof *dst);
+}
+
 fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbModalBodyInput *in,
                                    fbError *err) {
   fbModalBodyBlocks *k = b->blk;
@@ -535,10 +545,8 @@ fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbM
   memcpy(xi + ns, u1, m * sizeof *xi);
   fb_modal_body_blocks_y(b, k->y);
   k->pts = 0;
-  memcpy(b->r0s, u0, na6 * sizeof *u0);
-  memcpy(b->v0s, u0 + na6, na6 * sizeof *u0);
-  memcpy(b->r1, u1, na6 * sizeof *u1);
-  memcpy(b->v1, u1 + na6, na6 * sizeof *u1);
+  fb_blk_keep(b->r0s, in->r0, na6), fb_blk_keep(b->v0s, in->v0, na6);
+  fb_blk_keep(b->r1, in->r1, na6), fb_blk_keep(b->v1, in->v1, na6);
   k->loads = b->nlpt && (in->load0 || in->load1);
   b->t = t + h, b->h_last = h, b->stale = FB_STALE_ALL | FB_STALE_X | FB_STALE_X0;
   return FB_OK;
@@ -547,13 +555,13 @@ fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbM
 void fb_modal_body_blocks_y(const fbModalBody *b, double *y) {
   const fbModalBodyBlocks *k = b->blk;
   size_t nc = k->ns + k->m;
-  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(12 * b->natt), (int)nc, 1.0, k->Y, (int)nc, k->xu,
+  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(2 * b->nact), (int)nc, 1.0, k->Y, (int)nc, k->xu,
               1, 0.0, y, 1);
 }
 
 void fb_modal_body_blocks_points(const fbModalBody *b) {
   fbModalBodyBlocks *k = b->blk;
-  size_t nc = k->ns + k->m, na12 = 12 * b->natt;
+  size_t nc = k->ns + k->m, na12 = 2 * b->nact;
   if (k->pts || !b->nout) return;
   cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(6 * b->nout), (int)nc, 1.0, k->Y + na12 * nc,
               (int)nc, k->xu, 1, 0.0, k->y + na12, 1);
@@ -579,7 +587,7 @@ const double *fb_modal_body_load1(const fbModalBody *b) {
 
 int fb_modal_body_blocks_qdd(const fbModalBody *b, double *qdd) {
   const fbModalBodyBlocks *k = b->blk;
-  size_t nq = b->nq, n2 = 2 * nq, ns = k ? k->ns : 0, m = k ? k->m : 0, na6 = 6 * b->natt;
+  size_t nq = b->nq, n2 = 2 * nq, ns = k ? k->ns : 0, m = k ? k->m : 0, na = b->nact;
   if (!k || ns == n2 || k->xh == 0.0) return 0;
   double *z = k->work, *zd = z + ns; /* z_s = xi + Z1 u1, its rate T_s z_s + Bz_s u1 */
   double *du = zd + n2;              /* the inputs' rate over the last step */
@@ -602,7 +610,7 @@ int fb_modal_body_blocks_qdd(const fbModalBody *b, double *qdd) {
               0.0, qdd, 1);
   double *w = du + m, *t = w + m; /* + S_c,q Zs [v', 0, 0], the rate of q'_c's own term */
   memset(w, 0, m * sizeof *w);
-  memcpy(w, du + na6, na6 * sizeof *w);
+  memcpy(w, du + na, na * sizeof *w);
   cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(n2 - ns), (int)m, 1.0, k->Zs, (int)m, w, 1, 0.0, t,
               1);
   cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)nq, (int)(n2 - ns), 1.0, k->S + ns, (int)n2, t, 1,

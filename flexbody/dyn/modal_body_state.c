@@ -2,6 +2,7 @@
  * array, the static solve, point motions and the step (dispatched to the integrator). */
 #include <cblas.h>
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "dyn_internal.h"
@@ -313,12 +314,18 @@ fbStatus fb_modal_body_step(fbModalBody *b, double t, double h, const fbModalBod
   return fb_modal_body_exact_step(b, t, h, in, err);
 }
 
+/* The active DOFs' entries of y (nact, in order) into x (6 natt), zeros elsewhere. */
+static void fb_body_scatter(const fbModalBody *b, const double *y, double *x) {
+  for (size_t c = 0; c < 6 * b->natt; c++)
+    x[c] = b->act_of[c] == SIZE_MAX ? 0.0 : y[b->act_of[c]];
+}
+
 void fb_modal_body_attach_motion(const fbModalBody *b, double *disp, double *vel) {
-  size_t na6 = 6 * b->natt;
+  size_t na6 = 6 * b->natt, na = b->nact;
   if (b->blk && b->blk->xh != 0.0) { /* the block step's own, Y [xi, u1] */
     if (!(b->stale & FB_STALE_X)) fb_modal_body_blocks_y(b, b->blk->y); /* after a restore */
-    if (disp) memcpy(disp, b->blk->y, na6 * sizeof *disp);
-    if (vel) memcpy(vel, b->blk->y + na6, na6 * sizeof *vel);
+    if (disp) fb_body_scatter(b, b->blk->y, disp);
+    if (vel) fb_body_scatter(b, b->blk->y + na, vel);
     return;
   }
   if (disp && na6)
@@ -327,6 +334,11 @@ void fb_modal_body_attach_motion(const fbModalBody *b, double *disp, double *vel
   if (vel && na6)
     cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)na6, (int)b->nq, 1.0, b->phi, (int)b->nq, b->qd,
                 1, 0.0, vel, 1);
+  for (size_t c = 0; na < na6 && c < na6; c++) /* the DOFs not followed */
+    if (b->act_of[c] == SIZE_MAX) {
+      if (disp) disp[c] = 0.0;
+      if (vel) vel[c] = 0.0;
+    }
 }
 
 void fb_modal_body_point_motion(const fbModalBody *b, size_t p, double *disp, double *vel,
@@ -334,15 +346,19 @@ void fb_modal_body_point_motion(const fbModalBody *b, size_t p, double *disp, do
   if (p >= b->npt) return;
   const fbModalBodyBlocks *k = b->blk;
   if (k && k->xh != 0.0) { /* Y [xi, u1], as the attachments' */
-    size_t na6 = 6 * b->natt, n3 = 3 * b->nout, o = 3 * (p - b->natt);
-    if (p < b->natt)
+    size_t na = b->nact, n3 = 3 * b->nout, o = 3 * (p - b->natt);
+    if (p < b->natt) {
       fb_modal_body_attach_motion(b, NULL, NULL);
-    else
+      for (size_t d = 0; d < 3; d++) { /* the active DOFs' rows, zero where not followed */
+        size_t j = b->act_of[6 * p + d];
+        if (disp) disp[d] = j == SIZE_MAX ? 0.0 : k->y[j];
+        if (vel) vel[d] = j == SIZE_MAX ? 0.0 : k->y[na + j];
+      }
+    } else {
       fb_modal_body_blocks_points(b);
-    const double *yd = p < b->natt ? k->y + 6 * p : k->y + 2 * na6 + o;
-    const double *yv = p < b->natt ? k->y + na6 + 6 * p : k->y + 2 * na6 + n3 + o;
-    if (disp) memcpy(disp, yd, 3 * sizeof *disp);
-    if (vel) memcpy(vel, yv, 3 * sizeof *vel);
+      if (disp) memcpy(disp, k->y + 2 * na + o, 3 * sizeof *disp);
+      if (vel) memcpy(vel, k->y + 2 * na + n3 + o, 3 * sizeof *vel);
+    }
     disp = vel = NULL;
   }
   fb_modal_body_fresh(b, (disp || vel ? FB_STALE_X : 0) | (acc ? FB_STALE_QDD : 0));

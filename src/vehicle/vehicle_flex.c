@@ -255,8 +255,12 @@ frStatus fr_vehicle_flex_attach(frVehicle *v, const fbModal *m, const fbModalBod
   fbModalAttach att[FR_FLEX_SLOTS];
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     const frBushingModel *b = &vm->corner[i].top_mount;
+    double k[6], c[6]; /* body.mount_rotation rigid: the rotational rows off the modes */
+    int nk = vm->body.mount_rotation == FR_MOUNT_ROT_RIGID ? 3 : 6;
+    for (int d = 0; d < 6; d++)
+      k[d] = d < nk ? b->k[d] : 0.0, c[d] = d < nk ? b->c[d] : 0.0;
     att[i].node = vm->body.mount[i]; /* the bushing frame's rows in the chassis frame */
-    fb_modal_attach_axes(&att[i], (const double(*)[3])v->geo.c[i].R_mount, b->k, b->c);
+    fb_modal_attach_axes(&att[i], (const double(*)[3])v->geo.c[i].R_mount, k, c);
   }
   size_t na = fr_flex_slots(v, att);
   int ids[FR_POINT_MAX + FR_ATTACH_MAX];
@@ -269,6 +273,7 @@ frStatus fr_vehicle_flex_attach(frVehicle *v, const fbModal *m, const fbModalBod
   o.attach = att, o.nattach = FR_CORNER_COUNT + na, o.rigid = 0;
   o.on_demand = 1; /* each step needs q and q' alone */
   o.step_cutoff_hz = vm->body.dynamic_cutoff_hz;
+  o.held_dofs_only = vm->body.mount_rotation == FR_MOUNT_ROT_RIGID; /* its rows off the step */
   o.output_ids = ids, o.noutput = nout;
   o.load_points = v->flex.load_point, o.nload_points = v->flex.nload;
   fbError fe;

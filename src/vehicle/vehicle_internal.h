@@ -180,10 +180,17 @@ typedef struct frBodyRef {
   double dynamic_cutoff_hz;            /* body.dynamic_cutoff_hz: the flexible body's coupled
                                           eigen-blocks above it condensed (quasi-static), 0:
                                           none [Hz] */
+  int mount_rotation;                  /* body.mount_rotation: FR_MOUNT_ROT_* */
   char at_model[1100], at_modal[1100]; /* "file:line:col" of the keys, for messages */
 } frBodyRef;
 #define FR_MOUNT_TOL 1e-3        /* default body.mount_tol [m] */
 #define FR_BODY_CUTOFF_HZ 1000.0 /* default body.dynamic_cutoff_hz [Hz] */
+/* body.mount_rotation: coupled: each top mount bushing joins the rod to the deformed mount
+ * node in all six DOFs; rigid: in its translations alone, its rotational rows acting between
+ * the rod and the rigid chassis (the elastic modes take no mount moment, the rod's rotation
+ * is relative to the undeformed node). */
+enum { FR_MOUNT_ROT_COUPLED, FR_MOUNT_ROT_RIGID };
+#define FR_MOUNT_ROT_DEFAULT FR_MOUNT_ROT_COUPLED
 
 struct frVehicleModel {
   char path[1024];

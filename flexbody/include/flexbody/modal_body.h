@@ -89,6 +89,11 @@ typedef struct fbModalBodyOptions {
                             at zero frequency, the block's inertia lost, an error of order
                             f / f_blk in its share at frequency f); 0 (default): every block
                             stepped */
+  int held_dofs_only;    /* 1: an attachment DOF whose row and column of K and C are all zero
+                            (held by neither) is no input of the step and its elastic motion
+                            is no output (reported 0: the attachment does not follow the
+                            body there), so the step's products shrink; 0 (default): every
+                            DOF of every attachment */
 } fbModalBodyOptions;
 
 /* Defaults: every normal mode (nmodes = SIZE_MAX), residual modes on, no rigid modes, the

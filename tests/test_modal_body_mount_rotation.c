@@ -1,0 +1,235 @@
+/* Tests of body.mount_rotation (src/vehicle/vehicle_flex.c, held_dofs_only in
+ * flexbody/dyn/modal_body_blocks.c) on scenarios/rigid_vs_flex_40kph.yaml (the beam-frame
+ * sedan body) and scenarios/shell_rigid_vs_flex_40kph.yaml (the coarse shell body), the top
+ * mounts' rotations rigid (their bushings' rotational rows between the rod and the rigid
+ * chassis) against coupled (all six DOFs on the deformed node):
+ * - the step's inputs halve (24 of 48: the mounts' translations alone) and the mounts'
+ *   elastic rotations read 0;
+ * - the coupled body of the built vehicle, driven at the front-left mount in z (a sine, 2 to
+ *   100 Hz): the four mounts' vertical forces and the vertical inertance at that mount and at
+ *   the measurement points within 2 % of the coupled body's;
+ * - the bump-bar run (1 s): a_w and VDV at the driver and rear seats, every direction,
+ *   within 0.5 % of the coupled run's;
+ * - a value other than coupled or rigid is refused at its key (file:line:col, exit 2). */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "flexbody/fb_math.h"
+#include "flexbody/modal_body.h"
+#include "flexride/flex.h"
+#include "flexride/run.h"
+#include "sim_internal.h"
+#include "vehicle_internal.h"
+
+#define BEAM FR_SOURCE_DIR "/scenarios/rigid_vs_flex_40kph.yaml"
+#define SHELL FR_SOURCE_DIR "/scenarios/shell_rigid_vs_flex_40kph.yaml"
+
+/* The case of scenario scn with body.mount_rotation set to rot. */
+static frCase *load_case(const char *scn, const char *const *ov, int rot) {
+  frCase *c = NULL;
+  frError err;
+  fr_error_clear(&err);
+  if (fr_case_load(scn, ov, &c, &err) != FR_OK) fail_msg("%s", err.msg);
+  ((frVehicleModel *)fr_case_model(c))->body.mount_rotation = rot;
+  return c;
+}
+
+/* The DFT at f over whole periods after 0.3 s (at least 0.2 s) of the z force of each mount
+ * (w: re, im of 4) and the z velocity (vel) at mount 0 and the measurement points (re, im of
+ * 1 + npoint each), body b driven from rest at mount 0 in z (amplitude 1 mm). */
+static void drive(fbModalBody *b, size_t p0, size_t np, double f, double *w, double *vel) {
+  fbError err;
+  double h = 1.25e-4, om = FB_TWO_PI * f;
+  size_t na6 = 6 * fb_modal_body_nattach(b);
+  double *u = calloc(4 * na6, sizeof *u);
+  int per = (int)lround(1.0 / (f * h)), i0 = (int)lround(0.3 / h), n = per * (int)ceil(0.2 * f);
+  assert_int_equal(fb_modal_body_set(b, 0.0, NULL, NULL, NULL, NULL, NULL, &err), FB_OK);
+  memset(w, 0, 8 * sizeof *w), memset(vel, 0, 2 * (1 + np) * sizeof *vel);
+  for (int i = 0; i < i0 + n; i++) {
+    for (int e = 0; e < 2; e++) {
+      double t = (i + e) * h;
+      u[2 * na6 * (size_t)e + 2] = 1e-3 * sin(om * t);
+      u[2 * na6 * (size_t)e + na6 + 2] = 1e-3 * om * cos(om * t);
+    }
+    fbModalBodyInput in = {u, u + na6, u + 2 * na6, u + 3 * na6, NULL, NULL};
+    assert_int_equal(fb_modal_body_step(b, i * h, h, &in, &err), FB_OK);
+    if (i + 1 < i0) continue;
+    double t = (i + 1) * h, c = cos(om * t), s = -sin(om * t);
+    const double *wr = fb_modal_body_wrench(b);
+    for (int j = 0; j < 4; j++)
+      w[2 * j] += wr[6 * j + 2] * c, w[2 * j + 1] += wr[6 * j + 2] * s;
+    for (size_t p = 0; p <= np; p++) {
+      double v3[3];
+      fb_modal_body_point_motion(b, p ? p0 + p - 1 : 0, NULL, v3, NULL);
+      vel[2 * p] += v3[2] * c, vel[2 * p + 1] += v3[2] * s;
+    }
+  }
+  free(u);
+}
+
+/* The largest |x_j - y_j| over the largest |y_j| (n complex values). */
+static double cdiff(const double *x, const double *y, size_t n) {
+  double d = 0.0, big = 0.0;
+  for (size_t j = 0; j < n; j++) {
+    d = fmax(d, hypot(x[2 * j] - y[2 * j], x[2 * j + 1] - y[2 * j + 1]));
+    big = fmax(big, hypot(y[2 * j], y[2 * j + 1]));
+  }
+  return d / big;
+}
+
+typedef struct Rig {
+  dWorldID w;
+  frVehicle *v;
+} Rig;
+
+static fbModalBody *rig_body(const frCase *c, Rig *g) {
+  frError err;
+  g->w = dWorldCreate();
+  assert_int_equal(fr_vehicle_build(fr_case_model(c), g->w, NULL, &g->v, &err), FR_OK);
+  assert_int_equal(fr_vehicle_flex_attach(g->v, c->modal, &c->body_opt, &err), FR_OK);
+  return (fbModalBody *)fr_vehicle_flex_body(g->v);
+}
+
+/* The step's inputs (the eigen-coordinates past the stepped ones). */
+static size_t inputs(const fbModalBody *b) {
+  return fb_modal_body_eigen_size(b) - fb_modal_body_eigen_stepped(b);
+}
+
+static void transfer(const char *scn) {
+  static const double freq[] = {2.0, 10.0, 25.0, 50.0, 100.0};
+  frCase *cc = load_case(scn, NULL, FR_MOUNT_ROT_COUPLED);
+  frCase *cr = load_case(scn, NULL, FR_MOUNT_ROT_RIGID);
+  Rig gc, gr;
+  fbModalBody *full = rig_body(cc, &gc), *rigid = rig_body(cr, &gr);
+  size_t np = fr_case_model(cc)->npoint, p0 = fb_modal_body_nattach(rigid);
+  print_message("%s: %zu inputs coupled, %zu rigid\n", scn, inputs(full), inputs(rigid));
+  assert_int_equal(inputs(full), 48);
+  assert_int_equal(inputs(rigid), 24);
+  for (size_t i = 0; i < sizeof freq / sizeof *freq; i++) {
+    double wc[8], wr[8], vc[2 * (1 + FR_POINT_MAX)], vr[2 * (1 + FR_POINT_MAX)];
+    drive(full, p0, np, freq[i], wc, vc);
+    drive(rigid, p0, np, freq[i], wr, vr);
+    double ew = cdiff(wr, wc, 4), ev = cdiff(vr, vc, 1 + np);
+    print_message("%5.0f Hz: mount forces %.2e, inertance %.2e\n", freq[i], ew, ev);
+    assert_true(ew < 0.02 && ev < 0.02);
+  }
+  double d[24], v[24]; /* the mounts' elastic rotations not followed */
+  fb_modal_body_attach_motion(rigid, d, v);
+  for (int j = 0; j < 4; j++)
+    for (int k = 3; k < 6; k++)
+      assert_true(d[6 * j + k] == 0.0 && v[6 * j + k] == 0.0);
+  fr_vehicle_destroy(gc.v), fr_vehicle_destroy(gr.v);
+  dWorldDestroy(gc.w), dWorldDestroy(gr.w);
+  fr_case_free(cc), fr_case_free(cr);
+}
+
+static void test_mount_rotation_transfer(void **state) {
+  (void)state;
+  transfer(BEAM);
+  transfer(SHELL);
+}
+
+static frRunResults *run_case(const char *scn, int rot) {
+  static const char *const ov[] = {"duration=1.0", NULL};
+  frCase *c = load_case(scn, ov, rot);
+  frRun *r = NULL;
+  frRunResults *res = NULL;
+  frError err;
+  assert_int_equal(fr_run_make(c, NULL, &r, &err), FR_OK);
+  if (fr_run_go(r, NULL, NULL, &err) != FR_OK) fail_msg("%s", err.msg);
+  assert_int_equal(fr_run_results(r, &res, &err), FR_OK);
+  assert_true(res->has_metrics && res->flexible);
+  fr_run_free(r);
+  fr_case_free(c);
+  return res;
+}
+
+static void comfort(const char *scn) {
+  frRunResults *f = run_case(scn, FR_MOUNT_ROT_COUPLED), *c = run_case(scn, FR_MOUNT_ROT_RIGID);
+  assert_int_equal(f->npoint, c->npoint);
+  int seats = 0;
+  for (size_t p = 0; p < f->npoint; p++) {
+    if (strcmp(f->point[p].name, "driver_seat") && strcmp(f->point[p].name, "rear_seat")) continue;
+    seats++;
+    for (int d = 0; d < 3; d++) {
+      const frChannelMetrics *x = &c->point[p].axis[d], *y = &f->point[p].axis[d];
+      double ea = x->a_w / y->a_w - 1, ev = x->vdv / y->vdv - 1;
+      print_message("%-12s %c a_w %.5f (%+.3f %%) VDV %.5f (%+.3f %%)\n", f->point[p].name,
+                    "xyz"[d], y->a_w, 100 * ea, y->vdv, 100 * ev);
+      assert_true(fabs(ea) < 0.005 && fabs(ev) < 0.005);
+    }
+  }
+  assert_int_equal(seats, 2);
+  fr_run_results_free(f), fr_run_results_free(c);
+}
+
+static void test_mount_rotation_comfort(void **state) {
+  (void)state;
+  comfort(BEAM);
+  comfort(SHELL);
+}
+
+/* The key read from the vehicle file, and a bad value refused at it (file:line:col). */
+static void test_mount_rotation_key(void **state) {
+  (void)state;
+  char path[] = FR_BINARY_DIR "/tests/mount_rotation_vehicle.yaml", scn[1200], line[512];
+  static const char *const vals[] = {"rigid", "coupled", "sideways"};
+  for (int i = 0; i < 3; i++) {
+    /* sedan_flex.yaml, its paths absolute, the key in its body */
+    FILE *in = fopen(FR_SOURCE_DIR "/vehicles/sedan_flex.yaml", "r"), *out = fopen(path, "w");
+    assert_true(in && out);
+    int ln = 0, at = 0;
+    while (fgets(line, sizeof line, in)) {
+      ln++;
+      char *p = strstr(line, "model: sedan_body.bdf");
+      if (p) {
+        fprintf(out, "  model: %s/vehicles/sedan_body.bdf\n  mount_rotation: %s\n", FR_SOURCE_DIR,
+                vals[i]);
+        at = ln + 1;
+      } else if ((p = strstr(line, "corner: corners/")))
+        fprintf(out, "  corner: %s/vehicles/%s", FR_SOURCE_DIR, p + 8);
+      else
+        fputs(line, out);
+    }
+    fclose(in), fclose(out);
+    char ov[1200];
+    snprintf(ov, sizeof ov, "vehicle=%s", path);
+    const char *const ovs[] = {ov, NULL};
+    frCase *c = NULL;
+    frError err;
+    fr_error_clear(&err);
+    frStatus st = fr_case_load(BEAM, ovs, &c, &err);
+    if (i < 2) {
+      if (st != FR_OK) fail_msg("%s", err.msg);
+      assert_int_equal(fr_case_model(c)->body.mount_rotation, i ? FR_MOUNT_ROT_COUPLED
+                                                                 : FR_MOUNT_ROT_RIGID);
+      fr_case_free(c);
+      continue;
+    }
+    assert_int_equal(fr_status_exit_code(st), 2);
+    assert_null(c);
+    snprintf(scn, sizeof scn, "%s:%d:19: body.mount_rotation: expected one of 'coupled', 'rigid', "
+             "found 'sideways'", path, at);
+    print_message("%s\n", err.msg);
+    assert_non_null(strstr(err.msg, scn));
+  }
+  remove(path);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_mount_rotation_key),
+      cmocka_unit_test(test_mount_rotation_transfer),
+      cmocka_unit_test(test_mount_rotation_comfort),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
