@@ -10,7 +10,8 @@
  *   the measurement points within 2 % of the coupled body's;
  * - the bump-bar run (1 s): a_w and VDV at the driver and rear seats, every direction,
  *   within 0.5 % of the coupled run's;
- * - a value other than coupled or rigid is refused at its key (file:line:col, exit 2). */
+ * - rigid is the default; a value other than coupled or rigid is refused at its key (file:line:col,
+ * exit 2). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -164,7 +165,7 @@ static void comfort(const char *scn) {
       const frChannelMetrics *x = &c->point[p].axis[d], *y = &f->point[p].axis[d];
       double ea = x->a_w / y->a_w - 1, ev = x->vdv / y->vdv - 1;
       print_message("%-12s %c a_w %.5f (%+.3f %%) VDV %.5f (%+.3f %%)\n", f->point[p].name,
-                    "xyz"[d], y->a_w, 100 * ea, y->vdv, 100 * ev);
+                    "xyz"[d], y -> a_w, 100 * ea, y -> vdv, 100 * ev);
       assert_true(fabs(ea) < 0.005 && fabs(ev) < 0.005);
     }
   }
@@ -181,6 +182,12 @@ static void test_mount_rotation_comfort(void **state) {
 /* The key read from the vehicle file, and a bad value refused at it (file:line:col). */
 static void test_mount_rotation_key(void **state) {
   (void)state;
+  frCase *c0 = NULL; /* the bundled vehicle, no key: the default, rigid */
+  frError e0;
+  fr_error_clear(&e0);
+  assert_int_equal(fr_case_load(BEAM, NULL, &c0, &e0), FR_OK);
+  assert_int_equal(fr_case_model(c0)->body.mount_rotation, FR_MOUNT_ROT_RIGID);
+  fr_case_free(c0);
   char path[] = FR_BINARY_DIR "/tests/mount_rotation_vehicle.yaml", scn[1200], line[512];
   static const char *const vals[] = {"rigid", "coupled", "sideways"};
   for (int i = 0; i < 3; i++) {
@@ -210,15 +217,17 @@ static void test_mount_rotation_key(void **state) {
     frStatus st = fr_case_load(BEAM, ovs, &c, &err);
     if (i < 2) {
       if (st != FR_OK) fail_msg("%s", err.msg);
-      assert_int_equal(fr_case_model(c)->body.mount_rotation, i ? FR_MOUNT_ROT_COUPLED
-                                                                 : FR_MOUNT_ROT_RIGID);
+      assert_int_equal(fr_case_model(c)->body.mount_rotation,
+                       i ? FR_MOUNT_ROT_COUPLED : FR_MOUNT_ROT_RIGID);
       fr_case_free(c);
       continue;
     }
     assert_int_equal(fr_status_exit_code(st), 2);
     assert_null(c);
-    snprintf(scn, sizeof scn, "%s:%d:19: body.mount_rotation: expected one of 'coupled', 'rigid', "
-             "found 'sideways'", path, at);
+    snprintf(scn, sizeof scn,
+             "%s:%d:19: body.mount_rotation: expected one of 'coupled', 'rigid', "
+             "found 'sideways'",
+             path, at);
     print_message("%s\n", err.msg);
     assert_non_null(strstr(err.msg, scn));
   }

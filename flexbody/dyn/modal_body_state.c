@@ -316,6 +316,10 @@ fbStatus fb_modal_body_step(fbModalBody *b, double t, double h, const fbModalBod
 
 /* The active DOFs' entries of y (nact, in order) into x (6 natt), zeros elsewhere. */
 static void fb_body_scatter(const fbModalBody *b, const double *y, double *x) {
+  if (b->nact == 6 * b->natt) {
+    memcpy(x, y, b->nact * sizeof *x);
+    return;
+  }
   for (size_t c = 0; c < 6 * b->natt; c++)
     x[c] = b->act_of[c] == SIZE_MAX ? 0.0 : y[b->act_of[c]];
 }

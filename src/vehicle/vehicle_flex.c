@@ -1,11 +1,13 @@
 /* The flexible chassis: the ODE chassis carries the body model's mass, centre of mass and
  * inertia (the rigid motion, mean axes); flexbody's modal body adds the elastic modal
  * coordinates q, u = Phi q in the chassis frame. Each top mount bushing joins the strut rod
- * to the deformed mount node (translation and rotation of the node's shapes): its load acts
- * on the rod and, reversed, on the chassis in ODE (sim_suspension.c), and through Phi_m^T on
- * the modal equations, where it depends on q inside the update over the step (the rod's
- * motion linear over it). Each body.attachments node (a lower-arm pivot) is coupled the same
- * way: the pivot bushing joins the arm to the deformed node, its load acts on the arm and,
+ * to the deformed mount node (body.mount_rotation coupled: translation and rotation of the
+ * node's shapes; rigid, the default: its translations, the bushing's rotational rows acting
+ * between the rod and the rigid chassis alone, their rates two orders below the translational
+ * ones): its load acts on the rod and, reversed, on the chassis in ODE (sim_suspension.c), and
+ * through Phi_m^T on the modal equations, where it depends on q inside the update over the
+ * step (the rod's motion linear over it). Each body.attachments node (a lower-arm pivot) is coupled
+ * the same way: the pivot bushing joins the arm to the deformed node, its load acts on the arm and,
  * reversed, on the chassis in ODE and on the modal equations through Phi_a^T. The tie rods',
  * toe links' and anti-roll bars' body.attachments are one-way: their load on the chassis
  * (the link's ODE joint reaction, the bar's drop-link force) acts on the rigid chassis in ODE

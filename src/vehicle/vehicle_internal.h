@@ -190,7 +190,7 @@ typedef struct frBodyRef {
  * the rod and the rigid chassis (the elastic modes take no mount moment, the rod's rotation
  * is relative to the undeformed node). */
 enum { FR_MOUNT_ROT_COUPLED, FR_MOUNT_ROT_RIGID };
-#define FR_MOUNT_ROT_DEFAULT FR_MOUNT_ROT_COUPLED
+#define FR_MOUNT_ROT_DEFAULT FR_MOUNT_ROT_RIGID
 
 struct frVehicleModel {
   char path[1024];
