@@ -99,8 +99,12 @@ static void kt_direct(const frVehicle *v, const fbModal *m, const fbModalBody *m
   for (size_t a = 0; a < 4 + vm->body.nattach; a++) {
     fbModalAttach at;
     if (a < 4) {
+      double k[6]; /* body.mount_rotation rigid: the mount's rotational rates off the body */
+      for (int d = 0; d < 6; d++)
+        k[d] = d < 3 || vm->body.mount_rotation != FR_MOUNT_ROT_RIGID ? vm->corner[a].top_mount.k[d]
+                                                                      : 0.0;
       at.node = vm->body.mount[a];
-      fb_modal_attach_axes(&at, (const double(*)[3])v->geo.c[a].R_mount, vm->corner[a].top_mount.k,
+      fb_modal_attach_axes(&at, (const double(*)[3])v->geo.c[a].R_mount, k,
                            vm->corner[a].top_mount.c);
     } else {
       const frBodyAttach *ba = &vm->body.attach[a - 4];
