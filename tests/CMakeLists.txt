@@ -150,7 +150,7 @@ add_test(NAME cli_kc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_kc.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # the double-wishbone sedan: a run with finite outputs and its ride heights at design, every
 # K&C test (cli_dw.sh); hard points where the arms cannot close refused at file:line:col
-# (exit 2, no output), and compare (a body section) refused for corners without top mounts
+# (exit 2, no output)
 add_test(NAME cli_dw COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_dw.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 fr_add_cli_test(NAME cli_dw_coincident_pivots EXPECT_EXIT 2
@@ -169,11 +169,16 @@ fr_add_cli_test(NAME cli_dw_upper_ball_low EXPECT_EXIT 2
   COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph_dw.yaml
           --set vehicle.rear.hardpoints.uca_outer=[0.0,0.68,-0.10]
           --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_dw_upper_ball_low)
+# flexride compare on the double-wishbone sedan with its body model (cli_dw_flex.sh)
+add_test(NAME cli_dw_flex COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_dw_flex.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# and refused (exit 2, nothing written) where a coil-over's chassis end is off its mount node
 fr_add_cli_test(NAME cli_dw_compare_refused EXPECT_EXIT 2
-  EXPECT_STDERR "expected a vehicle with a body section"
+  EXPECT_STDERR "vehicles/sedan_dw_flex.yaml:13:16: body.mounts.FL: expected the FL mount node at the corner's damper_upper hard point \\[0, 0.52, 0.7257\\] m \\(body.mount_tol 0.001 m\\), found node 9001"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_dw_compare_refused
-  COMMAND $<TARGET_FILE:flexride_cli> compare scenarios/rigid_vs_flex_40kph.yaml
-          --set vehicle=vehicles/sedan_dw.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_dw_compare_refused)
+  COMMAND $<TARGET_FILE:flexride_cli> compare scenarios/dw_rigid_vs_flex_40kph.yaml
+          --set vehicle.front.hardpoints.damper_upper=[0.0,0.52,0.42]
+          --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_dw_compare_refused)
 # every command's CSV columns name[unit] (labels bare) and a units line under every stdout
 # table (cli_units.sh)
 add_test(NAME cli_units COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_units.sh
@@ -579,7 +584,7 @@ fr_add_cli_test(NAME cli_flex_mount_missing EXPECT_EXIT 2
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle.body.mounts.FL=12345
   --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_mount_missing)
 fr_add_cli_test(NAME cli_flex_mount_off EXPECT_EXIT 2
-  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.mounts.FL: expected the FL mount node at the corner's strut-top hard point .* found node 9003 at .* m away"
+  EXPECT_STDERR "--set:1:[0-9]+: vehicle.body.mounts.FL: expected the FL mount node at the corner's strut_top hard point .* found node 9003 at .* m away"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_mount_off
   COMMAND $<TARGET_FILE:flexride_cli> run ${FR_FLEX_SCN} --set vehicle.body.mounts.FL=9003
   --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_flex_mount_off)

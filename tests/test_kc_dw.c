@@ -294,9 +294,10 @@ static void test_body_names(void **state) {
   dCloseODE();
 }
 
-/* A body section couples the body at the top mounts: a vehicle of double wishbones (none)
- * with one is refused at its body key (the value's mark) before the body model is read. */
-static void test_body_section_refused(void **state) {
+/* A body section on double wishbones couples the body at the coil-overs' chassis ends: each
+ * mount node checked against its corner's damper_upper (sedan_dw's are 0.1 m from the deck's
+ * mount nodes: refused at the FL mount's mark, naming the hard point). */
+static void test_body_mount_at_damper_upper(void **state) {
   (void)state;
   const char *path = FR_BINARY_DIR "/test_kc_dw_body.yaml";
   FILE *f = fopen(path, "w");
@@ -307,16 +308,17 @@ static void test_body_section_refused(void **state) {
       "front: {corner: %s/vehicles/corners/double_wishbone_front.yaml, offset: [0, 0, 0.3057]}\n"
       "rear: {corner: %s/vehicles/corners/double_wishbone_rear.yaml, offset: [-2.757, 0, "
       "0.3077], driven: true}\n"
-      "body: {model: %s/vehicles/sedan_body.bdf}\n",
+      "body: {model: %s/vehicles/sedan_body.bdf, mounts: {FL: 9001, FR: 9002, RL: 9003, RR: "
+      "9004}}\n",
       FR_SOURCE_DIR, FR_SOURCE_DIR, FR_SOURCE_DIR);
   fclose(f);
   frVehicleModel *m = NULL;
   frError err;
   assert_int_equal(fr_vehicle_model_load(path, NULL, &m, &err), FR_ERR_INPUT);
   print_message("%s\n", err.msg);
-  assert_non_null(strstr(err.msg, "test_kc_dw_body.yaml:4:8: body: expected corners with top "
-                                  "mounts where the vehicle has a body section"));
-  assert_non_null(strstr(err.msg, "found template double_wishbone on the front axle"));
+  assert_non_null(strstr(err.msg, "body.mounts.FL: expected the FL mount node at the corner's "
+                                  "damper_upper hard point [0, 0.52, 0.7257] m"));
+  assert_non_null(strstr(err.msg, "found node 9001 at [-0.08382, 0.54102, 0.77433] m"));
   remove(path);
 }
 
@@ -325,7 +327,7 @@ int main(void) {
       cmocka_unit_test(test_parallel_vs_closure),
       cmocka_unit_test(test_parallel_upright_coilover),
       cmocka_unit_test(test_body_names),
-      cmocka_unit_test(test_body_section_refused),
+      cmocka_unit_test(test_body_mount_at_damper_upper),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

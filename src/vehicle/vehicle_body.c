@@ -74,7 +74,8 @@ static frStatus fr_body_mass(frCfg m, const frBodyFile *b, frBodyModel *ch, frEr
   return FR_OK;
 }
 
-/* body.mounts: {FL: id, FR: id, RL: id, RR: id}, each at its strut-top hard point. */
+/* body.mounts: {FL: id, FR: id, RL: id, RR: id}, each at its mount hard point
+ * (FR_HP_STRUT_TOP: a strut's top mount, a coil-over's chassis end, damper_upper). */
 static frStatus fr_body_mounts(frCfg m, const frBodyFile *b, frVehicleModel *vm, frError *err) {
   frCfg mt;
   frStatus st = fr_cfg_map(m, "mounts", FR_REQUIRED, &mt, err);
@@ -93,11 +94,11 @@ static frStatus fr_body_mounts(frCfg m, const frBodyFile *b, frVehicleModel *vm,
     vm->body.mount[i] = (int)id, vm->body.mount_dist[i] = dist;
     if (!(dist <= vm->body.mount_tol))
       return fr_cfg_error(mt, c, err,
-                          "expected the %s mount node at the corner's strut-top hard point "
+                          "expected the %s mount node at the corner's %s hard point "
                           "[%g, %g, %g] m (body.mount_tol %g m), found node %ld at [%g, %g, %g] "
                           "m, %.4g m away",
-                          c, hp[0], hp[1], hp[2], vm->body.mount_tol, id, xyz[0], xyz[1], xyz[2],
-                          dist);
+                          c, vm->corner[i].ops->hp_names[FR_HP_STRUT_TOP], hp[0], hp[1], hp[2],
+                          vm->body.mount_tol, id, xyz[0], xyz[1], xyz[2], dist);
   }
   return st;
 }

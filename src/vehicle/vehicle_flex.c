@@ -9,8 +9,10 @@
  * step (the rod's motion linear over it). Each body.attachments node (a lower-arm pivot) is coupled
  * the same way: the pivot bushing joins the arm to the deformed node, its load acts on the arm and,
  * reversed, on the chassis in ODE and on the modal equations through Phi_a^T. The tie rods',
- * toe links' and anti-roll bars' body.attachments are one-way: their load on the chassis
- * (the link's ODE joint reaction, the bar's drop-link force) acts on the rigid chassis in ODE
+ * toe links' and anti-roll bars' body.attachments and a coil-over's chassis end (a corner
+ * without a top mount: its mount node at damper_upper) are one-way: their load on the chassis
+ * (the link's ODE joint reaction, the bar's drop-link force, the coil-over's spring, damper
+ * and stops along the unit) acts on the rigid chassis in ODE
  * as before and, as a point load at the node (first-order hold over the step), on the
  * elastic modes; the joint's chassis anchor does not follow the deformation. Stage "body"
  * advances q after the world step; the measurement points report rigid + elastic motion. */
@@ -71,6 +73,10 @@ static void fr_flex_motion(frVehicle *v) {
 static void fr_flex_ends(const frVehicle *v, double *r, double *w) {
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     double pb[3], vb[3], pr[3];
+    if (!v->model->corner[i].ops->top_mount) { /* a coil-over's end: a one-way load there */
+      memset(r + 6 * i, 0, 6 * sizeof *r), memset(w + 6 * i, 0, 6 * sizeof *w);
+      continue;
+    }
     fr_vehicle_point(v, FR_BODY_CHASSIS, v->geo.c[i].r_mount, pb, vb);
     fr_bushing_rel(v, pb, vb, fr_body_index(i, FR_ROLE_ROD), v->geo.c[i].r_top_rod, r + 6 * i,
                    w + 6 * i, pr);
@@ -98,21 +104,29 @@ static frStatus fr_flex_fail(const fbError *fe, frError *err) {
 static size_t fr_flex_point_attach(const frVehicleFlex *f, size_t j) {
   if (j < FR_CORNER_COUNT + f->nattach) return f->slot_attach[j - FR_CORNER_COUNT];
   for (size_t l = 0; l < f->nload; l++)
-    if (f->load_point[l] == j) return f->load_attach[l];
+    if (f->load_point[l] == j && f->load_attach[l] != FR_FLEX_LOAD_COILOVER)
+      return f->load_attach[l];
   return 0; /* not reached: every point past the measurement points is a load's */
 }
 
-/* The one-way loads into load (chassis frame, 6 per point): each link's force on the chassis
- * at its inner joint (world, per corner: link_w) and each anti-roll bar's drop-link force on
- * the chassis (v->d.arb_force). */
+/* The one-way loads into load (chassis frame, 6 per point): each coil-over's force on the
+ * chassis at its mount node (a corner without a top mount: v->d.c[i].w_mount, the force stage's),
+ * each link's force on the chassis at its inner joint (world, per corner: link_w) and each
+ * anti-roll bar's drop-link force on the chassis (v->d.arb_force). */
 static void fr_flex_loads(frVehicle *v, const double link_w[FR_CORNER_COUNT][3], double *load) {
   frVehicleFlex *f = &v->flex;
   const double *R = v->d.rot[FR_BODY_CHASSIS];
   for (size_t l = 0; l < f->nload; l++)
     memset(load + 6 * f->load_point[l], 0, 6 * sizeof *load);
   for (size_t l = 0; l < f->nload; l++) {
-    const frBodyAttach *at = &v->model->body.attach[f->load_attach[l]];
     double F[3] = {0.0, 0.0, 0.0}, *dst = load + 6 * f->load_point[l];
+    if (f->load_attach[l] == FR_FLEX_LOAD_COILOVER) { /* point i: corner i's mount node */
+      fr_ode_rot_t(R, v->d.c[f->load_point[l]].w_mount.f, F);
+      for (int k = 0; k < 3; k++)
+        dst[k] += F[k];
+      continue;
+    }
+    const frBodyAttach *at = &v->model->body.attach[f->load_attach[l]];
     if (at->hp == FR_HP_LINK_INNER) {
       fr_ode_rot_t(R, link_w[at->corner], F);
     } else { /* the bar: -f along the chassis z at the left link, +f at the right */
@@ -227,6 +241,9 @@ static size_t fr_flex_load_points(frVehicle *v, size_t nb, int *ids, size_t nout
   const frVehicleModel *vm = v->model;
   frVehicleFlex *f = &v->flex;
   f->nload = 0;
+  for (int i = 0; i < FR_CORNER_COUNT; i++) /* a coil-over's chassis end: its mount node */
+    if (!vm->corner[i].ops->top_mount)
+      f->load_attach[f->nload] = FR_FLEX_LOAD_COILOVER, f->load_point[f->nload++] = (size_t)i;
   for (size_t a = 0; a < vm->body.nattach; a++) {
     const frBodyAttach *at = &vm->body.attach[a];
     if (at->hp != FR_HP_LINK_INNER && at->hp != FR_HP_ARB_LINK) continue;
@@ -259,6 +276,7 @@ frStatus fr_vehicle_flex_attach(frVehicle *v, const fbModal *m, const fbModalBod
     const frBushingModel *b = &vm->corner[i].top_mount;
     double k[6], c[6]; /* body.mount_rotation rigid: the rotational rows off the modes */
     int nk = vm->body.mount_rotation == FR_MOUNT_ROT_RIGID ? 3 : 6;
+    if (!vm->corner[i].ops->top_mount) nk = 0; /* a coil-over: no bushing, a one-way load */
     for (int d = 0; d < 6; d++)
       k[d] = d < nk ? b->k[d] : 0.0, c[d] = d < nk ? b->c[d] : 0.0;
     att[i].node = vm->body.mount[i]; /* the bushing frame's rows in the chassis frame */

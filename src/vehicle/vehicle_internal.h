@@ -668,6 +668,7 @@ typedef struct frVehicleData {
  * mounts 0..3, then the pivots), the measurement points, then the nodes of the one-way loads
  * (tie rods, toe links, anti-roll bars) that are none of those. */
 #define FR_FLEX_SLOTS (FR_MOUNT_COUNT + FR_ATTACH_MAX)
+#define FR_FLEX_LOAD_COILOVER ((size_t)-1) /* load_attach of a coil-over's chassis end */
 typedef struct frVehicleFlex {
   fbModalBody *mb;                  /* NULL: a rigid chassis */
   int settle;                       /* 1: each step sets the static deflection (the settle) */
@@ -689,8 +690,8 @@ typedef struct frVehicleFlex {
      measurement points). */
   size_t slot_attach[FR_ATTACH_MAX];
   size_t nload;                                     /* one-way loads */
-  size_t load_attach[FR_ATTACH_MAX];                /* (nload) */
-  size_t load_point[FR_ATTACH_MAX];                 /* (nload) */
+  size_t load_attach[FR_ATTACH_MAX + FR_CORNER_COUNT]; /* (nload; FR_FLEX_LOAD_COILOVER: */
+  size_t load_point[FR_ATTACH_MAX + FR_CORNER_COUNT];  /*   corner i's coil-over at point i) */
   dJointFeedback link_fb[FR_CORNER_COUNT];          /* the links' reactions after the world step */
   double load0[(FR_FLEX_SLOTS + FR_POINT_MAX) * 6]; /* point loads at the step's start and */
   double load1[(FR_FLEX_SLOTS + FR_POINT_MAX) * 6]; /*   end, chassis frame [N] (6 per point) */

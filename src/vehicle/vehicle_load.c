@@ -207,13 +207,6 @@ static frStatus fr_vehicle_doc_body(frCfg root, frVehicleModel *m, json_t *res, 
                           "gives the chassis's mass properties, body.points the measurement "
                           "points)",
                           own[i]);
-  for (int i = 0; i < FR_CORNER_COUNT; i += 2) /* the body couples at the top mounts */
-    if (fr_corner_on(m, i) && !m->corner[i].ops->top_mount)
-      return fr_cfg_error(root, "body", err,
-                          "expected corners with top mounts where the vehicle has a body "
-                          "section (the body model couples there), found template %s on the "
-                          "%s axle",
-                          m->corner[i].ops->name, i ? "rear" : "front");
   frStatus st = fr_body_section_read(root, m, res, err);
   if (st == FR_OK) st = fr_wheelbase_check(root, m, err);
   return st;
