@@ -1,7 +1,8 @@
 # The paper's comparison on the double-wishbone sedan with its body model
 # (vehicles/sedan_dw_flex.yaml) at 40 km/h over the 10 mm x 10 mm rectangular bar, the body
 # rigid and flexible (flexride compare runs both: same road, same settle, same step), as
-# rigid_vs_flex_40kph.yaml; the modes loaded at the coil-overs' chassis ends (one-way).
+# rigid_vs_flex_40kph.yaml; the modes coupled at the coil-overs' chassis ends (each unit's
+# end follows its node, its force loads the modes there).
 vehicle: ../vehicles/sedan_dw_flex.yaml
 speed: 40                        # km/h
 duration: 3.0                    # recorded time, s

@@ -1,8 +1,8 @@
 # The double-wishbone sedan (sedan_dw.yaml's wheelbase and anti-roll bars) with the
 # body model of sedan_flex.yaml (sedan_body.bdf): the deck gives the chassis's mass properties
 # and the measurement points; a scenario with body.type flexible loads its elastic modes at
-# the four coil-overs' chassis ends (nodes 9001-9004, one-way: the spring, damper and stops'
-# force along each unit as a point load at its node). The deck's mount nodes sit above and
+# the four coil-overs' chassis ends (nodes 9001-9004: each unit's end follows its node, its
+# spring, damper and stops' force a point load there). The deck's mount nodes sit above and
 # behind sedan_dw.yaml's damper_upper points (front 0.10 m, rear 0.08 m), so its corners
 # (corners/double_wishbone_*_flex.yaml) are sedan_dw.yaml's with damper_upper moved to them,
 # each spring's free length keeping its static compression and the coil-over length ranges

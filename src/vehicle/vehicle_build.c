@@ -232,7 +232,13 @@ void fr_strut_lower_point(const frVehicle *v, int i, double p[3], double vel[3])
   fr_vehicle_point(v, v->geo.c[i].seat_body[1], v->geo.c[i].r_seat[1], p, vel);
 }
 
+/* A unit without a top mount (a coil-over) ends on the chassis at its mount (r_mount, body
+ * point i): on a flexible body that end follows the deformed mount node. */
 void fr_seat_point(const frVehicle *v, int i, int end, double p[3], double vel[3]) {
+  if (end == 0 && !v->model->corner[i].ops->top_mount) {
+    (void)fr_vehicle_body_point(v, i, p, vel); /* i: a mount, a valid id */
+    return;
+  }
   fr_vehicle_point(v, v->geo.c[i].seat_body[end], v->geo.c[i].r_seat[end], p, vel);
 }
 

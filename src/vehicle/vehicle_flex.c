@@ -9,12 +9,15 @@
  * step (the rod's motion linear over it). Each body.attachments node (a lower-arm pivot) is coupled
  * the same way: the pivot bushing joins the arm to the deformed node, its load acts on the arm and,
  * reversed, on the chassis in ODE and on the modal equations through Phi_a^T. The tie rods',
- * toe links' and anti-roll bars' body.attachments and a coil-over's chassis end (a corner
- * without a top mount: its mount node at damper_upper) are one-way: their load on the chassis
- * (the link's ODE joint reaction, the bar's drop-link force, the coil-over's spring, damper
- * and stops along the unit) acts on the rigid chassis in ODE
+ * toe links' and anti-roll bars' body.attachments are one-way: their load on the chassis
+ * (the link's ODE joint reaction, the bar's drop-link force) acts on the rigid chassis in ODE
  * as before and, as a point load at the node (first-order hold over the step), on the
- * elastic modes; the joint's chassis anchor does not follow the deformation. Stage "body"
+ * elastic modes; the joint's chassis anchor does not follow the deformation. A coil-over's
+ * chassis end (a corner without a top mount: its mount node at damper_upper) carries no
+ * bushing: the end follows the deformed node (fr_seat_point: its elastic motion after the
+ * last update) and the unit's force (spring, damper and stops along it) acts on the rigid
+ * chassis in ODE and as a point load at the node on the modes, as a one-way load does: a
+ * two-way coupling, staggered by the step. Stage "body"
  * advances q after the world step; the measurement points report rigid + elastic motion. */
 #include <math.h>
 #include <stdint.h>
@@ -24,13 +27,14 @@
 #include "vehicle_internal.h"
 
 /* Elastic motion of point j (mount or measurement point) in the world: R u, and the rate
- * w x (R u) + R du; a measurement point's u from the body when asked (the step updates the
- * attachments' alone). */
+ * w x (R u) + R du; a measurement point's u (and a coil-over mount's) from the body when
+ * asked (the step updates the held attachments' alone). */
 static void fr_flex_point_world(const frVehicle *v, size_t j, const double r0[3], double pos[3],
                                 double vel[3]) {
   const double *u = v->flex.disp + 6 * j, *du = v->flex.vel + 6 * j;
-  double up[6];
-  if (j >= FR_CORNER_COUNT + v->flex.nattach) {
+  double up[6]; /* a coil-over's mount slot holds no DOF: its node's motion asked for too */
+  if (j >= FR_CORNER_COUNT + v->flex.nattach ||
+      (j < FR_CORNER_COUNT && !v->model->corner[j].ops->top_mount)) {
     fb_modal_body_point_motion(v->flex.mb, j, up, up + 3, NULL);
     u = up, du = up + 3;
   }
