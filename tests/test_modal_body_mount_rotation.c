@@ -26,6 +26,7 @@
 
 #include "flexbody/fb_math.h"
 #include "flexbody/modal_body.h"
+#include "flexride/app.h"
 #include "flexride/flex.h"
 #include "flexride/run.h"
 #include "sim_internal.h"
@@ -39,7 +40,7 @@ static frCase *load_case(const char *scn, const char *const *ov, int rot) {
   frCase *c = NULL;
   frError err;
   fr_error_clear(&err);
-  if (fr_case_load(scn, ov, &c, &err) != FR_OK) fail_msg("%s", err.msg);
+  if (fr_app_case_load(scn, ov, &c, &err) != FR_OK) fail_msg("%s", err.msg);
   ((frVehicleModel *)fr_case_model(c))->body.mount_rotation = rot;
   return c;
 }
@@ -185,7 +186,7 @@ static void test_mount_rotation_key(void **state) {
   frCase *c0 = NULL; /* the bundled vehicle, no key: the default, rigid */
   frError e0;
   fr_error_clear(&e0);
-  assert_int_equal(fr_case_load(BEAM, NULL, &c0, &e0), FR_OK);
+  assert_int_equal(fr_app_case_load(BEAM, NULL, &c0, &e0), FR_OK);
   assert_int_equal(fr_case_model(c0)->body.mount_rotation, FR_MOUNT_ROT_RIGID);
   fr_case_free(c0);
   char path[] = FR_BINARY_DIR "/tests/mount_rotation_vehicle.yaml", scn[1200], line[512];
@@ -214,7 +215,7 @@ static void test_mount_rotation_key(void **state) {
     frCase *c = NULL;
     frError err;
     fr_error_clear(&err);
-    frStatus st = fr_case_load(BEAM, ovs, &c, &err);
+    frStatus st = fr_app_case_load(BEAM, ovs, &c, &err);
     if (i < 2) {
       if (st != FR_OK) fail_msg("%s", err.msg);
       assert_int_equal(fr_case_model(c)->body.mount_rotation,
