@@ -689,7 +689,7 @@ typedef struct frVehicleFlex {
      load_point[l] of the modal body (a point of the same node, else one appended after the
      measurement points). */
   size_t slot_attach[FR_ATTACH_MAX];
-  size_t nload;                                     /* one-way loads */
+  size_t nload;                                        /* one-way loads */
   size_t load_attach[FR_ATTACH_MAX + FR_CORNER_COUNT]; /* (nload; FR_FLEX_LOAD_COILOVER: */
   size_t load_point[FR_ATTACH_MAX + FR_CORNER_COUNT];  /*   corner i's coil-over at point i) */
   dJointFeedback link_fb[FR_CORNER_COUNT];          /* the links' reactions after the world step */
