@@ -155,6 +155,10 @@ add_test(NAME cli_kc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_kc.sh
 # (exit 2, no output)
 add_test(NAME cli_dw COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_dw.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# the shared vehicle code names no template's parts outside its corner_*.c but the registration
+add_test(NAME corner_neutral COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corner_neutral.sh
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(corner_neutral PROPERTIES SKIP_RETURN_CODE 77)
 fr_add_cli_test(NAME cli_dw_coincident_pivots EXPECT_EXIT 2
   EXPECT_STDERR "tests/dw/coincident_uca_pivots.yaml:10:14: hardpoints.uca_rear: corner FL, joint upper arm pivots: expected two distinct pivots, found 0 m apart"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_dw_coincident_pivots

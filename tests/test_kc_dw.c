@@ -156,19 +156,26 @@ static void solve(const dwRef *g, double dz, double x[3]) {
 
 /* The reference's hard points from the loaded model (the file's values with the axle's
  * offset, the right side mirrored); the spin axis from the file's camber and toe. */
-static void ref_of(const frCornerModel *c, int right, dwRef *g) {
-  const int id[11] = {FR_HP_LCA_FRONT,    FR_HP_LCA_REAR,    FR_HP_LCA_BALL,   FR_HP_UCA_FRONT,
-                      FR_HP_UCA_REAR,     FR_HP_UCA_OUTER,   FR_HP_LINK_INNER, FR_HP_LINK_OUTER,
-                      FR_HP_WHEEL_CENTRE, FR_HP_STRUT_LOWER, FR_HP_STRUT_TOP};
+static const double *hp_key(const frCornerModel *c, const char *key) {
+  for (int k = 0; k < FR_HP_COUNT; k++)
+    if (c->ops->hp_names[k] && !strcmp(c->ops->hp_names[k], key)) return c->hp[k];
+  fail_msg("no hard point %s", key);
+  return NULL;
+}
+
+static void ref_of(const frCornerModel *c, int right, int dl_upright, dwRef *g) {
+  static const char *const key[11] = {
+      "lca_front",    "lca_rear",     "lca_outer",    "uca_front",    "uca_rear",    "uca_outer",
+      "tierod_inner", "tierod_outer", "wheel_centre", "damper_lower", "damper_upper"};
   double *dst[11] = {g->lf, g->lr, g->lb, g->uf, g->ur, g->ub, g->ti, g->to, g->wc, g->dl, g->du};
   for (int k = 0; k < 11; k++)
-    memcpy(dst[k], c->hp[id[k]], 3 * sizeof(double));
+    memcpy(dst[k], hp_key(c, key[k]), 3 * sizeof(double));
   double v[3] = {tan(c->toe_deg * DEG), 1.0, -tan(c->camber_deg * DEG)}, n = len(v);
   for (int k = 0; k < 3; k++)
     g->spin[k] = v[k] / n;
   if (right) g->spin[1] = -g->spin[1];
   g->right = right;
-  g->dl_upright = c->seat_role == FR_ROLE_KNUCKLE;
+  g->dl_upright = dl_upright;
 }
 
 typedef struct dwOut {
@@ -219,8 +226,19 @@ static const frKcRow *dw_row(const frKcResult *r, int corner, double t) {
 
 static void dw_vs_closure(const char *const *set) {
   frVehicleModel *m = dw_load_set(set);
-  assert_int_equal(m->corner[0].seat_role, set ? FR_ROLE_KNUCKLE : FR_ROLE_LCA);
-  assert_int_equal(m->corner[2].seat_role, FR_ROLE_LCA);
+  /* the coil-over's travel per wheel travel: on the upright its axis's vertical share, on the
+     lower arm well below it */
+  for (int i = 0; i < 4; i += 2) {
+    const frCornerModel *c = &m->corner[i];
+    const double *du = hp_key(c, "damper_upper"), *dl = hp_key(c, "damper_lower");
+    double u[3];
+    sub(du, dl, u);
+    double uz = fabs(u[2]) / len(u);
+    if (set && i == 0)
+      assert_true(fabs(c->seat_ratio - uz) < 1e-15);
+    else
+      assert_true(c->seat_ratio < 0.9 * uz);
+  }
   frKcOptions o;
   fr_kc_options_default(&o);
   o.axles = 3u, o.tests = 1u << FR_KC_PARALLEL, o.rigid_joints = 1;
@@ -232,7 +250,7 @@ static void dw_vs_closure(const char *const *set) {
   double worst_deg = 0.0, worst_mm = 0.0, swing[2] = {0, 0};
   for (int i = 0; i < 4; i++) {
     dwRef g;
-    ref_of(&m->corner[i], i % 2, &g);
+    ref_of(&m->corner[i], i % 2, set && i < 2, &g);
     for (int dir = -1; dir <= 1; dir += 2) { /* from design outwards, warm started */
       double x[3] = {0, 0, 0};
       for (int t = 0; dir * t <= 80; t += dir) {
@@ -281,7 +299,7 @@ static void test_body_names(void **state) {
   (void)state;
   frVehicleModel *m = dw_load();
   char name[64];
-  fr_body_name_of(m, fr_body_index(2, FR_ROLE_UCA), name, sizeof name);
+  fr_body_name_of(m, fr_body_index(2, FR_ROLE_TPL0), name, sizeof name);
   assert_string_equal(name, "RL upper arm");
   fr_body_name_of(m, fr_body_index(0, FR_ROLE_LCA), name, sizeof name);
   assert_string_equal(name, "FL lower arm");

@@ -11,6 +11,7 @@
 #include <string.h>
 #include <cmocka.h>
 
+#include "corner_strut.h"
 #include "sim_internal.h"
 #include "vehicle_internal.h"
 

@@ -294,7 +294,7 @@ static void fr_golden_check(json_t *gold, const frTable *t, int *n) {
   double M = m->chassis.mass, Mx = M * m->chassis.cg[0];
   for (int i = 0; i < 4; i++) {
     const frCornerModel *c = &m->corner[i];
-    const frBodyModel *b[4] = {&c->lca, &c->knuckle, &c->rod, &c->wheel};
+    const frBodyModel *b[4] = {&c->lca, &c->knuckle, &c->body[FR_ROLE_TPL0], &c->wheel};
     for (int k = 0; k < 4; k++)
       M += b[k]->mass, Mx += b[k]->mass * b[k]->cg[0];
   }

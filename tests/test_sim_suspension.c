@@ -16,6 +16,7 @@
 #include <string.h>
 #include <cmocka.h>
 
+#include "corner_strut.h"
 #include "vehicle_internal.h"
 #include "vehicle_test.h"
 

@@ -17,6 +17,7 @@
 #include <string.h>
 #include <cmocka.h>
 
+#include "corner_strut.h"
 #include "flexride/metrics.h"
 #include "vehicle_internal.h"
 #include "vehicle_test.h"
@@ -487,7 +488,7 @@ static void test_free_decay(void **state) {
   double M = m->chassis.mass, Mx = M * m->chassis.cg[0];
   for (int i = 0; i < 4; i++) {
     const frCornerModel *c = &m->corner[i];
-    const frBodyModel *b[4] = {&c->lca, &c->knuckle, &c->rod, &c->wheel};
+    const frBodyModel *b[4] = {&c->lca, &c->knuckle, &c->body[FR_ROLE_TPL0], &c->wheel};
     for (int k = 0; k < 4; k++)
       M += b[k]->mass, Mx += b[k]->mass * b[k]->cg[0];
   }
@@ -501,11 +502,12 @@ static void test_free_decay(void **state) {
   double ms = m->chassis.mass, S = 0, Iy = m->chassis.inertia[1], K[2][2] = {{0, 0}, {0, 0}};
   for (int i = 0; i < 4; i++) {
     const frCornerModel *c = &m->corner[i];
-    double dx = c->rod.cg[0] - m->chassis.cg[0], dzr = c->rod.cg[2] - m->chassis.cg[2];
+    double dx = c->body[FR_ROLE_ROD].cg[0] - m->chassis.cg[0],
+           dzr = c->body[FR_ROLE_ROD].cg[2] - m->chassis.cg[2];
     double ml = fr_lca_sprung(c), dxl = c->lca.cg[0] - m->chassis.cg[0];
-    ms += c->rod.mass + ml;
-    S += c->rod.mass * dx + ml * dxl;
-    Iy += c->rod.mass * (dx * dx + dzr * dzr) + ml * dxl * dxl;
+    ms += c->body[FR_ROLE_ROD].mass + ml;
+    S += c->body[FR_ROLE_ROD].mass * dx + ml * dxl;
+    Iy += c->body[FR_ROLE_ROD].mass * (dx * dx + dzr * dzr) + ml * dxl * dxl;
     const frRate *r = &rate[i / 2];
     double kr = r->kw * c->tire.cz / (r->kw + c->tire.cz),
            xa = c->hp[FR_HP_WHEEL_CENTRE][0] - m->chassis.cg[0];

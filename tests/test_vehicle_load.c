@@ -78,8 +78,8 @@ static void test_sedan(void **state) {
   }
   fr_assert_near(m->corner[0].hp[FR_HP_STRUT_TOP][2], 0.46863 + 0.3057, 1e-12);
   fr_assert_near(m->corner[2].hp[FR_HP_WHEEL_CENTRE][0], -2.757, 1e-12);
-  assert_ptr_equal(m->corner[0].ops, &fr_corner_macpherson_ops);
-  assert_ptr_equal(m->corner[3].ops, &fr_corner_strut_rear_ops);
+  assert_string_equal(m->corner[0].ops->name, "macpherson");
+  assert_string_equal(m->corner[3].ops->name, "strut_rear");
   assert_int_equal(m->corner[2].driven, 1);
   assert_int_equal(m->corner[0].driven, 0);
   /* camber -2 deg: the spin axis rises outboard, atan2(-s_z, s_y) = -2 deg on both sides */

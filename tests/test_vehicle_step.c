@@ -42,7 +42,7 @@ static void fr_hold_at(frVehicle *v, const frRoad *road, double dz, frHeld *o) {
   o->dx = 1e3 * (p[0] - wc[0]), o->dy = 1e3 * (p[1] - wc[1]);
   /* strut length between the body's top mount point and the knuckle's lower point */
   fr_vehicle_body_point(v, 0, pt, NULL);
-  fr_body_point_world(fr_corner_body(v, 0, FR_ROLE_KNUCKLE), v->geo.c[0].r_low_knuckle, pl, NULL);
+  fr_body_point_world(fr_corner_body(v, 0, FR_ROLE_KNUCKLE), v->geo.c[0].r_seat[1], pl, NULL);
   o->L = sqrt((pt[0] - pl[0]) * (pt[0] - pl[0]) + (pt[1] - pl[1]) * (pt[1] - pl[1]) +
               (pt[2] - pl[2]) * (pt[2] - pl[2]));
 }

@@ -98,7 +98,7 @@ static int fr_kc_bushings(const frKcRig *k, int i, double d[3][6]) {
   int nb = 0;
   if (g->mount_on) {
     fr_vehicle_point(v, FR_BODY_CHASSIS, g->r_mount, pb, vb);
-    fr_bushing_rel(v, pb, vb, fr_body_index(i, FR_ROLE_ROD), g->r_top_rod, dl, wl, p);
+    fr_bushing_rel(v, pb, vb, g->seat_body[0], g->r_seat[0], dl, wl, p);
     for (int a = 0; a < 3; a++) {
       d[nb][a] = fb_dot3(R[a], dl);
       d[nb][3 + a] = fb_dot3(R[a], dl + 3);

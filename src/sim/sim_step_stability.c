@@ -18,30 +18,11 @@ static double fr_step_measure(double k, double c, double m, double h) {
   return (2.0 * h * c / m + h * h * k / m) / 4.0;
 }
 
-/* The steepest slope of a damper curve [N s/m] (its small velocities on the bundled curves). */
-static double fr_damper_slope_max(const frDamperModel *d) { return d->slope_max; }
-
-/* The explicit elements of a corner: the strut rod along the strut (top mount axial, spring
- * and damper; the chassis and the knuckle are ten and several hundred times heavier), the
- * strut rod and knuckle across it on the top mount (the rod slides in the knuckle's tube),
- * the wheel and knuckle on the tire. The lower-arm bushings have their implicit share
- * (sim_suspension.c) and are not bounded by the step in this way. */
-typedef struct frStepElem {
-  const char *what;
-  double k, c, m;
-} frStepElem;
-
-static int fr_step_elems(const frCornerModel *cm, int rigid_joints, frStepElem e[3]) {
-  int n = 0;
-  const frBushingModel *tm = &cm->top_mount;
-  if (!rigid_joints) {
-    e[n++] = (frStepElem){"strut rod on its top mount, spring and damper (along the strut)",
-                          tm->k[2] + cm->spring.rate, tm->c[2] + fr_damper_slope_max(&cm->damper),
-                          cm->rod.mass};
-    e[n++] = (frStepElem){"strut rod and knuckle on the top mount (across the strut)",
-                          fmax(tm->k[0], tm->k[1]), fmax(tm->c[0], tm->c[1]),
-                          cm->rod.mass + cm->knuckle.mass};
-  }
+/* The explicit elements of a corner: the template's (its spring-damper unit and top mount,
+ * corner_*.c), then the wheel and knuckle on the tire. The lower-arm bushings have their
+ * implicit share (sim_suspension.c) and are not bounded by the step in this way. */
+static int fr_step_elems(const frCornerModel *cm, int rigid_joints, frStepElem e[]) {
+  int n = cm->ops->step_elems(cm, rigid_joints, e);
   e[n++] = (frStepElem){"wheel on its tire", cm->tire.cz, cm->tire.kz,
                         cm->wheel.mass + cm->knuckle.mass};
   return n;
@@ -52,7 +33,7 @@ void fr_step_worst(const frVehicleModel *m, double h, double rate, frStepWorst *
   memset(out, 0, sizeof *out);
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     if (!fr_corner_on(m, i)) continue;
-    frStepElem e[3];
+    frStepElem e[FR_STEP_ELEM_MAX + 1];
     int n = fr_step_elems(&m->corner[i], m->rigid_joints, e);
     for (int j = 0; j < n; j++) {
       double r = fr_step_measure(e[j].k, e[j].c, e[j].m, h);

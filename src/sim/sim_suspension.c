@@ -78,11 +78,11 @@ void fr_top_mount(frVehicle *v, int i) {
                relative to it noted for the modal update over the step */
     double pr[3];
     fr_vehicle_point(v, FR_BODY_CHASSIS, v->geo.c[i].r_mount, pb, vb);
-    fr_bushing_rel(v, pb, vb, fr_body_index(i, FR_ROLE_ROD), v->geo.c[i].r_top_rod,
-                   v->flex.r0 + 6 * i, v->flex.v0 + 6 * i, pr);
+    fr_bushing_rel(v, pb, vb, v->geo.c[i].seat_body[0], v->geo.c[i].r_seat[0], v->flex.r0 + 6 * i,
+                   v->flex.v0 + 6 * i, pr);
   } else
     (void)fr_vehicle_body_point(v, i, pb, vb); /* a mount: a valid id */
-  fr_bushing_apply(v, pb, vb, fr_body_index(i, FR_ROLE_ROD), v->geo.c[i].r_top_rod,
+  fr_bushing_apply(v, pb, vb, v->geo.c[i].seat_body[0], v->geo.c[i].r_seat[0],
                    (const double(*)[3])v->geo.c[i].R_mount, &v->model->corner[i].top_mount, el,
                    &d->w_mount);
   for (int k = 0; k < 3; k++)

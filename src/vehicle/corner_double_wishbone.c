@@ -10,6 +10,33 @@
 
 #include "vehicle_internal.h"
 
+/* The template's own hard points and body. */
+enum { FR_HP_UCA_FRONT = FR_HP_TPL0, FR_HP_UCA_REAR, FR_HP_UCA_OUTER, FR_HP_DW_END };
+_Static_assert((int)FR_HP_DW_END <= (int)FR_HP_COUNT, "the upper arm's hard points fit the slots");
+#define FR_ROLE_UCA FR_ROLE_TPL0
+
+/* Its own fields of the model (frCornerModel.tpl) and of the compiled geometry
+ * (frCornerGeom.tpl): the upper arm's revolute about its pivots (chassis, arm frame; axis)
+ * and its ball joint (arm, knuckle frame). */
+typedef struct frDwModel {
+  double uca_radius; /* bodies.uca.radius (0: not given) [m] */
+  int seat_role;     /* body role of damper_lower (coilover_on): FR_ROLE_LCA or FR_ROLE_KNUCKLE */
+} frDwModel;
+typedef struct frDwGeom {
+  double r_uhinge_chassis[3], r_uhinge_uca[3], uhinge_axis[3]; /* [m, m, -] */
+  double r_uball_uca[3], r_uball_knuckle[3];                   /* [m] */
+} frDwGeom;
+FR_CORNER_TPL_FITS(frDwModel, FR_CORNER_MODEL_TPL_SIZE);
+FR_CORNER_TPL_FITS(frDwGeom, FR_CORNER_GEOM_TPL_SIZE);
+static frDwModel *fr_dw_m(frCornerModel *c) { return (frDwModel *)(void *)c->tpl; }
+static const frDwModel *fr_dw_mc(const frCornerModel *c) {
+  return (const frDwModel *)(const void *)c->tpl;
+}
+static frDwGeom *fr_dw_g(frCornerGeom *g) { return (frDwGeom *)(void *)g->tpl; }
+static const frDwGeom *fr_dw_gc(const frCornerGeom *g) {
+  return (const frDwGeom *)(const void *)g->tpl;
+}
+
 /* The optional keys: steered (default true: the tie rod's inner end on the rack), coilover_on
  * (lca, the default, or knuckle: the body of damper_lower) and the upper arm's radius
  * bodies.uca.radius (checked against the hard points). */
@@ -18,14 +45,15 @@ static frStatus fr_dw_read(frCfg root, frCornerModel *c, frError *err) {
   static const char *const ons[] = {"lca", "knuckle", NULL};
   frStatus st = fr_cfg_bool(root, "steered", FR_OPTIONAL, &steered, err);
   if (st || (st = fr_cfg_choice(root, "coilover_on", FR_OPTIONAL, ons, &on, err))) return st;
-  c->seat_role = on ? FR_ROLE_KNUCKLE : FR_ROLE_LCA;
+  frDwModel *dm = fr_dw_m(c);
+  dm->seat_role = on ? FR_ROLE_KNUCKLE : FR_ROLE_LCA;
   c->steerable = steered;
   c->link_name = steered ? "tie rod" : "toe link";
   frCfg b, u;
   if ((st = fr_cfg_map(root, "bodies", FR_REQUIRED, &b, err)) ||
       (st = fr_cfg_map(b, "uca", FR_REQUIRED, &u, err)))
     return st;
-  return fr_cfg_real(u, "radius", FR_OPTIONAL, FR_BOUND_NONNEG, &c->uca_radius, err);
+  return fr_cfg_real(u, "radius", FR_OPTIONAL, FR_BOUND_NONNEG, &dm->uca_radius, err);
 }
 
 /* Distance of p from the line through a and b, and the unit tangent of p's motion about it. */
@@ -53,7 +81,8 @@ static void fr_dw_derive(frCornerModel *c, const int given[4]) {
       c->knuckle.cg[j] =
           (2 * hp[FR_HP_WHEEL_CENTRE][j] + hp[FR_HP_LCA_BALL][j] + hp[FR_HP_UCA_OUTER][j]) / 4;
     if (!given[2])
-      c->uca.cg[j] = (hp[FR_HP_UCA_FRONT][j] + hp[FR_HP_UCA_REAR][j] + hp[FR_HP_UCA_OUTER][j]) / 3;
+      c->body[FR_ROLE_UCA].cg[j] =
+          (hp[FR_HP_UCA_FRONT][j] + hp[FR_HP_UCA_REAR][j] + hp[FR_HP_UCA_OUTER][j]) / 3;
     if (!given[3]) c->wheel.cg[j] = hp[FR_HP_WHEEL_CENTRE][j];
   }
   /* the unit's travel per wheel travel: on the arm, the damper's lower end and the ball joint
@@ -66,7 +95,7 @@ static void fr_dw_derive(frCornerModel *c, const int given[4]) {
   for (int k = 0; k < 3; k++)
     u[k] = (hp[FR_HP_STRUT_TOP][k] - hp[FR_HP_STRUT_LOWER][k]) / L;
   double r = fabs(u[2]);
-  if (c->seat_role == FR_ROLE_LCA)
+  if (fr_dw_mc(c)->seat_role == FR_ROLE_LCA)
     r = rb > 0.0 && fabs(tb[2]) > 0.0 ? rd * fabs(fb_dot3(u, td)) / (rb * fabs(tb[2])) : 1.0;
   c->seat_ratio = r > 0.05 && r < 2.0 ? r : 1.0;
 }
@@ -110,7 +139,7 @@ static frStatus fr_dw_check(frCfg hpm, const frCornerModel *c, const char *name,
                         "corner %s, joint coil-over: expected above %s, found z = %g m", name,
                         o->hp_names[FR_HP_STRUT_LOWER], hp[FR_HP_STRUT_TOP][2]);
   frStatus st = fr_dw_arm(hpm, c, name, FR_HP_UCA_FRONT, FR_HP_UCA_REAR, FR_HP_UCA_OUTER,
-                          "upper arm", c->uca_radius, err);
+                          "upper arm", fr_dw_mc(c)->uca_radius, err);
   if (st) return st;
   if (hp[FR_HP_UCA_OUTER][2] < hp[FR_HP_LCA_BALL][2] + 0.05)
     return fr_cfg_error(hpm, o->hp_names[FR_HP_UCA_OUTER], err,
@@ -118,7 +147,7 @@ static frStatus fr_dw_check(frCfg hpm, const frCornerModel *c, const char *name,
                         "(z = %g m), found z = %g m",
                         name, o->hp_names[FR_HP_LCA_BALL], hp[FR_HP_LCA_BALL][2],
                         hp[FR_HP_UCA_OUTER][2]);
-  if (c->seat_role == FR_ROLE_LCA &&
+  if (fr_dw_mc(c)->seat_role == FR_ROLE_LCA &&
       fr_dw_radius(hp[FR_HP_LCA_FRONT], hp[FR_HP_LCA_REAR], hp[FR_HP_STRUT_LOWER], t) < 0.02)
     return fr_cfg_error(hpm, o->hp_names[FR_HP_STRUT_LOWER], err,
                         "corner %s, joint coil-over: expected its lower end at least 0.02 m off "
@@ -130,28 +159,30 @@ static frStatus fr_dw_check(frCfg hpm, const frCornerModel *c, const char *name,
 static void fr_dw_build(frVehicle *v, int i, const double hp[FR_HP_COUNT][3]) {
   const frCornerModel *c = &v->model->corner[i];
   frCornerGeom *g = &v->geo.c[i];
+  frDwGeom *dg = fr_dw_g(g);
+  int seat_role = fr_dw_mc(c)->seat_role;
   dBodyID ch = v->body[FR_BODY_CHASSIS];
   dBodyID lca = fr_build_body(v, i, FR_ROLE_LCA, &c->lca), kn = fr_build_knuckle(v, i);
-  dBodyID uca = fr_build_body(v, i, FR_ROLE_UCA, &c->uca);
+  dBodyID uca = fr_build_body(v, i, FR_ROLE_UCA, &c->body[FR_ROLE_UCA]);
   fr_build_lower_arm(v, i, hp);
-  fr_build_revolute(v, i, uca, hp[FR_HP_UCA_FRONT], hp[FR_HP_UCA_REAR], 1, g->r_uhinge_chassis,
-                    g->r_uhinge_uca, g->uhinge_axis);
+  fr_build_revolute(v, i, uca, hp[FR_HP_UCA_FRONT], hp[FR_HP_UCA_REAR], 1, dg->r_uhinge_chassis,
+                    dg->r_uhinge_uca, dg->uhinge_axis);
   const double *pu = hp[FR_HP_UCA_OUTER];
   dJointID ball = dJointCreateBall(v->world, 0);
   dJointAttach(ball, uca, kn);
   dJointSetBallAnchor(ball, pu[0], pu[1], pu[2]);
   fr_build_keep(v, i, ball);
-  fr_body_local(uca, pu, g->r_uball_uca);
-  fr_body_local(kn, pu, g->r_uball_knuckle);
+  fr_body_local(uca, pu, dg->r_uball_uca);
+  fr_body_local(kn, pu, dg->r_uball_knuckle);
   fr_build_link_wheel(v, i, hp);
   /* the coil-over from the body (damper_upper) to the lower arm or the upright (damper_lower) */
   const double *pt = hp[FR_HP_STRUT_TOP], *pl = hp[FR_HP_STRUT_LOWER];
-  g->seat_body[0] = FR_BODY_CHASSIS, g->seat_body[1] = fr_body_index(i, c->seat_role);
+  g->seat_body[0] = FR_BODY_CHASSIS, g->seat_body[1] = fr_body_index(i, seat_role);
   fr_body_local(ch, pt, g->r_seat[0]);
-  fr_body_local(c->seat_role == FR_ROLE_LCA ? lca : kn, pl, g->r_seat[1]);
+  fr_body_local(seat_role == FR_ROLE_LCA ? lca : kn, pl, g->r_seat[1]);
   memcpy(g->r_mount, g->r_seat[0], sizeof g->r_mount);
   g->kp_body = fr_body_index(i, FR_ROLE_KNUCKLE);
-  memcpy(g->r_kp, g->r_uball_knuckle, sizeof g->r_kp);
+  memcpy(g->r_kp, dg->r_uball_knuckle, sizeof g->r_kp);
   g->mount_on = 0;
   double Rz[3][3];
   fr_frame_rows(pt, pl, (const double[3]){1, 0, 0}, Rz);
@@ -162,15 +193,16 @@ static void fr_dw_build(frVehicle *v, int i, const double hp[FR_HP_COUNT][3]) {
 static void fr_dw_joints(frJointSet *s, const frVehicle *v, int i, int ideal) {
   const frCornerModel *cm = &v->model->corner[i];
   const frCornerGeom *g = &v->geo.c[i];
+  const frDwGeom *dg = fr_dw_gc(g);
   int ch = FR_BODY_CHASSIS, lca = fr_body_index(i, FR_ROLE_LCA);
   int kn = fr_body_index(i, FR_ROLE_KNUCKLE), uca = fr_body_index(i, FR_ROLE_UCA);
   if (!cm->lca_bushed || ideal)
     fr_joint_revolute(s, i, "lower arm revolute", lca, g->r_hinge_lca, ch, g->r_hinge_chassis,
                       g->hinge_axis);
   fr_joint_point(s, i, "lower ball joint", kn, g->r_ball_knuckle, lca, g->r_ball_lca);
-  fr_joint_revolute(s, i, "upper arm revolute", uca, g->r_uhinge_uca, ch, g->r_uhinge_chassis,
-                    g->uhinge_axis);
-  fr_joint_point(s, i, "upper ball joint", kn, g->r_uball_knuckle, uca, g->r_uball_uca);
+  fr_joint_revolute(s, i, "upper arm revolute", uca, dg->r_uhinge_uca, ch, dg->r_uhinge_chassis,
+                    dg->uhinge_axis);
+  fr_joint_point(s, i, "upper ball joint", kn, dg->r_uball_knuckle, uca, dg->r_uball_uca);
   fr_joint_dist(s, i, cm->link_name, kn, g->r_link_knuckle, ch, g->r_link_chassis, g->link_length,
                 cm->steerable ? i / 2 : -1);
 }
@@ -188,6 +220,19 @@ static void fr_dw_forces(frVehicle *v, int i) {
   }
   fr_lca_bushings(v, i);
   d->out.strut_force = -fb_dot3(d->out.mount_force, e);
+}
+
+/* The coil-over between the body and the lower arm or the upright: its spring and damper
+ * on the wheel, the upright and wheel moving with it (rates at the wheel: the unit's times
+ * its travel per wheel travel squared). The arms' own shares of the moving mass are left out
+ * (a lower bound on it, so the step's bound errs safe). No top mount. */
+static int fr_dw_step_elems(const frCornerModel *c, int rigid_joints, frStepElem *e) {
+  (void)rigid_joints;
+  double r2 = c->seat_ratio * c->seat_ratio;
+  e[0] =
+      (frStepElem){"coil-over spring and damper, on the wheel and upright (rates at the wheel)",
+                   r2 * c->spring.rate, r2 * c->damper.slope_max, c->knuckle.mass + c->wheel.mass};
+  return 1;
 }
 
 const frCornerOps fr_corner_double_wishbone_ops = {
@@ -216,5 +261,6 @@ const frCornerOps fr_corner_double_wishbone_ops = {
     .build = fr_dw_build,
     .joints = fr_dw_joints,
     .forces = fr_dw_forces,
+    .step_elems = fr_dw_step_elems,
     .top_mount = 0,
 };

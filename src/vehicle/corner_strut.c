@@ -1,8 +1,22 @@
 /* The strut templates' ops (corner_strut.h): their top mount key, default centres of mass,
  * geometry checks, bodies and ODE joints, static-solver joints and force elements. */
+#include <math.h>
 #include <string.h>
 
 #include "corner_strut.h"
+
+/* The strut's own compiled geometry (frCornerGeom.tpl): the slider between the knuckle and
+ * the rod. Its ends are the unit's seats (r_seat: the top on the rod, the lower point on the
+ * knuckle). */
+typedef struct frStrutGeom {
+  double slider_axis[3]; /* strut axis (lower to top), unit [-] */
+  double slider_d0[3];   /* rod's centre of mass from the knuckle's [m] */
+} frStrutGeom;
+FR_CORNER_TPL_FITS(frStrutGeom, FR_CORNER_GEOM_TPL_SIZE);
+static frStrutGeom *fr_strut_g(frCornerGeom *g) { return (frStrutGeom *)(void *)g->tpl; }
+static const frStrutGeom *fr_strut_gc(const frCornerGeom *g) {
+  return (const frStrutGeom *)(const void *)g->tpl;
+}
 
 frStatus fr_strut_read(frCfg root, frCornerModel *c, frError *err) {
   frCfg m;
@@ -20,11 +34,11 @@ void fr_strut_derive(frCornerModel *c, const int given[4]) {
       c->knuckle.cg[j] =
           (2 * hp[FR_HP_WHEEL_CENTRE][j] + hp[FR_HP_LCA_BALL][j] + hp[FR_HP_STRUT_LOWER][j]) / 4;
     if (!given[2])
-      c->rod.cg[j] =
+      c->body[FR_ROLE_ROD].cg[j] =
           hp[FR_HP_STRUT_TOP][j] + 0.1 / L * (hp[FR_HP_STRUT_LOWER][j] - hp[FR_HP_STRUT_TOP][j]);
     if (!given[3]) c->wheel.cg[j] = hp[FR_HP_WHEEL_CENTRE][j];
   }
-  c->seat_ratio = 1.0, c->seat_role = FR_ROLE_KNUCKLE;
+  c->seat_ratio = 1.0;
 }
 
 frStatus fr_strut_check(frCfg hpm, const frCornerModel *c, const char *name,
@@ -59,8 +73,9 @@ static void fr_strut_unit(frVehicle *v, int i, const double hp[FR_HP_COUNT][3]) 
   fb_sub3(pt, pl, sa);
   nsa = fb_norm3(sa);
   const dReal *xk = dBodyGetPosition(kn), *xr = dBodyGetPosition(rod);
+  frStrutGeom *sg = fr_strut_g(g);
   for (int k = 0; k < 3; k++)
-    g->slider_axis[k] = sa[k] / nsa, g->slider_d0[k] = xr[k] - xk[k];
+    sg->slider_axis[k] = sa[k] / nsa, sg->slider_d0[k] = xr[k] - xk[k];
   if (v->model->rigid_joints) { /* the top mount as an ideal spherical joint */
     dJointID top = dJointCreateBall(v->world, 0);
     dJointAttach(top, rod, ch);
@@ -76,15 +91,13 @@ static void fr_strut_geom(frVehicle *v, int i, const double hp[FR_HP_COUNT][3]) 
   dBodyID ch = v->body[FR_BODY_CHASSIS], kn = fr_corner_body(v, i, FR_ROLE_KNUCKLE);
   dBodyID rod = fr_corner_body(v, i, FR_ROLE_ROD);
   const double *pt = hp[FR_HP_STRUT_TOP], *pl = hp[FR_HP_STRUT_LOWER];
-  fr_body_local(rod, pt, g->r_top_rod);
-  fr_body_local(kn, pl, g->r_low_knuckle);
+  fr_body_local(rod, pt, g->r_seat[0]);
+  fr_body_local(kn, pl, g->r_seat[1]);
   fr_body_local(ch, pt, g->r_mount);
   g->seat_body[0] = fr_body_index(i, FR_ROLE_ROD),
   g->seat_body[1] = fr_body_index(i, FR_ROLE_KNUCKLE);
-  memcpy(g->r_seat[0], g->r_top_rod, sizeof g->r_seat[0]);
-  memcpy(g->r_seat[1], g->r_low_knuckle, sizeof g->r_seat[1]);
   g->kp_body = fr_body_index(i, FR_ROLE_ROD);
-  memcpy(g->r_kp, g->r_top_rod, sizeof g->r_kp);
+  memcpy(g->r_kp, g->r_seat[0], sizeof g->r_kp);
   g->mount_on = 1;
   double Rz[3][3];
   fr_frame_rows(pt, pl, (const double[3]){1, 0, 0}, Rz);
@@ -99,7 +112,7 @@ void fr_strut_build(frVehicle *v, int i, const double hp[FR_HP_COUNT][3]) {
   const frCornerModel *c = &v->model->corner[i];
   (void)fr_build_body(v, i, FR_ROLE_LCA, &c->lca);
   (void)fr_build_knuckle(v, i);
-  (void)fr_build_body(v, i, FR_ROLE_ROD, &c->rod);
+  (void)fr_build_body(v, i, FR_ROLE_ROD, &c->body[FR_ROLE_ROD]);
   fr_build_lower_arm(v, i, hp);
   fr_strut_unit(v, i, hp);
   fr_build_link_wheel(v, i, hp);
@@ -115,10 +128,11 @@ void fr_strut_joints(frJointSet *s, const frVehicle *v, int i, int ideal) {
     fr_joint_revolute(s, i, "lower arm revolute", lca, g->r_hinge_lca, ch, g->r_hinge_chassis,
                       g->hinge_axis);
   fr_joint_point(s, i, "ball joint", kn, g->r_ball_knuckle, lca, g->r_ball_lca);
-  fr_joint_slider(s, i, "strut", kn, rod, g->slider_axis, g->slider_d0);
+  const frStrutGeom *sg = fr_strut_gc(g);
+  fr_joint_slider(s, i, "strut", kn, rod, sg->slider_axis, sg->slider_d0);
   fr_joint_dist(s, i, cm->link_name, kn, g->r_link_knuckle, ch, g->r_link_chassis, g->link_length,
                 cm->steerable ? i / 2 : -1);
-  if (ideal) fr_joint_point(s, i, "top mount", rod, g->r_top_rod, ch, g->r_mount);
+  if (ideal) fr_joint_point(s, i, "top mount", rod, g->r_seat[0], ch, g->r_mount);
 }
 
 void fr_strut_forces(frVehicle *v, int i) {
@@ -128,4 +142,19 @@ void fr_strut_forces(frVehicle *v, int i) {
   fr_top_mount(v, i);
   fr_lca_bushings(v, i);
   d->out.strut_force = -fb_dot3(d->out.mount_force, e);
+}
+
+/* The rod along the strut (top mount axial, spring and damper; the chassis and the knuckle
+ * are ten and several hundred times heavier), the rod and knuckle across it on the top mount
+ * (the rod slides in the knuckle's tube); with rigid joints none (the top mount an ideal
+ * joint). */
+int fr_strut_step_elems(const frCornerModel *c, int rigid_joints, frStepElem *e) {
+  const frBushingModel *tm = &c->top_mount;
+  double m_rod = c->body[FR_ROLE_ROD].mass;
+  if (rigid_joints) return 0;
+  e[0] = (frStepElem){"strut rod on its top mount, spring and damper (along the strut)",
+                      tm->k[2] + c->spring.rate, tm->c[2] + c->damper.slope_max, m_rod};
+  e[1] = (frStepElem){"strut rod and knuckle on the top mount (across the strut)",
+                      fmax(tm->k[0], tm->k[1]), fmax(tm->c[0], tm->c[1]), m_rod + c->knuckle.mass};
+  return 2;
 }

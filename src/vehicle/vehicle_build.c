@@ -197,14 +197,14 @@ static void fr_corner_build(frVehicle *v, int i, const double off[3]) {
 }
 
 void fr_body_name_of(const frVehicleModel *m, int k, char *buf, size_t size) {
-  static const char *const part[FR_ROLE_MAX] = {"lower arm", "knuckle", "strut rod"};
   if (k == FR_BODY_CHASSIS) {
     snprintf(buf, size, "chassis");
     return;
   }
   int i = (k - 1) / FR_ROLE_MAX, r = (k - 1) % FR_ROLE_MAX;
-  const frCornerOps *o = m && i < FR_CORNER_COUNT ? m->corner[i].ops : NULL;
-  const char *name = o && r < o->nrole && o->role_names[r] ? o->role_names[r] : part[r];
+  const frCornerOps *o = m && i < FR_CORNER_COUNT ? m->corner[i].ops : fr_corner_types[0];
+  if (!o || r >= o->nrole || !o->role_names[r]) o = fr_corner_types[0];
+  const char *name = r < o->nrole && o->role_names[r] ? o->role_names[r] : "body";
   snprintf(buf, size, "%s %s", fr_corner_name(i), name);
 }
 

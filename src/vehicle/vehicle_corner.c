@@ -6,8 +6,16 @@
 
 #include "vehicle_internal.h"
 
-const frCornerOps *const fr_corner_types[] = {&fr_corner_macpherson_ops, &fr_corner_strut_rear_ops,
-                                              &fr_corner_double_wishbone_ops, NULL};
+/* The registry: each template's ops (its corner_*.c), one line each, in the order of the
+ * template key's choices. */
+#define FR_CORNER_TEMPLATES(X)                                                                     \
+  X(macpherson)                                                                                    \
+  X(strut_rear)                                                                                    \
+  X(double_wishbone)
+#define FR_CORNER_DECLARE(t) extern const frCornerOps fr_corner_##t##_ops;
+#define FR_CORNER_ENTRY(t) &fr_corner_##t##_ops,
+FR_CORNER_TEMPLATES(FR_CORNER_DECLARE)
+const frCornerOps *const fr_corner_types[] = {FR_CORNER_TEMPLATES(FR_CORNER_ENTRY) NULL};
 
 const frCornerOps *fr_corner_ops_find(const char *name) {
   for (size_t i = 0; fr_corner_types[i]; i++)
@@ -56,9 +64,9 @@ static void fr_corner_mirror(const frCornerModel *l, frCornerModel *r, int have_
   else
     for (int k = 0; k < FR_HP_COUNT; k++)
       r->hp[k][1] = -l->hp[k][1];
-  frBodyModel *b[4] = {&r->lca, &r->knuckle, &r->rod, &r->wheel};
-  for (int i = 0; i < 4; i++)
-    b[i]->cg[1] = -b[i]->cg[1];
+  for (int i = 0; i < FR_ROLE_MAX; i++)
+    r->body[i].cg[1] = -r->body[i].cg[1];
+  r->wheel.cg[1] = -r->wheel.cg[1];
   r->spin[1] = -l->spin[1];
 }
 
@@ -149,7 +157,7 @@ static frStatus fr_corner_parts(frCfg root, frCornerModel *c, double *lca_radius
     return st;
   fr_spin_axis(c->camber_deg, c->toe_deg, c->spin);
   if ((st = fr_cfg_map(root, "bodies", FR_REQUIRED, &m, err))) return st;
-  frBodyModel *b[4] = {&c->lca, &c->knuckle, &c->rod, &c->wheel};
+  frBodyModel *b[4] = {&c->body[0], &c->body[1], &c->body[2], &c->wheel};
   const char *bn[4] = {c->ops->body_keys[0], c->ops->body_keys[1], c->ops->body_keys[2], "wheel"};
   for (int i = 0; i < 4; i++) {
     if ((st = fr_body_read(m, bn[i], b[i], err))) return st;
@@ -242,7 +250,7 @@ static frStatus fr_corner_doc(frDoc *doc, const double offset[3], const char *na
   int cg_given[4] = {0, 0, 0, 0};
   for (int i = 0; i < 4; i++)
     cg_given[i] = given[i];
-  frBodyModel *lb[4] = {&l->lca, &l->knuckle, &l->rod, &l->wheel};
+  frBodyModel *lb[4] = {&l->body[0], &l->body[1], &l->body[2], &l->wheel};
   for (int i = 0; i < 4; i++)
     if (given[i])
       for (int j = 0; j < 3; j++)

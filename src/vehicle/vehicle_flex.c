@@ -82,8 +82,8 @@ static void fr_flex_ends(const frVehicle *v, double *r, double *w) {
       continue;
     }
     fr_vehicle_point(v, FR_BODY_CHASSIS, v->geo.c[i].r_mount, pb, vb);
-    fr_bushing_rel(v, pb, vb, fr_body_index(i, FR_ROLE_ROD), v->geo.c[i].r_top_rod, r + 6 * i,
-                   w + 6 * i, pr);
+    fr_bushing_rel(v, pb, vb, v->geo.c[i].seat_body[0], v->geo.c[i].r_seat[0], r + 6 * i, w + 6 * i,
+                   pr);
   }
   for (size_t a = 0; a < v->flex.nattach; a++) {
     const frBodyAttach *at = &v->model->body.attach[v->flex.slot_attach[a]];

@@ -174,10 +174,12 @@ frStatus fr_curve_check(frCfg m, const char *key, const double *curve, size_t n,
 frStatus fr_vehicle_model_plausible(const frVehicleModel *m, frError *err);
 
 /* ---- corners ---- */
-/* Hard points, common index list; a template uses a subset (names in its ops). STRUT_TOP and
- * STRUT_LOWER are the spring-damper unit's upper (chassis or rod side) and lower ends: the
- * strut's top and lower points, a coil-over's damper_upper and damper_lower; LCA_BALL is the
- * lower arm's outer ball joint; LINK_* the tie rod's or toe link's ends. */
+/* Hard points: the common ones the shared code reads, then slots for a template's own.
+ * STRUT_TOP and STRUT_LOWER are the spring-damper unit's upper (chassis or rod side) and lower
+ * ends: the strut's top and lower points, a coil-over's damper_upper and damper_lower;
+ * LCA_BALL is the lower arm's outer ball joint; LINK_* the tie rod's or toe link's ends. A
+ * template's own hard points take FR_HP_TPL0 .. FR_HP_COUNT - 1, named in its own file (keys
+ * in its ops' hp_names). */
 enum {
   FR_HP_WHEEL_CENTRE,
   FR_HP_LCA_FRONT,
@@ -188,16 +190,21 @@ enum {
   FR_HP_LINK_INNER,
   FR_HP_LINK_OUTER,
   FR_HP_ARB_LINK,
-  FR_HP_UCA_FRONT, /* upper arm pivots and outer ball joint (double wishbone) */
-  FR_HP_UCA_REAR,
-  FR_HP_UCA_OUTER,
-  FR_HP_COUNT
+  FR_HP_TPL0, /* the first of a template's own */
+  FR_HP_COUNT = FR_HP_MAX
 };
-/* Bodies of a corner, by role: a template uses the first ops->nrole of them. The third is the
- * strut rod of a strut, the upper arm of a double wishbone. */
-enum { FR_ROLE_LCA, FR_ROLE_KNUCKLE, FR_ROLE_ROD, FR_ROLE_MAX };
-#define FR_ROLE_UCA FR_ROLE_ROD
+/* Bodies of a corner, by role: a template uses the first ops->nrole of them, the lower arm
+ * and the knuckle (the wheel carrier) common, its own from FR_ROLE_TPL0 (named in its file
+ * and its ops' role_names). */
+enum { FR_ROLE_LCA, FR_ROLE_KNUCKLE, FR_ROLE_TPL0, FR_ROLE_MAX };
 #define FR_ROLE_COUNT FR_ROLE_MAX
+/* A template's private block in frCornerModel and frCornerGeom: its own struct cast onto the
+ * bytes by an accessor in its file, its size checked there against the block's by
+ * FR_CORNER_TPL_FITS. Plain data (a model copy is a struct copy). */
+#define FR_CORNER_MODEL_TPL_SIZE 64 /* [bytes] */
+#define FR_CORNER_GEOM_TPL_SIZE 256 /* [bytes] */
+#define FR_CORNER_TPL_FITS(type, size)                                                             \
+  _Static_assert(sizeof(type) <= (size), #type " fits the template block")
 typedef struct frCornerModel frCornerModel;
 typedef struct frJointSet frJointSet;
 /* The input checks a template's check op may use besides the hard points: the file's
@@ -205,6 +212,13 @@ typedef struct frJointSet frJointSet;
 typedef struct frCornerCheckIn {
   double lca_radius, link_length; /* [m] */
 } frCornerCheckIn;
+/* An explicit element of a corner that bounds the step (sim_step_stability.c): stiffness k
+ * [N/m] and damping c [N s/m] on the mass m [kg] they move, named in messages. */
+#define FR_STEP_ELEM_MAX 4
+typedef struct frStepElem {
+  const char *what;
+  double k, c, m;
+} frStepElem;
 /* A corner template: its keys and, as functions, what differs between topologies. The shared
  * code (vehicle_corner.c, vehicle_build.c, vehicle_static.c, src/kc, sim_suspension.c) calls
  * these and holds no branch on the template. */
@@ -236,11 +250,13 @@ typedef struct frCornerOps {
   /* Its force elements into the force buffer (sim_suspension.c's stage): spring, damper and
      stops between its seats, its bushings; the corner's outputs. */
   void (*forces)(frVehicle *v, int i);
+  /* Its explicit elements bounded by the step (at most FR_STEP_ELEM_MAX into e; the tire's
+     is the shared code's): the spring-damper unit on the body its upper end moves, the top
+     mount's; rigid_joints: those of the rigid-joint model. Returns their number. */
+  int (*step_elems)(const frCornerModel *c, int rigid_joints, frStepElem *e);
   int top_mount; /* 1: a top mount bushing joins the unit's upper end to the chassis (where a
                     flexible body couples, body.mounts) */
 } frCornerOps;
-extern const frCornerOps fr_corner_macpherson_ops, fr_corner_strut_rear_ops,
-    fr_corner_double_wishbone_ops;
 const frCornerOps *fr_corner_ops_find(const char *name);
 /* The registered templates, NULL-terminated (their names are the template key's choices). */
 extern const frCornerOps *const fr_corner_types[];
@@ -260,15 +276,16 @@ typedef struct frBodyModel {
 } frBodyModel;
 
 struct frCornerModel {
-  const frCornerOps *ops;     /* template */
-  int side;                   /* +1 left, -1 right */
-  double hp[FR_HP_COUNT][3];  /* hard points, vehicle frame [m] */
-  double spin[3];             /* unit spin axis, outboard [-] */
-  double camber_deg, toe_deg; /* static camber and toe [deg] */
-  frBodyModel lca, knuckle;   /* bodies: lower arm, knuckle, */
-  union {                     /*   the third role (FR_ROLE_ROD) */
-    frBodyModel rod;          /*   strut rod */
-    frBodyModel uca;          /*   upper arm */
+  const frCornerOps *ops;          /* template */
+  int side;                        /* +1 left, -1 right */
+  double hp[FR_HP_COUNT][3];       /* hard points, vehicle frame [m] */
+  double spin[3];                  /* unit spin axis, outboard [-] */
+  double camber_deg, toe_deg;      /* static camber and toe [deg] */
+  union {                          /* bodies by role (FR_ROLE_*; the template's own from */
+    frBodyModel body[FR_ROLE_MAX]; /* FR_ROLE_TPL0), the common ones also by name */
+    struct {
+      frBodyModel lca, knuckle;
+    };
   };
   frBodyModel wheel;
   frSpringModel spring;
@@ -284,15 +301,22 @@ struct frCornerModel {
   int steerable;               /* 1: the link's inner end is the steering rack (the template's
                                   default, or the file's steered key) */
   const char *link_name;       /* "tie rod" or "toe link" */
-  double uca_radius;           /* bodies.uca.radius of a double wishbone (0: not given) [m] */
-  int seat_role;               /* body role of the unit's lower end (a coil-over's coilover_on:
-                                  FR_ROLE_LCA or FR_ROLE_KNUCKLE) */
+  _Alignas(double) unsigned char tpl[FR_CORNER_MODEL_TPL_SIZE]; /* the template's own fields
+                                  (its file's struct, through its accessor) */
   frTireParams tire;
   int driven; /* 1 if drive torque acts on this wheel */
   /* "file:line:col" of spring.rate (or curve), spring.preload (or spring), spring.free_length
      and tire.vertical_stiffness, for the plausibility messages (vehicle_plausible.c) */
   char at_rate[1100], at_preload[1100], at_free[1100], at_tire_k[1100];
 };
+
+/* The corner's mass [kg]: its bodies by role, then the wheel (summed in that order). */
+static inline double fr_corner_mass(const frCornerModel *c) {
+  double m = c->body[0].mass;
+  for (int r = 1; r < FR_ROLE_MAX; r++)
+    m += c->body[r].mass;
+  return m + c->wheel.mass;
+}
 
 typedef struct frMeasPoint {
   char name[32]; /* driver_seat, rear_seat, steering_wheel, floor */
@@ -393,10 +417,10 @@ frStatus fr_vehicle_model_load_at(const char *path, const char *const *overrides
 #define FR_BODY_CHASSIS 0
 #define FR_BODY_COUNT (1 + FR_ROLE_MAX * FR_CORNER_COUNT)
 static inline int fr_body_index(int corner, int role) { return 1 + FR_ROLE_MAX * corner + role; }
-/* "chassis", or the corner and part of body k named by its template: "FL lower arm", "RR
-   strut rod" (m: the model the bodies were built from). */
+/* "chassis", or the corner and part of body k named by its template's role_names: "FL lower
+   arm" (m: the model the bodies were built from; NULL: the first registered template's). */
 void fr_body_name_of(const frVehicleModel *m, int k, char *buf, size_t size);
-void fr_body_name(int k, char *buf, size_t size); /* with the strut's names */
+void fr_body_name(int k, char *buf, size_t size); /* with the first template's names */
 
 /* The static solver's joint rows as templates give them (vehicle_static.c): each adds its
  * rows where one of the bodies a, b (FR_BODY_* index; b < 0: the world) is free, named
@@ -425,28 +449,17 @@ void fr_joint_slider(frJointSet *s, int i, const char *joint, int a, int b, cons
 typedef struct frCornerGeom {
   /* The spring-damper unit's ends (upper, lower): the body each is on (FR_BODY_* index) and
      the point in its frame; the steer axis's upper point likewise (its lower one is the
-     lower ball joint on the knuckle); whether a top mount bushing joins the rod to the
-     chassis (a strut's). */
+     lower ball joint on the knuckle); whether a top mount bushing joins the unit's upper end
+     to the chassis. */
   int seat_body[2];
   double r_seat[2][3]; /* [m] */
-  int kp_body;         /* steer axis upper point: strut top on the rod, upper ball joint */
+  int kp_body;         /* steer axis upper point's body (FR_BODY_* index) */
   double r_kp[3];      /* [m] */
-  int mount_on;        /* 1: the top mount bushing (r_top_rod, r_mount, R_mount) */
-  /* The template's own joints, one member per topology (its build fills the one it uses,
-     its joints and forces ops read it). */
-  union {
-    struct {                   /* a strut's (corner_strut.c) */
-      double r_top_rod[3];     /* strut top in the rod frame [m] */
-      double r_low_knuckle[3]; /* strut lower point in the knuckle frame [m] */
-      double slider_axis[3];   /* strut axis (lower to top), unit [-] */
-      double slider_d0[3];     /* rod's centre of mass from the knuckle's [m] */
-    };
-    struct { /* a double wishbone's upper arm (corner_double_wishbone.c): revolute about its
-                pivots (chassis, arm frame; axis), ball joint (arm, knuckle frame) [m] */
-      double r_uhinge_chassis[3], r_uhinge_uca[3], uhinge_axis[3];
-      double r_uball_uca[3], r_uball_knuckle[3];
-    };
-  };
+  int mount_on;        /* 1: a top mount bushing (r_mount, R_mount) joins the unit's upper
+                          end (seat_body[0], r_seat[0]) to the chassis */
+  /* The template's own compiled geometry (its file's struct, through its accessor): its
+     build fills it, its joints and forces ops read it. */
+  _Alignas(double) unsigned char tpl[FR_CORNER_GEOM_TPL_SIZE];
   double r_arb_lca[3];        /* anti-roll bar link point in the LCA frame [m] */
   double r_piv_lca[2][3];     /* lower-arm pivots (front, rear) in the LCA frame [m] */
   double r_wc_knuckle[3];     /* wheel centre in the knuckle frame [m] */
@@ -902,7 +915,8 @@ void fr_seat_point(const frVehicle *v, int i, int end, double p[3], double vel[3
  * into fax and e (sim_suspension.c). The lower-arm bushings where the corner has them. */
 void fr_seat_forces(frVehicle *v, int i, double *fax, double e[3]);
 void fr_lca_bushings(frVehicle *v, int i);
-/* The strut's top mount bushing between its rod and the chassis (sim_suspension.c). */
+/* The top mount bushing between the unit's upper end (seat_body[0], r_seat[0]) and the
+ * chassis at r_mount (sim_suspension.c). */
 void fr_top_mount(frVehicle *v, int i);
 void fr_vehicle_rigid_point(const frVehicle *v, int id, const double r0[3], double pos[3],
                             double vel[3], void *user);

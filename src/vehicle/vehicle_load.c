@@ -322,7 +322,7 @@ double fr_vehicle_model_mass(const frVehicleModel *m) {
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     if (!fr_corner_on(m, i)) continue;
     const frCornerModel *c = &m->corner[i];
-    s += c->lca.mass + c->knuckle.mass + c->rod.mass + c->wheel.mass;
+    s += fr_corner_mass(c);
   }
   return s;
 }

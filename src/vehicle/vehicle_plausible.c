@@ -43,7 +43,7 @@ static void fr_pl_corner(const frVehicleModel *m, int i, frPlCorner *p) {
   double side = (m->chassis.cg[1] - r[1]) / (l[1] - r[1]);
   p->share = ax * ((i & 1) ? 1.0 - side : side);
   p->ws = p->share * m->chassis.mass * FR_GRAVITY;
-  double mu = c->lca.mass + c->knuckle.mass + c->rod.mass + c->wheel.mass;
+  double mu = fr_corner_mass(c);
   p->wt = p->ws + mu * FR_GRAVITY;
   double lb = c->strut_design - c->bump.clearance, lr = c->strut_design + c->rebound.clearance;
   p->ratio = c->seat_ratio;
