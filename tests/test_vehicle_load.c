@@ -231,9 +231,63 @@ static void test_unknown_key(void **state) {
   fr_expect_error(SEDAN, ov, "chassis.mas", "mass", NULL);
 }
 
+/* Every registered corner template fills its ops table as the shared code calls it: each op
+ * present, its bodies within the role slots (the common two first), every common hard point
+ * named (the shared build, the checks and K&C read them) and its own in distinct keys, and
+ * on a bundled vehicle its explicit elements for the step bound within FR_STEP_ELEM_MAX,
+ * each with a name, a mass and finite rates. */
+static void test_corner_templates_conform(void **state) {
+  (void)state;
+  static const char *const vehicles[] = {"sedan.yaml", "sedan_dw.yaml", NULL};
+  frVehicleModel *vm[2] = {NULL, NULL};
+  frError err;
+  for (int k = 0; vehicles[k]; k++) {
+    char path[1024];
+    snprintf(path, sizeof path, "%s/vehicles/%s", FR_SOURCE_DIR, vehicles[k]);
+    assert_int_equal(fr_vehicle_model_load(path, NULL, &vm[k], &err), FR_OK);
+  }
+  size_t n = 0;
+  for (; fr_corner_types[n]; n++) {
+    const frCornerOps *o = fr_corner_types[n];
+    assert_ptr_equal(fr_corner_ops_find(o->name), o);
+    assert_true(o->read && o->derive && o->check && o->build && o->joints && o->forces &&
+                o->step_elems);
+    assert_true(o->nrole >= FR_ROLE_TPL0 && o->nrole <= FR_ROLE_MAX);
+    for (int r = 0; r < o->nrole; r++)
+      assert_true(o->role_names[r] && o->body_keys[r]);
+    assert_non_null(o->link_name);
+    assert_non_null(o->unit_key);
+    for (int h = 0; h < FR_HP_COUNT; h++) {
+      if (h < FR_HP_TPL0) assert_non_null(o->hp_names[h]);
+      for (int j = 0; j < h && o->hp_names[h]; j++)
+        assert_true(!o->hp_names[j] || strcmp(o->hp_names[j], o->hp_names[h]));
+    }
+    int used = 0;
+    for (int k = 0; k < 2; k++)
+      for (int i = 0; i < FR_CORNER_COUNT; i++) {
+        const frCornerModel *c = &vm[k]->corner[i];
+        if (c->ops != o) continue;
+        for (int rigid = 0; rigid < 2; rigid++) {
+          frStepElem e[FR_STEP_ELEM_MAX];
+          int ne = o->step_elems(c, rigid, e);
+          assert_true(ne >= 0 && ne <= FR_STEP_ELEM_MAX);
+          for (int j = 0; j < ne; j++)
+            assert_true(e[j].what && e[j].m > 0.0 && isfinite(e[j].k) && isfinite(e[j].c) &&
+                        e[j].k >= 0.0 && e[j].c >= 0.0);
+        }
+        used = 1;
+      }
+    assert_true(used); /* each template on a bundled vehicle */
+  }
+  assert_true(n >= 3);
+  fr_vehicle_model_free(vm[0]);
+  fr_vehicle_model_free(vm[1]);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_sedan),
+      cmocka_unit_test(test_corner_templates_conform),
       cmocka_unit_test(test_negative_mass),
       cmocka_unit_test(test_missing_hard_point),
       cmocka_unit_test(test_unassemblable),

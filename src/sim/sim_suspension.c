@@ -1,7 +1,7 @@
 /* Step stage "suspension forces": per corner its template's force op (corner_*.c) from the
  * elements here: spring, damper, bump and rebound stops between the seats of its
  * spring-damper unit (a strut's rod and knuckle, a coil-over's chassis and arm), the top
- * mount bushing between a strut's rod and the chassis body point, the lower-arm bushings
+ * mount bushing between the unit's upper end and the chassis body point, the lower-arm bushings
  * where a corner has them; the anti-roll bars and the constant chassis load; all into the
  * force buffer, each bushing's body-side wrench kept per attachment. */
 #include <math.h>
@@ -74,8 +74,8 @@ void fr_top_mount(frVehicle *v, int i) {
   }
   double pb[3], vb[3], u[12];
   const double *el = fr_flex_mount_motion(v, i, u);
-  if (el) { /* the undeformed mount, the elastic motion given to the bushing; the rod end
-               relative to it noted for the modal update over the step */
+  if (el) { /* the undeformed mount, the elastic motion given to the bushing; the unit's
+               upper end relative to it noted for the modal update over the step */
     double pr[3];
     fr_vehicle_point(v, FR_BODY_CHASSIS, v->geo.c[i].r_mount, pb, vb);
     fr_bushing_rel(v, pb, vb, v->geo.c[i].seat_body[0], v->geo.c[i].r_seat[0], v->flex.r0 + 6 * i,

@@ -1016,7 +1016,7 @@ void fr_static_move(frStatic *s, const double *dx, double eps);
 /* The ideal-joint linkage of corner i at the present pose: the Jacobian of the rigid-joint
  * model's joints of the corner (lower-arm revolute, ball joint, strut, tie rod or toe link,
  * spherical top mount, the wheel-centre hold of spec; ideal joints in place of bushings) in
- * the corner's bodies' pose rates (lower arm, knuckle, rod: 6 each, velocity of the centre
+ * the corner's bodies' pose rates (by role: 6 each, velocity of the centre
  * of mass then angular rate, world; zero for a body held), and each row's joint. Returns the
  * number of rows (0: out of memory). Singular where the linkage is at a lock. */
 #define FR_LINKAGE_ROWS 18
