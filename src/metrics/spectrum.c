@@ -335,3 +335,63 @@ frStatus fr_psd_weighted(const double *x, size_t n, double fs, frWeighting w, si
   free(xw);
   return st;
 }
+
+/* H1 estimate (Bendat & Piersol, Random Data, 9.2): Welch segments of x and each y[j]
+ * times the periodic Hann window, G_xx = sum |X|^2, G_xy = sum conj(X) Y, G_yy = sum |Y|^2
+ * over the segments; H1 = G_xy / G_xx (unbiased by noise on the output), coherence
+ * |G_xy|^2 / (G_xx G_yy). */
+frStatus fr_h1_welch(const double *x, const double *const *y, size_t ny, size_t n, double fs,
+                     size_t nseg, size_t step, double *f, double *hre, double *him, double *coh,
+                     frError *err) {
+  if (!(fs > 0)) return fr_error_set(err, FR_ERR_INPUT, "H1: expected fs > 0, found %g", fs);
+  if (nseg < 2 || nseg > n || step < 1 || step > nseg)
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "H1: expected 2 <= segment <= %zu samples and 1 <= step <= segment, "
+                        "found %zu and %zu",
+                        n, nseg, step);
+  /* the segments' starts spread evenly from 0 to n - nseg (the record's end covered), at
+     most step apart */
+  size_t nb = nseg / 2 + 1, nsegs = (n - nseg + step - 1) / step + 1;
+  double *buf = calloc(2 * nseg + 4 * nb + 3 * ny * nb, sizeof *buf);
+  if (!buf) return fr_error_set(err, FR_ERR_NOMEM, "H1: out of memory");
+  double *w = buf, *seg = w + nseg, *xre = seg + nseg, *xim = xre + nb, *yre = xim + nb;
+  double *yim = yre + nb, *gre = yim + nb, *gim = gre + ny * nb, *gyy = gim + ny * nb;
+  for (size_t j = 0; j < nseg; j++)
+    w[j] = 0.5 * (1 - cos(2 * FB_PI * (double)j / (double)nseg));
+  double *pxx = calloc(nb, sizeof *pxx);
+  frFftPlan *plan = NULL;
+  frStatus st = pxx ? fr_fft_plan_make(nseg, &plan, err)
+                    : fr_error_set(err, FR_ERR_NOMEM, "H1: out of memory");
+  for (size_t s = 0; s < nsegs && st == FR_OK; s++) {
+    size_t a =
+        nsegs > 1 ? (size_t)llround((double)s * (double)(n - nseg) / (double)(nsegs - 1)) : 0;
+    for (size_t j = 0; j < nseg; j++)
+      seg[j] = x[a + j] * w[j];
+    fr_fft_real_run(plan, seg, xre, xim);
+    for (size_t k = 0; k < nb; k++)
+      pxx[k] += xre[k] * xre[k] + xim[k] * xim[k];
+    for (size_t i = 0; i < ny; i++) {
+      for (size_t j = 0; j < nseg; j++)
+        seg[j] = y[i][a + j] * w[j];
+      fr_fft_real_run(plan, seg, yre, yim);
+      for (size_t k = 0; k < nb; k++) {
+        gre[i * nb + k] += xre[k] * yre[k] + xim[k] * yim[k];
+        gim[i * nb + k] += xre[k] * yim[k] - xim[k] * yre[k];
+        gyy[i * nb + k] += yre[k] * yre[k] + yim[k] * yim[k];
+      }
+    }
+  }
+  fr_fft_plan_free(plan);
+  for (size_t k = 0; k < nb && st == FR_OK; k++) {
+    f[k] = (double)k * fs / (double)nseg;
+    for (size_t i = 0; i < ny; i++) {
+      double a = gre[i * nb + k], b = gim[i * nb + k], d = pxx[k], e = gyy[i * nb + k];
+      hre[i * nb + k] = d > 0 ? a / d : 0.0;
+      him[i * nb + k] = d > 0 ? b / d : 0.0;
+      coh[i * nb + k] = d > 0 && e > 0 ? (a * a + b * b) / (d * e) : 0.0;
+    }
+  }
+  free(pxx);
+  free(buf);
+  return st;
+}

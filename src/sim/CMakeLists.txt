@@ -17,6 +17,9 @@ target_sources(flexride PRIVATE
   sim_summary.c
   sim_run.c
   sim_run_state.c
+  sim_rig.c
+  sim_rig_read.c
+  sim_rig_drive.c
   driver.c)
 target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # the modes cache on disk (frHostOps modes_load / modes_store of fr_app_host)

@@ -15,6 +15,7 @@ frStatus fr_stage_contact(frVehicle *v, const frStepArgs *a, frError *err) {
                                &o->road_height, &o->road_slope);
     else
       ops->effective_road(&c->tire, t, p[0] + v->d.road_shift, &o->road_height, &o->road_slope);
+    o->road_height += v->d.post_z[i]; /* rig: the post's plate under the tire (0 off the rig) */
   }
   v->d.next_set |= FR_NEXT_ROAD;
   return FR_OK;

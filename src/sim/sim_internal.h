@@ -61,6 +61,8 @@ typedef struct frScenario {
   void *resolved; /* json_t * of the scenario */
   void *warnings; /* json_t * array of warning strings */
   frHostOps host; /* the host's operations (fr_case_load_with; zero: none) */
+  /* the rig: section (sim_rig_read.c, the four-poster rig); NULL: a run on the road */
+  struct frRigSpec *rig;
 } frScenario;
 frStatus fr_scenario_load(const char *path, const char *const *overrides, frScenario *s,
                           frError *err);

@@ -9,6 +9,7 @@
 #include "flexride/config.h"
 #include "flexride/metrics.h"
 #include "sim_internal.h"
+#include "sim_rig.h"
 #include "vehicle_internal.h"
 
 /* Settling at rest: at most 10 min (a model that needs longer does not come to rest, and each
@@ -150,16 +151,18 @@ static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
   frStatus st;
   double kph = 40.0;
   size_t n = 0;
+  int rig = fr_cfg_has(root, "rig"); /* the four-poster rig: speed 0, duration its input's */
+  frNeed need = rig ? FR_OPTIONAL : FR_REQUIRED;
   if ((st = fr_cfg_expect_kind(root, "vehicle", "scenario", err)) ||
       (st = fr_cfg_file(root, "vehicle", FR_REQUIRED, s->vehicle_path, sizeof s->vehicle_path,
                         err)) ||
-      (st = fr_cfg_real(root, "speed", FR_REQUIRED, FR_BOUND_RANGE(0.1, 300), &kph, err)) ||
-      (st = fr_cfg_real(root, "duration", FR_REQUIRED, FR_BOUND_RANGE(0.01, 3600), &s->duration,
-                        err)) ||
+      (st = fr_rig_read(root, s, err)) ||
+      (st = fr_cfg_real(root, "speed", need, FR_BOUND_RANGE(0.1, 300), &kph, err)) ||
+      (st = fr_cfg_real(root, "duration", need, FR_BOUND_RANGE(0.01, 3600), &s->duration, err)) ||
       (st = fr_cfg_real(root, "x_start", FR_OPTIONAL, FR_BOUND_ANY, &s->x_start, err)) ||
       (st = fr_cfg_real(root, "damper_scale", FR_OPTIONAL, FR_BOUND_NONNEG, &s->damper_scale, err)))
     return st;
-  s->speed = kph / 3.6;
+  s->speed = rig ? 0.0 : kph / 3.6;
   if ((st = fr_cfg_seq(root, "road", FR_REQUIRED, &seq, &n, err))) return st;
   if (n == 0)
     return fr_cfg_error(root, "road", err,
@@ -176,7 +179,8 @@ static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
       ((st = fr_cfg_real(m, "kp", FR_OPTIONAL, FR_BOUND_NONNEG, &s->kp, err)) ||
        (st = fr_cfg_real(m, "ki", FR_OPTIONAL, FR_BOUND_NONNEG, &s->ki, err))))
     return st;
-  return fr_scenario_output(root, s, err);
+  if ((st = fr_scenario_output(root, s, err))) return st;
+  return fr_rig_finish(root, s, err);
 }
 
 /* Obstacles the front axle reaches during the run-in or not before the record ends (each
@@ -227,6 +231,8 @@ frStatus fr_scenario_load(const char *path, const char *const *overrides, frScen
 
 void fr_scenario_free(frScenario *s) {
   fr_road_specs_free(s->feat, s->nfeat);
+  fr_rig_free(s->rig);
+  s->rig = NULL;
   if (s->resolved) json_decref(s->resolved);
   if (s->warnings) json_decref(s->warnings);
   s->resolved = s->warnings = NULL;

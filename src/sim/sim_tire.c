@@ -16,6 +16,7 @@ static void fr_tire_corner(frVehicle *v, int i, double h) {
   memcpy(in.wc, v->d.wheel[i].wc, sizeof in.wc);
   memcpy(in.vwc, v->d.wheel[i].vwc, sizeof in.vwc);
   in.vwc[0] += v->d.ground_speed; /* velocity over the ground */
+  in.vwc[2] -= v->d.post_vz[i];   /* rig: over the post's plate (0 off the rig) */
   memcpy(in.spin, v->d.wheel[i].spin, sizeof in.spin);
   const double *wk = v->d.body[kn].avel;
   /* the wheel turns with the knuckle except about its bearing, where its own (absolute)

@@ -661,6 +661,11 @@ typedef struct frVehicleData {
   double clock;                  /* the clock where the last timed stage list ended [s] */
   int clock_chained;             /* 1: the next timed stage list starts at clock (the host
                                     read it last, ending its own timer) */
+  /* four-poster rig (sim_rig.c): each tire's plate, set by the rig before each step; zero
+     (a plain road) otherwise: added to the effective road height (contact stage), its rate
+     taken from the tire's deflection rate (tire stage) */
+  double post_z[FR_CORNER_COUNT];  /* plate height over the road [m] */
+  double post_vz[FR_CORNER_COUNT]; /* its rate [m/s] */
 } frVehicleData;
 
 /* The flexible chassis (vehicle_flex.c): the modal body coupled at the four top mounts and

@@ -15,6 +15,7 @@ add_executable(flexride_cli
   cmd_beam.c
   cmd_beam_out.c
   cmd_run.c
+  cmd_rig.c
   cmd_compare.c
   cmd_compare_out.c
 )

@@ -109,6 +109,7 @@ extern const frCommand fr_cmd_modes;
 extern const frCommand fr_cmd_frf;
 extern const frCommand fr_cmd_beam;
 extern const frCommand fr_cmd_run;
+extern const frCommand fr_cmd_rig;
 extern const frCommand fr_cmd_compare;
 extern const frCommand fr_cmd_kc;
 extern const frCommand fr_cmd_sweep;

@@ -165,6 +165,15 @@ size_t fr_psd_segment(size_t n, double fs, double segment_s);
 frStatus fr_psd_weighted(const double *x, size_t n, double fs, frWeighting w, size_t nseg,
                          double *f, double *psd, frError *err);
 
+/* H1 estimate of the frequency response from x[n] to each of ny outputs y[j][n] at fs [Hz]
+ * (spectrum.c): Welch segments of nseg samples, their starts spread evenly from 0 to n - nseg
+ * at most step apart (overlap at least 1 - step / nseg, the record's end covered), periodic
+ * Hann windows; H = G_xy / G_xx into hre, him and the coherence |G_xy|^2 / (G_xx
+ * G_yy) into coh [j * nb + k], at f[k] = k fs / nseg, nb = nseg / 2 + 1 (0 where G_xx = 0). */
+frStatus fr_h1_welch(const double *x, const double *const *y, size_t ny, size_t n, double fs,
+                     size_t nseg, size_t step, double *f, double *hre, double *him, double *coh,
+                     frError *err);
+
 #ifdef __cplusplus
 }
 #endif

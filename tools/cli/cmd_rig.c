@@ -1,0 +1,126 @@
+/* flexride rig: the four-poster rig of a scenario with a rig: section: the vehicle at rest on
+ * four posts driven by the rig's input from its static equilibrium; writes what flexride run
+ * writes and transmissibility.csv (H1 from each post to each measurement point). */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "flexride/output.h"
+#include "flexride/rig.h"
+#include "flexride/run.h"
+
+#define FR_RIG_MAX_SET 64
+
+static const char fr_rig_help[] =
+    "SCENARIO.yaml [--out DIR] [--set KEY=VALUE]... [--quiet]\n\n"
+    "The four-poster rig: the scenario's vehicle at rest (no speed, no drive torque) with each\n"
+    "tire on a plate whose height the rig: section prescribes, from the static equilibrium\n"
+    "(the tires at rest: their slip states hold the contact patch on the plate as a carcass\n"
+    "spring and damper). The record is a run's (channels.csv: <corner>_road_height is the\n"
+    "post's displacement; spectra.csv, summary.json, plots) and transmissibility.csv: the H1\n"
+    "estimate (Welch, Hann windows, rig.transmissibility.segment s, default 4, overlap 0.5)\n"
+    "from each post's vertical acceleration to each measurement point's, per post and point:\n"
+    "|H| [-] (the displacement transmissibility), phase [deg] and coherence [-], over the\n"
+    "input's band.\n\n"
+    "rig: keys: one input of\n"
+    "  sweep:  {amplitude (m), f0, f1 (Hz), rate (octaves/min for spacing log, Hz/s for\n"
+    "           linear) or duration (s), spacing (log)}\n"
+    "  dwell:  {amplitude (m), frequency (Hz), cycles or duration (s), ramp (cycles, 2)}\n"
+    "  random: {rms (m) | class (ISO 8608 A-H) with speed (km/h), f0 (0.5), f1 (30 Hz),\n"
+    "           duration (s), seed (1)}\n"
+    "  file:   a CSV drive file, columns time, fl, fr, rl, rr (m), uniform time from 0\n"
+    "and phasing (heave, roll, pitch, warp; not for a file). Every input frequency must lie\n"
+    "below output.rate / 2. The scenario has no speed, duration, x_start or driver; its road\n"
+    "is flat.\n\n"
+    "Options:\n"
+    "  --out DIR        output folder (default out/<scenario name>/ in the working folder)\n"
+    "  --set KEY=VALUE  override a scenario key, repeatable (rig.sweep.rate=6)\n"
+    "  --quiet, -q      no progress bar\n\n"
+    "Exit codes: 0 ok; 1 the run failed (what it wrote is kept); 2 bad input or usage\n"
+    "(file:line:col: key: expected ..., found ...; nothing written).\n";
+
+static void fr_rig_progress(double f, void *user) { fr_progress_update(user, f); }
+
+/* Load, run and write into dir. */
+static frStatus fr_rig_case(const char *scenario, const char *const *sets, const char *dir,
+                            frProgress *prog, frError *err) {
+  frCase *c = NULL;
+  frRun *r = NULL;
+  frRunResults *res = NULL;
+  frStatus st = fr_app_case_load(scenario, sets, &c, err);
+  if (st == FR_OK && !fr_case_rig(c))
+    st = fr_error_set(err, FR_ERR_INPUT,
+                      "%s: rig: expected a rig: section (the posts' input), found none (flexride "
+                      "run runs a scenario on the road)",
+                      scenario);
+  if (st == FR_OK) st = fr_run_make(c, NULL, &r, err);
+  if (st == FR_OK) st = fr_run_stream_channels(r, dir, err);
+  if (st == FR_OK) {
+    frError run_err;
+    fr_error_clear(&run_err);
+    frStatus rs = fr_rig_go(r, fr_rig_progress, prog, &run_err);
+    if (rs == FR_OK) st = fr_rig_write(r, dir, err); /* from the record, before the results */
+    if (st == FR_OK) st = fr_run_results(r, &res, err);
+    if (st == FR_OK) st = fr_run_results_write(c, res, dir, err);
+    if (rs != FR_OK) {
+      if (st != FR_OK) fr_cli_error_also(&run_err, err);
+      st = rs, *err = run_err;
+    }
+  }
+  fr_run_results_free(res);
+  fr_run_free(r);
+  fr_case_free(c);
+  return st;
+}
+
+static const char *const fr_rig_outputs[] = {
+    "channels.csv",           "spectra.csv",         "summary.json", "transmissibility.csv",
+    "seat_accelerations.png", "knuckle_spectra.png", NULL};
+
+static int fr_rig_main(int argc, char **argv, const frCli *cli) {
+  const char *scenario = NULL, *out = NULL, *sets[FR_RIG_MAX_SET + 1];
+  int nset = 0;
+  for (int i = 1; i < argc; i++) {
+    if (!strcmp(argv[i], "--quiet") || !strcmp(argv[i], "-q")) continue;
+    if (!strcmp(argv[i], "--out") || !strcmp(argv[i], "--set")) {
+      if (i + 1 >= argc) return fr_cli_usage("rig", "%s: expected a value", argv[i]);
+      if (argv[i][2] == 'o')
+        out = argv[++i];
+      else if (nset < FR_RIG_MAX_SET)
+        sets[nset++] = argv[++i];
+      else
+        return fr_cli_usage("rig", "--set: at most %d overrides", FR_RIG_MAX_SET);
+    } else if (argv[i][0] == '-') {
+      return fr_cli_usage("rig", "unknown option '%s'", argv[i]);
+    } else if (!scenario) {
+      scenario = argv[i];
+    } else {
+      return fr_cli_usage("rig", "unexpected argument '%s'", argv[i]);
+    }
+  }
+  if (!scenario) return fr_cli_usage("rig", "expected a scenario file");
+  char outbuf[1024];
+  if (!out && !(out = fr_cli_default_out("rig", scenario, "", outbuf, sizeof outbuf))) return 2;
+  sets[nset] = NULL;
+  frError err;
+  fr_error_clear(&err);
+  frOutStage stage;
+  if (fr_cli_stage_begin(&stage, out, &err) != FR_OK) return fr_cli_fail(&err);
+  frProgress prog;
+  fr_progress_start(&prog, cli, "rig");
+  frStatus st = fr_rig_case(scenario, sets, stage.stage, &prog, &err);
+  fr_progress_end(&prog);
+  if (fr_status_exit_code(st) == 2) {
+    fr_cli_stage_abort(&stage);
+  } else {
+    frError perr;
+    fr_error_clear(&perr);
+    frStatus ps = fr_cli_stage_publish(&stage, fr_rig_outputs, &perr);
+    if (st == FR_OK && ps != FR_OK) st = ps, err = perr;
+  }
+  if (st != FR_OK) return fr_cli_fail(&err);
+  return 0;
+}
+
+const frCommand fr_cmd_rig = {"rig", "four-poster rig: the vehicle at rest on driven posts",
+                              fr_rig_help, fr_rig_main};
