@@ -8,7 +8,7 @@ road:
 rig:
   phasing: heave
   sweep: {amplitude: 0.001, f0: 0.5, f1: 30.0, rate: 18, spacing: log}   # m, Hz, oct/min
-  transmissibility: {segment: 4.0, overlap: 0.5}                          # s, -
+  transmissibility: {segment: 8.0, overlap: 0.75}                        # s, -
 solver:
   dt: 0.00025                    # s
 output:

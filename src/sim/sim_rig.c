@@ -51,9 +51,9 @@ static void fr_rig_band(const frRigSpec *rig, double fs, double *lo, double *hi)
 typedef struct frRigH1 {
   size_t n, nb, np, nseg, step; /* samples, bins, points, segment, step */
   double fs;
-  double *x;         /* a post's acceleration (n) */
-  const double **y;  /* the points' vertical accelerations (np) */
-  double *ybuf;      /* their samples (np x n) */
+  double *x;                 /* a post's acceleration (n) */
+  const double **y;          /* the points' vertical accelerations (np) */
+  double *ybuf;              /* their samples (np x n) */
   double *f, *re, *im, *coh; /* per post: (nb), (np x nb) each */
 } frRigH1;
 
@@ -98,8 +98,8 @@ static frStatus fr_rig_h1_inputs(const frRun *r, frRigH1 *h, frError *err) {
       fr_rig_post(&rig->drive, c, t - 1.0 / h->fs, &z, &v0);
       h->x[k] = (v1 - v0) * h->fs;
     }
-    frStatus st = fr_h1_welch(h->x, h->y, h->np, h->n, h->fs, h->nseg, h->step, h->f,
-                              h->re + off, h->im + off, h->coh + off, err);
+    frStatus st = fr_h1_welch(h->x, h->y, h->np, h->n, h->fs, h->nseg, h->step, h->f, h->re + off,
+                              h->im + off, h->coh + off, err);
     if (st != FR_OK) return st;
   }
   return FR_OK;

@@ -20,32 +20,32 @@ typedef enum frRigInput {
  * (n - 1) dt; between samples cubic Hermite, before 0 and after the end at rest (z = 0 and
  * the last sample). */
 typedef struct frRigDrive {
-  size_t n;                       /* samples */
-  double dt;                      /* [s] */
-  double *z[FR_RIG_POSTS];        /* displacement [m] (n each) */
-  double *vz[FR_RIG_POSTS];       /* rate [m/s] (n each) */
+  size_t n;                 /* samples */
+  double dt;                /* [s] */
+  double *z[FR_RIG_POSTS];  /* displacement [m] (n each) */
+  double *vz[FR_RIG_POSTS]; /* rate [m/s] (n each) */
 } frRigDrive;
 
 typedef struct frRigSpec {
   frRigInput input;
-  int phasing;           /* FR_RIG_HEAVE ... (not for a drive file) */
-  double amplitude;      /* sweep, dwell: displacement amplitude [m] */
-  double f0, f1;         /* sweep: start and end; random: the band [Hz] */
-  double freq;           /* dwell [Hz] */
-  int log;               /* sweep: 1 log (octaves per minute), 0 linear */
-  double ramp;           /* dwell: raised-cosine ramp-in [cycles] */
-  double rms;            /* random white: displacement rms [m] */
-  int iso_class;         /* random: -1 white, else ISO 8608 class A = 0 ... H = 7 */
-  double iso_speed;      /* random ISO: the virtual speed [m/s] */
-  long seed;             /* random: the phases' seed */
-  double duration;       /* the input's duration [s] */
-  double lead, tail;     /* a sweep's rest before and after it in the record (half an H1
-                            segment each, so that the window's centre passes its ends) [s] */
-  char file[1024];       /* drive file */
+  int phasing;             /* FR_RIG_HEAVE ... (not for a drive file) */
+  double amplitude;        /* sweep, dwell: displacement amplitude [m] */
+  double f0, f1;           /* sweep: start and end; random: the band [Hz] */
+  double freq;             /* dwell [Hz] */
+  int log;                 /* sweep: 1 log (octaves per minute), 0 linear */
+  double ramp;             /* dwell: raised-cosine ramp-in [cycles] */
+  double rms;              /* random white: displacement rms [m] */
+  int iso_class;           /* random: -1 white, else ISO 8608 class A = 0 ... H = 7 */
+  double iso_speed;        /* random ISO: the virtual speed [m/s] */
+  long seed;               /* random: the phases' seed */
+  double duration;         /* the input's duration [s] */
+  double lead, tail;       /* a sweep's rest before and after it in the record (half an H1
+                              segment each, so that the window's centre passes its ends) [s] */
+  char file[1024];         /* drive file */
   double segment, overlap; /* H1: Welch segment [s] and overlap [-] */
-  frRigDrive drive;      /* built by fr_rig_finish (a drive file's by fr_rig_read) */
-  frCfg rig_map, in_map; /* the section and its input's mapping, for messages while the
-                            scenario is read (not valid afterwards) */
+  frRigDrive drive;        /* built by fr_rig_finish (a drive file's by fr_rig_read) */
+  frCfg rig_map, in_map;   /* the section and its input's mapping, for messages while the
+                              scenario is read (not valid afterwards) */
 } frRigSpec;
 
 /* The scenario's rig: section into s->rig (NULL where it has none); sets s->speed 0, the
@@ -62,6 +62,5 @@ frStatus fr_rig_drive_make(frRigSpec *r, double rate, frError *err);
 frStatus fr_rig_drive_file(frRigSpec *r, const char *at, frError *err);
 /* Post c's displacement and rate at time t [s]. */
 void fr_rig_post(const frRigDrive *d, int c, double t, double *z, double *vz);
-
 
 #endif

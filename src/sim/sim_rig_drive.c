@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "flexbody/fb_math.h"
-#include "flexride/output.h"
+#include "io_internal.h"
 #include "sim_rig.h"
 
 #define FR_ISO_N0 0.1 /* ISO 8608 reference spatial frequency [cycles/m] */
@@ -91,7 +91,8 @@ static void fr_rig_random_fill(const frRigSpec *r, double *z, double *vz, size_t
 frStatus fr_rig_drive_make(frRigSpec *r, double rate, frError *err) {
   if (r->input == FR_RIG_FILE) return FR_OK; /* read with the file */
   double dt = 1.0 / rate;
-  size_t n = (size_t)llround((r->lead + r->duration) * rate) + 1, k0 = (size_t)llround(r->lead * rate);
+  size_t n = (size_t)llround((r->lead + r->duration) * rate) + 1,
+         k0 = (size_t)llround(r->lead * rate);
   frRigDrive *d = &r->drive;
   frStatus st = fr_rig_drive_alloc(d, n, dt, err);
   if (st != FR_OK) return st;
@@ -177,13 +178,16 @@ static frStatus fr_rig_file_time(const frTable *t, const char *path, double *dt,
     return fr_error_set(err, FR_ERR_INPUT, "%s:%zu:1: time: expected at least two rows, found %zu",
                         path, t->header_line, t->nrow);
   if (fabs(t->data[0]) > 1e-9)
-    return fr_error_set(err, FR_ERR_INPUT, "%s:%zu:1: time: expected the first row at 0 s, "
-                        "found %.9g s", path, ln0, t->data[0]);
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "%s:%zu:1: time: expected the first row at 0 s, "
+                        "found %.9g s",
+                        path, ln0, t->data[0]);
   *dt = t->data[t->ncol] - t->data[0];
   if (!(*dt > 0))
-    return fr_error_set(err, FR_ERR_INPUT, "%s:%zu:1: time: expected increasing time, found "
-                        "%.9g s after %.9g s", path, t->line ? t->line[1] : 0,
-                        t->data[t->ncol], t->data[0]);
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "%s:%zu:1: time: expected increasing time, found "
+                        "%.9g s after %.9g s",
+                        path, t->line ? t->line[1] : 0, t->data[t->ncol], t->data[0]);
   for (size_t k = 1; k < t->nrow; k++) {
     double step = t->data[k * t->ncol] - t->data[(k - 1) * t->ncol];
     if (fabs(step - *dt) > 1e-6 * *dt)
@@ -199,12 +203,14 @@ frStatus fr_rig_drive_file(frRigSpec *r, const char *at, frError *err) {
   frTable t;
   memset(&t, 0, sizeof t);
   double dt = 0.0;
-  frStatus st = fr_csv_load(r->file, &t, err);
+  frStatus st = fr_csv_load_host(r->file, &t, NULL, err);
   if (st == FR_OK) st = fr_rig_file_header(&t, r->file, err);
   if (st == FR_OK) st = fr_rig_file_time(&t, r->file, &dt, err);
   if (st == FR_OK && (double)(t.nrow - 1) * dt > 3600.0)
-    st = fr_error_set(err, FR_ERR_INPUT, "%s: rig.file: expected a drive of at most 3600 s, "
-                      "found %g s", at, (double)(t.nrow - 1) * dt);
+    st = fr_error_set(err, FR_ERR_INPUT,
+                      "%s: rig.file: expected a drive of at most 3600 s, "
+                      "found %g s",
+                      at, (double)(t.nrow - 1) * dt);
   if (st == FR_OK) st = fr_rig_drive_alloc(&r->drive, t.nrow, dt, err);
   /* the rates by central differences (one-sided at the ends) */
   for (int c = 0; st == FR_OK && c < FR_RIG_POSTS; c++)

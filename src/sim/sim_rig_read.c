@@ -26,8 +26,7 @@ static frStatus fr_rig_sweep(frCfg m, frRigSpec *r, frError *err) {
                         r->f0, r->f1);
   int has_rate = fr_cfg_has(m, "rate"), has_dur = fr_cfg_has(m, "duration");
   if (has_rate == has_dur)
-    return fr_cfg_error(m, NULL, err,
-                        "expected one of rate (%s) and duration [s], found %s",
+    return fr_cfg_error(m, NULL, err, "expected one of rate (%s) and duration [s], found %s",
                         r->log ? "octaves per minute" : "Hz per second",
                         has_rate ? "both" : "neither");
   if (has_dur)
@@ -99,7 +98,7 @@ static frStatus fr_rig_random(frCfg m, frRigSpec *r, frError *err) {
 /* rig.transmissibility: {segment [s], overlap [-]} of the Welch H1 estimate. */
 static frStatus fr_rig_h1_read(frCfg rig, frRigSpec *r, frError *err) {
   frCfg m;
-  r->segment = 4.0, r->overlap = 0.5;
+  r->segment = 8.0, r->overlap = 0.75;
   frStatus st = fr_cfg_map(rig, "transmissibility", FR_OPTIONAL, &m, err);
   if (st != FR_OK || fr_cfg_is_null(m)) return st;
   if ((st = fr_cfg_real(m, "segment", FR_OPTIONAL, FR_BOUND_POS, &r->segment, err)) ||
@@ -146,8 +145,10 @@ static frStatus fr_rig_keys(frCfg root, frError *err) {
       "the rig runs without a driver (no drive torque)", "the vehicle stands at rest on the posts"};
   for (int i = 0; i < 4; i++)
     if (fr_cfg_has(root, keys[i]))
-      return fr_cfg_error(root, keys[i], err, "expected no %s in a scenario with a rig: section "
-                          "(%s), found one", keys[i], why[i]);
+      return fr_cfg_error(root, keys[i], err,
+                          "expected no %s in a scenario with a rig: section "
+                          "(%s), found one",
+                          keys[i], why[i]);
   return FR_OK;
 }
 
@@ -156,7 +157,8 @@ frStatus fr_rig_read(frCfg root, frScenario *s, frError *err) {
   s->rig = NULL;
   frStatus st = fr_cfg_map(root, "rig", FR_OPTIONAL, &m, err);
   if (st != FR_OK || !fr_cfg_has(root, "rig")) return st;
-  if (fr_cfg_is_null(m)) return fr_cfg_error(root, "rig", err, "expected the rig's input, found none");
+  if (fr_cfg_is_null(m))
+    return fr_cfg_error(root, "rig", err, "expected the rig's input, found none");
   if ((st = fr_rig_keys(root, err))) return st;
   frRigSpec *r = calloc(1, sizeof *r);
   if (!r) return fr_error_set(err, FR_ERR_NOMEM, "rig: out of memory");
@@ -196,8 +198,8 @@ frStatus fr_rig_finish(frCfg root, frScenario *s, frError *err) {
   }
   if (!(r->segment <= s->duration))
     return fr_cfg_error(r->rig_map, "transmissibility", err,
-                        "expected a segment of at most the record's %g s, found %g s",
-                        s->duration, r->segment);
+                        "expected a segment of at most the record's %g s, found %g s", s->duration,
+                        r->segment);
   return fr_rig_drive_make(r, s->rate, err);
 }
 

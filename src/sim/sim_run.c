@@ -157,10 +157,12 @@ static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *
   free(scn), free(veh);
   if (st == FR_OK && (!c->model->axle_on[0] || !c->model->axle_on[1]))
     st = fr_error_set(err, FR_ERR_INPUT,
-                      "%s: expected a vehicle with a front and a rear axle for a run, found "
+                      "%s: expected a vehicle with a front and a rear axle for %s, found "
                       "the %s axle only (a vehicle of one axle serves flexride kc)",
-                      c->s.vehicle_path, c->model->axle_on[0] ? "front" : "rear");
-  if (st == FR_OK) st = fr_case_driven(c->model, err);
+                      c->s.vehicle_path,
+                      c->s.rig ? "the rig (four tires, one on each post)" : "a run",
+                      c->model->axle_on[0] ? "front" : "rear");
+  if (st == FR_OK && !c->s.rig) st = fr_case_driven(c->model, err); /* the rig has no driver */
   if (st == FR_OK) st = fr_vehicle_model_plausible(c->model, err);
   if (st == FR_OK) st = c->check_only ? fr_case_body_check(c, err) : fr_case_body(c, err);
   if (st != FR_OK || c->check_only) return st;
@@ -516,6 +518,11 @@ frStatus fr_run_step(frRun *r, frError *err) {
 }
 
 frStatus fr_run_go(frRun *r, frRunProgress progress, void *user, frError *err) {
+  if (r->c->s.rig) /* the posts move only under fr_rig_go */
+    return fr_error_set(err, FR_ERR_INPUT,
+                        "%s: rig: a scenario with a rig: section runs with flexride rig "
+                        "(fr_rig_go), not flexride run",
+                        r->c->s.path);
   frStatus st = r->phase == FR_RUN_BUILT ? fr_run_settle(r, err) : FR_OK;
   while (st == FR_OK && r->phase != FR_RUN_DONE) {
     st = fr_run_step(r, err);

@@ -73,9 +73,13 @@ static frStatus fr_rig_case(const char *scenario, const char *const *sets, const
   return st;
 }
 
-static const char *const fr_rig_outputs[] = {
-    "channels.csv",           "spectra.csv",         "summary.json", "transmissibility.csv",
-    "seat_accelerations.png", "knuckle_spectra.png", NULL};
+static const char *const fr_rig_outputs[] = {"channels.csv",
+                                             "spectra.csv",
+                                             "summary.json",
+                                             "transmissibility.csv",
+                                             "seat_accelerations.png",
+                                             "knuckle_spectra.png",
+                                             NULL};
 
 static int fr_rig_main(int argc, char **argv, const frCli *cli) {
   const char *scenario = NULL, *out = NULL, *sets[FR_RIG_MAX_SET + 1];
