@@ -152,6 +152,11 @@ add_test(NAME cli_signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.s
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME cli_kc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_kc.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# flexride rig, the four-poster rig: a heave dwell's seat transmissibility against a sweep's
+# H1, the quasi-static 0.5 Hz, a drive file and a random input, bad input refused with exit 2
+# at file:line:col and nothing written (cli_rig.sh).
+add_test(NAME cli_rig COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_rig.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # the double-wishbone sedan: a run with finite outputs and its ride heights at design, every
 # K&C test (cli_dw.sh); hard points where the arms cannot close refused at file:line:col
 # (exit 2, no output)

@@ -125,7 +125,8 @@ static void test_random_white_iso(void **state) {
   assert_int_equal(fr_rig_drive_make(r, 200.0, NULL), FR_OK);
   double var = 256e-6 * 0.01 * r->iso_speed * (1 / 0.5 - 1 / 30.0);
   double rel = rig_rms(&r->drive, 0) / sqrt(var) - 1;
-  if (fabs(rel) > 0.05) fail_msg("ISO class C: rms %g against %g", rig_rms(&r->drive, 0), sqrt(var));
+  if (fabs(rel) > 0.05)
+    fail_msg("ISO class C: rms %g against %g", rig_rms(&r->drive, 0), sqrt(var));
   fr_rig_free(r);
 }
 

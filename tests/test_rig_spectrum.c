@@ -87,8 +87,8 @@ static void test_h1_filter(void **state) {
     assert_true(h->coh[NB + k] > 0.99);
   }
   if (worst_mag > 0.015 || worst_ph > 1.5 || min_coh < 0.99)
-    fail_msg("resonator: |H| within %.3g %%, phase within %.3g deg, coherence >= %.4g", 100 * worst_mag,
-             worst_ph, min_coh);
+    fail_msg("resonator: |H| within %.3g %%, phase within %.3g deg, coherence >= %.4g",
+             100 * worst_mag, worst_ph, min_coh);
   free(h), free(x), free(y);
 }
 
@@ -128,8 +128,8 @@ static void test_h1_covers_end(void **state) {
   const double *ys[1] = {y};
   H1 *h = malloc(sizeof *h);
   frError err;
-  assert_int_equal(fr_h1_welch(x, ys, 1, n, 100.0, NSEG, NSEG / 2, h->f, h->re, h->im, h->coh, &err),
-                   FR_OK);
+  assert_int_equal(
+      fr_h1_welch(x, ys, 1, n, 100.0, NSEG, NSEG / 2, h->f, h->re, h->im, h->coh, &err), FR_OK);
   for (size_t k = 1; k < NB; k++) {
     assert_true(fabs(h->re[k] + 3.0) < 1e-9 && fabs(h->im[k]) < 1e-9);
     assert_true(h->coh[k] > 1.0 - 1e-9);
