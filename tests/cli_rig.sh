@@ -9,7 +9,9 @@
 #   random input runs;
 # - bad input refused with exit 2 at file:line:col, nothing written: a vehicle of one axle,
 #   a sweep above the output's Nyquist rate, a drive file with the wrong posts, a missing
-#   post, non-uniform time, a road that is not flat, a speed; flexride run of a rig scenario.
+#   post, non-uniform time, a road that is not flat, a speed, a sweep with both a rate and a
+#   duration, two inputs, an H1 segment longer than the record; flexride run of a rig
+#   scenario.
 # usage: cli_rig.sh SOURCE_DIR BINARY_DIR
 set -u
 src=$1 bin=$2
@@ -138,4 +140,13 @@ refused speed "speed: expected no speed in a scenario with a rig: section" \
   "$fr" rig scenarios/four_poster_sweep.yaml --set speed=40
 refused run "four_poster_sweep.yaml: rig: a scenario with a rig: section runs with flexride rig" \
   "$fr" run scenarios/four_poster_sweep.yaml
+scn both sedan.yaml "sweep: {amplitude: 0.001, f0: 0.5, f1: 8, rate: 18, duration: 10}"
+refused both "both.yaml:5:[0-9]+: rig.sweep: expected one of rate \(octaves per minute\) and duration \[s\], found both" \
+  "$fr" rig "$tmp/both.yaml"
+scn two sedan.yaml "sweep: {amplitude: 0.001, f0: 0.5, f1: 8, rate: 18}" "dwell: {amplitude: 0.001, frequency: 2, cycles: 4}"
+refused two "two.yaml:4:1: rig: expected one input \(sweep, dwell, random or file\), found 2" \
+  "$fr" rig "$tmp/two.yaml"
+scn seg sedan.yaml "dwell: {amplitude: 0.001, frequency: 2, cycles: 4}"
+refused seg "seg.yaml:4:1: rig.transmissibility: expected an H1 segment \(rig.transmissibility.segment, default 8 s\) of at most the record's 2 s, found 8 s" \
+  "$fr" rig "$tmp/seg.yaml"
 echo "cli_rig: ok"

@@ -198,8 +198,9 @@ frStatus fr_rig_finish(frCfg root, frScenario *s, frError *err) {
   }
   if (!(r->segment <= s->duration))
     return fr_cfg_error(r->rig_map, "transmissibility", err,
-                        "expected a segment of at most the record's %g s, found %g s", s->duration,
-                        r->segment);
+                        "expected an H1 segment (rig.transmissibility.segment, default 8 s) of "
+                        "at most the record's %g s, found %g s",
+                        s->duration, r->segment);
   return fr_rig_drive_make(r, s->rate, err);
 }
 
