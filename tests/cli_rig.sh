@@ -2,7 +2,8 @@
 # CLI checks of flexride rig (the four-poster rig) on the bundled sedan:
 # - physics: a 1 mm heave dwell at 2 Hz (between body bounce, 1.41 Hz, and wheel hop): the
 #   seats' steady-state vertical acceleration amplitude over the posts' (a sine fitted over
-#   whole cycles) against the H1 estimate of a 0.5-8 Hz sweep at 2 Hz, within 3 % and 3 deg;
+#   whole cycles) against the H1 estimate of a 0.5-8 Hz sweep (18 octaves per minute, 8 s
+#   segments) at 2 Hz, within 3 % and 3 deg;
 #   a 0.5 Hz dwell: quasi-static, the transmissibility within 3 % of the single-mode value
 #   1 / (1 - (0.5 / 1.41)^2) = 1.14 and in phase (within 5 deg); no drive torque;
 # - a drive file moves its posts alone (the effective road under the tire is the post), a
@@ -52,7 +53,8 @@ h1() {
 near() { awk -v a="$1" -v b="$2" -v tol="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= tol) }'; }
 
 # ---- physics ----
-"$fr" rig scenarios/four_poster_sweep.yaml --set rig.sweep.f1=8 --set output.plots=false \
+"$fr" rig scenarios/four_poster_sweep.yaml --set rig.sweep.f1=8 --set rig.sweep.rate=18 \
+  --set rig.transmissibility.segment=8 --set output.plots=false \
   --out "$tmp/sweep" -q 2> "$tmp/sweep.txt" || fail "sweep: $(cat "$tmp/sweep.txt")"
 for f in channels.csv summary.json transmissibility.csv; do
   [ -s "$tmp/sweep/$f" ] || fail "sweep: no $f"
