@@ -17,7 +17,8 @@ static const char fr_rig_help[] =
     "tire on a plate whose height the rig: section prescribes, from the static equilibrium\n"
     "(the tires at rest: their slip states hold the contact patch on the plate as a carcass\n"
     "spring and damper). The record is a run's (channels.csv: <corner>_road_height is the\n"
-    "post's displacement; spectra.csv, summary.json, plots) and transmissibility.csv: the H1\n"
+    "post's displacement; spectra.csv, summary.json, plots) and transmissibility.csv (and\n"
+    "transmissibility.png, from the FL post): the H1\n"
     "estimate G_xy / G_xx (Welch, periodic Hann windows of rig.transmissibility.segment s,\n"
     "default 8, overlapping by rig.transmissibility.overlap, default 0.75, the last segment\n"
     "ending at the record's end) from each post's vertical acceleration to each measurement\n"
@@ -43,6 +44,33 @@ static const char fr_rig_help[] =
 
 static void fr_rig_progress(double f, void *user) { fr_progress_update(user, f); }
 
+/* transmissibility.png: |H| from the FL post to each measurement point, and its coherence,
+ * over frequency (a missing gnuplot warns). */
+static void fr_rig_plot(frRun *r, const char *dir) {
+  frVehicle *v = fr_run_vehicle(r);
+  size_t np = fr_vehicle_point_count(v);
+  static char csv[4096], png[4096], labels[FR_PLOT_MAX_SERIES][96];
+  frError e;
+  fr_error_clear(&e);
+  if (fr_path_join(csv, sizeof csv, dir, "transmissibility.csv", &e) != FR_OK ||
+      fr_path_join(png, sizeof png, dir, "transmissibility.png", &e) != FR_OK)
+    return;
+  frPlot p;
+  memset(&p, 0, sizeof p);
+  p.png = png, p.title = "Four-poster rig: H1 from the FL post to the measurement points";
+  p.xlabel = "frequency [Hz]", p.ylabel = "|H| [-]", p.logx = 1, p.logy = 1, p.ydecades = 3;
+  p.npanels = 2, p.height_px = 900, p.panel_ylabel[1] = "coherence [-]";
+  for (size_t q = 0; q < np && p.nseries + 2 <= FR_PLOT_MAX_SERIES; q++) {
+    snprintf(labels[p.nseries], sizeof labels[0], "%s az", fr_vehicle_point_name(v, q));
+    for (int k = 0; k < 2; k++, p.nseries++) {
+      p.series[p.nseries] = (frPlotSeries){
+          csv, 0, (int)(1 + 12 * q + 2 * (size_t)k), labels[p.nseries - (size_t)k], 0, 0};
+      p.panel[p.nseries] = k;
+    }
+  }
+  if (fr_plot_png(&p, &e) != FR_OK) fr_log(FR_LOG_WARNING, "rig: no plot: %s", e.msg);
+}
+
 /* Load, run and write into dir. */
 static frStatus fr_rig_case(const char *scenario, const char *const *sets, const char *dir,
                             frProgress *prog, frError *err) {
@@ -62,6 +90,7 @@ static frStatus fr_rig_case(const char *scenario, const char *const *sets, const
     fr_error_clear(&run_err);
     frStatus rs = fr_rig_go(r, fr_rig_progress, prog, &run_err);
     if (rs == FR_OK) st = fr_rig_write(r, dir, err); /* from the record, before the results */
+    if (rs == FR_OK && st == FR_OK && fr_case_plots(c)) fr_rig_plot(r, dir);
     if (st == FR_OK) st = fr_run_results(r, &res, err);
     if (st == FR_OK) st = fr_run_results_write(c, res, dir, err);
     if (rs != FR_OK) {
@@ -75,13 +104,9 @@ static frStatus fr_rig_case(const char *scenario, const char *const *sets, const
   return st;
 }
 
-static const char *const fr_rig_outputs[] = {"channels.csv",
-                                             "spectra.csv",
-                                             "summary.json",
-                                             "transmissibility.csv",
-                                             "seat_accelerations.png",
-                                             "knuckle_spectra.png",
-                                             NULL};
+static const char *const fr_rig_outputs[] = {
+    "channels.csv",           "spectra.csv",         "summary.json",         "transmissibility.csv",
+    "seat_accelerations.png", "knuckle_spectra.png", "transmissibility.png", NULL};
 
 static int fr_rig_main(int argc, char **argv, const frCli *cli) {
   const char *scenario = NULL, *out = NULL, *sets[FR_RIG_MAX_SET + 1];
