@@ -80,6 +80,8 @@ target_link_libraries(test_output PRIVATE PkgConfig::JANSSON)
 fr_add_test(test_metrics_weighting test_metrics_weighting.c)
 fr_add_test(test_metrics test_metrics.c)
 fr_add_test(test_spectrum test_spectrum.c)
+fr_add_test(test_rig_spectrum test_rig_spectrum.c)
+fr_add_test(test_rig_drive test_rig_drive.c)
 fr_add_test(test_cli_metrics test_cli_metrics.c)
 target_link_libraries(test_cli_metrics PRIVATE PkgConfig::JANSSON)
 add_dependencies(test_cli_metrics flexride_cli)
@@ -149,6 +151,11 @@ add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh
 add_test(NAME cli_signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME cli_kc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_kc.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# flexride rig, the four-poster rig: a heave dwell's seat transmissibility against a sweep's
+# H1, the quasi-static 0.5 Hz, a drive file and a random input, bad input refused with exit 2
+# at file:line:col and nothing written (cli_rig.sh).
+add_test(NAME cli_rig COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_rig.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # the double-wishbone sedan: a run with finite outputs and its ride heights at design, every
 # K&C test (cli_dw.sh); hard points where the arms cannot close refused at file:line:col
