@@ -18,9 +18,10 @@ add_subdirectory(metrics)
 add_subdirectory(io)
 add_subdirectory(flex)
 add_subdirectory(kc)
+add_subdirectory(linear)
 add_subdirectory(study)
 # the internal headers of every subsystem folder, for the unit tests and fuzz targets
-set(FR_SRC_INTERNAL_DIRS ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/config ${CMAKE_CURRENT_SOURCE_DIR}/road ${CMAKE_CURRENT_SOURCE_DIR}/tire ${CMAKE_CURRENT_SOURCE_DIR}/vehicle ${CMAKE_CURRENT_SOURCE_DIR}/sim ${CMAKE_CURRENT_SOURCE_DIR}/metrics ${CMAKE_CURRENT_SOURCE_DIR}/io ${CMAKE_CURRENT_SOURCE_DIR}/flex ${CMAKE_CURRENT_SOURCE_DIR}/kc ${CMAKE_CURRENT_SOURCE_DIR}/study PARENT_SCOPE)
+set(FR_SRC_INTERNAL_DIRS ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/config ${CMAKE_CURRENT_SOURCE_DIR}/road ${CMAKE_CURRENT_SOURCE_DIR}/tire ${CMAKE_CURRENT_SOURCE_DIR}/vehicle ${CMAKE_CURRENT_SOURCE_DIR}/sim ${CMAKE_CURRENT_SOURCE_DIR}/metrics ${CMAKE_CURRENT_SOURCE_DIR}/io ${CMAKE_CURRENT_SOURCE_DIR}/flex ${CMAKE_CURRENT_SOURCE_DIR}/kc ${CMAKE_CURRENT_SOURCE_DIR}/study ${CMAKE_CURRENT_SOURCE_DIR}/linear PARENT_SCOPE)
 # the library's own sources read the file helpers' declarations (flexride/output.h,
 # flexride/config.h) from the app's include folder; its public headers never include them
 target_include_directories(flexride

@@ -1011,4 +1011,16 @@ int fr_static_linkage(const frStatic *s, const frStaticSpec *sp, int i,
                       double J[FR_LINKAGE_ROWS][FR_LINKAGE_COLS],
                       const char *joint[FR_LINKAGE_ROWS]);
 
+/* The linear model's access to a solver (src/linear): the body of pose slot `slot`; the row
+ * of the chassis x hold (-1: none); the residual (6 per free body: force, moment about the
+ * centre of mass, world, with the reactions J^T lambda of the solved multipliers; then the
+ * joint rows) at the solved poses moved by eps dx (dx NULL: not moved) with the free bodies'
+ * velocities vel (6 per body: centre-of-mass velocity, angular rate, world; NULL: at rest),
+ * the joints' Jacobian (rows x 6 per free body) into J where not NULL; the bodies put back at
+ * the solved poses at rest afterwards (the corner results stay those of the evaluation). */
+int fr_static_body(const frStatic *s, int slot);
+int fr_static_xfix_row(const frStatic *s);
+frStatus fr_static_eval(frStatic *s, const frStaticSpec *sp, const double *dx, double eps,
+                        const double *vel, double *r, double *J, frError *err);
+
 #endif

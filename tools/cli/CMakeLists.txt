@@ -7,6 +7,7 @@ add_executable(flexride_cli
   cmd_modes.c
   cmd_frf.c
   cmd_kc.c
+  cmd_linear.c
   cmd_sweep.c
   cmd_frf_out.c
   cmd_metrics.c

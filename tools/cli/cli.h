@@ -111,6 +111,7 @@ extern const frCommand fr_cmd_beam;
 extern const frCommand fr_cmd_run;
 extern const frCommand fr_cmd_compare;
 extern const frCommand fr_cmd_kc;
+extern const frCommand fr_cmd_linear;
 extern const frCommand fr_cmd_sweep;
 extern const frCommand fr_cmd_sweep_merge;
 

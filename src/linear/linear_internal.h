@@ -1,0 +1,49 @@
+/* The linearised vehicle inside the library (flexride/linear.h): its coordinates, matrices,
+ * road input and output maps, modes and their energy shares, shared by the build
+ * (linear_vehicle.c), the mode names (linear_modes.c) and the files (linear_out.c). */
+#ifndef FLEXRIDE_LINEAR_INTERNAL_H
+#define FLEXRIDE_LINEAR_INTERNAL_H
+
+#include "flexride/linear.h"
+#include "vehicle_internal.h"
+
+#define FR_LIN_NAME 64
+#define FR_LIN_RIGID_HZ 0.01 /* modes below it: rigid-body motion (the free fore-aft roll) */
+
+struct frLinear {
+  frLinearOptions opt;
+  size_t n;                /* minimal coordinates */
+  size_t nb, nx;           /* free bodies, their pose rates (6 nb) */
+  int body[FR_BODY_COUNT]; /* slot -> body index */
+  char body_name[FR_BODY_COUNT][FR_LIN_NAME];
+  double *N;         /* null space of the joints' Jacobian: pose rates per coordinate (nx x n) */
+  double *Mx;        /* the bodies' mass matrices in pose rates (nx x nx, block diagonal) */
+  double *M, *C, *K; /* n x n [kg.., N s/m.., N/m..] */
+  int nin;           /* road inputs: the corners on */
+  int in_corner[FR_CORNER_COUNT];
+  double *Bk, *Bc; /* road height and its rate to generalised force (n x nin) */
+  size_t npoint;   /* measurement points */
+  char point_name[FR_POINT_MAX][32];
+  double *P;        /* their velocity per coordinate rate (3 npoint x n), world */
+  double *Fq, *Fv;  /* tire loads per coordinate and its rate (nin x n) [N/..] */
+  double *Fu, *Fud; /* tire loads per road height and its rate (nin x nin) */
+  size_t nmode, nreal, nrigid;
+  frLinMode *mode; /* the elastic modes (rigid-body ones dropped) */
+  double *shape;   /* their shapes, n complex each */
+  char (*name)[FR_LIN_NAME];
+  double (*share)[FR_BODY_COUNT]; /* kinetic energy share per body slot [-] */
+  double (*chassis)[6];           /* the chassis share split: x y z roll pitch yaw [-] */
+  /* the build's figures */
+  double speed;          /* the scenario's [m/s] */
+  int flexible;          /* 1: the case's body is flexible (held rigid at its static deflection) */
+  double f_res, m_res;   /* equilibrium residual [N, N m] */
+  double k_diff, c_diff; /* largest relative change of a column between steps h and h/2 */
+  double h_pose, h_vel;  /* the steps' largest pose [m or rad] and velocity [m/s, rad/s] */
+  long nevals;
+  double wall_s;
+};
+
+/* Name the modes and their energy shares (l->mode, l->shape set). */
+void fr_linear_name_modes(frLinear *l);
+
+#endif
