@@ -134,6 +134,10 @@ fr_add_test(test_kc test_kc.c kc_reference.c)
 # the double-wishbone template against its own loop closure (test_kc_dw.c)
 fr_add_test(test_kc_dw test_kc_dw.c)
 fr_add_test(test_vehicle_static test_vehicle_static.c)
+# the linear model: the frequency-domain core against closed forms (quarter car, half car);
+# the sedan's modes against the free decay
+fr_add_test(test_linear_core test_linear_core.c)
+fr_add_test(test_linear test_linear.c)
 # flexride kc end to end: the failing travel's rows written, two runs bit for bit, the
 # report's '-' for figures whose test did not run (cli_kc.sh); bad input and usage refused
 # with exit 2, the option or the file's mark named, nothing written.

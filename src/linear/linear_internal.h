@@ -43,6 +43,9 @@ struct frLinear {
   double wall_s;
 };
 
+/* The residual r (6 per free body, at rest) is an equilibrium (FR_OK), else FR_ERR_NUMERIC
+ * naming the largest component and its body (l->f_res, l->m_res set). */
+frStatus fr_linear_check_eq(frLinear *l, const double *r, frError *err);
 /* Name the modes and their energy shares (l->mode, l->shape set). */
 void fr_linear_name_modes(frLinear *l);
 

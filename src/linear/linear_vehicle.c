@@ -52,7 +52,7 @@ static void fr_linear_spec(frVehicle *v, const frRoad *road, frStaticSpec *sp) {
 
 /* The residual at rest r (6 nb + m) is an equilibrium, else FR_ERR_NUMERIC naming the body
  * and the component of the largest. */
-static frStatus fr_linear_check_eq(frLinear *l, const double *r, frError *err) {
+frStatus fr_linear_check_eq(frLinear *l, const double *r, frError *err) {
   size_t worst = 0;
   double e = 0.0;
   l->f_res = l->m_res = 0.0;

@@ -1,0 +1,160 @@
+/* Tests of the linearised vehicle (src/linear/linear_vehicle.c, linear_modes.c): the bundled
+ * sedan of the bump-bar scenario, dampers off, against the free decay test_vehicle_build
+ * measures in the time domain (body bounce 1.4080 Hz and pitch 1.4658 Hz, wheel hop front
+ * 13.399 Hz and rear 16.624 Hz, docs/validation.md); the stiffness and damping differences'
+ * two steps agreeing; the heave input's low-frequency limit (the body follows the road); the
+ * damped modes' names; a residual that is not an equilibrium refused naming the body. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "linear_internal.h"
+#include "sim_internal.h"
+/* last: complex.h's I */
+#include <complex.h>
+#undef I
+
+#define SCN FR_SOURCE_DIR "/scenarios/bump_bar_40kph.yaml"
+
+/* The free decay's figures (test_vehicle_build.c test_free_decay, dampers off) [Hz]. */
+#define FD_BOUNCE 1.4080
+#define FD_PITCH 1.4658
+#define FD_HOP_FRONT 13.399
+#define FD_HOP_REAR 16.624
+
+static int lin_setup(void **state) {
+  dInitODE2(0);
+  const char *sets[] = {"damper_scale=0", NULL};
+  frCase *c = NULL;
+  frError err;
+  if (fr_case_load(SCN, sets, &c, &err) != FR_OK) {
+    print_error("%s\n", err.msg);
+    return -1;
+  }
+  frLinear *l = NULL;
+  frLinearOptions o;
+  fr_linear_options_default(&o);
+  frStatus st = fr_linear_make(c, &o, &l, &err);
+  fr_case_free(c);
+  if (st != FR_OK) {
+    print_error("%s\n", err.msg);
+    return -1;
+  }
+  *state = l;
+  return 0;
+}
+
+static int lin_teardown(void **state) {
+  fr_linear_free(*state);
+  dCloseODE();
+  return 0;
+}
+
+/* The first mode named name, or -1. */
+static int lin_find(const frLinear *l, const char *name) {
+  for (size_t j = 0; j < fr_linear_mode_count(l); j++)
+    if (!strcmp(fr_linear_mode_name(l, j), name)) return (int)j;
+  return -1;
+}
+
+static void test_free_decay_modes(void **state) {
+  const frLinear *l = *state;
+  int b = lin_find(l, "bounce"), p = lin_find(l, "pitch");
+  int hf = lin_find(l, "front axle hop"), hr = lin_find(l, "rear axle hop");
+  assert_true(b >= 0 && p >= 0 && hf >= 0 && hr >= 0);
+  const frLinMode *mb = fr_linear_mode(l, (size_t)b), *mp = fr_linear_mode(l, (size_t)p);
+  const frLinMode *mf = fr_linear_mode(l, (size_t)hf), *mr = fr_linear_mode(l, (size_t)hr);
+  double eb = mb->damped_hz / FD_BOUNCE - 1, ep = mp->damped_hz / FD_PITCH - 1;
+  double ef = mf->damped_hz / FD_HOP_FRONT - 1, er = mr->damped_hz / FD_HOP_REAR - 1;
+  printf("  %zu coordinates, %zu modes, %ld force evaluations, %.3f s\n", fr_linear_dof(l),
+         fr_linear_mode_count(l), l->nevals, l->wall_s);
+  printf("  bounce %.4f Hz (free decay %.4f, %+.2f %%), pitch %.4f Hz (%.4f, %+.2f %%)\n",
+         mb->damped_hz, FD_BOUNCE, 100 * eb, mp->damped_hz, FD_PITCH, 100 * ep);
+  printf("  wheel hop front %.3f Hz (%.3f, %+.2f %%), rear %.3f Hz (%.3f, %+.2f %%)\n",
+         mf->damped_hz, FD_HOP_FRONT, 100 * ef, mr->damped_hz, FD_HOP_REAR, 100 * er);
+  /* the free decay's wheels keep their spin inertia and the tires' fore-aft spring at rest,
+     which the linear model leaves out (the wheels free to roll): within 1.5 % */
+  assert_true(fabs(eb) < 0.015 && fabs(ep) < 0.015);
+  assert_true(fabs(ef) < 0.02 && fabs(er) < 0.02);
+  /* dampers off: only the bushings and the tires damp the body modes */
+  assert_true(mb->zeta < 0.02 && mp->zeta < 0.02);
+  /* bounce is mostly the chassis's vertical motion, pitch its pitch */
+  assert_true(l->chassis[b][2] > 0.7 && l->chassis[p][4] > 0.7);
+}
+
+static void test_steps_agree(void **state) {
+  const frLinear *l = *state;
+  printf("  columns between steps h and h/2: stiffness %.2e, damping %.2e; equilibrium "
+         "residual %.2e N, %.2e N m\n",
+         l->k_diff, l->c_diff, l->f_res, l->m_res);
+  assert_true(l->k_diff < 1e-6 && l->c_diff < 1e-6);
+  assert_true(l->f_res < 1e-6 && l->m_res < 1e-6);
+  /* M symmetric positive; K nearly symmetric (conservative elements, the joints' reactions) */
+  size_t n = l->n;
+  double asym = 0.0, big = 0.0;
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++) {
+      asym = fmax(asym, fabs(l->K[i * n + j] - l->K[j * n + i]));
+      big = fmax(big, fabs(l->K[i * n + j]));
+      assert_true(fabs(l->M[i * n + j] - l->M[j * n + i]) <= 1e-12 * fabs(l->M[i * n + i]) + 1e-12);
+    }
+  printf("  K asymmetry %.2e of its largest entry\n", asym / big);
+  assert_true(asym < 1e-3 * big);
+}
+
+/* All four road inputs in phase at 0.05 Hz: the chassis at the seats follows the road
+ * (displacement transmissibility 1), the tire loads hardly change. */
+static void test_heave_static_limit(void **state) {
+  const frLinear *l = *state;
+  size_t n = l->n, nin = (size_t)l->nin;
+  double w = 2 * M_PI * 0.05, *X = malloc(2 * n * nin * sizeof *X);
+  frError err;
+  assert_int_equal(fr_lin_frf(n, l->M, l->C, l->K, nin, l->Bk, l->Bc, w, X, &err), FR_OK);
+  const double complex *x = (const double complex *)X;
+  for (size_t p = 0; p < l->npoint; p++) {
+    double complex z = 0.0; /* the point's vertical velocity map over i w: displacement */
+    for (size_t q = 0; q < n; q++)
+      for (size_t c = 0; c < nin; c++)
+        z += l->P[(3 * p + 2) * n + q] * x[q * nin + c];
+    printf("  %s: heave transmissibility at 0.05 Hz %.5f (phase %.3f deg)\n", l->point_name[p],
+           cabs(z), carg(z) * 180 / M_PI);
+    assert_true(fabs(cabs(z) - 1.0) < 0.01);
+  }
+  free(X);
+}
+
+static void test_not_equilibrium(void **state) {
+  (void)state;
+  /* a residual with one body's force left: refused, naming the body and the component */
+  frLinear l;
+  memset(&l, 0, sizeof l);
+  l.nb = 2, l.nx = 12;
+  snprintf(l.body_name[0], sizeof l.body_name[0], "chassis");
+  snprintf(l.body_name[1], sizeof l.body_name[1], "FL knuckle");
+  double res[12] = {0};
+  res[1] = 1e-9, res[8] = 3.5; /* within tolerance on the chassis; the knuckle's force z */
+  frError err;
+  assert_int_equal(fr_linear_check_eq(&l, res, &err), FR_ERR_NUMERIC);
+  printf("  %s\n", err.msg);
+  assert_non_null(strstr(err.msg, "not an equilibrium: residual 3.5 N on the FL knuckle (force z"));
+  res[8] = 0.0;
+  assert_int_equal(fr_linear_check_eq(&l, res, &err), FR_OK);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_free_decay_modes),
+      cmocka_unit_test(test_steps_agree),
+      cmocka_unit_test(test_heave_static_limit),
+  };
+  const struct CMUnitTest alone[] = {cmocka_unit_test(test_not_equilibrium)};
+  int f = cmocka_run_group_tests(tests, lin_setup, lin_teardown);
+  return f + cmocka_run_group_tests(alone, NULL, NULL);
+}
