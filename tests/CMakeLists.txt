@@ -154,6 +154,10 @@ add_test(NAME cli_signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.s
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME cli_kc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_kc.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# flexride linear end to end: the sedan's modes and FRFs, bit for bit, the flexible body's
+# warning, a vehicle that does not settle (exit 1), bad options (exit 2) (cli_linear.sh).
+add_test(NAME cli_linear COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_linear.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # the double-wishbone sedan: a run with finite outputs and its ride heights at design, every
 # K&C test (cli_dw.sh); hard points where the arms cannot close refused at file:line:col
 # (exit 2, no output)

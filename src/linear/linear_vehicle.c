@@ -420,7 +420,14 @@ frStatus fr_linear_make(const frCase *c, const frLinearOptions *o, frLinear **ou
   l->flexible = c->modal != NULL;
   frRun *r = NULL;
   frStatus st = fr_run_make(c, NULL, &r, err);
-  if (st == FR_OK) st = fr_run_settle(r, err);
+  if (st == FR_OK && (st = fr_run_settle(r, err)) != FR_OK) {
+    char msg[sizeof err->msg];
+    snprintf(msg, sizeof msg, "linear: no equilibrium to linearise about: %.900s", err->msg);
+    memcpy(err->msg, msg, sizeof msg);
+  }
+  if (st == FR_OK && l->flexible)
+    fr_log(FR_LOG_WARNING, "linear: the flexible body's elastic coordinates are not in the "
+                           "linear model: the body is rigid at its static deflection");
   if (st == FR_OK) fr_vehicle_set_damper_scale(r->veh, c->s.damper_scale); /* as at speed */
   if (st == FR_OK) st = fr_linear_build(l, r->veh, fr_case_road(c), err);
   if (st == FR_OK) st = fr_linear_modes_find(l, err);
