@@ -50,6 +50,24 @@ for f in modes.csv modes.json frf.csv; do
   cmp -s "$tmp/run1/$f" "$tmp/run2/$f" || fail "two runs differ in $f"
 done
 
+# the ISO 8608 road's response: psd.csv and summary.json, the road's G_d(n0) and tracks stated
+"$fr" -q linear scenarios/iso8608_C_60kph.yaml --out "$tmp/iso" --freq 1:20:10 2> "$tmp/iso.txt" ||
+  fail "iso8608: $(cat "$tmp/iso.txt")"
+[ "$(wc -l < "$tmp/iso/psd.csv")" -eq 201 ] || fail "iso8608: psd.csv is not 200 bands"
+python3 - "$tmp/iso/summary.json" <<'PY' || fail "iso8608: summary.json"
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+r = d["road"]
+assert abs(r["gd_n0_m3"] / 256e-6 - 1) < 1e-9 and r["track_coherence"] == 0.0, r
+assert abs(r["wheelbase_delay_s"] - 2.757 / (60 / 3.6)) < 1e-3, r
+for p, v in d["points"].items():
+    for k in "xyz":
+        assert 0 < v[k]["a_w"] < 1.2 * v[k]["rms"], (p, k, v[k])
+        assert math.isfinite(v[k]["a_w"])
+assert 0.3 < d["points"]["driver_seat"]["z"]["a_w"] < 3
+PY
+[ ! -e "$tmp/run1/psd.csv" ] || fail "bump bar: a psd.csv without a random road"
+
 # the flexible body held rigid: said
 "$fr" -q linear scenarios/rigid_vs_flex_40kph.yaml --out "$tmp/flex" --freq 1:20:10 \
   2> "$tmp/flex.txt" || fail "flexible body: $(cat "$tmp/flex.txt")"

@@ -40,12 +40,24 @@ struct frLinear {
   double k_diff, c_diff; /* largest relative change of a column between steps h and h/2 */
   double h_pose, h_vel;  /* the steps' largest pose [m or rad] and velocity [m/s, rad/s] */
   long nevals;
+  /* the scenario's ISO 8608 road (linear_psd.c) */
+  size_t road_bands;  /* its bands (0: the road has none) */
+  double *road_n;     /* per band: n_i [cycles/m], amplitude [m] (2 bands) */
+  int road_identical; /* 1: both tracks the same profile */
+  double wheelbase;   /* [m] */
   double wall_s;
 };
 
 /* The residual r (6 per free body, at rest) is an equilibrium (FR_OK), else FR_ERR_NUMERIC
  * naming the largest component and its body (l->f_res, l->m_res set). */
 frStatus fr_linear_check_eq(frLinear *l, const double *r, frError *err);
+/* The outputs at w of the receptances X (n x nin): the points' accelerations (3 npoint) then
+ * the tire loads (nin), each x nin complex, into Y (linear_out.c). */
+void fr_linear_outputs(const frLinear *l, double w, const double _Complex *X, double _Complex *Y);
+/* The scenario's first ISO 8608 road feature's bands (none: road_bands 0) and the wheelbase;
+ * psd.csv and summary.json of the response to it (nothing without one or at rest). */
+void fr_linear_road_take(frLinear *l, const frCase *c);
+frStatus fr_linear_psd_write(const frLinear *l, const char *dir, frError *err);
 /* Name the modes and their energy shares (l->mode, l->shape set). */
 void fr_linear_name_modes(frLinear *l);
 

@@ -92,8 +92,7 @@ static frStatus fr_linear_modes_json(const frLinear *l, const char *dir, frError
 
 /* The outputs at w for the receptances X (n x nin): the points' accelerations (3 npoint) then
  * the tire loads (nin), each x nin, into Y. */
-static void fr_linear_outputs(const frLinear *l, double w, const double complex *X,
-                              double complex *Y) {
+void fr_linear_outputs(const frLinear *l, double w, const double complex *X, double complex *Y) {
   size_t n = l->n, nin = (size_t)l->nin, na = 3 * l->npoint;
   for (size_t r = 0; r < na; r++)
     for (size_t c = 0; c < nin; c++) {
@@ -163,5 +162,6 @@ frStatus fr_linear_write(const frLinear *l, const char *dir, frError *err) {
   frStatus st = fr_linear_modes_csv(l, dir, err);
   if (st == FR_OK) st = fr_linear_modes_json(l, dir, err);
   if (st == FR_OK) st = fr_linear_frf_csv(l, dir, err);
+  if (st == FR_OK) st = fr_linear_psd_write(l, dir, err);
   return st;
 }

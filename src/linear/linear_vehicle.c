@@ -317,7 +317,7 @@ void fr_linear_free(frLinear *l) {
   if (!l) return;
   free(l->N), free(l->Mx), free(l->M), free(l->C), free(l->K), free(l->Bk), free(l->Bc);
   free(l->P), free(l->Fq), free(l->Fv), free(l->Fu), free(l->Fud), free(l->mode);
-  free(l->shape), free(l->name), free(l->share), free(l->chassis);
+  free(l->shape), free(l->name), free(l->share), free(l->chassis), free(l->road_n);
   free(l);
 }
 
@@ -418,6 +418,7 @@ frStatus fr_linear_make(const frCase *c, const frLinearOptions *o, frLinear **ou
     fr_linear_options_default(&l->opt);
   l->speed = fr_case_speed(c);
   l->flexible = c->modal != NULL;
+  fr_linear_road_take(l, c);
   frRun *r = NULL;
   frStatus st = fr_run_make(c, NULL, &r, err);
   if (st == FR_OK && (st = fr_run_settle(r, err)) != FR_OK) {

@@ -105,7 +105,8 @@ static void fr_linear_print(const frLinear *l) {
   printf("%zu coordinates\n", fr_linear_dof(l));
 }
 
-static const char *const fr_linear_owned[] = {"modes.csv", "modes.json", "frf.csv", NULL};
+static const char *const fr_linear_owned[] = {"modes.csv", "modes.json",   "frf.csv",
+                                              "psd.csv",   "summary.json", NULL};
 
 static int fr_linear_main(int argc, char **argv, const frCli *cli) {
   frLinearCli r = {0};
