@@ -1,9 +1,10 @@
 /* Tests of the linearised vehicle (src/linear/linear_vehicle.c, linear_modes.c): the bundled
- * sedan of the bump-bar scenario, dampers off, against the free decay test_vehicle_build
+ * sedan of the bump-bar scenario, dampers off, at rest, against the free decay test_vehicle_build
  * measures in the time domain (body bounce 1.4080 Hz and pitch 1.4658 Hz, wheel hop front
  * 13.399 Hz and rear 16.624 Hz, docs/validation.md); the stiffness and damping differences'
  * two steps agreeing; the heave input's low-frequency limit (the body follows the road); the
- * damped modes' names; a residual that is not an equilibrium refused naming the body. */
+ * damped modes' names; the tires' states at rest against the static solver's tires, and
+ * rolling; a residual that is not an equilibrium refused naming the body. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -29,6 +30,12 @@
 #define FD_HOP_FRONT 13.399
 #define FD_HOP_REAR 16.624
 
+/* The sedan, dampers off: [0] at rest with the tires' states (speed 0: the free decay's
+ * case), [1] the static solver's tires (no states), [2] rolling at the scenario's 40 km/h. */
+typedef struct LinCase {
+  frLinear *l[3];
+} LinCase;
+
 static int lin_setup(void **state) {
   dInitODE2(0);
   const char *sets[] = {"damper_scale=0", NULL};
@@ -38,21 +45,27 @@ static int lin_setup(void **state) {
     print_error("%s\n", err.msg);
     return -1;
   }
-  frLinear *l = NULL;
-  frLinearOptions o;
-  fr_linear_options_default(&o);
-  frStatus st = fr_linear_make(c, &o, &l, &err);
-  fr_case_free(c);
-  if (st != FR_OK) {
-    print_error("%s\n", err.msg);
-    return -1;
+  LinCase *lc = calloc(1, sizeof *lc);
+  for (int k = 0; k < 3; k++) {
+    frLinearOptions o;
+    fr_linear_options_default(&o);
+    if (k < 2) o.speed = 0.0;
+    o.tire_states = k != 1;
+    if (fr_linear_make(c, &o, &lc->l[k], &err) != FR_OK) {
+      print_error("%s\n", err.msg);
+      return -1;
+    }
   }
-  *state = l;
+  fr_case_free(c);
+  *state = lc;
   return 0;
 }
 
 static int lin_teardown(void **state) {
-  fr_linear_free(*state);
+  LinCase *lc = *state;
+  for (int k = 0; k < 3; k++)
+    fr_linear_free(lc->l[k]);
+  free(lc);
   dCloseODE();
   return 0;
 }
@@ -65,7 +78,7 @@ static int lin_find(const frLinear *l, const char *name) {
 }
 
 static void test_free_decay_modes(void **state) {
-  const frLinear *l = *state;
+  const frLinear *l = ((LinCase *)*state)->l[0];
   int b = lin_find(l, "bounce"), p = lin_find(l, "pitch");
   int hf = lin_find(l, "front axle hop"), hr = lin_find(l, "rear axle hop");
   assert_true(b >= 0 && p >= 0 && hf >= 0 && hr >= 0);
@@ -79,10 +92,9 @@ static void test_free_decay_modes(void **state) {
          mb->damped_hz, FD_BOUNCE, 100 * eb, mp->damped_hz, FD_PITCH, 100 * ep);
   printf("  wheel hop front %.3f Hz (%.3f, %+.2f %%), rear %.3f Hz (%.3f, %+.2f %%)\n",
          mf->damped_hz, FD_HOP_FRONT, 100 * ef, mr->damped_hz, FD_HOP_REAR, 100 * er);
-  /* the free decay's wheels keep their spin inertia and the tires' fore-aft spring at rest,
-     which the linear model leaves out (the wheels free to roll): within 1.5 % */
-  assert_true(fabs(eb) < 0.015 && fabs(ep) < 0.015);
-  assert_true(fabs(ef) < 0.02 && fabs(er) < 0.02);
+  /* the free decay's peaks from 32 s records of two modes 0.06 Hz apart: within 1 % */
+  assert_true(fabs(eb) < 0.01 && fabs(ep) < 0.005);
+  assert_true(fabs(ef) < 0.005 && fabs(er) < 0.005);
   /* dampers off: only the bushings and the tires damp the body modes */
   assert_true(mb->zeta < 0.02 && mp->zeta < 0.02);
   /* bounce is mostly the chassis's vertical motion, pitch its pitch */
@@ -90,7 +102,7 @@ static void test_free_decay_modes(void **state) {
 }
 
 static void test_steps_agree(void **state) {
-  const frLinear *l = *state;
+  const frLinear *l = ((LinCase *)*state)->l[0];
   printf("  columns between steps h and h/2: stiffness %.2e, damping %.2e; equilibrium "
          "residual %.2e N, %.2e N m\n",
          l->k_diff, l->c_diff, l->f_res, l->m_res);
@@ -109,14 +121,15 @@ static void test_steps_agree(void **state) {
   assert_true(asym < 1e-3 * big);
 }
 
-/* All four road inputs in phase at 0.05 Hz: the chassis at the seats follows the road
- * (displacement transmissibility 1), the tire loads hardly change. */
+/* All four road inputs in phase at 0.05 Hz, rolling: the chassis at the points follows the
+ * road (displacement transmissibility 1). */
 static void test_heave_static_limit(void **state) {
-  const frLinear *l = *state;
+  const frLinear *l = ((LinCase *)*state)->l[2];
   size_t n = l->n, nin = (size_t)l->nin;
   double w = 2 * M_PI * 0.05, *X = malloc(2 * n * nin * sizeof *X);
+  double *Z = malloc(2 * l->ns * nin * sizeof *Z);
   frError err;
-  assert_int_equal(fr_lin_frf(n, l->M, l->C, l->K, nin, l->Bk, l->Bc, w, X, &err), FR_OK);
+  assert_int_equal(fr_linear_receptance(l, w, X, Z, &err), FR_OK);
   const double complex *x = (const double complex *)X;
   for (size_t p = 0; p < l->npoint; p++) {
     double complex z = 0.0; /* the point's vertical velocity map over i w: displacement */
@@ -127,7 +140,31 @@ static void test_heave_static_limit(void **state) {
            cabs(z), carg(z) * 180 / M_PI);
     assert_true(fabs(cabs(z) - 1.0) < 0.01);
   }
-  free(X);
+  free(X), free(Z);
+}
+
+/* At rest the tires' lateral relaxation state integrates the contact's slip: the same spring
+ * as the static solver's tire (taken out of K for the state): the chassis's lateral, roll and
+ * yaw modes agree. Rolling, the slip damps them (C_alpha / V). */
+static void test_tire_states(void **state) {
+  LinCase *lc = *state;
+  const char *names[3] = {"roll", "yaw", "pitch"};
+  for (int k = 0; k < 3; k++) {
+    int a = lin_find(lc->l[0], names[k]), b = lin_find(lc->l[1], names[k]);
+    int c = lin_find(lc->l[2], names[k]);
+    assert_true(a >= 0 && b >= 0 && c >= 0);
+    const frLinMode *ma = fr_linear_mode(lc->l[0], (size_t)a),
+                    *mb = fr_linear_mode(lc->l[1], (size_t)b);
+    const frLinMode *mc = fr_linear_mode(lc->l[2], (size_t)c);
+    printf("  %s: at rest with states %.4f Hz (zeta %.4f), static tires %.4f Hz (%.4f), rolling "
+           "%.4f Hz (%.4f)\n",
+           names[k], ma->freq_hz, ma->zeta, mb->freq_hz, mb->zeta, mc->freq_hz, mc->zeta);
+    assert_true(fabs(ma->freq_hz / mb->freq_hz - 1) < 0.005);
+  }
+  int y = lin_find(lc->l[2], "yaw");
+  assert_true(fr_linear_mode(lc->l[2], (size_t)y)->zeta > 0.3);
+  assert_int_equal(lc->l[2]->ns, 2 * lc->l[2]->n + 12);
+  assert_int_equal(lc->l[1]->ns, 2 * lc->l[1]->n);
 }
 
 static void test_not_equilibrium(void **state) {
@@ -153,6 +190,7 @@ int main(void) {
       cmocka_unit_test(test_free_decay_modes),
       cmocka_unit_test(test_steps_agree),
       cmocka_unit_test(test_heave_static_limit),
+      cmocka_unit_test(test_tire_states),
   };
   const struct CMUnitTest alone[] = {cmocka_unit_test(test_not_equilibrium)};
   int f = cmocka_run_group_tests(tests, lin_setup, lin_teardown);

@@ -54,34 +54,35 @@ static int fr_lin_eig_cmp(const void *a, const void *b) {
   return fx < fy ? -1 : fx > fy;
 }
 
-/* Mode j's displacement shape (the first n entries of its state vector), scaled to a largest
- * component of 1 (real and positive). */
-static void fr_lin_shape(size_t n, const double *V, size_t col, double *out) {
-  size_t m = 2 * n, big = 0;
+/* A mode's shape: the first nshape entries of its eigenvector (column col of dgeev's V, ns x ns,
+ * the pair's real and imaginary parts in col, col + 1), scaled to a largest component of 1. */
+static void fr_lin_shape(size_t ns, size_t nshape, const double *V, size_t col, double *out) {
+  size_t big = 0;
   double complex *z = (double complex *)out;
-  for (size_t i = 0; i < n; i++) {
-    z[i] = V[i * m + col] + _Complex_I * V[i * m + col + 1];
+  for (size_t i = 0; i < nshape; i++) {
+    z[i] = V[i * ns + col] + _Complex_I * V[i * ns + col + 1];
     if (cabs(z[i]) > cabs(z[big])) big = i;
   }
   double complex s = cabs(z[big]) > 0.0 ? conj(z[big]) / (cabs(z[big]) * cabs(z[big])) : 1.0;
-  for (size_t i = 0; i < n; i++)
+  for (size_t i = 0; i < nshape; i++)
     z[i] *= s;
 }
 
-frStatus fr_lin_modes(size_t n, const double *M, const double *C, const double *K, frLinMode *modes,
-                      double *shapes, size_t *nmode, size_t *nreal, frError *err) {
-  size_t m = 2 * n;
+frStatus fr_lin_modes_state(size_t ns, const double *A, size_t nshape, frLinMode *modes,
+                            double *shapes, size_t *nmode, size_t *nreal, frError *err) {
+  size_t m = ns, cap = ns / 2;
   *nmode = 0;
   if (nreal) *nreal = 0;
-  double *A = malloc(m * m * sizeof *A), *wr = malloc(m * sizeof *wr), *wi = malloc(m * sizeof *wi);
+  double *Aw = malloc(m * m * sizeof *Aw), *wr = malloc(m * sizeof *wr),
+         *wi = malloc(m * sizeof *wi);
   double *V = malloc(m * m * sizeof *V);
   frLinEig *e = malloc(m * sizeof *e);
   frStatus st =
-      A && wr && wi && V && e ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "linear: out of memory");
-  if (st == FR_OK) st = fr_lin_state_matrix(n, M, C, K, A, err);
+      Aw && wr && wi && V && e ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "linear: out of memory");
   if (st == FR_OK) {
-    lapack_int info = LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', (lapack_int)m, A, (lapack_int)m, wr,
-                                    wi, NULL, 1, V, (lapack_int)m);
+    memcpy(Aw, A, m * m * sizeof *Aw);
+    lapack_int info = LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', (lapack_int)m, Aw, (lapack_int)m,
+                                    wr, wi, NULL, 1, V, (lapack_int)m);
     if (info != 0)
       st = fr_error_set(err, FR_ERR_NUMERIC, "linear: the eigenvalues did not converge (dgeev %d)",
                         (int)info);
@@ -93,16 +94,50 @@ frStatus fr_lin_modes(size_t n, const double *M, const double *C, const double *
   }
   if (st == FR_OK) {
     qsort(e, ne, sizeof *e, fr_lin_eig_cmp);
-    for (size_t j = 0; j < ne && j < n; j++) {
+    for (size_t j = 0; j < ne && j < cap; j++) {
       double a = hypot(e[j].re, e[j].im);
       modes[j] = (frLinMode){a / (2 * M_PI), e[j].im / (2 * M_PI), -e[j].re / a, e[j].re, e[j].im};
-      if (shapes) fr_lin_shape(n, V, e[j].col, shapes + 2 * n * j);
+      if (shapes) fr_lin_shape(m, nshape, V, e[j].col, shapes + 2 * nshape * j);
     }
-    *nmode = ne < n ? ne : n;
+    *nmode = ne < cap ? ne : cap;
     if (nreal) *nreal = nr;
   }
-  free(A), free(wr), free(wi), free(V), free(e);
+  free(Aw), free(wr), free(wi), free(V), free(e);
   return st;
+}
+
+frStatus fr_lin_modes(size_t n, const double *M, const double *C, const double *K, frLinMode *modes,
+                      double *shapes, size_t *nmode, size_t *nreal, frError *err) {
+  double *A = malloc(4 * n * n * sizeof *A);
+  if (!A) return fr_error_set(err, FR_ERR_NOMEM, "linear: out of memory");
+  frStatus st = fr_lin_state_matrix(n, M, C, K, A, err);
+  *nmode = 0;
+  if (st == FR_OK) st = fr_lin_modes_state(2 * n, A, n, modes, shapes, nmode, nreal, err);
+  free(A);
+  return st;
+}
+
+frStatus fr_lin_frf_state(size_t ns, const double *A, size_t nin, const double *B0,
+                          const double *B1, double w, double *Z, frError *err) {
+  double complex *S = malloc(ns * ns * sizeof *S), *b = (double complex *)Z;
+  lapack_int *piv = malloc(ns * sizeof *piv);
+  if (!S || !piv) {
+    free(S), free(piv);
+    return fr_error_set(err, FR_ERR_NOMEM, "linear: out of memory");
+  }
+  for (size_t i = 0; i < ns; i++)
+    for (size_t j = 0; j < ns; j++)
+      S[i * ns + j] = (i == j ? _Complex_I * w : 0.0) - A[i * ns + j];
+  for (size_t i = 0; i < ns * nin; i++)
+    b[i] = B0[i] + _Complex_I * w * (B1 ? B1[i] : 0.0);
+  lapack_int info = LAPACKE_zgesv(LAPACK_ROW_MAJOR, (lapack_int)ns, (lapack_int)nin, S,
+                                  (lapack_int)ns, piv, b, (lapack_int)nin);
+  free(S), free(piv);
+  if (info != 0)
+    return fr_error_set(err, FR_ERR_NUMERIC,
+                        "linear: the state matrix is singular at %g Hz (zgesv %d)", w / (2 * M_PI),
+                        (int)info);
+  return FR_OK;
 }
 
 frStatus fr_lin_frf(size_t n, const double *M, const double *C, const double *K, size_t nin,

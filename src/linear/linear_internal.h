@@ -10,6 +10,16 @@
 #define FR_LIN_NAME 64
 #define FR_LIN_RIGID_HZ 0.01 /* modes below it: rigid-body motion (the free fore-aft roll) */
 
+/* A tire's horizontal forces as states at speed (linear_tire.c). */
+typedef struct frLinTire {
+  double kx, ky;  /* carcass springs C / sigma [N/m] */
+  double cx, cy;  /* carcass dampers [N s/m] */
+  double bx, by;  /* relaxation rates V / sigma [1/s] */
+  double d_spin;  /* contact velocity along the longitudinal axis per unit spin [m] */
+  double m_spin;  /* moment about the spin axis per unit longitudinal force [m] */
+  double inertia; /* the wheel's spin inertia [kg m^2] */
+} frLinTire;
+
 struct frLinear {
   frLinearOptions opt;
   size_t n;                /* minimal coordinates */
@@ -27,6 +37,11 @@ struct frLinear {
   double *P;        /* their velocity per coordinate rate (3 npoint x n), world */
   double *Fq, *Fv;  /* tire loads per coordinate and its rate (nin x n) [N/..] */
   double *Fu, *Fud; /* tire loads per road height and its rate (nin x nin) */
+  frLinTire tire[FR_CORNER_COUNT];
+  double *tire_a;      /* per input: a_lon, a_lat, b_lat (n each): the contact's generalised
+                          directions and the at-rest lateral spring's material point */
+  size_t ns;           /* first-order states: q, q', then per tire u_x, u_y, spin */
+  double *A, *B0, *B1; /* z' = A z + B0 u + B1 u' (ns x ns, ns x nin) */
   size_t nmode, nreal, nrigid;
   frLinMode *mode; /* the elastic modes (rigid-body ones dropped) */
   double *shape;   /* their shapes, n complex each */
@@ -58,6 +73,13 @@ void fr_linear_outputs(const frLinear *l, double w, const double _Complex *X, do
  * psd.csv and summary.json of the response to it (nothing without one or at rest). */
 void fr_linear_road_take(frLinear *l, const frCase *c);
 frStatus fr_linear_psd_write(const frLinear *l, const char *dir, frError *err);
+/* The tires at speed (linear_tire.c): their directions at the settled state; the first-order
+ * model (A, B0, B1; without tire states: q, q' alone); the receptance X (n x nin complex, the
+ * coordinates' rows of Z, ns x nin complex work) at w. */
+void fr_linear_tire_take(frLinear *l, const frVehicle *v, const frStatic *s,
+                         const frStaticSpec *sp);
+frStatus fr_linear_state(frLinear *l, frError *err);
+frStatus fr_linear_receptance(const frLinear *l, double w, double *X, double *Z, frError *err);
 /* Name the modes and their energy shares (l->mode, l->shape set). */
 void fr_linear_name_modes(frLinear *l);
 

@@ -66,13 +66,22 @@ static json_t *fr_linear_model_json(const frLinear *l) {
                   "evaluation (joint reactions at the static multipliers included), steps h and "
                   "h/2 combined by Richardson; the road input from the tire element's own "
                   "derivatives; freq_hz the undamped natural frequency |lambda|/2pi"));
+  json_object_set_new(o, "states", json_integer((json_int_t)l->ns));
+  json_object_set_new(
+      o, "tires",
+      json_string(l->opt.tire_states
+                      ? "rolling at speed_m_per_s: the longitudinal and lateral carcass "
+                        "deflections (first-order relaxation) and the wheels' spin as states"
+                      : "as at rest (the static solver's): free to roll, the lateral carcass "
+                        "spring on the contact's material point; no states"));
   json_object_set_new(
       o, "left_out",
-      json_string("the tires' relaxation and the wheels' spin states and their slip damping "
-                  "at speed (the tires' horizontal forces as at rest: free to roll, the "
-                  "lateral carcass spring); a flexible body's elastic coordinates (the body "
-                  "rigid at its static deflection); the enveloping contact's filtering of short "
-                  "road wavelengths (the road height enters at each tire as a point input)"));
+      json_string("a flexible body's elastic coordinates (the body rigid at its static "
+                  "deflection); the speed controller (the drive torque held); the rolling "
+                  "resistance's change with the load; the enveloping contact's filtering of "
+                  "short road wavelengths (the road height enters at each tire as a point "
+                  "input); the dampers' asymmetry (the mean of the bump and rebound slopes at "
+                  "zero velocity)"));
   return o;
 }
 
@@ -133,11 +142,12 @@ static frStatus fr_linear_frf_csv(const frLinear *l, const char *dir, frError *e
   frOutFile f;
   size_t n = l->n, nin = (size_t)l->nin, ny = 3 * l->npoint + nin;
   double complex *X = malloc(n * nin * sizeof *X), *Y = malloc(ny * nin * sizeof *Y);
-  frStatus st = X && Y ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "linear: out of memory");
+  double complex *Z = malloc(l->ns * nin * sizeof *Z);
+  frStatus st = X && Y && Z ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "linear: out of memory");
   if (st == FR_OK) st = fr_path_join(path, sizeof path, dir, "frf.csv", err);
   if (st == FR_OK) st = fr_outfile_open(&f, path, err);
   if (st != FR_OK) {
-    free(X), free(Y);
+    free(X), free(Y), free(Z);
     return st;
   }
   fprintf(f.fp, "freq[Hz],input,output,unit,magnitude,phase[deg]\n");
@@ -145,12 +155,12 @@ static frStatus fr_linear_frf_csv(const frLinear *l, const char *dir, frError *e
   for (size_t k = 0; st == FR_OK && k < o->nfreq; k++) {
     double t = o->nfreq > 1 ? (double)k / (double)(o->nfreq - 1) : 0.0;
     double fhz = o->f_lo * pow(o->f_hi / o->f_lo, t), w = 2 * M_PI * fhz;
-    st = fr_lin_frf(n, l->M, l->C, l->K, nin, l->Bk, l->Bc, w, (double *)X, err);
+    st = fr_linear_receptance(l, w, (double *)X, (double *)Z, err);
     if (st != FR_OK) break;
     fr_linear_outputs(l, w, X, Y);
     fr_linear_frf_rows(l, f.fp, fhz, Y);
   }
-  free(X), free(Y);
+  free(X), free(Y), free(Z);
   if (st != FR_OK) {
     fr_outfile_abort(&f);
     return st;

@@ -50,11 +50,11 @@ void fr_linear_road_take(frLinear *l, const frCase *c) {
 }
 
 /* Output power (3 npoint accelerations, then nin tire loads) of band i into pw. */
-static frStatus fr_psd_band(const frLinear *l, double complex *X, double complex *Y, size_t i,
-                            double *pw, frError *err) {
+static frStatus fr_psd_band(const frLinear *l, double complex *X, double complex *Y,
+                            double complex *Z, size_t i, double *pw, frError *err) {
   size_t nin = (size_t)l->nin, ny = 3 * l->npoint + nin;
   double n = l->road_n[2 * i], a = l->road_n[2 * i + 1], w = 2 * M_PI * l->speed * n;
-  frStatus st = fr_lin_frf(l->n, l->M, l->C, l->K, nin, l->Bk, l->Bc, w, (double *)X, err);
+  frStatus st = fr_linear_receptance(l, w, (double *)X, (double *)Z, err);
   if (st != FR_OK) return st;
   fr_linear_outputs(l, w, X, Y);
   double tau_rear = l->wheelbase / l->speed;
@@ -74,15 +74,16 @@ static frStatus fr_psd_band(const frLinear *l, double complex *X, double complex
 static frStatus fr_psd_powers(const frLinear *l, double *P, double *f, double *df, frError *err) {
   size_t nin = (size_t)l->nin, ny = 3 * l->npoint + nin, nb = l->road_bands;
   double complex *X = malloc(l->n * nin * sizeof *X), *Y = malloc(ny * nin * sizeof *Y);
-  frStatus st = X && Y ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "linear: out of memory");
+  double complex *Z = malloc(l->ns * nin * sizeof *Z);
+  frStatus st = X && Y && Z ? FR_OK : fr_error_set(err, FR_ERR_NOMEM, "linear: out of memory");
   for (size_t i = 0; st == FR_OK && i < nb; i++) {
-    st = fr_psd_band(l, X, Y, i, P + i * ny, err);
+    st = fr_psd_band(l, X, Y, Z, i, P + i * ny, err);
     /* the synthesis's log bands: n_i the middle of [n_a, r n_a], width 2 n_i (r - 1) / (r + 1) */
     double r = nb > 1 ? l->road_n[2] / l->road_n[0] : 1.2;
     f[i] = l->speed * l->road_n[2 * i];
     df[i] = f[i] * 2.0 * (r - 1.0) / (r + 1.0);
   }
-  free(X), free(Y);
+  free(X), free(Y), free(Z);
   return st;
 }
 

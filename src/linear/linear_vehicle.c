@@ -27,6 +27,7 @@
 
 void fr_linear_options_default(frLinearOptions *o) {
   o->f_lo = 0.5, o->f_hi = 80.0, o->nfreq = 500;
+  o->speed = -1.0, o->tire_states = 1;
 }
 
 /* The static problem of the whole vehicle at rest at its present pose (as
@@ -318,6 +319,7 @@ void fr_linear_free(frLinear *l) {
   free(l->N), free(l->Mx), free(l->M), free(l->C), free(l->K), free(l->Bk), free(l->Bc);
   free(l->P), free(l->Fq), free(l->Fv), free(l->Fu), free(l->Fud), free(l->mode);
   free(l->shape), free(l->name), free(l->share), free(l->chassis), free(l->road_n);
+  free(l->tire_a), free(l->A), free(l->B0), free(l->B1);
   free(l);
 }
 
@@ -330,11 +332,13 @@ static frStatus fr_linear_alloc(frLinear *l, frError *err) {
   l->P = malloc((3 * FR_POINT_MAX + 1) * n * sizeof *l->P);
   l->Fq = malloc(nin * n * sizeof *l->Fq), l->Fv = malloc(nin * n * sizeof *l->Fv);
   l->Fu = malloc(nin * nin * sizeof *l->Fu), l->Fud = malloc(nin * nin * sizeof *l->Fud);
-  l->mode = malloc(n * sizeof *l->mode), l->shape = malloc(2 * n * n * sizeof *l->shape);
-  l->name = malloc(n * sizeof *l->name), l->share = malloc(n * sizeof *l->share);
-  l->chassis = malloc(n * sizeof *l->chassis);
+  size_t nm = n + 3 * nin; /* complex pairs of the first-order model at most */
+  l->mode = malloc(nm * sizeof *l->mode), l->shape = malloc(2 * n * nm * sizeof *l->shape);
+  l->name = malloc(nm * sizeof *l->name), l->share = malloc(nm * sizeof *l->share);
+  l->chassis = malloc(nm * sizeof *l->chassis);
+  l->tire_a = malloc((3 * nin + 1) * n * sizeof *l->tire_a);
   if (l->Mx && l->M && l->C && l->K && l->Bk && l->Bc && l->P && l->Fq && l->Fv && l->Fu &&
-      l->Fud && l->mode && l->shape && l->name && l->share && l->chassis)
+      l->Fud && l->mode && l->shape && l->name && l->share && l->chassis && l->tire_a)
     return FR_OK;
   return fr_error_set(err, FR_ERR_NOMEM, "linear: out of memory");
 }
@@ -384,6 +388,7 @@ static frStatus fr_linear_build(frLinear *l, frVehicle *v, const frRoad *road, f
   if (st == FR_OK) {
     fr_linear_road(l, v);
     fr_linear_points(l, v, w.s);
+    fr_linear_tire_take(l, v, w.s, &sp);
   }
   l->h_pose = FR_LIN_H_POSE, l->h_vel = FR_LIN_H_VEL;
   fr_static_free(w.s);
@@ -394,7 +399,8 @@ static frStatus fr_linear_build(frLinear *l, frVehicle *v, const frRoad *road, f
 /* The damped modes, the rigid-body ones (below FR_LIN_RIGID_HZ) dropped, named. */
 static frStatus fr_linear_modes_find(frLinear *l, frError *err) {
   size_t nm = 0, nr = 0, keep = 0, n = l->n;
-  frStatus st = fr_lin_modes(n, l->M, l->C, l->K, l->mode, l->shape, &nm, &nr, err);
+  frStatus st = fr_linear_state(l, err);
+  if (st == FR_OK) st = fr_lin_modes_state(l->ns, l->A, n, l->mode, l->shape, &nm, &nr, err);
   if (st != FR_OK) return st;
   for (size_t j = 0; j < nm; j++) {
     if (l->mode[j].freq_hz < FR_LIN_RIGID_HZ) continue;
@@ -416,7 +422,7 @@ frStatus fr_linear_make(const frCase *c, const frLinearOptions *o, frLinear **ou
     l->opt = *o;
   else
     fr_linear_options_default(&l->opt);
-  l->speed = fr_case_speed(c);
+  l->speed = l->opt.speed >= 0.0 ? l->opt.speed : fr_case_speed(c);
   l->flexible = c->modal != NULL;
   fr_linear_road_take(l, c);
   frRun *r = NULL;

@@ -3,6 +3,7 @@
  * library calls. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -13,7 +14,8 @@
 #define FR_LINEAR_MAX_SET 64
 
 static const char fr_linear_help[] =
-    "SCENARIO.yaml [--out DIR] [--freq LO:HI:N] [--set KEY=VALUE]... [--quiet]\n\n"
+    "SCENARIO.yaml [--out DIR] [--freq LO:HI:N] [--speed KMH] [--tires rolling|rest]\n"
+    "              [--set KEY=VALUE]... [--quiet]\n\n"
     "Linearises the scenario's vehicle about its static equilibrium at rest on the road (the\n"
     "static solve of flexride run): minimal coordinates (the free bodies' pose rates on the\n"
     "null space of the joints' Jacobian, the chassis free fore and aft), M from the bodies'\n"
@@ -22,12 +24,17 @@ static const char fr_linear_help[] =
     "the road height under each tire as the input. Prints the damped modes, each named by\n"
     "its dominant motion from kinetic energy shares (bounce, pitch, roll, <corner> wheel hop,\n"
     "front/rear axle hop or tramp, ...).\n\n"
-    "Left out: the tires' relaxation and the wheels' spin states and their slip damping at\n"
-    "speed (the tires' horizontal forces as at rest); a flexible body's elastic coordinates\n"
-    "(the body rigid at its static deflection: a warning says so).\n\n"
+    "The tires roll at the scenario's speed: their longitudinal and lateral carcass\n"
+    "deflections (first-order relaxation, u' = -V_s - (V / sigma) u) and the wheels' spin are\n"
+    "states of the model. Left out: a flexible body's elastic coordinates (the body rigid at\n"
+    "its static deflection: a warning says so), the speed controller, the enveloping\n"
+    "contact's filtering of short wavelengths.\n\n"
     "Options:\n"
     "  --out DIR        output folder (default out/<scenario name>_linear/)\n"
     "  --freq LO:HI:N   FRF grid, log-spaced [Hz] (default 0.5:80:500)\n"
+    "  --speed KMH      the tires' rolling speed (default the scenario's; 0: at rest)\n"
+    "  --tires T        rolling (default: relaxation and spin states) or rest (the static\n"
+    "                   solver's tires: free to roll, a lateral spring; no states)\n"
     "  --set KEY=VALUE  override a scenario key (vehicle.KEY=VALUE: of the vehicle file)\n"
     "  --quiet, -q      no modes table\n\n"
     "Writes DIR/modes.csv (mode,freq[Hz],damping[-],description; freq the undamped natural\n"
@@ -67,7 +74,8 @@ static int fr_linear_args(int argc, char **argv, frLinearCli *r) {
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) continue;
-    if (!strcmp(a, "--out") || !strcmp(a, "--set") || !strcmp(a, "--freq")) {
+    if (!strcmp(a, "--out") || !strcmp(a, "--set") || !strcmp(a, "--freq") ||
+        !strcmp(a, "--speed") || !strcmp(a, "--tires")) {
       if (i + 1 >= argc) return fr_cli_usage("linear", "%s: expected a value", a);
       const char *v = argv[++i];
       if (!strcmp(a, "--out")) {
@@ -75,6 +83,16 @@ static int fr_linear_args(int argc, char **argv, frLinearCli *r) {
       } else if (!strcmp(a, "--freq")) {
         int rc = fr_linear_freq(v, &r->o);
         if (rc >= 0) return rc;
+      } else if (!strcmp(a, "--speed")) {
+        char *end;
+        double kph = strtod(v, &end);
+        if (end == v || *end || !(kph >= 0.0 && kph <= 300.0))
+          return fr_cli_usage("linear", "--speed: expected km/h in [0, 300], found '%s'", v);
+        r->o.speed = kph / 3.6;
+      } else if (!strcmp(a, "--tires")) {
+        if (strcmp(v, "rolling") && strcmp(v, "rest"))
+          return fr_cli_usage("linear", "--tires: expected rolling or rest, found '%s'", v);
+        r->o.tire_states = !strcmp(v, "rolling");
       } else if (r->nset < FR_LINEAR_MAX_SET) {
         r->set[r->nset++] = v;
       } else {

@@ -41,10 +41,22 @@ frStatus fr_lin_modes(size_t n, const double *M, const double *C, const double *
 frStatus fr_lin_frf(size_t n, const double *M, const double *C, const double *K, size_t nin,
                     const double *Bk, const double *Bc, double w, double *X, frError *err);
 
+/* The same for a first-order system z' = A z (ns x ns): the damped modes (at most ns / 2), the
+ * shapes the first nshape entries of z (n complex each from shapes + 2 nshape j). */
+frStatus fr_lin_modes_state(size_t ns, const double *A, size_t nshape, frLinMode *modes,
+                            double *shapes, size_t *nmode, size_t *nreal, frError *err);
+/* The response of z' = A z + B0 u + B1 u' at w [rad/s]: Z = (i w I - A)^-1 (B0 + i w B1), B0
+ * and B1 ns x nin (B1 may be NULL), Z ns x nin complex (re, im interleaved). */
+frStatus fr_lin_frf_state(size_t ns, const double *A, size_t nin, const double *B0,
+                          const double *B1, double w, double *Z, frError *err);
+
 /* ---- the linearised vehicle ---- */
 typedef struct frLinearOptions {
   double f_lo, f_hi; /* FRF grid, log-spaced [Hz] (default 0.5, 80) */
   size_t nfreq;      /* FRF frequencies (default 500) */
+  double speed;      /* the tires' rolling speed [m/s] (< 0, the default: the scenario's) */
+  int tire_states;   /* 1 (default): the tires' relaxation and the wheels' spin as states;
+                        0: the tires as at rest (free to roll, the lateral carcass spring) */
 } frLinearOptions;
 void fr_linear_options_default(frLinearOptions *o);
 
