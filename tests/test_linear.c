@@ -18,6 +18,7 @@
 
 #include "linear_internal.h"
 #include "sim_internal.h"
+#include "sim_run_internal.h"
 /* last: complex.h's I */
 #include <complex.h>
 #undef I
@@ -167,22 +168,47 @@ static void test_tire_states(void **state) {
   assert_int_equal(lc->l[1]->ns, 2 * lc->l[1]->n);
 }
 
+/* A host's vehicle settled, then its chassis moved down 0.5 mm: not an equilibrium, refused
+ * naming the residual, its body and component; settled again: linearised. */
 static void test_not_equilibrium(void **state) {
   (void)state;
-  /* a residual with one body's force left: refused, naming the body and the component */
-  frLinear l;
-  memset(&l, 0, sizeof l);
-  l.nb = 2, l.nx = 12;
-  snprintf(l.body_name[0], sizeof l.body_name[0], "chassis");
-  snprintf(l.body_name[1], sizeof l.body_name[1], "FL knuckle");
-  double res[12] = {0};
-  res[1] = 1e-9, res[8] = 3.5; /* within tolerance on the chassis; the knuckle's force z */
+  dInitODE2(0);
+  frCase *c = NULL;
   frError err;
-  assert_int_equal(fr_linear_check_eq(&l, res, &err), FR_ERR_NUMERIC);
+  assert_int_equal(fr_case_load(SCN, NULL, &c, &err), FR_OK);
+  frRun *r = NULL;
+  assert_int_equal(fr_run_make(c, NULL, &r, &err), FR_OK);
+  assert_int_equal(fr_run_settle(r, &err), FR_OK);
+  size_t ns = fr_vehicle_state_size(r->veh);
+  double *s0 = malloc(ns * sizeof *s0);
+  fr_vehicle_state_save(r->veh, s0);
+  dBodyID ch = fr_vehicle_chassis(r->veh);
+  const dReal *p = dBodyGetPosition(ch);
+  dBodySetPosition(ch, p[0], p[1], p[2] - 0.0005);
+  fr_vehicle_sync(r->veh);
+  frLinear *l = NULL;
+  assert_int_equal(fr_linear_vehicle(r->veh, fr_case_road(c), NULL, &l, &err), FR_ERR_NUMERIC);
+  assert_null(l);
   printf("  %s\n", err.msg);
-  assert_non_null(strstr(err.msg, "not an equilibrium: residual 3.5 N on the FL knuckle (force z"));
-  res[8] = 0.0;
-  assert_int_equal(fr_linear_check_eq(&l, res, &err), FR_OK);
+  assert_non_null(strstr(err.msg, "linear: the state is not an equilibrium: residual "));
+  assert_non_null(strstr(err.msg, "on the chassis (force z"));
+  assert_int_equal(fr_vehicle_state_restore(r->veh, s0, &err), FR_OK);
+  assert_int_equal(fr_linear_vehicle(r->veh, fr_case_road(c), NULL, &l, &err), FR_OK);
+  assert_true(fr_linear_mode_count(l) > 10 && !strcmp(fr_linear_mode_name(l, 0), "bounce"));
+  fr_linear_free(l);
+  /* the strict check after the solve names the body and component too */
+  frLinear f;
+  memset(&f, 0, sizeof f);
+  f.nb = 2, f.nx = 12;
+  snprintf(f.body_name[1], sizeof f.body_name[1], "FL knuckle");
+  double res[12] = {0};
+  res[8] = 3.5;
+  assert_int_equal(fr_linear_check_eq(&f, res, &err), FR_ERR_NUMERIC);
+  assert_non_null(strstr(err.msg, "residual 3.5 N on the FL knuckle (force z"));
+  free(s0);
+  fr_run_free(r);
+  fr_case_free(c);
+  dCloseODE();
 }
 
 int main(void) {

@@ -23,6 +23,7 @@
 #define FR_LIN_STEP_TOL 1e-3  /* steps h and h/2 agree within it (of the largest column) */
 #define FR_LIN_EQ_FTOL 1e-6   /* equilibrium: force residual [N] */
 #define FR_LIN_EQ_MTOL 1e-6   /* equilibrium: moment residual [N m] */
+#define FR_LIN_GIVEN_TOL 1e-3 /* the given state: residual at most this share of the weight */
 #define FR_LIN_RANK_TOL 1e-10 /* joint Jacobian rank: singular values above it (of the largest) */
 
 void fr_linear_options_default(frLinearOptions *o) {
@@ -31,9 +32,10 @@ void fr_linear_options_default(frLinearOptions *o) {
 }
 
 /* The static problem of the whole vehicle at rest at its present pose (as
- * fr_vehicle_settle_static poses it), the tires' lateral springs measured from the present
- * contact points. */
-static void fr_linear_spec(frVehicle *v, const frRoad *road, frStaticSpec *sp) {
+ * fr_vehicle_settle_static poses it), the tires' lateral springs holding the lateral
+ * deflection they have (keep; the contact's material point that far along the lateral axis)
+ * or none (the deflection a rolling tire relaxes). */
+static void fr_linear_spec(frVehicle *v, const frRoad *road, int keep, frStaticSpec *sp) {
   memset(sp, 0, sizeof *sp);
   for (int k = 0; k < FR_BODY_COUNT; k++)
     if (v->body[k]) sp->free_mask |= 1u << k;
@@ -42,12 +44,22 @@ static void fr_linear_spec(frVehicle *v, const frRoad *road, frStaticSpec *sp) {
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     if (!fr_corner_on(v->model, i)) continue;
     int kn = fr_body_index(i, FR_ROLE_KNUCKLE);
-    double wc[3], d[3];
+    double wc[3], d[3], s[3], lat[3];
     fr_wheel_centre(v, i, wc, NULL);
     memcpy(sp->tire_p0[i], wc, sizeof wc);
     sp->tire_p0[i][2] = v->d.c[i].out.road_height;
     fb_sub3(sp->tire_p0[i], v->d.body[kn].pos, d);
     fr_ode_rot_t(v->d.rot[kn], d, sp->tire_r[i]);
+    /* u_y = -(P - P0).lat: P0 = P + u_y lat (lat the spin axis in the road plane) */
+    double slope = v->d.c[i].out.road_slope, nn = sqrt(1.0 + slope * slope);
+    double n[3] = {-slope / nn, 0.0, 1.0 / nn};
+    fr_wheel_axis_left(v, i, s);
+    double sn = fb_dot3(s, n);
+    for (int k = 0; k < 3; k++)
+      lat[k] = s[k] - sn * n[k];
+    double ln = fb_norm3(lat), uy = keep ? v->d.c[i].tire.uy : 0.0;
+    for (int k = 0; k < 3; k++)
+      sp->tire_p0[i][k] += uy * lat[k] / ln;
   }
 }
 
@@ -148,7 +160,7 @@ static void fr_linear_project(const frLinear *l, const double *A, double *out) {
 
 typedef struct frLinWork {
   frStatic *s;
-  const frStaticSpec *sp;
+  frStaticSpec *sp;
   frVehicle *v;
   double *dx, *r1, *r2;
 } frLinWork;
@@ -343,11 +355,48 @@ static frStatus fr_linear_alloc(frLinear *l, frError *err) {
   return fr_error_set(err, FR_ERR_NOMEM, "linear: out of memory");
 }
 
-/* The equilibrium solved again from the settled state with the tires' springs from there,
- * checked; the coordinates, the mass matrix; the work arrays. */
+/* The given state an equilibrium to FR_LIN_GIVEN_TOL of the weight: the forces at it (r, nx;
+ * the joints' Jacobian J, m x nx) with the joints' reactions that balance them best (least
+ * squares), else FR_ERR_NUMERIC naming the body and the component of the largest residual. */
+static frStatus fr_linear_given(frLinear *l, const frVehicle *v, double *r, double *J, int m,
+                                frError *err) {
+  size_t nx = l->nx;
+  double *Jt = malloc(nx * ((size_t)m + 1) * sizeof *Jt), *b = malloc(nx * sizeof *b);
+  if (!Jt || !b) {
+    free(Jt), free(b);
+    return fr_error_set(err, FR_ERR_NOMEM, "linear: out of memory");
+  }
+  for (size_t q = 0; q < nx; q++) {
+    b[q] = -r[q];
+    for (int i = 0; i < m; i++)
+      Jt[q * (size_t)m + (size_t)i] = J[(size_t)i * nx + q];
+  }
+  lapack_int info = m > 0 ? LAPACKE_dgels(LAPACK_ROW_MAJOR, 'N', (lapack_int)nx, (lapack_int)m, 1,
+                                          Jt, (lapack_int)m, b, 1)
+                          : 0;
+  for (size_t q = 0; q < nx && info == 0; q++) /* r + J^T lambda */
+    for (int i = 0; i < m; i++)
+      r[q] += J[(size_t)i * nx + q] * b[i];
+  free(Jt), free(b);
+  if (info != 0)
+    return fr_error_set(err, FR_ERR_NUMERIC, "linear: the joints' reactions (dgels %d)", (int)info);
+  double W = FR_LIN_GIVEN_TOL * fr_vehicle_model_mass(v->model) * 9.81;
+  size_t worst = 0;
+  for (size_t q = 0; q < nx; q++)
+    if (!(fabs(r[q]) <= fabs(r[worst]))) worst = q;
+  if (fabs(r[worst]) <= W) return FR_OK;
+  static const char *const comp[6] = {"force x",  "force y",  "force z",
+                                      "moment x", "moment y", "moment z"};
+  return fr_error_set(err, FR_ERR_NUMERIC,
+                      "linear: the state is not an equilibrium: residual %.3g %s on the %s (%s; "
+                      "tolerance %.3g, %g of the weight)",
+                      r[worst], worst % 6 < 3 ? "N" : "N m", l->body_name[worst / 6],
+                      comp[worst % 6], W, FR_LIN_GIVEN_TOL);
+}
+
+/* The given state checked, the equilibrium solved again from it with the tires' springs from
+ * there and checked strictly; the coordinates, the mass matrix; the work arrays. */
 static frStatus fr_linear_setup(frLinear *l, frVehicle *v, frLinWork *w, frError *err) {
-  frStaticInfo info;
-  frStatus st = fr_static_solve(w->s, w->sp, &info, err);
   l->nx = fr_static_dof(w->s), l->nb = l->nx / 6;
   int m = (int)fr_static_mult_count(w->s);
   for (size_t j = 0; j < l->nb; j++) {
@@ -358,8 +407,16 @@ static frStatus fr_linear_setup(frLinear *l, frVehicle *v, frLinWork *w, frError
   double *J = malloc(((size_t)m + 1) * l->nx * sizeof *J);
   w->r1 = malloc(nr * sizeof *w->r1), w->r2 = malloc(nr * sizeof *w->r2);
   w->dx = malloc(l->nx * sizeof *w->dx);
-  if (st == FR_OK && !(J && w->r1 && w->r2 && w->dx))
-    st = fr_error_set(err, FR_ERR_NOMEM, "linear: out of memory");
+  frStatus st = J && w->r1 && w->r2 && w->dx
+                    ? FR_OK
+                    : fr_error_set(err, FR_ERR_NOMEM, "linear: out of memory");
+  if (st == FR_OK) st = fr_static_eval(w->s, w->sp, NULL, 0.0, NULL, w->r1, J, err);
+  if (st == FR_OK) st = fr_linear_given(l, v, w->r1, J, m, err);
+  /* rolling, the tires' lateral deflections of the state at rest relax: the equilibrium
+     without them */
+  if (l->opt.tire_states && l->speed > 0.0) fr_linear_spec(v, w->sp->road, 0, w->sp);
+  frStaticInfo info;
+  if (st == FR_OK) st = fr_static_solve(w->s, w->sp, &info, err);
   if (st == FR_OK) st = fr_static_eval(w->s, w->sp, NULL, 0.0, NULL, w->r1, J, err);
   if (st == FR_OK) st = fr_linear_check_eq(l, w->r1, err);
   if (st == FR_OK) st = fr_linear_nullspace(l, J, m, fr_static_xfix_row(w->s), err);
@@ -372,7 +429,7 @@ static frStatus fr_linear_setup(frLinear *l, frVehicle *v, frLinWork *w, frError
 /* The linear model of the settled vehicle v on road. */
 static frStatus fr_linear_build(frLinear *l, frVehicle *v, const frRoad *road, frError *err) {
   frStaticSpec sp;
-  fr_linear_spec(v, road, &sp);
+  fr_linear_spec(v, road, 1, &sp);
   for (int i = 0; i < FR_CORNER_COUNT; i++)
     if (fr_corner_on(v->model, i)) l->in_corner[l->nin++] = i;
   frLinWork w = {NULL, &sp, v, NULL, NULL, NULL};
@@ -413,7 +470,8 @@ static frStatus fr_linear_modes_find(frLinear *l, frError *err) {
   return FR_OK;
 }
 
-frStatus fr_linear_make(const frCase *c, const frLinearOptions *o, frLinear **out, frError *err) {
+frStatus fr_linear_vehicle(frVehicle *v, const frRoad *road, const frLinearOptions *o,
+                           frLinear **out, frError *err) {
   *out = NULL;
   double t0 = fr_clock_seconds();
   frLinear *l = calloc(1, sizeof *l);
@@ -422,9 +480,31 @@ frStatus fr_linear_make(const frCase *c, const frLinearOptions *o, frLinear **ou
     l->opt = *o;
   else
     fr_linear_options_default(&l->opt);
-  l->speed = l->opt.speed >= 0.0 ? l->opt.speed : fr_case_speed(c);
-  l->flexible = c->modal != NULL;
-  fr_linear_road_take(l, c);
+  l->speed = l->opt.speed >= 0.0 ? l->opt.speed : 0.0;
+  l->flexible = v->flex.mb != NULL;
+  if (l->flexible)
+    fr_log(FR_LOG_WARNING, "linear: the flexible body's elastic coordinates are not in the "
+                           "linear model: the body is rigid at its static deflection");
+  frStatus st = fr_linear_build(l, v, road, err);
+  if (st == FR_OK) st = fr_linear_modes_find(l, err);
+  if (st != FR_OK) {
+    fr_linear_free(l);
+    return st;
+  }
+  l->wall_s = fr_clock_seconds() - t0;
+  *out = l;
+  return FR_OK;
+}
+
+frStatus fr_linear_make(const frCase *c, const frLinearOptions *o, frLinear **out, frError *err) {
+  *out = NULL;
+  double t0 = fr_clock_seconds();
+  frLinearOptions oc;
+  if (o)
+    oc = *o;
+  else
+    fr_linear_options_default(&oc);
+  if (oc.speed < 0.0) oc.speed = fr_case_speed(c);
   frRun *r = NULL;
   frStatus st = fr_run_make(c, NULL, &r, err);
   if (st == FR_OK && (st = fr_run_settle(r, err)) != FR_OK) {
@@ -432,19 +512,12 @@ frStatus fr_linear_make(const frCase *c, const frLinearOptions *o, frLinear **ou
     snprintf(msg, sizeof msg, "linear: no equilibrium to linearise about: %.900s", err->msg);
     memcpy(err->msg, msg, sizeof msg);
   }
-  if (st == FR_OK && l->flexible)
-    fr_log(FR_LOG_WARNING, "linear: the flexible body's elastic coordinates are not in the "
-                           "linear model: the body is rigid at its static deflection");
   if (st == FR_OK) fr_vehicle_set_damper_scale(r->veh, c->s.damper_scale); /* as at speed */
-  if (st == FR_OK) st = fr_linear_build(l, r->veh, fr_case_road(c), err);
-  if (st == FR_OK) st = fr_linear_modes_find(l, err);
+  if (st == FR_OK) st = fr_linear_vehicle(r->veh, fr_case_road(c), &oc, out, err);
   fr_run_free(r);
-  if (st != FR_OK) {
-    fr_linear_free(l);
-    return st;
-  }
-  l->wall_s = fr_clock_seconds() - t0;
-  *out = l;
+  if (st != FR_OK) return st;
+  fr_linear_road_take(*out, c);
+  (*out)->wall_s = fr_clock_seconds() - t0;
   return FR_OK;
 }
 

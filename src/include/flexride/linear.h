@@ -66,6 +66,15 @@ typedef struct frLinear frLinear;
  * equilibrium (the message names the largest residual), or where the stiffness or damping
  * differences at two steps disagree (names the coordinate). */
 frStatus fr_linear_make(const frCase *c, const frLinearOptions *o, frLinear **out, frError *err);
+/* A host's vehicle linearised at its present state on road: the state must be its static
+ * equilibrium at rest (as fr_vehicle_settle leaves it; the joints' reactions that balance the
+ * forces best leave at most 1e-3 of the weight, else FR_ERR_NUMERIC naming the residual, its
+ * body and component); the equilibrium is then solved again from there to the static
+ * solver's tolerance (rolling, with the tires' lateral deflections relaxed) and the vehicle
+ * left at it. The tires roll at o->speed (< 0: at rest); no road response (psd) without a
+ * case. */
+frStatus fr_linear_vehicle(frVehicle *v, const frRoad *road, const frLinearOptions *o,
+                           frLinear **out, frError *err);
 void fr_linear_free(frLinear *l);
 /* Minimal coordinates, and M, C, K (row-major n x n, owned by l). */
 size_t fr_linear_dof(const frLinear *l);
