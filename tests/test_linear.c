@@ -144,6 +144,29 @@ static void test_heave_static_limit(void **state) {
   free(X), free(Z);
 }
 
+/* The FRF through the Hessenberg form against a direct solve of (i w I - A) z = B0 + i w B1. */
+static void test_receptance_direct(void **state) {
+  const frLinear *l = ((LinCase *)*state)->l[2];
+  size_t n = l->n, ns = l->ns, nin = (size_t)l->nin;
+  double *X = malloc(2 * n * nin * sizeof *X), *Z = malloc(2 * ns * nin * sizeof *Z);
+  double *D = malloc(2 * ns * nin * sizeof *D), worst = 0.0;
+  frError err;
+  const double fhz[5] = {0.5, 1.4, 8.0, 14.0, 80.0};
+  for (int k = 0; k < 5; k++) {
+    double w = 2 * M_PI * fhz[k];
+    assert_int_equal(fr_linear_receptance(l, w, X, Z, &err), FR_OK);
+    assert_int_equal(fr_lin_frf_state(ns, l->A, nin, l->B0, l->B1, w, D, &err), FR_OK);
+    double big = 0.0, diff = 0.0;
+    for (size_t i = 0; i < 2 * n * nin; i++)
+      big = fmax(big, fabs(D[i])), diff = fmax(diff, fabs(X[i] - D[i]));
+    worst = fmax(worst, diff / big);
+  }
+  printf("  Hessenberg against direct FRF at 5 frequencies: largest difference %.2e\n", worst);
+  /* the rigid fore-aft mode (free rolling) makes i w I - A ill-conditioned at low w */
+  assert_true(worst < 1e-6);
+  free(X), free(Z), free(D);
+}
+
 /* At rest the tires' lateral relaxation state integrates the contact's slip: the same spring
  * as the static solver's tire (taken out of K for the state): the chassis's lateral, roll and
  * yaw modes agree. Rolling, the slip damps them (C_alpha / V). */
@@ -213,10 +236,9 @@ static void test_not_equilibrium(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_free_decay_modes),
-      cmocka_unit_test(test_steps_agree),
-      cmocka_unit_test(test_heave_static_limit),
-      cmocka_unit_test(test_tire_states),
+      cmocka_unit_test(test_free_decay_modes),   cmocka_unit_test(test_steps_agree),
+      cmocka_unit_test(test_heave_static_limit), cmocka_unit_test(test_tire_states),
+      cmocka_unit_test(test_receptance_direct),
   };
   const struct CMUnitTest alone[] = {cmocka_unit_test(test_not_equilibrium)};
   int f = cmocka_run_group_tests(tests, lin_setup, lin_teardown);

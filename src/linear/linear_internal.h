@@ -42,6 +42,8 @@ struct frLinear {
                           directions and the at-rest lateral spring's material point */
   size_t ns;           /* first-order states: q, q', then per tire u_x, u_y, spin */
   double *A, *B0, *B1; /* z' = A z + B0 u + B1 u' (ns x ns, ns x nin) */
+  double *H, *Q;       /* A = Q H Q^T, H upper Hessenberg (ns x ns) */
+  double *QB0, *QB1;   /* Q^T B0, Q^T B1 (ns x nin) */
   size_t nmode, nreal, nrigid;
   frLinMode *mode; /* the elastic modes (rigid-body ones dropped) */
   double *shape;   /* their shapes, n complex each */
@@ -79,6 +81,7 @@ frStatus fr_linear_psd_write(const frLinear *l, const char *dir, frError *err);
 void fr_linear_tire_take(frLinear *l, const frVehicle *v, const frStatic *s,
                          const frStaticSpec *sp);
 frStatus fr_linear_state(frLinear *l, frError *err);
+frStatus fr_linear_plan(frLinear *l, frError *err);
 frStatus fr_linear_receptance(const frLinear *l, double w, double *X, double *Z, frError *err);
 /* Name the modes and their energy shares (l->mode, l->shape set). */
 void fr_linear_name_modes(frLinear *l);

@@ -7,6 +7,7 @@
  * spin held in the carcass dampers) is taken out of K and C first. The model in first-order
  * form z = (q, q', u_x, u_y, spin): z' = A z + B0 u + B1 u' for the road heights u. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -14,6 +15,7 @@
 #include "linear_internal.h"
 #include "tire_internal.h"
 /* last: lapacke.h's complex.h I would clash with ODE's dMass field */
+#include <complex.h>
 #include <lapacke.h>
 #undef I
 
@@ -82,6 +84,41 @@ void fr_linear_tire_take(frLinear *l, const frVehicle *v, const frStatic *s,
     t->bx = l->speed / p->sigma_x, t->by = l->speed / p->sigma_y;
     t->inertia = v->geo.c[i].spin_inertia;
   }
+}
+
+/* Solve S y = b for upper Hessenberg S (ns x ns, overwritten) and nin right-hand sides b
+ * (ns x nin, overwritten by y): elimination of the subdiagonal with the larger of each two
+ * neighbouring rows as the pivot, then back substitution. 0 where S is singular. */
+static int fr_hess_solve(size_t ns, size_t nin, double complex *S, double complex *b) {
+  for (size_t k = 0; k + 1 < ns; k++) {
+    double complex *r0 = S + k * ns, *r1 = S + (k + 1) * ns;
+    if (cabs(r1[k]) > cabs(r0[k])) {
+      for (size_t j = k; j < ns; j++) {
+        double complex t = r0[j];
+        r0[j] = r1[j], r1[j] = t;
+      }
+      for (size_t c = 0; c < nin; c++) {
+        double complex t = b[k * nin + c];
+        b[k * nin + c] = b[(k + 1) * nin + c], b[(k + 1) * nin + c] = t;
+      }
+    }
+    if (r0[k] == 0.0) return 0;
+    double complex f = r1[k] / r0[k];
+    for (size_t j = k; j < ns; j++)
+      r1[j] -= f * r0[j];
+    for (size_t c = 0; c < nin; c++)
+      b[(k + 1) * nin + c] -= f * b[k * nin + c];
+  }
+  for (size_t i = ns; i-- > 0;) {
+    if (S[i * ns + i] == 0.0) return 0;
+    for (size_t c = 0; c < nin; c++) {
+      double complex a = b[i * nin + c];
+      for (size_t j = i + 1; j < ns; j++)
+        a -= S[i * ns + j] * b[j * nin + c];
+      b[i * nin + c] = a / S[i * ns + i];
+    }
+  }
+  return 1;
 }
 
 /* out (n x m) = M^-1 R (n x m). */
@@ -181,9 +218,65 @@ frStatus fr_linear_state(frLinear *l, frError *err) {
   return st;
 }
 
+/* The receptances' plan: A = Q H Q^T with H upper Hessenberg (dgehrd, dorghr), Q^T B0, Q^T B1
+ * and the coordinates' rows of Q, so each frequency solves (i w I - H) y = Q^T (B0 + i w B1)
+ * in O(ns^2) (Hessenberg elimination, partial pivoting between neighbouring rows). */
+frStatus fr_linear_plan(frLinear *l, frError *err) {
+  size_t ns = l->ns, nin = (size_t)l->nin;
+  l->H = malloc(ns * ns * sizeof *l->H), l->Q = malloc(ns * ns * sizeof *l->Q);
+  l->QB0 = calloc(ns * nin, sizeof *l->QB0), l->QB1 = calloc(ns * nin, sizeof *l->QB1);
+  double *tau = malloc((ns + 1) * sizeof *tau);
+  if (!l->H || !l->Q || !l->QB0 || !l->QB1 || !tau) {
+    free(tau);
+    return fr_error_set(err, FR_ERR_NOMEM, "linear: out of memory");
+  }
+  memcpy(l->H, l->A, ns * ns * sizeof *l->H);
+  lapack_int info = LAPACKE_dgehrd(LAPACK_ROW_MAJOR, (lapack_int)ns, 1, (lapack_int)ns, l->H,
+                                   (lapack_int)ns, tau);
+  if (info == 0) {
+    memcpy(l->Q, l->H, ns * ns * sizeof *l->Q);
+    info = LAPACKE_dorghr(LAPACK_ROW_MAJOR, (lapack_int)ns, 1, (lapack_int)ns, l->Q, (lapack_int)ns,
+                          tau);
+  }
+  free(tau);
+  if (info != 0)
+    return fr_error_set(err, FR_ERR_NUMERIC, "linear: the Hessenberg reduction failed (%d)",
+                        (int)info);
+  for (size_t i = 0; i < ns; i++)
+    for (size_t j = 0; j + 1 < i; j++)
+      l->H[i * ns + j] = 0.0; /* below the subdiagonal: the reflectors, now in Q */
+  for (size_t i = 0; i < ns; i++)
+    for (size_t c = 0; c < nin; c++)
+      for (size_t k = 0; k < ns; k++) {
+        l->QB0[i * nin + c] += l->Q[k * ns + i] * l->B0[k * nin + c];
+        l->QB1[i * nin + c] += l->Q[k * ns + i] * l->B1[k * nin + c];
+      }
+  return FR_OK;
+}
+
 frStatus fr_linear_receptance(const frLinear *l, double w, double *X, double *Z, frError *err) {
-  size_t nin = (size_t)l->nin;
-  frStatus st = fr_lin_frf_state(l->ns, l->A, nin, l->B0, l->B1, w, Z, err);
-  if (st == FR_OK) memcpy(X, Z, 2 * l->n * nin * sizeof *X); /* the coordinates' rows */
+  size_t ns = l->ns, nin = (size_t)l->nin, n = l->n;
+  double complex *S = malloc(ns * ns * sizeof *S), *y = (double complex *)Z;
+  if (!S) return fr_error_set(err, FR_ERR_NOMEM, "linear: out of memory");
+  for (size_t i = 0; i < ns; i++) {
+    for (size_t j = 0; j < ns; j++)
+      S[i * ns + j] = (i == j ? _Complex_I * w : 0.0) - l->H[i * ns + j];
+    for (size_t c = 0; c < nin; c++)
+      y[i * nin + c] = l->QB0[i * nin + c] + _Complex_I * w * l->QB1[i * nin + c];
+  }
+  frStatus st = fr_hess_solve(ns, nin, S, y) ? FR_OK
+                                             : fr_error_set(err, FR_ERR_NUMERIC,
+                                                            "linear: the state matrix is "
+                                                            "singular at %g Hz",
+                                                            w / (2 * M_PI));
+  double complex *x = (double complex *)X;
+  for (size_t i = 0; st == FR_OK && i < n; i++) /* the coordinates' rows of Q y */
+    for (size_t c = 0; c < nin; c++) {
+      double complex a = 0.0;
+      for (size_t k = 0; k < ns; k++)
+        a += l->Q[i * ns + k] * y[k * nin + c];
+      x[i * nin + c] = a;
+    }
+  free(S);
   return st;
 }

@@ -331,7 +331,8 @@ void fr_linear_free(frLinear *l) {
   free(l->N), free(l->Mx), free(l->M), free(l->C), free(l->K), free(l->Bk), free(l->Bc);
   free(l->P), free(l->Fq), free(l->Fv), free(l->Fu), free(l->Fud), free(l->mode);
   free(l->shape), free(l->name), free(l->share), free(l->chassis), free(l->road_n);
-  free(l->tire_a), free(l->A), free(l->B0), free(l->B1);
+  free(l->tire_a), free(l->A), free(l->B0), free(l->B1), free(l->H), free(l->Q), free(l->QB0);
+  free(l->QB1);
   free(l);
 }
 
@@ -457,6 +458,7 @@ static frStatus fr_linear_build(frLinear *l, frVehicle *v, const frRoad *road, f
 static frStatus fr_linear_modes_find(frLinear *l, frError *err) {
   size_t nm = 0, nr = 0, keep = 0, n = l->n;
   frStatus st = fr_linear_state(l, err);
+  if (st == FR_OK) st = fr_linear_plan(l, err);
   if (st == FR_OK) st = fr_lin_modes_state(l->ns, l->A, n, l->mode, l->shape, &nm, &nr, err);
   if (st != FR_OK) return st;
   for (size_t j = 0; j < nm; j++) {
