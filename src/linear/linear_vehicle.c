@@ -248,10 +248,10 @@ static frStatus fr_linear_diff(frLinear *l, frLinWork *w, int vel, double *A, do
 }
 
 /* The tire element of corner i at rest as the tire stage evaluates it, with the road height
- * moved by dh and the wheel centre's vertical velocity by dv: the generalised force on the
- * knuckle (6: force, moment about its centre of mass; the moment about the spin axis turns
- * the wheel, not the knuckle) into g and the normal load into *fz. */
-static void fr_linear_tire(const frVehicle *v, int i, double dh, double dv, double g[6],
+ * moved by dh, its slope by ds and the wheel centre's vertical velocity by dv: the generalised
+ * force on the knuckle (6: force, moment about its centre of mass; the moment about the spin axis
+ * turns the wheel, not the knuckle) into g and the normal load into *fz. */
+static void fr_linear_tire(const frVehicle *v, int i, double dh, double ds, double dv, double g[6],
                            double *fz) {
   const frCornerData *d = &v->d.c[i];
   int kn = fr_body_index(i, FR_ROLE_KNUCKLE);
@@ -262,7 +262,7 @@ static void fr_linear_tire(const frVehicle *v, int i, double dh, double dv, doub
   memset(in.omega, 0, sizeof in.omega);
   in.vwc[2] += dv;
   in.height = d->out.road_height + dh;
-  in.slope = d->out.road_slope;
+  in.slope = d->out.road_slope + ds;
   frTireOut o;
   fr_tire_eval(&v->model->corner[i].tire, &in, 0.0, &d->tire, &o);
   double r[3], m[3], arm[3], t[3];
@@ -278,7 +278,8 @@ static void fr_linear_tire(const frVehicle *v, int i, double dh, double dv, doub
 
 /* Bk, Bc and the tire loads' road terms: per corner the tire's derivatives (central, exact
  * for the linear vertical spring and damper) in road height (u raises the road: the tire's
- * deflection grows) and in its rate (the deflection rate grows as the wheel's falls). */
+ * deflection grows) and in its rate (the deflection rate grows as the wheel's falls); rolling
+ * at V, the road's slope u' / V tilts the normal force (its horizontal part). */
 static void fr_linear_road(frLinear *l, const frVehicle *v) {
   const double dh = 1e-5, dv = 1e-4;
   size_t n = l->n, nin = (size_t)l->nin;
@@ -286,17 +287,21 @@ static void fr_linear_road(frLinear *l, const frVehicle *v) {
     int i = l->in_corner[c], slot = -1;
     for (size_t j = 0; j < l->nb; j++)
       if (l->body[j] == fr_body_index(i, FR_ROLE_KNUCKLE)) slot = (int)j;
-    double g[4][6], fz[4];
-    fr_linear_tire(v, i, dh, 0.0, g[0], &fz[0]);
-    fr_linear_tire(v, i, -dh, 0.0, g[1], &fz[1]);
-    fr_linear_tire(v, i, 0.0, dv, g[2], &fz[2]);
-    fr_linear_tire(v, i, 0.0, -dv, g[3], &fz[3]);
+    double g[6][6], fz[6], ds = 1e-6;
+    fr_linear_tire(v, i, dh, 0.0, 0.0, g[0], &fz[0]);
+    fr_linear_tire(v, i, -dh, 0.0, 0.0, g[1], &fz[1]);
+    fr_linear_tire(v, i, 0.0, 0.0, dv, g[2], &fz[2]);
+    fr_linear_tire(v, i, 0.0, 0.0, -dv, g[3], &fz[3]);
+    fr_linear_tire(v, i, 0.0, ds, 0.0, g[4], &fz[4]);
+    fr_linear_tire(v, i, 0.0, -ds, 0.0, g[5], &fz[5]);
+    double per_rate = l->speed > 0.0 ? 1.0 / l->speed : 0.0; /* slope per road rate [s/m] */
     for (size_t q = 0; q < n; q++) {
       double bk = 0.0, bc = 0.0;
       for (int k = 0; k < 6 && slot >= 0; k++) {
         double nq = l->N[(6 * (size_t)slot + k) * n + q];
         bk += nq * (g[0][k] - g[1][k]) / (2 * dh);
         bc -= nq * (g[2][k] - g[3][k]) / (2 * dv);
+        bc += nq * per_rate * (g[4][k] - g[5][k]) / (2 * ds);
       }
       l->Bk[q * nin + c] = bk, l->Bc[q * nin + c] = bc;
     }
