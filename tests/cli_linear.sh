@@ -28,9 +28,20 @@ awk -F, 'NR == 2 && ($4 != "bounce" || $2 < 1.38 || $2 > 1.50) { exit 1 }
   fail "modes.csv: bounce and pitch not first near 1.41 and 1.47 Hz: $(sed -n 2,3p "$d/modes.csv")"
 [ "$(head -1 "$d/frf.csv")" = "freq[Hz],input,output,unit,magnitude,phase[deg]" ] ||
   fail "frf.csv header"
-# 4 inputs x (4 points x 3 + 4 tire loads) outputs x 500 frequencies
-[ "$(wc -l < "$d/frf.csv")" -eq $((1 + 500 * 4 * 16)) ] ||
-  fail "frf.csv has $(wc -l < "$d/frf.csv") lines, not 1 + 500 x 64"
+# (4 tire inputs + 2 tracks) x (4 points x 3 + 4 tire loads) outputs x 500 frequencies
+[ "$(wc -l < "$d/frf.csv")" -eq $((1 + 500 * 6 * 16)) ] ||
+  fail "frf.csv has $(wc -l < "$d/frf.csv") lines, not 1 + 500 x 96"
+# a track's input is its front and rear wheels' with the wheelbase delay: at the lowest
+# frequency nearly their sum (driver seat az), and the delay's notch at V / L (4.03 Hz) shows
+python3 - "$d/frf.csv" <<'PY' || fail "frf.csv: the track inputs"
+import csv, sys
+rows = {}
+for r in csv.DictReader(open(sys.argv[1])):
+    rows[(r["freq[Hz]"], r["input"], r["output"])] = float(r["magnitude"])
+f0 = "0.5"
+fl, rl, tl = (rows[(f0, i, "driver_seat_az")] for i in ("road_FL", "road_RL", "track_left"))
+assert tl < fl + rl and tl > 0.8 * (fl + rl), (fl, rl, tl)
+PY
 awk -F, 'NR > 1 { if (!($5 + 0 == $5 + 0) || $5 ~ /nan|inf/ || $6 ~ /nan|inf/) exit 1
                   f[$1] = 1 }
          END { n = 0; for (k in f) n++; if (n != 500) exit 1 }' "$d/frf.csv" ||
@@ -73,7 +84,7 @@ PY
   2> "$tmp/flex.txt" || fail "flexible body: $(cat "$tmp/flex.txt")"
 grep -q "warning: linear: the flexible body's elastic coordinates are not in the linear model" \
   "$tmp/flex.txt" || fail "flexible body: no warning: $(cat "$tmp/flex.txt")"
-[ "$(wc -l < "$tmp/flex/frf.csv")" -eq $((1 + 10 * 4 * 16)) ] || fail "--freq 1:20:10: rows"
+[ "$(wc -l < "$tmp/flex/frf.csv")" -eq $((1 + 10 * 6 * 16)) ] || fail "--freq 1:20:10: rows"
 
 # no equilibrium: the wheels on the rough road (exit 1, the residual named, nothing written)
 "$fr" -q linear scenarios/iso8608_C_60kph.yaml --set x_start=100 --out "$tmp/rough" \

@@ -119,22 +119,41 @@ void fr_linear_outputs(const frLinear *l, double w, const double complex *X, dou
     }
 }
 
-static void fr_linear_frf_rows(const frLinear *l, FILE *fp, double fhz, const double complex *Y) {
+/* One output row: the response y of output r to input `in`. */
+static void fr_linear_frf_row(const frLinear *l, FILE *fp, double fhz, const char *in, size_t r,
+                              double complex y) {
   static const char *const ax[3] = {"ax", "ay", "az"};
-  size_t nin = (size_t)l->nin, na = 3 * l->npoint;
+  size_t na = 3 * l->npoint;
+  double ph = carg(y) * 180.0 / M_PI;
+  if (r < na)
+    fprintf(fp, "%.6g,%s,%s_%s,m/s^2/m,%.8g,%.6g\n", fhz, in, l->point_name[r / 3], ax[r % 3],
+            cabs(y), ph);
+  else
+    fprintf(fp, "%.6g,%s,tire_fz_%s,N/m,%.8g,%.6g\n", fhz, in, fr_corner_name(l->in_corner[r - na]),
+            cabs(y), ph);
+}
+
+/* The rows at fhz: from each tire's road height, and rolling, from each track's profile (its
+ * rear wheel the front one's input delayed by wheelbase / V). */
+static void fr_linear_frf_rows(const frLinear *l, FILE *fp, double fhz, const double complex *Y) {
+  static const char *const track[2] = {"track_left", "track_right"};
+  size_t nin = (size_t)l->nin, ny = 3 * l->npoint + nin;
   for (size_t c = 0; c < nin; c++) {
-    const char *in = fr_corner_name(l->in_corner[c]);
-    for (size_t r = 0; r < na + nin; r++) {
-      double complex y = Y[r * nin + c];
-      double ph = carg(y) * 180.0 / M_PI;
-      if (r < na)
-        fprintf(fp, "%.6g,road_%s,%s_%s,m/s^2/m,%.8g,%.6g\n", fhz, in, l->point_name[r / 3],
-                ax[r % 3], cabs(y), ph);
-      else
-        fprintf(fp, "%.6g,road_%s,tire_fz_%s,N/m,%.8g,%.6g\n", fhz, in,
-                fr_corner_name(l->in_corner[r - na]), cabs(y), ph);
-    }
+    char in[32];
+    snprintf(in, sizeof in, "road_%s", fr_corner_name(l->in_corner[c]));
+    for (size_t r = 0; r < ny; r++)
+      fr_linear_frf_row(l, fp, fhz, in, r, Y[r * nin + c]);
   }
+  if (!(l->speed > 0.0)) return;
+  double w = 2 * M_PI * fhz, tau = l->wheelbase / l->speed;
+  for (int t = 0; t < 2; t++)
+    for (size_t r = 0; r < ny; r++) {
+      double complex y = 0.0;
+      for (size_t c = 0; c < nin; c++)
+        if (l->in_corner[c] % 2 == t)
+          y += Y[r * nin + c] * cexp(-_Complex_I * w * (l->in_corner[c] >= 2 ? tau : 0.0));
+      fr_linear_frf_row(l, fp, fhz, track[t], r, y);
+    }
 }
 
 static frStatus fr_linear_frf_csv(const frLinear *l, const char *dir, frError *err) {

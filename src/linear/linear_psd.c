@@ -46,7 +46,6 @@ void fr_linear_road_take(frLinear *l, const frCase *c) {
         l->road_identical = 0;
     }
   }
-  l->wheelbase = c->model->wheelbase;
 }
 
 /* Output power (3 npoint accelerations, then nin tire loads) of band i into pw. */

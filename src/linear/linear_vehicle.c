@@ -489,6 +489,7 @@ frStatus fr_linear_vehicle(frVehicle *v, const frRoad *road, const frLinearOptio
     fr_linear_options_default(&l->opt);
   l->speed = l->opt.speed >= 0.0 ? l->opt.speed : 0.0;
   l->flexible = v->flex.mb != NULL;
+  l->wheelbase = v->model->wheelbase;
   if (l->flexible)
     fr_log(FR_LOG_WARNING, "linear: the flexible body's elastic coordinates are not in the "
                            "linear model: the body is rigid at its static deflection");
