@@ -136,6 +136,10 @@ fr_add_test(test_kc test_kc.c kc_reference.c)
 # the double-wishbone template against its own loop closure (test_kc_dw.c)
 fr_add_test(test_kc_dw test_kc_dw.c)
 fr_add_test(test_vehicle_static test_vehicle_static.c)
+# the linear model: the frequency-domain core against closed forms (quarter car, half car);
+# the sedan's modes against the free decay
+fr_add_test(test_linear_core test_linear_core.c)
+fr_add_test(test_linear test_linear.c)
 # flexride kc end to end: the failing travel's rows written, two runs bit for bit, the
 # report's '-' for figures whose test did not run (cli_kc.sh); bad input and usage refused
 # with exit 2, the option or the file's mark named, nothing written.
@@ -156,6 +160,10 @@ add_test(NAME cli_kc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_kc.sh
 # H1, the quasi-static 0.5 Hz, a drive file and a random input, bad input refused with exit 2
 # at file:line:col and nothing written (cli_rig.sh).
 add_test(NAME cli_rig COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_rig.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# flexride linear end to end: the sedan's modes and FRFs, bit for bit, the flexible body's
+# warning, a vehicle that does not settle (exit 1), bad options (exit 2) (cli_linear.sh).
+add_test(NAME cli_linear COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_linear.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # the double-wishbone sedan: a run with finite outputs and its ride heights at design, every
 # K&C test (cli_dw.sh); hard points where the arms cannot close refused at file:line:col

@@ -112,6 +112,7 @@ extern const frCommand fr_cmd_run;
 extern const frCommand fr_cmd_rig;
 extern const frCommand fr_cmd_compare;
 extern const frCommand fr_cmd_kc;
+extern const frCommand fr_cmd_linear;
 extern const frCommand fr_cmd_sweep;
 extern const frCommand fr_cmd_sweep_merge;
 
