@@ -27,6 +27,11 @@ target_include_directories(flexride
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/app/include)
 target_compile_definitions(flexride PRIVATE FLEXRIDE_ODE_VERSION="${ODE_VERSION}")
+# the step's small fixed loops (3-vectors, 3x3 frames, 6-axis bushings) unrolled and paired as
+# in a Release build: -O3 changes no result (no reassociation without -ffast-math, no FMA on
+# the baseline target), measured bit for bit on the bundled runs; RelWithDebInfo's -O2 left
+# a fifth of the stages' instructions in loop control
+target_compile_options(flexride PRIVATE $<$<CONFIG:RelWithDebInfo>:-O3>)
 find_package(Threads REQUIRED) # the mutex of the run's channels.csv writer (the host's thread)
 target_link_libraries(flexride
   PUBLIC flexbody PkgConfig::ODE m

@@ -727,10 +727,11 @@ static int fr_ode_down(void **state) {
   return 0;
 }
 
-/* The stage timers cover the recorded steps: the groups' sums per step add up to the whole
- * step (the chain leaves out only the two reads at the record's ends), the implicit share is
- * part of the force elements, a rigid run has no body stage, the floor is measured. The
- * figures themselves are bench_vehicle's; this checks their accounting only. */
+/* The stage timers cover the timed steps (every 7th of the record): the groups' sums per
+ * step add up to the timed steps' whole step (one chain of reads from each step's start to
+ * its outputs' end), which is of the size of the mean of every step; the implicit share is
+ * part of the force elements, a rigid run has no body stage. The figures themselves are
+ * bench_vehicle's; this checks their accounting only. */
 static void test_timings(void **state) {
   (void)state;
   const char *ov[] = {"duration=0.25", "output.plots=false", NULL};
@@ -750,7 +751,8 @@ static void test_timings(void **state) {
   assert_true(tm.us_tire > 0.0 && tm.us_implicit > 0.0 && tm.us_output > 0.0);
   assert_true(tm.us_forces > tm.us_implicit && tm.us_ode > 0.0);
   assert_true(tm.us_body == 0.0);
-  assert_true(sum <= whole * (1.0 + 1e-9) && whole - sum < 0.01 * whole);
+  assert_true(fabs(sum - tm.us_timed) <= 1e-9 * tm.us_timed);
+  assert_true(tm.us_timed > 0.25 * whole && tm.us_timed < 4.0 * whole);
 }
 
 int main(void) {

@@ -466,16 +466,18 @@ static frStatus fr_run_after_step(frRun *r, long k, frError *err) {
   return FR_OK;
 }
 
-/* The stage timers of the recorded steps into the run's timings, per step [us]. */
+/* The stage timers of the timed steps into the run's timings, per step [us]. */
 static void fr_run_timings(frRun *r) {
-  const double *tm = r->veh->d.timer, n = (double)r->n_run;
-  r->tm->steps = r->n_run, r->tm->dt = r->c->s.dt, r->tm->duration = n * r->c->s.dt;
+  const double *tm = r->veh->d.timer;
+  double n = (double)((r->n_run + FR_RUN_TIMED_EVERY - 1) / FR_RUN_TIMED_EVERY); /* timed */
+  r->tm->steps = r->n_run, r->tm->dt = r->c->s.dt, r->tm->duration = r->n_run * r->c->s.dt;
   r->tm->us_tire = 1e6 * tm[FR_TIMER_TIRE] / n;
   r->tm->us_forces = 1e6 * (tm[FR_TIMER_FORCES] + tm[FR_TIMER_IMPLICIT]) / n;
   r->tm->us_ode = 1e6 * tm[FR_TIMER_ODE] / n;
   r->tm->us_body = 1e6 * tm[FR_TIMER_BODY] / n;
   r->tm->us_implicit = 1e6 * tm[FR_TIMER_IMPLICIT] / n;
   r->tm->us_output = 1e6 * (tm[FR_TIMER_SETUP] + tm[FR_TIMER_OUTPUT]) / n;
+  r->tm->us_timed = 1e6 * r->wall_timed / n;
 }
 
 frStatus fr_run_step(frRun *r, frError *err) {
@@ -494,20 +496,26 @@ frStatus fr_run_step(frRun *r, frError *err) {
   if (i == 0) { /* the record starts: the stage timers run from here */
     r->t_record0 = fr_clock_seconds();
     if (r->tm) r->tm->wall_run_in = r->t_record0 - r->t_run_in0;
-    d->timing = r->tm != NULL;
+    r->wall_timed = 0.0;
   }
+  /* the record's steps 0, FR_RUN_TIMED_EVERY, ... timed (the clock read where the timer
+     changes costs as much as a small stage: read on every step it would be a share of
+     what it measures) */
+  d->timing = r->tm != NULL && i >= 0 && i % FR_RUN_TIMED_EVERY == 0;
+  d->clock_chained = d->timing; /* the stages' clock starts at the step's start */
+  double t0 = d->timing ? (d->clock = fr_clock_seconds()) : 0.0;
   frStatus st = fr_vehicle_step(r->veh, r->c->road, fr_run_t(r, i), r->c->s.dt, err);
   r->k = i + 1;
   double ts = d->clock; /* where the step's timing ended */
   if (st == FR_OK) st = fr_run_after_step(r, r->k, err);
-  if (d->timing) { /* the output's end is the next step's start */
-    d->clock = fr_clock_seconds();
-    d->timer[FR_TIMER_OUTPUT] += d->clock - ts;
-    d->clock_chained = 1;
+  if (d->timing) { /* the outputs, and the timed step whole */
+    double t1 = fr_clock_seconds();
+    d->timer[FR_TIMER_OUTPUT] += t1 - ts;
+    r->wall_timed += t1 - t0;
   }
+  d->timing = 0, d->clock_chained = 0;
   if (st != FR_OK) return fr_run_end(r, st, err);
   if (r->k < r->n_run) return FR_OK;
-  d->timing = 0, d->clock_chained = 0; /* the record is complete */
   if (r->tm && r->n_run > 0) {
     r->tm->wall_loop = fr_clock_seconds() - r->t_record0;
     fr_run_timings(r);

@@ -11,6 +11,10 @@
 #include "vehicle_internal.h"
 
 enum { FR_RUN_BUILT, FR_RUN_SETTLED, FR_RUN_DRIVING, FR_RUN_DONE };
+/* The stage timers (frRunTimings us_*) run on every FR_RUN_TIMED_EVERY-th recorded step, the
+ * per-step figures their mean: odd, so that the timed steps fall on every phase of the
+ * output's decimation. */
+#define FR_RUN_TIMED_EVERY 7
 
 /* channels.csv written by a thread of its own as the record grows: the recorder publishes
  * its row count every FR_STREAM_ROWS rows; the writer formats the published rows (which the
@@ -49,6 +53,7 @@ struct frRun {
   json_t *warnings;    /* the scenario's, then the run's (strings) */
   double t_run_in0;    /* wall clock when the run-in starts [s] */
   double t_record0;    /* and when the record starts [s] */
+  double wall_timed;   /* the timed steps' wall time, whole (FR_RUN_TIMED_EVERY) [s] */
   frRunStream *stream; /* channels.csv as the record grows, or NULL */
   frModeStats modes;   /* a flexible body's participation */
 };

@@ -50,7 +50,11 @@ void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int 
   fr_rows3(R, dl + 3, db + 3);
   fr_rows3(R, wl, wb);
   fr_rows3(R, wl + 3, wb + 3);
-  fr_bushing_load(bm, db, wb, f);
+  if (bm->e.ops == &fr_bushing_linear_ops) /* its law in line: f = -(K d + C w), the same */
+    for (int k = 0; k < 6; k++)            /*   operations on the same k and c */
+      f[k] = -(bm->k[k] * db[k] + bm->c[k] * wb[k]);
+  else
+    fr_bushing_load(bm, db, wb, f);
   fr_cols3(R, f, fc);
   fr_cols3(R, f + 3, fc + 3);
   double F[3], T[3];

@@ -9,6 +9,8 @@
  * With --vs-rigid each run is followed by the same scenario with body.type=rigid (a flexible
  * scenario against its rigid body, alternating), and the medians of both whole steps and
  * their ratio are printed.
+ * The split into stages is timed on every 7th recorded step (frRunTimings), the whole step
+ * and the floor on every step.
  * Usage: bench_vehicle [SCENARIO] [RUNS] [OUT_DIR] [--stream] [--vs-rigid]. */
 #include <ode/ode.h>
 #include <stdio.h>

@@ -71,7 +71,8 @@ typedef struct frRunTimings {
   double wall_settle; /* settling to static equilibrium [s] */
   double wall_run_in; /* the run-in at speed [s] */
   double wall_write;  /* metrics and output files [s] */
-  double us_tire;     /* per recorded step: road contact and tires [us] */
+  /* per recorded step, the mean over every 7th (the stage clocks read on those alone): */
+  double us_tire;     /* road contact and tires [us] */
   double us_forces;   /* suspension force elements (struts, top mounts, lower-arm bushings,
                          anti-roll bars) [us] */
   double us_implicit; /* of which: the lower-arm bushings' implicit share [us] */
@@ -80,6 +81,8 @@ typedef struct frRunTimings {
   double us_output;   /* the step's set-up (force buffer cleared, the driver as control hook,
                          corner holds), monitors, output channel sampling [us] */
   double us_body;     /* a flexible body's modal update over the step [us] */
+  double us_timed;    /* the timed steps' whole step, which the figures above sum to [us]
+                         (beside wall_loop / steps, the mean of every step) */
 } frRunTimings;
 
 /* A run of case c (which must outlive it): its world, the vehicle at the start of the
