@@ -266,6 +266,9 @@ add_test(NAME cli_flex_links COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_flex_l
 # a stated relative tolerance (across machines and BLAS kernels), and bit for bit on a second run
 # on this machine (rewrite the copies with tests/golden_outputs.sh FLEXRIDE GOLDEN_NUMBERS
 # SOURCE_DIR WORK_DIR --update when a change is meant, and say in the commit why values moved)
+# the library's ODE calls only in the apply, world, kinematics and build files
+add_test(NAME ode_calls COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ode_calls_check.sh
+         ${PROJECT_SOURCE_DIR})
 add_executable(golden_numbers golden_numbers.c)
 target_link_libraries(golden_numbers PRIVATE PkgConfig::JANSSON m)
 add_test(NAME golden_numbers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_numbers_test.sh

@@ -2,14 +2,15 @@
  * motion, flexbody's fbModalBody the elastic modal coordinates; bushings to other bodies (or
  * the world) couple them. Each attachment's other end is described to the modal body as it
  * expects: its displacement and velocity relative to the undeformed node carried by the host's
- * rigid motion, in the body frame (translation, then small rotation). */
+ * rigid motion, in the body frame (translation, then small rotation). The host's bodies are
+ * read, and the world stepped, through the host side (flex_kinematics.c). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "flex_internal.h"
 #include "flexbody/fb_math.h"
 #include "flexride/flex.h"
-#include "vehicle_internal.h"
 
 typedef struct frFlexEnd {
   dBodyID other;           /* or NULL: the world */
@@ -29,29 +30,11 @@ struct frFlexBody {
   double *disp, *vel, *acc; /* elastic motion of every point (npoint_all x 6) */
 };
 
-frStatus fr_flex_mass(const fbModal *m, dMass *mass, frError *err) {
-  const fbMassProps *p = &m->mass;
-  if (!(p->mass > 0.0) || !(p->I_cg[0][0] > 0.0) || !(p->I_cg[1][1] > 0.0) ||
-      !(p->I_cg[2][2] > 0.0))
-    return fr_error_set(err, FR_ERR_INPUT,
-                        "flexible body: expected a positive mass and inertia in the modal model, "
-                        "found %g kg, Ixx Iyy Izz %g %g %g kg m^2",
-                        p->mass, p->I_cg[0][0], p->I_cg[1][1], p->I_cg[2][2]);
-  dMassSetZero(mass);
-  dMassSetParameters(mass, p->mass, 0, 0, 0, p->I_cg[0][0], p->I_cg[1][1], p->I_cg[2][2],
-                     p->I_cg[0][1], p->I_cg[0][2], p->I_cg[1][2]);
-  if (!dMassCheck(mass))
-    return fr_error_set(err, FR_ERR_INPUT,
-                        "flexible body: the modal model's inertia is not positive definite or "
-                        "breaks the triangle inequality");
-  return FR_OK;
-}
-
 /* The other end's orientation in the body frame: R_b^T R_o (the world: R_b^T). */
 static void fr_end_orient(const frFlexBody *f, const frFlexEnd *e, double Q[3][3]) {
-  const dReal *Rb = dBodyGetRotation(f->body);
+  const dReal *Rb = fr_flex_host(f->body).R;
   static const dReal I[12] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
-  const dReal *Ro = e->other ? dBodyGetRotation(e->other) : I;
+  const dReal *Ro = e->other ? fr_flex_host(e->other).R : I;
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++)
       Q[i][j] = Rb[i] * Ro[j] + Rb[4 + i] * Ro[4 + j] + Rb[8 + i] * Ro[8 + j];
@@ -64,18 +47,14 @@ static void fr_end_point(const frFlexEnd *e, double p[3], double v[3]) {
     v[0] = v[1] = v[2] = 0.0;
     return;
   }
-  dVector3 pw, vw;
-  dBodyGetRelPointPos(e->other, e->local[0], e->local[1], e->local[2], pw);
-  dBodyGetRelPointVel(e->other, e->local[0], e->local[1], e->local[2], vw);
-  for (int k = 0; k < 3; k++)
-    p[k] = pw[k], v[k] = vw[k];
+  fr_flex_host_point(e->other, e->local, p, v);
 }
 
 /* The other ends now: r, v (6 per attachment, body frame, relative to the rigid node), read
  * from the host's ODE bodies into fr_rel_motion (the vehicle's flexible chassis's adapter). */
 static void fr_flex_ends(const frFlexBody *f, double *r, double *v) {
-  const dReal *pb = dBodyGetPosition(f->body), *Rb = dBodyGetRotation(f->body);
-  const dReal *vb = dBodyGetLinearVel(f->body), *wb = dBodyGetAngularVel(f->body);
+  frFlexHost hb = fr_flex_host(f->body);
+  const dReal *pb = hb.p, *Rb = hb.R, *vb = hb.v, *wb = hb.w;
   for (size_t a = 0; a < f->natt; a++) {
     const frFlexEnd *e = &f->end[a];
     double pe[3], ve[3], rr[3], vr[3], pn[3], vn[3];
@@ -84,8 +63,8 @@ static void fr_flex_ends(const frFlexBody *f, double *r, double *v) {
     fb_cross3(wb, rr, vr);
     for (int k = 0; k < 3; k++)
       pn[k] = pb[k] + rr[k], vn[k] = vb[k] + vr[k]; /* the undeformed node */
-    const dReal *Ro = e->other ? dBodyGetRotation(e->other) : NULL;
-    const dReal *wo = e->other ? dBodyGetAngularVel(e->other) : NULL;
+    frFlexHost ho = e->other ? fr_flex_host(e->other) : (frFlexHost){NULL, NULL, NULL, NULL};
+    const dReal *Ro = ho.R, *wo = ho.w;
     fr_rel_motion(Rb, wb, pn, vn, Ro, wo, pe, ve, (const double(*)[3])e->Q0, r + 6 * a, v + 6 * a);
   }
 }
@@ -123,16 +102,15 @@ static frStatus fr_flex_node(const fbModal *m, int id, double r0[3], frError *er
 /* Attachment a's other end placed where the node is now, and its bushing in the body frame. */
 static void fr_flex_end_make(frFlexBody *f, const frFlexAttach *at, size_t a, fbModalAttach *ma) {
   frFlexEnd *e = &f->end[a];
-  const dReal *pb = dBodyGetPosition(f->body), *Rb = dBodyGetRotation(f->body);
+  frFlexHost hb = fr_flex_host(f->body);
+  const dReal *pb = hb.p, *Rb = hb.R;
   double rr[3], pw[3];
   fr_ode_rot(Rb, f->r0[a], rr);
   for (int k = 0; k < 3; k++)
     pw[k] = pb[k] + rr[k];
   e->other = at->other;
   if (e->other) {
-    dVector3 l;
-    dBodyGetPosRelPoint(e->other, pw[0], pw[1], pw[2], l);
-    e->local[0] = l[0], e->local[1] = l[1], e->local[2] = l[2];
+    fr_flex_host_local(e->other, pw, e->local);
   } else {
     memcpy(e->local, pw, sizeof pw);
   }
@@ -215,7 +193,8 @@ frStatus fr_flex_forces(frFlexBody *f, frError *err) {
   (void)err;
   fr_flex_ends(f, f->r, f->v);
   fb_modal_body_motion(f->mb, f->disp, f->vel, f->acc);
-  const dReal *pb = dBodyGetPosition(f->body), *Rb = dBodyGetRotation(f->body);
+  frFlexHost hb = fr_flex_host(f->body);
+  const dReal *pb = hb.p, *Rb = hb.R;
   for (size_t a = 0; a < f->natt; a++) {
     double w[6], F[3], M[3], x[3], xw[3];
     fr_flex_wrench(f, a, f->r, f->v, w);
@@ -261,9 +240,7 @@ static frStatus fr_flex_stage(void *obj, int s, const frStepArgs *a, frError *er
   frFlexStep *x = obj;
   if (s == FR_FLEX_STAGE_FORCES) return fr_flex_forces(x->f, err);
   if (s == FR_FLEX_STAGE_ADVANCE) return fr_flex_advance(x->f, a->t, a->h, err);
-  if (!dWorldStep(x->world, a->h))
-    return fr_error_set(err, FR_ERR_SOLVER, "ODE world step failed at t = %.6f s", a->t);
-  return FR_OK;
+  return fr_flex_world_step(x->world, a->t, a->h, err);
 }
 static int fr_flex_stage_timer(int s) {
   return s == FR_FLEX_STAGE_ADVANCE ? FR_TIMER_BODY : FR_TIMER_ODE;
@@ -291,8 +268,8 @@ frStatus fr_flex_point(const frFlexBody *f, size_t i, double pos[3], double vel[
     return fr_error_set(NULL, FR_ERR_USAGE, "flexible body: no output point %zu", i);
   size_t j = f->natt + i;
   const double *d = f->disp + 6 * j, *dv = f->vel + 6 * j, *da = f->acc + 6 * j;
-  const dReal *pb = dBodyGetPosition(f->body), *Rb = dBodyGetRotation(f->body);
-  const dReal *vb = dBodyGetLinearVel(f->body), *wb = dBodyGetAngularVel(f->body);
+  frFlexHost hb = fr_flex_host(f->body);
+  const dReal *pb = hb.p, *Rb = hb.R, *vb = hb.v, *wb = hb.w;
   double x[3], xw[3], dvw[3], wbw[3] = {wb[0], wb[1], wb[2]}, wx[3];
   for (int k = 0; k < 3; k++)
     x[k] = f->r0[j][k] + d[k];
@@ -313,7 +290,7 @@ frStatus fr_flex_attach_wrench(const frFlexBody *f, size_t a, double force[3], d
   if (a >= f->natt) return fr_error_set(NULL, FR_ERR_USAGE, "flexible body: no attachment %zu", a);
   double w[6];
   fr_flex_wrench(f, a, f->r1, f->v1, w);
-  const dReal *Rb = dBodyGetRotation(f->body);
+  const dReal *Rb = fr_flex_host(f->body).R;
   fr_ode_rot(Rb, w, force);
   fr_ode_rot(Rb, w + 3, moment);
   return FR_OK;

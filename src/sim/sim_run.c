@@ -237,14 +237,7 @@ long fr_run_channel_find(const frRun *r, const char *name) {
 /* The run's world with a threading implementation of its own: ODE's built-in default is one
  * for all worlds, and two worlds stepped at once in two threads through it crash. */
 static frStatus fr_run_world_make(frRun *r, frError *err) {
-  r->world = dWorldCreate();
-  r->threading = dThreadingAllocateSelfThreadedImplementation();
-  if (!r->world || !r->threading)
-    return fr_error_set(err, FR_ERR_ODE, "cannot create the ODE world and its threading");
-  dWorldSetStepThreadingImplementation(r->world, dThreadingImplementationGetFunctions(r->threading),
-                                       r->threading);
-  dWorldSetGravity(r->world, 0, 0, -FR_GRAVITY);
-  return FR_OK;
+  return fr_world_make(&r->world, &r->threading, err);
 }
 
 static void *fr_stream_main(void *arg) {
@@ -371,8 +364,7 @@ void fr_run_free(frRun *r) {
   fr_recorder_free(&r->rec);
   fr_modes_free(&r->modes);
   fr_vehicle_destroy(r->veh);
-  if (r->world) dWorldDestroy(r->world);
-  if (r->threading) dThreadingFreeImplementation(r->threading);
+  fr_world_free(r->world, r->threading);
   if (r->warnings) json_decref(r->warnings);
   free(r);
 }

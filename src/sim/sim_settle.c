@@ -47,9 +47,8 @@ frStatus fr_vehicle_settle(frVehicle *v, const frRoad *road, double h, double t_
                            double *t_used, frError *err) {
   /* about critical damping of the body bounce: a velocity decay rate of 12 1/s; the host's
      own damping settings are restored afterwards */
-  double lin0 = dWorldGetLinearDamping(v->world), ang0 = dWorldGetAngularDamping(v->world);
-  dWorldSetLinearDamping(v->world, 12.0 * h);
-  dWorldSetAngularDamping(v->world, 12.0 * h);
+  double keep[2], settle[2] = {12.0 * h, 12.0 * h};
+  fr_vehicle_world_damping(v, settle, keep);
   double t = 0.0;
   frStatus st = FR_OK;
   int quiet_steps = 0;
@@ -70,8 +69,7 @@ frStatus fr_vehicle_settle(frVehicle *v, const frRoad *road, double h, double t_
                       "not settled within %g s: %s at t = %.6f s (solver.settle_tol %g for 0.1 s)",
                       t_max, what, t, tol);
   }
-  dWorldSetLinearDamping(v->world, lin0);
-  dWorldSetAngularDamping(v->world, ang0);
+  fr_vehicle_world_damping(v, keep, NULL);
   if (t_used) *t_used = t;
   if (st != FR_OK) {
     char msg[sizeof err->msg];

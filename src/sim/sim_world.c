@@ -2,8 +2,11 @@
  * fr_ode_add_load, the one place that adds loads to ODE bodies) and the holds' servo
  * velocities to their joints, the exact dWorldStep over h and the bodies' state mirrored into
  * the data; the check (after the commit) that every body stayed finite and bounded, a failure
- * naming the body and the time. */
+ * naming the body and the time. The world's side besides: a run's world made and freed, its
+ * damping for the settle, the holds' joints (a corner's height servo, the chassis fixed to
+ * the world), the links' reaction feedback. */
 #include <math.h>
+#include <string.h>
 
 #include "vehicle_internal.h"
 
@@ -82,5 +85,75 @@ frStatus fr_stage_world(frVehicle *v, const frStepArgs *a, frError *err) {
   if (!dWorldStep(v->world, a->h))
     return fr_error_set(err, FR_ERR_SOLVER, "ODE world step failed at t = %.6f s", a->t);
   fr_vehicle_mirror(v);
+  return FR_OK;
+}
+
+/* ---- the world's side ---- */
+
+frStatus fr_world_make(dWorldID *world, dThreadingImplementationID *threading, frError *err) {
+  *world = dWorldCreate();
+  *threading = dThreadingAllocateSelfThreadedImplementation();
+  if (!*world || !*threading)
+    return fr_error_set(err, FR_ERR_ODE, "cannot create the ODE world and its threading");
+  dWorldSetStepThreadingImplementation(*world, dThreadingImplementationGetFunctions(*threading),
+                                       *threading);
+  dWorldSetGravity(*world, 0, 0, -FR_GRAVITY);
+  return FR_OK;
+}
+
+void fr_world_free(dWorldID world, dThreadingImplementationID threading) {
+  if (world) dWorldDestroy(world);
+  if (threading) dThreadingFreeImplementation(threading);
+}
+
+void fr_vehicle_world_damping(frVehicle *v, const double set[2], double old[2]) {
+  if (old) old[0] = dWorldGetLinearDamping(v->world), old[1] = dWorldGetAngularDamping(v->world);
+  dWorldSetLinearDamping(v->world, set[0]);
+  dWorldSetAngularDamping(v->world, set[1]);
+}
+
+void fr_vehicle_link_feedback(frVehicle *v, int i, dJointFeedback *fb) {
+  dJointSetFeedback(v->j[i].link, fb);
+}
+
+void fr_vehicle_fix_chassis(frVehicle *v) {
+  const int k = FR_BODY_CHASSIS;
+  memcpy(v->d.fix_pos, v->ode[k].pos, sizeof v->d.fix_pos);
+  memcpy(v->d.fix_quat, v->ode[k].quat, sizeof v->d.fix_quat);
+  memcpy(v->d.fix_rot, v->ode[k].rot, sizeof v->d.fix_rot);
+  if (!v->j_fix) {
+    v->j_fix = dJointCreateFixed(v->world, 0);
+    dJointAttach(v->j_fix, v->body[k], 0);
+  }
+  dJointSetFixed(v->j_fix);
+}
+
+void fr_vehicle_fix_set(frVehicle *v) { dJointSetFixed(v->j_fix); }
+
+/* The quasi-static corner hold: one servo row on the knuckle's height. */
+frStatus fr_vehicle_corner_hold(frVehicle *v, int corner, int on, double dz, frError *err) {
+  if (corner < 0 || corner >= FR_CORNER_COUNT || !fr_corner_on(v->model, corner))
+    return fr_error_set(err, FR_ERR_USAGE, "corner_hold: no corner %d", corner);
+  dJointID *hold = &v->j[corner].hold;
+  if (!on) {
+    if (*hold) dJointDestroy(*hold);
+    *hold = 0;
+    int any = 0;
+    for (int i = 0; i < FR_CORNER_COUNT; i++)
+      any |= v->j[i].hold != 0;
+    if (!any && v->j_fix) dJointDestroy(v->j_fix), v->j_fix = 0;
+    return FR_OK;
+  }
+  if (!v->j_fix) fr_vehicle_fix_chassis(v);
+  if (!*hold) {
+    /* one constraint row: the knuckle's vertical velocity, servoed to the target height */
+    *hold = dJointCreateLMotor(v->world, 0);
+    dJointAttach(*hold, fr_corner_body(v, corner, FR_ROLE_KNUCKLE), 0);
+    dJointSetLMotorNumAxes(*hold, 1);
+    dJointSetLMotorAxis(*hold, 0, 0, 0, 0, 1);
+    dJointSetLMotorParam(*hold, dParamFMax, 1e7);
+  }
+  v->d.c[corner].hold_z =
+      v->model->corner[corner].hp[FR_HP_WHEEL_CENTRE][2] + v->geo.offset[2] + dz;
   return FR_OK;
 }

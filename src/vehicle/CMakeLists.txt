@@ -18,6 +18,7 @@ target_sources(flexride PRIVATE
   vehicle_build.c
   vehicle_step.c
   vehicle_state.c
+  vehicle_kinematics.c
   vehicle_flex.c
   vehicle_static.c
   vehicle_plausible.c)

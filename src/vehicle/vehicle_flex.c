@@ -260,7 +260,7 @@ static size_t fr_flex_load_points(frVehicle *v, size_t nb, int *ids, size_t nout
     }
     if (p == SIZE_MAX) ids[nout] = at->node, p = na + nout++;
     if (at->hp == FR_HP_LINK_INNER)
-      dJointSetFeedback(v->j[at->corner].link, &f->link_fb[at->corner]);
+      fr_vehicle_link_feedback(v, at->corner, &f->link_fb[at->corner]);
     f->load_attach[f->nload] = a, f->load_point[f->nload++] = p;
   }
   return nout;

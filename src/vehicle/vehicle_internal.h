@@ -794,12 +794,36 @@ size_t fr_flex_state_size(const frVehicle *v);
 void fr_flex_state_save(const frVehicle *v, double *x);
 void fr_flex_state_restore(frVehicle *v, const double *x);
 void fr_vehicle_arb_forces(frVehicle *v);
+/* ---- the kinematics (vehicle_kinematics.c): bodies between ODE and the data ---- */
 /* The pose, rotation and velocity of every body copied from ODE into the data (the world and
  * kinematics stages; after a build, a restore, a pose set): what every stage reads. */
 void fr_vehicle_mirror(frVehicle *v);
+/* Every body put where the data's mirror has it (pose, quaternion exactly, velocity; the
+ * accumulated force and torque cleared): a restore. */
+void fr_vehicle_bodies_restore(frVehicle *v);
+/* Body k at pos with quaternion quat and rotation rot (ODE's 3x4) exactly as given. */
+void fr_body_pose_exact(frVehicle *v, int k, const double pos[3], const double quat[4],
+                        const double rot[12]);
+/* Body k at pose p, q (the quaternion normalised by ODE), at rest. */
+void fr_body_place(frVehicle *v, int k, const double p[3], const double q[4]);
+/* Body k's linear and angular velocity, world [m/s, rad/s]. */
+void fr_body_vel_set(frVehicle *v, int k, const double lvel[3], const double avel[3]);
+/* ---- the world's side (sim_world.c) ---- */
+/* A run's world with a threading implementation of its own (ODE's built-in default is one for
+ * all worlds, and two worlds stepped at once in two threads through it crash), gravity -z;
+ * FR_ERR_ODE. Freed (either may be 0). */
+frStatus fr_world_make(dWorldID *world, dThreadingImplementationID *threading, frError *err);
+void fr_world_free(dWorldID world, dThreadingImplementationID threading);
+/* The world's linear and angular damping set (the settle's), the old ones into old (or
+ * NULL). */
+void fr_vehicle_world_damping(frVehicle *v, const double set[2], double old[2]);
+/* Corner i's tie rod or toe link reports its reaction into fb after each world step. */
+void fr_vehicle_link_feedback(frVehicle *v, int i, dJointFeedback *fb);
 /* The chassis fixed to the world where it stands (j_fix made and its pose kept in the data,
- * so that a restore makes the same joint again). */
+ * so that a restore makes the same joint again); the fixed joint set again to where the
+ * chassis stands now (a restore, after the chassis is put at the kept pose). */
 void fr_vehicle_fix_chassis(frVehicle *v);
+void fr_vehicle_fix_set(frVehicle *v);
 
 /* The force buffer: force f at world point p on body k, a force at its centre of mass, a
  * torque (ODE's add-force-at-position, add-force and add-torque, on the buffer). */

@@ -1,37 +1,15 @@
 /* The vehicle's data as a flat array: the bodies' pose and velocity (mirrored from ODE after
- * each step), per corner the spin, drive torque, hold (on or off, and its target), tire
- * relaxation and the last step's road height (not the results: a force evaluation recomputes
- * them), the chassis-to-world hold's pose, the settings and the driver, and a flexible
- * chassis's modal state; saved and restored so that a run continues bit for bit in a freshly
- * built vehicle (the holds' joints made or released to match). */
+ * each step; the kinematics, vehicle_kinematics.c, moves them between ODE and the data), per corner
+ * the spin, drive torque, hold (on or off, and its target), tire relaxation and the last step's
+ * road height (not the results: a force evaluation recomputes them), the chassis-to-world hold's
+ * pose, the settings and the driver, and a flexible chassis's modal state; saved and restored so
+ * that a run continues bit for bit in a freshly built vehicle (the holds' joints made or released
+ * to match). */
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
 
 #include "vehicle_internal.h"
-
-/* The bodies, the world's gravity and the wheels (from the bodies' copies). */
-void fr_vehicle_mirror(frVehicle *v) {
-  if (v->world) {
-    dVector3 g;
-    dWorldGetGravity(v->world, g);
-    v->d.gravity[0] = g[0], v->d.gravity[1] = g[1], v->d.gravity[2] = g[2];
-  }
-  for (int k = 0; k < FR_BODY_COUNT; k++) {
-    if (!v->body[k]) continue; /* a corner of an axle the model does not have */
-    frBodyState *s = &v->d.body[k];
-    memcpy(s->pos, v->ode[k].pos, sizeof s->pos);
-    memcpy(s->quat, v->ode[k].quat, sizeof s->quat);
-    memcpy(s->lvel, v->ode[k].lvel, sizeof s->lvel);
-    memcpy(s->avel, v->ode[k].avel, sizeof s->avel);
-    memcpy(v->d.rot[k], v->ode[k].rot, sizeof v->d.rot[k]);
-  }
-  for (int i = 0; i < FR_CORNER_COUNT && v->model; i++) { /* what the stages read of the wheels */
-    if (!fr_corner_on(v->model, i)) continue;
-    fr_wheel_centre(v, i, v->d.wheel[i].wc, v->d.wheel[i].vwc);
-    fr_wheel_axis_left(v, i, v->d.wheel[i].spin);
-  }
-}
 
 /* A walk over the saved fields, one order for counting, saving and restoring. */
 enum { FR_XFER_COUNT, FR_XFER_SAVE, FR_XFER_LOAD };
@@ -48,18 +26,6 @@ static void fr_xfer(frXfer *x, void *field, size_t bytes) {
   x->n += n;
 }
 #define FR_XFER(x, f) fr_xfer(x, &(f), sizeof(f))
-
-void fr_vehicle_fix_chassis(frVehicle *v) {
-  const int k = FR_BODY_CHASSIS;
-  memcpy(v->d.fix_pos, v->ode[k].pos, sizeof v->d.fix_pos);
-  memcpy(v->d.fix_quat, v->ode[k].quat, sizeof v->d.fix_quat);
-  memcpy(v->d.fix_rot, v->ode[k].rot, sizeof v->d.fix_rot);
-  if (!v->j_fix) {
-    v->j_fix = dJointCreateFixed(v->world, 0);
-    dJointAttach(v->j_fix, v->body[k], 0);
-  }
-  dJointSetFixed(v->j_fix);
-}
 
 /* The data, and hold_on: 1 per corner whose hold is on (its joint is not data). */
 static void fr_data_xfer(frVehicleData *d, double hold_on[FR_CORNER_COUNT], frXfer *x) {
@@ -126,26 +92,8 @@ static void fr_holds_restore(frVehicle *v, const double on[FR_CORNER_COUNT]) {
   memcpy(d->fix_pos, keep.fix_pos, sizeof d->fix_pos);
   memcpy(d->fix_quat, keep.fix_quat, sizeof d->fix_quat);
   memcpy(d->fix_rot, keep.fix_rot, sizeof d->fix_rot);
-  dBodyID b = v->body[FR_BODY_CHASSIS];
-  dBodySetPosition(b, d->fix_pos[0], d->fix_pos[1], d->fix_pos[2]);
-  memcpy((dReal *)dBodyGetQuaternion(b), d->fix_quat, sizeof d->fix_quat);
-  memcpy((dReal *)dBodyGetRotation(b), d->fix_rot, sizeof d->fix_rot);
-  dJointSetFixed(v->j_fix);
-}
-
-/* ODE normalises a quaternion it is given, which may change its last bits (measured: 1 to 3
- * of the 13 bodies at t = 1.0 s of the bump-bar run, test_vehicle_state), and some saved
- * quaternions have no pre-image within 6 units in the last place of each component (one with
- * q.q = 1 - 2^-52 is scaled by 1 + 2^-52 whatever is handed over). Where the setter does not
- * keep q, the body's own quaternion and rotation matrix (the storage ODE's getters return,
- * valid until the body is destroyed) are written: q exactly, and R from it as ODE's step
- * derives it (dRfromQ). */
-static void fr_body_set_quat_exact(dBodyID b, const double q[4]) {
-  dBodySetQuaternion(b, q);
-  dReal *qb = (dReal *)dBodyGetQuaternion(b);
-  if (memcmp(qb, q, 4 * sizeof *q) == 0) return;
-  memcpy(qb, q, 4 * sizeof *q);
-  dRfromQ((dReal *)dBodyGetRotation(b), qb);
+  fr_body_pose_exact(v, FR_BODY_CHASSIS, d->fix_pos, d->fix_quat, d->fix_rot);
+  fr_vehicle_fix_set(v);
 }
 
 /* A state ODE can take: every value finite and every body's quaternion of unit length to
@@ -180,18 +128,8 @@ frStatus fr_vehicle_state_restore(frVehicle *v, const double *state, frError *er
   frXfer x = {(double *)state, 0, FR_XFER_LOAD}; /* read only when loading */
   double on[FR_CORNER_COUNT];
   fr_data_xfer(&v->d, on, &x);
-  fr_holds_restore(v, on); /* before the poses: it moves the chassis */
-  for (int k = 0; k < FR_BODY_COUNT; k++) {
-    const frBodyState *s = &v->d.body[k];
-    dBodyID b = v->body[k];
-    if (!b) continue; /* a corner of an axle the model does not have */
-    dBodySetPosition(b, s->pos[0], s->pos[1], s->pos[2]);
-    fr_body_set_quat_exact(b, s->quat);
-    dBodySetLinearVel(b, s->lvel[0], s->lvel[1], s->lvel[2]);
-    dBodySetAngularVel(b, s->avel[0], s->avel[1], s->avel[2]);
-    dBodySetForce(b, 0, 0, 0);
-    dBodySetTorque(b, 0, 0, 0);
-  }
+  fr_holds_restore(v, on);      /* before the poses: it moves the chassis */
+  fr_vehicle_bodies_restore(v); /* the bodies as the data has them */
   fr_flex_state_restore(v, state + x.n);
   fr_vehicle_mirror(v); /* the rotations, from the quaternions as ODE holds them */
   return FR_OK;

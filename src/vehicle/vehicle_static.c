@@ -69,11 +69,7 @@ void fr_static_mult_set(frStatic *s, const double *lam) {
 static void fr_pose_set(frVehicle *v, int k, const double p[3], const double q[4]) {
   double qq = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
   if (!(qq > 1e-12 && qq < 1e12) || !isfinite(p[0] + p[1] + p[2])) return;
-  dBodySetPosition(v->body[k], p[0], p[1], p[2]);
-  dQuaternion dq = {q[0], q[1], q[2], q[3]};
-  dBodySetQuaternion(v->body[k], dq);
-  dBodySetLinearVel(v->body[k], 0, 0, 0);
-  dBodySetAngularVel(v->body[k], 0, 0, 0);
+  fr_body_place(v, k, p, q);
 }
 
 /* The pose of body k moved by dx (centre of mass) and the rotation vector dt (world). */
@@ -710,11 +706,7 @@ frStatus fr_static_make(frVehicle *v, const frStaticSpec *spec, frStatic **out, 
   for (int k = 0; k < FR_BODY_COUNT; k++) {
     s->slot[k] = -1;
     if (((spec->free_mask >> k) & 1u) && v->body[k]) s->slot[k] = s->nb, s->body[s->nb++] = k;
-    if (v->body[k]) {
-      dMass mass;
-      dBodyGetMass(v->body[k], &mass);
-      s->mass[k] = mass.mass;
-    }
+    if (v->body[k]) s->mass[k] = v->ode[k].mass; /* the build's (ODE's mass of the body) */
   }
   for (int i = 0; i < FR_CORNER_COUNT; i++)
     if (fr_corner_on(v->model, i)) fr_static_corner(s, spec, i, 0);

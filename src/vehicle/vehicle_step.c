@@ -1,7 +1,6 @@
 /* The stage list of a step (clear the force buffer, control hook, corner holds, road contact,
  * tires, suspension, apply the buffer, world step) and the plugin's per-step calls over it;
- * per-corner results, speed and drive settings, the control hook and the quasi-static corner
- * hold. */
+ * per-corner results, speed and drive settings, the control hook. */
 #include <math.h>
 #include <string.h>
 
@@ -179,11 +178,9 @@ void fr_vehicle_set_ground(frVehicle *v, double ground_speed, double road_shift)
 void fr_vehicle_set_speed(frVehicle *v, double speed) {
   const double *R = v->d.rot[FR_BODY_CHASSIS];
   double fx[3] = {R[0] * speed - v->d.ground_speed, R[4] * speed, R[8] * speed};
-  for (int k = 0; k < FR_BODY_COUNT; k++) {
-    if (!v->body[k]) continue;
-    dBodySetLinearVel(v->body[k], fx[0], fx[1], fx[2]);
-    dBodySetAngularVel(v->body[k], 0, 0, 0);
-  }
+  static const double still[3] = {0, 0, 0};
+  for (int k = 0; k < FR_BODY_COUNT; k++)
+    if (v->body[k]) fr_body_vel_set(v, k, fx, still);
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     if (!fr_corner_on(v->model, i)) continue;
     double p[3];
@@ -210,30 +207,3 @@ void fr_vehicle_set_chassis_load(frVehicle *v, const double force[3], const doub
 }
 
 void fr_vehicle_set_damper_scale(frVehicle *v, double scale) { v->d.damper_scale = scale; }
-
-frStatus fr_vehicle_corner_hold(frVehicle *v, int corner, int on, double dz, frError *err) {
-  if (corner < 0 || corner >= FR_CORNER_COUNT || !fr_corner_on(v->model, corner))
-    return fr_error_set(err, FR_ERR_USAGE, "corner_hold: no corner %d", corner);
-  dJointID *hold = &v->j[corner].hold;
-  if (!on) {
-    if (*hold) dJointDestroy(*hold);
-    *hold = 0;
-    int any = 0;
-    for (int i = 0; i < FR_CORNER_COUNT; i++)
-      any |= v->j[i].hold != 0;
-    if (!any && v->j_fix) dJointDestroy(v->j_fix), v->j_fix = 0;
-    return FR_OK;
-  }
-  if (!v->j_fix) fr_vehicle_fix_chassis(v);
-  if (!*hold) {
-    /* one constraint row: the knuckle's vertical velocity, servoed to the target height */
-    *hold = dJointCreateLMotor(v->world, 0);
-    dJointAttach(*hold, fr_corner_body(v, corner, FR_ROLE_KNUCKLE), 0);
-    dJointSetLMotorNumAxes(*hold, 1);
-    dJointSetLMotorAxis(*hold, 0, 0, 0, 0, 1);
-    dJointSetLMotorParam(*hold, dParamFMax, 1e7);
-  }
-  v->d.c[corner].hold_z =
-      v->model->corner[corner].hp[FR_HP_WHEEL_CENTRE][2] + v->geo.offset[2] + dz;
-  return FR_OK;
-}
