@@ -709,6 +709,14 @@ static void test_case_in_memory(void **state) {
   json_t *st = json_object_get(j, "static");
   fr_assert_near(json_number_value(json_object_get(st, "wheel_load_sum_N")),
                  res->stat.wheel_load_sum, 0.0);
+  /* the settled state per corner: ncorner of FR_RUN_CORNER_MAX filled, summing to the loads' */
+  assert_int_equal(res->stat.ncorner, 4);
+  assert_true(res->stat.ncorner <= FR_RUN_CORNER_MAX);
+  double sum = 0.0;
+  for (size_t i = 0; i < res->stat.ncorner; i++)
+    sum += res->stat.wheel_load[i];
+  fr_assert_near(sum, res->stat.wheel_load_sum, 1e-9 * sum);
+  assert_int_equal(json_object_size(json_object_get(st, "wheel_loads_N")), res->stat.ncorner);
   assert_int_equal(json_array_size(json_object_get(j, "warnings")), res->nwarn);
   json_decref(j);
   fr_run_results_free(res);

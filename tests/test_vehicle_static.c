@@ -123,7 +123,9 @@ static void test_scenarios(void **state) {
     fr_case_static(scn[k], 1, tol, &a, &wa);
     fr_case_static(scn[k], 0, tol, &b, &wb);
     double dz = 0.0, dl = 0.0;
-    for (int i = 0; i < 4; i++) {
+    assert_int_equal(a.ncorner, 4);
+    assert_int_equal(b.ncorner, 4);
+    for (size_t i = 0; i < a.ncorner; i++) {
       dz = fmax(dz, fabs(a.body_point_height[i] - b.body_point_height[i]));
       dz = fmax(dz, fabs(a.wheel_centre_height[i] - b.wheel_centre_height[i]));
       dl = fmax(dl, fabs(a.wheel_load[i] / b.wheel_load[i] - 1.0));

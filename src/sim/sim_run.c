@@ -20,8 +20,10 @@
  * against the one the centre of mass gives, ride heights; from the vehicle's data (the
  * bodies' poses as mirrored, the chassis's rotation from its quaternion as ODE's step derives
  * it) and its API. */
+_Static_assert(FR_CORNER_COUNT <= FR_RUN_CORNER_MAX, "frRunStatic has a room per corner");
 static void fr_static_info(const frVehicle *v, double t_settle, frRunStatic *out) {
   const frVehicleModel *m = v->model;
+  out->ncorner = FR_CORNER_COUNT;
   const frBodyState *ch = &v->d.body[FR_BODY_CHASSIS];
   dMatrix3 Rc;
   dRfromQ(Rc, ch->quat);
@@ -320,6 +322,7 @@ frStatus fr_run_make(const frCase *c, frRunTimings *timings, frRun **out, frErro
   frRun *r = calloc(1, sizeof *r);
   if (!r) return fr_error_set(err, FR_ERR_NOMEM, "run: out of memory");
   r->c = c, r->tm = timings, r->st = FR_OK;
+  r->stat.ncorner = FR_CORNER_COUNT; /* (a restored settled state has the same) */
   fr_error_clear(&r->err);
   if (timings) memset(timings, 0, sizeof *timings);
   const frScenario *s = &c->s;

@@ -253,7 +253,7 @@ static json_t *fr_jreal(double x) { return isfinite(x) ? json_real(x) : json_nul
 
 static json_t *fr_static_json(const frRunStatic *st) {
   json_t *loads = json_object(), *rh = json_object(), *travel = json_object();
-  for (int i = 0; i < FR_CORNER_COUNT; i++) {
+  for (int i = 0; i < (int)st->ncorner; i++) {
     json_object_set_new(loads, fr_corner_name(i), fr_jreal(st->wheel_load[i]));
     json_object_set_new(travel, fr_corner_name(i), fr_jreal(st->strut_compression[i]));
     json_object_set_new(rh, fr_corner_name(i),
@@ -479,7 +479,8 @@ static json_t *fr_body_json(const frScenario *s, const frVehicleModel *m, const 
   json_t *md = json_object();
   for (int i = 0; i < FR_CORNER_COUNT; i++) {
     json_t *mj = json_pack("{s:i,s:f}", "node", b->mount[i], "distance_m", b->mount_dist[i]);
-    if (res->has_static) { /* the settled load of the top mount on the body, chassis frame */
+    if (res->has_static && (size_t)i < res->stat.ncorner) { /* the settled load of the top
+                                                                mount on the body, chassis frame */
       const double *f = res->stat.mount_force[i], *t = res->stat.mount_torque[i];
       json_object_set_new(mj, "static_force_N",
                           json_pack("[o,o,o]", fr_jreal(f[0]), fr_jreal(f[1]), fr_jreal(f[2])));

@@ -73,7 +73,7 @@ static void fr_run_print(const frRunResults *res) {
     static const char *const corners[4] = {"FL", "FR", "RL", "RR"};
     printf("ride heights (body at the design wheel centre above the ground, and above the wheel "
            "centre):");
-    for (int c = 0; c < 4; c++)
+    for (size_t c = 0; c < st->ncorner && c < 4; c++)
       printf(" %s %.4f m (%+.4f m)", corners[c], st->body_point_height[c],
              st->body_above_wheel_centre[c]);
     printf("\n");

@@ -130,6 +130,9 @@ void fr_run_state_save(const frRun *r, double *state);
 frStatus fr_run_state_restore(frRun *r, const double *state, size_t n, frError *err);
 
 /* ---- results ---- */
+/* The corners a frRunStatic has room for; ncorner of them hold values (FL FR RL RR, the
+ * vehicle's corners), the entries after them are zero. */
+#define FR_RUN_CORNER_MAX 4
 /* The settled state at rest. */
 typedef struct frRunStatic {
   int dynamic;           /* 1: reached by the dynamic settle, 0: the static solve */
@@ -137,18 +140,21 @@ typedef struct frRunStatic {
   int iterations;        /* Newton iterations of the static solve */
   double force_residual; /* its largest force [N] and moment [N m] residuals */
   double moment_residual;
-  double weight;                     /* of all bodies [N] */
-  double wheel_load_sum;             /* [N] */
-  double wheel_load_sum_error;       /* sum / weight - 1 [-] */
-  double front_share;                /* front wheel loads / sum [-] */
-  double front_share_from_cg;        /* the share the centre of mass gives [-] */
-  double wheel_load[4];              /* FL FR RL RR [N] */
-  double body_point_height[4];       /* body point at the design wheel centre above ground [m] */
-  double body_above_wheel_centre[4]; /* that point above the wheel centre [m] */
-  double wheel_centre_height[4];     /* [m] */
-  double strut_compression[4];       /* from design [m] */
-  double mount_force[4][3];          /* top-mount load on the chassis, chassis frame [N] */
-  double mount_torque[4][3];         /* its torque, chassis frame [N m] */
+  double weight;               /* of all bodies [N] */
+  double wheel_load_sum;       /* [N] */
+  double wheel_load_sum_error; /* sum / weight - 1 [-] */
+  double front_share;          /* front wheel loads / sum [-] */
+  double front_share_from_cg;  /* the share the centre of mass gives [-] */
+  size_t ncorner;              /* the vehicle's corners, the entries below that hold */
+  /* per corner (FR_RUN_CORNER_MAX, ncorner of them filled): */
+  double wheel_load[FR_RUN_CORNER_MAX];              /* FL FR RL RR [N] */
+  double body_point_height[FR_RUN_CORNER_MAX];       /* body point at the design wheel centre above
+                                                        ground [m] */
+  double body_above_wheel_centre[FR_RUN_CORNER_MAX]; /* that point above the wheel centre [m] */
+  double wheel_centre_height[FR_RUN_CORNER_MAX];     /* [m] */
+  double strut_compression[FR_RUN_CORNER_MAX];       /* from design [m] */
+  double mount_force[FR_RUN_CORNER_MAX][3];  /* top-mount load on the chassis, chassis frame [N] */
+  double mount_torque[FR_RUN_CORNER_MAX][3]; /* its torque, chassis frame [N m] */
 } frRunStatic;
 
 /* Ride metrics of one measurement point, x y z (ISO 2631-1: Wd for x and y, Wk for z). */
