@@ -87,9 +87,8 @@ static const frCornerChan fr_corner_chan[] = {
 
 double fr_chan_wheel_travel(const frVehicle *v, int c) {
   /* wheel centre above its design position, in the chassis frame (bump +) */
-  double wc[3], d[3], q[3];
-  fr_wheel_centre(v, c, wc, NULL);
-  fb_sub3(wc, v->d.body[FR_BODY_CHASSIS].pos, d);
+  double d[3], q[3]; /* the wheel centre as the mirror has it */
+  fb_sub3(v->d.wheel[c].wc, v->d.body[FR_BODY_CHASSIS].pos, d);
   fr_ode_rot_t(v->d.rot[FR_BODY_CHASSIS], d, q);
   return q[2] - v->geo.c[c].r_wc_chassis[2];
 }

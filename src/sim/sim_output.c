@@ -84,7 +84,8 @@ frStatus fr_recorder_init(frRecorder *r, const frVehicle *v, const frScenario *s
   return st;
 }
 
-/* World velocities of every accelerometer: points, knuckles (strut lower point), wheels. */
+/* World velocities of every accelerometer: points, knuckles (strut lower point), wheels (the
+ * wheel centres as the step's mirror has them). */
 static void fr_velocities(const frVehicle *v, double *vel) {
   size_t np = fr_vehicle_point_count(v), j = 0;
   for (size_t p = 0; p < np; p++, j += 3) {
@@ -94,7 +95,7 @@ static void fr_velocities(const frVehicle *v, double *vel) {
   for (int c = 0; c < FR_CORNER_COUNT; c++, j += 6) {
     double pos[3];
     fr_chan_knuckle_point(v, c, pos, vel + j);
-    fr_wheel_centre(v, c, pos, vel + j + 3);
+    memcpy(vel + j + 3, v->d.wheel[c].vwc, 3 * sizeof *vel); /* the mirror's wheel centre */
   }
   if (!fr_vehicle_flex_body(v)) return;
   /* the elastic rates, into the world as the recorder expects (it turns every sensor's
