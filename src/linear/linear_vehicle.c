@@ -125,17 +125,17 @@ static void fr_linear_mass(frLinear *l, const frVehicle *v) {
   memset(l->Mx, 0, l->nx * l->nx * sizeof *l->Mx);
   for (size_t j = 0; j < l->nb; j++) {
     int k = l->body[j];
-    dMass ms;
-    dBodyGetMass(v->body[k], &ms);
+    double mass, Ib[9];
+    fr_body_mass_get(v, k, &mass, Ib);
     const double *R = v->d.rot[k];
     size_t o = 6 * j;
     for (int a = 0; a < 3; a++) {
-      l->Mx[(o + a) * l->nx + o + a] = ms.mass;
+      l->Mx[(o + a) * l->nx + o + a] = mass;
       for (int b = 0; b < 3; b++) {
         double x = 0.0; /* R I R^T, ODE's 3x4 rows */
         for (int p = 0; p < 3; p++)
           for (int q = 0; q < 3; q++)
-            x += R[4 * a + p] * ms.I[4 * p + q] * R[4 * b + q];
+            x += R[4 * a + p] * Ib[3 * p + q] * R[4 * b + q];
         l->Mx[(o + 3 + a) * l->nx + o + 3 + b] = x;
       }
     }

@@ -825,6 +825,9 @@ void fr_body_pose_exact(frVehicle *v, int k, const double pos[3], const double q
 /* Body k at pose p, q (the quaternion normalised by ODE), at rest. */
 void fr_body_place(frVehicle *v, int k, const double p[3], const double q[4]);
 /* Body k's linear and angular velocity, world [m/s, rad/s]. */
+/* Body k's mass [kg] and its inertia about the centre of mass in its own frame (3x3 row-major)
+ * [kg m^2], as the build gave them to ODE. */
+void fr_body_mass_get(const frVehicle *v, int k, double *mass, double I[9]);
 void fr_body_vel_set(frVehicle *v, int k, const double lvel[3], const double avel[3]);
 /* ---- the world's side (sim_world.c) ---- */
 /* A run's world with a threading implementation of its own (ODE's built-in default is one for

@@ -79,3 +79,12 @@ void fr_body_vel_set(frVehicle *v, int k, const double lvel[3], const double ave
   dBodySetLinearVel(v->body[k], lvel[0], lvel[1], lvel[2]);
   dBodySetAngularVel(v->body[k], avel[0], avel[1], avel[2]);
 }
+
+void fr_body_mass_get(const frVehicle *v, int k, double *mass, double I[9]) {
+  dMass ms;
+  dBodyGetMass(v->body[k], &ms);
+  *mass = ms.mass;
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++)
+      I[3 * a + b] = ms.I[4 * a + b];
+}

@@ -817,11 +817,8 @@ int fr_static_xfix_row(const frStatic *s) {
 frStatus fr_static_eval(frStatic *s, const frStaticSpec *sp, const double *dx, double eps,
                         const double *vel, double *r, double *J, frError *err) {
   if (dx) fr_static_move(s, dx, eps);
-  for (int j = 0; vel && j < s->nb; j++) {
-    dBodyID b = s->v->body[s->body[j]];
-    dBodySetLinearVel(b, vel[6 * j], vel[6 * j + 1], vel[6 * j + 2]);
-    dBodySetAngularVel(b, vel[6 * j + 3], vel[6 * j + 4], vel[6 * j + 5]);
-  }
+  for (int j = 0; vel && j < s->nb; j++)
+    fr_body_vel_set(s->v, s->body[j], &vel[6 * j], &vel[6 * j + 3]);
   frStatus st = fr_static_residual(s, sp, s->lam, r, s->J, err);
   if (st == FR_OK && J) memcpy(J, s->J, (size_t)s->m * 6 * (size_t)s->nb * sizeof *J);
   fr_static_move(s, NULL, 0.0); /* the solved poses, at rest */
