@@ -30,6 +30,8 @@
 #include "sim_internal.h"
 #include "vehicle_internal.h"
 
+#include "modal_drive_test.h"
+
 #define SCN FR_SOURCE_DIR "/scenarios/rigid_vs_flex_40kph.yaml"
 
 /* The case with the vehicle's body.dynamic_cutoff_hz set to cutoff (< 0: the default). */
@@ -42,73 +44,13 @@ static frCase *load_case(const char *const *ov, double cutoff) {
   return c;
 }
 
-/* The DFT at f over whole periods after 0.3 s (at least 0.2 s) of the z force of each mount
- * (w: re, im of 4) and the z velocity (vel) and acceleration (acc, from q'') at mount 0 and
- * the measurement points (re, im of 1 + npoint each), body b driven from rest at mount 0 in z
- * (amplitude 1 mm). */
-static void drive(fbModalBody *b, size_t p0, size_t np, double f, double *w, double *vel,
-                  double *acc) {
-  fbError err;
-  double h = 1.25e-4, om = FB_TWO_PI * f, a3[3];
-  size_t na6 = 6 * fb_modal_body_nattach(b);
-  double *u = calloc(4 * na6, sizeof *u);
-  int per = (int)lround(1.0 / (f * h)), i0 = (int)lround(0.3 / h), n = per * (int)ceil(0.2 * f);
-  assert_int_equal(fb_modal_body_set(b, 0.0, NULL, NULL, NULL, NULL, NULL, &err), FB_OK);
-  memset(w, 0, 8 * sizeof *w), memset(acc, 0, 2 * (1 + np) * sizeof *acc);
-  memset(vel, 0, 2 * (1 + np) * sizeof *vel);
-  for (int i = 0; i < i0 + n; i++) {
-    for (int e = 0; e < 2; e++) {
-      double t = (i + e) * h;
-      u[2 * na6 * (size_t)e + 2] = 1e-3 * sin(om * t);
-      u[2 * na6 * (size_t)e + na6 + 2] = 1e-3 * om * cos(om * t);
-    }
-    fbModalBodyInput in = {u, u + na6, u + 2 * na6, u + 3 * na6, NULL, NULL};
-    assert_int_equal(fb_modal_body_step(b, i * h, h, &in, &err), FB_OK);
-    if (i + 1 < i0) continue;
-    double t = (i + 1) * h, c = cos(om * t), s = -sin(om * t);
-    const double *wr = fb_modal_body_wrench(b);
-    for (int j = 0; j < 4; j++)
-      w[2 * j] += wr[6 * j + 2] * c, w[2 * j + 1] += wr[6 * j + 2] * s;
-    for (size_t p = 0; p <= np; p++) {
-      double v3[3];
-      fb_modal_body_point_motion(b, p ? p0 + p - 1 : 0, NULL, v3, a3);
-      acc[2 * p] += a3[2] * c, acc[2 * p + 1] += a3[2] * s;
-      vel[2 * p] += v3[2] * c, vel[2 * p + 1] += v3[2] * s;
-    }
-  }
-  free(u);
-}
-
-/* The largest |x_j - y_j| over the largest |y_j| (n complex values). */
-static double cdiff(const double *x, const double *y, size_t n) {
-  double d = 0.0, big = 0.0;
-  for (size_t j = 0; j < n; j++) {
-    d = fmax(d, hypot(x[2 * j] - y[2 * j], x[2 * j + 1] - y[2 * j + 1]));
-    big = fmax(big, hypot(y[2 * j], y[2 * j + 1]));
-  }
-  return d / big;
-}
-
-typedef struct Rig {
-  dWorldID w;
-  frVehicle *v;
-} Rig;
-
-static fbModalBody *rig_body(const frCase *c, Rig *g) {
-  frError err;
-  g->w = dWorldCreate();
-  assert_int_equal(fr_vehicle_build(fr_case_model(c), g->w, NULL, &g->v, &err), FR_OK);
-  assert_int_equal(fr_vehicle_flex_attach(g->v, c->modal, &c->body_opt, &err), FR_OK);
-  return (fbModalBody *)fr_vehicle_flex_body(g->v);
-}
-
 static void test_condense_transfer(void **state) {
   (void)state;
   static const double freq[] = {2.0, 10.0, 25.0, 50.0, 100.0};
   frCase *cf = load_case(NULL, 0.0), *cc = load_case(NULL, -1.0);
   assert_true(fr_case_model(cc)->body.dynamic_cutoff_hz > 0.0);
-  Rig gf, gc;
-  fbModalBody *full = rig_body(cf, &gf), *cond = rig_body(cc, &gc);
+  mdtRig gf, gc;
+  fbModalBody *full = mdt_rig_body(cf, &gf), *cond = mdt_rig_body(cc, &gc);
   size_t nq = fb_modal_body_nq(full), ns = fb_modal_body_eigen_stepped(cond);
   size_t np = fr_case_model(cc)->npoint, p0 = fb_modal_body_nattach(cond);
   assert_int_equal(fb_modal_body_eigen_stepped(full), 2 * nq);
@@ -116,16 +58,16 @@ static void test_condense_transfer(void **state) {
   for (size_t i = 0; i < sizeof freq / sizeof *freq; i++) {
     double wf[8], wc[8], af[2 * (1 + FR_POINT_MAX)], ac[2 * (1 + FR_POINT_MAX)];
     double vf[2 * (1 + FR_POINT_MAX)], vc[2 * (1 + FR_POINT_MAX)];
-    drive(full, p0, np, freq[i], wf, vf, af);
-    drive(cond, p0, np, freq[i], wc, vc, ac);
-    double ew = cdiff(wc, wf, 4), ev = cdiff(vc, vf, 1 + np), ea = cdiff(ac, af, 1 + np);
+    mdt_drive(full, p0, np, freq[i], wf, vf, af);
+    mdt_drive(cond, p0, np, freq[i], wc, vc, ac);
+    double ew = mdt_cdiff(wc, wf, 4), ev = mdt_cdiff(vc, vf, 1 + np),
+           ea = mdt_cdiff(ac, af, 1 + np);
     print_message("%5.0f Hz: %zu of %zu coordinates stepped (cutoff %g Hz); mount forces %.2e, "
                   "inertance %.2e (from q'' %.2e)\n",
                   freq[i], ns, 2 * nq, fr_case_model(cc)->body.dynamic_cutoff_hz, ew, ev, ea);
     assert_true(ew < 0.01 && ev < 0.01 && ea < 0.01);
   }
-  fr_vehicle_destroy(gf.v), fr_vehicle_destroy(gc.v);
-  dWorldDestroy(gf.w), dWorldDestroy(gc.w);
+  mdt_rig_free(&gf), mdt_rig_free(&gc);
   fr_case_free(cf), fr_case_free(cc);
 }
 

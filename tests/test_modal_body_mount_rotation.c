@@ -32,6 +32,8 @@
 #include "sim_internal.h"
 #include "vehicle_internal.h"
 
+#include "modal_drive_test.h"
+
 #define BEAM FR_SOURCE_DIR "/scenarios/rigid_vs_flex_40kph.yaml"
 #define SHELL FR_SOURCE_DIR "/scenarios/shell_rigid_vs_flex_40kph.yaml"
 
@@ -45,62 +47,6 @@ static frCase *load_case(const char *scn, const char *const *ov, int rot) {
   return c;
 }
 
-/* The DFT at f over whole periods after 0.3 s (at least 0.2 s) of the z force of each mount
- * (w: re, im of 4) and the z velocity (vel) at mount 0 and the measurement points (re, im of
- * 1 + npoint each), body b driven from rest at mount 0 in z (amplitude 1 mm). */
-static void drive(fbModalBody *b, size_t p0, size_t np, double f, double *w, double *vel) {
-  fbError err;
-  double h = 1.25e-4, om = FB_TWO_PI * f;
-  size_t na6 = 6 * fb_modal_body_nattach(b);
-  double *u = calloc(4 * na6, sizeof *u);
-  int per = (int)lround(1.0 / (f * h)), i0 = (int)lround(0.3 / h), n = per * (int)ceil(0.2 * f);
-  assert_int_equal(fb_modal_body_set(b, 0.0, NULL, NULL, NULL, NULL, NULL, &err), FB_OK);
-  memset(w, 0, 8 * sizeof *w), memset(vel, 0, 2 * (1 + np) * sizeof *vel);
-  for (int i = 0; i < i0 + n; i++) {
-    for (int e = 0; e < 2; e++) {
-      double t = (i + e) * h;
-      u[2 * na6 * (size_t)e + 2] = 1e-3 * sin(om * t);
-      u[2 * na6 * (size_t)e + na6 + 2] = 1e-3 * om * cos(om * t);
-    }
-    fbModalBodyInput in = {u, u + na6, u + 2 * na6, u + 3 * na6, NULL, NULL};
-    assert_int_equal(fb_modal_body_step(b, i * h, h, &in, &err), FB_OK);
-    if (i + 1 < i0) continue;
-    double t = (i + 1) * h, c = cos(om * t), s = -sin(om * t);
-    const double *wr = fb_modal_body_wrench(b);
-    for (int j = 0; j < 4; j++)
-      w[2 * j] += wr[6 * j + 2] * c, w[2 * j + 1] += wr[6 * j + 2] * s;
-    for (size_t p = 0; p <= np; p++) {
-      double v3[3];
-      fb_modal_body_point_motion(b, p ? p0 + p - 1 : 0, NULL, v3, NULL);
-      vel[2 * p] += v3[2] * c, vel[2 * p + 1] += v3[2] * s;
-    }
-  }
-  free(u);
-}
-
-/* The largest |x_j - y_j| over the largest |y_j| (n complex values). */
-static double cdiff(const double *x, const double *y, size_t n) {
-  double d = 0.0, big = 0.0;
-  for (size_t j = 0; j < n; j++) {
-    d = fmax(d, hypot(x[2 * j] - y[2 * j], x[2 * j + 1] - y[2 * j + 1]));
-    big = fmax(big, hypot(y[2 * j], y[2 * j + 1]));
-  }
-  return d / big;
-}
-
-typedef struct Rig {
-  dWorldID w;
-  frVehicle *v;
-} Rig;
-
-static fbModalBody *rig_body(const frCase *c, Rig *g) {
-  frError err;
-  g->w = dWorldCreate();
-  assert_int_equal(fr_vehicle_build(fr_case_model(c), g->w, NULL, &g->v, &err), FR_OK);
-  assert_int_equal(fr_vehicle_flex_attach(g->v, c->modal, &c->body_opt, &err), FR_OK);
-  return (fbModalBody *)fr_vehicle_flex_body(g->v);
-}
-
 /* The step's inputs (the eigen-coordinates past the stepped ones). */
 static size_t inputs(const fbModalBody *b) {
   return fb_modal_body_eigen_size(b) - fb_modal_body_eigen_stepped(b);
@@ -110,17 +56,17 @@ static void transfer(const char *scn) {
   static const double freq[] = {2.0, 10.0, 25.0, 50.0, 100.0};
   frCase *cc = load_case(scn, NULL, FR_MOUNT_ROT_COUPLED);
   frCase *cr = load_case(scn, NULL, FR_MOUNT_ROT_RIGID);
-  Rig gc, gr;
-  fbModalBody *full = rig_body(cc, &gc), *rigid = rig_body(cr, &gr);
+  mdtRig gc, gr;
+  fbModalBody *full = mdt_rig_body(cc, &gc), *rigid = mdt_rig_body(cr, &gr);
   size_t np = fr_case_model(cc)->npoint, p0 = fb_modal_body_nattach(rigid);
   print_message("%s: %zu inputs coupled, %zu rigid\n", scn, inputs(full), inputs(rigid));
   assert_int_equal(inputs(full), 48);
   assert_int_equal(inputs(rigid), 24);
   for (size_t i = 0; i < sizeof freq / sizeof *freq; i++) {
     double wc[8], wr[8], vc[2 * (1 + FR_POINT_MAX)], vr[2 * (1 + FR_POINT_MAX)];
-    drive(full, p0, np, freq[i], wc, vc);
-    drive(rigid, p0, np, freq[i], wr, vr);
-    double ew = cdiff(wr, wc, 4), ev = cdiff(vr, vc, 1 + np);
+    mdt_drive(full, p0, np, freq[i], wc, vc, NULL);
+    mdt_drive(rigid, p0, np, freq[i], wr, vr, NULL);
+    double ew = mdt_cdiff(wr, wc, 4), ev = mdt_cdiff(vr, vc, 1 + np);
     print_message("%5.0f Hz: mount forces %.2e, inertance %.2e\n", freq[i], ew, ev);
     assert_true(ew < 0.02 && ev < 0.02);
   }
@@ -129,8 +75,7 @@ static void transfer(const char *scn) {
   for (int j = 0; j < 4; j++)
     for (int k = 3; k < 6; k++)
       assert_true(d[6 * j + k] == 0.0 && v[6 * j + k] == 0.0);
-  fr_vehicle_destroy(gc.v), fr_vehicle_destroy(gr.v);
-  dWorldDestroy(gc.w), dWorldDestroy(gr.w);
+  mdt_rig_free(&gc), mdt_rig_free(&gr);
   fr_case_free(cc), fr_case_free(cr);
 }
 
