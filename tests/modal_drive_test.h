@@ -16,8 +16,8 @@
  * (w: re, im of 4) and the z velocity (vel) and, where acc is not NULL, acceleration (acc, from
  * q'') at mount 0 and the measurement points (re, im of 1 + npoint each), body b driven from
  * rest at mount 0 in z (amplitude 1 mm). */
-static inline void mdt_drive(fbModalBody *b, size_t p0, size_t np, double f, double *w,
-                             double *vel, double *acc) {
+static inline void mdt_drive(fbModalBody *b, size_t p0, size_t np, double f, double *w, double *vel,
+                             double *acc) {
   fbError err;
   double h = 1.25e-4, om = FB_TWO_PI * f, a3[3];
   size_t na6 = 6 * fb_modal_body_nattach(b);

@@ -34,6 +34,8 @@ typedef struct fbModalBodyBlocks {
   double *l0, *l1;           /* the last step's loads per point (6 npt), zero elsewhere */
   int loads;                 /* 1: the last step had loads */
   double *aug, *expw, *work; /* work of the blocks' exponentials and of the solves */
+  int single;                /* 1: D and the attachments' rows of Y stepped in binary32 */
+  float *Dp, *Yp;            /* single: D (ns x m) and Y's first 2 nact rows packed (fb_blk_pack) */
   double h;                  /* the step of F, D, Z1 (0: none) */
   double xh;                 /* the step xi belongs to (0: none; q, q' hold the state, xi is
                                 set from them at the next step) */
@@ -119,7 +121,8 @@ fbStatus fb_modal_body_exact_step(fbModalBody *b, double t, double h, const fbMo
  * not: the dense H step then); freed; a step (FB_OK, FB_ERR_INPUT or FB_ERR_NUMERIC); q, q'
  * from xi, or (start) the last step's start from xi0 (FB_STALE_X, X0); xi from q, q' at the
  * next step. */
-fbStatus fb_modal_body_blocks_make(fbModalBody *b, double cond_max, double cutoff_hz, fbError *err);
+fbStatus fb_modal_body_blocks_make(fbModalBody *b, double cond_max, double cutoff_hz, int single,
+                                   fbError *err);
 void fb_modal_body_blocks_free(fbModalBodyBlocks *k);
 fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbModalBodyInput *in,
                                    fbError *err);
@@ -138,6 +141,15 @@ int fb_modal_body_blocks_qdd(const fbModalBody *b, double *qdd);
 /* The last step's loads (6 npt) at its start and end, NULL where it had none. */
 const double *fb_modal_body_load0(const fbModalBody *b);
 const double *fb_modal_body_load1(const fbModalBody *b);
+
+/* The binary32 products (modal_body_single.c): rows a panel (FB_PANEL), the panels of nr rows;
+ * A (nr x nc, row-major with leading dimension lda) rounded into P (panel by panel, each column's
+ * FB_PANEL rows together, zero past nr: panels(nr) FB_PANEL nc floats); y = P x (nr, from x: nc),
+ * in double. */
+#define FB_PANEL 24
+size_t fb_blk_panels(size_t nr);
+void fb_blk_pack(const double *A, size_t nr, size_t nc, size_t lda, float *P);
+void fb_blk_pmv(const float *P, size_t nr, size_t nc, const double *x, double *y);
 
 /* CVODE: create (at make), free, advance. */
 fbStatus fb_modal_body_cvode_make(fbModalBody *b, fbError *err);

@@ -331,7 +331,7 @@ fbStatus fb_modal_body_make(const fbModal *m, const fbModalBodyOptions *opt, fbM
   if (!s && b->method == FB_MODAL_BODY_CVODE) s = fb_modal_body_cvode_make(b, err);
   if (!s && b->on_demand && !o.dense_step)
     s = fb_modal_body_blocks_make(b, o.step_cond_max > 0.0 ? o.step_cond_max : 1e8,
-                                  o.step_cutoff_hz, err);
+                                  o.step_cutoff_hz, o.single_step, err);
   if (s) {
     fb_modal_body_free(b);
     return s;

@@ -180,6 +180,7 @@ void fb_modal_body_blocks_free(fbModalBodyBlocks *k) {
                  k->xu, k->xu0,  k->u, k->xn, k->y,  k->l0, k->l1, k->aug, k->expw, k->work};
   for (size_t i = 0; i < sizeof a / sizeof *a; i++)
     free(a[i]);
+  free(k->Dp), free(k->Yp);
   free(k->n);
   free(k->piv);
   free(k);
@@ -221,7 +222,7 @@ static fbStatus fb_blk_alloc(fbModalBodyBlocks *k, const fbModalBody *b, fbError
            {&k->xu, nc},
            {&k->xu0, nc},
            {&k->u, 2 * m},
-           {&k->xn, ns},
+           {&k->xn, nc},
            {&k->y, 12 * b->natt + 6 * b->nout},
            {&k->l0, 6 * b->npt},
            {&k->l1, 6 * b->npt},
@@ -229,15 +230,20 @@ static fbStatus fb_blk_alloc(fbModalBodyBlocks *k, const fbModalBody *b, fbError
            {&k->expw, fb_expm_work_size(3 * kk)}};
   for (size_t i = 0; i < sizeof a / sizeof *a; i++)
     if (!(*a[i].p = fb_calloc(a[i].n + 1, sizeof(double), err))) return FB_ERR_NOMEM;
+  if (k->single &&
+      (!(k->Dp = fb_calloc(fb_blk_panels(ns) * FB_PANEL * m + 1, sizeof(float), err)) ||
+       !(k->Yp = fb_calloc(fb_blk_panels(2 * b->nact) * FB_PANEL * nc + 1, sizeof(float), err))))
+    return FB_ERR_NOMEM;
   return FB_OK;
 }
 
-fbStatus fb_modal_body_blocks_make(fbModalBody *b, double cond_max, double cutoff_hz,
+fbStatus fb_modal_body_blocks_make(fbModalBody *b, double cond_max, double cutoff_hz, int single,
                                    fbError *err) {
   size_t n2 = 2 * b->nq;
   fbModalBodyBlocks *k = fb_calloc(1, sizeof *k, err);
   if (!k) return FB_ERR_NOMEM;
   k->m = 2 * b->nact + 6 * b->nlpt;
+  k->single = single != 0;
   k->cutoff = cutoff_hz > 0.0 ? FB_TWO_PI * cutoff_hz : 0.0;
   double *A = fb_calloc(n2 * n2, sizeof *A, err), *VR = fb_calloc(n2 * n2, sizeof *VR, err);
   double *wr = fb_calloc(2 * n2, sizeof *wr, err);
@@ -422,6 +428,10 @@ fbStatus fb_modal_body_blocks_prepare(fbModalBody *b, double h, fbError *err) {
     cblas_dgemv(CblasRowMajor, CblasTrans, (int)nq, (int)nc, 1.0, k->X + half * nq * nc, (int)nc,
                 b->phi + row * nq, 1, 0.0, k->Y + r * nc, 1);
   }
+  if (k->single) {
+    fb_blk_pack(k->D, k->ns, m, m, k->Dp);
+    fb_blk_pack(k->Y, 2 * na, nc, nc, k->Yp);
+  }
   k->pts = 0;
   k->h = h;
   return FB_OK;
@@ -469,7 +479,9 @@ static void fb_blk_advance(fbModalBodyBlocks *k, size_t ns, const double *restri
   double *restrict xn = k->xn;
   const double *restrict f = k->F;
   const size_t *restrict n = k->n;
-  if (ns)
+  if (ns && k->single)
+    fb_blk_pmv(k->Dp, ns, k->m, u0, xn);
+  else if (ns)
     cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)ns, (int)k->m, 1.0, k->D, (int)k->m, u0, 1, 0.0,
                 xn, 1);
   for (size_t j = 0, c0 = 0, nb = k->nstep; j < nb; c0 += n[j], f += n[j] * n[j], j++) {
@@ -490,6 +502,8 @@ static void fb_blk_advance(fbModalBodyBlocks *k, size_t ns, const double *restri
     }
   }
 }
+
+static void fb_blk_y(const fbModalBody *b, const double *x, double *y);
 
 /* x into dst (n), zeros where x is NULL. */
 static void fb_blk_keep(double *dst, const double *x, size_t n) {
@@ -526,24 +540,25 @@ fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbM
                 xi, 1);
   }
   fb_blk_advance(k, ns, xi, u0);
-  double inf = 0.0; /* not finite where any is (inf - inf, NaN) */
-  for (size_t i = 0; i < ns; i++)
-    inf += k->xn[i] - k->xn[i];
-  for (size_t i = 0; i < ns && !isfinite(inf); i++)
-    if (!isfinite(k->xn[i])) {
-      memcpy(k->work, k->xn, ns * sizeof *xi); /* name the mode from x; the state kept */
-      memcpy(k->work + ns, u1, m * sizeof *xi);
-      cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(2 * b->nq), (int)nc, 1.0, k->X, (int)nc,
-                  k->work, 1, 0.0, b->x1, 1);
-      s = fb_modal_body_check_finite(b, b->x1, t + h, err);
-      return s ? s
-               : fb_error_set(err, FB_ERR_NUMERIC, "modal body: non-finite at t = %.9g s", t + h);
-    }
+  double *xn = k->xn, *y = k->y, inf = 0.0; /* not finite where any is (inf - inf, NaN) */
+  memcpy(xn + ns, u1, m * sizeof *xn);
+  /* the attachments' motion of [xi1, u1] (each a product with every coordinate, so not finite
+     where one is): checked in place of the coordinates, where there is one */
+  size_t ny = 2 * b->nact, nchk = ny ? ny : ns;
+  const double *chk = ny ? y : xn;
+  if (ny) fb_blk_y(b, xn, y);
+  for (size_t i = 0; i < nchk; i++)
+    inf += chk[i] - chk[i];
+  if (!isfinite(inf)) { /* name the mode from x; the state kept */
+    if (ny) fb_blk_y(b, xi, y);
+    cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(2 * b->nq), (int)nc, 1.0, k->X, (int)nc, xn, 1,
+                0.0, b->x1, 1);
+    s = fb_modal_body_check_finite(b, b->x1, t + h, err);
+    return s ? s : fb_error_set(err, FB_ERR_NUMERIC, "modal body: non-finite at t = %.9g s", t + h);
+  }
   memcpy(k->xu0, xi, ns * sizeof *xi);
   memcpy(k->xu0 + ns, u0, m * sizeof *xi);
-  memcpy(xi, k->xn, ns * sizeof *xi);
-  memcpy(xi + ns, u1, m * sizeof *xi);
-  fb_modal_body_blocks_y(b, k->y);
+  memcpy(xi, xn, nc * sizeof *xi);
   k->pts = 0;
   fb_blk_keep(b->r0s, in->r0, na6), fb_blk_keep(b->v0s, in->v0, na6);
   fb_blk_keep(b->r1, in->r1, na6), fb_blk_keep(b->v1, in->v1, na6);
@@ -552,12 +567,18 @@ fbStatus fb_modal_body_blocks_step(fbModalBody *b, double t, double h, const fbM
   return FB_OK;
 }
 
-void fb_modal_body_blocks_y(const fbModalBody *b, double *y) {
+/* The attachments' motion Y [xi, u] (2 nact) of x = [xi, u] (ns + m) into y. */
+static void fb_blk_y(const fbModalBody *b, const double *x, double *y) {
   const fbModalBodyBlocks *k = b->blk;
   size_t nc = k->ns + k->m;
-  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(2 * b->nact), (int)nc, 1.0, k->Y, (int)nc, k->xu,
-              1, 0.0, y, 1);
+  if (k->single)
+    fb_blk_pmv(k->Yp, 2 * b->nact, nc, x, y);
+  else
+    cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(2 * b->nact), (int)nc, 1.0, k->Y, (int)nc, x, 1,
+                0.0, y, 1);
 }
+
+void fb_modal_body_blocks_y(const fbModalBody *b, double *y) { fb_blk_y(b, b->blk->xu, y); }
 
 void fb_modal_body_blocks_points(const fbModalBody *b) {
   fbModalBodyBlocks *k = b->blk;

@@ -307,9 +307,11 @@ frStatus fr_body_section_read(frCfg root, frVehicleModel *vm, void *resolved, fr
   r->on = 1, r->mount_tol = FR_MOUNT_TOL, r->rigid_coupling = -1.0;
   r->dynamic_cutoff_hz = FR_BODY_CUTOFF_HZ;
   r->mount_rotation = FR_MOUNT_ROT_DEFAULT;
-  static const char *const rot[] = {"coupled", "rigid", NULL};
+  r->step_precision = FR_STEP_PREC_DEFAULT;
+  static const char *const rot[] = {"coupled", "rigid", NULL}, *prec[] = {"double", "single", NULL};
   if ((st = fr_cfg_file(m, "model", FR_REQUIRED, r->model, sizeof r->model, err)) ||
       (st = fr_cfg_choice(m, "mount_rotation", FR_OPTIONAL, rot, &r->mount_rotation, err)) ||
+      (st = fr_cfg_choice(m, "step_precision", FR_OPTIONAL, prec, &r->step_precision, err)) ||
       (st = fr_cfg_file(m, "modal", FR_OPTIONAL, r->modal, sizeof r->modal, err)) ||
       (st = fr_cfg_real(m, "mount_tol", FR_OPTIONAL, FR_BOUND_POS, &r->mount_tol, err)) ||
       (st = fr_cfg_real(m, "dynamic_cutoff_hz", FR_OPTIONAL, FR_BOUND_NONNEG, &r->dynamic_cutoff_hz,

@@ -297,6 +297,7 @@ frStatus fr_vehicle_flex_attach(frVehicle *v, const fbModal *m, const fbModalBod
   o.attach = att, o.nattach = FR_CORNER_COUNT + na, o.rigid = 0;
   o.on_demand = 1; /* each step needs q and q' alone */
   o.step_cutoff_hz = vm->body.dynamic_cutoff_hz;
+  o.single_step = vm->body.step_precision == FR_STEP_PREC_SINGLE;
   o.held_dofs_only = vm->body.mount_rotation == FR_MOUNT_ROT_RIGID; /* its rows off the step */
   o.output_ids = ids, o.noutput = nout;
   o.load_points = v->flex.load_point, o.nload_points = v->flex.nload;

@@ -332,6 +332,7 @@ typedef struct frBodyRef {
                                           eigen-blocks above it condensed (quasi-static), 0:
                                           none [Hz] */
   int mount_rotation;                  /* body.mount_rotation: FR_MOUNT_ROT_* */
+  int step_precision;                  /* body.step_precision: FR_STEP_PREC_* */
   char at_model[1100], at_modal[1100]; /* "file:line:col" of the keys, for messages */
 } frBodyRef;
 #define FR_MOUNT_TOL 1e-3        /* default body.mount_tol [m] */
@@ -342,6 +343,10 @@ typedef struct frBodyRef {
  * is relative to the undeformed node). */
 enum { FR_MOUNT_ROT_COUPLED, FR_MOUNT_ROT_RIGID };
 #define FR_MOUNT_ROT_DEFAULT FR_MOUNT_ROT_RIGID
+/* body.step_precision: the storage of the matrices the flexible body's step reads each step
+ * (fbModalBodyOptions.single_step): double, or single (binary32, products and sums in double) */
+enum { FR_STEP_PREC_DOUBLE, FR_STEP_PREC_SINGLE };
+#define FR_STEP_PREC_DEFAULT FR_STEP_PREC_SINGLE
 
 struct frVehicleModel {
   char path[1024];

@@ -94,6 +94,12 @@ typedef struct fbModalBodyOptions {
                             is no output (reported 0: the attachment does not follow the
                             body there), so the step's products shrink; 0 (default): every
                             DOF of every attachment */
+  int single_step;       /* the eigen-coordinate step: 1 stores the matrices each step reads
+                            (the inputs' D, the attachments' rows of Y) in binary32, every
+                            product and sum in double: half the bytes read per step, each
+                            product within 2^-24 (6e-8) of sum |A_ic x_c| of the double one,
+                            the propagator F in double (modal_body_single.c); 0 (default):
+                            double */
 } fbModalBodyOptions;
 
 /* Defaults: every normal mode (nmodes = SIZE_MAX), residual modes on, no rigid modes, the
