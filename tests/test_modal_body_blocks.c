@@ -3,7 +3,9 @@
  * hold, independent matrices) on the test body and on random bodies with critically damped
  * modes (near-defective pairs), with loads at the load points, inputs that jump between steps
  * and a change of step; against CVODE; the state round trip bit for bit; the attachment
- * and point motions; the fallback to H where the basis is refused. */
+ * and point motions; the fallback to H where the basis is refused; the binary32 storage of
+ * the step's per-step matrices (single_step) against the double step, within its bound, and
+ * a step that overflows refused with the state kept. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -45,6 +47,7 @@ static fbModal *random_model(uint64_t seed, size_t nn, size_t nr) {
 typedef struct {
   int on_demand, dense, cvode, nlp;
   double cond_max, cutoff_hz;
+  int single;
 } bodyKind;
 
 /* Four attachments at nodes 1-4 (one with a full K), outputs at nodes 5, 6; load points:
@@ -58,7 +61,7 @@ static fbModalBody *make_body(const fbModal *m, bodyKind k, fbModalAttach *a) {
   fbModalBodyOptions o = fb_modal_body_options_default();
   o.attach = a, o.nattach = 4, o.output_ids = outs, o.noutput = 2;
   o.on_demand = k.on_demand, o.dense_step = k.dense, o.step_cond_max = k.cond_max;
-  o.step_cutoff_hz = k.cutoff_hz;
+  o.step_cutoff_hz = k.cutoff_hz, o.single_step = k.single;
   o.load_points = lp, o.nload_points = (size_t)k.nlp;
   if (k.cvode) o.method = FB_MODAL_BODY_CVODE, o.rtol = 1e-10, o.atol = 1e-14;
   return mbt_make(m, &o);
@@ -145,9 +148,9 @@ static void test_blocks_exact(void **state) {
     fbModal *m = model == 0 ? mbt_model(10, 4, 6, 20, 300, 0.03, 0.09)
                             : random_model(1000 + (uint64_t)model, 12 * (size_t)model, 8);
     fbModalAttach a[3][4];
-    fbModalBody *blk = make_body(m, (bodyKind){1, 0, 0, 2, 0, 0.0}, a[0]);
-    fbModalBody *dense = make_body(m, (bodyKind){1, 1, 0, 0, 0, 0.0}, a[1]);
-    fbModalBody *reg = make_body(m, (bodyKind){0, 0, 0, 0, 0, 0.0}, a[2]);
+    fbModalBody *blk = make_body(m, (bodyKind){1, 0, 0, 2, 0, 0.0, 0}, a[0]);
+    fbModalBody *dense = make_body(m, (bodyKind){1, 1, 0, 0, 0, 0.0, 0}, a[1]);
+    fbModalBody *reg = make_body(m, (bodyKind){0, 0, 0, 0, 0, 0.0, 0}, a[2]);
     size_t nb;
     double cond, resid;
     assert_true(fb_modal_body_step_blocks(blk, &nb, &cond, &resid));
@@ -181,8 +184,8 @@ static void test_blocks_cvode(void **state) {
   (void)state;
   fbModal *m = random_model(77, 20, 8);
   fbModalAttach a[2][4];
-  fbModalBody *blk = make_body(m, (bodyKind){1, 0, 0, 2, 0, 0.0}, a[0]);
-  fbModalBody *cv = make_body(m, (bodyKind){0, 0, 1, 0, 0, 0.0}, a[1]);
+  fbModalBody *blk = make_body(m, (bodyKind){1, 0, 0, 2, 0, 0.0, 0}, a[0]);
+  fbModalBody *cv = make_body(m, (bodyKind){0, 0, 1, 0, 0, 0.0, 0}, a[1]);
   double w = run_pair(cv, blk, 0, 400, 2.5e-4, 1, 0, 0);
   print_message("block step against CVODE (rtol 1e-10), 400 steps with loads: %.2g\n", w);
   assert_true(w < 1e-5);
@@ -193,12 +196,12 @@ static void test_blocks_cvode(void **state) {
 /* The state round trip: a body restored mid-run continues bit for bit; reading the outputs
  * after every step does not change the trajectory; a state with xi unset (after a static
  * solve) also continues bit for bit. */
-static void state_case(double cutoff_hz) {
+static void state_case(double cutoff_hz, int single) {
   fbModal *m = random_model(5, 16, 8);
   fbModalAttach a[3][4];
   fbModalBody *b[3];
   for (int j = 0; j < 3; j++)
-    b[j] = make_body(m, (bodyKind){1, 0, 0, 2, 0, cutoff_hz}, a[j]);
+    b[j] = make_body(m, (bodyKind){1, 0, 0, 2, 0, cutoff_hz, single}, a[j]);
   size_t n = fb_modal_body_state_size(b[0]), ns = fb_modal_body_eigen_stepped(b[0]);
   assert_true(cutoff_hz > 0.0 ? ns < 2 * fb_modal_body_nq(b[0]) : ns == 2 * fb_modal_body_nq(b[0]));
   assert_int_equal(n, 1 + 3 * fb_modal_body_nq(b[0]) + 48 + 1 + ns + 60);
@@ -248,8 +251,54 @@ static void state_case(double cutoff_hz) {
 /* ... every block stepped, and the blocks above 1 kHz condensed. */
 static void test_blocks_state(void **state) {
   (void)state;
-  state_case(0.0);
-  state_case(1000.0);
+  state_case(0.0, 0);
+  state_case(1000.0, 0);
+  state_case(1000.0, 1);
+}
+
+/* single_step: the same bodies stepped with D and the attachments' rows of Y in binary32
+ * (each entry within 2^-24 relative) against the double step over many steps (loads,
+ * jumping inputs), every block stepped and the blocks above 1 kHz condensed: within 1e-5 of
+ * each output's largest value (measured: up to 2e-6 in the points' motion, below 5e-7 in q,
+ * q' and the wrenches; the propagator F in double, the error does not grow with the steps,
+ * 1800 of them); a step whose inputs overflow the state is refused (numeric,
+ * a mode named) and leaves the state as it was. */
+static void test_blocks_single(void **state) {
+  (void)state;
+  for (int model = 0; model < 4; model++)
+    for (int cond = 0; cond < 2; cond++) {
+      fbModal *m = model == 0 ? mbt_model(10, 4, 6, 20, 300, 0.03, 0.09)
+                              : random_model(2000 + (uint64_t)model, 12 * (size_t)model, 8);
+      fbModalAttach a[2][4];
+      double cut = cond ? 1000.0 : 0.0;
+      fbModalBody *dbl = make_body(m, (bodyKind){1, 0, 0, 2, 0, cut, 0}, a[0]);
+      fbModalBody *sgl = make_body(m, (bodyKind){1, 0, 0, 2, 0, cut, 1}, a[1]);
+      assert_true(fb_modal_body_step_blocks(sgl, NULL, NULL, NULL));
+      double w = fmax(run_pair(dbl, sgl, 0, 1500, 2.5e-4, 1, 0, 1),
+                      run_pair(dbl, sgl, 1500, 300, 2.5e-4, 1, 1, 1));
+      print_message("model %d, cutoff %4.0f Hz: single against double, worst relative "
+                    "difference %.2g\n",
+                    model, cut, w);
+      assert_true(w > 0.0 && w < 1e-5);
+      size_t n = fb_modal_body_state_size(sgl);
+      double *s0 = malloc(n * sizeof *s0), *s1 = malloc(n * sizeof *s1), u[168];
+      fbError err;
+      fb_modal_body_state_get(sgl, s0); /* a state whose step overflows: xi near DBL_MAX */
+      size_t ne = fb_modal_body_eigen_size(sgl), ns = fb_modal_body_eigen_stepped(sgl);
+      for (size_t i = 0; i < ns; i++)
+        s0[n - ne + i] = 1.7e308;
+      assert_int_equal(fb_modal_body_state_set(sgl, s0, &err), FB_OK);
+      fb_modal_body_state_get(sgl, s0);
+      inputs(1800, 2.5e-4, 0, u);
+      fbModalBodyInput in = {u, u + 24, u + 48, u + 72, u + 96, u + 132};
+      assert_int_equal(fb_modal_body_step(sgl, 0.45, 2.5e-4, &in, &err), FB_ERR_NUMERIC);
+      assert_non_null(strstr(err.msg, "non-finite"));
+      fb_modal_body_state_get(sgl, s1);
+      assert_memory_equal(s0, s1, n * sizeof *s0);
+      free(s0), free(s1);
+      fb_modal_body_free(dbl), fb_modal_body_free(sgl);
+      fb_modal_free(m);
+    }
 }
 
 /* The fallback: a basis refused (condition number above the bound) leaves the body on the
@@ -261,7 +310,7 @@ static void test_blocks_state(void **state) {
 static void eigen_case(double cutoff_hz) {
   fbModal *m = random_model(7, 16, 8);
   fbModalAttach a[4];
-  fbModalBody *b = make_body(m, (bodyKind){1, 0, 0, 2, 0, cutoff_hz}, a);
+  fbModalBody *b = make_body(m, (bodyKind){1, 0, 0, 2, 0, cutoff_hz, 0}, a);
   size_t nq = fb_modal_body_nq(b), n2 = 2 * nq, ns = 41, ne = fb_modal_body_eigen_size(b);
   assert_int_equal(ne, fb_modal_body_eigen_stepped(b) + 60);
   double *z = calloc(ns * ne, sizeof *z), *x = calloc(ns * n2, sizeof *x);
@@ -292,7 +341,7 @@ static void eigen_case(double cutoff_hz) {
     assert_true(scale > 0.0 && e <= 1e-12 * scale);
   }
   fb_modal_body_free(b);
-  b = make_body(m, (bodyKind){1, 1, 0, 2, 0, 0.0}, a);
+  b = make_body(m, (bodyKind){1, 1, 0, 2, 0, 0.0, 0}, a);
   size_t nb;
   double cond, resid;
   assert_int_equal(fb_modal_body_step_blocks(b, &nb, &cond, &resid), 0);
@@ -312,8 +361,8 @@ static void test_blocks_fallback(void **state) {
   (void)state;
   fbModal *m = mbt_model(10, 4, 6, 20, 300, 0.03, 0.09);
   fbModalAttach a[2][4];
-  fbModalBody *fb = make_body(m, (bodyKind){1, 0, 0, 0, 1.0, 0.0}, a[0]);
-  fbModalBody *dense = make_body(m, (bodyKind){1, 1, 0, 0, 0, 0.0}, a[1]);
+  fbModalBody *fb = make_body(m, (bodyKind){1, 0, 0, 0, 1.0, 0.0, 0}, a[0]);
+  fbModalBody *dense = make_body(m, (bodyKind){1, 1, 0, 0, 0, 0.0, 0}, a[1]);
   double cond = 0.0;
   assert_false(fb_modal_body_step_blocks(fb, NULL, &cond, NULL));
   assert_true(cond > 1.0);
@@ -380,8 +429,8 @@ static void test_blocks_condense(void **state) {
   static const double freq[] = {2.0, 10.0, 25.0, 50.0, 100.0};
   fbModal *m = random_model(11, 24, 8);
   fbModalAttach a[2][4];
-  fbModalBody *full = make_body(m, (bodyKind){1, 0, 0, 0, 0, 0.0}, a[0]);
-  fbModalBody *cond = make_body(m, (bodyKind){1, 0, 0, 0, 0, 1000.0}, a[1]);
+  fbModalBody *full = make_body(m, (bodyKind){1, 0, 0, 0, 0, 0.0, 0}, a[0]);
+  fbModalBody *cond = make_body(m, (bodyKind){1, 0, 0, 0, 0, 1000.0, 0}, a[1]);
   size_t nq = fb_modal_body_nq(full), ns = fb_modal_body_eigen_stepped(cond);
   assert_int_equal(fb_modal_body_eigen_stepped(full), 2 * nq);
   assert_true(ns < 2 * nq && ns > 2 * 24 - 8);
@@ -414,6 +463,7 @@ int main(void) {
       cmocka_unit_test(test_blocks_exact),        cmocka_unit_test(test_blocks_cvode),
       cmocka_unit_test(test_blocks_state),        cmocka_unit_test(test_blocks_fallback),
       cmocka_unit_test(test_blocks_eigen_coords), cmocka_unit_test(test_blocks_condense),
+      cmocka_unit_test(test_blocks_single),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
