@@ -180,7 +180,7 @@ void fb_modal_body_blocks_free(fbModalBodyBlocks *k) {
                  k->xu, k->xu0,  k->u, k->xn, k->y,  k->l0, k->l1, k->aug, k->expw, k->work};
   for (size_t i = 0; i < sizeof a / sizeof *a; i++)
     free(a[i]);
-  free(k->Dp), free(k->Yp);
+  free(k->Dp), free(k->Yp), free(k->Fd), free(k->Fo), free(k->xp), free(k->Fp);
   free(k->n);
   free(k->piv);
   free(k);
@@ -219,7 +219,7 @@ static fbStatus fb_blk_alloc(fbModalBodyBlocks *k, const fbModalBody *b, fbError
            {&k->Z1, ns * m},
            {&k->X, n2 * nc},
            {&k->Y, (12 * b->natt + 6 * b->nout) * nc},
-           {&k->xu, nc},
+           {&k->xu, nc + FB_PANEL},
            {&k->xu0, nc},
            {&k->u, 2 * m},
            {&k->xn, nc},
@@ -230,9 +230,16 @@ static fbStatus fb_blk_alloc(fbModalBodyBlocks *k, const fbModalBody *b, fbError
            {&k->expw, fb_expm_work_size(3 * kk)}};
   for (size_t i = 0; i < sizeof a / sizeof *a; i++)
     if (!(*a[i].p = fb_calloc(a[i].n + 1, sizeof(double), err))) return FB_ERR_NOMEM;
+  size_t np = fb_blk_panels(ns) * FB_PANEL;
   if (k->single &&
-      (!(k->Dp = fb_calloc(fb_blk_panels(ns) * FB_PANEL * m + 1, sizeof(float), err)) ||
+      (!(k->Dp = fb_calloc(np * m + 1, sizeof(float), err)) ||
        !(k->Yp = fb_calloc(fb_blk_panels(2 * b->nact) * FB_PANEL * nc + 1, sizeof(float), err))))
+    return FB_ERR_NOMEM;
+  if (k->single && kk <= 2 &&
+      (!(k->Fd = fb_calloc(np + 1, sizeof(double), err)) ||
+       !(k->Fo = fb_calloc(np + 1, sizeof(double), err)) ||
+       !(k->xp = fb_calloc(np + 1, sizeof(double), err)) ||
+       !(k->Fp = fb_calloc(ns + 1, sizeof(size_t), err))))
     return FB_ERR_NOMEM;
   return FB_OK;
 }
@@ -398,6 +405,18 @@ static void fb_blk_states(fbModalBodyBlocks *k, size_t n2, size_t na, const doub
       k->X[(nq + i) * nc + ns + na + c] += w[i * na + c];
 }
 
+/* F by rows where every stepped block is 1 x 1 or 2 x 2 (k->Fd set): its diagonal, the other
+ * entry of each row and that entry's column. */
+static void fb_blk_rows_of_f(fbModalBodyBlocks *k) {
+  if (!k->Fd) return;
+  const double *f = k->F;
+  for (size_t j = 0, c0 = 0; j < k->nstep; f += k->n[j] * k->n[j], c0 += k->n[j++]) {
+    int two = k->n[j] == 2;
+    k->Fd[c0] = f[0], k->Fo[c0] = two ? f[1] : 0.0, k->Fp[c0] = c0 + (size_t)two;
+    if (two) k->Fd[c0 + 1] = f[3], k->Fo[c0 + 1] = f[2], k->Fp[c0 + 1] = c0;
+  }
+}
+
 /* F, D, Z1 (the blocks stepped), X and Y for step h. */
 fbStatus fb_modal_body_blocks_prepare(fbModalBody *b, double h, fbError *err) {
   fbModalBodyBlocks *k = b->blk;
@@ -431,6 +450,7 @@ fbStatus fb_modal_body_blocks_prepare(fbModalBody *b, double h, fbError *err) {
   if (k->single) {
     fb_blk_pack(k->D, k->ns, m, m, k->Dp);
     fb_blk_pack(k->Y, 2 * na, nc, nc, k->Yp);
+    fb_blk_rows_of_f(k);
   }
   k->pts = 0;
   k->h = h;
@@ -479,8 +499,15 @@ static void fb_blk_advance(fbModalBodyBlocks *k, size_t ns, const double *restri
   double *restrict xn = k->xn;
   const double *restrict f = k->F;
   const size_t *restrict n = k->n;
+  if (ns && k->single && k->Fd) { /* xn = D u0 + F xi in one pass, by rows */
+    for (size_t i = 0; i < ns; i++)
+      k->xp[i] = xi[k->Fp[i]];
+    fbBlkDiag dg = {k->Fd, xi, k->Fo, k->xp};
+    fb_blk_pmv(k->Dp, ns, k->m, u0, &dg, xn);
+    return;
+  }
   if (ns && k->single)
-    fb_blk_pmv(k->Dp, ns, k->m, u0, xn);
+    fb_blk_pmv(k->Dp, ns, k->m, u0, NULL, xn);
   else if (ns)
     cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)ns, (int)k->m, 1.0, k->D, (int)k->m, u0, 1, 0.0,
                 xn, 1);
@@ -572,7 +599,7 @@ static void fb_blk_y(const fbModalBody *b, const double *x, double *y) {
   const fbModalBodyBlocks *k = b->blk;
   size_t nc = k->ns + k->m;
   if (k->single)
-    fb_blk_pmv(k->Yp, 2 * b->nact, nc, x, y);
+    fb_blk_pmv(k->Yp, 2 * b->nact, nc, x, NULL, y);
   else
     cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)(2 * b->nact), (int)nc, 1.0, k->Y, (int)nc, x, 1,
                 0.0, y, 1);

@@ -24,13 +24,16 @@ void fb_blk_pack(const double *A, size_t nr, size_t nc, size_t lda, float *P) {
       }
 }
 
-/* Panel p's rows (the first n of its FB_PANEL) of P x into y. */
-static void fb_pmv_plain(const float *restrict a, size_t nc, const double *restrict x, size_t n,
-                         double *restrict y) {
+/* Panel p's rows (the first n of its FB_PANEL) of P x + e o z + f o w into y (a, e, f, z,
+ * w at the panel's start; e NULL: P x alone). */
+static void fb_pmv_plain(const float *restrict a, size_t nc, const double *restrict x,
+                         const fbBlkDiag *dg, size_t n, double *restrict y) {
   double acc[FB_PANEL] = {0.0};
   for (size_t c = 0; c < nc; c++, a += FB_PANEL)
     for (size_t l = 0; l < FB_PANEL; l++)
       acc[l] += x[c] * (double)a[l];
+  for (size_t l = 0; dg && l < FB_PANEL; l++)
+    acc[l] += dg->e[l] * dg->z[l] + dg->f[l] * dg->w[l];
   memcpy(y, acc, n * sizeof *y);
 }
 
@@ -39,8 +42,10 @@ static void fb_pmv_plain(const float *restrict a, size_t nc, const double *restr
 #if defined(__GNUC__) && defined(__x86_64__) && FB_PANEL == 24
 #include <immintrin.h>
 #define FB_PMV_AVX2 1
+#define FB_FMA4(s, a, b) s = _mm256_fmadd_pd(_mm256_loadu_pd(a), _mm256_loadu_pd(b), s)
 __attribute__((target("avx2,fma"))) static void fb_pmv_avx2(const float *restrict a, size_t nc,
-                                                            const double *restrict x, size_t n,
+                                                            const double *restrict x,
+                                                            const fbBlkDiag *dg, size_t n,
                                                             double *restrict y) {
   __m256d s0 = _mm256_setzero_pd(), s1 = s0, s2 = s0, s3 = s0, s4 = s0, s5 = s0;
   for (size_t c = 0; c < nc; c++, a += FB_PANEL) { /* FB_PANEL 24: six vectors */
@@ -52,6 +57,14 @@ __attribute__((target("avx2,fma"))) static void fb_pmv_avx2(const float *restric
     s4 = _mm256_fmadd_pd(xc, _mm256_cvtps_pd(_mm_loadu_ps(a + 16)), s4);
     s5 = _mm256_fmadd_pd(xc, _mm256_cvtps_pd(_mm_loadu_ps(a + 20)), s5);
   }
+  if (dg) { /* the rows' own terms: e o z, then f o w */
+    FB_FMA4(s0, dg->e, dg->z), FB_FMA4(s1, dg->e + 4, dg->z + 4), FB_FMA4(s2, dg->e + 8, dg->z + 8);
+    FB_FMA4(s3, dg->e + 12, dg->z + 12), FB_FMA4(s4, dg->e + 16, dg->z + 16);
+    FB_FMA4(s5, dg->e + 20, dg->z + 20);
+    FB_FMA4(s0, dg->f, dg->w), FB_FMA4(s1, dg->f + 4, dg->w + 4), FB_FMA4(s2, dg->f + 8, dg->w + 8);
+    FB_FMA4(s3, dg->f + 12, dg->w + 12), FB_FMA4(s4, dg->f + 16, dg->w + 16);
+    FB_FMA4(s5, dg->f + 20, dg->w + 20);
+  }
   double acc[FB_PANEL];
   _mm256_storeu_pd(acc, s0), _mm256_storeu_pd(acc + 4, s1), _mm256_storeu_pd(acc + 8, s2);
   _mm256_storeu_pd(acc + 12, s3), _mm256_storeu_pd(acc + 16, s4), _mm256_storeu_pd(acc + 20, s5);
@@ -61,22 +74,25 @@ __attribute__((target("avx2,fma"))) static void fb_pmv_avx2(const float *restric
 #define FB_PMV_AVX2 0
 #endif
 
-void fb_blk_pmv(const float *P, size_t nr, size_t nc, const double *x, double *y) {
+void fb_blk_pmv(const float *P, size_t nr, size_t nc, const double *x, const fbBlkDiag *dg,
+                double *y) {
 #if FB_PMV_AVX2
   int avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 #else
   int avx2 = 0;
 #endif
-  for (size_t p = 0; p < fb_blk_panels(nr); p++) {
+  for (size_t p = 0, np = fb_blk_panels(nr); p < np; p++) {
     const float *a = P + p * nc * FB_PANEL;
-    size_t n = nr - p * FB_PANEL < FB_PANEL ? nr - p * FB_PANEL : FB_PANEL;
+    size_t n = nr - p * FB_PANEL < FB_PANEL ? nr - p * FB_PANEL : FB_PANEL, r = p * FB_PANEL;
+    fbBlkDiag d, *dp = NULL;
+    if (dg) d = (fbBlkDiag){dg->e + r, dg->z + r, dg->f + r, dg->w + r}, dp = &d;
 #if FB_PMV_AVX2
     if (avx2) {
-      fb_pmv_avx2(a, nc, x, n, y + p * FB_PANEL);
+      fb_pmv_avx2(a, nc, x, dp, n, y + r);
       continue;
     }
 #endif
     (void)avx2;
-    fb_pmv_plain(a, nc, x, n, y + p * FB_PANEL);
+    fb_pmv_plain(a, nc, x, dp, n, y + r);
   }
 }
