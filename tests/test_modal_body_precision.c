@@ -55,8 +55,8 @@ static void test_precision_transfer(void **state) {
     mdt_drive(dbl, p0, np, freq[i], wd, vd, NULL);
     mdt_drive(sgl, p0, np, freq[i], ws, vs, NULL);
     double ew = mdt_cdiff(ws, wd, 4), ev = mdt_cdiff(vs, vd, 1 + np);
-    print_message("%5.0f Hz: single against double: mount forces %.2e, velocities %.2e\n",
-                  freq[i], ew, ev);
+    print_message("%5.0f Hz: single against double: mount forces %.2e, velocities %.2e\n", freq[i],
+                  ew, ev);
     assert_true(ew < 1e-5 && ev < 1e-5);
     assert_true(ew > 0.0 || ev > 0.0); /* the single body is stepped in single */
   }
@@ -91,7 +91,7 @@ static void test_precision_comfort(void **state) {
       const frChannelMetrics *x = &s->point[p].axis[k], *y = &d->point[p].axis[k];
       double ea = x->a_w / y->a_w - 1, ev = x->vdv / y->vdv - 1;
       print_message("%-12s %c a_w %.5f (%+.2e) VDV %.5f (%+.2e)\n", d->point[p].name, "xyz"[k],
-                    y->a_w, ea, y->vdv, ev);
+                    y -> a_w, ea, y -> vdv, ev);
       assert_true(fabs(ea) < 1e-6 && fabs(ev) < 1e-6);
     }
   }
