@@ -48,15 +48,24 @@ __attribute__((target("avx2,fma"))) static void fb_pmv_avx2(const float *restric
                                                             const fbBlkDiag *dg, size_t n,
                                                             double *restrict y) {
   __m256d s0 = _mm256_setzero_pd(), s1 = s0, s2 = s0, s3 = s0, s4 = s0, s5 = s0;
-  for (size_t c = 0; c < nc; c++, a += FB_PANEL) { /* FB_PANEL 24: six vectors */
-    __m256d xc = _mm256_broadcast_sd(x + c);
-    s0 = _mm256_fmadd_pd(xc, _mm256_cvtps_pd(_mm_loadu_ps(a)), s0);
-    s1 = _mm256_fmadd_pd(xc, _mm256_cvtps_pd(_mm_loadu_ps(a + 4)), s1);
-    s2 = _mm256_fmadd_pd(xc, _mm256_cvtps_pd(_mm_loadu_ps(a + 8)), s2);
-    s3 = _mm256_fmadd_pd(xc, _mm256_cvtps_pd(_mm_loadu_ps(a + 12)), s3);
-    s4 = _mm256_fmadd_pd(xc, _mm256_cvtps_pd(_mm_loadu_ps(a + 16)), s4);
-    s5 = _mm256_fmadd_pd(xc, _mm256_cvtps_pd(_mm_loadu_ps(a + 20)), s5);
+#define FB_COL(xc, a)                                                                              \
+  s0 = _mm256_fmadd_pd(xc, _mm256_cvtps_pd(_mm_loadu_ps(a)), s0);                                  \
+  s1 = _mm256_fmadd_pd(xc, _mm256_cvtps_pd(_mm_loadu_ps((a) + 4)), s1);                            \
+  s2 = _mm256_fmadd_pd(xc, _mm256_cvtps_pd(_mm_loadu_ps((a) + 8)), s2);                            \
+  s3 = _mm256_fmadd_pd(xc, _mm256_cvtps_pd(_mm_loadu_ps((a) + 12)), s3);                           \
+  s4 = _mm256_fmadd_pd(xc, _mm256_cvtps_pd(_mm_loadu_ps((a) + 16)), s4);                           \
+  s5 = _mm256_fmadd_pd(xc, _mm256_cvtps_pd(_mm_loadu_ps((a) + 20)), s5)
+  size_t c = 0; /* FB_PANEL 24: six vectors; two columns a pass, in order */
+  for (; c + 1 < nc; c += 2, a += 2 * FB_PANEL) {
+    __m256d x0 = _mm256_broadcast_sd(x + c), x1 = _mm256_broadcast_sd(x + c + 1);
+    FB_COL(x0, a);
+    FB_COL(x1, a + FB_PANEL);
   }
+  if (c < nc) {
+    __m256d x0 = _mm256_broadcast_sd(x + c);
+    FB_COL(x0, a);
+  }
+#undef FB_COL
   if (dg) { /* the rows' own terms: e o z, then f o w */
     FB_FMA4(s0, dg->e, dg->z), FB_FMA4(s1, dg->e + 4, dg->z + 4), FB_FMA4(s2, dg->e + 8, dg->z + 8);
     FB_FMA4(s3, dg->e + 12, dg->z + 12), FB_FMA4(s4, dg->e + 16, dg->z + 16);
