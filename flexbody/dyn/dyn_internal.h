@@ -36,10 +36,11 @@ typedef struct fbModalBodyBlocks {
   double *aug, *expw, *work; /* work of the blocks' exponentials and of the solves */
   int single;                /* 1: D and the attachments' rows of Y stepped in binary32 */
   float *Dp, *Yp;            /* single: D (ns x m) and Y's first 2 nact rows packed (fb_blk_pack) */
-  double *Fd, *Fo, *xp;      /* single, every stepped block 1 x 1 or 2 x 2 (else NULL): F's
-                                diagonal, its other entry in each row (0 in a 1 x 1 block), xi
-                                with each pair's entries swapped (panels(ns) FB_PANEL each) */
-  size_t *Fp;                /* each row's partner in its block (itself in a 1 x 1) (ns) */
+  double *Fd, *Fl, *Fr;      /* single, every stepped block 1 x 1 or 2 x 2 (else NULL): F by
+                                rows, its diagonal and the entries left and right of it in the
+                                row's block (0 where none) (panels(ns) FB_PANEL each) */
+  double *xu_mem;            /* xu's allocation: a zero before xu, the left neighbour of xi's
+                                first entry */
   double h;                  /* the step of F, D, Z1 (0: none) */
   double xh;                 /* the step xi belongs to (0: none; q, q' hold the state, xi is
                                 set from them at the next step) */
@@ -149,11 +150,11 @@ const double *fb_modal_body_load1(const fbModalBody *b);
 /* The binary32 products (modal_body_single.c): rows a panel (FB_PANEL), the panels of nr rows;
  * A (nr x nc, row-major with leading dimension lda) rounded into P (panel by panel, each column's
  * FB_PANEL rows together, zero past nr: panels(nr) FB_PANEL nc floats); y = P x + e o z + f o w
- * (nr, from x: nc; the rows' own terms where dg is given, its four arrays read to
+ * + g o v (nr, from x: nc; the rows' own terms where dg is given, its six arrays read to
  * panels(nr) FB_PANEL), in double. */
 #define FB_PANEL 24
 typedef struct fbBlkDiag {
-  const double *e, *z, *f, *w;
+  const double *e, *z, *f, *w, *g, *v;
 } fbBlkDiag;
 size_t fb_blk_panels(size_t nr);
 void fb_blk_pack(const double *A, size_t nr, size_t nc, size_t lda, float *P);

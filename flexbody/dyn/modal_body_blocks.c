@@ -176,11 +176,11 @@ static void fb_blk_state_matrix(const fbModalBody *b, double *A) {
 
 void fb_modal_body_blocks_free(fbModalBodyBlocks *k) {
   if (!k) return;
-  double *a[] = {k->S,  k->S_lu, k->T, k->F,  k->Bz, k->Zs, k->D,  k->Z1,  k->X,    k->Y,
-                 k->xu, k->xu0,  k->u, k->xn, k->y,  k->l0, k->l1, k->aug, k->expw, k->work};
+  double *a[] = {k->S,      k->S_lu, k->T, k->F,  k->Bz, k->Zs, k->D,  k->Z1,  k->X,    k->Y,
+                 k->xu_mem, k->xu0,  k->u, k->xn, k->y,  k->l0, k->l1, k->aug, k->expw, k->work};
   for (size_t i = 0; i < sizeof a / sizeof *a; i++)
     free(a[i]);
-  free(k->Dp), free(k->Yp), free(k->Fd), free(k->Fo), free(k->xp), free(k->Fp);
+  free(k->Dp), free(k->Yp), free(k->Fd), free(k->Fl), free(k->Fr);
   free(k->n);
   free(k->piv);
   free(k);
@@ -219,7 +219,7 @@ static fbStatus fb_blk_alloc(fbModalBodyBlocks *k, const fbModalBody *b, fbError
            {&k->Z1, ns * m},
            {&k->X, n2 * nc},
            {&k->Y, (12 * b->natt + 6 * b->nout) * nc},
-           {&k->xu, nc + FB_PANEL},
+           {&k->xu_mem, nc + FB_PANEL + 1},
            {&k->xu0, nc},
            {&k->u, 2 * m},
            {&k->xn, nc},
@@ -230,6 +230,7 @@ static fbStatus fb_blk_alloc(fbModalBodyBlocks *k, const fbModalBody *b, fbError
            {&k->expw, fb_expm_work_size(3 * kk)}};
   for (size_t i = 0; i < sizeof a / sizeof *a; i++)
     if (!(*a[i].p = fb_calloc(a[i].n + 1, sizeof(double), err))) return FB_ERR_NOMEM;
+  k->xu = k->xu_mem + 1;
   size_t np = fb_blk_panels(ns) * FB_PANEL;
   if (k->single &&
       (!(k->Dp = fb_calloc(np * m + 1, sizeof(float), err)) ||
@@ -237,9 +238,8 @@ static fbStatus fb_blk_alloc(fbModalBodyBlocks *k, const fbModalBody *b, fbError
     return FB_ERR_NOMEM;
   if (k->single && kk <= 2 &&
       (!(k->Fd = fb_calloc(np + 1, sizeof(double), err)) ||
-       !(k->Fo = fb_calloc(np + 1, sizeof(double), err)) ||
-       !(k->xp = fb_calloc(np + 1, sizeof(double), err)) ||
-       !(k->Fp = fb_calloc(ns + 1, sizeof(size_t), err))))
+       !(k->Fl = fb_calloc(np + 1, sizeof(double), err)) ||
+       !(k->Fr = fb_calloc(np + 1, sizeof(double), err))))
     return FB_ERR_NOMEM;
   return FB_OK;
 }
@@ -405,15 +405,14 @@ static void fb_blk_states(fbModalBodyBlocks *k, size_t n2, size_t na, const doub
       k->X[(nq + i) * nc + ns + na + c] += w[i * na + c];
 }
 
-/* F by rows where every stepped block is 1 x 1 or 2 x 2 (k->Fd set): its diagonal, the other
- * entry of each row and that entry's column. */
+/* F by rows where every stepped block is 1 x 1 or 2 x 2 (k->Fd set): its diagonal, and the
+ * entries right (a pair's first row) and left (its second) of it. */
 static void fb_blk_rows_of_f(fbModalBodyBlocks *k) {
   if (!k->Fd) return;
   const double *f = k->F;
   for (size_t j = 0, c0 = 0; j < k->nstep; f += k->n[j] * k->n[j], c0 += k->n[j++]) {
-    int two = k->n[j] == 2;
-    k->Fd[c0] = f[0], k->Fo[c0] = two ? f[1] : 0.0, k->Fp[c0] = c0 + (size_t)two;
-    if (two) k->Fd[c0 + 1] = f[3], k->Fo[c0 + 1] = f[2], k->Fp[c0 + 1] = c0;
+    k->Fd[c0] = f[0];
+    if (k->n[j] == 2) k->Fr[c0] = f[1], k->Fl[c0 + 1] = f[2], k->Fd[c0 + 1] = f[3];
   }
 }
 
@@ -462,7 +461,6 @@ fbStatus fb_modal_body_blocks_prepare(fbModalBody *b, double h, fbError *err) {
 static int fb_blk_u(const fbModalBody *b, const double *r, const double *v, const double *load,
                     double *u, double *keep) {
   size_t na = b->nact;
-  int bad = 0;
   for (size_t c = 0; c < na; c++)
     u[c] = r ? r[b->act[c]] : 0.0, u[na + c] = v ? v[b->act[c]] : 0.0;
   for (size_t i = 0; i < b->nlpt; i++)
@@ -471,9 +469,10 @@ static int fb_blk_u(const fbModalBody *b, const double *r, const double *v, cons
       u[2 * na + 6 * i + d] = load ? load[e] : 0.0;
       if (keep) keep[e] = u[2 * na + 6 * i + d];
     }
+  double inf = 0.0; /* not finite where any is (inf - inf, NaN) */
   for (size_t c = 0; c < b->blk->m; c++)
-    bad |= !isfinite(u[c]);
-  return bad;
+    inf += u[c] - u[c];
+  return !isfinite(inf);
 }
 
 /* [xi, u] = [(S^-1 x)_s - Z1 u, u] from x = [q, q'] (q, q' current) into xi (ns + m); the
@@ -500,9 +499,7 @@ static void fb_blk_advance(fbModalBodyBlocks *k, size_t ns, const double *restri
   const double *restrict f = k->F;
   const size_t *restrict n = k->n;
   if (ns && k->single && k->Fd) { /* xn = D u0 + F xi in one pass, by rows */
-    for (size_t i = 0; i < ns; i++)
-      k->xp[i] = xi[k->Fp[i]];
-    fbBlkDiag dg = {k->Fd, xi, k->Fo, k->xp};
+    fbBlkDiag dg = {k->Fd, xi, k->Fr, xi + 1, k->Fl, xi - 1};
     fb_blk_pmv(k->Dp, ns, k->m, u0, &dg, xn);
     return;
   }

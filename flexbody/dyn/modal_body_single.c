@@ -24,8 +24,8 @@ void fb_blk_pack(const double *A, size_t nr, size_t nc, size_t lda, float *P) {
       }
 }
 
-/* Panel p's rows (the first n of its FB_PANEL) of P x + e o z + f o w into y (a, e, f, z,
- * w at the panel's start; e NULL: P x alone). */
+/* Panel p's rows (the first n of its FB_PANEL) of P x + e o z + f o w + g o v into y (a and
+ * dg's arrays at the panel's start; dg NULL: P x alone). */
 static void fb_pmv_plain(const float *restrict a, size_t nc, const double *restrict x,
                          const fbBlkDiag *dg, size_t n, double *restrict y) {
   double acc[FB_PANEL] = {0.0};
@@ -33,7 +33,7 @@ static void fb_pmv_plain(const float *restrict a, size_t nc, const double *restr
     for (size_t l = 0; l < FB_PANEL; l++)
       acc[l] += x[c] * (double)a[l];
   for (size_t l = 0; dg && l < FB_PANEL; l++)
-    acc[l] += dg->e[l] * dg->z[l] + dg->f[l] * dg->w[l];
+    acc[l] += dg->e[l] * dg->z[l] + dg->f[l] * dg->w[l] + dg->g[l] * dg->v[l];
   memcpy(y, acc, n * sizeof *y);
 }
 
@@ -66,13 +66,13 @@ __attribute__((target("avx2,fma"))) static void fb_pmv_avx2(const float *restric
     FB_COL(x0, a);
   }
 #undef FB_COL
-  if (dg) { /* the rows' own terms: e o z, then f o w */
-    FB_FMA4(s0, dg->e, dg->z), FB_FMA4(s1, dg->e + 4, dg->z + 4), FB_FMA4(s2, dg->e + 8, dg->z + 8);
-    FB_FMA4(s3, dg->e + 12, dg->z + 12), FB_FMA4(s4, dg->e + 16, dg->z + 16);
-    FB_FMA4(s5, dg->e + 20, dg->z + 20);
-    FB_FMA4(s0, dg->f, dg->w), FB_FMA4(s1, dg->f + 4, dg->w + 4), FB_FMA4(s2, dg->f + 8, dg->w + 8);
-    FB_FMA4(s3, dg->f + 12, dg->w + 12), FB_FMA4(s4, dg->f + 16, dg->w + 16);
-    FB_FMA4(s5, dg->f + 20, dg->w + 20);
+  const double *const t[3][2] = {{dg ? dg->e : NULL, dg ? dg->z : NULL},
+                                 {dg ? dg->f : NULL, dg ? dg->w : NULL},
+                                 {dg ? dg->g : NULL, dg ? dg->v : NULL}};
+  for (int i = 0; dg && i < 3; i++) { /* the rows' own terms: e o z, f o w, g o v */
+    const double *e = t[i][0], *z = t[i][1];
+    FB_FMA4(s0, e, z), FB_FMA4(s1, e + 4, z + 4), FB_FMA4(s2, e + 8, z + 8);
+    FB_FMA4(s3, e + 12, z + 12), FB_FMA4(s4, e + 16, z + 16), FB_FMA4(s5, e + 20, z + 20);
   }
   double acc[FB_PANEL];
   _mm256_storeu_pd(acc, s0), _mm256_storeu_pd(acc + 4, s1), _mm256_storeu_pd(acc + 8, s2);
@@ -94,7 +94,8 @@ void fb_blk_pmv(const float *P, size_t nr, size_t nc, const double *x, const fbB
     const float *a = P + p * nc * FB_PANEL;
     size_t n = nr - p * FB_PANEL < FB_PANEL ? nr - p * FB_PANEL : FB_PANEL, r = p * FB_PANEL;
     fbBlkDiag d, *dp = NULL;
-    if (dg) d = (fbBlkDiag){dg->e + r, dg->z + r, dg->f + r, dg->w + r}, dp = &d;
+    if (dg)
+      d = (fbBlkDiag){dg->e + r, dg->z + r, dg->f + r, dg->w + r, dg->g + r, dg->v + r}, dp = &d;
 #if FB_PMV_AVX2
     if (avx2) {
       fb_pmv_avx2(a, nc, x, dp, n, y + r);
