@@ -32,8 +32,11 @@ static void fb_pmv_plain(const float *restrict a, size_t nc, const double *restr
   for (size_t c = 0; c < nc; c++, a += FB_PANEL)
     for (size_t l = 0; l < FB_PANEL; l++)
       acc[l] += x[c] * (double)a[l];
-  for (size_t l = 0; dg && l < FB_PANEL; l++)
-    acc[l] += dg->e[l] * dg->z[l] + dg->f[l] * dg->w[l] + dg->g[l] * dg->v[l];
+  for (size_t l = 0; dg && l < FB_PANEL; l++) { /* in the AVX2 path's order */
+    acc[l] += dg->e[l] * dg->z[l];
+    acc[l] += dg->f[l] * dg->w[l];
+    acc[l] += dg->g[l] * dg->v[l];
+  }
   memcpy(y, acc, n * sizeof *y);
 }
 
