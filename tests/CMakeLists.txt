@@ -413,13 +413,16 @@ add_test(NAME install_consumer
 
 # The rigid vehicle: roads, tires, force elements, corners, assembly, run.
 foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 road_csv
-           tire_cam tire_point tire_model ops_conformance
+           tire_cam tire_point tire_model tire_slices ops_conformance
            force_spring force_damper force_stop force_bushing force_arb force_conformance
            vehicle_load vehicle_build vehicle_step vehicle_state sim_run driver sim_output sim_world
            sim_monitor sim_contact sim_tire sim_suspension sim_settle sim_step_stability)
   fr_add_test(test_${_t} test_${_t}.c)
 endforeach()
 fr_add_test(test_vehicle_forces_idempotent test_vehicle_forces_idempotent.c)
+# a tire of slices against one line contact on a level road (cli_slices.sh)
+add_test(NAME cli_slices COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_slices.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # the run's whole state, the channel handles
 fr_add_test(test_run_state test_run_state.c)
 fr_add_test(test_run_channels test_run_channels.c)

@@ -76,7 +76,19 @@ typedef struct frRoadTrack {
 } frRoadTrack;
 struct frRoad {
   frRoadTrack track[2]; /* left, right */
+  size_t nline;         /* lines beside the tracks, per track (the tires' slices) */
+  double *line_offset;  /* their offsets from the track's y, left + [m] (nline) */
+  frRoadTrack *line;    /* line j of track k: line[2 j + k] (2 nline) */
 };
+/* The road line at offset [m] (left +) from track (FR_TRACK_LEFT/RIGHT): the track itself at
+ * offset 0, and where the road was built without that line (a 2-D road: the same profile
+ * across the tread). */
+const frRoadTrack *fr_road_line(const frRoad *road, int track, double offset);
+/* fr_road_build_host with lines beside each track at the noff offsets [m] (left +; repeats
+ * and 0 dropped) as well: the roads of tires of several slices. */
+frStatus fr_road_build_lines(const frRoadFeatureSpec *feat, size_t n, double half_track,
+                             const double *offsets, size_t noff, double x0, double x1,
+                             const frHostOps *host, frRoad **out, frError *err);
 /* Build the two tracks at y = +-half_track over [x0, x1] from features (summed). */
 frStatus fr_road_build(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
                        double x1, frRoad **out, frError *err);

@@ -39,13 +39,28 @@ double fr_road_height(const frRoad *road, int track, double x) {
 
 double fr_road_track_y(const frRoad *road, int track) { return road->track[track].y; }
 
+static void fr_track_free(frRoadTrack *t) {
+  free(t->x);
+  free(t->z);
+}
+
 void fr_road_free(frRoad *road) {
   if (!road) return;
-  for (int k = 0; k < 2; k++) {
-    free(road->track[k].x);
-    free(road->track[k].z);
-  }
+  for (int k = 0; k < 2; k++)
+    fr_track_free(&road->track[k]);
+  for (size_t j = 0; road->line && j < 2 * road->nline; j++)
+    fr_track_free(&road->line[j]);
+  free(road->line);
+  free(road->line_offset);
   free(road);
+}
+
+#define FR_LINE_EPS 1e-12 /* offsets this close are one line [m] */
+
+const frRoadTrack *fr_road_line(const frRoad *road, int track, double offset) {
+  for (size_t j = 0; j < road->nline; j++)
+    if (fabs(road->line_offset[j] - offset) < FR_LINE_EPS) return &road->line[2 * j + track];
+  return &road->track[track];
 }
 
 /* One track: union of all break points, sorted, deduplicated; heights summed. */
@@ -82,45 +97,83 @@ static frStatus fr_track_build(const frRoadFeatureSpec *feat, size_t n, int trac
   return FR_OK;
 }
 
-/* One track built in a thread of the host's (a random road's synthesis is most of a long run's
- * set-up: the two tracks take two cores). */
+/* The tracks of one side (the track and its lines) built in a thread of the host's (a random
+ * road's synthesis is most of a long run's set-up: the two sides take two cores). */
 typedef struct frTrackJob {
   const frRoadFeatureSpec *feat;
   size_t n;
   int track;
-  double y, x0, x1;
-  frRoadTrack *out;
+  double x0, x1;
+  frRoad *road;
   frStatus st;
   frError err;
 } frTrackJob;
 
 static void *fr_track_thread(void *arg) {
   frTrackJob *j = arg;
-  j->st = fr_track_build(j->feat, j->n, j->track, j->y, j->x0, j->x1, j->out, &j->err);
+  frRoad *r = j->road;
+  double y = r->track[j->track].y;
+  j->st = fr_track_build(j->feat, j->n, j->track, y, j->x0, j->x1, &r->track[j->track], &j->err);
+  for (size_t i = 0; i < r->nline && j->st == FR_OK; i++)
+    j->st = fr_track_build(j->feat, j->n, j->track, y + r->line_offset[i], j->x0, j->x1,
+                           &r->line[2 * i + (size_t)j->track], &j->err);
   return NULL;
 }
 
 frStatus fr_road_build(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
                        double x1, frRoad **out, frError *err) {
-  return fr_road_build_host(feat, n, half_track, x0, x1, NULL, out, err);
+  return fr_road_build_lines(feat, n, half_track, NULL, 0, x0, x1, NULL, out, err);
 }
 
 frStatus fr_road_build_host(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
                             double x1, const frHostOps *host, frRoad **out, frError *err) {
+  return fr_road_build_lines(feat, n, half_track, NULL, 0, x0, x1, host, out, err);
+}
+
+/* The distinct nonzero offsets as the road's lines (their tracks still empty). */
+static frStatus fr_road_lines_new(frRoad *road, const double *offsets, size_t noff, frError *err) {
+  if (noff == 0) return FR_OK;
+  road->line_offset = malloc(noff * sizeof *road->line_offset);
+  road->line = calloc(2 * noff, sizeof *road->line);
+  if (!road->line_offset || !road->line)
+    return fr_error_set(err, FR_ERR_NOMEM, "road: out of memory (%zu lines)", noff);
+  for (size_t i = 0; i < noff; i++) {
+    if (!isfinite(offsets[i]))
+      return fr_error_set(err, FR_ERR_INPUT, "road: line offset %g m not finite", offsets[i]);
+    if (fabs(offsets[i]) < FR_LINE_EPS || fr_road_line(road, 0, offsets[i]) != &road->track[0])
+      continue;
+    road->line_offset[road->nline++] = offsets[i];
+  }
+  return FR_OK;
+}
+
+frStatus fr_road_build_lines(const frRoadFeatureSpec *feat, size_t n, double half_track,
+                             const double *offsets, size_t noff, double x0, double x1,
+                             const frHostOps *host, frRoad **out, frError *err) {
   *out = NULL;
   if (!(x1 > x0)) return fr_error_set(err, FR_ERR_INPUT, "road: empty range [%g, %g] m", x0, x1);
   frRoad *road = calloc(1, sizeof *road);
   if (!road) return fr_error_set(err, FR_ERR_NOMEM, "road: out of memory");
-  frTrackJob right = {feat, n, FR_TRACK_RIGHT, -half_track, x0, x1, &road->track[1], FR_OK, {0}};
+  road->track[0].y = half_track, road->track[1].y = -half_track;
+  frStatus st = fr_road_lines_new(road, offsets, noff, err);
+  if (st != FR_OK) {
+    fr_road_free(road);
+    return st;
+  }
+  frTrackJob left = {feat, n, FR_TRACK_LEFT, x0, x1, road, FR_OK, {0}};
+  frTrackJob right = {feat, n, FR_TRACK_RIGHT, x0, x1, road, FR_OK, {0}};
+  fr_error_clear(&left.err);
   fr_error_clear(&right.err);
   void *th = NULL;
   int threaded = host && host->thread_start && host->thread_join &&
                  host->thread_start(&th, fr_track_thread, &right, host->user) == 0;
-  frStatus st = fr_track_build(feat, n, FR_TRACK_LEFT, half_track, x0, x1, &road->track[0], err);
+  fr_track_thread(&left);
   if (threaded)
     host->thread_join(th, host->user);
   else
     fr_track_thread(&right);
+  st = left.st;
+  if (st != FR_OK) *err = left.err;
   if (st == FR_OK && right.st != FR_OK) st = right.st, *err = right.err;
   if (st != FR_OK) {
     fr_road_free(road);

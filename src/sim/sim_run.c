@@ -168,7 +168,12 @@ static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *
                              fabs(c->model->corner[1].hp[FR_HP_WHEEL_CENTRE][1]));
   double x0 = c->s.x_start - c->model->wheelbase - 5.0;
   double x1 = c->s.x_start + c->s.speed * (c->s.run_in + c->s.duration) + 10.0;
-  return fr_road_build_host(c->s.feat, c->s.nfeat, half_track, x0, x1, &c->s.host, &c->road, err);
+  double off[FR_CORNER_COUNT * FR_TIRE_SLICES_MAX]; /* the tires' slice lines */
+  size_t noff = 0;
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    noff += fr_tire_slice_offsets(&c->model->corner[i].tire, off + noff);
+  return fr_road_build_lines(c->s.feat, c->s.nfeat, half_track, off, noff, x0, x1, &c->s.host,
+                             &c->road, err);
 }
 
 frStatus fr_case_check(const char *scenario_path, const char *const *overrides, frError *err) {

@@ -26,7 +26,10 @@ static void fr_tire_corner(frVehicle *v, int i, double h) {
   in.height = d->out.road_height;
   in.slope = d->out.road_slope;
   frTireOut o;
-  fr_tire_eval(&c->tire, &in, h, &d->tire, &o);
+  if (c->tire.nslice > 1) /* a tire of slices: each slice's road from the contact stage */
+    fr_tire_eval_slices(&c->tire, &in, &d->slices, h, &d->tire, &o);
+  else
+    fr_tire_eval(&c->tire, &in, h, &d->tire, &o);
   /* the tire's moment about the wheel centre: its spin component turns the wheel, the rest
      acts on the knuckle */
   double r[3], m[3];

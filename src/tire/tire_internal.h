@@ -10,6 +10,14 @@
 
 typedef struct frTireParams frTireParams;
 
+#define FR_TIRE_SLICES_MAX 16 /* lateral slices of a tire's tread, at most */
+/* A tire of slices: each slice's effective road (the contact stage's) on its own road line. */
+typedef struct frTireSlices {
+  double height[FR_TIRE_SLICES_MAX]; /* effective road height under slice k [m] (nslice) */
+  double slope[FR_TIRE_SLICES_MAX];  /* its slope dz/dx [-] (nslice) */
+  double fz[FR_TIRE_SLICES_MAX];     /* its normal load, the tire's last evaluation [N] */
+} frTireSlices;
+
 /* A vertical contact model. Its own parameters (size bytes of plain data: a copy is a memcpy)
  * hang behind p->contact, allocated by the loader, owned by the holder of the parameters and
  * freed with it; its work for one tire (work_size bytes of hints and caches, no state: all
@@ -50,6 +58,8 @@ struct frTireParams {
   double c_x, c_y;      /* carcass damping, longitudinal and lateral [N s/m] */
   double mu;            /* friction coefficient [-] */
   double f_rr;          /* rolling resistance coefficient [-] */
+  int nslice;           /* lateral slices across the width, each on its own road line [-]
+                           (1: one line contact under the wheel centre) */
 };
 /* Read a "tire:" mapping (defaults: MF-Swift 205/60R15), the contact model by "model:" from
  * the registry (default cam); p->contact allocated on success only (free it with
@@ -92,5 +102,29 @@ void fr_tire_eval(const frTireParams *p, const frTireIn *in, double h, const frT
 /* fr_tire_eval and the commit: s advanced to out->next (the element on its own). */
 void fr_tire_force(const frTireParams *p, const frTireIn *in, double h, frTireState *s,
                    frTireOut *out);
+
+/* The tire's slices (tire_slices.c). Lateral offset of slice k's centre line from the wheel
+ * centre along the spin axis (left +) [m]. */
+double fr_tire_slice_offset(const frTireParams *p, int k);
+/* The slices' offsets into out (p->nslice of them; none for a tire of one slice): the road
+ * lines a road needs for this tire, either side of each track (fr_road_build_lines). */
+size_t fr_tire_slice_offsets(const frTireParams *p, double *out);
+/* Effective road under the tire at wheel centre x [m] on track (FR_TRACK_LEFT/RIGHT) of road,
+ * spin the unit spin axis: one slice, the contact model on the track (with its work w, may be
+ * NULL); several, each slice's on its road line at x + offset spin[0] into sl, *height and
+ * *slope their means. */
+void fr_tire_contact(const frTireParams *p, const frRoad *road, int track, double x,
+                     const double spin[3], void *w, double *height, double *slope,
+                     frTireSlices *sl);
+/* fr_tire_eval of a tire of slices (p->nslice > 1) on each slice's effective road (sl's
+ * height and slope, from fr_tire_contact), the slices' loads into sl->fz. fr_tire_eval of such
+ * a tire takes in's effective road under every slice. */
+void fr_tire_eval_slices(const frTireParams *p, const frTireIn *in, frTireSlices *sl, double h,
+                         const frTireState *s, frTireOut *out);
+/* The tire forces from the normal load fz [N] at deflection rho [m] on the effective slope
+ * [-], its centre of pressure y_c [m] across the contact along the spin axis (fr_tire_eval's
+ * second half, shared). */
+void fr_tire_finish(const frTireParams *p, const frTireIn *in, double h, const frTireState *s,
+                    double slope, double fz, double rho, double y_c, frTireOut *out);
 
 #endif

@@ -53,13 +53,26 @@ static void fr_tire_slip(const frTireParams *p, double fz, double vx, double vsx
 
 void fr_tire_eval(const frTireParams *p, const frTireIn *in, double h, const frTireState *s,
                   frTireOut *out) {
+  if (p->nslice > 1) { /* in's effective road under every slice */
+    frTireSlices sl;
+    for (int k = 0; k < p->nslice; k++)
+      sl.height[k] = in->height, sl.slope[k] = in->slope;
+    fr_tire_eval_slices(p, in, &sl, h, s, out);
+    return;
+  }
   double nn = sqrt(1.0 + in->slope * in->slope);
-  double n[3] = {-in->slope / nn, 0.0, 1.0 / nn};
-  double d = (in->wc[2] - in->height) * n[2];
+  double d = (in->wc[2] - in->height) * (1.0 / nn);
   double rho = p->r0 - d;
-  double rho_dot = -(in->vwc[2] - in->slope * in->vwc[0]) * n[2];
+  double rho_dot = -(in->vwc[2] - in->slope * in->vwc[0]) * (1.0 / nn);
   double fz = rho > 0.0 ? p->cz * rho + p->kz * rho_dot : 0.0;
   if (fz < 0.0) fz = 0.0;
+  fr_tire_finish(p, in, h, s, in->slope, fz, rho, 0.0, out);
+}
+
+void fr_tire_finish(const frTireParams *p, const frTireIn *in, double h, const frTireState *s,
+                    double slope, double fz, double rho, double y_c, frTireOut *out) {
+  double nn = sqrt(1.0 + slope * slope);
+  double n[3] = {-slope / nn, 0.0, 1.0 / nn};
   /* contact frame: lateral = spin axis in the road plane, longitudinal = lateral x normal */
   double lat[3], lon[3], sn = fb_dot3(in->spin, n);
   for (int k = 0; k < 3; k++)
@@ -71,6 +84,7 @@ void fr_tire_eval(const frTireParams *p, const frTireIn *in, double h, const frT
   double rl = p->r0 - (rho > 0.0 ? rho : 0.0), arm[3], w_x_r[3], vc[3];
   for (int k = 0; k < 3; k++) {
     out->point[k] = in->wc[k] - rl * n[k];
+    if (y_c != 0.0) out->point[k] += y_c * lat[k]; /* the slices' centre of pressure */
     arm[k] = out->point[k] - in->wc[k];
   }
   fb_cross3(in->omega, arm, w_x_r);
@@ -143,7 +157,9 @@ void fr_tire_params_free(frTireParams *p) {
 }
 
 void *fr_tire_work_new(const frTireParams *p) {
-  return calloc(1, p->ops && p->ops->work_size ? p->ops->work_size : 1);
+  /* one work per slice, each on its own road line */
+  size_t ns = p->nslice > 1 ? (size_t)p->nslice : 1;
+  return calloc(ns, p->ops && p->ops->work_size ? p->ops->work_size : 1);
 }
 
 void fr_tire_work_free(void *w) { free(w); }
@@ -187,6 +203,10 @@ frStatus fr_tire_read(frCfg m, frTireParams *p, frError *err) {
   p->ops = fr_tire_models[model];
   for (size_t i = 0; i < sizeof keys / sizeof keys[0] && st == FR_OK; i++)
     st = fr_cfg_real(m, keys[i].key, keys[i].need, keys[i].b, keys[i].v, err);
+  long nslice = 1; /* read where given (absent, one slice: the summary's inputs as before) */
+  if (st == FR_OK && fr_cfg_has(m, "slices"))
+    st = fr_cfg_int(m, "slices", FR_OPTIONAL, 1, FR_TIRE_SLICES_MAX, &nslice, err);
+  p->nslice = (int)nslice;
   if (st == FR_OK) st = fr_tire_contact_read(m, p, err);
   return st;
 }

@@ -623,6 +623,7 @@ typedef struct frCornerData {
   frAttachWrench w_lca[2]; /* lower-arm bushings' loads on the chassis (front, rear pivot) */
   frAttachWrench w_tire;   /* tire's load on the knuckle at the wheel centre */
   void *contact;           /* the contact model's work: hints and caches (not state) */
+  frTireSlices slices;     /* a tire of slices: their effective roads and loads (not state) */
   struct {                 /* the arm bushings' implicit share at step h (a cache, not state) */
     double h;              /*   the step it holds (0: none) */
     double M[2][3][3];     /* each pivot's load change per torque about the ball, chassis frame */

@@ -1,0 +1,42 @@
+#!/bin/bash
+# A tire of 5 slices against one line contact on a level road (the bundled sedan, its static
+# camber and toe as they are, 1 s at 40 km/h): the same run within 1e-9 of each quantity's
+# physical scale (accelerations g, forces and moments the corner load 4000 N, 4000 N m,
+# lengths 1 m, speeds 10 m/s, angles 1 rad): the slices' loads sum to the line contact's and a
+# level road moves no load across the tread, whatever the camber.
+# usage: cli_slices.sh SOURCE_DIR BINARY_DIR
+set -u
+src=$1 bin=$2
+fr=$bin/tools/flexride
+tmp=$bin/cli_slices_tmp
+rm -rf "$tmp" && mkdir -p "$tmp" && cd "$src" || exit 1
+cat > "$tmp/flat.yaml" << YAML
+vehicle: $src/vehicles/sedan.yaml
+speed: 40
+duration: 1.0
+road:
+  - {type: flat}
+solver: {dt: 0.00025}
+output: {rate: 2000, plots: false}
+YAML
+s5="--set vehicle.front.tire.slices=5 --set vehicle.rear.tire.slices=5"
+"$fr" --quiet run "$tmp/flat.yaml" --out "$tmp/n1" || { echo "FAIL: N = 1 run"; exit 1; }
+# shellcheck disable=SC2086
+"$fr" --quiet run "$tmp/flat.yaml" $s5 --out "$tmp/n5" || { echo "FAIL: N = 5 run"; exit 1; }
+awk -F, -v tol=1e-9 '
+  function scale(h) {
+    if (h ~ /\[m\/s\^2\]/) return 9.81
+    if (h ~ /\[N( m)?\]/) return 4000
+    if (h ~ /\[m\/s\]/) return 10
+    return 1
+  }
+  NR == FNR { for (i = 1; i <= NF; i++) a[FNR, i] = $i; rows = FNR; next }
+  FNR == 1 { for (i = 1; i <= NF; i++) h[i] = $i; n = NF; next }
+  { for (i = 1; i <= n; i++) { d = ($i - a[FNR, i]) / scale(h[i]); d = d < 0 ? -d : d
+      if (d > worst) { worst = d; at = h[i] " row " FNR } } }
+  END { if (FNR != rows || n == 0) { print "FAIL: the runs differ in rows"; exit 1 }
+    printf "slices 5 vs 1 on a level road: worst %.3g of scale at %s\n", worst, at
+    if (worst > tol) { print "FAIL: beyond " tol; exit 1 } }
+' "$tmp/n1/channels.csv" "$tmp/n5/channels.csv" || exit 1
+grep -q '"slices": 5' "$tmp/n5/summary.json" || { echo "FAIL: slices not in the summary"; exit 1; }
+echo "cli_slices: ok"
