@@ -38,8 +38,7 @@ endif()
 # ---- dependencies (Debian 12 packages) ----
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
-# libccd: required by the project (the tire slices will use it, DESIGN.md) but not linked
-# while no flexride code calls it, so the installed package does not ask consumers for it.
+# libccd: the road obstacles' heights (MPR queries of a vertical probe, src/road/road_obstacle_ccd.c).
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)

@@ -30,7 +30,7 @@ target_compile_definitions(flexride PRIVATE FLEXRIDE_ODE_VERSION="${ODE_VERSION}
 find_package(Threads REQUIRED) # the mutex of the run's channels.csv writer (the host's thread)
 target_link_libraries(flexride
   PUBLIC flexbody PkgConfig::ODE m
-  PRIVATE PkgConfig::FYAML PkgConfig::JANSSON flexride_sundials Threads::Threads)
+  PRIVATE PkgConfig::FYAML PkgConfig::JANSSON PkgConfig::CCD flexride_sundials Threads::Threads)
 target_include_directories(flexride_app
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/io ${CMAKE_CURRENT_SOURCE_DIR}/sim

@@ -412,7 +412,7 @@ add_test(NAME install_consumer
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} "${FR_CONSUMER_FLAGS}")
 
 # The rigid vehicle: roads, tires, force elements, corners, assembly, run.
-foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 road_csv
+foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 road_csv road_obstacle
            tire_cam tire_point tire_model tire_slices ops_conformance
            force_spring force_damper force_stop force_bushing force_arb force_conformance
            vehicle_load vehicle_build vehicle_step vehicle_state sim_run driver sim_output sim_world

@@ -62,7 +62,12 @@ typedef struct frFeatureCase {
    chords of 2.5 mm, curved most at its base edge (d = 40 mm): z'' = r^2 / (r^2 - d^2)^1.5 =
    92.6 /m, 92.6 (2.5 mm)^2 / 8 = 7.2e-5 m; the ISO road sampled every s: (sum a_i (2 pi n_i)^2
    + 2 sum a_i 2 pi n_i / fade_in) s^2 / 8 over its bands (amplitude a_i, frequency n_i), 4.9e-5 m
-   for class C in 50 bands every 20 mm, 1.1e-4 m for G_d(n0) 1e-4 m^3 in 20 bands every 50 mm. */
+   for class C in 50 bands every 20 mm, 1.1e-4 m for G_d(n0) 1e-4 m^3 in 20 bands every 50 mm;
+   a round kerb (a cylinder of radius 0.1 m, its axis 0.09 m below the road) in 32 chords of
+   equal angle dt = 51 deg / 32: r (1 - cos dt/2) = 3.1e-6 m normal to it, up to 1.1e-5 m in
+   height at its foot (measured; a log's steep side, resting on
+   the road, is no smooth profile: test_road_obstacle); a hull from libccd's probe: planar to
+   its 1e-10 m. */
 static const frFeatureCase fr_features[] = {
     {"flat",
      {{"{type: flat, height: 0.05}", 2.0, 0, 1, 0.0}},
@@ -118,6 +123,29 @@ static const frFeatureCase fr_features[] = {
       {"{type: iso8608, fade_in: .nan}", "fade_in"},
       {"{type: iso8608, class: Z}", "class"}},
      NAN},
+    {"obstacle",
+     {{"{type: obstacle, shape: box, x: 2, length: 0.1, width: 4, height: 0.01}", 2.0, 0, 0, 0.0},
+      {"{type: obstacle, shape: cylinder, x: 2, radius: 0.1, z: -0.09, length: 4}", 2.0, 0, 0,
+       2e-5},
+      {"{type: obstacle, shape: hull, points: [[1.5, -3, 0], [2.5, -3, 0], [2.5, 3, 0], "
+       "[1.5, 3, 0], [2, -3, 0.02], [2, 3, 0.02]]}",
+       2.0, 0, 0, 1e-10}},
+     "{type: obstacle, shape: box, x: 2, length: 0.1, width: 4, height: 0}",
+     {{"{type: obstacle, shape: box, x: 2, length: -0.1, width: 4, height: 0.01}", "length"},
+      {"{type: obstacle, shape: cylinder, x: 2, radius: 0.05, length: 4, z: -0.06}", "z"},
+      {"{type: obstacle, shape: hull, points: [[0, 0, 0], [1, 0, 0], [0, 1, 0]]}", "points"},
+      {"{type: obstacle, shape: box, x: .nan, length: 0.1, width: 4, height: 0.01}", "x"},
+      {"{type: obstacle, shape: cone, x: 2}", "shape"}},
+     2.0},
+    {"kerb",
+     {{"{type: kerb, x: 1, y: 0, height: 0.1, length: 2}", 2.0, 0, 0, 0.0},
+      {"{type: kerb, x: 1, y: 0, side: right, height: 0.1}", NAN, 0, 0, 0.0}},
+     "{type: kerb, x: 1, y: 0, height: 0}",
+     {{"{type: kerb, x: 1, y: 0, height: -0.1}", "height"},
+      {"{type: kerb, x: 1, height: 0.1}", "y"},
+      {"{type: kerb, x: 1, y: 0, height: 0.1, length: 0.01, edge: 0.02}", "edge"},
+      {"{type: kerb, x: 1, y: 0, height: 0.1, side: up}", "side"}},
+     1.0},
     {"measured",
      {{"{type: measured, file: conf_profile.csv}", 2.0, 0, 0, 0.0}},
      "{type: measured, file: conf_zero.csv}",

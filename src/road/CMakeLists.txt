@@ -8,5 +8,9 @@ target_sources(flexride PRIVATE
   road_ramp.c
   road_pothole.c
   road_iso8608.c
-  road_csv.c)
+  road_csv.c
+  road_obstacle.c
+  road_obstacle_shape.c
+  road_obstacle_ccd.c
+  road_kerb.c)
 target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

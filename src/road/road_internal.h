@@ -38,7 +38,8 @@ struct frRoadFeatureOps {
   void (*free)(void *content);
 };
 extern const frRoadFeatureOps fr_road_flat_ops, fr_road_bar_ops, fr_road_impulse_ops,
-    fr_road_ramp_ops, fr_road_pothole_ops, fr_road_iso8608_ops, fr_road_csv_ops;
+    fr_road_ramp_ops, fr_road_pothole_ops, fr_road_iso8608_ops, fr_road_csv_ops,
+    fr_road_obstacle_ops, fr_road_kerb_ops;
 /* Every road feature type, NULL-terminated: the loader and the conformance test use it. */
 extern const frRoadFeatureOps *const fr_road_feature_types[];
 

@@ -1,5 +1,6 @@
 /* Road feature "pothole": a trapezoidal hole of given depth, length along the track and edge
- * ramp length, over a lateral extent. */
+ * ramp length, over a lateral extent: y_min, y_max, or its centre y and width (its lateral
+ * edges: a slice line inside the extent sees the hole, one outside does not). */
 #include "road_internal.h"
 
 typedef struct frRoadPothole {
@@ -38,6 +39,20 @@ static int fr_pothole_position(const frRoadFeatureSpec *f, double *x) {
   return 1;
 }
 
+/* The lateral extent as a centre y and a width (both, and not with y_min or y_max). */
+static frStatus fr_pothole_centred(frCfg c, frRoadPothole *p, frError *err) {
+  double y = 0.0, w = 0.0;
+  frStatus st;
+  if (fr_cfg_has(c, "y_min") || fr_cfg_has(c, "y_max"))
+    return fr_cfg_error(c, fr_cfg_has(c, "y_min") ? "y_min" : "y_max", err,
+                        "expected either y and width or y_min and y_max, found both");
+  if ((st = fr_cfg_real(c, "y", FR_REQUIRED, FR_BOUND_ANY, &y, err)) ||
+      (st = fr_cfg_real(c, "width", FR_REQUIRED, FR_BOUND_RANGE(1e-3, 100.0), &w, err)))
+    return st;
+  p->y_min = y - 0.5 * w, p->y_max = y + 0.5 * w;
+  return FR_OK;
+}
+
 static frStatus fr_pothole_read(frCfg c, frRoadFeatureSpec *f, frError *err) {
   frRoadPothole *p = fr_road_content_new(f, sizeof *p, err);
   if (!p) return FR_ERR_NOMEM;
@@ -53,6 +68,7 @@ static frStatus fr_pothole_read(frCfg c, frRoadFeatureSpec *f, frError *err) {
   if (2.0 * p->edge > p->length)
     return fr_cfg_error(c, "edge", err, "expected at most length/2 = %g m, found %g",
                         0.5 * p->length, p->edge);
+  if (fr_cfg_has(c, "y") || fr_cfg_has(c, "width")) return fr_pothole_centred(c, p, err);
   if ((st = fr_cfg_real(c, "y_min", FR_OPTIONAL, FR_BOUND_ANY, &p->y_min, err)) ||
       (st = fr_cfg_real(c, "y_max", FR_OPTIONAL, FR_BOUND_ANY, &p->y_max, err)))
     return st;

@@ -7,11 +7,13 @@ src=$1 bin=$2 extra=${3:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$bin" --prefix "$work/prefix" >/dev/null
-# libccd is not linked while no flexride code calls it: the package must not ask for it
-if grep -rlw -i ccd "$work/prefix/lib"*/cmake/flexride "$work/prefix/lib"*/pkgconfig; then
-  echo "install check: the installed package still requires libccd" >&2
-  exit 1
-fi
+# libccd is linked (the road obstacles): both package files must ask for it
+for d in "$work/prefix/lib"*/cmake/flexride "$work/prefix/lib"*/pkgconfig; do
+  if ! grep -rqlw -i ccd "$d"; then
+    echo "install check: $d does not require libccd" >&2
+    exit 1
+  fi
+done
 cmake -S "$src/tests/install_consumer" -B "$work/cmake" -DCMAKE_PREFIX_PATH="$work/prefix" \
   -DCMAKE_C_FLAGS="$extra" -DCMAKE_EXE_LINKER_FLAGS="$extra" >/dev/null
 cmake --build "$work/cmake" >/dev/null
