@@ -507,6 +507,17 @@ fr_add_cli_test(NAME cli_run_bad_input_no_folder EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_new/a/b
   COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set solver.dt=-1
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_new/a/b)
+# the tires' slices: a scenario's tire_slices and a tire file's slices within [1, 16]
+fr_add_cli_test(NAME cli_run_bad_tire_slices EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:13: tire_slices: expected an integer in \\[1, 16\\], found 17"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_tire_slices
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/twist_cleat_45deg.yaml --set tire_slices=17
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_tire_slices)
+fr_add_cli_test(NAME cli_run_bad_slices EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:27: vehicle.front.tire.slices: expected an integer in \\[1, 16\\], found 0"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_slices
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml
+          --set vehicle.front.tire.slices=0 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_slices)
 fr_add_cli_test(NAME cli_run_missing_vehicle EXPECT_EXIT 2
   EXPECT_STDERR "--set:1:9: vehicle: expected an existing file, found 'vehicles/nope.yaml' \\(No such file"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing_vehicle

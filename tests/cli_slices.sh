@@ -3,7 +3,11 @@
 # camber and toe as they are, 1 s at 40 km/h): the same run within 1e-9 of each quantity's
 # physical scale (accelerations g, forces and moments the corner load 4000 N, 4000 N m,
 # lengths 1 m, speeds 10 m/s, angles 1 rad): the slices' loads sum to the line contact's and a
-# level road moves no load across the tread, whatever the camber.
+# level road moves no load across the tread, whatever the camber. Then the twist cleat
+# (scenarios/twist_cleat_45deg.yaml, the body rigid): each right tire meets the 45 deg cleat
+# w tan 45 / v after the left one (w = 1.500124 m, the track the road's lines are built at;
+# v = 40 km/h: 0.135011 s) within 1 ms (two output samples), the first rise of its load by
+# 200 N taken as the meeting.
 # usage: cli_slices.sh SOURCE_DIR BINARY_DIR
 set -u
 src=$1 bin=$2
@@ -39,4 +43,19 @@ awk -F, -v tol=1e-9 '
     if (worst > tol) { print "FAIL: beyond " tol; exit 1 } }
 ' "$tmp/n1/channels.csv" "$tmp/n5/channels.csv" || exit 1
 grep -q '"slices": 5' "$tmp/n5/summary.json" || { echo "FAIL: slices not in the summary"; exit 1; }
+"$fr" --quiet run scenarios/twist_cleat_45deg.yaml --set body.type=rigid --set output.plots=false \
+  --out "$tmp/twist" || { echo "FAIL: the twist cleat run"; exit 1; }
+awk -F, -v want=0.135011 -v tol=0.001 '
+  NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; n = split("FL FR RL RR", w, " ")
+    for (k = 1; k <= n; k++) c[w[k]] = col[w[k] "_tire_fz[N]"]; next }
+  NR == 2 { for (k in c) base[k] = $c[k] }
+  { for (k in c) if (!(k in hit) && $c[k] > base[k] + 200) hit[k] = $1 }
+  END { for (a = 0; a < 2; a++) {
+      l = a ? "RL" : "FL"; r = a ? "RR" : "FR"
+      if (!(l in hit) || !(r in hit)) { print "FAIL: a tire never met the cleat"; exit 1 }
+      d = hit[r] - hit[l]
+      printf "%s at %.4f s, %s at %.4f s: shift %.4f s (w tan 45 / v = %.6f s)\n", l, hit[l], r,
+        hit[r], d, want
+      if (d - want > tol || want - d > tol) { print "FAIL: beyond " tol " s"; exit 1 } } }
+' "$tmp/twist/channels.csv" || exit 1
 echo "cli_slices: ok"

@@ -50,6 +50,7 @@ typedef struct frScenario {
   double rmsi_window;      /* [s] */
   double kp, ki;           /* driver gains */
   double damper_scale;     /* [-] */
+  long tire_slices;        /* every tire's lateral slices for this run (0: the tire files') */
   double x_start;          /* front axle x at the start of the run-in [m] */
   int plots;               /* 1: write PNG plots */
   size_t nchan;            /* output.channels entries (0: all) */

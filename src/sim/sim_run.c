@@ -160,6 +160,8 @@ static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *
                       "%s: expected a vehicle with a front and a rear axle for a run, found "
                       "the %s axle only (a vehicle of one axle serves flexride kc)",
                       c->s.vehicle_path, c->model->axle_on[0] ? "front" : "rear");
+  for (int i = 0; st == FR_OK && c->s.tire_slices > 0 && i < FR_CORNER_COUNT; i++)
+    c->model->corner[i].tire.nslice = (int)c->s.tire_slices; /* the scenario's tire_slices */
   if (st == FR_OK) st = fr_case_driven(c->model, err);
   if (st == FR_OK) st = fr_vehicle_model_plausible(c->model, err);
   if (st == FR_OK) st = c->check_only ? fr_case_body_check(c, err) : fr_case_body(c, err);

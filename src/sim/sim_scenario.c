@@ -159,6 +159,11 @@ static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
       (st = fr_cfg_real(root, "x_start", FR_OPTIONAL, FR_BOUND_ANY, &s->x_start, err)) ||
       (st = fr_cfg_real(root, "damper_scale", FR_OPTIONAL, FR_BOUND_NONNEG, &s->damper_scale, err)))
     return st;
+  /* a road that varies across the tread: the tires' slices for it (tire_slices.c) */
+  if (fr_cfg_has(root, "tire_slices") &&
+      (st = fr_cfg_int(root, "tire_slices", FR_REQUIRED, 1, FR_TIRE_SLICES_MAX, &s->tire_slices,
+                       err)))
+    return st;
   s->speed = kph / 3.6;
   if ((st = fr_cfg_seq(root, "road", FR_REQUIRED, &seq, &n, err))) return st;
   if (n == 0)
