@@ -7,7 +7,7 @@
 # (scenarios/twist_cleat_45deg.yaml, the body rigid): each right tire meets the 45 deg cleat
 # w tan 45 / v after the left one (w = 1.500124 m, the track the road's lines are built at;
 # v = 40 km/h: 0.135011 s) within 1 ms (two output samples), the first rise of its load by
-# 200 N taken as the meeting.
+# 200 N taken as the meeting; its slice channels (<corner>_slice<k>_fz) sum to its tire_fz.
 # usage: cli_slices.sh SOURCE_DIR BINARY_DIR
 set -u
 src=$1 bin=$2
@@ -34,9 +34,12 @@ awk -F, -v tol=1e-9 '
     if (h ~ /\[m\/s\]/) return 10
     return 1
   }
+  NR == 1 { for (i = 1; i <= NF; i++) one[$i] = i; next }
   NR == FNR { for (i = 1; i <= NF; i++) a[FNR, i] = $i; rows = FNR; next }
-  FNR == 1 { for (i = 1; i <= NF; i++) h[i] = $i; n = NF; next }
-  { for (i = 1; i <= n; i++) { d = ($i - a[FNR, i]) / scale(h[i]); d = d < 0 ? -d : d
+  FNR == 1 { for (i = 1; i <= NF; i++) { h[i] = $i; at1[i] = ($i in one) ? one[$i] : 0 }
+    n = NF; next } # the N = 5 file: its slice channels besides
+  { for (i = 1; i <= n; i++) { if (!at1[i]) continue
+      d = ($i - a[FNR, at1[i]]) / scale(h[i]); d = d < 0 ? -d : d
       if (d > worst) { worst = d; at = h[i] " row " FNR } } }
   END { if (FNR != rows || n == 0) { print "FAIL: the runs differ in rows"; exit 1 }
     printf "slices 5 vs 1 on a level road: worst %.3g of scale at %s\n", worst, at
@@ -48,9 +51,14 @@ grep -q '"slices": 5' "$tmp/n5/summary.json" || { echo "FAIL: slices not in the 
 awk -F, -v want=0.135011 -v tol=0.001 '
   NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; n = split("FL FR RL RR", w, " ")
     for (k = 1; k <= n; k++) c[w[k]] = col[w[k] "_tire_fz[N]"]; next }
+  { for (k in c) { sum = 0 # the slice channels: their loads sum to the tire load
+      for (q = 1; q <= 5; q++) sum += $col[k "_slice" q "_fz[N]"]
+      e = sum - $c[k]; e = e < 0 ? -e : e; if (e > 1e-9 * 4000) bad = k " at " $1 } }
   NR == 2 { for (k in c) base[k] = $c[k] }
   { for (k in c) if (!(k in hit) && $c[k] > base[k] + 200) hit[k] = $1 }
-  END { for (a = 0; a < 2; a++) {
+  END { if (bad != "") { print "FAIL: the slices\047 loads do not sum to the tire load: " bad
+      exit 1 }
+    for (a = 0; a < 2; a++) {
       l = a ? "RL" : "FL"; r = a ? "RR" : "FR"
       if (!(l in hit) || !(r in hit)) { print "FAIL: a tire never met the cleat"; exit 1 }
       d = hit[r] - hit[l]

@@ -58,6 +58,9 @@ static double fr_get_road(const frSample *s, int c, int k) {
 static double fr_get_wheel_travel(const frSample *s, int c, int k) {
   return (void)k, fr_chan_wheel_travel(s->v, c);
 }
+static double fr_get_slice_fz(const frSample *s, int c, int k) { /* a tire of slices */
+  return s->v->d.c[c].slices.fz[k];
+}
 static double fr_get_elastic_disp(const frSample *s, int p, int k) {
   double u[3] = {0, 0, 0};
   (void)fr_vehicle_flex_point(s->v, (size_t)p, u, NULL, NULL);
@@ -124,7 +127,7 @@ static void fr_chan_acc(frChannel *c, const char *prefix, int i, int element, fr
 
 frStatus fr_channels_list(const frVehicle *v, frChannel **out, size_t *n, frError *err) {
   size_t np = fr_vehicle_point_count(v);
-  size_t cap = 4 + 9 * np + FR_CORNER_COUNT * (6 + FR_CORNER_CHAN), j = 0;
+  size_t cap = 4 + 9 * np + FR_CORNER_COUNT * (6 + FR_CORNER_CHAN + FR_TIRE_SLICES_MAX), j = 0;
   frChannel *c = calloc(cap, sizeof *c);
   if (!c) return fr_error_set(err, FR_ERR_NOMEM, "outputs: out of memory");
   fr_chan_set(&c[j++], "time", "s", fr_get_time, 0, 0, FR_CHG_TIME);
@@ -144,6 +147,13 @@ frStatus fr_channels_list(const frVehicle *v, frChannel **out, size_t *n, frErro
       char name[80];
       snprintf(name, sizeof name, "%s_%s", fr_corner_name(k), d->suffix);
       fr_chan_set(&c[j], name, d->unit, d->get, k, d->k, d->group);
+      c[j].element = k;
+    }
+    for (int q = 0; q < v->model->corner[k].tire.nslice && v->model->corner[k].tire.nslice > 1;
+         q++, j++) { /* a tire of slices: each slice's load, right to left */
+      char name[80];
+      snprintf(name, sizeof name, "%s_slice%d_fz", fr_corner_name(k), q + 1);
+      fr_chan_set(&c[j], name, "N", fr_get_slice_fz, k, q, FR_CHG_TIRES);
       c[j].element = k;
     }
   }
