@@ -7,7 +7,8 @@
 # (scenarios/twist_cleat_45deg.yaml, the body rigid): each right tire meets the 45 deg cleat
 # w tan 45 / v after the left one (w = 1.500124 m, the track the road's lines are built at;
 # v = 40 km/h: 0.135011 s) within 1 ms (two output samples), the first rise of its load by
-# 200 N taken as the meeting; its slice channels (<corner>_slice<k>_fz) sum to its tire_fz.
+# 200 N taken as the meeting; its slice channels (<corner>_slice<k>_fz) sum to its tire_fz;
+# output.road_vtk writes the road's surface (road.vtk).
 # usage: cli_slices.sh SOURCE_DIR BINARY_DIR
 set -u
 src=$1 bin=$2
@@ -47,7 +48,8 @@ awk -F, -v tol=1e-9 '
 ' "$tmp/n1/channels.csv" "$tmp/n5/channels.csv" || exit 1
 grep -q '"slices": 5' "$tmp/n5/summary.json" || { echo "FAIL: slices not in the summary"; exit 1; }
 "$fr" --quiet run scenarios/twist_cleat_45deg.yaml --set body.type=rigid --set output.plots=false \
-  --out "$tmp/twist" || { echo "FAIL: the twist cleat run"; exit 1; }
+  --set output.road_vtk=true --out "$tmp/twist" || { echo "FAIL: the twist cleat run"; exit 1; }
+grep -q '^POLYGONS [1-9]' "$tmp/twist/road.vtk" || { echo "FAIL: no road surface in road.vtk"; exit 1; }
 awk -F, -v want=0.135011 -v tol=0.001 '
   NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; n = split("FL FR RL RR", w, " ")
     for (k = 1; k <= n; k++) c[w[k]] = col[w[k] "_tire_fz[N]"]; next }

@@ -11,6 +11,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <string.h>
 #include <cmocka.h>
 
@@ -146,6 +147,50 @@ static void test_pothole_and_kerb(void **state) {
   fr_road_specs_free(&p, 1), fr_road_specs_free(&k, 1);
 }
 
+/* road.vtk of a box under the left track and one line beside it (two lines beside each
+ * track): per side 3 lines x the union of their breaks as points (left: the ends and the
+ * box's four; right: the ends), the quads between neighbouring lines, the box's top at its
+ * two inner breaks on each of the two lines that cross it; the tracks alone: two polylines. */
+static void test_vtk(void **state) {
+  (void)state;
+  frError err;
+  frRoadFeatureSpec f = fr_feature("{type: obstacle, shape: box, x: 1, y: 0.79, length: 0.2, "
+                                   "width: 0.1, height: 0.02}");
+  double off[2] = {-0.05, 0.05};
+  for (int lines = 0; lines < 2; lines++) {
+    frRoad *r = NULL;
+    assert_int_equal(fr_road_build_lines(&f, 1, 0.75, off, lines ? 2 : 0, 0.0, 2.0, NULL, &r, &err),
+                     FR_OK);
+    const char *path = FR_BINARY_DIR "/test_road_obstacle.vtk";
+    assert_int_equal(fr_road_vtk_write(r, path, &err), FR_OK);
+    FILE *fp = fopen(path, "r");
+    assert_non_null(fp);
+    char line[256];
+    size_t np = 0, ncell = 0, top = 0;
+    int cells = 0;
+    while (fgets(line, sizeof line, fp)) {
+      double x, y, z;
+      if (sscanf(line, "POINTS %zu", &np) == 1) continue;
+      if (sscanf(line, lines ? "POLYGONS %zu" : "LINES %zu", &ncell) == 1) cells = 1;
+      if (sscanf(line, "%lf %lf %lf", &x, &y, &z) == 3 && fabs(z - 0.02) < 1e-12) top++;
+    }
+    fclose(fp);
+    assert_true(cells);
+    size_t nx = r->track[0].n; /* the lines of the left track share the box's breaks */
+    if (lines) {
+      assert_int_equal(np, 3 * 6 + 3 * 2);
+      assert_int_equal(ncell, 2 * 5 + 2 * 1);
+      assert_int_equal(top, 2 * 2); /* y 0.75 and 0.80 cross the box (0.74..0.84), 2 each */
+    } else {
+      assert_int_equal(np, r->track[0].n + r->track[1].n);
+      assert_int_equal(ncell, 2);
+      assert_int_equal(nx, 6);
+    }
+    fr_road_free(r);
+  }
+  fr_road_specs_free(&f, 1);
+}
+
 static void test_refused(void **state) {
   (void)state;
   const char *bad[][2] = {
@@ -180,6 +225,7 @@ int main(void) {
       cmocka_unit_test(test_oblique_cleat),
       cmocka_unit_test(test_pothole_and_kerb),
       cmocka_unit_test(test_refused),
+      cmocka_unit_test(test_vtk),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -12,5 +12,6 @@ target_sources(flexride PRIVATE
   road_obstacle.c
   road_obstacle_shape.c
   road_obstacle_ccd.c
-  road_kerb.c)
+  road_kerb.c
+  road_vtk.c)
 target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

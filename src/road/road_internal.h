@@ -96,6 +96,10 @@ frStatus fr_road_build(const frRoadFeatureSpec *feat, size_t n, double half_trac
 /* fr_road_build with the two tracks built at once where host (may be NULL) gives a thread. */
 frStatus fr_road_build_host(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
                             double x1, const frHostOps *host, frRoad **out, frError *err);
+/* The road as a VTK file (ParaView): each track with its lines (road_vtk.c); at most
+ * FR_ROAD_VTK_LINES lines per track. */
+#define FR_ROAD_VTK_LINES 64
+frStatus fr_road_vtk_write(const frRoad *road, const char *path, frError *err);
 /* First segment index i with x[i+1] > x (clamped to [0, n-2]). */
 size_t fr_road_segment(const frRoadTrack *t, double x);
 /* Height of a track polyline at x [m] (clamped to its ends). */

@@ -51,6 +51,7 @@ typedef struct frScenario {
   double kp, ki;           /* driver gains */
   double damper_scale;     /* [-] */
   long tire_slices;        /* every tire's lateral slices for this run (0: the tire files') */
+  int road_vtk;            /* 1: road.vtk of the road's lines into the output folder */
   double x_start;          /* front axle x at the start of the run-in [m] */
   int plots;               /* 1: write PNG plots */
   size_t nchan;            /* output.channels entries (0: all) */

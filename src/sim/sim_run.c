@@ -563,7 +563,11 @@ frStatus fr_run_results(frRun *r, frRunResults **out, frError *err) {
 
 frStatus fr_run_results_write(const frCase *c, const frRunResults *res, const char *out_dir,
                               frError *err) {
-  return fr_results_write(&c->s, c->model, res, out_dir, err);
+  frStatus st = fr_results_write(&c->s, c->model, res, out_dir, err);
+  char path[4096]; /* output.road_vtk: the road's lines for ParaView */
+  if (st == FR_OK && c->s.road_vtk) st = fr_path_join(path, sizeof path, out_dir, "road.vtk", err);
+  if (st == FR_OK && c->s.road_vtk) st = fr_road_vtk_write(c->road, path, err);
+  return st;
 }
 
 /* ---- all of it ---- */

@@ -63,6 +63,8 @@ static frStatus fr_scenario_output(frCfg root, frScenario *s, frError *err) {
     if ((st = fr_cfg_real(m, "rate", FR_OPTIONAL, FR_BOUND_RANGE(10, 1e6), &s->rate, err)) ||
         (st = fr_cfg_real(m, "rmsi_window", FR_OPTIONAL, FR_BOUND_POS, &s->rmsi_window, err)) ||
         (st = fr_cfg_bool(m, "plots", FR_OPTIONAL, &s->plots, err)) ||
+        (st = fr_cfg_has(m, "road_vtk") ? fr_cfg_bool(m, "road_vtk", FR_OPTIONAL, &s->road_vtk, err)
+                                        : FR_OK) ||
         (st = fr_scenario_channels(m, s, err)))
       return st;
   }
