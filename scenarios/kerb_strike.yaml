@@ -6,7 +6,7 @@
 # flexible body; flexride compare the rigid and the flexible.
 vehicle: ../vehicles/sedan_flex.yaml
 speed: 20                        # km/h
-duration: 2.5                    # recorded time, s
+duration: 3.0                    # recorded time, s (the rear tires off the kerb at 2.74 s)
 tire_slices: 5                   # lateral slices of every tire
 road:
   - {type: flat}
