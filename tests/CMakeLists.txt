@@ -436,14 +436,17 @@ add_test(NAME install_consumer
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} "${FR_CONSUMER_FLAGS}")
 
 # The rigid vehicle: roads, tires, force elements, corners, assembly, run.
-foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 road_csv
-           tire_cam tire_point tire_model ops_conformance
+foreach(_t road_track road_bar road_impulse road_ramp road_pothole road_iso8608 road_csv road_obstacle
+           tire_cam tire_point tire_model tire_slices ops_conformance
            force_spring force_damper force_stop force_bushing force_arb force_conformance
            vehicle_load vehicle_build vehicle_step vehicle_state sim_run driver sim_output sim_world
            sim_monitor sim_contact sim_tire sim_suspension sim_settle sim_step_stability)
   fr_add_test(test_${_t} test_${_t}.c)
 endforeach()
 fr_add_test(test_vehicle_forces_idempotent test_vehicle_forces_idempotent.c)
+# a tire of slices against one line contact on a level road (cli_slices.sh)
+add_test(NAME cli_slices COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_slices.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # the run's whole state, the channel handles
 fr_add_test(test_run_state test_run_state.c)
 fr_add_test(test_run_channels test_run_channels.c)
@@ -528,6 +531,17 @@ fr_add_cli_test(NAME cli_run_bad_input_no_folder EXPECT_EXIT 2
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_new/a/b
   COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml --set solver.dt=-1
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_new/a/b)
+# the tires' slices: a scenario's tire_slices and a tire file's slices within [1, 16]
+fr_add_cli_test(NAME cli_run_bad_tire_slices EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:13: tire_slices: expected an integer in \\[1, 16\\], found 17"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_tire_slices
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/twist_cleat_45deg.yaml --set tire_slices=17
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_tire_slices)
+fr_add_cli_test(NAME cli_run_bad_slices EXPECT_EXIT 2
+  EXPECT_STDERR "--set:1:27: vehicle.front.tire.slices: expected an integer in \\[1, 16\\], found 0"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_slices
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml
+          --set vehicle.front.tire.slices=0 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad_slices)
 fr_add_cli_test(NAME cli_run_missing_vehicle EXPECT_EXIT 2
   EXPECT_STDERR "--set:1:9: vehicle: expected an existing file, found 'vehicles/nope.yaml' \\(No such file"
   OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing_vehicle

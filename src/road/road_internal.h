@@ -38,7 +38,8 @@ struct frRoadFeatureOps {
   void (*free)(void *content);
 };
 extern const frRoadFeatureOps fr_road_flat_ops, fr_road_bar_ops, fr_road_impulse_ops,
-    fr_road_ramp_ops, fr_road_pothole_ops, fr_road_iso8608_ops, fr_road_csv_ops;
+    fr_road_ramp_ops, fr_road_pothole_ops, fr_road_iso8608_ops, fr_road_csv_ops,
+    fr_road_obstacle_ops, fr_road_kerb_ops;
 /* Every road feature type, NULL-terminated: the loader and the conformance test use it. */
 extern const frRoadFeatureOps *const fr_road_feature_types[];
 
@@ -76,13 +77,29 @@ typedef struct frRoadTrack {
 } frRoadTrack;
 struct frRoad {
   frRoadTrack track[2]; /* left, right */
+  size_t nline;         /* lines beside the tracks, per track (the tires' slices) */
+  double *line_offset;  /* their offsets from the track's y, left + [m] (nline) */
+  frRoadTrack *line;    /* line j of track k: line[2 j + k] (2 nline) */
 };
+/* The road line at offset [m] (left +) from track (FR_TRACK_LEFT/RIGHT): the track itself at
+ * offset 0, and where the road was built without that line (a 2-D road: the same profile
+ * across the tread). */
+const frRoadTrack *fr_road_line(const frRoad *road, int track, double offset);
+/* fr_road_build_host with lines beside each track at the noff offsets [m] (left +; repeats
+ * and 0 dropped) as well: the roads of tires of several slices. */
+frStatus fr_road_build_lines(const frRoadFeatureSpec *feat, size_t n, double half_track,
+                             const double *offsets, size_t noff, double x0, double x1,
+                             const frHostOps *host, frRoad **out, frError *err);
 /* Build the two tracks at y = +-half_track over [x0, x1] from features (summed). */
 frStatus fr_road_build(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
                        double x1, frRoad **out, frError *err);
 /* fr_road_build with the two tracks built at once where host (may be NULL) gives a thread. */
 frStatus fr_road_build_host(const frRoadFeatureSpec *feat, size_t n, double half_track, double x0,
                             double x1, const frHostOps *host, frRoad **out, frError *err);
+/* The road as a VTK file (ParaView): each track with its lines (road_vtk.c); at most
+ * FR_ROAD_VTK_LINES lines per track. */
+#define FR_ROAD_VTK_LINES 64
+frStatus fr_road_vtk_write(const frRoad *road, const char *path, frError *err);
 /* First segment index i with x[i+1] > x (clamped to [0, n-2]). */
 size_t fr_road_segment(const frRoadTrack *t, double x);
 /* Height of a track polyline at x [m] (clamped to its ends). */

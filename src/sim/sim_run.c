@@ -164,6 +164,8 @@ static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *
                       c->s.vehicle_path,
                       c->s.rig ? "the rig (four tires, one on each post)" : "a run",
                       c->model->axle_on[0] ? "front" : "rear");
+  for (int i = 0; st == FR_OK && c->s.tire_slices > 0 && i < FR_CORNER_COUNT; i++)
+    c->model->corner[i].tire.nslice = (int)c->s.tire_slices; /* the scenario's tire_slices */
   if (st == FR_OK && !c->s.rig) st = fr_case_driven(c->model, err); /* the rig has no driver */
   if (st == FR_OK) st = fr_vehicle_model_plausible(c->model, err);
   if (st == FR_OK) st = c->check_only ? fr_case_body_check(c, err) : fr_case_body(c, err);
@@ -172,7 +174,12 @@ static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *
                              fabs(c->model->corner[1].hp[FR_HP_WHEEL_CENTRE][1]));
   double x0 = c->s.x_start - c->model->wheelbase - 5.0;
   double x1 = c->s.x_start + c->s.speed * (c->s.run_in + c->s.duration) + 10.0;
-  return fr_road_build_host(c->s.feat, c->s.nfeat, half_track, x0, x1, &c->s.host, &c->road, err);
+  double off[FR_CORNER_COUNT * FR_TIRE_SLICES_MAX]; /* the tires' slice lines */
+  size_t noff = 0;
+  for (int i = 0; i < FR_CORNER_COUNT; i++)
+    noff += fr_tire_slice_offsets(&c->model->corner[i].tire, off + noff);
+  return fr_road_build_lines(c->s.feat, c->s.nfeat, half_track, off, noff, x0, x1, &c->s.host,
+                             &c->road, err);
 }
 
 frStatus fr_case_check(const char *scenario_path, const char *const *overrides, frError *err) {
@@ -566,7 +573,11 @@ frStatus fr_run_results(frRun *r, frRunResults **out, frError *err) {
 
 frStatus fr_run_results_write(const frCase *c, const frRunResults *res, const char *out_dir,
                               frError *err) {
-  return fr_results_write(&c->s, c->model, res, out_dir, err);
+  frStatus st = fr_results_write(&c->s, c->model, res, out_dir, err);
+  char path[4096]; /* output.road_vtk: the road's lines for ParaView */
+  if (st == FR_OK && c->s.road_vtk) st = fr_path_join(path, sizeof path, out_dir, "road.vtk", err);
+  if (st == FR_OK && c->s.road_vtk) st = fr_road_vtk_write(c->road, path, err);
+  return st;
 }
 
 /* ---- all of it ---- */

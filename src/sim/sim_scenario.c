@@ -64,6 +64,8 @@ static frStatus fr_scenario_output(frCfg root, frScenario *s, frError *err) {
     if ((st = fr_cfg_real(m, "rate", FR_OPTIONAL, FR_BOUND_RANGE(10, 1e6), &s->rate, err)) ||
         (st = fr_cfg_real(m, "rmsi_window", FR_OPTIONAL, FR_BOUND_POS, &s->rmsi_window, err)) ||
         (st = fr_cfg_bool(m, "plots", FR_OPTIONAL, &s->plots, err)) ||
+        (st = fr_cfg_has(m, "road_vtk") ? fr_cfg_bool(m, "road_vtk", FR_OPTIONAL, &s->road_vtk, err)
+                                        : FR_OK) ||
         (st = fr_scenario_channels(m, s, err)))
       return st;
   }
@@ -161,6 +163,11 @@ static frStatus fr_scenario_doc(frDoc *doc, frScenario *s, frError *err) {
       (st = fr_cfg_real(root, "duration", need, FR_BOUND_RANGE(0.01, 3600), &s->duration, err)) ||
       (st = fr_cfg_real(root, "x_start", FR_OPTIONAL, FR_BOUND_ANY, &s->x_start, err)) ||
       (st = fr_cfg_real(root, "damper_scale", FR_OPTIONAL, FR_BOUND_NONNEG, &s->damper_scale, err)))
+    return st;
+  /* a road that varies across the tread: the tires' slices for it (tire_slices.c) */
+  if (fr_cfg_has(root, "tire_slices") &&
+      (st = fr_cfg_int(root, "tire_slices", FR_REQUIRED, 1, FR_TIRE_SLICES_MAX, &s->tire_slices,
+                       err)))
     return st;
   s->speed = rig ? 0.0 : kph / 3.6;
   if ((st = fr_cfg_seq(root, "road", FR_REQUIRED, &seq, &n, err))) return st;
