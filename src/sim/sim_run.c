@@ -165,7 +165,7 @@ static frStatus fr_case_prepare(frCase *c, const char *path, const char *const *
                       c->s.rig ? "the rig (four tires, one on each post)" : "a run",
                       c->model->axle_on[0] ? "front" : "rear");
   for (int i = 0; st == FR_OK && c->s.tire_slices > 0 && i < FR_CORNER_COUNT; i++)
-    c->model->corner[i].tire.nslice = (int)c->s.tire_slices; /* the scenario's tire_slices */
+    c->model->corner[i].tire.nslice = (int)c->s.tire_slices;        /* the scenario's tire_slices */
   if (st == FR_OK && !c->s.rig) st = fr_case_driven(c->model, err); /* the rig has no driver */
   if (st == FR_OK) st = fr_vehicle_model_plausible(c->model, err);
   if (st == FR_OK) st = c->check_only ? fr_case_body_check(c, err) : fr_case_body(c, err);
