@@ -118,6 +118,8 @@ fr_add_test(test_sim_body_cache test_sim_body_cache.c)
 target_link_libraries(test_flex_body PRIVATE PkgConfig::LAPACKE)
 fr_add_test(test_modal_file test_modal_file.c)
 fr_add_test(test_punch test_punch.c)
+# OpenCRG roads: reader, writer, the road feature, the round trip
+fr_add_test(test_crg test_crg.c)
 fr_add_test(test_bdf_props test_bdf_props.c)
 fr_add_test(test_bdf_cards test_bdf_cards.c)
 fr_add_test(test_bdf_coord test_bdf_coord.c)
@@ -183,6 +185,10 @@ fr_add_cli_test(NAME cli_dw_compare_refused EXPECT_EXIT 2
           --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_dw_compare_refused)
 # every command's CSV columns name[unit] (labels bare) and a units line under every stdout
 # table (cli_units.sh)
+# flexride road export: the ISO 8608 road through OpenCRG and back, the same road heights
+# and run (cli_road.sh); bad usage and a crg file that lies about its size refused (exit 2)
+add_test(NAME cli_road COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_road.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME cli_units COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_units.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # the plots' panels: metrics psd.png and weighted.png a panel per point and every channel,

@@ -126,6 +126,15 @@ static const frFeatureCase fr_features[] = {
       {"{type: measured, file: conf_missing.csv}", "file"},
       {"{type: measured, file: conf_inch.csv}", "file"}},
      NAN},
+    {"crg", /* OpenCRG (road_crg.c): linear between its cross sections */
+     {{"{type: crg, file: conf_profile.crg, x0: 0}", 2.0, 0, 0, 0.0},
+      {"{type: crg, file: conf_profile.crg, x0: 0, offset: 0.1}", 2.0, 0, 0, 0.0}},
+     "{type: crg, file: conf_zero.crg, x0: 0}",
+     {{"{type: crg, file: conf_lies.crg, x0: 0}", "file"},
+      {"{type: crg, file: conf_profile.crg}", "x0"},
+      {"{type: crg, file: conf_missing.crg, x0: 0}", "file"},
+      {"{type: crg, file: conf_profile.crg, x0: .nan}", "x0"}},
+     NAN},
 };
 #define NFEATURE (sizeof fr_features / sizeof fr_features[0])
 
@@ -147,6 +156,22 @@ static int fr_setup(void **state) {
   fr_write("conf_descending.csv", "x[m],left[m],right[m]\n0,0,0\n2,0,0\n1,0,0\n");
   fr_write("conf_short.csv", "x[m],left[m],right[m]\n0,0,0\n");
   fr_write("conf_inch.csv", "x[m],left[in],right[m]\n0,0,0\n1,0,0\n");
+  /* OpenCRG: symmetric about x = 2, zero at its ends; one whose END_U lies about its rows */
+  static const char crg_head[] = "$CT\nconformance\n$\n$ROAD_CRG\nREFERENCE_LINE_INCREMENT = 1\n"
+                                 "$\n$KD_Definition\n#:LRFI\nD:long section at v = -1,m\n"
+                                 "D:long section at v = 1,m\n$\n$$$$\n";
+  char crg[512];
+  snprintf(crg, sizeof crg, "%s%s", crg_head,
+           " 0.0000000 0.0000000\n 0.0100000 0.0200000\n"
+           " 0.0300000 0.0000000\n 0.0100000 0.0200000\n 0.0000000 0.0000000\n");
+  fr_write("conf_profile.crg", crg);
+  snprintf(crg, sizeof crg, "%s%s", crg_head, " 0.0000000 0.0000000\n 0.0000000 0.0000000\n");
+  fr_write("conf_zero.crg", crg);
+  fr_write("conf_lies.crg", "$CT\nEND_U says 10 rows, the data holds 2\n$\n$ROAD_CRG\n"
+                            "REFERENCE_LINE_INCREMENT = 1\nREFERENCE_LINE_END_U = 9\n$\n"
+                            "$KD_Definition\n#:LRFI\nD:long section at v = -1,m\n"
+                            "D:long section at v = 1,m\n$\n$$$$\n 0.0000000 0.0000000\n"
+                            " 0.0000000 0.0000000\n");
   return 0;
 }
 

@@ -8,5 +8,9 @@ target_sources(flexride PRIVATE
   road_ramp.c
   road_pothole.c
   road_iso8608.c
-  road_csv.c)
+  road_csv.c
+  road_crg.c
+  road_crg_read.c
+  road_crg_data.c
+  road_crg_write.c)
 target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -10,8 +10,9 @@
 #define FR_ROAD_TYPES_MAX 32 /* names offered for "type:" */
 
 const frRoadFeatureOps *const fr_road_feature_types[] = {
-    &fr_road_flat_ops,    &fr_road_bar_ops,     &fr_road_impulse_ops, &fr_road_ramp_ops,
-    &fr_road_pothole_ops, &fr_road_iso8608_ops, &fr_road_csv_ops,     NULL};
+    &fr_road_flat_ops, &fr_road_bar_ops,     &fr_road_impulse_ops,
+    &fr_road_ramp_ops, &fr_road_pothole_ops, &fr_road_iso8608_ops,
+    &fr_road_csv_ops,  &fr_road_crg_ops,     NULL};
 
 void fr_road_chords(double x_lo, double length, size_t n, double *out) {
   for (size_t i = 0; i <= n; i++)

@@ -35,10 +35,15 @@ struct frRoadFeatureOps {
   int (*extent)(const frRoadFeatureSpec *f, double y, double *x_lo, double *length);
   /* 1 and the x [m] where the feature sits (as its file gives it); 0 if spread along the road. */
   int (*position)(const frRoadFeatureSpec *f, double *x);
+  /* Optional: FR_OK if the feature is defined along the line y of track over [x0, x1] [m],
+     else an input error naming the file's place (the road build calls it per track). */
+  frStatus (*check)(const frRoadFeatureSpec *f, double y, int track, double x0, double x1,
+                    frError *err);
   void (*free)(void *content);
 };
 extern const frRoadFeatureOps fr_road_flat_ops, fr_road_bar_ops, fr_road_impulse_ops,
-    fr_road_ramp_ops, fr_road_pothole_ops, fr_road_iso8608_ops, fr_road_csv_ops;
+    fr_road_ramp_ops, fr_road_pothole_ops, fr_road_iso8608_ops, fr_road_csv_ops,
+    fr_road_crg_ops; /* road_crg.c */
 /* Every road feature type, NULL-terminated: the loader and the conformance test use it. */
 extern const frRoadFeatureOps *const fr_road_feature_types[];
 

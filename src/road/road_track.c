@@ -52,6 +52,10 @@ void fr_road_free(frRoad *road) {
 static frStatus fr_track_build(const frRoadFeatureSpec *feat, size_t n, int track, double y,
                                double x0, double x1, frRoadTrack *t, frError *err) {
   size_t cap = 2, used = 0;
+  for (size_t i = 0; i < n; i++) { /* a feature not defined along the track (road_crg.c) */
+    frStatus st = feat[i].ops->check ? feat[i].ops->check(&feat[i], y, track, x0, x1, err) : FR_OK;
+    if (st != FR_OK) return st;
+  }
   for (size_t i = 0; i < n; i++)
     cap += fr_road_feature_breaks(&feat[i], y, x0, x1, NULL, 0);
   double *x = malloc(cap * sizeof *x);

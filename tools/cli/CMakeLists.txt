@@ -17,6 +17,7 @@ add_executable(flexride_cli
   cmd_run.c
   cmd_compare.c
   cmd_compare_out.c
+  cmd_road.c
 )
 set_target_properties(flexride_cli PROPERTIES OUTPUT_NAME flexride)
 target_link_libraries(flexride_cli PRIVATE flexride_app)

@@ -113,5 +113,6 @@ extern const frCommand fr_cmd_compare;
 extern const frCommand fr_cmd_kc;
 extern const frCommand fr_cmd_sweep;
 extern const frCommand fr_cmd_sweep_merge;
+extern const frCommand fr_cmd_road; /* cmd_road.c */
 
 #endif

@@ -8,8 +8,8 @@
 
 /* The command table, in the order --help lists them; NULL-terminated. */
 static const frCommand *const fr_commands[] = {
-    &fr_cmd_metrics, &fr_cmd_modes, &fr_cmd_frf,   &fr_cmd_beam,        &fr_cmd_run,
-    &fr_cmd_compare, &fr_cmd_kc,    &fr_cmd_sweep, &fr_cmd_sweep_merge, NULL,
+    &fr_cmd_metrics, &fr_cmd_modes, &fr_cmd_frf,         &fr_cmd_beam, &fr_cmd_run, &fr_cmd_compare,
+    &fr_cmd_kc,      &fr_cmd_sweep, &fr_cmd_sweep_merge, &fr_cmd_road, NULL,
 };
 
 static void fr_print_help(void) {
