@@ -348,6 +348,8 @@ fr_add_fuzz(punch LIBS flexbody)
 fr_add_fuzz(csv LIBS flexride_app)
 # The measured road profile (road type "measured"): the CSV through the road loader.
 fr_add_fuzz(road_csv LIBS flexride_app)
+# The OpenCRG road (road type "crg"): the reader alone, its rewrite, and the road loader.
+fr_add_fuzz(crg LIBS flexride_app)
 # YAML input files with a --set override: the document walker, and the vehicle, corner and
 # scenario loaders.
 fr_add_fuzz(config LIBS flexride_app PkgConfig::JANSSON

@@ -281,12 +281,31 @@ static void test_crg_round_trip(void **state) {
   fr_road_specs_free(&iso, 1);
 }
 
+/* The fuzz seeds (tests/fuzz/corpus_crg) read: every format, slope, banking, u and heading
+ * channels, numbered sections, NaN placeholders, wrapped rows, CRLF lines, D exponents. */
+static void test_crg_seeds(void **state) {
+  (void)state;
+  static const char *const seeds[] = {"export_lrfi",   "export_ldfi",  "export_krbi", "export_kdbi",
+                                      "sloped_banked", "numbered_nan", "minimal_ldfi"};
+  for (size_t i = 0; i < sizeof seeds / sizeof seeds[0]; i++) {
+    char path[1024];
+    frCrgGrid g;
+    frError err;
+    snprintf(path, sizeof path, "%s/tests/fuzz/corpus_crg/%s.crg", FR_SOURCE_DIR, seeds[i]);
+    frStatus st = fr_crg_read(path, &g, &err);
+    if (st != FR_OK) print_error("%s\n", err.msg);
+    assert_int_equal(st, FR_OK);
+    assert_true(g.nu >= 2 && g.nv >= 2);
+    fr_crg_free(&g);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_crg_text),           cmocka_unit_test(test_crg_slope_banking),
       cmocka_unit_test(test_crg_formats),        cmocka_unit_test(test_crg_refused),
       cmocka_unit_test(test_crg_binary_partial), cmocka_unit_test(test_crg_feature_tracks),
-      cmocka_unit_test(test_crg_round_trip),
+      cmocka_unit_test(test_crg_round_trip),     cmocka_unit_test(test_crg_seeds),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -13,7 +13,7 @@
 
 typedef struct frRoadCrg {
   char path[1024]; /* the .crg file */
-  char mark[1100]; /* "file:line:col" of the file key */
+  char mark[1100]; /* "file:line:col: dotted.key" of the file key, for the build's messages */
   double x0;       /* road x of the reference line's start u [m] */
   double offset;   /* v of the vehicle's path (y = 0) [m], positive left */
   frCrgGrid g;
@@ -65,7 +65,7 @@ static frStatus fr_rcrg_check(const frRoadFeatureSpec *f, double y, int track, d
   double v = p->offset + y, w;
   if (!(v >= g->v[0] - 1e-9 && v <= g->v[g->nv - 1] + 1e-9))
     return fr_error_set(err, FR_ERR_INPUT,
-                        "%s: file: %s: expected long sections covering the %s "
+                        "%s: %s:1:1: data: expected long sections covering the %s "
                         "track at v = %g m (offset %g m %+g m), found v from %g to %g m",
                         p->mark, p->path, name, v, p->offset, y, g->v[0], g->v[g->nv - 1]);
   size_t j = fr_crg_column(g, v, &w);
@@ -76,7 +76,7 @@ static frStatus fr_rcrg_check(const frRoadFeatureSpec *f, double y, int track, d
     for (size_t c = j; c <= j + 1; c++) {
       if ((c == j ? 1.0 - w : w) <= 0.0 || !g->nan[i * g->nv + c]) continue;
       return fr_error_set(err, FR_ERR_INPUT,
-                          "%s: file: %s%s%zu%s: data: expected finite elevations under "
+                          "%s: %s%s%zu%s: data: expected finite elevations under "
                           "the %s track (v = %g m), found NaN in the long section at v = %g m at "
                           "u = %g m",
                           p->mark, p->path, g->binary ? ": byte " : ":", g->row_at[i],
@@ -100,7 +100,10 @@ static frStatus fr_rcrg_read(frCfg c, frRoadFeatureSpec *f, frError *err) {
   if (st == FR_OK)
     st = fr_cfg_real(c, "offset", FR_OPTIONAL, FR_BOUND_RANGE(-1e3, 1e3), &p->offset, err);
   if (st != FR_OK) return st;
-  fr_cfg_mark(c, "file", p->mark, sizeof p->mark);
+  frError where;
+  fr_cfg_error(c, "file", &where, "%s", ""); /* its "file:line:col: road.N.file: " */
+  size_t n = strlen(where.msg);
+  if (n >= 2 && n < sizeof p->mark) memcpy(p->mark, where.msg, n - 2), p->mark[n - 2] = '\0';
   frError e2;
   fr_error_clear(&e2);
   st = fr_crg_read(p->path, &p->g, &e2);

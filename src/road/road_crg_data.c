@@ -279,7 +279,8 @@ static frStatus fr_crg_check_rows(const frCrgParse *p, const frCrgRows *r, frErr
                         p->path, p->data_line, r->n);
   if (k[FR_CRGK_END_U].line) {
     double m = (k[FR_CRGK_END_U].value - u0) / du;
-    if (!(fabs(m - (double)(r->n - 1)) <= 1e-6 * (double)r->n))
+    double tol = 1e-6 * (double)r->n + 1e-12 * (fabs(k[FR_CRGK_END_U].value) + fabs(u0)) / du;
+    if (!(fabs(m - (double)(r->n - 1)) <= tol))
       return fr_error_set(err, FR_ERR_INPUT,
                           "%s:%zu:1: REFERENCE_LINE_END_U: expected %g m (%zu rows "
                           "of REFERENCE_LINE_INCREMENT %g m from %g m, as the data holds from line "
@@ -359,6 +360,13 @@ static frStatus fr_crg_grid(const frCrgParse *p, const frCrgRows *r, frCrgGrid *
               : (j + d < nv && !isnan(zr[j + d])) ? j + d
                                                   : src;
       z[j] = (isnan(zr[src]) ? 0.0 : zr[src]) + zref + b * g->v[j];
+      if (!(fabs(z[j]) <= FR_CRG_MAX_Z)) { /* a written grid must read again */
+        char at[1100];
+        return fr_error_set(err, FR_ERR_INPUT,
+                            "%s: data: expected elevations within +-%g m with "
+                            "the reference line's slope and banking, found %g in long section %zu",
+                            fr_crg_where(p, r, i, at, sizeof at), FR_CRG_MAX_Z, z[j], j + 1);
+      }
     }
     if (!(fabs(zref) <= FR_CRG_MAX_Z))
       return fr_error_set(err, FR_ERR_INPUT,
