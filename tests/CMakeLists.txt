@@ -120,6 +120,8 @@ fr_add_test(test_modal_file test_modal_file.c)
 fr_add_test(test_punch test_punch.c)
 # OpenCRG roads: reader, writer, the road feature, the round trip
 fr_add_test(test_crg test_crg.c)
+# .tir tire property files: units, the MF mapping, the ring parameters, refusals
+fr_add_test(test_tir test_tir.c)
 fr_add_test(test_bdf_props test_bdf_props.c)
 fr_add_test(test_bdf_cards test_bdf_cards.c)
 fr_add_test(test_bdf_coord test_bdf_coord.c)
@@ -350,6 +352,8 @@ fr_add_fuzz(csv LIBS flexride_app)
 fr_add_fuzz(road_csv LIBS flexride_app)
 # The OpenCRG road (road type "crg"): the reader alone, its rewrite, and the road loader.
 fr_add_fuzz(crg LIBS flexride_app)
+# .tir tire property files: the reader alone, its rewrite in SI, and the tire mapping.
+fr_add_fuzz(tir LIBS flexride_app INPUTS ${PROJECT_SOURCE_DIR}/vehicles/tires/*.tir)
 # YAML input files with a --set override: the document walker, and the vehicle, corner and
 # scenario loaders.
 fr_add_fuzz(config LIBS flexride_app PkgConfig::JANSSON

@@ -7,6 +7,7 @@
 
 #include "flexride/config.h"
 #include "road_internal.h"
+#include "tire_tir.h" /* frTireRing (the .tir reader) */
 
 typedef struct frTireParams frTireParams;
 
@@ -50,6 +51,7 @@ struct frTireParams {
   double c_x, c_y;      /* carcass damping, longitudinal and lateral [N s/m] */
   double mu;            /* friction coefficient [-] */
   double f_rr;          /* rolling resistance coefficient [-] */
+  frTireRing ring;      /* a .tir file's rigid-ring parameters, for the ring model (tire_tir.h) */
 };
 /* Read a "tire:" mapping (defaults: MF-Swift 205/60R15), the contact model by "model:" from
  * the registry (default cam); p->contact allocated on success only (free it with

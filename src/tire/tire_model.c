@@ -161,14 +161,19 @@ frStatus fr_tire_read(frCfg m, frTireParams *p, frError *err) {
   p->kz = 150.0, p->width = 0.205, p->fz_nom = 4000.0, p->q_ra1 = 0.6715, p->q_ra2 = 0.7308;
   p->c_kappa = 1.0e5, p->c_alpha = 8.0e4, p->sigma_x = 0.15;
   p->sigma_y = 0.4, p->mu = 1.0, p->f_rr = 0.01, p->c_x = 0.0, p->c_y = 0.0;
+  /* a .tir file (file:, tire_tir_map.c) fills them first; the mapping's keys override it */
+  int from_file = 0;
+  memset(&p->ring, 0, sizeof p->ring);
+  if ((st = fr_tire_file_read(m, p, &from_file, err))) return st;
+  frNeed need = from_file ? FR_OPTIONAL : FR_REQUIRED; /* .tir: r0 and stiffness given */
   struct {
     const char *key;
     double *v;
     frBound b;
     frNeed need;
   } keys[] = {
-      {"r0", &p->r0, FR_BOUND_POS, FR_REQUIRED},
-      {"vertical_stiffness", &p->cz, FR_BOUND_POS, FR_REQUIRED},
+      {"r0", &p->r0, FR_BOUND_POS, need},
+      {"vertical_stiffness", &p->cz, FR_BOUND_POS, need},
       {"vertical_damping", &p->kz, FR_BOUND_NONNEG, FR_OPTIONAL},
       {"width", &p->width, FR_BOUND_POS, FR_OPTIONAL},
       {"fz_nominal", &p->fz_nom, FR_BOUND_POS, FR_OPTIONAL},

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # libFuzzer campaigns on the input readers, with the libraries instrumented (clang, the
 # build folder build-fuzz configured with -DFLEXRIDE_BUILD_FUZZERS=ON, made if needed).
-#   tools/scripts/fuzz.sh TARGET SECONDS     one campaign: bdf fbm punch csv road_csv crg config study kc
+#   tools/scripts/fuzz.sh TARGET SECONDS     one campaign: bdf fbm punch csv road_csv crg tir config study kc
 #   tools/scripts/fuzz.sh --smoke [SECONDS]  every target but kc in turn, SECONDS each (default 30)
 #   tools/scripts/fuzz.sh --list             the targets
 # Seeds: the committed corpus tests/fuzz/corpus_TARGET and the bundled files; new inputs go
@@ -14,10 +14,10 @@
 # FUZZ_RUNS (stop after that many executions, within SECONDS).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-targets=(bdf fbm punch csv road_csv crg config study kc)
+targets=(bdf fbm punch csv road_csv crg tir config study kc)
 # the smoke campaign's targets: kc (a K&C run per input loaded, some 200 executions a second) runs
 # in campaigns of its own, the smoke campaign's time unchanged
-smoke_targets=(bdf fbm punch csv road_csv crg config study)
+smoke_targets=(bdf fbm punch csv road_csv crg tir config study)
 build=${FUZZ_BUILD:-build-fuzz}
 nice_level=${FUZZ_NICE:-19}
 jobs=${FUZZ_JOBS:-2}
@@ -35,6 +35,7 @@ seeds() {
     fbm) echo "vehicles" ;;
     config) echo "vehicles scenarios tests/malformed" ;;
     study) echo "tests/sweep" ;;
+    tir) echo "vehicles/tires" ;;
     kc) echo "vehicles vehicles/corners tests/kc" ;;
     *) ;;
   esac
