@@ -191,6 +191,14 @@ fr_add_cli_test(NAME cli_dw_compare_refused EXPECT_EXIT 2
 # and run (cli_road.sh); bad usage and a crg file that lies about its size refused (exit 2)
 add_test(NAME cli_road COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_road.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# a tire mapping naming a .tir file without its UNLOADED_RADIUS: refused at the key and the
+# .tir's [DIMENSION] line (exit 2, nothing written)
+fr_add_cli_test(NAME cli_tir_missing_key EXPECT_EXIT 2
+  EXPECT_STDERR "vehicle.front.tire.file: tests/fuzz/corpus_tir/no_radius.tir:3:1: \\[DIMENSION\\].UNLOADED_RADIUS: expected the key, found none"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_tir_missing_key
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml
+          --set vehicle.front.tire.file=tests/fuzz/corpus_tir/no_radius.tir
+          --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_tir_missing_key)
 add_test(NAME cli_units COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_units.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # the plots' panels: metrics psd.png and weighted.png a panel per point and every channel,
