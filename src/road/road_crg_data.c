@@ -320,20 +320,28 @@ static frStatus fr_crg_check_rows(const frCrgParse *p, const frCrgRows *r, frErr
   return FR_OK;
 }
 
-/* Slope and banking at row i from the channel or the header's start and end values (linear
- * between them); the slope of row i holds over (u_{i-1}, u_i). */
+/* Slope and banking at row i from the channel or, where none, the header's start value held
+ * (as the reference C library integrates); the slope of row i holds over (u_{i-1}, u_i). */
 static void fr_crg_slope_bank(const frCrgParse *p, const frCrgRows *r, size_t i, double *s,
                               double *b) {
-  const frCrgKey *k = p->key;
-  double n = (double)(r->n - 1), t = (double)i / n, tm = ((double)i - 0.5) / n;
-  double s0 = k[FR_CRGK_START_S].value, s1 = k[FR_CRGK_END_S].line ? k[FR_CRGK_END_S].value : s0;
-  double b0 = k[FR_CRGK_START_B].value, b1 = k[FR_CRGK_END_B].line ? k[FR_CRGK_END_B].value : b0;
-  *s = r->has_slope ? r->slope[i] : s0 + (s1 - s0) * tm;
-  *b = r->has_bank ? r->bank[i] : b0 + (b1 - b0) * t;
+  *s = r->has_slope ? r->slope[i] : p->key[FR_CRGK_START_S].value;
+  *b = r->has_bank ? r->bank[i] : p->key[FR_CRGK_START_B].value;
+}
+
+/* NaN cells of a cross section (nv) filled as the reference C library's default does: each
+ * from its right neighbour (lower v), then the leading ones from their left neighbour; a
+ * section of NaN only is 0. */
+static void fr_crg_fill_nan(double *z, size_t nv) {
+  for (size_t j = 1; j < nv; j++)
+    if (isnan(z[j])) z[j] = z[j - 1];
+  for (size_t j = nv - 1; j > 0; j--)
+    if (isnan(z[j - 1]) && !isnan(z[j])) z[j - 1] = z[j];
+  for (size_t j = 0; j < nv; j++)
+    if (isnan(z[j])) z[j] = 0.0;
 }
 
 /* The grid: z = the cell + the reference line's elevation (its slope integrated from 0 at the
- * start) + banking v; a NaN cell marked and given its cross section's nearest valid cell. */
+ * start) + banking v; a NaN cell marked and filled (fr_crg_fill_nan). */
 static frStatus fr_crg_grid(const frCrgParse *p, const frCrgRows *r, frCrgGrid *g, frError *err) {
   size_t nu = r->n, nv = r->nz;
   g->nu = nu, g->nv = nv, g->u0 = p->key[FR_CRGK_START_U].value, g->du = p->key[FR_CRGK_INC].value;
@@ -350,16 +358,13 @@ static frStatus fr_crg_grid(const frCrgParse *p, const frCrgRows *r, frCrgGrid *
     double s, b;
     fr_crg_slope_bank(p, r, i, &s, &b);
     if (i > 0) zref += s * g->du;
-    const double *zr = r->z + i * nv;
     double *z = g->z + i * nv;
+    memcpy(z, r->z + i * nv, nv * sizeof *z);
+    for (size_t j = 0; j < nv; j++)
+      g->nan[i * nv + j] = isnan(z[j]) != 0;
+    fr_crg_fill_nan(z, nv);
     for (size_t j = 0; j < nv; j++) {
-      size_t src = j;
-      g->nan[i * nv + j] = isnan(zr[j]) != 0;
-      for (size_t d = 1; isnan(zr[src]) && d < nv; d++) /* nearest valid, right first */
-        src = (j >= d && !isnan(zr[j - d]))       ? j - d
-              : (j + d < nv && !isnan(zr[j + d])) ? j + d
-                                                  : src;
-      z[j] = (isnan(zr[src]) ? 0.0 : zr[src]) + zref + b * g->v[j];
+      z[j] += zref + b * g->v[j];
       if (!(fabs(z[j]) <= FR_CRG_MAX_Z)) { /* a written grid must read again */
         char at[1100];
         return fr_error_set(err, FR_ERR_INPUT,
