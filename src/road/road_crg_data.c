@@ -201,6 +201,40 @@ static frStatus fr_crg_numbered_v(frCrgParse *p, size_t nz, frError *err) {
   return FR_OK;
 }
 
+/* The long sections ascending in v, within range, and inside the borders the header states. */
+static frStatus fr_crg_check_v(const frCrgParse *p, frError *err) {
+  const frCrgKey *k = p->key;
+  const frCrgChannel *prev = NULL, *first = NULL;
+  for (size_t c = 0; c < p->nch; c++) {
+    const frCrgChannel *ch = &p->ch[c];
+    if (ch->kind != FR_CRGCH_Z) continue;
+    if (!(fabs(ch->v) <= FR_CRG_MAX_V))
+      return fr_error_set(err, FR_ERR_INPUT,
+                          "%s:%zu:1: D:long section: expected v within +-%g m, "
+                          "found %g",
+                          p->path, ch->line, FR_CRG_MAX_V, ch->v);
+    if (prev && !(ch->v > prev->v + 1e-9))
+      return fr_error_set(err, FR_ERR_INPUT,
+                          "%s:%zu:1: D:long section: expected v ascending (right "
+                          "to left), found %g after %g (line %zu)",
+                          p->path, ch->line, ch->v, prev->v, prev->line);
+    if (!first) first = ch;
+    prev = ch;
+  }
+  static const int border[2] = {FR_CRGK_V_RIGHT, FR_CRGK_V_LEFT};
+  for (int s = 0; s < 2; s++) {
+    const frCrgKey *b = &k[border[s]];
+    double v = s ? prev->v : first->v;
+    if (b->line && fabs(b->value - v) > 1e-6)
+      return fr_error_set(err, FR_ERR_INPUT,
+                          "%s:%zu:1: %s: expected the %s long section's v = %g m "
+                          "(line %zu), found %g",
+                          p->path, b->line, fr_crg_key_name(border[s]),
+                          s ? "leftmost" : "rightmost", v, s ? prev->line : first->line, b->value);
+  }
+  return FR_OK;
+}
+
 /* The header checked: its sections and keys, the long sections ascending in v and inside the
  * borders the header states, one slope, banking and u channel at most. */
 static frStatus fr_crg_layout(frCrgParse *p, frCrgRows *r, frError *err) {
@@ -234,34 +268,7 @@ static frStatus fr_crg_layout(frCrgParse *p, frCrgRows *r, frError *err) {
                         p->path, p->kd_line, nz);
   frStatus st = fr_crg_numbered_v(p, nz, err);
   if (st != FR_OK) return st;
-  const frCrgChannel *prev = NULL, *first = NULL;
-  for (size_t c = 0; c < p->nch; c++) {
-    const frCrgChannel *ch = &p->ch[c];
-    if (ch->kind != FR_CRGCH_Z) continue;
-    if (!(fabs(ch->v) <= FR_CRG_MAX_V))
-      return fr_error_set(err, FR_ERR_INPUT,
-                          "%s:%zu:1: D:long section: expected v within +-%g m, "
-                          "found %g",
-                          p->path, ch->line, FR_CRG_MAX_V, ch->v);
-    if (prev && !(ch->v > prev->v + 1e-9))
-      return fr_error_set(err, FR_ERR_INPUT,
-                          "%s:%zu:1: D:long section: expected v ascending (right "
-                          "to left), found %g after %g (line %zu)",
-                          p->path, ch->line, ch->v, prev->v, prev->line);
-    if (!first) first = ch;
-    prev = ch;
-  }
-  static const int border[2] = {FR_CRGK_V_RIGHT, FR_CRGK_V_LEFT};
-  for (int s = 0; s < 2; s++) {
-    const frCrgKey *b = &k[border[s]];
-    double v = s ? prev->v : first->v;
-    if (b->line && fabs(b->value - v) > 1e-6)
-      return fr_error_set(err, FR_ERR_INPUT,
-                          "%s:%zu:1: %s: expected the %s long section's v = %g m "
-                          "(line %zu), found %g",
-                          p->path, b->line, fr_crg_key_name(border[s]),
-                          s ? "leftmost" : "rightmost", v, s ? prev->line : first->line, b->value);
-  }
+  if ((st = fr_crg_check_v(p, err)) != FR_OK) return st;
   r->nz = nz, r->has_slope = count[FR_CRGCH_SLOPE] > 0, r->has_bank = count[FR_CRGCH_BANK] > 0;
   r->has_u = count[FR_CRGCH_U] > 0;
   return FR_OK;
