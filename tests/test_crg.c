@@ -228,6 +228,9 @@ static void test_crg_feature_tracks(void **state) {
                    FR_OK);
   assert_int_equal(fr_road_build(&f, 1, 0.75, -5.0, 12.0, &road, &err), FR_OK);
   fr_road_free(road);
+  /* a road wholly beyond the grid runs on its last row, which has NaN under the right track */
+  assert_int_equal(fr_road_build(&f, 1, 0.75, 20.0, 30.0, &road, &err), FR_ERR_INPUT);
+  fr_assert_has(err.msg, "crg_nan.crg:14:1: data: expected finite elevations under the right");
   fr_road_specs_free(&f, 1);
   /* an offset that takes the left track beyond the long sections */
   assert_int_equal(

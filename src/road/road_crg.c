@@ -70,7 +70,8 @@ static frStatus fr_rcrg_check(const frRoadFeatureSpec *f, double y, int track, d
                         p->mark, p->path, name, v, p->offset, y, g->v[0], g->v[g->nv - 1]);
   size_t j = fr_crg_column(g, v, &w);
   double a = floor((x0 - p->x0) / g->du), b = ceil((x1 - p->x0) / g->du);
-  a = fmax(a, 0.0), b = fmin(b, (double)(g->nu - 1));
+  double last = (double)(g->nu - 1); /* outside the grid its edge rows are kept: checked too */
+  a = fmin(fmax(a, 0.0), last), b = fmax(fmin(b, last), 0.0);
   for (double t = a; t <= b; t++) {
     size_t i = (size_t)t;
     for (size_t c = j; c <= j + 1; c++) {
