@@ -122,6 +122,10 @@ fr_add_test(test_sim_body_cache test_sim_body_cache.c)
 target_link_libraries(test_flex_body PRIVATE PkgConfig::LAPACKE)
 fr_add_test(test_modal_file test_modal_file.c)
 fr_add_test(test_punch test_punch.c)
+# OpenCRG roads: reader, writer, the road feature, the round trip
+fr_add_test(test_crg test_crg.c)
+# .tir tire property files: units, the MF mapping, the ring parameters, refusals
+fr_add_test(test_tir test_tir.c)
 fr_add_test(test_bdf_props test_bdf_props.c)
 fr_add_test(test_bdf_cards test_bdf_cards.c)
 fr_add_test(test_bdf_coord test_bdf_coord.c)
@@ -204,6 +208,18 @@ fr_add_cli_test(NAME cli_dw_compare_refused EXPECT_EXIT 2
           --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_dw_compare_refused)
 # every command's CSV columns name[unit] (labels bare) and a units line under every stdout
 # table (cli_units.sh)
+# flexride road export: the ISO 8608 road through OpenCRG and back, the same road heights
+# and run (cli_road.sh); bad usage and a crg file that lies about its size refused (exit 2)
+add_test(NAME cli_road COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_road.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# a tire mapping naming a .tir file without its UNLOADED_RADIUS: refused at the key and the
+# .tir's [DIMENSION] line (exit 2, nothing written)
+fr_add_cli_test(NAME cli_tir_missing_key EXPECT_EXIT 2
+  EXPECT_STDERR "vehicle.front.tire.file: tests/fuzz/corpus_tir/no_radius.tir:3:1: \\[DIMENSION\\].UNLOADED_RADIUS: expected the key, found none"
+  OUT ${CMAKE_CURRENT_BINARY_DIR}/out_cli_tir_missing_key
+  COMMAND $<TARGET_FILE:flexride_cli> run scenarios/bump_bar_40kph.yaml
+          --set vehicle.front.tire.file=tests/fuzz/corpus_tir/no_radius.tir
+          --out ${CMAKE_CURRENT_BINARY_DIR}/out_cli_tir_missing_key)
 add_test(NAME cli_units COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_units.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # the plots' panels: metrics psd.png and weighted.png a panel per point and every channel,
@@ -366,6 +382,10 @@ fr_add_fuzz(punch LIBS flexbody)
 fr_add_fuzz(csv LIBS flexride_app)
 # The measured road profile (road type "measured"): the CSV through the road loader.
 fr_add_fuzz(road_csv LIBS flexride_app)
+# The OpenCRG road (road type "crg"): the reader alone, its rewrite, and the road loader.
+fr_add_fuzz(crg LIBS flexride_app)
+# .tir tire property files: the reader alone, its rewrite in SI, and the tire mapping.
+fr_add_fuzz(tir LIBS flexride_app INPUTS ${PROJECT_SOURCE_DIR}/vehicles/tires/*.tir)
 # YAML input files with a --set override: the document walker, and the vehicle, corner and
 # scenario loaders.
 fr_add_fuzz(config LIBS flexride_app PkgConfig::JANSSON

@@ -13,5 +13,10 @@ target_sources(flexride PRIVATE
   road_obstacle_shape.c
   road_obstacle_ccd.c
   road_kerb.c
-  road_vtk.c)
+  road_vtk.c
+
+  road_crg.c
+  road_crg_read.c
+  road_crg_data.c
+  road_crg_write.c)
 target_include_directories(flexride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

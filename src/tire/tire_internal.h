@@ -7,6 +7,7 @@
 
 #include "flexride/config.h"
 #include "road_internal.h"
+#include "tire_tir.h" /* frTireRing (the .tir reader) */
 
 typedef struct frTireParams frTireParams;
 
@@ -60,6 +61,7 @@ struct frTireParams {
   double f_rr;          /* rolling resistance coefficient [-] */
   int nslice;           /* lateral slices across the width, each on its own road line [-]
                            (1: one line contact under the wheel centre) */
+  frTireRing ring;      /* a .tir file's rigid-ring parameters, for the ring model (tire_tir.h) */
 };
 /* Read a "tire:" mapping (defaults: MF-Swift 205/60R15), the contact model by "model:" from
  * the registry (default cam); p->contact allocated on success only (free it with
