@@ -714,4 +714,5 @@ void fb_modal_body_eigen_accumulate(const fbModalBody *b, const double *A, size_
 size_t fb_modal_body_eigen_size(const fbModalBody *b) {
   return b->blk ? b->blk->ns + b->blk->m : 0;
 }
+const double *fb_modal_body_eigen_x(const fbModalBody *b) { return b->blk ? b->blk->X : NULL; }
 size_t fb_modal_body_eigen_stepped(const fbModalBody *b) { return b->blk ? b->blk->ns : 2 * b->nq; }

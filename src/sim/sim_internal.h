@@ -175,6 +175,9 @@ typedef struct frModeStats {
   double *zprev, *pprev;    /* the last sample's z and pv z */
   double *wv, *pbuf, *abuf; /* per chunk: dz / dt (ne), pv z and a_p (3 np) per sample */
   int pv_ok, zprev_ok;      /* pv made; zprev holds the last sample (its q' not kept) */
+  double *qabs;        /* |X_q| and X_q's rows gathered (2 x nq x ne): q where a peak may rise */
+  size_t *rows;        /* those rows (nq) */
+  unsigned char *need; /* per group of coordinates: 1 where q is made (nq) */
 } frModeStats;
 frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, frError *err);
 void fr_modes_sample(frModeStats *ms, const frVehicle *v, double t);

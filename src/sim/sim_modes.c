@@ -8,6 +8,7 @@
  * change of its stepping state z (fixed X), so the sums run in z (a_p from its rows of Phi_p
  * q', sum_t a_pd dz / dt per point and direction) and map to q'' once at the end; only the
  * peaks need q per sample, in one product per chunk. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,6 +19,11 @@
 #include "sim_internal.h"
 
 #define FR_MODES_CHUNK 64 /* samples per product */
+#define FR_MODES_GROUP 4  /* coordinates whose peaks are passed over together */
+/* xbuf's tail past the chunk's states: q at a chunk's anchor sample (nq), then two rows of ne
+   (fr_modes_may_peak) */
+#define FR_MODES_QA(ms) ((ms)->xbuf + FR_MODES_CHUNK * 2 * (ms)->nq)
+#define FR_MODES_D(ms) (FR_MODES_QA(ms) + (ms)->nq)
 
 frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, frError *err) {
   memset(ms, 0, sizeof *ms);
@@ -36,7 +42,7 @@ frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, fr
   ms->blocks = ne > 0, ms->ne = ne;
   if (ms->blocks) {
     ms->zbuf = malloc(FR_MODES_CHUNK * ne * sizeof *ms->zbuf);
-    ms->xbuf = malloc(FR_MODES_CHUNK * n2 * sizeof *ms->xbuf);
+    ms->xbuf = malloc((FR_MODES_CHUNK * n2 + ms->nq + 2 * ne) * sizeof *ms->xbuf);
     ms->tbuf = malloc(FR_MODES_CHUNK * sizeof *ms->tbuf);
     ms->prow = calloc(n3 * ms->nq + 1, sizeof *ms->prow);
     ms->pv = calloc(n3 * ne + 1, sizeof *ms->pv);
@@ -64,12 +70,12 @@ frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, fr
   return FR_OK;
 }
 
-/* One sample's q and q' at t into the statistics. */
+/* One sample's q (NULL: it raises no peak) and q' at t into the statistics. */
 static void fr_modes_take(frModeStats *ms, const double *q, const double *qd, double t) {
   double *qdd = ms->a, dt = t - ms->t_prev;
   int first = isnan(ms->t_prev);
   for (size_t k = 0; k < ms->nq; k++) {
-    ms->q_peak[k] = fmax(ms->q_peak[k], fabs(q[k]));
+    if (q) ms->q_peak[k] = fmax(ms->q_peak[k], fabs(q[k]));
     qdd[k] = first ? 0.0 : (qd[k] - ms->qd_prev[k]) / dt;
   }
   memcpy(ms->qd_prev, qd, ms->nq * sizeof *qd);
@@ -88,14 +94,12 @@ static void fr_modes_take(frModeStats *ms, const double *q, const double *qd, do
   }
 }
 
-/* Kept sample i after another (z, its pv z in pz, q): the peaks, |a_p|^2; a_p = pv dz / dt and
- * dz / dt into row i of abuf and wv (their product into msum after the chunk). */
+/* Kept sample i after another (z, its pv z in pz; its peaks by fr_modes_peaks): |a_p|^2; a_p = pv
+ * dz / dt and dz / dt into row i of abuf and wv (their product into msum after the chunk). */
 static void fr_modes_take_z(frModeStats *ms, size_t i, const double *z, const double *pz,
-                            const double *q, double t) {
+                            double t) {
   size_t ne = ms->ne, n3 = 3 * ms->np;
   double dt = t - ms->t_prev, *w = ms->wv + i * ne, *a = ms->abuf + i * n3;
-  for (size_t k = 0; k < ms->nq; k++)
-    ms->q_peak[k] = fmax(ms->q_peak[k], fabs(q[k]));
   for (size_t c = 0; c < ne; c++)
     w[c] = (z[c] - ms->zprev[c]) / dt;
   for (size_t r = 0; r < n3; r++) {
@@ -105,26 +109,113 @@ static void fr_modes_take_z(frModeStats *ms, size_t i, const double *z, const do
   ms->t_prev = t;
 }
 
-/* The kept samples in their order: their q and pv z in one product each; each after a kept one
- * from the change of z, else (the first, or after one read from q, q') from its q' (z's
- * product). */
+/* |X_q| (q = X_q z, nq x ne) and room for the rows of X_q gathered (the same size), once. */
+static void fr_modes_qabs(frModeStats *ms, const fbModalBody *b) {
+  size_t n = ms->nq * ms->ne;
+  const double *X = fb_modal_body_eigen_x(b);
+  ms->qabs = X ? malloc(2 * n * sizeof *ms->qabs) : NULL;
+  ms->rows = malloc((ms->nq + 1) * sizeof *ms->rows);
+  ms->need = malloc(ms->nq + 1);
+  if (!ms->qabs || !ms->rows || !ms->need) { /* no memory: every chunk's q made */
+    free(ms->qabs), free(ms->rows), free(ms->need);
+    ms->qabs = NULL, ms->rows = NULL, ms->need = NULL;
+  }
+  for (size_t i = 0; ms->qabs && i < n; i++)
+    ms->qabs[i] = fabs(X[i]);
+}
+
+/* The groups of FR_MODES_GROUP coordinates in which one of the chunk's samples may raise a peak
+ * (need[g] 1, else 0), so that only theirs need q: q_k at an anchor sample a (the chunk's
+ * middle) and |q_k(z_i) - q_k(z_a)| <= sum_c |X_kc| D_c with D_c the largest |z_ic - z_ac|
+ * over the chunk bound every sample's |q_k| from above. The rounding of the products (the
+ * chunk's and the anchor's, each within 2 ne eps sum_c |X_kc| |z_c| of the exact one,
+ * whatever their order of sums) and of the bound itself is covered by the margins below, so a
+ * coordinate is passed over only where no value a product gives can exceed its peak. Not
+ * finite anywhere, or no |X_q|: every group. */
+static void fr_modes_may_peak(frModeStats *ms, const fbModalBody *b, unsigned char *need) {
+  size_t nq = ms->nq, ne = ms->ne, nb = ms->nbuf, ng = (nq + FR_MODES_GROUP - 1) / FR_MODES_GROUP;
+  const double *za = ms->zbuf + (nb / 2) * ne;
+  double *qa = FR_MODES_QA(ms), *D = FR_MODES_D(ms), *Z = D + ne;
+  memset(need, 1, ng);
+  if (!ms->qabs) return;
+  double sum = 0.0; /* not finite where any z is */
+  for (size_t c = 0; c < ne; c++)
+    D[c] = 0.0, sum += za[c];
+  for (size_t i = 0; i < nb; i++) {
+    const double *z = ms->zbuf + i * ne;
+    for (size_t c = 0; c < ne; c++) {
+      double d = fabs(z[c] - za[c]);
+      D[c] = d > D[c] ? d : D[c];
+      sum += d;
+    }
+  }
+  if (!isfinite(sum)) return;
+  for (size_t c = 0; c < ne; c++)
+    Z[c] = D[c] + 8.0 * (double)ne * DBL_EPSILON * (2.0 * fabs(za[c]) + D[c]);
+  fb_modal_body_eigen_q(b, za, 1, qa);
+  memset(need, 0, ng);
+  for (size_t k = 0; k < nq; k++) {
+    const double *xa = ms->qabs + k * ne;
+    double s = 0.0;
+    for (size_t c = 0; c < ne; c++)
+      s += xa[c] * Z[c];
+    if (!((fabs(qa[k]) + s) * (1.0 + 1e-9) <= ms->q_peak[k])) need[k / FR_MODES_GROUP] = 1;
+  }
+}
+
+/* The chunk's peaks: q of the groups that may raise one (fr_modes_may_peak), every group's in
+ * the one product of fb_modal_body_eigen_q, else the groups' rows of X_q gathered (whole
+ * groups: aligned with the product's blocks of rows, so each q the same as in the whole). */
+static void fr_modes_peaks(frModeStats *ms, const fbModalBody *b) {
+  size_t nq = ms->nq, ne = ms->ne, nb = ms->nbuf, nr = 0, *rows = ms->rows;
+  const double *q = ms->xbuf;
+  if (!ms->qabs) { /* every q in one product */
+    fb_modal_body_eigen_q(b, ms->zbuf, nb, ms->xbuf);
+    for (size_t i = 0; i < nb; i++)
+      for (size_t k = 0; k < nq; k++)
+        ms->q_peak[k] = fmax(ms->q_peak[k], fabs(q[i * nq + k]));
+    return;
+  }
+  fr_modes_may_peak(ms, b, ms->need);
+  for (size_t k = 0; k < nq; k++)
+    if (ms->need[k / FR_MODES_GROUP]) rows[nr++] = k;
+  if (nr == nq) {
+    fb_modal_body_eigen_q(b, ms->zbuf, nb, ms->xbuf);
+  } else if (nr) {
+    double *xs = ms->qabs + nq * ne;
+    const double *X = fb_modal_body_eigen_x(b);
+    for (size_t r = 0; r < nr; r++)
+      memcpy(xs + r * ne, X + rows[r] * ne, ne * sizeof *xs);
+    fb_modal_body_eigen_dot(b, xs, nr, ms->zbuf, nb, ms->xbuf);
+  }
+  for (size_t i = 0; i < nb; i++) /* as fmax: a NaN leaves the peak */
+    for (size_t r = 0; r < nr; r++) {
+      double a = fabs(q[i * nr + r]), *pk = ms->q_peak + rows[r];
+      *pk = a > *pk ? a : *pk;
+    }
+}
+
+/* The kept samples in their order: their peaks (fr_modes_peaks) and pv z in one product each;
+ * each after a kept one from the change of z, else (the first, or after one read from q, q')
+ * from its q' (z's product). */
 static void fr_modes_flush(frModeStats *ms, const fbModalBody *b) {
   size_t nq = ms->nq, ne = ms->ne, n3 = 3 * ms->np, nb = ms->nbuf;
   if (!nb) return;
   if (!ms->pv_ok) fb_modal_body_eigen_rows(b, ms->prow, n3, 1, ms->pv);
+  if (!ms->pv_ok) fr_modes_qabs(ms, b);
   ms->pv_ok = 1;
-  fb_modal_body_eigen_q(b, ms->zbuf, nb, ms->xbuf);
+  fr_modes_peaks(ms, b);
   fb_modal_body_eigen_dot(b, ms->pv, n3, ms->zbuf, nb, ms->pbuf);
   double *x = ms->xbuf + FR_MODES_CHUNK * nq;
   for (size_t i = 0; i < nb; i++) {
-    const double *z = ms->zbuf + i * ne, *q = ms->xbuf + i * nq, *pz = ms->pbuf + i * n3;
+    const double *z = ms->zbuf + i * ne, *pz = ms->pbuf + i * n3;
     if (ms->zprev_ok) {
-      fr_modes_take_z(ms, i, z, pz, q, ms->tbuf[i]);
+      fr_modes_take_z(ms, i, z, pz, ms->tbuf[i]);
     } else { /* no sums from this one */
       memset(ms->wv + i * ne, 0, ne * sizeof *x);
       memset(ms->abuf + i * n3, 0, n3 * sizeof *x);
       fb_modal_body_eigen_states(b, z, 1, x);
-      fr_modes_take(ms, q, x + nq, ms->tbuf[i]);
+      fr_modes_take(ms, NULL, x + nq, ms->tbuf[i]);
     }
     memcpy(ms->zprev, z, ne * sizeof *z);
     memcpy(ms->pprev, pz, n3 * sizeof *pz);
@@ -220,6 +311,6 @@ void fr_modes_free(frModeStats *ms) {
   free(ms->phi), free(ms->num), free(ms->q_peak), free(ms->qd_prev), free(ms->a);
   free(ms->zbuf), free(ms->xbuf), free(ms->tbuf);
   free(ms->prow), free(ms->pv), free(ms->msum), free(ms->zprev), free(ms->pprev), free(ms->wv);
-  free(ms->pbuf), free(ms->abuf);
+  free(ms->pbuf), free(ms->abuf), free(ms->qabs), free(ms->rows), free(ms->need);
   memset(ms, 0, sizeof *ms);
 }

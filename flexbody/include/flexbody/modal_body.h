@@ -209,6 +209,9 @@ void fb_modal_body_eigen_dot(const fbModalBody *b, const double *R, size_t nr, c
 void fb_modal_body_eigen_accumulate(const fbModalBody *b, const double *A, size_t nr,
                                     const double *W, size_t n, double *acc);
 size_t fb_modal_body_eigen_stepped(const fbModalBody *b);
+/* X itself (2 nq x fb_modal_body_eigen_size, row-major: the q rows, then the q' rows; fixed
+ * while the step is), NULL where the body steps otherwise: a host's products of some rows. */
+const double *fb_modal_body_eigen_x(const fbModalBody *b);
 /* CVODE internal steps taken so far (0 for the exact method). */
 long fb_modal_body_cvode_steps(const fbModalBody *b);
 
