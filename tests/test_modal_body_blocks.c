@@ -11,6 +11,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -303,6 +304,51 @@ static void test_blocks_single(void **state) {
 
 /* The fallback: a basis refused (condition number above the bound) leaves the body on the
  * dense H step, bit for bit the dense body's, steps with loads on the regular path. */
+/* X itself (fb_modal_body_eigen_x) for the n states z (sample 20 skipped) and their [q; q']
+ * x: its rows' products with z those of eigen_states, within the rounding of a product; the
+ * rows of every other group of four gathered give eigen_q's values; and the bound a host's
+ * peaks rest on, |q_k(z_i)| <= |q_k(z_a)| + sum_c |X_kc| max_i |z_ic - z_ac|, holds. */
+static void eigen_x_case(const fbModalBody *b, const double *z, size_t n, const double *x) {
+  size_t nq = fb_modal_body_nq(b), ne = fb_modal_body_eigen_size(b), ng = 0;
+  const double *X = fb_modal_body_eigen_x(b);
+  assert_non_null(X);
+  double *xs = calloc(nq * ne, sizeof *xs), *q = calloc(n * nq, sizeof *q);
+  double *qs = calloc(n * nq, sizeof *qs), D[512] = {0}, worst = 0.0;
+  assert_true(ne <= 512);
+  for (size_t i = 0; i < n; i++) /* every row of X against eigen_states' x */
+    for (size_t r = 0; r < 2 * nq && i != 20; r++) {
+      double v = 0.0, s = 0.0;
+      for (size_t c = 0; c < ne; c++)
+        v += X[r * ne + c] * z[i * ne + c], s += fabs(X[r * ne + c] * z[i * ne + c]);
+      assert_true(fabs(v - x[i * 2 * nq + r]) <= 4.0 * (double)ne * DBL_EPSILON * s);
+    }
+  for (size_t k = 0; k < nq; k++) /* groups 0, 2, 4, ... */
+    if ((k / 4) % 2 == 0) memcpy(xs + ng++ * ne, X + k * ne, ne * sizeof *xs);
+  fb_modal_body_eigen_q(b, z, n, q);
+  fb_modal_body_eigen_dot(b, xs, ng, z, n, qs);
+  for (size_t i = 0, r = 0; i < n; i++, r = 0)
+    for (size_t k = 0; k < nq; k++)
+      if ((k / 4) % 2 == 0) {
+        double v = q[i * nq + k], w = qs[i * ng + r++];
+        worst = fmax(worst, fabs(v - w) / fmax(fabs(v), 1e-300));
+        assert_true(fabs(v - w) <= 1e-13 * fmax(fabs(v), 1e-300) || v == w);
+      }
+  print_message("q of the gathered rows against the whole product: worst %.1e\n", worst);
+  const double *za = z + 10 * ne;
+  for (size_t i = 0; i < n; i++)
+    for (size_t c = 0; c < ne && i != 20; c++)
+      D[c] = fmax(D[c], fabs(z[i * ne + c] - za[c]));
+  for (size_t k = 0; k < nq; k++) {
+    double s = 0.0, peak = 0.0;
+    for (size_t c = 0; c < ne; c++)
+      s += fabs(X[k * ne + c]) * D[c];
+    for (size_t i = 0; i < n; i++)
+      peak = i != 20 ? fmax(peak, fabs(q[i * nq + k])) : peak;
+    assert_true(peak <= (fabs(q[10 * nq + k]) + s) * (1.0 + 1e-9));
+  }
+  free(xs), free(q), free(qs);
+}
+
 /* The eigen-coordinates (fb_modal_body_eigen_coords/states), every block stepped and the
  * blocks above 1 kHz condensed: z after each of many steps (loads, jumping inputs), their
  * [q; q'] in one product within 1e-12 of the largest |q|, |q'| the body gives; none after a
@@ -340,12 +386,14 @@ static void eigen_case(double cutoff_hz) {
                   scale, e);
     assert_true(scale > 0.0 && e <= 1e-12 * scale);
   }
+  eigen_x_case(b, z, ns, x);
   fb_modal_body_free(b);
   b = make_body(m, (bodyKind){1, 1, 0, 2, 0, 0.0, 0}, a);
   size_t nb;
   double cond, resid;
   assert_int_equal(fb_modal_body_step_blocks(b, &nb, &cond, &resid), 0);
   assert_int_equal(fb_modal_body_eigen_coords(b, z), 0);
+  assert_null(fb_modal_body_eigen_x(b));
   fb_modal_body_free(b);
   free(z), free(x), free(ref);
   fb_modal_free(m);
