@@ -20,8 +20,8 @@
 
 #define FR_MODES_CHUNK 64 /* samples per product */
 #define FR_MODES_GROUP 4  /* coordinates whose peaks are passed over together */
-/* xbuf's tail past the chunk's states: q at a chunk's anchor sample (nq), then two rows of ne
-   (fr_modes_may_peak) */
+/* xbuf's tail past the chunk's states: q at a chunk's anchor sample (nq), two rows of ne and
+   the bound's sums (nq) (fr_modes_may_peak) */
 #define FR_MODES_QA(ms) ((ms)->xbuf + FR_MODES_CHUNK * 2 * (ms)->nq)
 #define FR_MODES_D(ms) (FR_MODES_QA(ms) + (ms)->nq)
 
@@ -42,7 +42,7 @@ frStatus fr_modes_init(frModeStats *ms, const fbModal *m, const frVehicle *v, fr
   ms->blocks = ne > 0, ms->ne = ne;
   if (ms->blocks) {
     ms->zbuf = malloc(FR_MODES_CHUNK * ne * sizeof *ms->zbuf);
-    ms->xbuf = malloc((FR_MODES_CHUNK * n2 + ms->nq + 2 * ne) * sizeof *ms->xbuf);
+    ms->xbuf = malloc((FR_MODES_CHUNK * n2 + 2 * ms->nq + 2 * ne) * sizeof *ms->xbuf);
     ms->tbuf = malloc(FR_MODES_CHUNK * sizeof *ms->tbuf);
     ms->prow = calloc(n3 * ms->nq + 1, sizeof *ms->prow);
     ms->pv = calloc(n3 * ne + 1, sizeof *ms->pv);
@@ -152,15 +152,12 @@ static void fr_modes_may_peak(frModeStats *ms, const fbModalBody *b, unsigned ch
   if (!isfinite(sum)) return;
   for (size_t c = 0; c < ne; c++)
     Z[c] = D[c] + 8.0 * (double)ne * DBL_EPSILON * (2.0 * fabs(za[c]) + D[c]);
+  double *s = Z + ne; /* |X_q| Z */
   fb_modal_body_eigen_q(b, za, 1, qa);
+  fb_modal_body_eigen_dot(b, ms->qabs, nq, Z, 1, s);
   memset(need, 0, ng);
-  for (size_t k = 0; k < nq; k++) {
-    const double *xa = ms->qabs + k * ne;
-    double s = 0.0;
-    for (size_t c = 0; c < ne; c++)
-      s += xa[c] * Z[c];
-    if (!((fabs(qa[k]) + s) * (1.0 + 1e-9) <= ms->q_peak[k])) need[k / FR_MODES_GROUP] = 1;
-  }
+  for (size_t k = 0; k < nq; k++)
+    if (!((fabs(qa[k]) + s[k]) * (1.0 + 1e-9) <= ms->q_peak[k])) need[k / FR_MODES_GROUP] = 1;
 }
 
 /* The chunk's peaks: q of the groups that may raise one (fr_modes_may_peak), every group's in
