@@ -199,7 +199,7 @@ static void fr_modes_flush(frModeStats *ms, const fbModalBody *b) {
   size_t nq = ms->nq, ne = ms->ne, n3 = 3 * ms->np, nb = ms->nbuf;
   if (!nb) return;
   if (!ms->pv_ok) fb_modal_body_eigen_rows(b, ms->prow, n3, 1, ms->pv);
-  if (!ms->pv_ok) fr_modes_qabs(ms, b);
+  if (!ms->qabs) fr_modes_qabs(ms, b); /* also after a restored state (pv made there) */
   ms->pv_ok = 1;
   fr_modes_peaks(ms, b);
   fb_modal_body_eigen_dot(b, ms->pv, n3, ms->zbuf, nb, ms->pbuf);
