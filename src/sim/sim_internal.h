@@ -119,9 +119,16 @@ typedef struct frSummaryChannels {
 
 /* Channel recording: every channel of the registry at each sample; channels.csv gets those
  * output.channels selects. */
+/* A channel's getter and its arguments alone: the table a sample walks (compact, so a
+ * row reads a few cache lines rather than the registry's). */
+typedef struct frChanCall {
+  frChanGet get;
+  int index, k;
+} frChanCall;
 typedef struct frRecorder {
   size_t ncol, nrow, cap; /* channels (columns), rows, row capacity */
   frChannel *chan;        /* the registry (ncol) */
+  frChanCall *call;       /* each channel's getter, from chan (ncol) */
   char **names;           /* "name[unit]" (ncol) */
   unsigned char *write;   /* 1: the column goes to channels.csv (ncol) */
   double *data;           /* row-major (cap x ncol) */

@@ -66,14 +66,16 @@ frStatus fr_recorder_init(frRecorder *r, const frVehicle *v, const frScenario *s
   if (st != FR_OK) return st;
   r->names = calloc(r->ncol, sizeof *r->names);
   r->write = calloc(r->ncol, 1);
+  r->call = malloc(r->ncol * sizeof *r->call);
   r->nvel = 3 * fr_chan_sensor_count(v);
   r->v_prev = calloc(r->nvel, sizeof *r->v_prev);
   r->acc = calloc(r->nvel, sizeof *r->acc);
   r->cap = rows;
   r->data = malloc(rows * r->ncol * sizeof *r->data);
-  if (!r->names || !r->write || !r->v_prev || !r->acc || !r->data)
+  if (!r->names || !r->write || !r->call || !r->v_prev || !r->acc || !r->data)
     return fr_error_set(err, FR_ERR_NOMEM, "outputs: out of memory");
   for (size_t c = 0; c < r->ncol; c++) {
+    r->call[c] = (frChanCall){r->chan[c].get, r->chan[c].index, r->chan[c].k};
     size_t l = strlen(r->chan[c].name) + strlen(r->chan[c].unit) + 3;
     if (!(r->names[c] = malloc(l)))
       return fr_error_set(err, FR_ERR_NOMEM, "outputs: out of memory");
@@ -125,8 +127,9 @@ void fr_recorder_sample(frRecorder *r, const frVehicle *v, double t, double x, d
   if (prime || r->nrow >= r->cap) return;
   const frSample s = {v, t, x, speed, torque, r->acc};
   double *row = r->data + r->nrow * r->ncol;
+  const frChanCall *call = r->call;
   for (size_t c = 0; c < r->ncol; c++)
-    row[c] = r->chan[c].get(&s, r->chan[c].index, r->chan[c].k);
+    row[c] = call[c].get(&s, call[c].index, call[c].k);
   r->nrow++;
 }
 
@@ -137,6 +140,7 @@ void fr_recorder_free(frRecorder *r) {
   free(r->names);
   free(r->chan);
   free(r->write);
+  free(r->call);
   free(r->data);
   free(r->v_prev);
   free(r->acc);
