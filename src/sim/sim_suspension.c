@@ -30,12 +30,15 @@ void fr_bushing_rel(const frVehicle *v, const double pb[3], const double vb[3], 
                 v->d.rot[k_body], v->d.body[k_body].avel, pr, vr, NULL, dl, wl);
 }
 
-void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int k_body,
-                      const double r[3], const double R[3][3], const frBushingModel *bm,
-                      const double *u, frAttachWrench *w) {
+/* fr_bushing_apply on the relative motion rel (d, w: 6 each, as fr_bushing_rel gives them)
+ * and pr, the bushing's point on body k_body, world. */
+static void fr_bushing_apply_rel(frVehicle *v, const double pb[3], int k_body, const double R[3][3],
+                                 const frBushingModel *bm, const double *u, const double d[6],
+                                 const double w6[6], const double pr[3], frAttachWrench *w) {
   const double *Rc = v->d.rot[FR_BODY_CHASSIS];
-  double pr[3], dl[6], wl[6], db[6], wb[6], f[6], fc[6], pa[3];
-  fr_bushing_rel(v, pb, vb, k_body, r, dl, wl, pr);
+  double dl[6], wl[6], db[6], wb[6], f[6], fc[6], pa[3];
+  memcpy(dl, d, sizeof dl);
+  memcpy(wl, w6, sizeof wl);
   memcpy(pa, pb, sizeof pa);
   if (u) { /* the chassis end moved by the body's elastic deformation (chassis frame) */
     double uw[3];
@@ -68,6 +71,14 @@ void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int 
   fr_torque_add(v, FR_BODY_CHASSIS, w->t);
 }
 
+void fr_bushing_apply(frVehicle *v, const double pb[3], const double vb[3], int k_body,
+                      const double r[3], const double R[3][3], const frBushingModel *bm,
+                      const double *u, frAttachWrench *w) {
+  double pr[3], dl[6], wl[6];
+  fr_bushing_rel(v, pb, vb, k_body, r, dl, wl, pr);
+  fr_bushing_apply_rel(v, pb, k_body, R, bm, u, dl, wl, pr, w);
+}
+
 void fr_top_mount(frVehicle *v, int i) {
   frCornerData *d = &v->d.c[i];
   if (v->model->rigid_joints) { /* an ideal joint: its load is ODE's (not in the buffer) */
@@ -78,17 +89,20 @@ void fr_top_mount(frVehicle *v, int i) {
   }
   double pb[3], vb[3], u[12];
   const double *el = fr_flex_mount_motion(v, i, u);
+  const frCornerGeom *g = &v->geo.c[i];
   if (el) { /* the undeformed mount, the elastic motion given to the bushing; the unit's
-               upper end relative to it noted for the modal update over the step */
-    double pr[3];
-    fr_vehicle_point(v, FR_BODY_CHASSIS, v->geo.c[i].r_mount, pb, vb);
-    fr_bushing_rel(v, pb, vb, v->geo.c[i].seat_body[0], v->geo.c[i].r_seat[0], v->flex.r0 + 6 * i,
-                   v->flex.v0 + 6 * i, pr);
-  } else
+               upper end relative to it noted for the modal update over the step, and the
+               bushing's load on that motion */
+    double pr[3], *r0 = v->flex.r0 + 6 * i, *v0 = v->flex.v0 + 6 * i;
+    fr_vehicle_point(v, FR_BODY_CHASSIS, g->r_mount, pb, vb);
+    fr_bushing_rel(v, pb, vb, g->seat_body[0], g->r_seat[0], r0, v0, pr);
+    fr_bushing_apply_rel(v, pb, g->seat_body[0], (const double(*)[3])g->R_mount,
+                         &v->model->corner[i].top_mount, el, r0, v0, pr, &d->w_mount);
+  } else {
     (void)fr_vehicle_body_point(v, i, pb, vb); /* a mount: a valid id */
-  fr_bushing_apply(v, pb, vb, v->geo.c[i].seat_body[0], v->geo.c[i].r_seat[0],
-                   (const double(*)[3])v->geo.c[i].R_mount, &v->model->corner[i].top_mount, el,
-                   &d->w_mount);
+    fr_bushing_apply(v, pb, vb, g->seat_body[0], g->r_seat[0], (const double(*)[3])g->R_mount,
+                     &v->model->corner[i].top_mount, NULL, &d->w_mount);
+  }
   for (int k = 0; k < 3; k++)
     d->out.mount_force[k] = d->w_mount.f[k], d->out.mount_torque[k] = d->w_mount.t[k];
 }
@@ -104,13 +118,14 @@ void fr_lca_bushings(frVehicle *v, int i) {
     int slot = fr_flex_lca_slot(v, i, k);
     const double *el = slot >= 0 ? fr_flex_mount_motion(v, slot, u) : NULL;
     if (el) { /* a body.attachments node: coupled as the top mount is */
-      double pr[3];
-      fr_bushing_rel(v, pb, vb, fr_body_index(i, FR_ROLE_LCA), g->r_piv_lca[k],
-                     v->flex.r0 + 6 * slot, v->flex.v0 + 6 * slot, pr);
-    }
-    fr_bushing_apply(v, pb, vb, fr_body_index(i, FR_ROLE_LCA), g->r_piv_lca[k],
-                     (const double(*)[3])g->R_lca, &v->model->corner[i].lca_bushing, el,
-                     &v->d.c[i].w_lca[k]);
+      double pr[3], *r0 = v->flex.r0 + 6 * slot, *v0 = v->flex.v0 + 6 * slot;
+      fr_bushing_rel(v, pb, vb, fr_body_index(i, FR_ROLE_LCA), g->r_piv_lca[k], r0, v0, pr);
+      fr_bushing_apply_rel(v, pb, fr_body_index(i, FR_ROLE_LCA), (const double(*)[3])g->R_lca,
+                           &v->model->corner[i].lca_bushing, el, r0, v0, pr, &v->d.c[i].w_lca[k]);
+    } else
+      fr_bushing_apply(v, pb, vb, fr_body_index(i, FR_ROLE_LCA), g->r_piv_lca[k],
+                       (const double(*)[3])g->R_lca, &v->model->corner[i].lca_bushing, NULL,
+                       &v->d.c[i].w_lca[k]);
   }
 }
 
