@@ -79,4 +79,18 @@ static inline void mdt_rig_free(mdtRig *g) {
   dWorldDestroy(g->w);
 }
 
+/* Run case c whole (it is freed) and return its results: a flexible run with its metrics. */
+static inline frRunResults *mdt_run(frCase *c) {
+  frRun *r = NULL;
+  frRunResults *res = NULL;
+  frError err;
+  assert_int_equal(fr_run_make(c, NULL, &r, &err), FR_OK);
+  if (fr_run_go(r, NULL, NULL, &err) != FR_OK) fail_msg("%s", err.msg);
+  assert_int_equal(fr_run_results(r, &res, &err), FR_OK);
+  assert_true(res->has_metrics && res->flexible);
+  fr_run_free(r);
+  fr_case_free(c);
+  return res;
+}
+
 #endif

@@ -87,17 +87,7 @@ static void test_mount_rotation_transfer(void **state) {
 
 static frRunResults *run_case(const char *scn, int rot) {
   static const char *const ov[] = {"duration=1.0", NULL};
-  frCase *c = load_case(scn, ov, rot);
-  frRun *r = NULL;
-  frRunResults *res = NULL;
-  frError err;
-  assert_int_equal(fr_run_make(c, NULL, &r, &err), FR_OK);
-  if (fr_run_go(r, NULL, NULL, &err) != FR_OK) fail_msg("%s", err.msg);
-  assert_int_equal(fr_run_results(r, &res, &err), FR_OK);
-  assert_true(res->has_metrics && res->flexible);
-  fr_run_free(r);
-  fr_case_free(c);
-  return res;
+  return mdt_run(load_case(scn, ov, rot));
 }
 
 static void comfort(const char *scn) {

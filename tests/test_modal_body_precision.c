@@ -66,17 +66,7 @@ static void test_precision_transfer(void **state) {
 
 static frRunResults *run_case(int prec) {
   static const char *const ov[] = {"duration=1.0", NULL};
-  frCase *c = load_case(ov, prec);
-  frRun *r = NULL;
-  frRunResults *res = NULL;
-  frError err;
-  assert_int_equal(fr_run_make(c, NULL, &r, &err), FR_OK);
-  if (fr_run_go(r, NULL, NULL, &err) != FR_OK) fail_msg("%s", err.msg);
-  assert_int_equal(fr_run_results(r, &res, &err), FR_OK);
-  assert_true(res->has_metrics && res->flexible);
-  fr_run_free(r);
-  fr_case_free(c);
-  return res;
+  return mdt_run(load_case(ov, prec));
 }
 
 static void test_precision_comfort(void **state) {

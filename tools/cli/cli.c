@@ -144,3 +144,32 @@ void fr_cli_print_participation(const frRunResults *res) {
     }
   }
 }
+
+int fr_cli_scenario_args(const char *cmd, int argc, char **argv, const char **scenario,
+                         const char **out, char *outbuf, size_t cap, const char **sets,
+                         int max_set) {
+  int nset = 0;
+  *scenario = NULL, *out = NULL;
+  for (int i = 1; i < argc; i++) {
+    if (!strcmp(argv[i], "--quiet") || !strcmp(argv[i], "-q")) continue;
+    if (!strcmp(argv[i], "--out") || !strcmp(argv[i], "--set")) {
+      if (i + 1 >= argc) return fr_cli_usage(cmd, "%s: expected a value", argv[i]);
+      if (argv[i][2] == 'o')
+        *out = argv[++i];
+      else if (nset < max_set)
+        sets[nset++] = argv[++i];
+      else
+        return fr_cli_usage(cmd, "--set: at most %d overrides", max_set);
+    } else if (argv[i][0] == '-') {
+      return fr_cli_usage(cmd, "unknown option '%s'", argv[i]);
+    } else if (!*scenario) {
+      *scenario = argv[i];
+    } else {
+      return fr_cli_usage(cmd, "unexpected argument '%s'", argv[i]);
+    }
+  }
+  if (!*scenario) return fr_cli_usage(cmd, "expected a scenario file");
+  if (!*out && !(*out = fr_cli_default_out(cmd, *scenario, "", outbuf, cap))) return 2;
+  sets[nset] = NULL;
+  return -1;
+}

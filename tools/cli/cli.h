@@ -56,6 +56,13 @@ void fr_progress_end(frProgress *p);
  * extension><suffix>, written into buf (n bytes); returns buf. NULL (the usage error printed:
  * exit 2) where the basename is not a file name by fr_name_ok ("..", "a b") or the path does
  * not fit. */
+/* The arguments of a command on one scenario, `CMD SCENARIO [--out DIR] [--set K=V]...
+ * [--quiet]`: the scenario, the output folder (out, or its default in outbuf) and up to max_set
+ * overrides into sets (NULL-terminated; sets holds max_set + 1). Returns -1 when they parse,
+ * else the exit code (2, the usage printed). */
+int fr_cli_scenario_args(const char *cmd, int argc, char **argv, const char **scenario,
+                         const char **out, char *outbuf, size_t cap, const char **sets,
+                         int max_set);
 const char *fr_cli_default_out(const char *cmd, const char *input, const char *suffix, char *buf,
                                size_t n);
 /* The same folder into buf without printing: FR_OK, or FR_ERR_USAGE with the message. */

@@ -109,30 +109,11 @@ static const char *const fr_rig_outputs[] = {
     "seat_accelerations.png", "knuckle_spectra.png", "transmissibility.png", NULL};
 
 static int fr_rig_main(int argc, char **argv, const frCli *cli) {
-  const char *scenario = NULL, *out = NULL, *sets[FR_RIG_MAX_SET + 1];
-  int nset = 0;
-  for (int i = 1; i < argc; i++) {
-    if (!strcmp(argv[i], "--quiet") || !strcmp(argv[i], "-q")) continue;
-    if (!strcmp(argv[i], "--out") || !strcmp(argv[i], "--set")) {
-      if (i + 1 >= argc) return fr_cli_usage("rig", "%s: expected a value", argv[i]);
-      if (argv[i][2] == 'o')
-        out = argv[++i];
-      else if (nset < FR_RIG_MAX_SET)
-        sets[nset++] = argv[++i];
-      else
-        return fr_cli_usage("rig", "--set: at most %d overrides", FR_RIG_MAX_SET);
-    } else if (argv[i][0] == '-') {
-      return fr_cli_usage("rig", "unknown option '%s'", argv[i]);
-    } else if (!scenario) {
-      scenario = argv[i];
-    } else {
-      return fr_cli_usage("rig", "unexpected argument '%s'", argv[i]);
-    }
-  }
-  if (!scenario) return fr_cli_usage("rig", "expected a scenario file");
+  const char *scenario, *out, *sets[FR_RIG_MAX_SET + 1];
   char outbuf[1024];
-  if (!out && !(out = fr_cli_default_out("rig", scenario, "", outbuf, sizeof outbuf))) return 2;
-  sets[nset] = NULL;
+  int rc = fr_cli_scenario_args("rig", argc, argv, &scenario, &out, outbuf, sizeof outbuf, sets,
+                                FR_RIG_MAX_SET);
+  if (rc >= 0) return rc;
   frError err;
   fr_error_clear(&err);
   frOutStage stage;
