@@ -89,6 +89,32 @@ for p in driver_seat rear_seat; do
   echo "$p 0.5 Hz: transmissibility $T ($ph deg), quasi-static single mode $qs"
 done
 
+# ---- the rig against the linearised vehicle at rest (flexride linear, an independent method:
+# the joints' null space and the force Jacobians, no time stepping): the dwells' steady state
+# within 2 % and 2 deg of |sum over the posts of H_road->point| / (2 pi f)^2 ----
+"$fr" linear scenarios/four_poster_sweep.yaml --speed 0 --freq 0.5:2:2 --out "$tmp/linear" \
+  > "$tmp/linear.txt" 2>&1 || fail "linear at rest: $(cat "$tmp/linear.txt")"
+# lin F POINT: the linear model's heave transmissibility and its phase against the posts [deg]
+lin() {
+  awk -F, -v f="$1" -v out="$2_az" '
+    NR > 1 && ($1 - f) ^ 2 < 1e-12 && $3 == out && $2 ~ /^road_/ {
+      d = 3.14159265358979 / 180; re += $5 * cos($6 * d); im += $5 * sin($6 * d); n++ }
+    END { if (n != 4) exit 4; w = 2 * 3.14159265358979 * f
+          ph = atan2(im, re) / d - 180; if (ph < -180) ph += 360
+          printf "%.6f %.3f\n", sqrt(re * re + im * im) / (w * w), ph }' "$tmp/linear/frf.csv"
+}
+for c in "dwell05 0.5 6 12" "dwell2 2 4 8"; do
+  read -r d f t0 t1 <<< "$c"
+  for p in driver_seat rear_seat; do
+    read -r T ph <<< "$(fit "$tmp/$d" "$f" 0.001 "$t0" "$t1" "${p}_az[m/s^2]")" || fail "$d: fit $p"
+    read -r L lph <<< "$(lin "$f" "$p")" || fail "linear: no FRF at $f Hz for $p"
+    near "$T" "$L" "$(awk -v l="$L" 'BEGIN { print 0.02 * l }')" ||
+      fail "$p at $f Hz: the rig's dwell $T against the linear model's $L (2 %)"
+    near "$ph" "$lph" 2 || fail "$p at $f Hz: the dwell's phase $ph deg against the linear $lph"
+    echo "$p $f Hz: rig dwell $T ($ph deg), linear $L ($lph deg)"
+  done
+done
+
 # ---- a drive file, a random input ----
 awk 'BEGIN { print "time,fl,fr,rl,rr"
              for (k = 0; k <= 1000; k++) { t = k / 1000; printf "%.3f,%.9f,0,0,0\n", t, 0.001 * sin(2 * 3.14159265358979 * 3 * t) } }' \
