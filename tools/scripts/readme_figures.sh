@@ -7,12 +7,14 @@
 #   compare   the rigid against the flexible body, metrics and PSD bands
 #   strut     the strut-mount study's sweep.csv table (The strut-mount study)
 #   rig       the modal body on a rig against the FE model (The modal body)
+#   twist     the 45 deg twist cleat against the bump bar: the body's bending and torsion
+#             modes' peaks and shares (README)
 # usage: tools/scripts/readme_figures.sh [BUILD_DIR] [SECTION...]   (default build, every section)
 # About 4 minutes on two cores; OPENBLAS_NUM_THREADS=1 as the golden files are made.
 set -eu
 build=${1:-build}
 shift || true
-sections=${*:-step conv compare strut rig}
+sections=${*:-step conv compare strut rig twist}
 fr=$build/tools/flexride
 scn=scenarios/rigid_vs_flex_40kph.yaml
 tmp=$(mktemp -d)
@@ -92,6 +94,17 @@ for sec in $sections; do
         awk -v c="$c" -v lo="$1" -v hi="$2" -v r="$r" -v f="$f" 'BEGIN { printf "    %-16s %4s-%-3s Hz %+7.1f %%\n", c, lo, hi, 100 * (f / r - 1) }'
       done
     done
+    ;;
+  twist)
+    echo "== twist: scenarios/twist_cleat_45deg.yaml against $scn, flexible body (modes.csv)"
+    "$fr" -q run scenarios/twist_cleat_45deg.yaml --set output.plots=false --out "$tmp/tw" 2> /dev/null
+    run bar
+    # per elastic mode of either run's top five at the driver seat: its peak |q| in the twist
+    # run over the bar's, and its share of the driver and rear seats' elastic acceleration
+    awk -F, 'FNR == 1 { next } NR == FNR { q[$1] = $4; sd[$1] = $5; sr[$1] = $6; next }
+             $1 in q { printf "  mode %2d %6.2f Hz %-28s q_peak x%7.1f   driver share %.3f (bar %.3f)   rear %.3f (bar %.3f)\n",
+                       $1, $2, $9, $4 / q[$1], $5, sd[$1], $6, sr[$1] }' \
+      "$tmp/bar/modes.csv" "$tmp/tw/modes.csv" | head -8
     ;;
   strut)
     echo "== strut: flexride sweep scenarios/strut_mount_study.yaml (rmsi_peak [m/s^2])"
