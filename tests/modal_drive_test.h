@@ -93,4 +93,24 @@ static inline frRunResults *mdt_run(frCase *c) {
   return res;
 }
 
+/* The driver and rear seats' a_w and VDV of c within relative tol of f's, every direction
+ * (both results freed). */
+static inline void mdt_seats_agree(frRunResults *f, frRunResults *c, double tol) {
+  assert_int_equal(f->npoint, c->npoint);
+  int seats = 0;
+  for (size_t p = 0; p < f->npoint; p++) {
+    if (strcmp(f->point[p].name, "driver_seat") && strcmp(f->point[p].name, "rear_seat")) continue;
+    seats++;
+    for (int d = 0; d < 3; d++) {
+      const frChannelMetrics *x = &c->point[p].axis[d], *y = &f->point[p].axis[d];
+      double ea = x->a_w / y->a_w - 1, ev = x->vdv / y->vdv - 1;
+      print_message("%-12s %c a_w %.5f (%+.3f %%) VDV %.5f (%+.3f %%)\n", f->point[p].name,
+                    "xyz"[d], y -> a_w, 100 * ea, y -> vdv, 100 * ev);
+      assert_true(fabs(ea) < tol && fabs(ev) < tol);
+    }
+  }
+  assert_int_equal(seats, 2);
+  fr_run_results_free(f), fr_run_results_free(c);
+}
+
 #endif

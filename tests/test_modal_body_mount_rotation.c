@@ -92,21 +92,7 @@ static frRunResults *run_case(const char *scn, int rot) {
 
 static void comfort(const char *scn) {
   frRunResults *f = run_case(scn, FR_MOUNT_ROT_COUPLED), *c = run_case(scn, FR_MOUNT_ROT_RIGID);
-  assert_int_equal(f->npoint, c->npoint);
-  int seats = 0;
-  for (size_t p = 0; p < f->npoint; p++) {
-    if (strcmp(f->point[p].name, "driver_seat") && strcmp(f->point[p].name, "rear_seat")) continue;
-    seats++;
-    for (int d = 0; d < 3; d++) {
-      const frChannelMetrics *x = &c->point[p].axis[d], *y = &f->point[p].axis[d];
-      double ea = x->a_w / y->a_w - 1, ev = x->vdv / y->vdv - 1;
-      print_message("%-12s %c a_w %.5f (%+.3f %%) VDV %.5f (%+.3f %%)\n", f->point[p].name,
-                    "xyz"[d], y -> a_w, 100 * ea, y -> vdv, 100 * ev);
-      assert_true(fabs(ea) < 0.005 && fabs(ev) < 0.005);
-    }
-  }
-  assert_int_equal(seats, 2);
-  fr_run_results_free(f), fr_run_results_free(c);
+  mdt_seats_agree(f, c, 0.005);
 }
 
 static void test_mount_rotation_comfort(void **state) {
